@@ -1,0 +1,87 @@
+use std::path::Path;
+
+use anyhow::Context;
+
+use super::{RenderArgs, UsageError, parse_size};
+use crate::render::{GpuContext, Msaa, RenderTarget, Renderer};
+use crate::scene::{MaterialLibrary, Scene, load_scene_file};
+use crate::shading::ShadingModel;
+
+/// `shadelab render`: every argument is checked before the GPU is touched, and the PNG is
+/// written to a temporary file and renamed, so a failure never leaves a partial image.
+pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
+    let (width, height) = parse_size(&args.size)?;
+    let mut scene = match &args.scene {
+        Some(path) => load_scene_file(path).map_err(|e| UsageError(e.to_string()))?,
+        None => Scene::default(),
+    };
+    if let Some(name) = &args.model {
+        scene.settings.model = name
+            .parse::<ShadingModel>()
+            .map_err(|e| UsageError(e.to_string()))?;
+    }
+    if let Some(name) = &args.material {
+        let library = MaterialLibrary::builtin();
+        let material = library.get(name).ok_or_else(|| {
+            UsageError(format!(
+                "unknown material '{name}' (valid: {})",
+                library.names().join(", ")
+            ))
+        })?;
+        for object in &mut scene.objects {
+            object.material = material.clone();
+        }
+    }
+    check_output_path(&args.out)?;
+
+    let gpu = GpuContext::headless()?;
+    let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    let msaa = if args.msaa { Msaa::X4 } else { Msaa::Off };
+    let target = RenderTarget::new(&gpu.device, width, height, msaa)?;
+    renderer.render(&scene, scene.settings.model, &target)?;
+    let image = target.read_rgba(&gpu.device, &gpu.queue)?;
+    write_png_atomically(&image, &args.out)
+}
+
+fn check_output_path(out: &Path) -> Result<(), UsageError> {
+    let is_png = out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !is_png {
+        return Err(UsageError(format!(
+            "bad --out '{}': the file name must end in .png",
+            out.display()
+        )));
+    }
+    let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = dir
+        && !dir.is_dir()
+    {
+        return Err(UsageError(format!(
+            "bad --out '{}': folder {} does not exist",
+            out.display(),
+            dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Writes `image` beside `out` under a temporary name, then renames it over `out`.
+pub fn write_png_atomically(image: &image::RgbaImage, out: &Path) -> anyhow::Result<()> {
+    let file_name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "image.png".into());
+    let temp = out.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
+    let result = image
+        .save_with_format(&temp, image::ImageFormat::Png)
+        .with_context(|| format!("cannot write {}", temp.display()))
+        .and_then(|()| {
+            std::fs::rename(&temp, out)
+                .with_context(|| format!("cannot move the image to {}", out.display()))
+        });
+    if result.is_err() {
+        let _ = std::fs::remove_file(&temp);
+    }
+    result
+}

@@ -1,0 +1,19 @@
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(
+        "no GPU adapter found (backends tried: {backends}). On a machine without a GPU install a \
+         software Vulkan driver: `apt-get install mesa-vulkan-drivers` (Debian/Ubuntu)"
+    )]
+    NoAdapter { backends: String },
+    #[error("the GPU adapter {adapter} refused to create a device: {source}")]
+    RequestDevice {
+        adapter: String,
+        source: wgpu::RequestDeviceError,
+    },
+    #[error("render size {width}×{height} is not drawable: each side must be 1..={max}")]
+    BadSize { width: u32, height: u32, max: u32 },
+    #[error("the scene has {count} objects; the renderer draws at most {max}")]
+    TooManyObjects { count: usize, max: usize },
+    #[error("reading the image back from the GPU failed: {0}")]
+    Readback(String),
+}

@@ -1,0 +1,83 @@
+//! GPU buffers for the meshes a scene uses, made when a mesh first appears (a scene edit),
+//! never per frame, and bounded in number.
+
+use std::collections::HashMap;
+
+use wgpu::util::DeviceExt;
+
+use super::vertex::{indexed_vertices, per_face_vertices};
+use crate::scene::MeshKind;
+
+/// Meshes kept beyond those the current scene uses, so switching detail back and forth is cheap.
+pub const MAX_CACHED_MESHES: usize = 32;
+
+/// One mesh in both forms the pipelines draw.
+pub struct GpuMesh {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+    /// Three vertices per triangle with face normals and centroids, for Flat.
+    pub per_face: wgpu::Buffer,
+    pub per_face_count: u32,
+}
+
+#[derive(Default)]
+pub struct MeshCache {
+    meshes: HashMap<MeshKind, GpuMesh>,
+    /// How many GPU buffers were ever created here: stays put while the scene's meshes do.
+    pub buffers_created: u64,
+}
+
+impl MeshCache {
+    /// Makes sure every kind in `wanted` has buffers, then trims the cache to its bound,
+    /// dropping meshes not in `wanted` first.
+    pub fn ensure(&mut self, device: &wgpu::Device, wanted: &[MeshKind]) {
+        for &kind in wanted {
+            if !self.meshes.contains_key(&kind) {
+                let mesh = upload(device, kind);
+                self.buffers_created += 3;
+                self.meshes.insert(kind, mesh);
+            }
+        }
+        if self.meshes.len() > MAX_CACHED_MESHES {
+            self.meshes.retain(|kind, _| wanted.contains(kind));
+        }
+    }
+
+    pub fn get(&self, kind: MeshKind) -> Option<&GpuMesh> {
+        self.meshes.get(&kind)
+    }
+}
+
+fn upload(device: &wgpu::Device, kind: MeshKind) -> GpuMesh {
+    let mesh = kind.generate();
+    let label = kind.describe();
+    let buffer = |what: &str, contents: &[u8], usage| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&format!("GpuMesh::{what}({label})")),
+            contents,
+            usage,
+        })
+    };
+    let vertices = indexed_vertices(&mesh);
+    let per_face = per_face_vertices(&mesh);
+    GpuMesh {
+        vertices: buffer(
+            "vertices",
+            bytemuck::cast_slice(&vertices),
+            wgpu::BufferUsages::VERTEX,
+        ),
+        indices: buffer(
+            "indices",
+            bytemuck::cast_slice(&mesh.indices),
+            wgpu::BufferUsages::INDEX,
+        ),
+        index_count: mesh.indices.len() as u32,
+        per_face: buffer(
+            "per_face",
+            bytemuck::cast_slice(&per_face),
+            wgpu::BufferUsages::VERTEX,
+        ),
+        per_face_count: per_face.len() as u32,
+    }
+}

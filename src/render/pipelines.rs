@@ -1,0 +1,125 @@
+//! Every render pipeline, built once at start-up: each shading model and the unlit pass, for
+//! each MSAA setting. Switching model or MSAA only picks another pipeline.
+
+use std::collections::HashMap;
+
+use super::shaders;
+use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
+use super::vertex::GpuVertex;
+use crate::shading::ShadingModel;
+
+/// What a pipeline draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PassKind {
+    Lit(ShadingModel),
+    /// Constant colour: light markers (and the unlit baseline of the benchmarks).
+    Unlit,
+}
+
+pub struct Pipelines {
+    pub frame_layout: wgpu::BindGroupLayout,
+    pub object_layout: wgpu::BindGroupLayout,
+    pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
+}
+
+impl Pipelines {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let uniform_layout = |label, dynamic| {
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(label),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: dynamic,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                }],
+            })
+        };
+        let frame_layout = uniform_layout("Pipelines::frame_layout", false);
+        let object_layout = uniform_layout("Pipelines::object_layout", true);
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("Pipelines::layout"),
+            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
+            immediate_size: 0,
+        });
+
+        let mut sources: Vec<(PassKind, &str, String)> = ShadingModel::ALL
+            .into_iter()
+            .map(|m| {
+                let (name, text) = shaders::model_file(m);
+                (PassKind::Lit(m), name, shaders::compose(text))
+            })
+            .collect();
+        sources.push((
+            PassKind::Unlit,
+            "unlit.wgsl",
+            shaders::compose(shaders::UNLIT),
+        ));
+
+        let mut pipelines = HashMap::new();
+        for (kind, file, source) in sources {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(file),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+            for msaa in Msaa::ALL {
+                let label = format!("Pipelines::{file}::{msaa:?}");
+                let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(&label),
+                    layout: Some(&layout),
+                    vertex: wgpu::VertexState {
+                        module: &module,
+                        entry_point: Some("vs_main"),
+                        compilation_options: Default::default(),
+                        buffers: &[Some(GpuVertex::LAYOUT)],
+                    },
+                    fragment: Some(wgpu::FragmentState {
+                        module: &module,
+                        entry_point: Some("fs_main"),
+                        compilation_options: Default::default(),
+                        targets: &[Some(COLOR_FORMAT.into())],
+                    }),
+                    primitive: wgpu::PrimitiveState {
+                        cull_mode: Some(wgpu::Face::Back),
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(true),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: wgpu::MultisampleState {
+                        count: msaa.sample_count(),
+                        ..Default::default()
+                    },
+                    multiview_mask: None,
+                    cache: None,
+                });
+                pipelines.insert((kind, msaa), pipeline);
+            }
+        }
+        Self {
+            frame_layout,
+            object_layout,
+            pipelines,
+        }
+    }
+
+    pub fn get(&self, kind: PassKind, msaa: Msaa) -> &wgpu::RenderPipeline {
+        // Every (kind, msaa) pair is inserted in `new`.
+        #[allow(clippy::expect_used)]
+        self.pipelines
+            .get(&(kind, msaa))
+            .expect("all pipelines are built at start-up")
+    }
+
+    pub fn count(&self) -> usize {
+        self.pipelines.len()
+    }
+}

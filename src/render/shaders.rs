@@ -1,0 +1,38 @@
+//! WGSL sources, embedded in the binary. A model's module is `common.wgsl` followed by the
+//! model's own file (see the comment at the top of common.wgsl).
+
+use crate::shading::ShadingModel;
+
+pub const COMMON: &str = include_str!("../../shaders/common.wgsl");
+pub const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
+
+/// The model's own WGSL file: its file name and text.
+pub fn model_file(model: ShadingModel) -> (&'static str, &'static str) {
+    match model {
+        ShadingModel::Phong => ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
+        ShadingModel::BlinnPhong => (
+            "blinn_phong.wgsl",
+            include_str!("../../shaders/blinn_phong.wgsl"),
+        ),
+        ShadingModel::Gouraud => ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
+        ShadingModel::Flat => ("flat.wgsl", include_str!("../../shaders/flat.wgsl")),
+    }
+}
+
+/// The complete module for one file: the common part, then the file.
+pub fn compose(file_text: &str) -> String {
+    format!("{COMMON}\n{file_text}")
+}
+
+/// Every module the renderer compiles, as (file name, composed source): for validation.
+pub fn all_modules() -> Vec<(&'static str, String)> {
+    let mut modules: Vec<_> = ShadingModel::ALL
+        .into_iter()
+        .map(|m| {
+            let (name, text) = model_file(m);
+            (name, compose(text))
+        })
+        .collect();
+    modules.push(("unlit.wgsl", compose(UNLIT)));
+    modules
+}

@@ -1,0 +1,19 @@
+//! Scene data: plain values that the UI edits and the renderer reads. No GPU types live here.
+
+mod camera;
+mod file;
+mod light;
+mod material;
+pub mod mesh;
+mod object;
+mod settings;
+mod world;
+
+pub use camera::Camera;
+pub use file::{SceneFileError, load_scene_file, parse_scene};
+pub use light::{Light, MAX_LIGHTS};
+pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
+pub use mesh::{Mesh, MeshKind, MeshVertex};
+pub use object::{Object, Transform};
+pub use settings::{BlinnFactor, OutputMode, RenderSettings};
+pub use world::{SCENE_FILE_VERSION, Scene};

@@ -1,0 +1,62 @@
+use glam::{EulerRot, Mat3, Mat4, Quat, Vec3};
+use serde::{Deserialize, Serialize};
+
+use super::{Material, MaterialLibrary, MeshKind};
+
+/// Where an object is: translation, rotation (Euler XYZ, degrees) and scale.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Transform {
+    pub translation: Vec3,
+    /// Degrees about X, then Y, then Z.
+    pub rotation: Vec3,
+    pub scale: Vec3,
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Self {
+            translation: Vec3::ZERO,
+            rotation: Vec3::ZERO,
+            scale: Vec3::ONE,
+        }
+    }
+}
+
+impl Transform {
+    pub fn matrix(&self) -> Mat4 {
+        let r = self.rotation * (std::f32::consts::PI / 180.0);
+        let rotation = Quat::from_euler(EulerRot::XYZ, r.x, r.y, r.z);
+        Mat4::from_scale_rotation_translation(self.scale, rotation, self.translation)
+    }
+
+    /// The inverse transpose of the model matrix's 3×3 part: it keeps normals perpendicular to
+    /// surfaces under non-uniform scale.
+    pub fn normal_matrix(&self) -> Mat3 {
+        Mat3::from_mat4(self.matrix()).inverse().transpose()
+    }
+}
+
+/// A lit object: a mesh, where it is, and what it is made of.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Object {
+    pub name: String,
+    pub mesh: MeshKind,
+    pub transform: Transform,
+    pub material: Material,
+}
+
+impl Default for Object {
+    fn default() -> Self {
+        Self {
+            name: "cube".into(),
+            mesh: MeshKind::Cube { subdivisions: 1 },
+            transform: Transform::default(),
+            material: MaterialLibrary::builtin()
+                .get("pearl")
+                .cloned()
+                .unwrap_or_default(),
+        }
+    }
+}

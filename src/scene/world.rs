@@ -1,0 +1,46 @@
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+
+use super::{Camera, Light, MaterialLibrary, Object, RenderSettings, Transform};
+use crate::scene::MeshKind;
+
+/// The scene file format version this build writes and reads.
+pub const SCENE_FILE_VERSION: u32 = 1;
+
+/// Everything that is drawn, and how.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Scene {
+    pub version: u32,
+    pub objects: Vec<Object>,
+    pub lights: Vec<Light>,
+    pub camera: Camera,
+    pub settings: RenderSettings,
+}
+
+impl Default for Scene {
+    /// The thesis's scene: a pearl cube lit by one white point light.
+    fn default() -> Self {
+        let pearl = MaterialLibrary::builtin()
+            .get("pearl")
+            .cloned()
+            .unwrap_or_default();
+        let mut camera = Camera {
+            position: Vec3::new(-0.5, 1.2, 3.9),
+            ..Camera::default()
+        };
+        camera.look_at(Vec3::new(0.35, 0.3, 0.6));
+        Self {
+            version: SCENE_FILE_VERSION,
+            objects: vec![Object {
+                name: "pearl cube".into(),
+                mesh: MeshKind::Cube { subdivisions: 1 },
+                transform: Transform::default(),
+                material: pearl,
+            }],
+            lights: vec![Light::default()],
+            camera,
+            settings: RenderSettings::default(),
+        }
+    }
+}

@@ -1,0 +1,45 @@
+use glam::Vec3;
+
+use crate::scene::OutputMode;
+
+/// The value written to the 8-bit target for a shaded colour.
+pub fn encode_output(colour: Vec3, mode: OutputMode) -> Vec3 {
+    let c = colour.clamp(Vec3::ZERO, Vec3::ONE);
+    match mode {
+        OutputMode::Display => c,
+        OutputMode::Linear => Vec3::new(
+            linear_to_srgb(c.x),
+            linear_to_srgb(c.y),
+            linear_to_srgb(c.z),
+        ),
+    }
+}
+
+/// The sRGB transfer function (IEC 61966-2-1).
+pub fn linear_to_srgb(x: f32) -> f32 {
+    if x <= 0.0031308 {
+        12.92 * x
+    } else {
+        1.055 * x.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_known_values() {
+        // Reference points of the sRGB curve: 0 → 0, 1 → 1, linear 0.5 → 0.7354, 0.214 → ~0.5.
+        assert_eq!(linear_to_srgb(0.0), 0.0);
+        assert!((linear_to_srgb(1.0) - 1.0).abs() < 1e-6);
+        assert!((linear_to_srgb(0.5) - 0.735_357).abs() < 1e-4);
+        assert!((linear_to_srgb(0.214_041) - 0.5).abs() < 1e-3);
+    }
+
+    #[test]
+    fn display_mode_clamps_only() {
+        let c = encode_output(Vec3::new(-1.0, 0.25, 2.0), OutputMode::Display);
+        assert_eq!(c, Vec3::new(0.0, 0.25, 1.0));
+    }
+}

@@ -1,0 +1,64 @@
+//! Shared by the GPU tests: one device per test binary, and image helpers that leave pictures
+//! behind for a person to look at when a comparison fails.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use shadelab::render::{GpuContext, Msaa, RenderTarget, Renderer};
+use shadelab::scene::Scene;
+use shadelab::shading::ShadingModel;
+
+/// The test device. Without an adapter this fails the test, saying how to get one.
+pub fn gpu() -> &'static GpuContext {
+    static GPU: OnceLock<GpuContext> = OnceLock::new();
+    GPU.get_or_init(|| match GpuContext::headless() {
+        Ok(gpu) => {
+            eprintln!("GPU tests run on {}", gpu.adapter_description());
+            gpu
+        }
+        Err(e) => panic!(
+            "GPU tests need a GPU adapter and found none: {e}. \
+             Install a software one with `sudo apt-get install -y mesa-vulkan-drivers`."
+        ),
+    })
+}
+
+pub fn renderer() -> Renderer {
+    let gpu = gpu();
+    Renderer::new(&gpu.device, &gpu.queue)
+}
+
+/// Renders `scene` with `model` at `width`×`height` and reads the pixels back.
+pub fn render(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    model: ShadingModel,
+    width: u32,
+    height: u32,
+) -> image::RgbaImage {
+    let gpu = gpu();
+    let target = RenderTarget::new(&gpu.device, width, height, Msaa::Off).expect("render target");
+    renderer.render(scene, model, &target).expect("render");
+    target
+        .read_rgba(&gpu.device, &gpu.queue)
+        .expect("read back")
+}
+
+/// `target/test-output/NAME`, created on demand.
+pub fn output_path(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output");
+    std::fs::create_dir_all(&dir).expect("create target/test-output");
+    dir.join(name)
+}
+
+pub fn save(image: &image::RgbaImage, name: &str) -> PathBuf {
+    let path = output_path(name);
+    image.save(&path).expect("save test image");
+    path
+}
+
+/// Mean of a pixel's RGB in 0..1.
+pub fn brightness(p: &image::Rgba<u8>) -> f32 {
+    (u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2])) as f32 / (3.0 * 255.0)
+}

@@ -1,0 +1,133 @@
+//! `shadelab render` end to end, as a person runs it.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn shadelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .output()
+        .expect("run shadelab")
+}
+
+fn out_dir(test: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target/test-output")
+        .join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create output dir");
+    dir
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+#[test]
+fn writes_a_png_of_the_requested_size() {
+    let dir = out_dir("render_png");
+    let out = dir.join("pearl.png");
+    let out_arg = out.to_str().expect("utf-8 path");
+    let result = shadelab(&[
+        "render",
+        "--model",
+        "phong",
+        "--material",
+        "pearl",
+        "--size",
+        "320x200",
+        "--out",
+        out_arg,
+    ]);
+    assert!(
+        result.status.success(),
+        "render failed: {}",
+        stderr(&result)
+    );
+    let image = image::open(&out).expect("decodable PNG").to_rgba8();
+    assert_eq!(image.dimensions(), (320, 200));
+    // The lit cube: some pixels differ from the background.
+    let background = *image.get_pixel(0, 0);
+    let lit = image.pixels().filter(|p| **p != background).count();
+    assert!(lit > 320 * 200 / 20, "only {lit} non-background pixels");
+}
+
+#[test]
+fn renders_a_scene_file() {
+    let dir = out_dir("render_scene");
+    let out = dir.join("scene.png");
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenes/gouraud-vs-phong.ron"
+    );
+    let result = shadelab(&[
+        "render",
+        "--scene",
+        scene,
+        "--model",
+        "flat",
+        "--size",
+        "64x48",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert!(
+        result.status.success(),
+        "render failed: {}",
+        stderr(&result)
+    );
+    assert_eq!(
+        image::open(&out).expect("PNG").to_rgba8().dimensions(),
+        (64, 48)
+    );
+}
+
+/// Each bad argument: exit code 2, one line naming the bad value (and the valid ones), no file.
+#[test]
+fn bad_arguments_are_named_and_write_nothing() {
+    let dir = out_dir("render_bad");
+    let bad_scene = dir.join("broken.ron");
+    std::fs::write(
+        &bad_scene,
+        "(version: 1, objects: [ (mesh: cube(subdivisions: 0)) ])",
+    )
+    .expect("write scene");
+    let out = dir.join("never.png");
+    let out_arg = out.to_str().expect("utf-8 path");
+    let cases: [(&[&str], &[&str]); 5] = [
+        (
+            &["--model", "toon-ish"],
+            &["toon-ish", "phong, blinn-phong, gouraud, flat"],
+        ),
+        (
+            &["--material", "unobtainium"],
+            &["unobtainium", "pearl", "black-rubber"],
+        ),
+        (&["--size", "800by600"], &["800by600", "WIDTHxHEIGHT"]),
+        (&["--scene", "/no/such/scene.ron"], &["/no/such/scene.ron"]),
+        (
+            &["--scene", bad_scene.to_str().expect("utf-8 path")],
+            &["broken.ron", "objects[0].mesh", "subdivisions is 0"],
+        ),
+    ];
+    for (args, expected) in cases {
+        let mut all = vec!["render", "--out", out_arg];
+        all.extend_from_slice(args);
+        let result = shadelab(&all);
+        let message = stderr(&result);
+        assert_eq!(result.status.code(), Some(2), "{args:?}: {message}");
+        assert_eq!(
+            message.trim_end().lines().count(),
+            1,
+            "{args:?}: not one line: {message}"
+        );
+        for text in expected {
+            assert!(
+                message.contains(text),
+                "{args:?}: '{text}' missing from: {message}"
+            );
+        }
+        assert!(!message.contains("panicked"), "{args:?}: {message}");
+        assert!(!out.exists(), "{args:?} left a file behind");
+    }
+}
