@@ -4,6 +4,7 @@
 //! and draws it on the GPU; [`shading`] holds the same equations on the CPU, as the reference
 //! the GPU is tested against. [`cli`] drives the renderer headlessly.
 
+pub mod app;
 pub mod cli;
 pub mod render;
 pub mod scene;

@@ -16,6 +16,27 @@ pub const MAX_SIDE: u32 = 16384;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Without a command, shadelab opens the explorer window with these options.
+    #[command(flatten)]
+    pub window: WindowArgs,
+}
+
+/// Options of the explorer window.
+#[derive(Debug, Args, Clone, Default)]
+pub struct WindowArgs {
+    /// Open this scene file (RON) instead of the last session's scene.
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
+    /// Start from the default scene and settings, ignoring saved state.
+    #[arg(long)]
+    pub reset: bool,
+    /// Present frames as fast as they render instead of waiting for the display (uncapped frame
+    /// times; the present mode is fixed at start).
+    #[arg(long)]
+    pub no_vsync: bool,
+    /// Save a screenshot of the window after N frames to FILE, then exit (for CI).
+    #[arg(long, num_args = 2, value_names = ["N", "FILE"])]
+    pub screenshot_after: Vec<String>,
 }
 
 #[derive(Debug, Subcommand)]

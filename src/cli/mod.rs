@@ -1,4 +1,4 @@
-//! The command line: `shadelab render` (and, later, `bench`).
+//! The command line: the window by default, `shadelab render`, `shadelab bench`.
 
 mod args;
 mod render_command;
@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{Cli, Command, RenderArgs, parse_size};
+pub use args::{Cli, Command, RenderArgs, WindowArgs, parse_size};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.
 #[derive(Debug, thiserror::Error)]
@@ -22,9 +22,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),
-        None => Err(anyhow::Error::new(UsageError(
-            "the explorer window is not built yet; try `shadelab render --help`".into(),
-        ))),
+        None => crate::app::run(&cli.window),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
