@@ -6,6 +6,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod files;
 pub mod render;
 pub mod scene;
 pub mod shading;

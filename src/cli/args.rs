@@ -43,6 +43,54 @@ pub struct WindowArgs {
 pub enum Command {
     /// Render a scene to a PNG file, without a window.
     Render(RenderArgs),
+    /// Measure what each shading model costs on the GPU, without a window or vsync.
+    #[command(long_about = BENCH_ABOUT)]
+    Bench(BenchArgs),
+}
+
+const BENCH_ABOUT: &str = "\
+Measure what each shading model costs on the GPU, without a window or vsync.
+
+Sweeps the shading models and an unlit baseline (depth + a constant colour: the rasterisation \
+floor) over a sphere's mesh detail, the resolution and the light count. Each model and case \
+gets warm-up frames, then measured frames; per case it reports the median and p95 GPU time of \
+the scene pass (timestamp queries), the wall time per frame (submit to completion), the \
+renderer's CPU time per frame (prepare + encode), the vertex and fragment shader invocations \
+and clipper primitives (pipeline statistics), and each model's GPU time as a ratio to the \
+unlit baseline. What the adapter cannot measure is reported as not supported, never as zero.
+
+Output: a table on stdout (adapter and backend in its header), progress on stderr. With \
+--json or --csv the JSON or CSV goes to stdout instead; with --out FILE it goes to FILE and \
+the table still goes to stdout.";
+
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// A small sweep (3 meshes, 640x360, 1 and 8 lights, few frames): seconds, not minutes.
+    #[arg(long)]
+    pub quick: bool,
+    /// Measured frames per model and case (default: 20, quick: 6).
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u32>,
+    /// Unmeasured warm-up frames per model and case (default: 3, quick: 2).
+    #[arg(long, value_name = "N")]
+    pub warmup: Option<u32>,
+    /// Measure at this size only, WIDTHxHEIGHT, instead of the sweep's resolutions.
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<String>,
+    /// Measure this scene file (RON) with every model, its own meshes and lights, instead of
+    /// the sphere sweep.
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
+    /// Write JSON (to stdout, or to --out FILE) instead of the table.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// Write CSV, one row per model and case (to stdout, or to --out FILE) instead of the table.
+    #[arg(long)]
+    pub csv: bool,
+    /// Write the JSON or CSV to FILE (format from --json/--csv, else from the extension .json or
+    /// .csv); the table still goes to stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

@@ -1,13 +1,16 @@
 //! The command line: the window by default, `shadelab render`, `shadelab bench`.
 
 mod args;
+mod bench;
+mod bench_report;
 mod render_command;
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{Cli, Command, RenderArgs, WindowArgs, parse_size};
+pub use args::{BenchArgs, Cli, Command, RenderArgs, WindowArgs, parse_size};
+pub use bench_report::{BenchReport, BenchRow};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.
 #[derive(Debug, thiserror::Error)]
@@ -22,6 +25,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
         None => crate::app::run(&cli.window),
     };
     match result {

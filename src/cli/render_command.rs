@@ -1,7 +1,5 @@
 use std::path::Path;
 
-use anyhow::Context;
-
 use super::{RenderArgs, UsageError, parse_size};
 use crate::render::{GpuContext, Msaa, RenderTarget, Renderer};
 use crate::scene::{MaterialLibrary, Scene, load_scene_file};
@@ -40,7 +38,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let target = RenderTarget::new(&gpu.device, width, height, msaa)?;
     renderer.render(&scene, scene.settings.model, &target)?;
     let image = target.read_rgba(&gpu.device, &gpu.queue)?;
-    write_png_atomically(&image, &args.out)
+    crate::files::save_png_atomically(&image, &args.out)
 }
 
 fn check_output_path(out: &Path) -> Result<(), UsageError> {
@@ -64,24 +62,4 @@ fn check_output_path(out: &Path) -> Result<(), UsageError> {
         )));
     }
     Ok(())
-}
-
-/// Writes `image` beside `out` under a temporary name, then renames it over `out`.
-pub fn write_png_atomically(image: &image::RgbaImage, out: &Path) -> anyhow::Result<()> {
-    let file_name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "image.png".into());
-    let temp = out.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
-    let result = image
-        .save_with_format(&temp, image::ImageFormat::Png)
-        .with_context(|| format!("cannot write {}", temp.display()))
-        .and_then(|()| {
-            std::fs::rename(&temp, out)
-                .with_context(|| format!("cannot move the image to {}", out.display()))
-        });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
-    result
 }

@@ -3,8 +3,7 @@
 
 use std::collections::HashMap;
 
-use wgpu::util::DeviceExt;
-
+use super::resources::Creator;
 use super::vertex::{indexed_vertices, per_face_vertices};
 use crate::scene::MeshKind;
 
@@ -24,18 +23,20 @@ pub struct GpuMesh {
 #[derive(Default)]
 pub struct MeshCache {
     meshes: HashMap<MeshKind, GpuMesh>,
-    /// How many GPU buffers were ever created here: stays put while the scene's meshes do.
+    /// How many GPU buffers were ever created here: stays put while the scene's meshes do. The
+    /// same buffers are counted in the renderer's [`super::ResourceCounts`].
     pub buffers_created: u64,
 }
 
 impl MeshCache {
     /// Makes sure every kind in `wanted` has buffers, then trims the cache to its bound,
     /// dropping meshes not in `wanted` first.
-    pub fn ensure(&mut self, device: &wgpu::Device, wanted: &[MeshKind]) {
+    pub(crate) fn ensure(&mut self, creator: &mut Creator<'_>, wanted: &[MeshKind]) {
         for &kind in wanted {
             if !self.meshes.contains_key(&kind) {
-                let mesh = upload(device, kind);
-                self.buffers_created += 3;
+                let before = creator.counts.buffers;
+                let mesh = upload(creator, kind);
+                self.buffers_created += creator.counts.buffers - before;
                 self.meshes.insert(kind, mesh);
             }
         }
@@ -49,11 +50,11 @@ impl MeshCache {
     }
 }
 
-fn upload(device: &wgpu::Device, kind: MeshKind) -> GpuMesh {
+fn upload(creator: &mut Creator<'_>, kind: MeshKind) -> GpuMesh {
     let mesh = kind.generate();
     let label = kind.describe();
-    let buffer = |what: &str, contents: &[u8], usage| {
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+    let mut buffer = |what: &str, contents: &[u8], usage| {
+        creator.buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&format!("GpuMesh::{what}({label})")),
             contents,
             usage,

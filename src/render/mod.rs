@@ -1,21 +1,30 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
 
+mod composite;
 mod context;
 mod error;
+mod gpu_timing;
 mod mesh_cache;
 mod pipelines;
 mod readback;
 mod renderer;
+mod resources;
 pub mod shaders;
 mod target;
 mod uniforms;
 mod vertex;
 
+pub use composite::Compositor;
 pub use context::{GpuContext, describe_adapter, optional_features};
 pub use error::RenderError;
+pub use gpu_timing::{
+    GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
+    PipelineCounts, PipelineStats,
+};
 pub use pipelines::PassKind;
 pub use readback::read_texture_rgba;
-pub use renderer::{MAX_OBJECTS, Renderer};
+pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
+pub use resources::ResourceCounts;
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use vertex::GpuVertex;

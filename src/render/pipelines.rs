@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use super::resources::Creator;
 use super::shaders;
 use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
 use super::vertex::GpuVertex;
@@ -23,9 +24,9 @@ pub struct Pipelines {
 }
 
 impl Pipelines {
-    pub fn new(device: &wgpu::Device) -> Self {
-        let uniform_layout = |label, dynamic| {
-            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+    pub(crate) fn new(creator: &mut Creator<'_>) -> Self {
+        let mut uniform_layout = |label, dynamic| {
+            creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some(label),
                 entries: &[wgpu::BindGroupLayoutEntry {
                     binding: 0,
@@ -41,7 +42,7 @@ impl Pipelines {
         };
         let frame_layout = uniform_layout("Pipelines::frame_layout", false);
         let object_layout = uniform_layout("Pipelines::object_layout", true);
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Pipelines::layout"),
             bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
             immediate_size: 0,
@@ -62,13 +63,13 @@ impl Pipelines {
 
         let mut pipelines = HashMap::new();
         for (kind, file, source) in sources {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(file),
                 source: wgpu::ShaderSource::Wgsl(source.into()),
             });
             for msaa in Msaa::ALL {
                 let label = format!("Pipelines::{file}::{msaa:?}");
-                let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
                     label: Some(&label),
                     layout: Some(&layout),
                     vertex: wgpu::VertexState {

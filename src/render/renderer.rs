@@ -4,8 +4,12 @@
 
 use glam::Vec3;
 
+use super::gpu_timing::{
+    GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
+};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
+use super::resources::{Creator, ResourceCounts};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::{RenderError, RenderTarget};
 use crate::scene::{MAX_LIGHTS, MeshKind, Scene, Transform};
@@ -17,6 +21,40 @@ const OBJECT_SLOTS: usize = MAX_OBJECTS + MAX_LIGHTS;
 /// Dynamic uniform offsets must be multiples of 256 bytes on every adapter.
 const OBJECT_SLOT_SIZE: u64 = 256;
 const MARKER_MESH: MeshKind = MeshKind::Cube { subdivisions: 1 };
+
+/// What the scene pass draws the prepared objects with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DrawMode {
+    /// Lit by a shading model (light markers stay unlit).
+    Lit(ShadingModel),
+    /// The same geometry with depth and a constant colour per object (its ambient colour):
+    /// the rasterisation floor the benchmarks compare each model's time with.
+    UnlitBaseline,
+}
+
+impl DrawMode {
+    /// Kebab-case name, as the bench writes it: a model's name or `unlit-baseline`.
+    pub fn name(self) -> &'static str {
+        match self {
+            DrawMode::Lit(model) => model.name(),
+            DrawMode::UnlitBaseline => "unlit-baseline",
+        }
+    }
+
+    /// Name for people.
+    pub fn label(self) -> &'static str {
+        match self {
+            DrawMode::Lit(model) => model.label(),
+            DrawMode::UnlitBaseline => "Unlit baseline",
+        }
+    }
+}
+
+impl From<ShadingModel> for DrawMode {
+    fn from(model: ShadingModel) -> Self {
+        DrawMode::Lit(model)
+    }
+}
 
 /// One draw of the prepared frame.
 #[derive(Clone, Copy)]
@@ -39,25 +77,30 @@ pub struct Renderer {
     object_bytes: Vec<u8>,
     draws: Vec<Draw>,
     background: Vec3,
+    /// Every GPU object created so far, mesh buffers and measurement slots included.
+    created: ResourceCounts,
+    measurements: GpuMeasurements,
 }
 
 impl Renderer {
     /// Builds every pipeline and buffer the renderer will use.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
-        let pipelines = Pipelines::new(device);
-        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        let mut created = ResourceCounts::default();
+        let mut creator = Creator::new(device, &mut created);
+        let pipelines = Pipelines::new(&mut creator);
+        let frame_buffer = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("Renderer::frame_uniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let object_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        let object_buffer = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("Renderer::object_uniforms"),
             size: OBJECT_SLOT_SIZE * OBJECT_SLOTS as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        let frame_bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Renderer::frame_bind_group"),
             layout: &pipelines.frame_layout,
             entries: &[wgpu::BindGroupEntry {
@@ -65,7 +108,7 @@ impl Renderer {
                 resource: frame_buffer.as_entire_binding(),
             }],
         });
-        let object_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        let object_bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Renderer::object_bind_group"),
             layout: &pipelines.object_layout,
             entries: &[wgpu::BindGroupEntry {
@@ -77,6 +120,7 @@ impl Renderer {
                 }),
             }],
         });
+        let measurements = GpuMeasurements::new(&mut creator, queue);
         Self {
             device: device.clone(),
             queue: queue.clone(),
@@ -89,6 +133,8 @@ impl Renderer {
             object_bytes: Vec::with_capacity(OBJECT_SLOT_SIZE as usize * OBJECT_SLOTS),
             draws: Vec::with_capacity(OBJECT_SLOTS),
             background: Vec3::ZERO,
+            created,
+            measurements,
         }
     }
 
@@ -105,9 +151,27 @@ impl Renderer {
         self.pipelines.count()
     }
 
-    /// GPU buffers created for meshes since start-up.
+    /// GPU buffers created for meshes since start-up (also counted in
+    /// [`Renderer::resources_created`]).
     pub fn mesh_buffers_created(&self) -> u64 {
         self.meshes.buffers_created
+    }
+
+    /// Every GPU object this renderer has created since start-up. Steady-state frames add
+    /// nothing; only a mesh the cache has not seen adds its buffers.
+    pub fn resources_created(&self) -> ResourceCounts {
+        self.created
+    }
+
+    /// Which measurements [`Renderer::encode_measured`] makes on this device.
+    pub fn measurement_support(&self) -> &MeasurementSupport {
+        self.measurements.support()
+    }
+
+    /// Passes that went unmeasured because every slot of the ring was still in flight, or whose
+    /// result was dropped unread.
+    pub fn measurements_skipped(&self) -> u64 {
+        self.measurements.skipped()
     }
 
     /// Writes this frame's uniforms and makes sure the scene's meshes are on the GPU. Call once
@@ -152,7 +216,8 @@ impl Renderer {
         self.draws = draws;
 
         let kinds: Vec<MeshKind> = self.draws.iter().map(|d| d.mesh).collect();
-        self.meshes.ensure(&self.device, &kinds);
+        let mut creator = Creator::new(&self.device, &mut self.created);
+        self.meshes.ensure(&mut creator, &kinds);
         self.queue.write_buffer(
             &self.frame_buffer,
             0,
@@ -173,6 +238,94 @@ impl Renderer {
         model: ShadingModel,
         target: &RenderTarget,
     ) {
+        self.record(encoder, DrawMode::Lit(model), target, None);
+    }
+
+    /// Records the scene pass in any [`DrawMode`] (a model, or the unlit baseline), unmeasured.
+    pub fn encode_mode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        mode: DrawMode,
+        target: &RenderTarget,
+    ) {
+        self.record(encoder, mode, target, None);
+    }
+
+    /// Records the scene pass like [`Renderer::encode_mode`], measured: GPU timestamps and
+    /// pipeline statistics where the device has them (see [`Renderer::measurement_support`]).
+    ///
+    /// After submitting `encoder`, call [`Renderer::mark_submitted`] (or submit with
+    /// [`Renderer::submit`]); the result then comes out of [`Renderer::poll_measurements`] a
+    /// frame or two later. `None`: all [`super::MEASUREMENT_RING`] slots are still in flight, so
+    /// this pass is drawn but not measured. Nothing here waits for the GPU or creates objects.
+    pub fn encode_measured(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        mode: impl Into<DrawMode>,
+        target: &RenderTarget,
+    ) -> Option<MeasurementId> {
+        let mode = mode.into();
+        let Some((id, slot)) = self.measurements.begin(mode) else {
+            self.record(encoder, mode, target, None);
+            return None;
+        };
+        match slot {
+            Some(slot) => {
+                let queries = self.measurements.queries(slot);
+                self.record(encoder, mode, target, Some(queries));
+                self.measurements.finish(encoder, slot);
+            }
+            None => self.record(encoder, mode, target, None),
+        }
+        Some(id)
+    }
+
+    /// Submits `encoder` and marks its measurements submitted.
+    pub fn submit(&mut self, encoder: wgpu::CommandEncoder) -> wgpu::SubmissionIndex {
+        let index = self.queue.submit([encoder.finish()]);
+        self.mark_submitted();
+        index
+    }
+
+    /// Tells the renderer that every encoder given to [`Renderer::encode_measured`] so far has
+    /// been submitted, so their results can be read back. (Mapping a read-back buffer before
+    /// its copy is submitted would make that submission invalid, hence this explicit step.)
+    pub fn mark_submitted(&mut self) {
+        self.measurements.mark_submitted();
+    }
+
+    /// The measurements that have arrived, oldest first, without waiting: a non-blocking
+    /// device poll, then whatever read-backs have finished. For the frame path.
+    pub fn poll_measurements(&mut self) -> std::collections::vec_deque::Drain<'_, PassMeasurement> {
+        // A failed non-blocking poll only means nothing new has arrived.
+        let _ = self.device.poll(wgpu::PollType::Poll);
+        self.measurements.collect();
+        self.measurements.drain()
+    }
+
+    /// Waits for the GPU to finish everything submitted, then returns every measurement of a
+    /// submitted pass. For benchmarks and tests, not the frame path.
+    pub fn wait_measurements(
+        &mut self,
+    ) -> Result<std::collections::vec_deque::Drain<'_, PassMeasurement>, RenderError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.measurements.collect();
+        Ok(self.measurements.drain())
+    }
+
+    fn record(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        mode: DrawMode,
+        target: &RenderTarget,
+        queries: Option<PassQueries<'_>>,
+    ) {
+        let (timestamp_writes, statistics) = match queries {
+            Some(q) => (q.timestamps, q.statistics),
+            None => (None, None),
+        };
         let (view, resolve_target) = match &target.msaa_view {
             Some(msaa) => (msaa, Some(&target.color_view)),
             None => (&target.color_view, None),
@@ -202,24 +355,27 @@ impl Renderer {
                 }),
                 stencil_ops: None,
             }),
-            timestamp_writes: None,
+            timestamp_writes,
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        if let Some(set) = statistics {
+            pass.begin_pipeline_statistics_query(set, 0);
+        }
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
         for draw in &self.draws {
             let Some(mesh) = self.meshes.get(draw.mesh) else {
                 continue;
             };
-            let kind = if draw.lit {
-                PassKind::Lit(model)
-            } else {
-                PassKind::Unlit
+            let lit_model = match mode {
+                DrawMode::Lit(model) if draw.lit => Some(model),
+                _ => None,
             };
+            let kind = lit_model.map_or(PassKind::Unlit, PassKind::Lit);
             pass.set_pipeline(self.pipelines.get(kind, target.msaa));
             let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
             pass.set_bind_group(1, &self.object_bind_group, &[offset]);
-            if draw.lit && model.evaluation() == Evaluation::PerFace {
+            if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {
                 pass.set_vertex_buffer(0, mesh.per_face.slice(..));
                 pass.draw(0..mesh.per_face_count, 0..1);
             } else {
@@ -227,6 +383,9 @@ impl Renderer {
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..mesh.index_count, 0, 0..1);
             }
+        }
+        if statistics.is_some() {
+            pass.end_pipeline_statistics_query();
         }
     }
 
@@ -246,5 +405,24 @@ impl Renderer {
         self.encode(&mut encoder, model, target);
         self.queue.submit([encoder.finish()]);
         Ok(())
+    }
+
+    /// Prepares, draws (measured) and submits one frame; the result comes out of
+    /// [`Renderer::poll_measurements`] or [`Renderer::wait_measurements`].
+    pub fn render_measured(
+        &mut self,
+        scene: &Scene,
+        mode: impl Into<DrawMode>,
+        target: &RenderTarget,
+    ) -> Result<Option<MeasurementId>, RenderError> {
+        self.prepare(scene, target.aspect())?;
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("Renderer::render_measured"),
+            });
+        let id = self.encode_measured(&mut encoder, mode, target);
+        self.submit(encoder);
+        Ok(id)
     }
 }

@@ -5,6 +5,8 @@ use crate::shading::ShadingModel;
 
 pub const COMMON: &str = include_str!("../../shaders/common.wgsl");
 pub const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
+/// Standalone: copies an offscreen image into the window.
+pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
 /// The model's own WGSL file: its file name and text.
 pub fn model_file(model: ShadingModel) -> (&'static str, &'static str) {
@@ -24,7 +26,7 @@ pub fn compose(file_text: &str) -> String {
     format!("{COMMON}\n{file_text}")
 }
 
-/// Every module the renderer compiles, as (file name, composed source): for validation.
+/// Every module the renderer compiles, as (file name, complete source): for validation.
 pub fn all_modules() -> Vec<(&'static str, String)> {
     let mut modules: Vec<_> = ShadingModel::ALL
         .into_iter()
@@ -34,5 +36,6 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         })
         .collect();
     modules.push(("unlit.wgsl", compose(UNLIT)));
+    modules.push(("composite.wgsl", COMPOSITE.to_owned()));
     modules
 }

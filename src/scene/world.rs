@@ -26,10 +26,10 @@ impl Default for Scene {
             .cloned()
             .unwrap_or_default();
         let mut camera = Camera {
-            position: Vec3::new(-0.5, 1.2, 3.9),
+            position: Vec3::new(-0.9, 1.3, 4.4),
             ..Camera::default()
         };
-        camera.look_at(Vec3::new(0.35, 0.3, 0.6));
+        camera.look_at(Vec3::new(0.45, 0.4, 0.75));
         Self {
             version: SCENE_FILE_VERSION,
             objects: vec![Object {

@@ -1,0 +1,416 @@
+//! The explorer: panels that edit the [`AppState`], a viewport that draws it.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use egui::util::undoer::Undoer;
+use glam::{Quat, Vec3};
+
+use super::camera_control::{self, CameraMode};
+use super::frame_history::{FrameHistory, FrameSample};
+use super::state::{AppState, Edits, STORAGE_KEY};
+use super::viewport::{self, ViewportCallback, ViewportResources};
+use super::{help, input, panels, plot};
+use crate::render::Msaa;
+use crate::scene::{MaterialLibrary, Scene};
+use crate::shading::ShadingModel;
+
+/// How the app starts.
+#[derive(Clone, Debug, Default)]
+pub struct AppOptions {
+    /// Ignore saved state.
+    pub reset: bool,
+    /// Start with this scene (already loaded and checked).
+    pub scene: Option<Scene>,
+    /// Save a screenshot after this many frames, then close.
+    pub screenshot_after: Option<(u64, PathBuf)>,
+}
+
+struct ScreenshotPlan {
+    after_frames: u64,
+    path: PathBuf,
+    requested: bool,
+    done: Arc<AtomicBool>,
+}
+
+pub struct ShadelabApp {
+    pub state: AppState,
+    library: MaterialLibrary,
+    undoer: Undoer<Edits>,
+    history: FrameHistory,
+    /// Whether the window has a wgpu renderer; without one the app runs without its viewport.
+    has_gpu: bool,
+    gpu_note: String,
+    max_texture_side: u32,
+    show_help: bool,
+    last_model: ShadingModel,
+    frames: u64,
+    screenshot: Option<ScreenshotPlan>,
+    status: Option<String>,
+}
+
+impl ShadelabApp {
+    pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+        let saved = if options.reset {
+            None
+        } else {
+            cc.storage
+                .and_then(|s| eframe::get_value::<AppState>(s, STORAGE_KEY))
+        };
+        let mut state = match (options.scene, saved) {
+            (Some(scene), Some(saved)) => AppState {
+                home_camera: scene.camera.clone(),
+                scene,
+                ..saved
+            },
+            (Some(scene), None) => AppState::with_scene(scene),
+            (None, Some(saved)) => saved,
+            (None, None) => AppState::default(),
+        };
+        state.clamp_selection();
+
+        let (has_gpu, gpu_note, max_texture_side) = match &cc.wgpu_render_state {
+            Some(render_state) => {
+                ViewportResources::install(render_state);
+                let info = render_state.adapter.get_info();
+                (
+                    true,
+                    format!(
+                        "not measured yet on {}",
+                        crate::render::describe_adapter(&info)
+                    ),
+                    render_state.device.limits().max_texture_dimension_2d,
+                )
+            }
+            None => (false, "no wgpu renderer".into(), 0),
+        };
+        Self {
+            last_model: state.scene.settings.model,
+            state,
+            library: MaterialLibrary::builtin(),
+            undoer: Undoer::default(),
+            history: FrameHistory::default(),
+            has_gpu,
+            gpu_note,
+            max_texture_side,
+            show_help: false,
+            frames: 0,
+            screenshot: options
+                .screenshot_after
+                .map(|(after_frames, path)| ScreenshotPlan {
+                    after_frames,
+                    path,
+                    requested: false,
+                    done: Arc::new(AtomicBool::new(false)),
+                }),
+            status: None,
+        }
+    }
+
+    pub fn history(&self) -> &FrameHistory {
+        &self.history
+    }
+
+    pub fn set_model(&mut self, model: ShadingModel) {
+        self.state.scene.settings.model = model;
+    }
+
+    fn reset_scene(&mut self) {
+        let keep = (self.state.show_plot, self.state.msaa);
+        self.state = AppState::default();
+        (self.state.show_plot, self.state.msaa) = keep;
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            let settings = &mut self.state.scene.settings;
+            let label = ui.label("Model").on_hover_text("Keys 1 … 4 switch too.");
+            egui::ComboBox::from_id_salt("top_model")
+                .selected_text(settings.model.label())
+                .show_ui(ui, |ui| {
+                    for model in ShadingModel::ALL {
+                        ui.selectable_value(&mut settings.model, model, model.label())
+                            .on_hover_text(model.summary());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            ui.separator();
+            ui.label("Camera");
+            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Fly, "fly")
+                .on_hover_text("WASD to move, right-drag to look, scroll to zoom (O switches).");
+            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Orbit, "orbit")
+                .on_hover_text(
+                    "Left-drag to orbit the selected object, scroll to dolly (O switches).",
+                );
+            if ui
+                .button("reset camera")
+                .on_hover_text("Back to the scene's camera (R).")
+                .clicked()
+            {
+                self.state.scene.camera = self.state.home_camera.clone();
+            }
+            ui.separator();
+            if ui
+                .button("reset scene")
+                .on_hover_text("Back to the thesis scene: pearl cube, white lamp.")
+                .clicked()
+            {
+                self.undoer.add_undo(&Edits::of(&self.state.scene));
+                self.reset_scene();
+            }
+            ui.toggle_value(&mut self.state.show_plot, "frame times")
+                .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
+            if ui
+                .button("help")
+                .on_hover_text("Keys and mouse (F1).")
+                .clicked()
+            {
+                self.show_help = !self.show_help;
+            }
+        });
+    }
+
+    fn side_panel(&mut self, ui: &mut egui::Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            egui::CollapsingHeader::new("Shading model")
+                .default_open(true)
+                .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Material")
+                .default_open(true)
+                .show(ui, |ui| {
+                    panels::material::ui(ui, &mut self.state, &self.library)
+                });
+            egui::CollapsingHeader::new("Light")
+                .default_open(true)
+                .show(ui, |ui| panels::light::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Object")
+                .default_open(true)
+                .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+        });
+    }
+
+    fn viewport(&mut self, ui: &mut egui::Ui, dt: f32) -> bool {
+        let (rect, response) =
+            ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
+        if response.clicked() || response.drag_started() {
+            response.request_focus();
+        }
+        let frame_input = input::read(ui.ctx(), &response, self.state.camera_mode);
+        self.apply_input(&frame_input, dt);
+
+        if !self.has_gpu {
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "No wgpu renderer: the 3D view is unavailable.",
+                egui::FontId::proportional(16.0),
+                ui.visuals().warn_fg_color,
+            );
+            return frame_input.moving;
+        }
+        if let Some(size) =
+            viewport::pixel_size(rect, ui.ctx().pixels_per_point(), self.max_texture_side)
+        {
+            let msaa = if self.state.msaa { Msaa::X4 } else { Msaa::Off };
+            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                ViewportCallback {
+                    scene: self.state.scene.clone(),
+                    model: self.state.scene.settings.model,
+                    size,
+                    msaa,
+                },
+            ));
+        }
+        frame_input.moving
+    }
+
+    fn apply_input(&mut self, frame_input: &input::FrameInput, dt: f32) {
+        let state = &mut self.state;
+        if frame_input.toggle_camera_mode {
+            state.camera_mode = match state.camera_mode {
+                CameraMode::Fly => CameraMode::Orbit,
+                CameraMode::Orbit => CameraMode::Fly,
+            };
+        }
+        if frame_input.reset_camera {
+            state.scene.camera = state.home_camera.clone();
+        }
+        match state.camera_mode {
+            CameraMode::Fly => camera_control::fly(
+                &mut state.scene.camera,
+                &frame_input.fly,
+                dt,
+                state.fly_speed,
+            ),
+            CameraMode::Orbit => {
+                let target = state
+                    .scene
+                    .objects
+                    .get(state.selected_object)
+                    .map_or(Vec3::ZERO, |o| o.transform.translation);
+                if frame_input.orbit_drag != glam::Vec2::ZERO || frame_input.fly.zoom != 0.0 {
+                    camera_control::orbit(
+                        &mut state.scene.camera,
+                        target,
+                        frame_input.orbit_drag,
+                        frame_input.fly.zoom,
+                    );
+                }
+            }
+        }
+        if let Some(i) = frame_input.model_key
+            && let Some(model) = ShadingModel::ALL.get(i)
+        {
+            state.scene.settings.model = *model;
+        }
+        if frame_input.toggle_help {
+            self.show_help = !self.show_help;
+        }
+        let current = Edits::of(&self.state.scene);
+        let restored = if frame_input.undo {
+            self.undoer.undo(&current).cloned()
+        } else if frame_input.redo {
+            self.undoer.redo(&current).cloned()
+        } else {
+            None
+        };
+        if let Some(edits) = restored {
+            edits.apply(&mut self.state.scene);
+            self.state.clamp_selection();
+        }
+    }
+
+    fn orbit_light(&mut self, dt: f32) {
+        let state = &mut self.state;
+        if !state.orbit_light {
+            return;
+        }
+        let centre = state
+            .scene
+            .objects
+            .get(state.selected_object)
+            .map_or(Vec3::ZERO, |o| o.transform.translation);
+        if let Some(light) = state.scene.lights.get_mut(state.selected_light) {
+            let turn = Quat::from_rotation_y((state.orbit_speed * dt).to_radians());
+            light.position = centre + turn * (light.position - centre);
+        }
+    }
+
+    fn screenshot(&mut self, ctx: &egui::Context) {
+        let Some(plan) = &mut self.screenshot else {
+            return;
+        };
+        if plan.done.load(Ordering::SeqCst) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            return;
+        }
+        if self.frames >= plan.after_frames && !plan.requested {
+            plan.requested = true;
+            let (path, done, repaint) = (plan.path.clone(), plan.done.clone(), ctx.clone());
+            ctx.request_screenshot(move |image| {
+                let pixels: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+                let saved =
+                    image::RgbaImage::from_raw(image.size[0] as u32, image.size[1] as u32, pixels)
+                        .map(|img| crate::files::save_png_atomically(&img, &path));
+                match saved {
+                    Some(Ok(())) => eprintln!("shadelab: saved screenshot to {}", path.display()),
+                    Some(Err(e)) => eprintln!("shadelab: error: {e:#}"),
+                    None => eprintln!("shadelab: error: screenshot has an unexpected size"),
+                }
+                done.store(true, Ordering::SeqCst);
+                repaint.request_repaint();
+            });
+        }
+        ctx.request_repaint();
+    }
+
+    fn read_viewport_status(&mut self, frame: &eframe::Frame) {
+        let Some(render_state) = frame.wgpu_render_state() else {
+            return;
+        };
+        let renderer = render_state.renderer.read();
+        if let Some(res) = renderer.callback_resources.get::<ViewportResources>() {
+            self.status.clone_from(&res.last_error);
+        }
+    }
+}
+
+impl eframe::App for ShadelabApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        // egui's clock: the real one in the window, a fixed step in tests.
+        let (history_now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
+        // Motion after a long idle pause must not jump.
+        let dt = frame_dt.min(0.25);
+        if self.frames > 0 {
+            self.history.push(FrameSample {
+                time: history_now,
+                cpu_ms: frame_dt * 1000.0,
+                gpu_ms: None,
+            });
+        }
+        self.frames += 1;
+        self.read_viewport_status(frame);
+
+        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
+        egui::Panel::bottom("status_bar").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let s = &self.state.scene;
+                ui.label(format!(
+                    "{} · {} · camera {}",
+                    s.settings.model.label(),
+                    s.objects
+                        .first()
+                        .map_or("no object".into(), |o| o.mesh.describe()),
+                    match self.state.camera_mode {
+                        CameraMode::Fly => "fly",
+                        CameraMode::Orbit => "orbit",
+                    }
+                ));
+                if let Some(status) = &self.status {
+                    ui.separator();
+                    ui.colored_label(ui.visuals().error_fg_color, status);
+                }
+            });
+        });
+        if self.state.show_plot {
+            egui::Panel::bottom("frame_plot")
+                .resizable(true)
+                .default_size(170.0)
+                .show(ui, |ui| {
+                    plot::ui(ui, &self.history, &self.gpu_note, history_now)
+                });
+        }
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(360.0)
+            .show(ui, |ui| self.side_panel(ui));
+        let moving = egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| self.viewport(ui, dt))
+            .inner;
+        help::window(&ctx, &mut self.show_help);
+
+        self.orbit_light(dt);
+        let model = self.state.scene.settings.model;
+        if model != self.last_model {
+            self.history
+                .mark(history_now, format!("→ {}", model.label()));
+            self.last_model = model;
+        }
+        self.undoer
+            .feed_state(ctx.input(|i| i.time), &Edits::of(&self.state.scene));
+        self.screenshot(&ctx);
+        // Idle windows use no CPU: repaint continuously only while something moves or is measured.
+        if self.state.show_plot || self.state.orbit_light || moving {
+            ctx.request_repaint();
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, STORAGE_KEY, &self.state);
+    }
+}

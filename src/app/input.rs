@@ -1,0 +1,107 @@
+//! Keyboard and mouse bindings. Keys act only when no text field wants them, and camera keys
+//! only while the pointer is over the viewport or the viewport has focus.
+
+use egui::{Key, Modifiers, PointerButton};
+use glam::Vec2;
+
+use super::camera_control::{CameraMode, FlyInput};
+
+/// The bindings, for the help window: (keys, what they do).
+pub const BINDINGS: &[(&str, &str)] = &[
+    (
+        "W / A / S / D",
+        "fly forward / left / back / right (fly camera)",
+    ),
+    ("Space or E / Shift or Q", "fly up / down"),
+    ("Right mouse drag", "look around (fly camera)"),
+    (
+        "Left mouse drag",
+        "orbit around the selected object (orbit camera)",
+    ),
+    (
+        "Scroll wheel",
+        "zoom: field of view (fly) or distance (orbit)",
+    ),
+    ("O", "switch between fly and orbit camera"),
+    ("R", "reset the camera"),
+    ("1 … 4", "Phong / Blinn-Phong / Gouraud / Flat"),
+    ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a parameter edit"),
+    ("F1", "this help"),
+];
+
+/// What the user asked for this frame, read from egui's input.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameInput {
+    pub fly: FlyInput,
+    /// Left-drag in pixels (orbit camera).
+    pub orbit_drag: Vec2,
+    /// Model chosen with a number key, 0-based.
+    pub model_key: Option<usize>,
+    pub reset_camera: bool,
+    pub toggle_camera_mode: bool,
+    pub undo: bool,
+    pub redo: bool,
+    pub toggle_help: bool,
+    /// Camera keys are held: keep repainting.
+    pub moving: bool,
+}
+
+const MODEL_KEYS: [Key; 9] = [
+    Key::Num1,
+    Key::Num2,
+    Key::Num3,
+    Key::Num4,
+    Key::Num5,
+    Key::Num6,
+    Key::Num7,
+    Key::Num8,
+    Key::Num9,
+];
+
+/// Reads the bindings. `viewport` is the viewport's response (hover, focus and drags).
+pub fn read(ctx: &egui::Context, viewport: &egui::Response, mode: CameraMode) -> FrameInput {
+    let mut out = FrameInput::default();
+    let typing = ctx.egui_wants_keyboard_input();
+    let over_viewport = viewport.hovered() || viewport.has_focus() || viewport.dragged();
+    ctx.input(|i| {
+        if !typing {
+            out.undo = i.modifiers.matches_exact(Modifiers::COMMAND) && i.key_pressed(Key::Z);
+            out.redo = (i
+                .modifiers
+                .matches_exact(Modifiers::COMMAND | Modifiers::SHIFT)
+                && i.key_pressed(Key::Z))
+                || (i.modifiers.matches_exact(Modifiers::COMMAND) && i.key_pressed(Key::Y));
+            out.toggle_help = i.key_pressed(Key::F1);
+            if i.modifiers.is_none() {
+                out.model_key = MODEL_KEYS.iter().position(|k| i.key_pressed(*k));
+            }
+        }
+        if typing || !over_viewport {
+            return;
+        }
+        let no_command = !i.modifiers.command;
+        let axis = |plus: Key, minus: Key| {
+            f32::from(u8::from(i.key_down(plus))) - f32::from(u8::from(i.key_down(minus)))
+        };
+        if no_command {
+            out.fly.forward = axis(Key::W, Key::S);
+            out.fly.right = axis(Key::D, Key::A);
+            let up = i.key_down(Key::Space) || i.key_down(Key::E);
+            let down = i.modifiers.shift || i.key_down(Key::Q);
+            out.fly.up = f32::from(u8::from(up)) - f32::from(u8::from(down));
+            out.reset_camera = i.key_pressed(Key::R);
+            out.toggle_camera_mode = i.key_pressed(Key::O);
+        }
+        out.moving = out.fly.forward != 0.0 || out.fly.right != 0.0 || out.fly.up != 0.0;
+        if viewport.hovered() {
+            out.fly.zoom = i.smooth_scroll_delta.y / 50.0;
+        }
+    });
+    let drag = Vec2::new(viewport.drag_delta().x, viewport.drag_delta().y);
+    match mode {
+        CameraMode::Fly if viewport.dragged_by(PointerButton::Secondary) => out.fly.look = drag,
+        CameraMode::Orbit if viewport.dragged_by(PointerButton::Primary) => out.orbit_drag = drag,
+        _ => {}
+    }
+    out
+}

@@ -1,0 +1,79 @@
+use egui::Ui;
+
+use crate::app::state::AppState;
+use crate::app::widgets;
+use crate::scene::{MaterialLibrary, kebab_case};
+
+pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
+    let output = state.scene.settings.output;
+    let Some(object) = state.object_mut() else {
+        ui.label("No object selected.");
+        return;
+    };
+    let material = &mut object.material;
+    let preset = library.get(&material.name).cloned();
+    egui::ComboBox::from_label("preset")
+        .selected_text(material.name.clone())
+        .height(400.0)
+        .show_ui(ui, |ui| {
+            for m in library.all() {
+                if ui
+                    .selectable_label(kebab_case(&m.name) == kebab_case(&material.name), &m.name)
+                    .clicked()
+                {
+                    *material = m.clone();
+                }
+            }
+        })
+        .response
+        .on_hover_text("The 24 materials of OpenGL's teapots demo (teapots.c).");
+    ui.horizontal(|ui| {
+        let label = ui
+            .label("name")
+            .on_hover_text("Name this material; a custom name detaches it from its preset.");
+        ui.text_edit_singleline(&mut material.name)
+            .labelled_by(label.id);
+    });
+    widgets::colour(
+        ui,
+        "ambient Ka",
+        &mut material.ambient,
+        output,
+        "Ka: reflected share of the lights' ambient colour. ambient = Ka × La, everywhere, whatever the normal.",
+    );
+    widgets::colour(
+        ui,
+        "diffuse Kd",
+        &mut material.diffuse,
+        output,
+        "Kd: reflected share of the lights' diffuse colour. diffuse = max(N·L, 0) × Kd × Ld.",
+    );
+    widgets::colour(
+        ui,
+        "specular Ks",
+        &mut material.specular,
+        output,
+        "Ks: colour of the highlight. specular = lobe × Ks × Ls, only where N·L > 0.",
+    );
+    ui.add(
+        egui::Slider::new(&mut material.shininess, 1.0..=1024.0)
+            .logarithmic(true)
+            .text("shininess n")
+            .max_decimals(2),
+    )
+    .on_hover_text("The specular exponent n in (V·R)^n: larger n, smaller and sharper highlight. Logarithmic scale.");
+    let reset = ui.add_enabled(preset.is_some(), egui::Button::new("reset to preset"));
+    if let Some(preset) = preset {
+        if reset
+            .on_hover_text(format!(
+                "Restore the values of the '{}' preset.",
+                preset.name
+            ))
+            .clicked()
+        {
+            *material = preset;
+        }
+    } else {
+        reset.on_disabled_hover_text("No library material has this name.");
+    }
+}

@@ -1,0 +1,6 @@
+//! The side panel's sections. Each edits the app state and nothing else.
+
+pub mod light;
+pub mod material;
+pub mod object;
+pub mod shading;

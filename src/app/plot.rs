@@ -1,0 +1,56 @@
+//! The frame-time plot: the last seconds of frame times with readouts and model-switch markers.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+
+use super::frame_history::{FrameHistory, HISTORY_SECONDS, Stats};
+
+pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
+    ui.horizontal(|ui| {
+        readout(ui, "frame", history.cpu_stats());
+        ui.separator();
+        match history.gpu_stats() {
+            Some(stats) => readout(ui, "GPU scene pass", Some(stats)),
+            None => {
+                ui.label(format!("GPU time: {gpu_note}"));
+            }
+        }
+    });
+    let cpu: PlotPoints = history
+        .samples()
+        .map(|s| [s.time - now, f64::from(s.cpu_ms)])
+        .collect();
+    let gpu: PlotPoints = history
+        .samples()
+        .filter_map(|s| s.gpu_ms.map(|g| [s.time - now, f64::from(g)]))
+        .collect();
+    Plot::new("frame_times")
+        .height(ui.available_height().max(60.0))
+        .legend(Legend::default())
+        .include_x(-HISTORY_SECONDS)
+        .include_x(0.0)
+        .include_y(0.0)
+        .x_axis_label("seconds ago")
+        .y_axis_label("ms")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("frame time (CPU)", cpu));
+            plot.line(Line::new("scene pass (GPU)", gpu));
+            for marker in history.markers() {
+                plot.vline(VLine::new(marker.label.clone(), marker.time - now));
+            }
+        });
+}
+
+fn readout(ui: &mut Ui, what: &str, stats: Option<Stats>) {
+    match stats {
+        Some(s) => ui.label(format!(
+            "{what}: {:.2} ms now · {:.2} mean · {:.2} 1% worst",
+            s.current, s.mean, s.worst_1_percent
+        )),
+        None => ui.label(format!("{what}: no samples yet")),
+    }
+    .on_hover_text("Over the last 10 seconds. '1% worst' is the mean of the slowest 1% of frames.");
+}

@@ -1,0 +1,137 @@
+//! The 3D viewport: an egui_wgpu paint callback that renders with the core renderer.
+//!
+//! Three stages, as in egui's custom 3D demo, but rendering offscreen like rerun's viewer:
+//! 1. At start-up, [`ViewportResources`] (renderer, compositor) are made once and stored in
+//!    egui_wgpu's `callback_resources`.
+//! 2. Each frame the UI adds a small [`ViewportCallback`] with that frame's scene and size.
+//!    Its `prepare` draws the scene into the resources' own colour + depth target (recreated
+//!    only when the size or MSAA changes) with egui's command encoder.
+//! 3. Its `paint` only composites that finished image into egui's render pass. egui's pass has
+//!    no depth buffer (nor does egui_kittest's), and needs none.
+
+use egui_wgpu::wgpu;
+
+use crate::render::{Compositor, Msaa, RenderTarget, Renderer};
+use crate::scene::Scene;
+use crate::shading::ShadingModel;
+
+/// GPU state of the viewport, living in egui_wgpu's callback resources.
+pub struct ViewportResources {
+    pub renderer: Renderer,
+    compositor: Compositor,
+    target: Option<(RenderTarget, wgpu::BindGroup)>,
+    /// Offscreen targets created so far: changes only when the size or MSAA does.
+    pub targets_created: u64,
+    /// The last thing that went wrong while rendering, for the status bar.
+    pub last_error: Option<String>,
+    /// Size of the last drawn image, in pixels.
+    pub last_size: [u32; 2],
+}
+
+impl ViewportResources {
+    pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
+        Self {
+            renderer: Renderer::new(&render_state.device, &render_state.queue),
+            compositor: Compositor::new(&render_state.device, render_state.target_format),
+            target: None,
+            targets_created: 0,
+            last_error: None,
+            last_size: [0, 0],
+        }
+    }
+
+    /// Puts the resources where the paint callback finds them.
+    pub fn install(render_state: &egui_wgpu::RenderState) {
+        let resources = Self::new(render_state);
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(resources);
+    }
+
+    fn ensure_target(&mut self, device: &wgpu::Device, size: [u32; 2], msaa: Msaa) -> bool {
+        let fits = self
+            .target
+            .as_ref()
+            .is_some_and(|(t, _)| t.width == size[0] && t.height == size[1] && t.msaa == msaa);
+        if fits {
+            return true;
+        }
+        match RenderTarget::new(device, size[0], size[1], msaa) {
+            Ok(target) => {
+                let bind_group = self.compositor.bind(device, &target);
+                self.target = Some((target, bind_group));
+                self.targets_created += 1;
+                true
+            }
+            Err(e) => {
+                self.last_error = Some(e.to_string());
+                self.target = None;
+                false
+            }
+        }
+    }
+}
+
+/// One frame's request: what to draw and how big.
+pub struct ViewportCallback {
+    pub scene: Scene,
+    pub model: ShadingModel,
+    pub size: [u32; 2],
+    pub msaa: Msaa,
+}
+
+impl egui_wgpu::CallbackTrait for ViewportCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        _queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(res) = resources.get_mut::<ViewportResources>() else {
+            return Vec::new();
+        };
+        if !res.ensure_target(device, self.size, self.msaa) {
+            return Vec::new();
+        }
+        let aspect = self.size[0] as f32 / self.size[1] as f32;
+        match res.renderer.prepare(&self.scene, aspect) {
+            Ok(()) => {
+                if let Some((target, _)) = &res.target {
+                    res.renderer.encode(encoder, self.model, target);
+                }
+                res.last_error = None;
+                res.last_size = self.size;
+            }
+            Err(e) => res.last_error = Some(e.to_string()),
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(res) = resources.get::<ViewportResources>()
+            && let Some((_, bind_group)) = &res.target
+        {
+            res.compositor.draw(pass, bind_group);
+        }
+    }
+}
+
+/// The viewport's size in pixels for a rect in points, clamped to what a texture can be; `None`
+/// when there is nothing to draw (a minimised window).
+pub fn pixel_size(rect: egui::Rect, pixels_per_point: f32, max_side: u32) -> Option<[u32; 2]> {
+    let w = (rect.width() * pixels_per_point).round();
+    let h = (rect.height() * pixels_per_point).round();
+    if !(w >= 1.0 && h >= 1.0) {
+        return None;
+    }
+    Some([(w as u32).min(max_side), (h as u32).min(max_side)])
+}

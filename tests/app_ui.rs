@@ -1,0 +1,225 @@
+//! The explorer as a person uses it: egui_kittest drives the real app with a real wgpu
+//! renderer, so the viewport's paint callback renders with the core renderer.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use glam::Vec3;
+use shadelab::app::{AppOptions, ShadelabApp};
+use shadelab::scene::MaterialLibrary;
+use shadelab::shading::ShadingModel;
+
+const STEP: f32 = 1.0 / 60.0;
+
+fn harness() -> Harness<'static, ShadelabApp> {
+    let mut harness = Harness::builder()
+        .with_size([1200.0, 800.0])
+        .with_step_dt(STEP)
+        .wgpu()
+        .build_eframe(|cc| {
+            let mut app = ShadelabApp::new(
+                cc,
+                AppOptions {
+                    reset: true,
+                    ..AppOptions::default()
+                },
+            );
+            // The plot repaints every frame; the tests count frames themselves.
+            app.state.show_plot = false;
+            app
+        });
+    harness.run_steps(2);
+    harness
+}
+
+/// The viewport's pixels: right of the side panel, above the status bar.
+fn viewport_pixels(harness: &mut Harness<'_, ShadelabApp>) -> image::RgbaImage {
+    let image = harness.render().expect("render");
+    let (w, h) = image.dimensions();
+    image::imageops::crop_imm(&image, w * 2 / 5, h / 8, w / 2, h * 5 / 8).to_image()
+}
+
+fn changed_pixels(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
+    a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count()
+}
+
+fn viewport_centre() -> egui::Pos2 {
+    egui::pos2(800.0, 350.0)
+}
+
+#[test]
+fn picking_gouraud_changes_the_model_and_the_picture() {
+    let mut harness = harness();
+    let before = viewport_pixels(&mut harness);
+    // The thesis cube must actually be drawn.
+    let lit = before.pixels().filter(|p| p.0[0] > 60).count();
+    assert!(
+        lit > 2000,
+        "the viewport shows no lit cube ({lit} bright pixels)"
+    );
+
+    harness
+        .get_by_role_and_label(Role::RadioButton, "Gouraud")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.settings.model,
+        ShadingModel::Gouraud
+    );
+    let after = viewport_pixels(&mut harness);
+    assert!(
+        changed_pixels(&before, &after) > 500,
+        "the picture did not change"
+    );
+}
+
+#[test]
+fn number_keys_switch_models() {
+    let mut harness = harness();
+    harness.hover_at(viewport_centre());
+    harness.key_press(egui::Key::Num2);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.settings.model,
+        ShadingModel::BlinnPhong
+    );
+    harness.key_press(egui::Key::Num4);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.settings.model,
+        ShadingModel::Flat
+    );
+}
+
+#[test]
+fn choosing_a_material_from_the_dropdown_sets_its_values() {
+    let mut harness = harness();
+    harness
+        .get_by_role_and_label(Role::ComboBox, "preset")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("emerald").click();
+    harness.run_steps(2);
+    let emerald = MaterialLibrary::builtin()
+        .get("emerald")
+        .cloned()
+        .expect("emerald");
+    assert_eq!(harness.state().state.scene.objects[0].material, emerald);
+}
+
+#[test]
+fn shininess_slider_moves_the_highlight() {
+    let mut harness = harness();
+    let before = viewport_pixels(&mut harness);
+    let slider = harness.get_by_role_and_label(Role::Slider, "shininess n");
+    slider.set_value_accesskit(300.0);
+    harness.run_steps(2);
+    let shininess = harness.state().state.scene.objects[0].material.shininess;
+    assert!((shininess - 300.0).abs() < 1.0, "shininess is {shininess}");
+    let after = viewport_pixels(&mut harness);
+    assert!(
+        changed_pixels(&before, &after) > 200,
+        "the highlight did not change"
+    );
+}
+
+#[test]
+fn holding_w_moves_the_camera_by_speed_times_time() {
+    let mut harness = harness();
+    let start = harness.state().state.scene.camera.clone();
+    let speed = harness.state().state.fly_speed;
+    harness.hover_at(viewport_centre());
+    harness.run_steps(1);
+    harness.key_down(egui::Key::W);
+    let frames = 30;
+    harness.run_steps(frames);
+    harness.key_up(egui::Key::W);
+    harness.run_steps(1);
+    let end = &harness.state().state.scene.camera;
+    let moved = end.position - start.position;
+    let expected = speed * STEP * frames as f32;
+    assert!(
+        (moved.length() - expected).abs() < 1e-3,
+        "moved {} not {expected}",
+        moved.length()
+    );
+    assert!(
+        moved.normalize().dot(start.forward()) > 0.9999,
+        "not forward: {moved:?}"
+    );
+}
+
+#[test]
+fn keys_do_not_move_the_camera_while_typing() {
+    let mut harness = harness();
+    let start = harness.state().state.scene.camera.position;
+    harness
+        .get_by_role_and_label(Role::TextInput, "name")
+        .focus();
+    harness.run_steps(1);
+    harness.hover_at(viewport_centre());
+    harness.key_down(egui::Key::W);
+    harness.run_steps(10);
+    harness.key_up(egui::Key::W);
+    harness.run_steps(1);
+    assert_eq!(harness.state().state.scene.camera.position, start);
+}
+
+#[test]
+fn undo_restores_the_previous_value() {
+    let mut harness = harness();
+    let original = harness.state().state.scene.objects[0].material.diffuse;
+    harness.state_mut().state.scene.objects[0].material.diffuse = Vec3::new(0.1, 0.9, 0.1);
+    harness.run_steps(3);
+    harness.hover_at(viewport_centre());
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.objects[0].material.diffuse,
+        original
+    );
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.objects[0].material.diffuse,
+        Vec3::new(0.1, 0.9, 0.1)
+    );
+}
+
+#[test]
+fn resizing_to_zero_and_back_is_harmless() {
+    let mut harness = harness();
+    // A minimised window: the UI runs with no room for the viewport. (egui_kittest itself
+    // cannot render a 0×0 frame, so only the UI pass runs here.)
+    harness.set_size(egui::vec2(0.0, 0.0));
+    harness.run_steps(2);
+    // The smallest real window: the viewport gets no pixels, or a sliver.
+    harness.set_size(egui::vec2(1.0, 1.0));
+    harness.run_steps(2);
+    harness.render().expect("render at 1×1");
+    harness.set_size(egui::vec2(700.0, 300.0));
+    harness.run_steps(2);
+    harness.render().expect("render at 700×300");
+    harness.set_size(egui::vec2(900.0, 600.0));
+    harness.run_steps(2);
+    let image = harness.render().expect("render after resize");
+    assert_eq!(image.dimensions(), (900, 600));
+    let lit = image
+        .pixels()
+        .filter(|p| p.0[0] > 60 && p.0[1] > 40)
+        .count();
+    assert!(lit > 1000, "the viewport is empty after resizing back");
+}
+
+#[test]
+fn default_window_per_model_matches_snapshots() {
+    let mut harness = harness();
+    for model in ShadingModel::ALL {
+        harness.state_mut().set_model(model);
+        harness.run_steps(2);
+        harness.snapshot(format!("window-{}", model.name()));
+    }
+}
