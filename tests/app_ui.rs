@@ -223,3 +223,52 @@ fn default_window_per_model_matches_snapshots() {
         harness.snapshot(format!("window-{}", model.name()));
     }
 }
+
+#[test]
+fn add_a_sphere_change_its_material_save_and_load_in_a_fresh_app() {
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output/app_save");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("two-objects.ron");
+    let _ = std::fs::remove_file(&file);
+
+    let mut harness = harness();
+    harness.get_by_label("add object").click();
+    harness.run_steps(2);
+    harness.get_by_label("sphere").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.scene.objects.len(), 2);
+    assert_eq!(harness.state().state.selected_object, 1);
+    harness
+        .get_by_role_and_label(Role::ComboBox, "preset")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("ruby").click();
+    harness.run_steps(2);
+    let ruby = MaterialLibrary::builtin()
+        .get("ruby")
+        .cloned()
+        .expect("ruby");
+    assert_eq!(harness.state().state.scene.objects[1].material, ruby);
+
+    // File ▸ Save writes the current file without asking when there is one.
+    harness.state_mut().state.current_file = Some(file.clone());
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Save  (Ctrl+S)").click();
+    harness.run_steps(2);
+    assert!(file.exists(), "nothing saved");
+    let saved = harness.state().state.scene.clone();
+
+    let mut fresh = self::harness();
+    fresh.state_mut().open(&file);
+    fresh.run_steps(2);
+    assert_eq!(fresh.state().state.scene, saved);
+    let image = fresh.render().expect("render");
+    // Ruby is red: the loaded scene shows it.
+    let red = image
+        .pixels()
+        .filter(|p| p.0[0] > 120 && p.0[1] < 60 && p.0[2] < 60)
+        .count();
+    assert!(red > 200, "no ruby sphere on screen ({red} red pixels)");
+}

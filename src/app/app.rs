@@ -9,9 +9,11 @@ use glam::{Quat, Vec3};
 
 use super::camera_control::{self, CameraMode};
 use super::frame_history::{FrameHistory, FrameSample};
+use super::gizmo::{self, GizmoEdit, GizmoMode};
+use super::state::Focus;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::{self, ViewportCallback, ViewportResources};
-use super::{help, input, panels, plot};
+use super::{documents, help, input, panels, plot};
 use crate::render::Msaa;
 use crate::scene::{MaterialLibrary, Scene};
 use crate::shading::ShadingModel;
@@ -48,6 +50,17 @@ pub struct ShadelabApp {
     frames: u64,
     screenshot: Option<ScreenshotPlan>,
     status: Option<String>,
+    /// A message shown in a dialog until dismissed (a file that failed to load, say).
+    error_dialog: Option<String>,
+    save_image: Option<SaveImageDialog>,
+    gizmo_mode: GizmoMode,
+    /// Last drawn viewport rect, for "Save image" at the viewport's size.
+    viewport_pixels: [u32; 2],
+}
+
+/// The "Save image" window's choices.
+struct SaveImageDialog {
+    size: [u32; 2],
 }
 
 impl ShadelabApp {
@@ -105,6 +118,10 @@ impl ShadelabApp {
                     done: Arc::new(AtomicBool::new(false)),
                 }),
             status: None,
+            error_dialog: None,
+            save_image: None,
+            gizmo_mode: GizmoMode::Translate,
+            viewport_pixels: [1280, 720],
         }
     }
 
@@ -124,6 +141,8 @@ impl ShadelabApp {
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::MenuBar::new().ui(ui, |ui| {
+            self.file_menu(ui);
+            ui.separator();
             let settings = &mut self.state.scene.settings;
             let label = ui.label("Model").on_hover_text("Keys 1 … 4 switch too.");
             egui::ComboBox::from_id_salt("top_model")
@@ -152,6 +171,16 @@ impl ShadelabApp {
                 self.state.scene.camera = self.state.home_camera.clone();
             }
             ui.separator();
+            ui.label("Gizmo")
+                .on_hover_text("What dragging the axis handles on the selection does.");
+            for mode in GizmoMode::ALL {
+                ui.selectable_value(&mut self.gizmo_mode, mode, mode.label())
+                    .on_hover_text(format!(
+                        "Drag a handle to {} the selection along that axis.",
+                        mode.label()
+                    ));
+            }
+            ui.separator();
             if ui
                 .button("reset scene")
                 .on_hover_text("Back to the thesis scene: pearl cube, white lamp.")
@@ -172,8 +201,156 @@ impl ShadelabApp {
         });
     }
 
+    fn file_menu(&mut self, ui: &mut egui::Ui) {
+        ui.menu_button("File", |ui| {
+            if ui.button("Open…  (Ctrl+O)").clicked() {
+                ui.close();
+                self.open_dialog();
+            }
+            if ui.button("Save  (Ctrl+S)").clicked() {
+                ui.close();
+                self.save(false);
+            }
+            if ui.button("Save As…").clicked() {
+                ui.close();
+                self.save(true);
+            }
+            ui.menu_button("Recent", |ui| {
+                if self.state.recent_files.is_empty() {
+                    ui.label("No recent files.");
+                }
+                for path in self.state.recent_files.clone() {
+                    if ui.button(path.display().to_string()).clicked() {
+                        ui.close();
+                        self.open(&path);
+                    }
+                }
+            });
+            ui.separator();
+            if ui.button("Save image…").clicked() {
+                ui.close();
+                self.save_image = Some(SaveImageDialog {
+                    size: self.viewport_pixels,
+                });
+            }
+        });
+    }
+
+    /// Opens a scene file; on failure the current scene stays and a dialog says why.
+    pub fn open(&mut self, path: &std::path::Path) {
+        let before = Edits::of(&self.state.scene);
+        match documents::open(&mut self.state, path) {
+            Ok(()) => self.undoer.add_undo(&before),
+            Err(message) => self.error_dialog = Some(message),
+        }
+    }
+
+    fn open_dialog(&mut self) {
+        if let Some(path) = documents::ask_open() {
+            self.open(&path);
+        }
+    }
+
+    /// Saves to the current file, or asks where when there is none or `ask` is set.
+    pub fn save(&mut self, ask: bool) {
+        let path = match (&self.state.current_file, ask) {
+            (Some(path), false) => Some(path.clone()),
+            _ => documents::ask_save("Save scene", "ron", "scene.ron"),
+        };
+        if let Some(path) = path {
+            self.save_to(&path);
+        }
+    }
+
+    pub fn save_to(&mut self, path: &std::path::Path) {
+        match documents::save(&mut self.state, path) {
+            Ok(()) => self.status = Some(format!("saved {}", path.display())),
+            Err(message) => self.error_dialog = Some(message),
+        }
+    }
+
+    fn dialogs(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        if let Some(message) = self.error_dialog.clone() {
+            let mut open = true;
+            egui::Window::new("Something went wrong")
+                .collapsible(false)
+                .resizable(false)
+                .open(&mut open)
+                .show(ctx, |ui| {
+                    ui.label(message);
+                    ui.label("The current scene was not changed.");
+                    if ui.button("OK").clicked() {
+                        self.error_dialog = None;
+                    }
+                });
+            if !open {
+                self.error_dialog = None;
+            }
+        }
+        let Some(dialog) = &mut self.save_image else {
+            return;
+        };
+        let mut open = true;
+        let mut chosen = None;
+        egui::Window::new("Save image")
+            .collapsible(false)
+            .resizable(false)
+            .open(&mut open)
+            .show(ctx, |ui| {
+                let viewport = self.viewport_pixels;
+                ui.radio_value(&mut dialog.size, viewport, format!("viewport size ({}×{})", viewport[0], viewport[1]));
+                ui.radio_value(&mut dialog.size, [1920, 1080], "1920×1080");
+                ui.radio_value(&mut dialog.size, [3840, 2160], "3840×2160 (4K)");
+                ui.horizontal(|ui| {
+                    ui.label("custom");
+                    ui.add(egui::DragValue::new(&mut dialog.size[0]).range(1..=16384).suffix(" px wide"));
+                    ui.add(egui::DragValue::new(&mut dialog.size[1]).range(1..=16384).suffix(" px high"));
+                });
+                ui.label("Rendered offscreen with the current model, so any size works up to the GPU's limit.");
+                if ui.button("Save PNG…").clicked() {
+                    chosen = Some(dialog.size);
+                }
+            });
+        if !open {
+            self.save_image = None;
+        }
+        if let Some([w, h]) = chosen
+            && let Some(path) = documents::ask_save("Save image", "png", "shadelab.png")
+        {
+            self.save_image = None;
+            self.save_image_to(frame, &path, w, h);
+        }
+    }
+
+    /// Renders the scene offscreen at `w`×`h` and writes it to `path` as PNG.
+    pub fn save_image_to(&mut self, frame: &eframe::Frame, path: &std::path::Path, w: u32, h: u32) {
+        let Some(render_state) = frame.wgpu_render_state() else {
+            self.error_dialog = Some("No wgpu renderer: images cannot be rendered.".into());
+            return;
+        };
+        if w > self.max_texture_side || h > self.max_texture_side {
+            self.error_dialog = Some(format!(
+                "{w}×{h} is larger than this GPU allows ({} pixels per side).",
+                self.max_texture_side
+            ));
+            return;
+        }
+        let msaa = if self.state.msaa { Msaa::X4 } else { Msaa::Off };
+        let result =
+            viewport::render_image(render_state, &self.state.scene, msaa, w, h).and_then(|image| {
+                crate::files::save_png_atomically(&image, path).map_err(|e| format!("{e:#}"))
+            });
+        match result {
+            Ok(()) => self.status = Some(format!("saved {w}×{h} image to {}", path.display())),
+            Err(message) => self.error_dialog = Some(message),
+        }
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
+            egui::CollapsingHeader::new("Scene")
+                .default_open(true)
+                .show(ui, |ui| panels::outliner::ui(ui, &mut self.state));
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
@@ -210,9 +387,16 @@ impl ShadelabApp {
             );
             return frame_input.moving;
         }
+        let aspect = rect.width() / rect.height().max(1.0);
+        if response.clicked()
+            && let Some(pointer) = response.interact_pointer_pos()
+        {
+            self.pick(rect, pointer, aspect);
+        }
         if let Some(size) =
             viewport::pixel_size(rect, ui.ctx().pixels_per_point(), self.max_texture_side)
         {
+            self.viewport_pixels = size;
             let msaa = if self.state.msaa { Msaa::X4 } else { Msaa::Off };
             ui.painter().add(egui_wgpu::Callback::new_paint_callback(
                 rect,
@@ -224,7 +408,82 @@ impl ShadelabApp {
                 },
             ));
         }
+        // After the scene, so the handles are drawn on top of it.
+        self.gizmo(ui, rect, aspect);
         frame_input.moving
+    }
+
+    /// Selects what is under the pointer: a lamp marker or an object.
+    fn pick(&mut self, rect: egui::Rect, pointer: egui::Pos2, aspect: f32) {
+        let ndc = glam::Vec2::new(
+            (pointer.x - rect.left()) / rect.width() * 2.0 - 1.0,
+            1.0 - (pointer.y - rect.top()) / rect.height() * 2.0,
+        );
+        let scene = &self.state.scene;
+        let ray =
+            crate::scene::Ray::through_ndc(scene.camera.view_projection(aspect).inverse(), ndc);
+        let lamp = scene
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|_| scene.settings.show_light_markers)
+            .filter_map(|(i, l)| {
+                ray.hit_sphere(l.position, scene.settings.light_marker_size)
+                    .map(|t| (t, i))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, i)) = lamp {
+            self.state.selected_light = i;
+            self.state.focus = Focus::Light;
+        } else if let Some(i) = crate::scene::pick_object(scene, aspect, ndc) {
+            self.state.selected_object = i;
+            self.state.focus = Focus::Object;
+        }
+    }
+
+    fn gizmo(&mut self, ui: &mut egui::Ui, rect: egui::Rect, aspect: f32) {
+        let projector = gizmo::Projector {
+            view_projection: self.state.scene.camera.view_projection(aspect),
+            rect,
+        };
+        let state = &mut self.state;
+        match state.focus {
+            Focus::Object => {
+                let Some(object) = state.scene.objects.get_mut(state.selected_object) else {
+                    return;
+                };
+                let t = &mut object.transform;
+                match gizmo::show(
+                    ui,
+                    &projector,
+                    t.translation,
+                    self.gizmo_mode,
+                    ui.scope_id().with("gizmo"),
+                ) {
+                    Some(GizmoEdit::Translate(offset)) => t.translation += offset,
+                    Some(GizmoEdit::Rotate { axis, degrees }) => t.rotation[axis] += degrees,
+                    Some(GizmoEdit::Scale { axis, factor }) => {
+                        t.scale[axis] = (t.scale[axis] * factor).clamp(1e-3, 1e3)
+                    }
+                    None => {}
+                }
+            }
+            Focus::Light => {
+                let Some(light) = state.scene.lights.get_mut(state.selected_light) else {
+                    return;
+                };
+                // A light is a point: it only moves.
+                if let Some(GizmoEdit::Translate(offset)) = gizmo::show(
+                    ui,
+                    &projector,
+                    light.position,
+                    GizmoMode::Translate,
+                    ui.scope_id().with("gizmo"),
+                ) {
+                    light.position += offset;
+                }
+            }
+        }
     }
 
     fn apply_input(&mut self, frame_input: &input::FrameInput, dt: f32) {
@@ -354,6 +613,18 @@ impl eframe::App for ShadelabApp {
         }
         self.frames += 1;
         self.read_viewport_status(frame);
+        let (open_key, save_key) = ctx.input_mut(|i| {
+            (
+                i.consume_key(egui::Modifiers::COMMAND, egui::Key::O),
+                i.consume_key(egui::Modifiers::COMMAND, egui::Key::S),
+            )
+        });
+        if open_key {
+            self.open_dialog();
+        }
+        if save_key {
+            self.save(false);
+        }
 
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
         egui::Panel::bottom("status_bar").show(ui, |ui| {
@@ -393,6 +664,7 @@ impl eframe::App for ShadelabApp {
             .show(ui, |ui| self.viewport(ui, dt))
             .inner;
         help::window(&ctx, &mut self.show_help);
+        self.dialogs(&ctx, frame);
 
         self.orbit_light(dt);
         let model = self.state.scene.settings.model;

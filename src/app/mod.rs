@@ -3,7 +3,9 @@
 
 mod app;
 pub mod camera_control;
+pub mod documents;
 pub mod frame_history;
+pub mod gizmo;
 mod help;
 pub mod input;
 mod panels;

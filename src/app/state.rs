@@ -1,6 +1,8 @@
 //! Everything the app remembers between runs: the scene and the UI's choices. Plain serde
 //! data with `#[serde(default)]`, so state saved by an older version still loads. No GPU state.
 
+use std::path::PathBuf;
+
 use serde::{Deserialize, Serialize};
 
 use super::camera_control::CameraMode;
@@ -24,6 +26,20 @@ pub struct AppState {
     pub orbit_speed: f32,
     pub selected_object: usize,
     pub selected_light: usize,
+    /// What the gizmo and the inspector act on.
+    pub focus: Focus,
+    /// The scene file last opened or saved.
+    pub current_file: Option<PathBuf>,
+    /// Most recent first, at most `documents::MAX_RECENT`.
+    pub recent_files: Vec<PathBuf>,
+}
+
+/// Whether the selected object or the selected light is being edited in the viewport.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Focus {
+    #[default]
+    Object,
+    Light,
 }
 
 impl Default for AppState {
@@ -40,6 +56,9 @@ impl Default for AppState {
             orbit_speed: 45.0,
             selected_object: 0,
             selected_light: 0,
+            focus: Focus::Object,
+            current_file: None,
+            recent_files: Vec::new(),
         }
     }
 }

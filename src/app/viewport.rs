@@ -135,3 +135,27 @@ pub fn pixel_size(rect: egui::Rect, pixels_per_point: f32, max_side: u32) -> Opt
     }
     Some([(w as u32).min(max_side), (h as u32).min(max_side)])
 }
+
+/// Renders `scene` offscreen at `width`×`height` with the viewport's renderer, for "Save image".
+/// The target is made for this one image and dropped afterwards.
+pub fn render_image(
+    render_state: &egui_wgpu::RenderState,
+    scene: &Scene,
+    msaa: Msaa,
+    width: u32,
+    height: u32,
+) -> Result<image::RgbaImage, String> {
+    let mut egui_renderer = render_state.renderer.write();
+    let res = egui_renderer
+        .callback_resources
+        .get_mut::<ViewportResources>()
+        .ok_or("the viewport's renderer is not set up")?;
+    let device = &render_state.device;
+    let target = RenderTarget::new(device, width, height, msaa).map_err(|e| e.to_string())?;
+    res.renderer
+        .render(scene, scene.settings.model, &target)
+        .map_err(|e| e.to_string())?;
+    target
+        .read_rgba(device, &render_state.queue)
+        .map_err(|e| e.to_string())
+}

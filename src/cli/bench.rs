@@ -172,7 +172,7 @@ fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
             for &count in lights {
                 cases.push(Case {
                     name: mesh.describe(),
-                    scene: sweep_scene(mesh, count),
+                    scene: sweep_scene(mesh.clone(), count),
                     width,
                     height,
                 });
@@ -278,7 +278,7 @@ fn measure(
     for (index, case) in cases.iter().enumerate() {
         let (mut vertices, mut triangles) = (0, 0);
         for object in &case.scene.objects {
-            let (v, t) = *geometry.entry(object.mesh).or_insert_with(|| {
+            let (v, t) = *geometry.entry(object.mesh.clone()).or_insert_with(|| {
                 let mesh = object.mesh.generate();
                 (mesh.vertices.len() as u64, mesh.triangle_count() as u64)
             });

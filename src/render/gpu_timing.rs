@@ -311,9 +311,13 @@ impl GpuMeasurements {
         }
     }
 
-    /// Reads every slot whose mapping has finished (call after a `device.poll`) and frees it.
+    /// Reads every slot whose mapping has finished (call after a `device.poll`) and frees it,
+    /// oldest pass first.
     pub fn collect(&mut self) {
-        for index in 0..self.slots.len() {
+        let mut order: [usize; MEASUREMENT_RING] = std::array::from_fn(|i| i);
+        let order = &mut order[..self.slots.len()];
+        order.sort_by_key(|&i| self.slots[i].pending.map(|(id, _)| id));
+        for &index in order.iter() {
             let slot = &self.slots[index];
             if slot.state != SlotState::Mapping {
                 continue;

@@ -32,12 +32,12 @@ impl MeshCache {
     /// Makes sure every kind in `wanted` has buffers, then trims the cache to its bound,
     /// dropping meshes not in `wanted` first.
     pub(crate) fn ensure(&mut self, creator: &mut Creator<'_>, wanted: &[MeshKind]) {
-        for &kind in wanted {
-            if !self.meshes.contains_key(&kind) {
+        for kind in wanted {
+            if !self.meshes.contains_key(kind) {
                 let before = creator.counts.buffers;
                 let mesh = upload(creator, kind);
                 self.buffers_created += creator.counts.buffers - before;
-                self.meshes.insert(kind, mesh);
+                self.meshes.insert(kind.clone(), mesh);
             }
         }
         if self.meshes.len() > MAX_CACHED_MESHES {
@@ -45,12 +45,12 @@ impl MeshCache {
         }
     }
 
-    pub fn get(&self, kind: MeshKind) -> Option<&GpuMesh> {
-        self.meshes.get(&kind)
+    pub fn get(&self, kind: &MeshKind) -> Option<&GpuMesh> {
+        self.meshes.get(kind)
     }
 }
 
-fn upload(creator: &mut Creator<'_>, kind: MeshKind) -> GpuMesh {
+fn upload(creator: &mut Creator<'_>, kind: &MeshKind) -> GpuMesh {
     let mesh = kind.generate();
     let label = kind.describe();
     let mut buffer = |what: &str, contents: &[u8], usage| {

@@ -57,7 +57,7 @@ impl From<ShadingModel> for DrawMode {
 }
 
 /// One draw of the prepared frame.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 struct Draw {
     mesh: MeshKind,
     slot: u32,
@@ -196,7 +196,7 @@ impl Renderer {
         let mut draws = std::mem::take(&mut self.draws);
         for object in &scene.objects {
             let uniforms = ObjectUniforms::new(&object.transform, &object.material);
-            push(uniforms, object.mesh, true, &mut draws);
+            push(uniforms, object.mesh.clone(), true, &mut draws);
         }
         if scene.settings.show_light_markers {
             for light in scene.lights.iter().take(MAX_LIGHTS) {
@@ -215,7 +215,7 @@ impl Renderer {
         }
         self.draws = draws;
 
-        let kinds: Vec<MeshKind> = self.draws.iter().map(|d| d.mesh).collect();
+        let kinds: Vec<MeshKind> = self.draws.iter().map(|d| d.mesh.clone()).collect();
         let mut creator = Creator::new(&self.device, &mut self.created);
         self.meshes.ensure(&mut creator, &kinds);
         self.queue.write_buffer(
@@ -364,7 +364,7 @@ impl Renderer {
         }
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
         for draw in &self.draws {
-            let Some(mesh) = self.meshes.get(draw.mesh) else {
+            let Some(mesh) = self.meshes.get(&draw.mesh) else {
                 continue;
             };
             let lit_model = match mode {

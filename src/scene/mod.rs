@@ -6,6 +6,9 @@ mod light;
 mod material;
 pub mod mesh;
 mod object;
+mod pick;
+mod ray;
+mod save;
 mod settings;
 mod world;
 
@@ -15,5 +18,8 @@ pub use light::{Light, MAX_LIGHTS};
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};
 pub use object::{Object, Transform};
+pub use pick::pick_object;
+pub use ray::Ray;
+pub use save::{SaveSceneError, save_scene_file, scene_to_ron};
 pub use settings::{BlinnFactor, OutputMode, RenderSettings};
 pub use world::{SCENE_FILE_VERSION, Scene};

@@ -4,7 +4,7 @@
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
 
 use super::{ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
-use crate::scene::{Material, Scene};
+use crate::scene::{Material, Ray, Scene};
 
 /// One object's triangles in world space.
 struct WorldMesh {
@@ -75,18 +75,19 @@ impl<'a> ReferenceRenderer<'a> {
 
     /// The reference for pixel (x, y), with y down as in images; `None` where the ray misses.
     pub fn pixel(&self, model: ShadingModel, x: u32, y: u32) -> Option<PixelReference> {
-        let ndc = Vec2::new(
-            (x as f32 + 0.5) / self.width as f32 * 2.0 - 1.0,
-            1.0 - (y as f32 + 0.5) / self.height as f32 * 2.0,
+        let ray = Ray::through_pixel(
+            self.inverse_view_projection,
+            x as f32 + 0.5,
+            y as f32 + 0.5,
+            self.width,
+            self.height,
         );
-        let near = self.inverse_view_projection.project_point3(ndc.extend(0.0));
-        let far = self.inverse_view_projection.project_point3(ndc.extend(1.0));
-        let direction = (far - near).normalize();
 
         let mut best: Option<(f32, usize, Triangle, Vec3)> = None;
         for (object, mesh) in self.meshes.iter().enumerate() {
             for triangle in &mesh.triangles {
-                if let Some((t, bary)) = intersect(near, direction, triangle)
+                let [a, b, c] = triangle.map(|v| v.position);
+                if let Some((t, bary)) = ray.hit_triangle(a, b, c)
                     && best.as_ref().is_none_or(|b| t < b.0)
                 {
                     best = Some((t, object, *triangle, bary));
@@ -102,7 +103,7 @@ impl<'a> ReferenceRenderer<'a> {
             object,
             triangle,
             bary,
-            point: near + direction * t,
+            point: ray.at(t),
             edge_distance_px: self.edge_distance_px(&triangle, x, y),
         })
     }
@@ -141,27 +142,6 @@ impl<'a> ReferenceRenderer<'a> {
             .map(|i| distance_to_segment(centre, corners[i], corners[(i + 1) % 3]))
             .fold(f32::INFINITY, f32::min)
     }
-}
-
-/// Möller–Trumbore; returns the distance along the ray and the barycentric weights of the hit.
-/// Back faces are skipped, as the renderer culls them.
-fn intersect(origin: Vec3, direction: Vec3, triangle: &Triangle) -> Option<(f32, Vec3)> {
-    let [a, b, c] = triangle.map(|v| v.position);
-    let (e1, e2) = (b - a, c - a);
-    let p = direction.cross(e2);
-    let det = e1.dot(p);
-    if det <= 1e-12 {
-        return None;
-    }
-    let s = origin - a;
-    let u = s.dot(p) / det;
-    let q = s.cross(e1);
-    let v = direction.dot(q) / det;
-    if u < 0.0 || v < 0.0 || u + v > 1.0 {
-        return None;
-    }
-    let t = e2.dot(q) / det;
-    (t > 0.0).then_some((t, Vec3::new(1.0 - u - v, u, v)))
 }
 
 fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {

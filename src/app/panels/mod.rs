@@ -3,4 +3,5 @@
 pub mod light;
 pub mod material;
 pub mod object;
+pub mod outliner;
 pub mod shading;

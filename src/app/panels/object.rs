@@ -1,9 +1,14 @@
+use std::path::PathBuf;
+
 use egui::Ui;
 
 use crate::app::state::AppState;
 use crate::app::widgets;
 use crate::scene::MeshKind;
-use crate::scene::mesh::{MAX_SPHERE_SEGMENTS, MAX_SUBDIVISIONS, MIN_SPHERE_SEGMENTS};
+use crate::scene::mesh::{
+    MAX_ICOSPHERE_DETAIL, MAX_SPHERE_SEGMENTS, MAX_SUBDIVISIONS, MAX_TEAPOT_LEVEL,
+    MIN_SPHERE_SEGMENTS, ObjLimits,
+};
 
 pub fn ui(ui: &mut Ui, state: &mut AppState) {
     let Some(object) = state.object_mut() else {
@@ -20,11 +25,33 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
             },
         ),
         ("plane", MeshKind::Plane { subdivisions: 1 }),
+        ("icosphere", MeshKind::Icosphere { detail: 3 }),
+        ("cylinder", MeshKind::Cylinder { segments: 32 }),
+        (
+            "torus",
+            MeshKind::Torus {
+                segments: 48,
+                rings: 24,
+            },
+        ),
+        ("teapot", MeshKind::Teapot { level: 8 }),
+        (
+            "OBJ file",
+            MeshKind::Obj {
+                path: PathBuf::new(),
+                smooth: true,
+            },
+        ),
     ];
     let current = match object.mesh {
         MeshKind::Cube { .. } => "cube",
         MeshKind::Sphere { .. } => "sphere",
         MeshKind::Plane { .. } => "plane",
+        MeshKind::Icosphere { .. } => "icosphere",
+        MeshKind::Cylinder { .. } => "cylinder",
+        MeshKind::Torus { .. } => "torus",
+        MeshKind::Teapot { .. } => "teapot",
+        MeshKind::Obj { .. } => "OBJ file",
     };
     egui::ComboBox::from_label("mesh")
         .selected_text(current)
@@ -56,6 +83,52 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
             )
             .on_hover_text("Vertices from pole to pole.");
         }
+        MeshKind::Icosphere { detail } => {
+            ui.add(egui::Slider::new(detail, 0..=MAX_ICOSPHERE_DETAIL).text("detail"))
+                .on_hover_text("Times each triangle of an icosahedron is split in four: 20·4^N evenly sized triangles and no poles, unlike the UV sphere.");
+        }
+        MeshKind::Cylinder { segments } => {
+            ui.add(
+                egui::Slider::new(segments, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .logarithmic(true)
+                    .text("segments"),
+            )
+            .on_hover_text("Vertices around the side. The side's normals are smooth; the caps are flat, with normals of their own at the rim.");
+        }
+        MeshKind::Torus { segments, rings } => {
+            ui.add(
+                egui::Slider::new(segments, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .logarithmic(true)
+                    .text("segments"),
+            )
+            .on_hover_text("Vertices around the ring's big circle (major radius 0.35).");
+            ui.add(
+                egui::Slider::new(rings, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .logarithmic(true)
+                    .text("rings"),
+            )
+            .on_hover_text("Vertices around the tube (radius 0.15). Its inside curves the other way: watch the highlight flip.");
+        }
+        MeshKind::Teapot { level } => {
+            ui.add(
+                egui::Slider::new(level, 1..=MAX_TEAPOT_LEVEL)
+                    .logarithmic(true)
+                    .text("level N"),
+            )
+            .on_hover_text("Each of Newell's 32 Bézier patches becomes an N×N grid of quads, with normals from the patch's own derivatives.");
+        }
+        MeshKind::Obj { path, smooth } => {
+            obj_path(ui, path);
+            ui.checkbox(smooth, "smooth normals").on_hover_text(
+                "On: the file's normals, or where it has none the area-weighted average of the faces around each vertex. Off: flat, one normal per triangle.",
+            );
+        }
+    }
+    if let Err(message) = object.mesh.check() {
+        ui.colored_label(ui.visuals().error_fg_color, message)
+            .on_hover_text(
+                "The mesh cannot be drawn until this is fixed; until then the object is empty.",
+            );
     }
     let t = &mut object.transform;
     widgets::vector(
@@ -84,4 +157,27 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     );
     // A zero scale has no inverse for the normal matrix.
     t.scale = t.scale.map(|s| if s.abs() < 1e-3 { 1e-3 } else { s });
+}
+
+/// The OBJ file's path as a text field. The mesh changes only when the field loses focus (or on
+/// Enter), so that the file is not looked up at every keystroke.
+fn obj_path(ui: &mut Ui, path: &mut PathBuf) {
+    let id = ui.make_persistent_id("obj-path");
+    let mut text = ui
+        .data_mut(|d| d.get_temp::<String>(id))
+        .unwrap_or_else(|| path.display().to_string());
+    let limit_mib = ObjLimits::DEFAULT.bytes / (1024 * 1024);
+    let response = ui
+        .add(egui::TextEdit::singleline(&mut text).hint_text("path/to/model.obj"))
+        .on_hover_text(format!(
+            "A Wavefront OBJ file, relative to the working directory. It is centred and scaled so its longest side is 1. At most {limit_mib} MiB, {} vertices and {} triangles.",
+            ObjLimits::DEFAULT.vertices,
+            ObjLimits::DEFAULT.triangles
+        ));
+    if response.lost_focus() {
+        *path = PathBuf::from(text.trim());
+        ui.data_mut(|d| d.remove::<String>(id));
+    } else if response.has_focus() {
+        ui.data_mut(|d| d.insert_temp(id, text));
+    }
 }

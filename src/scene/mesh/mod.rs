@@ -1,24 +1,47 @@
-//! Meshes generated in code. Each generator returns triangles wound counter-clockwise seen from
-//! outside, with unit normals.
+//! Meshes generated in code or loaded from OBJ files. Each generator returns triangles wound
+//! counter-clockwise seen from outside, with unit normals, centred at the origin at about unit
+//! size.
 
 mod cube;
+mod cylinder;
+mod error;
+mod icosphere;
+mod obj;
 mod plane;
 mod sphere;
+mod teapot;
+mod teapot_data;
+mod torus;
+
+use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
 pub use cube::cube;
+pub use cylinder::cylinder;
+pub use error::MeshError;
+pub use icosphere::icosphere;
+pub use obj::{ObjLimits, check_obj_file, load_obj, load_obj_limited};
 pub use plane::plane;
 pub use sphere::uv_sphere;
+pub use teapot::teapot;
+pub use torus::{TORUS_MAJOR_RADIUS, TORUS_MINOR_RADIUS, torus};
 
 /// Limits that keep generated meshes within what a GPU buffer holds comfortably.
 pub const MAX_SUBDIVISIONS: u32 = 256;
+/// Segments and rings of spheres, cylinders and tori.
 pub const MIN_SPHERE_SEGMENTS: u32 = 3;
 pub const MAX_SPHERE_SEGMENTS: u32 = 2048;
+/// Icosphere detail: 20·4^8 ≈ 1.3 million triangles at most.
+pub const MAX_ICOSPHERE_DETAIL: u32 = 8;
+/// Teapot level: 32 patches of 128×128 quads ≈ 1 million triangles at most.
+pub const MAX_TEAPOT_LEVEL: u32 = 128;
 
-/// Which mesh an object uses, with its detail parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+/// Which mesh an object uses, with its detail parameters. Not `Copy` (an OBJ path is owned);
+/// every parameter is an integer, a flag or a path so that kinds can be compared and hashed
+/// (the renderer caches GPU meshes by kind).
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum MeshKind {
     /// Unit cube centred at the origin; each face an N×N grid with that face's normal.
@@ -28,22 +51,65 @@ pub enum MeshKind {
     Sphere { segments: u32, rings: u32 },
     /// 2×2 square in the XZ plane facing +Y, as an N×N grid.
     Plane { subdivisions: u32 },
+    /// Sphere of radius 0.5 from an icosahedron split `detail` times: 20·4^detail triangles of
+    /// nearly equal size, smooth normals. `icosphere(detail: 3)`.
+    Icosphere { detail: u32 },
+    /// Capped cylinder of radius 0.5 and height 1 along Y: smooth side, flat caps.
+    /// `cylinder(segments: 32)`.
+    Cylinder { segments: u32 },
+    /// Torus around Y, major radius 0.35, tube radius 0.15, smooth normals: `segments` around
+    /// Y, `rings` around the tube. `torus(segments: 48, rings: 24)`.
+    Torus { segments: u32, rings: u32 },
+    /// The Utah teapot, Newell's 32 Bézier patches each as a `level`×`level` grid, spout along
+    /// +X, longest side 1. `teapot(level: 8)`.
+    Teapot { level: u32 },
+    /// A Wavefront OBJ file, centred with its longest side 1. Relative paths are relative to the
+    /// working directory. `smooth` (default true): the file's normals, or averaged ones where it
+    /// has none; `false`: flat, one normal per triangle. `obj(path: "bunny.obj", smooth: true)`.
+    Obj {
+        path: PathBuf,
+        #[serde(default = "yes")]
+        smooth: bool,
+    },
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl MeshKind {
-    pub fn generate(self) -> Mesh {
-        match self {
-            MeshKind::Cube { subdivisions } => cube(subdivisions.clamp(1, MAX_SUBDIVISIONS)),
-            MeshKind::Sphere { segments, rings } => uv_sphere(
-                segments.clamp(MIN_SPHERE_SEGMENTS, MAX_SPHERE_SEGMENTS),
-                rings.clamp(2, MAX_SPHERE_SEGMENTS),
-            ),
-            MeshKind::Plane { subdivisions } => plane(subdivisions.clamp(1, MAX_SUBDIVISIONS)),
-        }
+    /// The mesh, with out-of-range detail clamped into range. An OBJ file that cannot be loaded
+    /// gives an empty mesh (and a logged warning): callers that need to know why use
+    /// [`MeshKind::try_generate`].
+    pub fn generate(&self) -> Mesh {
+        self.try_generate().unwrap_or_else(|error| {
+            log::warn!("{error}");
+            Mesh::default()
+        })
     }
 
-    /// Why these parameters are out of range, if they are.
-    pub fn check(self) -> Result<(), String> {
+    /// The mesh, or why it cannot be made. Only [`MeshKind::Obj`] fails: a missing file, a file
+    /// over [`ObjLimits::DEFAULT`] (checked before reading), one that is not an OBJ file, or one
+    /// that does not parse.
+    pub fn try_generate(&self) -> Result<Mesh, MeshError> {
+        let segments = |n: u32| n.clamp(MIN_SPHERE_SEGMENTS, MAX_SPHERE_SEGMENTS);
+        Ok(match self {
+            MeshKind::Cube { subdivisions } => cube((*subdivisions).clamp(1, MAX_SUBDIVISIONS)),
+            MeshKind::Sphere { segments: s, rings } => {
+                uv_sphere(segments(*s), (*rings).clamp(2, MAX_SPHERE_SEGMENTS))
+            }
+            MeshKind::Plane { subdivisions } => plane((*subdivisions).clamp(1, MAX_SUBDIVISIONS)),
+            MeshKind::Icosphere { detail } => icosphere((*detail).min(MAX_ICOSPHERE_DETAIL)),
+            MeshKind::Cylinder { segments: s } => cylinder(segments(*s)),
+            MeshKind::Torus { segments: s, rings } => torus(segments(*s), segments(*rings)),
+            MeshKind::Teapot { level } => teapot((*level).clamp(1, MAX_TEAPOT_LEVEL)),
+            MeshKind::Obj { path, smooth } => load_obj(path, *smooth)?,
+        })
+    }
+
+    /// Why these parameters are out of range, if they are. For an OBJ file: that it exists and
+    /// is within the size limit (its contents are only checked by [`MeshKind::try_generate`]).
+    pub fn check(&self) -> Result<(), String> {
         let within = |name: &str, v: u32, lo: u32, hi: u32| {
             if (lo..=hi).contains(&v) {
                 Ok(())
@@ -51,30 +117,54 @@ impl MeshKind {
                 Err(format!("{name} is {v}, expected {lo}..={hi}"))
             }
         };
+        let segments =
+            |name: &str, v: u32| within(name, v, MIN_SPHERE_SEGMENTS, MAX_SPHERE_SEGMENTS);
         match self {
             MeshKind::Cube { subdivisions } | MeshKind::Plane { subdivisions } => {
-                within("subdivisions", subdivisions, 1, MAX_SUBDIVISIONS)
+                within("subdivisions", *subdivisions, 1, MAX_SUBDIVISIONS)
             }
-            MeshKind::Sphere { segments, rings } => {
-                within(
-                    "segments",
-                    segments,
-                    MIN_SPHERE_SEGMENTS,
-                    MAX_SPHERE_SEGMENTS,
-                )?;
-                within("rings", rings, 2, MAX_SPHERE_SEGMENTS)
+            MeshKind::Sphere { segments: s, rings } => {
+                segments("segments", *s)?;
+                within("rings", *rings, 2, MAX_SPHERE_SEGMENTS)
             }
+            MeshKind::Icosphere { detail } => within("detail", *detail, 0, MAX_ICOSPHERE_DETAIL),
+            MeshKind::Cylinder { segments: s } => segments("segments", *s),
+            MeshKind::Torus { segments: s, rings } => {
+                segments("segments", *s)?;
+                segments("rings", *rings)
+            }
+            MeshKind::Teapot { level } => within("level", *level, 1, MAX_TEAPOT_LEVEL),
+            MeshKind::Obj { path, .. } => check_obj_file(path, &ObjLimits::DEFAULT)
+                .map(|_| ())
+                .map_err(|e| format!("path {e}")),
         }
     }
 
     /// Short human description, e.g. "cube 4×4".
-    pub fn describe(self) -> String {
+    pub fn describe(&self) -> String {
         match self {
             MeshKind::Cube { subdivisions } => format!("cube {subdivisions}×{subdivisions}"),
             MeshKind::Sphere { segments, rings } => format!("sphere {segments}×{rings}"),
             MeshKind::Plane { subdivisions } => format!("plane {subdivisions}×{subdivisions}"),
+            MeshKind::Icosphere { detail } => format!("icosphere detail {detail}"),
+            MeshKind::Cylinder { segments } => format!("cylinder {segments}"),
+            MeshKind::Torus { segments, rings } => format!("torus {segments}×{rings}"),
+            MeshKind::Teapot { level } => format!("teapot {level}×{level}"),
+            MeshKind::Obj { path, smooth } => format!(
+                "{} ({})",
+                file_name(path),
+                if *smooth { "smooth" } else { "flat" }
+            ),
         }
     }
+}
+
+/// The last component of `path`, or all of it.
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .unwrap_or(path.as_os_str())
+        .to_string_lossy()
+        .into_owned()
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,0 +1,149 @@
+//! The outliner: the scene's objects and lights, to select, add, duplicate, rename and delete.
+
+use egui::Ui;
+use glam::Vec3;
+
+use crate::app::state::{AppState, Focus};
+use crate::render::MAX_OBJECTS;
+use crate::scene::{Light, MAX_LIGHTS, MeshKind, Object, Transform};
+
+/// The meshes offered by "add object", with the detail they start with.
+pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
+    vec![
+        ("cube", MeshKind::Cube { subdivisions: 1 }),
+        (
+            "sphere",
+            MeshKind::Sphere {
+                segments: 48,
+                rings: 24,
+            },
+        ),
+        ("plane", MeshKind::Plane { subdivisions: 1 }),
+    ]
+}
+
+pub fn ui(ui: &mut Ui, state: &mut AppState) {
+    objects(ui, state);
+    ui.separator();
+    lights(ui, state);
+}
+
+fn objects(ui: &mut Ui, state: &mut AppState) {
+    ui.label("Objects")
+        .on_hover_text("Click one to edit it below; click it in the 3D view too.");
+    for (i, object) in state.scene.objects.iter().enumerate() {
+        let selected = state.focus == Focus::Object && state.selected_object == i;
+        let text = format!("{} · {}", object.name, object.mesh.describe());
+        if ui.selectable_label(selected, text).clicked() {
+            state.selected_object = i;
+            state.focus = Focus::Object;
+        }
+    }
+    ui.horizontal(|ui| {
+        let full = state.scene.objects.len() >= MAX_OBJECTS;
+        ui.add_enabled_ui(!full, |ui| {
+            ui.menu_button("add object", |ui| {
+                for (name, mesh) in mesh_presets() {
+                    if ui.button(name).clicked() {
+                        add_object(state, name, mesh);
+                        ui.close();
+                    }
+                }
+            })
+            .response
+            .on_hover_text(format!(
+                "Add a new object in front of the camera (at most {MAX_OBJECTS})."
+            ));
+        });
+        let has = state.selected_object < state.scene.objects.len();
+        if ui
+            .add_enabled(has && !full, egui::Button::new("duplicate"))
+            .on_hover_text("Copy the selected object, offset a little.")
+            .clicked()
+        {
+            let mut copy = state.scene.objects[state.selected_object].clone();
+            copy.name = format!("{} copy", copy.name);
+            copy.transform.translation += Vec3::new(0.3, 0.0, 0.3);
+            state.scene.objects.push(copy);
+            state.selected_object = state.scene.objects.len() - 1;
+        }
+        if ui
+            .add_enabled(has, egui::Button::new("delete"))
+            .on_hover_text("Remove the selected object (Ctrl+Z brings it back).")
+            .clicked()
+        {
+            state.scene.objects.remove(state.selected_object);
+            state.clamp_selection();
+        }
+    });
+    if let Some(object) = state.scene.objects.get_mut(state.selected_object) {
+        ui.horizontal(|ui| {
+            let label = ui.label("object name");
+            ui.text_edit_singleline(&mut object.name)
+                .labelled_by(label.id)
+                .on_hover_text("Rename the selected object.");
+        });
+    }
+}
+
+fn add_object(state: &mut AppState, name: &str, mesh: MeshKind) {
+    let camera = &state.scene.camera;
+    let mut position = camera.position + camera.forward() * 2.5;
+    position = (position * 10.0).round() / 10.0;
+    let material = state
+        .scene
+        .objects
+        .get(state.selected_object)
+        .map(|o| o.material.clone())
+        .unwrap_or_default();
+    state.scene.objects.push(Object {
+        name: name.to_owned(),
+        mesh,
+        transform: Transform {
+            translation: position,
+            ..Transform::default()
+        },
+        material,
+    });
+    state.selected_object = state.scene.objects.len() - 1;
+    state.focus = Focus::Object;
+}
+
+fn lights(ui: &mut Ui, state: &mut AppState) {
+    ui.label("Lights")
+        .on_hover_text("Click one to edit it in the Light section.");
+    for i in 0..state.scene.lights.len() {
+        let selected = state.focus == Focus::Light && state.selected_light == i;
+        if ui
+            .selectable_label(selected, format!("light {}", i + 1))
+            .clicked()
+        {
+            state.selected_light = i;
+            state.focus = Focus::Light;
+        }
+    }
+    ui.horizontal(|ui| {
+        let full = state.scene.lights.len() >= MAX_LIGHTS;
+        if ui
+            .add_enabled(!full, egui::Button::new("add light"))
+            .on_hover_text(format!("Add a white light (at most {MAX_LIGHTS})."))
+            .clicked()
+        {
+            state.scene.lights.push(Light {
+                position: state.scene.camera.position + Vec3::Y,
+                ..Light::default()
+            });
+            state.selected_light = state.scene.lights.len() - 1;
+            state.focus = Focus::Light;
+        }
+        let has = state.selected_light < state.scene.lights.len();
+        if ui
+            .add_enabled(has, egui::Button::new("delete light"))
+            .on_hover_text("Remove the selected light (Ctrl+Z brings it back).")
+            .clicked()
+        {
+            state.scene.lights.remove(state.selected_light);
+            state.clamp_selection();
+        }
+    });
+}

@@ -1,0 +1,208 @@
+//! `shadelab bench` end to end, as a person runs it. No assertion here is about speed.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+const MODELS: [&str; 5] = ["unlit-baseline", "phong", "blinn-phong", "gouraud", "flat"];
+
+fn shadelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .output()
+        .expect("run shadelab")
+}
+
+fn out_dir(test: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target/test-output")
+        .join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create output dir");
+    dir
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn succeeded(output: &Output) {
+    assert!(
+        output.status.success(),
+        "bench failed ({:?}): {}",
+        output.status,
+        text(&output.stderr)
+    );
+}
+
+fn json(output: &Output) -> serde_json::Value {
+    serde_json::from_slice(&output.stdout)
+        .unwrap_or_else(|e| panic!("stdout is not JSON ({e}): {}", text(&output.stdout)))
+}
+
+fn rows(report: &serde_json::Value) -> &Vec<serde_json::Value> {
+    report["rows"].as_array().expect("a rows array")
+}
+
+/// Every case has exactly one row per model and the baseline, with what was measured.
+fn check_rows(report: &serde_json::Value, cases: usize) {
+    let rows = rows(report);
+    assert_eq!(rows.len(), cases * MODELS.len(), "{report:#}");
+    let timestamps = report["gpu_time"]["supported"].as_bool().expect("gpu_time");
+    let statistics = report["pipeline_statistics"]["supported"]
+        .as_bool()
+        .expect("pipeline_statistics");
+    for case in 0..cases {
+        let of_case: Vec<&serde_json::Value> = rows
+            .iter()
+            .filter(|r| r["case"].as_u64() == Some(case as u64))
+            .collect();
+        let models: Vec<&str> = of_case
+            .iter()
+            .map(|r| r["model"].as_str().expect("model"))
+            .collect();
+        assert_eq!(models, MODELS, "case {case}");
+        for r in &of_case {
+            assert!(r["wall_ms_median"].as_f64().expect("wall") > 0.0, "{r}");
+            assert!(r["cpu_ms_median"].as_f64().expect("cpu") > 0.0, "{r}");
+            assert!(r["width"].as_u64().expect("width") > 0);
+            // Measured values are numbers; unmeasurable ones are null, never 0.
+            assert_eq!(r["gpu_ms_median"].is_number(), timestamps, "{r}");
+            assert_eq!(r["ratio_to_unlit"].is_number(), timestamps, "{r}");
+            assert_eq!(r["vertex_invocations"].is_number(), statistics, "{r}");
+            assert_eq!(r["fragment_invocations"].is_number(), statistics, "{r}");
+            if timestamps {
+                assert!(r["gpu_ms_median"].as_f64().expect("gpu") > 0.0, "{r}");
+                assert!(r["gpu_ms_p95"].as_f64() >= r["gpu_ms_median"].as_f64(), "{r}");
+            }
+        }
+        if timestamps {
+            assert_eq!(of_case[0]["ratio_to_unlit"].as_f64(), Some(1.0));
+        }
+        if statistics {
+            // Same triangles in every mode; Flat draws three vertices per triangle.
+            let tris = of_case[0]["triangles"].as_u64();
+            for r in &of_case {
+                assert_eq!(r["clipper_invocations"].as_u64(), tris, "{r}");
+            }
+            let flat = of_case[4];
+            assert_eq!(flat["vertex_invocations"].as_u64(), tris.map(|t| 3 * t));
+        }
+    }
+    assert_eq!(report["objects_created_while_measuring"].as_u64(), Some(0));
+}
+
+#[test]
+fn quick_json_has_a_row_per_model_and_case() {
+    let output = shadelab(&["bench", "--quick", "--json"]);
+    succeeded(&output);
+    let report = json(&output);
+    assert!(
+        report["adapter"].as_str().is_some_and(|a| !a.is_empty()),
+        "{report:#}"
+    );
+    assert!(report["backend"].as_str().is_some());
+    // The quick sweep: 3 sphere details × 1 size × 2 light counts.
+    check_rows(&report, 6);
+    let lights: Vec<u64> = rows(&report)
+        .iter()
+        .filter_map(|r| r["lights"].as_u64())
+        .collect();
+    assert!(lights.contains(&1) && lights.contains(&8));
+}
+
+#[test]
+fn the_table_names_the_adapter_and_csv_goes_to_a_file() {
+    let dir = out_dir("bench_csv");
+    let csv = dir.join("bench.csv");
+    let output = shadelab(&[
+        "bench",
+        "--quick",
+        "--frames",
+        "2",
+        "--warmup",
+        "0",
+        "--size",
+        "64x36",
+        "--out",
+        csv.to_str().expect("utf-8 path"),
+    ]);
+    succeeded(&output);
+    let stdout = text(&output.stdout);
+    let first = stdout.lines().next().unwrap_or_default();
+    assert!(
+        first.starts_with("shadelab bench on ") && first.contains("backend"),
+        "{stdout}"
+    );
+    for model in MODELS {
+        assert!(stdout.contains(model), "{model} missing:\n{stdout}");
+    }
+    assert!(stdout.contains("64×36"), "{stdout}");
+    let written = std::fs::read_to_string(&csv).expect("the CSV file");
+    let lines: Vec<&str> = written.lines().collect();
+    assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
+    assert_eq!(lines.len(), 1 + 6 * MODELS.len(), "{written}");
+    assert!(lines[1..].iter().all(|l| l.contains(",64,36,")), "{written}");
+}
+
+#[test]
+fn a_scene_file_is_measured_with_every_model() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/gouraud-vs-phong.ron");
+    let output = shadelab(&[
+        "bench", "--scene", scene, "--size", "160x90", "--frames", "3", "--warmup", "1", "--json",
+    ]);
+    succeeded(&output);
+    let report = json(&output);
+    check_rows(&report, 1);
+    let first = &rows(&report)[0];
+    assert_eq!(first["scene"], "gouraud-vs-phong.ron");
+    assert_eq!(first["lights"], 1);
+    // Two spheres: 12×6 and 96×48 segments.
+    assert_eq!(first["vertices"], 13 * 7 + 97 * 49);
+    assert_eq!(report["measured_frames"], 3);
+}
+
+#[test]
+fn bad_arguments_are_named_with_exit_code_2() {
+    let dir = out_dir("bench_bad");
+    let missing_dir = dir.join("no/such/dir/out.json");
+    let cases: [(&[&str], &str); 6] = [
+        (&["bench", "--frames", "0"], "--frames 0"),
+        (&["bench", "--warmup", "100000"], "--warmup 100000"),
+        (&["bench", "--size", "0x5"], "0x5"),
+        (&["bench", "--out", "results.txt"], "results.txt"),
+        (&["bench", "--scene", "no-such-scene.ron"], "no-such-scene.ron"),
+        (
+            &["bench", "--json", "--out", missing_dir.to_str().expect("utf-8")],
+            "does not exist",
+        ),
+    ];
+    for (args, named) in cases {
+        let output = shadelab(args);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {}", text(&output.stderr));
+        let stderr = text(&output.stderr);
+        let message: Vec<&str> = stderr
+            .lines()
+            .filter(|l| l.starts_with("shadelab: error:"))
+            .collect();
+        assert_eq!(message.len(), 1, "{args:?}: {stderr}");
+        assert!(message[0].contains(named), "{args:?}: {stderr}");
+        assert!(output.stdout.is_empty(), "{args:?}");
+    }
+    // --json and --csv together is clap's own usage error, also exit code 2.
+    let output = shadelab(&["bench", "--json", "--csv"]);
+    assert_eq!(output.status.code(), Some(2));
+}
+
+#[test]
+fn no_gpu_adapter_is_a_clear_failure() {
+    let output = Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(["bench", "--quick"])
+        .env("WGPU_ADAPTER_NAME", "no adapter is called this")
+        .output()
+        .expect("run shadelab");
+    assert!(!output.status.success());
+    assert_ne!(output.status.code(), Some(2), "not a usage error");
+    let stderr = text(&output.stderr);
+    assert!(stderr.contains("no GPU adapter found"), "{stderr}");
+    assert!(output.stdout.is_empty());
+}
