@@ -57,6 +57,7 @@ fn window_shows_the_lit_cube_and_the_lamp() {
             .arg(&shot)
             .env("DISPLAY", &display)
             .env("XDG_RUNTIME_DIR", &runtime)
+            .env("SHADELAB_DATA_DIR", dir.join("data"))
             .env_remove("WAYLAND_DISPLAY")
             .spawn()
             .expect("start shadelab"),

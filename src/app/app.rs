@@ -14,7 +14,9 @@ use super::state::Focus;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::{self, ViewportCallback, ViewportResources};
 use super::{documents, help, input, panels, plot};
+use super::autosave::Autosave;
 use crate::render::Msaa;
+use crate::render::gpu_errors::GpuErrorLog;
 use crate::scene::{MaterialLibrary, Scene};
 use crate::shading::ShadingModel;
 
@@ -27,6 +29,8 @@ pub struct AppOptions {
     pub scene: Option<Scene>,
     /// Save a screenshot after this many frames, then close.
     pub screenshot_after: Option<(u64, PathBuf)>,
+    /// Where to autosave; `None` turns autosave and crash recovery off (tests).
+    pub data_dir: Option<PathBuf>,
 }
 
 struct ScreenshotPlan {
@@ -56,6 +60,11 @@ pub struct ShadelabApp {
     gizmo_mode: GizmoMode,
     /// Last drawn viewport rect, for "Save image" at the viewport's size.
     viewport_pixels: [u32; 2],
+    autosave: Option<Autosave>,
+    /// A scene left by a session that crashed, until the user restores or discards it.
+    recovery: Option<Scene>,
+    gpu_errors: Option<GpuErrorLog>,
+    device: Option<wgpu::Device>,
 }
 
 /// The "Save image" window's choices.
@@ -83,6 +92,18 @@ impl ShadelabApp {
         };
         state.clamp_selection();
 
+        let gpu_errors = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|rs| GpuErrorLog::install(&rs.device));
+        let device = cc.wgpu_render_state.as_ref().map(|rs| rs.device.clone());
+        let (autosave, recovery) = match options.data_dir {
+            Some(dir) => {
+                let (autosave, recovered) = Autosave::start(dir);
+                (Some(autosave), recovered)
+            }
+            None => (None, None),
+        };
         let (has_gpu, gpu_note, max_texture_side) = match &cc.wgpu_render_state {
             Some(render_state) => {
                 ViewportResources::install(render_state);
@@ -122,7 +143,21 @@ impl ShadelabApp {
             save_image: None,
             gizmo_mode: GizmoMode::Translate,
             viewport_pixels: [1280, 720],
+            autosave,
+            recovery,
+            gpu_errors,
+            device,
         }
+    }
+
+    /// The device the window renders with (tests provoke GPU errors on it).
+    pub fn device(&self) -> Option<&wgpu::Device> {
+        self.device.as_ref()
+    }
+
+    /// The status bar's line: the latest problem, if any.
+    pub fn status(&self) -> Option<&str> {
+        self.status.as_deref()
     }
 
     pub fn history(&self) -> &FrameHistory {
@@ -269,7 +304,46 @@ impl ShadelabApp {
         }
     }
 
+    fn recovery_dialog(&mut self, ctx: &egui::Context) {
+        let Some(scene) = &self.recovery else {
+            return;
+        };
+        let mut choice = None;
+        egui::Window::new("Restore your scene?")
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label("shadelab did not close cleanly last time.");
+                ui.label(format!(
+                    "An autosaved scene with {} objects and {} lights can be restored.",
+                    scene.objects.len(),
+                    scene.lights.len()
+                ));
+                ui.horizontal(|ui| {
+                    if ui.button("Restore").clicked() {
+                        choice = Some(true);
+                    }
+                    if ui.button("Discard").clicked() {
+                        choice = Some(false);
+                    }
+                });
+            });
+        match choice {
+            Some(true) => {
+                if let Some(scene) = self.recovery.take() {
+                    self.undoer.add_undo(&Edits::of(&self.state.scene));
+                    self.state.home_camera = scene.camera.clone();
+                    self.state.scene = scene;
+                    self.state.clamp_selection();
+                }
+            }
+            Some(false) => self.recovery = None,
+            None => {}
+        }
+    }
+
     fn dialogs(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        self.recovery_dialog(ctx);
         if let Some(message) = self.error_dialog.clone() {
             let mut open = true;
             egui::Window::new("Something went wrong")
@@ -591,8 +665,18 @@ impl ShadelabApp {
             return;
         };
         let renderer = render_state.renderer.read();
-        if let Some(res) = renderer.callback_resources.get::<ViewportResources>() {
+        if let Some(res) = renderer.callback_resources.get::<ViewportResources>()
+            && res.last_error.is_some()
+        {
             self.status.clone_from(&res.last_error);
+        }
+        drop(renderer);
+        if let Some(latest) = self.gpu_errors.as_ref().and_then(GpuErrorLog::latest) {
+            self.status = Some(if latest.count > 1 {
+                format!("GPU error (×{}): {}", latest.count, latest.message)
+            } else {
+                format!("GPU error: {}", latest.message)
+            });
         }
     }
 }
@@ -676,6 +760,12 @@ impl eframe::App for ShadelabApp {
         self.undoer
             .feed_state(ctx.input(|i| i.time), &Edits::of(&self.state.scene));
         self.screenshot(&ctx);
+        if let Some(autosave) = &mut self.autosave
+            && self.recovery.is_none()
+            && let Some(problem) = autosave.tick(&self.state.scene, history_now)
+        {
+            self.status = Some(problem);
+        }
         // Idle windows use no CPU: repaint continuously only while something moves or is measured.
         if self.state.show_plot || self.state.orbit_light || moving {
             ctx.request_repaint();
@@ -684,5 +774,11 @@ impl eframe::App for ShadelabApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, STORAGE_KEY, &self.state);
+    }
+
+    fn on_exit(&mut self) {
+        if let Some(autosave) = &mut self.autosave {
+            autosave.finish(&self.state.scene);
+        }
     }
 }

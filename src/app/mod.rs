@@ -2,6 +2,7 @@
 //! `state` is what the UI edits; `viewport` is the only place that touches the GPU.
 
 mod app;
+pub mod autosave;
 pub mod camera_control;
 pub mod documents;
 pub mod frame_history;
@@ -28,6 +29,7 @@ use crate::scene::load_scene_file;
 /// Opens the window; returns when it is closed.
 pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
     let options = app_options(args)?;
+    crate::render::GpuContext::probe()?;
     let mut native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("shadelab — lighting explorer")
@@ -79,5 +81,6 @@ fn app_options(args: &WindowArgs) -> anyhow::Result<AppOptions> {
         reset: args.reset,
         scene,
         screenshot_after,
+        data_dir: autosave::default_dir(),
     })
 }

@@ -58,15 +58,19 @@ impl ViewportResources {
         if fits {
             return true;
         }
-        match RenderTarget::new(device, size[0], size[1], msaa) {
+        let created = crate::render::gpu_errors::catch(device, "the viewport's render target", || {
+            RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())
+        })
+        .and_then(|r| r);
+        match created {
             Ok(target) => {
                 let bind_group = self.compositor.bind(device, &target);
                 self.target = Some((target, bind_group));
                 self.targets_created += 1;
                 true
             }
-            Err(e) => {
-                self.last_error = Some(e.to_string());
+            Err(message) => {
+                self.last_error = Some(message);
                 self.target = None;
                 false
             }

@@ -70,6 +70,20 @@ impl GpuContext {
         })
     }
 
+    /// Checks that the backends the environment allows have at least one adapter, without
+    /// making a device: the window calls this before opening, so it can fail with one sentence.
+    pub fn probe() -> Result<(), RenderError> {
+        let descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        let backends = descriptor.backends;
+        let instance = wgpu::Instance::new(descriptor);
+        if pollster::block_on(instance.enumerate_adapters(backends)).is_empty() {
+            return Err(RenderError::NoAdapter {
+                backends: backend_names(backends),
+            });
+        }
+        Ok(())
+    }
+
     /// "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)"
     pub fn adapter_description(&self) -> String {
         describe_adapter(&self.adapter.get_info())

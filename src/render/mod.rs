@@ -3,6 +3,7 @@
 mod composite;
 mod context;
 mod error;
+pub mod gpu_errors;
 mod gpu_timing;
 mod mesh_cache;
 mod pipelines;
