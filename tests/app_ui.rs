@@ -272,3 +272,46 @@ fn add_a_sphere_change_its_material_save_and_load_in_a_fresh_app() {
         .count();
     assert!(red > 200, "no ruby sphere on screen ({red} red pixels)");
 }
+
+#[test]
+fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
+    let mut harness = harness();
+    harness.get_by_label("inspect").click();
+    harness.run_steps(2);
+    assert!(harness.state().inspect_mode);
+    harness.render().expect("render the viewport once");
+    // Click the middle of the viewport (between the side panel and the inspector), on the cube.
+    let at = egui::pos2(560.0, 400.0);
+    harness.hover_at(at);
+    harness.step();
+    for pressed in [true, false] {
+        harness.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.step();
+    }
+    harness.run_steps(2);
+    let status = harness.state().status().unwrap_or_default().to_owned();
+    let report = harness
+        .state()
+        .pixel_report()
+        .unwrap_or_else(|| panic!("the click inspected no pixel; status: {status}"));
+    let i = &report.inspection;
+    assert!((i.n.length() - 1.0).abs() < 1e-4 && (i.l.length() - 1.0).abs() < 1e-4);
+    // R is L mirrored about N: the angle to N is the same on both sides.
+    assert!((i.r.dot(i.n) - i.l.dot(i.n)).abs() < 1e-4);
+    let gpu = report.gpu.expect("the GPU pixel was read");
+    let cpu = i.expected * 255.0;
+    for c in 0..3 {
+        let d = (f32::from(gpu[c]) - cpu[c].round()).abs();
+        assert!(d <= 2.0, "channel {c}: GPU {} vs CPU {}", gpu[c], cpu[c]);
+    }
+    let total = i.terms.total().clamp(glam::Vec3::ZERO, glam::Vec3::ONE);
+    assert!(
+        (total - i.expected).abs().max_element() < 1e-5,
+        "terms do not add up to the pixel"
+    );
+}

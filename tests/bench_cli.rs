@@ -72,7 +72,10 @@ fn check_rows(report: &serde_json::Value, cases: usize) {
             assert_eq!(r["fragment_invocations"].is_number(), statistics, "{r}");
             if timestamps {
                 assert!(r["gpu_ms_median"].as_f64().expect("gpu") > 0.0, "{r}");
-                assert!(r["gpu_ms_p95"].as_f64() >= r["gpu_ms_median"].as_f64(), "{r}");
+                assert!(
+                    r["gpu_ms_p95"].as_f64() >= r["gpu_ms_median"].as_f64(),
+                    "{r}"
+                );
             }
         }
         if timestamps {
@@ -141,12 +144,18 @@ fn the_table_names_the_adapter_and_csv_goes_to_a_file() {
     let lines: Vec<&str> = written.lines().collect();
     assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
     assert_eq!(lines.len(), 1 + 6 * MODELS.len(), "{written}");
-    assert!(lines[1..].iter().all(|l| l.contains(",64,36,")), "{written}");
+    assert!(
+        lines[1..].iter().all(|l| l.contains(",64,36,")),
+        "{written}"
+    );
 }
 
 #[test]
 fn a_scene_file_is_measured_with_every_model() {
-    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/gouraud-vs-phong.ron");
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenes/gouraud-vs-phong.ron"
+    );
     let output = shadelab(&[
         "bench", "--scene", scene, "--size", "160x90", "--frames", "3", "--warmup", "1", "--json",
     ]);
@@ -170,15 +179,28 @@ fn bad_arguments_are_named_with_exit_code_2() {
         (&["bench", "--warmup", "100000"], "--warmup 100000"),
         (&["bench", "--size", "0x5"], "0x5"),
         (&["bench", "--out", "results.txt"], "results.txt"),
-        (&["bench", "--scene", "no-such-scene.ron"], "no-such-scene.ron"),
         (
-            &["bench", "--json", "--out", missing_dir.to_str().expect("utf-8")],
+            &["bench", "--scene", "no-such-scene.ron"],
+            "no-such-scene.ron",
+        ),
+        (
+            &[
+                "bench",
+                "--json",
+                "--out",
+                missing_dir.to_str().expect("utf-8"),
+            ],
             "does not exist",
         ),
     ];
     for (args, named) in cases {
         let output = shadelab(args);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {}", text(&output.stderr));
+        assert_eq!(
+            output.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            text(&output.stderr)
+        );
         let stderr = text(&output.stderr);
         let message: Vec<&str> = stderr
             .lines()

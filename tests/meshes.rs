@@ -25,7 +25,9 @@ fn triangles(mesh: &Mesh) -> impl Iterator<Item = [DVec3; 3]> + '_ {
 /// Σ a·(b×c)/6: the enclosed volume of a closed mesh, positive when its triangles wind
 /// counter-clockwise seen from outside.
 fn signed_volume(mesh: &Mesh) -> f64 {
-    triangles(mesh).map(|[a, b, c]| a.dot(b.cross(c)) / 6.0).sum()
+    triangles(mesh)
+        .map(|[a, b, c]| a.dot(b.cross(c)) / 6.0)
+        .sum()
 }
 
 /// How many times the surface winds around `q` (1 inside a closed outward mesh, 0 outside),
@@ -99,7 +101,10 @@ fn directed_edges(mesh: &Mesh) -> HashMap<(usize, usize), usize> {
 fn assert_consistently_wound(name: &str, mesh: &Mesh) {
     let edges = directed_edges(mesh);
     let twice = edges.values().filter(|&&n| n > 1).count();
-    assert_eq!(twice, 0, "{name}: {twice} edges wound the same way by two triangles");
+    assert_eq!(
+        twice, 0,
+        "{name}: {twice} edges wound the same way by two triangles"
+    );
 }
 
 /// Every edge has a partner going the other way: no holes.
@@ -128,9 +133,12 @@ fn normals_against_winding(mesh: &Mesh) -> f64 {
     bad as f64 / total.max(1) as f64
 }
 
-/// At the centre of a sample of triangles, the point a little way along the interpolated normal
-/// is outside the surface and the point a little way against it inside.
-fn assert_normals_point_out(name: &str, mesh: &Mesh, samples: usize) {
+/// At the centre of a sample of triangles, the point a little way against the interpolated
+/// normal is inside the surface (winding number about 1) and, for a closed mesh, the point a
+/// little way along it outside (about 0). The teapot is not closed and its handle and spout
+/// reach into its body, so there the outside point may be inside another part (winding number
+/// 1, or 2 within both), but never at −1 as in a part turned inside out.
+fn assert_normals_point_out(name: &str, mesh: &Mesh, samples: usize, closed: bool) {
     let count = mesh.triangle_count();
     let step = (count / samples).max(1);
     let mut wrong = Vec::new();
@@ -138,15 +146,20 @@ fn assert_normals_point_out(name: &str, mesh: &Mesh, samples: usize) {
         let centre = (d(a.position) + d(b.position) + d(c.position)) / 3.0;
         let normal = (d(a.normal) + d(b.normal) + d(c.normal)).normalize_or_zero();
         let eps = 1e-4;
-        let jump = winding_number(mesh, centre - normal * eps)
-            - winding_number(mesh, centre + normal * eps);
-        if jump < 0.5 {
-            wrong.push((k, jump));
+        let inside = winding_number(mesh, centre - normal * eps);
+        let outside = winding_number(mesh, centre + normal * eps);
+        let out_ok = if closed {
+            outside < 0.5
+        } else {
+            outside > -0.5
+        };
+        if !(inside > 0.5 && out_ok) {
+            wrong.push((k, inside, outside));
         }
     }
     assert!(
         wrong.is_empty(),
-        "{name}: normals point inward at triangles {wrong:?}"
+        "{name}: normals point inward at (triangle, winding inside, outside) {wrong:?}"
     );
 }
 
@@ -206,18 +219,19 @@ fn closed_meshes() -> Vec<(MeshKind, f64, f64)> {
 fn closed_meshes_enclose_their_volume_and_face_outward() {
     for (kind, expected, tolerance) in closed_meshes() {
         let name = kind.describe();
-        let mesh = kind.try_generate().expect("built-in meshes always generate");
+        let mesh = kind
+            .try_generate()
+            .expect("built-in meshes always generate");
         assert_closed(&name, &mesh);
         assert_consistently_wound(&name, &mesh);
         assert_unit_normals(&name, &mesh);
         let volume = signed_volume(&mesh);
-        eprintln!("PROBE {name}: {volume} vs {expected}");
         assert!(
             volume > 0.0 && (volume / expected - 1.0).abs() < tolerance,
             "{name}: signed volume {volume}, expected {expected} within {tolerance:.0e}"
         );
         assert_eq!(normals_against_winding(&mesh), 0.0, "{name}");
-        assert_normals_point_out(&name, &mesh, 60);
+        assert_normals_point_out(&name, &mesh, 60, true);
         let (lo, hi) = bounds(&mesh);
         assert!(lo.min_element() >= -0.5 - 1e-6 && hi.max_element() <= 0.5 + 1e-6);
         assert!(((lo + hi) / 2.0).length() < 1e-5, "{name} is centred");
@@ -231,7 +245,10 @@ fn new_kinds_have_the_hand_counted_sizes() {
     assert_eq!((ico.vertices.len(), ico.triangle_count()), (162, 320));
     // Cylinder of 6: side rows 2×7, caps (centre + 6) × 2; side 12 triangles, caps 6 each.
     let cyl = MeshKind::Cylinder { segments: 6 }.generate();
-    assert_eq!((cyl.vertices.len(), cyl.triangle_count()), (14 + 14, 12 + 12));
+    assert_eq!(
+        (cyl.vertices.len(), cyl.triangle_count()),
+        (14 + 14, 12 + 12)
+    );
     // Torus 8×4: 9×5 grid, 2 triangles per quad.
     let torus = MeshKind::Torus {
         segments: 8,
@@ -252,11 +269,16 @@ fn teapot_is_closed_enough_and_faces_outward() {
     let name = "teapot";
     assert_consistently_wound(name, &mesh);
     assert_unit_normals(name, &mesh);
-    // Derivative normals against flat faces: they agree everywhere but perhaps at a handful of
-    // sliver triangles where the handle and spout meet patch seams; allow 0.5 %.
+    // Normals from the patch derivatives against the flat faces: at level 10 they agree
+    // everywhere; coarse levels (4 and less) have a few quads spanning so much curvature that a
+    // corner's normal leans past its face. Allow 0.5 %.
     let against = normals_against_winding(&mesh);
-    assert!(against < 0.005, "{name}: {:.2} % of normals against the winding", against * 100.0);
-    assert_normals_point_out(name, &mesh, 150);
+    assert!(
+        against < 0.005,
+        "{name}: {:.2} % of normals against the winding",
+        against * 100.0
+    );
+    assert_normals_point_out(name, &mesh, 150, false);
 
     // Size: Newell's teapot is 3.15 units high (base at 0, knob top at 3.15), so the mesh's
     // height gives the scale it was drawn at.
@@ -271,11 +293,6 @@ fn teapot_is_closed_enough_and_faces_outward() {
     // them): 25 to 27. The open ring between lid and rim and the open spout tip shift that by
     // well under one unit.
     let volume = signed_volume(&mesh) / scale.powi(3);
-    eprintln!("PROBE teapot volume {volume} against {against} size {size}");
-    for level in [1u32, 2, 4, 16, 32] {
-        let m = MeshKind::Teapot { level }.generate();
-        eprintln!("PROBE level {level}: volume {} against {}", signed_volume(&m) / scale.powi(3), normals_against_winding(&m));
-    }
     assert!(
         (24.0..28.5).contains(&volume),
         "teapot volume {volume} in the data's units, expected about 26"
@@ -305,7 +322,8 @@ fn new_kinds_are_range_checked() {
         segments: 16,
         rings: 2,
     };
-    assert!(torus.check().unwrap_err().contains("rings is 2"));
+    let message = torus.check().expect_err("two rings are too few");
+    assert!(message.contains("rings is 2"), "{message}");
     assert!(MeshKind::Teapot { level: 0 }.check().is_err());
     assert!(MeshKind::Teapot { level: 8 }.check().is_ok());
 }
@@ -433,7 +451,11 @@ fn obj_cube_without_normals_loads_smooth_and_flat() {
     assert_eq!(flat.vertices.len(), 36);
     assert_eq!(flat.triangle_count(), 12);
     for v in &flat.vertices {
-        assert!((v.normal.abs().max_element() - 1.0).abs() < 1e-6, "{}", v.normal);
+        assert!(
+            (v.normal.abs().max_element() - 1.0).abs() < 1e-6,
+            "{}",
+            v.normal
+        );
     }
     assert_eq!(normals_against_winding(&flat), 0.0);
     assert!((signed_volume(&flat) - 1.0).abs() < 1e-5);
@@ -481,7 +503,11 @@ f 1 4 6
     assert_eq!((mesh.vertices.len(), mesh.triangle_count()), (6, 8));
     for v in &mesh.vertices {
         assert!((v.position.length() - 0.5).abs() < 1e-6);
-        assert!((v.normal - v.position * 2.0).length() < 1e-6, "{}", v.normal);
+        assert!(
+            (v.normal - v.position * 2.0).length() < 1e-6,
+            "{}",
+            v.normal
+        );
     }
     assert_closed("octahedron", &mesh);
     // Volume of an octahedron with vertices at ±0.5: 4/3 · 0.5³.
@@ -520,7 +546,10 @@ fn assert_error(result: Result<Mesh, MeshError>, expected: fn(&MeshError) -> boo
         Err(e) => {
             assert!(expected(&e), "{what}: wrong error {e:?}");
             // Every message names the file.
-            let name = e.path().file_name().map(|n| n.to_string_lossy().into_owned());
+            let name = e
+                .path()
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned());
             assert!(
                 name.is_none_or(|n| e.to_string().contains(&n)),
                 "{what}: {e} does not name the file"
@@ -617,10 +646,7 @@ fn obj_parse_errors_name_the_line() {
             other => panic!("{name}: expected a parse error on line {line}, got {other:?}"),
         }
     }
-    let flat = write(
-        "one-point.obj",
-        b"v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n",
-    );
+    let flat = write("one-point.obj", b"v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
     assert_error(
         load_obj(&flat, true),
         |e| matches!(e, MeshError::Degenerate { .. }),
@@ -646,7 +672,11 @@ fn oversize_obj_is_refused_before_reading() {
         |e| matches!(e, MeshError::TooLarge { bytes, limit, .. } if bytes > limit),
         "oversize",
     );
-    assert!(kind.check().expect_err("check sees the size").contains("limit"));
+    assert!(
+        kind.check()
+            .expect_err("check sees the size")
+            .contains("limit")
+    );
     std::fs::remove_file(&path).expect("remove huge.obj");
 
     // The vertex and triangle limits are counted before parsing.
@@ -663,12 +693,30 @@ fn oversize_obj_is_refused_before_reading() {
     );
     assert_error(
         load_obj_limited(&cube, true, &small(1 << 20, 7, 1000)),
-        |e| matches!(e, MeshError::TooComplex { what: "vertices", count: 8, .. }),
+        |e| {
+            matches!(
+                e,
+                MeshError::TooComplex {
+                    what: "vertices",
+                    count: 8,
+                    ..
+                }
+            )
+        },
         "vertices",
     );
     assert_error(
         load_obj_limited(&cube, true, &small(1 << 20, 1000, 11)),
-        |e| matches!(e, MeshError::TooComplex { what: "triangles", count: 12, .. }),
+        |e| {
+            matches!(
+                e,
+                MeshError::TooComplex {
+                    what: "triangles",
+                    count: 12,
+                    ..
+                }
+            )
+        },
         "triangles",
     );
     assert!(load_obj_limited(&cube, true, &small(1 << 20, 8, 12)).is_ok());

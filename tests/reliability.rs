@@ -10,7 +10,9 @@ use shadelab::app::{AppOptions, ShadelabApp};
 use shadelab::scene::{Scene, load_scene_file, save_scene_file};
 
 fn out_dir(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output").join(name);
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target/test-output")
+        .join(name);
     std::fs::create_dir_all(&dir).expect("output dir");
     dir
 }
@@ -20,9 +22,21 @@ fn a_gpu_validation_error_is_reported_in_the_status_bar_not_a_panic() {
     let mut harness = Harness::builder()
         .with_size([900.0, 600.0])
         .wgpu()
-        .build_eframe(|cc| ShadelabApp::new(cc, AppOptions { reset: true, ..AppOptions::default() }));
+        .build_eframe(|cc| {
+            ShadelabApp::new(
+                cc,
+                AppOptions {
+                    reset: true,
+                    ..AppOptions::default()
+                },
+            )
+        });
     harness.run_steps(2);
-    let device = harness.state().device().expect("the harness has a wgpu device").clone();
+    let device = harness
+        .state()
+        .device()
+        .expect("the harness has a wgpu device")
+        .clone();
     // MAP_READ may only be combined with COPY_DST: a validation error, on purpose.
     let bad = || {
         device.create_buffer(&wgpu::BufferDescriptor {
@@ -36,11 +50,17 @@ fn a_gpu_validation_error_is_reported_in_the_status_bar_not_a_panic() {
     harness.run_steps(2);
     let status = harness.state().status().expect("a status line").to_owned();
     assert!(status.starts_with("GPU error"), "{status}");
-    assert!(status.contains("reliability::invalid_buffer") || status.contains("Usage"), "{status}");
+    assert!(
+        status.contains("reliability::invalid_buffer") || status.contains("Usage"),
+        "{status}"
+    );
     let _ = bad();
     harness.run_steps(2);
     let status = harness.state().status().expect("a status line").to_owned();
-    assert!(status.starts_with("GPU error (×2)"), "the repeat is not counted: {status}");
+    assert!(
+        status.starts_with("GPU error (×2)"),
+        "the repeat is not counted: {status}"
+    );
     // The app goes on rendering.
     harness.render().expect("renders after the error");
 }
@@ -52,7 +72,13 @@ fn without_an_adapter_every_entry_point_says_how_to_get_one() {
     let dir = out_dir("no_adapter");
     let out = dir.join("never.png");
     let runs: [&[&str]; 2] = [
-        &["render", "--size", "32x32", "--out", out.to_str().expect("utf-8")],
+        &[
+            "render",
+            "--size",
+            "32x32",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ],
         &["--reset"],
     ];
     for args in runs {
@@ -65,14 +91,23 @@ fn without_an_adapter_every_entry_point_says_how_to_get_one() {
             .output()
             .expect("run shadelab");
         let stderr = String::from_utf8_lossy(&output.stderr);
-        assert!(!output.status.success(), "{args:?} succeeded without an adapter");
+        assert!(
+            !output.status.success(),
+            "{args:?} succeeded without an adapter"
+        );
         assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
         let line = stderr
             .lines()
             .find(|l| l.contains("no GPU adapter"))
             .unwrap_or_else(|| panic!("{args:?}: no 'no GPU adapter' sentence in: {stderr}"));
-        assert!(line.contains("dx12"), "the backends tried are not named: {line}");
-        assert!(line.contains("mesa-vulkan-drivers"), "the fix is not named: {line}");
+        assert!(
+            line.contains("dx12"),
+            "the backends tried are not named: {line}"
+        );
+        assert!(
+            line.contains("mesa-vulkan-drivers"),
+            "the fix is not named: {line}"
+        );
         assert!(!out.exists());
     }
 }
@@ -103,7 +138,11 @@ fn a_save_killed_half_way_leaves_the_old_file_or_the_new_one() {
     let started = Instant::now();
     while kills < 25 && started.elapsed() < Duration::from_secs(60) {
         let mut child = Command::new(std::env::current_exe().expect("test binary"))
-            .args(["a_save_killed_half_way_leaves_the_old_file_or_the_new_one", "--exact", "--nocapture"])
+            .args([
+                "a_save_killed_half_way_leaves_the_old_file_or_the_new_one",
+                "--exact",
+                "--nocapture",
+            ])
             .env("SHADELAB_SAVE_LOOP_FILE", &file)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
@@ -116,10 +155,17 @@ fn a_save_killed_half_way_leaves_the_old_file_or_the_new_one() {
         kills += 1;
         let loaded = load_scene_file(&file).unwrap_or_else(|e| panic!("after kill {kills}: {e}"));
         let n = loaded.objects[0].material.shininess as u32 - 1;
-        assert_eq!(loaded, scene(n), "after kill {kills}: a mixture of two saves");
+        assert_eq!(
+            loaded,
+            scene(n),
+            "after kill {kills}: a mixture of two saves"
+        );
         versions_seen.insert(n);
     }
     assert!(kills >= 10, "only {kills} kills in a minute");
     // The children really were saving when killed: the file kept changing.
-    assert!(versions_seen.len() > 3, "the saver barely ran: {versions_seen:?}");
+    assert!(
+        versions_seen.len() > 3,
+        "the saver barely ran: {versions_seen:?}"
+    );
 }

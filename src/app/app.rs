@@ -7,14 +7,15 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use egui::util::undoer::Undoer;
 use glam::{Quat, Vec3};
 
+use super::autosave::Autosave;
 use super::camera_control::{self, CameraMode};
 use super::frame_history::{FrameHistory, FrameSample};
 use super::gizmo::{self, GizmoEdit, GizmoMode};
+use super::panels::inspector::PixelReport;
 use super::state::Focus;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::{self, ViewportCallback, ViewportResources};
 use super::{documents, help, input, panels, plot};
-use super::autosave::Autosave;
 use crate::render::Msaa;
 use crate::render::gpu_errors::GpuErrorLog;
 use crate::scene::{MaterialLibrary, Scene};
@@ -65,6 +66,13 @@ pub struct ShadelabApp {
     recovery: Option<Scene>,
     gpu_errors: Option<GpuErrorLog>,
     device: Option<wgpu::Device>,
+    /// Clicks in the view inspect pixels instead of selecting objects.
+    pub inspect_mode: bool,
+    /// A clicked pixel (in target pixels) waiting to be inspected after this frame's UI.
+    pending_inspect: Option<[u32; 2]>,
+    pixel_report: Option<PixelReport>,
+    /// The scene the report was made from, to tell when it is out of date.
+    inspected_scene: Option<Scene>,
 }
 
 /// The "Save image" window's choices.
@@ -147,7 +155,42 @@ impl ShadelabApp {
             recovery,
             gpu_errors,
             device,
+            inspect_mode: false,
+            pending_inspect: None,
+            pixel_report: None,
+            inspected_scene: None,
         }
+    }
+
+    /// The inspector's report of the last clicked pixel.
+    pub fn pixel_report(&self) -> Option<&PixelReport> {
+        self.pixel_report.as_ref()
+    }
+
+    /// Inspects pixel (x, y) of the viewport's image: the CPU reference there, and the value
+    /// the GPU drew (read back from the viewport's target).
+    pub fn inspect_pixel(&mut self, frame: &eframe::Frame, x: u32, y: u32) {
+        let [w, h] = self.viewport_pixels;
+        let scene = &self.state.scene;
+        let model = scene.settings.model;
+        let Some(inspection) =
+            crate::shading::inspect::inspect(scene, model, w, h, x, y, self.state.selected_light)
+        else {
+            self.pixel_report = None;
+            self.status = Some(format!(
+                "pixel {x}, {y} shows the background: nothing to inspect"
+            ));
+            return;
+        };
+        let gpu = frame
+            .wgpu_render_state()
+            .and_then(|rs| viewport::read_viewport_texel(rs, x, y));
+        self.pixel_report = Some(PixelReport {
+            inspection,
+            gpu,
+            stale: false,
+        });
+        self.inspected_scene = Some(scene.clone());
     }
 
     /// The device the window renders with (tests provoke GPU errors on it).
@@ -215,6 +258,8 @@ impl ShadelabApp {
                         mode.label()
                     ));
             }
+            ui.toggle_value(&mut self.inspect_mode, "inspect")
+                .on_hover_text("Click a pixel to see why it has its colour: vectors, dot products, terms, and the GPU's value.");
             ui.separator();
             if ui
                 .button("reset scene")
@@ -465,7 +510,13 @@ impl ShadelabApp {
         if response.clicked()
             && let Some(pointer) = response.interact_pointer_pos()
         {
-            self.pick(rect, pointer, aspect);
+            if self.inspect_mode {
+                let ppp = ui.ctx().pixels_per_point();
+                let local = (pointer - rect.min) * ppp;
+                self.pending_inspect = Some([local.x.max(0.0) as u32, local.y.max(0.0) as u32]);
+            } else {
+                self.pick(rect, pointer, aspect);
+            }
         }
         if let Some(size) =
             viewport::pixel_size(rect, ui.ctx().pixels_per_point(), self.max_texture_side)
@@ -482,9 +533,50 @@ impl ShadelabApp {
                 },
             ));
         }
-        // After the scene, so the handles are drawn on top of it.
-        self.gizmo(ui, rect, aspect);
+        // After the scene, so the handles and arrows are drawn on top of it.
+        if self.inspect_mode {
+            self.inspector_arrows(ui, rect, aspect);
+        } else {
+            self.gizmo(ui, rect, aspect);
+        }
         frame_input.moving
+    }
+
+    /// Arrows for N, L, V, R and H at the inspected point, as in textbook diagrams.
+    fn inspector_arrows(&self, ui: &egui::Ui, rect: egui::Rect, aspect: f32) {
+        let Some(report) = &self.pixel_report else {
+            return;
+        };
+        let i = &report.inspection;
+        let projector = gizmo::Projector {
+            view_projection: self.state.scene.camera.view_projection(aspect),
+            rect,
+        };
+        let length = (self.state.scene.camera.position - i.point).length() * 0.12;
+        let painter = ui.painter_at(rect);
+        let arrows = [
+            ("N", i.n, egui::Color32::from_rgb(240, 240, 240)),
+            ("L", i.l, egui::Color32::from_rgb(250, 210, 60)),
+            ("V", i.v, egui::Color32::from_rgb(90, 200, 250)),
+            ("R", i.r, egui::Color32::from_rgb(250, 120, 90)),
+            ("H", i.h, egui::Color32::from_rgb(170, 120, 250)),
+        ];
+        let Some(origin) = projector.to_screen(i.point) else {
+            return;
+        };
+        for (name, direction, colour) in arrows {
+            if let Some(tip) = projector.to_screen(i.point + direction * length) {
+                painter.arrow(origin, tip - origin, egui::Stroke::new(2.0, colour));
+                painter.text(
+                    tip,
+                    egui::Align2::LEFT_BOTTOM,
+                    name,
+                    egui::FontId::proportional(15.0),
+                    colour,
+                );
+            }
+        }
+        painter.circle_stroke(origin, 4.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
     }
 
     /// Selects what is under the pointer: a lamp marker or an object.
@@ -739,6 +831,28 @@ impl eframe::App for ShadelabApp {
                     plot::ui(ui, &self.history, &self.gpu_note, history_now)
                 });
         }
+        if self.inspect_mode {
+            let material = self
+                .state
+                .scene
+                .objects
+                .get(self.state.selected_object)
+                .map(|o| o.material.shininess);
+            let shininess = material.unwrap_or(32.0);
+            let k = self.state.scene.settings.blinn_factor.value();
+            if let (Some(report), Some(seen)) = (&mut self.pixel_report, &self.inspected_scene) {
+                report.stale = *seen != self.state.scene;
+            }
+            egui::Panel::right("inspector")
+                .resizable(true)
+                .default_size(380.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        ui.heading("Pixel inspector");
+                        panels::inspector::ui(ui, self.pixel_report.as_ref(), shininess, k);
+                    });
+                });
+        }
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(360.0)
@@ -749,6 +863,9 @@ impl eframe::App for ShadelabApp {
             .inner;
         help::window(&ctx, &mut self.show_help);
         self.dialogs(&ctx, frame);
+        if let Some([x, y]) = self.pending_inspect.take() {
+            self.inspect_pixel(frame, x, y);
+        }
 
         self.orbit_light(dt);
         let model = self.state.scene.settings.model;

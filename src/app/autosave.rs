@@ -97,7 +97,8 @@ mod tests {
     use super::*;
 
     fn temp_dir(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("shadelab-autosave-{name}-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("shadelab-autosave-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         dir
     }
@@ -106,7 +107,10 @@ mod tests {
     fn saves_after_the_delay_and_recovers_after_a_crash() {
         let dir = temp_dir("crash");
         let (mut autosave, recovered) = Autosave::start(dir.clone());
-        assert!(recovered.is_none(), "a fresh directory has nothing to recover");
+        assert!(
+            recovered.is_none(),
+            "a fresh directory has nothing to recover"
+        );
         let mut scene = Scene::default();
         scene.objects[0].material.shininess = 99.0;
         assert!(autosave.tick(&scene, 10.0).is_none());

@@ -58,10 +58,11 @@ impl ViewportResources {
         if fits {
             return true;
         }
-        let created = crate::render::gpu_errors::catch(device, "the viewport's render target", || {
-            RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())
-        })
-        .and_then(|r| r);
+        let created =
+            crate::render::gpu_errors::catch(device, "the viewport's render target", || {
+                RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())
+            })
+            .and_then(|r| r);
         match created {
             Ok(target) => {
                 let bind_group = self.compositor.bind(device, &target);
@@ -162,4 +163,28 @@ pub fn render_image(
     target
         .read_rgba(device, &render_state.queue)
         .map_err(|e| e.to_string())
+}
+
+/// The value the viewport's last image holds at pixel (x, y), for the inspector.
+pub fn read_viewport_texel(
+    render_state: &egui_wgpu::RenderState,
+    x: u32,
+    y: u32,
+) -> Option<[u8; 4]> {
+    let egui_renderer = render_state.renderer.read();
+    let res = egui_renderer
+        .callback_resources
+        .get::<ViewportResources>()?;
+    let (target, _) = res.target.as_ref()?;
+    if x >= target.width || y >= target.height {
+        return None;
+    }
+    crate::render::read_texel(
+        &render_state.device,
+        &render_state.queue,
+        &target.color,
+        x,
+        y,
+    )
+    .ok()
 }

@@ -57,7 +57,11 @@ impl GpuErrorLog {
 
 /// Runs `create` inside a validation error scope: a failure comes back as an error naming
 /// `what` was being created, instead of reaching the uncaptured-error handler.
-pub fn catch<T>(device: &wgpu::Device, what: &str, create: impl FnOnce() -> T) -> Result<T, String> {
+pub fn catch<T>(
+    device: &wgpu::Device,
+    what: &str,
+    create: impl FnOnce() -> T,
+) -> Result<T, String> {
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let value = create();
     match pollster::block_on(scope.pop()) {
@@ -80,8 +84,14 @@ mod tests {
         assert_eq!(
             log.errors(),
             vec![
-                LoggedError { message: "a".into(), count: 3 },
-                LoggedError { message: "b".into(), count: 1 }
+                LoggedError {
+                    message: "a".into(),
+                    count: 3
+                },
+                LoggedError {
+                    message: "b".into(),
+                    count: 1
+                }
             ]
         );
         for i in 0..100 {

@@ -23,7 +23,7 @@ pub use gpu_timing::{
     PipelineCounts, PipelineStats,
 };
 pub use pipelines::PassKind;
-pub use readback::read_texture_rgba;
+pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
 pub use resources::ResourceCounts;
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};

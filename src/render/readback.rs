@@ -11,6 +11,29 @@ pub fn read_texture_rgba(
     width: u32,
     height: u32,
 ) -> Result<image::RgbaImage, RenderError> {
+    read_region(device, queue, texture, [0, 0], width, height)
+}
+
+/// One texel of an RGBA8 texture (the pixel inspector's GPU value).
+pub fn read_texel(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    x: u32,
+    y: u32,
+) -> Result<[u8; 4], RenderError> {
+    let image = read_region(device, queue, texture, [x, y], 1, 1)?;
+    Ok(image.get_pixel(0, 0).0)
+}
+
+fn read_region(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    origin: [u32; 2],
+    width: u32,
+    height: u32,
+) -> Result<image::RgbaImage, RenderError> {
     let unpadded = width * 4;
     let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let padded = unpadded.div_ceil(align) * align;
@@ -24,7 +47,14 @@ pub fn read_texture_rgba(
         label: Some("readback::encoder"),
     });
     encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
+        wgpu::TexelCopyTextureInfo {
+            origin: wgpu::Origin3d {
+                x: origin[0],
+                y: origin[1],
+                z: 0,
+            },
+            ..texture.as_image_copy()
+        },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
             layout: wgpu::TexelCopyBufferLayout {

@@ -4,7 +4,9 @@
 mod blinn_phong;
 mod flat;
 mod gouraud;
+pub mod inspect;
 mod lighting;
+pub mod lobe;
 mod model;
 mod output;
 mod phong;

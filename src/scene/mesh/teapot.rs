@@ -48,13 +48,15 @@ fn patches() -> Vec<Patch> {
 }
 
 /// Bounding box of the surface (not of the control points, which stick out further), from a
-/// fixed 16×16 sampling so that every level is centred and scaled alike.
+/// fixed fine sampling so that every level is centred and scaled alike (to within 1e-5).
 fn bounds(patches: &[Patch]) -> (Vec3, Vec3) {
+    const STEPS: u32 = 64;
     let (mut min, mut max) = (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN));
     for patch in patches {
-        for i in 0..=16 {
-            for j in 0..=16 {
-                let (p, _, _) = evaluate(patch, i as f32 / 16.0, j as f32 / 16.0);
+        for i in 0..=STEPS {
+            for j in 0..=STEPS {
+                let (u, v) = (i as f32 / STEPS as f32, j as f32 / STEPS as f32);
+                let (p, _, _) = evaluate(patch, u, v);
                 min = min.min(p);
                 max = max.max(p);
             }

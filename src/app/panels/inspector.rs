@@ -1,0 +1,149 @@
+//! The pixel inspector and the specular-lobe plot: why a pixel has its colour.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot};
+use glam::Vec3;
+
+use crate::shading::inspect::Inspection;
+use crate::shading::lobe::{self, Lobe};
+
+/// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
+pub struct PixelReport {
+    pub inspection: Inspection,
+    pub gpu: Option<[u8; 4]>,
+    /// The scene changed since: the numbers are of the earlier frame.
+    pub stale: bool,
+}
+
+fn vec3(v: Vec3) -> String {
+    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
+}
+
+fn rgb(v: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+}
+
+pub fn ui(ui: &mut Ui, report: Option<&PixelReport>, shininess: f32, blinn_factor: f32) {
+    let Some(report) = report else {
+        ui.label("Turn on \"inspect\" in the top bar, then click a pixel of the 3D view.");
+        return;
+    };
+    let i = &report.inspection;
+    if report.stale {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "The scene changed: click again to refresh.",
+        );
+    }
+    egui::Grid::new("inspector_vectors")
+        .striped(true)
+        .show(ui, |ui| {
+            let mut row = |name: &str, value: String, tip: &str| {
+                ui.label(name).on_hover_text(tip);
+                ui.monospace(value);
+                ui.end_row();
+            };
+            row(
+                "pixel",
+                format!("{} , {}", i.pixel[0], i.pixel[1]),
+                "The pixel you clicked (x right, y down).",
+            );
+            row(
+                "point",
+                vec3(i.point),
+                "Where the equation is evaluated, in world units.",
+            );
+            row(
+                "N",
+                vec3(i.n),
+                "Unit surface normal (through the normal matrix).",
+            );
+            row(
+                "L",
+                vec3(i.l),
+                "Unit vector from the point to the selected light.",
+            );
+            row("V", vec3(i.v), "Unit vector from the point to the eye.");
+            row(
+                "R",
+                vec3(i.r),
+                "L mirrored about N: reflect(−L, N). Phong's highlight is where V meets R.",
+            );
+            row(
+                "H",
+                vec3(i.h),
+                "Half vector normalize(L + V). Blinn-Phong's highlight is where H meets N.",
+            );
+            row(
+                "N·L",
+                format!("{:+.4}", i.n_dot_l),
+                "Cosine of the light's incidence; the diffuse factor. No light where ≤ 0.",
+            );
+            row(
+                "R·V",
+                format!("{:+.4}", i.r_dot_v),
+                "Phong's specular cosine.",
+            );
+            row(
+                "N·H",
+                format!("{:+.4}", i.n_dot_h),
+                "Blinn-Phong's specular cosine.",
+            );
+        });
+    ui.separator();
+    egui::Grid::new("inspector_terms")
+        .striped(true)
+        .show(ui, |ui| {
+            let mut row = |name: &str, value: String| {
+                ui.label(name);
+                ui.monospace(value);
+                ui.end_row();
+            };
+            row("ambient", rgb(i.terms.ambient));
+            row("diffuse", rgb(i.terms.diffuse));
+            row("specular", rgb(i.terms.specular));
+            row("total (CPU)", rgb(i.terms.total()));
+            row("pixel (CPU)", rgb(i.expected * 255.0));
+            match report.gpu {
+                Some(p) => {
+                    let gpu = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+                    row("pixel (GPU)", rgb(gpu));
+                    row("GPU − CPU", rgb(gpu - (i.expected * 255.0).round()));
+                }
+                None => row("pixel (GPU)", "not read".into()),
+            }
+        })
+        .response
+        .on_hover_text(
+            "Terms are summed over all lights; pixel values are 0..255 as stored in the image.",
+        );
+    ui.separator();
+    ui.monospace(i.equation(shininess, blinn_factor));
+}
+
+/// Phong's and Blinn-Phong's lobes at the current exponent.
+pub fn lobe_plot(ui: &mut Ui, shininess: f32, blinn_factor: f32) {
+    ui.label(format!(
+        "Specular term vs. the eye's angle from the mirror direction (light {}° off the normal)",
+        lobe::INCIDENCE_DEGREES
+    ))
+    .on_hover_text("A larger exponent n gives a narrower lobe: a smaller, sharper highlight.");
+    let phong = lobe::curve(Lobe::Phong, shininess, blinn_factor, 90.0, 181);
+    let blinn = lobe::curve(Lobe::BlinnPhong, shininess, blinn_factor, 90.0, 181);
+    Plot::new("specular_lobe")
+        .height(160.0)
+        .legend(Legend::default())
+        .include_y(0.0)
+        .include_y(1.0)
+        .x_axis_label("angle from R (°)")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new(format!("Phong n={shininess:.1}"), phong));
+            plot.line(Line::new(
+                format!("Blinn-Phong n·k={:.1}", shininess * blinn_factor),
+                blinn,
+            ));
+        });
+}
