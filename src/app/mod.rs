@@ -1,7 +1,7 @@
 //! The explorer window: an eframe app whose viewport renders with the core renderer.
 //! `state` is what the UI edits; `viewport` is the only place that touches the GPU.
 
-mod app;
+mod explorer;
 pub mod autosave;
 pub mod camera_control;
 pub mod documents;
@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use anyhow::Context;
 
-pub use app::{AppOptions, ShadelabApp};
+pub use explorer::{AppOptions, ShadelabApp};
 
 use crate::cli::{UsageError, WindowArgs};
 use crate::render::optional_features;

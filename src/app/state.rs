@@ -32,6 +32,9 @@ pub struct AppState {
     pub current_file: Option<PathBuf>,
     /// Most recent first, at most `documents::MAX_RECENT`.
     pub recent_files: Vec<PathBuf>,
+    /// A problem a panel ran into (a file that would not load), for the app to show once.
+    #[serde(skip)]
+    pub problem: Option<String>,
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -59,6 +62,7 @@ impl Default for AppState {
             focus: Focus::Object,
             current_file: None,
             recent_files: Vec::new(),
+            problem: None,
         }
     }
 }

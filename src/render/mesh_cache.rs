@@ -45,8 +45,10 @@ impl MeshCache {
         }
     }
 
+    /// The buffers for `kind`; none for an empty mesh (an OBJ file that failed to load), which
+    /// wgpu cannot bind.
     pub fn get(&self, kind: &MeshKind) -> Option<&GpuMesh> {
-        self.meshes.get(kind)
+        self.meshes.get(kind).filter(|m| m.index_count > 0)
     }
 }
 

@@ -112,6 +112,8 @@ impl ShadelabApp {
             }
             None => (None, None),
         };
+        // Offer a crashed session's scene only when it differs from what we start with.
+        let recovery = recovery.filter(|scene| *scene != state.scene);
         let (has_gpu, gpu_note, max_texture_side) = match &cc.wgpu_render_state {
             Some(render_state) => {
                 ViewportResources::install(render_state);
@@ -863,6 +865,9 @@ impl eframe::App for ShadelabApp {
             .inner;
         help::window(&ctx, &mut self.show_help);
         self.dialogs(&ctx, frame);
+        if let Some(problem) = self.state.problem.take() {
+            self.error_dialog = Some(problem);
+        }
         if let Some([x, y]) = self.pending_inspect.take() {
             self.inspect_pixel(frame, x, y);
         }
