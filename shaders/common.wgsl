@@ -7,11 +7,27 @@ const MAX_LIGHTS: u32 = 8u;
 const OUTPUT_DISPLAY: u32 = 0u;
 const OUTPUT_LINEAR: u32 = 1u;
 
+// `kind` values, as `LightKind` in src/scene/light.rs.
+const LIGHT_POINT: u32 = 0u;
+const LIGHT_DIRECTIONAL: u32 = 1u;
+const LIGHT_SPOT: u32 = 2u;
+
+// One enabled light (the CPU leaves disabled ones out). 112 bytes, `LightUniform` in Rust.
 struct Light {
+    // xyz: position (point, spot); w: 1.
     position: vec4<f32>,
+    // xyz: unit direction the light shines in (directional, spot); w: 0.
+    direction: vec4<f32>,
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
+    // x, y, z: constant, linear, quadratic attenuation (point, spot); w: 0.
+    attenuation: vec4<f32>,
+    kind: u32,
+    // Spot: cosines of the inner and outer cone half-angles, and the fall-off exponent.
+    cos_inner: f32,
+    cos_outer: f32,
+    falloff: f32,
 }
 
 struct Frame {
@@ -74,19 +90,62 @@ fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
     return pow(cos_angle, exponent);
 }
 
-// Ambient, diffuse and the model's specular lobe, summed over the lights. The specular only
-// counts where N·L > 0, so a face turned away from a light gets none of its highlight.
+// The spot cone term: clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)^falloff; a
+// hard edge where the cones are equal. `spot_cone` in src/scene/light.rs.
+fn spot_cone(cos_theta: f32, cos_inner: f32, cos_outer: f32, falloff: f32) -> f32 {
+    let width = cos_inner - cos_outer;
+    if width <= 0.0 {
+        return select(0.0, 1.0, cos_theta >= cos_outer);
+    }
+    let s = clamp((cos_theta - cos_outer) / width, 0.0, 1.0);
+    // pow(0, 0) is undefined; 0 stays 0 so the outside of the cone stays dark.
+    if s <= 0.0 {
+        return 0.0;
+    }
+    return pow(s, falloff);
+}
+
+// Unit vector L towards the light, and the factor that scales all three of its terms.
+struct Incidence {
+    l: vec3<f32>,
+    factor: f32,
+}
+
+// point: L = normalize(position − p), factor 1 / (kc + kl·d + kq·d²);
+// directional: L = −direction, factor 1;
+// spot: as point, times the cone term of cos θ = dot(−L, direction).
+// `incidence` in src/shading/lighting.rs.
+fn incidence(light: Light, p: vec3<f32>) -> Incidence {
+    if light.kind == LIGHT_DIRECTIONAL {
+        return Incidence(-light.direction.xyz, 1.0);
+    }
+    let to_light = light.position.xyz - p;
+    let d = length(to_light);
+    let l = normalize(to_light);
+    let a = light.attenuation.xyz;
+    var factor = 1.0 / (a.x + a.y * d + a.z * d * d);
+    if light.kind == LIGHT_SPOT {
+        factor *= spot_cone(dot(-l, light.direction.xyz), light.cos_inner, light.cos_outer, light.falloff);
+    }
+    return Incidence(l, factor);
+}
+
+// Ambient, diffuse and the model's specular lobe, summed over the lights, each light's terms
+// scaled by its attenuation and spot cone (ambient too, as in OpenGL's fixed function). The
+// specular only counts where N·L > 0, so a face turned away from a light gets none of its
+// highlight.
 fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
     var terms = Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
     let v = normalize(frame.camera_position.xyz - p);
     for (var i = 0u; i < frame.light_count; i += 1u) {
         let light = frame.lights[i];
-        let l = normalize(light.position.xyz - p);
+        let inc = incidence(light, p);
+        let l = inc.l;
         let n_dot_l = dot(n, l);
-        terms.ambient += object.ambient.rgb * light.ambient.rgb;
+        terms.ambient += inc.factor * object.ambient.rgb * light.ambient.rgb;
         if n_dot_l > 0.0 {
-            terms.diffuse += n_dot_l * object.diffuse.rgb * light.diffuse.rgb;
-            terms.specular += specular_lobe(n, l, v) * object.specular.rgb * light.specular.rgb;
+            terms.diffuse += inc.factor * n_dot_l * object.diffuse.rgb * light.diffuse.rgb;
+            terms.specular += inc.factor * specular_lobe(n, l, v) * object.specular.rgb * light.specular.rgb;
         }
     }
     return terms;

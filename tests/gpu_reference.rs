@@ -1,33 +1,28 @@
-//! The GPU draws exactly the reference equations: a plane facing the camera under point lights,
-//! each pixel compared with the CPU reference evaluated at the surface point under the pixel
-//! centre (ray–plane intersection). Bound: 2/255 per channel.
+//! The GPU draws exactly the reference equations: a plane facing the camera under lights of
+//! every kind, each pixel compared with the CPU reference evaluated at the surface point under
+//! the pixel centre (ray–plane intersection). Bound: 2/255 per channel.
 
 mod common;
 
 use glam::Vec3;
 use shadelab::scene::{
-    BlinnFactor, Camera, Light, Material, MeshKind, Object, OutputMode, RenderSettings, Scene,
-    Transform,
+    Attenuation, BlinnFactor, Camera, Light, LightKind, Material, MeshKind, Object, OutputMode,
+    RenderSettings, Scene, Transform,
 };
 use shadelab::shading::reference::ReferenceRenderer;
-use shadelab::shading::{Evaluation, ShadingModel};
+use shadelab::shading::{Evaluation, ShadingModel, incidence};
 
 const SIZE: u32 = 256;
 const TOLERANCE: i32 = 2;
 
-/// A two-triangle plane turned to face +Z, seen slightly from the side (so perspective-correct
-/// interpolation matters), under one or two white-ish point lights.
-fn plane_scene(output: OutputMode, blinn_factor: BlinnFactor, two_lights: bool) -> Scene {
-    let mut camera = Camera {
-        position: Vec3::new(0.6, 0.35, 2.8),
-        ..Camera::default()
-    };
-    camera.look_at(Vec3::ZERO);
+/// The lights of the original tests: one white-ish point light, or two.
+fn point_lights(two_lights: bool) -> Vec<Light> {
     let mut lights = vec![Light {
         position: Vec3::new(0.3, 0.4, 1.2),
         ambient: Vec3::splat(0.3),
         diffuse: Vec3::new(1.0, 0.95, 0.9),
         specular: Vec3::ONE,
+        ..Light::default()
     }];
     if two_lights {
         lights.push(Light {
@@ -35,12 +30,98 @@ fn plane_scene(output: OutputMode, blinn_factor: BlinnFactor, two_lights: bool) 
             ambient: Vec3::splat(0.1),
             diffuse: Vec3::new(0.2, 0.3, 0.6),
             specular: Vec3::new(0.5, 0.5, 0.8),
+            ..Light::default()
         });
     }
+    lights
+}
+
+/// A warm point light in front of the upper right of the plane, dimmed with distance.
+fn attenuated_point() -> Light {
+    Light {
+        kind: LightKind::Point,
+        position: Vec3::new(0.4, 0.45, 1.1),
+        ambient: Vec3::splat(0.25),
+        diffuse: Vec3::new(1.0, 0.9, 0.8),
+        specular: Vec3::ONE,
+        attenuation: Attenuation {
+            constant: 1.0,
+            linear: 0.2,
+            quadratic: 0.3,
+        },
+        ..Light::default()
+    }
+}
+
+/// A blue spot 1.4 units in front of the plane: its outer cone (24°) meets the plane in a
+/// circle of radius ≈ 0.62 around (−0.06, 0.03), inside the image and inside the plane.
+fn spot() -> Light {
+    Light {
+        kind: LightKind::Spot,
+        position: Vec3::new(-0.2, 0.1, 1.4),
+        direction: Vec3::new(0.1, -0.05, -1.0),
+        ambient: Vec3::splat(0.05),
+        diffuse: Vec3::new(0.3, 0.5, 1.0),
+        specular: Vec3::new(0.6, 0.7, 1.0),
+        attenuation: Attenuation {
+            constant: 1.0,
+            linear: 0.1,
+            quadratic: 0.0,
+        },
+        inner_cone: 12.0,
+        outer_cone: 24.0,
+        falloff: 1.5,
+        ..Light::default()
+    }
+}
+
+/// Dim sunlight from the upper left, slightly from the front.
+fn directional() -> Light {
+    Light {
+        kind: LightKind::Directional,
+        direction: Vec3::new(0.4, -0.6, -1.0),
+        ambient: Vec3::splat(0.1),
+        diffuse: Vec3::new(0.45, 0.4, 0.3),
+        specular: Vec3::splat(0.5),
+        ..Light::default()
+    }
+}
+
+/// A glaring red light that is switched off: it must add nothing on either side.
+fn switched_off() -> Light {
+    Light {
+        enabled: false,
+        position: Vec3::new(0.0, 0.0, 0.5),
+        ambient: Vec3::new(1.0, 0.0, 0.0),
+        diffuse: Vec3::new(1.0, 0.0, 0.0),
+        specular: Vec3::new(1.0, 0.0, 0.0),
+        ..Light::default()
+    }
+}
+
+/// A plane turned to face +Z, seen slightly from the side (so perspective-correct
+/// interpolation matters), under `lights`. Per-vertex and per-face models get an 8×8 grid, so
+/// that the spot's cone shows in their vertex colours too; per-fragment models one square.
+fn plane_scene(
+    model: ShadingModel,
+    output: OutputMode,
+    blinn_factor: BlinnFactor,
+    lights: Vec<Light>,
+) -> Scene {
+    let mut camera = Camera {
+        position: Vec3::new(0.6, 0.35, 2.8),
+        ..Camera::default()
+    };
+    camera.look_at(Vec3::ZERO);
+    let subdivisions = if model.evaluation() == Evaluation::PerFragment {
+        1
+    } else {
+        8
+    };
     Scene {
         objects: vec![Object {
             name: "plane".into(),
-            mesh: MeshKind::Plane { subdivisions: 1 },
+            mesh: MeshKind::Plane { subdivisions },
             transform: Transform {
                 rotation: Vec3::new(90.0, 0.0, 0.0),
                 ..Transform::default()
@@ -75,6 +156,13 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
     let mut diff = image::RgbaImage::new(SIZE, SIZE);
     let (mut compared, mut worst, mut worst_at) = (0u32, 0i32, (0, 0));
     let (mut lo, mut hi) = (f32::MAX, f32::MIN);
+    // Pixels that each spot light lights fully, and pixels outside its outer cone.
+    let spots: Vec<&Light> = scene
+        .lights
+        .iter()
+        .filter(|l| l.enabled && l.kind == LightKind::Spot)
+        .collect();
+    let (mut spot_full, mut spot_dark) = (vec![0u32; spots.len()], vec![0u32; spots.len()]);
     for y in 0..SIZE {
         for x in 0..SIZE {
             let Some(px) = reference.pixel(model, x, y) else {
@@ -101,6 +189,14 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
                 (worst, worst_at) = (d, (x, y));
             }
             compared += 1;
+            for (i, light) in spots.iter().enumerate() {
+                let cos_theta = (-incidence(light, px.point).0).dot(light.unit_direction());
+                match light.spot_factor(cos_theta) {
+                    f if f >= 1.0 => spot_full[i] += 1,
+                    f if f <= 0.0 => spot_dark[i] += 1,
+                    _ => {}
+                }
+            }
             lo = lo.min(px.colour.element_sum());
             hi = hi.max(px.colour.element_sum());
         }
@@ -120,6 +216,15 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         hi - lo > min_range,
         "{name}: too little variation ({lo}..{hi})"
     );
+    // A spot's cone edge must lie inside the compared area, with light on both sides.
+    for i in 0..spots.len() {
+        assert!(
+            spot_full[i] > compared / 20 && spot_dark[i] > compared / 20,
+            "{name}: spot {i} lights {} pixels fully and leaves {} dark of {compared}",
+            spot_full[i],
+            spot_dark[i]
+        );
+    }
     if worst > TOLERANCE {
         common::save(&gpu, &format!("{name}-actual.png"));
         common::save(&expected, &format!("{name}-expected.png"));
@@ -134,10 +239,10 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
 }
 
 macro_rules! reference_tests {
-    ($($test:ident: $model:expr, $output:expr, $factor:expr, $two:expr;)*) => {$(
+    ($($test:ident: $model:expr, $output:expr, $factor:expr, $lights:expr;)*) => {$(
         #[test]
         fn $test() {
-            let scene = plane_scene($output, $factor, $two);
+            let scene = plane_scene($model, $output, $factor, $lights);
             check($model, &scene, stringify!($test));
         }
     )*};
@@ -147,15 +252,45 @@ use BlinnFactor::{Four, One};
 use OutputMode::{Display, Linear};
 use ShadingModel::{BlinnPhong, Flat, Gouraud, Phong};
 
+fn point_and_spot() -> Vec<Light> {
+    vec![attenuated_point(), spot()]
+}
+
+fn directional_and_point() -> Vec<Light> {
+    vec![directional(), attenuated_point()]
+}
+
+/// One light of each kind, plus one switched off.
+fn three_kinds() -> Vec<Light> {
+    vec![attenuated_point(), switched_off(), directional(), spot()]
+}
+
 reference_tests! {
-    phong_display: Phong, Display, Four, false;
-    phong_linear: Phong, Linear, Four, false;
-    phong_two_lights: Phong, Display, Four, true;
-    blinn_phong_display: BlinnPhong, Display, Four, false;
-    blinn_phong_linear: BlinnPhong, Linear, Four, false;
-    blinn_phong_factor_one: BlinnPhong, Display, One, true;
-    gouraud_display: Gouraud, Display, Four, false;
-    gouraud_linear: Gouraud, Linear, Four, true;
-    flat_display: Flat, Display, Four, false;
-    flat_linear: Flat, Linear, Four, true;
+    phong_display: Phong, Display, Four, point_lights(false);
+    phong_linear: Phong, Linear, Four, point_lights(false);
+    phong_two_lights: Phong, Display, Four, point_lights(true);
+    blinn_phong_display: BlinnPhong, Display, Four, point_lights(false);
+    blinn_phong_linear: BlinnPhong, Linear, Four, point_lights(false);
+    blinn_phong_factor_one: BlinnPhong, Display, One, point_lights(true);
+    gouraud_display: Gouraud, Display, Four, point_lights(false);
+    gouraud_linear: Gouraud, Linear, Four, point_lights(true);
+    flat_display: Flat, Display, Four, point_lights(false);
+    flat_linear: Flat, Linear, Four, point_lights(true);
+
+    phong_point_and_spot: Phong, Display, Four, point_and_spot();
+    phong_directional_and_point: Phong, Linear, Four, directional_and_point();
+    phong_three_kinds: Phong, Display, Four, three_kinds();
+    phong_three_kinds_linear: Phong, Linear, Four, three_kinds();
+    blinn_phong_point_and_spot: BlinnPhong, Linear, Four, point_and_spot();
+    blinn_phong_directional_and_point: BlinnPhong, Display, One, directional_and_point();
+    blinn_phong_three_kinds: BlinnPhong, Display, Four, three_kinds();
+    blinn_phong_three_kinds_linear: BlinnPhong, Linear, Four, three_kinds();
+    gouraud_point_and_spot: Gouraud, Display, Four, point_and_spot();
+    gouraud_directional_and_point: Gouraud, Linear, Four, directional_and_point();
+    gouraud_three_kinds: Gouraud, Display, Four, three_kinds();
+    gouraud_three_kinds_linear: Gouraud, Linear, Four, three_kinds();
+    flat_point_and_spot: Flat, Linear, Four, point_and_spot();
+    flat_directional_and_point: Flat, Display, Four, directional_and_point();
+    flat_three_kinds: Flat, Display, Four, three_kinds();
+    flat_three_kinds_linear: Flat, Linear, Four, three_kinds();
 }

@@ -723,6 +723,8 @@ impl ShadelabApp {
         if let Some(light) = state.scene.lights.get_mut(state.selected_light) {
             let turn = Quat::from_rotation_y((state.orbit_speed * dt).to_radians());
             light.position = centre + turn * (light.position - centre);
+            // Spot and directional lights turn with it, so they keep pointing the same way.
+            light.direction = turn * light.direction;
         }
     }
 

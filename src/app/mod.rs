@@ -1,10 +1,10 @@
 //! The explorer window: an eframe app whose viewport renders with the core renderer.
 //! `state` is what the UI edits; `viewport` is the only place that touches the GPU.
 
-mod explorer;
 pub mod autosave;
 pub mod camera_control;
 pub mod documents;
+mod explorer;
 pub mod frame_history;
 pub mod gizmo;
 mod help;

@@ -203,6 +203,7 @@ pub fn sweep_scene(mesh: MeshKind, lights: usize) -> Scene {
                 ambient: Vec3::splat(0.1 * share),
                 diffuse: Vec3::splat(share),
                 specular: Vec3::splat(share),
+                ..Light::default()
             }
         })
         .collect();

@@ -4,24 +4,47 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::scene::{Light, MAX_LIGHTS, Material, OutputMode, Scene, Transform};
+use crate::scene::{Light, LightKind, MAX_LIGHTS, Material, OutputMode, Scene, Transform};
 
+/// One enabled light; `Light` in common.wgsl. 112 bytes: six vec4s and four scalars.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 pub struct LightUniform {
+    /// xyz: position (point, spot); w: 1.
     pub position: Vec4,
+    /// xyz: unit direction the light shines in (directional, spot); w: 0.
+    pub direction: Vec4,
     pub ambient: Vec4,
     pub diffuse: Vec4,
     pub specular: Vec4,
+    /// x, y, z: constant, linear, quadratic attenuation; w: 0.
+    pub attenuation: Vec4,
+    /// `LIGHT_*` in common.wgsl: 0 point, 1 directional, 2 spot.
+    pub kind: u32,
+    /// Spot: cos of the inner and outer cone half-angles, and the fall-off exponent.
+    pub cos_inner: f32,
+    pub cos_outer: f32,
+    pub falloff: f32,
 }
 
 impl From<&Light> for LightUniform {
     fn from(light: &Light) -> Self {
+        let (cos_inner, cos_outer) = light.cone_cosines();
         Self {
             position: light.position.extend(1.0),
+            direction: light.unit_direction().extend(0.0),
             ambient: light.ambient.extend(0.0),
             diffuse: light.diffuse.extend(0.0),
             specular: light.specular.extend(0.0),
+            attenuation: Vec3::from_array(light.attenuation.to_array()).extend(0.0),
+            kind: match light.kind {
+                LightKind::Point => 0,
+                LightKind::Directional => 1,
+                LightKind::Spot => 2,
+            },
+            cos_inner,
+            cos_outer,
+            falloff: light.falloff,
         }
     }
 }
@@ -42,15 +65,18 @@ pub struct FrameUniforms {
 
 impl FrameUniforms {
     pub fn new(scene: &Scene, aspect: f32) -> Self {
+        // Only the enabled lights go to the GPU (the ones the CPU reference loops over).
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
-        for (slot, light) in lights.iter_mut().zip(&scene.lights) {
+        let mut light_count = 0;
+        for (slot, light) in lights.iter_mut().zip(Light::active(&scene.lights)) {
             *slot = light.into();
+            light_count += 1;
         }
         Self {
             view_proj: scene.camera.view_projection(aspect),
             camera_position: scene.camera.position.extend(1.0),
             lights,
-            light_count: scene.lights.len().min(MAX_LIGHTS) as u32,
+            light_count,
             output_mode: match scene.settings.output {
                 OutputMode::Display => 0,
                 OutputMode::Linear => 1,
@@ -101,6 +127,50 @@ impl ObjectUniforms {
     }
 }
 
-const _: () = assert!(std::mem::size_of::<LightUniform>() == 64);
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 64 * MAX_LIGHTS + 16);
+const _: () = assert!(std::mem::size_of::<LightUniform>() == 112);
+const _: () = assert!(std::mem::offset_of!(LightUniform, attenuation) == 80);
+const _: () = assert!(std::mem::offset_of!(LightUniform, kind) == 96);
+const _: () = assert!(std::mem::offset_of!(LightUniform, falloff) == 108);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16);
 const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Attenuation;
+
+    #[test]
+    fn only_enabled_lights_reach_the_gpu() {
+        let scene = Scene {
+            lights: vec![
+                Light {
+                    enabled: false,
+                    ..Light::default()
+                },
+                Light {
+                    kind: LightKind::Spot,
+                    direction: Vec3::new(0.0, -2.0, 0.0),
+                    inner_cone: 60.0,
+                    outer_cone: 90.0,
+                    falloff: 3.0,
+                    attenuation: Attenuation {
+                        constant: 0.5,
+                        linear: 0.25,
+                        quadratic: 0.125,
+                    },
+                    ..Light::default()
+                },
+            ],
+            ..Scene::default()
+        };
+        let frame = FrameUniforms::new(&scene, 1.0);
+        assert_eq!(frame.light_count, 1);
+        let spot = frame.lights[0];
+        assert_eq!(spot.kind, 2);
+        // Normalised: (0, −2, 0) → (0, −1, 0); cos 60° = 0.5, cos 90° = 0.
+        assert_eq!(spot.direction, Vec4::new(0.0, -1.0, 0.0, 0.0));
+        assert!((spot.cos_inner - 0.5).abs() < 1e-6 && spot.cos_outer.abs() < 1e-6);
+        assert_eq!(spot.attenuation, Vec4::new(0.5, 0.25, 0.125, 0.0));
+        assert_eq!(spot.falloff, 3.0);
+    }
+}

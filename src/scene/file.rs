@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{MAX_LIGHTS, SCENE_FILE_VERSION, Scene};
+use super::{Light, MAX_LIGHTS, SCENE_FILE_VERSION, Scene};
 
 #[derive(Debug, thiserror::Error)]
 pub enum SceneFileError {
@@ -71,6 +71,9 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
             ),
         ));
     }
+    for (i, light) in scene.lights.iter().enumerate() {
+        check_light(light).map_err(|(field, m)| (format!("lights[{i}].{field}"), m))?;
+    }
     for (i, object) in scene.objects.iter().enumerate() {
         object
             .mesh
@@ -106,6 +109,80 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
     Ok(())
 }
 
+/// A light's values, as (field within the light, why). Every field is checked whatever the
+/// kind, since the panel can switch the kind.
+fn check_light(light: &Light) -> Result<(), (String, String)> {
+    let vectors = [
+        ("position", light.position),
+        ("direction", light.direction),
+        ("ambient", light.ambient),
+        ("diffuse", light.diffuse),
+        ("specular", light.specular),
+    ];
+    for (field, v) in vectors {
+        if !v.is_finite() {
+            return Err((field.into(), format!("is {v}, expected finite numbers")));
+        }
+    }
+    for (field, v) in &vectors[2..] {
+        if v.min_element() < 0.0 {
+            return Err(((*field).into(), format!("is {v}, expected colours ≥ 0")));
+        }
+    }
+    if light.direction == glam::Vec3::ZERO {
+        return Err((
+            "direction".into(),
+            "is (0, 0, 0), expected a non-zero vector".into(),
+        ));
+    }
+    let a = &light.attenuation;
+    for (field, k) in [
+        ("constant", a.constant),
+        ("linear", a.linear),
+        ("quadratic", a.quadratic),
+    ] {
+        if !(k.is_finite() && k >= 0.0) {
+            return Err((
+                format!("attenuation.{field}"),
+                format!("is {k}, expected a number ≥ 0"),
+            ));
+        }
+    }
+    if a.constant == 0.0 && a.linear == 0.0 && a.quadratic == 0.0 {
+        return Err((
+            "attenuation".into(),
+            "is (0, 0, 0), expected at least one of constant, linear, quadratic > 0".into(),
+        ));
+    }
+    for (field, degrees) in [
+        ("inner_cone", light.inner_cone),
+        ("outer_cone", light.outer_cone),
+    ] {
+        if !(degrees.is_finite() && (0.0..=90.0).contains(&degrees)) {
+            return Err((
+                field.into(),
+                format!("is {degrees}, expected degrees in 0..=90"),
+            ));
+        }
+    }
+    if light.inner_cone > light.outer_cone {
+        return Err((
+            "inner_cone".into(),
+            format!(
+                "is {}, larger than outer_cone {}",
+                light.inner_cone, light.outer_cone
+            ),
+        ));
+    }
+    if !(light.falloff.is_finite() && light.falloff >= 0.0) {
+        return Err((
+            "falloff".into(),
+            format!("is {}, expected a number ≥ 0", light.falloff),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,6 +201,71 @@ mod tests {
         let err = parse_scene(text, Path::new("bad.ron")).expect_err("must fail");
         let msg = err.to_string();
         assert!(msg.starts_with("bad.ron:3:"), "{msg}");
+    }
+
+    #[test]
+    fn old_light_loads_as_point_without_attenuation() {
+        let text = "(version: 1, lights: [(position: (1.0, 2.0, 3.0), ambient: (0.1, 0.1, 0.1), \
+                    diffuse: (1.0, 1.0, 1.0), specular: (1.0, 1.0, 1.0))])";
+        let scene = parse_scene(text, Path::new("old.ron")).expect("parses");
+        let light = &scene.lights[0];
+        assert_eq!(light.kind, crate::scene::LightKind::Point);
+        assert!(light.enabled);
+        assert_eq!(light.attenuation, crate::scene::Attenuation::default());
+        assert_eq!(light.position, glam::Vec3::new(1.0, 2.0, 3.0));
+    }
+
+    #[test]
+    fn light_kinds_parse() {
+        let text = "(version: 1, lights: [(kind: directional, direction: (0.0, -1.0, 0.0)), \
+                    (kind: spot, enabled: false, inner_cone: 10.0, outer_cone: 20.0, falloff: 2.0, \
+                    attenuation: (constant: 1.0, linear: 0.1, quadratic: 0.01))])";
+        let scene = parse_scene(text, Path::new("k.ron")).expect("parses");
+        assert_eq!(scene.lights[0].kind, crate::scene::LightKind::Directional);
+        assert_eq!(scene.lights[1].kind, crate::scene::LightKind::Spot);
+        assert!(!scene.lights[1].enabled);
+        assert_eq!(scene.lights[1].attenuation.linear, 0.1);
+    }
+
+    #[test]
+    fn bad_light_values_name_the_field() {
+        let cases = [
+            (
+                "(position: (1.0, 2.0, 3.0)), (outer_cone: 95.0)",
+                "lights[1].outer_cone",
+            ),
+            (
+                "(inner_cone: 40.0, outer_cone: 30.0)",
+                "lights[0].inner_cone",
+            ),
+            ("(inner_cone: -1.0)", "lights[0].inner_cone"),
+            ("(direction: (0.0, 0.0, 0.0))", "lights[0].direction"),
+            ("(diffuse: (1.0, -0.5, 1.0))", "lights[0].diffuse"),
+            ("(ambient: (1.0, NaN, 1.0))", "lights[0].ambient"),
+            ("(position: (inf, 0.0, 0.0))", "lights[0].position"),
+            (
+                "(attenuation: (linear: -0.1))",
+                "lights[0].attenuation.linear",
+            ),
+            (
+                "(attenuation: (constant: 0.0, linear: 0.0, quadratic: 0.0))",
+                "lights[0].attenuation",
+            ),
+            (
+                "(attenuation: (quadratic: NaN))",
+                "lights[0].attenuation.quadratic",
+            ),
+            ("(falloff: -1.0)", "lights[0].falloff"),
+            ("(falloff: inf)", "lights[0].falloff"),
+        ];
+        for (lights, field) in cases {
+            let text = format!("(version: 1, lights: [{lights}])");
+            let err = parse_scene(&text, Path::new("l.ron")).expect_err(&text);
+            assert!(
+                err.to_string().contains(&format!(" {field}: ")),
+                "{text}: {err}"
+            );
+        }
     }
 
     #[test]

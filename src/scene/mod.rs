@@ -14,7 +14,7 @@ mod world;
 
 pub use camera::Camera;
 pub use file::{SceneFileError, load_scene_file, parse_scene};
-pub use light::{Light, MAX_LIGHTS};
+pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};
 pub use object::{Object, Transform};

@@ -32,6 +32,7 @@ mod tests {
             ambient: Vec3::ZERO,
             diffuse: Vec3::ONE,
             specular: Vec3::ONE,
+            ..Light::default()
         }];
         let ctx = ShadingContext {
             lights: &lights,

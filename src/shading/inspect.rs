@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use super::lighting::reflect;
 use super::reference::{PixelReference, ReferenceRenderer};
-use super::{Evaluation, LightingTerms, ShadingModel, blinn_phong, phong};
+use super::{Evaluation, LightingTerms, ShadingModel, blinn_phong, incidence, phong};
 use crate::scene::Scene;
 
 /// The lighting equation at one pixel, for one of the scene's lights.
@@ -79,8 +79,8 @@ pub fn inspect(
         }
         _ => phong(point, n, material, &ctx),
     };
-    let light_position = scene.lights.get(light).map_or(point + n, |l| l.position);
-    let l = (light_position - point).normalize_or_zero();
+    // Point and spot lights: towards the light; directional: against its direction.
+    let l = scene.lights.get(light).map_or(n, |l| incidence(l, point).0);
     let v = (scene.camera.position - point).normalize_or_zero();
     let r = reflect(-l, n);
     let h = (l + v).normalize_or_zero();

@@ -1,6 +1,6 @@
 use glam::Vec3;
 
-use crate::scene::{Light, Material};
+use crate::scene::{Light, LightKind, Material};
 
 /// What every model needs besides the surface: the lights, the eye, and the Blinn factor.
 #[derive(Clone, Copy, Debug)]
@@ -41,8 +41,32 @@ pub(crate) fn specular_power(cos: f32, exponent: f32) -> f32 {
     if cos <= 0.0 { 0.0 } else { cos.powf(exponent) }
 }
 
+/// Where light `light` comes from at `point` and how much of it arrives: the unit vector L
+/// towards the light and the factor that scales all three of its terms.
+///
+/// - point: `L = normalize(position − p)`, factor `1 / (kc + kl·d + kq·d²)`, d = |position − p|;
+/// - directional: `L = −normalize(direction)`, factor 1;
+/// - spot: as point, times `clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)^falloff`
+///   with `cos θ = dot(−L, normalize(direction))`.
+///
+/// `incidence` in `shaders/common.wgsl` is the same function.
+pub fn incidence(light: &Light, point: Vec3) -> (Vec3, f32) {
+    if light.kind == LightKind::Directional {
+        return (-light.unit_direction(), 1.0);
+    }
+    let to_light = light.position - point;
+    let l = to_light.normalize_or_zero();
+    let mut factor = light.attenuation.factor(to_light.length());
+    if light.kind == LightKind::Spot {
+        factor *= light.spot_factor((-l).dot(light.unit_direction()));
+    }
+    (l, factor)
+}
+
 /// Sums ambient, diffuse and specular over the lights at `point` with unit normal `n`.
-/// `lobe(n, l, v)` is the model's specular factor; it only counts where N·L > 0.
+/// `lobe(n, l, v)` is the model's specular factor; it only counts where N·L > 0. Each light's
+/// three terms are scaled by its [`incidence`] factor (attenuation and spot cone), the ambient
+/// term too, as in OpenGL's fixed function.
 pub(crate) fn light_terms(
     point: Vec3,
     n: Vec3,
@@ -52,13 +76,13 @@ pub(crate) fn light_terms(
 ) -> LightingTerms {
     let v = (ctx.camera_position - point).normalize_or_zero();
     let mut terms = LightingTerms::default();
-    for light in ctx.lights {
-        let l = (light.position - point).normalize_or_zero();
+    for light in Light::active(ctx.lights) {
+        let (l, factor) = incidence(light, point);
         let n_dot_l = n.dot(l);
-        terms.ambient += material.ambient * light.ambient;
+        terms.ambient += factor * material.ambient * light.ambient;
         if n_dot_l > 0.0 {
-            terms.diffuse += n_dot_l * material.diffuse * light.diffuse;
-            terms.specular += lobe(n, l, v) * material.specular * light.specular;
+            terms.diffuse += factor * n_dot_l * material.diffuse * light.diffuse;
+            terms.specular += factor * lobe(n, l, v) * material.specular * light.specular;
         }
     }
     terms
@@ -67,4 +91,172 @@ pub(crate) fn light_terms(
 /// `v − 2(n·v)n`, as GLSL and WGSL define `reflect`.
 pub(crate) fn reflect(v: Vec3, n: Vec3) -> Vec3 {
     v - 2.0 * n.dot(v) * n
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Attenuation, LightKind, MAX_LIGHTS};
+
+    /// Ka = Kd = 1, no specular: the terms are the light's colours times its factor and N·L.
+    fn matte() -> Material {
+        Material {
+            name: "matte".into(),
+            ambient: Vec3::ONE,
+            diffuse: Vec3::ONE,
+            specular: Vec3::ZERO,
+            shininess: 1.0,
+        }
+    }
+
+    fn terms_at(light: Light, point: Vec3) -> LightingTerms {
+        let lights = [light];
+        let ctx = ShadingContext {
+            lights: &lights,
+            camera_position: Vec3::new(0.0, 5.0, 5.0),
+            blinn_factor: 4.0,
+        };
+        light_terms(point, Vec3::Y, &matte(), &ctx, |_, _, _| 0.0)
+    }
+
+    /// A spot 2 units above the origin, shining straight down, inner 30°, outer 60°.
+    fn spot(falloff: f32, attenuation: Attenuation) -> Light {
+        Light {
+            kind: LightKind::Spot,
+            position: Vec3::new(0.0, 2.0, 0.0),
+            direction: Vec3::new(0.0, -3.0, 0.0),
+            ambient: Vec3::splat(0.5),
+            diffuse: Vec3::ONE,
+            inner_cone: 30.0,
+            outer_cone: 60.0,
+            falloff,
+            attenuation,
+            ..Light::default()
+        }
+    }
+
+    fn close(a: f32, b: f32) -> bool {
+        (a - b).abs() < 1e-5
+    }
+
+    #[test]
+    fn point_attenuation_by_hand() {
+        // Light 2 units above the surface, head on: N·L = 1, d = 2.
+        // factor = 1 / (1 + 0.5·2 + 0.25·2²) = 1 / 3.
+        // ambient = 0.3 / 3 = 0.1 (attenuated, as in OpenGL); diffuse = 1 · 1 / 3.
+        let light = Light {
+            position: Vec3::new(0.0, 2.0, 0.0),
+            ambient: Vec3::splat(0.3),
+            diffuse: Vec3::ONE,
+            attenuation: Attenuation {
+                constant: 1.0,
+                linear: 0.5,
+                quadratic: 0.25,
+            },
+            ..Light::default()
+        };
+        let t = terms_at(light, Vec3::ZERO);
+        assert!(close(t.ambient.x, 0.1), "{t:?}");
+        assert!(close(t.diffuse.x, 1.0 / 3.0), "{t:?}");
+    }
+
+    #[test]
+    fn default_attenuation_leaves_light_undimmed() {
+        // (1, 0, 0): factor 1 at any distance; 10 units away, head on, diffuse = 1.
+        let light = Light {
+            position: Vec3::new(0.0, 10.0, 0.0),
+            ..Light::default()
+        };
+        let t = terms_at(light, Vec3::ZERO);
+        assert!(close(t.diffuse.x, 1.0), "{t:?}");
+        assert!(close(t.ambient.x, 1.0), "{t:?}");
+    }
+
+    #[test]
+    fn directional_ignores_position_and_attenuation() {
+        // direction (0, −1, −1): L = (0, 1, 1)/√2, N·L = 1/√2 = 0.707107 anywhere; the
+        // attenuation (0, 0, 1) would be 1/d² for a point light but does not apply.
+        let light = Light {
+            kind: LightKind::Directional,
+            position: Vec3::new(50.0, 50.0, 50.0),
+            direction: Vec3::new(0.0, -1.0, -1.0),
+            ambient: Vec3::splat(0.2),
+            attenuation: Attenuation {
+                constant: 0.0,
+                linear: 0.0,
+                quadratic: 1.0,
+            },
+            ..Light::default()
+        };
+        for point in [Vec3::ZERO, Vec3::new(100.0, -50.0, 3.0)] {
+            let t = terms_at(light.clone(), point);
+            assert!(close(t.diffuse.x, std::f32::consts::FRAC_1_SQRT_2), "{t:?}");
+            assert!(close(t.ambient.x, 0.2), "{t:?}");
+        }
+    }
+
+    #[test]
+    fn spot_cone_by_hand() {
+        let none = Attenuation::default();
+        // Straight below: θ = 0, inside the inner cone: spot = 1, N·L = 1.
+        let t = terms_at(spot(1.0, none), Vec3::ZERO);
+        assert!(close(t.diffuse.x, 1.0) && close(t.ambient.x, 0.5), "{t:?}");
+        // (1, 0, 0): tan θ = 1/2, θ = 26.57° < 30°: spot = 1, N·L = cos θ = 2/√5 = 0.894427.
+        let t = terms_at(spot(1.0, none), Vec3::new(1.0, 0.0, 0.0));
+        assert!(close(t.diffuse.x, 0.894_427), "{t:?}");
+        // (2, 0, 0): θ = 45°, between the cones:
+        // spot = (cos 45° − cos 60°) / (cos 30° − cos 60°) = (0.707107 − 0.5) / (0.866025 − 0.5)
+        //      = 0.565826; diffuse = N·L · spot = 0.707107 · 0.565826 = 0.400100;
+        // ambient = 0.5 · 0.565826 = 0.282913.
+        let t = terms_at(spot(1.0, none), Vec3::new(2.0, 0.0, 0.0));
+        assert!(close(t.diffuse.x, 0.400_100), "{t:?}");
+        assert!(close(t.ambient.x, 0.282_913), "{t:?}");
+        // falloff 2: spot = 0.565826² = 0.320159; diffuse = 0.707107 · 0.320159 = 0.226387.
+        let t = terms_at(spot(2.0, none), Vec3::new(2.0, 0.0, 0.0));
+        assert!(close(t.diffuse.x, 0.226_387), "{t:?}");
+        // (4, 0, 0): tan θ = 2, θ = 63.4° > 60°: nothing at all, not even ambient.
+        let t = terms_at(spot(1.0, none), Vec3::new(4.0, 0.0, 0.0));
+        assert_eq!(t, LightingTerms::default());
+    }
+
+    #[test]
+    fn spot_is_attenuated_like_a_point_light() {
+        // (2, 0, 0) again: d = 2√2, d² = 8; factor = 1 / (1 + 0.125 · 8) = 0.5;
+        // diffuse = 0.400100 · 0.5 = 0.200050.
+        let attenuation = Attenuation {
+            constant: 1.0,
+            linear: 0.0,
+            quadratic: 0.125,
+        };
+        let t = terms_at(spot(1.0, attenuation), Vec3::new(2.0, 0.0, 0.0));
+        assert!(close(t.diffuse.x, 0.200_050), "{t:?}");
+    }
+
+    #[test]
+    fn equal_cones_give_a_hard_edge() {
+        // inner = outer = 45°: full light at θ just under 45° (x = 1.9), none just over (2.1).
+        let light = Light {
+            inner_cone: 45.0,
+            outer_cone: 45.0,
+            ..spot(1.0, Attenuation::default())
+        };
+        let inside = terms_at(light.clone(), Vec3::new(1.9, 0.0, 0.0));
+        assert!(close(inside.ambient.x, 0.5), "{inside:?}");
+        let outside = terms_at(light, Vec3::new(2.1, 0.0, 0.0));
+        assert_eq!(outside, LightingTerms::default());
+    }
+
+    #[test]
+    fn disabled_lights_add_nothing_and_take_no_slot() {
+        let off = Light {
+            enabled: false,
+            ..Light::default()
+        };
+        assert_eq!(terms_at(off.clone(), Vec3::ZERO), LightingTerms::default());
+        // One disabled light and MAX_LIGHTS enabled ones: all enabled ones shine.
+        let mut lights = vec![off];
+        lights.extend((0..MAX_LIGHTS).map(|_| Light::default()));
+        assert_eq!(Light::active(&lights).count(), MAX_LIGHTS);
+        assert!(Light::active(&lights).all(|l| l.enabled));
+    }
 }

@@ -15,7 +15,7 @@ pub mod reference;
 pub use blinn_phong::blinn_phong;
 pub use flat::flat;
 pub use gouraud::gouraud;
-pub use lighting::{LightingTerms, ShadingContext, SurfaceVertex, Triangle};
+pub use lighting::{LightingTerms, ShadingContext, SurfaceVertex, Triangle, incidence};
 pub use model::{Evaluation, ShadingModel, UnknownModel};
 pub use output::{encode_output, linear_to_srgb};
 pub use phong::phong;

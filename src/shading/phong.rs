@@ -27,6 +27,7 @@ mod tests {
             ambient: Vec3::splat(0.5),
             diffuse: Vec3::ONE,
             specular: Vec3::ONE,
+            ..Light::default()
         }
     }
 

@@ -1,43 +1,77 @@
 use egui::Ui;
+use glam::Vec3;
 
 use crate::app::state::AppState;
 use crate::app::widgets;
+use crate::scene::{Light, LightKind};
 
 pub fn ui(ui: &mut Ui, state: &mut AppState) {
     let output = state.scene.settings.output;
+    let target = state
+        .scene
+        .objects
+        .get(state.selected_object)
+        .map(|o| (o.name.clone(), o.transform.translation));
     let (orbit, speed) = (&mut state.orbit_light, &mut state.orbit_speed);
     let Some(light) = state.scene.lights.get_mut(state.selected_light) else {
         ui.label("The scene has no light.");
         return;
     };
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut light.enabled, "on").on_hover_text(
+            "Switch the light on or off. Off, it adds nothing: no ambient, diffuse or specular.",
+        );
+        ui.separator();
+        for kind in LightKind::ALL {
+            ui.selectable_value(&mut light.kind, kind, kind.label())
+                .on_hover_text(kind_tip(kind));
+        }
+    });
     widgets::colour(
         ui,
         "ambient La",
         &mut light.ambient,
         output,
-        "La: light that reaches every surface, whatever its direction. ambient = Ka × La.",
+        "La: light that reaches every surface, whatever its direction. ambient = factor × Ka × La \
+         (factor: attenuation × spot cone, 1 for a directional light).",
     );
     widgets::colour(
         ui,
         "diffuse Ld",
         &mut light.diffuse,
         output,
-        "Ld: light scattered evenly in all directions. diffuse = max(N·L, 0) × Kd × Ld.",
+        "Ld: light scattered evenly in all directions. diffuse = factor × max(N·L, 0) × Kd × Ld.",
     );
     widgets::colour(
         ui,
         "specular Ls",
         &mut light.specular,
         output,
-        "Ls: colour of the light's highlights. specular = lobe × Ks × Ls.",
+        "Ls: colour of the light's highlights. specular = factor × lobe × Ks × Ls.",
     );
+    let position_tip = if light.kind.has_position() {
+        "Where the light is; L points from the surface to here, and d (for attenuation) is the \
+         distance to here."
+    } else {
+        "Only places the marker: a directional light is infinitely far away, so L = −direction \
+         everywhere."
+    };
     for (i, axis) in ["X", "Y", "Z"].into_iter().enumerate() {
         ui.add(
             egui::Slider::new(&mut light.position[i], -10.0..=10.0)
                 .text(format!("position {axis}"))
                 .suffix(" units"),
         )
-        .on_hover_text("Where the point light is; L points from the surface to here.");
+        .on_hover_text(position_tip);
+    }
+    if light.kind.has_direction() {
+        direction(ui, light, target);
+    }
+    if light.kind.has_position() {
+        attenuation(ui, light);
+    }
+    if light.kind == LightKind::Spot {
+        cone(ui, light);
     }
     ui.horizontal(|ui| {
         ui.checkbox(orbit, "orbit the light")
@@ -45,4 +79,147 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         ui.add_enabled(*orbit, egui::DragValue::new(speed).range(-360.0..=360.0).suffix(" °/s"))
             .on_hover_text("Orbit speed in degrees per second.");
     });
+}
+
+fn kind_tip(kind: LightKind) -> &'static str {
+    match kind {
+        LightKind::Point => {
+            "Point light: shines every way from its position. L = normalize(position − p); \
+             factor = attenuation."
+        }
+        LightKind::Directional => {
+            "Directional light: infinitely far away, like the sun. L = −direction everywhere; \
+             factor = 1 (no attenuation)."
+        }
+        LightKind::Spot => {
+            "Spot light: a point light limited to a cone around its direction. factor = \
+             attenuation × spot cone."
+        }
+    }
+}
+
+fn direction(ui: &mut Ui, light: &mut Light, target: Option<(String, Vec3)>) {
+    let tip = if light.kind == LightKind::Spot {
+        "The spot's axis, the way it shines (normalised before use). θ, the angle between this \
+         and the ray from the light to the surface, decides the cone term."
+    } else {
+        "The way the light shines (normalised before use): L = −direction at every surface."
+    };
+    // The sliders show the unit vector, so a longer vector in a file is not clamped to ±1
+    // just by being shown; the edited vector is stored as it is (it is normalised before use).
+    let mut unit = light.unit_direction();
+    let mut changed = false;
+    for (i, axis) in ["X", "Y", "Z"].into_iter().enumerate() {
+        changed |= ui
+            .add(
+                egui::Slider::new(&mut unit[i], -1.0..=1.0)
+                    .text(format!("direction {axis}"))
+                    .max_decimals(3),
+            )
+            .on_hover_text(tip)
+            .changed();
+    }
+    // A zero vector has no direction; keep the last one.
+    if changed && unit != Vec3::ZERO {
+        light.direction = unit;
+    }
+    if let Some((name, at)) = target {
+        let towards = at - light.position;
+        let button = ui.add_enabled(towards != Vec3::ZERO, egui::Button::new("aim at object"));
+        if button
+            .on_hover_text(format!(
+                "Point the direction from the light's position at {name}'s centre."
+            ))
+            .clicked()
+        {
+            light.direction = towards.normalize();
+        }
+    }
+}
+
+const ATTENUATION_TIP: &str = "Dimming with distance d to the light (units): factor = 1 / (kc + \
+kl·d + kq·d²), as OpenGL's GL_*_ATTENUATION. It scales ambient, diffuse and specular, as in \
+OpenGL. (1, 0, 0) does not dim.";
+
+fn attenuation(ui: &mut Ui, light: &mut Light) {
+    let before = light.attenuation;
+    let a = &mut light.attenuation;
+    ui.label("attenuation 1 / (kc + kl·d + kq·d²)")
+        .on_hover_text(ATTENUATION_TIP);
+    ui.horizontal(|ui| {
+        for (value, prefix, suffix, tip) in [
+            (
+                &mut a.constant,
+                "kc ",
+                "",
+                "kc, constant: the factor at distance 0 is 1 / kc.",
+            ),
+            (
+                &mut a.linear,
+                "kl ",
+                " /unit",
+                "kl, linear: adds kl·d to the divisor; d in units.",
+            ),
+            (
+                &mut a.quadratic,
+                "kq ",
+                " /unit²",
+                "kq, quadratic: adds kq·d² to the divisor (the physical inverse-square law).",
+            ),
+        ] {
+            ui.add(
+                egui::DragValue::new(value)
+                    .range(0.0..=100.0)
+                    .speed(0.005)
+                    .max_decimals(4)
+                    .prefix(prefix)
+                    .suffix(suffix),
+            )
+            .on_hover_text(format!("{tip} {ATTENUATION_TIP}"));
+        }
+    });
+    // All three zero would divide by zero; keep the last valid values.
+    if a.constant == 0.0 && a.linear == 0.0 && a.quadratic == 0.0 {
+        *a = before;
+    }
+}
+
+const CONE_TIP: &str = "spot = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)^falloff, \
+θ the angle from the spot's axis: 1 inside the inner cone, 0 outside the outer one.";
+
+fn cone(ui: &mut Ui, light: &mut Light) {
+    let inner = ui
+        .add(
+            egui::Slider::new(&mut light.inner_cone, 0.0..=90.0)
+                .text("inner cone")
+                .suffix("°"),
+        )
+        .on_hover_text(format!(
+            "Half-angle of the cone at full intensity (≤ outer). {CONE_TIP}"
+        ));
+    if inner.changed() && light.inner_cone > light.outer_cone {
+        light.outer_cone = light.inner_cone;
+    }
+    let outer = ui
+        .add(
+            egui::Slider::new(&mut light.outer_cone, 0.0..=90.0)
+                .text("outer cone")
+                .suffix("°"),
+        )
+        .on_hover_text(format!(
+            "Half-angle beyond which the spot gives no light (≥ inner). {CONE_TIP}"
+        ));
+    if outer.changed() && light.outer_cone < light.inner_cone {
+        light.inner_cone = light.outer_cone;
+    }
+    ui.add(
+        egui::Slider::new(&mut light.falloff, 0.0..=8.0)
+            .clamping(egui::SliderClamping::Edits)
+            .text("falloff exponent")
+            .max_decimals(2),
+    )
+    .on_hover_text(format!(
+        "The exponent: 1 fades linearly in cos θ between the cones; more keeps the light nearer \
+         the inner cone; 0 gives a hard edge at the outer cone. {CONE_TIP}"
+    ));
 }

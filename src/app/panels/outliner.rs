@@ -20,7 +20,13 @@ pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
         ),
         ("icosphere", MeshKind::Icosphere { detail: 3 }),
         ("cylinder", MeshKind::Cylinder { segments: 32 }),
-        ("torus", MeshKind::Torus { segments: 48, rings: 24 }),
+        (
+            "torus",
+            MeshKind::Torus {
+                segments: 48,
+                rings: 24,
+            },
+        ),
         ("teapot", MeshKind::Teapot { level: 8 }),
         ("plane", MeshKind::Plane { subdivisions: 1 }),
     ]
@@ -53,9 +59,18 @@ fn objects(ui: &mut Ui, state: &mut AppState) {
                         ui.close();
                     }
                 }
-                if ui.button("OBJ file…").on_hover_text("Load a Wavefront OBJ mesh (normals computed when the file has none).").clicked() {
+                if ui
+                    .button("OBJ file…")
+                    .on_hover_text(
+                        "Load a Wavefront OBJ mesh (normals computed when the file has none).",
+                    )
+                    .clicked()
+                {
                     ui.close();
-                    if let Some(path) = rfd::FileDialog::new().add_filter("Wavefront OBJ", &["obj"]).pick_file() {
+                    if let Some(path) = rfd::FileDialog::new()
+                        .add_filter("Wavefront OBJ", &["obj"])
+                        .pick_file()
+                    {
                         let mesh = MeshKind::Obj { path, smooth: true };
                         match mesh.try_generate() {
                             Ok(_) => add_object(state, "obj", mesh),
