@@ -1,24 +1,20 @@
 // Blinn-Phong: lighting per fragment; specular max(N·H, 0)^(n·k) with H = normalize(L + V).
-// k (frame.blinn_factor) is 4 by default, which matches Phong's highlight size.
+// k (frame.blinn_factor) is 4 by default, which matches Phong's highlight size
+// (× (e+8)/(8π), e = n·k, when energy-normalised: `blinn_lobe` in common.wgsl).
 
 fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
-    let h = normalize(l + v);
-    return specular_power(dot(n, h), object.shininess * frame.blinn_factor);
+    return blinn_lobe(n, l, v);
 }
 
-struct Varyings {
-    @builtin(position) clip: vec4<f32>,
-    @location(0) world_position: vec3<f32>,
-    @location(1) world_normal: vec3<f32>,
-}
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
     let world = to_world(in.position);
-    return Varyings(to_clip(world), world, normal_to_world(in.normal));
+    return lit_per_fragment(world, normal_to_world(in.normal));
 }
 
 @fragment
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
-    return encode_output(total(light_terms(in.world_position, normalize(in.world_normal))));
+    let n = normalize(in.world_normal);
+    return encode_lit(view_term(light_terms(in.world_position, n), n));
 }

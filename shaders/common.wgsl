@@ -1,11 +1,20 @@
 // Shared by every shading model. Each model's file is appended to this one before it is
 // compiled, and defines `specular_lobe` plus its `vs_main` / `fs_main` entry points; so a
-// model's file says where its lighting is evaluated and what its highlight is.
+// model's file says where its lighting is evaluated and what its highlight is. A model that
+// changes the loop itself (Toon's bands, Cook–Torrance's Fresnel) calls `light_terms_with`.
 // The layouts here mirror `src/render/uniforms.rs`.
 
 const MAX_LIGHTS: u32 = 8u;
 const OUTPUT_DISPLAY: u32 = 0u;
 const OUTPUT_LINEAR: u32 = 1u;
+const PI: f32 = 3.14159265358979;
+
+// `term` values, as `TermView` in src/shading/term.rs.
+const TERM_FULL: u32 = 0u;
+const TERM_AMBIENT: u32 = 1u;
+const TERM_DIFFUSE: u32 = 2u;
+const TERM_SPECULAR: u32 = 3u;
+const TERM_NORMALS: u32 = 4u;
 
 // `kind` values, as `LightKind` in src/scene/light.rs.
 const LIGHT_POINT: u32 = 0u;
@@ -37,6 +46,14 @@ struct Frame {
     light_count: u32,
     output_mode: u32,
     blinn_factor: f32,
+    // 1: Phong's lobe × (n+2)/(2π), Blinn-Phong's × (e+8)/(8π).
+    energy_normalised: u32,
+    // Cook–Torrance's GGX α (clamped); negative: sqrt(2/(n+2)) from the shininess.
+    roughness: f32,
+    // Toon: diffuse bands, 2..=16.
+    toon_bands: u32,
+    // TERM_*: what a lit model outputs.
+    term: u32,
     _pad: u32,
 }
 
@@ -61,6 +78,28 @@ struct VertexInput {
     @location(1) normal: vec3<f32>,
     // The triangle's centroid in per-face buffers; the position itself elsewhere.
     @location(2) face_center: vec3<f32>,
+}
+
+// One interface between the vertex and fragment stages for every lit model. llvmpipe (Mesa
+// 22.3) leaks memory whenever passes switch between pipelines whose stage interfaces differ,
+// so every model passes the same varyings and leaves unused ones at zero. A per-vertex or
+// per-face colour is the same at a triangle's vertices (Flat) or meant to be blended
+// (Gouraud), so perspective interpolation serves both.
+struct Varyings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world_position: vec3<f32>,
+    @location(1) world_normal: vec3<f32>,
+    @location(2) colour: vec3<f32>,
+}
+
+// Varyings of a model lit per fragment: position and normal, no colour.
+fn lit_per_fragment(world: vec3<f32>, normal: vec3<f32>) -> Varyings {
+    return Varyings(to_clip(world), world, normal, vec3<f32>(0.0));
+}
+
+// Varyings of a model lit per vertex or per face: the colour it computed.
+fn lit_per_vertex(world: vec3<f32>, colour: vec3<f32>) -> Varyings {
+    return Varyings(to_clip(world), world, vec3<f32>(0.0), colour);
 }
 
 struct Terms {
@@ -130,11 +169,63 @@ fn incidence(light: Light, p: vec3<f32>) -> Incidence {
     return Incidence(l, factor);
 }
 
+// Phong's lobe max(V·R, 0)^n, R = reflect(−L, N), times (n+2)/(2π) when energy-normalised.
+fn phong_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
+    var scale = 1.0;
+    if frame.energy_normalised != 0u {
+        scale = (object.shininess + 2.0) / (2.0 * PI);
+    }
+    return specular_power(dot(v, reflect(-l, n)), object.shininess) * scale;
+}
+
+// Blinn-Phong's lobe max(N·H, 0)^e, e = n·k, H = normalize(L + V), times (e+8)/(8π) when
+// energy-normalised.
+fn blinn_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
+    let h = normalize(l + v);
+    let exponent = object.shininess * frame.blinn_factor;
+    var scale = 1.0;
+    if frame.energy_normalised != 0u {
+        scale = (exponent + 8.0) / (8.0 * PI);
+    }
+    return specular_power(dot(n, h), exponent) * scale;
+}
+
+// The zero vector stays zero (glam's normalize_or_zero), where normalize would give NaN.
+fn normalize_or_zero(x: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(x, x);
+    if len2 > 0.0 {
+        return x * inverseSqrt(len2);
+    }
+    return vec3<f32>(0.0);
+}
+
+// N·L (> 0) quantised into `bands` equal bands, the darkest 0 and the brightest 1; the edges
+// lie at N·L = i / bands. `banded` in src/shading/lighting.rs.
+fn banded(n_dot_l: f32, bands: u32) -> f32 {
+    let b = f32(max(bands, 2u));
+    return min(floor(n_dot_l * b), b - 1.0) / (b - 1.0);
+}
+
+// Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.
+fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let v_dot_h = max(dot(v, normalize_or_zero(l + v)), 0.0);
+    let m = 1.0 - v_dot_h;
+    let m2 = m * m;
+    return f0 + (vec3<f32>(1.0) - f0) * (m2 * m2 * m);
+}
+
+// The Phong family's loop: diffuse N·L·Kd·Ld, specular lobe·Ks·Ls.
+fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
+    return light_terms_with(p, n, 0u, false);
+}
+
 // Ambient, diffuse and the model's specular lobe, summed over the lights, each light's terms
 // scaled by its attenuation and spot cone (ambient too, as in OpenGL's fixed function). The
-// specular only counts where N·L > 0, so a face turned away from a light gets none of its
-// highlight.
-fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
+// diffuse and specular only count where N·L > 0, so a face turned away from a light gets none
+// of its highlight. `diffuse_bands` > 0 quantises N·L into that many bands (Toon); `fresnel`
+// colours the lobe with Schlick's Fresnel term, F0 = Ks, instead of Ks (Cook–Torrance).
+// `light_terms` in src/shading/lighting.rs.
+fn light_terms_with(p: vec3<f32>, n: vec3<f32>, diffuse_bands: u32, fresnel: bool) -> Terms {
     var terms = Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
     let v = normalize(frame.camera_position.xyz - p);
     for (var i = 0u; i < frame.light_count; i += 1u) {
@@ -144,8 +235,16 @@ fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
         let n_dot_l = dot(n, l);
         terms.ambient += inc.factor * object.ambient.rgb * light.ambient.rgb;
         if n_dot_l > 0.0 {
-            terms.diffuse += inc.factor * n_dot_l * object.diffuse.rgb * light.diffuse.rgb;
-            terms.specular += inc.factor * specular_lobe(n, l, v) * object.specular.rgb * light.specular.rgb;
+            var diffuse = n_dot_l;
+            if diffuse_bands > 0u {
+                diffuse = banded(n_dot_l, diffuse_bands);
+            }
+            var reflectance = object.specular.rgb;
+            if fresnel {
+                reflectance = schlick_fresnel(reflectance, l, v);
+            }
+            terms.diffuse += inc.factor * diffuse * object.diffuse.rgb * light.diffuse.rgb;
+            terms.specular += inc.factor * specular_lobe(n, l, v) * reflectance * light.specular.rgb;
         }
     }
     return terms;
@@ -153,6 +252,28 @@ fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
 
 fn total(terms: Terms) -> vec3<f32> {
     return terms.ambient + terms.diffuse + terms.specular;
+}
+
+// What a lit model outputs for the term view: the sum, one term, or the normal n it lit with
+// as the colour n·0.5 + 0.5. `TermView::pick` in src/shading/term.rs.
+fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
+    switch frame.term {
+        case TERM_AMBIENT: {
+            return terms.ambient;
+        }
+        case TERM_DIFFUSE: {
+            return terms.diffuse;
+        }
+        case TERM_SPECULAR: {
+            return terms.specular;
+        }
+        case TERM_NORMALS: {
+            return n * 0.5 + vec3<f32>(0.5);
+        }
+        default: {
+            return total(terms);
+        }
+    }
 }
 
 fn linear_to_srgb(x: f32) -> f32 {
@@ -169,4 +290,13 @@ fn encode_output(colour: vec3<f32>) -> vec4<f32> {
         return vec4<f32>(linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b), 1.0);
     }
     return vec4<f32>(c, 1.0);
+}
+
+// A lit model's value for the target: as `encode_output`, except that the normals view is
+// written as is (a normal is a direction, not light, so it is never sRGB-encoded).
+fn encode_lit(colour: vec3<f32>) -> vec4<f32> {
+    if frame.term == TERM_NORMALS {
+        return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+    }
+    return encode_output(colour);
 }

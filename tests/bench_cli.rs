@@ -3,7 +3,14 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-const MODELS: [&str; 5] = ["unlit-baseline", "phong", "blinn-phong", "gouraud", "flat"];
+use shadelab::shading::{Evaluation, ShadingModel};
+
+/// Each case's rows, in order: the unlit baseline, then every shading model.
+fn models() -> Vec<&'static str> {
+    std::iter::once("unlit-baseline")
+        .chain(ShadingModel::ALL.map(ShadingModel::name))
+        .collect()
+}
 
 fn shadelab(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_shadelab"))
@@ -46,7 +53,7 @@ fn rows(report: &serde_json::Value) -> &Vec<serde_json::Value> {
 /// Every case has exactly one row per model and the baseline, with what was measured.
 fn check_rows(report: &serde_json::Value, cases: usize) {
     let rows = rows(report);
-    assert_eq!(rows.len(), cases * MODELS.len(), "{report:#}");
+    assert_eq!(rows.len(), cases * models().len(), "{report:#}");
     let timestamps = report["gpu_time"]["supported"].as_bool().expect("gpu_time");
     let statistics = report["pipeline_statistics"]["supported"]
         .as_bool()
@@ -60,7 +67,7 @@ fn check_rows(report: &serde_json::Value, cases: usize) {
             .iter()
             .map(|r| r["model"].as_str().expect("model"))
             .collect();
-        assert_eq!(models, MODELS, "case {case}");
+        assert_eq!(models, self::models(), "case {case}");
         for r in &of_case {
             assert!(r["wall_ms_median"].as_f64().expect("wall") > 0.0, "{r}");
             assert!(r["cpu_ms_median"].as_f64().expect("cpu") > 0.0, "{r}");
@@ -82,13 +89,22 @@ fn check_rows(report: &serde_json::Value, cases: usize) {
             assert_eq!(of_case[0]["ratio_to_unlit"].as_f64(), Some(1.0));
         }
         if statistics {
-            // Same triangles in every mode; Flat draws three vertices per triangle.
+            // Same triangles in every mode; per-face models (Flat) draw three vertices of their
+            // own per triangle, the others share the baseline's indexed vertices.
             let tris = of_case[0]["triangles"].as_u64();
+            let shared = of_case[0]["vertex_invocations"].as_u64();
             for r in &of_case {
                 assert_eq!(r["clipper_invocations"].as_u64(), tris, "{r}");
+                let per_face = ShadingModel::ALL
+                    .iter()
+                    .any(|m| r["model"] == m.name() && m.evaluation() == Evaluation::PerFace);
+                let expected = if per_face {
+                    tris.map(|t| 3 * t)
+                } else {
+                    shared
+                };
+                assert_eq!(r["vertex_invocations"].as_u64(), expected, "{r}");
             }
-            let flat = of_case[4];
-            assert_eq!(flat["vertex_invocations"].as_u64(), tris.map(|t| 3 * t));
         }
     }
     assert_eq!(report["objects_created_while_measuring"].as_u64(), Some(0));
@@ -136,14 +152,14 @@ fn the_table_names_the_adapter_and_csv_goes_to_a_file() {
         first.starts_with("shadelab bench on ") && first.contains("backend"),
         "{stdout}"
     );
-    for model in MODELS {
+    for model in models() {
         assert!(stdout.contains(model), "{model} missing:\n{stdout}");
     }
     assert!(stdout.contains("64×36"), "{stdout}");
     let written = std::fs::read_to_string(&csv).expect("the CSV file");
     let lines: Vec<&str> = written.lines().collect();
     assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
-    assert_eq!(lines.len(), 1 + 6 * MODELS.len(), "{written}");
+    assert_eq!(lines.len(), 1 + 6 * models().len(), "{written}");
     assert!(
         lines[1..].iter().all(|l| l.contains(",64,36,")),
         "{written}"

@@ -31,7 +31,7 @@ use shadelab::scene::{
     BlinnFactor, Camera, Light, MaterialLibrary, MeshKind, Object, OutputMode, RenderSettings,
     Scene, Transform,
 };
-use shadelab::shading::ShadingModel;
+use shadelab::shading::{Evaluation, ShadingModel};
 
 fn all_modes() -> Vec<DrawMode> {
     std::iter::once(DrawMode::UnlitBaseline)
@@ -376,8 +376,9 @@ fn gouraud_runs_the_vertex_shader_once_per_vertex_of_each_instance() {
                 assert_eq!(c.vertex_invocations, used * instances, "{what}");
             }
 
-            // Every other model draws the same triangles; Phong and the baseline share Gouraud's
-            // indexed vertices, Flat has three of its own per triangle.
+            // Every other mode draws the same triangles; the baseline and the per-fragment and
+            // per-vertex models share Gouraud's indexed vertices, Flat has three of its own per
+            // triangle.
             for mode in all_modes() {
                 let other = measure(&mut renderer, &scene, mode, &target);
                 let Some(o) = counts(&other) else { return };
@@ -389,7 +390,9 @@ fn gouraud_runs_the_vertex_shader_once_per_vertex_of_each_instance() {
                     o.fragment_invocations, c.fragment_invocations,
                     "{what} {mode:?}"
                 );
-                if mode == DrawMode::Lit(ShadingModel::Flat) {
+                let per_face =
+                    matches!(mode, DrawMode::Lit(m) if m.evaluation() == Evaluation::PerFace);
+                if per_face {
                     if is_llvmpipe() {
                         assert_eq!(o.vertex_invocations, 3 * triangles * instances, "{what}");
                     }
@@ -467,7 +470,8 @@ fn results_arrive_late_through_a_bounded_ring_without_waiting() {
     let mut received = Vec::new();
     let mut unmeasured = 0;
     for frame in 0..60 {
-        let mode = all_modes()[frame % 5];
+        let modes = all_modes();
+        let mode = modes[frame % modes.len()];
         renderer.prepare(&scene, target.aspect()).expect("prepare");
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         match renderer.encode_measured(&mut encoder, mode, &target) {
@@ -511,7 +515,7 @@ fn steady_state_frames_create_no_gpu_objects() {
         renderer.prepare(scene, target.aspect()).expect("prepare");
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         let mode = modes[i % modes.len()];
-        if i % 3 == 0 {
+        if i.is_multiple_of(3) {
             renderer.encode_measured(&mut encoder, mode, target);
         } else {
             renderer.encode_mode(&mut encoder, mode, target);
@@ -583,7 +587,8 @@ fn model_switches_build_no_pipelines() {
     let scene = Scene::default();
     let target = target(48, 48);
     for i in 0..40 {
-        let mode = all_modes()[i % 5];
+        let modes = all_modes();
+        let mode = modes[i % modes.len()];
         renderer.prepare(&scene, target.aspect()).expect("prepare");
         let mut encoder = common::gpu()
             .device

@@ -1,6 +1,11 @@
 //! The GPU draws exactly the reference equations: a plane facing the camera under lights of
 //! every kind, each pixel compared with the CPU reference evaluated at the surface point under
 //! the pixel centre (ray–plane intersection). Bound: 2/255 per channel.
+//!
+//! Toon's bands and spot have hard edges, where a last-bit difference between the GPU's and
+//! the CPU's N·L or V·R flips a pixel to the neighbouring band; its test skips the pixels whose
+//! reference N·L or V·R lies within `TOON_EDGE_EPSILON` of an edge (a thin line along each
+//! edge) and compares every other pixel exactly.
 
 mod common;
 
@@ -10,10 +15,13 @@ use shadelab::scene::{
     RenderSettings, Scene, Transform,
 };
 use shadelab::shading::reference::ReferenceRenderer;
+use shadelab::shading::toon::toon_edge_margin;
 use shadelab::shading::{Evaluation, ShadingModel, incidence};
 
 const SIZE: u32 = 256;
 const TOLERANCE: i32 = 2;
+/// Toon: pixels whose N·L or V·R is this close to a band or spot edge are not compared.
+const TOON_EDGE_EPSILON: f32 = 5e-4;
 
 /// The lights of the original tests: one white-ish point light, or two.
 fn point_lights(two_lights: bool) -> Vec<Light> {
@@ -163,6 +171,8 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         .filter(|l| l.enabled && l.kind == LightKind::Spot)
         .collect();
     let (mut spot_full, mut spot_dark) = (vec![0u32; spots.len()], vec![0u32; spots.len()]);
+    let ctx = reference.context();
+    let mut on_toon_edge = 0u32;
     for y in 0..SIZE {
         for x in 0..SIZE {
             let Some(px) = reference.pixel(model, x, y) else {
@@ -171,6 +181,16 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
             // Within a pixel of a triangle edge the rasteriser may pick the neighbour.
             if px.edge_distance_px < 1.0 {
                 continue;
+            }
+            if model == ShadingModel::Toon {
+                let [a, b, c] = px.triangle;
+                let n = (a.normal * px.bary.x + b.normal * px.bary.y + c.normal * px.bary.z)
+                    .normalize_or_zero();
+                let material = &scene.objects[px.object].material;
+                if toon_edge_margin(px.point, n, material, &ctx) < TOON_EDGE_EPSILON {
+                    on_toon_edge += 1;
+                    continue;
+                }
             }
             let want = (px.colour * 255.0).round();
             expected.put_pixel(
@@ -206,11 +226,17 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         compared > SIZE * SIZE / 3,
         "{name}: only {compared} pixels compared"
     );
-    // Per-fragment models must show the highlight; the two flat faces must differ.
-    let min_range = if model.evaluation() == Evaluation::PerFragment {
-        0.5
-    } else {
-        0.02
+    // The edges are thin lines: skipping them leaves nearly all of the image.
+    assert!(
+        on_toon_edge < compared / 20,
+        "{name}: {on_toon_edge} pixels on toon edges of {compared} compared"
+    );
+    // Per-fragment models must show the highlight (Lambert: its falloff); the two flat faces
+    // must differ.
+    let min_range = match model.evaluation() {
+        Evaluation::PerFragment if model.has_specular() => 0.5,
+        Evaluation::PerFragment => 0.2,
+        _ => 0.02,
     };
     assert!(
         hi - lo > min_range,
@@ -238,19 +264,26 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
     }
 }
 
+/// `name: model, output, Blinn factor, lights[, settings change];`
 macro_rules! reference_tests {
-    ($($test:ident: $model:expr, $output:expr, $factor:expr, $lights:expr;)*) => {$(
+    ($($test:ident: $model:expr, $output:expr, $factor:expr, $lights:expr $(, $tweak:expr)?;)*) => {$(
         #[test]
         fn $test() {
-            let scene = plane_scene($model, $output, $factor, $lights);
+            #[allow(unused_mut)]
+            let mut scene = plane_scene($model, $output, $factor, $lights);
+            $(($tweak)(&mut scene.settings);)?
             check($model, &scene, stringify!($test));
         }
     )*};
 }
 
-use BlinnFactor::{Four, One};
+use BlinnFactor::{Four, One, Two};
 use OutputMode::{Display, Linear};
-use ShadingModel::{BlinnPhong, Flat, Gouraud, Phong};
+use ShadingModel::{BlinnPhong, CookTorrance, Flat, Gouraud, GouraudBlinn, Lambert, Phong, Toon};
+
+fn energy_normalised(settings: &mut RenderSettings) {
+    settings.energy_normalised = true;
+}
 
 fn point_and_spot() -> Vec<Light> {
     vec![attenuated_point(), spot()]
@@ -293,4 +326,25 @@ reference_tests! {
     flat_directional_and_point: Flat, Display, Four, directional_and_point();
     flat_three_kinds: Flat, Display, Four, three_kinds();
     flat_three_kinds_linear: Flat, Linear, Four, three_kinds();
+
+    lambert_display: Lambert, Display, Four, point_lights(false);
+    lambert_three_kinds_linear: Lambert, Linear, Four, three_kinds();
+    gouraud_blinn_display: GouraudBlinn, Display, Four, point_lights(false);
+    gouraud_blinn_three_kinds_linear: GouraudBlinn, Linear, One, three_kinds();
+    cook_torrance_display: CookTorrance, Display, Four, point_lights(true);
+    cook_torrance_linear: CookTorrance, Linear, Four, point_lights(false);
+    cook_torrance_three_kinds: CookTorrance, Display, Four, three_kinds();
+    cook_torrance_roughness_linear: CookTorrance, Linear, Four, point_and_spot(),
+        |s: &mut RenderSettings| s.roughness = Some(0.55);
+    toon_display: Toon, Display, Four, point_lights(true);
+    toon_linear: Toon, Linear, Four, point_lights(false);
+    toon_seven_bands_three_kinds: Toon, Display, Four, three_kinds(),
+        |s: &mut RenderSettings| s.toon_bands = 7;
+
+    phong_energy_normalised: Phong, Display, Four, point_lights(true), energy_normalised;
+    blinn_phong_energy_normalised_linear: BlinnPhong, Linear, Two, three_kinds(), energy_normalised;
+    gouraud_energy_normalised: Gouraud, Display, Four, point_lights(false), energy_normalised;
+    gouraud_blinn_energy_normalised_linear: GouraudBlinn, Linear, One, directional_and_point(),
+        energy_normalised;
+    flat_energy_normalised: Flat, Linear, Four, point_and_spot(), energy_normalised;
 }

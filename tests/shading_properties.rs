@@ -223,3 +223,130 @@ fn the_face_turned_away_from_the_light_is_darker() {
         );
     }
 }
+
+/// The sum of a specular-only render's pixel values in 0..1: the highlight's total brightness.
+fn total_brightness(image: &image::RgbaImage) -> f64 {
+    image
+        .pixels()
+        .map(|p| f64::from(common::brightness(p)))
+        .sum()
+}
+
+#[test]
+fn energy_normalisation_keeps_the_highlight_energy_as_the_exponent_grows() {
+    // A dim Ks keeps even the sharpest normalised highlight (× (n+2)/(2π) ≈ 10) below 1.
+    let dim = |n: f32| Material {
+        specular: Vec3::splat(0.06),
+        ..specular_only(n)
+    };
+    let mut renderer = common::renderer();
+    for model in [ShadingModel::Phong, ShadingModel::BlinnPhong] {
+        let mut plain = Vec::new();
+        let mut normalised = Vec::new();
+        for n in [16.0, 64.0] {
+            let mut scene = scene_with(
+                facing_plane(dim(n)),
+                Vec3::new(0.0, 0.0, 3.0),
+                Vec3::new(0.0, 0.0, 3.0),
+            );
+            plain.push(total_brightness(&common::render(
+                &mut renderer,
+                &scene,
+                model,
+                SIZE,
+                SIZE,
+            )));
+            scene.settings.energy_normalised = true;
+            let image = common::render(&mut renderer, &scene, model, SIZE, SIZE);
+            assert!(
+                image.pixels().all(|p| p.0[..3].iter().all(|&c| c < 255)),
+                "{model}: the normalised highlight clips at n = {n}"
+            );
+            normalised.push(total_brightness(&image));
+        }
+        // Unnormalised, the lobe's integral falls like 1/(n+1): about 3.8× from 16 to 64.
+        let plain_drop = plain[0] / plain[1];
+        let normalised_drop = normalised[0] / normalised[1];
+        assert!(
+            plain_drop > 2.5,
+            "{model}: unnormalised totals {plain:?} should fall with n"
+        );
+        assert!(
+            (0.7..1.4).contains(&normalised_drop),
+            "{model}: normalised totals {normalised:?} should stay about equal"
+        );
+    }
+}
+
+#[test]
+fn toon_diffuse_takes_as_many_values_as_it_has_bands() {
+    // Diffuse only, one light close in front: N·L runs from 1 at the centre to about 0.3 in
+    // the corners, so most bands show; the plane has one normal, so each band is one colour.
+    let matte = Material {
+        name: "matte".into(),
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::splat(0.8),
+        specular: Vec3::ZERO,
+        shininess: 10.0,
+    };
+    let mut scene = scene_with(
+        facing_plane(matte),
+        Vec3::new(0.0, 0.0, 0.4),
+        Vec3::new(0.0, 0.0, 2.5),
+    );
+    let mut renderer = common::renderer();
+    for bands in [3, 5] {
+        scene.settings.toon_bands = bands;
+        let image = common::render(&mut renderer, &scene, ShadingModel::Toon, SIZE, SIZE);
+        let mut values: Vec<u8> = image.pixels().map(|p| p[0]).collect();
+        values.sort_unstable();
+        values.dedup();
+        // The background (0) coincides with the darkest band's value (0).
+        assert!(
+            values.len() <= bands as usize && values.len() >= bands as usize - 1,
+            "{bands} bands: values {values:?}"
+        );
+        let phong = common::render(&mut renderer, &scene, ShadingModel::Lambert, SIZE, SIZE);
+        let mut smooth: Vec<u8> = phong.pixels().map(|p| p[0]).collect();
+        smooth.sort_unstable();
+        smooth.dedup();
+        assert!(smooth.len() > 50, "Lambert shows {} values", smooth.len());
+    }
+}
+
+#[test]
+fn cook_torrance_highlight_widens_and_dims_with_roughness() {
+    let metal = Material {
+        name: "metal".into(),
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ZERO,
+        specular: Vec3::splat(0.9),
+        shininess: 32.0,
+    };
+    let mut scene = scene_with(
+        facing_plane(metal),
+        Vec3::new(0.4, 0.3, 1.5),
+        Vec3::new(0.0, 0.0, 2.5),
+    );
+    let mut renderer = common::renderer();
+    let mut measures = Vec::new();
+    for alpha in [0.1, 0.3, 0.6] {
+        scene.settings.roughness = Some(alpha);
+        let image = common::render(
+            &mut renderer,
+            &scene,
+            ShadingModel::CookTorrance,
+            SIZE,
+            SIZE,
+        );
+        let peak = image.pixels().map(common::brightness).fold(0.0, f32::max);
+        measures.push((alpha, peak, bright_pixels(&image, peak / 2.0)));
+    }
+    for pair in measures.windows(2) {
+        let ((_, p0, w0), (_, p1, w1)) = (pair[0], pair[1]);
+        assert!(
+            p1 < p0 && w1 > w0,
+            "rougher must be dimmer and wider: {measures:?}"
+        );
+    }
+}

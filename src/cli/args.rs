@@ -48,20 +48,24 @@ pub enum Command {
     Bench(BenchArgs),
 }
 
-const BENCH_ABOUT: &str = "\
-Measure what each shading model costs on the GPU, without a window or vsync.
+const BENCH_ABOUT: &str =
+    "Measure what each shading model costs on the GPU, without a window or vsync.
 
-Sweeps the shading models and an unlit baseline (depth + a constant colour: the rasterisation \
-floor) over a sphere's mesh detail, the resolution and the light count. Each model and case \
-gets warm-up frames, then measured frames; per case it reports the median and p95 GPU time of \
-the scene pass (timestamp queries), the wall time per frame (submit to completion), the \
-renderer's CPU time per frame (prepare + encode), the vertex and fragment shader invocations \
-and clipper primitives (pipeline statistics), and each model's GPU time as a ratio to the \
-unlit baseline. What the adapter cannot measure is reported as not supported, never as zero.
+Sweeps the shading models and an unlit baseline (depth + a constant colour: the
+rasterisation floor) over a sphere's mesh detail (8x8 to 1024x1024), the resolution
+(640x360, 1280x720, 1920x1080) and the light count (1, 4, 8). In each case every model gets
+warm-up frames, then the models take turns frame by frame for the measured frames, so a
+change in the machine's load hits all of them alike.
 
-Output: a table on stdout (adapter and backend in its header), progress on stderr. With \
---json or --csv the JSON or CSV goes to stdout instead; with --out FILE it goes to FILE and \
-the table still goes to stdout.";
+Per model and case: the median and p95 GPU time of the scene pass (timestamp queries), the
+wall time per frame (submit to completion, on the CPU clock), the renderer's CPU time per
+frame (prepare + encode), the vertex and fragment shader invocations and the clipper's
+primitives (pipeline statistics), and the GPU time as a ratio to the unlit baseline. What
+the adapter cannot measure is reported as not supported, never as zero.
+
+Output: a table on stdout (adapter and backend in its header), progress on stderr. With
+--json or --csv, JSON or CSV goes to stdout instead; with --out FILE it goes to FILE and the
+table still goes to stdout.";
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {

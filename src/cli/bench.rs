@@ -1,8 +1,8 @@
 //! `shadelab bench`: what each shading model costs, measured headlessly with no vsync.
 //!
 //! A case is one scene at one size. In each case the unlit baseline and every model get warm-up
-//! frames, then measured frames; a frame is prepare + encode (timed on the CPU), then submit
-//! and wait for the GPU (the wall time). GPU times and invocation counts come from the
+//! frames, then take turns for the measured frames; a frame is prepare + encode (timed on the
+//! CPU), then submit and wait for the GPU (the wall time). GPU times and invocation counts come from the
 //! renderer's scene-pass queries.
 
 use std::collections::HashMap;
@@ -272,7 +272,7 @@ fn measure(
     let mut targets: HashMap<(u32, u32), RenderTarget> = HashMap::new();
     let mut geometry: HashMap<MeshKind, (u64, u64)> = HashMap::new();
     let max_buffer = gpu.device.limits().max_buffer_size;
-    let mut progress = Progress::new(cases.len() * modes.len());
+    let mut progress = Progress::new(cases.len() + 1);
     let mut rows = Vec::with_capacity(cases.len() * modes.len());
     let mut created = 0;
 
@@ -319,22 +319,22 @@ fn measure(
                 "s"
             }
         );
-        progress.case(index, cases.len(), &label);
-        let mut case_rows = Vec::with_capacity(modes.len());
-        for &mode in &modes {
-            progress.step(&format!("{label}: {}", mode.name()));
-            let samples = measure_mode(
-                gpu,
-                &mut renderer,
-                &case.scene,
-                target,
-                mode,
-                warmup,
-                frames,
-            )?;
-            created += samples.created;
-            case_rows.push(row(index, case, vertices, triangles, mode, &samples));
-        }
+        progress.step(index, &label);
+        let samples = measure_modes(
+            gpu,
+            &mut renderer,
+            &case.scene,
+            target,
+            &modes,
+            warmup,
+            frames,
+        )?;
+        created += samples.iter().map(|s| s.created).sum::<u64>();
+        let mut case_rows: Vec<BenchRow> = modes
+            .iter()
+            .zip(&samples)
+            .map(|(&mode, s)| row(index, case, vertices, triangles, mode, s))
+            .collect();
         let baseline = case_rows.first().and_then(|r: &BenchRow| r.gpu_ms_median);
         for r in &mut case_rows {
             r.ratio_to_unlit = match (r.gpu_ms_median, baseline) {
@@ -350,13 +350,13 @@ fn measure(
     let (w, h) = cases.first().map_or((640, 360), |c| (c.width, c.height));
     let target = RenderTarget::new(&gpu.device, w, h, Msaa::Off)?;
     renderer.prepare(&default_scene, target.aspect())?;
-    progress.step("default scene: renderer CPU time");
-    let default_cpu = measure_mode(
+    progress.step(cases.len(), "default scene: renderer CPU time");
+    let default_cpu = measure_modes(
         gpu,
         &mut renderer,
         &default_scene,
         &target,
-        DrawMode::Lit(default_scene.settings.model),
+        &[DrawMode::Lit(default_scene.settings.model)],
         warmup,
         frames,
     )?;
@@ -387,79 +387,104 @@ fn measure(
         ),
         warmup_frames: warmup,
         measured_frames: frames,
-        default_scene_cpu_ms: median(&default_cpu.cpu_ms).unwrap_or(0.0),
+        default_scene_cpu_ms: default_cpu
+            .first()
+            .and_then(|s| median(&s.cpu_ms))
+            .unwrap_or(0.0),
         objects_created_while_measuring: created,
         rows,
     })
 }
 
-/// Warm-up frames, then measured frames of one mode. Each frame waits for the GPU before the
-/// next, so every measured frame's queries are read back.
-fn measure_mode(
+/// Warm-up frames for every mode, then `frames` rounds of one measured frame per mode: the
+/// modes take turns, so a change in the machine's load hits each of them alike. Each frame waits
+/// for the GPU before the next, so every measured frame's queries are read back.
+fn measure_modes(
+    gpu: &GpuContext,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    target: &RenderTarget,
+    modes: &[DrawMode],
+    warmup: u32,
+    frames: u32,
+) -> anyhow::Result<Vec<Samples>> {
+    let mut samples: Vec<Samples> = modes
+        .iter()
+        .map(|_| Samples {
+            gpu_ms: Vec::with_capacity(frames as usize),
+            wall_ms: Vec::with_capacity(frames as usize),
+            cpu_ms: Vec::with_capacity(frames as usize),
+            counts: Vec::with_capacity(frames as usize),
+            created: 0,
+        })
+        .collect();
+    for &mode in modes {
+        for _ in 0..warmup {
+            frame(gpu, renderer, scene, target, mode)?;
+        }
+    }
+    // Whatever is still in flight belongs to the warm-up.
+    renderer.wait_measurements()?.for_each(drop);
+    let created_before = renderer.resources_created().total();
+    for _ in 0..frames {
+        for (&mode, samples) in modes.iter().zip(&mut samples) {
+            let (cpu, wall) = frame(gpu, renderer, scene, target, mode)?;
+            samples.cpu_ms.push(millis(cpu));
+            samples.wall_ms.push(millis(wall));
+            for m in renderer.poll_measurements() {
+                take(m, samples);
+            }
+        }
+    }
+    // Every frame waited for the GPU, so this only catches a read-back that was slow to map.
+    for m in renderer.wait_measurements()? {
+        if let Some(i) = modes.iter().position(|&mode| mode == m.mode) {
+            take(m, &mut samples[i]);
+        }
+    }
+    let created = renderer.resources_created().total() - created_before;
+    if let Some(first) = samples.first_mut() {
+        first.created = created;
+    }
+    Ok(samples)
+}
+
+fn take(m: PassMeasurement, samples: &mut Samples) {
+    if let Some(ms) = m.gpu_time.ms() {
+        samples.gpu_ms.push(ms);
+    }
+    if let Some(c) = m.stats.counts() {
+        samples.counts.push(c);
+    }
+}
+
+/// One frame: prepare + encode (the renderer's CPU time), then submit and wait for the GPU
+/// (the wall time).
+fn frame(
     gpu: &GpuContext,
     renderer: &mut Renderer,
     scene: &Scene,
     target: &RenderTarget,
     mode: DrawMode,
-    warmup: u32,
-    frames: u32,
-) -> anyhow::Result<Samples> {
-    let mut samples = Samples {
-        gpu_ms: Vec::with_capacity(frames as usize),
-        wall_ms: Vec::with_capacity(frames as usize),
-        cpu_ms: Vec::with_capacity(frames as usize),
-        counts: Vec::with_capacity(frames as usize),
-        created: 0,
-    };
-    let take = |m: PassMeasurement, samples: &mut Samples| {
-        if let Some(ms) = m.gpu_time.ms() {
-            samples.gpu_ms.push(ms);
-        }
-        if let Some(c) = m.stats.counts() {
-            samples.counts.push(c);
-        }
-    };
-    let mut created_before = renderer.resources_created().total();
-    for frame in 0..warmup + frames {
-        let measured = frame >= warmup;
-        if frame == warmup {
-            // Whatever is still in flight belongs to the warm-up.
-            renderer.wait_measurements()?.for_each(drop);
-            created_before = renderer.resources_created().total();
-        }
-        let start = Instant::now();
-        renderer.prepare(scene, target.aspect())?;
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("bench"),
-            });
-        renderer.encode_measured(&mut encoder, mode, target);
-        let cpu = start.elapsed();
-        let submitted = Instant::now();
-        let index = renderer.submit(encoder);
-        gpu.device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(index),
-                timeout: None,
-            })
-            .context("waiting for the GPU failed")?;
-        let wall = submitted.elapsed();
-        if measured {
-            samples.cpu_ms.push(millis(cpu));
-            samples.wall_ms.push(millis(wall));
-            for m in renderer.poll_measurements() {
-                take(m, &mut samples);
-            }
-        } else {
-            renderer.poll_measurements().for_each(drop);
-        }
-    }
-    for m in renderer.wait_measurements()? {
-        take(m, &mut samples);
-    }
-    samples.created = renderer.resources_created().total() - created_before;
-    Ok(samples)
+) -> anyhow::Result<(Duration, Duration)> {
+    let start = Instant::now();
+    renderer.prepare(scene, target.aspect())?;
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("bench"),
+        });
+    renderer.encode_measured(&mut encoder, mode, target);
+    let cpu = start.elapsed();
+    let submitted = Instant::now();
+    let index = renderer.submit(encoder);
+    gpu.device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: None,
+        })
+        .context("waiting for the GPU failed")?;
+    Ok((cpu, submitted.elapsed()))
 }
 
 fn row(
@@ -526,10 +551,9 @@ pub fn percentile(values: &[f64], p: f64) -> Option<f64> {
     Some(v[rank.clamp(1, v.len()) - 1])
 }
 
-/// Progress on stderr: one line redrawn in place on a terminal, a line per case otherwise.
+/// Progress on stderr: a bar redrawn in place on a terminal, a line per case otherwise.
 struct Progress {
     total: usize,
-    done: usize,
     tty: bool,
     start: Instant,
 }
@@ -538,43 +562,40 @@ impl Progress {
     fn new(total: usize) -> Self {
         Self {
             total,
-            done: 0,
             tty: std::io::stderr().is_terminal(),
             start: Instant::now(),
         }
     }
 
-    fn case(&self, index: usize, count: usize, label: &str) {
-        if !self.tty {
-            eprintln!("bench: case {}/{count}: {label}", index + 1);
-        }
-    }
-
-    fn step(&mut self, label: &str) {
+    /// Step `done` (0-based) of the total begins.
+    fn step(&mut self, done: usize, label: &str) {
+        let elapsed = self.start.elapsed().as_secs_f64();
         if self.tty {
             const BAR: usize = 24;
-            let filled = BAR * self.done / self.total.max(1);
+            let filled = BAR * done / self.total.max(1);
             eprint!(
-                "\r\x1b[K[{}{}] {}/{} {:.0}s  {label}",
+                "\r\x1b[K[{}{}] {}/{} {elapsed:.0} s  {label}",
                 "#".repeat(filled),
                 "-".repeat(BAR - filled),
-                self.done,
+                done + 1,
                 self.total,
-                self.start.elapsed().as_secs_f64()
             );
             let _ = std::io::stderr().flush();
+        } else {
+            eprintln!(
+                "bench: {}/{} ({elapsed:.0} s): {label}",
+                done + 1,
+                self.total
+            );
         }
-        self.done = (self.done + 1).min(self.total);
     }
 
     fn finish(&self) {
+        let elapsed = self.start.elapsed().as_secs_f64();
         if self.tty {
-            eprintln!(
-                "\r\x1b[Kbench: done in {:.1} s",
-                self.start.elapsed().as_secs_f64()
-            );
+            eprintln!("\r\x1b[Kbench: done in {elapsed:.1} s");
         } else {
-            eprintln!("bench: done in {:.1} s", self.start.elapsed().as_secs_f64());
+            eprintln!("bench: done in {elapsed:.1} s");
         }
     }
 }

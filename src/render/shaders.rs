@@ -18,6 +18,16 @@ pub fn model_file(model: ShadingModel) -> (&'static str, &'static str) {
         ),
         ShadingModel::Gouraud => ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
         ShadingModel::Flat => ("flat.wgsl", include_str!("../../shaders/flat.wgsl")),
+        ShadingModel::Lambert => ("lambert.wgsl", include_str!("../../shaders/lambert.wgsl")),
+        ShadingModel::GouraudBlinn => (
+            "gouraud_blinn.wgsl",
+            include_str!("../../shaders/gouraud_blinn.wgsl"),
+        ),
+        ShadingModel::CookTorrance => (
+            "cook_torrance.wgsl",
+            include_str!("../../shaders/cook_torrance.wgsl"),
+        ),
+        ShadingModel::Toon => ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
     }
 }
 

@@ -5,6 +5,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::scene::{Light, LightKind, MAX_LIGHTS, Material, OutputMode, Scene, Transform};
+use crate::shading::TermView;
 
 /// One enabled light; `Light` in common.wgsl. 112 bytes: six vec4s and four scalars.
 #[repr(C)]
@@ -60,6 +61,14 @@ pub struct FrameUniforms {
     /// 0 = display values, 1 = linear + sRGB encoding (`OUTPUT_*` in common.wgsl).
     pub output_mode: u32,
     pub blinn_factor: f32,
+    /// 1: scale the Phong and Blinn-Phong lobes by their energy normalisation.
+    pub energy_normalised: u32,
+    /// Cook–Torrance's GGX α, already clamped; negative: derive it from each shininess.
+    pub roughness: f32,
+    /// Toon: diffuse bands, already clamped to 2..=16.
+    pub toon_bands: u32,
+    /// `TERM_*` in common.wgsl: 0 full, 1 ambient, 2 diffuse, 3 specular, 4 normals.
+    pub term: u32,
     pub _pad: u32,
 }
 
@@ -82,6 +91,16 @@ impl FrameUniforms {
                 OutputMode::Linear => 1,
             },
             blinn_factor: scene.settings.blinn_factor.value(),
+            energy_normalised: u32::from(scene.settings.energy_normalised),
+            roughness: scene.settings.roughness().unwrap_or(-1.0),
+            toon_bands: scene.settings.toon_bands(),
+            term: match scene.settings.term {
+                TermView::Full => 0,
+                TermView::Ambient => 1,
+                TermView::Diffuse => 2,
+                TermView::Specular => 3,
+                TermView::Normals => 4,
+            },
             _pad: 0,
         }
     }
@@ -131,7 +150,9 @@ const _: () = assert!(std::mem::size_of::<LightUniform>() == 112);
 const _: () = assert!(std::mem::offset_of!(LightUniform, attenuation) == 80);
 const _: () = assert!(std::mem::offset_of!(LightUniform, kind) == 96);
 const _: () = assert!(std::mem::offset_of!(LightUniform, falloff) == 108);
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16);
+const _: () =
+    assert!(std::mem::offset_of!(FrameUniforms, roughness) == 64 + 16 + 112 * MAX_LIGHTS + 16);
 const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
 
 #[cfg(test)]
@@ -172,5 +193,35 @@ mod tests {
         assert!((spot.cos_inner - 0.5).abs() < 1e-6 && spot.cos_outer.abs() < 1e-6);
         assert_eq!(spot.attenuation, Vec4::new(0.5, 0.25, 0.125, 0.0));
         assert_eq!(spot.falloff, 3.0);
+    }
+
+    #[test]
+    fn settings_reach_the_frame_uniforms() {
+        let mut scene = Scene::default();
+        let frame = FrameUniforms::new(&scene, 1.0);
+        assert_eq!(
+            (
+                frame.energy_normalised,
+                frame.roughness,
+                frame.toon_bands,
+                frame.term
+            ),
+            (0, -1.0, 4, 0),
+            "defaults: unnormalised, α from shininess, 4 bands, full"
+        );
+        scene.settings.energy_normalised = true;
+        scene.settings.roughness = Some(5.0);
+        scene.settings.toon_bands = 1;
+        scene.settings.term = TermView::Normals;
+        let frame = FrameUniforms::new(&scene, 1.0);
+        assert_eq!(
+            (
+                frame.energy_normalised,
+                frame.roughness,
+                frame.toon_bands,
+                frame.term
+            ),
+            (1, 1.0, 2, 4)
+        );
     }
 }

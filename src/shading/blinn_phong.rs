@@ -1,21 +1,34 @@
 use glam::Vec3;
 
-use super::lighting::{light_terms, specular_power};
+use super::lighting::{LightLoop, light_terms, specular_power};
 use super::{LightingTerms, ShadingContext};
 use crate::scene::Material;
 
-/// Blinn-Phong: lit per fragment; specular `max(N·H, 0)^(shininess × k)` with the half vector
-/// `H = normalize(L + V)`. See [`crate::scene::BlinnFactor`] for the choice of k.
+/// Blinn-Phong: lit per fragment; specular `max(N·H, 0)^e`, e = shininess × k, with the half
+/// vector `H = normalize(L + V)`, times (e+8)/(8π) when energy-normalised. See
+/// [`crate::scene::BlinnFactor`] for the choice of k.
 pub fn blinn_phong(
     point: Vec3,
     normal: Vec3,
     material: &Material,
     ctx: &ShadingContext,
 ) -> LightingTerms {
-    light_terms(point, normal, material, ctx, |n, l, v| {
-        let h = (l + v).normalize_or_zero();
-        specular_power(n.dot(h), material.shininess * ctx.blinn_factor)
-    })
+    light_terms(
+        point,
+        normal,
+        material,
+        ctx,
+        LightLoop::default(),
+        |n, l, v| blinn_lobe(n, l, v, material.shininess, ctx),
+    )
+}
+
+/// `max(N·H, 0)^e · (energy-normalised ? (e+8)/(8π) : 1)` with e = n·k; `blinn_lobe` in
+/// common.wgsl.
+pub(crate) fn blinn_lobe(n: Vec3, l: Vec3, v: Vec3, shininess: f32, ctx: &ShadingContext) -> f32 {
+    let h = (l + v).normalize_or_zero();
+    let exponent = shininess * ctx.blinn_factor;
+    specular_power(n.dot(h), exponent) * ctx.blinn_normalisation(exponent)
 }
 
 #[cfg(test)]
@@ -38,6 +51,7 @@ mod tests {
             lights: &lights,
             camera_position: Vec3::new(0.0, 1.0, 0.0),
             blinn_factor: 2.0,
+            ..ShadingContext::default()
         };
         let material = Material {
             name: "t".into(),
@@ -48,5 +62,32 @@ mod tests {
         };
         let t = blinn_phong(Vec3::ZERO, Vec3::Y, &material, &ctx);
         assert!((t.specular.x - 0.5).abs() < 1e-3, "{t:?}");
+    }
+
+    #[test]
+    fn energy_normalisation_uses_the_blinn_exponent() {
+        // N·H = 1 (light and eye straight above): the lobe is (e+8)/(8π) with e = n·k = 8·2.
+        let lights = [Light {
+            position: Vec3::new(0.0, 2.0, 0.0),
+            specular: Vec3::ONE,
+            ..Light::default()
+        }];
+        let ctx = ShadingContext {
+            lights: &lights,
+            camera_position: Vec3::new(0.0, 1.0, 0.0),
+            blinn_factor: 2.0,
+            energy_normalised: true,
+            ..ShadingContext::default()
+        };
+        let material = Material {
+            name: "t".into(),
+            ambient: Vec3::ZERO,
+            diffuse: Vec3::ZERO,
+            specular: Vec3::ONE,
+            shininess: 8.0,
+        };
+        let t = blinn_phong(Vec3::ZERO, Vec3::Y, &material, &ctx);
+        let want = (16.0 + 8.0) / (8.0 * std::f32::consts::PI);
+        assert!((t.specular.x - want).abs() < 1e-5, "{t:?}");
     }
 }

@@ -13,5 +13,6 @@ pub fn flat(triangle: &Triangle, material: &Material, ctx: &ShadingContext) -> V
     if normal.dot(triangle[0].normal) < 0.0 {
         normal = -normal;
     }
-    phong(centroid, normal, material, ctx).total()
+    ctx.term
+        .pick(&phong(centroid, normal, material, ctx), normal)
 }

@@ -1,16 +1,25 @@
 use glam::Vec3;
 
-use super::{ShadingContext, Triangle, phong};
+use super::{ShadingContext, SurfaceVertex, Triangle, phong};
 use crate::scene::Material;
 
 /// Gouraud: the Phong equation at each vertex, clamped to 0..1 as fixed-function OpenGL did,
 /// then interpolated across the triangle with barycentric weights `bary` (perspective-correct
-/// weights, i.e. the world-space barycentrics of the point).
+/// weights, i.e. the world-space barycentrics of the point). The term view picks its term at
+/// the vertices, before clamping.
 pub fn gouraud(triangle: &Triangle, bary: Vec3, material: &Material, ctx: &ShadingContext) -> Vec3 {
-    let colour = |i: usize| {
-        phong(triangle[i].position, triangle[i].normal, material, ctx)
-            .total()
-            .clamp(Vec3::ZERO, Vec3::ONE)
-    };
-    colour(0) * bary.x + colour(1) * bary.y + colour(2) * bary.z
+    per_vertex(triangle, bary, |v| {
+        ctx.term
+            .pick(&phong(v.position, v.normal, material, ctx), v.normal)
+    })
+}
+
+/// `colour` at each vertex, clamped to 0..1, blended with the weights `bary`.
+pub(crate) fn per_vertex(
+    triangle: &Triangle,
+    bary: Vec3,
+    colour: impl Fn(&SurfaceVertex) -> Vec3,
+) -> Vec3 {
+    let at = |i: usize| colour(&triangle[i]).clamp(Vec3::ZERO, Vec3::ONE);
+    at(0) * bary.x + at(1) * bary.y + at(2) * bary.z
 }

@@ -1,14 +1,68 @@
+use std::f32::consts::PI;
+
 use glam::Vec3;
 
-use crate::scene::{Light, LightKind, Material};
+use super::TermView;
+use crate::scene::{Light, LightKind, Material, RenderSettings};
 
-/// What every model needs besides the surface: the lights, the eye, and the Blinn factor.
+/// What every model needs besides the surface: the lights, the eye, and the settings that
+/// change the equations.
 #[derive(Clone, Copy, Debug)]
 pub struct ShadingContext<'a> {
     pub lights: &'a [Light],
     pub camera_position: Vec3,
     /// Blinn-Phong's exponent multiplier k (exponent = shininess × k).
     pub blinn_factor: f32,
+    /// Scale Phong's lobe by (n+2)/(2π) and Blinn-Phong's by (e+8)/(8π), e = n·k.
+    pub energy_normalised: bool,
+    /// Cook–Torrance's GGX α for every material; `None`: from each material's shininess
+    /// (see [`super::cook_torrance::ggx_alpha`]).
+    pub roughness: Option<f32>,
+    /// Toon: the number of diffuse bands, 2..=16.
+    pub toon_bands: u32,
+    /// Which term the models output.
+    pub term: TermView,
+}
+
+impl Default for ShadingContext<'_> {
+    /// No lights, the eye at the origin, and the default settings.
+    fn default() -> Self {
+        Self::new(&[], Vec3::ZERO, &RenderSettings::default())
+    }
+}
+
+impl<'a> ShadingContext<'a> {
+    /// The context the renderer draws `settings` with (`FrameUniforms::new` is its GPU twin).
+    pub fn new(lights: &'a [Light], camera_position: Vec3, settings: &RenderSettings) -> Self {
+        Self {
+            lights,
+            camera_position,
+            blinn_factor: settings.blinn_factor.value(),
+            energy_normalised: settings.energy_normalised,
+            roughness: settings.roughness,
+            toon_bands: settings.toon_bands(),
+            term: settings.term,
+        }
+    }
+
+    /// Phong's lobe factor: (n+2)/(2π) when energy-normalised, else 1.
+    pub fn phong_normalisation(&self, shininess: f32) -> f32 {
+        if self.energy_normalised {
+            (shininess + 2.0) / (2.0 * PI)
+        } else {
+            1.0
+        }
+    }
+
+    /// Blinn-Phong's lobe factor for the exponent e = n·k actually used: (e+8)/(8π) when
+    /// energy-normalised, else 1.
+    pub fn blinn_normalisation(&self, exponent: f32) -> f32 {
+        if self.energy_normalised {
+            (exponent + 8.0) / (8.0 * PI)
+        } else {
+            1.0
+        }
+    }
 }
 
 /// A point on a surface in world space, with its unit normal.
@@ -63,15 +117,27 @@ pub fn incidence(light: &Light, point: Vec3) -> (Vec3, f32) {
     (l, factor)
 }
 
+/// How the shared light loop turns N·L and the lobe into the diffuse and specular terms. The
+/// default is the Phong family's: diffuse `N·L·Kd·Ld`, specular `lobe·Ks·Ls`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct LightLoop {
+    /// Toon: N·L quantised into this many bands ([`banded`]).
+    pub diffuse_bands: Option<u32>,
+    /// Cook–Torrance: the specular colour is Schlick's Fresnel term with F0 = Ks
+    /// ([`schlick_fresnel`]) instead of Ks.
+    pub fresnel: bool,
+}
+
 /// Sums ambient, diffuse and specular over the lights at `point` with unit normal `n`.
 /// `lobe(n, l, v)` is the model's specular factor; it only counts where N·L > 0. Each light's
 /// three terms are scaled by its [`incidence`] factor (attenuation and spot cone), the ambient
-/// term too, as in OpenGL's fixed function.
+/// term too, as in OpenGL's fixed function. `light_terms_with` in common.wgsl is the same loop.
 pub(crate) fn light_terms(
     point: Vec3,
     n: Vec3,
     material: &Material,
     ctx: &ShadingContext,
+    how: LightLoop,
     lobe: impl Fn(Vec3, Vec3, Vec3) -> f32,
 ) -> LightingTerms {
     let v = (ctx.camera_position - point).normalize_or_zero();
@@ -81,11 +147,37 @@ pub(crate) fn light_terms(
         let n_dot_l = n.dot(l);
         terms.ambient += factor * material.ambient * light.ambient;
         if n_dot_l > 0.0 {
-            terms.diffuse += factor * n_dot_l * material.diffuse * light.diffuse;
-            terms.specular += factor * lobe(n, l, v) * material.specular * light.specular;
+            let diffuse = match how.diffuse_bands {
+                Some(bands) => banded(n_dot_l, bands),
+                None => n_dot_l,
+            };
+            let reflectance = if how.fresnel {
+                schlick_fresnel(material.specular, l, v)
+            } else {
+                material.specular
+            };
+            terms.diffuse += factor * diffuse * material.diffuse * light.diffuse;
+            terms.specular += factor * lobe(n, l, v) * reflectance * light.specular;
         }
     }
     terms
+}
+
+/// N·L (> 0) quantised into `bands` equal-width bands, the darkest 0 and the brightest 1:
+/// `min(floor(N·L·bands), bands − 1) / (bands − 1)`. The band edges lie at N·L = i / bands.
+pub(crate) fn banded(n_dot_l: f32, bands: u32) -> f32 {
+    let b = bands.max(2) as f32;
+    (n_dot_l * b).floor().min(b - 1.0) / (b - 1.0)
+}
+
+/// Schlick's Fresnel approximation per channel, `F0 + (1 − F0)·(1 − V·H)^5`, with H the half
+/// vector (`V·H` clamped at 0; a zero H, light exactly opposite the eye, gives V·H = 0).
+pub(crate) fn schlick_fresnel(f0: Vec3, l: Vec3, v: Vec3) -> Vec3 {
+    let h = (l + v).normalize_or_zero();
+    let v_dot_h = v.dot(h).max(0.0);
+    let m = 1.0 - v_dot_h;
+    let m2 = m * m;
+    f0 + (Vec3::ONE - f0) * (m2 * m2 * m)
 }
 
 /// `v − 2(n·v)n`, as GLSL and WGSL define `reflect`.
@@ -114,9 +206,16 @@ mod tests {
         let ctx = ShadingContext {
             lights: &lights,
             camera_position: Vec3::new(0.0, 5.0, 5.0),
-            blinn_factor: 4.0,
+            ..ShadingContext::default()
         };
-        light_terms(point, Vec3::Y, &matte(), &ctx, |_, _, _| 0.0)
+        light_terms(
+            point,
+            Vec3::Y,
+            &matte(),
+            &ctx,
+            LightLoop::default(),
+            |_, _, _| 0.0,
+        )
     }
 
     /// A spot 2 units above the origin, shining straight down, inner 30°, outer 60°.

@@ -37,6 +37,7 @@ pub fn specular_at(lobe: Lobe, shininess: f32, blinn_factor: f32, angle_degrees:
         lights: &lights,
         camera_position: eye * 1000.0,
         blinn_factor,
+        ..ShadingContext::default()
     };
     let material = Material {
         name: String::new(),

@@ -4,11 +4,15 @@ use std::str::FromStr;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
-use super::{ShadingContext, Triangle, blinn_phong, flat, gouraud, phong};
+use super::{
+    ShadingContext, Triangle, blinn_phong, cook_torrance, flat, gouraud, gouraud_blinn, lambert,
+    phong, toon,
+};
 use crate::scene::Material;
 
 /// The shading models shadelab draws. Each has a WGSL file in `shaders/` and a CPU reference
-/// function in this module of the same name.
+/// function in this module of the same name. The first four are the thesis's; keys 1…8 in the
+/// app select them in [`ShadingModel::ALL`]'s order.
 /// In files a model is its kebab-case name as a string: `model: "blinn-phong"`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(into = "&'static str", try_from = "String")]
@@ -18,6 +22,10 @@ pub enum ShadingModel {
     BlinnPhong,
     Gouraud,
     Flat,
+    Lambert,
+    GouraudBlinn,
+    CookTorrance,
+    Toon,
 }
 
 /// Where a model evaluates its lighting; this decides which vertex data it is drawn from.
@@ -31,11 +39,15 @@ pub enum Evaluation {
 }
 
 impl ShadingModel {
-    pub const ALL: [ShadingModel; 4] = [
+    pub const ALL: [ShadingModel; 8] = [
         ShadingModel::Phong,
         ShadingModel::BlinnPhong,
         ShadingModel::Gouraud,
         ShadingModel::Flat,
+        ShadingModel::Lambert,
+        ShadingModel::GouraudBlinn,
+        ShadingModel::CookTorrance,
+        ShadingModel::Toon,
     ];
 
     /// Kebab-case name used on the command line and in files.
@@ -45,6 +57,10 @@ impl ShadingModel {
             ShadingModel::BlinnPhong => "blinn-phong",
             ShadingModel::Gouraud => "gouraud",
             ShadingModel::Flat => "flat",
+            ShadingModel::Lambert => "lambert",
+            ShadingModel::GouraudBlinn => "gouraud-blinn",
+            ShadingModel::CookTorrance => "cook-torrance",
+            ShadingModel::Toon => "toon",
         }
     }
 
@@ -55,6 +71,10 @@ impl ShadingModel {
             ShadingModel::BlinnPhong => "Blinn-Phong",
             ShadingModel::Gouraud => "Gouraud",
             ShadingModel::Flat => "Flat",
+            ShadingModel::Lambert => "Lambert",
+            ShadingModel::GouraudBlinn => "Gouraud-Blinn",
+            ShadingModel::CookTorrance => "Cook–Torrance",
+            ShadingModel::Toon => "Toon",
         }
     }
 
@@ -71,19 +91,41 @@ impl ShadingModel {
                 "Phong's equation at the vertices only; colours blended across each triangle."
             }
             ShadingModel::Flat => "Phong's equation once per triangle: one colour per face.",
+            ShadingModel::Lambert => {
+                "Per-pixel ambient and diffuse N·L only: a perfectly matte surface."
+            }
+            ShadingModel::GouraudBlinn => {
+                "Blinn-Phong's equation at the vertices, colours blended: OpenGL's fixed function."
+            }
+            ShadingModel::CookTorrance => {
+                "Per-pixel microfacet highlight D·F·G/(4·N·V): GGX distribution, Smith geometry, Schlick Fresnel."
+            }
+            ShadingModel::Toon => {
+                "Per-pixel cel shading: N·L in a few flat bands and a hard-edged highlight spot."
+            }
         }
     }
 
     pub fn evaluation(self) -> Evaluation {
         match self {
-            ShadingModel::Phong | ShadingModel::BlinnPhong => Evaluation::PerFragment,
-            ShadingModel::Gouraud => Evaluation::PerVertex,
+            ShadingModel::Phong
+            | ShadingModel::BlinnPhong
+            | ShadingModel::Lambert
+            | ShadingModel::CookTorrance
+            | ShadingModel::Toon => Evaluation::PerFragment,
+            ShadingModel::Gouraud | ShadingModel::GouraudBlinn => Evaluation::PerVertex,
             ShadingModel::Flat => Evaluation::PerFace,
         }
     }
 
+    /// Whether the model has a specular term at all (Lambert has none).
+    pub fn has_specular(self) -> bool {
+        self != ShadingModel::Lambert
+    }
+
     /// The CPU reference: the colour (before output encoding) at the point with barycentric
-    /// weights `bary` in `triangle`, exactly as the model's shader computes it.
+    /// weights `bary` in `triangle`, exactly as the model's shader computes it, for the term
+    /// view `ctx.term`.
     pub fn shade(
         self,
         triangle: &Triangle,
@@ -102,10 +144,18 @@ impl ShadingModel {
                 + triangle[2].normal * bary.z)
                 .normalize_or_zero()
         };
+        let per_fragment = |model: fn(Vec3, Vec3, &Material, &ShadingContext) -> _| {
+            let n = normal();
+            ctx.term.pick(&model(point(), n, material, ctx), n)
+        };
         match self {
-            ShadingModel::Phong => phong(point(), normal(), material, ctx).total(),
-            ShadingModel::BlinnPhong => blinn_phong(point(), normal(), material, ctx).total(),
+            ShadingModel::Phong => per_fragment(phong),
+            ShadingModel::BlinnPhong => per_fragment(blinn_phong),
+            ShadingModel::Lambert => per_fragment(lambert),
+            ShadingModel::CookTorrance => per_fragment(cook_torrance),
+            ShadingModel::Toon => per_fragment(toon),
             ShadingModel::Gouraud => gouraud(triangle, bary, material, ctx),
+            ShadingModel::GouraudBlinn => gouraud_blinn(triangle, bary, material, ctx),
             ShadingModel::Flat => flat(triangle, material, ctx),
         }
     }
@@ -160,7 +210,8 @@ mod tests {
         let err = "toon-ish".parse::<ShadingModel>().expect_err("unknown");
         assert_eq!(
             err.to_string(),
-            "unknown shading model 'toon-ish' (valid: phong, blinn-phong, gouraud, flat)"
+            "unknown shading model 'toon-ish' (valid: phong, blinn-phong, gouraud, flat, \
+             lambert, gouraud-blinn, cook-torrance, toon)"
         );
     }
 

@@ -1,19 +1,30 @@
 use glam::Vec3;
 
-use super::lighting::{light_terms, reflect, specular_power};
+use super::lighting::{LightLoop, light_terms, reflect, specular_power};
 use super::{LightingTerms, ShadingContext};
 use crate::scene::Material;
 
-/// Phong: lit per fragment; specular `max(V·R, 0)^shininess` with `R = reflect(−L, N)`.
+/// Phong: lit per fragment; specular `max(V·R, 0)^shininess` with `R = reflect(−L, N)`,
+/// times (n+2)/(2π) when energy-normalised.
 pub fn phong(
     point: Vec3,
     normal: Vec3,
     material: &Material,
     ctx: &ShadingContext,
 ) -> LightingTerms {
-    light_terms(point, normal, material, ctx, |n, l, v| {
-        specular_power(v.dot(reflect(-l, n)), material.shininess)
-    })
+    light_terms(
+        point,
+        normal,
+        material,
+        ctx,
+        LightLoop::default(),
+        |n, l, v| phong_lobe(n, l, v, material.shininess, ctx),
+    )
+}
+
+/// `max(V·R, 0)^n · (energy-normalised ? (n+2)/(2π) : 1)`; `phong_lobe` in common.wgsl.
+pub(crate) fn phong_lobe(n: Vec3, l: Vec3, v: Vec3, shininess: f32, ctx: &ShadingContext) -> f32 {
+    specular_power(v.dot(reflect(-l, n)), shininess) * ctx.phong_normalisation(shininess)
 }
 
 #[cfg(test)]
@@ -48,7 +59,7 @@ mod tests {
         let ctx = ShadingContext {
             lights: &lights,
             camera_position: Vec3::new(0.0, 3.0, 0.0),
-            blinn_factor: 4.0,
+            ..ShadingContext::default()
         };
         let t = phong(Vec3::ZERO, Vec3::Y, &material(), &ctx);
         assert!((t.ambient - Vec3::new(0.05, 0.1, 0.15)).length() < 1e-6);
@@ -64,7 +75,7 @@ mod tests {
         let ctx = ShadingContext {
             lights: &lights,
             camera_position: Vec3::new(0.0, 1.0, 0.0),
-            blinn_factor: 4.0,
+            ..ShadingContext::default()
         };
         let t = phong(Vec3::ZERO, Vec3::Y, &material(), &ctx);
         let c45 = std::f32::consts::FRAC_1_SQRT_2;
@@ -78,11 +89,30 @@ mod tests {
         let ctx = ShadingContext {
             lights: &lights,
             camera_position: Vec3::new(0.0, -3.0, 0.0),
-            blinn_factor: 4.0,
+            ..ShadingContext::default()
         };
         let t = phong(Vec3::ZERO, Vec3::Y, &material(), &ctx);
         assert_eq!(t.diffuse, Vec3::ZERO);
         assert_eq!(t.specular, Vec3::ZERO);
         assert!(t.ambient.x > 0.0);
+    }
+
+    #[test]
+    fn energy_normalisation_scales_the_lobe_by_n_plus_2_over_2_pi() {
+        // Head on, V·R = 1: the lobe is (n+2)/(2π) = 4/(2π) = 2/π for n = 2.
+        let lights = [white_light(Vec3::new(0.0, 5.0, 0.0))];
+        let ctx = ShadingContext {
+            lights: &lights,
+            camera_position: Vec3::new(0.0, 3.0, 0.0),
+            energy_normalised: true,
+            ..ShadingContext::default()
+        };
+        let t = phong(Vec3::ZERO, Vec3::Y, &material(), &ctx);
+        assert!(
+            (t.specular.x - std::f32::consts::FRAC_2_PI).abs() < 1e-5,
+            "{t:?}"
+        );
+        // Diffuse and ambient are unchanged.
+        assert!((t.diffuse - Vec3::splat(0.5)).length() < 1e-6);
     }
 }

@@ -99,7 +99,7 @@ impl<'a> ReferenceRenderer<'a> {
         let ctx = self.context();
         let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
         Some(PixelReference {
-            colour: encode_output(colour, self.scene.settings.output),
+            colour: encode_output(colour, ctx.term.encoding(self.scene.settings.output)),
             object,
             triangle,
             bary,
@@ -109,11 +109,11 @@ impl<'a> ReferenceRenderer<'a> {
     }
 
     pub fn context(&self) -> ShadingContext<'a> {
-        ShadingContext {
-            lights: &self.scene.lights,
-            camera_position: self.scene.camera.position,
-            blinn_factor: self.scene.settings.blinn_factor.value(),
-        }
+        ShadingContext::new(
+            &self.scene.lights,
+            self.scene.camera.position,
+            &self.scene.settings,
+        )
     }
 
     /// Where a world point lands in pixel coordinates (y down).

@@ -1,0 +1,20 @@
+// Gouraud-Blinn: the Blinn-Phong equation at each vertex, colours blended across the triangle:
+// what OpenGL's fixed function computed (with k = 1 there; here the k setting applies).
+
+fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
+    return blinn_lobe(n, l, v);
+}
+
+
+@vertex
+fn vs_main(in: VertexInput) -> Varyings {
+    let world = to_world(in.position);
+    let n = normal_to_world(in.normal);
+    let colour = clamp(view_term(light_terms(world, n), n), vec3<f32>(0.0), vec3<f32>(1.0));
+    return lit_per_vertex(world, colour);
+}
+
+@fragment
+fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
+    return encode_lit(in.colour);
+}
