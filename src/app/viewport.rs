@@ -11,7 +11,7 @@
 
 use egui_wgpu::wgpu;
 
-use crate::render::{Compositor, Msaa, RenderTarget, Renderer};
+use crate::render::{Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
@@ -26,6 +26,19 @@ pub struct ViewportResources {
     pub last_error: Option<String>,
     /// Size of the last drawn image, in pixels.
     pub last_size: [u32; 2],
+    /// The latest measured scene pass of the viewport (a frame or two old).
+    pub measured: ViewportMeasurement,
+}
+
+/// What the viewport's latest measured scene pass cost, where the device measures it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ViewportMeasurement {
+    /// GPU time of the pass, ms; `None` without timestamp queries.
+    pub gpu_ms: Option<f64>,
+    /// Vertex and fragment invocations, …; `None` without pipeline-statistics queries.
+    pub counts: Option<PipelineCounts>,
+    /// A result arrived since [`take_gpu_ms`] last looked.
+    pub fresh: bool,
 }
 
 impl ViewportResources {
@@ -37,7 +50,17 @@ impl ViewportResources {
             targets_created: 0,
             last_error: None,
             last_size: [0, 0],
+            measured: ViewportMeasurement::default(),
         }
+    }
+
+    /// Keeps a measurement of one of the viewport's passes as the latest.
+    pub fn record(&mut self, measurement: &PassMeasurement) {
+        self.measured = ViewportMeasurement {
+            gpu_ms: measurement.gpu_time.ms(),
+            counts: measurement.stats.counts(),
+            fresh: true,
+        };
     }
 
     /// Puts the resources where the paint callback finds them.
@@ -99,6 +122,13 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let Some(res) = resources.get_mut::<ViewportResources>() else {
             return Vec::new();
         };
+        // egui submitted last frame's encoder after its `prepare`: its measured pass can be read
+        // back now. Results arrive a frame or two late; none is waited for.
+        res.renderer.mark_submitted();
+        let latest = res.renderer.poll_measurements().last();
+        if let Some(measurement) = latest {
+            res.record(&measurement);
+        }
         if !res.ensure_target(device, self.size, self.msaa) {
             return Vec::new();
         }
@@ -106,7 +136,7 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         match res.renderer.prepare(&self.scene, aspect) {
             Ok(()) => {
                 if let Some((target, _)) = &res.target {
-                    res.renderer.encode(encoder, self.model, target);
+                    res.renderer.encode_measured(encoder, self.model, target);
                 }
                 res.last_error = None;
                 res.last_size = self.size;
@@ -128,6 +158,17 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             res.compositor.draw(pass, bind_group);
         }
     }
+}
+
+/// The GPU time of the viewport's scene pass measured since the last call, ms: `None` when no
+/// new result has arrived (or the device has no timestamp queries).
+pub fn take_gpu_ms(render_state: &egui_wgpu::RenderState) -> Option<f64> {
+    let mut egui_renderer = render_state.renderer.write();
+    let res = egui_renderer
+        .callback_resources
+        .get_mut::<ViewportResources>()?;
+    let fresh = std::mem::take(&mut res.measured.fresh);
+    fresh.then_some(res.measured.gpu_ms).flatten()
 }
 
 /// The viewport's size in pixels for a rect in points, clamped to what a texture can be; `None`

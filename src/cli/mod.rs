@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 pub use args::{BenchArgs, Cli, Command, RenderArgs, WindowArgs, parse_size};
+pub use bench::{median, percentile};
 pub use bench_report::{BenchReport, BenchRow};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.

@@ -1,17 +1,31 @@
-//! Draws a finished [`RenderTarget`] into someone else's render pass (the window's), 1:1.
-//! The pipeline is built once for the destination format; the bind group only changes when
-//! the target is recreated.
+//! Draws finished [`RenderTarget`]s into someone else's render pass (the window's), 1:1: one
+//! image, two side by side with a divider, or their difference as a heat map. The pipeline
+//! is built once for the destination format; the bind group only changes when the targets
+//! are recreated; the mode is a small uniform written per frame.
 
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt;
 
 use super::RenderTarget;
 
+/// What the composite shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum CompositeMode {
+    #[default]
+    Single,
+    /// Image A left of `divider` (0..1 across the view), image B right of it.
+    Split { divider: f32 },
+    /// max-channel |A − B| × `gain` as a heat map (black, red, yellow, white).
+    Difference { gain: f32 },
+}
+
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct CompositeUniforms {
     target_is_srgb: u32,
-    _pad: [u32; 3],
+    mode: u32,
+    divider: f32,
+    gain: f32,
 }
 
 pub struct Compositor {
@@ -19,6 +33,7 @@ pub struct Compositor {
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     uniforms: wgpu::Buffer,
+    target_is_srgb: u32,
 }
 
 impl Compositor {
@@ -49,6 +64,16 @@ impl Compositor {
                         ty: wgpu::BufferBindingType::Uniform,
                         has_dynamic_offset: false,
                         min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 3,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
                     },
                     count: None,
                 },
@@ -88,32 +113,61 @@ impl Compositor {
             label: Some("Compositor::sampler"),
             ..Default::default()
         });
-        let settings = CompositeUniforms {
-            target_is_srgb: u32::from(destination.is_srgb()),
-            _pad: [0; 3],
-        };
+        let target_is_srgb = u32::from(destination.is_srgb());
         let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("Compositor::uniforms"),
-            contents: bytemuck::bytes_of(&settings),
-            usage: wgpu::BufferUsages::UNIFORM,
+            contents: bytemuck::bytes_of(&CompositeUniforms {
+                target_is_srgb,
+                mode: 0,
+                divider: 0.5,
+                gain: 1.0,
+            }),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         });
         Self {
             pipeline,
             layout,
             sampler,
             uniforms,
+            target_is_srgb,
         }
+    }
+
+    /// Sets what the next draws show (call in `prepare`, before the pass).
+    pub fn set_mode(&self, queue: &wgpu::Queue, mode: CompositeMode) {
+        let (mode, divider, gain) = match mode {
+            CompositeMode::Single => (0, 0.5, 1.0),
+            CompositeMode::Split { divider } => (1, divider.clamp(0.0, 1.0), 1.0),
+            CompositeMode::Difference { gain } => (2, 0.5, gain.max(0.0)),
+        };
+        let uniforms = CompositeUniforms {
+            target_is_srgb: self.target_is_srgb,
+            mode,
+            divider,
+            gain,
+        };
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
     }
 
     /// The bind group that shows `target`; make it when the target is made.
     pub fn bind(&self, device: &wgpu::Device, target: &RenderTarget) -> wgpu::BindGroup {
+        self.bind_pair(device, target, target)
+    }
+
+    /// The bind group for two images (split and difference views): A and B must be the same size.
+    pub fn bind_pair(
+        &self,
+        device: &wgpu::Device,
+        a: &RenderTarget,
+        b: &RenderTarget,
+    ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Compositor::bind_group"),
             layout: &self.layout,
             entries: &[
                 wgpu::BindGroupEntry {
                     binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&target.color_view),
+                    resource: wgpu::BindingResource::TextureView(&a.color_view),
                 },
                 wgpu::BindGroupEntry {
                     binding: 1,
@@ -122,6 +176,10 @@ impl Compositor {
                 wgpu::BindGroupEntry {
                     binding: 2,
                     resource: self.uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::TextureView(&b.color_view),
                 },
             ],
         })

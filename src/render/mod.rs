@@ -1,10 +1,12 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
 
+pub mod compare;
 mod composite;
 mod context;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;
+mod markers;
 mod mesh_cache;
 mod pipelines;
 mod readback;
@@ -15,7 +17,7 @@ mod target;
 mod uniforms;
 mod vertex;
 
-pub use composite::Compositor;
+pub use composite::{CompositeMode, Compositor};
 pub use context::{GpuContext, describe_adapter, optional_features};
 pub use error::RenderError;
 pub use gpu_timing::{

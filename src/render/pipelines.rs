@@ -20,6 +20,7 @@ pub enum PassKind {
 pub struct Pipelines {
     pub frame_layout: wgpu::BindGroupLayout,
     pub object_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
 }
 
@@ -63,51 +64,14 @@ impl Pipelines {
 
         let mut pipelines = HashMap::new();
         for (kind, file, source) in sources {
-            let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(file),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            });
-            for msaa in Msaa::ALL {
-                let label = format!("Pipelines::{file}::{msaa:?}");
-                let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(&label),
-                    layout: Some(&layout),
-                    vertex: wgpu::VertexState {
-                        module: &module,
-                        entry_point: Some("vs_main"),
-                        compilation_options: Default::default(),
-                        buffers: &[Some(GpuVertex::LAYOUT)],
-                    },
-                    fragment: Some(wgpu::FragmentState {
-                        module: &module,
-                        entry_point: Some("fs_main"),
-                        compilation_options: Default::default(),
-                        targets: &[Some(COLOR_FORMAT.into())],
-                    }),
-                    primitive: wgpu::PrimitiveState {
-                        cull_mode: Some(wgpu::Face::Back),
-                        ..Default::default()
-                    },
-                    depth_stencil: Some(wgpu::DepthStencilState {
-                        format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(true),
-                        depth_compare: Some(wgpu::CompareFunction::Less),
-                        stencil: Default::default(),
-                        bias: Default::default(),
-                    }),
-                    multisample: wgpu::MultisampleState {
-                        count: msaa.sample_count(),
-                        ..Default::default()
-                    },
-                    multiview_mask: None,
-                    cache: None,
-                });
+            for (msaa, pipeline) in build_module(creator, &layout, file, source) {
                 pipelines.insert((kind, msaa), pipeline);
             }
         }
         Self {
             frame_layout,
             object_layout,
+            layout,
             pipelines,
         }
     }
@@ -123,4 +87,68 @@ impl Pipelines {
     pub fn count(&self) -> usize {
         self.pipelines.len()
     }
+
+    pub(crate) fn layout(&self) -> &wgpu::PipelineLayout {
+        &self.layout
+    }
+
+    /// Puts a rebuilt module's pipelines in place of its old ones (which are dropped).
+    pub(crate) fn replace(&mut self, kind: PassKind, built: Vec<(Msaa, wgpu::RenderPipeline)>) {
+        for (msaa, pipeline) in built {
+            self.pipelines.insert((kind, msaa), pipeline);
+        }
+    }
+}
+
+/// One module's pipelines, one per MSAA setting, from its complete source.
+pub(crate) fn build_module(
+    creator: &mut Creator<'_>,
+    layout: &wgpu::PipelineLayout,
+    file: &str,
+    source: String,
+) -> Vec<(Msaa, wgpu::RenderPipeline)> {
+    let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(file),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    Msaa::ALL
+        .into_iter()
+        .map(|msaa| {
+            let label = format!("Pipelines::{file}::{msaa:?}");
+            let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(&label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(GpuVertex::LAYOUT)],
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(COLOR_FORMAT.into())],
+                }),
+                primitive: wgpu::PrimitiveState {
+                    cull_mode: Some(wgpu::Face::Back),
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: msaa.sample_count(),
+                    ..Default::default()
+                },
+                multiview_mask: None,
+                cache: None,
+            });
+            (msaa, pipeline)
+        })
+        .collect()
 }

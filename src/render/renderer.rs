@@ -7,17 +7,18 @@ use glam::Vec3;
 use super::gpu_timing::{
     GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
 };
+use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
 use super::resources::{Creator, ResourceCounts};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::{RenderError, RenderTarget};
-use crate::scene::{MAX_LIGHTS, MeshKind, Scene, Transform};
+use crate::scene::{Light, MAX_LIGHTS, MeshKind, Scene};
 use crate::shading::{Evaluation, ShadingModel};
 
 /// Objects one frame can draw (light markers come on top of these).
 pub const MAX_OBJECTS: usize = 256;
-const OBJECT_SLOTS: usize = MAX_OBJECTS + MAX_LIGHTS;
+const OBJECT_SLOTS: usize = MAX_OBJECTS + MAX_LIGHTS * BOXES_PER_MARKER;
 /// Dynamic uniform offsets must be multiples of 256 bytes on every adapter.
 const OBJECT_SLOT_SIZE: u64 = 256;
 const MARKER_MESH: MeshKind = MeshKind::Cube { subdivisions: 1 };
@@ -199,18 +200,15 @@ impl Renderer {
             push(uniforms, object.mesh.clone(), true, &mut draws);
         }
         if scene.settings.show_light_markers {
-            for light in scene.lights.iter().take(MAX_LIGHTS) {
-                let transform = Transform {
-                    translation: light.position,
-                    scale: Vec3::splat(scene.settings.light_marker_size),
-                    ..Transform::default()
-                };
-                push(
-                    ObjectUniforms::unlit(&transform, light.diffuse),
-                    MARKER_MESH,
-                    false,
-                    &mut draws,
-                );
+            for light in Light::active(&scene.lights) {
+                for transform in marker_boxes(light, scene.settings.light_marker_size) {
+                    push(
+                        ObjectUniforms::unlit(&transform, light.diffuse),
+                        MARKER_MESH,
+                        false,
+                        &mut draws,
+                    );
+                }
             }
         }
         self.draws = draws;

@@ -33,7 +33,12 @@ pub fn model_file(model: ShadingModel) -> (&'static str, &'static str) {
 
 /// The complete module for one file: the common part, then the file.
 pub fn compose(file_text: &str) -> String {
-    format!("{COMMON}\n{file_text}")
+    compose_with(COMMON, file_text)
+}
+
+/// A module from a common part and a file read elsewhere (a shader directory).
+pub fn compose_with(common: &str, file_text: &str) -> String {
+    format!("{common}\n{file_text}")
 }
 
 /// Every module the renderer compiles, as (file name, complete source): for validation.
