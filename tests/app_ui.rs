@@ -315,3 +315,158 @@ fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
         "terms do not add up to the pixel"
     );
 }
+
+/// Like [`harness`], on a device with the measuring features the window asks for (timestamp
+/// and pipeline-statistics queries where the adapter has them; llvmpipe does).
+fn measuring_harness() -> Harness<'static, ShadelabApp> {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
+        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
+            label: Some("app_ui::measuring_device"),
+            required_features: adapter.features() & shadelab::render::optional_features(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        });
+    }
+    let mut harness = Harness::builder()
+        .with_size([1200.0, 800.0])
+        .with_step_dt(STEP)
+        .wgpu_setup(setup)
+        .build_eframe(|cc| {
+            let mut app = ShadelabApp::new(
+                cc,
+                AppOptions {
+                    reset: true,
+                    ..AppOptions::default()
+                },
+            );
+            app.state.show_plot = false;
+            app
+        });
+    harness.run_steps(2);
+    harness
+}
+
+/// Whether the harness's device has timestamp queries (it depends on the adapter).
+fn has_timestamps(harness: &Harness<'_, ShadelabApp>) -> bool {
+    harness
+        .state()
+        .device()
+        .is_some_and(|d| d.features().contains(wgpu::Features::TIMESTAMP_QUERY))
+}
+
+#[test]
+fn rendered_frames_put_the_viewport_gpu_time_in_the_frame_history() {
+    let mut harness = measuring_harness();
+    if !has_timestamps(&harness) {
+        eprintln!("skipped: this adapter has no timestamp queries");
+        return;
+    }
+    // Each render runs the paint callback: it measures this frame's pass and reads back an
+    // earlier one; the next UI frame puts that into the history.
+    for _ in 0..20 {
+        harness.step();
+        harness.render().expect("render");
+        if harness.state().history().gpu_stats().is_some() {
+            break;
+        }
+    }
+    let gpu: Vec<f32> = harness
+        .state()
+        .history()
+        .samples()
+        .filter_map(|s| s.gpu_ms)
+        .collect();
+    assert!(!gpu.is_empty(), "no GPU samples after 20 rendered frames");
+    assert!(
+        gpu.iter().all(|&ms| ms > 0.0 && ms.is_finite()),
+        "{gpu:?}"
+    );
+}
+
+#[test]
+fn without_timestamp_queries_the_plot_says_not_supported() {
+    // egui_kittest's default device asks for no optional features.
+    let mut harness = harness();
+    if has_timestamps(&harness) {
+        return;
+    }
+    harness.state_mut().state.show_plot = true;
+    for _ in 0..4 {
+        harness.step();
+        harness.render().expect("render");
+    }
+    assert!(harness.state().history().gpu_stats().is_none());
+    harness.get_by_label_contains("GPU time: not supported by");
+}
+
+#[test]
+fn compare_models_measures_every_model_and_the_baseline() {
+    let mut harness = measuring_harness();
+    harness.render().expect("render the viewport once");
+    harness.get_by_label("measure").click();
+    harness.run_steps(2);
+    harness.state_mut().measure.frames = 4;
+    harness.get_by_label("Compare models").click();
+    // The comparison runs a few frames per UI frame; this bounds it generously (9 modes × 6
+    // frames, at least one frame per UI frame).
+    let mut steps = 0;
+    harness.step();
+    while harness.state().measure.is_running() {
+        assert!(steps < 200, "the comparison did not finish");
+        let progress = harness.state().measure.progress().unwrap_or(0.0);
+        assert!((0.0..=1.0).contains(&progress));
+        harness.step();
+        steps += 1;
+    }
+    harness.run_steps(1);
+    let app = harness.state();
+    let result = app.measure.result().expect("a result").clone();
+    let modes = shadelab::app::comparison_modes();
+    assert_eq!(result.rows.len(), ShadingModel::ALL.len() + 1);
+    assert_eq!(
+        result.rows.iter().map(|r| r.mode).collect::<Vec<_>>(),
+        modes
+    );
+    assert_eq!(result.size, app.viewport_pixels());
+    if result.timestamps {
+        for row in &result.rows {
+            assert!(row.samples >= 1 && row.samples <= 4, "{row:?}");
+            let median = row.gpu_ms_median.expect("GPU time");
+            assert!(median > 0.0, "{row:?}");
+            assert!(row.gpu_ms_p95.expect("p95") >= median);
+            assert!(row.ratio_to_unlit.expect("ratio") > 0.0);
+        }
+        assert_eq!(result.rows[0].ratio_to_unlit, Some(1.0));
+    } else {
+        assert!(result.rows.iter().all(|r| r.gpu_ms_median.is_none()));
+    }
+    if result.statistics {
+        // Every mode rasterises the same triangles with the same depth test, so the fragment
+        // shader runs as often for the unlit baseline as for any lit model.
+        let baseline = result.rows[0].fragment_invocations.expect("counts");
+        assert!(baseline > 0);
+        for row in &result.rows {
+            assert_eq!(row.fragment_invocations, Some(baseline), "{row:?}");
+            assert!(row.vertex_invocations.expect("counts") > 0);
+        }
+    }
+    // The table is on screen, one row per mode (a model's name is also on its radio button).
+    harness.get_by_label("GPU median ms");
+    for mode in &modes {
+        assert!(
+            harness.query_all_by_label(mode.label()).count() >= 1,
+            "{mode:?} is not in the table"
+        );
+    }
+    harness.get_by_label("Export CSV…");
+
+    let csv = shadelab::app::comparison_csv(&result);
+    eprintln!("{csv}");
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), result.rows.len() + 1, "{csv}");
+    assert!(lines[0].starts_with("model,"));
+    for (line, mode) in lines[1..].iter().zip(&modes) {
+        assert!(line.starts_with(&format!("{},", mode.name())), "{line}");
+    }
+}

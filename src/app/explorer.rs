@@ -32,6 +32,8 @@ pub struct AppOptions {
     pub screenshot_after: Option<(u64, PathBuf)>,
     /// Where to autosave; `None` turns autosave and crash recovery off (tests).
     pub data_dir: Option<PathBuf>,
+    /// Where the WGSL comes from; a directory is watched and reloaded live.
+    pub shaders: crate::render::ShaderSet,
 }
 
 struct ScreenshotPlan {
@@ -73,6 +75,11 @@ pub struct ShadelabApp {
     pixel_report: Option<PixelReport>,
     /// The scene the report was made from, to tell when it is out of date.
     inspected_scene: Option<Scene>,
+    /// Live shader editing and the source pane's texts.
+    shaders: super::live_shaders::LiveShaders,
+    show_source: bool,
+    /// The "Measure" window: "Compare models" and its results.
+    pub measure: panels::measure::Measure,
 }
 
 /// The "Save image" window's choices.
@@ -118,12 +125,18 @@ impl ShadelabApp {
             Some(render_state) => {
                 ViewportResources::install(render_state);
                 let info = render_state.adapter.get_info();
+                let timestamps = render_state
+                    .device
+                    .features()
+                    .contains(wgpu::Features::TIMESTAMP_QUERY);
+                let adapter = crate::render::describe_adapter(&info);
                 (
                     true,
-                    format!(
-                        "not measured yet on {}",
-                        crate::render::describe_adapter(&info)
-                    ),
+                    if timestamps {
+                        format!("not measured yet on {adapter}")
+                    } else {
+                        format!("not supported by {adapter}")
+                    },
                     render_state.device.limits().max_texture_dimension_2d,
                 )
             }
@@ -161,6 +174,13 @@ impl ShadelabApp {
             pending_inspect: None,
             pixel_report: None,
             inspected_scene: None,
+            shaders: super::live_shaders::LiveShaders::start(
+                options.shaders,
+                &cc.egui_ctx,
+                cc.wgpu_render_state.as_ref(),
+            ),
+            show_source: false,
+            measure: Default::default(),
         }
     }
 
@@ -207,6 +227,11 @@ impl ShadelabApp {
 
     pub fn history(&self) -> &FrameHistory {
         &self.history
+    }
+
+    /// The viewport's size in pixels at the last frame.
+    pub fn viewport_pixels(&self) -> [u32; 2] {
+        self.viewport_pixels
     }
 
     pub fn set_model(&mut self, model: ShadingModel) {
@@ -273,6 +298,10 @@ impl ShadelabApp {
             }
             ui.toggle_value(&mut self.state.show_plot, "frame times")
                 .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
+            ui.toggle_value(&mut self.measure.open, "measure")
+                .on_hover_text("Compare what each shading model costs on the GPU.");
+            ui.toggle_value(&mut self.show_source, "shader source")
+                .on_hover_text("Show the WGSL that draws the active model (read-only).");
             if ui
                 .button("help")
                 .on_hover_text("Keys and mouse (F1).")
@@ -784,15 +813,20 @@ impl eframe::App for ShadelabApp {
         let (history_now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
         // Motion after a long idle pause must not jump.
         let dt = frame_dt.min(0.25);
+        // The viewport's latest measured scene pass (a frame or two old).
+        let gpu_ms = frame.wgpu_render_state().and_then(viewport::take_gpu_ms);
         if self.frames > 0 {
             self.history.push(FrameSample {
                 time: history_now,
                 cpu_ms: frame_dt * 1000.0,
-                gpu_ms: None,
+                gpu_ms: gpu_ms.map(|ms| ms as f32),
             });
         }
         self.frames += 1;
         self.read_viewport_status(frame);
+        if let Some(line) = self.shaders.tick(&ctx, frame) {
+            self.status = Some(line);
+        }
         let (open_key, save_key) = ctx.input_mut(|i| {
             (
                 i.consume_key(egui::Modifiers::COMMAND, egui::Key::O),
@@ -857,6 +891,13 @@ impl eframe::App for ShadelabApp {
                     });
                 });
         }
+        if self.show_source {
+            let model = self.state.scene.settings.model;
+            egui::Panel::right("shader_source")
+                .resizable(true)
+                .default_size(440.0)
+                .show(ui, |ui| panels::source::ui(ui, &mut self.shaders, model));
+        }
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(360.0)
@@ -866,6 +907,11 @@ impl eframe::App for ShadelabApp {
             .show(ui, |ui| self.viewport(ui, dt))
             .inner;
         help::window(&ctx, &mut self.show_help);
+        let msaa = if self.state.msaa { Msaa::X4 } else { Msaa::Off };
+        panels::measure::window(&ctx, &mut self.measure, self.viewport_pixels, msaa);
+        let (scene, size) = (&self.state.scene, self.viewport_pixels);
+        let render_state = frame.wgpu_render_state();
+        self.measure.step(&ctx, render_state, scene, size, msaa);
         self.dialogs(&ctx, frame);
         if let Some(problem) = self.state.problem.take() {
             self.error_dialog = Some(problem);

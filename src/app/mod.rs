@@ -9,8 +9,10 @@ pub mod frame_history;
 pub mod gizmo;
 mod help;
 pub mod input;
+pub mod live_shaders;
 mod panels;
 mod plot;
+pub mod shader_watch;
 pub mod state;
 pub mod viewport;
 mod widgets;
@@ -21,9 +23,10 @@ use std::sync::Arc;
 use anyhow::Context;
 
 pub use explorer::{AppOptions, ShadelabApp};
+pub use panels::measure::{ComparisonResult, Measure, ModelRow, comparison_csv, comparison_modes};
 
 use crate::cli::{UsageError, WindowArgs};
-use crate::render::optional_features;
+use crate::render::{ShaderSet, optional_features};
 use crate::scene::load_scene_file;
 
 /// Opens the window; returns when it is closed.
@@ -82,5 +85,21 @@ fn app_options(args: &WindowArgs) -> anyhow::Result<AppOptions> {
         scene,
         screenshot_after,
         data_dir: autosave::default_dir(),
+        shaders: shader_set(args)?,
     })
+}
+
+/// `--shader-dir`, checked, else the repository's shaders/ in a debug build (see
+/// [`ShaderSet::for_run`]).
+fn shader_set(args: &WindowArgs) -> anyhow::Result<ShaderSet> {
+    if let Some(dir) = &args.shader_dir
+        && !dir.join(crate::render::shader_source::COMMON_FILE).is_file()
+    {
+        return Err(UsageError(format!(
+            "bad --shader-dir '{}': it has no common.wgsl (copy the repository's shaders/ there)",
+            dir.display()
+        ))
+        .into());
+    }
+    Ok(ShaderSet::for_run(args.shader_dir.clone()))
 }

@@ -37,6 +37,12 @@ pub struct WindowArgs {
     /// Save a screenshot of the window after N frames to FILE, then exit (for CI).
     #[arg(long, num_args = 2, value_names = ["N", "FILE"])]
     pub screenshot_after: Vec<String>,
+    /// Read the WGSL shaders from DIR and reload each one when it changes (live editing; a
+    /// shader that fails to compile shows its error and the last good one keeps drawing). A
+    /// debug build run where it was built does this with the repository's shaders/ by
+    /// default; otherwise the shaders built into the binary are used.
+    #[arg(long, value_name = "DIR")]
+    pub shader_dir: Option<PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]

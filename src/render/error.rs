@@ -1,4 +1,4 @@
-#[derive(Debug, thiserror::Error)]
+#[derive(Clone, Debug, thiserror::Error)]
 pub enum RenderError {
     #[error(
         "no GPU adapter found (backends tried: {backends}). On a machine without a GPU install a \
@@ -14,6 +14,11 @@ pub enum RenderError {
     BadSize { width: u32, height: u32, max: u32 },
     #[error("the scene has {count} objects; the renderer draws at most {max}")]
     TooManyObjects { count: usize, max: usize },
+    #[error(
+        "the mesh {mesh} needs a {bytes}-byte buffer, more than this GPU allows ({max} bytes); \
+         lower its detail"
+    )]
+    MeshTooLarge { mesh: String, bytes: u64, max: u64 },
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
 }

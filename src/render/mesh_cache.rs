@@ -5,6 +5,7 @@ use std::collections::HashMap;
 
 use super::resources::Creator;
 use super::vertex::{indexed_vertices, per_face_vertices};
+use super::RenderError;
 use crate::scene::MeshKind;
 
 /// Meshes kept beyond those the current scene uses, so switching detail back and forth is cheap.
@@ -23,6 +24,8 @@ pub struct GpuMesh {
 #[derive(Default)]
 pub struct MeshCache {
     meshes: HashMap<MeshKind, GpuMesh>,
+    /// Meshes too large for this device, with why, so they are not generated again each frame.
+    refused: HashMap<MeshKind, RenderError>,
     /// How many GPU buffers were ever created here: stays put while the scene's meshes do. The
     /// same buffers are counted in the renderer's [`super::ResourceCounts`].
     pub buffers_created: u64,
@@ -31,18 +34,39 @@ pub struct MeshCache {
 impl MeshCache {
     /// Makes sure every kind in `wanted` has buffers, then trims the cache to its bound,
     /// dropping meshes not in `wanted` first.
-    pub(crate) fn ensure(&mut self, creator: &mut Creator<'_>, wanted: &[MeshKind]) {
+    /// A mesh larger than the device's buffers is refused with an error before it reaches wgpu.
+    pub(crate) fn ensure(
+        &mut self,
+        creator: &mut Creator<'_>,
+        wanted: &[MeshKind],
+    ) -> Result<(), RenderError> {
+        let mut problem = None;
         for kind in wanted {
+            if let Some(refusal) = self.refused.get(kind) {
+                problem.get_or_insert_with(|| refusal.clone());
+                continue;
+            }
             if !self.meshes.contains_key(kind) {
                 let before = creator.counts.buffers;
-                let mesh = upload(creator, kind);
-                self.buffers_created += creator.counts.buffers - before;
-                self.meshes.insert(kind.clone(), mesh);
+                match upload(creator, kind) {
+                    Ok(mesh) => {
+                        self.buffers_created += creator.counts.buffers - before;
+                        self.meshes.insert(kind.clone(), mesh);
+                    }
+                    Err(refusal) => {
+                        if self.refused.len() >= MAX_CACHED_MESHES {
+                            self.refused.clear();
+                        }
+                        self.refused.insert(kind.clone(), refusal.clone());
+                        problem.get_or_insert(refusal);
+                    }
+                }
             }
         }
         if self.meshes.len() > MAX_CACHED_MESHES {
             self.meshes.retain(|kind, _| wanted.contains(kind));
         }
+        problem.map_or(Ok(()), Err)
     }
 
     /// The buffers for `kind`; none for an empty mesh (an OBJ file that failed to load), which
@@ -52,9 +76,19 @@ impl MeshCache {
     }
 }
 
-fn upload(creator: &mut Creator<'_>, kind: &MeshKind) -> GpuMesh {
+fn upload(creator: &mut Creator<'_>, kind: &MeshKind) -> Result<GpuMesh, RenderError> {
     let mesh = kind.generate();
     let label = kind.describe();
+    // The per-face buffer is the largest: three vertices of its own per triangle.
+    let bytes = (mesh.indices.len() * std::mem::size_of::<super::GpuVertex>()) as u64;
+    let max = creator.device.limits().max_buffer_size;
+    if bytes > max {
+        return Err(RenderError::MeshTooLarge {
+            mesh: label,
+            bytes,
+            max,
+        });
+    }
     let mut buffer = |what: &str, contents: &[u8], usage| {
         creator.buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&format!("GpuMesh::{what}({label})")),
@@ -64,7 +98,7 @@ fn upload(creator: &mut Creator<'_>, kind: &MeshKind) -> GpuMesh {
     };
     let vertices = indexed_vertices(&mesh);
     let per_face = per_face_vertices(&mesh);
-    GpuMesh {
+    Ok(GpuMesh {
         vertices: buffer(
             "vertices",
             bytemuck::cast_slice(&vertices),
@@ -82,5 +116,5 @@ fn upload(creator: &mut Creator<'_>, kind: &MeshKind) -> GpuMesh {
             wgpu::BufferUsages::VERTEX,
         ),
         per_face_count: per_face.len() as u32,
-    }
+    })
 }

@@ -7,6 +7,7 @@ use super::resources::Creator;
 use super::shaders;
 use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
 use super::vertex::GpuVertex;
+use super::wireframe::WireframeKind;
 use crate::shading::ShadingModel;
 
 /// What a pipeline draws.
@@ -15,6 +16,8 @@ pub enum PassKind {
     Lit(ShadingModel),
     /// Constant colour: light markers (and the unlit baseline of the benchmarks).
     Unlit,
+    /// Triangle edges over the shaded picture (see [`super::wireframe`]).
+    Wireframe,
 }
 
 pub struct Pipelines {
@@ -22,6 +25,7 @@ pub struct Pipelines {
     pub object_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
+    pub wireframe: WireframeKind,
 }
 
 impl Pipelines {
@@ -68,11 +72,16 @@ impl Pipelines {
                 pipelines.insert((kind, msaa), pipeline);
             }
         }
+        let (wireframe, built) = super::wireframe::build(creator, &layout);
+        for (msaa, pipeline) in built {
+            pipelines.insert((PassKind::Wireframe, msaa), pipeline);
+        }
         Self {
             frame_layout,
             object_layout,
             layout,
             pipelines,
+            wireframe,
         }
     }
 
@@ -117,7 +126,7 @@ pub(crate) fn build_module(
             let label = format!("Pipelines::{file}::{msaa:?}");
             let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&label),
-                layout: Some(&layout),
+                layout: Some(layout),
                 vertex: wgpu::VertexState {
                     module: &module,
                     entry_point: Some("vs_main"),

@@ -12,6 +12,7 @@ use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
 use super::resources::{Creator, ResourceCounts};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
+use super::wireframe::WireframeKind;
 use super::{RenderError, RenderTarget};
 use crate::scene::{Light, MAX_LIGHTS, MeshKind, Scene};
 use crate::shading::{Evaluation, ShadingModel};
@@ -78,6 +79,7 @@ pub struct Renderer {
     object_bytes: Vec<u8>,
     draws: Vec<Draw>,
     background: Vec3,
+    wireframe: bool,
     /// Every GPU object created so far, mesh buffers and measurement slots included.
     created: ResourceCounts,
     measurements: GpuMeasurements,
@@ -134,6 +136,7 @@ impl Renderer {
             object_bytes: Vec::with_capacity(OBJECT_SLOT_SIZE as usize * OBJECT_SLOTS),
             draws: Vec::with_capacity(OBJECT_SLOTS),
             background: Vec3::ZERO,
+            wireframe: false,
             created,
             measurements,
         }
@@ -215,7 +218,7 @@ impl Renderer {
 
         let kinds: Vec<MeshKind> = self.draws.iter().map(|d| d.mesh.clone()).collect();
         let mut creator = Creator::new(&self.device, &mut self.created);
-        self.meshes.ensure(&mut creator, &kinds);
+        self.meshes.ensure(&mut creator, &kinds)?;
         self.queue.write_buffer(
             &self.frame_buffer,
             0,
@@ -226,6 +229,7 @@ impl Renderer {
                 .write_buffer(&self.object_buffer, 0, &self.object_bytes);
         }
         self.background = scene.settings.background;
+        self.wireframe = scene.settings.wireframe;
         Ok(())
     }
 
@@ -382,9 +386,40 @@ impl Renderer {
                 pass.draw_indexed(0..mesh.index_count, 0, 0..1);
             }
         }
+        if self.wireframe && matches!(mode, DrawMode::Lit(_)) {
+            self.encode_wireframe(&mut pass, target);
+        }
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
         }
+    }
+
+    /// The lit objects' triangle edges, over what the pass has drawn.
+    fn encode_wireframe(&self, pass: &mut wgpu::RenderPass<'_>, target: &RenderTarget) {
+        pass.set_pipeline(self.pipelines.get(PassKind::Wireframe, target.msaa));
+        for draw in self.draws.iter().filter(|d| d.lit) {
+            let Some(mesh) = self.meshes.get(&draw.mesh) else {
+                continue;
+            };
+            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
+            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
+            match self.pipelines.wireframe {
+                WireframeKind::Lines => {
+                    pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                    pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                }
+                WireframeKind::Edges => {
+                    pass.set_vertex_buffer(0, mesh.per_face.slice(..));
+                    pass.draw(0..mesh.per_face_count, 0..1);
+                }
+            }
+        }
+    }
+
+    /// How this adapter draws the wireframe overlay.
+    pub fn wireframe_kind(&self) -> WireframeKind {
+        self.pipelines.wireframe
     }
 
     /// Prepares, draws and submits one frame of `scene` with `model` into `target`.
@@ -422,5 +457,40 @@ impl Renderer {
         let id = self.encode_measured(&mut encoder, mode, target);
         self.submit(encoder);
         Ok(id)
+    }
+}
+
+/// Live shader editing: see `shader_reload.rs`.
+impl Renderer {
+    /// A renderer whose modules come from `set`: built like [`Renderer::new`], then every
+    /// module whose file in `set` differs from the embedded one is rebuilt from it. A module
+    /// that fails keeps the embedded shader; the report says why.
+    pub fn with_shaders(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        set: &super::ShaderSet,
+    ) -> (Self, super::ShaderReload) {
+        let mut renderer = Self::new(device, queue);
+        let files = set.files_differing_from_embedded();
+        let report = renderer.reload_shader_files(set, &files);
+        (renderer, report)
+    }
+
+    /// Rebuilds the pipelines of every module that uses one of `files` (file names such as
+    /// `phong.wgsl`; `common.wgsl` means all) from `set`. A module that fails to compile keeps
+    /// its previous pipelines. Each rebuilt module creates one shader module and one pipeline
+    /// per MSAA setting, replacing the old ones: [`Renderer::pipeline_count`] stays the same.
+    pub fn reload_shader_files(
+        &mut self,
+        set: &super::ShaderSet,
+        files: &[String],
+    ) -> super::ShaderReload {
+        super::shader_reload::rebuild_files(
+            &self.device,
+            &mut self.pipelines,
+            &mut self.created,
+            set,
+            files,
+        )
     }
 }

@@ -68,6 +68,22 @@ impl ShaderSet {
         }
     }
 
+    /// The files of the live modules whose text here differs from the embedded one (just
+    /// `common.wgsl` when that does, as it means every module): what a renderer built from
+    /// the embedded sources must rebuild to match this set.
+    pub fn files_differing_from_embedded(&self) -> Vec<String> {
+        let differs = |file: &str| self.read(file).ok() != ShaderSet::Embedded.read(file).ok();
+        if differs(COMMON_FILE) {
+            return vec![COMMON_FILE.to_owned()];
+        }
+        all_passes()
+            .into_iter()
+            .map(pass_file)
+            .filter(|f| differs(f))
+            .map(str::to_owned)
+            .collect()
+    }
+
     /// The complete, checked source of `kind`'s module.
     pub fn module(&self, kind: PassKind) -> Result<String, String> {
         let common = self.read(COMMON_FILE)?;
@@ -92,6 +108,7 @@ fn embedded(file: &str) -> Option<&'static str> {
         COMMON_FILE => Some(shaders::COMMON),
         UNLIT_FILE => Some(shaders::UNLIT),
         "composite.wgsl" => Some(shaders::COMPOSITE),
+        "wireframe.wgsl" => Some(shaders::WIREFRAME),
         _ => ShadingModel::ALL
             .into_iter()
             .map(shaders::model_file)
@@ -100,7 +117,8 @@ fn embedded(file: &str) -> Option<&'static str> {
     }
 }
 
-/// Every pass the renderer builds a module for.
+/// Every pass whose module can be rebuilt live (the wireframe overlay and the compositor are
+/// built once, from the embedded sources).
 pub fn all_passes() -> Vec<PassKind> {
     let mut kinds: Vec<PassKind> = ShadingModel::ALL.into_iter().map(PassKind::Lit).collect();
     kinds.push(PassKind::Unlit);
@@ -112,11 +130,13 @@ pub fn pass_file(kind: PassKind) -> &'static str {
     match kind {
         PassKind::Lit(model) => shaders::model_file(model).0,
         PassKind::Unlit => UNLIT_FILE,
+        // Built with its own pipeline settings at start-up; not reloaded live.
+        PassKind::Wireframe => "wireframe.wgsl",
     }
 }
 
 /// The passes whose module a change to `file` affects: all of them for `common.wgsl`, none
-/// for a file no pass uses (`composite.wgsl` is built by the compositor, not live).
+/// for a file no live pass uses (`composite.wgsl`, `wireframe.wgsl`).
 pub fn passes_using(file: &str) -> Vec<PassKind> {
     if file == COMMON_FILE {
         return all_passes();

@@ -5,6 +5,7 @@ use crate::shading::ShadingModel;
 
 pub const COMMON: &str = include_str!("../../shaders/common.wgsl");
 pub const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
+pub const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
 /// Standalone: copies an offscreen image into the window.
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
@@ -51,6 +52,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         })
         .collect();
     modules.push(("unlit.wgsl", compose(UNLIT)));
+    modules.push(("wireframe.wgsl", compose(WIREFRAME)));
     modules.push(("composite.wgsl", COMPOSITE.to_owned()));
     modules
 }

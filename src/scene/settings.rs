@@ -89,6 +89,8 @@ pub struct RenderSettings {
     pub light_marker_size: f32,
     /// Background colour, written as is.
     pub background: Vec3,
+    /// Draw every triangle's edges over the shaded picture.
+    pub wireframe: bool,
 }
 
 impl Default for RenderSettings {
@@ -104,6 +106,7 @@ impl Default for RenderSettings {
             show_light_markers: true,
             light_marker_size: 0.15,
             background: Vec3::new(0.1, 0.1, 0.1),
+            wireframe: false,
         }
     }
 }

@@ -5,7 +5,10 @@ use glam::Vec3;
 
 use super::lighting::reflect;
 use super::reference::{PixelReference, ReferenceRenderer};
-use super::{Evaluation, LightingTerms, ShadingModel, blinn_phong, incidence, phong};
+use super::{
+    Evaluation, LightingTerms, ShadingModel, blinn_phong, cook_torrance, incidence, lambert, phong,
+    toon,
+};
 use crate::scene::Scene;
 
 /// The lighting equation at one pixel, for one of the scene's lights.
@@ -63,21 +66,25 @@ pub fn inspect(
         }
         _ => (hit.point, interpolated_normal),
     };
-    let terms = match model {
-        ShadingModel::BlinnPhong => blinn_phong(point, n, material, &ctx),
-        ShadingModel::Gouraud => {
-            let at = |i: usize| phong(tri[i].position, tri[i].normal, material, &ctx);
-            let (a, b, c) = (at(0), at(1), at(2));
-            let mix = |f: fn(&LightingTerms) -> Vec3| {
-                f(&a) * hit.bary.x + f(&b) * hit.bary.y + f(&c) * hit.bary.z
-            };
-            LightingTerms {
-                ambient: mix(|t| t.ambient),
-                diffuse: mix(|t| t.diffuse),
-                specular: mix(|t| t.specular),
-            }
+    // Per-vertex models: each vertex's terms, blended with the pixel's weights.
+    let per_vertex = |terms_at: &dyn Fn(Vec3, Vec3) -> LightingTerms| {
+        let at = |i: usize| terms_at(tri[i].position, tri[i].normal);
+        let (a, b, c) = (at(0), at(1), at(2));
+        let mix = |f: fn(&LightingTerms) -> Vec3| f(&a) * hit.bary.x + f(&b) * hit.bary.y + f(&c) * hit.bary.z;
+        LightingTerms {
+            ambient: mix(|t| t.ambient),
+            diffuse: mix(|t| t.diffuse),
+            specular: mix(|t| t.specular),
         }
-        _ => phong(point, n, material, &ctx),
+    };
+    let terms = match model {
+        ShadingModel::Phong | ShadingModel::Flat => phong(point, n, material, &ctx),
+        ShadingModel::BlinnPhong => blinn_phong(point, n, material, &ctx),
+        ShadingModel::Lambert => lambert(point, n, material, &ctx),
+        ShadingModel::CookTorrance => cook_torrance(point, n, material, &ctx),
+        ShadingModel::Toon => toon(point, n, material, &ctx),
+        ShadingModel::Gouraud => per_vertex(&|p, n| phong(p, n, material, &ctx)),
+        ShadingModel::GouraudBlinn => per_vertex(&|p, n| blinn_phong(p, n, material, &ctx)),
     };
     // Point and spot lights: towards the light; directional: against its direction.
     let l = scene.lights.get(light).map_or(n, |l| incidence(l, point).0);
@@ -112,7 +119,18 @@ impl Inspection {
             self.n_dot_l.max(0.0)
         );
         let specular = match self.model {
-            ShadingModel::BlinnPhong => format!(
+            ShadingModel::Lambert => "specular: none (Lambert is diffuse only)".to_owned(),
+            ShadingModel::CookTorrance => format!(
+                "specular = D·F·G / (4·N·V) · Ls, GGX D with N·H = {:.4}, Schlick F, Smith G (N·V = {:.4})",
+                self.n_dot_h,
+                self.v.dot(self.n)
+            ),
+            ShadingModel::Toon => format!(
+                "specular = Ks·Ls where (V·R)^n ≥ 0.5: {:.4}^{shininess:.2} = {:.4}; diffuse in bands",
+                self.r_dot_v.max(0.0),
+                lobe(self.r_dot_v, shininess, self.n_dot_l)
+            ),
+            ShadingModel::BlinnPhong | ShadingModel::GouraudBlinn => format!(
                 "specular = max(N·H, 0)^(n·k) · Ks · Ls = {:.4}^({shininess:.2}·{blinn_factor}) · Ks · Ls = {:.4} · Ks · Ls",
                 self.n_dot_h.max(0.0),
                 lobe(self.n_dot_h, shininess * blinn_factor, self.n_dot_l)

@@ -6,3 +6,5 @@ pub mod material;
 pub mod object;
 pub mod outliner;
 pub mod shading;
+pub mod source;
+pub mod measure;

@@ -65,6 +65,8 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     ui.checkbox(&mut state.msaa, "4× MSAA").on_hover_text(
         "Antialias edges with 4 samples per pixel. Lighting is still computed once per pixel.",
     );
+    ui.checkbox(&mut settings.wireframe, "wireframe")
+        .on_hover_text("Draw every triangle's edges over the picture: the vertices are the only places Gouraud lights.");
     ui.checkbox(&mut settings.show_light_markers, "show lights")
         .on_hover_text("Draw each light as a small unlit cube in its diffuse colour.");
 }
