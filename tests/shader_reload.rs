@@ -1,0 +1,202 @@
+//! Live shader editing: a renderer built from a shader directory rebuilds a module when its
+//! file changes; a file that fails to compile is reported with its file, line and column, and
+//! the last good pipelines keep drawing; reloading never grows the pipeline count.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use shadelab::app::shader_watch::ShaderWatch;
+use shadelab::render::{Renderer, ShaderSet};
+use shadelab::scene::Scene;
+use shadelab::shading::ShadingModel;
+
+const SIZE: u32 = 96;
+
+/// A fresh copy of the repository's shaders/ under target/test-output/.
+fn shader_copy(name: &str) -> PathBuf {
+    let dir = common::output_path(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the shader dir");
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    for entry in std::fs::read_dir(source).expect("shaders/") {
+        let path = entry.expect("dir entry").path();
+        if path.extension().is_some_and(|e| e == "wgsl") {
+            std::fs::copy(&path, dir.join(path.file_name().expect("a file name")))
+                .expect("copy a shader");
+        }
+    }
+    dir
+}
+
+fn render(renderer: &mut Renderer) -> image::RgbaImage {
+    common::render(renderer, &Scene::default(), ShadingModel::Phong, SIZE, SIZE)
+}
+
+fn files(names: &[&str]) -> Vec<String> {
+    names.iter().map(|n| (*n).to_owned()).collect()
+}
+
+#[test]
+fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawing() {
+    let dir = shader_copy("shader_reload_syntax");
+    let set = ShaderSet::Dir(dir.clone());
+    let gpu = common::gpu();
+    let (mut renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    assert!(report.errors.is_empty(), "{report:?}");
+    assert!(report.reloaded.is_empty(), "an unchanged copy rebuilds nothing: {report:?}");
+    let pipelines = renderer.pipeline_count();
+    let first = render(&mut renderer);
+    let created = renderer.resources_created();
+
+    // A syntax error on line 5 of phong.wgsl.
+    let phong = dir.join("phong.wgsl");
+    let good = std::fs::read_to_string(&phong).expect("read phong.wgsl");
+    let bad_line = "    let broken: f32 = ;";
+    let mut lines: Vec<&str> = good.lines().collect();
+    lines.insert(4, bad_line);
+    std::fs::write(&phong, lines.join("\n")).expect("write the broken file");
+    let column = bad_line.find(';').expect("a semicolon") + 1;
+
+    let report = renderer.reload_shader_files(&set, &files(&["phong.wgsl"]));
+    assert!(report.reloaded.is_empty(), "{report:?}");
+    let [(file, message)] = report.errors.as_slice() else {
+        panic!("one error expected: {report:?}");
+    };
+    assert_eq!(*file, "phong.wgsl");
+    let at = format!("phong.wgsl:5:{column}: ");
+    assert!(message.contains(&at), "'{message}' does not say {at}");
+    assert!(
+        !message.contains("common.wgsl"),
+        "the error is in phong.wgsl: {message}"
+    );
+    assert_eq!(
+        renderer.resources_created(),
+        created,
+        "naga caught it: nothing reached wgpu"
+    );
+    assert_eq!(renderer.pipeline_count(), pipelines);
+    let after_error = render(&mut renderer);
+    assert!(
+        after_error == first,
+        "the last good Phong pipeline must keep drawing the same picture"
+    );
+
+    // Fixed, with a visible change: every lit pixel magenta.
+    let magenta = good.replace(
+        "return encode_lit(view_term(light_terms(in.world_position, n), n));",
+        "return vec4<f32>(1.0, 0.0, 1.0, 1.0);",
+    );
+    assert_ne!(magenta, good, "phong.wgsl's fs_main changed: update this test");
+    std::fs::write(&phong, magenta).expect("write the fixed file");
+    let report = renderer.reload_shader_files(&set, &files(&["phong.wgsl"]));
+    assert!(report.errors.is_empty(), "{report:?}");
+    assert_eq!(report.reloaded, vec!["phong.wgsl"]);
+    assert_eq!(report.summary().as_deref(), Some("reloaded phong.wgsl"));
+    let fixed = render(&mut renderer);
+    let magenta_pixels = fixed
+        .pixels()
+        .filter(|p| p.0 == [255, 0, 255, 255])
+        .count();
+    assert!(
+        magenta_pixels > 100,
+        "the reloaded shader draws the cube magenta ({magenta_pixels} pixels)"
+    );
+    assert_eq!(renderer.pipeline_count(), pipelines);
+    let grown = renderer.resources_created();
+    assert_eq!(grown.shader_modules, created.shader_modules + 1);
+    assert_eq!(grown.pipelines, created.pipelines + 2, "one per MSAA setting");
+    assert_eq!(grown.total(), created.total() + 3, "nothing else is created");
+}
+
+#[test]
+fn reloading_replaces_pipelines_and_common_reloads_every_module() {
+    let dir = shader_copy("shader_reload_bounded");
+    let set = ShaderSet::Dir(dir.clone());
+    let gpu = common::gpu();
+    let (mut renderer, _) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    let pipelines = renderer.pipeline_count();
+    let before = renderer.resources_created();
+    const RELOADS: u64 = 10;
+    for _ in 0..RELOADS {
+        let report = renderer.reload_shader_files(&set, &files(&["toon.wgsl", "toon.wgsl"]));
+        assert_eq!(report.reloaded, vec!["toon.wgsl"], "{report:?}");
+        assert_eq!(renderer.pipeline_count(), pipelines);
+    }
+    let after = renderer.resources_created();
+    assert_eq!(after.total() - before.total(), RELOADS * 3);
+
+    let report = renderer.reload_shader_files(&set, &files(&["common.wgsl"]));
+    assert!(report.errors.is_empty(), "{report:?}");
+    let modules = report.reloaded.len() as u64;
+    assert_eq!(modules, ShadingModel::ALL.len() as u64 + 1, "every model and unlit");
+    assert_eq!(renderer.resources_created().total() - after.total(), modules * 3);
+    assert_eq!(renderer.pipeline_count(), pipelines);
+
+    // A file no live module uses reloads nothing.
+    let report = renderer.reload_shader_files(&set, &files(&["composite.wgsl"]));
+    assert_eq!(report, Default::default());
+
+    // An error in common.wgsl is reported in common.wgsl, once per module, and nothing changes.
+    let common_wgsl = dir.join("common.wgsl");
+    let text = std::fs::read_to_string(&common_wgsl).expect("read common.wgsl");
+    std::fs::write(&common_wgsl, format!("const OOPS: f32 = ;\n{text}")).expect("write");
+    let report = renderer.reload_shader_files(&set, &files(&["common.wgsl"]));
+    assert!(report.reloaded.is_empty());
+    assert_eq!(report.errors.len() as u64, modules);
+    for (_, message) in &report.errors {
+        assert!(message.contains("common.wgsl:1:19: "), "{message}");
+    }
+    assert_eq!(renderer.pipeline_count(), pipelines);
+    assert_eq!(
+        ShaderSet::Dir(dir).files_differing_from_embedded(),
+        vec!["common.wgsl"]
+    );
+}
+
+#[test]
+fn a_renderer_built_from_a_changed_directory_uses_it() {
+    let dir = shader_copy("shader_reload_start");
+    let lambert = dir.join("lambert.wgsl");
+    let text = std::fs::read_to_string(&lambert).expect("read lambert.wgsl");
+    std::fs::write(&lambert, format!("{text}\n// edited\n")).expect("write");
+    let set = ShaderSet::Dir(dir);
+    assert_eq!(set.files_differing_from_embedded(), vec!["lambert.wgsl"]);
+    let gpu = common::gpu();
+    let (renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    assert_eq!(report.reloaded, vec!["lambert.wgsl"]);
+    assert_eq!(renderer.pipeline_count(), common::renderer().pipeline_count());
+}
+
+#[test]
+fn the_watcher_reports_a_changed_file_once_after_the_debounce() {
+    let dir = shader_copy("shader_reload_watch");
+    let mut watch = ShaderWatch::start(&dir, None).expect("watch the directory");
+    assert!(watch.poll(Instant::now()).is_empty());
+    let phong = dir.join("phong.wgsl");
+    let text = std::fs::read_to_string(&phong).expect("read phong.wgsl");
+    // A burst of writes, as an editor's save can be.
+    for i in 0..3 {
+        std::fs::write(&phong, format!("{text}\n// save {i}\n")).expect("write");
+    }
+    let start = Instant::now();
+    let changed = loop {
+        let changed = watch.poll(Instant::now());
+        if !changed.is_empty() {
+            break changed;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(5),
+            "no change reported within 5 s"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(changed, vec!["phong.wgsl"]);
+    assert!(
+        start.elapsed() >= shadelab::app::shader_watch::DEBOUNCE,
+        "reported before the debounce"
+    );
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(watch.poll(Instant::now()).is_empty(), "reported only once");
+}
