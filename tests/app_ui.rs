@@ -378,10 +378,7 @@ fn rendered_frames_put_the_viewport_gpu_time_in_the_frame_history() {
         .filter_map(|s| s.gpu_ms)
         .collect();
     assert!(!gpu.is_empty(), "no GPU samples after 20 rendered frames");
-    assert!(
-        gpu.iter().all(|&ms| ms > 0.0 && ms.is_finite()),
-        "{gpu:?}"
-    );
+    assert!(gpu.iter().all(|&ms| ms > 0.0 && ms.is_finite()), "{gpu:?}");
 }
 
 #[test]
@@ -462,7 +459,6 @@ fn compare_models_measures_every_model_and_the_baseline() {
     harness.get_by_label("Export CSV…");
 
     let csv = shadelab::app::comparison_csv(&result);
-    eprintln!("{csv}");
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), result.rows.len() + 1, "{csv}");
     assert!(lines[0].starts_with("model,"));

@@ -7,7 +7,10 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use shadelab::app::shader_watch::ShaderWatch;
+use shadelab::app::{AppOptions, ShadelabApp};
 use shadelab::render::{Renderer, ShaderSet};
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
@@ -45,7 +48,10 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let gpu = common::gpu();
     let (mut renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
     assert!(report.errors.is_empty(), "{report:?}");
-    assert!(report.reloaded.is_empty(), "an unchanged copy rebuilds nothing: {report:?}");
+    assert!(
+        report.reloaded.is_empty(),
+        "an unchanged copy rebuilds nothing: {report:?}"
+    );
     let pipelines = renderer.pipeline_count();
     let first = render(&mut renderer);
     let created = renderer.resources_created();
@@ -65,6 +71,7 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
         panic!("one error expected: {report:?}");
     };
     assert_eq!(*file, "phong.wgsl");
+    eprintln!("the reported error: {message}");
     let at = format!("phong.wgsl:5:{column}: ");
     assert!(message.contains(&at), "'{message}' does not say {at}");
     assert!(
@@ -88,17 +95,17 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
         "return encode_lit(view_term(light_terms(in.world_position, n), n));",
         "return vec4<f32>(1.0, 0.0, 1.0, 1.0);",
     );
-    assert_ne!(magenta, good, "phong.wgsl's fs_main changed: update this test");
+    assert_ne!(
+        magenta, good,
+        "phong.wgsl's fs_main changed: update this test"
+    );
     std::fs::write(&phong, magenta).expect("write the fixed file");
     let report = renderer.reload_shader_files(&set, &files(&["phong.wgsl"]));
     assert!(report.errors.is_empty(), "{report:?}");
     assert_eq!(report.reloaded, vec!["phong.wgsl"]);
     assert_eq!(report.summary().as_deref(), Some("reloaded phong.wgsl"));
     let fixed = render(&mut renderer);
-    let magenta_pixels = fixed
-        .pixels()
-        .filter(|p| p.0 == [255, 0, 255, 255])
-        .count();
+    let magenta_pixels = fixed.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count();
     assert!(
         magenta_pixels > 100,
         "the reloaded shader draws the cube magenta ({magenta_pixels} pixels)"
@@ -106,8 +113,16 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     assert_eq!(renderer.pipeline_count(), pipelines);
     let grown = renderer.resources_created();
     assert_eq!(grown.shader_modules, created.shader_modules + 1);
-    assert_eq!(grown.pipelines, created.pipelines + 2, "one per MSAA setting");
-    assert_eq!(grown.total(), created.total() + 3, "nothing else is created");
+    assert_eq!(
+        grown.pipelines,
+        created.pipelines + 2,
+        "one per MSAA setting"
+    );
+    assert_eq!(
+        grown.total(),
+        created.total() + 3,
+        "nothing else is created"
+    );
 }
 
 #[test]
@@ -130,8 +145,15 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
     let report = renderer.reload_shader_files(&set, &files(&["common.wgsl"]));
     assert!(report.errors.is_empty(), "{report:?}");
     let modules = report.reloaded.len() as u64;
-    assert_eq!(modules, ShadingModel::ALL.len() as u64 + 1, "every model and unlit");
-    assert_eq!(renderer.resources_created().total() - after.total(), modules * 3);
+    assert_eq!(
+        modules,
+        ShadingModel::ALL.len() as u64 + 1,
+        "every model and unlit"
+    );
+    assert_eq!(
+        renderer.resources_created().total() - after.total(),
+        modules * 3
+    );
     assert_eq!(renderer.pipeline_count(), pipelines);
 
     // A file no live module uses reloads nothing.
@@ -166,7 +188,10 @@ fn a_renderer_built_from_a_changed_directory_uses_it() {
     let gpu = common::gpu();
     let (renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
     assert_eq!(report.reloaded, vec!["lambert.wgsl"]);
-    assert_eq!(renderer.pipeline_count(), common::renderer().pipeline_count());
+    assert_eq!(
+        renderer.pipeline_count(),
+        common::renderer().pipeline_count()
+    );
 }
 
 #[test]
@@ -199,4 +224,79 @@ fn the_watcher_reports_a_changed_file_once_after_the_debounce() {
     );
     std::thread::sleep(Duration::from_millis(300));
     assert!(watch.poll(Instant::now()).is_empty(), "reported only once");
+}
+
+/// Steps the app until its status line satisfies `done`, for at most 5 s.
+fn step_until(harness: &mut Harness<'_, ShadelabApp>, what: &str, done: impl Fn(&str) -> bool) {
+    let start = Instant::now();
+    loop {
+        harness.step();
+        if harness.state().status().is_some_and(&done) {
+            return;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(5),
+            "{what}: status is {:?} after 5 s",
+            harness.state().status()
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn the_window_reloads_a_saved_shader_and_shows_its_error() {
+    let dir = shader_copy("shader_reload_app");
+    let shaders = ShaderSet::Dir(dir.clone());
+    let mut harness = Harness::builder()
+        .with_size([1400.0, 800.0])
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = ShadelabApp::new(
+                cc,
+                AppOptions {
+                    reset: true,
+                    shaders,
+                    ..AppOptions::default()
+                },
+            );
+            app.state.show_plot = false;
+            app
+        });
+    harness.run_steps(2);
+    harness.get_by_label("shader source").click();
+    harness.run_steps(2);
+    // The pane shows phong.wgsl (the default model's file) and says it is live.
+    assert!(
+        harness
+            .query_by_label_contains("Live: saving a change")
+            .is_some()
+    );
+    assert!(harness.query_by_label_contains("phong.wgsl").is_some());
+
+    let phong = dir.join("phong.wgsl");
+    let good = std::fs::read_to_string(&phong).expect("read phong.wgsl");
+    std::fs::write(
+        &phong,
+        good.replacen("return phong_lobe", "return phong_lobe(", 1),
+    )
+    .expect("write the broken file");
+    step_until(&mut harness, "the error", |s| s.contains("phong.wgsl:5:"));
+    // Left for a person to look at: the pane with the error above the source.
+    if let Ok(image) = harness.render() {
+        common::save(&image, "shader_source_pane.png");
+    }
+    // In the status bar and in the pane, beside the source.
+    assert_eq!(
+        harness.query_all_by_label_contains("phong.wgsl:5:").count(),
+        2
+    );
+
+    std::fs::write(&phong, &good).expect("write the fixed file");
+    step_until(&mut harness, "the reload", |s| s == "reloaded phong.wgsl");
+    harness.run_steps(2);
+    assert_eq!(
+        harness.query_all_by_label_contains("phong.wgsl:5:").count(),
+        0
+    );
 }

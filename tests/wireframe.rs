@@ -9,24 +9,39 @@ use shadelab::shading::ShadingModel;
 
 fn wire_pixels(image: &image::RgbaImage) -> usize {
     // WIRE_COLOUR in wireframe.wgsl is (0.35, 1.0, 0.55).
-    image.pixels().filter(|p| p[1] > 240 && p[0] < 110 && p[2] > 120 && p[2] < 160).count()
+    image
+        .pixels()
+        .filter(|p| p[1] > 240 && p[0] < 110 && p[2] > 120 && p[2] < 160)
+        .count()
 }
 
 fn check(renderer: &mut Renderer, device: &wgpu::Device, queue: &wgpu::Queue) {
     let target = RenderTarget::new(device, 200, 150, Msaa::Off).expect("target");
     let mut scene = Scene::default();
     scene.objects[0].mesh = MeshKind::Cube { subdivisions: 4 };
-    for model in [ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat] {
+    for model in [
+        ShadingModel::Phong,
+        ShadingModel::Gouraud,
+        ShadingModel::Flat,
+    ] {
         scene.settings.wireframe = false;
         renderer.render(&scene, model, &target).expect("render");
         let plain = target.read_rgba(device, queue).expect("read");
         scene.settings.wireframe = true;
         renderer.render(&scene, model, &target).expect("render");
         let wired = target.read_rgba(device, queue).expect("read");
-        assert_eq!(wire_pixels(&plain), 0, "{model}: wire colour without the overlay");
+        assert_eq!(
+            wire_pixels(&plain),
+            0,
+            "{model}: wire colour without the overlay"
+        );
         // A 4×4 grid on three visible faces: many edge pixels.
         let n = wire_pixels(&wired);
-        assert!(n > 300, "{model} ({:?}): only {n} edge pixels", renderer.wireframe_kind());
+        assert!(
+            n > 300,
+            "{model} ({:?}): only {n} edge pixels",
+            renderer.wireframe_kind()
+        );
     }
 }
 
@@ -35,7 +50,9 @@ fn wireframe_with_line_polygon_mode() {
     let gpu = common::gpu();
     let mut renderer = common::renderer();
     assert!(
-        gpu.device.features().contains(wgpu::Features::POLYGON_MODE_LINE),
+        gpu.device
+            .features()
+            .contains(wgpu::Features::POLYGON_MODE_LINE),
         "llvmpipe has line polygon mode; this test expects an adapter that does"
     );
     assert_eq!(renderer.wireframe_kind(), WireframeKind::Lines);

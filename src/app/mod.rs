@@ -93,7 +93,9 @@ fn app_options(args: &WindowArgs) -> anyhow::Result<AppOptions> {
 /// [`ShaderSet::for_run`]).
 fn shader_set(args: &WindowArgs) -> anyhow::Result<ShaderSet> {
     if let Some(dir) = &args.shader_dir
-        && !dir.join(crate::render::shader_source::COMMON_FILE).is_file()
+        && !dir
+            .join(crate::render::shader_source::COMMON_FILE)
+            .is_file()
     {
         return Err(UsageError(format!(
             "bad --shader-dir '{}': it has no common.wgsl (copy the repository's shaders/ there)",

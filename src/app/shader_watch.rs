@@ -26,25 +26,26 @@ impl ShaderWatch {
     /// whenever an event arrives, so an idle window still notices the change.
     pub fn start(dir: &Path, repaint: Option<egui::Context>) -> Result<Self, String> {
         let (sender, events) = mpsc::channel();
-        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
-            let Ok(event) = event else {
-                return;
-            };
-            if matches!(event.kind, EventKind::Access(_)) {
-                return;
-            }
-            for path in &event.paths {
-                let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
-                if let Some(name) = name.filter(|n| n.ends_with(".wgsl")) {
-                    // The app has gone: nothing to tell.
-                    let _ = sender.send(name);
+        let mut watcher =
+            notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+                let Ok(event) = event else {
+                    return;
+                };
+                if matches!(event.kind, EventKind::Access(_)) {
+                    return;
                 }
-            }
-            if let Some(ctx) = &repaint {
-                ctx.request_repaint();
-            }
-        })
-        .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
+                for path in &event.paths {
+                    let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+                    if let Some(name) = name.filter(|n| n.ends_with(".wgsl")) {
+                        // The app has gone: nothing to tell.
+                        let _ = sender.send(name);
+                    }
+                }
+                if let Some(ctx) = &repaint {
+                    ctx.request_repaint();
+                }
+            })
+            .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
         watcher
             .watch(dir, RecursiveMode::NonRecursive)
             .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;

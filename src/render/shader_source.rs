@@ -89,7 +89,12 @@ impl ShaderSet {
         let common = self.read(COMMON_FILE)?;
         let file = pass_file(kind);
         let own = self.read(file)?;
-        validate(&common, &own, &self.display_name(COMMON_FILE), &self.display_name(file))?;
+        validate(
+            &common,
+            &own,
+            &self.display_name(COMMON_FILE),
+            &self.display_name(file),
+        )?;
         Ok(shaders::compose_with(&common, &own))
     }
 }
@@ -192,13 +197,14 @@ pub fn validate(common: &str, own: &str, common_name: &str, own_name: &str) -> R
     let composed = shaders::compose_with(common, own);
     let module = naga::front::wgsl::parse_str(&composed).map_err(|e| {
         let offset = e.labels().next().map_or(0, |(span, _)| span_start(span));
-        let mut message = e.message().to_owned();
-        if let Some((_, label)) = e.labels().next()
-            && !label.is_empty()
-        {
-            message.push_str(&format!(" ({label})"));
-        }
-        locate(&composed, common, offset, common_name, own_name, &message)
+        locate(
+            &composed,
+            common,
+            offset,
+            common_name,
+            own_name,
+            e.message(),
+        )
     })?;
     naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
@@ -262,10 +268,15 @@ mod tests {
     #[test]
     fn embedded_modules_validate() {
         for kind in all_passes() {
-            ShaderSet::Embedded.module(kind).expect("embedded shaders are valid");
+            ShaderSet::Embedded
+                .module(kind)
+                .expect("embedded shaders are valid");
         }
         assert_eq!(passes_using(COMMON_FILE).len(), all_passes().len());
-        assert_eq!(passes_using("phong.wgsl"), vec![PassKind::Lit(ShadingModel::Phong)]);
+        assert_eq!(
+            passes_using("phong.wgsl"),
+            vec![PassKind::Lit(ShadingModel::Phong)]
+        );
         assert!(passes_using("composite.wgsl").is_empty());
     }
 }

@@ -19,7 +19,11 @@ pub(crate) fn build(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
 ) -> (WireframeKind, Vec<(Msaa, wgpu::RenderPipeline)>) {
-    let kind = if creator.device.features().contains(wgpu::Features::POLYGON_MODE_LINE) {
+    let kind = if creator
+        .device
+        .features()
+        .contains(wgpu::Features::POLYGON_MODE_LINE)
+    {
         WireframeKind::Lines
     } else {
         WireframeKind::Edges

@@ -70,7 +70,9 @@ pub fn inspect(
     let per_vertex = |terms_at: &dyn Fn(Vec3, Vec3) -> LightingTerms| {
         let at = |i: usize| terms_at(tri[i].position, tri[i].normal);
         let (a, b, c) = (at(0), at(1), at(2));
-        let mix = |f: fn(&LightingTerms) -> Vec3| f(&a) * hit.bary.x + f(&b) * hit.bary.y + f(&c) * hit.bary.z;
+        let mix = |f: fn(&LightingTerms) -> Vec3| {
+            f(&a) * hit.bary.x + f(&b) * hit.bary.y + f(&c) * hit.bary.z
+        };
         LightingTerms {
             ambient: mix(|t| t.ambient),
             diffuse: mix(|t| t.diffuse),

@@ -12,14 +12,13 @@
 
 use std::time::{Duration, Instant};
 
-use egui_plot::{Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
+use egui_plot::{AxisHints, Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
 
 use crate::app::documents;
 use crate::app::viewport::ViewportResources;
 use crate::cli::{median, percentile};
 use crate::render::{
-    DrawMode, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement, PipelineCounts,
-    RenderTarget,
+    DrawMode, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement, PipelineCounts, RenderTarget,
 };
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -321,9 +320,7 @@ impl Comparison {
         let cpu = start.elapsed();
         res.renderer.submit(encoder);
         if measured {
-            self.samples[index]
-                .cpu_ms
-                .push(cpu.as_secs_f64() * 1000.0);
+            self.samples[index].cpu_ms.push(cpu.as_secs_f64() * 1000.0);
         }
         if let Some(id) = id
             && self.pending.len() < MEASUREMENT_RING
@@ -518,8 +515,12 @@ fn contents(ui: &mut egui::Ui, measure: &mut Measure, viewport: [u32; 2], msaa: 
             ),
             None => "finishing".into(),
         };
-        ui.add(egui::ProgressBar::new(run.progress()).text(text).show_percentage())
-            .on_hover_text("Each model renders its frames in turn; the window stays usable.");
+        ui.add(
+            egui::ProgressBar::new(run.progress())
+                .text(text)
+                .show_percentage(),
+        )
+        .on_hover_text("Each model renders its frames in turn; the window stays usable.");
     }
     if let Some(message) = &measure.message {
         ui.label(message);
@@ -571,7 +572,7 @@ fn results(ui: &mut egui::Ui, result: &ComparisonResult) {
                 ("GPU median ms", "Median time of the scene pass on the GPU (timestamp queries)."),
                 ("GPU p95 ms", "95th percentile of the scene pass's GPU time."),
                 ("× unlit", "Median GPU time over the unlit baseline's: the cost of lighting above the rasterisation floor."),
-                ("CPU ms", "Median CPU time of the renderer's prepare + encode for one frame."),
+                ("CPU median ms", "Median CPU time of the renderer's prepare + encode for one frame."),
                 ("vertex inv.", "Vertex shader invocations per frame (pipeline statistics)."),
                 ("fragment inv.", "Fragment shader invocations per frame (pipeline statistics)."),
             ];
@@ -595,19 +596,42 @@ fn results(ui: &mut egui::Ui, result: &ComparisonResult) {
     }
 }
 
-/// Median GPU ms per mode as horizontal bars, labelled with the mode's name.
+/// Median GPU ms per mode as horizontal bars, labelled with the mode's name, top to bottom in
+/// the table's order; the baseline's bar is grey.
 fn bar_chart(ui: &mut egui::Ui, result: &ComparisonResult) {
     let labels: Vec<&'static str> = result.rows.iter().map(|r| r.mode.label()).collect();
+    let count = labels.len();
+    // Row i is drawn at y = count - 1 - i, so the first row is on top.
+    let y_of = move |i: usize| (count - 1 - i) as f64;
+    let lit = ui.visuals().selection.bg_fill;
     let bars: Vec<Bar> = result
         .rows
         .iter()
         .enumerate()
         .filter_map(|(i, r)| {
-            r.gpu_ms_median
-                .map(|ms| Bar::new(i as f64, ms).name(r.mode.label()))
+            let fill = match r.mode {
+                DrawMode::UnlitBaseline => egui::Color32::GRAY,
+                DrawMode::Lit(_) => lit,
+            };
+            r.gpu_ms_median.map(|ms| {
+                Bar::new(y_of(i), ms)
+                    .name(r.mode.label())
+                    .fill(fill)
+                    .stroke(egui::Stroke::NONE)
+            })
         })
         .collect();
-    let count = labels.len();
+    let names = AxisHints::new_y()
+        .formatter(move |mark: GridMark, _| {
+            let y = mark.value.round();
+            if (mark.value - y).abs() < 1e-6 && y >= 0.0 && (y as usize) < count {
+                labels[count - 1 - y as usize].to_owned()
+            } else {
+                String::new()
+            }
+        })
+        .label_spacing(8.0..=10.0)
+        .min_thickness(100.0);
     Plot::new("measure_bars")
         .height(28.0 + 22.0 * count as f64 as f32)
         .allow_drag(false)
@@ -618,21 +642,9 @@ fn bar_chart(ui: &mut egui::Ui, result: &ComparisonResult) {
         .show_grid([true, false])
         .x_axis_label("median GPU ms")
         .y_grid_spacer(uniform_grid_spacer(|_| [1.0, 1.0, 1.0]))
-        .y_axis_formatter(move |mark: GridMark, _| {
-            let i = mark.value.round();
-            if (mark.value - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < count {
-                labels[i as usize].to_owned()
-            } else {
-                String::new()
-            }
-        })
-        .y_axis_min_width(90.0)
+        .custom_y_axes(vec![names])
         .show(ui, |plot| {
-            plot.bar_chart(
-                BarChart::new("median GPU ms", bars)
-                    .horizontal()
-                    .width(0.7),
-            );
+            plot.bar_chart(BarChart::new("median GPU ms", bars).horizontal().width(0.7));
         })
         .response
         .on_hover_text("Median GPU time of the scene pass per model; shorter is cheaper.");

@@ -3,8 +3,8 @@
 pub mod inspector;
 pub mod light;
 pub mod material;
+pub mod measure;
 pub mod object;
 pub mod outliner;
 pub mod shading;
 pub mod source;
-pub mod measure;

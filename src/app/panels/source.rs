@@ -4,8 +4,8 @@
 //! section below.
 
 use crate::app::live_shaders::LiveShaders;
-use crate::render::shader_source::{COMMON_FILE, pass_file};
 use crate::render::PassKind;
+use crate::render::shader_source::{COMMON_FILE, pass_file};
 use crate::shading::ShadingModel;
 
 pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
