@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 use super::camera_control::CameraMode;
+use super::panels::compare::Comparison;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
 
 pub const STORAGE_KEY: &str = "shadelab";
@@ -32,6 +33,8 @@ pub struct AppState {
     pub current_file: Option<PathBuf>,
     /// Most recent first, at most `documents::MAX_RECENT`.
     pub recent_files: Vec<PathBuf>,
+    /// Split or difference view settings.
+    pub comparison: Comparison,
     /// A problem a panel ran into (a file that would not load), for the app to show once.
     #[serde(skip)]
     pub problem: Option<String>,
@@ -63,6 +66,7 @@ impl Default for AppState {
             current_file: None,
             recent_files: Vec::new(),
             problem: None,
+            comparison: Comparison::default(),
         }
     }
 }

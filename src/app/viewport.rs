@@ -125,7 +125,8 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         // egui submitted last frame's encoder after its `prepare`: its measured pass can be read
         // back now. Results arrive a frame or two late; none is waited for.
         res.renderer.mark_submitted();
-        let latest = res.renderer.poll_measurements().last();
+        // The newest result; dropping the drain discards the older ones.
+        let latest = res.renderer.poll_measurements().next_back();
         if let Some(measurement) = latest {
             res.record(&measurement);
         }

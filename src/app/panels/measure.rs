@@ -30,7 +30,7 @@ pub const MAX_FRAMES: u32 = 500;
 /// Unmeasured frames before each mode's measured ones, so caches and clocks settle.
 pub const WARMUP_FRAMES: u32 = 2;
 /// CPU time one UI frame gives the comparison before the UI is drawn again.
-pub const STEP_BUDGET: Duration = Duration::from_millis(12);
+pub const STEP_BUDGET: Duration = Duration::from_millis(20);
 
 /// What a comparison renders, in order: the unlit baseline first, then every shading model.
 pub fn comparison_modes() -> Vec<DrawMode> {
@@ -506,21 +506,19 @@ fn contents(ui: &mut egui::Ui, measure: &mut Measure, viewport: [u32; 2], msaa: 
     });
     if let Some(run) = &measure.running {
         let mode = run.modes.get(run.mode_index).copied();
+        let progress = run.progress();
         let text = match mode {
             Some(mode) => format!(
-                "{} ({} of {})",
+                "{:.0} % · {} ({} of {})",
+                progress * 100.0,
                 mode.label(),
                 run.mode_index + 1,
                 run.modes.len()
             ),
             None => "finishing".into(),
         };
-        ui.add(
-            egui::ProgressBar::new(run.progress())
-                .text(text)
-                .show_percentage(),
-        )
-        .on_hover_text("Each model renders its frames in turn; the window stays usable.");
+        ui.add(egui::ProgressBar::new(progress).text(text))
+            .on_hover_text("Each model renders its frames in turn; the window stays usable.");
     }
     if let Some(message) = &measure.message {
         ui.label(message);
@@ -655,7 +653,7 @@ fn thousands(n: u64) -> String {
     let digits = n.to_string();
     let mut out = String::with_capacity(digits.len() + digits.len() / 3);
     for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i) % 3 == 0 {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
             out.push(',');
         }
         out.push(c);
@@ -686,7 +684,7 @@ mod tests {
             size: [640, 360],
             msaa: Msaa::Off,
             frames: 3,
-            adapter: "llvmpipe (LLVM 19, 256 bits), Vulkan".into(),
+            adapter: "llvmpipe (LLVM 19, 256 bits) (Vulkan)".into(),
             timestamps: true,
             statistics: true,
             rows: vec![
@@ -701,7 +699,7 @@ mod tests {
         let header_fields = lines[0].split(',').count();
         assert_eq!(
             lines[1],
-            "unlit-baseline,3,1.0000,1.0000,,0.1000,36,,640,360,off,\"llvmpipe (LLVM 19, 256 bits), Vulkan\""
+            "unlit-baseline,3,1.0000,1.0000,,0.1000,36,,640,360,off,\"llvmpipe (LLVM 19, 256 bits) (Vulkan)\""
         );
         assert!(lines[2].starts_with("phong,3,,,,"), "{}", lines[2]);
         // The quoted adapter holds one comma: one more split than the header's fields.

@@ -1,5 +1,6 @@
 //! The side panel's sections. Each edits the app state and nothing else.
 
+pub mod compare;
 pub mod inspector;
 pub mod light;
 pub mod material;
