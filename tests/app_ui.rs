@@ -466,3 +466,70 @@ fn compare_models_measures_every_model_and_the_baseline() {
         assert!(line.starts_with(&format!("{},", mode.name())), "{line}");
     }
 }
+
+#[test]
+fn split_view_divider_drag_moves_the_split_in_the_picture() {
+    let mut harness = harness();
+    harness.get_by_label("Compare two models").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::RadioButton, "split")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_role_and_label(Role::ComboBox, "B:").click();
+    harness.run_steps(2);
+    // "Flat" is also the shading panel's radio button; the open dropdown's entry is the last.
+    harness
+        .get_all_by_label("Flat")
+        .last()
+        .expect("Flat in the dropdown")
+        .click();
+    harness.run_steps(2);
+    {
+        let c = &harness.state().state.comparison;
+        assert_eq!(c.second_model, ShadingModel::Flat);
+        assert_eq!(c.divider, 0.5);
+    }
+    let rect = harness.state().viewport_rect();
+    let before = harness.render().expect("render");
+    // Drag the divider from the middle to a quarter of the view.
+    let start = egui::pos2(rect.center().x, rect.center().y);
+    let end = egui::pos2(rect.left() + rect.width() * 0.25, rect.center().y);
+    harness.hover_at(start);
+    harness.step();
+    harness.drag_at(start);
+    harness.step();
+    for i in 1..=5 {
+        harness.hover_at(start + (end - start) * (i as f32 / 5.0));
+        harness.step();
+    }
+    harness.drop_at(end);
+    harness.run_steps(2);
+    let divider = harness.state().state.comparison.divider;
+    assert!((divider - 0.25).abs() < 0.03, "divider at {divider}");
+    let after = harness.render().expect("render");
+    // Between the old and the new divider the view now shows Flat (B) where it showed Phong
+    // (A): pixels there change; left of the new divider nothing changes.
+    let (y0, y1) = (rect.top() as u32 + 30, rect.bottom() as u32 - 30);
+    let column_diff = |x0: f32, x1: f32| {
+        let mut n = 0;
+        for y in y0..y1 {
+            for x in (x0 as u32)..(x1 as u32) {
+                if before.get_pixel(x, y) != after.get_pixel(x, y) {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    let between = column_diff(
+        rect.left() + rect.width() * 0.3,
+        rect.left() + rect.width() * 0.45,
+    );
+    let left = column_diff(rect.left() + 5.0, rect.left() + rect.width() * 0.2);
+    assert!(
+        between > 200,
+        "the split did not move in the picture ({between} changed pixels)"
+    );
+    assert_eq!(left, 0, "pixels left of both dividers changed");
+}

@@ -579,8 +579,9 @@ fn steady_state_frames_create_no_gpu_objects() {
 #[test]
 fn model_switches_build_no_pipelines() {
     let mut renderer = common::renderer();
-    // Each shading model and the unlit pass, with and without MSAA: all built in `new`.
-    let expected = (ShadingModel::ALL.len() + 1) * 2;
+    // Each shading model, the unlit pass and the wireframe overlay, with and without MSAA: all
+    // built in `new`.
+    let expected = (ShadingModel::ALL.len() + 2) * 2;
     assert_eq!(renderer.pipeline_count(), expected);
     let created = renderer.resources_created();
     assert_eq!(created.pipelines, expected as u64);

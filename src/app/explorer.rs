@@ -11,6 +11,7 @@ use super::autosave::Autosave;
 use super::camera_control::{self, CameraMode};
 use super::frame_history::{FrameHistory, FrameSample};
 use super::gizmo::{self, GizmoEdit, GizmoMode};
+use super::panels::compare::ViewMode;
 use super::panels::inspector::PixelReport;
 use super::state::Focus;
 use super::state::{AppState, Edits, STORAGE_KEY};
@@ -75,6 +76,11 @@ pub struct ShadelabApp {
     pixel_report: Option<PixelReport>,
     /// The scene the report was made from, to tell when it is out of date.
     inspected_scene: Option<Scene>,
+    /// The difference view's mean and max (0..255), and when they were last read (egui time).
+    difference: Option<(f32, u8)>,
+    difference_read_at: f64,
+    /// Where the 3D view was last laid out, in points.
+    viewport_rect: egui::Rect,
     /// Live shader editing and the source pane's texts.
     shaders: super::live_shaders::LiveShaders,
     show_source: bool,
@@ -171,6 +177,9 @@ impl ShadelabApp {
             gpu_errors,
             device,
             inspect_mode: false,
+            difference: None,
+            difference_read_at: f64::MIN,
+            viewport_rect: egui::Rect::NOTHING,
             pending_inspect: None,
             pixel_report: None,
             inspected_scene: None,
@@ -182,6 +191,31 @@ impl ShadelabApp {
             show_source: false,
             measure: Default::default(),
         }
+    }
+
+    /// The difference view's numbers, read back twice a second while it is shown.
+    fn refresh_difference(&mut self, frame: &eframe::Frame, now: f64) {
+        if self.state.comparison.mode != ViewMode::Difference {
+            self.difference = None;
+            return;
+        }
+        if now - self.difference_read_at < 0.5 {
+            return;
+        }
+        self.difference_read_at = now;
+        if let Some(rs) = frame.wgpu_render_state() {
+            self.difference = viewport::viewport_difference(rs);
+        }
+    }
+
+    /// Where the 3D view was last laid out, in points.
+    pub fn viewport_rect(&self) -> egui::Rect {
+        self.viewport_rect
+    }
+
+    /// The difference view's latest mean and max, 0..255.
+    pub fn difference(&self) -> Option<(f32, u8)> {
+        self.difference
     }
 
     /// The inspector's report of the last clicked pixel.
@@ -504,6 +538,11 @@ impl ShadelabApp {
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Compare two models")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::compare::ui(ui, &mut self.state, self.difference)
+                });
             egui::CollapsingHeader::new("Material")
                 .default_open(true)
                 .show(ui, |ui| {
@@ -538,6 +577,7 @@ impl ShadelabApp {
             return frame_input.moving;
         }
         let aspect = rect.width() / rect.height().max(1.0);
+        self.viewport_rect = rect;
         if response.clicked()
             && let Some(pointer) = response.interact_pointer_pos()
         {
@@ -561,8 +601,12 @@ impl ShadelabApp {
                     model: self.state.scene.settings.model,
                     size,
                     msaa,
+                    compare: self.state.comparison.composite(),
                 },
             ));
+        }
+        if self.state.comparison.mode == ViewMode::Split {
+            self.split_divider(ui, rect);
         }
         // After the scene, so the handles and arrows are drawn on top of it.
         if self.inspect_mode {
@@ -571,6 +615,55 @@ impl ShadelabApp {
             self.gizmo(ui, rect, aspect);
         }
         frame_input.moving
+    }
+
+    /// The split view's divider: a line to drag, with the two models' names beside it.
+    fn split_divider(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
+        let c = &mut self.state.comparison;
+        let x = rect.left() + c.divider * rect.width();
+        let grip = egui::Rect::from_x_y_ranges(x - 6.0..=x + 6.0, rect.y_range());
+        let response = ui
+            .interact(
+                grip,
+                ui.scope_id().with("split_divider"),
+                egui::Sense::drag(),
+            )
+            .on_hover_cursor(egui::CursorIcon::ResizeHorizontal)
+            .on_hover_text("Drag to move the split between the two models.");
+        if response.dragged() {
+            c.divider =
+                ((x + response.drag_delta().x - rect.left()) / rect.width()).clamp(0.0, 1.0);
+        }
+        let painter = ui.painter_at(rect);
+        let x = rect.left() + c.divider * rect.width();
+        let stroke = egui::Stroke::new(
+            if response.hovered() || response.dragged() {
+                3.0
+            } else {
+                1.5
+            },
+            egui::Color32::WHITE,
+        );
+        painter.line_segment(
+            [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
+            stroke,
+        );
+        let font = egui::FontId::proportional(14.0);
+        let first = self.state.scene.settings.model.label();
+        painter.text(
+            egui::pos2(x - 8.0, rect.top() + 8.0),
+            egui::Align2::RIGHT_TOP,
+            first,
+            font.clone(),
+            egui::Color32::WHITE,
+        );
+        painter.text(
+            egui::pos2(x + 8.0, rect.top() + 8.0),
+            egui::Align2::LEFT_TOP,
+            c.second_model.label(),
+            font,
+            egui::Color32::WHITE,
+        );
     }
 
     /// Arrows for N, L, V, R and H at the inspected point, as in textbook diagrams.
@@ -916,6 +1009,7 @@ impl eframe::App for ShadelabApp {
         if let Some(problem) = self.state.problem.take() {
             self.error_dialog = Some(problem);
         }
+        self.refresh_difference(frame, history_now);
         if let Some([x, y]) = self.pending_inspect.take() {
             self.inspect_pixel(frame, x, y);
         }

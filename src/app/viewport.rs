@@ -11,7 +11,9 @@
 
 use egui_wgpu::wgpu;
 
-use crate::render::{Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer};
+use crate::render::{
+    CompositeMode, Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer,
+};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
@@ -19,7 +21,7 @@ use crate::shading::ShadingModel;
 pub struct ViewportResources {
     pub renderer: Renderer,
     compositor: Compositor,
-    target: Option<(RenderTarget, wgpu::BindGroup)>,
+    target: Option<Targets>,
     /// Offscreen targets created so far: changes only when the size or MSAA does.
     pub targets_created: u64,
     /// The last thing that went wrong while rendering, for the status bar.
@@ -28,6 +30,15 @@ pub struct ViewportResources {
     pub last_size: [u32; 2],
     /// The latest measured scene pass of the viewport (a frame or two old).
     pub measured: ViewportMeasurement,
+}
+
+/// The viewport's images: A (the scene's model) and B (the compared model, for split and
+/// difference views), with a bind group that shows A alone and one that shows both.
+struct Targets {
+    a: RenderTarget,
+    b: RenderTarget,
+    single: wgpu::BindGroup,
+    pair: wgpu::BindGroup,
 }
 
 /// What the viewport's latest measured scene pass cost, where the device measures it.
@@ -77,19 +88,24 @@ impl ViewportResources {
         let fits = self
             .target
             .as_ref()
-            .is_some_and(|(t, _)| t.width == size[0] && t.height == size[1] && t.msaa == msaa);
+            .is_some_and(|t| t.a.width == size[0] && t.a.height == size[1] && t.a.msaa == msaa);
         if fits {
             return true;
         }
         let created =
-            crate::render::gpu_errors::catch(device, "the viewport's render target", || {
-                RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())
+            crate::render::gpu_errors::catch(device, "the viewport's render targets", || {
+                let a =
+                    RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())?;
+                let b =
+                    RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())?;
+                Ok::<_, String>((a, b))
             })
             .and_then(|r| r);
         match created {
-            Ok(target) => {
-                let bind_group = self.compositor.bind(device, &target);
-                self.target = Some((target, bind_group));
+            Ok((a, b)) => {
+                let single = self.compositor.bind(device, &a);
+                let pair = self.compositor.bind_pair(device, &a, &b);
+                self.target = Some(Targets { a, b, single, pair });
                 self.targets_created += 1;
                 true
             }
@@ -108,13 +124,15 @@ pub struct ViewportCallback {
     pub model: ShadingModel,
     pub size: [u32; 2],
     pub msaa: Msaa,
+    /// A second model and how to show both (split or difference view).
+    pub compare: Option<(ShadingModel, CompositeMode)>,
 }
 
 impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,
         device: &wgpu::Device,
-        _queue: &wgpu::Queue,
+        queue: &wgpu::Queue,
         _screen: &egui_wgpu::ScreenDescriptor,
         encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
@@ -136,9 +154,15 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let aspect = self.size[0] as f32 / self.size[1] as f32;
         match res.renderer.prepare(&self.scene, aspect) {
             Ok(()) => {
-                if let Some((target, _)) = &res.target {
-                    res.renderer.encode_measured(encoder, self.model, target);
+                if let Some(targets) = &res.target {
+                    res.renderer
+                        .encode_measured(encoder, self.model, &targets.a);
+                    if let Some((second, _)) = self.compare {
+                        res.renderer.encode(encoder, second, &targets.b);
+                    }
                 }
+                let mode = self.compare.map_or(CompositeMode::Single, |(_, mode)| mode);
+                res.compositor.set_mode(queue, mode);
                 res.last_error = None;
                 res.last_size = self.size;
             }
@@ -154,8 +178,13 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         resources: &egui_wgpu::CallbackResources,
     ) {
         if let Some(res) = resources.get::<ViewportResources>()
-            && let Some((_, bind_group)) = &res.target
+            && let Some(targets) = &res.target
         {
+            let bind_group = if self.compare.is_some() {
+                &targets.pair
+            } else {
+                &targets.single
+            };
             res.compositor.draw(pass, bind_group);
         }
     }
@@ -217,7 +246,7 @@ pub fn read_viewport_texel(
     let res = egui_renderer
         .callback_resources
         .get::<ViewportResources>()?;
-    let (target, _) = res.target.as_ref()?;
+    let target = &res.target.as_ref()?.a;
     if x >= target.width || y >= target.height {
         return None;
     }
@@ -229,4 +258,19 @@ pub fn read_viewport_texel(
         y,
     )
     .ok()
+}
+
+/// Mean and largest per-pixel difference between the viewport's two images (0..255), for the
+/// difference view's readout. Reads both back, so call it now and then, not every frame.
+pub fn viewport_difference(render_state: &egui_wgpu::RenderState) -> Option<(f32, u8)> {
+    let egui_renderer = render_state.renderer.read();
+    let res = egui_renderer
+        .callback_resources
+        .get::<ViewportResources>()?;
+    let targets = res.target.as_ref()?;
+    let (device, queue) = (&render_state.device, &render_state.queue);
+    let a = targets.a.read_rgba(device, queue).ok()?;
+    let b = targets.b.read_rgba(device, queue).ok()?;
+    let stats = crate::render::compare::difference_stats(&a, &b);
+    Some((stats.mean, stats.max))
 }

@@ -341,6 +341,13 @@ impl GpuMeasurements {
         }
     }
 
+    /// Whether a read-back has been asked for and not yet arrived.
+    pub fn mapping_in_flight(&self) -> bool {
+        self.slots
+            .iter()
+            .any(|slot| slot.state == SlotState::Mapping)
+    }
+
     /// Results read back so far, oldest first.
     pub fn drain(&mut self) -> std::collections::vec_deque::Drain<'_, PassMeasurement> {
         self.ready.drain(..)

@@ -310,10 +310,18 @@ impl Renderer {
     pub fn wait_measurements(
         &mut self,
     ) -> Result<std::collections::vec_deque::Drain<'_, PassMeasurement>, RenderError> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        self.measurements.collect();
+        // A mapping callback can come one poll after its submission finished: poll until no
+        // read-back is in flight (bounded, so a lost device cannot hang the caller).
+        for _ in 0..1000 {
+            self.device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            self.measurements.collect();
+            if !self.measurements.mapping_in_flight() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
         Ok(self.measurements.drain())
     }
 
