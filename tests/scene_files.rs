@@ -81,7 +81,7 @@ fn every_example_scene_renders() {
 /// Each bad file: the error names the file and the place (line:column or field).
 #[test]
 fn malformed_and_out_of_range_files_are_refused_with_the_place() {
-    let cases: [(&str, &[&str]); 7] = [
+    let cases: [(&str, &[&str]); 11] = [
         (
             "(version: 1, objects: [ (name: \"a\", mesh: cube(subdivisions: 1) ]",
             &["bad.ron:1:"],
@@ -107,6 +107,22 @@ fn malformed_and_out_of_range_files_are_refused_with_the_place() {
             "(version: 1, lights: [(), (), (), (), (), (), (), (), ()])",
             &["lights", "at most 8"],
         ),
+        (
+            "(version: 1, objects: [(material: (diffuse: (0.5, -0.1, 0.5)))])",
+            &["objects[0].material.diffuse"],
+        ),
+        (
+            "(version: 1, objects: [(material: (ambient: (NaN, 0.0, 0.0)))])",
+            &["objects[0].material.ambient"],
+        ),
+        (
+            "(version: 1, lights: [(position: (inf, 0.0, 0.0))])",
+            &["lights[0].position"],
+        ),
+        (
+            "(version: 1, objects: [(mesh: obj(path: \"/no/such/model.obj\"))])",
+            &["objects[0].mesh", "/no/such/model.obj"],
+        ),
     ];
     for (text, expected) in cases {
         let err = parse_scene(text, Path::new("bad.ron"))
@@ -116,6 +132,24 @@ fn malformed_and_out_of_range_files_are_refused_with_the_place() {
             assert!(err.contains(e), "{text}: '{e}' missing from: {err}");
         }
     }
+}
+
+#[test]
+fn a_file_that_is_not_an_obj_is_refused_when_the_scene_loads() {
+    let dir = out_dir("not_obj");
+    let fake = dir.join("fake.obj");
+    std::fs::write(&fake, [0x89u8, b'P', b'N', b'G', 0, 1, 2, 3, 255, 254]).expect("write");
+    let text = format!(
+        "(version: 1, objects: [(mesh: obj(path: {:?}))])",
+        fake.display().to_string()
+    );
+    let err = parse_scene(&text, Path::new("s.ron"))
+        .expect_err("must fail")
+        .to_string();
+    assert!(
+        err.contains("objects[0].mesh") && err.contains("fake.obj"),
+        "{err}"
+    );
 }
 
 #[test]

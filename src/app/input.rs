@@ -24,7 +24,20 @@ pub const BINDINGS: &[(&str, &str)] = &[
     ),
     ("O", "switch between fly and orbit camera"),
     ("R", "reset the camera"),
-    ("1 … 4", "Phong / Blinn-Phong / Gouraud / Flat"),
+    (
+        "1 … 8",
+        "Phong / Blinn-Phong / Gouraud / Flat / Lambert / Gouraud-Blinn / Cook–Torrance / Toon",
+    ),
+    (
+        "Left click",
+        "select the object or lamp under the pointer (inspect mode: inspect the pixel)",
+    ),
+    (
+        "Drag a gizmo handle",
+        "move / rotate / scale the selection along that axis",
+    ),
+    ("Drag the split line", "move the divider of the split view"),
+    ("Ctrl+O / Ctrl+S", "open / save a scene file"),
     ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a parameter edit"),
     ("F1", "this help"),
 ];

@@ -54,12 +54,13 @@ pub struct ViewportMeasurement {
 
 impl ViewportResources {
     pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
+        let renderer = Renderer::new(&render_state.device, &render_state.queue);
         Self {
-            renderer: Renderer::new(&render_state.device, &render_state.queue),
+            last_error: renderer.startup_error().map(str::to_owned),
+            renderer,
             compositor: Compositor::new(&render_state.device, render_state.target_format),
             target: None,
             targets_created: 0,
-            last_error: None,
             last_size: [0, 0],
             measured: ViewportMeasurement::default(),
         }

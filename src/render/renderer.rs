@@ -80,6 +80,8 @@ pub struct Renderer {
     draws: Vec<Draw>,
     background: Vec3,
     wireframe: bool,
+    /// A validation error while the pipelines were built at start-up.
+    startup_error: Option<String>,
     /// Every GPU object created so far, mesh buffers and measurement slots included.
     created: ResourceCounts,
     measurements: GpuMeasurements,
@@ -90,7 +92,15 @@ impl Renderer {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
         let mut created = ResourceCounts::default();
         let mut creator = Creator::new(device, &mut created);
+        // Caught, so a broken built-in shader is reported with what was being built instead of
+        // reaching the uncaught-error handler.
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipelines = Pipelines::new(&mut creator);
+        let startup_error = pollster::block_on(scope.pop())
+            .map(|e| format!("creating the render pipelines failed: {e}"));
+        if let Some(message) = &startup_error {
+            log::error!("{message}");
+        }
         let frame_buffer = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("Renderer::frame_uniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
@@ -137,6 +147,7 @@ impl Renderer {
             draws: Vec::with_capacity(OBJECT_SLOTS),
             background: Vec3::ZERO,
             wireframe: false,
+            startup_error,
             created,
             measurements,
         }
@@ -423,6 +434,11 @@ impl Renderer {
                 }
             }
         }
+    }
+
+    /// What went wrong building the pipelines at start-up, if anything.
+    pub fn startup_error(&self) -> Option<&str> {
+        self.startup_error.as_deref()
     }
 
     /// How this adapter draws the wireframe overlay.

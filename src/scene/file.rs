@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Light, MAX_LIGHTS, SCENE_FILE_VERSION, Scene};
+use super::{Light, MAX_LIGHTS, MeshKind, SCENE_FILE_VERSION, Scene};
 
 #[derive(Debug, thiserror::Error)]
 pub enum SceneFileError {
@@ -79,7 +79,26 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
             .mesh
             .check()
             .map_err(|m| (format!("objects[{i}].mesh"), m))?;
+        // A file that exists but is not an OBJ (or is too large) is refused here, at load.
+        if let MeshKind::Obj { .. } = object.mesh {
+            object
+                .mesh
+                .try_generate()
+                .map_err(|e| (format!("objects[{i}].mesh"), e.to_string()))?;
+        }
         let m = &object.material;
+        for (field, colour) in [
+            ("ambient", m.ambient),
+            ("diffuse", m.diffuse),
+            ("specular", m.specular),
+        ] {
+            if !colour.is_finite() || colour.min_element() < 0.0 {
+                return Err((
+                    format!("objects[{i}].material.{field}"),
+                    format!("is {colour}, expected finite numbers ≥ 0"),
+                ));
+            }
+        }
         if !(m.shininess.is_finite() && m.shininess >= 0.0) {
             return Err((
                 format!("objects[{i}].material.shininess"),

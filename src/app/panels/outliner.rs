@@ -143,13 +143,19 @@ fn lights(ui: &mut Ui, state: &mut AppState) {
         .on_hover_text("Click one to edit it in the Light section.");
     for i in 0..state.scene.lights.len() {
         let selected = state.focus == Focus::Light && state.selected_light == i;
-        if ui
-            .selectable_label(selected, format!("light {}", i + 1))
-            .clicked()
-        {
-            state.selected_light = i;
-            state.focus = Focus::Light;
-        }
+        ui.horizontal(|ui| {
+            let light = &mut state.scene.lights[i];
+            ui.checkbox(&mut light.enabled, "")
+                .on_hover_text("Switch this light on or off.");
+            let kind = format!("{:?}", light.kind).to_lowercase();
+            if ui
+                .selectable_label(selected, format!("light {} · {kind}", i + 1))
+                .clicked()
+            {
+                state.selected_light = i;
+                state.focus = Focus::Light;
+            }
+        });
     }
     ui.horizontal(|ui| {
         let full = state.scene.lights.len() >= MAX_LIGHTS;
