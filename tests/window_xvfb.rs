@@ -3,7 +3,8 @@
 //! lit cube and the lamp in the viewport.
 //!
 //! Needs `Xvfb` (`apt-get install -y xvfb`); `.ci/run` installs it. Without it this test fails
-//! and says so. `SHADELAB_WINDOW_BIN` picks the binary (CI: the release build).
+//! and says so. It runs the binary cargo built with the tests: the release build under
+//! `cargo test --release` (README's and CI's command); `SHADELAB_WINDOW_BIN` picks another.
 
 use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
