@@ -19,16 +19,6 @@ const WARM_UP: u32 = 1_000;
 /// few MiB; a leak of one small buffer per frame would add far more over 19,000 frames.
 const RSS_BOUND_MIB: f64 = 16.0;
 
-fn resident_mib() -> f64 {
-    let statm = std::fs::read_to_string("/proc/self/statm").expect("/proc/self/statm");
-    let pages: f64 = statm
-        .split_whitespace()
-        .nth(1)
-        .and_then(|v| v.parse().ok())
-        .expect("resident pages");
-    pages * 4096.0 / (1024.0 * 1024.0)
-}
-
 #[test]
 fn twenty_thousand_frames_with_edits_keep_memory_and_gpu_objects_flat() {
     let gpu = common::gpu();
@@ -83,14 +73,14 @@ fn twenty_thousand_frames_with_edits_keep_memory_and_gpu_objects_flat() {
         if frame == WARM_UP {
             let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
             after_warm_up = Some(renderer.resources_created());
-            rss_after_warm_up = resident_mib();
+            rss_after_warm_up = common::resident_mib();
         }
         if frame > WARM_UP && frame % 1000 == 0 {
-            peak_rss = peak_rss.max(resident_mib());
+            peak_rss = peak_rss.max(common::resident_mib());
         }
     }
     let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
-    let end = resident_mib();
+    let end = common::resident_mib();
     peak_rss = peak_rss.max(end);
     let growth = peak_rss - rss_after_warm_up;
     eprintln!(

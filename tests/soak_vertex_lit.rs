@@ -10,16 +10,6 @@ use shadelab::render::{Msaa, RenderTarget};
 use shadelab::scene::Scene;
 use shadelab::shading::{Evaluation, ShadingModel};
 
-fn resident_mib() -> f64 {
-    let statm = std::fs::read_to_string("/proc/self/statm").expect("/proc/self/statm");
-    let pages: f64 = statm
-        .split_whitespace()
-        .nth(1)
-        .and_then(|v| v.parse().ok())
-        .expect("resident pages");
-    pages * 4096.0 / (1024.0 * 1024.0)
-}
-
 #[test]
 fn vertex_lit_models_create_no_gpu_objects_over_a_thousand_frames() {
     let gpu = common::gpu();
@@ -45,13 +35,13 @@ fn vertex_lit_models_create_no_gpu_objects_over_a_thousand_frames() {
         }
         if frame == 200 {
             counts = Some(renderer.resources_created());
-            rss_start = resident_mib();
+            rss_start = common::resident_mib();
         }
     }
     let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
     eprintln!(
         "soak (vertex-lit models {models:?}): resident grew {:.1} MiB over 1,000 frames",
-        resident_mib() - rss_start
+        common::resident_mib() - rss_start
     );
     assert_eq!(
         Some(renderer.resources_created()),

@@ -62,3 +62,14 @@ pub fn save(image: &image::RgbaImage, name: &str) -> PathBuf {
 pub fn brightness(p: &image::Rgba<u8>) -> f32 {
     (u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2])) as f32 / (3.0 * 255.0)
 }
+
+/// This process's resident memory in MiB, from /proc/self/statm.
+pub fn resident_mib() -> f64 {
+    let statm = std::fs::read_to_string("/proc/self/statm").expect("/proc/self/statm");
+    let pages: f64 = statm
+        .split_whitespace()
+        .nth(1)
+        .and_then(|v| v.parse().ok())
+        .expect("resident pages");
+    pages * 4096.0 / (1024.0 * 1024.0)
+}

@@ -15,34 +15,15 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         ui.label("No object selected.");
         return;
     };
-    let kinds = [
-        ("cube", MeshKind::Cube { subdivisions: 1 }),
-        (
-            "sphere",
-            MeshKind::Sphere {
-                segments: 32,
-                rings: 16,
-            },
-        ),
-        ("plane", MeshKind::Plane { subdivisions: 1 }),
-        ("icosphere", MeshKind::Icosphere { detail: 3 }),
-        ("cylinder", MeshKind::Cylinder { segments: 32 }),
-        (
-            "torus",
-            MeshKind::Torus {
-                segments: 48,
-                rings: 24,
-            },
-        ),
-        ("teapot", MeshKind::Teapot { level: 8 }),
-        (
-            "OBJ file",
-            MeshKind::Obj {
-                path: PathBuf::new(),
-                smooth: true,
-            },
-        ),
-    ];
+    // The outliner's presets, plus an OBJ file (its path is typed below).
+    let mut kinds = super::outliner::mesh_presets();
+    kinds.push((
+        "OBJ file",
+        MeshKind::Obj {
+            path: PathBuf::new(),
+            smooth: true,
+        },
+    ));
     let current = match object.mesh {
         MeshKind::Cube { .. } => "cube",
         MeshKind::Sphere { .. } => "sphere",
