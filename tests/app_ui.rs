@@ -12,10 +12,15 @@ use shadelab::shading::ShadingModel;
 const STEP: f32 = 1.0 / 60.0;
 
 fn harness() -> Harness<'static, ShadelabApp> {
+    harness_on(egui_kittest::wgpu::default_wgpu_setup())
+}
+
+/// The app with a fresh scene, on a wgpu device made by `setup`.
+fn harness_on(setup: egui_wgpu::WgpuSetup) -> Harness<'static, ShadelabApp> {
     let mut harness = Harness::builder()
         .with_size([1200.0, 800.0])
         .with_step_dt(STEP)
-        .wgpu()
+        .wgpu_setup(setup)
         .build_eframe(|cc| {
             let mut app = ShadelabApp::new(
                 cc,
@@ -328,23 +333,7 @@ fn measuring_harness() -> Harness<'static, ShadelabApp> {
             ..Default::default()
         });
     }
-    let mut harness = Harness::builder()
-        .with_size([1200.0, 800.0])
-        .with_step_dt(STEP)
-        .wgpu_setup(setup)
-        .build_eframe(|cc| {
-            let mut app = ShadelabApp::new(
-                cc,
-                AppOptions {
-                    reset: true,
-                    ..AppOptions::default()
-                },
-            );
-            app.state.show_plot = false;
-            app
-        });
-    harness.run_steps(2);
-    harness
+    harness_on(setup)
 }
 
 /// Whether the harness's device has timestamp queries (it depends on the adapter).
