@@ -1,6 +1,7 @@
 //! `shadelab bench` end to end, as a person runs it. No assertion here is about speed.
 
-use std::path::PathBuf;
+mod common;
+
 use std::process::{Command, Output};
 
 use shadelab::shading::{Evaluation, ShadingModel};
@@ -12,21 +13,7 @@ fn models() -> Vec<&'static str> {
         .collect()
 }
 
-fn shadelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        .output()
-        .expect("run shadelab")
-}
-
-fn out_dir(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target/test-output")
-        .join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create output dir");
-    dir
-}
+use common::{fresh_output_dir as out_dir, run_shadelab as shadelab};
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()

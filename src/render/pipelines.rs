@@ -109,12 +109,50 @@ impl Pipelines {
     }
 }
 
+/// How a module's pipelines differ: entry points, fill mode and depth state. Everything else
+/// (vertex layout, target format, culling, MSAA variants, labels) is shared.
+pub(crate) struct PipelineStyle {
+    pub vertex_entry: &'static str,
+    pub fragment_entry: &'static str,
+    pub polygon_mode: wgpu::PolygonMode,
+    pub depth_write: bool,
+    pub depth_compare: wgpu::CompareFunction,
+    pub depth_bias: wgpu::DepthBiasState,
+}
+
+impl PipelineStyle {
+    /// A shaded surface: `vs_main` / `fs_main`, filled, depth-tested and written.
+    pub const SURFACE: PipelineStyle = PipelineStyle {
+        vertex_entry: "vs_main",
+        fragment_entry: "fs_main",
+        polygon_mode: wgpu::PolygonMode::Fill,
+        depth_write: true,
+        depth_compare: wgpu::CompareFunction::Less,
+        depth_bias: wgpu::DepthBiasState {
+            constant: 0,
+            slope_scale: 0.0,
+            clamp: 0.0,
+        },
+    };
+}
+
 /// One module's pipelines, one per MSAA setting, from its complete source.
 pub(crate) fn build_module(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
     file: &str,
     source: String,
+) -> Vec<(Msaa, wgpu::RenderPipeline)> {
+    build_styled(creator, layout, file, source, &PipelineStyle::SURFACE)
+}
+
+/// One module's pipelines in the given style, one per MSAA setting.
+pub(crate) fn build_styled(
+    creator: &mut Creator<'_>,
+    layout: &wgpu::PipelineLayout,
+    file: &str,
+    source: String,
+    style: &PipelineStyle,
 ) -> Vec<(Msaa, wgpu::RenderPipeline)> {
     let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(file),
@@ -123,32 +161,33 @@ pub(crate) fn build_module(
     Msaa::ALL
         .into_iter()
         .map(|msaa| {
-            let label = format!("Pipelines::{file}::{msaa:?}");
+            let label = format!("Pipelines::{file}::{}::{msaa:?}", style.fragment_entry);
             let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&label),
                 layout: Some(layout),
                 vertex: wgpu::VertexState {
                     module: &module,
-                    entry_point: Some("vs_main"),
+                    entry_point: Some(style.vertex_entry),
                     compilation_options: Default::default(),
                     buffers: &[Some(GpuVertex::LAYOUT)],
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(style.fragment_entry),
                     compilation_options: Default::default(),
                     targets: &[Some(COLOR_FORMAT.into())],
                 }),
                 primitive: wgpu::PrimitiveState {
                     cull_mode: Some(wgpu::Face::Back),
+                    polygon_mode: style.polygon_mode,
                     ..Default::default()
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    depth_write_enabled: Some(style.depth_write),
+                    depth_compare: Some(style.depth_compare),
                     stencil: Default::default(),
-                    bias: Default::default(),
+                    bias: style.depth_bias,
                 }),
                 multisample: wgpu::MultisampleState {
                     count: msaa.sample_count(),

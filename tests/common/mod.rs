@@ -73,3 +73,21 @@ pub fn resident_mib() -> f64 {
         .expect("resident pages");
     pages * 4096.0 / (1024.0 * 1024.0)
 }
+
+/// Runs the shadelab binary that cargo built with the tests.
+pub fn run_shadelab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .output()
+        .expect("run shadelab")
+}
+
+/// `target/test-output/NAME/`, emptied first.
+pub fn fresh_output_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target/test-output")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create output dir");
+    dir
+}
