@@ -7,6 +7,7 @@
 pub mod app;
 pub mod cli;
 pub mod files;
+pub mod measure;
 pub mod render;
 pub mod scene;
 pub mod shading;

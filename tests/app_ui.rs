@@ -283,7 +283,7 @@ fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
     let mut harness = harness();
     harness.get_by_label("inspect").click();
     harness.run_steps(2);
-    assert!(harness.state().inspect_mode);
+    assert!(harness.state().state.inspect_mode);
     harness.render().expect("render the viewport once");
     // Click the middle of the viewport (between the side panel and the inspector), on the cube.
     let at = egui::pos2(560.0, 400.0);
@@ -387,19 +387,19 @@ fn without_timestamp_queries_the_plot_says_not_supported() {
 }
 
 #[test]
-fn compare_models_measures_every_model_and_the_baseline() {
+fn time_models_measures_every_model_and_the_baseline() {
     let mut harness = measuring_harness();
     harness.render().expect("render the viewport once");
     harness.get_by_label("measure").click();
     harness.run_steps(2);
     harness.state_mut().measure.frames = 4;
-    harness.get_by_label("Compare models").click();
-    // The comparison runs a few frames per UI frame; this bounds it generously (9 modes × 6
+    harness.get_by_label("Time models").click();
+    // The timing runs a few frames per UI frame; this bounds it generously (9 modes × 6
     // frames, at least one frame per UI frame).
     let mut steps = 0;
     harness.step();
     while harness.state().measure.is_running() {
-        assert!(steps < 200, "the comparison did not finish");
+        assert!(steps < 200, "the timing did not finish");
         let progress = harness.state().measure.progress().unwrap_or(0.0);
         assert!((0.0..=1.0).contains(&progress));
         harness.step();
@@ -408,16 +408,21 @@ fn compare_models_measures_every_model_and_the_baseline() {
     harness.run_steps(1);
     let app = harness.state();
     let result = app.measure.result().expect("a result").clone();
-    let modes = shadelab::app::comparison_modes();
+    let modes = shadelab::measure::timed_modes();
     assert_eq!(result.rows.len(), ShadingModel::ALL.len() + 1);
     assert_eq!(
         result.rows.iter().map(|r| r.mode).collect::<Vec<_>>(),
         modes
     );
-    assert_eq!(result.size, app.viewport_pixels());
-    if result.timestamps {
+    for row in &result.rows {
+        assert_eq!([row.width, row.height], app.viewport_pixels(), "{row:?}");
+        assert_eq!(row.lights, app.state.scene.lights.len());
+        assert!(row.vertices > 0 && row.triangles > 0, "{row:?}");
+    }
+    assert_eq!(result.measured_frames, 4);
+    if result.gpu_time.supported {
         for row in &result.rows {
-            assert!(row.samples >= 1 && row.samples <= 4, "{row:?}");
+            assert!(row.frames >= 1 && row.frames <= 4, "{row:?}");
             let median = row.gpu_ms_median.expect("GPU time");
             assert!(median > 0.0, "{row:?}");
             assert!(row.gpu_ms_p95.expect("p95") >= median);
@@ -427,7 +432,7 @@ fn compare_models_measures_every_model_and_the_baseline() {
     } else {
         assert!(result.rows.iter().all(|r| r.gpu_ms_median.is_none()));
     }
-    if result.statistics {
+    if result.pipeline_statistics.supported {
         // Every mode rasterises the same triangles with the same depth test, so the fragment
         // shader runs as often for the unlit baseline as for any lit model.
         let baseline = result.rows[0].fragment_invocations.expect("counts");
@@ -446,20 +451,22 @@ fn compare_models_measures_every_model_and_the_baseline() {
         );
     }
     harness.get_by_label("Export CSV…");
+    harness.get_by_label("Export JSON…");
 
-    let csv = shadelab::app::comparison_csv(&result);
+    // The export has `shadelab bench --csv`'s columns: the model is the eighth.
+    let csv = result.to_csv();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), result.rows.len() + 1, "{csv}");
-    assert!(lines[0].starts_with("model,"));
+    assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
     for (line, mode) in lines[1..].iter().zip(&modes) {
-        assert!(line.starts_with(&format!("{},", mode.name())), "{line}");
+        assert_eq!(line.split(',').nth(7), Some(mode.name()), "{line}");
     }
 }
 
 #[test]
 fn split_view_divider_drag_moves_the_split_in_the_picture() {
     let mut harness = harness();
-    harness.get_by_label("Compare two models").click();
+    harness.get_by_label("Split view").click();
     harness.run_steps(2);
     harness
         .get_by_role_and_label(Role::RadioButton, "split")
@@ -475,7 +482,7 @@ fn split_view_divider_drag_moves_the_split_in_the_picture() {
         .click();
     harness.run_steps(2);
     {
-        let c = &harness.state().state.comparison;
+        let c = &harness.state().state.split_view;
         assert_eq!(c.second_model, ShadingModel::Flat);
         assert_eq!(c.divider, 0.5);
     }
@@ -494,7 +501,7 @@ fn split_view_divider_drag_moves_the_split_in_the_picture() {
     }
     harness.drop_at(end);
     harness.run_steps(2);
-    let divider = harness.state().state.comparison.divider;
+    let divider = harness.state().state.split_view.divider;
     assert!((divider - 0.25).abs() < 0.03, "divider at {divider}");
     let after = harness.render().expect("render");
     // Between the old and the new divider the view now shows Flat (B) where it showed Phong

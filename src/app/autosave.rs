@@ -1,6 +1,8 @@
-//! Autosave and crash recovery. The scene is written (atomically) a few seconds after each
-//! change and on exit, beside a lock file that exists while the app runs. A lock file found at
-//! start means the last session did not exit cleanly: the app offers its autosaved scene.
+//! Autosave and crash recovery: the one place the scene persists between runs. The scene is
+//! written (atomically) a few seconds after each change and on exit, beside a lock file that
+//! exists while the app runs. At start, the autosaved scene is the last session's scene; a
+//! lock file found then means that session did not exit cleanly, so the app offers its scene
+//! instead of opening it (it may be what made the app crash).
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -25,25 +27,41 @@ pub fn default_dir() -> Option<PathBuf> {
         .or_else(|| eframe::storage_dir("shadelab"))
 }
 
+/// What the last session left in the autosave directory.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LastSession {
+    /// Nothing (a first run), or a scene file that no longer loads.
+    Nothing,
+    /// It exited cleanly with this scene.
+    Closed(Scene),
+    /// It did not exit cleanly; this is its last autosaved scene.
+    Crashed(Scene),
+}
+
 impl Autosave {
-    /// Starts a session in `dir`: returns the autosave and, if the last session crashed, the
-    /// scene it left behind.
-    pub fn start(dir: PathBuf) -> (Self, Option<Scene>) {
+    /// Starts a session in `dir`: returns the autosave and what the last session left.
+    pub fn start(dir: PathBuf) -> (Self, LastSession) {
         let _ = std::fs::create_dir_all(&dir);
         let crashed = lock_path(&dir).exists();
-        let recovered = if crashed {
-            load_scene_file(&scene_path(&dir)).ok()
-        } else {
-            None
-        };
+        let scene = load_scene_file(&scene_path(&dir)).ok();
         let _ = std::fs::write(lock_path(&dir), std::process::id().to_string());
+        let last = match scene {
+            None => LastSession::Nothing,
+            Some(scene) if crashed => LastSession::Crashed(scene),
+            Some(scene) => LastSession::Closed(scene),
+        };
+        let saved = match &last {
+            // Unchanged, it need not be written again.
+            LastSession::Closed(scene) => Some(scene.clone()),
+            _ => None,
+        };
         (
             Self {
                 dir,
-                saved: None,
+                saved,
                 dirty_since: None,
             },
-            recovered,
+            last,
         )
     }
 
@@ -106,9 +124,10 @@ mod tests {
     #[test]
     fn saves_after_the_delay_and_recovers_after_a_crash() {
         let dir = temp_dir("crash");
-        let (mut autosave, recovered) = Autosave::start(dir.clone());
-        assert!(
-            recovered.is_none(),
+        let (mut autosave, last) = Autosave::start(dir.clone());
+        assert_eq!(
+            last,
+            LastSession::Nothing,
             "a fresh directory has nothing to recover"
         );
         let mut scene = Scene::default();
@@ -119,11 +138,12 @@ mod tests {
         assert!(autosave.scene_path().exists(), "not saved after the delay");
         // No clean finish: the next start finds the lock and offers the scene.
         drop(autosave);
-        let (mut again, recovered) = Autosave::start(dir.clone());
-        assert_eq!(recovered, Some(scene.clone()));
+        let (mut again, last) = Autosave::start(dir.clone());
+        assert_eq!(last, LastSession::Crashed(scene.clone()));
         again.finish(&scene);
-        let (_, recovered) = Autosave::start(dir.clone());
-        assert!(recovered.is_none(), "a clean exit must not offer recovery");
+        // A clean exit: the next start opens the scene instead of offering it.
+        let (_, last) = Autosave::start(dir.clone());
+        assert_eq!(last, LastSession::Closed(scene));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

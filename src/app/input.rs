@@ -5,9 +5,10 @@ use egui::{Key, Modifiers, PointerButton};
 use glam::Vec2;
 
 use super::camera_control::{CameraMode, FlyInput};
+use crate::shading::ShadingModel;
 
-/// The bindings, for the help window: (keys, what they do).
-pub const BINDINGS: &[(&str, &str)] = &[
+/// The camera's bindings: (keys, what they do).
+const CAMERA_BINDINGS: &[(&str, &str)] = &[
     (
         "W / A / S / D",
         "fly forward / left / back / right (fly camera)",
@@ -24,10 +25,10 @@ pub const BINDINGS: &[(&str, &str)] = &[
     ),
     ("O", "switch between fly and orbit camera"),
     ("R", "reset the camera"),
-    (
-        "1 … 8",
-        "Phong / Blinn-Phong / Gouraud / Flat / Lambert / Gouraud-Blinn / Cook–Torrance / Toon",
-    ),
+];
+
+/// The bindings after the number keys.
+const OTHER_BINDINGS: &[(&str, &str)] = &[
     (
         "Left click",
         "select the object or lamp under the pointer (inspect mode: inspect the pixel)",
@@ -41,6 +42,26 @@ pub const BINDINGS: &[(&str, &str)] = &[
     ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a parameter edit"),
     ("F1", "this help"),
 ];
+
+/// Every binding, for the help window: (keys, what they do). The number keys' line is made
+/// from the models there are, so it cannot go stale when one is added.
+pub fn bindings() -> Vec<(String, String)> {
+    let models: Vec<&str> = ShadingModel::ALL
+        .iter()
+        .take(MODEL_KEY_COUNT)
+        .map(|m| m.label())
+        .collect();
+    let owned = |&(keys, action): &(&str, &str)| (keys.to_owned(), action.to_owned());
+    CAMERA_BINDINGS
+        .iter()
+        .map(owned)
+        .chain(std::iter::once((
+            format!("1 … {}", models.len()),
+            models.join(" / "),
+        )))
+        .chain(OTHER_BINDINGS.iter().map(owned))
+        .collect()
+}
 
 /// What the user asked for this frame, read from egui's input.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -58,6 +79,9 @@ pub struct FrameInput {
     /// Camera keys are held: keep repainting.
     pub moving: bool,
 }
+
+/// How many models have a number key: 1 … 9.
+pub const MODEL_KEY_COUNT: usize = MODEL_KEYS.len();
 
 const MODEL_KEYS: [Key; 9] = [
     Key::Num1,
@@ -117,4 +141,31 @@ pub fn read(ctx: &egui::Context, viewport: &egui::Response, mode: CameraMode) ->
         _ => {}
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_number_keys_line_names_every_model_in_key_order() {
+        let bindings = bindings();
+        let (keys, models) = bindings
+            .iter()
+            .find(|(keys, _)| keys.starts_with("1 … "))
+            .expect("a number keys line");
+        let count = ShadingModel::ALL.len().min(MODEL_KEY_COUNT);
+        assert_eq!(*keys, format!("1 … {count}"));
+        let names: Vec<&str> = models.split(" / ").collect();
+        let expected: Vec<&str> = ShadingModel::ALL[..count]
+            .iter()
+            .map(|m| m.label())
+            .collect();
+        assert_eq!(names, expected);
+        // Every fixed binding is there too, once.
+        assert_eq!(
+            bindings.len(),
+            CAMERA_BINDINGS.len() + 1 + OTHER_BINDINGS.len()
+        );
+    }
 }

@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::time::Instant;
 
 use super::shader_watch::ShaderWatch;
-use super::viewport::ViewportResources;
+use super::viewport::WindowGpu;
 use crate::render::{ShaderReload, ShaderSet};
 
 pub struct LiveShaders {
@@ -25,11 +25,7 @@ pub struct LiveShaders {
 
 impl LiveShaders {
     /// Watches `set`'s directory, if it has one, and builds the viewport's modules from it.
-    pub fn start(
-        set: ShaderSet,
-        ctx: &egui::Context,
-        render_state: Option<&egui_wgpu::RenderState>,
-    ) -> Self {
+    pub fn start(set: ShaderSet, ctx: &egui::Context, gpu: Option<&WindowGpu>) -> Self {
         let (watch, watch_problem) = match set.dir() {
             Some(dir) => match ShaderWatch::start(dir, Some(ctx.clone())) {
                 Ok(watch) => (Some(watch), None),
@@ -45,14 +41,14 @@ impl LiveShaders {
             watch_problem,
             startup_status: None,
         };
-        if let Some(render_state) = render_state
+        if let Some(gpu) = gpu
             && live.set.dir().is_some()
         {
             // The viewport's renderer starts from the embedded shaders; the directory's may
             // have been edited since this binary was built.
             let files = live.set.files_differing_from_embedded();
             if !files.is_empty() {
-                live.startup_status = live.reload(render_state, &files);
+                live.startup_status = live.reload(gpu, &files);
             }
         }
         live
@@ -91,7 +87,7 @@ impl LiveShaders {
 
     /// Reloads what changed since the last frame (debounced); returns the status line to
     /// show when something was reloaded or failed.
-    pub fn tick(&mut self, ctx: &egui::Context, frame: &eframe::Frame) -> Option<String> {
+    pub fn tick(&mut self, ctx: &egui::Context, gpu: Option<&WindowGpu>) -> Option<String> {
         if let Some(status) = self.startup_status.take() {
             return Some(status);
         }
@@ -104,25 +100,14 @@ impl LiveShaders {
         if files.is_empty() {
             return None;
         }
-        let render_state = frame.wgpu_render_state()?;
-        self.reload(render_state, &files)
+        self.reload(gpu?, &files)
     }
 
-    fn reload(
-        &mut self,
-        render_state: &egui_wgpu::RenderState,
-        files: &[String],
-    ) -> Option<String> {
+    fn reload(&mut self, gpu: &WindowGpu, files: &[String]) -> Option<String> {
         for file in files {
             self.texts.remove(file);
         }
-        let report = {
-            let mut egui_renderer = render_state.renderer.write();
-            let res = egui_renderer
-                .callback_resources
-                .get_mut::<ViewportResources>()?;
-            res.renderer.reload_shader_files(&self.set, files)
-        };
+        let report = gpu.reload_shader_files(&self.set, files)?;
         self.record(&report);
         if let Some((_, first)) = self.broken.iter().next() {
             let more = self.broken.len() - 1;

@@ -1,5 +1,9 @@
 //! The explorer window: an eframe app whose viewport renders with the core renderer.
-//! `state` is what the UI edits; `viewport` is the only place that touches the GPU.
+//!
+//! `state` is what the UI edits (and what of it persists); the panels edit it; `messages` is
+//! how anything tells the user what happened; `viewport` is the only place that touches the
+//! GPU. The app takes its options from [`options`] and knows nothing of the command line,
+//! which fills them in.
 
 pub mod autosave;
 pub mod camera_control;
@@ -10,6 +14,8 @@ pub mod gizmo;
 mod help;
 pub mod input;
 pub mod live_shaders;
+pub mod messages;
+pub mod options;
 mod panels;
 mod plot;
 pub mod shader_watch;
@@ -17,22 +23,14 @@ pub mod state;
 pub mod viewport;
 mod widgets;
 
-use std::path::PathBuf;
-use std::sync::Arc;
-
-use anyhow::Context;
-
-pub use explorer::{AppOptions, ShadelabApp};
-pub use panels::measure::{ComparisonResult, Measure, ModelRow, comparison_csv, comparison_modes};
-
-use crate::cli::{UsageError, WindowArgs};
-use crate::render::{ShaderSet, optional_features};
-use crate::scene::load_scene_file;
+pub use explorer::ShadelabApp;
+pub use options::{AppOptions, ShaderDirError, WindowOptions, shader_set};
+pub use panels::measure::Measure;
 
 /// Opens the window; returns when it is closed.
-pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
-    let options = app_options(args)?;
-    crate::render::GpuContext::probe()?;
+pub fn run(options: WindowOptions) -> anyhow::Result<()> {
+    // Without an adapter, one sentence saying how to get one, before any window opens.
+    viewport::probe()?;
     let mut native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("shadelab — lighting explorer")
@@ -41,67 +39,12 @@ pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    native.wgpu_options.surface.present_mode = if args.no_vsync {
-        wgpu::PresentMode::AutoNoVsync
-    } else {
-        wgpu::PresentMode::AutoVsync
-    };
-    if let egui_wgpu::WgpuSetup::CreateNew(setup) = &mut native.wgpu_options.wgpu_setup {
-        // Ask for the measuring features where the adapter has them; nothing requires them.
-        setup.device_descriptor = Arc::new(|adapter| wgpu::DeviceDescriptor {
-            label: Some("shadelab::window_device"),
-            required_features: adapter.features() & optional_features(),
-            required_limits: adapter.limits(),
-            ..Default::default()
-        });
-    }
+    viewport::configure_window_gpu(&mut native.wgpu_options, options.vsync);
+    let app = options.app;
     eframe::run_native(
         "shadelab",
         native,
-        Box::new(move |cc| Ok(Box::new(ShadelabApp::new(cc, options)))),
+        Box::new(move |cc| Ok(Box::new(ShadelabApp::new(cc, app)))),
     )
     .map_err(|e| anyhow::anyhow!("the window could not start: {e}"))
-}
-
-fn app_options(args: &WindowArgs) -> anyhow::Result<AppOptions> {
-    let scene = match &args.scene {
-        Some(path) => Some(load_scene_file(path).map_err(|e| UsageError(e.to_string()))?),
-        None => None,
-    };
-    let screenshot_after = match args.screenshot_after.as_slice() {
-        [] => None,
-        [n, file] => {
-            let frames = n.parse::<u64>().map_err(|_| {
-                UsageError(format!(
-                    "bad --screenshot-after '{n}': expected a frame count"
-                ))
-            })?;
-            Some((frames, PathBuf::from(file)))
-        }
-        _ => return Err(UsageError("--screenshot-after takes N FILE".into())).context("arguments"),
-    };
-    Ok(AppOptions {
-        reset: args.reset,
-        scene,
-        screenshot_after,
-        data_dir: autosave::default_dir(),
-        shaders: shader_set(args)?,
-    })
-}
-
-/// `--shader-dir`, checked, else the repository's shaders/ in a debug build (see
-/// [`ShaderSet::for_run`]).
-fn shader_set(args: &WindowArgs) -> anyhow::Result<ShaderSet> {
-    if let Some(dir) = &args.shader_dir
-        && !dir
-            .join(crate::render::shader_source::COMMON_FILE)
-            .is_file()
-    {
-        return Err(UsageError(format!(
-            "bad --shader-dir '{}': it has no common.wgsl (copy the repository's shaders/ there)",
-            dir.display()
-        ))
-        .into());
-    }
-    Ok(ShaderSet::for_run(args.shader_dir.clone()))
 }

@@ -1,12 +1,30 @@
-//! Everything the app remembers between runs: the scene and the UI's choices. Plain serde
-//! data with `#[serde(default)]`, so state saved by an older version still loads. No GPU state.
+//! What the UI edits, and which of it outlives the app.
+//!
+//! **The rule.** A choice the user made persists; a value that is the middle of an action, a
+//! result, or anything on the GPU does not, and is not in this struct at all.
+//!
+//! - **The scene** persists once, in the autosave file (`autosave.rs`: written a few seconds
+//!   after each change and on exit, and what crash recovery offers). So it is `#[serde(skip)]`
+//!   here: eframe's storage holding a second, older copy is what made two versions of one
+//!   scene possible.
+//! - **Persisted here**, in eframe's storage: how the user looks at the scene (camera mode, fly
+//!   speed, the camera `R` returns to, MSAA, the split view, the frame-time plot, the inspector
+//!   and shader-source panes, the gizmo mode, the light's orbit), what they work on (the
+//!   selection and focus, clamped to the scene on load) and their files (current, recent).
+//!   `#[serde(default)]`: state saved by an older version loads, a field it lacks starts at its
+//!   default, and a field it has that is gone (`scene`, `problem`) is ignored.
+//! - **Not persisted, so kept elsewhere**: messages to the user (`messages.rs`), open windows
+//!   and dialogs (help, Measure, Save image, Restore), a clicked pixel's report, a running
+//!   timing, undo history, frame times, and every GPU object. They live in the explorer's own
+//!   parts.
 
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
 use super::camera_control::CameraMode;
-use super::panels::compare::Comparison;
+use super::gizmo::GizmoMode;
+use super::panels::split_view::SplitView;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
 
 pub const STORAGE_KEY: &str = "shadelab";
@@ -14,6 +32,8 @@ pub const STORAGE_KEY: &str = "shadelab";
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct AppState {
+    /// Persisted by the autosave, not with the rest (see the rule above).
+    #[serde(skip)]
     pub scene: Scene,
     /// The camera `R` returns to.
     pub home_camera: Camera,
@@ -33,11 +53,15 @@ pub struct AppState {
     pub current_file: Option<PathBuf>,
     /// Most recent first, at most `documents::MAX_RECENT`.
     pub recent_files: Vec<PathBuf>,
-    /// Split or difference view settings.
-    pub comparison: Comparison,
-    /// A problem a panel ran into (a file that would not load), for the app to show once.
-    #[serde(skip)]
-    pub problem: Option<String>,
+    /// Split or difference view settings (saved as `comparison` before it was renamed).
+    #[serde(alias = "comparison")]
+    pub split_view: SplitView,
+    /// What dragging a gizmo handle does.
+    pub gizmo_mode: GizmoMode,
+    /// Clicks in the view inspect pixels instead of selecting objects; the inspector is shown.
+    pub inspect_mode: bool,
+    /// The shader source pane is shown.
+    pub show_source: bool,
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -65,19 +89,38 @@ impl Default for AppState {
             focus: Focus::Object,
             current_file: None,
             recent_files: Vec::new(),
-            problem: None,
-            comparison: Comparison::default(),
+            split_view: SplitView::default(),
+            gizmo_mode: GizmoMode::Translate,
+            inspect_mode: false,
+            show_source: false,
         }
     }
 }
 
 impl AppState {
     pub fn with_scene(scene: Scene) -> Self {
-        Self {
-            home_camera: scene.camera.clone(),
-            scene,
-            ..Self::default()
-        }
+        let mut state = Self::default();
+        state.set_scene(scene);
+        state
+    }
+
+    /// Makes `scene` the one being edited, with its camera as the home camera; the user's
+    /// choices stay.
+    pub fn set_scene(&mut self, scene: Scene) {
+        self.home_camera = scene.camera.clone();
+        self.scene = scene;
+        self.clamp_selection();
+    }
+
+    /// Back to the default scene, not a file's; the user's choices (view, panes, recent files)
+    /// stay, since "reset scene" is about the scene.
+    pub fn reset_scene(&mut self) {
+        self.set_scene(Scene::default());
+        self.selected_object = 0;
+        self.selected_light = 0;
+        self.focus = Focus::Object;
+        self.current_file = None;
+        self.orbit_light = false;
     }
 
     pub fn object_mut(&mut self) -> Option<&mut Object> {
@@ -120,5 +163,112 @@ impl Edits {
         scene.objects.clone_from(&self.objects);
         scene.lights.clone_from(&self.lights);
         scene.settings.clone_from(&self.settings);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::panels::split_view::ViewMode;
+    use crate::shading::ShadingModel;
+
+    /// The persisted state as the version before this one wrote it: the scene inside, the
+    /// split view under its old name, no gizmo or pane choices.
+    #[derive(Serialize)]
+    struct OlderAppState {
+        scene: Scene,
+        home_camera: Camera,
+        camera_mode: CameraMode,
+        fly_speed: f32,
+        msaa: bool,
+        show_plot: bool,
+        orbit_light: bool,
+        orbit_speed: f32,
+        selected_object: usize,
+        selected_light: usize,
+        focus: Focus,
+        current_file: Option<PathBuf>,
+        recent_files: Vec<PathBuf>,
+        comparison: SplitView,
+    }
+
+    #[test]
+    fn state_saved_by_the_older_version_loads() {
+        let mut scene = Scene::default();
+        scene.objects[0].material.shininess = 99.0;
+        let older = OlderAppState {
+            home_camera: scene.camera.clone(),
+            scene,
+            camera_mode: CameraMode::Orbit,
+            fly_speed: 7.0,
+            msaa: true,
+            show_plot: false,
+            orbit_light: false,
+            orbit_speed: 10.0,
+            selected_object: 0,
+            selected_light: 0,
+            focus: Focus::Light,
+            current_file: Some("/s/a.ron".into()),
+            recent_files: vec!["/s/a.ron".into()],
+            comparison: SplitView {
+                mode: ViewMode::Split,
+                second_model: ShadingModel::Flat,
+                divider: 0.3,
+                gain: 2.0,
+            },
+        };
+        // What eframe's storage does with it: RON out, RON in.
+        let text = ron::ser::to_string(&older).expect("serialise");
+        let loaded: AppState = ron::from_str(&text).expect("the older state loads");
+        assert_eq!(loaded.camera_mode, CameraMode::Orbit);
+        assert_eq!(loaded.fly_speed, 7.0);
+        assert!(loaded.msaa && !loaded.show_plot);
+        assert_eq!(loaded.focus, Focus::Light);
+        assert_eq!(loaded.recent_files, older.recent_files);
+        assert_eq!(loaded.split_view, older.comparison, "renamed field");
+        // The scene in it is ignored: the autosave holds the scene.
+        assert_eq!(loaded.scene, Scene::default());
+        // Fields it did not have start at their defaults.
+        assert_eq!(loaded.gizmo_mode, GizmoMode::Translate);
+        assert!(!loaded.inspect_mode && !loaded.show_source);
+    }
+
+    #[test]
+    fn the_persisted_state_holds_no_scene_and_round_trips() {
+        let mut state = AppState::default();
+        state.scene.objects[0].material.shininess = 99.0;
+        state.inspect_mode = true;
+        state.gizmo_mode = GizmoMode::Scale;
+        let text = ron::ser::to_string(&state).expect("serialise");
+        assert!(!text.contains("objects"), "the scene was persisted: {text}");
+        let loaded: AppState = ron::from_str(&text).expect("load");
+        assert_eq!(
+            loaded,
+            AppState {
+                scene: Scene::default(),
+                ..state
+            }
+        );
+    }
+
+    #[test]
+    fn reset_scene_keeps_the_users_choices() {
+        let mut state = AppState {
+            show_plot: false,
+            msaa: true,
+            camera_mode: CameraMode::Orbit,
+            recent_files: vec!["/s/a.ron".into()],
+            current_file: Some("/s/a.ron".into()),
+            selected_object: 3,
+            ..AppState::default()
+        };
+        state.scene.objects[0].material.shininess = 99.0;
+        state.reset_scene();
+        assert_eq!(state.scene, Scene::default());
+        assert_eq!(state.selected_object, 0);
+        assert_eq!(state.current_file, None);
+        assert!(state.msaa && !state.show_plot);
+        assert_eq!(state.camera_mode, CameraMode::Orbit);
+        assert_eq!(state.recent_files.len(), 1);
     }
 }

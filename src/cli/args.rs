@@ -3,6 +3,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 
 use super::UsageError;
+use crate::shading::ShadingModel;
 
 /// The largest side `--size` accepts; the adapter's own limit is checked too.
 pub const MAX_SIDE: u32 = 16384;
@@ -108,8 +109,8 @@ pub struct RenderArgs {
     /// Scene file (RON); the thesis scene (pearl cube and lamp) when left out.
     #[arg(long, value_name = "FILE")]
     pub scene: Option<PathBuf>,
-    /// Shading model: phong, blinn-phong, gouraud or flat (default: the scene's).
-    #[arg(long, value_name = "MODEL")]
+    /// Shading model (default: the scene's); the help lists every one.
+    #[arg(long, value_name = "MODEL", help = model_help())]
     pub model: Option<String>,
     /// Library material for every object, by kebab-case name (pearl, black-rubber, ...).
     #[arg(long, value_name = "NAME")]
@@ -123,6 +124,18 @@ pub struct RenderArgs {
     /// Output PNG file.
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
+}
+
+/// `--model`'s help, from the models there are: "Shading model: phong, blinn-phong, … or toon
+/// (default: the scene's)".
+fn model_help() -> String {
+    let names = ShadingModel::ALL.map(ShadingModel::name);
+    let list = match names.split_last() {
+        Some((last, [])) => (*last).to_owned(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    };
+    format!("Shading model: {list} (default: the scene's)")
 }
 
 /// `"800x600"` → (800, 600).
@@ -145,6 +158,20 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), UsageError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_model_help_names_every_model() {
+        let help = model_help();
+        for model in ShadingModel::ALL {
+            assert!(
+                help.contains(model.name()),
+                "{} missing: {help}",
+                model.name()
+            );
+        }
+        let last = ShadingModel::ALL[ShadingModel::ALL.len() - 1].name();
+        assert!(help.contains(&format!(" or {last} (default")), "{help}");
+    }
 
     #[test]
     fn sizes() {

@@ -1,17 +1,17 @@
-//! The command line: the window by default, `shadelab render`, `shadelab bench`.
+//! The command line: the window by default, `shadelab render`, `shadelab bench`. It checks
+//! what the user typed and hands the rest of the crate plain values (the app's options, a
+//! scene, a size); nothing outside `cli` knows a flag.
 
 mod args;
 mod bench;
-mod bench_report;
 mod render_command;
+mod window_command;
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
 pub use args::{BenchArgs, Cli, Command, RenderArgs, WindowArgs, parse_size};
-pub use bench::{median, percentile};
-pub use bench_report::{BenchReport, BenchRow};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.
 #[derive(Debug, thiserror::Error)]
@@ -27,7 +27,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
-        None => crate::app::run(&cli.window),
+        None => window_command::run(&cli.window),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

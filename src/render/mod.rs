@@ -1,6 +1,5 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
 
-pub mod compare;
 mod composite;
 mod context;
 mod error;
@@ -15,6 +14,7 @@ mod resources;
 mod shader_reload;
 pub mod shader_source;
 pub mod shaders;
+pub mod split;
 mod target;
 mod uniforms;
 mod vertex;

@@ -2,6 +2,8 @@
 //! behind for a person to look at when a comparison fails.
 #![allow(dead_code)]
 
+pub mod measuring;
+
 use std::path::PathBuf;
 use std::sync::OnceLock;
 

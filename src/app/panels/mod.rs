@@ -1,6 +1,7 @@
-//! The side panel's sections. Each edits the app state and nothing else.
+//! The side panel's sections and the panes and windows beside the view. Each edits the app
+//! state (and says what went wrong through the message log) and nothing else; none touches
+//! the GPU except through `app::viewport`.
 
-pub mod compare;
 pub mod inspector;
 pub mod light;
 pub mod material;
@@ -9,3 +10,4 @@ pub mod object;
 pub mod outliner;
 pub mod shading;
 pub mod source;
+pub mod split_view;

@@ -3,6 +3,7 @@
 use egui::Ui;
 use glam::Vec3;
 
+use crate::app::messages::Messages;
 use crate::app::state::{AppState, Focus};
 use crate::render::MAX_OBJECTS;
 use crate::scene::{Light, MAX_LIGHTS, MeshKind, Object, Transform};
@@ -32,13 +33,14 @@ pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
     ]
 }
 
-pub fn ui(ui: &mut Ui, state: &mut AppState) {
-    objects(ui, state);
+/// A mesh file that will not load is reported to `messages`; the scene stays as it was.
+pub fn ui(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
+    objects(ui, state, messages);
     ui.separator();
     lights(ui, state);
 }
 
-fn objects(ui: &mut Ui, state: &mut AppState) {
+fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
     ui.label("Objects")
         .on_hover_text("Click one to edit it below; click it in the 3D view too.");
     for (i, object) in state.scene.objects.iter().enumerate() {
@@ -74,7 +76,7 @@ fn objects(ui: &mut Ui, state: &mut AppState) {
                         let mesh = MeshKind::Obj { path, smooth: true };
                         match mesh.try_generate() {
                             Ok(_) => add_object(state, "obj", mesh),
-                            Err(e) => state.problem = Some(e.to_string()),
+                            Err(e) => messages.error(e.to_string()),
                         }
                     }
                 }

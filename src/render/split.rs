@@ -1,6 +1,6 @@
-//! Two shading models of one frame: each rendered into its own target, then composited as a
-//! split view or a difference heat map. The window does this in its paint callback; this
-//! offscreen version is the same composite for screenshots and tests.
+//! The split view offscreen: two shading models of one frame, each rendered into its own
+//! target, then composited side by side or as a difference heat map. The window does this in
+//! its paint callback; these split targets are the same composite for screenshots and tests.
 
 use super::{
     CompositeMode, Compositor, Msaa, RenderError, RenderTarget, Renderer, read_texture_rgba,
@@ -9,7 +9,7 @@ use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
 /// Targets for A, B and the composited result, made once for a size.
-pub struct ComparisonTargets {
+pub struct SplitTargets {
     pub a: RenderTarget,
     pub b: RenderTarget,
     output: RenderTarget,
@@ -17,7 +17,7 @@ pub struct ComparisonTargets {
     bind_group: wgpu::BindGroup,
 }
 
-impl ComparisonTargets {
+impl SplitTargets {
     pub fn new(
         device: &wgpu::Device,
         width: u32,
@@ -53,13 +53,13 @@ impl ComparisonTargets {
         renderer.prepare(scene, self.a.aspect())?;
         self.compositor.set_mode(&queue, mode);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("ComparisonTargets::render"),
+            label: Some("SplitTargets::render"),
         });
         renderer.encode(&mut encoder, a, &self.a);
         renderer.encode(&mut encoder, b, &self.b);
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("ComparisonTargets::composite_pass"),
+                label: Some("SplitTargets::composite_pass"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &self.output.color_view,
                     depth_slice: None,

@@ -1,4 +1,5 @@
-//! Two models of the same frame: a split view with a divider, or their difference.
+//! The split view: two models of the same frame side by side with a divider, or their
+//! difference as a heat map. (Timing the models is the Measure window's job, `measure/`.)
 
 use egui::Ui;
 use serde::{Deserialize, Serialize};
@@ -18,10 +19,10 @@ pub enum ViewMode {
     Difference,
 }
 
-/// The view's comparison settings (UI state, not part of the scene).
+/// The split view's settings (UI state, not part of the scene).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct Comparison {
+pub struct SplitView {
     pub mode: ViewMode,
     pub second_model: ShadingModel,
     /// 0..1 across the view.
@@ -29,7 +30,7 @@ pub struct Comparison {
     pub gain: f32,
 }
 
-impl Default for Comparison {
+impl Default for SplitView {
     fn default() -> Self {
         Self {
             mode: ViewMode::Single,
@@ -40,7 +41,7 @@ impl Default for Comparison {
     }
 }
 
-impl Comparison {
+impl SplitView {
     /// The second model and how to composite, when the view compares two.
     pub fn composite(&self) -> Option<(ShadingModel, CompositeMode)> {
         match self.mode {
@@ -62,7 +63,7 @@ impl Comparison {
 /// `stats`: the last measured (mean, max) difference in 0..255, when there is one.
 pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>) {
     let first = state.scene.settings.model;
-    let c = &mut state.comparison;
+    let c = &mut state.split_view;
     ui.horizontal(|ui| {
         ui.radio_value(&mut c.mode, ViewMode::Single, "one model")
             .on_hover_text("Show the scene with its shading model only.");

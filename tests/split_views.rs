@@ -2,7 +2,7 @@
 
 mod common;
 
-use shadelab::render::compare::{ComparisonTargets, difference_stats};
+use shadelab::render::split::{SplitTargets, difference_stats};
 use shadelab::render::{CompositeMode, Msaa};
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
@@ -14,7 +14,7 @@ const H: u32 = 100;
 fn the_difference_of_a_model_with_itself_is_zero_everywhere() {
     let gpu = common::gpu();
     let mut renderer = common::renderer();
-    let targets = ComparisonTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
+    let targets = SplitTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
     let scene = Scene::default();
     for model in ShadingModel::ALL {
         let image = targets
@@ -51,7 +51,7 @@ fn the_difference_of_a_model_with_itself_is_zero_everywhere() {
 fn the_halves_of_a_split_view_are_the_single_model_renders() {
     let gpu = common::gpu();
     let mut renderer = common::renderer();
-    let targets = ComparisonTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
+    let targets = SplitTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
     let scene = Scene::default();
     let (left, right) = (ShadingModel::Phong, ShadingModel::Gouraud);
     let alone = |renderer: &mut shadelab::render::Renderer, model| {

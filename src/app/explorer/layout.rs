@@ -1,0 +1,121 @@
+//! The panels around the view: the side panel's sections, the inspector and shader source
+//! panes on the right, and the status bar with the latest message.
+
+use super::ShadelabApp;
+use crate::app::camera_control::CameraMode;
+use crate::app::messages::{Message, Severity};
+use crate::app::panels;
+
+/// Messages listed when hovering the status bar's.
+const STATUS_HISTORY: usize = 8;
+
+impl ShadelabApp {
+    pub(super) fn status_bar(&self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let s = &self.state.scene;
+            ui.label(format!(
+                "{} · {} · camera {}",
+                s.settings.model.label(),
+                s.objects
+                    .first()
+                    .map_or("no object".into(), |o| o.mesh.describe()),
+                match self.state.camera_mode {
+                    CameraMode::Fly => "fly",
+                    CameraMode::Orbit => "orbit",
+                }
+            ));
+            if let Some(latest) = self.messages.latest() {
+                ui.separator();
+                let earlier: Vec<&Message> = self
+                    .messages
+                    .iter()
+                    .rev()
+                    .skip(1)
+                    .take(STATUS_HISTORY)
+                    .collect();
+                let line = ui.colored_label(colour(ui, latest.severity), &latest.text);
+                if !earlier.is_empty() {
+                    line.on_hover_ui(|ui| {
+                        ui.label("Earlier, latest first:");
+                        for message in earlier {
+                            ui.colored_label(colour(ui, message.severity), &message.text);
+                        }
+                    });
+                }
+            }
+        });
+    }
+
+    /// The inspector and source panes (right) and the side panel (left), before the view
+    /// takes the rest.
+    pub(super) fn panes(&mut self, ui: &mut egui::Ui) {
+        if self.state.inspect_mode {
+            let shininess = self
+                .state
+                .scene
+                .objects
+                .get(self.state.selected_object)
+                .map_or(32.0, |o| o.material.shininess);
+            let k = self.state.scene.settings.blinn_factor.value();
+            self.view.mark_stale_report(&self.state.scene);
+            let report = self.view.report.as_ref();
+            egui::Panel::right("inspector")
+                .resizable(true)
+                .default_size(380.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        ui.heading("Pixel inspector");
+                        panels::inspector::ui(ui, report, shininess, k);
+                    });
+                });
+        }
+        if self.state.show_source {
+            let model = self.state.scene.settings.model;
+            egui::Panel::right("shader_source")
+                .resizable(true)
+                .default_size(440.0)
+                .show(ui, |ui| panels::source::ui(ui, &mut self.shaders, model));
+        }
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(360.0)
+            .show(ui, |ui| self.side_panel(ui));
+    }
+
+    fn side_panel(&mut self, ui: &mut egui::Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            egui::CollapsingHeader::new("Scene")
+                .default_open(true)
+                .show(ui, |ui| {
+                    panels::outliner::ui(ui, &mut self.state, &mut self.messages)
+                });
+            egui::CollapsingHeader::new("Shading model")
+                .default_open(true)
+                .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Split view")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::split_view::ui(ui, &mut self.state, self.view.difference)
+                });
+            egui::CollapsingHeader::new("Material")
+                .default_open(true)
+                .show(ui, |ui| {
+                    panels::material::ui(ui, &mut self.state, &self.library)
+                });
+            egui::CollapsingHeader::new("Light")
+                .default_open(true)
+                .show(ui, |ui| panels::light::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Object")
+                .default_open(true)
+                .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+        });
+    }
+}
+
+fn colour(ui: &egui::Ui, severity: Severity) -> egui::Color32 {
+    match severity {
+        Severity::Info => ui.visuals().text_color(),
+        Severity::Warning => ui.visuals().warn_fg_color,
+        Severity::Error => ui.visuals().error_fg_color,
+    }
+}

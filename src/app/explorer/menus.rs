@@ -1,0 +1,140 @@
+//! The top bar (File menu, model, camera, gizmo, toggles) and the keyboard shortcuts that do
+//! what its entries do.
+
+use super::ShadelabApp;
+use super::dialogs::SaveImageDialog;
+use crate::app::camera_control::CameraMode;
+use crate::app::gizmo::GizmoMode;
+use crate::app::input::MODEL_KEY_COUNT;
+use crate::app::state::Edits;
+use crate::shading::ShadingModel;
+
+impl ShadelabApp {
+    /// Ctrl+O and Ctrl+S, wherever the pointer is.
+    pub(super) fn shortcuts(&mut self, ctx: &egui::Context) {
+        let (open, save) = ctx.input_mut(|i| {
+            (
+                i.consume_key(egui::Modifiers::COMMAND, egui::Key::O),
+                i.consume_key(egui::Modifiers::COMMAND, egui::Key::S),
+            )
+        });
+        if open {
+            self.open_dialog();
+        }
+        if save {
+            self.save(false);
+        }
+    }
+
+    pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            self.file_menu(ui);
+            ui.separator();
+            let settings = &mut self.state.scene.settings;
+            let label = ui.label("Model").on_hover_text(model_keys_hint());
+            egui::ComboBox::from_id_salt("top_model")
+                .selected_text(settings.model.label())
+                .show_ui(ui, |ui| {
+                    for model in ShadingModel::ALL {
+                        ui.selectable_value(&mut settings.model, model, model.label())
+                            .on_hover_text(model.summary());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            ui.separator();
+            ui.label("Camera");
+            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Fly, "fly")
+                .on_hover_text("WASD to move, right-drag to look, scroll to zoom (O switches).");
+            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Orbit, "orbit")
+                .on_hover_text(
+                    "Left-drag to orbit the selected object, scroll to dolly (O switches).",
+                );
+            if ui
+                .button("reset camera")
+                .on_hover_text("Back to the scene's camera (R).")
+                .clicked()
+            {
+                self.state.scene.camera = self.state.home_camera.clone();
+            }
+            ui.separator();
+            ui.label("Gizmo")
+                .on_hover_text("What dragging the axis handles on the selection does.");
+            for mode in GizmoMode::ALL {
+                ui.selectable_value(&mut self.state.gizmo_mode, mode, mode.label())
+                    .on_hover_text(format!(
+                        "Drag a handle to {} the selection along that axis.",
+                        mode.label()
+                    ));
+            }
+            ui.toggle_value(&mut self.state.inspect_mode, "inspect")
+                .on_hover_text(
+                    "Click a pixel to see why it has its colour: vectors, dot products, terms, \
+                     and the GPU's value.",
+                );
+            ui.separator();
+            if ui
+                .button("reset scene")
+                .on_hover_text("Back to the thesis scene: pearl cube, white lamp.")
+                .clicked()
+            {
+                self.undoer.add_undo(&Edits::of(&self.state.scene));
+                self.state.reset_scene();
+            }
+            ui.toggle_value(&mut self.state.show_plot, "frame times")
+                .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
+            ui.toggle_value(&mut self.measure.open, "measure")
+                .on_hover_text("Time what each shading model costs on the GPU.");
+            ui.toggle_value(&mut self.state.show_source, "shader source")
+                .on_hover_text("Show the WGSL that draws the active model (read-only).");
+            if ui
+                .button("help")
+                .on_hover_text("Keys and mouse (F1).")
+                .clicked()
+            {
+                self.dialogs.show_help = !self.dialogs.show_help;
+            }
+        });
+    }
+
+    fn file_menu(&mut self, ui: &mut egui::Ui) {
+        ui.menu_button("File", |ui| {
+            if ui.button("Open…  (Ctrl+O)").clicked() {
+                ui.close();
+                self.open_dialog();
+            }
+            if ui.button("Save  (Ctrl+S)").clicked() {
+                ui.close();
+                self.save(false);
+            }
+            if ui.button("Save As…").clicked() {
+                ui.close();
+                self.save(true);
+            }
+            ui.menu_button("Recent", |ui| {
+                if self.state.recent_files.is_empty() {
+                    ui.label("No recent files.");
+                }
+                for path in self.state.recent_files.clone() {
+                    if ui.button(path.display().to_string()).clicked() {
+                        ui.close();
+                        self.open(&path);
+                    }
+                }
+            });
+            ui.separator();
+            if ui.button("Save image…").clicked() {
+                ui.close();
+                self.dialogs.save_image = Some(SaveImageDialog {
+                    size: self.view.pixels,
+                });
+            }
+        });
+    }
+}
+
+/// "Keys 1 … 8 switch too.", from the models there are and the keys that pick them.
+fn model_keys_hint() -> String {
+    let keys = ShadingModel::ALL.len().min(MODEL_KEY_COUNT);
+    format!("Keys 1 … {keys} switch too.")
+}

@@ -1,0 +1,236 @@
+//! The explorer: panels that edit the [`AppState`], a viewport that draws it.
+//!
+//! [`ShadelabApp`] holds the parts and runs one frame ([`eframe::App::ui`]); each concern is a
+//! child module, with the fields it owns grouped in its own struct:
+//! - `startup`: the first state (options, saved choices, the autosaved scene) and recovery
+//!   after a crash ([`startup::Session`]).
+//! - `menus`: the top bar, the File menu and their shortcuts.
+//! - `file_actions`: opening and saving scenes, rendering and saving images.
+//! - `dialogs`: the error dialog and the Save image window ([`dialogs::Dialogs`]).
+//! - `view`: the 3D view: input, picking, pixel inspection, the paint callback
+//!   ([`view::View`]); `overlays`: the gizmo, the split divider and the inspector's arrows.
+//! - `layout`: the side panel, the panes beside the view and the status bar.
+//! - `gpu_reports`: GPU problems, into the message log once each.
+//! - `timeline`: frame times and model switches for the plot; `screenshot`:
+//!   `--screenshot-after`.
+
+mod dialogs;
+mod file_actions;
+mod gpu_reports;
+mod layout;
+mod menus;
+mod overlays;
+mod screenshot;
+mod startup;
+mod timeline;
+mod view;
+
+use egui::util::undoer::Undoer;
+use glam::{Quat, Vec3};
+
+use super::frame_history::FrameHistory;
+use super::live_shaders::LiveShaders;
+use super::messages::Messages;
+use super::panels::inspector::PixelReport;
+use super::panels::measure::{Measure, TimingRequest};
+use super::state::{AppState, Edits, STORAGE_KEY};
+use super::viewport::WindowGpu;
+use super::{help, plot};
+use crate::render::Msaa;
+use crate::scene::MaterialLibrary;
+use crate::shading::ShadingModel;
+
+pub struct ShadelabApp {
+    pub state: AppState,
+    /// The Measure window: "Time models" and its results.
+    pub measure: Measure,
+    library: MaterialLibrary,
+    undoer: Undoer<Edits>,
+    /// Everything the app tells the user: the status bar's line, and errors' dialog.
+    messages: Messages,
+    /// The window's GPU; `None` without a wgpu renderer, and the app runs without its view.
+    gpu: Option<WindowGpu>,
+    gpu_reports: gpu_reports::GpuReports,
+    session: startup::Session,
+    timeline: timeline::Timeline,
+    view: view::View,
+    dialogs: dialogs::Dialogs,
+    screenshot: Option<screenshot::ScreenshotPlan>,
+    /// Live shader editing and the source pane's texts.
+    shaders: LiveShaders,
+}
+
+impl ShadelabApp {
+    /// Where the 3D view was last laid out, in points.
+    pub fn viewport_rect(&self) -> egui::Rect {
+        self.view.rect
+    }
+
+    /// The viewport's size in pixels at the last frame.
+    pub fn viewport_pixels(&self) -> [u32; 2] {
+        self.view.pixels
+    }
+
+    /// The difference view's latest mean and max, 0..255.
+    pub fn difference(&self) -> Option<(f32, u8)> {
+        self.view.difference
+    }
+
+    /// The inspector's report of the last clicked pixel.
+    pub fn pixel_report(&self) -> Option<&PixelReport> {
+        self.view.report.as_ref()
+    }
+
+    /// The device the window renders with (tests provoke GPU errors on it).
+    pub fn device(&self) -> Option<&wgpu::Device> {
+        self.gpu.as_ref().map(WindowGpu::device)
+    }
+
+    /// The status bar's line: the latest message, if any.
+    pub fn status(&self) -> Option<&str> {
+        self.messages.latest().map(|m| m.text.as_str())
+    }
+
+    /// Everything the app has told the user lately, oldest first.
+    pub fn messages(&self) -> &Messages {
+        &self.messages
+    }
+
+    pub fn history(&self) -> &FrameHistory {
+        &self.timeline.history
+    }
+
+    pub fn set_model(&mut self, model: ShadingModel) {
+        self.state.scene.settings.model = model;
+    }
+
+    fn msaa(&self) -> Msaa {
+        if self.state.msaa { Msaa::X4 } else { Msaa::Off }
+    }
+
+    /// Reloads edited shader files; what happened goes to the status bar.
+    fn tick_shaders(&mut self, ctx: &egui::Context) {
+        if let Some(line) = self.shaders.tick(ctx, self.gpu.as_ref()) {
+            // The line is a module's error while any fails (the last good one keeps drawing),
+            // else what was reloaded.
+            if self.shaders.errors().next().is_some() {
+                self.messages.warn(line);
+            } else {
+                self.messages.info(line);
+            }
+        }
+    }
+
+    /// The Measure window and its running timing.
+    fn measure_window(&mut self, ctx: &egui::Context) {
+        let msaa = self.msaa();
+        let size = self.view.pixels;
+        super::panels::measure::window(ctx, &mut self.measure, size, msaa, &mut self.messages);
+        let name = self
+            .state
+            .current_file
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or_else(
+                || "current scene".to_owned(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+        let request = TimingRequest {
+            scene: &self.state.scene,
+            name: &name,
+            size,
+            msaa,
+        };
+        self.measure
+            .step(ctx, self.gpu.as_ref(), &request, &mut self.messages);
+    }
+
+    /// Turns the selected light about the vertical axis through the selected object.
+    fn orbit_light(&mut self, dt: f32) {
+        let state = &mut self.state;
+        if !state.orbit_light {
+            return;
+        }
+        let centre = state
+            .scene
+            .objects
+            .get(state.selected_object)
+            .map_or(Vec3::ZERO, |o| o.transform.translation);
+        if let Some(light) = state.scene.lights.get_mut(state.selected_light) {
+            let turn = Quat::from_rotation_y((state.orbit_speed * dt).to_radians());
+            light.position = centre + turn * (light.position - centre);
+            // Spot and directional lights turn with it, so they keep pointing the same way.
+            light.direction = turn * light.direction;
+        }
+    }
+}
+
+impl eframe::App for ShadelabApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        // egui's clock: the real one in the window, a fixed step in tests.
+        let (now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
+        // Motion after a long idle pause must not jump.
+        let dt = frame_dt.min(0.25);
+        // The viewport's latest measured scene pass (a frame or two old).
+        let gpu_ms = self.gpu.as_ref().and_then(WindowGpu::take_gpu_ms);
+        self.timeline.frame(now, frame_dt, gpu_ms);
+        if let Some(gpu) = &self.gpu {
+            self.gpu_reports.poll(gpu, &mut self.messages);
+        }
+        self.tick_shaders(&ctx);
+        self.shortcuts(&ctx);
+
+        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
+        egui::Panel::bottom("status_bar").show(ui, |ui| self.status_bar(ui));
+        if self.state.show_plot {
+            let note = self
+                .gpu
+                .as_ref()
+                .map_or("no wgpu renderer", |g| g.timing_note());
+            let history = &self.timeline.history;
+            egui::Panel::bottom("frame_plot")
+                .resizable(true)
+                .default_size(170.0)
+                .show(ui, |ui| plot::ui(ui, history, note, now));
+        }
+        self.panes(ui);
+        let moving = egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| self.view_ui(ui, dt))
+            .inner;
+        help::window(&ctx, &mut self.dialogs.show_help);
+        self.measure_window(&ctx);
+        self.recovery_dialog(&ctx);
+        self.error_dialog(&ctx);
+        self.save_image_dialog(&ctx);
+        self.refresh_difference(now);
+        if let Some([x, y]) = self.view.pending_inspect.take() {
+            self.inspect_pixel(x, y);
+        }
+
+        self.orbit_light(dt);
+        self.timeline
+            .note_model(now, self.state.scene.settings.model);
+        self.undoer
+            .feed_state(ctx.input(|i| i.time), &Edits::of(&self.state.scene));
+        if let Some(plan) = &mut self.screenshot {
+            plan.tick(&ctx, self.timeline.frames);
+        }
+        if let Some(problem) = self.session.autosave(&self.state.scene, now) {
+            self.messages.warn(problem);
+        }
+        // Idle windows use no CPU: repaint continuously only while something moves or is measured.
+        if self.state.show_plot || self.state.orbit_light || moving {
+            ctx.request_repaint();
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, STORAGE_KEY, &self.state);
+    }
+
+    fn on_exit(&mut self) {
+        self.session.finish(&self.state.scene);
+    }
+}

@@ -1,0 +1,243 @@
+//! The 3D view: the keys and drags that move the camera and switch models, a click that picks
+//! an object or inspects a pixel, and the paint callback that draws the scene. What it draws
+//! on top is in `overlays.rs`.
+
+use glam::Vec3;
+
+use super::ShadelabApp;
+use crate::app::camera_control::{self, CameraMode};
+use crate::app::input;
+use crate::app::panels::inspector::PixelReport;
+use crate::app::panels::split_view::ViewMode;
+use crate::app::state::{Edits, Focus};
+use crate::app::viewport::{self, ViewportCallback, WindowGpu};
+use crate::scene::Scene;
+use crate::shading::ShadingModel;
+
+/// What the view remembers between frames. None of it persists.
+pub(super) struct View {
+    /// The view's size in pixels at the last frame (for "Save image" and the Measure window).
+    pub pixels: [u32; 2],
+    /// Where the view was last laid out, in points.
+    pub rect: egui::Rect,
+    /// The largest texture side the device allows; 0 without a GPU.
+    max_texture_side: u32,
+    /// A clicked pixel (in target pixels) waiting to be inspected after this frame's UI.
+    pub pending_inspect: Option<[u32; 2]>,
+    /// The inspector's report of the last clicked pixel.
+    pub report: Option<PixelReport>,
+    /// The scene the report was made from, to tell when it is out of date.
+    inspected_scene: Option<Scene>,
+    /// The difference view's mean and max (0..255), and when they were last read (egui time).
+    pub difference: Option<(f32, u8)>,
+    difference_read_at: f64,
+}
+
+impl View {
+    pub fn new(gpu: Option<&WindowGpu>) -> Self {
+        Self {
+            pixels: [1280, 720],
+            rect: egui::Rect::NOTHING,
+            max_texture_side: gpu.map_or(0, WindowGpu::max_texture_side),
+            pending_inspect: None,
+            report: None,
+            inspected_scene: None,
+            difference: None,
+            difference_read_at: f64::MIN,
+        }
+    }
+
+    /// Marks the report out of date once the scene it was made from has changed.
+    pub fn mark_stale_report(&mut self, scene: &Scene) {
+        if let (Some(report), Some(seen)) = (&mut self.report, &self.inspected_scene) {
+            report.stale = seen != scene;
+        }
+    }
+}
+
+impl ShadelabApp {
+    /// The view fills `ui`; returns whether the camera keys are held (keep repainting).
+    pub(super) fn view_ui(&mut self, ui: &mut egui::Ui, dt: f32) -> bool {
+        let (rect, response) =
+            ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
+        if response.clicked() || response.drag_started() {
+            response.request_focus();
+        }
+        let frame_input = input::read(ui.ctx(), &response, self.state.camera_mode);
+        self.apply_input(&frame_input, dt);
+
+        if self.gpu.is_none() {
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "No wgpu renderer: the 3D view is unavailable.",
+                egui::FontId::proportional(16.0),
+                ui.visuals().warn_fg_color,
+            );
+            return frame_input.moving;
+        }
+        let aspect = rect.width() / rect.height().max(1.0);
+        self.view.rect = rect;
+        if response.clicked()
+            && let Some(pointer) = response.interact_pointer_pos()
+        {
+            if self.state.inspect_mode {
+                let ppp = ui.ctx().pixels_per_point();
+                let local = (pointer - rect.min) * ppp;
+                self.view.pending_inspect =
+                    Some([local.x.max(0.0) as u32, local.y.max(0.0) as u32]);
+            } else {
+                self.pick(rect, pointer, aspect);
+            }
+        }
+        let pixels_per_point = ui.ctx().pixels_per_point();
+        if let Some(size) = viewport::pixel_size(rect, pixels_per_point, self.view.max_texture_side)
+        {
+            self.view.pixels = size;
+            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                ViewportCallback {
+                    scene: self.state.scene.clone(),
+                    model: self.state.scene.settings.model,
+                    size,
+                    msaa: self.msaa(),
+                    split: self.state.split_view.composite(),
+                },
+            ));
+        }
+        if self.state.split_view.mode == ViewMode::Split {
+            self.split_divider(ui, rect);
+        }
+        // After the scene, so the handles and arrows are drawn on top of it.
+        if self.state.inspect_mode {
+            self.inspector_arrows(ui, rect, aspect);
+        } else {
+            self.gizmo(ui, rect, aspect);
+        }
+        frame_input.moving
+    }
+
+    fn apply_input(&mut self, frame_input: &input::FrameInput, dt: f32) {
+        let state = &mut self.state;
+        if frame_input.toggle_camera_mode {
+            state.camera_mode = match state.camera_mode {
+                CameraMode::Fly => CameraMode::Orbit,
+                CameraMode::Orbit => CameraMode::Fly,
+            };
+        }
+        if frame_input.reset_camera {
+            state.scene.camera = state.home_camera.clone();
+        }
+        match state.camera_mode {
+            CameraMode::Fly => camera_control::fly(
+                &mut state.scene.camera,
+                &frame_input.fly,
+                dt,
+                state.fly_speed,
+            ),
+            CameraMode::Orbit => {
+                let target = state
+                    .scene
+                    .objects
+                    .get(state.selected_object)
+                    .map_or(Vec3::ZERO, |o| o.transform.translation);
+                if frame_input.orbit_drag != glam::Vec2::ZERO || frame_input.fly.zoom != 0.0 {
+                    camera_control::orbit(
+                        &mut state.scene.camera,
+                        target,
+                        frame_input.orbit_drag,
+                        frame_input.fly.zoom,
+                    );
+                }
+            }
+        }
+        if let Some(i) = frame_input.model_key
+            && let Some(model) = ShadingModel::ALL.get(i)
+        {
+            state.scene.settings.model = *model;
+        }
+        if frame_input.toggle_help {
+            self.dialogs.show_help = !self.dialogs.show_help;
+        }
+        let current = Edits::of(&self.state.scene);
+        let restored = if frame_input.undo {
+            self.undoer.undo(&current).cloned()
+        } else if frame_input.redo {
+            self.undoer.redo(&current).cloned()
+        } else {
+            None
+        };
+        if let Some(edits) = restored {
+            edits.apply(&mut self.state.scene);
+            self.state.clamp_selection();
+        }
+    }
+
+    /// Selects what is under the pointer: a lamp marker or an object.
+    fn pick(&mut self, rect: egui::Rect, pointer: egui::Pos2, aspect: f32) {
+        let ndc = glam::Vec2::new(
+            (pointer.x - rect.left()) / rect.width() * 2.0 - 1.0,
+            1.0 - (pointer.y - rect.top()) / rect.height() * 2.0,
+        );
+        let scene = &self.state.scene;
+        let ray =
+            crate::scene::Ray::through_ndc(scene.camera.view_projection(aspect).inverse(), ndc);
+        let lamp = scene
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|_| scene.settings.show_light_markers)
+            .filter_map(|(i, l)| {
+                ray.hit_sphere(l.position, scene.settings.light_marker_size)
+                    .map(|t| (t, i))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, i)) = lamp {
+            self.state.selected_light = i;
+            self.state.focus = Focus::Light;
+        } else if let Some(i) = crate::scene::pick_object(scene, aspect, ndc) {
+            self.state.selected_object = i;
+            self.state.focus = Focus::Object;
+        }
+    }
+
+    /// Inspects pixel (x, y) of the viewport's image: the CPU reference there, and the value
+    /// the GPU drew (read back from the viewport's target).
+    pub fn inspect_pixel(&mut self, x: u32, y: u32) {
+        let [w, h] = self.view.pixels;
+        let scene = &self.state.scene;
+        let model = scene.settings.model;
+        let Some(inspection) =
+            crate::shading::inspect::inspect(scene, model, w, h, x, y, self.state.selected_light)
+        else {
+            self.view.report = None;
+            self.messages.info(format!(
+                "pixel {x}, {y} shows the background: nothing to inspect"
+            ));
+            return;
+        };
+        let gpu = self.gpu.as_ref().and_then(|g| g.read_texel(x, y));
+        self.view.report = Some(PixelReport {
+            inspection,
+            gpu,
+            stale: false,
+        });
+        self.view.inspected_scene = Some(scene.clone());
+    }
+
+    /// The difference view's numbers, read back twice a second while it is shown.
+    pub(super) fn refresh_difference(&mut self, now: f64) {
+        let view = &mut self.view;
+        if self.state.split_view.mode != ViewMode::Difference {
+            view.difference = None;
+            return;
+        }
+        if now - view.difference_read_at < 0.5 {
+            return;
+        }
+        view.difference_read_at = now;
+        if let Some(gpu) = &self.gpu {
+            view.difference = gpu.difference();
+        }
+    }
+}

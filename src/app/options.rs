@@ -1,0 +1,68 @@
+//! How the app starts: the options the command line (or a test) fills in. The app owns these
+//! types, so it needs nothing from `cli`; what the user typed is checked and turned into them
+//! there.
+
+use std::path::PathBuf;
+
+use crate::render::ShaderSet;
+use crate::render::shader_source::COMMON_FILE;
+use crate::scene::Scene;
+
+/// How the explorer starts.
+#[derive(Clone, Debug, Default)]
+pub struct AppOptions {
+    /// Ignore saved state: the user's choices and the last session's scene.
+    pub reset: bool,
+    /// Start with this scene (already loaded and checked).
+    pub scene: Option<Scene>,
+    /// Save a screenshot after this many frames, then close.
+    pub screenshot_after: Option<(u64, PathBuf)>,
+    /// Where to autosave; `None` turns autosave and crash recovery off (tests).
+    pub data_dir: Option<PathBuf>,
+    /// Where the WGSL comes from; a directory is watched and reloaded live.
+    pub shaders: ShaderSet,
+}
+
+/// The window around the explorer.
+#[derive(Clone, Debug)]
+pub struct WindowOptions {
+    /// Present frames in step with the display; off, frames are presented as fast as they
+    /// render (uncapped frame times). Fixed for the window's life.
+    pub vsync: bool,
+    pub app: AppOptions,
+}
+
+/// A shader directory that cannot be what the renderer builds from.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{} has no {COMMON_FILE} (copy the repository's shaders/ there)",
+    dir.display()
+)]
+pub struct ShaderDirError {
+    pub dir: PathBuf,
+}
+
+/// `dir`, checked, else the repository's shaders/ in a debug build (see
+/// [`ShaderSet::for_run`]).
+pub fn shader_set(dir: Option<PathBuf>) -> Result<ShaderSet, ShaderDirError> {
+    if let Some(dir) = &dir
+        && !dir.join(COMMON_FILE).is_file()
+    {
+        return Err(ShaderDirError { dir: dir.clone() });
+    }
+    Ok(ShaderSet::for_run(dir))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_shader_dir_without_common_wgsl_is_refused_by_name() {
+        let dir = std::env::temp_dir().join(format!("shadelab-no-shaders-{}", std::process::id()));
+        let err = shader_set(Some(dir.clone())).expect_err("no common.wgsl there");
+        assert_eq!(err.dir, dir);
+        assert!(err.to_string().contains(COMMON_FILE), "{err}");
+        assert!(shader_set(None).is_ok());
+    }
+}

@@ -1,0 +1,161 @@
+//! A finished model timing on screen: a line naming what was measured, a table with a row per
+//! mode, and a bar chart of the median GPU times.
+
+use egui_plot::{AxisHints, Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
+
+use crate::measure::TimingReport;
+use crate::render::DrawMode;
+
+pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
+    let (width, height) = report.rows.first().map_or((0, 0), |r| (r.width, r.height));
+    ui.label(format!(
+        "{width}×{height} px · MSAA {} · {} frames per model · {}",
+        report.msaa, report.measured_frames, report.adapter
+    ));
+    for (support, what) in [
+        (&report.gpu_time, "GPU time"),
+        (&report.pipeline_statistics, "Shader invocations"),
+    ] {
+        if !support.supported {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!("{what}: {}", support.note),
+            );
+        }
+    }
+    let dash = || "—".to_owned();
+    let ms = |v: Option<f64>| v.map_or_else(dash, |v| format!("{v:.3}"));
+    let count = |v: Option<u64>| v.map_or_else(dash, thousands);
+    egui::Grid::new("measure_table")
+        .striped(true)
+        .num_columns(7)
+        .show(ui, |ui| {
+            for (header, tip) in HEADERS {
+                ui.strong(header).on_hover_text(tip);
+            }
+            ui.end_row();
+            for row in &report.rows {
+                ui.label(row.mode.label());
+                ui.label(ms(row.gpu_ms_median));
+                ui.label(ms(row.gpu_ms_p95));
+                ui.label(row.ratio_to_unlit.map_or_else(dash, |r| format!("{r:.2}×")));
+                ui.label(format!("{:.3}", row.cpu_ms_median));
+                ui.label(count(row.vertex_invocations));
+                ui.label(count(row.fragment_invocations));
+                ui.end_row();
+            }
+        });
+    if report.gpu_time.supported {
+        bar_chart(ui, report);
+    }
+}
+
+const HEADERS: [(&str, &str); 7] = [
+    (
+        "model",
+        "The shading model, or the unlit baseline: the same geometry with depth and a constant colour.",
+    ),
+    (
+        "GPU median ms",
+        "Median time of the scene pass on the GPU (timestamp queries).",
+    ),
+    (
+        "GPU p95 ms",
+        "95th percentile of the scene pass's GPU time.",
+    ),
+    (
+        "× unlit",
+        "Median GPU time over the unlit baseline's: the cost of lighting above the rasterisation floor.",
+    ),
+    (
+        "CPU median ms",
+        "Median CPU time of the renderer's prepare + encode for one frame.",
+    ),
+    (
+        "vertex inv.",
+        "Vertex shader invocations per frame (pipeline statistics).",
+    ),
+    (
+        "fragment inv.",
+        "Fragment shader invocations per frame (pipeline statistics).",
+    ),
+];
+
+/// Median GPU ms per mode as horizontal bars, labelled with the mode's name, top to bottom in
+/// the table's order; the baseline's bar is grey.
+fn bar_chart(ui: &mut egui::Ui, report: &TimingReport) {
+    let labels: Vec<&'static str> = report.rows.iter().map(|r| r.mode.label()).collect();
+    let count = labels.len();
+    // Row i is drawn at y = count - 1 - i, so the first row is on top.
+    let y_of = move |i: usize| (count - 1 - i) as f64;
+    let lit = ui.visuals().selection.bg_fill;
+    let bars: Vec<Bar> = report
+        .rows
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| {
+            let fill = match r.mode {
+                DrawMode::UnlitBaseline => egui::Color32::GRAY,
+                DrawMode::Lit(_) => lit,
+            };
+            r.gpu_ms_median.map(|ms| {
+                Bar::new(y_of(i), ms)
+                    .name(r.mode.label())
+                    .fill(fill)
+                    .stroke(egui::Stroke::NONE)
+            })
+        })
+        .collect();
+    let names = AxisHints::new_y()
+        .formatter(move |mark: GridMark, _| {
+            let y = mark.value.round();
+            if (mark.value - y).abs() < 1e-6 && y >= 0.0 && (y as usize) < count {
+                labels[count - 1 - y as usize].to_owned()
+            } else {
+                String::new()
+            }
+        })
+        .label_spacing(8.0..=10.0)
+        .min_thickness(100.0);
+    Plot::new("measure_bars")
+        .height(28.0 + 22.0 * count as f32)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .include_x(0.0)
+        .show_grid([true, false])
+        .x_axis_label("median GPU ms")
+        .y_grid_spacer(uniform_grid_spacer(|_| [1.0, 1.0, 1.0]))
+        .custom_y_axes(vec![names])
+        .show(ui, |plot| {
+            plot.bar_chart(BarChart::new("median GPU ms", bars).horizontal().width(0.7));
+        })
+        .response
+        .on_hover_text("Median GPU time of the scene pass per model; shorter is cheaper.");
+}
+
+/// 1234567 → "1,234,567".
+fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thousands_groups_digits() {
+        assert_eq!(thousands(7), "7");
+        assert_eq!(thousands(1234), "1,234");
+        assert_eq!(thousands(1_234_567), "1,234,567");
+    }
+}

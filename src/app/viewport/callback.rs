@@ -1,0 +1,81 @@
+//! The paint callback: the one frame's request the UI adds, drawn in `prepare`, composited in
+//! `paint`.
+
+use egui_wgpu::wgpu;
+
+use super::ViewportResources;
+use crate::render::{CompositeMode, Msaa};
+use crate::scene::Scene;
+use crate::shading::ShadingModel;
+
+/// One frame's request: what to draw and how big.
+pub struct ViewportCallback {
+    pub scene: Scene,
+    pub model: ShadingModel,
+    pub size: [u32; 2],
+    pub msaa: Msaa,
+    /// The split view's second model and how to show both (split or difference).
+    pub split: Option<(ShadingModel, CompositeMode)>,
+}
+
+impl egui_wgpu::CallbackTrait for ViewportCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(res) = resources.get_mut::<ViewportResources>() else {
+            return Vec::new();
+        };
+        // egui submitted last frame's encoder after its `prepare`: its measured pass can be read
+        // back now. Results arrive a frame or two late; none is waited for.
+        res.renderer.mark_submitted();
+        // The newest result; dropping the drain discards the older ones.
+        let latest = res.renderer.poll_measurements().next_back();
+        if let Some(measurement) = latest {
+            res.record(&measurement);
+        }
+        if !res.ensure_target(device, self.size, self.msaa) {
+            return Vec::new();
+        }
+        let aspect = self.size[0] as f32 / self.size[1] as f32;
+        match res.renderer.prepare(&self.scene, aspect) {
+            Ok(()) => {
+                if let Some(targets) = &res.target {
+                    res.renderer
+                        .encode_measured(encoder, self.model, &targets.a);
+                    if let Some((second, _)) = self.split {
+                        res.renderer.encode(encoder, second, &targets.b);
+                    }
+                }
+                let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);
+                res.compositor.set_mode(queue, mode);
+                res.last_error = None;
+                res.last_size = self.size;
+            }
+            Err(e) => res.last_error = Some(e.to_string()),
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(res) = resources.get::<ViewportResources>()
+            && let Some(targets) = &res.target
+        {
+            let bind_group = if self.split.is_some() {
+                &targets.pair
+            } else {
+                &targets.single
+            };
+            res.compositor.draw(pass, bind_group);
+        }
+    }
+}

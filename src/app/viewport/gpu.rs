@@ -1,0 +1,217 @@
+//! The window's GPU as the rest of the app sees it: every request that needs the device or the
+//! viewport's renderer is a method here, so the rest of the app never reaches into egui_wgpu's
+//! callback resources (and a change to the renderer's API is met in this one file).
+
+use egui_wgpu::wgpu;
+
+use super::ViewportResources;
+use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
+use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
+use crate::render::{
+    DrawMode, MeasurementId, MeasurementSupport, Msaa, PassMeasurement, RenderTarget, ShaderReload,
+    ShaderSet,
+};
+use crate::scene::Scene;
+
+const NOT_SET_UP: &str = "the viewport's renderer is not set up";
+
+/// The window's device and the viewport's renderer (in egui_wgpu's callback resources).
+pub struct WindowGpu {
+    /// egui_wgpu's, shared: the same device, queue and callback resources the window paints
+    /// with (the handles inside are reference-counted).
+    render_state: egui_wgpu::RenderState,
+    /// Uncaptured GPU errors, counted instead of panicking.
+    errors: GpuErrorLog,
+    /// What the frame-time plot says before (or instead of) a GPU time.
+    timing_note: String,
+}
+
+impl WindowGpu {
+    /// Makes the viewport's resources once and puts them where the paint callback finds them;
+    /// catches the device's uncaptured errors from now on.
+    pub fn install(render_state: &egui_wgpu::RenderState) -> Self {
+        let resources = ViewportResources::new(render_state);
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(resources);
+        let adapter = crate::render::describe_adapter(&render_state.adapter.get_info());
+        let timestamps = render_state
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY);
+        Self {
+            errors: GpuErrorLog::install(&render_state.device),
+            render_state: render_state.clone(),
+            timing_note: if timestamps {
+                format!("not measured yet on {adapter}")
+            } else {
+                format!("not supported by {adapter}")
+            },
+        }
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.render_state.device
+    }
+
+    /// The largest texture side the device allows: the viewport's and "Save image"'s limit.
+    pub fn max_texture_side(&self) -> u32 {
+        self.render_state.device.limits().max_texture_dimension_2d
+    }
+
+    pub fn timing_note(&self) -> &str {
+        &self.timing_note
+    }
+
+    fn with<R>(&self, f: impl FnOnce(&mut ViewportResources) -> R) -> Option<R> {
+        let mut egui_renderer = self.render_state.renderer.write();
+        let res = egui_renderer
+            .callback_resources
+            .get_mut::<ViewportResources>()?;
+        Some(f(res))
+    }
+
+    fn with_ref<R>(&self, f: impl FnOnce(&ViewportResources) -> R) -> Option<R> {
+        let egui_renderer = self.render_state.renderer.read();
+        let res = egui_renderer
+            .callback_resources
+            .get::<ViewportResources>()?;
+        Some(f(res))
+    }
+
+    /// The GPU time of the viewport's scene pass measured since the last call, ms: `None` when
+    /// no new result has arrived (or the device has no timestamp queries).
+    pub fn take_gpu_ms(&self) -> Option<f64> {
+        self.with(|res| {
+            let fresh = std::mem::take(&mut res.measured.fresh);
+            fresh.then_some(res.measured.gpu_ms).flatten()
+        })
+        .flatten()
+    }
+
+    /// What went wrong in the viewport's last frame, if anything.
+    pub fn render_error(&self) -> Option<String> {
+        self.with_ref(|res| res.last_error.clone()).flatten()
+    }
+
+    /// The latest uncaptured GPU error, with how often it happened.
+    pub fn latest_error(&self) -> Option<LoggedError> {
+        self.errors.latest()
+    }
+
+    /// Renders `scene` offscreen at `width`×`height` with the viewport's renderer, for "Save
+    /// image". The target is made for this one image and dropped afterwards.
+    pub fn render_image(
+        &self,
+        scene: &Scene,
+        msaa: Msaa,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, String> {
+        let (device, queue) = (&self.render_state.device, &self.render_state.queue);
+        self.with(|res| {
+            let target =
+                RenderTarget::new(device, width, height, msaa).map_err(|e| e.to_string())?;
+            res.renderer
+                .render(scene, scene.settings.model, &target)
+                .map_err(|e| e.to_string())?;
+            target.read_rgba(device, queue).map_err(|e| e.to_string())
+        })
+        .unwrap_or_else(|| Err(NOT_SET_UP.into()))
+    }
+
+    /// The value the viewport's last image holds at pixel (x, y), for the inspector.
+    pub fn read_texel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+        let (device, queue) = (&self.render_state.device, &self.render_state.queue);
+        self.with_ref(|res| {
+            let target = &res.target.as_ref()?.a;
+            if x >= target.width || y >= target.height {
+                return None;
+            }
+            crate::render::read_texel(device, queue, &target.color, x, y).ok()
+        })
+        .flatten()
+    }
+
+    /// Mean and largest per-pixel difference between the viewport's two images (0..255), for
+    /// the difference view's readout. Reads both back, so call it now and then, not every
+    /// frame.
+    pub fn difference(&self) -> Option<(f32, u8)> {
+        let (device, queue) = (&self.render_state.device, &self.render_state.queue);
+        self.with_ref(|res| {
+            let targets = res.target.as_ref()?;
+            let a = targets.a.read_rgba(device, queue).ok()?;
+            let b = targets.b.read_rgba(device, queue).ok()?;
+            let stats = crate::render::split::difference_stats(&a, &b);
+            Some((stats.mean, stats.max))
+        })
+        .flatten()
+    }
+
+    /// Rebuilds the viewport's pipelines that use `files` from `set` (live shader editing).
+    pub fn reload_shader_files(&self, set: &ShaderSet, files: &[String]) -> Option<ShaderReload> {
+        self.with(|res| res.renderer.reload_shader_files(set, files))
+    }
+
+    /// What the device can measure, for a timing run.
+    pub fn measurement_support(&self) -> Option<MeasurementSupport> {
+        self.with_ref(|res| res.renderer.measurement_support().clone())
+    }
+
+    /// GPU objects the viewport's renderer has created so far.
+    pub fn objects_created(&self) -> Option<u64> {
+        self.with_ref(|res| res.renderer.resources_created().total())
+    }
+
+    /// A target of its own for a timing run, so the viewport's image is left alone.
+    pub fn new_target(&self, size: [u32; 2], msaa: Msaa) -> Result<RenderTarget, String> {
+        let device = &self.render_state.device;
+        crate::render::gpu_errors::catch(device, "the timing run's target", || {
+            RenderTarget::new(device, size[0], size[1], msaa).map_err(|e| e.to_string())
+        })
+        .and_then(|r| r)
+    }
+
+    /// One timed frame of `scene` with `mode` into `target` with the viewport's renderer,
+    /// waited for; returns its times and the measurements `ours` claims. Measurements of the
+    /// viewport's own passes that arrive meanwhile are handed back to the viewport.
+    pub fn timed_frame(
+        &self,
+        scene: &Scene,
+        mode: DrawMode,
+        target: &RenderTarget,
+        ours: impl Fn(MeasurementId) -> bool,
+    ) -> Result<(FrameTimes, Vec<PassMeasurement>), String> {
+        self.with(|res| {
+            let times =
+                timed_frame(&mut res.renderer, scene, mode, target).map_err(|e| e.to_string())?;
+            let arrived: Vec<PassMeasurement> = res
+                .renderer
+                .wait_measurements()
+                .map_err(|e| e.to_string())?
+                .collect();
+            let (claimed, viewport): (Vec<_>, Vec<_>) =
+                arrived.into_iter().partition(|m| ours(m.id));
+            for m in &viewport {
+                res.record(m);
+            }
+            Ok((times, claimed))
+        })
+        .unwrap_or_else(|| Err(NOT_SET_UP.into()))
+    }
+
+    /// The report of a timing run on this device.
+    pub fn timing_report(
+        &self,
+        msaa: Msaa,
+        warmup_frames: u32,
+        measured_frames: u32,
+        rows: Vec<TimingRow>,
+    ) -> Option<TimingReport> {
+        self.with_ref(|res| {
+            TimingReport::new(&res.renderer, msaa, warmup_frames, measured_frames, rows)
+        })
+    }
+}

@@ -1,0 +1,130 @@
+//! `shadelab bench`: what each shading model costs, measured headlessly with no vsync.
+//!
+//! A case is one scene at one size ([`cases`]). In each case the unlit baseline and every model
+//! get warm-up frames, then take turns for the measured frames ([`sweep`]); the samples,
+//! statistics and the CSV and JSON come from the shared core in [`crate::measure`], the table
+//! for people from [`table`].
+
+mod cases;
+mod progress;
+mod sweep;
+mod table;
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+use super::{BenchArgs, UsageError, parse_size};
+use crate::render::GpuContext;
+
+/// The full sweep: sphere detail (segments = rings), resolutions and light counts.
+pub const SWEEP_DETAIL: [u32; 5] = [8, 32, 128, 512, 1024];
+pub const SWEEP_SIZES: [(u32, u32); 3] = [(640, 360), (1280, 720), (1920, 1080)];
+pub const SWEEP_LIGHTS: [usize; 3] = [1, 4, 8];
+const FRAMES: u32 = 20;
+const WARMUP: u32 = 3;
+
+/// `--quick`: small enough to finish in seconds on a software adapter, debug build included.
+pub const QUICK_DETAIL: [u32; 3] = [8, 64, 256];
+pub const QUICK_SIZES: [(u32, u32); 1] = [(640, 360)];
+pub const QUICK_LIGHTS: [usize; 2] = [1, 8];
+const QUICK_FRAMES: u32 = 6;
+const QUICK_WARMUP: u32 = 2;
+
+const MAX_FRAMES: u32 = 10_000;
+const MAX_WARMUP: u32 = 1_000;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Table,
+    Json,
+    Csv,
+}
+
+pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
+    // Every argument is checked before the GPU is touched.
+    let (format, out) = output_choice(args)?;
+    let frames = args
+        .frames
+        .unwrap_or(if args.quick { QUICK_FRAMES } else { FRAMES });
+    if !(1..=MAX_FRAMES).contains(&frames) {
+        return Err(UsageError(format!("bad --frames {frames}: expected 1..={MAX_FRAMES}")).into());
+    }
+    let warmup = args
+        .warmup
+        .unwrap_or(if args.quick { QUICK_WARMUP } else { WARMUP });
+    if warmup > MAX_WARMUP {
+        return Err(UsageError(format!("bad --warmup {warmup}: expected 0..={MAX_WARMUP}")).into());
+    }
+    let sizes: Vec<(u32, u32)> = match &args.size {
+        Some(text) => vec![parse_size(text)?],
+        None if args.quick => QUICK_SIZES.to_vec(),
+        None => SWEEP_SIZES.to_vec(),
+    };
+    let cases = match &args.scene {
+        Some(path) => cases::scene_file_cases(path, &sizes)?,
+        None => cases::sweep_cases(args.quick, &sizes),
+    };
+
+    let gpu = GpuContext::headless()?;
+    let report = sweep::measure(&gpu, &cases, warmup, frames)?;
+
+    match (&out, format) {
+        (Some(path), Format::Json) => write_file(path, &report.to_json())?,
+        (Some(path), Format::Csv) => write_file(path, &report.to_csv())?,
+        _ => {}
+    }
+    let stdout = match (&out, format) {
+        (None, Format::Json) => report.to_json(),
+        (None, Format::Csv) => report.to_csv(),
+        _ => table::to_table(&report),
+    };
+    let mut lock = std::io::stdout().lock();
+    lock.write_all(stdout.as_bytes())
+        .and_then(|()| lock.flush())
+        .context("cannot write to stdout")?;
+    Ok(())
+}
+
+/// What goes where: the format of stdout or of `--out`, checked before anything runs.
+fn output_choice(args: &BenchArgs) -> Result<(Format, Option<PathBuf>), UsageError> {
+    let flagged = if args.json {
+        Some(Format::Json)
+    } else if args.csv {
+        Some(Format::Csv)
+    } else {
+        None
+    };
+    let Some(out) = &args.out else {
+        return Ok((flagged.unwrap_or(Format::Table), None));
+    };
+    let by_extension = match out.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("json") => Some(Format::Json),
+        Some(e) if e.eq_ignore_ascii_case("csv") => Some(Format::Csv),
+        _ => None,
+    };
+    let format = flagged.or(by_extension).ok_or_else(|| {
+        UsageError(format!(
+            "bad --out '{}': give --json or --csv, or a file name ending in .json or .csv",
+            out.display()
+        ))
+    })?;
+    let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = dir
+        && !dir.is_dir()
+    {
+        return Err(UsageError(format!(
+            "bad --out '{}': folder {} does not exist",
+            out.display(),
+            dir.display()
+        )));
+    }
+    Ok((format, Some(out.clone())))
+}
+
+/// Writes the results atomically, so an interrupted bench never leaves half a file.
+fn write_file(path: &Path, text: &str) -> anyhow::Result<()> {
+    crate::files::write_atomically(path, text.as_bytes())
+        .with_context(|| format!("cannot write the results to {}", path.display()))
+}

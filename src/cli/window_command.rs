@@ -1,0 +1,92 @@
+//! No command: the explorer window. The window's flags become the app's own options here, and
+//! a bad one is a usage error before any window opens.
+
+use std::path::PathBuf;
+
+use super::{UsageError, WindowArgs};
+use crate::app::{self, AppOptions, WindowOptions};
+use crate::scene::load_scene_file;
+
+pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
+    app::run(window_options(args)?)
+}
+
+fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
+    let scene = match &args.scene {
+        Some(path) => Some(load_scene_file(path).map_err(|e| UsageError(e.to_string()))?),
+        None => None,
+    };
+    let screenshot_after = match args.screenshot_after.as_slice() {
+        [] => None,
+        [n, file] => {
+            let frames = n.parse::<u64>().map_err(|_| {
+                UsageError(format!(
+                    "bad --screenshot-after '{n}': expected a frame count"
+                ))
+            })?;
+            Some((frames, PathBuf::from(file)))
+        }
+        // clap asks for exactly two values; this only guards a change there.
+        _ => return Err(UsageError("--screenshot-after takes N FILE".into())),
+    };
+    let shaders = app::shader_set(args.shader_dir.clone())
+        .map_err(|e| UsageError(format!("bad --shader-dir: {e}")))?;
+    Ok(WindowOptions {
+        vsync: !args.no_vsync,
+        app: AppOptions {
+            reset: args.reset,
+            scene,
+            screenshot_after,
+            data_dir: app::autosave::default_dir(),
+            shaders,
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_window_flags_become_the_apps_options() {
+        let args = WindowArgs {
+            no_vsync: true,
+            reset: true,
+            screenshot_after: vec!["30".into(), "shot.png".into()],
+            ..WindowArgs::default()
+        };
+        let options = window_options(&args).expect("good flags");
+        assert!(!options.vsync);
+        assert!(options.app.reset);
+        assert_eq!(
+            options.app.screenshot_after,
+            Some((30, PathBuf::from("shot.png")))
+        );
+        assert!(options.app.scene.is_none());
+    }
+
+    #[test]
+    fn bad_flags_are_usage_errors_naming_the_value() {
+        let frames = WindowArgs {
+            screenshot_after: vec!["soon".into(), "shot.png".into()],
+            ..WindowArgs::default()
+        };
+        let err = window_options(&frames).expect_err("not a number");
+        assert!(err.0.contains("--screenshot-after 'soon'"), "{err}");
+        let dir = WindowArgs {
+            shader_dir: Some(PathBuf::from("/no/such/shaders")),
+            ..WindowArgs::default()
+        };
+        let err = window_options(&dir).expect_err("no common.wgsl");
+        assert!(
+            err.0.starts_with("bad --shader-dir: /no/such/shaders"),
+            "{err}"
+        );
+        let scene = WindowArgs {
+            scene: Some(PathBuf::from("/no/such/scene.ron")),
+            ..WindowArgs::default()
+        };
+        let err = window_options(&scene).expect_err("no scene file");
+        assert!(err.0.contains("scene.ron"), "{err}");
+    }
+}

@@ -1,0 +1,56 @@
+//! One timed frame, the same for the bench and the window.
+
+use std::time::Instant;
+
+use crate::render::{DrawMode, MeasurementId, RenderError, RenderTarget, Renderer};
+use crate::scene::Scene;
+
+#[derive(Debug, thiserror::Error)]
+pub enum MeasureError {
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    #[error("waiting for the GPU failed: {0}")]
+    Wait(#[from] wgpu::PollError),
+}
+
+/// What one frame cost on the CPU clock.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameTimes {
+    /// The renderer's prepare + encode, ms.
+    pub cpu_ms: f64,
+    /// From submit until the GPU finished that submission, ms.
+    pub wall_ms: f64,
+    /// The pass's measurement, to match with its read-back; `None` when every measurement
+    /// slot was in flight (the frame was drawn, not measured on the GPU).
+    pub id: Option<MeasurementId>,
+}
+
+/// Draws one measured frame of `scene` with `mode` into `target` and waits for the GPU, so
+/// the next frame starts on an idle GPU and this one's read-back can be collected at once.
+pub fn timed_frame(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    mode: DrawMode,
+    target: &RenderTarget,
+) -> Result<FrameTimes, MeasureError> {
+    let start = Instant::now();
+    renderer.prepare(scene, target.aspect())?;
+    let mut encoder = renderer
+        .device()
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("measure::timed_frame"),
+        });
+    let id = renderer.encode_measured(&mut encoder, mode, target);
+    let cpu = start.elapsed();
+    let submitted = Instant::now();
+    let index = renderer.submit(encoder);
+    renderer.device().poll(wgpu::PollType::Wait {
+        submission_index: Some(index),
+        timeout: None,
+    })?;
+    Ok(FrameTimes {
+        cpu_ms: cpu.as_secs_f64() * 1000.0,
+        wall_ms: submitted.elapsed().as_secs_f64() * 1000.0,
+        id,
+    })
+}

@@ -1,0 +1,43 @@
+//! Measuring what each shading model costs: one core for `shadelab bench` and the window's
+//! Measure window, so the two can never disagree about what a median or a CSV line is.
+//!
+//! - [`timed_modes`]: what a run times, the unlit baseline first, then every model.
+//! - [`timed_frame`]: one frame, prepare + encode timed on the CPU, then submit and wait.
+//! - [`Samples`]: what one mode measured in one case; [`stats`]: medians and percentiles.
+//! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON.
+//!
+//! It knows the renderer and the scene, never the window or the command line: both of those
+//! schedule the frames their own way and hand the samples here.
+
+mod frame;
+mod report;
+mod samples;
+pub mod stats;
+
+pub use frame::{FrameTimes, MeasureError, timed_frame};
+pub use report::{CaseInfo, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name};
+pub use samples::Samples;
+
+use crate::render::DrawMode;
+use crate::shading::ShadingModel;
+
+/// What a run times, in order: the unlit baseline (the rasterisation floor every ratio is
+/// taken to) first, then every shading model.
+pub fn timed_modes() -> Vec<DrawMode> {
+    std::iter::once(DrawMode::UnlitBaseline)
+        .chain(ShadingModel::ALL.map(DrawMode::Lit))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn modes_are_the_baseline_then_every_model() {
+        let modes = timed_modes();
+        assert_eq!(modes.len(), ShadingModel::ALL.len() + 1);
+        assert_eq!(modes[0], DrawMode::UnlitBaseline);
+        assert_eq!(modes[1..], ShadingModel::ALL.map(DrawMode::Lit));
+    }
+}

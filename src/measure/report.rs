@@ -1,0 +1,436 @@
+//! A timing run's result: one row per mode and case, what the device could measure, and the
+//! run's settings; written as CSV or JSON. `shadelab bench` and the window's Measure window
+//! both produce a [`TimingReport`], so their files have the same columns.
+
+use serde::{Serialize, Serializer};
+
+use super::Samples;
+use super::stats::{median, median_count, percentile};
+use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer};
+use crate::scene::{MeshKind, Scene};
+
+/// One run: the device, the settings, and a row per mode (the unlit baseline and every model)
+/// per case.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TimingReport {
+    /// `describe_adapter`, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
+    pub adapter: String,
+    pub backend: String,
+    /// "release" or "debug": the build that measured.
+    pub build: String,
+    /// "off" or "4x": the scene pass's samples per pixel.
+    pub msaa: String,
+    /// Whether the GPU times are measured (timestamp queries), and if not, why.
+    pub gpu_time: Support,
+    /// Whether the invocation counts are measured (pipeline statistics), and if not, why.
+    pub pipeline_statistics: Support,
+    pub warmup_frames: u32,
+    pub measured_frames: u32,
+    /// The renderer's CPU time per frame (prepare + encode) for the default scene, median ms
+    /// (the bench measures it; the window does not).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub default_scene_cpu_ms: Option<f64>,
+    /// GPU objects the renderer created during measured frames; 0 unless something is wrong.
+    pub objects_created_while_measuring: u64,
+    pub rows: Vec<TimingRow>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Support {
+    pub supported: bool,
+    /// What measures it, or "not supported by <adapter>".
+    pub note: String,
+}
+
+/// What was measured: one scene at one size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseInfo {
+    /// Cases are numbered from 0 in the order they were measured.
+    pub index: usize,
+    /// The mesh (e.g. "sphere 128×128") or the scene's name.
+    pub scene: String,
+    /// Vertices and triangles of the scene's objects (indexed meshes).
+    pub vertices: u64,
+    pub triangles: u64,
+    pub width: u32,
+    pub height: u32,
+    pub lights: usize,
+}
+
+/// One mode in one case. `None` where the device cannot measure it, never zero.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TimingRow {
+    /// The case's index; the rows of one case share it.
+    pub case: usize,
+    pub scene: String,
+    pub vertices: u64,
+    pub triangles: u64,
+    pub width: u32,
+    pub height: u32,
+    pub lights: usize,
+    /// Written as the mode's kebab-case name, or "unlit-baseline".
+    #[serde(rename = "model", serialize_with = "mode_name")]
+    pub mode: DrawMode,
+    /// Measured frames that produced a GPU measurement.
+    pub frames: usize,
+    pub gpu_ms_median: Option<f64>,
+    pub gpu_ms_p95: Option<f64>,
+    pub wall_ms_median: f64,
+    pub wall_ms_p95: f64,
+    pub cpu_ms_median: f64,
+    pub cpu_ms_p95: f64,
+    pub vertex_invocations: Option<u64>,
+    pub clipper_invocations: Option<u64>,
+    pub clipper_primitives_out: Option<u64>,
+    pub fragment_invocations: Option<u64>,
+    /// GPU median over the unlit baseline's GPU median in the same case.
+    pub ratio_to_unlit: Option<f64>,
+}
+
+fn mode_name<S: Serializer>(mode: &DrawMode, serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.serialize_str(mode.name())
+}
+
+impl CaseInfo {
+    /// `scene` at `width`×`height`, its geometry counted from its meshes.
+    pub fn of(index: usize, name: &str, scene: &Scene, width: u32, height: u32) -> Self {
+        let (vertices, triangles) = scene
+            .objects
+            .iter()
+            .map(|o| mesh_size(&o.mesh))
+            .fold((0, 0), |(v, t), (ov, ot)| (v + ov, t + ot));
+        Self {
+            index,
+            scene: name.to_owned(),
+            vertices,
+            triangles,
+            width,
+            height,
+            lights: scene.lights.len(),
+        }
+    }
+}
+
+/// A mesh's vertices and triangles as the renderer draws it (indexed).
+pub fn mesh_size(mesh: &MeshKind) -> (u64, u64) {
+    let generated = mesh.generate();
+    (
+        generated.vertices.len() as u64,
+        generated.triangle_count() as u64,
+    )
+}
+
+impl TimingRow {
+    /// The row of `mode` in `case`, from its samples. The ratio to the baseline is filled in
+    /// by [`TimingReport::new`], once the case's baseline row exists.
+    pub fn new(case: &CaseInfo, mode: DrawMode, samples: &Samples) -> Self {
+        let count = |f: fn(&PipelineCounts) -> u64| median_count(samples.counts.iter().map(f));
+        Self {
+            case: case.index,
+            scene: case.scene.clone(),
+            vertices: case.vertices,
+            triangles: case.triangles,
+            width: case.width,
+            height: case.height,
+            lights: case.lights,
+            mode,
+            frames: samples.measured_frames(),
+            gpu_ms_median: median(&samples.gpu_ms),
+            gpu_ms_p95: percentile(&samples.gpu_ms, 95.0),
+            // The CPU clocks measure every frame: these exist whenever a frame ran.
+            wall_ms_median: median(&samples.wall_ms).unwrap_or(0.0),
+            wall_ms_p95: percentile(&samples.wall_ms, 95.0).unwrap_or(0.0),
+            cpu_ms_median: median(&samples.cpu_ms).unwrap_or(0.0),
+            cpu_ms_p95: percentile(&samples.cpu_ms, 95.0).unwrap_or(0.0),
+            vertex_invocations: count(|c| c.vertex_invocations),
+            clipper_invocations: count(|c| c.clipper_invocations),
+            clipper_primitives_out: count(|c| c.clipper_primitives_out),
+            fragment_invocations: count(|c| c.fragment_invocations),
+            ratio_to_unlit: None,
+        }
+    }
+}
+
+impl TimingReport {
+    /// The report of a run on `renderer`'s device. Each row's ratio to the unlit baseline of
+    /// its case is computed here, so every producer computes it the same way.
+    pub fn new(
+        renderer: &Renderer,
+        msaa: Msaa,
+        warmup_frames: u32,
+        measured_frames: u32,
+        mut rows: Vec<TimingRow>,
+    ) -> Self {
+        let support = renderer.measurement_support();
+        let note = |supported: bool, what: &str| Support {
+            supported,
+            note: if supported {
+                what.to_owned()
+            } else {
+                format!("not supported by {}", support.adapter)
+            },
+        };
+        set_ratios_to_unlit(&mut rows);
+        Self {
+            adapter: support.adapter.clone(),
+            backend: format!("{:?}", renderer.device().adapter_info().backend),
+            build: if cfg!(debug_assertions) {
+                "debug"
+            } else {
+                "release"
+            }
+            .into(),
+            msaa: msaa_name(msaa).into(),
+            gpu_time: note(support.timestamps, "scene-pass timestamp queries"),
+            pipeline_statistics: note(
+                support.pipeline_statistics,
+                "scene-pass pipeline statistics",
+            ),
+            warmup_frames,
+            measured_frames,
+            default_scene_cpu_ms: None,
+            objects_created_while_measuring: 0,
+            rows,
+        }
+    }
+
+    pub fn to_json(&self) -> String {
+        // A struct of strings, numbers and options always serialises.
+        serde_json::to_string_pretty(self).unwrap_or_default() + "\n"
+    }
+
+    /// A header, then one line per row. A value the device could not measure is an empty
+    /// field, never zero.
+    pub fn to_csv(&self) -> String {
+        const HEADER: [&str; 21] = [
+            "case",
+            "scene",
+            "vertices",
+            "triangles",
+            "width",
+            "height",
+            "lights",
+            "model",
+            "frames",
+            "gpu_ms_median",
+            "gpu_ms_p95",
+            "wall_ms_median",
+            "wall_ms_p95",
+            "cpu_ms_median",
+            "cpu_ms_p95",
+            "vertex_invocations",
+            "clipper_invocations",
+            "clipper_primitives_out",
+            "fragment_invocations",
+            "ratio_to_unlit",
+            "adapter",
+        ];
+        let mut out = HEADER.join(",");
+        out.push('\n');
+        for r in &self.rows {
+            let fields = [
+                r.case.to_string(),
+                csv_field(&r.scene),
+                r.vertices.to_string(),
+                r.triangles.to_string(),
+                r.width.to_string(),
+                r.height.to_string(),
+                r.lights.to_string(),
+                csv_field(r.mode.name()),
+                r.frames.to_string(),
+                opt(r.gpu_ms_median.map(format_ms)),
+                opt(r.gpu_ms_p95.map(format_ms)),
+                format_ms(r.wall_ms_median),
+                format_ms(r.wall_ms_p95),
+                format_ms(r.cpu_ms_median),
+                format_ms(r.cpu_ms_p95),
+                opt(r.vertex_invocations),
+                opt(r.clipper_invocations),
+                opt(r.clipper_primitives_out),
+                opt(r.fragment_invocations),
+                opt(r.ratio_to_unlit.map(|x| format!("{x:.3}"))),
+                csv_field(&self.adapter),
+            ];
+            out.push_str(&fields.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// Each row's GPU median over its case's unlit baseline's; `None` where either is missing or
+/// the baseline measured zero.
+fn set_ratios_to_unlit(rows: &mut [TimingRow]) {
+    let baselines: Vec<(usize, f64)> = rows
+        .iter()
+        .filter(|r| r.mode == DrawMode::UnlitBaseline)
+        .filter_map(|r| r.gpu_ms_median.map(|ms| (r.case, ms)))
+        .filter(|&(_, ms)| ms > 0.0)
+        .collect();
+    for row in rows {
+        let baseline = baselines
+            .iter()
+            .find(|(case, _)| *case == row.case)
+            .map(|&(_, ms)| ms);
+        row.ratio_to_unlit = baseline.and_then(|b| row.gpu_ms_median.map(|ms| ms / b));
+    }
+}
+
+/// "off" or "4x", as reports and the window write MSAA.
+pub fn msaa_name(msaa: Msaa) -> &'static str {
+    match msaa {
+        Msaa::Off => "off",
+        Msaa::X4 => "4x",
+    }
+}
+
+/// Milliseconds with three decimals below 10 ms, two below 100, else one.
+pub fn format_ms(v: f64) -> String {
+    if v < 10.0 {
+        format!("{v:.3}")
+    } else if v < 100.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.1}")
+    }
+}
+
+fn opt<T: ToString>(v: Option<T>) -> String {
+    v.map(|v| v.to_string()).unwrap_or_default()
+}
+
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_owned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shading::ShadingModel;
+
+    fn case() -> CaseInfo {
+        CaseInfo {
+            index: 0,
+            scene: "sphere 8×8".into(),
+            vertices: 81,
+            triangles: 112,
+            width: 64,
+            height: 32,
+            lights: 1,
+        }
+    }
+
+    fn samples(gpu: &[f64]) -> Samples {
+        Samples {
+            gpu_ms: gpu.to_vec(),
+            wall_ms: vec![2.0, 1.0, 1.5],
+            cpu_ms: vec![0.01, 0.02, 0.01],
+            counts: Vec::new(),
+        }
+    }
+
+    fn report() -> TimingReport {
+        let mut phong = TimingRow::new(&case(), ShadingModel::Phong.into(), &samples(&[]));
+        phong.vertex_invocations = Some(79);
+        TimingReport {
+            adapter: "Test, \"quoted\" (Vulkan)".into(),
+            backend: "Vulkan".into(),
+            build: "debug".into(),
+            msaa: "off".into(),
+            gpu_time: Support {
+                supported: true,
+                note: "timestamp queries".into(),
+            },
+            pipeline_statistics: Support {
+                supported: true,
+                note: "pipeline statistics".into(),
+            },
+            warmup_frames: 1,
+            measured_frames: 3,
+            default_scene_cpu_ms: Some(0.1),
+            objects_created_while_measuring: 0,
+            rows: vec![
+                TimingRow::new(&case(), DrawMode::UnlitBaseline, &samples(&[0.5, 0.4, 0.6])),
+                phong,
+            ],
+        }
+    }
+
+    #[test]
+    fn a_row_holds_the_medians_and_p95_of_its_samples() {
+        let row = TimingRow::new(&case(), DrawMode::UnlitBaseline, &samples(&[0.5, 0.4, 0.6]));
+        assert_eq!(row.gpu_ms_median, Some(0.5));
+        assert_eq!(row.gpu_ms_p95, Some(0.6));
+        assert_eq!(row.wall_ms_median, 1.5);
+        assert_eq!(row.wall_ms_p95, 2.0);
+        assert_eq!(row.frames, 3);
+        assert_eq!(row.vertex_invocations, None, "no counts: not measured");
+    }
+
+    #[test]
+    fn ratios_are_to_the_baseline_of_the_same_case() {
+        let other = CaseInfo { index: 1, ..case() };
+        let mut rows = vec![
+            TimingRow::new(&case(), DrawMode::UnlitBaseline, &samples(&[0.5])),
+            TimingRow::new(&case(), ShadingModel::Phong.into(), &samples(&[2.0])),
+            TimingRow::new(&other, DrawMode::UnlitBaseline, &samples(&[4.0])),
+            TimingRow::new(&other, ShadingModel::Phong.into(), &samples(&[2.0])),
+            TimingRow::new(&other, ShadingModel::Flat.into(), &samples(&[])),
+        ];
+        set_ratios_to_unlit(&mut rows);
+        let ratios: Vec<Option<f64>> = rows.iter().map(|r| r.ratio_to_unlit).collect();
+        assert_eq!(ratios, [Some(1.0), Some(4.0), Some(1.0), Some(0.5), None]);
+    }
+
+    #[test]
+    fn csv_has_a_header_and_a_line_per_row_with_quoted_text() {
+        let csv = report().to_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines.len(), 3);
+        assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
+        let header_fields = lines[0].split(',').count();
+        assert_eq!(header_fields, 21);
+        assert_eq!(
+            lines[1],
+            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
+        );
+        // Unmeasured values are empty fields, not zeros.
+        assert!(lines[2].starts_with("0,sphere 8×8,81,112,64,32,1,phong,0,,,1.500,"));
+        assert!(lines[2].contains(",0.020,79,,,,,"), "{}", lines[2]);
+        // The quoted adapter holds one comma: one more split than the header's fields.
+        assert_eq!(lines[2].split(',').count(), header_fields + 1);
+    }
+
+    #[test]
+    fn json_names_the_model_and_writes_unmeasured_values_as_null() {
+        let value: serde_json::Value =
+            serde_json::from_str(&report().to_json()).expect("valid JSON");
+        assert_eq!(value["adapter"], "Test, \"quoted\" (Vulkan)");
+        assert_eq!(value["msaa"], "off");
+        assert_eq!(value["default_scene_cpu_ms"], 0.1);
+        let rows = value["rows"].as_array().expect("rows");
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[0]["model"], "unlit-baseline");
+        assert_eq!(rows[1]["model"], "phong");
+        assert_eq!(rows[0]["gpu_ms_median"], 0.5);
+        assert!(rows[1]["gpu_ms_median"].is_null());
+        assert!(rows[1]["fragment_invocations"].is_null());
+        assert_eq!(rows[1]["vertex_invocations"], 79);
+        let mut without = report();
+        without.default_scene_cpu_ms = None;
+        let value: serde_json::Value =
+            serde_json::from_str(&without.to_json()).expect("valid JSON");
+        assert!(value.get("default_scene_cpu_ms").is_none(), "{value}");
+    }
+
+    #[test]
+    fn milliseconds_keep_three_significant_places() {
+        assert_eq!(format_ms(1.23456), "1.235");
+        assert_eq!(format_ms(12.3456), "12.35");
+        assert_eq!(format_ms(123.456), "123.5");
+    }
+}
