@@ -175,8 +175,9 @@ impl WindowGpu {
     }
 
     /// One timed frame of `scene` with `mode` into `target` with the viewport's renderer,
-    /// waited for; returns its times and the measurements `ours` claims. Measurements of the
-    /// viewport's own passes that arrive meanwhile are handed back to the viewport.
+    /// waited for; returns its times and the measurements that are the caller's: this frame's,
+    /// and earlier ones `ours` claims. Measurements of the viewport's own passes that arrive
+    /// meanwhile are handed back to the viewport.
     pub fn timed_frame(
         &self,
         scene: &Scene,
@@ -192,8 +193,9 @@ impl WindowGpu {
                 .wait_measurements()
                 .map_err(|e| e.to_string())?
                 .collect();
-            let (claimed, viewport): (Vec<_>, Vec<_>) =
-                arrived.into_iter().partition(|m| ours(m.id));
+            let (claimed, viewport): (Vec<_>, Vec<_>) = arrived
+                .into_iter()
+                .partition(|m| Some(m.id) == times.id || ours(m.id));
             for m in &viewport {
                 res.record(m);
             }
