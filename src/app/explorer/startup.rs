@@ -99,6 +99,7 @@ impl ShadelabApp {
             None => (None, LastSession::Nothing),
         };
         let (state, recovery) = initial_state(options.scene, options.reset, saved, last);
+        // egui_wgpu's render state goes to the viewport, which alone uses it from here on.
         let gpu = cc.wgpu_render_state.as_ref().map(WindowGpu::install);
         Self {
             timeline: Timeline::new(state.scene.settings.model),

@@ -94,16 +94,14 @@ impl ShadelabApp {
         if let Some(size) = viewport::pixel_size(rect, pixels_per_point, self.view.max_texture_side)
         {
             self.view.pixels = size;
-            ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-                rect,
-                ViewportCallback {
-                    scene: self.state.scene.clone(),
-                    model: self.state.scene.settings.model,
-                    size,
-                    msaa: self.msaa(),
-                    split: self.state.split_view.composite(),
-                },
-            ));
+            ViewportCallback {
+                scene: self.state.scene.clone(),
+                model: self.state.scene.settings.model,
+                size,
+                msaa: self.msaa(),
+                split: self.state.split_view.composite(),
+            }
+            .add_to(ui.painter(), rect);
         }
         if self.state.split_view.mode == ViewMode::Split {
             self.split_divider(ui, rect);

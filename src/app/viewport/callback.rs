@@ -18,6 +18,13 @@ pub struct ViewportCallback {
     pub split: Option<(ShadingModel, CompositeMode)>,
 }
 
+impl ViewportCallback {
+    /// Asks egui to draw this request in `rect`: `prepare` and `paint` run when egui paints.
+    pub fn add_to(self, painter: &egui::Painter, rect: egui::Rect) {
+        painter.add(egui_wgpu::Callback::new_paint_callback(rect, self));
+    }
+}
+
 impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,
