@@ -279,6 +279,44 @@ fn add_a_sphere_change_its_material_save_and_load_in_a_fresh_app() {
 }
 
 #[test]
+fn a_file_that_will_not_open_waits_in_a_dialog_and_the_status_bar_keeps_the_latest() {
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output/app_errors");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let bad = dir.join("broken.ron");
+    std::fs::write(&bad, "(objects: [ (mesh: nonsense) ])").expect("write");
+    let mut harness = harness();
+    let before = harness.state().state.scene.clone();
+    harness.state_mut().open(&bad);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene,
+        before,
+        "a failed open changed the scene"
+    );
+    let status = harness.state().status().unwrap_or_default().to_owned();
+    assert!(status.contains("broken.ron"), "status: {status}");
+    // The dialog names the file too, until dismissed; the status bar shows the same line.
+    assert!(harness.query_all_by_label_contains("broken.ron").count() >= 2);
+    harness.get_by_label_contains("The current scene was not changed.");
+    harness.get_by_label("OK").click();
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("The current scene was not changed.")
+            .is_none(),
+        "the dialog stayed after OK"
+    );
+    // A later success takes the status bar.
+    let good = dir.join("good.ron");
+    harness.state_mut().save_to(&good);
+    harness.run_steps(2);
+    let status = harness.state().status().unwrap_or_default().to_owned();
+    assert_eq!(status, format!("saved {}", good.display()));
+    assert_eq!(harness.state().messages().iter().count(), 2);
+}
+
+#[test]
 fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
     let mut harness = harness();
     harness.get_by_label("inspect").click();
