@@ -2,10 +2,13 @@
 //! every kind, each pixel compared with the CPU reference evaluated at the surface point under
 //! the pixel centre (ray–plane intersection). Bound: 2/255 per channel.
 //!
-//! Toon's bands and spot have hard edges, where a last-bit difference between the GPU's and
-//! the CPU's N·L or V·R flips a pixel to the neighbouring band; its test skips the pixels whose
-//! reference N·L or V·R lies within `TOON_EDGE_EPSILON` of an edge (a thin line along each
-//! edge) and compares every other pixel exactly.
+//! The cases come from the model table: every model is checked in every lighting case, and
+//! in a case for each value of each parameter its row has, so no model can ship unchecked.
+//!
+//! Models with hard edges (Toon's bands and spot) flip a pixel to the neighbouring band where a
+//! last-bit difference between the GPU's and the CPU's N·L or V·R crosses an edge; their check
+//! skips the pixels whose reference lies within `EDGE_EPSILON` of an edge (a thin line along
+//! each edge) and compares every other pixel exactly.
 
 mod common;
 
@@ -15,13 +18,12 @@ use shadelab::scene::{
     RenderSettings, Scene, Transform,
 };
 use shadelab::shading::reference::ReferenceRenderer;
-use shadelab::shading::toon::toon_edge_margin;
-use shadelab::shading::{Evaluation, ShadingModel, incidence};
+use shadelab::shading::{Evaluation, Parameter, ShadingModel, incidence};
 
 const SIZE: u32 = 256;
 const TOLERANCE: i32 = 2;
-/// Toon: pixels whose N·L or V·R is this close to a band or spot edge are not compared.
-const TOON_EDGE_EPSILON: f32 = 5e-4;
+/// Pixels whose N·L or V·R is this close to a hard edge (a band, a spot) are not compared.
+const EDGE_EPSILON: f32 = 5e-4;
 
 /// The lights of the original tests: one white-ish point light, or two.
 fn point_lights(two_lights: bool) -> Vec<Light> {
@@ -155,7 +157,8 @@ fn plane_scene(
     }
 }
 
-fn check(model: ShadingModel, scene: &Scene, name: &str) {
+/// Compares the GPU with the reference for `model`; the error says where and how much.
+fn check(model: ShadingModel, scene: &Scene, name: &str) -> Result<(), String> {
     let mut renderer = common::renderer();
     let gpu = common::render(&mut renderer, scene, model, SIZE, SIZE);
     let reference = ReferenceRenderer::new(scene, SIZE, SIZE);
@@ -172,7 +175,8 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         .collect();
     let (mut spot_full, mut spot_dark) = (vec![0u32; spots.len()], vec![0u32; spots.len()]);
     let ctx = reference.context();
-    let mut on_toon_edge = 0u32;
+    let mut on_edge = 0u32;
+    let spec = model.spec();
     for y in 0..SIZE {
         for x in 0..SIZE {
             let Some(px) = reference.pixel(model, x, y) else {
@@ -182,13 +186,13 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
             if px.edge_distance_px < 1.0 {
                 continue;
             }
-            if model == ShadingModel::Toon {
+            if spec.has_hard_edges() {
                 let [a, b, c] = px.triangle;
                 let n = (a.normal * px.bary.x + b.normal * px.bary.y + c.normal * px.bary.z)
                     .normalize_or_zero();
                 let material = &scene.objects[px.object].material;
-                if toon_edge_margin(px.point, n, material, &ctx) < TOON_EDGE_EPSILON {
-                    on_toon_edge += 1;
+                if spec.edge_margin(px.point, n, material, &ctx) < EDGE_EPSILON {
+                    on_edge += 1;
                     continue;
                 }
             }
@@ -222,15 +226,15 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         }
     }
     // The comparison must cover most of the image and a real range of shades (a highlight).
-    assert!(
-        compared > SIZE * SIZE / 3,
-        "{name}: only {compared} pixels compared"
-    );
+    if compared <= SIZE * SIZE / 3 {
+        return Err(format!("{name}: only {compared} pixels compared"));
+    }
     // The edges are thin lines: skipping them leaves nearly all of the image.
-    assert!(
-        on_toon_edge < compared / 20,
-        "{name}: {on_toon_edge} pixels on toon edges of {compared} compared"
-    );
+    if on_edge >= compared / 20 {
+        return Err(format!(
+            "{name}: {on_edge} pixels on hard edges of {compared} compared"
+        ));
+    }
     // Per-fragment models must show the highlight (Lambert: its falloff); the two flat faces
     // must differ.
     let min_range = match model.evaluation() {
@@ -238,51 +242,75 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) {
         Evaluation::PerFragment => 0.2,
         _ => 0.02,
     };
-    assert!(
-        hi - lo > min_range,
-        "{name}: too little variation ({lo}..{hi})"
-    );
+    if hi - lo <= min_range {
+        return Err(format!("{name}: too little variation ({lo}..{hi})"));
+    }
     // A spot's cone edge must lie inside the compared area, with light on both sides.
     for i in 0..spots.len() {
-        assert!(
-            spot_full[i] > compared / 20 && spot_dark[i] > compared / 20,
-            "{name}: spot {i} lights {} pixels fully and leaves {} dark of {compared}",
-            spot_full[i],
-            spot_dark[i]
-        );
+        if spot_full[i] <= compared / 20 || spot_dark[i] <= compared / 20 {
+            return Err(format!(
+                "{name}: spot {i} lights {} pixels fully and leaves {} dark of {compared}",
+                spot_full[i], spot_dark[i]
+            ));
+        }
     }
     if worst > TOLERANCE {
         common::save(&gpu, &format!("{name}-actual.png"));
         common::save(&expected, &format!("{name}-expected.png"));
         let path = common::save(&diff, &format!("{name}-difference.png"));
-        panic!(
+        return Err(format!(
             "{name}: GPU differs from the reference by {worst}/255 at {worst_at:?} \
              (GPU {:?}); images beside {}",
             gpu.get_pixel(worst_at.0, worst_at.1),
             path.display()
-        );
+        ));
     }
+    Ok(())
 }
 
-/// `name: model, output, Blinn factor, lights[, settings change];`
-macro_rules! reference_tests {
-    ($($test:ident: $model:expr, $output:expr, $factor:expr, $lights:expr $(, $tweak:expr)?;)*) => {$(
-        #[test]
-        fn $test() {
-            #[allow(unused_mut)]
-            let mut scene = plane_scene($model, $output, $factor, $lights);
-            $(($tweak)(&mut scene.settings);)?
-            check($model, &scene, stringify!($test));
-        }
-    )*};
+/// Checks every model that `applies` to in one lighting case, and fails with all the models
+/// that differ. `tweak` changes the settings (a parameter's value) before the check.
+fn check_models(
+    case: &str,
+    applies: impl Fn(ShadingModel) -> bool,
+    output: OutputMode,
+    blinn_factor: BlinnFactor,
+    lights: fn() -> Vec<Light>,
+    tweak: impl Fn(&mut RenderSettings),
+) {
+    let models: Vec<ShadingModel> = ShadingModel::ALL.into_iter().filter(|&m| applies(m)).collect();
+    assert!(!models.is_empty(), "{case}: no model in the table has this case");
+    let failures: Vec<String> = models
+        .into_iter()
+        .filter_map(|model| {
+            let mut scene = plane_scene(model, output, blinn_factor, lights());
+            tweak(&mut scene.settings);
+            check(model, &scene, &format!("{}_{case}", model.name())).err()
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Whether the model's row has the parameter.
+fn has(parameter: Parameter) -> impl Fn(ShadingModel) -> bool {
+    move |m| m.spec().parameters().contains(&parameter)
+}
+
+fn every(_: ShadingModel) -> bool {
+    true
+}
+
+fn unchanged(_: &mut RenderSettings) {}
 
 use BlinnFactor::{Four, One, Two};
 use OutputMode::{Display, Linear};
-use ShadingModel::{BlinnPhong, CookTorrance, Flat, Gouraud, GouraudBlinn, Lambert, Phong, Toon};
 
-fn energy_normalised(settings: &mut RenderSettings) {
-    settings.energy_normalised = true;
+fn one_point_light() -> Vec<Light> {
+    point_lights(false)
+}
+
+fn two_point_lights() -> Vec<Light> {
+    point_lights(true)
 }
 
 fn point_and_spot() -> Vec<Light> {
@@ -298,53 +326,35 @@ fn three_kinds() -> Vec<Light> {
     vec![attenuated_point(), switched_off(), directional(), spot()]
 }
 
-reference_tests! {
-    phong_display: Phong, Display, Four, point_lights(false);
-    phong_linear: Phong, Linear, Four, point_lights(false);
-    phong_two_lights: Phong, Display, Four, point_lights(true);
-    blinn_phong_display: BlinnPhong, Display, Four, point_lights(false);
-    blinn_phong_linear: BlinnPhong, Linear, Four, point_lights(false);
-    blinn_phong_factor_one: BlinnPhong, Display, One, point_lights(true);
-    gouraud_display: Gouraud, Display, Four, point_lights(false);
-    gouraud_linear: Gouraud, Linear, Four, point_lights(true);
-    flat_display: Flat, Display, Four, point_lights(false);
-    flat_linear: Flat, Linear, Four, point_lights(true);
+/// `test: which models, output, Blinn factor, lights, settings change;`
+macro_rules! cases {
+    ($($test:ident: $applies:expr, $output:expr, $factor:expr, $lights:expr, $tweak:expr;)*) => {$(
+        #[test]
+        fn $test() {
+            check_models(stringify!($test), $applies, $output, $factor, $lights, $tweak);
+        }
+    )*};
+}
 
-    phong_point_and_spot: Phong, Display, Four, point_and_spot();
-    phong_directional_and_point: Phong, Linear, Four, directional_and_point();
-    phong_three_kinds: Phong, Display, Four, three_kinds();
-    phong_three_kinds_linear: Phong, Linear, Four, three_kinds();
-    blinn_phong_point_and_spot: BlinnPhong, Linear, Four, point_and_spot();
-    blinn_phong_directional_and_point: BlinnPhong, Display, One, directional_and_point();
-    blinn_phong_three_kinds: BlinnPhong, Display, Four, three_kinds();
-    blinn_phong_three_kinds_linear: BlinnPhong, Linear, Four, three_kinds();
-    gouraud_point_and_spot: Gouraud, Display, Four, point_and_spot();
-    gouraud_directional_and_point: Gouraud, Linear, Four, directional_and_point();
-    gouraud_three_kinds: Gouraud, Display, Four, three_kinds();
-    gouraud_three_kinds_linear: Gouraud, Linear, Four, three_kinds();
-    flat_point_and_spot: Flat, Linear, Four, point_and_spot();
-    flat_directional_and_point: Flat, Display, Four, directional_and_point();
-    flat_three_kinds: Flat, Display, Four, three_kinds();
-    flat_three_kinds_linear: Flat, Linear, Four, three_kinds();
+cases! {
+    // Every model, in every lighting case.
+    every_model_one_light_display: every, Display, Four, one_point_light, unchanged;
+    every_model_one_light_linear: every, Linear, Four, one_point_light, unchanged;
+    every_model_two_lights: every, Display, Four, two_point_lights, unchanged;
+    every_model_point_and_spot: every, Linear, Four, point_and_spot, unchanged;
+    every_model_directional_and_point: every, Display, Four, directional_and_point, unchanged;
+    every_model_three_kinds: every, Display, Four, three_kinds, unchanged;
+    every_model_three_kinds_linear: every, Linear, Four, three_kinds, unchanged;
 
-    lambert_display: Lambert, Display, Four, point_lights(false);
-    lambert_three_kinds_linear: Lambert, Linear, Four, three_kinds();
-    gouraud_blinn_display: GouraudBlinn, Display, Four, point_lights(false);
-    gouraud_blinn_three_kinds_linear: GouraudBlinn, Linear, One, three_kinds();
-    cook_torrance_display: CookTorrance, Display, Four, point_lights(true);
-    cook_torrance_linear: CookTorrance, Linear, Four, point_lights(false);
-    cook_torrance_three_kinds: CookTorrance, Display, Four, three_kinds();
-    cook_torrance_roughness_linear: CookTorrance, Linear, Four, point_and_spot(),
+    // Every model with a parameter, at other values of it.
+    blinn_factor_one: has(Parameter::BlinnFactor), Display, One, two_point_lights, unchanged;
+    blinn_factor_two_three_kinds: has(Parameter::BlinnFactor), Linear, Two, three_kinds, unchanged;
+    energy_normalised: has(Parameter::EnergyNormalised), Display, Four, two_point_lights,
+        |s: &mut RenderSettings| s.energy_normalised = true;
+    energy_normalised_three_kinds_linear: has(Parameter::EnergyNormalised), Linear, Two,
+        three_kinds, |s: &mut RenderSettings| s.energy_normalised = true;
+    roughness_set: has(Parameter::Roughness), Linear, Four, point_and_spot,
         |s: &mut RenderSettings| s.roughness = Some(0.55);
-    toon_display: Toon, Display, Four, point_lights(true);
-    toon_linear: Toon, Linear, Four, point_lights(false);
-    toon_seven_bands_three_kinds: Toon, Display, Four, three_kinds(),
+    seven_bands: has(Parameter::ToonBands), Display, Four, three_kinds,
         |s: &mut RenderSettings| s.toon_bands = 7;
-
-    phong_energy_normalised: Phong, Display, Four, point_lights(true), energy_normalised;
-    blinn_phong_energy_normalised_linear: BlinnPhong, Linear, Two, three_kinds(), energy_normalised;
-    gouraud_energy_normalised: Gouraud, Display, Four, point_lights(false), energy_normalised;
-    gouraud_blinn_energy_normalised_linear: GouraudBlinn, Linear, One, directional_and_point(),
-        energy_normalised;
-    flat_energy_normalised: Flat, Linear, Four, point_and_spot(), energy_normalised;
 }

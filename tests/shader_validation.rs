@@ -23,21 +23,33 @@ fn every_shader_module_validates() {
     }
 }
 
+/// Every `.wgsl` under `dir`, as its path relative to `root` with `/` separators.
+fn wgsl_files(root: &std::path::Path, dir: &std::path::Path, found: &mut Vec<String>) {
+    for entry in std::fs::read_dir(dir).expect("shaders/ is readable") {
+        let path = entry.expect("dir entry").path();
+        if path.is_dir() {
+            wgsl_files(root, &path, found);
+        } else if path.extension().is_some_and(|e| e == "wgsl") {
+            let relative = path.strip_prefix(root).expect("under shaders/");
+            let parts: Vec<_> = relative
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            found.push(parts.join("/"));
+        }
+    }
+}
+
 #[test]
 fn every_file_in_shaders_is_compiled() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-    let compiled: Vec<&str> = shaders::all_modules().iter().map(|(n, _)| *n).collect();
-    for entry in std::fs::read_dir(&dir).expect("shaders/ exists") {
-        let name = entry
-            .expect("dir entry")
-            .file_name()
-            .to_string_lossy()
-            .into_owned();
-        if name == "common.wgsl" || !name.ends_with(".wgsl") {
-            continue;
-        }
+    let mut files = Vec::new();
+    wgsl_files(&dir, &dir, &mut files);
+    assert!(files.len() >= 15, "{files:?}");
+    let embedded = shaders::embedded_files();
+    for name in files {
         assert!(
-            compiled.contains(&name.as_str()),
+            embedded.contains(&name.as_str()),
             "shaders/{name} is not part of any module the renderer builds"
         );
     }

@@ -963,14 +963,6 @@ impl eframe::App for ShadelabApp {
                 });
         }
         if self.inspect_mode {
-            let material = self
-                .state
-                .scene
-                .objects
-                .get(self.state.selected_object)
-                .map(|o| o.material.shininess);
-            let shininess = material.unwrap_or(32.0);
-            let k = self.state.scene.settings.blinn_factor.value();
             if let (Some(report), Some(seen)) = (&mut self.pixel_report, &self.inspected_scene) {
                 report.stale = *seen != self.state.scene;
             }
@@ -980,7 +972,7 @@ impl eframe::App for ShadelabApp {
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         ui.heading("Pixel inspector");
-                        panels::inspector::ui(ui, self.pixel_report.as_ref(), shininess, k);
+                        panels::inspector::ui(ui, self.pixel_report.as_ref());
                     });
                 });
         }

@@ -13,7 +13,7 @@ use crate::render::{ShaderReload, ShaderSet};
 pub struct LiveShaders {
     set: ShaderSet,
     watch: Option<ShaderWatch>,
-    /// Pass files whose latest version failed, with the error (`path:line:column: message`).
+    /// Passes (by name) whose latest version failed, with the error (`path:line:column: message`).
     broken: BTreeMap<&'static str, String>,
     /// File texts read for the source pane, dropped when the file changes.
     texts: HashMap<String, Result<String, String>>,
@@ -74,6 +74,11 @@ impl LiveShaders {
     /// The error of `file`'s module, if its latest version failed.
     pub fn error_of(&self, file: &str) -> Option<&str> {
         self.broken.get(file).map(String::as_str)
+    }
+
+    /// Every failing pass, by name, with its error.
+    pub fn failing(&self) -> impl Iterator<Item = (&'static str, &str)> {
+        self.broken.iter().map(|(pass, e)| (*pass, e.as_str()))
     }
 
     /// Every failing module's error.

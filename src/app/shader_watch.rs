@@ -1,5 +1,5 @@
-//! Watching a shader directory (with `notify`): the watcher's thread sends the names of the
-//! `.wgsl` files that changed over a channel and asks egui for a repaint; the app drains the
+//! Watching a shader directory and its subdirectories (`lobes/`, …, with `notify`): the
+//! watcher's thread sends the paths, relative to the directory, of the `.wgsl` files that changed over a channel and asks egui for a repaint; the app drains the
 //! channel each frame without blocking and gets a file only once its events have been quiet
 //! for [`DEBOUNCE`], so an editor's burst of writes for one save reloads once.
 
@@ -22,10 +22,17 @@ pub struct ShaderWatch {
 }
 
 impl ShaderWatch {
-    /// Watches `dir` (not its subdirectories). `repaint`, when given, is asked to repaint
-    /// whenever an event arrives, so an idle window still notices the change.
+    /// Watches `dir` and its subdirectories; a changed file is named by its path under `dir`
+    /// with `/` separators (`lobes/phong.wgsl`), as the renderer names its parts. `repaint`,
+    /// when given, is asked to repaint whenever an event arrives, so an idle window still
+    /// notices the change.
     pub fn start(dir: &Path, repaint: Option<egui::Context>) -> Result<Self, String> {
         let (sender, events) = mpsc::channel();
+        // Events name paths under the watched one as given; canonical in case it was relative.
+        let roots = [
+            dir.to_path_buf(),
+            dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf()),
+        ];
         let mut watcher =
             notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
                 let Ok(event) = event else {
@@ -35,7 +42,10 @@ impl ShaderWatch {
                     return;
                 }
                 for path in &event.paths {
-                    let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+                    let name = roots
+                        .iter()
+                        .find_map(|root| path.strip_prefix(root).ok())
+                        .map(relative_name);
                     if let Some(name) = name.filter(|n| n.ends_with(".wgsl")) {
                         // The app has gone: nothing to tell.
                         let _ = sender.send(name);
@@ -47,7 +57,7 @@ impl ShaderWatch {
             })
             .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
         watcher
-            .watch(dir, RecursiveMode::NonRecursive)
+            .watch(dir, RecursiveMode::Recursive)
             .map_err(|e| format!("cannot watch {}: {e}", dir.display()))?;
         Ok(Self {
             _watcher: watcher,
@@ -80,4 +90,12 @@ impl ShaderWatch {
         self.last_event
             .map(|last| DEBOUNCE.saturating_sub(now.duration_since(last)))
     }
+}
+
+/// `a/b.wgsl` from a relative path, whatever the platform's separator.
+fn relative_name(path: &Path) -> String {
+    path.components()
+        .map(|c| c.as_os_str().to_string_lossy())
+        .collect::<Vec<_>>()
+        .join("/")
 }

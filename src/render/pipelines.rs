@@ -53,22 +53,11 @@ impl Pipelines {
             immediate_size: 0,
         });
 
-        let mut sources: Vec<(PassKind, &str, String)> = ShadingModel::ALL
-            .into_iter()
-            .map(|m| {
-                let (name, text) = shaders::model_file(m);
-                (PassKind::Lit(m), name, shaders::compose(text))
-            })
-            .collect();
-        sources.push((
-            PassKind::Unlit,
-            "unlit.wgsl",
-            shaders::compose(shaders::UNLIT),
-        ));
-
         let mut pipelines = HashMap::new();
-        for (kind, file, source) in sources {
-            for (msaa, pipeline) in build_module(creator, &layout, file, source) {
+        for kind in super::shader_source::all_passes() {
+            let source = shaders::embedded_module(kind);
+            let label = super::shader_source::pass_name(kind);
+            for (msaa, pipeline) in build_module(creator, &layout, label, source) {
                 pipelines.insert((kind, msaa), pipeline);
             }
         }

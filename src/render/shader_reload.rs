@@ -1,4 +1,4 @@
-//! Rebuilding one module's pipelines from new WGSL while the app runs. The source is checked
+//! Rebuilding modules' pipelines from new WGSL while the app runs. The source is checked
 //! with naga first, so a bad file never reaches wgpu; wgpu's own checks run inside an error
 //! scope. On any failure the old pipelines stay, so the last good shader keeps drawing. A
 //! rebuild replaces the module's pipelines (one per MSAA setting): the count never grows.
@@ -11,9 +11,11 @@ use super::shader_source::{self, ShaderSet};
 /// What reloading some changed files did.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ShaderReload {
-    /// The pass files whose modules were rebuilt, in order.
+    /// The changed files that some live module is made of, in order.
+    pub files: Vec<String>,
+    /// The passes whose modules were rebuilt, by name (`phong`, `gouraud`, `unlit`), in order.
     pub reloaded: Vec<&'static str>,
-    /// Each pass file whose module failed (its old pipelines stay), with the error as
+    /// Each pass whose module failed (its old pipelines stay), with the error as
     /// `path:line:column: message`.
     pub errors: Vec<(&'static str, String)>,
 }
@@ -27,7 +29,13 @@ impl ShaderReload {
                 n => format!("{first} (and {} more)", n - 1),
             });
         }
-        (!self.reloaded.is_empty()).then(|| format!("reloaded {}", self.reloaded.join(", ")))
+        (!self.reloaded.is_empty()).then(|| {
+            format!(
+                "reloaded {} ({})",
+                self.files.join(", "),
+                self.reloaded.join(", ")
+            )
+        })
     }
 }
 
@@ -40,11 +48,11 @@ pub(crate) fn rebuild(
     kind: PassKind,
 ) -> Result<(), String> {
     let source = set.module(kind)?;
-    let file = shader_source::pass_file(kind);
+    let name = shader_source::pass_name(kind);
     let mut creator = Creator::new(device, counts);
     let layout = pipelines.layout();
-    let built = gpu_errors::catch(device, &set.display_name(file), || {
-        build_module(&mut creator, layout, file, source)
+    let built = gpu_errors::catch(device, name, || {
+        build_module(&mut creator, layout, name, source)
     })?;
     pipelines.replace(kind, built);
     Ok(())
@@ -59,20 +67,23 @@ pub(crate) fn rebuild_files(
     files: &[String],
 ) -> ShaderReload {
     let mut kinds: Vec<PassKind> = Vec::new();
+    let mut report = ShaderReload::default();
     for file in files {
-        for kind in shader_source::passes_using(file) {
+        let using = shader_source::passes_using(file);
+        if !using.is_empty() && !report.files.contains(file) {
+            report.files.push(file.clone());
+        }
+        for kind in using {
             if !kinds.contains(&kind) {
                 kinds.push(kind);
             }
         }
     }
-    let mut report = ShaderReload::default();
     for kind in kinds {
+        let name = shader_source::pass_name(kind);
         match rebuild(device, pipelines, counts, set, kind) {
-            Ok(()) => report.reloaded.push(shader_source::pass_file(kind)),
-            Err(message) => report
-                .errors
-                .push((shader_source::pass_file(kind), message)),
+            Ok(()) => report.reloaded.push(name),
+            Err(message) => report.errors.push((name, message)),
         }
     }
     report

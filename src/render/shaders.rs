@@ -1,58 +1,253 @@
-//! WGSL sources, embedded in the binary. A model's module is `common.wgsl` followed by the
-//! model's own file (see the comment at the top of common.wgsl).
+//! WGSL sources and how a module is put together. Every module starts with a prelude written
+//! here from the Rust constants the shaders share (so no literal is typed twice), then
+//! `common.wgsl`, then the pass's own parts: for a lit model `lighting.wgsl` and the three
+//! files its row names (lobe, diffuse form, evaluation), see [`pass_parts`].
 
+use std::fmt::Write;
+
+use super::pipelines::PassKind;
+use crate::scene::{LightKind, MAX_LIGHTS, OutputMode, ROUGHNESS_RANGE, TermView};
 use crate::shading::ShadingModel;
+use crate::shading::lobes::TOON_SPOT_THRESHOLD;
 
-pub const COMMON: &str = include_str!("../../shaders/common.wgsl");
-pub const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
-pub const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
+pub const COMMON_FILE: &str = "common.wgsl";
+pub const LIGHTING_FILE: &str = "lighting.wgsl";
+pub const UNLIT_FILE: &str = "unlit.wgsl";
+pub const WIREFRAME_FILE: &str = "wireframe.wgsl";
+pub const COMPOSITE_FILE: &str = "composite.wgsl";
+/// How errors and the source pane name the generated prelude.
+pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
+
+const COMMON: &str = include_str!("../../shaders/common.wgsl");
+const LIGHTING: &str = include_str!("../../shaders/lighting.wgsl");
+const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
+const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
 /// Standalone: copies an offscreen image into the window.
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
-/// The model's own WGSL file: its file name and text.
-pub fn model_file(model: ShadingModel) -> (&'static str, &'static str) {
-    match model {
-        ShadingModel::Phong => ("phong.wgsl", include_str!("../../shaders/phong.wgsl")),
-        ShadingModel::BlinnPhong => (
-            "blinn_phong.wgsl",
-            include_str!("../../shaders/blinn_phong.wgsl"),
-        ),
-        ShadingModel::Gouraud => ("gouraud.wgsl", include_str!("../../shaders/gouraud.wgsl")),
-        ShadingModel::Flat => ("flat.wgsl", include_str!("../../shaders/flat.wgsl")),
-        ShadingModel::Lambert => ("lambert.wgsl", include_str!("../../shaders/lambert.wgsl")),
-        ShadingModel::GouraudBlinn => (
-            "gouraud_blinn.wgsl",
-            include_str!("../../shaders/gouraud_blinn.wgsl"),
-        ),
-        ShadingModel::CookTorrance => (
-            "cook_torrance.wgsl",
-            include_str!("../../shaders/cook_torrance.wgsl"),
-        ),
-        ShadingModel::Toon => ("toon.wgsl", include_str!("../../shaders/toon.wgsl")),
+/// The constants Rust and WGSL share, as WGSL: light count, the ids of the term views, light
+/// kinds and output modes, and the models' clamps and thresholds.
+pub fn prelude() -> String {
+    let mut text = String::from(
+        "// Written by src/render/shaders.rs from the Rust constants named beside each line.\n",
+    );
+    let mut line = |decl: String, from: &str| {
+        let _ = writeln!(text, "{decl} // {from}");
+    };
+    line(
+        format!("const MAX_LIGHTS: u32 = {MAX_LIGHTS}u;"),
+        "scene::MAX_LIGHTS",
+    );
+    line(
+        format!("const PI: f32 = {:?};", std::f32::consts::PI),
+        "std::f32::consts::PI",
+    );
+    for mode in OutputMode::ALL {
+        let name = mode.constant_name();
+        line(
+            format!("const OUTPUT_{name}: u32 = {}u;", mode.id()),
+            "scene::OutputMode",
+        );
+    }
+    for term in TermView::ALL {
+        let name = term.label().to_uppercase();
+        line(
+            format!("const TERM_{name}: u32 = {}u;", term.id()),
+            "scene::TermView",
+        );
+    }
+    for kind in LightKind::ALL {
+        let name = kind.constant_name();
+        line(
+            format!("const LIGHT_{name}: u32 = {}u;", kind.id()),
+            "scene::LightKind",
+        );
+    }
+    line(
+        format!("const ROUGHNESS_MIN: f32 = {:?};", ROUGHNESS_RANGE.start()),
+        "scene::ROUGHNESS_RANGE",
+    );
+    line(
+        format!("const ROUGHNESS_MAX: f32 = {:?};", ROUGHNESS_RANGE.end()),
+        "scene::ROUGHNESS_RANGE",
+    );
+    line(
+        format!("const TOON_SPOT_THRESHOLD: f32 = {TOON_SPOT_THRESHOLD:?};"),
+        "shading::lobes::TOON_SPOT_THRESHOLD",
+    );
+    text
+}
+
+/// The files of `kind`'s module after the prelude, in order (paths under `shaders/`).
+pub fn pass_parts(kind: PassKind) -> Vec<&'static str> {
+    match kind {
+        PassKind::Lit(model) => {
+            let mut parts = vec![COMMON_FILE, LIGHTING_FILE];
+            parts.extend(model.spec().wgsl_parts().map(|(file, _)| file));
+            parts
+        }
+        PassKind::Unlit => vec![COMMON_FILE, UNLIT_FILE],
+        PassKind::Wireframe => vec![COMMON_FILE, WIREFRAME_FILE],
     }
 }
 
-/// The complete module for one file: the common part, then the file.
-pub fn compose(file_text: &str) -> String {
-    compose_with(COMMON, file_text)
+/// The embedded text of a shader file, if the renderer has one by that name.
+pub fn embedded(file: &str) -> Option<&'static str> {
+    match file {
+        COMMON_FILE => Some(COMMON),
+        LIGHTING_FILE => Some(LIGHTING),
+        UNLIT_FILE => Some(UNLIT),
+        WIREFRAME_FILE => Some(WIREFRAME),
+        COMPOSITE_FILE => Some(COMPOSITE),
+        _ => ShadingModel::ALL
+            .into_iter()
+            .flat_map(|m| m.spec().wgsl_parts())
+            .find(|(name, _)| *name == file)
+            .map(|(_, text)| text),
+    }
 }
 
-/// A module from a common part and a file read elsewhere (a shader directory).
-pub fn compose_with(common: &str, file_text: &str) -> String {
-    format!("{common}\n{file_text}")
+/// Every shader file the renderer embeds, each once: for validation and for comparing a
+/// shader directory with the binary's copies.
+pub fn embedded_files() -> Vec<&'static str> {
+    let mut files = vec![
+        COMMON_FILE,
+        LIGHTING_FILE,
+        UNLIT_FILE,
+        WIREFRAME_FILE,
+        COMPOSITE_FILE,
+    ];
+    for model in ShadingModel::ALL {
+        for (file, _) in model.spec().wgsl_parts() {
+            if !files.contains(&file) {
+                files.push(file);
+            }
+        }
+    }
+    files
 }
 
-/// Every module the renderer compiles, as (file name, complete source): for validation.
+/// A module put together from named parts; it can say which part a byte of it is in.
+#[derive(Clone, Debug)]
+pub struct ComposedModule {
+    pub source: String,
+    /// Each part's display name and the byte offset where it starts in `source`.
+    starts: Vec<(String, usize)>,
+}
+
+impl ComposedModule {
+    /// The parts joined, each followed by a newline.
+    pub fn new<'a>(parts: impl IntoIterator<Item = (String, &'a str)>) -> Self {
+        let mut source = String::new();
+        let mut starts = Vec::new();
+        for (name, text) in parts {
+            starts.push((name, source.len()));
+            source.push_str(text);
+            source.push('\n');
+        }
+        Self { source, starts }
+    }
+
+    /// `(part name, 1-based line, 1-based column)` of byte `offset`.
+    pub fn locate(&self, offset: usize) -> (&str, u32, usize) {
+        let offset = offset.min(self.source.len());
+        let (name, start) = self
+            .starts
+            .iter()
+            .rev()
+            .find(|(_, start)| *start <= offset)
+            .map_or(("", 0), |(name, start)| (name.as_str(), *start));
+        let before = self.source.get(start..offset).unwrap_or("");
+        let line = before.matches('\n').count() as u32 + 1;
+        let line_start = before.rfind('\n').map_or(0, |p| p + 1);
+        let column = before[line_start..].chars().count() + 1;
+        (name, line, column)
+    }
+}
+
+/// `kind`'s complete module from the embedded sources.
+pub fn embedded_module(kind: PassKind) -> String {
+    let prelude = prelude();
+    let parts = pass_parts(kind);
+    ComposedModule::new(
+        std::iter::once((PRELUDE_NAME.to_owned(), prelude.as_str())).chain(
+            parts
+                .iter()
+                .map(|f| ((*f).to_owned(), embedded(f).unwrap_or_default())),
+        ),
+    )
+    .source
+}
+
+/// Every module the renderer compiles, as (name, complete source): for validation.
 pub fn all_modules() -> Vec<(&'static str, String)> {
-    let mut modules: Vec<_> = ShadingModel::ALL
+    let mut modules: Vec<_> = super::shader_source::all_passes()
         .into_iter()
-        .map(|m| {
-            let (name, text) = model_file(m);
-            (name, compose(text))
+        .chain([PassKind::Wireframe])
+        .map(|kind| {
+            (
+                super::shader_source::pass_name(kind),
+                embedded_module(kind),
+            )
         })
         .collect();
-    modules.push(("unlit.wgsl", compose(UNLIT)));
-    modules.push(("wireframe.wgsl", compose(WIREFRAME)));
-    modules.push(("composite.wgsl", COMPOSITE.to_owned()));
+    modules.push(("composite", COMPOSITE.to_owned()));
     modules
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_prelude_holds_the_rust_values() {
+        let p = prelude();
+        assert!(p.contains("const MAX_LIGHTS: u32 = 8u;"), "{p}");
+        assert!(p.contains("const TERM_NORMALS: u32 = 4u;"), "{p}");
+        assert!(p.contains("const LIGHT_SPOT: u32 = 2u;"), "{p}");
+        assert!(p.contains("const OUTPUT_LINEAR: u32 = 1u;"), "{p}");
+        assert!(p.contains("const ROUGHNESS_MIN: f32 = 0.02;"), "{p}");
+        assert!(p.contains("const TOON_SPOT_THRESHOLD: f32 = 0.5;"), "{p}");
+    }
+
+    #[test]
+    fn no_shader_file_repeats_a_shared_constant() {
+        // The prelude is the only place these are defined.
+        for file in embedded_files() {
+            let text = embedded(file).unwrap_or_default();
+            for name in ["MAX_LIGHTS", "PI", "TERM_", "LIGHT_", "OUTPUT_", "ROUGHNESS_M"] {
+                assert!(
+                    !text.contains(&format!("const {name}")),
+                    "{file} defines {name} itself"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_model_is_the_shared_files_and_its_rows_parts() {
+        assert_eq!(
+            pass_parts(PassKind::Lit(ShadingModel::Gouraud)),
+            vec![
+                COMMON_FILE,
+                LIGHTING_FILE,
+                "lobes/phong.wgsl",
+                "diffuse/lambert.wgsl",
+                "evaluation/per_vertex.wgsl"
+            ]
+        );
+        for file in embedded_files() {
+            assert!(embedded(file).is_some(), "{file}");
+        }
+    }
+
+    #[test]
+    fn offsets_map_back_to_their_part() {
+        let m = ComposedModule::new([("a".to_owned(), "x\ny"), ("b".to_owned(), "z\nw")]);
+        // "x\ny\nz\nw\n": z is at byte 4, w at byte 6.
+        assert_eq!(m.locate(0), ("a", 1, 1));
+        assert_eq!(m.locate(2), ("a", 2, 1));
+        assert_eq!(m.locate(4), ("b", 1, 1));
+        assert_eq!(m.locate(6), ("b", 2, 1));
+    }
 }

@@ -4,8 +4,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::scene::{Light, LightKind, MAX_LIGHTS, Material, OutputMode, Scene, Transform};
-use crate::shading::TermView;
+use crate::scene::{Light, MAX_LIGHTS, Material, Scene, Transform};
 
 /// One enabled light; `Light` in common.wgsl. 112 bytes: six vec4s and four scalars.
 #[repr(C)]
@@ -20,7 +19,7 @@ pub struct LightUniform {
     pub specular: Vec4,
     /// x, y, z: constant, linear, quadratic attenuation; w: 0.
     pub attenuation: Vec4,
-    /// `LIGHT_*` in common.wgsl: 0 point, 1 directional, 2 spot.
+    /// `LIGHT_*` in the WGSL prelude: [`LightKind::id`](crate::scene::LightKind::id).
     pub kind: u32,
     /// Spot: cos of the inner and outer cone half-angles, and the fall-off exponent.
     pub cos_inner: f32,
@@ -38,11 +37,7 @@ impl From<&Light> for LightUniform {
             diffuse: light.diffuse.extend(0.0),
             specular: light.specular.extend(0.0),
             attenuation: Vec3::from_array(light.attenuation.to_array()).extend(0.0),
-            kind: match light.kind {
-                LightKind::Point => 0,
-                LightKind::Directional => 1,
-                LightKind::Spot => 2,
-            },
+            kind: light.kind.id(),
             cos_inner,
             cos_outer,
             falloff: light.falloff,
@@ -58,7 +53,7 @@ pub struct FrameUniforms {
     pub camera_position: Vec4,
     pub lights: [LightUniform; MAX_LIGHTS],
     pub light_count: u32,
-    /// 0 = display values, 1 = linear + sRGB encoding (`OUTPUT_*` in common.wgsl).
+    /// `OUTPUT_*` in the WGSL prelude: [`OutputMode::id`](crate::scene::OutputMode::id).
     pub output_mode: u32,
     pub blinn_factor: f32,
     /// 1: scale the Phong and Blinn-Phong lobes by their energy normalisation.
@@ -67,7 +62,7 @@ pub struct FrameUniforms {
     pub roughness: f32,
     /// Toon: diffuse bands, already clamped to 2..=16.
     pub toon_bands: u32,
-    /// `TERM_*` in common.wgsl: 0 full, 1 ambient, 2 diffuse, 3 specular, 4 normals.
+    /// `TERM_*` in the WGSL prelude: [`TermView::id`](crate::scene::TermView::id).
     pub term: u32,
     pub _pad: u32,
 }
@@ -86,21 +81,12 @@ impl FrameUniforms {
             camera_position: scene.camera.position.extend(1.0),
             lights,
             light_count,
-            output_mode: match scene.settings.output {
-                OutputMode::Display => 0,
-                OutputMode::Linear => 1,
-            },
+            output_mode: scene.settings.output.id(),
             blinn_factor: scene.settings.blinn_factor.value(),
             energy_normalised: u32::from(scene.settings.energy_normalised),
             roughness: scene.settings.roughness().unwrap_or(-1.0),
             toon_bands: scene.settings.toon_bands(),
-            term: match scene.settings.term {
-                TermView::Full => 0,
-                TermView::Ambient => 1,
-                TermView::Diffuse => 2,
-                TermView::Specular => 3,
-                TermView::Normals => 4,
-            },
+            term: scene.settings.term.id(),
             _pad: 0,
         }
     }
@@ -158,7 +144,78 @@ const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::Attenuation;
+
+    /// `(field, offset)` of a Rust struct's named fields, and its size.
+    macro_rules! layout {
+        ($ty:ty; $($field:ident),*) => {
+            (
+                vec![$((stringify!($field), std::mem::offset_of!($ty, $field) as u32)),*],
+                std::mem::size_of::<$ty>() as u32,
+            )
+        };
+    }
+
+    /// The WGSL struct `name` as naga lays it out: `(member, offset)` and its size.
+    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
+        let found = module.types.iter().find_map(|(_, ty)| {
+            match (&ty.name, &ty.inner) {
+                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
+                    members
+                        .iter()
+                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                        .collect(),
+                    *span,
+                )),
+                _ => None,
+            }
+        });
+        found.unwrap_or_else(|| panic!("no struct {name} in the shaders"))
+    }
+
+    #[test]
+    fn the_wgsl_structs_have_the_rust_layouts() {
+        let source = crate::render::shaders::embedded_module(
+            crate::render::PassKind::Lit(crate::shading::ShadingModel::CookTorrance),
+        );
+        let module = naga::front::wgsl::parse_str(&source).expect("the shaders parse");
+        let rust = [
+            (
+                "Light",
+                layout!(LightUniform; position, direction, ambient, diffuse, specular,
+                    attenuation, kind, cos_inner, cos_outer, falloff),
+            ),
+            (
+                "Frame",
+                layout!(FrameUniforms; view_proj, camera_position, lights, light_count,
+                    output_mode, blinn_factor, energy_normalised, roughness, toon_bands, term),
+            ),
+            (
+                "Object",
+                layout!(ObjectUniforms; model, normal_matrix, ambient, diffuse, specular,
+                    shininess),
+            ),
+        ];
+        for (name, (fields, size)) in rust {
+            let (members, span) = wgsl_layout(&module, name);
+            assert_eq!(span, size, "{name}: WGSL size {span}, Rust {size}");
+            for &(field, offset) in &fields {
+                let wgsl = members.iter().find(|(m, _)| m == field);
+                assert_eq!(
+                    wgsl.map(|(_, o)| *o),
+                    Some(offset),
+                    "{name}.{field}: Rust offset {offset}, WGSL {wgsl:?}"
+                );
+            }
+            // Every WGSL member that is not padding has its Rust twin.
+            for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
+                assert!(
+                    fields.iter().any(|(f, _)| f == member),
+                    "{name}.{member} has no Rust field"
+                );
+            }
+        }
+    }
+    use crate::scene::{Attenuation, LightKind, TermView};
 
     #[test]
     fn only_enabled_lights_reach_the_gpu() {

@@ -45,7 +45,7 @@ pub(crate) fn build(
             clamp: 0.0,
         },
     };
-    let source = shaders::compose(shaders::WIREFRAME);
-    let pipelines = build_styled(creator, layout, "wireframe.wgsl", source, &style);
+    let source = shaders::embedded_module(super::pipelines::PassKind::Wireframe);
+    let pipelines = build_styled(creator, layout, "wireframe", source, &style);
     (kind, pipelines)
 }

@@ -21,7 +21,22 @@ pub enum LightKind {
 }
 
 impl LightKind {
+    /// In this order; a kind's index is its id on the GPU (`LIGHT_*` in the WGSL prelude).
     pub const ALL: [LightKind; 3] = [LightKind::Point, LightKind::Directional, LightKind::Spot];
+
+    /// The id the shaders know the kind by: its place in [`LightKind::ALL`].
+    pub fn id(self) -> u32 {
+        Self::ALL.iter().position(|&k| k == self).unwrap_or(0) as u32
+    }
+
+    /// Upper-case name, for the WGSL prelude's constants.
+    pub fn constant_name(self) -> &'static str {
+        match self {
+            LightKind::Point => "POINT",
+            LightKind::Directional => "DIRECTIONAL",
+            LightKind::Spot => "SPOT",
+        }
+    }
 
     pub fn label(self) -> &'static str {
         match self {
@@ -157,7 +172,16 @@ impl Light {
     /// The lights that shine: the enabled ones, at most [`MAX_LIGHTS`], in order. The GPU
     /// uniforms hold exactly these, and the CPU reference loops over them.
     pub fn active(lights: &[Light]) -> impl Iterator<Item = &Light> {
-        lights.iter().filter(|light| light.enabled).take(MAX_LIGHTS)
+        Self::active_indexed(lights).map(|(_, light)| light)
+    }
+
+    /// [`Light::active`] with each light's index in `lights`.
+    pub fn active_indexed(lights: &[Light]) -> impl Iterator<Item = (usize, &Light)> {
+        lights
+            .iter()
+            .enumerate()
+            .filter(|(_, light)| light.enabled)
+            .take(MAX_LIGHTS)
     }
 
     /// `direction` at unit length (zero if it is zero). The CPU reference and the GPU uniforms

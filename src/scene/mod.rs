@@ -21,5 +21,7 @@ pub use object::{Object, Transform};
 pub use pick::pick_object;
 pub use ray::Ray;
 pub use save::{SaveSceneError, save_scene_file, scene_to_ron};
-pub use settings::{BlinnFactor, OutputMode, RenderSettings};
+pub use settings::{
+    BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, ShadingModel, TOON_BANDS, TermView,
+};
 pub use world::{SCENE_FILE_VERSION, Scene};

@@ -1,9 +1,87 @@
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
-use crate::shading::cook_torrance::ROUGHNESS_RANGE;
-use crate::shading::toon::TOON_BANDS;
-use crate::shading::{ShadingModel, TermView};
+use std::ops::RangeInclusive;
+
+/// Which shading model draws the scene: a row of the model table in `shading::model`, which
+/// gives each model its name (as written in files), its equations and its shaders. Scene data
+/// only carries the choice, so this is a bare index; its names, parsing and serde live with
+/// the table, and `ShadingModel::ALL` lists them. The default is the table's first row.
+#[derive(Clone, Copy, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ShadingModel(pub(crate) u8);
+
+/// What a lit model writes: the full sum or one of its terms alone, or the normal it lights
+/// with. In files it is the kebab-case name: `term: specular`. `TermView::pick` (in
+/// `shading`) computes it; `view_term` in `shaders/common.wgsl` is the same switch.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TermView {
+    /// ambient + diffuse + specular.
+    #[default]
+    Full,
+    Ambient,
+    Diffuse,
+    Specular,
+    /// The unit normal the model lights with (interpolated per fragment, per vertex for
+    /// Gouraud, the face normal for Flat) as the colour `n·0.5 + 0.5`, written as is: no
+    /// sRGB encoding in linear mode.
+    Normals,
+}
+
+impl TermView {
+    /// In this order; a view's index is its id on the GPU (`TERM_*` in the WGSL prelude).
+    pub const ALL: [TermView; 5] = [
+        TermView::Full,
+        TermView::Ambient,
+        TermView::Diffuse,
+        TermView::Specular,
+        TermView::Normals,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            TermView::Full => "full",
+            TermView::Ambient => "ambient",
+            TermView::Diffuse => "diffuse",
+            TermView::Specular => "specular",
+            TermView::Normals => "normals",
+        }
+    }
+
+    /// The id the shaders know the view by: its place in [`TermView::ALL`].
+    pub fn id(self) -> u32 {
+        Self::ALL.iter().position(|&t| t == self).unwrap_or(0) as u32
+    }
+
+    /// One sentence on what the view shows, in terms of the equation.
+    pub fn summary(self) -> &'static str {
+        match self {
+            TermView::Full => "The whole equation: Σ f·(Ka·La + diffuse + specular).",
+            TermView::Ambient => "Only Σ f·Ka·La: the light that arrives from everywhere.",
+            TermView::Diffuse => {
+                "Only Σ f·N·L·Kd·Ld (Toon: N·L in bands): light scattered equally in all directions."
+            }
+            TermView::Specular => "Only Σ f·lobe·Ls: the highlight.",
+            TermView::Normals => {
+                "The normal N the model lights with, as colour N·0.5 + 0.5 (x red, y green, z blue), written without sRGB encoding."
+            }
+        }
+    }
+
+    /// How the view's value is encoded: normals are always written as they are.
+    pub fn encoding(self, output: OutputMode) -> OutputMode {
+        match self {
+            TermView::Normals => OutputMode::Display,
+            _ => output,
+        }
+    }
+}
+
+/// The GGX α the renderer uses: a `roughness` setting is clamped to this range.
+pub const ROUGHNESS_RANGE: RangeInclusive<f32> = 0.02..=1.0;
+
+/// The band counts the toon model accepts; a setting outside is clamped.
+pub const TOON_BANDS: RangeInclusive<u32> = 2..=16;
 
 /// The Blinn-Phong exponent is `shininess × k`.
 ///
@@ -52,7 +130,7 @@ impl BlinnFactor {
     }
 }
 
-/// How a shaded colour becomes a pixel.
+/// How a shaded colour becomes a pixel. Its index in [`OutputMode::ALL`] is its id on the GPU.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum OutputMode {
@@ -62,6 +140,23 @@ pub enum OutputMode {
     Display,
     /// Inputs are linear; the result is encoded to sRGB.
     Linear,
+}
+
+impl OutputMode {
+    pub const ALL: [OutputMode; 2] = [OutputMode::Display, OutputMode::Linear];
+
+    /// The id the shaders know the mode by (`OUTPUT_*` in the WGSL prelude).
+    pub fn id(self) -> u32 {
+        Self::ALL.iter().position(|&m| m == self).unwrap_or(0) as u32
+    }
+
+    /// Upper-case name, for the WGSL prelude's constants.
+    pub fn constant_name(self) -> &'static str {
+        match self {
+            OutputMode::Display => "DISPLAY",
+            OutputMode::Linear => "LINEAR",
+        }
+    }
 }
 
 /// How the scene is drawn.
@@ -96,7 +191,7 @@ pub struct RenderSettings {
 impl Default for RenderSettings {
     fn default() -> Self {
         Self {
-            model: ShadingModel::Phong,
+            model: ShadingModel::default(),
             blinn_factor: BlinnFactor::Four,
             output: OutputMode::Display,
             energy_normalised: false,
@@ -139,7 +234,7 @@ mod tests {
              toon_bands: 40, term: specular)",
         )
         .expect("new");
-        assert_eq!(new.model, ShadingModel::CookTorrance);
+        assert_eq!(new.model.name(), "cook-torrance");
         assert!(new.energy_normalised);
         assert_eq!(new.roughness(), Some(0.3));
         assert_eq!(new.toon_bands(), 16, "clamped to 2..=16");

@@ -1,23 +1,28 @@
 //! Why a pixel has its colour: the vectors, dot products and terms of the lighting equation at
-//! the surface point under a pixel, from the CPU reference.
+//! the surface point under a pixel, light by light, from the CPU reference. The numbers come
+//! from the same evaluation function the reference renders with ([`super::evaluation`]); the
+//! equation text from the model's lobe, diffuse form and evaluation.
+
+use std::fmt::Write;
 
 use glam::Vec3;
 
+use super::evaluation::{Evaluated, Site, evaluate};
 use super::lighting::reflect;
+use super::lobes::LobeInput;
 use super::reference::{PixelReference, ReferenceRenderer};
-use super::{
-    Evaluation, LightingTerms, ShadingModel, blinn_phong, cook_torrance, incidence, lambert, phong,
-    toon,
-};
-use crate::scene::Scene;
+use super::{Evaluation, LightingTerms, ShadingContext, ShadingModel};
+use crate::scene::{Material, Scene};
 
-/// The lighting equation at one pixel, for one of the scene's lights.
+/// The lighting equation at one pixel.
 #[derive(Clone, Debug)]
 pub struct Inspection {
     pub model: ShadingModel,
     pub pixel: [u32; 2],
     pub object: usize,
-    /// Where the equation is evaluated: the hit point, or the face centroid for Flat.
+    /// Where the vectors below are taken: the hit point (per-fragment and per-vertex models;
+    /// for per-vertex ones the numbers there only explain, the colour comes from the vertices),
+    /// or the face centroid for per-face models.
     pub point: Vec3,
     /// Unit vectors at `point`: normal, to the light, to the eye, mirrored light, half vector.
     pub n: Vec3,
@@ -28,11 +33,16 @@ pub struct Inspection {
     pub n_dot_l: f32,
     pub r_dot_v: f32,
     pub n_dot_h: f32,
-    /// Terms summed over all lights. For Gouraud, the vertex terms interpolated.
+    /// The evaluation: its sites (one, or the three vertices) and each light's part there.
+    pub evaluated: Evaluated,
+    /// Terms at the pixel, summed over all lights (per-vertex: the vertices' terms blended).
     pub terms: LightingTerms,
     /// The value the target should hold, 0..1 per channel.
     pub expected: Vec3,
+    /// The light the vectors are drawn for.
     pub light: usize,
+    /// The whole equation with this pixel's numbers, light by light.
+    pub equation: String,
 }
 
 /// Inspects pixel (x, y) of a `width`×`height` view, using light number `light` for the vectors.
@@ -49,50 +59,29 @@ pub fn inspect(
     let hit: PixelReference = reference.pixel(model, x, y)?;
     let ctx = reference.context();
     let material = &scene.objects.get(hit.object)?.material;
-    let tri = &hit.triangle;
-    let interpolated_normal =
-        (tri[0].normal * hit.bary.x + tri[1].normal * hit.bary.y + tri[2].normal * hit.bary.z)
-            .normalize_or_zero();
-    let (point, n) = match model.evaluation() {
-        Evaluation::PerFace => {
-            let centroid = (tri[0].position + tri[1].position + tri[2].position) / 3.0;
-            let mut face = (tri[1].position - tri[0].position)
-                .cross(tri[2].position - tri[0].position)
+    let spec = model.spec();
+    let evaluated = evaluate(spec, &hit.triangle, hit.bary, material, &ctx);
+    let (point, n) = match spec.evaluation {
+        Evaluation::PerFace => (evaluated.sites[0].point, evaluated.sites[0].normal),
+        Evaluation::PerFragment => (evaluated.sites[0].point, evaluated.sites[0].normal),
+        Evaluation::PerVertex => {
+            let t = &hit.triangle;
+            let normal = (t[0].normal * hit.bary.x
+                + t[1].normal * hit.bary.y
+                + t[2].normal * hit.bary.z)
                 .normalize_or_zero();
-            if face.dot(tri[0].normal) < 0.0 {
-                face = -face;
-            }
-            (centroid, face)
+            (hit.point, normal)
         }
-        _ => (hit.point, interpolated_normal),
-    };
-    // Per-vertex models: each vertex's terms, blended with the pixel's weights.
-    let per_vertex = |terms_at: &dyn Fn(Vec3, Vec3) -> LightingTerms| {
-        let at = |i: usize| terms_at(tri[i].position, tri[i].normal);
-        let (a, b, c) = (at(0), at(1), at(2));
-        let mix = |f: fn(&LightingTerms) -> Vec3| {
-            f(&a) * hit.bary.x + f(&b) * hit.bary.y + f(&c) * hit.bary.z
-        };
-        LightingTerms {
-            ambient: mix(|t| t.ambient),
-            diffuse: mix(|t| t.diffuse),
-            specular: mix(|t| t.specular),
-        }
-    };
-    let terms = match model {
-        ShadingModel::Phong | ShadingModel::Flat => phong(point, n, material, &ctx),
-        ShadingModel::BlinnPhong => blinn_phong(point, n, material, &ctx),
-        ShadingModel::Lambert => lambert(point, n, material, &ctx),
-        ShadingModel::CookTorrance => cook_torrance(point, n, material, &ctx),
-        ShadingModel::Toon => toon(point, n, material, &ctx),
-        ShadingModel::Gouraud => per_vertex(&|p, n| phong(p, n, material, &ctx)),
-        ShadingModel::GouraudBlinn => per_vertex(&|p, n| blinn_phong(p, n, material, &ctx)),
     };
     // Point and spot lights: towards the light; directional: against its direction.
-    let l = scene.lights.get(light).map_or(n, |l| incidence(l, point).0);
+    let l = scene
+        .lights
+        .get(light)
+        .map_or(n, |l| super::incidence(l, point).0);
     let v = (scene.camera.position - point).normalize_or_zero();
     let r = reflect(-l, n);
     let h = (l + v).normalize_or_zero();
+    let equation = equation(model, &evaluated, material, &ctx);
     Some(Inspection {
         model,
         pixel: [x, y],
@@ -106,61 +95,128 @@ pub fn inspect(
         n_dot_l: n.dot(l),
         r_dot_v: r.dot(v),
         n_dot_h: n.dot(h),
-        terms,
+        terms: evaluated.terms(),
+        evaluated,
         expected: hit.colour,
         light,
+        equation,
     })
 }
 
-impl Inspection {
-    /// The active model's specular equation with this pixel's numbers, e.g.
-    /// "specular = max(V·R, 0)^n · Ks · Ls = 0.912^11.26 · …".
-    pub fn equation(&self, shininess: f32, blinn_factor: f32) -> String {
-        let diffuse = format!(
-            "diffuse = max(N·L, 0) · Kd · Ld = {:.3} · Kd · Ld",
-            self.n_dot_l.max(0.0)
-        );
-        let specular = match self.model {
-            ShadingModel::Lambert => "specular: none (Lambert is diffuse only)".to_owned(),
-            ShadingModel::CookTorrance => format!(
-                "specular = D·F·G / (4·N·V) · Ls, GGX D with N·H = {:.4}, Schlick F, Smith G (N·V = {:.4})",
-                self.n_dot_h,
-                self.v.dot(self.n)
-            ),
-            ShadingModel::Toon => format!(
-                "specular = Ks·Ls where (V·R)^n ≥ 0.5: {:.4}^{shininess:.2} = {:.4}; diffuse in bands",
-                self.r_dot_v.max(0.0),
-                lobe(self.r_dot_v, shininess, self.n_dot_l)
-            ),
-            ShadingModel::BlinnPhong | ShadingModel::GouraudBlinn => format!(
-                "specular = max(N·H, 0)^(n·k) · Ks · Ls = {:.4}^({shininess:.2}·{blinn_factor}) · Ks · Ls = {:.4} · Ks · Ls",
-                self.n_dot_h.max(0.0),
-                lobe(self.n_dot_h, shininess * blinn_factor, self.n_dot_l)
-            ),
-            _ => format!(
-                "specular = max(V·R, 0)^n · Ks · Ls = {:.4}^{shininess:.2} · Ks · Ls = {:.4} · Ks · Ls",
-                self.r_dot_v.max(0.0),
-                lobe(self.r_dot_v, shininess, self.n_dot_l)
-            ),
-        };
-        let place = match self.model.evaluation() {
-            Evaluation::PerFragment => "at this pixel",
-            Evaluation::PerVertex => {
-                "at the triangle's vertices, then blended (numbers here: at this pixel)"
-            }
-            Evaluation::PerFace => "once for the whole triangle, at its centroid",
-        };
-        format!(
-            "{} — evaluated {place}\ncolour = ambient + diffuse + specular\nambient = Ka · La\n{diffuse}\n{specular}",
-            self.model.label()
-        )
-    }
+fn rgb(v: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
 }
 
-fn lobe(cos: f32, exponent: f32, n_dot_l: f32) -> f32 {
-    if n_dot_l <= 0.0 || cos <= 0.0 {
-        0.0
-    } else {
-        cos.powf(exponent)
+/// The model's equation, filled in: what it is made of, how the sites combine, and at each
+/// site every light's ambient, diffuse and specular with their numbers.
+fn equation(
+    model: ShadingModel,
+    evaluated: &Evaluated,
+    material: &Material,
+    ctx: &ShadingContext,
+) -> String {
+    let spec = model.spec();
+    let mut text = format!(
+        "{} = {}\nevaluated {}\ncolour = Σ over lights f · (ambient + diffuse + specular)\n",
+        spec.label,
+        spec.composition(),
+        spec.evaluation.place(),
+    );
+    if evaluated.sites.len() > 1 {
+        let blend: Vec<String> = evaluated
+            .sites
+            .iter()
+            .map(|s| format!("{:.3} · {}", s.weight, rgb(s.output)))
+            .collect();
+        let _ = writeln!(
+            text,
+            "colour = {} = {}",
+            blend.join(" + "),
+            rgb(evaluated.colour)
+        );
     }
+    for (i, site) in evaluated.sites.iter().enumerate() {
+        if evaluated.sites.len() > 1 {
+            let _ = writeln!(text, "vertex {} (weight {:.3}):", i + 1, site.weight);
+        }
+        site_equation(&mut text, site, material, ctx, spec);
+    }
+    text
 }
+
+fn site_equation(
+    text: &mut String,
+    site: &Site,
+    material: &Material,
+    ctx: &ShadingContext,
+    spec: &super::ModelSpec,
+) {
+    let v = (ctx.camera_position - site.point).normalize_or_zero();
+    if site.lights.is_empty() {
+        let _ = writeln!(text, "  no light is on: everything is 0");
+    }
+    for c in &site.lights {
+        let light = &ctx.lights[c.light];
+        let _ = writeln!(
+            text,
+            "  light {} ({}): f = {:.4}, N·L = {:+.4}",
+            c.light + 1,
+            light.kind.label(),
+            c.factor,
+            c.n_dot_l
+        );
+        let _ = writeln!(
+            text,
+            "    ambient  = f · Ka · La = {:.4} · {} · {} = {}",
+            c.factor,
+            rgb(material.ambient),
+            rgb(light.ambient),
+            rgb(c.terms.ambient)
+        );
+        if c.n_dot_l <= 0.0 {
+            let _ = writeln!(
+                text,
+                "    diffuse and specular: none, the light is behind the surface (N·L ≤ 0)"
+            );
+            continue;
+        }
+        let _ = writeln!(
+            text,
+            "    diffuse  = f · {} · Kd · Ld = {:.4} · {:.4} · {} · {} = {}",
+            spec.diffuse.formula,
+            c.factor,
+            c.diffuse_factor,
+            rgb(material.diffuse),
+            rgb(light.diffuse),
+            rgb(c.terms.diffuse)
+        );
+        let input = LobeInput {
+            n: site.normal,
+            l: c.l,
+            v,
+            material,
+            ctx,
+        };
+        let _ = writeln!(
+            text,
+            "    specular = f · lobe · Ls, lobe = {}\n      = {:.4} · {} · {} = {}",
+            (spec.lobe.explain)(&input),
+            c.factor,
+            rgb(c.lobe),
+            rgb(light.specular),
+            rgb(c.terms.specular)
+        );
+    }
+    let _ = writeln!(
+        text,
+        "  sum: ambient {} + diffuse {} + specular {} = {}",
+        rgb(site.terms.ambient),
+        rgb(site.terms.diffuse),
+        rgb(site.terms.specular),
+        rgb(site.terms.total())
+    );
+}
+
+#[cfg(test)]
+#[path = "inspect_tests.rs"]
+mod tests;

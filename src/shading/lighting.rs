@@ -2,8 +2,9 @@ use std::f32::consts::PI;
 
 use glam::Vec3;
 
-use super::TermView;
-use crate::scene::{Light, LightKind, Material, RenderSettings};
+use super::diffuse::DiffuseSpec;
+use super::lobes::{LobeInput, LobeSpec};
+use crate::scene::{Light, LightKind, Material, RenderSettings, TermView};
 
 /// What every model needs besides the surface: the lights, the eye, and the settings that
 /// change the equations.
@@ -16,7 +17,7 @@ pub struct ShadingContext<'a> {
     /// Scale Phong's lobe by (n+2)/(2π) and Blinn-Phong's by (e+8)/(8π), e = n·k.
     pub energy_normalised: bool,
     /// Cook–Torrance's GGX α for every material; `None`: from each material's shininess
-    /// (see [`super::cook_torrance::ggx_alpha`]).
+    /// (see [`super::lobes::ggx_alpha`]).
     pub roughness: Option<f32>,
     /// Toon: the number of diffuse bands, 2..=16.
     pub toon_bands: u32,
@@ -91,7 +92,7 @@ impl LightingTerms {
 
 /// `max(cos, 0)^exponent`, with a zero lobe for a surface facing away; `pow(0, 0)` stays 0 so
 /// an exponent of 0 does not light the back of the lobe.
-pub(crate) fn specular_power(cos: f32, exponent: f32) -> f32 {
+pub fn specular_power(cos: f32, exponent: f32) -> f32 {
     if cos <= 0.0 { 0.0 } else { cos.powf(exponent) }
 }
 
@@ -117,62 +118,97 @@ pub fn incidence(light: &Light, point: Vec3) -> (Vec3, f32) {
     (l, factor)
 }
 
-/// How the shared light loop turns N·L and the lobe into the diffuse and specular terms. The
-/// default is the Phong family's: diffuse `N·L·Kd·Ld`, specular `lobe·Ks·Ls`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub(crate) struct LightLoop {
-    /// Toon: N·L quantised into this many bands ([`banded`]).
-    pub diffuse_bands: Option<u32>,
-    /// Cook–Torrance: the specular colour is Schlick's Fresnel term with F0 = Ks
-    /// ([`schlick_fresnel`]) instead of Ks.
-    pub fresnel: bool,
+/// One light's share of the lighting at a point: where it comes from, how much of it arrives,
+/// and the three terms it adds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightContribution {
+    /// Its index in the scene's light list.
+    pub light: usize,
+    /// Unit vector towards the light.
+    pub l: Vec3,
+    pub n_dot_l: f32,
+    /// The [`incidence`] factor f (attenuation and spot cone) that scales all three terms.
+    pub factor: f32,
+    /// What the diffuse form made of N·L (N·L itself for Lambert), 0 where N·L ≤ 0.
+    pub diffuse_factor: f32,
+    /// The lobe's reflectance per channel ([`LobeSpec::eval`]), 0 where N·L ≤ 0.
+    pub lobe: Vec3,
+    pub terms: LightingTerms,
 }
 
-/// Sums ambient, diffuse and specular over the lights at `point` with unit normal `n`.
-/// `lobe(n, l, v)` is the model's specular factor; it only counts where N·L > 0. Each light's
-/// three terms are scaled by its [`incidence`] factor (attenuation and spot cone), the ambient
-/// term too, as in OpenGL's fixed function. `light_terms_with` in common.wgsl is the same loop.
-pub(crate) fn light_terms(
+/// Each enabled light's contribution at `point` with unit normal `n`, for the lobe and
+/// diffuse form given. Ambient is `f·Ka·La`, as in OpenGL's fixed function (attenuated too);
+/// diffuse `f·diffuse(N·L)·Kd·Ld` and specular `f·lobe·Ls` only count where N·L > 0, so a
+/// face turned away from a light gets none of its highlight. `light_terms` in
+/// `shaders/lighting.wgsl` is the same loop.
+pub fn light_contributions(
     point: Vec3,
     n: Vec3,
     material: &Material,
     ctx: &ShadingContext,
-    how: LightLoop,
-    lobe: impl Fn(Vec3, Vec3, Vec3) -> f32,
-) -> LightingTerms {
+    lobe: &LobeSpec,
+    diffuse: &DiffuseSpec,
+) -> Vec<LightContribution> {
     let v = (ctx.camera_position - point).normalize_or_zero();
-    let mut terms = LightingTerms::default();
-    for light in Light::active(ctx.lights) {
-        let (l, factor) = incidence(light, point);
-        let n_dot_l = n.dot(l);
-        terms.ambient += factor * material.ambient * light.ambient;
-        if n_dot_l > 0.0 {
-            let diffuse = match how.diffuse_bands {
-                Some(bands) => banded(n_dot_l, bands),
-                None => n_dot_l,
-            };
-            let reflectance = if how.fresnel {
-                schlick_fresnel(material.specular, l, v)
+    Light::active_indexed(ctx.lights)
+        .map(|(index, light)| {
+            let (l, factor) = incidence(light, point);
+            let n_dot_l = n.dot(l);
+            let (diffuse_factor, lobe) = if n_dot_l > 0.0 {
+                let input = LobeInput {
+                    n,
+                    l,
+                    v,
+                    material,
+                    ctx,
+                };
+                ((diffuse.eval)(n_dot_l, ctx), (lobe.eval)(&input))
             } else {
-                material.specular
+                (0.0, Vec3::ZERO)
             };
-            terms.diffuse += factor * diffuse * material.diffuse * light.diffuse;
-            terms.specular += factor * lobe(n, l, v) * reflectance * light.specular;
-        }
-    }
-    terms
+            LightContribution {
+                light: index,
+                l,
+                n_dot_l,
+                factor,
+                diffuse_factor,
+                lobe,
+                terms: LightingTerms {
+                    ambient: factor * material.ambient * light.ambient,
+                    diffuse: factor * diffuse_factor * material.diffuse * light.diffuse,
+                    specular: factor * lobe * light.specular,
+                },
+            }
+        })
+        .collect()
 }
 
-/// N·L (> 0) quantised into `bands` equal-width bands, the darkest 0 and the brightest 1:
-/// `min(floor(N·L·bands), bands − 1) / (bands − 1)`. The band edges lie at N·L = i / bands.
-pub(crate) fn banded(n_dot_l: f32, bands: u32) -> f32 {
-    let b = bands.max(2) as f32;
-    (n_dot_l * b).floor().min(b - 1.0) / (b - 1.0)
+/// The three terms summed over the lights ([`light_contributions`]).
+pub fn light_terms(
+    point: Vec3,
+    n: Vec3,
+    material: &Material,
+    ctx: &ShadingContext,
+    lobe: &LobeSpec,
+    diffuse: &DiffuseSpec,
+) -> LightingTerms {
+    sum_terms(&light_contributions(point, n, material, ctx, lobe, diffuse))
+}
+
+/// The lights' terms added up.
+pub fn sum_terms(contributions: &[LightContribution]) -> LightingTerms {
+    contributions
+        .iter()
+        .fold(LightingTerms::default(), |sum, c| LightingTerms {
+            ambient: sum.ambient + c.terms.ambient,
+            diffuse: sum.diffuse + c.terms.diffuse,
+            specular: sum.specular + c.terms.specular,
+        })
 }
 
 /// Schlick's Fresnel approximation per channel, `F0 + (1 − F0)·(1 − V·H)^5`, with H the half
 /// vector (`V·H` clamped at 0; a zero H, light exactly opposite the eye, gives V·H = 0).
-pub(crate) fn schlick_fresnel(f0: Vec3, l: Vec3, v: Vec3) -> Vec3 {
+pub fn schlick_fresnel(f0: Vec3, l: Vec3, v: Vec3) -> Vec3 {
     let h = (l + v).normalize_or_zero();
     let v_dot_h = v.dot(h).max(0.0);
     let m = 1.0 - v_dot_h;
@@ -181,7 +217,7 @@ pub(crate) fn schlick_fresnel(f0: Vec3, l: Vec3, v: Vec3) -> Vec3 {
 }
 
 /// `v − 2(n·v)n`, as GLSL and WGSL define `reflect`.
-pub(crate) fn reflect(v: Vec3, n: Vec3) -> Vec3 {
+pub fn reflect(v: Vec3, n: Vec3) -> Vec3 {
     v - 2.0 * n.dot(v) * n
 }
 
@@ -189,6 +225,8 @@ pub(crate) fn reflect(v: Vec3, n: Vec3) -> Vec3 {
 mod tests {
     use super::*;
     use crate::scene::{Attenuation, LightKind, MAX_LIGHTS};
+    use crate::shading::diffuse::LAMBERT;
+    use crate::shading::lobes::NONE;
 
     /// Ka = Kd = 1, no specular: the terms are the light's colours times its factor and N·L.
     fn matte() -> Material {
@@ -208,14 +246,7 @@ mod tests {
             camera_position: Vec3::new(0.0, 5.0, 5.0),
             ..ShadingContext::default()
         };
-        light_terms(
-            point,
-            Vec3::Y,
-            &matte(),
-            &ctx,
-            LightLoop::default(),
-            |_, _, _| 0.0,
-        )
+        light_terms(point, Vec3::Y, &matte(), &ctx, &NONE, &LAMBERT)
     }
 
     /// A spot 2 units above the origin, shining straight down, inner 30°, outer 60°.

@@ -1,31 +1,30 @@
 //! The shading models' equations in plain Rust: the CPU reference that the GPU shaders in
 //! `shaders/` are tested against pixel by pixel, and that explains a pixel's colour.
+//!
+//! A model is a row of the table in [`model`]: a specular lobe ([`lobes`]), a diffuse form
+//! ([`diffuse`]) and where it is evaluated ([`evaluation`]). Each of those parts has one Rust
+//! definition here and one WGSL file in `shaders/` with the same equation.
 
-mod blinn_phong;
-pub mod cook_torrance;
-mod flat;
-mod gouraud;
-mod gouraud_blinn;
+pub mod diffuse;
+pub mod evaluation;
 pub mod inspect;
-mod lambert;
 mod lighting;
-pub mod lobe;
-mod model;
+pub mod lobe_plot;
+pub mod lobes;
+pub mod model;
 mod output;
-mod phong;
+pub mod parameter;
 pub mod reference;
 mod term;
-pub mod toon;
 
-pub use blinn_phong::blinn_phong;
-pub use cook_torrance::cook_torrance;
-pub use flat::flat;
-pub use gouraud::gouraud;
-pub use gouraud_blinn::gouraud_blinn;
-pub use lambert::lambert;
-pub use lighting::{LightingTerms, ShadingContext, SurfaceVertex, Triangle, incidence};
-pub use model::{Evaluation, ShadingModel, UnknownModel};
+pub use evaluation::{Evaluated, Evaluation, Site};
+pub use lighting::{
+    LightContribution, LightingTerms, ShadingContext, SurfaceVertex, Triangle, incidence,
+    light_contributions, light_terms, reflect, schlick_fresnel, specular_power, sum_terms,
+};
+pub use model::{ModelSpec, UnknownModel, valid_names};
 pub use output::{encode_output, linear_to_srgb};
-pub use phong::phong;
+pub use parameter::Parameter;
 pub use term::TermView;
-pub use toon::toon;
+// The model's identity is scene data (the choice a scene file makes); its meaning is the table.
+pub use crate::scene::ShadingModel;

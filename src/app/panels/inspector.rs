@@ -4,8 +4,11 @@ use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
+use crate::scene::RenderSettings;
 use crate::shading::inspect::Inspection;
-use crate::shading::lobe::{self, Lobe};
+use crate::shading::lobe_plot;
+use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
+use crate::shading::ShadingContext;
 
 /// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
 pub struct PixelReport {
@@ -23,7 +26,7 @@ fn rgb(v: Vec3) -> String {
     format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
 }
 
-pub fn ui(ui: &mut Ui, report: Option<&PixelReport>, shininess: f32, blinn_factor: f32) {
+pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
     let Some(report) = report else {
         ui.label("Turn on \"inspect\" in the top bar, then click a pixel of the 3D view.");
         return;
@@ -118,18 +121,35 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>, shininess: f32, blinn_facto
             "Terms are summed over all lights; pixel values are 0..255 as stored in the image.",
         );
     ui.separator();
-    ui.monospace(i.equation(shininess, blinn_factor));
+    ui.label(i.model.spec().composition())
+        .on_hover_text("What the model is made of: its row in the model table.");
+    ui.monospace(&i.equation);
 }
 
-/// Phong's and Blinn-Phong's lobes at the current exponent.
-pub fn lobe_plot(ui: &mut Ui, shininess: f32, blinn_factor: f32) {
+/// Phong's and Blinn's lobes at the current exponent, and the active model's when it has
+/// another one (the microfacet lobe, the toon spot).
+pub fn lobe_plot(ui: &mut Ui, settings: &RenderSettings, shininess: f32) {
     ui.label(format!(
         "Specular term vs. the eye's angle from the mirror direction (light {}° off the normal)",
-        lobe::INCIDENCE_DEGREES
+        lobe_plot::INCIDENCE_DEGREES
     ))
     .on_hover_text("A larger exponent n gives a narrower lobe: a smaller, sharper highlight.");
-    let phong = lobe::curve(Lobe::Phong, shininess, blinn_factor, 90.0, 181);
-    let blinn = lobe::curve(Lobe::BlinnPhong, shininess, blinn_factor, 90.0, 181);
+    let ctx = ShadingContext::new(&[], glam::Vec3::ZERO, settings);
+    let active: &LobeSpec = settings.model.spec().lobe;
+    let mut lobes: Vec<(&LobeSpec, String)> = vec![
+        (&PHONG, format!("Phong n={shininess:.1}")),
+        (
+            &BLINN,
+            format!("Blinn n·k={:.1}", shininess * ctx.blinn_factor),
+        ),
+    ];
+    if lobes.iter().all(|(l, _)| l.name != active.name) && active.name != "none" {
+        lobes.push((active, format!("{} ({})", active.label, settings.model.label())));
+    }
+    let curves: Vec<(String, Vec<[f64; 2]>)> = lobes
+        .into_iter()
+        .map(|(lobe, name)| (name, lobe_plot::curve(lobe, &ctx, shininess, 90.0, 181)))
+        .collect();
     Plot::new("specular_lobe")
         .height(160.0)
         .legend(Legend::default())
@@ -140,10 +160,8 @@ pub fn lobe_plot(ui: &mut Ui, shininess: f32, blinn_factor: f32) {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            plot.line(Line::new(format!("Phong n={shininess:.1}"), phong));
-            plot.line(Line::new(
-                format!("Blinn-Phong n·k={:.1}", shininess * blinn_factor),
-                blinn,
-            ));
+            for (name, points) in curves {
+                plot.line(Line::new(name, points));
+            }
         });
 }

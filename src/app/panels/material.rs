@@ -6,7 +6,7 @@ use crate::scene::{MaterialLibrary, kebab_case};
 
 pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
     let output = state.scene.settings.output;
-    let blinn_factor = state.scene.settings.blinn_factor.value();
+    let settings = state.scene.settings.clone();
     let Some(object) = state.object_mut() else {
         ui.label("No object selected.");
         return;
@@ -63,11 +63,10 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
             .max_decimals(2),
     )
     .on_hover_text("The specular exponent n in (V·R)^n: larger n, smaller and sharper highlight. Logarithmic scale.");
-    let k = blinn_factor;
     egui::CollapsingHeader::new("specular lobe")
         .default_open(false)
         .show(ui, |ui| {
-            super::inspector::lobe_plot(ui, material.shininess, k)
+            super::inspector::lobe_plot(ui, &settings, material.shininess)
         });
     let reset = ui.add_enabled(preset.is_some(), egui::Button::new("reset to preset"));
     if let Some(preset) = preset {

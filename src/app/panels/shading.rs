@@ -1,49 +1,42 @@
+//! The shading panel: the model table as radio buttons, the active model's parameters, the
+//! term view and the output settings.
+
 use egui::Ui;
 
 use crate::app::state::AppState;
-use crate::scene::{BlinnFactor, OutputMode, RenderSettings};
-use crate::shading::cook_torrance::{ROUGHNESS_RANGE, ggx_alpha};
-use crate::shading::toon::TOON_BANDS;
-use crate::shading::{ShadingModel, TermView};
+use crate::scene::{BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, TOON_BANDS};
+use crate::shading::lobes::ggx_alpha;
+use crate::shading::{Parameter, ShadingModel, TermView};
 
 pub fn ui(ui: &mut Ui, state: &mut AppState) {
     // The selected object's shininess, for the roughness the slider starts from.
     let shininess = state.object_mut().map(|o| o.material.shininess);
     let settings = &mut state.scene.settings;
     for (i, model) in ShadingModel::ALL.into_iter().enumerate() {
-        ui.horizontal(|ui| {
-            let key = if i < 9 {
-                format!(" (key {})", i + 1)
-            } else {
-                String::new()
-            };
-            ui.radio_value(&mut settings.model, model, model.label())
-                .on_hover_text(format!("{}{key}", model.summary()));
-            match model {
-                ShadingModel::BlinnPhong => {
-                    ui.label("k").on_hover_text(BLINN_TIP);
-                    for k in BlinnFactor::ALL {
-                        ui.selectable_value(
-                            &mut settings.blinn_factor,
-                            k,
-                            format!("{}", k.value()),
-                        )
-                        .on_hover_text(BLINN_TIP);
-                    }
-                }
-                ShadingModel::Toon => {
-                    ui.add(egui::Slider::new(&mut settings.toon_bands, TOON_BANDS).text("bands"))
-                        .on_hover_text(BANDS_TIP);
-                }
-                _ => {}
-            }
-        });
-        if model == ShadingModel::CookTorrance {
-            ui.indent("roughness", |ui| roughness(ui, settings, shininess));
-        }
+        let key = if i < 9 {
+            format!(" (key {})", i + 1)
+        } else {
+            String::new()
+        };
+        ui.radio_value(&mut settings.model, model, model.label())
+            .on_hover_text(format!(
+                "{}{key}\n{}",
+                model.summary(),
+                model.spec().composition()
+            ));
     }
-    ui.checkbox(&mut settings.energy_normalised, "energy-normalised")
-        .on_hover_text(ENERGY_TIP);
+    let spec = settings.model.spec();
+    ui.group(|ui| {
+        ui.label(format!("{}: {}", spec.label, spec.composition()))
+            .on_hover_text("What the model is made of: a lobe, a diffuse form and where it is evaluated.");
+        let parameters = spec.parameters();
+        if parameters.is_empty() {
+            ui.weak("No settings of its own besides the material.");
+        }
+        for parameter in parameters {
+            parameter_widget(ui, parameter, settings, shininess);
+        }
+    });
     ui.separator();
     ui.horizontal_wrapped(|ui| {
         ui.label("Show").on_hover_text(
@@ -71,8 +64,39 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         .on_hover_text("Draw each light as a small unlit cube in its diffuse colour.");
 }
 
-/// Cook–Torrance's α: from each material's shininess, or one value for all.
+/// One parameter's widget, from its definition in `shading::parameter`.
+fn parameter_widget(
+    ui: &mut Ui,
+    parameter: Parameter,
+    settings: &mut RenderSettings,
+    shininess: Option<f32>,
+) {
+    let tip = parameter.tip();
+    match parameter {
+        Parameter::BlinnFactor => {
+            ui.horizontal(|ui| {
+                ui.label(parameter.label()).on_hover_text(tip);
+                for k in BlinnFactor::ALL {
+                    ui.selectable_value(&mut settings.blinn_factor, k, format!("{}", k.value()))
+                        .on_hover_text(tip);
+                }
+            });
+        }
+        Parameter::EnergyNormalised => {
+            ui.checkbox(&mut settings.energy_normalised, parameter.label())
+                .on_hover_text(tip);
+        }
+        Parameter::Roughness => roughness(ui, settings, shininess),
+        Parameter::ToonBands => {
+            ui.add(egui::Slider::new(&mut settings.toon_bands, TOON_BANDS).text(parameter.label()))
+                .on_hover_text(tip);
+        }
+    }
+}
+
+/// The GGX α: from each material's shininess, or one value for all.
 fn roughness(ui: &mut Ui, settings: &mut RenderSettings, shininess: Option<f32>) {
+    let tip = Parameter::Roughness.tip();
     ui.horizontal(|ui| {
         let mut from_shininess = settings.roughness.is_none();
         if ui
@@ -92,11 +116,11 @@ fn roughness(ui: &mut Ui, settings: &mut RenderSettings, shininess: Option<f32>)
                 !from_shininess,
                 egui::Slider::new(&mut alpha, ROUGHNESS_RANGE)
                     .logarithmic(true)
-                    .text("roughness α")
+                    .text(Parameter::Roughness.label())
                     .max_decimals(3),
             )
-            .on_hover_text(ROUGHNESS_TIP)
-            .on_disabled_hover_text(ROUGHNESS_TIP);
+            .on_hover_text(tip)
+            .on_disabled_hover_text(tip);
         // The disabled slider only shows the derived α (egui may round the shown copy).
         if slider.changed() && !from_shininess {
             settings.roughness = Some(alpha);
@@ -104,21 +128,7 @@ fn roughness(ui: &mut Ui, settings: &mut RenderSettings, shininess: Option<f32>)
     });
 }
 
-const BLINN_TIP: &str = "Blinn-Phong's exponent is shininess × k. k = 4 matches Phong's highlight \
-size (N·H's angle is about half of R·V's); k = 2 is what the thesis used; k = 1 is OpenGL's fixed \
-function, with wider highlights. Also used by Gouraud-Blinn.";
-
-const BANDS_TIP: &str = "Toon: N·L is quantised into this many equal bands, \
-min(floor(N·L·bands), bands − 1) / (bands − 1), so the diffuse term takes only that many values.";
-
-const ROUGHNESS_TIP: &str = "Cook–Torrance's GGX α in D = α² / (π((N·H)²(α² − 1) + 1)²) and in \
-Smith's G (k = α/2): small α, a small sharp highlight; α = 1, a broad dim one. Logarithmic scale.";
-
 const FROM_SHININESS_TIP: &str = "Take α from each material's shininess n: α = sqrt(2/(n + 2)), \
 the Beckmann roughness whose highlight matches Blinn-Phong's (N·H)^n. Untick to set one α for all.";
-
-const ENERGY_TIP: &str = "Multiply the specular lobe by its normalisation, so a highlight keeps its \
-total energy as the exponent changes (smaller exponent: wider and dimmer): Phong, Gouraud, Flat \
-× (n + 2)/(2π); Blinn-Phong, Gouraud-Blinn × (e + 8)/(8π) with e = n·k.";
 
 const OUTPUT_TIP: &str = "How a shaded colour becomes a pixel value.";

@@ -1,19 +1,23 @@
-//! The shader source pane: the active model's WGSL, read-only, with line numbers, so a student
-//! can read the code that draws what they see (and, while editing it live, the error of the
-//! last save). `common.wgsl`, which every model's file is appended to, is in a collapsed
-//! section below.
+//! The shader source pane: the WGSL of the active model, read-only, with line numbers, so a
+//! student can read the code that draws what they see (and, while editing it live, the error
+//! of the last save). A model's module is made of parts: its own three (lobe, diffuse form,
+//! evaluation), open, and the shared ones every model starts with, collapsed. So the pane
+//! shows that Gouraud is Phong's lobe, evaluated per vertex.
 
 use crate::app::live_shaders::LiveShaders;
 use crate::render::PassKind;
-use crate::render::shader_source::{COMMON_FILE, pass_file};
+use crate::render::shader_source::{PRELUDE_NAME, pass_name};
+use crate::render::shaders::{pass_parts, prelude};
 use crate::shading::ShadingModel;
 
 pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
-    let file = pass_file(PassKind::Lit(model));
-    let name = shaders.set().display_name(file);
-    ui.heading(&name);
+    let spec = model.spec();
+    let kind = PassKind::Lit(model);
+    let own: Vec<&'static str> = spec.wgsl_parts().map(|(file, _)| file).to_vec();
+    ui.heading(format!("{} = {}", spec.label, own.join(" + ")));
+    ui.label(spec.composition());
     if shaders.watching() {
-        ui.label("Live: saving a change to this file reloads it.")
+        ui.label("Live: saving a change to one of these files reloads every model using it.")
             .on_hover_text(
                 "The shaders are read from a directory and watched. A module that fails to \
                  compile keeps drawing with its last good version.",
@@ -23,31 +27,47 @@ pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
     } else {
         ui.label("Built into this binary (run with --shader-dir DIR to edit them live).");
     }
-    if let Some(error) = shaders.error_of(file) {
+    let this = pass_name(kind);
+    if let Some(error) = shaders.error_of(this) {
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
     let others: Vec<String> = shaders
-        .errors()
-        .filter(|e| !e.starts_with(&name))
-        .map(str::to_owned)
+        .failing()
+        .filter(|(pass, _)| *pass != this)
+        .map(|(pass, e)| format!("{pass}: {e}"))
         .collect();
     for error in others {
         ui.colored_label(ui.visuals().warn_fg_color, error);
     }
     ui.separator();
+    let shared: Vec<&'static str> = pass_parts(kind)
+        .into_iter()
+        .filter(|f| !own.contains(f))
+        .collect();
     egui::ScrollArea::both()
         .id_salt("shader_source_scroll")
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            source_text(ui, shaders.text(file), file);
+            for file in &own {
+                let name = shaders.set().display_name(file);
+                egui::CollapsingHeader::new(egui::RichText::new(name).strong())
+                    .id_salt(("shader_source_part", *file))
+                    .default_open(true)
+                    .show(ui, |ui| source_text(ui, shaders.text(file), file));
+            }
             ui.add_space(8.0);
-            egui::CollapsingHeader::new(COMMON_FILE)
-                .id_salt("shader_source_common")
+            ui.label("Shared by every model, in front of the parts above:");
+            egui::CollapsingHeader::new(PRELUDE_NAME)
+                .id_salt("shader_source_prelude")
                 .default_open(false)
-                .show(ui, |ui| {
-                    ui.label("Every model's file is appended to this one before it is compiled.");
-                    source_text(ui, shaders.text(COMMON_FILE), COMMON_FILE);
-                });
+                .show(ui, |ui| source_text(ui, &Ok(prelude()), "prelude"));
+            for file in shared {
+                let name = shaders.set().display_name(file);
+                egui::CollapsingHeader::new(name)
+                    .id_salt(("shader_source_shared", file))
+                    .default_open(false)
+                    .show(ui, |ui| source_text(ui, shaders.text(file), file));
+            }
         });
 }
 

@@ -1,10 +1,5 @@
-// Phong: lighting per fragment; specular max(V·R, 0)^n with R = reflect(−L, N)
-// (× (n+2)/(2π) when energy-normalised: `phong_lobe` in common.wgsl).
-
-fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
-    return phong_lobe(n, l, v);
-}
-
+// Lit per fragment: the vertex stage passes the world position and normal on, and every
+// pixel evaluates the equation. `Evaluation::PerFragment` in src/shading/evaluation.rs.
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {

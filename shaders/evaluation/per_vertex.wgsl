@@ -1,10 +1,7 @@
-// Gouraud-Blinn: the Blinn-Phong equation at each vertex, colours blended across the triangle:
-// what OpenGL's fixed function computed (with k = 1 there; here the k setting applies).
-
-fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
-    return blinn_lobe(n, l, v);
-}
-
+// Lit per vertex (Gouraud): the equation at each vertex, clamped to 0..1 as fixed-function
+// OpenGL did; the rasteriser blends the colours. A highlight that falls between vertices is
+// missed, which is why the 24-vertex cube shows none. `Evaluation::PerVertex` in
+// src/shading/evaluation.rs.
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {

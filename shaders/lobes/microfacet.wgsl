@@ -1,0 +1,31 @@
+// The GGX microfacet lobe of Cook–Torrance: D·G / (4·N·V) · F, so that the light loop's
+// specular is D·F·G / (4·(N·L)·(N·V)) · (N·L) · Ls.
+// D: GGX / Trowbridge-Reitz; G: Smith, separable, Schlick-GGX factors with k = α/2;
+// F: Schlick with F0 = Ks, per channel. `MICROFACET` in src/shading/lobes.rs.
+
+// GGX α: the roughness setting, or sqrt(2/(n+2)) from the shininess (Blinn-Phong ↔ Beckmann).
+fn ggx_alpha() -> f32 {
+    var alpha = frame.roughness;
+    if alpha < 0.0 {
+        alpha = sqrt(2.0 / (max(object.shininess, 0.0) + 2.0));
+    }
+    return clamp(alpha, ROUGHNESS_MIN, ROUGHNESS_MAX);
+}
+
+// Zero where the eye or the light is below the surface.
+fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let n_dot_v = dot(n, v);
+    let n_dot_l = dot(n, l);
+    if n_dot_v <= 0.0 || n_dot_l <= 0.0 {
+        return vec3<f32>(0.0);
+    }
+    let h = normalize_or_zero(l + v);
+    let n_dot_h = max(dot(n, h), 0.0);
+    let alpha = ggx_alpha();
+    let a2 = alpha * alpha;
+    let t = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    let d = a2 / (PI * t * t);
+    let k = alpha * 0.5;
+    let g = n_dot_l / (n_dot_l * (1.0 - k) + k) * (n_dot_v / (n_dot_v * (1.0 - k) + k));
+    return d * g / (4.0 * n_dot_v) * schlick_fresnel(object.specular.rgb, l, v);
+}

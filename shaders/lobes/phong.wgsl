@@ -1,0 +1,10 @@
+// Phong's lobe: max(V·R, 0)^n · Ks with R = reflect(−L, N), times (n+2)/(2π) when
+// energy-normalised. `PHONG` in src/shading/lobes.rs.
+
+fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    var scale = 1.0;
+    if frame.energy_normalised != 0u {
+        scale = (object.shininess + 2.0) / (2.0 * PI);
+    }
+    return specular_power(dot(v, reflect(-l, n)), object.shininess) * scale * object.specular.rgb;
+}
