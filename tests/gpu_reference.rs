@@ -278,8 +278,14 @@ fn check_models(
     lights: fn() -> Vec<Light>,
     tweak: impl Fn(&mut RenderSettings),
 ) {
-    let models: Vec<ShadingModel> = ShadingModel::ALL.into_iter().filter(|&m| applies(m)).collect();
-    assert!(!models.is_empty(), "{case}: no model in the table has this case");
+    let models: Vec<ShadingModel> = ShadingModel::ALL
+        .into_iter()
+        .filter(|&m| applies(m))
+        .collect();
+    assert!(
+        !models.is_empty(),
+        "{case}: no model in the table has this case"
+    );
     let failures: Vec<String> = models
         .into_iter()
         .filter_map(|model| {

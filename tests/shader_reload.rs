@@ -17,21 +17,30 @@ use shadelab::shading::ShadingModel;
 
 const SIZE: u32 = 96;
 
-/// A fresh copy of the repository's shaders/ under target/test-output/.
+/// A fresh copy of the repository's shaders/ (with its subdirectories) under
+/// target/test-output/.
 fn shader_copy(name: &str) -> PathBuf {
-    let dir = common::output_path(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create the shader dir");
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-    for entry in std::fs::read_dir(source).expect("shaders/") {
-        let path = entry.expect("dir entry").path();
-        if path.extension().is_some_and(|e| e == "wgsl") {
-            std::fs::copy(&path, dir.join(path.file_name().expect("a file name")))
-                .expect("copy a shader");
+    fn copy_dir(from: &Path, to: &Path) {
+        std::fs::create_dir_all(to).expect("create the shader dir");
+        for entry in std::fs::read_dir(from).expect("shaders/") {
+            let path = entry.expect("dir entry").path();
+            let target = to.join(path.file_name().expect("a file name"));
+            if path.is_dir() {
+                copy_dir(&path, &target);
+            } else if path.extension().is_some_and(|e| e == "wgsl") {
+                std::fs::copy(&path, target).expect("copy a shader");
+            }
         }
     }
+    let dir = common::output_path(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    copy_dir(&Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders"), &dir);
     dir
 }
+
+/// Phong's lobe, shared by Phong, Gouraud and Flat.
+const PHONG_LOBE: &str = "lobes/phong.wgsl";
+const PHONG_LOBE_USERS: [&str; 3] = ["phong", "gouraud", "flat"];
 
 fn render(renderer: &mut Renderer) -> image::RgbaImage {
     common::render(renderer, &Scene::default(), ShadingModel::Phong, SIZE, SIZE)
@@ -56,28 +65,28 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let first = render(&mut renderer);
     let created = renderer.resources_created();
 
-    // A syntax error on line 5 of phong.wgsl.
-    let phong = dir.join("phong.wgsl");
-    let good = std::fs::read_to_string(&phong).expect("read phong.wgsl");
+    // A syntax error on line 5 of Phong's lobe: every model with that lobe fails, at that line.
+    let phong = dir.join(PHONG_LOBE);
+    let good = std::fs::read_to_string(&phong).expect("read the lobe");
     let bad_line = "    let broken: f32 = ;";
     let mut lines: Vec<&str> = good.lines().collect();
     lines.insert(4, bad_line);
     std::fs::write(&phong, lines.join("\n")).expect("write the broken file");
     let column = bad_line.find(';').expect("a semicolon") + 1;
 
-    let report = renderer.reload_shader_files(&set, &files(&["phong.wgsl"]));
+    let report = renderer.reload_shader_files(&set, &files(&[PHONG_LOBE]));
     assert!(report.reloaded.is_empty(), "{report:?}");
-    let [(file, message)] = report.errors.as_slice() else {
-        panic!("one error expected: {report:?}");
-    };
-    assert_eq!(*file, "phong.wgsl");
-    eprintln!("the reported error: {message}");
-    let at = format!("phong.wgsl:5:{column}: ");
-    assert!(message.contains(&at), "'{message}' does not say {at}");
-    assert!(
-        !message.contains("common.wgsl"),
-        "the error is in phong.wgsl: {message}"
-    );
+    let failed: Vec<&str> = report.errors.iter().map(|(pass, _)| *pass).collect();
+    assert_eq!(failed, PHONG_LOBE_USERS, "{report:?}");
+    let at = format!("{PHONG_LOBE}:5:{column}: ");
+    for (_, message) in &report.errors {
+        assert!(message.contains(&at), "'{message}' does not say {at}");
+        assert!(
+            !message.contains("common.wgsl") && !message.contains("prelude"),
+            "the error is in the lobe: {message}"
+        );
+    }
+    eprintln!("the reported error: {}", report.errors[0].1);
     assert_eq!(
         renderer.resources_created(),
         created,
@@ -90,20 +99,40 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
         "the last good Phong pipeline must keep drawing the same picture"
     );
 
-    // Fixed, with a visible change: every lit pixel magenta.
-    let magenta = good.replace(
+    // Fixed, and the per-fragment entry point changed visibly: every lit pixel magenta.
+    std::fs::write(&phong, &good).expect("write the fixed file");
+    let per_fragment = dir.join("evaluation/per_fragment.wgsl");
+    let entry = std::fs::read_to_string(&per_fragment).expect("read the entry points");
+    let magenta = entry.replace(
         "return encode_lit(view_term(light_terms(in.world_position, n), n));",
         "return vec4<f32>(1.0, 0.0, 1.0, 1.0);",
     );
     assert_ne!(
-        magenta, good,
-        "phong.wgsl's fs_main changed: update this test"
+        magenta, entry,
+        "per_fragment.wgsl's fs_main changed: update this test"
     );
-    std::fs::write(&phong, magenta).expect("write the fixed file");
-    let report = renderer.reload_shader_files(&set, &files(&["phong.wgsl"]));
+    std::fs::write(&per_fragment, magenta).expect("write the entry points");
+    let changed = files(&[PHONG_LOBE, "evaluation/per_fragment.wgsl"]);
+    let report = renderer.reload_shader_files(&set, &changed);
     assert!(report.errors.is_empty(), "{report:?}");
-    assert_eq!(report.reloaded, vec!["phong.wgsl"]);
-    assert_eq!(report.summary().as_deref(), Some("reloaded phong.wgsl"));
+    // The lobe's users, then the other per-fragment models.
+    let rebuilt = [
+        "phong",
+        "gouraud",
+        "flat",
+        "blinn-phong",
+        "lambert",
+        "cook-torrance",
+        "toon",
+    ];
+    assert_eq!(report.reloaded, rebuilt);
+    assert_eq!(
+        report.summary().as_deref(),
+        Some(
+            "reloaded lobes/phong.wgsl, evaluation/per_fragment.wgsl (phong, gouraud, flat, \
+             blinn-phong, lambert, cook-torrance, toon)"
+        )
+    );
     let fixed = render(&mut renderer);
     let magenta_pixels = fixed.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count();
     assert!(
@@ -112,15 +141,16 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     );
     assert_eq!(renderer.pipeline_count(), pipelines);
     let grown = renderer.resources_created();
-    assert_eq!(grown.shader_modules, created.shader_modules + 1);
+    let modules = rebuilt.len() as u64;
+    assert_eq!(grown.shader_modules, created.shader_modules + modules);
     assert_eq!(
         grown.pipelines,
-        created.pipelines + 2,
+        created.pipelines + 2 * modules,
         "one per MSAA setting"
     );
     assert_eq!(
         grown.total(),
-        created.total() + 3,
+        created.total() + 3 * modules,
         "nothing else is created"
     );
 }
@@ -135,8 +165,11 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
     let before = renderer.resources_created();
     const RELOADS: u64 = 10;
     for _ in 0..RELOADS {
-        let report = renderer.reload_shader_files(&set, &files(&["toon.wgsl", "toon.wgsl"]));
-        assert_eq!(report.reloaded, vec!["toon.wgsl"], "{report:?}");
+        let report = renderer.reload_shader_files(
+            &set,
+            &files(&["lobes/toon_spot.wgsl", "lobes/toon_spot.wgsl"]),
+        );
+        assert_eq!(report.reloaded, vec!["toon"], "{report:?}");
         assert_eq!(renderer.pipeline_count(), pipelines);
     }
     let after = renderer.resources_created();
@@ -180,14 +213,15 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
 #[test]
 fn a_renderer_built_from_a_changed_directory_uses_it() {
     let dir = shader_copy("shader_reload_start");
-    let lambert = dir.join("lambert.wgsl");
-    let text = std::fs::read_to_string(&lambert).expect("read lambert.wgsl");
-    std::fs::write(&lambert, format!("{text}\n// edited\n")).expect("write");
+    // The lobe only Lambert uses.
+    let none = dir.join("lobes/none.wgsl");
+    let text = std::fs::read_to_string(&none).expect("read lobes/none.wgsl");
+    std::fs::write(&none, format!("{text}\n// edited\n")).expect("write");
     let set = ShaderSet::Dir(dir);
-    assert_eq!(set.files_differing_from_embedded(), vec!["lambert.wgsl"]);
+    assert_eq!(set.files_differing_from_embedded(), vec!["lobes/none.wgsl"]);
     let gpu = common::gpu();
     let (renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
-    assert_eq!(report.reloaded, vec!["lambert.wgsl"]);
+    assert_eq!(report.reloaded, vec!["lambert"]);
     assert_eq!(
         renderer.pipeline_count(),
         common::renderer().pipeline_count()
@@ -199,8 +233,9 @@ fn the_watcher_reports_a_changed_file_once_after_the_debounce() {
     let dir = shader_copy("shader_reload_watch");
     let mut watch = ShaderWatch::start(&dir, None).expect("watch the directory");
     assert!(watch.poll(Instant::now()).is_empty());
-    let phong = dir.join("phong.wgsl");
-    let text = std::fs::read_to_string(&phong).expect("read phong.wgsl");
+    // In a subdirectory: the watcher sees the whole tree and names files as the renderer does.
+    let phong = dir.join(PHONG_LOBE);
+    let text = std::fs::read_to_string(&phong).expect("read the lobe");
     // A burst of writes, as an editor's save can be.
     for i in 0..3 {
         std::fs::write(&phong, format!("{text}\n// save {i}\n")).expect("write");
@@ -217,7 +252,7 @@ fn the_watcher_reports_a_changed_file_once_after_the_debounce() {
         );
         std::thread::sleep(Duration::from_millis(20));
     };
-    assert_eq!(changed, vec!["phong.wgsl"]);
+    assert_eq!(changed, vec![PHONG_LOBE]);
     assert!(
         start.elapsed() >= shadelab::app::shader_watch::DEBOUNCE,
         "reported before the debounce"
@@ -266,21 +301,30 @@ fn the_window_reloads_a_saved_shader_and_shows_its_error() {
     harness.run_steps(2);
     harness.get_by_label("shader source").click();
     harness.run_steps(2);
-    // The pane shows phong.wgsl (the default model's file) and says it is live.
+    // The pane shows the parts of Phong (the default model) and says it is live.
     assert!(
         harness
             .query_by_label_contains("Live: saving a change")
             .is_some()
     );
-    assert!(harness.query_by_label_contains("phong.wgsl").is_some());
+    // In the heading "Phong = lobes/phong.wgsl + …" and as a section each.
+    for part in [
+        PHONG_LOBE,
+        "diffuse/lambert.wgsl",
+        "evaluation/per_fragment.wgsl",
+    ] {
+        assert_eq!(
+            harness.query_all_by_label_contains(part).count(),
+            2,
+            "{part}"
+        );
+    }
 
-    let phong = dir.join("phong.wgsl");
-    let good = std::fs::read_to_string(&phong).expect("read phong.wgsl");
-    std::fs::write(
-        &phong,
-        good.replacen("return phong_lobe", "return phong_lobe(", 1),
-    )
-    .expect("write the broken file");
+    let phong = dir.join(PHONG_LOBE);
+    let good = std::fs::read_to_string(&phong).expect("read the lobe");
+    let mut lines: Vec<&str> = good.lines().collect();
+    lines.insert(4, "    let broken: f32 = ;");
+    std::fs::write(&phong, lines.join("\n")).expect("write the broken file");
     step_until(&mut harness, "the error", |s| s.contains("phong.wgsl:5:"));
     // Left for a person to look at: the pane with the error above the source.
     if let Ok(image) = harness.render() {
@@ -293,7 +337,9 @@ fn the_window_reloads_a_saved_shader_and_shows_its_error() {
     );
 
     std::fs::write(&phong, &good).expect("write the fixed file");
-    step_until(&mut harness, "the reload", |s| s == "reloaded phong.wgsl");
+    step_until(&mut harness, "the reload", |s| {
+        s == "reloaded lobes/phong.wgsl (phong, gouraud, flat)"
+    });
     harness.run_steps(2);
     assert_eq!(
         harness.query_all_by_label_contains("phong.wgsl:5:").count(),

@@ -1,6 +1,6 @@
 //! The help window: every key and mouse binding.
 
-use super::input::BINDINGS;
+use super::input::bindings;
 
 pub fn window(ctx: &egui::Context, open: &mut bool) {
     egui::Window::new("Help: keys and mouse")
@@ -9,9 +9,9 @@ pub fn window(ctx: &egui::Context, open: &mut bool) {
         .collapsible(false)
         .show(ctx, |ui| {
             egui::Grid::new("bindings").striped(true).show(ui, |ui| {
-                for (keys, action) in BINDINGS {
-                    ui.strong(*keys);
-                    ui.label(*action);
+                for (keys, action) in bindings() {
+                    ui.strong(keys);
+                    ui.label(action);
                     ui.end_row();
                 }
             });

@@ -5,9 +5,32 @@ use egui::{Key, Modifiers, PointerButton};
 use glam::Vec2;
 
 use super::camera_control::{CameraMode, FlyInput};
+use crate::shading::ShadingModel;
 
-/// The bindings, for the help window: (keys, what they do).
-pub const BINDINGS: &[(&str, &str)] = &[
+/// The bindings, for the help window: (keys, what they do), the model keys from the table.
+pub fn bindings() -> Vec<(String, String)> {
+    let models = ShadingModel::ALL;
+    let count = models.len().min(9);
+    let model_keys = (
+        format!("1 … {count}"),
+        models[..count]
+            .iter()
+            .map(|m| m.label())
+            .collect::<Vec<_>>()
+            .join(" / "),
+    );
+    let mut all: Vec<(String, String)> = BINDINGS
+        .iter()
+        .map(|(k, a)| ((*k).to_owned(), (*a).to_owned()))
+        .collect();
+    all.insert(MODEL_KEYS_AT, model_keys);
+    all
+}
+
+/// Where the model keys go in the help's list.
+const MODEL_KEYS_AT: usize = 7;
+
+const BINDINGS: &[(&str, &str)] = &[
     (
         "W / A / S / D",
         "fly forward / left / back / right (fly camera)",
@@ -24,10 +47,6 @@ pub const BINDINGS: &[(&str, &str)] = &[
     ),
     ("O", "switch between fly and orbit camera"),
     ("R", "reset the camera"),
-    (
-        "1 … 8",
-        "Phong / Blinn-Phong / Gouraud / Flat / Lambert / Gouraud-Blinn / Cook–Torrance / Toon",
-    ),
     (
         "Left click",
         "select the object or lamp under the pointer (inspect mode: inspect the pixel)",

@@ -7,8 +7,8 @@
 use std::path::{Path, PathBuf};
 
 use super::pipelines::PassKind;
-pub use super::shaders::{COMMON_FILE, PRELUDE_NAME};
 use super::shaders::{self, ComposedModule};
+pub use super::shaders::{COMMON_FILE, PRELUDE_NAME};
 use crate::shading::ShadingModel;
 
 /// The shader files the renderer compiles, embedded or read from a directory.
@@ -89,10 +89,16 @@ impl ShaderSet {
             texts.push((self.display_name(file), self.read(file)?));
         }
         let composed = ComposedModule::new(
-            std::iter::once((PRELUDE_NAME.to_owned(), prelude.as_str()))
-                .chain(texts.iter().map(|(name, text)| (name.clone(), text.as_str()))),
+            std::iter::once((PRELUDE_NAME.to_owned(), prelude.as_str())).chain(
+                texts
+                    .iter()
+                    .map(|(name, text)| (name.clone(), text.as_str())),
+            ),
         );
-        let entry_file = shaders::pass_parts(kind).last().copied().unwrap_or(COMMON_FILE);
+        let entry_file = shaders::pass_parts(kind)
+            .last()
+            .copied()
+            .unwrap_or(COMMON_FILE);
         validate(&composed, &self.display_name(entry_file))?;
         Ok(composed.source)
     }
@@ -222,6 +228,10 @@ mod tests {
             ]
         );
         assert!(passes_using("composite.wgsl").is_empty());
-        assert!(ShaderSet::Embedded.files_differing_from_embedded().is_empty());
+        assert!(
+            ShaderSet::Embedded
+                .files_differing_from_embedded()
+                .is_empty()
+        );
     }
 }

@@ -184,12 +184,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
     let mut modules: Vec<_> = super::shader_source::all_passes()
         .into_iter()
         .chain([PassKind::Wireframe])
-        .map(|kind| {
-            (
-                super::shader_source::pass_name(kind),
-                embedded_module(kind),
-            )
-        })
+        .map(|kind| (super::shader_source::pass_name(kind), embedded_module(kind)))
         .collect();
     modules.push(("composite", COMPOSITE.to_owned()));
     modules
@@ -215,7 +210,14 @@ mod tests {
         // The prelude is the only place these are defined.
         for file in embedded_files() {
             let text = embedded(file).unwrap_or_default();
-            for name in ["MAX_LIGHTS", "PI", "TERM_", "LIGHT_", "OUTPUT_", "ROUGHNESS_M"] {
+            for name in [
+                "MAX_LIGHTS",
+                "PI",
+                "TERM_",
+                "LIGHT_",
+                "OUTPUT_",
+                "ROUGHNESS_M",
+            ] {
                 assert!(
                     !text.contains(&format!("const {name}")),
                     "{file} defines {name} itself"

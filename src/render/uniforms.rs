@@ -157,8 +157,10 @@ mod tests {
 
     /// The WGSL struct `name` as naga lays it out: `(member, offset)` and its size.
     fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-        let found = module.types.iter().find_map(|(_, ty)| {
-            match (&ty.name, &ty.inner) {
+        let found = module
+            .types
+            .iter()
+            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
                 (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
                     members
                         .iter()
@@ -167,16 +169,15 @@ mod tests {
                     *span,
                 )),
                 _ => None,
-            }
-        });
+            });
         found.unwrap_or_else(|| panic!("no struct {name} in the shaders"))
     }
 
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
-        let source = crate::render::shaders::embedded_module(
-            crate::render::PassKind::Lit(crate::shading::ShadingModel::CookTorrance),
-        );
+        let source = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+            crate::shading::ShadingModel::CookTorrance,
+        ));
         let module = naga::front::wgsl::parse_str(&source).expect("the shaders parse");
         let rust = [
             (

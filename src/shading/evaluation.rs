@@ -44,7 +44,9 @@ impl Evaluation {
             Evaluation::PerVertex => {
                 "at the triangle's three vertices, each colour clamped to 0..1, then blended with this pixel's weights"
             }
-            Evaluation::PerFace => "once for the whole triangle, at its centroid with its face normal",
+            Evaluation::PerFace => {
+                "once for the whole triangle, at its centroid with its face normal"
+            }
         }
     }
 
@@ -209,13 +211,7 @@ mod tests {
             ..ShadingContext::default()
         };
         let spec = ShadingModel::Gouraud.spec();
-        let e = evaluate(
-            spec,
-            &triangle,
-            Vec3::new(0.5, 0.25, 0.25),
-            &matte(),
-            &ctx,
-        );
+        let e = evaluate(spec, &triangle, Vec3::new(0.5, 0.25, 0.25), &matte(), &ctx);
         assert_eq!(e.sites.len(), 3);
         assert!((e.colour.x - 0.853_553).abs() < 1e-5, "{e:?}");
     }

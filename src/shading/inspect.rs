@@ -66,10 +66,9 @@ pub fn inspect(
         Evaluation::PerFragment => (evaluated.sites[0].point, evaluated.sites[0].normal),
         Evaluation::PerVertex => {
             let t = &hit.triangle;
-            let normal = (t[0].normal * hit.bary.x
-                + t[1].normal * hit.bary.y
-                + t[2].normal * hit.bary.z)
-                .normalize_or_zero();
+            let normal =
+                (t[0].normal * hit.bary.x + t[1].normal * hit.bary.y + t[2].normal * hit.bary.z)
+                    .normalize_or_zero();
             (hit.point, normal)
         }
     };

@@ -4,9 +4,7 @@
 use glam::Vec3;
 
 use super::*;
-use crate::scene::{
-    Camera, Light, LightKind, MeshKind, Object, Scene, TermView, Transform,
-};
+use crate::scene::{Camera, Light, LightKind, MeshKind, Object, Scene, TermView, Transform};
 use crate::shading::encode_output;
 
 /// A sphere under a point light and a spot, seen from the front: every model lights it with
@@ -114,7 +112,10 @@ fn the_full_terms_are_the_colour_for_models_lit_at_one_site() {
         let scene = scene(model);
         let i = inspect(&scene, model, 64, 64, 32, 32, 0).expect("the ball's centre");
         let encoded = encode_output(i.terms.total(), scene.settings.output);
-        assert!((encoded - i.expected).abs().max_element() < 1e-5, "{model:?}");
+        assert!(
+            (encoded - i.expected).abs().max_element() < 1e-5,
+            "{model:?}"
+        );
     }
 }
 
@@ -193,9 +194,21 @@ fn phong_at_the_plane_centre_by_hand() {
         (i.n_dot_l - 1.0).abs() < 1e-4 && (i.r_dot_v - 1.0).abs() < 1e-3,
         "{i:?}"
     );
-    assert!((i.terms.ambient - Vec3::splat(0.05)).length() < 1e-4, "{:?}", i.terms);
-    assert!((i.terms.diffuse - Vec3::splat(0.6)).length() < 1e-3, "{:?}", i.terms);
-    assert!((i.terms.specular - Vec3::splat(0.8)).length() < 5e-3, "{:?}", i.terms);
+    assert!(
+        (i.terms.ambient - Vec3::splat(0.05)).length() < 1e-4,
+        "{:?}",
+        i.terms
+    );
+    assert!(
+        (i.terms.diffuse - Vec3::splat(0.6)).length() < 1e-3,
+        "{:?}",
+        i.terms
+    );
+    assert!(
+        (i.terms.specular - Vec3::splat(0.8)).length() < 5e-3,
+        "{:?}",
+        i.terms
+    );
     assert_eq!(i.expected, Vec3::ONE);
     assert!(i.equation.contains("ambient  = f · Ka · La = 1.0000 · (0.200, 0.200, 0.200) · (0.250, 0.250, 0.250) = (0.050, 0.050, 0.050)"), "{}", i.equation);
 }

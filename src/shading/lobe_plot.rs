@@ -14,7 +14,12 @@ pub const INCIDENCE_DEGREES: f32 = 45.0;
 /// `lobe`'s value (for white Ks) when the eye is `angle_degrees` from the mirror direction R,
 /// within the plane of incidence; the light is [`INCIDENCE_DEGREES`] off the normal.
 /// Phong's and Blinn's peak at 1 at angle 0.
-pub fn specular_at(lobe: &LobeSpec, ctx: &ShadingContext, shininess: f32, angle_degrees: f32) -> f32 {
+pub fn specular_at(
+    lobe: &LobeSpec,
+    ctx: &ShadingContext,
+    shininess: f32,
+    angle_degrees: f32,
+) -> f32 {
     let n = Vec3::Y;
     let l = Quat::from_rotation_z(INCIDENCE_DEGREES.to_radians()) * n;
     let mirror = Vec3::new(-l.x, l.y, 0.0);

@@ -52,7 +52,10 @@ pub static NONE: LobeSpec = LobeSpec {
     label: "no specular",
     formula: "no highlight (0)",
     parameters: &[],
-    wgsl: ("lobes/none.wgsl", include_str!("../../shaders/lobes/none.wgsl")),
+    wgsl: (
+        "lobes/none.wgsl",
+        include_str!("../../shaders/lobes/none.wgsl"),
+    ),
     eval: |_| Vec3::ZERO,
     explain: |_| "0 (no highlight: a perfectly matte surface)".to_owned(),
     edge_margin: None,

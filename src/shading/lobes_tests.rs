@@ -28,7 +28,12 @@ fn material(shininess: f32) -> Material {
 }
 
 /// The terms at the origin with normal +Y, `lights` and the eye at `eye`.
-fn terms(lobe: &LobeSpec, lights: &[Light], eye: Vec3, tweak: impl Fn(&mut ShadingContext)) -> LightingTerms {
+fn terms(
+    lobe: &LobeSpec,
+    lights: &[Light],
+    eye: Vec3,
+    tweak: impl Fn(&mut ShadingContext),
+) -> LightingTerms {
     let mut ctx = ShadingContext {
         lights,
         camera_position: eye,
@@ -77,8 +82,14 @@ fn phong_energy_normalisation_scales_by_n_plus_2_over_2_pi() {
     let t = terms(&PHONG, &lights, Vec3::new(0.0, 3.0, 0.0), |c| {
         c.energy_normalised = true
     });
-    assert!((t.specular.x - std::f32::consts::FRAC_2_PI).abs() < 1e-5, "{t:?}");
-    assert!((t.diffuse - Vec3::splat(0.5)).length() < 1e-6, "diffuse unchanged");
+    assert!(
+        (t.specular.x - std::f32::consts::FRAC_2_PI).abs() < 1e-5,
+        "{t:?}"
+    );
+    assert!(
+        (t.diffuse - Vec3::splat(0.5)).length() < 1e-6,
+        "diffuse unchanged"
+    );
 }
 
 #[test]
@@ -90,7 +101,9 @@ fn blinn_half_vector_by_hand() {
         specular: Vec3::ONE,
         ..Light::default()
     }];
-    let t = terms(&BLINN, &lights, Vec3::new(0.0, 1.0, 0.0), |c| c.blinn_factor = 2.0);
+    let t = terms(&BLINN, &lights, Vec3::new(0.0, 1.0, 0.0), |c| {
+        c.blinn_factor = 2.0
+    });
     assert!((t.specular.x - 0.25).abs() < 1e-3, "{t:?}");
 }
 
@@ -237,13 +250,25 @@ fn every_lobe_explains_the_value_it_computes() {
         ctx: &ctx,
     };
     // Phong: V·R = cos 45°, squared: 0.5.
-    assert!((PHONG.explain)(&input).ends_with("= 0.5000 · Ks"), "{}", (PHONG.explain)(&input));
+    assert!(
+        (PHONG.explain)(&input).ends_with("= 0.5000 · Ks"),
+        "{}",
+        (PHONG.explain)(&input)
+    );
     // Blinn, k = 4, n = 2: N·H = cos 22.5° = 0.92388, ^8 = 0.530790.
-    assert!((BLINN.explain)(&input).ends_with("= 0.5308 · Ks"), "{}", (BLINN.explain)(&input));
+    assert!(
+        (BLINN.explain)(&input).ends_with("= 0.5308 · Ks"),
+        "{}",
+        (BLINN.explain)(&input)
+    );
     // Toon with the eye on R: V·R = 1 ≥ 0.5, so the spot is on.
     let on_r = LobeInput {
         v: reflect(-input.l, input.n),
         ..input
     };
-    assert!((TOON_SPOT.explain)(&on_r).ends_with("→ 1 · Ks"), "{}", (TOON_SPOT.explain)(&on_r));
+    assert!(
+        (TOON_SPOT.explain)(&on_r).ends_with("→ 1 · Ks"),
+        "{}",
+        (TOON_SPOT.explain)(&on_r)
+    );
 }

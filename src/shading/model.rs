@@ -297,12 +297,21 @@ mod tests {
         for m in ShadingModel::ALL {
             assert_eq!(m.name().parse::<ShadingModel>().ok(), Some(m));
         }
-        let err = "toon-ish".parse::<ShadingModel>().expect_err("unknown");
-        assert_eq!(
-            err.to_string(),
-            "unknown shading model 'toon-ish' (valid: phong, blinn-phong, gouraud, flat, \
-             lambert, gouraud-blinn, cook-torrance, toon)"
+        let err = "toon-ish"
+            .parse::<ShadingModel>()
+            .expect_err("unknown")
+            .to_string();
+        assert!(
+            err.starts_with("unknown shading model 'toon-ish' (valid: phong, blinn-phong, "),
+            "{err}"
         );
+        for m in ShadingModel::ALL {
+            assert!(
+                err.contains(&format!(" {},", m.name()))
+                    || err.ends_with(&format!(" {})", m.name())),
+                "{err}"
+            );
+        }
     }
 
     #[test]

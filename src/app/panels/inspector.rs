@@ -5,10 +5,10 @@ use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
 use crate::scene::RenderSettings;
+use crate::shading::ShadingContext;
 use crate::shading::inspect::Inspection;
 use crate::shading::lobe_plot;
 use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
-use crate::shading::ShadingContext;
 
 /// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
 pub struct PixelReport {
@@ -144,7 +144,10 @@ pub fn lobe_plot(ui: &mut Ui, settings: &RenderSettings, shininess: f32) {
         ),
     ];
     if lobes.iter().all(|(l, _)| l.name != active.name) && active.name != "none" {
-        lobes.push((active, format!("{} ({})", active.label, settings.model.label())));
+        lobes.push((
+            active,
+            format!("{} ({})", active.label, settings.model.label()),
+        ));
     }
     let curves: Vec<(String, Vec<[f64; 2]>)> = lobes
         .into_iter()

@@ -28,7 +28,9 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     let spec = settings.model.spec();
     ui.group(|ui| {
         ui.label(format!("{}: {}", spec.label, spec.composition()))
-            .on_hover_text("What the model is made of: a lobe, a diffuse form and where it is evaluated.");
+            .on_hover_text(
+                "What the model is made of: a lobe, a diffuse form and where it is evaluated.",
+            );
         let parameters = spec.parameters();
         if parameters.is_empty() {
             ui.weak("No settings of its own besides the material.");

@@ -28,14 +28,17 @@ pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
         ui.label("Built into this binary (run with --shader-dir DIR to edit them live).");
     }
     let this = pass_name(kind);
-    if let Some(error) = shaders.error_of(this) {
+    let own_error = shaders.error_of(this).map(str::to_owned);
+    if let Some(error) = &own_error {
         ui.colored_label(ui.visuals().error_fg_color, error);
     }
-    let others: Vec<String> = shaders
+    // Other models' errors, once each: a broken shared part fails every model using it.
+    let mut others: Vec<String> = shaders
         .failing()
-        .filter(|(pass, _)| *pass != this)
-        .map(|(pass, e)| format!("{pass}: {e}"))
+        .filter(|(pass, e)| *pass != this && own_error.as_deref() != Some(*e))
+        .map(|(_, e)| e.to_owned())
         .collect();
+    others.dedup();
     for error in others {
         ui.colored_label(ui.visuals().warn_fg_color, error);
     }
