@@ -13,7 +13,7 @@ use shadelab::app::shader_watch::ShaderWatch;
 use shadelab::app::{AppOptions, ShadelabApp};
 use shadelab::render::{Renderer, ShaderSet};
 use shadelab::scene::Scene;
-use shadelab::shading::ShadingModel;
+use shadelab::shading::{Evaluation, ShadingModel};
 
 const SIZE: u32 = 96;
 
@@ -38,7 +38,8 @@ fn shader_copy(name: &str) -> PathBuf {
     dir
 }
 
-/// Phong's lobe, shared by Phong, Gouraud and Flat.
+/// Phong's lobe, shared by Phong, Gouraud and Flat (their rows say so; a test in
+/// src/shading/model.rs holds them to it).
 const PHONG_LOBE: &str = "lobes/phong.wgsl";
 const PHONG_LOBE_USERS: [&str; 3] = ["phong", "gouraud", "flat"];
 
@@ -115,23 +116,22 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let changed = files(&[PHONG_LOBE, "evaluation/per_fragment.wgsl"]);
     let report = renderer.reload_shader_files(&set, &changed);
     assert!(report.errors.is_empty(), "{report:?}");
-    // The lobe's users, then the other per-fragment models.
-    let rebuilt = [
-        "phong",
-        "gouraud",
-        "flat",
-        "blinn-phong",
-        "lambert",
-        "cook-torrance",
-        "toon",
-    ];
+    // The lobe's users, then the other per-fragment models, in the table's order.
+    let mut rebuilt: Vec<&str> = PHONG_LOBE_USERS.to_vec();
+    rebuilt.extend(
+        ShadingModel::ALL
+            .into_iter()
+            .filter(|m| m.evaluation() == Evaluation::PerFragment)
+            .map(ShadingModel::name)
+            .filter(|name| !PHONG_LOBE_USERS.contains(name)),
+    );
     assert_eq!(report.reloaded, rebuilt);
     assert_eq!(
-        report.summary().as_deref(),
-        Some(
-            "reloaded lobes/phong.wgsl, evaluation/per_fragment.wgsl (phong, gouraud, flat, \
-             blinn-phong, lambert, cook-torrance, toon)"
-        )
+        report.summary(),
+        Some(format!(
+            "reloaded lobes/phong.wgsl, evaluation/per_fragment.wgsl ({})",
+            rebuilt.join(", ")
+        ))
     );
     let fixed = render(&mut renderer);
     let magenta_pixels = fixed.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count();

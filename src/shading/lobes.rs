@@ -119,6 +119,35 @@ pub static BLINN: LobeSpec = LobeSpec {
     edge_margin: None,
 };
 
+/// Blinn's lobe with Schlick's Fresnel term as its colour: `max(N·H, 0)^(n·k) · F`,
+/// F = Schlick(Ks, V·H). The Fresnel half of Cook–Torrance on Blinn's highlight, so the two
+/// parts of the microfacet look can be seen apart.
+pub static BLINN_FRESNEL: LobeSpec = LobeSpec {
+    name: "blinn_fresnel",
+    label: "Blinn's (N·H)^(n·k) with Schlick's Fresnel",
+    formula: "max(N·H, 0)^(n·k) · F,  F = Schlick(Ks, V·H)",
+    parameters: &[Parameter::BlinnFactor, Parameter::EnergyNormalised],
+    wgsl: (
+        "lobes/blinn_fresnel.wgsl",
+        include_str!("../../shaders/lobes/blinn_fresnel.wgsl"),
+    ),
+    eval: |i| blinn_lobe(i) * schlick_fresnel(i.material.specular, i.l, i.v),
+    explain: |i| {
+        let f = schlick_fresnel(i.material.specular, i.l, i.v);
+        format!(
+            "max(N·H, 0)^(n·k) · F = {:.4}^({:.2}·{}) · ({:.3}, {:.3}, {:.3}) = {:.4} · F",
+            i.n.dot(half_vector(i)).max(0.0),
+            i.material.shininess,
+            i.ctx.blinn_factor,
+            f.x,
+            f.y,
+            f.z,
+            blinn_lobe(i)
+        )
+    },
+    edge_margin: None,
+};
+
 /// Cook–Torrance with GGX: `D·G / (4·N·V) · F`, so that with the light loop's N·L-free
 /// specular `specular = D·F·G / (4·(N·L)·(N·V)) · (N·L) · Ls`.
 ///

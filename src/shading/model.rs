@@ -121,6 +121,15 @@ model_table! {
         diffuse: &diffuse::BANDED,
         evaluation: Evaluation::PerFragment,
     };
+    BlinnPhongFresnel: ModelSpec {
+        name: "blinn-phong-fresnel",
+        label: "Blinn-Phong + Fresnel",
+        summary: "Blinn-Phong's highlight coloured by Schlick's Fresnel term (F0 = Ks): brighter \
+                  and whiter towards grazing angles, as Cook–Torrance's is.",
+        lobe: &lobes::BLINN_FRESNEL,
+        diffuse: &diffuse::LAMBERT,
+        evaluation: Evaluation::PerFragment,
+    };
 }
 
 impl ModelSpec {
