@@ -154,6 +154,8 @@ fn site_equation(
     if site.lights.is_empty() {
         let _ = writeln!(text, "  no light is on: everything is 0");
     }
+    // One term per line pair: the symbols, then the numbers (short lines for a side panel).
+    const IN: &str = "             ";
     for c in &site.lights {
         let light = &ctx.lights[c.light];
         let _ = writeln!(
@@ -166,7 +168,7 @@ fn site_equation(
         );
         let _ = writeln!(
             text,
-            "    ambient  = f · Ka · La = {:.4} · {} · {} = {}",
+            "    ambient  = f · Ka · La\n{IN}= {:.4} · {} · {}\n{IN}= {}",
             c.factor,
             rgb(material.ambient),
             rgb(light.ambient),
@@ -175,13 +177,13 @@ fn site_equation(
         if c.n_dot_l <= 0.0 {
             let _ = writeln!(
                 text,
-                "    diffuse and specular: none, the light is behind the surface (N·L ≤ 0)"
+                "    diffuse, specular: none, the light is behind the surface (N·L ≤ 0)"
             );
             continue;
         }
         let _ = writeln!(
             text,
-            "    diffuse  = f · {} · Kd · Ld = {:.4} · {:.4} · {} · {} = {}",
+            "    diffuse  = f · {} · Kd · Ld\n{IN}= {:.4} · {:.4} · {} · {}\n{IN}= {}",
             spec.diffuse.formula,
             c.factor,
             c.diffuse_factor,
@@ -196,10 +198,16 @@ fn site_equation(
             material,
             ctx,
         };
+        let _ = writeln!(text, "    specular = f · lobe · Ls");
+        let explained = (spec.lobe.explain)(&input);
+        for (i, line) in explained.lines().enumerate() {
+            let lead = if i == 0 { "lobe = " } else { "       " };
+            let _ = writeln!(text, "{IN}{lead}{line}");
+        }
         let _ = writeln!(
             text,
-            "    specular = f · lobe · Ls, lobe = {}\n      = {:.4} · {} · {} = {}",
-            (spec.lobe.explain)(&input),
+            "{IN}lobe = {}\n{IN}= {:.4} · {} · {}\n{IN}= {}",
+            rgb(c.lobe),
             c.factor,
             rgb(c.lobe),
             rgb(light.specular),
@@ -208,7 +216,7 @@ fn site_equation(
     }
     let _ = writeln!(
         text,
-        "  sum: ambient {} + diffuse {} + specular {} = {}",
+        "  sum: ambient {}\n     + diffuse {}\n     + specular {}\n     = {}",
         rgb(site.terms.ambient),
         rgb(site.terms.diffuse),
         rgb(site.terms.specular),

@@ -210,5 +210,7 @@ fn phong_at_the_plane_centre_by_hand() {
         i.terms
     );
     assert_eq!(i.expected, Vec3::ONE);
-    assert!(i.equation.contains("ambient  = f · Ka · La = 1.0000 · (0.200, 0.200, 0.200) · (0.250, 0.250, 0.250) = (0.050, 0.050, 0.050)"), "{}", i.equation);
+    let ambient = "ambient  = f · Ka · La\n             = 1.0000 · (0.200, 0.200, 0.200) · \
+                   (0.250, 0.250, 0.250)\n             = (0.050, 0.050, 0.050)";
+    assert!(i.equation.contains(ambient), "{}", i.equation);
 }

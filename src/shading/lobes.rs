@@ -172,8 +172,8 @@ pub static MICROFACET: LobeSpec = LobeSpec {
         let m = microfacet(i);
         let f = schlick_fresnel(i.material.specular, i.l, i.v);
         format!(
-            "D·G / (4·N·V) · F: α = {:.3}, N·H = {:.4}, N·V = {:.4}, D = {:.4}, G = {:.4}, \
-             F = ({:.3}, {:.3}, {:.3}); D·G/(4·N·V) = {:.4}",
+            "D·G / (4·N·V) · F\nα = {:.3}, N·H = {:.4}, N·V = {:.4}\nD = {:.4}, G = {:.4}, \
+             F = ({:.3}, {:.3}, {:.3})\n= {:.4} · F",
             m.alpha, m.n_dot_h, m.n_dot_v, m.d, m.g, f.x, f.y, f.z, m.value
         )
     },

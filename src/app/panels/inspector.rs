@@ -121,9 +121,15 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
             "Terms are summed over all lights; pixel values are 0..255 as stored in the image.",
         );
     ui.separator();
-    ui.label(i.model.spec().composition())
-        .on_hover_text("What the model is made of: its row in the model table.");
-    ui.monospace(&i.equation);
+    // Unwrapped, so each equation keeps its alignment; the pane scrolls sideways if narrow.
+    egui::ScrollArea::horizontal()
+        .id_salt("inspector_equation")
+        .show(ui, |ui| {
+            ui.add(
+                egui::Label::new(egui::RichText::new(&i.equation).monospace())
+                    .wrap_mode(egui::TextWrapMode::Extend),
+            );
+        });
 }
 
 /// Phong's and Blinn's lobes at the current exponent, and the active model's when it has
