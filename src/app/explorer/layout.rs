@@ -50,13 +50,6 @@ impl ShadelabApp {
     /// takes the rest.
     pub(super) fn panes(&mut self, ui: &mut egui::Ui) {
         if self.state.inspect_mode {
-            let shininess = self
-                .state
-                .scene
-                .objects
-                .get(self.state.selected_object)
-                .map_or(32.0, |o| o.material.shininess);
-            let k = self.state.scene.settings.blinn_factor.value();
             self.view.mark_stale_report(&self.state.scene);
             let report = self.view.report.as_ref();
             egui::Panel::right("inspector")
@@ -65,7 +58,7 @@ impl ShadelabApp {
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         ui.heading("Pixel inspector");
-                        panels::inspector::ui(ui, report, shininess, k);
+                        panels::inspector::ui(ui, report);
                     });
                 });
         }
