@@ -3,12 +3,12 @@
 //! [`ShadelabApp`] holds the parts and runs one frame ([`eframe::App::ui`]); each concern is a
 //! child module, with the fields it owns grouped in its own struct:
 //! - `startup`: the first state (options, saved choices, the autosaved scene) and recovery
-//!   after a crash ([`startup::Session`]).
+//!   after a crash.
 //! - `menus`: the top bar, the File menu and their shortcuts.
 //! - `file_actions`: opening and saving scenes, rendering and saving images.
-//! - `dialogs`: the error dialog and the Save image window ([`dialogs::Dialogs`]).
-//! - `view`: the 3D view: input, picking, pixel inspection, the paint callback
-//!   ([`view::View`]); `overlays`: the gizmo, the split divider and the inspector's arrows.
+//! - `dialogs`: the error dialog and the Save image window.
+//! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
+//!   `overlays`: the gizmo, the split divider and the inspector's arrows.
 //! - `layout`: the side panel, the panes beside the view and the status bar.
 //! - `gpu_reports`: GPU problems, into the message log once each.
 //! - `timeline`: frame times and model switches for the plot; `screenshot`:
