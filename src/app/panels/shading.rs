@@ -3,6 +3,7 @@
 
 use egui::Ui;
 
+use crate::app::input::MODEL_KEY_COUNT;
 use crate::app::state::AppState;
 use crate::scene::{BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, TOON_BANDS};
 use crate::shading::lobes::ggx_alpha;
@@ -13,7 +14,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     let shininess = state.object_mut().map(|o| o.material.shininess);
     let settings = &mut state.scene.settings;
     for (i, model) in ShadingModel::ALL.into_iter().enumerate() {
-        let key = if i < 9 {
+        let key = if i < MODEL_KEY_COUNT {
             format!(" (key {})", i + 1)
         } else {
             String::new()
