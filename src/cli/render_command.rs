@@ -33,6 +33,9 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     check_output_path(&args.out)?;
 
     let gpu = GpuContext::headless()?;
+    if let Some(warning) = gpu.driver_warning() {
+        eprintln!("shadelab: warning: {warning}");
+    }
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
     let msaa = if args.msaa { Msaa::X4 } else { Msaa::Off };
     let target = RenderTarget::new(&gpu.device, width, height, msaa)?;

@@ -88,6 +88,16 @@ impl GpuContext {
     pub fn adapter_description(&self) -> String {
         describe_adapter(&self.adapter.get_info())
     }
+
+    /// The adapter with its driver and version ([`super::driver::driver_line`]).
+    pub fn driver_line(&self) -> String {
+        super::driver::driver_line(&self.adapter.get_info())
+    }
+
+    /// What the user should know about this driver, if it has a known problem.
+    pub fn driver_warning(&self) -> Option<String> {
+        super::driver::driver_warning(&self.adapter.get_info())
+    }
 }
 
 pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {

@@ -2,6 +2,7 @@
 
 mod composite;
 mod context;
+pub mod driver;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;

@@ -16,7 +16,7 @@ pub fn gpu() -> &'static GpuContext {
     static GPU: OnceLock<GpuContext> = OnceLock::new();
     GPU.get_or_init(|| match GpuContext::headless() {
         Ok(gpu) => {
-            eprintln!("GPU tests run on {}", gpu.adapter_description());
+            eprintln!("GPU tests run on {}", gpu.driver_line());
             gpu
         }
         Err(e) => panic!(

@@ -68,6 +68,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     };
 
     let gpu = GpuContext::headless()?;
+    if let Some(warning) = gpu.driver_warning() {
+        eprintln!("shadelab: warning: {warning}");
+    }
     let report = sweep::measure(&gpu, &cases, warmup, frames)?;
 
     match (&out, format) {
