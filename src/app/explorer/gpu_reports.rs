@@ -1,6 +1,7 @@
-//! GPU problems into the message log: an uncaptured GPU error (with how often it happened) and
-//! the viewport's last rendering error. Both are polled every frame but reported only when
-//! they change, so the log holds each once.
+//! GPU problems into the message log: a driver with a known problem (once, at the first frame),
+//! an uncaptured GPU error (with how often it happened) and the viewport's last rendering
+//! error. The errors are polled every frame but reported only when they change, so the log
+//! holds each once.
 
 use crate::app::messages::Messages;
 use crate::app::viewport::WindowGpu;
@@ -8,12 +9,20 @@ use crate::render::gpu_errors::LoggedError;
 
 #[derive(Default)]
 pub(super) struct GpuReports {
+    driver_checked: bool,
     last_error: Option<LoggedError>,
     last_render_error: Option<String>,
 }
 
 impl GpuReports {
     pub fn poll(&mut self, gpu: &WindowGpu, messages: &mut Messages) {
+        if !self.driver_checked {
+            self.driver_checked = true;
+            if let Some(warning) = gpu.driver_warning() {
+                log::warn!("{warning}");
+                messages.warn(format!("Driver: {warning}"));
+            }
+        }
         let render_error = gpu.render_error();
         if render_error.is_some() && render_error != self.last_render_error {
             messages.warn(render_error.clone().unwrap_or_default());

@@ -65,6 +65,11 @@ impl WindowGpu {
         &self.timing_note
     }
 
+    /// What the user should know about the window's driver ([`crate::render::driver`]).
+    pub fn driver_warning(&self) -> Option<String> {
+        crate::render::driver::driver_warning(&self.render_state.adapter.get_info())
+    }
+
     fn with<R>(&self, f: impl FnOnce(&mut ViewportResources) -> R) -> Option<R> {
         let mut egui_renderer = self.render_state.renderer.write();
         let res = egui_renderer
