@@ -57,6 +57,19 @@ fn incidence(light: Light, p: vec3<f32>) -> Incidence {
     return Incidence(l, factor);
 }
 
+// Blinn's max(N·H, 0)^e, e = n·k, H = normalize(L + V), times (e+8)/(8π) when
+// energy-normalised: the scalar both Blinn lobes share (lobes/blinn.wgsl and
+// lobes/blinn_fresnel.wgsl). `blinn_lobe` in src/shading/lobes.rs.
+fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
+    let h = normalize(l + v);
+    let exponent = object.shininess * frame.blinn_factor;
+    var scale = 1.0;
+    if frame.energy_normalised != 0u {
+        scale = (exponent + 8.0) / (8.0 * PI);
+    }
+    return specular_power(dot(n, h), exponent) * scale;
+}
+
 // Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.
 fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let v_dot_h = max(dot(v, normalize_or_zero(l + v)), 0.0);

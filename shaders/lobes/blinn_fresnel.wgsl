@@ -1,13 +1,7 @@
 // Blinn's lobe coloured by Schlick's Fresnel term instead of Ks: max(N·H, 0)^e · F,
-// F = F0 + (1 − F0)(1 − V·H)^5 with F0 = Ks, times (e+8)/(8π) when energy-normalised.
-// `BLINN_FRESNEL` in src/shading/lobes.rs.
+// F = F0 + (1 − F0)(1 − V·H)^5 with F0 = Ks, times (e+8)/(8π) when energy-normalised
+// (`blinn_power` in lighting.wgsl). `BLINN_FRESNEL` in src/shading/lobes.rs.
 
 fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
-    let h = normalize(l + v);
-    let exponent = object.shininess * frame.blinn_factor;
-    var scale = 1.0;
-    if frame.energy_normalised != 0u {
-        scale = (exponent + 8.0) / (8.0 * PI);
-    }
-    return specular_power(dot(n, h), exponent) * scale * schlick_fresnel(object.specular.rgb, l, v);
+    return blinn_power(n, l, v) * schlick_fresnel(object.specular.rgb, l, v);
 }

@@ -41,3 +41,18 @@ pub fn main() -> ExitCode {
         }
     }
 }
+
+/// `--out`'s folder must exist, so a long run never ends on an unwritable path.
+pub(crate) fn check_out_folder(out: &std::path::Path) -> Result<(), UsageError> {
+    let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = dir
+        && !dir.is_dir()
+    {
+        return Err(UsageError(format!(
+            "bad --out '{}': folder {} does not exist",
+            out.display(),
+            dir.display()
+        )));
+    }
+    Ok(())
+}

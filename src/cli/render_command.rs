@@ -54,15 +54,6 @@ fn check_output_path(out: &Path) -> Result<(), UsageError> {
             out.display()
         )));
     }
-    let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
-    if let Some(dir) = dir
-        && !dir.is_dir()
-    {
-        return Err(UsageError(format!(
-            "bad --out '{}': folder {} does not exist",
-            out.display(),
-            dir.display()
-        )));
-    }
+    super::check_out_folder(out)?;
     Ok(())
 }

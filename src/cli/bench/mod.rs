@@ -113,16 +113,7 @@ fn output_choice(args: &BenchArgs) -> Result<(Format, Option<PathBuf>), UsageErr
             out.display()
         ))
     })?;
-    let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
-    if let Some(dir) = dir
-        && !dir.is_dir()
-    {
-        return Err(UsageError(format!(
-            "bad --out '{}': folder {} does not exist",
-            out.display(),
-            dir.display()
-        )));
-    }
+    crate::cli::check_out_folder(out)?;
     Ok((format, Some(out.clone())))
 }
 
