@@ -13,6 +13,7 @@ pub mod frame_history;
 pub mod gizmo;
 mod help;
 pub mod input;
+pub mod kept_aside;
 pub mod live_shaders;
 pub mod messages;
 pub mod options;
@@ -20,6 +21,8 @@ mod panels;
 mod plot;
 pub mod shader_watch;
 pub mod state;
+pub mod timestamp;
+pub mod ui_state;
 pub mod viewport;
 mod widgets;
 
@@ -40,6 +43,13 @@ pub fn run(options: WindowOptions) -> anyhow::Result<()> {
         ..Default::default()
     };
     viewport::configure_window_gpu(&mut native.wgpu_options, options.vsync);
+    // eframe's state beside the autosave: its default place when SHADELAB_DATA_DIR is unset,
+    // and there the app checks it at start (`ui_state`), so a data directory holds all of it.
+    native.persistence_path = options
+        .app
+        .data_dir
+        .as_ref()
+        .map(|d| d.join(ui_state::FILE));
     let app = options.app;
     eframe::run_native(
         "shadelab",

@@ -10,7 +10,9 @@
 //! - **Persisted here**, in eframe's storage: how the user looks at the scene (camera mode, fly
 //!   speed, the camera `R` returns to, MSAA, the split view, the frame-time plot, the inspector
 //!   and shader-source panes, the gizmo mode, the light's orbit), what they work on (the
-//!   selection and focus, clamped to the scene on load) and their files (current, recent).
+//!   selection and focus, clamped to the scene on load) and their files (current, recent,
+//!   and what the current file held when last read or written, so that an edit by another
+//!   program is noticed even across a restart).
 //!   `#[serde(default)]`: state saved by an older version loads, a field it lacks starts at its
 //!   default, and a field it has that is gone (`scene`, `problem`) is ignored.
 //! - **Not persisted, so kept elsewhere**: messages to the user (`messages.rs`), open windows
@@ -23,6 +25,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 use super::camera_control::CameraMode;
+use super::documents::DiskVersion;
 use super::gizmo::GizmoMode;
 use super::panels::split_view::SplitView;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
@@ -51,6 +54,9 @@ pub struct AppState {
     pub focus: Focus,
     /// The scene file last opened or saved.
     pub current_file: Option<PathBuf>,
+    /// What `current_file` held when it was last opened or saved, to tell at Save whether
+    /// another program changed it since.
+    pub current_file_version: Option<DiskVersion>,
     /// Most recent first, at most `documents::MAX_RECENT`.
     pub recent_files: Vec<PathBuf>,
     /// Split or difference view settings (saved as `comparison` before it was renamed).
@@ -88,6 +94,7 @@ impl Default for AppState {
             selected_light: 0,
             focus: Focus::Object,
             current_file: None,
+            current_file_version: None,
             recent_files: Vec::new(),
             split_view: SplitView::default(),
             gizmo_mode: GizmoMode::Translate,
@@ -120,6 +127,7 @@ impl AppState {
         self.selected_light = 0;
         self.focus = Focus::Object;
         self.current_file = None;
+        self.current_file_version = None;
         self.orbit_light = false;
     }
 

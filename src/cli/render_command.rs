@@ -38,7 +38,8 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let target = RenderTarget::new(&gpu.device, width, height, msaa)?;
     renderer.render(&scene, scene.settings.model, &target)?;
     let image = target.read_rgba(&gpu.device, &gpu.queue)?;
-    crate::files::save_png_atomically(&image, &args.out)
+    crate::files::save_png_atomically(&image, &args.out)?;
+    Ok(())
 }
 
 fn check_output_path(out: &Path) -> Result<(), UsageError> {

@@ -28,11 +28,21 @@ pub enum SceneFileError {
 
 /// Reads and checks a scene file. The caller's current scene is untouched on error.
 pub fn load_scene_file(path: &Path) -> Result<Scene, SceneFileError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SceneFileError::Read {
+    read_scene_file(path).map(|(scene, _)| scene)
+}
+
+/// Reads and checks a scene file, and returns the bytes it held too, so that the app can tell
+/// later whether another program changed the file.
+pub fn read_scene_file(path: &Path) -> Result<(Scene, Vec<u8>), SceneFileError> {
+    let read_error = |source| SceneFileError::Read {
         path: path.to_owned(),
         source,
-    })?;
-    parse_scene(&text, path)
+    };
+    let bytes = std::fs::read(path).map_err(read_error)?;
+    let text = std::str::from_utf8(&bytes)
+        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
+    let scene = parse_scene(text, path)?;
+    Ok((scene, bytes))
 }
 
 /// Parses scene text; `path` is only used in messages.

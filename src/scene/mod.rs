@@ -13,7 +13,7 @@ mod settings;
 mod world;
 
 pub use camera::Camera;
-pub use file::{SceneFileError, load_scene_file, parse_scene};
+pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file};
 pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};

@@ -1,5 +1,8 @@
 //! The explorer's own windows: the error dialog (the message log's latest error, until
-//! dismissed) and "Save image". Which are open is session state, never persisted.
+//! dismissed), "Save image" and "Scene changed on disk". Which are open is session state,
+//! never persisted.
+
+use std::path::PathBuf;
 
 use super::ShadelabApp;
 use crate::app::documents;
@@ -10,6 +13,17 @@ pub(super) struct Dialogs {
     pub show_help: bool,
     /// The "Save image" window, while open.
     pub save_image: Option<SaveImageDialog>,
+    /// Save found this file changed by another program: the question, until answered.
+    pub changed_on_disk: Option<PathBuf>,
+}
+
+/// The answers to "Scene changed on disk".
+#[derive(Clone, Copy)]
+enum OnDiskChoice {
+    Overwrite,
+    SaveAs,
+    Reload,
+    Cancel,
 }
 
 /// The "Save image" window's choices.
@@ -37,6 +51,68 @@ impl ShadelabApp {
             });
         if dismissed || !open {
             self.messages.dismiss_error();
+        }
+    }
+
+    /// "Scene changed on disk": what Save does when another program changed the current file.
+    /// Nothing is written until the user says Overwrite (or picks another file).
+    pub(super) fn changed_on_disk_dialog(&mut self, ctx: &egui::Context) {
+        let Some(path) = self.dialogs.changed_on_disk.clone() else {
+            return;
+        };
+        let backup = crate::files::backup_path(&path);
+        let backup = backup.file_name().unwrap_or_default().to_string_lossy();
+        let mut choice = None;
+        egui::Window::new("Scene changed on disk")
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label(format!(
+                    "{} was changed by another program since shadelab opened or last saved it.",
+                    path.display()
+                ));
+                ui.label("Saving over it would replace those changes.");
+                ui.horizontal(|ui| {
+                    let buttons = [
+                        (
+                            "Overwrite",
+                            OnDiskChoice::Overwrite,
+                            format!(
+                                "Save this scene over it; the version on disk is kept as {backup}."
+                            ),
+                        ),
+                        (
+                            "Save as…",
+                            OnDiskChoice::SaveAs,
+                            "Save this scene to another file; this one stays as it is.".into(),
+                        ),
+                        (
+                            "Reload",
+                            OnDiskChoice::Reload,
+                            "Open the version on disk instead of this scene (Ctrl+Z undoes it)."
+                                .into(),
+                        ),
+                        ("Cancel", OnDiskChoice::Cancel, "Save nothing now.".into()),
+                    ];
+                    for (label, answer, hint) in buttons {
+                        if ui.button(label).on_hover_text(hint).clicked() {
+                            choice = Some(answer);
+                        }
+                    }
+                });
+            });
+        let Some(choice) = choice else {
+            return;
+        };
+        self.dialogs.changed_on_disk = None;
+        match choice {
+            OnDiskChoice::Overwrite => self.save_to(&path),
+            OnDiskChoice::SaveAs => self.save(true),
+            OnDiskChoice::Reload => self.reload(&path),
+            OnDiskChoice::Cancel => self.messages.info(format!(
+                "not saved: {} is as the other program left it",
+                path.display()
+            )),
         }
     }
 

@@ -1,11 +1,11 @@
 //! Opening and saving scene files, and rendering and saving images: the File menu's and the
 //! shortcuts' actions. A failure is an error message (the dialog shows it) and never changes
-//! the scene.
+//! the scene; a save never overwrites another program's edit without asking.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use super::ShadelabApp;
-use crate::app::documents;
+use crate::app::documents::{self, OnDisk};
 use crate::app::state::Edits;
 
 impl ShadelabApp {
@@ -24,20 +24,67 @@ impl ShadelabApp {
         }
     }
 
-    /// Saves to the current file, or asks where when there is none or `ask` is set.
+    /// Saves to the current file, or asks where when there is none or `ask` is set. A current
+    /// file that another program changed since it was opened or saved is not overwritten: the
+    /// "changed on disk" dialog asks first (Ctrl+S comes here too).
     pub fn save(&mut self, ask: bool) {
-        let path = match (&self.state.current_file, ask) {
-            (Some(path), false) => Some(path.clone()),
-            _ => documents::ask_save("Save scene", "ron", "scene.ron"),
+        let current = self.state.current_file.clone().filter(|_| !ask);
+        let Some(path) = current else {
+            if let Some(path) = documents::ask_save("Save scene", "ron", "scene.ron") {
+                self.save_to(&path);
+            }
+            return;
         };
-        if let Some(path) = path {
-            self.save_to(&path);
+        match documents::on_disk(&path, self.state.current_file_version) {
+            OnDisk::AsLastSeen => self.save_to(&path),
+            OnDisk::Changed => self.dialogs.changed_on_disk = Some(path),
+            OnDisk::Deleted => {
+                if self.write_scene(&path).is_some() {
+                    self.messages.warn(format!(
+                        "{} had been deleted by another program: saved it again",
+                        path.display()
+                    ));
+                }
+            }
         }
     }
 
+    /// Saves to `path` now, whatever is there (its previous version is kept as `.bak`).
     pub fn save_to(&mut self, path: &Path) {
+        if let Some(backup) = self.write_scene(path) {
+            let line = match backup {
+                Some(backup) => format!(
+                    "saved {} (the previous version is {})",
+                    path.display(),
+                    backup.file_name().unwrap_or_default().to_string_lossy()
+                ),
+                None => format!("saved {}", path.display()),
+            };
+            self.messages.info(line);
+        }
+    }
+
+    /// Writes the scene; `Some(backup)` on success, else the error is reported.
+    fn write_scene(&mut self, path: &Path) -> Option<Option<PathBuf>> {
         match documents::save(&mut self.state, path) {
-            Ok(()) => self.messages.info(format!("saved {}", path.display())),
+            Ok(backup) => Some(backup),
+            Err(message) => {
+                self.messages.error(message);
+                None
+            }
+        }
+    }
+
+    /// Replaces the scene with the file's version on disk, only if that version loads; else an
+    /// error, and the scene stays. Undo brings the replaced scene's edits back.
+    pub fn reload(&mut self, path: &Path) {
+        let before = Edits::of(&self.state.scene);
+        match documents::open(&mut self.state, path) {
+            Ok(()) => {
+                self.undoer.add_undo(&before);
+                self.messages
+                    .info(format!("reloaded {} from disk", path.display()));
+            }
             Err(message) => self.messages.error(message),
         }
     }

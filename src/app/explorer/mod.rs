@@ -2,11 +2,11 @@
 //!
 //! [`ShadelabApp`] holds the parts and runs one frame ([`eframe::App::ui`]); each concern is a
 //! child module, with the fields it owns grouped in its own struct:
-//! - `startup`: the first state (options, saved choices, the autosaved scene) and recovery
-//!   after a crash.
+//! - `startup`: the first state (options, saved choices, the autosaved scene);
+//!   `recovery`: the start-up dialog that offers an autosave and reports unreadable files.
 //! - `menus`: the top bar, the File menu and their shortcuts.
 //! - `file_actions`: opening and saving scenes, rendering and saving images.
-//! - `dialogs`: the error dialog and the Save image window.
+//! - `dialogs`: the error dialog, the Save image window and "Scene changed on disk".
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows.
 //! - `layout`: the side panel, the panes beside the view and the status bar.
@@ -20,6 +20,7 @@ mod gpu_reports;
 mod layout;
 mod menus;
 mod overlays;
+mod recovery;
 mod screenshot;
 mod startup;
 mod timeline;
@@ -201,7 +202,8 @@ impl eframe::App for ShadelabApp {
             .inner;
         help::window(&ctx, &mut self.dialogs.show_help);
         self.measure_window(&ctx);
-        self.recovery_dialog(&ctx);
+        self.last_session_dialog(&ctx);
+        self.changed_on_disk_dialog(&ctx);
         self.error_dialog(&ctx);
         self.save_image_dialog(&ctx);
         self.refresh_difference(now);

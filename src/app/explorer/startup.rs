@@ -1,31 +1,44 @@
-//! Start-up and recovery: what the app starts with, and the autosave session that keeps the
-//! scene between runs.
+//! Start-up: what the app starts with, and the autosave session that keeps the scene between
+//! runs.
 //!
 //! The user's choices come from eframe's storage and the scene from the autosave (see the rule
 //! in `state.rs`). The scene is, in order: a scene given on the command line; else the last
-//! session's, if it closed cleanly; else the default. A session that crashed has its scene
-//! offered in a dialog instead of opened, since that scene may be what crashed it.
+//! session's, if it closed cleanly and its newest autosave reads; else the default. Any other
+//! autosave found (a crashed session's, which may be what crashed it; an older version when
+//! the newest could not be read) is offered in a dialog instead of opened (`recovery.rs`).
+//! Whatever could not be read (an autosave, the stored window state) is kept aside and
+//! reported, never silently replaced.
 
 use egui::util::undoer::Undoer;
 
+use super::ShadelabApp;
 use super::dialogs::Dialogs;
 use super::gpu_reports::GpuReports;
 use super::screenshot::ScreenshotPlan;
 use super::timeline::Timeline;
 use super::view::View;
-use super::{Edits, ShadelabApp};
-use crate::app::autosave::{Autosave, LastSession};
+use crate::app::autosave::{Autosave, Autosaved, Ending, LastSession};
 use crate::app::live_shaders::LiveShaders;
 use crate::app::messages::Messages;
 use crate::app::options::AppOptions;
-use crate::app::state::{AppState, STORAGE_KEY};
+use crate::app::state::AppState;
+use crate::app::ui_state;
 use crate::app::viewport::WindowGpu;
 use crate::scene::{MaterialLibrary, Scene};
 
-/// The autosave, and a crashed session's scene until the user restores or discards it.
+/// The autosave, and what start-up has to tell the user until they answer.
 pub(super) struct Session {
     autosave: Option<Autosave>,
-    recovery: Option<Scene>,
+    /// The autosave on offer, until the user restores or discards it.
+    pub recovery: Option<Recovery>,
+    /// What start-up found unreadable, until the user has read it.
+    pub notes: Vec<String>,
+}
+
+/// An autosave on offer, and why it is offered.
+pub(super) struct Recovery {
+    pub autosaved: Autosaved,
+    pub ending: Ending,
 }
 
 impl Session {
@@ -39,34 +52,44 @@ impl Session {
         self.autosave.as_mut()?.tick(scene, now)
     }
 
-    /// A clean exit: the scene is saved and the next start opens it.
+    /// The offered autosave was declined: it is kept aside until the next clean exit.
+    /// Returns where, or why it could not be.
+    pub fn decline(&mut self, recovery: &Recovery) -> Result<std::path::PathBuf, String> {
+        match &self.autosave {
+            Some(autosave) => autosave.decline(&recovery.autosaved.path),
+            None => Err("autosave is off".into()),
+        }
+    }
+
+    /// A clean exit: the scene is saved and the next start opens it; with the restore question
+    /// still open, nothing is written over the offered autosave and the next start asks again.
     pub fn finish(&mut self, scene: &Scene) {
-        if let Some(autosave) = &mut self.autosave {
+        let Some(autosave) = &mut self.autosave else {
+            return;
+        };
+        if self.recovery.is_some() {
+            autosave.leave_unanswered();
+        } else {
             autosave.finish(scene);
         }
     }
 }
 
 /// The first state: the saved choices (unless reset) with the scene chosen as the module says,
-/// and the scene a crashed session left, when it differs from that.
+/// and the autosave to offer, when it differs from that scene.
 fn initial_state(
     options_scene: Option<Scene>,
     reset: bool,
     saved: Option<AppState>,
     last: LastSession,
-) -> (AppState, Option<Scene>) {
+) -> (AppState, Option<Autosaved>) {
     let saved = saved.filter(|_| !reset);
     let had_choices = saved.is_some();
     let mut state = saved.unwrap_or_default();
-    let mut crashed = None;
-    match (options_scene, last) {
-        (Some(scene), last) => {
-            state.set_scene(scene);
-            if let LastSession::Crashed(left) = last {
-                crashed = Some(left);
-            }
-        }
-        (None, LastSession::Closed(scene)) if !reset => {
+    let reopened = last.reopens().cloned();
+    match (options_scene, reopened) {
+        (Some(scene), _) => state.set_scene(scene),
+        (None, Some(scene)) if !reset => {
             if had_choices {
                 // The saved choices hold this session's home camera.
                 state.scene = scene;
@@ -75,30 +98,37 @@ fn initial_state(
                 state.set_scene(scene);
             }
         }
-        (None, LastSession::Crashed(left)) => {
-            state.set_scene(Scene::default());
-            crashed = Some(left);
-        }
         (None, _) => state.set_scene(Scene::default()),
     }
-    // Offer a crashed session's scene only when it differs from what we start with.
-    let recovery = crashed.filter(|left| *left != state.scene);
-    (state, recovery)
+    // Offer an autosave only when it differs from what we start with.
+    let offer = last.offer().filter(|found| found.scene != state.scene);
+    (state, offer)
 }
 
 impl ShadelabApp {
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
-        let saved = cc
-            .storage
-            .and_then(|s| eframe::get_value::<AppState>(s, STORAGE_KEY));
+        let mut notes = Vec::new();
+        let saved = ui_state::restore(cc.storage).unwrap_or_else(|problem| {
+            notes.push(problem);
+            None
+        });
+        if let Some(dir) = &options.data_dir {
+            notes.extend(ui_state::check_file(dir));
+        }
         let (autosave, last) = match options.data_dir {
             Some(dir) => {
                 let (autosave, last) = Autosave::start(dir);
                 (Some(autosave), last)
             }
-            None => (None, LastSession::Nothing),
+            None => (None, LastSession::nothing()),
         };
-        let (state, recovery) = initial_state(options.scene, options.reset, saved, last);
+        notes.extend(last.unreadable.iter().map(|u| u.describe()));
+        let ending = last.ending;
+        let (state, offer) = initial_state(options.scene, options.reset, saved, last);
+        let mut messages = Messages::default();
+        for note in &notes {
+            messages.warn(note.clone());
+        }
         // egui_wgpu's render state goes to the viewport, which alone uses it from here on.
         let gpu = cc.wgpu_render_state.as_ref().map(WindowGpu::install);
         Self {
@@ -109,57 +139,26 @@ impl ShadelabApp {
             measure: Default::default(),
             library: MaterialLibrary::builtin(),
             undoer: Undoer::default(),
-            messages: Messages::default(),
+            messages,
             gpu,
             gpu_reports: GpuReports::default(),
-            session: Session { autosave, recovery },
+            session: Session {
+                autosave,
+                recovery: offer.map(|autosaved| Recovery { autosaved, ending }),
+                notes,
+            },
             dialogs: Dialogs::default(),
             screenshot: options
                 .screenshot_after
                 .map(|(after, path)| ScreenshotPlan::new(after, path)),
         }
     }
-
-    /// "Restore your scene?" while a crashed session's scene is on offer.
-    pub(super) fn recovery_dialog(&mut self, ctx: &egui::Context) {
-        let Some(scene) = &self.session.recovery else {
-            return;
-        };
-        let mut choice = None;
-        egui::Window::new("Restore your scene?")
-            .collapsible(false)
-            .resizable(false)
-            .show(ctx, |ui| {
-                ui.label("shadelab did not close cleanly last time.");
-                ui.label(format!(
-                    "An autosaved scene with {} objects and {} lights can be restored.",
-                    scene.objects.len(),
-                    scene.lights.len()
-                ));
-                ui.horizontal(|ui| {
-                    if ui.button("Restore").clicked() {
-                        choice = Some(true);
-                    }
-                    if ui.button("Discard").clicked() {
-                        choice = Some(false);
-                    }
-                });
-            });
-        match choice {
-            Some(true) => {
-                if let Some(scene) = self.session.recovery.take() {
-                    self.undoer.add_undo(&Edits::of(&self.state.scene));
-                    self.state.set_scene(scene);
-                }
-            }
-            Some(false) => self.session.recovery = None,
-            None => {}
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
+    use std::path::PathBuf;
+
     use super::*;
     use crate::app::camera_control::CameraMode;
 
@@ -167,6 +166,28 @@ mod tests {
         let mut scene = Scene::default();
         scene.objects[0].material.shininess = shininess;
         scene
+    }
+
+    /// A last session that ended so, with `scene` as its newest (or an older) autosave.
+    fn last(ending: Ending, scene: Scene, newest: bool) -> LastSession {
+        LastSession {
+            ending,
+            found: Some(Autosaved {
+                scene,
+                path: PathBuf::from("/data/autosave.ron"),
+                written: None,
+                newest,
+            }),
+            unreadable: Vec::new(),
+        }
+    }
+
+    fn closed(scene: Scene) -> LastSession {
+        last(Ending::Clean, scene, true)
+    }
+
+    fn crashed(scene: Scene) -> LastSession {
+        last(Ending::Crashed, scene, true)
     }
 
     fn choices() -> AppState {
@@ -178,12 +199,7 @@ mod tests {
 
     #[test]
     fn a_clean_last_session_reopens_its_scene_with_the_saved_choices() {
-        let (state, recovery) = initial_state(
-            None,
-            false,
-            Some(choices()),
-            LastSession::Closed(scene(5.0)),
-        );
+        let (state, recovery) = initial_state(None, false, Some(choices()), closed(scene(5.0)));
         assert_eq!(state.scene, scene(5.0));
         assert_eq!(state.camera_mode, CameraMode::Orbit);
         assert_eq!(recovery, None);
@@ -191,27 +207,20 @@ mod tests {
 
     #[test]
     fn reset_ignores_the_choices_and_the_last_scene_but_still_offers_a_crashed_one() {
-        let (state, recovery) =
-            initial_state(None, true, Some(choices()), LastSession::Closed(scene(5.0)));
+        let (state, recovery) = initial_state(None, true, Some(choices()), closed(scene(5.0)));
         assert_eq!(state, AppState::default());
         assert_eq!(recovery, None);
-        let (state, recovery) = initial_state(
-            None,
-            true,
-            Some(choices()),
-            LastSession::Crashed(scene(5.0)),
-        );
+        let (state, recovery) = initial_state(None, true, Some(choices()), crashed(scene(5.0)));
         assert_eq!(state, AppState::default());
-        assert_eq!(recovery, Some(scene(5.0)));
+        assert_eq!(recovery.map(|r| r.scene), Some(scene(5.0)));
     }
 
     #[test]
     fn a_crashed_scene_is_offered_not_opened_and_only_when_it_differs() {
-        let (state, recovery) = initial_state(None, false, None, LastSession::Crashed(scene(5.0)));
+        let (state, recovery) = initial_state(None, false, None, crashed(scene(5.0)));
         assert_eq!(state.scene, Scene::default());
-        assert_eq!(recovery, Some(scene(5.0)));
-        let (_, recovery) =
-            initial_state(None, false, None, LastSession::Crashed(Scene::default()));
+        assert_eq!(recovery.map(|r| r.scene), Some(scene(5.0)));
+        let (_, recovery) = initial_state(None, false, None, crashed(Scene::default()));
         assert_eq!(recovery, None, "the same scene is not worth a dialog");
     }
 
@@ -223,10 +232,28 @@ mod tests {
             Some(given.clone()),
             false,
             Some(choices()),
-            LastSession::Closed(scene(5.0)),
+            closed(scene(5.0)),
         );
         assert_eq!(state.scene, given);
         assert_eq!(state.home_camera, given.camera);
         assert_eq!(state.camera_mode, CameraMode::Orbit, "the choices stay");
+    }
+
+    #[test]
+    fn an_older_version_is_offered_even_after_a_clean_exit() {
+        // The newest autosave could not be read: the one before it is not what the user last
+        // had, so it is offered, not opened.
+        let (state, recovery) =
+            initial_state(None, false, None, last(Ending::Clean, scene(5.0), false));
+        assert_eq!(state.scene, Scene::default());
+        assert_eq!(recovery.map(|r| r.scene), Some(scene(5.0)));
+        let (state, recovery) = initial_state(
+            None,
+            false,
+            None,
+            last(Ending::Unanswered, scene(6.0), true),
+        );
+        assert_eq!(state.scene, Scene::default());
+        assert_eq!(recovery.map(|r| r.scene), Some(scene(6.0)), "asked again");
     }
 }
