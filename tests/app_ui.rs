@@ -309,6 +309,8 @@ fn a_file_that_will_not_open_waits_in_a_dialog_and_the_status_bar_keeps_the_late
     );
     // A later success takes the status bar.
     let good = dir.join("good.ron");
+    // A new file: the line has no backup to mention.
+    let _ = std::fs::remove_file(&good);
     harness.state_mut().save_to(&good);
     harness.run_steps(2);
     let status = harness.state().status().unwrap_or_default().to_owned();

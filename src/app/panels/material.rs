@@ -58,6 +58,10 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
     );
     ui.add(
         egui::Slider::new(&mut material.shininess, 1.0..=1024.0)
+            // Only the user's edits are clamped and rounded: drawn with the default, the
+            // slider would round every frame, silently changing a loaded scene (pearl's
+            // 11.264 became 11.26 on the first frame, so every start "changed" the scene).
+            .clamping(egui::SliderClamping::Edits)
             .logarithmic(true)
             .text("shininess n")
             .max_decimals(2),
