@@ -1,13 +1,15 @@
 //! Never crash, never lose a scene: GPU errors are reported, not fatal; a missing GPU is one
-//! clear sentence; a save killed half way leaves a file that parses.
+//! clear sentence; a save or an autosave killed half way leaves a file that parses; an
+//! autosave cut short anywhere is kept aside with the place it stops.
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use egui_kittest::Harness;
+use shadelab::app::autosave::Autosave;
 use shadelab::app::{AppOptions, ShadelabApp};
-use shadelab::scene::{Scene, load_scene_file, save_scene_file};
+use shadelab::scene::{Scene, load_scene_file, save_scene_file, scene_to_ron};
 
 fn out_dir(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -167,5 +169,137 @@ fn a_save_killed_half_way_leaves_the_old_file_or_the_new_one() {
     assert!(
         versions_seen.len() > 3,
         "the saver barely ran: {versions_seen:?}"
+    );
+}
+
+#[test]
+fn an_autosave_killed_half_way_always_leaves_a_version_that_reads() {
+    if let Some(dir) = std::env::var_os("SHADELAB_AUTOSAVE_LOOP_DIR") {
+        // Child mode: autosave forever until killed, as the app does every few seconds.
+        let (mut autosave, _) = Autosave::start(PathBuf::from(dir));
+        for i in 0.. {
+            assert_eq!(autosave.save(&scene(i)), None, "autosave failed");
+        }
+    }
+    let dir = out_dir("killed_autosave");
+    for entry in std::fs::read_dir(&dir).expect("dir").flatten() {
+        let _ = std::fs::remove_file(entry.path());
+    }
+    let (mut kills, mut older_offered) = (0, 0);
+    let mut versions_seen = std::collections::BTreeSet::new();
+    let started = Instant::now();
+    while kills < 25 && started.elapsed() < Duration::from_secs(60) {
+        let mut child = Command::new(std::env::current_exe().expect("test binary"))
+            .args([
+                "an_autosave_killed_half_way_always_leaves_a_version_that_reads",
+                "--exact",
+                "--nocapture",
+            ])
+            .env("SHADELAB_AUTOSAVE_LOOP_DIR", &dir)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("spawn autosaver");
+        std::thread::sleep(Duration::from_millis(40 + (kills * 7) % 50));
+        child.kill().expect("kill autosaver");
+        child.wait().expect("reap autosaver");
+        kills += 1;
+        // What the next start of the app finds.
+        let (_, last) = Autosave::start(dir.clone());
+        assert!(
+            last.unreadable.is_empty(),
+            "after kill {kills}: {:?}",
+            last.unreadable
+        );
+        let found = last
+            .found
+            .unwrap_or_else(|| panic!("after kill {kills}: no autosave at all"));
+        if !found.newest {
+            older_offered += 1;
+        }
+        let n = found.scene.objects[0].material.shininess as u32 - 1;
+        assert_eq!(found.scene, scene(n), "after kill {kills}: a mixture");
+        versions_seen.insert(n);
+        let temporaries = std::fs::read_dir(&dir)
+            .expect("dir")
+            .flatten()
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+            .count();
+        assert_eq!(temporaries, 0, "after kill {kills}: temporary files left");
+    }
+    assert!(kills >= 10, "only {kills} kills in a minute");
+    assert!(
+        versions_seen.len() > 3,
+        "the autosaver barely ran: {versions_seen:?}"
+    );
+    eprintln!(
+        "{kills} kills: a readable version every time; {older_offered} times the newest was \
+         missing (killed between the rotation's renames) and the one before was found; {} \
+         distinct versions",
+        versions_seen.len()
+    );
+}
+
+#[test]
+fn an_autosave_cut_short_at_any_length_is_kept_aside_with_its_place() {
+    let dir = out_dir("truncated_autosaves");
+    for entry in std::fs::read_dir(&dir).expect("dir").flatten() {
+        let _ = std::fs::remove_file(entry.path());
+    }
+    let text = scene_to_ron(&scene(4)).expect("encode");
+    let bytes = text.as_bytes();
+    let (mut read, mut kept) = (0, 0);
+    let started = Instant::now();
+    for cut in 0..bytes.len() {
+        std::fs::write(dir.join("autosave.ron"), &bytes[..cut]).expect("write");
+        let (mut autosave, last) = Autosave::start(dir.clone());
+        match (&last.found, last.unreadable.as_slice()) {
+            (Some(found), []) => {
+                assert_eq!(found.scene, scene(4), "cut at {cut}: a different scene");
+                read += 1;
+            }
+            (None, [unreadable]) => {
+                // "…/autosave.ron:LINE:COLUMN: message"
+                let place = unreadable
+                    .error
+                    .split("autosave.ron:")
+                    .nth(1)
+                    .and_then(|rest| {
+                        let mut parts = rest.splitn(3, ':');
+                        Some((
+                            parts.next()?.parse::<usize>().ok()?,
+                            parts.next()?.parse::<usize>().ok()?,
+                        ))
+                    });
+                assert!(
+                    place.is_some(),
+                    "cut at {cut}: no line:column in {}",
+                    unreadable.error
+                );
+                let moved = unreadable.kept_as.as_ref().expect("moved aside");
+                assert_eq!(std::fs::read(moved).expect("kept"), &bytes[..cut]);
+                kept += 1;
+            }
+            other => panic!("cut at {cut}: {other:?}"),
+        }
+        autosave.finish(&Scene::default());
+        let _ = std::fs::remove_file(dir.join("autosave.ron"));
+    }
+    let kept_files = std::fs::read_dir(&dir)
+        .expect("dir")
+        .flatten()
+        .filter(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with("autosave.unreadable-")
+        })
+        .count();
+    assert_eq!(kept_files, 5, "the kept files are not bounded");
+    eprintln!(
+        "{} cuts of a {}-byte autosave in {:.1} s: {read} still read as the scene, {kept} kept \
+         aside with line:column",
+        bytes.len(),
+        bytes.len(),
+        started.elapsed().as_secs_f64()
     );
 }

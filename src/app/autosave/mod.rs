@@ -13,6 +13,9 @@
 //!   (never overwritten by the next autosave) and reported; the newest [`kept_aside::LIMIT`].
 //! - `autosave.declined-<time>.ron`: an autosave the user chose not to restore, kept until the
 //!   next clean exit in case that was a mistake.
+//!
+//! A write killed half way leaves a temporary `.autosave.ron.<pid>.tmp`; start-up removes
+//! those, so crashes cannot pile them up.
 
 pub mod rotation;
 
@@ -145,6 +148,7 @@ impl Autosave {
             Err(_) => Ending::Crashed,
         };
         let (found, unreadable) = read_newest(&dir, SystemTime::now());
+        remove_stale_temporaries(&dir);
         let _ = std::fs::write(lock_path(&dir), std::process::id().to_string());
         let last = LastSession {
             ending,
@@ -255,6 +259,21 @@ fn read_newest(dir: &Path, now: SystemTime) -> (Option<Autosaved>, Vec<Unreadabl
         }
     }
     (None, unreadable)
+}
+
+/// A write killed half way leaves its temporary file (`.autosave.ron.<pid>.tmp`); the process
+/// that wrote it is gone, so nothing else would ever remove it.
+fn remove_stale_temporaries(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        if name.starts_with(".autosave.ron.") && name.ends_with(".tmp") {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 fn lock_path(dir: &Path) -> PathBuf {

@@ -66,6 +66,8 @@ impl ShadelabApp {
         egui::Window::new("Scene changed on disk")
             .collapsible(false)
             .resizable(false)
+            .pivot(egui::Align2::CENTER_CENTER)
+            .default_pos(ctx.content_rect().center())
             .show(ctx, |ui| {
                 ui.label(format!(
                     "{} was changed by another program since shadelab opened or last saved it.",

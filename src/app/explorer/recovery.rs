@@ -118,10 +118,13 @@ impl ShadelabApp {
         let notes = &self.session.notes;
         let recovery = self.session.recovery.as_ref();
         let opened = &self.state.scene;
+        // In the middle of the window, where it is seen first; movable, to see the scene.
         egui::Window::new(title)
             .collapsible(false)
             .resizable(false)
             .default_width(520.0)
+            .pivot(egui::Align2::CENTER_CENTER)
+            .default_pos(ctx.content_rect().center())
             .show(ctx, |ui| {
                 for note in notes {
                     ui.colored_label(ui.visuals().warn_fg_color, note);
@@ -213,11 +216,15 @@ fn offer_ui(ui: &mut egui::Ui, recovery: &Recovery, opened: &Scene, choice: &mut
             *choice = Some(Choice::Discard);
         }
     });
-    ui.small(format!(
-        "Discard keeps the autosave ({}) until shadelab next closes cleanly. Until you choose, \
-         changes are not autosaved.",
-        recovery.autosaved.path.display()
-    ));
+    let weak = ui.visuals().weak_text_color();
+    ui.colored_label(
+        weak,
+        format!(
+            "Discard keeps the autosave ({}) until shadelab next closes cleanly.",
+            recovery.autosaved.path.display()
+        ),
+    );
+    ui.colored_label(weak, "Until you choose, changes are not autosaved.");
 }
 
 #[cfg(test)]
