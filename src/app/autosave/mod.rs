@@ -354,6 +354,15 @@ mod tests {
         assert_eq!(offer.scene, scene(5.0));
         assert!(!offer.newest);
         assert_eq!(offer.path, rotation::path(&dir, 1));
+        // The newest missing (a kill between the rotation's renames): the same offer, and
+        // nothing to report.
+        let (_, last) = Autosave::start(dir.clone());
+        assert!(last.unreadable.is_empty());
+        assert_eq!(last.reopens(), None);
+        assert_eq!(
+            last.offer().map(|f| (f.scene, f.newest)),
+            Some((scene(5.0), false))
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 
