@@ -29,6 +29,7 @@ use common::measuring::{
 };
 use glam::Vec3;
 use shadelab::render::DrawMode;
+use shadelab::render::driver::mesa_major;
 use shadelab::scene::MeshKind;
 use shadelab::shading::{Evaluation, ShadingModel};
 
@@ -92,12 +93,6 @@ impl FragmentCounting {
             Self::BlocksTouched => count.is_multiple_of(16) && count >= 16 * blocks,
         }
     }
-}
-
-/// 25 from "Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)".
-fn mesa_major(driver_info: &str) -> Option<u32> {
-    let (_, after) = driver_info.split_once("Mesa ")?;
-    after.split('.').next()?.parse().ok()
 }
 
 #[test]

@@ -17,6 +17,7 @@ use shadelab::scene::{
     Attenuation, BlinnFactor, Camera, Light, LightKind, Material, MeshKind, Object, OutputMode,
     RenderSettings, Scene, Transform,
 };
+use shadelab::shading::evaluation::interpolate;
 use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::{Evaluation, Parameter, ShadingModel, incidence};
 
@@ -187,9 +188,7 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) -> Result<(), String> {
                 continue;
             }
             if spec.has_hard_edges() {
-                let [a, b, c] = px.triangle;
-                let n = (a.normal * px.bary.x + b.normal * px.bary.y + c.normal * px.bary.z)
-                    .normalize_or_zero();
+                let (_, n) = interpolate(&px.triangle, px.bary);
                 let material = &scene.objects[px.object].material;
                 if spec.edge_margin(px.point, n, material, &ctx) < EDGE_EPSILON {
                     on_edge += 1;

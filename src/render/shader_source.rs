@@ -83,17 +83,14 @@ impl ShaderSet {
 
     /// The complete, checked source of `kind`'s module.
     pub fn module(&self, kind: PassKind) -> Result<String, String> {
-        let prelude = shaders::prelude();
         let mut texts = Vec::new();
         for file in shaders::pass_parts(kind) {
             texts.push((self.display_name(file), self.read(file)?));
         }
-        let composed = ComposedModule::new(
-            std::iter::once((PRELUDE_NAME.to_owned(), prelude.as_str())).chain(
-                texts
-                    .iter()
-                    .map(|(name, text)| (name.clone(), text.as_str())),
-            ),
+        let composed = ComposedModule::with_prelude(
+            texts
+                .iter()
+                .map(|(name, text)| (name.clone(), text.as_str())),
         );
         let entry_file = shaders::pass_parts(kind)
             .last()

@@ -26,8 +26,13 @@ const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
 /// The constants Rust and WGSL share, as WGSL: light count, the ids of the term views, light
-/// kinds and output modes, and the models' clamps and thresholds.
-pub fn prelude() -> String {
+/// kinds and output modes, and the models' clamps and thresholds. Written once per process.
+pub fn prelude() -> &'static str {
+    static PRELUDE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    PRELUDE.get_or_init(write_prelude)
+}
+
+fn write_prelude() -> String {
     let mut text = String::from(
         "// Written by src/render/shaders.rs from the Rust constants named beside each line.\n",
     );
@@ -136,6 +141,11 @@ pub struct ComposedModule {
 }
 
 impl ComposedModule {
+    /// The generated prelude, then `parts`: a module as the renderer compiles it.
+    pub fn with_prelude<'a>(parts: impl IntoIterator<Item = (String, &'a str)>) -> Self {
+        Self::new(std::iter::once((PRELUDE_NAME.to_owned(), prelude())).chain(parts))
+    }
+
     /// The parts joined, each followed by a newline.
     pub fn new<'a>(parts: impl IntoIterator<Item = (String, &'a str)>) -> Self {
         let mut source = String::new();
@@ -167,14 +177,10 @@ impl ComposedModule {
 
 /// `kind`'s complete module from the embedded sources.
 pub fn embedded_module(kind: PassKind) -> String {
-    let prelude = prelude();
-    let parts = pass_parts(kind);
-    ComposedModule::new(
-        std::iter::once((PRELUDE_NAME.to_owned(), prelude.as_str())).chain(
-            parts
-                .iter()
-                .map(|f| ((*f).to_owned(), embedded(f).unwrap_or_default())),
-        ),
+    ComposedModule::with_prelude(
+        pass_parts(kind)
+            .into_iter()
+            .map(|f| (f.to_owned(), embedded(f).unwrap_or_default())),
     )
     .source
 }

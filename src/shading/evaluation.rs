@@ -98,13 +98,7 @@ pub struct Evaluated {
 impl Evaluated {
     /// The terms at the pixel: the sites' terms blended by weight (unclamped).
     pub fn terms(&self) -> LightingTerms {
-        self.sites
-            .iter()
-            .fold(LightingTerms::default(), |sum, s| LightingTerms {
-                ambient: sum.ambient + s.weight * s.terms.ambient,
-                diffuse: sum.diffuse + s.weight * s.terms.diffuse,
-                specular: sum.specular + s.weight * s.terms.specular,
-            })
+        self.sites.iter().map(|s| s.terms.scaled(s.weight)).sum()
     }
 }
 
@@ -135,14 +129,7 @@ pub fn evaluate(
     };
     let sites = match spec.evaluation {
         Evaluation::PerFragment => {
-            let point = triangle[0].position * bary.x
-                + triangle[1].position * bary.y
-                + triangle[2].position * bary.z;
-            // Interpolated normals are shorter than 1 between vertices: renormalise.
-            let normal = (triangle[0].normal * bary.x
-                + triangle[1].normal * bary.y
-                + triangle[2].normal * bary.z)
-                .normalize_or_zero();
+            let (point, normal) = interpolate(triangle, bary);
             vec![site(point, normal, 1.0, false)]
         }
         Evaluation::PerVertex => triangle
@@ -157,6 +144,16 @@ pub fn evaluate(
     };
     let colour = sites.iter().map(|s| s.weight * s.output).sum();
     Evaluated { sites, colour }
+}
+
+/// The point with barycentric weights `bary` and its unit normal, as the rasteriser
+/// interpolates them for a fragment (interpolated normals are shorter than 1 between vertices,
+/// so it is renormalised).
+pub fn interpolate(triangle: &Triangle, bary: Vec3) -> (Vec3, Vec3) {
+    let [a, b, c] = triangle;
+    let point = a.position * bary.x + b.position * bary.y + c.position * bary.z;
+    let normal = (a.normal * bary.x + b.normal * bary.y + c.normal * bary.z).normalize_or_zero();
+    (point, normal)
 }
 
 /// The triangle's centroid and geometric normal, on the side its vertex normals face (the

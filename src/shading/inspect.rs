@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use glam::Vec3;
 
-use super::evaluation::{Evaluated, Site, evaluate};
+use super::evaluation::{Evaluated, Site, evaluate, interpolate};
 use super::lighting::reflect;
 use super::lobes::LobeInput;
 use super::reference::{PixelReference, ReferenceRenderer};
@@ -62,15 +62,11 @@ pub fn inspect(
     let spec = model.spec();
     let evaluated = evaluate(spec, &hit.triangle, hit.bary, material, &ctx);
     let (point, n) = match spec.evaluation {
-        Evaluation::PerFace => (evaluated.sites[0].point, evaluated.sites[0].normal),
-        Evaluation::PerFragment => (evaluated.sites[0].point, evaluated.sites[0].normal),
-        Evaluation::PerVertex => {
-            let t = &hit.triangle;
-            let normal =
-                (t[0].normal * hit.bary.x + t[1].normal * hit.bary.y + t[2].normal * hit.bary.z)
-                    .normalize_or_zero();
-            (hit.point, normal)
+        Evaluation::PerFragment | Evaluation::PerFace => {
+            (evaluated.sites[0].point, evaluated.sites[0].normal)
         }
+        // The vertices light it; the vectors are drawn at the pixel, to explain.
+        Evaluation::PerVertex => (hit.point, interpolate(&hit.triangle, hit.bary).1),
     };
     // Point and spot lights: towards the light; directional: against its direction.
     let l = scene

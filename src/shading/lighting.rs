@@ -88,6 +88,33 @@ impl LightingTerms {
     pub fn total(&self) -> Vec3 {
         self.ambient + self.diffuse + self.specular
     }
+
+    /// Each term times `weight` (a vertex's share of a pixel).
+    pub fn scaled(self, weight: f32) -> Self {
+        Self {
+            ambient: weight * self.ambient,
+            diffuse: weight * self.diffuse,
+            specular: weight * self.specular,
+        }
+    }
+}
+
+impl std::ops::Add for LightingTerms {
+    type Output = Self;
+
+    fn add(self, other: Self) -> Self {
+        Self {
+            ambient: self.ambient + other.ambient,
+            diffuse: self.diffuse + other.diffuse,
+            specular: self.specular + other.specular,
+        }
+    }
+}
+
+impl std::iter::Sum for LightingTerms {
+    fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
+        iter.fold(Self::default(), |sum, t| sum + t)
+    }
 }
 
 /// `max(cos, 0)^exponent`, with a zero lobe for a surface facing away; `pow(0, 0)` stays 0 so
@@ -197,13 +224,7 @@ pub fn light_terms(
 
 /// The lights' terms added up.
 pub fn sum_terms(contributions: &[LightContribution]) -> LightingTerms {
-    contributions
-        .iter()
-        .fold(LightingTerms::default(), |sum, c| LightingTerms {
-            ambient: sum.ambient + c.terms.ambient,
-            diffuse: sum.diffuse + c.terms.diffuse,
-            specular: sum.specular + c.terms.specular,
-        })
+    contributions.iter().map(|c| c.terms).sum()
 }
 
 /// Schlick's Fresnel approximation per channel, `F0 + (1 − F0)·(1 − V·H)^5`, with H the half

@@ -56,28 +56,33 @@ pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
                 egui::CollapsingHeader::new(egui::RichText::new(name).strong())
                     .id_salt(("shader_source_part", *file))
                     .default_open(true)
-                    .show(ui, |ui| source_text(ui, shaders.text(file), file));
+                    .show(ui, |ui| source_text(ui, as_text(shaders.text(file)), file));
             }
             ui.add_space(8.0);
             ui.label("Shared by every model, in front of the parts above:");
             egui::CollapsingHeader::new(PRELUDE_NAME)
                 .id_salt("shader_source_prelude")
                 .default_open(false)
-                .show(ui, |ui| source_text(ui, &Ok(prelude()), "prelude"));
+                .show(ui, |ui| source_text(ui, Ok(prelude()), "prelude"));
             for file in shared {
                 let name = shaders.set().display_name(file);
                 egui::CollapsingHeader::new(name)
                     .id_salt(("shader_source_shared", file))
                     .default_open(false)
-                    .show(ui, |ui| source_text(ui, shaders.text(file), file));
+                    .show(ui, |ui| source_text(ui, as_text(shaders.text(file)), file));
             }
         });
 }
 
+/// A file read for the pane, as the text or the reason it could not be read.
+fn as_text(read: &Result<String, String>) -> Result<&str, &str> {
+    read.as_deref().map_err(String::as_str)
+}
+
 /// A file's text in a monospace, selectable, read-only view with line numbers beside it.
-fn source_text(ui: &mut egui::Ui, text: &Result<String, String>, id: &str) {
+fn source_text(ui: &mut egui::Ui, text: Result<&str, &str>, id: &str) {
     let text = match text {
-        Ok(text) => text.as_str(),
+        Ok(text) => text,
         Err(problem) => {
             ui.colored_label(ui.visuals().error_fg_color, problem);
             return;

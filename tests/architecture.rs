@@ -1,0 +1,101 @@
+//! The structure the code is held to, checked on the source tree itself (no GPU): data flows
+//! one way between the modules, no file grows past what one person reads at once, and entry
+//! points live only in the evaluation parts (no model has a shader file of its own).
+
+use std::path::{Path, PathBuf};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// Every file under `dir` (relative to the repository) whose name ends in `ext`.
+fn files(dir: &str, ext: &str) -> Vec<PathBuf> {
+    fn walk(dir: &Path, ext: &str, found: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).expect("a readable folder") {
+            let path = entry.expect("a folder entry").path();
+            if path.is_dir() {
+                walk(&path, ext, found);
+            } else if path.to_string_lossy().ends_with(ext) {
+                found.push(path);
+            }
+        }
+    }
+    let mut found = Vec::new();
+    walk(&Path::new(ROOT).join(dir), ext, &mut found);
+    assert!(!found.is_empty(), "no {ext} files under {dir}");
+    found
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn data_flows_one_way_between_the_modules() {
+    // Each module, and the modules whose paths may not appear in it (`crate::NAME`).
+    let rules: [(&str, &[&str]); 5] = [
+        ("src/scene", &["shading", "render", "measure", "app", "cli"]),
+        ("src/shading", &["render", "measure", "app", "cli"]),
+        ("src/render", &["measure", "app", "cli"]),
+        ("src/measure", &["app", "cli"]),
+        ("src/app", &["cli"]),
+    ];
+    let mut broken = Vec::new();
+    for (dir, forbidden) in rules {
+        for path in files(dir, ".rs") {
+            let text = read(&path);
+            for module in forbidden {
+                let needle = format!("crate::{module}");
+                for (i, line) in text.lines().enumerate() {
+                    if line.contains(&needle) {
+                        broken.push(format!("{}:{}: {}", path.display(), i + 1, line.trim()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "back-references:\n{}", broken.join("\n"));
+}
+
+#[test]
+fn no_rust_file_is_over_six_hundred_lines() {
+    let mut long = Vec::new();
+    for dir in ["src", "tests"] {
+        for path in files(dir, ".rs") {
+            // Generated data: the Utah teapot's control points.
+            if path.ends_with("src/scene/mesh/teapot_data.rs") {
+                continue;
+            }
+            let lines = read(&path).lines().count();
+            let limit = if path.ends_with("src/app/explorer/mod.rs") {
+                400
+            } else {
+                600
+            };
+            if lines > limit {
+                long.push(format!("{}: {lines} lines (limit {limit})", path.display()));
+            }
+        }
+    }
+    assert!(long.is_empty(), "{}", long.join("\n"));
+}
+
+#[test]
+fn entry_points_live_only_in_the_evaluation_parts() {
+    // A model's shader is the shared parts plus its row's lobe, diffuse form and evaluation;
+    // only the evaluations (and the passes that are not models) have entry points.
+    let own_passes = ["unlit.wgsl", "wireframe.wgsl", "composite.wgsl"];
+    for path in files("shaders", ".wgsl") {
+        let text = read(&path);
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        let allowed = path.parent().is_some_and(|p| p.ends_with("evaluation"))
+            || name.is_some_and(|n| own_passes.contains(&n.as_str()));
+        if !allowed {
+            for stage in ["@vertex", "@fragment"] {
+                assert!(
+                    !text.contains(stage),
+                    "{} has a {stage} entry point: entry points belong in shaders/evaluation/",
+                    path.display()
+                );
+            }
+        }
+    }
+}
