@@ -2,7 +2,10 @@
 // Rust and WGSL share, written by src/render/shaders.rs). A lit model's module goes on with
 // lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
 // (diffuse/*.wgsl: `diffuse_factor`) and its evaluation's entry points (evaluation/*.wgsl:
-// `vs_main`, `fs_main`), as its row in src/shading/model.rs names them.
+// `vs_main`, `fs_main`), as its row in src/shading/model.rs names them. Last comes the draw
+// part, generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
+// `draw_energy_normalised` and, for lit models, `each_light`; read from the frame uniforms in
+// the generic pipeline, written in as constants in a specialised one.
 // The layouts here mirror src/render/uniforms.rs; a test reflects them with naga.
 
 // One enabled light (the CPU leaves disabled ones out). 112 bytes, `LightUniform` in Rust.
@@ -118,7 +121,7 @@ fn linear_to_srgb(x: f32) -> f32 {
 // The value written to the 8-bit target: clamped, and sRGB-encoded in linear mode.
 fn encode_output(colour: vec3<f32>) -> vec4<f32> {
     let c = clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0));
-    if frame.output_mode == OUTPUT_LINEAR {
+    if draw_output() == OUTPUT_LINEAR {
         return vec4<f32>(linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b), 1.0);
     }
     return vec4<f32>(c, 1.0);

@@ -38,21 +38,28 @@ struct Incidence {
     factor: f32,
 }
 
+// Light `i` of the frame, whose kind is `kind` (a constant in a specialised pipeline, so only
+// that kind's code is compiled; `frame.lights[i].kind` in the generic one). Fields are read in
+// place: copying the 112-byte struct out of the array costs llvmpipe per fragment.
 // point: L = normalize(position − p), factor 1 / (kc + kl·d + kq·d²);
 // directional: L = −direction, factor 1;
 // spot: as point, times the cone term of cos θ = dot(−L, direction).
 // `incidence` in src/shading/lighting.rs.
-fn incidence(light: Light, p: vec3<f32>) -> Incidence {
-    if light.kind == LIGHT_DIRECTIONAL {
-        return Incidence(-light.direction.xyz, 1.0);
+fn incidence(i: u32, kind: u32, p: vec3<f32>) -> Incidence {
+    if kind == LIGHT_DIRECTIONAL {
+        return Incidence(-frame.lights[i].direction.xyz, 1.0);
     }
-    let to_light = light.position.xyz - p;
-    let d = length(to_light);
-    let l = normalize(to_light);
-    let a = light.attenuation.xyz;
-    var factor = 1.0 / (a.x + a.y * d + a.z * d * d);
-    if light.kind == LIGHT_SPOT {
-        factor *= spot_cone(dot(-l, light.direction.xyz), light.cos_inner, light.cos_outer, light.falloff);
+    let to_light = frame.lights[i].position.xyz - p;
+    // One inverse square root gives both the distance and the unit vector.
+    let d2 = dot(to_light, to_light);
+    let inv_d = inverseSqrt(d2);
+    let d = d2 * inv_d;
+    let l = to_light * inv_d;
+    let a = frame.lights[i].attenuation.xyz;
+    var factor = 1.0 / (a.x + a.y * d + a.z * d2);
+    if kind == LIGHT_SPOT {
+        let cone = dot(-l, frame.lights[i].direction.xyz);
+        factor *= spot_cone(cone, frame.lights[i].cos_inner, frame.lights[i].cos_outer, frame.lights[i].falloff);
     }
     return Incidence(l, factor);
 }
@@ -64,7 +71,7 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
     let h = normalize(l + v);
     let exponent = object.shininess * frame.blinn_factor;
     var scale = 1.0;
-    if frame.energy_normalised != 0u {
+    if draw_energy_normalised() {
         scale = (exponent + 8.0) / (8.0 * PI);
     }
     return specular_power(dot(n, h), exponent) * scale;
@@ -78,26 +85,34 @@ fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return f0 + (vec3<f32>(1.0) - f0) * (m2 * m2 * m);
 }
 
-// Ambient, diffuse and specular, summed over the lights, each light's terms scaled by its
-// attenuation and spot cone (ambient too, as in OpenGL's fixed function). The diffuse and
-// specular only count where N·L > 0, so a face turned away from a light gets none of its
-// highlight. `diffuse_factor` and `specular_lobe` are the model's diffuse form and lobe.
+fn no_terms() -> Terms {
+    return Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
+}
+
+// Light `i`'s ambient, diffuse and specular added to `terms`, each scaled by its attenuation
+// and spot cone (ambient too, as in OpenGL's fixed function). The diffuse and specular only
+// count where N·L > 0, so a face turned away from a light gets none of its highlight.
+// `diffuse_factor` and `specular_lobe` are the model's diffuse form and lobe.
+fn add_light(terms: Terms, i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) -> Terms {
+    let inc = incidence(i, kind, p);
+    let l = inc.l;
+    let n_dot_l = dot(n, l);
+    var sum = terms;
+    sum.ambient += inc.factor * object.ambient.rgb * frame.lights[i].ambient.rgb;
+    if n_dot_l > 0.0 {
+        sum.diffuse += inc.factor * diffuse_factor(n_dot_l) * object.diffuse.rgb * frame.lights[i].diffuse.rgb;
+        sum.specular += inc.factor * specular_lobe(n, l, v) * frame.lights[i].specular.rgb;
+    }
+    return sum;
+}
+
+// The terms summed over the frame's lights. `each_light` is generated per pipeline (the draw
+// part, src/render/draw_constants.rs): a loop over `frame.light_count` in the generic one, one
+// `add_light` per light with its kind written in when specialised.
 // `light_contributions` in src/shading/lighting.rs.
 fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
-    var terms = Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
     let v = normalize(frame.camera_position.xyz - p);
-    for (var i = 0u; i < frame.light_count; i += 1u) {
-        let light = frame.lights[i];
-        let inc = incidence(light, p);
-        let l = inc.l;
-        let n_dot_l = dot(n, l);
-        terms.ambient += inc.factor * object.ambient.rgb * light.ambient.rgb;
-        if n_dot_l > 0.0 {
-            terms.diffuse += inc.factor * diffuse_factor(n_dot_l) * object.diffuse.rgb * light.diffuse.rgb;
-            terms.specular += inc.factor * specular_lobe(n, l, v) * light.specular.rgb;
-        }
-    }
-    return terms;
+    return each_light(p, n, v);
 }
 
 fn total(terms: Terms) -> vec3<f32> {
@@ -107,7 +122,7 @@ fn total(terms: Terms) -> vec3<f32> {
 // What a lit model outputs for the term view: the sum, one term, or the normal n it lit with
 // as the colour n·0.5 + 0.5. `TermView::pick` in src/shading/term.rs.
 fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
-    switch frame.term {
+    switch draw_term() {
         case TERM_AMBIENT: {
             return terms.ambient;
         }
@@ -129,7 +144,7 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
 // A lit model's value for the target: as `encode_output`, except that the normals view is
 // written as is (a normal is a direction, not light, so it is never sRGB-encoded).
 fn encode_lit(colour: vec3<f32>) -> vec4<f32> {
-    if frame.term == TERM_NORMALS {
+    if draw_term() == TERM_NORMALS {
         return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
     }
     return encode_output(colour);

@@ -8,7 +8,7 @@ use common::measuring::{all_modes, full_target_plane, measure, object, scene_of,
 use glam::Vec3;
 use shadelab::render::{
     DrawMode, GpuTime, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement, PipelineStats,
-    RenderTarget, Renderer,
+    RenderTarget, Renderer, Specialisation,
 };
 use shadelab::scene::{BlinnFactor, Light, MaterialLibrary, MeshKind, OutputMode, Scene};
 use shadelab::shading::ShadingModel;
@@ -127,6 +127,9 @@ fn timestamps_are_positive_and_ordered() {
 #[test]
 fn results_arrive_late_through_a_bounded_ring_without_waiting() {
     let mut renderer = common::renderer();
+    // The ring's objects are the subject here, not the specialised pipelines a first frame of
+    // each model builds (tests/specialised_pipelines.rs).
+    renderer.set_specialisation(Specialisation::Generic);
     if !renderer.measurement_support().any() {
         eprintln!(
             "no measurement features on {}: ring not used",
@@ -199,6 +202,10 @@ fn results_arrive_late_through_a_bounded_ring_without_waiting() {
 fn steady_state_frames_create_no_gpu_objects() {
     let gpu = common::gpu();
     let mut renderer = common::renderer();
+    // Every edit below is a new combination of draw constants, each of which builds a
+    // specialised pipeline once (tests/specialised_pipelines.rs); the generic pipelines alone
+    // must never create anything.
+    renderer.set_specialisation(Specialisation::Generic);
     let library = MaterialLibrary::builtin();
     let materials = library.all().to_vec();
     let mut scene = Scene::default();
@@ -281,6 +288,7 @@ fn steady_state_frames_create_no_gpu_objects() {
 #[test]
 fn model_switches_build_no_pipelines() {
     let mut renderer = common::renderer();
+    renderer.set_specialisation(Specialisation::Generic);
     // Each shading model, the unlit pass and the wireframe overlay, with and without MSAA: all
     // built in `new`.
     let expected = (ShadingModel::ALL.len() + 2) * 2;

@@ -5,6 +5,10 @@
 //! The cases come from the model table: every model is checked in every lighting case, and
 //! in a case for each value of each parameter its row has, so no model can ship unchecked.
 //!
+//! Each case is drawn three ways, every one held to the same bound: with the generic pipeline
+//! (what draws while a specialised one is built), and with pipelines specialised for the
+//! scene by generated constants and by overridable constants.
+//!
 //! Models with hard edges (Toon's bands and spot) flip a pixel to the neighbouring band where a
 //! last-bit difference between the GPU's and the CPU's N·L or V·R crosses an edge; their check
 //! skips the pixels whose reference lies within `EDGE_EPSILON` of an edge (a thin line along
@@ -13,6 +17,7 @@
 mod common;
 
 use glam::Vec3;
+use shadelab::render::Specialisation;
 use shadelab::scene::{
     Attenuation, BlinnFactor, Camera, Light, LightKind, Material, MeshKind, Object, OutputMode,
     RenderSettings, Scene, Transform,
@@ -158,12 +163,31 @@ fn plane_scene(
     }
 }
 
-/// Compares the GPU with the reference for `model`; the error says where and how much.
+/// Compares the GPU with the reference for `model`, drawn with each kind of pipeline; the
+/// error says which, where and how much.
 fn check(model: ShadingModel, scene: &Scene, name: &str) -> Result<(), String> {
-    let mut renderer = common::renderer();
-    let gpu = common::render(&mut renderer, scene, model, SIZE, SIZE);
     let reference = ReferenceRenderer::new(scene, SIZE, SIZE);
+    let mut renderer = common::renderer();
+    for pipelines in Specialisation::ALL {
+        renderer.set_specialisation(pipelines);
+        let gpu = common::render(&mut renderer, scene, model, SIZE, SIZE);
+        let name = format!("{name}_{}", pipelines.name());
+        compare(model, scene, &reference, &gpu, &name)?;
+    }
+    if renderer.specialised_stats().built == 0 {
+        return Err(format!("{name}: no specialised pipeline was built"));
+    }
+    Ok(())
+}
 
+/// One image against the reference.
+fn compare(
+    model: ShadingModel,
+    scene: &Scene,
+    reference: &ReferenceRenderer,
+    gpu: &image::RgbaImage,
+    name: &str,
+) -> Result<(), String> {
     let mut expected = image::RgbaImage::new(SIZE, SIZE);
     let mut diff = image::RgbaImage::new(SIZE, SIZE);
     let (mut compared, mut worst, mut worst_at) = (0u32, 0i32, (0, 0));
@@ -254,7 +278,7 @@ fn check(model: ShadingModel, scene: &Scene, name: &str) -> Result<(), String> {
         }
     }
     if worst > TOLERANCE {
-        common::save(&gpu, &format!("{name}-actual.png"));
+        common::save(gpu, &format!("{name}-actual.png"));
         common::save(&expected, &format!("{name}-expected.png"));
         let path = common::save(&diff, &format!("{name}-difference.png"));
         return Err(format!(

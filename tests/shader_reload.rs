@@ -11,7 +11,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::shader_watch::ShaderWatch;
 use shadelab::app::{AppOptions, ShadelabApp};
-use shadelab::render::{Renderer, ShaderSet};
+use shadelab::render::{Renderer, ShaderSet, Specialisation};
 use shadelab::scene::Scene;
 use shadelab::shading::{Evaluation, ShadingModel};
 
@@ -57,6 +57,9 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let set = ShaderSet::Dir(dir.clone());
     let gpu = common::gpu();
     let (mut renderer, report) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    // The counts below are the generic modules'; the specialised pipelines a reload rebuilds
+    // are tests/specialised_pipelines.rs's.
+    renderer.set_specialisation(Specialisation::Generic);
     assert!(report.errors.is_empty(), "{report:?}");
     assert!(
         report.reloaded.is_empty(),
@@ -161,6 +164,7 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
     let set = ShaderSet::Dir(dir.clone());
     let gpu = common::gpu();
     let (mut renderer, _) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    renderer.set_specialisation(Specialisation::Generic);
     let pipelines = renderer.pipeline_count();
     let before = renderer.resources_created();
     const RELOADS: u64 = 10;

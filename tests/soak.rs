@@ -72,6 +72,12 @@ fn twenty_thousand_frames_with_edits_keep_memory_and_gpu_objects_flat() {
         }
         if frame == WARM_UP {
             let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            // Every combination of model, output and light set has occurred: take in the
+            // specialised pipelines still building before counting.
+            assert!(
+                renderer.wait_for_specialised(std::time::Duration::from_secs(120)),
+                "specialised pipelines still building"
+            );
             after_warm_up = Some(renderer.resources_created());
             rss_after_warm_up = common::resident_mib();
         }

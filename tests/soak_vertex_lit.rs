@@ -41,6 +41,12 @@ fn every_model_keeps_memory_and_gpu_objects_flat_over_twenty_thousand_frames() {
             let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
         }
         if frame == WARM_UP {
+            // The warm-up asked for every model's specialised pipeline; frames this small can
+            // outrun their builds, so take them in before counting.
+            assert!(
+                renderer.wait_for_specialised(std::time::Duration::from_secs(120)),
+                "specialised pipelines still building"
+            );
             counts = Some(renderer.resources_created());
             rss_start = common::resident_mib();
         }

@@ -3,7 +3,7 @@
 
 fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     var scale = 1.0;
-    if frame.energy_normalised != 0u {
+    if draw_energy_normalised() {
         scale = (object.shininess + 2.0) / (2.0 * PI);
     }
     return specular_power(dot(v, reflect(-l, n)), object.shininess) * scale * object.specular.rgb;

@@ -90,8 +90,25 @@ pub struct BenchArgs {
     pub size: Option<String>,
     /// Measure this scene file (RON) with every model, its own meshes and lights, instead of
     /// the sphere sweep.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "case")]
     pub scene: Option<PathBuf>,
+    /// Measure a named case instead of the sweep: sphere-fill (a 64×64 sphere filling 85 % of
+    /// a 1920×1080 frame's height, point lights in front of it).
+    #[arg(long, value_name = "NAME")]
+    pub case: Option<String>,
+    /// Point lights in --case, 1..=8 (default 1).
+    #[arg(long, value_name = "N", requires = "case")]
+    pub lights: Option<usize>,
+    /// The sphere's segments and rings in --case, 4..=1024 (default 64: 4,225 vertices; 128
+    /// has 16,641).
+    #[arg(long, value_name = "N", requires = "case")]
+    pub detail: Option<u32>,
+    /// Which pipelines draw: generic (one per model, any scene), constants (specialised for the
+    /// scene's lights, term view, output and energy normalisation by generated WGSL constants)
+    /// or overrides (the same by pipeline-overridable constants). A comma-separated list
+    /// measures each in turn, e.g. generic,constants.
+    #[arg(long, value_name = "LIST", default_value = "constants")]
+    pub specialise: String,
     /// Write JSON (to stdout, or to --out FILE) instead of the table.
     #[arg(long, conflicts_with = "csv")]
     pub json: bool,

@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use super::Samples;
 use super::stats::{median, median_count, percentile};
-use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer};
+use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer, Specialisation};
 use crate::scene::{MeshKind, Scene};
 
 /// One run: the device, the settings, and a row per mode (the unlit baseline and every model)
@@ -55,6 +55,8 @@ pub struct CaseInfo {
     pub width: u32,
     pub height: u32,
     pub lights: usize,
+    /// Which pipelines drew: generic, or specialised for the scene's constants (and how).
+    pub pipelines: Specialisation,
 }
 
 /// One mode in one case. `None` where the device cannot measure it, never zero.
@@ -71,6 +73,9 @@ pub struct TimingRow {
     /// Written as the mode's kebab-case name, or "unlit-baseline".
     #[serde(rename = "model", serialize_with = "mode_name")]
     pub mode: DrawMode,
+    /// `generic`, `constants` or `overrides`: see [`Specialisation`].
+    #[serde(serialize_with = "specialisation_name")]
+    pub pipelines: Specialisation,
     /// Measured frames that produced a GPU measurement.
     pub frames: usize,
     pub gpu_ms_median: Option<f64>,
@@ -91,9 +96,23 @@ fn mode_name<S: Serializer>(mode: &DrawMode, serializer: S) -> Result<S::Ok, S::
     serializer.serialize_str(mode.name())
 }
 
+fn specialisation_name<S: Serializer>(
+    s: &Specialisation,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    serializer.serialize_str(s.name())
+}
+
 impl CaseInfo {
-    /// `scene` at `width`×`height`, its geometry counted from its meshes.
-    pub fn of(index: usize, name: &str, scene: &Scene, width: u32, height: u32) -> Self {
+    /// `scene` at `width`×`height`, its geometry counted from its meshes, drawn with
+    /// `pipelines`.
+    pub fn of(
+        index: usize,
+        name: &str,
+        scene: &Scene,
+        (width, height): (u32, u32),
+        pipelines: Specialisation,
+    ) -> Self {
         let (vertices, triangles) = scene
             .objects
             .iter()
@@ -107,6 +126,7 @@ impl CaseInfo {
             width,
             height,
             lights: scene.lights.len(),
+            pipelines,
         }
     }
 }
@@ -134,6 +154,7 @@ impl TimingRow {
             height: case.height,
             lights: case.lights,
             mode,
+            pipelines: case.pipelines,
             frames: samples.measured_frames(),
             gpu_ms_median: median(&samples.gpu_ms),
             gpu_ms_p95: percentile(&samples.gpu_ms, 95.0),
@@ -202,7 +223,7 @@ impl TimingReport {
     /// A header, then one line per row. A value the device could not measure is an empty
     /// field, never zero.
     pub fn to_csv(&self) -> String {
-        const HEADER: [&str; 21] = [
+        const HEADER: [&str; 22] = [
             "case",
             "scene",
             "vertices",
@@ -211,6 +232,7 @@ impl TimingReport {
             "height",
             "lights",
             "model",
+            "pipelines",
             "frames",
             "gpu_ms_median",
             "gpu_ms_p95",
@@ -237,6 +259,7 @@ impl TimingReport {
                 r.height.to_string(),
                 r.lights.to_string(),
                 csv_field(r.mode.name()),
+                r.pipelines.name().to_owned(),
                 r.frames.to_string(),
                 opt(r.gpu_ms_median.map(format_ms)),
                 opt(r.gpu_ms_p95.map(format_ms)),
@@ -321,6 +344,7 @@ mod tests {
             width: 64,
             height: 32,
             lights: 1,
+            pipelines: Specialisation::Constants,
         }
     }
 
@@ -391,15 +415,18 @@ mod tests {
         let csv = report().to_csv();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3);
-        assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
+        assert!(
+            lines[0]
+                .starts_with("case,scene,vertices,triangles,width,height,lights,model,pipelines,")
+        );
         let header_fields = lines[0].split(',').count();
-        assert_eq!(header_fields, 21);
+        assert_eq!(header_fields, 22);
         assert_eq!(
             lines[1],
-            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
+            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,constants,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
         );
         // Unmeasured values are empty fields, not zeros.
-        assert!(lines[2].starts_with("0,sphere 8×8,81,112,64,32,1,phong,0,,,1.500,"));
+        assert!(lines[2].starts_with("0,sphere 8×8,81,112,64,32,1,phong,constants,0,,,1.500,"));
         assert!(lines[2].contains(",0.020,79,,,,,"), "{}", lines[2]);
         // The quoted adapter holds one comma: one more split than the header's fields.
         assert_eq!(lines[2].split(',').count(), header_fields + 1);

@@ -2,12 +2,14 @@
 
 mod composite;
 mod context;
+pub mod draw_constants;
 pub mod driver;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;
 mod markers;
 mod mesh_cache;
+mod pipeline_warmup;
 mod pipelines;
 mod readback;
 mod renderer;
@@ -15,6 +17,7 @@ mod resources;
 mod shader_reload;
 pub mod shader_source;
 pub mod shaders;
+mod specialised;
 pub mod split;
 mod target;
 mod uniforms;
@@ -23,6 +26,7 @@ mod wireframe;
 
 pub use composite::{CompositeMode, Compositor};
 pub use context::{GpuContext, describe_adapter, optional_features};
+pub use draw_constants::{DrawConstants, Specialisation};
 pub use error::RenderError;
 pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
@@ -34,6 +38,7 @@ pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
 pub use resources::ResourceCounts;
 pub use shader_reload::ShaderReload;
 pub use shader_source::ShaderSet;
+pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use vertex::GpuVertex;

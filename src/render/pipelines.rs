@@ -1,8 +1,11 @@
-//! Every render pipeline, built once at start-up: each shading model and the unlit pass, for
-//! each MSAA setting. Switching model or MSAA only picks another pipeline.
+//! The generic render pipelines, built once at start-up: each shading model and the unlit pass,
+//! for each MSAA setting. Switching model or MSAA only picks another pipeline. They draw any
+//! scene; [`super::specialised`] builds faster ones for a scene's constants beside them, from
+//! the module bodies kept here.
 
 use std::collections::HashMap;
 
+use super::draw_constants::DrawPart;
 use super::resources::Creator;
 use super::shaders;
 use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
@@ -25,6 +28,9 @@ pub struct Pipelines {
     pub object_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
+    /// Each live pass's module body (prelude and files, no draw part), as last built: what
+    /// specialised pipelines are made from.
+    bodies: HashMap<PassKind, String>,
     pub wireframe: WireframeKind,
 }
 
@@ -54,12 +60,14 @@ impl Pipelines {
         });
 
         let mut pipelines = HashMap::new();
+        let mut bodies = HashMap::new();
         for kind in super::shader_source::all_passes() {
-            let source = shaders::embedded_module(kind);
+            let body = shaders::embedded_body(kind);
             let label = super::shader_source::pass_name(kind);
-            for (msaa, pipeline) in build_module(creator, &layout, label, source) {
+            for (msaa, pipeline) in build_module(creator, &layout, label, kind, &body) {
                 pipelines.insert((kind, msaa), pipeline);
             }
+            bodies.insert(kind, body);
         }
         let (wireframe, built) = super::wireframe::build(creator, &layout);
         for (msaa, pipeline) in built {
@@ -70,6 +78,7 @@ impl Pipelines {
             object_layout,
             layout,
             pipelines,
+            bodies,
             wireframe,
         }
     }
@@ -90,11 +99,22 @@ impl Pipelines {
         &self.layout
     }
 
+    /// The module body `kind`'s pipelines were last built from.
+    pub(crate) fn body(&self, kind: PassKind) -> Option<&str> {
+        self.bodies.get(&kind).map(String::as_str)
+    }
+
     /// Puts a rebuilt module's pipelines in place of its old ones (which are dropped).
-    pub(crate) fn replace(&mut self, kind: PassKind, built: Vec<(Msaa, wgpu::RenderPipeline)>) {
+    pub(crate) fn replace(
+        &mut self,
+        kind: PassKind,
+        body: String,
+        built: Vec<(Msaa, wgpu::RenderPipeline)>,
+    ) {
         for (msaa, pipeline) in built {
             self.pipelines.insert((kind, msaa), pipeline);
         }
+        self.bodies.insert(kind, body);
     }
 }
 
@@ -125,13 +145,15 @@ impl PipelineStyle {
     };
 }
 
-/// One module's pipelines, one per MSAA setting, from its complete source.
+/// A live pass's generic pipelines, one per MSAA setting, from its module body.
 pub(crate) fn build_module(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
     file: &str,
-    source: String,
+    kind: PassKind,
+    body: &str,
 ) -> Vec<(Msaa, wgpu::RenderPipeline)> {
+    let source = shaders::with_draw_part(body, kind, DrawPart::Generic);
     build_styled(creator, layout, file, source, &PipelineStyle::SURFACE)
 }
 
@@ -151,41 +173,65 @@ pub(crate) fn build_styled(
         .into_iter()
         .map(|msaa| {
             let label = format!("Pipelines::{file}::{}::{msaa:?}", style.fragment_entry);
-            let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(&label),
-                layout: Some(layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some(style.vertex_entry),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(GpuVertex::LAYOUT)],
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(style.fragment_entry),
-                    compilation_options: Default::default(),
-                    targets: &[Some(COLOR_FORMAT.into())],
-                }),
-                primitive: wgpu::PrimitiveState {
-                    cull_mode: Some(wgpu::Face::Back),
-                    polygon_mode: style.polygon_mode,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(style.depth_write),
-                    depth_compare: Some(style.depth_compare),
-                    stencil: Default::default(),
-                    bias: style.depth_bias,
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: msaa.sample_count(),
-                    ..Default::default()
-                },
-                multiview_mask: None,
-                cache: None,
-            });
-            (msaa, pipeline)
+            let desc = descriptor(layout, &module, &label, style, msaa, &[]);
+            (msaa, creator.render_pipeline(&desc))
         })
         .collect()
+}
+
+const VERTEX_BUFFERS: &[Option<wgpu::VertexBufferLayout<'static>>] = &[Some(GpuVertex::LAYOUT)];
+const TARGETS: &[Option<wgpu::ColorTargetState>] = &[Some(wgpu::ColorTargetState {
+    format: COLOR_FORMAT,
+    blend: None,
+    write_mask: wgpu::ColorWrites::ALL,
+})];
+
+/// Every pipeline's description: `module`'s entry points in `style`, for `msaa`, with the
+/// values of its pipeline-overridable `constants` (none but in specialised ones).
+pub(crate) fn descriptor<'a>(
+    layout: &'a wgpu::PipelineLayout,
+    module: &'a wgpu::ShaderModule,
+    label: &'a str,
+    style: &PipelineStyle,
+    msaa: Msaa,
+    constants: &'a [(&'a str, f64)],
+) -> wgpu::RenderPipelineDescriptor<'a> {
+    let options = wgpu::PipelineCompilationOptions {
+        constants,
+        ..Default::default()
+    };
+    wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(style.vertex_entry),
+            compilation_options: options.clone(),
+            buffers: VERTEX_BUFFERS,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some(style.fragment_entry),
+            compilation_options: options,
+            targets: TARGETS,
+        }),
+        primitive: wgpu::PrimitiveState {
+            cull_mode: Some(wgpu::Face::Back),
+            polygon_mode: style.polygon_mode,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(style.depth_write),
+            depth_compare: Some(style.depth_compare),
+            stencil: Default::default(),
+            bias: style.depth_bias,
+        }),
+        multisample: wgpu::MultisampleState {
+            count: msaa.sample_count(),
+            ..Default::default()
+        },
+        multiview_mask: None,
+        cache: None,
+    }
 }

@@ -4,6 +4,7 @@
 
 use glam::Vec3;
 
+use super::draw_constants::{DrawConstants, Specialisation};
 use super::gpu_timing::{
     GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
 };
@@ -11,6 +12,7 @@ use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
 use super::resources::{Creator, ResourceCounts};
+use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::wireframe::WireframeKind;
 use super::{RenderError, RenderTarget};
@@ -70,6 +72,11 @@ pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
     pipelines: Pipelines,
+    /// Pipelines built for this scene's draw constants; the generic ones draw until they are.
+    specialised: SpecialisedPipelines,
+    specialisation: Specialisation,
+    /// What the prepared frame holds constant across its draws.
+    constants: DrawConstants,
     frame_buffer: wgpu::Buffer,
     frame_bind_group: wgpu::BindGroup,
     object_buffer: wgpu::Buffer,
@@ -134,10 +141,14 @@ impl Renderer {
             }],
         });
         let measurements = GpuMeasurements::new(&mut creator, queue);
+        let specialised = SpecialisedPipelines::new(&mut creator, queue, &pipelines);
         Self {
             device: device.clone(),
             queue: queue.clone(),
             pipelines,
+            specialised,
+            specialisation: Specialisation::default(),
+            constants: DrawConstants::of(&Scene::default()),
             frame_buffer,
             frame_bind_group,
             object_buffer,
@@ -161,9 +172,31 @@ impl Renderer {
         &self.queue
     }
 
-    /// Render pipelines built at start-up.
+    /// Generic render pipelines, built at start-up (specialised ones are in
+    /// [`Renderer::specialised_stats`]).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.count()
+    }
+
+    /// Whether draws use pipelines specialised for the scene's constants, and how they are
+    /// built. [`Specialisation::Generic`] draws with the start-up pipelines alone.
+    pub fn set_specialisation(&mut self, specialisation: Specialisation) {
+        self.specialisation = specialisation;
+    }
+
+    pub fn specialisation(&self) -> Specialisation {
+        self.specialisation
+    }
+
+    /// Waits (at most `timeout`) until every specialised pipeline asked for so far is built,
+    /// and puts them in use: false if some were still building. For benchmarks and tests;
+    /// the frame path never waits.
+    pub fn wait_for_specialised(&mut self, timeout: std::time::Duration) -> bool {
+        self.specialised.wait(&mut self.created, timeout)
+    }
+
+    pub fn specialised_stats(&self) -> SpecialisedStats {
+        self.specialised.stats()
     }
 
     /// GPU buffers created for meshes since start-up (also counted in
@@ -241,6 +274,8 @@ impl Renderer {
         }
         self.background = scene.settings.background;
         self.wireframe = scene.settings.wireframe;
+        self.constants = DrawConstants::of(scene);
+        self.specialised.install(&mut self.created);
         Ok(())
     }
 
@@ -393,7 +428,7 @@ impl Renderer {
                 _ => None,
             };
             let kind = lit_model.map_or(PassKind::Unlit, PassKind::Lit);
-            pass.set_pipeline(self.pipelines.get(kind, target.msaa));
+            pass.set_pipeline(self.pipeline(kind, target.msaa));
             let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
             pass.set_bind_group(1, &self.object_bind_group, &[offset]);
             if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {
@@ -411,6 +446,14 @@ impl Renderer {
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
         }
+    }
+
+    /// The specialised pipeline for this frame's constants if it is built, else the generic one.
+    fn pipeline(&self, kind: PassKind, msaa: super::Msaa) -> &wgpu::RenderPipeline {
+        let body = self.pipelines.body(kind);
+        self.specialised
+            .get(self.specialisation, kind, msaa, &self.constants, body)
+            .unwrap_or_else(|| self.pipelines.get(kind, msaa))
     }
 
     /// The lit objects' triangle edges, over what the pass has drawn.
@@ -509,12 +552,17 @@ impl Renderer {
         set: &super::ShaderSet,
         files: &[String],
     ) -> super::ShaderReload {
-        super::shader_reload::rebuild_files(
+        let report = super::shader_reload::rebuild_files(
             &self.device,
             &mut self.pipelines,
             &mut self.created,
             set,
             files,
-        )
+        );
+        if !report.reloaded.is_empty() {
+            // Specialised pipelines are made from the old bodies: build them again.
+            self.specialised.clear();
+        }
+        report
     }
 }

@@ -47,14 +47,14 @@ pub(crate) fn rebuild(
     set: &ShaderSet,
     kind: PassKind,
 ) -> Result<(), String> {
-    let source = set.module(kind)?;
+    let body = set.module(kind)?;
     let name = shader_source::pass_name(kind);
     let mut creator = Creator::new(device, counts);
     let layout = pipelines.layout();
     let built = gpu_errors::catch(device, name, || {
-        build_module(&mut creator, layout, name, source)
+        build_module(&mut creator, layout, name, kind, &body)
     })?;
-    pipelines.replace(kind, built);
+    pipelines.replace(kind, body, built);
     Ok(())
 }
 

@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::draw_constants::DrawPart;
 use super::pipelines::PassKind;
 use super::shaders::{self, ComposedModule};
 pub use super::shaders::{COMMON_FILE, PRELUDE_NAME};
@@ -81,7 +82,8 @@ impl ShaderSet {
             .collect()
     }
 
-    /// The complete, checked source of `kind`'s module.
+    /// The checked body of `kind`'s module (prelude and files; checked with the generic draw
+    /// part appended, as it is compiled).
     pub fn module(&self, kind: PassKind) -> Result<String, String> {
         let mut texts = Vec::new();
         for file in shaders::pass_parts(kind) {
@@ -96,8 +98,10 @@ impl ShaderSet {
             .last()
             .copied()
             .unwrap_or(COMMON_FILE);
-        validate(&composed, &self.display_name(entry_file))?;
-        Ok(composed.source)
+        let body = composed.source.clone();
+        let generic = composed.with_draw_part(kind, DrawPart::Generic);
+        validate(&generic, &self.display_name(entry_file))?;
+        Ok(body)
     }
 }
 

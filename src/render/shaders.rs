@@ -1,10 +1,12 @@
 //! WGSL sources and how a module is put together. Every module starts with a prelude written
 //! here from the Rust constants the shaders share (so no literal is typed twice), then
 //! `common.wgsl`, then the pass's own parts: for a lit model `lighting.wgsl` and the three
-//! files its row names (lobe, diffuse form, evaluation), see [`pass_parts`].
+//! files its row names (lobe, diffuse form, evaluation), see [`pass_parts`]. That much is the
+//! module's *body*; the draw part ([`super::draw_constants`]), generic or specialised, follows it.
 
 use std::fmt::Write;
 
+use super::draw_constants::{DRAW_PART_NAME, DrawPart, draw_part};
 use super::pipelines::PassKind;
 use crate::scene::{LightKind, MAX_LIGHTS, OutputMode, ROUGHNESS_RANGE, TermView};
 use crate::shading::ShadingModel;
@@ -173,16 +175,40 @@ impl ComposedModule {
         let column = before[line_start..].chars().count() + 1;
         (name, line, column)
     }
+
+    /// This module with `kind`'s draw part appended: what the renderer compiles.
+    pub fn with_draw_part(mut self, kind: PassKind, part: DrawPart<'_>) -> Self {
+        let text = draw_part(kind, part);
+        self.starts
+            .push((DRAW_PART_NAME.to_owned(), self.source.len()));
+        self.source.push_str(&text);
+        self.source.push('\n');
+        self
+    }
 }
 
-/// `kind`'s complete module from the embedded sources.
-pub fn embedded_module(kind: PassKind) -> String {
+/// `kind`'s module body (prelude and files, no draw part) from the embedded sources.
+pub fn embedded_body(kind: PassKind) -> String {
     ComposedModule::with_prelude(
         pass_parts(kind)
             .into_iter()
             .map(|f| (f.to_owned(), embedded(f).unwrap_or_default())),
     )
     .source
+}
+
+/// A body with `kind`'s draw part appended.
+pub fn with_draw_part(body: &str, kind: PassKind, part: DrawPart<'_>) -> String {
+    let mut source = String::with_capacity(body.len() + 1024);
+    source.push_str(body);
+    source.push_str(&draw_part(kind, part));
+    source.push('\n');
+    source
+}
+
+/// `kind`'s complete generic module from the embedded sources.
+pub fn embedded_module(kind: PassKind) -> String {
+    with_draw_part(&embedded_body(kind), kind, DrawPart::Generic)
 }
 
 /// Every module the renderer compiles, as (name, complete source): for validation.

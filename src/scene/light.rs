@@ -7,7 +7,7 @@ pub const MAX_LIGHTS: usize = 8;
 /// What sort of lamp a [`Light`] is; decides which of its fields count.
 ///
 /// In files: `kind: point`, `kind: directional` or `kind: spot`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum LightKind {
     /// At `position`, shining every way; dimmed with distance by `attenuation`.

@@ -131,7 +131,7 @@ impl BlinnFactor {
 }
 
 /// How a shaded colour becomes a pixel. Its index in [`OutputMode::ALL`] is its id on the GPU.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum OutputMode {
     /// The result is written as the display value, as OpenGL's fixed function did; the teapots.c

@@ -7,7 +7,7 @@ pub mod measuring;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use shadelab::render::{GpuContext, Msaa, RenderTarget, Renderer};
+use shadelab::render::{GpuContext, Msaa, RenderTarget, Renderer, Specialisation};
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 
@@ -31,7 +31,9 @@ pub fn renderer() -> Renderer {
     Renderer::new(&gpu.device, &gpu.queue)
 }
 
-/// Renders `scene` with `model` at `width`×`height` and reads the pixels back.
+/// Renders `scene` with `model` at `width`×`height` and reads the pixels back, drawn as a
+/// steady frame draws it: with the pipeline specialised for the scene (asked for by a first
+/// frame and waited for), unless the renderer is set to generic pipelines.
 pub fn render(
     renderer: &mut Renderer,
     scene: &Scene,
@@ -42,6 +44,13 @@ pub fn render(
     let gpu = gpu();
     let target = RenderTarget::new(&gpu.device, width, height, Msaa::Off).expect("render target");
     renderer.render(scene, model, &target).expect("render");
+    if renderer.specialisation() != Specialisation::Generic {
+        assert!(
+            renderer.wait_for_specialised(std::time::Duration::from_secs(120)),
+            "specialised pipelines still building after 120 s"
+        );
+        renderer.render(scene, model, &target).expect("render");
+    }
     target
         .read_rgba(&gpu.device, &gpu.queue)
         .expect("read back")

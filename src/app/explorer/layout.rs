@@ -64,10 +64,13 @@ impl ShadelabApp {
         }
         if self.state.show_source {
             let model = self.state.scene.settings.model;
+            let constants = crate::render::DrawConstants::of(&self.state.scene);
             egui::Panel::right("shader_source")
                 .resizable(true)
                 .default_size(440.0)
-                .show(ui, |ui| panels::source::ui(ui, &mut self.shaders, model));
+                .show(ui, |ui| {
+                    panels::source::ui(ui, &mut self.shaders, model, &constants);
+                });
         }
         egui::Panel::left("controls")
             .resizable(true)

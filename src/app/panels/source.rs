@@ -5,12 +5,18 @@
 //! shows that Gouraud is Phong's lobe, evaluated per vertex.
 
 use crate::app::live_shaders::LiveShaders;
-use crate::render::PassKind;
+use crate::render::draw_constants::{DRAW_PART_NAME, DrawPart, draw_part};
 use crate::render::shader_source::{PRELUDE_NAME, pass_name};
 use crate::render::shaders::{pass_parts, prelude};
+use crate::render::{DrawConstants, PassKind};
 use crate::shading::ShadingModel;
 
-pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
+pub fn ui(
+    ui: &mut egui::Ui,
+    shaders: &mut LiveShaders,
+    model: ShadingModel,
+    constants: &DrawConstants,
+) {
     let spec = model.spec();
     let kind = PassKind::Lit(model);
     let own: Vec<&'static str> = spec.wgsl_parts().map(|(file, _)| file).to_vec();
@@ -71,6 +77,28 @@ pub fn ui(ui: &mut egui::Ui, shaders: &mut LiveShaders, model: ShadingModel) {
                     .default_open(false)
                     .show(ui, |ui| source_text(ui, as_text(shaders.text(file)), file));
             }
+            ui.add_space(8.0);
+            ui.label("After them, generated per pipeline:");
+            egui::CollapsingHeader::new(format!("{DRAW_PART_NAME}, for this scene"))
+                .id_salt("shader_source_draw_part")
+                .default_open(false)
+                .show(ui, |ui| {
+                    ui.label(
+                        "What the scene holds constant, written in: one add_light per light \
+                         with its kind, the term view and the output. The compiler drops \
+                         every branch these decide. Until this pipeline is built, the \
+                         generic one (below) draws.",
+                    );
+                    let text = draw_part(kind, DrawPart::Constants(constants));
+                    source_text(ui, Ok(&text), "draw_part");
+                });
+            egui::CollapsingHeader::new(format!("{DRAW_PART_NAME}, generic"))
+                .id_salt("shader_source_draw_part_generic")
+                .default_open(false)
+                .show(ui, |ui| {
+                    let text = draw_part(kind, DrawPart::Generic);
+                    source_text(ui, Ok(&text), "draw_part_generic");
+                });
         });
 }
 

@@ -9,7 +9,7 @@ use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
 use crate::render::{
     DrawMode, MeasurementId, MeasurementSupport, Msaa, PassMeasurement, RenderTarget, ShaderReload,
-    ShaderSet,
+    ShaderSet, Specialisation,
 };
 use crate::scene::Scene;
 
@@ -163,6 +163,18 @@ impl WindowGpu {
     /// What the device can measure, for a timing run.
     pub fn measurement_support(&self) -> Option<MeasurementSupport> {
         self.with_ref(|res| res.renderer.measurement_support().clone())
+    }
+
+    /// How the viewport's renderer builds its pipelines.
+    pub fn specialisation(&self) -> Specialisation {
+        self.with_ref(|res| res.renderer.specialisation())
+            .unwrap_or_default()
+    }
+
+    /// Specialised pipelines asked for and still being built (the generic ones draw meanwhile).
+    pub fn pipelines_building(&self) -> usize {
+        self.with_ref(|res| res.renderer.specialised_stats().building)
+            .unwrap_or(0)
     }
 
     /// GPU objects the viewport's renderer has created so far.

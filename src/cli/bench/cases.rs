@@ -5,17 +5,115 @@ use std::path::Path;
 use glam::Vec3;
 
 use super::{QUICK_DETAIL, QUICK_LIGHTS, SWEEP_DETAIL, SWEEP_LIGHTS, UsageError};
+use crate::render::Specialisation;
 use crate::scene::{
-    Camera, Light, MaterialLibrary, MeshKind, Object, RenderSettings, Scene, Transform,
+    Camera, Light, MAX_LIGHTS, MaterialLibrary, MeshKind, Object, RenderSettings, Scene, Transform,
     load_scene_file,
 };
 
-/// One scene at one size.
+/// One scene at one size, drawn with one kind of pipeline.
+#[derive(Clone)]
 pub struct Case {
     pub name: String,
     pub scene: Scene,
     pub width: u32,
     pub height: u32,
+    pub pipelines: Specialisation,
+}
+
+/// The named cases `--case` takes.
+pub const NAMED_CASES: [&str; 1] = [SPHERE_FILL];
+const SPHERE_FILL: &str = "sphere-fill";
+/// sphere-fill's frame, unless --size says otherwise.
+pub const SPHERE_FILL_SIZE: (u32, u32) = (1920, 1080);
+
+/// `--case NAME [--lights N]` at each size.
+pub fn named_cases(
+    name: &str,
+    lights: Option<usize>,
+    detail: Option<u32>,
+    sizes: &[(u32, u32)],
+) -> Result<Vec<Case>, UsageError> {
+    if name != SPHERE_FILL {
+        return Err(UsageError(format!(
+            "unknown --case '{name}': the cases are {}",
+            NAMED_CASES.join(", ")
+        )));
+    }
+    let lights = lights.unwrap_or(1);
+    if !(1..=MAX_LIGHTS).contains(&lights) {
+        return Err(UsageError(format!(
+            "bad --lights {lights}: expected 1..={MAX_LIGHTS}"
+        )));
+    }
+    let detail = detail.unwrap_or(64);
+    if !(4..=1024).contains(&detail) {
+        return Err(UsageError(format!(
+            "bad --detail {detail}: expected 4..=1024"
+        )));
+    }
+    Ok(sizes
+        .iter()
+        .map(|&(width, height)| Case {
+            name: SPHERE_FILL.to_owned(),
+            scene: sphere_fill_scene(lights, detail),
+            width,
+            height,
+            pipelines: Specialisation::default(),
+        })
+        .collect())
+}
+
+/// A UV sphere (64×64 by default) of radius 1 at distance 3 with a 45° field of view: its
+/// silhouette spans 2·asin(1/3) = 38.9° of the 45°, 85 % of the frame's height. Point lights
+/// as in the sweep.
+pub fn sphere_fill_scene(lights: usize, detail: u32) -> Scene {
+    let mesh = MeshKind::Sphere {
+        segments: detail,
+        rings: detail,
+    };
+    let mut scene = sweep_scene(mesh, lights);
+    // The generated sphere has radius 0.5.
+    scene.objects[0].transform.scale = Vec3::splat(2.0);
+    let mut camera = Camera {
+        position: Vec3::new(0.0, 0.0, 3.0),
+        fov_y: 45.0,
+        ..Camera::default()
+    };
+    camera.look_at(Vec3::ZERO);
+    scene.camera = camera;
+    scene
+}
+
+/// Each case once per kind of pipeline, in that order.
+pub fn per_specialisation(cases: Vec<Case>, kinds: &[Specialisation]) -> Vec<Case> {
+    kinds
+        .iter()
+        .flat_map(|&pipelines| {
+            cases.iter().map(move |c| Case {
+                pipelines,
+                ..c.clone()
+            })
+        })
+        .collect()
+}
+
+/// `--specialise generic,constants` → the kinds, each once, in the order given.
+pub fn parse_specialisations(list: &str) -> Result<Vec<Specialisation>, UsageError> {
+    let mut kinds = Vec::new();
+    for name in list.split(',').map(str::trim) {
+        let kind = Specialisation::from_name(name).ok_or_else(|| {
+            let names: Vec<&str> = Specialisation::ALL.iter().map(|s| s.name()).collect();
+            UsageError(format!(
+                "bad --specialise '{name}': expected a comma-separated list of {}",
+                names.join(", ")
+            ))
+        })?;
+        if !kinds.contains(&kind) {
+            kinds.push(kind);
+        }
+    }
+    Ok(kinds)
 }
 
 /// The sphere sweep: detail × size × light count.
@@ -38,6 +136,7 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
                     scene: sweep_scene(mesh.clone(), count),
                     width,
                     height,
+                    pipelines: Specialisation::default(),
                 });
             }
         }
@@ -108,6 +207,7 @@ pub fn scene_file_cases(path: &Path, sizes: &[(u32, u32)]) -> Result<Vec<Case>, 
             scene: scene.clone(),
             width,
             height,
+            pipelines: Specialisation::default(),
         })
         .collect())
 }
@@ -127,5 +227,38 @@ mod tests {
             full.iter()
                 .any(|c| c.scene.lights.len() == crate::scene::MAX_LIGHTS)
         );
+    }
+
+    #[test]
+    fn sphere_fill_fills_85_percent_of_the_frame_height() {
+        let scene = sphere_fill_scene(8, 64);
+        assert_eq!(scene.lights.len(), 8);
+        // The silhouette's half-angle from the camera is asin(r / d).
+        let d = scene.camera.position.length();
+        let r = 0.5 * scene.objects[0].transform.scale.x;
+        let share = (r / d).asin().to_degrees() * 2.0 / scene.camera.fov_y;
+        assert!((share - 0.85).abs() < 0.02, "{share}");
+        let cases = named_cases("sphere-fill", None, None, &[SPHERE_FILL_SIZE]).expect("known");
+        assert_eq!(cases[0].scene.lights.len(), 1);
+        assert!(named_cases("sphere", None, None, &[SPHERE_FILL_SIZE]).is_err());
+        let err = named_cases("sphere-fill", Some(9), None, &[SPHERE_FILL_SIZE]).err();
+        assert!(err.is_some_and(|e| e.0.contains("--lights 9")));
+    }
+
+    #[test]
+    fn specialisation_lists() {
+        use Specialisation::*;
+        let parsed = parse_specialisations("generic, constants,generic").expect("valid");
+        assert_eq!(parsed, vec![Generic, Constants]);
+        let err = parse_specialisations("constants,fast").expect_err("unknown");
+        assert!(
+            err.0.contains("'fast'") && err.0.contains("overrides"),
+            "{err}"
+        );
+        let cases = named_cases("sphere-fill", Some(2), None, &[(64, 32)]).expect("known");
+        let both = per_specialisation(cases, &parsed);
+        assert_eq!(both.len(), 2);
+        assert_eq!(both[0].pipelines, Generic);
+        assert_eq!(both[1].pipelines, Constants);
     }
 }

@@ -59,13 +59,17 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     }
     let sizes: Vec<(u32, u32)> = match &args.size {
         Some(text) => vec![parse_size(text)?],
+        None if args.case.is_some() => vec![cases::SPHERE_FILL_SIZE],
         None if args.quick => QUICK_SIZES.to_vec(),
         None => SWEEP_SIZES.to_vec(),
     };
-    let cases = match &args.scene {
-        Some(path) => cases::scene_file_cases(path, &sizes)?,
-        None => cases::sweep_cases(args.quick, &sizes),
+    let kinds = cases::parse_specialisations(&args.specialise)?;
+    let cases = match (&args.scene, &args.case) {
+        (Some(path), _) => cases::scene_file_cases(path, &sizes)?,
+        (None, Some(name)) => cases::named_cases(name, args.lights, args.detail, &sizes)?,
+        (None, None) => cases::sweep_cases(args.quick, &sizes),
     };
+    let cases = cases::per_specialisation(cases, &kinds);
 
     let gpu = GpuContext::headless()?;
     if let Some(warning) = gpu.driver_warning() {

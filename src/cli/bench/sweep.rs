@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::collections::hash_map::Entry;
 
 use super::cases::Case;
-use super::progress::Progress;
+use super::progress::{Progress, case_weight};
 use crate::measure::{
     CaseInfo, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame, timed_modes,
 };
@@ -26,7 +26,21 @@ pub fn measure(
     // Generating a 1024×1024 sphere takes a while: count each mesh once.
     let mut geometry: HashMap<MeshKind, (u64, u64)> = HashMap::new();
     let max_buffer = gpu.device.limits().max_buffer_size;
-    let mut progress = Progress::new(cases.len() + 1);
+    for object in cases.iter().flat_map(|c| &c.scene.objects) {
+        if !geometry.contains_key(&object.mesh) {
+            geometry.insert(object.mesh.clone(), mesh_size(&object.mesh));
+        }
+    }
+    let mut weights: Vec<f64> = cases
+        .iter()
+        .map(|c| {
+            let vertices = c.scene.objects.iter().map(|o| geometry[&o.mesh].0).sum();
+            case_weight(c.width, c.height, vertices, c.scene.lights.len())
+        })
+        .collect();
+    // The default scene's CPU run: small.
+    weights.push(weights.iter().copied().fold(f64::MAX, f64::min).min(1e6));
+    let mut progress = Progress::new(weights);
     let mut rows = Vec::with_capacity(cases.len() * modes.len());
     let mut created = 0;
 
@@ -58,14 +72,16 @@ pub fn measure(
         };
         // Uploading the case's meshes is a scene edit, not part of any frame.
         renderer.prepare(&case.scene, target.aspect())?;
+        renderer.set_specialisation(case.pipelines);
 
         let lights = case.scene.lights.len();
         let label = format!(
-            "{}, {}×{}, {lights} light{}",
+            "{}, {}×{}, {lights} light{}, {} pipelines",
             case.name,
             case.width,
             case.height,
-            if lights == 1 { "" } else { "s" }
+            if lights == 1 { "" } else { "s" },
+            case.pipelines.name()
         );
         progress.step(index, &label);
         let info = CaseInfo {
@@ -76,6 +92,7 @@ pub fn measure(
             width: case.width,
             height: case.height,
             lights,
+            pipelines: case.pipelines,
         };
         let run = measure_modes(&mut renderer, &case.scene, target, &modes, warmup, frames)?;
         created += run.created;
@@ -115,6 +132,8 @@ pub fn measure(
     Ok(report)
 }
 
+const PIPELINE_BUILD_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(120);
+
 /// What [`measure_modes`] measured: a [`Samples`] per mode, and the GPU objects the renderer
 /// created meanwhile (0 unless the frame path allocates).
 struct ModeRun {
@@ -141,6 +160,21 @@ fn measure_modes(
         for _ in 0..warmup {
             timed_frame(renderer, scene, mode, target)?;
         }
+    }
+    // Each mode's draw asks for its specialised pipelines: wait for them, then draw each once
+    // more (a driver may finish compiling at the first draw), so no measured frame is drawn
+    // with the generic pipeline or pays for a build.
+    for &mode in modes {
+        timed_frame(renderer, scene, mode, target)?;
+    }
+    if !renderer.wait_for_specialised(PIPELINE_BUILD_TIMEOUT) {
+        anyhow::bail!(
+            "specialised pipelines were still building after {} s",
+            PIPELINE_BUILD_TIMEOUT.as_secs()
+        );
+    }
+    for &mode in modes {
+        timed_frame(renderer, scene, mode, target)?;
     }
     // Whatever is still in flight belongs to the warm-up.
     renderer.wait_measurements()?.for_each(drop);

@@ -118,6 +118,7 @@ mod tests {
             width: 64,
             height: 32,
             lights: 1,
+            pipelines: crate::render::Specialisation::Constants,
         };
         let samples = |gpu: &[f64]| Samples {
             gpu_ms: gpu.to_vec(),

@@ -14,6 +14,9 @@ use crate::scene::Scene;
 pub const WARMUP_FRAMES: u32 = 2;
 /// The most measured frames per mode the window offers.
 pub const MAX_FRAMES: u32 = 500;
+/// Warm-up frames a mode may add while its specialised pipeline is built, so the measured
+/// frames do not time the generic one (bounded, in case a build never comes back).
+const MAX_EXTRA_WARMUP: u32 = 600;
 
 pub struct ModelTiming {
     scene: Scene,
@@ -24,6 +27,8 @@ pub struct ModelTiming {
     mode_index: usize,
     /// Frames of that mode rendered so far, warm-up included.
     frame: u32,
+    /// Warm-up frames this mode added while waiting for its pipeline.
+    extra_warmup: u32,
     /// Measured frames per mode.
     frames: u32,
     samples: Vec<Samples>,
@@ -31,8 +36,8 @@ pub struct ModelTiming {
     /// mode they measure (`None`: a warm-up frame).
     pending: Vec<(MeasurementId, Option<usize>)>,
     target: RenderTarget,
-    /// The renderer's GPU objects when the run started, to report what it created.
-    objects_before: u64,
+    /// GPU objects the renderer created during measured frames.
+    created_while_measuring: u64,
 }
 
 impl ModelTiming {
@@ -51,7 +56,7 @@ impl ModelTiming {
         let frames = frames.clamp(1, MAX_FRAMES);
         Ok(Self {
             scene: scene.clone(),
-            case: CaseInfo::of(0, name, scene, size[0], size[1]),
+            case: CaseInfo::of(0, name, scene, (size[0], size[1]), gpu.specialisation()),
             msaa,
             samples: modes
                 .iter()
@@ -60,10 +65,11 @@ impl ModelTiming {
             modes,
             mode_index: 0,
             frame: 0,
+            extra_warmup: 0,
             frames,
             pending: Vec::with_capacity(MEASUREMENT_RING),
             target,
-            objects_before: gpu.objects_created().unwrap_or(0),
+            created_while_measuring: 0,
         })
     }
 
@@ -107,6 +113,7 @@ impl ModelTiming {
     fn frame_once(&mut self, gpu: &WindowGpu) -> Result<(), String> {
         let index = self.mode_index;
         let measured = self.frame >= WARMUP_FRAMES;
+        let objects_before = gpu.objects_created().unwrap_or(0);
         let pending = &self.pending;
         let (times, arrived) =
             gpu.timed_frame(&self.scene, self.modes[index], &self.target, |id| {
@@ -114,6 +121,8 @@ impl ModelTiming {
             })?;
         if measured {
             self.samples[index].frame(&times);
+            let now = gpu.objects_created().unwrap_or(objects_before);
+            self.created_while_measuring += now.saturating_sub(objects_before);
         }
         let this_frame = measured.then_some(index);
         let mut late = times.id;
@@ -137,10 +146,17 @@ impl ModelTiming {
         {
             self.pending.push((id, this_frame));
         }
-        self.frame += 1;
+        let waiting = !measured && gpu.pipelines_building() > 0;
+        if waiting && self.extra_warmup < MAX_EXTRA_WARMUP {
+            // Its specialised pipeline is on its way: warm up until it draws.
+            self.extra_warmup += 1;
+        } else {
+            self.frame += 1;
+        }
         if self.frame >= self.frames_per_mode() {
             self.mode_index += 1;
             self.frame = 0;
+            self.extra_warmup = 0;
         }
         Ok(())
     }
@@ -154,11 +170,7 @@ impl ModelTiming {
             .map(|(&mode, s)| TimingRow::new(&self.case, mode, s))
             .collect();
         let mut report = gpu.timing_report(self.msaa, WARMUP_FRAMES, self.frames, rows)?;
-        // Counted over the whole run, warm-up included: an upper bound, still 0 when the frame
-        // path allocates nothing.
-        report.objects_created_while_measuring = gpu
-            .objects_created()
-            .map_or(0, |now| now.saturating_sub(self.objects_before));
+        report.objects_created_while_measuring = self.created_while_measuring;
         Some(report)
     }
 }

@@ -1,0 +1,176 @@
+//! A first draw of each new specialised pipeline, on the builder thread, into a tiny target of
+//! the formats the renderer draws into. llvmpipe compiles a pipeline's fragment code for the
+//! draw state at the first draw that uses it: about 100 ms for a lit model with a few lights,
+//! measured on Mesa 25 (docs/performance.md). Drawing once here moves that compile off the
+//! frame. Everything it draws with is made once, at start-up.
+
+use bytemuck::Zeroable;
+use glam::Mat4;
+
+use super::resources::Creator;
+use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
+use super::uniforms::{FrameUniforms, ObjectUniforms};
+use super::vertex::GpuVertex;
+
+const SIDE: u32 = 8;
+
+/// A colour and a depth view of one sample count.
+struct Views {
+    msaa: Msaa,
+    color: wgpu::TextureView,
+    depth: wgpu::TextureView,
+}
+
+pub(crate) struct Warmup {
+    views: Vec<Views>,
+    frame: wgpu::BindGroup,
+    object: wgpu::BindGroup,
+    vertices: wgpu::Buffer,
+}
+
+impl Warmup {
+    pub fn new(
+        creator: &mut Creator<'_>,
+        frame_layout: &wgpu::BindGroupLayout,
+        object_layout: &wgpu::BindGroupLayout,
+    ) -> Self {
+        let views = Msaa::ALL
+            .into_iter()
+            .map(|msaa| {
+                let mut view = |label, format| {
+                    creator.counts.textures += 1;
+                    creator
+                        .device
+                        .create_texture(&wgpu::TextureDescriptor {
+                            label: Some(label),
+                            size: wgpu::Extent3d {
+                                width: SIDE,
+                                height: SIDE,
+                                depth_or_array_layers: 1,
+                            },
+                            mip_level_count: 1,
+                            sample_count: msaa.sample_count(),
+                            dimension: wgpu::TextureDimension::D2,
+                            format,
+                            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                            view_formats: &[],
+                        })
+                        .create_view(&Default::default())
+                };
+                Views {
+                    msaa,
+                    color: view("Warmup::color", COLOR_FORMAT),
+                    depth: view("Warmup::depth", DEPTH_FORMAT),
+                }
+            })
+            .collect();
+        // Positions pass straight through to clip space: one triangle covers the target.
+        let mut frame = FrameUniforms::zeroed();
+        frame.view_proj = Mat4::IDENTITY;
+        let mut object = ObjectUniforms::zeroed();
+        object.model = Mat4::IDENTITY;
+        object.normal_matrix = Mat4::IDENTITY;
+        let mut object_bytes = bytemuck::bytes_of(&object).to_vec();
+        object_bytes.resize(256, 0);
+        let frame_buffer = creator.buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("Warmup::frame_uniforms"),
+            contents: bytemuck::bytes_of(&frame),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let object_buffer = creator.buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("Warmup::object_uniforms"),
+            contents: &object_bytes,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let corner = |x: f32, y: f32| GpuVertex {
+            position: [x, y, 0.5],
+            normal: [0.0, 0.0, 1.0],
+            face_center: [0.0, 0.0, 0.5],
+        };
+        let triangle = [corner(-1.0, -1.0), corner(3.0, -1.0), corner(-1.0, 3.0)];
+        let vertices = creator.buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("Warmup::triangle"),
+            contents: bytemuck::cast_slice(&triangle),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let frame = creator.bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("Warmup::frame_bind_group"),
+            layout: frame_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: frame_buffer.as_entire_binding(),
+            }],
+        });
+        let object = creator.bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("Warmup::object_bind_group"),
+            layout: object_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &object_buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
+                }),
+            }],
+        });
+        Self {
+            views,
+            frame,
+            object,
+            vertices,
+        }
+    }
+
+    /// Draws one triangle with `pipeline` and waits for it.
+    pub fn draw(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        pipeline: &wgpu::RenderPipeline,
+        msaa: Msaa,
+    ) {
+        let Some(views) = self.views.iter().find(|v| v.msaa == msaa) else {
+            return;
+        };
+        // The encoder and its command buffer are transient, like every frame's.
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("Warmup::draw"),
+        });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("Warmup::pass"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &views.color,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &views.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &self.frame, &[]);
+            pass.set_bind_group(1, &self.object, &[0]);
+            pass.set_vertex_buffer(0, self.vertices.slice(..));
+            pass.draw(0..3, 0..1);
+        }
+        let index = queue.submit([encoder.finish()]);
+        // A failed wait only means the compile may happen at the frame's first draw instead.
+        let _ = device.poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: None,
+        });
+    }
+}

@@ -1,0 +1,346 @@
+//! Specialised pipelines: built for a draw's [`DrawConstants`] the first time they occur, on a
+//! thread of their own, and kept in a bounded cache. Until one is ready the generic pipeline
+//! draws, so a new light set never stalls a frame; the frame's thread only looks pipelines up,
+//! sends a request for a missing one and, in [`SpecialisedPipelines::install`], takes what the
+//! builder finished. The builder thread ends when the renderer is dropped.
+
+use std::collections::{HashMap, HashSet};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use super::draw_constants::{DrawConstants, DrawPart, Specialisation, override_values};
+use super::pipeline_warmup::Warmup;
+use super::pipelines::{PassKind, PipelineStyle, Pipelines, descriptor};
+use super::resources::{Creator, ResourceCounts};
+use super::shaders::with_draw_part;
+use super::target::Msaa;
+
+/// Specialised pipelines kept at most: every model for a few light sets. The least recently
+/// drawn one goes first.
+pub const CAPACITY: usize = 48;
+/// Override modules the builder keeps (one per pass and body).
+const MODULE_CAPACITY: usize = 16;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct Key {
+    pass: PassKind,
+    msaa: Msaa,
+    method: Specialisation,
+    constants: DrawConstants,
+}
+
+struct Request {
+    key: Key,
+    generation: u64,
+    source: String,
+    label: String,
+}
+
+struct Built {
+    key: Key,
+    generation: u64,
+    pipeline: Result<wgpu::RenderPipeline, String>,
+    shader_modules: u64,
+    build_ms: f64,
+}
+
+struct Entry {
+    pipeline: wgpu::RenderPipeline,
+    last_used: AtomicU64,
+}
+
+/// What the cache has done, for reports and tests.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpecialisedStats {
+    /// Pipelines in the cache now.
+    pub ready: usize,
+    /// Asked for and not back yet.
+    pub building: usize,
+    pub built: u64,
+    pub evicted: u64,
+    pub failed: u64,
+    /// The longest build so far, on the builder thread (shader module, pipeline and its first
+    /// draw).
+    pub slowest_build_ms: f64,
+}
+
+pub(crate) struct SpecialisedPipelines {
+    ready: HashMap<Key, Entry>,
+    /// Keys asked for whose pipeline has not come back: asked once each.
+    asked: Mutex<HashSet<Key>>,
+    /// Keys whose build failed: never asked again (the generic pipeline draws them).
+    failed: HashSet<Key>,
+    requests: mpsc::Sender<Request>,
+    /// In a mutex only so the renderer is `Sync` (egui keeps it in shared resources).
+    built: Mutex<mpsc::Receiver<Built>>,
+    /// Bumped when a module body changes (live shader editing): older builds are dropped.
+    generation: u64,
+    frame: u64,
+    stats: SpecialisedStats,
+}
+
+impl SpecialisedPipelines {
+    pub fn new(creator: &mut Creator<'_>, queue: &wgpu::Queue, pipelines: &Pipelines) -> Self {
+        let (requests, incoming) = mpsc::channel::<Request>();
+        let (done, built) = mpsc::channel::<Built>();
+        let warmup = Warmup::new(creator, &pipelines.frame_layout, &pipelines.object_layout);
+        let builder = Builder {
+            device: creator.device.clone(),
+            queue: queue.clone(),
+            layout: pipelines.layout().clone(),
+            warmup,
+        };
+        let spawned = std::thread::Builder::new()
+            .name("shadelab-pipeline-builder".into())
+            .spawn(move || builder.run(&incoming, &done));
+        if let Err(e) = spawned {
+            // Without the thread nothing is ever built: the generic pipelines draw everything.
+            log::warn!("no pipeline builder thread ({e}); drawing with generic pipelines");
+        }
+        Self {
+            ready: HashMap::new(),
+            asked: Mutex::new(HashSet::new()),
+            failed: HashSet::new(),
+            requests,
+            built: Mutex::new(built),
+            generation: 0,
+            frame: 0,
+            stats: SpecialisedStats::default(),
+        }
+    }
+
+    /// The specialised pipeline for this draw if it is ready; else asks for it (once) and
+    /// returns `None`, so the caller draws with the generic one. `body` is the pass's module
+    /// body, used only when asking.
+    pub fn get(
+        &self,
+        method: Specialisation,
+        pass: PassKind,
+        msaa: Msaa,
+        constants: &DrawConstants,
+        body: Option<&str>,
+    ) -> Option<&wgpu::RenderPipeline> {
+        if method == Specialisation::Generic || pass == PassKind::Wireframe {
+            return None;
+        }
+        let key = Key {
+            pass,
+            msaa,
+            method,
+            constants: constants.for_pass(pass),
+        };
+        if let Some(entry) = self.ready.get(&key) {
+            entry.last_used.store(self.frame, Ordering::Relaxed);
+            return Some(&entry.pipeline);
+        }
+        if self.failed.contains(&key) {
+            return None;
+        }
+        let Ok(mut asked) = self.asked.lock() else {
+            return None;
+        };
+        if let Some(body) = body
+            && asked.insert(key)
+        {
+            let part = match method {
+                Specialisation::Overrides => DrawPart::Overrides,
+                _ => DrawPart::Constants(&key.constants),
+            };
+            let request = Request {
+                key,
+                generation: self.generation,
+                source: with_draw_part(body, pass, part),
+                label: format!(
+                    "Specialised::{}::{msaa:?}::{}::{}",
+                    super::shader_source::pass_name(pass),
+                    method.name(),
+                    key.constants.describe()
+                ),
+            };
+            if self.requests.send(request).is_err() {
+                asked.remove(&key);
+            }
+        }
+        None
+    }
+
+    /// Takes the pipelines the builder has finished, without waiting, and counts them into
+    /// `created`. Call once per frame, before drawing.
+    pub fn install(&mut self, created: &mut ResourceCounts) {
+        self.frame += 1;
+        loop {
+            let next = match self.built.lock() {
+                Ok(built) => built.try_recv().ok(),
+                Err(_) => None,
+            };
+            let Some(built) = next else { break };
+            self.take(built, created);
+        }
+    }
+
+    /// Waits until every pipeline asked for is built (at most `timeout`), then installs them.
+    /// For benchmarks and tests, which must not measure the generic pipeline by accident.
+    pub fn wait(&mut self, created: &mut ResourceCounts, timeout: Duration) -> bool {
+        let deadline = Instant::now() + timeout;
+        while self.building() > 0 {
+            let left = deadline.saturating_duration_since(Instant::now());
+            let next = match self.built.lock() {
+                Ok(built) => built.recv_timeout(left).ok(),
+                Err(_) => None,
+            };
+            match next {
+                Some(built) => self.take(built, created),
+                None => return false,
+            }
+        }
+        true
+    }
+
+    fn take(&mut self, built: Built, created: &mut ResourceCounts) {
+        if let Ok(mut asked) = self.asked.lock() {
+            asked.remove(&built.key);
+        }
+        created.shader_modules += built.shader_modules;
+        let pipeline = match built.pipeline {
+            Ok(pipeline) => {
+                created.pipelines += 1;
+                pipeline
+            }
+            Err(message) => {
+                log::warn!("specialised pipeline failed, drawing with the generic one: {message}");
+                self.stats.failed += 1;
+                self.failed.insert(built.key);
+                return;
+            }
+        };
+        if built.generation != self.generation {
+            return;
+        }
+        self.stats.built += 1;
+        self.stats.slowest_build_ms = self.stats.slowest_build_ms.max(built.build_ms);
+        if self.ready.len() >= CAPACITY
+            && let Some(oldest) = self
+                .ready
+                .iter()
+                .min_by_key(|(_, e)| e.last_used.load(Ordering::Relaxed))
+                .map(|(k, _)| *k)
+        {
+            self.ready.remove(&oldest);
+            self.stats.evicted += 1;
+        }
+        self.ready.insert(
+            built.key,
+            Entry {
+                pipeline,
+                last_used: AtomicU64::new(self.frame),
+            },
+        );
+    }
+
+    /// Drops every specialised pipeline and any build in flight: a module body changed.
+    pub fn clear(&mut self) {
+        self.generation += 1;
+        self.ready.clear();
+        self.failed.clear();
+        if let Ok(mut asked) = self.asked.lock() {
+            asked.clear();
+        }
+    }
+
+    fn building(&self) -> usize {
+        self.asked.lock().map_or(0, |a| a.len())
+    }
+
+    pub fn stats(&self) -> SpecialisedStats {
+        SpecialisedStats {
+            ready: self.ready.len(),
+            building: self.building(),
+            ..self.stats
+        }
+    }
+}
+
+/// What the builder thread owns.
+struct Builder {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    layout: wgpu::PipelineLayout,
+    warmup: Warmup,
+}
+
+impl Builder {
+    /// One request at a time, each inside its own error scope so a failure comes back as a
+    /// message, and each pipeline drawn once before it is handed over. Override modules are
+    /// made once per source and reused.
+    fn run(&self, incoming: &mpsc::Receiver<Request>, done: &mpsc::Sender<Built>) {
+        let mut modules: HashMap<String, wgpu::ShaderModule> = HashMap::new();
+        while let Ok(request) = incoming.recv() {
+            let start = Instant::now();
+            let (pipeline, shader_modules) = self.build(&request, &mut modules);
+            if let Ok(pipeline) = &pipeline {
+                self.warmup
+                    .draw(&self.device, &self.queue, pipeline, request.key.msaa);
+            }
+            let built = Built {
+                key: request.key,
+                generation: request.generation,
+                pipeline,
+                shader_modules,
+                build_ms: start.elapsed().as_secs_f64() * 1000.0,
+            };
+            if done.send(built).is_err() {
+                return;
+            }
+        }
+    }
+
+    fn build(
+        &self,
+        request: &Request,
+        modules: &mut HashMap<String, wgpu::ShaderModule>,
+    ) -> (Result<wgpu::RenderPipeline, String>, u64) {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut shader_modules = 0;
+        let reuse = request.key.method == Specialisation::Overrides;
+        let module = match modules.get(&request.source) {
+            Some(module) if reuse => module.clone(),
+            _ => {
+                shader_modules += 1;
+                let module = self
+                    .device
+                    .create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some(&request.label),
+                        source: wgpu::ShaderSource::Wgsl(request.source.as_str().into()),
+                    });
+                if reuse {
+                    if modules.len() >= MODULE_CAPACITY {
+                        modules.clear();
+                    }
+                    modules.insert(request.source.clone(), module.clone());
+                }
+                module
+            }
+        };
+        let values = match request.key.method {
+            Specialisation::Overrides => override_values(request.key.pass, &request.key.constants),
+            _ => Vec::new(),
+        };
+        let constants: Vec<(&str, f64)> = values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let desc = descriptor(
+            &self.layout,
+            &module,
+            &request.label,
+            &PipelineStyle::SURFACE,
+            request.key.msaa,
+            &constants,
+        );
+        let pipeline = self.device.create_render_pipeline(&desc);
+        let pipeline = match pollster::block_on(scope.pop()) {
+            None => Ok(pipeline),
+            Some(error) => Err(format!("{}: {error}", request.label)),
+        };
+        (pipeline, shader_modules)
+    }
+}
