@@ -19,6 +19,11 @@ COLOURS = {
     "blinn-phong": "#ff7f0e",
     "gouraud": "#1f77b4",
     "flat": "#2ca02c",
+    "lambert": "#9467bd",
+    "gouraud-blinn": "#17becf",
+    "cook-torrance": "#8c564b",
+    "toon": "#e377c2",
+    "blinn-phong-fresnel": "#bcbd22",
 }
 PANEL_W, PANEL_H = 430, 330
 MARGIN_L, MARGIN_T, MARGIN_B, GAP = 70, 50, 60, 80
