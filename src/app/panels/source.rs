@@ -83,12 +83,10 @@ pub fn ui(
                 .id_salt("shader_source_draw_part")
                 .default_open(false)
                 .show(ui, |ui| {
-                    ui.label(
-                        "What the scene holds constant, written in: one add_light per light \
-                         with its kind, the term view and the output. The compiler drops \
-                         every branch these decide. Until this pipeline is built, the \
-                         generic one (below) draws.",
-                    );
+                    // Short lines: the pane scrolls sideways, so labels do not wrap.
+                    ui.label("The scene's constants, written in:");
+                    ui.label("one add_light per light, with its kind.");
+                    ui.label("Until this is built, the generic one draws.");
                     let text = draw_part(kind, DrawPart::Constants(constants));
                     source_text(ui, Ok(&text), "draw_part");
                 });
