@@ -1,7 +1,7 @@
 use std::path::Path;
 
 use super::{RenderArgs, UsageError, parse_size};
-use crate::render::{GpuContext, Msaa, RenderTarget, Renderer};
+use crate::render::{GpuContext, Msaa, RenderTarget, Renderer, Specialisation};
 use crate::scene::{MaterialLibrary, Scene, load_scene_file};
 use crate::shading::ShadingModel;
 
@@ -37,6 +37,9 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         eprintln!("shadelab: warning: {warning}");
     }
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    // One frame: building a specialised pipeline would cost more than it saves. The generic
+    // pipeline draws the same equations (tests/gpu_reference.rs checks both).
+    renderer.set_specialisation(Specialisation::Generic);
     let msaa = if args.msaa { Msaa::X4 } else { Msaa::Off };
     let target = RenderTarget::new(&gpu.device, width, height, msaa)?;
     renderer.render(&scene, scene.settings.model, &target)?;
