@@ -1,5 +1,5 @@
-//! Keyboard and mouse bindings. Keys act only when no text field wants them, and camera keys
-//! only while the pointer is over the viewport or the viewport has focus.
+//! Keyboard and mouse bindings. Keys act only while no text field has focus, and camera keys
+//! only while the pointer is over the viewport or the viewport was the last thing clicked.
 
 use egui::{Key, Modifiers, PointerButton};
 use glam::Vec2;
@@ -95,11 +95,21 @@ const MODEL_KEYS: [Key; 9] = [
     Key::Num9,
 ];
 
-/// Reads the bindings. `viewport` is the viewport's response (hover, focus and drags).
-pub fn read(ctx: &egui::Context, viewport: &egui::Response, mode: CameraMode) -> FrameInput {
+/// Reads the bindings. `viewport` is the viewport's response (hover and drags);
+/// `last_clicked` says the viewport was the last thing clicked, so its keys stay with it while
+/// the pointer is elsewhere.
+pub fn read(
+    ctx: &egui::Context,
+    viewport: &egui::Response,
+    last_clicked: bool,
+    mode: CameraMode,
+) -> FrameInput {
     let mut out = FrameInput::default();
-    let typing = ctx.egui_wants_keyboard_input();
-    let over_viewport = viewport.hovered() || viewport.has_focus() || viewport.dragged();
+    // Only a text field takes the keys: a focused button or slider does not type letters, and
+    // egui's "wants keyboard input" (any focused widget) once turned the view's keys off after
+    // a click in it.
+    let typing = ctx.text_edit_focused();
+    let over_viewport = viewport.hovered() || last_clicked || viewport.dragged();
     ctx.input(|i| {
         if !typing {
             out.undo = i.modifiers.matches_exact(Modifiers::COMMAND) && i.key_pressed(Key::Z);

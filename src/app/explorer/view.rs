@@ -28,6 +28,8 @@ pub(super) struct View {
     pub report: Option<PixelReport>,
     /// The scene the report was made from, to tell when it is out of date.
     inspected_scene: Option<Scene>,
+    /// The view was the last thing clicked: its camera keys act even with the pointer elsewhere.
+    pub last_clicked: bool,
     /// The difference view's mean and max (0..255), and when they were last read (egui time).
     pub difference: Option<(f32, u8)>,
     difference_read_at: f64,
@@ -42,6 +44,7 @@ impl View {
             pending_inspect: None,
             report: None,
             inspected_scene: None,
+            last_clicked: false,
             difference: None,
             difference_read_at: f64::MIN,
         }
@@ -60,10 +63,13 @@ impl ShadelabApp {
     pub(super) fn view_ui(&mut self, ui: &mut egui::Ui, dt: f32) -> bool {
         let (rect, response) =
             ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
-        if response.clicked() || response.drag_started() {
-            response.request_focus();
-        }
-        let frame_input = input::read(ui.ctx(), &response, self.state.camera_mode);
+        self.note_press(ui, rect);
+        let frame_input = input::read(
+            ui.ctx(),
+            &response,
+            self.view.last_clicked,
+            self.state.camera_mode,
+        );
         self.apply_input(&frame_input, dt);
 
         if self.gpu.is_none() {
@@ -113,6 +119,22 @@ impl ShadelabApp {
             self.gizmo(ui, rect, aspect);
         }
         frame_input.moving
+    }
+
+    /// A press on the view (its gizmo and arrows included) gives it the keys; a press anywhere
+    /// else (a panel, a window over the view) takes them away. The view never takes egui's
+    /// keyboard focus, which would read as "typing" and turn its own keys off.
+    fn note_press(&mut self, ui: &egui::Ui, rect: egui::Rect) {
+        let pressed_at = ui.input(|i| {
+            i.pointer
+                .any_pressed()
+                .then(|| i.pointer.interact_pos())
+                .flatten()
+        });
+        if let Some(at) = pressed_at {
+            self.view.last_clicked =
+                rect.contains(at) && ui.ctx().layer_id_at(at) == Some(ui.layer_id());
+        }
     }
 
     fn apply_input(&mut self, frame_input: &input::FrameInput, dt: f32) {
