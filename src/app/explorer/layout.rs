@@ -46,21 +46,37 @@ impl ShadelabApp {
         });
     }
 
-    /// The inspector and source panes (right) and the side panel (left), before the view
-    /// takes the rest.
+    /// The pixel inspector: a window floating over the view, not a pane beside it, so turning
+    /// "inspect" on leaves the view where it is and the first click lands on what it showed.
+    /// Closing the window turns "inspect" off.
+    fn inspector_window(&mut self, ctx: &egui::Context) {
+        self.view.mark_stale_report(&self.state.scene);
+        let report = self.view.report.as_ref();
+        let view = self.view.rect;
+        let corner = if view.is_positive() {
+            view.right_top() + egui::vec2(-8.0, 8.0)
+        } else {
+            ctx.content_rect().right_top()
+        };
+        egui::Window::new("Pixel inspector")
+            .open(&mut self.state.inspect_mode)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(corner)
+            .default_size([420.0, view.height().max(200.0) * 0.6])
+            .resizable(true)
+            .collapsible(true)
+            .show(ctx, |ui| {
+                // Both ways: long equations scroll instead of widening the window over the view.
+                egui::ScrollArea::both().show(ui, |ui| {
+                    panels::inspector::ui(ui, report);
+                });
+            });
+    }
+
+    /// The source pane (right) and the side panel (left), before the view takes the rest.
     pub(super) fn panes(&mut self, ui: &mut egui::Ui) {
         if self.state.inspect_mode {
-            self.view.mark_stale_report(&self.state.scene);
-            let report = self.view.report.as_ref();
-            egui::Panel::right("inspector")
-                .resizable(true)
-                .default_size(380.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        ui.heading("Pixel inspector");
-                        panels::inspector::ui(ui, report);
-                    });
-                });
+            self.inspector_window(ui.ctx());
         }
         if self.state.show_source {
             let model = self.state.scene.settings.model;

@@ -3,6 +3,7 @@
 
 use super::ShadelabApp;
 use crate::app::gizmo::{self, GizmoEdit, GizmoMode};
+use crate::app::panels::light_breakdown;
 use crate::app::state::Focus;
 
 impl ShadelabApp {
@@ -55,7 +56,8 @@ impl ShadelabApp {
         );
     }
 
-    /// Arrows for N, L, V, R and H at the inspected point, as in textbook diagrams.
+    /// Arrows for N, V, each light's L, and R and H of the inspected light, as in textbook
+    /// diagrams, with labels that do not cover each other.
     pub(super) fn inspector_arrows(&self, ui: &egui::Ui, rect: egui::Rect, aspect: f32) {
         let Some(report) = &self.view.report else {
             return;
@@ -65,28 +67,49 @@ impl ShadelabApp {
             view_projection: self.state.scene.camera.view_projection(aspect),
             rect,
         };
-        let length = (self.state.scene.camera.position - i.point).length() * 0.12;
-        let painter = ui.painter_at(rect);
-        let arrows = [
-            ("N", i.n, egui::Color32::from_rgb(240, 240, 240)),
-            ("L", i.l, egui::Color32::from_rgb(250, 210, 60)),
-            ("V", i.v, egui::Color32::from_rgb(90, 200, 250)),
-            ("R", i.r, egui::Color32::from_rgb(250, 120, 90)),
-            ("H", i.h, egui::Color32::from_rgb(170, 120, 250)),
-        ];
         let Some(origin) = projector.to_screen(i.point) else {
             return;
         };
+        let length = (self.state.scene.camera.position - i.point).length() * 0.12;
+        let light = i.light + 1;
+        let mut arrows = vec![
+            ("N".to_owned(), i.n, egui::Color32::from_rgb(240, 240, 240)),
+            ("V".to_owned(), i.v, egui::Color32::from_rgb(90, 200, 250)),
+        ];
+        for share in light_breakdown::shares(report) {
+            arrows.push((
+                format!("L{}", share.index + 1),
+                share.l,
+                egui::Color32::from_rgb(250, 210, 60),
+            ));
+        }
+        arrows.push((
+            format!("R{light}"),
+            i.r,
+            egui::Color32::from_rgb(250, 120, 90),
+        ));
+        arrows.push((
+            format!("H{light}"),
+            i.h,
+            egui::Color32::from_rgb(170, 120, 250),
+        ));
+        let painter = ui.painter_at(rect);
+        let mut labels = LabelPlacer::default();
         for (name, direction, colour) in arrows {
-            if let Some(tip) = projector.to_screen(i.point + direction * length) {
-                painter.arrow(origin, tip - origin, egui::Stroke::new(2.0, colour));
-                painter.text(
-                    tip,
-                    egui::Align2::LEFT_BOTTOM,
-                    name,
-                    egui::FontId::proportional(15.0),
-                    colour,
-                );
+            let tip = projector.to_screen(i.point + direction * length);
+            let stroke = egui::Stroke::new(2.0, colour);
+            match tip.map(|t| arrow_on_screen(t - origin)) {
+                Some(Some(screen)) => {
+                    painter.arrow(origin, screen, stroke);
+                    labels.place(&painter, origin + screen, screen, &name, colour);
+                }
+                // Along the line of sight: a ring round the point says "towards you".
+                _ => {
+                    painter.circle_stroke(origin, 9.0, stroke);
+                    let note = format!("{name} (towards you)");
+                    let offset = egui::vec2(12.0, -12.0);
+                    labels.place(&painter, origin + offset, offset, &note, colour);
+                }
             }
         }
         painter.circle_stroke(origin, 4.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
@@ -136,5 +159,58 @@ impl ShadelabApp {
                 }
             }
         }
+    }
+}
+
+/// The shortest an arrow is drawn, in points: a vector foreshortened towards the camera keeps
+/// its direction on screen but stays long enough to read.
+const MIN_ARROW: f32 = 36.0;
+
+/// The arrow to draw for a vector whose projection is `screen`; `None` when it points along the
+/// line of sight, where its direction on screen means nothing.
+fn arrow_on_screen(screen: egui::Vec2) -> Option<egui::Vec2> {
+    let length = screen.length();
+    if length < 3.0 {
+        None
+    } else {
+        Some(screen * (length.max(MIN_ARROW) / length))
+    }
+}
+
+/// Puts labels beside arrow tips, moving each along its arrow and then sideways until it
+/// covers no label placed before it.
+#[derive(Default)]
+struct LabelPlacer {
+    placed: Vec<egui::Rect>,
+}
+
+impl LabelPlacer {
+    fn place(
+        &mut self,
+        painter: &egui::Painter,
+        tip: egui::Pos2,
+        direction: egui::Vec2,
+        text: &str,
+        colour: egui::Color32,
+    ) {
+        let font = egui::FontId::proportional(15.0);
+        let galley = painter.layout_no_wrap(text.to_owned(), font, colour);
+        let size = galley.size() + egui::vec2(6.0, 2.0);
+        let out = direction.normalized();
+        // Beyond the tip, on the side the arrow points to.
+        let mut centre = tip + out * (size.length() * 0.5 + 2.0);
+        let across = egui::vec2(-out.y, out.x);
+        for attempt in 0..12 {
+            let rect = egui::Rect::from_center_size(centre, size);
+            if self.placed.iter().all(|r| !r.intersects(rect)) || attempt == 11 {
+                break;
+            }
+            centre += across * size.y;
+        }
+        let rect = egui::Rect::from_center_size(centre, size);
+        // A dark backing keeps the label readable over a bright surface.
+        painter.rect_filled(rect, 3.0, egui::Color32::from_black_alpha(150));
+        painter.galley(rect.min + egui::vec2(3.0, 1.0), galley, colour);
+        self.placed.push(rect);
     }
 }

@@ -26,8 +26,6 @@ pub(super) struct View {
     pub pending_inspect: Option<[u32; 2]>,
     /// The inspector's report of the last clicked pixel.
     pub report: Option<PixelReport>,
-    /// The scene the report was made from, to tell when it is out of date.
-    inspected_scene: Option<Scene>,
     /// The view was the last thing clicked: its camera keys act even with the pointer elsewhere.
     pub last_clicked: bool,
     /// The difference view's mean and max (0..255), and when they were last read (egui time).
@@ -43,7 +41,6 @@ impl View {
             max_texture_side: gpu.map_or(0, WindowGpu::max_texture_side),
             pending_inspect: None,
             report: None,
-            inspected_scene: None,
             last_clicked: false,
             difference: None,
             difference_read_at: f64::MIN,
@@ -52,8 +49,8 @@ impl View {
 
     /// Marks the report out of date once the scene it was made from has changed.
     pub fn mark_stale_report(&mut self, scene: &Scene) {
-        if let (Some(report), Some(seen)) = (&mut self.report, &self.inspected_scene) {
-            report.stale = seen != scene;
+        if let Some(report) = &mut self.report {
+            report.stale = report.scene != *scene;
         }
     }
 }
@@ -239,10 +236,10 @@ impl ShadelabApp {
         let gpu = self.gpu.as_ref().and_then(|g| g.read_texel(x, y));
         self.view.report = Some(PixelReport {
             inspection,
+            scene: scene.clone(),
             gpu,
             stale: false,
         });
-        self.view.inspected_scene = Some(scene.clone());
     }
 
     /// The difference view's numbers, read back twice a second while it is shown.

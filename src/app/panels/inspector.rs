@@ -4,31 +4,26 @@ use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
-use crate::scene::RenderSettings;
-use crate::shading::ShadingContext;
+use super::light_breakdown::{self, rgb, vec3};
+use crate::scene::{RenderSettings, Scene};
 use crate::shading::inspect::Inspection;
 use crate::shading::lobe_plot;
 use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
+use crate::shading::{LightingTerms, ShadingContext};
 
 /// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
 pub struct PixelReport {
     pub inspection: Inspection,
+    /// The scene as it was inspected: its lights and material fill the equations in.
+    pub scene: Scene,
     pub gpu: Option<[u8; 4]>,
     /// The scene changed since: the numbers are of the earlier frame.
     pub stale: bool,
 }
 
-fn vec3(v: Vec3) -> String {
-    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
-}
-
-fn rgb(v: Vec3) -> String {
-    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
-}
-
 pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
     let Some(report) = report else {
-        ui.label("Turn on \"inspect\" in the top bar, then click a pixel of the 3D view.");
+        ui.label("Click a pixel of the 3D view to see why it has its colour.");
         return;
     };
     let i = &report.inspection;
@@ -61,38 +56,21 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
                 vec3(i.n),
                 "Unit surface normal (through the normal matrix).",
             );
-            row(
-                "L",
-                vec3(i.l),
-                "Unit vector from the point to the selected light.",
-            );
             row("V", vec3(i.v), "Unit vector from the point to the eye.");
-            row(
-                "R",
-                vec3(i.r),
-                "L mirrored about N: reflect(−L, N). Phong's highlight is where V meets R.",
-            );
-            row(
-                "H",
-                vec3(i.h),
-                "Half vector normalize(L + V). Blinn-Phong's highlight is where H meets N.",
-            );
-            row(
-                "N·L",
-                format!("{:+.4}", i.n_dot_l),
-                "Cosine of the light's incidence; the diffuse factor. No light where ≤ 0.",
-            );
-            row(
-                "R·V",
-                format!("{:+.4}", i.r_dot_v),
-                "Phong's specular cosine.",
-            );
-            row(
-                "N·H",
-                format!("{:+.4}", i.n_dot_h),
-                "Blinn-Phong's specular cosine.",
-            );
         });
+    ui.label(format!(
+        "{} evaluates {}. Each light adds f · (ambient + diffuse + specular); \
+         L is the unit vector to it, R = reflect(−L, N), H = normalize(L + V).",
+        i.model.label(),
+        i.model.spec().evaluation.place()
+    ));
+    let shares = light_breakdown::shares(report);
+    if shares.is_empty() {
+        ui.label("No light is on: every term is 0.");
+    }
+    for share in &shares {
+        light_breakdown::light_ui(ui, report, share);
+    }
     ui.separator();
     egui::Grid::new("inspector_terms")
         .striped(true)
@@ -102,33 +80,33 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
                 ui.monospace(value);
                 ui.end_row();
             };
-            row("ambient", rgb(i.terms.ambient));
-            row("diffuse", rgb(i.terms.diffuse));
-            row("specular", rgb(i.terms.specular));
-            row("total (CPU)", rgb(i.terms.total()));
-            row("pixel (CPU)", rgb(i.expected * 255.0));
-            match report.gpu {
-                Some(p) => {
-                    let gpu = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
-                    row("pixel (GPU)", rgb(gpu));
-                    row("GPU − CPU", rgb(gpu - (i.expected * 255.0).round()));
+            let sum = |term: fn(&LightingTerms) -> Vec3| {
+                let parts: Vec<String> = shares.iter().map(|s| rgb(term(&s.terms))).collect();
+                if parts.len() > 1 {
+                    format!("{}\n= {}", parts.join(" + "), rgb(term(&i.terms)))
+                } else {
+                    rgb(term(&i.terms))
                 }
-                None => row("pixel (GPU)", "not read".into()),
-            }
-        })
-        .response
-        .on_hover_text(
-            "Terms are summed over all lights; pixel values are 0..255 as stored in the image.",
-        );
+            };
+            row("ambient, all lights", sum(|t| t.ambient));
+            row("diffuse, all lights", sum(|t| t.diffuse));
+            row("specular, all lights", sum(|t| t.specular));
+            row("total (CPU)", rgb(i.terms.total()));
+        });
+    light_breakdown::pixel_ui(ui, report);
     ui.separator();
-    // Unwrapped, so each equation keeps its alignment; the pane scrolls sideways if narrow.
-    egui::ScrollArea::horizontal()
-        .id_salt("inspector_equation")
+    egui::CollapsingHeader::new("the whole equation, site by site")
+        .default_open(false)
         .show(ui, |ui| {
-            ui.add(
-                egui::Label::new(egui::RichText::new(&i.equation).monospace())
-                    .wrap_mode(egui::TextWrapMode::Extend),
-            );
+            // Unwrapped, so each equation keeps its alignment; it scrolls sideways if narrow.
+            egui::ScrollArea::horizontal()
+                .id_salt("inspector_equation")
+                .show(ui, |ui| {
+                    ui.add(
+                        egui::Label::new(egui::RichText::new(&i.equation).monospace())
+                            .wrap_mode(egui::TextWrapMode::Extend),
+                    );
+                });
         });
 }
 

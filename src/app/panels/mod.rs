@@ -4,6 +4,7 @@
 
 pub mod inspector;
 pub mod light;
+pub mod light_breakdown;
 pub mod material;
 pub mod measure;
 pub mod object;

@@ -1,0 +1,253 @@
+//! The pixel inspector's per-light breakdown: for each light that is on, which light it is,
+//! its L and dot products, and the ambient, diffuse and specular it adds, each equation with
+//! its numbers filled in; then the sum over the lights and how the GPU's pixel compares.
+
+use egui::Ui;
+use glam::Vec3;
+
+use super::inspector::PixelReport;
+use crate::shading::lobes::LobeInput;
+use crate::shading::reflect;
+use crate::shading::{Evaluation, LightContribution, LightingTerms, ShadingContext, incidence};
+
+/// One light's share of the inspected pixel.
+pub struct LightShare {
+    /// Its index in the scene's light list (shown 1-based, as in the outliner).
+    pub index: usize,
+    pub kind: &'static str,
+    /// Unit vector from the point to the light, and the dot products it gives.
+    pub l: Vec3,
+    pub n_dot_l: f32,
+    pub r_dot_v: f32,
+    pub n_dot_h: f32,
+    /// The attenuation and spot factor f, and what the diffuse form made of N·L.
+    pub factor: f32,
+    pub diffuse_factor: f32,
+    /// The lobe's reflectance per channel, and the lobe's equation with its numbers (per
+    /// fragment and per face; a per-vertex model's lobes are at the vertices).
+    pub lobe: Vec3,
+    pub lobe_explained: Option<String>,
+    pub terms: LightingTerms,
+}
+
+/// Every enabled light's share, in the scene's order. A per-vertex model's shares are the
+/// vertices' blended with the pixel's weights, as its colours are.
+pub fn shares(report: &PixelReport) -> Vec<LightShare> {
+    let i = &report.inspection;
+    let scene = &report.scene;
+    let Some(material) = scene.objects.get(i.object).map(|o| &o.material) else {
+        return Vec::new();
+    };
+    let ctx = ShadingContext::new(&scene.lights, scene.camera.position, &scene.settings);
+    let spec = i.model.spec();
+    let Some(first) = i.evaluated.sites.first() else {
+        return Vec::new();
+    };
+    let at_vertices = spec.evaluation == Evaluation::PerVertex;
+    first
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let blend = |part: &dyn Fn(&LightContribution) -> Vec3| {
+                i.evaluated
+                    .sites
+                    .iter()
+                    .filter_map(|s| s.lights.get(k).map(|c| part(c) * s.weight))
+                    .sum::<Vec3>()
+            };
+            let light = &scene.lights[c.light];
+            let l = if at_vertices {
+                incidence(light, i.point).0
+            } else {
+                c.l
+            };
+            let n = i.n;
+            let lobe_explained = (!at_vertices && c.n_dot_l > 0.0).then(|| {
+                (spec.lobe.explain)(&LobeInput {
+                    n,
+                    l,
+                    v: i.v,
+                    material,
+                    ctx: &ctx,
+                })
+            });
+            LightShare {
+                index: c.light,
+                kind: light.kind.label(),
+                l,
+                n_dot_l: n.dot(l),
+                r_dot_v: reflect(-l, n).dot(i.v),
+                n_dot_h: n.dot((l + i.v).normalize_or_zero()),
+                factor: blend(&|c| Vec3::splat(c.factor)).x,
+                diffuse_factor: blend(&|c| Vec3::splat(c.diffuse_factor)).x,
+                lobe: blend(&|c| c.lobe),
+                lobe_explained,
+                terms: LightingTerms {
+                    ambient: blend(&|c| c.terms.ambient),
+                    diffuse: blend(&|c| c.terms.diffuse),
+                    specular: blend(&|c| c.terms.specular),
+                },
+            }
+        })
+        .collect()
+}
+
+pub fn rgb(v: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+}
+
+pub fn vec3(v: Vec3) -> String {
+    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
+}
+
+/// A light's section: its vectors, then its three terms as filled-in equations.
+pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
+    let scene = &report.scene;
+    let (Some(light), Some(object)) = (
+        scene.lights.get(share.index),
+        scene.objects.get(report.inspection.object),
+    ) else {
+        return;
+    };
+    let material = &object.material;
+    let spec = report.inspection.model.spec();
+    let f = share.factor;
+    let t = &share.terms;
+    let header = format!(
+        "light {} · {}: N·L {:+.3}, adds {}",
+        share.index + 1,
+        share.kind,
+        share.n_dot_l,
+        rgb(t.total())
+    );
+    egui::CollapsingHeader::new(header)
+        .id_salt(("inspector_light", share.index))
+        .default_open(true)
+        .show(ui, |ui| {
+            egui::Grid::new(("inspector_light_grid", share.index))
+                .striped(true)
+                .show(ui, |ui| {
+                    let mut row = |name: &str, value: String| {
+                        ui.label(name);
+                        ui.monospace(value);
+                        ui.end_row();
+                    };
+                    row(&format!("L{}", share.index + 1), vec3(share.l));
+                    row(
+                        "N·L  R·V  N·H",
+                        format!(
+                            "{:+.4}  {:+.4}  {:+.4}",
+                            share.n_dot_l, share.r_dot_v, share.n_dot_h
+                        ),
+                    );
+                    row("f", format!("{f:.4} (attenuation × spot cone)"));
+                    row(
+                        "ambient",
+                        format!(
+                            "f · Ka · La = {f:.4} · {} · {}\n= {}",
+                            rgb(material.ambient),
+                            rgb(light.ambient),
+                            rgb(t.ambient)
+                        ),
+                    );
+                    if share.n_dot_l <= 0.0 && share.lobe == Vec3::ZERO {
+                        row(
+                            "diffuse, specular",
+                            "0: the light is behind the surface (N·L ≤ 0)".into(),
+                        );
+                        return;
+                    }
+                    row(
+                        "diffuse",
+                        format!(
+                            "f · {} · Kd · Ld\n= {f:.4} · {:.4} · {} · {}\n= {}",
+                            spec.diffuse.formula,
+                            share.diffuse_factor,
+                            rgb(material.diffuse),
+                            rgb(light.diffuse),
+                            rgb(t.diffuse)
+                        ),
+                    );
+                    let lobe = match &share.lobe_explained {
+                        Some(explained) => format!("{explained}\n= {}", rgb(share.lobe)),
+                        None => format!(
+                            "{} (the vertices' lobes, blended)\n= {}",
+                            spec.lobe.formula,
+                            rgb(share.lobe)
+                        ),
+                    };
+                    row("lobe", lobe);
+                    row(
+                        "specular",
+                        format!(
+                            "f · lobe · Ls = {f:.4} · {} · {}\n= {}",
+                            rgb(share.lobe),
+                            rgb(light.specular),
+                            rgb(t.specular)
+                        ),
+                    );
+                    row("light's sum", rgb(t.total()));
+                });
+        });
+}
+
+/// The pixel as stored: the CPU's exact value and the GPU's 8-bit one, and whether they differ
+/// by more than the rounding to 8 bits.
+pub fn pixel_ui(ui: &mut Ui, report: &PixelReport) {
+    let cpu = report.inspection.expected * 255.0;
+    egui::Grid::new("inspector_pixel")
+        .striped(true)
+        .show(ui, |ui| {
+            let mut row = |name: &str, value: String| {
+                ui.label(name);
+                ui.monospace(value);
+                ui.end_row();
+            };
+            row("pixel (CPU)", rgb(cpu));
+            let Some(p) = report.gpu else {
+                row("pixel (GPU)", "not read".into());
+                return;
+            };
+            let gpu = Vec3::new(f32::from(p[0]), f32::from(p[1]), f32::from(p[2]));
+            row("pixel (GPU)", format!("({}, {}, {})", p[0], p[1], p[2]));
+            let difference = gpu - cpu;
+            row("GPU − CPU", vec3(difference));
+            row("", quantisation_note(difference));
+        })
+        .response
+        .on_hover_text(
+            "Pixel values are 0..255. The GPU stores 8 bits per channel, so its value is the \
+             exact one rounded to the nearest step: a difference within ±0.5 is that rounding.",
+        );
+}
+
+/// "within the 8-bit rounding step (±0.5)", or which channels are further off and by how many
+/// steps.
+pub fn quantisation_note(difference: Vec3) -> String {
+    // A little slack over half a step: the GPU's float arithmetic is not the CPU's.
+    const HALF_STEP: f32 = 0.5 + 1e-3;
+    let off: Vec<String> = ["R", "G", "B"]
+        .iter()
+        .zip(difference.to_array())
+        .filter(|(_, d)| d.abs() > HALF_STEP)
+        .map(|(c, d)| format!("{c} by {:.0} step(s)", d.abs().round()))
+        .collect();
+    if off.is_empty() {
+        "within the 8-bit rounding step (±0.5 of 1/255)".to_owned()
+    } else {
+        format!("beyond the 8-bit rounding step: {}", off.join(", "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_difference_within_half_a_step_is_rounding_and_one_beyond_is_named() {
+        assert!(quantisation_note(Vec3::new(-0.457, 0.2, 0.0)).starts_with("within"));
+        let note = quantisation_note(Vec3::new(-0.457, 2.1, 0.0));
+        assert_eq!(note, "beyond the 8-bit rounding step: G by 2 step(s)");
+    }
+}
