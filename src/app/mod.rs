@@ -18,6 +18,7 @@ pub mod live_shaders;
 pub mod messages;
 pub mod options;
 mod panels;
+pub mod placement;
 mod plot;
 pub mod shader_watch;
 pub mod state;

@@ -5,6 +5,7 @@ use super::ShadelabApp;
 use crate::app::camera_control::CameraMode;
 use crate::app::messages::{Message, Severity};
 use crate::app::panels;
+use crate::app::state::Focus;
 
 /// Messages listed when hovering the status bar's.
 const STATUS_HISTORY: usize = 8;
@@ -106,17 +107,36 @@ impl ShadelabApp {
                 .show(ui, |ui| {
                     panels::split_view::ui(ui, &mut self.state, self.view.difference)
                 });
-            egui::CollapsingHeader::new("Material")
-                .default_open(true)
-                .show(ui, |ui| {
-                    panels::material::ui(ui, &mut self.state, &self.library)
-                });
-            egui::CollapsingHeader::new("Light")
+            // While a lamp is selected, the object's sections would edit something other
+            // than what the view shows selected.
+            let lamp = self.state.focus == Focus::Light;
+            if lamp {
+                ui.label("Material and Object: select an object (in the list or the view).");
+            } else {
+                egui::CollapsingHeader::new("Material")
+                    .default_open(true)
+                    .show(ui, |ui| {
+                        panels::material::ui(ui, &mut self.state, &self.library)
+                    });
+            }
+            let title = match self.state.scene.lights.get(self.state.selected_light) {
+                Some(l) => format!(
+                    "Light {} · {}",
+                    self.state.selected_light + 1,
+                    l.kind.label()
+                ),
+                None => "Light".to_owned(),
+            };
+            // The id stays whatever the title says, so the section keeps open or shut.
+            egui::CollapsingHeader::new(title)
+                .id_salt("light_section")
                 .default_open(true)
                 .show(ui, |ui| panels::light::ui(ui, &mut self.state));
-            egui::CollapsingHeader::new("Object")
-                .default_open(true)
-                .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+            if !lamp {
+                egui::CollapsingHeader::new("Object")
+                    .default_open(true)
+                    .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+            }
         });
     }
 }

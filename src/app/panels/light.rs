@@ -1,6 +1,7 @@
 use egui::Ui;
 use glam::Vec3;
 
+use crate::app::placement;
 use crate::app::state::AppState;
 use crate::app::widgets;
 use crate::scene::{Light, LightKind};
@@ -12,6 +13,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         .objects
         .get(state.selected_object)
         .map(|o| (o.name.clone(), o.transform.translation));
+    let aim = placement::focus_point(&state.scene, Some(state.selected_object));
     let (orbit, speed) = (&mut state.orbit_light, &mut state.orbit_speed);
     let Some(light) = state.scene.lights.get_mut(state.selected_light) else {
         ui.label("The scene has no light.");
@@ -23,8 +25,14 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         );
         ui.separator();
         for kind in LightKind::ALL {
-            ui.selectable_value(&mut light.kind, kind, kind.label())
+            let picked = ui
+                .selectable_value(&mut light.kind, kind, kind.label())
                 .on_hover_text(kind_tip(kind));
+            // A light that starts to shine one way shines at what is in view, not wherever
+            // its old direction pointed.
+            if picked.changed() {
+                placement::aim_at(light, aim);
+            }
         }
     });
     widgets::colour(
@@ -49,20 +57,20 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
         output,
         "Ls: colour of the light's highlights. specular = factor × lobe × Ks × Ls.",
     );
-    let position_tip = if light.kind.has_position() {
-        "Where the light is; L points from the surface to here, and d (for attenuation) is the \
-         distance to here."
-    } else {
-        "Only places the marker: a directional light is infinitely far away, so L = −direction \
-         everywhere."
-    };
-    for (i, axis) in ["X", "Y", "Z"].into_iter().enumerate() {
-        ui.add(
-            egui::Slider::new(&mut light.position[i], -10.0..=10.0)
-                .text(format!("position {axis}"))
-                .suffix(" units"),
-        )
-        .on_hover_text(position_tip);
+    // A directional light has no position (it is infinitely far away): only its marker has
+    // one, and the gizmo moves that.
+    if light.kind.has_position() {
+        for (i, axis) in ["X", "Y", "Z"].into_iter().enumerate() {
+            ui.add(
+                egui::Slider::new(&mut light.position[i], -10.0..=10.0)
+                    .text(format!("position {axis}"))
+                    .suffix(" units"),
+            )
+            .on_hover_text(
+                "Where the light is; L points from the surface to here, and d (for \
+                 attenuation) is the distance to here.",
+            );
+        }
     }
     if light.kind.has_direction() {
         direction(ui, light, target);

@@ -1,12 +1,11 @@
 //! The outliner: the scene's objects and lights, to select, add, duplicate, rename and delete.
 
-use egui::Ui;
-use glam::Vec3;
-
 use crate::app::messages::Messages;
+use crate::app::placement::{self, numbered_name};
 use crate::app::state::{AppState, Focus};
 use crate::render::MAX_OBJECTS;
-use crate::scene::{Light, MAX_LIGHTS, MeshKind, Object, Transform};
+use crate::scene::{MAX_LIGHTS, MeshKind, Object, Transform};
+use egui::Ui;
 
 /// The meshes offered by "add object", with the detail they start with.
 pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
@@ -83,20 +82,31 @@ fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
             })
             .response
             .on_hover_text(format!(
-                "Add a new object in front of the camera (at most {MAX_OBJECTS})."
+                "Add a new object beside the selection, in view and clear of the others (at \
+                 most {MAX_OBJECTS})."
+            ))
+            .on_disabled_hover_text(format!(
+                "The scene has {MAX_OBJECTS} objects, as many as it takes: delete one to add \
+                 another."
             ));
         });
         let has = state.selected_object < state.scene.objects.len();
         if ui
             .add_enabled(has && !full, egui::Button::new("duplicate"))
-            .on_hover_text("Copy the selected object, offset a little.")
+            .on_hover_text("Copy the selected object, beside it where it overlaps nothing.")
             .clicked()
         {
-            let mut copy = state.scene.objects[state.selected_object].clone();
-            copy.name = format!("{} copy", copy.name);
-            copy.transform.translation += Vec3::new(0.3, 0.0, 0.3);
+            let scene = &state.scene;
+            let mut copy = scene.objects[state.selected_object].clone();
+            copy.name = numbered_name(&copy.name, scene.objects.iter().map(|o| o.name.as_str()));
+            copy.transform.translation = placement::place_object(
+                scene,
+                Some(state.selected_object),
+                placement::bounding_radius(&copy),
+            );
             state.scene.objects.push(copy);
             state.selected_object = state.scene.objects.len() - 1;
+            state.focus = Focus::Object;
         }
         if ui
             .add_enabled(has, egui::Button::new("delete"))
@@ -117,25 +127,23 @@ fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
     }
 }
 
+/// Adds an object beside the selection (or in front of the camera), where it overlaps nothing
+/// and is in view, named "sphere", "sphere 2"…
 fn add_object(state: &mut AppState, name: &str, mesh: MeshKind) {
-    let camera = &state.scene.camera;
-    let mut position = camera.position + camera.forward() * 2.5;
-    position = (position * 10.0).round() / 10.0;
-    let material = state
-        .scene
-        .objects
-        .get(state.selected_object)
-        .map(|o| o.material.clone())
+    let scene = &state.scene;
+    let anchor = (state.selected_object < scene.objects.len()).then_some(state.selected_object);
+    let material = anchor
+        .map(|i| scene.objects[i].material.clone())
         .unwrap_or_default();
-    state.scene.objects.push(Object {
-        name: name.to_owned(),
+    let mut object = Object {
+        name: numbered_name(name, scene.objects.iter().map(|o| o.name.as_str())),
         mesh,
-        transform: Transform {
-            translation: position,
-            ..Transform::default()
-        },
+        transform: Transform::default(),
         material,
-    });
+    };
+    object.transform.translation =
+        placement::place_object(scene, anchor, placement::bounding_radius(&object));
+    state.scene.objects.push(object);
     state.selected_object = state.scene.objects.len() - 1;
     state.focus = Focus::Object;
 }
@@ -163,13 +171,19 @@ fn lights(ui: &mut Ui, state: &mut AppState) {
         let full = state.scene.lights.len() >= MAX_LIGHTS;
         if ui
             .add_enabled(!full, egui::Button::new("add light"))
-            .on_hover_text(format!("Add a white light (at most {MAX_LIGHTS})."))
+            .on_hover_text(
+                "Add a white light in front of and above the selection, so it lights the side \
+                 you see.",
+            )
+            .on_disabled_hover_text(format!(
+                "The scene has {MAX_LIGHTS} lights, as many as the shaders take: delete one to \
+                 add another."
+            ))
             .clicked()
         {
-            state.scene.lights.push(Light {
-                position: state.scene.camera.position + Vec3::Y,
-                ..Light::default()
-            });
+            let target = placement::focus_point(&state.scene, Some(state.selected_object));
+            let light = placement::new_light(&state.scene, target);
+            state.scene.lights.push(light);
             state.selected_light = state.scene.lights.len() - 1;
             state.focus = Focus::Light;
         }
