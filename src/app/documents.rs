@@ -91,30 +91,6 @@ fn remember(recent: &mut Vec<PathBuf>, path: &Path) {
     recent.truncate(MAX_RECENT);
 }
 
-/// The native "open" dialog for scene files.
-pub fn ask_open() -> Option<PathBuf> {
-    rfd::FileDialog::new()
-        .set_title("Open scene")
-        .add_filter("shadelab scene", &["ron"])
-        .pick_file()
-}
-
-/// The native "save" dialog for files of `extension`.
-pub fn ask_save(title: &str, extension: &str, suggested: &str) -> Option<PathBuf> {
-    rfd::FileDialog::new()
-        .set_title(title)
-        .add_filter(extension, &[extension])
-        .set_file_name(suggested)
-        .save_file()
-        .map(|p| {
-            if p.extension().is_none() {
-                p.with_extension(extension)
-            } else {
-                p
-            }
-        })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

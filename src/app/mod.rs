@@ -8,7 +8,9 @@
 pub mod autosave;
 pub mod camera_control;
 pub mod documents;
+pub mod examples;
 mod explorer;
+pub mod file_dialog;
 pub mod frame_history;
 pub mod gizmo;
 mod help;

@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use crate::app::file_dialog::DialogKind;
 use crate::render::ShaderSet;
 use crate::render::shader_source::COMMON_FILE;
 use crate::scene::Scene;
@@ -21,6 +22,8 @@ pub struct AppOptions {
     pub data_dir: Option<PathBuf>,
     /// Where the WGSL comes from; a directory is watched and reloaded live.
     pub shaders: ShaderSet,
+    /// The desktop's file dialogs (falling back to the in-app one), or always the in-app one.
+    pub file_dialogs: DialogKind,
 }
 
 /// The window around the explorer.

@@ -114,7 +114,7 @@ pub fn new_light(scene: &Scene, target: Vec3) -> Light {
     let right = flat(camera.right()).unwrap_or(Vec3::X);
     let distance = (camera.position - target).length().max(1.0);
     // Alternate sides, so a second light does not sit on the first.
-    let side = if scene.lights.len() % 2 == 0 {
+    let side = if scene.lights.len().is_multiple_of(2) {
         -1.0
     } else {
         1.0

@@ -167,6 +167,13 @@ impl Edits {
         }
     }
 
+    /// Whether `scene` holds these edits (compared in place, without a copy).
+    pub fn matches(&self, scene: &Scene) -> bool {
+        self.objects == scene.objects
+            && self.lights == scene.lights
+            && self.settings == scene.settings
+    }
+
     pub fn apply(&self, scene: &mut Scene) {
         scene.objects.clone_from(&self.objects);
         scene.lights.clone_from(&self.lights);

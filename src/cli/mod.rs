@@ -19,10 +19,16 @@ pub use args::{BenchArgs, Cli, Command, RenderArgs, WindowArgs, parse_size};
 pub struct UsageError(pub String);
 
 pub fn main() -> ExitCode {
-    env_logger::Builder::from_env(
+    let logger = env_logger::Builder::from_env(
         env_logger::Env::default().default_filter_or("warn,wgpu_hal=off"),
     )
-    .init();
+    .build();
+    // rfd only logs that no file dialog could open; the recording logger keeps that for the
+    // window, which then opens its own dialog instead of doing nothing.
+    log::set_max_level(logger.filter().max(log::LevelFilter::Error));
+    let _ = log::set_boxed_logger(Box::new(
+        crate::app::file_dialog::native::RecordingLogger::new(Box::new(logger)),
+    ));
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),

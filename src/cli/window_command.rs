@@ -39,6 +39,7 @@ fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
             screenshot_after,
             data_dir: app::autosave::default_dir(),
             shaders,
+            file_dialogs: app::file_dialog::DialogKind::from_env(),
         },
     })
 }

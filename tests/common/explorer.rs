@@ -8,18 +8,20 @@ pub const STEP: f32 = 1.0 / 60.0;
 
 /// The app with a fresh scene at 1200×800, on egui_kittest's wgpu device.
 pub fn explorer() -> Harness<'static, ShadelabApp> {
+    explorer_with(AppOptions {
+        reset: true,
+        ..AppOptions::default()
+    })
+}
+
+/// The app started with `options`.
+pub fn explorer_with(options: AppOptions) -> Harness<'static, ShadelabApp> {
     let mut harness = Harness::builder()
         .with_size([1200.0, 800.0])
         .with_step_dt(STEP)
         .wgpu()
-        .build_eframe(|cc| {
-            let mut app = ShadelabApp::new(
-                cc,
-                AppOptions {
-                    reset: true,
-                    ..AppOptions::default()
-                },
-            );
+        .build_eframe(move |cc| {
+            let mut app = ShadelabApp::new(cc, options);
             // The plot repaints every frame; the tests count frames themselves.
             app.state.show_plot = false;
             app

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use super::ShadelabApp;
-use crate::app::documents;
+use crate::app::file_dialog::FilePurpose;
 
 #[derive(Default)]
 pub(super) struct Dialogs {
@@ -161,11 +161,9 @@ impl ShadelabApp {
         if !open {
             self.dialogs.save_image = None;
         }
-        if let Some([w, h]) = chosen
-            && let Some(path) = documents::ask_save("Save image", "png", "shadelab.png")
-        {
+        if let Some(size) = chosen {
             self.dialogs.save_image = None;
-            self.save_image_to(&path, w, h);
+            self.ask_file(FilePurpose::SaveImage { size });
         }
     }
 }

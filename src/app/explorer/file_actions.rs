@@ -6,22 +6,91 @@ use std::path::{Path, PathBuf};
 
 use super::ShadelabApp;
 use crate::app::documents::{self, OnDisk};
-use crate::app::state::Edits;
+use crate::app::file_dialog::FilePurpose;
+use crate::app::state::{AppState, Edits};
+use crate::scene::Scene;
+
+/// The scene as a document: what its file holds, for the window's title, which names the file
+/// and marks unsaved changes.
+#[derive(Default)]
+pub(super) struct Document {
+    /// The edits as last opened or saved; `None`: never saved, and not the default scene.
+    pub saved: Option<Edits>,
+    /// The title last sent to the window.
+    pub title: String,
+}
+
+impl Document {
+    /// The document at start: the current file's contents if it reads, else the default scene
+    /// counts as saved (nothing to lose) and any other as unsaved.
+    pub fn at_start(state: &AppState) -> Self {
+        let from_file = state
+            .current_file
+            .as_deref()
+            .and_then(|p| crate::scene::read_scene_file(p).ok())
+            .map(|(scene, _)| Edits::of(&scene));
+        let untouched = Edits::of(&Scene::default());
+        let saved = from_file.or_else(|| {
+            (state.current_file.is_none() && Edits::of(&state.scene) == untouched)
+                .then_some(untouched)
+        });
+        Self {
+            saved,
+            title: String::new(),
+        }
+    }
+}
 
 impl ShadelabApp {
+    /// "thesis.ron * — shadelab": the scene's file (or "untitled") and "*" while it has edits
+    /// that are not in it.
+    pub fn window_title(&self) -> String {
+        let name = self
+            .state
+            .current_file
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map_or_else(
+                || "untitled".to_owned(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+        let saved = self
+            .document
+            .saved
+            .as_ref()
+            .is_some_and(|edits| edits.matches(&self.state.scene));
+        let marker = if saved { "" } else { " *" };
+        format!("{name}{marker} — shadelab")
+    }
+
+    /// Sends the title to the window when it changed.
+    pub(super) fn update_title(&mut self, ctx: &egui::Context) {
+        let title = self.window_title();
+        if title != self.document.title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.document.title = title;
+        }
+    }
+
+    /// The scene as it is now is what its file holds.
+    pub(super) fn mark_saved(&mut self) {
+        self.document.saved = Some(Edits::of(&self.state.scene));
+    }
+
     /// Opens a scene file; on failure the current scene stays and a dialog says why.
     pub fn open(&mut self, path: &Path) {
         let before = Edits::of(&self.state.scene);
         match documents::open(&mut self.state, path) {
-            Ok(()) => self.undoer.add_undo(&before),
+            Ok(()) => {
+                self.undoer.add_undo(&before);
+                self.mark_saved();
+            }
             Err(message) => self.messages.error(message),
         }
     }
 
     pub(super) fn open_dialog(&mut self) {
-        if let Some(path) = documents::ask_open() {
-            self.open(&path);
-        }
+        self.ask_file(FilePurpose::OpenScene);
     }
 
     /// Saves to the current file, or asks where when there is none or `ask` is set. A current
@@ -30,10 +99,7 @@ impl ShadelabApp {
     pub fn save(&mut self, ask: bool) {
         let current = self.state.current_file.clone().filter(|_| !ask);
         let Some(path) = current else {
-            if let Some(path) = documents::ask_save("Save scene", "ron", "scene.ron") {
-                self.save_to(&path);
-            }
-            return;
+            return self.ask_file(FilePurpose::SaveScene);
         };
         match documents::on_disk(&path, self.state.current_file_version) {
             OnDisk::AsLastSeen => self.save_to(&path),
@@ -67,7 +133,10 @@ impl ShadelabApp {
     /// Writes the scene; `Some(backup)` on success, else the error is reported.
     fn write_scene(&mut self, path: &Path) -> Option<Option<PathBuf>> {
         match documents::save(&mut self.state, path) {
-            Ok(backup) => Some(backup),
+            Ok(backup) => {
+                self.mark_saved();
+                Some(backup)
+            }
             Err(message) => {
                 self.messages.error(message);
                 None
@@ -82,6 +151,7 @@ impl ShadelabApp {
         match documents::open(&mut self.state, path) {
             Ok(()) => {
                 self.undoer.add_undo(&before);
+                self.mark_saved();
                 self.messages
                     .info(format!("reloaded {} from disk", path.display()));
             }

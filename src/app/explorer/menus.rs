@@ -4,6 +4,7 @@
 use super::ShadelabApp;
 use super::dialogs::SaveImageDialog;
 use crate::app::camera_control::CameraMode;
+use crate::app::examples;
 use crate::app::gizmo::GizmoMode;
 use crate::app::input::MODEL_KEY_COUNT;
 use crate::app::state::Edits;
@@ -73,14 +74,6 @@ impl ShadelabApp {
                      and the GPU's value.",
                 );
             ui.separator();
-            if ui
-                .button("reset scene")
-                .on_hover_text("Back to the thesis scene: pearl cube, white lamp.")
-                .clicked()
-            {
-                self.undoer.add_undo(&Edits::of(&self.state.scene));
-                self.state.reset_scene();
-            }
             ui.toggle_value(&mut self.state.show_plot, "frame times")
                 .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
             ui.toggle_value(&mut self.measure.open, "measure")
@@ -122,6 +115,22 @@ impl ShadelabApp {
                     }
                 }
             });
+            ui.menu_button("Examples", |ui| {
+                for (name, about, _) in examples::EXAMPLES {
+                    if ui.button(*name).on_hover_text(*about).clicked() {
+                        ui.close();
+                        self.open_example(name);
+                    }
+                }
+            });
+            if ui
+                .button("New (the thesis scene)")
+                .on_hover_text("Start again from the thesis scene: pearl cube, white lamp. Ctrl+Z brings this scene back.")
+                .clicked()
+            {
+                ui.close();
+                self.new_scene();
+            }
             ui.separator();
             if ui.button("Save image…").clicked() {
                 ui.close();
@@ -130,6 +139,34 @@ impl ShadelabApp {
                 });
             }
         });
+    }
+}
+
+impl ShadelabApp {
+    /// Back to the thesis scene, untitled; the status bar says how to get the old one back.
+    pub fn new_scene(&mut self) {
+        self.undoer.add_undo(&Edits::of(&self.state.scene));
+        self.state.reset_scene();
+        self.mark_saved();
+        self.messages
+            .info("New scene: the thesis scene. Ctrl+Z brings back the one you had.");
+    }
+
+    /// Opens a built-in example as an untitled scene (Save asks where).
+    pub fn open_example(&mut self, name: &str) {
+        match examples::load(name) {
+            Ok(scene) => {
+                self.undoer.add_undo(&Edits::of(&self.state.scene));
+                self.state.reset_scene();
+                self.state.set_scene(scene);
+                self.document.saved = None;
+                self.messages.info(format!(
+                    "Opened the example {name} (untitled: Save asks where). Ctrl+Z brings back \
+                     the scene you had."
+                ));
+            }
+            Err(message) => self.messages.error(message),
+        }
     }
 }
 

@@ -5,7 +5,8 @@
 //! - `startup`: the first state (options, saved choices, the autosaved scene);
 //!   `recovery`: the start-up dialog that offers an autosave and reports unreadable files.
 //! - `menus`: the top bar, the File menu and their shortcuts.
-//! - `file_actions`: opening and saving scenes, rendering and saving images.
+//! - `file_actions`: opening and saving scenes, rendering and saving images;
+//!   `file_requests`: asking for the file (the desktop's dialog, else the in-app one).
 //! - `dialogs`: the error dialog, the Save image window and "Scene changed on disk".
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows.
@@ -16,6 +17,7 @@
 
 mod dialogs;
 mod file_actions;
+mod file_requests;
 mod gpu_reports;
 mod layout;
 mod menus;
@@ -36,7 +38,7 @@ use super::panels::inspector::PixelReport;
 use super::panels::measure::{Measure, TimingRequest};
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
-use super::{help, plot};
+use super::{file_dialog, help, plot};
 use crate::render::Msaa;
 use crate::scene::MaterialLibrary;
 use crate::shading::ShadingModel;
@@ -56,6 +58,10 @@ pub struct ShadelabApp {
     timeline: timeline::Timeline,
     view: view::View,
     dialogs: dialogs::Dialogs,
+    /// The scene's file and whether it has unsaved changes, for the window's title.
+    document: file_actions::Document,
+    /// Open and save: the desktop's file dialog or the in-app one.
+    files: file_requests::FileRequests,
     screenshot: Option<screenshot::ScreenshotPlan>,
     /// Live shader editing and the source pane's texts.
     shaders: LiveShaders,
@@ -144,6 +150,9 @@ impl ShadelabApp {
         };
         self.measure
             .step(ctx, self.gpu.as_ref(), &request, &mut self.messages);
+        if let Some(json) = self.measure.export_requested.take() {
+            self.ask_file(file_dialog::FilePurpose::SaveMeasurements { json });
+        }
     }
 
     /// Turns the selected light about the vertical axis through the selected object.
@@ -206,6 +215,8 @@ impl eframe::App for ShadelabApp {
         self.changed_on_disk_dialog(&ctx);
         self.error_dialog(&ctx);
         self.save_image_dialog(&ctx);
+        self.in_app_file_dialog(&ctx);
+        self.update_title(&ctx);
         self.refresh_difference(now);
         if let Some([x, y]) = self.view.pending_inspect.take() {
             self.inspect_pixel(x, y);

@@ -13,6 +13,8 @@ use egui::util::undoer::Undoer;
 
 use super::ShadelabApp;
 use super::dialogs::Dialogs;
+use super::file_actions::Document;
+use super::file_requests::FileRequests;
 use super::gpu_reports::GpuReports;
 use super::screenshot::ScreenshotPlan;
 use super::timeline::Timeline;
@@ -129,6 +131,7 @@ impl ShadelabApp {
         for note in &notes {
             messages.warn(note.clone());
         }
+        let document = Document::at_start(&state);
         // egui_wgpu's render state goes to the viewport, which alone uses it from here on.
         let gpu = cc.wgpu_render_state.as_ref().map(WindowGpu::install);
         Self {
@@ -148,6 +151,11 @@ impl ShadelabApp {
                 notes,
             },
             dialogs: Dialogs::default(),
+            document,
+            files: FileRequests {
+                kind: options.file_dialogs,
+                ..FileRequests::default()
+            },
             screenshot: options
                 .screenshot_after
                 .map(|(after, path)| ScreenshotPlan::new(after, path)),

@@ -13,7 +13,6 @@ mod timing;
 
 use std::time::Duration;
 
-use crate::app::documents;
 use crate::app::messages::Messages;
 use crate::app::viewport::WindowGpu;
 use crate::measure::{TimingReport, msaa_name};
@@ -37,6 +36,8 @@ pub struct Measure {
     running: Option<ModelTiming>,
     result: Option<TimingReport>,
     start_requested: bool,
+    /// "Export CSV…" (false) or "Export JSON…" (true) was clicked: the app asks where.
+    pub export_requested: Option<bool>,
 }
 
 impl Default for Measure {
@@ -47,6 +48,7 @@ impl Default for Measure {
             running: None,
             result: None,
             start_requested: false,
+            export_requested: None,
         }
     }
 }
@@ -135,22 +137,22 @@ impl Measure {
         messages.info("Timing cancelled.");
     }
 
-    fn export(&self, messages: &mut Messages, json: bool) {
+    /// Writes the last result to `path`, as JSON or as `shadelab bench --csv`'s CSV.
+    pub fn export_to(&self, path: &std::path::Path, json: bool, messages: &mut Messages) {
         let Some(report) = &self.result else {
             return;
         };
-        let (extension, text) = if json {
-            ("json", report.to_json())
+        let text = if json {
+            report.to_json()
         } else {
-            ("csv", report.to_csv())
+            report.to_csv()
         };
-        let suggested = format!("shadelab-models.{extension}");
-        let Some(path) = documents::ask_save("Save measurements", extension, &suggested) else {
-            return;
-        };
-        match crate::files::write_atomically(&path, text.as_bytes()) {
+        match crate::files::write_atomically(path, text.as_bytes()) {
             Ok(()) => messages.info(format!("saved {}", path.display())),
-            Err(e) => messages.error(format!("Could not save the measurements: {e:#}")),
+            Err(e) => messages.error(format!(
+                "Could not save the measurements to {}: {e:#}",
+                path.display()
+            )),
         }
     }
 }
@@ -245,14 +247,14 @@ fn contents(
             .on_hover_text("Save this table as CSV, in the columns of `shadelab bench --csv`.")
             .clicked()
         {
-            measure.export(messages, false);
+            measure.export_requested = Some(false);
         }
         if ui
             .button("Export JSON…")
             .on_hover_text("Save this timing as JSON, as `shadelab bench --json` writes it.")
             .clicked()
         {
-            measure.export(messages, true);
+            measure.export_requested = Some(true);
         }
     });
 }

@@ -1,0 +1,70 @@
+//! Asking for a file to open or save: the desktop's dialog, or shadelab's in-app one where
+//! the desktop's cannot open (the status bar says why, once; the dialog says it each time).
+
+use std::path::PathBuf;
+
+use super::ShadelabApp;
+use crate::app::file_dialog::in_app::{Answer, InAppDialog};
+use crate::app::file_dialog::native::{self, NativeAnswer};
+use crate::app::file_dialog::{DialogKind, FilePurpose, start_folder};
+
+#[derive(Default)]
+pub(super) struct FileRequests {
+    pub kind: DialogKind,
+    /// Why the desktop's dialog failed, once it has: the in-app one is used from then on.
+    pub native_failed: Option<String>,
+    /// The in-app dialog, while open.
+    pub in_app: Option<InAppDialog>,
+}
+
+impl ShadelabApp {
+    /// Asks where to open or save, for `purpose`; the answer is acted on when it comes.
+    pub(super) fn ask_file(&mut self, purpose: FilePurpose) {
+        let folder = start_folder(self.state.current_file.as_deref());
+        let files = &mut self.files;
+        let reason = match (files.kind, &files.native_failed) {
+            (DialogKind::InApp, _) => None,
+            (DialogKind::Native, Some(reason)) => Some(reason.clone()),
+            (DialogKind::Native, None) => match native::ask(purpose, folder.clone()) {
+                NativeAnswer::Chosen(path) => return self.take_file(purpose, path),
+                NativeAnswer::Cancelled => return,
+                NativeAnswer::Failed(reason) => {
+                    self.messages.warn(format!(
+                        "The desktop's file dialog could not open ({reason}): using shadelab's own."
+                    ));
+                    files.native_failed = Some(reason.clone());
+                    Some(reason)
+                }
+            },
+        };
+        self.files.in_app = Some(InAppDialog::new(purpose, folder, reason));
+    }
+
+    /// The in-app dialog, while open.
+    pub(super) fn in_app_file_dialog(&mut self, ctx: &egui::Context) {
+        let Some(dialog) = &mut self.files.in_app else {
+            return;
+        };
+        let purpose = dialog.purpose;
+        match dialog.show(ctx, &self.state.recent_files) {
+            Some(Answer::Chosen(path)) => {
+                self.files.in_app = None;
+                self.take_file(purpose, path);
+            }
+            Some(Answer::Cancelled) => self.files.in_app = None,
+            None => {}
+        }
+    }
+
+    /// Does with `path` what it was asked for.
+    fn take_file(&mut self, purpose: FilePurpose, path: PathBuf) {
+        match purpose {
+            FilePurpose::OpenScene => self.open(&path),
+            FilePurpose::SaveScene => self.save_to(&path),
+            FilePurpose::SaveImage { size: [w, h] } => self.save_image_to(&path, w, h),
+            FilePurpose::SaveMeasurements { json } => {
+                self.measure.export_to(&path, json, &mut self.messages)
+            }
+        }
+    }
+}
