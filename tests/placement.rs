@@ -1,6 +1,6 @@
 //! New things appear where they can be seen (issue 14, item 3): objects in view and clear of
 //! each other, lights that light what is in view, spots aimed at the selection, and copies
-//! numbered and set beside their original.
+//! numbered and set beside their original; and the status bar names what is selected (item 6).
 
 mod common;
 
@@ -118,4 +118,15 @@ fn duplicates_are_numbered_and_set_beside_the_original() {
     for object in &scene.objects {
         assert_in_view(&harness, &object.name, object.transform.translation);
     }
+}
+
+#[test]
+fn the_status_bar_names_the_selection_and_its_mesh() {
+    let mut harness = explorer();
+    harness.get_by_label_contains("Phong · pearl cube (cube 1×1) · camera fly");
+    add_object(&mut harness, "teapot");
+    harness.get_by_label_contains("· teapot (teapot 8×8) ·");
+    harness.get_by_label("light 1 · point").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("· light 1 (point) ·");
 }

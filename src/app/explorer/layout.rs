@@ -17,9 +17,7 @@ impl ShadelabApp {
             ui.label(format!(
                 "{} · {} · camera {}",
                 s.settings.model.label(),
-                s.objects
-                    .first()
-                    .map_or("no object".into(), |o| o.mesh.describe()),
+                self.selection_line(),
                 match self.state.camera_mode {
                     CameraMode::Fly => "fly",
                     CameraMode::Orbit => "orbit",
@@ -45,6 +43,21 @@ impl ShadelabApp {
                 }
             }
         });
+    }
+
+    /// What is selected, for the status bar: "pearl cube (cube 1×1)" or "light 2 (spot)".
+    fn selection_line(&self) -> String {
+        let s = &self.state.scene;
+        match self.state.focus {
+            Focus::Light => s.lights.get(self.state.selected_light).map_or_else(
+                || "no light".to_owned(),
+                |l| format!("light {} ({})", self.state.selected_light + 1, l.kind.label()),
+            ),
+            Focus::Object => s.objects.get(self.state.selected_object).map_or_else(
+                || "no object".to_owned(),
+                |o| format!("{} ({})", o.name, o.mesh.describe()),
+            ),
+        }
     }
 
     /// The pixel inspector: a window floating over the view, not a pane beside it, so turning
