@@ -135,3 +135,19 @@ fn the_view_keeps_its_keys_with_the_pointer_elsewhere_until_a_panel_is_clicked()
         "typing moved the camera"
     );
 }
+
+#[test]
+fn help_opens_below_the_top_bar_and_says_what_esc_does() {
+    let mut harness = explorer();
+    let view = harness.state().viewport_rect();
+    harness.key_press(egui::Key::F1);
+    harness.run_steps(3);
+    let title = harness.get_by_label("Help: keys and mouse");
+    assert!(
+        title.rect().top() >= view.top(),
+        "help covers the top bar: its title at {:?}, the view starts at {}",
+        title.rect(),
+        view.top()
+    );
+    harness.get_by_label("Esc");
+}

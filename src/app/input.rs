@@ -38,6 +38,10 @@ const OTHER_BINDINGS: &[(&str, &str)] = &[
         "move / rotate / scale the selection along that axis",
     ),
     ("Drag the split line", "move the divider of the split view"),
+    (
+        "Esc",
+        "leave the text field you are typing in: the keys go back to the view",
+    ),
     ("Ctrl+O / Ctrl+S", "open / save a scene file"),
     ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a parameter edit"),
     ("F1", "this help"),

@@ -119,6 +119,7 @@ impl ShadelabApp {
     }
 
     pub(super) fn save_image_dialog(&mut self, ctx: &egui::Context) {
+        let area = self.below_top_bar(ctx);
         let Some(dialog) = &mut self.dialogs.save_image else {
             return;
         };
@@ -128,6 +129,8 @@ impl ShadelabApp {
         egui::Window::new("Save image")
             .collapsible(false)
             .resizable(false)
+            .default_pos(area.left_top() + egui::vec2(16.0, 16.0))
+            .constrain_to(area)
             .open(&mut open)
             .show(ctx, |ui| {
                 ui.radio_value(

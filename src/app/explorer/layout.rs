@@ -51,7 +51,13 @@ impl ShadelabApp {
         match self.state.focus {
             Focus::Light => s.lights.get(self.state.selected_light).map_or_else(
                 || "no light".to_owned(),
-                |l| format!("light {} ({})", self.state.selected_light + 1, l.kind.label()),
+                |l| {
+                    format!(
+                        "light {} ({})",
+                        self.state.selected_light + 1,
+                        l.kind.label()
+                    )
+                },
             ),
             Focus::Object => s.objects.get(self.state.selected_object).map_or_else(
                 || "no object".to_owned(),

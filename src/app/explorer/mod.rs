@@ -111,6 +111,15 @@ impl ShadelabApp {
         self.state.scene.settings.model = model;
     }
 
+    /// Where windows may go: the window's content below the top bar, so none covers the menus.
+    fn below_top_bar(&self, ctx: &egui::Context) -> egui::Rect {
+        let mut area = ctx.content_rect();
+        if self.view.rect.is_positive() {
+            area.min.y = self.view.rect.top();
+        }
+        area
+    }
+
     fn msaa(&self) -> Msaa {
         if self.state.msaa { Msaa::X4 } else { Msaa::Off }
     }
@@ -209,7 +218,8 @@ impl eframe::App for ShadelabApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))
             .inner;
-        help::window(&ctx, &mut self.dialogs.show_help);
+        let area = self.below_top_bar(&ctx);
+        help::window(&ctx, &mut self.dialogs.show_help, area);
         self.measure_window(&ctx);
         self.last_session_dialog(&ctx);
         self.changed_on_disk_dialog(&ctx);
