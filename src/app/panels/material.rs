@@ -56,8 +56,13 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
         output,
         "Ks: colour of the highlight. specular = lobe × Ks × Ls, only where N·L > 0.",
     );
+    // The panel's width, not egui's 100 points: 1 … 1024 on a logarithmic scale needs room
+    // for fine control; the number beside it drags in steps of 1% of its value.
+    ui.spacing_mut().slider_width = (ui.available_width() - 150.0).max(100.0);
+    let fine = (f64::from(material.shininess) * 0.01).max(0.01);
     ui.add(
         egui::Slider::new(&mut material.shininess, 1.0..=1024.0)
+            .drag_value_speed(fine)
             // Only the user's edits are clamped and rounded: drawn with the default, the
             // slider would round every frame, silently changing a loaded scene (pearl's
             // 11.264 became 11.26 on the first frame, so every start "changed" the scene).
@@ -66,7 +71,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
             .text("shininess n")
             .max_decimals(2),
     )
-    .on_hover_text("The specular exponent n in (V·R)^n: larger n, smaller and sharper highlight. Logarithmic scale.");
+    .on_hover_text("The specular exponent n in (V·R)^n: larger n, smaller and sharper highlight. Logarithmic scale; drag the number for steps of 1%.");
     egui::CollapsingHeader::new("specular lobe")
         .default_open(false)
         .show(ui, |ui| {
