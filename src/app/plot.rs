@@ -18,11 +18,16 @@ pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
     });
     let cpu: PlotPoints = history
         .samples()
+        .filter(|s| s.cpu_ms.is_finite())
         .map(|s| [s.time - now, f64::from(s.cpu_ms)])
         .collect();
     let gpu: PlotPoints = history
         .samples()
-        .filter_map(|s| s.gpu_ms.map(|g| [s.time - now, f64::from(g)]))
+        .filter_map(|s| {
+            s.gpu_ms
+                .filter(|g| g.is_finite())
+                .map(|g| [s.time - now, f64::from(g)])
+        })
         .collect();
     Plot::new("frame_times")
         .height(ui.available_height().max(60.0))
@@ -36,8 +41,11 @@ pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
         .allow_zoom(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            plot.line(Line::new("frame time (CPU)", cpu));
-            plot.line(Line::new("scene pass (GPU)", gpu));
+            // As polylines: egui_plot's "band" shortcut for dense lines (more than one sample
+            // per pixel, as with --no-vsync) fills a polygon of the samples' extremes, which
+            // twice drew a filled red wedge across the plot.
+            plot.line(Line::new("frame time (CPU)", cpu).allow_band(false));
+            plot.line(Line::new("scene pass (GPU)", gpu).allow_band(false));
             for marker in history.markers() {
                 plot.vline(VLine::new(marker.label.clone(), marker.time - now));
             }

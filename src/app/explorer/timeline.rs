@@ -38,7 +38,8 @@ impl Timeline {
     /// Marks the plot where the model changed.
     pub fn note_model(&mut self, now: f64, model: ShadingModel) {
         if model != self.last_model {
-            self.history.mark(now, format!("→ {}", model.label()));
+            // Words, not "→": the bundled fonts have no arrow, and the legend showed "▯ Phong".
+            self.history.mark(now, format!("to {}", model.label()));
             self.last_model = model;
         }
     }
@@ -66,6 +67,6 @@ mod tests {
             .markers()
             .map(|m| m.label.as_str())
             .collect();
-        assert_eq!(markers, ["→ Flat"]);
+        assert_eq!(markers, ["to Flat"]);
     }
 }
