@@ -76,6 +76,9 @@ pub fn show(
     let inverse = projector.view_projection.inverse();
     let eye = inverse.project_point3(Vec3::new(0.0, 0.0, 0.0));
     let length = (centre - eye).length().max(0.1) * 0.15;
+    if mode == GizmoMode::Rotate {
+        return rings(ui, projector, centre, origin, length, id);
+    }
     let painter = ui.painter_at(projector.rect);
     let mut edit = None;
     for axis in 0..3 {
@@ -103,11 +106,9 @@ pub fn show(
             Stroke::new(if hot { 3.0 } else { 2.0 }, colour),
         );
         match mode {
-            GizmoMode::Translate => {
+            // Rotation has rings (above) and never comes here.
+            GizmoMode::Translate | GizmoMode::Rotate => {
                 painter.circle_filled(tip, 6.0, colour);
-            }
-            GizmoMode::Rotate => {
-                painter.circle_stroke(tip, 6.0, Stroke::new(2.0, colour));
             }
             GizmoMode::Scale => {
                 painter.rect_filled(
@@ -127,14 +128,8 @@ pub fn show(
             let along = (delta.x * screen_axis.x + delta.y * screen_axis.y) / screen_axis.length();
             let pixels_per_unit = screen_axis.length() / length;
             edit = Some(match mode {
-                GizmoMode::Translate => GizmoEdit::Translate(direction * (along / pixels_per_unit)),
-                GizmoMode::Rotate => {
-                    let across =
-                        (delta.x * -screen_axis.y + delta.y * screen_axis.x) / screen_axis.length();
-                    GizmoEdit::Rotate {
-                        axis,
-                        degrees: across * 0.5,
-                    }
+                GizmoMode::Translate | GizmoMode::Rotate => {
+                    GizmoEdit::Translate(direction * (along / pixels_per_unit))
                 }
                 GizmoMode::Scale => GizmoEdit::Scale {
                     axis,
@@ -142,6 +137,90 @@ pub fn show(
                 },
             });
         }
+    }
+    painter.circle_filled(origin, 3.0, Color32::WHITE);
+    edit
+}
+
+/// Points per rotation ring.
+const RING_SEGMENTS: usize = 64;
+/// How near the pointer must be to a ring to grab it, in points.
+const RING_GRAB: f32 = 7.0;
+
+/// The rotate mode's three rings, one about each axis, as in Blender: a drag along a ring turns
+/// the selection about that ring's axis.
+fn rings(
+    ui: &mut Ui,
+    projector: &Projector,
+    centre: Vec3,
+    origin: Pos2,
+    length: f32,
+    id: egui::Id,
+) -> Option<GizmoEdit> {
+    let painter = ui.painter_at(projector.rect);
+    let pointer = ui.input(|i| i.pointer.hover_pos());
+    let mut edit = None;
+    for axis in 0..3 {
+        let (u, v) = (Vec3::AXES[(axis + 1) % 3], Vec3::AXES[(axis + 2) % 3]);
+        let ring: Vec<Pos2> = (0..=RING_SEGMENTS)
+            .filter_map(|k| {
+                let t = k as f32 / RING_SEGMENTS as f32 * std::f32::consts::TAU;
+                projector.to_screen(centre + (u * t.cos() + v * t.sin()) * length)
+            })
+            .collect();
+        if ring.len() < 2 {
+            continue;
+        }
+        // The nearest point of the ring to the pointer, and the ring's way round there.
+        let nearest = pointer.and_then(|p| {
+            ring.windows(2)
+                .map(|w| {
+                    let (a, b) = (w[0], w[1]);
+                    let ab = b - a;
+                    let t = ((p - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+                    ((a + ab * t).distance(p), ab.normalized())
+                })
+                .min_by(|x, y| x.0.total_cmp(&y.0))
+        });
+        let axis_id = id.with(("ring", axis));
+        let dragging = ui.ctx().is_being_dragged(axis_id);
+        let near = nearest.is_some_and(|(d, _)| d < RING_GRAB);
+        let mut hot = dragging;
+        if let (Some(p), true) = (pointer, near || dragging) {
+            // A small grab area under the pointer, only near this ring: the rest of the view
+            // keeps its clicks and drags.
+            let response = ui
+                .interact(
+                    egui::Rect::from_center_size(p, egui::vec2(2.0 * RING_GRAB, 2.0 * RING_GRAB)),
+                    axis_id,
+                    egui::Sense::drag(),
+                )
+                .on_hover_text(format!(
+                    "Drag along the ring to rotate about {}",
+                    ["X", "Y", "Z"][axis]
+                ));
+            hot = true;
+            if response.dragged()
+                && let Some((_, along)) = nearest
+            {
+                let delta = response.drag_delta();
+                // Round the ring the way it is drawn: u towards v, seen as projected.
+                let moved = delta.x * along.x + delta.y * along.y;
+                edit = Some(GizmoEdit::Rotate {
+                    axis,
+                    degrees: moved * 0.5,
+                });
+            }
+        }
+        let colour = if hot {
+            Color32::WHITE
+        } else {
+            AXIS_COLOURS[axis]
+        };
+        painter.add(egui::Shape::line(
+            ring,
+            Stroke::new(if hot { 3.0 } else { 2.0 }, colour),
+        ));
     }
     painter.circle_filled(origin, 3.0, Color32::WHITE);
     edit

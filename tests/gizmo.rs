@@ -1,0 +1,59 @@
+//! The gizmo's rotate mode draws a ring about each axis (issue 14, item 8): a drag along the
+//! Y ring turns the selection about Y, and only about Y.
+
+mod common;
+
+use common::explorer::explorer;
+use egui_kittest::kittest::Queryable;
+use glam::Vec3;
+
+#[test]
+fn dragging_along_the_y_ring_turns_the_cube_about_y() {
+    let mut harness = explorer();
+    harness.get_by_label("rotate").click();
+    harness.run_steps(2);
+    let (rect, camera, centre) = {
+        let app = harness.state();
+        let scene = &app.state.scene;
+        (
+            app.viewport_rect(),
+            scene.camera.clone(),
+            scene.objects[0].transform.translation,
+        )
+    };
+    let view_projection = camera.view_projection(rect.width() / rect.height());
+    let to_screen = |p: Vec3| {
+        let ndc = view_projection.project_point3(p);
+        egui::pos2(
+            rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
+            rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
+        )
+    };
+    // The Y ring: radius 0.15 × the distance to the camera, in the XZ plane. Its point nearest
+    // the camera, and a little further round it.
+    let radius = (centre - camera.position).length() * 0.15;
+    let towards_camera = {
+        let d = camera.position - centre;
+        Vec3::new(d.x, 0.0, d.z).normalize()
+    };
+    let side = Vec3::Y.cross(towards_camera);
+    let start = to_screen(centre + towards_camera * radius);
+    let end = to_screen(centre + (towards_camera + side * 0.3).normalize() * radius);
+    harness.hover_at(start);
+    harness.run_steps(2);
+    harness.drag_at(start);
+    harness.step();
+    for i in 1..=5 {
+        harness.hover_at(start + (end - start) * (i as f32 / 5.0));
+        harness.step();
+    }
+    harness.drop_at(end);
+    harness.run_steps(2);
+    let rotation = harness.state().state.scene.objects[0].transform.rotation;
+    assert!(rotation.y.abs() > 2.0, "no turn about Y: {rotation}");
+    assert_eq!(
+        (rotation.x, rotation.z),
+        (0.0, 0.0),
+        "turned about another axis"
+    );
+}
