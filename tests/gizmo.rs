@@ -1,5 +1,6 @@
 //! The gizmo's rotate mode draws a ring about each axis (issue 14, item 8): a drag along the
-//! Y ring turns the selection about Y, and only about Y.
+//! Y ring turns the selection about Y, and only about Y. And the selection is outlined in the
+//! view (item 7).
 
 mod common;
 
@@ -55,5 +56,32 @@ fn dragging_along_the_y_ring_turns_the_cube_about_y() {
         (rotation.x, rotation.z),
         (0.0, 0.0),
         "turned about another axis"
+    );
+}
+
+/// Pixels of the selection outline's colour.
+fn outline_pixels(image: &image::RgbaImage) -> usize {
+    image
+        .pixels()
+        .filter(|p| p.0[0] > 230 && (150..=220).contains(&p.0[1]) && p.0[2] < 110)
+        .count()
+}
+
+#[test]
+fn the_selected_object_is_outlined_and_a_selected_lamp_takes_the_outline_away() {
+    let mut harness = explorer();
+    let selected = harness.render().expect("render");
+    assert!(
+        outline_pixels(&selected) > 300,
+        "no outline round the selected cube ({} pixels)",
+        outline_pixels(&selected)
+    );
+    harness.get_by_label("light 1 · point").click();
+    harness.run_steps(2);
+    let lamp = harness.render().expect("render");
+    assert!(
+        outline_pixels(&lamp) < 20,
+        "the cube kept its outline with the lamp selected ({} pixels)",
+        outline_pixels(&lamp)
     );
 }

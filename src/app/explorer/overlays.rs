@@ -115,6 +115,61 @@ impl ShadelabApp {
         painter.circle_stroke(origin, 4.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
     }
 
+    /// The selected object's box: its bounds' twelve edges, so the selection stands out from
+    /// objects of the same material.
+    pub(super) fn selection_outline(&mut self, ui: &egui::Ui, rect: egui::Rect, aspect: f32) {
+        if self.state.focus != Focus::Object {
+            return;
+        }
+        let Some(object) = self.state.scene.objects.get(self.state.selected_object) else {
+            return;
+        };
+        let stale = self
+            .view
+            .selection_bounds
+            .as_ref()
+            .is_none_or(|(mesh, _, _)| *mesh != object.mesh);
+        if stale {
+            let (min, max) = match object.mesh.try_generate() {
+                Ok(mesh) => mesh.vertices.iter().fold(
+                    (glam::Vec3::splat(f32::MAX), glam::Vec3::splat(f32::MIN)),
+                    |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+                ),
+                Err(_) => (glam::Vec3::splat(-0.5), glam::Vec3::splat(0.5)),
+            };
+            self.view.selection_bounds = Some((object.mesh.clone(), min, max));
+        }
+        let Some((_, min, max)) = &self.view.selection_bounds else {
+            return;
+        };
+        let projector = gizmo::Projector {
+            view_projection: self.state.scene.camera.view_projection(aspect),
+            rect,
+        };
+        let model = object.transform.matrix();
+        let corner = |i: usize| {
+            let pick = |bit: usize, axis: usize| if i & bit != 0 { max[axis] } else { min[axis] };
+            projector.to_screen(model.transform_point3(glam::Vec3::new(
+                pick(1, 0),
+                pick(2, 1),
+                pick(4, 2),
+            )))
+        };
+        let painter = ui.painter_at(rect);
+        let stroke = egui::Stroke::new(1.5, egui::Color32::from_rgb(255, 190, 60));
+        // Corners i and j share an edge when their indices differ in one bit.
+        for i in 0..8 {
+            for bit in [1, 2, 4] {
+                let j = i | bit;
+                if j != i
+                    && let (Some(a), Some(b)) = (corner(i), corner(j))
+                {
+                    painter.line_segment([a, b], stroke);
+                }
+            }
+        }
+    }
+
     /// The gizmo's handles on the selection; a drag edits its transform (a light only moves).
     pub(super) fn gizmo(&mut self, ui: &mut egui::Ui, rect: egui::Rect, aspect: f32) {
         let projector = gizmo::Projector {

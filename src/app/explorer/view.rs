@@ -26,6 +26,9 @@ pub(super) struct View {
     pub pending_inspect: Option<[u32; 2]>,
     /// The inspector's report of the last clicked pixel.
     pub report: Option<PixelReport>,
+    /// The selected object's mesh and its bounds in object space (min, max), for its outline;
+    /// computed again only when the mesh changes.
+    pub selection_bounds: Option<(crate::scene::MeshKind, glam::Vec3, glam::Vec3)>,
     /// The view was the last thing clicked: its camera keys act even with the pointer elsewhere.
     pub last_clicked: bool,
     /// The difference view's mean and max (0..255), and when they were last read (egui time).
@@ -42,6 +45,7 @@ impl View {
             pending_inspect: None,
             report: None,
             last_clicked: false,
+            selection_bounds: None,
             difference: None,
             difference_read_at: f64::MIN,
         }
@@ -113,6 +117,7 @@ impl ShadelabApp {
         if self.state.inspect_mode {
             self.inspector_arrows(ui, rect, aspect);
         } else {
+            self.selection_outline(ui, rect, aspect);
             self.gizmo(ui, rect, aspect);
         }
         frame_input.moving
