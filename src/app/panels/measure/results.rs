@@ -26,9 +26,25 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     let dash = || "—".to_owned();
     let ms = |v: Option<f64>| v.map_or_else(dash, |v| format!("{v:.3}"));
     let count = |v: Option<u64>| v.map_or_else(dash, thousands);
+    let noisy: Vec<&str> = report
+        .rows
+        .iter()
+        .filter(|r| too_noisy(spread(r.gpu_ms_median, r.gpu_ms_p95)))
+        .map(|r| r.mode.label())
+        .collect();
+    if !noisy.is_empty() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!(
+                "Too noisy to rank: {} (p95 over {MAX_SPREAD}× the median). Their times vary more \
+                 than the models differ; measure again on an idle machine or with more frames.",
+                noisy.join(", ")
+            ),
+        );
+    }
     egui::Grid::new("measure_table")
         .striped(true)
-        .num_columns(7)
+        .num_columns(8)
         .show(ui, |ui| {
             for (header, tip) in HEADERS {
                 ui.strong(header).on_hover_text(tip);
@@ -38,7 +54,16 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
                 ui.label(row.mode.label());
                 ui.label(ms(row.gpu_ms_median));
                 ui.label(ms(row.gpu_ms_p95));
-                ui.label(row.ratio_to_unlit.map_or_else(dash, |r| format!("{r:.2}×")));
+                let spread = spread(row.gpu_ms_median, row.gpu_ms_p95);
+                let ratio = row.ratio_to_unlit.map_or_else(dash, |r| format!("{r:.2}×"));
+                if too_noisy(spread) {
+                    let warn = ui.visuals().warn_fg_color;
+                    ui.colored_label(warn, format!("{:.2} (noisy)", spread.unwrap_or(0.0)));
+                    ui.colored_label(warn, format!("{ratio}?"));
+                } else {
+                    ui.label(spread.map_or_else(dash, |s| format!("{s:.2}")));
+                    ui.label(ratio);
+                }
                 ui.label(format!("{:.3}", row.cpu_ms_median));
                 ui.label(count(row.vertex_invocations));
                 ui.label(count(row.fragment_invocations));
@@ -50,7 +75,23 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     }
 }
 
-const HEADERS: [(&str, &str); 7] = [
+/// A spread (p95 / median) above this means the times vary too much to rank the models by
+/// their medians: on an idle machine llvmpipe's spread is about 1.05.
+pub const MAX_SPREAD: f64 = 1.25;
+
+/// p95 over median: 1 for perfectly steady times.
+pub fn spread(median: Option<f64>, p95: Option<f64>) -> Option<f64> {
+    match (median, p95) {
+        (Some(m), Some(p)) if m > 0.0 => Some(p / m),
+        _ => None,
+    }
+}
+
+pub fn too_noisy(spread: Option<f64>) -> bool {
+    spread.is_some_and(|s| s > MAX_SPREAD)
+}
+
+const HEADERS: [(&str, &str); 8] = [
     (
         "model",
         "The shading model, or the unlit baseline: the same geometry with depth and a constant colour.",
@@ -62,6 +103,11 @@ const HEADERS: [(&str, &str); 7] = [
     (
         "GPU p95 ms",
         "95th percentile of the scene pass's GPU time.",
+    ),
+    (
+        "spread",
+        "p95 / median of the GPU time: 1 is perfectly steady. Above 1.25 the model's time varies \
+         more than models differ, so it is flagged: its rank is not to be trusted.",
     ),
     (
         "× unlit",
@@ -157,5 +203,14 @@ mod tests {
         assert_eq!(thousands(7), "7");
         assert_eq!(thousands(1234), "1,234");
         assert_eq!(thousands(1_234_567), "1,234,567");
+    }
+
+    #[test]
+    fn a_spread_over_the_limit_is_flagged_and_a_steady_one_is_not() {
+        assert!((spread(Some(2.0), Some(2.1)).unwrap_or(0.0) - 1.05).abs() < 1e-9);
+        assert!(!too_noisy(spread(Some(2.0), Some(2.1))));
+        assert!(too_noisy(spread(Some(2.0), Some(3.0))));
+        assert_eq!(spread(None, Some(3.0)), None);
+        assert_eq!(spread(Some(0.0), Some(3.0)), None);
     }
 }
