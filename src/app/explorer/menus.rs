@@ -159,7 +159,8 @@ impl ShadelabApp {
                 self.undoer.add_undo(&Edits::of(&self.state.scene));
                 self.state.reset_scene();
                 self.state.set_scene(scene);
-                self.document.saved = None;
+                // Nothing to lose: the example is built in.
+                self.mark_saved();
                 self.messages.info(format!(
                     "Opened the example {name} (untitled: Save asks where). Ctrl+Z brings back \
                      the scene you had."
