@@ -118,3 +118,27 @@ fn bad_arguments_are_named_and_write_nothing() {
         assert!(!out.exists(), "{args:?} left a file behind");
     }
 }
+
+/// Issue 14, item 17: a headless render says nothing about window systems, even where the
+/// environment names a Wayland display it cannot reach (Mesa's device-selection layer
+/// connects to it; Mesa 22.3 does so whatever the environment says).
+#[test]
+fn render_without_a_runtime_dir_prints_nothing_on_stderr() {
+    let dir = out_dir("render_quiet");
+    let out = dir.join("quiet.png");
+    let result = std::process::Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(["render", "--size", "64x64", "--out"])
+        .arg(&out)
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("NODEVICE_SELECT")
+        .env("WAYLAND_DISPLAY", "wayland-0")
+        .output()
+        .expect("run shadelab");
+    assert!(
+        result.status.success(),
+        "render failed: {}",
+        stderr(&result)
+    );
+    assert_eq!(stderr(&result), "", "render printed on stderr");
+    assert!(out.is_file());
+}

@@ -4,6 +4,7 @@
 
 mod args;
 mod bench;
+mod headless;
 mod render_command;
 mod window_command;
 
@@ -30,6 +31,9 @@ pub fn main() -> ExitCode {
         crate::app::file_dialog::native::RecordingLogger::new(Box::new(logger)),
     ));
     let cli = Cli::parse();
+    if matches!(cli.command, Some(Command::Render(_) | Command::Bench(_))) {
+        headless::without_window_system();
+    }
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
