@@ -8,7 +8,9 @@
 pub mod autosave;
 pub mod camera_control;
 pub mod documents;
+pub mod examples;
 mod explorer;
+pub mod file_dialog;
 pub mod frame_history;
 pub mod gizmo;
 mod help;
@@ -18,6 +20,7 @@ pub mod live_shaders;
 pub mod messages;
 pub mod options;
 mod panels;
+pub mod placement;
 mod plot;
 pub mod shader_watch;
 pub mod state;

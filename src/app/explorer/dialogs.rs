@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use super::ShadelabApp;
-use crate::app::documents;
+use crate::app::file_dialog::FilePurpose;
 
 #[derive(Default)]
 pub(super) struct Dialogs {
@@ -119,6 +119,7 @@ impl ShadelabApp {
     }
 
     pub(super) fn save_image_dialog(&mut self, ctx: &egui::Context) {
+        let area = self.below_top_bar(ctx);
         let Some(dialog) = &mut self.dialogs.save_image else {
             return;
         };
@@ -128,6 +129,8 @@ impl ShadelabApp {
         egui::Window::new("Save image")
             .collapsible(false)
             .resizable(false)
+            .default_pos(area.left_top() + egui::vec2(16.0, 16.0))
+            .constrain_to(area)
             .open(&mut open)
             .show(ctx, |ui| {
                 ui.radio_value(
@@ -161,11 +164,9 @@ impl ShadelabApp {
         if !open {
             self.dialogs.save_image = None;
         }
-        if let Some([w, h]) = chosen
-            && let Some(path) = documents::ask_save("Save image", "png", "shadelab.png")
-        {
+        if let Some(size) = chosen {
             self.dialogs.save_image = None;
-            self.save_image_to(&path, w, h);
+            self.ask_file(FilePurpose::SaveImage { size });
         }
     }
 }

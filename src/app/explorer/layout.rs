@@ -5,6 +5,7 @@ use super::ShadelabApp;
 use crate::app::camera_control::CameraMode;
 use crate::app::messages::{Message, Severity};
 use crate::app::panels;
+use crate::app::state::Focus;
 
 /// Messages listed when hovering the status bar's.
 const STATUS_HISTORY: usize = 8;
@@ -16,9 +17,7 @@ impl ShadelabApp {
             ui.label(format!(
                 "{} · {} · camera {}",
                 s.settings.model.label(),
-                s.objects
-                    .first()
-                    .map_or("no object".into(), |o| o.mesh.describe()),
+                self.selection_line(),
                 match self.state.camera_mode {
                     CameraMode::Fly => "fly",
                     CameraMode::Orbit => "orbit",
@@ -46,21 +45,58 @@ impl ShadelabApp {
         });
     }
 
-    /// The inspector and source panes (right) and the side panel (left), before the view
-    /// takes the rest.
+    /// What is selected, for the status bar: "pearl cube (cube 1×1)" or "light 2 (spot)".
+    fn selection_line(&self) -> String {
+        let s = &self.state.scene;
+        match self.state.focus {
+            Focus::Light => s.lights.get(self.state.selected_light).map_or_else(
+                || "no light".to_owned(),
+                |l| {
+                    format!(
+                        "light {} ({})",
+                        self.state.selected_light + 1,
+                        l.kind.label()
+                    )
+                },
+            ),
+            Focus::Object => s.objects.get(self.state.selected_object).map_or_else(
+                || "no object".to_owned(),
+                |o| format!("{} ({})", o.name, o.mesh.describe()),
+            ),
+        }
+    }
+
+    /// The pixel inspector: a window floating over the view, not a pane beside it, so turning
+    /// "inspect" on leaves the view where it is and the first click lands on what it showed.
+    /// Closing the window turns "inspect" off.
+    fn inspector_window(&mut self, ctx: &egui::Context) {
+        self.view.mark_stale_report(&self.state.scene);
+        let report = self.view.report.as_ref();
+        let view = self.view.rect;
+        let corner = if view.is_positive() {
+            view.right_top() + egui::vec2(-8.0, 8.0)
+        } else {
+            ctx.content_rect().right_top()
+        };
+        egui::Window::new("Pixel inspector")
+            .open(&mut self.state.inspect_mode)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(corner)
+            .default_size([420.0, view.height().max(200.0) * 0.6])
+            .resizable(true)
+            .collapsible(true)
+            .show(ctx, |ui| {
+                // Both ways: long equations scroll instead of widening the window over the view.
+                egui::ScrollArea::both().show(ui, |ui| {
+                    panels::inspector::ui(ui, report);
+                });
+            });
+    }
+
+    /// The source pane (right) and the side panel (left), before the view takes the rest.
     pub(super) fn panes(&mut self, ui: &mut egui::Ui) {
         if self.state.inspect_mode {
-            self.view.mark_stale_report(&self.state.scene);
-            let report = self.view.report.as_ref();
-            egui::Panel::right("inspector")
-                .resizable(true)
-                .default_size(380.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        ui.heading("Pixel inspector");
-                        panels::inspector::ui(ui, report);
-                    });
-                });
+            self.inspector_window(ui.ctx());
         }
         if self.state.show_source {
             let model = self.state.scene.settings.model;
@@ -93,17 +129,36 @@ impl ShadelabApp {
                 .show(ui, |ui| {
                     panels::split_view::ui(ui, &mut self.state, self.view.difference)
                 });
-            egui::CollapsingHeader::new("Material")
-                .default_open(true)
-                .show(ui, |ui| {
-                    panels::material::ui(ui, &mut self.state, &self.library)
-                });
-            egui::CollapsingHeader::new("Light")
+            // While a lamp is selected, the object's sections would edit something other
+            // than what the view shows selected.
+            let lamp = self.state.focus == Focus::Light;
+            if lamp {
+                ui.label("Material and Object: select an object (in the list or the view).");
+            } else {
+                egui::CollapsingHeader::new("Material")
+                    .default_open(true)
+                    .show(ui, |ui| {
+                        panels::material::ui(ui, &mut self.state, &self.library)
+                    });
+            }
+            let title = match self.state.scene.lights.get(self.state.selected_light) {
+                Some(l) => format!(
+                    "Light {} · {}",
+                    self.state.selected_light + 1,
+                    l.kind.label()
+                ),
+                None => "Light".to_owned(),
+            };
+            // The id stays whatever the title says, so the section keeps open or shut.
+            egui::CollapsingHeader::new(title)
+                .id_salt("light_section")
                 .default_open(true)
                 .show(ui, |ui| panels::light::ui(ui, &mut self.state));
-            egui::CollapsingHeader::new("Object")
-                .default_open(true)
-                .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+            if !lamp {
+                egui::CollapsingHeader::new("Object")
+                    .default_open(true)
+                    .show(ui, |ui| panels::object::ui(ui, &mut self.state));
+            }
         });
     }
 }

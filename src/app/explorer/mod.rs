@@ -5,7 +5,8 @@
 //! - `startup`: the first state (options, saved choices, the autosaved scene);
 //!   `recovery`: the start-up dialog that offers an autosave and reports unreadable files.
 //! - `menus`: the top bar, the File menu and their shortcuts.
-//! - `file_actions`: opening and saving scenes, rendering and saving images.
+//! - `file_actions`: opening and saving scenes, rendering and saving images;
+//!   `file_requests`: asking for the file (the desktop's dialog, else the in-app one).
 //! - `dialogs`: the error dialog, the Save image window and "Scene changed on disk".
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows.
@@ -16,6 +17,7 @@
 
 mod dialogs;
 mod file_actions;
+mod file_requests;
 mod gpu_reports;
 mod layout;
 mod menus;
@@ -36,7 +38,7 @@ use super::panels::inspector::PixelReport;
 use super::panels::measure::{Measure, TimingRequest};
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
-use super::{help, plot};
+use super::{file_dialog, help, plot};
 use crate::render::Msaa;
 use crate::scene::MaterialLibrary;
 use crate::shading::ShadingModel;
@@ -56,6 +58,10 @@ pub struct ShadelabApp {
     timeline: timeline::Timeline,
     view: view::View,
     dialogs: dialogs::Dialogs,
+    /// The scene's file and whether it has unsaved changes, for the window's title.
+    document: file_actions::Document,
+    /// Open and save: the desktop's file dialog or the in-app one.
+    files: file_requests::FileRequests,
     screenshot: Option<screenshot::ScreenshotPlan>,
     /// Live shader editing and the source pane's texts.
     shaders: LiveShaders,
@@ -105,6 +111,15 @@ impl ShadelabApp {
         self.state.scene.settings.model = model;
     }
 
+    /// Where windows may go: the window's content below the top bar, so none covers the menus.
+    fn below_top_bar(&self, ctx: &egui::Context) -> egui::Rect {
+        let mut area = ctx.content_rect();
+        if self.view.rect.is_positive() {
+            area.min.y = self.view.rect.top();
+        }
+        area
+    }
+
     fn msaa(&self) -> Msaa {
         if self.state.msaa { Msaa::X4 } else { Msaa::Off }
     }
@@ -144,6 +159,9 @@ impl ShadelabApp {
         };
         self.measure
             .step(ctx, self.gpu.as_ref(), &request, &mut self.messages);
+        if let Some(json) = self.measure.export_requested.take() {
+            self.ask_file(file_dialog::FilePurpose::SaveMeasurements { json });
+        }
     }
 
     /// Turns the selected light about the vertical axis through the selected object.
@@ -200,12 +218,15 @@ impl eframe::App for ShadelabApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))
             .inner;
-        help::window(&ctx, &mut self.dialogs.show_help);
+        let area = self.below_top_bar(&ctx);
+        help::window(&ctx, &mut self.dialogs.show_help, area);
         self.measure_window(&ctx);
         self.last_session_dialog(&ctx);
         self.changed_on_disk_dialog(&ctx);
         self.error_dialog(&ctx);
         self.save_image_dialog(&ctx);
+        self.in_app_file_dialog(&ctx);
+        self.update_title(&ctx);
         self.refresh_difference(now);
         if let Some([x, y]) = self.view.pending_inspect.take() {
             self.inspect_pixel(x, y);

@@ -26,8 +26,11 @@ pub(super) struct View {
     pub pending_inspect: Option<[u32; 2]>,
     /// The inspector's report of the last clicked pixel.
     pub report: Option<PixelReport>,
-    /// The scene the report was made from, to tell when it is out of date.
-    inspected_scene: Option<Scene>,
+    /// The selected object's mesh and its bounds in object space (min, max), for its outline;
+    /// computed again only when the mesh changes.
+    pub selection_bounds: Option<(crate::scene::MeshKind, glam::Vec3, glam::Vec3)>,
+    /// The view was the last thing clicked: its camera keys act even with the pointer elsewhere.
+    pub last_clicked: bool,
     /// The difference view's mean and max (0..255), and when they were last read (egui time).
     pub difference: Option<(f32, u8)>,
     difference_read_at: f64,
@@ -41,7 +44,8 @@ impl View {
             max_texture_side: gpu.map_or(0, WindowGpu::max_texture_side),
             pending_inspect: None,
             report: None,
-            inspected_scene: None,
+            last_clicked: false,
+            selection_bounds: None,
             difference: None,
             difference_read_at: f64::MIN,
         }
@@ -49,8 +53,8 @@ impl View {
 
     /// Marks the report out of date once the scene it was made from has changed.
     pub fn mark_stale_report(&mut self, scene: &Scene) {
-        if let (Some(report), Some(seen)) = (&mut self.report, &self.inspected_scene) {
-            report.stale = seen != scene;
+        if let Some(report) = &mut self.report {
+            report.stale = report.scene != *scene;
         }
     }
 }
@@ -60,10 +64,13 @@ impl ShadelabApp {
     pub(super) fn view_ui(&mut self, ui: &mut egui::Ui, dt: f32) -> bool {
         let (rect, response) =
             ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
-        if response.clicked() || response.drag_started() {
-            response.request_focus();
-        }
-        let frame_input = input::read(ui.ctx(), &response, self.state.camera_mode);
+        self.note_press(ui, rect);
+        let frame_input = input::read(
+            ui.ctx(),
+            &response,
+            self.view.last_clicked,
+            self.state.camera_mode,
+        );
         self.apply_input(&frame_input, dt);
 
         if self.gpu.is_none() {
@@ -110,9 +117,26 @@ impl ShadelabApp {
         if self.state.inspect_mode {
             self.inspector_arrows(ui, rect, aspect);
         } else {
+            self.selection_outline(ui, rect, aspect);
             self.gizmo(ui, rect, aspect);
         }
         frame_input.moving
+    }
+
+    /// A press on the view (its gizmo and arrows included) gives it the keys; a press anywhere
+    /// else (a panel, a window over the view) takes them away. The view never takes egui's
+    /// keyboard focus, which would read as "typing" and turn its own keys off.
+    fn note_press(&mut self, ui: &egui::Ui, rect: egui::Rect) {
+        let pressed_at = ui.input(|i| {
+            i.pointer
+                .any_pressed()
+                .then(|| i.pointer.interact_pos())
+                .flatten()
+        });
+        if let Some(at) = pressed_at {
+            self.view.last_clicked =
+                rect.contains(at) && ui.ctx().layer_id_at(at) == Some(ui.layer_id());
+        }
     }
 
     fn apply_input(&mut self, frame_input: &input::FrameInput, dt: f32) {
@@ -217,10 +241,10 @@ impl ShadelabApp {
         let gpu = self.gpu.as_ref().and_then(|g| g.read_texel(x, y));
         self.view.report = Some(PixelReport {
             inspection,
+            scene: scene.clone(),
             gpu,
             stale: false,
         });
-        self.view.inspected_scene = Some(scene.clone());
     }
 
     /// The difference view's numbers, read back twice a second while it is shown.
