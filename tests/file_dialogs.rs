@@ -132,3 +132,26 @@ fn a_save_that_fails_says_why_in_the_window() {
     );
     assert_eq!(harness.state().window_title(), "untitled — shadelab");
 }
+
+#[test]
+fn add_object_obj_file_goes_through_the_same_dialog_and_adds_the_mesh() {
+    let dir = common::fresh_output_dir("file_dialogs/obj");
+    let file = dir.join("tri.obj");
+    std::fs::write(&file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").expect("obj");
+    let mut harness = app();
+    let before = harness.state().state.scene.objects.len();
+    harness.get_by_label("add object").click();
+    harness.run_steps(2);
+    harness.get_by_label("OBJ file…").click();
+    harness.run_steps(2);
+    // Where no desktop dialog opens, the in-app one does: never nothing.
+    harness.get_by_label("Add an OBJ mesh");
+    type_path(&mut harness, &file.display().to_string());
+    harness.get_by_label("Add").click();
+    harness.run_steps(2);
+    let objects = &harness.state().state.scene.objects;
+    assert_eq!(objects.len(), before + 1, "the OBJ was not added");
+    assert!(
+        matches!(&objects[before].mesh, shadelab::scene::MeshKind::Obj { path, .. } if *path == file)
+    );
+}

@@ -5,7 +5,7 @@ mod common;
 
 use common::explorer::explorer;
 use egui::accesskit::Role;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use shadelab::scene::{Light, LightKind, MAX_LIGHTS};
 
 #[test]
@@ -53,4 +53,42 @@ fn add_light_says_why_it_is_off_at_the_limit() {
     harness.get_by_label("add light").hover();
     harness.run_steps(90);
     harness.get_by_label_contains(&format!("The scene has {MAX_LIGHTS} lights"));
+}
+
+#[test]
+fn the_colour_swatch_edits_the_same_zero_to_one_numbers_as_its_fields() {
+    let mut harness = explorer();
+    let before = harness.state().state.scene.objects[0].material.diffuse;
+    // Tall enough that the Material section is on screen.
+    harness.set_size(egui::Vec2::new(1200.0, 1400.0));
+    harness.run_steps(2);
+    harness.get_by_label("diffuse Kd colour").click();
+    harness.run_steps(2);
+    harness.get_by_label("Display values, 0 to 1");
+    let red = harness.get_by_role_and_label(Role::Slider, "R");
+    // The slider holds the field's number, not a byte.
+    let shown = red
+        .accesskit_node()
+        .numeric_value()
+        .expect("a slider has a value");
+    assert!(
+        (shown - f64::from(before.x)).abs() < 1e-3,
+        "slider {shown}, field {}",
+        before.x
+    );
+    // No glyph the bundled fonts lack, and no 0–255 byte editor.
+    for missing in ["📋", "U8"] {
+        assert!(
+            harness.query_by_label_contains(missing).is_none(),
+            "{missing}"
+        );
+    }
+    red.set_value_accesskit(f64::from(before.x) / 2.0);
+    harness.run_steps(2);
+    let after = harness.state().state.scene.objects[0].material.diffuse;
+    assert!(
+        after.x < before.x,
+        "the slider edits Kd: {before} → {after}"
+    );
+    assert_eq!((after.y, after.z), (before.y, before.z));
 }

@@ -4,16 +4,19 @@ use egui::Ui;
 use glam::Vec3;
 
 use crate::scene::OutputMode;
+use crate::shading::encode_output;
 
-/// A colour: a picker swatch plus numeric R, G, B fields (0..1).
+/// A colour: a swatch plus numeric R, G, B fields (0..1).
 ///
 /// The swatch shows the colour as the renderer will: in display mode the numbers are display
-/// values (egui's sRGB swatch); in linear mode they are linear (egui's linear swatch).
+/// values, in linear mode linear ones, encoded to sRGB for the swatch.
 pub fn colour(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode, tip: &str) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
         ui.label(label).on_hover_text(tip);
-        changed |= swatch(ui, value, output).on_hover_text(tip).changed();
+        changed |= swatch(ui, label, value, output)
+            .on_hover_text(tip)
+            .changed();
         for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
             changed |= ui
                 .add(
@@ -30,26 +33,51 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode, ti
     changed
 }
 
-fn swatch(ui: &mut Ui, value: &mut Vec3, output: OutputMode) -> egui::Response {
-    match output {
-        OutputMode::Linear => {
-            let mut rgb = value.to_array();
-            let response = ui.color_edit_button_rgb(&mut rgb);
-            if response.changed() {
-                *value = Vec3::from_array(rgb);
-            }
-            response
-        }
-        OutputMode::Display => {
-            let to_byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
-            let mut rgb = [to_byte(value.x), to_byte(value.y), to_byte(value.z)];
-            let response = ui.color_edit_button_srgb(&mut rgb);
-            if response.changed() {
-                *value = Vec3::new(rgb[0] as f32, rgb[1] as f32, rgb[2] as f32) / 255.0;
-            }
-            response
-        }
+/// A swatch of the colour as the renderer shows it; a click opens sliders for R, G and B in
+/// the same 0–1 numbers as the fields beside it. (egui's own picker shows 0–255 bytes and
+/// glyphs the bundled fonts lack, so it is not used.)
+fn swatch(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode) -> egui::Response {
+    let shown = encode_output(*value, output);
+    let byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    let colour = egui::Color32::from_rgb(byte(shown.x), byte(shown.y), byte(shown.z));
+    let size = ui.spacing().interact_size;
+    let (rect, mut response) = ui.allocate_exact_size(size, egui::Sense::click());
+    response.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::accesskit::Role::ColorWell,
+            true,
+            format!("{label} colour"),
+        )
+    });
+    if ui.is_rect_visible(rect) {
+        let visuals = ui.style().interact(&response);
+        ui.painter().rect_filled(rect, 2.0, colour);
+        ui.painter()
+            .rect_stroke(rect, 2.0, visuals.bg_stroke, egui::StrokeKind::Inside);
     }
+    let popup = egui::Popup::menu(&response)
+        .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside)
+        .show(|ui| {
+            let mut changed = false;
+            ui.label(match output {
+                OutputMode::Display => "Display values, 0 to 1",
+                OutputMode::Linear => "Linear values, 0 to 1",
+            });
+            for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
+                changed |= ui
+                    .add(
+                        egui::Slider::new(&mut value[i], 0.0..=1.0)
+                            .text(channel)
+                            .fixed_decimals(3),
+                    )
+                    .changed();
+            }
+            changed
+        });
+    if popup.is_some_and(|p| p.inner) {
+        response.mark_changed();
+    }
+    response
 }
 
 /// Three numeric fields for a vector, with a unit suffix.

@@ -200,6 +200,10 @@ fn site_equation(
             let lead = if i == 0 { "lobe = " } else { "       " };
             let _ = writeln!(text, "{IN}{lead}{line}");
         }
+        if explained.contains("Ks") {
+            // The lobe's own line keeps Ks as a symbol; its value, so nothing is left unfilled.
+            let _ = writeln!(text, "{IN}       with Ks = {}", rgb(material.specular));
+        }
         let _ = writeln!(
             text,
             "{IN}lobe = {}\n{IN}= {:.4} · {} · {}\n{IN}= {}",

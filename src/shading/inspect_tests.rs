@@ -213,4 +213,10 @@ fn phong_at_the_plane_centre_by_hand() {
     let ambient = "ambient  = f · Ka · La\n             = 1.0000 · (0.200, 0.200, 0.200) · \
                    (0.250, 0.250, 0.250)\n             = (0.050, 0.050, 0.050)";
     assert!(i.equation.contains(ambient), "{}", i.equation);
+    // The lobe's Ks is filled in too.
+    assert!(
+        i.equation.contains("with Ks = (0.800, 0.800, 0.800)"),
+        "{}",
+        i.equation
+    );
 }

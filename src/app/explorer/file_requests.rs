@@ -60,6 +60,9 @@ impl ShadelabApp {
     fn take_file(&mut self, purpose: FilePurpose, path: PathBuf) {
         match purpose {
             FilePurpose::OpenScene => self.open(&path),
+            FilePurpose::OpenObj => {
+                crate::app::panels::outliner::add_obj(&mut self.state, &mut self.messages, path)
+            }
             FilePurpose::SaveScene => self.save_to(&path),
             FilePurpose::SaveImage { size: [w, h] } => self.save_image_to(&path, w, h),
             FilePurpose::SaveMeasurements { json } => {

@@ -116,11 +116,14 @@ impl ShadelabApp {
 
     fn side_panel(&mut self, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
-            egui::CollapsingHeader::new("Scene")
+            let wants_obj = egui::CollapsingHeader::new("Scene")
                 .default_open(true)
-                .show(ui, |ui| {
-                    panels::outliner::ui(ui, &mut self.state, &mut self.messages)
-                });
+                .show(ui, |ui| panels::outliner::ui(ui, &mut self.state))
+                .body_returned
+                .unwrap_or(false);
+            if wants_obj {
+                self.ask_file(crate::app::file_dialog::FilePurpose::OpenObj);
+            }
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));

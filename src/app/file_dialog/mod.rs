@@ -14,6 +14,8 @@ use std::path::{Path, PathBuf};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FilePurpose {
     OpenScene,
+    /// A Wavefront OBJ mesh, added to the scene as a new object.
+    OpenObj,
     SaveScene,
     /// The "Save image" window's size, rendered once the file is chosen.
     SaveImage {
@@ -29,6 +31,7 @@ impl FilePurpose {
     pub fn title(self) -> &'static str {
         match self {
             FilePurpose::OpenScene => "Open scene",
+            FilePurpose::OpenObj => "Add an OBJ mesh",
             FilePurpose::SaveScene => "Save scene as",
             FilePurpose::SaveImage { .. } => "Save image",
             FilePurpose::SaveMeasurements { .. } => "Save measurements",
@@ -39,6 +42,7 @@ impl FilePurpose {
     pub fn verb(self) -> &'static str {
         match self {
             FilePurpose::OpenScene => "Open",
+            FilePurpose::OpenObj => "Add",
             _ => "Save",
         }
     }
@@ -46,6 +50,7 @@ impl FilePurpose {
     pub fn extension(self) -> &'static str {
         match self {
             FilePurpose::OpenScene | FilePurpose::SaveScene => "ron",
+            FilePurpose::OpenObj => "obj",
             FilePurpose::SaveImage { .. } => "png",
             FilePurpose::SaveMeasurements { json: true } => "json",
             FilePurpose::SaveMeasurements { json: false } => "csv",
@@ -54,7 +59,7 @@ impl FilePurpose {
 
     pub fn suggested_name(self) -> &'static str {
         match self {
-            FilePurpose::OpenScene => "",
+            FilePurpose::OpenScene | FilePurpose::OpenObj => "",
             FilePurpose::SaveScene => "scene.ron",
             FilePurpose::SaveImage { .. } => "shadelab.png",
             FilePurpose::SaveMeasurements { json: true } => "shadelab-models.json",
@@ -63,7 +68,7 @@ impl FilePurpose {
     }
 
     pub fn saves(self) -> bool {
-        self != FilePurpose::OpenScene
+        !matches!(self, FilePurpose::OpenScene | FilePurpose::OpenObj)
     }
 
     /// Whether the recent files (scenes) are of use.

@@ -86,6 +86,7 @@ pub fn ask(purpose: FilePurpose, folder: PathBuf) -> NativeAnswer {
         .set_directory(folder);
     let picked = match purpose {
         FilePurpose::OpenScene => dialog.add_filter("shadelab scene", &["ron"]).pick_file(),
+        FilePurpose::OpenObj => dialog.add_filter("Wavefront OBJ", &["obj"]).pick_file(),
         _ => dialog
             .add_filter(purpose.extension(), &[purpose.extension()])
             .set_file_name(purpose.suggested_name())

@@ -32,14 +32,27 @@ pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
     ]
 }
 
-/// A mesh file that will not load is reported to `messages`; the scene stays as it was.
-pub fn ui(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
-    objects(ui, state, messages);
+/// The outliner. Returns true when "add object ▸ OBJ file…" was chosen: the caller asks for
+/// the file (its dialog falls back to an in-app one) and passes it to [`add_obj`].
+pub fn ui(ui: &mut Ui, state: &mut AppState) -> bool {
+    let wants_obj = objects(ui, state);
     ui.separator();
     lights(ui, state);
+    wants_obj
 }
 
-fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
+/// Adds the OBJ file at `path` as a new object. A file that will not load is reported to
+/// `messages`; the scene stays as it was.
+pub fn add_obj(state: &mut AppState, messages: &mut Messages, path: std::path::PathBuf) {
+    let mesh = MeshKind::Obj { path, smooth: true };
+    match mesh.try_generate() {
+        Ok(_) => add_object(state, "obj", mesh),
+        Err(e) => messages.error(e.to_string()),
+    }
+}
+
+fn objects(ui: &mut Ui, state: &mut AppState) -> bool {
+    let mut wants_obj = false;
     ui.label("Objects")
         .on_hover_text("Click one to edit it below; click it in the 3D view too.");
     for (i, object) in state.scene.objects.iter().enumerate() {
@@ -68,16 +81,8 @@ fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
                     .clicked()
                 {
                     ui.close();
-                    if let Some(path) = rfd::FileDialog::new()
-                        .add_filter("Wavefront OBJ", &["obj"])
-                        .pick_file()
-                    {
-                        let mesh = MeshKind::Obj { path, smooth: true };
-                        match mesh.try_generate() {
-                            Ok(_) => add_object(state, "obj", mesh),
-                            Err(e) => messages.error(e.to_string()),
-                        }
-                    }
+                    // Asked for by the explorer, which falls back to its in-app dialog.
+                    wants_obj = true;
                 }
             })
             .response
@@ -125,6 +130,7 @@ fn objects(ui: &mut Ui, state: &mut AppState, messages: &mut Messages) {
                 .on_hover_text("Rename the selected object.");
         });
     }
+    wants_obj
 }
 
 /// Adds an object beside the selection (or in front of the camera), where it overlaps nothing
