@@ -6,9 +6,15 @@
 //! and says so. It runs the binary cargo built with the tests: the release build under
 //! `cargo test --release` (README's and CI's command); `SHADELAB_WINDOW_BIN` picks another.
 
-use std::path::PathBuf;
+use std::ffi::OsStr;
+use std::io::Read;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
+
+/// `shadelab::app::frame_report::ENV`: the window counts and times its frames, prints, exits.
+const FRAME_REPORT: &str = "SHADELAB_FRAME_REPORT";
 
 struct KillOnDrop(Child);
 
@@ -20,7 +26,12 @@ impl Drop for KillOnDrop {
 }
 
 fn start_xvfb() -> (KillOnDrop, String) {
-    let display = format!(":{}", 200 + std::process::id() % 300);
+    // One display per test: the tests of this file run in parallel.
+    static NEXT: AtomicU32 = AtomicU32::new(0);
+    let display = format!(
+        ":{}",
+        200 + (std::process::id() * 2 + NEXT.fetch_add(1, Ordering::SeqCst)) % 300
+    );
     let xvfb = Command::new("Xvfb")
         .args([
             display.as_str(),
@@ -40,29 +51,33 @@ fn start_xvfb() -> (KillOnDrop, String) {
     (KillOnDrop(xvfb), display)
 }
 
-#[test]
-fn window_shows_the_lit_cube_and_the_lamp() {
-    let (_xvfb, display) = start_xvfb();
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output/window");
-    std::fs::create_dir_all(&dir).expect("output dir");
-    let shot = dir.join("window.png");
-    let _ = std::fs::remove_file(&shot);
+/// Runs the release binary on `display` with `args` and `envs` until it exits (120 s at most);
+/// returns its stdout. It must exit successfully.
+fn run_app(display: &str, dir: &Path, args: &[&OsStr], envs: &[(&str, &OsStr)]) -> String {
     let runtime = dir.join("xdg-runtime");
     std::fs::create_dir_all(&runtime).expect("runtime dir");
     let binary = std::env::var("SHADELAB_WINDOW_BIN")
         .unwrap_or_else(|_| env!("CARGO_BIN_EXE_shadelab").to_owned());
-
     let mut app = KillOnDrop(
         Command::new(&binary)
-            .args(["--reset", "--screenshot-after", "30"])
-            .arg(&shot)
-            .env("DISPLAY", &display)
+            .args(args)
+            .env("DISPLAY", display)
             .env("XDG_RUNTIME_DIR", &runtime)
             .env("SHADELAB_DATA_DIR", dir.join("data"))
             .env_remove("WAYLAND_DISPLAY")
+            .env_remove(FRAME_REPORT)
+            .envs(envs.iter().copied())
+            .stdout(Stdio::piped())
             .spawn()
             .expect("start shadelab"),
     );
+    // Read stdout on a thread, so a full pipe never blocks the app.
+    let mut stdout = app.0.stdout.take().expect("piped stdout");
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = stdout.read_to_string(&mut text);
+        text
+    });
     let deadline = Instant::now() + Duration::from_secs(120);
     let status = loop {
         if let Some(status) = app.0.try_wait().expect("wait for shadelab") {
@@ -75,6 +90,27 @@ fn window_shows_the_lit_cube_and_the_lamp() {
         std::thread::sleep(Duration::from_millis(100));
     };
     assert!(status.success(), "shadelab exited with {status}");
+    reader.join().expect("stdout reader")
+}
+
+#[test]
+fn window_shows_the_lit_cube_and_the_lamp() {
+    let (_xvfb, display) = start_xvfb();
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/test-output/window");
+    std::fs::create_dir_all(&dir).expect("output dir");
+    let shot = dir.join("window.png");
+    let _ = std::fs::remove_file(&shot);
+    run_app(
+        &display,
+        &dir,
+        &[
+            "--reset".as_ref(),
+            "--screenshot-after".as_ref(),
+            "30".as_ref(),
+            shot.as_os_str(),
+        ],
+        &[],
+    );
 
     let image = image::open(&shot)
         .expect("the screenshot is a PNG")
@@ -106,5 +142,46 @@ fn window_shows_the_lit_cube_and_the_lamp() {
         lamp > 100,
         "no lamp marker in the viewport ({lamp} white pixels); see {}",
         shot.display()
+    );
+}
+
+/// Frames the window draws in 3 s with the frame-time plot shown (`true`) or hidden, nothing
+/// else moving: the user's choice of plot comes from a saved `app.ron`, as after a restart.
+fn frames_in_three_seconds(display: &str, name: &str, show_plot: bool) -> u64 {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("target/test-output/{name}"));
+    let data = dir.join("data");
+    let _ = std::fs::remove_dir_all(&data);
+    std::fs::create_dir_all(&data).expect("data dir");
+    // eframe's storage: a map of key to RON text; the app's choices are under "shadelab".
+    std::fs::write(
+        data.join("app.ron"),
+        format!("{{\"shadelab\": \"(show_plot: {show_plot})\"}}"),
+    )
+    .expect("write app.ron");
+    let stdout = run_app(display, &dir, &[], &[(FRAME_REPORT, "3".as_ref())]);
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("frame report:"))
+        .unwrap_or_else(|| panic!("no frame report in shadelab's output: {stdout:?}"));
+    line.split_whitespace()
+        .nth(2)
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no frame count in {line:?}"))
+}
+
+#[test]
+fn an_idle_window_repaints_nothing_and_the_plot_keeps_it_drawing() {
+    let (_xvfb, display) = start_xvfb();
+    let idle = frames_in_three_seconds(&display, "window-idle", false);
+    // The report's own wake-ups (at the end of its warm-up) are the only frames expected.
+    assert!(
+        idle <= 3,
+        "an idle window with the plot hidden drew {idle} frames in 3 s"
+    );
+    // The same count sees a repainting window: the plot asks for every frame.
+    let plotting = frames_in_three_seconds(&display, "window-plot", true);
+    assert!(
+        plotting >= 15,
+        "with the plot shown the window drew only {plotting} frames in 3 s"
     );
 }

@@ -10,6 +10,7 @@ pub mod camera_control;
 pub mod documents;
 mod explorer;
 pub mod frame_history;
+pub mod frame_report;
 pub mod gizmo;
 mod help;
 pub mod input;
@@ -54,7 +55,11 @@ pub fn run(options: WindowOptions) -> anyhow::Result<()> {
     eframe::run_native(
         "shadelab",
         native,
-        Box::new(move |cc| Ok(Box::new(ShadelabApp::new(cc, app)))),
+        Box::new(move |cc| {
+            let mut app = ShadelabApp::new(cc, app);
+            app.report_frames(frame_report::FrameReport::from_env());
+            Ok(Box::new(app))
+        }),
     )
     .map_err(|e| anyhow::anyhow!("the window could not start: {e}"))
 }

@@ -30,6 +30,7 @@ use egui::util::undoer::Undoer;
 use glam::{Quat, Vec3};
 
 use super::frame_history::FrameHistory;
+use super::frame_report::FrameReport;
 use super::live_shaders::LiveShaders;
 use super::messages::Messages;
 use super::panels::inspector::PixelReport;
@@ -59,6 +60,8 @@ pub struct ShadelabApp {
     screenshot: Option<screenshot::ScreenshotPlan>,
     /// Live shader editing and the source pane's texts.
     shaders: LiveShaders,
+    /// `SHADELAB_FRAME_REPORT`: time the window's frames, print them, close.
+    frame_report: Option<FrameReport>,
 }
 
 impl ShadelabApp {
@@ -99,6 +102,12 @@ impl ShadelabApp {
 
     pub fn history(&self) -> &FrameHistory {
         &self.timeline.history
+    }
+
+    /// Times the window's frames and closes it once the report is printed (see
+    /// [`FrameReport`]).
+    pub fn report_frames(&mut self, report: Option<FrameReport>) {
+        self.frame_report = report;
     }
 
     pub fn set_model(&mut self, model: ShadingModel) {
@@ -169,6 +178,9 @@ impl ShadelabApp {
 impl eframe::App for ShadelabApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if let Some(report) = &mut self.frame_report {
+            report.frame(&ctx);
+        }
         // egui's clock: the real one in the window, a fixed step in tests.
         let (now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
         // Motion after a long idle pause must not jump.

@@ -151,6 +151,7 @@ impl ShadelabApp {
             screenshot: options
                 .screenshot_after
                 .map(|(after, path)| ScreenshotPlan::new(after, path)),
+            frame_report: None,
         }
     }
 }

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# examples/window_floor.sh [SECONDS] [ROUNDS]
+# The window at its floor (issue 11, item 5): runs the bare-window floor
+# (examples/window_floor.rs) and the app (shadelab --reset) in turn, ROUNDS times each (default
+# 3), on one Xvfb display of 1600x1000, each timing its frames for SECONDS (default 10) after a
+# 2 s warm-up (SHADELAB_FRAME_REPORT), and prints each run's report, then the medians and the
+# ratio app / floor of the median frame intervals. Turns alternate so that a change in the
+# machine's load hits both alike; the load average is printed before and after: measure when
+# it is low. Needs: Xvfb, a Vulkan driver (llvmpipe will do).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-10}
+rounds=${2:-3}
+command -v Xvfb >/dev/null || { echo "window_floor.sh: Xvfb missing (apt-get install -y xvfb)" >&2; exit 2; }
+
+cargo build --release --quiet --bin shadelab --example window_floor
+target=${CARGO_TARGET_DIR:-target}/release
+scratch=$(mktemp -d)
+display=:$(( 500 + RANDOM % 400 ))
+Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb_pid=$!
+trap 'kill "$xvfb_pid" 2>/dev/null; rm -rf "$scratch"' EXIT
+sleep 1
+export DISPLAY=$display XDG_RUNTIME_DIR=$scratch SHADELAB_FRAME_REPORT=$seconds
+unset WAYLAND_DISPLAY
+
+# The median interval of one run: its report line's "median X ms".
+run() {
+  local line
+  line=$("$@" 2>/dev/null | grep '^frame report:' || true)
+  [ -n "$line" ] || { echo "window_floor.sh: no frame report from $1" >&2; exit 1; }
+  echo "  $line" >&2
+  sed -E 's/.*median ([0-9.]+) ms.*/\1/' <<<"$line"
+}
+
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
+floor=() app=()
+for round in $(seq "$rounds"); do
+  echo "round $round: floor" >&2
+  floor+=("$(run "$target/examples/window_floor")")
+  echo "round $round: app" >&2
+  rm -rf "$scratch/data"
+  app+=("$(SHADELAB_DATA_DIR=$scratch/data run "$target/shadelab" --reset)")
+done
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
+median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+f=$(median "${floor[@]}")
+a=$(median "${app[@]}")
+echo "floor median of medians: $f ms (${floor[*]})"
+echo "app   median of medians: $a ms (${app[*]})"
+awk -v a="$a" -v f="$f" 'BEGIN { printf "ratio app / floor: %.3f\n", a / f }'
