@@ -1,0 +1,77 @@
+//! When the explorer asks for frames: an idle window (frame-time plot hidden, nothing moving,
+//! nothing measured) asks for none, so it uses no CPU; a held camera key, the light's orbit
+//! or the plot keep frames coming. egui_kittest's `try_run` steps until no immediate repaint
+//! is requested and fails, naming the causes, when repaints go on past its step limit.
+//! (`tests/window_xvfb.rs` counts the same in the real window under Xvfb.)
+
+use egui_kittest::Harness;
+use shadelab::app::{AppOptions, ShadelabApp};
+
+/// Frames an idle window may take to settle: egui lays out new panels over a couple of
+/// passes; anything that still asks for a frame after these is repainting for good.
+const SETTLE_STEPS: u64 = 6;
+
+fn idle_explorer() -> Harness<'static, ShadelabApp> {
+    Harness::builder()
+        .with_size([1200.0, 800.0])
+        .with_step_dt(1.0 / 60.0)
+        .with_max_steps(SETTLE_STEPS)
+        .wgpu()
+        .build_eframe(|cc| {
+            let mut app = ShadelabApp::new(
+                cc,
+                AppOptions {
+                    reset: true,
+                    ..AppOptions::default()
+                },
+            );
+            app.state.show_plot = false;
+            app
+        })
+}
+
+fn settles(harness: &mut Harness<'_, ShadelabApp>) -> bool {
+    harness.try_run().is_ok()
+}
+
+#[test]
+fn an_idle_window_asks_for_no_frames() {
+    let mut harness = idle_explorer();
+    if let Err(e) = harness.try_run() {
+        panic!("the idle explorer keeps repainting: {e}");
+    }
+}
+
+#[test]
+fn a_held_camera_key_keeps_frames_coming_until_it_is_released() {
+    let mut harness = idle_explorer();
+    assert!(settles(&mut harness), "idle at first");
+    harness.hover_at(egui::pos2(800.0, 350.0));
+    harness.key_down(egui::Key::W);
+    assert!(
+        !settles(&mut harness),
+        "a held W must keep the camera flying"
+    );
+    harness.key_up(egui::Key::W);
+    assert!(
+        settles(&mut harness),
+        "released, the window goes idle again"
+    );
+}
+
+#[test]
+fn the_plot_and_the_orbiting_light_keep_frames_coming() {
+    let mut harness = idle_explorer();
+    assert!(settles(&mut harness), "idle at first");
+    harness.state_mut().state.show_plot = true;
+    assert!(!settles(&mut harness), "the plot shows the last seconds");
+    harness.state_mut().state.show_plot = false;
+    assert!(settles(&mut harness), "the plot hidden again, idle again");
+    harness.state_mut().state.orbit_light = true;
+    assert!(
+        !settles(&mut harness),
+        "an orbiting light moves every frame"
+    );
+    harness.state_mut().state.orbit_light = false;
+    assert!(settles(&mut harness), "the orbit stopped, idle again");
+}
