@@ -1,6 +1,7 @@
 //! When the explorer asks for frames: an idle window (frame-time plot hidden, nothing moving,
 //! nothing measured) asks for none, so it uses no CPU; a held camera key, the light's orbit
-//! or the plot keep frames coming. egui_kittest's `try_run` steps until no immediate repaint
+//! or the plot keep frames coming, and an unsaved edit asks for the one frame that autosaves
+//! it. egui_kittest's `try_run` steps until no immediate repaint
 //! is requested and fails, naming the causes, when repaints go on past its step limit.
 //! (`tests/window_xvfb.rs` counts the same in the real window under Xvfb.)
 
@@ -74,4 +75,51 @@ fn the_plot_and_the_orbiting_light_keep_frames_coming() {
     );
     harness.state_mut().state.orbit_light = false;
     assert!(settles(&mut harness), "the orbit stopped, idle again");
+}
+
+#[test]
+fn an_unsaved_edit_asks_for_one_frame_when_the_autosave_is_due() {
+    let data = std::env::temp_dir().join(format!("shadelab-repaint-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let options = AppOptions {
+        reset: true,
+        data_dir: Some(data.clone()),
+        ..AppOptions::default()
+    };
+    let mut harness = Harness::builder()
+        .with_size([1200.0, 800.0])
+        .with_step_dt(0.5)
+        .with_max_steps(SETTLE_STEPS)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = ShadelabApp::new(cc, options);
+            app.state.show_plot = false;
+            app
+        });
+    // A fresh data directory holds no scene yet: the first autosave comes after the delay.
+    harness.run_steps(8);
+    assert!(data.join("autosave.ron").exists(), "the first autosave");
+    assert!(settles(&mut harness), "idle once saved");
+    let delay = |h: &Harness<'_, ShadelabApp>| {
+        h.output().viewport_output[&egui::ViewportId::ROOT].repaint_delay
+    };
+    assert_eq!(
+        delay(&harness),
+        std::time::Duration::MAX,
+        "nothing to wait for"
+    );
+    harness.state_mut().state.scene.objects[0]
+        .material
+        .shininess = 77.0;
+    // The edit: the window settles (no stream of frames) but asks for the frame that saves.
+    assert!(
+        settles(&mut harness),
+        "an edit alone starts no stream of frames"
+    );
+    let wait = delay(&harness);
+    assert!(
+        wait > std::time::Duration::ZERO && wait <= shadelab::app::autosave::DELAY,
+        "the autosave's frame is asked for in {wait:?}"
+    );
+    let _ = std::fs::remove_dir_all(&data);
 }

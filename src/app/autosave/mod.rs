@@ -189,6 +189,14 @@ impl Autosave {
         self.save(scene)
     }
 
+    /// Seconds until the changed scene is due to be saved, from egui time `now` (0 when
+    /// overdue); `None` when nothing waits. An idle window draws no frames, so it asks for one
+    /// then: without it an edit would wait for the next mouse move to be autosaved.
+    pub fn due_in(&self, now: f64) -> Option<f64> {
+        self.dirty_since
+            .map(|since| (since + DELAY.as_secs_f64() - now).max(0.0))
+    }
+
     /// Saves now (on exit, say), keeping the previous versions.
     pub fn save(&mut self, scene: &Scene) -> Option<String> {
         self.dirty_since = None;
@@ -307,10 +315,13 @@ mod tests {
             "a fresh directory has nothing"
         );
         let scene = scene(99.0);
+        assert_eq!(autosave.due_in(10.0), None, "nothing changed yet");
         assert!(autosave.tick(&scene, 10.0).is_none());
         assert!(!autosave.scene_path().exists(), "saved before the delay");
+        assert_eq!(autosave.due_in(11.0), Some(DELAY.as_secs_f64() - 1.0));
         autosave.tick(&scene, 10.0 + DELAY.as_secs_f64());
         assert!(autosave.scene_path().exists(), "not saved after the delay");
+        assert_eq!(autosave.due_in(20.0), None, "saved, nothing waits");
         // No clean finish: the next start finds the lock and offers the scene.
         drop(autosave);
         let (mut again, last) = Autosave::start(dir.clone());

@@ -237,6 +237,9 @@ impl eframe::App for ShadelabApp {
         // Idle windows use no CPU: repaint continuously only while something moves or is measured.
         if self.state.show_plot || self.state.orbit_light || moving {
             ctx.request_repaint();
+        } else if let Some(wait) = self.session.autosave_due_in(now) {
+            // One frame when the autosave is due, not a stream of them.
+            ctx.request_repaint_after_secs(wait as f32);
         }
     }
 

@@ -52,6 +52,14 @@ impl Session {
         self.autosave.as_mut()?.tick(scene, now)
     }
 
+    /// Seconds until a changed scene is autosaved, if one waits (see [`Autosave::due_in`]).
+    pub fn autosave_due_in(&self, now: f64) -> Option<f64> {
+        if self.recovery.is_some() {
+            return None;
+        }
+        self.autosave.as_ref()?.due_in(now)
+    }
+
     /// The offered autosave was declined: it is kept aside until the next clean exit.
     /// Returns where, or why it could not be.
     pub fn decline(&mut self, recovery: &Recovery) -> Result<std::path::PathBuf, String> {
