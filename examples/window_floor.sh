@@ -3,8 +3,8 @@
 # The window at its floor (issue 11, item 5): runs the bare-window floor
 # (examples/window_floor.rs) and the app (shadelab --reset) in turn, ROUNDS times each (default
 # 3), on one Xvfb display of 1600x1000, each timing its frames for SECONDS (default 10) after a
-# 2 s warm-up (SHADELAB_FRAME_REPORT), and prints each run's report, then the medians and the
-# ratio app / floor of the median frame intervals. Turns alternate so that a change in the
+# 2 s warm-up (SHADELAB_FRAME_REPORT), and prints each run's report, then for each program the
+# median over its runs of their median and p95 frame intervals, and the ratios app / floor. Turns alternate so that a change in the
 # machine's load hits both alike; the load average is printed before and after: measure when
 # it is low. Needs: Xvfb, a Vulkan driver (llvmpipe will do).
 set -euo pipefail
@@ -24,28 +24,32 @@ sleep 1
 export DISPLAY=$display XDG_RUNTIME_DIR=$scratch SHADELAB_FRAME_REPORT=$seconds
 unset WAYLAND_DISPLAY
 
-# The median interval of one run: its report line's "median X ms".
+# One run: its report line, echoed, and "MEDIAN P95" on stdout.
 run() {
   local line
   line=$("$@" 2>/dev/null | grep '^frame report:' || true)
   [ -n "$line" ] || { echo "window_floor.sh: no frame report from $1" >&2; exit 1; }
   echo "  $line" >&2
-  sed -E 's/.*median ([0-9.]+) ms.*/\1/' <<<"$line"
+  sed -E 's/.*median ([0-9.]+) ms, p95 ([0-9.]+) ms.*/\1 \2/' <<<"$line"
 }
 
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
-floor=() app=()
+floor_med=() floor_p95=() app_med=() app_p95=()
 for round in $(seq "$rounds"); do
   echo "round $round: floor" >&2
-  floor+=("$(run "$target/examples/window_floor")")
+  read -r m p < <(run "$target/examples/window_floor")
+  floor_med+=("$m") floor_p95+=("$p")
   echo "round $round: app" >&2
   rm -rf "$scratch/data"
-  app+=("$(SHADELAB_DATA_DIR=$scratch/data run "$target/shadelab" --reset)")
+  read -r m p < <(SHADELAB_DATA_DIR=$scratch/data run "$target/shadelab" --reset)
+  app_med+=("$m") app_p95+=("$p")
 done
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The median of its arguments (the lower middle one of an even count).
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
-f=$(median "${floor[@]}")
-a=$(median "${app[@]}")
-echo "floor median of medians: $f ms (${floor[*]})"
-echo "app   median of medians: $a ms (${app[*]})"
-awk -v a="$a" -v f="$f" 'BEGIN { printf "ratio app / floor: %.3f\n", a / f }'
+fm=$(median "${floor_med[@]}") fp=$(median "${floor_p95[@]}")
+am=$(median "${app_med[@]}") ap=$(median "${app_p95[@]}")
+echo "floor: median $fm ms, p95 $fp ms (runs' medians: ${floor_med[*]})"
+echo "app:   median $am ms, p95 $ap ms (runs' medians: ${app_med[*]})"
+awk -v am="$am" -v fm="$fm" -v ap="$ap" -v fp="$fp" \
+  'BEGIN { printf "ratio app / floor: median %.3f, p95 %.3f\n", am / fm, ap / fp }'
