@@ -6,7 +6,9 @@
 # 2 s warm-up (SHADELAB_FRAME_REPORT), and prints each run's report, then for each program the
 # median over its runs of their median and p95 frame intervals, and the ratios app / floor. Turns alternate so that a change in the
 # machine's load hits both alike; the load average is printed before and after: measure when
-# it is low. Needs: Xvfb, a Vulkan driver (llvmpipe will do).
+# it is low. Before each run the machine's CPU use over 2 s is printed ("busy"); with
+# QUIET=PERCENT each run first waits (up to 5 minutes) until it is below PERCENT, so that other
+# programs' work stays out of the numbers. Needs: Xvfb, a Vulkan driver (llvmpipe will do).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-10}
@@ -24,8 +26,29 @@ sleep 1
 export DISPLAY=$display XDG_RUNTIME_DIR=$scratch SHADELAB_FRAME_REPORT=$seconds
 unset WAYLAND_DISPLAY
 
+# Percent of all CPU time used by anything over the next 2 s, from /proc/stat.
+busy() {
+  local a b
+  a=($(head -1 /proc/stat)); sleep 2; b=($(head -1 /proc/stat))
+  local total=0 i
+  for i in 1 2 3 4 5 6 7 8; do total=$((total + b[i] - a[i])); done
+  local idle=$((b[4] - a[4] + b[5] - a[5]))
+  echo $((100 * (total - idle) / (total > 0 ? total : 1)))
+}
+
+# Waits for a quiet machine when QUIET is set; says how busy it was.
+quiet() {
+  local b deadline=$((SECONDS + 300))
+  b=$(busy)
+  while [ -n "${QUIET:-}" ] && [ "$b" -ge "$QUIET" ] && [ "$SECONDS" -lt "$deadline" ]; do
+    b=$(busy)
+  done
+  echo "  busy before: $b %" >&2
+}
+
 # One run: its report line, echoed, and "MEDIAN P95" on stdout.
 run() {
+  quiet
   local line
   line=$("$@" 2>/dev/null | grep '^frame report:' || true)
   [ -n "$line" ] || { echo "window_floor.sh: no frame report from $1" >&2; exit 1; }
