@@ -1,9 +1,9 @@
 //! When the explorer asks for frames: an idle window (frame-time plot hidden, nothing moving,
 //! nothing measured) asks for none, so it uses no CPU; a held camera key, the light's orbit
 //! or the plot keep frames coming, and an unsaved edit asks for the one frame that autosaves
-//! it. egui_kittest's `try_run` steps until no immediate repaint
-//! is requested and fails, naming the causes, when repaints go on past its step limit.
-//! (`tests/window_xvfb.rs` counts the same in the real window under Xvfb.)
+//! it. egui_kittest's `try_run` steps until no immediate repaint is requested and fails,
+//! naming the causes, when repaints go on past its step limit. (`tests/window_xvfb.rs` counts
+//! the same in the real window under Xvfb.)
 
 use egui_kittest::Harness;
 use shadelab::app::{AppOptions, ShadelabApp};

@@ -1,6 +1,7 @@
 //! The real window on a real windowing stack: shadelab runs under a virtual X server (Xvfb),
 //! saves a screenshot of its own window after 30 frames and exits; the picture must show the
-//! lit cube and the lamp in the viewport.
+//! lit cube and the lamp in the viewport. And an idle window (the frame-time plot hidden,
+//! nothing moving) draws no frames, counted by the window itself (`SHADELAB_FRAME_REPORT`).
 //!
 //! Needs `Xvfb` (`apt-get install -y xvfb`); `.ci/run` installs it. Without it this test fails
 //! and says so. It runs the binary cargo built with the tests: the release build under
