@@ -72,6 +72,12 @@ impl eframe::App for Floor {
         // As the app with its plot shown: a frame follows every frame.
         ctx.request_repaint();
     }
+
+    /// Every run starts from the same layout: nothing of egui's (panel sizes, open sections)
+    /// is kept from an earlier run.
+    fn persist_egui_memory(&self) -> bool {
+        false
+    }
 }
 
 impl Floor {
