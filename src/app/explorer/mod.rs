@@ -32,6 +32,7 @@ use egui::util::undoer::Undoer;
 use glam::{Quat, Vec3};
 
 use super::frame_history::FrameHistory;
+use super::frame_report::FrameReport;
 use super::live_shaders::LiveShaders;
 use super::messages::Messages;
 use super::panels::inspector::PixelReport;
@@ -65,6 +66,8 @@ pub struct ShadelabApp {
     screenshot: Option<screenshot::ScreenshotPlan>,
     /// Live shader editing and the source pane's texts.
     shaders: LiveShaders,
+    /// `SHADELAB_FRAME_REPORT`: time the window's frames, print them, close.
+    frame_report: Option<FrameReport>,
 }
 
 impl ShadelabApp {
@@ -105,6 +108,12 @@ impl ShadelabApp {
 
     pub fn history(&self) -> &FrameHistory {
         &self.timeline.history
+    }
+
+    /// Times the window's frames and closes it once the report is printed (see
+    /// [`FrameReport`]).
+    pub fn report_frames(&mut self, report: Option<FrameReport>) {
+        self.frame_report = report;
     }
 
     pub fn set_model(&mut self, model: ShadingModel) {
@@ -187,6 +196,9 @@ impl ShadelabApp {
 impl eframe::App for ShadelabApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if let Some(report) = &mut self.frame_report {
+            report.frame(&ctx);
+        }
         // egui's clock: the real one in the window, a fixed step in tests.
         let (now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
         // Motion after a long idle pause must not jump.
@@ -246,6 +258,9 @@ impl eframe::App for ShadelabApp {
         // Idle windows use no CPU: repaint continuously only while something moves or is measured.
         if self.state.show_plot || self.state.orbit_light || moving {
             ctx.request_repaint();
+        } else if let Some(wait) = self.session.autosave_due_in(now) {
+            // One frame when the autosave is due, not a stream of them.
+            ctx.request_repaint_after_secs(wait as f32);
         }
     }
 
