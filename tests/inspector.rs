@@ -80,3 +80,38 @@ fn with_two_lights_each_lights_share_is_named_and_filled_in() {
     harness.get_by_label(&format!("({:+.3}, {:+.3}, {:+.3})", d.x, d.y, d.z));
     harness.get_by_label_contains("8-bit rounding step");
 }
+
+#[test]
+fn the_inspector_window_moves_away_from_the_pixel_it_explains() {
+    let mut harness = explorer();
+    harness.get_by_label("inspect").click();
+    harness.run_steps(3);
+    harness.render().expect("render the viewport once");
+    let view = harness.state().viewport_rect();
+    // The cube is left of the view's centre: the window stays on the right.
+    let cube = on_the_cube(view);
+    click_at(&mut harness, cube);
+    harness.run_steps(3);
+    assert!(
+        harness.state().pixel_report().is_some(),
+        "nothing inspected"
+    );
+    let window = harness.get_by_label("Pixel inspector").rect();
+    assert!(
+        !window.contains(cube),
+        "the window {window:?} covers {cube:?}"
+    );
+    // A pixel right of the centre, on the background: the window moves to the left half.
+    let right = view.min + egui::vec2(view.width() * 0.9, view.height() * 0.9);
+    click_at(&mut harness, right);
+    harness.run_steps(3);
+    let window = harness.get_by_label("Pixel inspector").rect();
+    assert!(
+        !window.contains(right),
+        "the window {window:?} covers {right:?}"
+    );
+    assert!(
+        window.left() < view.center().x,
+        "{window:?} did not move left"
+    );
+}

@@ -10,6 +10,11 @@ use crate::app::state::Focus;
 /// Messages listed when hovering the status bar's.
 const STATUS_HISTORY: usize = 8;
 
+/// The pixel inspector window's width when it opens, in points.
+const INSPECTOR_WIDTH: f32 = 420.0;
+/// Passes in which a new inspection places the inspector window.
+const PLACING_PASSES: u8 = 3;
+
 impl ShadelabApp {
     pub(super) fn status_bar(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
@@ -73,16 +78,42 @@ impl ShadelabApp {
         self.view.mark_stale_report(&self.state.scene);
         let report = self.view.report.as_ref();
         let view = self.view.rect;
-        let corner = if view.is_positive() {
-            view.right_top() + egui::vec2(-8.0, 8.0)
+        // Its top-left corner; the window is laid out from there (one pivot, so a move never
+        // makes it jump).
+        let right = if view.is_positive() {
+            view.right_top() + egui::vec2(-8.0 - INSPECTOR_WIDTH, 8.0)
         } else {
-            ctx.content_rect().right_top()
+            ctx.content_rect().right_top() - egui::vec2(INSPECTOR_WIDTH, 0.0)
         };
-        egui::Window::new("Pixel inspector")
+        // On a new click, the window moves to the top corner of the view away from the
+        // inspected pixel, so it never hides what it explains; it stays where it is dragged.
+        let clicked = report.map(|r| r.inspection.pixel);
+        let mut window = egui::Window::new("Pixel inspector").pivot(egui::Align2::LEFT_TOP);
+        if let Some(pixel) = clicked
+            && self.view.inspector_placed_for.map(|(p, _)| p) != Some(pixel)
+        {
+            self.view.inspector_placed_for = Some((pixel, PLACING_PASSES));
+        }
+        match &mut self.view.inspector_placed_for {
+            // Set for a few passes, not one: a pass egui discards (a new layout's sizing pass)
+            // would otherwise lose the move.
+            Some((pixel, passes)) if *passes > 0 && view.is_positive() => {
+                *passes -= 1;
+                let x = view.left() + pixel[0] as f32 / ctx.pixels_per_point();
+                let at = if x > view.center().x {
+                    view.left_top() + egui::vec2(8.0, 8.0)
+                } else {
+                    right
+                };
+                // egui 0.37 keeps a title-bar-dragged window's stored position over
+                // `current_pos`; drag-from-anywhere, for these passes only, lets it through.
+                window = window.drag_area(egui::WindowDrag::Anywhere).current_pos(at);
+            }
+            _ => window = window.default_pos(right),
+        }
+        window
             .open(&mut self.state.inspect_mode)
-            .pivot(egui::Align2::RIGHT_TOP)
-            .default_pos(corner)
-            .default_size([420.0, view.height().max(200.0) * 0.6])
+            .default_size([INSPECTOR_WIDTH, view.height().max(200.0) * 0.6])
             .resizable(true)
             .collapsible(true)
             .show(ctx, |ui| {

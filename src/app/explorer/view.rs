@@ -26,6 +26,9 @@ pub(super) struct View {
     pub pending_inspect: Option<[u32; 2]>,
     /// The inspector's report of the last clicked pixel.
     pub report: Option<PixelReport>,
+    /// The pixel the inspector window was last moved aside for, and the passes it is still
+    /// placed in (it is moved once per click, then left where the user drags it).
+    pub inspector_placed_for: Option<([u32; 2], u8)>,
     /// The selected object's mesh and its bounds in object space (min, max), for its outline;
     /// computed again only when the mesh changes.
     pub selection_bounds: Option<(crate::scene::MeshKind, glam::Vec3, glam::Vec3)>,
@@ -44,6 +47,7 @@ impl View {
             max_texture_side: gpu.map_or(0, WindowGpu::max_texture_side),
             pending_inspect: None,
             report: None,
+            inspector_placed_for: None,
             last_clicked: false,
             selection_bounds: None,
             difference: None,
