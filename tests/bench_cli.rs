@@ -231,3 +231,43 @@ fn no_gpu_adapter_is_a_clear_failure() {
     assert!(stderr.contains("no GPU adapter found"), "{stderr}");
     assert!(output.stdout.is_empty());
 }
+
+#[test]
+fn the_sphere_fill_case_measures_each_kind_of_pipeline_in_one_run() {
+    let output = shadelab(&[
+        "bench",
+        "--case",
+        "sphere-fill",
+        "--lights",
+        "8",
+        "--size",
+        "64x36",
+        "--frames",
+        "1",
+        "--warmup",
+        "0",
+        "--specialise",
+        "generic,constants",
+        "--json",
+    ]);
+    succeeded(&output);
+    let report = json(&output);
+    check_rows(&report, 2);
+    assert_eq!(report["objects_created_while_measuring"], 0, "{report:#}");
+    for (case, pipelines) in [(0, "generic"), (1, "constants")] {
+        for r in rows(&report).iter().filter(|r| r["case"] == case) {
+            assert_eq!(r["pipelines"], pipelines, "{r}");
+            assert_eq!(r["lights"], 8, "{r}");
+            assert_eq!(r["scene"], "sphere-fill", "{r}");
+            assert_eq!(r["vertices"], 65 * 65, "a 64×64 sphere: {r}");
+        }
+    }
+    // An unknown case or kind of pipeline is refused before the GPU is touched.
+    let bad = shadelab(&["bench", "--case", "sphere-fill", "--specialise", "fast"]);
+    assert_eq!(bad.status.code(), Some(2), "{}", text(&bad.stderr));
+    assert!(
+        text(&bad.stderr).contains("'fast'"),
+        "{}",
+        text(&bad.stderr)
+    );
+}
