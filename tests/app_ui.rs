@@ -1,6 +1,8 @@
 //! The explorer as a person uses it: egui_kittest drives the real app with a real wgpu
 //! renderer, so the viewport's paint callback renders with the core renderer.
 
+mod common;
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -17,22 +19,12 @@ fn harness() -> Harness<'static, ShadelabApp> {
 
 /// The app with a fresh scene, on a wgpu device made by `setup`.
 fn harness_on(setup: egui_wgpu::WgpuSetup) -> Harness<'static, ShadelabApp> {
-    let mut harness = Harness::builder()
-        .with_size([1200.0, 800.0])
-        .with_step_dt(STEP)
-        .wgpu_setup(setup)
-        .build_eframe(|cc| {
-            let mut app = ShadelabApp::new(
-                cc,
-                AppOptions {
-                    reset: true,
-                    ..AppOptions::default()
-                },
-            );
-            // The plot repaints every frame; the tests count frames themselves.
-            app.state.show_plot = false;
-            app
-        });
+    let options = AppOptions {
+        reset: true,
+        ..AppOptions::default()
+    };
+    let builder = Harness::builder().with_step_dt(STEP).wgpu_setup(setup);
+    let mut harness = common::explorer::explorer_on(builder, options);
     harness.run_steps(2);
     harness
 }
@@ -531,16 +523,7 @@ fn split_view_divider_drag_moves_the_split_in_the_picture() {
     // Drag the divider from the middle to a quarter of the view.
     let start = egui::pos2(rect.center().x, rect.center().y);
     let end = egui::pos2(rect.left() + rect.width() * 0.25, rect.center().y);
-    harness.hover_at(start);
-    harness.step();
-    harness.drag_at(start);
-    harness.step();
-    for i in 1..=5 {
-        harness.hover_at(start + (end - start) * (i as f32 / 5.0));
-        harness.step();
-    }
-    harness.drop_at(end);
-    harness.run_steps(2);
+    common::explorer::drag(&mut harness, start, end);
     let divider = harness.state().state.split_view.divider;
     assert!((divider - 0.25).abs() < 0.03, "divider at {divider}");
     let after = harness.render().expect("render");

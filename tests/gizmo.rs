@@ -40,16 +40,7 @@ fn dragging_along_the_y_ring_turns_the_cube_about_y() {
     let side = Vec3::Y.cross(towards_camera);
     let start = to_screen(centre + towards_camera * radius);
     let end = to_screen(centre + (towards_camera + side * 0.3).normalize() * radius);
-    harness.hover_at(start);
-    harness.run_steps(2);
-    harness.drag_at(start);
-    harness.step();
-    for i in 1..=5 {
-        harness.hover_at(start + (end - start) * (i as f32 / 5.0));
-        harness.step();
-    }
-    harness.drop_at(end);
-    harness.run_steps(2);
+    common::explorer::drag(&mut harness, start, end);
     let rotation = harness.state().state.scene.objects[0].transform.rotation;
     assert!(rotation.y.abs() > 2.0, "no turn about Y: {rotation}");
     assert_eq!(

@@ -5,6 +5,8 @@
 //! naming the causes, when repaints go on past its step limit. (`tests/window_xvfb.rs` counts
 //! the same in the real window under Xvfb.)
 
+mod common;
+
 use egui_kittest::Harness;
 use shadelab::app::{AppOptions, ShadelabApp};
 
@@ -13,22 +15,15 @@ use shadelab::app::{AppOptions, ShadelabApp};
 const SETTLE_STEPS: u64 = 6;
 
 fn idle_explorer() -> Harness<'static, ShadelabApp> {
-    Harness::builder()
-        .with_size([1200.0, 800.0])
+    let builder = Harness::builder()
         .with_step_dt(1.0 / 60.0)
         .with_max_steps(SETTLE_STEPS)
-        .wgpu()
-        .build_eframe(|cc| {
-            let mut app = ShadelabApp::new(
-                cc,
-                AppOptions {
-                    reset: true,
-                    ..AppOptions::default()
-                },
-            );
-            app.state.show_plot = false;
-            app
-        })
+        .wgpu();
+    let options = AppOptions {
+        reset: true,
+        ..AppOptions::default()
+    };
+    common::explorer::explorer_on(builder, options)
 }
 
 fn settles(harness: &mut Harness<'_, ShadelabApp>) -> bool {
@@ -86,16 +81,11 @@ fn an_unsaved_edit_asks_for_one_frame_when_the_autosave_is_due() {
         data_dir: Some(data.clone()),
         ..AppOptions::default()
     };
-    let mut harness = Harness::builder()
-        .with_size([1200.0, 800.0])
+    let builder = Harness::builder()
         .with_step_dt(0.5)
         .with_max_steps(SETTLE_STEPS)
-        .wgpu()
-        .build_eframe(move |cc| {
-            let mut app = ShadelabApp::new(cc, options);
-            app.state.show_plot = false;
-            app
-        });
+        .wgpu();
+    let mut harness = common::explorer::explorer_on(builder, options);
     // A fresh data directory holds no scene yet: the first autosave comes after the delay.
     harness.run_steps(8);
     assert!(data.join("autosave.ron").exists(), "the first autosave");

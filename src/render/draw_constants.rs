@@ -16,6 +16,7 @@
 use std::fmt::Write as _;
 
 use super::pipelines::PassKind;
+use super::shaders::{light_constant, output_constant, term_constant};
 use crate::scene::{Light, LightKind, MAX_LIGHTS, OutputMode, Scene, TermView};
 
 /// How the renderer builds the pipelines it draws with.
@@ -147,8 +148,8 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
         DrawPart::Constants(c) => {
             let _ = writeln!(text, "// Specialised for: {}.", c.describe());
             (
-                format!("TERM_{}", c.term.label().to_uppercase()),
-                format!("OUTPUT_{}", c.output.constant_name()),
+                term_constant(c.term),
+                output_constant(c.output),
                 c.energy_normalised.to_string(),
             )
         }
@@ -190,8 +191,8 @@ fn write_each_light(text: &mut String, part: DrawPart<'_>) {
             for (i, kind) in c.lights.iter().flatten().enumerate() {
                 let _ = writeln!(
                     text,
-                    "    terms = add_light(terms, {i}u, LIGHT_{}, p, n, v);",
-                    kind.constant_name()
+                    "    terms = add_light(terms, {i}u, {}, p, n, v);",
+                    light_constant(*kind)
                 );
             }
         }

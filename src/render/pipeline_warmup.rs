@@ -8,21 +8,16 @@ use bytemuck::Zeroable;
 use glam::Mat4;
 
 use super::resources::Creator;
-use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
+use super::target::{Msaa, RenderTarget};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::vertex::GpuVertex;
 
 const SIDE: u32 = 8;
 
-/// A colour and a depth view of one sample count.
-struct Views {
-    msaa: Msaa,
-    color: wgpu::TextureView,
-    depth: wgpu::TextureView,
-}
-
 pub(crate) struct Warmup {
-    views: Vec<Views>,
+    /// One per MSAA setting; an 8×8 target is never refused, but if one were, its pipelines
+    /// would compile at their first frame instead.
+    targets: Vec<RenderTarget>,
     frame: wgpu::BindGroup,
     object: wgpu::BindGroup,
     vertices: wgpu::Buffer,
@@ -34,36 +29,11 @@ impl Warmup {
         frame_layout: &wgpu::BindGroupLayout,
         object_layout: &wgpu::BindGroupLayout,
     ) -> Self {
-        let views = Msaa::ALL
+        let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
-            .map(|msaa| {
-                let mut view = |label, format| {
-                    creator.counts.textures += 1;
-                    creator
-                        .device
-                        .create_texture(&wgpu::TextureDescriptor {
-                            label: Some(label),
-                            size: wgpu::Extent3d {
-                                width: SIDE,
-                                height: SIDE,
-                                depth_or_array_layers: 1,
-                            },
-                            mip_level_count: 1,
-                            sample_count: msaa.sample_count(),
-                            dimension: wgpu::TextureDimension::D2,
-                            format,
-                            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                            view_formats: &[],
-                        })
-                        .create_view(&Default::default())
-                };
-                Views {
-                    msaa,
-                    color: view("Warmup::color", COLOR_FORMAT),
-                    depth: view("Warmup::depth", DEPTH_FORMAT),
-                }
-            })
+            .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
             .collect();
+        creator.counts.textures += targets.iter().map(RenderTarget::texture_count).sum::<u64>();
         // Positions pass straight through to clip space: one triangle covers the target.
         let mut frame = FrameUniforms::zeroed();
         frame.view_proj = Mat4::IDENTITY;
@@ -114,7 +84,7 @@ impl Warmup {
             }],
         });
         Self {
-            views,
+            targets,
             frame,
             object,
             vertices,
@@ -129,7 +99,7 @@ impl Warmup {
         pipeline: &wgpu::RenderPipeline,
         msaa: Msaa,
     ) {
-        let Some(views) = self.views.iter().find(|v| v.msaa == msaa) else {
+        let Some(target) = self.targets.iter().find(|t| t.msaa == msaa) else {
             return;
         };
         // The encoder and its command buffer are transient, like every frame's.
@@ -137,29 +107,8 @@ impl Warmup {
             label: Some("Warmup::draw"),
         });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("Warmup::pass"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &views.color,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Discard,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &views.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass =
+                target.begin_pass(&mut encoder, "Warmup::pass", wgpu::Color::BLACK, None);
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);

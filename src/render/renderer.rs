@@ -382,39 +382,14 @@ impl Renderer {
             Some(q) => (q.timestamps, q.statistics),
             None => (None, None),
         };
-        let (view, resolve_target) = match &target.msaa_view {
-            Some(msaa) => (msaa, Some(&target.color_view)),
-            None => (&target.color_view, None),
-        };
         let bg = self.background;
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("Renderer::scene_pass"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: f64::from(bg.x),
-                        g: f64::from(bg.y),
-                        b: f64::from(bg.z),
-                        a: 1.0,
-                    }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let clear = wgpu::Color {
+            r: f64::from(bg.x),
+            g: f64::from(bg.y),
+            b: f64::from(bg.z),
+            a: 1.0,
+        };
+        let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }

@@ -50,23 +50,20 @@ fn write_prelude() -> String {
         "std::f32::consts::PI",
     );
     for mode in OutputMode::ALL {
-        let name = mode.constant_name();
         line(
-            format!("const OUTPUT_{name}: u32 = {}u;", mode.id()),
+            format!("const {}: u32 = {}u;", output_constant(mode), mode.id()),
             "scene::OutputMode",
         );
     }
     for term in TermView::ALL {
-        let name = term.label().to_uppercase();
         line(
-            format!("const TERM_{name}: u32 = {}u;", term.id()),
+            format!("const {}: u32 = {}u;", term_constant(term), term.id()),
             "scene::TermView",
         );
     }
     for kind in LightKind::ALL {
-        let name = kind.constant_name();
         line(
-            format!("const LIGHT_{name}: u32 = {}u;", kind.id()),
+            format!("const {}: u32 = {}u;", light_constant(kind), kind.id()),
             "scene::LightKind",
         );
     }
@@ -83,6 +80,21 @@ fn write_prelude() -> String {
         "shading::lobes::TOON_SPOT_THRESHOLD",
     );
     text
+}
+
+/// The prelude's name for an output mode's id: `OUTPUT_LINEAR`.
+pub fn output_constant(mode: OutputMode) -> String {
+    format!("OUTPUT_{}", mode.constant_name())
+}
+
+/// The prelude's name for a term view's id: `TERM_SPECULAR`.
+pub fn term_constant(term: TermView) -> String {
+    format!("TERM_{}", term.label().to_uppercase())
+}
+
+/// The prelude's name for a light kind's id: `LIGHT_SPOT`.
+pub fn light_constant(kind: LightKind) -> String {
+    format!("LIGHT_{}", kind.constant_name())
 }
 
 /// The files of `kind`'s module after the prelude, in order (paths under `shaders/`).

@@ -1,7 +1,7 @@
 //! The explorer driven by egui_kittest, for the tests of what a new user meets: the real app
 //! with a real wgpu renderer, a fresh scene, and clicks at points of the window.
 
-use egui_kittest::Harness;
+use egui_kittest::{Harness, HarnessBuilder};
 use shadelab::app::{AppOptions, ShadelabApp};
 
 pub const STEP: f32 = 1.0 / 60.0;
@@ -16,18 +16,37 @@ pub fn explorer() -> Harness<'static, ShadelabApp> {
 
 /// The app started with `options`.
 pub fn explorer_with(options: AppOptions) -> Harness<'static, ShadelabApp> {
-    let mut harness = Harness::builder()
-        .with_size([1200.0, 800.0])
-        .with_step_dt(STEP)
-        .wgpu()
-        .build_eframe(move |cc| {
-            let mut app = ShadelabApp::new(cc, options);
-            // The plot repaints every frame; the tests count frames themselves.
-            app.state.show_plot = false;
-            app
-        });
+    let mut harness = explorer_on(Harness::builder().with_step_dt(STEP).wgpu(), options);
     harness.run_steps(2);
     harness
+}
+
+/// The app started with `options` at 1200×800, the frame-time plot hidden, on a harness that
+/// `builder` set up (its step, step limit and wgpu device); no frame run yet.
+pub fn explorer_on(
+    builder: HarnessBuilder<ShadelabApp>,
+    options: AppOptions,
+) -> Harness<'static, ShadelabApp> {
+    builder.with_size([1200.0, 800.0]).build_eframe(move |cc| {
+        let mut app = ShadelabApp::new(cc, options);
+        // The plot repaints every frame; the tests count frames themselves.
+        app.state.show_plot = false;
+        app
+    })
+}
+
+/// A left-button drag from `start` to `end` in five moves, as a mouse gives it.
+pub fn drag(harness: &mut Harness<'_, ShadelabApp>, start: egui::Pos2, end: egui::Pos2) {
+    harness.hover_at(start);
+    harness.run_steps(2);
+    harness.drag_at(start);
+    harness.step();
+    for i in 1..=5 {
+        harness.hover_at(start + (end - start) * (i as f32 / 5.0));
+        harness.step();
+    }
+    harness.drop_at(end);
+    harness.run_steps(2);
 }
 
 /// A primary click at `at`, as a mouse gives it: move there, press, release.

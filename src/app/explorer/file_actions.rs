@@ -42,18 +42,18 @@ impl Document {
 }
 
 impl ShadelabApp {
+    /// The current scene file's name ("thesis.ron"), if it has one.
+    pub(super) fn current_file_name(&self) -> Option<String> {
+        let name = self.state.current_file.as_ref()?.file_name()?;
+        Some(name.to_string_lossy().into_owned())
+    }
+
     /// "thesis.ron * — shadelab": the scene's file (or "untitled") and "*" while it has edits
     /// that are not in it.
     pub fn window_title(&self) -> String {
         let name = self
-            .state
-            .current_file
-            .as_ref()
-            .and_then(|p| p.file_name())
-            .map_or_else(
-                || "untitled".to_owned(),
-                |n| n.to_string_lossy().into_owned(),
-            );
+            .current_file_name()
+            .unwrap_or_else(|| "untitled".to_owned());
         let saved = self
             .document
             .saved

@@ -152,14 +152,8 @@ impl ShadelabApp {
         let size = self.view.pixels;
         super::panels::measure::window(ctx, &mut self.measure, size, msaa, &mut self.messages);
         let name = self
-            .state
-            .current_file
-            .as_ref()
-            .and_then(|p| p.file_name())
-            .map_or_else(
-                || "current scene".to_owned(),
-                |n| n.to_string_lossy().into_owned(),
-            );
+            .current_file_name()
+            .unwrap_or_else(|| "current scene".to_owned());
         let request = TimingRequest {
             scene: &self.state.scene,
             name: &name,

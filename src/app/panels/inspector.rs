@@ -4,7 +4,7 @@ use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
-use super::light_breakdown::{self, rgb, vec3};
+use super::light_breakdown::{self, rgb, value_row, vec3};
 use crate::scene::{RenderSettings, Scene};
 use crate::shading::inspect::Inspection;
 use crate::shading::lobe_plot;
@@ -75,11 +75,7 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
     egui::Grid::new("inspector_terms")
         .striped(true)
         .show(ui, |ui| {
-            let mut row = |name: &str, value: String| {
-                ui.label(name);
-                ui.monospace(value);
-                ui.end_row();
-            };
+            let mut row = |name: &str, value: String| value_row(ui, name, value);
             let sum = |term: fn(&LightingTerms) -> Vec3| {
                 let parts: Vec<String> = shares.iter().map(|s| rgb(term(&s.terms))).collect();
                 if parts.len() > 1 {

@@ -128,11 +128,7 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
             egui::Grid::new(("inspector_light_grid", share.index))
                 .striped(true)
                 .show(ui, |ui| {
-                    let mut row = |name: &str, value: String| {
-                        ui.label(name);
-                        ui.monospace(value);
-                        ui.end_row();
-                    };
+                    let mut row = |name: &str, value: String| value_row(ui, name, value);
                     row(&format!("L{}", share.index + 1), vec3(share.l));
                     row(
                         "N·L  R·V  N·H",
@@ -199,11 +195,7 @@ pub fn pixel_ui(ui: &mut Ui, report: &PixelReport) {
     egui::Grid::new("inspector_pixel")
         .striped(true)
         .show(ui, |ui| {
-            let mut row = |name: &str, value: String| {
-                ui.label(name);
-                ui.monospace(value);
-                ui.end_row();
-            };
+            let mut row = |name: &str, value: String| value_row(ui, name, value);
             row("pixel (CPU)", rgb(cpu));
             let Some(p) = report.gpu else {
                 row("pixel (GPU)", "not read".into());
@@ -238,6 +230,13 @@ pub fn quantisation_note(difference: Vec3) -> String {
     } else {
         format!("beyond the 8-bit rounding step: {}", off.join(", "))
     }
+}
+
+/// One row of the inspector's grids: a name, and its value in monospace.
+pub fn value_row(ui: &mut Ui, name: &str, value: String) {
+    ui.label(name);
+    ui.monospace(value);
+    ui.end_row();
 }
 
 #[cfg(test)]

@@ -23,18 +23,20 @@ pub fn measure(
     let adapter = renderer.measurement_support().adapter.clone();
     let modes = timed_modes();
     let mut targets: HashMap<(u32, u32), RenderTarget> = HashMap::new();
-    // Generating a 1024×1024 sphere takes a while: count each mesh once.
+    // Generating a 1024×1024 sphere takes a while: count each mesh once, before the first case,
+    // as the time-left estimate weighs the cases by their vertices.
     let mut geometry: HashMap<MeshKind, (u64, u64)> = HashMap::new();
-    let max_buffer = gpu.device.limits().max_buffer_size;
     for object in cases.iter().flat_map(|c| &c.scene.objects) {
         if !geometry.contains_key(&object.mesh) {
             geometry.insert(object.mesh.clone(), mesh_size(&object.mesh));
         }
     }
+    let size = |mesh: &MeshKind| geometry.get(mesh).copied().unwrap_or_default();
+    let max_buffer = gpu.device.limits().max_buffer_size;
     let mut weights: Vec<f64> = cases
         .iter()
         .map(|c| {
-            let vertices = c.scene.objects.iter().map(|o| geometry[&o.mesh].0).sum();
+            let vertices = c.scene.objects.iter().map(|o| size(&o.mesh).0).sum();
             case_weight(c.width, c.height, vertices, c.scene.lights.len())
         })
         .collect();
@@ -47,9 +49,7 @@ pub fn measure(
     for (index, case) in cases.iter().enumerate() {
         let (mut vertices, mut triangles) = (0, 0);
         for object in &case.scene.objects {
-            let (v, t) = *geometry
-                .entry(object.mesh.clone())
-                .or_insert_with(|| mesh_size(&object.mesh));
+            let (v, t) = size(&object.mesh);
             // Flat draws three vertices of its own per triangle: the largest buffer.
             let flat_bytes = t * 3 * std::mem::size_of::<GpuVertex>() as u64;
             if flat_bytes > max_buffer {
