@@ -135,6 +135,10 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
         case TERM_NORMALS: {
             return n * 0.5 + vec3<f32>(0.5);
         }
+        case TERM_SHADOW, TERM_AO: {
+            // Without occlusion every light reaches the point and nothing hides the sky.
+            return vec3<f32>(1.0);
+        }
         default: {
             return total(terms);
         }
@@ -144,7 +148,8 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
 // A lit model's value for the target: as `encode_output`, except that the normals view is
 // written as is (a normal is a direction, not light, so it is never sRGB-encoded).
 fn encode_lit(colour: vec3<f32>) -> vec4<f32> {
-    if draw_term() == TERM_NORMALS {
+    // Normals, and the shadow and AO factors, are not light: never sRGB-encoded.
+    if draw_term() == TERM_NORMALS || draw_term() == TERM_SHADOW || draw_term() == TERM_AO {
         return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
     }
     return encode_output(colour);

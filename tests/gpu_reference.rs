@@ -149,6 +149,7 @@ fn plane_scene(
                 specular: Vec3::new(0.8, 0.8, 0.8),
                 shininess: 24.0,
             },
+            ..Object::default()
         }],
         lights,
         camera,

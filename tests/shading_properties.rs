@@ -54,6 +54,7 @@ fn facing_plane(material: Material) -> Object {
             ..Transform::default()
         },
         material,
+        ..Object::default()
     }
 }
 
@@ -105,6 +106,7 @@ fn head_on_cube(subdivisions: u32, material: Material) -> Scene {
             mesh: MeshKind::Cube { subdivisions },
             transform: Transform::default(),
             material,
+            ..Object::default()
         },
         Vec3::new(0.2, 0.2, 2.0),
         Vec3::new(0.0, 0.0, 2.2),
@@ -192,6 +194,7 @@ fn the_face_turned_away_from_the_light_is_darker() {
             mesh: MeshKind::Cube { subdivisions: 1 },
             transform: Transform::default(),
             material: pearl,
+            ..Object::default()
         },
         Vec3::new(-2.0, 0.5, 2.0),
         Vec3::new(1.6, 1.2, 3.2),

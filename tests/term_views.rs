@@ -45,6 +45,7 @@ fn scene(term: TermView, output: OutputMode) -> Scene {
                     ..Transform::default()
                 },
                 material: material.clone(),
+                ..Object::default()
             },
             Object {
                 name: "cube".into(),
@@ -55,6 +56,7 @@ fn scene(term: TermView, output: OutputMode) -> Scene {
                     scale: Vec3::splat(0.6),
                 },
                 material,
+                ..Object::default()
             },
         ],
         lights: vec![

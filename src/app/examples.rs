@@ -24,6 +24,11 @@ pub const EXAMPLES: &[(&str, &str, &str)] = &[
         include_str!("../../assets/scenes/gouraud-vs-phong.ron"),
     ),
     (
+        "shadows.ron",
+        "A teapot and a cube on a floor: shadow maps for each light kind, and SSAO.",
+        include_str!("../../assets/scenes/shadows.ron"),
+    ),
+    (
         "gallery.ron",
         "All 24 teapots.c materials on spheres.",
         include_str!("../../assets/scenes/gallery.ron"),

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Light, MAX_LIGHTS, MeshKind, SCENE_FILE_VERSION, Scene};
+use super::{Light, MAX_LIGHTS, MAX_SHADOW_CASTERS, MeshKind, SCENE_FILE_VERSION, Scene};
 
 #[derive(Debug, thiserror::Error)]
 pub enum SceneFileError {
@@ -47,7 +47,7 @@ pub fn read_scene_file(path: &Path) -> Result<(Scene, Vec<u8>), SceneFileError> 
 
 /// Parses scene text; `path` is only used in messages.
 pub fn parse_scene(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
-    let scene: Scene = ron::from_str(text).map_err(|e| SceneFileError::Syntax {
+    let mut scene: Scene = ron::from_str(text).map_err(|e| SceneFileError::Syntax {
         path: path.to_owned(),
         line: e.span.start.line,
         column: e.span.start.col,
@@ -58,20 +58,57 @@ pub fn parse_scene(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
         field,
         message,
     })?;
+    migrate(&mut scene);
     Ok(scene)
 }
 
+/// Brings an older file's scene up to [`SCENE_FILE_VERSION`]. Version 1 had no shadows, no
+/// ambient occlusion and no per-light or per-object shadow switches: every field version 2
+/// added has a default (shadows and AO off, every light and object casting and receiving), so
+/// what the file said is kept and only its version changes.
+fn migrate(scene: &mut Scene) {
+    if scene.version == 1 {
+        scene.version = 2;
+    }
+}
+
+/// Versions this build reads; older ones are migrated by [`migrate`].
+const READABLE_VERSIONS: std::ops::RangeInclusive<u32> = 1..=SCENE_FILE_VERSION;
+
 /// Values the parser accepts but the renderer cannot draw, as (field, why).
 fn check(scene: &Scene) -> Result<(), (String, String)> {
-    if scene.version != SCENE_FILE_VERSION {
+    if !READABLE_VERSIONS.contains(&scene.version) {
         return Err((
             "version".into(),
             format!(
-                "is {}, this build reads version {SCENE_FILE_VERSION}",
-                scene.version
+                "is {}, this build reads versions {}..={SCENE_FILE_VERSION}",
+                scene.version,
+                READABLE_VERSIONS.start()
             ),
         ));
     }
+    let casters = scene.lights.iter().filter(|l| l.casts_shadows).count();
+    if scene.settings.shadows.technique != super::ShadowTechnique::Off
+        && casters > MAX_SHADOW_CASTERS
+    {
+        return Err((
+            "lights".into(),
+            format!(
+                "has {casters} lights that cast shadows, at most {MAX_SHADOW_CASTERS} can \
+                 (set casts_shadows: false on the others)"
+            ),
+        ));
+    }
+    scene
+        .settings
+        .shadows
+        .check()
+        .map_err(|(field, m)| (format!("settings.shadows.{field}"), m))?;
+    scene
+        .settings
+        .ambient_occlusion
+        .check()
+        .map_err(|(field, m)| (format!("settings.ambient_occlusion.{field}"), m))?;
     if scene.lights.len() > MAX_LIGHTS {
         return Err((
             "lights".into(),
@@ -305,5 +342,85 @@ mod tests {
         let text = "(version: 7)";
         let err = parse_scene(text, Path::new("s.ron")).expect_err("must fail");
         assert!(err.to_string().contains("version"), "{err}");
+    }
+
+    /// A version-1 file (written before shadows existed) opens with shadows and AO off, every
+    /// light and object casting and receiving, everything it said kept, as version 2; saved
+    /// again it is a version-2 file that reads back the same.
+    #[test]
+    fn version_1_files_migrate_to_version_2() {
+        let v1 = "(version: 1, objects: [(name: \"pot\", mesh: teapot(level: 4))], \
+                  lights: [(kind: spot, position: (0.0, 3.0, 0.0), direction: (0.0, -1.0, 0.0))], \
+                  settings: (model: \"blinn-phong\", term: diffuse))";
+        let scene = parse_scene(v1, Path::new("v1.ron")).expect("a version-1 file opens");
+        assert_eq!(scene.version, 2);
+        assert_eq!(
+            scene.settings.shadows.technique,
+            crate::scene::ShadowTechnique::Off
+        );
+        assert_eq!(
+            scene.settings.ambient_occlusion.technique,
+            crate::scene::AoTechnique::Off
+        );
+        assert!(scene.lights[0].casts_shadows);
+        assert!(scene.objects[0].casts_shadows && scene.objects[0].receives_shadows);
+        assert_eq!(scene.objects[0].name, "pot");
+        assert_eq!(scene.lights[0].kind, crate::scene::LightKind::Spot);
+        assert_eq!(scene.settings.model.name(), "blinn-phong");
+        assert_eq!(scene.settings.term, crate::scene::TermView::Diffuse);
+        let saved = crate::scene::scene_to_ron(&scene).expect("serialises");
+        assert!(saved.contains("version: 2"), "{saved}");
+        assert_eq!(parse_scene(&saved, Path::new("v2.ron")).expect("v2"), scene);
+    }
+
+    #[test]
+    fn bad_shadow_and_ao_values_name_the_field() {
+        let cases = [
+            (
+                "settings: (shadows: (constant_bias: -0.001))",
+                "settings.shadows.constant_bias",
+            ),
+            (
+                "settings: (shadows: (slope_bias: -1.0))",
+                "settings.shadows.slope_bias",
+            ),
+            (
+                "settings: (shadows: (resolution: 1000))",
+                "settings.shadows.resolution",
+            ),
+            (
+                "settings: (shadows: (resolution: 8192))",
+                "settings.shadows.resolution",
+            ),
+            (
+                "settings: (ambient_occlusion: (radius: -1.0))",
+                "settings.ambient_occlusion.radius",
+            ),
+            (
+                "settings: (ambient_occlusion: (samples: 1000))",
+                "settings.ambient_occlusion.samples",
+            ),
+            (
+                "settings: (shadows: (technique: map)), \
+                 lights: [(), (), (), (), (), (), (), (), ()]",
+                "lights",
+            ),
+        ];
+        for (body, field) in cases {
+            let text = format!("(version: 2, {body})");
+            let err = parse_scene(&text, Path::new("s.ron")).expect_err(&text);
+            assert!(
+                err.to_string().contains(&format!(" {field}: ")),
+                "{text}: {err}"
+            );
+        }
+        let text = "(version: 2, settings: (shadows: (kernel: \"7x7\")))";
+        let err = parse_scene(text, Path::new("k.ron")).expect_err("unknown kernel");
+        let message = err.to_string();
+        assert!(
+            message.starts_with("k.ron:1:")
+                && message.contains("shadows.kernel: unknown kernel '7x7'"),
+            "{message}"
+        );
     }
 }

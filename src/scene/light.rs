@@ -146,6 +146,9 @@ pub struct Light {
     pub outer_cone: f32,
     /// Spot: exponent of the fall-off between the cones (1 = linear in cos θ; ≥ 0).
     pub falloff: f32,
+    /// Whether objects block this light when the scene has shadows on (`casts_shadows: false`
+    /// lights everything it faces).
+    pub casts_shadows: bool,
 }
 
 impl Default for Light {
@@ -164,6 +167,7 @@ impl Default for Light {
             inner_cone: 20.0,
             outer_cone: 30.0,
             falloff: 1.0,
+            casts_shadows: true,
         }
     }
 }

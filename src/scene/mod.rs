@@ -1,8 +1,10 @@
 //! Scene data: plain values that the UI edits and the renderer reads. No GPU types live here.
 
+mod ambient_occlusion;
 mod camera;
 mod file;
 mod light;
+mod light_view;
 mod material;
 pub mod mesh;
 mod object;
@@ -10,11 +12,18 @@ mod pick;
 mod ray;
 mod save;
 mod settings;
+mod shadows;
 mod world;
+
+pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoSettings, AoTarget, AoTechnique};
 
 pub use camera::Camera;
 pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file};
 pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
+pub use light_view::{
+    Bounds, CUBE_FACES, LIGHT_NEAR, LightView, MAX_SPOT_FOV, Projection, cube_face, layer_count,
+    light_views,
+};
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};
 pub use object::{Object, Transform};
@@ -23,5 +32,8 @@ pub use ray::Ray;
 pub use save::{SaveSceneError, save_scene_file, scene_to_ron};
 pub use settings::{
     BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, ShadingModel, TOON_BANDS, TermView,
+};
+pub use shadows::{
+    MAX_SHADOW_CASTERS, PcfKernel, SHADOW_RESOLUTIONS, ShadowCull, ShadowSettings, ShadowTechnique,
 };
 pub use world::{SCENE_FILE_VERSION, Scene};

@@ -45,6 +45,11 @@ pub struct Object {
     pub mesh: MeshKind,
     pub transform: Transform,
     pub material: Material,
+    /// Whether the object blocks light when shadows are on (it is drawn into shadow maps, and
+    /// traced shadow rays stop at it).
+    pub casts_shadows: bool,
+    /// Whether shadows fall on the object; `false` lights it as if nothing were in the way.
+    pub receives_shadows: bool,
 }
 
 impl Default for Object {
@@ -57,6 +62,8 @@ impl Default for Object {
                 .get("pearl")
                 .cloned()
                 .unwrap_or_default(),
+            casts_shadows: true,
+            receives_shadows: true,
         }
     }
 }

@@ -3,6 +3,8 @@ use serde::{Deserialize, Serialize};
 
 use std::ops::RangeInclusive;
 
+use super::{AoSettings, ShadowSettings};
+
 /// Which shading model draws the scene: a row of the model table in `shading::model`, which
 /// gives each model its name (as written in files), its equations and its shaders. Scene data
 /// only carries the choice, so this is a bare index; its names, parsing and serde live with
@@ -26,16 +28,25 @@ pub enum TermView {
     /// Gouraud, the face normal for Flat) as the colour `n·0.5 + 0.5`, written as is: no
     /// sRGB encoding in linear mode.
     Normals,
+    /// The shadow factor alone, as grey: the mean over the enabled lights that cast shadows of
+    /// each one's visibility (1 lit, 0 in shadow; 0 also where the surface faces away from the
+    /// light, its attached shadow). White where no light casts shadows. Written as is.
+    Shadow,
+    /// The ambient-occlusion factor alone, as grey (1 open, 0 enclosed), before `intensity`.
+    /// White where AO is off. Written as is.
+    Ao,
 }
 
 impl TermView {
     /// In this order; a view's index is its id on the GPU (`TERM_*` in the WGSL prelude).
-    pub const ALL: [TermView; 5] = [
+    pub const ALL: [TermView; 7] = [
         TermView::Full,
         TermView::Ambient,
         TermView::Diffuse,
         TermView::Specular,
         TermView::Normals,
+        TermView::Shadow,
+        TermView::Ao,
     ];
 
     pub fn label(self) -> &'static str {
@@ -45,6 +56,8 @@ impl TermView {
             TermView::Diffuse => "diffuse",
             TermView::Specular => "specular",
             TermView::Normals => "normals",
+            TermView::Shadow => "shadow",
+            TermView::Ao => "ao",
         }
     }
 
@@ -65,13 +78,19 @@ impl TermView {
             TermView::Normals => {
                 "The normal N the model lights with, as colour N·0.5 + 0.5 (x red, y green, z blue), written without sRGB encoding."
             }
+            TermView::Shadow => {
+                "The shadow factor alone: white where every shadow-casting light reaches the point, black where none does (or the surface faces away from it)."
+            }
+            TermView::Ao => {
+                "The ambient-occlusion factor alone: white in the open, darker where nearby geometry hides the sky."
+            }
         }
     }
 
     /// How the view's value is encoded: normals are always written as they are.
     pub fn encoding(self, output: OutputMode) -> OutputMode {
         match self {
-            TermView::Normals => OutputMode::Display,
+            TermView::Normals | TermView::Shadow | TermView::Ao => OutputMode::Display,
             _ => output,
         }
     }
@@ -186,6 +205,10 @@ pub struct RenderSettings {
     pub background: Vec3,
     /// Draw every triangle's edges over the shaded picture.
     pub wireframe: bool,
+    /// Shadow maps, or none. `shadows: (technique: map, resolution: 2048)`.
+    pub shadows: ShadowSettings,
+    /// Ambient occlusion, or none. `ambient_occlusion: (technique: ssao, radius: 0.5)`.
+    pub ambient_occlusion: AoSettings,
 }
 
 impl Default for RenderSettings {
@@ -202,6 +225,8 @@ impl Default for RenderSettings {
             light_marker_size: 0.15,
             background: Vec3::new(0.1, 0.1, 0.1),
             wireframe: false,
+            shadows: ShadowSettings::default(),
+            ambient_occlusion: AoSettings::default(),
         }
     }
 }

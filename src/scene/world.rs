@@ -4,8 +4,10 @@ use serde::{Deserialize, Serialize};
 use super::{Camera, Light, MaterialLibrary, Object, RenderSettings, Transform};
 use crate::scene::MeshKind;
 
-/// The scene file format version this build writes and reads.
-pub const SCENE_FILE_VERSION: u32 = 1;
+/// The scene file format version this build writes. It reads this one and version 1, which had
+/// no shadows and no ambient occlusion: a version-1 file loads with both off (the defaults of
+/// every field version 2 added) and is written back as version 2.
+pub const SCENE_FILE_VERSION: u32 = 2;
 
 /// Everything that is drawn, and how.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,6 +39,7 @@ impl Default for Scene {
                 mesh: MeshKind::Cube { subdivisions: 1 },
                 transform: Transform::default(),
                 material: pearl,
+                ..Object::default()
             }],
             lights: vec![Light::default()],
             camera,

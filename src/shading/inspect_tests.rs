@@ -27,6 +27,7 @@ fn scene(model: ShadingModel) -> Scene {
                 shininess: 16.0,
                 ..Material::default()
             },
+            ..Object::default()
         }],
         lights: vec![
             Light {
@@ -175,6 +176,7 @@ fn phong_at_the_plane_centre_by_hand() {
                 specular: Vec3::splat(0.8),
                 shininess: 10.0,
             },
+            ..Object::default()
         }],
         lights: vec![Light {
             position: Vec3::new(0.0, 0.0, 2.0),

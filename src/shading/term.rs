@@ -14,6 +14,8 @@ impl TermView {
             TermView::Diffuse => terms.diffuse,
             TermView::Specular => terms.specular,
             TermView::Normals => n * 0.5 + Vec3::splat(0.5),
+            // Without occlusion every light reaches the point and nothing hides the sky.
+            TermView::Shadow | TermView::Ao => Vec3::ONE,
         }
     }
 }

@@ -146,6 +146,7 @@ fn add_object(state: &mut AppState, name: &str, mesh: MeshKind) {
         mesh,
         transform: Transform::default(),
         material,
+        ..Object::default()
     };
     object.transform.translation =
         placement::place_object(scene, anchor, placement::bounding_radius(&object));

@@ -179,6 +179,7 @@ pub fn sweep_scene(mesh: MeshKind, lights: usize) -> Scene {
                 ..Transform::default()
             },
             material,
+            ..Object::default()
         }],
         lights,
         camera,
