@@ -93,7 +93,10 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE", conflicts_with = "case")]
     pub scene: Option<PathBuf>,
     /// Measure a named case instead of the sweep: sphere-fill (a 64×64 sphere filling 85 % of
-    /// a 1920×1080 frame's height, point lights in front of it).
+    /// a 1920×1080 frame's height, point lights in front of it), or shadows
+    /// (assets/scenes/shadows.ron at 1280×720 with no shadows, shadow maps at 256…4096 texels,
+    /// each PCF kernel at 2048, SSAO, and maps with SSAO; the unlit baseline, Phong and
+    /// Gouraud; the shadow and AO passes timed on their own).
     #[arg(long, value_name = "NAME")]
     pub case: Option<String>,
     /// Point lights in --case, 1..=8 (default 1).

@@ -5,11 +5,13 @@ use std::path::Path;
 use glam::Vec3;
 
 use super::{QUICK_DETAIL, QUICK_LIGHTS, SWEEP_DETAIL, SWEEP_LIGHTS, UsageError};
-use crate::render::Specialisation;
+use crate::measure::timed_modes;
+use crate::render::{DrawMode, Specialisation};
 use crate::scene::{
-    Camera, Light, MAX_LIGHTS, MaterialLibrary, MeshKind, Object, RenderSettings, Scene, Transform,
-    load_scene_file,
+    AoTechnique, Camera, Light, MAX_LIGHTS, MaterialLibrary, MeshKind, Object, PcfKernel,
+    RenderSettings, Scene, ShadowTechnique, Transform, load_scene_file, parse_scene,
 };
+use crate::shading::ShadingModel;
 
 /// One scene at one size, drawn with one kind of pipeline.
 #[derive(Clone)]
@@ -19,11 +21,19 @@ pub struct Case {
     pub width: u32,
     pub height: u32,
     pub pipelines: Specialisation,
+    /// What the case times, the unlit baseline first.
+    pub modes: Vec<DrawMode>,
 }
 
 /// The named cases `--case` takes.
-pub const NAMED_CASES: [&str; 1] = [SPHERE_FILL];
+pub const NAMED_CASES: [&str; 2] = [SPHERE_FILL, SHADOWS];
 const SPHERE_FILL: &str = "sphere-fill";
+const SHADOWS: &str = "shadows";
+/// assets/scenes/shadows.ron, built in so the bench runs anywhere.
+const SHADOWS_SCENE: &str = include_str!("../../../assets/scenes/shadows.ron");
+/// The shadow sweep's map sides, and its frame unless --size says otherwise.
+pub const SHADOW_SWEEP_RESOLUTIONS: [u32; 5] = [256, 512, 1024, 2048, 4096];
+pub const SHADOW_SWEEP_SIZE: (u32, u32) = (1280, 720);
 /// sphere-fill's frame, unless --size says otherwise.
 pub const SPHERE_FILL_SIZE: (u32, u32) = (1920, 1080);
 
@@ -34,6 +44,16 @@ pub fn named_cases(
     detail: Option<u32>,
     sizes: &[(u32, u32)],
 ) -> Result<Vec<Case>, UsageError> {
+    if name == SHADOWS {
+        if lights.is_some() || detail.is_some() {
+            return Err(UsageError(
+                "--lights and --detail are for --case sphere-fill; the shadows case uses \
+                 assets/scenes/shadows.ron's own lights and meshes"
+                    .into(),
+            ));
+        }
+        return Ok(shadow_cases(false, sizes));
+    }
     if name != SPHERE_FILL {
         return Err(UsageError(format!(
             "unknown --case '{name}': the cases are {}",
@@ -60,6 +80,7 @@ pub fn named_cases(
             width,
             height,
             pipelines: Specialisation::default(),
+            modes: timed_modes(),
         })
         .collect())
 }
@@ -137,8 +158,75 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
                     width,
                     height,
                     pipelines: Specialisation::default(),
+                    modes: timed_modes(),
                 });
             }
+        }
+    }
+    cases
+}
+
+/// assets/scenes/shadows.ron under each shadow and AO setting the bench compares, at each size:
+/// nothing; shadow maps at every resolution of [`SHADOW_SWEEP_RESOLUTIONS`] with the hard
+/// kernel; every PCF kernel at 2048; SSAO alone; maps and SSAO together. `quick`: nothing,
+/// maps at 1024 (hard), and maps at 2048 (5×5) with SSAO. Each case times the unlit baseline,
+/// Phong (lit per fragment) and Gouraud (its shadows looked up per vertex).
+pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
+    #[allow(clippy::expect_used)]
+    let base = parse_scene(SHADOWS_SCENE, Path::new("assets/scenes/shadows.ron"))
+        .expect("assets/scenes/shadows.ron is built in and tested");
+    let variant = |shadows: Option<(u32, PcfKernel)>, ssao: bool| {
+        let mut scene = base.clone();
+        let s = &mut scene.settings;
+        s.shadows.technique = ShadowTechnique::Off;
+        let mut name = String::from("shadows.ron");
+        if let Some((resolution, kernel)) = shadows {
+            s.shadows.technique = ShadowTechnique::Map;
+            s.shadows.resolution = resolution;
+            s.shadows.kernel = kernel;
+            name += &format!(" map {resolution} {}", kernel.name());
+        }
+        s.ambient_occlusion.technique = if ssao {
+            name += " ssao";
+            AoTechnique::Ssao
+        } else {
+            AoTechnique::Off
+        };
+        if shadows.is_none() && !ssao {
+            name += " off";
+        }
+        (name, scene)
+    };
+    let mut variants = vec![variant(None, false)];
+    if quick {
+        variants.push(variant(Some((1024, PcfKernel::Hard)), false));
+        variants.push(variant(Some((2048, PcfKernel::Box5)), true));
+    } else {
+        for resolution in SHADOW_SWEEP_RESOLUTIONS {
+            variants.push(variant(Some((resolution, PcfKernel::Hard)), false));
+        }
+        for kernel in PcfKernel::ALL.into_iter().skip(1) {
+            variants.push(variant(Some((2048, kernel)), false));
+        }
+        variants.push(variant(None, true));
+        variants.push(variant(Some((2048, PcfKernel::Box3)), true));
+    }
+    let modes = vec![
+        DrawMode::UnlitBaseline,
+        DrawMode::Lit(ShadingModel::Phong),
+        DrawMode::Lit(ShadingModel::Gouraud),
+    ];
+    let mut cases = Vec::new();
+    for (name, scene) in variants {
+        for &(width, height) in sizes {
+            cases.push(Case {
+                name: name.clone(),
+                scene: scene.clone(),
+                width,
+                height,
+                pipelines: Specialisation::default(),
+                modes: modes.clone(),
+            });
         }
     }
     cases
@@ -209,6 +297,7 @@ pub fn scene_file_cases(path: &Path, sizes: &[(u32, u32)]) -> Result<Vec<Case>, 
             width,
             height,
             pipelines: Specialisation::default(),
+            modes: timed_modes(),
         })
         .collect())
 }
@@ -244,6 +333,43 @@ mod tests {
         assert!(named_cases("sphere", None, None, &[SPHERE_FILL_SIZE]).is_err());
         let err = named_cases("sphere-fill", Some(9), None, &[SPHERE_FILL_SIZE]).err();
         assert!(err.is_some_and(|e| e.0.contains("--lights 9")));
+    }
+
+    #[test]
+    fn shadow_cases_sweep_resolution_and_kernel() {
+        let full = shadow_cases(false, &[SHADOW_SWEEP_SIZE]);
+        let maps: Vec<_> = full
+            .iter()
+            .filter(|c| c.scene.settings.shadows.technique == ShadowTechnique::Map)
+            .collect();
+        for resolution in SHADOW_SWEEP_RESOLUTIONS {
+            assert!(
+                maps.iter()
+                    .any(|c| c.scene.settings.shadows.resolution == resolution),
+                "{resolution}"
+            );
+        }
+        for kernel in PcfKernel::ALL {
+            assert!(
+                maps.iter()
+                    .any(|c| c.scene.settings.shadows.kernel == kernel),
+                "{kernel:?}"
+            );
+        }
+        assert!(full.iter().any(|c| {
+            c.scene.settings.ambient_occlusion.technique == AoTechnique::Ssao
+                && c.scene.settings.shadows.technique == ShadowTechnique::Off
+        }));
+        let quick = shadow_cases(true, &[(640, 360)]);
+        assert_eq!(quick.len(), 3);
+        assert!(quick.iter().any(|c| {
+            c.scene.settings.ambient_occlusion.technique == AoTechnique::Ssao
+                && c.scene.settings.shadows.technique == ShadowTechnique::Map
+        }));
+        assert!(full.iter().all(|c| c.modes[0] == DrawMode::UnlitBaseline));
+        let named = named_cases("shadows", None, None, &[SHADOW_SWEEP_SIZE]).expect("known");
+        assert_eq!(named.len(), full.len());
+        assert!(named_cases("shadows", Some(2), None, &[SHADOW_SWEEP_SIZE]).is_err());
     }
 
     #[test]

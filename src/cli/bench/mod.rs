@@ -59,6 +59,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     }
     let sizes: Vec<(u32, u32)> = match &args.size {
         Some(text) => vec![parse_size(text)?],
+        None if args.case.as_deref() == Some("shadows") => vec![cases::SHADOW_SWEEP_SIZE],
         None if args.case.is_some() => vec![cases::SPHERE_FILL_SIZE],
         None if args.quick => QUICK_SIZES.to_vec(),
         None => SWEEP_SIZES.to_vec(),
@@ -67,7 +68,17 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let cases = match (&args.scene, &args.case) {
         (Some(path), _) => cases::scene_file_cases(path, &sizes)?,
         (None, Some(name)) => cases::named_cases(name, args.lights, args.detail, &sizes)?,
-        (None, None) => cases::sweep_cases(args.quick, &sizes),
+        (None, None) => {
+            // The sweep ends with the shadow and AO cases on shadows.ron, at one size (the
+            // quick one, or 1280×720) unless --size gives another.
+            let shadow_sizes = match (&args.size, args.quick) {
+                (Some(_), _) | (None, true) => sizes.clone(),
+                (None, false) => vec![cases::SHADOW_SWEEP_SIZE],
+            };
+            let mut all = cases::sweep_cases(args.quick, &sizes);
+            all.extend(cases::shadow_cases(args.quick, &shadow_sizes));
+            all
+        }
     };
     let cases = cases::per_specialisation(cases, &kinds);
 

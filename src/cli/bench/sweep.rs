@@ -7,7 +7,7 @@ use std::collections::hash_map::Entry;
 use super::cases::Case;
 use super::progress::{Progress, case_weight};
 use crate::measure::{
-    CaseInfo, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame, timed_modes,
+    CaseInfo, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame,
 };
 use crate::render::{DrawMode, GpuContext, GpuVertex, Msaa, RenderTarget, Renderer};
 use crate::scene::{MeshKind, Scene};
@@ -21,7 +21,6 @@ pub fn measure(
 ) -> anyhow::Result<TimingReport> {
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
     let adapter = renderer.measurement_support().adapter.clone();
-    let modes = timed_modes();
     let mut targets: HashMap<(u32, u32), RenderTarget> = HashMap::new();
     // Generating a 1024×1024 sphere takes a while: count each mesh once, before the first case,
     // as the time-left estimate weighs the cases by their vertices.
@@ -43,7 +42,7 @@ pub fn measure(
     // The default scene's CPU run: small.
     weights.push(weights.iter().copied().fold(f64::MAX, f64::min).min(1e6));
     let mut progress = Progress::new(weights);
-    let mut rows = Vec::with_capacity(cases.len() * modes.len());
+    let mut rows = Vec::with_capacity(cases.iter().map(|c| c.modes.len()).sum());
     let mut created = 0;
 
     for (index, case) in cases.iter().enumerate() {
@@ -94,7 +93,8 @@ pub fn measure(
             lights,
             pipelines: case.pipelines,
         };
-        let run = measure_modes(&mut renderer, &case.scene, target, &modes, warmup, frames)?;
+        let modes = &case.modes;
+        let run = measure_modes(&mut renderer, &case.scene, target, modes, warmup, frames)?;
         created += run.created;
         rows.extend(
             modes
