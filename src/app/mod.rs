@@ -26,6 +26,7 @@ mod plot;
 pub mod shader_watch;
 pub mod state;
 pub mod timestamp;
+pub mod traced_reference;
 pub mod ui_state;
 pub mod viewport;
 mod widgets;

@@ -230,6 +230,7 @@ mod tests {
                 second_model: ShadingModel::Flat,
                 divider: 0.3,
                 gain: 2.0,
+                ..SplitView::default()
             },
         };
         // What eframe's storage does with it: RON out, RON in.

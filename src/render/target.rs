@@ -70,9 +70,11 @@ impl RenderTarget {
             "RenderTarget::color",
             COLOR_FORMAT,
             1,
+            // COPY_DST: a CPU image (the traced reference) can be shown in place of a pass.
             wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::TEXTURE_BINDING
-                | wgpu::TextureUsages::COPY_SRC,
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
         );
         let depth = texture(
             "RenderTarget::depth",
@@ -145,6 +147,44 @@ impl RenderTarget {
 
     pub fn aspect(&self) -> f32 {
         self.width as f32 / self.height as f32
+    }
+
+    /// Writes a CPU image of this target's size into the colour texture, in place of a pass
+    /// (nothing is created). An image of another size is ignored.
+    pub fn write_rgba(&self, queue: &wgpu::Queue, image: &image::RgbaImage) {
+        if image.dimensions() != (self.width, self.height) {
+            return;
+        }
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.color,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            image.as_raw(),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * self.width),
+                rows_per_image: Some(self.height),
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+
+    /// Records a pass that only clears the colour to `colour`.
+    pub fn clear(&self, encoder: &mut wgpu::CommandEncoder, colour: glam::Vec3) {
+        let clear = wgpu::Color {
+            r: f64::from(colour.x),
+            g: f64::from(colour.y),
+            b: f64::from(colour.z),
+            a: 1.0,
+        };
+        drop(self.begin_pass(encoder, "RenderTarget::clear", clear, None));
     }
 
     /// Copies the colour texture to the CPU (waits for the GPU).

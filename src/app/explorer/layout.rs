@@ -161,7 +161,12 @@ impl ShadelabApp {
             egui::CollapsingHeader::new("Split view")
                 .default_open(false)
                 .show(ui, |ui| {
-                    panels::split_view::ui(ui, &mut self.state, self.view.difference)
+                    panels::split_view::ui(
+                        ui,
+                        &mut self.state,
+                        self.view.difference,
+                        self.view.traced.status(),
+                    )
                 });
             // While a lamp is selected, the object's sections would edit something other
             // than what the view shows selected.

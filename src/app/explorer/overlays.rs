@@ -50,7 +50,7 @@ impl ShadelabApp {
         painter.text(
             egui::pos2(x + 8.0, rect.top() + 8.0),
             egui::Align2::LEFT_TOP,
-            c.second_model.label(),
+            c.second_label(),
             font,
             egui::Color32::WHITE,
         );

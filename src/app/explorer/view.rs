@@ -10,6 +10,7 @@ use crate::app::input;
 use crate::app::panels::inspector::PixelReport;
 use crate::app::panels::split_view::ViewMode;
 use crate::app::state::{Edits, Focus};
+use crate::app::traced_reference::{self, TraceKey, TraceStatus, TracedReference};
 use crate::app::viewport::{self, ViewportCallback, WindowGpu};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -37,6 +38,8 @@ pub(super) struct View {
     /// The difference view's mean and max (0..255), and when they were last read (egui time).
     pub difference: Option<(f32, u8)>,
     difference_read_at: f64,
+    /// The split view's traced side: the CPU reference's image of this view.
+    pub traced: TracedReference,
 }
 
 impl View {
@@ -52,6 +55,7 @@ impl View {
             selection_bounds: None,
             difference: None,
             difference_read_at: f64::MIN,
+            traced: TracedReference::new(traced_reference::trace_view),
         }
     }
 
@@ -105,12 +109,30 @@ impl ShadelabApp {
         if let Some(size) = viewport::pixel_size(rect, pixels_per_point, self.view.max_texture_side)
         {
             self.view.pixels = size;
+            let traced = if self.state.split_view.shows_traced() {
+                let now = ui.input(|i| i.time);
+                let key = TraceKey {
+                    scene: self.state.scene.clone(),
+                    size,
+                };
+                let image = self.view.traced.request(key, now);
+                if self.view.traced.status() != TraceStatus::Done {
+                    // Look again soon: the trace settles, runs and finishes off the UI thread.
+                    ui.ctx()
+                        .request_repaint_after(std::time::Duration::from_millis(100));
+                }
+                image
+            } else {
+                self.view.traced.stop();
+                None
+            };
             ViewportCallback {
                 scene: self.state.scene.clone(),
                 model: self.state.scene.settings.model,
                 size,
                 msaa: self.msaa(),
                 split: self.state.split_view.composite(),
+                traced,
             }
             .add_to(ui.painter(), rect);
         }

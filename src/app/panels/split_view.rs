@@ -5,6 +5,9 @@ use egui::Ui;
 use serde::{Deserialize, Serialize};
 
 use crate::app::state::AppState;
+use crate::app::traced_reference::TraceStatus;
+
+const TRACED_HELP: &str = "The scene's model evaluated by the CPU reference, with shadows traced by a ray to each light and ambient occlusion by rays over the hemisphere (where the scene has them on). Compare it with shadow maps (acne, peter-panning, blocky edges) and SSAO (halos, missing occlusion from what is off screen or hidden). It is traced on a worker thread each time the view holds still; light markers are not in it.";
 use crate::render::CompositeMode;
 use crate::shading::ShadingModel;
 
@@ -19,12 +22,31 @@ pub enum ViewMode {
     Difference,
 }
 
+/// What the split view's B side shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SecondSide {
+    /// `second_model`, drawn on the GPU like A.
+    #[default]
+    Model,
+    /// A's model through the CPU ray tracer: shadows and AO traced where the scene has them
+    /// on, so the view shows where shadow maps and SSAO differ from what they approximate.
+    TracedReference,
+}
+
+/// What B is, as the viewport draws it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Second {
+    Model(ShadingModel),
+    TracedReference,
+}
+
 /// The split view's settings (UI state, not part of the scene).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct SplitView {
     pub mode: ViewMode,
     pub second_model: ShadingModel,
+    pub second_side: SecondSide,
     /// 0..1 across the view.
     pub divider: f32,
     pub gain: f32,
@@ -35,6 +57,7 @@ impl Default for SplitView {
         Self {
             mode: ViewMode::Single,
             second_model: ShadingModel::Gouraud,
+            second_side: SecondSide::Model,
             divider: 0.5,
             gain: 4.0,
         }
@@ -42,26 +65,45 @@ impl Default for SplitView {
 }
 
 impl SplitView {
-    /// The second model and how to composite, when the view compares two.
-    pub fn composite(&self) -> Option<(ShadingModel, CompositeMode)> {
+    /// What B is and how to composite, when the view compares two.
+    pub fn composite(&self) -> Option<(Second, CompositeMode)> {
+        let second = self.second();
         match self.mode {
             ViewMode::Single => None,
             ViewMode::Split => Some((
-                self.second_model,
+                second,
                 CompositeMode::Split {
                     divider: self.divider,
                 },
             )),
-            ViewMode::Difference => Some((
-                self.second_model,
-                CompositeMode::Difference { gain: self.gain },
-            )),
+            ViewMode::Difference => Some((second, CompositeMode::Difference { gain: self.gain })),
+        }
+    }
+
+    pub fn second(&self) -> Second {
+        match self.second_side {
+            SecondSide::Model => Second::Model(self.second_model),
+            SecondSide::TracedReference => Second::TracedReference,
+        }
+    }
+
+    /// Whether the view shows the traced reference (and so wants it traced).
+    pub fn shows_traced(&self) -> bool {
+        self.mode != ViewMode::Single && self.second_side == SecondSide::TracedReference
+    }
+
+    /// B's name, for the divider and the panel.
+    pub fn second_label(&self) -> &'static str {
+        match self.second() {
+            Second::Model(model) => model.label(),
+            Second::TracedReference => "traced reference (CPU)",
         }
     }
 }
 
-/// `stats`: the last measured (mean, max) difference in 0..255, when there is one.
-pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>) {
+/// `stats`: the last measured (mean, max) difference in 0..255, when there is one; `traced`:
+/// where the traced reference stands, when B shows it.
+pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced: TraceStatus) {
     let first = state.scene.settings.model;
     let c = &mut state.split_view;
     ui.horizontal(|ui| {
@@ -80,17 +122,45 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>) {
             .on_hover_text("The scene's model (choose it above or with keys 1 …).");
         let label = ui.label("B:");
         egui::ComboBox::from_id_salt("second_model")
-            .selected_text(c.second_model.label())
+            .selected_text(c.second_label())
+            .height(400.0)
             .show_ui(ui, |ui| {
+                ui.selectable_value(
+                    &mut c.second_side,
+                    SecondSide::TracedReference,
+                    "traced reference (CPU)",
+                )
+                .on_hover_text(TRACED_HELP);
+                ui.separator();
                 for model in ShadingModel::ALL {
-                    ui.selectable_value(&mut c.second_model, model, model.label())
-                        .on_hover_text(model.summary());
+                    let chosen = c.second_side == SecondSide::Model && c.second_model == model;
+                    if ui
+                        .selectable_label(chosen, model.label())
+                        .on_hover_text(model.summary())
+                        .clicked()
+                    {
+                        c.second_side = SecondSide::Model;
+                        c.second_model = model;
+                    }
                 }
             })
             .response
             .labelled_by(label.id)
-            .on_hover_text("The model compared with the scene's.");
+            .on_hover_text("What is compared with the scene's model.");
     });
+    if c.second_side == SecondSide::TracedReference {
+        let text = match traced {
+            TraceStatus::Idle | TraceStatus::Waiting => {
+                "B: tracing starts when the view holds still".to_owned()
+            }
+            TraceStatus::Tracing(f) => format!("B: tracing… {:.0} %", f * 100.0),
+            TraceStatus::Done => "B: traced (of this view)".to_owned(),
+        };
+        ui.label(text).on_hover_text(TRACED_HELP);
+        if let TraceStatus::Tracing(f) = traced {
+            ui.add(egui::ProgressBar::new(f).desired_height(6.0));
+        }
+    }
     match c.mode {
         ViewMode::Split => {
             ui.add(

@@ -4,6 +4,8 @@
 use egui_wgpu::wgpu;
 
 use super::ViewportResources;
+use crate::app::panels::split_view::Second;
+use crate::app::traced_reference::TracedImage;
 use crate::render::{CompositeMode, Msaa};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -14,8 +16,11 @@ pub struct ViewportCallback {
     pub model: ShadingModel,
     pub size: [u32; 2],
     pub msaa: Msaa,
-    /// The split view's second model and how to show both (split or difference).
-    pub split: Option<(ShadingModel, CompositeMode)>,
+    /// The split view's B side and how to show both (split or difference).
+    pub split: Option<(Second, CompositeMode)>,
+    /// The traced reference's latest image, when B shows it (it may be of an older view, or
+    /// of another size: then B is cleared until the new one is traced).
+    pub traced: Option<TracedImage>,
 }
 
 impl ViewportCallback {
@@ -54,8 +59,28 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
                 if let Some(targets) = &res.target {
                     res.renderer
                         .encode_measured(encoder, self.model, &targets.a);
-                    if let Some((second, _)) = self.split {
-                        res.renderer.encode(encoder, second, &targets.b);
+                    match self.split {
+                        Some((Second::Model(second), _)) => {
+                            res.renderer.encode(encoder, second, &targets.b);
+                        }
+                        Some((Second::TracedReference, _)) => {
+                            let image = self.traced.as_ref().filter(|t| {
+                                t.image.dimensions() == (targets.b.width, targets.b.height)
+                            });
+                            match image {
+                                // Uploaded once per traced image, into the existing texture.
+                                Some(t) if res.traced_uploaded != Some(t.generation) => {
+                                    targets.b.write_rgba(queue, &t.image);
+                                    res.traced_uploaded = Some(t.generation);
+                                }
+                                Some(_) => {}
+                                None => {
+                                    targets.b.clear(encoder, self.scene.settings.background);
+                                    res.traced_uploaded = None;
+                                }
+                            }
+                        }
+                        None => {}
                     }
                 }
                 let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);

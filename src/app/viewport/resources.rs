@@ -17,6 +17,8 @@ pub struct ViewportResources {
     pub last_size: [u32; 2],
     /// The latest measured scene pass of the viewport (a frame or two old).
     pub measured: ViewportMeasurement,
+    /// The generation of the traced image in target B, if B holds one.
+    pub(super) traced_uploaded: Option<u64>,
 }
 
 /// The viewport's images: A (the scene's model) and B (the split view's second model), with
@@ -50,6 +52,7 @@ impl ViewportResources {
             targets_created: 0,
             last_size: [0, 0],
             measured: ViewportMeasurement::default(),
+            traced_uploaded: None,
         }
     }
 
@@ -91,6 +94,8 @@ impl ViewportResources {
                 let single = self.compositor.bind(device, &a);
                 let pair = self.compositor.bind_pair(device, &a, &b);
                 self.target = Some(Targets { a, b, single, pair });
+                // A new B holds no traced image.
+                self.traced_uploaded = None;
                 self.targets_created += 1;
                 true
             }

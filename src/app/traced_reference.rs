@@ -1,0 +1,292 @@
+//! The split view's "traced reference" side: the CPU ray tracer's image of the current view
+//! (shadows and AO traced), made on a worker thread so the window never waits for it.
+//!
+//! At most one trace runs. A new view (any scene edit, camera move or resize) cancels it and,
+//! once the view has held still for [`SETTLE_S`], starts the next: dragging the camera does
+//! not start a trace per frame. The latest finished image is kept (one), with a generation
+//! number so the viewport uploads it once.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::thread::JoinHandle;
+
+use glam::Vec3;
+use image::RgbaImage;
+
+use crate::scene::Scene;
+use crate::shading::reference::ReferenceRenderer;
+
+/// Seconds the view must stay unchanged before a trace starts.
+pub const SETTLE_S: f64 = 0.3;
+
+/// What a trace is of: the scene and the image's size in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TraceKey {
+    pub scene: Scene,
+    pub size: [u32; 2],
+}
+
+/// What a running trace reads and writes: whether to stop, and how far it is (0..=1000 ‰).
+#[derive(Default)]
+pub struct TraceControl {
+    cancelled: AtomicBool,
+    permille: AtomicU32,
+}
+
+impl TraceControl {
+    pub fn cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
+    /// Records progress as a fraction 0..=1.
+    pub fn set_progress(&self, fraction: f32) {
+        let permille = (fraction.clamp(0.0, 1.0) * 1000.0) as u32;
+        self.permille.store(permille, Ordering::Relaxed);
+    }
+
+    pub fn progress(&self) -> f32 {
+        self.permille.load(Ordering::Relaxed) as f32 / 1000.0
+    }
+}
+
+/// The function that traces: the key's image, or `None` when cancelled.
+pub type TraceJob = fn(&TraceKey, &TraceControl) -> Option<RgbaImage>;
+
+/// A finished trace, shared with the viewport.
+#[derive(Clone)]
+pub struct TracedImage {
+    pub image: Arc<RgbaImage>,
+    /// Increases with every finished trace.
+    pub generation: u64,
+    pub seconds: f64,
+}
+
+/// Where the traced side stands, for the panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TraceStatus {
+    /// Nothing asked for.
+    Idle,
+    /// The view changed; waiting for it to settle.
+    Waiting,
+    /// Tracing, this far (0..=1).
+    Tracing(f32),
+    /// The image shown is of the current view.
+    Done,
+}
+
+struct Running {
+    key: TraceKey,
+    control: Arc<TraceControl>,
+    started_at: f64,
+    handle: JoinHandle<Option<RgbaImage>>,
+}
+
+pub struct TracedReference {
+    job: TraceJob,
+    running: Option<Running>,
+    /// The view asked for, and since when it has been asked for unchanged.
+    wanted: Option<(TraceKey, f64)>,
+    finished: Option<(TraceKey, TracedImage)>,
+    generation: u64,
+}
+
+impl TracedReference {
+    pub fn new(job: TraceJob) -> Self {
+        Self {
+            job,
+            running: None,
+            wanted: None,
+            finished: None,
+            generation: 0,
+        }
+    }
+
+    /// Asks for the image of `key` at time `now` (seconds). Call every frame the traced side
+    /// is shown; returns the image to show, which may be of an older view.
+    pub fn request(&mut self, key: TraceKey, now: f64) -> Option<TracedImage> {
+        self.collect(now);
+        let fresh = self.finished.as_ref().is_some_and(|(k, _)| *k == key);
+        let same_as_wanted = self.wanted.as_ref().is_some_and(|(k, _)| *k == key);
+        if !same_as_wanted {
+            self.wanted = Some((key.clone(), now));
+        }
+        if let Some(running) = &self.running
+            && running.key != key
+        {
+            // Nobody wants that image any more.
+            running.control.cancelled.store(true, Ordering::Relaxed);
+        }
+        let since = self.wanted.as_ref().map_or(now, |(_, t)| *t);
+        if !fresh && self.running.is_none() && now - since >= SETTLE_S {
+            self.start(key, now);
+        }
+        self.finished.as_ref().map(|(_, image)| image.clone())
+    }
+
+    /// Stops wanting anything (the traced side is hidden): a running trace is cancelled.
+    pub fn stop(&mut self) {
+        if let Some(running) = &self.running {
+            running.control.cancelled.store(true, Ordering::Relaxed);
+        }
+        self.wanted = None;
+    }
+
+    pub fn status(&self) -> TraceStatus {
+        let Some((wanted, _)) = &self.wanted else {
+            return TraceStatus::Idle;
+        };
+        if self.finished.as_ref().is_some_and(|(k, _)| k == wanted) {
+            return TraceStatus::Done;
+        }
+        match &self.running {
+            Some(r) if r.key == *wanted => TraceStatus::Tracing(r.control.progress()),
+            _ => TraceStatus::Waiting,
+        }
+    }
+
+    /// The seconds the last finished trace took.
+    pub fn last_seconds(&self) -> Option<f64> {
+        self.finished.as_ref().map(|(_, image)| image.seconds)
+    }
+
+    fn start(&mut self, key: TraceKey, now: f64) {
+        let control = Arc::new(TraceControl::default());
+        let job = self.job;
+        let (job_key, job_control) = (key.clone(), control.clone());
+        let spawned = std::thread::Builder::new()
+            .name("shadelab-trace".into())
+            .spawn(move || job(&job_key, &job_control));
+        match spawned {
+            Ok(handle) => {
+                self.running = Some(Running {
+                    key,
+                    control,
+                    started_at: now,
+                    handle,
+                })
+            }
+            Err(e) => log::error!("cannot start the reference tracer: {e}"),
+        }
+    }
+
+    /// Takes a finished trace's image, if one has finished.
+    fn collect(&mut self, now: f64) {
+        if !self
+            .running
+            .as_ref()
+            .is_some_and(|r| r.handle.is_finished())
+        {
+            return;
+        }
+        let Some(running) = self.running.take() else {
+            return;
+        };
+        if let Ok(Some(image)) = running.handle.join() {
+            self.generation += 1;
+            self.finished = Some((
+                running.key,
+                TracedImage {
+                    image: Arc::new(image),
+                    generation: self.generation,
+                    seconds: now - running.started_at,
+                },
+            ));
+        }
+    }
+}
+
+/// The CPU reference's image of `key`'s view with the scene's model: what B shows. Rows are
+/// checked for cancellation, so a stale trace stops within a row.
+pub fn trace_view(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
+    let [width, height] = key.size;
+    let reference = ReferenceRenderer::new(&key.scene, width, height);
+    let model = key.scene.settings.model;
+    let background = key.scene.settings.background;
+    let mut image = RgbaImage::new(width, height);
+    for y in 0..height {
+        if control.cancelled() {
+            return None;
+        }
+        for x in 0..width {
+            let colour = reference
+                .pixel(model, x, y)
+                .map_or(background, |p| p.colour);
+            let c = colour.clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
+            image.put_pixel(
+                x,
+                y,
+                image::Rgba([c.x.round() as u8, c.y.round() as u8, c.z.round() as u8, 255]),
+            );
+        }
+        control.set_progress((y + 1) as f32 / height as f32);
+    }
+    Some(image)
+}
+
+impl Drop for TracedReference {
+    fn drop(&mut self) {
+        // The worker checks the flag per row; it is not joined, so closing never waits.
+        self.stop();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A "trace" that takes 20 ms, checking for cancellation, then fills the image with the
+    /// scene's light count.
+    fn fake(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
+        for _ in 0..20 {
+            if control.cancelled() {
+                return None;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        let v = key.scene.lights.len() as u8;
+        Some(RgbaImage::from_pixel(
+            key.size[0],
+            key.size[1],
+            image::Rgba([v, v, v, 255]),
+        ))
+    }
+
+    fn wait_until(traced: &mut TracedReference, key: &TraceKey, now: f64) -> TracedImage {
+        for _ in 0..5000 {
+            if let Some(image) = traced.request(key.clone(), now)
+                && traced.status() == TraceStatus::Done
+            {
+                return image;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        panic!("the trace did not finish: {:?}", traced.status());
+    }
+
+    #[test]
+    fn waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image() {
+        let mut traced = TracedReference::new(fake);
+        let key = TraceKey {
+            scene: Scene::default(),
+            size: [4, 3],
+        };
+        assert!(traced.request(key.clone(), 0.0).is_none());
+        assert_eq!(traced.status(), TraceStatus::Waiting, "not settled yet");
+        assert!(traced.running.is_none());
+        let image = wait_until(&mut traced, &key, SETTLE_S);
+        assert_eq!(image.generation, 1);
+        assert_eq!(image.image.dimensions(), (4, 3));
+        assert_eq!(image.image.get_pixel(0, 0).0[0], 1, "one light");
+        // Asked again for the same view: the same image, nothing started.
+        let again = traced.request(key.clone(), 5.0).expect("kept");
+        assert_eq!(again.generation, 1);
+        assert!(traced.running.is_none());
+        // A new view keeps showing the old image until its own is done.
+        let mut edited = key.clone();
+        edited.scene.lights.push(Default::default());
+        let shown = traced.request(edited.clone(), 6.0).expect("old image");
+        assert_eq!(shown.generation, 1);
+        let image = wait_until(&mut traced, &edited, 7.0);
+        assert_eq!((image.generation, image.image.get_pixel(0, 0).0[0]), (2, 2));
+    }
+}
