@@ -1,8 +1,10 @@
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand};
+use clap::builder::PossibleValuesParser;
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use super::UsageError;
+use crate::scene::TermView;
 use crate::shading::ShadingModel;
 
 /// The largest side `--size` accepts; the adapter's own limit is checked too.
@@ -135,12 +137,48 @@ pub struct RenderArgs {
     /// Image size in pixels, WIDTHxHEIGHT.
     #[arg(long, value_name = "WxH", default_value = "800x600")]
     pub size: String,
-    /// Antialias with 4 samples per pixel.
+    /// Antialias with 4 samples per pixel (GPU renders only).
     #[arg(long)]
     pub msaa: bool,
+    /// Shadows: off, map (shadow maps on the GPU) or traced (hard shadows ray-traced by the
+    /// CPU reference, which then renders the whole image). Default: the scene's
+    /// `shadows.technique`.
+    #[arg(long, value_enum, value_name = "HOW")]
+    pub shadows: Option<ShadowsFlag>,
+    /// Ambient occlusion: off, ssao (screen-space, on the GPU) or traced (cosine-weighted
+    /// hemisphere rays, 256 per point, by the CPU reference, which then renders the whole
+    /// image). Default: the scene's `ambient_occlusion.technique`.
+    #[arg(long, value_enum, value_name = "HOW")]
+    pub ao: Option<AoFlag>,
+    /// What the image shows: the full equation, one term, the normals, the shadow factor or
+    /// the AO factor (default: the scene's `term`).
+    #[arg(long, value_name = "TERM", value_parser = term_parser())]
+    pub term: Option<String>,
     /// Output PNG file.
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
+}
+
+/// `--shadows`. A traced render goes through the CPU reference as a whole, so with `traced`
+/// an `--ao` left out follows the scene as traced AO (if the scene has SSAO) or off.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ShadowsFlag {
+    Off,
+    Map,
+    Traced,
+}
+
+/// `--ao`; see [`ShadowsFlag`] for how `traced` combines.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AoFlag {
+    Off,
+    Ssao,
+    Traced,
+}
+
+/// `--term`'s values: every term view's name.
+fn term_parser() -> PossibleValuesParser {
+    PossibleValuesParser::new(TermView::ALL.map(TermView::label))
 }
 
 /// `--model`'s help, from the models there are: "Shading model: phong, blinn-phong, … or toon

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{BenchArgs, Cli, Command, RenderArgs, WindowArgs, parse_size};
+pub use args::{AoFlag, BenchArgs, Cli, Command, RenderArgs, ShadowsFlag, WindowArgs, parse_size};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.
 #[derive(Debug, thiserror::Error)]

@@ -1,9 +1,73 @@
+use std::cell::Cell;
+use std::io::Write;
 use std::path::Path;
 
-use super::{RenderArgs, UsageError, parse_size};
+use super::{AoFlag, RenderArgs, ShadowsFlag, UsageError, parse_size};
 use crate::render::{GpuContext, Msaa, RenderTarget, Renderer, Specialisation};
-use crate::scene::{MaterialLibrary, Scene, load_scene_file};
+use crate::scene::{
+    AoTechnique, MaterialLibrary, RenderSettings, Scene, ShadowTechnique, TermView, load_scene_file,
+};
 use crate::shading::ShadingModel;
+use crate::shading::reference::ReferenceRenderer;
+use crate::shading::trace::TraceOptions;
+
+/// Who draws the image.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Plan {
+    /// The GPU renderer, with these techniques set on the scene.
+    Gpu(ShadowTechnique, AoTechnique),
+    /// The CPU reference, tracing what the options say.
+    Traced(TraceOptions),
+}
+
+impl Plan {
+    /// From the flags, each defaulting to the scene's setting. A traced render has no shadow
+    /// maps and no SSAO: with one flag `traced`, the other left out follows the scene as
+    /// `traced` (if the scene has that effect on) or `off`, and `map` or `ssao` is refused.
+    fn choose(
+        shadows: Option<ShadowsFlag>,
+        ao: Option<AoFlag>,
+        settings: &RenderSettings,
+    ) -> Result<Plan, UsageError> {
+        let traced = shadows == Some(ShadowsFlag::Traced) || ao == Some(AoFlag::Traced);
+        if !traced {
+            let shadows = match shadows {
+                Some(ShadowsFlag::Off) => ShadowTechnique::Off,
+                Some(ShadowsFlag::Map) => ShadowTechnique::Map,
+                _ => settings.shadows.technique,
+            };
+            let ao = match ao {
+                Some(AoFlag::Off) => AoTechnique::Off,
+                Some(AoFlag::Ssao) => AoTechnique::Ssao,
+                _ => settings.ambient_occlusion.technique,
+            };
+            return Ok(Plan::Gpu(shadows, ao));
+        }
+        let refuse = |traced: &str, other: &str, value: &str, what: &str| {
+            UsageError(format!(
+                "--{traced} traced renders the whole image through the CPU reference, which has \
+                 no {what}: use --{other} traced or --{other} off with it, not --{other} {value}"
+            ))
+        };
+        let shadows = match shadows {
+            Some(ShadowsFlag::Traced) => true,
+            Some(ShadowsFlag::Off) => false,
+            Some(ShadowsFlag::Map) => return Err(refuse("ao", "shadows", "map", "shadow maps")),
+            None => settings.shadows.technique != ShadowTechnique::Off,
+        };
+        let ambient_occlusion = match ao {
+            Some(AoFlag::Traced) => true,
+            Some(AoFlag::Off) => false,
+            Some(AoFlag::Ssao) => return Err(refuse("shadows", "ao", "ssao", "SSAO")),
+            None => settings.ambient_occlusion.technique != AoTechnique::Off,
+        };
+        Ok(Plan::Traced(TraceOptions {
+            shadows,
+            ambient_occlusion,
+            ..TraceOptions::default()
+        }))
+    }
+}
 
 /// `shadelab render`: every argument is checked before the GPU is touched, and the PNG is
 /// written to a temporary file and renamed, so a failure never leaves a partial image.
@@ -30,8 +94,34 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
             object.material = material.clone();
         }
     }
+    if let Some(name) = &args.term {
+        // clap has checked the name against the same list.
+        scene.settings.term = TermView::ALL
+            .into_iter()
+            .find(|t| t.label() == name)
+            .ok_or_else(|| UsageError(format!("unknown term view '{name}'")))?;
+    }
+    let plan = Plan::choose(args.shadows, args.ao, &scene.settings)?;
+    if matches!(plan, Plan::Traced(_)) && args.msaa {
+        return Err(UsageError(
+            "--msaa is for GPU renders; a traced render goes through the CPU reference, one ray \
+             per pixel centre: leave --msaa out"
+                .into(),
+        )
+        .into());
+    }
     check_output_path(&args.out)?;
 
+    let (shadows, ao) = match plan {
+        Plan::Gpu(shadows, ao) => (shadows, ao),
+        Plan::Traced(options) => {
+            let image = render_traced(&scene, width, height, options);
+            crate::files::save_png_atomically(&image, &args.out)?;
+            return Ok(());
+        }
+    };
+    scene.settings.shadows.technique = shadows;
+    scene.settings.ambient_occlusion.technique = ao;
     let gpu = GpuContext::headless()?;
     if let Some(warning) = gpu.driver_warning() {
         eprintln!("shadelab: warning: {warning}");
@@ -46,6 +136,30 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let image = target.read_rgba(&gpu.device, &gpu.queue)?;
     crate::files::save_png_atomically(&image, &args.out)?;
     Ok(())
+}
+
+/// The image through the CPU reference, its progress as a percentage on stderr (one line,
+/// rewritten in place).
+fn render_traced(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    options: TraceOptions,
+) -> image::RgbaImage {
+    let reference = ReferenceRenderer::new(scene, width, height);
+    let shown = Cell::new(None);
+    let progress = |done: f32| {
+        let percent = (done * 100.0).floor() as u32;
+        if shown.get() != Some(percent) {
+            shown.set(Some(percent));
+            let mut err = std::io::stderr().lock();
+            let _ = write!(err, "\rtracing the reference: {percent:3}%");
+            let _ = err.flush();
+        }
+    };
+    let image = reference.render_image(scene.settings.model, options, &progress);
+    eprintln!();
+    image
 }
 
 fn check_output_path(out: &Path) -> Result<(), UsageError> {

@@ -79,7 +79,11 @@ pub struct Site {
     pub weight: f32,
     /// Each enabled light's part.
     pub lights: Vec<LightContribution>,
-    /// The lights' terms added up.
+    /// The AO factor A here (1 without AO).
+    pub ambient_occlusion: f32,
+    /// The shadow term view's value here: the mean visibility of the lights that cast shadows.
+    pub shadow: f32,
+    /// The lights' terms added up, the ambient (or all, `applies_to: all`) darkened by AO.
     pub terms: LightingTerms,
     /// What the model outputs here for the term view: clamped to 0..1 at a vertex, as
     /// fixed-function OpenGL did, unclamped elsewhere (the output encoding clamps).
@@ -113,8 +117,12 @@ pub fn evaluate(
 ) -> Evaluated {
     let site = |point: Vec3, normal: Vec3, weight: f32, clamp: bool| {
         let lights = light_contributions(point, normal, material, ctx, spec.lobe, spec.diffuse);
-        let terms = sum_terms(&lights);
-        let mut output = ctx.term.pick(&terms, normal);
+        let ambient_occlusion = ctx.ambient_occlusion(point, normal);
+        let terms = ctx.apply_ambient_occlusion(sum_terms(&lights), ambient_occlusion);
+        let shadow = shadow_factor(&lights, ctx);
+        let mut output = ctx
+            .term
+            .pick_occluded(&terms, normal, shadow, ambient_occlusion);
         if clamp {
             output = output.clamp(Vec3::ZERO, Vec3::ONE);
         }
@@ -123,6 +131,8 @@ pub fn evaluate(
             normal,
             weight,
             lights,
+            ambient_occlusion,
+            shadow,
             terms,
             output,
         }
@@ -144,6 +154,20 @@ pub fn evaluate(
     };
     let colour = sites.iter().map(|s| s.weight * s.output).sum();
     Evaluated { sites, colour }
+}
+
+/// The shadow term view: the mean visibility of the lights that cast shadows, 1 if none does.
+pub fn shadow_factor(lights: &[LightContribution], ctx: &ShadingContext) -> f32 {
+    let casting: Vec<f32> = lights
+        .iter()
+        .filter(|c| ctx.lights.get(c.light).is_some_and(|l| l.casts_shadows))
+        .map(|c| c.visibility)
+        .collect();
+    if casting.is_empty() {
+        1.0
+    } else {
+        casting.iter().sum::<f32>() / casting.len() as f32
+    }
 }
 
 /// The point with barycentric weights `bary` and its unit normal, as the rasteriser

@@ -4,7 +4,35 @@ use glam::Vec3;
 
 use super::diffuse::DiffuseSpec;
 use super::lobes::{LobeInput, LobeSpec};
-use crate::scene::{Light, LightKind, Material, RenderSettings, TermView};
+use crate::scene::{AoTarget, Light, LightKind, Material, RenderSettings, TermView};
+
+/// Where shadows and ambient occlusion come from: the traced reference
+/// ([`super::trace::Tracer`]), or anything else that can answer for a surface point (a shadow
+/// map read back, for the inspector). The shading code applies the rules of when they count
+/// (a light that casts no shadows, an object that receives none, the attached shadow where
+/// N·L ≤ 0); a source only answers what reaches the point.
+pub trait Occlusion: Sync {
+    /// Whether the source shadows lights at all; `false`: V = 1 everywhere.
+    fn shadows_on(&self) -> bool;
+    /// Whether it occludes the ambient light at all; `false`: A = 1 everywhere.
+    fn ambient_occlusion_on(&self) -> bool;
+    /// Light `light`'s visibility V ∈ [0, 1] at `point` with unit normal `normal`; `active` is
+    /// its place among [`Light::active`] (its slot on the GPU).
+    fn light_visibility(&self, active: usize, light: &Light, point: Vec3, normal: Vec3) -> f32;
+    /// The AO factor A ∈ [0, 1] at `point` (1: nothing nearby hides the sky).
+    fn ambient_occlusion(&self, point: Vec3, normal: Vec3) -> f32;
+}
+
+impl std::fmt::Debug for dyn Occlusion + '_ {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "Occlusion {{ shadows: {}, ambient_occlusion: {} }}",
+            self.shadows_on(),
+            self.ambient_occlusion_on()
+        )
+    }
+}
 
 /// What every model needs besides the surface: the lights, the eye, and the settings that
 /// change the equations.
@@ -23,6 +51,15 @@ pub struct ShadingContext<'a> {
     pub toon_bands: u32,
     /// Which term the models output.
     pub term: TermView,
+    /// Shadows and AO; `None`: nothing is occluded (V = 1, A = 1), as with both off.
+    pub occlusion: Option<&'a dyn Occlusion>,
+    /// Whether the surface being shaded receives shadows (`Object::receives_shadows`); false:
+    /// V = 1 for every light (AO still applies).
+    pub receives_shadows: bool,
+    /// AO's `intensity`: what is drawn is `1 − intensity · (1 − A)`.
+    pub ao_intensity: f32,
+    /// What AO darkens: the ambient term, or all three.
+    pub ao_applies_to: AoTarget,
 }
 
 impl Default for ShadingContext<'_> {
@@ -43,6 +80,48 @@ impl<'a> ShadingContext<'a> {
             roughness: settings.roughness,
             toon_bands: settings.toon_bands(),
             term: settings.term,
+            occlusion: None,
+            receives_shadows: true,
+            ao_intensity: settings.ambient_occlusion.intensity,
+            ao_applies_to: settings.ambient_occlusion.applies_to,
+        }
+    }
+
+    /// Light `light`'s visibility V at `point`, by the shared rules: 1 without shadows, for a
+    /// light that casts none and on a surface that receives none; 0 in the attached shadow
+    /// (N·L ≤ 0); else what the occlusion source traces.
+    pub fn visibility(&self, active: usize, light: &Light, point: Vec3, n: Vec3) -> f32 {
+        match self.occlusion {
+            Some(source) if source.shadows_on() && light.casts_shadows && self.receives_shadows => {
+                let (l, _) = incidence(light, point);
+                if n.dot(l) <= 0.0 {
+                    0.0
+                } else {
+                    source.light_visibility(active, light, point, n)
+                }
+            }
+            _ => 1.0,
+        }
+    }
+
+    /// The AO factor A at `point`: 1 without AO.
+    pub fn ambient_occlusion(&self, point: Vec3, n: Vec3) -> f32 {
+        match self.occlusion {
+            Some(source) if source.ambient_occlusion_on() => source.ambient_occlusion(point, n),
+            _ => 1.0,
+        }
+    }
+
+    /// `terms` darkened by the AO factor `a`: `1 − intensity · (1 − a)` times the ambient term,
+    /// or all three (`applies_to: all`).
+    pub fn apply_ambient_occlusion(&self, terms: LightingTerms, a: f32) -> LightingTerms {
+        let d = 1.0 - self.ao_intensity * (1.0 - a);
+        match self.ao_applies_to {
+            AoTarget::Ambient => LightingTerms {
+                ambient: d * terms.ambient,
+                ..terms
+            },
+            AoTarget::All => terms.scaled(d),
         }
     }
 
@@ -156,6 +235,8 @@ pub struct LightContribution {
     pub n_dot_l: f32,
     /// The [`incidence`] factor f (attenuation and spot cone) that scales all three terms.
     pub factor: f32,
+    /// Its visibility V ([`ShadingContext::visibility`]): it scales diffuse and specular only.
+    pub visibility: f32,
     /// What the diffuse form made of N·L (N·L itself for Lambert), 0 where N·L ≤ 0.
     pub diffuse_factor: f32,
     /// The lobe's reflectance per channel ([`LobeSpec::eval`]), 0 where N·L ≤ 0.
@@ -165,8 +246,9 @@ pub struct LightContribution {
 
 /// Each enabled light's contribution at `point` with unit normal `n`, for the lobe and
 /// diffuse form given. Ambient is `f·Ka·La`, as in OpenGL's fixed function (attenuated too);
-/// diffuse `f·diffuse(N·L)·Kd·Ld` and specular `f·lobe·Ls` only count where N·L > 0, so a
-/// face turned away from a light gets none of its highlight. `light_terms` in
+/// diffuse `f·V·diffuse(N·L)·Kd·Ld` and specular `f·V·lobe·Ls` only count where N·L > 0, so a
+/// face turned away from a light gets none of its highlight; V is the light's visibility
+/// (shadows), which leaves its ambient alone. `light_terms` in
 /// `shaders/lighting.wgsl` is the same loop.
 pub fn light_contributions(
     point: Vec3,
@@ -178,7 +260,8 @@ pub fn light_contributions(
 ) -> Vec<LightContribution> {
     let v = (ctx.camera_position - point).normalize_or_zero();
     Light::active_indexed(ctx.lights)
-        .map(|(index, light)| {
+        .enumerate()
+        .map(|(active, (index, light))| {
             let (l, factor) = incidence(light, point);
             let n_dot_l = n.dot(l);
             let (diffuse_factor, lobe) = if n_dot_l > 0.0 {
@@ -193,17 +276,20 @@ pub fn light_contributions(
             } else {
                 (0.0, Vec3::ZERO)
             };
+            let visibility = ctx.visibility(active, light, point, n);
+            let lit = factor * visibility;
             LightContribution {
                 light: index,
                 l,
                 n_dot_l,
                 factor,
+                visibility,
                 diffuse_factor,
                 lobe,
                 terms: LightingTerms {
                     ambient: factor * material.ambient * light.ambient,
-                    diffuse: factor * diffuse_factor * material.diffuse * light.diffuse,
-                    specular: factor * lobe * light.specular,
+                    diffuse: lit * diffuse_factor * material.diffuse * light.diffuse,
+                    specular: lit * lobe * light.specular,
                 },
             }
         })

@@ -16,11 +16,13 @@ mod output;
 pub mod parameter;
 pub mod reference;
 mod term;
+pub mod trace;
 
 pub use evaluation::{Evaluated, Evaluation, Site};
 pub use lighting::{
-    LightContribution, LightingTerms, ShadingContext, SurfaceVertex, Triangle, incidence,
-    light_contributions, light_terms, reflect, schlick_fresnel, specular_power, sum_terms,
+    LightContribution, LightingTerms, Occlusion, ShadingContext, SurfaceVertex, Triangle,
+    incidence, light_contributions, light_terms, reflect, schlick_fresnel, specular_power,
+    sum_terms,
 };
 pub use model::{ModelSpec, UnknownModel, valid_names};
 pub use output::{encode_output, linear_to_srgb};

@@ -1,15 +1,22 @@
 //! A CPU ray caster that evaluates the reference equations for any pixel: what the GPU image
-//! must show, and (later) what the pixel inspector explains.
+//! must show, and what the pixel inspector explains. With a [`Tracer`] it also traces hard
+//! shadows and ambient occlusion ([`super::trace`]), and renders whole images with them.
+
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::mpsc;
 
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
+use image::{Rgba, RgbaImage};
 
-use super::{ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
+use super::trace::{Bvh, BvhTriangle, TraceOptions, Tracer};
+use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
 use crate::scene::{Material, Ray, Scene};
 
 /// One object's triangles in world space.
 struct WorldMesh {
     triangles: Vec<Triangle>,
     material: Material,
+    receives_shadows: bool,
 }
 
 /// What the reference says about one pixel.
@@ -27,10 +34,13 @@ pub struct PixelReference {
     pub edge_distance_px: f32,
 }
 
-/// Ray-casts a scene through the same camera the renderer uses. Light markers are not included.
+/// Ray-casts a scene through the same camera the renderer uses. Light markers are not included
+/// (neither drawn nor casting shadows).
 pub struct ReferenceRenderer<'a> {
     scene: &'a Scene,
     meshes: Vec<WorldMesh>,
+    /// Every mesh's triangles, for camera, shadow and AO rays alike.
+    bvh: Bvh,
     view_projection: Mat4,
     inverse_view_projection: Mat4,
     width: u32,
@@ -57,15 +67,35 @@ impl<'a> ReferenceRenderer<'a> {
                         .map(|t| t.map(world))
                         .collect(),
                     material: object.material.clone(),
+                    receives_shadows: object.receives_shadows,
                 }
             })
-            .collect();
+            .collect::<Vec<_>>();
+        let bvh = Bvh::new(
+            meshes
+                .iter()
+                .zip(&scene.objects)
+                .enumerate()
+                .flat_map(|(object, (mesh, scene_object))| {
+                    mesh.triangles
+                        .iter()
+                        .enumerate()
+                        .map(move |(index, t)| BvhTriangle {
+                            corners: t.map(|v| v.position),
+                            object: object as u32,
+                            index: index as u32,
+                            casts_shadows: scene_object.casts_shadows,
+                        })
+                })
+                .collect(),
+        );
         let view_projection = scene
             .camera
             .view_projection(width as f32 / height.max(1) as f32);
         Self {
             scene,
             meshes,
+            bvh,
             view_projection,
             inverse_view_projection: view_projection.inverse(),
             width,
@@ -74,7 +104,20 @@ impl<'a> ReferenceRenderer<'a> {
     }
 
     /// The reference for pixel (x, y), with y down as in images; `None` where the ray misses.
+    /// Nothing is occluded: no shadows, no AO.
     pub fn pixel(&self, model: ShadingModel, x: u32, y: u32) -> Option<PixelReference> {
+        self.pixel_with(model, x, y, None)
+    }
+
+    /// [`ReferenceRenderer::pixel`] with shadows and AO from `occlusion` (e.g. [`Self::tracer`]),
+    /// evaluated where the model evaluates its equation.
+    pub fn pixel_with(
+        &self,
+        model: ShadingModel,
+        x: u32,
+        y: u32,
+        occlusion: Option<&dyn Occlusion>,
+    ) -> Option<PixelReference> {
         let ray = Ray::through_pixel(
             self.inverse_view_projection,
             x as f32 + 0.5,
@@ -82,21 +125,11 @@ impl<'a> ReferenceRenderer<'a> {
             self.width,
             self.height,
         );
-
-        let mut best: Option<(f32, usize, Triangle, Vec3)> = None;
-        for (object, mesh) in self.meshes.iter().enumerate() {
-            for triangle in &mesh.triangles {
-                let [a, b, c] = triangle.map(|v| v.position);
-                if let Some((t, bary)) = ray.hit_triangle(a, b, c)
-                    && best.as_ref().is_none_or(|b| t < b.0)
-                {
-                    best = Some((t, object, *triangle, bary));
-                }
-            }
-        }
-        let (t, object, triangle, bary) = best?;
+        let hit = self.bvh.closest_hit(&ray)?;
+        let (t, object, bary) = (hit.t, hit.object, hit.bary);
         let mesh = &self.meshes[object];
-        let ctx = self.context();
+        let triangle = mesh.triangles[hit.index];
+        let ctx = self.context_for(object, occlusion);
         let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
         Some(PixelReference {
             colour: encode_output(colour, ctx.term.encoding(self.scene.settings.output)),
@@ -108,12 +141,88 @@ impl<'a> ReferenceRenderer<'a> {
         })
     }
 
+    /// The context every object is shaded with when nothing is occluded.
     pub fn context(&self) -> ShadingContext<'a> {
         ShadingContext::new(
             &self.scene.lights,
             self.scene.camera.position,
             &self.scene.settings,
         )
+    }
+
+    /// The context object number `object` is shaded with, shadows and AO from `occlusion`
+    /// (shadows only where the object receives them).
+    pub fn context_for<'o>(
+        &self,
+        object: usize,
+        occlusion: Option<&'o dyn Occlusion>,
+    ) -> ShadingContext<'o>
+    where
+        'a: 'o,
+    {
+        ShadingContext {
+            occlusion,
+            receives_shadows: self.meshes.get(object).is_none_or(|m| m.receives_shadows),
+            ..self.context()
+        }
+    }
+
+    /// A tracer of shadows and AO through this scene's triangles, with the scene's AO radius.
+    pub fn tracer(&self, options: TraceOptions) -> Tracer<'_> {
+        Tracer::new(
+            &self.bvh,
+            options,
+            self.scene.settings.ambient_occlusion.radius,
+        )
+    }
+
+    /// The whole image as the reference sees it, shadows and AO traced as `options` says:
+    /// each pixel's encoded colour in 8 bits, the background where the ray misses. Light
+    /// markers are not drawn. Rows are shared among the machine's cores; `progress` is called
+    /// on this thread with the share done (0..=1) as rows finish.
+    pub fn render_image(
+        &self,
+        model: ShadingModel,
+        options: TraceOptions,
+        progress: &dyn Fn(f32),
+    ) -> RgbaImage {
+        let tracer = self.tracer(options);
+        let background = to_rgba8(self.scene.settings.background);
+        let next_row = AtomicU32::new(0);
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let (sender, receiver) = mpsc::channel::<(u32, Vec<Rgba<u8>>)>();
+        let mut image = RgbaImage::new(self.width, self.height);
+        std::thread::scope(|scope| {
+            for _ in 0..threads {
+                let sender = sender.clone();
+                let (tracer, next_row) = (&tracer, &next_row);
+                scope.spawn(move || {
+                    loop {
+                        let y = next_row.fetch_add(1, Ordering::Relaxed);
+                        if y >= self.height {
+                            break;
+                        }
+                        let row = (0..self.width)
+                            .map(|x| {
+                                self.pixel_with(model, x, y, Some(tracer))
+                                    .map_or(background, |p| to_rgba8(p.colour))
+                            })
+                            .collect();
+                        if sender.send((y, row)).is_err() {
+                            break;
+                        }
+                    }
+                });
+            }
+            drop(sender);
+            for (done, (y, row)) in receiver.iter().enumerate() {
+                for (x, pixel) in row.into_iter().enumerate() {
+                    image.put_pixel(x as u32, y, pixel);
+                }
+                progress((done + 1) as f32 / self.height.max(1) as f32);
+            }
+        });
+        image
     }
 
     /// Where a world point lands in pixel coordinates (y down).
@@ -142,6 +251,12 @@ impl<'a> ReferenceRenderer<'a> {
             .map(|i| distance_to_segment(centre, corners[i], corners[(i + 1) % 3]))
             .fold(f32::INFINITY, f32::min)
     }
+}
+
+/// A 0..1 colour in 8 bits, as the 8-bit render target stores it.
+fn to_rgba8(colour: Vec3) -> Rgba<u8> {
+    let c = (colour.clamp(Vec3::ZERO, Vec3::ONE) * 255.0).round();
+    Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
 }
 
 fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {

@@ -6,16 +6,23 @@ use super::LightingTerms;
 pub use crate::scene::TermView;
 
 impl TermView {
-    /// The value this view shows for `terms`, computed with unit normal `n`.
+    /// The value this view shows for `terms`, computed with unit normal `n`, where nothing is
+    /// occluded.
     pub fn pick(self, terms: &LightingTerms, n: Vec3) -> Vec3 {
+        self.pick_occluded(terms, n, 1.0, 1.0)
+    }
+
+    /// The value this view shows for `terms`, computed with unit normal `n`, with the shadow
+    /// factor `shadow` (mean visibility of the casting lights) and the AO factor `ao`.
+    pub fn pick_occluded(self, terms: &LightingTerms, n: Vec3, shadow: f32, ao: f32) -> Vec3 {
         match self {
             TermView::Full => terms.total(),
             TermView::Ambient => terms.ambient,
             TermView::Diffuse => terms.diffuse,
             TermView::Specular => terms.specular,
             TermView::Normals => n * 0.5 + Vec3::splat(0.5),
-            // Without occlusion every light reaches the point and nothing hides the sky.
-            TermView::Shadow | TermView::Ao => Vec3::ONE,
+            TermView::Shadow => Vec3::splat(shadow),
+            TermView::Ao => Vec3::splat(ao),
         }
     }
 }
