@@ -95,19 +95,31 @@ impl Bvh {
     pub fn closest_hit(&self, ray: &Ray) -> Option<Hit> {
         let inverse = ray.direction.recip();
         let mut best: Option<(f32, BvhTriangle, Vec3)> = None;
-        let mut stack = Vec::with_capacity(64);
-        if !self.nodes.is_empty() {
-            stack.push(0u32);
+        // Nodes to visit with the distance at which the ray enters them, the nearer child
+        // on top, so that near hits shrink the search early.
+        let mut stack: Vec<(u32, f32)> = Vec::with_capacity(64);
+        if let Some(root) = self.nodes.first()
+            && let Some(entry) = slab_entry(root, ray.origin, inverse, f32::INFINITY)
+        {
+            stack.push((0, entry));
         }
-        while let Some(i) = stack.pop() {
-            let node = &self.nodes[i as usize];
+        while let Some((i, entry)) = stack.pop() {
             let limit = best.as_ref().map_or(f32::INFINITY, |b| b.0);
-            if !slab_hit(node, ray.origin, inverse, limit) {
+            if entry > limit {
                 continue;
             }
+            let node = &self.nodes[i as usize];
             if node.count == 0 {
-                stack.push(node.first);
-                stack.push(node.first + 1);
+                let children = [node.first, node.first + 1].map(|c| {
+                    slab_entry(&self.nodes[c as usize], ray.origin, inverse, limit)
+                        .map(|entry| (c, entry))
+                });
+                match children {
+                    [Some(a), Some(b)] if a.1 <= b.1 => stack.extend([b, a]),
+                    [Some(a), Some(b)] => stack.extend([a, b]),
+                    [Some(only), None] | [None, Some(only)] => stack.push(only),
+                    [None, None] => {}
+                }
                 continue;
             }
             let range = node.first as usize..(node.first + node.count) as usize;
@@ -148,7 +160,7 @@ impl Bvh {
         }
         while let Some(i) = stack.pop() {
             let node = &self.nodes[i as usize];
-            if !slab_hit(node, origin, inverse, max_t) {
+            if slab_entry(node, origin, inverse, max_t).is_none() {
                 continue;
             }
             if node.count == 0 {
@@ -227,15 +239,17 @@ fn split(nodes: &mut Vec<Node>, triangles: &mut [BvhTriangle], index: usize) {
     }
 }
 
-/// Whether the ray meets the node's box at some distance in [0, `limit`].
-fn slab_hit(node: &Node, origin: Vec3, inverse: Vec3, limit: f32) -> bool {
+/// Where the ray enters the node's box (0 if it starts inside), if it meets the box at some
+/// distance in [0, `limit`].
+fn slab_entry(node: &Node, origin: Vec3, inverse: Vec3, limit: f32) -> Option<f32> {
     let t1 = (node.min - origin) * inverse;
     let t2 = (node.max - origin) * inverse;
     // f32::min/max drop a NaN (0·∞ where the origin lies in a slab's plane), keeping the
     // other bound, so such a ray is not lost.
     let near = t1.x.min(t2.x).max(t1.y.min(t2.y)).max(t1.z.min(t2.z));
     let far = t1.x.max(t2.x).min(t1.y.max(t2.y)).min(t1.z.max(t2.z));
-    far >= near.max(0.0) && near <= limit
+    let near = near.max(0.0);
+    (far >= near && near <= limit).then_some(near)
 }
 
 /// Möller–Trumbore without culling: the distance to the triangle, if in front of the origin.
