@@ -163,6 +163,8 @@ fn traced_shadows_and_ao_render_through_the_reference() {
         "traced",
         "--term",
         "shadow",
+        "--ao-samples",
+        "64",
         "--size",
         "160x120",
         "--out",
@@ -204,7 +206,7 @@ fn traced_mixed_with_gpu_techniques_is_refused() {
     let dir = out_dir("render_traced_refused");
     let out = dir.join("never.png");
     let out_arg = out.to_str().expect("utf-8 path");
-    let cases: [(&[&str], &[&str]); 3] = [
+    let cases: [(&[&str], &[&str]); 4] = [
         (
             &["--shadows", "traced", "--ao", "ssao"],
             &["CPU reference", "--ao traced or --ao off", "not --ao ssao"],
@@ -216,6 +218,10 @@ fn traced_mixed_with_gpu_techniques_is_refused() {
         (
             &["--shadows", "traced", "--msaa"],
             &["--msaa", "CPU reference"],
+        ),
+        (
+            &["--shadows", "traced", "--ao", "off", "--ao-samples", "64"],
+            &["--ao-samples", "--ao traced"],
         ),
     ];
     for (args, expected) in cases {

@@ -150,6 +150,10 @@ pub struct RenderArgs {
     /// image). Default: the scene's `ambient_occlusion.technique`.
     #[arg(long, value_enum, value_name = "HOW")]
     pub ao: Option<AoFlag>,
+    /// Hemisphere rays per point for --ao traced, 1..=65536, rounded to a square (default
+    /// 256); the AO factor's Monte Carlo error is at most 0.5/√N.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=65536))]
+    pub ao_samples: Option<u32>,
     /// What the image shows: the full equation, one term, the normals, the shadow factor or
     /// the AO factor (default: the scene's `term`).
     #[arg(long, value_name = "TERM", value_parser = term_parser())]

@@ -110,6 +110,21 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         )
         .into());
     }
+    let plan = match (plan, args.ao_samples) {
+        (Plan::Traced(options), Some(samples)) if options.ambient_occlusion => {
+            Plan::Traced(TraceOptions {
+                ao_samples: samples,
+                ..options
+            })
+        }
+        (_, Some(_)) => {
+            return Err(UsageError(
+                "--ao-samples counts the rays of traced AO: use it with --ao traced".into(),
+            )
+            .into());
+        }
+        (plan, None) => plan,
+    };
     check_output_path(&args.out)?;
 
     let (shadows, ao) = match plan {
