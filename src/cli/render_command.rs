@@ -190,3 +190,68 @@ fn check_output_path(out: &Path) -> Result<(), UsageError> {
     super::check_out_folder(out)?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings(shadows: ShadowTechnique, ao: AoTechnique) -> RenderSettings {
+        let mut settings = RenderSettings::default();
+        settings.shadows.technique = shadows;
+        settings.ambient_occlusion.technique = ao;
+        settings
+    }
+
+    fn traced(shadows: bool, ambient_occlusion: bool) -> Plan {
+        Plan::Traced(TraceOptions {
+            shadows,
+            ambient_occlusion,
+            ..TraceOptions::default()
+        })
+    }
+
+    #[test]
+    fn flags_left_out_follow_the_scene() {
+        use {AoTechnique as A, ShadowTechnique as S};
+        let both_on = settings(S::Map, A::Ssao);
+        let both_off = settings(S::Off, A::Off);
+        let choose = |s, a, settings: &RenderSettings| Plan::choose(s, a, settings).ok();
+        // No flag: the GPU draws the scene's techniques.
+        assert_eq!(
+            choose(None, None, &both_on),
+            Some(Plan::Gpu(S::Map, A::Ssao))
+        );
+        assert_eq!(
+            choose(Some(ShadowsFlag::Off), None, &both_on),
+            Some(Plan::Gpu(S::Off, A::Ssao))
+        );
+        assert_eq!(
+            choose(None, Some(AoFlag::Ssao), &both_off),
+            Some(Plan::Gpu(S::Off, A::Ssao))
+        );
+        // One traced: the other follows the scene, as traced or off.
+        let shadows_traced = Some(ShadowsFlag::Traced);
+        assert_eq!(
+            choose(shadows_traced, None, &both_on),
+            Some(traced(true, true))
+        );
+        assert_eq!(
+            choose(shadows_traced, None, &both_off),
+            Some(traced(true, false))
+        );
+        assert_eq!(
+            choose(None, Some(AoFlag::Traced), &both_on),
+            Some(traced(true, true))
+        );
+        assert_eq!(
+            choose(Some(ShadowsFlag::Off), Some(AoFlag::Traced), &both_on),
+            Some(traced(false, true))
+        );
+        // A GPU technique named beside a traced one is refused.
+        assert_eq!(choose(shadows_traced, Some(AoFlag::Ssao), &both_off), None);
+        assert_eq!(
+            choose(Some(ShadowsFlag::Map), Some(AoFlag::Traced), &both_off),
+            None
+        );
+    }
+}
