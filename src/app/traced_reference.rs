@@ -10,11 +10,11 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::thread::JoinHandle;
 
-use glam::Vec3;
 use image::RgbaImage;
 
-use crate::scene::Scene;
+use crate::scene::{AoTechnique, Scene, ShadowTechnique};
 use crate::shading::reference::ReferenceRenderer;
+use crate::shading::trace::TraceOptions;
 
 /// Seconds the view must stay unchanged before a trace starts.
 pub const SETTLE_S: f64 = 0.3;
@@ -195,32 +195,26 @@ impl TracedReference {
     }
 }
 
-/// The CPU reference's image of `key`'s view with the scene's model: what B shows. Rows are
-/// checked for cancellation, so a stale trace stops within a row.
+/// AO rays per evaluation in the window's traced view: a 8×8 grid (σ ≤ 0.5/8 ≈ 0.06), a
+/// quarter of `render --ao traced`'s default, so a view traces in seconds, not minutes.
+pub const WINDOW_AO_SAMPLES: u32 = 64;
+
+/// The CPU reference's image of `key`'s view with the scene's model, shadows and AO traced
+/// where the scene has them on: what B shows. `None` once cancelled.
 pub fn trace_view(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
     let [width, height] = key.size;
-    let reference = ReferenceRenderer::new(&key.scene, width, height);
-    let model = key.scene.settings.model;
-    let background = key.scene.settings.background;
-    let mut image = RgbaImage::new(width, height);
-    for y in 0..height {
-        if control.cancelled() {
-            return None;
-        }
-        for x in 0..width {
-            let colour = reference
-                .pixel(model, x, y)
-                .map_or(background, |p| p.colour);
-            let c = colour.clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
-            image.put_pixel(
-                x,
-                y,
-                image::Rgba([c.x.round() as u8, c.y.round() as u8, c.z.round() as u8, 255]),
-            );
-        }
-        control.set_progress((y + 1) as f32 / height as f32);
-    }
-    Some(image)
+    let settings = &key.scene.settings;
+    let options = TraceOptions {
+        shadows: settings.shadows.technique != ShadowTechnique::Off,
+        ambient_occlusion: settings.ambient_occlusion.technique != AoTechnique::Off,
+        ao_samples: WINDOW_AO_SAMPLES,
+    };
+    ReferenceRenderer::new(&key.scene, width, height).render_image_until(
+        settings.model,
+        options,
+        &|f| control.set_progress(f),
+        &control.cancelled,
+    )
 }
 
 impl Drop for TracedReference {

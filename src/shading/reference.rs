@@ -2,7 +2,7 @@
 //! must show, and what the pixel inspector explains. With a [`Tracer`] it also traces hard
 //! shadows and ambient occlusion ([`super::trace`]), and renders whole images with them.
 
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc;
 
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
@@ -186,6 +186,21 @@ impl<'a> ReferenceRenderer<'a> {
         options: TraceOptions,
         progress: &dyn Fn(f32),
     ) -> RgbaImage {
+        let never = AtomicBool::new(false);
+        let image = self.render_image_until(model, options, progress, &never);
+        image.unwrap_or_else(|| RgbaImage::new(self.width, self.height))
+    }
+
+    /// [`ReferenceRenderer::render_image`] that stops (`None`) once `cancelled` is set: each
+    /// worker looks before every row, so a stale image stops within a row (the window's
+    /// traced view cancels a trace when the view changes).
+    pub fn render_image_until(
+        &self,
+        model: ShadingModel,
+        options: TraceOptions,
+        progress: &dyn Fn(f32),
+        cancelled: &AtomicBool,
+    ) -> Option<RgbaImage> {
         let tracer = self.tracer(options);
         let background = to_rgba8(self.scene.settings.background);
         let next_row = AtomicU32::new(0);
@@ -199,7 +214,7 @@ impl<'a> ReferenceRenderer<'a> {
                 scope.spawn(move || {
                     loop {
                         let y = next_row.fetch_add(1, Ordering::Relaxed);
-                        if y >= self.height {
+                        if y >= self.height || cancelled.load(Ordering::Relaxed) {
                             break;
                         }
                         let row = (0..self.width)
@@ -222,7 +237,7 @@ impl<'a> ReferenceRenderer<'a> {
                 progress((done + 1) as f32 / self.height.max(1) as f32);
             }
         });
-        image
+        (!cancelled.load(Ordering::Relaxed)).then_some(image)
     }
 
     /// Where a world point lands in pixel coordinates (y down).
