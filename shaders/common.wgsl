@@ -51,7 +51,8 @@ struct Object {
     diffuse: vec4<f32>,
     specular: vec4<f32>,
     shininess: f32,
-    _pad0: f32,
+    // 0: its surface ignores shadows (V = 1 for every light).
+    receives_shadows: u32,
     _pad1: f32,
     _pad2: f32,
 }

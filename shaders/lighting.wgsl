@@ -7,6 +7,9 @@ struct Terms {
     ambient: vec3<f32>,
     diffuse: vec3<f32>,
     specular: vec3<f32>,
+    // Σ V and how many lights it sums, over the lights that cast: the shadow term view.
+    visibility_sum: f32,
+    visibility_count: f32,
 }
 
 // max(cos, 0)^exponent; zero where the surface faces away, even for exponent 0.
@@ -86,22 +89,30 @@ fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 }
 
 fn no_terms() -> Terms {
-    return Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0));
+    return Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), 0.0, 0.0);
 }
 
 // Light `i`'s ambient, diffuse and specular added to `terms`, each scaled by its attenuation
 // and spot cone (ambient too, as in OpenGL's fixed function). The diffuse and specular only
-// count where N·L > 0, so a face turned away from a light gets none of its highlight.
-// `diffuse_factor` and `specular_lobe` are the model's diffuse form and lobe.
+// count where N·L > 0, so a face turned away from a light gets none of its highlight. Both are
+// scaled by the light's shadow visibility V (shadow.wgsl); the ambient is light from
+// everywhere, so no shadow touches it. `diffuse_factor` and `specular_lobe` are the model's
+// diffuse form and lobe.
 fn add_light(terms: Terms, i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) -> Terms {
     let inc = incidence(i, kind, p);
     let l = inc.l;
     let n_dot_l = dot(n, l);
     var sum = terms;
     sum.ambient += inc.factor * object.ambient.rgb * frame.lights[i].ambient.rgb;
+    let visibility = shadow_visibility(i, kind, p, n, l);
     if n_dot_l > 0.0 {
-        sum.diffuse += inc.factor * diffuse_factor(n_dot_l) * object.diffuse.rgb * frame.lights[i].diffuse.rgb;
-        sum.specular += inc.factor * specular_lobe(n, l, v) * frame.lights[i].specular.rgb;
+        let lit = inc.factor * visibility;
+        sum.diffuse += lit * diffuse_factor(n_dot_l) * object.diffuse.rgb * frame.lights[i].diffuse.rgb;
+        sum.specular += lit * specular_lobe(n, l, v) * frame.lights[i].specular.rgb;
+    }
+    if light_casts(i) {
+        sum.visibility_sum += visibility;
+        sum.visibility_count += 1.0;
     }
     return sum;
 }
@@ -135,8 +146,15 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
         case TERM_NORMALS: {
             return n * 0.5 + vec3<f32>(0.5);
         }
-        case TERM_SHADOW, TERM_AO: {
-            // Without occlusion every light reaches the point and nothing hides the sky.
+        case TERM_SHADOW: {
+            // The mean V over the casting lights; white where none casts or shadows are off.
+            if terms.visibility_count > 0.0 {
+                return vec3<f32>(terms.visibility_sum / terms.visibility_count);
+            }
+            return vec3<f32>(1.0);
+        }
+        case TERM_AO: {
+            // Without occlusion nothing hides the sky.
             return vec3<f32>(1.0);
         }
         default: {

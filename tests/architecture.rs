@@ -82,7 +82,12 @@ fn no_rust_file_is_over_six_hundred_lines() {
 fn entry_points_live_only_in_the_evaluation_parts() {
     // A model's shader is the shared parts plus its row's lobe, diffuse form and evaluation;
     // only the evaluations (and the passes that are not models) have entry points.
-    let own_passes = ["unlit.wgsl", "wireframe.wgsl", "composite.wgsl"];
+    let own_passes = [
+        "unlit.wgsl",
+        "wireframe.wgsl",
+        "composite.wgsl",
+        "shadow_depth.wgsl",
+    ];
     for path in files("shaders", ".wgsl") {
         let text = read(&path);
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned());

@@ -19,6 +19,13 @@ pub enum RenderError {
          lower its detail"
     )]
     MeshTooLarge { mesh: String, bytes: u64, max: u64 },
+    #[error(
+        "shadow map resolution {resolution} is beyond this GPU's limit of {max} texels per side \
+         (max_texture_dimension_2d); choose {max} or less"
+    )]
+    ShadowResolution { resolution: u32, max: u32 },
+    #[error("the shadow maps need {layers} layers, more than this GPU allows ({max})")]
+    ShadowLayers { layers: u32, max: u32 },
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
 }

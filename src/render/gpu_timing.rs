@@ -11,6 +11,9 @@
 //! 3. `mark_submitted`, once that encoder is submitted, asks for the read-back to be mapped;
 //! 4. `collect` (after a non-blocking `device.poll`) reads the mapped slots and frees them.
 //!
+//! The shadow maps' depth passes of the same frame write their timestamps into the same slot
+//! (after the scene pass's two), so a [`PassMeasurement`] carries their summed time too.
+//!
 //! A result therefore arrives a frame or two after its pass. A missing feature is reported
 //! as [`GpuTime::Unsupported`] / [`PipelineStats::Unsupported`], never as zeros.
 
@@ -20,6 +23,7 @@ use std::sync::atomic::{AtomicU8, Ordering};
 
 use super::renderer::DrawMode;
 use super::resources::Creator;
+use super::shadow::MAX_SHADOW_LAYERS;
 
 /// Scene passes that can be in flight (encoded, submitted or being read back) at once.
 pub const MEASUREMENT_RING: usize = 4;
@@ -31,9 +35,16 @@ const STATISTICS: wgpu::PipelineStatisticsTypes =
         .union(wgpu::PipelineStatisticsTypes::CLIPPER_PRIMITIVES_OUT)
         .union(wgpu::PipelineStatisticsTypes::FRAGMENT_SHADER_INVOCATIONS);
 const STATISTICS_COUNT: u64 = 4;
+/// Timestamps per slot: the scene pass's begin and end, then each shadow pass's (at most one
+/// pass per map layer). An "ao" pass would take the next pair after the shadow ones.
+const SCENE_TIMESTAMPS: u32 = 2;
+pub(crate) const SHADOW_TIMESTAMPS_START: u32 = SCENE_TIMESTAMPS;
+const TIMESTAMP_COUNT: u32 = SCENE_TIMESTAMPS + 2 * MAX_SHADOW_LAYERS as u32;
 /// Where in a slot's buffers each kind of result lies; resolves need 256-byte offsets.
 const TIMESTAMPS_OFFSET: u64 = 0;
-const STATISTICS_OFFSET: u64 = wgpu::QUERY_RESOLVE_BUFFER_ALIGNMENT;
+const STATISTICS_OFFSET: u64 = (TIMESTAMP_COUNT as u64 * 8)
+    .div_ceil(wgpu::QUERY_RESOLVE_BUFFER_ALIGNMENT)
+    * wgpu::QUERY_RESOLVE_BUFFER_ALIGNMENT;
 const SLOT_BYTES: u64 = STATISTICS_OFFSET + STATISTICS_COUNT * 8;
 /// Results kept until taken; beyond this the oldest is dropped.
 const READY_CAPACITY: usize = 2 * MEASUREMENT_RING;
@@ -62,7 +73,8 @@ impl MeasurementSupport {
     }
 }
 
-/// The scene pass's start and end timestamps, in GPU ticks.
+/// A pass's start and end timestamps, in GPU ticks. For several passes summed (the shadow
+/// passes of a frame), `begin` is the first one's and `end − begin` the sum of their durations.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PassTimestamps {
     pub begin: u64,
@@ -133,13 +145,21 @@ impl PipelineStats {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct MeasurementId(pub u64);
 
-/// What one scene pass cost.
+/// What one scene pass cost, and the passes of its frame recorded with it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PassMeasurement {
     pub id: MeasurementId,
     pub mode: DrawMode,
+    /// The scene pass alone.
     pub gpu_time: GpuTime,
+    /// The scene pass alone.
     pub stats: PipelineStats,
+    /// All shadow-map depth passes of the frame together; `None` when there were none.
+    pub shadow: Option<GpuTime>,
+    /// How many depth passes `shadow` sums: one per directional or spot light, six per point.
+    pub shadow_passes: u32,
+    // An ambient-occlusion pass adds `ao: Option<GpuTime>` here the same way, its timestamps
+    // after the shadow passes' in the slot's query set.
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -161,14 +181,38 @@ struct Slot {
     resolve: wgpu::Buffer,
     readback: wgpu::Buffer,
     state: SlotState,
-    pending: Option<(MeasurementId, DrawMode)>,
+    pending: Option<Pending>,
     mapped: Arc<AtomicU8>,
+}
+
+/// What a slot in flight was taken for.
+#[derive(Clone, Copy, Debug)]
+struct Pending {
+    id: MeasurementId,
+    mode: DrawMode,
+    shadow_passes: u32,
 }
 
 /// The queries one pass writes into.
 pub(crate) struct PassQueries<'a> {
     pub timestamps: Option<wgpu::RenderPassTimestampWrites<'a>>,
     pub statistics: Option<&'a wgpu::QuerySet>,
+    /// Shadow pass k writes its begin and end at `SHADOW_TIMESTAMPS_START + 2k` and the next.
+    pub shadow_timestamps: Option<&'a wgpu::QuerySet>,
+}
+
+impl PassQueries<'_> {
+    /// Shadow pass `k`'s timestamp writes, where the device has timestamps.
+    pub fn shadow_writes(&self, k: u32) -> Option<wgpu::RenderPassTimestampWrites<'_>> {
+        let first = SHADOW_TIMESTAMPS_START + 2 * k;
+        self.shadow_timestamps
+            .filter(|_| first + 1 < TIMESTAMP_COUNT)
+            .map(|query_set| wgpu::RenderPassTimestampWrites {
+                query_set,
+                beginning_of_pass_write_index: Some(first),
+                end_of_pass_write_index: Some(first + 1),
+            })
+    }
 }
 
 /// The ring of query slots and the results read back from it.
@@ -193,7 +237,7 @@ impl GpuMeasurements {
                     creator.query_set(&wgpu::QuerySetDescriptor {
                         label: Some(&format!("GpuMeasurements::timestamps[{i}]")),
                         ty: wgpu::QueryType::Timestamp,
-                        count: 2,
+                        count: TIMESTAMP_COUNT,
                     })
                 });
                 let statistics = support.pipeline_statistics.then(|| {
@@ -250,10 +294,15 @@ impl GpuMeasurements {
 
     /// Takes a slot for one pass. `None`: every slot is in flight, the pass goes unmeasured.
     /// Without any feature the (unsupported) result is ready at once and no slot is used.
-    pub fn begin(&mut self, mode: DrawMode) -> Option<(MeasurementId, Option<usize>)> {
+    /// `shadow_passes`: the depth passes recorded with it.
+    pub fn begin(
+        &mut self,
+        mode: DrawMode,
+        shadow_passes: u32,
+    ) -> Option<(MeasurementId, Option<usize>)> {
         if !self.support.any() {
             let id = self.new_id();
-            let unsupported = self.unsupported_result(id, mode);
+            let unsupported = self.unsupported_result(id, mode, shadow_passes);
             self.push_ready(unsupported);
             return Some((id, None));
         }
@@ -264,7 +313,11 @@ impl GpuMeasurements {
         let id = self.new_id();
         let slot = &mut self.slots[index];
         slot.state = SlotState::Encoded;
-        slot.pending = Some((id, mode));
+        slot.pending = Some(Pending {
+            id,
+            mode,
+            shadow_passes,
+        });
         Some((id, Some(index)))
     }
 
@@ -280,6 +333,7 @@ impl GpuMeasurements {
                     end_of_pass_write_index: Some(1),
                 }),
             statistics: slot.statistics.as_ref(),
+            shadow_timestamps: slot.timestamps.as_ref(),
         }
     }
 
@@ -287,7 +341,9 @@ impl GpuMeasurements {
     pub fn finish(&self, encoder: &mut wgpu::CommandEncoder, index: usize) {
         let slot = &self.slots[index];
         if let Some(set) = &slot.timestamps {
-            encoder.resolve_query_set(set, 0..2, &slot.resolve, TIMESTAMPS_OFFSET);
+            let shadow = slot.pending.map_or(0, |p| p.shadow_passes);
+            let count = (SCENE_TIMESTAMPS + 2 * shadow).min(TIMESTAMP_COUNT);
+            encoder.resolve_query_set(set, 0..count, &slot.resolve, TIMESTAMPS_OFFSET);
         }
         if let Some(set) = &slot.statistics {
             encoder.resolve_query_set(set, 0..1, &slot.resolve, STATISTICS_OFFSET);
@@ -316,7 +372,7 @@ impl GpuMeasurements {
     pub fn collect(&mut self) {
         let mut order: [usize; MEASUREMENT_RING] = std::array::from_fn(|i| i);
         let order = &mut order[..self.slots.len()];
-        order.sort_by_key(|&i| self.slots[i].pending.map(|(id, _)| id));
+        order.sort_by_key(|&i| self.slots[i].pending.map(|p| p.id));
         for &index in order.iter() {
             let slot = &self.slots[index];
             if slot.state != SlotState::Mapping {
@@ -355,7 +411,11 @@ impl GpuMeasurements {
 
     fn read_slot(&self, index: usize) -> Option<PassMeasurement> {
         let slot = &self.slots[index];
-        let (id, mode) = slot.pending?;
+        let Pending {
+            id,
+            mode,
+            shadow_passes,
+        } = slot.pending?;
         let data = slot.readback.get_mapped_range(..).ok()?;
         let word = |offset: u64| -> u64 {
             let at = offset as usize;
@@ -374,6 +434,24 @@ impl GpuMeasurements {
                 adapter: self.support.adapter.clone(),
             }
         };
+        let shadow = (shadow_passes > 0).then(|| {
+            if slot.timestamps.is_none() {
+                return GpuTime::Unsupported {
+                    adapter: self.support.adapter.clone(),
+                };
+            }
+            let passes = shadow_passes.min((TIMESTAMP_COUNT - SHADOW_TIMESTAMPS_START) / 2);
+            let at = |k: u32| TIMESTAMPS_OFFSET + u64::from(SHADOW_TIMESTAMPS_START + k) * 8;
+            let ticks: u64 = (0..passes)
+                .map(|k| word(at(2 * k + 1)).saturating_sub(word(at(2 * k))))
+                .sum();
+            let begin = word(at(0));
+            GpuTime::Measured(PassTimestamps {
+                begin,
+                end: begin + ticks,
+                period_ns: self.period_ns,
+            })
+        });
         let stats = if slot.statistics.is_some() {
             // Written in the order of the flags' bits, lowest first.
             PipelineStats::Measured(PipelineCounts {
@@ -392,6 +470,8 @@ impl GpuMeasurements {
             mode,
             gpu_time,
             stats,
+            shadow,
+            shadow_passes,
         })
     }
 
@@ -401,16 +481,24 @@ impl GpuMeasurements {
         id
     }
 
-    fn unsupported_result(&self, id: MeasurementId, mode: DrawMode) -> PassMeasurement {
+    fn unsupported_result(
+        &self,
+        id: MeasurementId,
+        mode: DrawMode,
+        shadow_passes: u32,
+    ) -> PassMeasurement {
+        let adapter = self.support.adapter.clone();
         PassMeasurement {
             id,
             mode,
             gpu_time: GpuTime::Unsupported {
-                adapter: self.support.adapter.clone(),
+                adapter: adapter.clone(),
             },
             stats: PipelineStats::Unsupported {
-                adapter: self.support.adapter.clone(),
+                adapter: adapter.clone(),
             },
+            shadow: (shadow_passes > 0).then_some(GpuTime::Unsupported { adapter }),
+            shadow_passes,
         }
     }
 

@@ -15,6 +15,7 @@ mod readback;
 mod renderer;
 mod resources;
 mod shader_reload;
+mod shadow;
 pub mod shader_source;
 pub mod shaders;
 mod specialised;
@@ -38,6 +39,10 @@ pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
 pub use resources::ResourceCounts;
 pub use shader_reload::ShaderReload;
 pub use shader_source::ShaderSet;
+pub use shadow::{
+    LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightLayers, ShadowLightUniform, ShadowMapView,
+    ShadowUniforms,
+};
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};

@@ -20,6 +20,8 @@ pub(crate) struct Warmup {
     targets: Vec<RenderTarget>,
     frame: wgpu::BindGroup,
     object: wgpu::BindGroup,
+    /// The renderer's shadows-off group 2 (shared, not made here).
+    shadows: wgpu::BindGroup,
     vertices: wgpu::Buffer,
 }
 
@@ -28,6 +30,7 @@ impl Warmup {
         creator: &mut Creator<'_>,
         frame_layout: &wgpu::BindGroupLayout,
         object_layout: &wgpu::BindGroupLayout,
+        shadows: wgpu::BindGroup,
     ) -> Self {
         let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
@@ -87,6 +90,7 @@ impl Warmup {
             targets,
             frame,
             object,
+            shadows,
             vertices,
         }
     }
@@ -112,6 +116,7 @@ impl Warmup {
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);
+            pass.set_bind_group(2, &self.shadows, &[]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..3, 0..1);
         }

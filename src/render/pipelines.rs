@@ -26,6 +26,8 @@ pub enum PassKind {
 pub struct Pipelines {
     pub frame_layout: wgpu::BindGroupLayout,
     pub object_layout: wgpu::BindGroupLayout,
+    /// Group 2: the shadow maps (see [`super::shadow`]); unlit and wireframe passes ignore it.
+    pub shadow_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
     /// Each live pass's module body (prelude and files, no draw part), as last built: what
@@ -53,9 +55,14 @@ impl Pipelines {
         };
         let frame_layout = uniform_layout("Pipelines::frame_layout", false);
         let object_layout = uniform_layout("Pipelines::object_layout", true);
+        let shadow_layout = super::shadow::bind_group_layout(creator);
         let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Pipelines::layout"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
+            bind_group_layouts: &[
+                Some(&frame_layout),
+                Some(&object_layout),
+                Some(&shadow_layout),
+            ],
             immediate_size: 0,
         });
 
@@ -76,6 +83,7 @@ impl Pipelines {
         Self {
             frame_layout,
             object_layout,
+            shadow_layout,
             layout,
             pipelines,
             bodies,

@@ -12,6 +12,7 @@ use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
 use super::resources::{Creator, ResourceCounts};
+use super::shadow::{ShadowMapView, Shadows};
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::wireframe::WireframeKind;
@@ -66,6 +67,8 @@ struct Draw {
     mesh: MeshKind,
     slot: u32,
     lit: bool,
+    /// Drawn into the shadow maps (never a light marker).
+    casts: bool,
 }
 
 pub struct Renderer {
@@ -92,6 +95,7 @@ pub struct Renderer {
     /// Every GPU object created so far, mesh buffers and measurement slots included.
     created: ResourceCounts,
     measurements: GpuMeasurements,
+    shadows: Shadows,
 }
 
 impl Renderer {
@@ -141,7 +145,9 @@ impl Renderer {
             }],
         });
         let measurements = GpuMeasurements::new(&mut creator, queue);
-        let specialised = SpecialisedPipelines::new(&mut creator, queue, &pipelines);
+        let shadows = Shadows::new(&mut creator, &pipelines);
+        let specialised =
+            SpecialisedPipelines::new(&mut creator, queue, &pipelines, shadows.bind_group());
         Self {
             device: device.clone(),
             queue: queue.clone(),
@@ -161,6 +167,7 @@ impl Renderer {
             startup_error,
             created,
             measurements,
+            shadows,
         }
     }
 
@@ -233,18 +240,25 @@ impl Renderer {
         }
         self.draws.clear();
         self.object_bytes.clear();
-        let mut push = |uniforms: ObjectUniforms, mesh, lit, draws: &mut Vec<Draw>| {
+        let mut push = |uniforms: ObjectUniforms, mesh, lit, casts, draws: &mut Vec<Draw>| {
             let slot = draws.len() as u32;
             let bytes = bytemuck::bytes_of(&uniforms);
             self.object_bytes.extend_from_slice(bytes);
             self.object_bytes
                 .resize((slot as usize + 1) * OBJECT_SLOT_SIZE as usize, 0);
-            draws.push(Draw { mesh, slot, lit });
+            draws.push(Draw {
+                mesh,
+                slot,
+                lit,
+                casts,
+            });
         };
         let mut draws = std::mem::take(&mut self.draws);
         for object in &scene.objects {
-            let uniforms = ObjectUniforms::new(&object.transform, &object.material);
-            push(uniforms, object.mesh.clone(), true, &mut draws);
+            let mut uniforms = ObjectUniforms::new(&object.transform, &object.material);
+            uniforms.receives_shadows = u32::from(object.receives_shadows);
+            let mesh = object.mesh.clone();
+            push(uniforms, mesh, true, object.casts_shadows, &mut draws);
         }
         if scene.settings.show_light_markers {
             for light in Light::active(&scene.lights) {
@@ -252,6 +266,7 @@ impl Renderer {
                     push(
                         ObjectUniforms::unlit(&transform, light.diffuse),
                         MARKER_MESH,
+                        false,
                         false,
                         &mut draws,
                     );
@@ -276,7 +291,19 @@ impl Renderer {
         self.wireframe = scene.settings.wireframe;
         self.constants = DrawConstants::of(scene);
         self.specialised.install(&mut self.created);
-        Ok(())
+        let mut creator = Creator::new(&self.device, &mut self.created);
+        self.shadows.prepare(&mut creator, &self.queue, scene)
+    }
+
+    /// This frame's shadow maps and the views each casting light drew them with (the
+    /// shadow-map panel shows a layer; the window draws the frusta). `None` with shadows off.
+    pub fn shadow_map(&self) -> Option<ShadowMapView<'_>> {
+        self.shadows.map_view()
+    }
+
+    /// Depth pipelines the shadow maps have built so far (one per cull mode used).
+    pub fn shadow_pipeline_count(&self) -> usize {
+        self.shadows.depth_pipeline_count()
     }
 
     /// Records the scene pass for `model` into `target`, with what [`Renderer::prepare`] wrote.
@@ -313,7 +340,8 @@ impl Renderer {
         target: &RenderTarget,
     ) -> Option<MeasurementId> {
         let mode = mode.into();
-        let Some((id, slot)) = self.measurements.begin(mode) else {
+        let shadow_passes = self.shadows.passes().len() as u32;
+        let Some((id, slot)) = self.measurements.begin(mode, shadow_passes) else {
             self.record(encoder, mode, target, None);
             return None;
         };
@@ -378,6 +406,19 @@ impl Renderer {
         target: &RenderTarget,
         queries: Option<PassQueries<'_>>,
     ) {
+        // The maps first, in the same encoder: the scene pass reads them.
+        let casters = self
+            .draws
+            .iter()
+            .filter(|d| d.casts)
+            .filter_map(|d| Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32)));
+        self.shadows.encode(
+            encoder,
+            &self.frame_bind_group,
+            &self.object_bind_group,
+            casters,
+            queries.as_ref(),
+        );
         let (timestamp_writes, statistics) = match queries {
             Some(q) => (q.timestamps, q.statistics),
             None => (None, None),
@@ -394,6 +435,7 @@ impl Renderer {
             pass.begin_pipeline_statistics_query(set, 0);
         }
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
+        pass.set_bind_group(2, self.shadows.bind_group(), &[]);
         for draw in &self.draws {
             let Some(mesh) = self.meshes.get(&draw.mesh) else {
                 continue;

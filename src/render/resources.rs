@@ -16,6 +16,7 @@ pub struct ResourceCounts {
     pub shader_modules: u64,
     pub pipelines: u64,
     pub query_sets: u64,
+    pub samplers: u64,
 }
 
 impl ResourceCounts {
@@ -29,6 +30,7 @@ impl ResourceCounts {
             + self.shader_modules
             + self.pipelines
             + self.query_sets
+            + self.samplers
     }
 }
 
@@ -85,6 +87,16 @@ impl<'a> Creator<'a> {
     ) -> wgpu::RenderPipeline {
         self.counts.pipelines += 1;
         self.device.create_render_pipeline(desc)
+    }
+
+    pub fn texture(&mut self, desc: &wgpu::TextureDescriptor<'_>) -> wgpu::Texture {
+        self.counts.textures += 1;
+        self.device.create_texture(desc)
+    }
+
+    pub fn sampler(&mut self, desc: &wgpu::SamplerDescriptor<'_>) -> wgpu::Sampler {
+        self.counts.samplers += 1;
+        self.device.create_sampler(desc)
     }
 
     pub fn query_set(&mut self, desc: &wgpu::QuerySetDescriptor<'_>) -> wgpu::QuerySet {

@@ -8,12 +8,17 @@ use std::fmt::Write;
 
 use super::draw_constants::{DRAW_PART_NAME, DrawPart, draw_part};
 use super::pipelines::PassKind;
-use crate::scene::{LightKind, MAX_LIGHTS, OutputMode, ROUGHNESS_RANGE, TermView};
+use super::shadow::{DEPTH_FILE, DEPTH_SOURCE, MAX_SHADOW_LAYERS};
+use crate::scene::{
+    LightKind, MAX_LIGHTS, OutputMode, PcfKernel, Projection, ROUGHNESS_RANGE, TermView,
+};
 use crate::shading::ShadingModel;
 use crate::shading::lobes::TOON_SPOT_THRESHOLD;
 
 pub const COMMON_FILE: &str = "common.wgsl";
 pub const LIGHTING_FILE: &str = "lighting.wgsl";
+/// Group 2 of the lit passes: the shadow maps and `shadow_visibility`.
+pub const SHADOW_FILE: &str = "shadow.wgsl";
 pub const UNLIT_FILE: &str = "unlit.wgsl";
 pub const WIREFRAME_FILE: &str = "wireframe.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
@@ -22,6 +27,7 @@ pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
 
 const COMMON: &str = include_str!("../../shaders/common.wgsl");
 const LIGHTING: &str = include_str!("../../shaders/lighting.wgsl");
+const SHADOW: &str = include_str!("../../shaders/shadow.wgsl");
 const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
 const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
 /// Standalone: copies an offscreen image into the window.
@@ -79,6 +85,28 @@ fn write_prelude() -> String {
         format!("const TOON_SPOT_THRESHOLD: f32 = {TOON_SPOT_THRESHOLD:?};"),
         "shading::lobes::TOON_SPOT_THRESHOLD",
     );
+    line(
+        format!("const MAX_SHADOW_LAYERS: u32 = {MAX_SHADOW_LAYERS}u;"),
+        "render::shadow::MAX_SHADOW_LAYERS",
+    );
+    for kernel in PcfKernel::ALL {
+        line(
+            format!("const PCF_{}: u32 = {}u;", kernel.constant_name(), kernel.id()),
+            "scene::PcfKernel",
+        );
+    }
+    for (name, projection) in [
+        ("ORTHOGRAPHIC", Projection::Orthographic),
+        ("PERSPECTIVE", Projection::Perspective),
+    ] {
+        line(
+            format!(
+                "const SHADOW_{name}: u32 = {}u;",
+                super::shadow::projection_id(projection)
+            ),
+            "render::shadow::projection_id",
+        );
+    }
     text
 }
 
@@ -101,7 +129,7 @@ pub fn light_constant(kind: LightKind) -> String {
 pub fn pass_parts(kind: PassKind) -> Vec<&'static str> {
     match kind {
         PassKind::Lit(model) => {
-            let mut parts = vec![COMMON_FILE, LIGHTING_FILE];
+            let mut parts = vec![COMMON_FILE, SHADOW_FILE, LIGHTING_FILE];
             parts.extend(model.spec().wgsl_parts().map(|(file, _)| file));
             parts
         }
@@ -115,6 +143,8 @@ pub fn embedded(file: &str) -> Option<&'static str> {
     match file {
         COMMON_FILE => Some(COMMON),
         LIGHTING_FILE => Some(LIGHTING),
+        SHADOW_FILE => Some(SHADOW),
+        DEPTH_FILE => Some(DEPTH_SOURCE),
         UNLIT_FILE => Some(UNLIT),
         WIREFRAME_FILE => Some(WIREFRAME),
         COMPOSITE_FILE => Some(COMPOSITE),
@@ -131,10 +161,12 @@ pub fn embedded(file: &str) -> Option<&'static str> {
 pub fn embedded_files() -> Vec<&'static str> {
     let mut files = vec![
         COMMON_FILE,
+        SHADOW_FILE,
         LIGHTING_FILE,
         UNLIT_FILE,
         WIREFRAME_FILE,
         COMPOSITE_FILE,
+        DEPTH_FILE,
     ];
     for model in ShadingModel::ALL {
         for (file, _) in model.spec().wgsl_parts() {
@@ -231,6 +263,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         .map(|kind| (super::shader_source::pass_name(kind), embedded_module(kind)))
         .collect();
     modules.push(("composite", COMPOSITE.to_owned()));
+    modules.push(("shadow-depth", super::shadow::depth_module_source()));
     modules
 }
 
@@ -261,6 +294,9 @@ mod tests {
                 "LIGHT_",
                 "OUTPUT_",
                 "ROUGHNESS_M",
+                "PCF_",
+                "SHADOW_",
+                "MAX_SHADOW_LAYERS",
             ] {
                 assert!(
                     !text.contains(&format!("const {name}")),
@@ -276,6 +312,7 @@ mod tests {
             pass_parts(PassKind::Lit(ShadingModel::Gouraud)),
             vec![
                 COMMON_FILE,
+                SHADOW_FILE,
                 LIGHTING_FILE,
                 "lobes/phong.wgsl",
                 "diffuse/lambert.wgsl",

@@ -82,10 +82,21 @@ pub(crate) struct SpecialisedPipelines {
 }
 
 impl SpecialisedPipelines {
-    pub fn new(creator: &mut Creator<'_>, queue: &wgpu::Queue, pipelines: &Pipelines) -> Self {
+    /// `shadows`: a group 2 bind group the warm-up draws can use (the shadows-off dummy).
+    pub fn new(
+        creator: &mut Creator<'_>,
+        queue: &wgpu::Queue,
+        pipelines: &Pipelines,
+        shadows: &wgpu::BindGroup,
+    ) -> Self {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
-        let warmup = Warmup::new(creator, &pipelines.frame_layout, &pipelines.object_layout);
+        let warmup = Warmup::new(
+            creator,
+            &pipelines.frame_layout,
+            &pipelines.object_layout,
+            shadows.clone(),
+        );
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),

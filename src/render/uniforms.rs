@@ -103,7 +103,9 @@ pub struct ObjectUniforms {
     pub diffuse: Vec4,
     pub specular: Vec4,
     pub shininess: f32,
-    pub _pad: [f32; 3],
+    /// 1: shadows fall on it; 0: V = 1 for every light (`receives_shadows: false`).
+    pub receives_shadows: u32,
+    pub _pad: [f32; 2],
 }
 
 impl ObjectUniforms {
@@ -115,7 +117,8 @@ impl ObjectUniforms {
             diffuse: material.diffuse.extend(0.0),
             specular: material.specular.extend(0.0),
             shininess: material.shininess,
-            _pad: [0.0; 3],
+            receives_shadows: 1,
+            _pad: [0.0; 2],
         }
     }
 
@@ -193,7 +196,7 @@ mod tests {
             (
                 "Object",
                 layout!(ObjectUniforms; model, normal_matrix, ambient, diffuse, specular,
-                    shininess),
+                    shininess, receives_shadows),
             ),
         ];
         for (name, (fields, size)) in rust {

@@ -1,0 +1,141 @@
+// Shadow maps as the lit pass reads them (src/render/shadow/): group 2. After common.wgsl,
+// before lighting.wgsl, whose `add_light` scales each light's diffuse and specular (never its
+// ambient) by `shadow_visibility`. The bias rule is ShadowSettings' in src/scene/shadows.rs:
+// lit ⇔ depth − (constant_bias + slope_bias · min(tan θ, 10)) ≤ stored depth.
+
+// One active light's part of the maps. 32 bytes, `ShadowLightUniform` in Rust.
+struct ShadowLight {
+    // xyz: where its views look from; w: their far distance.
+    eye_far: vec4<f32>,
+    first_layer: u32,
+    // 1: casts this frame; 0: V = 1.
+    casts: u32,
+    // SHADOW_ORTHOGRAPHIC or SHADOW_PERSPECTIVE.
+    projection: u32,
+    _pad: u32,
+}
+
+struct Shadows {
+    lights: array<ShadowLight, MAX_LIGHTS>,
+    layers: array<mat4x4<f32>, MAX_SHADOW_LAYERS>,
+    constant_bias: f32,
+    slope_bias: f32,
+    // PCF_*.
+    kernel: u32,
+    // 1: shadow maps are on this frame.
+    enabled: u32,
+    // One texel in texture coordinates.
+    texel_size: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+
+@group(2) @binding(0) var<uniform> shadows: Shadows;
+@group(2) @binding(1) var shadow_maps: texture_depth_2d_array;
+@group(2) @binding(2) var shadow_sampler: sampler_comparison;
+
+// The cube face (+X −X +Y −Y +Z −Z) whose view sees direction d: its longest axis.
+// `cube_face` in src/scene/light_view.rs.
+fn cube_face(d: vec3<f32>) -> u32 {
+    let a = abs(d);
+    if a.x >= a.y && a.x >= a.z {
+        return select(1u, 0u, d.x >= 0.0);
+    }
+    if a.y >= a.z {
+        return select(3u, 2u, d.y >= 0.0);
+    }
+    return select(5u, 4u, d.z >= 0.0);
+}
+
+// Whether light i's visibility counts: the shadow term view averages over these lights.
+fn light_casts(i: u32) -> bool {
+    return shadows.enabled != 0u && shadows.lights[i].casts != 0u;
+}
+
+// One comparison, `offset` texels from `uv`. The Level form needs no derivatives, so it works
+// in non-uniform control flow and in the vertex stage (per-vertex models).
+fn shadow_tap(uv: vec2<f32>, layer: u32, offset: vec2<f32>, reference: f32) -> f32 {
+    return textureSampleCompareLevel(shadow_maps, shadow_sampler, uv + offset * shadows.texel_size, layer, reference);
+}
+
+// The mean of a (2r+1)² box of taps.
+fn shadow_box(uv: vec2<f32>, layer: u32, reference: f32, r: i32) -> f32 {
+    var sum = 0.0;
+    for (var y = -r; y <= r; y += 1) {
+        for (var x = -r; x <= r; x += 1) {
+            sum += shadow_tap(uv, layer, vec2<f32>(f32(x), f32(y)), reference);
+        }
+    }
+    let side = f32(2 * r + 1);
+    return sum / (side * side);
+}
+
+// 16 points of a Poisson disc of radius 1; scaled to POISSON_RADIUS texels.
+const POISSON_DISC = array<vec2<f32>, 16>(
+    vec2<f32>(-0.94201624, -0.39906216), vec2<f32>(0.94558609, -0.76890725),
+    vec2<f32>(-0.09418410, -0.92938870), vec2<f32>(0.34495938, 0.29387760),
+    vec2<f32>(-0.91588581, 0.45771432), vec2<f32>(-0.81544232, -0.87912464),
+    vec2<f32>(-0.38277543, 0.27676845), vec2<f32>(0.97484398, 0.75648379),
+    vec2<f32>(0.44323325, -0.97511554), vec2<f32>(0.53742981, -0.47373420),
+    vec2<f32>(-0.26496911, -0.41893023), vec2<f32>(0.79197514, 0.19090188),
+    vec2<f32>(-0.24188840, 0.99706507), vec2<f32>(-0.81409955, 0.91437590),
+    vec2<f32>(0.19984126, 0.78641367), vec2<f32>(0.14383161, -0.14100790),
+);
+const POISSON_RADIUS: f32 = 2.5;
+
+fn shadow_poisson(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    var sum = 0.0;
+    for (var k = 0u; k < 16u; k += 1u) {
+        sum += shadow_tap(uv, layer, POISSON_DISC[k] * POISSON_RADIUS, reference);
+    }
+    return sum / 16.0;
+}
+
+// Light i's visibility V ∈ [0, 1] at p (normal n, unit L towards the light l): 1 where shadows
+// are off, the light does not cast or the object does not receive; 0 where N·L ≤ 0 (attached
+// shadow); else the PCF mean of the biased comparisons. A point outside the light's map is lit.
+fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>) -> f32 {
+    if !light_casts(i) || object.receives_shadows == 0u {
+        return 1.0;
+    }
+    let cos_theta = dot(n, l);
+    if cos_theta <= 0.0 {
+        return 0.0;
+    }
+    let eye_far = shadows.lights[i].eye_far;
+    var layer = shadows.lights[i].first_layer;
+    if kind == LIGHT_POINT {
+        layer += cube_face(p - eye_far.xyz);
+    }
+    let clip = shadows.layers[layer] * vec4<f32>(p, 1.0);
+    if clip.w <= 0.0 {
+        return 1.0;
+    }
+    let ndc = clip.xyz / clip.w;
+    if abs(ndc.x) > 1.0 || abs(ndc.y) > 1.0 {
+        return 1.0;
+    }
+    var depth = ndc.z;
+    if kind != LIGHT_DIRECTIONAL {
+        depth = distance(p, eye_far.xyz) / eye_far.w;
+    }
+    let tan_theta = min(sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta, 10.0);
+    let reference = depth - (shadows.constant_bias + shadows.slope_bias * tan_theta);
+    // Texture rows go down, NDC y goes up.
+    let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+    switch shadows.kernel {
+        case PCF_HARD: {
+            return shadow_tap(uv, layer, vec2<f32>(0.0), reference);
+        }
+        case PCF_BOX3: {
+            return shadow_box(uv, layer, reference, 1);
+        }
+        case PCF_BOX5: {
+            return shadow_box(uv, layer, reference, 2);
+        }
+        default: {
+            return shadow_poisson(uv, layer, reference);
+        }
+    }
+}

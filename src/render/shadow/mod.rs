@@ -1,0 +1,357 @@
+//! GPU shadow maps: per frame, the depth of the casting objects seen from each casting light
+//! (one layer for a directional or spot light, six for a point light), drawn before the scene
+//! pass into one texture array, and the group 2 bind group through which the lit pass
+//! compares with it (shaders/shadow.wgsl).
+//!
+//! - [`storage`]: the map array, its views and the group 2 bind group;
+//! - [`depth_pass`]: the depth pipelines, one per cull mode, built when first needed;
+//! - [`uniforms`]: the structs the lit and depth shaders read.
+//!
+//! Nothing is created in a steady frame: the maps are made again only when the resolution or
+//! the layer count changes, a depth pipeline the first time its cull mode is used; bias and
+//! kernel are uniforms.
+
+mod depth_pass;
+mod storage;
+mod uniforms;
+
+pub use depth_pass::{DEPTH_FILE, DEPTH_SOURCE, module_source as depth_module_source};
+pub(crate) use storage::bind_group_layout;
+pub use uniforms::{
+    LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightUniform, ShadowUniforms, projection_id,
+};
+
+use super::RenderError;
+use super::gpu_timing::PassQueries;
+use super::mesh_cache::GpuMesh;
+use super::pipelines::Pipelines;
+use super::resources::Creator;
+use crate::scene::{
+    Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views,
+};
+use depth_pass::DepthPipelines;
+use storage::MapStorage;
+
+/// Dynamic uniform offsets must be multiples of 256 bytes on every adapter.
+const LAYER_SLOT_SIZE: u64 = 256;
+
+/// One casting light's layers in this frame's maps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShadowLightLayers {
+    /// Its index in `scene.lights`.
+    pub light: usize,
+    /// Its index among the active lights (`Light::active`, the order of the frame uniforms).
+    pub active_index: usize,
+    /// Its first layer in the array; a point light's six faces follow in `CUBE_FACES` order.
+    pub first_layer: u32,
+    /// The views its layers were drawn with, one per layer.
+    pub views: Vec<LightView>,
+}
+
+/// This frame's shadow maps, for the shadow-map panel and the tests.
+pub struct ShadowMapView<'a> {
+    /// The Depth32Float 2D array (`TEXTURE_BINDING | COPY_SRC`); linear depth in 0..1.
+    pub texture: &'a wgpu::Texture,
+    /// The whole array as a `D2Array` view.
+    pub array_view: &'a wgpu::TextureView,
+    /// A `D2` view of each layer.
+    pub layer_views: &'a [wgpu::TextureView],
+    /// Side of each layer in texels.
+    pub resolution: u32,
+    /// The casting lights, in active-light order.
+    pub lights: &'a [ShadowLightLayers],
+}
+
+impl ShadowMapView<'_> {
+    /// The layers of `scene.lights[light]`, if it cast shadows this frame.
+    pub fn layers_of(&self, light: usize) -> Option<&ShadowLightLayers> {
+        self.lights.iter().find(|l| l.light == light)
+    }
+}
+
+/// One depth pass of the frame: which layer, at which layer-uniform offset.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ShadowPass {
+    pub layer: u32,
+    pub offset: u32,
+}
+
+pub(crate) struct Shadows {
+    layout: wgpu::BindGroupLayout,
+    uniform_buffer: wgpu::Buffer,
+    layer_buffer: wgpu::Buffer,
+    layer_bind_group: wgpu::BindGroup,
+    sampler: wgpu::Sampler,
+    /// 1×1, one layer: what group 2 binds while shadows are off.
+    dummy: MapStorage,
+    maps: Option<MapStorage>,
+    depth: DepthPipelines,
+    uniforms: Box<ShadowUniforms>,
+    /// Reused every frame.
+    layer_bytes: Vec<u8>,
+    lights: Vec<ShadowLightLayers>,
+    passes: Vec<ShadowPass>,
+    cull: ShadowCull,
+    active: bool,
+}
+
+impl Shadows {
+    pub fn new(creator: &mut Creator<'_>, pipelines: &Pipelines) -> Self {
+        let uniform_buffer = creator.buffer(&wgpu::BufferDescriptor {
+            label: Some("Shadows::uniforms"),
+            size: std::mem::size_of::<ShadowUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layer_buffer = creator.buffer(&wgpu::BufferDescriptor {
+            label: Some("Shadows::layer_uniforms"),
+            size: LAYER_SLOT_SIZE * MAX_SHADOW_LAYERS as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let depth = DepthPipelines::new(creator, &pipelines.frame_layout, &pipelines.object_layout);
+        let layer_bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("Shadows::layer_bind_group"),
+            layout: &depth.layer_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &layer_buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<LayerUniforms>() as u64),
+                }),
+            }],
+        });
+        let sampler = storage::comparison_sampler(creator);
+        let layout = pipelines.shadow_layout.clone();
+        // A 1×1 map always fits the device.
+        #[allow(clippy::expect_used)]
+        let dummy = MapStorage::new(creator, &layout, &uniform_buffer, &sampler, 1, 1)
+            .expect("a 1×1 map fits every device");
+        Self {
+            layout,
+            uniform_buffer,
+            layer_buffer,
+            layer_bind_group,
+            sampler,
+            dummy,
+            maps: None,
+            depth,
+            uniforms: Box::new(ShadowUniforms::off()),
+            layer_bytes: Vec::with_capacity(LAYER_SLOT_SIZE as usize * MAX_SHADOW_LAYERS),
+            lights: Vec::new(),
+            passes: Vec::with_capacity(MAX_SHADOW_LAYERS),
+            cull: ShadowCull::default(),
+            active: false,
+        }
+    }
+
+    /// Writes this frame's shadow uniforms and, with shadow maps on, the views of every
+    /// casting light; makes the maps and the depth pipeline if the settings first need them.
+    /// An error (a resolution beyond the device) leaves shadows off for the frame.
+    pub fn prepare(
+        &mut self,
+        creator: &mut Creator<'_>,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+    ) -> Result<(), RenderError> {
+        self.lights.clear();
+        self.passes.clear();
+        self.active = false;
+        *self.uniforms = ShadowUniforms::off();
+        let result = match (scene.settings.shadows.technique, Bounds::of_scene(scene)) {
+            (ShadowTechnique::Map, Some(bounds)) => self.prepare_maps(creator, queue, scene, &bounds),
+            _ => Ok(()),
+        };
+        if result.is_err() {
+            self.lights.clear();
+            self.passes.clear();
+            self.active = false;
+            *self.uniforms = ShadowUniforms::off();
+        }
+        queue.write_buffer(&self.uniform_buffer, 0, bytemuck::bytes_of(&*self.uniforms));
+        result
+    }
+
+    fn prepare_maps(
+        &mut self,
+        creator: &mut Creator<'_>,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        bounds: &Bounds,
+    ) -> Result<(), RenderError> {
+        let settings = &scene.settings.shadows;
+        let mut next_layer = 0u32;
+        for (active_index, (light_index, light)) in
+            Light::active_indexed(&scene.lights).enumerate()
+        {
+            if !light.casts_shadows {
+                continue;
+            }
+            let views = light_views(light, bounds);
+            let Some(first) = views.first() else {
+                continue;
+            };
+            self.uniforms.lights[active_index] = ShadowLightUniform {
+                eye_far: first.eye.extend(first.far),
+                first_layer: next_layer,
+                casts: 1,
+                projection: projection_id(first.projection),
+                _pad: 0,
+            };
+            for (k, view) in views.iter().enumerate() {
+                self.uniforms.layers[next_layer as usize + k] = view.view_projection;
+            }
+            self.lights.push(ShadowLightLayers {
+                light: light_index,
+                active_index,
+                first_layer: next_layer,
+                views,
+            });
+            next_layer += self.lights.last().map_or(0, |l| l.views.len() as u32);
+        }
+        self.ensure_maps(creator, settings.resolution, next_layer.max(1))?;
+        self.depth.ensure(creator, settings.cull);
+        self.cull = settings.cull;
+
+        self.layer_bytes.clear();
+        for light in &self.lights {
+            for (k, view) in light.views.iter().enumerate() {
+                let slot = self.passes.len();
+                self.layer_bytes
+                    .extend_from_slice(bytemuck::bytes_of(&LayerUniforms::from(view)));
+                self.layer_bytes
+                    .resize((slot + 1) * LAYER_SLOT_SIZE as usize, 0);
+                self.passes.push(ShadowPass {
+                    layer: light.first_layer + k as u32,
+                    offset: (slot as u64 * LAYER_SLOT_SIZE) as u32,
+                });
+            }
+        }
+        if !self.layer_bytes.is_empty() {
+            queue.write_buffer(&self.layer_buffer, 0, &self.layer_bytes);
+        }
+        self.uniforms.constant_bias = settings.constant_bias;
+        self.uniforms.slope_bias = settings.slope_bias;
+        self.uniforms.kernel = settings.kernel.id();
+        self.uniforms.enabled = 1;
+        self.uniforms.texel_size = 1.0 / settings.resolution as f32;
+        self.active = true;
+        Ok(())
+    }
+
+    /// Makes the map array again only if its resolution or layer count changes.
+    fn ensure_maps(
+        &mut self,
+        creator: &mut Creator<'_>,
+        resolution: u32,
+        layers: u32,
+    ) -> Result<(), RenderError> {
+        if self
+            .maps
+            .as_ref()
+            .is_some_and(|m| m.resolution == resolution && m.layers == layers)
+        {
+            return Ok(());
+        }
+        // The old array goes first, so the two never hold memory together.
+        self.maps = None;
+        let maps = MapStorage::new(
+            creator,
+            &self.layout,
+            &self.uniform_buffer,
+            &self.sampler,
+            resolution,
+            layers,
+        )?;
+        self.maps = Some(maps);
+        Ok(())
+    }
+
+    /// Group 2 for the scene pass: the maps while they are on, else the 1×1 dummy.
+    pub fn bind_group(&self) -> &wgpu::BindGroup {
+        match (&self.maps, self.active) {
+            (Some(maps), true) => &maps.bind_group,
+            _ => &self.dummy.bind_group,
+        }
+    }
+
+    /// This frame's depth passes (none with shadows off).
+    pub fn passes(&self) -> &[ShadowPass] {
+        if self.active { &self.passes } else { &[] }
+    }
+
+    /// Begins `pass`'s depth pass, cleared to the far plane, with its pipeline and groups 0 and
+    /// 2 set; the caller sets group 1 and draws the casting objects.
+    fn begin_pass<'e>(
+        &'e self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        pass: ShadowPass,
+        frame: &'e wgpu::BindGroup,
+        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
+    ) -> Option<wgpu::RenderPass<'e>> {
+        let maps = self.maps.as_ref()?;
+        let view = maps.layer_views.get(pass.layer as usize)?;
+        let pipeline = self.depth.get(self.cull)?;
+        let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("Renderer::shadow_pass"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        render_pass.set_pipeline(pipeline);
+        render_pass.set_bind_group(0, frame, &[]);
+        render_pass.set_bind_group(2, &self.layer_bind_group, &[pass.offset]);
+        Some(render_pass)
+    }
+
+    /// Records every depth pass of the frame: `casters` are the meshes of the objects that cast
+    /// shadows, each with its object-uniform offset. Timed in `queries` where given.
+    pub fn encode<'m>(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &wgpu::BindGroup,
+        object: &wgpu::BindGroup,
+        casters: impl Iterator<Item = (&'m GpuMesh, u32)> + Clone,
+        queries: Option<&PassQueries<'_>>,
+    ) {
+        for (k, &pass) in self.passes().iter().enumerate() {
+            let timestamps = queries.and_then(|q| q.shadow_writes(k as u32));
+            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, timestamps) else {
+                continue;
+            };
+            for (mesh, offset) in casters.clone() {
+                render_pass.set_bind_group(1, object, &[offset]);
+                render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                render_pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                render_pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            }
+        }
+    }
+
+    /// The maps drawn this frame and the views of each casting light; `None` with shadows off.
+    pub fn map_view(&self) -> Option<ShadowMapView<'_>> {
+        let maps = self.maps.as_ref().filter(|_| self.active)?;
+        Some(ShadowMapView {
+            texture: &maps.texture,
+            array_view: &maps.array_view,
+            layer_views: &maps.layer_views,
+            resolution: maps.resolution,
+            lights: &self.lights,
+        })
+    }
+
+    /// Depth pipelines built so far.
+    pub fn depth_pipeline_count(&self) -> usize {
+        self.depth.count()
+    }
+}

@@ -1,0 +1,159 @@
+//! Where the maps live: one Depth32Float 2D-array texture (a layer per directional or spot
+//! light, six per point light), a view of each layer to draw into, a view of the whole array
+//! to sample, and the lit pipelines' group 2 bind group that holds it. Made when shadows are
+//! switched on or the resolution or layer count changes, never per frame.
+
+use super::super::RenderError;
+use super::super::resources::Creator;
+
+pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Group 2 of every scene pipeline: the shadow uniforms, the map array and a comparison
+/// sampler. Read in the vertex stage too (per-vertex models shade their vertices there).
+pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
+    let stages = wgpu::ShaderStages::VERTEX_FRAGMENT;
+    creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("Shadows::bind_group_layout"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: stages,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: stages,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Depth,
+                    view_dimension: wgpu::TextureViewDimension::D2Array,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 2,
+                visibility: stages,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                count: None,
+            },
+        ],
+    })
+}
+
+/// Nearest, comparing `reference ≤ stored`: lit ⇔ depth − bias ≤ stored. PCF is done by hand
+/// in shadow.wgsl, one comparison per tap, so the kernel is exactly what the setting says.
+pub(crate) fn comparison_sampler(creator: &mut Creator<'_>) -> wgpu::Sampler {
+    creator.sampler(&wgpu::SamplerDescriptor {
+        label: Some("Shadows::comparison_sampler"),
+        address_mode_u: wgpu::AddressMode::ClampToEdge,
+        address_mode_v: wgpu::AddressMode::ClampToEdge,
+        address_mode_w: wgpu::AddressMode::ClampToEdge,
+        mag_filter: wgpu::FilterMode::Nearest,
+        min_filter: wgpu::FilterMode::Nearest,
+        mipmap_filter: wgpu::MipmapFilterMode::Nearest,
+        compare: Some(wgpu::CompareFunction::LessEqual),
+        ..Default::default()
+    })
+}
+
+/// One map array and what draws into and reads it.
+pub(crate) struct MapStorage {
+    pub texture: wgpu::Texture,
+    /// The whole array, as the lit pass samples it.
+    pub array_view: wgpu::TextureView,
+    /// One per layer, as a depth pass draws into it.
+    pub layer_views: Vec<wgpu::TextureView>,
+    pub bind_group: wgpu::BindGroup,
+    pub resolution: u32,
+    pub layers: u32,
+}
+
+impl MapStorage {
+    /// `layers` maps of `resolution`² texels; refused beyond the device's limits.
+    pub fn new(
+        creator: &mut Creator<'_>,
+        layout: &wgpu::BindGroupLayout,
+        uniforms: &wgpu::Buffer,
+        sampler: &wgpu::Sampler,
+        resolution: u32,
+        layers: u32,
+    ) -> Result<Self, RenderError> {
+        let limits = creator.device.limits();
+        if resolution > limits.max_texture_dimension_2d {
+            return Err(RenderError::ShadowResolution {
+                resolution,
+                max: limits.max_texture_dimension_2d,
+            });
+        }
+        if layers > limits.max_texture_array_layers {
+            return Err(RenderError::ShadowLayers {
+                layers,
+                max: limits.max_texture_array_layers,
+            });
+        }
+        let texture = creator.texture(&wgpu::TextureDescriptor {
+            label: Some("Shadows::maps"),
+            size: wgpu::Extent3d {
+                width: resolution,
+                height: resolution,
+                depth_or_array_layers: layers,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: MAP_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let array_view = texture.create_view(&wgpu::TextureViewDescriptor {
+            label: Some("Shadows::maps::array"),
+            dimension: Some(wgpu::TextureViewDimension::D2Array),
+            array_layer_count: Some(layers),
+            ..Default::default()
+        });
+        let layer_views = (0..layers)
+            .map(|layer| {
+                texture.create_view(&wgpu::TextureViewDescriptor {
+                    label: Some("Shadows::maps::layer"),
+                    dimension: Some(wgpu::TextureViewDimension::D2),
+                    base_array_layer: layer,
+                    array_layer_count: Some(1),
+                    ..Default::default()
+                })
+            })
+            .collect();
+        let bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("Shadows::bind_group"),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&array_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                },
+            ],
+        });
+        Ok(Self {
+            texture,
+            array_view,
+            layer_views,
+            bind_group,
+            resolution,
+            layers,
+        })
+    }
+}

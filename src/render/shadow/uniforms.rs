@@ -1,0 +1,170 @@
+//! The shadow maps' GPU structs: what the lit pipelines read at group 2 ([`ShadowUniforms`],
+//! `Shadows` in shaders/shadow.wgsl) and what one depth pass reads ([`LayerUniforms`],
+//! `ShadowLayer` in shaders/shadow_depth.wgsl). Explicit padding, checked against naga below.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat4, Vec4};
+
+use crate::scene::{LightView, MAX_LIGHTS, Projection};
+
+/// Map layers the renderer ever needs: every light a point light (six faces each).
+pub const MAX_SHADOW_LAYERS: usize = MAX_LIGHTS * 6;
+
+/// `SHADOW_*` ids of a map's projection in the WGSL prelude.
+pub fn projection_id(projection: Projection) -> u32 {
+    match projection {
+        Projection::Orthographic => 0,
+        Projection::Perspective => 1,
+    }
+}
+
+/// One active light's part of the maps; `ShadowLight` in shadow.wgsl. 32 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct ShadowLightUniform {
+    /// xyz: where its views look from; w: their far distance (linear depth is distance / far).
+    pub eye_far: Vec4,
+    /// Its first layer in the map array (a point light's six faces follow in CUBE_FACES order).
+    pub first_layer: u32,
+    /// 1: it casts shadows this frame (shadows on and `casts_shadows`); 0: V = 1.
+    pub casts: u32,
+    /// [`projection_id`] of its views.
+    pub projection: u32,
+    pub _pad: u32,
+}
+
+/// Everything the lit pass compares with. Group 2, binding 0.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ShadowUniforms {
+    /// Indexed like the frame uniforms' lights (the active ones, in order).
+    pub lights: [ShadowLightUniform; MAX_LIGHTS],
+    /// Each layer's view-projection.
+    pub layers: [Mat4; MAX_SHADOW_LAYERS],
+    pub constant_bias: f32,
+    pub slope_bias: f32,
+    /// [`PcfKernel::id`](crate::scene::PcfKernel::id).
+    pub kernel: u32,
+    /// 1: the technique is `map` this frame.
+    pub enabled: u32,
+    /// 1 / resolution: one texel in texture coordinates.
+    pub texel_size: f32,
+    pub _pad: [u32; 3],
+}
+
+impl ShadowUniforms {
+    /// Shadows off: every visibility is 1.
+    pub fn off() -> Self {
+        Self::zeroed()
+    }
+}
+
+/// One depth pass's view; `ShadowLayer` in shadow_depth.wgsl. At a dynamic offset.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct LayerUniforms {
+    pub view_proj: Mat4,
+    pub eye_far: Vec4,
+    pub projection: u32,
+    pub _pad: [u32; 3],
+}
+
+impl From<&LightView> for LayerUniforms {
+    fn from(view: &LightView) -> Self {
+        Self {
+            view_proj: view.view_projection,
+            eye_far: view.eye.extend(view.far),
+            projection: projection_id(view.projection),
+            _pad: [0; 3],
+        }
+    }
+}
+
+const _: () = assert!(std::mem::size_of::<ShadowLightUniform>() == 32);
+const _: () =
+    assert!(std::mem::size_of::<ShadowUniforms>() == 32 * MAX_LIGHTS + 64 * MAX_SHADOW_LAYERS + 32);
+const _: () = assert!(std::mem::size_of::<LayerUniforms>() == 96);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::mem::{offset_of, size_of};
+
+    /// The WGSL struct `name` as naga lays it out: `(member, offset)` and its size.
+    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
+        module
+            .types
+            .iter()
+            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
+                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
+                    members
+                        .iter()
+                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                        .collect(),
+                    *span,
+                )),
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("no struct {name} in the shaders"))
+    }
+
+    fn check(module: &naga::Module, name: &str, fields: &[(&str, usize)], size: usize) {
+        let (members, span) = wgsl_layout(module, name);
+        assert_eq!(span as usize, size, "{name}: WGSL size {span}, Rust {size}");
+        for &(field, offset) in fields {
+            let wgsl = members.iter().find(|(m, _)| m == field).map(|(_, o)| *o);
+            assert_eq!(wgsl, Some(offset as u32), "{name}.{field}: Rust offset {offset}");
+        }
+        for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
+            assert!(
+                fields.iter().any(|(f, _)| f == member),
+                "{name}.{member} has no Rust field"
+            );
+        }
+    }
+
+    #[test]
+    fn the_shadow_structs_have_the_rust_layouts() {
+        let lit = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+            crate::shading::ShadingModel::Phong,
+        ));
+        let module = naga::front::wgsl::parse_str(&lit).expect("the lit shaders parse");
+        check(
+            &module,
+            "ShadowLight",
+            &[
+                ("eye_far", offset_of!(ShadowLightUniform, eye_far)),
+                ("first_layer", offset_of!(ShadowLightUniform, first_layer)),
+                ("casts", offset_of!(ShadowLightUniform, casts)),
+                ("projection", offset_of!(ShadowLightUniform, projection)),
+            ],
+            size_of::<ShadowLightUniform>(),
+        );
+        check(
+            &module,
+            "Shadows",
+            &[
+                ("lights", offset_of!(ShadowUniforms, lights)),
+                ("layers", offset_of!(ShadowUniforms, layers)),
+                ("constant_bias", offset_of!(ShadowUniforms, constant_bias)),
+                ("slope_bias", offset_of!(ShadowUniforms, slope_bias)),
+                ("kernel", offset_of!(ShadowUniforms, kernel)),
+                ("enabled", offset_of!(ShadowUniforms, enabled)),
+                ("texel_size", offset_of!(ShadowUniforms, texel_size)),
+            ],
+            size_of::<ShadowUniforms>(),
+        );
+        let depth = super::super::depth_pass::module_source();
+        let module = naga::front::wgsl::parse_str(&depth).expect("the depth shader parses");
+        check(
+            &module,
+            "ShadowLayer",
+            &[
+                ("view_proj", offset_of!(LayerUniforms, view_proj)),
+                ("eye_far", offset_of!(LayerUniforms, eye_far)),
+                ("projection", offset_of!(LayerUniforms, projection)),
+            ],
+            size_of::<LayerUniforms>(),
+        );
+    }
+}
