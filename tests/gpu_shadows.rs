@@ -18,8 +18,8 @@ use shadelab::scene::{
 };
 use shadelab::shading::ShadingModel;
 
-const WIDTH: u32 = 200;
-const HEIGHT: u32 = 150;
+const WIDTH: u32 = 256;
+const HEIGHT: u32 = 192;
 const CUBE_CENTRE: Vec3 = Vec3::new(0.0, 1.0, 0.0);
 const CUBE_SIDE: f32 = 0.6;
 const PLANE_HALF: f32 = 4.0;
@@ -27,7 +27,7 @@ const PLANE_HALF: f32 = 4.0;
 fn directional() -> Light {
     Light {
         kind: LightKind::Directional,
-        direction: Vec3::new(0.3, -1.0, 0.2),
+        direction: Vec3::new(-0.7, -1.0, 0.5),
         ..Light::default()
     }
 }
@@ -35,8 +35,8 @@ fn directional() -> Light {
 fn spot() -> Light {
     Light {
         kind: LightKind::Spot,
-        position: Vec3::new(0.5, 3.5, 0.3),
-        direction: Vec3::new(-0.5, -3.5, -0.3),
+        position: Vec3::new(1.2, 3.0, -0.8),
+        direction: Vec3::new(-1.6, -3.0, 1.2),
         inner_cone: 30.0,
         outer_cone: 40.0,
         ..Light::default()
@@ -46,7 +46,7 @@ fn spot() -> Light {
 fn point() -> Light {
     Light {
         kind: LightKind::Point,
-        position: Vec3::new(0.4, 2.5, -0.2),
+        position: Vec3::new(1.0, 2.2, -0.6),
         ..Light::default()
     }
 }
@@ -200,7 +200,7 @@ fn check_shadow_view(
     let shadowed = pixels.iter().filter(|p| p.2 == Expect::Shadowed).count();
     let lit = pixels.len() - shadowed;
     assert!(
-        shadowed > 150 && lit > 2000,
+        shadowed > 300 && lit > 5000,
         "{name}: the set-up leaves {shadowed} shadowed and {lit} lit pixels to check"
     );
     let mut wrong = [0usize; 2];
@@ -293,7 +293,13 @@ fn each_switch_removes_the_shadow() {
     off.settings.shadows.technique = ShadowTechnique::Off;
     let unshadowed = common::render(&mut renderer, &off, ShadingModel::Phong, WIDTH, HEIGHT);
     // The shadow is there with every switch on, in the full render too.
-    let shadowed = common::render(&mut renderer, &full(&base), ShadingModel::Phong, WIDTH, HEIGHT);
+    let shadowed = common::render(
+        &mut renderer,
+        &full(&base),
+        ShadingModel::Phong,
+        WIDTH,
+        HEIGHT,
+    );
     let darker = pixels
         .iter()
         .filter(|p| p.2 == Expect::Shadowed)
@@ -321,7 +327,13 @@ fn each_switch_removes_the_shadow() {
     let mut failures = Vec::new();
     for (name, scene) in switches {
         let view = common::render(&mut renderer, &scene, ShadingModel::Phong, WIDTH, HEIGHT);
-        let lit = common::render(&mut renderer, &full(&scene), ShadingModel::Phong, WIDTH, HEIGHT);
+        let lit = common::render(
+            &mut renderer,
+            &full(&scene),
+            ShadingModel::Phong,
+            WIDTH,
+            HEIGHT,
+        );
         let not_white = pixels
             .iter()
             .filter(|&&(x, y, _)| common::brightness(view.get_pixel(x, y)) <= 0.95)
@@ -369,7 +381,11 @@ fn steady_frames_and_bias_or_kernel_changes_create_nothing() {
             .render(&scene, ShadingModel::Phong, &target)
             .expect("render");
     }
-    assert_eq!(renderer.resources_created(), created, "bias and kernel changes");
+    assert_eq!(
+        renderer.resources_created(),
+        created,
+        "bias and kernel changes"
+    );
     let map = renderer.shadow_map().expect("shadows are on");
     assert_eq!(map.lights.len(), 1);
     assert_eq!(map.lights[0].views.len(), 6, "a point light has six faces");
@@ -385,7 +401,11 @@ fn steady_frames_and_bias_or_kernel_changes_create_nothing() {
     renderer
         .render(&scene, ShadingModel::Phong, &target)
         .expect("render");
-    assert_eq!(renderer.resources_created(), resized, "steady after the change");
+    assert_eq!(
+        renderer.resources_created(),
+        resized,
+        "steady after the change"
+    );
 }
 
 #[test]

@@ -407,11 +407,10 @@ impl Renderer {
         queries: Option<PassQueries<'_>>,
     ) {
         // The maps first, in the same encoder: the scene pass reads them.
-        let casters = self
-            .draws
-            .iter()
-            .filter(|d| d.casts)
-            .filter_map(|d| Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32)));
+        let casters =
+            self.draws.iter().filter(|d| d.casts).filter_map(|d| {
+                Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32))
+            });
         self.shadows.encode(
             encoder,
             &self.frame_bind_group,

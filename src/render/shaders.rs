@@ -91,7 +91,11 @@ fn write_prelude() -> String {
     );
     for kernel in PcfKernel::ALL {
         line(
-            format!("const PCF_{}: u32 = {}u;", kernel.constant_name(), kernel.id()),
+            format!(
+                "const PCF_{}: u32 = {}u;",
+                kernel.constant_name(),
+                kernel.id()
+            ),
             "scene::PcfKernel",
         );
     }

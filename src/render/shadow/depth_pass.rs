@@ -20,7 +20,10 @@ pub const DEPTH_SOURCE: &str = include_str!("../../../shaders/shadow_depth.wgsl"
 /// shadow_depth.wgsl, and the unlit pass's generic draw part (common.wgsl calls it).
 pub fn module_source() -> String {
     let body = ComposedModule::with_prelude([
-        (COMMON_FILE.to_owned(), shaders::embedded(COMMON_FILE).unwrap_or_default()),
+        (
+            COMMON_FILE.to_owned(),
+            shaders::embedded(COMMON_FILE).unwrap_or_default(),
+        ),
         (DEPTH_FILE.to_owned(), DEPTH_SOURCE),
     ])
     .source;
@@ -56,11 +59,7 @@ impl DepthPipelines {
         });
         let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Shadows::depth_layout"),
-            bind_group_layouts: &[
-                Some(frame_layout),
-                Some(object_layout),
-                Some(&layer_layout),
-            ],
+            bind_group_layouts: &[Some(frame_layout), Some(object_layout), Some(&layer_layout)],
             immediate_size: 0,
         });
         Self {

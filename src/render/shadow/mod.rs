@@ -26,9 +26,7 @@ use super::gpu_timing::PassQueries;
 use super::mesh_cache::GpuMesh;
 use super::pipelines::Pipelines;
 use super::resources::Creator;
-use crate::scene::{
-    Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views,
-};
+use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
 
@@ -160,7 +158,9 @@ impl Shadows {
         self.active = false;
         *self.uniforms = ShadowUniforms::off();
         let result = match (scene.settings.shadows.technique, Bounds::of_scene(scene)) {
-            (ShadowTechnique::Map, Some(bounds)) => self.prepare_maps(creator, queue, scene, &bounds),
+            (ShadowTechnique::Map, Some(bounds)) => {
+                self.prepare_maps(creator, queue, scene, &bounds)
+            }
             _ => Ok(()),
         };
         if result.is_err() {
@@ -182,8 +182,7 @@ impl Shadows {
     ) -> Result<(), RenderError> {
         let settings = &scene.settings.shadows;
         let mut next_layer = 0u32;
-        for (active_index, (light_index, light)) in
-            Light::active_indexed(&scene.lights).enumerate()
+        for (active_index, (light_index, light)) in Light::active_indexed(&scene.lights).enumerate()
         {
             if !light.casts_shadows {
                 continue;

@@ -113,7 +113,11 @@ mod tests {
         assert_eq!(span as usize, size, "{name}: WGSL size {span}, Rust {size}");
         for &(field, offset) in fields {
             let wgsl = members.iter().find(|(m, _)| m == field).map(|(_, o)| *o);
-            assert_eq!(wgsl, Some(offset as u32), "{name}.{field}: Rust offset {offset}");
+            assert_eq!(
+                wgsl,
+                Some(offset as u32),
+                "{name}.{field}: Rust offset {offset}"
+            );
         }
         for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
             assert!(
