@@ -455,3 +455,82 @@ fn shadow_passes_are_timed_with_the_scene_pass() {
     let measured = common::measuring::measure(&mut renderer, &scene, mode, &target);
     assert_eq!((measured.shadow, measured.shadow_passes), (None, 0));
 }
+
+/// The shadow view is the mean V over the casting lights: with two casting lights, the plane
+/// in one light's shadow and not the other's is half grey; a third light that does not cast
+/// changes nothing.
+#[test]
+fn the_shadow_view_is_the_mean_over_the_casting_lights() {
+    let mut renderer = common::renderer();
+    let other = Light {
+        direction: Vec3::new(0.8, -1.0, -0.4),
+        ..directional()
+    };
+    let mut scene = scene(directional(), 1);
+    scene.lights.push(other.clone());
+    scene.lights.push(Light {
+        casts_shadows: false,
+        ..spot()
+    });
+    let first = expected(&scene, &scene.lights[0]);
+    let second = expected(&scene, &other);
+    let image = common::render(&mut renderer, &scene, ShadingModel::Phong, WIDTH, HEIGHT);
+    let mut checked = [0usize; 3];
+    let mut wrong = Vec::new();
+    for &(x, y, a) in &first {
+        let Some(&(_, _, b)) = second.iter().find(|p| p.0 == x && p.1 == y) else {
+            continue;
+        };
+        let expect = match (a, b) {
+            (Expect::Shadowed, Expect::Shadowed) => 0.0,
+            (Expect::Lit, Expect::Lit) => 1.0,
+            _ => 0.5,
+        };
+        checked[(expect * 2.0) as usize] += 1;
+        let v = common::brightness(image.get_pixel(x, y));
+        if (v - expect).abs() > 2.0 / 255.0 {
+            wrong.push((x, y, expect, v));
+        }
+    }
+    assert!(
+        checked[1] > 300 && checked[2] > 5000,
+        "half-shadowed and lit pixels checked: {checked:?}"
+    );
+    if !wrong.is_empty() {
+        let path = common::save(&image, "shadows-mean.png");
+        panic!(
+            "{} of {checked:?} pixels wrong, e.g. {:?} (image: {})",
+            wrong.len(),
+            &wrong[..wrong.len().min(5)],
+            path.display()
+        );
+    }
+}
+
+/// assets/scenes/shadows.ron with its hard kernel: every V is 0 or 1, so the shadow view of
+/// its three casting lights shows only 0, 1/3, 2/3 and 1, and all four appear. (The agreement
+/// with the ray-traced reference is checked where the reference lives.)
+#[test]
+fn the_example_scene_shows_thirds_in_its_shadow_view() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
+    let mut scene = shadelab::scene::load_scene_file(&path).expect("shadows.ron loads");
+    assert_eq!(scene.settings.shadows.kernel, PcfKernel::Hard);
+    scene.settings.show_light_markers = false;
+    scene.settings.term = TermView::Shadow;
+    let mut renderer = common::renderer();
+    let image = common::render(&mut renderer, &scene, ShadingModel::Phong, WIDTH, HEIGHT);
+    let background = image.get_pixel(0, 0).0;
+    let mut levels = [0usize; 4];
+    let mut other = 0;
+    for p in image.pixels().filter(|p| p.0 != background) {
+        let v = common::brightness(p) * 3.0;
+        let level = v.round();
+        if (v - level).abs() <= 3.0 * 1.5 / 255.0 && p[0] == p[1] && p[1] == p[2] {
+            levels[level as usize] += 1;
+        } else {
+            other += 1;
+        }
+    }
+    assert_eq!(other, 0, "pixels that are not a third: {other}; thirds: {levels:?}");
+    assert!(levels.iter().all(|&n| n > 20), "each level appears: {levels:?}");
+}
