@@ -531,6 +531,12 @@ fn the_example_scene_shows_thirds_in_its_shadow_view() {
             other += 1;
         }
     }
-    assert_eq!(other, 0, "pixels that are not a third: {other}; thirds: {levels:?}");
-    assert!(levels.iter().all(|&n| n > 20), "each level appears: {levels:?}");
+    assert_eq!(
+        other, 0,
+        "pixels that are not a third: {other}; thirds: {levels:?}"
+    );
+    assert!(
+        levels.iter().all(|&n| n > 20),
+        "each level appears: {levels:?}"
+    );
 }
