@@ -1,6 +1,6 @@
 // Shared by every module the renderer compiles, after the generated prelude (the constants
 // Rust and WGSL share, written by src/render/shaders.rs). A lit model's module goes on with
-// lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
+// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
 // (diffuse/*.wgsl: `diffuse_factor`) and its evaluation's entry points (evaluation/*.wgsl:
 // `vs_main`, `fs_main`), as its row in src/shading/model.rs names them. Last comes the draw
 // part, generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,

@@ -1,4 +1,5 @@
-// Lit once per face (Flat): the equation at the triangle's centroid with the face normal.
+// Lit once per face (Flat): the equation at the triangle's centroid with the face normal,
+// shadows included (a triangle is wholly lit or shadowed by where its centroid is).
 // Drawn from a per-face vertex buffer, so each vertex of a triangle carries the same normal
 // and centroid and computes the same colour, and blending it changes nothing.
 // `Evaluation::PerFace` in src/shading/evaluation.rs.

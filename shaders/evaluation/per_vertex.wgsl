@@ -1,6 +1,8 @@
 // Lit per vertex (Gouraud): the equation at each vertex, clamped to 0..1 as fixed-function
 // OpenGL did; the rasteriser blends the colours. A highlight that falls between vertices is
-// missed, which is why the 24-vertex cube shows none. `Evaluation::PerVertex` in
+// missed, which is why the 24-vertex cube shows none. Shadows are part of the equation at
+// the vertex too (the vertex stage samples the maps), so a shadow edge is as coarse as the
+// mesh, which shows why per-vertex shadows look blocky. `Evaluation::PerVertex` in
 // src/shading/evaluation.rs.
 
 @vertex
