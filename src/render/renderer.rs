@@ -307,6 +307,8 @@ impl Renderer {
     }
 
     /// Records the scene pass for `model` into `target`, with what [`Renderer::prepare`] wrote.
+    /// With shadow maps on, every encode first records the frame's depth passes into the same
+    /// encoder (so each encoder is complete on its own, whatever order they are submitted in).
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
