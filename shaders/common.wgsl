@@ -1,6 +1,6 @@
 // Shared by every module the renderer compiles, after the generated prelude (the constants
 // Rust and WGSL share, written by src/render/shaders.rs). A lit model's module goes on with
-// lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
+// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
 // (diffuse/*.wgsl: `diffuse_factor`) and its evaluation's entry points (evaluation/*.wgsl:
 // `vs_main`, `fs_main`), as its row in src/shading/model.rs names them. Last comes the draw
 // part, generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
@@ -51,7 +51,8 @@ struct Object {
     diffuse: vec4<f32>,
     specular: vec4<f32>,
     shininess: f32,
-    _pad0: f32,
+    // 0: its surface ignores shadows (V = 1 for every light).
+    receives_shadows: u32,
     _pad1: f32,
     _pad2: f32,
 }

@@ -17,6 +17,7 @@ mod resources;
 mod shader_reload;
 pub mod shader_source;
 pub mod shaders;
+mod shadow;
 mod specialised;
 pub mod split;
 mod target;
@@ -38,6 +39,10 @@ pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
 pub use resources::ResourceCounts;
 pub use shader_reload::ShaderReload;
 pub use shader_source::ShaderSet;
+pub use shadow::{
+    LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightLayers, ShadowLightUniform, ShadowMapView,
+    ShadowUniforms,
+};
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
 pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
