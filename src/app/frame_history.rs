@@ -16,6 +16,28 @@ pub struct FrameSample {
     pub cpu_ms: f32,
     /// GPU time of the scene pass, ms, where the adapter measures it.
     pub gpu_ms: Option<f32>,
+    /// GPU time of all the frame's shadow-map passes together, ms, where measured.
+    pub shadow_ms: Option<f32>,
+    /// GPU time of the SSAO pass (with its blur), ms, where measured.
+    pub ao_ms: Option<f32>,
+}
+
+/// The GPU times of one measured viewport frame, by pass, ms. `None`: the pass did not run
+/// (shadows or AO off) or was not measured.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct GpuPassTimes {
+    pub scene_ms: f64,
+    pub shadow_ms: Option<f64>,
+    pub ao_ms: Option<f64>,
+}
+
+/// One point of each stacked line of the plot: scene, scene + shadows, scene + shadows + AO.
+/// A pass that did not run adds nothing, so its line lies on the one below.
+pub fn stacked(sample: &FrameSample) -> Option<[f64; 3]> {
+    let scene = f64::from(sample.gpu_ms.filter(|g| g.is_finite())?);
+    let part = |ms: Option<f32>| ms.filter(|m| m.is_finite()).map_or(0.0, f64::from);
+    let shadows = scene + part(sample.shadow_ms);
+    Some([scene, shadows, shadows + part(sample.ao_ms)])
 }
 
 /// A moment worth marking on the plot, e.g. "→ Gouraud".
@@ -85,6 +107,14 @@ impl FrameHistory {
     pub fn gpu_stats(&self) -> Option<Stats> {
         Stats::of(self.samples.iter().filter_map(|s| s.gpu_ms))
     }
+
+    pub fn shadow_stats(&self) -> Option<Stats> {
+        Stats::of(self.samples.iter().filter_map(|s| s.shadow_ms))
+    }
+
+    pub fn ao_stats(&self) -> Option<Stats> {
+        Stats::of(self.samples.iter().filter_map(|s| s.ao_ms))
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -120,7 +150,26 @@ mod tests {
             time,
             cpu_ms,
             gpu_ms: None,
+            shadow_ms: None,
+            ao_ms: None,
         }
+    }
+
+    #[test]
+    fn passes_stack_on_the_scene_pass_and_missing_ones_add_nothing() {
+        let full = FrameSample {
+            gpu_ms: Some(2.0),
+            shadow_ms: Some(0.5),
+            ao_ms: Some(1.25),
+            ..sample(0.0, 16.0)
+        };
+        assert_eq!(stacked(&full), Some([2.0, 2.5, 3.75]));
+        let no_shadows = FrameSample {
+            shadow_ms: None,
+            ..full
+        };
+        assert_eq!(stacked(&no_shadows), Some([2.0, 2.0, 3.25]));
+        assert_eq!(stacked(&sample(0.0, 16.0)), None, "no GPU time, no point");
     }
 
     #[test]

@@ -10,6 +10,7 @@ pub fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
         .constrain_to(area)
         .resizable(false)
         .collapsible(false)
+        .max_width(560.0)
         .show(ctx, |ui| {
             egui::Grid::new("bindings").striped(true).show(ui, |ui| {
                 for (keys, action) in bindings() {
@@ -24,5 +25,24 @@ pub fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
                  thing you clicked, never while you type in a field (Esc leaves it).",
             );
             ui.label("Hover any control to see what it does in the lighting equation.");
+            ui.separator();
+            ui.strong("Shadows");
+            ui.label(SHADOWS_HELP);
+            ui.strong("Ambient occlusion");
+            ui.label(AO_HELP);
         });
 }
+
+pub const SHADOWS_HELP: &str = "Shadow maps: each light that casts shadows renders the scene's \
+depth from where it stands, and a point is in shadow where something nearer the light is stored. \
+The bias sliders decide how much nearer: too little bias gives shadow acne (a lit surface \
+shadows itself in stripes), too much gives peter-panning (shadows come loose from their \
+casters). Culling front faces in the depth pass removes acne on lit sides but leaks light where \
+objects touch. The \"shadow map\" button shows the selected light's map; its frustum is drawn \
+in the view. The \"shadow\" term view shows the shadow factor alone.";
+
+pub const AO_HELP: &str = "SSAO darkens creases from what the camera sees: geometry off screen \
+or hidden behind the first surface occludes nothing, and a near object leaves a dark halo on \
+what is far behind it. It darkens the ambient term (all terms if chosen: not physical). The \
+\"ao\" term view shows the factor alone; compare it with the traced reference in the split \
+view.";

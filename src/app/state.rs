@@ -68,6 +68,12 @@ pub struct AppState {
     pub inspect_mode: bool,
     /// The shader source pane is shown.
     pub show_source: bool,
+    /// The shadow-map window is shown.
+    pub show_shadow_map: bool,
+    /// The shadow-map window's choices: which of a point light's six faces it shows, and
+    /// whether near is light (inverted) instead of dark.
+    pub shadow_map_face: usize,
+    pub shadow_map_inverted: bool,
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -100,6 +106,9 @@ impl Default for AppState {
             gizmo_mode: GizmoMode::Translate,
             inspect_mode: false,
             show_source: false,
+            show_shadow_map: false,
+            shadow_map_face: 0,
+            shadow_map_inverted: false,
         }
     }
 }

@@ -17,6 +17,7 @@ mod resources;
 mod shader_reload;
 pub mod shader_source;
 pub mod shaders;
+pub mod shadow_preview;
 mod specialised;
 pub mod split;
 mod target;

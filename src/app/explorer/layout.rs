@@ -158,6 +158,14 @@ impl ShadelabApp {
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
+            egui::CollapsingHeader::new("Shadows")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::shadows::ui(ui, &mut self.state, self.view.max_texture_side())
+                });
+            egui::CollapsingHeader::new("Ambient occlusion")
+                .default_open(false)
+                .show(ui, |ui| panels::ambient_occlusion::ui(ui, &mut self.state));
             egui::CollapsingHeader::new("Split view")
                 .default_open(false)
                 .show(ui, |ui| {

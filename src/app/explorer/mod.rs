@@ -9,7 +9,8 @@
 //!   `file_requests`: asking for the file (the desktop's dialog, else the in-app one).
 //! - `dialogs`: the error dialog, the Save image window and "Scene changed on disk".
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
-//!   `overlays`: the gizmo, the split divider and the inspector's arrows.
+//!   `overlays`: the gizmo, the split divider and the inspector's arrows;
+//!   `shadow_views`: the selected light's shadow-map frustum and the "Shadow map" window.
 //! - `layout`: the side panel, the panes beside the view and the status bar.
 //! - `gpu_reports`: GPU problems, into the message log once each.
 //! - `timeline`: frame times and model switches for the plot; `screenshot`:
@@ -24,6 +25,7 @@ mod menus;
 mod overlays;
 mod recovery;
 mod screenshot;
+mod shadow_views;
 mod startup;
 mod timeline;
 mod view;
@@ -197,9 +199,9 @@ impl eframe::App for ShadelabApp {
         let (now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
         // Motion after a long idle pause must not jump.
         let dt = frame_dt.min(0.25);
-        // The viewport's latest measured scene pass (a frame or two old).
-        let gpu_ms = self.gpu.as_ref().and_then(WindowGpu::take_gpu_ms);
-        self.timeline.frame(now, frame_dt, gpu_ms);
+        // The viewport's latest measured passes (a frame or two old).
+        let gpu_times = self.gpu.as_ref().and_then(WindowGpu::take_pass_times);
+        self.timeline.frame(now, frame_dt, gpu_times);
         if let Some(gpu) = &self.gpu {
             self.gpu_reports.poll(gpu, &mut self.messages);
         }
@@ -226,6 +228,7 @@ impl eframe::App for ShadelabApp {
             .inner;
         let area = self.below_top_bar(&ctx);
         help::window(&ctx, &mut self.dialogs.show_help, area);
+        self.shadow_map_window(&ctx, area);
         self.measure_window(&ctx);
         self.last_session_dialog(&ctx);
         self.changed_on_disk_dialog(&ctx);

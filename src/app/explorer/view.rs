@@ -55,6 +55,11 @@ impl View {
         }
     }
 
+    /// The largest texture side the device allows; 0 without a GPU.
+    pub fn max_texture_side(&self) -> u32 {
+        self.max_texture_side
+    }
+
     /// Marks the report out of date once the scene it was made from has changed.
     pub fn mark_stale_report(&mut self, scene: &Scene) {
         if let Some(report) = &mut self.report {
@@ -117,7 +122,8 @@ impl ShadelabApp {
         if self.state.split_view.mode == ViewMode::Split {
             self.split_divider(ui, rect);
         }
-        // After the scene, so the handles and arrows are drawn on top of it.
+        // After the scene, so the frustum, handles and arrows are drawn on top of it.
+        self.shadow_frustum(ui, rect, aspect);
         if self.state.inspect_mode {
             self.inspector_arrows(ui, rect, aspect);
         } else {

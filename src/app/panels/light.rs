@@ -81,6 +81,8 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     if light.kind == LightKind::Spot {
         cone(ui, light);
     }
+    ui.checkbox(&mut light.casts_shadows, "casts shadows")
+        .on_hover_text(CASTS_TIP);
     ui.horizontal(|ui| {
         ui.checkbox(orbit, "orbit the light")
             .on_hover_text("Turn the light about the vertical axis through the selected object, so highlights move by themselves.");
@@ -88,6 +90,10 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
             .on_hover_text("Orbit speed in degrees per second.");
     });
 }
+
+const CASTS_TIP: &str = "With shadows on (the Shadows section), objects between this light and a \
+surface block its diffuse and specular light there; its ambient light still arrives. Off: this \
+light renders no shadow map and reaches everything that faces it.";
 
 fn kind_tip(kind: LightKind) -> &'static str {
     match kind {

@@ -2,6 +2,7 @@
 //! state (and says what went wrong through the message log) and nothing else; none touches
 //! the GPU except through `app::viewport`.
 
+pub mod ambient_occlusion;
 pub mod inspector;
 pub mod light;
 pub mod light_breakdown;
@@ -10,5 +11,7 @@ pub mod measure;
 pub mod object;
 pub mod outliner;
 pub mod shading;
+pub mod shadow_map;
+pub mod shadows;
 pub mod source;
 pub mod split_view;

@@ -111,6 +111,19 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
                 "The mesh cannot be drawn until this is fixed; until then the object is empty.",
             );
     }
+    ui.horizontal(|ui| {
+        ui.label("shadows").on_hover_text(SHADOWS_TIP);
+        ui.checkbox(&mut object.casts_shadows, "casts")
+            .on_hover_text(
+                "Drawn into the lights' shadow maps, so it shadows what is behind it. Off: light \
+             passes through it (it is still lit itself).",
+            );
+        ui.checkbox(&mut object.receives_shadows, "receives")
+            .on_hover_text(
+                "Darkened where other objects (or itself) block a light. Off: it is lit as if \
+             nothing were in the way.",
+            );
+    });
     let t = &mut object.transform;
     widgets::vector(
         ui,
@@ -139,6 +152,9 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     // A zero scale has no inverse for the normal matrix.
     t.scale = t.scale.map(|s| if s.abs() < 1e-3 { 1e-3 } else { s });
 }
+
+const SHADOWS_TIP: &str = "What this object does when the scene has shadows on (the Shadows \
+section).";
 
 /// The OBJ file's path as a text field. The mesh changes only when the field loses focus (or on
 /// Enter), so that the file is not looked up at every keystroke.

@@ -5,6 +5,7 @@
 use egui_wgpu::wgpu;
 
 use super::ViewportResources;
+use crate::app::frame_history::GpuPassTimes;
 use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
 use crate::render::{
@@ -19,11 +20,13 @@ const NOT_SET_UP: &str = "the viewport's renderer is not set up";
 pub struct WindowGpu {
     /// egui_wgpu's, shared: the same device, queue and callback resources the window paints
     /// with (the handles inside are reference-counted).
-    render_state: egui_wgpu::RenderState,
+    pub(super) render_state: egui_wgpu::RenderState,
     /// Uncaptured GPU errors, counted instead of panicking.
     errors: GpuErrorLog,
     /// What the frame-time plot says before (or instead of) a GPU time.
     timing_note: String,
+    /// The shadow-map window's image (`shadow_map_image.rs`).
+    pub(super) shadow_map_images: super::shadow_map_image::ShadowMapImages,
 }
 
 impl WindowGpu {
@@ -44,6 +47,7 @@ impl WindowGpu {
         Self {
             errors: GpuErrorLog::install(&render_state.device),
             render_state: render_state.clone(),
+            shadow_map_images: Default::default(),
             timing_note: if timestamps {
                 format!("not measured yet on {adapter}")
             } else {
@@ -86,12 +90,12 @@ impl WindowGpu {
         Some(f(res))
     }
 
-    /// The GPU time of the viewport's scene pass measured since the last call, ms: `None` when
-    /// no new result has arrived (or the device has no timestamp queries).
-    pub fn take_gpu_ms(&self) -> Option<f64> {
+    /// The GPU times of the viewport's passes measured since the last call: `None` when no
+    /// new result has arrived (or the device has no timestamp queries).
+    pub fn take_pass_times(&self) -> Option<GpuPassTimes> {
         self.with(|res| {
             let fresh = std::mem::take(&mut res.measured.fresh);
-            fresh.then_some(res.measured.gpu_ms).flatten()
+            fresh.then_some(res.measured.passes).flatten()
         })
         .flatten()
     }

@@ -16,6 +16,7 @@
 mod callback;
 mod gpu;
 mod resources;
+mod shadow_map_image;
 
 pub use callback::ViewportCallback;
 pub use gpu::WindowGpu;

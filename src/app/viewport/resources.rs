@@ -2,6 +2,7 @@
 
 use egui_wgpu::wgpu;
 
+use crate::app::frame_history::GpuPassTimes;
 use crate::render::{Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer};
 
 /// GPU state of the viewport, living in egui_wgpu's callback resources.
@@ -33,9 +34,11 @@ pub(super) struct Targets {
 pub struct ViewportMeasurement {
     /// GPU time of the pass, ms; `None` without timestamp queries.
     pub gpu_ms: Option<f64>,
+    /// The same frame's passes, for the plot's stacked lines.
+    pub passes: Option<GpuPassTimes>,
     /// Vertex and fragment invocations, …; `None` without pipeline-statistics queries.
     pub counts: Option<PipelineCounts>,
-    /// A result arrived since [`super::WindowGpu::take_gpu_ms`] last looked.
+    /// A result arrived since [`super::WindowGpu::take_pass_times`] last looked.
     pub fresh: bool,
 }
 
@@ -57,6 +60,7 @@ impl ViewportResources {
     pub fn record(&mut self, measurement: &PassMeasurement) {
         self.measured = ViewportMeasurement {
             gpu_ms: measurement.gpu_time.ms(),
+            passes: pass_times(measurement),
             counts: measurement.stats.counts(),
             fresh: true,
         };
@@ -101,4 +105,18 @@ impl ViewportResources {
             }
         }
     }
+}
+
+/// What the frame-time plot stacks for one measured viewport frame: the scene pass, and the
+/// shadow and AO passes where they ran and were measured.
+///
+/// INTEGRATION: `PassMeasurement` gains GPU times of the shadow and AO passes on the `shadows`
+/// and `ssao` branches; set `shadow_ms` and `ao_ms` from them here (`None` where a pass did not
+/// run). Nothing else in the app needs to change.
+pub fn pass_times(measurement: &PassMeasurement) -> Option<GpuPassTimes> {
+    Some(GpuPassTimes {
+        scene_ms: measurement.gpu_time.ms()?,
+        shadow_ms: None,
+        ao_ms: None,
+    })
 }

@@ -1,0 +1,193 @@
+//! The Shadows and Ambient occlusion sections, the per-light and per-object switches, the new
+//! term views and the Shadow map window, driven through the real window with egui_kittest.
+
+mod common;
+
+use common::explorer::explorer;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::app::ShadelabApp;
+use shadelab::scene::{AoTarget, AoTechnique, PcfKernel, ShadowCull, ShadowTechnique, TermView};
+
+/// The explorer, tall enough that every side-panel section fits, with the Shadows and Ambient
+/// occlusion sections opened.
+fn opened() -> Harness<'static, ShadelabApp> {
+    let mut harness = explorer();
+    harness.set_size(egui::vec2(1200.0, 2600.0));
+    harness.run_steps(2);
+    for section in ["Shadows", "Ambient occlusion"] {
+        harness.get_by_label(section).click();
+        harness.run_steps(2);
+    }
+    harness
+}
+
+fn viewport_centre(harness: &Harness<'_, ShadelabApp>) -> egui::Pos2 {
+    harness.state().viewport_rect().center()
+}
+
+#[test]
+fn the_shadows_section_edits_the_scenes_shadow_settings() {
+    let mut harness = opened();
+    assert_eq!(
+        harness.state().state.scene.settings.shadows.technique,
+        ShadowTechnique::Off
+    );
+    harness.get_by_label("shadow maps").click();
+    harness.run_steps(2);
+    harness.get_by_label("5×5").click();
+    harness.run_steps(2);
+    harness.get_by_label("front").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "constant bias")
+        .set_value_accesskit(0.02);
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "slope bias")
+        .set_value_accesskit(0.0);
+    harness.run_steps(2);
+    harness.get_by_label("map resolution").click();
+    harness.run_steps(2);
+    harness.get_by_label("512 × 512").click();
+    harness.run_steps(2);
+    let shadows = &harness.state().state.scene.settings.shadows;
+    assert_eq!(shadows.technique, ShadowTechnique::Map);
+    assert_eq!(shadows.kernel, PcfKernel::Box5);
+    assert_eq!(shadows.cull, ShadowCull::Front);
+    assert!(
+        (shadows.constant_bias - 0.02).abs() < 1e-6,
+        "{}",
+        shadows.constant_bias
+    );
+    assert_eq!(shadows.slope_bias, 0.0);
+    assert_eq!(shadows.resolution, 512);
+}
+
+#[test]
+fn a_shadow_edit_is_undone_like_any_other() {
+    let mut harness = opened();
+    harness.get_by_label("shadow maps").click();
+    harness.run_steps(3);
+    assert_eq!(
+        harness.state().state.scene.settings.shadows.technique,
+        ShadowTechnique::Map
+    );
+    let centre = viewport_centre(&harness);
+    harness.hover_at(centre);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.settings.shadows.technique,
+        ShadowTechnique::Off
+    );
+}
+
+#[test]
+fn the_ambient_occlusion_section_edits_the_scenes_ao_settings() {
+    let mut harness = opened();
+    harness.get_by_label("SSAO").click();
+    harness.run_steps(2);
+    harness.get_by_label("all terms (not physical)").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "samples")
+        .set_value_accesskit(32.0);
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "intensity")
+        .set_value_accesskit(0.5);
+    harness.run_steps(2);
+    let ao = &harness.state().state.scene.settings.ambient_occlusion;
+    assert_eq!(ao.technique, AoTechnique::Ssao);
+    assert_eq!(ao.applies_to, AoTarget::All);
+    assert_eq!(ao.samples, 32);
+    assert!((ao.intensity - 0.5).abs() < 1e-6, "{}", ao.intensity);
+}
+
+#[test]
+fn the_light_and_object_switches_change_their_fields() {
+    let mut harness = opened();
+    let scene = &harness.state().state.scene;
+    assert!(scene.lights[0].casts_shadows);
+    assert!(scene.objects[0].casts_shadows && scene.objects[0].receives_shadows);
+    harness.get_by_label("casts shadows").click();
+    harness.run_steps(2);
+    harness.get_by_label("receives").click();
+    harness.run_steps(2);
+    let scene = &harness.state().state.scene;
+    assert!(!scene.lights[0].casts_shadows, "the light's switch");
+    assert!(
+        !scene.objects[0].receives_shadows,
+        "the object's receives switch"
+    );
+    assert!(scene.objects[0].casts_shadows, "casts is its own switch");
+    harness.get_by_label("casts").click();
+    harness.run_steps(2);
+    assert!(!harness.state().state.scene.objects[0].casts_shadows);
+}
+
+#[test]
+fn the_term_view_chooser_offers_shadow_and_ao() {
+    let mut harness = opened();
+    harness.get_by_label("shadow").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.scene.settings.term, TermView::Shadow);
+    harness.get_by_label("ao").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.scene.settings.term, TermView::Ao);
+}
+
+#[test]
+fn the_tooltips_explain_acne_peter_panning_culling_and_what_ssao_misses() {
+    let mut harness = opened();
+    for (control, role, words) in [
+        ("constant bias", Role::Slider, "shadow acne"),
+        ("slope bias", Role::Slider, "peter-panning"),
+        ("front", Role::RadioButton, "light leaks"),
+        ("SSAO", Role::RadioButton, "off screen"),
+        ("SSAO", Role::RadioButton, "halo"),
+    ] {
+        harness.get_by_role_and_label(role, control).hover();
+        harness.run_steps(90);
+        harness.get_by_label_contains(words);
+        // Away, so the next tooltip is the next control's.
+        harness.hover_at(egui::pos2(1190.0, 10.0));
+        harness.run_steps(2);
+    }
+}
+
+#[test]
+fn the_shadow_map_window_says_honestly_what_it_can_show() {
+    let mut harness = opened();
+    harness.get_by_label("show shadow map").click();
+    harness.run_steps(2);
+    harness.get_by_label("Shadow map");
+    harness.get_by_label_contains("Shadows are off");
+    harness.get_by_label("shadow maps").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("cube map, six faces");
+    // The legend names the distances black and white stand for.
+    harness.get_by_label_contains("units");
+    harness.get_by_label("casts shadows").click();
+    harness.run_steps(2);
+    // Said both in the window and in the Shadows section.
+    assert_eq!(
+        harness
+            .get_all_by_label_contains("No light casts shadows")
+            .count(),
+        2
+    );
+}
+
+#[test]
+fn the_help_explains_shadows_and_ambient_occlusion() {
+    let mut harness = explorer();
+    harness.set_size(egui::vec2(1200.0, 1400.0));
+    harness.run_steps(2);
+    harness.get_by_label("help").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("peter-panning");
+    harness.get_by_label_contains("hidden behind the first surface");
+}
