@@ -30,6 +30,8 @@ impl ShadelabApp {
         let camera = scene.camera.view_projection(aspect);
         let painter = ui.painter_at(rect);
         let colour = light_colour(light.diffuse);
+        // The other faces fainter, so six frusta do not crowd the picture.
+        let faint = colour.gamma_multiply(0.6);
         let shown_face = self
             .state
             .show_shadow_map
@@ -37,12 +39,12 @@ impl ShadelabApp {
         let views = light_views(light, &bounds);
         let last = views.len().saturating_sub(1);
         for (i, view) in views.iter().enumerate() {
-            let width = if shown_face.map(|f| f.min(last)) == Some(i) && views.len() > 1 {
-                2.0
+            let highlighted = views.len() == 1 || shown_face.map(|f| f.min(last)) == Some(i);
+            let stroke = if highlighted {
+                egui::Stroke::new(1.5, colour)
             } else {
-                1.0
+                egui::Stroke::new(1.0, faint)
             };
-            let stroke = egui::Stroke::new(width, colour);
             let corners = frustum_corners(view.view_projection);
             for (a, b) in frustum_edges() {
                 if let Some(segment) = project_segment(camera, rect, corners[a], corners[b]) {
