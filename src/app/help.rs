@@ -38,7 +38,7 @@ depth from where it stands, and a point is in shadow where something nearer the 
 The bias sliders decide how much nearer: too little bias gives shadow acne (a lit surface \
 shadows itself in stripes), too much gives peter-panning (shadows come loose from their \
 casters). Culling front faces in the depth pass removes acne on lit sides but leaks light where \
-objects touch. The \"shadow map\" button shows the selected light's map; its frustum is drawn \
+objects touch. \"show shadow map\" (Shadows section) shows the selected light's map; its frustum is drawn \
 in the view. The \"shadow\" term view shows the shadow factor alone.";
 
 pub const AO_HELP: &str = "SSAO darkens creases from what the camera sees: geometry off screen \

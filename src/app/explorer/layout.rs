@@ -158,14 +158,6 @@ impl ShadelabApp {
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
-            egui::CollapsingHeader::new("Shadows")
-                .default_open(false)
-                .show(ui, |ui| {
-                    panels::shadows::ui(ui, &mut self.state, self.view.max_texture_side())
-                });
-            egui::CollapsingHeader::new("Ambient occlusion")
-                .default_open(false)
-                .show(ui, |ui| panels::ambient_occlusion::ui(ui, &mut self.state));
             egui::CollapsingHeader::new("Split view")
                 .default_open(false)
                 .show(ui, |ui| {
@@ -201,6 +193,15 @@ impl ShadelabApp {
                     .default_open(true)
                     .show(ui, |ui| panels::object::ui(ui, &mut self.state));
             }
+            // Last, so that the sections above keep their places.
+            egui::CollapsingHeader::new("Shadows")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::shadows::ui(ui, &mut self.state, self.view.max_texture_side())
+                });
+            egui::CollapsingHeader::new("Ambient occlusion")
+                .default_open(false)
+                .show(ui, |ui| panels::ambient_occlusion::ui(ui, &mut self.state));
         });
     }
 }

@@ -78,10 +78,6 @@ impl ShadelabApp {
                 .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
             ui.toggle_value(&mut self.measure.open, "measure")
                 .on_hover_text("Time what each shading model costs on the GPU.");
-            ui.toggle_value(&mut self.state.show_shadow_map, "shadow map")
-                .on_hover_text(
-                    "Show the selected light's shadow map as a depth image (Shadows section).",
-                );
             ui.toggle_value(&mut self.state.show_source, "shader source")
                 .on_hover_text("Show the WGSL that draws the active model (read-only).");
             if ui
