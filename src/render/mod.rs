@@ -18,6 +18,7 @@ mod shader_reload;
 pub mod shader_source;
 pub mod shaders;
 mod shadow;
+pub mod shadow_preview;
 mod specialised;
 pub mod split;
 mod target;

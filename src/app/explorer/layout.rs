@@ -198,6 +198,15 @@ impl ShadelabApp {
                     .default_open(true)
                     .show(ui, |ui| panels::object::ui(ui, &mut self.state));
             }
+            // Last, so that the sections above keep their places.
+            egui::CollapsingHeader::new("Shadows")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::shadows::ui(ui, &mut self.state, self.view.max_texture_side())
+                });
+            egui::CollapsingHeader::new("Ambient occlusion")
+                .default_open(false)
+                .show(ui, |ui| panels::ambient_occlusion::ui(ui, &mut self.state));
         });
     }
 }
