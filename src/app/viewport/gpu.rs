@@ -82,7 +82,7 @@ impl WindowGpu {
         Some(f(res))
     }
 
-    fn with_ref<R>(&self, f: impl FnOnce(&ViewportResources) -> R) -> Option<R> {
+    pub(super) fn with_ref<R>(&self, f: impl FnOnce(&ViewportResources) -> R) -> Option<R> {
         let egui_renderer = self.render_state.renderer.read();
         let res = egui_renderer
             .callback_resources

@@ -3,7 +3,9 @@
 use egui_wgpu::wgpu;
 
 use crate::app::frame_history::GpuPassTimes;
-use crate::render::{Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer};
+use crate::render::{
+    Compositor, GpuTime, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer,
+};
 
 /// GPU state of the viewport, living in egui_wgpu's callback resources.
 pub struct ViewportResources {
@@ -115,13 +117,11 @@ impl ViewportResources {
 /// What the frame-time plot stacks for one measured viewport frame: the scene pass, and the
 /// shadow and AO passes where they ran and were measured.
 ///
-/// INTEGRATION: `PassMeasurement` gains GPU times of the shadow and AO passes on the `shadows`
-/// and `ssao` branches; set `shadow_ms` and `ao_ms` from them here (`None` where a pass did not
-/// run). Nothing else in the app needs to change.
+/// `None` for a pass that did not run (or went unmeasured).
 pub fn pass_times(measurement: &PassMeasurement) -> Option<GpuPassTimes> {
     Some(GpuPassTimes {
         scene_ms: measurement.gpu_time.ms()?,
-        shadow_ms: None,
+        shadow_ms: measurement.shadow.as_ref().and_then(GpuTime::ms),
         ao_ms: None,
     })
 }

@@ -24,13 +24,15 @@ struct Preview {
 impl WindowGpu {
     /// The renderer's shadow maps: a `D2Array` view of its depth array and the first layer of
     /// light `light` (a point light's six faces follow it in `scene::CUBE_FACES` order).
-    /// `None` while the renderer has no maps (shadows off, or not yet drawn).
-    ///
-    /// INTEGRATION: the renderer on the `shadows` branch exposes its depth array and each
-    /// light's layers; return them here. Nothing else in the app needs to change.
+    /// `None` while the renderer has no maps (shadows off, or not yet drawn), or the light
+    /// cast no shadow in the last frame.
     pub fn shadow_maps(&self, light: usize) -> Option<(wgpu::TextureView, u32)> {
-        let _ = light;
-        None
+        self.with_ref(|res| {
+            let maps = res.renderer.shadow_map()?;
+            let layers = maps.layers_of(light)?;
+            Some((maps.array_view.clone(), layers.first_layer))
+        })
+        .flatten()
     }
 
     /// Draws layer `layer` of `depth_maps` as grey and returns egui's id for the image:
