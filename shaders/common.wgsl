@@ -77,16 +77,19 @@ struct Varyings {
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
     @location(2) colour: vec3<f32>,
+    // Per-vertex models: the part of `colour` that ambient occlusion darkens per pixel.
+    @location(3) ao_share: vec3<f32>,
 }
 
 // Varyings of a model lit per fragment: position and normal, no colour.
 fn lit_per_fragment(world: vec3<f32>, normal: vec3<f32>) -> Varyings {
-    return Varyings(to_clip(world), world, normal, vec3<f32>(0.0));
+    return Varyings(to_clip(world), world, normal, vec3<f32>(0.0), vec3<f32>(0.0));
 }
 
-// Varyings of a model lit per vertex or per face: the colour it computed.
-fn lit_per_vertex(world: vec3<f32>, colour: vec3<f32>) -> Varyings {
-    return Varyings(to_clip(world), world, vec3<f32>(0.0), colour);
+// Varyings of a model lit per vertex or per face: the colour it computed, and the share of it
+// that ambient occlusion darkens.
+fn lit_per_vertex(world: vec3<f32>, colour: vec3<f32>, ao_share: vec3<f32>) -> Varyings {
+    return Varyings(to_clip(world), world, vec3<f32>(0.0), colour, ao_share);
 }
 
 fn to_world(p: vec3<f32>) -> vec3<f32> {

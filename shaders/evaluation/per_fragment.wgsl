@@ -1,5 +1,6 @@
 // Lit per fragment: the vertex stage passes the world position and normal on, and every
-// pixel evaluates the equation. `Evaluation::PerFragment` in src/shading/evaluation.rs.
+// pixel evaluates the equation, its terms darkened by the pixel's ambient occlusion.
+// `Evaluation::PerFragment` in src/shading/evaluation.rs.
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
@@ -11,5 +12,7 @@ fn vs_main(in: VertexInput) -> Varyings {
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     // Interpolated normals are shorter than 1 between vertices: renormalise per fragment.
     let n = normalize(in.world_normal);
-    return encode_lit(view_term(light_terms(in.world_position, n), n));
+    let a = ambient_occlusion(in.clip);
+    let terms = occlude_terms(light_terms(in.world_position, n), a);
+    return encode_lit(with_ao_view(view_term(terms, n), a));
 }

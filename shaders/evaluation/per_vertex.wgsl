@@ -1,17 +1,20 @@
 // Lit per vertex (Gouraud): the equation at each vertex, clamped to 0..1 as fixed-function
 // OpenGL did; the rasteriser blends the colours. A highlight that falls between vertices is
-// missed, which is why the 24-vertex cube shows none. `Evaluation::PerVertex` in
+// missed, which is why the 24-vertex cube shows none. Ambient occlusion is screen-space, so
+// the fragment stage darkens the colour's AO share per pixel. `Evaluation::PerVertex` in
 // src/shading/evaluation.rs.
 
 @vertex
 fn vs_main(in: VertexInput) -> Varyings {
     let world = to_world(in.position);
     let n = normal_to_world(in.normal);
-    let colour = clamp(view_term(light_terms(world, n), n), vec3<f32>(0.0), vec3<f32>(1.0));
-    return lit_per_vertex(world, colour);
+    let terms = light_terms(world, n);
+    let colour = clamp(view_term(terms, n), vec3<f32>(0.0), vec3<f32>(1.0));
+    return lit_per_vertex(world, colour, ao_share(terms, colour));
 }
 
 @fragment
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
-    return encode_lit(in.colour);
+    let a = ambient_occlusion(in.clip);
+    return encode_lit(with_ao_view(occlude_colour(in.colour, in.ao_share, a), a));
 }

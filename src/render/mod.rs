@@ -1,5 +1,6 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
 
+mod ambient_occlusion;
 mod composite;
 mod context;
 pub mod draw_constants;

@@ -7,6 +7,7 @@
 use bytemuck::Zeroable;
 use glam::Mat4;
 
+use super::pipelines::Pipelines;
 use super::resources::Creator;
 use super::target::{Msaa, RenderTarget};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
@@ -20,15 +21,14 @@ pub(crate) struct Warmup {
     targets: Vec<RenderTarget>,
     frame: wgpu::BindGroup,
     object: wgpu::BindGroup,
+    /// Group 3 with AO off (A = 1).
+    ao: wgpu::BindGroup,
     vertices: wgpu::Buffer,
 }
 
 impl Warmup {
-    pub fn new(
-        creator: &mut Creator<'_>,
-        frame_layout: &wgpu::BindGroupLayout,
-        object_layout: &wgpu::BindGroupLayout,
-    ) -> Self {
+    pub fn new(creator: &mut Creator<'_>, pipelines: &Pipelines) -> Self {
+        let (frame_layout, object_layout) = (&pipelines.frame_layout, &pipelines.object_layout);
         let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
             .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
@@ -87,6 +87,7 @@ impl Warmup {
             targets,
             frame,
             object,
+            ao: pipelines.ao_off.clone(),
             vertices,
         }
     }
@@ -112,6 +113,7 @@ impl Warmup {
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);
+            pass.set_bind_group(3, &self.ao, &[]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..3, 0..1);
         }

@@ -26,6 +26,8 @@ pub enum PassKind {
 pub struct Pipelines {
     pub frame_layout: wgpu::BindGroupLayout,
     pub object_layout: wgpu::BindGroupLayout,
+    /// Group 3 with A = 1 (AO off): for draws outside a frame, such as the warm-up.
+    pub ao_off: wgpu::BindGroup,
     layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
     /// Each live pass's module body (prelude and files, no draw part), as last built: what
@@ -35,7 +37,13 @@ pub struct Pipelines {
 }
 
 impl Pipelines {
-    pub(crate) fn new(creator: &mut Creator<'_>) -> Self {
+    /// `ao_layout`: group 3, ambient occlusion (see [`super::ambient_occlusion`]); `ao_off`
+    /// one such group with AO off.
+    pub(crate) fn new(
+        creator: &mut Creator<'_>,
+        ao_layout: &wgpu::BindGroupLayout,
+        ao_off: wgpu::BindGroup,
+    ) -> Self {
         let mut uniform_layout = |label, dynamic| {
             creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some(label),
@@ -55,7 +63,13 @@ impl Pipelines {
         let object_layout = uniform_layout("Pipelines::object_layout", true);
         let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Pipelines::layout"),
-            bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
+            // Group 2 is the shadows' (branch `shadows`): empty until they are merged.
+            bind_group_layouts: &[
+                Some(&frame_layout),
+                Some(&object_layout),
+                None,
+                Some(ao_layout),
+            ],
             immediate_size: 0,
         });
 
@@ -76,6 +90,7 @@ impl Pipelines {
         Self {
             frame_layout,
             object_layout,
+            ao_off,
             layout,
             pipelines,
             bodies,

@@ -4,6 +4,7 @@
 
 use glam::Vec3;
 
+use super::ambient_occlusion::AmbientOcclusion;
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::gpu_timing::{
     GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
@@ -92,6 +93,9 @@ pub struct Renderer {
     /// Every GPU object created so far, mesh buffers and measurement slots included.
     created: ResourceCounts,
     measurements: GpuMeasurements,
+    /// Screen-space ambient occlusion: its passes run before the scene pass, which reads the
+    /// result in group 3.
+    ao: AmbientOcclusion,
 }
 
 impl Renderer {
@@ -102,7 +106,8 @@ impl Renderer {
         // Caught, so a broken built-in shader is reported with what was being built instead of
         // reaching the uncaught-error handler.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipelines = Pipelines::new(&mut creator);
+        let ao = AmbientOcclusion::new(&mut creator, queue);
+        let pipelines = Pipelines::new(&mut creator, &ao.apply_layout, ao.off_group());
         let startup_error = pollster::block_on(scope.pop())
             .map(|e| format!("creating the render pipelines failed: {e}"));
         if let Some(message) = &startup_error {
@@ -161,6 +166,7 @@ impl Renderer {
             startup_error,
             created,
             measurements,
+            ao,
         }
     }
 
@@ -208,7 +214,16 @@ impl Renderer {
     /// Every GPU object this renderer has created since start-up. Steady-state frames add
     /// nothing; only a mesh the cache has not seen adds its buffers.
     pub fn resources_created(&self) -> ResourceCounts {
-        self.created
+        self.created + self.ao.created_while_recording()
+    }
+
+    /// The ambient-occlusion factor A (R16Float, 1 = open, 0 = enclosed; before intensity)
+    /// that the last frame drawn with SSAO on read, at that frame's target size: for a panel
+    /// that shows it. `None` until a frame has drawn with `ambient_occlusion.technique: ssao`.
+    /// The view is a shared handle (cloning it creates no GPU object); it stays valid, and is
+    /// redrawn by each later SSAO frame of that size.
+    pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
+        self.ao.texture_view()
     }
 
     /// Which measurements [`Renderer::encode_measured`] makes on this device.
@@ -268,6 +283,9 @@ impl Renderer {
             0,
             bytemuck::bytes_of(&FrameUniforms::new(scene, aspect)),
         );
+        let layouts = (&self.pipelines.frame_layout, &self.pipelines.object_layout);
+        self.ao
+            .prepare(&mut creator, &self.queue, scene, aspect, layouts);
         if !self.object_bytes.is_empty() {
             self.queue
                 .write_buffer(&self.object_buffer, 0, &self.object_bytes);
@@ -389,7 +407,14 @@ impl Renderer {
             b: f64::from(bg.z),
             a: 1.0,
         };
+        let ao_group = match mode {
+            DrawMode::Lit(_) => self.ao.encode(&self.device, encoder, target, None, |pass| {
+                self.draw_lit_geometry(pass)
+            }),
+            DrawMode::UnlitBaseline => self.ao.off_group(),
+        };
         let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
+        pass.set_bind_group(3, &ao_group, &[]);
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }
@@ -420,6 +445,21 @@ impl Renderer {
         }
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
+        }
+    }
+
+    /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).
+    fn draw_lit_geometry(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(0, &self.frame_bind_group, &[]);
+        for draw in self.draws.iter().filter(|d| d.lit) {
+            let Some(mesh) = self.meshes.get(&draw.mesh) else {
+                continue;
+            };
+            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
+            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
         }
     }
 

@@ -32,6 +32,23 @@ impl ResourceCounts {
     }
 }
 
+impl std::ops::Add for ResourceCounts {
+    type Output = Self;
+
+    fn add(self, other: Self) -> Self {
+        Self {
+            buffers: self.buffers + other.buffers,
+            textures: self.textures + other.textures,
+            bind_groups: self.bind_groups + other.bind_groups,
+            bind_group_layouts: self.bind_group_layouts + other.bind_group_layouts,
+            pipeline_layouts: self.pipeline_layouts + other.pipeline_layouts,
+            shader_modules: self.shader_modules + other.shader_modules,
+            pipelines: self.pipelines + other.pipelines,
+            query_sets: self.query_sets + other.query_sets,
+        }
+    }
+}
+
 /// A device that counts what it creates into a [`ResourceCounts`].
 pub(crate) struct Creator<'a> {
     pub device: &'a wgpu::Device,
@@ -51,6 +68,11 @@ impl<'a> Creator<'a> {
     pub fn buffer_init(&mut self, desc: &wgpu::util::BufferInitDescriptor<'_>) -> wgpu::Buffer {
         self.counts.buffers += 1;
         self.device.create_buffer_init(desc)
+    }
+
+    pub fn texture(&mut self, desc: &wgpu::TextureDescriptor<'_>) -> wgpu::Texture {
+        self.counts.textures += 1;
+        self.device.create_texture(desc)
     }
 
     pub fn bind_group(&mut self, desc: &wgpu::BindGroupDescriptor<'_>) -> wgpu::BindGroup {

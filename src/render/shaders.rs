@@ -17,6 +17,8 @@ pub const LIGHTING_FILE: &str = "lighting.wgsl";
 pub const UNLIT_FILE: &str = "unlit.wgsl";
 pub const WIREFRAME_FILE: &str = "wireframe.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
+/// The lit models' ambient-occlusion part (group 3): see src/render/ambient_occlusion/.
+pub const AO_FILE: &str = "ambient_occlusion.wgsl";
 /// How errors and the source pane name the generated prelude.
 pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
 
@@ -24,6 +26,7 @@ const COMMON: &str = include_str!("../../shaders/common.wgsl");
 const LIGHTING: &str = include_str!("../../shaders/lighting.wgsl");
 const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
 const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
+const AO: &str = include_str!("../../shaders/ambient_occlusion.wgsl");
 /// Standalone: copies an offscreen image into the window.
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
@@ -101,7 +104,7 @@ pub fn light_constant(kind: LightKind) -> String {
 pub fn pass_parts(kind: PassKind) -> Vec<&'static str> {
     match kind {
         PassKind::Lit(model) => {
-            let mut parts = vec![COMMON_FILE, LIGHTING_FILE];
+            let mut parts = vec![COMMON_FILE, LIGHTING_FILE, AO_FILE];
             parts.extend(model.spec().wgsl_parts().map(|(file, _)| file));
             parts
         }
@@ -118,6 +121,7 @@ pub fn embedded(file: &str) -> Option<&'static str> {
         UNLIT_FILE => Some(UNLIT),
         WIREFRAME_FILE => Some(WIREFRAME),
         COMPOSITE_FILE => Some(COMPOSITE),
+        AO_FILE => Some(AO),
         _ => ShadingModel::ALL
             .into_iter()
             .flat_map(|m| m.spec().wgsl_parts())
@@ -135,6 +139,7 @@ pub fn embedded_files() -> Vec<&'static str> {
         UNLIT_FILE,
         WIREFRAME_FILE,
         COMPOSITE_FILE,
+        AO_FILE,
     ];
     for model in ShadingModel::ALL {
         for (file, _) in model.spec().wgsl_parts() {
@@ -231,6 +236,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         .map(|kind| (super::shader_source::pass_name(kind), embedded_module(kind)))
         .collect();
     modules.push(("composite", COMPOSITE.to_owned()));
+    modules.extend(super::ambient_occlusion::modules());
     modules
 }
 
@@ -277,6 +283,7 @@ mod tests {
             vec![
                 COMMON_FILE,
                 LIGHTING_FILE,
+                AO_FILE,
                 "lobes/phong.wgsl",
                 "diffuse/lambert.wgsl",
                 "evaluation/per_vertex.wgsl"

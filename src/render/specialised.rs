@@ -85,7 +85,7 @@ impl SpecialisedPipelines {
     pub fn new(creator: &mut Creator<'_>, queue: &wgpu::Queue, pipelines: &Pipelines) -> Self {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
-        let warmup = Warmup::new(creator, &pipelines.frame_layout, &pipelines.object_layout);
+        let warmup = Warmup::new(creator, pipelines);
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),

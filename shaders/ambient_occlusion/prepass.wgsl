@@ -1,0 +1,24 @@
+// The AO pre-pass: each lit object's view-space normal (xyz) and linear view depth (w) at
+// every pixel, with its own depth buffer. Composed after the prelude, common.wgsl (objects,
+// transforms) and shared.wgsl; the unlit draw part follows. Cleared to 0: w = 0 is "no surface".
+
+@group(2) @binding(0) var<uniform> ao_params: AoParams;
+
+struct PrepassVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) view_position: vec3<f32>,
+    @location(1) view_normal: vec3<f32>,
+}
+
+@vertex
+fn vs_prepass(in: VertexInput) -> PrepassVaryings {
+    let world = to_world(in.position);
+    let view_position = (ao_params.view * vec4<f32>(world, 1.0)).xyz;
+    let view_normal = (ao_params.view * vec4<f32>(normal_to_world(in.normal), 0.0)).xyz;
+    return PrepassVaryings(to_clip(world), view_position, view_normal);
+}
+
+@fragment
+fn fs_prepass(in: PrepassVaryings) -> @location(0) vec4<f32> {
+    return vec4<f32>(normalize(in.view_normal), -in.view_position.z);
+}

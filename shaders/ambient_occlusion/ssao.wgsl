@@ -1,0 +1,72 @@
+// SSAO: `samples` points of the fixed kernel in the hemisphere around each pixel's normal,
+// rotated about it per pixel by a 4×4 tiled pattern (the blur evens it out). A sample is
+// occluded when the surface the camera sees at its pixel lies in front of it, rises above the
+// pixel's tangent plane (so a flat floor never occludes itself) and is at most `radius` nearer
+// the camera than the pixel's point (so a far object in front does not darken it: the range
+// check is on depth, as a distance check would drop occluders seen above the sample). A = 1 − occluded share.
+// Composed after shared.wgsl.
+
+@group(0) @binding(0) var<uniform> ao_params: AoParams;
+@group(0) @binding(1) var normal_depth: texture_2d<f32>;
+
+// Depth margin and tangent-plane margin, as fractions of the radius: against the depth
+// buffer's pixel-centre sampling on slanted surfaces.
+const AO_BIAS: f32 = 0.03;
+
+@vertex
+fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    return fullscreen_position(index);
+}
+
+// A rotation angle per pixel from a 4×4 tile, its 16 values spread by the golden ratio.
+fn tile_angle(pixel: vec2<i32>) -> f32 {
+    let index = f32((pixel.x & 3) + 4 * (pixel.y & 3));
+    return 6.2831853 * fract(0.5 + 0.618034 * index);
+}
+
+@fragment
+fn fs_ssao(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+    let pixel = vec2<i32>(frag.xy);
+    let centre = textureLoad(normal_depth, pixel, 0);
+    if centre.w <= 0.0 {
+        return vec4<f32>(1.0);
+    }
+    let size = vec2<f32>(textureDimensions(normal_depth));
+    let n = normalize(centre.xyz);
+    let p = view_position(ao_params, size, frag.xy, centre.w);
+    let angle = tile_angle(pixel);
+    var spin = vec3<f32>(cos(angle), sin(angle), 0.0);
+    if abs(dot(spin, n)) > 0.99 {
+        spin = vec3<f32>(0.0, sin(angle), cos(angle));
+    }
+    let t = normalize(spin - n * dot(spin, n));
+    let b = cross(n, t);
+    let radius = ao_params.radius;
+    let bias = AO_BIAS * radius;
+    let count = min(ao_params.samples, 64u);
+    var occluded = 0.0;
+    for (var i = 0u; i < count; i += 1u) {
+        let k = ao_params.kernel[i].xyz;
+        let s = p + (t * k.x + b * k.y + n * k.z) * radius;
+        let clip = ao_params.projection * vec4<f32>(s, 1.0);
+        if clip.w <= 0.0 {
+            continue;
+        }
+        let ndc = clip.xy / clip.w;
+        let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+        // Off screen: nothing is known there, so it counts as open.
+        if any(uv < vec2<f32>(0.0)) || any(uv >= vec2<f32>(1.0)) {
+            continue;
+        }
+        let q_pixel = vec2<i32>(uv * size);
+        let seen = textureLoad(normal_depth, q_pixel, 0);
+        if seen.w <= 0.0 || seen.w >= -s.z - bias {
+            continue;
+        }
+        let q = view_position(ao_params, size, vec2<f32>(q_pixel) + vec2<f32>(0.5), seen.w);
+        if dot(q - p, n) > bias && centre.w - seen.w <= radius {
+            occluded += 1.0;
+        }
+    }
+    return vec4<f32>(1.0 - occluded / f32(count));
+}

@@ -1,0 +1,189 @@
+//! The AO passes' uniforms and the fixed sample kernel. Layouts mirror the structs in
+//! `shaders/ambient_occlusion/shared.wgsl` and `shaders/ambient_occlusion.wgsl`; explicit
+//! padding keeps them WGSL-uniform compatible, and a naga test below checks them.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat4, Vec4};
+
+use crate::scene::{AoSettings, AoTarget, Scene};
+
+/// Kernel entries the uniform holds: the most samples SSAO accepts (`AO_SAMPLES`).
+pub const KERNEL_SIZE: usize = 64;
+const _: () = assert!(*crate::scene::AO_SAMPLES.end() as usize == KERNEL_SIZE);
+
+/// The pre-pass, SSAO and blur passes' values: `AoParams` in shared.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct AoUniforms {
+    /// World to view space (the camera's view matrix).
+    pub view: Mat4,
+    /// View to clip space: projects the samples, and (its diagonal) reconstructs positions.
+    pub projection: Mat4,
+    pub radius: f32,
+    /// Kernel entries used, 4..=64.
+    pub samples: u32,
+    /// Blur radius in pixels, 0..=8.
+    pub blur: u32,
+    pub _pad0: u32,
+    /// xyz: a sample offset in the unit hemisphere around +z (the normal); w: 0.
+    pub kernel: [Vec4; KERNEL_SIZE],
+}
+
+impl AoUniforms {
+    /// `kernel`: [`kernel`] for the scene's sample count.
+    pub fn new(scene: &Scene, aspect: f32, kernel: &[Vec4; KERNEL_SIZE]) -> Self {
+        let ao = &scene.settings.ambient_occlusion;
+        Self {
+            view: scene.camera.view(),
+            projection: scene.camera.projection(aspect),
+            radius: ao.radius,
+            samples: ao.samples.min(KERNEL_SIZE as u32),
+            blur: ao.blur,
+            _pad0: 0,
+            kernel: *kernel,
+        }
+    }
+}
+
+/// What the lit models read to apply A (group 3, binding 1): `AoApply` in
+/// shaders/ambient_occlusion.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct AoApplyUniforms {
+    pub intensity: f32,
+    /// 1: `applies_to: all`.
+    pub applies_to_all: u32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+}
+
+impl From<&AoSettings> for AoApplyUniforms {
+    fn from(ao: &AoSettings) -> Self {
+        Self {
+            intensity: ao.intensity,
+            applies_to_all: u32::from(ao.applies_to == AoTarget::All),
+            _pad0: 0,
+            _pad1: 0,
+        }
+    }
+}
+
+/// The fixed, deterministic kernel for `samples` samples (the entries after them are 0):
+/// cosine-weighted directions, so the share of occluded samples estimates the cosine-weighted
+/// occlusion the traced reference computes, stratified in cos²θ for exactly this count and
+/// spread in azimuth by the golden ratio. Lengths lean towards `radius` (0.5..1 of it,
+/// √-distributed): a point sample is only occluded once it has passed an occluder's surface,
+/// whereas a traced ray of length `radius` counts any hit along it, so long samples match the
+/// reference better (at 0.2..1 the floor at a cube's foot came out 0.05–0.1 too open).
+pub fn kernel(samples: u32) -> [Vec4; KERNEL_SIZE] {
+    const GOLDEN: f32 = 0.618_034;
+    const MIN_LENGTH: f32 = 0.5;
+    const PLASTIC: f32 = 0.754_877_7;
+    let n = samples.clamp(1, KERNEL_SIZE as u32) as usize;
+    std::array::from_fn(|i| {
+        if i >= n {
+            return Vec4::ZERO;
+        }
+        let u1 = (i as f32 + 0.5) / n as f32;
+        let u2 = (0.5 + GOLDEN * i as f32).fract();
+        let u3 = (0.5 + PLASTIC * i as f32).fract();
+        let r = u1.sqrt();
+        let phi = std::f32::consts::TAU * u2;
+        let direction = glam::Vec3::new(r * phi.cos(), r * phi.sin(), (1.0 - u1).sqrt());
+        let length = MIN_LENGTH + (1.0 - MIN_LENGTH) * u3.sqrt();
+        (direction * length).extend(0.0)
+    })
+}
+
+const _: () = assert!(std::mem::size_of::<AoUniforms>() == 64 + 64 + 16 + 16 * KERNEL_SIZE);
+const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 16);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(field, offset)` of a Rust struct's named fields, and its size.
+    macro_rules! layout {
+        ($ty:ty; $($field:ident),*) => {
+            (
+                vec![$((stringify!($field), std::mem::offset_of!($ty, $field) as u32)),*],
+                std::mem::size_of::<$ty>() as u32,
+            )
+        };
+    }
+
+    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
+        module
+            .types
+            .iter()
+            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
+                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
+                    members
+                        .iter()
+                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                        .collect(),
+                    *span,
+                )),
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("no struct {name} in the shaders"))
+    }
+
+    #[test]
+    fn the_wgsl_structs_have_the_rust_layouts() {
+        let ssao = super::super::passes::ssao_source();
+        let lit = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+            crate::shading::ShadingModel::Phong,
+        ));
+        let cases = [
+            (
+                ssao,
+                "AoParams",
+                layout!(AoUniforms; view, projection, radius, samples, blur, kernel),
+            ),
+            (
+                lit,
+                "AoApply",
+                layout!(AoApplyUniforms; intensity, applies_to_all),
+            ),
+        ];
+        for (source, name, (fields, size)) in cases {
+            let module = naga::front::wgsl::parse_str(&source).expect("the shaders parse");
+            let (members, span) = wgsl_layout(&module, name);
+            assert_eq!(span, size, "{name}: WGSL size {span}, Rust {size}");
+            for &(field, offset) in &fields {
+                let wgsl = members.iter().find(|(m, _)| m == field);
+                assert_eq!(wgsl.map(|(_, o)| *o), Some(offset), "{name}.{field}");
+            }
+            for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
+                assert!(
+                    fields.iter().any(|(f, _)| f == member),
+                    "{name}.{member} has no Rust field"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_kernel_fills_the_unit_hemisphere_about_the_normal() {
+        for samples in [4, 16, 23, 64] {
+            let kernel = kernel(samples);
+            let used = &kernel[..samples as usize];
+            for k in used {
+                let len = k.truncate().length();
+                assert!(k.z > 0.0 && (0.5 - 1e-5..=1.0 + 1e-5).contains(&len), "{k}");
+            }
+            assert!(kernel[samples as usize..].iter().all(|k| *k == Vec4::ZERO));
+            // Cosine-weighted directions: E[cos θ] = 2/3.
+            let mean_cos: f32 = used
+                .iter()
+                .map(|k| k.z / k.truncate().length())
+                .sum::<f32>()
+                / samples as f32;
+            assert!(
+                (mean_cos - 2.0 / 3.0).abs() < 0.02,
+                "{samples} samples: mean cos θ {mean_cos}"
+            );
+        }
+    }
+}
