@@ -357,6 +357,13 @@ fn steady_frames_and_parameter_changes_create_nothing() {
             .render(&changed, ShadingModel::Gouraud, &other_side)
             .expect("render");
     }
+    // Measured frames too: their AO timestamps go into the slots made at start-up.
+    for _ in 0..3 {
+        renderer
+            .render_measured(&changed, ShadingModel::Phong, &target)
+            .expect("render");
+        renderer.wait_measurements().expect("wait").for_each(drop);
+    }
     gpu.device
         .poll(wgpu::PollType::wait_indefinitely())
         .expect("poll");
@@ -394,4 +401,35 @@ fn msaa_targets_get_the_same_occlusion() {
         differing < (WIDTH * HEIGHT / 50) as usize,
         "{differing} pixels differ between MSAA off and 4×"
     );
+}
+
+#[test]
+fn the_ao_passes_get_their_own_gpu_time() {
+    let gpu = common::gpu();
+    let mut renderer = common::renderer();
+    let target = RenderTarget::new(&gpu.device, WIDTH, HEIGHT, Msaa::Off).expect("target");
+    let mut times = Vec::new();
+    for ao in [AoSettings::default(), ssao()] {
+        let scene = floor_scene(true, TermView::Full, ao);
+        let id = renderer
+            .render_measured(&scene, ShadingModel::Phong, &target)
+            .expect("render")
+            .expect("a free measurement slot");
+        let results: Vec<_> = renderer.wait_measurements().expect("wait").collect();
+        let result = results
+            .into_iter()
+            .find(|m| m.id == id)
+            .expect("this frame's result");
+        times.push(result.ao.clone());
+    }
+    assert_eq!(times[0], None, "AO off: no AO time");
+    match &times[1] {
+        Some(shadelab::render::GpuTime::Measured(t)) => {
+            assert!(t.end >= t.begin, "AO timestamps run backwards: {t:?}")
+        }
+        Some(shadelab::render::GpuTime::Unsupported { adapter }) => {
+            eprintln!("{adapter} has no timestamp queries: the AO time is reported unsupported")
+        }
+        None => panic!("SSAO ran but its measurement has no AO time"),
+    }
 }

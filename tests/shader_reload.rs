@@ -108,7 +108,7 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let per_fragment = dir.join("evaluation/per_fragment.wgsl");
     let entry = std::fs::read_to_string(&per_fragment).expect("read the entry points");
     let magenta = entry.replace(
-        "return encode_lit(view_term(light_terms(in.world_position, n), n));",
+        "return encode_lit(with_ao_view(view_term(terms, n), a));",
         "return vec4<f32>(1.0, 0.0, 1.0, 1.0);",
     );
     assert_ne!(

@@ -8,12 +8,12 @@
 @group(0) @binding(2) var raw_ao: texture_2d<f32>;
 
 @vertex
-fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
     return fullscreen_position(index);
 }
 
 @fragment
-fn fs_blur(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(frag.xy);
     let centre = textureLoad(normal_depth, pixel, 0);
     let own = textureLoad(raw_ao, pixel, 0).r;

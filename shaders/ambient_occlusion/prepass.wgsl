@@ -11,7 +11,7 @@ struct PrepassVaryings {
 }
 
 @vertex
-fn vs_prepass(in: VertexInput) -> PrepassVaryings {
+fn vs_main(in: VertexInput) -> PrepassVaryings {
     let world = to_world(in.position);
     let view_position = (ao_params.view * vec4<f32>(world, 1.0)).xyz;
     let view_normal = (ao_params.view * vec4<f32>(normal_to_world(in.normal), 0.0)).xyz;
@@ -19,6 +19,6 @@ fn vs_prepass(in: VertexInput) -> PrepassVaryings {
 }
 
 @fragment
-fn fs_prepass(in: PrepassVaryings) -> @location(0) vec4<f32> {
+fn fs_main(in: PrepassVaryings) -> @location(0) vec4<f32> {
     return vec4<f32>(normalize(in.view_normal), -in.view_position.z);
 }

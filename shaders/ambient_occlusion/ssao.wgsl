@@ -14,7 +14,7 @@
 const AO_BIAS: f32 = 0.03;
 
 @vertex
-fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
     return fullscreen_position(index);
 }
 
@@ -25,7 +25,7 @@ fn tile_angle(pixel: vec2<i32>) -> f32 {
 }
 
 @fragment
-fn fs_ssao(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(frag.xy);
     let centre = textureLoad(normal_depth, pixel, 0);
     if centre.w <= 0.0 {

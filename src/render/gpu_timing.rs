@@ -31,6 +31,10 @@ const STATISTICS: wgpu::PipelineStatisticsTypes =
         .union(wgpu::PipelineStatisticsTypes::CLIPPER_PRIMITIVES_OUT)
         .union(wgpu::PipelineStatisticsTypes::FRAGMENT_SHADER_INVOCATIONS);
 const STATISTICS_COUNT: u64 = 4;
+/// Timestamps per slot: the scene pass's begin and end, then the AO passes' (pre-pass begin,
+/// blur end) at [`AO_BEGIN`] and `AO_BEGIN + 1`.
+const TIMESTAMP_COUNT: u32 = 4;
+pub(crate) const AO_BEGIN: u32 = 2;
 /// Where in a slot's buffers each kind of result lies; resolves need 256-byte offsets.
 const TIMESTAMPS_OFFSET: u64 = 0;
 const STATISTICS_OFFSET: u64 = wgpu::QUERY_RESOLVE_BUFFER_ALIGNMENT;
@@ -140,6 +144,9 @@ pub struct PassMeasurement {
     pub mode: DrawMode,
     pub gpu_time: GpuTime,
     pub stats: PipelineStats,
+    /// The ambient-occlusion passes (normal/depth pre-pass to blur) recorded before the scene
+    /// pass: `None` when AO did not run (or the device measures nothing at all).
+    pub ao: Option<GpuTime>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -163,12 +170,16 @@ struct Slot {
     state: SlotState,
     pending: Option<(MeasurementId, DrawMode)>,
     mapped: Arc<AtomicU8>,
+    /// The AO passes ran in this slot's frame (their timestamps were written where supported).
+    ao_ran: bool,
 }
 
 /// The queries one pass writes into.
 pub(crate) struct PassQueries<'a> {
     pub timestamps: Option<wgpu::RenderPassTimestampWrites<'a>>,
     pub statistics: Option<&'a wgpu::QuerySet>,
+    /// Where the AO passes write their two timestamps (at [`AO_BEGIN`]).
+    pub ao_timestamps: Option<&'a wgpu::QuerySet>,
 }
 
 /// The ring of query slots and the results read back from it.
@@ -193,7 +204,7 @@ impl GpuMeasurements {
                     creator.query_set(&wgpu::QuerySetDescriptor {
                         label: Some(&format!("GpuMeasurements::timestamps[{i}]")),
                         ty: wgpu::QueryType::Timestamp,
-                        count: 2,
+                        count: TIMESTAMP_COUNT,
                     })
                 });
                 let statistics = support.pipeline_statistics.then(|| {
@@ -223,6 +234,7 @@ impl GpuMeasurements {
                     state: SlotState::Free,
                     pending: None,
                     mapped: Arc::new(AtomicU8::new(MAP_PENDING)),
+                    ao_ran: false,
                 });
             }
         }
@@ -265,6 +277,7 @@ impl GpuMeasurements {
         let slot = &mut self.slots[index];
         slot.state = SlotState::Encoded;
         slot.pending = Some((id, mode));
+        slot.ao_ran = false;
         Some((id, Some(index)))
     }
 
@@ -280,14 +293,23 @@ impl GpuMeasurements {
                     end_of_pass_write_index: Some(1),
                 }),
             statistics: slot.statistics.as_ref(),
+            ao_timestamps: slot.timestamps.as_ref(),
         }
+    }
+
+    /// The AO passes ran in slot `index`'s frame: [`GpuMeasurements::finish`] resolves their
+    /// timestamps too.
+    pub fn mark_ao_ran(&mut self, index: usize) {
+        self.slots[index].ao_ran = true;
     }
 
     /// After the pass: resolves the slot's queries and copies them where they can be mapped.
     pub fn finish(&self, encoder: &mut wgpu::CommandEncoder, index: usize) {
         let slot = &self.slots[index];
         if let Some(set) = &slot.timestamps {
-            encoder.resolve_query_set(set, 0..2, &slot.resolve, TIMESTAMPS_OFFSET);
+            // Only written queries are resolved: the AO pair only where AO ran.
+            let count = if slot.ao_ran { TIMESTAMP_COUNT } else { 2 };
+            encoder.resolve_query_set(set, 0..count, &slot.resolve, TIMESTAMPS_OFFSET);
         }
         if let Some(set) = &slot.statistics {
             encoder.resolve_query_set(set, 0..1, &slot.resolve, STATISTICS_OFFSET);
@@ -387,11 +409,25 @@ impl GpuMeasurements {
                 adapter: self.support.adapter.clone(),
             }
         };
+        let ao = slot.ao_ran.then(|| {
+            if slot.timestamps.is_some() {
+                GpuTime::Measured(PassTimestamps {
+                    begin: word(TIMESTAMPS_OFFSET + 8 * u64::from(AO_BEGIN)),
+                    end: word(TIMESTAMPS_OFFSET + 8 * u64::from(AO_BEGIN + 1)),
+                    period_ns: self.period_ns,
+                })
+            } else {
+                GpuTime::Unsupported {
+                    adapter: self.support.adapter.clone(),
+                }
+            }
+        });
         Some(PassMeasurement {
             id,
             mode,
             gpu_time,
             stats,
+            ao,
         })
     }
 
@@ -411,6 +447,7 @@ impl GpuMeasurements {
             stats: PipelineStats::Unsupported {
                 adapter: self.support.adapter.clone(),
             },
+            ao: None,
         }
     }
 

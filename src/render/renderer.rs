@@ -4,10 +4,10 @@
 
 use glam::Vec3;
 
-use super::ambient_occlusion::AmbientOcclusion;
+use super::ambient_occlusion::{AmbientOcclusion, AoTimestamps};
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::gpu_timing::{
-    GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
+    AO_BEGIN, GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
 };
 use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
@@ -304,7 +304,7 @@ impl Renderer {
         model: ShadingModel,
         target: &RenderTarget,
     ) {
-        self.record(encoder, DrawMode::Lit(model), target, None);
+        let _ = self.record(encoder, DrawMode::Lit(model), target, None);
     }
 
     /// Records the scene pass in any [`DrawMode`] (a model, or the unlit baseline), unmeasured.
@@ -314,7 +314,7 @@ impl Renderer {
         mode: DrawMode,
         target: &RenderTarget,
     ) {
-        self.record(encoder, mode, target, None);
+        let _ = self.record(encoder, mode, target, None);
     }
 
     /// Records the scene pass like [`Renderer::encode_mode`], measured: GPU timestamps and
@@ -332,16 +332,21 @@ impl Renderer {
     ) -> Option<MeasurementId> {
         let mode = mode.into();
         let Some((id, slot)) = self.measurements.begin(mode) else {
-            self.record(encoder, mode, target, None);
+            let _ = self.record(encoder, mode, target, None);
             return None;
         };
         match slot {
             Some(slot) => {
                 let queries = self.measurements.queries(slot);
-                self.record(encoder, mode, target, Some(queries));
+                let ao_ran = self.record(encoder, mode, target, Some(queries));
+                if ao_ran {
+                    self.measurements.mark_ao_ran(slot);
+                }
                 self.measurements.finish(encoder, slot);
             }
-            None => self.record(encoder, mode, target, None),
+            None => {
+                let _ = self.record(encoder, mode, target, None);
+            }
         }
         Some(id)
     }
@@ -395,10 +400,10 @@ impl Renderer {
         mode: DrawMode,
         target: &RenderTarget,
         queries: Option<PassQueries<'_>>,
-    ) {
-        let (timestamp_writes, statistics) = match queries {
-            Some(q) => (q.timestamps, q.statistics),
-            None => (None, None),
+    ) -> bool {
+        let (timestamp_writes, statistics, ao_timestamps) = match queries {
+            Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
+            None => (None, None, None),
         };
         let bg = self.background;
         let clear = wgpu::Color {
@@ -407,12 +412,23 @@ impl Renderer {
             b: f64::from(bg.z),
             a: 1.0,
         };
+        // SSAO's passes come first, in the same encoder; the scene pass reads their result.
         let ao_group = match mode {
-            DrawMode::Lit(_) => self.ao.encode(&self.device, encoder, target, None, |pass| {
-                self.draw_lit_geometry(pass)
-            }),
-            DrawMode::UnlitBaseline => self.ao.off_group(),
+            DrawMode::Lit(_) => {
+                let timestamps = ao_timestamps.map(|query_set| AoTimestamps {
+                    query_set,
+                    begin: AO_BEGIN,
+                    end: AO_BEGIN + 1,
+                });
+                self.ao
+                    .encode(&self.device, encoder, target, timestamps, |pass| {
+                        self.draw_lit_geometry(pass)
+                    })
+            }
+            DrawMode::UnlitBaseline => None,
         };
+        let ao_ran = ao_group.is_some();
+        let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
         let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
         pass.set_bind_group(3, &ao_group, &[]);
         if let Some(set) = statistics {
@@ -446,6 +462,7 @@ impl Renderer {
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
         }
+        ao_ran
     }
 
     /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).

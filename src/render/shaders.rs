@@ -125,6 +125,7 @@ pub fn embedded(file: &str) -> Option<&'static str> {
         _ => ShadingModel::ALL
             .into_iter()
             .flat_map(|m| m.spec().wgsl_parts())
+            .chain(super::ambient_occlusion::PASS_FILES)
             .find(|(name, _)| *name == file)
             .map(|(_, text)| text),
     }
@@ -141,6 +142,7 @@ pub fn embedded_files() -> Vec<&'static str> {
         COMPOSITE_FILE,
         AO_FILE,
     ];
+    files.extend(super::ambient_occlusion::PASS_FILES.map(|(file, _)| file));
     for model in ShadingModel::ALL {
         for (file, _) in model.spec().wgsl_parts() {
             if !files.contains(&file) {

@@ -22,7 +22,7 @@ use crate::render::resources::{Creator, ResourceCounts};
 use crate::render::target::RenderTarget;
 use crate::scene::{AoSettings, AoTechnique, Scene};
 use passes::AoPipelines;
-pub use passes::modules;
+pub use passes::{PASS_FILES, modules};
 use targets::SizedAo;
 pub use uniforms::{AoApplyUniforms, AoUniforms};
 
@@ -229,7 +229,8 @@ impl AmbientOcclusion {
 
     /// Records the pre-pass, SSAO and blur for `target`'s size, if the prepared frame has AO
     /// on. `draw_objects` draws the lit objects (groups 0 and 1 and their meshes) into the
-    /// pre-pass, whose group 2 is set. Returns group 3 for the scene pass.
+    /// pre-pass, whose group 2 is set. Returns group 3 for the scene pass; `None` when AO is
+    /// off (nothing recorded: use [`AmbientOcclusion::off_group`]).
     pub fn encode(
         &self,
         device: &wgpu::Device,
@@ -237,9 +238,9 @@ impl AmbientOcclusion {
         target: &RenderTarget,
         timestamps: Option<AoTimestamps<'_>>,
         draw_objects: impl FnOnce(&mut wgpu::RenderPass<'_>),
-    ) -> wgpu::BindGroup {
+    ) -> Option<wgpu::BindGroup> {
         let (Some(enabled), true) = (&self.enabled, self.active) else {
-            return self.off_group.clone();
+            return None;
         };
         let size = (target.width, target.height);
         let mut sized = self.sized();
@@ -328,7 +329,7 @@ impl AmbientOcclusion {
             pass.set_bind_group(0, group, &[]);
             pass.draw(0..3, 0..1);
         }
-        textures.apply_group.clone()
+        Some(textures.apply_group.clone())
     }
 
     /// The blurred A (R16Float, 1 = open) of the size AO last drew at; `None` before AO has

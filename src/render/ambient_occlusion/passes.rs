@@ -12,6 +12,17 @@ const SHARED: &str = include_str!("../../../shaders/ambient_occlusion/shared.wgs
 const PREPASS: &str = include_str!("../../../shaders/ambient_occlusion/prepass.wgsl");
 const SSAO: &str = include_str!("../../../shaders/ambient_occlusion/ssao.wgsl");
 const BLUR: &str = include_str!("../../../shaders/ambient_occlusion/blur.wgsl");
+const SHARED_FILE: &str = "ambient_occlusion/shared.wgsl";
+const PREPASS_FILE: &str = "ambient_occlusion/prepass.wgsl";
+
+/// The AO passes' files (paths under `shaders/`) and their embedded text. They are built once
+/// from these, not rebuilt live like the models' parts.
+pub const PASS_FILES: [(&str, &str); 4] = [
+    (SHARED_FILE, SHARED),
+    (PREPASS_FILE, PREPASS),
+    ("ambient_occlusion/ssao.wgsl", SSAO),
+    ("ambient_occlusion/blur.wgsl", BLUR),
+];
 
 /// The pre-pass target: view-space normal (xyz) and linear view depth (w). One colour target
 /// beside its own depth buffer, rather than an MRT on the scene pass, because the scene pass
@@ -30,8 +41,8 @@ pub fn prepass_source() -> String {
             COMMON_FILE.to_owned(),
             shaders::embedded(COMMON_FILE).unwrap_or_default(),
         ),
-        ("ambient_occlusion/shared.wgsl".to_owned(), SHARED),
-        ("ambient_occlusion/prepass.wgsl".to_owned(), PREPASS),
+        (SHARED_FILE.to_owned(), SHARED),
+        (PREPASS_FILE.to_owned(), PREPASS),
     ]);
     module
         .with_draw_part(PassKind::Unlit, DrawPart::Generic)
@@ -133,7 +144,7 @@ impl AoPipelines {
             &prepass_layout,
             "AmbientOcclusion::prepass",
             prepass_source(),
-            ("vs_prepass", "fs_prepass"),
+            ("vs_main", "fs_main"),
             NORMAL_DEPTH_FORMAT,
             true,
         );
@@ -154,7 +165,7 @@ impl AoPipelines {
             &ssao_pipeline_layout,
             "AmbientOcclusion::ssao",
             ssao_source(),
-            ("vs_fullscreen", "fs_ssao"),
+            ("vs_main", "fs_main"),
             AO_FORMAT,
             false,
         );
@@ -168,7 +179,7 @@ impl AoPipelines {
             &blur_pipeline_layout,
             "AmbientOcclusion::blur",
             blur_source(),
-            ("vs_fullscreen", "fs_blur"),
+            ("vs_main", "fs_main"),
             AO_FORMAT,
             false,
         );
