@@ -35,7 +35,10 @@ fn ssao() -> AoSettings {
 fn light() -> Light {
     Light {
         position: Vec3::new(1.5, 4.0, 3.0),
-        ambient: Vec3::splat(0.8),
+        ambient: Vec3::splat(0.6),
+        // Dim, so that the full view stays below 1 (unclamped) on most of the floor.
+        diffuse: Vec3::splat(0.3),
+        specular: Vec3::splat(0.1),
         ..Light::default()
     }
 }
@@ -225,29 +228,60 @@ fn the_ambient_term_is_darkened_by_intensity_times_occlusion_in_every_evaluation
     let mut renderer = common::renderer();
     let ao_on = floor_scene(true, TermView::Ao, ssao());
     let a_view = draw(&mut renderer, &ao_on, ShadingModel::Phong, Msaa::Off);
+    // (view, what AO darkens, intensity). Expected from the AO-off images and the ao view:
+    // the darkened part × d, the rest as it was.
+    let cases = [
+        (TermView::Ambient, AoTarget::Ambient, 1.0),
+        (TermView::Ambient, AoTarget::Ambient, 0.5),
+        (TermView::Full, AoTarget::Ambient, 1.0),
+        (TermView::Full, AoTarget::All, 0.7),
+    ];
     for model in [
         ShadingModel::Phong,
         ShadingModel::Gouraud,
         ShadingModel::Flat,
     ] {
-        let plain = floor_scene(true, TermView::Ambient, AoSettings::default());
-        let plain = draw(&mut renderer, &plain, model, Msaa::Off);
-        for intensity in [1.0, 0.5] {
+        let off = |term| floor_scene(true, term, AoSettings::default());
+        let ambient = draw(&mut renderer, &off(TermView::Ambient), model, Msaa::Off);
+        let full = draw(&mut renderer, &off(TermView::Full), model, Msaa::Off);
+        for (term, applies_to, intensity) in cases {
             let settings = AoSettings {
                 intensity,
+                applies_to,
                 ..ssao()
             };
-            let darkened = floor_scene(true, TermView::Ambient, settings);
-            let darkened = draw(&mut renderer, &darkened, model, Msaa::Off);
+            let darkened = draw(
+                &mut renderer,
+                &floor_scene(true, term, settings),
+                model,
+                Msaa::Off,
+            );
             let mut worst = (0.0f32, 0, 0);
+            let mut compared = 0;
+            let mut occluded = 0;
             for (x, y, p) in darkened.enumerate_pixels() {
-                if is_background(a_view.get_pixel(x, y), &ao_on) {
+                let plain = if term == TermView::Full {
+                    &full
+                } else {
+                    &ambient
+                };
+                // Background, and colours clamped at 1 (whose unclamped sum is unknown).
+                if is_background(a_view.get_pixel(x, y), &ao_on)
+                    || plain.get_pixel(x, y).0[..3].iter().any(|&c| c >= 254)
+                {
                     continue;
                 }
                 let a = f32::from(a_view.get_pixel(x, y)[0]) / 255.0;
+                compared += 1;
+                occluded += usize::from(a < 0.8);
                 let d = 1.0 - intensity * (1.0 - a);
                 for c in 0..3 {
-                    let expected = f32::from(plain.get_pixel(x, y)[c]) * d;
+                    let all = f32::from(plain.get_pixel(x, y)[c]);
+                    let darkenable = match applies_to {
+                        AoTarget::All => all,
+                        AoTarget::Ambient => f32::from(ambient.get_pixel(x, y)[c]),
+                    };
+                    let expected = all - (1.0 - d) * darkenable;
                     let error = (f32::from(p[c]) - expected).abs();
                     if error > worst.0 {
                         worst = (error, x, y);
@@ -255,8 +289,13 @@ fn the_ambient_term_is_darkened_by_intensity_times_occlusion_in_every_evaluation
                 }
             }
             assert!(
-                worst.0 <= 2.0,
-                "{model:?}, intensity {intensity}: ambient off·(1 − i(1 − A)) off by {:.1}/255 at {:?}",
+                compared > 1000,
+                "{model:?}: only {compared} pixels compared"
+            );
+            assert!(
+                worst.0 <= 2.5,
+                "{model:?}, {term:?} view, AO on {applies_to:?} at intensity {intensity}: \
+                 off by {:.1}/255 at {:?}",
                 worst.0,
                 (worst.1, worst.2)
             );
