@@ -289,8 +289,8 @@ fn the_ambient_term_is_darkened_by_intensity_times_occlusion_in_every_evaluation
                 }
             }
             assert!(
-                compared > 1000,
-                "{model:?}: only {compared} pixels compared"
+                compared > 1000 && occluded > 50,
+                "{model:?}: only {compared} pixels compared, {occluded} with A < 0.8"
             );
             assert!(
                 worst.0 <= 2.5,
