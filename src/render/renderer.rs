@@ -4,10 +4,10 @@
 
 use glam::Vec3;
 
-use super::ambient_occlusion::{AmbientOcclusion, AoTimestamps};
+use super::ambient_occlusion::AmbientOcclusion;
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::gpu_timing::{
-    AO_BEGIN, GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
+    GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
 };
 use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
@@ -217,11 +217,9 @@ impl Renderer {
         self.created + self.ao.created_while_recording()
     }
 
-    /// The ambient-occlusion factor A (R16Float, 1 = open, 0 = enclosed; before intensity)
-    /// that the last frame drawn with SSAO on read, at that frame's target size: for a panel
-    /// that shows it. `None` until a frame has drawn with `ambient_occlusion.technique: ssao`.
-    /// The view is a shared handle (cloning it creates no GPU object); it stays valid, and is
-    /// redrawn by each later SSAO frame of that size.
+    /// A (R16Float, 1 = open; before intensity) as the last SSAO frame drew it, at its target's
+    /// size: for a panel that shows it. `None` until a frame has drawn with SSAO on. A shared
+    /// handle (creates no GPU object), redrawn by each later SSAO frame of that size.
     pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
         self.ao.texture_view()
     }
@@ -304,7 +302,7 @@ impl Renderer {
         model: ShadingModel,
         target: &RenderTarget,
     ) {
-        let _ = self.record(encoder, DrawMode::Lit(model), target, None);
+        self.record(encoder, DrawMode::Lit(model), target, None);
     }
 
     /// Records the scene pass in any [`DrawMode`] (a model, or the unlit baseline), unmeasured.
@@ -314,7 +312,7 @@ impl Renderer {
         mode: DrawMode,
         target: &RenderTarget,
     ) {
-        let _ = self.record(encoder, mode, target, None);
+        self.record(encoder, mode, target, None);
     }
 
     /// Records the scene pass like [`Renderer::encode_mode`], measured: GPU timestamps and
@@ -332,21 +330,19 @@ impl Renderer {
     ) -> Option<MeasurementId> {
         let mode = mode.into();
         let Some((id, slot)) = self.measurements.begin(mode) else {
-            let _ = self.record(encoder, mode, target, None);
+            self.record(encoder, mode, target, None);
             return None;
         };
         match slot {
             Some(slot) => {
                 let queries = self.measurements.queries(slot);
-                let ao_ran = self.record(encoder, mode, target, Some(queries));
-                if ao_ran {
+                self.record(encoder, mode, target, Some(queries));
+                if matches!(mode, DrawMode::Lit(_)) && self.ao.is_on() {
                     self.measurements.mark_ao_ran(slot);
                 }
                 self.measurements.finish(encoder, slot);
             }
-            None => {
-                let _ = self.record(encoder, mode, target, None);
-            }
+            None => self.record(encoder, mode, target, None),
         }
         Some(id)
     }
@@ -400,7 +396,7 @@ impl Renderer {
         mode: DrawMode,
         target: &RenderTarget,
         queries: Option<PassQueries<'_>>,
-    ) -> bool {
+    ) {
         let (timestamp_writes, statistics, ao_timestamps) = match queries {
             Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
             None => (None, None, None),
@@ -414,20 +410,13 @@ impl Renderer {
         };
         // SSAO's passes come first, in the same encoder; the scene pass reads their result.
         let ao_group = match mode {
-            DrawMode::Lit(_) => {
-                let timestamps = ao_timestamps.map(|query_set| AoTimestamps {
-                    query_set,
-                    begin: AO_BEGIN,
-                    end: AO_BEGIN + 1,
-                });
-                self.ao
-                    .encode(&self.device, encoder, target, timestamps, |pass| {
-                        self.draw_lit_geometry(pass)
-                    })
-            }
+            DrawMode::Lit(_) => self
+                .ao
+                .encode(&self.device, encoder, target, ao_timestamps, |p| {
+                    self.draw_lit_geometry(p)
+                }),
             DrawMode::UnlitBaseline => None,
         };
-        let ao_ran = ao_group.is_some();
         let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
         let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
         pass.set_bind_group(3, &ao_group, &[]);
@@ -462,7 +451,6 @@ impl Renderer {
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
         }
-        ao_ran
     }
 
     /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).

@@ -18,6 +18,7 @@ use std::sync::{Mutex, MutexGuard};
 
 use glam::Vec4;
 
+use crate::render::gpu_timing::AO_BEGIN;
 use crate::render::resources::{Creator, ResourceCounts};
 use crate::render::target::RenderTarget;
 use crate::scene::{AoSettings, AoTechnique, Scene};
@@ -45,13 +46,6 @@ struct Sized {
     created: ResourceCounts,
     /// The size AO last drew at: what [`AmbientOcclusion::texture_view`] shows.
     last: Option<(u32, u32)>,
-}
-
-/// One GPU time span of the AO passes (pre-pass start to blur end), where timestamps exist.
-pub(crate) struct AoTimestamps<'a> {
-    pub query_set: &'a wgpu::QuerySet,
-    pub begin: u32,
-    pub end: u32,
 }
 
 pub(crate) struct AmbientOcclusion {
@@ -222,6 +216,11 @@ impl AmbientOcclusion {
         queue.write_buffer(&enabled.params, 0, bytemuck::bytes_of(&uniforms));
     }
 
+    /// Whether the prepared frame draws SSAO (before a lit scene pass).
+    pub fn is_on(&self) -> bool {
+        self.active && self.enabled.is_some()
+    }
+
     /// Group 3 with A = 1: for passes that draw no AO (the unlit baseline).
     pub fn off_group(&self) -> wgpu::BindGroup {
         self.off_group.clone()
@@ -229,14 +228,15 @@ impl AmbientOcclusion {
 
     /// Records the pre-pass, SSAO and blur for `target`'s size, if the prepared frame has AO
     /// on. `draw_objects` draws the lit objects (groups 0 and 1 and their meshes) into the
-    /// pre-pass, whose group 2 is set. Returns group 3 for the scene pass; `None` when AO is
+    /// pre-pass, whose group 2 is set. `timestamps`: the measurement slot's set, where the
+    /// pre-pass's start and the blur's end go (at `gpu_timing::AO_BEGIN` and the next index). Returns group 3 for the scene pass; `None` when AO is
     /// off (nothing recorded: use [`AmbientOcclusion::off_group`]).
     pub fn encode(
         &self,
         device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         target: &RenderTarget,
-        timestamps: Option<AoTimestamps<'_>>,
+        timestamps: Option<&wgpu::QuerySet>,
         draw_objects: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) -> Option<wgpu::BindGroup> {
         let (Some(enabled), true) = (&self.enabled, self.active) else {
@@ -265,21 +265,16 @@ impl AmbientOcclusion {
         };
         sized.last = Some(size);
         let textures = &sized.kept[index];
-        let (begin, end) = match &timestamps {
-            Some(t) => (
-                Some(wgpu::RenderPassTimestampWrites {
-                    query_set: t.query_set,
-                    beginning_of_pass_write_index: Some(t.begin),
-                    end_of_pass_write_index: None,
-                }),
-                Some(wgpu::RenderPassTimestampWrites {
-                    query_set: t.query_set,
-                    beginning_of_pass_write_index: None,
-                    end_of_pass_write_index: Some(t.end),
-                }),
-            ),
-            None => (None, None),
-        };
+        let begin = timestamps.map(|query_set| wgpu::RenderPassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: Some(AO_BEGIN),
+            end_of_pass_write_index: None,
+        });
+        let end = timestamps.map(|query_set| wgpu::RenderPassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: None,
+            end_of_pass_write_index: Some(AO_BEGIN + 1),
+        });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("AmbientOcclusion::prepass"),
