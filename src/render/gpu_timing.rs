@@ -21,7 +21,7 @@ use std::collections::VecDeque;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU8, Ordering};
 
-use super::renderer::DrawMode;
+use super::DrawMode;
 use super::resources::Creator;
 use super::shadow::MAX_SHADOW_LAYERS;
 
@@ -36,10 +36,16 @@ const STATISTICS: wgpu::PipelineStatisticsTypes =
         .union(wgpu::PipelineStatisticsTypes::FRAGMENT_SHADER_INVOCATIONS);
 const STATISTICS_COUNT: u64 = 4;
 /// Timestamps per slot: the scene pass's begin and end, then each shadow pass's (at most one
-/// pass per map layer). An "ao" pass would take the next pair after the shadow ones.
+/// pass per map layer), then the AO passes' (pre-pass begin, blur end) right after the frame's
+/// shadow passes. Written queries stay contiguous, so one resolve from 0 takes exactly them.
 const SCENE_TIMESTAMPS: u32 = 2;
 pub(crate) const SHADOW_TIMESTAMPS_START: u32 = SCENE_TIMESTAMPS;
-const TIMESTAMP_COUNT: u32 = SCENE_TIMESTAMPS + 2 * MAX_SHADOW_LAYERS as u32;
+const TIMESTAMP_COUNT: u32 = SCENE_TIMESTAMPS + 2 * MAX_SHADOW_LAYERS as u32 + 2;
+
+/// Where a frame's AO timestamps go: after its `shadow_passes` shadow passes.
+fn ao_first(shadow_passes: u32) -> u32 {
+    SHADOW_TIMESTAMPS_START + 2 * shadow_passes.min(MAX_SHADOW_LAYERS as u32)
+}
 /// Where in a slot's buffers each kind of result lies; resolves need 256-byte offsets.
 const TIMESTAMPS_OFFSET: u64 = 0;
 const STATISTICS_OFFSET: u64 = (TIMESTAMP_COUNT as u64 * 8)
@@ -158,8 +164,9 @@ pub struct PassMeasurement {
     pub shadow: Option<GpuTime>,
     /// How many depth passes `shadow` sums: one per directional or spot light, six per point.
     pub shadow_passes: u32,
-    // An ambient-occlusion pass adds `ao: Option<GpuTime>` here the same way, its timestamps
-    // after the shadow passes' in the slot's query set.
+    /// The ambient-occlusion passes (normal/depth pre-pass to blur) recorded before the scene
+    /// pass: `None` when AO did not run (or the device measures nothing at all).
+    pub ao: Option<GpuTime>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -183,6 +190,8 @@ struct Slot {
     state: SlotState,
     pending: Option<Pending>,
     mapped: Arc<AtomicU8>,
+    /// The AO passes ran in this slot's frame (their timestamps were written where supported).
+    ao_ran: bool,
 }
 
 /// What a slot in flight was taken for.
@@ -199,6 +208,8 @@ pub(crate) struct PassQueries<'a> {
     pub statistics: Option<&'a wgpu::QuerySet>,
     /// Shadow pass k writes its begin and end at `SHADOW_TIMESTAMPS_START + 2k` and the next.
     pub shadow_timestamps: Option<&'a wgpu::QuerySet>,
+    /// Where the AO passes write their two timestamps: the set and the first index.
+    pub ao_timestamps: Option<(&'a wgpu::QuerySet, u32)>,
 }
 
 impl PassQueries<'_> {
@@ -267,6 +278,7 @@ impl GpuMeasurements {
                     state: SlotState::Free,
                     pending: None,
                     mapped: Arc::new(AtomicU8::new(MAP_PENDING)),
+                    ao_ran: false,
                 });
             }
         }
@@ -318,6 +330,7 @@ impl GpuMeasurements {
             mode,
             shadow_passes,
         });
+        slot.ao_ran = false;
         Some((id, Some(index)))
     }
 
@@ -334,15 +347,27 @@ impl GpuMeasurements {
                 }),
             statistics: slot.statistics.as_ref(),
             shadow_timestamps: slot.timestamps.as_ref(),
+            ao_timestamps: slot.timestamps.as_ref().map(|set| {
+                let shadow = slot.pending.map_or(0, |p| p.shadow_passes);
+                (set, ao_first(shadow))
+            }),
         }
+    }
+
+    /// The AO passes ran in slot `index`'s frame: [`GpuMeasurements::finish`] resolves their
+    /// timestamps too.
+    pub fn mark_ao_ran(&mut self, index: usize) {
+        self.slots[index].ao_ran = true;
     }
 
     /// After the pass: resolves the slot's queries and copies them where they can be mapped.
     pub fn finish(&self, encoder: &mut wgpu::CommandEncoder, index: usize) {
         let slot = &self.slots[index];
         if let Some(set) = &slot.timestamps {
+            // Only written queries are resolved: the shadow passes', then the AO pair where
+            // AO ran.
             let shadow = slot.pending.map_or(0, |p| p.shadow_passes);
-            let count = (SCENE_TIMESTAMPS + 2 * shadow).min(TIMESTAMP_COUNT);
+            let count = ao_first(shadow) + if slot.ao_ran { 2 } else { 0 };
             encoder.resolve_query_set(set, 0..count, &slot.resolve, TIMESTAMPS_OFFSET);
         }
         if let Some(set) = &slot.statistics {
@@ -440,7 +465,7 @@ impl GpuMeasurements {
                     adapter: self.support.adapter.clone(),
                 };
             }
-            let passes = shadow_passes.min((TIMESTAMP_COUNT - SHADOW_TIMESTAMPS_START) / 2);
+            let passes = shadow_passes.min(MAX_SHADOW_LAYERS as u32);
             let at = |k: u32| TIMESTAMPS_OFFSET + u64::from(SHADOW_TIMESTAMPS_START + k) * 8;
             let ticks: u64 = (0..passes)
                 .map(|k| word(at(2 * k + 1)).saturating_sub(word(at(2 * k))))
@@ -465,6 +490,19 @@ impl GpuMeasurements {
                 adapter: self.support.adapter.clone(),
             }
         };
+        let ao = slot.ao_ran.then(|| {
+            if slot.timestamps.is_some() {
+                GpuTime::Measured(PassTimestamps {
+                    begin: word(TIMESTAMPS_OFFSET + 8 * u64::from(ao_first(shadow_passes))),
+                    end: word(TIMESTAMPS_OFFSET + 8 * u64::from(ao_first(shadow_passes) + 1)),
+                    period_ns: self.period_ns,
+                })
+            } else {
+                GpuTime::Unsupported {
+                    adapter: self.support.adapter.clone(),
+                }
+            }
+        });
         Some(PassMeasurement {
             id,
             mode,
@@ -472,6 +510,7 @@ impl GpuMeasurements {
             stats,
             shadow,
             shadow_passes,
+            ao,
         })
     }
 
@@ -499,6 +538,7 @@ impl GpuMeasurements {
             },
             shadow: (shadow_passes > 0).then_some(GpuTime::Unsupported { adapter }),
             shadow_passes,
+            ao: None,
         }
     }
 

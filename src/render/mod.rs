@@ -1,8 +1,10 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
 
+mod ambient_occlusion;
 mod composite;
 mod context;
 pub mod draw_constants;
+mod draw_mode;
 pub mod driver;
 mod error;
 pub mod gpu_errors;
@@ -29,6 +31,7 @@ mod wireframe;
 pub use composite::{CompositeMode, Compositor};
 pub use context::{GpuContext, describe_adapter, optional_features};
 pub use draw_constants::{DrawConstants, Specialisation};
+pub use draw_mode::DrawMode;
 pub use error::RenderError;
 pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
@@ -36,7 +39,7 @@ pub use gpu_timing::{
 };
 pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
-pub use renderer::{DrawMode, MAX_OBJECTS, Renderer};
+pub use renderer::{MAX_OBJECTS, Renderer};
 pub use resources::ResourceCounts;
 pub use shader_reload::ShaderReload;
 pub use shader_source::ShaderSet;

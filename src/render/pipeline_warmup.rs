@@ -7,6 +7,7 @@
 use bytemuck::Zeroable;
 use glam::Mat4;
 
+use super::pipelines::Pipelines;
 use super::resources::Creator;
 use super::target::{Msaa, RenderTarget};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
@@ -22,16 +23,14 @@ pub(crate) struct Warmup {
     object: wgpu::BindGroup,
     /// The renderer's shadows-off group 2 (shared, not made here).
     shadows: wgpu::BindGroup,
+    /// Group 3 with AO off (A = 1).
+    ao: wgpu::BindGroup,
     vertices: wgpu::Buffer,
 }
 
 impl Warmup {
-    pub fn new(
-        creator: &mut Creator<'_>,
-        frame_layout: &wgpu::BindGroupLayout,
-        object_layout: &wgpu::BindGroupLayout,
-        shadows: wgpu::BindGroup,
-    ) -> Self {
+    pub fn new(creator: &mut Creator<'_>, pipelines: &Pipelines, shadows: wgpu::BindGroup) -> Self {
+        let (frame_layout, object_layout) = (&pipelines.frame_layout, &pipelines.object_layout);
         let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
             .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
@@ -91,6 +90,7 @@ impl Warmup {
             frame,
             object,
             shadows,
+            ao: pipelines.ao_off.clone(),
             vertices,
         }
     }
@@ -117,6 +117,7 @@ impl Warmup {
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);
             pass.set_bind_group(2, &self.shadows, &[]);
+            pass.set_bind_group(3, &self.ao, &[]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..3, 0..1);
         }

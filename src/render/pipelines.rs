@@ -28,6 +28,8 @@ pub struct Pipelines {
     pub object_layout: wgpu::BindGroupLayout,
     /// Group 2: the shadow maps (see [`super::shadow`]); unlit and wireframe passes ignore it.
     pub shadow_layout: wgpu::BindGroupLayout,
+    /// Group 3 with A = 1 (AO off): for draws outside a frame, such as the warm-up.
+    pub ao_off: wgpu::BindGroup,
     layout: wgpu::PipelineLayout,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
     /// Each live pass's module body (prelude and files, no draw part), as last built: what
@@ -37,7 +39,13 @@ pub struct Pipelines {
 }
 
 impl Pipelines {
-    pub(crate) fn new(creator: &mut Creator<'_>) -> Self {
+    /// `ao_layout`: group 3, ambient occlusion (see [`super::ambient_occlusion`]); `ao_off`
+    /// one such group with AO off.
+    pub(crate) fn new(
+        creator: &mut Creator<'_>,
+        ao_layout: &wgpu::BindGroupLayout,
+        ao_off: wgpu::BindGroup,
+    ) -> Self {
         let mut uniform_layout = |label, dynamic| {
             creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some(label),
@@ -62,6 +70,7 @@ impl Pipelines {
                 Some(&frame_layout),
                 Some(&object_layout),
                 Some(&shadow_layout),
+                Some(ao_layout),
             ],
             immediate_size: 0,
         });
@@ -84,6 +93,7 @@ impl Pipelines {
             frame_layout,
             object_layout,
             shadow_layout,
+            ao_off,
             layout,
             pipelines,
             bodies,

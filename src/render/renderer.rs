@@ -2,8 +2,11 @@
 //! [`RenderTarget`]. It knows nothing of windows or egui, so the command line, the tests and
 //! the app's viewport all draw through this same code.
 
+mod live_editing;
+
 use glam::Vec3;
 
+use super::ambient_occlusion::AmbientOcclusion;
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::gpu_timing::{
     GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
@@ -16,7 +19,7 @@ use super::shadow::{ShadowMapView, Shadows};
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::wireframe::WireframeKind;
-use super::{RenderError, RenderTarget};
+use super::{DrawMode, RenderError, RenderTarget};
 use crate::scene::{Light, MAX_LIGHTS, MeshKind, Scene};
 use crate::shading::{Evaluation, ShadingModel};
 
@@ -26,40 +29,6 @@ const OBJECT_SLOTS: usize = MAX_OBJECTS + MAX_LIGHTS * BOXES_PER_MARKER;
 /// Dynamic uniform offsets must be multiples of 256 bytes on every adapter.
 const OBJECT_SLOT_SIZE: u64 = 256;
 const MARKER_MESH: MeshKind = MeshKind::Cube { subdivisions: 1 };
-
-/// What the scene pass draws the prepared objects with.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum DrawMode {
-    /// Lit by a shading model (light markers stay unlit).
-    Lit(ShadingModel),
-    /// The same geometry with depth and a constant colour per object (its ambient colour):
-    /// the rasterisation floor the benchmarks compare each model's time with.
-    UnlitBaseline,
-}
-
-impl DrawMode {
-    /// Kebab-case name, as the bench writes it: a model's name or `unlit-baseline`.
-    pub fn name(self) -> &'static str {
-        match self {
-            DrawMode::Lit(model) => model.name(),
-            DrawMode::UnlitBaseline => "unlit-baseline",
-        }
-    }
-
-    /// Name for people.
-    pub fn label(self) -> &'static str {
-        match self {
-            DrawMode::Lit(model) => model.label(),
-            DrawMode::UnlitBaseline => "Unlit baseline",
-        }
-    }
-}
-
-impl From<ShadingModel> for DrawMode {
-    fn from(model: ShadingModel) -> Self {
-        DrawMode::Lit(model)
-    }
-}
 
 /// One draw of the prepared frame.
 #[derive(Clone)]
@@ -96,6 +65,9 @@ pub struct Renderer {
     created: ResourceCounts,
     measurements: GpuMeasurements,
     shadows: Shadows,
+    /// Screen-space ambient occlusion: its passes run before the scene pass, which reads the
+    /// result in group 3.
+    ao: AmbientOcclusion,
 }
 
 impl Renderer {
@@ -106,7 +78,8 @@ impl Renderer {
         // Caught, so a broken built-in shader is reported with what was being built instead of
         // reaching the uncaught-error handler.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipelines = Pipelines::new(&mut creator);
+        let ao = AmbientOcclusion::new(&mut creator, queue);
+        let pipelines = Pipelines::new(&mut creator, &ao.apply_layout, ao.off_group());
         let startup_error = pollster::block_on(scope.pop())
             .map(|e| format!("creating the render pipelines failed: {e}"));
         if let Some(message) = &startup_error {
@@ -168,6 +141,7 @@ impl Renderer {
             created,
             measurements,
             shadows,
+            ao,
         }
     }
 
@@ -215,7 +189,14 @@ impl Renderer {
     /// Every GPU object this renderer has created since start-up. Steady-state frames add
     /// nothing; only a mesh the cache has not seen adds its buffers.
     pub fn resources_created(&self) -> ResourceCounts {
-        self.created
+        self.created + self.ao.created_while_recording()
+    }
+
+    /// A (R16Float, 1 = open; before intensity) as the last SSAO frame drew it, at its target's
+    /// size: for a panel that shows it. `None` until a frame has drawn with SSAO on. A shared
+    /// handle (creates no GPU object), redrawn by each later SSAO frame of that size.
+    pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
+        self.ao.texture_view()
     }
 
     /// Which measurements [`Renderer::encode_measured`] makes on this device.
@@ -283,6 +264,9 @@ impl Renderer {
             0,
             bytemuck::bytes_of(&FrameUniforms::new(scene, aspect)),
         );
+        let layouts = (&self.pipelines.frame_layout, &self.pipelines.object_layout);
+        self.ao
+            .prepare(&mut creator, &self.queue, scene, aspect, layouts);
         if !self.object_bytes.is_empty() {
             self.queue
                 .write_buffer(&self.object_buffer, 0, &self.object_bytes);
@@ -351,6 +335,9 @@ impl Renderer {
             Some(slot) => {
                 let queries = self.measurements.queries(slot);
                 self.record(encoder, mode, target, Some(queries));
+                if matches!(mode, DrawMode::Lit(_)) && self.ao.is_on() {
+                    self.measurements.mark_ao_ran(slot);
+                }
                 self.measurements.finish(encoder, slot);
             }
             None => self.record(encoder, mode, target, None),
@@ -420,9 +407,9 @@ impl Renderer {
             casters,
             queries.as_ref(),
         );
-        let (timestamp_writes, statistics) = match queries {
-            Some(q) => (q.timestamps, q.statistics),
-            None => (None, None),
+        let (timestamp_writes, statistics, ao_timestamps) = match queries {
+            Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
+            None => (None, None, None),
         };
         let bg = self.background;
         let clear = wgpu::Color {
@@ -431,7 +418,18 @@ impl Renderer {
             b: f64::from(bg.z),
             a: 1.0,
         };
+        // SSAO's passes come first, in the same encoder; the scene pass reads their result.
+        let ao_group = match mode {
+            DrawMode::Lit(_) => self
+                .ao
+                .encode(&self.device, encoder, target, ao_timestamps, |p| {
+                    self.draw_lit_geometry(p)
+                }),
+            DrawMode::UnlitBaseline => None,
+        };
+        let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
         let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
+        pass.set_bind_group(3, &ao_group, &[]);
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }
@@ -463,6 +461,21 @@ impl Renderer {
         }
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
+        }
+    }
+
+    /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).
+    fn draw_lit_geometry(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(0, &self.frame_bind_group, &[]);
+        for draw in self.draws.iter().filter(|d| d.lit) {
+            let Some(mesh) = self.meshes.get(&draw.mesh) else {
+                continue;
+            };
+            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
+            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
         }
     }
 
@@ -542,45 +555,5 @@ impl Renderer {
         let id = self.encode_measured(&mut encoder, mode, target);
         self.submit(encoder);
         Ok(id)
-    }
-}
-
-/// Live shader editing: see `shader_reload.rs`.
-impl Renderer {
-    /// A renderer whose modules come from `set`: built like [`Renderer::new`], then every
-    /// module whose file in `set` differs from the embedded one is rebuilt from it. A module
-    /// that fails keeps the embedded shader; the report says why.
-    pub fn with_shaders(
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        set: &super::ShaderSet,
-    ) -> (Self, super::ShaderReload) {
-        let mut renderer = Self::new(device, queue);
-        let files = set.files_differing_from_embedded();
-        let report = renderer.reload_shader_files(set, &files);
-        (renderer, report)
-    }
-
-    /// Rebuilds the pipelines of every module that uses one of `files` (file names such as
-    /// `phong.wgsl`; `common.wgsl` means all) from `set`. A module that fails to compile keeps
-    /// its previous pipelines. Each rebuilt module creates one shader module and one pipeline
-    /// per MSAA setting, replacing the old ones: [`Renderer::pipeline_count`] stays the same.
-    pub fn reload_shader_files(
-        &mut self,
-        set: &super::ShaderSet,
-        files: &[String],
-    ) -> super::ShaderReload {
-        let report = super::shader_reload::rebuild_files(
-            &self.device,
-            &mut self.pipelines,
-            &mut self.created,
-            set,
-            files,
-        );
-        if !report.reloaded.is_empty() {
-            // Specialised pipelines are made from the old bodies: build them again.
-            self.specialised.clear();
-        }
-        report
     }
 }

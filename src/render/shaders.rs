@@ -22,6 +22,8 @@ pub const SHADOW_FILE: &str = "shadow.wgsl";
 pub const UNLIT_FILE: &str = "unlit.wgsl";
 pub const WIREFRAME_FILE: &str = "wireframe.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
+/// The lit models' ambient-occlusion part (group 3): see src/render/ambient_occlusion/.
+pub const AO_FILE: &str = "ambient_occlusion.wgsl";
 /// How errors and the source pane name the generated prelude.
 pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
 
@@ -30,6 +32,7 @@ const LIGHTING: &str = include_str!("../../shaders/lighting.wgsl");
 const SHADOW: &str = include_str!("../../shaders/shadow.wgsl");
 const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
 const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
+const AO: &str = include_str!("../../shaders/ambient_occlusion.wgsl");
 /// Standalone: copies an offscreen image into the window.
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
 
@@ -133,7 +136,7 @@ pub fn light_constant(kind: LightKind) -> String {
 pub fn pass_parts(kind: PassKind) -> Vec<&'static str> {
     match kind {
         PassKind::Lit(model) => {
-            let mut parts = vec![COMMON_FILE, SHADOW_FILE, LIGHTING_FILE];
+            let mut parts = vec![COMMON_FILE, SHADOW_FILE, LIGHTING_FILE, AO_FILE];
             parts.extend(model.spec().wgsl_parts().map(|(file, _)| file));
             parts
         }
@@ -152,9 +155,11 @@ pub fn embedded(file: &str) -> Option<&'static str> {
         UNLIT_FILE => Some(UNLIT),
         WIREFRAME_FILE => Some(WIREFRAME),
         COMPOSITE_FILE => Some(COMPOSITE),
+        AO_FILE => Some(AO),
         _ => ShadingModel::ALL
             .into_iter()
             .flat_map(|m| m.spec().wgsl_parts())
+            .chain(super::ambient_occlusion::PASS_FILES)
             .find(|(name, _)| *name == file)
             .map(|(_, text)| text),
     }
@@ -171,7 +176,9 @@ pub fn embedded_files() -> Vec<&'static str> {
         WIREFRAME_FILE,
         COMPOSITE_FILE,
         DEPTH_FILE,
+        AO_FILE,
     ];
+    files.extend(super::ambient_occlusion::PASS_FILES.map(|(file, _)| file));
     for model in ShadingModel::ALL {
         for (file, _) in model.spec().wgsl_parts() {
             if !files.contains(&file) {
@@ -268,6 +275,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         .collect();
     modules.push(("composite", COMPOSITE.to_owned()));
     modules.push(("shadow-depth", super::shadow::depth_module_source()));
+    modules.extend(super::ambient_occlusion::modules());
     modules
 }
 
@@ -318,6 +326,7 @@ mod tests {
                 COMMON_FILE,
                 SHADOW_FILE,
                 LIGHTING_FILE,
+                AO_FILE,
                 "lobes/phong.wgsl",
                 "diffuse/lambert.wgsl",
                 "evaluation/per_vertex.wgsl"

@@ -91,12 +91,7 @@ impl SpecialisedPipelines {
     ) -> Self {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
-        let warmup = Warmup::new(
-            creator,
-            &pipelines.frame_layout,
-            &pipelines.object_layout,
-            shadows.clone(),
-        );
+        let warmup = Warmup::new(creator, pipelines, shadows.clone());
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),

@@ -122,6 +122,6 @@ pub fn pass_times(measurement: &PassMeasurement) -> Option<GpuPassTimes> {
     Some(GpuPassTimes {
         scene_ms: measurement.gpu_time.ms()?,
         shadow_ms: measurement.shadow.as_ref().and_then(GpuTime::ms),
-        ao_ms: None,
+        ao_ms: measurement.ao.as_ref().and_then(GpuTime::ms),
     })
 }
