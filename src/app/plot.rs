@@ -8,7 +8,8 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 use super::frame_history::{FrameHistory, HISTORY_SECONDS, Stats, stacked};
 
 pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
-    ui.horizontal(|ui| {
+    // Wrapped: with shadow and SSAO readouts the line is wider than a small window.
+    ui.horizontal_wrapped(|ui| {
         readout(ui, "frame", history.cpu_stats());
         ui.separator();
         match history.gpu_stats() {

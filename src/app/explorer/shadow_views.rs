@@ -5,6 +5,7 @@ use glam::{Mat4, Vec3, Vec4};
 
 use super::ShadelabApp;
 use crate::app::panels::shadow_map;
+use crate::app::state::Focus;
 use crate::scene::{Bounds, ShadowTechnique, light_views};
 
 /// Below this clip-space w a point is treated as behind the camera; edges are cut there.
@@ -12,10 +13,15 @@ const MIN_W: f32 = 1e-3;
 
 impl ShadelabApp {
     /// The selected light's shadow-map frusta (six for a point light, the face the window
-    /// shows drawn thicker), thin, in the light's colour, while shadows are on.
+    /// shows drawn thicker), thin, in the light's colour, while shadows are on and the light
+    /// is what the user works on (selected in the view or the list) or its map is shown: at
+    /// other times six frusta would only cross the picture.
     pub(super) fn shadow_frustum(&self, ui: &egui::Ui, rect: egui::Rect, aspect: f32) {
         let scene = &self.state.scene;
         if scene.settings.shadows.technique == ShadowTechnique::Off {
+            return;
+        }
+        if !(self.state.focus == Focus::Light || self.state.show_shadow_map) {
             return;
         }
         let Some(light) = scene.lights.get(self.state.selected_light) else {
