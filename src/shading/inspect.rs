@@ -11,8 +11,9 @@ use super::evaluation::{Evaluated, Site, evaluate, interpolate};
 use super::lighting::reflect;
 use super::lobes::LobeInput;
 use super::reference::{PixelReference, ReferenceRenderer};
-use super::{Evaluation, LightingTerms, ShadingContext, ShadingModel};
-use crate::scene::{Material, Scene};
+use super::trace::TraceOptions;
+use super::{Evaluation, LightingTerms, Occlusion, ShadingContext, ShadingModel};
+use crate::scene::{AoTechnique, Material, Scene, ShadowTechnique};
 
 /// The lighting equation at one pixel.
 #[derive(Clone, Debug)]
@@ -56,8 +57,18 @@ pub fn inspect(
     light: usize,
 ) -> Option<Inspection> {
     let reference = ReferenceRenderer::new(scene, width, height);
-    let hit: PixelReference = reference.pixel(model, x, y)?;
-    let ctx = reference.context();
+    // Shadows and AO as the reference traces them (rays through the scene's triangles), where
+    // the scene has them on: a shadow map's or SSAO's mistakes show as the GPU's difference.
+    let options = TraceOptions {
+        shadows: scene.settings.shadows.technique != ShadowTechnique::Off,
+        ambient_occlusion: scene.settings.ambient_occlusion.technique != AoTechnique::Off,
+        ..TraceOptions::default()
+    };
+    let tracer = reference.tracer(options);
+    let occlusion: Option<&dyn Occlusion> =
+        (options.shadows || options.ambient_occlusion).then_some(&tracer);
+    let hit: PixelReference = reference.pixel_with(model, x, y, occlusion)?;
+    let ctx = reference.context_for(hit.object, occlusion);
     let material = &scene.objects.get(hit.object)?.material;
     let spec = model.spec();
     let evaluated = evaluate(spec, &hit.triangle, hit.bary, material, &ctx);
@@ -152,6 +163,7 @@ fn site_equation(
     }
     // One term per line pair: the symbols, then the numbers (short lines for a side panel).
     const IN: &str = "             ";
+    let shadows = ctx.occlusion.is_some_and(|o| o.shadows_on());
     for c in &site.lights {
         let light = &ctx.lights[c.light];
         let _ = writeln!(
@@ -176,6 +188,18 @@ fn site_equation(
                 "    diffuse, specular: none, the light is behind the surface (N·L ≤ 0)"
             );
             continue;
+        }
+        if shadows && light.casts_shadows {
+            let why = if c.visibility <= 0.0 {
+                "the ray to the light is blocked: in shadow"
+            } else {
+                "the ray to the light is clear"
+            };
+            let _ = writeln!(
+                text,
+                "    visibility V = {:.0} (traced: {why}); diffuse and specular × V",
+                c.visibility
+            );
         }
         let _ = writeln!(
             text,
@@ -212,6 +236,19 @@ fn site_equation(
             rgb(c.lobe),
             rgb(light.specular),
             rgb(c.terms.specular)
+        );
+    }
+    if ctx.occlusion.is_some_and(|o| o.ambient_occlusion_on()) {
+        let _ = writeln!(
+            text,
+            "  ambient occlusion A = {:.3} (traced over the hemisphere); {} × (1 − {:.2}·(1 − A)) = × {:.3}",
+            site.ambient_occlusion,
+            match ctx.ao_applies_to {
+                crate::scene::AoTarget::Ambient => "ambient",
+                crate::scene::AoTarget::All => "every term",
+            },
+            ctx.ao_intensity,
+            1.0 - ctx.ao_intensity * (1.0 - site.ambient_occlusion)
         );
     }
     let _ = writeln!(

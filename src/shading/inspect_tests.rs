@@ -222,3 +222,83 @@ fn phong_at_the_plane_centre_by_hand() {
         i.equation
     );
 }
+
+/// A floor with a cube floating over its middle, lit straight down by a directional light:
+/// the floor at the origin is in the cube's shadow by geometry alone. The camera looks at the
+/// origin past the cube (the line from (0, 3, 3) to the origin is at z = y, outside the cube's
+/// z ∈ ±0.3 wherever y is within its 0.7..1.3).
+fn shadowed_floor(shadows: crate::scene::ShadowTechnique) -> Scene {
+    let mut camera = Camera {
+        position: Vec3::new(0.0, 3.0, 3.0),
+        ..Camera::default()
+    };
+    camera.look_at(Vec3::ZERO);
+    let mut scene = Scene {
+        objects: vec![
+            Object {
+                name: "floor".into(),
+                mesh: MeshKind::Plane { subdivisions: 1 },
+                transform: Transform {
+                    scale: Vec3::splat(4.0),
+                    ..Transform::default()
+                },
+                ..Object::default()
+            },
+            Object {
+                name: "cube".into(),
+                mesh: MeshKind::Cube { subdivisions: 1 },
+                transform: Transform {
+                    translation: Vec3::new(0.0, 1.0, 0.0),
+                    scale: Vec3::splat(0.6),
+                    ..Transform::default()
+                },
+                ..Object::default()
+            },
+        ],
+        lights: vec![Light {
+            kind: LightKind::Directional,
+            direction: Vec3::NEG_Y,
+            ..Light::default()
+        }],
+        camera,
+        ..Scene::default()
+    };
+    scene.settings.shadows.technique = shadows;
+    scene
+}
+
+#[test]
+fn with_shadows_on_the_inspector_traces_the_light_and_says_it_is_blocked() {
+    use crate::scene::ShadowTechnique;
+    let on = inspect(
+        &shadowed_floor(ShadowTechnique::Map),
+        ShadingModel::Phong,
+        64,
+        64,
+        32,
+        32,
+        0,
+    )
+    .expect("the floor");
+    assert_eq!(on.object, 0, "the centre pixel sees the floor");
+    assert!(on.equation.contains("visibility V = 0"), "{}", on.equation);
+    assert!(on.equation.contains("in shadow"), "{}", on.equation);
+    assert_eq!(on.terms.diffuse, Vec3::ZERO);
+    assert_eq!(on.terms.specular, Vec3::ZERO);
+    assert!(
+        on.terms.ambient.min_element() > 0.0,
+        "ambient is not shadowed"
+    );
+    let off = inspect(
+        &shadowed_floor(ShadowTechnique::Off),
+        ShadingModel::Phong,
+        64,
+        64,
+        32,
+        32,
+        0,
+    )
+    .expect("the floor");
+    assert!(!off.equation.contains("visibility"), "{}", off.equation);
+    assert!(off.terms.diffuse.min_element() > 0.0);
+}
