@@ -4,6 +4,8 @@
 
 mod live_editing;
 
+use std::sync::atomic::Ordering;
+
 use glam::Vec3;
 
 use super::ambient_occlusion::AmbientOcclusion;
@@ -65,6 +67,9 @@ pub struct Renderer {
     created: ResourceCounts,
     measurements: GpuMeasurements,
     shadows: Shadows,
+    /// The prepared frame's shadow maps are recorded: a second encode of the same frame (the
+    /// split view's B) reads them instead of drawing them again.
+    maps_recorded: std::sync::atomic::AtomicBool,
     /// Screen-space ambient occlusion: its passes run before the scene pass, which reads the
     /// result in group 3.
     ao: AmbientOcclusion,
@@ -141,6 +146,7 @@ impl Renderer {
             created,
             measurements,
             shadows,
+            maps_recorded: std::sync::atomic::AtomicBool::new(false),
             ao,
         }
     }
@@ -275,6 +281,7 @@ impl Renderer {
         self.wireframe = scene.settings.wireframe;
         self.constants = DrawConstants::of(scene);
         self.specialised.install(&mut self.created);
+        self.maps_recorded.store(false, Ordering::Relaxed);
         let mut creator = Creator::new(&self.device, &mut self.created);
         self.shadows.prepare(&mut creator, &self.queue, scene)
     }
@@ -326,7 +333,11 @@ impl Renderer {
         target: &RenderTarget,
     ) -> Option<MeasurementId> {
         let mode = mode.into();
-        let shadow_passes = self.shadows.passes().len() as u32;
+        let shadow_passes = if self.maps_recorded.load(Ordering::Relaxed) {
+            0
+        } else {
+            self.shadows.passes().len() as u32
+        };
         let Some((id, slot)) = self.measurements.begin(mode, shadow_passes) else {
             self.record(encoder, mode, target, None);
             return None;
@@ -395,18 +406,19 @@ impl Renderer {
         target: &RenderTarget,
         queries: Option<PassQueries<'_>>,
     ) {
-        // The maps first, in the same encoder: the scene pass reads them.
-        let casters =
-            self.draws.iter().filter(|d| d.casts).filter_map(|d| {
+        // The maps first, once per prepared frame: this scene pass and any later one read them.
+        if !self.maps_recorded.swap(true, Ordering::Relaxed) {
+            let casters = self.draws.iter().filter(|d| d.casts).filter_map(|d| {
                 Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32))
             });
-        self.shadows.encode(
-            encoder,
-            &self.frame_bind_group,
-            &self.object_bind_group,
-            casters,
-            queries.as_ref(),
-        );
+            self.shadows.encode(
+                encoder,
+                &self.frame_bind_group,
+                &self.object_bind_group,
+                casters,
+                queries.as_ref(),
+            );
+        }
         let (timestamp_writes, statistics, ao_timestamps) = match queries {
             Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
             None => (None, None, None),

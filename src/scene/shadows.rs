@@ -49,7 +49,7 @@ pub enum PcfKernel {
     Box3,
     /// 5×5 texels around the lookup.
     Box5,
-    /// 16 taps on a Poisson disc 2.5 texels wide: a softer edge than 5×5 for fewer taps.
+    /// 16 taps on a Poisson disc of radius 2.5 texels: a softer edge than 5×5 for fewer taps.
     Poisson,
 }
 
@@ -161,7 +161,9 @@ impl ShadowCull {
 ///
 /// The comparison is `lit = depth_from_light − bias ≤ stored depth`, with `bias =
 /// constant_bias + slope_bias · tan θ` (θ the angle between N and L, tan θ clamped to 10), in
-/// the light's normalised depth (0 at its near plane, 1 at its far plane). Too little bias
+/// the map's linear depth: the distance from the light over its far distance for spot and point
+/// lights, the depth across the fitted box for a directional one (`scene::LightView`), so one
+/// bias means the same everywhere in a map. Too little bias
 /// shows acne (a surface shadowing itself in stripes); too much detaches shadows from their
 /// casters (peter-panning).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
