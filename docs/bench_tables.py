@@ -5,8 +5,14 @@
     python3 docs/bench_tables.py docs/bench-llvmpipe.csv > /tmp/tables.md
 
 One table per resolution and light count: a row per mesh, a column per mode, each cell the GPU
-median in ms and its ratio to the unlit baseline; then the invocation counts. Standard library
-only.
+median in ms and its ratio to the unlit baseline; then the invocation counts.
+
+    cargo run --release -- bench --case shadows --csv --out /tmp/shadows.csv
+    python3 docs/bench_tables.py --shadows /tmp/shadows.csv > /tmp/shadow-tables.md
+
+The shadow and AO tables: the shadow passes' GPU time against map resolution (hard kernel) and
+against PCF kernel (at 2048), and the SSAO passes' time, from the rows of one lit model (Phong
+unless a model's name follows the file). Standard library only.
 """
 
 import csv
@@ -65,5 +71,67 @@ def main(path):
               + " | ".join(fs) + " |")
 
 
+def num(text):
+    return float(text) if text else None
+
+
+def fmt(v, digits=3):
+    return "n/a" if v is None else f"{v:.{digits}g}"
+
+
+def shadows(path, model="phong"):
+    rows = read(path)
+    adapter = rows[0]["adapter"] if rows else ""
+    lit = [r for r in rows if r["model"] == model]
+    off = next((r for r in lit if r["shadow_technique"] == "off" and r["ao_technique"] == "off"), None)
+    off_ms = num(off["gpu_ms_median"]) if off else None
+    print(f"Adapter: {adapter}. {model.capitalize()} rows; the shadow time is all of a frame's"
+          " depth passes together, the scene pass is timed on its own.\n")
+
+    print("**Shadow maps against resolution** (hard kernel, no AO)\n")
+    print("| map side | texels per frame | depth passes | shadow GPU ms | per pass ms"
+          " | ns per texel | scene pass ms |")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
+    hard = sorted((r for r in lit if r["shadow_technique"] == "map" and r["shadow_kernel"] == "hard"
+                   and r["ao_technique"] == "off"), key=lambda r: int(r["shadow_resolution"]))
+    for r in hard:
+        side = int(r["shadow_resolution"])
+        passes = int(r["shadow_passes"] or 0)
+        texels = passes * side * side
+        ms = num(r["shadow_gpu_ms_median"])
+        per_pass = ms / passes if ms is not None and passes else None
+        per_texel = ms * 1e6 / texels if ms is not None and texels else None
+        print(f"| {side} | {texels / 1e6:.1f} M | {passes} | {fmt(ms)} | {fmt(per_pass)}"
+              f" | {fmt(per_texel, 2)} | {fmt(num(r['gpu_ms_median']))} |")
+    print()
+
+    print("**PCF kernel at 2048** (no AO): the kernel is sampled in the scene pass\n")
+    print("| kernel | taps | shadow GPU ms | scene pass ms | scene pass − no shadows ms |")
+    print("|---|---:|---:|---:|---:|")
+    taps = {"hard": 1, "3x3": 9, "5x5": 25, "poisson": 16}
+    if off:
+        print(f"| (no shadows) | – | n/a | {fmt(off_ms)} | – |")
+    kernels = [r for r in lit if r["shadow_technique"] == "map" and r["shadow_resolution"] == "2048"
+               and r["ao_technique"] == "off"]
+    kernels.sort(key=lambda r: list(taps).index(r["shadow_kernel"]) if r["shadow_kernel"] in taps else 99)
+    for r in kernels:
+        ms = num(r["gpu_ms_median"])
+        extra = ms - off_ms if ms is not None and off_ms is not None else None
+        print(f"| {r['shadow_kernel']} | {taps.get(r['shadow_kernel'], '?')}"
+              f" | {fmt(num(r['shadow_gpu_ms_median']))} | {fmt(ms)} | {fmt(extra)} |")
+    print()
+
+    print("**SSAO** (pre-pass to blur, timed on its own)\n")
+    print("| case | AO GPU ms | shadow GPU ms | scene pass ms |")
+    print("|---|---:|---:|---:|")
+    for r in lit:
+        if r["ao_technique"] != "off":
+            print(f"| {r['scene']} | {fmt(num(r['ao_gpu_ms_median']))}"
+                  f" | {fmt(num(r['shadow_gpu_ms_median']))} | {fmt(num(r['gpu_ms_median']))} |")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if sys.argv[1] == "--shadows":
+        shadows(sys.argv[2], *sys.argv[3:4])
+    else:
+        main(sys.argv[1])

@@ -37,15 +37,36 @@ fn rows(report: &serde_json::Value) -> &Vec<serde_json::Value> {
     report["rows"].as_array().expect("a rows array")
 }
 
-/// Every case has exactly one row per model and the baseline, with what was measured.
+/// What the cases on assets/scenes/shadows.ron time, in order.
+const SHADOW_CASE_MODELS: [&str; 3] = ["unlit-baseline", "phong", "gouraud"];
+/// `--quick`'s shadows.ron cases, appended to its sphere cases.
+const QUICK_SHADOW_CASES: usize = 3;
+
+/// Every case has exactly one row per model and the baseline (the shadows.ron cases: per
+/// [`SHADOW_CASE_MODELS`]), with what was measured.
 fn check_rows(report: &serde_json::Value, cases: usize) {
+    check_cases(report, cases, 0);
+}
+
+/// `cases` cases timing every model, then `shadow_cases` on shadows.ron.
+fn check_cases(report: &serde_json::Value, cases: usize, shadow_cases: usize) {
     let rows = rows(report);
-    assert_eq!(rows.len(), cases * models().len(), "{report:#}");
+    assert_eq!(
+        rows.len(),
+        cases * models().len() + shadow_cases * SHADOW_CASE_MODELS.len(),
+        "{report:#}"
+    );
     let timestamps = report["gpu_time"]["supported"].as_bool().expect("gpu_time");
     let statistics = report["pipeline_statistics"]["supported"]
         .as_bool()
         .expect("pipeline_statistics");
-    for case in 0..cases {
+    for case in 0..cases + shadow_cases {
+        let shadows = case >= cases;
+        let expected: Vec<&str> = if shadows {
+            SHADOW_CASE_MODELS.to_vec()
+        } else {
+            models()
+        };
         let of_case: Vec<&serde_json::Value> = rows
             .iter()
             .filter(|r| r["case"].as_u64() == Some(case as u64))
@@ -54,7 +75,7 @@ fn check_rows(report: &serde_json::Value, cases: usize) {
             .iter()
             .map(|r| r["model"].as_str().expect("model"))
             .collect();
-        assert_eq!(models, self::models(), "case {case}");
+        assert_eq!(models, expected, "case {case}");
         for r in &of_case {
             assert!(r["wall_ms_median"].as_f64().expect("wall") > 0.0, "{r}");
             assert!(r["cpu_ms_median"].as_f64().expect("cpu") > 0.0, "{r}");
@@ -75,7 +96,8 @@ fn check_rows(report: &serde_json::Value, cases: usize) {
         if timestamps {
             assert_eq!(of_case[0]["ratio_to_unlit"].as_f64(), Some(1.0));
         }
-        if statistics {
+        // shadows.ron's scene pass also draws its light markers: not its objects' triangles.
+        if statistics && !shadows {
             // Same triangles in every mode; per-face models (Flat) draw three vertices of their
             // own per triangle, the others share the baseline's indexed vertices.
             let tris = of_case[0]["triangles"].as_u64();
@@ -107,8 +129,8 @@ fn quick_json_has_a_row_per_model_and_case() {
         "{report:#}"
     );
     assert!(report["backend"].as_str().is_some());
-    // The quick sweep: 3 sphere details × 1 size × 2 light counts.
-    check_rows(&report, 6);
+    // The quick sweep: 3 sphere details × 1 size × 2 light counts, then shadows.ron's cases.
+    check_cases(&report, 6, QUICK_SHADOW_CASES);
     let lights: Vec<u64> = rows(&report)
         .iter()
         .filter_map(|r| r["lights"].as_u64())
@@ -146,11 +168,84 @@ fn the_table_names_the_adapter_and_csv_goes_to_a_file() {
     let written = std::fs::read_to_string(&csv).expect("the CSV file");
     let lines: Vec<&str> = written.lines().collect();
     assert!(lines[0].starts_with("case,scene,vertices,triangles,width,height,lights,model,"));
-    assert_eq!(lines.len(), 1 + 6 * models().len(), "{written}");
+    assert_eq!(
+        lines.len(),
+        1 + 6 * models().len() + QUICK_SHADOW_CASES * SHADOW_CASE_MODELS.len(),
+        "{written}"
+    );
     assert!(
         lines[1..].iter().all(|l| l.contains(",64,36,")),
         "{written}"
     );
+}
+
+/// `bench --quick --json` times the shadow and AO passes on their own: per shadows.ron case,
+/// the settings it was drawn with, the depth passes (six per point light, one per directional
+/// or spot light) and their GPU time, and the SSAO passes' GPU time; null where a pass did not
+/// run or cannot be timed, never 0.
+#[test]
+fn quick_json_times_the_shadow_and_ao_passes() {
+    let output = shadelab(&[
+        "bench", "--quick", "--json", "--frames", "2", "--warmup", "1", "--size", "320x180",
+    ]);
+    succeeded(&output);
+    let report = json(&output);
+    check_cases(&report, 6, QUICK_SHADOW_CASES);
+    let timestamps = report["gpu_time"]["supported"].as_bool().expect("gpu_time");
+    let of = |scene: &str| -> Vec<&serde_json::Value> {
+        let found: Vec<_> = rows(&report)
+            .iter()
+            .filter(|r| r["scene"] == scene)
+            .collect();
+        assert_eq!(found.len(), SHADOW_CASE_MODELS.len(), "{scene}: {report:#}");
+        found
+    };
+    // A point, a directional and a spot light, all casting.
+    let passes = 6 + 1 + 1;
+
+    for r in of("shadows.ron off") {
+        assert_eq!(r["shadow_technique"], "off", "{r}");
+        assert_eq!(r["ao_technique"], "off", "{r}");
+        assert!(r["shadow_resolution"].is_null(), "{r}");
+        assert!(r["shadow_kernel"].is_null(), "{r}");
+        assert_eq!(r["shadow_passes"], 0, "{r}");
+        assert!(r["shadow_gpu_ms_median"].is_null(), "{r}");
+        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+    }
+    for r in of("shadows.ron map 1024 hard") {
+        assert_eq!(r["shadow_technique"], "map", "{r}");
+        assert_eq!(r["shadow_resolution"], 1024, "{r}");
+        assert_eq!(r["shadow_kernel"], "hard", "{r}");
+        assert_eq!(r["ao_technique"], "off", "{r}");
+        assert_eq!(r["shadow_passes"], passes, "{r}");
+        assert_eq!(r["shadow_gpu_ms_median"].is_number(), timestamps, "{r}");
+        if timestamps {
+            assert!(r["shadow_gpu_ms_median"].as_f64() > Some(0.0), "{r}");
+        }
+        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+    }
+    for r in of("shadows.ron map 2048 5x5 ssao") {
+        assert_eq!(r["shadow_resolution"], 2048, "{r}");
+        assert_eq!(r["shadow_kernel"], "5x5", "{r}");
+        assert_eq!(r["ao_technique"], "ssao", "{r}");
+        assert_eq!(r["shadow_passes"], passes, "{r}");
+        assert_eq!(r["shadow_gpu_ms_median"].is_number(), timestamps, "{r}");
+        // The unlit baseline never runs AO; the lit models do.
+        let ao = timestamps && r["model"] != "unlit-baseline";
+        assert_eq!(r["ao_gpu_ms_median"].is_number(), ao, "{r}");
+        if ao {
+            assert!(r["ao_gpu_ms_median"].as_f64() > Some(0.0), "{r}");
+        }
+    }
+    // The sphere cases have neither.
+    for r in rows(&report)
+        .iter()
+        .filter(|r| r["scene"].as_str().is_some_and(|s| s.starts_with("sphere")))
+    {
+        assert_eq!(r["shadow_passes"], 0, "{r}");
+        assert!(r["shadow_gpu_ms_median"].is_null(), "{r}");
+        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+    }
 }
 
 #[test]

@@ -66,11 +66,22 @@ rasterisation floor) over a sphere's mesh detail (8x8 to 1024x1024), the resolut
 warm-up frames, then the models take turns frame by frame for the measured frames, so a
 change in the machine's load hits all of them alike.
 
+The sweep ends with the shadows cases (those of --case shadows), at one size (1280x720, or
+--size): assets/scenes/shadows.ron with no shadows, shadow maps at 256 to 4096 texels, each
+PCF kernel at 2048, SSAO alone, and maps with SSAO, each timing the unlit baseline, Phong and
+Gouraud. --quick ends with three, at 640x360: no shadows, maps at 1024 (hard), maps at 2048
+(5x5) with SSAO.
+
 Per model and case: the median and p95 GPU time of the scene pass (timestamp queries), the
 wall time per frame (submit to completion, on the CPU clock), the renderer's CPU time per
 frame (prepare + encode), the vertex and fragment shader invocations and the clipper's
-primitives (pipeline statistics), and the GPU time as a ratio to the unlit baseline. What
-the adapter cannot measure is reported as not supported, never as zero.
+primitives (pipeline statistics), and the GPU time as a ratio to the unlit baseline. Then
+the case's shadow and AO settings (shadow_technique, shadow_resolution, shadow_kernel,
+ao_technique), the shadow-map depth passes per frame (shadow_passes: one per directional or
+spot light, six per point light), the median GPU time of all of them together
+(shadow_gpu_ms_median) and of the SSAO passes (ao_gpu_ms_median; the unlit baseline runs
+none). What the adapter cannot measure, or a pass that did not run, is reported as not
+supported, null or an empty field, never as zero.
 
 Output: a table on stdout (adapter and backend in its header), progress on stderr. With
 --json or --csv, JSON or CSV goes to stdout instead; with --out FILE it goes to FILE and the
@@ -78,7 +89,8 @@ table still goes to stdout.";
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    /// A small sweep (3 meshes, 640x360, 1 and 8 lights, few frames): seconds, not minutes.
+    /// A small sweep (3 meshes, 640x360, 1 and 8 lights, few frames, 3 shadows.ron cases):
+    /// seconds, not minutes.
     #[arg(long)]
     pub quick: bool,
     /// Measured frames per model and case (default: 20, quick: 6).

@@ -15,7 +15,9 @@ mod samples;
 pub mod stats;
 
 pub use frame::{FrameTimes, MeasureError, timed_frame};
-pub use report::{CaseInfo, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name};
+pub use report::{
+    CaseInfo, CaseLighting, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name,
+};
 pub use samples::Samples;
 
 use crate::render::DrawMode;

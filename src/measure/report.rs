@@ -7,7 +7,7 @@ use serde::{Serialize, Serializer};
 use super::Samples;
 use super::stats::{median, median_count, percentile};
 use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer, Specialisation};
-use crate::scene::{MeshKind, Scene};
+use crate::scene::{AoTechnique, MeshKind, PcfKernel, RenderSettings, Scene, ShadowTechnique};
 
 /// One run: the device, the settings, and a row per mode (the unlit baseline and every model)
 /// per case.
@@ -57,6 +57,29 @@ pub struct CaseInfo {
     pub lights: usize,
     /// Which pipelines drew: generic, or specialised for the scene's constants (and how).
     pub pipelines: Specialisation,
+    /// How the scene's shadows and ambient occlusion were drawn.
+    pub lighting: CaseLighting,
+}
+
+/// A case's shadow and AO settings, as its rows report them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CaseLighting {
+    pub shadows: ShadowTechnique,
+    /// The maps' side in texels.
+    pub shadow_resolution: u32,
+    pub shadow_kernel: PcfKernel,
+    pub ao: AoTechnique,
+}
+
+impl CaseLighting {
+    pub fn of(settings: &RenderSettings) -> Self {
+        Self {
+            shadows: settings.shadows.technique,
+            shadow_resolution: settings.shadows.resolution,
+            shadow_kernel: settings.shadows.kernel,
+            ao: settings.ambient_occlusion.technique,
+        }
+    }
 }
 
 /// One mode in one case. `None` where the device cannot measure it, never zero.
@@ -90,6 +113,23 @@ pub struct TimingRow {
     pub fragment_invocations: Option<u64>,
     /// GPU median over the unlit baseline's GPU median in the same case.
     pub ratio_to_unlit: Option<f64>,
+    /// The case's shadows: "off" or "map".
+    pub shadow_technique: ShadowTechnique,
+    /// The maps' side in texels and the PCF kernel ("hard", "3x3", "5x5", "poisson"); `None`
+    /// when shadows are off.
+    pub shadow_resolution: Option<u32>,
+    pub shadow_kernel: Option<PcfKernel>,
+    /// The case's ambient occlusion: "off" or "ssao".
+    pub ao_technique: AoTechnique,
+    /// Shadow-map depth passes per frame (one per directional or spot light, six per point
+    /// light; 0 with shadows off); `None` when no frame's read-back came back.
+    pub shadow_passes: Option<u32>,
+    /// All of a frame's shadow-map depth passes together, median ms; `None` where there were
+    /// none or the device has no timestamps.
+    pub shadow_gpu_ms_median: Option<f64>,
+    /// The AO passes (pre-pass to blur), median ms; `None` where AO did not run (AO is off, or
+    /// the unlit baseline, which never runs it) or the device has no timestamps.
+    pub ao_gpu_ms_median: Option<f64>,
 }
 
 fn mode_name<S: Serializer>(mode: &DrawMode, serializer: S) -> Result<S::Ok, S::Error> {
@@ -127,6 +167,7 @@ impl CaseInfo {
             height,
             lights: scene.lights.len(),
             pipelines,
+            lighting: CaseLighting::of(&scene.settings),
         }
     }
 }
@@ -145,6 +186,7 @@ impl TimingRow {
     /// by [`TimingReport::new`], once the case's baseline row exists.
     pub fn new(case: &CaseInfo, mode: DrawMode, samples: &Samples) -> Self {
         let count = |f: fn(&PipelineCounts) -> u64| median_count(samples.counts.iter().map(f));
+        let maps = case.lighting.shadows == ShadowTechnique::Map;
         Self {
             case: case.index,
             scene: case.scene.clone(),
@@ -168,6 +210,14 @@ impl TimingRow {
             clipper_primitives_out: count(|c| c.clipper_primitives_out),
             fragment_invocations: count(|c| c.fragment_invocations),
             ratio_to_unlit: None,
+            shadow_technique: case.lighting.shadows,
+            shadow_resolution: maps.then_some(case.lighting.shadow_resolution),
+            shadow_kernel: maps.then_some(case.lighting.shadow_kernel),
+            ao_technique: case.lighting.ao,
+            shadow_passes: median_count(samples.shadow_passes.iter().map(|&n| u64::from(n)))
+                .map(|n| n as u32),
+            shadow_gpu_ms_median: median(&samples.shadow_ms),
+            ao_gpu_ms_median: median(&samples.ao_ms),
         }
     }
 }
@@ -202,7 +252,10 @@ impl TimingReport {
             }
             .into(),
             msaa: msaa_name(msaa).into(),
-            gpu_time: note(support.timestamps, "scene-pass timestamp queries"),
+            gpu_time: note(
+                support.timestamps,
+                "timestamp queries: scene pass; shadow-map and AO passes on their own",
+            ),
             pipeline_statistics: note(
                 support.pipeline_statistics,
                 "scene-pass pipeline statistics",
@@ -223,7 +276,7 @@ impl TimingReport {
     /// A header, then one line per row. A value the device could not measure is an empty
     /// field, never zero.
     pub fn to_csv(&self) -> String {
-        const HEADER: [&str; 22] = [
+        const HEADER: [&str; 29] = [
             "case",
             "scene",
             "vertices",
@@ -245,6 +298,13 @@ impl TimingReport {
             "clipper_primitives_out",
             "fragment_invocations",
             "ratio_to_unlit",
+            "shadow_technique",
+            "shadow_resolution",
+            "shadow_kernel",
+            "ao_technique",
+            "shadow_passes",
+            "shadow_gpu_ms_median",
+            "ao_gpu_ms_median",
             "adapter",
         ];
         let mut out = HEADER.join(",");
@@ -272,6 +332,13 @@ impl TimingReport {
                 opt(r.clipper_primitives_out),
                 opt(r.fragment_invocations),
                 opt(r.ratio_to_unlit.map(|x| format!("{x:.3}"))),
+                r.shadow_technique.name().to_owned(),
+                opt(r.shadow_resolution),
+                opt(r.shadow_kernel.map(PcfKernel::name)),
+                r.ao_technique.name().to_owned(),
+                opt(r.shadow_passes),
+                opt(r.shadow_gpu_ms_median.map(format_ms)),
+                opt(r.ao_gpu_ms_median.map(format_ms)),
                 csv_field(&self.adapter),
             ];
             out.push_str(&fields.join(","));
@@ -345,6 +412,7 @@ mod tests {
             height: 32,
             lights: 1,
             pipelines: Specialisation::Constants,
+            lighting: CaseLighting::default(),
         }
     }
 
@@ -353,7 +421,7 @@ mod tests {
             gpu_ms: gpu.to_vec(),
             wall_ms: vec![2.0, 1.0, 1.5],
             cpu_ms: vec![0.01, 0.02, 0.01],
-            counts: Vec::new(),
+            ..Samples::default()
         }
     }
 
@@ -420,10 +488,14 @@ mod tests {
                 .starts_with("case,scene,vertices,triangles,width,height,lights,model,pipelines,")
         );
         let header_fields = lines[0].split(',').count();
-        assert_eq!(header_fields, 22);
+        assert_eq!(header_fields, 29);
+        assert!(lines[0].ends_with(
+            ",ratio_to_unlit,shadow_technique,shadow_resolution,shadow_kernel,ao_technique,\
+             shadow_passes,shadow_gpu_ms_median,ao_gpu_ms_median,adapter"
+        ));
         assert_eq!(
             lines[1],
-            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,constants,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
+            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,constants,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,off,,,off,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
         );
         // Unmeasured values are empty fields, not zeros.
         assert!(lines[2].starts_with("0,sphere 8×8,81,112,64,32,1,phong,constants,0,,,1.500,"));
@@ -446,12 +518,81 @@ mod tests {
         assert_eq!(rows[0]["gpu_ms_median"], 0.5);
         assert!(rows[1]["gpu_ms_median"].is_null());
         assert!(rows[1]["fragment_invocations"].is_null());
+        // No shadow or AO pass ran: no time, never 0.
+        assert_eq!(rows[0]["shadow_technique"], "off");
+        assert!(rows[0]["shadow_resolution"].is_null());
+        assert!(rows[0]["shadow_gpu_ms_median"].is_null());
+        assert!(rows[0]["ao_gpu_ms_median"].is_null());
         assert_eq!(rows[1]["vertex_invocations"], 79);
         let mut without = report();
         without.default_scene_cpu_ms = None;
         let value: serde_json::Value =
             serde_json::from_str(&without.to_json()).expect("valid JSON");
         assert!(value.get("default_scene_cpu_ms").is_none(), "{value}");
+    }
+
+    fn shadowed_case() -> CaseInfo {
+        CaseInfo {
+            lighting: CaseLighting {
+                shadows: ShadowTechnique::Map,
+                shadow_resolution: 2048,
+                shadow_kernel: PcfKernel::Box5,
+                ao: AoTechnique::Ssao,
+            },
+            ..case()
+        }
+    }
+
+    #[test]
+    fn rows_hold_the_shadow_and_ao_passes_and_the_settings_of_their_case() {
+        let measured = Samples {
+            shadow_ms: vec![1.2, 1.0, 1.1],
+            shadow_passes: vec![8, 8, 8],
+            ao_ms: vec![0.5, 0.7, 0.6],
+            ..samples(&[2.0, 2.0, 2.0])
+        };
+        let row = TimingRow::new(&shadowed_case(), ShadingModel::Phong.into(), &measured);
+        assert_eq!(row.shadow_gpu_ms_median, Some(1.1));
+        assert_eq!(row.shadow_passes, Some(8));
+        assert_eq!(row.ao_gpu_ms_median, Some(0.6));
+        assert_eq!(row.shadow_resolution, Some(2048));
+        assert_eq!(row.shadow_kernel, Some(PcfKernel::Box5));
+        // Passes counted, no timestamps (a device without them): a count, no times.
+        let untimed = Samples {
+            shadow_passes: vec![8, 8],
+            ..samples(&[])
+        };
+        let row = TimingRow::new(&shadowed_case(), ShadingModel::Phong.into(), &untimed);
+        assert_eq!(row.shadow_passes, Some(8));
+        assert_eq!(row.shadow_gpu_ms_median, None);
+        assert_eq!(row.ao_gpu_ms_median, None);
+        // Shadows off: no resolution or kernel to report, and 0 passes where frames came back.
+        let off = Samples {
+            shadow_passes: vec![0, 0, 0],
+            ..samples(&[0.5])
+        };
+        let row = TimingRow::new(&case(), DrawMode::UnlitBaseline, &off);
+        assert_eq!(row.shadow_passes, Some(0));
+        assert_eq!((row.shadow_resolution, row.shadow_kernel), (None, None));
+
+        let mut report = report();
+        report.rows = vec![TimingRow::new(
+            &shadowed_case(),
+            ShadingModel::Phong.into(),
+            &measured,
+        )];
+        let csv = report.to_csv();
+        let line = csv.lines().nth(1).unwrap_or_default();
+        assert!(line.contains(",map,2048,5x5,ssao,8,1.100,0.600,"), "{line}");
+        let value: serde_json::Value = serde_json::from_str(&report.to_json()).expect("valid JSON");
+        let row = &value["rows"][0];
+        assert_eq!(row["shadow_technique"], "map");
+        assert_eq!(row["shadow_resolution"], 2048);
+        assert_eq!(row["shadow_kernel"], "5x5");
+        assert_eq!(row["ao_technique"], "ssao");
+        assert_eq!(row["shadow_passes"], 8);
+        assert_eq!(row["shadow_gpu_ms_median"], 1.1);
+        assert_eq!(row["ao_gpu_ms_median"], 0.6);
     }
 
     #[test]

@@ -11,6 +11,15 @@ pub struct Samples {
     pub wall_ms: Vec<f64>,
     pub cpu_ms: Vec<f64>,
     pub counts: Vec<PipelineCounts>,
+    /// All shadow-map depth passes of a frame summed, for the frames that had some and whose
+    /// timestamps came back.
+    pub shadow_ms: Vec<f64>,
+    /// Depth passes per frame (one per directional or spot light, six per point light), for
+    /// every frame whose read-back came back, 0 included: known even without timestamps.
+    pub shadow_passes: Vec<u32>,
+    /// The ambient-occlusion passes (pre-pass to blur), for the frames that ran them and
+    /// whose timestamps came back.
+    pub ao_ms: Vec<f64>,
 }
 
 impl Samples {
@@ -21,6 +30,9 @@ impl Samples {
             wall_ms: Vec::with_capacity(frames),
             cpu_ms: Vec::with_capacity(frames),
             counts: Vec::with_capacity(frames),
+            shadow_ms: Vec::with_capacity(frames),
+            shadow_passes: Vec::with_capacity(frames),
+            ao_ms: Vec::with_capacity(frames),
         }
     }
 
@@ -30,13 +42,21 @@ impl Samples {
         self.wall_ms.push(times.wall_ms);
     }
 
-    /// A measured frame's read-back: its GPU time and counts, where the device has them.
+    /// A measured frame's read-back: its GPU times (scene, shadow and AO passes) and counts,
+    /// where the device has them and the passes ran.
     pub fn take(&mut self, measurement: &PassMeasurement) {
         if let Some(ms) = measurement.gpu_time.ms() {
             self.gpu_ms.push(ms);
         }
         if let Some(counts) = measurement.stats.counts() {
             self.counts.push(counts);
+        }
+        if let Some(ms) = measurement.shadow.as_ref().and_then(|t| t.ms()) {
+            self.shadow_ms.push(ms);
+        }
+        self.shadow_passes.push(measurement.shadow_passes);
+        if let Some(ms) = measurement.ao.as_ref().and_then(|t| t.ms()) {
+            self.ao_ms.push(ms);
         }
     }
 

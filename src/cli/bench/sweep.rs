@@ -7,7 +7,7 @@ use std::collections::hash_map::Entry;
 use super::cases::Case;
 use super::progress::{Progress, case_weight};
 use crate::measure::{
-    CaseInfo, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame,
+    CaseInfo, CaseLighting, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame,
 };
 use crate::render::{DrawMode, GpuContext, GpuVertex, Msaa, RenderTarget, Renderer};
 use crate::scene::{MeshKind, Scene};
@@ -92,6 +92,7 @@ pub fn measure(
             height: case.height,
             lights,
             pipelines: case.pipelines,
+            lighting: CaseLighting::of(&case.scene.settings),
         };
         let modes = &case.modes;
         let run = measure_modes(&mut renderer, &case.scene, target, modes, warmup, frames)?;

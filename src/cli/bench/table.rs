@@ -3,7 +3,9 @@
 
 use std::fmt::Write as _;
 
-use crate::measure::{TimingReport, format_ms as ms};
+use crate::measure::{TimingReport, TimingRow, format_ms as ms};
+use crate::render::DrawMode;
+use crate::scene::AoTechnique;
 
 pub fn to_table(report: &TimingReport) -> String {
     let mut out = String::new();
@@ -32,8 +34,20 @@ pub fn to_table(report: &TimingReport) -> String {
     out.push('\n');
 
     let header = [
-        "scene", "verts", "tris", "size", "lights", "model", "GPU ms", "×unlit", "wall ms",
-        "CPU ms", "VS inv", "clip out", "FS inv",
+        "scene",
+        "verts",
+        "tris",
+        "size",
+        "lights",
+        "model",
+        "GPU ms",
+        "×unlit",
+        "wall ms",
+        "CPU ms",
+        "VS inv",
+        "clip out",
+        "FS inv",
+        "shadow / AO passes",
     ];
     let na = || "n/a".to_string();
     let mut rows: Vec<Vec<String>> = Vec::with_capacity(report.rows.len());
@@ -60,10 +74,14 @@ pub fn to_table(report: &TimingReport) -> String {
             r.vertex_invocations.map_or_else(na, |v| v.to_string()),
             r.clipper_primitives_out.map_or_else(na, |v| v.to_string()),
             r.fragment_invocations.map_or_else(na, |v| v.to_string()),
+            extra_passes(r),
         ]);
     }
     // Text columns left-aligned, numbers right-aligned.
-    let left = [true, false, false, false, false, true];
+    let left = [
+        true, false, false, false, false, true, false, false, false, false, false, false, false,
+        true,
+    ];
     let width = |c: usize| {
         rows.iter()
             .filter_map(|r| r.get(c))
@@ -102,16 +120,33 @@ pub fn to_table(report: &TimingReport) -> String {
     out
 }
 
+/// "shadow 1.2 ms (8 passes) · ao 0.8 ms" for the passes a row's frames drew besides the
+/// scene pass; empty when there were none.
+fn extra_passes(r: &TimingRow) -> String {
+    let time = |t: Option<f64>| t.map_or_else(|| "n/a".to_string(), |t| format!("{} ms", ms(t)));
+    let mut parts = Vec::new();
+    if let Some(n) = r.shadow_passes.filter(|&n| n > 0) {
+        let plural = if n == 1 { "" } else { "es" };
+        parts.push(format!(
+            "shadow {} ({n} pass{plural})",
+            time(r.shadow_gpu_ms_median)
+        ));
+    }
+    if r.ao_technique != AoTechnique::Off && r.mode != DrawMode::UnlitBaseline {
+        parts.push(format!("ao {}", time(r.ao_gpu_ms_median)));
+    }
+    parts.join(" · ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::measure::{CaseInfo, Samples, Support, TimingRow};
-    use crate::render::DrawMode;
+    use crate::measure::{CaseInfo, Samples, Support};
     use crate::shading::ShadingModel;
 
-    fn report() -> TimingReport {
-        let case = |index| CaseInfo {
-            index,
+    fn report_case() -> CaseInfo {
+        CaseInfo {
+            index: 0,
             scene: "sphere 8×8".into(),
             vertices: 81,
             triangles: 112,
@@ -119,12 +154,20 @@ mod tests {
             height: 32,
             lights: 1,
             pipelines: crate::render::Specialisation::Constants,
+            lighting: crate::measure::CaseLighting::default(),
+        }
+    }
+
+    fn report() -> TimingReport {
+        let case = |index| CaseInfo {
+            index,
+            ..report_case()
         };
         let samples = |gpu: &[f64]| Samples {
             gpu_ms: gpu.to_vec(),
             wall_ms: vec![1.5],
             cpu_ms: vec![0.01],
-            counts: Vec::new(),
+            ..Samples::default()
         };
         TimingReport {
             adapter: "Test (Vulkan)".into(),
@@ -163,6 +206,48 @@ mod tests {
         assert!(phong.starts_with("sphere 8×8"), "{phong}");
         assert!(phong.contains("n/a"), "{phong}");
         assert!(!phong.contains(" 0.000 "), "{phong}");
+    }
+
+    #[test]
+    fn shadow_and_ao_passes_are_named_where_they_ran() {
+        let lit = CaseInfo {
+            lighting: crate::measure::CaseLighting {
+                shadows: crate::scene::ShadowTechnique::Map,
+                shadow_resolution: 1024,
+                shadow_kernel: crate::scene::PcfKernel::Hard,
+                ao: AoTechnique::Ssao,
+            },
+            ..report_case()
+        };
+        let measured = Samples {
+            shadow_ms: vec![1.25],
+            shadow_passes: vec![8],
+            ao_ms: vec![0.75],
+            ..Samples::default()
+        };
+        let phong = TimingRow::new(&lit, ShadingModel::Phong.into(), &measured);
+        assert_eq!(
+            extra_passes(&phong),
+            "shadow 1.250 ms (8 passes) · ao 0.750 ms"
+        );
+        let untimed = Samples {
+            shadow_passes: vec![1],
+            ..Samples::default()
+        };
+        let phong = TimingRow::new(&lit, ShadingModel::Phong.into(), &untimed);
+        assert_eq!(extra_passes(&phong), "shadow n/a (1 pass) · ao n/a");
+        // The baseline never runs AO; shadows off: nothing to say.
+        let baseline = TimingRow::new(&lit, DrawMode::UnlitBaseline, &measured);
+        assert_eq!(extra_passes(&baseline), "shadow 1.250 ms (8 passes)");
+        let off = TimingRow::new(
+            &report_case(),
+            ShadingModel::Phong.into(),
+            &Samples::default(),
+        );
+        assert_eq!(extra_passes(&off), "");
+        let mut report = report();
+        report.rows.push(phong);
+        assert!(to_table(&report).contains("shadow n/a (1 pass) · ao n/a"));
     }
 
     #[test]

@@ -23,6 +23,9 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
             );
         }
     }
+    if let Some(passes) = passes_besides_the_scene(report) {
+        ui.label(passes);
+    }
     let dash = || "—".to_owned();
     let ms = |v: Option<f64>| v.map_or_else(dash, |v| format!("{v:.3}"));
     let count = |v: Option<u64>| v.map_or_else(dash, thousands);
@@ -73,6 +76,34 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     if report.gpu_time.supported {
         bar_chart(ui, report);
     }
+}
+
+/// "Also per frame, not in the times below: shadow maps 1.2 ms (8 passes) · SSAO 0.8 ms", from
+/// the first row that measured each; `None` when the scene drew neither.
+fn passes_besides_the_scene(report: &TimingReport) -> Option<String> {
+    let mut parts = Vec::new();
+    let shadow = report
+        .rows
+        .iter()
+        .find(|r| r.shadow_passes.is_some_and(|n| n > 0));
+    if let Some(r) = shadow {
+        let time = r
+            .shadow_gpu_ms_median
+            .map_or_else(|| "—".to_owned(), |t| format!("{t:.3} ms"));
+        parts.push(format!(
+            "shadow maps {time} ({} depth passes)",
+            r.shadow_passes.unwrap_or(0)
+        ));
+    }
+    if let Some(t) = report.rows.iter().find_map(|r| r.ao_gpu_ms_median) {
+        parts.push(format!("SSAO {t:.3} ms"));
+    }
+    (!parts.is_empty()).then(|| {
+        format!(
+            "Also per frame, not in the times below: {}",
+            parts.join(" · ")
+        )
+    })
 }
 
 /// A spread (p95 / median) above this means the times vary too much to rank the models by
