@@ -76,6 +76,7 @@ def num(text):
 
 
 def fmt(v, digits=3):
+    """A value, or n/a where the device could not measure it (– is a pass that did not run)."""
     return "n/a" if v is None else f"{v:.{digits}g}"
 
 
@@ -110,7 +111,7 @@ def shadows(path, model="phong"):
     print("|---|---:|---:|---:|---:|")
     taps = {"hard": 1, "3x3": 9, "5x5": 25, "poisson": 16}
     if off:
-        print(f"| (no shadows) | – | n/a | {fmt(off_ms)} | – |")
+        print(f"| (no shadows) | – | – | {fmt(off_ms)} | – |")
     kernels = [r for r in lit if r["shadow_technique"] == "map" and r["shadow_resolution"] == "2048"
                and r["ao_technique"] == "off"]
     kernels.sort(key=lambda r: list(taps).index(r["shadow_kernel"]) if r["shadow_kernel"] in taps else 99)
@@ -126,8 +127,9 @@ def shadows(path, model="phong"):
     print("|---|---:|---:|---:|")
     for r in lit:
         if r["ao_technique"] != "off":
+            shadow = "–" if r["shadow_technique"] == "off" else fmt(num(r["shadow_gpu_ms_median"]))
             print(f"| {r['scene']} | {fmt(num(r['ao_gpu_ms_median']))}"
-                  f" | {fmt(num(r['shadow_gpu_ms_median']))} | {fmt(num(r['gpu_ms_median']))} |")
+                  f" | {shadow} | {fmt(num(r['gpu_ms_median']))} |")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 //! It knows the renderer and the scene, never the window or the command line: both of those
 //! schedule the frames their own way and hand the samples here.
 
+mod csv;
 mod frame;
 mod report;
 mod samples;
