@@ -9,13 +9,16 @@
 //! It knows the renderer and the scene, never the window or the command line: both of those
 //! schedule the frames their own way and hand the samples here.
 
+mod csv;
 mod frame;
 mod report;
 mod samples;
 pub mod stats;
 
 pub use frame::{FrameTimes, MeasureError, timed_frame};
-pub use report::{CaseInfo, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name};
+pub use report::{
+    CaseInfo, CaseLighting, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name,
+};
 pub use samples::Samples;
 
 use crate::render::DrawMode;
