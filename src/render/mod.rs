@@ -9,6 +9,8 @@ pub mod driver;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;
+#[cfg(test)]
+mod layout_check;
 mod markers;
 mod mesh_cache;
 mod pipeline_warmup;

@@ -147,41 +147,13 @@ const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// `(field, offset)` of a Rust struct's named fields, and its size.
-    macro_rules! layout {
-        ($ty:ty; $($field:ident),*) => {
-            (
-                vec![$((stringify!($field), std::mem::offset_of!($ty, $field) as u32)),*],
-                std::mem::size_of::<$ty>() as u32,
-            )
-        };
-    }
-
-    /// The WGSL struct `name` as naga lays it out: `(member, offset)` and its size.
-    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-        let found = module
-            .types
-            .iter()
-            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
-                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
-                    members
-                        .iter()
-                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                        .collect(),
-                    *span,
-                )),
-                _ => None,
-            });
-        found.unwrap_or_else(|| panic!("no struct {name} in the shaders"))
-    }
+    use crate::render::layout_check::{assert_same_layout, rust_layout as layout};
 
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
         let source = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
             crate::shading::ShadingModel::CookTorrance,
         ));
-        let module = naga::front::wgsl::parse_str(&source).expect("the shaders parse");
         let rust = [
             (
                 "Light",
@@ -199,24 +171,8 @@ mod tests {
                     shininess, receives_shadows),
             ),
         ];
-        for (name, (fields, size)) in rust {
-            let (members, span) = wgsl_layout(&module, name);
-            assert_eq!(span, size, "{name}: WGSL size {span}, Rust {size}");
-            for &(field, offset) in &fields {
-                let wgsl = members.iter().find(|(m, _)| m == field);
-                assert_eq!(
-                    wgsl.map(|(_, o)| *o),
-                    Some(offset),
-                    "{name}.{field}: Rust offset {offset}, WGSL {wgsl:?}"
-                );
-            }
-            // Every WGSL member that is not padding has its Rust twin.
-            for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
-                assert!(
-                    fields.iter().any(|(f, _)| f == member),
-                    "{name}.{member} has no Rust field"
-                );
-            }
+        for (name, layout) in rust {
+            assert_same_layout(&source, name, layout);
         }
     }
     use crate::scene::{Attenuation, LightKind, TermView};

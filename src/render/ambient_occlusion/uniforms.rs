@@ -101,33 +101,7 @@ const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 16);
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// `(field, offset)` of a Rust struct's named fields, and its size.
-    macro_rules! layout {
-        ($ty:ty; $($field:ident),*) => {
-            (
-                vec![$((stringify!($field), std::mem::offset_of!($ty, $field) as u32)),*],
-                std::mem::size_of::<$ty>() as u32,
-            )
-        };
-    }
-
-    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-        module
-            .types
-            .iter()
-            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
-                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
-                    members
-                        .iter()
-                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                        .collect(),
-                    *span,
-                )),
-                _ => None,
-            })
-            .unwrap_or_else(|| panic!("no struct {name} in the shaders"))
-    }
+    use crate::render::layout_check::{assert_same_layout, rust_layout as layout};
 
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
@@ -147,20 +121,8 @@ mod tests {
                 layout!(AoApplyUniforms; intensity, applies_to_all),
             ),
         ];
-        for (source, name, (fields, size)) in cases {
-            let module = naga::front::wgsl::parse_str(&source).expect("the shaders parse");
-            let (members, span) = wgsl_layout(&module, name);
-            assert_eq!(span, size, "{name}: WGSL size {span}, Rust {size}");
-            for &(field, offset) in &fields {
-                let wgsl = members.iter().find(|(m, _)| m == field);
-                assert_eq!(wgsl.map(|(_, o)| *o), Some(offset), "{name}.{field}");
-            }
-            for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
-                assert!(
-                    fields.iter().any(|(f, _)| f == member),
-                    "{name}.{member} has no Rust field"
-                );
-            }
+        for (source, name, layout) in cases {
+            assert_same_layout(&source, name, layout);
         }
     }
 

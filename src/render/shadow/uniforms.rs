@@ -88,87 +88,28 @@ const _: () = assert!(std::mem::size_of::<LayerUniforms>() == 96);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::mem::{offset_of, size_of};
-
-    /// The WGSL struct `name` as naga lays it out: `(member, offset)` and its size.
-    fn wgsl_layout(module: &naga::Module, name: &str) -> (Vec<(String, u32)>, u32) {
-        module
-            .types
-            .iter()
-            .find_map(|(_, ty)| match (&ty.name, &ty.inner) {
-                (Some(n), naga::TypeInner::Struct { members, span }) if n == name => Some((
-                    members
-                        .iter()
-                        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-                        .collect(),
-                    *span,
-                )),
-                _ => None,
-            })
-            .unwrap_or_else(|| panic!("no struct {name} in the shaders"))
-    }
-
-    fn check(module: &naga::Module, name: &str, fields: &[(&str, usize)], size: usize) {
-        let (members, span) = wgsl_layout(module, name);
-        assert_eq!(span as usize, size, "{name}: WGSL size {span}, Rust {size}");
-        for &(field, offset) in fields {
-            let wgsl = members.iter().find(|(m, _)| m == field).map(|(_, o)| *o);
-            assert_eq!(
-                wgsl,
-                Some(offset as u32),
-                "{name}.{field}: Rust offset {offset}"
-            );
-        }
-        for (member, _) in members.iter().filter(|(m, _)| !m.starts_with('_')) {
-            assert!(
-                fields.iter().any(|(f, _)| f == member),
-                "{name}.{member} has no Rust field"
-            );
-        }
-    }
+    use crate::render::layout_check::{assert_same_layout, rust_layout};
 
     #[test]
     fn the_shadow_structs_have_the_rust_layouts() {
         let lit = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
             crate::shading::ShadingModel::Phong,
         ));
-        let module = naga::front::wgsl::parse_str(&lit).expect("the lit shaders parse");
-        check(
-            &module,
+        assert_same_layout(
+            &lit,
             "ShadowLight",
-            &[
-                ("eye_far", offset_of!(ShadowLightUniform, eye_far)),
-                ("first_layer", offset_of!(ShadowLightUniform, first_layer)),
-                ("casts", offset_of!(ShadowLightUniform, casts)),
-                ("projection", offset_of!(ShadowLightUniform, projection)),
-            ],
-            size_of::<ShadowLightUniform>(),
+            rust_layout!(ShadowLightUniform; eye_far, first_layer, casts, projection),
         );
-        check(
-            &module,
+        assert_same_layout(
+            &lit,
             "Shadows",
-            &[
-                ("lights", offset_of!(ShadowUniforms, lights)),
-                ("layers", offset_of!(ShadowUniforms, layers)),
-                ("constant_bias", offset_of!(ShadowUniforms, constant_bias)),
-                ("slope_bias", offset_of!(ShadowUniforms, slope_bias)),
-                ("kernel", offset_of!(ShadowUniforms, kernel)),
-                ("enabled", offset_of!(ShadowUniforms, enabled)),
-                ("texel_size", offset_of!(ShadowUniforms, texel_size)),
-            ],
-            size_of::<ShadowUniforms>(),
+            rust_layout!(ShadowUniforms; lights, layers, constant_bias, slope_bias, kernel, enabled, texel_size),
         );
         let depth = super::super::depth_pass::module_source();
-        let module = naga::front::wgsl::parse_str(&depth).expect("the depth shader parses");
-        check(
-            &module,
+        assert_same_layout(
+            &depth,
             "ShadowLayer",
-            &[
-                ("view_proj", offset_of!(LayerUniforms, view_proj)),
-                ("eye_far", offset_of!(LayerUniforms, eye_far)),
-                ("projection", offset_of!(LayerUniforms, projection)),
-            ],
-            size_of::<LayerUniforms>(),
+            rust_layout!(LayerUniforms; view_proj, eye_far, projection),
         );
     }
 }

@@ -280,21 +280,12 @@ mod tests {
     use super::*;
     use crate::scene::MeshKind;
 
-    /// A small deterministic generator (SplitMix64), so the test rays are the same every run.
-    struct Rng(u64);
+    // Seeded, so the test rays are the same every run.
+    use super::super::SplitMix as Rng;
 
-    impl Rng {
-        fn next(&mut self) -> f32 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
-        }
-
-        fn in_box(&mut self, half: f32) -> Vec3 {
-            Vec3::new(self.next(), self.next(), self.next()) * 2.0 * half - Vec3::splat(half)
-        }
+    /// A uniform point in the cube of half-side `half` about the origin.
+    fn in_box(rng: &mut Rng, half: f32) -> Vec3 {
+        Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0 * half - Vec3::splat(half)
     }
 
     fn teapot() -> Vec<BvhTriangle> {
@@ -333,8 +324,8 @@ mod tests {
         let mut hits = 0;
         for _ in 0..3000 {
             // From a box around the teapot towards a point near it: most rays hit, some miss.
-            let origin = rng.in_box(3.0);
-            let target = rng.in_box(0.8);
+            let origin = in_box(&mut rng, 3.0);
+            let target = in_box(&mut rng, 0.8);
             let ray = Ray {
                 origin,
                 direction: (target - origin).normalize(),
@@ -357,8 +348,8 @@ mod tests {
         let mut rng = Rng(7);
         let mut blocked = 0;
         for _ in 0..2000 {
-            let origin = rng.in_box(2.0);
-            let direction = (rng.in_box(1.0) - origin).normalize_or(Vec3::X);
+            let origin = in_box(&mut rng, 2.0);
+            let direction = (in_box(&mut rng, 1.0) - origin).normalize_or(Vec3::X);
             let max_t = 4.0 * rng.next();
             let want = triangles
                 .iter()

@@ -175,12 +175,13 @@ fn seed(point: Vec3, normal: Vec3) -> u64 {
     h
 }
 
-/// SplitMix64: small, fast, and good enough to jitter a grid.
-struct SplitMix(u64);
+/// SplitMix64: small, fast, and good enough to jitter a grid (and, seeded, to make the same
+/// test rays every run).
+pub(crate) struct SplitMix(pub(crate) u64);
 
 impl SplitMix {
     /// Uniform in [0, 1).
-    fn next(&mut self) -> f32 {
+    pub(crate) fn next(&mut self) -> f32 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
