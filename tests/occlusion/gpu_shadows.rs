@@ -8,7 +8,7 @@
 //! Also: each shadow switch removes the shadow; steady frames and bias or kernel changes
 //! create no GPU object; a map beyond the device's limit is an error; shadow passes are timed.
 
-mod common;
+use crate::common;
 
 use glam::{Vec3, Vec4Swizzles};
 use shadelab::render::{DrawMode, RenderError, Renderer};

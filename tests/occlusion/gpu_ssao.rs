@@ -6,7 +6,7 @@
 //! evaluation, steady frames and parameter changes create no GPU object, and MSAA targets get
 //! the same A.
 
-mod common;
+use crate::common;
 
 use glam::{Vec3, Vec4Swizzles};
 use shadelab::render::{Msaa, RenderTarget, Renderer, Specialisation};

@@ -12,7 +12,7 @@
 //! 0.8σ ≈ 0.012 on the pixels where SSAO is exact, and far less where the two differ by more
 //! than σ (noise then averages out); the mean over the pixels is itself precise to ~1e-4.
 
-mod common;
+use crate::common;
 
 use glam::Vec3;
 use shadelab::render::Renderer;

@@ -1,7 +1,7 @@
 //! Scene files: the shipped examples load, save and load back unchanged, and render; bad files
 //! and bad values are refused with a message naming the place, and never reach the app's scene.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

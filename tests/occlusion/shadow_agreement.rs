@@ -6,7 +6,7 @@
 //! shares no code with the GPU: it casts a ray from each pixel's surface point to the light
 //! through a BVH of the scene's triangles.
 
-mod common;
+use crate::common;
 
 use shadelab::scene::{PcfKernel, Scene, ShadowTechnique, TermView, parse_scene};
 use shadelab::shading::reference::ReferenceRenderer;

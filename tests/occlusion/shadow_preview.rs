@@ -2,7 +2,7 @@
 //! out as the grey its depth stands for, inverted when asked, the layer asked for and no other;
 //! the output texture is made once per size.
 
-mod common;
+use crate::common;
 
 use shadelab::render::read_texture_rgba;
 use shadelab::render::shadow_preview::{

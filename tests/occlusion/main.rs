@@ -1,0 +1,14 @@
+//! Shadows and ambient occlusion, as one test binary (each file linked alone cost CI about 40 s
+//! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
+//! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
+//! reference on assets/scenes/shadows.ron, and the shadow-map preview pass.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod gpu_shadows;
+mod gpu_ssao;
+mod shadow_agreement;
+mod shadow_preview;
+mod ssao_agreement;
+mod traced_reference;
