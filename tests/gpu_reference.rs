@@ -148,6 +148,7 @@ fn plane_scene(
                 diffuse: Vec3::new(0.6, 0.5, 0.4),
                 specular: Vec3::new(0.8, 0.8, 0.8),
                 shininess: 24.0,
+                emission: glam::Vec3::ZERO,
             },
             ..Object::default()
         }],

@@ -20,6 +20,7 @@ fn specular_only(shininess: f32) -> Material {
         diffuse: Vec3::ZERO,
         specular: Vec3::ONE,
         shininess,
+        emission: glam::Vec3::ZERO,
     }
 }
 
@@ -291,6 +292,7 @@ fn toon_diffuse_takes_as_many_values_as_it_has_bands() {
         diffuse: Vec3::splat(0.8),
         specular: Vec3::ZERO,
         shininess: 10.0,
+        emission: glam::Vec3::ZERO,
     };
     let mut scene = scene_with(
         facing_plane(matte),
@@ -325,6 +327,7 @@ fn cook_torrance_highlight_widens_and_dims_with_roughness() {
         diffuse: Vec3::ZERO,
         specular: Vec3::splat(0.9),
         shininess: 32.0,
+        emission: glam::Vec3::ZERO,
     };
     let mut scene = scene_with(
         facing_plane(metal),

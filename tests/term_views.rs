@@ -25,6 +25,7 @@ fn scene(term: TermView, output: OutputMode) -> Scene {
         diffuse: Vec3::new(0.5, 0.4, 0.3),
         specular: Vec3::splat(0.5),
         shininess: 20.0,
+        emission: glam::Vec3::ZERO,
     };
     let mut camera = Camera {
         position: Vec3::new(0.6, 0.5, 2.4),

@@ -130,6 +130,7 @@ impl ObjectUniforms {
             diffuse: Vec3::ZERO,
             specular: Vec3::ZERO,
             shininess: 0.0,
+            emission: glam::Vec3::ZERO,
         };
         Self::new(transform, &material)
     }

@@ -66,9 +66,13 @@ pub fn parse_scene(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
 /// ambient occlusion and no per-light or per-object shadow switches: every field version 2
 /// added has a default (shadows and AO off, every light and object casting and receiving), so
 /// what the file said is kept and only its version changes.
+///
+/// Version 2 had no radiosity: version 3's material `emission`, object `patch_subdivision`
+/// and `settings.radiosity` default to no emission, one patch per triangle or quad, and the
+/// direct view.
 fn migrate(scene: &mut Scene) {
-    if scene.version == 1 {
-        scene.version = 2;
+    if scene.version < SCENE_FILE_VERSION {
+        scene.version = SCENE_FILE_VERSION;
     }
 }
 
@@ -109,6 +113,11 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
         .ambient_occlusion
         .check()
         .map_err(|(field, m)| (format!("settings.ambient_occlusion.{field}"), m))?;
+    scene
+        .settings
+        .radiosity
+        .check()
+        .map_err(|(field, m)| (format!("settings.radiosity.{field}"), m))?;
     if scene.lights.len() > MAX_LIGHTS {
         return Err((
             "lights".into(),
@@ -138,6 +147,7 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
             ("ambient", m.ambient),
             ("diffuse", m.diffuse),
             ("specular", m.specular),
+            ("emission", m.emission),
         ] {
             if !colour.is_finite() || colour.min_element() < 0.0 {
                 return Err((
@@ -150,6 +160,17 @@ fn check(scene: &Scene) -> Result<(), (String, String)> {
             return Err((
                 format!("objects[{i}].material.shininess"),
                 format!("is {}, expected a number ≥ 0", m.shininess),
+            ));
+        }
+        if !super::PATCH_SUBDIVISION.contains(&object.patch_subdivision) {
+            return Err((
+                format!("objects[{i}].patch_subdivision"),
+                format!(
+                    "is {}, expected {}..={}",
+                    object.patch_subdivision,
+                    super::PATCH_SUBDIVISION.start(),
+                    super::PATCH_SUBDIVISION.end()
+                ),
             ));
         }
         if !object.transform.matrix().is_finite() || object.transform.scale.min_element() == 0.0 {
@@ -345,15 +366,15 @@ mod tests {
     }
 
     /// A version-1 file (written before shadows existed) opens with shadows and AO off, every
-    /// light and object casting and receiving, everything it said kept, as version 2; saved
-    /// again it is a version-2 file that reads back the same.
+    /// light and object casting and receiving, everything it said kept, as version 3; saved
+    /// again it is a version-3 file that reads back the same.
     #[test]
-    fn version_1_files_migrate_to_version_2() {
+    fn version_1_files_migrate_to_version_3() {
         let v1 = "(version: 1, objects: [(name: \"pot\", mesh: teapot(level: 4))], \
                   lights: [(kind: spot, position: (0.0, 3.0, 0.0), direction: (0.0, -1.0, 0.0))], \
                   settings: (model: \"blinn-phong\", term: diffuse))";
         let scene = parse_scene(v1, Path::new("v1.ron")).expect("a version-1 file opens");
-        assert_eq!(scene.version, 2);
+        assert_eq!(scene.version, 3);
         assert_eq!(
             scene.settings.shadows.technique,
             crate::scene::ShadowTechnique::Off
@@ -369,8 +390,58 @@ mod tests {
         assert_eq!(scene.settings.model.name(), "blinn-phong");
         assert_eq!(scene.settings.term, crate::scene::TermView::Diffuse);
         let saved = crate::scene::scene_to_ron(&scene).expect("serialises");
-        assert!(saved.contains("version: 2"), "{saved}");
-        assert_eq!(parse_scene(&saved, Path::new("v2.ron")).expect("v2"), scene);
+        assert!(saved.contains("version: 3"), "{saved}");
+        assert_eq!(parse_scene(&saved, Path::new("v3.ron")).expect("v3"), scene);
+    }
+
+    /// A version-2 file (before radiosity) opens with no emission, one patch per mesh face and
+    /// the direct view, its shadows kept, as version 3.
+    #[test]
+    fn version_2_files_migrate_to_version_3() {
+        let v2 = "(version: 2, objects: [(name: \"box\", material: (diffuse: (0.5, 0.5, 0.5)))], \
+                  settings: (shadows: (technique: map)))";
+        let scene = parse_scene(v2, Path::new("v2.ron")).expect("a version-2 file opens");
+        assert_eq!(scene.version, 3);
+        assert_eq!(scene.objects[0].material.emission, glam::Vec3::ZERO);
+        assert_eq!(scene.objects[0].patch_subdivision, 1);
+        assert_eq!(
+            scene.settings.radiosity,
+            crate::scene::RadiositySettings::default()
+        );
+        assert_eq!(
+            scene.settings.shadows.technique,
+            crate::scene::ShadowTechnique::Map
+        );
+    }
+
+    #[test]
+    fn bad_radiosity_values_name_the_field() {
+        let cases = [
+            (
+                "objects: [(material: (emission: (-1.0, 0.0, 0.0)))]",
+                "objects[0].material.emission",
+            ),
+            (
+                "objects: [(patch_subdivision: 0)]",
+                "objects[0].patch_subdivision",
+            ),
+            (
+                "settings: (radiosity: (hemicube_resolution: 300))",
+                "settings.radiosity.hemicube_resolution",
+            ),
+            (
+                "settings: (radiosity: (stop: unshot(0.0)))",
+                "settings.radiosity.stop",
+            ),
+        ];
+        for (body, field) in cases {
+            let text = format!("(version: 3, {body})");
+            let err = parse_scene(&text, Path::new("r.ron")).expect_err(&text);
+            assert!(
+                err.to_string().contains(&format!(" {field}: ")),
+                "{text}: {err}"
+            );
+        }
     }
 
     #[test]

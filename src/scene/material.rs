@@ -12,6 +12,9 @@ pub struct Material {
     pub specular: Vec3,
     /// The specular exponent itself (teapots.c's `shine × 128`), not the 0..1 fraction.
     pub shininess: f32,
+    /// Light the surface gives off itself (radiosity's E, per unit area), not bounded by 1. Only
+    /// the radiosity solution uses it: the local models light with the scene's lights.
+    pub emission: Vec3,
 }
 
 impl Default for Material {
@@ -24,6 +27,7 @@ impl Default for Material {
             diffuse: Vec3::splat(0.6),
             specular: Vec3::splat(0.5),
             shininess: 32.0,
+            emission: Vec3::ZERO,
         }
     }
 }

@@ -9,6 +9,7 @@ mod material;
 pub mod mesh;
 mod object;
 mod pick;
+mod radiosity;
 mod ray;
 mod save;
 mod settings;
@@ -28,6 +29,10 @@ pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};
 pub use object::{Object, Transform};
 pub use pick::pick_object;
+pub use radiosity::{
+    FormFactorMethod, HEMICUBE_RESOLUTIONS, PATCH_SUBDIVISION, RAYCAST_SAMPLES, RadiositySettings,
+    RadiosityView, StopCriterion,
+};
 pub use ray::Ray;
 pub use save::{SaveSceneError, save_scene_file, scene_to_ron};
 pub use settings::{

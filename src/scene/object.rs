@@ -50,6 +50,9 @@ pub struct Object {
     pub casts_shadows: bool,
     /// Whether shadows fall on the object; `false` lights it as if nothing were in the way.
     pub receives_shadows: bool,
+    /// How finely radiosity divides the object: each triangle or quad of its mesh becomes N×N
+    /// patches (1..=64). More patches show finer shadows and bleeding, and cost O(n) per shot.
+    pub patch_subdivision: u32,
 }
 
 impl Default for Object {
@@ -64,6 +67,7 @@ impl Default for Object {
                 .unwrap_or_default(),
             casts_shadows: true,
             receives_shadows: true,
+            patch_subdivision: 1,
         }
     }
 }

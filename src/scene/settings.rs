@@ -3,7 +3,7 @@ use serde::{Deserialize, Serialize};
 
 use std::ops::RangeInclusive;
 
-use super::{AoSettings, ShadowSettings};
+use super::{AoSettings, RadiositySettings, ShadowSettings};
 
 /// Which shading model draws the scene: a row of the model table in `shading::model`, which
 /// gives each model its name (as written in files), its equations and its shaders. Scene data
@@ -209,6 +209,9 @@ pub struct RenderSettings {
     pub shadows: ShadowSettings,
     /// Ambient occlusion, or none. `ambient_occlusion: (technique: ssao, radius: 0.5)`.
     pub ambient_occlusion: AoSettings,
+    /// Global illumination by progressive radiosity: its method, stop criterion and what the
+    /// viewport shows. `radiosity: (view: radiosity, method: raycast)`.
+    pub radiosity: RadiositySettings,
 }
 
 impl Default for RenderSettings {
@@ -227,6 +230,7 @@ impl Default for RenderSettings {
             wireframe: false,
             shadows: ShadowSettings::default(),
             ambient_occlusion: AoSettings::default(),
+            radiosity: RadiositySettings::default(),
         }
     }
 }

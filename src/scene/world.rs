@@ -4,10 +4,11 @@ use serde::{Deserialize, Serialize};
 use super::{Camera, Light, MaterialLibrary, Object, RenderSettings, Transform};
 use crate::scene::MeshKind;
 
-/// The scene file format version this build writes. It reads this one and version 1, which had
-/// no shadows and no ambient occlusion: a version-1 file loads with both off (the defaults of
-/// every field version 2 added) and is written back as version 2.
-pub const SCENE_FILE_VERSION: u32 = 2;
+/// The scene file format version this build writes. It reads this one and the older ones: 1
+/// had no shadows and no ambient occlusion, 2 no radiosity. An older file loads with what it
+/// lacks at its defaults (shadows, AO off; no emission, the direct view) and is written back as
+/// this version.
+pub const SCENE_FILE_VERSION: u32 = 3;
 
 /// Everything that is drawn, and how.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -175,6 +175,7 @@ fn phong_at_the_plane_centre_by_hand() {
                 diffuse: Vec3::splat(0.6),
                 specular: Vec3::splat(0.8),
                 shininess: 10.0,
+                emission: glam::Vec3::ZERO,
             },
             ..Object::default()
         }],

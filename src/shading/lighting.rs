@@ -343,6 +343,7 @@ mod tests {
             diffuse: Vec3::ONE,
             specular: Vec3::ZERO,
             shininess: 1.0,
+            emission: glam::Vec3::ZERO,
         }
     }
 

@@ -31,6 +31,7 @@ pub fn specular_at(
         diffuse: Vec3::ZERO,
         specular: Vec3::ONE,
         shininess,
+        emission: glam::Vec3::ZERO,
     };
     let lights: [Light; 0] = [];
     let ctx = ShadingContext {

@@ -24,6 +24,7 @@ fn material(shininess: f32) -> Material {
         diffuse: Vec3::new(0.5, 0.5, 0.5),
         specular: Vec3::ONE,
         shininess,
+        emission: glam::Vec3::ZERO,
     }
 }
 

@@ -31,9 +31,16 @@ fn read(path: &Path) -> String {
 #[test]
 fn data_flows_one_way_between_the_modules() {
     // Each module, and the modules whose paths may not appear in it (`crate::NAME`).
-    let rules: [(&str, &[&str]); 5] = [
-        ("src/scene", &["shading", "render", "measure", "app", "cli"]),
-        ("src/shading", &["render", "measure", "app", "cli"]),
+    let rules: [(&str, &[&str]); 6] = [
+        (
+            "src/scene",
+            &["shading", "radiosity", "render", "measure", "app", "cli"],
+        ),
+        (
+            "src/shading",
+            &["radiosity", "render", "measure", "app", "cli"],
+        ),
+        ("src/radiosity", &["render", "measure", "app", "cli"]),
         ("src/render", &["measure", "app", "cli"]),
         ("src/measure", &["app", "cli"]),
         ("src/app", &["cli"]),

@@ -58,6 +58,7 @@ fn grey() -> Material {
         diffuse: Vec3::splat(0.6),
         specular: Vec3::splat(0.3),
         shininess: 20.0,
+        emission: glam::Vec3::ZERO,
     }
 }
 

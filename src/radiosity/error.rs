@@ -1,0 +1,35 @@
+//! Why a scene cannot be solved: one sentence each, naming what to change.
+
+use super::MAX_PATCHES;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RadiosityError {
+    #[error(
+        "the scene has no patches to solve: add an object (radiosity divides objects' meshes into patches)"
+    )]
+    NoPatches,
+    #[error(
+        "nothing in the scene emits light: give an object's material an emission above 0 (the Cornell box's lamp has emission (17, 12, 4))"
+    )]
+    NoEmitter,
+    #[error(
+        "the scene would have {count} patches, more than the {MAX_PATCHES} radiosity handles: lower objects' patch_subdivision or their meshes' detail"
+    )]
+    TooManyPatches { count: usize },
+    #[error(
+        "object {index} (\"{name}\") reflects {reflectance} of the light in one colour: the solution converges only when every reflectance (its material's diffuse colour) is below 1"
+    )]
+    ReflectanceTooHigh {
+        index: usize,
+        name: String,
+        reflectance: f32,
+    },
+    #[error("object {index} (\"{name}\"): {message}")]
+    Mesh {
+        index: usize,
+        name: String,
+        message: String,
+    },
+    #[error("computing form factors failed: {0}")]
+    FormFactors(String),
+}

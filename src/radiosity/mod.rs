@@ -1,0 +1,22 @@
+//! Radiosity: global illumination between diffuse surfaces by progressive refinement (Cohen,
+//! Chen, Wallace & Greenberg 1988), on patches cut from the scene's meshes.
+//!
+//! [`PatchMesh`] divides the scene into patches; [`Solver`] shoots the patch with the most
+//! unshot power, one step at a time, with form factors from a [`FormFactors`] source: the
+//! CPU ray caster here ([`RaycastFormFactors`], the reference) or the GPU hemicube in
+//! `render::hemicube`. Plain CPU code: the window runs it on a worker thread, the command line
+//! in a loop, and the renderer only draws the [`Solution`] it is given.
+
+mod error;
+mod form_factors;
+mod patches;
+mod solver;
+
+pub use error::RadiosityError;
+pub use form_factors::FormFactors;
+pub use patches::{NO_CORNER, Patch, PatchMesh};
+pub use solver::{Convergence, Shot, Solution, Solver};
+
+/// The most patches one solution may have. Each shot is O(n) and a full solution O(n²); at
+/// this size a ray-cast shot takes about a second on two cores.
+pub const MAX_PATCHES: usize = 65_536;
