@@ -20,3 +20,11 @@ pub use solver::{Convergence, Shot, Solution, Solver};
 /// The most patches one solution may have. Each shot is O(n) and a full solution O(n²); at
 /// this size a ray-cast shot takes about a second on two cores.
 pub const MAX_PATCHES: usize = 65_536;
+
+/// A solution with the patches it is on: what the window hands the renderer to draw. Both are
+/// shared, so handing a frame on copies two pointers.
+#[derive(Clone, Debug)]
+pub struct RadiosityFrame {
+    pub mesh: std::sync::Arc<PatchMesh>,
+    pub solution: std::sync::Arc<Solution>,
+}
