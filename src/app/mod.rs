@@ -23,6 +23,7 @@ pub mod options;
 mod panels;
 pub mod placement;
 mod plot;
+pub mod radiosity;
 pub mod shader_watch;
 pub mod state;
 pub mod timestamp;

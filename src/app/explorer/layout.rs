@@ -158,6 +158,18 @@ impl ShadelabApp {
             egui::CollapsingHeader::new("Shading model")
                 .default_open(true)
                 .show(ui, |ui| panels::shading::ui(ui, &mut self.state));
+            // Beside the shading models: it is the other way of lighting the scene.
+            let status = self.radiosity.status();
+            let command = egui::CollapsingHeader::new("Radiosity")
+                .default_open(false)
+                .show(ui, |ui| {
+                    panels::radiosity::ui(ui, &mut self.state, status, self.radiosity.latest())
+                })
+                .body_returned
+                .flatten();
+            if let Some(command) = command {
+                self.radiosity.command(command, &self.state.scene);
+            }
             egui::CollapsingHeader::new("Split view")
                 .default_open(false)
                 .show(ui, |ui| {

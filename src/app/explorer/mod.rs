@@ -39,6 +39,7 @@ use super::live_shaders::LiveShaders;
 use super::messages::Messages;
 use super::panels::inspector::PixelReport;
 use super::panels::measure::{Measure, TimingRequest};
+use super::radiosity::RadiosityJob;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
 use super::{file_dialog, help, plot};
@@ -70,6 +71,8 @@ pub struct ShadelabApp {
     shaders: LiveShaders,
     /// `SHADELAB_FRAME_REPORT`: time the window's frames, print them, close.
     frame_report: Option<FrameReport>,
+    /// The radiosity solution, solved on its own thread.
+    radiosity: RadiosityJob,
 }
 
 impl ShadelabApp {
@@ -106,6 +109,11 @@ impl ShadelabApp {
     /// Everything the app has told the user lately, oldest first.
     pub fn messages(&self) -> &Messages {
         &self.messages
+    }
+
+    /// The radiosity solution's job: its status and latest frame.
+    pub fn radiosity(&self) -> &RadiosityJob {
+        &self.radiosity
     }
 
     pub fn history(&self) -> &FrameHistory {
@@ -207,6 +215,8 @@ impl eframe::App for ShadelabApp {
         }
         self.tick_shaders(&ctx);
         self.shortcuts(&ctx);
+        // Before the panels and the view, so both show the latest solution.
+        self.radiosity.update(&self.state.scene, now);
 
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
         egui::Panel::bottom("status_bar").show(ui, |ui| self.status_bar(ui));
@@ -257,6 +267,11 @@ impl eframe::App for ShadelabApp {
             ctx.request_repaint();
         } else if let Some(wait) = self.session.autosave_due_in(now) {
             // One frame when the autosave is due, not a stream of them.
+            ctx.request_repaint_after_secs(wait as f32);
+        }
+        // A solving worker wakes the window itself when it publishes; this is only the wait
+        // for an edit to settle before the solution restarts.
+        if let Some(wait) = self.radiosity.wake_in(now) {
             ctx.request_repaint_after_secs(wait as f32);
         }
     }

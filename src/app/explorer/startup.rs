@@ -23,6 +23,7 @@ use crate::app::autosave::{Autosave, Autosaved, Ending, LastSession};
 use crate::app::live_shaders::LiveShaders;
 use crate::app::messages::Messages;
 use crate::app::options::AppOptions;
+use crate::app::radiosity::RadiosityJob;
 use crate::app::state::AppState;
 use crate::app::ui_state;
 use crate::app::viewport::WindowGpu;
@@ -142,7 +143,13 @@ impl ShadelabApp {
         let document = Document::at_start(&state);
         // egui_wgpu's render state goes to the viewport, which alone uses it from here on.
         let gpu = cc.wgpu_render_state.as_ref().map(WindowGpu::install);
+        let radiosity = RadiosityJob::new(
+            crate::app::radiosity::form_factors,
+            gpu.as_ref().map(WindowGpu::handles),
+            Some(cc.egui_ctx.clone()),
+        );
         Self {
+            radiosity,
             timeline: Timeline::new(state.scene.settings.model),
             view: View::new(gpu.as_ref()),
             shaders: LiveShaders::start(options.shaders, &cc.egui_ctx, gpu.as_ref()),

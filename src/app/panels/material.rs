@@ -56,6 +56,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
         output,
         "Ks: colour of the highlight. specular = lobe × Ks × Ls, only where N·L > 0.",
     );
+    emission(ui, &mut material.emission);
     // The panel's width, not egui's 100 points: 1 … 1024 on a logarithmic scale needs room
     // for fine control; the number beside it drags in steps of 1% of its value.
     ui.spacing_mut().slider_width = (ui.available_width() - 150.0).max(100.0);
@@ -91,4 +92,25 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
     } else {
         reset.on_disabled_hover_text("No library material has this name.");
     }
+}
+
+const EMISSION_TIP: &str = "Light the surface gives off itself, per unit area: radiosity's \
+E, not bounded by 1 (the Cornell box's lamp has 17, 12, 4). Only the radiosity solution uses \
+it; the shading models light with the scene's lights.";
+
+/// The emission colour: three numbers with no upper bound, so no 0–1 swatch.
+fn emission(ui: &mut Ui, emission: &mut glam::Vec3) {
+    ui.horizontal(|ui| {
+        ui.label("emission E").on_hover_text(EMISSION_TIP);
+        for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
+            ui.add(
+                egui::DragValue::new(&mut emission[i])
+                    .range(0.0..=1000.0)
+                    .speed(0.05)
+                    .max_decimals(3)
+                    .prefix(format!("{channel} ")),
+            )
+            .on_hover_text(EMISSION_TIP);
+        }
+    });
 }

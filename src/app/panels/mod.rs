@@ -10,6 +10,7 @@ pub mod material;
 pub mod measure;
 pub mod object;
 pub mod outliner;
+pub mod radiosity;
 pub mod shading;
 pub mod shadow_map;
 pub mod shadows;

@@ -4,11 +4,11 @@ use egui::Ui;
 
 use crate::app::state::AppState;
 use crate::app::widgets;
-use crate::scene::MeshKind;
 use crate::scene::mesh::{
     MAX_ICOSPHERE_DETAIL, MAX_SPHERE_SEGMENTS, MAX_SUBDIVISIONS, MAX_TEAPOT_LEVEL,
     MIN_SPHERE_SEGMENTS, ObjLimits,
 };
+use crate::scene::{MeshKind, PATCH_SUBDIVISION};
 
 pub fn ui(ui: &mut Ui, state: &mut AppState) {
     let Some(object) = state.object_mut() else {
@@ -111,6 +111,12 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
                 "The mesh cannot be drawn until this is fixed; until then the object is empty.",
             );
     }
+    ui.add(
+        egui::Slider::new(&mut object.patch_subdivision, PATCH_SUBDIVISION)
+            .logarithmic(true)
+            .text("radiosity patches N"),
+    )
+    .on_hover_text(PATCHES_TIP);
     ui.horizontal(|ui| {
         ui.label("shadows").on_hover_text(SHADOWS_TIP);
         ui.checkbox(&mut object.casts_shadows, "casts")
@@ -152,6 +158,10 @@ pub fn ui(ui: &mut Ui, state: &mut AppState) {
     // A zero scale has no inverse for the normal matrix.
     t.scale = t.scale.map(|s| if s.abs() < 1e-3 { 1e-3 } else { s });
 }
+
+const PATCHES_TIP: &str = "Radiosity splits each triangle or quad of this mesh into N×N \
+patches, each with one radiosity. More patches: finer shadows and colour bleeding; each shot \
+costs time in proportion to the scene's patch count (the Radiosity section shows it).";
 
 const SHADOWS_TIP: &str = "What this object does when the scene has shadows on (the Shadows \
 section).";

@@ -60,6 +60,14 @@ impl WindowGpu {
         &self.render_state.device
     }
 
+    /// The device and queue for work off the window's thread (the radiosity hemicube).
+    pub fn handles(&self) -> crate::app::radiosity::GpuHandles {
+        crate::app::radiosity::GpuHandles {
+            device: self.render_state.device.clone(),
+            queue: self.render_state.queue.clone(),
+        }
+    }
+
     /// The largest texture side the device allows: the viewport's and "Save image"'s limit.
     pub fn max_texture_side(&self) -> u32 {
         self.render_state.device.limits().max_texture_dimension_2d

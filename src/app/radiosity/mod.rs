@@ -1,0 +1,339 @@
+//! The window's radiosity solution, solved on a worker thread so the window never waits for a
+//! shot (modelled on `traced_reference`).
+//!
+//! [`RadiosityJob`] is the window's side: Start, Pause, Step and Reset become [`Command`]s for
+//! the worker (`worker.rs`), which owns the [`crate::radiosity::Solver`] and the form-factor
+//! source (the hemicube on the window's own device, or the CPU ray caster) and publishes a
+//! [`RadiosityFrame`] with its progress at most every [`PUBLISH_INTERVAL`].
+//!
+//! Once started, a solution belongs to what it was solved for, its [`SolveKey`]: an edit of
+//! that (a mesh, transform, reflectance or emission, a patch subdivision, the form-factor
+//! method and its resolution or samples) cancels the worker and, once the edits have held
+//! still for [`SETTLE_S`], starts a fresh one, running if it was running. Anything else (the
+//! camera, the view, the lights, which only the local models use) leaves it alone.
+
+mod sources;
+mod worker;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::Sender;
+use std::sync::{Arc, Mutex};
+
+use glam::Vec3;
+
+use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame};
+use crate::scene::{FormFactorMethod, MeshKind, Scene, StopCriterion, Transform};
+
+pub use sources::form_factors;
+pub use worker::{Command, PUBLISH_INTERVAL, Phase, Progress, Published, sentence};
+
+/// Seconds the solved-for part of the scene must stay unchanged before a restarted solution
+/// begins: dragging an object restarts once, not once per frame.
+pub const SETTLE_S: f64 = 0.25;
+
+/// Where a shot's form factors come from, with the one setting each method has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    Hemicube { resolution: u32 },
+    Raycast { samples: u32 },
+}
+
+impl Source {
+    pub fn method(self) -> FormFactorMethod {
+        match self {
+            Source::Hemicube { .. } => FormFactorMethod::Hemicube,
+            Source::Raycast { .. } => FormFactorMethod::Raycast,
+        }
+    }
+}
+
+/// The window's device and queue (reference-counted handles, usable from the worker).
+#[derive(Clone, Debug)]
+pub struct GpuHandles {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+}
+
+/// What a form-factor source is made from.
+pub struct FormFactorRequest {
+    pub source: Source,
+    pub gpu: Option<GpuHandles>,
+}
+
+/// Makes a solution's form-factor source, on the worker, at its first shot.
+pub type MakeFormFactors =
+    fn(&FormFactorRequest, Arc<PatchMesh>) -> Result<Box<dyn FormFactors>, RadiosityError>;
+
+/// The part of an object a solution depends on.
+#[derive(Clone, Debug, PartialEq)]
+struct ObjectKey {
+    mesh: MeshKind,
+    transform: Transform,
+    reflectance: Vec3,
+    emission: Vec3,
+    patch_subdivision: u32,
+}
+
+/// Everything a solution depends on: when this changes, the solution restarts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolveKey {
+    objects: Vec<ObjectKey>,
+    source: Source,
+}
+
+impl SolveKey {
+    pub fn of(scene: &Scene) -> Self {
+        let r = &scene.settings.radiosity;
+        Self {
+            objects: scene
+                .objects
+                .iter()
+                .map(|o| ObjectKey {
+                    mesh: o.mesh.clone(),
+                    transform: o.transform.clone(),
+                    reflectance: o.material.diffuse,
+                    emission: o.material.emission,
+                    patch_subdivision: o.patch_subdivision,
+                })
+                .collect(),
+            source: match r.method {
+                FormFactorMethod::Hemicube => Source::Hemicube {
+                    resolution: r.hemicube_resolution,
+                },
+                FormFactorMethod::Raycast => Source::Raycast {
+                    samples: r.raycast_samples,
+                },
+            },
+        }
+    }
+}
+
+/// What the user asks of the solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UserCommand {
+    Start,
+    Pause,
+    Step,
+    Reset,
+}
+
+/// Where the solution stands, for the panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JobStatus {
+    /// Not started (or reset).
+    Idle,
+    /// The scene changed; a new solution starts once it holds still.
+    Restarting,
+    Working(Phase),
+}
+
+/// The window's handle on a running worker.
+struct Worker {
+    commands: Sender<Command>,
+    published: Arc<Mutex<Published>>,
+    cancelled: Arc<AtomicBool>,
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        // Not joined: the worker sees the flag after its current shot, so nothing waits.
+        self.cancelled.store(true, Ordering::Relaxed);
+    }
+}
+
+pub struct RadiosityJob {
+    make: MakeFormFactors,
+    gpu: Option<GpuHandles>,
+    repaint: Option<egui::Context>,
+    worker: Option<Worker>,
+    /// Started since the last Reset: edits restart the solution.
+    armed: bool,
+    /// The user wants it to shoot (Start, not yet Pause).
+    running: bool,
+    /// What the solution is (or is about to be) of.
+    key: Option<SolveKey>,
+    /// When the key last changed, while a restart waits for it to settle.
+    changed_at: Option<f64>,
+    /// The stop criterion the worker has.
+    sent_stop: Option<StopCriterion>,
+    latest: Published,
+    /// Solutions started, for the tests of restarts.
+    started: u64,
+}
+
+impl RadiosityJob {
+    /// `repaint`: the window's context, woken when the worker publishes.
+    pub fn new(
+        make: MakeFormFactors,
+        gpu: Option<GpuHandles>,
+        repaint: Option<egui::Context>,
+    ) -> Self {
+        Self {
+            make,
+            gpu,
+            repaint,
+            worker: None,
+            armed: false,
+            running: false,
+            key: None,
+            changed_at: None,
+            sent_stop: None,
+            latest: Published::default(),
+            started: 0,
+        }
+    }
+
+    /// What the worker last published (a default one while idle or restarting).
+    pub fn latest(&self) -> &Published {
+        &self.latest
+    }
+
+    /// The solution to draw, if any.
+    pub fn frame(&self) -> Option<&RadiosityFrame> {
+        self.latest.frame.as_ref()
+    }
+
+    /// Solutions started so far (a restart is one more).
+    pub fn started(&self) -> u64 {
+        self.started
+    }
+
+    pub fn status(&self) -> JobStatus {
+        if !self.armed {
+            JobStatus::Idle
+        } else if self.changed_at.is_some() {
+            JobStatus::Restarting
+        } else {
+            JobStatus::Working(self.latest.phase)
+        }
+    }
+
+    /// Whether the window should keep redrawing: the worker wakes it when it publishes, so
+    /// this is only the wait for a restart to settle, in seconds.
+    pub fn wake_in(&self, now: f64) -> Option<f64> {
+        self.changed_at
+            .map(|t| (t + SETTLE_S - now).max(0.0) + 0.01)
+    }
+
+    /// Once a frame: takes what the worker published, and restarts the solution when `scene`
+    /// has changed what it depends on.
+    pub fn update(&mut self, scene: &Scene, now: f64) {
+        if let Some(worker) = &self.worker
+            && let Ok(published) = worker.published.lock()
+            && published.generation != self.latest.generation
+        {
+            self.latest.clone_from(&published);
+        }
+        if !self.armed {
+            return;
+        }
+        let key = SolveKey::of(scene);
+        if self.key.as_ref() != Some(&key) {
+            // The solution shown is of another scene: drop it now, restart once settled.
+            self.worker = None;
+            self.latest = Published::default();
+            self.key = Some(key);
+            self.changed_at = Some(now);
+        }
+        if let Some(t) = self.changed_at
+            && now - t >= SETTLE_S
+        {
+            self.spawn(scene, 0);
+        }
+        let stop = scene.settings.radiosity.stop;
+        if self.sent_stop != Some(stop) {
+            self.send(Command::Stop(stop));
+            self.sent_stop = Some(stop);
+        }
+    }
+
+    pub fn command(&mut self, command: UserCommand, scene: &Scene) {
+        match command {
+            UserCommand::Start => {
+                self.running = true;
+                if self.worker.is_some() {
+                    self.send(Command::Run);
+                } else {
+                    self.spawn(scene, 0);
+                }
+            }
+            UserCommand::Pause => {
+                self.running = false;
+                self.send(Command::Pause);
+            }
+            UserCommand::Step => {
+                self.running = false;
+                if self.worker.is_some() {
+                    self.send(Command::Step);
+                } else {
+                    self.spawn(scene, 1);
+                }
+            }
+            UserCommand::Reset => {
+                self.worker = None;
+                self.armed = false;
+                self.running = false;
+                self.key = None;
+                self.changed_at = None;
+                self.latest = Published::default();
+            }
+        }
+    }
+
+    fn send(&self, command: Command) {
+        if let Some(worker) = &self.worker {
+            // A worker that has stopped (after an error) no longer listens; nothing to do.
+            let _ = worker.commands.send(command);
+        }
+    }
+
+    fn spawn(&mut self, scene: &Scene, queued_steps: u32) {
+        let key = SolveKey::of(scene);
+        let (commands, receiver) = std::sync::mpsc::channel();
+        let published = Arc::new(Mutex::new(Published::default()));
+        let cancelled = Arc::new(AtomicBool::new(false));
+        let stop = scene.settings.radiosity.stop;
+        let start = worker::Start {
+            scene: scene.clone(),
+            request: FormFactorRequest {
+                source: key.source,
+                gpu: self.gpu.clone(),
+            },
+            make: self.make,
+            running: self.running,
+            stop,
+            queued_steps,
+        };
+        let links = worker::Links {
+            commands: receiver,
+            published: published.clone(),
+            cancelled: cancelled.clone(),
+            repaint: self.repaint.clone(),
+        };
+        let spawned = std::thread::Builder::new()
+            .name("shadelab-radiosity".into())
+            .spawn(move || worker::run(start, links));
+        self.armed = true;
+        self.key = Some(key);
+        self.changed_at = None;
+        self.sent_stop = Some(stop);
+        self.latest = Published::default();
+        self.started += 1;
+        match spawned {
+            Ok(_) => {
+                self.worker = Some(Worker {
+                    commands,
+                    published,
+                    cancelled,
+                })
+            }
+            Err(e) => {
+                self.latest.phase = Phase::Failed;
+                self.latest.error = Some(format!("The solver's thread could not start: {e}."));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,243 @@
+//! The window's Radiosity section driven with egui_kittest: its buttons act on a solution that
+//! runs off the UI thread, an edit restarts it, a scene it cannot solve says why in one
+//! sentence, and the convergence plot appears once there are steps. Ray-cast form factors
+//! throughout (the hemicube's own tests are in tests/radiosity/).
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+use common::explorer::explorer;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::app::ShadelabApp;
+use shadelab::app::radiosity::{JobStatus, Phase};
+use shadelab::scene::{FormFactorMethod, RadiosityView, Scene, StopCriterion, load_scene_file};
+
+const CONVERGENCE: &str = "Convergence: unshot light against step (log scale)";
+
+/// The explorer on `scene`, tall enough for every section, with the Radiosity section open.
+fn opened(scene: Scene) -> Harness<'static, ShadelabApp> {
+    let mut harness = explorer();
+    harness.set_size(egui::vec2(1200.0, 2600.0));
+    harness.state_mut().state.set_scene(scene);
+    harness.run_steps(2);
+    harness.get_by_label("Radiosity").click();
+    harness.run_steps(2);
+    harness
+}
+
+/// The Cornell box, solved by ray cast with few rays (fast, and a real scene), until `stop`.
+fn cornell(stop: StopCriterion) -> Scene {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/cornell-box.ron");
+    let mut scene = load_scene_file(std::path::Path::new(path)).expect("the Cornell box loads");
+    scene.settings.radiosity.method = FormFactorMethod::Raycast;
+    scene.settings.radiosity.raycast_samples = 2;
+    scene.settings.radiosity.stop = stop;
+    scene
+}
+
+/// Steps the window until `done` holds; at most 30 s (the worker shoots on its own thread).
+fn until(harness: &mut Harness<'_, ShadelabApp>, what: &str, done: impl Fn(&ShadelabApp) -> bool) {
+    let began = Instant::now();
+    while began.elapsed() < Duration::from_secs(30) {
+        harness.step();
+        if done(harness.state()) {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let job = harness.state().radiosity();
+    panic!(
+        "{what}: not within 30 s ({:?}, {:?})",
+        job.status(),
+        job.latest().progress
+    );
+}
+
+fn steps(app: &ShadelabApp) -> u32 {
+    app.radiosity().latest().progress.steps
+}
+
+fn status(app: &ShadelabApp) -> JobStatus {
+    app.radiosity().status()
+}
+
+#[test]
+fn start_pause_step_and_reset_act_on_the_solution() {
+    let mut harness = opened(cornell(StopCriterion::Steps(1_000_000)));
+    harness.get_by_label("Not started: press Start, or Step for one shot.");
+    assert!(
+        harness.query_by_label(CONVERGENCE).is_none(),
+        "no plot before any step"
+    );
+
+    harness.get_by_label("Start").click();
+    until(&mut harness, "steps after Start", |app| steps(app) >= 3);
+    // Start shows the solution rather than leaving the view on direct lighting.
+    assert_eq!(
+        harness.state().state.scene.settings.radiosity.view,
+        RadiosityView::Radiosity
+    );
+    harness.run_steps(1);
+    harness.get_by_label(CONVERGENCE);
+    harness.get_by_label("steps/s");
+    let frame = harness
+        .state()
+        .radiosity()
+        .frame()
+        .expect("a frame to draw");
+    assert!(frame.mesh.patches.len() > 500, "the Cornell box's patches");
+
+    harness.get_by_label("Pause").click();
+    until(&mut harness, "paused", |app| {
+        status(app) == JobStatus::Working(Phase::Paused)
+    });
+    let paused_at = steps(harness.state());
+    std::thread::sleep(Duration::from_millis(100));
+    harness.run_steps(3);
+    assert_eq!(steps(harness.state()), paused_at, "shots while paused");
+    harness.get_by_label("Paused.");
+
+    harness.get_by_label("Step").click();
+    until(&mut harness, "one step", |app| steps(app) > paused_at);
+    std::thread::sleep(Duration::from_millis(100));
+    harness.run_steps(3);
+    assert_eq!(
+        steps(harness.state()),
+        paused_at + 1,
+        "Step shoots exactly once"
+    );
+
+    harness.get_by_label("Reset").click();
+    harness.run_steps(2);
+    assert_eq!(status(harness.state()), JobStatus::Idle);
+    assert_eq!(steps(harness.state()), 0);
+    assert!(harness.state().radiosity().frame().is_none());
+    harness.get_by_label("Not started: press Start, or Step for one shot.");
+}
+
+#[test]
+fn an_edit_restarts_the_solution_and_a_camera_move_does_not() {
+    let mut harness = opened(cornell(StopCriterion::Steps(4)));
+    harness.get_by_label("Start").click();
+    until(&mut harness, "the first solution", |app| {
+        status(app) == JobStatus::Working(Phase::Met)
+    });
+    harness.get_by_label("Done: the stop criterion is met.");
+    assert_eq!(harness.state().radiosity().started(), 1);
+
+    harness.state_mut().state.scene.camera.position.x += 0.5;
+    harness.run_steps(30);
+    assert_eq!(
+        harness.state().radiosity().started(),
+        1,
+        "a camera move restarted it"
+    );
+    assert_eq!(steps(harness.state()), 4);
+
+    // The selected object's patch subdivision, through its slider in the Object section.
+    let patches = |app: &ShadelabApp| app.radiosity().latest().progress.patches;
+    let before = patches(harness.state());
+    let selected = harness.state().state.selected_object;
+    let n = harness.state().state.scene.objects[selected].patch_subdivision;
+    harness
+        .get_by_role_and_label(Role::Slider, "radiosity patches N")
+        .set_value_accesskit(f64::from(n + 1));
+    // The frame after the edit sees it.
+    harness.run_steps(2);
+    assert_eq!(status(harness.state()), JobStatus::Restarting);
+    harness.get_by_label("The scene changed: the solution restarts.");
+    until(&mut harness, "the restarted solution", |app| {
+        status(app) == JobStatus::Working(Phase::Met)
+    });
+    assert_eq!(harness.state().radiosity().started(), 2);
+    assert!(
+        patches(harness.state()) > before,
+        "more patches after the edit"
+    );
+    assert_eq!(steps(harness.state()), 4, "it ran again, as it was running");
+}
+
+#[test]
+fn a_scene_with_no_emitter_says_so_in_one_sentence() {
+    let mut scene = Scene::default();
+    scene.settings.radiosity.method = FormFactorMethod::Raycast;
+    // Pearl reflects all of one colour, which the solver refuses first.
+    scene.objects[0].material.diffuse = glam::Vec3::splat(0.5);
+    let mut harness = opened(scene);
+    harness.get_by_label("Start").click();
+    until(&mut harness, "the error", |app| {
+        status(app) == JobStatus::Working(Phase::Failed)
+    });
+    harness.run_steps(1);
+    let error = harness
+        .state()
+        .radiosity()
+        .latest()
+        .error
+        .clone()
+        .expect("an error");
+    assert!(
+        error.starts_with("Nothing in the scene emits light"),
+        "{error}"
+    );
+    assert!(
+        error.ends_with('.') && !error.contains(". "),
+        "one sentence: {error}"
+    );
+    harness.get_by_label(&error);
+    assert_eq!(
+        harness.state().state.scene.objects.len(),
+        1,
+        "the scene is left alone"
+    );
+}
+
+#[test]
+fn the_section_writes_the_method_view_and_stop_criterion() {
+    let mut harness = opened(Scene::default());
+    harness.get_by_label("form factors").click();
+    harness.run_steps(2);
+    harness.get_by_label("Ray cast (CPU)").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "rays per patch")
+        .set_value_accesskit(32.0);
+    harness.run_steps(2);
+    harness.get_by_label("view").click();
+    harness.run_steps(2);
+    harness.get_by_label("Patches (flat)").click();
+    harness.run_steps(2);
+    harness.get_by_label("after").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Slider, "steps")
+        .set_value_accesskit(250.0);
+    harness.run_steps(2);
+    let r = &harness.state().state.scene.settings.radiosity;
+    assert_eq!(r.method, FormFactorMethod::Raycast);
+    assert_eq!(r.raycast_samples, 32);
+    assert_eq!(r.view, RadiosityView::Patches);
+    assert_eq!(r.stop, StopCriterion::Steps(250));
+    // Back to the hemicube: its resolution combo offers the powers of two.
+    harness.get_by_label("form factors").click();
+    harness.run_steps(2);
+    harness.get_by_label("Hemicube (GPU)").click();
+    harness.run_steps(2);
+    harness.get_by_label("hemicube resolution").click();
+    harness.run_steps(2);
+    harness.get_by_label("64 × 64").click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness
+            .state()
+            .state
+            .scene
+            .settings
+            .radiosity
+            .hemicube_resolution,
+        64
+    );
+}
