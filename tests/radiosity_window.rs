@@ -241,3 +241,34 @@ fn the_section_writes_the_method_view_and_stop_criterion() {
         64
     );
 }
+
+#[test]
+fn a_finished_solution_lets_the_window_go_idle() {
+    // Few steps per run, so that a window that keeps asking for frames fails `try_run`.
+    let builder = Harness::builder()
+        .with_step_dt(1.0 / 60.0)
+        .with_max_steps(6)
+        .wgpu();
+    let options = shadelab::app::AppOptions {
+        reset: true,
+        ..Default::default()
+    };
+    let mut harness = common::explorer::explorer_on(builder, options);
+    harness.set_size(egui::vec2(1200.0, 2600.0));
+    harness
+        .state_mut()
+        .state
+        .set_scene(cornell(StopCriterion::Steps(3)));
+    harness.run_steps(2);
+    harness.get_by_label("Radiosity").click();
+    harness.run_steps(2);
+    harness.get_by_label("Start").click();
+    until(&mut harness, "the solution", |app| {
+        status(app) == JobStatus::Working(Phase::Met)
+    });
+    // The worker's last publication asks for one frame; after it, none.
+    harness.run_steps(2);
+    if let Err(e) = harness.try_run() {
+        panic!("a finished solution keeps the window repainting: {e}");
+    }
+}

@@ -73,11 +73,18 @@ fn controls(
 ) -> Option<UserCommand> {
     let solving = status == JobStatus::Working(Phase::Running)
         || status == JobStatus::Working(Phase::Preparing);
+    let done =
+        status == JobStatus::Working(Phase::Met) || status == JobStatus::Working(Phase::Exhausted);
     let mut command = None;
     ui.horizontal(|ui| {
         if ui
-            .add_enabled(!solving, egui::Button::new("Start"))
+            .add_enabled(!solving && !done, egui::Button::new("Start"))
             .on_hover_text(START_TIP)
+            .on_disabled_hover_text(if done {
+                "Done: raise the stop criterion to go on, Step for one more shot, or Reset."
+            } else {
+                "Solving: Pause first."
+            })
             .clicked()
         {
             command = Some(UserCommand::Start);
@@ -191,6 +198,8 @@ fn convergence_plot(ui: &mut Ui, points: &[(u32, f32)], stop: StopCriterion) {
     let lowest = points.iter().map(|p| log10(p.1)).fold(0.0, f64::min);
     Plot::new("radiosity_convergence")
         .height(130.0)
+        // Clear of the side panel's scroll bar, which would cover the last step's label.
+        .width((ui.available_width() - 12.0).max(120.0))
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)

@@ -251,7 +251,8 @@ impl RadiosityJob {
         match command {
             UserCommand::Start => {
                 self.running = true;
-                if self.worker.is_some() {
+                // A worker that failed has ended: Start tries again from the start.
+                if self.worker.is_some() && self.latest.phase != Phase::Failed {
                     self.send(Command::Run);
                 } else {
                     self.spawn(scene, 0);
