@@ -30,6 +30,8 @@ pub fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
             ui.label(SHADOWS_HELP);
             ui.strong("Ambient occlusion");
             ui.label(AO_HELP);
+            ui.strong("Radiosity");
+            ui.label(RADIOSITY_HELP);
         });
 }
 
@@ -46,3 +48,10 @@ or hidden behind the first surface occludes nothing, and a near object leaves a 
 what is far behind it. It darkens the ambient term (all terms if chosen: not physical). The \
 \"ao\" term view shows the factor alone; compare it with the traced reference in the split \
 view.";
+
+pub const RADIOSITY_HELP: &str = "Light bouncing between diffuse surfaces, by progressive \
+refinement: the scene is cut into patches (\"radiosity patches N\" per object), a material's \
+emission makes a lamp, and each step shoots the patch with the most unshot light. Start solves \
+off the window's thread; the Radiosity section's plot shows the unshot light falling. An edit \
+to the geometry, materials or form-factor settings restarts the solution; moving the camera \
+does not. Open assets/scenes/cornell-box.ron to see colour bleeding.";
