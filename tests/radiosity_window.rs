@@ -16,6 +16,9 @@ use shadelab::app::radiosity::{JobStatus, Phase};
 use shadelab::scene::{FormFactorMethod, RadiosityView, Scene, StopCriterion, load_scene_file};
 
 const CONVERGENCE: &str = "Convergence: unshot light against step (log scale)";
+/// What the section says before Start while the view shows radiosity (the Cornell box's does).
+const NOT_STARTED: &str =
+    "Not started: the radiosity views stay black until you press Start (or Step).";
 
 /// The explorer on `scene`, tall enough for every section, with the Radiosity section open.
 fn opened(scene: Scene) -> Harness<'static, ShadelabApp> {
@@ -67,7 +70,7 @@ fn status(app: &ShadelabApp) -> JobStatus {
 #[test]
 fn start_pause_step_and_reset_act_on_the_solution() {
     let mut harness = opened(cornell(StopCriterion::Steps(1_000_000)));
-    harness.get_by_label("Not started: press Start, or Step for one shot.");
+    harness.get_by_label(NOT_STARTED);
     assert!(
         harness.query_by_label(CONVERGENCE).is_none(),
         "no plot before any step"
@@ -115,7 +118,7 @@ fn start_pause_step_and_reset_act_on_the_solution() {
     assert_eq!(status(harness.state()), JobStatus::Idle);
     assert_eq!(steps(harness.state()), 0);
     assert!(harness.state().radiosity().frame().is_none());
-    harness.get_by_label("Not started: press Start, or Step for one shot.");
+    harness.get_by_label(NOT_STARTED);
 }
 
 #[test]

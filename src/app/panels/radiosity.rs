@@ -38,6 +38,9 @@ Gouraud-interpolated as in the classic papers. Direct + indirect: the model's li
 the light that bounced. Patches (flat): each patch in its own radiosity, to show the mesh.";
 pub const EXPOSURE_TIP: &str = "What radiosity is multiplied by to be shown: radiosity has no \
 upper bound (a lamp's is its emission), so a scene may need more or less than 1.";
+pub const PLOT_TIP: &str = "Unshot light over emitted light after each step, on a log scale \
+(the dashed line is the stop criterion). A straight line on this scale means it falls \
+geometrically. Hover the line for a step's value.";
 pub const SHOT_TIP: &str = "The light shot so far over the light emitted. Above 100% once \
 reflected light is shot again; at most 1/(1 − the highest reflectance).";
 pub const UNSHOT_TIP: &str = "The light received but not yet shot on, over the light emitted: \
@@ -53,10 +56,11 @@ pub fn ui(
     ui.label(egui::RichText::new(HELP).weak());
     let settings = &mut state.scene.settings.radiosity;
     let command = controls(ui, settings, status);
-    status_line(ui, status, latest);
+    status_line(ui, status, latest, settings.view);
     progress(ui, latest);
     if latest.convergence.len() > 1 {
-        ui.label("Convergence: unshot light against step (log scale)");
+        ui.label("Convergence: unshot light against step (log scale)")
+            .on_hover_text(PLOT_TIP);
         convergence_plot(ui, &latest.convergence, settings.stop);
     }
     ui.separator();
@@ -113,8 +117,12 @@ fn controls(
     command
 }
 
-fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published) {
+fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, view: RadiosityView) {
     let text = match status {
+        // The radiosity views have nothing to draw yet: say why the view is black.
+        JobStatus::Idle if view != RadiosityView::Direct => {
+            "Not started: the radiosity views stay black until you press Start (or Step)."
+        }
         JobStatus::Idle => "Not started: press Start, or Step for one shot.",
         JobStatus::Restarting => "The scene changed: the solution restarts.",
         JobStatus::Working(Phase::Preparing) => "Dividing the scene into patches…",
@@ -218,17 +226,22 @@ fn convergence_plot(ui: &mut Ui, points: &[(u32, f32)], stop: StopCriterion) {
                 String::new()
             }
         })
-        .label_formatter(|position| {
-            let p = match position {
-                HoverPosition::NearDataPoint { position, .. }
-                | HoverPosition::Elsewhere { position } => position,
-            };
-            let fraction = 10f64.powf(p.y) as f32;
-            Some(format!(
+        .x_grid_spacer(uniform_grid_spacer(|input| {
+            // Labels (egui_plot wants 60 points between them) on a 1-2-5 ladder, at most 3 or 4
+            // across a panel this narrow, with nested lines between: egui_plot's powers of ten
+            // leave only "0" labelled between 100 and 1000 steps.
+            let span = (input.bounds.1 - input.bounds.0).abs().max(1.0);
+            let labelled = ladder(span / 3.0);
+            [labelled / 10.0, labelled / 2.0, labelled]
+        }))
+        .label_formatter(|position| match position {
+            // Only on the line: a value read off empty space means nothing here.
+            HoverPosition::NearDataPoint { position, .. } => Some(format!(
                 "step {:.0}: {} unshot",
-                p.x.max(0.0),
-                percent(fraction)
-            ))
+                position.x.max(0.0),
+                percent(10f64.powf(position.y) as f32)
+            )),
+            HoverPosition::Elsewhere { .. } => None,
         })
         .show(ui, |plot| {
             plot.line(Line::new("unshot", line).width(1.5));
@@ -239,12 +252,17 @@ fn convergence_plot(ui: &mut Ui, points: &[(u32, f32)], stop: StopCriterion) {
                         .style(egui_plot::LineStyle::dashed_dense()),
                 );
             }
-        })
-        .response
-        .on_hover_text(
-            "Unshot light over emitted light after each step, on a log scale (the dashed line is \
-             the stop criterion). Straight on this scale means it falls geometrically.",
-        );
+        });
+}
+
+/// The smallest of 1, 2, 5 × 10^k that is at least `v` (> 0).
+fn ladder(v: f64) -> f64 {
+    let decade = 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|s| *s >= v * (1.0 - 1e-9))
+        .unwrap_or(10.0 * decade)
 }
 
 fn view(ui: &mut Ui, settings: &mut RadiositySettings) {
@@ -374,5 +392,10 @@ mod tests {
         assert_eq!(percent(0.0123), "1.23%");
         assert_eq!(percent(0.000456), "0.0456%");
         assert_eq!(log10(0.0), PLOT_FLOOR);
+        assert_eq!(
+            [ladder(1.0), ladder(1.5), ladder(3.0), ladder(7.5)],
+            [1.0, 2.0, 5.0, 10.0]
+        );
+        assert_eq!(ladder(150.0), 200.0);
     }
 }
