@@ -8,7 +8,7 @@ use crate::scene::FormFactorMethod;
 /// it cannot see). Each source is built for one [`super::PatchMesh`] and keeps what it needs
 /// (a BVH, GPU buffers) between shots.
 pub trait FormFactors {
-    fn from_patch(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError>;
+    fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError>;
 
     fn method(&self) -> FormFactorMethod;
 }

@@ -42,14 +42,14 @@ impl Convergence {
     }
 
     fn record(&mut self, step: u32, fraction: f32) {
-        if step % self.stride != 0 {
+        if !step.is_multiple_of(self.stride) {
             return;
         }
         if self.points.len() >= Self::CAPACITY {
             self.stride *= 2;
             let stride = self.stride;
-            self.points.retain(|(s, _)| s % stride == 0);
-            if step % stride != 0 {
+            self.points.retain(|(s, _)| s.is_multiple_of(stride));
+            if !step.is_multiple_of(stride) {
                 return;
             }
         }
@@ -107,7 +107,7 @@ impl Solver {
         if let Some(p) = mesh
             .patches
             .iter()
-            .find(|p| !(p.reflectance.max_element() < 1.0))
+            .find(|p| p.reflectance.is_nan() || p.reflectance.max_element() >= 1.0)
         {
             return Err(RadiosityError::ReflectanceTooHigh {
                 index: p.object,
@@ -116,7 +116,7 @@ impl Solver {
             });
         }
         let emitted_power: f32 = mesh.patches.iter().map(|p| mean(p.emission) * p.area).sum();
-        if !(emitted_power > 0.0) {
+        if emitted_power.is_nan() || emitted_power <= 0.0 {
             return Err(RadiosityError::NoEmitter);
         }
         let emission: Vec<Vec3> = mesh.patches.iter().map(|p| p.emission).collect();
@@ -152,11 +152,11 @@ impl Solver {
         else {
             return Ok(None);
         };
-        if !(power > 0.0) {
+        if power.is_nan() || power <= 0.0 {
             return Ok(None);
         }
         self.factors.fill(0.0);
-        source.from_patch(shooter, &mut self.factors)?;
+        source.row(shooter, &mut self.factors)?;
         let shot = self.unshot[shooter];
         let shot_emission = self.unshot_emission[shooter];
         let area = patches[shooter].area;

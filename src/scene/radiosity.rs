@@ -1,5 +1,5 @@
 //! How the radiosity solution is computed and shown: `settings.radiosity` in scene files.
-//! The solver itself is in `crate::radiosity`; this is only the user's choice of settings.
+//! The solver itself is the top-level `radiosity` module; this is only the user's choice of settings.
 
 use std::ops::RangeInclusive;
 
