@@ -26,6 +26,11 @@ pub enum RenderError {
     ShadowResolution { resolution: u32, max: u32 },
     #[error("the shadow maps need {layers} layers, more than this GPU allows ({max})")]
     ShadowLayers { layers: u32, max: u32 },
+    #[error(
+        "hemicube resolution {resolution} is not available: choose a power of two from 16 to \
+         {max} (this GPU's largest, as its id texture is 3 × {max} texels tall)"
+    )]
+    HemicubeResolution { resolution: u32, max: u32 },
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
 }

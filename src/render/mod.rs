@@ -9,6 +9,7 @@ pub mod driver;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;
+mod hemicube;
 #[cfg(test)]
 mod layout_check;
 mod markers;
@@ -35,6 +36,7 @@ pub use context::{GpuContext, describe_adapter, optional_features};
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
 pub use error::RenderError;
+pub use hemicube::HemicubeFormFactors;
 pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
     PipelineCounts, PipelineStats,

@@ -156,6 +156,7 @@ pub fn embedded(file: &str) -> Option<&'static str> {
         WIREFRAME_FILE => Some(WIREFRAME),
         COMPOSITE_FILE => Some(COMPOSITE),
         AO_FILE => Some(AO),
+        super::hemicube::FILE => Some(super::hemicube::SOURCE),
         _ => ShadingModel::ALL
             .into_iter()
             .flat_map(|m| m.spec().wgsl_parts())
@@ -177,6 +178,7 @@ pub fn embedded_files() -> Vec<&'static str> {
         COMPOSITE_FILE,
         DEPTH_FILE,
         AO_FILE,
+        super::hemicube::FILE,
     ];
     files.extend(super::ambient_occlusion::PASS_FILES.map(|(file, _)| file));
     for model in ShadingModel::ALL {
@@ -276,6 +278,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
     modules.push(("composite", COMPOSITE.to_owned()));
     modules.push(("shadow-depth", super::shadow::depth_module_source()));
     modules.extend(super::ambient_occlusion::modules());
+    modules.push(("hemicube", super::hemicube::SOURCE.to_owned()));
     modules
 }
 

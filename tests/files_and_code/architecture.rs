@@ -94,6 +94,7 @@ fn entry_points_live_only_in_the_evaluation_parts() {
         "wireframe.wgsl",
         "composite.wgsl",
         "shadow_depth.wgsl",
+        "hemicube.wgsl",
     ];
     for path in files("shaders", ".wgsl") {
         let text = read(&path);

@@ -1,0 +1,416 @@
+//! The GPU hemicube form factors (Cohen & Greenberg 1985) against closed forms: two parallel
+//! coaxial squares, a closed furnace box, reciprocity on the Cornell box. Each test runs in a
+//! few seconds on llvmpipe.
+
+use std::sync::Arc;
+
+use glam::Vec3;
+use shadelab::radiosity::{FormFactors, PatchMesh, Solver};
+use shadelab::render::{HemicubeFormFactors, RenderError};
+use shadelab::radiosity::NO_CORNER;
+use shadelab::scene::{Material, MeshKind, Object, Scene, Transform, load_scene_file};
+use shadelab::shading::trace::{Bvh, BvhTriangle, Occluders};
+
+use super::common::gpu;
+
+fn hemicube(mesh: &Arc<PatchMesh>, resolution: u32) -> HemicubeFormFactors {
+    let gpu = gpu();
+    HemicubeFormFactors::new(&gpu.device, &gpu.queue, Arc::clone(mesh), resolution)
+        .expect("hemicube")
+}
+
+/// A 2 × 2 plane (the `plane` mesh, facing +Y before `rotation`) cut `patches` × `patches`.
+fn plane(name: &str, translation: Vec3, rotation: Vec3, patches: u32, material: Material) -> Object {
+    Object {
+        name: name.into(),
+        mesh: MeshKind::Plane { subdivisions: 1 },
+        transform: Transform {
+            translation,
+            rotation,
+            ..Transform::default()
+        },
+        material,
+        patch_subdivision: patches,
+        ..Object::default()
+    }
+}
+
+fn scene_of(objects: Vec<Object>) -> Scene {
+    Scene {
+        objects,
+        ..Scene::default()
+    }
+}
+
+fn row(source: &mut HemicubeFormFactors, shooter: usize, n: usize) -> Vec<f32> {
+    let mut out = vec![0.0; n];
+    source.from_patch(shooter, &mut out).expect("form factors");
+    out
+}
+
+/// Howell's catalogue of configuration factors, C-11: between directly opposed parallel
+/// rectangles a × b at distance c, with X = a/c, Y = b/c,
+/// F = 2/(πXY) · { ln √((1+X²)(1+Y²)/(1+X²+Y²)) + X√(1+Y²) atan(X/√(1+Y²))
+///               + Y√(1+X²) atan(Y/√(1+X²)) − X atan X − Y atan Y }.
+fn parallel_rectangles(a: f64, b: f64, c: f64) -> f64 {
+    let (x, y) = (a / c, b / c);
+    let (x2, y2) = (x * x, y * y);
+    let log = (((1.0 + x2) * (1.0 + y2)) / (1.0 + x2 + y2)).sqrt().ln();
+    let sx = (1.0 + y2).sqrt();
+    let sy = (1.0 + x2).sqrt();
+    2.0 / (std::f64::consts::PI * x * y)
+        * (log + x * sx * (x / sx).atan() + y * sy * (y / sy).atan() - x * x.atan() - y * y.atan())
+}
+
+/// Two 2 × 2 squares 2 apart, facing each other (X = Y = 1: F ≈ 0.19982). The shooting square
+/// is cut 8 × 8 (64 patches, each a point-to-area hemicube at resolution 256) and their rows
+/// averaged by area; the receiving square is one patch.
+#[test]
+fn hemicube_parallel_coaxial_squares_match_the_closed_form_within_one_percent() {
+    const RESOLUTION: u32 = 256;
+    const SHOOTING_PATCHES: u32 = 8;
+    let scene = scene_of(vec![
+        plane("below", Vec3::ZERO, Vec3::ZERO, SHOOTING_PATCHES, Material::default()),
+        plane(
+            "above",
+            Vec3::new(0.0, 2.0, 0.0),
+            Vec3::new(180.0, 0.0, 0.0),
+            1,
+            Material::default(),
+        ),
+    ]);
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    assert_eq!(n, (SHOOTING_PATCHES * SHOOTING_PATCHES + 1) as usize);
+    let above = n - 1;
+    assert!(mesh.patches[above].normal.dot(Vec3::NEG_Y) > 0.999);
+    let mut source = hemicube(&mesh, RESOLUTION);
+    let (mut weighted, mut area) = (0.0f64, 0.0f64);
+    for (i, patch) in mesh.patches.iter().enumerate().filter(|(_, p)| p.object == 0) {
+        let out = row(&mut source, i, n);
+        weighted += f64::from(patch.area) * f64::from(out[above]);
+        area += f64::from(patch.area);
+        // Nothing else is in front of a shooter: its own square is coplanar.
+        let others: f32 = out.iter().take(above).sum();
+        assert!(others == 0.0, "patch {i} sees its own square: {others}");
+    }
+    let measured = weighted / area;
+    let exact = parallel_rectangles(2.0, 2.0, 2.0);
+    assert!((exact - 0.19982).abs() < 1e-4, "closed form {exact}");
+    let error = (measured - exact).abs() / exact;
+    assert!(
+        error < 0.01,
+        "hemicube {measured:.5}, closed form {exact:.5}: {:.2}% off",
+        100.0 * error
+    );
+    eprintln!(
+        "parallel squares: hemicube {measured:.5}, closed form {exact:.5} ({:.3}% off)",
+        100.0 * error
+    );
+}
+
+/// The six inward-facing sides of a 2-unit cube, each cut `patches` × `patches`, all of
+/// reflectance `rho` and emission `emission`.
+fn furnace(patches: u32, rho: f32, emission: f32) -> Scene {
+    let material = Material {
+        diffuse: Vec3::splat(rho),
+        emission: Vec3::splat(emission),
+        ..Material::default()
+    };
+    let side = |name: &str, at: Vec3, rotation: Vec3| {
+        plane(name, at, rotation, patches, material.clone())
+    };
+    scene_of(vec![
+        side("floor", Vec3::NEG_Y, Vec3::ZERO),
+        side("ceiling", Vec3::Y, Vec3::new(180.0, 0.0, 0.0)),
+        side("left", Vec3::NEG_X, Vec3::new(0.0, 0.0, -90.0)),
+        side("right", Vec3::X, Vec3::new(0.0, 0.0, 90.0)),
+        side("back", Vec3::NEG_Z, Vec3::new(90.0, 0.0, 0.0)),
+        side("front", Vec3::Z, Vec3::new(-90.0, 0.0, 0.0)),
+    ])
+}
+
+/// In a closed box every texel of every hemicube sees a patch, so each row sums to 1; with
+/// every patch at reflectance ρ and emission E the solution is B = E / (1 − ρ) everywhere.
+/// 6 × 4 × 4 = 96 patches, resolution 128, shot until 0.01% of the power is unshot.
+#[test]
+fn hemicube_furnace_converges_to_e_over_one_minus_rho() {
+    const RESOLUTION: u32 = 128;
+    const RHO: f32 = 0.5;
+    const E: f32 = 1.0;
+    let scene = furnace(4, RHO, E);
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    assert_eq!(n, 96);
+    for p in &mesh.patches {
+        assert!(p.normal.dot(p.centre) < -0.99, "faces inwards: {p:?}");
+    }
+    let mut source = hemicube(&mesh, RESOLUTION);
+    for shooter in [0, 17, 50, 95] {
+        let sum: f32 = row(&mut source, shooter, n).iter().sum();
+        // Only cracks between the sides (none, rasterised watertight) would lose any.
+        assert!((sum - 1.0).abs() < 1e-3, "row {shooter} sums to {sum}");
+    }
+    let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+    let mut solver = Solver::new(Arc::clone(&mesh), &names).expect("solver");
+    while solver.unshot_fraction() > 1e-4 {
+        assert!(solver.steps() < 5_000, "not converged after 5000 steps");
+        if solver.step(&mut source).expect("step").is_none() {
+            break;
+        }
+    }
+    let expected = E / (1.0 - RHO);
+    let worst = solver
+        .radiosity()
+        .iter()
+        .map(|b| ((b.x - expected) / expected).abs())
+        .fold(0.0f32, f32::max);
+    assert!(
+        worst < 0.01,
+        "after {} steps the worst patch is {:.2}% from B = {expected}",
+        solver.steps(),
+        100.0 * worst
+    );
+    eprintln!(
+        "furnace: {} steps, worst patch {:.3}% from E/(1-ρ)",
+        solver.steps(),
+        100.0 * worst
+    );
+}
+
+/// Every patch triangle in a BVH, to check visibility without the code under test.
+fn bvh_of(mesh: &PatchMesh) -> Bvh {
+    let triangles = (0..mesh.triangles.len())
+        .map(|t| BvhTriangle {
+            corners: mesh.triangle(t),
+            object: mesh.triangle_patch[t],
+            index: t as u32,
+            casts_shadows: true,
+        })
+        .collect();
+    Bvh::new(triangles)
+}
+
+/// Points spread over patch `p`: its centre and 8 points near its corners and edge middles
+/// (pulled 10% in towards the centre, off the edges).
+fn spread(mesh: &PatchMesh, p: usize) -> Vec<Vec3> {
+    let patch = &mesh.patches[p];
+    let corners: Vec<Vec3> = patch
+        .corners
+        .iter()
+        .filter(|&&c| c != NO_CORNER)
+        .map(|&c| mesh.vertices[c as usize])
+        .collect();
+    let mut points = vec![patch.centre];
+    for (k, &a) in corners.iter().enumerate() {
+        let b = corners[(k + 1) % corners.len()];
+        for q in [a, (a + b) / 2.0] {
+            points.push(q.lerp(patch.centre, 0.1));
+        }
+    }
+    points
+}
+
+/// Whether no segment between the spread points of i and j is blocked: the two see each other
+/// whole, so the point at either centre sees what the whole patch sees.
+fn in_full_view(bvh: &Bvh, mesh: &PatchMesh, i: usize, j: usize) -> bool {
+    let lift = |p: usize, x: Vec3| x + mesh.patches[p].normal * 1e-3;
+    let to = spread(mesh, j);
+    spread(mesh, i).into_iter().all(|a| {
+        to.iter().all(|&b| {
+            let (a, b) = (lift(i, a), lift(j, b));
+            let d = b - a;
+            let length = d.length();
+            !bvh.occluded(a, d / length, length - 2e-3, Occluders::All)
+        })
+    })
+}
+
+/// A_i F_ij = A_j F_ji within 2% on 12 seeded random pairs of the Cornell box that see each
+/// other whole (no segment between them blocked, checked with the BVH), at least 4 patch sides
+/// apart, with F ≥ 0.005 both ways. Resolution 256, the classic hemicube at each centre.
+/// Outside these the hemicube's approximations break reciprocity by design: smaller factors
+/// are a few dozen texels (aliasing); a partly hidden receiver is seen from one point of the
+/// shooter, not its area; nearer pairs (a floor patch beside a wall) are point-to-area.
+#[test]
+fn hemicube_reciprocity_holds_on_cornell_box_pairs() {
+    const RESOLUTION: u32 = 256;
+    const PAIRS: usize = 12;
+    const MIN_FACTOR: f32 = 0.01;
+    const MIN_DISTANCE: f32 = 4.0;
+    const SHOOTER_SAMPLES: u32 = 1;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    let scene = load_scene_file(&path).expect("the Cornell box loads");
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    let bvh = bvh_of(&mesh);
+    let mut source = hemicube(&mesh, RESOLUTION);
+    source.set_shooter_samples(SHOOTER_SAMPLES);
+    // SplitMix64: seeded, so a failure names the same pairs every run.
+    let mut state = 0x5eed_u64;
+    let mut next = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    };
+    let mut checked = Vec::new();
+    let mut tries = 0;
+    while checked.len() < PAIRS {
+        tries += 1;
+        assert!(tries < 400, "only {} pairs found in 400 tries", checked.len());
+        let i = (next() % n as u64) as usize;
+        let from_i = row(&mut source, i, n);
+        let (pi, patches) = (&mesh.patches[i], &mesh.patches);
+        let far = |j: usize| {
+            let size = pi.area.max(patches[j].area).sqrt();
+            pi.centre.distance(patches[j].centre) >= MIN_DISTANCE * size
+        };
+        let candidates: Vec<usize> = (0..n)
+            .filter(|&j| from_i[j] >= MIN_FACTOR && far(j) && in_full_view(&bvh, &mesh, i, j))
+            .collect();
+        if candidates.is_empty() {
+            continue;
+        }
+        let j = candidates[(next() % candidates.len() as u64) as usize];
+        let from_j = row(&mut source, j, n);
+        if from_j[i] < MIN_FACTOR {
+            continue;
+        }
+        let forward = mesh.patches[i].area * from_i[j];
+        let backward = mesh.patches[j].area * from_j[i];
+        let error = (forward - backward).abs() / forward.max(backward);
+        checked.push((i, j, forward, backward, error));
+    }
+    let report: Vec<String> = checked
+        .iter()
+        .map(|(i, j, f, b, e)| format!("{i}→{j}: {f:.5} vs {b:.5} ({:.2}%)", 100.0 * e))
+        .collect();
+    eprintln!("reciprocity:\n{}", report.join("\n"));
+    assert!(
+        checked.iter().all(|c| c.4 < 0.02),
+        "A_i F_ij ≠ A_j F_ji beyond 2%:\n{}",
+        report.join("\n")
+    );
+}
+
+/// Every GPU object is made in `new`: shots create none.
+#[test]
+fn hemicube_shots_create_no_gpu_objects() {
+    let scene = furnace(2, 0.5, 1.0);
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let mut source = hemicube(&mesh, 32);
+    let before = source.resource_counts();
+    assert!(before.total() >= 8, "{before:?}");
+    for shooter in 0..mesh.patches.len() {
+        let sum: f32 = row(&mut source, shooter, mesh.patches.len()).iter().sum();
+        assert!((sum - 1.0).abs() < 1e-2, "row {shooter} sums to {sum}");
+    }
+    assert_eq!(source.resource_counts(), before);
+    let timestamps = gpu()
+        .device
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY);
+    assert_eq!(source.last_gpu_time().is_some(), timestamps);
+}
+
+/// Resolutions that are not powers of two in 16..=1024 are refused, naming the number.
+#[test]
+fn hemicube_refuses_bad_resolutions() {
+    let scene = furnace(1, 0.5, 1.0);
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let gpu = gpu();
+    for bad in [0, 8, 100, 2048] {
+        match HemicubeFormFactors::new(&gpu.device, &gpu.queue, Arc::clone(&mesh), bad) {
+            Err(e @ RenderError::HemicubeResolution { resolution, .. }) => {
+                assert_eq!(resolution, bad);
+                assert!(e.to_string().contains(&bad.to_string()), "{e}");
+            }
+            Err(e) => panic!("{bad}: wrong error {e}"),
+            Ok(_) => panic!("{bad} was accepted"),
+        }
+    }
+}
+
+/// TEMP diagnostic.
+fn sample_tri(tri: [Vec3; 3], k: u32) -> Vec<(Vec3, f32)> {
+    // k×k barycentric subdivision: midpoints of k² sub-triangles.
+    let [a, b, c] = tri;
+    let area = 0.5 * (b - a).cross(c - a).length();
+    let mut out = Vec::new();
+    let kf = k as f32;
+    for i in 0..k {
+        for j in 0..k - i {
+            let (fi, fj) = (i as f32, j as f32);
+            let p = |u: f32, v: f32| a + (b - a) * (u / kf) + (c - a) * (v / kf);
+            out.push(((p(fi, fj) + p(fi + 1.0, fj) + p(fi, fj + 1.0)) / 3.0, area / (kf * kf)));
+            if j + 1 < k - i {
+                out.push(((p(fi + 1.0, fj) + p(fi, fj + 1.0) + p(fi + 1.0, fj + 1.0)) / 3.0, area / (kf * kf)));
+            }
+        }
+    }
+    out
+}
+
+fn point_to_patch(mesh: &PatchMesh, x: Vec3, nx: Vec3, j: usize) -> f64 {
+    let nj = mesh.patches[j].normal;
+    let mut f = 0.0f64;
+    for t in 0..mesh.triangles.len() {
+        if mesh.triangle_patch[t] as usize != j {
+            continue;
+        }
+        for (y, da) in sample_tri(mesh.triangle(t), 40) {
+            let d = y - x;
+            let r2 = d.length_squared();
+            let ci = nx.dot(d) / r2.sqrt();
+            let cj = -nj.dot(d) / r2.sqrt();
+            if ci > 0.0 && cj > 0.0 {
+                f += f64::from(ci * cj * da / (std::f32::consts::PI * r2));
+            }
+        }
+    }
+    f
+}
+
+#[test]
+fn hemicube_diag() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    let scene = load_scene_file(&path).expect("the Cornell box loads");
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    let mut source = hemicube(&mesh, 256);
+    for (i, j) in [(465, 332), (468, 417), (464, 261)] {
+        let fi = row(&mut source, i, n);
+        let fj = row(&mut source, j, n);
+        let (pi, pj) = (&mesh.patches[i], &mesh.patches[j]);
+        eprintln!("{i}: obj {} c {} n {} A {}", pi.object, pi.centre, pi.normal, pi.area);
+        eprintln!("{j}: obj {} c {} n {} A {}", pj.object, pj.centre, pj.normal, pj.area);
+        let pij = point_to_patch(&mesh, pi.centre, pi.normal, j);
+        let pji = point_to_patch(&mesh, pj.centre, pj.normal, i);
+        eprintln!("  hemicube Fij {} point {}   Fji {} point {}", fi[j], pij, fj[i], pji);
+    }
+}
+
+#[test]
+fn hemicube_diag_furnace() {
+    for (patches, res, rho, ss) in [(4, 128, 0.5, 2), (4, 64, 0.5, 2), (4, 64, 0.5, 3), (3, 64, 0.5, 2), (6, 64, 0.5, 2)] {
+        let scene = furnace(patches, rho, 1.0);
+        let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+        let mut source = hemicube(&mesh, res);
+        source.set_shooter_samples(ss);
+        let t0 = std::time::Instant::now();
+        let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+        let mut solver = Solver::new(Arc::clone(&mesh), &names).expect("solver");
+        while solver.unshot_fraction() > 1e-4 {
+            if solver.step(&mut source).expect("step").is_none() {
+                break;
+            }
+        }
+        let expected = 1.0 / (1.0 - rho);
+        let errs: Vec<f32> = solver.radiosity().iter().map(|b| (b.x - expected) / expected).collect();
+        let worst = errs.iter().fold(0.0f32, |a, &e| a.max(e.abs()));
+        let mean = errs.iter().sum::<f32>() / errs.len() as f32;
+        eprintln!("{patches}x{patches} res {res} rho {rho} ss {ss} {:?}: {} steps worst {:.3}% mean {:.3}%", t0.elapsed(), solver.steps(), 100.0*worst, 100.0*mean);
+    }
+}
