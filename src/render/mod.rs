@@ -36,11 +36,11 @@ pub use context::{GpuContext, describe_adapter, optional_features};
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
 pub use error::RenderError;
-pub use hemicube::HemicubeFormFactors;
 pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
     PipelineCounts, PipelineStats,
 };
+pub use hemicube::HemicubeFormFactors;
 pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};

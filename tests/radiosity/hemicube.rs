@@ -5,9 +5,9 @@
 use std::sync::Arc;
 
 use glam::Vec3;
+use shadelab::radiosity::NO_CORNER;
 use shadelab::radiosity::{FormFactors, PatchMesh, Solver};
 use shadelab::render::{HemicubeFormFactors, RenderError};
-use shadelab::radiosity::NO_CORNER;
 use shadelab::scene::{Material, MeshKind, Object, Scene, Transform, load_scene_file};
 use shadelab::shading::trace::{Bvh, BvhTriangle, Occluders};
 
@@ -20,7 +20,13 @@ fn hemicube(mesh: &Arc<PatchMesh>, resolution: u32) -> HemicubeFormFactors {
 }
 
 /// A 2 × 2 plane (the `plane` mesh, facing +Y before `rotation`) cut `patches` × `patches`.
-fn plane(name: &str, translation: Vec3, rotation: Vec3, patches: u32, material: Material) -> Object {
+fn plane(
+    name: &str,
+    translation: Vec3,
+    rotation: Vec3,
+    patches: u32,
+    material: Material,
+) -> Object {
     Object {
         name: name.into(),
         mesh: MeshKind::Plane { subdivisions: 1 },
@@ -70,7 +76,13 @@ fn hemicube_parallel_coaxial_squares_match_the_closed_form_within_one_percent() 
     const RESOLUTION: u32 = 256;
     const SHOOTING_PATCHES: u32 = 8;
     let scene = scene_of(vec![
-        plane("below", Vec3::ZERO, Vec3::ZERO, SHOOTING_PATCHES, Material::default()),
+        plane(
+            "below",
+            Vec3::ZERO,
+            Vec3::ZERO,
+            SHOOTING_PATCHES,
+            Material::default(),
+        ),
         plane(
             "above",
             Vec3::new(0.0, 2.0, 0.0),
@@ -86,7 +98,12 @@ fn hemicube_parallel_coaxial_squares_match_the_closed_form_within_one_percent() 
     assert!(mesh.patches[above].normal.dot(Vec3::NEG_Y) > 0.999);
     let mut source = hemicube(&mesh, RESOLUTION);
     let (mut weighted, mut area) = (0.0f64, 0.0f64);
-    for (i, patch) in mesh.patches.iter().enumerate().filter(|(_, p)| p.object == 0) {
+    for (i, patch) in mesh
+        .patches
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.object == 0)
+    {
         let out = row(&mut source, i, n);
         weighted += f64::from(patch.area) * f64::from(out[above]);
         area += f64::from(patch.area);
@@ -117,9 +134,8 @@ fn furnace(patches: u32, rho: f32, emission: f32) -> Scene {
         emission: Vec3::splat(emission),
         ..Material::default()
     };
-    let side = |name: &str, at: Vec3, rotation: Vec3| {
-        plane(name, at, rotation, patches, material.clone())
-    };
+    let side =
+        |name: &str, at: Vec3, rotation: Vec3| plane(name, at, rotation, patches, material.clone());
     scene_of(vec![
         side("floor", Vec3::NEG_Y, Vec3::ZERO),
         side("ceiling", Vec3::Y, Vec3::new(180.0, 0.0, 0.0)),
@@ -132,24 +148,32 @@ fn furnace(patches: u32, rho: f32, emission: f32) -> Scene {
 
 /// In a closed box every texel of every hemicube sees a patch, so each row sums to 1; with
 /// every patch at reflectance ρ and emission E the solution is B = E / (1 − ρ) everywhere.
-/// 6 × 4 × 4 = 96 patches, resolution 128, shot until 0.01% of the power is unshot.
+/// 6 × 3 × 3 = 54 patches, resolution 64, 2 × 2 hemicubes per shooter, shot until 0.01% of
+/// the power is unshot (about 400 steps).
+///
+/// Uniform B is the answer only where reciprocity holds, which one hemicube at each centre
+/// breaks between patches near a crease of the box: with it (4 × 4 patches a side, ρ = 0.5)
+/// the worst patch was 2.2% off at any resolution; 2 × 2 hemicubes per shooter, 0.4%.
 #[test]
 fn hemicube_furnace_converges_to_e_over_one_minus_rho() {
-    const RESOLUTION: u32 = 128;
+    const RESOLUTION: u32 = 64;
+    const SHOOTER_SAMPLES: u32 = 2;
     const RHO: f32 = 0.5;
     const E: f32 = 1.0;
-    let scene = furnace(4, RHO, E);
+    let scene = furnace(3, RHO, E);
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
     let n = mesh.patches.len();
-    assert_eq!(n, 96);
+    assert_eq!(n, 54);
     for p in &mesh.patches {
         assert!(p.normal.dot(p.centre) < -0.99, "faces inwards: {p:?}");
     }
     let mut source = hemicube(&mesh, RESOLUTION);
-    for shooter in [0, 17, 50, 95] {
+    source.set_shooter_samples(SHOOTER_SAMPLES);
+    assert_eq!(source.shooter_samples(), SHOOTER_SAMPLES);
+    for shooter in [0, 17, 40, 53] {
         let sum: f32 = row(&mut source, shooter, n).iter().sum();
-        // Only cracks between the sides (none, rasterised watertight) would lose any.
-        assert!((sum - 1.0).abs() < 1e-3, "row {shooter} sums to {sum}");
+        // Only cracks between the sides would lose any; f32 sums keep ~1e-6.
+        assert!((sum - 1.0).abs() < 1e-4, "row {shooter} sums to {sum}");
     }
     let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
     let mut solver = Solver::new(Arc::clone(&mesh), &names).expect("solver");
@@ -228,18 +252,24 @@ fn in_full_view(bvh: &Bvh, mesh: &PatchMesh, i: usize, j: usize) -> bool {
 
 /// A_i F_ij = A_j F_ji within 2% on 12 seeded random pairs of the Cornell box that see each
 /// other whole (no segment between them blocked, checked with the BVH), at least 4 patch sides
-/// apart, with F ≥ 0.005 both ways. Resolution 256, the classic hemicube at each centre.
-/// Outside these the hemicube's approximations break reciprocity by design: smaller factors
-/// are a few dozen texels (aliasing); a partly hidden receiver is seen from one point of the
-/// shooter, not its area; nearer pairs (a floor patch beside a wall) are point-to-area.
+/// apart, with F ≥ 0.005 both ways. Resolution 1024, 2 × 2 hemicubes per shooter.
+///
+/// Outside these the hemicube breaks reciprocity by design, and by how much was measured:
+/// from one centre a partly hidden receiver is seen as the point sees it, not the area (up to
+/// 20%), and a near one (a floor patch beside a wall) as point-to-area (up to 50%). Inside
+/// them the classic single hemicube at 256 is within 1% of a numerical point-to-area integral
+/// for receivers seen face-on but off by up to 3–4% for receivers seen obliquely in a side
+/// face (aliasing), and the point-to-area asymmetry at 4 sides apart is about 1.5%: together
+/// 2–4%, so this checks the resolution and shooter sampling that keep within 2%.
 #[test]
 fn hemicube_reciprocity_holds_on_cornell_box_pairs() {
-    const RESOLUTION: u32 = 256;
+    const RESOLUTION: u32 = 1024;
     const PAIRS: usize = 12;
-    const MIN_FACTOR: f32 = 0.01;
+    const MIN_FACTOR: f32 = 0.005;
     const MIN_DISTANCE: f32 = 4.0;
-    const SHOOTER_SAMPLES: u32 = 1;
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    const SHOOTER_SAMPLES: u32 = 2;
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
     let scene = load_scene_file(&path).expect("the Cornell box loads");
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
     let n = mesh.patches.len();
@@ -259,7 +289,11 @@ fn hemicube_reciprocity_holds_on_cornell_box_pairs() {
     let mut tries = 0;
     while checked.len() < PAIRS {
         tries += 1;
-        assert!(tries < 400, "only {} pairs found in 400 tries", checked.len());
+        assert!(
+            tries < 400,
+            "only {} pairs found in 400 tries",
+            checked.len()
+        );
         let i = (next() % n as u64) as usize;
         let from_i = row(&mut source, i, n);
         let (pi, patches) = (&mesh.patches[i], &mesh.patches);
@@ -330,87 +364,5 @@ fn hemicube_refuses_bad_resolutions() {
             Err(e) => panic!("{bad}: wrong error {e}"),
             Ok(_) => panic!("{bad} was accepted"),
         }
-    }
-}
-
-/// TEMP diagnostic.
-fn sample_tri(tri: [Vec3; 3], k: u32) -> Vec<(Vec3, f32)> {
-    // k×k barycentric subdivision: midpoints of k² sub-triangles.
-    let [a, b, c] = tri;
-    let area = 0.5 * (b - a).cross(c - a).length();
-    let mut out = Vec::new();
-    let kf = k as f32;
-    for i in 0..k {
-        for j in 0..k - i {
-            let (fi, fj) = (i as f32, j as f32);
-            let p = |u: f32, v: f32| a + (b - a) * (u / kf) + (c - a) * (v / kf);
-            out.push(((p(fi, fj) + p(fi + 1.0, fj) + p(fi, fj + 1.0)) / 3.0, area / (kf * kf)));
-            if j + 1 < k - i {
-                out.push(((p(fi + 1.0, fj) + p(fi, fj + 1.0) + p(fi + 1.0, fj + 1.0)) / 3.0, area / (kf * kf)));
-            }
-        }
-    }
-    out
-}
-
-fn point_to_patch(mesh: &PatchMesh, x: Vec3, nx: Vec3, j: usize) -> f64 {
-    let nj = mesh.patches[j].normal;
-    let mut f = 0.0f64;
-    for t in 0..mesh.triangles.len() {
-        if mesh.triangle_patch[t] as usize != j {
-            continue;
-        }
-        for (y, da) in sample_tri(mesh.triangle(t), 40) {
-            let d = y - x;
-            let r2 = d.length_squared();
-            let ci = nx.dot(d) / r2.sqrt();
-            let cj = -nj.dot(d) / r2.sqrt();
-            if ci > 0.0 && cj > 0.0 {
-                f += f64::from(ci * cj * da / (std::f32::consts::PI * r2));
-            }
-        }
-    }
-    f
-}
-
-#[test]
-fn hemicube_diag() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
-    let scene = load_scene_file(&path).expect("the Cornell box loads");
-    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
-    let n = mesh.patches.len();
-    let mut source = hemicube(&mesh, 256);
-    for (i, j) in [(465, 332), (468, 417), (464, 261)] {
-        let fi = row(&mut source, i, n);
-        let fj = row(&mut source, j, n);
-        let (pi, pj) = (&mesh.patches[i], &mesh.patches[j]);
-        eprintln!("{i}: obj {} c {} n {} A {}", pi.object, pi.centre, pi.normal, pi.area);
-        eprintln!("{j}: obj {} c {} n {} A {}", pj.object, pj.centre, pj.normal, pj.area);
-        let pij = point_to_patch(&mesh, pi.centre, pi.normal, j);
-        let pji = point_to_patch(&mesh, pj.centre, pj.normal, i);
-        eprintln!("  hemicube Fij {} point {}   Fji {} point {}", fi[j], pij, fj[i], pji);
-    }
-}
-
-#[test]
-fn hemicube_diag_furnace() {
-    for (patches, res, rho, ss) in [(4, 128, 0.5, 2), (4, 64, 0.5, 2), (4, 64, 0.5, 3), (3, 64, 0.5, 2), (6, 64, 0.5, 2)] {
-        let scene = furnace(patches, rho, 1.0);
-        let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
-        let mut source = hemicube(&mesh, res);
-        source.set_shooter_samples(ss);
-        let t0 = std::time::Instant::now();
-        let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
-        let mut solver = Solver::new(Arc::clone(&mesh), &names).expect("solver");
-        while solver.unshot_fraction() > 1e-4 {
-            if solver.step(&mut source).expect("step").is_none() {
-                break;
-            }
-        }
-        let expected = 1.0 / (1.0 - rho);
-        let errs: Vec<f32> = solver.radiosity().iter().map(|b| (b.x - expected) / expected).collect();
-        let worst = errs.iter().fold(0.0f32, |a, &e| a.max(e.abs()));
-        let mean = errs.iter().sum::<f32>() / errs.len() as f32;
-        eprintln!("{patches}x{patches} res {res} rho {rho} ss {ss} {:?}: {} steps worst {:.3}% mean {:.3}%", t0.elapsed(), solver.steps(), 100.0*worst, 100.0*mean);
     }
 }

@@ -105,7 +105,10 @@ mod tests {
         let sqrt2 = 2f64.sqrt();
         let exact = 4.0 / PI * (1.0 / sqrt2) * (1.0 / sqrt2).atan();
         let top: f64 = table[..256 * 256].iter().sum();
-        assert!((top - exact).abs() < 1e-4, "top face {top}, closed form {exact}");
+        assert!(
+            (top - exact).abs() < 1e-4,
+            "top face {top}, closed form {exact}"
+        );
     }
 
     #[test]

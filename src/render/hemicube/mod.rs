@@ -113,7 +113,12 @@ impl HemicubeFormFactors {
 
     fn shoot(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RenderError> {
         let patch = &self.mesh.patches[shooter];
-        samples::sample_points(patch, &self.mesh.vertices, self.shooter_samples, &mut self.points);
+        samples::sample_points(
+            patch,
+            &self.mesh.vertices,
+            self.shooter_samples,
+            &mut self.points,
+        );
         let side = patch.area.max(0.0).sqrt() / self.shooter_samples as f32;
         let weight = 1.0 / self.points.len() as f64;
         self.sums.fill(0.0);
@@ -182,7 +187,9 @@ impl HemicubeFormFactors {
             for (texel, &f) in row[..width * 4].chunks_exact(4).zip(delta) {
                 let id = u32::from_le_bytes([texel[0], texel[1], texel[2], texel[3]]);
                 // 0: nothing there, or a receiver's back.
-                if let Some(sum) = (id as usize).checked_sub(1).and_then(|j| self.sums.get_mut(j))
+                if let Some(sum) = (id as usize)
+                    .checked_sub(1)
+                    .and_then(|j| self.sums.get_mut(j))
                 {
                     *sum += weight * f64::from(f);
                 }

@@ -231,8 +231,10 @@ impl HemicubePass {
         self.face_bytes.clear();
         for face in faces {
             self.face_bytes.extend_from_slice(bytemuck::bytes_of(face));
-            self.face_bytes
-                .resize(self.face_bytes.len().next_multiple_of(FACE_SLOT as usize), 0);
+            self.face_bytes.resize(
+                self.face_bytes.len().next_multiple_of(FACE_SLOT as usize),
+                0,
+            );
         }
         queue.write_buffer(&self.uniforms, 0, &self.face_bytes);
         {
@@ -294,13 +296,7 @@ impl HemicubePass {
         );
         if let Some(t) = &self.timestamps {
             encoder.resolve_query_set(&t.set, 0..2, &t.resolve, 0);
-            encoder.copy_buffer_to_buffer(
-                &t.resolve,
-                0,
-                &self.readback,
-                self.timestamp_offset,
-                16,
-            );
+            encoder.copy_buffer_to_buffer(&t.resolve, 0, &self.readback, self.timestamp_offset, 16);
         }
     }
 }

@@ -29,7 +29,11 @@ const _: () = assert!(std::mem::size_of::<FaceUniforms>() == 80);
 
 /// Two unit tangents completing `normal` to a right-handed frame (t × b = n).
 fn tangents(normal: Vec3) -> (Vec3, Vec3) {
-    let helper = if normal.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
+    let helper = if normal.x.abs() < 0.9 {
+        Vec3::X
+    } else {
+        Vec3::Y
+    };
     let t = helper.cross(normal).normalize();
     (t, normal.cross(t))
 }
@@ -53,12 +57,17 @@ pub fn face_uniforms(patch: &Patch, at: Vec3, side: f32, shooter: u32) -> [FaceU
     let upper_half = Mat4::from_cols(Vec4::X, 2.0 * Vec4::Y, Vec4::Z, Vec4::W - Vec4::Y);
     let top = projection * Mat4::look_to_rh(eye, n, b);
     let side_face = |d: Vec3| upper_half * projection * Mat4::look_to_rh(eye, d, n);
-    [top, side_face(t), side_face(-t), side_face(b), side_face(-b)].map(|view_proj| {
-        FaceUniforms {
-            view_proj,
-            shooter,
-            _pad: [0; 3],
-        }
+    [
+        top,
+        side_face(t),
+        side_face(-t),
+        side_face(b),
+        side_face(-b),
+    ]
+    .map(|view_proj| FaceUniforms {
+        view_proj,
+        shooter,
+        _pad: [0; 3],
     })
 }
 
