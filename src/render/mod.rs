@@ -40,7 +40,7 @@ pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
     PipelineCounts, PipelineStats,
 };
-pub use hemicube::HemicubeFormFactors;
+pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
 pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};

@@ -7,8 +7,9 @@
 //! - [`views`]: the five cameras of a hemicube and their uniforms;
 //! - [`pass`]: the GPU objects, made once, and the recording of a shot.
 //!
-//! Everything on the GPU is made in [`HemicubeFormFactors::new`]; a shot writes uniforms,
-//! submits one render pass and a copy, waits for the read-back and sums on the CPU.
+//! Everything on the GPU is made in [`HemicubeFormFactors::new`]; per hemicube a shot writes
+//! uniforms, submits one render pass (a viewport per face) and a copy, waits for the
+//! read-back and sums on the CPU.
 
 mod delta_factors;
 mod pass;
@@ -100,8 +101,8 @@ impl HemicubeFormFactors {
         self.pass.layout.resolution
     }
 
-    /// The last shot's time on the GPU (its render pass, from timestamp queries); `None` where
-    /// the device has no timestamps, or before the first shot.
+    /// The last shot's time on the GPU (its render passes, one per hemicube, from timestamp
+    /// queries); `None` where the device has no timestamps, or before the first shot.
     pub fn last_gpu_time(&self) -> Option<Duration> {
         self.last_gpu_time
     }
