@@ -258,9 +258,9 @@ fn in_full_view(bvh: &Bvh, mesh: &PatchMesh, i: usize, j: usize) -> bool {
 /// from one centre a partly hidden receiver is seen as the point sees it, not the area (up to
 /// 20%), and a near one (a floor patch beside a wall) as point-to-area (up to 50%). Inside
 /// them the classic single hemicube at 256 is within 1% of a numerical point-to-area integral
-/// for receivers seen face-on but off by up to 3–4% for receivers seen obliquely in a side
+/// for receivers seen face-on but off by up to 3–5% for receivers seen obliquely in a side
 /// face (aliasing), and the point-to-area asymmetry at 4 sides apart is about 1.5%: together
-/// 2–4%, so this checks the resolution and shooter sampling that keep within 2%.
+/// 2–5%, so this checks the resolution and shooter sampling that keep within 2%.
 #[test]
 fn hemicube_reciprocity_holds_on_cornell_box_pairs() {
     const RESOLUTION: u32 = 1024;
