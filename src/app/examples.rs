@@ -29,6 +29,11 @@ pub const EXAMPLES: &[(&str, &str, &str)] = &[
         include_str!("../../assets/scenes/shadows.ron"),
     ),
     (
+        "cornell-box.ron",
+        "The Cornell box: radiosity's colour bleeding, from its published geometry.",
+        include_str!("../../assets/scenes/cornell-box.ron"),
+    ),
+    (
         "gallery.ron",
         "All 24 teapots.c materials on spheres.",
         include_str!("../../assets/scenes/gallery.ron"),

@@ -50,7 +50,7 @@ fn scene_of(objects: Vec<Object>) -> Scene {
 
 fn row(source: &mut HemicubeFormFactors, shooter: usize, n: usize) -> Vec<f32> {
     let mut out = vec![0.0; n];
-    source.from_patch(shooter, &mut out).expect("form factors");
+    source.row(shooter, &mut out).expect("form factors");
     out
 }
 

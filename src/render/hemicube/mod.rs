@@ -222,7 +222,7 @@ fn max_resolution(device: &wgpu::Device) -> u32 {
 }
 
 impl FormFactors for HemicubeFormFactors {
-    fn from_patch(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
+    fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
         if shooter >= self.mesh.patches.len() {
             return Err(RadiosityError::FormFactors(format!(
                 "patch {shooter} is not in the mesh ({} patches)",
