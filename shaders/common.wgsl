@@ -41,7 +41,8 @@ struct Frame {
     toon_bands: u32,
     // TERM_*: what a lit model outputs.
     term: u32,
-    _pad: u32,
+    // settings.radiosity.exposure: the radiosity views (radiosity.wgsl) multiply B by it.
+    radiosity_exposure: f32,
 }
 
 struct Object {

@@ -15,6 +15,7 @@ mod markers;
 mod mesh_cache;
 mod pipeline_warmup;
 mod pipelines;
+mod radiosity_view;
 mod readback;
 mod renderer;
 mod resources;
@@ -50,7 +51,7 @@ pub use shadow::{
     ShadowUniforms,
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
-pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
+pub use target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use vertex::GpuVertex;
 pub use wireframe::WireframeKind;

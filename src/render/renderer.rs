@@ -3,6 +3,7 @@
 //! the app's viewport all draw through this same code.
 
 mod live_editing;
+mod record;
 
 use std::sync::atomic::Ordering;
 
@@ -10,20 +11,20 @@ use glam::Vec3;
 
 use super::ambient_occlusion::AmbientOcclusion;
 use super::draw_constants::{DrawConstants, Specialisation};
-use super::gpu_timing::{
-    GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, PassQueries,
-};
+use super::gpu_timing::{GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement};
 use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
+use super::radiosity_view::RadiosityDraw;
 use super::resources::{Creator, ResourceCounts};
 use super::shadow::{ShadowMapView, Shadows};
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::wireframe::WireframeKind;
 use super::{DrawMode, RenderError, RenderTarget};
+use crate::radiosity::RadiosityFrame;
 use crate::scene::{Light, MAX_LIGHTS, MeshKind, Scene};
-use crate::shading::{Evaluation, ShadingModel};
+use crate::shading::ShadingModel;
 
 /// Objects one frame can draw (light markers come on top of these).
 pub const MAX_OBJECTS: usize = 256;
@@ -73,6 +74,8 @@ pub struct Renderer {
     /// Screen-space ambient occlusion: its passes run before the scene pass, which reads the
     /// result in group 3.
     ao: AmbientOcclusion,
+    /// The radiosity solution the radiosity draw modes show.
+    radiosity: RadiosityDraw,
 }
 
 impl Renderer {
@@ -148,6 +151,7 @@ impl Renderer {
             shadows,
             maps_recorded: std::sync::atomic::AtomicBool::new(false),
             ao,
+            radiosity: RadiosityDraw::default(),
         }
     }
 
@@ -195,7 +199,26 @@ impl Renderer {
     /// Every GPU object this renderer has created since start-up. Steady-state frames add
     /// nothing; only a mesh the cache has not seen adds its buffers.
     pub fn resources_created(&self) -> ResourceCounts {
-        self.created + self.ao.created_while_recording()
+        self.created + self.ao.created_while_recording() + self.radiosity.created_while_recording()
+    }
+
+    /// The solution the radiosity draw modes show. Its mesh's buffers are made only when
+    /// `frame.mesh.revision` is not the one uploaded; otherwise only the values are rewritten
+    /// (nothing is created). A solution that does not fit its mesh is logged and not shown.
+    pub fn set_radiosity(&mut self, frame: &RadiosityFrame) {
+        let mut creator = Creator::new(&self.device, &mut self.created);
+        self.radiosity.set(&mut creator, &self.queue, frame);
+    }
+
+    /// Forgets the solution: the radiosity modes draw the objects black again, and
+    /// [`DrawMode::LitPlusIndirect`] just the lit pass. The buffers are kept for the next one.
+    pub fn clear_radiosity(&mut self) {
+        self.radiosity.clear();
+    }
+
+    /// Whether a solution is set for the radiosity draw modes.
+    pub fn has_radiosity(&self) -> bool {
+        self.radiosity.has_solution()
     }
 
     /// A (R16Float, 1 = open; before intensity) as the last SSAO frame drew it, at its target's
@@ -346,7 +369,7 @@ impl Renderer {
             Some(slot) => {
                 let queries = self.measurements.queries(slot);
                 self.record(encoder, mode, target, Some(queries));
-                if matches!(mode, DrawMode::Lit(_)) && self.ao.is_on() {
+                if mode.lit_model().is_some() && self.ao.is_on() {
                     self.measurements.mark_ao_ran(slot);
                 }
                 self.measurements.finish(encoder, slot);
@@ -397,98 +420,6 @@ impl Renderer {
             std::thread::sleep(std::time::Duration::from_millis(1));
         }
         Ok(self.measurements.drain())
-    }
-
-    fn record(
-        &self,
-        encoder: &mut wgpu::CommandEncoder,
-        mode: DrawMode,
-        target: &RenderTarget,
-        queries: Option<PassQueries<'_>>,
-    ) {
-        // The maps first, once per prepared frame: this scene pass and any later one read them.
-        if !self.maps_recorded.swap(true, Ordering::Relaxed) {
-            let casters = self.draws.iter().filter(|d| d.casts).filter_map(|d| {
-                Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32))
-            });
-            self.shadows.encode(
-                encoder,
-                &self.frame_bind_group,
-                &self.object_bind_group,
-                casters,
-                queries.as_ref(),
-            );
-        }
-        let (timestamp_writes, statistics, ao_timestamps) = match queries {
-            Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
-            None => (None, None, None),
-        };
-        let bg = self.background;
-        let clear = wgpu::Color {
-            r: f64::from(bg.x),
-            g: f64::from(bg.y),
-            b: f64::from(bg.z),
-            a: 1.0,
-        };
-        // SSAO's passes come first, in the same encoder; the scene pass reads their result.
-        let ao_group = match mode {
-            DrawMode::Lit(_) => self
-                .ao
-                .encode(&self.device, encoder, target, ao_timestamps, |p| {
-                    self.draw_lit_geometry(p)
-                }),
-            DrawMode::UnlitBaseline => None,
-        };
-        let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
-        let mut pass = target.begin_pass(encoder, "Renderer::scene_pass", clear, timestamp_writes);
-        pass.set_bind_group(3, &ao_group, &[]);
-        if let Some(set) = statistics {
-            pass.begin_pipeline_statistics_query(set, 0);
-        }
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        pass.set_bind_group(2, self.shadows.bind_group(), &[]);
-        for draw in &self.draws {
-            let Some(mesh) = self.meshes.get(&draw.mesh) else {
-                continue;
-            };
-            let lit_model = match mode {
-                DrawMode::Lit(model) if draw.lit => Some(model),
-                _ => None,
-            };
-            let kind = lit_model.map_or(PassKind::Unlit, PassKind::Lit);
-            pass.set_pipeline(self.pipeline(kind, target.msaa));
-            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
-            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
-            if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {
-                pass.set_vertex_buffer(0, mesh.per_face.slice(..));
-                pass.draw(0..mesh.per_face_count, 0..1);
-            } else {
-                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-            }
-        }
-        if self.wireframe && matches!(mode, DrawMode::Lit(_)) {
-            self.encode_wireframe(&mut pass, target);
-        }
-        if statistics.is_some() {
-            pass.end_pipeline_statistics_query();
-        }
-    }
-
-    /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).
-    fn draw_lit_geometry(&self, pass: &mut wgpu::RenderPass<'_>) {
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        for draw in self.draws.iter().filter(|d| d.lit) {
-            let Some(mesh) = self.meshes.get(&draw.mesh) else {
-                continue;
-            };
-            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
-            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
-            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-        }
     }
 
     /// The specialised pipeline for this frame's constants if it is built, else the generic one.

@@ -21,6 +21,8 @@ pub const LIGHTING_FILE: &str = "lighting.wgsl";
 pub const SHADOW_FILE: &str = "shadow.wgsl";
 pub const UNLIT_FILE: &str = "unlit.wgsl";
 pub const WIREFRAME_FILE: &str = "wireframe.wgsl";
+/// The radiosity views' own pass: see src/render/radiosity_view/.
+pub const RADIOSITY_FILE: &str = "radiosity.wgsl";
 pub const COMPOSITE_FILE: &str = "composite.wgsl";
 /// The lit models' ambient-occlusion part (group 3): see src/render/ambient_occlusion/.
 pub const AO_FILE: &str = "ambient_occlusion.wgsl";
@@ -32,6 +34,7 @@ const LIGHTING: &str = include_str!("../../shaders/lighting.wgsl");
 const SHADOW: &str = include_str!("../../shaders/shadow.wgsl");
 const UNLIT: &str = include_str!("../../shaders/unlit.wgsl");
 const WIREFRAME: &str = include_str!("../../shaders/wireframe.wgsl");
+const RADIOSITY: &str = include_str!("../../shaders/radiosity.wgsl");
 const AO: &str = include_str!("../../shaders/ambient_occlusion.wgsl");
 /// Standalone: copies an offscreen image into the window.
 pub const COMPOSITE: &str = include_str!("../../shaders/composite.wgsl");
@@ -154,6 +157,7 @@ pub fn embedded(file: &str) -> Option<&'static str> {
         DEPTH_FILE => Some(DEPTH_SOURCE),
         UNLIT_FILE => Some(UNLIT),
         WIREFRAME_FILE => Some(WIREFRAME),
+        RADIOSITY_FILE => Some(RADIOSITY),
         COMPOSITE_FILE => Some(COMPOSITE),
         AO_FILE => Some(AO),
         _ => ShadingModel::ALL
@@ -174,6 +178,7 @@ pub fn embedded_files() -> Vec<&'static str> {
         LIGHTING_FILE,
         UNLIT_FILE,
         WIREFRAME_FILE,
+        RADIOSITY_FILE,
         COMPOSITE_FILE,
         DEPTH_FILE,
         AO_FILE,
@@ -266,6 +271,17 @@ pub fn embedded_module(kind: PassKind) -> String {
     with_draw_part(&embedded_body(kind), kind, DrawPart::Generic)
 }
 
+/// The radiosity views' module: the shared parts, radiosity.wgsl and the generic draw part
+/// (which reads the output mode from the frame uniforms).
+pub fn radiosity_module() -> String {
+    ComposedModule::with_prelude([
+        (COMMON_FILE.to_owned(), COMMON),
+        (RADIOSITY_FILE.to_owned(), RADIOSITY),
+    ])
+    .with_draw_part(PassKind::Unlit, DrawPart::Generic)
+    .source
+}
+
 /// Every module the renderer compiles, as (name, complete source): for validation.
 pub fn all_modules() -> Vec<(&'static str, String)> {
     let mut modules: Vec<_> = super::shader_source::all_passes()
@@ -274,6 +290,7 @@ pub fn all_modules() -> Vec<(&'static str, String)> {
         .map(|kind| (super::shader_source::pass_name(kind), embedded_module(kind)))
         .collect();
     modules.push(("composite", COMPOSITE.to_owned()));
+    modules.push(("radiosity", radiosity_module()));
     modules.push(("shadow-depth", super::shadow::depth_module_source()));
     modules.extend(super::ambient_occlusion::modules());
     modules

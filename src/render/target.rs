@@ -5,6 +5,9 @@ use super::RenderError;
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The colour texture seen as sRGB, where the device can reinterpret it: blending into this
+/// view adds in linear light (the radiosity views' indirect light over a linear-output pass).
+pub const COLOR_SRGB_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
 /// Samples per pixel of the scene pass.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -25,6 +28,17 @@ impl Msaa {
     }
 }
 
+/// How a pass begins and ends ([`RenderTarget::begin_pass_with`]).
+#[derive(Clone, Copy, Debug)]
+pub struct PassOps {
+    pub colour: wgpu::LoadOp<wgpu::Color>,
+    pub depth: wgpu::LoadOp<f32>,
+    /// Store the depth for a later pass (otherwise it is discarded).
+    pub keep_depth: bool,
+    /// Draw into the sRGB views, where the target has them (see [`COLOR_SRGB_FORMAT`]).
+    pub srgb: bool,
+}
+
 /// A colour texture (8-bit RGBA, values as written by the shaders), a depth texture and, with
 /// MSAA, a multisampled colour texture that resolves into the colour texture.
 pub struct RenderTarget {
@@ -32,6 +46,9 @@ pub struct RenderTarget {
     pub color_view: wgpu::TextureView,
     pub depth_view: wgpu::TextureView,
     pub msaa_view: Option<wgpu::TextureView>,
+    /// The colour (and multisampled) texture as [`COLOR_SRGB_FORMAT`], where the device has
+    /// view formats: (colour, multisampled).
+    pub srgb_views: Option<(wgpu::TextureView, Option<wgpu::TextureView>)>,
     pub width: u32,
     pub height: u32,
     pub msaa: Msaa,
@@ -53,6 +70,9 @@ impl RenderTarget {
             height,
             depth_or_array_layers: 1,
         };
+        // GL (ES) lacks view formats (wgpu's DownlevelFlags::VIEW_FORMATS); the others have them.
+        let srgb = device.adapter_info().backend != wgpu::Backend::Gl;
+        let srgb_formats: &[wgpu::TextureFormat] = if srgb { &[COLOR_SRGB_FORMAT] } else { &[] };
         let texture = |label: &str, format, samples, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -62,7 +82,11 @@ impl RenderTarget {
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
-                view_formats: &[],
+                view_formats: if format == COLOR_FORMAT {
+                    srgb_formats
+                } else {
+                    &[]
+                },
             })
         };
         let samples = msaa.sample_count();
@@ -82,16 +106,27 @@ impl RenderTarget {
             samples,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         );
-        let msaa_view = (samples > 1).then(|| {
+        let msaa_texture = (samples > 1).then(|| {
             texture(
                 "RenderTarget::msaa_color",
                 COLOR_FORMAT,
                 samples,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
             )
-            .create_view(&Default::default())
         });
+        let msaa_view = msaa_texture
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
+        let srgb_view = |t: &wgpu::Texture| {
+            t.create_view(&wgpu::TextureViewDescriptor {
+                label: Some("RenderTarget::srgb_view"),
+                format: Some(COLOR_SRGB_FORMAT),
+                ..Default::default()
+            })
+        };
+        let srgb_views = srgb.then(|| (srgb_view(&color), msaa_texture.as_ref().map(srgb_view)));
         Ok(Self {
+            srgb_views,
             color_view: color.create_view(&Default::default()),
             depth_view: depth.create_view(&Default::default()),
             color,
@@ -116,9 +151,29 @@ impl RenderTarget {
         clear: wgpu::Color,
         timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
     ) -> wgpu::RenderPass<'e> {
-        let (view, resolve_target) = match &self.msaa_view {
-            Some(msaa) => (msaa, Some(&self.color_view)),
-            None => (&self.color_view, None),
+        let ops = PassOps {
+            colour: wgpu::LoadOp::Clear(clear),
+            depth: wgpu::LoadOp::Clear(1.0),
+            keep_depth: false,
+            srgb: false,
+        };
+        self.begin_pass_with(encoder, label, ops, timestamp_writes)
+    }
+
+    /// A pass as [`RenderTarget::begin_pass`], with its loads and stores chosen: a pass that
+    /// another draws on top of keeps its depth; that one loads both.
+    pub fn begin_pass_with<'e>(
+        &'e self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        label: &str,
+        ops: PassOps,
+        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
+    ) -> wgpu::RenderPass<'e> {
+        let (view, resolve_target) = match (&self.srgb_views, &self.msaa_view) {
+            (Some((srgb, Some(msaa_srgb))), _) if ops.srgb => (msaa_srgb, Some(srgb)),
+            (Some((srgb, None)), _) if ops.srgb => (srgb, None),
+            (_, Some(msaa)) => (msaa, Some(&self.color_view)),
+            (_, None) => (&self.color_view, None),
         };
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(label),
@@ -127,15 +182,19 @@ impl RenderTarget {
                 depth_slice: None,
                 resolve_target,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear),
+                    load: ops.colour,
                     store: wgpu::StoreOp::Store,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &self.depth_view,
                 depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
+                    load: ops.depth,
+                    store: if ops.keep_depth {
+                        wgpu::StoreOp::Store
+                    } else {
+                        wgpu::StoreOp::Discard
+                    },
                 }),
                 stencil_ops: None,
             }),

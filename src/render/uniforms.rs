@@ -64,7 +64,8 @@ pub struct FrameUniforms {
     pub toon_bands: u32,
     /// `TERM_*` in the WGSL prelude: [`TermView::id`](crate::scene::TermView::id).
     pub term: u32,
-    pub _pad: u32,
+    /// `settings.radiosity.exposure`: what the radiosity views multiply B by.
+    pub radiosity_exposure: f32,
 }
 
 impl FrameUniforms {
@@ -87,7 +88,7 @@ impl FrameUniforms {
             roughness: scene.settings.roughness().unwrap_or(-1.0),
             toon_bands: scene.settings.toon_bands(),
             term: scene.settings.term.id(),
-            _pad: 0,
+            radiosity_exposure: scene.settings.radiosity.exposure,
         }
     }
 }
@@ -164,7 +165,8 @@ mod tests {
             (
                 "Frame",
                 layout!(FrameUniforms; view_proj, camera_position, lights, light_count,
-                    output_mode, blinn_factor, energy_normalised, roughness, toon_bands, term),
+                    output_mode, blinn_factor, energy_normalised, roughness, toon_bands, term,
+                    radiosity_exposure),
             ),
             (
                 "Object",

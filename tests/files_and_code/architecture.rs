@@ -92,6 +92,7 @@ fn entry_points_live_only_in_the_evaluation_parts() {
     let own_passes = [
         "unlit.wgsl",
         "wireframe.wgsl",
+        "radiosity.wgsl",
         "composite.wgsl",
         "shadow_depth.wgsl",
     ];

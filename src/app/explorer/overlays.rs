@@ -39,7 +39,9 @@ impl ShadelabApp {
             stroke,
         );
         let font = egui::FontId::proportional(14.0);
-        let first = self.state.scene.settings.model.label();
+        let settings = &self.state.scene.settings;
+        let first =
+            crate::app::panels::split_view::view_label(settings.model, settings.radiosity.view);
         painter.text(
             egui::pos2(x - 8.0, rect.top() + 8.0),
             egui::Align2::RIGHT_TOP,

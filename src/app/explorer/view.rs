@@ -138,6 +138,7 @@ impl ShadelabApp {
                 msaa: self.msaa(),
                 split: self.state.split_view.composite(),
                 traced,
+                radiosity: None,
             }
             .add_to(ui.painter(), rect);
         }

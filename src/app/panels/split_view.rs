@@ -9,6 +9,7 @@ use crate::app::traced_reference::TraceStatus;
 
 const TRACED_HELP: &str = "The scene's model evaluated by the CPU reference, with shadows traced by a ray to each light and ambient occlusion by rays over the hemisphere (where the scene has them on). Compare it with shadow maps (acne, peter-panning, blocky edges) and SSAO (halos, missing occlusion from what is off screen or hidden). It is traced on a worker thread each time the view holds still; light markers are not in it.";
 use crate::render::CompositeMode;
+use crate::scene::RadiosityView;
 use crate::shading::ShadingModel;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -36,7 +37,8 @@ pub enum SecondSide {
 /// What B is, as the viewport draws it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Second {
-    Model(ShadingModel),
+    /// A model in a radiosity view (`Direct`: the model alone).
+    Model(ShadingModel, RadiosityView),
     TracedReference,
 }
 
@@ -47,6 +49,9 @@ pub struct SplitView {
     pub mode: ViewMode,
     pub second_model: ShadingModel,
     pub second_side: SecondSide,
+    /// What B shows of the radiosity solution: direct lighting (the second model alone),
+    /// radiosity, direct + indirect or the patches.
+    pub second_view: RadiosityView,
     /// 0..1 across the view.
     pub divider: f32,
     pub gain: f32,
@@ -58,6 +63,7 @@ impl Default for SplitView {
             mode: ViewMode::Single,
             second_model: ShadingModel::Gouraud,
             second_side: SecondSide::Model,
+            second_view: RadiosityView::Direct,
             divider: 0.5,
             gain: 4.0,
         }
@@ -82,7 +88,7 @@ impl SplitView {
 
     pub fn second(&self) -> Second {
         match self.second_side {
-            SecondSide::Model => Second::Model(self.second_model),
+            SecondSide::Model => Second::Model(self.second_model, self.second_view),
             SecondSide::TracedReference => Second::TracedReference,
         }
     }
@@ -93,18 +99,30 @@ impl SplitView {
     }
 
     /// B's name, for the divider and the panel.
-    pub fn second_label(&self) -> &'static str {
+    pub fn second_label(&self) -> String {
         match self.second() {
-            Second::Model(model) => model.label(),
-            Second::TracedReference => "traced reference (CPU)",
+            Second::Model(model, view) => view_label(model, view),
+            Second::TracedReference => "traced reference (CPU)".to_owned(),
         }
+    }
+}
+
+/// A side's name: the model, the radiosity view, or both.
+pub fn view_label(model: ShadingModel, view: RadiosityView) -> String {
+    match view {
+        RadiosityView::Direct => model.label().to_owned(),
+        RadiosityView::DirectPlusIndirect => format!("{} + indirect", model.label()),
+        RadiosityView::Radiosity | RadiosityView::Patches => view.label().to_owned(),
     }
 }
 
 /// `stats`: the last measured (mean, max) difference in 0..255, when there is one; `traced`:
 /// where the traced reference stands, when B shows it.
 pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced: TraceStatus) {
-    let first = state.scene.settings.model;
+    let first = view_label(
+        state.scene.settings.model,
+        state.scene.settings.radiosity.view,
+    );
     let c = &mut state.split_view;
     ui.horizontal(|ui| {
         ui.radio_value(&mut c.mode, ViewMode::Single, "one model")
@@ -118,8 +136,9 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced: T
         return;
     }
     ui.horizontal(|ui| {
-        ui.label(format!("A: {}", first.label()))
-            .on_hover_text("The scene's model (choose it above or with keys 1 …).");
+        ui.label(format!("A: {first}")).on_hover_text(
+            "The scene's model (choose it above or with keys 1 …) in the scene's radiosity view.",
+        );
         let label = ui.label("B:");
         egui::ComboBox::from_id_salt("second_model")
             .selected_text(c.second_label())
@@ -148,6 +167,21 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced: T
             .labelled_by(label.id)
             .on_hover_text("What is compared with the scene's model.");
     });
+    if c.second_side == SecondSide::Model {
+        ui.horizontal(|ui| {
+            let label = ui.label("B radiosity view:");
+            egui::ComboBox::from_id_salt("second_radiosity_view")
+                .selected_text(c.second_view.label())
+                .show_ui(ui, |ui| {
+                    for view in RadiosityView::ALL {
+                        ui.selectable_value(&mut c.second_view, view, view.label());
+                    }
+                })
+                .response
+                .labelled_by(label.id)
+                .on_hover_text("What B shows of the radiosity solution: the second model's direct lighting alone, the radiosity, direct + indirect, or the patches flat. Black (radiosity, patches) until a solution is computed.");
+        });
+    }
     if c.second_side == SecondSide::TracedReference {
         let text = match traced {
             TraceStatus::Idle | TraceStatus::Waiting => {

@@ -6,7 +6,8 @@ use egui_wgpu::wgpu;
 use super::ViewportResources;
 use crate::app::panels::split_view::Second;
 use crate::app::traced_reference::TracedImage;
-use crate::render::{CompositeMode, Msaa};
+use crate::radiosity::RadiosityFrame;
+use crate::render::{CompositeMode, DrawMode, Msaa};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
@@ -21,6 +22,8 @@ pub struct ViewportCallback {
     /// The traced reference's latest image, when B shows it (it may be of an older view, or
     /// of another size: then B is cleared until the new one is traced).
     pub traced: Option<TracedImage>,
+    /// The radiosity solution so far, when there is one: what the radiosity views draw.
+    pub radiosity: Option<RadiosityFrame>,
 }
 
 impl ViewportCallback {
@@ -53,15 +56,21 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         if !res.ensure_target(device, self.size, self.msaa) {
             return Vec::new();
         }
+        res.upload_radiosity(self.radiosity.as_ref());
         let aspect = self.size[0] as f32 / self.size[1] as f32;
         match res.renderer.prepare(&self.scene, aspect) {
             Ok(()) => {
                 if let Some(targets) = &res.target {
-                    res.renderer
-                        .encode_measured(encoder, self.model, &targets.a);
+                    let view = self.scene.settings.radiosity.view;
+                    res.renderer.encode_measured(
+                        encoder,
+                        DrawMode::for_view(view, self.model),
+                        &targets.a,
+                    );
                     match self.split {
-                        Some((Second::Model(second), _)) => {
-                            res.renderer.encode(encoder, second, &targets.b);
+                        Some((Second::Model(second, view), _)) => {
+                            let mode = DrawMode::for_view(view, second);
+                            res.renderer.encode_mode(encoder, mode, &targets.b);
                         }
                         Some((Second::TracedReference, _)) => {
                             let image = self.traced.as_ref().filter(|t| {

@@ -3,6 +3,7 @@
 use egui_wgpu::wgpu;
 
 use crate::app::frame_history::GpuPassTimes;
+use crate::radiosity::RadiosityFrame;
 use crate::render::{
     Compositor, GpuTime, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer,
 };
@@ -22,6 +23,8 @@ pub struct ViewportResources {
     pub measured: ViewportMeasurement,
     /// The generation of the traced image in target B, if B holds one.
     pub(super) traced_uploaded: Option<u64>,
+    /// (mesh revision, steps) of the radiosity solution the renderer holds, if any.
+    pub(super) radiosity_uploaded: Option<(u64, u32)>,
 }
 
 /// The viewport's images: A (the scene's model) and B (the split view's second model), with
@@ -47,6 +50,20 @@ pub struct ViewportMeasurement {
 }
 
 impl ViewportResources {
+    /// Hands the renderer `frame` when it is not the solution it holds (another mesh, or more
+    /// steps): a repaint of the same solution uploads nothing.
+    pub(super) fn upload_radiosity(&mut self, frame: Option<&RadiosityFrame>) {
+        let key = frame.map(|f| (f.mesh.revision, f.solution.steps));
+        if key == self.radiosity_uploaded {
+            return;
+        }
+        match frame {
+            Some(frame) => self.renderer.set_radiosity(frame),
+            None => self.renderer.clear_radiosity(),
+        }
+        self.radiosity_uploaded = key;
+    }
+
     pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
         let renderer = Renderer::new(&render_state.device, &render_state.queue);
         Self {
@@ -58,6 +75,7 @@ impl ViewportResources {
             last_size: [0, 0],
             measured: ViewportMeasurement::default(),
             traced_uploaded: None,
+            radiosity_uploaded: None,
         }
     }
 

@@ -173,7 +173,7 @@ fn bar_chart(ui: &mut egui::Ui, report: &TimingReport) {
         .filter_map(|(i, r)| {
             let fill = match r.mode {
                 DrawMode::UnlitBaseline => egui::Color32::GRAY,
-                DrawMode::Lit(_) => lit,
+                _ => lit,
             };
             r.gpu_ms_median.map(|ms| {
                 Bar::new(y_of(i), ms)
