@@ -19,18 +19,20 @@ const H: f32 = 0.8;
 
 /// One 2×2 plane facing the camera (+Z), cut into `n`×`n` patches; no light markers.
 fn plane_scene(n: u32, output: OutputMode, exposure: f32) -> Scene {
-    let mut scene = Scene::default();
-    scene.objects = vec![Object {
-        mesh: MeshKind::Plane { subdivisions: 1 },
-        patch_subdivision: n,
-        transform: Transform {
-            // The plane faces +Y; 90° about X turns it to +Z, towards the camera.
-            rotation: Vec3::new(90.0, 0.0, 0.0),
-            scale: Vec3::splat(H),
-            ..Transform::default()
-        },
-        ..Object::default()
-    }];
+    let mut scene = Scene {
+        objects: vec![Object {
+            mesh: MeshKind::Plane { subdivisions: 1 },
+            patch_subdivision: n,
+            transform: Transform {
+                // The plane faces +Y; 90° about X turns it to +Z, towards the camera.
+                rotation: Vec3::new(90.0, 0.0, 0.0),
+                scale: Vec3::splat(H),
+                ..Transform::default()
+            },
+            ..Object::default()
+        }],
+        ..Scene::default()
+    };
     // Dim enough that a lit pass plus the indirect light stays below white.
     let material = &mut scene.objects[0].material;
     material.ambient = Vec3::splat(0.05);
