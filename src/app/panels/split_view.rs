@@ -221,3 +221,33 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced: T
         ViewMode::Single => {}
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn b_is_the_second_model_in_the_chosen_radiosity_view() {
+        let mut c = SplitView {
+            mode: ViewMode::Difference,
+            second_model: ShadingModel::Phong,
+            ..SplitView::default()
+        };
+        assert_eq!(c.second_view, RadiosityView::Direct, "the default");
+        assert_eq!(c.second_label(), ShadingModel::Phong.label());
+        c.second_view = RadiosityView::DirectPlusIndirect;
+        assert!(matches!(
+            c.composite(),
+            Some((
+                Second::Model(ShadingModel::Phong, RadiosityView::DirectPlusIndirect),
+                CompositeMode::Difference { .. }
+            ))
+        ));
+        assert_eq!(
+            c.second_label(),
+            format!("{} + indirect", ShadingModel::Phong.label())
+        );
+        c.second_view = RadiosityView::Patches;
+        assert_eq!(c.second_label(), RadiosityView::Patches.label());
+    }
+}
