@@ -1,12 +1,12 @@
-//! The split view offscreen: two shading models of one frame, each rendered into its own
+//! The split view offscreen: two shading models (or draw modes) of one frame, each rendered into its own
 //! target, then composited side by side or as a difference heat map. The window does this in
 //! its paint callback; these split targets are the same composite for screenshots and tests.
 
 use super::{
-    CompositeMode, Compositor, Msaa, RenderError, RenderTarget, Renderer, read_texture_rgba,
+    CompositeMode, Compositor, DrawMode, Msaa, RenderError, RenderTarget, Renderer,
+    read_texture_rgba,
 };
 use crate::scene::Scene;
-use crate::shading::ShadingModel;
 
 /// Targets for A, B and the composited result, made once for a size.
 pub struct SplitTargets {
@@ -38,14 +38,14 @@ impl SplitTargets {
         })
     }
 
-    /// Renders `scene` with models `a` and `b`, composites them with `mode`, and reads the
-    /// result back.
+    /// Renders `scene` with models (or draw modes) `a` and `b`, composites them with `mode`,
+    /// and reads the result back.
     pub fn render(
         &self,
         renderer: &mut Renderer,
         scene: &Scene,
-        a: ShadingModel,
-        b: ShadingModel,
+        a: impl Into<DrawMode>,
+        b: impl Into<DrawMode>,
         mode: CompositeMode,
     ) -> Result<image::RgbaImage, RenderError> {
         let device = renderer.device().clone();
@@ -55,8 +55,8 @@ impl SplitTargets {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("SplitTargets::render"),
         });
-        renderer.encode(&mut encoder, a, &self.a);
-        renderer.encode(&mut encoder, b, &self.b);
+        renderer.encode_mode(&mut encoder, a.into(), &self.a);
+        renderer.encode_mode(&mut encoder, b.into(), &self.b);
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("SplitTargets::composite_pass"),
