@@ -463,11 +463,13 @@ impl Renderer {
         self.pipelines.wireframe
     }
 
-    /// Prepares, draws and submits one frame of `scene` with `model` into `target`.
+    /// Prepares, draws and submits one frame of `scene` with `mode` (a model, or any
+    /// [`DrawMode`]: a radiosity view draws the solution [`Renderer::set_radiosity`] was given)
+    /// into `target`.
     pub fn render(
         &mut self,
         scene: &Scene,
-        model: ShadingModel,
+        mode: impl Into<DrawMode>,
         target: &RenderTarget,
     ) -> Result<(), RenderError> {
         self.prepare(scene, target.aspect())?;
@@ -476,7 +478,7 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("Renderer::render"),
             });
-        self.encode(&mut encoder, model, target);
+        self.record(&mut encoder, mode.into(), target, None);
         self.queue.submit([encoder.finish()]);
         Ok(())
     }
