@@ -1,0 +1,191 @@
+//! The ray-cast form factors and the solver against closed-form results: a closed box
+//! (every row of form factors sums to 1, and the furnace B = E / (1 − ρ)) and two parallel
+//! coaxial squares (Howell's catalogue).
+
+use std::sync::Arc;
+
+use glam::Vec3;
+use shadelab::radiosity::{FormFactors, PatchMesh, RaycastFormFactors, Solver};
+use shadelab::scene::{Material, MeshKind, Object, Scene, Transform};
+
+/// A 2×2 plane facing +Y, moved and turned, each face cut `n`×`n` into patches.
+fn plane(
+    name: &str,
+    translation: Vec3,
+    rotation: Vec3,
+    scale: f32,
+    n: u32,
+    material: &Material,
+) -> Object {
+    Object {
+        name: name.into(),
+        mesh: MeshKind::Plane { subdivisions: 1 },
+        transform: Transform {
+            translation,
+            rotation,
+            scale: Vec3::new(scale, 1.0, scale),
+        },
+        material: material.clone(),
+        patch_subdivision: n,
+        ..Object::default()
+    }
+}
+
+/// A closed cube of side 2 about the origin, six planes turned to face inwards (a negative
+/// scale would not turn a cube inside out: the mesh's normals still face out).
+fn closed_box(n: u32, material: &Material) -> Scene {
+    let faces = [
+        ("floor", Vec3::NEG_Y, Vec3::ZERO),
+        ("ceiling", Vec3::Y, Vec3::new(180.0, 0.0, 0.0)),
+        ("+x", Vec3::X, Vec3::new(0.0, 0.0, 90.0)),
+        ("-x", Vec3::NEG_X, Vec3::new(0.0, 0.0, -90.0)),
+        ("-z", Vec3::NEG_Z, Vec3::new(90.0, 0.0, 0.0)),
+        ("+z", Vec3::Z, Vec3::new(-90.0, 0.0, 0.0)),
+    ];
+    Scene {
+        objects: faces
+            .iter()
+            .map(|(name, at, turn)| plane(name, *at, *turn, 1.0, n, material))
+            .collect(),
+        lights: Vec::new(),
+        ..Scene::default()
+    }
+}
+
+fn grey(reflectance: f32, emission: f32) -> Material {
+    Material {
+        diffuse: Vec3::splat(reflectance),
+        emission: Vec3::splat(emission),
+        ..Material::default()
+    }
+}
+
+fn names(scene: &Scene) -> Vec<String> {
+    scene.objects.iter().map(|o| o.name.clone()).collect()
+}
+
+/// Inside a closed box every bit of light leaving a patch lands on another: each row of form
+/// factors sums to exactly 1. The sums are what the furnace's accuracy rests on
+/// (B = E / (1 − ρ·sum) for a uniform box).
+#[test]
+fn rows_of_a_closed_box_sum_to_one() {
+    let scene = closed_box(4, &grey(0.5, 1.0));
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    assert_eq!(mesh.patches.len(), 6 * 16);
+    for p in &mesh.patches {
+        assert!(p.normal.dot(p.centre) < 0.0, "faces inwards: {p:?}");
+    }
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+    let mut row = vec![0.0; mesh.patches.len()];
+    let mut worst = 0.0f32;
+    for i in 0..mesh.patches.len() {
+        row.fill(0.0);
+        factors.from_patch(i, &mut row).expect("form factors");
+        let sum: f32 = row.iter().sum();
+        worst = worst.max((sum - 1.0).abs());
+    }
+    eprintln!("closed box, 6×4×4 patches, 16 samples: worst |row sum − 1| = {worst:.5}");
+    assert!(worst < 0.005, "a row sums to 1 ± {worst}");
+}
+
+/// The furnace: a closed box whose every patch reflects ρ and emits E. Each patch receives
+/// ρ times the mean radiosity around it, so the uniform solution B = E + ρB, B = E / (1 − ρ),
+/// is the only one. Solved until 1e-4 of the power is left unshot.
+#[test]
+fn the_furnace_converges_to_e_over_one_minus_rho() {
+    let (rho, e) = (0.5f32, 1.0f32);
+    let scene = closed_box(3, &grey(rho, e));
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+    let mut solver = Solver::new(mesh.clone(), &names(&scene)).expect("solvable");
+    while solver.unshot_fraction() > 1e-4 {
+        solver
+            .step(&mut factors)
+            .expect("a shot")
+            .expect("power left");
+        assert!(solver.steps() < 5_000, "converges in fewer steps");
+    }
+    let expected = e / (1.0 - rho);
+    let mut worst = 0.0f32;
+    for (i, b) in solver.radiosity().iter().enumerate() {
+        let error = (*b - Vec3::splat(expected)).abs().max_element() / expected;
+        worst = worst.max(error);
+        assert!(error < 0.01, "patch {i}: B = {b}, expected {expected}");
+    }
+    eprintln!(
+        "furnace ρ {rho}, 6×3×3 patches, {} steps: worst |B − E/(1−ρ)| / B = {worst:.5}",
+        solver.steps()
+    );
+}
+
+/// The form factor between two directly opposed, parallel a × b rectangles a distance c
+/// apart, X = a/c, Y = b/c (Howell, "A catalog of radiation heat transfer configuration
+/// factors", C-11; also Siegel & Howell, "Thermal Radiation Heat Transfer", appendix C):
+///
+/// F = 2/(πXY) · { ln √[(1+X²)(1+Y²)/(1+X²+Y²)] + X√(1+Y²) atan(X/√(1+Y²))
+///               + Y√(1+X²) atan(Y/√(1+X²)) − X atan X − Y atan Y }
+fn parallel_rectangles(a: f64, b: f64, c: f64) -> f64 {
+    let (x, y) = (a / c, b / c);
+    let (x2, y2) = (x * x, y * y);
+    2.0 / (std::f64::consts::PI * x * y)
+        * (((1.0 + x2) * (1.0 + y2) / (1.0 + x2 + y2)).sqrt().ln()
+            + x * (1.0 + y2).sqrt() * (x / (1.0 + y2).sqrt()).atan()
+            + y * (1.0 + x2).sqrt() * (y / (1.0 + x2).sqrt()).atan()
+            - x * x.atan()
+            - y * y.atan())
+}
+
+/// Two unit squares facing each other on a common axis, each cut 4×4 into patches, 16 samples:
+/// the area-to-area factor Σ_i A_i Σ_j F_ij / A_1 against the closed form, 1% (far: c = 1,
+/// F = 0.1998; near: c = 0.25, F = 0.6320, where the near-field handling matters).
+#[test]
+fn parallel_squares_match_the_closed_form() {
+    let material = grey(0.5, 1.0);
+    for c in [1.0f32, 0.25] {
+        let scene = Scene {
+            objects: vec![
+                plane("lower", Vec3::ZERO, Vec3::ZERO, 0.5, 4, &material),
+                plane(
+                    "upper",
+                    Vec3::Y * c,
+                    Vec3::new(180.0, 0.0, 0.0),
+                    0.5,
+                    4,
+                    &material,
+                ),
+            ],
+            lights: Vec::new(),
+            ..Scene::default()
+        };
+        let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+        let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+        let mut row = vec![0.0; mesh.patches.len()];
+        let (mut power, mut area) = (0.0f64, 0.0f64);
+        for (i, p) in mesh
+            .patches
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.object == 0)
+        {
+            row.fill(0.0);
+            factors.from_patch(i, &mut row).expect("form factors");
+            let to_upper: f32 = row
+                .iter()
+                .zip(&mesh.patches)
+                .filter(|(_, q)| q.object == 1)
+                .map(|(f, _)| f)
+                .sum();
+            power += f64::from(p.area * to_upper);
+            area += f64::from(p.area);
+        }
+        let got = power / area;
+        let expected = parallel_rectangles(1.0, 1.0, f64::from(c));
+        let error = (got - expected).abs() / expected;
+        eprintln!(
+            "parallel unit squares {c} apart, 2×16 patches: F {got:.5}, closed form {expected:.5}, error {error:.5}"
+        );
+        assert!(error < 0.01, "c = {c}: F = {got}, expected {expected}");
+    }
+    // The formula itself: the catalogue's tabulated value for X = Y = 1 is 0.1998.
+    assert!((parallel_rectangles(1.0, 1.0, 1.0) - 0.1998).abs() < 1e-4);
+}

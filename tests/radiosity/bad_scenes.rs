@@ -1,0 +1,96 @@
+//! Scenes that cannot be solved get one clear sentence each, naming what to change.
+
+use std::sync::Arc;
+
+use glam::Vec3;
+use shadelab::radiosity::{MAX_PATCHES, PatchMesh, RadiosityError, Solver};
+use shadelab::scene::{Material, MeshKind, Object, Scene};
+
+fn scene_of(objects: Vec<Object>) -> Scene {
+    Scene {
+        objects,
+        ..Scene::default()
+    }
+}
+
+fn lit_plane(name: &str, diffuse: Vec3, emission: Vec3) -> Object {
+    Object {
+        name: name.into(),
+        mesh: MeshKind::Plane { subdivisions: 1 },
+        material: Material {
+            diffuse,
+            emission,
+            ..Material::default()
+        },
+        ..Object::default()
+    }
+}
+
+fn solve(scene: &Scene) -> Result<Solver, RadiosityError> {
+    let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+    Solver::new(Arc::new(PatchMesh::from_scene(scene)?), &names)
+}
+
+/// One sentence: no full stop inside it, none at the end, one line.
+fn assert_one_sentence(message: &str) {
+    assert!(
+        !message.contains(". ") && !message.ends_with('.'),
+        "{message}"
+    );
+    assert!(!message.contains('\n'), "{message}");
+}
+
+#[test]
+fn a_scene_without_an_emitter_says_so() {
+    let scene = scene_of(vec![lit_plane("floor", Vec3::splat(0.5), Vec3::ZERO)]);
+    let message = solve(&scene).err().expect("refused").to_string();
+    assert!(
+        message.contains("nothing in the scene emits light"),
+        "{message}"
+    );
+    assert!(message.contains("emission"), "names the fix: {message}");
+    assert_one_sentence(&message);
+}
+
+#[test]
+fn a_scene_without_patches_says_so() {
+    let message = solve(&scene_of(Vec::new()))
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(message.contains("no patches"), "{message}");
+    assert_one_sentence(&message);
+}
+
+#[test]
+fn too_many_patches_says_how_many_and_the_limit() {
+    let scene = scene_of(vec![Object {
+        mesh: MeshKind::Cube { subdivisions: 64 },
+        patch_subdivision: 2,
+        ..lit_plane("cube", Vec3::splat(0.5), Vec3::ONE)
+    }]);
+    let message = solve(&scene).err().expect("refused").to_string();
+    // 6 faces × 64² quads × 2² patches.
+    let count = 6 * 64 * 64 * 4;
+    assert!(count > MAX_PATCHES);
+    assert!(message.contains(&count.to_string()), "{message}");
+    assert!(message.contains(&MAX_PATCHES.to_string()), "{message}");
+    assert!(
+        message.contains("patch_subdivision"),
+        "names the fix: {message}"
+    );
+    assert_one_sentence(&message);
+}
+
+#[test]
+fn a_reflectance_of_one_says_which_object_and_why() {
+    let scene = scene_of(vec![
+        lit_plane("lamp", Vec3::splat(0.5), Vec3::ONE),
+        lit_plane("mirror-white wall", Vec3::new(0.5, 1.0, 0.5), Vec3::ZERO),
+    ]);
+    let message = solve(&scene).err().expect("refused").to_string();
+    assert!(message.contains("object 1"), "{message}");
+    assert!(message.contains("mirror-white wall"), "{message}");
+    assert!(message.contains("below 1"), "{message}");
+    assert_one_sentence(&message);
+}

@@ -1,0 +1,117 @@
+//! Reciprocity and the energy bounds on the Cornell box (assets/scenes/cornell-box.ron, 916
+//! patches), ray-cast form factors.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use shadelab::radiosity::{FormFactors, PatchMesh, RaycastFormFactors, Solver};
+use shadelab::scene::{Scene, load_scene_file};
+
+fn cornell_box() -> (Scene, Arc<PatchMesh>) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    let scene = load_scene_file(&path).expect("the Cornell box loads");
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    (scene, mesh)
+}
+
+/// SplitMix64, seeded: the same pairs every run.
+struct Rng(u64);
+
+impl Rng {
+    fn below(&mut self, n: usize) -> usize {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) % n as u64) as usize
+    }
+}
+
+/// A_i F_ij = A_j F_ji: both sides are the same double integral over the two patches. With 16 samples, the rows
+/// of 24 random patches give their pairs both ways; pairs whose factor is negligible (under
+/// 1e-3 of the smaller patch's share, where relative error means nothing) are left out.
+#[test]
+fn form_factors_are_reciprocal_on_the_cornell_box() {
+    let (_, mesh) = cornell_box();
+    let n = mesh.patches.len();
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+    let mut rng = Rng(13);
+    let mut chosen: Vec<usize> = Vec::new();
+    while chosen.len() < 24 {
+        let i = rng.below(n);
+        if !chosen.contains(&i) {
+            chosen.push(i);
+        }
+    }
+    let rows: Vec<Vec<f32>> = chosen
+        .iter()
+        .map(|&i| {
+            let mut row = vec![0.0; n];
+            factors.from_patch(i, &mut row).expect("form factors");
+            row
+        })
+        .collect();
+    let (mut pairs, mut worst) = (0, 0.0f32);
+    for (a, &i) in chosen.iter().enumerate() {
+        for (b, &j) in chosen.iter().enumerate().skip(a + 1) {
+            let (ai, aj) = (mesh.patches[i].area, mesh.patches[j].area);
+            let (gij, gji) = (ai * rows[a][j], aj * rows[b][i]);
+            if gij.max(gji) < 1e-3 * ai.min(aj) {
+                continue;
+            }
+            pairs += 1;
+            let error = (gij - gji).abs() / gij.max(gji);
+            worst = worst.max(error);
+            assert!(
+                error < 0.02,
+                "patches {i} and {j}: A_i F_ij = {gij}, A_j F_ji = {gji}"
+            );
+        }
+    }
+    eprintln!("reciprocity on {pairs} Cornell pairs: worst error {worst:.5}");
+    assert!(pairs >= 30, "only {pairs} pairs see each other");
+}
+
+/// Every shot passes on at most ρ_max of the power it shoots (each row sums to at most 1), so
+/// what has been shot plus what is left never exceeds the emission times
+/// 1 + ρ_max + ρ_max² + … = 1 / (1 − ρ_max), and each shot leaves less unshot than before.
+#[test]
+fn energy_stays_bounded_and_unshot_power_falls_on_the_cornell_box() {
+    let (scene, mesh) = cornell_box();
+    let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+    let rho_max = mesh
+        .patches
+        .iter()
+        .map(|p| p.reflectance.max_element())
+        .fold(0.0f32, f32::max);
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 4);
+    let mut solver = Solver::new(mesh.clone(), &names).expect("solvable");
+    let bound = solver.emitted_power() / (1.0 - rho_max);
+    let mut unshot = solver.unshot_power();
+    for _ in 0..120 {
+        let shot = solver
+            .step(&mut factors)
+            .expect("a shot")
+            .expect("power left");
+        assert!(shot.form_factor_sum <= 1.01, "{shot:?}");
+        let total = solver.shot_power() + solver.unshot_power();
+        assert!(
+            total <= bound,
+            "step {}: shot + unshot = {total} > {bound}",
+            solver.steps()
+        );
+        let now = solver.unshot_power();
+        assert!(
+            now <= unshot,
+            "step {}: unshot rose from {unshot} to {now}",
+            solver.steps()
+        );
+        unshot = now;
+    }
+    // The lamp's 4 patches shoot first; the rest is light bounced off the box.
+    assert!(
+        solver.unshot_fraction() < 0.5,
+        "{}",
+        solver.unshot_fraction()
+    );
+}
