@@ -76,10 +76,11 @@ impl PatchMesh {
                 })?;
             let n = object.patch_subdivision.max(1) as usize;
             count = count.saturating_add(faces(&mesh).len().saturating_mul(n * n));
-            if count > MAX_PATCHES {
-                return Err(RadiosityError::TooManyPatches { count });
-            }
             meshes.push(mesh);
+        }
+        // Counted over every object, so that the message gives the scene's whole count.
+        if count > MAX_PATCHES {
+            return Err(RadiosityError::TooManyPatches { count });
         }
         let mut out = PatchMesh {
             revision: REVISION.fetch_add(1, Ordering::Relaxed),
@@ -194,17 +195,16 @@ impl PatchMesh {
 
     fn add_patch(&mut self, object_index: usize, object: &Object, corners: [u32; 4]) {
         let p = |i: u32| self.vertices[i as usize];
-        let tris: Vec<[u32; 3]> = if corners[3] == NO_CORNER {
-            vec![[corners[0], corners[1], corners[2]]]
-        } else {
-            vec![
-                [corners[0], corners[1], corners[2]],
-                [corners[0], corners[2], corners[3]],
-            ]
+        let tris_of = |c: [u32; 4]| -> Vec<[u32; 3]> {
+            if c[3] == NO_CORNER {
+                vec![[c[0], c[1], c[2]]]
+            } else {
+                vec![[c[0], c[1], c[2]], [c[0], c[2], c[3]]]
+            }
         };
         let mut area_vector = Vec3::ZERO;
         let mut centre = Vec3::ZERO;
-        for t in &tris {
+        for t in tris_of(corners) {
             let cross = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
             area_vector += cross * 0.5;
             centre += (p(t[0]) + p(t[1]) + p(t[2])) / 3.0 * cross.length() * 0.5;
@@ -220,13 +220,18 @@ impl PatchMesh {
             .map(|&c| self.normals[c as usize])
             .sum();
         let mut normal = area_vector / area;
-        let mut tris = tris;
+        let mut corners = corners;
         if normal.dot(shading) < 0.0 {
             normal = -normal;
-            for t in &mut tris {
-                t.swap(1, 2);
+            // Reversed, so that the corners (and the triangles made from them) run
+            // counter-clockwise seen from the normal's side, as documented.
+            if corners[3] == NO_CORNER {
+                corners.swap(1, 2);
+            } else {
+                corners.swap(1, 3);
             }
         }
+        let tris = tris_of(corners);
         let id = self.patches.len() as u32;
         for t in tris {
             self.triangles.push(t);
@@ -338,6 +343,12 @@ mod tests {
             let [a, b, c] = t.map(|v| mesh.vertices[v as usize]);
             let n = (b - a).cross(c - a);
             assert!(n.dot(mesh.patches[patch as usize].normal) > 0.0);
+        }
+        // The corners too run counter-clockwise seen from the normal's side.
+        for p in &mesh.patches {
+            let [a, b, c, d] = p.corners.map(|v| mesh.vertices[v as usize]);
+            assert!((b - a).cross(c - a).dot(p.normal) > 0.0, "{p:?}");
+            assert!((c - a).cross(d - a).dot(p.normal) > 0.0, "{p:?}");
         }
     }
 

@@ -62,18 +62,22 @@ fn a_scene_without_patches_says_so() {
     assert_one_sentence(&message);
 }
 
+/// The count is the whole scene's, not where counting passed the limit.
 #[test]
 fn too_many_patches_says_how_many_and_the_limit() {
-    let scene = scene_of(vec![Object {
-        mesh: MeshKind::Cube { subdivisions: 64 },
-        patch_subdivision: 2,
+    let cube = |subdivisions, patch_subdivision| Object {
+        mesh: MeshKind::Cube { subdivisions },
+        patch_subdivision,
         ..lit_plane("cube", Vec3::splat(0.5), Vec3::ONE)
-    }]);
+    };
+    let scene = scene_of(vec![cube(64, 2), cube(64, 1), cube(1, 1)]);
     let message = solve(&scene).err().expect("refused").to_string();
-    // 6 faces × 64² quads × 2² patches.
-    let count = 6 * 64 * 64 * 4;
-    assert!(count > MAX_PATCHES);
-    assert!(message.contains(&count.to_string()), "{message}");
+    // 6 faces × 64² quads × 2² patches, then 6 × 64², then 6.
+    let count = 6 * 64 * 64 * 4 + 6 * 64 * 64 + 6;
+    assert!(
+        message.contains(&format!("would have {count} patches")),
+        "{message}"
+    );
     assert!(message.contains(&MAX_PATCHES.to_string()), "{message}");
     assert!(
         message.contains("patch_subdivision"),
