@@ -8,6 +8,8 @@ use crate::scene::FormFactorMethod;
 /// it cannot see). Each source is built for one [`super::PatchMesh`] and keeps what it needs
 /// (a BVH, GPU buffers) between shots.
 pub trait FormFactors {
+    // The shared design's name: one shot's row, from the shooting patch.
+    #[allow(clippy::wrong_self_convention)]
     fn from_patch(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError>;
 
     fn method(&self) -> FormFactorMethod;

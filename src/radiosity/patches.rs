@@ -210,7 +210,7 @@ impl PatchMesh {
             centre += (p(t[0]) + p(t[1]) + p(t[2])) / 3.0 * cross.length() * 0.5;
         }
         let area = area_vector.length();
-        if !(area > 1e-12) {
+        if area.is_nan() || area <= 1e-12 {
             return; // A degenerate triangle carries no light.
         }
         // Winding flips under a mirroring transform; the mesh's normals say which side faces out.

@@ -181,7 +181,7 @@ impl RaycastFormFactors {
         for q in &shot.samples {
             let to = q.point + pi.normal * self.offset - origin;
             let r2 = to.length_squared();
-            if !(r2 > 0.0) {
+            if r2.is_nan() || r2 <= 0.0 {
                 continue;
             }
             let r = r2.sqrt();
@@ -334,28 +334,28 @@ fn cells_of(p: &Patch, vertices: &[Vec3], k: u32, out: &mut Vec<Sample>) {
 }
 
 /// Gauss–Legendre nodes and weights on [0, 1], k = 1..=6 (Abramowitz & Stegun 25.4.30).
-fn gauss_legendre(k: u32) -> &'static [(f32, f32)] {
-    const G1: [(f32, f32); 1] = [(0.5, 1.0)];
-    const G2: [(f32, f32); 2] = [(0.211_324_87, 0.5), (0.788_675_13, 0.5)];
-    const G3: [(f32, f32); 3] = [
+fn gauss_legendre(k: u32) -> &'static [(f64, f64)] {
+    const G1: [(f64, f64); 1] = [(0.5, 1.0)];
+    const G2: [(f64, f64); 2] = [(0.211_324_87, 0.5), (0.788_675_13, 0.5)];
+    const G3: [(f64, f64); 3] = [
         (0.112_701_67, 0.277_777_78),
         (0.5, 0.444_444_44),
         (0.887_298_33, 0.277_777_78),
     ];
-    const G4: [(f32, f32); 4] = [
+    const G4: [(f64, f64); 4] = [
         (0.069_431_844, 0.173_927_42),
         (0.330_009_48, 0.326_072_58),
         (0.669_990_52, 0.326_072_58),
         (0.930_568_16, 0.173_927_42),
     ];
-    const G5: [(f32, f32); 5] = [
+    const G5: [(f64, f64); 5] = [
         (0.046_910_077, 0.118_463_44),
         (0.230_765_34, 0.239_314_34),
         (0.5, 0.284_444_44),
         (0.769_234_66, 0.239_314_34),
         (0.953_089_92, 0.118_463_44),
     ];
-    const G6: [(f32, f32); 6] = [
+    const G6: [(f64, f64); 6] = [
         (0.033_765_243, 0.085_662_246),
         (0.169_395_31, 0.180_380_79),
         (0.380_690_41, 0.233_956_97),
@@ -386,6 +386,7 @@ fn gauss_points(p: &Patch, vertices: &[Vec3], k: u32, out: &mut Vec<Sample>) {
     let nodes = gauss_legendre(k.min(6));
     for &(t, wt) in nodes {
         for &(s, ws) in nodes {
+            let (s, t, ws, wt) = (s as f32, t as f32, ws as f32, wt as f32);
             let point = a.lerp(b, s).lerp(d.lerp(cc, s), t);
             // The map's area element at (s, t).
             let ds = (b - a).lerp(cc - d, t);

@@ -42,14 +42,14 @@ impl Convergence {
     }
 
     fn record(&mut self, step: u32, fraction: f32) {
-        if step % self.stride != 0 {
+        if !step.is_multiple_of(self.stride) {
             return;
         }
         if self.points.len() >= Self::CAPACITY {
             self.stride *= 2;
             let stride = self.stride;
             self.points.retain(|(s, _)| s % stride == 0);
-            if step % stride != 0 {
+            if !step.is_multiple_of(stride) {
                 return;
             }
         }
@@ -104,11 +104,10 @@ impl Solver {
         if mesh.patches.is_empty() {
             return Err(RadiosityError::NoPatches);
         }
-        if let Some(p) = mesh
-            .patches
-            .iter()
-            .find(|p| !(p.reflectance.max_element() < 1.0))
-        {
+        if let Some(p) = mesh.patches.iter().find(|p| {
+            let r = p.reflectance.max_element();
+            r.is_nan() || r >= 1.0
+        }) {
             return Err(RadiosityError::ReflectanceTooHigh {
                 index: p.object,
                 name: object_names.get(p.object).cloned().unwrap_or_default(),
@@ -116,7 +115,7 @@ impl Solver {
             });
         }
         let emitted_power: f32 = mesh.patches.iter().map(|p| mean(p.emission) * p.area).sum();
-        if !(emitted_power > 0.0) {
+        if emitted_power.is_nan() || emitted_power <= 0.0 {
             return Err(RadiosityError::NoEmitter);
         }
         let emission: Vec<Vec3> = mesh.patches.iter().map(|p| p.emission).collect();
@@ -152,7 +151,7 @@ impl Solver {
         else {
             return Ok(None);
         };
-        if !(power > 0.0) {
+        if power.is_nan() || power <= 0.0 {
             return Ok(None);
         }
         self.factors.fill(0.0);

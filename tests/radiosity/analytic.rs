@@ -88,34 +88,86 @@ fn rows_of_a_closed_box_sum_to_one() {
     assert!(worst < 0.005, "a row sums to 1 ± {worst}");
 }
 
+/// With a cube inside, the enclosure is still closed (the cube's faces face out, into the
+/// box; it floats 0.1 above the floor), so every row still sums to 1; now shadows cut many pairs, which the rays resolve on
+/// a k×k grid, so this bounds the visibility error (16 samples, a 4×4 grid).
+#[test]
+fn rows_sum_to_one_around_an_occluder() {
+    let scene = box_with_block(4, &grey(0.5, 1.0));
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+    let mut row = vec![0.0; mesh.patches.len()];
+    let (mut worst, mut total) = (0.0f32, 0.0f32);
+    for i in 0..mesh.patches.len() {
+        row.fill(0.0);
+        factors.from_patch(i, &mut row).expect("form factors");
+        let error = (row.iter().sum::<f32>() - 1.0).abs();
+        worst = worst.max(error);
+        total += error;
+    }
+    let mean = total / mesh.patches.len() as f32;
+    eprintln!(
+        "box with a block, 96 + 24 patches, 16 samples: |row sum − 1| worst {worst:.5}, mean {mean:.5}"
+    );
+    assert!(worst < 0.02, "a row sums to 1 ± {worst}");
+}
+
+/// The closed box with a block inside, floating 0.1 above the floor and turned 23° so that its
+/// edges cross the box's patches.
+fn box_with_block(n: u32, material: &Material) -> Scene {
+    let mut scene = closed_box(n, material);
+    scene.objects.push(Object {
+        name: "block".into(),
+        mesh: MeshKind::Cube { subdivisions: 1 },
+        transform: Transform {
+            translation: Vec3::new(0.1, -0.3, 0.05),
+            rotation: Vec3::new(0.0, 23.0, 0.0),
+            scale: Vec3::new(0.7, 1.2, 0.5),
+        },
+        material: material.clone(),
+        patch_subdivision: 2,
+        ..Object::default()
+    });
+    scene
+}
+
 /// The furnace: a closed box whose every patch reflects ρ and emits E. Each patch receives
 /// ρ times the mean radiosity around it, so the uniform solution B = E + ρB, B = E / (1 − ρ),
-/// is the only one. Solved until 1e-4 of the power is left unshot.
+/// is the only one, in any closed enclosure: a bare box, and one with a block inside to cast
+/// shadows. Solved until 1e-3 of the power is left unshot (what is left would add about
+/// that share again, 0.1%).
 #[test]
 fn the_furnace_converges_to_e_over_one_minus_rho() {
     let (rho, e) = (0.5f32, 1.0f32);
-    let scene = closed_box(3, &grey(rho, e));
-    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
-    let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
-    let mut solver = Solver::new(mesh.clone(), &names(&scene)).expect("solvable");
-    while solver.unshot_fraction() > 1e-4 {
-        solver
-            .step(&mut factors)
-            .expect("a shot")
-            .expect("power left");
-        assert!(solver.steps() < 5_000, "converges in fewer steps");
+    for (what, scene) in [
+        ("box 6×3×3", closed_box(3, &grey(rho, e))),
+        ("box 6×3×3 + block", box_with_block(3, &grey(rho, e))),
+    ] {
+        let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+        let mut factors = RaycastFormFactors::new(mesh.clone(), 16);
+        let mut solver = Solver::new(mesh.clone(), &names(&scene)).expect("solvable");
+        while solver.unshot_fraction() > 1e-3 {
+            solver
+                .step(&mut factors)
+                .expect("a shot")
+                .expect("power left");
+            assert!(solver.steps() < 5_000, "converges in fewer steps");
+        }
+        let expected = e / (1.0 - rho);
+        let mut worst = 0.0f32;
+        for (i, b) in solver.radiosity().iter().enumerate() {
+            let error = (*b - Vec3::splat(expected)).abs().max_element() / expected;
+            worst = worst.max(error);
+            assert!(
+                error < 0.01,
+                "{what}, patch {i}: B = {b}, expected {expected}"
+            );
+        }
+        eprintln!(
+            "furnace ρ {rho}, {what}, {} steps: worst |B − E/(1−ρ)| / B = {worst:.5}",
+            solver.steps()
+        );
     }
-    let expected = e / (1.0 - rho);
-    let mut worst = 0.0f32;
-    for (i, b) in solver.radiosity().iter().enumerate() {
-        let error = (*b - Vec3::splat(expected)).abs().max_element() / expected;
-        worst = worst.max(error);
-        assert!(error < 0.01, "patch {i}: B = {b}, expected {expected}");
-    }
-    eprintln!(
-        "furnace ρ {rho}, 6×3×3 patches, {} steps: worst |B − E/(1−ρ)| / B = {worst:.5}",
-        solver.steps()
-    );
 }
 
 /// The form factor between two directly opposed, parallel a × b rectangles a distance c
