@@ -240,7 +240,8 @@ impl FormFactors for RaycastFormFactors {
             samples,
         };
         let area_i = pi.area;
-        // Contiguous chunks, a few per thread so that an uneven share of near pairs balances.
+        // Contiguous chunks, a few per thread, so that pairs in partial shadow (traced
+        // cell by cell) spread over the threads.
         let chunk = n.div_ceil(self.threads * 4).max(64);
         let this = &*self;
         let shot = &shot;
@@ -462,6 +463,44 @@ mod tests {
             // Tilted to face the square's edge: the half behind the point's plane is clipped.
             let tilted = polygon_factor(Vec3::ZERO, Vec3::X, &square);
             assert!(tilted > 0.0 && tilted < 0.5, "{tilted}");
+        }
+    }
+
+    /// The cells and the Gauss points each cover their patch: their areas sum to its area.
+    #[test]
+    fn cells_and_gauss_points_cover_the_patch() {
+        use crate::scene::{MeshKind, Object, Scene, Transform};
+        for mesh_kind in [
+            MeshKind::Plane { subdivisions: 1 },
+            MeshKind::Icosphere { detail: 0 },
+        ] {
+            let scene = Scene {
+                objects: vec![Object {
+                    mesh: mesh_kind,
+                    transform: Transform {
+                        scale: Vec3::new(2.0, 1.0, 0.5),
+                        ..Transform::default()
+                    },
+                    ..Object::default()
+                }],
+                ..Scene::default()
+            };
+            let mesh = PatchMesh::from_scene(&scene).expect("patches");
+            let patch = &mesh.patches[0];
+            for k in 1..=6 {
+                let mut cells = Vec::new();
+                cells_of(patch, &mesh.vertices, k, &mut cells);
+                assert_eq!(cells.len(), (k * k) as usize);
+                let mut gauss = Vec::new();
+                gauss_points(patch, &mesh.vertices, k, &mut gauss);
+                for set in [&cells, &gauss] {
+                    let area: f32 = set.iter().map(|c| c.area).sum();
+                    assert!(
+                        (area - patch.area).abs() < 1e-5 * patch.area,
+                        "k {k}: {area}"
+                    );
+                }
+            }
         }
     }
 }

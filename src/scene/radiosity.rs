@@ -69,9 +69,9 @@ pub enum FormFactorMethod {
     /// hemicube, one id per patch; each pixel adds its delta form factor (Cohen & Greenberg 1985).
     #[default]
     Hemicube,
-    /// From each receiving patch, rays to points on the shooting patch, each adding its share of
-    /// a point-to-disc form factor when nothing is in the way (Wallace et al. 1989). The CPU
-    /// reference.
+    /// From each receiving patch, rays to points on the shooting patch, weighted by their
+    /// point-to-disc form factors (Wallace et al. 1989), say how much of it is in view; that
+    /// share of the exact unoccluded factor is the form factor. The CPU reference.
     Raycast,
 }
 
