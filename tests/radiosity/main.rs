@@ -1,7 +1,11 @@
-//! Radiosity against analytic results: form factors (GPU hemicube, CPU ray cast), the furnace,
-//! reciprocity on the Cornell box. One test binary: each costs CI about 40 s to link.
+//! Radiosity against analytic results, as one test binary (each binary costs CI about 40 s to
+//! link): the form factor of parallel squares and the furnace (closed forms) by both methods,
+//! reciprocity and the energy bounds on the Cornell box, and the scenes that cannot be solved.
 
 #[path = "../common/mod.rs"]
 mod common;
 
+mod analytic;
+mod bad_scenes;
+mod cornell;
 mod hemicube;
