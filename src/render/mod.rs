@@ -9,12 +9,14 @@ pub mod driver;
 mod error;
 pub mod gpu_errors;
 mod gpu_timing;
+mod hemicube;
 #[cfg(test)]
 mod layout_check;
 mod markers;
 mod mesh_cache;
 mod pipeline_warmup;
 mod pipelines;
+mod radiosity_view;
 mod readback;
 mod renderer;
 mod resources;
@@ -39,6 +41,7 @@ pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
     PipelineCounts, PipelineStats,
 };
+pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
 pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
@@ -50,7 +53,7 @@ pub use shadow::{
     ShadowUniforms,
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
-pub use target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa, RenderTarget};
+pub use target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use vertex::GpuVertex;
 pub use wireframe::WireframeKind;
