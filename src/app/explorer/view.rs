@@ -138,7 +138,7 @@ impl ShadelabApp {
                 msaa: self.msaa(),
                 split: self.state.split_view.composite(),
                 traced,
-                radiosity: None,
+                radiosity: self.radiosity.frame().cloned(),
             }
             .add_to(ui.painter(), rect);
         }

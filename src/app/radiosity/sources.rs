@@ -5,17 +5,26 @@ use std::sync::Arc;
 use super::{FormFactorRequest, Source};
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError};
 
-/// Until the ray caster and the hemicube are merged from their branches, no source: the
-/// window says so in the panel.
+/// The form factors the window uses: the hemicube on its device, or the ray caster.
 pub fn form_factors(
     request: &FormFactorRequest,
-    _mesh: Arc<PatchMesh>,
+    mesh: Arc<PatchMesh>,
 ) -> Result<Box<dyn FormFactors>, RadiosityError> {
-    let method = match request.source {
-        Source::Raycast { .. } => "ray caster",
-        Source::Hemicube { .. } => "hemicube",
-    };
-    Err(RadiosityError::FormFactors(format!(
-        "the {method} is not in this build yet"
-    )))
+    match request.source {
+        Source::Raycast { samples } => Ok(Box::new(crate::radiosity::RaycastFormFactors::new(
+            mesh, samples,
+        ))),
+        Source::Hemicube { resolution } => {
+            let Some(gpu) = &request.gpu else {
+                return Err(RadiosityError::FormFactors(
+                    "the hemicube draws on the window's GPU, which this window does not have: \
+                     choose Ray cast (CPU)"
+                        .into(),
+                ));
+            };
+            crate::render::HemicubeFormFactors::new(&gpu.device, &gpu.queue, mesh, resolution)
+                .map(|h| Box::new(h) as Box<dyn FormFactors>)
+                .map_err(|e| RadiosityError::FormFactors(e.to_string()))
+        }
+    }
 }
