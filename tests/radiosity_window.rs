@@ -275,3 +275,43 @@ fn a_finished_solution_lets_the_window_go_idle() {
         panic!("a finished solution keeps the window repainting: {e}");
     }
 }
+
+/// Pixels of the viewport brighter than a dark grey.
+fn lit_pixels(harness: &mut Harness<'_, ShadelabApp>) -> usize {
+    let rect = harness.state().viewport_rect();
+    let image = harness.render().expect("the window renders");
+    let (x0, y0) = (rect.left().max(0.0) as u32, rect.top().max(0.0) as u32);
+    let (x1, y1) = (
+        (rect.right() as u32).min(image.width()),
+        (rect.bottom() as u32).min(image.height()),
+    );
+    let mut lit = 0;
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let p = image.get_pixel(x, y).0;
+            if u32::from(p[0]) + u32::from(p[1]) + u32::from(p[2]) > 90 {
+                lit += 1;
+            }
+        }
+    }
+    lit
+}
+
+#[test]
+fn the_view_draws_the_solution_the_job_publishes() {
+    let mut harness = opened(cornell(StopCriterion::Steps(20)));
+    harness.run_steps(2);
+    // "Radiosity only" with no solution yet: black, but for the selection's outline and gizmo.
+    let before = lit_pixels(&mut harness);
+    harness.get_by_label("Start").click();
+    until(&mut harness, "the solution", |app| {
+        status(app) == JobStatus::Working(Phase::Met)
+    });
+    harness.run_steps(2);
+    let after = lit_pixels(&mut harness);
+    let area = harness.state().viewport_rect().area() as usize;
+    assert!(
+        after > before + area / 4,
+        "the solved box lights {after} pixels, {before} before, of {area}"
+    );
+}

@@ -12,7 +12,7 @@ struct Uniform {
 }
 
 impl FormFactors for Uniform {
-    fn from_patch(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
+    fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
         let others = self.total_area - self.mesh.patches[shooter].area;
         for (j, p) in self.mesh.patches.iter().enumerate() {
             if j != shooter {
