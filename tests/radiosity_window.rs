@@ -315,3 +315,19 @@ fn the_view_draws_the_solution_the_job_publishes() {
         "the solved box lights {after} pixels, {before} before, of {area}"
     );
 }
+
+#[test]
+fn the_hemicube_solves_on_the_windows_own_device() {
+    let mut scene = cornell(StopCriterion::Steps(5));
+    scene.settings.radiosity.method = FormFactorMethod::Hemicube;
+    scene.settings.radiosity.hemicube_resolution = 64;
+    let mut harness = opened(scene);
+    harness.get_by_label("Start").click();
+    until(&mut harness, "the hemicube's solution", |app| {
+        matches!(status(app), JobStatus::Working(Phase::Met | Phase::Failed))
+    });
+    let latest = harness.state().radiosity().latest();
+    assert_eq!(latest.error, None);
+    assert_eq!(latest.progress.steps, 5);
+    assert!(latest.progress.unshot_fraction < 1.0);
+}
