@@ -56,7 +56,7 @@ pub fn ui(
     ui.label(egui::RichText::new(HELP).weak());
     let settings = &mut state.scene.settings.radiosity;
     let command = controls(ui, settings, status);
-    status_line(ui, status, latest, settings.view);
+    status_line(ui, status, latest, settings);
     progress(ui, latest);
     if latest.convergence.len() > 1 {
         ui.label("Convergence: unshot light against step (log scale)")
@@ -117,7 +117,8 @@ fn controls(
     command
 }
 
-fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, view: RadiosityView) {
+fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, settings: &RadiositySettings) {
+    let view = settings.view;
     let text = match status {
         // The radiosity views have nothing to draw yet: say why the view is black.
         JobStatus::Idle if view != RadiosityView::Direct => {
@@ -126,7 +127,16 @@ fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, view: Radiosi
         JobStatus::Idle => "Not started: press Start, or Step for one shot.",
         JobStatus::Restarting => "The scene changed: the solution restarts.",
         JobStatus::Working(Phase::Preparing) => "Dividing the scene into patches…",
-        JobStatus::Working(Phase::Running) => "Solving…",
+        JobStatus::Working(Phase::Running) => {
+            // Where it will stop, so a long run does not look stuck.
+            ui.label(match settings.stop {
+                StopCriterion::Steps(n) => format!("Solving, until step {n}…"),
+                StopCriterion::Unshot(f) => {
+                    format!("Solving, until unshot is below {}…", percent(f))
+                }
+            });
+            return;
+        }
         JobStatus::Working(Phase::Paused) => "Paused.",
         JobStatus::Working(Phase::Met) => "Done: the stop criterion is met.",
         JobStatus::Working(Phase::Exhausted) => "Done: no light is left to shoot.",
