@@ -132,7 +132,8 @@ fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, settings: &Ra
             ui.label(match settings.stop {
                 StopCriterion::Steps(n) => format!("Solving, until step {n}…"),
                 StopCriterion::Unshot(f) => {
-                    format!("Solving, until unshot is below {}…", percent(f))
+                    // In f32, as the slider shows it: 0.01 is 1%, not 0.99999998%.
+                    format!("Solving, until unshot is below {}%…", f * 100.0)
                 }
             });
             return;
@@ -178,7 +179,8 @@ fn progress(ui: &mut Ui, latest: &Published) {
 
 /// A fraction as a percentage with three significant digits: 12.3%, 0.0456%.
 fn percent(fraction: f32) -> String {
-    let pc = f64::from(fraction) * 100.0;
+    // Scaled in f32 first, so 0.01 is 1%, not 0.99999998%.
+    let pc = f64::from(fraction * 100.0);
     if pc >= 10.0 {
         format!("{pc:.1}%")
     } else if pc > 0.0 {
