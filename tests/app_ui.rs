@@ -230,6 +230,10 @@ fn add_a_sphere_change_its_material_save_and_load_in_a_fresh_app() {
     let _ = std::fs::remove_file(&file);
 
     let mut harness = harness();
+    // Tall enough that the Material section's preset combo (below Shading model, Radiosity
+    // and Split view, and the second object's row) is on screen to be clicked.
+    harness.set_size(egui::vec2(1200.0, 1400.0));
+    harness.run_steps(2);
     harness.get_by_label("add object").click();
     harness.run_steps(2);
     harness.get_by_label("sphere").click();
