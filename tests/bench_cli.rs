@@ -272,8 +272,16 @@ fn a_scene_file_is_measured_with_every_model() {
 fn bad_arguments_are_named_with_exit_code_2() {
     let dir = out_dir("bench_bad");
     let missing_dir = dir.join("no/such/dir/out.json");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 8] = [
         (&["bench", "--frames", "0"], "--frames 0"),
+        (
+            &["bench", "--case", "radiosity", "--size", "64x64"],
+            "--case radiosity times shots",
+        ),
+        (
+            &["bench", "--case", "radiosity", "--frames", "0"],
+            "--frames 0",
+        ),
         (&["bench", "--warmup", "100000"], "--warmup 100000"),
         (&["bench", "--size", "0x5"], "0x5"),
         (&["bench", "--out", "results.txt"], "results.txt"),

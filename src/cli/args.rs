@@ -55,6 +55,58 @@ pub enum Command {
     /// Measure what each shading model costs on the GPU, without a window or vsync.
     #[command(long_about = BENCH_ABOUT)]
     Bench(BenchArgs),
+    /// Solve the scene's global illumination by radiosity and render the solution to a PNG
+    /// file, without a window.
+    #[command(long_about = RADIOSITY_ABOUT)]
+    Radiosity(RadiosityArgs),
+}
+
+const RADIOSITY_ABOUT: &str = "Solve the scene's global illumination by radiosity and render \
+the solution to a PNG file, without a window.
+
+Progressive refinement (Cohen, Chen, Wallace & Greenberg 1988): each step shoots the patch with
+the most unshot power to every patch it sees. The patches are the objects' meshes split by each
+object's patch_subdivision; a material's diffuse colour is its reflectance and its emission
+what it emits. Progress (steps, the share of the emitted power still unshot, steps per second)
+goes to stderr. Left out, the stop criterion, method and view are the scene's
+settings.radiosity.
+
+Example: shadelab radiosity --scene assets/scenes/cornell-box.ron --out box.png";
+
+#[derive(Debug, Args)]
+pub struct RadiosityArgs {
+    /// Scene file (RON), e.g. assets/scenes/cornell-box.ron. Something in it must emit (a
+    /// material's emission), and every reflectance (diffuse colour) must be below 1.
+    #[arg(long, value_name = "FILE")]
+    pub scene: PathBuf,
+    /// Stop after N shots (default: the scene's stop criterion). --steps 0 renders direct
+    /// lighting only: the scene's shading model and lights, no solution.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub steps: Option<String>,
+    /// Stop once the unshot power is below FRACTION of the power emitted, 0 < FRACTION < 1
+    /// (e.g. 0.01); instead of --steps.
+    #[arg(long, value_name = "FRACTION", allow_negative_numbers = true)]
+    pub until: Option<String>,
+    /// How form factors are computed: hemicube (the scene drawn on the GPU from each shooting
+    /// patch) or raycast (rays on the CPU, the reference). Default: the scene's.
+    #[arg(long, value_name = "METHOD")]
+    pub method: Option<String>,
+    /// What the image shows: radiosity (the solution per vertex, Gouraud-interpolated),
+    /// direct (the shading model's local lighting), direct-plus-indirect (local lighting plus
+    /// the solution's indirect part) or patches (each patch flat in its radiosity). Default:
+    /// the scene's view, or radiosity where the scene's is direct.
+    #[arg(long, value_name = "VIEW")]
+    pub view: Option<String>,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "512x512")]
+    pub size: String,
+    /// Output PNG file.
+    #[arg(long, value_name = "FILE.png")]
+    pub out: PathBuf,
+    /// Also write the solution's radiosity per vertex to FILE as CSV (see the README for the
+    /// columns).
+    #[arg(long, value_name = "FILE.csv")]
+    pub save_solution: Option<PathBuf>,
 }
 
 const BENCH_ABOUT: &str =
@@ -83,6 +135,11 @@ spot light, six per point light), the median GPU time of all of them together
 none). What the adapter cannot measure, or a pass that did not run, is reported as not
 supported, null or an empty field, never as zero.
 
+--case radiosity times radiosity shots instead of frames: the Cornell box with every
+object's patch_subdivision x0.5, x1, x2 and x4 (229 to 14,656 patches), hemicube against ray
+cast, the wall time per shot (form factors and the update) and the hemicube's GPU time per
+shot. It is not part of the sweep: its rows are shots, not frames, with their own columns.
+
 Output: a table on stdout (adapter and backend in its header), progress on stderr. With
 --json or --csv, JSON or CSV goes to stdout instead; with --out FILE it goes to FILE and the
 table still goes to stdout.";
@@ -110,7 +167,10 @@ pub struct BenchArgs {
     /// a 1920×1080 frame's height, point lights in front of it), or shadows
     /// (assets/scenes/shadows.ron at 1280×720 with no shadows, shadow maps at 256…4096 texels,
     /// each PCF kernel at 2048, SSAO, and maps with SSAO; the unlit baseline, Phong and
-    /// Gouraud; the shadow and AO passes timed on their own).
+    /// Gouraud; the shadow and AO passes timed on their own), or radiosity (the time per
+    /// shot of assets/scenes/cornell-box.ron with every object's patch_subdivision ×0.5, ×1,
+    /// ×2 and ×4, hemicube against ray cast, and the hemicube's GPU time per shot; --frames and
+    /// --warmup count shots, default 10 and 2; with --quick ×0.5 and ×1, 3 shots).
     #[arg(long, value_name = "NAME")]
     pub case: Option<String>,
     /// Point lights in --case, 1..=8 (default 1).

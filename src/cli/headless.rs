@@ -1,4 +1,4 @@
-//! `render` and `bench` need no window system, and say nothing about one on stderr.
+//! `render`, `bench` and `radiosity` need no window system, and say nothing about one on stderr.
 //!
 //! wgpu's Vulkan backend enables every window-system extension the driver has
 //! (`VK_KHR_wayland_surface` among them) on every instance, and wgpu offers no way to leave

@@ -1,10 +1,12 @@
-//! The command line: the window by default, `shadelab render`, `shadelab bench`. It checks
+//! The command line: the window by default, `shadelab render`, `shadelab bench`,
+//! `shadelab radiosity`. It checks
 //! what the user typed and hands the rest of the crate plain values (the app's options, a
 //! scene, a size); nothing outside `cli` knows a flag.
 
 mod args;
 mod bench;
 mod headless;
+mod radiosity_command;
 mod render_command;
 mod window_command;
 
@@ -12,7 +14,9 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{AoFlag, BenchArgs, Cli, Command, RenderArgs, ShadowsFlag, WindowArgs, parse_size};
+pub use args::{
+    AoFlag, BenchArgs, Cli, Command, RadiosityArgs, RenderArgs, ShadowsFlag, WindowArgs, parse_size,
+};
 
 /// A problem with what the user typed: exit code 2, one line on stderr.
 #[derive(Debug, thiserror::Error)]
@@ -31,12 +35,16 @@ pub fn main() -> ExitCode {
         crate::app::file_dialog::native::RecordingLogger::new(Box::new(logger)),
     ));
     let cli = Cli::parse();
-    if matches!(cli.command, Some(Command::Render(_) | Command::Bench(_))) {
+    if matches!(
+        cli.command,
+        Some(Command::Render(_) | Command::Bench(_) | Command::Radiosity(_))
+    ) {
         headless::without_window_system();
     }
     let result = match cli.command {
         Some(Command::Render(args)) => render_command::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Radiosity(args)) => radiosity_command::run(&args),
         None => window_command::run(&cli.window),
     };
     match result {

@@ -5,17 +5,20 @@
 //! - [`timed_frame`]: one frame, prepare + encode timed on the CPU, then submit and wait.
 //! - [`Samples`]: what one mode measured in one case; [`stats`]: medians and percentiles.
 //! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON.
+//! - [`RadiosityReport`]: what a radiosity shot costs, per patch count and method.
 //!
 //! It knows the renderer and the scene, never the window or the command line: both of those
 //! schedule the frames their own way and hand the samples here.
 
 mod csv;
 mod frame;
+mod radiosity_report;
 mod report;
 mod samples;
 pub mod stats;
 
 pub use frame::{FrameTimes, MeasureError, timed_frame};
+pub use radiosity_report::{RadiosityReport, RadiosityRow, ShotSamples};
 pub use report::{
     CaseInfo, CaseLighting, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name,
 };

@@ -26,9 +26,11 @@ pub struct Case {
 }
 
 /// The named cases `--case` takes.
-pub const NAMED_CASES: [&str; 2] = [SPHERE_FILL, SHADOWS];
+pub const NAMED_CASES: [&str; 3] = [SPHERE_FILL, SHADOWS, RADIOSITY];
 const SPHERE_FILL: &str = "sphere-fill";
 const SHADOWS: &str = "shadows";
+/// Times radiosity shots rather than frames: see `super::radiosity`.
+pub const RADIOSITY: &str = "radiosity";
 /// assets/scenes/shadows.ron, built in so the bench runs anywhere.
 const SHADOWS_SCENE: &str = include_str!("../../../assets/scenes/shadows.ron");
 /// The shadow sweep's map sides, and its frame unless --size says otherwise.

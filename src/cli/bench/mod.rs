@@ -3,10 +3,12 @@
 //! A case is one scene at one size ([`cases`]). In each case the unlit baseline and every model
 //! get warm-up frames, then take turns for the measured frames ([`sweep`]); the samples,
 //! statistics and the CSV and JSON come from the shared core in [`crate::measure`], the table
-//! for people from [`table`].
+//! for people from [`table`]. `--case radiosity` times radiosity shots instead of frames, with
+//! its own rows ([`radiosity`]).
 
 mod cases;
 mod progress;
+mod radiosity;
 mod sweep;
 mod table;
 
@@ -45,6 +47,9 @@ enum Format {
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     // Every argument is checked before the GPU is touched.
     let (format, out) = output_choice(args)?;
+    if args.case.as_deref() == Some(cases::RADIOSITY) {
+        return run_radiosity(args, format, out);
+    }
     let frames = args
         .frames
         .unwrap_or(if args.quick { QUICK_FRAMES } else { FRAMES });
@@ -87,16 +92,81 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         eprintln!("shadelab: warning: {warning}");
     }
     let report = sweep::measure(&gpu, &cases, warmup, frames)?;
+    emit(
+        format,
+        out.as_deref(),
+        || report.to_json(),
+        || report.to_csv(),
+        || table::to_table(&report),
+    )
+}
 
-    match (&out, format) {
-        (Some(path), Format::Json) => write_file(path, &report.to_json())?,
-        (Some(path), Format::Csv) => write_file(path, &report.to_csv())?,
+/// `--case radiosity`: the shots of a solution at each patch count, by each method. `--frames`
+/// and `--warmup` count shots here.
+fn run_radiosity(args: &BenchArgs, format: Format, out: Option<PathBuf>) -> anyhow::Result<()> {
+    if args.size.is_some() || args.lights.is_some() || args.detail.is_some() {
+        return Err(UsageError(
+            "--size, --lights and --detail are for the frame cases: --case radiosity times shots \
+             on assets/scenes/cornell-box.ron at its own patch counts"
+                .into(),
+        )
+        .into());
+    }
+    let shots = args.frames.unwrap_or(if args.quick {
+        radiosity::QUICK_SHOTS
+    } else {
+        radiosity::SHOTS
+    });
+    if !(1..=MAX_FRAMES).contains(&shots) {
+        return Err(UsageError(format!(
+            "bad --frames {shots} (shots per radiosity case): expected 1..={MAX_FRAMES}"
+        ))
+        .into());
+    }
+    let warmup = args.warmup.unwrap_or(if args.quick {
+        radiosity::QUICK_WARMUP
+    } else {
+        radiosity::WARMUP
+    });
+    if warmup > MAX_WARMUP {
+        return Err(UsageError(format!("bad --warmup {warmup}: expected 0..={MAX_WARMUP}")).into());
+    }
+    let scales: &[f32] = if args.quick {
+        &radiosity::QUICK_SCALES
+    } else {
+        &radiosity::SCALES
+    };
+    let gpu = GpuContext::headless()?;
+    if let Some(warning) = gpu.driver_warning() {
+        eprintln!("shadelab: warning: {warning}");
+    }
+    let report = radiosity::measure(&gpu, scales, warmup, shots)?;
+    emit(
+        format,
+        out.as_deref(),
+        || report.to_json(),
+        || report.to_csv(),
+        || radiosity::to_table(&report),
+    )
+}
+
+/// The JSON or CSV to `--out` (the table then to stdout) or to stdout.
+fn emit(
+    format: Format,
+    out: Option<&Path>,
+    json: impl Fn() -> String,
+    csv: impl Fn() -> String,
+    table: impl Fn() -> String,
+) -> anyhow::Result<()> {
+    match (out, format) {
+        (Some(path), Format::Json) => write_file(path, &json())?,
+        (Some(path), Format::Csv) => write_file(path, &csv())?,
         _ => {}
     }
-    let stdout = match (&out, format) {
-        (None, Format::Json) => report.to_json(),
-        (None, Format::Csv) => report.to_csv(),
-        _ => table::to_table(&report),
+    let stdout = match (out, format) {
+        (None, Format::Json) => json(),
+        (None, Format::Csv) => csv(),
+        _ => table(),
     };
     let mut lock = std::io::stdout().lock();
     lock.write_all(stdout.as_bytes())
