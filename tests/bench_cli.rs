@@ -374,3 +374,46 @@ fn the_sphere_fill_case_measures_each_kind_of_pipeline_in_one_run() {
         text(&bad.stderr)
     );
 }
+
+/// `bench --case radiosity --quick`: a row per patch count and method, each with its shots
+/// timed, and a GPU time for the hemicube only (where the adapter has timestamps).
+#[test]
+fn the_radiosity_case_times_shots_by_patch_count_and_method() {
+    let output = shadelab(&["bench", "--case", "radiosity", "--quick", "--json"]);
+    succeeded(&output);
+    let report = json(&output);
+    let rows = rows(&report);
+    let found: Vec<(u64, &str)> = rows
+        .iter()
+        .map(|r| {
+            (
+                r["patches"].as_u64().unwrap_or(0),
+                r["method"].as_str().unwrap_or(""),
+            )
+        })
+        .collect();
+    // The Cornell box as it ships has 916 patches; ×0.5 halves every subdivision: 229.
+    assert_eq!(
+        found,
+        [
+            (229, "hemicube"),
+            (229, "raycast"),
+            (916, "hemicube"),
+            (916, "raycast")
+        ],
+        "{report:#}"
+    );
+    let timestamps = report["gpu_time"]["supported"].as_bool();
+    for r in rows {
+        assert_eq!(r["shots"], report["measured_shots"], "{r}");
+        assert!(r["shot_ms_median"].as_f64().is_some_and(|ms| ms > 0.0), "{r}");
+        let gpu = r["shot_gpu_ms_median"].as_f64();
+        if r["method"] == "raycast" {
+            assert!(gpu.is_none(), "the ray caster uses no GPU: {r}");
+        } else {
+            assert_eq!(gpu.is_some(), timestamps == Some(true), "{r}");
+        }
+        let unshot = r["unshot_fraction"].as_f64().unwrap_or(1.0);
+        assert!(unshot < 1.0, "the lamp has shot: {r}");
+    }
+}
