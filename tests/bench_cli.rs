@@ -406,7 +406,10 @@ fn the_radiosity_case_times_shots_by_patch_count_and_method() {
     let timestamps = report["gpu_time"]["supported"].as_bool();
     for r in rows {
         assert_eq!(r["shots"], report["measured_shots"], "{r}");
-        assert!(r["shot_ms_median"].as_f64().is_some_and(|ms| ms > 0.0), "{r}");
+        assert!(
+            r["shot_ms_median"].as_f64().is_some_and(|ms| ms > 0.0),
+            "{r}"
+        );
         let gpu = r["shot_gpu_ms_median"].as_f64();
         if r["method"] == "raycast" {
             assert!(gpu.is_none(), "the ray caster uses no GPU: {r}");

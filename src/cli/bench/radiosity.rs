@@ -41,14 +41,15 @@ pub fn scaled_scene(scale: f32) -> Scene {
 
 /// A form-factor source with what the bench reads from it besides the factors.
 enum Source {
-    Hemicube(HemicubeFormFactors),
+    // Boxed: the hemicube holds its GPU objects inline.
+    Hemicube(Box<HemicubeFormFactors>),
     Raycast(RaycastFormFactors),
 }
 
 impl Source {
     fn factors(&mut self) -> &mut dyn FormFactors {
         match self {
-            Source::Hemicube(s) => s,
+            Source::Hemicube(s) => s.as_mut(),
             Source::Raycast(s) => s,
         }
     }
@@ -101,12 +102,12 @@ pub fn measure(
             let mut solver = Solver::new(mesh.clone(), &names)?;
             let start = Instant::now();
             let mut source = match method {
-                FormFactorMethod::Hemicube => Source::Hemicube(HemicubeFormFactors::new(
+                FormFactorMethod::Hemicube => Source::Hemicube(Box::new(HemicubeFormFactors::new(
                     &gpu.device,
                     &gpu.queue,
                     mesh.clone(),
                     settings.hemicube_resolution,
-                )?),
+                )?)),
                 FormFactorMethod::Raycast => Source::Raycast(RaycastFormFactors::new(
                     mesh.clone(),
                     settings.raycast_samples,
