@@ -200,6 +200,16 @@ fn an_autosave_killed_half_way_always_leaves_a_version_that_reads() {
             .stderr(Stdio::null())
             .spawn()
             .expect("spawn autosaver");
+        if kills == 0 {
+            // The first child must have written once before anything can be found: on a loaded
+            // machine starting the test binary alone can take longer than the kill delay.
+            let waiting = Instant::now();
+            while std::fs::read_dir(&dir).expect("dir").next().is_none()
+                && waiting.elapsed() < Duration::from_secs(20)
+            {
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
         std::thread::sleep(Duration::from_millis(40 + (kills * 7) % 50));
         child.kill().expect("kill autosaver");
         child.wait().expect("reap autosaver");
