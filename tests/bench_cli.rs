@@ -272,8 +272,16 @@ fn a_scene_file_is_measured_with_every_model() {
 fn bad_arguments_are_named_with_exit_code_2() {
     let dir = out_dir("bench_bad");
     let missing_dir = dir.join("no/such/dir/out.json");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 8] = [
         (&["bench", "--frames", "0"], "--frames 0"),
+        (
+            &["bench", "--case", "radiosity", "--size", "64x64"],
+            "--case radiosity times shots",
+        ),
+        (
+            &["bench", "--case", "radiosity", "--frames", "0"],
+            "--frames 0",
+        ),
         (&["bench", "--warmup", "100000"], "--warmup 100000"),
         (&["bench", "--size", "0x5"], "0x5"),
         (&["bench", "--out", "results.txt"], "results.txt"),
@@ -365,4 +373,50 @@ fn the_sphere_fill_case_measures_each_kind_of_pipeline_in_one_run() {
         "{}",
         text(&bad.stderr)
     );
+}
+
+/// `bench --case radiosity --quick`: a row per patch count and method, each with its shots
+/// timed, and a GPU time for the hemicube only (where the adapter has timestamps).
+#[test]
+fn the_radiosity_case_times_shots_by_patch_count_and_method() {
+    let output = shadelab(&["bench", "--case", "radiosity", "--quick", "--json"]);
+    succeeded(&output);
+    let report = json(&output);
+    let rows = rows(&report);
+    let found: Vec<(u64, &str)> = rows
+        .iter()
+        .map(|r| {
+            (
+                r["patches"].as_u64().unwrap_or(0),
+                r["method"].as_str().unwrap_or(""),
+            )
+        })
+        .collect();
+    // The Cornell box as it ships has 916 patches; ×0.5 halves every subdivision: 229.
+    assert_eq!(
+        found,
+        [
+            (229, "hemicube"),
+            (229, "raycast"),
+            (916, "hemicube"),
+            (916, "raycast")
+        ],
+        "{report:#}"
+    );
+    let timestamps = report["gpu_time"]["supported"].as_bool();
+    for r in rows {
+        assert_eq!(r["shots"], report["measured_shots"], "{r}");
+        assert!(
+            r["shot_ms_median"].as_f64().is_some_and(|ms| ms > 0.0),
+            "{r}"
+        );
+        let gpu = r["shot_gpu_ms_median"].as_f64();
+        if r["method"] == "raycast" {
+            assert!(gpu.is_none(), "the ray caster uses no GPU: {r}");
+        } else {
+            assert_eq!(gpu.is_some(), timestamps == Some(true), "{r}");
+        }
+        let unshot = r["unshot_fraction"].as_f64().unwrap_or(1.0);
+        assert!(unshot < 1.0, "the lamp has shot: {r}");
+    }
 }
