@@ -69,8 +69,11 @@ fn status(app: &ShadelabApp) -> JobStatus {
 
 #[test]
 fn start_pause_step_and_reset_act_on_the_solution() {
-    let mut harness = opened(cornell(StopCriterion::Steps(1_000_000)));
-    harness.get_by_label(NOT_STARTED);
+    // With the direct view nothing starts by itself.
+    let mut scene = cornell(StopCriterion::Steps(1_000_000));
+    scene.settings.radiosity.view = RadiosityView::Direct;
+    let mut harness = opened(scene);
+    harness.get_by_label("Not started: press Start, or Step for one shot.");
     assert!(
         harness.query_by_label(CONVERGENCE).is_none(),
         "no plot before any step"
@@ -118,6 +121,20 @@ fn start_pause_step_and_reset_act_on_the_solution() {
     assert_eq!(status(harness.state()), JobStatus::Idle);
     assert_eq!(steps(harness.state()), 0);
     assert!(harness.state().radiosity().frame().is_none());
+    harness.get_by_label(NOT_STARTED);
+}
+
+/// Opening a scene whose view shows the solution starts it, so the view is not left black;
+/// Reset leaves it stopped.
+#[test]
+fn a_scene_opened_in_a_radiosity_view_starts_solving() {
+    let mut harness = opened(cornell(StopCriterion::Steps(1_000_000)));
+    until(&mut harness, "steps without pressing Start", |app| {
+        steps(app) >= 2
+    });
+    harness.get_by_label("Reset").click();
+    harness.run_steps(3);
+    assert_eq!(status(harness.state()), JobStatus::Idle);
     harness.get_by_label(NOT_STARTED);
 }
 
@@ -209,10 +226,6 @@ fn the_section_writes_the_method_view_and_stop_criterion() {
         .get_by_role_and_label(Role::Slider, "rays per patch")
         .set_value_accesskit(32.0);
     harness.run_steps(2);
-    harness.get_by_label("view").click();
-    harness.run_steps(2);
-    harness.get_by_label("Patches (flat)").click();
-    harness.run_steps(2);
     harness.get_by_label("after").click();
     harness.run_steps(2);
     harness
@@ -222,7 +235,6 @@ fn the_section_writes_the_method_view_and_stop_criterion() {
     let r = &harness.state().state.scene.settings.radiosity;
     assert_eq!(r.method, FormFactorMethod::Raycast);
     assert_eq!(r.raycast_samples, 32);
-    assert_eq!(r.view, RadiosityView::Patches);
     assert_eq!(r.stop, StopCriterion::Steps(250));
     // Back to the hemicube: its resolution combo offers the powers of two.
     harness.get_by_label("form factors").click();
@@ -242,6 +254,16 @@ fn the_section_writes_the_method_view_and_stop_criterion() {
             .radiosity
             .hemicube_resolution,
         64
+    );
+    // Last, as it starts the solution (which fails here: nothing emits) and the error line
+    // moves what is below it.
+    harness.get_by_label("view").click();
+    harness.run_steps(2);
+    harness.get_by_label("Patches (flat)").click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.scene.settings.radiosity.view,
+        RadiosityView::Patches
     );
 }
 

@@ -41,8 +41,8 @@ upper bound (a lamp's is its emission), so a scene may need more or less than 1.
 pub const PLOT_TIP: &str = "Unshot light over emitted light after each step, on a log scale \
 (the dashed line is the stop criterion). A straight line on this scale means it falls \
 geometrically. Hover the line for a step's value.";
-pub const SHOT_TIP: &str = "The light shot so far over the light emitted. Above 100% once \
-reflected light is shot again; at most 1/(1 − the highest reflectance).";
+pub const SHOT_TIP: &str = "The light shot so far, as a share of all the light in the \
+solution: what has been shot plus what is still unshot. It rises towards 100%.";
 pub const UNSHOT_TIP: &str = "The light received but not yet shot on, over the light emitted: \
 what the solution still lacks. It only falls.";
 
@@ -165,7 +165,7 @@ fn progress(ui: &mut Ui, latest: &Published) {
             ui.label(format!("{:.1}", p.steps_per_second));
             ui.end_row();
             ui.label("shot").on_hover_text(SHOT_TIP);
-            ui.label(format!("{:.1}% of emitted", p.shot_of_emitted * 100.0))
+            ui.label(format!("{:.1}%", p.shot_share * 100.0))
                 .on_hover_text(SHOT_TIP);
             ui.label("unshot").on_hover_text(UNSHOT_TIP);
             ui.label(percent(p.unshot_fraction))

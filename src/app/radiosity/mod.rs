@@ -22,7 +22,7 @@ use std::sync::{Arc, Mutex};
 use glam::Vec3;
 
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame};
-use crate::scene::{FormFactorMethod, MeshKind, Scene, StopCriterion, Transform};
+use crate::scene::{FormFactorMethod, MeshKind, RadiosityView, Scene, StopCriterion, Transform};
 
 pub use sources::form_factors;
 pub use worker::{Command, PUBLISH_INTERVAL, Phase, Progress, Published, sentence};
@@ -159,6 +159,10 @@ pub struct RadiosityJob {
     latest: Published,
     /// Solutions started, for the tests of restarts.
     started: u64,
+    /// The view and solve key last seen while idle: choosing a view that shows the solution,
+    /// or opening a scene with one, starts it (a black view until Start would be a trap), but
+    /// Reset does not start it again.
+    idle_seen: Option<(RadiosityView, SolveKey)>,
 }
 
 impl RadiosityJob {
@@ -180,6 +184,7 @@ impl RadiosityJob {
             sent_stop: None,
             latest: Published::default(),
             started: 0,
+            idle_seen: None,
         }
     }
 
@@ -225,6 +230,14 @@ impl RadiosityJob {
             self.latest.clone_from(&published);
         }
         if !self.armed {
+            let seen = (scene.settings.radiosity.view, SolveKey::of(scene));
+            let shows_solution = seen.0 != RadiosityView::Direct;
+            if self.idle_seen.as_ref() != Some(&seen) {
+                self.idle_seen = Some(seen);
+                if shows_solution {
+                    self.command(UserCommand::Start, scene);
+                }
+            }
             return;
         }
         let key = SolveKey::of(scene);
@@ -271,6 +284,7 @@ impl RadiosityJob {
                 }
             }
             UserCommand::Reset => {
+                self.idle_seen = Some((scene.settings.radiosity.view, SolveKey::of(scene)));
                 self.worker = None;
                 self.armed = false;
                 self.running = false;

@@ -80,7 +80,7 @@ fn start_shoots_until_the_stop_criterion_then_reset_forgets_it() {
     // A cube of 6 faces at 2×2 patches each.
     assert_eq!(latest.progress.patches, 24);
     assert!(latest.progress.unshot_fraction < 1.0);
-    assert!(latest.progress.shot_of_emitted > 0.0);
+    assert!(latest.progress.shot_share > 0.0 && latest.progress.shot_share < 1.0);
     assert_eq!(latest.convergence.len(), 6, "step 0 and one point per shot");
     let frame = job.frame().expect("a frame");
     assert_eq!(frame.solution.steps, 5);

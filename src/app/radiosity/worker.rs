@@ -36,9 +36,9 @@ pub struct Progress {
     pub steps: u32,
     /// Over the current run (since the last Start), 0 before a run has shot.
     pub steps_per_second: f32,
-    /// The power shot so far over the power emitted: above 1 once reflected light is shot
-    /// again, and below 1/(1 − ρ_max).
-    pub shot_of_emitted: f32,
+    /// The power shot so far over all that has entered the solution (shot + still unshot):
+    /// 0 before the first shot, rising towards 1.
+    pub shot_share: f32,
     /// Unshot power over emitted power: 1 before the first shot, towards 0.
     pub unshot_fraction: f32,
     pub patches: usize,
@@ -197,7 +197,7 @@ impl Solving {
         Progress {
             steps: s.steps(),
             steps_per_second: self.last_rate,
-            shot_of_emitted: s.shot_power() / s.emitted_power(),
+            shot_share: s.shot_power() / (s.shot_power() + s.unshot_power()),
             unshot_fraction: s.unshot_fraction(),
             patches: s.mesh().patches.len(),
         }
