@@ -2,12 +2,10 @@
 //! the red wall onto the floor, the ceiling (which the lamp cannot see) is lit, and neither
 //! happens with `--steps 0`. The regions are found from the scene's camera, not from pixels.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use common::{fresh_output_dir as out_dir, run_shadelab as shadelab};
+use crate::common::{fresh_output_dir as out_dir, run_shadelab as shadelab};
 use glam::Vec3;
 
 const SIZE: u32 = 96;

@@ -3,7 +3,7 @@
 //! direct + indirect is the lit pass plus the indirect light, and a new solution on the same
 //! mesh creates no GPU object.
 
-mod common;
+use crate::common;
 
 use std::sync::Arc;
 

@@ -3,11 +3,11 @@
 //! sentence, and the convergence plot appears once there are steps. Ray-cast form factors
 //! throughout (the hemicube's own tests are in tests/radiosity/).
 
-mod common;
+use crate::common;
 
 use std::time::{Duration, Instant};
 
-use common::explorer::explorer;
+use crate::common::explorer::explorer;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
