@@ -8,10 +8,11 @@ use glam::Vec3;
 use shadelab::radiosity::NO_CORNER;
 use shadelab::radiosity::{FormFactors, PatchMesh, Solver};
 use shadelab::render::{HemicubeFormFactors, RenderError};
-use shadelab::scene::{Material, MeshKind, Object, Scene, Transform, load_scene_file};
+use shadelab::scene::{Material, load_scene_file};
 use shadelab::shading::trace::{Bvh, BvhTriangle, Occluders};
 
 use super::common::gpu;
+use super::scenes::{closed_box, grey, parallel_rectangles, plane, scene_of};
 
 fn hemicube(mesh: &Arc<PatchMesh>, resolution: u32) -> HemicubeFormFactors {
     let gpu = gpu();
@@ -19,53 +20,10 @@ fn hemicube(mesh: &Arc<PatchMesh>, resolution: u32) -> HemicubeFormFactors {
         .expect("hemicube")
 }
 
-/// A 2 × 2 plane (the `plane` mesh, facing +Y before `rotation`) cut `patches` × `patches`.
-fn plane(
-    name: &str,
-    translation: Vec3,
-    rotation: Vec3,
-    patches: u32,
-    material: Material,
-) -> Object {
-    Object {
-        name: name.into(),
-        mesh: MeshKind::Plane { subdivisions: 1 },
-        transform: Transform {
-            translation,
-            rotation,
-            ..Transform::default()
-        },
-        material,
-        patch_subdivision: patches,
-        ..Object::default()
-    }
-}
-
-fn scene_of(objects: Vec<Object>) -> Scene {
-    Scene {
-        objects,
-        ..Scene::default()
-    }
-}
-
 fn row(source: &mut HemicubeFormFactors, shooter: usize, n: usize) -> Vec<f32> {
     let mut out = vec![0.0; n];
     source.row(shooter, &mut out).expect("form factors");
     out
-}
-
-/// Howell's catalogue of configuration factors, C-11: between directly opposed parallel
-/// rectangles a × b at distance c, with X = a/c, Y = b/c,
-/// F = 2/(πXY) · { ln √((1+X²)(1+Y²)/(1+X²+Y²)) + X√(1+Y²) atan(X/√(1+Y²))
-///               + Y√(1+X²) atan(Y/√(1+X²)) − X atan X − Y atan Y }.
-fn parallel_rectangles(a: f64, b: f64, c: f64) -> f64 {
-    let (x, y) = (a / c, b / c);
-    let (x2, y2) = (x * x, y * y);
-    let log = (((1.0 + x2) * (1.0 + y2)) / (1.0 + x2 + y2)).sqrt().ln();
-    let sx = (1.0 + y2).sqrt();
-    let sy = (1.0 + x2).sqrt();
-    2.0 / (std::f64::consts::PI * x * y)
-        * (log + x * sx * (x / sx).atan() + y * sy * (y / sy).atan() - x * x.atan() - y * y.atan())
 }
 
 /// Two 2 × 2 squares 2 apart, facing each other (X = Y = 1: F ≈ 0.19982). The shooting square
@@ -80,15 +38,17 @@ fn hemicube_parallel_coaxial_squares_match_the_closed_form_within_one_percent() 
             "below",
             Vec3::ZERO,
             Vec3::ZERO,
+            1.0,
             SHOOTING_PATCHES,
-            Material::default(),
+            &Material::default(),
         ),
         plane(
             "above",
             Vec3::new(0.0, 2.0, 0.0),
             Vec3::new(180.0, 0.0, 0.0),
+            1.0,
             1,
-            Material::default(),
+            &Material::default(),
         ),
     ]);
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
@@ -126,26 +86,6 @@ fn hemicube_parallel_coaxial_squares_match_the_closed_form_within_one_percent() 
     );
 }
 
-/// The six inward-facing sides of a 2-unit cube, each cut `patches` × `patches`, all of
-/// reflectance `rho` and emission `emission`.
-fn furnace(patches: u32, rho: f32, emission: f32) -> Scene {
-    let material = Material {
-        diffuse: Vec3::splat(rho),
-        emission: Vec3::splat(emission),
-        ..Material::default()
-    };
-    let side =
-        |name: &str, at: Vec3, rotation: Vec3| plane(name, at, rotation, patches, material.clone());
-    scene_of(vec![
-        side("floor", Vec3::NEG_Y, Vec3::ZERO),
-        side("ceiling", Vec3::Y, Vec3::new(180.0, 0.0, 0.0)),
-        side("left", Vec3::NEG_X, Vec3::new(0.0, 0.0, -90.0)),
-        side("right", Vec3::X, Vec3::new(0.0, 0.0, 90.0)),
-        side("back", Vec3::NEG_Z, Vec3::new(90.0, 0.0, 0.0)),
-        side("front", Vec3::Z, Vec3::new(-90.0, 0.0, 0.0)),
-    ])
-}
-
 /// In a closed box every texel of every hemicube sees a patch, so each row sums to 1; with
 /// every patch at reflectance ρ and emission E the solution is B = E / (1 − ρ) everywhere.
 /// 6 × 3 × 3 = 54 patches, resolution 64, 2 × 2 hemicubes per shooter, shot until 0.01% of
@@ -160,7 +100,7 @@ fn hemicube_furnace_converges_to_e_over_one_minus_rho() {
     const SHOOTER_SAMPLES: u32 = 2;
     const RHO: f32 = 0.5;
     const E: f32 = 1.0;
-    let scene = furnace(3, RHO, E);
+    let scene = closed_box(3, &grey(RHO, E));
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
     let n = mesh.patches.len();
     assert_eq!(n, 54);
@@ -332,7 +272,7 @@ fn hemicube_reciprocity_holds_on_cornell_box_pairs() {
 /// Every GPU object is made in `new`: shots create none.
 #[test]
 fn hemicube_shots_create_no_gpu_objects() {
-    let scene = furnace(2, 0.5, 1.0);
+    let scene = closed_box(2, &grey(0.5, 1.0));
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
     let mut source = hemicube(&mesh, 32);
     let before = source.resource_counts();
@@ -352,7 +292,7 @@ fn hemicube_shots_create_no_gpu_objects() {
 /// Resolutions that are not powers of two in 16..=1024 are refused, naming the number.
 #[test]
 fn hemicube_refuses_bad_resolutions() {
-    let scene = furnace(1, 0.5, 1.0);
+    let scene = closed_box(1, &grey(0.5, 1.0));
     let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
     let gpu = gpu();
     for bad in [0, 8, 100, 2048] {

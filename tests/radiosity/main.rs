@@ -12,5 +12,6 @@ mod bad_scenes;
 mod cli;
 mod cornell;
 mod hemicube;
+mod scenes;
 mod views;
 mod window;
