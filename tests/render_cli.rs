@@ -101,20 +101,7 @@ fn bad_arguments_are_named_and_write_nothing() {
         let mut all = vec!["render", "--out", out_arg];
         all.extend_from_slice(args);
         let result = shadelab(&all);
-        let message = stderr(&result);
-        assert_eq!(result.status.code(), Some(2), "{args:?}: {message}");
-        assert_eq!(
-            message.trim_end().lines().count(),
-            1,
-            "{args:?}: not one line: {message}"
-        );
-        for text in expected {
-            assert!(
-                message.contains(text),
-                "{args:?}: '{text}' missing from: {message}"
-            );
-        }
-        assert!(!message.contains("panicked"), "{args:?}: {message}");
+        common::assert_refused(&result, &format!("{args:?}"), expected);
         assert!(!out.exists(), "{args:?} left a file behind");
     }
 }

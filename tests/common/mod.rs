@@ -42,8 +42,20 @@ pub fn render(
     width: u32,
     height: u32,
 ) -> image::RgbaImage {
+    render_with_msaa(renderer, scene, model, width, height, Msaa::Off)
+}
+
+/// [`render`], with `msaa`.
+pub fn render_with_msaa(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    model: ShadingModel,
+    width: u32,
+    height: u32,
+    msaa: Msaa,
+) -> image::RgbaImage {
     let gpu = gpu();
-    let target = RenderTarget::new(&gpu.device, width, height, Msaa::Off).expect("render target");
+    let target = RenderTarget::new(&gpu.device, width, height, msaa).expect("render target");
     renderer.render(scene, model, &target).expect("render");
     if renderer.specialisation() != Specialisation::Generic {
         assert!(
@@ -102,4 +114,23 @@ pub fn fresh_output_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("create output dir");
     dir
+}
+
+/// Asserts that a command was refused as every bad input is: exit code 2, one line on stderr
+/// holding each of `expected`, no panic. `what` names the case in a failure.
+pub fn assert_refused(result: &std::process::Output, what: &str, expected: &[&str]) {
+    let message = String::from_utf8_lossy(&result.stderr);
+    assert_eq!(result.status.code(), Some(2), "{what}: {message}");
+    assert_eq!(
+        message.trim_end().lines().count(),
+        1,
+        "{what}: not one line: {message}"
+    );
+    for text in expected {
+        assert!(
+            message.contains(text),
+            "{what}: '{text}' missing from: {message}"
+        );
+    }
+    assert!(!message.contains("panicked"), "{what}: {message}");
 }

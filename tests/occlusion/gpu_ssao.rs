@@ -95,17 +95,7 @@ fn draw(
     model: ShadingModel,
     msaa: Msaa,
 ) -> image::RgbaImage {
-    let gpu = common::gpu();
-    let target = RenderTarget::new(&gpu.device, WIDTH, HEIGHT, msaa).expect("render target");
-    renderer.render(scene, model, &target).expect("render");
-    assert!(
-        renderer.wait_for_specialised(std::time::Duration::from_secs(120)),
-        "specialised pipelines still building after 120 s"
-    );
-    renderer.render(scene, model, &target).expect("render");
-    target
-        .read_rgba(&gpu.device, &gpu.queue)
-        .expect("read back")
+    common::render_with_msaa(renderer, scene, model, WIDTH, HEIGHT, msaa)
 }
 
 /// The pixel that world point `p` projects to, with the camera's own matrices.

@@ -269,20 +269,7 @@ fn bad_input_is_named_in_one_line_and_writes_nothing() {
         ];
         all.extend_from_slice(&args);
         let result = shadelab(&all);
-        let message = stderr(&result);
-        assert_eq!(result.status.code(), Some(2), "{args:?}: {message}");
-        assert_eq!(
-            message.trim_end().lines().count(),
-            1,
-            "{args:?}: not one line: {message}"
-        );
-        for text in expected {
-            assert!(
-                message.contains(text),
-                "{args:?}: '{text}' missing from: {message}"
-            );
-        }
-        assert!(!message.contains("panicked"), "{args:?}: {message}");
+        crate::common::assert_refused(&result, &format!("{args:?}"), &expected);
         assert!(
             !out.exists() && !csv.exists(),
             "{args:?} left a file behind"

@@ -75,14 +75,7 @@ fn frame(mesh: &Arc<PatchMesh>, solution: Solution) -> RadiosityFrame {
 fn draw(renderer: &mut Renderer, scene: &Scene, mode: DrawMode, msaa: Msaa) -> image::RgbaImage {
     let gpu = common::gpu();
     let target = RenderTarget::new(&gpu.device, SIZE, SIZE, msaa).expect("render target");
-    renderer.prepare(scene, target.aspect()).expect("prepare");
-    let mut encoder = gpu
-        .device
-        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("radiosity_views"),
-        });
-    renderer.encode_mode(&mut encoder, mode, &target);
-    gpu.queue.submit([encoder.finish()]);
+    renderer.render(scene, mode, &target).expect("render");
     target
         .read_rgba(&gpu.device, &gpu.queue)
         .expect("read back")
