@@ -8,7 +8,7 @@
 use std::time::Instant;
 
 use glam::Vec3;
-use shadelab::render::{DrawMode, GpuContext, Msaa, RenderTarget, Renderer};
+use shadelab::render::{DrawMode, FramePlan, GpuContext, Msaa, RenderTarget, Renderer};
 use shadelab::scene::{Light, Scene};
 use shadelab::shading::ShadingModel;
 
@@ -29,9 +29,10 @@ fn main() -> anyhow::Result<()> {
         let mut times = Vec::with_capacity(FRAMES_PER_SET);
         for _ in 0..FRAMES_PER_SET {
             let start = Instant::now();
-            renderer.prepare(&scene, target.aspect())?;
+            let mode = DrawMode::Lit(model);
+            renderer.prepare(&scene, &FramePlan::of(&target, &[mode]))?;
             let mut encoder = gpu.device.create_command_encoder(&Default::default());
-            renderer.encode_mode(&mut encoder, DrawMode::Lit(model), &target);
+            renderer.encode_mode(&mut encoder, mode, &target);
             let index = renderer.submit(encoder);
             gpu.device.poll(wgpu::PollType::Wait {
                 submission_index: Some(index),

@@ -1,11 +1,15 @@
-// Shared by every module the renderer compiles, after the generated prelude (the constants
-// Rust and WGSL share, written by src/render/shaders.rs). A lit model's module goes on with
-// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, then its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form
-// (diffuse/*.wgsl: `diffuse_factor`) and its evaluation's entry points (evaluation/*.wgsl:
-// `vs_main`, `fs_main`), as its row in src/shading/model.rs names them. Last comes the draw
-// part, generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
+// Shared by every module that draws the scene's objects, after the generated prelude (the
+// constants Rust and WGSL share, src/render/shaders/prelude.rs): the frame and object uniforms,
+// the vertex input, the transforms. What else a module is made of is its line in
+// src/render/shaders/catalogue.rs: a lit model goes on with output.wgsl (`encode_output`),
+// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, ambient_occlusion.wgsl (group 3), then
+// its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form (diffuse/*.wgsl: `diffuse_factor`)
+// and its evaluation's entry points (evaluation/*.wgsl: `vs_main`, `fs_main`), as its row in
+// src/shading/model.rs names them. A module with output.wgsl ends with the draw part,
+// generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
 // `draw_energy_normalised` and, for lit models, `each_light`; read from the frame uniforms in
-// the generic pipeline, written in as constants in a specialised one.
+// the generic pipeline, written in as constants in a specialised one. Nothing here calls the
+// draw part, so a depth or AO pass composes common.wgsl without one.
 // The layouts here mirror src/render/uniforms.rs; a test reflects them with naga.
 
 // One enabled light (the CPU leaves disabled ones out). 112 bytes, `LightUniform` in Rust.
@@ -115,20 +119,3 @@ fn normalize_or_zero(x: vec3<f32>) -> vec3<f32> {
     }
     return vec3<f32>(0.0);
 }
-
-fn linear_to_srgb(x: f32) -> f32 {
-    if x <= 0.0031308 {
-        return 12.92 * x;
-    }
-    return 1.055 * pow(x, 1.0 / 2.4) - 0.055;
-}
-
-// The value written to the 8-bit target: clamped, and sRGB-encoded in linear mode.
-fn encode_output(colour: vec3<f32>) -> vec4<f32> {
-    let c = clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0));
-    if draw_output() == OUTPUT_LINEAR {
-        return vec4<f32>(linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b), 1.0);
-    }
-    return vec4<f32>(c, 1.0);
-}
-

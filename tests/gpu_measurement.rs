@@ -7,8 +7,8 @@ mod common;
 use common::measuring::{all_modes, full_target_plane, measure, object, scene_of, target};
 use glam::Vec3;
 use shadelab::render::{
-    DrawMode, GpuTime, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement, PipelineStats,
-    RenderTarget, Renderer, Specialisation,
+    DrawMode, FramePlan, GpuTime, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement,
+    PipelineStats, RenderTarget, Renderer, Specialisation,
 };
 use shadelab::scene::{BlinnFactor, Light, MaterialLibrary, MeshKind, OutputMode, Scene};
 use shadelab::shading::ShadingModel;
@@ -145,7 +145,8 @@ fn results_arrive_late_through_a_bounded_ring_without_waiting() {
     let mut encoders = Vec::new();
     let mut ids = Vec::new();
     for _ in 0..=MEASUREMENT_RING {
-        renderer.prepare(&scene, target.aspect()).expect("prepare");
+        let plan = FramePlan::of(&target, &[DrawMode::Lit(ShadingModel::Phong)]);
+        renderer.prepare(&scene, &plan).expect("prepare");
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         ids.push(renderer.encode_measured(&mut encoder, ShadingModel::Phong, &target));
         encoders.push(encoder.finish());
@@ -177,7 +178,9 @@ fn results_arrive_late_through_a_bounded_ring_without_waiting() {
     for frame in 0..60 {
         let modes = all_modes();
         let mode = modes[frame % modes.len()];
-        renderer.prepare(&scene, target.aspect()).expect("prepare");
+        renderer
+            .prepare(&scene, &FramePlan::of(&target, &[mode]))
+            .expect("prepare");
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         match renderer.encode_measured(&mut encoder, mode, &target) {
             Some(id) => issued.push(id),
@@ -221,9 +224,11 @@ fn steady_state_frames_create_no_gpu_objects() {
 
     let frame = |renderer: &mut Renderer, scene: &Scene, i: usize| {
         let target = &targets[(i / 7) % 2];
-        renderer.prepare(scene, target.aspect()).expect("prepare");
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
         let mode = modes[i % modes.len()];
+        renderer
+            .prepare(scene, &FramePlan::of(target, &[mode]))
+            .expect("prepare");
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
         if i.is_multiple_of(3) {
             renderer.encode_measured(&mut encoder, mode, target);
         } else {
@@ -300,7 +305,9 @@ fn model_switches_build_no_pipelines() {
     for i in 0..40 {
         let modes = all_modes();
         let mode = modes[i % modes.len()];
-        renderer.prepare(&scene, target.aspect()).expect("prepare");
+        renderer
+            .prepare(&scene, &FramePlan::of(&target, &[mode]))
+            .expect("prepare");
         let mut encoder = common::gpu()
             .device
             .create_command_encoder(&Default::default());
@@ -320,7 +327,8 @@ fn the_unlit_baseline_draws_each_object_in_its_ambient_colour() {
     scene.objects[0].material.diffuse = Vec3::ONE;
     let gpu = common::gpu();
     let target = target(16, 16);
-    renderer.prepare(&scene, target.aspect()).expect("prepare");
+    let plan = FramePlan::of(&target, &[DrawMode::UnlitBaseline]);
+    renderer.prepare(&scene, &plan).expect("prepare");
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     renderer.encode_mode(&mut encoder, DrawMode::UnlitBaseline, &target);
     renderer.submit(encoder);

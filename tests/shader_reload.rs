@@ -119,15 +119,14 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let changed = files(&[PHONG_LOBE, "evaluation/per_fragment.wgsl"]);
     let report = renderer.reload_shader_files(&set, &changed);
     assert!(report.errors.is_empty(), "{report:?}");
-    // The lobe's users, then the other per-fragment models, in the table's order.
-    let mut rebuilt: Vec<&str> = PHONG_LOBE_USERS.to_vec();
-    rebuilt.extend(
-        ShadingModel::ALL
-            .into_iter()
-            .filter(|m| m.evaluation() == Evaluation::PerFragment)
-            .map(ShadingModel::name)
-            .filter(|name| !PHONG_LOBE_USERS.contains(name)),
-    );
+    // The lobe's users and the other per-fragment models, each once, in the table's order.
+    let rebuilt: Vec<&str> = ShadingModel::ALL
+        .into_iter()
+        .filter(|m| {
+            PHONG_LOBE_USERS.contains(&m.name()) || m.evaluation() == Evaluation::PerFragment
+        })
+        .map(ShadingModel::name)
+        .collect();
     assert_eq!(report.reloaded, rebuilt);
     assert_eq!(
         report.summary(),
@@ -182,18 +181,27 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
     let report = renderer.reload_shader_files(&set, &files(&["common.wgsl"]));
     assert!(report.errors.is_empty(), "{report:?}");
     let modules = report.reloaded.len() as u64;
-    assert_eq!(
-        modules,
-        ShadingModel::ALL.len() as u64 + 1,
-        "every model and unlit"
-    );
+    // Every module made with common.wgsl that the renderer builds: each model, the unlit pass,
+    // the wireframe, and the features' (shadow depth, SSAO's pre-pass, the radiosity views).
+    let mut expected: Vec<&str> = ShadingModel::ALL.map(ShadingModel::name).to_vec();
+    expected.extend([
+        "unlit",
+        "wireframe",
+        "shadow-depth",
+        "ao-prepass",
+        "radiosity",
+    ]);
+    assert_eq!(report.reloaded, expected);
+    // Built now: the scene passes and the wireframe, a shader module and a pipeline per MSAA
+    // setting each. The features have drawn nothing yet: they only take the new source.
+    let built = ShadingModel::ALL.len() as u64 + 2;
     assert_eq!(
         renderer.resources_created().total() - after.total(),
-        modules * 3
+        built * 3
     );
     assert_eq!(renderer.pipeline_count(), pipelines);
 
-    // A file no live module uses reloads nothing.
+    // A file none of the renderer's modules uses (the window's compositor's) reloads nothing.
     let report = renderer.reload_shader_files(&set, &files(&["composite.wgsl"]));
     assert_eq!(report, Default::default());
 
@@ -211,6 +219,59 @@ fn reloading_replaces_pipelines_and_common_reloads_every_module() {
     assert_eq!(
         ShaderSet::Dir(dir).files_differing_from_embedded(),
         vec!["common.wgsl"]
+    );
+}
+
+#[test]
+fn a_features_shader_is_live_too() {
+    // SSAO's blur edited to call everything fully occluded: the ambient term goes black.
+    let dir = shader_copy("shader_reload_feature");
+    let set = ShaderSet::Dir(dir.clone());
+    let gpu = common::gpu();
+    let (mut renderer, _) = Renderer::with_shaders(&gpu.device, &gpu.queue, &set);
+    let mut scene = Scene::default();
+    scene.settings.ambient_occlusion.technique = shadelab::scene::AoTechnique::Ssao;
+    scene.settings.term = shadelab::scene::TermView::Ambient;
+    let draw =
+        |renderer: &mut Renderer| common::render(renderer, &scene, ShadingModel::Phong, SIZE, SIZE);
+    let before = draw(&mut renderer);
+
+    let blur = dir.join("ambient_occlusion/blur.wgsl");
+    let text = std::fs::read_to_string(&blur).expect("read the blur");
+    let edited = text.replace(
+        "return vec4<f32>(select(own, sum / weight, weight > 0.0));",
+        "return vec4<f32>(0.0);",
+    );
+    assert_ne!(
+        edited, text,
+        "blur.wgsl's last line changed: update this test"
+    );
+    std::fs::write(&blur, edited).expect("write the blur");
+    let pipelines = renderer.resources_created().pipelines;
+    let report = renderer.reload_shader_files(&set, &files(&["ambient_occlusion/blur.wgsl"]));
+    assert!(report.errors.is_empty(), "{report:?}");
+    assert_eq!(report.reloaded, vec!["ao-blur"]);
+    assert_eq!(
+        renderer.resources_created().pipelines,
+        pipelines + 1,
+        "the blur's one pipeline, built again"
+    );
+    let after = draw(&mut renderer);
+    // The objects' pixels (the background is not occluded) are darker, none brighter.
+    let sum = |p: &image::Rgba<u8>| p.0[..3].iter().map(|&c| u32::from(c)).sum::<u32>();
+    let darker = before
+        .pixels()
+        .zip(after.pixels())
+        .filter(|(b, a)| sum(a) < sum(b))
+        .count();
+    let brighter = before
+        .pixels()
+        .zip(after.pixels())
+        .filter(|(b, a)| sum(a) > sum(b))
+        .count();
+    assert!(
+        darker > 100 && brighter == 0,
+        "the edited blur darkens the ambient term: {darker} pixels darker, {brighter} brighter"
     );
 }
 

@@ -7,7 +7,9 @@ mod common;
 use std::time::Duration;
 
 use glam::Vec3;
-use shadelab::render::{DrawMode, RenderTarget, Renderer, Specialisation, SpecialisedStats};
+use shadelab::render::{
+    DrawMode, FramePlan, RenderTarget, Renderer, Specialisation, SpecialisedStats,
+};
 use shadelab::scene::{Light, LightKind, MAX_LIGHTS, OutputMode, Scene, TermView};
 use shadelab::shading::ShadingModel;
 
@@ -23,7 +25,9 @@ fn light(kind: LightKind, x: f32) -> Light {
 }
 
 fn frame(renderer: &mut Renderer, scene: &Scene, mode: DrawMode, target: &RenderTarget) {
-    renderer.prepare(scene, target.aspect()).expect("prepare");
+    renderer
+        .prepare(scene, &FramePlan::of(target, &[mode]))
+        .expect("prepare");
     let mut encoder = common::gpu()
         .device
         .create_command_encoder(&Default::default());

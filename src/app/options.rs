@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use crate::app::file_dialog::DialogKind;
 use crate::render::ShaderSet;
-use crate::render::shader_source::COMMON_FILE;
+use crate::render::shaders::catalogue::COMMON as COMMON_FILE;
 use crate::scene::Scene;
 
 /// How the explorer starts.

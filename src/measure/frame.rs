@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use crate::render::{DrawMode, MeasurementId, RenderError, RenderTarget, Renderer};
+use crate::render::{DrawMode, FramePlan, MeasurementId, RenderError, RenderTarget, Renderer};
 use crate::scene::Scene;
 
 #[derive(Debug, thiserror::Error)]
@@ -34,7 +34,7 @@ pub fn timed_frame(
     target: &RenderTarget,
 ) -> Result<FrameTimes, MeasureError> {
     let start = Instant::now();
-    renderer.prepare(scene, target.aspect())?;
+    renderer.prepare(scene, &FramePlan::of(target, &[mode]))?;
     let mut encoder = renderer
         .device()
         .create_command_encoder(&wgpu::CommandEncoderDescriptor {

@@ -7,6 +7,7 @@ use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt;
 
 use super::RenderTarget;
+use super::shaders::{Module, ShaderReload, ShaderSet, embedded_source};
 
 /// What the composite shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -33,6 +34,7 @@ pub struct Compositor {
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     uniforms: wgpu::Buffer,
+    destination: wgpu::TextureFormat,
     target_is_srgb: u32,
 }
 
@@ -61,36 +63,12 @@ impl Compositor {
                 image_entry(3),
             ],
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("composite.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(super::shaders::COMPOSITE.into()),
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("Compositor::pipeline_layout"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("Compositor::pipeline"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(destination.into())],
-            }),
-            primitive: Default::default(),
-            depth_stencil: None,
-            multisample: Default::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = build_pipeline(
+            device,
+            &layout,
+            destination,
+            &embedded_source(Module::Composite).source,
+        );
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("Compositor::sampler"),
             ..Default::default()
@@ -111,8 +89,38 @@ impl Compositor {
             layout,
             sampler,
             uniforms,
+            destination,
             target_is_srgb,
         }
+    }
+
+    /// Live shader editing: rebuilds the pipeline from `set` if `files` include one of
+    /// composite.wgsl's module; on an error the old pipeline stays and the report says why.
+    pub fn reload(
+        &mut self,
+        device: &wgpu::Device,
+        set: &ShaderSet,
+        files: &[String],
+    ) -> ShaderReload {
+        let module = Module::Composite;
+        let mut report = ShaderReload::default();
+        report.note_files(files, &[module]);
+        if report.files.is_empty() {
+            return report;
+        }
+        let built = set.compose(module).and_then(|source| {
+            super::gpu_errors::catch(device, module.name(), || {
+                build_pipeline(device, &self.layout, self.destination, &source.source)
+            })
+        });
+        match built {
+            Ok(pipeline) => {
+                self.pipeline = pipeline;
+                report.reloaded.push(module.name());
+            }
+            Err(message) => report.errors.push((module.name(), message)),
+        }
+        report
     }
 
     /// Sets what the next draws show (call in `prepare`, before the pass).
@@ -173,6 +181,45 @@ impl Compositor {
         pass.set_bind_group(0, bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
+}
+
+/// The compositor's pipeline for `destination`, from `source` (composite.wgsl).
+fn build_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    destination: wgpu::TextureFormat,
+    source: &str,
+) -> wgpu::RenderPipeline {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("Compositor::shader"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("Compositor::pipeline_layout"),
+        bind_group_layouts: &[Some(layout)],
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("Compositor::pipeline"),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(destination.into())],
+        }),
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        multiview_mask: None,
+        cache: None,
+    })
 }
 
 /// A bind-group entry for one of the two images (A at 0, B at 3).

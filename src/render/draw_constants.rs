@@ -1,5 +1,5 @@
 //! What is the same for every vertex and fragment of a draw, and the WGSL that holds it: the
-//! *draw part*, the last part of every module (see `shaders/common.wgsl`).
+//! *draw part*, the last part of every scene pass's module (see `shaders/common.wgsl`).
 //!
 //! The generic pipeline's draw part reads these from the frame uniforms, so one pipeline draws
 //! any scene, but every fragment then loops over `frame.light_count`, branches on each light's
@@ -15,8 +15,8 @@
 
 use std::fmt::Write as _;
 
-use super::pipelines::PassKind;
-use super::shaders::{light_constant, output_constant, term_constant};
+use super::core::PassKind;
+use super::shaders::prelude::{light_constant, output_constant, term_constant};
 use crate::scene::{Light, LightKind, MAX_LIGHTS, OutputMode, Scene, TermView};
 
 /// How the renderer builds the pipelines it draws with.
@@ -83,7 +83,7 @@ impl DrawConstants {
     pub fn for_pass(self, kind: PassKind) -> Self {
         match kind {
             PassKind::Lit(_) => self,
-            PassKind::Unlit | PassKind::Wireframe => Self {
+            PassKind::Unlit => Self {
                 lights: [None; MAX_LIGHTS],
                 term: TermView::default(),
                 output: self.output,

@@ -22,8 +22,8 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU8, Ordering};
 
 use super::DrawMode;
-use super::resources::Creator;
-use super::shadow::MAX_SHADOW_LAYERS;
+use super::core::Creator;
+use crate::scene::MAX_SHADOW_LAYERS;
 
 /// Scene passes that can be in flight (encoded, submitted or being read back) at once.
 pub const MEASUREMENT_RING: usize = 4;

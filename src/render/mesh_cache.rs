@@ -4,8 +4,8 @@
 use std::collections::HashMap;
 
 use super::RenderError;
-use super::resources::Creator;
-use super::vertex::{indexed_vertices, per_face_vertices};
+use super::core::Creator;
+use super::core::vertex::{indexed_vertices, per_face_vertices};
 use crate::scene::MeshKind;
 
 /// Meshes kept beyond those the current scene uses, so switching detail back and forth is cheap.

@@ -1,12 +1,25 @@
 //! The GPU renderer: pipelines built at start-up, offscreen targets, read-back. No egui here.
+//!
+//! - [`core`]: the vocabulary every part speaks (pass kinds, bind-group numbers and layout
+//!   entries, the pipeline descriptor style, targets, the counting creator, stages); it
+//!   imports no feature.
+//! - [`shaders`]: every WGSL file, the catalogue of modules made of them, live editing's source.
+//! - `frame/`: the prepared frame's geometry and the [`Feature`](frame::Feature) trait.
+//! - The features, one folder or file each: `shadow/`, `ambient_occlusion/`,
+//!   `radiosity_view/`, `wireframe.rs`; each declares its passes and their stage.
+//! - `renderer/`: prepares a frame and records it, walking the features stage by stage.
+//! - Beside them: the hemicube (radiosity's form factors), the compositor and split view, the
+//!   shadow-map preview, GPU timing, read-back.
 
 mod ambient_occlusion;
 mod composite;
 mod context;
+pub mod core;
 pub mod draw_constants;
 mod draw_mode;
 pub mod driver;
 mod error;
+mod frame;
 pub mod gpu_errors;
 mod gpu_timing;
 mod hemicube;
@@ -19,41 +32,38 @@ mod pipelines;
 mod radiosity_view;
 mod readback;
 mod renderer;
-mod resources;
-mod shader_reload;
-pub mod shader_source;
 pub mod shaders;
 mod shadow;
 pub mod shadow_preview;
 mod specialised;
 pub mod split;
-mod target;
 mod uniforms;
-mod vertex;
 mod wireframe;
 
 pub use composite::{CompositeMode, Compositor};
 pub use context::{GpuContext, describe_adapter, optional_features};
+pub use core::PassKind;
+pub use core::resources::ResourceCounts;
+pub use core::target::{
+    COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget,
+};
+pub use core::vertex::GpuVertex;
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
 pub use error::RenderError;
+pub use frame::FramePlan;
 pub use gpu_timing::{
     GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
     PipelineCounts, PipelineStats,
 };
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
-pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
-pub use resources::ResourceCounts;
-pub use shader_reload::ShaderReload;
-pub use shader_source::ShaderSet;
+pub use shaders::{ShaderReload, ShaderSet};
 pub use shadow::{
     LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightLayers, ShadowLightUniform, ShadowMapView,
     ShadowUniforms,
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
-pub use target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
-pub use vertex::GpuVertex;
 pub use wireframe::WireframeKind;

@@ -7,11 +7,11 @@
 use bytemuck::Zeroable;
 use glam::Mat4;
 
-use super::pipelines::Pipelines;
-use super::resources::Creator;
-use super::target::{Msaa, RenderTarget};
+use super::core::Creator;
+use super::core::bind_groups::SceneLayouts;
+use super::core::target::{Msaa, RenderTarget};
+use super::core::vertex::GpuVertex;
 use super::uniforms::{FrameUniforms, ObjectUniforms};
-use super::vertex::GpuVertex;
 
 const SIDE: u32 = 8;
 
@@ -21,16 +21,18 @@ pub(crate) struct Warmup {
     targets: Vec<RenderTarget>,
     frame: wgpu::BindGroup,
     object: wgpu::BindGroup,
-    /// The renderer's shadows-off group 2 (shared, not made here).
-    shadows: wgpu::BindGroup,
-    /// Group 3 with AO off (A = 1).
-    ao: wgpu::BindGroup,
+    /// The features' groups that change nothing, by group number (shared, not made here).
+    neutral: Vec<(u32, wgpu::BindGroup)>,
     vertices: wgpu::Buffer,
 }
 
 impl Warmup {
-    pub fn new(creator: &mut Creator<'_>, pipelines: &Pipelines, shadows: wgpu::BindGroup) -> Self {
-        let (frame_layout, object_layout) = (&pipelines.frame_layout, &pipelines.object_layout);
+    pub fn new(
+        creator: &mut Creator<'_>,
+        layouts: &SceneLayouts,
+        neutral: Vec<(u32, wgpu::BindGroup)>,
+    ) -> Self {
+        let (frame_layout, object_layout) = (&layouts.frame, &layouts.object);
         let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
             .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
@@ -89,8 +91,7 @@ impl Warmup {
             targets,
             frame,
             object,
-            shadows,
-            ao: pipelines.ao_off.clone(),
+            neutral,
             vertices,
         }
     }
@@ -116,8 +117,9 @@ impl Warmup {
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);
-            pass.set_bind_group(2, &self.shadows, &[]);
-            pass.set_bind_group(3, &self.ao, &[]);
+            for (group, bind_group) in &self.neutral {
+                pass.set_bind_group(*group, bind_group, &[]);
+            }
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..3, 0..1);
         }

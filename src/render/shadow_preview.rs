@@ -8,6 +8,8 @@
 
 use bytemuck::{Pod, Zeroable};
 
+use super::shaders::{Module, ShaderReload, ShaderSet, embedded_source};
+
 /// The preview's format: plain RGBA8, which egui shows and a compute shader may write.
 pub const PREVIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
@@ -42,7 +44,7 @@ pub enum ShadowPreviewError {
     NoSuchLayer { layer: u32, layers: u32 },
 }
 
-/// The uniform the pass reads. Mirrored by `Params` in [`SHADER`].
+/// The uniform the pass reads. Mirrored by `Params` in shaders/shadow_preview.wgsl.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 struct PreviewParams {
@@ -52,36 +54,6 @@ struct PreviewParams {
     _pad0: u32,
     _pad1: u32,
 }
-
-const SHADER: &str = r"
-struct Params {
-    layer: u32,
-    inverted: u32,
-    _pad0: u32,
-    _pad1: u32,
-}
-
-@group(0) @binding(0) var depth_maps: texture_depth_2d_array;
-@group(0) @binding(1) var preview: texture_storage_2d<rgba8unorm, write>;
-@group(0) @binding(2) var<uniform> params: Params;
-
-@compute @workgroup_size(8, 8)
-fn cs_main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let out_size = textureDimensions(preview);
-    if (id.x >= out_size.x || id.y >= out_size.y) {
-        return;
-    }
-    // Nearest texel of the (possibly larger) map.
-    let map_size = textureDimensions(depth_maps);
-    let texel = min(id.xy * map_size / out_size, map_size - vec2<u32>(1u));
-    let depth = clamp(textureLoad(depth_maps, texel, params.layer, 0), 0.0, 1.0);
-    var grey = depth;
-    if (params.inverted == 1u) {
-        grey = 1.0 - depth;
-    }
-    textureStore(preview, id.xy, vec4<f32>(grey, grey, grey, 1.0));
-}
-";
 
 struct Output {
     texture: wgpu::Texture,
@@ -142,23 +114,11 @@ impl ShadowPreview {
                 },
             ],
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("ShadowPreview::shader"),
-            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("ShadowPreview::pipeline_layout"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("ShadowPreview::pipeline"),
-            layout: Some(&pipeline_layout),
-            module: &module,
-            entry_point: Some("cs_main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
+        let pipeline = build_pipeline(
+            device,
+            &layout,
+            &embedded_source(Module::ShadowPreview).source,
+        );
         let params = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("ShadowPreview::params"),
             size: std::mem::size_of::<PreviewParams>() as u64,
@@ -174,6 +134,35 @@ impl ShadowPreview {
             textures_created: 0,
             bind_groups_created: 0,
         }
+    }
+
+    /// Live shader editing: rebuilds the pipeline from `set` if `files` include one of its
+    /// module's; on an error the old pipeline stays and the report says why.
+    pub fn reload(
+        &mut self,
+        device: &wgpu::Device,
+        set: &ShaderSet,
+        files: &[String],
+    ) -> ShaderReload {
+        let module = Module::ShadowPreview;
+        let mut report = ShaderReload::default();
+        report.note_files(files, &[module]);
+        if report.files.is_empty() {
+            return report;
+        }
+        let built = set.compose(module).and_then(|source| {
+            super::gpu_errors::catch(device, module.name(), || {
+                build_pipeline(device, &self.layout, &source.source)
+            })
+        });
+        match built {
+            Ok(pipeline) => {
+                self.pipeline = pipeline;
+                report.reloaded.push(module.name());
+            }
+            Err(message) => report.errors.push((module.name(), message)),
+        }
+        report
     }
 
     /// The preview's side for a map of side `map_side`.
@@ -317,13 +306,38 @@ impl ShadowPreview {
     }
 }
 
+fn build_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    source: &str,
+) -> wgpu::ComputePipeline {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("ShadowPreview::shader"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ShadowPreview::pipeline_layout"),
+        bind_group_layouts: &[Some(layout)],
+        immediate_size: 0,
+    });
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("ShadowPreview::pipeline"),
+        layout: Some(&pipeline_layout),
+        module: &module,
+        entry_point: Some("cs_main"),
+        compilation_options: Default::default(),
+        cache: None,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn the_wgsl_params_have_the_rust_layout_and_the_shader_validates() {
-        let module = naga::front::wgsl::parse_str(SHADER).expect("the preview shader parses");
+        let module = naga::front::wgsl::parse_str(&embedded_source(Module::ShadowPreview).source)
+            .expect("the preview shader parses");
         naga::valid::Validator::new(
             naga::valid::ValidationFlags::all(),
             naga::valid::Capabilities::empty(),

@@ -1,21 +1,22 @@
 //! Specialised pipelines: built for a draw's [`DrawConstants`] the first time they occur, on a
 //! thread of their own, and kept in a bounded cache. Until one is ready the generic pipeline
-//! draws, so a new light set never stalls a frame; the frame's thread only looks pipelines up,
-//! sends a request for a missing one and, in [`SpecialisedPipelines::install`], takes what the
-//! builder finished. The builder thread ends when the renderer is dropped.
+//! draws, so a new light set never stalls a frame. In a frame's prepare the renderer takes what
+//! the builder finished ([`SpecialisedPipelines::install`]) and asks for what the frame will
+//! draw and is missing ([`SpecialisedPipelines::request`]); recording only looks pipelines up.
+//! The builder thread ends when the renderer is dropped.
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
+use super::core::bind_groups::SceneLayouts;
+use super::core::pipeline_style::{PipelineStyle, descriptor};
+use super::core::target::Msaa;
+use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, DrawPart, Specialisation, override_values};
 use super::pipeline_warmup::Warmup;
-use super::pipelines::{PassKind, PipelineStyle, Pipelines, descriptor};
-use super::resources::{Creator, ResourceCounts};
-use super::shaders::with_draw_part;
-use super::target::Msaa;
+use super::shaders::ShaderSource;
 
 /// Specialised pipelines kept at most: every model for a few light sets. The least recently
 /// drawn one goes first.
@@ -48,7 +49,8 @@ struct Built {
 
 struct Entry {
     pipeline: wgpu::RenderPipeline,
-    last_used: AtomicU64,
+    /// The frame that last drew with it (asked for it in its prepare).
+    last_used: u64,
 }
 
 /// What the cache has done, for reports and tests.
@@ -69,11 +71,12 @@ pub struct SpecialisedStats {
 pub(crate) struct SpecialisedPipelines {
     ready: HashMap<Key, Entry>,
     /// Keys asked for whose pipeline has not come back: asked once each.
-    asked: Mutex<HashSet<Key>>,
+    asked: HashSet<Key>,
     /// Keys whose build failed: never asked again (the generic pipeline draws them).
     failed: HashSet<Key>,
     requests: mpsc::Sender<Request>,
-    /// In a mutex only so the renderer is `Sync` (egui keeps it in shared resources).
+    /// In a mutex only so the renderer is `Sync` (egui keeps it in shared resources); reached
+    /// through `&mut self` alone, so it is never locked.
     built: Mutex<mpsc::Receiver<Built>>,
     /// Bumped when a module body changes (live shader editing): older builds are dropped.
     generation: u64,
@@ -82,20 +85,21 @@ pub(crate) struct SpecialisedPipelines {
 }
 
 impl SpecialisedPipelines {
-    /// `shadows`: a group 2 bind group the warm-up draws can use (the shadows-off dummy).
+    /// `layout`: the scene pipelines' layout; `neutral`: the features' groups that change
+    /// nothing (shadows off, A = 1), by group number, for the warm-up draws.
     pub fn new(
         creator: &mut Creator<'_>,
         queue: &wgpu::Queue,
-        pipelines: &Pipelines,
-        shadows: &wgpu::BindGroup,
+        (layouts, layout): (&SceneLayouts, &wgpu::PipelineLayout),
+        neutral: Vec<(u32, wgpu::BindGroup)>,
     ) -> Self {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
-        let warmup = Warmup::new(creator, pipelines, shadows.clone());
+        let warmup = Warmup::new(creator, layouts, neutral);
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),
-            layout: pipelines.layout().clone(),
+            layout: layout.clone(),
             warmup,
         };
         let spawned = std::thread::Builder::new()
@@ -107,7 +111,7 @@ impl SpecialisedPipelines {
         }
         Self {
             ready: HashMap::new(),
-            asked: Mutex::new(HashSet::new()),
+            asked: HashSet::new(),
             failed: HashSet::new(),
             requests,
             built: Mutex::new(built),
@@ -117,59 +121,73 @@ impl SpecialisedPipelines {
         }
     }
 
-    /// The specialised pipeline for this draw if it is ready; else asks for it (once) and
-    /// returns `None`, so the caller draws with the generic one. `body` is the pass's module
-    /// body, used only when asking.
+    /// The key of a draw of `pass` with `constants`, or `None` for the generic pipelines.
+    fn key(
+        method: Specialisation,
+        pass: PassKind,
+        msaa: Msaa,
+        constants: &DrawConstants,
+    ) -> Option<Key> {
+        (method != Specialisation::Generic).then(|| Key {
+            pass,
+            msaa,
+            method,
+            constants: constants.for_pass(pass),
+        })
+    }
+
+    /// In a frame's prepare, for each pass it will draw: marks the pipeline for these
+    /// constants used, or asks for it (once) when it is neither ready nor failed. `source` is
+    /// the pass's module source it is made from.
+    pub fn request(
+        &mut self,
+        method: Specialisation,
+        pass: PassKind,
+        msaa: Msaa,
+        constants: &DrawConstants,
+        source: &ShaderSource,
+    ) {
+        let Some(key) = Self::key(method, pass, msaa, constants) else {
+            return;
+        };
+        if let Some(entry) = self.ready.get_mut(&key) {
+            entry.last_used = self.frame;
+            return;
+        }
+        if self.failed.contains(&key) || !self.asked.insert(key) {
+            return;
+        }
+        let part = match method {
+            Specialisation::Overrides => DrawPart::Overrides,
+            _ => DrawPart::Constants(&key.constants),
+        };
+        let request = Request {
+            key,
+            generation: self.generation,
+            source: source.with_draw_part(part),
+            label: format!(
+                "Specialised::{}::{msaa:?}::{}::{}",
+                pass.name(),
+                method.name(),
+                key.constants.describe()
+            ),
+        };
+        if self.requests.send(request).is_err() {
+            self.asked.remove(&key);
+        }
+    }
+
+    /// The specialised pipeline for this draw if it is ready, else `None` (the caller draws
+    /// with the generic one). A lookup only: what a frame draws was requested in its prepare.
     pub fn get(
         &self,
         method: Specialisation,
         pass: PassKind,
         msaa: Msaa,
         constants: &DrawConstants,
-        body: Option<&str>,
     ) -> Option<&wgpu::RenderPipeline> {
-        if method == Specialisation::Generic || pass == PassKind::Wireframe {
-            return None;
-        }
-        let key = Key {
-            pass,
-            msaa,
-            method,
-            constants: constants.for_pass(pass),
-        };
-        if let Some(entry) = self.ready.get(&key) {
-            entry.last_used.store(self.frame, Ordering::Relaxed);
-            return Some(&entry.pipeline);
-        }
-        if self.failed.contains(&key) {
-            return None;
-        }
-        let Ok(mut asked) = self.asked.lock() else {
-            return None;
-        };
-        if let Some(body) = body
-            && asked.insert(key)
-        {
-            let part = match method {
-                Specialisation::Overrides => DrawPart::Overrides,
-                _ => DrawPart::Constants(&key.constants),
-            };
-            let request = Request {
-                key,
-                generation: self.generation,
-                source: with_draw_part(body, pass, part),
-                label: format!(
-                    "Specialised::{}::{msaa:?}::{}::{}",
-                    super::shader_source::pass_name(pass),
-                    method.name(),
-                    key.constants.describe()
-                ),
-            };
-            if self.requests.send(request).is_err() {
-                asked.remove(&key);
-            }
-        }
-        None
+        let key = Self::key(method, pass, msaa, constants)?;
+        self.ready.get(&key).map(|entry| &entry.pipeline)
     }
 
     /// Takes the pipelines the builder has finished, without waiting, and counts them into
@@ -177,7 +195,7 @@ impl SpecialisedPipelines {
     pub fn install(&mut self, created: &mut ResourceCounts) {
         self.frame += 1;
         loop {
-            let next = match self.built.lock() {
+            let next = match self.built.get_mut() {
                 Ok(built) => built.try_recv().ok(),
                 Err(_) => None,
             };
@@ -192,7 +210,7 @@ impl SpecialisedPipelines {
         let deadline = Instant::now() + timeout;
         while self.building() > 0 {
             let left = deadline.saturating_duration_since(Instant::now());
-            let next = match self.built.lock() {
+            let next = match self.built.get_mut() {
                 Ok(built) => built.recv_timeout(left).ok(),
                 Err(_) => None,
             };
@@ -205,9 +223,7 @@ impl SpecialisedPipelines {
     }
 
     fn take(&mut self, built: Built, created: &mut ResourceCounts) {
-        if let Ok(mut asked) = self.asked.lock() {
-            asked.remove(&built.key);
-        }
+        self.asked.remove(&built.key);
         created.shader_modules += built.shader_modules;
         let pipeline = match built.pipeline {
             Ok(pipeline) => {
@@ -230,7 +246,7 @@ impl SpecialisedPipelines {
             && let Some(oldest) = self
                 .ready
                 .iter()
-                .min_by_key(|(_, e)| e.last_used.load(Ordering::Relaxed))
+                .min_by_key(|(_, e)| e.last_used)
                 .map(|(k, _)| *k)
         {
             self.ready.remove(&oldest);
@@ -240,7 +256,7 @@ impl SpecialisedPipelines {
             built.key,
             Entry {
                 pipeline,
-                last_used: AtomicU64::new(self.frame),
+                last_used: self.frame,
             },
         );
     }
@@ -250,13 +266,11 @@ impl SpecialisedPipelines {
         self.generation += 1;
         self.ready.clear();
         self.failed.clear();
-        if let Ok(mut asked) = self.asked.lock() {
-            asked.clear();
-        }
+        self.asked.clear();
     }
 
     fn building(&self) -> usize {
-        self.asked.lock().map_or(0, |a| a.len())
+        self.asked.len()
     }
 
     pub fn stats(&self) -> SpecialisedStats {

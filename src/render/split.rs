@@ -50,13 +50,14 @@ impl SplitTargets {
     ) -> Result<image::RgbaImage, RenderError> {
         let device = renderer.device().clone();
         let queue = renderer.queue().clone();
-        renderer.prepare(scene, self.a.aspect())?;
+        let (a, b) = (a.into(), b.into());
+        renderer.prepare(scene, &super::FramePlan::of(&self.a, &[a, b]))?;
         self.compositor.set_mode(&queue, mode);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("SplitTargets::render"),
         });
-        renderer.encode_mode(&mut encoder, a.into(), &self.a);
-        renderer.encode_mode(&mut encoder, b.into(), &self.b);
+        renderer.encode_mode(&mut encoder, a, &self.a);
+        renderer.encode_mode(&mut encoder, b, &self.b);
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("SplitTargets::composite_pass"),

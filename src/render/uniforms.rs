@@ -153,9 +153,11 @@ mod tests {
 
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
-        let source = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+        use crate::render::shaders::{Module, embedded_source};
+        let source = embedded_source(Module::Scene(crate::render::PassKind::Lit(
             crate::shading::ShadingModel::CookTorrance,
-        ));
+        )))
+        .source;
         let rust = [
             (
                 "Light",

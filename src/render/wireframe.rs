@@ -1,10 +1,14 @@
-//! Pipelines of the wireframe overlay (shaders/wireframe.wgsl), built at start-up with the
-//! others: line polygon mode where the adapter has it, else a barycentric-edge shader.
+//! The wireframe overlay (shaders/wireframe.wgsl): the lit objects' triangle edges over the
+//! shaded picture, in the scene pass after the objects. Line polygon mode where the adapter has
+//! it, else a barycentric-edge shader on the per-face mesh. Pipelines built at start-up.
 
-use super::pipelines::{PipelineStyle, build_styled};
-use super::resources::Creator;
-use super::shaders;
-use super::target::Msaa;
+use super::RenderError;
+use super::core::Creator;
+use super::core::pipeline_style::{PipelineStyle, descriptor};
+use super::core::stage::Stage;
+use super::core::target::Msaa;
+use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
+use super::shaders::{Module, ShaderSource, embedded_source};
 
 /// How the overlay is drawn on this adapter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -15,19 +19,55 @@ pub enum WireframeKind {
     Edges,
 }
 
-pub(crate) fn build(
+pub(crate) struct Wireframe {
+    pub kind: WireframeKind,
+    layout: wgpu::PipelineLayout,
+    /// One per MSAA setting, in [`Msaa::ALL`]'s order.
+    pipelines: Vec<(Msaa, wgpu::RenderPipeline)>,
+    /// Whether the prepared frame draws it.
+    on: bool,
+}
+
+impl Wireframe {
+    /// `layout`: the scene pipelines' layout (it reads groups 0 and 1).
+    pub fn new(creator: &mut Creator<'_>, layout: &wgpu::PipelineLayout) -> Self {
+        let kind = if creator
+            .device
+            .features()
+            .contains(wgpu::Features::POLYGON_MODE_LINE)
+        {
+            WireframeKind::Lines
+        } else {
+            WireframeKind::Edges
+        };
+        let pipelines = build(creator, layout, kind, &embedded_source(Module::Wireframe));
+        Self {
+            kind,
+            layout: layout.clone(),
+            pipelines,
+            on: false,
+        }
+    }
+
+    fn pipeline(&self, msaa: Msaa) -> Option<&wgpu::RenderPipeline> {
+        self.pipelines
+            .iter()
+            .find(|(m, _)| *m == msaa)
+            .map(|(_, p)| p)
+    }
+
+    /// Pipelines built (one per MSAA setting).
+    pub fn pipeline_count(&self) -> usize {
+        self.pipelines.len()
+    }
+}
+
+fn build(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
-) -> (WireframeKind, Vec<(Msaa, wgpu::RenderPipeline)>) {
-    let kind = if creator
-        .device
-        .features()
-        .contains(wgpu::Features::POLYGON_MODE_LINE)
-    {
-        WireframeKind::Lines
-    } else {
-        WireframeKind::Edges
-    };
+    kind: WireframeKind,
+    source: &ShaderSource,
+) -> Vec<(Msaa, wgpu::RenderPipeline)> {
     let (vertex_entry, fragment_entry, polygon_mode) = match kind {
         WireframeKind::Lines => ("vs_main", "fs_main", wgpu::PolygonMode::Line),
         WireframeKind::Edges => ("vs_edges", "fs_edges", wgpu::PolygonMode::Fill),
@@ -45,7 +85,72 @@ pub(crate) fn build(
             clamp: 0.0,
         },
     };
-    let source = shaders::embedded_module(super::pipelines::PassKind::Wireframe);
-    let pipelines = build_styled(creator, layout, "wireframe", source, &style);
-    (kind, pipelines)
+    let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("Wireframe::shader"),
+        source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
+    });
+    Msaa::ALL
+        .into_iter()
+        .map(|msaa| {
+            let label = format!("Wireframe::{fragment_entry}::{msaa:?}");
+            let desc = descriptor(layout, &module, &label, &style, msaa, &[]);
+            (msaa, creator.render_pipeline(&desc))
+        })
+        .collect()
+}
+
+const PASSES: &[FeaturePass] = &[FeaturePass {
+    name: "wireframe",
+    stage: Stage::Scene,
+}];
+
+impl Feature for Wireframe {
+    fn name(&self) -> &'static str {
+        "wireframe"
+    }
+
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &[Module::Wireframe]
+    }
+
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        self.on = frame.scene.settings.wireframe;
+        Ok(())
+    }
+
+    /// The lit objects' edges, over a lit model's picture.
+    fn draw_in_scene(&self, pass: &mut wgpu::RenderPass<'_>, view: &View<'_>) {
+        if !self.on || view.mode.lit_model().is_none() {
+            return;
+        }
+        let Some(pipeline) = self.pipeline(view.target.msaa) else {
+            return;
+        };
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
+        for (draw, mesh) in view.geometry.draws(Objects::Lit) {
+            view.geometry.bind_object(pass, draw);
+            match self.kind {
+                WireframeKind::Lines => draw_mesh(pass, mesh),
+                WireframeKind::Edges => {
+                    pass.set_vertex_buffer(0, mesh.per_face.slice(..));
+                    pass.draw(0..mesh.per_face_count, 0..1);
+                }
+            }
+        }
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.pipelines = build(creator, &self.layout, self.kind, source);
+        Ok(())
+    }
 }

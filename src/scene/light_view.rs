@@ -83,6 +83,29 @@ pub enum Projection {
     Perspective,
 }
 
+/// Shadow-map layers a scene can ever need: every light a point light (six faces each).
+pub const MAX_SHADOW_LAYERS: usize = super::MAX_LIGHTS * 6;
+
+impl Projection {
+    pub const ALL: [Projection; 2] = [Projection::Orthographic, Projection::Perspective];
+
+    /// The id the shaders know it by (`SHADOW_ORTHOGRAPHIC`, `SHADOW_PERSPECTIVE`).
+    pub fn id(self) -> u32 {
+        match self {
+            Projection::Orthographic => 0,
+            Projection::Perspective => 1,
+        }
+    }
+
+    /// Its name in the shaders' constants.
+    pub fn constant_name(self) -> &'static str {
+        match self {
+            Projection::Orthographic => "ORTHOGRAPHIC",
+            Projection::Perspective => "PERSPECTIVE",
+        }
+    }
+}
+
 /// One shadow-map view of a light: what its depth pass draws with, and what the lit pass
 /// compares against.
 ///

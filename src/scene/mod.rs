@@ -22,8 +22,8 @@ pub use camera::Camera;
 pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file};
 pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
 pub use light_view::{
-    Bounds, CUBE_FACES, LIGHT_NEAR, LightView, MAX_SPOT_FOV, Projection, cube_face, layer_count,
-    light_views,
+    Bounds, CUBE_FACES, LIGHT_NEAR, LightView, MAX_SHADOW_LAYERS, MAX_SPOT_FOV, Projection,
+    cube_face, layer_count, light_views,
 };
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
 pub use mesh::{Mesh, MeshKind, MeshVertex};

@@ -13,8 +13,9 @@ pub struct DiffuseSpec {
     /// The factor with symbols only; the diffuse term is `f · factor · Kd · Ld`.
     pub formula: &'static str,
     pub parameters: &'static [Parameter],
-    /// The WGSL file: its path under `shaders/` and its embedded text.
-    pub wgsl: (&'static str, &'static str),
+    /// The WGSL file: its path under `shaders/` (embedded with all of them, see
+    /// `render/shaders/`).
+    pub wgsl: &'static str,
     /// The factor for N·L > 0.
     pub eval: fn(f32, &ShadingContext) -> f32,
     /// Forms with hard edges: how far N·L is from the nearest one (see
@@ -28,10 +29,7 @@ pub static LAMBERT: DiffuseSpec = DiffuseSpec {
     label: "Lambert's N·L",
     formula: "max(N·L, 0)",
     parameters: &[],
-    wgsl: (
-        "diffuse/lambert.wgsl",
-        include_str!("../../shaders/diffuse/lambert.wgsl"),
-    ),
+    wgsl: "diffuse/lambert.wgsl",
     eval: |n_dot_l, _| n_dot_l,
     edge_margin: None,
 };
@@ -42,10 +40,7 @@ pub static BANDED: DiffuseSpec = DiffuseSpec {
     label: "N·L in flat bands",
     formula: "min(floor(N·L·bands), bands − 1) / (bands − 1)",
     parameters: &[Parameter::ToonBands],
-    wgsl: (
-        "diffuse/banded.wgsl",
-        include_str!("../../shaders/diffuse/banded.wgsl"),
-    ),
+    wgsl: "diffuse/banded.wgsl",
     eval: |n_dot_l, ctx| banded(n_dot_l, ctx.toon_bands),
     edge_margin: Some(|n_dot_l, ctx| {
         let bands = ctx.toon_bands.max(2);

@@ -50,21 +50,12 @@ impl Evaluation {
         }
     }
 
-    /// The WGSL file with the entry points: its path under `shaders/` and its embedded text.
-    pub fn wgsl(self) -> (&'static str, &'static str) {
+    /// The WGSL file with the entry points: its path under `shaders/`.
+    pub fn wgsl(self) -> &'static str {
         match self {
-            Evaluation::PerFragment => (
-                "evaluation/per_fragment.wgsl",
-                include_str!("../../shaders/evaluation/per_fragment.wgsl"),
-            ),
-            Evaluation::PerVertex => (
-                "evaluation/per_vertex.wgsl",
-                include_str!("../../shaders/evaluation/per_vertex.wgsl"),
-            ),
-            Evaluation::PerFace => (
-                "evaluation/per_face.wgsl",
-                include_str!("../../shaders/evaluation/per_face.wgsl"),
-            ),
+            Evaluation::PerFragment => "evaluation/per_fragment.wgsl",
+            Evaluation::PerVertex => "evaluation/per_vertex.wgsl",
+            Evaluation::PerFace => "evaluation/per_face.wgsl",
         }
     }
 }

@@ -33,8 +33,9 @@ pub struct LobeSpec {
     pub formula: &'static str,
     /// The settings that change it (shown in the panel when a model with this lobe is active).
     pub parameters: &'static [Parameter],
-    /// The WGSL file: its path under `shaders/` and its embedded text.
-    pub wgsl: (&'static str, &'static str),
+    /// The WGSL file: its path under `shaders/` (embedded with all of them, see
+    /// `render/shaders/`).
+    pub wgsl: &'static str,
     /// The specular reflectance for one light, per channel, before the light's Ls and its
     /// attenuation: `lobe · Ks` for most lobes, `D·G/(4·N·V) · F(Ks)` for the microfacet one.
     /// Only called where N·L > 0.
@@ -52,10 +53,7 @@ pub static NONE: LobeSpec = LobeSpec {
     label: "no specular",
     formula: "no highlight (0)",
     parameters: &[],
-    wgsl: (
-        "lobes/none.wgsl",
-        include_str!("../../shaders/lobes/none.wgsl"),
-    ),
+    wgsl: "lobes/none.wgsl",
     eval: |_| Vec3::ZERO,
     explain: |_| "0 (no highlight: a perfectly matte surface)".to_owned(),
     edge_margin: None,
@@ -68,10 +66,7 @@ pub static PHONG: LobeSpec = LobeSpec {
     label: "Phong's (V·R)^n",
     formula: "max(V·R, 0)^n · Ks",
     parameters: &[Parameter::EnergyNormalised],
-    wgsl: (
-        "lobes/phong.wgsl",
-        include_str!("../../shaders/lobes/phong.wgsl"),
-    ),
+    wgsl: "lobes/phong.wgsl",
     eval: |i| phong_lobe(i) * i.material.specular,
     explain: |i| {
         let n = i.material.shininess;
@@ -97,10 +92,7 @@ pub static BLINN: LobeSpec = LobeSpec {
     label: "Blinn's (N·H)^(n·k)",
     formula: "max(N·H, 0)^(n·k) · Ks",
     parameters: &[Parameter::BlinnFactor, Parameter::EnergyNormalised],
-    wgsl: (
-        "lobes/blinn.wgsl",
-        include_str!("../../shaders/lobes/blinn.wgsl"),
-    ),
+    wgsl: "lobes/blinn.wgsl",
     eval: |i| blinn_lobe(i) * i.material.specular,
     explain: |i| {
         let (n, k) = (i.material.shininess, i.ctx.blinn_factor);
@@ -127,10 +119,7 @@ pub static BLINN_FRESNEL: LobeSpec = LobeSpec {
     label: "Blinn's (N·H)^(n·k) with Schlick's Fresnel",
     formula: "max(N·H, 0)^(n·k) · F,  F = Schlick(Ks, V·H)",
     parameters: &[Parameter::BlinnFactor, Parameter::EnergyNormalised],
-    wgsl: (
-        "lobes/blinn_fresnel.wgsl",
-        include_str!("../../shaders/lobes/blinn_fresnel.wgsl"),
-    ),
+    wgsl: "lobes/blinn_fresnel.wgsl",
     eval: |i| blinn_lobe(i) * schlick_fresnel(i.material.specular, i.l, i.v),
     explain: |i| {
         let f = schlick_fresnel(i.material.specular, i.l, i.v);
@@ -163,10 +152,7 @@ pub static MICROFACET: LobeSpec = LobeSpec {
     label: "GGX microfacet D·F·G/(4·N·V)",
     formula: "D·G / (4·N·V) · F,  D = GGX(N·H, α), G = Smith(N·L, N·V, α), F = Schlick(Ks, V·H)",
     parameters: &[Parameter::Roughness],
-    wgsl: (
-        "lobes/microfacet.wgsl",
-        include_str!("../../shaders/lobes/microfacet.wgsl"),
-    ),
+    wgsl: "lobes/microfacet.wgsl",
     eval: |i| microfacet(i).value * schlick_fresnel(i.material.specular, i.l, i.v),
     explain: |i| {
         let m = microfacet(i);
@@ -191,10 +177,7 @@ pub static TOON_SPOT: LobeSpec = LobeSpec {
     label: "a hard toon spot",
     formula: "Ks where max(V·R, 0)^n ≥ 0.5, else 0",
     parameters: &[],
-    wgsl: (
-        "lobes/toon_spot.wgsl",
-        include_str!("../../shaders/lobes/toon_spot.wgsl"),
-    ),
+    wgsl: "lobes/toon_spot.wgsl",
     eval: |i| toon_spot(i) * i.material.specular,
     explain: |i| {
         let n = i.material.shininess;

@@ -202,8 +202,8 @@ impl ModelSpec {
     }
 
     /// The WGSL files the model's shader is made of, after the shared ones: its lobe, its
-    /// diffuse form and its evaluation's entry points (path under `shaders/`, embedded text).
-    pub fn wgsl_parts(&self) -> [(&'static str, &'static str); 3] {
+    /// diffuse form and its evaluation's entry points (paths under `shaders/`).
+    pub fn wgsl_files(&self) -> [&'static str; 3] {
         [self.lobe.wgsl, self.diffuse.wgsl, self.evaluation.wgsl()]
     }
 }

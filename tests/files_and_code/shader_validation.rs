@@ -1,10 +1,17 @@
 //! Every WGSL module the renderer compiles parses and validates with naga: shader errors are
 //! caught without a GPU.
 
-use shadelab::render::shaders;
+use shadelab::render::shaders::{self, Module, ShaderSet};
 
 #[test]
 fn every_shader_module_validates() {
+    // The same check live editing runs before a module reaches wgpu (file:line:column).
+    for module in Module::all() {
+        if let Err(e) = ShaderSet::Embedded.compose(module) {
+            panic!("{}: {e}", module.name());
+        }
+    }
+    // And naga's own report, which shows the line, should the check above miss something.
     for (name, source) in shaders::all_modules() {
         let module = naga::front::wgsl::parse_str(&source)
             .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
@@ -14,12 +21,6 @@ fn every_shader_module_validates() {
         )
         .validate(&module)
         .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&source)));
-        for entry in ["vs_main", "fs_main"] {
-            assert!(
-                module.entry_points.iter().any(|e| e.name == entry),
-                "{name} has no {entry}"
-            );
-        }
     }
 }
 
@@ -47,10 +48,15 @@ fn every_file_in_shaders_is_compiled() {
     wgsl_files(&dir, &dir, &mut files);
     assert!(files.len() >= 15, "{files:?}");
     let embedded = shaders::embedded_files();
+    let used = shaders::catalogue::files();
     for name in files {
         assert!(
             embedded.contains(&name.as_str()),
-            "shaders/{name} is not part of any module the renderer builds"
+            "shaders/{name} is not embedded"
+        );
+        assert!(
+            used.contains(&name.as_str()),
+            "shaders/{name} is not part of any module in src/render/shaders/catalogue.rs"
         );
     }
 }

@@ -6,8 +6,7 @@
 
 use crate::app::live_shaders::LiveShaders;
 use crate::render::draw_constants::{DRAW_PART_NAME, DrawPart, draw_part};
-use crate::render::shader_source::{PRELUDE_NAME, pass_name};
-use crate::render::shaders::{pass_parts, prelude};
+use crate::render::shaders::{Module, PRELUDE_NAME, prelude};
 use crate::render::{DrawConstants, PassKind};
 use crate::shading::ShadingModel;
 
@@ -19,7 +18,7 @@ pub fn ui(
 ) {
     let spec = model.spec();
     let kind = PassKind::Lit(model);
-    let own: Vec<&'static str> = spec.wgsl_parts().map(|(file, _)| file).to_vec();
+    let own: Vec<&'static str> = spec.wgsl_files().to_vec();
     ui.heading(format!("{} = {}", spec.label, own.join(" + ")));
     ui.label(spec.composition());
     if shaders.watching() {
@@ -33,7 +32,7 @@ pub fn ui(
     } else {
         ui.label("Built into this binary (run with --shader-dir DIR to edit them live).");
     }
-    let this = pass_name(kind);
+    let this = kind.name();
     let own_error = shaders.error_of(this).map(str::to_owned);
     if let Some(error) = &own_error {
         ui.colored_label(ui.visuals().error_fg_color, error);
@@ -49,7 +48,8 @@ pub fn ui(
         ui.colored_label(ui.visuals().warn_fg_color, error);
     }
     ui.separator();
-    let shared: Vec<&'static str> = pass_parts(kind)
+    let shared: Vec<&'static str> = Module::Scene(kind)
+        .parts()
         .into_iter()
         .filter(|f| !own.contains(f))
         .collect();
@@ -69,7 +69,7 @@ pub fn ui(
             egui::CollapsingHeader::new(PRELUDE_NAME)
                 .id_salt("shader_source_prelude")
                 .default_open(false)
-                .show(ui, |ui| source_text(ui, Ok(prelude()), "prelude"));
+                .show(ui, |ui| source_text(ui, Ok(&prelude()), "prelude"));
             for file in shared {
                 let name = shaders.set().display_name(file);
                 egui::CollapsingHeader::new(name)

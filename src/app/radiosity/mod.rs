@@ -52,6 +52,8 @@ impl Source {
 pub struct GpuHandles {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
+    /// The hemicube module to build from (the embedded one, or live editing's latest).
+    pub hemicube: crate::render::shaders::ShaderSource,
 }
 
 /// What a form-factor source is made from.

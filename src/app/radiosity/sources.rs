@@ -22,9 +22,15 @@ pub fn form_factors(
                         .into(),
                 ));
             };
-            crate::render::HemicubeFormFactors::new(&gpu.device, &gpu.queue, mesh, resolution)
-                .map(|h| Box::new(h) as Box<dyn FormFactors>)
-                .map_err(|e| RadiosityError::FormFactors(e.to_string()))
+            crate::render::HemicubeFormFactors::with_source(
+                &gpu.device,
+                &gpu.queue,
+                mesh,
+                resolution,
+                &gpu.hemicube,
+            )
+            .map(|h| Box::new(h) as Box<dyn FormFactors>)
+            .map_err(|e| RadiosityError::FormFactors(e.to_string()))
         }
     }
 }

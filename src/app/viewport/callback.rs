@@ -7,7 +7,7 @@ use super::ViewportResources;
 use crate::app::panels::split_view::Second;
 use crate::app::traced_reference::TracedImage;
 use crate::radiosity::RadiosityFrame;
-use crate::render::{CompositeMode, DrawMode, Msaa};
+use crate::render::{CompositeMode, DrawMode, FramePlan, Msaa};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
@@ -57,11 +57,22 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             return Vec::new();
         }
         res.upload_radiosity(self.radiosity.as_ref());
-        let aspect = self.size[0] as f32 / self.size[1] as f32;
-        match res.renderer.prepare(&self.scene, aspect) {
+        let view = self.scene.settings.radiosity.view;
+        let a = DrawMode::for_view(view, self.model);
+        let b = match self.split {
+            Some((Second::Model(second, view), _)) => Some(DrawMode::for_view(view, second)),
+            _ => None,
+        };
+        // A single view's plan repeats A (no allocation per frame).
+        let modes = [a, b.unwrap_or(a)];
+        let plan = FramePlan {
+            size: self.size,
+            msaa: self.msaa,
+            modes: &modes,
+        };
+        match res.renderer.prepare(&self.scene, &plan) {
             Ok(()) => {
                 if let Some(targets) = &res.target {
-                    let view = self.scene.settings.radiosity.view;
                     res.renderer.encode_measured(
                         encoder,
                         DrawMode::for_view(view, self.model),

@@ -8,6 +8,7 @@ use super::ViewportResources;
 use crate::app::frame_history::GpuPassTimes;
 use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::{
     DrawMode, MeasurementId, MeasurementSupport, Msaa, PassMeasurement, RenderTarget, ShaderReload,
     ShaderSet, Specialisation,
@@ -27,6 +28,8 @@ pub struct WindowGpu {
     timing_note: String,
     /// The shadow-map window's image (`shadow_map_image.rs`).
     pub(super) shadow_map_images: super::shadow_map_image::ShadowMapImages,
+    /// The hemicube module the next radiosity solve builds from (live editing replaces it).
+    hemicube: std::sync::Mutex<ShaderSource>,
 }
 
 impl WindowGpu {
@@ -48,6 +51,7 @@ impl WindowGpu {
             errors: GpuErrorLog::install(&render_state.device),
             render_state: render_state.clone(),
             shadow_map_images: Default::default(),
+            hemicube: std::sync::Mutex::new(embedded_source(Module::Hemicube)),
             timing_note: if timestamps {
                 format!("not measured yet on {adapter}")
             } else {
@@ -65,6 +69,10 @@ impl WindowGpu {
         crate::app::radiosity::GpuHandles {
             device: self.render_state.device.clone(),
             queue: self.render_state.queue.clone(),
+            hemicube: self
+                .hemicube
+                .lock()
+                .map_or_else(|_| embedded_source(Module::Hemicube), |s| s.clone()),
         }
     }
 
@@ -167,9 +175,31 @@ impl WindowGpu {
         .flatten()
     }
 
-    /// Rebuilds the viewport's pipelines that use `files` from `set` (live shader editing).
+    /// Rebuilds every pipeline of the window's that uses `files`, from `set` (live shader
+    /// editing): the viewport's renderer, its compositor and the shadow-map preview; and takes
+    /// a changed hemicube for the next radiosity solve. One report for all of them.
     pub fn reload_shader_files(&self, set: &ShaderSet, files: &[String]) -> Option<ShaderReload> {
-        self.with(|res| res.renderer.reload_shader_files(set, files))
+        let device = &self.render_state.device;
+        let mut report = self.with(|res| {
+            let mut report = res.renderer.reload_shader_files(set, files);
+            report.merge(res.compositor.reload(device, set, files));
+            report
+        })?;
+        report.merge(self.shadow_map_images.reload(device, set, files));
+        let hemicube = Module::Hemicube;
+        if files.iter().any(|f| hemicube.uses(f)) {
+            report.note_files(files, &[hemicube]);
+            match set.compose(hemicube) {
+                Ok(source) => {
+                    if let Ok(mut current) = self.hemicube.lock() {
+                        *current = source;
+                    }
+                    report.reloaded.push(hemicube.name());
+                }
+                Err(message) => report.errors.push((hemicube.name(), message)),
+            }
+        }
+        Some(report)
     }
 
     /// What the device can measure, for a timing run.

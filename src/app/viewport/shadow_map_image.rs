@@ -21,6 +21,30 @@ struct Preview {
     registered: Option<(egui::TextureId, wgpu::TextureView)>,
 }
 
+impl ShadowMapImages {
+    /// Live shader editing: the preview's pipeline again, if `files` touch its module (made
+    /// now if the window has not shown a map yet, so the edited version is the one it uses).
+    pub fn reload(
+        &self,
+        device: &wgpu::Device,
+        set: &crate::render::ShaderSet,
+        files: &[String],
+    ) -> crate::render::ShaderReload {
+        let module = crate::render::shaders::Module::ShadowPreview;
+        if !files.iter().any(|f| module.uses(f)) {
+            return Default::default();
+        }
+        let Ok(mut guard) = self.state.lock() else {
+            return Default::default();
+        };
+        let preview = guard.get_or_insert_with(|| Preview {
+            pass: ShadowPreview::new(device),
+            registered: None,
+        });
+        preview.pass.reload(device, set, files)
+    }
+}
+
 impl WindowGpu {
     /// The renderer's shadow maps: a `D2Array` view of its depth array and the first layer of
     /// light `light` (a point light's six faces follow it in `scene::CUBE_FACES` order).

@@ -9,7 +9,7 @@ use super::progress::{Progress, case_weight};
 use crate::measure::{
     CaseInfo, CaseLighting, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame,
 };
-use crate::render::{DrawMode, GpuContext, GpuVertex, Msaa, RenderTarget, Renderer};
+use crate::render::{DrawMode, FramePlan, GpuContext, GpuVertex, Msaa, RenderTarget, Renderer};
 use crate::scene::{MeshKind, Scene};
 
 /// Measures every case and the renderer's CPU time on the default scene.
@@ -70,7 +70,8 @@ pub fn measure(
             )?),
         };
         // Uploading the case's meshes is a scene edit, not part of any frame.
-        renderer.prepare(&case.scene, target.aspect())?;
+        let modes = crate::measure::timed_modes();
+        renderer.prepare(&case.scene, &FramePlan::of(target, &modes))?;
         renderer.set_specialisation(case.pipelines);
 
         let lights = case.scene.lights.len();
@@ -109,7 +110,8 @@ pub fn measure(
     let default_scene = Scene::default();
     let (w, h) = cases.first().map_or((640, 360), |c| (c.width, c.height));
     let target = RenderTarget::new(&gpu.device, w, h, Msaa::Off)?;
-    renderer.prepare(&default_scene, target.aspect())?;
+    let modes = crate::measure::timed_modes();
+    renderer.prepare(&default_scene, &FramePlan::of(&target, &modes))?;
     progress.step(cases.len(), "default scene: renderer CPU time");
     let default_run = measure_modes(
         &mut renderer,

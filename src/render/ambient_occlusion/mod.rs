@@ -1,28 +1,33 @@
 //! Screen-space ambient occlusion. Before the scene pass, when the scene's AO technique is
 //! SSAO: a pre-pass draws the lit objects' view-space normals and linear depth
 //! ([`passes::NORMAL_DEPTH_FORMAT`]), the SSAO pass estimates A (1 = open) from them, and a
-//! depth-aware blur smooths it. The lit pipelines read the blurred A per pixel in group 3
-//! (shaders/ambient_occlusion.wgsl); with AO off they read a 1×1 white texture made at
+//! depth-aware blur smooths it. The lit pipelines read the blurred A per pixel in their AO
+//! group (shaders/ambient_occlusion.wgsl); with AO off they read a 1×1 white texture made at
 //! start-up, so nothing they draw changes.
 //!
-//! What is made when: the group-3 layout, its uniform and the white texture at start-up; the
-//! pipelines when AO is first switched on; the textures and bind groups per target size, the
-//! first time AO draws at that size (a few sizes are kept). A steady frame, or a change of
-//! radius, intensity, samples or blur, creates nothing: those are uniforms.
+//! A [`Feature`]: its three passes run in [`Stage::Pre`], for a lit view, once per prepared
+//! frame; its group ([`SceneGroup::AmbientOcclusion`]) is read by the lit models.
+//!
+//! What is made when: the group's layout, its uniform and the white texture at start-up; the
+//! pipelines when AO is first switched on; the textures and bind groups of a size in the
+//! prepare of the first frame that draws a lit view of that size with AO on (a few sizes are
+//! kept). A steady frame, or a change of radius, intensity, samples or blur, creates nothing:
+//! those are uniforms.
 
 mod passes;
 mod targets;
 mod uniforms;
 
-use std::sync::{Mutex, MutexGuard};
-
 use glam::Vec4;
 
-use crate::render::resources::{Creator, ResourceCounts};
-use crate::render::target::RenderTarget;
-use crate::scene::{AoSettings, AoTechnique, Scene};
-use passes::AoPipelines;
-pub use passes::{PASS_FILES, modules};
+use crate::render::RenderError;
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::{SceneGroup, SceneLayouts, texture_entry, uniform_entry};
+use crate::render::core::stage::Stage;
+use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View};
+use crate::render::shaders::{Module, ShaderSource};
+use crate::scene::{AoSettings, AoTechnique};
+use passes::{AoPipelines, AoSources, MODULES};
 use targets::SizedAo;
 pub use uniforms::{AoApplyUniforms, AoUniforms};
 
@@ -36,33 +41,26 @@ struct Enabled {
     params_group: wgpu::BindGroup,
 }
 
-/// Made lazily while a frame is recorded (recording borrows the renderer immutably, and the
-/// window's renderer is shared between threads, hence the mutex), with the objects it creates
-/// counted here.
-#[derive(Default)]
-struct Sized {
-    kept: Vec<SizedAo>,
-    created: ResourceCounts,
-    /// The size AO last drew at: what [`AmbientOcclusion::texture_view`] shows.
-    last: Option<(u32, u32)>,
-}
-
 pub(crate) struct AmbientOcclusion {
-    /// Group 3 of the lit pipelines: A (binding 0) and [`AoApplyUniforms`] (binding 1).
-    pub apply_layout: wgpu::BindGroupLayout,
+    /// The lit pipelines' AO group: A (binding 0) and [`AoApplyUniforms`] (binding 1).
+    apply_layout: wgpu::BindGroupLayout,
     apply_buffer: wgpu::Buffer,
     /// A = 1 everywhere: what the lit pipelines read while AO is off.
     off_group: wgpu::BindGroup,
     /// The kernel for `kernel_samples` samples, remade when the count changes.
     kernel: [Vec4; uniforms::KERNEL_SIZE],
     kernel_samples: u32,
+    sources: AoSources,
     enabled: Option<Enabled>,
     /// Whether the prepared frame draws SSAO.
     active: bool,
-    sized: Mutex<Sized>,
+    /// The textures of the sizes drawn lately, oldest first.
+    kept: Vec<SizedAo>,
+    /// The size the prepared frame draws at: what [`AmbientOcclusion::texture_view`] shows.
+    last: Option<[u32; 2]>,
 }
 
-/// Group 3 with `ao` as A.
+/// The AO group with `ao` as A.
 fn apply_group(
     creator: &mut Creator<'_>,
     layout: &wgpu::BindGroupLayout,
@@ -90,17 +88,8 @@ impl AmbientOcclusion {
         let apply_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("AmbientOcclusion::apply_layout"),
             entries: &[
-                passes::texture_entry(0),
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
+                texture_entry(0, wgpu::ShaderStages::FRAGMENT, false),
+                uniform_entry(1, wgpu::ShaderStages::VERTEX_FRAGMENT, false),
             ],
         });
         let apply_buffer = creator.buffer(&wgpu::BufferDescriptor {
@@ -109,13 +98,14 @@ impl AmbientOcclusion {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let one_texel = wgpu::Extent3d {
+            width: 1,
+            height: 1,
+            depth_or_array_layers: 1,
+        };
         let white = creator.texture(&wgpu::TextureDescriptor {
             label: Some("AmbientOcclusion::white"),
-            size: wgpu::Extent3d {
-                width: 1,
-                height: 1,
-                depth_or_array_layers: 1,
-            },
+            size: one_texel,
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -131,11 +121,7 @@ impl AmbientOcclusion {
                 bytes_per_row: Some(1),
                 rows_per_image: Some(1),
             },
-            wgpu::Extent3d {
-                width: 1,
-                height: 1,
-                depth_or_array_layers: 1,
-            },
+            one_texel,
         );
         let white_view = white.create_view(&Default::default());
         let off_group = apply_group(creator, &apply_layout, &white_view, &apply_buffer);
@@ -150,43 +136,19 @@ impl AmbientOcclusion {
             off_group,
             kernel: uniforms::kernel(AoSettings::default().samples),
             kernel_samples: AoSettings::default().samples,
+            sources: AoSources::default(),
             enabled: None,
             active: false,
-            sized: Mutex::default(),
+            kept: Vec::with_capacity(KEPT_SIZES),
+            last: None,
         }
     }
 
-    /// The per-size state; a panic while it was held left nothing half-made that matters.
-    fn sized(&self) -> MutexGuard<'_, Sized> {
-        self.sized.lock().unwrap_or_else(|e| e.into_inner())
-    }
-
-    /// Objects created since start-up that [`Creator`]s outside this module did not count.
-    pub fn created_while_recording(&self) -> ResourceCounts {
-        self.sized().created
-    }
-
-    /// Writes this frame's AO uniforms; builds the pipelines the first time AO is on.
-    pub fn prepare(
-        &mut self,
-        creator: &mut Creator<'_>,
-        queue: &wgpu::Queue,
-        scene: &Scene,
-        aspect: f32,
-        layouts: (&wgpu::BindGroupLayout, &wgpu::BindGroupLayout),
-    ) {
-        let settings = &scene.settings.ambient_occlusion;
-        self.active = settings.technique == AoTechnique::Ssao;
-        queue.write_buffer(
-            &self.apply_buffer,
-            0,
-            bytemuck::bytes_of(&AoApplyUniforms::from(settings)),
-        );
-        if !self.active {
-            return;
-        }
-        let enabled = self.enabled.get_or_insert_with(|| {
-            let pipelines = AoPipelines::new(creator, layouts.0, layouts.1);
+    /// Builds the pipelines the first time AO is on.
+    fn enable(&mut self, creator: &mut Creator<'_>, layouts: &SceneLayouts) -> &Enabled {
+        let sources = &self.sources;
+        self.enabled.get_or_insert_with(|| {
+            let pipelines = AoPipelines::new(creator, layouts, sources);
             let params = creator.buffer(&wgpu::BufferDescriptor {
                 label: Some("AmbientOcclusion::params"),
                 size: std::mem::size_of::<AoUniforms>() as u64,
@@ -206,13 +168,33 @@ impl AmbientOcclusion {
                 params,
                 params_group,
             }
-        });
-        if settings.samples != self.kernel_samples {
-            self.kernel = uniforms::kernel(settings.samples);
-            self.kernel_samples = settings.samples;
+        })
+    }
+
+    /// Makes the textures of `size` unless they are kept (dropping the oldest size beyond
+    /// [`KEPT_SIZES`]).
+    fn ensure_size(&mut self, creator: &mut Creator<'_>, size: [u32; 2]) {
+        let Some(enabled) = &self.enabled else {
+            return;
+        };
+        if self.kept.iter().any(|s| [s.width, s.height] == size) {
+            return;
         }
-        let uniforms = AoUniforms::new(scene, aspect, &self.kernel);
-        queue.write_buffer(&enabled.params, 0, bytemuck::bytes_of(&uniforms));
+        if self.kept.len() == KEPT_SIZES {
+            self.kept.remove(0);
+        }
+        self.kept.push(SizedAo::new(
+            creator,
+            (size[0], size[1]),
+            &enabled.pipelines,
+            &enabled.params,
+            &self.apply_layout,
+            &self.apply_buffer,
+        ));
+    }
+
+    fn sized(&self, size: [u32; 2]) -> Option<&SizedAo> {
+        self.kept.iter().find(|s| [s.width, s.height] == size)
     }
 
     /// Whether the prepared frame draws SSAO (before a lit scene pass).
@@ -220,51 +202,19 @@ impl AmbientOcclusion {
         self.active && self.enabled.is_some()
     }
 
-    /// Group 3 with A = 1: for passes that draw no AO (the unlit baseline).
-    pub fn off_group(&self) -> wgpu::BindGroup {
-        self.off_group.clone()
+    /// The blurred A (R16Float, 1 = open) at the prepared frame's size; `None` while AO is off
+    /// or before a lit frame with AO on was prepared. A shared handle (creates no GPU object),
+    /// redrawn by each later SSAO frame of that size.
+    pub fn texture_view(&self) -> Option<wgpu::TextureView> {
+        self.sized(self.last?).map(|s| s.blurred.clone())
     }
 
-    /// Records the pre-pass, SSAO and blur for `target`'s size, if the prepared frame has AO
-    /// on. `draw_objects` draws the lit objects (groups 0 and 1 and their meshes) into the
-    /// pre-pass, whose group 2 is set. `timestamps`: the measurement slot's set and the index
-    /// where the pre-pass's start goes (the blur's end goes at the next one). Returns group 3
-    /// for the scene pass; `None` when AO is
-    /// off (nothing recorded: use [`AmbientOcclusion::off_group`]).
-    pub fn encode(
-        &self,
-        device: &wgpu::Device,
-        encoder: &mut wgpu::CommandEncoder,
-        target: &RenderTarget,
-        timestamps: Option<(&wgpu::QuerySet, u32)>,
-        draw_objects: impl FnOnce(&mut wgpu::RenderPass<'_>),
-    ) -> Option<wgpu::BindGroup> {
-        let (Some(enabled), true) = (&self.enabled, self.active) else {
-            return None;
+    /// Records the pre-pass, SSAO and blur into `sized`'s textures.
+    fn encode(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>, sized: &SizedAo) {
+        let Some(enabled) = &self.enabled else {
+            return;
         };
-        let size = (target.width, target.height);
-        let mut sized = self.sized();
-        let sized = &mut *sized;
-        let index = match sized.kept.iter().position(|s| (s.width, s.height) == size) {
-            Some(index) => index,
-            None => {
-                if sized.kept.len() == KEPT_SIZES {
-                    sized.kept.remove(0);
-                }
-                let mut creator = Creator::new(device, &mut sized.created);
-                sized.kept.push(SizedAo::new(
-                    &mut creator,
-                    size,
-                    &enabled.pipelines,
-                    &enabled.params,
-                    &self.apply_layout,
-                    &self.apply_buffer,
-                ));
-                sized.kept.len() - 1
-            }
-        };
-        sized.last = Some(size);
-        let textures = &sized.kept[index];
+        let timestamps = view.queries.and_then(|q| q.ao_timestamps);
         let begin = timestamps.map(|(query_set, first)| wgpu::RenderPassTimestampWrites {
             query_set,
             beginning_of_pass_write_index: Some(first),
@@ -278,9 +228,9 @@ impl AmbientOcclusion {
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("AmbientOcclusion::prepass"),
-                color_attachments: &[Some(colour_attachment(&textures.normal_depth))],
+                color_attachments: &[Some(colour_attachment(&sized.normal_depth))],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &textures.depth,
+                    view: &sized.depth,
                     depth_ops: Some(wgpu::Operations {
                         load: wgpu::LoadOp::Clear(1.0),
                         store: wgpu::StoreOp::Discard,
@@ -293,28 +243,28 @@ impl AmbientOcclusion {
             });
             pass.set_pipeline(&enabled.pipelines.prepass);
             pass.set_bind_group(2, &enabled.params_group, &[]);
-            draw_objects(&mut pass);
+            view.geometry.draw_indexed(&mut pass, Objects::Lit);
         }
         let fullscreen = [
             (
                 "AmbientOcclusion::ssao",
                 &enabled.pipelines.ssao,
-                &textures.ssao_group,
-                &textures.raw,
+                &sized.ssao_group,
+                &sized.raw,
                 None,
             ),
             (
                 "AmbientOcclusion::blur",
                 &enabled.pipelines.blur,
-                &textures.blur_group,
-                &textures.blurred,
+                &sized.blur_group,
+                &sized.blurred,
                 end,
             ),
         ];
-        for (label, pipeline, group, view, timestamp_writes) in fullscreen {
+        for (label, pipeline, group, target, timestamp_writes) in fullscreen {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some(label),
-                color_attachments: &[Some(colour_attachment(view))],
+                color_attachments: &[Some(colour_attachment(target))],
                 depth_stencil_attachment: None,
                 timestamp_writes,
                 occlusion_query_set: None,
@@ -324,19 +274,102 @@ impl AmbientOcclusion {
             pass.set_bind_group(0, group, &[]);
             pass.draw(0..3, 0..1);
         }
-        Some(textures.apply_group.clone())
+    }
+}
+
+const PASSES: &[FeaturePass] = &[FeaturePass {
+    name: "ssao",
+    stage: Stage::Pre,
+}];
+
+impl Feature for AmbientOcclusion {
+    fn name(&self) -> &'static str {
+        "SSAO"
     }
 
-    /// The blurred A (R16Float, 1 = open) of the size AO last drew at; `None` before AO has
-    /// drawn. Valid until AO draws at [`KEPT_SIZES`] other sizes.
-    pub fn texture_view(&self) -> Option<wgpu::TextureView> {
-        let sized = self.sized();
-        let size = sized.last?;
-        sized
-            .kept
-            .iter()
-            .find(|s| (s.width, s.height) == size)
-            .map(|s| s.blurred.clone())
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &MODULES
+    }
+
+    fn scene_layout(&self) -> Option<(SceneGroup, &wgpu::BindGroupLayout)> {
+        Some((SceneGroup::AmbientOcclusion, &self.apply_layout))
+    }
+
+    fn neutral_group(&self) -> Option<wgpu::BindGroup> {
+        Some(self.off_group.clone())
+    }
+
+    /// Writes the frame's AO uniforms; builds the pipelines the first time AO is on, and the
+    /// textures of the plan's size the first time a lit view of that size draws with AO.
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        let settings = &frame.scene.settings.ambient_occlusion;
+        self.active = settings.technique == AoTechnique::Ssao;
+        frame.queue.write_buffer(
+            &self.apply_buffer,
+            0,
+            bytemuck::bytes_of(&AoApplyUniforms::from(settings)),
+        );
+        if !self.active {
+            return Ok(());
+        }
+        let params = self
+            .enable(&mut frame.creator, frame.layouts)
+            .params
+            .clone();
+        if settings.samples != self.kernel_samples {
+            self.kernel = uniforms::kernel(settings.samples);
+            self.kernel_samples = settings.samples;
+        }
+        let uniforms = AoUniforms::new(frame.scene, frame.plan.aspect(), &self.kernel);
+        frame
+            .queue
+            .write_buffer(&params, 0, bytemuck::bytes_of(&uniforms));
+        if frame.plan.draws_lit() {
+            self.ensure_size(&mut frame.creator, frame.plan.size);
+            self.last = Some(frame.plan.size);
+        }
+        Ok(())
+    }
+
+    /// The occlusion of `size` while AO is on and was prepared for it, else A = 1.
+    fn scene_group(&self, size: [u32; 2]) -> Option<&wgpu::BindGroup> {
+        let sized = self.sized(size).filter(|_| self.is_on());
+        Some(sized.map_or(&self.off_group, |s| &s.apply_group))
+    }
+
+    /// For a lit view, once per prepared frame (the window's split halves share a size, so
+    /// one estimate serves both).
+    fn record_pre(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) -> bool {
+        if !self.is_on() || view.mode.lit_model().is_none() {
+            return false;
+        }
+        let Some(sized) = self.sized(view.size()) else {
+            log::warn!(
+                "SSAO was not prepared for a {}×{} view: drawn without occlusion",
+                view.size()[0],
+                view.size()[1]
+            );
+            return false;
+        };
+        self.encode(encoder, view, sized);
+        true
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.sources.set(source);
+        if let Some(enabled) = &mut self.enabled {
+            enabled.pipelines.rebuild(creator, source);
+        }
+        Ok(())
     }
 }
 

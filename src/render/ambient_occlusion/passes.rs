@@ -1,28 +1,12 @@
-//! The AO passes' modules and pipelines: the normal/depth pre-pass, SSAO and the blur, built
-//! once when AO is first switched on (none depends on the target's size or MSAA).
+//! The AO passes' pipelines: the normal/depth pre-pass, SSAO and the blur, built once when AO
+//! is first switched on (none depends on the target's size or MSAA), and again from a new
+//! source when live editing changes one of their files.
 
-use crate::render::draw_constants::DrawPart;
-use crate::render::pipelines::PassKind;
-use crate::render::resources::Creator;
-use crate::render::shaders::{self, COMMON_FILE, ComposedModule};
-use crate::render::target::DEPTH_FORMAT;
-use crate::render::vertex::GpuVertex;
-
-const SHARED: &str = include_str!("../../../shaders/ambient_occlusion/shared.wgsl");
-const PREPASS: &str = include_str!("../../../shaders/ambient_occlusion/prepass.wgsl");
-const SSAO: &str = include_str!("../../../shaders/ambient_occlusion/ssao.wgsl");
-const BLUR: &str = include_str!("../../../shaders/ambient_occlusion/blur.wgsl");
-const SHARED_FILE: &str = "ambient_occlusion/shared.wgsl";
-const PREPASS_FILE: &str = "ambient_occlusion/prepass.wgsl";
-
-/// The AO passes' files (paths under `shaders/`) and their embedded text. They are built once
-/// from these, not rebuilt live like the models' parts.
-pub const PASS_FILES: [(&str, &str); 4] = [
-    (SHARED_FILE, SHARED),
-    (PREPASS_FILE, PREPASS),
-    ("ambient_occlusion/ssao.wgsl", SSAO),
-    ("ambient_occlusion/blur.wgsl", BLUR),
-];
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::{SceneLayouts, texture_entry, uniform_entry};
+use crate::render::core::target::DEPTH_FORMAT;
+use crate::render::core::vertex::GpuVertex;
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
 
 /// The pre-pass target: view-space normal (xyz) and linear view depth (w). One colour target
 /// beside its own depth buffer, rather than an MRT on the scene pass, because the scene pass
@@ -33,37 +17,30 @@ pub const NORMAL_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32
 /// A, 1 = open: 16-bit float so a smooth gradient survives the blur.
 pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
-/// The complete pre-pass module: prelude, common.wgsl (objects and transforms), shared.wgsl,
-/// prepass.wgsl and the unlit draw part (which common.wgsl's output helpers call).
-pub fn prepass_source() -> String {
-    let module = ComposedModule::with_prelude([
-        (
-            COMMON_FILE.to_owned(),
-            shaders::embedded(COMMON_FILE).unwrap_or_default(),
-        ),
-        (SHARED_FILE.to_owned(), SHARED),
-        (PREPASS_FILE.to_owned(), PREPASS),
-    ]);
-    module
-        .with_draw_part(PassKind::Unlit, DrawPart::Generic)
-        .source
+/// The AO passes' modules, in the order their pipelines are built.
+pub const MODULES: [Module; 3] = [Module::AoPrepass, Module::AoSsao, Module::AoBlur];
+
+/// The sources the AO pipelines are (or will be) built from: embedded, or the last good ones
+/// live editing gave.
+pub struct AoSources([ShaderSource; 3]);
+
+impl Default for AoSources {
+    fn default() -> Self {
+        Self(MODULES.map(embedded_source))
+    }
 }
 
-pub fn ssao_source() -> String {
-    format!("{SHARED}\n{SSAO}\n")
-}
+impl AoSources {
+    fn of(&self, module: Module) -> &ShaderSource {
+        let index = MODULES.iter().position(|&m| m == module).unwrap_or(0);
+        &self.0[index]
+    }
 
-pub fn blur_source() -> String {
-    format!("{SHARED}\n{BLUR}\n")
-}
-
-/// Every AO module, for validation (see `shaders::all_modules`).
-pub fn modules() -> Vec<(&'static str, String)> {
-    vec![
-        ("ao-prepass", prepass_source()),
-        ("ao-ssao", ssao_source()),
-        ("ao-blur", blur_source()),
-    ]
+    pub fn set(&mut self, source: &ShaderSource) {
+        if let Some(index) = MODULES.iter().position(|&m| m == source.module) {
+            self.0[index] = source.clone();
+        }
+    }
 }
 
 /// The AO passes' layouts and pipelines.
@@ -71,83 +48,46 @@ pub struct AoPipelines {
     pub params_layout: wgpu::BindGroupLayout,
     pub ssao_layout: wgpu::BindGroupLayout,
     pub blur_layout: wgpu::BindGroupLayout,
+    prepass_layout: wgpu::PipelineLayout,
+    ssao_pipeline_layout: wgpu::PipelineLayout,
+    blur_pipeline_layout: wgpu::PipelineLayout,
     pub prepass: wgpu::RenderPipeline,
     pub ssao: wgpu::RenderPipeline,
     pub blur: wgpu::RenderPipeline,
 }
 
-fn uniform_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
-/// A `texture_2d<f32>` read with textureLoad (so 32-bit floats need no filtering feature).
-pub fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-            view_dimension: wgpu::TextureViewDimension::D2,
-            multisampled: false,
-        },
-        count: None,
-    }
-}
-
 impl AoPipelines {
-    /// `frame_layout` and `object_layout` are the scene's groups 0 and 1, which the pre-pass
-    /// draws the objects with.
-    pub fn new(
-        creator: &mut Creator<'_>,
-        frame_layout: &wgpu::BindGroupLayout,
-        object_layout: &wgpu::BindGroupLayout,
-    ) -> Self {
+    /// The pre-pass draws the objects with the scene's groups 0 and 1 (`layouts`).
+    pub fn new(creator: &mut Creator<'_>, layouts: &SceneLayouts, sources: &AoSources) -> Self {
+        let fragment = wgpu::ShaderStages::FRAGMENT;
         let params_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("AmbientOcclusion::params_layout"),
-            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT)],
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, false)],
         });
         let ssao_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("AmbientOcclusion::ssao_layout"),
             entries: &[
-                uniform_entry(0, wgpu::ShaderStages::FRAGMENT),
-                texture_entry(1),
+                uniform_entry(0, fragment, false),
+                texture_entry(1, fragment, false),
             ],
         });
         let blur_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("AmbientOcclusion::blur_layout"),
             entries: &[
-                uniform_entry(0, wgpu::ShaderStages::FRAGMENT),
-                texture_entry(1),
-                texture_entry(2),
+                uniform_entry(0, fragment, false),
+                texture_entry(1, fragment, false),
+                texture_entry(2, fragment, false),
             ],
         });
         let prepass_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("AmbientOcclusion::prepass_pipeline_layout"),
             bind_group_layouts: &[
-                Some(frame_layout),
-                Some(object_layout),
+                Some(&layouts.frame),
+                Some(&layouts.object),
                 Some(&params_layout),
             ],
             immediate_size: 0,
         });
-        let prepass = build(
-            creator,
-            &prepass_layout,
-            "AmbientOcclusion::prepass",
-            prepass_source(),
-            ("vs_main", "fs_main"),
-            NORMAL_DEPTH_FORMAT,
-            true,
-        );
         let fullscreen = |creator: &mut Creator<'_>, layout: &wgpu::BindGroupLayout, label| {
             creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(label),
@@ -160,36 +100,39 @@ impl AoPipelines {
             &ssao_layout,
             "AmbientOcclusion::ssao_pipeline_layout",
         );
-        let ssao = build(
-            creator,
-            &ssao_pipeline_layout,
-            "AmbientOcclusion::ssao",
-            ssao_source(),
-            ("vs_main", "fs_main"),
-            AO_FORMAT,
-            false,
-        );
         let blur_pipeline_layout = fullscreen(
             creator,
             &blur_layout,
             "AmbientOcclusion::blur_pipeline_layout",
         );
-        let blur = build(
-            creator,
-            &blur_pipeline_layout,
-            "AmbientOcclusion::blur",
-            blur_source(),
-            ("vs_main", "fs_main"),
-            AO_FORMAT,
-            false,
-        );
+        let [prepass, ssao, blur] = MODULES.map(|module| {
+            let layout = match module {
+                Module::AoPrepass => &prepass_layout,
+                Module::AoSsao => &ssao_pipeline_layout,
+                _ => &blur_pipeline_layout,
+            };
+            build(creator, layout, sources.of(module))
+        });
         Self {
             params_layout,
             ssao_layout,
             blur_layout,
+            prepass_layout,
+            ssao_pipeline_layout,
+            blur_pipeline_layout,
             prepass,
             ssao,
             blur,
+        }
+    }
+
+    /// Live editing: `source`'s pipeline again.
+    pub fn rebuild(&mut self, creator: &mut Creator<'_>, source: &ShaderSource) {
+        match source.module {
+            Module::AoPrepass => self.prepass = build(creator, &self.prepass_layout, source),
+            Module::AoSsao => self.ssao = build(creator, &self.ssao_pipeline_layout, source),
+            Module::AoBlur => self.blur = build(creator, &self.blur_pipeline_layout, source),
+            _ => {}
         }
     }
 }
@@ -199,15 +142,18 @@ impl AoPipelines {
 fn build(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
-    label: &str,
-    source: String,
-    (vertex, fragment): (&str, &str),
-    format: wgpu::TextureFormat,
-    meshes: bool,
+    source: &ShaderSource,
 ) -> wgpu::RenderPipeline {
+    let meshes = source.module == Module::AoPrepass;
+    let format = if meshes {
+        NORMAL_DEPTH_FORMAT
+    } else {
+        AO_FORMAT
+    };
+    let label = format!("AmbientOcclusion::{}", source.module.name());
     let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
+        label: Some(&label),
+        source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
     });
     let buffers: &[Option<wgpu::VertexBufferLayout<'_>>] = if meshes {
         &[Some(GpuVertex::LAYOUT)]
@@ -215,17 +161,17 @@ fn build(
         &[]
     };
     creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(label),
+        label: Some(&label),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module: &module,
-            entry_point: Some(vertex),
+            entry_point: Some("vs_main"),
             compilation_options: Default::default(),
             buffers,
         },
         fragment: Some(wgpu::FragmentState {
             module: &module,
-            entry_point: Some(fragment),
+            entry_point: Some("fs_main"),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format,

@@ -2,8 +2,8 @@
 //! size, then reused (a split view draws two targets of one size, which share them).
 
 use super::passes::{AO_FORMAT, AoPipelines, NORMAL_DEPTH_FORMAT};
-use crate::render::resources::Creator;
-use crate::render::target::DEPTH_FORMAT;
+use crate::render::core::Creator;
+use crate::render::core::target::DEPTH_FORMAT;
 
 pub struct SizedAo {
     pub width: u32,

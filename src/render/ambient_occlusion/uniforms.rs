@@ -105,10 +105,12 @@ mod tests {
 
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
-        let ssao = super::super::passes::ssao_source();
-        let lit = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+        use crate::render::shaders::{Module, embedded_source};
+        let ssao = embedded_source(Module::AoSsao).source;
+        let lit = embedded_source(Module::Scene(crate::render::core::PassKind::Lit(
             crate::shading::ShadingModel::Phong,
-        ));
+        )))
+        .source;
         let cases = [
             (
                 ssao,

@@ -16,7 +16,6 @@ mod pass;
 mod samples;
 mod views;
 
-pub use pass::{FILE, SOURCE};
 pub use samples::SHOOTER_SAMPLES;
 
 use std::sync::Arc;
@@ -29,7 +28,8 @@ use delta_factors::{FaceLayout, delta_form_factors};
 use pass::HemicubePass;
 
 use super::RenderError;
-use super::resources::{Creator, ResourceCounts};
+use super::core::{Creator, ResourceCounts};
+use super::shaders::{Module, ShaderSource, embedded_source};
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError};
 use crate::scene::{FormFactorMethod, HEMICUBE_RESOLUTIONS};
 
@@ -61,6 +61,19 @@ impl HemicubeFormFactors {
         mesh: Arc<PatchMesh>,
         resolution: u32,
     ) -> Result<Self, RenderError> {
+        let source = embedded_source(Module::Hemicube);
+        Self::with_source(device, queue, mesh, resolution, &source)
+    }
+
+    /// As [`HemicubeFormFactors::new`], with the hemicube module from `source` (live editing:
+    /// the window's shader set, composed and checked by [`crate::render::ShaderSet::compose`]).
+    pub fn with_source(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        mesh: Arc<PatchMesh>,
+        resolution: u32,
+        source: &ShaderSource,
+    ) -> Result<Self, RenderError> {
         let max = max_resolution(device);
         if !(resolution.is_power_of_two() && HEMICUBE_RESOLUTIONS.contains(&resolution))
             || resolution > max
@@ -69,7 +82,8 @@ impl HemicubeFormFactors {
         }
         let layout = FaceLayout { resolution };
         let mut counts = ResourceCounts::default();
-        let pass = HemicubePass::new(&mut Creator::new(device, &mut counts), queue, &mesh, layout)?;
+        let mut creator = Creator::new(device, &mut counts);
+        let pass = HemicubePass::new(&mut creator, queue, &mesh, layout, &source.source)?;
         Ok(Self {
             device: device.clone(),
             queue: queue.clone(),

@@ -10,10 +10,7 @@ use super::delta_factors::FaceLayout;
 use super::views::FaceUniforms;
 use crate::radiosity::PatchMesh;
 use crate::render::RenderError;
-use crate::render::resources::Creator;
-
-pub const FILE: &str = "hemicube.wgsl";
-pub const SOURCE: &str = include_str!("../../../shaders/hemicube.wgsl");
+use crate::render::core::Creator;
 
 const ID_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -63,11 +60,13 @@ pub(super) struct HemicubePass {
 }
 
 impl HemicubePass {
+    /// `source`: the hemicube module (shaders/hemicube.wgsl, as the catalogue composes it).
     pub fn new(
         creator: &mut Creator<'_>,
         queue: &wgpu::Queue,
         mesh: &Arc<PatchMesh>,
         layout: FaceLayout,
+        source: &str,
     ) -> Result<Self, RenderError> {
         let device = creator.device;
         let corners: Vec<PatchVertex> = (0..mesh.triangles.len())
@@ -130,7 +129,7 @@ impl HemicubePass {
                 }),
             }],
         });
-        let pipeline = pipeline(creator, &bind_group_layout);
+        let pipeline = pipeline(creator, &bind_group_layout, source);
 
         let size = wgpu::Extent3d {
             width: layout.width(),
@@ -301,10 +300,14 @@ impl HemicubePass {
     }
 }
 
-fn pipeline(creator: &mut Creator<'_>, faces: &wgpu::BindGroupLayout) -> wgpu::RenderPipeline {
+fn pipeline(
+    creator: &mut Creator<'_>,
+    faces: &wgpu::BindGroupLayout,
+    source: &str,
+) -> wgpu::RenderPipeline {
     let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(FILE),
-        source: wgpu::ShaderSource::Wgsl(SOURCE.into()),
+        label: Some("HemicubeFormFactors::shader"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
     });
     let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("HemicubeFormFactors::pipeline_layout"),

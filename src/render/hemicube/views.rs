@@ -118,7 +118,8 @@ mod tests {
     #[test]
     fn the_face_uniforms_have_the_wgsl_layout() {
         assert_same_layout(
-            super::super::pass::SOURCE,
+            &crate::render::shaders::embedded_source(crate::render::shaders::Module::Hemicube)
+                .source,
             "HemicubeFace",
             rust_layout!(FaceUniforms; view_proj, shooter),
         );

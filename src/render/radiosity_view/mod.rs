@@ -2,48 +2,77 @@
 //! (Gouraud) or per patch (flat), or its emission + indirect light added over a lit pass.
 //!
 //! The mesh's buffers are made once per [`PatchMesh::revision`]; a new solution on the same
-//! mesh only rewrites the values. The pipelines are built the first time a radiosity mode is
-//! drawn (most renderers never draw one), and counted apart like the AO's.
+//! mesh only rewrites the values. The pipelines are built in the prepare of the first frame
+//! that draws a radiosity mode (most renderers never draw one).
+//!
+//! A [`Feature`]: in the radiosity-only and patch views it draws the patch mesh in the scene
+//! pass instead of the lit objects ([`Stage::Scene`]); in direct + indirect it adds the
+//! indirect light over the lit pass in a post-pass ([`Stage::Post`]).
 
 mod pipelines;
-
-use std::sync::OnceLock;
 
 use glam::Vec3;
 
 pub(crate) use pipelines::ViewPipelines;
 
-use super::resources::{Creator, ResourceCounts};
-use super::target::Msaa;
 use crate::radiosity::{PatchMesh, RadiosityFrame, Solution};
+use crate::render::core::Creator;
+use crate::render::core::stage::Stage;
+use crate::render::core::target::PassOps;
+use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::{DrawMode, RenderError};
+use crate::scene::OutputMode;
 
-/// The uploaded patch mesh: positions (smooth vertices, then three per triangle), the
-/// triangles' indices into the smooth ones, and the values drawn at each position.
 struct PatchBuffers {
     revision: u64,
     positions: wgpu::Buffer,
     indices: wgpu::Buffer,
-    /// Smooth B (V), smooth emission + indirect (V), then flat B (3 per triangle).
     values: wgpu::Buffer,
     vertex_count: u32,
     triangle_count: u32,
-    /// Reused for every upload of values.
     scratch: Vec<[f32; 3]>,
 }
 
 const VALUE_SIZE: u64 = std::mem::size_of::<[f32; 3]>() as u64;
 
-#[derive(Default)]
+/// The solution the radiosity modes show, and the pipelines that draw it.
 pub(crate) struct RadiosityDraw {
     buffers: Option<PatchBuffers>,
-    /// Whether `buffers` holds a solution to draw (false after [`RadiosityDraw::clear`]).
     shown: bool,
-    pipelines: OnceLock<(ViewPipelines, ResourceCounts)>,
+    /// The radiosity module's source: embedded, or the last good one live editing gave.
+    source: ShaderSource,
+    /// Built in the prepare of the first frame that draws a radiosity mode, with the layouts
+    /// they were built with (for live editing's rebuild).
+    pipelines: Option<(ViewPipelines, Layouts)>,
+}
+
+/// The frame group's layout and the scene pipelines' layout.
+type Layouts = (wgpu::BindGroupLayout, wgpu::PipelineLayout);
+
+impl Default for RadiosityDraw {
+    fn default() -> Self {
+        Self {
+            buffers: None,
+            shown: false,
+            source: embedded_source(Module::Radiosity),
+            pipelines: None,
+        }
+    }
+}
+
+/// Whether `mode` draws something of a radiosity solution.
+fn draws_radiosity(mode: DrawMode) -> bool {
+    matches!(
+        mode,
+        DrawMode::RadiositySolution | DrawMode::RadiosityPatches | DrawMode::LitPlusIndirect(_)
+    )
 }
 
 impl RadiosityDraw {
-    /// Uploads `frame`: new buffers when its mesh is not the uploaded one, else only the
-    /// values. A solution that does not fit its mesh is refused (and nothing is shown).
+    /// Takes `frame`'s solution: the mesh's buffers are made only for a mesh revision not
+    /// uploaded yet; otherwise only the values are rewritten. A solution that does not fit its
+    /// mesh is logged and not shown.
     pub fn set(&mut self, creator: &mut Creator<'_>, queue: &wgpu::Queue, frame: &RadiosityFrame) {
         let (mesh, solution) = (&*frame.mesh, &*frame.solution);
         let n = mesh.patches.len();
@@ -70,6 +99,7 @@ impl RadiosityDraw {
         }
     }
 
+    /// Forgets the solution (the buffers are kept for the next one).
     pub fn clear(&mut self) {
         self.shown = false;
     }
@@ -78,40 +108,20 @@ impl RadiosityDraw {
         self.shown
     }
 
-    /// The pipelines, built on first use with `layouts` (frame group alone; the renderer's).
-    pub fn pipelines(
-        &self,
-        device: &wgpu::Device,
-        layouts: (&wgpu::BindGroupLayout, &wgpu::PipelineLayout),
-    ) -> &ViewPipelines {
-        &self
-            .pipelines
-            .get_or_init(|| {
-                let mut counts = ResourceCounts::default();
-                let built = ViewPipelines::new(&mut Creator::new(device, &mut counts), layouts);
-                (built, counts)
-            })
-            .0
-    }
-
-    /// Objects the pipelines' first use created (the renderer's counts do not hold them).
-    pub fn created_while_recording(&self) -> ResourceCounts {
-        self.pipelines.get().map(|(_, c)| *c).unwrap_or_default()
-    }
-
-    /// Draws the patch mesh in B, Gouraud (`smooth`) or flat; false with no solution set.
-    /// Group 0 (the frame) must be bound.
-    pub fn draw_solution(
+    /// The solution's patch mesh, B per vertex (`smooth`) or per patch; false when there is no
+    /// solution to draw.
+    fn draw_solution(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
         pipelines: &ViewPipelines,
         smooth: bool,
-        msaa: Msaa,
+        view: &View<'_>,
     ) -> bool {
         let Some(b) = self.buffers.as_ref().filter(|_| self.shown) else {
             return false;
         };
-        pass.set_pipeline(pipelines.solution(msaa));
+        pass.set_pipeline(pipelines.solution(view.target.msaa));
+        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
         let (v, flat) = (u64::from(b.vertex_count), 3 * u64::from(b.triangle_count));
         if smooth {
             pass.set_vertex_buffer(0, b.positions.slice(..v * VALUE_SIZE));
@@ -126,23 +136,120 @@ impl RadiosityDraw {
         true
     }
 
-    /// Adds emission + indirect per vertex over what the pass holds (its depth loaded).
-    pub fn draw_indirect(
+    /// Without a solution the lit objects are drawn black: nothing is computed yet.
+    fn draw_black(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
         pipelines: &ViewPipelines,
-        msaa: Msaa,
-        srgb: bool,
+        view: &View<'_>,
     ) {
-        let Some(b) = self.buffers.as_ref().filter(|_| self.shown) else {
+        pass.set_pipeline(pipelines.black(view.target.msaa));
+        for (draw, mesh) in view.geometry.draws(Objects::Lit) {
+            view.geometry.bind_object(pass, draw);
+            draw_mesh(pass, mesh);
+        }
+    }
+}
+
+const PASSES: &[FeaturePass] = &[
+    FeaturePass {
+        name: "radiosity",
+        stage: Stage::Scene,
+    },
+    FeaturePass {
+        name: "indirect",
+        stage: Stage::Post,
+    },
+];
+
+impl Feature for RadiosityDraw {
+    fn name(&self) -> &'static str {
+        "radiosity views"
+    }
+
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &[Module::Radiosity]
+    }
+
+    /// The pipelines, the first time a frame draws a radiosity mode (most renderers never do).
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        if self.pipelines.is_none() && frame.plan.modes.iter().any(|&m| draws_radiosity(m)) {
+            let layouts = (&frame.layouts.frame, frame.scene_layout);
+            let built = ViewPipelines::new(&mut frame.creator, layouts, &self.source);
+            let layouts = (frame.layouts.frame.clone(), frame.scene_layout.clone());
+            self.pipelines = Some((built, layouts));
+        }
+        Ok(())
+    }
+
+    fn replaces_lit_objects(&self, mode: DrawMode) -> bool {
+        matches!(
+            mode,
+            DrawMode::RadiositySolution | DrawMode::RadiosityPatches
+        )
+    }
+
+    fn draw_in_scene(&self, pass: &mut wgpu::RenderPass<'_>, view: &View<'_>) {
+        let Some((pipelines, _)) = &self.pipelines else {
             return;
         };
+        let smooth = match view.mode {
+            DrawMode::RadiositySolution => true,
+            DrawMode::RadiosityPatches => false,
+            _ => return,
+        };
+        if !self.draw_solution(pass, pipelines, smooth, view) {
+            self.draw_black(pass, pipelines, view);
+        }
+    }
+
+    fn reads_scene_depth(&self, mode: DrawMode) -> bool {
+        matches!(mode, DrawMode::LitPlusIndirect(_)) && self.shown
+    }
+
+    /// Direct + indirect: the solution's emission + indirect light added over the lit pass,
+    /// depth-tested against it. Linear output is sRGB-encoded: added through the sRGB view,
+    /// the sum is linear.
+    fn record_post(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+        let (Some((pipelines, _)), Some(b)) = (&self.pipelines, &self.buffers) else {
+            return;
+        };
+        if !self.reads_scene_depth(view.mode) {
+            return;
+        }
+        let target = view.target;
+        let srgb = view.output == OutputMode::Linear && target.srgb_views.is_some();
+        let ops = PassOps {
+            colour: wgpu::LoadOp::Load,
+            depth: wgpu::LoadOp::Load,
+            keep_depth: false,
+            srgb,
+        };
+        let mut pass = target.begin_pass_with(encoder, "RadiosityDraw::indirect_pass", ops, None);
+        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
         let v = u64::from(b.vertex_count) * VALUE_SIZE;
-        pass.set_pipeline(pipelines.add(msaa, srgb));
+        pass.set_pipeline(pipelines.add(target.msaa, srgb));
         pass.set_vertex_buffer(0, b.positions.slice(..v));
         pass.set_vertex_buffer(1, b.values.slice(v..2 * v));
         pass.set_index_buffer(b.indices.slice(..), wgpu::IndexFormat::Uint32);
         pass.draw_indexed(0..3 * b.triangle_count, 0, 0..1);
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.source = source.clone();
+        if let Some((pipelines, (frame, scene))) = &mut self.pipelines {
+            *pipelines = ViewPipelines::new(creator, (frame, scene), source);
+        }
+        Ok(())
     }
 }
 

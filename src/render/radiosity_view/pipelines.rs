@@ -2,11 +2,11 @@
 //! buffers differ), the indirect light added over a lit pass (plain and sRGB targets), and the
 //! black objects drawn before a solution exists.
 
-use super::super::resources::Creator;
-use super::super::shaders;
-use super::super::target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa};
-use super::super::vertex::GpuVertex;
 use super::VALUE_SIZE;
+use crate::render::core::Creator;
+use crate::render::core::target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa};
+use crate::render::core::vertex::GpuVertex;
+use crate::render::shaders::ShaderSource;
 
 pub(crate) struct ViewPipelines {
     /// Per MSAA setting, in [`Msaa::ALL`]'s order.
@@ -56,14 +56,16 @@ struct Style {
 
 impl ViewPipelines {
     /// `layouts`: the frame group's layout alone (the patch mesh is in world space, so nothing
-    /// else is read), and the renderer's pipeline layout (the black objects read group 1).
+    /// else is read), and the scene pipelines' layout (the black objects read group 1).
+    /// `source`: the radiosity module (shaders/radiosity.wgsl, as the catalogue composes it).
     pub fn new(
         creator: &mut Creator<'_>,
         (frame_layout, renderer_layout): (&wgpu::BindGroupLayout, &wgpu::PipelineLayout),
+        source: &ShaderSource,
     ) -> Self {
         let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(shaders::RADIOSITY_FILE),
-            source: wgpu::ShaderSource::Wgsl(shaders::radiosity_module().into()),
+            label: Some("RadiosityDraw::shader"),
+            source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
         });
         let patch_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("RadiosityDraw::layout"),

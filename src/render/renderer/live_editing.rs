@@ -1,43 +1,99 @@
-//! Live shader editing on the renderer: rebuilding modules from edited files (the rebuild itself is `render/shader_reload.rs`).
+//! Live shader editing on the renderer: the modules of its own pipelines — the scene passes
+//! and every feature's — rebuilt from edited files. A module is composed and checked by naga
+//! first ([`ShaderSet::compose`]), so a bad file never reaches wgpu; wgpu's own checks run
+//! inside an error scope. On any failure the old pipelines stay, so the last good shader keeps
+//! drawing. A rebuild replaces a module's pipelines: the count never grows.
 
 use super::Renderer;
+use crate::render::core::Creator;
+use crate::render::frame::Feature;
+use crate::render::gpu_errors;
+use crate::render::shaders::{Module, ShaderReload, ShaderSet, ShaderSource};
 
-/// Live shader editing: see `shader_reload.rs`.
 impl Renderer {
     /// A renderer whose modules come from `set`: built like [`Renderer::new`], then every
-    /// module whose file in `set` differs from the embedded one is rebuilt from it. A module
+    /// module whose files in `set` differ from the embedded ones is rebuilt from them. A module
     /// that fails keeps the embedded shader; the report says why.
     pub fn with_shaders(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        set: &crate::render::ShaderSet,
-    ) -> (Self, crate::render::ShaderReload) {
+        set: &ShaderSet,
+    ) -> (Self, ShaderReload) {
         let mut renderer = Self::new(device, queue);
         let files = set.files_differing_from_embedded();
         let report = renderer.reload_shader_files(set, &files);
         (renderer, report)
     }
 
-    /// Rebuilds the pipelines of every module that uses one of `files` (file names such as
-    /// `phong.wgsl`; `common.wgsl` means all) from `set`. A module that fails to compile keeps
-    /// its previous pipelines. Each rebuilt module creates one shader module and one pipeline
-    /// per MSAA setting, replacing the old ones: [`Renderer::pipeline_count`] stays the same.
-    pub fn reload_shader_files(
-        &mut self,
-        set: &crate::render::ShaderSet,
-        files: &[String],
-    ) -> crate::render::ShaderReload {
-        let report = crate::render::shader_reload::rebuild_files(
-            &self.device,
-            &mut self.pipelines,
-            &mut self.created,
-            set,
-            files,
-        );
-        if !report.reloaded.is_empty() {
-            // Specialised pipelines are made from the old bodies: build them again.
+    /// Every module the renderer builds pipelines from: the scene passes and its features'.
+    pub fn modules(&self) -> Vec<Module> {
+        let mut modules: Vec<Module> = crate::render::core::PassKind::all()
+            .into_iter()
+            .map(Module::Scene)
+            .collect();
+        for feature in self.features() {
+            modules.extend(feature.modules());
+        }
+        modules
+    }
+
+    /// Rebuilds every module of the renderer's that is made of one of `files` (paths under
+    /// `shaders/` such as `lobes/phong.wgsl`; `common.wgsl` touches most) from `set`. Each
+    /// rebuilt scene pass makes one shader module and one pipeline per MSAA setting, replacing
+    /// the old ones: [`Renderer::pipeline_count`] stays the same. Modules that are not the
+    /// renderer's (the window's compositor, the hemicube) are not in the report.
+    pub fn reload_shader_files(&mut self, set: &ShaderSet, files: &[String]) -> ShaderReload {
+        let owned = self.modules();
+        let mut report = ShaderReload::default();
+        report.note_files(files, &owned);
+        let mut scene_changed = false;
+        for module in Module::using(files) {
+            if !owned.contains(&module) {
+                continue;
+            }
+            let rebuilt = set.compose(module).and_then(|source| {
+                let device = self.device.clone();
+                gpu_errors::catch(&device, module.name(), || self.rebuild(module, &source))
+                    .and_then(|r| r)
+            });
+            match rebuilt {
+                Ok(()) => {
+                    scene_changed |= matches!(module, Module::Scene(_));
+                    report.reloaded.push(module.name());
+                }
+                Err(message) => report.errors.push((module.name(), message)),
+            }
+        }
+        if scene_changed {
+            // Specialised pipelines are made from the old sources: build them again.
             self.specialised.clear();
         }
         report
+    }
+
+    /// `module`'s pipelines again from `source`, by whoever owns them.
+    fn rebuild(&mut self, module: Module, source: &ShaderSource) -> Result<(), String> {
+        let Self {
+            device,
+            created,
+            pipelines,
+            shadows,
+            ao,
+            radiosity,
+            wireframe,
+            ..
+        } = self;
+        let mut creator = Creator::new(device, created);
+        if let Module::Scene(kind) = module {
+            pipelines.rebuild(&mut creator, kind, source);
+            return Ok(());
+        }
+        let features: [&mut dyn Feature; super::FEATURES] = [shadows, ao, radiosity, wireframe];
+        for feature in features {
+            if feature.modules().contains(&module) {
+                return feature.rebuild(&mut creator, module, source);
+            }
+        }
+        Ok(())
     }
 }

@@ -1,41 +1,66 @@
-//! Recording one scene pass: the shadow maps once per prepared frame, SSAO's passes for a lit
-//! mode, the scene pass itself and, for direct + indirect, the indirect light added over it.
+//! Recording one view of the prepared frame, stage by stage: each feature's pre-passes (once
+//! per prepared frame), the scene pass — the objects, with the features' groups bound, then
+//! the features' scene-stage draws — and each feature's post-passes into the view's target.
 
-use std::sync::atomic::Ordering;
-
-use super::{OBJECT_SLOT_SIZE, Renderer};
+use super::{FEATURES, Renderer};
+use crate::render::core::stage::Stage;
+use crate::render::core::target::PassOps;
+use crate::render::frame::{Objects, View, runs_in};
 use crate::render::gpu_timing::PassQueries;
-use crate::render::pipelines::PassKind;
-use crate::render::target::PassOps;
 use crate::render::{DrawMode, RenderTarget};
-use crate::scene::OutputMode;
 use crate::shading::Evaluation;
 
+/// Which features recorded their pre-passes in one view (by [`Renderer::features`] index).
+pub(super) type PreRecorded = [bool; FEATURES];
+
 impl Renderer {
+    /// Records `mode` into `target`, timed in `queries` where given; returns the features
+    /// whose pre-passes this view recorded. Creates nothing.
     pub(super) fn record(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         mode: DrawMode,
         target: &RenderTarget,
-        queries: Option<PassQueries<'_>>,
-    ) {
-        // The maps first, once per prepared frame: this scene pass and any later one read them.
-        if !self.maps_recorded.swap(true, Ordering::Relaxed) {
-            let casters = self.draws.iter().filter(|d| d.casts).filter_map(|d| {
-                Some((self.meshes.get(&d.mesh)?, d.slot * OBJECT_SLOT_SIZE as u32))
-            });
-            self.shadows.encode(
-                encoder,
-                &self.frame_bind_group,
-                &self.object_bind_group,
-                casters,
-                queries.as_ref(),
+        queries: Option<&PassQueries<'_>>,
+    ) -> PreRecorded {
+        let size = [target.width, target.height];
+        if size != self.frame.size {
+            log::warn!(
+                "a {}×{} view of a frame prepared for {}×{}: its size-dependent effects are off",
+                size[0],
+                size[1],
+                self.frame.size[0],
+                self.frame.size[1]
             );
         }
-        let (timestamp_writes, statistics, ao_timestamps) = match queries {
-            Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
-            None => (None, None, None),
+        let view = View {
+            target,
+            mode,
+            geometry: &self.geometry,
+            output: self.constants.output,
+            queries,
         };
+        let features = self.features();
+        let mut recorded = [false; FEATURES];
+        for (i, feature) in features.iter().enumerate() {
+            if runs_in(*feature, Stage::Pre) && !self.frame.pre_recorded[i] {
+                recorded[i] = feature.record_pre(encoder, &view);
+            }
+        }
+        self.record_scene_pass(encoder, &view);
+        for feature in features {
+            if runs_in(feature, Stage::Post) {
+                feature.record_post(encoder, &view);
+            }
+        }
+        recorded
+    }
+
+    /// The scene pass: cleared to the background, every object with its pass's pipeline (the
+    /// lit ones with the mode's model), then what the features draw in it.
+    fn record_scene_pass(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+        let features = self.features();
+        let mode = view.mode;
         let bg = self.background;
         let clear = wgpu::Color {
             r: f64::from(bg.x),
@@ -43,112 +68,57 @@ impl Renderer {
             b: f64::from(bg.z),
             a: 1.0,
         };
-        // SSAO's passes come first, in the same encoder; the scene pass reads their result.
-        let ao_group = match mode.lit_model() {
-            Some(_) => self
-                .ao
-                .encode(&self.device, encoder, target, ao_timestamps, |p| {
-                    self.draw_lit_geometry(p)
-                }),
-            None => None,
-        };
-        let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
-        // Radiosity modes draw the patch mesh in place of the lit objects; direct + indirect
-        // adds the indirect light in a second pass, which reads this one's depth.
-        let radiosity = match mode {
-            DrawMode::RadiositySolution => Some(true),
-            DrawMode::RadiosityPatches => Some(false),
-            _ => None,
-        };
-        let indirect =
-            matches!(mode, DrawMode::LitPlusIndirect(_)) && self.radiosity.has_solution();
-        let views = (radiosity.is_some() || indirect).then(|| {
-            let layouts = (&self.pipelines.frame_layout, self.pipelines.layout());
-            self.radiosity.pipelines(&self.device, layouts)
-        });
         let ops = PassOps {
             colour: wgpu::LoadOp::Clear(clear),
             depth: wgpu::LoadOp::Clear(1.0),
-            keep_depth: indirect,
+            keep_depth: features
+                .iter()
+                .any(|f| runs_in(*f, Stage::Post) && f.reads_scene_depth(mode)),
             srgb: false,
         };
-        let mut pass =
-            target.begin_pass_with(encoder, "Renderer::scene_pass", ops, timestamp_writes);
+        let (timestamps, statistics) = match view.queries {
+            Some(q) => (q.timestamps.clone(), q.statistics),
+            None => (None, None),
+        };
+        let target = view.target;
+        let mut pass = target.begin_pass_with(encoder, "Renderer::scene_pass", ops, timestamps);
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        // Without a solution the lit objects are drawn black: nothing is computed yet.
-        let mut black = None;
-        if let (Some(smooth), Some(views)) = (radiosity, views)
-            && !self
-                .radiosity
-                .draw_solution(&mut pass, views, smooth, target.msaa)
-        {
-            black = Some(views.black(target.msaa));
+        pass.set_bind_group(0, self.geometry.frame_group(), &[]);
+        for feature in features {
+            if let (Some((group, _)), Some(bind_group)) =
+                (feature.scene_layout(), feature.scene_group(view.size()))
+            {
+                pass.set_bind_group(group.index(), bind_group, &[]);
+            }
         }
-        // After the patch pipelines (whose layout is group 0 alone): what the others read.
-        pass.set_bind_group(2, self.shadows.bind_group(), &[]);
-        pass.set_bind_group(3, &ao_group, &[]);
-        for draw in &self.draws {
-            let Some(mesh) = self.meshes.get(&draw.mesh) else {
-                continue;
-            };
-            if draw.lit && radiosity.is_some() && black.is_none() {
+        let replaced = features
+            .iter()
+            .any(|f| runs_in(*f, Stage::Scene) && f.replaces_lit_objects(mode));
+        for (draw, mesh) in self.geometry.draws(Objects::All) {
+            if draw.lit && replaced {
                 continue;
             }
             let lit_model = mode.lit_model().filter(|_| draw.lit);
-            let kind = lit_model.map_or(PassKind::Unlit, PassKind::Lit);
-            match black {
-                Some(pipeline) if draw.lit => pass.set_pipeline(pipeline),
-                _ => pass.set_pipeline(self.pipeline(kind, target.msaa)),
-            }
-            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
-            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
+            let kind =
+                lit_model.map_or(crate::render::PassKind::Unlit, crate::render::PassKind::Lit);
+            pass.set_pipeline(self.pipeline(kind, target.msaa));
+            self.geometry.bind_object(&mut pass, draw);
             if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {
                 pass.set_vertex_buffer(0, mesh.per_face.slice(..));
                 pass.draw(0..mesh.per_face_count, 0..1);
             } else {
-                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                crate::render::frame::draw_mesh(&mut pass, mesh);
             }
         }
-        if self.wireframe && mode.lit_model().is_some() {
-            self.encode_wireframe(&mut pass, target);
+        for feature in features {
+            if runs_in(feature, Stage::Scene) {
+                feature.draw_in_scene(&mut pass, view);
+            }
         }
         if statistics.is_some() {
             pass.end_pipeline_statistics_query();
-        }
-        drop(pass);
-        if let (true, Some(views)) = (indirect, views) {
-            // Linear output is sRGB-encoded: added through the sRGB view, the sum is linear.
-            let srgb = self.constants.output == OutputMode::Linear && target.srgb_views.is_some();
-            let ops = PassOps {
-                colour: wgpu::LoadOp::Load,
-                depth: wgpu::LoadOp::Load,
-                keep_depth: false,
-                srgb,
-            };
-            let mut pass = target.begin_pass_with(encoder, "Renderer::indirect_pass", ops, None);
-            pass.set_bind_group(0, &self.frame_bind_group, &[]);
-            self.radiosity
-                .draw_indirect(&mut pass, views, target.msaa, srgb);
-        }
-    }
-
-    /// The lit objects with their smooth normals, for the AO pre-pass (whose pipeline is set).
-    pub(super) fn draw_lit_geometry(&self, pass: &mut wgpu::RenderPass<'_>) {
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        for draw in self.draws.iter().filter(|d| d.lit) {
-            let Some(mesh) = self.meshes.get(&draw.mesh) else {
-                continue;
-            };
-            let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
-            pass.set_bind_group(1, &self.object_bind_group, &[offset]);
-            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
         }
     }
 }

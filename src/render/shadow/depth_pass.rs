@@ -5,35 +5,19 @@
 
 use std::collections::HashMap;
 
-use super::super::draw_constants::DrawPart;
-use super::super::pipelines::PassKind;
-use super::super::resources::Creator;
-use super::super::shaders::{self, COMMON_FILE, ComposedModule};
-use super::super::vertex::GpuVertex;
 use super::storage::MAP_FORMAT;
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::uniform_entry;
+use crate::render::core::vertex::GpuVertex;
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::scene::ShadowCull;
-
-pub const DEPTH_FILE: &str = "shadow_depth.wgsl";
-pub const DEPTH_SOURCE: &str = include_str!("../../../shaders/shadow_depth.wgsl");
-
-/// The depth pass's module: the prelude, common.wgsl (its object uniforms and `to_world`),
-/// shadow_depth.wgsl, and the unlit pass's generic draw part (common.wgsl calls it).
-pub fn module_source() -> String {
-    let body = ComposedModule::with_prelude([
-        (
-            COMMON_FILE.to_owned(),
-            shaders::embedded(COMMON_FILE).unwrap_or_default(),
-        ),
-        (DEPTH_FILE.to_owned(), DEPTH_SOURCE),
-    ])
-    .source;
-    shaders::with_draw_part(&body, PassKind::Unlit, DrawPart::Generic)
-}
 
 pub(crate) struct DepthPipelines {
     /// Group 2 of the depth pass: one layer's [`super::uniforms::LayerUniforms`], dynamic.
     pub layer_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
+    /// The depth module's source: embedded, or the last good one live editing gave.
+    source: ShaderSource,
     module: Option<wgpu::ShaderModule>,
     pipelines: HashMap<ShadowCull, wgpu::RenderPipeline>,
 }
@@ -46,16 +30,7 @@ impl DepthPipelines {
     ) -> Self {
         let layer_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("Shadows::layer_layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, true)],
         });
         let layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Shadows::depth_layout"),
@@ -65,6 +40,7 @@ impl DepthPipelines {
         Self {
             layer_layout,
             layout,
+            source: embedded_source(Module::ShadowDepth),
             module: None,
             pipelines: HashMap::new(),
         }
@@ -75,10 +51,11 @@ impl DepthPipelines {
         if self.pipelines.contains_key(&cull) {
             return;
         }
+        let source = &self.source.source;
         let module = self.module.get_or_insert_with(|| {
             creator.shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(DEPTH_FILE),
-                source: wgpu::ShaderSource::Wgsl(module_source().into()),
+                label: Some("Shadows::depth_module"),
+                source: wgpu::ShaderSource::Wgsl(source.as_str().into()),
             })
         });
         let cull_mode = match cull {
@@ -118,6 +95,17 @@ impl DepthPipelines {
             cache: None,
         });
         self.pipelines.insert(cull, pipeline);
+    }
+
+    /// Live editing: the depth pipelines built so far, again from `source`.
+    pub fn rebuild(&mut self, creator: &mut Creator<'_>, source: &ShaderSource) {
+        let built: Vec<ShadowCull> = self.pipelines.keys().copied().collect();
+        self.source = source.clone();
+        self.module = None;
+        self.pipelines.clear();
+        for cull in built {
+            self.ensure(creator, cull);
+        }
     }
 
     pub fn get(&self, cull: ShadowCull) -> Option<&wgpu::RenderPipeline> {

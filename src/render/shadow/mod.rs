@@ -7,25 +7,25 @@
 //! - [`depth_pass`]: the depth pipelines, one per cull mode, built when first needed;
 //! - [`uniforms`]: the structs the lit and depth shaders read.
 //!
+//! A [`Feature`]: its depth passes run in [`Stage::Pre`], once per prepared frame; its group
+//! ([`SceneGroup::Shadows`]) is read by the lit models in the scene pass.
+//!
 //! Nothing is created in a steady frame: the maps are made again only when the resolution or
-//! the layer count changes, a depth pipeline the first time its cull mode is used; bias and
-//! kernel are uniforms.
+//! the layer count changes (in prepare), a depth pipeline the first time its cull mode is used;
+//! bias and kernel are uniforms.
 
 mod depth_pass;
 mod storage;
 mod uniforms;
 
-pub use depth_pass::{DEPTH_FILE, DEPTH_SOURCE, module_source as depth_module_source};
-pub(crate) use storage::bind_group_layout;
-pub use uniforms::{
-    LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightUniform, ShadowUniforms, projection_id,
-};
+pub use uniforms::{LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightUniform, ShadowUniforms};
 
 use super::RenderError;
-use super::gpu_timing::PassQueries;
-use super::mesh_cache::GpuMesh;
-use super::pipelines::Pipelines;
-use super::resources::Creator;
+use super::core::Creator;
+use super::core::bind_groups::{SceneGroup, SceneLayouts};
+use super::core::stage::Stage;
+use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
+use super::shaders::{Module, ShaderSource};
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
@@ -94,7 +94,7 @@ pub(crate) struct Shadows {
 }
 
 impl Shadows {
-    pub fn new(creator: &mut Creator<'_>, pipelines: &Pipelines) -> Self {
+    pub fn new(creator: &mut Creator<'_>, layouts: &SceneLayouts) -> Self {
         let uniform_buffer = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("Shadows::uniforms"),
             size: std::mem::size_of::<ShadowUniforms>() as u64,
@@ -107,7 +107,7 @@ impl Shadows {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let depth = DepthPipelines::new(creator, &pipelines.frame_layout, &pipelines.object_layout);
+        let depth = DepthPipelines::new(creator, &layouts.frame, &layouts.object);
         let layer_bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Shadows::layer_bind_group"),
             layout: &depth.layer_layout,
@@ -121,7 +121,7 @@ impl Shadows {
             }],
         });
         let sampler = storage::comparison_sampler(creator);
-        let layout = pipelines.shadow_layout.clone();
+        let layout = storage::bind_group_layout(creator);
         // A 1×1 map always fits the device.
         #[allow(clippy::expect_used)]
         let dummy = MapStorage::new(creator, &layout, &uniform_buffer, &sampler, 1, 1)
@@ -147,7 +147,7 @@ impl Shadows {
     /// Writes this frame's shadow uniforms and, with shadow maps on, the views of every
     /// casting light; makes the maps and the depth pipeline if the settings first need them.
     /// An error (a resolution beyond the device) leaves shadows off for the frame.
-    pub fn prepare(
+    fn prepare_shadows(
         &mut self,
         creator: &mut Creator<'_>,
         queue: &wgpu::Queue,
@@ -195,7 +195,7 @@ impl Shadows {
                 eye_far: first.eye.extend(first.far),
                 first_layer: next_layer,
                 casts: 1,
-                projection: projection_id(first.projection),
+                projection: first.projection.id(),
                 _pad: 0,
             };
             for (k, view) in views.iter().enumerate() {
@@ -267,8 +267,8 @@ impl Shadows {
         Ok(())
     }
 
-    /// Group 2 for the scene pass: the maps while they are on, else the 1×1 dummy.
-    pub fn bind_group(&self) -> &wgpu::BindGroup {
+    /// The scene pass's group: the maps while they are on, else the 1×1 dummy.
+    fn bind_group(&self) -> &wgpu::BindGroup {
         match (&self.maps, self.active) {
             (Some(maps), true) => &maps.bind_group,
             _ => &self.dummy.bind_group,
@@ -276,7 +276,7 @@ impl Shadows {
     }
 
     /// This frame's depth passes (none with shadows off).
-    pub fn passes(&self) -> &[ShadowPass] {
+    pub fn depth_passes(&self) -> &[ShadowPass] {
         if self.active { &self.passes } else { &[] }
     }
 
@@ -313,26 +313,18 @@ impl Shadows {
         Some(render_pass)
     }
 
-    /// Records every depth pass of the frame: `casters` are the meshes of the objects that cast
-    /// shadows, each with its object-uniform offset. Timed in `queries` where given.
-    pub fn encode<'m>(
-        &self,
-        encoder: &mut wgpu::CommandEncoder,
-        frame: &wgpu::BindGroup,
-        object: &wgpu::BindGroup,
-        casters: impl Iterator<Item = (&'m GpuMesh, u32)> + Clone,
-        queries: Option<&PassQueries<'_>>,
-    ) {
-        for (k, &pass) in self.passes().iter().enumerate() {
-            let timestamps = queries.and_then(|q| q.shadow_writes(k as u32));
+    /// Records every depth pass of the frame: the casting objects, drawn into each layer.
+    /// Timed in the view's measurement where it has one.
+    fn encode(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+        let frame = view.geometry.frame_group();
+        for (k, &pass) in self.depth_passes().iter().enumerate() {
+            let timestamps = view.queries.and_then(|q| q.shadow_writes(k as u32));
             let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, timestamps) else {
                 continue;
             };
-            for (mesh, offset) in casters.clone() {
-                render_pass.set_bind_group(1, object, &[offset]);
-                render_pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                render_pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                render_pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            for (draw, mesh) in view.geometry.draws(Objects::Casters) {
+                view.geometry.bind_object(&mut render_pass, draw);
+                draw_mesh(&mut render_pass, mesh);
             }
         }
     }
@@ -352,5 +344,56 @@ impl Shadows {
     /// Depth pipelines built so far.
     pub fn depth_pipeline_count(&self) -> usize {
         self.depth.count()
+    }
+}
+
+const PASSES: &[FeaturePass] = &[FeaturePass {
+    name: "shadow",
+    stage: Stage::Pre,
+}];
+
+impl Feature for Shadows {
+    fn name(&self) -> &'static str {
+        "shadow maps"
+    }
+
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &[Module::ShadowDepth]
+    }
+
+    fn scene_layout(&self) -> Option<(SceneGroup, &wgpu::BindGroupLayout)> {
+        Some((SceneGroup::Shadows, &self.layout))
+    }
+
+    fn neutral_group(&self) -> Option<wgpu::BindGroup> {
+        Some(self.dummy.bind_group.clone())
+    }
+
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        self.prepare_shadows(&mut frame.creator, frame.queue, frame.scene)
+    }
+
+    fn scene_group(&self, _size: [u32; 2]) -> Option<&wgpu::BindGroup> {
+        Some(self.bind_group())
+    }
+
+    /// The maps, for every view alike: the first view of a frame draws them.
+    fn record_pre(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) -> bool {
+        self.encode(encoder, view);
+        true
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.depth.rebuild(creator, source);
+        Ok(())
     }
 }

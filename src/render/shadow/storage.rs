@@ -3,28 +3,20 @@
 //! to sample, and the lit pipelines' group 2 bind group that holds it. Made when shadows are
 //! switched on or the resolution or layer count changes, never per frame.
 
-use super::super::RenderError;
-use super::super::resources::Creator;
+use crate::render::RenderError;
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::{sampler_entry, uniform_entry};
 
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// Group 2 of every scene pipeline: the shadow uniforms, the map array and a comparison
+/// The shadow maps' scene-pass group (2): the shadow uniforms, the map array and a comparison
 /// sampler. Read in the vertex stage too (per-vertex models shade their vertices there).
 pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
     let stages = wgpu::ShaderStages::VERTEX_FRAGMENT;
     creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("Shadows::bind_group_layout"),
         entries: &[
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: stages,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            },
+            uniform_entry(0, stages, false),
             wgpu::BindGroupLayoutEntry {
                 binding: 1,
                 visibility: stages,
@@ -35,12 +27,7 @@ pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLay
                 },
                 count: None,
             },
-            wgpu::BindGroupLayoutEntry {
-                binding: 2,
-                visibility: stages,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
-                count: None,
-            },
+            sampler_entry(2, stages, wgpu::SamplerBindingType::Comparison),
         ],
     })
 }

@@ -5,18 +5,8 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec4};
 
-use crate::scene::{LightView, MAX_LIGHTS, Projection};
-
-/// Map layers the renderer ever needs: every light a point light (six faces each).
-pub const MAX_SHADOW_LAYERS: usize = MAX_LIGHTS * 6;
-
-/// `SHADOW_*` ids of a map's projection in the WGSL prelude.
-pub fn projection_id(projection: Projection) -> u32 {
-    match projection {
-        Projection::Orthographic => 0,
-        Projection::Perspective => 1,
-    }
-}
+pub use crate::scene::MAX_SHADOW_LAYERS;
+use crate::scene::{LightView, MAX_LIGHTS};
 
 /// One active light's part of the maps; `ShadowLight` in shadow.wgsl. 32 bytes.
 #[repr(C)]
@@ -28,7 +18,7 @@ pub struct ShadowLightUniform {
     pub first_layer: u32,
     /// 1: it casts shadows this frame (shadows on and `casts_shadows`); 0: V = 1.
     pub casts: u32,
-    /// [`projection_id`] of its views.
+    /// [`Projection::id`](crate::scene::Projection::id) of its views.
     pub projection: u32,
     pub _pad: u32,
 }
@@ -74,7 +64,7 @@ impl From<&LightView> for LayerUniforms {
         Self {
             view_proj: view.view_projection,
             eye_far: view.eye.extend(view.far),
-            projection: projection_id(view.projection),
+            projection: view.projection.id(),
             _pad: [0; 3],
         }
     }
@@ -92,9 +82,11 @@ mod tests {
 
     #[test]
     fn the_shadow_structs_have_the_rust_layouts() {
-        let lit = crate::render::shaders::embedded_module(crate::render::PassKind::Lit(
+        use crate::render::shaders::{Module, embedded_source};
+        let lit = embedded_source(Module::Scene(crate::render::PassKind::Lit(
             crate::shading::ShadingModel::Phong,
-        ));
+        )))
+        .source;
         assert_same_layout(
             &lit,
             "ShadowLight",
@@ -105,7 +97,7 @@ mod tests {
             "Shadows",
             rust_layout!(ShadowUniforms; lights, layers, constant_bias, slope_bias, kernel, enabled, texel_size),
         );
-        let depth = super::super::depth_pass::module_source();
+        let depth = embedded_source(Module::ShadowDepth).source;
         assert_same_layout(
             &depth,
             "ShadowLayer",

@@ -1,7 +1,7 @@
 //! Offscreen colour + depth targets. The renderer draws only into these; the window and the
 //! command line decide what to do with the picture.
 
-use super::RenderError;
+use crate::render::error::RenderError;
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -252,6 +252,12 @@ impl RenderTarget {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
     ) -> Result<image::RgbaImage, RenderError> {
-        super::readback::read_texture_rgba(device, queue, &self.color, self.width, self.height)
+        crate::render::readback::read_texture_rgba(
+            device,
+            queue,
+            &self.color,
+            self.width,
+            self.height,
+        )
     }
 }

@@ -1,0 +1,260 @@
+//! The scene renderer: reads a [`Scene`] and draws it with one shading model into a
+//! [`RenderTarget`]. It knows nothing of windows or egui, so the command line, the tests and
+//! the app's viewport all draw through this same code.
+//!
+//! A frame is prepared once ([`Renderer::prepare`], with a [`FramePlan`]: its size, MSAA and
+//! the modes it will draw) and then recorded for one or more views of that size
+//! ([`Renderer::encode_mode`], [`Renderer::encode_measured`]). Recording walks the stages
+//! (`record.rs`): each feature's pre-passes (once per prepared frame), the scene pass with the
+//! features' groups and scene-stage draws, then the features' post-passes. Everything a frame
+//! needs is made in prepare; recording creates nothing.
+//!
+//! - `prepare.rs`: the frame's geometry, the specialised pipelines it asks for, the features;
+//! - `record.rs`: the stages, and the scene pass itself;
+//! - `measuring.rs`: measured frames and their read-back;
+//! - `live_editing.rs`: rebuilding modules from edited shader files.
+
+mod live_editing;
+mod measuring;
+mod prepare;
+mod record;
+
+use glam::Vec3;
+
+use super::ambient_occlusion::AmbientOcclusion;
+use super::core::bind_groups::SceneLayouts;
+use super::core::target::Msaa;
+use super::core::{Creator, PassKind, ResourceCounts};
+use super::draw_constants::{DrawConstants, Specialisation};
+use super::frame::{Feature, SceneGeometry};
+use super::gpu_timing::GpuMeasurements;
+use super::pipelines::{Pipelines, scene_layout};
+use super::radiosity_view::RadiosityDraw;
+use super::shadow::{ShadowMapView, Shadows};
+use super::specialised::{SpecialisedPipelines, SpecialisedStats};
+use super::wireframe::{Wireframe, WireframeKind};
+use super::{DrawMode, FramePlan, RenderError, RenderTarget};
+use crate::radiosity::RadiosityFrame;
+use crate::scene::Scene;
+
+pub use super::frame::geometry::MAX_OBJECTS;
+
+/// How many features the renderer walks: see [`Renderer::features`].
+const FEATURES: usize = 4;
+/// Their places in [`Renderer::features`].
+const SHADOWS: usize = 0;
+const AMBIENT_OCCLUSION: usize = 1;
+
+/// What the prepared frame has recorded so far.
+#[derive(Clone, Copy, Debug, Default)]
+struct FrameState {
+    /// The plan's size: what every view of this frame must have.
+    size: [u32; 2],
+    /// Features whose pre-passes this frame has recorded (by [`Renderer::features`] index).
+    pre_recorded: [bool; FEATURES],
+}
+
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    layouts: SceneLayouts,
+    pipelines: Pipelines,
+    /// Pipelines built for this scene's draw constants; the generic ones draw until they are.
+    specialised: SpecialisedPipelines,
+    specialisation: Specialisation,
+    /// What the prepared frame holds constant across its draws.
+    constants: DrawConstants,
+    /// The prepared frame's objects: uniforms, draws, meshes.
+    geometry: SceneGeometry,
+    background: Vec3,
+    frame: FrameState,
+    /// A validation error while the pipelines were built at start-up.
+    startup_error: Option<String>,
+    /// Every GPU object created so far, mesh buffers and measurement slots included.
+    created: ResourceCounts,
+    measurements: GpuMeasurements,
+    // The features, walked in this order (see `features`).
+    shadows: Shadows,
+    ao: AmbientOcclusion,
+    radiosity: RadiosityDraw,
+    wireframe: Wireframe,
+}
+
+impl Renderer {
+    /// Builds every pipeline and buffer the renderer will use.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
+        let mut created = ResourceCounts::default();
+        let mut creator = Creator::new(device, &mut created);
+        // Caught, so a broken built-in shader is reported with what was being built instead of
+        // reaching the uncaught-error handler.
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let layouts = SceneLayouts::new(&mut creator);
+        let shadows = Shadows::new(&mut creator, &layouts);
+        let ao = AmbientOcclusion::new(&mut creator, queue);
+        // The features the lit pass reads hand their groups' layouts up; nothing reaches back.
+        let owners: [&dyn Feature; 2] = [&shadows, &ao];
+        let groups: Vec<_> = owners.iter().filter_map(|f| f.scene_layout()).collect();
+        let layout = scene_layout(&mut creator, &layouts, &groups);
+        let neutral: Vec<(u32, wgpu::BindGroup)> = owners
+            .iter()
+            .filter_map(|f| Some((f.scene_layout()?.0.index(), f.neutral_group()?)))
+            .collect();
+        let pipelines = Pipelines::new(&mut creator, &layout);
+        let wireframe = Wireframe::new(&mut creator, &layout);
+        let startup_error = pollster::block_on(scope.pop())
+            .map(|e| format!("creating the render pipelines failed: {e}"));
+        if let Some(message) = &startup_error {
+            log::error!("{message}");
+        }
+        let geometry = SceneGeometry::new(&mut creator, &layouts);
+        let measurements = GpuMeasurements::new(&mut creator, queue);
+        let specialised =
+            SpecialisedPipelines::new(&mut creator, queue, (&layouts, &layout), neutral);
+        Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            layouts,
+            pipelines,
+            specialised,
+            specialisation: Specialisation::default(),
+            constants: DrawConstants::of(&Scene::default()),
+            geometry,
+            background: Vec3::ZERO,
+            frame: FrameState::default(),
+            startup_error,
+            created,
+            measurements,
+            shadows,
+            ao,
+            radiosity: RadiosityDraw::default(),
+            wireframe,
+        }
+    }
+
+    /// The features, in the order each stage walks them.
+    fn features(&self) -> [&dyn Feature; FEATURES] {
+        [&self.shadows, &self.ao, &self.radiosity, &self.wireframe]
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    /// Pipelines built at start-up: the generic scene pipelines and the wireframe's
+    /// (specialised ones are in [`Renderer::specialised_stats`]).
+    pub fn pipeline_count(&self) -> usize {
+        self.pipelines.count() + self.wireframe.pipeline_count()
+    }
+
+    /// Whether draws use pipelines specialised for the scene's constants, and how they are
+    /// built. [`Specialisation::Generic`] draws with the start-up pipelines alone.
+    pub fn set_specialisation(&mut self, specialisation: Specialisation) {
+        self.specialisation = specialisation;
+    }
+
+    pub fn specialisation(&self) -> Specialisation {
+        self.specialisation
+    }
+
+    /// Waits (at most `timeout`) until every specialised pipeline asked for so far is built,
+    /// and puts them in use: false if some were still building. For benchmarks and tests;
+    /// the frame path never waits.
+    pub fn wait_for_specialised(&mut self, timeout: std::time::Duration) -> bool {
+        self.specialised.wait(&mut self.created, timeout)
+    }
+
+    pub fn specialised_stats(&self) -> SpecialisedStats {
+        self.specialised.stats()
+    }
+
+    /// GPU buffers created for meshes since start-up (also counted in
+    /// [`Renderer::resources_created`]).
+    pub fn mesh_buffers_created(&self) -> u64 {
+        self.geometry.mesh_buffers_created()
+    }
+
+    /// Every GPU object this renderer has created since start-up. Steady-state frames add
+    /// nothing; only a mesh the cache has not seen adds its buffers.
+    pub fn resources_created(&self) -> ResourceCounts {
+        self.created
+    }
+
+    /// The solution the radiosity draw modes show. Its mesh's buffers are made only when
+    /// `frame.mesh.revision` is not the one uploaded; otherwise only the values are rewritten
+    /// (nothing is created). A solution that does not fit its mesh is logged and not shown.
+    pub fn set_radiosity(&mut self, frame: &RadiosityFrame) {
+        let mut creator = Creator::new(&self.device, &mut self.created);
+        self.radiosity.set(&mut creator, &self.queue, frame);
+    }
+
+    /// Forgets the solution: the radiosity modes draw the objects black again, and
+    /// [`DrawMode::LitPlusIndirect`] just the lit pass. The buffers are kept for the next one.
+    pub fn clear_radiosity(&mut self) {
+        self.radiosity.clear();
+    }
+
+    /// Whether a solution is set for the radiosity draw modes.
+    pub fn has_radiosity(&self) -> bool {
+        self.radiosity.has_solution()
+    }
+
+    /// A (R16Float, 1 = open; before intensity) at the prepared frame's size, as SSAO draws
+    /// it: for a panel that shows it. `None` until a lit frame has been prepared with SSAO on.
+    /// A shared handle (creates no GPU object), redrawn by each later SSAO frame of that size.
+    pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
+        self.ao.texture_view()
+    }
+
+    /// This frame's shadow maps and the views each casting light drew them with (the
+    /// shadow-map panel shows a layer; the window draws the frusta). `None` with shadows off.
+    pub fn shadow_map(&self) -> Option<ShadowMapView<'_>> {
+        self.shadows.map_view()
+    }
+
+    /// Depth pipelines the shadow maps have built so far (one per cull mode used).
+    pub fn shadow_pipeline_count(&self) -> usize {
+        self.shadows.depth_pipeline_count()
+    }
+
+    /// What went wrong building the pipelines at start-up, if anything.
+    pub fn startup_error(&self) -> Option<&str> {
+        self.startup_error.as_deref()
+    }
+
+    /// How this adapter draws the wireframe overlay.
+    pub fn wireframe_kind(&self) -> WireframeKind {
+        self.wireframe.kind
+    }
+
+    /// The specialised pipeline for this frame's constants if it is built, else the generic one.
+    fn pipeline(&self, kind: PassKind, msaa: Msaa) -> &wgpu::RenderPipeline {
+        self.specialised
+            .get(self.specialisation, kind, msaa, &self.constants)
+            .unwrap_or_else(|| self.pipelines.get(kind, msaa))
+    }
+
+    /// Prepares, draws and submits one frame of `scene` with `mode` (a model, or any
+    /// [`DrawMode`]: a radiosity view draws the solution [`Renderer::set_radiosity`] was given)
+    /// into `target`.
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        mode: impl Into<DrawMode>,
+        target: &RenderTarget,
+    ) -> Result<(), RenderError> {
+        let mode = mode.into();
+        self.prepare(scene, &FramePlan::of(target, &[mode]))?;
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("Renderer::render"),
+            });
+        self.encode_mode(&mut encoder, mode, target);
+        self.queue.submit([encoder.finish()]);
+        Ok(())
+    }
+}

@@ -1,0 +1,174 @@
+//! The shader catalogue: every module the program compiles, and the files under `shaders/` each
+//! one is made of, in order. This is the one place that names a shader file; a feature asks for
+//! its own [`Module`] and gets it composed ([`super::ShaderSet::compose`]), so no feature names
+//! another's files, and live editing knows from here which modules a changed file touches.
+//!
+//! Every module starts with the generated prelude ([`super::prelude`]). A module whose parts
+//! call `draw_output()` / `draw_term()` ends with a draw part ([`Module::draw_part`]): generated
+//! per pipeline for the scene passes (see `render/draw_constants.rs`), the generic one elsewhere.
+
+use crate::render::core::PassKind;
+use crate::shading::ShadingModel;
+
+// Shared by the passes that draw the scene's objects.
+/// Bindings (frame and object uniforms), vertex input, transforms.
+pub const COMMON: &str = "common.wgsl";
+/// `encode_output`: the value written to the 8-bit target (calls `draw_output()`).
+const OUTPUT: &str = "output.wgsl";
+/// The light loop and the term views of the lit models.
+const LIGHTING: &str = "lighting.wgsl";
+const UNLIT: &str = "unlit.wgsl";
+const WIREFRAME: &str = "wireframe.wgsl";
+// Shadow maps (render/shadow/): the lit passes' group 2 and the depth pass.
+const SHADOW: &str = "shadow.wgsl";
+const SHADOW_DEPTH: &str = "shadow_depth.wgsl";
+const SHADOW_PREVIEW: &str = "shadow_preview.wgsl";
+// SSAO (render/ambient_occlusion/): the lit passes' group 3 and the AO passes.
+const AO_APPLY: &str = "ambient_occlusion.wgsl";
+const AO_SHARED: &str = "ambient_occlusion/shared.wgsl";
+const AO_PREPASS: &str = "ambient_occlusion/prepass.wgsl";
+const AO_SSAO: &str = "ambient_occlusion/ssao.wgsl";
+const AO_BLUR: &str = "ambient_occlusion/blur.wgsl";
+// Radiosity (render/radiosity_view/, render/hemicube/).
+const RADIOSITY: &str = "radiosity.wgsl";
+const HEMICUBE: &str = "hemicube.wgsl";
+// The window's compositor (render/composite.rs).
+const COMPOSITE: &str = "composite.wgsl";
+
+/// Every shader module, by what it is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Module {
+    /// A scene pass: a lit model (the shared parts and its row's lobe, diffuse form and
+    /// evaluation) or the unlit pass.
+    Scene(PassKind),
+    /// The wireframe overlay: triangle edges over the shaded picture.
+    Wireframe,
+    /// Shadow maps: the depth of the casters seen from a light.
+    ShadowDepth,
+    /// One shadow-map layer as a grey image, for the window's Shadow map view.
+    ShadowPreview,
+    /// SSAO: view-space normals and linear depth.
+    AoPrepass,
+    /// SSAO: the occlusion estimate.
+    AoSsao,
+    /// SSAO: the depth-aware blur.
+    AoBlur,
+    /// The radiosity views: the patch mesh, indirect light added, black objects.
+    Radiosity,
+    /// Radiosity form factors: patch ids seen from a shooter.
+    Hemicube,
+    /// Offscreen images into the window: one, a split, or their difference.
+    Composite,
+}
+
+impl Module {
+    /// Every module, scene passes first (models in table order).
+    pub fn all() -> Vec<Module> {
+        let mut all: Vec<Module> = ShadingModel::ALL
+            .into_iter()
+            .map(|m| Module::Scene(PassKind::Lit(m)))
+            .collect();
+        all.extend([
+            Module::Scene(PassKind::Unlit),
+            Module::Wireframe,
+            Module::ShadowDepth,
+            Module::ShadowPreview,
+            Module::AoPrepass,
+            Module::AoSsao,
+            Module::AoBlur,
+            Module::Radiosity,
+            Module::Hemicube,
+            Module::Composite,
+        ]);
+        all
+    }
+
+    /// How reports and labels name it: a model's name, `unlit`, `shadow-depth`, `ao-ssao` …
+    pub fn name(self) -> &'static str {
+        match self {
+            Module::Scene(kind) => kind.name(),
+            Module::Wireframe => "wireframe",
+            Module::ShadowDepth => "shadow-depth",
+            Module::ShadowPreview => "shadow-preview",
+            Module::AoPrepass => "ao-prepass",
+            Module::AoSsao => "ao-ssao",
+            Module::AoBlur => "ao-blur",
+            Module::Radiosity => "radiosity",
+            Module::Hemicube => "hemicube",
+            Module::Composite => "composite",
+        }
+    }
+
+    /// Its files after the prelude, in order (paths under `shaders/`).
+    pub fn parts(self) -> Vec<&'static str> {
+        match self {
+            Module::Scene(PassKind::Lit(model)) => {
+                let mut parts = vec![COMMON, OUTPUT, SHADOW, LIGHTING, AO_APPLY];
+                parts.extend(model.spec().wgsl_files());
+                parts
+            }
+            Module::Scene(PassKind::Unlit) => vec![COMMON, OUTPUT, UNLIT],
+            Module::Wireframe => vec![COMMON, WIREFRAME],
+            Module::ShadowDepth => vec![COMMON, SHADOW_DEPTH],
+            Module::ShadowPreview => vec![SHADOW_PREVIEW],
+            Module::AoPrepass => vec![COMMON, AO_SHARED, AO_PREPASS],
+            Module::AoSsao => vec![AO_SHARED, AO_SSAO],
+            Module::AoBlur => vec![AO_SHARED, AO_BLUR],
+            Module::Radiosity => vec![COMMON, OUTPUT, RADIOSITY],
+            Module::Hemicube => vec![HEMICUBE],
+            Module::Composite => vec![COMPOSITE],
+        }
+    }
+
+    /// The pass whose draw part ends the module, for the modules whose parts call it
+    /// (`encode_output` calls `draw_output()`): the scene passes their own (generic or
+    /// specialised per pipeline), the radiosity views the unlit pass's generic one.
+    pub fn draw_part(self) -> Option<PassKind> {
+        match self {
+            Module::Scene(kind) => Some(kind),
+            Module::Radiosity => Some(PassKind::Unlit),
+            _ => None,
+        }
+    }
+
+    /// The entry points its pipelines use; validation checks each is there.
+    pub fn entry_points(self) -> &'static [&'static str] {
+        match self {
+            Module::Wireframe => &["vs_main", "fs_main", "vs_edges", "fs_edges"],
+            Module::ShadowPreview => &["cs_main"],
+            Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
+            _ => &["vs_main", "fs_main"],
+        }
+    }
+
+    /// Whether `file` is one of its parts.
+    pub fn uses(self, file: &str) -> bool {
+        self.parts().contains(&file)
+    }
+
+    /// The modules `files` are parts of, each once, in [`Module::all`]'s order.
+    pub fn using(files: &[String]) -> Vec<Module> {
+        Module::all()
+            .into_iter()
+            .filter(|m| files.iter().any(|f| m.uses(f)))
+            .collect()
+    }
+
+    /// The file that holds its entry points (its last part), for messages.
+    pub fn entry_file(self) -> &'static str {
+        self.parts().last().copied().unwrap_or(COMMON)
+    }
+}
+
+/// Every file some module is made of, each once, in the order first met.
+pub fn files() -> Vec<&'static str> {
+    let mut files = Vec::new();
+    for module in Module::all() {
+        for file in module.parts() {
+            if !files.contains(&file) {
+                files.push(file);
+            }
+        }
+    }
+    files
+}
