@@ -6,7 +6,6 @@
 
 use super::Renderer;
 use crate::render::core::Creator;
-use crate::render::frame::Feature;
 use crate::render::gpu_errors;
 use crate::render::shaders::{Module, ShaderReload, ShaderSet, ShaderSource};
 
@@ -31,7 +30,7 @@ impl Renderer {
             .into_iter()
             .map(Module::Scene)
             .collect();
-        for feature in self.features() {
+        for feature in self.features.all() {
             modules.extend(feature.modules());
         }
         modules
@@ -73,23 +72,12 @@ impl Renderer {
 
     /// `module`'s pipelines again from `source`, by whoever owns them.
     fn rebuild(&mut self, module: Module, source: &ShaderSource) -> Result<(), String> {
-        let Self {
-            device,
-            created,
-            pipelines,
-            shadows,
-            ao,
-            radiosity,
-            wireframe,
-            ..
-        } = self;
-        let mut creator = Creator::new(device, created);
+        let mut creator = Creator::new(&self.device, &mut self.created);
         if let Module::Scene(kind) = module {
-            pipelines.rebuild(&mut creator, kind, source);
+            self.pipelines.rebuild(&mut creator, kind, source);
             return Ok(());
         }
-        let features: [&mut dyn Feature; super::FEATURES] = [shadows, ao, radiosity, wireframe];
-        for feature in features {
+        for feature in self.features.all_mut() {
             if feature.modules().contains(&module) {
                 return feature.rebuild(&mut creator, module, source);
             }

@@ -1,6 +1,7 @@
 //! Recording views, measured or not, and reading the measurements back.
 
-use super::{AMBIENT_OCCLUSION, Renderer, SHADOWS};
+use super::Renderer;
+use super::features::{AMBIENT_OCCLUSION, SHADOWS};
 use crate::render::gpu_timing::{MeasurementId, MeasurementSupport, PassMeasurement};
 use crate::render::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::scene::Scene;
@@ -55,7 +56,7 @@ impl Renderer {
         let shadow_passes = if self.frame.pre_recorded[SHADOWS] {
             0
         } else {
-            self.shadows.depth_passes().len() as u32
+            self.features.shadows.depth_passes().len() as u32
         };
         let Some((id, slot)) = self.measurements.begin(mode, shadow_passes) else {
             self.encode_mode(encoder, mode, target);

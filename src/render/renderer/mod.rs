@@ -14,6 +14,7 @@
 //! - `measuring.rs`: measured frames and their read-back;
 //! - `live_editing.rs`: rebuilding modules from edited shader files.
 
+mod features;
 mod live_editing;
 mod measuring;
 mod prepare;
@@ -21,37 +22,30 @@ mod record;
 
 use glam::Vec3;
 
-use super::ambient_occlusion::AmbientOcclusion;
 use super::core::bind_groups::SceneLayouts;
 use super::core::target::Msaa;
 use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, Specialisation};
-use super::frame::{Feature, SceneGeometry};
+use super::frame::SceneGeometry;
 use super::gpu_timing::GpuMeasurements;
 use super::pipelines::{Pipelines, scene_layout};
-use super::radiosity_view::RadiosityDraw;
-use super::shadow::{ShadowMapView, Shadows};
+use super::shadow::ShadowMapView;
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
-use super::wireframe::{Wireframe, WireframeKind};
+use super::wireframe::WireframeKind;
+use features::Features;
 use super::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::radiosity::RadiosityFrame;
 use crate::scene::Scene;
 
 pub use super::frame::geometry::MAX_OBJECTS;
 
-/// How many features the renderer walks: see [`Renderer::features`].
-const FEATURES: usize = 4;
-/// Their places in [`Renderer::features`].
-const SHADOWS: usize = 0;
-const AMBIENT_OCCLUSION: usize = 1;
-
 /// What the prepared frame has recorded so far.
 #[derive(Clone, Copy, Debug, Default)]
 struct FrameState {
     /// The plan's size: what every view of this frame must have.
     size: [u32; 2],
-    /// Features whose pre-passes this frame has recorded (by [`Renderer::features`] index).
-    pre_recorded: [bool; FEATURES],
+    /// Features whose pre-passes this frame has recorded (by [`Features::all`] index).
+    pre_recorded: [bool; features::COUNT],
 }
 
 pub struct Renderer {
@@ -73,11 +67,8 @@ pub struct Renderer {
     /// Every GPU object created so far, mesh buffers and measurement slots included.
     created: ResourceCounts,
     measurements: GpuMeasurements,
-    // The features, walked in this order (see `features`).
-    shadows: Shadows,
-    ao: AmbientOcclusion,
-    radiosity: RadiosityDraw,
-    wireframe: Wireframe,
+    /// Shadow maps, SSAO, the radiosity views, the wireframe: walked stage by stage.
+    features: Features,
 }
 
 impl Renderer {
@@ -89,18 +80,11 @@ impl Renderer {
         // reaching the uncaught-error handler.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let layouts = SceneLayouts::new(&mut creator);
-        let shadows = Shadows::new(&mut creator, &layouts);
-        let ao = AmbientOcclusion::new(&mut creator, queue);
         // The features the lit pass reads hand their groups' layouts up; nothing reaches back.
-        let owners: [&dyn Feature; 2] = [&shadows, &ao];
-        let groups: Vec<_> = owners.iter().filter_map(|f| f.scene_layout()).collect();
-        let layout = scene_layout(&mut creator, &layouts, &groups);
-        let neutral: Vec<(u32, wgpu::BindGroup)> = owners
-            .iter()
-            .filter_map(|f| Some((f.scene_layout()?.0.index(), f.neutral_group()?)))
-            .collect();
+        let (features, layout) = Features::new(&mut creator, queue, &layouts, |creator, groups| {
+            scene_layout(creator, &layouts, groups)
+        });
         let pipelines = Pipelines::new(&mut creator, &layout);
-        let wireframe = Wireframe::new(&mut creator, &layout);
         let startup_error = pollster::block_on(scope.pop())
             .map(|e| format!("creating the render pipelines failed: {e}"));
         if let Some(message) = &startup_error {
@@ -108,6 +92,7 @@ impl Renderer {
         }
         let geometry = SceneGeometry::new(&mut creator, &layouts);
         let measurements = GpuMeasurements::new(&mut creator, queue);
+        let neutral = features.neutral_groups();
         let specialised =
             SpecialisedPipelines::new(&mut creator, queue, (&layouts, &layout), neutral);
         Self {
@@ -124,16 +109,8 @@ impl Renderer {
             startup_error,
             created,
             measurements,
-            shadows,
-            ao,
-            radiosity: RadiosityDraw::default(),
-            wireframe,
+            features,
         }
-    }
-
-    /// The features, in the order each stage walks them.
-    fn features(&self) -> [&dyn Feature; FEATURES] {
-        [&self.shadows, &self.ao, &self.radiosity, &self.wireframe]
     }
 
     pub fn device(&self) -> &wgpu::Device {
@@ -147,7 +124,7 @@ impl Renderer {
     /// Pipelines built at start-up: the generic scene pipelines and the wireframe's
     /// (specialised ones are in [`Renderer::specialised_stats`]).
     pub fn pipeline_count(&self) -> usize {
-        self.pipelines.count() + self.wireframe.pipeline_count()
+        self.pipelines.count() + self.features.wireframe.pipeline_count()
     }
 
     /// Whether draws use pipelines specialised for the scene's constants, and how they are
@@ -188,36 +165,36 @@ impl Renderer {
     /// (nothing is created). A solution that does not fit its mesh is logged and not shown.
     pub fn set_radiosity(&mut self, frame: &RadiosityFrame) {
         let mut creator = Creator::new(&self.device, &mut self.created);
-        self.radiosity.set(&mut creator, &self.queue, frame);
+        self.features.radiosity.set(&mut creator, &self.queue, frame);
     }
 
     /// Forgets the solution: the radiosity modes draw the objects black again, and
     /// [`DrawMode::LitPlusIndirect`] just the lit pass. The buffers are kept for the next one.
     pub fn clear_radiosity(&mut self) {
-        self.radiosity.clear();
+        self.features.radiosity.clear();
     }
 
     /// Whether a solution is set for the radiosity draw modes.
     pub fn has_radiosity(&self) -> bool {
-        self.radiosity.has_solution()
+        self.features.radiosity.has_solution()
     }
 
     /// A (R16Float, 1 = open; before intensity) at the prepared frame's size, as SSAO draws
     /// it: for a panel that shows it. `None` until a lit frame has been prepared with SSAO on.
     /// A shared handle (creates no GPU object), redrawn by each later SSAO frame of that size.
     pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
-        self.ao.texture_view()
+        self.features.ao.texture_view()
     }
 
     /// This frame's shadow maps and the views each casting light drew them with (the
     /// shadow-map panel shows a layer; the window draws the frusta). `None` with shadows off.
     pub fn shadow_map(&self) -> Option<ShadowMapView<'_>> {
-        self.shadows.map_view()
+        self.features.shadows.map_view()
     }
 
     /// Depth pipelines the shadow maps have built so far (one per cull mode used).
     pub fn shadow_pipeline_count(&self) -> usize {
-        self.shadows.depth_pipeline_count()
+        self.features.shadows.depth_pipeline_count()
     }
 
     /// What went wrong building the pipelines at start-up, if anything.
@@ -227,7 +204,7 @@ impl Renderer {
 
     /// How this adapter draws the wireframe overlay.
     pub fn wireframe_kind(&self) -> WireframeKind {
-        self.wireframe.kind
+        self.features.wireframe.kind
     }
 
     /// The specialised pipeline for this frame's constants if it is built, else the generic one.

@@ -3,7 +3,7 @@
 use super::{FrameState, Renderer};
 use crate::render::core::{Creator, PassKind};
 use crate::render::draw_constants::DrawConstants;
-use crate::render::frame::{Feature, FramePlan, Prepare};
+use crate::render::frame::{FramePlan, Objects, Prepare};
 use crate::render::{DrawMode, RenderError};
 use crate::scene::Scene;
 
@@ -27,7 +27,8 @@ impl Renderer {
             ..FrameState::default()
         };
         self.specialised.install(&mut self.created);
-        for kind in passes_drawn(plan.modes) {
+        let unlit_objects = self.geometry.draws(Objects::All).any(|(d, _)| !d.lit);
+        for kind in passes_drawn(plan.modes, unlit_objects) {
             if let Some(source) = self.pipelines.source(kind) {
                 self.specialised.request(
                     self.specialisation,
@@ -38,28 +39,15 @@ impl Renderer {
                 );
             }
         }
-        let Self {
-            device,
-            queue,
-            layouts,
-            pipelines,
-            created,
-            shadows,
-            ao,
-            radiosity,
-            wireframe,
-            ..
-        } = self;
-        let features: [&mut dyn Feature; super::FEATURES] = [shadows, ao, radiosity, wireframe];
         let mut first_error = None;
-        for feature in features {
+        for feature in self.features.all_mut() {
             let mut frame = Prepare {
-                creator: Creator::new(device, created),
-                queue,
+                creator: Creator::new(&self.device, &mut self.created),
+                queue: &self.queue,
                 scene,
                 plan: *plan,
-                layouts,
-                scene_layout: pipelines.layout(),
+                layouts: &self.layouts,
+                scene_layout: self.pipelines.layout(),
             };
             if let Err(error) = feature.prepare(&mut frame) {
                 log::warn!("{} is off for this frame: {error}", feature.name());
@@ -70,10 +58,13 @@ impl Renderer {
     }
 }
 
-/// The scene pipelines `modes` draw with: the unlit pass (the light markers, and every object
-/// in the unlit baseline) and each lit mode's model.
-fn passes_drawn(modes: &[DrawMode]) -> Vec<PassKind> {
-    let mut kinds = vec![PassKind::Unlit];
+/// The scene pipelines `modes` draw with: the unlit pass where something is drawn unlit (the
+/// light markers, or every object in the unlit baseline) and each lit mode's model.
+fn passes_drawn(modes: &[DrawMode], unlit_objects: bool) -> Vec<PassKind> {
+    let mut kinds = Vec::new();
+    if unlit_objects || modes.contains(&DrawMode::UnlitBaseline) {
+        kinds.push(PassKind::Unlit);
+    }
     for model in modes.iter().filter_map(|m| m.lit_model()) {
         if !kinds.contains(&PassKind::Lit(model)) {
             kinds.push(PassKind::Lit(model));

@@ -2,7 +2,8 @@
 //! per prepared frame), the scene pass — the objects, with the features' groups bound, then
 //! the features' scene-stage draws — and each feature's post-passes into the view's target.
 
-use super::{FEATURES, Renderer};
+use super::Renderer;
+use super::features::COUNT;
 use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
 use crate::render::frame::{Objects, View, runs_in};
@@ -10,8 +11,8 @@ use crate::render::gpu_timing::PassQueries;
 use crate::render::{DrawMode, RenderTarget};
 use crate::shading::Evaluation;
 
-/// Which features recorded their pre-passes in one view (by [`Renderer::features`] index).
-pub(super) type PreRecorded = [bool; FEATURES];
+/// Which features recorded their pre-passes in one view (by `Features::all` index).
+pub(super) type PreRecorded = [bool; COUNT];
 
 impl Renderer {
     /// Records `mode` into `target`, timed in `queries` where given; returns the features
@@ -40,8 +41,8 @@ impl Renderer {
             output: self.constants.output,
             queries,
         };
-        let features = self.features();
-        let mut recorded = [false; FEATURES];
+        let features = self.features.all();
+        let mut recorded = [false; COUNT];
         for (i, feature) in features.iter().enumerate() {
             if runs_in(*feature, Stage::Pre) && !self.frame.pre_recorded[i] {
                 recorded[i] = feature.record_pre(encoder, &view);
@@ -59,7 +60,7 @@ impl Renderer {
     /// The scene pass: cleared to the background, every object with its pass's pipeline (the
     /// lit ones with the mode's model), then what the features draw in it.
     fn record_scene_pass(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
-        let features = self.features();
+        let features = self.features.all();
         let mode = view.mode;
         let bg = self.background;
         let clear = wgpu::Color {

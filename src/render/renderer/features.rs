@@ -1,0 +1,71 @@
+//! The renderer's features, in the order every stage walks them. Adding a feature is a field
+//! here, its construction in [`Features::new`], and its place in the two lists.
+
+use crate::render::ambient_occlusion::AmbientOcclusion;
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
+use crate::render::frame::Feature;
+use crate::render::radiosity_view::RadiosityDraw;
+use crate::render::shadow::Shadows;
+use crate::render::wireframe::Wireframe;
+
+/// How many features there are: the length of [`Features::all`].
+pub(super) const COUNT: usize = 4;
+/// Their places in [`Features::all`], where the renderer must tell them apart.
+pub(super) const SHADOWS: usize = 0;
+pub(super) const AMBIENT_OCCLUSION: usize = 1;
+
+pub(super) struct Features {
+    pub shadows: Shadows,
+    pub ao: AmbientOcclusion,
+    pub radiosity: RadiosityDraw,
+    pub wireframe: Wireframe,
+}
+
+impl Features {
+    /// Makes every feature. The ones the lit pass reads are made first and hand their groups'
+    /// layouts up: `scene_layout` turns them into the scene pipelines' layout, which the
+    /// others may then draw with (the wireframe does).
+    pub fn new(
+        creator: &mut Creator<'_>,
+        queue: &wgpu::Queue,
+        layouts: &SceneLayouts,
+        scene_layout: impl FnOnce(&mut Creator<'_>, &[(SceneGroup, &wgpu::BindGroupLayout)]) -> wgpu::PipelineLayout,
+    ) -> (Self, wgpu::PipelineLayout) {
+        let shadows = Shadows::new(creator, layouts);
+        let ao = AmbientOcclusion::new(creator, queue);
+        let readers: [&dyn Feature; 2] = [&shadows, &ao];
+        let groups: Vec<_> = readers.iter().filter_map(|f| f.scene_layout()).collect();
+        let layout = scene_layout(creator, &groups);
+        let wireframe = Wireframe::new(creator, &layout);
+        let features = Self {
+            shadows,
+            ao,
+            radiosity: RadiosityDraw::default(),
+            wireframe,
+        };
+        (features, layout)
+    }
+
+    pub fn all(&self) -> [&dyn Feature; COUNT] {
+        [&self.shadows, &self.ao, &self.radiosity, &self.wireframe]
+    }
+
+    pub fn all_mut(&mut self) -> [&mut dyn Feature; COUNT] {
+        [
+            &mut self.shadows,
+            &mut self.ao,
+            &mut self.radiosity,
+            &mut self.wireframe,
+        ]
+    }
+
+    /// Each scene group's neutral bind group (shadows off, A = 1), by group number: for draws
+    /// outside a frame.
+    pub fn neutral_groups(&self) -> Vec<(u32, wgpu::BindGroup)> {
+        self.all()
+            .iter()
+            .filter_map(|f| Some((f.scene_layout()?.0.index(), f.neutral_group()?)))
+            .collect()
+    }
+}
