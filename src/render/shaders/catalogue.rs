@@ -172,3 +172,52 @@ pub fn files() -> Vec<&'static str> {
     }
     files
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_model_is_the_shared_files_and_its_rows_parts() {
+        assert_eq!(
+            Module::Scene(PassKind::Lit(ShadingModel::Gouraud)).parts(),
+            vec![
+                COMMON,
+                "output.wgsl",
+                "shadow.wgsl",
+                "lighting.wgsl",
+                "ambient_occlusion.wgsl",
+                "lobes/phong.wgsl",
+                "diffuse/lambert.wgsl",
+                "evaluation/per_vertex.wgsl"
+            ]
+        );
+    }
+
+    #[test]
+    fn a_changed_file_names_the_modules_made_of_it() {
+        let using = |file: &str| Module::using(&[file.to_owned()]);
+        assert_eq!(
+            using("lobes/phong.wgsl"),
+            [
+                ShadingModel::Phong,
+                ShadingModel::Gouraud,
+                ShadingModel::Flat
+            ]
+            .map(|m| Module::Scene(PassKind::Lit(m)))
+        );
+        assert_eq!(using("composite.wgsl"), vec![Module::Composite]);
+        // Every module that draws the scene's objects is made with common.wgsl.
+        let common = using(COMMON);
+        for module in [
+            Module::Scene(PassKind::Unlit),
+            Module::Wireframe,
+            Module::ShadowDepth,
+            Module::AoPrepass,
+            Module::Radiosity,
+        ] {
+            assert!(common.contains(&module), "{}", module.name());
+        }
+        assert!(!common.contains(&Module::Composite));
+    }
+}

@@ -51,10 +51,11 @@ fn span_start(span: naga::Span) -> usize {
 mod tests {
     use super::*;
 
-    fn composed(common: &str, own: &str) -> ComposedModule {
+    /// Two parts named like files, as a composed module names them.
+    fn composed(first: &str, own: &str) -> ComposedModule {
         ComposedModule::new([
-            ("shaders/common.wgsl".to_owned(), common),
-            ("shaders/x.wgsl".to_owned(), own),
+            ("shaders/first.part".to_owned(), first),
+            ("shaders/own.part".to_owned(), own),
         ])
     }
 
@@ -62,13 +63,13 @@ mod tests {
     fn a_syntax_error_names_the_own_file_line_and_column() {
         let common = "const A: f32 = 1.0;\nconst B: f32 = 2.0;\n";
         let own = "fn f() -> f32 {\n    return A\n    let x = 1;\n}\n";
-        let err = validate(&composed(common, own), &[], "x.wgsl").expect_err("missing semicolon");
-        assert!(err.starts_with("shaders/x.wgsl:3:5: "), "{err}");
+        let err = validate(&composed(common, own), &[], "own").expect_err("missing semicolon");
+        assert!(err.starts_with("shaders/own.part:3:5: "), "{err}");
     }
 
     #[test]
-    fn an_error_in_common_names_common() {
-        let err = validate(&composed("const A: f32 = ;\n", ""), &[], "x").expect_err("bad");
-        assert!(err.starts_with("shaders/common.wgsl:1:"), "{err}");
+    fn an_error_in_the_first_part_names_it() {
+        let err = validate(&composed("const A: f32 = ;\n", ""), &[], "own").expect_err("bad");
+        assert!(err.starts_with("shaders/first.part:1:"), "{err}");
     }
 }
