@@ -1,4 +1,7 @@
-//! Split and difference views composite exactly what the single-model renders show.
+//! Split and difference views composite exactly what the single-model renders show. Every
+//! frame here is drawn as the window's viewport draws it (`app/viewport/callback.rs`): the
+//! renderer's `prepare`, then `ViewTargets::record` (A and B) and `set_mode`, and the
+//! composite through the same `ViewTargets::draw` the window's paint calls, into an image.
 
 mod common;
 
@@ -6,45 +9,106 @@ use std::sync::Arc;
 
 use glam::Vec3;
 use shadelab::radiosity::{PatchMesh, RadiosityFrame, Solution};
-use shadelab::render::split::{SplitTargets, difference_stats};
-use shadelab::render::{CompositeMode, DrawMode, Msaa};
+use shadelab::render::split::{CpuImage, SideB, ViewTargets, difference_stats};
+use shadelab::render::{COLOR_FORMAT, CompositeMode, DrawMode, Msaa, Renderer};
 use shadelab::scene::{RadiosityView, Scene};
 use shadelab::shading::ShadingModel;
 
 const W: u32 = 160;
 const H: u32 = 100;
 
+/// A and B at W×H, composited into an RGBA image.
+fn view_targets() -> ViewTargets {
+    let gpu = common::gpu();
+    let mut view = ViewTargets::new(&gpu.device, COLOR_FORMAT);
+    view.ensure(&gpu.device, [W, H], Msaa::Off)
+        .expect("targets");
+    view
+}
+
+/// One frame as the viewport's `prepare` draws it, and its composite read back.
+fn composite(
+    view: &mut ViewTargets,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    a: impl Into<DrawMode>,
+    b: SideB<'_>,
+    mode: CompositeMode,
+) -> image::RgbaImage {
+    let gpu = common::gpu();
+    let size = view.a().map(|a| [a.width, a.height]).expect("targets");
+    renderer
+        .prepare(scene, size[0] as f32 / size[1] as f32)
+        .expect("prepare");
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("split_views::composite"),
+        });
+    view.record(renderer, &mut encoder, a.into(), b);
+    renderer.submit(encoder);
+    view.set_mode(&gpu.queue, mode);
+    view.read_composite(&gpu.device, &gpu.queue)
+        .expect("read back")
+}
+
+/// [`composite`] with a draw mode on each side.
+fn render(
+    view: &mut ViewTargets,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    a: impl Into<DrawMode>,
+    b: impl Into<DrawMode>,
+    mode: CompositeMode,
+) -> image::RgbaImage {
+    composite(view, renderer, scene, a, SideB::Mode(b.into()), mode)
+}
+
+/// [`composite`] of A alone, as the window's single view draws it.
+fn single_view(
+    view: &mut ViewTargets,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    a: impl Into<DrawMode>,
+) -> image::RgbaImage {
+    composite(
+        view,
+        renderer,
+        scene,
+        a,
+        SideB::Nothing,
+        CompositeMode::Single,
+    )
+}
+
 #[test]
 fn the_difference_of_a_model_with_itself_is_zero_everywhere() {
-    let gpu = common::gpu();
     let mut renderer = common::renderer();
-    let targets = SplitTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
+    let mut view = view_targets();
     let scene = Scene::default();
     for model in ShadingModel::ALL {
-        let image = targets
-            .render(
-                &mut renderer,
-                &scene,
-                model,
-                model,
-                CompositeMode::Difference { gain: 50.0 },
-            )
-            .expect("render");
+        let image = render(
+            &mut view,
+            &mut renderer,
+            &scene,
+            model,
+            model,
+            CompositeMode::Difference { gain: 50.0 },
+        );
         assert!(
             image.pixels().all(|p| p.0[..3] == [0, 0, 0]),
             "{model}: non-zero difference"
         );
     }
     // And two different models do differ, so the view is not blank by construction.
-    let image = targets
-        .render(
-            &mut renderer,
-            &scene,
-            ShadingModel::Phong,
-            ShadingModel::Flat,
-            CompositeMode::Difference { gain: 8.0 },
-        )
-        .expect("render");
+    let image = render(
+        &mut view,
+        &mut renderer,
+        &scene,
+        ShadingModel::Phong,
+        ShadingModel::Flat,
+        CompositeMode::Difference { gain: 8.0 },
+    );
     assert!(
         image.pixels().filter(|p| p.0[0] > 0).count() > 100,
         "Phong and Flat look identical"
@@ -53,32 +117,25 @@ fn the_difference_of_a_model_with_itself_is_zero_everywhere() {
 
 #[test]
 fn the_halves_of_a_split_view_are_the_single_model_renders() {
-    let gpu = common::gpu();
     let mut renderer = common::renderer();
-    let targets = SplitTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
+    let mut view = view_targets();
     let scene = Scene::default();
     let (left, right) = (ShadingModel::Phong, ShadingModel::Gouraud);
-    let alone = |renderer: &mut shadelab::render::Renderer, model| {
-        targets
-            .render(renderer, &scene, model, model, CompositeMode::Single)
-            .expect("render")
-    };
-    let phong = alone(&mut renderer, left);
-    let gouraud = alone(&mut renderer, right);
+    let phong = single_view(&mut view, &mut renderer, &scene, left);
+    let gouraud = single_view(&mut view, &mut renderer, &scene, right);
     assert!(
         difference_stats(&phong, &gouraud).max > 0,
         "the two models must differ here"
     );
     for divider in [0.25f32, 0.5, 0.8] {
-        let split = targets
-            .render(
-                &mut renderer,
-                &scene,
-                left,
-                right,
-                CompositeMode::Split { divider },
-            )
-            .expect("render");
+        let split = render(
+            &mut view,
+            &mut renderer,
+            &scene,
+            left,
+            right,
+            CompositeMode::Split { divider },
+        );
         // Pixel centres left of the divider come from A, the others from B.
         let boundary = (divider * W as f32 - 0.5).ceil() as u32;
         for (x, y, p) in split.enumerate_pixels() {
@@ -96,9 +153,8 @@ fn the_halves_of_a_split_view_are_the_single_model_renders() {
 /// view against itself differs nowhere, and direct + indirect differs from direct.
 #[test]
 fn split_and_difference_work_between_the_radiosity_views() {
-    let gpu = common::gpu();
     let mut renderer = common::renderer();
-    let targets = SplitTargets::new(&gpu.device, W, H, Msaa::Off).expect("targets");
+    let mut view = view_targets();
     let mut scene = Scene::default();
     scene.settings.show_light_markers = false;
     scene.objects[0].patch_subdivision = 3;
@@ -129,18 +185,15 @@ fn split_and_difference_work_between_the_radiosity_views() {
     let alone: Vec<_> = modes
         .iter()
         .map(|&m| {
-            let image = targets
-                .render(&mut renderer, &scene, m, m, CompositeMode::Single)
-                .expect("render");
-            let same = targets
-                .render(
-                    &mut renderer,
-                    &scene,
-                    m,
-                    m,
-                    CompositeMode::Difference { gain: 50.0 },
-                )
-                .expect("render");
+            let image = single_view(&mut view, &mut renderer, &scene, m);
+            let same = render(
+                &mut view,
+                &mut renderer,
+                &scene,
+                m,
+                m,
+                CompositeMode::Difference { gain: 50.0 },
+            );
             assert!(
                 same.pixels().all(|p| p.0[..3] == [0, 0, 0]),
                 "{}: non-zero difference with itself",
@@ -156,15 +209,14 @@ fn split_and_difference_work_between_the_radiosity_views() {
             modes[i].name(),
             modes[j].name()
         );
-        let split = targets
-            .render(
-                &mut renderer,
-                &scene,
-                modes[i],
-                modes[j],
-                CompositeMode::Split { divider: 0.5 },
-            )
-            .expect("render");
+        let split = render(
+            &mut view,
+            &mut renderer,
+            &scene,
+            modes[i],
+            modes[j],
+            CompositeMode::Split { divider: 0.5 },
+        );
         let boundary = (0.5 * W as f32 - 0.5).ceil() as u32;
         for (x, y, p) in split.enumerate_pixels() {
             let expected = if x < boundary { &alone[i] } else { &alone[j] };

@@ -4,9 +4,9 @@
 //! are recreated; the mode is a small uniform written per frame.
 
 use bytemuck::{Pod, Zeroable};
-use wgpu::util::DeviceExt;
 
 use super::RenderTarget;
+use super::resources::Creator;
 
 /// What the composite shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -28,7 +28,9 @@ struct CompositeUniforms {
     gain: f32,
 }
 
-pub struct Compositor {
+/// Made once per destination format, by [`super::split::ViewTargets`] (which owns the bind
+/// groups); every object it makes is counted.
+pub(crate) struct Compositor {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
@@ -37,8 +39,8 @@ pub struct Compositor {
 }
 
 impl Compositor {
-    pub fn new(device: &wgpu::Device, destination: wgpu::TextureFormat) -> Self {
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+    pub(crate) fn new(creator: &mut Creator<'_>, destination: wgpu::TextureFormat) -> Self {
+        let layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("Compositor::layout"),
             entries: &[
                 image_entry(0),
@@ -61,16 +63,16 @@ impl Compositor {
                 image_entry(3),
             ],
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite.wgsl"),
             source: wgpu::ShaderSource::Wgsl(super::shaders::COMPOSITE.into()),
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        let pipeline_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("Compositor::pipeline_layout"),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        let pipeline = creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("Compositor::pipeline"),
             layout: Some(&pipeline_layout),
             vertex: wgpu::VertexState {
@@ -91,12 +93,12 @@ impl Compositor {
             multiview_mask: None,
             cache: None,
         });
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        let sampler = creator.sampler(&wgpu::SamplerDescriptor {
             label: Some("Compositor::sampler"),
             ..Default::default()
         });
         let target_is_srgb = u32::from(destination.is_srgb());
-        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        let uniforms = creator.buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("Compositor::uniforms"),
             contents: bytemuck::bytes_of(&CompositeUniforms {
                 target_is_srgb,
@@ -116,7 +118,7 @@ impl Compositor {
     }
 
     /// Sets what the next draws show (call in `prepare`, before the pass).
-    pub fn set_mode(&self, queue: &wgpu::Queue, mode: CompositeMode) {
+    pub(crate) fn set_mode(&self, queue: &wgpu::Queue, mode: CompositeMode) {
         let (mode, divider, gain) = match mode {
             CompositeMode::Single => (0, 0.5, 1.0),
             CompositeMode::Split { divider } => (1, divider.clamp(0.0, 1.0), 1.0),
@@ -132,18 +134,18 @@ impl Compositor {
     }
 
     /// The bind group that shows `target`; make it when the target is made.
-    pub fn bind(&self, device: &wgpu::Device, target: &RenderTarget) -> wgpu::BindGroup {
-        self.bind_pair(device, target, target)
+    pub(crate) fn bind(&self, creator: &mut Creator<'_>, target: &RenderTarget) -> wgpu::BindGroup {
+        self.bind_pair(creator, target, target)
     }
 
     /// The bind group for two images (split and difference views): A and B must be the same size.
-    pub fn bind_pair(
+    pub(crate) fn bind_pair(
         &self,
-        device: &wgpu::Device,
+        creator: &mut Creator<'_>,
         a: &RenderTarget,
         b: &RenderTarget,
     ) -> wgpu::BindGroup {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
+        creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Compositor::bind_group"),
             layout: &self.layout,
             entries: &[
@@ -168,7 +170,7 @@ impl Compositor {
     }
 
     /// Draws the bound target over the pass's current viewport.
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, bind_group: &wgpu::BindGroup) {
+    pub(crate) fn draw(&self, pass: &mut wgpu::RenderPass<'_>, bind_group: &wgpu::BindGroup) {
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, bind_group, &[]);
         pass.draw(0..3, 0..1);

@@ -33,4 +33,8 @@ pub enum RenderError {
     HemicubeResolution { resolution: u32, max: u32 },
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
+    /// The device refused to create GPU objects (its validation error, caught in an error
+    /// scope; the message names what was being made).
+    #[error("{0}")]
+    Create(String),
 }

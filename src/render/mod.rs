@@ -32,7 +32,7 @@ mod uniforms;
 mod vertex;
 mod wireframe;
 
-pub use composite::{CompositeMode, Compositor};
+pub use composite::CompositeMode;
 pub use context::{GpuContext, describe_adapter, optional_features};
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;

@@ -1,67 +1,244 @@
-//! The split view offscreen: two shading models (or draw modes) of one frame, each rendered into its own
-//! target, then composited side by side or as a difference heat map. The window does this in
-//! its paint callback; these split targets are the same composite for screenshots and tests.
+//! The view's two images and their composite: A (the scene's model) and B (a second draw mode,
+//! a CPU image such as the traced reference, or nothing), each in its own target, shown as A
+//! alone, side by side with a divider, or as a difference heat map. The window's viewport draws
+//! the composite into egui's pass; screenshots and tests draw the same composite (the same
+//! [`ViewTargets::draw`]) into an offscreen image and read it back.
 
+use glam::Vec3;
+
+use super::composite::Compositor;
+use super::resources::{Creator, ResourceCounts};
 use super::{
-    CompositeMode, Compositor, DrawMode, Msaa, RenderError, RenderTarget, Renderer,
+    CompositeMode, DrawMode, MeasurementId, Msaa, RenderError, RenderTarget, Renderer,
     read_texture_rgba,
 };
-use crate::scene::Scene;
 
-/// Targets for A, B and the composited result, made once for a size.
-pub struct SplitTargets {
-    pub a: RenderTarget,
-    pub b: RenderTarget,
-    output: RenderTarget,
-    compositor: Compositor,
-    bind_group: wgpu::BindGroup,
+/// What B shows this frame.
+#[derive(Clone, Copy)]
+pub enum SideB<'a> {
+    /// Nothing: a single view. B is neither drawn nor shown.
+    Nothing,
+    /// A draw mode of the same prepared frame (a second model, a radiosity view).
+    Mode(DrawMode),
+    /// A CPU image in place of a pass (the traced reference). While there is none, or it is of
+    /// another size than the targets (traced for an older view), B is cleared to `background`.
+    Image {
+        image: Option<CpuImage<'a>>,
+        background: Vec3,
+    },
 }
 
-impl SplitTargets {
-    pub fn new(
-        device: &wgpu::Device,
-        width: u32,
-        height: u32,
-        msaa: Msaa,
-    ) -> Result<Self, RenderError> {
-        let a = RenderTarget::new(device, width, height, msaa)?;
-        let b = RenderTarget::new(device, width, height, msaa)?;
-        let output = RenderTarget::new(device, width, height, Msaa::Off)?;
-        let compositor = Compositor::new(device, super::COLOR_FORMAT);
-        let bind_group = compositor.bind_pair(device, &a, &b);
-        Ok(Self {
-            a,
-            b,
-            output,
+/// A CPU image for B, with the generation that tells a new image from one already uploaded.
+#[derive(Clone, Copy)]
+pub struct CpuImage<'a> {
+    pub image: &'a image::RgbaImage,
+    /// Changes whenever the image does: the image of the generation B already holds is not
+    /// uploaded again.
+    pub generation: u64,
+}
+
+/// A and B (one size, one MSAA) with the compositor's bind groups for them.
+struct Targets {
+    a: RenderTarget,
+    b: RenderTarget,
+    /// A alone (bound twice): B may hold anything in a single view.
+    single: wgpu::BindGroup,
+    pair: wgpu::BindGroup,
+    /// The composite read back for screenshots and tests, made on the first read-back.
+    output: Option<(wgpu::Texture, wgpu::TextureView)>,
+}
+
+/// A and B, and the compositor that shows them, for one destination format (the window's
+/// surface, or [`super::COLOR_FORMAT`] for an image). The targets and bind groups are made only
+/// when the size or MSAA changes; a frame creates nothing.
+pub struct ViewTargets {
+    compositor: Compositor,
+    destination: wgpu::TextureFormat,
+    targets: Option<Targets>,
+    mode: CompositeMode,
+    /// The generation of the CPU image B holds, if it holds one.
+    uploaded: Option<u64>,
+    targets_created: u64,
+    created: ResourceCounts,
+}
+
+impl ViewTargets {
+    /// The compositor for `destination`; no targets until [`ViewTargets::ensure`].
+    pub fn new(device: &wgpu::Device, destination: wgpu::TextureFormat) -> Self {
+        let mut created = ResourceCounts::default();
+        let compositor = Compositor::new(&mut Creator::new(device, &mut created), destination);
+        Self {
             compositor,
-            bind_group,
-        })
+            destination,
+            targets: None,
+            mode: CompositeMode::Single,
+            uploaded: None,
+            targets_created: 0,
+            created,
+        }
     }
 
-    /// Renders `scene` with models (or draw modes) `a` and `b`, composites them with `mode`,
-    /// and reads the result back.
-    pub fn render(
-        &self,
-        renderer: &mut Renderer,
-        scene: &Scene,
-        a: impl Into<DrawMode>,
-        b: impl Into<DrawMode>,
-        mode: CompositeMode,
-    ) -> Result<image::RgbaImage, RenderError> {
-        let device = renderer.device().clone();
-        let queue = renderer.queue().clone();
-        renderer.prepare(scene, self.a.aspect())?;
-        self.compositor.set_mode(&queue, mode);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("SplitTargets::render"),
+    /// Makes A and B for `size` and `msaa` unless they are already that. A size the device
+    /// refuses is an error, and leaves no targets (nothing is drawn until a size fits).
+    pub fn ensure(
+        &mut self,
+        device: &wgpu::Device,
+        size: [u32; 2],
+        msaa: Msaa,
+    ) -> Result<(), RenderError> {
+        let fits = self
+            .targets
+            .as_ref()
+            .is_some_and(|t| [t.a.width, t.a.height] == size && t.a.msaa == msaa);
+        if fits {
+            return Ok(());
+        }
+        self.targets = None;
+        // A new B holds no CPU image.
+        self.uploaded = None;
+        let [width, height] = size;
+        let (a, b) = super::gpu_errors::catch(device, "the view's render targets", || {
+            let a = RenderTarget::new(device, width, height, msaa)?;
+            let b = RenderTarget::new(device, width, height, msaa)?;
+            Ok::<_, RenderError>((a, b))
+        })
+        .map_err(RenderError::Create)??;
+        let mut creator = Creator::new(device, &mut self.created);
+        creator.counts.textures += a.texture_count() + b.texture_count();
+        let single = self.compositor.bind(&mut creator, &a);
+        let pair = self.compositor.bind_pair(&mut creator, &a, &b);
+        self.targets = Some(Targets {
+            a,
+            b,
+            single,
+            pair,
+            output: None,
         });
-        renderer.encode_mode(&mut encoder, a.into(), &self.a);
-        renderer.encode_mode(&mut encoder, b.into(), &self.b);
+        self.targets_created += 1;
+        Ok(())
+    }
+
+    /// Image A (the scene's model), once [`ViewTargets::ensure`] has made it.
+    pub fn a(&self) -> Option<&RenderTarget> {
+        self.targets.as_ref().map(|t| &t.a)
+    }
+
+    /// Image B.
+    pub fn b(&self) -> Option<&RenderTarget> {
+        self.targets.as_ref().map(|t| &t.b)
+    }
+
+    /// Records A with `a`, measured ([`Renderer::encode_measured`]), and B as `b` says, from
+    /// the frame [`Renderer::prepare`] wrote. Without targets it records nothing. Returns A's
+    /// measurement, if it got one.
+    pub fn record(
+        &mut self,
+        renderer: &mut Renderer,
+        encoder: &mut wgpu::CommandEncoder,
+        a: DrawMode,
+        b: SideB<'_>,
+    ) -> Option<MeasurementId> {
+        let targets = self.targets.as_ref()?;
+        let id = renderer.encode_measured(encoder, a, &targets.a);
+        match b {
+            SideB::Nothing => {}
+            SideB::Mode(mode) => {
+                renderer.encode_mode(encoder, mode, &targets.b);
+                // The pass overwrites the uploaded image.
+                self.uploaded = None;
+            }
+            SideB::Image { image, background } => {
+                let size = (targets.b.width, targets.b.height);
+                match image.filter(|i| i.image.dimensions() == size) {
+                    // Uploaded once per image, into the existing texture.
+                    Some(i) if self.uploaded != Some(i.generation) => {
+                        targets.b.write_rgba(renderer.queue(), i.image);
+                        self.uploaded = Some(i.generation);
+                    }
+                    Some(_) => {}
+                    None => {
+                        targets.b.clear(encoder, background);
+                        self.uploaded = None;
+                    }
+                }
+            }
+        }
+        id
+    }
+
+    /// Sets what [`ViewTargets::draw`] shows (a small uniform write: call before the pass).
+    pub fn set_mode(&mut self, queue: &wgpu::Queue, mode: CompositeMode) {
+        self.mode = mode;
+        self.compositor.set_mode(queue, mode);
+    }
+
+    /// Draws the composite over `pass`'s viewport (egui's pass in the window); nothing
+    /// without targets. The pass's colour attachment must be of the destination format.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(targets) = &self.targets else {
+            return;
+        };
+        let bind_group = if self.mode == CompositeMode::Single {
+            &targets.single
+        } else {
+            &targets.pair
+        };
+        self.compositor.draw(pass, bind_group);
+    }
+
+    /// Draws the composite ([`ViewTargets::draw`]) into an offscreen image of the targets'
+    /// size and reads it back (waits for the GPU): for screenshots and tests. Submit the
+    /// encoder that recorded A and B first. The output texture is made on the first call and
+    /// kept until the targets change.
+    pub fn read_composite(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<image::RgbaImage, RenderError> {
+        use wgpu::TextureFormat as F;
+        let bgra = match self.destination {
+            F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
+            F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
+            other => {
+                return Err(RenderError::Readback(format!(
+                    "a composite in {other:?} cannot be read back as RGBA"
+                )));
+            }
+        };
+        let Some(targets) = &mut self.targets else {
+            return Err(no_targets());
+        };
+        let (width, height) = (targets.a.width, targets.a.height);
+        if targets.output.is_none() {
+            let mut creator = Creator::new(device, &mut self.created);
+            let texture = creator.texture(&wgpu::TextureDescriptor {
+                label: Some("ViewTargets::output"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: self.destination,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            targets.output = Some((texture, view));
+        }
+        let Some((texture, view)) = self.targets.as_ref().and_then(|t| t.output.as_ref()) else {
+            return Err(no_targets());
+        };
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("ViewTargets::read_composite"),
+        });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("SplitTargets::composite_pass"),
+                label: Some("ViewTargets::composite_pass"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.output.color_view,
+                    view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
@@ -74,17 +251,44 @@ impl SplitTargets {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            self.compositor.draw(&mut pass, &self.bind_group);
+            self.draw(&mut pass);
         }
         queue.submit([encoder.finish()]);
-        read_texture_rgba(
-            &device,
-            &queue,
-            &self.output.color,
-            self.output.width,
-            self.output.height,
-        )
+        let mut image = read_texture_rgba(device, queue, texture, width, height)?;
+        if bgra {
+            for pixel in image.pixels_mut() {
+                pixel.0.swap(0, 2);
+            }
+        }
+        Ok(image)
     }
+
+    /// Mean and largest per-pixel difference of A and B (reads both back: not every frame).
+    pub fn difference(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<DifferenceStats, RenderError> {
+        let targets = self.targets.as_ref().ok_or_else(no_targets)?;
+        let a = targets.a.read_rgba(device, queue)?;
+        let b = targets.b.read_rgba(device, queue)?;
+        Ok(difference_stats(&a, &b))
+    }
+
+    /// Pairs of A and B made so far: changes only when the size or MSAA does.
+    pub fn targets_created(&self) -> u64 {
+        self.targets_created
+    }
+
+    /// Every GPU object made so far: the compositor's at start-up, then the targets, their
+    /// bind groups and the read-back output, only when the size or MSAA changes.
+    pub fn resources_created(&self) -> ResourceCounts {
+        self.created
+    }
+}
+
+fn no_targets() -> RenderError {
+    RenderError::Readback("the view has no targets yet (ViewTargets::ensure makes them)".into())
 }
 
 /// How far apart two images are, per pixel the largest channel difference, in 0..255.

@@ -7,6 +7,7 @@ use super::ViewportResources;
 use crate::app::panels::split_view::Second;
 use crate::app::traced_reference::TracedImage;
 use crate::radiosity::RadiosityFrame;
+use crate::render::split::{CpuImage, SideB};
 use crate::render::{CompositeMode, DrawMode, Msaa};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -31,6 +32,21 @@ impl ViewportCallback {
     pub fn add_to(self, painter: &egui::Painter, rect: egui::Rect) {
         painter.add(egui_wgpu::Callback::new_paint_callback(rect, self));
     }
+
+    /// The app's choice of B as the render side draws it.
+    fn side_b(&self) -> SideB<'_> {
+        match self.split {
+            None => SideB::Nothing,
+            Some((Second::Model(model, view), _)) => SideB::Mode(DrawMode::for_view(view, model)),
+            Some((Second::TracedReference, _)) => SideB::Image {
+                image: self.traced.as_ref().map(|t| CpuImage {
+                    image: &t.image,
+                    generation: t.generation,
+                }),
+                background: self.scene.settings.background,
+            },
+        }
+    }
 }
 
 impl egui_wgpu::CallbackTrait for ViewportCallback {
@@ -53,47 +69,19 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         if let Some(measurement) = latest {
             res.record(&measurement);
         }
-        if !res.ensure_target(device, self.size, self.msaa) {
+        if let Err(e) = res.view.ensure(device, self.size, self.msaa) {
+            res.last_error = Some(e.to_string());
             return Vec::new();
         }
         res.upload_radiosity(self.radiosity.as_ref());
         let aspect = self.size[0] as f32 / self.size[1] as f32;
         match res.renderer.prepare(&self.scene, aspect) {
             Ok(()) => {
-                if let Some(targets) = &res.target {
-                    let view = self.scene.settings.radiosity.view;
-                    res.renderer.encode_measured(
-                        encoder,
-                        DrawMode::for_view(view, self.model),
-                        &targets.a,
-                    );
-                    match self.split {
-                        Some((Second::Model(second, view), _)) => {
-                            let mode = DrawMode::for_view(view, second);
-                            res.renderer.encode_mode(encoder, mode, &targets.b);
-                        }
-                        Some((Second::TracedReference, _)) => {
-                            let image = self.traced.as_ref().filter(|t| {
-                                t.image.dimensions() == (targets.b.width, targets.b.height)
-                            });
-                            match image {
-                                // Uploaded once per traced image, into the existing texture.
-                                Some(t) if res.traced_uploaded != Some(t.generation) => {
-                                    targets.b.write_rgba(queue, &t.image);
-                                    res.traced_uploaded = Some(t.generation);
-                                }
-                                Some(_) => {}
-                                None => {
-                                    targets.b.clear(encoder, self.scene.settings.background);
-                                    res.traced_uploaded = None;
-                                }
-                            }
-                        }
-                        None => {}
-                    }
-                }
+                let a = DrawMode::for_view(self.scene.settings.radiosity.view, self.model);
+                res.view
+                    .record(&mut res.renderer, encoder, a, self.side_b());
                 let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);
-                res.compositor.set_mode(queue, mode);
+                res.view.set_mode(queue, mode);
                 res.last_error = None;
                 res.last_size = self.size;
             }
@@ -108,15 +96,8 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(res) = resources.get::<ViewportResources>()
-            && let Some(targets) = &res.target
-        {
-            let bind_group = if self.split.is_some() {
-                &targets.pair
-            } else {
-                &targets.single
-            };
-            res.compositor.draw(pass, bind_group);
+        if let Some(res) = resources.get::<ViewportResources>() {
+            res.view.draw(pass);
         }
     }
 }

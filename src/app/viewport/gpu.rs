@@ -143,7 +143,7 @@ impl WindowGpu {
     pub fn read_texel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         self.with_ref(|res| {
-            let target = &res.target.as_ref()?.a;
+            let target = res.view.a()?;
             if x >= target.width || y >= target.height {
                 return None;
             }
@@ -158,10 +158,7 @@ impl WindowGpu {
     pub fn difference(&self) -> Option<(f32, u8)> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         self.with_ref(|res| {
-            let targets = res.target.as_ref()?;
-            let a = targets.a.read_rgba(device, queue).ok()?;
-            let b = targets.b.read_rgba(device, queue).ok()?;
-            let stats = crate::render::split::difference_stats(&a, &b);
+            let stats = res.view.difference(device, queue).ok()?;
             Some((stats.mean, stats.max))
         })
         .flatten()

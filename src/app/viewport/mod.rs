@@ -1,12 +1,13 @@
 //! The 3D viewport, and the only part of the app that touches the GPU.
 //!
 //! Three stages, as in egui's custom 3D demo, but rendering offscreen like rerun's viewer:
-//! 1. At start-up, [`ViewportResources`] (renderer, compositor) are made once and stored in
+//! 1. At start-up, [`ViewportResources`] (renderer, view targets) are made once and stored in
 //!    egui_wgpu's `callback_resources` ([`WindowGpu::install`]).
 //! 2. Each frame the UI adds a small [`ViewportCallback`] with that frame's scene and size.
-//!    Its `prepare` draws the scene into the resources' own colour + depth target (recreated
-//!    only when the size or MSAA changes) with egui's command encoder.
-//! 3. Its `paint` only composites that finished image into egui's render pass. egui's pass has
+//!    Its `prepare` draws the scene into the resources' own colour + depth targets (A, and B
+//!    for the split view; recreated only when the size or MSAA changes) with egui's command
+//!    encoder, through [`crate::render::split::ViewTargets`], the code the split-view tests drive.
+//! 3. Its `paint` only composites those finished images into egui's render pass. egui's pass has
 //!    no depth buffer (nor does egui_kittest's), and needs none.
 //!
 //! Everything else the app asks of the GPU (a pixel for the inspector, the difference view's
