@@ -40,7 +40,7 @@ pub mod split;
 mod uniforms;
 mod wireframe;
 
-pub use composite::{CompositeMode, Compositor};
+pub use composite::CompositeMode;
 pub use context::{GpuContext, describe_adapter, optional_features};
 pub use core::PassKind;
 pub use core::resources::ResourceCounts;

@@ -322,7 +322,11 @@ fn lit_pixels(harness: &mut Harness<'_, ShadelabApp>) -> usize {
 #[test]
 fn the_view_draws_the_solution_the_job_publishes() {
     let mut harness = opened(cornell(StopCriterion::Steps(20)));
-    harness.run_steps(2);
+    // Opening it started a solution (auto-start): Reset stops and forgets it, so "before" is
+    // measured with none, whatever the worker managed meanwhile.
+    harness.get_by_label("Reset").click();
+    harness.run_steps(3);
+    assert!(harness.state().radiosity().frame().is_none());
     // "Radiosity only" with no solution yet: black, but for the selection's outline and gizmo.
     let before = lit_pixels(&mut harness);
     harness.get_by_label("Start").click();

@@ -151,7 +151,7 @@ impl WindowGpu {
     pub fn read_texel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         self.with_ref(|res| {
-            let target = &res.target.as_ref()?.a;
+            let target = res.view.a()?;
             if x >= target.width || y >= target.height {
                 return None;
             }
@@ -166,10 +166,7 @@ impl WindowGpu {
     pub fn difference(&self) -> Option<(f32, u8)> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         self.with_ref(|res| {
-            let targets = res.target.as_ref()?;
-            let a = targets.a.read_rgba(device, queue).ok()?;
-            let b = targets.b.read_rgba(device, queue).ok()?;
-            let stats = crate::render::split::difference_stats(&a, &b);
+            let stats = res.view.difference(device, queue).ok()?;
             Some((stats.mean, stats.max))
         })
         .flatten()
@@ -182,7 +179,7 @@ impl WindowGpu {
         let device = &self.render_state.device;
         let mut report = self.with(|res| {
             let mut report = res.renderer.reload_shader_files(set, files);
-            report.merge(res.compositor.reload(device, set, files));
+            report.merge(res.view.reload_shaders(device, set, files));
             report
         })?;
         report.merge(self.shadow_map_images.reload(device, set, files));
