@@ -7,6 +7,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use glam::Vec3;
+use shadelab::app::open_windows::WindowId;
 use shadelab::app::{AppOptions, ShadelabApp};
 use shadelab::scene::MaterialLibrary;
 use shadelab::shading::ShadingModel;
@@ -319,7 +320,7 @@ fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
     let mut harness = harness();
     harness.get_by_label("inspect").click();
     harness.run_steps(2);
-    assert!(harness.state().state.inspect_mode);
+    assert!(harness.state().state.windows.is_open(WindowId::Inspector));
     harness.render().expect("render the viewport once");
     // Click the middle of the viewport (between the side panel and the inspector), on the cube.
     let at = egui::pos2(560.0, 400.0);
@@ -428,22 +429,22 @@ fn time_models_measures_every_model_and_the_baseline() {
     harness.render().expect("render the viewport once");
     harness.get_by_label("measure").click();
     harness.run_steps(2);
-    harness.state_mut().measure.frames = 4;
+    harness.state_mut().measure_mut().frames = 4;
     harness.get_by_label("Time models").click();
     // The timing runs a few frames per UI frame; this bounds it generously (9 modes × 6
     // frames, at least one frame per UI frame).
     let mut steps = 0;
     harness.step();
-    while harness.state().measure.is_running() {
+    while harness.state().measure().is_running() {
         assert!(steps < 200, "the timing did not finish");
-        let progress = harness.state().measure.progress().unwrap_or(0.0);
+        let progress = harness.state().measure().progress().unwrap_or(0.0);
         assert!((0.0..=1.0).contains(&progress));
         harness.step();
         steps += 1;
     }
     harness.run_steps(1);
     let app = harness.state();
-    let result = app.measure.result().expect("a result").clone();
+    let result = app.measure().result().expect("a result").clone();
     let modes = shadelab::measure::timed_modes();
     assert_eq!(result.rows.len(), ShadingModel::ALL.len() + 1);
     assert_eq!(

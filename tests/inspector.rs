@@ -7,6 +7,7 @@ mod common;
 use common::explorer::{click_at, explorer};
 use egui_kittest::kittest::Queryable;
 use glam::Vec3;
+use shadelab::app::open_windows::WindowId;
 use shadelab::scene::Light;
 
 /// A point on the thesis cube's lit front face: the default camera sees the cube left of and
@@ -21,7 +22,7 @@ fn turning_inspect_on_leaves_the_view_where_it_was() {
     let before = harness.state().viewport_rect();
     harness.get_by_label("inspect").click();
     harness.run_steps(3);
-    assert!(harness.state().state.inspect_mode);
+    assert!(harness.state().state.windows.is_open(WindowId::Inspector));
     assert_eq!(
         harness.state().viewport_rect(),
         before,

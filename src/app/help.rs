@@ -1,10 +1,32 @@
 //! The help window: every key and mouse binding.
 
 use super::input::bindings;
+use super::open_windows::WindowId;
+use super::window::{AppContext, AppRequest, AppWindow};
 
-/// The help window, inside `area` (below the top bar, so it never covers the menus).
-pub fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
-    egui::Window::new("Help: keys and mouse")
+/// The help window (F1, or "help" in the top bar).
+#[derive(Default)]
+pub struct HelpWindow;
+
+impl AppWindow for HelpWindow {
+    fn id(&self) -> WindowId {
+        WindowId::Help
+    }
+
+    fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        open: &mut bool,
+        cx: &mut AppContext<'_>,
+    ) -> Option<AppRequest> {
+        window(ui.ctx(), open, cx.view.area);
+        None
+    }
+}
+
+/// The window, inside `area` (below the top bar, so it never covers the menus).
+fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
+    egui::Window::new(WindowId::Help.name())
         .open(open)
         .default_pos(area.left_top() + egui::vec2(16.0, 16.0))
         .constrain_to(area)

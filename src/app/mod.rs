@@ -1,12 +1,14 @@
 //! The explorer window: an eframe app whose viewport renders with the core renderer.
 //!
-//! `state` is what the UI edits (and what of it persists); the panels edit it; `messages` is
-//! how anything tells the user what happened; `viewport` is the only place that touches the
-//! GPU. The app takes its options from [`options`] and knows nothing of the command line,
-//! which fills them in.
+//! `state` is what the UI edits (and what of it persists); the windows and the side panel's
+//! sections edit it, each a unit behind a small trait (`window`), with every window's open
+//! flag in one set (`open_windows`); `messages` is how anything tells the user what happened;
+//! `viewport` is the only place that touches the GPU. The app takes its options from
+//! [`options`] and knows nothing of the command line, which fills them in.
 
 pub mod autosave;
 pub mod camera_control;
+pub mod disk_version;
 pub mod documents;
 pub mod examples;
 mod explorer;
@@ -19,18 +21,22 @@ pub mod input;
 pub mod kept_aside;
 pub mod live_shaders;
 pub mod messages;
+pub mod open_windows;
 pub mod options;
 mod panels;
+pub mod pixel_report;
 pub mod placement;
 mod plot;
 pub mod radiosity;
 pub mod shader_watch;
+pub mod split_view;
 pub mod state;
 pub mod timestamp;
 pub mod traced_reference;
 pub mod ui_state;
 pub mod viewport;
 mod widgets;
+mod window;
 
 pub use explorer::ShadelabApp;
 pub use options::{AppOptions, ShaderDirError, WindowOptions, shader_set};

@@ -8,26 +8,33 @@
 //!   here: eframe's storage holding a second, older copy is what made two versions of one
 //!   scene possible.
 //! - **Persisted here**, in eframe's storage: how the user looks at the scene (camera mode, fly
-//!   speed, the camera `R` returns to, MSAA, the split view, the frame-time plot, the inspector
-//!   and shader-source panes, the gizmo mode, the light's orbit), what they work on (the
-//!   selection and focus, clamped to the scene on load) and their files (current, recent,
-//!   and what the current file held when last read or written, so that an edit by another
-//!   program is noticed even across a restart).
+//!   speed, the camera `R` returns to, MSAA, the split view, the frame-time plot, the gizmo
+//!   mode, the light's orbit, and the windows that are views of the scene: the pixel
+//!   inspector, the shader-source pane and the shadow-map window with its face and shading),
+//!   what they work on (the selection and focus, clamped to the scene on load) and their files
+//!   (current, recent, and what the current file held when last read or written, so that an
+//!   edit by another program is noticed even across a restart).
 //!   `#[serde(default)]`: state saved by an older version loads, a field it lacks starts at its
-//!   default, and a field it has that is gone (`scene`, `problem`) is ignored.
-//! - **Not persisted, so kept elsewhere**: messages to the user (`messages.rs`), open windows
-//!   and dialogs (help, Measure, Save image, Restore), a clicked pixel's report, a running
-//!   timing, undo history, frame times, and every GPU object. They live in the explorer's own
-//!   parts.
+//!   default, and a field it has that is gone (`scene`, `problem`) is ignored; the open flags
+//!   it kept as three fields are read into `windows` ([`AppState::from_ron`]).
+//! - **Every window's open flag** is in one set, `windows` ([`OpenWindows`]), which writes only
+//!   the views of the scene named above: a dialog (help, Measure, Save image, the file dialog,
+//!   "Scene changed on disk") is the middle of an action and never reopens at start.
+//! - **Not persisted, so kept elsewhere**: messages to the user (`messages.rs`), the notices
+//!   shown while there is something to say (an unseen error, the Restore offer), a clicked
+//!   pixel's report, a running timing, undo history, frame times, and every GPU object. They
+//!   live in the windows' and the explorer's own parts.
 
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
 use super::camera_control::CameraMode;
-use super::documents::DiskVersion;
+use super::disk_version::DiskVersion;
 use super::gizmo::GizmoMode;
-use super::panels::split_view::SplitView;
+use super::open_windows::{OpenWindows, WindowId};
+use super::split_view::SplitView;
+use crate::render::Msaa;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
 
 pub const STORAGE_KEY: &str = "shadelab";
@@ -64,12 +71,9 @@ pub struct AppState {
     pub split_view: SplitView,
     /// What dragging a gizmo handle does.
     pub gizmo_mode: GizmoMode,
-    /// Clicks in the view inspect pixels instead of selecting objects; the inspector is shown.
-    pub inspect_mode: bool,
-    /// The shader source pane is shown.
-    pub show_source: bool,
-    /// The shadow-map window is shown.
-    pub show_shadow_map: bool,
+    /// Which windows are open (only the views of the scene are saved). While the inspector
+    /// is, clicks in the view inspect pixels instead of selecting objects.
+    pub windows: OpenWindows,
     /// The shadow-map window's choices: which of a point light's six faces it shows, and
     /// whether near is light (inverted) instead of dark.
     pub shadow_map_face: usize,
@@ -104,9 +108,7 @@ impl Default for AppState {
             recent_files: Vec::new(),
             split_view: SplitView::default(),
             gizmo_mode: GizmoMode::Translate,
-            inspect_mode: false,
-            show_source: false,
-            show_shadow_map: false,
+            windows: OpenWindows::default(),
             shadow_map_face: 0,
             shadow_map_inverted: false,
         }
@@ -114,6 +116,30 @@ impl Default for AppState {
 }
 
 impl AppState {
+    /// The state as eframe stored it, by this version or an older one: the open flags that
+    /// older versions kept as three fields of their own open those windows.
+    pub fn from_ron(text: &str) -> Result<Self, ron::error::SpannedError> {
+        #[derive(Default, Deserialize)]
+        #[serde(default)]
+        struct OlderFlags {
+            inspect_mode: bool,
+            show_source: bool,
+            show_shadow_map: bool,
+        }
+        let mut state: Self = ron::from_str(text)?;
+        let older: OlderFlags = ron::from_str(text)?;
+        for (was_open, id) in [
+            (older.inspect_mode, WindowId::Inspector),
+            (older.show_source, WindowId::ShaderSource),
+            (older.show_shadow_map, WindowId::ShadowMap),
+        ] {
+            if was_open {
+                state.windows.open(id);
+            }
+        }
+        Ok(state)
+    }
+
     pub fn with_scene(scene: Scene) -> Self {
         let mut state = Self::default();
         state.set_scene(scene);
@@ -138,6 +164,11 @@ impl AppState {
         self.current_file = None;
         self.current_file_version = None;
         self.orbit_light = false;
+    }
+
+    /// The multisampling the user chose, for every render of the scene.
+    pub fn msaa(&self) -> Msaa {
+        if self.msaa { Msaa::X4 } else { Msaa::Off }
     }
 
     pub fn object_mut(&mut self) -> Option<&mut Object> {
@@ -193,7 +224,7 @@ impl Edits {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::panels::split_view::ViewMode;
+    use crate::app::split_view::ViewMode;
     use crate::shading::ShadingModel;
 
     /// The persisted state as the version before this one wrote it: the scene inside, the
@@ -255,18 +286,39 @@ mod tests {
         assert_eq!(loaded.scene, Scene::default());
         // Fields it did not have start at their defaults.
         assert_eq!(loaded.gizmo_mode, GizmoMode::Translate);
-        assert!(!loaded.inspect_mode && !loaded.show_source);
+        assert!(!loaded.windows.is_open(WindowId::Inspector));
+        assert!(!loaded.windows.is_open(WindowId::ShaderSource));
+    }
+
+    #[test]
+    fn the_open_flags_an_older_version_saved_open_their_windows() {
+        // The version before `windows` saved each pane's flag as a field of its own.
+        let text =
+            "(fly_speed: 3.0, inspect_mode: true, show_source: false, show_shadow_map: true)";
+        let loaded = AppState::from_ron(text).expect("the older state loads");
+        assert_eq!(loaded.fly_speed, 3.0);
+        assert!(loaded.windows.is_open(WindowId::Inspector));
+        assert!(!loaded.windows.is_open(WindowId::ShaderSource));
+        assert!(loaded.windows.is_open(WindowId::ShadowMap));
+        // This version's own state reads the same through either way in.
+        let mut state = AppState::default();
+        state.windows.open(WindowId::ShaderSource);
+        let text = ron::ser::to_string(&state).expect("serialise");
+        assert_eq!(AppState::from_ron(&text).expect("load"), state);
     }
 
     #[test]
     fn the_persisted_state_holds_no_scene_and_round_trips() {
         let mut state = AppState::default();
         state.scene.objects[0].material.shininess = 99.0;
-        state.inspect_mode = true;
+        state.windows.open(WindowId::Inspector);
+        state.windows.open(WindowId::Help);
         state.gizmo_mode = GizmoMode::Scale;
         let text = ron::ser::to_string(&state).expect("serialise");
         assert!(!text.contains("objects"), "the scene was persisted: {text}");
         let loaded: AppState = ron::from_str(&text).expect("load");
+        // Help is a dialog: the only part that does not come back.
+        state.windows.close(WindowId::Help);
         assert_eq!(
             loaded,
             AppState {

@@ -61,7 +61,7 @@ pub fn restore(storage: Option<&dyn eframe::Storage>) -> Result<Option<AppState>
     let Some(text) = storage.and_then(|s| s.get_string(STORAGE_KEY)) else {
         return Ok(None);
     };
-    ron::from_str(&text).map(Some).map_err(|e| {
+    AppState::from_ron(&text).map(Some).map_err(|e| {
         format!(
             "The saved choices (\"{STORAGE_KEY}\" in {FILE}) could not be read: {}:{}: {}. \
              They start from the defaults.",

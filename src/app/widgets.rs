@@ -1,10 +1,25 @@
-//! Small editors shared by the panels. Each returns whether it changed the value.
+//! Small editors shared by the panels. Each returns whether it changed the value (or its
+//! response, which says so).
 
 use egui::Ui;
 use glam::Vec3;
 
+use crate::app::open_windows::{OpenWindows, WindowId};
 use crate::scene::OutputMode;
 use crate::shading::encode_output;
+
+/// A toggle button that opens and closes a window.
+pub fn window_toggle(
+    ui: &mut Ui,
+    windows: &mut OpenWindows,
+    id: WindowId,
+    text: &str,
+) -> egui::Response {
+    let mut open = windows.is_open(id);
+    let response = ui.toggle_value(&mut open, text);
+    windows.set(id, open);
+    response
+}
 
 /// A colour: a swatch plus numeric R, G, B fields (0..1).
 ///

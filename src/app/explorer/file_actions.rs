@@ -5,8 +5,10 @@
 use std::path::{Path, PathBuf};
 
 use super::ShadelabApp;
-use crate::app::documents::{self, OnDisk};
+use crate::app::disk_version::{OnDisk, on_disk};
+use crate::app::documents;
 use crate::app::file_dialog::FilePurpose;
+use crate::app::open_windows::WindowId;
 use crate::app::state::{AppState, Edits};
 use crate::scene::Scene;
 
@@ -101,9 +103,12 @@ impl ShadelabApp {
         let Some(path) = current else {
             return self.ask_file(FilePurpose::SaveScene);
         };
-        match documents::on_disk(&path, self.state.current_file_version) {
+        match on_disk(&path, self.state.current_file_version) {
             OnDisk::AsLastSeen => self.save_to(&path),
-            OnDisk::Changed => self.dialogs.changed_on_disk = Some(path),
+            OnDisk::Changed => {
+                self.windows.changed_on_disk.path = path;
+                self.state.windows.open(WindowId::ChangedOnDisk);
+            }
             OnDisk::Deleted => {
                 if self.write_scene(&path).is_some() {
                     self.messages.warn(format!(
@@ -174,7 +179,7 @@ impl ShadelabApp {
             return;
         }
         let result = gpu
-            .render_image(&self.state.scene, self.msaa(), w, h)
+            .render_image(&self.state.scene, self.state.msaa(), w, h)
             .and_then(|image| {
                 crate::files::save_png_atomically(&image, path).map_err(|e| format!("{e:#}"))
             });

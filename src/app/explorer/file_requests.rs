@@ -1,20 +1,20 @@
-//! Asking for a file to open or save: the desktop's dialog, or shadelab's in-app one where
-//! the desktop's cannot open (the status bar says why, once; the dialog says it each time).
+//! Asking for a file to open or save: the desktop's dialog, or shadelab's in-app one (the file
+//! dialog window) where the desktop's cannot open (the status bar says why, once; the dialog
+//! says it each time).
 
 use std::path::PathBuf;
 
 use super::ShadelabApp;
-use crate::app::file_dialog::in_app::{Answer, InAppDialog};
+use crate::app::file_dialog::in_app::InAppDialog;
 use crate::app::file_dialog::native::{self, NativeAnswer};
 use crate::app::file_dialog::{DialogKind, FilePurpose, start_folder};
+use crate::app::open_windows::WindowId;
 
 #[derive(Default)]
 pub(super) struct FileRequests {
     pub kind: DialogKind,
     /// Why the desktop's dialog failed, once it has: the in-app one is used from then on.
     pub native_failed: Option<String>,
-    /// The in-app dialog, while open.
-    pub in_app: Option<InAppDialog>,
 }
 
 impl ShadelabApp {
@@ -37,27 +37,12 @@ impl ShadelabApp {
                 }
             },
         };
-        self.files.in_app = Some(InAppDialog::new(purpose, folder, reason));
-    }
-
-    /// The in-app dialog, while open.
-    pub(super) fn in_app_file_dialog(&mut self, ctx: &egui::Context) {
-        let Some(dialog) = &mut self.files.in_app else {
-            return;
-        };
-        let purpose = dialog.purpose;
-        match dialog.show(ctx, &self.state.recent_files) {
-            Some(Answer::Chosen(path)) => {
-                self.files.in_app = None;
-                self.take_file(purpose, path);
-            }
-            Some(Answer::Cancelled) => self.files.in_app = None,
-            None => {}
-        }
+        self.windows.file_dialog.dialog = Some(InAppDialog::new(purpose, folder, reason));
+        self.state.windows.open(WindowId::FileDialog);
     }
 
     /// Does with `path` what it was asked for.
-    fn take_file(&mut self, purpose: FilePurpose, path: PathBuf) {
+    pub(super) fn take_file(&mut self, purpose: FilePurpose, path: PathBuf) {
         match purpose {
             FilePurpose::OpenScene => self.open(&path),
             FilePurpose::OpenObj => {
@@ -66,7 +51,9 @@ impl ShadelabApp {
             FilePurpose::SaveScene => self.save_to(&path),
             FilePurpose::SaveImage { size: [w, h] } => self.save_image_to(&path, w, h),
             FilePurpose::SaveMeasurements { json } => {
-                self.measure.export_to(&path, json, &mut self.messages)
+                self.windows
+                    .measure
+                    .export_to(&path, json, &mut self.messages)
             }
         }
     }

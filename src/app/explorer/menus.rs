@@ -2,12 +2,13 @@
 //! what its entries do.
 
 use super::ShadelabApp;
-use super::dialogs::SaveImageDialog;
 use crate::app::camera_control::CameraMode;
 use crate::app::examples;
 use crate::app::gizmo::GizmoMode;
 use crate::app::input::MODEL_KEY_COUNT;
+use crate::app::open_windows::WindowId;
 use crate::app::state::Edits;
+use crate::app::widgets::window_toggle;
 use crate::shading::ShadingModel;
 
 impl ShadelabApp {
@@ -68,7 +69,7 @@ impl ShadelabApp {
                         mode.label()
                     ));
             }
-            ui.toggle_value(&mut self.state.inspect_mode, "inspect")
+            window_toggle(ui, &mut self.state.windows, WindowId::Inspector, "inspect")
                 .on_hover_text(
                     "Click a pixel to see why it has its colour: vectors, dot products, terms, \
                      and the GPU's value.",
@@ -76,16 +77,17 @@ impl ShadelabApp {
             ui.separator();
             ui.toggle_value(&mut self.state.show_plot, "frame times")
                 .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
-            ui.toggle_value(&mut self.measure.open, "measure")
+            let windows = &mut self.state.windows;
+            window_toggle(ui, windows, WindowId::Measure, "measure")
                 .on_hover_text("Time what each shading model costs on the GPU.");
-            ui.toggle_value(&mut self.state.show_source, "shader source")
+            window_toggle(ui, windows, WindowId::ShaderSource, "shader source")
                 .on_hover_text("Show the WGSL that draws the active model (read-only).");
             if ui
                 .button("help")
                 .on_hover_text("Keys and mouse (F1).")
                 .clicked()
             {
-                self.dialogs.show_help = !self.dialogs.show_help;
+                windows.toggle(WindowId::Help);
             }
         });
     }
@@ -134,9 +136,8 @@ impl ShadelabApp {
             ui.separator();
             if ui.button("Save image…").clicked() {
                 ui.close();
-                self.dialogs.save_image = Some(SaveImageDialog {
-                    size: self.view.pixels,
-                });
+                self.windows.save_image.size = self.view.pixels;
+                self.state.windows.open(WindowId::SaveImage);
             }
         });
     }

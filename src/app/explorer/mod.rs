@@ -1,17 +1,20 @@
 //! The explorer: panels that edit the [`AppState`], a viewport that draws it.
 //!
-//! [`ShadelabApp`] holds the parts and runs one frame ([`eframe::App::ui`]); each concern is a
-//! child module, with the fields it owns grouped in its own struct:
+//! [`ShadelabApp`] holds the parts and runs one frame ([`eframe::App::ui`]). The windows and
+//! the side panel's sections are units that never see it (`app::window`): it shows them from
+//! two lists and carries out what they ask. Each of its own concerns is a child module, with
+//! the fields it owns grouped in its own struct:
 //! - `startup`: the first state (options, saved choices, the autosaved scene);
 //!   `recovery`: the start-up dialog that offers an autosave and reports unreadable files.
 //! - `menus`: the top bar, the File menu and their shortcuts.
 //! - `file_actions`: opening and saving scenes, rendering and saving images;
 //!   `file_requests`: asking for the file (the desktop's dialog, else the in-app one).
-//! - `dialogs`: the error dialog, the Save image window and "Scene changed on disk".
+//! - `windows`: the set of windows, shown while open, and the requests of windows and sections.
+//! - `dialogs`: the error dialog, shown while the message log holds an unseen error.
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows;
-//!   `shadow_views`: the selected light's shadow-map frustum and the "Shadow map" window.
-//! - `layout`: the side panel, the panes beside the view and the status bar.
+//!   `shadow_views`: the selected light's shadow-map frustum.
+//! - `layout`: the side panel (walking the sections' list) and the status bar.
 //! - `gpu_reports`: GPU problems, into the message log once each.
 //! - `timeline`: frame times and model switches for the plot; `screenshot`:
 //!   `--screenshot-after`.
@@ -29,6 +32,7 @@ mod shadow_views;
 mod startup;
 mod timeline;
 mod view;
+mod windows;
 
 use egui::util::undoer::Undoer;
 use glam::{Quat, Vec3};
@@ -37,20 +41,22 @@ use super::frame_history::FrameHistory;
 use super::frame_report::FrameReport;
 use super::live_shaders::LiveShaders;
 use super::messages::Messages;
-use super::panels::inspector::PixelReport;
 use super::panels::measure::{Measure, TimingRequest};
+use super::pixel_report::PixelReport;
+use super::plot;
 use super::radiosity::RadiosityJob;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
-use super::{file_dialog, help, plot};
-use crate::render::Msaa;
+use super::window::{Place, Section};
 use crate::scene::MaterialLibrary;
 use crate::shading::ShadingModel;
 
 pub struct ShadelabApp {
     pub state: AppState,
-    /// The Measure window: "Time models" and its results.
-    pub measure: Measure,
+    /// One of each window; which are open is `state.windows`.
+    windows: windows::Windows,
+    /// The side panel's sections, top to bottom.
+    sections: Vec<Box<dyn Section>>,
     library: MaterialLibrary,
     undoer: Undoer<Edits>,
     /// Everything the app tells the user: the status bar's line, and errors' dialog.
@@ -61,7 +67,6 @@ pub struct ShadelabApp {
     session: startup::Session,
     timeline: timeline::Timeline,
     view: view::View,
-    dialogs: dialogs::Dialogs,
     /// The scene's file and whether it has unsaved changes, for the window's title.
     document: file_actions::Document,
     /// Open and save: the desktop's file dialog or the in-app one.
@@ -93,7 +98,16 @@ impl ShadelabApp {
 
     /// The inspector's report of the last clicked pixel.
     pub fn pixel_report(&self) -> Option<&PixelReport> {
-        self.view.report.as_ref()
+        self.windows.inspector.report.as_ref()
+    }
+
+    /// The Measure window: "Time models", its running timing and its results.
+    pub fn measure(&self) -> &Measure {
+        &self.windows.measure
+    }
+
+    pub fn measure_mut(&mut self) -> &mut Measure {
+        &mut self.windows.measure
     }
 
     /// The device the window renders with (tests provoke GPU errors on it).
@@ -139,10 +153,6 @@ impl ShadelabApp {
         area
     }
 
-    fn msaa(&self) -> Msaa {
-        if self.state.msaa { Msaa::X4 } else { Msaa::Off }
-    }
-
     /// Reloads edited shader files; what happened goes to the status bar.
     fn tick_shaders(&mut self, ctx: &egui::Context) {
         if let Some(line) = self.shaders.tick(ctx, self.gpu.as_ref()) {
@@ -156,25 +166,20 @@ impl ShadelabApp {
         }
     }
 
-    /// The Measure window and its running timing.
-    fn measure_window(&mut self, ctx: &egui::Context) {
-        let msaa = self.msaa();
-        let size = self.view.pixels;
-        super::panels::measure::window(ctx, &mut self.measure, size, msaa, &mut self.messages);
+    /// Runs the Measure window's timing on, open or not.
+    fn step_timing(&mut self, ctx: &egui::Context) {
         let name = self
             .current_file_name()
             .unwrap_or_else(|| "current scene".to_owned());
         let request = TimingRequest {
             scene: &self.state.scene,
             name: &name,
-            size,
-            msaa,
+            size: self.view.pixels,
+            msaa: self.state.msaa(),
         };
-        self.measure
+        self.windows
+            .measure
             .step(ctx, self.gpu.as_ref(), &request, &mut self.messages);
-        if let Some(json) = self.measure.export_requested.take() {
-            self.ask_file(file_dialog::FilePurpose::SaveMeasurements { json });
-        }
     }
 
     /// Turns the selected light about the vertical axis through the selected object.
@@ -231,20 +236,21 @@ impl eframe::App for ShadelabApp {
                 .default_size(170.0)
                 .show(ui, |ui| plot::ui(ui, history, note, now));
         }
-        self.panes(ui);
+        // The panes, then the side panel, before the view takes the rest.
+        self.show_windows(ui, Place::Pane);
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(360.0)
+            .show(ui, |ui| self.side_panel(ui));
         let moving = egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))
             .inner;
-        let area = self.below_top_bar(&ctx);
-        help::window(&ctx, &mut self.dialogs.show_help, area);
-        self.shadow_map_window(&ctx, area);
-        self.measure_window(&ctx);
+        self.show_windows(ui, Place::Floating);
+        self.step_timing(&ctx);
+        // The notices last, over the windows: they are shown while there is something to say.
         self.last_session_dialog(&ctx);
-        self.changed_on_disk_dialog(&ctx);
         self.error_dialog(&ctx);
-        self.save_image_dialog(&ctx);
-        self.in_app_file_dialog(&ctx);
         self.update_title(&ctx);
         self.refresh_difference(now);
         if let Some([x, y]) = self.view.pending_inspect.take() {

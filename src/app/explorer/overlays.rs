@@ -3,7 +3,8 @@
 
 use super::ShadelabApp;
 use crate::app::gizmo::{self, GizmoEdit, GizmoMode};
-use crate::app::panels::light_breakdown;
+use crate::app::pixel_report;
+use crate::app::split_view::view_label;
 use crate::app::state::Focus;
 
 impl ShadelabApp {
@@ -40,8 +41,7 @@ impl ShadelabApp {
         );
         let font = egui::FontId::proportional(14.0);
         let settings = &self.state.scene.settings;
-        let first =
-            crate::app::panels::split_view::view_label(settings.model, settings.radiosity.view);
+        let first = view_label(settings.model, settings.radiosity.view);
         painter.text(
             egui::pos2(x - 8.0, rect.top() + 8.0),
             egui::Align2::RIGHT_TOP,
@@ -61,7 +61,7 @@ impl ShadelabApp {
     /// Arrows for N, V, each light's L, and R and H of the inspected light, as in textbook
     /// diagrams, with labels that do not cover each other.
     pub(super) fn inspector_arrows(&self, ui: &egui::Ui, rect: egui::Rect, aspect: f32) {
-        let Some(report) = &self.view.report else {
+        let Some(report) = &self.windows.inspector.report else {
             return;
         };
         let i = &report.inspection;
@@ -78,7 +78,7 @@ impl ShadelabApp {
             ("N".to_owned(), i.n, egui::Color32::from_rgb(240, 240, 240)),
             ("V".to_owned(), i.v, egui::Color32::from_rgb(90, 200, 250)),
         ];
-        for share in light_breakdown::shares(report) {
+        for share in pixel_report::shares(report) {
             arrows.push((
                 format!("L{}", share.index + 1),
                 share.l,

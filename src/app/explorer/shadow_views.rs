@@ -1,10 +1,10 @@
-//! The shadow teaching views: the selected light's shadow-map frustum drawn over the scene,
-//! and the "Shadow map" window that shows the map itself.
+//! The shadow teaching view over the scene: the selected light's shadow-map frustum, with the
+//! face the "Shadow map" window shows (`panels/shadow_map.rs`) drawn thicker.
 
 use glam::{Mat4, Vec3, Vec4};
 
 use super::ShadelabApp;
-use crate::app::panels::shadow_map;
+use crate::app::open_windows::WindowId;
 use crate::app::state::Focus;
 use crate::scene::{Bounds, ShadowTechnique, light_views};
 
@@ -21,7 +21,8 @@ impl ShadelabApp {
         if scene.settings.shadows.technique == ShadowTechnique::Off {
             return;
         }
-        if !(self.state.focus == Focus::Light || self.state.show_shadow_map) {
+        let map_shown = self.state.windows.is_open(WindowId::ShadowMap);
+        if !(self.state.focus == Focus::Light || map_shown) {
             return;
         }
         let Some(light) = scene.lights.get(self.state.selected_light) else {
@@ -38,10 +39,7 @@ impl ShadelabApp {
         let colour = light_colour(light.diffuse);
         // The other faces fainter, so six frusta do not crowd the picture.
         let faint = colour.gamma_multiply(0.6);
-        let shown_face = self
-            .state
-            .show_shadow_map
-            .then_some(self.state.shadow_map_face);
+        let shown_face = map_shown.then_some(self.state.shadow_map_face);
         let views = light_views(light, &bounds);
         let last = views.len().saturating_sub(1);
         for (i, view) in views.iter().enumerate() {
@@ -57,39 +55,6 @@ impl ShadelabApp {
                     painter.line_segment(segment, stroke);
                 }
             }
-        }
-    }
-
-    /// The "Shadow map" window, while it is open.
-    pub(super) fn shadow_map_window(&mut self, ctx: &egui::Context, area: egui::Rect) {
-        if !self.state.show_shadow_map {
-            return;
-        }
-        let subject = shadow_map::subject(&self.state);
-        let image = match (&subject, &self.gpu) {
-            (Ok(s), Some(gpu)) => {
-                let maps = gpu.shadow_maps(s.light);
-                let layer = maps.as_ref().map_or(0, |(_, first)| first + s.face as u32);
-                gpu.shadow_map_image(
-                    maps.as_ref().map(|(view, _)| view),
-                    layer,
-                    shadow_map::shading(&self.state),
-                )
-            }
-            (Ok(_), None) => Err("No wgpu renderer: there are no shadow maps.".to_owned()),
-            (Err(_), _) => Ok(None),
-        };
-        let mut open = true;
-        egui::Window::new("Shadow map")
-            .open(&mut open)
-            .default_pos(area.right_top() + egui::vec2(-300.0, 40.0))
-            .constrain_to(area)
-            .resizable(false)
-            .show(ctx, |ui| {
-                shadow_map::ui(ui, &mut self.state, &subject, &image);
-            });
-        if !open {
-            self.state.show_shadow_map = false;
         }
     }
 }

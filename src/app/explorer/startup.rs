@@ -12,17 +12,18 @@
 use egui::util::undoer::Undoer;
 
 use super::ShadelabApp;
-use super::dialogs::Dialogs;
 use super::file_actions::Document;
 use super::file_requests::FileRequests;
 use super::gpu_reports::GpuReports;
 use super::screenshot::ScreenshotPlan;
 use super::timeline::Timeline;
 use super::view::View;
+use super::windows::Windows;
 use crate::app::autosave::{Autosave, Autosaved, Ending, LastSession};
 use crate::app::live_shaders::LiveShaders;
 use crate::app::messages::Messages;
 use crate::app::options::AppOptions;
+use crate::app::panels;
 use crate::app::radiosity::RadiosityJob;
 use crate::app::state::AppState;
 use crate::app::ui_state;
@@ -154,7 +155,8 @@ impl ShadelabApp {
             view: View::new(gpu.as_ref()),
             shaders: LiveShaders::start(options.shaders, &cc.egui_ctx, gpu.as_ref()),
             state,
-            measure: Default::default(),
+            windows: Windows::default(),
+            sections: panels::side_panel(),
             library: MaterialLibrary::builtin(),
             undoer: Undoer::default(),
             messages,
@@ -165,7 +167,6 @@ impl ShadelabApp {
                 recovery: offer.map(|autosaved| Recovery { autosaved, ending }),
                 notes,
             },
-            dialogs: Dialogs::default(),
             document,
             files: FileRequests {
                 kind: options.file_dialogs,

@@ -7,12 +7,12 @@ use glam::Vec3;
 use super::ShadelabApp;
 use crate::app::camera_control::{self, CameraMode};
 use crate::app::input;
-use crate::app::panels::inspector::PixelReport;
-use crate::app::panels::split_view::ViewMode;
+use crate::app::open_windows::WindowId;
+use crate::app::pixel_report::PixelReport;
+use crate::app::split_view::ViewMode;
 use crate::app::state::{Edits, Focus};
 use crate::app::traced_reference::{self, TraceKey, TraceStatus, TracedReference};
 use crate::app::viewport::{self, ViewportCallback, WindowGpu};
-use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
 /// What the view remembers between frames. None of it persists.
@@ -25,11 +25,6 @@ pub(super) struct View {
     max_texture_side: u32,
     /// A clicked pixel (in target pixels) waiting to be inspected after this frame's UI.
     pub pending_inspect: Option<[u32; 2]>,
-    /// The inspector's report of the last clicked pixel.
-    pub report: Option<PixelReport>,
-    /// The pixel the inspector window was last moved aside for, and the passes it is still
-    /// placed in (it is moved once per click, then left where the user drags it).
-    pub inspector_placed_for: Option<([u32; 2], u8)>,
     /// The selected object's mesh and its bounds in object space (min, max), for its outline;
     /// computed again only when the mesh changes.
     pub selection_bounds: Option<(crate::scene::MeshKind, glam::Vec3, glam::Vec3)>,
@@ -49,8 +44,6 @@ impl View {
             rect: egui::Rect::NOTHING,
             max_texture_side: gpu.map_or(0, WindowGpu::max_texture_side),
             pending_inspect: None,
-            report: None,
-            inspector_placed_for: None,
             last_clicked: false,
             selection_bounds: None,
             difference: None,
@@ -63,16 +56,14 @@ impl View {
     pub fn max_texture_side(&self) -> u32 {
         self.max_texture_side
     }
-
-    /// Marks the report out of date once the scene it was made from has changed.
-    pub fn mark_stale_report(&mut self, scene: &Scene) {
-        if let Some(report) = &mut self.report {
-            report.stale = report.scene != *scene;
-        }
-    }
 }
 
 impl ShadelabApp {
+    /// Whether the inspector is open, and so a click inspects a pixel instead of selecting.
+    fn inspecting(&self) -> bool {
+        self.state.windows.is_open(WindowId::Inspector)
+    }
+
     /// The view fills `ui`; returns whether the camera keys are held (keep repainting).
     pub(super) fn view_ui(&mut self, ui: &mut egui::Ui, dt: f32) -> bool {
         let (rect, response) =
@@ -101,7 +92,7 @@ impl ShadelabApp {
         if response.clicked()
             && let Some(pointer) = response.interact_pointer_pos()
         {
-            if self.state.inspect_mode {
+            if self.inspecting() {
                 let ppp = ui.ctx().pixels_per_point();
                 let local = (pointer - rect.min) * ppp;
                 self.view.pending_inspect =
@@ -135,7 +126,7 @@ impl ShadelabApp {
                 scene: self.state.scene.clone(),
                 model: self.state.scene.settings.model,
                 size,
-                msaa: self.msaa(),
+                msaa: self.state.msaa(),
                 split: self.state.split_view.composite(),
                 traced,
                 radiosity: self.radiosity.frame().cloned(),
@@ -147,7 +138,7 @@ impl ShadelabApp {
         }
         // After the scene, so the frustum, handles and arrows are drawn on top of it.
         self.shadow_frustum(ui, rect, aspect);
-        if self.state.inspect_mode {
+        if self.inspecting() {
             self.inspector_arrows(ui, rect, aspect);
         } else {
             self.selection_outline(ui, rect, aspect);
@@ -212,7 +203,7 @@ impl ShadelabApp {
             state.scene.settings.model = *model;
         }
         if frame_input.toggle_help {
-            self.dialogs.show_help = !self.dialogs.show_help;
+            self.state.windows.toggle(WindowId::Help);
         }
         let current = Edits::of(&self.state.scene);
         let restored = if frame_input.undo {
@@ -265,14 +256,14 @@ impl ShadelabApp {
         let Some(inspection) =
             crate::shading::inspect::inspect(scene, model, w, h, x, y, self.state.selected_light)
         else {
-            self.view.report = None;
+            self.windows.inspector.report = None;
             self.messages.info(format!(
                 "pixel {x}, {y} shows the background: nothing to inspect"
             ));
             return;
         };
         let gpu = self.gpu.as_ref().and_then(|g| g.read_texel(x, y));
-        self.view.report = Some(PixelReport {
+        self.windows.inspector.report = Some(PixelReport {
             inspection,
             scene: scene.clone(),
             gpu,

@@ -4,6 +4,7 @@
 use egui::Ui;
 
 use crate::app::state::AppState;
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{AO_BLUR, AO_SAMPLES, AoTarget, AoTechnique};
 
 pub const TECHNIQUE_TIP: &str = "Screen-space ambient occlusion: around each pixel's surface \
@@ -29,7 +30,24 @@ reaches a point, which is what the ambient term stands for. All terms darkens di
 specular too: not physical (direct light is blocked by shadows, not AO), but a stronger look \
 that many games use.";
 
-pub fn ui(ui: &mut Ui, state: &mut AppState) {
+pub struct AmbientOcclusionSection;
+
+impl Section for AmbientOcclusionSection {
+    fn key(&self) -> &'static str {
+        "Ambient occlusion"
+    }
+
+    fn open_at_first(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state);
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState) {
     let ao = &mut state.scene.settings.ambient_occlusion;
     ui.horizontal(|ui| {
         ui.label("technique")

@@ -1,27 +1,99 @@
-//! The pixel inspector and the specular-lobe plot: why a pixel has its colour.
+//! The pixel inspector window and the specular-lobe plot: why a pixel has its colour.
 
 use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
 use super::light_breakdown::{self, rgb, value_row, vec3};
-use crate::scene::{RenderSettings, Scene};
-use crate::shading::inspect::Inspection;
+use crate::app::open_windows::WindowId;
+use crate::app::pixel_report::{self, PixelReport};
+use crate::app::window::{AppContext, AppRequest, AppWindow};
+use crate::scene::RenderSettings;
 use crate::shading::lobe_plot;
 use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
 use crate::shading::{LightingTerms, ShadingContext};
 
-/// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
-pub struct PixelReport {
-    pub inspection: Inspection,
-    /// The scene as it was inspected: its lights and material fill the equations in.
-    pub scene: Scene,
-    pub gpu: Option<[u8; 4]>,
-    /// The scene changed since: the numbers are of the earlier frame.
-    pub stale: bool,
+/// The window's width when it opens, in points.
+const WIDTH: f32 = 420.0;
+/// Passes in which a new inspection places the window.
+const PLACING_PASSES: u8 = 3;
+
+/// The pixel inspector: a window floating over the view, not a pane beside it, so opening it
+/// ("inspect") leaves the view where it is and the first click lands on what it showed. While
+/// it is open a click in the view inspects a pixel; closing it turns that off.
+#[derive(Default)]
+pub struct InspectorWindow {
+    /// The report of the last clicked pixel.
+    pub report: Option<PixelReport>,
+    /// The pixel the window was last moved aside for, and the passes it is still placed in
+    /// (it is moved once per click, then left where the user drags it).
+    placed_for: Option<([u32; 2], u8)>,
 }
 
-pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
+impl AppWindow for InspectorWindow {
+    fn id(&self) -> WindowId {
+        WindowId::Inspector
+    }
+
+    fn show(
+        &mut self,
+        ui: &mut Ui,
+        open: &mut bool,
+        cx: &mut AppContext<'_>,
+    ) -> Option<AppRequest> {
+        let ctx = ui.ctx();
+        if let Some(report) = &mut self.report {
+            report.mark_stale(&cx.state.scene);
+        }
+        let view = cx.view.rect;
+        // Its top-left corner; the window is laid out from there (one pivot, so a move never
+        // makes it jump).
+        let right = if view.is_positive() {
+            view.right_top() + egui::vec2(-8.0 - WIDTH, 8.0)
+        } else {
+            ctx.content_rect().right_top() - egui::vec2(WIDTH, 0.0)
+        };
+        // On a new click, the window moves to the top corner of the view away from the
+        // inspected pixel, so it never hides what it explains; it stays where it is dragged.
+        let clicked = self.report.as_ref().map(|r| r.inspection.pixel);
+        let mut window = egui::Window::new(self.id().name()).pivot(egui::Align2::LEFT_TOP);
+        if let Some(pixel) = clicked
+            && self.placed_for.map(|(p, _)| p) != Some(pixel)
+        {
+            self.placed_for = Some((pixel, PLACING_PASSES));
+        }
+        match &mut self.placed_for {
+            // Set for a few passes, not one: a pass egui discards (a new layout's sizing pass)
+            // would otherwise lose the move.
+            Some((pixel, passes)) if *passes > 0 && view.is_positive() => {
+                *passes -= 1;
+                let x = view.left() + pixel[0] as f32 / ctx.pixels_per_point();
+                let at = if x > view.center().x {
+                    view.left_top() + egui::vec2(8.0, 8.0)
+                } else {
+                    right
+                };
+                // egui 0.37 keeps a title-bar-dragged window's stored position over
+                // `current_pos`; drag-from-anywhere, for these passes only, lets it through.
+                window = window.drag_area(egui::WindowDrag::Anywhere).current_pos(at);
+            }
+            _ => window = window.default_pos(right),
+        }
+        let report = self.report.as_ref();
+        window
+            .open(open)
+            .default_size([WIDTH, view.height().max(200.0) * 0.6])
+            .resizable(true)
+            .collapsible(true)
+            .show(ctx, |ui| {
+                // Both ways: long equations scroll instead of widening the window over the view.
+                egui::ScrollArea::both().show(ui, |ui| contents(ui, report));
+            });
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
     let Some(report) = report else {
         ui.label("Click a pixel of the 3D view to see why it has its colour.");
         return;
@@ -64,7 +136,7 @@ pub fn ui(ui: &mut Ui, report: Option<&PixelReport>) {
         i.model.label(),
         i.model.spec().evaluation.place()
     ));
-    let shares = light_breakdown::shares(report);
+    let shares = pixel_report::shares(report);
     if shares.is_empty() {
         ui.label("No light is on: every term is 0.");
     }

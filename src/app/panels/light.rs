@@ -4,9 +4,36 @@ use glam::Vec3;
 use crate::app::placement;
 use crate::app::state::AppState;
 use crate::app::widgets;
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{Light, LightKind};
 
-pub fn ui(ui: &mut Ui, state: &mut AppState) {
+/// The selected light's section.
+pub struct LightSection;
+
+impl Section for LightSection {
+    fn key(&self) -> &'static str {
+        "light_section"
+    }
+
+    /// "Light 2 · spot": which light it edits.
+    fn title(&self, state: &AppState) -> String {
+        match state.scene.lights.get(state.selected_light) {
+            Some(l) => format!("Light {} · {}", state.selected_light + 1, l.kind.label()),
+            None => "Light".to_owned(),
+        }
+    }
+
+    fn open_at_first(&self) -> bool {
+        true
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state);
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState) {
     let output = state.scene.settings.output;
     let target = state
         .scene

@@ -1,10 +1,39 @@
 use egui::Ui;
 
-use crate::app::state::AppState;
+use crate::app::state::{AppState, Focus};
 use crate::app::widgets;
+use crate::app::window::{AppContext, AppRequest, Presence, Section};
 use crate::scene::{MaterialLibrary, kebab_case};
 
-pub fn ui(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
+pub struct MaterialSection;
+
+impl Section for MaterialSection {
+    fn key(&self) -> &'static str {
+        "Material"
+    }
+
+    fn open_at_first(&self) -> bool {
+        true
+    }
+
+    /// While a lamp is selected, the object's sections would edit something other than what
+    /// the view shows selected; one line stands for both this and Object.
+    fn presence(&self, state: &AppState) -> Presence {
+        match state.focus {
+            Focus::Light => {
+                Presence::Note("Material and Object: select an object (in the list or the view).")
+            }
+            Focus::Object => Presence::Shown,
+        }
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state, cx.library);
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState, library: &MaterialLibrary) {
     let output = state.scene.settings.output;
     let settings = state.scene.settings.clone();
     let Some(object) = state.object_mut() else {

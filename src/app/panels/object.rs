@@ -2,15 +2,42 @@ use std::path::PathBuf;
 
 use egui::Ui;
 
-use crate::app::state::AppState;
+use crate::app::state::{AppState, Focus};
 use crate::app::widgets;
+use crate::app::window::{AppContext, AppRequest, Presence, Section};
 use crate::scene::mesh::{
     MAX_ICOSPHERE_DETAIL, MAX_SPHERE_SEGMENTS, MAX_SUBDIVISIONS, MAX_TEAPOT_LEVEL,
     MIN_SPHERE_SEGMENTS, ObjLimits,
 };
 use crate::scene::{MeshKind, PATCH_SUBDIVISION};
 
-pub fn ui(ui: &mut Ui, state: &mut AppState) {
+/// The selected object's section.
+pub struct ObjectSection;
+
+impl Section for ObjectSection {
+    fn key(&self) -> &'static str {
+        "Object"
+    }
+
+    fn open_at_first(&self) -> bool {
+        true
+    }
+
+    /// Left out while a lamp is selected (the Material section's line says so).
+    fn presence(&self, state: &AppState) -> Presence {
+        match state.focus {
+            Focus::Light => Presence::Hidden,
+            Focus::Object => Presence::Shown,
+        }
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state);
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState) {
     let Some(object) = state.object_mut() else {
         ui.label("No object selected.");
         return;

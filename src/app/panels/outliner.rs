@@ -1,8 +1,10 @@
 //! The outliner: the scene's objects and lights, to select, add, duplicate, rename and delete.
 
+use crate::app::file_dialog::FilePurpose;
 use crate::app::messages::Messages;
 use crate::app::placement::{self, numbered_name};
 use crate::app::state::{AppState, Focus};
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::render::MAX_OBJECTS;
 use crate::scene::{MAX_LIGHTS, MeshKind, Object, Transform};
 use egui::Ui;
@@ -34,7 +36,24 @@ pub fn mesh_presets() -> Vec<(&'static str, MeshKind)> {
 
 /// The outliner. Returns true when "add object ▸ OBJ file…" was chosen: the caller asks for
 /// the file (its dialog falls back to an in-app one) and passes it to [`add_obj`].
-pub fn ui(ui: &mut Ui, state: &mut AppState) -> bool {
+/// The "Scene" section.
+pub struct OutlinerSection;
+
+impl Section for OutlinerSection {
+    fn key(&self) -> &'static str {
+        "Scene"
+    }
+
+    fn open_at_first(&self) -> bool {
+        true
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state).then_some(AppRequest::AskFile(FilePurpose::OpenObj))
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState) -> bool {
     let wants_obj = objects(ui, state);
     ui.separator();
     lights(ui, state);

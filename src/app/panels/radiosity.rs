@@ -7,6 +7,7 @@ use egui_plot::{GridMark, HLine, HoverPosition, Line, Plot, PlotPoints, uniform_
 
 use crate::app::radiosity::{JobStatus, Phase, Published, UserCommand};
 use crate::app::state::AppState;
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{
     FormFactorMethod, HEMICUBE_RESOLUTIONS, RAYCAST_SAMPLES, RadiositySettings, RadiosityView,
     StopCriterion,
@@ -46,8 +47,26 @@ solution: what has been shot plus what is still unshot. It rises towards 100%.";
 pub const UNSHOT_TIP: &str = "The light received but not yet shot on, over the light emitted: \
 what the solution still lacks. It only falls.";
 
-/// The section; returns what the user asked of the solution.
-pub fn ui(
+/// Beside the shading models: it is the other way of lighting the scene.
+pub struct RadiositySection;
+
+impl Section for RadiositySection {
+    fn key(&self) -> &'static str {
+        "Radiosity"
+    }
+
+    fn open_at_first(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        let job = cx.radiosity;
+        contents(ui, cx.state, job.status(), job.latest()).map(AppRequest::Radiosity)
+    }
+}
+
+/// The section's body; returns what the user asked of the solution.
+fn contents(
     ui: &mut Ui,
     state: &mut AppState,
     status: JobStatus,

@@ -5,11 +5,29 @@ use egui::Ui;
 
 use crate::app::input::MODEL_KEY_COUNT;
 use crate::app::state::AppState;
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, TOON_BANDS};
 use crate::shading::lobes::ggx_alpha;
 use crate::shading::{Parameter, ShadingModel, TermView};
 
-pub fn ui(ui: &mut Ui, state: &mut AppState) {
+pub struct ShadingSection;
+
+impl Section for ShadingSection {
+    fn key(&self) -> &'static str {
+        "Shading model"
+    }
+
+    fn open_at_first(&self) -> bool {
+        true
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state);
+        None
+    }
+}
+
+fn contents(ui: &mut Ui, state: &mut AppState) {
     // The selected object's shininess, for the roughness the slider starts from.
     let shininess = state.object_mut().map(|o| o.material.shininess);
     let settings = &mut state.scene.settings;

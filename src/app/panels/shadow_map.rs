@@ -4,7 +4,9 @@
 
 use egui::Ui;
 
+use crate::app::open_windows::WindowId;
 use crate::app::state::AppState;
+use crate::app::window::{AppContext, AppRequest, AppWindow};
 use crate::render::shadow_preview::DepthShading;
 use crate::scene::{
     Bounds, LightKind, LightView, Projection, ShadowTechnique, layer_count, light_views,
@@ -15,6 +17,47 @@ pub const FACE_NAMES: [&str; 6] = ["+X", "−X", "+Y", "−Y", "+Z", "−Z"];
 
 /// The side the image is shown at, in points.
 const SHOWN_SIDE: f32 = 256.0;
+
+/// The window. Its choices (the face, the shading) are the user's and persist with the rest
+/// (`AppState::shadow_map_face`, `shadow_map_inverted`): the view draws the face it shows.
+#[derive(Default)]
+pub struct ShadowMapWindow;
+
+impl AppWindow for ShadowMapWindow {
+    fn id(&self) -> WindowId {
+        WindowId::ShadowMap
+    }
+
+    fn show(
+        &mut self,
+        ui: &mut Ui,
+        open: &mut bool,
+        cx: &mut AppContext<'_>,
+    ) -> Option<AppRequest> {
+        let subject = subject(cx.state);
+        let image = match (&subject, cx.gpu) {
+            (Ok(s), Some(gpu)) => {
+                let maps = gpu.shadow_maps(s.light);
+                let layer = maps.as_ref().map_or(0, |(_, first)| first + s.face as u32);
+                gpu.shadow_map_image(
+                    maps.as_ref().map(|(view, _)| view),
+                    layer,
+                    shading(cx.state),
+                )
+            }
+            (Ok(_), None) => Err("No wgpu renderer: there are no shadow maps.".to_owned()),
+            (Err(_), _) => Ok(None),
+        };
+        let area = cx.view.area;
+        egui::Window::new(self.id().name())
+            .open(open)
+            .default_pos(area.right_top() + egui::vec2(-300.0, 40.0))
+            .constrain_to(area)
+            .resizable(false)
+            .show(ui.ctx(), |ui| contents(ui, cx.state, &subject, &image));
+        None
+    }
+}
 
 /// The map the window shows: the selected light's, one face of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -77,7 +120,7 @@ pub fn shading(state: &AppState) -> DepthShading {
 
 /// The window's body. `image` is the map drawn as grey (`Ok(None)`: the renderer has no map to
 /// show yet; `Err`: drawing it failed, and why).
-pub fn ui(
+fn contents(
     ui: &mut Ui,
     state: &mut AppState,
     subject: &Result<ShadowMapSubject, String>,

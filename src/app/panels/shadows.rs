@@ -3,7 +3,10 @@
 
 use egui::Ui;
 
+use crate::app::open_windows::WindowId;
 use crate::app::state::AppState;
+use crate::app::widgets;
+use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{PcfKernel, SHADOW_RESOLUTIONS, ShadowCull, ShadowSettings, ShadowTechnique};
 
 /// The largest bias the sliders offer, in light-depth units (0 near plane, 1 far plane).
@@ -37,8 +40,26 @@ averaged per lookup. Hard is one (aliased stair steps, what the ray-traced refer
 pub const RESOLUTION_TIP: &str = "Side of each shadow map in texels. Larger maps give sharper \
 edges and less acne for more memory and depth-pass time (a point light renders six).";
 
-/// The section. `max_texture_side` is the device's limit (0 without a GPU: nothing refused).
-pub fn ui(ui: &mut Ui, state: &mut AppState, max_texture_side: u32) {
+pub struct ShadowsSection;
+
+impl Section for ShadowsSection {
+    fn key(&self) -> &'static str {
+        "Shadows"
+    }
+
+    fn open_at_first(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
+        contents(ui, cx.state, cx.view.max_texture_side);
+        None
+    }
+}
+
+/// The section's body. `max_texture_side` is the device's limit (0 without a GPU: nothing
+/// refused).
+fn contents(ui: &mut Ui, state: &mut AppState, max_texture_side: u32) {
     let casting = state
         .scene
         .lights
@@ -68,11 +89,16 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, max_texture_side: u32) {
         );
     }
     ui.add_enabled_ui(on, |ui| settings(ui, shadows, max_texture_side));
-    ui.toggle_value(&mut state.show_shadow_map, "show shadow map")
-        .on_hover_text(
-            "Open a window with the selected light's shadow map as a depth image (near dark, \
+    widgets::window_toggle(
+        ui,
+        &mut state.windows,
+        WindowId::ShadowMap,
+        "show shadow map",
+    )
+    .on_hover_text(
+        "Open a window with the selected light's shadow map as a depth image (near dark, \
              far light); its frustum is drawn in the view while shadows are on.",
-        );
+    );
 }
 
 fn settings(ui: &mut Ui, shadows: &mut ShadowSettings, max_texture_side: u32) {

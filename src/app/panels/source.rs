@@ -5,13 +5,44 @@
 //! shows that Gouraud is Phong's lobe, evaluated per vertex.
 
 use crate::app::live_shaders::LiveShaders;
+use crate::app::open_windows::WindowId;
+use crate::app::window::{AppContext, AppRequest, AppWindow, Place};
 use crate::render::draw_constants::{DRAW_PART_NAME, DrawPart, draw_part};
 use crate::render::shader_source::{PRELUDE_NAME, pass_name};
 use crate::render::shaders::{pass_parts, prelude};
 use crate::render::{DrawConstants, PassKind};
 use crate::shading::ShadingModel;
 
-pub fn ui(
+/// The pane, right of the view ("shader source" in the top bar).
+#[derive(Default)]
+pub struct SourcePane;
+
+impl AppWindow for SourcePane {
+    fn id(&self) -> WindowId {
+        WindowId::ShaderSource
+    }
+
+    fn place(&self) -> Place {
+        Place::Pane
+    }
+
+    fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        _open: &mut bool,
+        cx: &mut AppContext<'_>,
+    ) -> Option<AppRequest> {
+        let model = cx.state.scene.settings.model;
+        let constants = DrawConstants::of(&cx.state.scene);
+        egui::Panel::right("shader_source")
+            .resizable(true)
+            .default_size(440.0)
+            .show(ui, |ui| contents(ui, cx.shaders, model, &constants));
+        None
+    }
+}
+
+fn contents(
     ui: &mut egui::Ui,
     shaders: &mut LiveShaders,
     model: ShadingModel,

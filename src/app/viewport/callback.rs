@@ -4,7 +4,7 @@
 use egui_wgpu::wgpu;
 
 use super::ViewportResources;
-use crate::app::panels::split_view::Second;
+use crate::app::split_view::Second;
 use crate::app::traced_reference::TracedImage;
 use crate::radiosity::RadiosityFrame;
 use crate::render::{CompositeMode, DrawMode, Msaa};

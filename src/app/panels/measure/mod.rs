@@ -13,8 +13,11 @@ mod timing;
 
 use std::time::Duration;
 
+use crate::app::file_dialog::FilePurpose;
 use crate::app::messages::Messages;
+use crate::app::open_windows::WindowId;
 use crate::app::viewport::WindowGpu;
+use crate::app::window::{AppContext, AppRequest, AppWindow};
 use crate::measure::{TimingReport, msaa_name};
 use crate::render::Msaa;
 use crate::scene::Scene;
@@ -27,23 +30,21 @@ pub const DEFAULT_FRAMES: u32 = 30;
 pub const STEP_BUDGET: Duration = Duration::from_millis(20);
 
 /// The "Measure" window's state: its settings, a running timing, the last result. None of it
-/// persists: a timing belongs to the session that ran it.
+/// persists: a timing belongs to the session that ran it. The timing runs on while the window
+/// is closed ([`Measure::step`]).
 pub struct Measure {
-    /// Whether the window is shown.
-    pub open: bool,
     /// Measured frames per mode (K).
     pub frames: u32,
     running: Option<ModelTiming>,
     result: Option<TimingReport>,
     start_requested: bool,
-    /// "Export CSV…" (false) or "Export JSON…" (true) was clicked: the app asks where.
-    pub export_requested: Option<bool>,
+    /// "Export CSV…" (false) or "Export JSON…" (true) was clicked: the app is asked where.
+    export_requested: Option<bool>,
 }
 
 impl Default for Measure {
     fn default() -> Self {
         Self {
-            open: false,
             frames: DEFAULT_FRAMES,
             running: None,
             result: None,
@@ -157,21 +158,28 @@ impl Measure {
     }
 }
 
-/// The window, when open. `viewport` is the size the next timing will render at.
-pub fn window(
-    ctx: &egui::Context,
-    measure: &mut Measure,
-    viewport: [u32; 2],
-    msaa: Msaa,
-    messages: &mut Messages,
-) {
-    let mut open = measure.open;
-    egui::Window::new("Measure")
-        .open(&mut open)
-        .default_width(620.0)
-        .default_pos(ctx.content_rect().right_top() + egui::vec2(-660.0, 60.0))
-        .show(ctx, |ui| contents(ui, measure, viewport, msaa, messages));
-    measure.open = open;
+/// The window renders the next timing at the viewport's size; an export asks the app where.
+impl AppWindow for Measure {
+    fn id(&self) -> WindowId {
+        WindowId::Measure
+    }
+
+    fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        open: &mut bool,
+        cx: &mut AppContext<'_>,
+    ) -> Option<AppRequest> {
+        let ctx = ui.ctx();
+        let (viewport, msaa) = (cx.view.pixels, cx.state.msaa());
+        egui::Window::new(self.id().name())
+            .open(open)
+            .default_width(620.0)
+            .default_pos(ctx.content_rect().right_top() + egui::vec2(-660.0, 60.0))
+            .show(ctx, |ui| contents(ui, self, viewport, msaa, cx.messages));
+        let json = self.export_requested.take()?;
+        Some(AppRequest::AskFile(FilePurpose::SaveMeasurements { json }))
+    }
 }
 
 fn contents(

@@ -1,0 +1,112 @@
+//! A clicked pixel's report, the pixel inspector's subject: the CPU reference at that pixel,
+//! the scene it was made from and what the GPU drew there, and each light's share of it. Made
+//! by a click in the view; shown by the inspector window (`panels/inspector.rs`) and drawn as
+//! arrows over the view (`explorer/overlays.rs`). Session state: never persisted.
+
+use glam::Vec3;
+
+use crate::scene::Scene;
+use crate::shading::inspect::Inspection;
+use crate::shading::lobes::LobeInput;
+use crate::shading::reflect;
+use crate::shading::{Evaluation, LightContribution, LightingTerms, ShadingContext, incidence};
+
+/// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
+pub struct PixelReport {
+    pub inspection: Inspection,
+    /// The scene as it was inspected: its lights and material fill the equations in.
+    pub scene: Scene,
+    pub gpu: Option<[u8; 4]>,
+    /// The scene changed since: the numbers are of the earlier frame.
+    pub stale: bool,
+}
+
+impl PixelReport {
+    /// Marks the report out of date once the scene it was made from has changed.
+    pub fn mark_stale(&mut self, scene: &Scene) {
+        self.stale = self.scene != *scene;
+    }
+}
+
+/// One light's share of the inspected pixel.
+pub struct LightShare {
+    /// Its index in the scene's light list (shown 1-based, as in the outliner).
+    pub index: usize,
+    pub kind: &'static str,
+    /// Unit vector from the point to the light, and the dot products it gives.
+    pub l: Vec3,
+    pub n_dot_l: f32,
+    pub r_dot_v: f32,
+    pub n_dot_h: f32,
+    /// The attenuation and spot factor f, and what the diffuse form made of N·L.
+    pub factor: f32,
+    pub diffuse_factor: f32,
+    /// The lobe's reflectance per channel, and the lobe's equation with its numbers (per
+    /// fragment and per face; a per-vertex model's lobes are at the vertices).
+    pub lobe: Vec3,
+    pub lobe_explained: Option<String>,
+    pub terms: LightingTerms,
+}
+
+/// Every enabled light's share, in the scene's order. A per-vertex model's shares are the
+/// vertices' blended with the pixel's weights, as its colours are.
+pub fn shares(report: &PixelReport) -> Vec<LightShare> {
+    let i = &report.inspection;
+    let scene = &report.scene;
+    let Some(material) = scene.objects.get(i.object).map(|o| &o.material) else {
+        return Vec::new();
+    };
+    let ctx = ShadingContext::new(&scene.lights, scene.camera.position, &scene.settings);
+    let spec = i.model.spec();
+    let Some(first) = i.evaluated.sites.first() else {
+        return Vec::new();
+    };
+    let at_vertices = spec.evaluation == Evaluation::PerVertex;
+    first
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let blend = |part: &dyn Fn(&LightContribution) -> Vec3| {
+                i.evaluated
+                    .sites
+                    .iter()
+                    .filter_map(|s| s.lights.get(k).map(|c| part(c) * s.weight))
+                    .sum::<Vec3>()
+            };
+            let light = &scene.lights[c.light];
+            let l = if at_vertices {
+                incidence(light, i.point).0
+            } else {
+                c.l
+            };
+            let n = i.n;
+            let lobe_explained = (!at_vertices && c.n_dot_l > 0.0).then(|| {
+                (spec.lobe.explain)(&LobeInput {
+                    n,
+                    l,
+                    v: i.v,
+                    material,
+                    ctx: &ctx,
+                })
+            });
+            LightShare {
+                index: c.light,
+                kind: light.kind.label(),
+                l,
+                n_dot_l: n.dot(l),
+                r_dot_v: reflect(-l, n).dot(i.v),
+                n_dot_h: n.dot((l + i.v).normalize_or_zero()),
+                factor: blend(&|c| Vec3::splat(c.factor)).x,
+                diffuse_factor: blend(&|c| Vec3::splat(c.diffuse_factor)).x,
+                lobe: blend(&|c| c.lobe),
+                lobe_explained,
+                terms: LightingTerms {
+                    ambient: blend(&|c| c.terms.ambient),
+                    diffuse: blend(&|c| c.terms.diffuse),
+                    specular: blend(&|c| c.terms.specular),
+                },
+            }
+        })
+        .collect()
+}
