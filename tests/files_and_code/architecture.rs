@@ -1,8 +1,12 @@
 //! The structure the code is held to, checked on the source tree itself (no GPU): data flows
-//! one way between the modules, no file grows past what one person reads at once, and entry
-//! points live only in the evaluation parts (no model has a shader file of its own).
+//! one way between the modules, the app's files import each other in no circle, no file grows
+//! past what one person reads at once, and entry points live only in the evaluation parts (no
+//! model has a shader file of its own).
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
+
+use crate::import_graph::{circles, describe, import_graph};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -60,6 +64,64 @@ fn data_flows_one_way_between_the_modules() {
         }
     }
     assert!(broken.is_empty(), "back-references:\n{}", broken.join("\n"));
+}
+
+#[test]
+fn the_apps_files_import_each_other_in_no_circle() {
+    let graph = import_graph("src/app");
+    // The graph is read, not empty: arrows of each kind the reader follows are in it.
+    let arrow = |from: &str, to: &str| {
+        assert!(
+            graph[&PathBuf::from(from)].contains(&PathBuf::from(to)),
+            "{from} -> {to} not seen"
+        );
+    };
+    // `use super::split_view::SplitView`, `use super::{Edits, ShadelabApp}` (an item of the
+    // parent module), `use super::light_breakdown::{self, …}`, a `crate::…` path in the code.
+    arrow("src/app/state.rs", "src/app/split_view.rs");
+    arrow("src/app/explorer/recovery.rs", "src/app/explorer/mod.rs");
+    arrow(
+        "src/app/panels/inspector.rs",
+        "src/app/panels/light_breakdown.rs",
+    );
+    arrow(
+        "src/app/explorer/file_requests.rs",
+        "src/app/panels/outliner.rs",
+    );
+    let no_arrow = |from: &str, to: &str| {
+        assert!(
+            !graph[&PathBuf::from(from)].contains(&PathBuf::from(to)),
+            "{from} -> {to} seen"
+        );
+    };
+    // Test code is not read (state.rs's tests take `super::*`); a folder's `pub use part::…`
+    // hands a name on.
+    no_arrow("src/app/state.rs", "src/app/mod.rs");
+    no_arrow("src/app/radiosity/mod.rs", "src/app/radiosity/worker.rs");
+    let found = circles(&graph);
+    assert!(found.is_empty(), "{}", describe(&graph, &found));
+}
+
+#[test]
+fn circles_are_every_file_of_each_loop_and_only_those() {
+    let graph: BTreeMap<PathBuf, BTreeSet<PathBuf>> = [
+        ("a", vec!["b"]),
+        ("b", vec!["c"]),
+        ("c", vec!["a", "d"]),
+        ("d", vec!["e"]),
+        ("e", vec!["d"]),
+        ("f", vec!["a"]),
+    ]
+    .into_iter()
+    .map(|(from, to)| (from.into(), to.into_iter().map(PathBuf::from).collect()))
+    .collect();
+    let names = |c: &Vec<PathBuf>| {
+        c.iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+    };
+    let found: Vec<Vec<String>> = circles(&graph).iter().map(names).collect();
+    assert_eq!(found, [vec!["a", "b", "c"], vec!["d", "e"]]);
 }
 
 #[test]

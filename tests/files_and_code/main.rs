@@ -5,6 +5,7 @@
 mod common;
 
 mod architecture;
+mod import_graph;
 mod materials;
 mod scene_files;
 mod shader_validation;
