@@ -3,10 +3,10 @@
 //! carried out at once.
 
 use super::ShadelabApp;
-use crate::app::file_dialog::in_app::FileDialogWindow;
 use crate::app::help::HelpWindow;
 use crate::app::open_windows::WindowId;
 use crate::app::panels::changed_on_disk::ChangedOnDiskWindow;
+use crate::app::panels::file_dialog::FileDialogWindow;
 use crate::app::panels::inspector::InspectorWindow;
 use crate::app::panels::measure::Measure;
 use crate::app::panels::save_image::SaveImageWindow;

@@ -6,8 +6,6 @@ use std::path::PathBuf;
 
 use super::listing::{self, Listing};
 use super::{FilePurpose, with_extension};
-use crate::app::open_windows::WindowId;
-use crate::app::window::{AppContext, AppRequest, AppWindow};
 
 /// What the user answered.
 #[derive(Debug, PartialEq, Eq)]
@@ -31,35 +29,6 @@ pub struct InAppDialog {
     problem: Option<String>,
     /// Focus the field on the first frame, so the user can type at once.
     focus_field: bool,
-}
-
-/// The dialog as one of the app's windows: the one asked for last, until answered.
-#[derive(Default)]
-pub struct FileDialogWindow {
-    pub dialog: Option<InAppDialog>,
-}
-
-impl AppWindow for FileDialogWindow {
-    fn id(&self) -> WindowId {
-        WindowId::FileDialog
-    }
-
-    fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        open: &mut bool,
-        cx: &mut AppContext<'_>,
-    ) -> Option<AppRequest> {
-        let answer = self.dialog.as_mut().map_or(Some(Answer::Cancelled), |d| {
-            d.show(ui.ctx(), &cx.state.recent_files)
-        })?;
-        *open = false;
-        let purpose = self.dialog.take()?.purpose;
-        match answer {
-            Answer::Chosen(path) => Some(AppRequest::TakeFile(purpose, path)),
-            Answer::Cancelled => None,
-        }
-    }
 }
 
 impl InAppDialog {

@@ -6,6 +6,7 @@
 
 pub mod ambient_occlusion;
 pub mod changed_on_disk;
+pub mod file_dialog;
 pub mod inspector;
 pub mod light;
 pub mod light_breakdown;
