@@ -17,11 +17,42 @@
 
 use std::fmt::Write;
 
+use serde::Serialize;
+
 use super::{PatchMesh, Solution};
 use crate::scene::Scene;
 
-/// The CSV header row.
-pub const SOLUTION_COLUMNS: &str = "object,object_name,vertex,x,y,z,nx,ny,nz,r,g,b";
+/// One vertex's record; the csv crate writes the header row from these field names.
+#[derive(Serialize)]
+struct SolutionRow<'a> {
+    object: usize,
+    object_name: &'a str,
+    vertex: usize,
+    #[serde(serialize_with = "shortest")]
+    x: f32,
+    #[serde(serialize_with = "shortest")]
+    y: f32,
+    #[serde(serialize_with = "shortest")]
+    z: f32,
+    #[serde(serialize_with = "shortest")]
+    nx: f32,
+    #[serde(serialize_with = "shortest")]
+    ny: f32,
+    #[serde(serialize_with = "shortest")]
+    nz: f32,
+    #[serde(serialize_with = "shortest")]
+    r: f32,
+    #[serde(serialize_with = "shortest")]
+    g: f32,
+    #[serde(serialize_with = "shortest")]
+    b: f32,
+}
+
+/// As Rust prints an f32 (`0`, `5.592`), the format README.md shows; the csv crate's own
+/// writes `0.0`.
+fn shortest<S: serde::Serializer>(v: &f32, serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.collect_str(v)
+}
 
 /// `solution` on `mesh` (made from `scene`) as CSV text, in the format above.
 pub fn solution_csv(scene: &Scene, mesh: &PatchMesh, solution: &Solution) -> String {
@@ -42,37 +73,29 @@ pub fn solution_csv(scene: &Scene, mesh: &PatchMesh, solution: &Solution) -> Str
     );
     let _ = writeln!(out, "# steps: {}", solution.steps);
     let _ = writeln!(out, "# unshot_fraction: {}", solution.unshot_fraction);
-    out.push_str(SOLUTION_COLUMNS);
-    out.push('\n');
+    let mut writer = csv::Writer::from_writer(out.into_bytes());
     for (v, object) in object_of.iter().enumerate() {
         let Some(object) = *object else { continue };
-        let name = scene.objects.get(object).map_or("", |o| o.name.as_str());
         let (p, n, b) = (mesh.vertices[v], mesh.normals[v], values[v]);
-        let _ = writeln!(
-            out,
-            "{object},{},{v},{},{},{},{},{},{},{},{},{}",
-            csv_field(name),
-            p.x,
-            p.y,
-            p.z,
-            n.x,
-            n.y,
-            n.z,
-            b.x,
-            b.y,
-            b.z
-        );
+        let row = SolutionRow {
+            object,
+            object_name: scene.objects.get(object).map_or("", |o| o.name.as_str()),
+            vertex: v,
+            x: p.x,
+            y: p.y,
+            z: p.z,
+            nx: n.x,
+            ny: n.y,
+            nz: n.z,
+            r: b.x,
+            g: b.y,
+            b: b.z,
+        };
+        // Into memory, of numbers and a string: a write cannot fail.
+        let _ = writer.serialize(row);
     }
-    out
-}
-
-/// A field quoted when it must be (RFC 4180): inside quotes, a quote is doubled.
-fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
+    let bytes = writer.into_inner().unwrap_or_default();
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 #[cfg(test)]
@@ -84,7 +107,7 @@ mod tests {
     use super::*;
     use crate::scene::{MeshKind, Object};
 
-    /// Splits one CSV record, undoing [`csv_field`]'s quoting.
+    /// Splits one CSV record, undoing its RFC 4180 quoting.
     fn parse_record(line: &str) -> Vec<String> {
         let (mut fields, mut field, mut quoted) = (Vec::new(), String::new(), false);
         let mut chars = line.chars().peekable();
@@ -131,7 +154,7 @@ mod tests {
         assert!(text.contains("# steps: 7\n"), "{text}");
         assert!(text.contains("# unshot_fraction: 0.25\n"), "{text}");
         let rows: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
-        assert_eq!(rows[0], SOLUTION_COLUMNS);
+        assert_eq!(rows[0], "object,object_name,vertex,x,y,z,nx,ny,nz,r,g,b");
         // A 2×2 grid of patches has 3×3 vertices.
         assert_eq!(rows.len() - 1, 9, "{text}");
         let expected = mesh.vertex_values(&solution.radiosity);
