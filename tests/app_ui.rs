@@ -400,7 +400,7 @@ fn rendered_frames_put_the_viewport_gpu_time_in_the_frame_history() {
         .state()
         .history()
         .samples()
-        .filter_map(|s| s.gpu_ms)
+        .filter_map(|s| s.gpu.get(shadelab::render::SCENE_SPAN))
         .collect();
     assert!(!gpu.is_empty(), "no GPU samples after 20 rendered frames");
     assert!(gpu.iter().all(|&ms| ms > 0.0 && ms.is_finite()), "{gpu:?}");
@@ -459,14 +459,14 @@ fn time_models_measures_every_model_and_the_baseline() {
     if result.gpu_time.supported {
         for row in &result.rows {
             assert!(row.frames >= 1 && row.frames <= 4, "{row:?}");
-            let median = row.gpu_ms_median.expect("GPU time");
+            let median = row.scene_ms_median().expect("GPU time");
             assert!(median > 0.0, "{row:?}");
-            assert!(row.gpu_ms_p95.expect("p95") >= median);
+            assert!(row.scene_ms_p95().expect("p95") >= median);
             assert!(row.ratio_to_unlit.expect("ratio") > 0.0);
         }
         assert_eq!(result.rows[0].ratio_to_unlit, Some(1.0));
     } else {
-        assert!(result.rows.iter().all(|r| r.gpu_ms_median.is_none()));
+        assert!(result.rows.iter().all(|r| r.scene_ms_median().is_none()));
     }
     if result.pipeline_statistics.supported {
         // Every mode rasterises the same triangles with the same depth test, so the fragment

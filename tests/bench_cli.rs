@@ -81,14 +81,15 @@ fn check_cases(report: &serde_json::Value, cases: usize, shadow_cases: usize) {
             assert!(r["cpu_ms_median"].as_f64().expect("cpu") > 0.0, "{r}");
             assert!(r["width"].as_u64().expect("width") > 0);
             // Measured values are numbers; unmeasurable ones are null, never 0.
-            assert_eq!(r["gpu_ms_median"].is_number(), timestamps, "{r}");
+            assert_eq!(r["gpu_ms"]["scene"].is_number(), timestamps, "{r}");
+            assert_eq!(r["passes"]["scene"], 1, "{r}");
             assert_eq!(r["ratio_to_unlit"].is_number(), timestamps, "{r}");
             assert_eq!(r["vertex_invocations"].is_number(), statistics, "{r}");
             assert_eq!(r["fragment_invocations"].is_number(), statistics, "{r}");
             if timestamps {
-                assert!(r["gpu_ms_median"].as_f64().expect("gpu") > 0.0, "{r}");
+                assert!(r["gpu_ms"]["scene"].as_f64().expect("gpu") > 0.0, "{r}");
                 assert!(
-                    r["gpu_ms_p95"].as_f64() >= r["gpu_ms_median"].as_f64(),
+                    r["gpu_ms_p95"]["scene"].as_f64() >= r["gpu_ms"]["scene"].as_f64(),
                     "{r}"
                 );
             }
@@ -208,33 +209,36 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         assert_eq!(r["ao_technique"], "off", "{r}");
         assert!(r["shadow_resolution"].is_null(), "{r}");
         assert!(r["shadow_kernel"].is_null(), "{r}");
-        assert_eq!(r["shadow_passes"], 0, "{r}");
-        assert!(r["shadow_gpu_ms_median"].is_null(), "{r}");
-        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+        // No depth pass and no SSAO pass ran: no spans of theirs, so no times, never 0.
+        assert!(r["passes"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["ssao"].is_null(), "{r}");
     }
     for r in of("shadows.ron map 1024 hard") {
         assert_eq!(r["shadow_technique"], "map", "{r}");
         assert_eq!(r["shadow_resolution"], 1024, "{r}");
         assert_eq!(r["shadow_kernel"], "hard", "{r}");
         assert_eq!(r["ao_technique"], "off", "{r}");
-        assert_eq!(r["shadow_passes"], passes, "{r}");
-        assert_eq!(r["shadow_gpu_ms_median"].is_number(), timestamps, "{r}");
+        assert_eq!(r["passes"]["shadow"], passes, "{r}");
+        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
         if timestamps {
-            assert!(r["shadow_gpu_ms_median"].as_f64() > Some(0.0), "{r}");
+            assert!(r["gpu_ms"]["shadow"].as_f64() > Some(0.0), "{r}");
         }
-        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["ssao"].is_null(), "{r}");
     }
     for r in of("shadows.ron map 2048 5x5 ssao") {
         assert_eq!(r["shadow_resolution"], 2048, "{r}");
         assert_eq!(r["shadow_kernel"], "5x5", "{r}");
         assert_eq!(r["ao_technique"], "ssao", "{r}");
-        assert_eq!(r["shadow_passes"], passes, "{r}");
-        assert_eq!(r["shadow_gpu_ms_median"].is_number(), timestamps, "{r}");
-        // The unlit baseline never runs AO; the lit models do.
-        let ao = timestamps && r["model"] != "unlit-baseline";
-        assert_eq!(r["ao_gpu_ms_median"].is_number(), ao, "{r}");
-        if ao {
-            assert!(r["ao_gpu_ms_median"].as_f64() > Some(0.0), "{r}");
+        assert_eq!(r["passes"]["shadow"], passes, "{r}");
+        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
+        // The unlit baseline never runs AO; the lit models do (three passes: the pre-pass,
+        // SSAO and the blur), timed where the device has timestamps.
+        let lit = r["model"] != "unlit-baseline";
+        assert_eq!(r["passes"]["ssao"].as_u64(), lit.then_some(3), "{r}");
+        assert_eq!(r["gpu_ms"]["ssao"].is_number(), timestamps && lit, "{r}");
+        if timestamps && lit {
+            assert!(r["gpu_ms"]["ssao"].as_f64() > Some(0.0), "{r}");
         }
     }
     // The sphere cases have neither.
@@ -242,9 +246,9 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         .iter()
         .filter(|r| r["scene"].as_str().is_some_and(|s| s.starts_with("sphere")))
     {
-        assert_eq!(r["shadow_passes"], 0, "{r}");
-        assert!(r["shadow_gpu_ms_median"].is_null(), "{r}");
-        assert!(r["ao_gpu_ms_median"].is_null(), "{r}");
+        assert!(r["passes"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["ssao"].is_null(), "{r}");
     }
 }
 

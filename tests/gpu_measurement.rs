@@ -8,7 +8,7 @@ use common::measuring::{all_modes, full_target_plane, measure, object, scene_of,
 use glam::Vec3;
 use shadelab::render::{
     DrawMode, GpuTime, MEASUREMENT_RING, MeasurementId, Msaa, PassMeasurement, PipelineStats,
-    RenderTarget, Renderer, Specialisation,
+    RenderTarget, Renderer, SCENE_SPAN, Specialisation,
 };
 use shadelab::scene::{BlinnFactor, Light, MaterialLibrary, MeshKind, OutputMode, Scene};
 use shadelab::shading::ShadingModel;
@@ -32,9 +32,11 @@ fn every_measured_pass_reports_a_result_and_missing_features_say_unsupported() {
     for mode in all_modes() {
         let m = measure(&mut renderer, &scene, mode, &target);
         assert_eq!(
-            matches!(m.gpu_time, GpuTime::Measured(_)),
+            matches!(m.scene_time(), Some(GpuTime::Measured(_))),
             support.timestamps
         );
+        // One scene pass, counted whether or not it could be timed.
+        assert_eq!(m.span(SCENE_SPAN).map(|s| s.passes), Some(1));
         assert_eq!(
             matches!(m.stats, PipelineStats::Measured(_)),
             support.pipeline_statistics
@@ -65,14 +67,17 @@ fn a_device_without_query_features_reports_unsupported_never_zeros() {
     assert_eq!(results.len(), 1);
     assert_eq!(results[0].id, id);
     let adapter = gpu.adapter_description();
+    // The spans are still named and counted, their times unsupported: never zeros.
+    let scene = results[0].span(SCENE_SPAN).expect("the scene span");
     assert_eq!(
-        results[0].gpu_time,
+        scene.time,
         GpuTime::Unsupported {
             adapter: adapter.clone()
         }
     );
+    assert_eq!(scene.passes, 1);
     assert_eq!(results[0].stats, PipelineStats::Unsupported { adapter });
-    assert_eq!(results[0].gpu_time.ms(), None);
+    assert_eq!(scene.time.ms(), None);
 }
 
 #[test]
@@ -85,7 +90,7 @@ fn timestamps_are_positive_and_ordered() {
             ShadingModel::Phong.into(),
             &target(32, 32),
         );
-        assert!(matches!(m.gpu_time, GpuTime::Unsupported { .. }));
+        assert!(matches!(m.scene_time(), Some(GpuTime::Unsupported { .. })));
         eprintln!(
             "timestamps not supported by {}: not checked",
             common::gpu().adapter_description()
@@ -105,7 +110,7 @@ fn timestamps_are_positive_and_ordered() {
     let mut previous_end = 0;
     for (frame, mode) in all_modes().into_iter().cycle().take(15).enumerate() {
         let m = measure(&mut renderer, &scene, mode, &target);
-        let GpuTime::Measured(t) = m.gpu_time else {
+        let Some(&GpuTime::Measured(t)) = m.scene_time() else {
             panic!("frame {frame}: timestamps are supported but not measured: {m:?}");
         };
         assert!(t.period_ns > 0.0, "{t:?}");

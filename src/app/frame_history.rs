@@ -1,6 +1,11 @@
-//! The last few seconds of frame times, for the plot. Bounded in time and in count.
+//! The last few seconds of frame times, for the plot. Bounded in time and in count. Each
+//! sample holds whatever GPU spans its frame recorded, by name, so a new timed pass shows up
+//! here with no change.
 
 use std::collections::VecDeque;
+
+use crate::measure::merge_in_order;
+use crate::render::GpuSpan;
 
 /// Seconds of history kept.
 pub const HISTORY_SECONDS: f64 = 10.0;
@@ -14,30 +19,100 @@ pub struct FrameSample {
     pub time: f64,
     /// CPU time between this frame and the last, ms.
     pub cpu_ms: f32,
-    /// GPU time of the scene pass, ms, where the adapter measures it.
-    pub gpu_ms: Option<f32>,
-    /// GPU time of all the frame's shadow-map passes together, ms, where measured.
-    pub shadow_ms: Option<f32>,
-    /// GPU time of the SSAO pass (with its blur), ms, where measured.
-    pub ao_ms: Option<f32>,
+    /// The GPU spans of the viewport's latest measured frame, if one arrived for this frame.
+    pub gpu: SpanTimes,
 }
 
-/// The GPU times of one measured viewport frame, by pass, ms. `None`: the pass did not run
-/// (shadows or AO off) or was not measured.
+/// GPU spans one frame sample keeps; a frame's further spans are left out of the plot.
+pub const MAX_SPANS: usize = 8;
+
+/// The GPU time of each span of one measured viewport frame, by name, in recording order;
+/// empty when no measurement arrived. Fixed-size, so the bounded history allocates nothing
+/// per frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct GpuPassTimes {
-    pub scene_ms: f64,
-    pub shadow_ms: Option<f64>,
-    pub ao_ms: Option<f64>,
+pub struct SpanTimes {
+    names: [&'static str; MAX_SPANS],
+    /// `None`: the span ran but was not timed (no timestamps on this device).
+    ms: [Option<f32>; MAX_SPANS],
+    len: usize,
+    /// More than [`MAX_SPANS`] spans ran: the kept ones are not the whole frame.
+    truncated: bool,
 }
 
-/// One point of each stacked line of the plot: scene, scene + shadows, scene + shadows + AO.
-/// A pass that did not run adds nothing, so its line lies on the one below.
-pub fn stacked(sample: &FrameSample) -> Option<[f64; 3]> {
-    let scene = f64::from(sample.gpu_ms.filter(|g| g.is_finite())?);
-    let part = |ms: Option<f32>| ms.filter(|m| m.is_finite()).map_or(0.0, f64::from);
-    let shadows = scene + part(sample.shadow_ms);
-    Some([scene, shadows, shadows + part(sample.ao_ms)])
+impl SpanTimes {
+    /// The spans of a measured frame.
+    pub fn of(spans: &[GpuSpan]) -> Self {
+        let mut times = Self::default();
+        for span in spans {
+            times.push(span.name, span.time.ms().map(|ms| ms as f32));
+        }
+        times
+    }
+
+    pub fn push(&mut self, name: &'static str, ms: Option<f32>) {
+        if self.len == MAX_SPANS {
+            self.truncated = true;
+            return;
+        }
+        self.names[self.len] = name;
+        self.ms[self.len] = ms.filter(|m| m.is_finite());
+        self.len += 1;
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    pub fn names(&self) -> &[&'static str] {
+        &self.names[..self.len]
+    }
+
+    /// Each span's name and time, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, Option<f32>)> + '_ {
+        self.names()
+            .iter()
+            .copied()
+            .zip(self.ms[..self.len].iter().copied())
+    }
+
+    /// Span `name`'s time; `None` when it did not run or was not timed.
+    pub fn get(&self, name: &str) -> Option<f32> {
+        self.iter().find(|(n, _)| *n == name).and_then(|(_, ms)| ms)
+    }
+
+    /// The whole frame's GPU time: every span timed and kept; `None` otherwise (never a
+    /// partial sum).
+    pub fn total_ms(&self) -> Option<f32> {
+        if self.is_empty() || self.truncated {
+            return None;
+        }
+        self.iter().map(|(_, ms)| ms).sum()
+    }
+}
+
+/// One point of each stacked line of the plot: line k is the sum of the spans `names[..=k]`.
+/// A span that did not run in this frame adds nothing (its line lies on the one below); from
+/// a span that ran untimed on, the frame has no points (a sum without it would be wrong).
+pub fn stacked(sample: &FrameSample, names: &[&'static str]) -> Vec<Option<f64>> {
+    let mut sum = Some(0.0);
+    let levels = names.iter().map(|name| {
+        sum = match sample.gpu.iter().find(|(n, _)| n == name) {
+            None => sum,
+            Some((_, ms)) => sum.zip(ms).map(|(s, ms)| s + f64::from(ms)),
+        };
+        sum
+    });
+    // A frame without any timed span has no GPU point at all.
+    let any_timed = sample.gpu.iter().any(|(_, ms)| ms.is_some());
+    levels.map(|level| level.filter(|_| any_timed)).collect()
+}
+
+/// One line of the frame-time plot: span `name` stacked on the spans before it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    pub name: &'static str,
+    /// (seconds before `now`, ms).
+    pub points: Vec<[f64; 2]>,
 }
 
 /// A moment worth marking on the plot, e.g. "→ Gouraud".
@@ -104,16 +179,51 @@ impl FrameHistory {
         Stats::of(self.samples.iter().map(|s| s.cpu_ms))
     }
 
+    /// The whole GPU frame (every span together), where it was timed.
     pub fn gpu_stats(&self) -> Option<Stats> {
-        Stats::of(self.samples.iter().filter_map(|s| s.gpu_ms))
+        Stats::of(self.samples.iter().filter_map(|s| s.gpu.total_ms()))
     }
 
-    pub fn shadow_stats(&self) -> Option<Stats> {
-        Stats::of(self.samples.iter().filter_map(|s| s.shadow_ms))
+    /// Span `name`'s GPU time, where it ran and was timed.
+    pub fn span_stats(&self, name: &str) -> Option<Stats> {
+        Stats::of(self.samples.iter().filter_map(|s| s.gpu.get(name)))
     }
 
-    pub fn ao_stats(&self) -> Option<Stats> {
-        Stats::of(self.samples.iter().filter_map(|s| s.ao_ms))
+    /// Every span the history's frames recorded, in recording order.
+    pub fn span_names(&self) -> Vec<&'static str> {
+        let mut names = Vec::new();
+        let mut last: &[&'static str] = &[];
+        for sample in &self.samples {
+            // Frames mostly repeat the last one's spans: only a change can add a name.
+            if sample.gpu.names() != last {
+                last = sample.gpu.names();
+                merge_in_order(&mut names, last.iter().copied());
+            }
+        }
+        names
+    }
+
+    /// The plot's GPU lines, bottom to top: each span stacked on the ones before it, so the
+    /// top line is the GPU's whole frame. Times are seconds before `now`; a span that never
+    /// got a point (never timed) has no line.
+    pub fn stacked_series(&self, now: f64) -> Vec<Series> {
+        let names = self.span_names();
+        let mut series: Vec<Series> = names
+            .iter()
+            .map(|&name| Series {
+                name,
+                points: Vec::with_capacity(self.samples.len()),
+            })
+            .collect();
+        for sample in &self.samples {
+            for (line, level) in series.iter_mut().zip(stacked(sample, &names)) {
+                if let Some(ms) = level {
+                    line.points.push([sample.time - now, ms]);
+                }
+            }
+        }
+        series.retain(|s| !s.points.is_empty());
+        series
     }
 }
 
@@ -149,27 +259,90 @@ mod tests {
         FrameSample {
             time,
             cpu_ms,
-            gpu_ms: None,
-            shadow_ms: None,
-            ao_ms: None,
+            gpu: SpanTimes::default(),
         }
     }
 
+    fn spans(list: &[(&'static str, Option<f32>)]) -> SpanTimes {
+        let mut times = SpanTimes::default();
+        for &(name, ms) in list {
+            times.push(name, ms);
+        }
+        times
+    }
+
     #[test]
-    fn passes_stack_on_the_scene_pass_and_missing_ones_add_nothing() {
+    fn spans_stack_in_order_and_missing_ones_add_nothing() {
+        let names = ["shadow", "ssao", "scene"];
         let full = FrameSample {
-            gpu_ms: Some(2.0),
-            shadow_ms: Some(0.5),
-            ao_ms: Some(1.25),
+            gpu: spans(&[
+                ("shadow", Some(0.5)),
+                ("ssao", Some(1.25)),
+                ("scene", Some(2.0)),
+            ]),
             ..sample(0.0, 16.0)
         };
-        assert_eq!(stacked(&full), Some([2.0, 2.5, 3.75]));
+        assert_eq!(stacked(&full, &names), [Some(0.5), Some(1.75), Some(3.75)]);
+        assert_eq!(full.gpu.total_ms(), Some(3.75));
         let no_shadows = FrameSample {
-            shadow_ms: None,
+            gpu: spans(&[("ssao", Some(1.25)), ("scene", Some(2.0))]),
             ..full
         };
-        assert_eq!(stacked(&no_shadows), Some([2.0, 2.0, 3.25]));
-        assert_eq!(stacked(&sample(0.0, 16.0)), None, "no GPU time, no point");
+        assert_eq!(
+            stacked(&no_shadows, &names),
+            [Some(0.0), Some(1.25), Some(3.25)]
+        );
+        assert_eq!(
+            stacked(&sample(0.0, 16.0), &names),
+            [None, None, None],
+            "no GPU time"
+        );
+        // A span that ran untimed: no sum from it on.
+        let untimed = FrameSample {
+            gpu: spans(&[("shadow", Some(0.5)), ("ssao", None), ("scene", Some(2.0))]),
+            ..full
+        };
+        assert_eq!(stacked(&untimed, &names), [Some(0.5), None, None]);
+        assert_eq!(untimed.gpu.total_ms(), None);
+    }
+
+    #[test]
+    fn spans_beyond_the_limit_are_dropped_and_the_frame_has_no_total() {
+        let names: [&'static str; MAX_SPANS + 1] = ["a", "b", "c", "d", "e", "f", "g", "h", "i"];
+        let mut times = SpanTimes::default();
+        for name in names {
+            times.push(name, Some(1.0));
+        }
+        assert_eq!(times.names(), &names[..MAX_SPANS]);
+        assert_eq!(times.get("i"), None);
+        assert_eq!(times.total_ms(), None);
+    }
+
+    #[test]
+    fn the_series_follow_the_spans_of_every_frame_in_order() {
+        let mut h = FrameHistory::default();
+        h.push(FrameSample {
+            gpu: spans(&[("scene", Some(2.0))]),
+            ..sample(1.0, 16.0)
+        });
+        h.push(sample(1.5, 16.0));
+        h.push(FrameSample {
+            gpu: spans(&[("shadow", Some(1.0)), ("scene", Some(3.0))]),
+            ..sample(2.0, 16.0)
+        });
+        assert_eq!(h.span_names(), ["shadow", "scene"]);
+        let series = h.stacked_series(2.0);
+        let lines: Vec<(&str, Vec<[f64; 2]>)> =
+            series.iter().map(|s| (s.name, s.points.clone())).collect();
+        assert_eq!(
+            lines,
+            [
+                ("shadow", vec![[-1.0, 0.0], [0.0, 1.0]]),
+                ("scene", vec![[-1.0, 2.0], [0.0, 4.0]])
+            ]
+        );
+        assert_eq!(h.span_stats("shadow").map(|s| s.current), Some(1.0));
+        assert_eq!(h.gpu_stats().map(|s| s.current), Some(4.0));
     }
 
     #[test]

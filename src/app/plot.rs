@@ -1,30 +1,29 @@
 //! The frame-time plot: the last seconds of frame times with readouts and model-switch markers.
-//! The GPU's passes are stacked: the scene pass, then the shadow passes on top of it, then the
-//! SSAO pass on top of both, so the top line is the GPU's whole frame.
+//! The GPU's spans are stacked in the order they were recorded (e.g. the shadow passes, then
+//! SSAO, then the scene pass), each line adding one span to the line below, so the top line
+//! is the GPU's whole frame. Whatever spans the frames recorded are shown, by name.
 
 use egui::Ui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
-use super::frame_history::{FrameHistory, HISTORY_SECONDS, Stats, stacked};
+use super::frame_history::{FrameHistory, HISTORY_SECONDS, Stats};
 
 pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
-    // Wrapped: with shadow and SSAO readouts the line is wider than a small window.
+    let names = history.span_names();
+    // Wrapped: with a readout per span the line is wider than a small window.
     ui.horizontal_wrapped(|ui| {
         readout(ui, "frame", history.cpu_stats());
-        ui.separator();
-        match history.gpu_stats() {
-            Some(stats) => readout(ui, "GPU scene pass", Some(stats)),
-            None => {
-                ui.label(format!("GPU time: {gpu_note}"));
-            }
-        }
-        if let Some(stats) = history.shadow_stats() {
+        let spans: Vec<(&str, Stats)> = names
+            .iter()
+            .filter_map(|&name| Some((name, history.span_stats(name)?)))
+            .collect();
+        if spans.is_empty() {
             ui.separator();
-            readout(ui, "shadow passes", Some(stats));
+            ui.label(format!("GPU time: {gpu_note}"));
         }
-        if let Some(stats) = history.ao_stats() {
+        for (name, stats) in spans {
             ui.separator();
-            readout(ui, "SSAO", Some(stats));
+            readout(ui, &format!("GPU {name}"), Some(stats));
         }
     });
     let cpu: PlotPoints = history
@@ -32,15 +31,7 @@ pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
         .filter(|s| s.cpu_ms.is_finite())
         .map(|s| [s.time - now, f64::from(s.cpu_ms)])
         .collect();
-    let stacks: Vec<(f64, [f64; 3])> = history
-        .samples()
-        .filter_map(|s| stacked(s).map(|stack| (s.time - now, stack)))
-        .collect();
-    let line = |level: usize| -> PlotPoints {
-        stacks.iter().map(|(t, stack)| [*t, stack[level]]).collect()
-    };
-    let has_shadows = history.samples().any(|s| s.shadow_ms.is_some());
-    let has_ao = history.samples().any(|s| s.ao_ms.is_some());
+    let series = history.stacked_series(now);
     Plot::new("frame_times")
         .height(ui.available_height().max(60.0))
         .legend(Legend::default())
@@ -57,13 +48,10 @@ pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
             // per pixel, as with --no-vsync) fills a polygon of the samples' extremes, which
             // twice drew a filled red wedge across the plot.
             plot.line(Line::new("frame time (CPU)", cpu).allow_band(false));
-            plot.line(Line::new("scene pass (GPU)", line(0)).allow_band(false));
-            // Each further line adds one pass to the one below; shown once a pass is measured.
-            if has_shadows {
-                plot.line(Line::new("+ shadow passes (GPU)", line(1)).allow_band(false));
-            }
-            if has_ao {
-                plot.line(Line::new("+ SSAO (GPU)", line(2)).allow_band(false));
+            for (i, line) in series.into_iter().enumerate() {
+                let plus = if i == 0 { "" } else { "+ " };
+                let label = format!("{plus}{} (GPU)", line.name);
+                plot.line(Line::new(label, PlotPoints::new(line.points)).allow_band(false));
             }
             for marker in history.markers() {
                 plot.vline(VLine::new(marker.label.clone(), marker.time - now));

@@ -124,16 +124,16 @@ PCF kernel at 2048, SSAO alone, and maps with SSAO, each timing the unlit baseli
 Gouraud. --quick ends with three, at 640x360: no shadows, maps at 1024 (hard), maps at 2048
 (5x5) with SSAO.
 
-Per model and case: the median and p95 GPU time of the scene pass (timestamp queries), the
-wall time per frame (submit to completion, on the CPU clock), the renderer's CPU time per
+Per model and case: the GPU time of every timed span of the frame (timestamp queries), by
+name: the scene pass (scene), the shadow-map depth passes (shadow: one per directional or
+spot light, six per point light) and SSAO's passes (ssao; the unlit baseline runs none),
+each as its median (gpu_ms.NAME), p95 (gpu_ms_p95.NAME) and passes per frame (passes.NAME);
+the wall time per frame (submit to completion, on the CPU clock), the renderer's CPU time per
 frame (prepare + encode), the vertex and fragment shader invocations and the clipper's
-primitives (pipeline statistics), and the GPU time as a ratio to the unlit baseline. Then
-the case's shadow and AO settings (shadow_technique, shadow_resolution, shadow_kernel,
-ao_technique), the shadow-map depth passes per frame (shadow_passes: one per directional or
-spot light, six per point light), the median GPU time of all of them together
-(shadow_gpu_ms_median) and of the SSAO passes (ao_gpu_ms_median; the unlit baseline runs
-none). What the adapter cannot measure, or a pass that did not run, is reported as not
-supported, null or an empty field, never as zero.
+primitives (pipeline statistics), and the scene pass's GPU time as a ratio to the unlit
+baseline. Then the case's shadow and AO settings (shadow_technique, shadow_resolution,
+shadow_kernel, ao_technique). What the adapter cannot measure, or a pass that did not run, is
+reported as not supported, null or an empty field, never as zero.
 
 --case radiosity times radiosity shots instead of frames: the Cornell box with every
 object's patch_subdivision x0.5, x1, x2 and x4 (229 to 14,656 patches), hemicube against ray

@@ -4,25 +4,33 @@
 //! - [`timed_modes`]: what a run times, the unlit baseline first, then every model.
 //! - [`timed_frame`]: one frame, prepare + encode timed on the CPU, then submit and wait.
 //! - [`Samples`]: what one mode measured in one case; [`stats`]: medians and percentiles.
-//! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON.
+//! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON; a row holds
+//!   whatever GPU spans its frames recorded, by name ([`SpanSummary`]).
 //! - [`RadiosityReport`]: what a radiosity shot costs, per patch count and method.
 //!
 //! It knows the renderer and the scene, never the window or the command line: both of those
 //! schedule the frames their own way and hand the samples here.
 
+mod columns;
 mod csv;
 mod frame;
+mod order;
 mod radiosity_report;
 mod report;
 mod samples;
 pub mod stats;
 
 pub use frame::{FrameTimes, MeasureError, timed_frame};
+pub use order::merge_in_order;
 pub use radiosity_report::{RadiosityReport, RadiosityRow, ShotSamples};
+/// Rows and reports for other modules' tests (the bench table's).
+#[cfg(test)]
+pub(crate) use report::tests as fixtures;
 pub use report::{
-    CaseInfo, CaseLighting, Support, TimingReport, TimingRow, format_ms, mesh_size, msaa_name,
+    CaseInfo, CaseLighting, SpanSummary, Support, TimingReport, TimingRow, format_ms, mesh_size,
+    msaa_name,
 };
-pub use samples::Samples;
+pub use samples::{Samples, SpanSamples};
 
 use crate::render::DrawMode;
 use crate::shading::ShadingModel;

@@ -1,12 +1,11 @@
 //! What a radiosity shot costs: one row per patch count and form-factor method, as CSV or
-//! JSON. A shot is not a frame, so these rows have their own columns; they follow the timing
-//! report's conventions (cases numbered from 0, ms with [`format_ms`], a value that was not
+//! JSON (the CSV is in `csv.rs`). A shot is not a frame, so these rows have their own columns;
+//! they follow the timing report's conventions (cases numbered from 0, a value that was not
 //! measured an empty field or null, never zero, the adapter last).
 
 use serde::Serialize;
 
 use super::Support;
-use super::report::format_ms;
 use super::stats::{median, percentile};
 use crate::scene::FormFactorMethod;
 
@@ -80,61 +79,6 @@ impl RadiosityReport {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_default() + "\n"
     }
-
-    pub fn to_csv(&self) -> String {
-        const HEADER: [&str; 16] = [
-            "case",
-            "scene",
-            "patch_scale",
-            "patches",
-            "vertices",
-            "method",
-            "hemicube_resolution",
-            "raycast_samples",
-            "setup_ms",
-            "shots",
-            "shot_ms_median",
-            "shot_ms_p95",
-            "shot_gpu_ms_median",
-            "shot_gpu_ms_p95",
-            "unshot_fraction",
-            "adapter",
-        ];
-        let opt = |v: Option<String>| v.unwrap_or_default();
-        let mut out = HEADER.join(",");
-        out.push('\n');
-        for r in &self.rows {
-            let fields = [
-                r.case.to_string(),
-                csv_field(&r.scene),
-                r.patch_scale.to_string(),
-                r.patches.to_string(),
-                r.vertices.to_string(),
-                r.method.name().to_owned(),
-                opt(r.hemicube_resolution.map(|v| v.to_string())),
-                opt(r.raycast_samples.map(|v| v.to_string())),
-                format_ms(r.setup_ms),
-                r.shots.to_string(),
-                opt(r.shot_ms_median.map(format_ms)),
-                opt(r.shot_ms_p95.map(format_ms)),
-                opt(r.shot_gpu_ms_median.map(format_ms)),
-                opt(r.shot_gpu_ms_p95.map(format_ms)),
-                format!("{:.4}", r.unshot_fraction),
-                csv_field(&self.adapter),
-            ];
-            out.push_str(&fields.join(","));
-            out.push('\n');
-        }
-        out
-    }
-}
-
-fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_owned()
-    }
 }
 
 #[cfg(test)]
@@ -190,18 +134,19 @@ mod tests {
         let csv = report.to_csv();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 3);
-        assert!(
-            lines[0].ends_with(",unshot_fraction,adapter"),
-            "{}",
-            lines[0]
+        assert_eq!(
+            lines[0],
+            "case,scene,patch_scale,patches,vertices,method,hemicube_resolution,raycast_samples,\
+             setup_ms,shots,shot_ms_median,shot_ms_p95,shot_gpu_ms_median,shot_gpu_ms_p95,\
+             unshot_fraction,adapter"
         );
         assert_eq!(
             lines[1],
-            "0,cornell-box.ron,0.5,229,300,hemicube,256,,12.00,3,2.000,3.000,0.600,0.700,0.5000,\"Test, GPU\""
+            "0,cornell-box.ron,0.5,229,300,hemicube,256,,12,3,2,3,0.6,0.7,0.5,\"Test, GPU\""
         );
         assert_eq!(
             lines[2],
-            "0,cornell-box.ron,0.5,229,300,raycast,,16,12.00,1,4.000,4.000,,,0.5000,\"Test, GPU\""
+            "0,cornell-box.ron,0.5,229,300,raycast,,16,12,1,4,4,,,0.5,\"Test, GPU\""
         );
         let value: serde_json::Value = serde_json::from_str(&report.to_json()).expect("JSON");
         assert_eq!(value["rows"][0]["method"], "hemicube");

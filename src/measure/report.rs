@@ -2,11 +2,12 @@
 //! run's settings; written as CSV or JSON. `shadelab bench` and the window's Measure window
 //! both produce a [`TimingReport`], so their files have the same columns.
 
+use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 
 use super::Samples;
 use super::stats::{median, median_count, percentile};
-use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer, Specialisation};
+use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer, SCENE_SPAN, Specialisation};
 use crate::scene::{AoTechnique, MeshKind, PcfKernel, RenderSettings, Scene, ShadowTechnique};
 
 /// One run: the device, the settings, and a row per mode (the unlit baseline and every model)
@@ -101,8 +102,13 @@ pub struct TimingRow {
     pub pipelines: Specialisation,
     /// Measured frames that produced a GPU measurement.
     pub frames: usize,
-    pub gpu_ms_median: Option<f64>,
-    pub gpu_ms_p95: Option<f64>,
+    /// Every GPU span the frames recorded, in recording order: the scene pass
+    /// ([`SCENE_SPAN`]), the shadow maps' depth passes, SSAO's passes, whatever else is timed.
+    /// Written by name in three groups: `gpu_ms` (median), `gpu_ms_p95` and `passes` (in CSV
+    /// `gpu_ms.scene`, `gpu_ms_p95.scene`, `passes.scene`, …); a span that did not run is
+    /// absent (an empty CSV field), never zero.
+    #[serde(flatten, serialize_with = "span_groups")]
+    pub spans: Vec<SpanSummary>,
     pub wall_ms_median: f64,
     pub wall_ms_p95: f64,
     pub cpu_ms_median: f64,
@@ -111,7 +117,7 @@ pub struct TimingRow {
     pub clipper_invocations: Option<u64>,
     pub clipper_primitives_out: Option<u64>,
     pub fragment_invocations: Option<u64>,
-    /// GPU median over the unlit baseline's GPU median in the same case.
+    /// The scene span's GPU median over the unlit baseline's in the same case.
     pub ratio_to_unlit: Option<f64>,
     /// The case's shadows: "off" or "map".
     pub shadow_technique: ShadowTechnique,
@@ -121,15 +127,50 @@ pub struct TimingRow {
     pub shadow_kernel: Option<PcfKernel>,
     /// The case's ambient occlusion: "off" or "ssao".
     pub ao_technique: AoTechnique,
-    /// Shadow-map depth passes per frame (one per directional or spot light, six per point
-    /// light; 0 with shadows off); `None` when no frame's read-back came back.
-    pub shadow_passes: Option<u32>,
-    /// All of a frame's shadow-map depth passes together, median ms; `None` where there were
-    /// none or the device has no timestamps.
-    pub shadow_gpu_ms_median: Option<f64>,
-    /// The AO passes (pre-pass to blur), median ms; `None` where AO did not run (AO is off, or
-    /// the unlit baseline, which never runs it) or the device has no timestamps.
-    pub ao_gpu_ms_median: Option<f64>,
+}
+
+/// One GPU span of a row: its passes' summed time over the row's frames.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpanSummary {
+    pub name: &'static str,
+    /// Median and p95 ms; `None` where the device has no timestamps (or the span's passes
+    /// never fitted in a frame's timed passes).
+    pub gpu_ms_median: Option<f64>,
+    pub gpu_ms_p95: Option<f64>,
+    /// Passes per frame (e.g. a shadow depth pass per map layer), the median over the frames.
+    pub passes: u32,
+}
+
+/// A row's spans as `{"gpu_ms": {name: median, …}, "gpu_ms_p95": {…}, "passes": {…}}`, in the
+/// spans' order; flattened into the row.
+fn span_groups<S: Serializer>(spans: &[SpanSummary], serializer: S) -> Result<S::Ok, S::Error> {
+    /// One value of every span, keyed by the span's name.
+    struct ByName<'a, T>(&'a [SpanSummary], fn(&SpanSummary) -> T);
+    impl<T: Serialize> Serialize for ByName<'_, T> {
+        fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+            let mut map = serializer.serialize_map(Some(self.0.len()))?;
+            for span in self.0 {
+                map.serialize_entry(span.name, &(self.1)(span))?;
+            }
+            map.end()
+        }
+    }
+    let mut map = serializer.serialize_map(Some(3))?;
+    map.serialize_entry("gpu_ms", &ByName(spans, |s| s.gpu_ms_median))?;
+    map.serialize_entry("gpu_ms_p95", &ByName(spans, |s| s.gpu_ms_p95))?;
+    map.serialize_entry("passes", &ByName(spans, |s| s.passes))?;
+    map.end()
+}
+
+impl SpanSummary {
+    /// "shadow 1.250 ms (7 passes)": its median, or "n/a" where not timed.
+    pub fn label(&self) -> String {
+        let time = self
+            .gpu_ms_median
+            .map_or_else(|| "n/a".to_owned(), |ms| format!("{} ms", format_ms(ms)));
+        let plural = if self.passes == 1 { "" } else { "es" };
+        format!("{} {time} ({} pass{plural})", self.name, self.passes)
+    }
 }
 
 fn mode_name<S: Serializer>(mode: &DrawMode, serializer: S) -> Result<S::Ok, S::Error> {
@@ -198,8 +239,17 @@ impl TimingRow {
             mode,
             pipelines: case.pipelines,
             frames: samples.measured_frames(),
-            gpu_ms_median: median(&samples.gpu_ms),
-            gpu_ms_p95: percentile(&samples.gpu_ms, 95.0),
+            spans: samples
+                .spans
+                .iter()
+                .map(|span| SpanSummary {
+                    name: span.name,
+                    gpu_ms_median: median(&span.ms),
+                    gpu_ms_p95: percentile(&span.ms, 95.0),
+                    passes: median_count(span.passes.iter().map(|&n| u64::from(n)))
+                        .map_or(0, |n| n as u32),
+                })
+                .collect(),
             // The CPU clocks measure every frame: these exist whenever a frame ran.
             wall_ms_median: median(&samples.wall_ms).unwrap_or(0.0),
             wall_ms_p95: percentile(&samples.wall_ms, 95.0).unwrap_or(0.0),
@@ -214,11 +264,22 @@ impl TimingRow {
             shadow_resolution: maps.then_some(case.lighting.shadow_resolution),
             shadow_kernel: maps.then_some(case.lighting.shadow_kernel),
             ao_technique: case.lighting.ao,
-            shadow_passes: median_count(samples.shadow_passes.iter().map(|&n| u64::from(n)))
-                .map(|n| n as u32),
-            shadow_gpu_ms_median: median(&samples.shadow_ms),
-            ao_gpu_ms_median: median(&samples.ao_ms),
         }
+    }
+
+    /// The span called `name`, if the row's frames recorded it.
+    pub fn span(&self, name: &str) -> Option<&SpanSummary> {
+        self.spans.iter().find(|s| s.name == name)
+    }
+
+    /// The scene pass's median GPU ms: what models are compared by.
+    pub fn scene_ms_median(&self) -> Option<f64> {
+        self.span(SCENE_SPAN).and_then(|s| s.gpu_ms_median)
+    }
+
+    /// The scene pass's p95 GPU ms.
+    pub fn scene_ms_p95(&self) -> Option<f64> {
+        self.span(SCENE_SPAN).and_then(|s| s.gpu_ms_p95)
     }
 }
 
@@ -254,7 +315,8 @@ impl TimingReport {
             msaa: msaa_name(msaa).into(),
             gpu_time: note(
                 support.timestamps,
-                "timestamp queries: scene pass; shadow-map and AO passes on their own",
+                "timestamp queries: each pass by name (scene, and the shadow-map and AO passes \
+                 on their own)",
             ),
             pipeline_statistics: note(
                 support.pipeline_statistics,
@@ -268,19 +330,28 @@ impl TimingReport {
         }
     }
 
+    /// Every span any row recorded, in recording order (see [`super::merge_in_order`]).
+    pub fn span_names(&self) -> Vec<&'static str> {
+        let mut names = Vec::new();
+        for row in &self.rows {
+            super::merge_in_order(&mut names, row.spans.iter().map(|s| s.name));
+        }
+        names
+    }
+
     pub fn to_json(&self) -> String {
         // A struct of strings, numbers and options always serialises.
         serde_json::to_string_pretty(self).unwrap_or_default() + "\n"
     }
 }
 
-/// Each row's GPU median over its case's unlit baseline's; `None` where either is missing or
-/// the baseline measured zero.
+/// Each row's scene-pass GPU median over its case's unlit baseline's; `None` where either is
+/// missing or the baseline measured zero.
 fn set_ratios_to_unlit(rows: &mut [TimingRow]) {
     let baselines: Vec<(usize, f64)> = rows
         .iter()
         .filter(|r| r.mode == DrawMode::UnlitBaseline)
-        .filter_map(|r| r.gpu_ms_median.map(|ms| (r.case, ms)))
+        .filter_map(|r| r.scene_ms_median().map(|ms| (r.case, ms)))
         .filter(|&(_, ms)| ms > 0.0)
         .collect();
     for row in rows {
@@ -288,7 +359,7 @@ fn set_ratios_to_unlit(rows: &mut [TimingRow]) {
             .iter()
             .find(|(case, _)| *case == row.case)
             .map(|&(_, ms)| ms);
-        row.ratio_to_unlit = baseline.and_then(|b| row.gpu_ms_median.map(|ms| ms / b));
+        row.ratio_to_unlit = baseline.and_then(|b| row.scene_ms_median().map(|ms| ms / b));
     }
 }
 
@@ -311,12 +382,14 @@ pub fn format_ms(v: f64) -> String {
     }
 }
 
+/// Rows and reports for the tests of the CSV, the bench table and the windows.
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use crate::measure::SpanSamples;
     use crate::shading::ShadingModel;
 
-    fn case() -> CaseInfo {
+    pub(crate) fn case() -> CaseInfo {
         CaseInfo {
             index: 0,
             scene: "sphere 8×8".into(),
@@ -330,16 +403,17 @@ mod tests {
         }
     }
 
-    fn samples(gpu: &[f64]) -> Samples {
+    /// Three frames whose scene pass took `gpu` ms (none: not timed).
+    pub(crate) fn samples(gpu: &[f64]) -> Samples {
         Samples {
-            gpu_ms: gpu.to_vec(),
             wall_ms: vec![2.0, 1.0, 1.5],
             cpu_ms: vec![0.01, 0.02, 0.01],
+            spans: vec![SpanSamples::new(SCENE_SPAN, gpu, &[1, 1, 1])],
             ..Samples::default()
         }
     }
 
-    fn report() -> TimingReport {
+    pub(crate) fn report() -> TimingReport {
         let mut phong = TimingRow::new(&case(), ShadingModel::Phong.into(), &samples(&[]));
         phong.vertex_invocations = Some(79);
         TimingReport {
@@ -369,8 +443,8 @@ mod tests {
     #[test]
     fn a_row_holds_the_medians_and_p95_of_its_samples() {
         let row = TimingRow::new(&case(), DrawMode::UnlitBaseline, &samples(&[0.5, 0.4, 0.6]));
-        assert_eq!(row.gpu_ms_median, Some(0.5));
-        assert_eq!(row.gpu_ms_p95, Some(0.6));
+        assert_eq!(row.scene_ms_median(), Some(0.5));
+        assert_eq!(row.scene_ms_p95(), Some(0.6));
         assert_eq!(row.wall_ms_median, 1.5);
         assert_eq!(row.wall_ms_p95, 2.0);
         assert_eq!(row.frames, 3);
@@ -393,32 +467,6 @@ mod tests {
     }
 
     #[test]
-    fn csv_has_a_header_and_a_line_per_row_with_quoted_text() {
-        let csv = report().to_csv();
-        let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(lines.len(), 3);
-        assert!(
-            lines[0]
-                .starts_with("case,scene,vertices,triangles,width,height,lights,model,pipelines,")
-        );
-        let header_fields = lines[0].split(',').count();
-        assert_eq!(header_fields, 29);
-        assert!(lines[0].ends_with(
-            ",ratio_to_unlit,shadow_technique,shadow_resolution,shadow_kernel,ao_technique,\
-             shadow_passes,shadow_gpu_ms_median,ao_gpu_ms_median,adapter"
-        ));
-        assert_eq!(
-            lines[1],
-            "0,sphere 8×8,81,112,64,32,1,unlit-baseline,constants,3,0.500,0.600,1.500,2.000,0.010,0.020,,,,,,off,,,off,,,,\"Test, \"\"quoted\"\" (Vulkan)\""
-        );
-        // Unmeasured values are empty fields, not zeros.
-        assert!(lines[2].starts_with("0,sphere 8×8,81,112,64,32,1,phong,constants,0,,,1.500,"));
-        assert!(lines[2].contains(",0.020,79,,,,,"), "{}", lines[2]);
-        // The quoted adapter holds one comma: one more split than the header's fields.
-        assert_eq!(lines[2].split(',').count(), header_fields + 1);
-    }
-
-    #[test]
     fn json_names_the_model_and_writes_unmeasured_values_as_null() {
         let value: serde_json::Value =
             serde_json::from_str(&report().to_json()).expect("valid JSON");
@@ -429,14 +477,16 @@ mod tests {
         assert_eq!(rows.len(), 2);
         assert_eq!(rows[0]["model"], "unlit-baseline");
         assert_eq!(rows[1]["model"], "phong");
-        assert_eq!(rows[0]["gpu_ms_median"], 0.5);
-        assert!(rows[1]["gpu_ms_median"].is_null());
+        assert_eq!(rows[0]["gpu_ms"]["scene"], 0.5);
+        assert_eq!(rows[0]["gpu_ms_p95"]["scene"], 0.6);
+        assert_eq!(rows[0]["passes"]["scene"], 1);
+        assert!(rows[1]["gpu_ms"]["scene"].is_null());
         assert!(rows[1]["fragment_invocations"].is_null());
-        // No shadow or AO pass ran: no time, never 0.
+        // No shadow or AO pass ran: no span, so no time, never 0.
         assert_eq!(rows[0]["shadow_technique"], "off");
         assert!(rows[0]["shadow_resolution"].is_null());
-        assert!(rows[0]["shadow_gpu_ms_median"].is_null());
-        assert!(rows[0]["ao_gpu_ms_median"].is_null());
+        assert!(rows[0]["gpu_ms"].get("shadow").is_none());
+        assert!(rows[0]["gpu_ms"].get("ssao").is_none());
         assert_eq!(rows[1]["vertex_invocations"], 79);
         let mut without = report();
         without.default_scene_cpu_ms = None;
@@ -445,7 +495,7 @@ mod tests {
         assert!(value.get("default_scene_cpu_ms").is_none(), "{value}");
     }
 
-    fn shadowed_case() -> CaseInfo {
+    pub(crate) fn shadowed_case() -> CaseInfo {
         CaseInfo {
             lighting: CaseLighting {
                 shadows: ShadowTechnique::Map,
@@ -457,56 +507,71 @@ mod tests {
         }
     }
 
+    /// Frames that drew 8 shadow passes and SSAO's 3 before the scene pass.
+    pub(crate) fn shadowed_samples() -> Samples {
+        Samples {
+            spans: vec![
+                SpanSamples::new("shadow", &[1.2, 1.0, 1.1], &[8, 8, 8]),
+                SpanSamples::new("ssao", &[0.5, 0.7, 0.6], &[3, 3, 3]),
+                SpanSamples::new(SCENE_SPAN, &[2.0, 2.0, 2.0], &[1, 1, 1]),
+            ],
+            ..samples(&[])
+        }
+    }
+
     #[test]
-    fn rows_hold_the_shadow_and_ao_passes_and_the_settings_of_their_case() {
-        let measured = Samples {
-            shadow_ms: vec![1.2, 1.0, 1.1],
-            shadow_passes: vec![8, 8, 8],
-            ao_ms: vec![0.5, 0.7, 0.6],
-            ..samples(&[2.0, 2.0, 2.0])
-        };
-        let row = TimingRow::new(&shadowed_case(), ShadingModel::Phong.into(), &measured);
-        assert_eq!(row.shadow_gpu_ms_median, Some(1.1));
-        assert_eq!(row.shadow_passes, Some(8));
-        assert_eq!(row.ao_gpu_ms_median, Some(0.6));
+    fn rows_hold_every_span_and_the_settings_of_their_case() {
+        let row = TimingRow::new(
+            &shadowed_case(),
+            ShadingModel::Phong.into(),
+            &shadowed_samples(),
+        );
+        let spans: Vec<(&str, Option<f64>, Option<f64>, u32)> = row
+            .spans
+            .iter()
+            .map(|s| (s.name, s.gpu_ms_median, s.gpu_ms_p95, s.passes))
+            .collect();
+        assert_eq!(
+            spans,
+            [
+                ("shadow", Some(1.1), Some(1.2), 8),
+                ("ssao", Some(0.6), Some(0.7), 3),
+                ("scene", Some(2.0), Some(2.0), 1)
+            ]
+        );
         assert_eq!(row.shadow_resolution, Some(2048));
         assert_eq!(row.shadow_kernel, Some(PcfKernel::Box5));
         // Passes counted, no timestamps (a device without them): a count, no times.
         let untimed = Samples {
-            shadow_passes: vec![8, 8],
+            spans: vec![SpanSamples::new("shadow", &[], &[8, 8])],
             ..samples(&[])
         };
         let row = TimingRow::new(&shadowed_case(), ShadingModel::Phong.into(), &untimed);
-        assert_eq!(row.shadow_passes, Some(8));
-        assert_eq!(row.shadow_gpu_ms_median, None);
-        assert_eq!(row.ao_gpu_ms_median, None);
-        // Shadows off: no resolution or kernel to report, and 0 passes where frames came back.
-        let off = Samples {
-            shadow_passes: vec![0, 0, 0],
-            ..samples(&[0.5])
-        };
-        let row = TimingRow::new(&case(), DrawMode::UnlitBaseline, &off);
-        assert_eq!(row.shadow_passes, Some(0));
+        let shadow = row.span("shadow").expect("the shadow span");
+        assert_eq!((shadow.passes, shadow.gpu_ms_median), (8, None));
+        assert_eq!(shadow.label(), "shadow n/a (8 passes)");
+        // Shadows off: no resolution or kernel to report, and no shadow span.
+        let row = TimingRow::new(&case(), DrawMode::UnlitBaseline, &samples(&[0.5]));
+        assert!(row.span("shadow").is_none());
         assert_eq!((row.shadow_resolution, row.shadow_kernel), (None, None));
 
         let mut report = report();
         report.rows = vec![TimingRow::new(
             &shadowed_case(),
             ShadingModel::Phong.into(),
-            &measured,
+            &shadowed_samples(),
         )];
-        let csv = report.to_csv();
-        let line = csv.lines().nth(1).unwrap_or_default();
-        assert!(line.contains(",map,2048,5x5,ssao,8,1.100,0.600,"), "{line}");
         let value: serde_json::Value = serde_json::from_str(&report.to_json()).expect("valid JSON");
         let row = &value["rows"][0];
         assert_eq!(row["shadow_technique"], "map");
         assert_eq!(row["shadow_resolution"], 2048);
         assert_eq!(row["shadow_kernel"], "5x5");
         assert_eq!(row["ao_technique"], "ssao");
-        assert_eq!(row["shadow_passes"], 8);
-        assert_eq!(row["shadow_gpu_ms_median"], 1.1);
-        assert_eq!(row["ao_gpu_ms_median"], 0.6);
+        assert_eq!(row["passes"]["shadow"], 8);
+        assert_eq!(row["gpu_ms"]["shadow"], 1.1);
+        assert_eq!(row["gpu_ms"]["ssao"], 0.6);
+        assert_eq!(row["passes"]["ssao"], 3);
+        assert_eq!(report.span_names(), ["shadow", "ssao", "scene"]);
     }
 
     #[test]

@@ -1,38 +1,48 @@
 //! What one mode measured in one case, frame by frame.
 
 use super::FrameTimes;
-use crate::render::{PassMeasurement, PipelineCounts};
+use crate::render::{PassMeasurement, PipelineCounts, SCENE_SPAN};
 
 /// Every value one mode measured in one case. GPU times and counts hold only the frames the
 /// device measured (none where it cannot), so a missing value is never recorded as zero.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Samples {
-    pub gpu_ms: Vec<f64>,
     pub wall_ms: Vec<f64>,
     pub cpu_ms: Vec<f64>,
     pub counts: Vec<PipelineCounts>,
-    /// All shadow-map depth passes of a frame summed, for the frames that had some and whose
-    /// timestamps came back.
-    pub shadow_ms: Vec<f64>,
-    /// Depth passes per frame (one per directional or spot light, six per point light), for
-    /// every frame whose read-back came back, 0 included: known even without timestamps.
-    pub shadow_passes: Vec<u32>,
-    /// The ambient-occlusion passes (pre-pass to blur), for the frames that ran them and
-    /// whose timestamps came back.
-    pub ao_ms: Vec<f64>,
+    /// The GPU spans the frames recorded, by name, in the order each was first seen.
+    pub spans: Vec<SpanSamples>,
+}
+
+/// One span's samples: its time in the frames where it was timed, and its passes in every
+/// frame that recorded it (known even without timestamps).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SpanSamples {
+    pub name: &'static str,
+    pub ms: Vec<f64>,
+    pub passes: Vec<u32>,
+}
+
+impl SpanSamples {
+    /// `name`'s samples: `ms` and `passes` as measured.
+    pub fn new(name: &'static str, ms: &[f64], passes: &[u32]) -> Self {
+        Self {
+            name,
+            ms: ms.to_vec(),
+            passes: passes.to_vec(),
+        }
+    }
 }
 
 impl Samples {
-    /// Room for `frames` frames, so measuring does not allocate.
+    /// Room for `frames` frames, so measuring does not allocate (beyond each span's first
+    /// frame).
     pub fn with_capacity(frames: usize) -> Self {
         Self {
-            gpu_ms: Vec::with_capacity(frames),
             wall_ms: Vec::with_capacity(frames),
             cpu_ms: Vec::with_capacity(frames),
             counts: Vec::with_capacity(frames),
-            shadow_ms: Vec::with_capacity(frames),
-            shadow_passes: Vec::with_capacity(frames),
-            ao_ms: Vec::with_capacity(frames),
+            spans: Vec::with_capacity(8),
         }
     }
 
@@ -42,26 +52,46 @@ impl Samples {
         self.wall_ms.push(times.wall_ms);
     }
 
-    /// A measured frame's read-back: its GPU times (scene, shadow and AO passes) and counts,
-    /// where the device has them and the passes ran.
+    /// A measured frame's read-back: each span's GPU time (where timed) and passes, and the
+    /// scene pass's counts (where the device has them).
     pub fn take(&mut self, measurement: &PassMeasurement) {
-        if let Some(ms) = measurement.gpu_time.ms() {
-            self.gpu_ms.push(ms);
-        }
         if let Some(counts) = measurement.stats.counts() {
             self.counts.push(counts);
         }
-        if let Some(ms) = measurement.shadow.as_ref().and_then(|t| t.ms()) {
-            self.shadow_ms.push(ms);
-        }
-        self.shadow_passes.push(measurement.shadow_passes);
-        if let Some(ms) = measurement.ao.as_ref().and_then(|t| t.ms()) {
-            self.ao_ms.push(ms);
+        for span in &measurement.spans {
+            let index = match self.spans.iter().position(|s| s.name == span.name) {
+                Some(index) => index,
+                None => {
+                    // As much room as the frames were given (see `with_capacity`).
+                    let frames = self.cpu_ms.capacity();
+                    self.spans.push(SpanSamples {
+                        name: span.name,
+                        ms: Vec::with_capacity(frames),
+                        passes: Vec::with_capacity(frames),
+                    });
+                    self.spans.len() - 1
+                }
+            };
+            let samples = &mut self.spans[index];
+            if let Some(ms) = span.time.ms() {
+                samples.ms.push(ms);
+            }
+            samples.passes.push(span.passes);
         }
     }
 
-    /// Frames whose GPU measurement came back.
+    /// The samples of span `name`, if any frame recorded it.
+    pub fn span(&self, name: &str) -> Option<&SpanSamples> {
+        self.spans.iter().find(|s| s.name == name)
+    }
+
+    /// The scene pass's GPU times (empty where none were timed).
+    pub fn scene_ms(&self) -> &[f64] {
+        self.span(SCENE_SPAN).map_or(&[], |s| &s.ms)
+    }
+
+    /// Frames whose GPU measurement came back with a value: the scene pass timed, or counts.
     pub fn measured_frames(&self) -> usize {
-        self.gpu_ms.len().max(self.counts.len())
+        self.scene_ms().len().max(self.counts.len())
     }
 }

@@ -8,7 +8,6 @@ mod draw_mode;
 pub mod driver;
 mod error;
 pub mod gpu_errors;
-mod gpu_timing;
 mod hemicube;
 #[cfg(test)]
 mod layout_check;
@@ -28,6 +27,7 @@ pub mod shadow_preview;
 mod specialised;
 pub mod split;
 mod target;
+mod timing;
 mod uniforms;
 mod vertex;
 mod wireframe;
@@ -37,10 +37,6 @@ pub use context::{GpuContext, describe_adapter, optional_features};
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
 pub use error::RenderError;
-pub use gpu_timing::{
-    GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
-    PipelineCounts, PipelineStats,
-};
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
 pub use pipelines::PassKind;
 pub use readback::{read_texel, read_texture_rgba};
@@ -54,6 +50,10 @@ pub use shadow::{
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
 pub use target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget};
+pub use timing::{
+    GpuSpan, GpuTime, MAX_TIMED_PASSES, MEASUREMENT_RING, MeasurementId, MeasurementSupport,
+    PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN,
+};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use vertex::GpuVertex;
 pub use wireframe::WireframeKind;

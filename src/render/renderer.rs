@@ -11,7 +11,6 @@ use glam::Vec3;
 
 use super::ambient_occlusion::AmbientOcclusion;
 use super::draw_constants::{DrawConstants, Specialisation};
-use super::gpu_timing::{GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement};
 use super::markers::{BOXES_PER_MARKER, marker_boxes};
 use super::mesh_cache::MeshCache;
 use super::pipelines::{PassKind, Pipelines};
@@ -19,6 +18,9 @@ use super::radiosity_view::RadiosityDraw;
 use super::resources::{Creator, ResourceCounts};
 use super::shadow::{ShadowMapView, Shadows};
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
+use super::timing::{
+    GpuMeasurements, MeasurementId, MeasurementSupport, PassMeasurement, SpanRecorder,
+};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 use super::wireframe::WireframeKind;
 use super::{DrawMode, RenderError, RenderTarget};
@@ -329,7 +331,12 @@ impl Renderer {
         model: ShadingModel,
         target: &RenderTarget,
     ) {
-        self.record(encoder, DrawMode::Lit(model), target, None);
+        self.record(
+            encoder,
+            DrawMode::Lit(model),
+            target,
+            &mut SpanRecorder::off(),
+        );
     }
 
     /// Records the scene pass in any [`DrawMode`] (a model, or the unlit baseline), unmeasured.
@@ -339,11 +346,13 @@ impl Renderer {
         mode: DrawMode,
         target: &RenderTarget,
     ) {
-        self.record(encoder, mode, target, None);
+        self.record(encoder, mode, target, &mut SpanRecorder::off());
     }
 
-    /// Records the scene pass like [`Renderer::encode_mode`], measured: GPU timestamps and
-    /// pipeline statistics where the device has them (see [`Renderer::measurement_support`]).
+    /// Records the scene pass like [`Renderer::encode_mode`], measured: each pass recorded
+    /// with it (the shadow maps, SSAO, the scene pass) is a named span of GPU time, and the
+    /// scene pass has pipeline statistics, where the device has the features (see
+    /// [`Renderer::measurement_support`]).
     ///
     /// After submitting `encoder`, call [`Renderer::mark_submitted`] (or submit with
     /// [`Renderer::submit`]); the result then comes out of [`Renderer::poll_measurements`] a
@@ -356,27 +365,16 @@ impl Renderer {
         target: &RenderTarget,
     ) -> Option<MeasurementId> {
         let mode = mode.into();
-        let shadow_passes = if self.maps_recorded.load(Ordering::Relaxed) {
-            0
-        } else {
-            self.shadows.passes().len() as u32
-        };
-        let Some((id, slot)) = self.measurements.begin(mode, shadow_passes) else {
-            self.record(encoder, mode, target, None);
+        let Some(measuring) = self.measurements.begin(mode) else {
+            self.record(encoder, mode, target, &mut SpanRecorder::off());
             return None;
         };
-        match slot {
-            Some(slot) => {
-                let queries = self.measurements.queries(slot);
-                self.record(encoder, mode, target, Some(queries));
-                if mode.lit_model().is_some() && self.ao.is_on() {
-                    self.measurements.mark_ao_ran(slot);
-                }
-                self.measurements.finish(encoder, slot);
-            }
-            None => self.record(encoder, mode, target, None),
+        let mut spans = self.measurements.recorder(&measuring);
+        self.record(encoder, mode, target, &mut spans);
+        if let Some(log) = spans.into_log() {
+            self.measurements.finish(encoder, measuring, log);
         }
-        Some(id)
+        Some(measuring.id)
     }
 
     /// Submits `encoder` and marks its measurements submitted.
@@ -478,7 +476,7 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("Renderer::render"),
             });
-        self.record(&mut encoder, mode.into(), target, None);
+        self.record(&mut encoder, mode.into(), target, &mut SpanRecorder::off());
         self.queue.submit([encoder.finish()]);
         Ok(())
     }

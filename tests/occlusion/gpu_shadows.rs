@@ -445,16 +445,24 @@ fn shadow_passes_are_timed_with_the_scene_pass() {
     let mut scene = scene(point(), 1);
     scene.lights.push(spot());
     let measured = common::measuring::measure(&mut renderer, &scene, mode, &target);
-    assert_eq!(measured.shadow_passes, 7, "six faces and one spot map");
+    let shadow = measured.span("shadow").expect("a shadow span");
+    assert_eq!(shadow.passes, 7, "six faces and one spot map");
+    // Recorded before the scene pass, which reads the maps.
+    let names: Vec<&str> = measured.spans.iter().map(|s| s.name).collect();
+    assert_eq!(names, ["shadow", "scene"]);
     let timestamps = renderer.measurement_support().timestamps;
-    match (measured.shadow.as_ref().map(|t| t.ms()), timestamps) {
+    match (Some(shadow.time.ms()), timestamps) {
         (Some(Some(ms)), true) => assert!(ms.is_finite() && ms >= 0.0, "{ms} ms"),
         (Some(None), false) => eprintln!("no timestamps on this adapter: time not checked"),
         other => panic!("shadow time {other:?} with timestamps {timestamps}"),
     }
     scene.settings.shadows.technique = ShadowTechnique::Off;
     let measured = common::measuring::measure(&mut renderer, &scene, mode, &target);
-    assert_eq!((measured.shadow, measured.shadow_passes), (None, 0));
+    assert_eq!(
+        measured.span("shadow"),
+        None,
+        "no depth pass, no shadow span"
+    );
 }
 
 /// The shadow view is the mean V over the casting lights: with two casting lights, the plane

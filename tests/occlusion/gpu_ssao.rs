@@ -449,16 +449,20 @@ fn the_ao_passes_get_their_own_gpu_time() {
             .into_iter()
             .find(|m| m.id == id)
             .expect("this frame's result");
-        times.push(result.ao.clone());
+        times.push(result.span("ssao").cloned());
     }
     assert_eq!(times[0], None, "AO off: no AO time");
-    match &times[1] {
-        Some(shadelab::render::GpuTime::Measured(t)) => {
+    let Some(ssao) = &times[1] else {
+        panic!("SSAO ran but its measurement has no AO time");
+    };
+    assert_eq!(ssao.passes, 3, "the pre-pass, SSAO and the blur");
+    match &ssao.time {
+        shadelab::render::GpuTime::Measured(t) => {
             assert!(t.end >= t.begin, "AO timestamps run backwards: {t:?}")
         }
-        Some(shadelab::render::GpuTime::Unsupported { adapter }) => {
+        shadelab::render::GpuTime::Unsupported { adapter } => {
             eprintln!("{adapter} has no timestamp queries: the AO time is reported unsupported")
         }
-        None => panic!("SSAO ran but its measurement has no AO time"),
+        other => panic!("the AO passes fit in a frame's timed passes: {other:?}"),
     }
 }

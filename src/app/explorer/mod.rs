@@ -207,8 +207,8 @@ impl eframe::App for ShadelabApp {
         let (now, frame_dt) = ctx.input(|i| (i.time, i.unstable_dt));
         // Motion after a long idle pause must not jump.
         let dt = frame_dt.min(0.25);
-        // The viewport's latest measured passes (a frame or two old).
-        let gpu_times = self.gpu.as_ref().and_then(WindowGpu::take_pass_times);
+        // The viewport's latest measured spans (a frame or two old).
+        let gpu_times = self.gpu.as_ref().and_then(WindowGpu::take_span_times);
         self.timeline.frame(now, frame_dt, gpu_times);
         if let Some(gpu) = &self.gpu {
             self.gpu_reports.poll(gpu, &mut self.messages);

@@ -1,7 +1,7 @@
 //! The app's own clock: frames drawn, their times for the frame-time plot, and a marker on the
 //! plot at each model switch.
 
-use crate::app::frame_history::{FrameHistory, FrameSample, GpuPassTimes};
+use crate::app::frame_history::{FrameHistory, FrameSample, SpanTimes};
 use crate::shading::ShadingModel;
 
 pub(super) struct Timeline {
@@ -22,16 +22,14 @@ impl Timeline {
     }
 
     /// A frame begins at egui time `now`, `dt_seconds` after the last one; `gpu` holds the
-    /// viewport's latest measured passes, if a new measurement arrived.
-    pub fn frame(&mut self, now: f64, dt_seconds: f32, gpu: Option<GpuPassTimes>) {
+    /// viewport's latest measured spans, if a new measurement arrived.
+    pub fn frame(&mut self, now: f64, dt_seconds: f32, gpu: Option<SpanTimes>) {
         // The first frame has no previous one to be timed against.
         if self.frames > 0 {
             self.history.push(FrameSample {
                 time: now,
                 cpu_ms: dt_seconds * 1000.0,
-                gpu_ms: gpu.map(|g| g.scene_ms as f32),
-                shadow_ms: gpu.and_then(|g| g.shadow_ms).map(|ms| ms as f32),
-                ao_ms: gpu.and_then(|g| g.ao_ms).map(|ms| ms as f32),
+                gpu: gpu.unwrap_or_default(),
             });
         }
         self.frames += 1;
@@ -55,22 +53,17 @@ mod tests {
     fn frames_after_the_first_are_timed_and_switches_marked_once() {
         let mut timeline = Timeline::new(ShadingModel::Phong);
         timeline.frame(0.0, 0.5, None);
-        timeline.frame(
-            0.016,
-            0.016,
-            Some(GpuPassTimes {
-                scene_ms: 2.0,
-                shadow_ms: Some(0.5),
-                ao_ms: None,
-            }),
-        );
+        let mut gpu = SpanTimes::default();
+        gpu.push("shadow", Some(0.5));
+        gpu.push("scene", Some(2.0));
+        timeline.frame(0.016, 0.016, Some(gpu));
         assert_eq!(timeline.frames, 2);
         let samples: Vec<&FrameSample> = timeline.history.samples().collect();
         assert_eq!(samples.len(), 1, "the first frame has no time");
         assert!((samples[0].cpu_ms - 16.0).abs() < 1e-3);
-        assert_eq!(samples[0].gpu_ms, Some(2.0));
-        assert_eq!(samples[0].shadow_ms, Some(0.5));
-        assert_eq!(samples[0].ao_ms, None);
+        assert_eq!(samples[0].gpu.get("scene"), Some(2.0));
+        assert_eq!(samples[0].gpu.get("shadow"), Some(0.5));
+        assert_eq!(samples[0].gpu.get("ssao"), None);
         timeline.note_model(0.02, ShadingModel::Phong);
         timeline.note_model(0.03, ShadingModel::Flat);
         timeline.note_model(0.04, ShadingModel::Flat);

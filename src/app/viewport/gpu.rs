@@ -5,7 +5,7 @@
 use egui_wgpu::wgpu;
 
 use super::ViewportResources;
-use crate::app::frame_history::GpuPassTimes;
+use crate::app::frame_history::SpanTimes;
 use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
 use crate::render::{
@@ -98,12 +98,12 @@ impl WindowGpu {
         Some(f(res))
     }
 
-    /// The GPU times of the viewport's passes measured since the last call: `None` when no
-    /// new result has arrived (or the device has no timestamp queries).
-    pub fn take_pass_times(&self) -> Option<GpuPassTimes> {
+    /// The GPU spans of the viewport's frame measured since the last call: `None` when no
+    /// new result has arrived (without timestamp queries its spans are untimed).
+    pub fn take_span_times(&self) -> Option<SpanTimes> {
         self.with(|res| {
             let fresh = std::mem::take(&mut res.measured.fresh);
-            fresh.then_some(res.measured.passes).flatten()
+            fresh.then_some(res.measured.spans)
         })
         .flatten()
     }

@@ -2,11 +2,9 @@
 
 use egui_wgpu::wgpu;
 
-use crate::app::frame_history::GpuPassTimes;
+use crate::app::frame_history::SpanTimes;
 use crate::radiosity::RadiosityFrame;
-use crate::render::{
-    Compositor, GpuTime, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer,
-};
+use crate::render::{Compositor, Msaa, PassMeasurement, PipelineCounts, RenderTarget, Renderer};
 
 /// GPU state of the viewport, living in egui_wgpu's callback resources.
 pub struct ViewportResources {
@@ -19,7 +17,7 @@ pub struct ViewportResources {
     pub last_error: Option<String>,
     /// Size of the last drawn image, in pixels.
     pub last_size: [u32; 2],
-    /// The latest measured scene pass of the viewport (a frame or two old).
+    /// The latest measured frame of the viewport (a frame or two old).
     pub measured: ViewportMeasurement,
     /// The generation of the traced image in target B, if B holds one.
     pub(super) traced_uploaded: Option<u64>,
@@ -36,16 +34,14 @@ pub(super) struct Targets {
     pub pair: wgpu::BindGroup,
 }
 
-/// What the viewport's latest measured scene pass cost, where the device measures it.
+/// What the viewport's latest measured frame cost, where the device measures it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ViewportMeasurement {
-    /// GPU time of the pass, ms; `None` without timestamp queries.
-    pub gpu_ms: Option<f64>,
-    /// The same frame's passes, for the plot's stacked lines.
-    pub passes: Option<GpuPassTimes>,
+    /// The frame's GPU spans, for the plot's stacked lines (untimed without timestamps).
+    pub spans: SpanTimes,
     /// Vertex and fragment invocations, …; `None` without pipeline-statistics queries.
     pub counts: Option<PipelineCounts>,
-    /// A result arrived since [`super::WindowGpu::take_pass_times`] last looked.
+    /// A result arrived since [`super::WindowGpu::take_span_times`] last looked.
     pub fresh: bool,
 }
 
@@ -82,8 +78,7 @@ impl ViewportResources {
     /// Keeps a measurement of one of the viewport's passes as the latest.
     pub fn record(&mut self, measurement: &PassMeasurement) {
         self.measured = ViewportMeasurement {
-            gpu_ms: measurement.gpu_time.ms(),
-            passes: pass_times(measurement),
+            spans: SpanTimes::of(&measurement.spans),
             counts: measurement.stats.counts(),
             fresh: true,
         };
@@ -130,16 +125,4 @@ impl ViewportResources {
             }
         }
     }
-}
-
-/// What the frame-time plot stacks for one measured viewport frame: the scene pass, and the
-/// shadow and AO passes where they ran and were measured.
-///
-/// `None` for a pass that did not run (or went unmeasured).
-pub fn pass_times(measurement: &PassMeasurement) -> Option<GpuPassTimes> {
-    Some(GpuPassTimes {
-        scene_ms: measurement.gpu_time.ms()?,
-        shadow_ms: measurement.shadow.as_ref().and_then(GpuTime::ms),
-        ao_ms: measurement.ao.as_ref().and_then(GpuTime::ms),
-    })
 }

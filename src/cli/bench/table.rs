@@ -4,8 +4,7 @@
 use std::fmt::Write as _;
 
 use crate::measure::{TimingReport, TimingRow, format_ms as ms};
-use crate::render::DrawMode;
-use crate::scene::AoTechnique;
+use crate::render::SCENE_SPAN;
 
 pub fn to_table(report: &TimingReport) -> String {
     let mut out = String::new();
@@ -47,7 +46,7 @@ pub fn to_table(report: &TimingReport) -> String {
         "VS inv",
         "clip out",
         "FS inv",
-        "shadow / AO passes",
+        "other GPU passes",
     ];
     let na = || "n/a".to_string();
     let mut rows: Vec<Vec<String>> = Vec::with_capacity(report.rows.len());
@@ -64,7 +63,7 @@ pub fn to_table(report: &TimingReport) -> String {
             format!("{}×{}", r.width, r.height),
             r.lights.to_string(),
             r.mode.name().to_owned(),
-            match (r.gpu_ms_median, r.gpu_ms_p95) {
+            match (r.scene_ms_median(), r.scene_ms_p95()) {
                 (Some(m), Some(p)) => format!("{} ({})", ms(m), ms(p)),
                 _ => na(),
             },
@@ -120,55 +119,28 @@ pub fn to_table(report: &TimingReport) -> String {
     out
 }
 
-/// "shadow 1.2 ms (8 passes) · ao 0.8 ms" for the passes a row's frames drew besides the
-/// scene pass; empty when there were none.
+/// "shadow 1.250 ms (8 passes) · ssao 0.750 ms (3 passes)": every span a row's frames drew
+/// besides the scene pass, in order; empty when there were none.
 fn extra_passes(r: &TimingRow) -> String {
-    let time = |t: Option<f64>| t.map_or_else(|| "n/a".to_string(), |t| format!("{} ms", ms(t)));
-    let mut parts = Vec::new();
-    if let Some(n) = r.shadow_passes.filter(|&n| n > 0) {
-        let plural = if n == 1 { "" } else { "es" };
-        parts.push(format!(
-            "shadow {} ({n} pass{plural})",
-            time(r.shadow_gpu_ms_median)
-        ));
-    }
-    if r.ao_technique != AoTechnique::Off && r.mode != DrawMode::UnlitBaseline {
-        parts.push(format!("ao {}", time(r.ao_gpu_ms_median)));
-    }
+    let parts: Vec<String> = r
+        .spans
+        .iter()
+        .filter(|s| s.name != SCENE_SPAN)
+        .map(|s| s.label())
+        .collect();
     parts.join(" · ")
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::measure::{CaseInfo, Samples, Support};
+    use crate::measure::fixtures::{case, samples, shadowed_case, shadowed_samples};
+    use crate::measure::{CaseInfo, Samples, SpanSamples, Support};
+    use crate::render::DrawMode;
     use crate::shading::ShadingModel;
 
-    fn report_case() -> CaseInfo {
-        CaseInfo {
-            index: 0,
-            scene: "sphere 8×8".into(),
-            vertices: 81,
-            triangles: 112,
-            width: 64,
-            height: 32,
-            lights: 1,
-            pipelines: crate::render::Specialisation::Constants,
-            lighting: crate::measure::CaseLighting::default(),
-        }
-    }
-
     fn report() -> TimingReport {
-        let case = |index| CaseInfo {
-            index,
-            ..report_case()
-        };
-        let samples = |gpu: &[f64]| Samples {
-            gpu_ms: gpu.to_vec(),
-            wall_ms: vec![1.5],
-            cpu_ms: vec![0.01],
-            ..Samples::default()
-        };
+        let numbered = |index| CaseInfo { index, ..case() };
         TimingReport {
             adapter: "Test (Vulkan)".into(),
             backend: "Vulkan".into(),
@@ -187,9 +159,9 @@ mod tests {
             default_scene_cpu_ms: Some(0.1),
             objects_created_while_measuring: 0,
             rows: vec![
-                TimingRow::new(&case(0), DrawMode::UnlitBaseline, &samples(&[0.5])),
-                TimingRow::new(&case(0), ShadingModel::Phong.into(), &samples(&[])),
-                TimingRow::new(&case(1), DrawMode::UnlitBaseline, &samples(&[0.5])),
+                TimingRow::new(&numbered(0), DrawMode::UnlitBaseline, &samples(&[0.5])),
+                TimingRow::new(&numbered(0), ShadingModel::Phong.into(), &samples(&[])),
+                TimingRow::new(&numbered(1), DrawMode::UnlitBaseline, &samples(&[0.5])),
             ],
         }
     }
@@ -209,45 +181,38 @@ mod tests {
     }
 
     #[test]
-    fn shadow_and_ao_passes_are_named_where_they_ran() {
-        let lit = CaseInfo {
-            lighting: crate::measure::CaseLighting {
-                shadows: crate::scene::ShadowTechnique::Map,
-                shadow_resolution: 1024,
-                shadow_kernel: crate::scene::PcfKernel::Hard,
-                ao: AoTechnique::Ssao,
-            },
-            ..report_case()
-        };
-        let measured = Samples {
-            shadow_ms: vec![1.25],
-            shadow_passes: vec![8],
-            ao_ms: vec![0.75],
-            ..Samples::default()
-        };
-        let phong = TimingRow::new(&lit, ShadingModel::Phong.into(), &measured);
+    fn every_pass_besides_the_scene_is_named_where_it_ran() {
+        let phong = TimingRow::new(
+            &shadowed_case(),
+            ShadingModel::Phong.into(),
+            &shadowed_samples(),
+        );
         assert_eq!(
             extra_passes(&phong),
-            "shadow 1.250 ms (8 passes) · ao 0.750 ms"
+            "shadow 1.100 ms (8 passes) · ssao 0.600 ms (3 passes)"
         );
         let untimed = Samples {
-            shadow_passes: vec![1],
+            spans: vec![
+                SpanSamples::new("shadow", &[], &[1]),
+                SpanSamples::new("ssao", &[], &[3]),
+            ],
             ..Samples::default()
         };
-        let phong = TimingRow::new(&lit, ShadingModel::Phong.into(), &untimed);
-        assert_eq!(extra_passes(&phong), "shadow n/a (1 pass) · ao n/a");
-        // The baseline never runs AO; shadows off: nothing to say.
-        let baseline = TimingRow::new(&lit, DrawMode::UnlitBaseline, &measured);
-        assert_eq!(extra_passes(&baseline), "shadow 1.250 ms (8 passes)");
-        let off = TimingRow::new(
-            &report_case(),
-            ShadingModel::Phong.into(),
-            &Samples::default(),
+        let phong = TimingRow::new(&shadowed_case(), ShadingModel::Phong.into(), &untimed);
+        assert_eq!(
+            extra_passes(&phong),
+            "shadow n/a (1 pass) · ssao n/a (3 passes)"
         );
+        // The baseline runs no SSAO; shadows off: nothing to say.
+        let mut baseline_samples = shadowed_samples();
+        baseline_samples.spans.retain(|s| s.name != "ssao");
+        let baseline = TimingRow::new(&shadowed_case(), DrawMode::UnlitBaseline, &baseline_samples);
+        assert_eq!(extra_passes(&baseline), "shadow 1.100 ms (8 passes)");
+        let off = TimingRow::new(&case(), ShadingModel::Phong.into(), &samples(&[1.0]));
         assert_eq!(extra_passes(&off), "");
         let mut report = report();
         report.rows.push(phong);
-        assert!(to_table(&report).contains("shadow n/a (1 pass) · ao n/a"));
+        assert!(to_table(&report).contains("shadow n/a (1 pass) · ssao n/a (3 passes)"));
     }
 
     #[test]
@@ -259,5 +224,82 @@ mod tests {
         assert!(body[0].starts_with("scene"));
         assert!(body[3].is_empty());
         assert!(body[4].contains("unlit-baseline"));
+    }
+
+    /// The point of named spans: a pass that no measurement, report, table or plot code knows
+    /// ("tonemap") reaches the CSV, the JSON, the bench table and the plot's lines by its name
+    /// alone.
+    #[test]
+    fn a_span_no_code_knows_shows_in_the_csv_json_table_and_plot() {
+        use crate::app::frame_history::{FrameHistory, FrameSample, SpanTimes};
+        use crate::render::{
+            GpuSpan, GpuTime, MeasurementId, PassMeasurement, PassTimestamps, PipelineStats,
+        };
+
+        let span = |name, ticks: u64, passes| GpuSpan {
+            name,
+            time: GpuTime::Measured(PassTimestamps {
+                begin: 1000,
+                end: 1000 + ticks,
+                period_ns: 1.0,
+            }),
+            passes,
+        };
+        // 0.25 ms of tone mapping after a 2 ms scene pass.
+        let measurement = PassMeasurement {
+            id: MeasurementId(0),
+            mode: ShadingModel::Phong.into(),
+            spans: vec![span(SCENE_SPAN, 2_000_000, 1), span("tonemap", 250_000, 1)],
+            stats: PipelineStats::Unsupported {
+                adapter: "Test (Vulkan)".into(),
+            },
+        };
+        let mut samples = Samples::with_capacity(3);
+        for _ in 0..3 {
+            samples.take(&measurement);
+        }
+        let mut report = report();
+        report.rows = vec![TimingRow::new(
+            &case(),
+            ShadingModel::Phong.into(),
+            &samples,
+        )];
+
+        let csv = report.to_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        let header: Vec<&str> = lines[0].split(',').collect();
+        let at = header
+            .iter()
+            .position(|&c| c == "gpu_ms.tonemap")
+            .expect("a gpu_ms.tonemap column");
+        assert_eq!(lines[1].split(',').nth(at), Some("0.25"), "{csv}");
+        assert!(header.contains(&"passes.tonemap"), "{csv}");
+
+        let json: serde_json::Value = serde_json::from_str(&report.to_json()).expect("JSON");
+        assert_eq!(json["rows"][0]["gpu_ms"]["tonemap"], 0.25);
+        assert_eq!(json["rows"][0]["passes"]["tonemap"], 1);
+
+        assert!(
+            to_table(&report).contains("tonemap 0.250 ms (1 pass)"),
+            "{}",
+            to_table(&report)
+        );
+
+        let mut history = FrameHistory::default();
+        history.push(FrameSample {
+            time: 1.0,
+            cpu_ms: 16.0,
+            gpu: SpanTimes::of(&measurement.spans),
+        });
+        let series = history.stacked_series(1.0);
+        let lines: Vec<(&str, Vec<[f64; 2]>)> =
+            series.iter().map(|s| (s.name, s.points.clone())).collect();
+        assert_eq!(
+            lines,
+            [
+                (SCENE_SPAN, vec![[0.0, 2.0]]),
+                ("tonemap", vec![[0.0, 2.25]])
+            ]
+        );
     }
 }

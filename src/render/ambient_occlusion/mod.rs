@@ -20,6 +20,7 @@ use glam::Vec4;
 
 use crate::render::resources::{Creator, ResourceCounts};
 use crate::render::target::RenderTarget;
+use crate::render::timing::SpanRecorder;
 use crate::scene::{AoSettings, AoTechnique, Scene};
 use passes::AoPipelines;
 pub use passes::{PASS_FILES, modules};
@@ -215,11 +216,6 @@ impl AmbientOcclusion {
         queue.write_buffer(&enabled.params, 0, bytemuck::bytes_of(&uniforms));
     }
 
-    /// Whether the prepared frame draws SSAO (before a lit scene pass).
-    pub fn is_on(&self) -> bool {
-        self.active && self.enabled.is_some()
-    }
-
     /// Group 3 with A = 1: for passes that draw no AO (the unlit baseline).
     pub fn off_group(&self) -> wgpu::BindGroup {
         self.off_group.clone()
@@ -227,16 +223,15 @@ impl AmbientOcclusion {
 
     /// Records the pre-pass, SSAO and blur for `target`'s size, if the prepared frame has AO
     /// on. `draw_objects` draws the lit objects (groups 0 and 1 and their meshes) into the
-    /// pre-pass, whose group 2 is set. `timestamps`: the measurement slot's set and the index
-    /// where the pre-pass's start goes (the blur's end goes at the next one). Returns group 3
-    /// for the scene pass; `None` when AO is
-    /// off (nothing recorded: use [`AmbientOcclusion::off_group`]).
+    /// pre-pass, whose group 2 is set. Each of the three passes is a pass of the span "ssao".
+    /// Returns group 3 for the scene pass; `None` when AO is off (nothing recorded: use
+    /// [`AmbientOcclusion::off_group`]).
     pub fn encode(
         &self,
         device: &wgpu::Device,
         encoder: &mut wgpu::CommandEncoder,
         target: &RenderTarget,
-        timestamps: Option<(&wgpu::QuerySet, u32)>,
+        spans: &mut SpanRecorder<'_>,
         draw_objects: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) -> Option<wgpu::BindGroup> {
         let (Some(enabled), true) = (&self.enabled, self.active) else {
@@ -265,16 +260,6 @@ impl AmbientOcclusion {
         };
         sized.last = Some(size);
         let textures = &sized.kept[index];
-        let begin = timestamps.map(|(query_set, first)| wgpu::RenderPassTimestampWrites {
-            query_set,
-            beginning_of_pass_write_index: Some(first),
-            end_of_pass_write_index: None,
-        });
-        let end = timestamps.map(|(query_set, first)| wgpu::RenderPassTimestampWrites {
-            query_set,
-            beginning_of_pass_write_index: None,
-            end_of_pass_write_index: Some(first + 1),
-        });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("AmbientOcclusion::prepass"),
@@ -287,7 +272,7 @@ impl AmbientOcclusion {
                     }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: begin,
+                timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -301,22 +286,20 @@ impl AmbientOcclusion {
                 &enabled.pipelines.ssao,
                 &textures.ssao_group,
                 &textures.raw,
-                None,
             ),
             (
                 "AmbientOcclusion::blur",
                 &enabled.pipelines.blur,
                 &textures.blur_group,
                 &textures.blurred,
-                end,
             ),
         ];
-        for (label, pipeline, group, view, timestamp_writes) in fullscreen {
+        for (label, pipeline, group, view) in fullscreen {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some(label),
                 color_attachments: &[Some(colour_attachment(view))],
                 depth_stencil_attachment: None,
-                timestamp_writes,
+                timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });

@@ -4,9 +4,9 @@
 use std::sync::atomic::Ordering;
 
 use super::{OBJECT_SLOT_SIZE, Renderer};
-use crate::render::gpu_timing::PassQueries;
 use crate::render::pipelines::PassKind;
 use crate::render::target::PassOps;
+use crate::render::timing::{SCENE_SPAN, SpanRecorder};
 use crate::render::{DrawMode, RenderTarget};
 use crate::scene::OutputMode;
 use crate::shading::Evaluation;
@@ -17,7 +17,7 @@ impl Renderer {
         encoder: &mut wgpu::CommandEncoder,
         mode: DrawMode,
         target: &RenderTarget,
-        queries: Option<PassQueries<'_>>,
+        spans: &mut SpanRecorder<'_>,
     ) {
         // The maps first, once per prepared frame: this scene pass and any later one read them.
         if !self.maps_recorded.swap(true, Ordering::Relaxed) {
@@ -29,13 +29,9 @@ impl Renderer {
                 &self.frame_bind_group,
                 &self.object_bind_group,
                 casters,
-                queries.as_ref(),
+                spans,
             );
         }
-        let (timestamp_writes, statistics, ao_timestamps) = match queries {
-            Some(q) => (q.timestamps, q.statistics, q.ao_timestamps),
-            None => (None, None, None),
-        };
         let bg = self.background;
         let clear = wgpu::Color {
             r: f64::from(bg.x),
@@ -45,11 +41,9 @@ impl Renderer {
         };
         // SSAO's passes come first, in the same encoder; the scene pass reads their result.
         let ao_group = match mode.lit_model() {
-            Some(_) => self
-                .ao
-                .encode(&self.device, encoder, target, ao_timestamps, |p| {
-                    self.draw_lit_geometry(p)
-                }),
+            Some(_) => self.ao.encode(&self.device, encoder, target, spans, |p| {
+                self.draw_lit_geometry(p)
+            }),
             None => None,
         };
         let ao_group = ao_group.unwrap_or_else(|| self.ao.off_group());
@@ -72,6 +66,8 @@ impl Renderer {
             keep_depth: indirect,
             srgb: false,
         };
+        let timestamp_writes = spans.pass(SCENE_SPAN);
+        let statistics = spans.statistics();
         let mut pass =
             target.begin_pass_with(encoder, "Renderer::scene_pass", ops, timestamp_writes);
         if let Some(set) = statistics {

@@ -22,10 +22,10 @@ pub use uniforms::{
 };
 
 use super::RenderError;
-use super::gpu_timing::PassQueries;
 use super::mesh_cache::GpuMesh;
 use super::pipelines::Pipelines;
 use super::resources::Creator;
+use super::timing::SpanRecorder;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
@@ -281,17 +281,20 @@ impl Shadows {
     }
 
     /// Begins `pass`'s depth pass, cleared to the far plane, with its pipeline and groups 0 and
-    /// 2 set; the caller sets group 1 and draws the casting objects.
-    fn begin_pass<'e>(
+    /// 2 set, timed as a pass of the span "shadow"; the caller sets group 1 and draws the
+    /// casting objects.
+    fn begin_pass<'e, 's: 'e>(
         &'e self,
         encoder: &'e mut wgpu::CommandEncoder,
         pass: ShadowPass,
         frame: &'e wgpu::BindGroup,
-        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
+        spans: &mut SpanRecorder<'s>,
     ) -> Option<wgpu::RenderPass<'e>> {
         let maps = self.maps.as_ref()?;
         let view = maps.layer_views.get(pass.layer as usize)?;
         let pipeline = self.depth.get(self.cull)?;
+        // Asked for only once the pass will run: a pair taken must be written.
+        let timestamp_writes = spans.pass("shadow");
         let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("Renderer::shadow_pass"),
             color_attachments: &[],
@@ -314,18 +317,17 @@ impl Shadows {
     }
 
     /// Records every depth pass of the frame: `casters` are the meshes of the objects that cast
-    /// shadows, each with its object-uniform offset. Timed in `queries` where given.
+    /// shadows, each with its object-uniform offset.
     pub fn encode<'m>(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         frame: &wgpu::BindGroup,
         object: &wgpu::BindGroup,
         casters: impl Iterator<Item = (&'m GpuMesh, u32)> + Clone,
-        queries: Option<&PassQueries<'_>>,
+        spans: &mut SpanRecorder<'_>,
     ) {
-        for (k, &pass) in self.passes().iter().enumerate() {
-            let timestamps = queries.and_then(|q| q.shadow_writes(k as u32));
-            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, timestamps) else {
+        for &pass in self.passes() {
+            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, spans) else {
                 continue;
             };
             for (mesh, offset) in casters.clone() {

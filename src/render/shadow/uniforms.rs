@@ -112,4 +112,11 @@ mod tests {
             rust_layout!(LayerUniforms; view_proj, eye_far, projection),
         );
     }
+
+    #[test]
+    fn a_measured_frame_times_every_shadow_layer_besides_the_scene_and_ssao() {
+        // A depth pass per layer, the scene pass and SSAO's three (pre-pass, SSAO, blur): a
+        // frame with every light casting still fits, with room for a few new passes.
+        const { assert!(MAX_SHADOW_LAYERS as u32 + 1 + 3 <= crate::render::timing::MAX_TIMED_PASSES) };
+    }
 }

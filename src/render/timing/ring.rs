@@ -1,31 +1,27 @@
-//! Measuring the scene pass on the GPU: timestamps at its start and end, and pipeline
-//! statistics (vertex and fragment shader invocations, clipper primitives), where the device
-//! has the features.
-//!
-//! Results come back without stalling a frame, through a fixed ring of [`MEASUREMENT_RING`]
-//! slots made at start-up. Each slot has its query sets, a resolve buffer and a mappable
-//! read-back buffer:
+//! The ring of query slots that carries a measured frame's timestamps and pipeline statistics
+//! back to the CPU without stalling a frame. [`MEASUREMENT_RING`] slots are made at start-up;
+//! each has its query sets, a resolve buffer and a mappable read-back buffer:
 //!
 //! 1. `begin` takes a free slot (none free: the frame goes unmeasured, nothing waits);
-//! 2. the pass writes the slot's queries, `finish` resolves them and copies them to read-back;
+//! 2. `recorder` hands out the slot's queries by span; `finish` resolves the written ones and
+//!    copies them to read-back;
 //! 3. `mark_submitted`, once that encoder is submitted, asks for the read-back to be mapped;
 //! 4. `collect` (after a non-blocking `device.poll`) reads the mapped slots and frees them.
 //!
-//! The shadow maps' depth passes of the same frame write their timestamps into the same slot
-//! (after the scene pass's two), so a [`PassMeasurement`] carries their summed time too.
-//!
-//! A result therefore arrives a frame or two after its pass. A missing feature is reported
-//! as [`GpuTime::Unsupported`] / [`PipelineStats::Unsupported`], never as zeros.
+//! A result therefore arrives a frame or two after its frame.
 
 use std::collections::VecDeque;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU8, Ordering};
 
-use super::DrawMode;
-use super::resources::Creator;
-use super::shadow::MAX_SHADOW_LAYERS;
+use super::measurement::{
+    MeasurementId, MeasurementSupport, PassMeasurement, PipelineCounts, PipelineStats,
+};
+use super::spans::{MAX_TIMED_PASSES, SpanLog, SpanRecorder};
+use crate::render::draw_mode::DrawMode;
+use crate::render::resources::Creator;
 
-/// Scene passes that can be in flight (encoded, submitted or being read back) at once.
+/// Measured frames that can be in flight (encoded, submitted or being read back) at once.
 pub const MEASUREMENT_RING: usize = 4;
 
 /// The statistics the scene pass collects, in the order the GPU writes them (by bit).
@@ -35,17 +31,8 @@ const STATISTICS: wgpu::PipelineStatisticsTypes =
         .union(wgpu::PipelineStatisticsTypes::CLIPPER_PRIMITIVES_OUT)
         .union(wgpu::PipelineStatisticsTypes::FRAGMENT_SHADER_INVOCATIONS);
 const STATISTICS_COUNT: u64 = 4;
-/// Timestamps per slot: the scene pass's begin and end, then each shadow pass's (at most one
-/// pass per map layer), then the AO passes' (pre-pass begin, blur end) right after the frame's
-/// shadow passes. Written queries stay contiguous, so one resolve from 0 takes exactly them.
-const SCENE_TIMESTAMPS: u32 = 2;
-pub(crate) const SHADOW_TIMESTAMPS_START: u32 = SCENE_TIMESTAMPS;
-const TIMESTAMP_COUNT: u32 = SCENE_TIMESTAMPS + 2 * MAX_SHADOW_LAYERS as u32 + 2;
-
-/// Where a frame's AO timestamps go: after its `shadow_passes` shadow passes.
-fn ao_first(shadow_passes: u32) -> u32 {
-    SHADOW_TIMESTAMPS_START + 2 * shadow_passes.min(MAX_SHADOW_LAYERS as u32)
-}
+/// A begin and an end per timed pass.
+const TIMESTAMP_COUNT: u32 = 2 * MAX_TIMED_PASSES;
 /// Where in a slot's buffers each kind of result lies; resolves need 256-byte offsets.
 const TIMESTAMPS_OFFSET: u64 = 0;
 const STATISTICS_OFFSET: u64 = (TIMESTAMP_COUNT as u64 * 8)
@@ -54,120 +41,6 @@ const STATISTICS_OFFSET: u64 = (TIMESTAMP_COUNT as u64 * 8)
 const SLOT_BYTES: u64 = STATISTICS_OFFSET + STATISTICS_COUNT * 8;
 /// Results kept until taken; beyond this the oldest is dropped.
 const READY_CAPACITY: usize = 2 * MEASUREMENT_RING;
-
-/// Which measurements this device can make.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct MeasurementSupport {
-    /// `describe_adapter` of the device's adapter, for "not supported by …".
-    pub adapter: String,
-    pub timestamps: bool,
-    pub pipeline_statistics: bool,
-}
-
-impl MeasurementSupport {
-    pub fn of(device: &wgpu::Device) -> Self {
-        let features = device.features();
-        Self {
-            adapter: super::describe_adapter(&device.adapter_info()),
-            timestamps: features.contains(wgpu::Features::TIMESTAMP_QUERY),
-            pipeline_statistics: features.contains(wgpu::Features::PIPELINE_STATISTICS_QUERY),
-        }
-    }
-
-    pub fn any(&self) -> bool {
-        self.timestamps || self.pipeline_statistics
-    }
-}
-
-/// A pass's start and end timestamps, in GPU ticks. For several passes summed (the shadow
-/// passes of a frame), `begin` is the first one's and `end − begin` the sum of their durations.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PassTimestamps {
-    pub begin: u64,
-    pub end: u64,
-    /// Nanoseconds per tick (`Queue::get_timestamp_period`).
-    pub period_ns: f32,
-}
-
-impl PassTimestamps {
-    pub fn ticks(&self) -> u64 {
-        self.end.saturating_sub(self.begin)
-    }
-
-    pub fn ms(&self) -> f64 {
-        self.ticks() as f64 * f64::from(self.period_ns) / 1.0e6
-    }
-}
-
-/// How long the scene pass took on the GPU.
-#[derive(Clone, Debug, PartialEq)]
-pub enum GpuTime {
-    Measured(PassTimestamps),
-    /// The device has no timestamp queries.
-    Unsupported {
-        adapter: String,
-    },
-}
-
-impl GpuTime {
-    pub fn ms(&self) -> Option<f64> {
-        match self {
-            GpuTime::Measured(t) => Some(t.ms()),
-            GpuTime::Unsupported { .. } => None,
-        }
-    }
-}
-
-/// Pipeline statistics of the scene pass (all draws in it).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PipelineCounts {
-    pub vertex_invocations: u64,
-    /// Primitives that reached the clipper (every assembled triangle, before culling).
-    pub clipper_invocations: u64,
-    /// Primitives the clipper passed on to the rasteriser.
-    pub clipper_primitives_out: u64,
-    pub fragment_invocations: u64,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub enum PipelineStats {
-    Measured(PipelineCounts),
-    /// The device has no pipeline-statistics queries.
-    Unsupported {
-        adapter: String,
-    },
-}
-
-impl PipelineStats {
-    pub fn counts(&self) -> Option<PipelineCounts> {
-        match self {
-            PipelineStats::Measured(c) => Some(*c),
-            PipelineStats::Unsupported { .. } => None,
-        }
-    }
-}
-
-/// Names one measured pass: returned by `Renderer::encode_measured`, repeated in its result.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct MeasurementId(pub u64);
-
-/// What one scene pass cost, and the passes of its frame recorded with it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PassMeasurement {
-    pub id: MeasurementId,
-    pub mode: DrawMode,
-    /// The scene pass alone.
-    pub gpu_time: GpuTime,
-    /// The scene pass alone.
-    pub stats: PipelineStats,
-    /// All shadow-map depth passes of the frame together; `None` when there were none.
-    pub shadow: Option<GpuTime>,
-    /// How many depth passes `shadow` sums: one per directional or spot light, six per point.
-    pub shadow_passes: u32,
-    /// The ambient-occlusion passes (normal/depth pre-pass to blur) recorded before the scene
-    /// pass: `None` when AO did not run (or the device measures nothing at all).
-    pub ao: Option<GpuTime>,
-}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum SlotState {
@@ -190,40 +63,23 @@ struct Slot {
     state: SlotState,
     pending: Option<Pending>,
     mapped: Arc<AtomicU8>,
-    /// The AO passes ran in this slot's frame (their timestamps were written where supported).
-    ao_ran: bool,
 }
 
-/// What a slot in flight was taken for.
+/// What a slot in flight was taken for, and what its frame recorded.
 #[derive(Clone, Copy, Debug)]
 struct Pending {
     id: MeasurementId,
     mode: DrawMode,
-    shadow_passes: u32,
+    log: SpanLog,
 }
 
-/// The queries one pass writes into.
-pub(crate) struct PassQueries<'a> {
-    pub timestamps: Option<wgpu::RenderPassTimestampWrites<'a>>,
-    pub statistics: Option<&'a wgpu::QuerySet>,
-    /// Shadow pass k writes its begin and end at `SHADOW_TIMESTAMPS_START + 2k` and the next.
-    pub shadow_timestamps: Option<&'a wgpu::QuerySet>,
-    /// Where the AO passes write their two timestamps: the set and the first index.
-    pub ao_timestamps: Option<(&'a wgpu::QuerySet, u32)>,
-}
-
-impl PassQueries<'_> {
-    /// Shadow pass `k`'s timestamp writes, where the device has timestamps.
-    pub fn shadow_writes(&self, k: u32) -> Option<wgpu::RenderPassTimestampWrites<'_>> {
-        let first = SHADOW_TIMESTAMPS_START + 2 * k;
-        self.shadow_timestamps
-            .filter(|_| first + 1 < TIMESTAMP_COUNT)
-            .map(|query_set| wgpu::RenderPassTimestampWrites {
-                query_set,
-                beginning_of_pass_write_index: Some(first),
-                end_of_pass_write_index: Some(first + 1),
-            })
-    }
+/// A frame being measured: from [`GpuMeasurements::begin`] to [`GpuMeasurements::finish`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Measuring {
+    pub id: MeasurementId,
+    mode: DrawMode,
+    /// `None` on a device that measures nothing: the spans are still named and counted.
+    slot: Option<usize>,
 }
 
 /// The ring of query slots and the results read back from it.
@@ -278,7 +134,6 @@ impl GpuMeasurements {
                     state: SlotState::Free,
                     pending: None,
                     mapped: Arc::new(AtomicU8::new(MAP_PENDING)),
-                    ao_ran: false,
                 });
             }
         }
@@ -304,71 +159,59 @@ impl GpuMeasurements {
         self.skipped
     }
 
-    /// Takes a slot for one pass. `None`: every slot is in flight, the pass goes unmeasured.
-    /// Without any feature the (unsupported) result is ready at once and no slot is used.
-    /// `shadow_passes`: the depth passes recorded with it.
-    pub fn begin(
-        &mut self,
-        mode: DrawMode,
-        shadow_passes: u32,
-    ) -> Option<(MeasurementId, Option<usize>)> {
-        if !self.support.any() {
-            let id = self.new_id();
-            let unsupported = self.unsupported_result(id, mode, shadow_passes);
-            self.push_ready(unsupported);
-            return Some((id, None));
-        }
-        let Some(index) = self.slots.iter().position(|s| s.state == SlotState::Free) else {
-            self.skipped += 1;
-            return None;
+    /// Takes a slot for one frame. `None`: every slot is in flight, the frame goes unmeasured.
+    /// Without any feature no slot is used: the (unsupported) result is ready at `finish`.
+    pub fn begin(&mut self, mode: DrawMode) -> Option<Measuring> {
+        let slot = if self.support.any() {
+            let Some(index) = self.slots.iter().position(|s| s.state == SlotState::Free) else {
+                self.skipped += 1;
+                return None;
+            };
+            self.slots[index].state = SlotState::Encoded;
+            Some(index)
+        } else {
+            None
         };
-        let id = self.new_id();
-        let slot = &mut self.slots[index];
-        slot.state = SlotState::Encoded;
-        slot.pending = Some(Pending {
-            id,
-            mode,
-            shadow_passes,
-        });
-        slot.ao_ran = false;
-        Some((id, Some(index)))
+        let id = MeasurementId(self.next_id);
+        self.next_id += 1;
+        Some(Measuring { id, mode, slot })
     }
 
-    pub fn queries(&self, index: usize) -> PassQueries<'_> {
-        let slot = &self.slots[index];
-        PassQueries {
-            timestamps: slot
-                .timestamps
-                .as_ref()
-                .map(|query_set| wgpu::RenderPassTimestampWrites {
-                    query_set,
-                    beginning_of_pass_write_index: Some(0),
-                    end_of_pass_write_index: Some(1),
-                }),
-            statistics: slot.statistics.as_ref(),
-            shadow_timestamps: slot.timestamps.as_ref(),
-            ao_timestamps: slot.timestamps.as_ref().map(|set| {
-                let shadow = slot.pending.map_or(0, |p| p.shadow_passes);
-                (set, ao_first(shadow))
-            }),
+    /// The recorder the frame's passes are timed through.
+    pub fn recorder(&self, measuring: &Measuring) -> SpanRecorder<'_> {
+        match measuring.slot.map(|index| &self.slots[index]) {
+            Some(slot) => SpanRecorder::new(slot.timestamps.as_ref(), slot.statistics.as_ref()),
+            None => SpanRecorder::new(None, None),
         }
     }
 
-    /// The AO passes ran in slot `index`'s frame: [`GpuMeasurements::finish`] resolves their
-    /// timestamps too.
-    pub fn mark_ao_ran(&mut self, index: usize) {
-        self.slots[index].ao_ran = true;
-    }
-
-    /// After the pass: resolves the slot's queries and copies them where they can be mapped.
-    pub fn finish(&self, encoder: &mut wgpu::CommandEncoder, index: usize) {
-        let slot = &self.slots[index];
-        if let Some(set) = &slot.timestamps {
-            // Only written queries are resolved: the shadow passes', then the AO pair where
-            // AO ran.
-            let shadow = slot.pending.map_or(0, |p| p.shadow_passes);
-            let count = ao_first(shadow) + if slot.ao_ran { 2 } else { 0 };
-            encoder.resolve_query_set(set, 0..count, &slot.resolve, TIMESTAMPS_OFFSET);
+    /// After the frame's passes: resolves the slot's written queries and copies them where
+    /// they can be mapped. `log`: what its recorder recorded.
+    pub fn finish(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        measuring: Measuring,
+        log: SpanLog,
+    ) {
+        let Measuring { id, mode, slot } = measuring;
+        let Some(index) = slot else {
+            let adapter = self.support.adapter.clone();
+            let result = PassMeasurement {
+                id,
+                mode,
+                spans: log.results(None, &adapter),
+                stats: PipelineStats::Unsupported { adapter },
+            };
+            self.push_ready(result);
+            return;
+        };
+        let slot = &mut self.slots[index];
+        slot.pending = Some(Pending { id, mode, log });
+        if let Some(set) = &slot.timestamps
+            && log.pairs() > 0
+        {
+            // Only written queries are resolved: the pairs, taken in order from 0.
+            encoder.resolve_query_set(set, 0..2 * log.pairs(), &slot.resolve, TIMESTAMPS_OFFSET);
         }
         if let Some(set) = &slot.statistics {
             encoder.resolve_query_set(set, 0..1, &slot.resolve, STATISTICS_OFFSET);
@@ -393,7 +236,7 @@ impl GpuMeasurements {
     }
 
     /// Reads every slot whose mapping has finished (call after a `device.poll`) and frees it,
-    /// oldest pass first.
+    /// oldest frame first.
     pub fn collect(&mut self) {
         let mut order: [usize; MEASUREMENT_RING] = std::array::from_fn(|i| i);
         let order = &mut order[..self.slots.len()];
@@ -436,11 +279,7 @@ impl GpuMeasurements {
 
     fn read_slot(&self, index: usize) -> Option<PassMeasurement> {
         let slot = &self.slots[index];
-        let Pending {
-            id,
-            mode,
-            shadow_passes,
-        } = slot.pending?;
+        let Pending { id, mode, log } = slot.pending?;
         let data = slot.readback.get_mapped_range(..).ok()?;
         let word = |offset: u64| -> u64 {
             let at = offset as usize;
@@ -448,35 +287,15 @@ impl GpuMeasurements {
             bytes.copy_from_slice(&data[at..at + 8]);
             u64::from_le_bytes(bytes)
         };
-        let gpu_time = if slot.timestamps.is_some() {
-            GpuTime::Measured(PassTimestamps {
-                begin: word(TIMESTAMPS_OFFSET),
-                end: word(TIMESTAMPS_OFFSET + 8),
-                period_ns: self.period_ns,
-            })
-        } else {
-            GpuTime::Unsupported {
-                adapter: self.support.adapter.clone(),
-            }
-        };
-        let shadow = (shadow_passes > 0).then(|| {
-            if slot.timestamps.is_none() {
-                return GpuTime::Unsupported {
-                    adapter: self.support.adapter.clone(),
-                };
-            }
-            let passes = shadow_passes.min(MAX_SHADOW_LAYERS as u32);
-            let at = |k: u32| TIMESTAMPS_OFFSET + u64::from(SHADOW_TIMESTAMPS_START + k) * 8;
-            let ticks: u64 = (0..passes)
-                .map(|k| word(at(2 * k + 1)).saturating_sub(word(at(2 * k))))
-                .sum();
-            let begin = word(at(0));
-            GpuTime::Measured(PassTimestamps {
-                begin,
-                end: begin + ticks,
-                period_ns: self.period_ns,
-            })
-        });
+        let mut ticks = [0u64; TIMESTAMP_COUNT as usize];
+        let written = 2 * log.pairs() as usize;
+        for (k, tick) in ticks[..written].iter_mut().enumerate() {
+            *tick = word(TIMESTAMPS_OFFSET + 8 * k as u64);
+        }
+        let timestamps = slot
+            .timestamps
+            .is_some()
+            .then_some((&ticks[..written], self.period_ns));
         let stats = if slot.statistics.is_some() {
             // Written in the order of the flags' bits, lowest first.
             PipelineStats::Measured(PipelineCounts {
@@ -490,56 +309,12 @@ impl GpuMeasurements {
                 adapter: self.support.adapter.clone(),
             }
         };
-        let ao = slot.ao_ran.then(|| {
-            if slot.timestamps.is_some() {
-                GpuTime::Measured(PassTimestamps {
-                    begin: word(TIMESTAMPS_OFFSET + 8 * u64::from(ao_first(shadow_passes))),
-                    end: word(TIMESTAMPS_OFFSET + 8 * u64::from(ao_first(shadow_passes) + 1)),
-                    period_ns: self.period_ns,
-                })
-            } else {
-                GpuTime::Unsupported {
-                    adapter: self.support.adapter.clone(),
-                }
-            }
-        });
         Some(PassMeasurement {
             id,
             mode,
-            gpu_time,
+            spans: log.results(timestamps, &self.support.adapter),
             stats,
-            shadow,
-            shadow_passes,
-            ao,
         })
-    }
-
-    fn new_id(&mut self) -> MeasurementId {
-        let id = MeasurementId(self.next_id);
-        self.next_id += 1;
-        id
-    }
-
-    fn unsupported_result(
-        &self,
-        id: MeasurementId,
-        mode: DrawMode,
-        shadow_passes: u32,
-    ) -> PassMeasurement {
-        let adapter = self.support.adapter.clone();
-        PassMeasurement {
-            id,
-            mode,
-            gpu_time: GpuTime::Unsupported {
-                adapter: adapter.clone(),
-            },
-            stats: PipelineStats::Unsupported {
-                adapter: adapter.clone(),
-            },
-            shadow: (shadow_passes > 0).then_some(GpuTime::Unsupported { adapter }),
-            shadow_passes,
-            ao: None,
-        }
     }
 
     fn push_ready(&mut self, measurement: PassMeasurement) {

@@ -4,7 +4,7 @@
 use egui_plot::{AxisHints, Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
 
 use crate::measure::TimingReport;
-use crate::render::DrawMode;
+use crate::render::{DrawMode, SCENE_SPAN};
 
 pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     let (width, height) = report.rows.first().map_or((0, 0), |r| (r.width, r.height));
@@ -32,7 +32,7 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     let noisy: Vec<&str> = report
         .rows
         .iter()
-        .filter(|r| too_noisy(spread(r.gpu_ms_median, r.gpu_ms_p95)))
+        .filter(|r| too_noisy(spread(r.scene_ms_median(), r.scene_ms_p95())))
         .map(|r| r.mode.label())
         .collect();
     if !noisy.is_empty() {
@@ -55,9 +55,9 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
             ui.end_row();
             for row in &report.rows {
                 ui.label(row.mode.label());
-                ui.label(ms(row.gpu_ms_median));
-                ui.label(ms(row.gpu_ms_p95));
-                let spread = spread(row.gpu_ms_median, row.gpu_ms_p95);
+                ui.label(ms(row.scene_ms_median()));
+                ui.label(ms(row.scene_ms_p95()));
+                let spread = spread(row.scene_ms_median(), row.scene_ms_p95());
                 let ratio = row.ratio_to_unlit.map_or_else(dash, |r| format!("{r:.2}×"));
                 if too_noisy(spread) {
                     let warn = ui.visuals().warn_fg_color;
@@ -78,26 +78,21 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     }
 }
 
-/// "Also per frame, not in the times below: shadow maps 1.2 ms (8 passes) · SSAO 0.8 ms", from
-/// the first row that measured each; `None` when the scene drew neither.
+/// "Also per frame, not in the times below: shadow 1.200 ms (8 passes) · ssao 0.800 ms (3
+/// passes)": every span besides the scene pass, from the first row that timed it (or, with
+/// none timed, the first that ran it); `None` when the frames drew nothing else.
 fn passes_besides_the_scene(report: &TimingReport) -> Option<String> {
-    let mut parts = Vec::new();
-    let shadow = report
-        .rows
-        .iter()
-        .find(|r| r.shadow_passes.is_some_and(|n| n > 0));
-    if let Some(r) = shadow {
-        let time = r
-            .shadow_gpu_ms_median
-            .map_or_else(|| "—".to_owned(), |t| format!("{t:.3} ms"));
-        parts.push(format!(
-            "shadow maps {time} ({} depth passes)",
-            r.shadow_passes.unwrap_or(0)
-        ));
-    }
-    if let Some(t) = report.rows.iter().find_map(|r| r.ao_gpu_ms_median) {
-        parts.push(format!("SSAO {t:.3} ms"));
-    }
+    let parts: Vec<String> = report
+        .span_names()
+        .into_iter()
+        .filter(|&name| name != SCENE_SPAN)
+        .filter_map(|name| {
+            let mut ran = report.rows.iter().filter_map(|r| r.span(name));
+            let first = ran.clone().next();
+            ran.find(|s| s.gpu_ms_median.is_some()).or(first)
+        })
+        .map(|span| span.label())
+        .collect();
     (!parts.is_empty()).then(|| {
         format!(
             "Also per frame, not in the times below: {}",
@@ -175,7 +170,7 @@ fn bar_chart(ui: &mut egui::Ui, report: &TimingReport) {
                 DrawMode::UnlitBaseline => egui::Color32::GRAY,
                 _ => lit,
             };
-            r.gpu_ms_median.map(|ms| {
+            r.scene_ms_median().map(|ms| {
                 Bar::new(y_of(i), ms)
                     .name(r.mode.label())
                     .fill(fill)
