@@ -12,7 +12,8 @@ median in ms and its ratio to the unlit baseline; then the invocation counts.
 
 The shadow and AO tables: the shadow passes' GPU time against map resolution (hard kernel) and
 against PCF kernel (at 2048), and the SSAO passes' time, from the rows of one lit model (Phong
-unless a model's name follows the file). Standard library only.
+unless a model's name follows the file). It reads the GPU spans' columns by name
+(`gpu_ms.scene`, `gpu_ms.shadow`, `passes.shadow`, `gpu_ms.ssao`). Standard library only.
 """
 
 import csv
@@ -46,10 +47,10 @@ def main(path):
                 cells = []
                 for m in modes:
                     r = cell.get((scene, w, h, n, m))
-                    if not r or not r["gpu_ms_median"]:
+                    if not r or not r.get("gpu_ms.scene"):
                         cells.append("n/a")
                         continue
-                    ms = float(r["gpu_ms_median"])
+                    ms = float(r["gpu_ms.scene"])
                     ratio = r["ratio_to_unlit"]
                     cells.append(f"{ms:.3g}" if m == "unlit-baseline" or not ratio
                                  else f"{ms:.3g} ({float(ratio):.2f})")
@@ -85,7 +86,7 @@ def shadows(path, model="phong"):
     adapter = rows[0]["adapter"] if rows else ""
     lit = [r for r in rows if r["model"] == model]
     off = next((r for r in lit if r["shadow_technique"] == "off" and r["ao_technique"] == "off"), None)
-    off_ms = num(off["gpu_ms_median"]) if off else None
+    off_ms = num(off["gpu_ms.scene"]) if off else None
     print(f"Adapter: {adapter}. {model.capitalize()} rows; the shadow time is all of a frame's"
           " depth passes together, the scene pass is timed on its own.\n")
 
@@ -97,13 +98,13 @@ def shadows(path, model="phong"):
                    and r["ao_technique"] == "off"), key=lambda r: int(r["shadow_resolution"]))
     for r in hard:
         side = int(r["shadow_resolution"])
-        passes = int(r["shadow_passes"] or 0)
+        passes = int(r.get("passes.shadow") or 0)
         texels = passes * side * side
-        ms = num(r["shadow_gpu_ms_median"])
+        ms = num(r.get("gpu_ms.shadow"))
         per_pass = ms / passes if ms is not None and passes else None
         per_texel = ms * 1e6 / texels if ms is not None and texels else None
         print(f"| {side} | {texels / 1e6:.1f} M | {passes} | {fmt(ms)} | {fmt(per_pass)}"
-              f" | {fmt(per_texel, 2)} | {fmt(num(r['gpu_ms_median']))} |")
+              f" | {fmt(per_texel, 2)} | {fmt(num(r['gpu_ms.scene']))} |")
     print()
 
     print("**PCF kernel at 2048** (no AO): the kernel is sampled in the scene pass\n")
@@ -116,10 +117,10 @@ def shadows(path, model="phong"):
                and r["ao_technique"] == "off"]
     kernels.sort(key=lambda r: list(taps).index(r["shadow_kernel"]) if r["shadow_kernel"] in taps else 99)
     for r in kernels:
-        ms = num(r["gpu_ms_median"])
+        ms = num(r["gpu_ms.scene"])
         extra = ms - off_ms if ms is not None and off_ms is not None else None
         print(f"| {r['shadow_kernel']} | {taps.get(r['shadow_kernel'], '?')}"
-              f" | {fmt(num(r['shadow_gpu_ms_median']))} | {fmt(ms)} | {fmt(extra)} |")
+              f" | {fmt(num(r.get('gpu_ms.shadow')))} | {fmt(ms)} | {fmt(extra)} |")
     print()
 
     print("**SSAO** (pre-pass to blur, timed on its own)\n")
@@ -127,9 +128,9 @@ def shadows(path, model="phong"):
     print("|---|---:|---:|---:|")
     for r in lit:
         if r["ao_technique"] != "off":
-            shadow = "–" if r["shadow_technique"] == "off" else fmt(num(r["shadow_gpu_ms_median"]))
-            print(f"| {r['scene']} | {fmt(num(r['ao_gpu_ms_median']))}"
-                  f" | {shadow} | {fmt(num(r['gpu_ms_median']))} |")
+            shadow = "–" if r["shadow_technique"] == "off" else fmt(num(r.get("gpu_ms.shadow")))
+            print(f"| {r['scene']} | {fmt(num(r.get('gpu_ms.ssao')))}"
+                  f" | {shadow} | {fmt(num(r['gpu_ms.scene']))} |")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ MARGIN_L, MARGIN_T, MARGIN_B, GAP = 70, 50, 60, 80
 
 def read(path):
     with open(path, newline="", encoding="utf-8") as f:
-        rows = [r for r in csv.DictReader(f) if r["gpu_ms_median"]]
+        rows = [r for r in csv.DictReader(f) if r.get("gpu_ms.scene")]
     if not rows:
         sys.exit(f"{path}: no GPU times (timestamps unsupported?), nothing to plot")
     return rows
@@ -111,7 +111,7 @@ def main():
         if n not in shown:
             continue
         key = (r["model"], n)
-        point_gpu = float(r["gpu_ms_median"])
+        point_gpu = float(r["gpu_ms.scene"])
         if (int(r["width"]), int(r["height"])) == size:
             by_vertices.setdefault(key, []).append((int(r["vertices"]), point_gpu))
         if int(r["vertices"]) == detail:
