@@ -21,7 +21,6 @@ pub mod driver;
 mod error;
 mod frame;
 pub mod gpu_errors;
-mod gpu_timing;
 mod hemicube;
 #[cfg(test)]
 mod layout_check;
@@ -37,6 +36,7 @@ mod shadow;
 pub mod shadow_preview;
 mod specialised;
 pub mod split;
+mod timing;
 mod uniforms;
 mod wireframe;
 
@@ -52,10 +52,6 @@ pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
 pub use error::RenderError;
 pub use frame::FramePlan;
-pub use gpu_timing::{
-    GpuTime, MEASUREMENT_RING, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
-    PipelineCounts, PipelineStats,
-};
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
@@ -65,5 +61,9 @@ pub use shadow::{
     ShadowUniforms,
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
+pub use timing::{
+    GpuSpan, GpuTime, MAX_TIMED_PASSES, MEASUREMENT_RING, MeasurementId, MeasurementSupport,
+    PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN,
+};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use wireframe::WireframeKind;

@@ -103,6 +103,61 @@ fn the_apps_files_import_each_other_in_no_circle() {
 }
 
 #[test]
+fn the_renderers_files_import_each_other_in_no_circle() {
+    let graph = import_graph("src/render");
+    // Read, not empty: a feature imports the frame's trait and the core's vocabulary, and the
+    // renderer its features; the core imports no feature.
+    let arrow = |from: &str, to: &str| graph[&PathBuf::from(from)].contains(&PathBuf::from(to));
+    assert!(arrow("src/render/shadow/mod.rs", "src/render/frame/feature.rs"));
+    assert!(arrow("src/render/shadow/mod.rs", "src/render/core/bind_groups.rs"));
+    assert!(arrow(
+        "src/render/renderer/features.rs",
+        "src/render/ambient_occlusion/mod.rs"
+    ));
+    for (file, imports) in &graph {
+        if file.starts_with("src/render/core") {
+            let outside: Vec<_> = imports
+                .iter()
+                .filter(|i| !i.starts_with("src/render/core"))
+                .filter(|i| !i.ends_with("error.rs") && !i.ends_with("readback.rs"))
+                .collect();
+            assert!(
+                outside.is_empty(),
+                "{} (the core) imports {outside:?}",
+                file.display()
+            );
+        }
+    }
+    let found = circles(&graph);
+    assert!(found.is_empty(), "{}", describe(&graph, &found));
+}
+
+#[test]
+fn only_the_catalogue_names_a_shader_file() {
+    // A feature asks for its own module by name (`Module::ShadowDepth`); which files a module is
+    // made of is src/render/shaders/catalogue.rs's business alone.
+    let catalogue = Path::new(ROOT).join("src/render/shaders/catalogue.rs");
+    let mut named = Vec::new();
+    for path in files("src/render", ".rs") {
+        if path == catalogue {
+            continue;
+        }
+        for (i, line) in read(&path).lines().enumerate() {
+            let code = line.trim_start();
+            if !code.starts_with("//") && code.contains(".wgsl\"") {
+                named.push(format!("{}:{}: {}", path.display(), i + 1, code));
+            }
+        }
+    }
+    assert!(
+        named.is_empty(),
+        "shader files named outside the catalogue:\n{}",
+        named.join("\n")
+    );
+    assert!(read(&catalogue).contains("\"shadow_depth.wgsl\""));
+}
+
+#[test]
 fn circles_are_every_file_of_each_loop_and_only_those() {
     let graph: BTreeMap<PathBuf, BTreeSet<PathBuf>> = [
         ("a", vec!["b"]),

@@ -26,6 +26,7 @@ use crate::render::core::bind_groups::{SceneGroup, SceneLayouts, texture_entry, 
 use crate::render::core::stage::Stage;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View};
 use crate::render::shaders::{Module, ShaderSource};
+use crate::render::timing::SpanRecorder;
 use crate::scene::{AoSettings, AoTechnique};
 use passes::{AoPipelines, AoSources, MODULES};
 use targets::SizedAo;
@@ -209,22 +210,18 @@ impl AmbientOcclusion {
         self.sized(self.last?).map(|s| s.blurred.clone())
     }
 
-    /// Records the pre-pass, SSAO and blur into `sized`'s textures.
-    fn encode(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>, sized: &SizedAo) {
+    /// Records the pre-pass, SSAO and blur into `sized`'s textures, each pass timed as the
+    /// span `ssao`.
+    fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+        sized: &SizedAo,
+    ) {
         let Some(enabled) = &self.enabled else {
             return;
         };
-        let timestamps = view.queries.and_then(|q| q.ao_timestamps);
-        let begin = timestamps.map(|(query_set, first)| wgpu::RenderPassTimestampWrites {
-            query_set,
-            beginning_of_pass_write_index: Some(first),
-            end_of_pass_write_index: None,
-        });
-        let end = timestamps.map(|(query_set, first)| wgpu::RenderPassTimestampWrites {
-            query_set,
-            beginning_of_pass_write_index: None,
-            end_of_pass_write_index: Some(first + 1),
-        });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("AmbientOcclusion::prepass"),
@@ -237,7 +234,7 @@ impl AmbientOcclusion {
                     }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: begin,
+                timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -251,22 +248,20 @@ impl AmbientOcclusion {
                 &enabled.pipelines.ssao,
                 &sized.ssao_group,
                 &sized.raw,
-                None,
             ),
             (
                 "AmbientOcclusion::blur",
                 &enabled.pipelines.blur,
                 &sized.blur_group,
                 &sized.blurred,
-                end,
             ),
         ];
-        for (label, pipeline, group, target, timestamp_writes) in fullscreen {
+        for (label, pipeline, group, target) in fullscreen {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some(label),
                 color_attachments: &[Some(colour_attachment(target))],
                 depth_stencil_attachment: None,
-                timestamp_writes,
+                timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -343,7 +338,12 @@ impl Feature for AmbientOcclusion {
 
     /// For a lit view, once per prepared frame (the window's split halves share a size, so
     /// one estimate serves both).
-    fn record_pre(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) -> bool {
+    fn record_pre(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) -> bool {
         if !self.is_on() || view.mode.lit_model().is_none() {
             return false;
         }
@@ -355,7 +355,7 @@ impl Feature for AmbientOcclusion {
             );
             return false;
         };
-        self.encode(encoder, view, sized);
+        self.encode(encoder, view, spans, sized);
         true
     }
 

@@ -10,7 +10,7 @@ use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
 use crate::render::core::stage::Stage;
 use crate::render::core::target::{Msaa, RenderTarget};
-use crate::render::gpu_timing::PassQueries;
+use crate::render::timing::SpanRecorder;
 use crate::render::shaders::{Module, ShaderSource};
 use crate::render::{DrawMode, RenderError};
 use crate::scene::{OutputMode, Scene};
@@ -77,8 +77,6 @@ pub(crate) struct View<'a> {
     pub geometry: &'a SceneGeometry,
     /// The prepared scene's output mode.
     pub output: OutputMode,
-    /// Where the view's measurement goes, when it is measured.
-    pub queries: Option<&'a PassQueries<'a>>,
 }
 
 impl View<'_> {
@@ -127,10 +125,16 @@ pub(crate) trait Feature {
         None
     }
 
-    /// [`Stage::Pre`]: records its pre-passes for `view`. Returns whether it did: a pre-pass
-    /// that ran is not recorded again for a later view of the same prepared frame, one that
-    /// did not (SSAO for an unlit view) is asked again.
-    fn record_pre(&self, _encoder: &mut wgpu::CommandEncoder, _view: &View<'_>) -> bool {
+    /// [`Stage::Pre`]: records its pre-passes for `view`, each timed by name through `spans`
+    /// (`timestamp_writes: spans.pass("NAME")`). Returns whether it did: a pre-pass that ran
+    /// is not recorded again for a later view of the same prepared frame, one that did not
+    /// (SSAO for an unlit view) is asked again.
+    fn record_pre(
+        &self,
+        _encoder: &mut wgpu::CommandEncoder,
+        _view: &View<'_>,
+        _spans: &mut SpanRecorder<'_>,
+    ) -> bool {
         false
     }
 
@@ -140,7 +144,8 @@ pub(crate) trait Feature {
         false
     }
 
-    /// [`Stage::Scene`]: draws into the open scene pass, after the scene's objects.
+    /// [`Stage::Scene`]: draws into the open scene pass, after the scene's objects (timed as
+    /// part of the scene pass).
     fn draw_in_scene(&self, _pass: &mut wgpu::RenderPass<'_>, _view: &View<'_>) {}
 
     /// [`Stage::Post`]: whether its post-pass in `mode` reads the scene pass's depth (which is
@@ -149,8 +154,15 @@ pub(crate) trait Feature {
         false
     }
 
-    /// [`Stage::Post`]: records its post-passes into `view`'s target.
-    fn record_post(&self, _encoder: &mut wgpu::CommandEncoder, _view: &View<'_>) {}
+    /// [`Stage::Post`]: records its post-passes into `view`'s target, each timed by name
+    /// through `spans`.
+    fn record_post(
+        &self,
+        _encoder: &mut wgpu::CommandEncoder,
+        _view: &View<'_>,
+        _spans: &mut SpanRecorder<'_>,
+    ) {
+    }
 
     /// Rebuilds the pipelines made from `module` (one of [`Feature::modules`]) out of
     /// `source`, already checked by naga. Pipelines not built yet are built from it later. On

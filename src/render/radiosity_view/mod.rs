@@ -21,6 +21,7 @@ use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::timing::SpanRecorder;
 use crate::render::{DrawMode, RenderError};
 use crate::scene::OutputMode;
 
@@ -214,7 +215,12 @@ impl Feature for RadiosityDraw {
     /// Direct + indirect: the solution's emission + indirect light added over the lit pass,
     /// depth-tested against it. Linear output is sRGB-encoded: added through the sRGB view,
     /// the sum is linear.
-    fn record_post(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+    fn record_post(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) {
         let (Some((pipelines, _)), Some(b)) = (&self.pipelines, &self.buffers) else {
             return;
         };
@@ -229,7 +235,8 @@ impl Feature for RadiosityDraw {
             keep_depth: false,
             srgb,
         };
-        let mut pass = target.begin_pass_with(encoder, "RadiosityDraw::indirect_pass", ops, None);
+        let timed = spans.pass("indirect");
+        let mut pass = target.begin_pass_with(encoder, "RadiosityDraw::indirect_pass", ops, timed);
         pass.set_bind_group(0, view.geometry.frame_group(), &[]);
         let v = u64::from(b.vertex_count) * VALUE_SIZE;
         pass.set_pipeline(pipelines.add(target.msaa, srgb));

@@ -11,9 +11,6 @@ use crate::render::wireframe::Wireframe;
 
 /// How many features there are: the length of [`Features::all`].
 pub(super) const COUNT: usize = 4;
-/// Their places in [`Features::all`], where the renderer must tell them apart.
-pub(super) const SHADOWS: usize = 0;
-pub(super) const AMBIENT_OCCLUSION: usize = 1;
 
 pub(super) struct Features {
     pub shadows: Shadows,

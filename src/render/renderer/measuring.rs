@@ -1,8 +1,7 @@
 //! Recording views, measured or not, and reading the measurements back.
 
 use super::Renderer;
-use super::features::{AMBIENT_OCCLUSION, SHADOWS};
-use crate::render::gpu_timing::{MeasurementId, MeasurementSupport, PassMeasurement};
+use crate::render::timing::{MeasurementId, MeasurementSupport, PassMeasurement, SpanRecorder};
 use crate::render::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::scene::Scene;
 
@@ -17,7 +16,7 @@ impl Renderer {
         mode: impl Into<DrawMode>,
         target: &RenderTarget,
     ) {
-        let recorded = self.record(encoder, mode.into(), target, None);
+        let recorded = self.record(encoder, mode.into(), target, &mut SpanRecorder::off());
         self.note_recorded(recorded);
     }
 
@@ -53,27 +52,17 @@ impl Renderer {
         target: &RenderTarget,
     ) -> Option<MeasurementId> {
         let mode = mode.into();
-        let shadow_passes = if self.frame.pre_recorded[SHADOWS] {
-            0
-        } else {
-            self.features.shadows.depth_passes().len() as u32
-        };
-        let Some((id, slot)) = self.measurements.begin(mode, shadow_passes) else {
+        let Some(measuring) = self.measurements.begin(mode) else {
             self.encode_mode(encoder, mode, target);
             return None;
         };
-        match slot {
-            Some(slot) => {
-                let queries = self.measurements.queries(slot);
-                let recorded = self.record(encoder, mode, target, Some(&queries));
-                if recorded[AMBIENT_OCCLUSION] {
-                    self.measurements.mark_ao_ran(slot);
-                }
-                self.measurements.finish(encoder, slot);
-                self.note_recorded(recorded);
-            }
-            None => self.encode_mode(encoder, mode, target),
+        let id = measuring.id;
+        let mut spans = self.measurements.recorder(&measuring);
+        let recorded = self.record(encoder, mode, target, &mut spans);
+        if let Some(log) = spans.into_log() {
+            self.measurements.finish(encoder, measuring, log);
         }
+        self.note_recorded(recorded);
         Some(id)
     }
 

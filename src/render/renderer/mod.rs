@@ -27,7 +27,7 @@ use super::core::target::Msaa;
 use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::frame::SceneGeometry;
-use super::gpu_timing::GpuMeasurements;
+use super::timing::GpuMeasurements;
 use super::pipelines::{Pipelines, scene_layout};
 use super::shadow::ShadowMapView;
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};

@@ -7,7 +7,7 @@ use super::features::COUNT;
 use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
 use crate::render::frame::{Objects, View, runs_in};
-use crate::render::gpu_timing::PassQueries;
+use crate::render::timing::{SCENE_SPAN, SpanRecorder};
 use crate::render::{DrawMode, RenderTarget};
 use crate::shading::Evaluation;
 
@@ -15,14 +15,15 @@ use crate::shading::Evaluation;
 pub(super) type PreRecorded = [bool; COUNT];
 
 impl Renderer {
-    /// Records `mode` into `target`, timed in `queries` where given; returns the features
-    /// whose pre-passes this view recorded. Creates nothing.
+    /// Records `mode` into `target`, each pass timed by name through `spans` (a recorder that
+    /// times nothing for an unmeasured view); returns the features whose pre-passes this view
+    /// recorded. Creates nothing.
     pub(super) fn record(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         mode: DrawMode,
         target: &RenderTarget,
-        queries: Option<&PassQueries<'_>>,
+        spans: &mut SpanRecorder<'_>,
     ) -> PreRecorded {
         let size = [target.width, target.height];
         if size != self.frame.size {
@@ -39,19 +40,18 @@ impl Renderer {
             mode,
             geometry: &self.geometry,
             output: self.constants.output,
-            queries,
         };
         let features = self.features.all();
         let mut recorded = [false; COUNT];
         for (i, feature) in features.iter().enumerate() {
             if runs_in(*feature, Stage::Pre) && !self.frame.pre_recorded[i] {
-                recorded[i] = feature.record_pre(encoder, &view);
+                recorded[i] = feature.record_pre(encoder, &view, spans);
             }
         }
-        self.record_scene_pass(encoder, &view);
+        self.record_scene_pass(encoder, &view, spans);
         for feature in features {
             if runs_in(feature, Stage::Post) {
-                feature.record_post(encoder, &view);
+                feature.record_post(encoder, &view, spans);
             }
         }
         recorded
@@ -59,7 +59,12 @@ impl Renderer {
 
     /// The scene pass: cleared to the background, every object with its pass's pipeline (the
     /// lit ones with the mode's model), then what the features draw in it.
-    fn record_scene_pass(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+    fn record_scene_pass(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) {
         let features = self.features.all();
         let mode = view.mode;
         let bg = self.background;
@@ -77,10 +82,8 @@ impl Renderer {
                 .any(|f| runs_in(*f, Stage::Post) && f.reads_scene_depth(mode)),
             srgb: false,
         };
-        let (timestamps, statistics) = match view.queries {
-            Some(q) => (q.timestamps.clone(), q.statistics),
-            None => (None, None),
-        };
+        let timestamps = spans.pass(SCENE_SPAN);
+        let statistics = spans.statistics();
         let target = view.target;
         let mut pass = target.begin_pass_with(encoder, "Renderer::scene_pass", ops, timestamps);
         if let Some(set) = statistics {

@@ -26,6 +26,7 @@ use super::core::bind_groups::{SceneGroup, SceneLayouts};
 use super::core::stage::Stage;
 use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
 use super::shaders::{Module, ShaderSource};
+use super::timing::SpanRecorder;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
@@ -282,16 +283,18 @@ impl Shadows {
 
     /// Begins `pass`'s depth pass, cleared to the far plane, with its pipeline and groups 0 and
     /// 2 set; the caller sets group 1 and draws the casting objects.
-    fn begin_pass<'e>(
+    fn begin_pass<'e, 's: 'e>(
         &'e self,
         encoder: &'e mut wgpu::CommandEncoder,
         pass: ShadowPass,
         frame: &'e wgpu::BindGroup,
-        timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
+        spans: &mut SpanRecorder<'s>,
     ) -> Option<wgpu::RenderPass<'e>> {
         let maps = self.maps.as_ref()?;
         let view = maps.layer_views.get(pass.layer as usize)?;
         let pipeline = self.depth.get(self.cull)?;
+        // Asked for only once the pass will run: a pair taken must be written.
+        let timestamp_writes = spans.pass("shadow");
         let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("Renderer::shadow_pass"),
             color_attachments: &[],
@@ -313,13 +316,17 @@ impl Shadows {
         Some(render_pass)
     }
 
-    /// Records every depth pass of the frame: the casting objects, drawn into each layer.
-    /// Timed in the view's measurement where it has one.
-    fn encode(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) {
+    /// Records every depth pass of the frame: the casting objects, drawn into each layer, each
+    /// pass timed as the span `shadow`.
+    fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) {
         let frame = view.geometry.frame_group();
-        for (k, &pass) in self.depth_passes().iter().enumerate() {
-            let timestamps = view.queries.and_then(|q| q.shadow_writes(k as u32));
-            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, timestamps) else {
+        for &pass in self.depth_passes() {
+            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, spans) else {
                 continue;
             };
             for (draw, mesh) in view.geometry.draws(Objects::Casters) {
@@ -382,8 +389,13 @@ impl Feature for Shadows {
     }
 
     /// The maps, for every view alike: the first view of a frame draws them.
-    fn record_pre(&self, encoder: &mut wgpu::CommandEncoder, view: &View<'_>) -> bool {
-        self.encode(encoder, view);
+    fn record_pre(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) -> bool {
+        self.encode(encoder, view, spans);
         true
     }
 
