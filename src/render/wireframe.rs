@@ -131,7 +131,7 @@ impl Feature for Wireframe {
             return;
         };
         pass.set_pipeline(pipeline);
-        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
+        view.geometry.bind_frame(pass);
         for (draw, mesh) in view.geometry.draws(Objects::Lit) {
             view.geometry.bind_object(pass, draw);
             match self.kind {

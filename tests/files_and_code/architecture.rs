@@ -108,8 +108,14 @@ fn the_renderers_files_import_each_other_in_no_circle() {
     // Read, not empty: a feature imports the frame's trait and the core's vocabulary, and the
     // renderer its features; the core imports no feature.
     let arrow = |from: &str, to: &str| graph[&PathBuf::from(from)].contains(&PathBuf::from(to));
-    assert!(arrow("src/render/shadow/mod.rs", "src/render/frame/feature.rs"));
-    assert!(arrow("src/render/shadow/mod.rs", "src/render/core/bind_groups.rs"));
+    assert!(arrow(
+        "src/render/shadow/mod.rs",
+        "src/render/frame/feature.rs"
+    ));
+    assert!(arrow(
+        "src/render/shadow/mod.rs",
+        "src/render/core/bind_groups.rs"
+    ));
     assert!(arrow(
         "src/render/renderer/features.rs",
         "src/render/ambient_occlusion/mod.rs"

@@ -13,8 +13,11 @@
 //! face), and a path the code writes relative to the module (`part::Item`, how a `mod.rs`
 //! names its own parts' types). So a part that takes a shared item from its folder's `mod.rs`
 //! (`use super::…`) is no circle with the folder's face, while two parts that import each
-//! other are, and so is a `mod.rs` whose own private `use part::…` closes a loop. This is how
-//! `farm-studio look` reads Rust: both find the same circles.
+//! other are, and so is a `mod.rs` whose own private `use part::…` closes a loop.
+//!
+//! A name a face hands on is followed to where it is defined: `use crate::render::frame::Feature`
+//! is an arrow to `frame/feature.rs` (whose item it is), not to `frame/mod.rs`, so a loop
+//! through a re-export is a circle too.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -26,6 +29,7 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 /// `dir` is a key; arrows to files outside it, and to itself, are left out.
 pub fn import_graph(dir: &str) -> BTreeMap<PathBuf, BTreeSet<PathBuf>> {
     let modules = modules();
+    let handed_on = reexports(&modules);
     let mut graph = BTreeMap::new();
     for (module, file) in &modules {
         if !file.starts_with(dir) {
@@ -34,8 +38,9 @@ pub fn import_graph(dir: &str) -> BTreeMap<PathBuf, BTreeSet<PathBuf>> {
         let text = std::fs::read_to_string(Path::new(ROOT).join(file))
             .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
         let arrows: BTreeSet<PathBuf> = named_paths(&tokens(&code_only(&text)), module, &modules)
-            .iter()
-            .filter_map(|path| file_of(&modules, path))
+            .into_iter()
+            .map(|path| defined_at(path, &handed_on, &modules))
+            .filter_map(|path| file_of(&modules, &path))
             .filter(|target| target.starts_with(dir) && *target != file)
             .cloned()
             .collect();
@@ -181,6 +186,68 @@ fn path_attributes(module: &[String], file: &Path) -> Vec<(Vec<String>, PathBuf)
         }
     }
     found
+}
+
+/// Every name a module hands on with `pub use` (or `pub(crate) use`): `[module…, name]` and
+/// the absolute path it stands for. Globs are left out.
+fn reexports(modules: &BTreeMap<Vec<String>, PathBuf>) -> BTreeMap<Vec<String>, Vec<String>> {
+    let mut handed_on = BTreeMap::new();
+    for (module, file) in modules {
+        let Ok(text) = std::fs::read_to_string(Path::new(ROOT).join(file)) else {
+            continue;
+        };
+        let tokens = tokens(&code_only(&text));
+        let mut i = 0;
+        while i < tokens.len() {
+            let public = i > 0 && (tokens[i - 1] == "pub" || tokens[i - 1] == ")");
+            if tokens[i] != "use" || !public {
+                i += 1;
+                continue;
+            }
+            let mut trees = Vec::new();
+            i = use_tree(&tokens, i + 1, Vec::new(), &mut trees);
+            for (path, alias) in trees {
+                let Some(alias) = alias else { continue };
+                // `pub use part::Item` names the module's own part; `crate::`, `super::` as
+                // anywhere.
+                let target = absolute(&path, module, &BTreeMap::new()).unwrap_or_else(|| {
+                    let mut child = module.clone();
+                    child.extend(path.iter().cloned());
+                    child
+                });
+                let mut name = module.clone();
+                name.push(alias);
+                if name != target {
+                    handed_on.insert(name, target);
+                }
+            }
+        }
+    }
+    handed_on
+}
+
+/// `path` with every handed-on name replaced by where it is defined (a few hops at most).
+fn defined_at(
+    mut path: Vec<String>,
+    handed_on: &BTreeMap<Vec<String>, Vec<String>>,
+    modules: &BTreeMap<Vec<String>, PathBuf>,
+) -> Vec<String> {
+    for _ in 0..8 {
+        // The module the path is in, then the name after it.
+        let Some(n) = (1..path.len())
+            .rev()
+            .find(|&n| modules.contains_key(&path[..n]))
+        else {
+            break;
+        };
+        let Some(target) = handed_on.get(&path[..=n]) else {
+            break;
+        };
+        let mut followed = target.clone();
+        followed.extend(path[n + 1..].iter().cloned());
+        path = followed;
+    }
+    path
 }
 
 /// The file of the longest prefix of `path` that is a module.

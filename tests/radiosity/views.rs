@@ -301,3 +301,32 @@ fn a_new_solution_on_the_same_mesh_creates_nothing_and_a_new_mesh_does() {
     let image = draw(&mut renderer, &scene, DrawMode::RadiosityPatches, Msaa::Off);
     assert_pixel(&image, (SIZE / 2, SIZE / 2), [0.5 * 255.0; 3], "new mesh");
 }
+
+#[test]
+fn the_indirect_pass_is_timed_as_a_span_of_its_own() {
+    // The post-pass names its span ("indirect"); nothing in the measurement code knows it.
+    let mut renderer = common::renderer();
+    let scene = plane_scene(2, OutputMode::Linear, 1.0);
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let grey = solution(&mesh, |_| Vec3::splat(0.3), |_| Vec3::splat(0.1));
+    renderer.set_radiosity(&frame(&mesh, grey));
+    let target = RenderTarget::new(&common::gpu().device, SIZE, SIZE, Msaa::Off).expect("target");
+    let spans_of = |renderer: &mut Renderer, mode: DrawMode| {
+        renderer
+            .render_measured(&scene, mode, &target)
+            .expect("render");
+        let measured: Vec<_> = renderer.wait_measurements().expect("wait").collect();
+        let last = measured.last().expect("a measurement");
+        last.spans
+            .iter()
+            .map(|s| (s.name, s.passes))
+            .collect::<Vec<_>>()
+    };
+    let lit = spans_of(&mut renderer, DrawMode::Lit(ShadingModel::Lambert));
+    assert_eq!(lit, vec![("scene", 1)], "a lit view has no indirect pass");
+    let both = spans_of(
+        &mut renderer,
+        DrawMode::LitPlusIndirect(ShadingModel::Lambert),
+    );
+    assert_eq!(both, vec![("scene", 1), ("indirect", 1)]);
+}

@@ -172,6 +172,31 @@ impl WindowGpu {
         .flatten()
     }
 
+    /// The renderer's shadow maps: a `D2Array` view of its depth array and the first layer of
+    /// light `light` (a point light's six faces follow it in `scene::CUBE_FACES` order).
+    /// `None` while the renderer has no maps (shadows off, or not yet drawn), or the light
+    /// cast no shadow in the last frame.
+    pub fn shadow_maps(&self, light: usize) -> Option<(wgpu::TextureView, u32)> {
+        self.with_ref(|res| {
+            let maps = res.renderer.shadow_map()?;
+            let layers = maps.layers_of(light)?;
+            Some((maps.array_view.clone(), layers.first_layer))
+        })
+        .flatten()
+    }
+
+    /// Layer `layer` of `depth_maps` drawn as grey, and egui's id for the image
+    /// (`shadow_map_image.rs`); `Ok(None)` when there is no depth array to draw from.
+    pub fn shadow_map_image(
+        &self,
+        depth_maps: Option<&wgpu::TextureView>,
+        layer: u32,
+        shading: crate::render::shadow_preview::DepthShading,
+    ) -> Result<Option<egui::TextureId>, String> {
+        self.shadow_map_images
+            .image(&self.render_state, depth_maps, layer, shading)
+    }
+
     /// Rebuilds every pipeline of the window's that uses `files`, from `set` (live shader
     /// editing): the viewport's renderer, its compositor and the shadow-map preview; and takes
     /// a changed hemicube for the next radiosity solve. One report for all of them.

@@ -6,7 +6,6 @@ use std::sync::Mutex;
 
 use egui_wgpu::wgpu;
 
-use super::WindowGpu;
 use crate::render::shadow_preview::{DepthShading, ShadowPreview};
 
 /// The preview pass and egui's id for its texture; made when the window first shows a map.
@@ -43,28 +42,14 @@ impl ShadowMapImages {
         });
         preview.pass.reload(device, set, files)
     }
-}
-
-impl WindowGpu {
-    /// The renderer's shadow maps: a `D2Array` view of its depth array and the first layer of
-    /// light `light` (a point light's six faces follow it in `scene::CUBE_FACES` order).
-    /// `None` while the renderer has no maps (shadows off, or not yet drawn), or the light
-    /// cast no shadow in the last frame.
-    pub fn shadow_maps(&self, light: usize) -> Option<(wgpu::TextureView, u32)> {
-        self.with_ref(|res| {
-            let maps = res.renderer.shadow_map()?;
-            let layers = maps.layers_of(light)?;
-            Some((maps.array_view.clone(), layers.first_layer))
-        })
-        .flatten()
-    }
 
     /// Draws layer `layer` of `depth_maps` as grey and returns egui's id for the image:
     /// `Ok(None)` when there is no depth array to draw from. The image is last frame's map
     /// (this pass is submitted before the frame that renders the new one), which a person
     /// cannot tell apart.
-    pub fn shadow_map_image(
+    pub fn image(
         &self,
+        render_state: &egui_wgpu::RenderState,
         depth_maps: Option<&wgpu::TextureView>,
         layer: u32,
         shading: DepthShading,
@@ -72,9 +57,8 @@ impl WindowGpu {
         let Some(depth_maps) = depth_maps else {
             return Ok(None);
         };
-        let (device, queue) = (&self.render_state.device, &self.render_state.queue);
+        let (device, queue) = (&render_state.device, &render_state.queue);
         let mut guard = self
-            .shadow_map_images
             .state
             .lock()
             .map_err(|_| "the shadow-map preview failed earlier".to_owned())?;
@@ -93,7 +77,7 @@ impl WindowGpu {
         let Some(output) = preview.pass.output().cloned() else {
             return Ok(None);
         };
-        let mut renderer = self.render_state.renderer.write();
+        let mut renderer = render_state.renderer.write();
         let id = match &preview.registered {
             Some((id, view)) if *view == output => *id,
             Some((id, _)) => {

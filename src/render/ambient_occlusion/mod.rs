@@ -29,7 +29,7 @@ use crate::render::shaders::{Module, ShaderSource};
 use crate::render::timing::SpanRecorder;
 use crate::scene::{AoSettings, AoTechnique};
 use passes::{AoPipelines, AoSources, MODULES};
-use targets::SizedAo;
+use targets::{SizedAo, apply_group};
 pub use uniforms::{AoApplyUniforms, AoUniforms};
 
 /// Target sizes whose AO textures are kept (the window's view, a split view's, a thumbnail).
@@ -59,29 +59,6 @@ pub(crate) struct AmbientOcclusion {
     kept: Vec<SizedAo>,
     /// The size the prepared frame draws at: what [`AmbientOcclusion::texture_view`] shows.
     last: Option<[u32; 2]>,
-}
-
-/// The AO group with `ao` as A.
-fn apply_group(
-    creator: &mut Creator<'_>,
-    layout: &wgpu::BindGroupLayout,
-    ao: &wgpu::TextureView,
-    apply: &wgpu::Buffer,
-) -> wgpu::BindGroup {
-    creator.bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("AmbientOcclusion::apply_group"),
-        layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::TextureView(ao),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: apply.as_entire_binding(),
-            },
-        ],
-    })
 }
 
 impl AmbientOcclusion {

@@ -84,7 +84,7 @@ impl SizedAo {
                 },
             ],
         });
-        let apply_group = super::apply_group(creator, apply_layout, &blurred, apply_buffer);
+        let apply_group = apply_group(creator, apply_layout, &blurred, apply_buffer);
         Self {
             width,
             height,
@@ -97,4 +97,27 @@ impl SizedAo {
             apply_group,
         }
     }
+}
+
+/// The AO group with `ao` as A.
+pub fn apply_group(
+    creator: &mut Creator<'_>,
+    layout: &wgpu::BindGroupLayout,
+    ao: &wgpu::TextureView,
+    apply: &wgpu::Buffer,
+) -> wgpu::BindGroup {
+    creator.bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("AmbientOcclusion::apply_group"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(ao),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: apply.as_entire_binding(),
+            },
+        ],
+    })
 }

@@ -5,7 +5,7 @@
 
 use crate::render::RenderError;
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::SceneLayouts;
+use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
 use crate::render::markers::{BOXES_PER_MARKER, marker_boxes};
 use crate::render::mesh_cache::{GpuMesh, MeshCache};
 use crate::render::uniforms::{FrameUniforms, ObjectUniforms};
@@ -166,9 +166,9 @@ impl SceneGeometry {
         });
     }
 
-    /// Group 0: the frame uniforms.
-    pub fn frame_group(&self) -> &wgpu::BindGroup {
-        &self.frame_group
+    /// Sets the frame uniforms' group ([`SceneGroup::Frame`]).
+    pub fn bind_frame(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(SceneGroup::Frame.index(), &self.frame_group, &[]);
     }
 
     /// The draws `which` selects, each with its mesh's buffers (a mesh the device refused is
@@ -180,16 +180,16 @@ impl SceneGeometry {
             .filter_map(|d| Some((d, self.meshes.get(&d.mesh)?)))
     }
 
-    /// Sets group 1 to `draw`'s object uniforms.
+    /// Sets the object uniforms' group ([`SceneGroup::Object`]) to `draw`'s slot.
     pub fn bind_object(&self, pass: &mut wgpu::RenderPass<'_>, draw: &Draw) {
         let offset = draw.slot * OBJECT_SLOT_SIZE as u32;
-        pass.set_bind_group(1, &self.object_group, &[offset]);
+        pass.set_bind_group(SceneGroup::Object.index(), &self.object_group, &[offset]);
     }
 
-    /// Draws the objects `which` selects with their smooth (indexed) meshes, with groups 0
-    /// and 1 set; the pass's pipeline and its other groups are the caller's.
+    /// Draws the objects `which` selects with their smooth (indexed) meshes, with the frame
+    /// and object groups set; the pass's pipeline and its other groups are the caller's.
     pub fn draw_indexed(&self, pass: &mut wgpu::RenderPass<'_>, which: Objects) {
-        pass.set_bind_group(0, &self.frame_group, &[]);
+        self.bind_frame(pass);
         for (draw, mesh) in self.draws(which) {
             self.bind_object(pass, draw);
             draw_mesh(pass, mesh);

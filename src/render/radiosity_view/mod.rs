@@ -122,7 +122,7 @@ impl RadiosityDraw {
             return false;
         };
         pass.set_pipeline(pipelines.solution(view.target.msaa));
-        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
+        view.geometry.bind_frame(pass);
         let (v, flat) = (u64::from(b.vertex_count), 3 * u64::from(b.triangle_count));
         if smooth {
             pass.set_vertex_buffer(0, b.positions.slice(..v * VALUE_SIZE));
@@ -237,7 +237,7 @@ impl Feature for RadiosityDraw {
         };
         let timed = spans.pass("indirect");
         let mut pass = target.begin_pass_with(encoder, "RadiosityDraw::indirect_pass", ops, timed);
-        pass.set_bind_group(0, view.geometry.frame_group(), &[]);
+        view.geometry.bind_frame(&mut pass);
         let v = u64::from(b.vertex_count) * VALUE_SIZE;
         pass.set_pipeline(pipelines.add(target.msaa, srgb));
         pass.set_vertex_buffer(0, b.positions.slice(..v));

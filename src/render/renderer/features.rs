@@ -27,7 +27,10 @@ impl Features {
         creator: &mut Creator<'_>,
         queue: &wgpu::Queue,
         layouts: &SceneLayouts,
-        scene_layout: impl FnOnce(&mut Creator<'_>, &[(SceneGroup, &wgpu::BindGroupLayout)]) -> wgpu::PipelineLayout,
+        scene_layout: impl FnOnce(
+            &mut Creator<'_>,
+            &[(SceneGroup, &wgpu::BindGroupLayout)],
+        ) -> wgpu::PipelineLayout,
     ) -> (Self, wgpu::PipelineLayout) {
         let shadows = Shadows::new(creator, layouts);
         let ao = AmbientOcclusion::new(creator, queue);

@@ -27,15 +27,15 @@ use super::core::target::Msaa;
 use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::frame::SceneGeometry;
-use super::timing::GpuMeasurements;
 use super::pipelines::{Pipelines, scene_layout};
 use super::shadow::ShadowMapView;
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
+use super::timing::GpuMeasurements;
 use super::wireframe::WireframeKind;
-use features::Features;
 use super::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::radiosity::RadiosityFrame;
 use crate::scene::Scene;
+use features::Features;
 
 pub use super::frame::geometry::MAX_OBJECTS;
 
@@ -165,7 +165,9 @@ impl Renderer {
     /// (nothing is created). A solution that does not fit its mesh is logged and not shown.
     pub fn set_radiosity(&mut self, frame: &RadiosityFrame) {
         let mut creator = Creator::new(&self.device, &mut self.created);
-        self.features.radiosity.set(&mut creator, &self.queue, frame);
+        self.features
+            .radiosity
+            .set(&mut creator, &self.queue, frame);
     }
 
     /// Forgets the solution: the radiosity modes draw the objects black again, and

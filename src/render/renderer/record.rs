@@ -89,7 +89,7 @@ impl Renderer {
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }
-        pass.set_bind_group(0, self.geometry.frame_group(), &[]);
+        self.geometry.bind_frame(&mut pass);
         for feature in features {
             if let (Some((group, _)), Some(bind_group)) =
                 (feature.scene_layout(), feature.scene_group(view.size()))

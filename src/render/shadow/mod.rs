@@ -24,7 +24,7 @@ use super::RenderError;
 use super::core::Creator;
 use super::core::bind_groups::{SceneGroup, SceneLayouts};
 use super::core::stage::Stage;
-use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
+use super::frame::{Feature, FeaturePass, Objects, Prepare, SceneGeometry, View, draw_mesh};
 use super::shaders::{Module, ShaderSource};
 use super::timing::SpanRecorder;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
@@ -287,7 +287,7 @@ impl Shadows {
         &'e self,
         encoder: &'e mut wgpu::CommandEncoder,
         pass: ShadowPass,
-        frame: &'e wgpu::BindGroup,
+        geometry: &SceneGeometry,
         spans: &mut SpanRecorder<'s>,
     ) -> Option<wgpu::RenderPass<'e>> {
         let maps = self.maps.as_ref()?;
@@ -311,7 +311,7 @@ impl Shadows {
             multiview_mask: None,
         });
         render_pass.set_pipeline(pipeline);
-        render_pass.set_bind_group(0, frame, &[]);
+        geometry.bind_frame(&mut render_pass);
         render_pass.set_bind_group(2, &self.layer_bind_group, &[pass.offset]);
         Some(render_pass)
     }
@@ -324,9 +324,8 @@ impl Shadows {
         view: &View<'_>,
         spans: &mut SpanRecorder<'_>,
     ) {
-        let frame = view.geometry.frame_group();
         for &pass in self.depth_passes() {
-            let Some(mut render_pass) = self.begin_pass(encoder, pass, frame, spans) else {
+            let Some(mut render_pass) = self.begin_pass(encoder, pass, view.geometry, spans) else {
                 continue;
             };
             for (draw, mesh) in view.geometry.draws(Objects::Casters) {

@@ -18,8 +18,8 @@ use super::measurement::{
     MeasurementId, MeasurementSupport, PassMeasurement, PipelineCounts, PipelineStats,
 };
 use super::spans::{MAX_TIMED_PASSES, SpanLog, SpanRecorder};
-use crate::render::draw_mode::DrawMode;
 use crate::render::core::Creator;
+use crate::render::draw_mode::DrawMode;
 
 /// Measured frames that can be in flight (encoded, submitted or being read back) at once.
 pub const MEASUREMENT_RING: usize = 4;
