@@ -5,9 +5,9 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::RenderTarget;
 use super::core::Creator;
 use super::shaders::{Module, ShaderReload, ShaderSet, embedded_source};
+use crate::render::core::target::RenderTarget;
 
 /// What the composite shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -1,6 +1,6 @@
 //! Getting a device without a window: for the command line and the tests.
 
-use super::RenderError;
+use crate::render::error::RenderError;
 
 /// Features the renderer uses when the adapter has them; none is required.
 pub fn optional_features() -> wgpu::Features {

@@ -3,9 +3,9 @@
 
 use std::collections::HashMap;
 
-use super::RenderError;
 use super::core::Creator;
 use super::core::vertex::{indexed_vertices, per_face_vertices};
+use crate::render::error::RenderError;
 use crate::scene::MeshKind;
 
 /// Meshes kept beyond those the current scene uses, so switching detail back and forth is cheap.

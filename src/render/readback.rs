@@ -1,6 +1,6 @@
 //! Copying a texture back to the CPU, for screenshots, the command line and tests.
 
-use super::RenderError;
+use crate::render::error::RenderError;
 
 /// Reads an RGBA8 texture into an image. Rows are copied with the padded stride wgpu requires
 /// and unpadded here.

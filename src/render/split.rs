@@ -8,10 +8,15 @@ use glam::Vec3;
 
 use super::composite::Compositor;
 use super::core::{Creator, ResourceCounts};
-use super::{
-    CompositeMode, DrawMode, FramePlan, MeasurementId, Msaa, RenderError, RenderTarget, Renderer,
-    read_texture_rgba,
-};
+use crate::render::composite::CompositeMode;
+use crate::render::core::target::Msaa;
+use crate::render::core::target::RenderTarget;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
+use crate::render::frame::FramePlan;
+use crate::render::readback::read_texture_rgba;
+use crate::render::renderer::Renderer;
+use crate::render::timing::MeasurementId;
 use crate::scene::Scene;
 
 /// What B shows this frame.
@@ -316,9 +321,9 @@ impl ViewTargets {
     pub fn reload_shaders(
         &mut self,
         device: &wgpu::Device,
-        set: &crate::render::ShaderSet,
+        set: &crate::render::shaders::ShaderSet,
         files: &[String],
-    ) -> crate::render::ShaderReload {
+    ) -> crate::render::shaders::ShaderReload {
         let mut creator = Creator::new(device, &mut self.created);
         self.compositor.reload(&mut creator, set, files)
     }

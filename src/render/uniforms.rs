@@ -154,7 +154,7 @@ mod tests {
     #[test]
     fn the_wgsl_structs_have_the_rust_layouts() {
         use crate::render::shaders::{Module, embedded_source};
-        let source = embedded_source(Module::Scene(crate::render::PassKind::Lit(
+        let source = embedded_source(Module::Scene(crate::render::core::PassKind::Lit(
             crate::shading::ShadingModel::CookTorrance,
         )))
         .source;

@@ -2,13 +2,13 @@
 //! shaded picture, in the scene pass after the objects. Line polygon mode where the adapter has
 //! it, else a barycentric-edge shader on the per-face mesh. Pipelines built at start-up.
 
-use super::RenderError;
 use super::core::Creator;
 use super::core::pipeline_style::{PipelineStyle, descriptor};
 use super::core::stage::Stage;
 use super::core::target::Msaa;
 use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
 use super::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::error::RenderError;
 
 /// How the overlay is drawn on this adapter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

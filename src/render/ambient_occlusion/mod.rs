@@ -20,10 +20,10 @@ mod uniforms;
 
 use glam::Vec4;
 
-use crate::render::RenderError;
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts, texture_entry, uniform_entry};
 use crate::render::core::stage::Stage;
+use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View};
 use crate::render::shaders::{Module, ShaderSource};
 use crate::render::timing::SpanRecorder;

@@ -10,9 +10,10 @@ use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
 use crate::render::core::stage::Stage;
 use crate::render::core::target::{Msaa, RenderTarget};
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
 use crate::render::shaders::{Module, ShaderSource};
 use crate::render::timing::SpanRecorder;
-use crate::render::{DrawMode, RenderError};
 use crate::scene::{OutputMode, Scene};
 
 use super::geometry::SceneGeometry;

@@ -3,9 +3,9 @@
 //! buffers. Every pass that draws the scene's objects — the scene pass, the shadow maps' depth
 //! passes, SSAO's pre-pass, the wireframe — draws them from here.
 
-use crate::render::RenderError;
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
+use crate::render::error::RenderError;
 use crate::render::markers::{BOXES_PER_MARKER, marker_boxes};
 use crate::render::mesh_cache::{GpuMesh, MeshCache};
 use crate::render::uniforms::{FrameUniforms, ObjectUniforms};

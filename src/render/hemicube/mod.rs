@@ -27,10 +27,10 @@ use glam::Vec3;
 use delta_factors::{FaceLayout, delta_form_factors};
 use pass::HemicubePass;
 
-use super::RenderError;
 use super::core::{Creator, ResourceCounts};
 use super::shaders::{Module, ShaderSource, embedded_source};
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError};
+use crate::render::error::RenderError;
 use crate::scene::{FormFactorMethod, HEMICUBE_RESOLUTIONS};
 
 /// Form factors from a GPU hemicube, for one [`PatchMesh`].
@@ -66,7 +66,7 @@ impl HemicubeFormFactors {
     }
 
     /// As [`HemicubeFormFactors::new`], with the hemicube module from `source` (live editing:
-    /// the window's shader set, composed and checked by [`crate::render::ShaderSet::compose`]).
+    /// the window's shader set, composed and checked by [`crate::render::shaders::ShaderSet::compose`]).
     pub fn with_source(
         device: &wgpu::Device,
         queue: &wgpu::Queue,

@@ -9,8 +9,8 @@ use bytemuck::{Pod, Zeroable};
 use super::delta_factors::FaceLayout;
 use super::views::FaceUniforms;
 use crate::radiosity::PatchMesh;
-use crate::render::RenderError;
 use crate::render::core::Creator;
+use crate::render::error::RenderError;
 
 const ID_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

@@ -19,10 +19,11 @@ use crate::radiosity::{PatchMesh, RadiosityFrame, Solution};
 use crate::render::core::Creator;
 use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
-use crate::render::{DrawMode, RenderError};
 use crate::scene::OutputMode;
 
 struct PatchBuffers {

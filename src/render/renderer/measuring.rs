@@ -1,8 +1,11 @@
 //! Recording views, measured or not, and reading the measurements back.
 
 use super::Renderer;
+use crate::render::core::target::RenderTarget;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
+use crate::render::frame::FramePlan;
 use crate::render::timing::{MeasurementId, MeasurementSupport, PassMeasurement, SpanRecorder};
-use crate::render::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::scene::Scene;
 
 impl Renderer {

@@ -32,8 +32,11 @@ use super::shadow::ShadowMapView;
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::timing::GpuMeasurements;
 use super::wireframe::WireframeKind;
-use super::{DrawMode, FramePlan, RenderError, RenderTarget};
 use crate::radiosity::RadiosityFrame;
+use crate::render::core::target::RenderTarget;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
+use crate::render::frame::FramePlan;
 use crate::scene::Scene;
 use features::Features;
 

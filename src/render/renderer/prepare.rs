@@ -3,8 +3,9 @@
 use super::{FrameState, Renderer};
 use crate::render::core::{Creator, PassKind};
 use crate::render::draw_constants::DrawConstants;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
 use crate::render::frame::{FramePlan, Objects, Prepare};
-use crate::render::{DrawMode, RenderError};
 use crate::scene::Scene;
 
 impl Renderer {

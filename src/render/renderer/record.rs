@@ -6,9 +6,10 @@ use super::Renderer;
 use super::features::COUNT;
 use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
+use crate::render::core::target::RenderTarget;
+use crate::render::draw_mode::DrawMode;
 use crate::render::frame::{Objects, View, runs_in};
 use crate::render::timing::{SCENE_SPAN, SpanRecorder};
-use crate::render::{DrawMode, RenderTarget};
 use crate::shading::Evaluation;
 
 /// Which features recorded their pre-passes in one view (by `Features::all` index).
@@ -105,8 +106,10 @@ impl Renderer {
                 continue;
             }
             let lit_model = mode.lit_model().filter(|_| draw.lit);
-            let kind =
-                lit_model.map_or(crate::render::PassKind::Unlit, crate::render::PassKind::Lit);
+            let kind = lit_model.map_or(
+                crate::render::core::PassKind::Unlit,
+                crate::render::core::PassKind::Lit,
+            );
             pass.set_pipeline(self.pipeline(kind, target.msaa));
             self.geometry.bind_object(&mut pass, draw);
             if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {

@@ -20,13 +20,13 @@ mod uniforms;
 
 pub use uniforms::{LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightUniform, ShadowUniforms};
 
-use super::RenderError;
 use super::core::Creator;
 use super::core::bind_groups::{SceneGroup, SceneLayouts};
 use super::core::stage::Stage;
 use super::frame::{Feature, FeaturePass, Objects, Prepare, SceneGeometry, View, draw_mesh};
 use super::shaders::{Module, ShaderSource};
 use super::timing::SpanRecorder;
+use crate::render::error::RenderError;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
 use depth_pass::DepthPipelines;
 use storage::MapStorage;

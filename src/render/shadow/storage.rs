@@ -3,9 +3,9 @@
 //! to sample, and the lit pipelines' group 2 bind group that holds it. Made when shadows are
 //! switched on or the resolution or layer count changes, never per frame.
 
-use crate::render::RenderError;
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{sampler_entry, uniform_entry};
+use crate::render::error::RenderError;
 
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 

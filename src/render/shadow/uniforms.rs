@@ -83,7 +83,7 @@ mod tests {
     #[test]
     fn the_shadow_structs_have_the_rust_layouts() {
         use crate::render::shaders::{Module, embedded_source};
-        let lit = embedded_source(Module::Scene(crate::render::PassKind::Lit(
+        let lit = embedded_source(Module::Scene(crate::render::core::PassKind::Lit(
             crate::shading::ShadingModel::Phong,
         )))
         .source;
