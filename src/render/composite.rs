@@ -104,24 +104,14 @@ impl Compositor {
         set: &ShaderSet,
         files: &[String],
     ) -> ShaderReload {
-        let module = Module::Composite;
         let mut report = ShaderReload::default();
-        report.note_files(files, &[module]);
-        if report.files.is_empty() {
-            return report;
-        }
-        let built = set.compose(module).and_then(|source| {
-            let device = creator.device;
-            super::gpu_errors::catch(device, module.name(), || {
-                build_pipeline(creator, &self.layout, self.destination, &source.source)
-            })
+        let (layout, destination) = (&self.layout, self.destination);
+        let device = creator.device;
+        let built = report.module(device, (set, files), Module::Composite, |source| {
+            Ok(build_pipeline(creator, layout, destination, &source.source))
         });
-        match built {
-            Ok(pipeline) => {
-                self.pipeline = pipeline;
-                report.reloaded.push(module.name());
-            }
-            Err(message) => report.errors.push((module.name(), message)),
+        if let Some(pipeline) = built {
+            self.pipeline = pipeline;
         }
         report
     }

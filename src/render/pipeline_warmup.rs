@@ -11,6 +11,7 @@ use super::core::Creator;
 use super::core::bind_groups::SceneLayouts;
 use super::core::target::{Msaa, RenderTarget};
 use super::core::vertex::GpuVertex;
+use super::frame::geometry::{frame_group, object_group};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
 
 const SIDE: u32 = 8;
@@ -32,7 +33,6 @@ impl Warmup {
         layouts: &SceneLayouts,
         neutral: Vec<(u32, wgpu::BindGroup)>,
     ) -> Self {
-        let (frame_layout, object_layout) = (&layouts.frame, &layouts.object);
         let targets: Vec<RenderTarget> = Msaa::ALL
             .into_iter()
             .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
@@ -67,26 +67,13 @@ impl Warmup {
             contents: bytemuck::cast_slice(&triangle),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let frame = creator.bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("Warmup::frame_bind_group"),
-            layout: frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
-        let object = creator.bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("Warmup::object_bind_group"),
-            layout: object_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &object_buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
-                }),
-            }],
-        });
+        let frame = frame_group(creator, layouts, &frame_buffer, "Warmup::frame_bind_group");
+        let object = object_group(
+            creator,
+            layouts,
+            &object_buffer,
+            "Warmup::object_bind_group",
+        );
         Self {
             targets,
             frame,

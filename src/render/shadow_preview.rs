@@ -144,23 +144,13 @@ impl ShadowPreview {
         set: &ShaderSet,
         files: &[String],
     ) -> ShaderReload {
-        let module = Module::ShadowPreview;
         let mut report = ShaderReload::default();
-        report.note_files(files, &[module]);
-        if report.files.is_empty() {
-            return report;
-        }
-        let built = set.compose(module).and_then(|source| {
-            super::gpu_errors::catch(device, module.name(), || {
-                build_pipeline(device, &self.layout, &source.source)
-            })
+        let layout = &self.layout;
+        let built = report.module(device, (set, files), Module::ShadowPreview, |source| {
+            Ok(build_pipeline(device, layout, &source.source))
         });
-        match built {
-            Ok(pipeline) => {
-                self.pipeline = pipeline;
-                report.reloaded.push(module.name());
-            }
-            Err(message) => report.errors.push((module.name(), message)),
+        if let Some(pipeline) = built {
+            self.pipeline = pipeline;
         }
         report
     }

@@ -164,6 +164,103 @@ fn only_the_catalogue_names_a_shader_file() {
 }
 
 #[test]
+fn no_feature_makes_gpu_objects_behind_a_lock_or_a_once_cell() {
+    // A frame's GPU objects are made in its prepare, which holds `&mut`; a lock, a once-cell or
+    // an atomic flag in the renderer is how they used to be made while recording under `&self`.
+    // The few left are named here with why; a new one must be argued for.
+    let allowed: [(&str, &str); 3] = [
+        ("src/render/draw_mode.rs", "a table of names, no GPU object"),
+        (
+            "src/render/specialised.rs",
+            "the builder thread's receiver, reached through get_mut only, so never locked",
+        ),
+        (
+            "src/render/gpu_errors.rs",
+            "the uncaptured-error log, shared with wgpu's callback",
+        ),
+    ];
+    let mut found = Vec::new();
+    for path in files("src/render", ".rs") {
+        let relative = path
+            .strip_prefix(ROOT)
+            .unwrap_or(&path)
+            .display()
+            .to_string();
+        let relative = relative.trim_start_matches('/').to_owned();
+        if allowed.iter().any(|(file, _)| *file == relative) {
+            continue;
+        }
+        for (i, line) in read(&path).lines().enumerate() {
+            let code = line.trim_start();
+            if !code.starts_with("//")
+                && ["Mutex", "OnceLock", "AtomicBool", "RwLock", "OnceCell"]
+                    .iter()
+                    .any(|word| code.contains(word))
+            {
+                found.push(format!("{relative}:{}: {code}", i + 1));
+            }
+        }
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+#[test]
+fn the_window_and_the_split_tests_draw_through_one_path() {
+    // The viewport's paint callback and tests/split_views.rs make a frame the same way, through
+    // render::split::ViewTargets; nothing in the app composites A and B by itself.
+    let callback = read(&Path::new(ROOT).join("src/app/viewport/callback.rs"));
+    let tests = read(&Path::new(ROOT).join("tests/split_views.rs"));
+    for step in ["view.prepare(", "view.record(", "view.set_mode("] {
+        assert!(callback.contains(step), "callback.rs does not call {step}");
+        assert!(tests.contains(step), "split_views.rs does not call {step}");
+    }
+    assert!(callback.contains("view.draw(pass)"));
+    for path in files("src/app", ".rs") {
+        let text = read(&path);
+        assert!(
+            !text.contains("Compositor") && !text.contains("bind_pair"),
+            "{} composites by itself",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn the_architecture_document_names_only_what_is_there() {
+    // docs/architecture.md's "Adding an effect" is a list of places: each path it names exists,
+    // and each feature the renderer walks is described there.
+    let doc = read(&Path::new(ROOT).join("docs/architecture.md"));
+    let mut missing = Vec::new();
+    for quoted in doc.split('`').skip(1).step_by(2) {
+        let path = quoted.trim_end_matches(['/', ',']);
+        let named = ["src/", "shaders/", "tests/", "docs/"]
+            .iter()
+            .any(|p| path.starts_with(p));
+        if named && !path.contains("NAME") && !Path::new(ROOT).join(path).exists() {
+            missing.push(path.to_owned());
+        }
+    }
+    assert!(missing.is_empty(), "named but not there: {missing:?}");
+    let features = read(&Path::new(ROOT).join("src/render/renderer/features.rs"));
+    for folder in [
+        "shadow/",
+        "ambient_occlusion/",
+        "radiosity_view/",
+        "wireframe.rs",
+    ] {
+        let module = folder.trim_end_matches('/').trim_end_matches(".rs");
+        assert!(
+            features.contains(&format!("crate::render::{module}::")),
+            "{module}"
+        );
+        assert!(
+            doc.contains(folder),
+            "docs/architecture.md leaves out {folder}"
+        );
+    }
+}
+
+#[test]
 fn circles_are_every_file_of_each_loop_and_only_those() {
     let graph: BTreeMap<PathBuf, BTreeSet<PathBuf>> = [
         ("a", vec!["b"]),

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use glam::Vec3;
 use shadelab::radiosity::{PatchMesh, RadiosityFrame, Solution};
-use shadelab::render::{DrawMode, Msaa, RenderTarget, Renderer};
+use shadelab::render::{DrawMode, FramePlan, Msaa, RenderTarget, Renderer};
 use shadelab::scene::{Camera, MeshKind, Object, OutputMode, Scene, Transform};
 use shadelab::shading::ShadingModel;
 
@@ -329,4 +329,59 @@ fn the_indirect_pass_is_timed_as_a_span_of_its_own() {
         DrawMode::LitPlusIndirect(ShadingModel::Lambert),
     );
     assert_eq!(both, vec![("scene", 1), ("indirect", 1)]);
+}
+
+#[test]
+fn recording_a_frames_views_creates_nothing() {
+    // Everything a frame needs is made in its prepare: the shadow maps, SSAO's textures of the
+    // frame's size, the radiosity views' pipelines. Recording its views — measured or not, with
+    // a feature on in every stage, two targets of the plan's size — makes no GPU object.
+    let mut renderer = common::renderer();
+    renderer.set_specialisation(shadelab::render::Specialisation::Generic);
+    let mut scene = plane_scene(2, OutputMode::Linear, 1.0);
+    scene.settings.show_light_markers = true;
+    scene.settings.shadows.technique = shadelab::scene::ShadowTechnique::Map;
+    scene.settings.ambient_occlusion.technique = shadelab::scene::AoTechnique::Ssao;
+    scene.settings.wireframe = true;
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    renderer.set_radiosity(&frame(
+        &mesh,
+        solution(&mesh, |_| Vec3::splat(0.3), |_| Vec3::splat(0.1)),
+    ));
+    let device = &common::gpu().device;
+    let a = RenderTarget::new(device, SIZE, SIZE, Msaa::Off).expect("target");
+    let b = RenderTarget::new(device, SIZE, SIZE, Msaa::Off).expect("target");
+    let modes = [
+        DrawMode::Lit(ShadingModel::Phong),
+        DrawMode::LitPlusIndirect(ShadingModel::Gouraud),
+        DrawMode::RadiositySolution,
+        DrawMode::RadiosityPatches,
+        DrawMode::UnlitBaseline,
+    ];
+    let mut steady = None;
+    for frame_number in 0..2 {
+        renderer
+            .prepare(&scene, &FramePlan::of(&a, &modes))
+            .expect("prepare");
+        let prepared = renderer.resources_created();
+        if let Some(before) = steady {
+            assert_eq!(
+                prepared, before,
+                "a second prepare of the same frame created objects"
+            );
+        }
+        let mut encoder = device.create_command_encoder(&Default::default());
+        renderer.encode_measured(&mut encoder, modes[0], &a);
+        for &mode in &modes[1..] {
+            renderer.encode_mode(&mut encoder, mode, &b);
+        }
+        renderer.submit(encoder);
+        assert_eq!(
+            renderer.resources_created(),
+            prepared,
+            "frame {frame_number}: recording created GPU objects"
+        );
+        steady = Some(prepared);
+    }
+    assert!(renderer.shadow_map().is_some() && renderer.ao_texture_view().is_some());
 }

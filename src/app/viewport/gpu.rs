@@ -208,18 +208,12 @@ impl WindowGpu {
             report
         })?;
         report.merge(self.shadow_map_images.reload(device, set, files));
-        let hemicube = Module::Hemicube;
-        if files.iter().any(|f| hemicube.uses(f)) {
-            report.note_files(files, &[hemicube]);
-            match set.compose(hemicube) {
-                Ok(source) => {
-                    if let Ok(mut current) = self.hemicube.lock() {
-                        *current = source;
-                    }
-                    report.reloaded.push(hemicube.name());
-                }
-                Err(message) => report.errors.push((hemicube.name(), message)),
-            }
+        // The hemicube is built by each solve: the next one takes the new source.
+        let hemicube = report.module(device, (set, files), Module::Hemicube, |source| {
+            Ok(source.clone())
+        });
+        if let (Some(source), Ok(mut current)) = (hemicube, self.hemicube.lock()) {
+            *current = source;
         }
         Some(report)
     }

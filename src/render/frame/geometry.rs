@@ -76,26 +76,18 @@ impl SceneGeometry {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let frame_group = creator.bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("SceneGeometry::frame_group"),
-            layout: &layouts.frame,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
-        let object_group = creator.bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("SceneGeometry::object_group"),
-            layout: &layouts.object,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &object_buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
-                }),
-            }],
-        });
+        let frame_group = frame_group(
+            creator,
+            layouts,
+            &frame_buffer,
+            "SceneGeometry::frame_group",
+        );
+        let object_group = object_group(
+            creator,
+            layouts,
+            &object_buffer,
+            "SceneGeometry::object_group",
+        );
         Self {
             frame_buffer,
             frame_group,
@@ -200,6 +192,45 @@ impl SceneGeometry {
     pub fn mesh_buffers_created(&self) -> u64 {
         self.meshes.buffers_created
     }
+}
+
+/// The frame group ([`SceneGroup::Frame`]) over `buffer`, a [`FrameUniforms`].
+pub(crate) fn frame_group(
+    creator: &mut Creator<'_>,
+    layouts: &SceneLayouts,
+    buffer: &wgpu::Buffer,
+    label: &str,
+) -> wgpu::BindGroup {
+    creator.bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout: &layouts.frame,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }],
+    })
+}
+
+/// The object group ([`SceneGroup::Object`]) over `buffer`: one [`ObjectUniforms`] at the
+/// dynamic offset a draw sets.
+pub(crate) fn object_group(
+    creator: &mut Creator<'_>,
+    layouts: &SceneLayouts,
+    buffer: &wgpu::Buffer,
+    label: &str,
+) -> wgpu::BindGroup {
+    creator.bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout: &layouts.object,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer,
+                offset: 0,
+                size: wgpu::BufferSize::new(std::mem::size_of::<ObjectUniforms>() as u64),
+            }),
+        }],
+    })
 }
 
 /// One mesh's indexed triangles.

@@ -6,7 +6,6 @@
 
 use super::Renderer;
 use crate::render::core::Creator;
-use crate::render::gpu_errors;
 use crate::render::shaders::{Module, ShaderReload, ShaderSet, ShaderSource};
 
 impl Renderer {
@@ -46,22 +45,15 @@ impl Renderer {
         let mut report = ShaderReload::default();
         report.note_files(files, &owned);
         let mut scene_changed = false;
+        let device = self.device.clone();
         for module in Module::using(files) {
             if !owned.contains(&module) {
                 continue;
             }
-            let rebuilt = set.compose(module).and_then(|source| {
-                let device = self.device.clone();
-                gpu_errors::catch(&device, module.name(), || self.rebuild(module, &source))
-                    .and_then(|r| r)
+            let rebuilt = report.module(&device, (set, files), module, |source| {
+                self.rebuild(module, source)
             });
-            match rebuilt {
-                Ok(()) => {
-                    scene_changed |= matches!(module, Module::Scene(_));
-                    report.reloaded.push(module.name());
-                }
-                Err(message) => report.errors.push((module.name(), message)),
-            }
+            scene_changed |= rebuilt.is_some() && matches!(module, Module::Scene(_));
         }
         if scene_changed {
             // Specialised pipelines are made from the old sources: build them again.

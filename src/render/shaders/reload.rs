@@ -3,6 +3,8 @@
 //! its own modules; they report in this form and the reports add up.
 
 use super::catalogue::Module;
+use super::set::{ShaderSet, ShaderSource};
+use crate::render::gpu_errors;
 
 /// What reloading some changed files did.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -43,6 +45,36 @@ impl ShaderReload {
         for file in files {
             if modules.iter().any(|m| m.uses(file)) && !self.files.contains(file) {
                 self.files.push(file.clone());
+            }
+        }
+    }
+
+    /// Live editing of one module, the same for every owner: if `files` touch `module`, it is
+    /// composed from `set` and checked by naga, then handed to `build`, whose GPU work runs in
+    /// an error scope on `device` so that wgpu's own complaint comes back as a message. What
+    /// happened goes into the report; `build`'s value comes back when all of it succeeded.
+    pub fn module<T>(
+        &mut self,
+        device: &wgpu::Device,
+        (set, files): (&ShaderSet, &[String]),
+        module: Module,
+        build: impl FnOnce(&ShaderSource) -> Result<T, String>,
+    ) -> Option<T> {
+        if !files.iter().any(|f| module.uses(f)) {
+            return None;
+        }
+        self.note_files(files, &[module]);
+        let built = set
+            .compose(module)
+            .and_then(|source| gpu_errors::catch(device, module.name(), || build(&source))?);
+        match built {
+            Ok(value) => {
+                self.reloaded.push(module.name());
+                Some(value)
+            }
+            Err(message) => {
+                self.errors.push((module.name(), message));
+                None
             }
         }
     }
