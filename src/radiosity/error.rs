@@ -24,6 +24,10 @@ pub enum RadiosityError {
         name: String,
         reflectance: f32,
     },
+    #[error(
+        "object {index} (\"{name}\") is too large for radiosity: its patches' area or emitted power is not a finite number; scale it below 1e6"
+    )]
+    NotFinite { index: usize, name: String },
     #[error("object {index} (\"{name}\"): {message}")]
     Mesh {
         index: usize,

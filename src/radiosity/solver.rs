@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use glam::Vec3;
 
-use super::{FormFactors, PatchMesh, RadiosityError};
+use super::{FormFactors, Patch, PatchMesh, RadiosityError};
 
 /// What one step did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -115,7 +115,32 @@ impl Solver {
                 reflectance: p.reflectance.max_element(),
             });
         }
-        let emitted_power: f32 = mesh.patches.iter().map(|p| mean(p.emission) * p.area).sum();
+        // A patch of infinite area (an object scaled by 1e20) would make the power NaN (0 · ∞)
+        // or ∞, and every share of it NaN: named here rather than taken for "nothing emits".
+        let power = |p: &Patch| mean(p.emission) * p.area;
+        if let Some(p) = mesh
+            .patches
+            .iter()
+            .find(|p| !(p.area.is_finite() && power(p).is_finite()))
+        {
+            return Err(RadiosityError::NotFinite {
+                index: p.object,
+                name: object_names.get(p.object).cloned().unwrap_or_default(),
+            });
+        }
+        let emitted_power: f32 = mesh.patches.iter().map(power).sum();
+        if !emitted_power.is_finite() {
+            // Finite patch by patch, too much together: name the strongest emitter.
+            let strongest = mesh
+                .patches
+                .iter()
+                .max_by(|a, b| power(a).total_cmp(&power(b)))
+                .map_or(0, |p| p.object);
+            return Err(RadiosityError::NotFinite {
+                index: strongest,
+                name: object_names.get(strongest).cloned().unwrap_or_default(),
+            });
+        }
         if emitted_power.is_nan() || emitted_power <= 0.0 {
             return Err(RadiosityError::NoEmitter);
         }

@@ -58,7 +58,7 @@ pub enum AoTarget {
 /// which a ray travels `radius` without hitting anything: 1 in the open, 0.5 at the foot of
 /// a tall wall. What is drawn is `1 − intensity · (1 − factor)`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct AoSettings {
     pub technique: AoTechnique,
     /// How far occluders count, in scene units; > 0.

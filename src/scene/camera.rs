@@ -1,9 +1,12 @@
 use glam::{Mat4, Vec3};
 use serde::{Deserialize, Serialize};
 
+use super::limits::{MAX_COORDINATE, MAX_DEPTH_RATIO};
+use super::numbers::{number, vector};
+
 /// A fly camera (LearnOpenGL-style yaw and pitch). Right-handed, Y up; yaw −90° looks down −Z.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Camera {
     pub position: Vec3,
     /// Degrees around +Y, measured from +X.
@@ -62,6 +65,61 @@ impl Camera {
 
     pub fn view_projection(&self, aspect: f32) -> Mat4 {
         self.projection(aspect) * self.view()
+    }
+
+    /// Why the camera cannot draw, as (field under `camera`, why): every value finite, the
+    /// position within [`MAX_COORDINATE`], `0 < near < far` and `far / near` at most
+    /// [`MAX_DEPTH_RATIO`].
+    pub fn check(&self) -> Result<(), (String, String)> {
+        let p = self.position;
+        if !p.is_finite() || p.abs().max_element() > MAX_COORDINATE {
+            return Err((
+                "position".into(),
+                format!(
+                    "is {}, expected finite coordinates within ±{MAX_COORDINATE:e}",
+                    vector(p)
+                ),
+            ));
+        }
+        for (field, degrees) in [("yaw", self.yaw), ("pitch", self.pitch)] {
+            if !degrees.is_finite() {
+                return Err((
+                    field.into(),
+                    format!("is {degrees}, expected a finite number of degrees"),
+                ));
+            }
+        }
+        if !(self.fov_y > 0.0 && self.fov_y < 180.0) {
+            return Err((
+                "fov_y".into(),
+                format!("is {}, expected degrees in 0..180", self.fov_y),
+            ));
+        }
+        let (near, far) = (self.near, self.far);
+        if !(near.is_finite() && far.is_finite() && near > 0.0 && far > near) {
+            return Err((
+                "near/far".into(),
+                format!(
+                    "are {} and {}, expected finite numbers with 0 < near < far",
+                    number(near),
+                    number(far)
+                ),
+            ));
+        }
+        // In f64: the ratio of two finite f32s may overflow an f32.
+        let ratio = f64::from(far) / f64::from(near);
+        if ratio > f64::from(MAX_DEPTH_RATIO) {
+            return Err((
+                "near/far".into(),
+                format!(
+                    "are {} and {}: far / near is {ratio:.1e}, at most {MAX_DEPTH_RATIO:.0e} \
+                     can be told apart in the depth buffer (raise near or lower far)",
+                    number(near),
+                    number(far)
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Points the camera at `target` from where it stands.

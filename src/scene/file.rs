@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Light, MAX_LIGHTS, MAX_SHADOW_CASTERS, MeshKind, SCENE_FILE_VERSION, Scene};
+use super::{MeshKind, SCENE_FILE_VERSION, Scene};
 
 #[derive(Debug, thiserror::Error)]
 pub enum SceneFileError {
@@ -45,21 +45,54 @@ pub fn read_scene_file(path: &Path) -> Result<(Scene, Vec<u8>), SceneFileError> 
     Ok((scene, bytes))
 }
 
-/// Parses scene text; `path` is only used in messages.
+/// Parses and checks scene text. `path` names the file in messages, and its folder is where
+/// relative OBJ paths are found. A UTF-8 byte-order mark at the start is skipped.
 pub fn parse_scene(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut scene: Scene = ron::from_str(text).map_err(|e| SceneFileError::Syntax {
         path: path.to_owned(),
         line: e.span.start.line,
         column: e.span.start.col,
-        message: e.code.to_string(),
+        message: super::strict::explain(text, &e),
     })?;
-    check(&scene).map_err(|(field, message)| SceneFileError::Invalid {
-        path: path.to_owned(),
-        field,
-        message,
+    let relative = resolve_obj_paths(&mut scene, path);
+    super::file_check::check(&scene).map_err(|(field, mut message)| {
+        if let Some((_, written)) = relative
+            .iter()
+            .find(|(i, _)| field == format!("objects[{i}].mesh"))
+        {
+            message.push_str(&format!(
+                " (the file says {}, relative to the scene file's folder)",
+                written.display()
+            ));
+        }
+        SceneFileError::Invalid {
+            path: path.to_owned(),
+            field,
+            message,
+        }
     })?;
     migrate(&mut scene);
     Ok(scene)
+}
+
+/// Makes each relative OBJ path relative to the scene file's folder instead of the working
+/// directory, as other tools read them; returns the objects changed, with what the file said.
+fn resolve_obj_paths(scene: &mut Scene, file: &Path) -> Vec<(usize, PathBuf)> {
+    let folder = file.parent().unwrap_or(Path::new(""));
+    let mut changed = Vec::new();
+    for (i, object) in scene.objects.iter_mut().enumerate() {
+        if let MeshKind::Obj { path, .. } = &mut object.mesh
+            && path.is_relative()
+            && !path.as_os_str().is_empty()
+            && !folder.as_os_str().is_empty()
+        {
+            let written = std::mem::take(path);
+            *path = folder.join(&written);
+            changed.push((i, written));
+        }
+    }
+    changed
 }
 
 /// Brings an older file's scene up to [`SCENE_FILE_VERSION`]. Version 1 had no shadows, no
@@ -74,200 +107,6 @@ fn migrate(scene: &mut Scene) {
     if scene.version < SCENE_FILE_VERSION {
         scene.version = SCENE_FILE_VERSION;
     }
-}
-
-/// Versions this build reads; older ones are migrated by [`migrate`].
-const READABLE_VERSIONS: std::ops::RangeInclusive<u32> = 1..=SCENE_FILE_VERSION;
-
-/// Values the parser accepts but the renderer cannot draw, as (field, why).
-fn check(scene: &Scene) -> Result<(), (String, String)> {
-    if !READABLE_VERSIONS.contains(&scene.version) {
-        return Err((
-            "version".into(),
-            format!(
-                "is {}, this build reads versions {}..={SCENE_FILE_VERSION}",
-                scene.version,
-                READABLE_VERSIONS.start()
-            ),
-        ));
-    }
-    let casters = scene.lights.iter().filter(|l| l.casts_shadows).count();
-    if scene.settings.shadows.technique != super::ShadowTechnique::Off
-        && casters > MAX_SHADOW_CASTERS
-    {
-        return Err((
-            "lights".into(),
-            format!(
-                "has {casters} lights that cast shadows, at most {MAX_SHADOW_CASTERS} can \
-                 (set casts_shadows: false on the others)"
-            ),
-        ));
-    }
-    scene
-        .settings
-        .shadows
-        .check()
-        .map_err(|(field, m)| (format!("settings.shadows.{field}"), m))?;
-    scene
-        .settings
-        .ambient_occlusion
-        .check()
-        .map_err(|(field, m)| (format!("settings.ambient_occlusion.{field}"), m))?;
-    scene
-        .settings
-        .radiosity
-        .check()
-        .map_err(|(field, m)| (format!("settings.radiosity.{field}"), m))?;
-    if scene.lights.len() > MAX_LIGHTS {
-        return Err((
-            "lights".into(),
-            format!(
-                "has {} lights, at most {MAX_LIGHTS} are drawn",
-                scene.lights.len()
-            ),
-        ));
-    }
-    for (i, light) in scene.lights.iter().enumerate() {
-        check_light(light).map_err(|(field, m)| (format!("lights[{i}].{field}"), m))?;
-    }
-    for (i, object) in scene.objects.iter().enumerate() {
-        object
-            .mesh
-            .check()
-            .map_err(|m| (format!("objects[{i}].mesh"), m))?;
-        // A file that exists but is not an OBJ (or is too large) is refused here, at load.
-        if let MeshKind::Obj { .. } = object.mesh {
-            object
-                .mesh
-                .try_generate()
-                .map_err(|e| (format!("objects[{i}].mesh"), e.to_string()))?;
-        }
-        let m = &object.material;
-        for (field, colour) in [
-            ("ambient", m.ambient),
-            ("diffuse", m.diffuse),
-            ("specular", m.specular),
-            ("emission", m.emission),
-        ] {
-            if !colour.is_finite() || colour.min_element() < 0.0 {
-                return Err((
-                    format!("objects[{i}].material.{field}"),
-                    format!("is {colour}, expected finite numbers ≥ 0"),
-                ));
-            }
-        }
-        if !(m.shininess.is_finite() && m.shininess >= 0.0) {
-            return Err((
-                format!("objects[{i}].material.shininess"),
-                format!("is {}, expected a number ≥ 0", m.shininess),
-            ));
-        }
-        if !super::PATCH_SUBDIVISION.contains(&object.patch_subdivision) {
-            return Err((
-                format!("objects[{i}].patch_subdivision"),
-                format!(
-                    "is {}, expected {}..={}",
-                    object.patch_subdivision,
-                    super::PATCH_SUBDIVISION.start(),
-                    super::PATCH_SUBDIVISION.end()
-                ),
-            ));
-        }
-        if !object.transform.matrix().is_finite() || object.transform.scale.min_element() == 0.0 {
-            return Err((
-                format!("objects[{i}].transform"),
-                "must be finite with a non-zero scale".into(),
-            ));
-        }
-    }
-    let c = &scene.camera;
-    if !(c.fov_y > 0.0 && c.fov_y < 180.0) {
-        return Err((
-            "camera.fov_y".into(),
-            format!("is {}, expected degrees in 0..180", c.fov_y),
-        ));
-    }
-    if !(c.near > 0.0 && c.far > c.near) {
-        return Err((
-            "camera.near/far".into(),
-            format!("are {} and {}, expected 0 < near < far", c.near, c.far),
-        ));
-    }
-    Ok(())
-}
-
-/// A light's values, as (field within the light, why). Every field is checked whatever the
-/// kind, since the panel can switch the kind.
-fn check_light(light: &Light) -> Result<(), (String, String)> {
-    let vectors = [
-        ("position", light.position),
-        ("direction", light.direction),
-        ("ambient", light.ambient),
-        ("diffuse", light.diffuse),
-        ("specular", light.specular),
-    ];
-    for (field, v) in vectors {
-        if !v.is_finite() {
-            return Err((field.into(), format!("is {v}, expected finite numbers")));
-        }
-    }
-    for (field, v) in &vectors[2..] {
-        if v.min_element() < 0.0 {
-            return Err(((*field).into(), format!("is {v}, expected colours ≥ 0")));
-        }
-    }
-    if light.direction == glam::Vec3::ZERO {
-        return Err((
-            "direction".into(),
-            "is (0, 0, 0), expected a non-zero vector".into(),
-        ));
-    }
-    let a = &light.attenuation;
-    for (field, k) in [
-        ("constant", a.constant),
-        ("linear", a.linear),
-        ("quadratic", a.quadratic),
-    ] {
-        if !(k.is_finite() && k >= 0.0) {
-            return Err((
-                format!("attenuation.{field}"),
-                format!("is {k}, expected a number ≥ 0"),
-            ));
-        }
-    }
-    if a.constant == 0.0 && a.linear == 0.0 && a.quadratic == 0.0 {
-        return Err((
-            "attenuation".into(),
-            "is (0, 0, 0), expected at least one of constant, linear, quadratic > 0".into(),
-        ));
-    }
-    for (field, degrees) in [
-        ("inner_cone", light.inner_cone),
-        ("outer_cone", light.outer_cone),
-    ] {
-        if !(degrees.is_finite() && (0.0..=90.0).contains(&degrees)) {
-            return Err((
-                field.into(),
-                format!("is {degrees}, expected degrees in 0..=90"),
-            ));
-        }
-    }
-    if light.inner_cone > light.outer_cone {
-        return Err((
-            "inner_cone".into(),
-            format!(
-                "is {}, larger than outer_cone {}",
-                light.inner_cone, light.outer_cone
-            ),
-        ));
-    }
-    if !(light.falloff.is_finite() && light.falloff >= 0.0) {
-        return Err((
-            "falloff".into(),
-            format!("is {}, expected a number ≥ 0", light.falloff),
-        ));
-    }
-    Ok(())
 }
 
 #[cfg(test)]

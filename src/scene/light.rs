@@ -63,7 +63,7 @@ impl LightKind {
 ///
 /// In files: `attenuation: (constant: 1.0, linear: 0.09, quadratic: 0.032)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Attenuation {
     pub constant: f32,
     pub linear: f32,
@@ -125,7 +125,7 @@ impl Attenuation {
 /// )
 /// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Light {
     pub kind: LightKind,
     /// Off: the light adds nothing (its marker may still be drawn).

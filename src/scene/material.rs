@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 /// A Phong-style material. Colours are RGB in 0..1; whether they are display values or linear
 /// depends on [`crate::scene::OutputMode`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Material {
     pub name: String,
     pub ambient: Vec3,
@@ -29,6 +29,32 @@ impl Default for Material {
             shininess: 32.0,
             emission: Vec3::ZERO,
         }
+    }
+}
+
+impl Material {
+    /// Why the material cannot be drawn, as (field under `material`, why).
+    pub fn check(&self) -> Result<(), (String, String)> {
+        for (field, colour) in [
+            ("ambient", self.ambient),
+            ("diffuse", self.diffuse),
+            ("specular", self.specular),
+            ("emission", self.emission),
+        ] {
+            if !colour.is_finite() || colour.min_element() < 0.0 {
+                return Err((
+                    field.into(),
+                    format!("is {colour}, expected finite numbers ≥ 0"),
+                ));
+            }
+        }
+        if !(self.shininess.is_finite() && self.shininess >= 0.0) {
+            return Err((
+                "shininess".into(),
+                format!("is {}, expected a number ≥ 0", self.shininess),
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -1,23 +1,30 @@
 //! Scene data: plain values that the UI edits and the renderer reads. No GPU types live here.
 
 mod ambient_occlusion;
+mod budget;
 mod camera;
 mod file;
+mod file_check;
 mod light;
 mod light_view;
+mod limits;
 mod material;
 pub mod mesh;
+mod numbers;
 mod object;
 mod pick;
 mod radiosity;
 mod ray;
+mod ron_place;
 mod save;
 mod settings;
 mod shadows;
+mod strict;
 mod world;
 
 pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoSettings, AoTarget, AoTechnique};
 
+pub use budget::{BYTES_PER_VERTEX, MAX_SCENE_TRIANGLES, MAX_SCENE_VERTICES};
 pub use camera::Camera;
 pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file};
 pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
@@ -25,8 +32,9 @@ pub use light_view::{
     Bounds, CUBE_FACES, LIGHT_NEAR, LightView, MAX_SHADOW_LAYERS, MAX_SPOT_FOV, Projection,
     cube_face, layer_count, light_views,
 };
+pub use limits::{LIGHT_MARKER_SIZES, MAX_COORDINATE, MAX_DEPTH_RATIO, MAX_OBJECTS, SCALE_RANGE};
 pub use material::{Material, MaterialLibrary, MaterialLibraryError, kebab_case};
-pub use mesh::{Mesh, MeshKind, MeshVertex};
+pub use mesh::{Mesh, MeshKind, MeshSize, MeshVertex};
 pub use object::{Object, Transform};
 pub use pick::pick_object;
 pub use radiosity::{

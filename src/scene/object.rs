@@ -1,11 +1,13 @@
 use glam::{EulerRot, Mat3, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
+use super::limits::{MAX_COORDINATE, SCALE_RANGE};
+use super::numbers::vector;
 use super::{Material, MaterialLibrary, MeshKind};
 
 /// Where an object is: translation, rotation (Euler XYZ, degrees) and scale.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Transform {
     pub translation: Vec3,
     /// Degrees about X, then Y, then Z.
@@ -30,6 +32,46 @@ impl Transform {
         Mat4::from_scale_rotation_translation(self.scale, rotation, self.translation)
     }
 
+    /// Why the transform cannot be drawn, as (field under `transform`, why): finite values, the
+    /// translation within [`MAX_COORDINATE`] and each scale's magnitude in [`SCALE_RANGE`].
+    pub fn check(&self) -> Result<(), (String, String)> {
+        for (field, v) in [
+            ("translation", self.translation),
+            ("rotation", self.rotation),
+            ("scale", self.scale),
+        ] {
+            if !v.is_finite() {
+                return Err((
+                    field.into(),
+                    format!("is {}, expected finite numbers", vector(v)),
+                ));
+            }
+        }
+        let t = self.translation;
+        if t.abs().max_element() > MAX_COORDINATE {
+            return Err((
+                "translation".into(),
+                format!(
+                    "is {}, expected coordinates within ±{MAX_COORDINATE:e}",
+                    vector(t)
+                ),
+            ));
+        }
+        let s = self.scale;
+        if !s.to_array().iter().all(|k| SCALE_RANGE.contains(&k.abs())) {
+            return Err((
+                "scale".into(),
+                format!(
+                    "is {}, expected sizes from {:e} to {:e} on each axis (negative mirrors)",
+                    vector(s),
+                    SCALE_RANGE.start(),
+                    SCALE_RANGE.end()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// The inverse transpose of the model matrix's 3×3 part: it keeps normals perpendicular to
     /// surfaces under non-uniform scale.
     pub fn normal_matrix(&self) -> Mat3 {
@@ -39,7 +81,7 @@ impl Transform {
 
 /// A lit object: a mesh, where it is, and what it is made of.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Object {
     pub name: String,
     pub mesh: MeshKind,

@@ -130,7 +130,7 @@ impl StopCriterion {
 /// Patches come from the objects' meshes (see `Object::patch_subdivision`); a material's
 /// `diffuse` colour is its reflectance and its `emission` what it emits.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct RadiositySettings {
     pub view: RadiosityView,
     pub method: FormFactorMethod,

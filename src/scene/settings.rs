@@ -3,6 +3,7 @@ use serde::{Deserialize, Serialize};
 
 use std::ops::RangeInclusive;
 
+use super::limits::LIGHT_MARKER_SIZES;
 use super::{AoSettings, RadiositySettings, ShadowSettings};
 
 /// Which shading model draws the scene: a row of the model table in `shading::model`, which
@@ -180,7 +181,7 @@ impl OutputMode {
 
 /// How the scene is drawn.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct RenderSettings {
     pub model: ShadingModel,
     pub blinn_factor: BlinnFactor,
@@ -243,6 +244,48 @@ impl RenderSettings {
     }
 
     /// The GGX α override, clamped to its range; `None` where each material's shininess sets it.
+    /// Why these settings cannot be drawn, as (field under `settings`, why); the effects'
+    /// own checks included.
+    pub fn check(&self) -> Result<(), (String, String)> {
+        if let Some(r) = self.roughness
+            && !ROUGHNESS_RANGE.contains(&r)
+        {
+            return Err((
+                "roughness".into(),
+                format!(
+                    "is Some({r}), expected Some(α) with α in {}..={} (or None: from each \
+                     material's shininess)",
+                    ROUGHNESS_RANGE.start(),
+                    ROUGHNESS_RANGE.end()
+                ),
+            ));
+        }
+        let b = self.background;
+        if !(b.is_finite() && b.min_element() >= 0.0 && b.max_element() <= 1.0) {
+            return Err((
+                "background".into(),
+                format!("is {b}, expected a colour with each channel in 0..=1"),
+            ));
+        }
+        let size = self.light_marker_size;
+        if !LIGHT_MARKER_SIZES.contains(&size) {
+            return Err((
+                "light_marker_size".into(),
+                format!(
+                    "is {size}, expected a size in scene units in {}..={}",
+                    LIGHT_MARKER_SIZES.start(),
+                    LIGHT_MARKER_SIZES.end()
+                ),
+            ));
+        }
+        let within = |name: &str, r: Result<(), (String, String)>| {
+            r.map_err(|(field, m)| (format!("{name}.{field}"), m))
+        };
+        within("shadows", self.shadows.check())?;
+        within("ambient_occlusion", self.ambient_occlusion.check())?;
+        within("radiosity", self.radiosity.check())
+    }
+
     pub fn roughness(&self) -> Option<f32> {
         self.roughness
             .map(|r| r.clamp(*ROUGHNESS_RANGE.start(), *ROUGHNESS_RANGE.end()))

@@ -167,7 +167,7 @@ impl ShadowCull {
 /// shows acne (a surface shadowing itself in stripes); too much detaches shadows from their
 /// casters (peter-panning).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct ShadowSettings {
     pub technique: ShadowTechnique,
     /// Side of each map in texels: a power of two in 256..=4096.

@@ -12,7 +12,7 @@ pub const SCENE_FILE_VERSION: u32 = 3;
 
 /// Everything that is drawn, and how.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Scene {
     pub version: u32,
     pub objects: Vec<Object>,

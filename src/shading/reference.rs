@@ -12,11 +12,24 @@ use super::trace::{Bvh, BvhTriangle, TraceOptions, Tracer};
 use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
 use crate::scene::{Material, Ray, Scene};
 
-/// One object's triangles in world space.
+/// One object's triangles in world space, indexed as the mesh is: a vertex is held once, not
+/// once per triangle that uses it (a third of the memory).
 struct WorldMesh {
-    triangles: Vec<Triangle>,
+    vertices: Vec<SurfaceVertex>,
+    indices: Vec<u32>,
     material: Material,
     receives_shadows: bool,
+}
+
+impl WorldMesh {
+    fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    fn triangle(&self, index: usize) -> Triangle {
+        let at = |k: usize| self.vertices[self.indices[3 * index + k] as usize];
+        [at(0), at(1), at(2)]
+    }
 }
 
 /// What the reference says about one pixel.
@@ -59,13 +72,10 @@ impl<'a> ReferenceRenderer<'a> {
                     position: model.transform_point3(v.position),
                     normal: (normal_matrix * v.normal).normalize_or_zero(),
                 };
+                let mesh = object.mesh.generate();
                 WorldMesh {
-                    triangles: object
-                        .mesh
-                        .generate()
-                        .triangles()
-                        .map(|t| t.map(world))
-                        .collect(),
+                    vertices: mesh.vertices.iter().copied().map(world).collect(),
+                    indices: mesh.indices,
                     material: object.material.clone(),
                     receives_shadows: object.receives_shadows,
                 }
@@ -77,9 +87,8 @@ impl<'a> ReferenceRenderer<'a> {
                 .zip(&scene.objects)
                 .enumerate()
                 .flat_map(|(object, (mesh, scene_object))| {
-                    mesh.triangles
-                        .iter()
-                        .enumerate()
+                    (0..mesh.triangle_count())
+                        .map(|index| (index, mesh.triangle(index)))
                         .map(move |(index, t)| BvhTriangle {
                             corners: t.map(|v| v.position),
                             object: object as u32,
@@ -128,7 +137,7 @@ impl<'a> ReferenceRenderer<'a> {
         let hit = self.bvh.closest_hit(&ray)?;
         let (t, object, bary) = (hit.t, hit.object, hit.bary);
         let mesh = &self.meshes[object];
-        let triangle = mesh.triangles[hit.index];
+        let triangle = mesh.triangle(hit.index);
         let ctx = self.context_for(object, occlusion);
         let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
         Some(PixelReference {

@@ -9,3 +9,4 @@ mod import_graph;
 mod materials;
 mod scene_files;
 mod shader_validation;
+mod strict_files;

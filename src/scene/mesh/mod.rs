@@ -8,6 +8,7 @@ mod error;
 mod icosphere;
 mod obj;
 mod plane;
+mod size;
 mod sphere;
 mod teapot;
 mod teapot_data;
@@ -24,6 +25,7 @@ pub use error::MeshError;
 pub use icosphere::icosphere;
 pub use obj::{ObjLimits, check_obj_file, load_obj, load_obj_limited};
 pub use plane::plane;
+pub use size::MeshSize;
 pub use sphere::uv_sphere;
 pub use teapot::teapot;
 pub use torus::{TORUS_MAJOR_RADIUS, TORUS_MINOR_RADIUS, torus};
@@ -42,7 +44,7 @@ pub const MAX_TEAPOT_LEVEL: u32 = 128;
 /// every parameter is an integer, a flag or a path so that kinds can be compared and hashed
 /// (the renderer caches GPU meshes by kind).
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "kebab-case", deny_unknown_fields)]
 pub enum MeshKind {
     /// Unit cube centred at the origin; each face an N×N grid with that face's normal.
     /// `subdivisions: 1` is the thesis's cube (24 vertices).
@@ -63,8 +65,8 @@ pub enum MeshKind {
     /// The Utah teapot, Newell's 32 Bézier patches each as a `level`×`level` grid, spout along
     /// +X, longest side 1. `teapot(level: 8)`.
     Teapot { level: u32 },
-    /// A Wavefront OBJ file, centred with its longest side 1. Relative paths are relative to the
-    /// working directory. `smooth` (default true): the file's normals, or averaged ones where it
+    /// A Wavefront OBJ file, centred with its longest side 1. In a scene file a relative path is
+    /// relative to the file's folder (made whole when the file is read). `smooth` (default true): the file's normals, or averaged ones where it
     /// has none; `false`: flat, one normal per triangle. `obj(path: "bunny.obj", smooth: true)`.
     Obj {
         path: PathBuf,
