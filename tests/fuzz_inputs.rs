@@ -1,14 +1,77 @@
 //! Fuzzing the two parsers that read user files: scene files (RON) and OBJ meshes. Inputs are
 //! the shipped example scenes and a valid OBJ with bytes flipped, inserted, deleted and cut,
-//! plus arbitrary text. Every input must give a value or an error — never a panic, a hang or
-//! an out-of-memory. The case counts below are what CI runs (see docs/reliability.md).
+//! plus arbitrary text; and the example scenes with hostile values put in (NaN, ±∞, huge and
+//! tiny numbers in every float, negative scales) and unknown fields inserted. Every input must
+//! give a value or an error — never a panic, a hang or an out-of-memory — and a scene that is
+//! accepted holds only finite numbers. The case counts below are what CI runs (see
+//! docs/reliability.md).
 
 use std::path::{Path, PathBuf};
 
 use proptest::prelude::*;
-use shadelab::scene::{MeshKind, parse_scene};
+use shadelab::scene::{MeshKind, parse_scene, scene_to_ron};
 
 const SCENE_CASES: u32 = 4000;
+const HOSTILE_CASES: u32 = 1500;
+
+/// Numbers that are legal RON and wrong somewhere.
+const HOSTILE: [&str; 12] = [
+    "NaN", "inf", "-inf", "1e30", "-1e30", "1e20", "1e-30", "-1e-30", "0.0", "-0.0", "-1.0", "1e9",
+];
+
+/// Byte ranges of the float literals in `text` (digits with a `.` or an exponent).
+fn float_literals(text: &str) -> Vec<(usize, usize)> {
+    let bytes = text.as_bytes();
+    let mut found = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts = (bytes[i].is_ascii_digit() || bytes[i] == b'-')
+            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_'));
+        if starts {
+            let start = i;
+            i += 1;
+            while i < bytes.len() && (bytes[i].is_ascii_digit() || b".eE-+".contains(&bytes[i])) {
+                i += 1;
+            }
+            let literal = &text[start..i];
+            if literal.contains(['.', 'e', 'E']) && literal.parse::<f64>().is_ok() {
+                found.push((start, i));
+            }
+        } else {
+            i += 1;
+        }
+    }
+    found
+}
+
+/// Byte offsets just inside every `(` that opens a struct (an identifier and `:` follow).
+fn struct_openings(text: &str) -> Vec<usize> {
+    text.match_indices('(')
+        .map(|(at, _)| at + 1)
+        .filter(|&at| {
+            let rest = text[at..].trim_start();
+            let name_len = rest
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                .unwrap_or(0);
+            name_len > 0 && rest[name_len..].trim_start().starts_with(':')
+        })
+        .collect()
+}
+
+/// An accepted scene written back holds no NaN or infinity anywhere.
+fn assert_finite(text: &str) -> Result<(), TestCaseError> {
+    if let Ok(scene) = parse_scene(text, Path::new("fuzz.ron")) {
+        let written = scene_to_ron(&scene).expect("serialises");
+        prop_assert!(
+            !written.contains("NaN") && !written.contains("inf"),
+            "an accepted scene holds a non-finite number:\n{text}"
+        );
+        for object in &scene.objects {
+            prop_assert!(object.transform.matrix().determinant().is_normal());
+        }
+    }
+    Ok(())
+}
 const OBJ_CASES: u32 = 1500;
 
 fn example_scenes() -> Vec<String> {
@@ -101,6 +164,62 @@ proptest! {
     #[test]
     fn arbitrary_text_is_not_a_scene_and_does_not_panic(text in ".{0,400}") {
         let _ = parse_scene(&text, Path::new("fuzz.ron"));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: HOSTILE_CASES, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Up to four floats of an example replaced by hostile numbers: refused or finite.
+    #[test]
+    fn hostile_numbers_in_any_float_are_refused(which in any::<usize>(), picks in prop::collection::vec((any::<usize>(), 0..HOSTILE.len()), 1..5)) {
+        let scenes = example_scenes();
+        let mut text = scenes[which % scenes.len()].clone();
+        for (at, value) in picks {
+            let floats = float_literals(&text);
+            let (start, end) = floats[at % floats.len()];
+            text.replace_range(start..end, HOSTILE[value]);
+        }
+        assert_finite(&text)?;
+    }
+
+    /// Every object of an example given a scale of any signs and sizes, written as a file:
+    /// mirrors load, sizes that cannot be drawn are refused, nothing panics.
+    #[test]
+    fn any_scale_loads_or_is_refused(which in any::<usize>(), axes in prop::array::uniform3((any::<bool>(), 0..6usize))) {
+        let scenes = example_scenes();
+        let mut scene = parse_scene(&scenes[which % scenes.len()], Path::new("example.ron")).expect("an example loads");
+        let sizes = [1.0, 2.5, 1e-3, 1e-5, 1e6, 1e7];
+        let scale = glam::Vec3::from_array(axes.map(|(negative, k)| if negative { -sizes[k] } else { sizes[k] }));
+        for object in &mut scene.objects {
+            object.transform.scale = scale;
+        }
+        let text = scene_to_ron(&scene).expect("serialises");
+        let drawable = scale.abs().min_element() >= 1e-4 && scale.abs().max_element() <= 1e6;
+        match parse_scene(&text, Path::new("fuzz.ron")) {
+            Ok(back) => {
+                prop_assert!(drawable, "scale {scale} accepted");
+                prop_assert_eq!(back.objects.iter().map(|o| o.transform.scale).collect::<Vec<_>>(), vec![scale; scene.objects.len()]);
+            }
+            Err(error) => prop_assert!(!drawable && error.to_string().contains(".transform.scale: "), "{error}"),
+        }
+    }
+
+    /// A field that does not exist, put into any struct of an example, is refused by name.
+    #[test]
+    fn unknown_fields_anywhere_are_refused(which in any::<usize>(), at in any::<usize>(), name in "[a-z_]{1,12}") {
+        let scenes = example_scenes();
+        // Without comments, whose `(name:` is no struct (the examples have no `//` in strings).
+        let mut text: String = scenes[which % scenes.len()]
+            .lines()
+            .map(|line| line.split("//").next().unwrap_or(""))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let openings = struct_openings(&text);
+        let field = format!("zz_{name}");
+        text.insert_str(openings[at % openings.len()], &format!("{field}: 1, "));
+        let error = parse_scene(&text, Path::new("fuzz.ron")).expect_err("an unknown field").to_string();
+        prop_assert!(error.contains(&format!(".{field}: unknown field")) || error.contains(&format!(" {field}: unknown field")), "{error}");
     }
 }
 
