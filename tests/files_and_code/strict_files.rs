@@ -379,3 +379,43 @@ fn relative_obj_paths_are_relative_to_the_scene_file() {
         "{err}"
     );
 }
+
+/// The README's limits are the code's.
+#[test]
+fn the_readme_lists_each_limit_with_its_value() {
+    use shadelab::scene::mesh::{
+        MAX_SPHERE_SEGMENTS, MAX_SUBDIVISIONS, MAX_TEAPOT_LEVEL, ObjLimits,
+    };
+    let readme = std::fs::read_to_string(root().join("README.md")).expect("README.md");
+    let start = readme.find("## Limits").expect("a Limits section");
+    let section = &readme[start
+        ..start
+            + readme[start..]
+                .find("\n## ")
+                .unwrap_or(readme.len() - start)];
+    let millions = |n: u64| format!("{} M", n / 1_000_000);
+    for expected in [
+        format!("| objects in a scene | {MAX_OBJECTS} "),
+        format!("| lights | {},", shadelab::scene::MAX_LIGHTS),
+        format!(
+            "{} vertices and {} triangles",
+            millions(shadelab::scene::MAX_SCENE_VERTICES),
+            millions(shadelab::scene::MAX_SCENE_TRIANGLES)
+        ),
+        format!("≈ {} bytes a vertex", shadelab::scene::BYTES_PER_VERTEX),
+        format!("subdivisions 1–{MAX_SUBDIVISIONS}"),
+        format!("rings 2–{MAX_SPHERE_SEGMENTS}"),
+        format!("teapot level 1–{MAX_TEAPOT_LEVEL}"),
+        format!("| OBJ files | {} MiB", ObjLimits::DEFAULT.bytes >> 20),
+        format!("{} patches", "65,536"),
+        format!("far / near ≤ {:.0e}", shadelab::scene::MAX_DEPTH_RATIO),
+        format!("within ±{:.0e}", shadelab::scene::MAX_COORDINATE),
+        "GPU memory: see below".to_owned(),
+    ] {
+        assert!(
+            section.contains(&expected),
+            "README's Limits lacks: {expected}"
+        );
+    }
+    assert_eq!(shadelab::radiosity::MAX_PATCHES, 65_536);
+}

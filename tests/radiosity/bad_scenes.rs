@@ -98,3 +98,37 @@ fn a_reflectance_of_one_says_which_object_and_why() {
     assert!(message.contains("below 1"), "{message}");
     assert_one_sentence(&message);
 }
+
+/// Issue 22: a lamp scaled by 1e20 gave "NaN% of the emitted power unshot" (its area, 1e40, is
+/// ∞ in f32, so emitted and unshot power were ∞ and their share ∞/∞), and walls of that scale
+/// gave "nothing in the scene emits light" (a wall's zero emission × ∞ area is NaN, and the
+/// NaN sum was taken for no emitter). Both now name the object that is too large; a file
+/// cannot hold such a scale at all (`objects[i].transform.scale`, at most 1e6).
+#[test]
+fn an_object_too_large_for_f32_is_named() {
+    let huge = |mut object: Object| {
+        object.transform.scale = Vec3::new(1e20, 1.0, 1e20);
+        object
+    };
+    let lamp = lit_plane("lamp", Vec3::splat(0.5), Vec3::ONE);
+    let wall = lit_plane("wall", Vec3::splat(0.5), Vec3::ZERO);
+    for (scene, named) in [
+        (
+            scene_of(vec![wall.clone(), huge(lamp.clone())]),
+            "object 1 (\"lamp\")",
+        ),
+        (
+            scene_of(vec![huge(wall.clone()), lamp.clone()]),
+            "object 0 (\"wall\")",
+        ),
+    ] {
+        let message = solve(&scene).err().expect("refused").to_string();
+        assert!(
+            message.starts_with(&format!("{named} is too large for radiosity"))
+                && !message.contains("NaN"),
+            "{message}"
+        );
+        assert_one_sentence(&message);
+    }
+    assert!(solve(&scene_of(vec![wall, lamp])).is_ok());
+}
