@@ -476,3 +476,94 @@ fn closing_with_the_question_open_asks_it_again_next_time() {
     harness.get_by_label_contains("before this question was answered");
     harness.get_by_label("Restore");
 }
+
+/// The close request the window system sends when the user closes the window.
+fn request_close(harness: &mut Harness<'_, ShadelabApp>) {
+    harness
+        .input_mut()
+        .viewports
+        .entry(egui::ViewportId::ROOT)
+        .or_default()
+        .events
+        .push(egui::ViewportEvent::Close);
+    harness.step();
+}
+
+/// What the app told the window to do in the last frame.
+fn commands(harness: &Harness<'_, ShadelabApp>) -> Vec<egui::ViewportCommand> {
+    harness
+        .output()
+        .viewport_output
+        .get(&egui::ViewportId::ROOT)
+        .map(|v| v.commands.clone())
+        .unwrap_or_default()
+}
+
+/// Issue 22: with a data directory that cannot be written, an edit that is in no file is not
+/// thrown away by closing: the close is cancelled and a dialog asks (Save as… / Discard /
+/// Cancel). With the autosave working, closing does not ask.
+#[test]
+fn closing_asks_before_discarding_edits_the_autosave_could_not_keep() {
+    let data = dir("unwritable");
+    let mut harness = app(Some(&data));
+    // The data directory goes away and a file takes its name: nothing can be written there.
+    std::fs::remove_dir_all(&data).expect("remove the data dir");
+    std::fs::write(&data, "not a directory").expect("a file in its place");
+    harness.state_mut().state.scene.objects[0]
+        .material
+        .shininess = 3.0;
+    // Past the autosave's delay: it tries, fails and says so.
+    harness.run_steps(240);
+    let status = harness.state().status().unwrap_or_default().to_owned();
+    assert!(status.contains("autosave failed"), "{status}");
+
+    request_close(&mut harness);
+    assert!(
+        commands(&harness).contains(&egui::ViewportCommand::CancelClose),
+        "the close went through: {:?}",
+        commands(&harness)
+    );
+    harness.run_steps(2);
+    harness.get_by_label_contains("the autosave that would keep them for the next start failed");
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label_contains("the autosave that would keep them")
+            .is_none(),
+        "Cancel leaves the dialog open"
+    );
+    assert_eq!(
+        harness.state().state.scene.objects[0].material.shininess,
+        3.0
+    );
+
+    request_close(&mut harness);
+    assert!(commands(&harness).contains(&egui::ViewportCommand::CancelClose));
+    harness.run_steps(2);
+    harness.get_by_label("Discard").click();
+    harness.step();
+    assert!(
+        commands(&harness).contains(&egui::ViewportCommand::Close),
+        "Discard closes: {:?}",
+        commands(&harness)
+    );
+    let _ = std::fs::remove_file(&data);
+}
+
+#[test]
+fn closing_with_a_working_autosave_does_not_ask() {
+    let data = dir("writable");
+    let mut harness = app(Some(&data));
+    harness.state_mut().state.scene.objects[0]
+        .material
+        .shininess = 4.0;
+    harness.step();
+    request_close(&mut harness);
+    assert!(
+        !commands(&harness).contains(&egui::ViewportCommand::CancelClose),
+        "asked although the autosave works"
+    );
+    let saved = load_scene_file(&data.join("autosave.ron")).expect("saved at the close");
+    assert_eq!(saved.objects[0].material.shininess, 4.0);
+}

@@ -6,14 +6,20 @@ use std::path::{Path, PathBuf};
 
 use super::disk_version::DiskVersion;
 use super::state::AppState;
-use crate::scene::{read_scene_file, scene_to_ron};
+use crate::scene::{Scene, read_scene_file, scene_to_ron};
 
 /// How many recent files the File menu remembers.
 pub const MAX_RECENT: usize = 8;
 
-/// Loads `path` into `state`; on error the state is unchanged and the message says why.
-pub fn open(state: &mut AppState, path: &Path) -> Result<(), String> {
+/// Loads `path` into `state` if it reads and `fits` accepts it (the window's GPU memory
+/// budget); on error the state is unchanged and the message says why.
+pub fn open(
+    state: &mut AppState,
+    path: &Path,
+    fits: impl FnOnce(&Scene) -> Result<(), String>,
+) -> Result<(), String> {
     let (scene, bytes) = read_scene_file(path).map_err(|e| e.to_string())?;
+    fits(&scene).map_err(|why| format!("cannot open {}: {why}", path.display()))?;
     state.home_camera = scene.camera.clone();
     state.scene = scene;
     state.selected_object = 0;

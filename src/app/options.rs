@@ -24,6 +24,9 @@ pub struct AppOptions {
     pub shaders: ShaderSet,
     /// The desktop's file dialogs (falling back to the in-app one), or always the in-app one.
     pub file_dialogs: DialogKind,
+    /// The GPU memory a frame may take, in bytes; `None`: the adapter's default
+    /// ([`crate::render::GpuMemoryBudget::for_adapter`]).
+    pub gpu_memory: Option<u64>,
 }
 
 /// The window around the explorer.

@@ -4,6 +4,7 @@ use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use super::UsageError;
+use super::gpu_memory::GpuMemoryArg;
 use crate::scene::TermView;
 use crate::shading::ShadingModel;
 
@@ -46,6 +47,8 @@ pub struct WindowArgs {
     /// default; otherwise the shaders built into the binary are used.
     #[arg(long, value_name = "DIR")]
     pub shader_dir: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 #[derive(Debug, Subcommand)]
@@ -107,6 +110,8 @@ pub struct RadiosityArgs {
     /// columns).
     #[arg(long, value_name = "FILE.csv")]
     pub save_solution: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 const BENCH_ABOUT: &str =
@@ -196,6 +201,8 @@ pub struct BenchArgs {
     /// .csv); the table still goes to stdout.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 #[derive(Debug, Args)]
@@ -236,6 +243,8 @@ pub struct RenderArgs {
     /// Output PNG file.
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 /// `--shadows`. A traced render goes through the CPU reference as a whole, so with `traced`

@@ -5,6 +5,7 @@
 
 mod args;
 mod bench;
+mod gpu_memory;
 mod headless;
 mod radiosity_command;
 mod render_command;

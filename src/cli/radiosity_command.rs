@@ -12,7 +12,8 @@ use anyhow::Context as _;
 use super::{RadiosityArgs, UsageError, parse_size};
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityFrame, Solver, solution_csv};
 use crate::render::{
-    DrawMode, GpuContext, HemicubeFormFactors, Msaa, RenderTarget, Renderer, Specialisation,
+    DrawMode, GpuContext, GpuMemoryBudget, GpuMemoryEstimate, HemicubeFormFactors, Msaa,
+    RenderTarget, Renderer, Specialisation, ViewPlan,
 };
 use crate::scene::{FormFactorMethod, RadiosityView, Scene, StopCriterion, load_scene_file};
 
@@ -175,6 +176,14 @@ pub fn run(args: &RadiosityArgs) -> anyhow::Result<()> {
     if let Some(warning) = gpu.driver_warning() {
         eprintln!("shadelab: warning: {warning}");
     }
+    // Before the solve: a long run must not end on a frame the GPU cannot hold.
+    let budget = args.gpu.budget_for(&gpu.device);
+    let view = ViewPlan {
+        size: [plan.width, plan.height],
+        msaa: Msaa::Off,
+        targets: 1,
+    };
+    GpuMemoryEstimate::check(&scene, view, &budget).map_err(|e| UsageError(e.to_string()))?;
     let frame = match solver {
         Some(mut solver) => {
             let settings = &scene.settings.radiosity;
@@ -205,7 +214,7 @@ pub fn run(args: &RadiosityArgs) -> anyhow::Result<()> {
         }
         None => None,
     };
-    let image = render(&gpu, &scene, &plan, frame.as_ref())?;
+    let image = render(&gpu, budget, &scene, &plan, frame.as_ref())?;
     crate::files::save_png_atomically(&image, &plan.out)?;
     Ok(())
 }
@@ -271,11 +280,13 @@ fn progress_line(solver: &Solver, elapsed: Duration) -> String {
 /// alone where there is none.
 fn render(
     gpu: &GpuContext,
+    budget: GpuMemoryBudget,
     scene: &Scene,
     plan: &Plan,
     frame: Option<&RadiosityFrame>,
 ) -> anyhow::Result<image::RgbaImage> {
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    renderer.set_memory_budget(budget);
     // One frame: a specialised pipeline would cost more to build than it saves.
     renderer.set_specialisation(Specialisation::Generic);
     let target = RenderTarget::new(&gpu.device, plan.width, plan.height, Msaa::Off)?;

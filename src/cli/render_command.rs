@@ -3,7 +3,7 @@ use std::io::Write;
 use std::path::Path;
 
 use super::{AoFlag, RenderArgs, ShadowsFlag, UsageError, parse_size};
-use crate::render::{GpuContext, Msaa, RenderTarget, Renderer, Specialisation};
+use crate::render::{GpuContext, Msaa, RenderTarget, Renderer, Specialisation, ViewPlan};
 use crate::scene::{
     AoTechnique, MaterialLibrary, RenderSettings, Scene, ShadowTechnique, TermView, load_scene_file,
 };
@@ -146,6 +146,12 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     // pipeline draws the same equations (tests/gpu_reference.rs checks both).
     renderer.set_specialisation(Specialisation::Generic);
     let msaa = if args.msaa { Msaa::X4 } else { Msaa::Off };
+    let view = ViewPlan {
+        size: [width, height],
+        msaa,
+        targets: 1,
+    };
+    args.gpu.check(&mut renderer, &scene, view)?;
     let target = RenderTarget::new(&gpu.device, width, height, msaa)?;
     renderer.render(&scene, scene.settings.model, &target)?;
     let image = target.read_rgba(&gpu.device, &gpu.queue)?;

@@ -40,6 +40,7 @@ fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
             data_dir: app::autosave::default_dir(),
             shaders,
             file_dialogs: app::file_dialog::DialogKind::from_env(),
+            gpu_memory: args.gpu.gpu_memory,
         },
     })
 }

@@ -37,4 +37,14 @@ pub enum RenderError {
     /// scope; the message names what was being made).
     #[error("{0}")]
     Create(String),
+    /// The frame would take more GPU memory than the budget allows (nothing was made).
+    #[error(transparent)]
+    OverBudget(#[from] crate::render::memory_budget::budget::OverBudget),
+    /// The device could not allocate what was asked (caught in an out-of-memory error scope).
+    #[error(
+        "the GPU ran out of memory while {what}: {message}; lower the size or the shadow-map \
+         resolution, or set a smaller --gpu-memory budget so such frames are refused before \
+         they are made"
+    )]
+    OutOfMemory { what: String, message: String },
 }

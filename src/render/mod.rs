@@ -25,6 +25,7 @@ mod hemicube;
 #[cfg(test)]
 mod layout_check;
 mod markers;
+pub mod memory_budget;
 mod mesh_cache;
 mod pipeline_warmup;
 mod pipelines;
@@ -53,6 +54,7 @@ pub use draw_mode::DrawMode;
 pub use error::RenderError;
 pub use frame::FramePlan;
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
+pub use memory_budget::{GpuMemoryBudget, GpuMemoryEstimate, OverBudget, ViewPlan};
 pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
 pub use shaders::{ShaderReload, ShaderSet};

@@ -164,10 +164,11 @@ fn a_bad_file_leaves_the_current_scene_untouched() {
     let mut state = AppState::default();
     state.scene.objects[0].material.shininess = 77.0;
     let before = state.clone();
-    let message = documents::open(&mut state, &bad).expect_err("must fail");
+    let message = documents::open(&mut state, &bad, |_| Ok(())).expect_err("must fail");
     assert!(message.contains("broken.ron"), "{message}");
     assert_eq!(state, before);
-    let missing = documents::open(&mut state, &dir.join("nope.ron")).expect_err("must fail");
+    let missing =
+        documents::open(&mut state, &dir.join("nope.ron"), |_| Ok(())).expect_err("must fail");
     assert!(missing.contains("nope.ron"), "{missing}");
     assert_eq!(state, before);
 }

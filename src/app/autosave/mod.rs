@@ -197,6 +197,11 @@ impl Autosave {
             .map(|since| (since + DELAY.as_secs_f64() - now).max(0.0))
     }
 
+    /// Whether the last save wrote exactly `scene`.
+    pub fn holds(&self, scene: &Scene) -> bool {
+        self.saved.as_ref() == Some(scene)
+    }
+
     /// Saves now (on exit, say), keeping the previous versions.
     pub fn save(&mut self, scene: &Scene) -> Option<String> {
         self.dirty_since = None;

@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::ShadelabApp;
+use super::memory_guard;
 use crate::app::disk_version::{OnDisk, on_disk};
 use crate::app::documents;
 use crate::app::file_dialog::FilePurpose;
@@ -82,7 +83,10 @@ impl ShadelabApp {
     /// Opens a scene file; on failure the current scene stays and a dialog says why.
     pub fn open(&mut self, path: &Path) {
         let before = Edits::of(&self.state.scene);
-        match documents::open(&mut self.state, path) {
+        // Refused like a bad file when the viewport could not draw it within the GPU budget.
+        let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
+        let fits = |scene: &Scene| memory_guard::fits(gpu, scene, size, msaa);
+        match documents::open(&mut self.state, path, fits) {
             Ok(()) => {
                 self.undoer.add_undo(&before);
                 self.mark_saved();
@@ -153,7 +157,10 @@ impl ShadelabApp {
     /// error, and the scene stays. Undo brings the replaced scene's edits back.
     pub fn reload(&mut self, path: &Path) {
         let before = Edits::of(&self.state.scene);
-        match documents::open(&mut self.state, path) {
+        // Refused like a bad file when the viewport could not draw it within the GPU budget.
+        let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
+        let fits = |scene: &Scene| memory_guard::fits(gpu, scene, size, msaa);
+        match documents::open(&mut self.state, path, fits) {
             Ok(()) => {
                 self.undoer.add_undo(&before);
                 self.mark_saved();

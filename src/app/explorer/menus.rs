@@ -2,6 +2,7 @@
 //! what its entries do.
 
 use super::ShadelabApp;
+use super::memory_guard;
 use crate::app::camera_control::CameraMode;
 use crate::app::examples;
 use crate::app::gizmo::GizmoMode;
@@ -155,7 +156,13 @@ impl ShadelabApp {
 
     /// Opens a built-in example as an untitled scene (Save asks where).
     pub fn open_example(&mut self, name: &str) {
-        match examples::load(name) {
+        let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
+        let loaded = examples::load(name).and_then(|scene| {
+            memory_guard::fits(gpu, &scene, size, msaa)
+                .map(|()| scene)
+                .map_err(|why| format!("cannot open the example {name}: {why}"))
+        });
+        match loaded {
             Ok(scene) => {
                 self.undoer.add_undo(&Edits::of(&self.state.scene));
                 self.state.reset_scene();

@@ -10,20 +10,24 @@
 //! - `file_actions`: opening and saving scenes, rendering and saving images;
 //!   `file_requests`: asking for the file (the desktop's dialog, else the in-app one).
 //! - `windows`: the set of windows, shown while open, and the requests of windows and sections.
-//! - `dialogs`: the error dialog, shown while the message log holds an unseen error.
+//! - `dialogs`: the error dialog, shown while the message log holds an unseen error;
+//!   `close_guard`: closing asks first when the autosave could not keep the edits.
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows;
 //!   `shadow_views`: the selected light's shadow-map frustum.
 //! - `layout`: the side panel (walking the sections' list) and the status bar.
-//! - `gpu_reports`: GPU problems, into the message log once each.
+//! - `gpu_reports`: GPU problems, into the message log once each; `memory_guard`: no scene
+//!   over the GPU memory budget stays (an edit is undone, a file refused).
 //! - `timeline`: frame times and model switches for the plot; `screenshot`:
 //!   `--screenshot-after`.
 
+mod close_guard;
 mod dialogs;
 mod file_actions;
 mod file_requests;
 mod gpu_reports;
 mod layout;
+mod memory_guard;
 mod menus;
 mod overlays;
 mod recovery;
@@ -78,6 +82,10 @@ pub struct ShadelabApp {
     frame_report: Option<FrameReport>,
     /// The radiosity solution, solved on its own thread.
     radiosity: RadiosityJob,
+    /// The last scene that fit the GPU memory budget, to go back to.
+    memory: memory_guard::MemoryGuard,
+    /// Asks before a close would lose edits the autosave could not keep.
+    close: close_guard::CloseGuard,
 }
 
 impl ShadelabApp {
@@ -128,6 +136,17 @@ impl ShadelabApp {
     /// The radiosity solution's job: its status and latest frame.
     pub fn radiosity(&self) -> &RadiosityJob {
         &self.radiosity
+    }
+
+    /// Frames the window has run since start-up.
+    pub fn frames_run(&self) -> u64 {
+        self.timeline.frames
+    }
+
+    /// What went wrong in the viewport's last frame, if anything (a frame over the GPU memory
+    /// budget, say).
+    pub fn render_error(&self) -> Option<String> {
+        self.gpu.as_ref().and_then(WindowGpu::render_error)
     }
 
     pub fn history(&self) -> &FrameHistory {
@@ -251,6 +270,7 @@ impl eframe::App for ShadelabApp {
         // The notices last, over the windows: they are shown while there is something to say.
         self.last_session_dialog(&ctx);
         self.error_dialog(&ctx);
+        self.guard_close(&ctx);
         self.update_title(&ctx);
         self.refresh_difference(now);
         if let Some([x, y]) = self.view.pending_inspect.take() {
@@ -258,6 +278,8 @@ impl eframe::App for ShadelabApp {
         }
 
         self.orbit_light(dt);
+        // After every edit of this frame, before undo history and the autosave see the scene.
+        self.guard_memory();
         self.timeline
             .note_model(now, self.state.scene.settings.model);
         self.undoer

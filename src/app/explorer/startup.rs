@@ -73,6 +73,20 @@ impl Session {
         }
     }
 
+    /// Autosaves `scene` now if it differs from the last autosave; why that failed, if it
+    /// did. `None` also when autosave is off or a recovered scene is on offer (then nothing is
+    /// written, and nothing of the user's is at stake in it).
+    pub fn save_now(&mut self, scene: &Scene) -> Option<String> {
+        if self.recovery.is_some() {
+            return None;
+        }
+        let autosave = self.autosave.as_mut()?;
+        if autosave.holds(scene) {
+            return None;
+        }
+        autosave.save(scene)
+    }
+
     /// A clean exit: the scene is saved and the next start opens it; with the restore question
     /// still open, nothing is written over the offered autosave and the next start asks again.
     pub fn finish(&mut self, scene: &Scene) {
@@ -143,7 +157,10 @@ impl ShadelabApp {
         }
         let document = Document::at_start(&state);
         // egui_wgpu's render state goes to the viewport, which alone uses it from here on.
-        let gpu = cc.wgpu_render_state.as_ref().map(WindowGpu::install);
+        let gpu = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|render_state| WindowGpu::install(render_state, options.gpu_memory));
         let radiosity = RadiosityJob::new(
             crate::app::radiosity::form_factors,
             gpu.as_ref().map(WindowGpu::handles),
@@ -176,6 +193,8 @@ impl ShadelabApp {
                 .screenshot_after
                 .map(|(after, path)| ScreenshotPlan::new(after, path)),
             frame_report: None,
+            memory: Default::default(),
+            close: Default::default(),
         }
     }
 }

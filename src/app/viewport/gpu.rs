@@ -10,8 +10,8 @@ use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::{
-    DrawMode, MeasurementId, MeasurementSupport, Msaa, PassMeasurement, RenderTarget, ShaderReload,
-    ShaderSet, Specialisation,
+    DrawMode, GpuMemoryBudget, GpuMemoryEstimate, MeasurementId, MeasurementSupport, Msaa,
+    PassMeasurement, RenderTarget, ShaderReload, ShaderSet, Specialisation, ViewPlan,
 };
 use crate::scene::Scene;
 
@@ -30,13 +30,21 @@ pub struct WindowGpu {
     pub(super) shadow_map_images: super::shadow_map_image::ShadowMapImages,
     /// The hemicube module the next radiosity solve builds from (live editing replaces it).
     hemicube: std::sync::Mutex<ShaderSource>,
+    /// The GPU memory a frame may take (the viewport's renderer checks the same).
+    budget: GpuMemoryBudget,
 }
 
 impl WindowGpu {
     /// Makes the viewport's resources once and puts them where the paint callback finds them;
-    /// catches the device's uncaptured errors from now on.
-    pub fn install(render_state: &egui_wgpu::RenderState) -> Self {
-        let resources = ViewportResources::new(render_state);
+    /// catches the device's uncaptured errors from now on. `gpu_memory` is the budget in
+    /// bytes, `None` for the adapter's default.
+    pub fn install(render_state: &egui_wgpu::RenderState, gpu_memory: Option<u64>) -> Self {
+        let budget = gpu_memory.map_or_else(
+            || GpuMemoryBudget::for_adapter(&render_state.adapter.get_info()),
+            GpuMemoryBudget::chosen,
+        );
+        let mut resources = ViewportResources::new(render_state);
+        resources.renderer.set_memory_budget(budget);
         render_state
             .renderer
             .write()
@@ -52,6 +60,7 @@ impl WindowGpu {
             render_state: render_state.clone(),
             shadow_map_images: Default::default(),
             hemicube: std::sync::Mutex::new(embedded_source(Module::Hemicube)),
+            budget,
             timing_note: if timestamps {
                 format!("not measured yet on {adapter}")
             } else {
@@ -62,6 +71,18 @@ impl WindowGpu {
 
     pub fn device(&self) -> &wgpu::Device {
         &self.render_state.device
+    }
+
+    /// Whether the viewport can draw `scene` at `size` with `msaa` within the GPU memory
+    /// budget: both of the split view's targets, the shadow maps, SSAO and the meshes. Nothing
+    /// is made; the sentence says what costs most and which setting lowers it.
+    pub fn check_memory(&self, scene: &Scene, size: [u32; 2], msaa: Msaa) -> Result<(), String> {
+        let view = ViewPlan {
+            size,
+            msaa,
+            targets: 2,
+        };
+        GpuMemoryEstimate::check(scene, view, &self.budget).map_err(|e| e.to_string())
     }
 
     /// The device and queue for work off the window's thread (the radiosity hemicube).
@@ -136,6 +157,12 @@ impl WindowGpu {
         height: u32,
     ) -> Result<image::RgbaImage, String> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
+        let view = ViewPlan {
+            size: [width, height],
+            msaa,
+            targets: 1,
+        };
+        GpuMemoryEstimate::check(scene, view, &self.budget).map_err(|e| e.to_string())?;
         self.with(|res| {
             let target =
                 RenderTarget::new(device, width, height, msaa).map_err(|e| e.to_string())?;

@@ -91,7 +91,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     if let Some(warning) = gpu.driver_warning() {
         eprintln!("shadelab: warning: {warning}");
     }
-    let report = sweep::measure(&gpu, &cases, warmup, frames)?;
+    let budget = args.gpu.budget_for(&gpu.device);
+    let report = sweep::measure(&gpu, &cases, warmup, frames, budget)?;
     emit(
         format,
         out.as_deref(),

@@ -6,10 +6,14 @@ use std::collections::hash_map::Entry;
 
 use super::cases::Case;
 use super::progress::{Progress, case_weight};
+use crate::cli::UsageError;
 use crate::measure::{
     CaseInfo, CaseLighting, Samples, TimingReport, TimingRow, mesh_size, stats::median, timed_frame,
 };
-use crate::render::{DrawMode, FramePlan, GpuContext, GpuVertex, Msaa, RenderTarget, Renderer};
+use crate::render::{
+    DrawMode, FramePlan, GpuContext, GpuMemoryBudget, GpuVertex, Msaa, RenderTarget, Renderer,
+    ViewPlan,
+};
 use crate::scene::{MeshKind, Scene};
 
 /// Measures every case and the renderer's CPU time on the default scene.
@@ -18,8 +22,22 @@ pub fn measure(
     cases: &[Case],
     warmup: u32,
     frames: u32,
+    budget: GpuMemoryBudget,
 ) -> anyhow::Result<TimingReport> {
     let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    renderer.set_memory_budget(budget);
+    // Every case is checked before the first is measured: a sweep never ends half way on a
+    // case the GPU cannot hold.
+    for case in cases {
+        let view = ViewPlan {
+            size: [case.width, case.height],
+            msaa: Msaa::Off,
+            targets: 1,
+        };
+        renderer
+            .check_memory(&case.scene, view)
+            .map_err(|e| UsageError(format!("{}: {e}", case.name)))?;
+    }
     let adapter = renderer.measurement_support().adapter.clone();
     let mut targets: HashMap<(u32, u32), RenderTarget> = HashMap::new();
     // Generating a 1024×1024 sphere takes a while: count each mesh once, before the first case,

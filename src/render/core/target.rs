@@ -90,6 +90,8 @@ impl RenderTarget {
             })
         };
         let samples = msaa.sample_count();
+        // An allocation the device cannot make is an error to report, not a panic.
+        let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let color = texture(
             "RenderTarget::color",
             COLOR_FORMAT,
@@ -125,6 +127,12 @@ impl RenderTarget {
             })
         };
         let srgb_views = srgb.then(|| (srgb_view(&color), msaa_texture.as_ref().map(srgb_view)));
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::OutOfMemory {
+                what: format!("making a {width}×{height} render target"),
+                message: error.to_string(),
+            });
+        }
         Ok(Self {
             srgb_views,
             color_view: color.create_view(&Default::default()),

@@ -37,6 +37,7 @@ use crate::render::core::target::RenderTarget;
 use crate::render::draw_mode::DrawMode;
 use crate::render::error::RenderError;
 use crate::render::frame::FramePlan;
+use crate::render::memory_budget::GpuMemoryBudget;
 use crate::scene::Scene;
 use features::Features;
 
@@ -72,6 +73,8 @@ pub struct Renderer {
     measurements: GpuMeasurements,
     /// Shadow maps, SSAO, the radiosity views, the wireframe: walked stage by stage.
     features: Features,
+    /// The most GPU memory a prepared frame may take.
+    budget: GpuMemoryBudget,
 }
 
 impl Renderer {
@@ -113,7 +116,17 @@ impl Renderer {
             created,
             measurements,
             features,
+            budget: GpuMemoryBudget::for_adapter(&device.adapter_info()),
         }
+    }
+
+    /// The GPU memory budget a frame is checked against (the adapter's default until set).
+    pub fn memory_budget(&self) -> GpuMemoryBudget {
+        self.budget
+    }
+
+    pub fn set_memory_budget(&mut self, budget: GpuMemoryBudget) {
+        self.budget = budget;
     }
 
     pub fn device(&self) -> &wgpu::Device {

@@ -6,6 +6,7 @@ use crate::render::draw_constants::DrawConstants;
 use crate::render::draw_mode::DrawMode;
 use crate::render::error::RenderError;
 use crate::render::frame::{FramePlan, Objects, Prepare};
+use crate::render::memory_budget::{GpuMemoryEstimate, ViewPlan};
 use crate::scene::Scene;
 
 impl Renderer {
@@ -17,7 +18,39 @@ impl Renderer {
     ///
     /// A feature that cannot draw this frame (a shadow-map resolution beyond the device) is
     /// off for it, and its error is returned after everything else is prepared.
+    ///
+    /// A frame over the GPU memory budget ([`Renderer::check_memory`]) is refused before
+    /// anything is made; an allocation the device still cannot make is caught in an
+    /// out-of-memory scope and returned as [`RenderError::OutOfMemory`], never a panic.
     pub fn prepare(&mut self, scene: &Scene, plan: &FramePlan<'_>) -> Result<(), RenderError> {
+        let view = ViewPlan {
+            size: plan.size,
+            msaa: plan.msaa,
+            targets: 1,
+        };
+        self.check_memory(scene, view)?;
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let prepared = self.prepare_within_budget(scene, plan);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::OutOfMemory {
+                what: "preparing the frame".into(),
+                message: error.to_string(),
+            });
+        }
+        prepared
+    }
+
+    /// Whether a frame of `scene` in `view` fits the GPU memory budget
+    /// ([`Renderer::set_memory_budget`]), counting the meshes' buffers; nothing is made.
+    pub fn check_memory(&self, scene: &Scene, view: ViewPlan) -> Result<(), RenderError> {
+        Ok(GpuMemoryEstimate::check(scene, view, &self.budget)?)
+    }
+
+    fn prepare_within_budget(
+        &mut self,
+        scene: &Scene,
+        plan: &FramePlan<'_>,
+    ) -> Result<(), RenderError> {
         let mut creator = Creator::new(&self.device, &mut self.created);
         self.geometry
             .prepare(&mut creator, &self.queue, scene, plan.aspect())?;

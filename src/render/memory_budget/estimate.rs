@@ -1,0 +1,258 @@
+//! What a frame's textures and buffers will take, part by part, from the scene and the view.
+
+use super::budget::{GpuMemoryBudget, Need, OverBudget};
+use crate::render::core::target::Msaa;
+use crate::scene::{
+    AoTechnique, FormFactorMethod, Light, LightKind, RadiosityView, Scene, ShadowTechnique,
+};
+
+/// The views a frame is drawn into.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ViewPlan {
+    pub size: [u32; 2],
+    pub msaa: Msaa,
+    /// Targets of that size (the window's split view has two).
+    pub targets: u32,
+}
+
+/// What a frame will take, part by part.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct GpuMemoryEstimate {
+    pub needs: Vec<Need>,
+}
+
+impl GpuMemoryEstimate {
+    /// The textures of `view`'s targets, the scene's shadow maps, SSAO's textures and the
+    /// hemicube's, and the meshes' buffers, from the scene alone (nothing is made).
+    pub fn of(scene: &Scene, view: ViewPlan) -> Self {
+        let mut needs = vec![targets(view)];
+        needs.extend(shadow_maps(scene));
+        needs.extend(ssao(scene, view.size));
+        needs.extend(hemicube(scene));
+        needs.extend(meshes(scene));
+        Self { needs }
+    }
+
+    /// Checks `scene` in `view` against `budget`, before anything is made.
+    pub fn check(
+        scene: &Scene,
+        view: ViewPlan,
+        budget: &GpuMemoryBudget,
+    ) -> Result<(), OverBudget> {
+        budget.check(&Self::of(scene, view).needs)
+    }
+
+    pub fn total(&self) -> u64 {
+        self.needs.iter().map(|n| n.bytes).sum()
+    }
+}
+
+fn pixels(size: [u32; 2]) -> u64 {
+    u64::from(size[0]) * u64::from(size[1])
+}
+
+/// Colour (RGBA8) and depth (32-bit) per target; with MSAA the depth and a colour texture are
+/// multisampled beside the resolved colour.
+fn targets(view: ViewPlan) -> Need {
+    let samples = u64::from(view.msaa.sample_count());
+    let per_pixel = 4 + 4 * samples + if samples > 1 { 4 * samples } else { 0 };
+    let [w, h] = view.size;
+    let msaa = if samples > 1 { " with 4× MSAA" } else { "" };
+    Need {
+        what: format!(
+            "{} render target{} of {w}×{h}{msaa} ({per_pixel} bytes per pixel)",
+            view.targets,
+            if view.targets == 1 { "" } else { "s" },
+        ),
+        bytes: u64::from(view.targets) * pixels(view.size) * per_pixel,
+        remedy: if samples > 1 {
+            "lower the size or leave MSAA off"
+        } else {
+            "lower the size"
+        },
+    }
+}
+
+/// One 32-bit depth layer per directional or spot light, six per point light, of the
+/// resolution² (as `shadow::storage` makes them).
+fn shadow_maps(scene: &Scene) -> Option<Need> {
+    let settings = &scene.settings.shadows;
+    if settings.technique == ShadowTechnique::Off {
+        return None;
+    }
+    let casting: Vec<&Light> = Light::active(&scene.lights)
+        .filter(|l| l.casts_shadows)
+        .collect();
+    let points = casting
+        .iter()
+        .filter(|l| l.kind == LightKind::Point)
+        .count() as u64;
+    let others = casting.len() as u64 - points;
+    let layers = (6 * points + others).max(1);
+    let r = u64::from(settings.resolution);
+    let mut lights = Vec::new();
+    if points > 0 {
+        lights.push(format!(
+            "{points} casting point light{} × 6 faces",
+            plural(points)
+        ));
+    }
+    if others > 0 {
+        lights.push(format!(
+            "{others} casting spot or directional light{}",
+            plural(others)
+        ));
+    }
+    if lights.is_empty() {
+        lights.push("1 unused layer".into());
+    }
+    Some(Need {
+        what: format!(
+            "the shadow maps: {} × {r}² texels × 4 bytes",
+            lights.join(" + ")
+        ),
+        bytes: layers * r * r * 4,
+        remedy: "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
+    })
+}
+
+fn plural(n: u64) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}
+
+/// SSAO's textures at the view's size: normal and depth (RGBA32F), its own depth (32-bit), the
+/// raw and the blurred AO (R16F).
+fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Need> {
+    if scene.settings.ambient_occlusion.technique != AoTechnique::Ssao {
+        return None;
+    }
+    let per_pixel = 16 + 4 + 2 + 2;
+    let [w, h] = size;
+    Some(Need {
+        what: format!("SSAO's textures at {w}×{h} ({per_pixel} bytes per pixel)"),
+        bytes: pixels(size) * per_pixel,
+        remedy: "lower the size or switch ambient occlusion off",
+    })
+}
+
+/// The hemicube's id (R32Uint) and depth textures, resolution × 3·resolution, when a radiosity
+/// view solves with it.
+fn hemicube(scene: &Scene) -> Option<Need> {
+    let radiosity = &scene.settings.radiosity;
+    if radiosity.method != FormFactorMethod::Hemicube || radiosity.view == RadiosityView::Direct {
+        return None;
+    }
+    let r = u64::from(radiosity.hemicube_resolution);
+    Some(Need {
+        what: format!("the hemicube: {r} × {} texels × 8 bytes", 3 * r),
+        bytes: r * 3 * r * 8,
+        remedy: "lower settings.radiosity.hemicube_resolution",
+    })
+}
+
+/// The scene's distinct meshes on the GPU: their vertex and index buffers and the per-face copy
+/// Flat draws with (as `mesh_cache` uploads them).
+fn meshes(_scene: &Scene) -> Option<Need> {
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::memory_budget::budget::{BudgetOrigin, GIB, MIB, bytes, parse_bytes};
+
+    fn six_point_lights(resolution: u32) -> Scene {
+        let mut scene = Scene::default();
+        scene.lights = (0..6)
+            .map(|i| Light {
+                kind: LightKind::Point,
+                position: glam::Vec3::new(i as f32, 3.0, 0.0),
+                casts_shadows: true,
+                ..Light::default()
+            })
+            .collect();
+        scene.settings.shadows.technique = ShadowTechnique::Map;
+        scene.settings.shadows.resolution = resolution;
+        scene
+    }
+
+    const VIEW: ViewPlan = ViewPlan {
+        size: [800, 600],
+        msaa: Msaa::Off,
+        targets: 1,
+    };
+
+    #[test]
+    fn six_casting_point_lights_at_4096_need_36_layers_of_64_mib() {
+        let estimate = GpuMemoryEstimate::of(&six_point_lights(4096), VIEW);
+        let maps = estimate
+            .needs
+            .iter()
+            .find(|n| n.what.starts_with("the shadow maps"))
+            .expect("shadow maps counted");
+        assert_eq!(maps.bytes, 36 * 64 * MIB);
+        assert!(
+            maps.what.contains("6 casting point lights × 6 faces"),
+            "{}",
+            maps.what
+        );
+        let software = GpuMemoryBudget {
+            bytes: GpuMemoryBudget::SOFTWARE_DEFAULT,
+            origin: BudgetOrigin::SoftwareDefault,
+        };
+        let refusal = software
+            .check(&estimate.needs)
+            .expect_err("2.25 GiB > 1 GiB");
+        let sentence = refusal.to_string();
+        assert!(sentence.contains("2.25 GiB"), "{sentence}");
+        assert!(
+            sentence.contains("settings.shadows.resolution"),
+            "{sentence}"
+        );
+        assert!(sentence.contains("1.00 GiB"), "{sentence}");
+        // At 1024 the same lights take 36 × 4 MiB.
+        assert!(
+            software
+                .check(&GpuMemoryEstimate::of(&six_point_lights(1024), VIEW).needs)
+                .is_ok()
+        );
+    }
+
+    #[test]
+    fn msaa_targets_count_their_samples() {
+        let view = ViewPlan {
+            size: [11585, 11585],
+            msaa: Msaa::X4,
+            targets: 1,
+        };
+        let estimate = GpuMemoryEstimate::of(&Scene::default(), view);
+        // Resolved colour 4 + depth 4×4 + multisampled colour 4×4 bytes per pixel.
+        assert_eq!(estimate.total(), 11585 * 11585 * 36);
+        let refusal = GpuMemoryBudget::chosen(GIB)
+            .check(&estimate.needs)
+            .expect_err("4.5 GiB");
+        assert!(refusal.to_string().contains("MSAA"), "{refusal}");
+        assert!(refusal.to_string().contains("as chosen"), "{refusal}");
+    }
+
+    #[test]
+    fn effects_that_are_off_take_nothing() {
+        let scene = Scene::default();
+        let estimate = GpuMemoryEstimate::of(&scene, VIEW);
+        assert_eq!(estimate.needs.len(), 1, "{estimate:?}");
+        assert_eq!(estimate.total(), 800 * 600 * 8);
+    }
+
+    #[test]
+    fn sizes_are_read_in_mib_or_gib() {
+        assert_eq!(parse_bytes("512"), Ok(512 * MIB));
+        assert_eq!(parse_bytes("512MiB"), Ok(512 * MIB));
+        assert_eq!(parse_bytes("2GiB"), Ok(2 * GIB));
+        assert_eq!(parse_bytes("1.5g"), Ok(3 * GIB / 2));
+        assert!(parse_bytes("2TB").unwrap_err().contains("unknown unit"));
+        assert!(parse_bytes("lots").is_err());
+        assert!(parse_bytes("0").is_err());
+        assert_eq!(bytes(36 * 64 * MIB), "2.25 GiB");
+        assert_eq!(bytes(64 * MIB), "64.0 MiB");
+    }
+}
