@@ -196,3 +196,25 @@ fn opening_a_file_over_the_budget_keeps_the_current_scene() {
     assert!(status.contains("six-lights.ron"), "{status}");
     assert!(status.contains("settings.shadows.resolution"), "{status}");
 }
+
+/// A scene that starts over the budget (given on the command line, or autosaved under a
+/// larger one) opens with its costliest effects off, and says so.
+#[test]
+fn a_scene_that_starts_over_the_budget_opens_with_shadow_maps_off() {
+    let mut harness = explorer_with(AppOptions {
+        reset: true,
+        scene: Some(six_casting_point_lights()),
+        gpu_memory: Some(64 << 20),
+        ..AppOptions::default()
+    });
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(
+        app.state.scene.settings.shadows.technique,
+        ShadowTechnique::Off
+    );
+    assert_eq!(app.state.scene.lights.len(), 6, "the rest of the scene stays");
+    let status = app.status().unwrap_or_default();
+    assert!(status.contains("It is open with shadow maps off"), "{status}");
+    assert!(status.contains("settings.shadows.resolution"), "{status}");
+}

@@ -69,7 +69,8 @@ impl ShadelabApp {
                 } else {
                     self.memory.drawable = Some((self.state.scene.clone(), size, msaa));
                 }
-                self.messages.error(message);
+                // A warning, not the error dialog, which would say the scene was not changed.
+                self.messages.warn(message);
             }
         }
     }
