@@ -276,8 +276,21 @@ fn a_scene_file_is_measured_with_every_model() {
 fn bad_arguments_are_named_with_exit_code_2() {
     let dir = out_dir("bench_bad");
     let missing_dir = dir.join("no/such/dir/out.json");
-    let cases: [(&[&str], &str); 8] = [
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenes/gouraud-vs-phong.ron"
+    );
+    let cases: [(&[&str], &str); 10] = [
         (&["bench", "--frames", "0"], "--frames 0"),
+        // Issue 22: --lights beside --scene was silently ignored.
+        (
+            &["bench", "--scene", scene, "--lights", "4"],
+            "--lights is for --case sphere-fill: --scene measures the file's own lights",
+        ),
+        (
+            &["bench", "--scene", scene, "--detail", "16"],
+            "--detail is for --case",
+        ),
         (
             &["bench", "--case", "radiosity", "--size", "64x64"],
             "--case radiosity times shots",

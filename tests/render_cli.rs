@@ -160,6 +160,20 @@ fn traced_shadows_and_ao_render_through_the_reference() {
     let message = stderr(&result);
     assert!(result.status.success(), "render failed: {message}");
     assert!(message.contains("100%"), "no progress on stderr: {message}");
+    // stderr is a pipe here, not a terminal: plain lines at a modest rate (each tenth, or
+    // every 2 s), no carriage returns.
+    assert!(
+        !message.contains('\r'),
+        "a terminal's line in a pipe: {message:?}"
+    );
+    let lines = message
+        .lines()
+        .filter(|l| l.starts_with("tracing the reference"))
+        .count();
+    assert!(
+        (1..=12).contains(&lines),
+        "{lines} progress lines: {message}"
+    );
     let image = image::open(&out).expect("PNG").to_rgba8();
     assert_eq!(image.dimensions(), (width, height));
     // Which pixels show the floor (object 0), from the reference's own camera rays.

@@ -45,7 +45,8 @@ pub enum OnDisk {
 
 /// Compares `path` with `known`, what the app last read or wrote there.
 pub fn on_disk(path: &Path, known: Option<DiskVersion>) -> OnDisk {
-    match std::fs::read(path) {
+    // Only a regular file is compared: a FIFO here must not block the window.
+    match crate::files::read_regular(path, crate::files::MAX_READ_BYTES) {
         Ok(bytes) if known.is_some_and(|k| k != DiskVersion::of(&bytes)) => OnDisk::Changed,
         Ok(_) => OnDisk::AsLastSeen,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => OnDisk::Deleted,

@@ -39,6 +39,7 @@ mod widgets;
 mod window;
 
 pub use explorer::ShadelabApp;
+pub use explorer::screenshot_failed;
 pub use options::{AppOptions, ShaderDirError, WindowOptions, shader_set};
 pub use panels::measure::Measure;
 
@@ -62,6 +63,10 @@ pub fn run(options: WindowOptions) -> anyhow::Result<()> {
         .data_dir
         .as_ref()
         .map(|d| d.join(ui_state::FILE));
+    if let Some(dir) = &options.app.data_dir {
+        // eframe reads the file before the app exists: a FIFO there would block it.
+        ui_state::set_aside_before_eframe(dir);
+    }
     let app = options.app;
     eframe::run_native(
         "shadelab",

@@ -20,16 +20,15 @@ pub const UNREADABLE: &str = "app.unreadable";
 /// Checks `dir/app.ron`: if it exists and does not parse, moves it aside and says so (with
 /// line:column). `None` when there is no file or it reads.
 pub fn check_file(dir: &Path) -> Option<String> {
+    if let Some(note) = SET_ASIDE.lock().ok().and_then(|mut n| n.take()) {
+        return Some(note);
+    }
     let path = dir.join(FILE);
-    let text = match std::fs::read(&path) {
+    let text = match crate::files::read_regular(&path, crate::files::MAX_READ_BYTES) {
         Ok(bytes) => bytes,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
-        Err(e) => {
-            return Some(format!(
-                "The saved window state {} could not be read ({e}); it starts from the defaults.",
-                path.display()
-            ));
-        }
+        // Not a regular file, too large or unreadable: eframe must not read it either.
+        Err(e) => return Some(unreadable(&path, &format!("{}: {e}", path.display()))),
     };
     let error = match std::str::from_utf8(&text) {
         Err(e) => format!("{}: not UTF-8 text ({e})", path.display()),
@@ -44,14 +43,41 @@ pub fn check_file(dir: &Path) -> Option<String> {
             ),
         },
     };
-    let kept = match kept_aside::move_aside(&path, UNREADABLE, SystemTime::now()) {
+    Some(unreadable(&path, &error))
+}
+
+/// What [`set_aside_before_eframe`] said, for [`check_file`] to report once the app exists.
+static SET_ASIDE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Before eframe reads `dir/app.ron`: one that is not a regular file (a FIFO would block
+/// eframe for good, `/dev/zero` would fill the memory) or is over the read cap is moved aside,
+/// and [`check_file`] reports it.
+pub fn set_aside_before_eframe(dir: &Path) {
+    let path = dir.join(FILE);
+    let Ok(meta) = std::fs::metadata(&path) else {
+        return;
+    };
+    if meta.is_file() && meta.len() <= crate::files::MAX_READ_BYTES {
+        return;
+    }
+    if let Err(e) = crate::files::read_regular(&path, crate::files::MAX_READ_BYTES) {
+        let note = unreadable(&path, &format!("{}: {e}", path.display()));
+        if let Ok(mut slot) = SET_ASIDE.lock() {
+            *slot = Some(note);
+        }
+    }
+}
+
+/// Moves the state file at `path` aside and says why, with `error`.
+fn unreadable(path: &Path, error: &str) -> String {
+    let kept = match kept_aside::move_aside(path, UNREADABLE, SystemTime::now()) {
         Ok(kept) => format!("the file is kept as {}", kept.display()),
         Err(e) => format!("it could not be moved aside ({e})"),
     };
-    Some(format!(
+    format!(
         "The saved window state could not be read: {error}. Window layout and choices start \
          from the defaults; {kept}."
-    ))
+    )
 }
 
 /// The user's saved choices from eframe's storage: `Ok(None)` when there are none, an error

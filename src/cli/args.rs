@@ -71,6 +71,10 @@ what it emits. Progress (steps, the share of the emitted power still unshot, ste
 goes to stderr. Left out, the stop criterion, method and view are the scene's
 settings.radiosity.
 
+Ctrl+C or SIGTERM stops the solve between shots: --save-solution is still written, with the
+solution so far and '# status: partial' in its header; no image is written, and the exit code is
+130 (Ctrl+C) or 143 (SIGTERM).
+
 Example: shadelab radiosity --scene assets/scenes/cornell-box.ron --out box.png";
 
 #[derive(Debug, Args)]
@@ -104,7 +108,7 @@ pub struct RadiosityArgs {
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
     /// Also write the solution's radiosity per vertex to FILE as CSV (see the README for the
-    /// columns).
+    /// columns); written even when the solve is stopped by Ctrl+C or SIGTERM, marked partial.
     #[arg(long, value_name = "FILE.csv")]
     pub save_solution: Option<PathBuf>,
 }
@@ -192,8 +196,9 @@ pub struct BenchArgs {
     /// Write CSV, one row per model and case (to stdout, or to --out FILE) instead of the table.
     #[arg(long)]
     pub csv: bool,
-    /// Write the JSON or CSV to FILE (format from --json/--csv, else from the extension .json or
-    /// .csv); the table still goes to stdout.
+    /// Write the JSON or CSV to FILE, whose name ends in .json or .csv (the format, which
+    /// --json/--csv must match); the table still goes to stdout. FILE must be a regular file, a
+    /// symlink to one or new: a device, FIFO or directory is refused.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
 }

@@ -6,6 +6,8 @@
 mod args;
 mod bench;
 mod headless;
+mod interrupt;
+mod progress;
 mod radiosity_command;
 mod render_command;
 mod window_command;
@@ -51,7 +53,9 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("shadelab: error: {error:#}");
-            if error.downcast_ref::<UsageError>().is_some() {
+            if let Some(interrupted) = error.downcast_ref::<interrupt::Interrupted>() {
+                ExitCode::from(interrupted.exit_code())
+            } else if is_usage_error(&error) {
                 ExitCode::from(2)
             } else {
                 ExitCode::FAILURE
@@ -60,17 +64,43 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// `--out`'s folder must exist, so a long run never ends on an unwritable path.
-pub(crate) fn check_out_folder(out: &std::path::Path) -> Result<(), UsageError> {
+/// An output file's folder must exist and the file must be one shadelab may replace (a
+/// regular file, a symlink to one, or nothing yet: see [`crate::files`]), checked before any
+/// long work so that a run never ends on an unwritable path. `flag` names the option.
+pub(crate) fn check_destination(out: &std::path::Path, flag: &str) -> Result<(), UsageError> {
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty());
     if let Some(dir) = dir
         && !dir.is_dir()
     {
         return Err(UsageError(format!(
-            "bad --out '{}': folder {} does not exist",
+            "bad {flag} '{}': folder {} does not exist",
             out.display(),
             dir.display()
         )));
     }
+    let target = crate::files::resolve_destination(out)
+        .map_err(|e| UsageError(format!("bad {flag}: {e}")))?;
+    // A dangling symlink is written at its target, whose folder must exist too.
+    let target_dir = target.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = target_dir
+        && !dir.is_dir()
+    {
+        return Err(UsageError(format!(
+            "bad {flag} '{}': it is a symlink to {}, whose folder does not exist",
+            out.display(),
+            target.display()
+        )));
+    }
     Ok(())
+}
+
+/// Whether `error` is the user's to fix: a usage error, or an output refused for what it is
+/// (found only at the write, if it changed after the check).
+fn is_usage_error(error: &anyhow::Error) -> bool {
+    error.chain().any(|cause| {
+        cause.is::<UsageError>()
+            || cause
+                .downcast_ref::<crate::files::FileError>()
+                .is_some_and(crate::files::FileError::is_refused_destination)
+    })
 }

@@ -1,16 +1,21 @@
 //! `shadelab radiosity`: solve a scene by progressive refinement, then render a view of the
 //! solution. Every argument and the scene's solvability are checked before the GPU is touched;
 //! the PNG and the CSV are written atomically, so a failure never leaves a partial file.
+//! Ctrl+C or SIGTERM stops the solve between shots: the solution so far is still written to
+//! `--save-solution`, marked partial, so a long solve is never wholly lost.
 
-use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use anyhow::Context as _;
 
+use super::interrupt::{Interrupt, Interrupted, Signal};
+use super::progress::Progress;
 use super::{RadiosityArgs, UsageError, parse_size};
-use crate::radiosity::{FormFactors, PatchMesh, RadiosityFrame, Solver, solution_csv};
+use crate::radiosity::{
+    FormFactors, PatchMesh, RadiosityFrame, SolutionStatus, Solver, solution_csv,
+};
 use crate::render::{
     DrawMode, GpuContext, HemicubeFormFactors, Msaa, RenderTarget, Renderer, Specialisation,
 };
@@ -153,7 +158,7 @@ fn check_extension(path: &Path, flag: &str, ext: &str) -> Result<(), UsageError>
             path.display()
         )));
     }
-    super::check_out_folder(path).map_err(|e| UsageError(e.0.replacen("--out", flag, 1)))
+    super::check_destination(path, flag)
 }
 
 pub fn run(args: &RadiosityArgs) -> anyhow::Result<()> {
@@ -191,15 +196,26 @@ pub fn run(args: &RadiosityArgs) -> anyhow::Result<()> {
                     (Box::new(source), format!("ray cast, {n} rays per patch"))
                 }
             };
-            solve(&mut solver, source.as_mut(), plan.stop, &setting)?;
+            let stopped_by = solve(&mut solver, source.as_mut(), plan.stop, &setting)?;
             let frame = RadiosityFrame {
                 mesh: solver.mesh().clone(),
                 solution: Arc::new(solver.solution()),
             };
+            let status = match stopped_by {
+                Some(signal) => SolutionStatus::Partial(format!(
+                    "stopped by {} after {} steps, before the stop criterion was met",
+                    signal.name(),
+                    frame.solution.steps
+                )),
+                None => SolutionStatus::Complete,
+            };
             if let Some(path) = &plan.save_solution {
-                let csv = solution_csv(&scene, &frame.mesh, &frame.solution);
+                let csv = solution_csv(&scene, &frame.mesh, &frame.solution, &status);
                 crate::files::write_atomically(path, csv.as_bytes())
                     .with_context(|| format!("cannot write the solution to {}", path.display()))?;
+            }
+            if let Some(signal) = stopped_by {
+                return Err(interrupted(signal, &frame, plan.save_solution.as_deref()).into());
             }
             Some(frame)
         }
@@ -210,46 +226,81 @@ pub fn run(args: &RadiosityArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Shoots until `stop` is met or nothing is left to shoot, the progress on one line of stderr
-/// (rewritten in place, on a terminal), then a summary line.
+/// Shoots until `stop` is met, nothing is left to shoot or Ctrl+C / SIGTERM arrives (which
+/// it returns), the progress on stderr ([`Progress`]), then a summary line.
 fn solve(
     solver: &mut Solver,
     source: &mut dyn FormFactors,
     stop: StopCriterion,
     setting: &str,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Option<Signal>> {
     let patches = solver.mesh().patches.len();
-    let start = Instant::now();
-    let mut shown = Instant::now();
+    let interrupt = Interrupt::catch();
+    let mut progress = Progress::on_stderr();
     let mut exhausted = false;
-    let mut err = std::io::stderr().lock();
-    // A log gets the summary only: rewritten lines would pile up in it.
-    let tty = err.is_terminal();
+    let mut stopped_by = None;
     while !stop.is_met(solver.steps(), solver.unshot_fraction()) {
+        if let Some(signal) = interrupt.received() {
+            stopped_by = Some(signal);
+            break;
+        }
         if solver.step(source)?.is_none() {
             exhausted = true;
             break;
         }
-        // A few updates a second: a line per shot would flood a log.
-        if tty && shown.elapsed() >= Duration::from_millis(200) {
-            shown = Instant::now();
-            let _ = write!(err, "\r{}", progress_line(solver, start.elapsed()));
-            let _ = err.flush();
-        }
+        let (done, elapsed) = (share_done(stop, solver), progress.elapsed());
+        progress.update(Some(done), || {
+            format!("radiosity: {}", progress_line(solver, elapsed))
+        });
     }
-    let elapsed = start.elapsed();
-    let end = if exhausted {
-        ", nothing left to shoot"
-    } else {
-        ""
+    let end = match stopped_by {
+        Some(signal) => format!(", stopped by {}", signal.name()),
+        None if exhausted => ", nothing left to shoot".into(),
+        None => String::new(),
     };
-    let _ = writeln!(
-        err,
-        "{}radiosity: {} on {patches} patches ({setting}){end}",
-        if tty { "\r\x1b[K" } else { "" },
-        progress_line(solver, elapsed)
-    );
-    Ok(())
+    progress.finish(&format!(
+        "radiosity: {} on {patches} patches ({setting}){end}",
+        progress_line(solver, progress.elapsed())
+    ));
+    Ok(stopped_by)
+}
+
+/// How far the solve is towards `stop`, 0..=1: the share of the steps, or of the way from all
+/// the power unshot to the fraction asked for (on a log scale: each tenth of the power takes
+/// about as long as the one before).
+fn share_done(stop: StopCriterion, solver: &Solver) -> f32 {
+    let done = match stop {
+        StopCriterion::Steps(0) => 1.0,
+        StopCriterion::Steps(n) => solver.steps() as f32 / n as f32,
+        StopCriterion::Unshot(goal) => {
+            let unshot = solver.unshot_fraction();
+            if unshot.is_finite() && unshot > 0.0 && goal > 0.0 && goal < 1.0 {
+                unshot.ln() / goal.ln()
+            } else {
+                0.0
+            }
+        }
+    };
+    done.clamp(0.0, 1.0)
+}
+
+/// The error a stopped solve ends the command with: what was kept, and what was not.
+fn interrupted(signal: Signal, frame: &RadiosityFrame, saved: Option<&Path>) -> Interrupted {
+    let kept = match saved {
+        Some(path) => format!(
+            "the solution so far is in {}, marked partial; no image was written",
+            path.display()
+        ),
+        None => "nothing was written (--save-solution FILE.csv keeps the solution so far)".into(),
+    };
+    Interrupted {
+        signal,
+        what: format!(
+            "radiosity stopped by {} after {} steps: {kept}",
+            signal.name(),
+            frame.solution.steps
+        ),
+    }
 }
 
 /// "412 steps in 7.3 s (56.4 steps/s), 0.99% of the emitted power unshot".

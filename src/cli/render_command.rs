@@ -1,5 +1,4 @@
-use std::cell::Cell;
-use std::io::Write;
+use std::cell::RefCell;
 use std::path::Path;
 
 use super::{AoFlag, RenderArgs, ShadowsFlag, UsageError, parse_size};
@@ -153,8 +152,8 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The image through the CPU reference, its progress as a percentage on stderr (one line,
-/// rewritten in place).
+/// The image through the CPU reference, its progress as a percentage on stderr
+/// ([`super::progress::Progress`]: rewritten in place on a terminal, plain lines otherwise).
 fn render_traced(
     scene: &Scene,
     width: u32,
@@ -162,18 +161,16 @@ fn render_traced(
     options: TraceOptions,
 ) -> image::RgbaImage {
     let reference = ReferenceRenderer::new(scene, width, height);
-    let shown = Cell::new(None);
-    let progress = |done: f32| {
+    let shown = RefCell::new(super::progress::Progress::on_stderr());
+    let line = |done: f32| {
         let percent = (done * 100.0).floor() as u32;
-        if shown.get() != Some(percent) {
-            shown.set(Some(percent));
-            let mut err = std::io::stderr().lock();
-            let _ = write!(err, "\rtracing the reference: {percent:3}%");
-            let _ = err.flush();
-        }
+        format!("tracing the reference: {percent:3}%")
     };
+    let progress = |done: f32| shown.borrow_mut().update(Some(done), || line(done));
     let image = reference.render_image(scene.settings.model, options, &progress);
-    eprintln!();
+    let shown = shown.borrow();
+    let seconds = shown.elapsed().as_secs_f64();
+    shown.finish(&format!("{} in {seconds:.1} s", line(1.0)));
     image
 }
 
@@ -187,8 +184,7 @@ fn check_output_path(out: &Path) -> Result<(), UsageError> {
             out.display()
         )));
     }
-    super::check_out_folder(out)?;
-    Ok(())
+    super::check_destination(out, "--out")
 }
 
 #[cfg(test)]

@@ -8,7 +8,12 @@ use crate::app::{self, AppOptions, WindowOptions};
 use crate::scene::load_scene_file;
 
 pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
-    app::run(window_options(args)?)
+    app::run(window_options(args)?)?;
+    // The window has said why on stderr; the exit code says it too, for a script or CI.
+    if app::screenshot_failed() {
+        anyhow::bail!("the --screenshot-after screenshot was not saved");
+    }
+    Ok(())
 }
 
 fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
@@ -24,7 +29,19 @@ fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
                     "bad --screenshot-after '{n}': expected a frame count"
                 ))
             })?;
-            Some((frames, PathBuf::from(file)))
+            let path = PathBuf::from(file);
+            let is_png = path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+            if !is_png {
+                return Err(UsageError(format!(
+                    "bad --screenshot-after FILE '{file}': screenshots are saved as PNG, so the \
+                     file name must end in .png"
+                )));
+            }
+            // Before the window opens: a bad path must not cost a whole session.
+            super::check_destination(&path, "--screenshot-after FILE")?;
+            Some((frames, path))
         }
         // clap asks for exactly two values; this only guards a change there.
         _ => return Err(UsageError("--screenshot-after takes N FILE".into())),
@@ -89,5 +106,29 @@ mod tests {
         };
         let err = window_options(&scene).expect_err("no scene file");
         assert!(err.0.contains("scene.ron"), "{err}");
+    }
+
+    #[test]
+    fn a_screenshot_path_is_checked_before_the_window_opens() {
+        let shot = |file: &str| WindowArgs {
+            screenshot_after: vec!["3".into(), file.into()],
+            ..WindowArgs::default()
+        };
+        let err = window_options(&shot("/nonexistent/ss.png")).expect_err("no such folder");
+        assert!(
+            err.0.contains("folder /nonexistent does not exist"),
+            "{err}"
+        );
+        let err = window_options(&shot("out.jpg")).expect_err("not a PNG name");
+        assert!(
+            err.0.contains("'out.jpg'") && err.0.contains(".png"),
+            "{err}"
+        );
+        let dir = std::env::temp_dir().join(format!("shadelab-shot-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("folder.png")).expect("dir");
+        let folder = dir.join("folder.png");
+        let err = window_options(&shot(folder.to_str().expect("utf-8"))).expect_err("a folder");
+        assert!(err.0.contains("it is a directory"), "{err}");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

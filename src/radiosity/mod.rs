@@ -18,7 +18,7 @@ pub use error::RadiosityError;
 pub use form_factors::FormFactors;
 pub use patches::{NO_CORNER, Patch, PatchMesh};
 pub use raycast::RaycastFormFactors;
-pub use solution_file::solution_csv;
+pub use solution_file::{SolutionStatus, solution_csv};
 pub use solver::{Convergence, Shot, Solution, Solver};
 
 /// The most patches one solution may have. Each shot is O(n) and a full solution O(n²); at

@@ -2,6 +2,7 @@
 //!
 //! ```text
 //! # shadelab radiosity solution: ...
+//! # status: complete
 //! # steps: 412
 //! # unshot_fraction: 0.0099
 //! object,object_name,vertex,x,y,z,nx,ny,nz,r,g,b
@@ -14,6 +15,10 @@
 //! its radiosity B per channel: the area-weighted mean of the patches around it (what the
 //! radiosity view interpolates), linear and not bounded by 1. Lines starting with `#` are
 //! comments.
+//!
+//! `# status:` is `complete`, or `partial: <why>` for a solve stopped early (Ctrl+C or
+//! SIGTERM): the rows are then the solution so far, in the same format, so a reader that
+//! skips the comments loads either; one that needs a converged solution checks the status.
 
 use std::fmt::Write;
 
@@ -54,8 +59,21 @@ fn shortest<S: serde::Serializer>(v: &f32, serializer: S) -> Result<S::Ok, S::Er
     serializer.collect_str(v)
 }
 
+/// Whether a written solution is the whole solve's.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SolutionStatus {
+    Complete,
+    /// Stopped before its stop criterion, for the reason given.
+    Partial(String),
+}
+
 /// `solution` on `mesh` (made from `scene`) as CSV text, in the format above.
-pub fn solution_csv(scene: &Scene, mesh: &PatchMesh, solution: &Solution) -> String {
+pub fn solution_csv(
+    scene: &Scene,
+    mesh: &PatchMesh,
+    solution: &Solution,
+    status: &SolutionStatus,
+) -> String {
     let values = mesh.vertex_values(&solution.radiosity);
     // Vertices are never shared between objects, so any patch at a vertex names its object.
     let mut object_of = vec![None; mesh.vertices.len()];
@@ -71,6 +89,13 @@ pub fn solution_csv(scene: &Scene, mesh: &PatchMesh, solution: &Solution) -> Str
          # columns: object = index in the scene's objects, object_name, vertex = index in the \
          patch mesh, x,y,z = world position, nx,ny,nz = world unit normal, r,g,b = radiosity.\n",
     );
+    match status {
+        SolutionStatus::Complete => out.push_str("# status: complete\n"),
+        // One line, whatever the reason holds.
+        SolutionStatus::Partial(why) => {
+            let _ = writeln!(out, "# status: partial: {}", why.replace(['\n', '\r'], " "));
+        }
+    }
     let _ = writeln!(out, "# steps: {}", solution.steps);
     let _ = writeln!(out, "# unshot_fraction: {}", solution.unshot_fraction);
     let mut writer = csv::Writer::from_writer(out.into_bytes());
@@ -150,8 +175,23 @@ mod tests {
             indirect: vec![Vec3::ZERO; radiosity.len()],
             radiosity,
         };
-        let text = solution_csv(&scene, &mesh, &solution);
+        let text = solution_csv(&scene, &mesh, &solution, &SolutionStatus::Complete);
+        assert!(text.contains("# status: complete\n"), "{text}");
         assert!(text.contains("# steps: 7\n"), "{text}");
+        let partial = SolutionStatus::Partial("stopped\nby SIGTERM".into());
+        let partial = solution_csv(&scene, &mesh, &solution, &partial);
+        assert!(
+            partial.contains("# status: partial: stopped by SIGTERM\n"),
+            "{partial}"
+        );
+        // The same rows: a reader that skips comments loads a partial solution as a whole one.
+        let rows = |t: &str| -> Vec<String> {
+            t.lines()
+                .filter(|l| !l.starts_with('#'))
+                .map(String::from)
+                .collect()
+        };
+        assert_eq!(rows(&text), rows(&partial));
         assert!(text.contains("# unshot_fraction: 0.25\n"), "{text}");
         let rows: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
         assert_eq!(rows[0], "object,object_name,vertex,x,y,z,nx,ny,nz,r,g,b");

@@ -38,7 +38,9 @@ pub fn read_scene_file(path: &Path) -> Result<(Scene, Vec<u8>), SceneFileError> 
         path: path.to_owned(),
         source,
     };
-    let bytes = std::fs::read(path).map_err(read_error)?;
+    // A FIFO, a device or a directory is refused at once, and a file over the cap unread.
+    let bytes =
+        crate::files::read_regular(path, crate::files::MAX_READ_BYTES).map_err(read_error)?;
     let text = std::str::from_utf8(&bytes)
         .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
     let scene = parse_scene(text, path)?;

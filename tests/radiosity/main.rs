@@ -12,6 +12,7 @@ mod bad_scenes;
 mod cli;
 mod cornell;
 mod hemicube;
+mod interrupt;
 mod scenes;
 mod views;
 mod window;

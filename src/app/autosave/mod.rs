@@ -140,8 +140,9 @@ impl Autosave {
     /// Unreadable versions are moved aside here, before anything can overwrite them.
     pub fn start(dir: PathBuf) -> (Self, LastSession) {
         let _ = std::fs::create_dir_all(&dir);
-        let ending = match std::fs::read_to_string(lock_path(&dir)) {
-            Ok(text) if text.trim() == UNANSWERED => Ending::Unanswered,
+        // The lock holds a process id or a word: a few bytes, and never a FIFO to wait on.
+        let ending = match crate::files::read_regular(&lock_path(&dir), 4096) {
+            Ok(text) if text.trim_ascii() == UNANSWERED.as_bytes() => Ending::Unanswered,
             Ok(_) => Ending::Crashed,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ending::Clean,
             // A lock that exists but cannot be read: assume the worst, and offer.
@@ -149,7 +150,10 @@ impl Autosave {
         };
         let (found, unreadable) = read_newest(&dir, SystemTime::now());
         remove_stale_temporaries(&dir);
-        let _ = std::fs::write(lock_path(&dir), std::process::id().to_string());
+        let _ = crate::files::write_atomically(
+            &lock_path(&dir),
+            std::process::id().to_string().as_bytes(),
+        );
         let last = LastSession {
             ending,
             found,
@@ -234,7 +238,7 @@ impl Autosave {
     /// An exit with the restore question still open: nothing is written over the offered
     /// autosave, and the lock says so, so that the next start asks again.
     pub fn leave_unanswered(&mut self) {
-        let _ = std::fs::write(lock_path(&self.dir), UNANSWERED);
+        let _ = crate::files::write_atomically(&lock_path(&self.dir), UNANSWERED.as_bytes());
     }
 }
 

@@ -32,11 +32,11 @@ pub fn write(dir: &Path, bytes: &[u8]) -> Result<(), FileError> {
                 Ok(()) => {}
                 // Fewer versions than VERSIONS so far.
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(source) => {
+                Err(error) => {
                     return Err(FileError::Io {
                         action: "keep the previous autosave",
                         path: from,
-                        source,
+                        error,
                     });
                 }
             }

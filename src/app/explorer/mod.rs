@@ -34,6 +34,8 @@ mod timeline;
 mod view;
 mod windows;
 
+pub use screenshot::failed as screenshot_failed;
+
 use egui::util::undoer::Undoer;
 use glam::{Quat, Vec3};
 

@@ -5,6 +5,15 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+/// Set when a screenshot could not be saved, so that the command exits non-zero once the
+/// window has closed (the window closes either way).
+static FAILED: AtomicBool = AtomicBool::new(false);
+
+/// Whether a `--screenshot-after` screenshot failed in this process.
+pub fn failed() -> bool {
+    FAILED.load(Ordering::SeqCst)
+}
+
 pub(super) struct ScreenshotPlan {
     after_frames: u64,
     path: PathBuf,
@@ -41,8 +50,14 @@ impl ScreenshotPlan {
                 // The window closes either way; the command line's caller reads stderr.
                 match saved {
                     Some(Ok(())) => eprintln!("shadelab: saved screenshot to {}", path.display()),
-                    Some(Err(e)) => eprintln!("shadelab: error: {e:#}"),
-                    None => eprintln!("shadelab: error: screenshot has an unexpected size"),
+                    Some(Err(e)) => {
+                        FAILED.store(true, Ordering::SeqCst);
+                        eprintln!("shadelab: error: {e:#}");
+                    }
+                    None => {
+                        FAILED.store(true, Ordering::SeqCst);
+                        eprintln!("shadelab: error: screenshot has an unexpected size");
+                    }
                 }
                 done.store(true, Ordering::SeqCst);
                 repaint.request_repaint();

@@ -47,6 +47,20 @@ enum Format {
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     // Every argument is checked before the GPU is touched.
     let (format, out) = output_choice(args)?;
+    // clap's `requires = "case"` lets these through beside --scene (which conflicts with
+    // --case): say so rather than ignore them.
+    if args.scene.is_some() && (args.lights.is_some() || args.detail.is_some()) {
+        let flag = if args.lights.is_some() {
+            "--lights"
+        } else {
+            "--detail"
+        };
+        return Err(UsageError(format!(
+            "{flag} is for --case sphere-fill: --scene measures the file's own lights and \
+             meshes, so leave {flag} out"
+        ))
+        .into());
+    }
     if args.case.as_deref() == Some(cases::RADIOSITY) {
         return run_radiosity(args, format, out);
     }
@@ -192,13 +206,27 @@ fn output_choice(args: &BenchArgs) -> Result<(Format, Option<PathBuf>), UsageErr
         Some(e) if e.eq_ignore_ascii_case("csv") => Some(Format::Csv),
         _ => None,
     };
-    let format = flagged.or(by_extension).ok_or_else(|| {
-        UsageError(format!(
-            "bad --out '{}': give --json or --csv, or a file name ending in .json or .csv",
-            out.display()
-        ))
-    })?;
-    crate::cli::check_out_folder(out)?;
+    let format = match (flagged, by_extension) {
+        (Some(flagged), Some(named)) if flagged != named => {
+            let (flag, ext) = match flagged {
+                Format::Csv => ("--csv", "csv"),
+                _ => ("--json", "json"),
+            };
+            return Err(UsageError(format!(
+                "bad --out '{}': {flag} writes {}, so the file name must end in .{ext}",
+                out.display(),
+                ext.to_uppercase()
+            )));
+        }
+        (_, Some(named)) => named,
+        _ => {
+            return Err(UsageError(format!(
+                "bad --out '{}': the file name must end in .json or .csv (the format to write)",
+                out.display()
+            )));
+        }
+    };
+    crate::cli::check_destination(out, "--out")?;
     Ok((format, Some(out.clone())))
 }
 
