@@ -6,7 +6,7 @@ use super::core::Creator;
 use super::core::pipeline_style::{PipelineStyle, descriptor};
 use super::core::stage::Stage;
 use super::core::target::Msaa;
-use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
+use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh, draw_per_face};
 use super::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::error::RenderError;
 
@@ -135,11 +135,8 @@ impl Feature for Wireframe {
         for (draw, mesh) in view.geometry.draws(Objects::Lit) {
             view.geometry.bind_object(pass, draw);
             match self.kind {
-                WireframeKind::Lines => draw_mesh(pass, mesh),
-                WireframeKind::Edges => {
-                    pass.set_vertex_buffer(0, mesh.per_face.slice(..));
-                    pass.draw(0..mesh.per_face_count, 0..1);
-                }
+                WireframeKind::Lines => draw_mesh(pass, draw, mesh),
+                WireframeKind::Edges => draw_per_face(pass, draw, mesh),
             }
         }
     }

@@ -35,6 +35,17 @@ impl Transform {
     pub fn normal_matrix(&self) -> Mat3 {
         Mat3::from_mat4(self.matrix()).inverse().transpose()
     }
+
+    /// Whether the transform mirrors (its determinant is negative: an odd number of negative
+    /// scale axes). A mirror turns counter-clockwise triangles clockwise, so whatever culls
+    /// or faces by winding must reverse the mesh's triangles for it. The normal matrix needs
+    /// nothing: the inverse transpose keeps outward normals outward under a mirror.
+    pub fn mirrors(&self) -> bool {
+        // The rotation's determinant is 1: the sign is the scale's. Counted axis by axis, as a
+        // product of the scales could underflow to zero or overflow.
+        let s = self.scale;
+        (s.x < 0.0) ^ (s.y < 0.0) ^ (s.z < 0.0)
+    }
 }
 
 /// A lit object: a mesh, where it is, and what it is made of.
@@ -68,6 +79,63 @@ impl Default for Object {
             casts_shadows: true,
             receives_shadows: true,
             patch_subdivision: 1,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scaled(x: f32, y: f32, z: f32) -> Transform {
+        Transform {
+            scale: Vec3::new(x, y, z),
+            rotation: Vec3::new(30.0, -50.0, 70.0),
+            ..Transform::default()
+        }
+    }
+
+    #[test]
+    fn an_odd_number_of_negative_axes_mirrors() {
+        for (x, y, z, mirrors) in [
+            (1.0, 1.0, 1.0, false),
+            (-1.0, 1.0, 1.0, true),
+            (1.0, 1.0, -2.0, true),
+            (-1.0, -1.0, 1.0, false),
+            (-1.0, -1.0, -1.0, true),
+            (-1e-30, 1e-30, 1e-30, true),
+        ] {
+            let t = scaled(x, y, z);
+            assert_eq!(t.mirrors(), mirrors, "scale ({x}, {y}, {z})");
+            if x.abs() >= 1.0 {
+                // The same as the sign of the matrix's determinant.
+                let det = Mat3::from_mat4(t.matrix()).determinant();
+                assert_eq!(det < 0.0, mirrors, "det {det} of scale ({x}, {y}, {z})");
+            }
+        }
+    }
+
+    #[test]
+    fn the_normal_matrix_keeps_outward_normals_outward_under_a_mirror() {
+        // A point on a unit sphere has its outward normal equal to its position; after any
+        // transform, the normal must point away from the centre: positive dot with a step
+        // along the transformed normal from the transformed point.
+        for t in [
+            scaled(-1.0, 1.0, 1.0),
+            scaled(-1.0, -1.0, -1.0),
+            scaled(2.0, -0.5, 1.0),
+        ] {
+            let (m, n) = (t.matrix(), t.normal_matrix());
+            for p in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.6, -0.48, 0.64)] {
+                let world = m.transform_point3(p);
+                let normal = (n * p).normalize();
+                let centre = m.transform_point3(Vec3::ZERO);
+                assert!((world - centre).dot(normal) > 0.0, "{t:?} at {p}: {normal}");
+                // Perpendicular to the surface: to a tangent of the sphere at p.
+                let tangent = p.any_orthonormal_vector();
+                let world_tangent = m.transform_vector3(tangent);
+                assert!(world_tangent.dot(normal).abs() < 1e-5, "{t:?} at {p}");
+            }
         }
     }
 }

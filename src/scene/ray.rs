@@ -40,7 +40,7 @@ impl Ray {
 
     /// Möller–Trumbore: the distance along the ray and the barycentric weights of the hit on the
     /// front face of triangle (a, b, c) wound counter-clockwise. Back faces are skipped, as the
-    /// renderer culls them.
+    /// renderer culls them (callers pass a mirrored object's triangles reversed, as it draws them).
     pub fn hit_triangle(&self, a: Vec3, b: Vec3, c: Vec3) -> Option<(f32, Vec3)> {
         let (e1, e2) = (b - a, c - a);
         let p = self.direction.cross(e2);

@@ -59,12 +59,16 @@ impl<'a> ReferenceRenderer<'a> {
                     position: model.transform_point3(v.position),
                     normal: (normal_matrix * v.normal).normalize_or_zero(),
                 };
+                // A mirror turns the triangles clockwise; reversed, they face the camera rays
+                // the renderer's (reversed) triangles face.
+                let mirrors = object.transform.mirrors();
+                let wind = |[a, b, c]: Triangle| if mirrors { [a, c, b] } else { [a, b, c] };
                 WorldMesh {
                     triangles: object
                         .mesh
                         .generate()
                         .triangles()
-                        .map(|t| t.map(world))
+                        .map(|t| wind(t.map(world)))
                         .collect(),
                     material: object.material.clone(),
                     receives_shadows: object.receives_shadows,

@@ -27,6 +27,8 @@ pub(crate) struct Draw {
     pub lit: bool,
     /// Drawn into the shadow maps (never a light marker).
     pub casts: bool,
+    /// Its transform mirrors: drawn with its mesh's reversed triangles ([`draw_mesh`]).
+    pub mirrored: bool,
 }
 
 /// Which of the frame's draws a pass wants.
@@ -60,6 +62,7 @@ pub(crate) struct SceneGeometry {
     object_bytes: Vec<u8>,
     draws: Vec<Draw>,
     kinds: Vec<MeshKind>,
+    mirrored_kinds: Vec<MeshKind>,
 }
 
 impl SceneGeometry {
@@ -97,6 +100,7 @@ impl SceneGeometry {
             object_bytes: Vec::with_capacity(OBJECT_SLOT_SIZE as usize * OBJECT_SLOTS),
             draws: Vec::with_capacity(OBJECT_SLOTS),
             kinds: Vec::with_capacity(OBJECT_SLOTS),
+            mirrored_kinds: Vec::with_capacity(OBJECT_SLOTS),
         }
     }
 
@@ -120,19 +124,30 @@ impl SceneGeometry {
         for object in &scene.objects {
             let mut uniforms = ObjectUniforms::new(&object.transform, &object.material);
             uniforms.receives_shadows = u32::from(object.receives_shadows);
-            self.push(uniforms, object.mesh.clone(), true, object.casts_shadows);
+            let mirrored = object.transform.mirrors();
+            self.push(
+                uniforms,
+                object.mesh.clone(),
+                true,
+                object.casts_shadows,
+                mirrored,
+            );
         }
         if scene.settings.show_light_markers {
             for light in Light::active(&scene.lights) {
                 for transform in marker_boxes(light, scene.settings.light_marker_size) {
                     let uniforms = ObjectUniforms::unlit(&transform, light.diffuse);
-                    self.push(uniforms, MARKER_MESH, false, false);
+                    self.push(uniforms, MARKER_MESH, false, false, transform.mirrors());
                 }
             }
         }
         self.kinds.clear();
         self.kinds.extend(self.draws.iter().map(|d| d.mesh.clone()));
-        self.meshes.ensure(creator, &self.kinds)?;
+        self.mirrored_kinds.clear();
+        let mirrored = self.draws.iter().filter(|d| d.mirrored);
+        self.mirrored_kinds.extend(mirrored.map(|d| d.mesh.clone()));
+        self.meshes
+            .ensure(creator, &self.kinds, &self.mirrored_kinds)?;
         queue.write_buffer(
             &self.frame_buffer,
             0,
@@ -144,7 +159,14 @@ impl SceneGeometry {
         Ok(())
     }
 
-    fn push(&mut self, uniforms: ObjectUniforms, mesh: MeshKind, lit: bool, casts: bool) {
+    fn push(
+        &mut self,
+        uniforms: ObjectUniforms,
+        mesh: MeshKind,
+        lit: bool,
+        casts: bool,
+        mirrored: bool,
+    ) {
         let slot = self.draws.len() as u32;
         self.object_bytes
             .extend_from_slice(bytemuck::bytes_of(&uniforms));
@@ -155,6 +177,7 @@ impl SceneGeometry {
             slot,
             lit,
             casts,
+            mirrored,
         });
     }
 
@@ -184,7 +207,7 @@ impl SceneGeometry {
         self.bind_frame(pass);
         for (draw, mesh) in self.draws(which) {
             self.bind_object(pass, draw);
-            draw_mesh(pass, mesh);
+            draw_mesh(pass, draw, mesh);
         }
     }
 
@@ -233,9 +256,26 @@ pub(crate) fn object_group(
     })
 }
 
-/// One mesh's indexed triangles.
-pub(crate) fn draw_mesh(pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh) {
+/// `draw`'s mesh as indexed triangles, reversed where the draw mirrors.
+pub(crate) fn draw_mesh(pass: &mut wgpu::RenderPass<'_>, draw: &Draw, mesh: &GpuMesh) {
+    let indices = match (&mesh.mirrored, draw.mirrored) {
+        (Some(mirrored), true) => &mirrored.indices,
+        _ => &mesh.indices,
+    };
     pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-    pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+    pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
     pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+}
+
+/// `draw`'s mesh with three vertices of its own per triangle (Flat, the wireframe's edges),
+/// reversed where the draw mirrors.
+pub(crate) fn draw_per_face(pass: &mut wgpu::RenderPass<'_>, draw: &Draw, mesh: &GpuMesh) {
+    pass.set_vertex_buffer(0, mesh.per_face.slice(..));
+    match (&mesh.mirrored, draw.mirrored) {
+        (Some(mirrored), true) => {
+            pass.set_index_buffer(mirrored.per_face.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.per_face_count, 0, 0..1);
+        }
+        _ => pass.draw(0..mesh.per_face_count, 0..1),
+    }
 }

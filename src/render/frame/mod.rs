@@ -6,4 +6,4 @@ pub(crate) mod geometry;
 
 pub use feature::FramePlan;
 pub(crate) use feature::{Feature, FeaturePass, Prepare, View, runs_in};
-pub(crate) use geometry::{Objects, SceneGeometry, draw_mesh};
+pub(crate) use geometry::{Objects, SceneGeometry, draw_mesh, draw_per_face};

@@ -148,7 +148,7 @@ impl RadiosityDraw {
         pass.set_pipeline(pipelines.black(view.target.msaa));
         for (draw, mesh) in view.geometry.draws(Objects::Lit) {
             view.geometry.bind_object(pass, draw);
-            draw_mesh(pass, mesh);
+            draw_mesh(pass, draw, mesh);
         }
     }
 }

@@ -113,10 +113,9 @@ impl Renderer {
             pass.set_pipeline(self.pipeline(kind, target.msaa));
             self.geometry.bind_object(&mut pass, draw);
             if lit_model.is_some_and(|m| m.evaluation() == Evaluation::PerFace) {
-                pass.set_vertex_buffer(0, mesh.per_face.slice(..));
-                pass.draw(0..mesh.per_face_count, 0..1);
+                crate::render::frame::draw_per_face(&mut pass, draw, mesh);
             } else {
-                crate::render::frame::draw_mesh(&mut pass, mesh);
+                crate::render::frame::draw_mesh(&mut pass, draw, mesh);
             }
         }
         for feature in features {

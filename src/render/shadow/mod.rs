@@ -330,7 +330,7 @@ impl Shadows {
             };
             for (draw, mesh) in view.geometry.draws(Objects::Casters) {
                 view.geometry.bind_object(&mut render_pass, draw);
-                draw_mesh(&mut render_pass, mesh);
+                draw_mesh(&mut render_pass, draw, mesh);
             }
         }
     }

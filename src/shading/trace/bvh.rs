@@ -15,6 +15,7 @@ const LEAF_SIZE: usize = 4;
 /// One triangle as the hierarchy stores it: its corners, and where it came from.
 #[derive(Clone, Copy, Debug)]
 pub struct BvhTriangle {
+    /// Counter-clockwise seen from its front (a mirrored object's triangles already reversed).
     pub corners: [Vec3; 3],
     /// The object's index in the scene.
     pub object: u32,
