@@ -3,7 +3,8 @@
 //! shows them as their mirror images (the same scene with unmirrored geometry that has the same
 //! shape); a mirrored caster casts the shadow its mirror-image geometry casts, under every cull
 //! setting of the depth pass; the normals, SSAO's pre-pass and the wireframe show the mirror
-//! image too; the reversed index buffers are made once. (Picking: `src/scene/pick.rs`'s tests.)
+//! image too; the radiosity hemicube shoots from and sees a mirrored patch as its mirror image;
+//! the reversed index buffers are made once. (Picking: `src/scene/pick.rs`'s tests.)
 //!
 //! Every scene is assets/scenes/shadows.ron (a teapot and a cube on a floor under a point, a
 //! directional and a spot light, shadow maps with a hard kernel) with its objects mirrored.
@@ -17,6 +18,7 @@ mod common;
 
 mod counts;
 mod passes;
+mod radiosity;
 mod reference;
 mod shadows;
 

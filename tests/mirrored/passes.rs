@@ -28,11 +28,14 @@ fn share_within(got: &RgbaImage, want: &RgbaImage) -> (f64, u32) {
     (f64::from(close) / f64::from(compared.max(1)), compared)
 }
 
+/// A view's name, how it is set up, and the share of pixels it must have within 2/255.
+type View = (&'static str, fn(&mut Scene), f64);
+
 #[test]
 fn normals_ssao_and_wireframe_show_the_mirror_image() {
     let mut renderer = common::renderer();
     renderer.set_specialisation(Specialisation::Generic);
-    let views: [(&str, fn(&mut Scene), f64); 3] = [
+    let views: [View; 3] = [
         ("normals", |s| s.settings.term = TermView::Normals, 0.995),
         (
             "ssao",
