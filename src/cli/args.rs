@@ -4,6 +4,7 @@ use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use super::UsageError;
+use super::gpu_memory::GpuMemoryArg;
 use crate::scene::TermView;
 use crate::shading::ShadingModel;
 
@@ -46,6 +47,8 @@ pub struct WindowArgs {
     /// default; otherwise the shaders built into the binary are used.
     #[arg(long, value_name = "DIR")]
     pub shader_dir: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 #[derive(Debug, Subcommand)]
@@ -70,6 +73,10 @@ object's patch_subdivision; a material's diffuse colour is its reflectance and i
 what it emits. Progress (steps, the share of the emitted power still unshot, steps per second)
 goes to stderr. Left out, the stop criterion, method and view are the scene's
 settings.radiosity.
+
+Ctrl+C or SIGTERM stops the solve between shots: --save-solution is still written, with the
+solution so far and '# status: partial' in its header; no image is written, and the exit code is
+130 (Ctrl+C) or 143 (SIGTERM).
 
 Example: shadelab radiosity --scene assets/scenes/cornell-box.ron --out box.png";
 
@@ -104,9 +111,11 @@ pub struct RadiosityArgs {
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
     /// Also write the solution's radiosity per vertex to FILE as CSV (see the README for the
-    /// columns).
+    /// columns); written even when the solve is stopped by Ctrl+C or SIGTERM, marked partial.
     #[arg(long, value_name = "FILE.csv")]
     pub save_solution: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 const BENCH_ABOUT: &str =
@@ -192,10 +201,13 @@ pub struct BenchArgs {
     /// Write CSV, one row per model and case (to stdout, or to --out FILE) instead of the table.
     #[arg(long)]
     pub csv: bool,
-    /// Write the JSON or CSV to FILE (format from --json/--csv, else from the extension .json or
-    /// .csv); the table still goes to stdout.
+    /// Write the JSON or CSV to FILE, whose name ends in .json or .csv (the format, which
+    /// --json/--csv must match); the table still goes to stdout. FILE must be a regular file, a
+    /// symlink to one or new: a device, FIFO or directory is refused.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 #[derive(Debug, Args)]
@@ -236,6 +248,8 @@ pub struct RenderArgs {
     /// Output PNG file.
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub gpu: GpuMemoryArg,
 }
 
 /// `--shadows`. A traced render goes through the CPU reference as a whole, so with `traced`

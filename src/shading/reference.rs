@@ -72,7 +72,14 @@ impl<'a> ReferenceRenderer<'a> {
                     position: model.transform_point3(v.position),
                     normal: (normal_matrix * v.normal).normalize_or_zero(),
                 };
-                let mesh = object.mesh.generate();
+                // A mirror turns the triangles clockwise; reversed, they face the camera rays
+                // the renderer's (reversed) triangles face.
+                let mut mesh = object.mesh.generate();
+                if object.transform.mirrors() {
+                    for triangle in mesh.indices.chunks_exact_mut(3) {
+                        triangle.swap(1, 2);
+                    }
+                }
                 WorldMesh {
                     vertices: mesh.vertices.iter().copied().map(world).collect(),
                     indices: mesh.indices,

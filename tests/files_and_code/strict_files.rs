@@ -306,7 +306,7 @@ fn the_window_refuses_such_files_and_keeps_its_scene() {
     ] {
         let path = dir.join(name);
         std::fs::write(&path, text).expect("write");
-        let message = documents::open(&mut state, &path).expect_err(name);
+        let message = documents::open(&mut state, &path, |_| Ok(())).expect_err(name);
         assert!(
             message.contains(name) && message.contains(says),
             "{message}"
@@ -407,6 +407,10 @@ fn the_readme_lists_each_limit_with_its_value() {
         format!("rings 2–{MAX_SPHERE_SEGMENTS}"),
         format!("teapot level 1–{MAX_TEAPOT_LEVEL}"),
         format!("| OBJ files | {} MiB", ObjLimits::DEFAULT.bytes >> 20),
+        format!(
+            "| scene files | {} MiB",
+            shadelab::files::MAX_READ_BYTES >> 20
+        ),
         format!("{} patches", "65,536"),
         format!("far / near ≤ {:.0e}", shadelab::scene::MAX_DEPTH_RATIO),
         format!("within ±{:.0e}", shadelab::scene::MAX_COORDINATE),
