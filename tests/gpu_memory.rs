@@ -213,8 +213,15 @@ fn a_scene_that_starts_over_the_budget_opens_with_shadow_maps_off() {
         app.state.scene.settings.shadows.technique,
         ShadowTechnique::Off
     );
-    assert_eq!(app.state.scene.lights.len(), 6, "the rest of the scene stays");
+    assert_eq!(
+        app.state.scene.lights.len(),
+        6,
+        "the rest of the scene stays"
+    );
     let status = app.status().unwrap_or_default();
-    assert!(status.contains("It is open with shadow maps off"), "{status}");
+    assert!(
+        status.contains("It is open with shadow maps off"),
+        "{status}"
+    );
     assert!(status.contains("settings.shadows.resolution"), "{status}");
 }
