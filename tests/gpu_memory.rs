@@ -225,3 +225,33 @@ fn a_scene_that_starts_over_the_budget_opens_with_shadow_maps_off() {
     );
     assert!(status.contains("settings.shadows.resolution"), "{status}");
 }
+
+/// An edit in the window that takes the meshes over the scene's CPU budget (which a file
+/// could not hold) is undone like one over the GPU budget.
+#[test]
+fn the_window_undoes_an_edit_over_the_scenes_mesh_budget() {
+    let mut harness = explorer_with(AppOptions {
+        reset: true,
+        // Far above what the meshes would need: the CPU budget is the one that refuses.
+        gpu_memory: Some(1 << 20 << 20),
+        ..AppOptions::default()
+    });
+    let objects_before = harness.state().state.scene.objects.len();
+    {
+        let scene = &mut harness.state_mut().state.scene;
+        let mut sphere = scene.objects[0].clone();
+        sphere.mesh = shadelab::scene::MeshKind::Sphere {
+            segments: 2048,
+            rings: 2048,
+        };
+        for _ in 0..4 {
+            scene.objects.push(sphere.clone());
+        }
+    }
+    harness.run_steps(3);
+    let app = harness.state();
+    assert_eq!(app.state.scene.objects.len(), objects_before, "the edit stayed");
+    let status = app.status().unwrap_or_default();
+    assert!(status.contains("That change was undone"), "{status}");
+    assert!(status.contains("the scene budget is 6.0 M vertices"), "{status}");
+}

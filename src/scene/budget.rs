@@ -16,6 +16,15 @@ pub const MAX_SCENE_TRIANGLES: u64 = 12_000_000;
 /// estimate in the budget's message only.
 pub const BYTES_PER_VERTEX: u64 = 600;
 
+impl Scene {
+    /// The meshes' total against the budget, from their parameters (an OBJ file counts when a
+    /// scene file is loaded, not here): for an edit in the window, which must not take the
+    /// scene over what a file could hold.
+    pub fn check_mesh_budget(&self) -> Result<(), String> {
+        check(self, &[]).map_err(|(field, why)| format!("{field}: {why}"))
+    }
+}
+
 /// The objects of one mesh kind (all spheres, all teapots, …) and what they need together.
 struct Contributor {
     kind: &'static str,

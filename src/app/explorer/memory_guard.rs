@@ -1,4 +1,5 @@
-//! The GPU memory budget in the window. The viewport's renderer refuses a frame over the budget
+//! The memory budgets in the window: the scene's CPU budget for its meshes (which a file is
+//! checked against when it loads) and the GPU memory budget. The viewport's renderer refuses a frame over the budget
 //! before it makes anything (the view keeps its last image); this keeps such a scene from
 //! staying: an edit that takes the scene over the budget is undone with the sentence that says
 //! why, a file over it is refused like any bad file (`file_actions`), and a scene that starts
@@ -16,13 +17,15 @@ pub(super) struct MemoryGuard {
     drawable: Option<(Scene, [u32; 2], Msaa)>,
 }
 
-/// Whether the window's viewport can draw `scene` within the budget (always, without a GPU).
+/// Whether `scene`'s meshes fit the scene's CPU memory budget (as a file's must) and the
+/// window's viewport can draw it within the GPU memory budget (always, without a GPU).
 pub(super) fn fits(
     gpu: Option<&WindowGpu>,
     scene: &Scene,
     size: [u32; 2],
     msaa: Msaa,
 ) -> Result<(), String> {
+    scene.check_mesh_budget()?;
     match gpu {
         Some(gpu) => gpu.check_memory(scene, size, msaa),
         None => Ok(()),

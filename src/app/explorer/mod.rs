@@ -263,6 +263,9 @@ impl eframe::App for ShadelabApp {
             .resizable(true)
             .default_size(360.0)
             .show(ui, |ui| self.side_panel(ui));
+        // The panels' edits, checked before the view draws them (and again below, after the
+        // view's and the floating windows' own).
+        self.guard_memory();
         let moving = egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))

@@ -2,8 +2,10 @@
 
 use super::budget::{GpuMemoryBudget, Need, OverBudget};
 use crate::render::core::target::Msaa;
+use crate::render::core::vertex::GpuVertex;
 use crate::scene::{
-    AoTechnique, FormFactorMethod, Light, LightKind, RadiosityView, Scene, ShadowTechnique,
+    AoTechnique, FormFactorMethod, Light, LightKind, MeshKind, RadiosityView, Scene,
+    ShadowTechnique,
 };
 
 /// The views a frame is drawn into.
@@ -150,10 +152,40 @@ fn hemicube(scene: &Scene) -> Option<Need> {
     })
 }
 
-/// The scene's distinct meshes on the GPU: their vertex and index buffers and the per-face copy
-/// Flat draws with (as `mesh_cache` uploads them).
-fn meshes(_scene: &Scene) -> Option<Need> {
-    None
+/// The scene's distinct meshes on the GPU, as `mesh_cache` uploads them: a vertex per vertex
+/// and three indices per triangle, the per-face copy Flat draws with (three vertices of its own
+/// per triangle), and for a mirrored mesh its reversed indices of both. An OBJ mesh counts
+/// nothing here: its size is known only once it is read (it has its own caps, and the scene's
+/// CPU budget counts it then).
+fn meshes(scene: &Scene) -> Option<Need> {
+    let vertex = std::mem::size_of::<GpuVertex>() as u64;
+    let index = std::mem::size_of::<u32>() as u64;
+    let mut seen: Vec<(&MeshKind, bool)> = Vec::new();
+    let (mut bytes, mut triangles, mut distinct) = (0u64, 0u64, 0usize);
+    for object in &scene.objects {
+        let mirrored = object.transform.mirrors();
+        let Some(size) = object.mesh.estimated_size() else {
+            continue;
+        };
+        if !seen.iter().any(|(kind, _)| **kind == object.mesh) {
+            bytes += size.vertices * vertex + size.triangles * 3 * (index + vertex);
+            triangles += size.triangles;
+            distinct += 1;
+        }
+        if mirrored && !seen.iter().any(|(kind, m)| **kind == object.mesh && *m) {
+            bytes += size.triangles * 3 * index * 2;
+        }
+        seen.push((&object.mesh, mirrored));
+    }
+    (bytes > 0).then(|| Need {
+        what: format!(
+            "the meshes' GPU buffers ({:.1} M triangles in {distinct} distinct mesh{})",
+            triangles as f64 / 1e6,
+            if distinct == 1 { "" } else { "es" }
+        ),
+        bytes,
+        remedy: "lower the objects' detail (segments, rings, subdivisions, level) or remove some",
+    })
 }
 
 #[cfg(test)]
@@ -227,7 +259,7 @@ mod tests {
         };
         let estimate = GpuMemoryEstimate::of(&Scene::default(), view);
         // Resolved colour 4 + depth 4×4 + multisampled colour 4×4 bytes per pixel.
-        assert_eq!(estimate.total(), 11585 * 11585 * 36);
+        assert_eq!(estimate.needs[0].bytes, 11585 * 11585 * 36);
         let refusal = GpuMemoryBudget::chosen(GIB)
             .check(&estimate.needs)
             .expect_err("4.5 GiB");
@@ -239,8 +271,35 @@ mod tests {
     fn effects_that_are_off_take_nothing() {
         let scene = Scene::default();
         let estimate = GpuMemoryEstimate::of(&scene, VIEW);
-        assert_eq!(estimate.needs.len(), 1, "{estimate:?}");
-        assert_eq!(estimate.total(), 800 * 600 * 8);
+        // The target and the pearl cube's mesh: 24 vertices of 36 bytes, 12 triangles of
+        // three 4-byte indices and three 36-byte per-face vertices.
+        assert_eq!(estimate.needs.len(), 2, "{estimate:?}");
+        assert_eq!(estimate.total(), 800 * 600 * 8 + 24 * 36 + 12 * 3 * 40);
+    }
+
+    #[test]
+    fn a_mesh_counts_once_however_many_objects_draw_it_and_a_mirror_adds_its_indices() {
+        let sphere = MeshKind::Sphere {
+            segments: 1024,
+            rings: 1024,
+        };
+        let mut scene = Scene::default();
+        scene.objects[0].mesh = sphere.clone();
+        let mut copy = scene.objects[0].clone();
+        scene.objects.push(copy.clone());
+        let one = GpuMemoryEstimate::of(&scene, VIEW);
+        // 1025² vertices, 2·1024·1023 triangles (the poles' degenerate ones left out).
+        let (v, t) = (1025 * 1025, 2 * 1024 * 1023);
+        let meshes = one.needs.last().expect("the meshes");
+        assert_eq!(meshes.bytes, v * 36 + t * 3 * 40);
+        assert!(meshes.what.contains("1 distinct mesh"), "{}", meshes.what);
+        copy.transform.scale.x = -1.0;
+        scene.objects.push(copy);
+        let mirrored = GpuMemoryEstimate::of(&scene, VIEW);
+        assert_eq!(
+            mirrored.needs.last().map(|n| n.bytes),
+            Some(meshes.bytes + t * 3 * 8)
+        );
     }
 
     #[test]
