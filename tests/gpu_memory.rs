@@ -20,15 +20,17 @@ fn stderr(output: &Output) -> String {
 
 /// Six point lights casting 4096² shadow maps: 36 layers of 64 MiB, 2.25 GiB.
 fn six_casting_point_lights() -> Scene {
-    let mut scene = Scene::default();
-    scene.lights = (0..6)
-        .map(|i| Light {
-            kind: LightKind::Point,
-            position: Vec3::new(i as f32 - 2.5, 3.0, 2.0),
-            casts_shadows: true,
-            ..Light::default()
-        })
-        .collect();
+    let mut scene = Scene {
+        lights: (0..6)
+            .map(|i| Light {
+                kind: LightKind::Point,
+                position: Vec3::new(i as f32 - 2.5, 3.0, 2.0),
+                casts_shadows: true,
+                ..Light::default()
+            })
+            .collect(),
+        ..Scene::default()
+    };
     scene.settings.shadows.technique = ShadowTechnique::Map;
     scene.settings.shadows.resolution = 4096;
     scene
@@ -250,8 +252,15 @@ fn the_window_undoes_an_edit_over_the_scenes_mesh_budget() {
     }
     harness.run_steps(3);
     let app = harness.state();
-    assert_eq!(app.state.scene.objects.len(), objects_before, "the edit stayed");
+    assert_eq!(
+        app.state.scene.objects.len(),
+        objects_before,
+        "the edit stayed"
+    );
     let status = app.status().unwrap_or_default();
     assert!(status.contains("That change was undone"), "{status}");
-    assert!(status.contains("the scene budget is 6.0 M vertices"), "{status}");
+    assert!(
+        status.contains("the scene budget is 6.0 M vertices"),
+        "{status}"
+    );
 }

@@ -412,9 +412,16 @@ fn the_readme_lists_each_limit_with_its_value() {
             shadelab::files::MAX_READ_BYTES >> 20
         ),
         format!("{} patches", "65,536"),
+        format!(
+            "{} GiB on a software adapter",
+            shadelab::render::GpuMemoryBudget::SOFTWARE_DEFAULT >> 30
+        ),
+        format!(
+            "{} GiB on a GPU",
+            shadelab::render::GpuMemoryBudget::HARDWARE_DEFAULT >> 30
+        ),
         format!("far / near ≤ {:.0e}", shadelab::scene::MAX_DEPTH_RATIO),
         format!("within ±{:.0e}", shadelab::scene::MAX_COORDINATE),
-        "GPU memory: see below".to_owned(),
     ] {
         assert!(
             section.contains(&expected),

@@ -194,15 +194,17 @@ mod tests {
     use crate::render::memory_budget::budget::{BudgetOrigin, GIB, MIB, bytes, parse_bytes};
 
     fn six_point_lights(resolution: u32) -> Scene {
-        let mut scene = Scene::default();
-        scene.lights = (0..6)
-            .map(|i| Light {
-                kind: LightKind::Point,
-                position: glam::Vec3::new(i as f32, 3.0, 0.0),
-                casts_shadows: true,
-                ..Light::default()
-            })
-            .collect();
+        let mut scene = Scene {
+            lights: (0..6)
+                .map(|i| Light {
+                    kind: LightKind::Point,
+                    position: glam::Vec3::new(i as f32, 3.0, 0.0),
+                    casts_shadows: true,
+                    ..Light::default()
+                })
+                .collect(),
+            ..Scene::default()
+        };
         scene.settings.shadows.technique = ShadowTechnique::Map;
         scene.settings.shadows.resolution = resolution;
         scene
@@ -308,7 +310,11 @@ mod tests {
         assert_eq!(parse_bytes("512MiB"), Ok(512 * MIB));
         assert_eq!(parse_bytes("2GiB"), Ok(2 * GIB));
         assert_eq!(parse_bytes("1.5g"), Ok(3 * GIB / 2));
-        assert!(parse_bytes("2TB").unwrap_err().contains("unknown unit"));
+        assert!(
+            parse_bytes("2TB")
+                .expect_err("no such unit")
+                .contains("unknown unit")
+        );
         assert!(parse_bytes("lots").is_err());
         assert!(parse_bytes("0").is_err());
         assert_eq!(bytes(36 * 64 * MIB), "2.25 GiB");
