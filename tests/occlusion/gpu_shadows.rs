@@ -412,6 +412,9 @@ fn steady_frames_and_bias_or_kernel_changes_create_nothing() {
 #[test]
 fn a_resolution_beyond_the_device_limit_is_an_error_naming_both() {
     let mut renderer = common::renderer();
+    // Past the memory budget too (a 32768² map is 4 GiB): a budget no map reaches, so that
+    // the device's own limit is what refuses it here (tests/gpu_memory.rs has the budget's).
+    renderer.set_memory_budget(shadelab::render::GpuMemoryBudget::chosen(u64::MAX));
     let max = renderer.device().limits().max_texture_dimension_2d;
     let mut scene = scene(directional(), 1);
     scene.settings.shadows.resolution = max * 2;
