@@ -50,7 +50,7 @@ pub(super) fn check(
             },
         };
         total = total + size;
-        let kind = kind_name(&object.mesh);
+        let kind = object.mesh.family();
         let at = match contributors.iter().position(|c| c.kind == kind) {
             Some(at) => at,
             None => {
@@ -127,19 +127,6 @@ fn millions(n: u64) -> String {
 
 fn gib(vertices: u64) -> f64 {
     (vertices.saturating_mul(BYTES_PER_VERTEX)) as f64 / (1u64 << 30) as f64
-}
-
-fn kind_name(kind: &MeshKind) -> &'static str {
-    match kind {
-        MeshKind::Cube { .. } => "cube",
-        MeshKind::Sphere { .. } => "sphere",
-        MeshKind::Plane { .. } => "plane",
-        MeshKind::Icosphere { .. } => "icosphere",
-        MeshKind::Cylinder { .. } => "cylinder",
-        MeshKind::Torus { .. } => "torus",
-        MeshKind::Teapot { .. } => "teapot",
-        MeshKind::Obj { .. } => "OBJ mesh",
-    }
 }
 
 fn advice(kind: &str) -> &'static str {
@@ -230,7 +217,7 @@ mod tests {
         };
         let (_, message) = check(&scene, &[(0, huge)]).expect_err("over");
         assert!(
-            message.starts_with("1 OBJ mesh (big.obj (flat)) needs 12.0 M triangles"),
+            message.starts_with("1 OBJ file (big.obj (flat)) needs 12.0 M triangles"),
             "{message}"
         );
     }

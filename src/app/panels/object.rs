@@ -51,16 +51,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
             smooth: true,
         },
     ));
-    let current = match object.mesh {
-        MeshKind::Cube { .. } => "cube",
-        MeshKind::Sphere { .. } => "sphere",
-        MeshKind::Plane { .. } => "plane",
-        MeshKind::Icosphere { .. } => "icosphere",
-        MeshKind::Cylinder { .. } => "cylinder",
-        MeshKind::Torus { .. } => "torus",
-        MeshKind::Teapot { .. } => "teapot",
-        MeshKind::Obj { .. } => "OBJ file",
-    };
+    let current = object.mesh.family();
     egui::ComboBox::from_label("mesh")
         .selected_text(current)
         .show_ui(ui, |ui| {

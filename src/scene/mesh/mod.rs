@@ -142,6 +142,20 @@ impl MeshKind {
         }
     }
 
+    /// What kind of mesh it is, without its parameters: "cube", "sphere", …, "OBJ file".
+    pub fn family(&self) -> &'static str {
+        match self {
+            MeshKind::Cube { .. } => "cube",
+            MeshKind::Sphere { .. } => "sphere",
+            MeshKind::Plane { .. } => "plane",
+            MeshKind::Icosphere { .. } => "icosphere",
+            MeshKind::Cylinder { .. } => "cylinder",
+            MeshKind::Torus { .. } => "torus",
+            MeshKind::Teapot { .. } => "teapot",
+            MeshKind::Obj { .. } => "OBJ file",
+        }
+    }
+
     /// Short human description, e.g. "cube 4×4".
     pub fn describe(&self) -> String {
         match self {
