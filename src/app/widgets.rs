@@ -26,26 +26,47 @@ pub fn window_toggle(
 /// The swatch shows the colour as the renderer will: in display mode the numbers are display
 /// values, in linear mode linear ones, encoded to sRGB for the swatch.
 pub fn colour(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode, tip: &str) -> bool {
+    ui.horizontal(|ui| colour_parts(ui, label, value, output, tip))
+        .inner
+}
+
+/// [`colour`]'s label, swatch and fields, laid out in the caller's row (the light's colour
+/// adds its intensity after them). A value outside 0..1 from a file is shown and kept as it
+/// is; only what the user drags or types is limited to 0..1.
+pub fn colour_parts(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut Vec3,
+    output: OutputMode,
+    tip: &str,
+) -> bool {
     let mut changed = false;
-    ui.horizontal(|ui| {
-        ui.label(label).on_hover_text(tip);
-        changed |= swatch(ui, label, value, output)
-            .on_hover_text(tip)
-            .changed();
-        for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
-            changed |= ui
-                .add(
-                    egui::DragValue::new(&mut value[i])
-                        .range(0.0..=1.0)
-                        .speed(0.005)
-                        .max_decimals(4)
-                        .prefix(format!("{channel} ")),
-                )
-                .on_hover_text(tip)
-                .changed();
-        }
-    });
+    ui.label(label).on_hover_text(tip);
+    changed |= swatch(ui, label, value, output)
+        .on_hover_text(tip)
+        .changed();
+    for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
+        let field = ui
+            .add(
+                egui::DragValue::new(&mut value[i])
+                    .range(0.0..=1.0)
+                    .clamp_existing_to_range(false)
+                    .speed(0.005)
+                    .max_decimals(4)
+                    .prefix(format!("{channel} ")),
+            )
+            .on_hover_text(tip);
+        name_for_screen_readers(ui, &field, &format!("{label} {channel}"));
+        changed |= field.changed();
+    }
     changed
+}
+
+/// Names a field "diffuse Kd R" for screen readers (and tests), where egui would name it by
+/// its prefix alone, the same "R" in every row.
+pub fn name_for_screen_readers(ui: &Ui, response: &egui::Response, name: &str) {
+    ui.ctx()
+        .accesskit_node_builder(response.id, |node| node.set_label(name));
 }
 
 /// A swatch of the colour as the renderer shows it; a click opens sliders for R, G and B in
@@ -82,6 +103,8 @@ fn swatch(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode) -> egu
                 changed |= ui
                     .add(
                         egui::Slider::new(&mut value[i], 0.0..=1.0)
+                            // The file's value stays until the user moves the slider.
+                            .clamping(egui::SliderClamping::Edits)
                             .text(channel)
                             .fixed_decimals(3),
                     )

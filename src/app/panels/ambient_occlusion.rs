@@ -66,6 +66,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
     ui.add_enabled_ui(ao.technique == AoTechnique::Ssao, |ui| {
         ui.add(
             egui::Slider::new(&mut ao.radius, 0.01..=5.0)
+                .clamping(egui::SliderClamping::Edits)
                 .logarithmic(true)
                 .max_decimals(3)
                 .text("radius")
@@ -75,6 +76,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         .on_disabled_hover_text(RADIUS_TIP);
         ui.add(
             egui::Slider::new(&mut ao.intensity, 0.0..=1.0)
+                .clamping(egui::SliderClamping::Edits)
                 .max_decimals(2)
                 .text("intensity"),
         )
@@ -82,6 +84,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         .on_disabled_hover_text(INTENSITY_TIP);
         ui.add(
             egui::Slider::new(&mut ao.samples, AO_SAMPLES)
+                .clamping(egui::SliderClamping::Edits)
                 .logarithmic(true)
                 .text("samples"),
         )
@@ -89,6 +92,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         .on_disabled_hover_text(SAMPLES_TIP);
         ui.add(
             egui::Slider::new(&mut ao.blur, AO_BLUR)
+                .clamping(egui::SliderClamping::Edits)
                 .text("blur")
                 .suffix(" px"),
         )

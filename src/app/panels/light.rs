@@ -3,9 +3,12 @@ use glam::Vec3;
 
 use crate::app::placement;
 use crate::app::state::AppState;
-use crate::app::widgets;
 use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::{Light, LightKind};
+
+mod colour;
+
+use colour::light_colour;
 
 /// The selected light's section.
 pub struct LightSection;
@@ -62,7 +65,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
             }
         }
     });
-    widgets::colour(
+    light_colour(
         ui,
         "ambient La",
         &mut light.ambient,
@@ -70,14 +73,14 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         "La: light that reaches every surface, whatever its direction. ambient = factor × Ka × La \
          (factor: attenuation × spot cone, 1 for a directional light).",
     );
-    widgets::colour(
+    light_colour(
         ui,
         "diffuse Ld",
         &mut light.diffuse,
         output,
         "Ld: light scattered evenly in all directions. diffuse = factor × max(N·L, 0) × Kd × Ld.",
     );
-    widgets::colour(
+    light_colour(
         ui,
         "specular Ls",
         &mut light.specular,
@@ -90,6 +93,8 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         for (i, axis) in ["X", "Y", "Z"].into_iter().enumerate() {
             ui.add(
                 egui::Slider::new(&mut light.position[i], -10.0..=10.0)
+                    // A position beyond ±10 in a file stays until the user moves the slider.
+                    .clamping(egui::SliderClamping::Edits)
                     .text(format!("position {axis}"))
                     .suffix(" units"),
             )
@@ -113,7 +118,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
     ui.horizontal(|ui| {
         ui.checkbox(orbit, "orbit the light")
             .on_hover_text("Turn the light about the vertical axis through the selected object, so highlights move by themselves.");
-        ui.add_enabled(*orbit, egui::DragValue::new(speed).range(-360.0..=360.0).suffix(" °/s"))
+        ui.add_enabled(*orbit, egui::DragValue::new(speed).range(-360.0..=360.0).clamp_existing_to_range(false).suffix(" °/s"))
             .on_hover_text("Orbit speed in degrees per second.");
     });
 }
@@ -154,6 +159,9 @@ fn direction(ui: &mut Ui, light: &mut Light, target: Option<(String, Vec3)>) {
         changed |= ui
             .add(
                 egui::Slider::new(&mut unit[i], -1.0..=1.0)
+                    // Not rounded to the shown decimals unless moved (that rounding would
+                    // count as an edit, and store it).
+                    .clamping(egui::SliderClamping::Edits)
                     .text(format!("direction {axis}"))
                     .max_decimals(3),
             )
@@ -211,6 +219,7 @@ fn attenuation(ui: &mut Ui, light: &mut Light) {
             ui.add(
                 egui::DragValue::new(value)
                     .range(0.0..=100.0)
+                    .clamp_existing_to_range(false)
                     .speed(0.005)
                     .max_decimals(4)
                     .prefix(prefix)
@@ -232,6 +241,7 @@ fn cone(ui: &mut Ui, light: &mut Light) {
     let inner = ui
         .add(
             egui::Slider::new(&mut light.inner_cone, 0.0..=90.0)
+                .clamping(egui::SliderClamping::Edits)
                 .text("inner cone")
                 .suffix("°"),
         )
@@ -244,6 +254,7 @@ fn cone(ui: &mut Ui, light: &mut Light) {
     let outer = ui
         .add(
             egui::Slider::new(&mut light.outer_cone, 0.0..=90.0)
+                .clamping(egui::SliderClamping::Edits)
                 .text("outer cone")
                 .suffix("°"),
         )

@@ -135,6 +135,7 @@ fn emission(ui: &mut Ui, emission: &mut glam::Vec3) {
             ui.add(
                 egui::DragValue::new(&mut emission[i])
                     .range(0.0..=1000.0)
+                    .clamp_existing_to_range(false)
                     .speed(0.05)
                     .max_decimals(3)
                     .prefix(format!("{channel} ")),

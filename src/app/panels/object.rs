@@ -74,30 +74,33 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         .on_hover_text("The shape. Gouraud lights only its vertices, so detail matters.");
     match &mut object.mesh {
         MeshKind::Cube { subdivisions } | MeshKind::Plane { subdivisions } => {
-            ui.add(egui::Slider::new(subdivisions, 1..=MAX_SUBDIVISIONS).logarithmic(true).text("subdivisions N"))
+            ui.add(egui::Slider::new(subdivisions, 1..=MAX_SUBDIVISIONS).clamping(egui::SliderClamping::Edits).logarithmic(true).text("subdivisions N"))
                 .on_hover_text("Each face is an N×N grid of quads. N = 1 is the thesis's 24-vertex cube, on which Gouraud misses the highlight.");
         }
         MeshKind::Sphere { segments, rings } => {
             ui.add(
                 egui::Slider::new(segments, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("segments"),
             )
             .on_hover_text("Vertices around the equator.");
             ui.add(
                 egui::Slider::new(rings, 2..=MAX_SPHERE_SEGMENTS)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("rings"),
             )
             .on_hover_text("Vertices from pole to pole.");
         }
         MeshKind::Icosphere { detail } => {
-            ui.add(egui::Slider::new(detail, 0..=MAX_ICOSPHERE_DETAIL).text("detail"))
+            ui.add(egui::Slider::new(detail, 0..=MAX_ICOSPHERE_DETAIL).clamping(egui::SliderClamping::Edits).text("detail"))
                 .on_hover_text("Times each triangle of an icosahedron is split in four: 20·4^N evenly sized triangles and no poles, unlike the UV sphere.");
         }
         MeshKind::Cylinder { segments } => {
             ui.add(
                 egui::Slider::new(segments, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("segments"),
             )
@@ -106,12 +109,14 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         MeshKind::Torus { segments, rings } => {
             ui.add(
                 egui::Slider::new(segments, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("segments"),
             )
             .on_hover_text("Vertices around the ring's big circle (major radius 0.35).");
             ui.add(
                 egui::Slider::new(rings, MIN_SPHERE_SEGMENTS..=MAX_SPHERE_SEGMENTS)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("rings"),
             )
@@ -120,6 +125,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         MeshKind::Teapot { level } => {
             ui.add(
                 egui::Slider::new(level, 1..=MAX_TEAPOT_LEVEL)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("level N"),
             )
@@ -140,6 +146,7 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
     }
     ui.add(
         egui::Slider::new(&mut object.patch_subdivision, PATCH_SUBDIVISION)
+            .clamping(egui::SliderClamping::Edits)
             .logarithmic(true)
             .text("radiosity patches N"),
     )

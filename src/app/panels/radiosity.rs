@@ -308,6 +308,7 @@ fn view(ui: &mut Ui, settings: &mut RadiositySettings) {
         .on_hover_text(VIEW_TIP);
     ui.add(
         egui::Slider::new(&mut settings.exposure, 0.01..=100.0)
+            .clamping(egui::SliderClamping::Edits)
             .logarithmic(true)
             .text("exposure"),
     )
@@ -343,6 +344,7 @@ fn method(ui: &mut Ui, settings: &mut RadiositySettings) {
         FormFactorMethod::Raycast => {
             ui.add(
                 egui::Slider::new(&mut settings.raycast_samples, RAYCAST_SAMPLES)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("rays per patch"),
             )
@@ -373,6 +375,7 @@ fn stop(ui: &mut Ui, settings: &mut RadiositySettings) {
         StopCriterion::Steps(n) => {
             ui.add(
                 egui::Slider::new(n, 1..=100_000)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("steps"),
             )
@@ -384,6 +387,7 @@ fn stop(ui: &mut Ui, settings: &mut RadiositySettings) {
             let changed = ui
                 .add(
                     egui::Slider::new(&mut pc, 0.001..=50.0)
+                        .clamping(egui::SliderClamping::Edits)
                         .logarithmic(true)
                         .suffix("%")
                         .text("unshot"),

@@ -109,8 +109,12 @@ fn parameter_widget(
         }
         Parameter::Roughness => roughness(ui, settings, shininess),
         Parameter::ToonBands => {
-            ui.add(egui::Slider::new(&mut settings.toon_bands, TOON_BANDS).text(parameter.label()))
-                .on_hover_text(tip);
+            ui.add(
+                egui::Slider::new(&mut settings.toon_bands, TOON_BANDS)
+                    .clamping(egui::SliderClamping::Edits)
+                    .text(parameter.label()),
+            )
+            .on_hover_text(tip);
         }
     }
 }
@@ -136,6 +140,7 @@ fn roughness(ui: &mut Ui, settings: &mut RenderSettings, shininess: Option<f32>)
             .add_enabled(
                 !from_shininess,
                 egui::Slider::new(&mut alpha, ROUGHNESS_RANGE)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text(Parameter::Roughness.label())
                     .max_decimals(3),

@@ -105,6 +105,7 @@ fn settings(ui: &mut Ui, shadows: &mut ShadowSettings, max_texture_side: u32) {
     resolution(ui, shadows, max_texture_side);
     ui.add(
         egui::Slider::new(&mut shadows.constant_bias, 0.0..=MAX_BIAS)
+            .clamping(egui::SliderClamping::Edits)
             .logarithmic(true)
             .smallest_positive(SMALLEST_BIAS)
             .max_decimals(5)
@@ -114,6 +115,7 @@ fn settings(ui: &mut Ui, shadows: &mut ShadowSettings, max_texture_side: u32) {
     .on_disabled_hover_text(CONSTANT_BIAS_TIP);
     ui.add(
         egui::Slider::new(&mut shadows.slope_bias, 0.0..=MAX_BIAS)
+            .clamping(egui::SliderClamping::Edits)
             .logarithmic(true)
             .smallest_positive(SMALLEST_BIAS)
             .max_decimals(5)

@@ -113,6 +113,7 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
         ViewMode::Split => {
             ui.add(
                 egui::Slider::new(&mut c.divider, 0.0..=1.0)
+                    .clamping(egui::SliderClamping::Edits)
                     .text("divider (fraction of the width)"),
             )
             .on_hover_text("Where A ends and B begins; or drag the line in the view.");
@@ -120,6 +121,7 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
         ViewMode::Difference => {
             ui.add(
                 egui::Slider::new(&mut c.gain, 1.0..=64.0)
+                    .clamping(egui::SliderClamping::Edits)
                     .logarithmic(true)
                     .text("gain ×"),
             )
