@@ -67,7 +67,11 @@ fn a_lamp_brighter_than_white_is_shown_as_the_file_has_it_and_the_scene_stays_un
     // Each colour field is within 0..1; the intensity carries the brightness.
     assert_eq!(field(&harness, "diffuse Ld R"), 1.0);
     assert!((field(&harness, "diffuse Ld intensity") - 7.39).abs() < 1e-6);
-    assert_eq!(harness.state().state.scene, from_file, "showing it edited it");
+    assert_eq!(
+        harness.state().state.scene,
+        from_file,
+        "showing it edited it"
+    );
     assert_eq!(harness.state().window_title(), "cornell-box.ron — shadelab");
 }
 
@@ -82,7 +86,10 @@ fn editing_a_bright_lamp_keeps_it_above_one() {
     assert!((edited.x - 10.0).abs() < 1e-4, "{edited}");
     assert!((edited.y - 10.0 * 5.21 / 7.39).abs() < 1e-4, "{edited}");
     assert!((edited.z - 10.0 * 1.74 / 7.39).abs() < 1e-4, "{edited}");
-    assert_eq!(harness.state().window_title(), "cornell-box.ron * — shadelab");
+    assert_eq!(
+        harness.state().window_title(),
+        "cornell-box.ron * — shadelab"
+    );
 
     // A colour field changes its channel only, at the same intensity.
     harness
@@ -92,7 +99,11 @@ fn editing_a_bright_lamp_keeps_it_above_one() {
     let edited = diffuse(&harness);
     assert!((edited.x - 10.0).abs() < 1e-4, "{edited}");
     assert!((edited.y - 5.0).abs() < 1e-4, "{edited}");
-    assert_eq!(field(&harness, "diffuse Ld G"), 0.5, "the field moved under the edit");
+    assert_eq!(
+        field(&harness, "diffuse Ld G"),
+        0.5,
+        "the field moved under the edit"
+    );
 }
 
 #[test]

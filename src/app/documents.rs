@@ -24,10 +24,16 @@ pub fn open(
     state.scene = scene;
     state.selected_object = 0;
     state.selected_light = 0;
-    state.current_file = Some(path.to_owned());
-    state.current_file_version = Some(DiskVersion::of(&bytes));
-    remember(&mut state.recent_files, path);
+    make_current(state, path, DiskVersion::of(&bytes));
     Ok(())
+}
+
+/// `path`, which held `version` when read, is the current file: Save writes there, and the
+/// File menu's Recent lists it first.
+pub fn make_current(state: &mut AppState, path: &Path, version: DiskVersion) {
+    state.current_file = Some(path.to_owned());
+    state.current_file_version = Some(version);
+    remember(&mut state.recent_files, path);
 }
 
 /// Saves the scene to `path` (atomically, keeping the previous version as `FILE.bak`) and

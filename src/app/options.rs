@@ -2,12 +2,13 @@
 //! types, so it needs nothing from `cli`; what the user typed is checked and turned into them
 //! there.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
+use crate::app::disk_version::DiskVersion;
 use crate::app::file_dialog::DialogKind;
 use crate::render::ShaderSet;
 use crate::render::shaders::catalogue::COMMON as COMMON_FILE;
-use crate::scene::Scene;
+use crate::scene::{Scene, SceneFileError, read_scene_file};
 
 /// How the explorer starts.
 #[derive(Clone, Debug, Default)]
@@ -16,6 +17,9 @@ pub struct AppOptions {
     pub reset: bool,
     /// Start with this scene (already loaded and checked).
     pub scene: Option<Scene>,
+    /// The file `scene` was read from, and what it held then: the app starts with it as the
+    /// current file, unmodified, as File › Open leaves it. `None`: `scene` is untitled.
+    pub scene_file: Option<(PathBuf, DiskVersion)>,
     /// Save a screenshot after this many frames, then close.
     pub screenshot_after: Option<(u64, PathBuf)>,
     /// Where to autosave; `None` turns autosave and crash recovery off (tests).
@@ -27,6 +31,18 @@ pub struct AppOptions {
     /// The GPU memory a frame may take, in bytes; `None`: the adapter's default
     /// ([`crate::render::GpuMemoryBudget::for_adapter`]).
     pub gpu_memory: Option<u64>,
+}
+
+impl AppOptions {
+    /// Starts with the scene file at `path` (`--scene FILE`), opened as File › Open opens it.
+    pub fn open_scene_file(&mut self, path: &Path) -> Result<(), SceneFileError> {
+        let (scene, bytes) = read_scene_file(path)?;
+        self.scene = Some(scene);
+        // Absolute, so that Recent and Save still find it from another working directory.
+        let path = std::path::absolute(path).unwrap_or_else(|_| path.to_owned());
+        self.scene_file = Some((path, DiskVersion::of(&bytes)));
+        Ok(())
+    }
 }
 
 /// The window around the explorer.

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use super::{UsageError, WindowArgs};
 use crate::app::{self, AppOptions, WindowOptions};
-use crate::scene::load_scene_file;
 
 pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
     app::run(window_options(args)?)?;
@@ -17,10 +16,11 @@ pub fn run(args: &WindowArgs) -> anyhow::Result<()> {
 }
 
 fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
-    let scene = match &args.scene {
-        Some(path) => Some(load_scene_file(path).map_err(|e| UsageError(e.to_string()))?),
-        None => None,
-    };
+    let mut app = AppOptions::default();
+    if let Some(path) = &args.scene {
+        app.open_scene_file(path)
+            .map_err(|e| UsageError(e.to_string()))?;
+    }
     let screenshot_after = match args.screenshot_after.as_slice() {
         [] => None,
         [n, file] => {
@@ -52,12 +52,12 @@ fn window_options(args: &WindowArgs) -> Result<WindowOptions, UsageError> {
         vsync: !args.no_vsync,
         app: AppOptions {
             reset: args.reset,
-            scene,
             screenshot_after,
             data_dir: app::autosave::default_dir(),
             shaders,
             file_dialogs: app::file_dialog::DialogKind::from_env(),
             gpu_memory: args.gpu.gpu_memory,
+            ..app
         },
     })
 }
@@ -82,6 +82,20 @@ mod tests {
             Some((30, PathBuf::from("shot.png")))
         );
         assert!(options.app.scene.is_none());
+    }
+
+    #[test]
+    fn a_scene_flag_names_its_file_so_the_window_opens_it_as_that_file() {
+        let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
+        let args = WindowArgs {
+            scene: Some(file.clone()),
+            ..WindowArgs::default()
+        };
+        let options = window_options(&args).expect("a good scene");
+        let expected = crate::scene::load_scene_file(&file).expect("the example reads");
+        assert_eq!(options.app.scene, Some(expected));
+        let (path, _) = options.app.scene_file.expect("the file is named");
+        assert_eq!(path, file);
     }
 
     #[test]

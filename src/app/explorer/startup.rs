@@ -20,6 +20,7 @@ use super::timeline::Timeline;
 use super::view::View;
 use super::windows::Windows;
 use crate::app::autosave::{Autosave, Autosaved, Ending, LastSession};
+use crate::app::documents;
 use crate::app::live_shaders::LiveShaders;
 use crate::app::messages::Messages;
 use crate::app::options::AppOptions;
@@ -114,7 +115,12 @@ fn initial_state(
     let mut state = saved.unwrap_or_default();
     let reopened = last.reopens().cloned();
     match (options_scene, reopened) {
-        (Some(scene), _) => state.set_scene(scene),
+        (Some(scene), _) => {
+            state.set_scene(scene);
+            // Not the last session's file: the caller names the scene's own, if it has one.
+            state.current_file = None;
+            state.current_file_version = None;
+        }
         (None, Some(scene)) if !reset => {
             if had_choices {
                 // The saved choices hold this session's home camera.
@@ -150,7 +156,10 @@ impl ShadelabApp {
         };
         notes.extend(last.unreadable.iter().map(|u| u.describe()));
         let ending = last.ending;
-        let (state, offer) = initial_state(options.scene, options.reset, saved, last);
+        let (mut state, offer) = initial_state(options.scene, options.reset, saved, last);
+        if let Some((path, version)) = &options.scene_file {
+            documents::make_current(&mut state, path, *version);
+        }
         let mut messages = Messages::default();
         for note in &notes {
             messages.warn(note.clone());
@@ -272,15 +281,23 @@ mod tests {
     fn a_scene_from_the_command_line_wins_and_its_camera_is_home() {
         let mut given = scene(9.0);
         given.camera.position.x = 3.0;
+        let last_file = AppState {
+            current_file: Some(PathBuf::from("/s/last.ron")),
+            ..choices()
+        };
         let (state, _) = initial_state(
             Some(given.clone()),
             false,
-            Some(choices()),
+            Some(last_file),
             closed(scene(5.0)),
         );
         assert_eq!(state.scene, given);
         assert_eq!(state.home_camera, given.camera);
         assert_eq!(state.camera_mode, CameraMode::Orbit, "the choices stay");
+        assert_eq!(
+            state.current_file, None,
+            "the last session's file is not this scene's"
+        );
     }
 
     #[test]
