@@ -142,3 +142,60 @@ fn a_material_colour_above_one_in_a_file_is_kept() {
         bright
     );
 }
+
+#[test]
+fn a_new_light_starts_at_half_intensity_with_little_ambient() {
+    let mut harness = explorer();
+    harness.set_size(egui::Vec2::new(1200.0, 1600.0));
+    harness.run_steps(2);
+    harness.get_by_label("add light").click();
+    harness.run_steps(2);
+    let light = harness
+        .state()
+        .state
+        .scene
+        .lights
+        .last()
+        .expect("a new light")
+        .clone();
+    assert_eq!(light.diffuse, Vec3::splat(0.5));
+    assert_eq!(light.specular, Vec3::splat(0.5));
+    assert!(
+        light.ambient.max_element() <= 0.1,
+        "ambient {} lights every surface of the scene",
+        light.ambient
+    );
+    // Selected, its section shows it as a white colour at intensity 0.5.
+    assert_eq!(field(&harness, "diffuse Ld R"), 1.0);
+    assert_eq!(field(&harness, "diffuse Ld intensity"), 0.5);
+}
+
+#[test]
+fn the_object_name_field_is_there_only_while_an_object_is_selected() {
+    let mut harness = explorer();
+    harness.get_by_label("add object").click();
+    harness.run_steps(2);
+    harness.get_by_label("teapot").click();
+    harness.run_steps(2);
+    let name = |h: &Harness<'_, ShadelabApp>| {
+        h.query_by_role_and_label(Role::TextInput, "object name")
+            .map(|field| field.value().unwrap_or_default())
+    };
+    assert_eq!(name(&harness).as_deref(), Some("teapot"));
+    harness.get_by_label("light 1 · point").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.focus, Focus::Light);
+    assert_eq!(
+        name(&harness),
+        None,
+        "a light is selected, the teapot's name shows"
+    );
+    let cube = &harness.state().state.scene.objects[0];
+    let row = format!("{} · {}", cube.name, cube.mesh.describe());
+    harness.get_by_label(&row).click();
+    harness.run_steps(2);
+    assert_eq!(
+        name(&harness),
+        Some(harness.state().state.scene.objects[0].name.clone())
+    );
+}

@@ -6,8 +6,10 @@ mod common;
 use std::path::Path;
 
 use common::explorer::explorer_with;
+use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::AppOptions;
+use shadelab::app::file_dialog::DialogKind;
 use shadelab::scene::{load_scene_file, read_scene_file};
 
 fn example(name: &str) -> std::path::PathBuf {
@@ -64,4 +66,43 @@ fn a_relative_scene_path_is_kept_absolute() {
     let (path, _) = options.scene_file.expect("a file");
     assert!(path.is_absolute(), "{}", path.display());
     assert_eq!(path, example("cornell-box.ron"));
+}
+
+#[test]
+fn the_status_bar_says_which_file_ctrl_o_opened() {
+    let mut harness = explorer_with(AppOptions {
+        reset: true,
+        file_dialogs: DialogKind::InApp,
+        ..AppOptions::default()
+    });
+    harness.state_mut().new_scene();
+    harness.run_steps(1);
+    assert!(
+        harness
+            .state()
+            .status()
+            .unwrap_or_default()
+            .starts_with("New scene")
+    );
+
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    harness.run_steps(2);
+    let file = example("shadows.ron");
+    let field = harness.get_by_role_and_label(Role::TextInput, "path");
+    field.focus();
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness.run_steps(1);
+    harness
+        .get_by_role_and_label(Role::TextInput, "path")
+        .type_text(&file.display().to_string());
+    harness.run_steps(2);
+    harness.get_by_label("Open").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().window_title(), "shadows.ron — shadelab");
+    let status = harness.state().status().unwrap_or_default().to_owned();
+    assert!(
+        status.starts_with(&format!("Opened {}", file.display())),
+        "status: {status}"
+    );
 }

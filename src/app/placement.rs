@@ -131,12 +131,22 @@ pub fn new_light(scene: &Scene, target: Vec3) -> Light {
         .find(|&p| in_view(camera, p))
         .unwrap_or_else(|| place(0.0));
     let position = round(position);
+    // Half grey with a trace of ambient: added to a lit scene, a full white light (the
+    // thesis's lamp) saturates everything it reaches. Brighter is one intensity field away.
     Light {
         position,
         direction: target - position,
+        ambient: Vec3::splat(NEW_LIGHT_AMBIENT),
+        diffuse: Vec3::splat(NEW_LIGHT_INTENSITY),
+        specular: Vec3::splat(NEW_LIGHT_INTENSITY),
         ..Light::default()
     }
 }
+
+/// A new light's diffuse and specular, each channel.
+pub const NEW_LIGHT_INTENSITY: f32 = 0.5;
+/// A new light's ambient, each channel.
+pub const NEW_LIGHT_AMBIENT: f32 = 0.05;
 
 /// Aims a light that has just become a spot or directional light at `target`, so that it
 /// shines on the scene and not wherever its old direction pointed.

@@ -90,6 +90,10 @@ impl ShadelabApp {
             Ok(()) => {
                 self.undoer.add_undo(&before);
                 self.mark_saved();
+                self.messages.info(format!(
+                    "Opened {}. Ctrl+Z brings back the scene you had.",
+                    path.display()
+                ));
             }
             Err(message) => self.messages.error(message),
         }

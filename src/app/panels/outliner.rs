@@ -141,7 +141,13 @@ fn objects(ui: &mut Ui, state: &mut AppState) -> bool {
             state.clamp_selection();
         }
     });
-    if let Some(object) = state.scene.objects.get_mut(state.selected_object) {
+    // Only while the object is what is selected: with a light selected, the field would
+    // rename an object the list does not show as selected.
+    let object = match state.focus {
+        Focus::Object => state.scene.objects.get_mut(state.selected_object),
+        Focus::Light => None,
+    };
+    if let Some(object) = object {
         ui.horizontal(|ui| {
             let label = ui.label("object name");
             ui.text_edit_singleline(&mut object.name)
@@ -198,8 +204,8 @@ fn lights(ui: &mut Ui, state: &mut AppState) {
         if ui
             .add_enabled(!full, egui::Button::new("add light"))
             .on_hover_text(
-                "Add a white light in front of and above the selection, so it lights the side \
-                 you see.",
+                "Add a grey light at half intensity in front of and above the selection, so it \
+                 lights the side you see.",
             )
             .on_disabled_hover_text(format!(
                 "The scene has {MAX_LIGHTS} lights, as many as the shaders take: delete one to \
