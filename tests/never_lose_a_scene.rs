@@ -409,7 +409,14 @@ fn the_restore_offer_says_when_and_what_differs_and_restore_opens_it() {
     crashed_session(&dir);
     let mut harness = app(Some(&dir));
     harness.get_by_label_contains("did not close cleanly");
-    harness.get_by_label_contains("Autosaved 2026-01-02 03:04:05 UTC (");
+    // In this machine's time zone, which a test cannot choose for the app it runs: jiff
+    // says what that time reads as there ("2026-01-02 03:04:05 UTC" where the zone is UTC).
+    let written = jiff::Timestamp::from_second(1_767_323_045)
+        .expect("a valid time")
+        .to_zoned_datetime(jiff::tz::TimeZone::system())
+        .strftime("%Y-%m-%d %H:%M:%S %Z")
+        .to_string();
+    harness.get_by_label_contains(&format!("Autosaved {written} ("));
     // The table: what the autosave has beside what opened.
     for label in [
         "objects",

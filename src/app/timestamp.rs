@@ -1,62 +1,39 @@
-//! Times as the user reads them ("2026-12-13 15:30:12 UTC, 4 minutes ago") and as file names
-//! that sort in time order. UTC, because the standard library knows no time zones and a
-//! dependency for the offer's one line is not worth it; "minutes ago" carries the meaning.
+//! Times as the user reads them, in their own time zone ("2026-12-13 16:30:12 CET, 4 minutes
+//! ago"), and as file names that sort in time order. The calendar and the zones are `jiff`'s:
+//! the system's zone is `TZ`, else `/etc/localtime` (UTC where neither says).
 
 use std::time::{SystemTime, UNIX_EPOCH};
 
-/// Seconds since 1970 (negative before) and the milliseconds within that second.
-fn unix(t: SystemTime) -> (i64, u32) {
-    match t.duration_since(UNIX_EPOCH) {
-        Ok(d) => (d.as_secs() as i64, d.subsec_millis()),
-        Err(e) => {
-            // Before 1970: count down, so the second and millisecond are still in range.
-            let d = e.duration();
-            let mut secs = -(d.as_secs() as i64);
-            let mut millis = d.subsec_millis();
-            if millis > 0 {
-                secs -= 1;
-                millis = 1000 - millis;
-            }
-            (secs, millis)
-        }
-    }
+use jiff::Timestamp;
+use jiff::fmt::strtime;
+use jiff::tz::TimeZone;
+
+/// `t` as a `jiff` timestamp; a clock outside its years −9999 … 9999 reads as the nearest end.
+fn timestamp(t: SystemTime) -> Timestamp {
+    Timestamp::try_from(t).unwrap_or(if t < UNIX_EPOCH {
+        Timestamp::MIN
+    } else {
+        Timestamp::MAX
+    })
 }
 
-/// (year, month, day, hour, minute, second) in UTC. The date part is Howard Hinnant's
-/// `civil_from_days`, exact over the whole proleptic Gregorian calendar.
-fn civil(secs: i64) -> (i64, u32, u32, u32, u32, u32) {
-    let days = secs.div_euclid(86_400);
-    let in_day = secs.rem_euclid(86_400) as u32;
-    let z = days + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let day = (doy - (153 * mp + 2) / 5 + 1) as u32;
-    let month = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
-    let year = yoe + era * 400 + i64::from(month <= 2);
-    (
-        year,
-        month,
-        day,
-        in_day / 3600,
-        in_day / 60 % 60,
-        in_day % 60,
-    )
+/// "2026-12-13 16:30:12 CET": `t` in the user's time zone, named by its abbreviation.
+pub fn local(t: SystemTime) -> String {
+    in_zone(t, &TimeZone::system())
 }
 
-/// "2026-12-13 15:30:12 UTC".
-pub fn utc(t: SystemTime) -> String {
-    let (y, mo, d, h, mi, s) = civil(unix(t).0);
-    format!("{y:04}-{mo:02}-{d:02} {h:02}:{mi:02}:{s:02} UTC")
+/// [`local`] in a given zone (the tests name one, so they do not depend on the machine's).
+pub fn in_zone(t: SystemTime, zone: &TimeZone) -> String {
+    let zoned = timestamp(t).to_zoned_datetime(zone.clone());
+    strtime::format("%Y-%m-%d %H:%M:%S %Z", &zoned).unwrap_or_else(|_| zoned.to_string())
 }
 
 /// "20261213-153012.345": for names of files kept aside; sorts by time, to the millisecond.
+/// In UTC, not the user's zone: a name written after a change of zone, or the hour daylight
+/// saving time repeats, must still sort after the ones before it.
 pub fn for_file_name(t: SystemTime) -> String {
-    let (secs, millis) = unix(t);
-    let (y, mo, d, h, mi, s) = civil(secs);
-    format!("{y:04}{mo:02}{d:02}-{h:02}{mi:02}{s:02}.{millis:03}")
+    let utc = timestamp(t).to_zoned_datetime(TimeZone::UTC);
+    strtime::format("%Y%m%d-%H%M%S.%3f", &utc).unwrap_or_else(|_| utc.to_string())
 }
 
 /// "4 minutes ago", from `t` to `now`.
@@ -89,16 +66,40 @@ mod tests {
         }
     }
 
-    /// Expected values from `date -u -d @SECONDS`.
+    /// Central European time, by its POSIX rule (no time zone database needed).
+    fn berlin() -> TimeZone {
+        TimeZone::posix("CET-1CEST,M3.5.0,M10.5.0/3").expect("a valid rule")
+    }
+
+    /// Expected values from `TZ=Europe/Berlin date -d @SECONDS` and `date -u -d @SECONDS`.
     #[test]
-    fn dates_match_the_system_date_command() {
-        assert_eq!(utc(at(0)), "1970-01-01 00:00:00 UTC");
-        assert_eq!(utc(at(1_767_323_045)), "2026-01-02 03:04:05 UTC");
-        assert_eq!(utc(at(1_797_175_812)), "2026-12-13 15:30:12 UTC");
-        assert_eq!(utc(at(951_868_799)), "2000-02-29 23:59:59 UTC");
-        assert_eq!(utc(at(-1)), "1969-12-31 23:59:59 UTC");
+    fn times_read_in_the_zone_they_are_shown_in() {
+        assert_eq!(
+            in_zone(at(1_797_175_812), &berlin()),
+            "2026-12-13 16:30:12 CET"
+        );
+        // Summer time, and the day after in Berlin while it is still the day before in UTC.
+        assert_eq!(
+            in_zone(at(1_782_943_200), &berlin()),
+            "2026-07-02 00:00:00 CEST"
+        );
+        assert_eq!(
+            in_zone(at(1_782_943_200), &TimeZone::UTC),
+            "2026-07-01 22:00:00 UTC"
+        );
+        assert_eq!(in_zone(at(0), &TimeZone::UTC), "1970-01-01 00:00:00 UTC");
+        assert_eq!(
+            in_zone(at(951_868_799), &TimeZone::UTC),
+            "2000-02-29 23:59:59 UTC"
+        );
+        assert_eq!(in_zone(at(-1), &TimeZone::UTC), "1969-12-31 23:59:59 UTC");
+    }
+
+    #[test]
+    fn file_names_are_utc_whatever_the_zone() {
         let t = at(1_797_175_812) + Duration::from_millis(45);
         assert_eq!(for_file_name(t), "20261213-153012.045");
+        assert_eq!(for_file_name(at(-1)), "19691231-235959.000");
     }
 
     #[test]

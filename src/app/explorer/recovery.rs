@@ -91,12 +91,12 @@ fn reason(recovery: &Recovery) -> Vec<&'static str> {
     lines
 }
 
-/// "Autosaved 2026-12-13 15:30:12 UTC (4 minutes ago)."
+/// "Autosaved 2026-12-13 16:30:12 CET (4 minutes ago).", in the user's time zone.
 fn written(recovery: &Recovery) -> String {
     match recovery.autosaved.written {
         Some(t) => format!(
             "Autosaved {} ({}).",
-            timestamp::utc(t),
+            timestamp::local(t),
             timestamp::ago(t, SystemTime::now())
         ),
         None => "Autosaved at a time the file system does not say.".into(),
