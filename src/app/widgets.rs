@@ -26,23 +26,25 @@ pub fn window_toggle(
 /// The swatch shows the colour as the renderer will: in display mode the numbers are display
 /// values, in linear mode linear ones, encoded to sRGB for the swatch.
 pub fn colour(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode, tip: &str) -> bool {
-    ui.horizontal(|ui| colour_parts(ui, label, value, output, tip))
+    ui.horizontal(|ui| colour_parts(ui, label, value, 1.0, output, tip))
         .inner
 }
 
 /// [`colour`]'s label, swatch and fields, laid out in the caller's row (the light's colour
-/// adds its intensity after them). A value outside 0..1 from a file is shown and kept as it
-/// is; only what the user drags or types is limited to 0..1.
+/// adds its intensity after them). The swatch shows the colour times `brightness`, at most 1
+/// (a light's colour as its intensity makes it look, up to full). A value outside 0..1 from a
+/// file is shown and kept as it is; only what the user drags or types is limited to 0..1.
 pub fn colour_parts(
     ui: &mut Ui,
     label: &str,
     value: &mut Vec3,
+    brightness: f32,
     output: OutputMode,
     tip: &str,
 ) -> bool {
     let mut changed = false;
     ui.label(label).on_hover_text(tip);
-    changed |= swatch(ui, label, value, output)
+    changed |= swatch(ui, label, value, brightness.min(1.0), output)
         .on_hover_text(tip)
         .changed();
     for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
@@ -72,8 +74,14 @@ pub fn name_for_screen_readers(ui: &Ui, response: &egui::Response, name: &str) {
 /// A swatch of the colour as the renderer shows it; a click opens sliders for R, G and B in
 /// the same 0–1 numbers as the fields beside it. (egui's own picker shows 0–255 bytes and
 /// glyphs the bundled fonts lack, so it is not used.)
-fn swatch(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode) -> egui::Response {
-    let shown = encode_output(*value, output);
+fn swatch(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut Vec3,
+    brightness: f32,
+    output: OutputMode,
+) -> egui::Response {
+    let shown = encode_output(*value * brightness, output);
     let byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
     let colour = egui::Color32::from_rgb(byte(shown.x), byte(shown.y), byte(shown.z));
     let size = ui.spacing().interact_size;

@@ -65,7 +65,8 @@ pub fn light_colour(
         .unwrap_or_else(|| Split::of(*value));
     let changed = ui
         .horizontal(|ui| {
-            let colour = widgets::colour_parts(ui, label, &mut split.colour, output, tip);
+            let colour =
+                widgets::colour_parts(ui, label, &mut split.colour, split.intensity, output, tip);
             let field = ui
                 .add(
                     egui::DragValue::new(&mut split.intensity)
