@@ -26,38 +26,58 @@ pub fn window_toggle(
 /// The swatch shows the colour as the renderer will: in display mode the numbers are display
 /// values, in linear mode linear ones, encoded to sRGB for the swatch.
 pub fn colour(ui: &mut Ui, label: &str, value: &mut Vec3, output: OutputMode, tip: &str) -> bool {
-    ui.horizontal(|ui| colour_parts(ui, label, value, 1.0, output, tip))
+    ui.horizontal(|ui| colour_parts(ui, label, value, ColourLook::PLAIN, output, tip))
         .inner
 }
 
+/// How [`colour_parts`] shows a colour.
+#[derive(Clone, Copy, Debug)]
+pub struct ColourLook {
+    /// The swatch shows the colour times this, at most 1 (a light's colour as its intensity
+    /// makes it look, up to full).
+    pub brightness: f32,
+    /// The fields' decimals, at most.
+    pub decimals: usize,
+    /// "R 0.5" rather than "0.5" (a light's row leaves them out to make room for its
+    /// intensity; screen readers hear the channel either way).
+    pub channel_prefixes: bool,
+}
+
+impl ColourLook {
+    /// A material's colour.
+    pub const PLAIN: Self = Self {
+        brightness: 1.0,
+        decimals: 4,
+        channel_prefixes: true,
+    };
+}
+
 /// [`colour`]'s label, swatch and fields, laid out in the caller's row (the light's colour
-/// adds its intensity after them). The swatch shows the colour times `brightness`, at most 1
-/// (a light's colour as its intensity makes it look, up to full). A value outside 0..1 from a
-/// file is shown and kept as it is; only what the user drags or types is limited to 0..1.
+/// adds its intensity after them). A value outside 0..1 from a file is shown and kept as it
+/// is; only what the user drags or types is limited to 0..1.
 pub fn colour_parts(
     ui: &mut Ui,
     label: &str,
     value: &mut Vec3,
-    brightness: f32,
+    look: ColourLook,
     output: OutputMode,
     tip: &str,
 ) -> bool {
     let mut changed = false;
     ui.label(label).on_hover_text(tip);
-    changed |= swatch(ui, label, value, brightness.min(1.0), output)
+    changed |= swatch(ui, label, value, look.brightness.min(1.0), output)
         .on_hover_text(tip)
         .changed();
     for (i, channel) in ["R", "G", "B"].into_iter().enumerate() {
-        let field = ui
-            .add(
-                egui::DragValue::new(&mut value[i])
-                    .range(0.0..=1.0)
-                    .clamp_existing_to_range(false)
-                    .speed(0.005)
-                    .max_decimals(4)
-                    .prefix(format!("{channel} ")),
-            )
-            .on_hover_text(tip);
+        let mut field = egui::DragValue::new(&mut value[i])
+            .range(0.0..=1.0)
+            .clamp_existing_to_range(false)
+            .speed(0.005)
+            .max_decimals(look.decimals);
+        if look.channel_prefixes {
+            field = field.prefix(format!("{channel} "));
+        }
+        let field = ui.add(field).on_hover_text(tip);
         name_for_screen_readers(ui, &field, &format!("{label} {channel}"));
         changed |= field.changed();
     }

@@ -65,8 +65,17 @@ pub fn light_colour(
         .unwrap_or_else(|| Split::of(*value));
     let changed = ui
         .horizontal(|ui| {
-            let colour =
-                widgets::colour_parts(ui, label, &mut split.colour, split.intensity, output, tip);
+            // The intensity must fit in the width a material's colour takes, or the side
+            // panel grows: closer spacing, three decimals (enough for a hue), no R G B
+            // prefixes (the tip names them).
+            ui.spacing_mut().item_spacing.x = 4.0;
+            let look = widgets::ColourLook {
+                brightness: split.intensity,
+                decimals: 3,
+                channel_prefixes: false,
+            };
+            let tip = format!("{tip} The three numbers: R, G, B of the colour (0–1).");
+            let colour = widgets::colour_parts(ui, label, &mut split.colour, look, output, &tip);
             let field = ui
                 .add(
                     egui::DragValue::new(&mut split.intensity)
