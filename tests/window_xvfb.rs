@@ -8,10 +8,9 @@
 //! `cargo test --release` (README's and CI's command); `SHADELAB_WINDOW_BIN` picks another.
 
 use std::ffi::OsStr;
-use std::io::Read;
+use std::io::{BufRead, Read};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 /// `shadelab::app::frame_report::ENV`: the window counts and times its frames, prints, exits.
@@ -27,29 +26,36 @@ impl Drop for KillOnDrop {
 }
 
 fn start_xvfb() -> (KillOnDrop, String) {
-    // One display per test: the tests of this file run in parallel.
-    static NEXT: AtomicU32 = AtomicU32::new(0);
-    let display = format!(
-        ":{}",
-        200 + (std::process::id() * 2 + NEXT.fetch_add(1, Ordering::SeqCst)) % 300
-    );
-    let xvfb = Command::new("Xvfb")
+    // Xvfb picks a free display itself and writes its number to `-displayfd` once it accepts
+    // connections: no display another program holds, and no guessing how long start-up takes
+    // on a loaded machine (a fixed wait once lost the race there).
+    let mut xvfb = Command::new("Xvfb")
         .args([
-            display.as_str(),
+            "-displayfd",
+            "1",
             "-screen",
             "0",
             "1600x1000x24",
             "-nolisten",
             "tcp",
         ])
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .unwrap_or_else(|e| {
             panic!("this test needs Xvfb ({e}); install it with `sudo apt-get install -y xvfb`")
         });
-    std::thread::sleep(Duration::from_millis(800));
-    (KillOnDrop(xvfb), display)
+    let mut number = String::new();
+    let stdout = xvfb.stdout.take().expect("Xvfb's stdout");
+    std::io::BufReader::new(stdout)
+        .read_line(&mut number)
+        .expect("Xvfb's display number");
+    let number = number.trim();
+    assert!(
+        !number.is_empty() && number.chars().all(|c| c.is_ascii_digit()),
+        "Xvfb did not start (it wrote {number:?} for its display)"
+    );
+    (KillOnDrop(xvfb), format!(":{number}"))
 }
 
 /// Runs the release binary on `display` with `args` and `envs` until it exits (120 s at most);

@@ -4,7 +4,7 @@
 //! of GB.
 
 use super::mesh::MeshSize;
-use super::{MeshKind, Scene};
+use super::Scene;
 
 /// The most vertices a scene's meshes may have together: one sphere of the largest size
 /// (2049² ≈ 4.2 M) and more besides, or a flat-shaded OBJ at its 2 M-triangle cap (6 M).
@@ -143,7 +143,7 @@ fn advice(kind: &str) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::Object;
+    use crate::scene::{MeshKind, Object};
 
     fn scene_of(meshes: impl IntoIterator<Item = MeshKind>) -> Scene {
         Scene {
