@@ -189,6 +189,20 @@ impl FrameHistory {
         Stats::of(self.samples.iter().filter_map(|s| s.gpu.get(name)))
     }
 
+    /// The latest frame whose GPU measurement arrived: what "now" is for the spans. A frame
+    /// whose measurement has not come back (they arrive a frame or two late) is skipped.
+    pub fn latest_measured(&self) -> Option<&FrameSample> {
+        self.samples.iter().rev().find(|s| !s.gpu.is_empty())
+    }
+
+    /// Whether span `name` ran in the latest measured frame. A pass that stopped (shadows or
+    /// SSAO turned off, another scene opened) is not current, though the history still
+    /// holds its older times.
+    pub fn span_is_current(&self, name: &str) -> bool {
+        self.latest_measured()
+            .is_some_and(|s| s.gpu.names().contains(&name))
+    }
+
     /// Every span the history's frames recorded, in recording order.
     pub fn span_names(&self) -> Vec<&'static str> {
         let mut names = Vec::new();
@@ -343,6 +357,31 @@ mod tests {
         );
         assert_eq!(h.span_stats("shadow").map(|s| s.current), Some(1.0));
         assert_eq!(h.gpu_stats().map(|s| s.current), Some(4.0));
+    }
+
+    #[test]
+    fn a_span_is_current_only_while_the_latest_measured_frame_ran_it() {
+        let mut h = FrameHistory::default();
+        assert!(!h.span_is_current("ssao"), "no frames");
+        h.push(FrameSample {
+            gpu: spans(&[("ssao", Some(60.0)), ("scene", Some(20.0))]),
+            ..sample(1.0, 90.0)
+        });
+        // A frame whose measurement has not arrived yet changes nothing.
+        h.push(sample(1.1, 90.0));
+        assert!(h.span_is_current("ssao"));
+        assert!(h.span_is_current("scene"));
+        // SSAO turned off: the next measured frame has only the scene pass.
+        h.push(FrameSample {
+            gpu: spans(&[("scene", Some(20.0))]),
+            ..sample(1.2, 30.0)
+        });
+        assert!(!h.span_is_current("ssao"));
+        assert!(h.span_is_current("scene"));
+        // Its older times stay in the history (and the plot) for ten seconds.
+        assert_eq!(h.span_names(), ["ssao", "scene"]);
+        assert_eq!(h.span_stats("ssao").map(|s| s.current), Some(60.0));
+        assert_eq!(h.latest_measured().map(|s| s.time), Some(1.2));
     }
 
     #[test]
