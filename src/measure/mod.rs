@@ -6,6 +6,7 @@
 //! - [`Samples`]: what one mode measured in one case; [`stats`]: medians and percentiles.
 //! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON; a row holds
 //!   whatever GPU spans its frames recorded, by name ([`SpanSummary`]).
+//! - [`ranking`]: models ranked only where their intervals separate, from round-robin blocks.
 //! - [`RadiosityReport`]: what a radiosity shot costs, per patch count and method.
 //!
 //! It knows the renderer and the scene, never the window or the command line: both of those
@@ -16,6 +17,7 @@ mod csv;
 mod frame;
 mod order;
 mod radiosity_report;
+pub mod ranking;
 mod report;
 mod samples;
 pub mod stats;

@@ -1,8 +1,11 @@
 //! The "Measure" window. "Time models" renders the current scene offscreen with every shading
 //! model and the unlit baseline, K measured frames each, at the viewport's pixel size and
-//! uncapped by the display, then shows what each cost: a table, a bar chart of the median GPU
-//! time, and CSV and JSON exports in the same format as `shadelab bench`'s (the shared core in
-//! [`crate::measure`] makes both).
+//! uncapped by the display, the modes taking turns in blocks of a few frames, then shows what
+//! each cost: a table with each model's cost over the floor and its 95 % interval, a ranking
+//! that orders two models only where their intervals separate
+//! ([`crate::measure::ranking`]), a bar chart of the median GPU time, and CSV and JSON
+//! exports in the same format as `shadelab bench`'s (the shared core in [`crate::measure`]
+//! makes both).
 //!
 //! The run ([`timing::ModelTiming`]) goes a few frames per UI frame (as many as fit in
 //! [`STEP_BUDGET`]), so the window stays responsive and shows its progress. It draws with the
@@ -18,8 +21,9 @@ use crate::app::messages::Messages;
 use crate::app::open_windows::WindowId;
 use crate::app::viewport::WindowGpu;
 use crate::app::window::{AppContext, AppRequest, AppWindow};
+use crate::measure::ranking::Estimate;
 use crate::measure::{TimingReport, msaa_name};
-use crate::render::Msaa;
+use crate::render::{DrawMode, Msaa};
 use crate::scene::Scene;
 
 pub use timing::{MAX_FRAMES, ModelTiming, WARMUP_FRAMES};
@@ -37,6 +41,8 @@ pub struct Measure {
     pub frames: u32,
     running: Option<ModelTiming>,
     result: Option<TimingReport>,
+    /// The last result's lit models' costs over the floor, from its blocks.
+    estimates: Vec<(DrawMode, Option<Estimate>)>,
     start_requested: bool,
     /// "Export CSV…" (false) or "Export JSON…" (true) was clicked: the app is asked where.
     export_requested: Option<bool>,
@@ -48,6 +54,7 @@ impl Default for Measure {
             frames: DEFAULT_FRAMES,
             running: None,
             result: None,
+            estimates: Vec::new(),
             start_requested: false,
             export_requested: None,
         }
@@ -72,6 +79,11 @@ impl Measure {
     /// The last finished timing.
     pub fn result(&self) -> Option<&TimingReport> {
         self.result.as_ref()
+    }
+
+    /// The last result's lit models' costs over the floor (`None`: too few blocks).
+    pub fn estimates(&self) -> &[(DrawMode, Option<Estimate>)] {
+        &self.estimates
     }
 
     /// How far the running timing is, 0 to 1.
@@ -121,7 +133,11 @@ impl Measure {
             Ok(true) => {
                 // Dropping the run drops its target.
                 if let Some(run) = self.running.take() {
-                    self.result = run.finish(gpu);
+                    let finished = run.finish(gpu);
+                    self.estimates = finished
+                        .as_ref()
+                        .map_or_else(Vec::new, |f| f.estimates.clone());
+                    self.result = finished.map(|f| f.report);
                 }
             }
             Err(message) => {
@@ -207,8 +223,9 @@ fn contents(
             )
             .labelled_by(label.id)
             .on_hover_text(format!(
-                "K: measured frames per model (after {WARMUP_FRAMES} warm-up frames). More \
-                 frames give steadier medians and take longer."
+                "K: measured frames per model (after {WARMUP_FRAMES} warm-up frames). The \
+                 models take turns in blocks of 3 or more frames; 15 frames (5 blocks) or more \
+                 give each model an interval and a rank. More frames take longer."
             ));
             if ui
                 .button("Time models")
@@ -232,23 +249,28 @@ fn contents(
     });
     if let Some(run) = &measure.running {
         let progress = run.progress();
+        let (block, blocks) = run.current_block();
         let text = match run.current() {
             (Some(mode), index, count) => format!(
-                "{:.0} % · {} ({} of {count})",
+                "{:.0} % · block {} of {blocks} · {} ({} of {count})",
                 progress * 100.0,
+                block + 1,
                 mode.label(),
                 index + 1,
             ),
             (None, ..) => "finishing".into(),
         };
         ui.add(egui::ProgressBar::new(progress).text(text))
-            .on_hover_text("Each model renders its frames in turn; the window stays usable.");
+            .on_hover_text(
+                "The models take turns, a few frames each, block after block, so that the \
+             machine's drift hits every one alike; the window stays usable.",
+            );
     }
     let Some(report) = &measure.result else {
         return;
     };
     ui.separator();
-    results::ui(ui, report);
+    results::ui(ui, report, &measure.estimates);
     ui.horizontal(|ui| {
         if ui
             .button("Export CSV…")

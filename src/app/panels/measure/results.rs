@@ -1,12 +1,14 @@
-//! A finished model timing on screen: a line naming what was measured, a table with a row per
-//! mode, and a bar chart of the median GPU times.
+//! A finished model timing on screen: a line naming what was measured, the ranking in words
+//! (from the blocks' estimates, see [`crate::measure::ranking`]), a table with a row per mode,
+//! and a bar chart of the median GPU times.
 
 use egui_plot::{AxisHints, Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
 
 use crate::measure::TimingReport;
+use crate::measure::ranking::{Estimate, MIN_BLOCKS, rank};
 use crate::render::{DrawMode, SCENE_SPAN};
 
-pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
+pub fn ui(ui: &mut egui::Ui, report: &TimingReport, estimates: &[(DrawMode, Option<Estimate>)]) {
     let (width, height) = report.rows.first().map_or((0, 0), |r| (r.width, r.height));
     ui.label(format!(
         "{width}×{height} px · MSAA {} · {} frames per model · {}",
@@ -29,21 +31,8 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
     let dash = || "—".to_owned();
     let ms = |v: Option<f64>| v.map_or_else(dash, |v| format!("{v:.3}"));
     let count = |v: Option<u64>| v.map_or_else(dash, thousands);
-    let noisy: Vec<&str> = report
-        .rows
-        .iter()
-        .filter(|r| too_noisy(spread(r.scene_ms_median(), r.scene_ms_p95())))
-        .map(|r| r.mode.label())
-        .collect();
-    if !noisy.is_empty() {
-        ui.colored_label(
-            ui.visuals().warn_fg_color,
-            format!(
-                "Too noisy to rank: {} (p95 over {MAX_SPREAD}× the median). Their times vary more \
-                 than the models differ; measure again on an idle machine or with more frames.",
-                noisy.join(", ")
-            ),
-        );
+    if report.gpu_time.supported {
+        ranking(ui, estimates);
     }
     egui::Grid::new("measure_table")
         .striped(true)
@@ -58,15 +47,12 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport) {
                 ui.label(ms(row.scene_ms_median()));
                 ui.label(ms(row.scene_ms_p95()));
                 let spread = spread(row.scene_ms_median(), row.scene_ms_p95());
-                let ratio = row.ratio_to_unlit.map_or_else(dash, |r| format!("{r:.2}×"));
-                if too_noisy(spread) {
-                    let warn = ui.visuals().warn_fg_color;
-                    ui.colored_label(warn, format!("{:.2} (noisy)", spread.unwrap_or(0.0)));
-                    ui.colored_label(warn, format!("{ratio}?"));
-                } else {
-                    ui.label(spread.map_or_else(dash, |s| format!("{s:.2}")));
-                    ui.label(ratio);
-                }
+                ui.label(spread.map_or_else(dash, |s| format!("{s:.2}")));
+                let estimate = estimates
+                    .iter()
+                    .find(|(m, _)| *m == row.mode)
+                    .and_then(|(_, e)| *e);
+                ui.label(cost_over_floor(row.mode, estimate, row.ratio_to_unlit));
                 ui.label(format!("{:.3}", row.cpu_ms_median));
                 ui.label(count(row.vertex_invocations));
                 ui.label(count(row.fragment_invocations));
@@ -101,10 +87,6 @@ fn passes_besides_the_scene(report: &TimingReport) -> Option<String> {
     })
 }
 
-/// A spread (p95 / median) above this means the times vary too much to rank the models by
-/// their medians: on an idle machine llvmpipe's spread is about 1.05.
-pub const MAX_SPREAD: f64 = 1.25;
-
 /// p95 over median: 1 for perfectly steady times.
 pub fn spread(median: Option<f64>, p95: Option<f64>) -> Option<f64> {
     match (median, p95) {
@@ -113,8 +95,45 @@ pub fn spread(median: Option<f64>, p95: Option<f64>) -> Option<f64> {
     }
 }
 
-pub fn too_noisy(spread: Option<f64>) -> bool {
-    spread.is_some_and(|s| s > MAX_SPREAD)
+/// The ranking in words: the order, each pair not ranked, and the models with too few
+/// blocks.
+fn ranking(ui: &mut egui::Ui, estimates: &[(DrawMode, Option<Estimate>)]) {
+    let named: Vec<(&str, Option<Estimate>)> =
+        estimates.iter().map(|(m, e)| (m.label(), *e)).collect();
+    let ranking = rank(&named);
+    if !ranking.order.is_empty() {
+        ui.label(&ranking.order).on_hover_text(
+            "By each model's GPU time over the unlit floor's in the same block. \"<\": the two \
+             models' 95 % intervals do not overlap; \"≈\": they do, so the run cannot tell \
+             which is cheaper.",
+        );
+    }
+    for line in &ranking.unranked {
+        ui.label(line);
+    }
+    if !ranking.without_estimate.is_empty() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!(
+                "Too few timed blocks to rank {}: a rank needs {MIN_BLOCKS} blocks of 3 frames, \
+                 so {} frames per model or more.",
+                ranking.without_estimate.join(", "),
+                MIN_BLOCKS * 3
+            ),
+        );
+    }
+}
+
+/// The "× unlit" cell: "the floor" for the baseline; a model's median block ratio and its
+/// 95 % interval, "1.84× (1.71 to 1.97)"; with too few blocks the ratio of the medians and
+/// says there is no interval.
+pub fn cost_over_floor(mode: DrawMode, estimate: Option<Estimate>, ratio: Option<f64>) -> String {
+    match (mode, estimate, ratio) {
+        (DrawMode::UnlitBaseline, ..) => "1× (the floor)".to_owned(),
+        (_, Some(e), _) => format!("{:.2}× ({:.2} to {:.2})", e.ratio, e.low, e.high),
+        (_, None, Some(r)) => format!("{r:.2}×, no interval (too few blocks)"),
+        (_, None, None) => "not timed".to_owned(),
+    }
 }
 
 const HEADERS: [(&str, &str); 8] = [
@@ -132,12 +151,14 @@ const HEADERS: [(&str, &str); 8] = [
     ),
     (
         "spread",
-        "p95 / median of the GPU time: 1 is perfectly steady. Above 1.25 the model's time varies \
-         more than models differ, so it is flagged: its rank is not to be trusted.",
+        "p95 / median of the GPU time: 1 is perfectly steady. The ranking does not rest on it: \
+         the models take turns in blocks, so drift that spoils a block spoils every model's.",
     ),
     (
-        "× unlit",
-        "Median GPU time over the unlit baseline's: the cost of lighting above the rasterisation floor.",
+        "× unlit (95 %)",
+        "The cost of lighting above the rasterisation floor: the median over blocks of the \
+         model's GPU time over the unlit baseline's in the same block, and its bootstrap 95 % \
+         interval.",
     ),
     (
         "CPU median ms",
@@ -232,11 +253,34 @@ mod tests {
     }
 
     #[test]
-    fn a_spread_over_the_limit_is_flagged_and_a_steady_one_is_not() {
+    fn the_spread_is_p95_over_the_median() {
         assert!((spread(Some(2.0), Some(2.1)).unwrap_or(0.0) - 1.05).abs() < 1e-9);
-        assert!(!too_noisy(spread(Some(2.0), Some(2.1))));
-        assert!(too_noisy(spread(Some(2.0), Some(3.0))));
         assert_eq!(spread(None, Some(3.0)), None);
         assert_eq!(spread(Some(0.0), Some(3.0)), None);
+    }
+
+    #[test]
+    fn the_cost_over_the_floor_is_said_in_words() {
+        use crate::shading::ShadingModel;
+        let phong = DrawMode::from(ShadingModel::Phong);
+        let e = Estimate {
+            ratio: 1.844,
+            low: 1.713,
+            high: 1.971,
+            blocks: 10,
+        };
+        assert_eq!(
+            cost_over_floor(phong, Some(e), Some(1.9)),
+            "1.84× (1.71 to 1.97)"
+        );
+        assert_eq!(
+            cost_over_floor(phong, None, Some(1.0)),
+            "1.00×, no interval (too few blocks)"
+        );
+        assert_eq!(cost_over_floor(phong, None, None), "not timed");
+        assert_eq!(
+            cost_over_floor(DrawMode::UnlitBaseline, None, Some(1.0)),
+            "1× (the floor)"
+        );
     }
 }

@@ -1,43 +1,87 @@
-//! One model timing in progress: the current scene rendered offscreen with every mode in turn
-//! (warm-up frames, then the measured ones), a few frames per UI frame, into a target of its
-//! own that is dropped when the run ends. Every frame waits for the GPU, so its read-back is
-//! collected at once.
+//! One model timing in progress: the current scene rendered offscreen with every mode,
+//! round-robin in blocks (a few frames of the floor, then of each model, then the floor
+//! again, …) so that a shared machine's drift hits every mode alike (see
+//! [`crate::measure::ranking`]). A mode's first visit starts with warm-up frames, each later
+//! one with a settling frame after the switch. A few frames go per UI frame, into a target
+//! of the run's own that is dropped when it ends. Every frame waits for the GPU, so its
+//! read-back is collected at once.
 
 use std::time::{Duration, Instant};
 
 use crate::app::viewport::WindowGpu;
+use crate::measure::ranking::{Estimate, block_ratios, estimate};
+use crate::measure::stats::median;
 use crate::measure::{CaseInfo, Samples, TimingReport, TimingRow, timed_modes};
 use crate::render::{DrawMode, MEASUREMENT_RING, MeasurementId, Msaa, RenderTarget};
 use crate::scene::Scene;
 
-/// Unmeasured frames before each mode's measured ones, so caches and clocks settle.
+/// Unmeasured frames before a mode's first measured ones, so caches and clocks settle.
 pub const WARMUP_FRAMES: u32 = 2;
+/// Unmeasured frames at each later visit of a mode, after the switch from the last one.
+const SETTLE_FRAMES: u32 = 1;
 /// The most measured frames per mode the window offers.
 pub const MAX_FRAMES: u32 = 500;
+/// Frames a block gives each mode at least, so its median is a median of several.
+const MIN_BLOCK_FRAMES: u32 = 3;
+/// The most blocks a run is cut into: more add settling frames and little steadiness.
+const MAX_BLOCKS: u32 = 20;
 /// Warm-up frames a mode may add while its specialised pipeline is built, so the measured
 /// frames do not time the generic one (bounded, in case a build never comes back).
 const MAX_EXTRA_WARMUP: u32 = 600;
+
+/// `frames` measured frames per mode cut into blocks: as many as give each at least
+/// [`MIN_BLOCK_FRAMES`] (one block for fewer frames, at most [`MAX_BLOCKS`]), the frames
+/// shared out as evenly as they go, the larger blocks first.
+pub fn block_sizes(frames: u32) -> Vec<u32> {
+    let blocks = (frames / MIN_BLOCK_FRAMES).clamp(1, MAX_BLOCKS);
+    (0..blocks)
+        .map(|b| frames / blocks + u32::from(b < frames % blocks))
+        .collect()
+}
+
+/// A finished run: the report (as `shadelab bench` writes it) and each lit model's cost
+/// over the floor from the blocks, `None` where too few blocks were timed.
+pub struct Finished {
+    pub report: TimingReport,
+    pub estimates: Vec<(DrawMode, Option<Estimate>)>,
+}
 
 pub struct ModelTiming {
     scene: Scene,
     case: CaseInfo,
     msaa: Msaa,
     modes: Vec<DrawMode>,
+    /// Measured frames of each mode, block by block.
+    blocks: Vec<u32>,
+    /// The block being rendered.
+    block: usize,
     /// The mode being rendered.
     mode_index: usize,
-    /// Frames of that mode rendered so far, warm-up included.
+    /// Frames of this visit (this mode in this block) rendered so far, warm-up included.
     frame: u32,
+    /// Frames rendered so far and in all, warm-up included, extra warm-up not.
+    frames_done: u32,
+    frames_total: u32,
     /// Warm-up frames this mode added while waiting for its pipeline.
     extra_warmup: u32,
     /// Measured frames per mode.
     frames: u32,
     samples: Vec<Samples>,
+    /// The scene pass's GPU ms of each mode's frames in each block: `[mode][block]`.
+    block_ms: Vec<Vec<Vec<f64>>>,
     /// Our passes whose results have not come back yet (at most the ring's size), with the
-    /// mode they measure (`None`: a warm-up frame).
-    pending: Vec<(MeasurementId, Option<usize>)>,
+    /// mode and block they measure (`None`: a warm-up frame).
+    pending: Vec<(MeasurementId, Option<Visit>)>,
     target: RenderTarget,
     /// GPU objects the renderer created during measured frames.
     created_while_measuring: u64,
+}
+
+/// A mode's index and a block's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Visit {
+    mode: usize,
+    block: usize,
 }
 
 impl ModelTiming {
@@ -54,6 +98,9 @@ impl ModelTiming {
         let target = gpu.new_target(size, msaa)?;
         let modes = timed_modes();
         let frames = frames.clamp(1, MAX_FRAMES);
+        let blocks = block_sizes(frames);
+        let unmeasured = WARMUP_FRAMES + SETTLE_FRAMES * (blocks.len() as u32 - 1);
+        let frames_total = (frames + unmeasured) * modes.len() as u32;
         Ok(Self {
             scene: scene.clone(),
             case: CaseInfo::of(0, name, scene, (size[0], size[1]), gpu.specialisation()),
@@ -62,9 +109,14 @@ impl ModelTiming {
                 .iter()
                 .map(|_| Samples::with_capacity(frames as usize))
                 .collect(),
+            block_ms: vec![vec![Vec::new(); blocks.len()]; modes.len()],
             modes,
+            blocks,
+            block: 0,
             mode_index: 0,
             frame: 0,
+            frames_done: 0,
+            frames_total,
             extra_warmup: 0,
             frames,
             pending: Vec::with_capacity(MEASUREMENT_RING),
@@ -73,15 +125,18 @@ impl ModelTiming {
         })
     }
 
-    fn frames_per_mode(&self) -> u32 {
-        WARMUP_FRAMES + self.frames
+    /// Unmeasured frames at the start of this visit.
+    fn unmeasured_frames(&self) -> u32 {
+        if self.block == 0 {
+            WARMUP_FRAMES
+        } else {
+            SETTLE_FRAMES
+        }
     }
 
     /// How far the run is, 0 to 1.
     pub fn progress(&self) -> f32 {
-        let per_mode = self.frames_per_mode() as f32;
-        let done = self.mode_index as f32 * per_mode + self.frame as f32;
-        (done / (per_mode * self.modes.len() as f32)).clamp(0.0, 1.0)
+        (self.frames_done as f32 / self.frames_total.max(1) as f32).clamp(0.0, 1.0)
     }
 
     /// The mode being rendered, its position (from 0) and how many modes there are.
@@ -93,8 +148,13 @@ impl ModelTiming {
         )
     }
 
+    /// The block being rendered (from 0) and how many there are.
+    pub fn current_block(&self) -> (usize, usize) {
+        (self.block.min(self.blocks.len() - 1), self.blocks.len())
+    }
+
     fn done(&self) -> bool {
-        self.mode_index >= self.modes.len()
+        self.block >= self.blocks.len()
     }
 
     /// Renders frames until `budget` is spent (at least one). `Ok(true)`: every mode is done.
@@ -112,7 +172,7 @@ impl ModelTiming {
     /// One frame of the current mode.
     fn frame_once(&mut self, gpu: &WindowGpu) -> Result<(), String> {
         let index = self.mode_index;
-        let measured = self.frame >= WARMUP_FRAMES;
+        let measured = self.frame >= self.unmeasured_frames();
         let objects_before = gpu.objects_created().unwrap_or(0);
         let pending = &self.pending;
         let (times, arrived) =
@@ -124,10 +184,13 @@ impl ModelTiming {
             let now = gpu.objects_created().unwrap_or(objects_before);
             self.created_while_measuring += now.saturating_sub(objects_before);
         }
-        let this_frame = measured.then_some(index);
+        let this_frame = measured.then_some(Visit {
+            mode: index,
+            block: self.block,
+        });
         let mut late = times.id;
         for m in &arrived {
-            let mode_index = if Some(m.id) == times.id {
+            let visit = if Some(m.id) == times.id {
                 late = None;
                 this_frame
             } else {
@@ -136,8 +199,11 @@ impl ModelTiming {
                     .position(|(p, _)| *p == m.id)
                     .and_then(|at| self.pending.swap_remove(at).1)
             };
-            if let Some(i) = mode_index {
-                self.samples[i].take(m);
+            if let Some(Visit { mode, block }) = visit {
+                self.samples[mode].take(m);
+                if let Some(ms) = m.scene_time().and_then(|t| t.ms()) {
+                    self.block_ms[mode][block].push(ms);
+                }
             }
         }
         // A read-back that was slow to map comes with a later frame.
@@ -152,17 +218,23 @@ impl ModelTiming {
             self.extra_warmup += 1;
         } else {
             self.frame += 1;
+            self.frames_done += 1;
         }
-        if self.frame >= self.frames_per_mode() {
-            self.mode_index += 1;
+        if self.frame >= self.unmeasured_frames() + self.blocks[self.block] {
+            // The next mode; after the last, the next block from the floor again.
             self.frame = 0;
             self.extra_warmup = 0;
+            self.mode_index += 1;
+            if self.mode_index == self.modes.len() {
+                self.mode_index = 0;
+                self.block += 1;
+            }
         }
         Ok(())
     }
 
-    /// The report; the target is dropped with the run.
-    pub fn finish(self, gpu: &WindowGpu) -> Option<TimingReport> {
+    /// The report and the models' estimates; the target is dropped with the run.
+    pub fn finish(self, gpu: &WindowGpu) -> Option<Finished> {
         let rows = self
             .modes
             .iter()
@@ -171,6 +243,71 @@ impl ModelTiming {
             .collect();
         let mut report = gpu.timing_report(self.msaa, WARMUP_FRAMES, self.frames, rows)?;
         report.objects_created_while_measuring = self.created_while_measuring;
-        Some(report)
+        Some(Finished {
+            report,
+            estimates: estimates(&self.modes, &self.block_ms),
+        })
+    }
+}
+
+/// Each lit mode's estimate from its blocks' medians over the floor's (the unlit baseline,
+/// `modes[0]`) in the same blocks.
+fn estimates(modes: &[DrawMode], block_ms: &[Vec<Vec<f64>>]) -> Vec<(DrawMode, Option<Estimate>)> {
+    let medians = |blocks: &[Vec<f64>]| -> Vec<Option<f64>> {
+        blocks.iter().map(|frames| median(frames)).collect()
+    };
+    let floor = block_ms.first().map(|b| medians(b)).unwrap_or_default();
+    modes
+        .iter()
+        .zip(block_ms)
+        .filter(|(mode, _)| **mode != DrawMode::UnlitBaseline)
+        .map(|(&mode, blocks)| (mode, estimate(&block_ratios(&medians(blocks), &floor))))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shading::ShadingModel;
+
+    #[test]
+    fn frames_are_cut_into_blocks_of_at_least_three() {
+        assert_eq!(block_sizes(4), [4]);
+        assert_eq!(block_sizes(1), [1]);
+        assert_eq!(block_sizes(15), [3; 5]);
+        assert_eq!(block_sizes(30), [3; 10]);
+        assert_eq!(block_sizes(32), [4, 4, 3, 3, 3, 3, 3, 3, 3, 3]);
+        // 150 frames: the most blocks, 7 or 8 frames each.
+        let sizes = block_sizes(150);
+        assert_eq!(sizes.len(), MAX_BLOCKS as usize);
+        assert_eq!(sizes.iter().sum::<u32>(), 150);
+        assert!(sizes.iter().all(|&n| n == 7 || n == 8), "{sizes:?}");
+    }
+
+    #[test]
+    fn each_model_is_divided_by_the_floor_of_the_same_block() {
+        let modes = [
+            DrawMode::UnlitBaseline,
+            ShadingModel::Phong.into(),
+            ShadingModel::Flat.into(),
+        ];
+        // Five blocks; the machine was twice as slow in the third. Phong takes 1.5 times the
+        // floor in every block; Flat's blocks went untimed but for two.
+        let floor = [2.0, 2.0, 4.0, 2.0, 2.0]
+            .map(|ms| vec![ms, ms + 0.1, ms - 0.1])
+            .to_vec();
+        let phong = [3.0, 3.0, 6.0, 3.0, 3.0].map(|ms| vec![ms]).to_vec();
+        let flat = vec![vec![2.2], vec![], vec![], vec![], vec![2.2]];
+        let got = estimates(&modes, &[floor, phong, flat]);
+        assert_eq!(got.len(), 2, "the floor has no estimate of its own");
+        assert_eq!(got[0].0, DrawMode::from(ShadingModel::Phong));
+        let phong = got[0].1.expect("five blocks");
+        assert!((phong.ratio - 1.5).abs() < 1e-12, "{phong:?}");
+        assert!((phong.low - 1.5).abs() < 1e-12 && (phong.high - 1.5).abs() < 1e-12);
+        assert_eq!(
+            got[1],
+            (ShadingModel::Flat.into(), None),
+            "two blocks: too few"
+        );
     }
 }

@@ -1,0 +1,127 @@
+//! The Measure window's words: a ranking that orders two models only where their intervals
+//! separate and says so plainly where they overlap, and each model's cost over the floor with
+//! its interval (never "1.00×?").
+
+mod common;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use shadelab::app::{AppOptions, ShadelabApp};
+use shadelab::shading::ShadingModel;
+
+/// The app on a device with the measuring features the window asks for (timestamps where
+/// the adapter has them; llvmpipe does).
+fn measuring_harness() -> Harness<'static, ShadelabApp> {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
+        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
+            label: Some("measure_window::measuring_device"),
+            required_features: adapter.features() & shadelab::render::optional_features(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        });
+    }
+    let options = AppOptions {
+        reset: true,
+        ..AppOptions::default()
+    };
+    let builder = Harness::builder()
+        .with_step_dt(common::explorer::STEP)
+        .wgpu_setup(setup);
+    let mut harness = common::explorer::explorer_on(builder, options);
+    harness.run_steps(2);
+    harness
+}
+
+/// Opens the window and times `frames` frames per model to the end.
+fn time_models(frames: u32) -> Harness<'static, ShadelabApp> {
+    let mut harness = measuring_harness();
+    harness.render().expect("render the viewport once");
+    harness.get_by_label("measure").click();
+    harness.run_steps(2);
+    harness.state_mut().measure_mut().frames = frames;
+    harness.get_by_label("Time models").click();
+    harness.step();
+    let mut steps = 0;
+    while harness.state().measure().is_running() {
+        assert!(steps < 2000, "the timing did not finish");
+        harness.step();
+        steps += 1;
+    }
+    harness.run_steps(2);
+    harness
+}
+
+#[test]
+fn the_window_ranks_only_separate_intervals_and_says_which_overlap() {
+    let harness = time_models(15);
+    let measure = harness.state().measure();
+    let report = measure.result().expect("a result");
+    if !report.gpu_time.supported {
+        eprintln!("skipped: this adapter has no timestamp queries");
+        return;
+    }
+    // 15 frames are 5 blocks of 3: every model has an interval.
+    let mut estimates: Vec<(&str, _)> = measure
+        .estimates()
+        .iter()
+        .map(|(mode, e)| (mode.label(), e.expect("an estimate from 5 blocks")))
+        .collect();
+    assert_eq!(estimates.len(), ShadingModel::ALL.len());
+    harness.get_by_label_contains("Cheapest first: ");
+    // Neighbours by cost: those whose intervals overlap are named as not ranked, the others
+    // not.
+    estimates.sort_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio));
+    for pair in estimates.windows(2) {
+        let ((a, ea), (b, eb)) = (pair[0], pair[1]);
+        let sentence = format!("{a} and {b}: within each other's spread, not ranked.");
+        let overlap = ea.high >= eb.low;
+        let shown = harness.query_by_label(&sentence).is_some();
+        assert_eq!(shown, overlap, "{sentence} {ea:?} {eb:?}");
+    }
+    for (name, e) in &estimates {
+        assert!(e.low <= e.ratio && e.ratio <= e.high, "{name}: {e:?}");
+        let cell = format!("{:.2}× ({:.2} to {:.2})", e.ratio, e.low, e.high);
+        assert!(
+            harness.query_all_by_label(&cell).count() >= 1,
+            "{name}: no cell {cell}"
+        );
+    }
+    harness.get_by_label("1× (the floor)");
+    assert!(harness.query_by_label_contains("×?").is_none());
+    assert!(harness.query_by_label_contains("oo noisy").is_none());
+}
+
+#[test]
+fn too_few_frames_say_so_in_words() {
+    let harness = time_models(4);
+    if !harness
+        .state()
+        .measure()
+        .result()
+        .expect("a result")
+        .gpu_time
+        .supported
+    {
+        eprintln!("skipped: this adapter has no timestamp queries");
+        return;
+    }
+    // 4 frames are one block: no interval, no rank, and the window says what would do.
+    assert!(
+        harness
+            .state()
+            .measure()
+            .estimates()
+            .iter()
+            .all(|(_, e)| e.is_none())
+    );
+    harness.get_by_label_contains("Too few timed blocks to rank");
+    harness.get_by_label_contains("15 frames per model or more");
+    assert!(harness.query_by_label_contains("Cheapest first").is_none());
+    assert!(
+        harness
+            .query_all_by_label_contains("no interval (too few blocks)")
+            .count()
+            >= ShadingModel::ALL.len()
+    );
+}
