@@ -17,6 +17,8 @@ pub struct FrameReport {
     started: Option<Instant>,
     last: Option<Instant>,
     intervals_ms: Vec<f64>,
+    /// When each interval ended, seconds after the first frame.
+    ends_s: Vec<f64>,
     /// Frames drawn in the measured span, including ones that follow an idle pause.
     frames: u64,
     printed: bool,
@@ -44,6 +46,7 @@ impl FrameReport {
             started: None,
             last: None,
             intervals_ms: Vec::new(),
+            ends_s: Vec::new(),
             frames: 0,
             printed: false,
         }
@@ -60,6 +63,7 @@ impl FrameReport {
         if now >= measuring_from && now < until {
             if let Some(last) = self.last.filter(|&l| l >= measuring_from) {
                 self.intervals_ms.push((now - last).as_secs_f64() * 1000.0);
+                self.ends_s.push((now - started).as_secs_f64());
             }
             self.frames += 1;
         }
@@ -68,6 +72,7 @@ impl FrameReport {
             if !self.printed {
                 self.printed = true;
                 println!("{}", self.summary());
+                println!("{}", self.slowest_frames());
             }
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         } else {
@@ -80,18 +85,37 @@ impl FrameReport {
         }
     }
 
-    /// `frame report: N frames in S s, interval median X ms, p95 Y ms` (intervals only
-    /// between frames inside the span).
+    /// `frame report: N frames in S s, interval median X ms, p95 Y ms, slowest Z ms`
+    /// (intervals only between frames inside the span; the slowest shows a stall, such as a
+    /// pipeline compiled at a model's first draw).
     pub fn summary(&self) -> String {
         let mut sorted = self.intervals_ms.clone();
         sorted.sort_by(f64::total_cmp);
         let median = percentile(&sorted, 0.5);
         let p95 = percentile(&sorted, 0.95);
+        let slowest = percentile(&sorted, 1.0);
         format!(
-            "frame report: {} frames in {:.1} s, interval median {median:.2} ms, p95 {p95:.2} ms",
+            "frame report: {} frames in {:.1} s, interval median {median:.2} ms, p95 {p95:.2} \
+             ms, slowest {slowest:.2} ms",
             self.frames,
             self.measure_for.as_secs_f64()
         )
+    }
+}
+
+impl FrameReport {
+    /// `slowest frames: 160 ms at 5.1 s, 140 ms at 9.6 s, …`: the five longest intervals and
+    /// when they ended (seconds after the first frame), to tell a stall at a known moment
+    /// (a model switch) from the machine's noise.
+    pub fn slowest_frames(&self) -> String {
+        let mut order: Vec<usize> = (0..self.intervals_ms.len()).collect();
+        order.sort_by(|&a, &b| self.intervals_ms[b].total_cmp(&self.intervals_ms[a]));
+        let listed: Vec<String> = order
+            .iter()
+            .take(5)
+            .map(|&i| format!("{:.0} ms at {:.1} s", self.intervals_ms[i], self.ends_s[i]))
+            .collect();
+        format!("slowest frames: {}", listed.join(", "))
     }
 }
 
@@ -122,9 +146,15 @@ mod tests {
         let mut report = FrameReport::new(Duration::from_secs(3));
         report.intervals_ms = vec![30.0, 20.0, 25.0, 40.0];
         report.frames = 5;
+        report.ends_s = vec![2.1, 2.2, 2.3, 2.4];
         assert_eq!(
             report.summary(),
-            "frame report: 5 frames in 3.0 s, interval median 25.00 ms, p95 40.00 ms"
+            "frame report: 5 frames in 3.0 s, interval median 25.00 ms, p95 40.00 ms, \
+             slowest 40.00 ms"
+        );
+        assert_eq!(
+            report.slowest_frames(),
+            "slowest frames: 40 ms at 2.4 s, 30 ms at 2.1 s, 25 ms at 2.3 s, 20 ms at 2.2 s"
         );
     }
 }

@@ -13,6 +13,7 @@ pub mod documents;
 pub mod examples;
 mod explorer;
 pub mod file_dialog;
+pub mod frame_costs;
 pub mod frame_history;
 pub mod frame_report;
 pub mod gizmo;

@@ -23,6 +23,7 @@ impl ShadelabApp {
                     CameraMode::Orbit => "orbit",
                 }
             ));
+            crate::app::frame_costs::status(ui, &self.timeline.history);
             if let Some(latest) = self.messages.latest() {
                 ui.separator();
                 let earlier: Vec<&Message> = self

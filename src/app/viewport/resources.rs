@@ -53,7 +53,10 @@ impl ViewportResources {
     }
 
     pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
-        let renderer = Renderer::new(&render_state.device, &render_state.queue);
+        let mut renderer = Renderer::new(&render_state.device, &render_state.queue);
+        // Every model's pipeline built in the background from the start, so that the first
+        // switch to one does not stall the view.
+        renderer.prefetch_every_model(true);
         Self {
             last_error: renderer.startup_error().map(str::to_owned),
             renderer,

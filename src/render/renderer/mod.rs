@@ -60,6 +60,9 @@ pub struct Renderer {
     /// Pipelines built for this scene's draw constants; the generic ones draw until they are.
     specialised: SpecialisedPipelines,
     specialisation: Specialisation,
+    /// Whether each frame also asks for every other model's specialised pipeline (the window
+    /// does: see [`Renderer::prefetch_every_model`]).
+    prefetch_models: bool,
     /// What the prepared frame holds constant across its draws.
     constants: DrawConstants,
     /// The prepared frame's objects: uniforms, draws, meshes.
@@ -108,6 +111,7 @@ impl Renderer {
             pipelines,
             specialised,
             specialisation: Specialisation::default(),
+            prefetch_models: false,
             constants: DrawConstants::of(&Scene::default()),
             geometry,
             background: Vec3::ZERO,
@@ -147,6 +151,16 @@ impl Renderer {
     /// built. [`Specialisation::Generic`] draws with the start-up pipelines alone.
     pub fn set_specialisation(&mut self, specialisation: Specialisation) {
         self.specialisation = specialisation;
+    }
+
+    /// With `on`, every prepared frame also asks for every model's specialised pipeline for
+    /// the scene's constants, after the ones it draws with: they are built and drawn once on
+    /// the builder thread in the first seconds (and after each change of lights), so the
+    /// first switch to a model does not compile its generic pipeline in a frame (on llvmpipe
+    /// 400–630 ms at its first draw). Off by default: the bench and the tests ask for what
+    /// they draw.
+    pub fn prefetch_every_model(&mut self, on: bool) {
+        self.prefetch_models = on;
     }
 
     pub fn specialisation(&self) -> Specialisation {

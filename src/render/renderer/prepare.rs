@@ -8,6 +8,7 @@ use crate::render::error::RenderError;
 use crate::render::frame::{FramePlan, Objects, Prepare};
 use crate::render::memory_budget::{GpuMemoryEstimate, ViewPlan};
 use crate::scene::Scene;
+use crate::shading::ShadingModel;
 
 impl Renderer {
     /// Writes this frame's uniforms, makes sure the scene's meshes are on the GPU, asks for
@@ -62,7 +63,16 @@ impl Renderer {
         };
         self.specialised.install(&mut self.created);
         let unlit_objects = self.geometry.draws(Objects::All).any(|(d, _)| !d.lit);
-        for kind in passes_drawn(plan.modes, unlit_objects) {
+        let mut kinds = passes_drawn(plan.modes, unlit_objects);
+        if self.prefetch_models {
+            // Asked for after the frame's own, so those are built first.
+            for model in ShadingModel::ALL {
+                if !kinds.contains(&PassKind::Lit(model)) {
+                    kinds.push(PassKind::Lit(model));
+                }
+            }
+        }
+        for kind in kinds {
             if let Some(source) = self.pipelines.source(kind) {
                 self.specialised.request(
                     self.specialisation,
