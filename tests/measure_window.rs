@@ -69,16 +69,41 @@ fn the_window_ranks_only_separate_intervals_and_says_which_overlap() {
         .collect();
     assert_eq!(estimates.len(), ShadingModel::ALL.len());
     harness.get_by_label_contains("Cheapest first: ");
-    // Neighbours by cost: those whose intervals overlap are named as not ranked, the others
-    // not.
+    // Neighbours by cost whose intervals overlap form runs, each named in one sentence as
+    // not ranked; a model whose interval is apart from both neighbours' is in none.
     estimates.sort_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio));
+    let mut runs: Vec<Vec<&str>> = vec![vec![estimates[0].0]];
     for pair in estimates.windows(2) {
-        let ((a, ea), (b, eb)) = (pair[0], pair[1]);
-        let sentence = format!("{a} and {b}: within each other's spread, not ranked.");
-        let overlap = ea.high >= eb.low;
-        let shown = harness.query_by_label(&sentence).is_some();
-        assert_eq!(shown, overlap, "{sentence} {ea:?} {eb:?}");
+        let ((_, ea), (b, eb)) = (pair[0], pair[1]);
+        if ea.high >= eb.low {
+            runs.last_mut().expect("a run").push(b);
+        } else {
+            runs.push(vec![b]);
+        }
     }
+    let mut sentences = 0;
+    for run in runs.iter().filter(|r| r.len() > 1) {
+        let (last, rest) = run.split_last().expect("two or more");
+        let sentence = if rest.len() == 1 {
+            format!(
+                "{} and {last}: within each other's spread, not ranked.",
+                rest[0]
+            )
+        } else {
+            format!(
+                "{} and {last}: each within the next one's spread, not ranked.",
+                rest.join(", ")
+            )
+        };
+        harness.get_by_label(&sentence);
+        sentences += 1;
+    }
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("spread, not ranked.")
+            .count(),
+        sentences
+    );
     for (name, e) in &estimates {
         assert!(e.low <= e.ratio && e.ratio <= e.high, "{name}: {e:?}");
         let cell = format!("{:.2}× ({:.2} to {:.2})", e.ratio, e.low, e.high);

@@ -115,18 +115,37 @@ pub fn rank(models: &[(&str, Option<Estimate>)]) -> Ranking {
         return ranking;
     };
     ranking.order = format!("Cheapest first: {first}");
+    // Neighbours whose intervals overlap, gathered into runs: one sentence per run.
+    let mut run: Vec<&str> = vec![first];
     for pair in known.windows(2) {
-        let ((a, ea), (b, eb)) = (pair[0], pair[1]);
+        let ((_, ea), (b, eb)) = (pair[0], pair[1]);
         if compare(&ea, &eb).is_some() {
             ranking.order += &format!(" < {b}");
+            ranking.unranked.extend(not_ranked(&run));
+            run.clear();
         } else {
             ranking.order += &format!(" ≈ {b}");
-            ranking.unranked.push(format!(
-                "{a} and {b}: within each other's spread, not ranked."
-            ));
         }
+        run.push(b);
     }
+    ranking.unranked.extend(not_ranked(&run));
     ranking
+}
+
+/// The sentence for a run of neighbours by cost whose intervals overlap: "Phong and
+/// Blinn-Phong: within each other's spread, not ranked."; a longer run, each with the next;
+/// `None` for a model alone.
+fn not_ranked(run: &[&str]) -> Option<String> {
+    match run {
+        [] | [_] => None,
+        [a, b] => Some(format!(
+            "{a} and {b}: within each other's spread, not ranked."
+        )),
+        [rest @ .., last] => Some(format!(
+            "{} and {last}: each within the next one's spread, not ranked.",
+            rest.join(", ")
+        )),
+    }
 }
 
 /// A small, well-mixed generator (Steele, Lea and Flood's SplitMix64): the bootstrap needs
@@ -224,6 +243,21 @@ mod tests {
             ["Phong and Blinn-Phong: within each other's spread, not ranked."]
         );
         assert_eq!(ranking.without_estimate, ["Toon"]);
+        // A run of three that overlap in turn is one sentence; a model apart is ranked.
+        let ranking = rank(&[
+            ("Flat", Some(at(1.0, 0.9, 1.1))),
+            ("Gouraud", Some(at(1.15, 1.05, 1.25))),
+            ("Lambert", Some(at(1.3, 1.2, 1.4))),
+            ("Phong", Some(at(2.0, 1.9, 2.1))),
+        ]);
+        assert_eq!(
+            ranking.order,
+            "Cheapest first: Flat ≈ Gouraud ≈ Lambert < Phong"
+        );
+        assert_eq!(
+            ranking.unranked,
+            ["Flat, Gouraud and Lambert: each within the next one's spread, not ranked."]
+        );
         assert_eq!(rank(&[("Toon", None)]).order, "");
     }
 }
