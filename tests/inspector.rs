@@ -1,14 +1,21 @@
 //! The pixel inspector as a new user meets it (issue 14, items 4 and 5): turning it on leaves
 //! the view where it was, and with several lights it says which light adds what, with every
-//! equation's numbers, and how the GPU's 8-bit pixel compares with the exact value.
+//! equation's numbers, and how the GPU's 8-bit pixel compares with the exact value. In a
+//! shadow (issue 23, item 2): a floor pixel in the cube's shadow on shadows.ron says "in
+//! shadow" for the blocking light, and every term of every light is a product with V (and AO
+//! where it applies) among its factors, whose shown numbers multiply to the shown result.
 
 mod common;
 
-use common::explorer::{click_at, explorer};
-use egui_kittest::kittest::Queryable;
+use std::path::Path;
+
+use common::explorer::{click_at, explorer, explorer_with};
+use egui_kittest::kittest::{NodeT, Queryable};
 use glam::Vec3;
+use shadelab::app::AppOptions;
 use shadelab::app::open_windows::WindowId;
-use shadelab::scene::Light;
+use shadelab::scene::{Light, load_scene_file};
+use shadelab::shading::inspect::inspect;
 
 /// A point on the thesis cube's lit front face: the default camera sees the cube left of and
 /// below the view's centre.
@@ -62,7 +69,7 @@ fn with_two_lights_each_lights_share_is_named_and_filled_in() {
         harness.get_by_label_contains(&header);
         // Its ambient equation has the numbers in, not just the symbols.
         let ambient = format!(
-            "f · Ka · La = {:.4} · ({:.3}",
+            "f · Ka · La\n= {:.4} · ({:.3}",
             c.factor, report.scene.objects[0].material.ambient.x
         );
         assert!(
@@ -114,5 +121,199 @@ fn the_inspector_window_moves_away_from_the_pixel_it_explains() {
     assert!(
         window.left() < view.center().x,
         "{window:?} did not move left"
+    );
+}
+
+/// A floor pixel of the view where a light that faces the floor is blocked (V = 0), found by
+/// inspecting a grid of pixels over the view's lower half, and that light's index.
+fn shadowed_floor_pixel(scene: &shadelab::scene::Scene, [w, h]: [u32; 2]) -> ([u32; 2], usize) {
+    for y in (h / 2..h).step_by((h / 24).max(1) as usize) {
+        for x in (0..w).step_by((w / 32).max(1) as usize) {
+            let Some(i) = inspect(scene, scene.settings.model, w, h, x, y, 0) else {
+                continue;
+            };
+            let site = &i.evaluated.sites[0];
+            let blocked = site.lights.iter().find(|c| {
+                c.n_dot_l > 0.1 && c.visibility == 0.0 && scene.lights[c.light].casts_shadows
+            });
+            if i.object == 0
+                && let Some(c) = blocked
+            {
+                return ([x, y], c.light);
+            }
+        }
+    }
+    panic!("no floor pixel in shadow in a {w}×{h} view");
+}
+
+/// A node's text: a Role::Label node holds it as its value.
+fn text(node: &egui_kittest::Node<'_>) -> String {
+    let node = node.accesskit_node();
+    node.value().or_else(|| node.label()).unwrap_or_default()
+}
+
+/// Numbers as shown ("0.3681", "(0.550, 0.550, 0.550)"), each with the half-step its rounding
+/// may hide: [low, high] per channel.
+fn shown_interval(shown: &str) -> [(f64, f64); 3] {
+    let shown = shown.trim();
+    let parts: Vec<&str> = shown
+        .trim_start_matches('(')
+        .trim_end_matches(')')
+        .split(", ")
+        .collect();
+    let channel = |s: &str| {
+        let x: f64 = s
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| panic!("not a number: {s:?}"));
+        let decimals = s.split('.').nth(1).map_or(0, str::len) as i32;
+        let half = 0.5 * 10f64.powi(-decimals);
+        (x - half, x + half)
+    };
+    match parts.as_slice() {
+        [one] => [channel(one); 3],
+        [r, g, b] => [channel(r), channel(g), channel(b)],
+        _ => panic!("neither a number nor a colour: {shown:?}"),
+    }
+}
+
+/// The interval product of shown factors, per channel.
+fn product_interval(factors: &[[(f64, f64); 3]]) -> [(f64, f64); 3] {
+    let mut out = [(1.0, 1.0); 3];
+    for f in factors {
+        for k in 0..3 {
+            let (a, b) = out[k];
+            let (c, d) = f[k];
+            let corners = [a * c, a * d, b * c, b * d];
+            out[k] = (
+                corners.iter().copied().fold(f64::INFINITY, f64::min),
+                corners.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            );
+        }
+    }
+    out
+}
+
+/// A shown product "symbols\n= numbers\n= result": its symbols, and whether the numbers,
+/// multiplied, can give the result (their rounding intervals overlap).
+fn check_product(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let [symbols, numbers, result] = lines.as_slice() else {
+        panic!("not a product of one site: {text:?}");
+    };
+    let factors: Vec<_> = numbers
+        .trim_start_matches("= ")
+        .split(" · ")
+        .map(shown_interval)
+        .collect();
+    let product = product_interval(&factors);
+    let result = shown_interval(result.trim_start_matches("= "));
+    for k in 0..3 {
+        let (lo, hi) = product[k];
+        let (rlo, rhi) = result[k];
+        assert!(
+            lo <= rhi + 1e-9 && rlo <= hi + 1e-9,
+            "channel {k}: the shown factors multiply to {lo}..{hi}, the shown result is \
+             {rlo}..{rhi}:\n{text}"
+        );
+    }
+    (*symbols).to_owned()
+}
+
+#[test]
+fn in_a_shadow_every_lights_products_include_v_and_multiply_to_their_results() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
+    let scene = load_scene_file(&path).expect("shadows.ron loads");
+    let mut harness = explorer_with(AppOptions {
+        reset: true,
+        scene: Some(scene),
+        ..AppOptions::default()
+    });
+    harness.get_by_label("inspect").click();
+    harness.run_steps(3);
+    harness.render().expect("render the viewport once");
+    let view = harness.state().viewport_rect();
+    let (pixel, blocked) = shadowed_floor_pixel(
+        &harness.state().state.scene,
+        harness.state().viewport_pixels(),
+    );
+    let ppp = harness.ctx.pixels_per_point();
+    let at = view.min + egui::vec2(pixel[0] as f32 + 0.5, pixel[1] as f32 + 0.5) / ppp;
+    click_at(&mut harness, at);
+    harness.run_steps(3);
+    let report = harness
+        .state()
+        .pixel_report()
+        .expect("the click inspected a pixel");
+    assert_eq!(
+        report.inspection.pixel, pixel,
+        "the click inspected another pixel"
+    );
+    let lights = report.inspection.evaluated.sites[0].lights.clone();
+    let kinds: Vec<&str> = report.scene.lights.iter().map(|l| l.kind.label()).collect();
+
+    // The blocked light's header says so; the others' do not.
+    for c in &lights {
+        let header = format!(
+            "light {} · {}: N·L {:+.3}",
+            c.light + 1,
+            kinds[c.light],
+            c.n_dot_l
+        );
+        let shown = text(&harness.get_by_label_contains(&header));
+        let says = shown.contains(", in shadow") || shown.contains("partly in shadow");
+        assert_eq!(says, c.visibility < 1.0 && c.n_dot_l > 0.0, "{shown}");
+        if c.light == blocked {
+            assert!(shown.contains(", in shadow,"), "{shown}");
+        }
+    }
+
+    // Every diffuse and specular shown has V as a factor, and its numbers multiply to its
+    // result, the blocked light's 0 included.
+    let products: Vec<String> = harness
+        .query_all_by_label_contains("\n= ")
+        .map(|n| text(&n))
+        .filter(|l| l.starts_with("f · "))
+        .collect();
+    let lit = lights.iter().filter(|c| c.n_dot_l > 0.0).count();
+    let with_v: Vec<&String> = products
+        .iter()
+        .filter(|p| p.starts_with("f · V · "))
+        .collect();
+    assert_eq!(
+        with_v.len(),
+        2 * lit,
+        "diffuse and specular per facing light: {products:#?}"
+    );
+    for p in &products {
+        check_product(p);
+    }
+    // AO is on in shadows.ron, for the ambient term: each light's ambient has the factor.
+    let ambient = products
+        .iter()
+        .filter(|p| p.starts_with("f · Ka · La · AO\n"))
+        .count();
+    assert_eq!(ambient, lights.len(), "{products:#?}");
+    // The blocked light's diffuse is shown as 0 with V = 0 among its numbers.
+    let zero = format!("= {}", "(0.000, 0.000, 0.000)");
+    assert!(
+        with_v
+            .iter()
+            .any(|p| p.contains(" · 0.0000 · ") && p.ends_with(&zero)),
+        "{with_v:#?}"
+    );
+    // The structured terms say the same: V is a factor of the blocked light's diffuse.
+    let site_products = &report.inspection.products[0];
+    let k = lights.iter().position(|c| c.light == blocked).unwrap();
+    let diffuse = &site_products[k].diffuse;
+    assert!(diffuse.factors.iter().any(|f| f.symbol == "V"));
+    assert_eq!(diffuse.result, Vec3::ZERO);
+
+    // The whole equation's products have V too.
+    let equation = &report.inspection.equation;
+    assert!(equation.contains("diffuse  = f · V · "), "{equation}");
+    assert!(
+        equation.contains("specular = f · V · lobe · Ls"),
+        "{equation}"
     );
 }

@@ -9,6 +9,7 @@ use crate::scene::Scene;
 use crate::shading::inspect::Inspection;
 use crate::shading::lobes::LobeInput;
 use crate::shading::reflect;
+use crate::shading::term_product::TermProducts;
 use crate::shading::{Evaluation, LightContribution, LightingTerms, ShadingContext, incidence};
 
 /// What the inspector shows: the CPU reference at a pixel, and what the GPU drew there.
@@ -45,6 +46,14 @@ pub struct LightShare {
     /// fragment and per face; a per-vertex model's lobes are at the vertices).
     pub lobe: Vec3,
     pub lobe_explained: Option<String>,
+    /// Its visibility V (blended over the vertices for a per-vertex model), and whether it was
+    /// traced (shadows on, the light casts them) rather than 1 by rule.
+    pub visibility: f32,
+    pub shadow_traced: bool,
+    /// Its terms at each site as products of their factors, V and AO included, with the
+    /// site's weight: one site of weight 1, or the three vertices.
+    pub products: Vec<(f32, TermProducts)>,
+    /// The products' results blended by weight: what it adds to the pixel's terms.
     pub terms: LightingTerms,
 }
 
@@ -81,6 +90,13 @@ pub fn shares(report: &PixelReport) -> Vec<LightShare> {
                 c.l
             };
             let n = i.n;
+            let products: Vec<(f32, TermProducts)> = i
+                .evaluated
+                .sites
+                .iter()
+                .zip(&i.products)
+                .filter_map(|(s, p)| p.get(k).map(|p| (s.weight, p.clone())))
+                .collect();
             let lobe_explained = (!at_vertices && c.n_dot_l > 0.0).then(|| {
                 (spec.lobe.explain)(&LobeInput {
                     n,
@@ -101,11 +117,20 @@ pub fn shares(report: &PixelReport) -> Vec<LightShare> {
                 diffuse_factor: blend(&|c| Vec3::splat(c.diffuse_factor)).x,
                 lobe: blend(&|c| c.lobe),
                 lobe_explained,
-                terms: LightingTerms {
-                    ambient: blend(&|c| c.terms.ambient),
-                    diffuse: blend(&|c| c.terms.diffuse),
-                    specular: blend(&|c| c.terms.specular),
-                },
+                visibility: blend(&|c| Vec3::splat(c.visibility)).x,
+                shadow_traced: i.shadows_traced && light.casts_shadows,
+                terms: products
+                    .iter()
+                    .map(|(w, p)| {
+                        LightingTerms {
+                            ambient: p.ambient.result,
+                            diffuse: p.diffuse.result,
+                            specular: p.specular.result,
+                        }
+                        .scaled(*w)
+                    })
+                    .sum(),
+                products,
             }
         })
         .collect()

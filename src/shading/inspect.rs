@@ -11,9 +11,12 @@ use super::evaluation::{Evaluated, Site, evaluate, interpolate};
 use super::lighting::reflect;
 use super::lobes::LobeInput;
 use super::reference::{PixelReference, ReferenceRenderer};
+use super::term_product::{
+    Occluded, Product, TermProducts, number, rgb, shadow_note, term_products,
+};
 use super::trace::TraceOptions;
 use super::{Evaluation, LightingTerms, Occlusion, ShadingContext, ShadingModel};
-use crate::scene::{AoTechnique, Material, Scene, ShadowTechnique};
+use crate::scene::{AoTarget, AoTechnique, Material, Scene, ShadowTechnique};
 
 /// The lighting equation at one pixel.
 #[derive(Clone, Debug)]
@@ -40,6 +43,11 @@ pub struct Inspection {
     pub terms: LightingTerms,
     /// The value the target should hold, 0..1 per channel.
     pub expected: Vec3,
+    /// Each site's lights' terms as products of their factors, V and AO included, in the
+    /// order of `evaluated.sites[..].lights`.
+    pub products: Vec<Vec<TermProducts>>,
+    /// Shadows were traced: V is each shadow-casting light's traced visibility, not just 1.
+    pub shadows_traced: bool,
     /// The light the vectors are drawn for.
     pub light: usize,
     /// The whole equation with this pixel's numbers, light by light.
@@ -88,6 +96,17 @@ pub fn inspect(
     let r = reflect(-l, n);
     let h = (l + v).normalize_or_zero();
     let equation = equation(model, &evaluated, material, &ctx);
+    let products = evaluated
+        .sites
+        .iter()
+        .map(|site| {
+            let occluded = Occluded::at(&ctx, site.ambient_occlusion);
+            site.lights
+                .iter()
+                .map(|c| term_products(c, &ctx.lights[c.light], material, spec, occluded))
+                .collect()
+        })
+        .collect();
     Some(Inspection {
         model,
         pixel: [x, y],
@@ -104,13 +123,32 @@ pub fn inspect(
         terms: evaluated.terms(),
         evaluated,
         expected: hit.colour,
+        products,
+        shadows_traced: options.shadows,
         light,
         equation,
     })
 }
 
-fn rgb(v: Vec3) -> String {
-    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+/// "V = 0.0000 (traced: the ray to the light is blocked: in shadow)", or why V is 1.
+fn visibility_note(visibility: f32, ctx: &ShadingContext, light: &crate::scene::Light) -> String {
+    let untraced = if !ctx.occlusion.is_some_and(|o| o.shadows_on()) {
+        Some("shadows are off")
+    } else if !light.casts_shadows {
+        Some("this light casts no shadow")
+    } else if !ctx.receives_shadows {
+        Some("this object receives no shadow")
+    } else {
+        None
+    };
+    if let Some(why) = untraced {
+        return format!("V = 1 ({why})");
+    }
+    let why = match shadow_note(visibility) {
+        Some(note) => format!("the ray to the light is blocked: {note}"),
+        None => "the ray to the light is clear".to_owned(),
+    };
+    format!("visibility V = {} (traced: {why})", number(visibility))
 }
 
 /// The model's equation, filled in: what it is made of, how the sites combine, and at each
@@ -123,7 +161,7 @@ fn equation(
 ) -> String {
     let spec = model.spec();
     let mut text = format!(
-        "{} = {}\nevaluated {}\ncolour = Σ over lights f · (ambient + diffuse + specular)\n",
+        "{} = {}\nevaluated {}\ncolour = Σ over lights (ambient + diffuse + specular), each term a product of its factors\n",
         spec.label,
         spec.composition(),
         spec.evaluation.place(),
@@ -161,27 +199,45 @@ fn site_equation(
     if site.lights.is_empty() {
         let _ = writeln!(text, "  no light is on: everything is 0");
     }
-    // One term per line pair: the symbols, then the numbers (short lines for a side panel).
-    const IN: &str = "             ";
-    let shadows = ctx.occlusion.is_some_and(|o| o.shadows_on());
-    for c in &site.lights {
-        let light = &ctx.lights[c.light];
+    let occluded = Occluded::at(ctx, site.ambient_occlusion);
+    if let Some((d, target)) = occluded.ao {
         let _ = writeln!(
             text,
-            "  light {} ({}): f = {:.4}, N·L = {:+.4}",
+            "  ambient occlusion A = {:.3} (traced over the hemisphere);\n  \
+             AO = 1 − {:.2}·(1 − A) = {}, a factor of {}",
+            site.ambient_occlusion,
+            ctx.ao_intensity,
+            number(d),
+            match target {
+                AoTarget::Ambient => "the ambient term",
+                AoTarget::All => "every term",
+            },
+        );
+    }
+    // One term per line pair: the symbols, then the numbers (short lines for a side panel).
+    const IN: &str = "             ";
+    let term = |text: &mut String, name: &str, p: &Product| {
+        let _ = writeln!(
+            text,
+            "    {name} = {}\n{IN}= {}\n{IN}= {}",
+            p.symbols(),
+            p.numbers(),
+            rgb(p.result)
+        );
+    };
+    for c in &site.lights {
+        let light = &ctx.lights[c.light];
+        let products = term_products(c, light, material, spec, occluded);
+        let _ = writeln!(
+            text,
+            "  light {} ({}): f = {:.4}, N·L = {:+.4}, {}",
             c.light + 1,
             light.kind.label(),
             c.factor,
-            c.n_dot_l
+            c.n_dot_l,
+            visibility_note(c.visibility, ctx, light)
         );
-        let _ = writeln!(
-            text,
-            "    ambient  = f · Ka · La\n{IN}= {:.4} · {} · {}\n{IN}= {}",
-            c.factor,
-            rgb(material.ambient),
-            rgb(light.ambient),
-            rgb(c.terms.ambient)
-        );
+        term(text, "ambient ", &products.ambient);
         if c.n_dot_l <= 0.0 {
             let _ = writeln!(
                 text,
@@ -189,28 +245,7 @@ fn site_equation(
             );
             continue;
         }
-        if shadows && light.casts_shadows {
-            let why = if c.visibility <= 0.0 {
-                "the ray to the light is blocked: in shadow"
-            } else {
-                "the ray to the light is clear"
-            };
-            let _ = writeln!(
-                text,
-                "    visibility V = {:.0} (traced: {why}); diffuse and specular × V",
-                c.visibility
-            );
-        }
-        let _ = writeln!(
-            text,
-            "    diffuse  = f · {} · Kd · Ld\n{IN}= {:.4} · {:.4} · {} · {}\n{IN}= {}",
-            spec.diffuse.formula,
-            c.factor,
-            c.diffuse_factor,
-            rgb(material.diffuse),
-            rgb(light.diffuse),
-            rgb(c.terms.diffuse)
-        );
+        term(text, "diffuse ", &products.diffuse);
         let input = LobeInput {
             n: site.normal,
             l: c.l,
@@ -218,38 +253,21 @@ fn site_equation(
             material,
             ctx,
         };
-        let _ = writeln!(text, "    specular = f · lobe · Ls");
         let explained = (spec.lobe.explain)(&input);
         for (i, line) in explained.lines().enumerate() {
-            let lead = if i == 0 { "lobe = " } else { "       " };
-            let _ = writeln!(text, "{IN}{lead}{line}");
+            let lead = if i == 0 {
+                "    lobe     = "
+            } else {
+                "               "
+            };
+            let _ = writeln!(text, "{lead}{line}");
         }
         if explained.contains("Ks") {
             // The lobe's own line keeps Ks as a symbol; its value, so nothing is left unfilled.
-            let _ = writeln!(text, "{IN}       with Ks = {}", rgb(material.specular));
+            let _ = writeln!(text, "{IN}  with Ks = {}", rgb(material.specular));
         }
-        let _ = writeln!(
-            text,
-            "{IN}lobe = {}\n{IN}= {:.4} · {} · {}\n{IN}= {}",
-            rgb(c.lobe),
-            c.factor,
-            rgb(c.lobe),
-            rgb(light.specular),
-            rgb(c.terms.specular)
-        );
-    }
-    if ctx.occlusion.is_some_and(|o| o.ambient_occlusion_on()) {
-        let _ = writeln!(
-            text,
-            "  ambient occlusion A = {:.3} (traced over the hemisphere); {} × (1 − {:.2}·(1 − A)) = × {:.3}",
-            site.ambient_occlusion,
-            match ctx.ao_applies_to {
-                crate::scene::AoTarget::Ambient => "ambient",
-                crate::scene::AoTarget::All => "every term",
-            },
-            ctx.ao_intensity,
-            1.0 - ctx.ao_intensity * (1.0 - site.ambient_occlusion)
-        );
+        let _ = writeln!(text, "{IN}= {}", rgb(c.lobe));
+        term(text, "specular", &products.specular);
     }
     let _ = writeln!(
         text,

@@ -6,6 +6,7 @@ use glam::Vec3;
 use super::*;
 use crate::scene::{Camera, Light, LightKind, MeshKind, Object, Scene, TermView, Transform};
 use crate::shading::encode_output;
+use crate::shading::term_product::FactorValue;
 
 /// A sphere under a point light and a spot, seen from the front: every model lights it with
 /// a highlight and a terminator in view.
@@ -302,4 +303,42 @@ fn with_shadows_on_the_inspector_traces_the_light_and_says_it_is_blocked() {
     .expect("the floor");
     assert!(!off.equation.contains("visibility"), "{}", off.equation);
     assert!(off.terms.diffuse.min_element() > 0.0);
+}
+
+#[test]
+fn every_models_products_with_shadows_and_ao_on_multiply_to_the_terms_they_show() {
+    use crate::scene::{AoTarget, AoTechnique, ShadowTechnique};
+    for applies_to in [AoTarget::Ambient, AoTarget::All] {
+        let mut scene = shadowed_floor(ShadowTechnique::Map);
+        scene.settings.ambient_occlusion.technique = AoTechnique::Ssao;
+        scene.settings.ambient_occlusion.applies_to = applies_to;
+        for model in ShadingModel::ALL {
+            let i = inspect(&scene, model, 64, 64, 32, 32, 0).expect("the floor");
+            assert_eq!(i.products.len(), i.evaluated.sites.len());
+            for (site, products) in i.evaluated.sites.iter().zip(&i.products) {
+                let mut ambient = Vec3::ZERO;
+                for (c, p) in site.lights.iter().zip(products) {
+                    for term in [&p.ambient, &p.diffuse, &p.specular] {
+                        let d = term.multiplied() - term.result;
+                        assert!(d.abs().max_element() < 1e-5, "{model:?}: {term:?}");
+                    }
+                    let symbols: Vec<&str> = p
+                        .diffuse
+                        .factors
+                        .iter()
+                        .map(|f| f.symbol.as_str())
+                        .collect();
+                    assert_eq!(symbols[..2], ["f", "V"], "{model:?}");
+                    assert_eq!(
+                        p.diffuse.factors[1].value,
+                        FactorValue::Number(c.visibility)
+                    );
+                    assert!(p.ambient.factors.iter().any(|f| f.symbol == "AO"));
+                    ambient += p.ambient.result;
+                }
+                // The lights' ambient products add up to the site's ambient, AO applied.
+                assert!((ambient - site.terms.ambient).abs().max_element() < 1e-5);
+            }
+        }
+    }
 }

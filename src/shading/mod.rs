@@ -16,6 +16,7 @@ mod output;
 pub mod parameter;
 pub mod reference;
 mod term;
+pub mod term_product;
 pub mod trace;
 
 pub use evaluation::{Evaluated, Evaluation, Site};

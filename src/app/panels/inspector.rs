@@ -131,8 +131,10 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
             row("V", vec3(i.v), "Unit vector from the point to the eye.");
         });
     ui.label(format!(
-        "{} evaluates {}. Each light adds f · (ambient + diffuse + specular); \
-         L is the unit vector to it, R = reflect(−L, N), H = normalize(L + V).",
+        "{} evaluates {}. Each light adds ambient + diffuse + specular, each the product of \
+         its factors: f (attenuation, spot cone), V (shadow visibility, 0..1) and, with \
+         ambient occlusion on, AO. L is the unit vector to the light, R = reflect(−L, N), \
+         H = normalize(L + V).",
         i.model.label(),
         i.model.spec().evaluation.place()
     ));

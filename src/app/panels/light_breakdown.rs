@@ -6,30 +6,32 @@ use egui::Ui;
 use glam::Vec3;
 
 use crate::app::pixel_report::{LightShare, PixelReport};
+use crate::shading::term_product::{FactorValue, Product, TermProducts, number, shadow_note};
 
-pub fn rgb(v: Vec3) -> String {
-    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
-}
+pub use crate::shading::term_product::rgb;
 
 pub fn vec3(v: Vec3) -> String {
     format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
 }
 
-/// A light's section: its vectors, then its three terms as filled-in equations.
+/// A light's section: its vectors, visibility and AO, then its three terms as filled-in
+/// products whose shown numbers multiply to the shown result.
 pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
     let scene = &report.scene;
-    let (Some(light), Some(object)) = (
-        scene.lights.get(share.index),
-        scene.objects.get(report.inspection.object),
-    ) else {
+    if scene.lights.get(share.index).is_none() {
         return;
-    };
-    let material = &object.material;
+    }
     let spec = report.inspection.model.spec();
     let f = share.factor;
     let t = &share.terms;
+    let shadow = share
+        .shadow_traced
+        .then(|| shadow_note(share.visibility))
+        .flatten()
+        .map(|note| format!(", {note}"))
+        .unwrap_or_default();
     let header = format!(
-        "light {} · {}: N·L {:+.3}, adds {}",
+        "light {} · {}: N·L {:+.3}{shadow}, adds {}",
         share.index + 1,
         share.kind,
         share.n_dot_l,
@@ -52,15 +54,11 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
                         ),
                     );
                     row("f", format!("{f:.4} (attenuation × spot cone)"));
-                    row(
-                        "ambient",
-                        format!(
-                            "f · Ka · La = {f:.4} · {} · {}\n= {}",
-                            rgb(material.ambient),
-                            rgb(light.ambient),
-                            rgb(t.ambient)
-                        ),
-                    );
+                    row("V", visibility_text(report, share));
+                    if let Some(ao) = ao_text(share) {
+                        row("AO", ao);
+                    }
+                    row("ambient", product_text(share, |p| &p.ambient, t.ambient));
                     if share.n_dot_l <= 0.0 && share.lobe == Vec3::ZERO {
                         row(
                             "diffuse, specular",
@@ -68,17 +66,7 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
                         );
                         return;
                     }
-                    row(
-                        "diffuse",
-                        format!(
-                            "f · {} · Kd · Ld\n= {f:.4} · {:.4} · {} · {}\n= {}",
-                            spec.diffuse.formula,
-                            share.diffuse_factor,
-                            rgb(material.diffuse),
-                            rgb(light.diffuse),
-                            rgb(t.diffuse)
-                        ),
-                    );
+                    row("diffuse", product_text(share, |p| &p.diffuse, t.diffuse));
                     let lobe = match &share.lobe_explained {
                         Some(explained) => format!("{explained}\n= {}", rgb(share.lobe)),
                         None => format!(
@@ -88,18 +76,77 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
                         ),
                     };
                     row("lobe", lobe);
-                    row(
-                        "specular",
-                        format!(
-                            "f · lobe · Ls = {f:.4} · {} · {}\n= {}",
-                            rgb(share.lobe),
-                            rgb(light.specular),
-                            rgb(t.specular)
-                        ),
-                    );
+                    row("specular", product_text(share, |p| &p.specular, t.specular));
                     row("light's sum", rgb(t.total()));
                 });
         });
+}
+
+/// V's number and where it comes from.
+fn visibility_text(report: &PixelReport, share: &LightShare) -> String {
+    let v = number(share.visibility);
+    if share.shadow_traced {
+        let why = shadow_note(share.visibility).unwrap_or_else(|| "lit".to_owned());
+        format!("{v} (shadow visibility, traced to the light: {why})")
+    } else if report.inspection.shadows_traced {
+        format!("{v} (this light casts no shadow)")
+    } else {
+        format!("{v} (shadows are off)")
+    }
+}
+
+/// The AO factor where AO is on: its number (blended over the vertices) and what it scales.
+fn ao_text(share: &LightShare) -> Option<String> {
+    let ao_of = |p: &Product| {
+        p.factors
+            .iter()
+            .find(|f| f.symbol == "AO")
+            .map(|f| match f.value {
+                FactorValue::Number(x) => x,
+                FactorValue::Colour(c) => c.x,
+            })
+    };
+    let mut weighted = 0.0;
+    for (w, p) in &share.products {
+        weighted += w * ao_of(&p.ambient)?;
+    }
+    let every = share
+        .products
+        .iter()
+        .any(|(_, p)| ao_of(&p.diffuse).is_some());
+    let scaled = if every {
+        "every term"
+    } else {
+        "the ambient term"
+    };
+    Some(format!(
+        "{} (ambient occlusion 1 − intensity·(1 − A); scales {scaled})",
+        number(weighted)
+    ))
+}
+
+/// A term's product: symbols, numbers, result; at the vertices, each vertex's numbers and the
+/// blend of their results.
+fn product_text(share: &LightShare, term: fn(&TermProducts) -> &Product, result: Vec3) -> String {
+    let Some((_, first)) = share.products.first() else {
+        return rgb(result);
+    };
+    let symbols = term(first).symbols();
+    if let [(_, only)] = share.products.as_slice() {
+        let p = term(only);
+        return format!("{symbols}\n= {}\n= {}", p.numbers(), rgb(p.result));
+    }
+    let mut text = format!("{symbols}, at each vertex:");
+    for (k, (w, p)) in share.products.iter().enumerate() {
+        let p = term(p);
+        text += &format!(
+            "\nvertex {} (weight {w:.3}): {} = {}",
+            k + 1,
+            p.numbers(),
+            rgb(p.result)
+        );
+    }
+    text + &format!("\n= Σ weight · vertex's = {}", rgb(result))
 }
 
 /// The pixel as stored: the CPU's exact value and the GPU's 8-bit one, and whether they differ
