@@ -109,10 +109,44 @@ fn the_inspector_window_moves_away_from_the_pixel_it_explains() {
         !window.contains(cube),
         "the window {window:?} covers {cube:?}"
     );
-    // A pixel right of the centre, on the background: the window moves to the left half.
-    let right = view.min + egui::vec2(view.width() * 0.9, view.height() * 0.9);
+    // The cube moved right of the centre and down, below the window, and clicked there: the
+    // window moves to the left half (a click on the background inspects nothing and leaves
+    // the window where it is).
+    let window_before = window;
+    let moved = &mut harness.state_mut().state.scene.objects[0]
+        .transform
+        .translation;
+    moved.x += 1.5;
+    moved.y -= 1.4;
+    harness.run_steps(2);
+    let right = {
+        let scene = &harness.state().state.scene;
+        let centre = scene.objects[0].transform.translation;
+        let ndc = scene
+            .camera
+            .view_projection(view.width() / view.height())
+            .project_point3(centre);
+        view.min
+            + egui::vec2(
+                (ndc.x + 1.0) * 0.5 * view.width(),
+                (1.0 - ndc.y) * 0.5 * view.height(),
+            )
+    };
+    assert!(
+        right.x > view.center().x,
+        "the cube is still left of the centre"
+    );
+    assert!(
+        !window_before.contains(right),
+        "the window {window_before:?} covers the cube at {right:?}: it cannot be clicked"
+    );
     click_at(&mut harness, right);
     harness.run_steps(3);
+    assert_eq!(
+        harness.state().pixel_report().map(|r| r.inspection.object),
+        Some(0),
+        "the click missed the cube"
+    );
     let window = harness.get_by_label("Pixel inspector").rect();
     assert!(
         !window.contains(right),
@@ -194,13 +228,20 @@ fn product_interval(factors: &[[(f64, f64); 3]]) -> [(f64, f64); 3] {
     out
 }
 
-/// A shown product "symbols\n= numbers\n= result": its symbols, and whether the numbers,
-/// multiplied, can give the result (their rounding intervals overlap).
+/// A shown product "symbols\n= numbers\n= result" (the numbers may go on in lines starting
+/// "  · "): its symbols, and whether the numbers, multiplied, can give the result (their
+/// rounding intervals overlap).
 fn check_product(text: &str) -> String {
     let lines: Vec<&str> = text.lines().collect();
-    let [symbols, numbers, result] = lines.as_slice() else {
-        panic!("not a product of one site: {text:?}");
+    let [symbols, numbers @ .., result] = lines.as_slice() else {
+        panic!("not a product: {text:?}");
     };
+    assert!(
+        numbers.first().is_some_and(|l| l.starts_with("= "))
+            && numbers[1..].iter().all(|l| l.starts_with("  · ")),
+        "not a product of one site: {text:?}"
+    );
+    let numbers = numbers.join("").replace("  · ", " · ");
     let factors: Vec<_> = numbers
         .trim_start_matches("= ")
         .split(" · ")

@@ -24,37 +24,69 @@ impl AppWindow for HelpWindow {
     }
 }
 
-/// The window, inside `area` (below the top bar, so it never covers the menus).
+/// The widest the window gets, in points.
+const MAX_WIDTH: f32 = 600.0;
+/// Its distance from the edges of the area it is kept in.
+const MARGIN: f32 = 16.0;
+
+/// The window, inside `area` (below the top bar, so it never covers the menus). Its width is
+/// fixed, so the title bar and the body are one width: the bindings' long lines wrap in their
+/// column instead of widening the body past the title bar, and what does not fit the height
+/// scrolls.
 fn window(ctx: &egui::Context, open: &mut bool, area: egui::Rect) {
+    let width = MAX_WIDTH.min(area.width() - 2.0 * MARGIN).max(200.0);
     egui::Window::new(WindowId::Help.name())
         .open(open)
-        .default_pos(area.left_top() + egui::vec2(16.0, 16.0))
+        .default_pos(area.left_top() + egui::vec2(MARGIN, MARGIN))
         .constrain_to(area)
         .resizable(false)
         .collapsible(false)
-        .max_width(560.0)
+        .min_width(width)
+        .max_width(width)
         .show(ctx, |ui| {
-            egui::Grid::new("bindings").striped(true).show(ui, |ui| {
-                for (keys, action) in bindings() {
-                    ui.strong(keys);
-                    ui.label(action);
-                    ui.end_row();
-                }
-            });
-            ui.separator();
-            ui.label(
-                "Camera keys work while the pointer is over the 3D view or the view was the last \
-                 thing you clicked, never while you type in a field (Esc leaves it).",
-            );
-            ui.label("Hover any control to see what it does in the lighting equation.");
-            ui.separator();
-            ui.strong("Shadows");
-            ui.label(SHADOWS_HELP);
-            ui.strong("Ambient occlusion");
-            ui.label(AO_HELP);
-            ui.strong("Radiosity");
-            ui.label(RADIOSITY_HELP);
+            // The title bar and the frame take about this much of the area's height.
+            const CHROME: f32 = 48.0;
+            let height = area.height() - 2.0 * MARGIN - CHROME;
+            // As tall as the area allows (egui would otherwise stop a scrolled area short).
+            egui::ScrollArea::vertical()
+                .max_height(height)
+                .min_scrolled_height(height)
+                .auto_shrink([false, true])
+                .show(ui, |ui| {
+                    // The scroll bar's room stays free, so the text never runs under it.
+                    let bar = ui.spacing().scroll.allocated_width();
+                    contents(ui, ui.available_width() - bar);
+                });
         });
+}
+
+fn contents(ui: &mut egui::Ui, width: f32) {
+    // The keys' column is narrow; the actions' wraps in what is left of the width.
+    const KEYS: f32 = 150.0;
+    egui::Grid::new("bindings")
+        .striped(true)
+        .min_col_width(KEYS)
+        .max_col_width(width - KEYS - ui.spacing().item_spacing.x * 2.0)
+        .show(ui, |ui| {
+            for (keys, action) in bindings() {
+                ui.strong(keys);
+                ui.label(action);
+                ui.end_row();
+            }
+        });
+    ui.separator();
+    ui.label(
+        "Camera keys work while the pointer is over the 3D view or the view was the last \
+         thing you clicked, never while you type in a field (Esc leaves it).",
+    );
+    ui.label("Hover any control to see what it does in the lighting equation.");
+    ui.separator();
+    ui.strong("Shadows");
+    ui.label(SHADOWS_HELP);
+    ui.strong("Ambient occlusion");
+    ui.label(AO_HELP);
+    ui.strong("Radiosity");
+    ui.label(RADIOSITY_HELP);
 }
 
 pub const SHADOWS_HELP: &str = "Shadow maps: each light that casts shadows renders the scene's \

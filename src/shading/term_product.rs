@@ -57,6 +57,30 @@ impl Product {
         numbers.join(" · ")
     }
 
+    /// "= numbers", broken before a " · " wherever a line would pass `columns` characters;
+    /// the lines after the first start "  · ", so no colour is cut in two.
+    pub fn numbers_within(&self, columns: usize) -> String {
+        let mut text = String::from("=");
+        let mut line = 1;
+        for (k, f) in self.factors.iter().enumerate() {
+            let shown = match f.value {
+                FactorValue::Number(x) => number(x),
+                FactorValue::Colour(c) => rgb(c),
+            };
+            let joint = if k == 0 { " " } else { " · " };
+            if k > 0 && line + joint.len() + shown.chars().count() > columns {
+                text += "\n  · ";
+                line = 4;
+            } else {
+                text += joint;
+                line += joint.chars().count();
+            }
+            text += &shown;
+            line += shown.chars().count();
+        }
+        text
+    }
+
     /// The factors multiplied: the result up to float rounding.
     pub fn multiplied(&self) -> Vec3 {
         self.factors.iter().map(|f| f.value.as_vec3()).product()
@@ -212,5 +236,13 @@ mod tests {
         assert_eq!(product.symbols(), "f · Kd");
         assert_eq!(product.numbers(), "0.5000 · (0.250, 1.000, 0.000)");
         assert_eq!(product.multiplied(), product.result);
+        assert_eq!(
+            product.numbers_within(80),
+            "= 0.5000 · (0.250, 1.000, 0.000)"
+        );
+        assert_eq!(
+            product.numbers_within(20),
+            "= 0.5000\n  · (0.250, 1.000, 0.000)"
+        );
     }
 }

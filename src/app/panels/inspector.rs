@@ -4,7 +4,7 @@ use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
-use super::light_breakdown::{self, rgb, value_row, vec3};
+use super::light_breakdown::{self, rgb, value_grid, value_row, vec3};
 use crate::app::open_windows::WindowId;
 use crate::app::pixel_report::{self, PixelReport};
 use crate::app::window::{AppContext, AppRequest, AppWindow};
@@ -13,8 +13,13 @@ use crate::shading::lobe_plot;
 use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
 use crate::shading::{LightingTerms, ShadingContext};
 
-/// The window's width when it opens, in points.
-const WIDTH: f32 = 420.0;
+/// The window's width when it opens, in points, where the view has room: a light's filled-in
+/// diffuse (in monospace) fits on one line beside its name.
+const WIDTH: f32 = 580.0;
+/// The narrowest it opens: a light's header, one line that does not wrap, fits.
+const MIN_WIDTH: f32 = 380.0;
+/// Its distance from the view's edges when placed.
+const MARGIN: f32 = 8.0;
 /// Passes in which a new inspection places the window.
 const PLACING_PASSES: u8 = 3;
 
@@ -46,12 +51,16 @@ impl AppWindow for InspectorWindow {
             report.mark_stale(&cx.state.scene);
         }
         let view = cx.view.rect;
+        // At most half the view's width, so the half it moves to never holds the pixel, and
+        // three quarters of its height, so the view's lower corners stay free to click.
+        let width = WIDTH.min(view.width() * 0.5 - 1.5 * MARGIN).max(MIN_WIDTH);
+        let height = (view.height() * 0.75).max(200.0);
         // Its top-left corner; the window is laid out from there (one pivot, so a move never
         // makes it jump).
         let right = if view.is_positive() {
-            view.right_top() + egui::vec2(-8.0 - WIDTH, 8.0)
+            view.right_top() + egui::vec2(-MARGIN - width, MARGIN)
         } else {
-            ctx.content_rect().right_top() - egui::vec2(WIDTH, 0.0)
+            ctx.content_rect().right_top() - egui::vec2(width, 0.0)
         };
         // On a new click, the window moves to the top corner of the view away from the
         // inspected pixel, so it never hides what it explains; it stays where it is dragged.
@@ -69,7 +78,12 @@ impl AppWindow for InspectorWindow {
                 *passes -= 1;
                 let x = view.left() + pixel[0] as f32 / ctx.pixels_per_point();
                 let at = if x > view.center().x {
-                    view.left_top() + egui::vec2(8.0, 8.0)
+                    // Left of the pixel; where the view's left half is too narrow for it, it
+                    // reaches over the side panel rather than over the pixel.
+                    let left = (x - MARGIN - width)
+                        .min(view.left() + MARGIN)
+                        .max(cx.view.area.left() + MARGIN);
+                    egui::pos2(left, view.top() + MARGIN)
                 } else {
                     right
                 };
@@ -82,12 +96,17 @@ impl AppWindow for InspectorWindow {
         let report = self.report.as_ref();
         window
             .open(open)
-            .default_size([WIDTH, view.height().max(200.0) * 0.6])
+            .default_size([width, height])
+            // Below the top bar: enlarged or dragged, it never covers the menus.
+            .constrain_to(cx.view.area)
             .resizable(true)
             .collapsible(true)
             .show(ctx, |ui| {
-                // Both ways: long equations scroll instead of widening the window over the view.
-                egui::ScrollArea::both().show(ui, |ui| contents(ui, report));
+                // Up and down only: long equations wrap at the window's width instead of
+                // widening it over the view or running out of sight.
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, true])
+                    .show(ui, |ui| contents(ui, report));
             });
         None
     }
@@ -105,31 +124,29 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
             "The scene changed: click again to refresh.",
         );
     }
-    egui::Grid::new("inspector_vectors")
-        .striped(true)
-        .show(ui, |ui| {
-            let mut row = |name: &str, value: String, tip: &str| {
-                ui.label(name).on_hover_text(tip);
-                ui.monospace(value);
-                ui.end_row();
-            };
-            row(
-                "pixel",
-                format!("{} , {}", i.pixel[0], i.pixel[1]),
-                "The pixel you clicked (x right, y down).",
-            );
-            row(
-                "point",
-                vec3(i.point),
-                "Where the equation is evaluated, in world units.",
-            );
-            row(
-                "N",
-                vec3(i.n),
-                "Unit surface normal (through the normal matrix).",
-            );
-            row("V", vec3(i.v), "Unit vector from the point to the eye.");
-        });
+    value_grid(ui, "inspector_vectors").show(ui, |ui| {
+        let mut row = |name: &str, value: String, tip: &str| {
+            ui.label(name).on_hover_text(tip);
+            ui.monospace(value);
+            ui.end_row();
+        };
+        row(
+            "pixel",
+            format!("{} , {}", i.pixel[0], i.pixel[1]),
+            "The pixel you clicked (x right, y down).",
+        );
+        row(
+            "point",
+            vec3(i.point),
+            "Where the equation is evaluated, in world units.",
+        );
+        row(
+            "N",
+            vec3(i.n),
+            "Unit surface normal (through the normal matrix).",
+        );
+        row("V", vec3(i.v), "Unit vector from the point to the eye.");
+    });
     ui.label(format!(
         "{} evaluates {}. Each light adds ambient + diffuse + specular, each the product of \
          its factors: f (attenuation, spot cone), V (shadow visibility, 0..1) and, with \
@@ -146,37 +163,28 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
         light_breakdown::light_ui(ui, report, share);
     }
     ui.separator();
-    egui::Grid::new("inspector_terms")
-        .striped(true)
-        .show(ui, |ui| {
-            let mut row = |name: &str, value: String| value_row(ui, name, value);
-            let sum = |term: fn(&LightingTerms) -> Vec3| {
-                let parts: Vec<String> = shares.iter().map(|s| rgb(term(&s.terms))).collect();
-                if parts.len() > 1 {
-                    format!("{}\n= {}", parts.join(" + "), rgb(term(&i.terms)))
-                } else {
-                    rgb(term(&i.terms))
-                }
-            };
-            row("ambient, all lights", sum(|t| t.ambient));
-            row("diffuse, all lights", sum(|t| t.diffuse));
-            row("specular, all lights", sum(|t| t.specular));
-            row("total (CPU)", rgb(i.terms.total()));
-        });
+    value_grid(ui, "inspector_terms").show(ui, |ui| {
+        let mut row = |name: &str, value: String| value_row(ui, name, value);
+        let sum = |term: fn(&LightingTerms) -> Vec3| {
+            let parts: Vec<String> = shares.iter().map(|s| rgb(term(&s.terms))).collect();
+            if parts.len() > 1 {
+                format!("{}\n= {}", parts.join(" + "), rgb(term(&i.terms)))
+            } else {
+                rgb(term(&i.terms))
+            }
+        };
+        row("ambient, all lights", sum(|t| t.ambient));
+        row("diffuse, all lights", sum(|t| t.diffuse));
+        row("specular, all lights", sum(|t| t.specular));
+        row("total (CPU)", rgb(i.terms.total()));
+    });
     light_breakdown::pixel_ui(ui, report);
     ui.separator();
     egui::CollapsingHeader::new("the whole equation, site by site")
         .default_open(false)
         .show(ui, |ui| {
-            // Unwrapped, so each equation keeps its alignment; it scrolls sideways if narrow.
-            egui::ScrollArea::horizontal()
-                .id_salt("inspector_equation")
-                .show(ui, |ui| {
-                    ui.add(
-                        egui::Label::new(egui::RichText::new(&i.equation).monospace())
-                            .wrap_mode(egui::TextWrapMode::Extend),
-                    );
-                });
+            // Wrapped at the window's width: a line longer than it goes on below, in sight.
+            ui.add(egui::Label::new(egui::RichText::new(&i.equation).monospace()).wrap());
         });
 }
 

@@ -41,44 +41,46 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
         .id_salt(("inspector_light", share.index))
         .default_open(true)
         .show(ui, |ui| {
-            egui::Grid::new(("inspector_light_grid", share.index))
-                .striped(true)
-                .show(ui, |ui| {
-                    let mut row = |name: &str, value: String| value_row(ui, name, value);
-                    row(&format!("L{}", share.index + 1), vec3(share.l));
+            let columns = value_columns(ui);
+            value_grid(ui, ("inspector_light_grid", share.index)).show(ui, |ui| {
+                let mut row = |name: &str, value: String| value_row(ui, name, value);
+                row(&format!("L{}", share.index + 1), vec3(share.l));
+                row(
+                    "N·L  R·V  N·H",
+                    format!(
+                        "{:+.4}  {:+.4}  {:+.4}",
+                        share.n_dot_l, share.r_dot_v, share.n_dot_h
+                    ),
+                );
+                row("f", format!("{f:.4} (attenuation × spot cone)"));
+                row("V", visibility_text(report, share));
+                if let Some(ao) = ao_text(share) {
+                    row("AO", ao);
+                }
+                let product = |term: fn(&TermProducts) -> &Product, result: Vec3| {
+                    product_text(share, term, result, columns)
+                };
+                row("ambient", product(|p| &p.ambient, t.ambient));
+                if share.n_dot_l <= 0.0 && share.lobe == Vec3::ZERO {
                     row(
-                        "N·L  R·V  N·H",
-                        format!(
-                            "{:+.4}  {:+.4}  {:+.4}",
-                            share.n_dot_l, share.r_dot_v, share.n_dot_h
-                        ),
+                        "diffuse, specular",
+                        "0: the light is behind the surface (N·L ≤ 0)".into(),
                     );
-                    row("f", format!("{f:.4} (attenuation × spot cone)"));
-                    row("V", visibility_text(report, share));
-                    if let Some(ao) = ao_text(share) {
-                        row("AO", ao);
-                    }
-                    row("ambient", product_text(share, |p| &p.ambient, t.ambient));
-                    if share.n_dot_l <= 0.0 && share.lobe == Vec3::ZERO {
-                        row(
-                            "diffuse, specular",
-                            "0: the light is behind the surface (N·L ≤ 0)".into(),
-                        );
-                        return;
-                    }
-                    row("diffuse", product_text(share, |p| &p.diffuse, t.diffuse));
-                    let lobe = match &share.lobe_explained {
-                        Some(explained) => format!("{explained}\n= {}", rgb(share.lobe)),
-                        None => format!(
-                            "{} (the vertices' lobes, blended)\n= {}",
-                            spec.lobe.formula,
-                            rgb(share.lobe)
-                        ),
-                    };
-                    row("lobe", lobe);
-                    row("specular", product_text(share, |p| &p.specular, t.specular));
-                    row("light's sum", rgb(t.total()));
-                });
+                    return;
+                }
+                row("diffuse", product(|p| &p.diffuse, t.diffuse));
+                let lobe = match &share.lobe_explained {
+                    Some(explained) => format!("{explained}\n= {}", rgb(share.lobe)),
+                    None => format!(
+                        "{} (the vertices' lobes, blended)\n= {}",
+                        spec.lobe.formula,
+                        rgb(share.lobe)
+                    ),
+                };
+                row("lobe", lobe);
+                row("specular", product(|p| &p.specular, t.specular));
+                row("light's sum", rgb(t.total()));
+            });
         });
 }
 
@@ -127,14 +129,23 @@ fn ao_text(share: &LightShare) -> Option<String> {
 
 /// A term's product: symbols, numbers, result; at the vertices, each vertex's numbers and the
 /// blend of their results.
-fn product_text(share: &LightShare, term: fn(&TermProducts) -> &Product, result: Vec3) -> String {
+fn product_text(
+    share: &LightShare,
+    term: fn(&TermProducts) -> &Product,
+    result: Vec3,
+    columns: usize,
+) -> String {
     let Some((_, first)) = share.products.first() else {
         return rgb(result);
     };
     let symbols = term(first).symbols();
     if let [(_, only)] = share.products.as_slice() {
         let p = term(only);
-        return format!("{symbols}\n= {}\n= {}", p.numbers(), rgb(p.result));
+        return format!(
+            "{symbols}\n{}\n= {}",
+            p.numbers_within(columns),
+            rgb(p.result)
+        );
     }
     let mut text = format!("{symbols}, at each vertex:");
     for (k, (w, p)) in share.products.iter().enumerate() {
@@ -153,8 +164,7 @@ fn product_text(share: &LightShare, term: fn(&TermProducts) -> &Product, result:
 /// by more than the rounding to 8 bits.
 pub fn pixel_ui(ui: &mut Ui, report: &PixelReport) {
     let cpu = report.inspection.expected * 255.0;
-    egui::Grid::new("inspector_pixel")
-        .striped(true)
+    value_grid(ui, "inspector_pixel")
         .show(ui, |ui| {
             let mut row = |name: &str, value: String| value_row(ui, name, value);
             row("pixel (CPU)", rgb(cpu));
@@ -193,10 +203,29 @@ pub fn quantisation_note(difference: Vec3) -> String {
     }
 }
 
-/// One row of the inspector's grids: a name, and its value in monospace.
+/// The width of the inspector grids' name column, in points.
+const NAME_WIDTH: f32 = 96.0;
+
+/// How many monospace characters fit in a value column of `ui`'s grids.
+fn value_columns(ui: &Ui) -> usize {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let glyph = ui.ctx().fonts_mut(|f| f.glyph_width(&font, '0')).max(1.0);
+    ((ui.available_width() - NAME_WIDTH) / glyph).max(24.0) as usize
+}
+
+/// A grid of names and values: striped, its values wrapping at the width left of `ui`.
+pub fn value_grid(ui: &Ui, id: impl egui::AsIdSalt) -> egui::Grid {
+    let values = ui.available_width() - NAME_WIDTH - ui.spacing().item_spacing.x;
+    egui::Grid::new(id)
+        .striped(true)
+        .max_col_width(values.max(NAME_WIDTH))
+}
+
+/// One row of the inspector's grids: a name, and its value in monospace, wrapped where it is
+/// wider than the grid's column.
 pub fn value_row(ui: &mut Ui, name: &str, value: String) {
     ui.label(name);
-    ui.monospace(value);
+    ui.add(egui::Label::new(egui::RichText::new(value).monospace()).wrap());
     ui.end_row();
 }
 
