@@ -96,23 +96,35 @@ impl ShadelabApp {
             egui::Color32::from_rgb(170, 120, 250),
         ));
         let painter = ui.painter_at(rect);
+        // The arrows first, then their labels, so that every label can keep clear of every
+        // arrow and no arrow is drawn over a label.
         let mut labels = LabelPlacer::default();
+        let mut pending = Vec::new();
         for (name, direction, colour) in arrows {
             let tip = projector.to_screen(i.point + direction * length);
             let stroke = egui::Stroke::new(2.0, colour);
             match tip.map(|t| arrow_on_screen(t - origin)) {
                 Some(Some(screen)) => {
                     painter.arrow(origin, screen, stroke);
-                    labels.place(&painter, origin + screen, screen, &name, colour);
+                    labels.avoid_segment(origin, origin + screen);
+                    pending.push((origin + screen, screen, name, colour));
                 }
                 // Along the line of sight: a ring round the point says "towards you".
                 _ => {
                     painter.circle_stroke(origin, 9.0, stroke);
-                    let note = format!("{name} (towards you)");
                     let offset = egui::vec2(12.0, -12.0);
-                    labels.place(&painter, origin + offset, offset, &note, colour);
+                    pending.push((
+                        origin + offset,
+                        offset,
+                        format!("{name} (towards you)"),
+                        colour,
+                    ));
                 }
             }
+        }
+        labels.avoid_rect(egui::Rect::from_center_size(origin, egui::vec2(20.0, 20.0)));
+        for (tip, direction, name, colour) in pending {
+            labels.place(&painter, tip, direction, &name, colour);
         }
         painter.circle_stroke(origin, 4.0, egui::Stroke::new(1.5, egui::Color32::WHITE));
     }
@@ -234,14 +246,41 @@ fn arrow_on_screen(screen: egui::Vec2) -> Option<egui::Vec2> {
     }
 }
 
-/// Puts labels beside arrow tips, moving each along its arrow and then sideways until it
-/// covers no label placed before it.
+/// Puts labels beside arrow tips: beyond the tip along the arrow, else moved sideways (either
+/// way) or further out, to the first place that covers no label placed before it and no
+/// arrow; where none is free, the one that covers the fewest.
 #[derive(Default)]
 struct LabelPlacer {
     placed: Vec<egui::Rect>,
+    /// Points along the arrows, which labels keep clear of.
+    arrow_points: Vec<egui::Pos2>,
 }
 
+/// The clear space kept round a label, in points.
+const LABEL_GAP: f32 = 3.0;
+
 impl LabelPlacer {
+    fn avoid_segment(&mut self, from: egui::Pos2, to: egui::Pos2) {
+        const SAMPLES: usize = 16;
+        self.arrow_points
+            .extend((0..=SAMPLES).map(|k| from + (to - from) * (k as f32 / SAMPLES as f32)));
+    }
+
+    fn avoid_rect(&mut self, rect: egui::Rect) {
+        self.placed.push(rect);
+    }
+
+    /// How many placed labels and arrow points `rect` (with its gap) covers.
+    fn overlaps(&self, rect: egui::Rect) -> usize {
+        let padded = rect.expand(LABEL_GAP);
+        self.placed.iter().filter(|r| r.intersects(padded)).count()
+            + self
+                .arrow_points
+                .iter()
+                .filter(|p| padded.contains(**p))
+                .count()
+    }
+
     fn place(
         &mut self,
         painter: &egui::Painter,
@@ -254,20 +293,50 @@ impl LabelPlacer {
         let galley = painter.layout_no_wrap(text.to_owned(), font, colour);
         let size = galley.size() + egui::vec2(6.0, 2.0);
         let out = direction.normalized();
-        // Beyond the tip, on the side the arrow points to.
-        let mut centre = tip + out * (size.length() * 0.5 + 2.0);
         let across = egui::vec2(-out.y, out.x);
-        for attempt in 0..12 {
+        // Beyond the tip, on the side the arrow points to; then the nearest other places.
+        let first = tip + out * (size.length() * 0.5 + 2.0);
+        let step = size.y + LABEL_GAP;
+        let candidates = (0..4).flat_map(|outward| {
+            [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
+                .map(move |side| first + out * (outward as f32 * step) + across * (side * step))
+        });
+        let mut best: Option<(usize, egui::Rect)> = None;
+        for centre in candidates {
             let rect = egui::Rect::from_center_size(centre, size);
-            if self.placed.iter().all(|r| !r.intersects(rect)) || attempt == 11 {
+            let covered = self.overlaps(rect);
+            if best.is_none_or(|(fewest, _)| covered < fewest) {
+                best = Some((covered, rect));
+            }
+            if covered == 0 {
                 break;
             }
-            centre += across * size.y;
         }
-        let rect = egui::Rect::from_center_size(centre, size);
+        let rect = best.map_or(egui::Rect::from_center_size(first, size), |(_, r)| r);
         // A dark backing keeps the label readable over a bright surface.
         painter.rect_filled(rect, 3.0, egui::Color32::from_black_alpha(150));
         painter.galley(rect.min + egui::vec2(3.0, 1.0), galley, colour);
         self.placed.push(rect);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_label_keeps_clear_of_the_labels_and_arrows_placed_before_it() {
+        let mut placer = LabelPlacer::default();
+        placer.avoid_segment(egui::pos2(0.0, 0.0), egui::pos2(0.0, -60.0));
+        placer.avoid_segment(egui::pos2(0.0, 0.0), egui::pos2(8.0, -58.0));
+        let label = egui::Rect::from_center_size(egui::pos2(4.0, -75.0), egui::vec2(24.0, 18.0));
+        placer.placed.push(label);
+        let free = egui::Rect::from_center_size(egui::pos2(40.0, -75.0), egui::vec2(24.0, 18.0));
+        assert_eq!(placer.overlaps(free), 0);
+        assert!(placer.overlaps(label) > 0);
+        // Both arrows' points are in the way of a label on either shaft.
+        let on_shafts =
+            egui::Rect::from_center_size(egui::pos2(4.0, -30.0), egui::vec2(24.0, 18.0));
+        assert!(placer.overlaps(on_shafts) >= 2);
     }
 }
