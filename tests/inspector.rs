@@ -345,7 +345,10 @@ fn in_a_shadow_every_lights_products_include_v_and_multiply_to_their_results() {
     );
     // The structured terms say the same: V is a factor of the blocked light's diffuse.
     let site_products = &report.inspection.products[0];
-    let k = lights.iter().position(|c| c.light == blocked).unwrap();
+    let k = lights
+        .iter()
+        .position(|c| c.light == blocked)
+        .expect("the blocked light is lit here");
     let diffuse = &site_products[k].diffuse;
     assert!(diffuse.factors.iter().any(|f| f.symbol == "V"));
     assert_eq!(diffuse.result, Vec3::ZERO);

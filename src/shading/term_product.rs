@@ -115,7 +115,7 @@ impl Occluded {
             ao: ctx
                 .occlusion
                 .is_some_and(|o| o.ambient_occlusion_on())
-                .then(|| (1.0 - ctx.ao_intensity * (1.0 - a), ctx.ao_applies_to)),
+                .then_some((1.0 - ctx.ao_intensity * (1.0 - a), ctx.ao_applies_to)),
         }
     }
 }
