@@ -80,7 +80,7 @@ fn with_two_lights_each_lights_share_is_named_and_filled_in() {
     }
     // The sum over lights shows its parts.
     let a = lit[0].terms.ambient;
-    harness.get_by_label_contains(&format!("({:.3}, {:.3}, {:.3}) + (", a.x, a.y, a.z));
+    harness.get_by_label_contains(&format!("({:.3}, {:.3}, {:.3})\n+ (", a.x, a.y, a.z));
     // The GPU's value minus the exact one, not minus the exact one rounded.
     let gpu = report.gpu.expect("the GPU pixel was read");
     let cpu = report.inspection.expected * 255.0;

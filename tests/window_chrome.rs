@@ -126,7 +126,18 @@ fn the_inspector_stays_below_the_top_bar_and_inside_the_window() {
             );
         };
         check(&harness, "placed");
-        // Opened, the whole equation stays inside too.
+        // Opened, the whole equation stays inside too; the lights' sections in the inspector
+        // folded first (the side panel has "light 1 · point" too), so it is in sight.
+        for n in 1..=harness.state().state.scene.lights.len() {
+            let header = format!("light {n} · ");
+            let inspector = window_rect(&harness, WindowId::Inspector.name());
+            let node = harness
+                .query_all_by_label_contains(&header)
+                .find(|node| inspector.contains(node.rect().center()))
+                .unwrap_or_else(|| panic!("no section {header:?} in the inspector"));
+            node.click();
+            harness.run_steps(2);
+        }
         harness
             .get_by_label("the whole equation, site by site")
             .click();

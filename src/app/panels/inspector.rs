@@ -168,7 +168,7 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
         let sum = |term: fn(&LightingTerms) -> Vec3| {
             let parts: Vec<String> = shares.iter().map(|s| rgb(term(&s.terms))).collect();
             if parts.len() > 1 {
-                format!("{}\n= {}", parts.join(" + "), rgb(term(&i.terms)))
+                format!("{}\n= {}", parts.join("\n+ "), rgb(term(&i.terms)))
             } else {
                 rgb(term(&i.terms))
             }
