@@ -31,7 +31,10 @@ slopes; too much: shadows detach from their casters (peter-panning).";
 pub const CULL_TIP: &str = "Which faces the depth pass leaves out. Back faces: the usual. Front \
 faces: the map stores the back of closed objects, so a lit surface never compares against \
 itself (no acne on it) but light leaks where objects touch the ground. None: both sides, for \
-open meshes such as the plane.";
+open meshes such as the plane and the teapot. The Utah teapot is open (a ring-shaped gap under \
+its lid): seen through the gap only the inside of its far wall, just above the floor, stops \
+the light, so with back faces culled its shadow has a bright ring, and with none a bias larger \
+than that short distance lets thin streaks of light into it; keep the bias small there.";
 
 pub const KERNEL_TIP: &str = "Percentage-closer filtering: how many map comparisons are \
 averaged per lookup. Hard is one (aliased stair steps, what the ray-traced reference shows); \
