@@ -132,6 +132,34 @@ fn zero_steps_is_direct_lighting_only_with_no_bleeding_and_a_dark_ceiling() {
     );
 }
 
+/// Issue 23: the direct view (the spot standing in for the lamp) is nowhere brighter than
+/// direct + indirect, pixel by pixel, beyond a level of rounding.
+#[test]
+fn direct_is_nowhere_brighter_than_direct_plus_indirect() {
+    let dir = out_dir("radiosity_direct_vs_sum");
+    let solve = ["--method", "hemicube", "--until", "0.1"];
+    let view = |v: &'static str| [&solve[..], &["--view", v]].concat();
+    let direct = render(&dir, "direct.png", &view("direct"));
+    let sum = render(&dir, "sum.png", &view("direct-plus-indirect"));
+    let mut brighter = Vec::new();
+    for (x, y, d) in direct.enumerate_pixels() {
+        let s = sum.get_pixel(x, y);
+        if (0..3).any(|c| d[c] > s[c].saturating_add(1)) {
+            brighter.push(((x, y), d.0, s.0));
+        }
+    }
+    assert!(
+        brighter.is_empty(),
+        "{} pixels of direct are brighter than direct + indirect, e.g. {:?}",
+        brighter.len(),
+        &brighter[..brighter.len().min(5)]
+    );
+    // Both views show the box lit, not a blank image.
+    let (floor, _, ceiling) = regions();
+    assert!(colour_at(&direct, floor).max_element() > 0.05);
+    assert!(colour_at(&sum, ceiling).max_element() > colour_at(&direct, ceiling).max_element());
+}
+
 #[test]
 fn save_solution_writes_a_row_per_vertex() {
     let dir = out_dir("radiosity_csv");

@@ -1,4 +1,5 @@
-//! Reciprocity and the energy bounds on the Cornell box (assets/scenes/cornell-box.ron, 916
+//! Reciprocity, the energy bounds and the direct stand-in against the solution on the Cornell
+//! box (assets/scenes/cornell-box.ron, 916
 //! patches), ray-cast form factors.
 
 use std::path::PathBuf;
@@ -114,4 +115,77 @@ fn energy_stays_bounded_and_unshot_power_falls_on_the_cornell_box() {
         "{}",
         solver.unshot_fraction()
     );
+}
+
+/// What the direct view's spot (the lamp's stand-in) gives a patch's centre, by the README's
+/// definition of a spot: B = ρ · I · cone(cos θ_l) · cos θ_r / (k_c + k_l·d + k_q·d²), with
+/// cone(c) = clamp((c − cos outer) / (cos inner − cos outer), 0, 1)^falloff.
+fn stand_in(scene: &Scene, patch: &shadelab::radiosity::Patch) -> glam::Vec3 {
+    let light = &scene.lights[0];
+    let to_patch = patch.centre - light.position;
+    let d = to_patch.length();
+    let l = to_patch / d;
+    let cos_light = l.dot(light.direction.normalize());
+    let cos_receiver = (-l).dot(patch.normal).max(0.0);
+    let (cos_inner, cos_outer) = (
+        light.inner_cone.to_radians().cos(),
+        light.outer_cone.to_radians().cos(),
+    );
+    let cone = ((cos_light - cos_outer) / (cos_inner - cos_outer))
+        .clamp(0.0, 1.0)
+        .powf(light.falloff);
+    let a = &light.attenuation;
+    let falloff = a.constant + a.linear * d + a.quadratic * d * d;
+    patch.reflectance * light.diffuse * cone * cos_receiver / falloff
+}
+
+/// Issue 23: the direct view's spot stands in for the area lamp, so what it lights must not be
+/// brighter than the radiosity solution, which has that direct light and the bounced light
+/// besides. A Lambertian lamp's intensity falls as cos θ from its normal: the spot with inner
+/// 0°, outer 90° and falloff 1 is exactly that; the file's earlier 60°/89° cone lit the walls
+/// with nearly its full intensity, about twice the lamp's. Checked on every wall patch above
+/// the blocks (which the lamp sees whole, as the spot does), against B after the solve has
+/// shot all but 15 % of the power (B only grows from there).
+#[test]
+fn the_direct_stand_in_is_nowhere_brighter_than_the_solution() {
+    let (scene, mesh) = cornell_box();
+    let light = &scene.lights[0];
+    assert_eq!(
+        (light.inner_cone, light.outer_cone, light.falloff),
+        (0.0, 90.0, 1.0),
+        "the stand-in's cone is cos θ"
+    );
+    let names: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+    let mut factors = RaycastFormFactors::new(mesh.clone(), 8);
+    let mut solver = Solver::new(mesh.clone(), &names).expect("solvable");
+    while solver.unshot_fraction() > 0.15 {
+        solver
+            .step(&mut factors)
+            .expect("a shot")
+            .expect("power left");
+    }
+    let b = solver.solution().radiosity;
+    let walls = ["back wall", "left wall (red)", "right wall (green)"];
+    let (mut checked, mut worst) = (0, 0.0f32);
+    for (i, patch) in mesh.patches.iter().enumerate() {
+        // Above the tall block's top (3.3): nothing stands between the lamp and the patch.
+        if !walls.contains(&names[patch.object].as_str()) || patch.centre.y < 3.4 {
+            continue;
+        }
+        let direct = stand_in(&scene, patch);
+        for c in 0..3 {
+            let ratio = direct[c] / b[i][c];
+            worst = worst.max(ratio);
+            assert!(
+                ratio <= 1.0,
+                "patch {i} of the {} at {}: the stand-in gives {direct}, the solution B = {}",
+                names[patch.object],
+                patch.centre,
+                b[i]
+            );
+        }
+        checked += 1;
+    }
+    eprintln!("{checked} wall patches: the stand-in gives at most {worst:.3} of B");
+    assert!(checked > 50, "only {checked} wall patches checked");
 }
