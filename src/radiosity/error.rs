@@ -1,4 +1,5 @@
-//! Why a scene cannot be solved: one sentence each, naming what to change.
+//! Why a scene cannot be solved: one sentence each, naming what to change. Objects are named
+//! and numbered from 1, as a person counts them down the outliner (`index` is 0-based).
 
 use super::MAX_PATCHES;
 
@@ -17,7 +18,8 @@ pub enum RadiosityError {
     )]
     TooManyPatches { count: usize },
     #[error(
-        "object {index} (\"{name}\") reflects {reflectance} of the light in one colour: the solution converges only when every reflectance (its material's diffuse colour) is below 1"
+        "object {} (\"{name}\") reflects {reflectance} of the light in one colour: the solution converges only when every reflectance (its material's diffuse colour) is below 1",
+        .index + 1
     )]
     ReflectanceTooHigh {
         index: usize,
@@ -25,10 +27,11 @@ pub enum RadiosityError {
         reflectance: f32,
     },
     #[error(
-        "object {index} (\"{name}\") is too large for radiosity: its patches' area or emitted power is not a finite number; scale it below 1e6"
+        "object {} (\"{name}\") is too large for radiosity: its patches' area or emitted power is not a finite number; scale it below 1e6",
+        .index + 1
     )]
     NotFinite { index: usize, name: String },
-    #[error("object {index} (\"{name}\"): {message}")]
+    #[error("object {} (\"{name}\"): {message}", .index + 1)]
     Mesh {
         index: usize,
         name: String,

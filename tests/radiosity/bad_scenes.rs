@@ -93,8 +93,11 @@ fn a_reflectance_of_one_says_which_object_and_why() {
         lit_plane("mirror-white wall", Vec3::new(0.5, 1.0, 0.5), Vec3::ZERO),
     ]);
     let message = solve(&scene).err().expect("refused").to_string();
-    assert!(message.contains("object 1"), "{message}");
-    assert!(message.contains("mirror-white wall"), "{message}");
+    // Numbered from 1: the second object.
+    assert!(
+        message.contains("object 2 (\"mirror-white wall\")"),
+        "{message}"
+    );
     assert!(message.contains("below 1"), "{message}");
     assert_one_sentence(&message);
 }
@@ -115,11 +118,11 @@ fn an_object_too_large_for_f32_is_named() {
     for (scene, named) in [
         (
             scene_of(vec![wall.clone(), huge(lamp.clone())]),
-            "object 1 (\"lamp\")",
+            "object 2 (\"lamp\")",
         ),
         (
             scene_of(vec![huge(wall.clone()), lamp.clone()]),
-            "object 0 (\"wall\")",
+            "object 1 (\"wall\")",
         ),
     ] {
         let message = solve(&scene).err().expect("refused").to_string();

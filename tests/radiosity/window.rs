@@ -15,6 +15,9 @@ use shadelab::app::ShadelabApp;
 use shadelab::app::radiosity::{JobStatus, Phase};
 use shadelab::scene::{FormFactorMethod, RadiosityView, Scene, StopCriterion, load_scene_file};
 
+/// What the section says of radiosity's needs before anyone asks for a solution.
+const NEEDS: &str = "Radiosity needs an object whose material emits light (emission above 0, as \
+the Cornell box's lamp) and every reflectance (diffuse colour) below 1.";
 const CONVERGENCE: &str = "Convergence: unshot light against step (log scale)";
 /// What the section says before Start while the view shows radiosity (the Cornell box's does).
 const NOT_STARTED: &str =
@@ -356,4 +359,77 @@ fn the_hemicube_solves_on_the_windows_own_device() {
     assert_eq!(latest.error, None);
     assert_eq!(latest.progress.steps, 5);
     assert!(latest.progress.unshot_fraction < 1.0);
+}
+
+/// Every text drawn in the last frame in `colour` (a `colored_label`'s, say).
+fn texts_in(harness: &Harness<'_, ShadelabApp>, colour: egui::Color32) -> Vec<String> {
+    fn walk(shape: &egui::Shape, colour: egui::Color32, found: &mut Vec<String>) {
+        match shape {
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, colour, found)),
+            egui::Shape::Text(text) => {
+                let job = &text.galley.job;
+                let coloured = text.override_text_color == Some(colour)
+                    || job.sections.iter().any(|s| s.format.color == colour);
+                if coloured {
+                    found.push(job.text.clone());
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut found = Vec::new();
+    for clipped in &harness.output().shapes {
+        walk(&clipped.shape, colour, &mut found);
+    }
+    found
+}
+
+/// Issue 23: after the Cornell box's solution (its radiosity view starts it), opening a scene
+/// made for local lighting restarts the solution, which cannot solve there. Until the user
+/// presses Start the section says, in its ordinary colour, what radiosity needs and what this
+/// scene lacks (objects numbered from 1, as a person counts them); after Start it is an error.
+#[test]
+fn an_ordinary_scene_shows_what_radiosity_needs_not_an_error_until_start() {
+    let mut harness = opened(cornell(StopCriterion::Steps(1_000_000)));
+    until(&mut harness, "the box's first steps", |app| steps(app) > 0);
+    let error_colour = harness.ctx.global_style().visuals.error_fg_color;
+    let thesis = "Object 1 (\"pearl cube\") reflects 1 of the light";
+    let examples = [
+        (None, thesis),
+        (
+            Some("gouraud-vs-phong.ron"),
+            "Nothing in the scene emits light",
+        ),
+    ];
+    for (example, why) in examples {
+        match example {
+            None => harness.state_mut().new_scene(),
+            Some(name) => harness.state_mut().open_example(name),
+        }
+        until(&mut harness, "the restart to fail", |app| {
+            status(app) == JobStatus::Working(Phase::Failed)
+        });
+        harness.run_steps(2);
+        harness.get_by_label(NEEDS);
+        let error = harness.state().radiosity().latest().error.clone();
+        let error = error.expect("the restart's failure");
+        assert!(error.starts_with(why), "{example:?}: {error}");
+        harness.get_by_label(&format!("This scene: {error}"));
+        let red = texts_in(&harness, error_colour);
+        assert!(
+            red.is_empty(),
+            "{example:?} before Start: error-coloured {red:?}"
+        );
+    }
+    harness.get_by_label("Start").click();
+    until(&mut harness, "Start's failure", |app| {
+        app.radiosity().asked() && status(app) == JobStatus::Working(Phase::Failed)
+    });
+    harness.run_steps(2);
+    let red = texts_in(&harness, error_colour);
+    assert!(
+        red.iter()
+            .any(|t| t.starts_with("Nothing in the scene emits light")),
+        "after Start the failure is an error: {red:?}"
+    );
 }

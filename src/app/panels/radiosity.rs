@@ -44,6 +44,11 @@ pub const PLOT_TIP: &str = "Unshot light over emitted light after each step, on 
 geometrically. Hover the line for a step's value.";
 pub const SHOT_TIP: &str = "The light shot so far, as a share of all the light in the \
 solution: what has been shot plus what is still unshot. It rises towards 100%.";
+/// What the section says before anyone asks for a solution, in place of an error: a scene
+/// made for local lighting alone is not wrong for lacking a lamp.
+pub const NEEDS: &str = "Radiosity needs an object whose material emits light (emission above \
+0, as the Cornell box's lamp) and every reflectance (diffuse colour) below 1.";
+
 pub const UNSHOT_TIP: &str = "The light received but not yet shot on, over the light emitted: \
 what the solution still lacks. It only falls.";
 
@@ -61,21 +66,24 @@ impl Section for RadiositySection {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
         let job = cx.radiosity;
-        contents(ui, cx.state, job.status(), job.latest()).map(AppRequest::Radiosity)
+        contents(ui, cx.state, job.status(), job.asked(), job.latest()).map(AppRequest::Radiosity)
     }
 }
 
-/// The section's body; returns what the user asked of the solution.
+/// The section's body; returns what the user asked of the solution. `asked`: whether the user
+/// asked for the solution there is (Start, Step, a radiosity view): only then is a failure an
+/// error.
 fn contents(
     ui: &mut Ui,
     state: &mut AppState,
     status: JobStatus,
+    asked: bool,
     latest: &Published,
 ) -> Option<UserCommand> {
     ui.label(egui::RichText::new(HELP).weak());
     let settings = &mut state.scene.settings.radiosity;
     let command = controls(ui, settings, status);
-    status_line(ui, status, latest, settings);
+    status_line(ui, status, asked, latest, settings);
     progress(ui, latest);
     if latest.convergence.len() > 1 {
         ui.label("Convergence: unshot light against step (log scale)")
@@ -136,8 +144,26 @@ fn controls(
     command
 }
 
-fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, settings: &RadiositySettings) {
+fn status_line(
+    ui: &mut Ui,
+    status: JobStatus,
+    asked: bool,
+    latest: &Published,
+    settings: &RadiositySettings,
+) {
     let view = settings.view;
+    if !asked && matches!(status, JobStatus::Idle | JobStatus::Working(Phase::Failed)) {
+        // Nobody asked yet: what radiosity needs and, if this scene lacks it, what to change,
+        // in the section's ordinary colour.
+        ui.label(NEEDS);
+        if let Some(why) = latest
+            .error
+            .as_deref()
+            .filter(|_| status != JobStatus::Idle)
+        {
+            ui.label(format!("This scene: {why}"));
+        }
+    }
     let text = match status {
         // The radiosity views have nothing to draw yet: say why the view is black.
         JobStatus::Idle if view != RadiosityView::Direct => {
@@ -160,6 +186,7 @@ fn status_line(ui: &mut Ui, status: JobStatus, latest: &Published, settings: &Ra
         JobStatus::Working(Phase::Paused) => "Paused.",
         JobStatus::Working(Phase::Met) => "Done: the stop criterion is met.",
         JobStatus::Working(Phase::Exhausted) => "Done: no light is left to shoot.",
+        JobStatus::Working(Phase::Failed) if !asked => return,
         JobStatus::Working(Phase::Failed) => {
             let error = latest.error.as_deref().unwrap_or("The solution failed.");
             ui.colored_label(ui.visuals().error_fg_color, error);

@@ -150,6 +150,10 @@ pub struct RadiosityJob {
     worker: Option<Worker>,
     /// Started since the last Reset: edits restart the solution.
     armed: bool,
+    /// The user asked for this solution: Start or Step since the solve key last changed, or a
+    /// view that shows it. A restart nobody asked for (another scene opened, say) that cannot
+    /// solve is the panel's neutral note of what radiosity needs, not an error.
+    asked: bool,
     /// The user wants it to shoot (Start, not yet Pause).
     running: bool,
     /// What the solution is (or is about to be) of.
@@ -180,6 +184,7 @@ impl RadiosityJob {
             repaint,
             worker: None,
             armed: false,
+            asked: false,
             running: false,
             key: None,
             changed_at: None,
@@ -198,6 +203,11 @@ impl RadiosityJob {
     /// The solution to draw, if any.
     pub fn frame(&self) -> Option<&RadiosityFrame> {
         self.latest.frame.as_ref()
+    }
+
+    /// Whether the user asked for the solution there is (see the field).
+    pub fn asked(&self) -> bool {
+        self.asked
     }
 
     /// Solutions started so far (a restart is one more).
@@ -243,13 +253,16 @@ impl RadiosityJob {
             return;
         }
         let key = SolveKey::of(scene);
+        let shows_solution = scene.settings.radiosity.view != RadiosityView::Direct;
         if self.key.as_ref() != Some(&key) {
             // The solution shown is of another scene: drop it now, restart once settled.
+            self.asked = false;
             self.worker = None;
             self.latest = Published::default();
             self.key = Some(key);
             self.changed_at = Some(now);
         }
+        self.asked |= shows_solution;
         if let Some(t) = self.changed_at
             && now - t >= SETTLE_S
         {
@@ -266,6 +279,7 @@ impl RadiosityJob {
         match command {
             UserCommand::Start => {
                 self.running = true;
+                self.asked = true;
                 // A worker that failed has ended: Start tries again from the start.
                 if self.worker.is_some() && self.latest.phase != Phase::Failed {
                     self.send(Command::Run);
@@ -279,6 +293,7 @@ impl RadiosityJob {
             }
             UserCommand::Step => {
                 self.running = false;
+                self.asked = true;
                 if self.worker.is_some() {
                     self.send(Command::Step);
                 } else {
@@ -289,6 +304,7 @@ impl RadiosityJob {
                 self.idle_seen = Some((scene.settings.radiosity.view, SolveKey::of(scene)));
                 self.worker = None;
                 self.armed = false;
+                self.asked = false;
                 self.running = false;
                 self.key = None;
                 self.changed_at = None;
