@@ -4,7 +4,10 @@
 //! At most one trace runs. A new view (any scene edit, camera move or resize) cancels it and,
 //! once the view has held still for [`SETTLE_S`], starts the next: dragging the camera does
 //! not start a trace per frame. The latest finished image is kept (one), with a generation
-//! number so the viewport uploads it once.
+//! number so the viewport uploads it once. It is shown only while the scene is the one it was
+//! traced of, the camera aside (a drag shows the last view until the next is traced): another
+//! scene, or an edit, shows B cleared to the background with the progress, never a picture of
+//! what the scene no longer is.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
@@ -102,7 +105,8 @@ impl TracedReference {
     }
 
     /// Asks for the image of `key` at time `now` (seconds). Call every frame the traced side
-    /// is shown; returns the image to show, which may be of an older view.
+    /// is shown; returns the image to show, which may be of an older camera but is always of
+    /// `key`'s scene; `None` while that scene has none yet (B shows the background).
     pub fn request(&mut self, key: TraceKey, now: f64) -> Option<TracedImage> {
         self.collect(now);
         let fresh = self.finished.as_ref().is_some_and(|(k, _)| *k == key);
@@ -116,11 +120,16 @@ impl TracedReference {
             // Nobody wants that image any more.
             running.control.cancelled.store(true, Ordering::Relaxed);
         }
+        let shown = self
+            .finished
+            .as_ref()
+            .filter(|(traced, _)| same_but_camera(&traced.scene, &key.scene))
+            .map(|(_, image)| image.clone());
         let since = self.wanted.as_ref().map_or(now, |(_, t)| *t);
         if !fresh && self.running.is_none() && now - since >= SETTLE_S {
             self.start(key, now);
         }
-        self.finished.as_ref().map(|(_, image)| image.clone())
+        shown
     }
 
     /// Stops wanting anything (the traced side is hidden): a running trace is cancelled.
@@ -217,6 +226,13 @@ pub fn trace_view(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
     )
 }
 
+/// Whether `a` and `b` differ in nothing but the camera.
+fn same_but_camera(a: &Scene, b: &Scene) -> bool {
+    let mut moved = a.clone();
+    moved.camera = b.camera.clone();
+    moved == *b
+}
+
 impl Drop for TracedReference {
     fn drop(&mut self) {
         // The worker checks the flag per row; it is not joined, so closing never waits.
@@ -275,12 +291,49 @@ mod tests {
         let again = traced.request(key.clone(), 5.0).expect("kept");
         assert_eq!(again.generation, 1);
         assert!(traced.running.is_none());
-        // A new view keeps showing the old image until its own is done.
-        let mut edited = key.clone();
-        edited.scene.lights.push(Default::default());
-        let shown = traced.request(edited.clone(), 6.0).expect("old image");
+        // A camera move keeps showing the old image until its own is done.
+        let mut moved = key.clone();
+        moved.scene.camera.position.x += 1.0;
+        let shown = traced
+            .request(moved.clone(), 6.0)
+            .expect("the last view's image");
         assert_eq!(shown.generation, 1);
-        let image = wait_until(&mut traced, &edited, 7.0);
-        assert_eq!((image.generation, image.image.get_pixel(0, 0).0[0]), (2, 2));
+        let image = wait_until(&mut traced, &moved, 7.0);
+        assert_eq!(image.generation, 2);
+    }
+
+    #[test]
+    fn another_scene_never_shows_the_image_traced_for_the_old_one() {
+        let mut traced = TracedReference::new(fake);
+        let old = TraceKey {
+            scene: Scene::default(),
+            size: [4, 3],
+        };
+        traced.request(old.clone(), 0.0);
+        wait_until(&mut traced, &old, SETTLE_S);
+        // Another scene (two lights): nothing to show while it waits, settles and traces.
+        let mut other = old.clone();
+        other.scene.lights.push(Default::default());
+        let mut now = 10.0;
+        let image = loop {
+            let shown = traced.request(other.clone(), now);
+            if traced.status() == TraceStatus::Done {
+                break shown.expect("its own image");
+            }
+            assert!(
+                shown.is_none(),
+                "B showed the old scene's image at {:?}",
+                traced.status()
+            );
+            now += 0.01;
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        };
+        assert_eq!(
+            image.image.get_pixel(0, 0).0[0],
+            2,
+            "traced of the new scene"
+        );
+        // Back to the first scene: its image was replaced, so again nothing until traced.
+        assert!(traced.request(old.clone(), now).is_none());
     }
 }

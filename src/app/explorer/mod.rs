@@ -33,6 +33,7 @@ mod overlays;
 mod recovery;
 mod screenshot;
 mod shadow_views;
+mod split_overlays;
 mod startup;
 mod timeline;
 mod view;

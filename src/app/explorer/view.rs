@@ -122,6 +122,7 @@ impl ShadelabApp {
                 self.view.traced.stop();
                 None
             };
+            let placeholder = self.state.split_view.shows_traced() && traced.is_none();
             ViewportCallback {
                 scene: self.state.scene.clone(),
                 model: self.state.scene.settings.model,
@@ -132,6 +133,9 @@ impl ShadelabApp {
                 radiosity: self.radiosity.frame().cloned(),
             }
             .add_to(ui.painter(), rect);
+            if placeholder {
+                self.traced_placeholder(ui, rect);
+            }
         }
         if self.state.split_view.mode == ViewMode::Split {
             self.split_divider(ui, rect);

@@ -20,8 +20,9 @@ pub struct ViewportCallback {
     pub msaa: Msaa,
     /// The split view's B side and how to show both (split or difference).
     pub split: Option<(Second, CompositeMode)>,
-    /// The traced reference's latest image, when B shows it (it may be of an older view, or
-    /// of another size: then B is cleared until the new one is traced).
+    /// The traced reference's latest image of this scene, when B shows it (it may be of an
+    /// older camera, or of another size: then B is cleared until the new one is traced); `None`
+    /// while this scene has none, and B is cleared to the background.
     pub traced: Option<TracedImage>,
     /// The radiosity solution so far, when there is one: what the radiosity views draw.
     pub radiosity: Option<RadiosityFrame>,
