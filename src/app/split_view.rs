@@ -104,6 +104,43 @@ impl SplitView {
     }
 }
 
+/// What B starts as when the view first compares two and B is A's own model: the model that
+/// evaluates the same equation elsewhere, so the halves differ in where it is evaluated.
+/// Per vertex or per face goes to per fragment (Gouraud → Phong, Gouraud-Blinn → Blinn-Phong,
+/// Flat → Phong), per fragment to per vertex (Phong → Gouraud, Blinn-Phong → Gouraud-Blinn);
+/// the models with no per-vertex twin go to the classic they refine or depart from (Lambert,
+/// Toon → Phong: the specular highlight; Cook-Torrance, Blinn-Phong + Fresnel → Blinn-Phong).
+pub fn counterpart(model: ShadingModel) -> ShadingModel {
+    use ShadingModel as M;
+    match model {
+        M::GouraudBlinn | M::CookTorrance | M::BlinnPhongFresnel => M::BlinnPhong,
+        M::Phong => M::Gouraud,
+        M::BlinnPhong => M::GouraudBlinn,
+        // Gouraud, Flat, Lambert, Toon.
+        _ => M::Phong,
+    }
+}
+
+impl SplitView {
+    /// Called when the view goes from one model to two: B, if it is A's own model `a`, becomes
+    /// [`counterpart`]`(a)`, so the first comparison shows a difference.
+    pub fn compare_with(&mut self, a: ShadingModel) {
+        if self.second_side == SecondSide::Model
+            && self.second_view == RadiosityView::Direct
+            && self.second_model == a
+        {
+            self.second_model = counterpart(a);
+        }
+    }
+}
+
+/// The difference view's colour for `t` = |A − B| × gain (0..1 and beyond), as 8-bit sRGB:
+/// black → red → yellow → white, the same ramp as `heat` in shaders/composite.wgsl.
+pub fn heat(t: f32) -> [u8; 3] {
+    let x = t.clamp(0.0, 1.0) * 3.0;
+    [x, x - 1.0, x - 2.0].map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8)
+}
+
 /// A side's name: the model, the radiosity view, or both.
 pub fn view_label(model: ShadingModel, view: RadiosityView) -> String {
     match view {
@@ -116,6 +153,39 @@ pub fn view_label(model: ShadingModel, view: RadiosityView) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_heat_ramp_runs_black_red_yellow_white() {
+        assert_eq!(heat(0.0), [0, 0, 0]);
+        assert_eq!(heat(1.0 / 3.0), [255, 0, 0]);
+        assert_eq!(heat(2.0 / 3.0), [255, 255, 0]);
+        assert_eq!(heat(1.0), [255, 255, 255]);
+        assert_eq!(heat(7.0), [255, 255, 255], "beyond the scale: white");
+    }
+
+    #[test]
+    fn b_starts_as_a_different_model_from_a() {
+        for a in ShadingModel::ALL {
+            let b = counterpart(a);
+            assert_ne!(a, b, "{a:?}");
+            let mut c = SplitView {
+                second_model: a,
+                ..SplitView::default()
+            };
+            c.compare_with(a);
+            assert_eq!(c.second_model, b);
+            // A B the user chose is kept.
+            c.compare_with(a);
+            assert_eq!(c.second_model, b);
+        }
+        // The per-vertex and per-fragment twins pair up both ways.
+        for (v, f) in [
+            (ShadingModel::Gouraud, ShadingModel::Phong),
+            (ShadingModel::GouraudBlinn, ShadingModel::BlinnPhong),
+        ] {
+            assert_eq!((counterpart(v), counterpart(f)), (f, v));
+        }
+    }
 
     #[test]
     fn b_is_the_second_model_in_the_chosen_radiosity_view() {

@@ -113,6 +113,9 @@ pub struct ViewFacts {
     pub difference: Option<(f32, u8)>,
     /// Where the split view's traced side stands.
     pub traced: TraceStatus,
+    /// The selected object's extent across the view, as fractions of its width (from its
+    /// bounding box), while the split view shows a divider: whether the divider crosses it.
+    pub selection_span: Option<(f32, f32)>,
 }
 
 /// What a window or section asks the app to do.

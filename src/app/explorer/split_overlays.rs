@@ -1,8 +1,13 @@
-//! What the split view draws over the scene besides the divider (`overlays.rs`): the traced
-//! side's placeholder while its image is being made.
+//! What the split view draws over the scene besides the divider (`overlays.rs`), and what it
+//! measures there: the traced side's placeholder while its image is being made, and where the
+//! selected object lies across the view (the panel says when the divider misses it).
+
+use glam::Vec3;
 
 use super::ShadelabApp;
+use crate::app::gizmo;
 use crate::app::split_view::ViewMode;
+use crate::app::state::Focus;
 use crate::app::traced_reference::TraceStatus;
 
 impl ShadelabApp {
@@ -31,5 +36,41 @@ impl ShadelabApp {
             egui::FontId::proportional(16.0),
             egui::Color32::from_gray(210),
         );
+    }
+}
+
+impl ShadelabApp {
+    /// The selected object's extent across `rect` as fractions of its width, from its mesh's
+    /// bounding box (its corners behind the camera left out); `None` without a selected object.
+    pub(super) fn selection_span(&self, rect: egui::Rect, aspect: f32) -> Option<(f32, f32)> {
+        if self.state.focus != Focus::Object {
+            return None;
+        }
+        let object = self.state.scene.objects.get(self.state.selected_object)?;
+        // The outline's bounds when they are of this mesh, so no mesh is made per frame.
+        let (min, max) = match &self.view.selection_bounds {
+            Some((mesh, min, max)) if *mesh == object.mesh => (*min, *max),
+            _ => object.mesh.try_generate().ok()?.vertices.iter().fold(
+                (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+                |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+            ),
+        };
+        let projector = gizmo::Projector {
+            view_projection: self.state.scene.camera.view_projection(aspect),
+            rect,
+        };
+        let model = object.transform.matrix();
+        let xs: Vec<f32> = (0..8)
+            .filter_map(|i: usize| {
+                let pick =
+                    |bit: usize, axis: usize| if i & bit != 0 { max[axis] } else { min[axis] };
+                let corner = Vec3::new(pick(1, 0), pick(2, 1), pick(4, 2));
+                projector.to_screen(model.transform_point3(corner))
+            })
+            .map(|p| (p.x - rect.left()) / rect.width().max(1.0))
+            .collect();
+        let lo = xs.iter().copied().fold(f32::MAX, f32::min);
+        let hi = xs.iter().copied().fold(f32::MIN, f32::max);
+        (!xs.is_empty()).then_some((lo.max(0.0), hi.min(1.0)))
     }
 }

@@ -35,6 +35,8 @@ pub(super) struct View {
     difference_read_at: f64,
     /// The split view's traced side: the CPU reference's image of this view.
     pub traced: TracedReference,
+    /// The selected object's extent across the view (fractions of its width), in split mode.
+    pub selection_span: Option<(f32, f32)>,
 }
 
 impl View {
@@ -49,6 +51,7 @@ impl View {
             difference: None,
             difference_read_at: f64::MIN,
             traced: TracedReference::new(traced_reference::trace_view),
+            selection_span: None,
         }
     }
 
@@ -137,8 +140,10 @@ impl ShadelabApp {
                 self.traced_placeholder(ui, rect);
             }
         }
+        self.view.selection_span = None;
         if self.state.split_view.mode == ViewMode::Split {
             self.split_divider(ui, rect);
+            self.view.selection_span = self.selection_span(rect, aspect);
         }
         // After the scene, so the frustum, handles and arrows are drawn on top of it.
         self.shadow_frustum(ui, rect, aspect);

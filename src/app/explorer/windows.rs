@@ -69,6 +69,7 @@ impl ShadelabApp {
             max_texture_side: self.view.max_texture_side(),
             difference: self.view.difference,
             traced: self.view.traced.status(),
+            selection_span: self.view.selection_span,
         }
     }
 

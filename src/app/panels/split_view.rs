@@ -26,6 +26,7 @@ impl Section for SplitViewSection {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
         contents(ui, cx.state, cx.view.difference, cx.view.traced);
+        divider_note(ui, cx.state, cx.view.selection_span);
         None
     }
 }
@@ -37,7 +38,9 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
         state.scene.settings.model,
         state.scene.settings.radiosity.view,
     );
+    let a_model = state.scene.settings.model;
     let c = &mut state.split_view;
+    let was_single = c.mode == ViewMode::Single;
     ui.horizontal(|ui| {
         ui.radio_value(&mut c.mode, ViewMode::Single, "one model")
             .on_hover_text("Show the scene with its shading model only.");
@@ -48,6 +51,9 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
     });
     if c.mode == ViewMode::Single {
         return;
+    }
+    if was_single {
+        c.compare_with(a_model);
     }
     ui.horizontal(|ui| {
         ui.label(format!("A: {first}")).on_hover_text(
@@ -126,6 +132,7 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
             .on_hover_text(
                 "Multiplies the difference before colouring, so small differences show.",
             );
+            heat_legend(ui, c.gain);
             match stats {
                 Some((mean, max)) => ui.label(format!("mean {mean:.2} / 255 · max {max} / 255")),
                 None => ui.label("mean / max: measuring…"),
@@ -134,4 +141,65 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
         }
         ViewMode::Single => {}
     }
+}
+
+/// Says so when the divider misses the selected object, so the halves compare different
+/// objects (or one's edge), and offers to move it onto the object's middle. `span`: the
+/// object's extent across the view, as fractions of its width.
+fn divider_note(ui: &mut Ui, state: &mut AppState, span: Option<(f32, f32)>) {
+    let c = &mut state.split_view;
+    let Some((lo, hi)) = span.filter(|_| c.mode == ViewMode::Split) else {
+        return;
+    };
+    if (lo..=hi).contains(&c.divider) {
+        return;
+    }
+    let name = state
+        .scene
+        .objects
+        .get(state.selected_object)
+        .map_or("the selection", |o| o.name.as_str());
+    ui.label(format!(
+        "The divider does not cross {name}: each half shows other objects, not one object \
+         under both models."
+    ));
+    if ui
+        .button(format!("centre the divider on {name}"))
+        .on_hover_text(
+            "Move the divider to the middle of the selected object's extent in the view.",
+        )
+        .clicked()
+    {
+        c.divider = (lo + hi) / 2.0;
+    }
+}
+
+/// The heat map's colours and the differences they stand for at this gain: black for none,
+/// then red, yellow and white at a third, two thirds and all of 255 / gain (the largest of a
+/// pixel's channel differences, in 0..255), as `heat` in shaders/composite.wgsl maps them.
+fn heat_legend(ui: &mut Ui, gain: f32) {
+    let (rect, _) = ui.allocate_exact_size(
+        egui::vec2(ui.available_width().min(240.0), 12.0),
+        egui::Sense::hover(),
+    );
+    let painter = ui.painter_at(rect);
+    const STEPS: usize = 48;
+    for i in 0..STEPS {
+        let t = (i as f32 + 0.5) / STEPS as f32;
+        let [r, g, b] = crate::app::split_view::heat(t);
+        let x0 = rect.left() + rect.width() * i as f32 / STEPS as f32;
+        let x1 = rect.left() + rect.width() * (i + 1) as f32 / STEPS as f32;
+        painter.rect_filled(
+            egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range()),
+            0.0,
+            egui::Color32::from_rgb(r, g, b),
+        );
+    }
+    let full = 255.0 / gain;
+    ui.label(format!(
+        "black 0 · red {:.1} · yellow {:.1} · white ≥ {full:.1} (of 255)",
+        full / 3.0,
+        2.0 * full / 3.0
+    ))
+    .on_hover_text("The heat map's scale: the largest channel difference |A − B| a colour stands for, in 0..255, at this gain.");
 }
