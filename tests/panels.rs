@@ -1,5 +1,6 @@
 //! The side panel's rough edges (issue 14, items 10 and 11): a shininess slider with room for
-//! fine control, and a Light section that shows only what the light has.
+//! fine control, and a Light section that shows only what the light has; the Split view
+//! section's defaults, divider note and heat-map legend (issue 23, item 15).
 
 mod common;
 
@@ -7,6 +8,7 @@ use common::explorer::explorer;
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use shadelab::scene::{Light, LightKind, MAX_LIGHTS};
+use shadelab::shading::ShadingModel;
 
 #[test]
 fn the_shininess_slider_spans_the_panel() {
@@ -91,4 +93,83 @@ fn the_colour_swatch_edits_the_same_zero_to_one_numbers_as_its_fields() {
         "the slider edits Kd: {before} → {after}"
     );
     assert_eq!((after.y, after.z), (before.y, before.z));
+}
+
+/// Issue 23: turning the split view on shows A's model against its counterpart (here the
+/// issue's Gouraud | Gouraud becomes Gouraud | Phong), not A against itself.
+#[test]
+fn the_split_view_starts_b_at_another_model_than_a() {
+    let mut harness = explorer();
+    {
+        let state = &mut harness.state_mut().state;
+        state.scene.settings.model = ShadingModel::Gouraud;
+        state.split_view.second_model = ShadingModel::Gouraud;
+    }
+    harness.run_steps(2);
+    harness.get_by_label("Split view").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::RadioButton, "split")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().state.split_view.second_model,
+        ShadingModel::Phong
+    );
+    harness.get_by_label(&format!("A: {}", ShadingModel::Gouraud.label()));
+}
+
+/// Issue 23: on gouraud-vs-phong.ron the divider at the middle falls between the two spheres;
+/// the section says so and moves it onto the selected sphere when asked.
+#[test]
+fn the_split_view_says_when_the_divider_misses_the_selection_and_centres_it() {
+    let mut harness = explorer();
+    // Tall enough that the Split view section is on screen to be clicked.
+    harness.set_size(egui::vec2(1200.0, 2000.0));
+    harness.state_mut().open_example("gouraud-vs-phong.ron");
+    harness.run_steps(2);
+    let name = harness.state().state.scene.objects[0].name.clone();
+    harness.state_mut().state.selected_object = 0;
+    harness.get_by_label("Split view").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::RadioButton, "split")
+        .click();
+    harness.run_steps(3);
+    let note = format!(
+        "The divider does not cross {name}: each half shows other objects, not one object under \
+         both models."
+    );
+    harness.get_by_label(&note);
+    harness
+        .get_by_label(&format!("centre the divider on {name}"))
+        .click();
+    harness.run_steps(3);
+    let divider = harness.state().state.split_view.divider;
+    assert!(
+        divider < 0.5,
+        "{name} is left of the middle: divider at {divider}"
+    );
+    assert!(
+        harness.query_by_label(&note).is_none(),
+        "the divider crosses {name} now"
+    );
+}
+
+/// Issue 23: the difference view's heat map has a legend with its scale, which follows the
+/// gain: at gain 4 white stands for 255 / 4 ≈ 63.8 and more.
+#[test]
+fn the_difference_view_has_a_legend_with_its_scale() {
+    let mut harness = explorer();
+    harness.state_mut().state.split_view.gain = 4.0;
+    harness.get_by_label("Split view").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::RadioButton, "difference")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("black 0 · red 21.2 · yellow 42.5 · white ≥ 63.8 (of 255)");
+    harness.state_mut().state.split_view.gain = 1.0;
+    harness.run_steps(2);
+    harness.get_by_label("black 0 · red 85.0 · yellow 170.0 · white ≥ 255.0 (of 255)");
 }
