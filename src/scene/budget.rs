@@ -3,8 +3,8 @@
 //! levels, OBJ limits); this caps their sum, since 256 objects of legal meshes can ask for tens
 //! of GB.
 
-use super::mesh::MeshSize;
 use super::Scene;
+use super::mesh::MeshSize;
 
 /// The most vertices a scene's meshes may have together: one sphere of the largest size
 /// (2049² ≈ 4.2 M) and more besides, or a flat-shaded OBJ at its 2 M-triangle cap (6 M).
