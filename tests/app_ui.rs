@@ -3,6 +3,7 @@
 
 mod common;
 
+use common::explorer::show_section;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -92,6 +93,7 @@ fn number_keys_switch_models() {
 #[test]
 fn choosing_a_material_from_the_dropdown_sets_its_values() {
     let mut harness = harness();
+    show_section(&mut harness, "Material");
     harness
         .get_by_role_and_label(Role::ComboBox, "preset")
         .click();
@@ -108,6 +110,7 @@ fn choosing_a_material_from_the_dropdown_sets_its_values() {
 #[test]
 fn shininess_slider_moves_the_highlight() {
     let mut harness = harness();
+    show_section(&mut harness, "Material");
     let before = viewport_pixels(&mut harness);
     let slider = harness.get_by_role_and_label(Role::Slider, "shininess n");
     slider.set_value_accesskit(300.0);
@@ -150,6 +153,7 @@ fn holding_w_moves_the_camera_by_speed_times_time() {
 #[test]
 fn keys_do_not_move_the_camera_while_typing() {
     let mut harness = harness();
+    show_section(&mut harness, "Material");
     let start = harness.state().state.scene.camera.position;
     harness
         .get_by_role_and_label(Role::TextInput, "name")
@@ -231,14 +235,11 @@ fn add_a_sphere_change_its_material_save_and_load_in_a_fresh_app() {
     let _ = std::fs::remove_file(&file);
 
     let mut harness = harness();
-    // Tall enough that the Material section's preset combo (below Shading model, Radiosity
-    // and Split view, and the second object's row) is on screen to be clicked.
-    harness.set_size(egui::vec2(1200.0, 1400.0));
-    harness.run_steps(2);
     harness.get_by_label("add object").click();
     harness.run_steps(2);
     harness.get_by_label("sphere").click();
     harness.run_steps(2);
+    show_section(&mut harness, "Material");
     assert_eq!(harness.state().state.scene.objects.len(), 2);
     assert_eq!(harness.state().state.selected_object, 1);
     harness
@@ -503,6 +504,7 @@ fn time_models_measures_every_model_and_the_baseline() {
 #[test]
 fn split_view_divider_drag_moves_the_split_in_the_picture() {
     let mut harness = harness();
+    show_section(&mut harness, "Split view");
     harness.get_by_label("Split view").click();
     harness.run_steps(2);
     harness
@@ -511,7 +513,7 @@ fn split_view_divider_drag_moves_the_split_in_the_picture() {
     harness.run_steps(2);
     harness.get_by_role_and_label(Role::ComboBox, "B:").click();
     harness.run_steps(2);
-    // "Flat" is also the shading panel's radio button; the open dropdown's entry is the last.
+    // "Flat" may also be the shading section's radio button; the open dropdown's entry is the last.
     harness
         .get_all_by_label("Flat")
         .last()

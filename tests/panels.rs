@@ -3,14 +3,15 @@
 
 mod common;
 
-use common::explorer::explorer;
+use common::explorer::{explorer, show_section, show_tab};
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use shadelab::scene::{Light, LightKind, MAX_LIGHTS};
 
 #[test]
 fn the_shininess_slider_spans_the_panel() {
-    let harness = explorer();
+    let mut harness = explorer();
+    show_section(&mut harness, "Material");
     let slider = harness.get_by_role_and_label(Role::Slider, "shininess n");
     assert!(
         slider.rect().width() > 180.0,
@@ -26,7 +27,7 @@ fn a_selected_directional_light_has_no_position_and_the_section_names_it() {
     harness.run_steps(2);
     harness.get_by_label("light 1 · directional").click();
     harness.run_steps(2);
-    harness.get_by_label("Light 1 · directional");
+    show_section(&mut harness, "Light 1 · directional");
     assert!(
         harness
             .query_by_role_and_label(Role::Slider, "position X")
@@ -34,8 +35,10 @@ fn a_selected_directional_light_has_no_position_and_the_section_names_it() {
         "a directional light shows position sliders"
     );
     // The object's sections make way while a lamp is selected.
+    show_tab(&mut harness, "Selection");
     assert!(harness.query_by_label("Material").is_none());
     assert!(harness.query_by_label("Object").is_none());
+    harness.get_by_label_contains("select an object");
 }
 
 #[test]
@@ -59,9 +62,7 @@ fn add_light_says_why_it_is_off_at_the_limit() {
 fn the_colour_swatch_edits_the_same_zero_to_one_numbers_as_its_fields() {
     let mut harness = explorer();
     let before = harness.state().state.scene.objects[0].material.diffuse;
-    // Tall enough that the Material section is on screen.
-    harness.set_size(egui::Vec2::new(1200.0, 1400.0));
-    harness.run_steps(2);
+    show_section(&mut harness, "Material");
     harness.get_by_label("diffuse Kd colour").click();
     harness.run_steps(2);
     harness.get_by_label("Display values, 0 to 1");

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::explorer::explorer;
+use common::explorer::{explorer, show_section};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -84,14 +84,11 @@ fn a_new_light_lights_the_side_of_the_selection_the_camera_sees() {
 #[test]
 fn a_light_switched_to_spot_shines_at_the_selection() {
     let mut harness = explorer();
-    // Tall enough that the Light section's kind buttons (below Shading model, Radiosity and
-    // Split view) are on screen to be clicked.
-    harness.set_size(egui::vec2(1200.0, 1400.0));
-    harness.run_steps(2);
     // Give the lamp a direction that points away from the scene, as a user's edits might.
     harness.state_mut().state.scene.lights[0].direction = Vec3::Y;
     harness.get_by_label("light 1 · point").click();
     harness.run_steps(2);
+    show_section(&mut harness, "Light 1 · point");
     harness.get_by_role_and_label(Role::Button, "spot").click();
     harness.run_steps(2);
     let scene = &harness.state().state.scene;

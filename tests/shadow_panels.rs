@@ -3,19 +3,20 @@
 
 mod common;
 
-use common::explorer::explorer;
+use common::explorer::{explorer, show_section};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
 use shadelab::scene::{AoTarget, AoTechnique, PcfKernel, ShadowCull, ShadowTechnique, TermView};
 
-/// The explorer, tall enough that every side-panel section fits, with the Shadows and Ambient
-/// occlusion sections opened.
+/// The explorer, tall enough that its sections fit, on the Lighting tab with the Shadows and
+/// Ambient occlusion sections opened.
 fn opened() -> Harness<'static, ShadelabApp> {
     let mut harness = explorer();
     harness.set_size(egui::vec2(1200.0, 2600.0));
     harness.run_steps(2);
+    show_section(&mut harness, "Shadows");
     for section in ["Shadows", "Ambient occlusion"] {
         harness.get_by_label(section).click();
         harness.run_steps(2);
@@ -114,6 +115,7 @@ fn the_light_and_object_switches_change_their_fields() {
     assert!(scene.objects[0].casts_shadows && scene.objects[0].receives_shadows);
     harness.get_by_label("casts shadows").click();
     harness.run_steps(2);
+    show_section(&mut harness, "Object");
     harness.get_by_label("receives").click();
     harness.run_steps(2);
     let scene = &harness.state().state.scene;
@@ -131,6 +133,7 @@ fn the_light_and_object_switches_change_their_fields() {
 #[test]
 fn the_term_view_chooser_offers_shadow_and_ao() {
     let mut harness = opened();
+    show_section(&mut harness, "Shading model");
     harness.get_by_label("shadow").click();
     harness.run_steps(2);
     assert_eq!(harness.state().state.scene.settings.term, TermView::Shadow);

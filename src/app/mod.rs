@@ -29,6 +29,7 @@ pub mod placement;
 mod plot;
 pub mod radiosity;
 pub mod shader_watch;
+pub mod side_tab;
 pub mod split_view;
 pub mod state;
 pub mod timestamp;

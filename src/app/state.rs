@@ -33,6 +33,7 @@ use super::camera_control::CameraMode;
 use super::disk_version::DiskVersion;
 use super::gizmo::GizmoMode;
 use super::open_windows::{OpenWindows, WindowId};
+use super::side_tab::SideTab;
 use super::split_view::SplitView;
 use crate::render::Msaa;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
@@ -78,6 +79,12 @@ pub struct AppState {
     /// whether near is light (inverted) instead of dark.
     pub shadow_map_face: usize,
     pub shadow_map_inverted: bool,
+    /// The side panel's tab.
+    pub side_tab: SideTab,
+    /// Scenes made current since start (opened, reloaded, new, an example): the side panel
+    /// starts at its top for each. Not a choice, so not persisted.
+    #[serde(skip)]
+    pub scenes_opened: u64,
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -111,6 +118,8 @@ impl Default for AppState {
             windows: OpenWindows::default(),
             shadow_map_face: 0,
             shadow_map_inverted: false,
+            side_tab: SideTab::Scene,
+            scenes_opened: 0,
         }
     }
 }
@@ -152,6 +161,7 @@ impl AppState {
         self.home_camera = scene.camera.clone();
         self.scene = scene;
         self.clamp_selection();
+        self.scenes_opened += 1;
     }
 
     /// Back to the default scene, not a file's; the user's choices (view, panes, recent files)
@@ -314,7 +324,9 @@ mod tests {
         state.windows.open(WindowId::Inspector);
         state.windows.open(WindowId::Help);
         state.gizmo_mode = GizmoMode::Scale;
+        state.side_tab = SideTab::Lighting;
         let text = ron::ser::to_string(&state).expect("serialise");
+        assert!(text.contains("Lighting"), "the side panel's tab: {text}");
         assert!(!text.contains("objects"), "the scene was persisted: {text}");
         let loaded: AppState = ron::from_str(&text).expect("load");
         // Help is a dialog: the only part that does not come back.

@@ -73,3 +73,25 @@ pub fn button_at(
     }
     harness.run_steps(1);
 }
+
+/// Clicks the side panel's tab `label` ("Lighting") and lets the panel show it.
+pub fn show_tab(harness: &mut Harness<'_, ShadelabApp>, label: &str) {
+    use egui_kittest::kittest::Queryable;
+    harness.get_by_label(label).click();
+    harness.run_steps(2);
+}
+
+/// Shows the side-panel tab that holds the section titled `title` ("Shadows"), trying each
+/// tab in turn; panics when none does. The section's header is then in the panel, open or
+/// shut as it was.
+pub fn show_section(harness: &mut Harness<'_, ShadelabApp>, title: &str) {
+    use egui_kittest::kittest::Queryable;
+    use shadelab::app::side_tab::SideTab;
+    for tab in SideTab::ALL {
+        show_tab(harness, tab.label());
+        if harness.query_by_label(title).is_some() {
+            return;
+        }
+    }
+    panic!("no tab of the side panel shows a section titled {title:?}");
+}

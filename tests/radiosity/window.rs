@@ -7,7 +7,7 @@ use crate::common;
 
 use std::time::{Duration, Instant};
 
-use crate::common::explorer::explorer;
+use crate::common::explorer::{explorer, show_section, show_tab};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -20,12 +20,13 @@ const CONVERGENCE: &str = "Convergence: unshot light against step (log scale)";
 const NOT_STARTED: &str =
     "Not started: the radiosity views stay black until you press Start (or Step).";
 
-/// The explorer on `scene`, tall enough for every section, with the Radiosity section open.
+/// The explorer on `scene`, tall enough for the whole section, with the Radiosity section open.
 fn opened(scene: Scene) -> Harness<'static, ShadelabApp> {
     let mut harness = explorer();
     harness.set_size(egui::vec2(1200.0, 2600.0));
     harness.state_mut().state.set_scene(scene);
     harness.run_steps(2);
+    show_section(&mut harness, "Radiosity");
     harness.get_by_label("Radiosity").click();
     harness.run_steps(2);
     harness
@@ -162,12 +163,15 @@ fn an_edit_restarts_the_solution_and_a_camera_move_does_not() {
     let before = patches(harness.state());
     let selected = harness.state().state.selected_object;
     let n = harness.state().state.scene.objects[selected].patch_subdivision;
+    show_section(&mut harness, "Object");
     harness
         .get_by_role_and_label(Role::Slider, "radiosity patches N")
         .set_value_accesskit(f64::from(n + 1));
     // The frame after the edit sees it.
     harness.run_steps(2);
     assert_eq!(status(harness.state()), JobStatus::Restarting);
+    // Back to the tab with the Radiosity section, before the restart settles.
+    show_tab(&mut harness, "Compare");
     harness.get_by_label("The scene changed: the solution restarts.");
     until(&mut harness, "the restarted solution", |app| {
         status(app) == JobStatus::Working(Phase::Met)
@@ -285,6 +289,7 @@ fn a_finished_solution_lets_the_window_go_idle() {
         .state
         .set_scene(cornell(StopCriterion::Steps(3)));
     harness.run_steps(2);
+    show_section(&mut harness, "Radiosity");
     harness.get_by_label("Radiosity").click();
     harness.run_steps(2);
     harness.get_by_label("Start").click();

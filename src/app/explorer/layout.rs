@@ -1,9 +1,10 @@
-//! The panels around the view: the side panel, which walks the sections' list
-//! (`panels::side_panel`), and the status bar with the latest message.
+//! The panels around the view: the side panel, whose tabs each walk their part of the
+//! sections' list (`panels::side_panel`), and the status bar with the latest message.
 
 use super::ShadelabApp;
 use crate::app::camera_control::CameraMode;
 use crate::app::messages::{Message, Severity};
+use crate::app::side_tab::SideTab;
 use crate::app::state::Focus;
 use crate::app::window::{AppContext, AppRequest, Presence, Section};
 
@@ -66,19 +67,45 @@ impl ShadelabApp {
         }
     }
 
-    /// The side panel: its sections, walked in order from their one list.
+    /// The side panel: a row of tabs, then the chosen tab's sections, walked in order from
+    /// their one list.
     pub(super) fn side_panel(&mut self, ui: &mut egui::Ui) {
         let view = self.view_facts(ui.ctx());
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        tab_bar(ui, &mut self.state.side_tab);
+        ui.separator();
+        let tab = self.state.side_tab;
+        // Each tab scrolls on its own.
+        let mut area = egui::ScrollArea::vertical().id_salt(("side_panel", tab));
+        // A newly opened scene starts each tab at its top (its headers stay open or shut).
+        let seen = egui::Id::new(("side_panel_scene", tab));
+        let scene = self.state.scenes_opened;
+        if ui.data(|d| d.get_temp::<u64>(seen)) != Some(scene) {
+            ui.data_mut(|d| d.insert_temp(seen, scene));
+            area = area.vertical_scroll_offset(0.0);
+        }
+        area.show(ui, |ui| {
             for i in 0..self.sections.len() {
                 let (_, sections, mut cx) = self.parts(view);
-                let request = section(ui, sections[i].as_mut(), &mut cx);
-                if let Some(request) = request {
+                let (its_tab, its_section) = &mut sections[i];
+                if *its_tab != tab {
+                    continue;
+                }
+                if let Some(request) = section(ui, its_section.as_mut(), &mut cx) {
                     self.carry_out(request);
                 }
             }
         });
     }
+}
+
+/// The tabs, wrapped onto a second row when the panel is narrow.
+fn tab_bar(ui: &mut egui::Ui, chosen: &mut SideTab) {
+    ui.horizontal_wrapped(|ui| {
+        for tab in SideTab::ALL {
+            ui.selectable_value(chosen, tab, tab.label())
+                .on_hover_text(tab.hint());
+        }
+    });
 }
 
 /// One section: its header, open at first or not, and its body while open.

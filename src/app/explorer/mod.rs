@@ -51,6 +51,7 @@ use super::panels::measure::{Measure, TimingRequest};
 use super::pixel_report::PixelReport;
 use super::plot;
 use super::radiosity::RadiosityJob;
+use super::side_tab::SideTab;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
 use super::window::{Place, Section};
@@ -61,8 +62,8 @@ pub struct ShadelabApp {
     pub state: AppState,
     /// One of each window; which are open is `state.windows`.
     windows: windows::Windows,
-    /// The side panel's sections, top to bottom.
-    sections: Vec<Box<dyn Section>>,
+    /// The side panel's sections, each with its tab, top to bottom.
+    sections: Vec<(SideTab, Box<dyn Section>)>,
     library: MaterialLibrary,
     undoer: Undoer<Edits>,
     /// Everything the app tells the user: the status bar's line, and errors' dialog.

@@ -12,6 +12,7 @@ use crate::app::panels::measure::Measure;
 use crate::app::panels::save_image::SaveImageWindow;
 use crate::app::panels::shadow_map::ShadowMapWindow;
 use crate::app::panels::source::SourcePane;
+use crate::app::side_tab::SideTab;
 use crate::app::window::{AppContext, AppRequest, AppWindow, Place, Section, ViewFacts};
 
 #[derive(Default)]
@@ -77,7 +78,11 @@ impl ShadelabApp {
     pub(super) fn parts(
         &mut self,
         view: ViewFacts,
-    ) -> (&mut Windows, &mut [Box<dyn Section>], AppContext<'_>) {
+    ) -> (
+        &mut Windows,
+        &mut [(SideTab, Box<dyn Section>)],
+        AppContext<'_>,
+    ) {
         let cx = AppContext {
             state: &mut self.state,
             messages: &mut self.messages,

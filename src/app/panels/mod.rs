@@ -22,20 +22,26 @@ pub mod shadows;
 pub mod source;
 pub mod split_view;
 
+use crate::app::side_tab::SideTab;
 use crate::app::window::Section;
 
-/// The side panel's sections, top to bottom: the one list the panel walks. New sections go
-/// last, so that the ones above keep their places.
-pub fn side_panel() -> Vec<Box<dyn Section>> {
+/// The side panel's sections, each with its tab, top to bottom within the tab: the one list
+/// the panel walks. A tab holds few enough that every header shows without scrolling; a new
+/// section goes last in its tab, so that the ones above keep their places.
+pub fn side_panel() -> Vec<(SideTab, Box<dyn Section>)> {
     vec![
-        Box::new(outliner::OutlinerSection),
-        Box::new(shading::ShadingSection),
-        Box::new(radiosity::RadiositySection),
-        Box::new(split_view::SplitViewSection),
-        Box::new(material::MaterialSection),
-        Box::new(light::LightSection),
-        Box::new(object::ObjectSection),
-        Box::new(shadows::ShadowsSection),
-        Box::new(ambient_occlusion::AmbientOcclusionSection),
+        (SideTab::Scene, Box::new(outliner::OutlinerSection)),
+        (SideTab::Scene, Box::new(shading::ShadingSection)),
+        (SideTab::Selection, Box::new(material::MaterialSection)),
+        (SideTab::Selection, Box::new(object::ObjectSection)),
+        // The selected light first: its section is open, the two below start shut.
+        (SideTab::Lighting, Box::new(light::LightSection)),
+        (SideTab::Lighting, Box::new(shadows::ShadowsSection)),
+        (
+            SideTab::Lighting,
+            Box::new(ambient_occlusion::AmbientOcclusionSection),
+        ),
+        (SideTab::Compare, Box::new(split_view::SplitViewSection)),
+        (SideTab::Compare, Box::new(radiosity::RadiositySection)),
     ]
 }
