@@ -29,68 +29,70 @@ impl ShadelabApp {
         }
     }
 
+    /// The top bar; in a narrow window it wraps onto a second row, so every entry stays in reach.
     pub(super) fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::MenuBar::new().ui(ui, |ui| {
-            self.file_menu(ui);
-            ui.separator();
-            let settings = &mut self.state.scene.settings;
-            let label = ui.label("Model").on_hover_text(model_keys_hint());
-            egui::ComboBox::from_id_salt("top_model")
-                .selected_text(settings.model.label())
-                .show_ui(ui, |ui| {
-                    for model in ShadingModel::ALL {
-                        ui.selectable_value(&mut settings.model, model, model.label())
-                            .on_hover_text(model.summary());
-                    }
-                })
-                .response
-                .labelled_by(label.id);
-            ui.separator();
-            ui.label("Camera");
-            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Fly, "fly")
-                .on_hover_text("WASD to move, right-drag to look, scroll to zoom (O switches).");
-            ui.selectable_value(&mut self.state.camera_mode, CameraMode::Orbit, "orbit")
-                .on_hover_text(
-                    "Left-drag to orbit the selected object, scroll to dolly (O switches).",
-                );
-            if ui
-                .button("reset camera")
-                .on_hover_text("Back to the scene's camera (R).")
-                .clicked()
-            {
-                self.state.scene.camera = self.state.home_camera.clone();
-            }
-            ui.separator();
-            ui.label("Gizmo")
-                .on_hover_text("What dragging the axis handles on the selection does.");
-            for mode in GizmoMode::ALL {
-                ui.selectable_value(&mut self.state.gizmo_mode, mode, mode.label())
-                    .on_hover_text(format!(
-                        "Drag a handle to {} the selection along that axis.",
-                        mode.label()
-                    ));
-            }
-            window_toggle(ui, &mut self.state.windows, WindowId::Inspector, "inspect")
-                .on_hover_text(
-                    "Click a pixel to see why it has its colour: vectors, dot products, terms, \
-                     and the GPU's value.",
-                );
-            ui.separator();
-            ui.toggle_value(&mut self.state.show_plot, "frame times")
-                .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
-            let windows = &mut self.state.windows;
-            window_toggle(ui, windows, WindowId::Measure, "measure")
-                .on_hover_text("Time what each shading model costs on the GPU.");
-            window_toggle(ui, windows, WindowId::ShaderSource, "shader source")
-                .on_hover_text("Show the WGSL that draws the active model (read-only).");
-            if ui
-                .button("help")
-                .on_hover_text("Keys and mouse (F1).")
-                .clicked()
-            {
-                windows.toggle(WindowId::Help);
-            }
+            ui.horizontal_wrapped(|ui| self.top_bar_entries(ui))
         });
+    }
+
+    fn top_bar_entries(&mut self, ui: &mut egui::Ui) {
+        self.file_menu(ui);
+        ui.separator();
+        let settings = &mut self.state.scene.settings;
+        let label = ui.label("Model").on_hover_text(model_keys_hint());
+        egui::ComboBox::from_id_salt("top_model")
+            .selected_text(settings.model.label())
+            .show_ui(ui, |ui| {
+                for model in ShadingModel::ALL {
+                    ui.selectable_value(&mut settings.model, model, model.label())
+                        .on_hover_text(model.summary());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        ui.separator();
+        ui.label("Camera");
+        ui.selectable_value(&mut self.state.camera_mode, CameraMode::Fly, "fly")
+            .on_hover_text("WASD to move, right-drag to look, scroll to zoom (O switches).");
+        ui.selectable_value(&mut self.state.camera_mode, CameraMode::Orbit, "orbit")
+            .on_hover_text("Left-drag to orbit the selected object, scroll to dolly (O switches).");
+        if ui
+            .button("reset camera")
+            .on_hover_text("Back to the scene's camera (R).")
+            .clicked()
+        {
+            self.state.scene.camera = self.state.home_camera.clone();
+        }
+        ui.separator();
+        ui.label("Gizmo")
+            .on_hover_text("What dragging the axis handles on the selection does.");
+        for mode in GizmoMode::ALL {
+            ui.selectable_value(&mut self.state.gizmo_mode, mode, mode.label())
+                .on_hover_text(format!(
+                    "Drag a handle to {} the selection along that axis.",
+                    mode.label()
+                ));
+        }
+        window_toggle(ui, &mut self.state.windows, WindowId::Inspector, "inspect").on_hover_text(
+            "Click a pixel to see why it has its colour: vectors, dot products, terms, \
+                 and the GPU's value.",
+        );
+        ui.separator();
+        ui.toggle_value(&mut self.state.show_plot, "frame times")
+            .on_hover_text("Show the frame-time plot (the window then repaints continuously).");
+        let windows = &mut self.state.windows;
+        window_toggle(ui, windows, WindowId::Measure, "measure")
+            .on_hover_text("Time what each shading model costs on the GPU.");
+        window_toggle(ui, windows, WindowId::ShaderSource, "shader source")
+            .on_hover_text("Show the WGSL that draws the active model (read-only).");
+        if ui
+            .button("help")
+            .on_hover_text("Keys and mouse (F1).")
+            .clicked()
+        {
+            windows.toggle(WindowId::Help);
+        }
     }
 
     fn file_menu(&mut self, ui: &mut egui::Ui) {
