@@ -77,7 +77,7 @@ impl ShadelabApp {
         // Each tab scrolls on its own.
         let mut area = egui::ScrollArea::vertical().id_salt(("side_panel", tab));
         // A newly opened scene starts each tab at its top (its headers stay open or shut).
-        let seen = egui::Id::new(("side_panel_scene", tab));
+        let seen = ui.scope_id().with(("side_panel_scene", tab));
         let scene = self.state.scenes_opened;
         if ui.data(|d| d.get_temp::<u64>(seen)) != Some(scene) {
             ui.data_mut(|d| d.insert_temp(seen, scene));
