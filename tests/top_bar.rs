@@ -37,7 +37,9 @@ fn entries_fit(size: egui::Vec2) {
     }
     rects.push((
         "the model box",
-        harness.get_by_role_and_label(Role::ComboBox, "Model").rect(),
+        harness
+            .get_by_role_and_label(Role::ComboBox, "Model")
+            .rect(),
     ));
     for (label, rect) in &rects {
         assert!(
