@@ -53,9 +53,8 @@ impl RotateView {
         let towards_camera = Vec3::new(d.x, 0.0, d.z).normalize();
         let side = Vec3::Y.cross(towards_camera);
         let front = self.to_screen(self.centre + towards_camera * self.radius);
-        let further = self.to_screen(
-            self.centre + (towards_camera + side * 0.01).normalize() * self.radius,
-        );
+        let further =
+            self.to_screen(self.centre + (towards_camera + side * 0.01).normalize() * self.radius);
         (front, (further - front).normalized())
     }
 }
@@ -94,7 +93,11 @@ fn a_short_drag_along_a_ring_turns_the_cube_a_little() {
         "a 10-point drag along the Y ring turned the cube {}° about Y",
         turned.y
     );
-    assert_eq!((turned.x, turned.z), (0.0, 0.0), "turned about another axis");
+    assert_eq!(
+        (turned.x, turned.z),
+        (0.0, 0.0),
+        "turned about another axis"
+    );
 }
 
 #[test]
@@ -140,7 +143,11 @@ fn dragging_a_quarter_way_round_a_ring_turns_a_quarter() {
         (turned.z - 90.0).abs() < 5.0,
         "a quarter of the way round the Z ring turned the cube {turned}°"
     );
-    assert_eq!((turned.x, turned.y), (0.0, 0.0), "turned about another axis");
+    assert_eq!(
+        (turned.x, turned.y),
+        (0.0, 0.0),
+        "turned about another axis"
+    );
 }
 
 #[test]

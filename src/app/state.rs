@@ -13,7 +13,8 @@
 //!   inspector, the shader-source pane and the shadow-map window with its face and shading),
 //!   what they work on (the selection and focus, clamped to the scene on load) and their files
 //!   (current, recent, and what the current file held when last read or written, so that an
-//!   edit by another program is noticed even across a restart).
+//!   edit by another program is noticed even across a restart), the side panel's tab, and
+//!   whether the first-run hint was dismissed.
 //!   `#[serde(default)]`: state saved by an older version loads, a field it lacks starts at its
 //!   default, and a field it has that is gone (`scene`, `problem`) is ignored; the open flags
 //!   it kept as three fields are read into `windows` ([`AppState::from_ron`]).
@@ -81,6 +82,8 @@ pub struct AppState {
     pub shadow_map_inverted: bool,
     /// The side panel's tab.
     pub side_tab: SideTab,
+    /// Whether the first-run hint over the view is shown: until the user dismisses it.
+    pub show_first_steps: bool,
     /// Scenes made current since start (opened, reloaded, new, an example): the side panel
     /// starts at its top for each. Not a choice, so not persisted.
     #[serde(skip)]
@@ -119,6 +122,7 @@ impl Default for AppState {
             shadow_map_face: 0,
             shadow_map_inverted: false,
             side_tab: SideTab::Scene,
+            show_first_steps: true,
             scenes_opened: 0,
         }
     }

@@ -21,8 +21,9 @@ pub fn explorer_with(options: AppOptions) -> Harness<'static, ShadelabApp> {
     harness
 }
 
-/// The app started with `options` at 1200×800, the frame-time plot hidden, on a harness that
-/// `builder` set up (its step, step limit and wgpu device); no frame run yet.
+/// The app started with `options` at 1200×800, the frame-time plot and the first-run hint
+/// hidden, on a harness that `builder` set up (its step, step limit and wgpu device); no frame
+/// run yet.
 pub fn explorer_on(
     builder: HarnessBuilder<ShadelabApp>,
     options: AppOptions,
@@ -31,6 +32,8 @@ pub fn explorer_on(
         let mut app = ShadelabApp::new(cc, options);
         // The plot repaints every frame; the tests count frames themselves.
         app.state.show_plot = false;
+        // The first-run hint covers a corner of the view; its own tests show it.
+        app.state.show_first_steps = false;
         app
     })
 }

@@ -13,6 +13,7 @@
 //! - `dialogs`: the error dialog, shown while the message log holds an unseen error;
 //!   `close_guard`: closing asks first when the autosave could not keep the edits.
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
+//!   `first_steps`: the first-run hint over it, shown until dismissed;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows;
 //!   `shadow_views`: the selected light's shadow-map frustum.
 //! - `layout`: the side panel (walking the sections' list) and the status bar.
@@ -25,6 +26,7 @@ mod close_guard;
 mod dialogs;
 mod file_actions;
 mod file_requests;
+mod first_steps;
 mod gpu_reports;
 mod layout;
 mod memory_guard;
@@ -271,6 +273,7 @@ impl eframe::App for ShadelabApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))
             .inner;
+        self.first_steps_hint(&ctx);
         self.show_windows(ui, Place::Floating);
         self.step_timing(&ctx);
         // The notices last, over the windows: they are shown while there is something to say.
