@@ -5,7 +5,7 @@ mod common;
 
 use common::explorer::explorer;
 use egui::accesskit::Role;
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 
 /// Every entry of the top bar, left to right, by its text.
 const ENTRIES: [&str; 14] = [

@@ -49,14 +49,14 @@ use super::frame_history::FrameHistory;
 use super::frame_report::FrameReport;
 use super::live_shaders::LiveShaders;
 use super::messages::Messages;
+use super::panels::TabbedSection;
 use super::panels::measure::{Measure, TimingRequest};
 use super::pixel_report::PixelReport;
 use super::plot;
 use super::radiosity::RadiosityJob;
-use super::side_tab::SideTab;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
-use super::window::{Place, Section};
+use super::window::Place;
 use crate::scene::MaterialLibrary;
 use crate::shading::ShadingModel;
 
@@ -65,7 +65,7 @@ pub struct ShadelabApp {
     /// One of each window; which are open is `state.windows`.
     windows: windows::Windows,
     /// The side panel's sections, each with its tab, top to bottom.
-    sections: Vec<(SideTab, Box<dyn Section>)>,
+    sections: Vec<TabbedSection>,
     library: MaterialLibrary,
     undoer: Undoer<Edits>,
     /// Everything the app tells the user: the status bar's line, and errors' dialog.

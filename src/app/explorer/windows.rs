@@ -5,6 +5,7 @@
 use super::ShadelabApp;
 use crate::app::help::HelpWindow;
 use crate::app::open_windows::WindowId;
+use crate::app::panels::TabbedSection;
 use crate::app::panels::changed_on_disk::ChangedOnDiskWindow;
 use crate::app::panels::file_dialog::FileDialogWindow;
 use crate::app::panels::inspector::InspectorWindow;
@@ -12,8 +13,7 @@ use crate::app::panels::measure::Measure;
 use crate::app::panels::save_image::SaveImageWindow;
 use crate::app::panels::shadow_map::ShadowMapWindow;
 use crate::app::panels::source::SourcePane;
-use crate::app::side_tab::SideTab;
-use crate::app::window::{AppContext, AppRequest, AppWindow, Place, Section, ViewFacts};
+use crate::app::window::{AppContext, AppRequest, AppWindow, Place, ViewFacts};
 
 #[derive(Default)]
 pub(super) struct Windows {
@@ -78,11 +78,7 @@ impl ShadelabApp {
     pub(super) fn parts(
         &mut self,
         view: ViewFacts,
-    ) -> (
-        &mut Windows,
-        &mut [(SideTab, Box<dyn Section>)],
-        AppContext<'_>,
-    ) {
+    ) -> (&mut Windows, &mut [TabbedSection], AppContext<'_>) {
         let cx = AppContext {
             state: &mut self.state,
             messages: &mut self.messages,

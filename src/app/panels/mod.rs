@@ -25,10 +25,13 @@ pub mod split_view;
 use crate::app::side_tab::SideTab;
 use crate::app::window::Section;
 
+/// A side-panel section and the tab it is in.
+pub type TabbedSection = (SideTab, Box<dyn Section>);
+
 /// The side panel's sections, each with its tab, top to bottom within the tab: the one list
 /// the panel walks. A tab holds few enough that every header shows without scrolling; a new
 /// section goes last in its tab, so that the ones above keep their places.
-pub fn side_panel() -> Vec<(SideTab, Box<dyn Section>)> {
+pub fn side_panel() -> Vec<TabbedSection> {
     vec![
         (SideTab::Scene, Box::new(outliner::OutlinerSection)),
         (SideTab::Scene, Box::new(shading::ShadingSection)),
