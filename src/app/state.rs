@@ -87,7 +87,19 @@ pub struct AppState {
     /// Scenes made current since start (opened, reloaded, new, an example): the side panel
     /// starts at its top for each. Not a choice, so not persisted.
     #[serde(skip)]
-    pub scenes_opened: u64,
+    pub scenes_opened: SceneOpenings,
+}
+
+/// A count of scenes made current, for views that start afresh with each. It is a marker, not
+/// part of what the state is: any two are equal, so two states that hold the same are equal
+/// however they came to hold it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SceneOpenings(pub u64);
+
+impl PartialEq for SceneOpenings {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -123,7 +135,7 @@ impl Default for AppState {
             shadow_map_inverted: false,
             side_tab: SideTab::Scene,
             show_first_steps: true,
-            scenes_opened: 0,
+            scenes_opened: SceneOpenings(0),
         }
     }
 }
@@ -165,7 +177,7 @@ impl AppState {
         self.home_camera = scene.camera.clone();
         self.scene = scene;
         self.clamp_selection();
-        self.scenes_opened += 1;
+        self.scenes_opened.0 += 1;
     }
 
     /// Back to the default scene, not a file's; the user's choices (view, panes, recent files)
@@ -341,6 +353,19 @@ mod tests {
                 scene: Scene::default(),
                 ..state
             }
+        );
+    }
+
+    #[test]
+    fn opening_a_scene_is_counted_and_leaves_the_state_equal() {
+        let mut state = AppState::default();
+        state.set_scene(Scene::default());
+        state.reset_scene();
+        assert_eq!(state.scenes_opened.0, 2);
+        assert_eq!(
+            state,
+            AppState::default(),
+            "the count is no part of the state"
         );
     }
 

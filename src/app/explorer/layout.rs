@@ -78,7 +78,7 @@ impl ShadelabApp {
         let mut area = egui::ScrollArea::vertical().id_salt(("side_panel", tab));
         // A newly opened scene starts each tab at its top (its headers stay open or shut).
         let seen = ui.scope_id().with(("side_panel_scene", tab));
-        let scene = self.state.scenes_opened;
+        let scene = self.state.scenes_opened.0;
         if ui.data(|d| d.get_temp::<u64>(seen)) != Some(scene) {
             ui.data_mut(|d| d.insert_temp(seen, scene));
             area = area.vertical_scroll_offset(0.0);
