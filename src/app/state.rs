@@ -13,7 +13,8 @@
 //!   inspector, the shader-source pane and the shadow-map window with its face and shading),
 //!   what they work on (the selection and focus, clamped to the scene on load) and their files
 //!   (current, recent, and what the current file held when last read or written, so that an
-//!   edit by another program is noticed even across a restart).
+//!   edit by another program is noticed even across a restart), the side panel's tab, and
+//!   whether the first-run hint was dismissed.
 //!   `#[serde(default)]`: state saved by an older version loads, a field it lacks starts at its
 //!   default, and a field it has that is gone (`scene`, `problem`) is ignored; the open flags
 //!   it kept as three fields are read into `windows` ([`AppState::from_ron`]).
@@ -33,6 +34,7 @@ use super::camera_control::CameraMode;
 use super::disk_version::DiskVersion;
 use super::gizmo::GizmoMode;
 use super::open_windows::{OpenWindows, WindowId};
+use super::side_tab::SideTab;
 use super::split_view::SplitView;
 use crate::render::Msaa;
 use crate::scene::{Camera, Light, Object, RenderSettings, Scene};
@@ -78,6 +80,26 @@ pub struct AppState {
     /// whether near is light (inverted) instead of dark.
     pub shadow_map_face: usize,
     pub shadow_map_inverted: bool,
+    /// The side panel's tab.
+    pub side_tab: SideTab,
+    /// Whether the first-run hint over the view is shown: until the user dismisses it.
+    pub show_first_steps: bool,
+    /// Scenes made current since start (opened, reloaded, new, an example): the side panel
+    /// starts at its top for each. Not a choice, so not persisted.
+    #[serde(skip)]
+    pub scenes_opened: SceneOpenings,
+}
+
+/// A count of scenes made current, for views that start afresh with each. It is a marker, not
+/// part of what the state is: any two are equal, so two states that hold the same are equal
+/// however they came to hold it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SceneOpenings(pub u64);
+
+impl PartialEq for SceneOpenings {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// Whether the selected object or the selected light is being edited in the viewport.
@@ -111,6 +133,9 @@ impl Default for AppState {
             windows: OpenWindows::default(),
             shadow_map_face: 0,
             shadow_map_inverted: false,
+            side_tab: SideTab::Scene,
+            show_first_steps: true,
+            scenes_opened: SceneOpenings(0),
         }
     }
 }
@@ -152,6 +177,7 @@ impl AppState {
         self.home_camera = scene.camera.clone();
         self.scene = scene;
         self.clamp_selection();
+        self.scenes_opened.0 += 1;
     }
 
     /// Back to the default scene, not a file's; the user's choices (view, panes, recent files)
@@ -314,7 +340,9 @@ mod tests {
         state.windows.open(WindowId::Inspector);
         state.windows.open(WindowId::Help);
         state.gizmo_mode = GizmoMode::Scale;
+        state.side_tab = SideTab::Lighting;
         let text = ron::ser::to_string(&state).expect("serialise");
+        assert!(text.contains("Lighting"), "the side panel's tab: {text}");
         assert!(!text.contains("objects"), "the scene was persisted: {text}");
         let loaded: AppState = ron::from_str(&text).expect("load");
         // Help is a dialog: the only part that does not come back.
@@ -325,6 +353,19 @@ mod tests {
                 scene: Scene::default(),
                 ..state
             }
+        );
+    }
+
+    #[test]
+    fn opening_a_scene_is_counted_and_leaves_the_state_equal() {
+        let mut state = AppState::default();
+        state.set_scene(Scene::default());
+        state.reset_scene();
+        assert_eq!(state.scenes_opened.0, 2);
+        assert_eq!(
+            state,
+            AppState::default(),
+            "the count is no part of the state"
         );
     }
 

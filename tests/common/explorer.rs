@@ -21,8 +21,9 @@ pub fn explorer_with(options: AppOptions) -> Harness<'static, ShadelabApp> {
     harness
 }
 
-/// The app started with `options` at 1200×800, the frame-time plot hidden, on a harness that
-/// `builder` set up (its step, step limit and wgpu device); no frame run yet.
+/// The app started with `options` at 1200×800, the frame-time plot and the first-run hint
+/// hidden, on a harness that `builder` set up (its step, step limit and wgpu device); no frame
+/// run yet.
 pub fn explorer_on(
     builder: HarnessBuilder<ShadelabApp>,
     options: AppOptions,
@@ -31,6 +32,8 @@ pub fn explorer_on(
         let mut app = ShadelabApp::new(cc, options);
         // The plot repaints every frame; the tests count frames themselves.
         app.state.show_plot = false;
+        // The first-run hint covers a corner of the view; its own tests show it.
+        app.state.show_first_steps = false;
         app
     })
 }
@@ -72,4 +75,26 @@ pub fn button_at(
         harness.step();
     }
     harness.run_steps(1);
+}
+
+/// Clicks the side panel's tab `label` ("Lighting") and lets the panel show it.
+pub fn show_tab(harness: &mut Harness<'_, ShadelabApp>, label: &str) {
+    use egui_kittest::kittest::Queryable;
+    harness.get_by_label(label).click();
+    harness.run_steps(2);
+}
+
+/// Shows the side-panel tab that holds the section titled `title` ("Shadows"), trying each
+/// tab in turn; panics when none does. The section's header is then in the panel, open or
+/// shut as it was.
+pub fn show_section(harness: &mut Harness<'_, ShadelabApp>, title: &str) {
+    use egui_kittest::kittest::Queryable;
+    use shadelab::app::side_tab::SideTab;
+    for tab in SideTab::ALL {
+        show_tab(harness, tab.label());
+        if harness.query_by_label(title).is_some() {
+            return;
+        }
+    }
+    panic!("no tab of the side panel shows a section titled {title:?}");
 }

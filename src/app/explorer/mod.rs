@@ -13,6 +13,7 @@
 //! - `dialogs`: the error dialog, shown while the message log holds an unseen error;
 //!   `close_guard`: closing asks first when the autosave could not keep the edits.
 //! - `view`: the 3D view: input, picking, pixel inspection, the paint callback;
+//!   `first_steps`: the first-run hint over it, shown until dismissed;
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows;
 //!   `shadow_views`: the selected light's shadow-map frustum.
 //! - `layout`: the side panel (walking the sections' list) and the status bar.
@@ -25,6 +26,7 @@ mod close_guard;
 mod dialogs;
 mod file_actions;
 mod file_requests;
+mod first_steps;
 mod gpu_reports;
 mod layout;
 mod memory_guard;
@@ -48,13 +50,14 @@ use super::frame_history::FrameHistory;
 use super::frame_report::FrameReport;
 use super::live_shaders::LiveShaders;
 use super::messages::Messages;
+use super::panels::TabbedSection;
 use super::panels::measure::{Measure, TimingRequest};
 use super::pixel_report::PixelReport;
 use super::plot;
 use super::radiosity::RadiosityJob;
 use super::state::{AppState, Edits, STORAGE_KEY};
 use super::viewport::WindowGpu;
-use super::window::{Place, Section};
+use super::window::Place;
 use crate::scene::MaterialLibrary;
 use crate::shading::ShadingModel;
 
@@ -62,8 +65,8 @@ pub struct ShadelabApp {
     pub state: AppState,
     /// One of each window; which are open is `state.windows`.
     windows: windows::Windows,
-    /// The side panel's sections, top to bottom.
-    sections: Vec<Box<dyn Section>>,
+    /// The side panel's sections, each with its tab, top to bottom.
+    sections: Vec<TabbedSection>,
     library: MaterialLibrary,
     undoer: Undoer<Edits>,
     /// Everything the app tells the user: the status bar's line, and errors' dialog.
@@ -271,6 +274,7 @@ impl eframe::App for ShadelabApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.view_ui(ui, dt))
             .inner;
+        self.first_steps_hint(&ctx);
         self.show_windows(ui, Place::Floating);
         self.step_timing(&ctx);
         // The notices last, over the windows: they are shown while there is something to say.
