@@ -5,7 +5,7 @@ mod common;
 
 use std::path::PathBuf;
 
-use common::explorer::explorer;
+use common::explorer::{explorer, show_tab};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -50,6 +50,7 @@ fn cornell_box_lamp() -> Harness<'static, ShadelabApp> {
     state.selected_light = 0;
     state.focus = Focus::Light;
     harness.run_steps(10);
+    show_tab(&mut harness, "Lighting");
     harness
 }
 
@@ -136,6 +137,7 @@ fn a_material_colour_above_one_in_a_file_is_kept() {
     let bright = Vec3::new(1.5, 0.25, 2.0);
     harness.state_mut().state.scene.objects[0].material.diffuse = bright;
     harness.run_steps(10);
+    show_tab(&mut harness, "Selection");
     assert_eq!(field(&harness, "diffuse Kd R"), 1.5);
     assert_eq!(
         harness.state().state.scene.objects[0].material.diffuse,
@@ -166,6 +168,7 @@ fn a_new_light_starts_at_half_intensity_with_little_ambient() {
         light.ambient
     );
     // Selected, its section shows it as a white colour at intensity 0.5.
+    show_tab(&mut harness, "Lighting");
     assert_eq!(field(&harness, "diffuse Ld R"), 1.0);
     assert_eq!(field(&harness, "diffuse Ld intensity"), 0.5);
 }

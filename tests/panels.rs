@@ -107,6 +107,7 @@ fn the_split_view_starts_b_at_another_model_than_a() {
         state.split_view.second_model = ShadingModel::Gouraud;
     }
     harness.run_steps(2);
+    show_section(&mut harness, "Split view");
     harness.get_by_label("Split view").click();
     harness.run_steps(2);
     harness
@@ -131,6 +132,7 @@ fn the_split_view_says_when_the_divider_misses_the_selection_and_centres_it() {
     harness.run_steps(2);
     let name = harness.state().state.scene.objects[0].name.clone();
     harness.state_mut().state.selected_object = 0;
+    show_section(&mut harness, "Split view");
     harness.get_by_label("Split view").click();
     harness.run_steps(2);
     harness
@@ -163,6 +165,7 @@ fn the_split_view_says_when_the_divider_misses_the_selection_and_centres_it() {
 fn the_difference_view_has_a_legend_with_its_scale() {
     let mut harness = explorer();
     harness.state_mut().state.split_view.gain = 4.0;
+    show_section(&mut harness, "Split view");
     harness.get_by_label("Split view").click();
     harness.run_steps(2);
     harness
