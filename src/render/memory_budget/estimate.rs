@@ -17,22 +17,56 @@ pub struct ViewPlan {
     pub targets: u32,
 }
 
-/// What a frame will take, part by part.
+/// What a frame will take, part by part: the bytes of each, with the numbers that make them.
+/// The sentences ([`Need`]) are written only for a frame the budget refuses, so the check that
+/// every prepared frame runs formats nothing.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct GpuMemoryEstimate {
-    pub needs: Vec<Need>,
+    parts: Vec<Part>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Part {
+    bytes: u64,
+    of: Of,
+}
+
+/// What a [`Part`] is, as the numbers its sentence names.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Of {
+    Targets {
+        view: ViewPlan,
+        per_pixel: u64,
+    },
+    ShadowMaps {
+        points: u64,
+        others: u64,
+        resolution: u64,
+    },
+    Ssao {
+        size: [u32; 2],
+        per_pixel: u64,
+    },
+    Hemicube {
+        resolution: u64,
+    },
+    Meshes {
+        triangles: u64,
+        distinct: usize,
+    },
 }
 
 impl GpuMemoryEstimate {
     /// The textures of `view`'s targets, the scene's shadow maps, SSAO's textures and the
     /// hemicube's, and the meshes' buffers, from the scene alone (nothing is made).
     pub fn of(scene: &Scene, view: ViewPlan) -> Self {
-        let mut needs = vec![targets(view)];
-        needs.extend(shadow_maps(scene));
-        needs.extend(ssao(scene, view.size));
-        needs.extend(hemicube(scene));
-        needs.extend(meshes(scene));
-        Self { needs }
+        let mut parts = Vec::with_capacity(5);
+        parts.push(targets(view));
+        parts.extend(shadow_maps(scene));
+        parts.extend(ssao(scene, view.size));
+        parts.extend(hemicube(scene));
+        parts.extend(meshes(scene));
+        Self { parts }
     }
 
     /// Checks `scene` in `view` against `budget`, before anything is made.
@@ -41,11 +75,100 @@ impl GpuMemoryEstimate {
         view: ViewPlan,
         budget: &GpuMemoryBudget,
     ) -> Result<(), OverBudget> {
-        budget.check(&Self::of(scene, view).needs)
+        let estimate = Self::of(scene, view);
+        if estimate.total() <= budget.bytes {
+            return Ok(());
+        }
+        budget.check(&estimate.needs())
     }
 
     pub fn total(&self) -> u64 {
-        self.needs.iter().map(|n| n.bytes).sum()
+        self.parts.iter().map(|p| p.bytes).sum()
+    }
+
+    /// Each part with what it is and the setting that lowers it.
+    pub fn needs(&self) -> Vec<Need> {
+        self.parts.iter().map(Part::need).collect()
+    }
+}
+
+impl Part {
+    fn need(&self) -> Need {
+        let (what, remedy) = match &self.of {
+            Of::Targets { view, per_pixel } => {
+                let [w, h] = view.size;
+                let msaa = view.msaa != Msaa::Off;
+                (
+                    format!(
+                        "{} render target{} of {w}×{h}{} ({per_pixel} bytes per pixel)",
+                        view.targets,
+                        if view.targets == 1 { "" } else { "s" },
+                        if msaa { " with 4× MSAA" } else { "" },
+                    ),
+                    if msaa {
+                        "lower the size or leave MSAA off"
+                    } else {
+                        "lower the size"
+                    },
+                )
+            }
+            Of::ShadowMaps {
+                points,
+                others,
+                resolution: r,
+            } => {
+                let mut lights = Vec::new();
+                if *points > 0 {
+                    lights.push(format!(
+                        "{points} casting point light{} × 6 faces",
+                        plural(*points)
+                    ));
+                }
+                if *others > 0 {
+                    lights.push(format!(
+                        "{others} casting spot or directional light{}",
+                        plural(*others)
+                    ));
+                }
+                if lights.is_empty() {
+                    lights.push("1 unused layer".into());
+                }
+                (
+                    format!(
+                        "the shadow maps: {} × {r}² texels × 4 bytes",
+                        lights.join(" + ")
+                    ),
+                    "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
+                )
+            }
+            Of::Ssao { size, per_pixel } => (
+                format!(
+                    "SSAO's textures at {}×{} ({per_pixel} bytes per pixel)",
+                    size[0], size[1]
+                ),
+                "lower the size or switch ambient occlusion off",
+            ),
+            Of::Hemicube { resolution: r } => (
+                format!("the hemicube: {r} × {} texels × 8 bytes", 3 * r),
+                "lower settings.radiosity.hemicube_resolution",
+            ),
+            Of::Meshes {
+                triangles,
+                distinct,
+            } => (
+                format!(
+                    "the meshes' GPU buffers ({:.1} M triangles in {distinct} distinct mesh{})",
+                    *triangles as f64 / 1e6,
+                    if *distinct == 1 { "" } else { "es" }
+                ),
+                "lower the objects' detail (segments, rings, subdivisions, level) or remove some",
+            ),
+        };
+        Need {
+            what,
+            bytes: self.bytes,
+            remedy,
+        }
     }
 }
 
@@ -55,66 +178,39 @@ fn pixels(size: [u32; 2]) -> u64 {
 
 /// Colour (RGBA8) and depth (32-bit) per target; with MSAA the depth and a colour texture are
 /// multisampled beside the resolved colour.
-fn targets(view: ViewPlan) -> Need {
+fn targets(view: ViewPlan) -> Part {
     let samples = u64::from(view.msaa.sample_count());
     let per_pixel = 4 + 4 * samples + if samples > 1 { 4 * samples } else { 0 };
-    let [w, h] = view.size;
-    let msaa = if samples > 1 { " with 4× MSAA" } else { "" };
-    Need {
-        what: format!(
-            "{} render target{} of {w}×{h}{msaa} ({per_pixel} bytes per pixel)",
-            view.targets,
-            if view.targets == 1 { "" } else { "s" },
-        ),
+    Part {
         bytes: u64::from(view.targets) * pixels(view.size) * per_pixel,
-        remedy: if samples > 1 {
-            "lower the size or leave MSAA off"
-        } else {
-            "lower the size"
-        },
+        of: Of::Targets { view, per_pixel },
     }
 }
 
 /// One 32-bit depth layer per directional or spot light, six per point light, of the
 /// resolution² (as `shadow::storage` makes them).
-fn shadow_maps(scene: &Scene) -> Option<Need> {
+fn shadow_maps(scene: &Scene) -> Option<Part> {
     let settings = &scene.settings.shadows;
     if settings.technique == ShadowTechnique::Off {
         return None;
     }
-    let casting: Vec<&Light> = Light::active(&scene.lights)
-        .filter(|l| l.casts_shadows)
-        .collect();
-    let points = casting
-        .iter()
-        .filter(|l| l.kind == LightKind::Point)
-        .count() as u64;
-    let others = casting.len() as u64 - points;
+    let (mut points, mut others) = (0u64, 0u64);
+    for light in Light::active(&scene.lights).filter(|l| l.casts_shadows) {
+        if light.kind == LightKind::Point {
+            points += 1;
+        } else {
+            others += 1;
+        }
+    }
     let layers = (6 * points + others).max(1);
     let r = u64::from(settings.resolution);
-    let mut lights = Vec::new();
-    if points > 0 {
-        lights.push(format!(
-            "{points} casting point light{} × 6 faces",
-            plural(points)
-        ));
-    }
-    if others > 0 {
-        lights.push(format!(
-            "{others} casting spot or directional light{}",
-            plural(others)
-        ));
-    }
-    if lights.is_empty() {
-        lights.push("1 unused layer".into());
-    }
-    Some(Need {
-        what: format!(
-            "the shadow maps: {} × {r}² texels × 4 bytes",
-            lights.join(" + ")
-        ),
+    Some(Part {
         bytes: layers * r * r * 4,
-        remedy: "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
+        of: Of::ShadowMaps {
+            points,
+            others,
+            resolution: r,
+        },
     })
 }
 
@@ -124,31 +220,28 @@ fn plural(n: u64) -> &'static str {
 
 /// SSAO's textures at the view's size: normal and depth (RGBA32F), its own depth (32-bit), the
 /// raw and the blurred AO (R16F).
-fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Need> {
+fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     if scene.settings.ambient_occlusion.technique != AoTechnique::Ssao {
         return None;
     }
     let per_pixel = 16 + 4 + 2 + 2;
-    let [w, h] = size;
-    Some(Need {
-        what: format!("SSAO's textures at {w}×{h} ({per_pixel} bytes per pixel)"),
+    Some(Part {
         bytes: pixels(size) * per_pixel,
-        remedy: "lower the size or switch ambient occlusion off",
+        of: Of::Ssao { size, per_pixel },
     })
 }
 
 /// The hemicube's id (R32Uint) and depth textures, resolution × 3·resolution, when a radiosity
 /// view solves with it.
-fn hemicube(scene: &Scene) -> Option<Need> {
+fn hemicube(scene: &Scene) -> Option<Part> {
     let radiosity = &scene.settings.radiosity;
     if radiosity.method != FormFactorMethod::Hemicube || radiosity.view == RadiosityView::Direct {
         return None;
     }
     let r = u64::from(radiosity.hemicube_resolution);
-    Some(Need {
-        what: format!("the hemicube: {r} × {} texels × 8 bytes", 3 * r),
+    Some(Part {
         bytes: r * 3 * r * 8,
-        remedy: "lower settings.radiosity.hemicube_resolution",
+        of: Of::Hemicube { resolution: r },
     })
 }
 
@@ -157,7 +250,7 @@ fn hemicube(scene: &Scene) -> Option<Need> {
 /// per triangle), and for a mirrored mesh its reversed indices of both. An OBJ mesh counts
 /// nothing here: its size is known only once it is read (it has its own caps, and the scene's
 /// CPU budget counts it then).
-fn meshes(scene: &Scene) -> Option<Need> {
+fn meshes(scene: &Scene) -> Option<Part> {
     let vertex = std::mem::size_of::<GpuVertex>() as u64;
     let index = std::mem::size_of::<u32>() as u64;
     let mut seen: Vec<(&MeshKind, bool)> = Vec::new();
@@ -177,14 +270,12 @@ fn meshes(scene: &Scene) -> Option<Need> {
         }
         seen.push((&object.mesh, mirrored));
     }
-    (bytes > 0).then(|| Need {
-        what: format!(
-            "the meshes' GPU buffers ({:.1} M triangles in {distinct} distinct mesh{})",
-            triangles as f64 / 1e6,
-            if distinct == 1 { "" } else { "es" }
-        ),
+    (bytes > 0).then_some(Part {
         bytes,
-        remedy: "lower the objects' detail (segments, rings, subdivisions, level) or remove some",
+        of: Of::Meshes {
+            triangles,
+            distinct,
+        },
     })
 }
 
@@ -219,8 +310,8 @@ mod tests {
     #[test]
     fn six_casting_point_lights_at_4096_need_36_layers_of_64_mib() {
         let estimate = GpuMemoryEstimate::of(&six_point_lights(4096), VIEW);
-        let maps = estimate
-            .needs
+        let needs = estimate.needs();
+        let maps = needs
             .iter()
             .find(|n| n.what.starts_with("the shadow maps"))
             .expect("shadow maps counted");
@@ -235,7 +326,7 @@ mod tests {
             origin: BudgetOrigin::SoftwareDefault,
         };
         let refusal = software
-            .check(&estimate.needs)
+            .check(&estimate.needs())
             .expect_err("2.25 GiB > 1 GiB");
         let sentence = refusal.to_string();
         assert!(sentence.contains("2.25 GiB"), "{sentence}");
@@ -247,7 +338,7 @@ mod tests {
         // At 1024 the same lights take 36 × 4 MiB.
         assert!(
             software
-                .check(&GpuMemoryEstimate::of(&six_point_lights(1024), VIEW).needs)
+                .check(&GpuMemoryEstimate::of(&six_point_lights(1024), VIEW).needs())
                 .is_ok()
         );
     }
@@ -261,9 +352,9 @@ mod tests {
         };
         let estimate = GpuMemoryEstimate::of(&Scene::default(), view);
         // Resolved colour 4 + depth 4×4 + multisampled colour 4×4 bytes per pixel.
-        assert_eq!(estimate.needs[0].bytes, 11585 * 11585 * 36);
+        assert_eq!(estimate.needs()[0].bytes, 11585 * 11585 * 36);
         let refusal = GpuMemoryBudget::chosen(GIB)
-            .check(&estimate.needs)
+            .check(&estimate.needs())
             .expect_err("4.5 GiB");
         assert!(refusal.to_string().contains("MSAA"), "{refusal}");
         assert!(refusal.to_string().contains("as chosen"), "{refusal}");
@@ -275,7 +366,7 @@ mod tests {
         let estimate = GpuMemoryEstimate::of(&scene, VIEW);
         // The target and the pearl cube's mesh: 24 vertices of 36 bytes, 12 triangles of
         // three 4-byte indices and three 36-byte per-face vertices.
-        assert_eq!(estimate.needs.len(), 2, "{estimate:?}");
+        assert_eq!(estimate.needs().len(), 2, "{estimate:?}");
         assert_eq!(estimate.total(), 800 * 600 * 8 + 24 * 36 + 12 * 3 * 40);
     }
 
@@ -292,14 +383,15 @@ mod tests {
         let one = GpuMemoryEstimate::of(&scene, VIEW);
         // 1025² vertices, 2·1024·1023 triangles (the poles' degenerate ones left out).
         let (v, t) = (1025 * 1025, 2 * 1024 * 1023);
-        let meshes = one.needs.last().expect("the meshes");
+        let one = one.needs();
+        let meshes = one.last().expect("the meshes");
         assert_eq!(meshes.bytes, v * 36 + t * 3 * 40);
         assert!(meshes.what.contains("1 distinct mesh"), "{}", meshes.what);
         copy.transform.scale.x = -1.0;
         scene.objects.push(copy);
         let mirrored = GpuMemoryEstimate::of(&scene, VIEW);
         assert_eq!(
-            mirrored.needs.last().map(|n| n.bytes),
+            mirrored.needs().last().map(|n| n.bytes),
             Some(meshes.bytes + t * 3 * 8)
         );
     }
