@@ -27,6 +27,15 @@ pub fn gpu() -> &'static GpuContext {
     })
 }
 
+/// `scene` with only its light `only` on: a light's own shadow or contribution, alone.
+pub fn lit_by_only(scene: &Scene, only: usize) -> Scene {
+    let mut scene = scene.clone();
+    for (i, light) in scene.lights.iter_mut().enumerate() {
+        light.enabled = i == only;
+    }
+    scene
+}
+
 pub fn renderer() -> Renderer {
     let gpu = gpu();
     Renderer::new(&gpu.device, &gpu.queue)

@@ -82,10 +82,7 @@ fn gpu_decisions(renderer: &mut Renderer, scene: &Scene, model: ShadingModel) ->
         .filter(|&i| scene.lights[i].enabled)
         .collect();
     for (bit, &only) in active.iter().enumerate() {
-        let mut view = scene.clone();
-        for (i, light) in view.lights.iter_mut().enumerate() {
-            light.enabled = i == only;
-        }
+        let mut view = common::lit_by_only(scene, only);
         view.settings.term = TermView::Shadow;
         let image = common::render(renderer, &view, model, WIDTH, HEIGHT);
         for (b, p) in bits.iter_mut().zip(image.pixels()) {

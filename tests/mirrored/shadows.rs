@@ -20,10 +20,7 @@ const BAND: i32 = 2;
 
 /// The shadow term view of `scene` with only light `only` on.
 fn shadow_view(renderer: &mut Renderer, scene: &Scene, only: usize) -> RgbaImage {
-    let mut scene = scene.clone();
-    for (i, light) in scene.lights.iter_mut().enumerate() {
-        light.enabled = i == only;
-    }
+    let mut scene = common::lit_by_only(scene, only);
     scene.settings.term = TermView::Shadow;
     scene.settings.background = glam::Vec3::X;
     common::render(renderer, &scene, scene.settings.model, WIDTH, HEIGHT)

@@ -72,10 +72,7 @@ fn shadow_maps_agree_with_traced_shadows_for_each_light_kind() {
     let mut renderer = common::renderer();
     let mut report = Vec::new();
     for only in 0..base.lights.len() {
-        let mut scene = base.clone();
-        for (i, light) in scene.lights.iter_mut().enumerate() {
-            light.enabled = i == only;
-        }
+        let scene = common::lit_by_only(&base, only);
         let kind = scene.lights[only].kind;
         let gpu = common::render(&mut renderer, &scene, scene.settings.model, WIDTH, HEIGHT);
         let traced = traced_decisions(&scene);

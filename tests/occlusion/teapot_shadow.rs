@@ -95,10 +95,7 @@ fn no_light_leaks_into_the_teapots_shadow_with_the_examples_settings() {
     let mut renderer = common::renderer();
     let mut report = Vec::new();
     for only in 0..base.lights.len() {
-        let mut scene = base.clone();
-        for (i, light) in scene.lights.iter_mut().enumerate() {
-            light.enabled = i == only;
-        }
+        let scene = common::lit_by_only(&base, only);
         let kind = scene.lights[only].kind;
         let region = inner(&teapot_shadow(&scene, only));
         let pixels = region.iter().filter(|&&r| r).count();
