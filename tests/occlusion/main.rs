@@ -14,3 +14,4 @@ mod shadow_preview;
 mod ssao_agreement;
 mod teapot_shadow;
 mod traced_reference;
+mod warm_up;

@@ -54,6 +54,11 @@ impl ViewportResources {
 
     pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
         let mut renderer = Renderer::new(&render_state.device, &render_state.queue);
+        // Shadow maps' and SSAO's pipelines drawn once now, so that opening a scene with
+        // them on does not compile them in its first frame.
+        if let Err(e) = renderer.warm_up_effects() {
+            log::warn!("the effects' warm-up failed ({e}); their first frame will build them");
+        }
         // Every model's pipeline built in the background from the start, so that the first
         // switch to one does not stall the view.
         renderer.prefetch_every_model(true);

@@ -12,13 +12,15 @@
 //! - `prepare.rs`: the frame's geometry, the specialised pipelines it asks for, the features;
 //! - `record.rs`: the stages, and the scene pass itself;
 //! - `measuring.rs`: measured frames and their read-back;
-//! - `live_editing.rs`: rebuilding modules from edited shader files.
+//! - `live_editing.rs`: rebuilding modules from edited shader files;
+//! - `warm_up.rs`: the effects' first draws, at the window's start-up.
 
 mod features;
 mod live_editing;
 mod measuring;
 mod prepare;
 mod record;
+mod warm_up;
 
 use glam::Vec3;
 
