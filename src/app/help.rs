@@ -2,6 +2,7 @@
 
 use super::input::bindings;
 use super::open_windows::WindowId;
+use super::side_tab::SideTab;
 use super::window::{AppContext, AppRequest, AppWindow};
 
 /// The help window (F1, or "help" in the top bar).
@@ -80,6 +81,11 @@ fn contents(ui: &mut egui::Ui, width: f32) {
          thing you clicked, never while you type in a field (Esc leaves it).",
     );
     ui.label("Hover any control to see what it does in the lighting equation.");
+    ui.separator();
+    ui.strong("The side panel");
+    for tab in SideTab::ALL {
+        ui.label(format!("{}: {}", tab.label(), tab.hint()));
+    }
     ui.separator();
     ui.strong("Shadows");
     ui.label(SHADOWS_HELP);
