@@ -105,8 +105,9 @@ impl TracedReference {
     }
 
     /// Asks for the image of `key` at time `now` (seconds). Call every frame the traced side
-    /// is shown; returns the image to show, which may be of an older camera but is always of
-    /// `key`'s scene; `None` while that scene has none yet (B shows the background).
+    /// is shown; returns the image to show, which may be of an older camera or of the scene
+    /// before an edit but never of another scene ([`same_objects`]); `None` while that scene
+    /// has none yet (B shows the background).
     pub fn request(&mut self, key: TraceKey, now: f64) -> Option<TracedImage> {
         self.collect(now);
         let fresh = self.finished.as_ref().is_some_and(|(k, _)| *k == key);
@@ -123,7 +124,7 @@ impl TracedReference {
         let shown = self
             .finished
             .as_ref()
-            .filter(|(traced, _)| same_but_camera(&traced.scene, &key.scene))
+            .filter(|(traced, _)| same_objects(&traced.scene, &key.scene))
             .map(|(_, image)| image.clone());
         let since = self.wanted.as_ref().map_or(now, |(_, t)| *t);
         if !fresh && self.running.is_none() && now - since >= SETTLE_S {
@@ -226,11 +227,16 @@ pub fn trace_view(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
     )
 }
 
-/// Whether `a` and `b` differ in nothing but the camera.
-fn same_but_camera(a: &Scene, b: &Scene) -> bool {
-    let mut moved = a.clone();
-    moved.camera = b.camera.clone();
-    moved == *b
+/// Whether `b` is `a` edited rather than another scene: the same objects with the same meshes
+/// (materials, transforms, lights, settings and the camera may differ). Its old image is shown
+/// while the edit is traced, so a slider drag does not blank B at every step; another scene's
+/// never is.
+fn same_objects(a: &Scene, b: &Scene) -> bool {
+    a.objects.len() == b.objects.len()
+        && a.objects
+            .iter()
+            .zip(&b.objects)
+            .all(|(x, y)| x.mesh == y.mesh)
 }
 
 impl Drop for TracedReference {
@@ -311,8 +317,15 @@ mod tests {
         };
         traced.request(old.clone(), 0.0);
         wait_until(&mut traced, &old, SETTLE_S);
-        // Another scene (two lights): nothing to show while it waits, settles and traces.
+        // Another scene (a sphere beside the cube, two lights): nothing to show while it
+        // waits, settles and traces.
         let mut other = old.clone();
+        let mut sphere = other.scene.objects[0].clone();
+        sphere.mesh = crate::scene::MeshKind::Sphere {
+            segments: 8,
+            rings: 6,
+        };
+        other.scene.objects.push(sphere);
         other.scene.lights.push(Default::default());
         let mut now = 10.0;
         let image = loop {
@@ -335,5 +348,36 @@ mod tests {
         );
         // Back to the first scene: its image was replaced, so again nothing until traced.
         assert!(traced.request(old.clone(), now).is_none());
+    }
+
+    #[test]
+    fn an_edit_shows_the_image_before_it_until_its_own_is_traced() {
+        let mut traced = TracedReference::new(fake);
+        let key = TraceKey {
+            scene: Scene::default(),
+            size: [4, 3],
+        };
+        traced.request(key.clone(), 0.0);
+        wait_until(&mut traced, &key, SETTLE_S);
+        // A second light and a new material: the same objects, so the old image stays up.
+        let mut edited = key.clone();
+        edited.scene.lights.push(Default::default());
+        edited.scene.objects[0].material.shininess *= 2.0;
+        let shown = traced
+            .request(edited.clone(), 10.0)
+            .expect("the image before the edit");
+        assert_eq!(shown.generation, 1);
+        assert_ne!(
+            traced.status(),
+            TraceStatus::Done,
+            "the edit is not traced yet"
+        );
+        let image = wait_until(&mut traced, &edited, 10.0 + SETTLE_S);
+        assert_eq!(image.generation, 2);
+        assert_eq!(
+            image.image.get_pixel(0, 0).0[0],
+            2,
+            "traced with both lights"
+        );
     }
 }

@@ -11,9 +11,11 @@ use crate::app::state::Focus;
 use crate::app::traced_reference::TraceStatus;
 
 impl ShadelabApp {
-    /// Over B while it has no trace of this scene (cleared to the background): how far the
-    /// trace is, so an empty side reads as "coming", not as a broken view.
-    pub(super) fn traced_placeholder(&self, ui: &egui::Ui, rect: egui::Rect) {
+    /// Over B while it has no trace of this view: how far the trace is, so an empty side
+    /// reads as "coming", not as a broken view. With `stale`, B shows the image of the view
+    /// before the latest edit or camera move: a line at its top says so, leaving the image
+    /// visible, instead of the text in its middle.
+    pub(super) fn traced_placeholder(&self, ui: &egui::Ui, rect: egui::Rect, stale: bool) {
         let c = &self.state.split_view;
         let b = match c.mode {
             ViewMode::Split => egui::Rect::from_x_y_ranges(
@@ -25,17 +27,31 @@ impl ShadelabApp {
         if b.width() < 40.0 {
             return;
         }
-        let text = match self.view.traced.status() {
+        let progress = match self.view.traced.status() {
             TraceStatus::Tracing(f) => format!("tracing… {:.0} %", f * 100.0),
             _ => "tracing starts when the view holds still".to_owned(),
         };
-        ui.painter_at(b).text(
-            b.center(),
-            egui::Align2::CENTER_CENTER,
+        let painter = ui.painter_at(b);
+        if !stale {
+            painter.text(
+                b.center(),
+                egui::Align2::CENTER_CENTER,
+                progress,
+                egui::FontId::proportional(16.0),
+                egui::Color32::from_gray(210),
+            );
+            return;
+        }
+        let text = format!("{progress} · showing the view before the change");
+        let galley = painter.layout_no_wrap(
             text,
-            egui::FontId::proportional(16.0),
-            egui::Color32::from_gray(210),
+            egui::FontId::proportional(13.0),
+            egui::Color32::from_gray(230),
         );
+        let at = egui::pos2(b.center().x - galley.size().x / 2.0, b.top() + 8.0);
+        let backing = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
+        painter.rect_filled(backing, 3.0, egui::Color32::from_black_alpha(170));
+        painter.galley(at, galley, egui::Color32::from_gray(230));
     }
 }
 

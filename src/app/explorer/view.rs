@@ -125,7 +125,9 @@ impl ShadelabApp {
                 self.view.traced.stop();
                 None
             };
-            let placeholder = self.state.split_view.shows_traced() && traced.is_none();
+            let traced_note = self.state.split_view.shows_traced()
+                && self.view.traced.status() != TraceStatus::Done;
+            let stale = traced.is_some();
             ViewportCallback {
                 scene: self.state.scene.clone(),
                 model: self.state.scene.settings.model,
@@ -136,8 +138,8 @@ impl ShadelabApp {
                 radiosity: self.radiosity.frame().cloned(),
             }
             .add_to(ui.painter(), rect);
-            if placeholder {
-                self.traced_placeholder(ui, rect);
+            if traced_note {
+                self.traced_placeholder(ui, rect, stale);
             }
         }
         self.view.selection_span = None;
