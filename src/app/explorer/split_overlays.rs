@@ -48,7 +48,8 @@ impl ShadelabApp {
             egui::FontId::proportional(13.0),
             egui::Color32::from_gray(230),
         );
-        let at = egui::pos2(b.center().x - galley.size().x / 2.0, b.top() + 8.0);
+        // Below the split's labels (drawn at the top, 14 points high), from B's left edge.
+        let at = egui::pos2(b.left() + 8.0, b.top() + 34.0);
         let backing = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
         painter.rect_filled(backing, 3.0, egui::Color32::from_black_alpha(170));
         painter.galley(at, galley, egui::Color32::from_gray(230));
