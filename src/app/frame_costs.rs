@@ -11,6 +11,8 @@ pub struct FrameCosts {
     pub total_ms: f32,
     /// Each span's name and percentage of the whole.
     pub shares: Vec<(&'static str, f32)>,
+    /// Spans the frame skipped (their earlier result held): no share, named after the shares.
+    pub skipped: Vec<&'static str>,
 }
 
 impl FrameCosts {
@@ -25,21 +27,30 @@ impl FrameCosts {
             .filter_map(|(name, ms)| Some((name, 100.0 * ms? / total_ms)))
             .collect();
         shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-        Some(Self { total_ms, shares })
+        let skipped = sample.gpu.skipped().iter().map(|&(name, _)| name).collect();
+        Some(Self {
+            total_ms,
+            shares,
+            skipped,
+        })
     }
 
-    /// "GPU frame 400 ms: ssao 61 %, shadow 20 %, scene 19 %"; one pass alone is not split.
+    /// "GPU frame 400 ms: ssao 61 %, shadow 20 %, scene 19 %"; one pass alone is not split; a
+    /// skipped pass follows as "(shadow skipped)".
     pub fn line(&self) -> String {
-        let frame = format!("GPU frame {}", milliseconds(self.total_ms));
-        if self.shares.len() < 2 {
-            return frame;
+        let mut line = format!("GPU frame {}", milliseconds(self.total_ms));
+        if self.shares.len() >= 2 {
+            let shares: Vec<String> = self
+                .shares
+                .iter()
+                .map(|(name, percent)| format!("{name} {percent:.0} %"))
+                .collect();
+            line = format!("{line}: {}", shares.join(", "));
         }
-        let shares: Vec<String> = self
-            .shares
-            .iter()
-            .map(|(name, percent)| format!("{name} {percent:.0} %"))
-            .collect();
-        format!("{frame}: {}", shares.join(", "))
+        if !self.skipped.is_empty() {
+            line = format!("{line} ({} skipped)", self.skipped.join(", "));
+        }
+        line
     }
 }
 
@@ -62,7 +73,8 @@ pub fn status(ui: &mut egui::Ui, history: &FrameHistory) {
     ui.separator();
     ui.label(costs.line()).on_hover_text(
         "The latest measured frame's GPU time and each pass's share of it. Turn down the largest (a shadow map's \
-         resolution, SSAO's samples) to speed the view up.",
+         resolution, SSAO's samples) to speed the view up. A skipped pass did not run: what it drew before \
+         still holds (the shadow maps while nothing moves).",
     );
 }
 
@@ -100,6 +112,22 @@ mod tests {
         assert_eq!(
             costs.line(),
             "GPU frame 400 ms: ssao 61 %, shadow 20 %, scene 19 %"
+        );
+    }
+
+    /// A still frame's shadow maps are skipped: they take no share of the frame.
+    #[test]
+    fn a_skipped_pass_claims_no_share() {
+        let mut history = FrameHistory::default();
+        let mut still = sample(1.0, 300.0, &[("ssao", Some(150.0)), ("scene", Some(50.0))]);
+        still.gpu.skip("shadow", "nothing moved");
+        history.push(still);
+        let costs = FrameCosts::of(&history).expect("a measured frame");
+        assert_eq!(costs.total_ms, 200.0);
+        assert!(costs.shares.iter().all(|(name, _)| *name != "shadow"));
+        assert_eq!(
+            costs.line(),
+            "GPU frame 200 ms: ssao 75 %, scene 25 % (shadow skipped)"
         );
     }
 

@@ -5,7 +5,7 @@
 use std::collections::VecDeque;
 
 use crate::measure::merge_in_order;
-use crate::render::GpuSpan;
+use crate::render::{GpuSpan, PassMeasurement};
 
 /// Seconds of history kept.
 pub const HISTORY_SECONDS: f64 = 10.0;
@@ -25,6 +25,8 @@ pub struct FrameSample {
 
 /// GPU spans one frame sample keeps; a frame's further spans are left out of the plot.
 pub const MAX_SPANS: usize = 8;
+/// Skipped spans one frame sample keeps.
+pub const MAX_SKIPPED: usize = 4;
 
 /// The GPU time of each span of one measured viewport frame, by name, in recording order;
 /// empty when no measurement arrived. Fixed-size, so the bounded history allocates nothing
@@ -37,6 +39,10 @@ pub struct SpanTimes {
     len: usize,
     /// More than [`MAX_SPANS`] spans ran: the kept ones are not the whole frame.
     truncated: bool,
+    /// Spans whose passes the frame skipped (their earlier result held), with why: neither
+    /// a time nor a share of the frame.
+    skipped: [(&'static str, &'static str); MAX_SKIPPED],
+    skipped_len: usize,
 }
 
 impl SpanTimes {
@@ -47,6 +53,36 @@ impl SpanTimes {
             times.push(span.name, span.time.ms().map(|ms| ms as f32));
         }
         times
+    }
+
+    /// A measured frame's spans and the ones it skipped.
+    pub fn of_measurement(measurement: &PassMeasurement) -> Self {
+        let mut times = Self::of(&measurement.spans);
+        for skipped in &measurement.skipped {
+            times.skip(skipped.name, skipped.reason);
+        }
+        times
+    }
+
+    /// Span `name`'s passes were skipped this frame, for `reason`.
+    pub fn skip(&mut self, name: &'static str, reason: &'static str) {
+        if self.skipped_len < MAX_SKIPPED && self.skipped_reason(name).is_none() {
+            self.skipped[self.skipped_len] = (name, reason);
+            self.skipped_len += 1;
+        }
+    }
+
+    /// The spans skipped this frame, with why.
+    pub fn skipped(&self) -> &[(&'static str, &'static str)] {
+        &self.skipped[..self.skipped_len]
+    }
+
+    /// Why span `name` was skipped this frame; `None` where it ran or stopped.
+    pub fn skipped_reason(&self, name: &str) -> Option<&'static str> {
+        self.skipped()
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|&(_, reason)| reason)
     }
 
     pub fn push(&mut self, name: &'static str, ms: Option<f32>) {
@@ -91,8 +127,9 @@ impl SpanTimes {
 }
 
 /// One point of each stacked line of the plot: line k is the sum of the spans `names[..=k]`.
-/// A span that did not run in this frame adds nothing (its line lies on the one below); from
-/// a span that ran untimed on, the frame has no points (a sum without it would be wrong).
+/// A span that did not run in this frame adds nothing (its line lies on the one below); one
+/// the frame skipped has no point (its line is absent there, not drawn as costing nothing);
+/// from a span that ran untimed on, the frame has no points (a sum without it would be wrong).
 pub fn stacked(sample: &FrameSample, names: &[&'static str]) -> Vec<Option<f64>> {
     let mut sum = Some(0.0);
     let levels = names.iter().map(|name| {
@@ -100,7 +137,7 @@ pub fn stacked(sample: &FrameSample, names: &[&'static str]) -> Vec<Option<f64>>
             None => sum,
             Some((_, ms)) => sum.zip(ms).map(|(s, ms)| s + f64::from(ms)),
         };
-        sum
+        sum.filter(|_| sample.gpu.skipped_reason(name).is_none())
     });
     // A frame without any timed span has no GPU point at all.
     let any_timed = sample.gpu.iter().any(|(_, ms)| ms.is_some());
@@ -201,6 +238,17 @@ impl FrameHistory {
     pub fn span_is_current(&self, name: &str) -> bool {
         self.latest_measured()
             .is_some_and(|s| s.gpu.names().contains(&name))
+    }
+
+    /// Why span `name` was skipped in the latest measured frame (its earlier result held),
+    /// if it was.
+    pub fn span_skipped(&self, name: &str) -> Option<&'static str> {
+        self.latest_measured()?.gpu.skipped_reason(name)
+    }
+
+    /// The spans the latest measured frame skipped, with why.
+    pub fn skipped_now(&self) -> &[(&'static str, &'static str)] {
+        self.latest_measured().map_or(&[], |s| s.gpu.skipped())
     }
 
     /// Every span the history's frames recorded, in recording order.
@@ -318,6 +366,58 @@ mod tests {
         };
         assert_eq!(stacked(&untimed, &names), [Some(0.5), None, None]);
         assert_eq!(untimed.gpu.total_ms(), None);
+    }
+
+    /// The shadow maps of a still scene: a frame that skips them has no point on their line
+    /// (not one lying on the line below, as a pass costing nothing would), and the lines
+    /// above stack on what ran.
+    #[test]
+    fn a_skipped_span_has_no_point_and_no_share_of_the_total() {
+        let names = ["shadow", "ssao", "scene"];
+        let mut gpu = spans(&[("ssao", Some(1.25)), ("scene", Some(2.0))]);
+        gpu.skip("shadow", "nothing moved");
+        let still = FrameSample {
+            gpu,
+            ..sample(1.0, 16.0)
+        };
+        assert_eq!(stacked(&still, &names), [None, Some(1.25), Some(3.25)]);
+        assert_eq!(still.gpu.total_ms(), Some(3.25));
+        assert_eq!(still.gpu.get("shadow"), None);
+        assert_eq!(still.gpu.skipped_reason("shadow"), Some("nothing moved"));
+        assert_eq!(still.gpu.skipped_reason("ssao"), None);
+
+        let mut h = FrameHistory::default();
+        h.push(FrameSample {
+            gpu: spans(&[
+                ("shadow", Some(0.5)),
+                ("ssao", Some(1.25)),
+                ("scene", Some(2.0)),
+            ]),
+            ..sample(0.5, 16.0)
+        });
+        h.push(still);
+        assert_eq!(h.span_skipped("shadow"), Some("nothing moved"));
+        assert!(!h.span_is_current("shadow"));
+        assert_eq!(h.skipped_now(), [("shadow", "nothing moved")]);
+        let series = h.stacked_series(1.0);
+        assert_eq!(series[0].name, "shadow");
+        assert_eq!(
+            series[0].points,
+            [[-0.5, 0.5]],
+            "only the frame that drew them"
+        );
+        assert_eq!(series[2].points, [[-0.5, 3.75], [0.0, 3.25]]);
+        // Ten seconds of still frames: no shadow line at all.
+        let mut h = FrameHistory::default();
+        h.push(still);
+        assert_eq!(
+            h.stacked_series(1.0)
+                .iter()
+                .map(|s| s.name)
+                .collect::<Vec<_>>(),
+            ["ssao", "scene"]
+        );
+        assert_eq!(h.skipped_now(), [("shadow", "nothing moved")]);
     }
 
     #[test]

@@ -95,8 +95,20 @@ fn colour(i: usize) -> Color32 {
     egui::ecolor::Hsva::new(hue, 0.85, 0.75, 1.0).into()
 }
 
+/// What a line's "now" column says.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Now {
+    /// It ran in the latest measured frame: its time.
+    Ran,
+    /// The latest frame skipped its passes, their earlier result holding: why.
+    Skipped(&'static str),
+    /// It did not run (turned off, another scene).
+    Stopped,
+}
+
 /// One row per line: its colour, its name, and its time now, mean and 1% worst over the
-/// history. A span that did not run in the latest measured frame reads "stopped" now.
+/// history. A span that did not run in the latest measured frame reads "stopped" now, one it
+/// skipped "skipped" (with why); a skipped span with no line in the history gets a row too.
 fn readouts(
     ui: &mut Ui,
     history: &FrameHistory,
@@ -119,12 +131,17 @@ fn readouts(
                 ui.label(header).on_hover_text(tip);
             }
             ui.end_row();
-            row(ui, 0, CPU_LINE, history.cpu_stats(), true);
+            row(ui, 0, CPU_LINE, history.cpu_stats(), Now::Ran);
             for (i, line) in series.iter().enumerate() {
                 let plus = if i == 0 { "" } else { "+ " };
                 let name = format!("{plus}{} (GPU)", line.name);
-                let current = history.span_is_current(line.name);
-                row(ui, i + 1, &name, history.span_stats(line.name), current);
+                let now = now_of(history, line.name);
+                row(ui, i + 1, &name, history.span_stats(line.name), now);
+            }
+            for &(name, reason) in history.skipped_now() {
+                if !series.iter().any(|s| s.name == name) {
+                    skipped_row(ui, name, reason);
+                }
             }
         });
     if series.is_empty() {
@@ -132,7 +149,34 @@ fn readouts(
     }
 }
 
-fn row(ui: &mut Ui, index: usize, name: &str, stats: Option<Stats>, current: bool) {
+fn now_of(history: &FrameHistory, name: &str) -> Now {
+    if history.span_is_current(name) {
+        Now::Ran
+    } else if let Some(reason) = history.span_skipped(name) {
+        Now::Skipped(reason)
+    } else {
+        Now::Stopped
+    }
+}
+
+/// "skipped (nothing moved)", with what it means on hover.
+fn skipped_label(ui: &mut Ui, reason: &str) {
+    ui.weak(format!("skipped ({reason})")).on_hover_text(
+        "The latest frame did not draw this pass: what it drew before still holds, so it cost \
+         nothing and has no point on the plot. Its line shows the frames that drew it.",
+    );
+}
+
+/// A span skipped now that has no line (every frame of the history skipped it).
+fn skipped_row(ui: &mut Ui, name: &str, reason: &str) {
+    ui.label(format!("{name} (GPU)"));
+    skipped_label(ui, reason);
+    ui.label("");
+    ui.label("");
+    ui.end_row();
+}
+
+fn row(ui: &mut Ui, index: usize, name: &str, stats: Option<Stats>, now: Now) {
     ui.horizontal(|ui| {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
         ui.painter().rect_filled(rect, 2.0, colour(index));
@@ -143,12 +187,16 @@ fn row(ui: &mut Ui, index: usize, name: &str, stats: Option<Stats>, current: boo
         ui.end_row();
         return;
     };
-    if current {
-        ui.label(format_ms(f64::from(stats.current)));
-    } else {
-        ui.weak("stopped").on_hover_text(
-            "This pass did not run in the latest frame; its line shows when it did.",
-        );
+    match now {
+        Now::Ran => {
+            ui.label(format_ms(f64::from(stats.current)));
+        }
+        Now::Skipped(reason) => skipped_label(ui, reason),
+        Now::Stopped => {
+            ui.weak("stopped").on_hover_text(
+                "This pass did not run in the latest frame; its line shows when it did.",
+            );
+        }
     }
     ui.label(format_ms(f64::from(stats.mean)));
     ui.label(format_ms(f64::from(stats.worst_1_percent)));

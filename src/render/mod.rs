@@ -59,13 +59,13 @@ pub use readback::{read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
 pub use shaders::{ShaderReload, ShaderSet};
 pub use shadow::{
-    LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightLayers, ShadowLightUniform, ShadowMapView,
-    ShadowUniforms,
+    CasterSet, LayerUniforms, MAX_SHADOW_LAYERS, ShadowDepthPass, ShadowLightLayers,
+    ShadowLightUniform, ShadowMapView, ShadowUniforms,
 };
 pub use specialised::{CAPACITY as SPECIALISED_CAPACITY, SpecialisedStats};
 pub use timing::{
     GpuSpan, GpuTime, MAX_TIMED_PASSES, MEASUREMENT_RING, MeasurementId, MeasurementSupport,
-    PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN,
+    PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN, SkippedSpan,
 };
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use wireframe::WireframeKind;

@@ -2,7 +2,7 @@
 //! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), and the
-//! shadow-map preview pass.
+//! shadow-map preview pass; and the maps drawn only when they change (`shadow_cache`).
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -10,6 +10,7 @@ mod common;
 mod gpu_shadows;
 mod gpu_ssao;
 mod shadow_agreement;
+mod shadow_cache;
 mod shadow_preview;
 mod ssao_agreement;
 mod teapot_shadow;

@@ -70,7 +70,7 @@ impl ViewportResources {
     /// Keeps a measurement of one of the viewport's passes as the latest.
     pub fn record(&mut self, measurement: &PassMeasurement) {
         self.measured = ViewportMeasurement {
-            spans: SpanTimes::of(&measurement.spans),
+            spans: SpanTimes::of_measurement(measurement),
             counts: measurement.stats.counts(),
             fresh: true,
         };

@@ -250,6 +250,7 @@ mod tests {
             id: MeasurementId(0),
             mode: ShadingModel::Phong.into(),
             spans: vec![span(SCENE_SPAN, 2_000_000, 1), span("tonemap", 250_000, 1)],
+            skipped: Vec::new(),
             stats: PipelineStats::Unsupported {
                 adapter: "Test (Vulkan)".into(),
             },

@@ -42,6 +42,14 @@ pub(crate) enum Objects {
     Casters,
 }
 
+impl Draw {
+    /// Its object slot: for a scene object, its index in `scene.objects` (they come first, in
+    /// order), which the shadow maps' culling names casters by.
+    pub fn slot(&self) -> usize {
+        self.slot as usize
+    }
+}
+
 impl Objects {
     fn wants(self, draw: &Draw) -> bool {
         match self {

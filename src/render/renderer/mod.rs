@@ -28,7 +28,7 @@ use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, Specialisation};
 use super::frame::SceneGeometry;
 use super::pipelines::{Pipelines, scene_layout};
-use super::shadow::ShadowMapView;
+use super::shadow::{ShadowDepthPass, ShadowMapView};
 use super::specialised::{SpecialisedPipelines, SpecialisedStats};
 use super::timing::GpuMeasurements;
 use super::wireframe::WireframeKind;
@@ -222,6 +222,25 @@ impl Renderer {
     /// shadow-map panel shows a layer; the window draws the frusta). `None` with shadows off.
     pub fn shadow_map(&self) -> Option<ShadowMapView<'_>> {
         self.features.shadows.map_view()
+    }
+
+    /// The shadow-map depth passes of the prepared frame (drawn when it is recorded): the
+    /// layers whose contents change — a moved light's, the ones a moved caster was or is in,
+    /// all after a shadow setting changes — each with the casters that meet its frustum.
+    /// Empty for a still scene, whose maps are kept from the frame that drew them.
+    pub fn shadow_passes(&self) -> &[ShadowDepthPass] {
+        self.features.shadows.depth_passes()
+    }
+
+    /// Shadow-map depth passes recorded since start-up.
+    pub fn shadow_passes_drawn(&self) -> u64 {
+        self.features.shadows.passes_drawn()
+    }
+
+    /// Has the next prepared frame draw every shadow-map layer, though nothing changed: to
+    /// measure what the maps cost to draw.
+    pub fn redraw_shadow_maps(&self) {
+        self.features.shadows.redraw_all();
     }
 
     /// Depth pipelines the shadow maps have built so far (one per cull mode used).

@@ -1,23 +1,30 @@
-//! GPU shadow maps: per frame, the depth of the casting objects seen from each casting light
-//! (one layer for a directional or spot light, six for a point light), drawn before the scene
-//! pass into one texture array, and the group 2 bind group through which the lit pass
-//! compares with it (shaders/shadow.wgsl).
+//! GPU shadow maps: the depth of the casting objects seen from each casting light (one layer
+//! for a directional or spot light, six for a point light), drawn before the scene pass into
+//! one texture array, and the group 2 bind group through which the lit pass compares with it
+//! (shaders/shadow.wgsl). A layer is drawn only when what it would hold changes, with only the
+//! casters that meet its frustum: a still scene draws no depth pass.
 //!
 //! - [`storage`]: the map array, its views and the group 2 bind group;
 //! - [`depth_pass`]: the depth pipelines, one per cull mode, built when first needed;
+//! - [`cache`]: each layer's key, and which layers hold what the frame needs;
+//! - [`culling`]: the casters that meet a layer's frustum;
 //! - [`uniforms`]: the structs the lit and depth shaders read.
 //!
-//! A [`Feature`]: its depth passes run in [`Stage::Pre`], once per prepared frame; its group
-//! ([`SceneGroup::Shadows`]) is read by the lit models in the scene pass.
+//! A [`Feature`]: its depth passes run in [`Stage::Pre`], once per prepared frame (a frame
+//! that draws none says so to the span recorder: "shadow" skipped, not a pass of no cost); its
+//! group ([`SceneGroup::Shadows`]) is read by the lit models in the scene pass.
 //!
 //! Nothing is created in a steady frame: the maps are made again only when the resolution or
 //! the layer count changes (in prepare), a depth pipeline the first time its cull mode is used;
 //! bias and kernel are uniforms.
 
+mod cache;
+mod culling;
 mod depth_pass;
 mod storage;
 mod uniforms;
 
+pub use culling::CasterSet;
 pub use uniforms::{LayerUniforms, MAX_SHADOW_LAYERS, ShadowLightUniform, ShadowUniforms};
 
 use super::core::Creator;
@@ -28,6 +35,7 @@ use super::shaders::{Module, ShaderSource};
 use super::timing::SpanRecorder;
 use crate::render::error::RenderError;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
+use cache::LayerCache;
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
 
@@ -68,11 +76,25 @@ impl ShadowMapView<'_> {
     }
 }
 
-/// One depth pass of the frame: which layer, at which layer-uniform offset.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct ShadowPass {
+/// Why a frame draws no depth pass, as the frame-time plot says it.
+const SKIPPED: &str = "nothing moved";
+
+/// One depth pass of the prepared frame: a layer whose contents change, and the casters drawn
+/// into it (those whose box meets its frustum).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowDepthPass {
+    /// Its light's index in `scene.lights`.
+    pub light: usize,
+    /// Its layer in the map array.
     pub layer: u32,
-    pub offset: u32,
+    /// Which of its light's views: 0, or a point light's face in `CUBE_FACES` order.
+    pub view: usize,
+    /// The objects it draws, by index in `scene.objects`.
+    pub casters: CasterSet,
+    /// Its layer uniforms' offset in the layer buffer.
+    offset: u32,
+    /// What the layer holds once it is drawn ([`cache`]).
+    key: u64,
 }
 
 pub(crate) struct Shadows {
@@ -89,7 +111,9 @@ pub(crate) struct Shadows {
     /// Reused every frame.
     layer_bytes: Vec<u8>,
     lights: Vec<ShadowLightLayers>,
-    passes: Vec<ShadowPass>,
+    /// The layers this frame draws (those whose key changed).
+    passes: Vec<ShadowDepthPass>,
+    cache: LayerCache,
     cull: ShadowCull,
     active: bool,
 }
@@ -140,6 +164,7 @@ impl Shadows {
             layer_bytes: Vec::with_capacity(LAYER_SLOT_SIZE as usize * MAX_SHADOW_LAYERS),
             lights: Vec::new(),
             passes: Vec::with_capacity(MAX_SHADOW_LAYERS),
+            cache: LayerCache::new(),
             cull: ShadowCull::default(),
             active: false,
         }
@@ -214,21 +239,31 @@ impl Shadows {
         self.depth.ensure(creator, settings.cull);
         self.cull = settings.cull;
 
+        // Every layer's uniforms are written (a few kilobytes), each at its layer's slot; only
+        // the layers whose key changed are drawn.
+        self.cache.gather_casters(scene);
         self.layer_bytes.clear();
         for light in &self.lights {
             for (k, view) in light.views.iter().enumerate() {
-                let slot = self.passes.len();
+                let layer = light.first_layer + k as u32;
                 self.layer_bytes
                     .extend_from_slice(bytemuck::bytes_of(&LayerUniforms::from(view)));
                 self.layer_bytes
-                    .resize((slot + 1) * LAYER_SLOT_SIZE as usize, 0);
-                self.passes.push(ShadowPass {
-                    layer: light.first_layer + k as u32,
-                    offset: (slot as u64 * LAYER_SLOT_SIZE) as u32,
-                });
+                    .resize((layer as usize + 1) * LAYER_SLOT_SIZE as usize, 0);
+                let (casters, key) = self.cache.layer(view, settings.resolution, settings.cull);
+                if !self.cache.holds(layer, key) {
+                    self.passes.push(ShadowDepthPass {
+                        light: light.light,
+                        layer,
+                        view: k,
+                        casters,
+                        offset: (u64::from(layer) * LAYER_SLOT_SIZE) as u32,
+                        key,
+                    });
+                }
             }
         }
-        if !self.layer_bytes.is_empty() {
+        if !self.passes.is_empty() {
             queue.write_buffer(&self.layer_buffer, 0, &self.layer_bytes);
         }
         self.uniforms.constant_bias = settings.constant_bias;
@@ -256,6 +291,8 @@ impl Shadows {
         }
         // The old array goes first, so the two never hold memory together.
         self.maps = None;
+        // The new array holds nothing yet: every layer is drawn.
+        self.cache.forget();
         let maps = MapStorage::new(
             creator,
             &self.layout,
@@ -276,9 +313,19 @@ impl Shadows {
         }
     }
 
-    /// This frame's depth passes (none with shadows off).
-    pub fn depth_passes(&self) -> &[ShadowPass] {
+    /// This frame's depth passes: the layers whose contents change (none with shadows off).
+    pub fn depth_passes(&self) -> &[ShadowDepthPass] {
         if self.active { &self.passes } else { &[] }
+    }
+
+    /// Depth passes recorded since start-up.
+    pub fn passes_drawn(&self) -> u64 {
+        self.cache.passes_drawn()
+    }
+
+    /// Every layer drawn again by the next frame, whether or not anything changed.
+    pub fn redraw_all(&self) {
+        self.cache.forget();
     }
 
     /// Begins `pass`'s depth pass, cleared to the far plane, with its pipeline and groups 0 and
@@ -286,7 +333,7 @@ impl Shadows {
     fn begin_pass<'e, 's: 'e>(
         &'e self,
         encoder: &'e mut wgpu::CommandEncoder,
-        pass: ShadowPass,
+        pass: &ShadowDepthPass,
         geometry: &SceneGeometry,
         spans: &mut SpanRecorder<'s>,
     ) -> Option<wgpu::RenderPass<'e>> {
@@ -316,26 +363,34 @@ impl Shadows {
         Some(render_pass)
     }
 
-    /// Records every depth pass of the frame: the casting objects, drawn into each layer, each
-    /// pass timed as the span `shadow`.
+    /// Records the frame's depth passes: each changed layer, cleared, with the casters that
+    /// meet its frustum, timed as the span `shadow`; with the maps on and no layer to draw,
+    /// the span is recorded as skipped.
     fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         view: &View<'_>,
         spans: &mut SpanRecorder<'_>,
     ) {
-        for &pass in self.depth_passes() {
+        if self.active && self.passes.is_empty() {
+            spans.skip("shadow", SKIPPED);
+        }
+        for pass in self.depth_passes() {
             let Some(mut render_pass) = self.begin_pass(encoder, pass, view.geometry, spans) else {
                 continue;
             };
-            for (draw, mesh) in view.geometry.draws(Objects::Casters) {
+            let casters = view.geometry.draws(Objects::Casters);
+            for (draw, mesh) in casters.filter(|(d, _)| pass.casters.contains(d.slot())) {
                 view.geometry.bind_object(&mut render_pass, draw);
                 draw_mesh(&mut render_pass, draw, mesh);
             }
+            drop(render_pass);
+            self.cache.mark_drawn(pass.layer, pass.key);
         }
     }
 
-    /// The maps drawn this frame and the views of each casting light; `None` with shadows off.
+    /// The maps as this frame reads them (each layer drawn by this frame or an earlier one with
+    /// the same key) and the views of each casting light; `None` with shadows off.
     pub fn map_view(&self) -> Option<ShadowMapView<'_>> {
         let maps = self.maps.as_ref().filter(|_| self.active)?;
         Some(ShadowMapView {
@@ -405,6 +460,8 @@ impl Feature for Shadows {
         source: &ShaderSource,
     ) -> Result<(), String> {
         self.depth.rebuild(creator, source);
+        // Drawn by the old shader: drawn again with the new one.
+        self.cache.forget();
         Ok(())
     }
 }

@@ -87,6 +87,16 @@ pub struct GpuSpan {
     pub passes: u32,
 }
 
+/// A pass a measured frame left out because its result from an earlier frame still holds (the
+/// shadow maps of a still scene): shown as skipped, never as a pass that cost nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SkippedSpan {
+    /// The span it would have been timed under, e.g. "shadow".
+    pub name: &'static str,
+    /// Why, for people: "nothing moved".
+    pub reason: &'static str,
+}
+
 /// Pipeline statistics of the scene pass (all draws in it).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PipelineCounts {
@@ -128,6 +138,9 @@ pub struct PassMeasurement {
     /// Every span the frame recorded, in the order of each one's first pass. A pass that did
     /// not run has no span (never a zero time).
     pub spans: Vec<GpuSpan>,
+    /// The spans whose passes the frame skipped, their earlier result still holding; none of
+    /// them is in `spans`.
+    pub skipped: Vec<SkippedSpan>,
     /// The scene pass alone.
     pub stats: PipelineStats,
 }
@@ -136,6 +149,14 @@ impl PassMeasurement {
     /// The span called `name`, if any pass of that name ran.
     pub fn span(&self, name: &str) -> Option<&GpuSpan> {
         self.spans.iter().find(|s| s.name == name)
+    }
+
+    /// Why the frame skipped span `name`'s passes, if it did.
+    pub fn skipped(&self, name: &str) -> Option<&'static str> {
+        self.skipped
+            .iter()
+            .find(|s| s.name == name)
+            .map(|s| s.reason)
     }
 
     /// The scene pass's time: `None` only where it did not run.

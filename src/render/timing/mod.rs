@@ -4,7 +4,9 @@
 //! timestamp writes by name: `spans.pass("shadow")`. A frame's result is a [`PassMeasurement`]
 //! holding a list of [`GpuSpan`]s in the order they were first recorded; passes of the same
 //! name in one frame are summed and counted. So a new timed pass is one call where it is
-//! recorded, and no measurement, plot or bench code changes.
+//! recorded, and no measurement, plot or bench code changes. A pass left out because its
+//! earlier result still holds (the shadow maps of a still scene) is reported as skipped
+//! (`spans.skip("shadow", "nothing moved")`, [`SkippedSpan`]), not as a span of no cost.
 //!
 //! - `measurement`: the result's types ([`PassMeasurement`], [`GpuSpan`], [`GpuTime`], …);
 //! - `spans`: the recorder and the per-frame log of which pass wrote which timestamps;
@@ -21,7 +23,7 @@ mod spans;
 
 pub use measurement::{
     GpuSpan, GpuTime, MeasurementId, MeasurementSupport, PassMeasurement, PassTimestamps,
-    PipelineCounts, PipelineStats, SCENE_SPAN,
+    PipelineCounts, PipelineStats, SCENE_SPAN, SkippedSpan,
 };
 pub(crate) use ring::GpuMeasurements;
 pub use ring::MEASUREMENT_RING;

@@ -200,6 +200,7 @@ impl GpuMeasurements {
                 id,
                 mode,
                 spans: log.results(None, &adapter),
+                skipped: log.skipped(),
                 stats: PipelineStats::Unsupported { adapter },
             };
             self.push_ready(result);
@@ -313,6 +314,7 @@ impl GpuMeasurements {
             id,
             mode,
             spans: log.results(timestamps, &self.support.adapter),
+            skipped: log.skipped(),
             stats,
         })
     }

@@ -4,13 +4,15 @@
 //! written queries stay contiguous (one resolve from 0 takes exactly them) and a pair's index
 //! says which span it belongs to. The log is fixed-size: recording allocates nothing.
 
-use super::measurement::{GpuSpan, GpuTime, PassTimestamps};
+use super::measurement::{GpuSpan, GpuTime, PassTimestamps, SkippedSpan};
 
 /// Timed passes (begin/end timestamp pairs) one measured frame can hold. A pass beyond them is
 /// counted but not timed, and its span says so ([`super::GpuTime::OverCapacity`]).
 pub const MAX_TIMED_PASSES: u32 = 64;
 /// Distinct span names one frame can hold; a pass under a further name is not recorded.
 const MAX_SPANS: usize = 16;
+/// Skipped spans one frame can hold; a further one is not recorded.
+const MAX_SKIPPED: usize = 4;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct SpanEntry {
@@ -34,6 +36,8 @@ pub(crate) struct SpanLog {
     /// `pair_span[k]`: the index in `spans` of the pass that wrote pair k (queries 2k, 2k + 1).
     pair_span: [u8; MAX_TIMED_PASSES as usize],
     pairs: u32,
+    skipped: [SkippedSpan; MAX_SKIPPED],
+    skipped_count: usize,
 }
 
 impl SpanLog {
@@ -43,7 +47,34 @@ impl SpanLog {
             span_count: 0,
             pair_span: [0; MAX_TIMED_PASSES as usize],
             pairs: 0,
+            skipped: [SkippedSpan {
+                name: "",
+                reason: "",
+            }; MAX_SKIPPED],
+            skipped_count: 0,
         }
+    }
+
+    /// Notes that span `name`'s passes were left out, for `reason`: once per name, and not
+    /// for a name some pass of this frame ran under.
+    fn skip(&mut self, name: &'static str, reason: &'static str) {
+        let known = self.spans().iter().any(|s| s.name == name)
+            || self.skipped[..self.skipped_count]
+                .iter()
+                .any(|s| s.name == name);
+        if !known && self.skipped_count < MAX_SKIPPED {
+            self.skipped[self.skipped_count] = SkippedSpan { name, reason };
+            self.skipped_count += 1;
+        }
+    }
+
+    /// The spans the frame skipped, in the order they were noted; none that also ran.
+    pub(super) fn skipped(&self) -> Vec<SkippedSpan> {
+        self.skipped[..self.skipped_count]
+            .iter()
+            .filter(|s| !self.spans().iter().any(|r| r.name == s.name))
+            .copied()
+            .collect()
     }
 
     /// Counts one pass of `name`; its index in `spans`, or `None` when the names are full.
@@ -171,6 +202,14 @@ impl<'a> SpanRecorder<'a> {
         })
     }
 
+    /// Notes that this frame leaves out span `name`'s passes because their earlier result still
+    /// holds (`reason`, e.g. "nothing moved"): reported as skipped, not as a pass of no cost.
+    pub fn skip(&mut self, name: &'static str, reason: &'static str) {
+        if let Some(log) = self.log.as_mut() {
+            log.skip(name, reason);
+        }
+    }
+
     /// The pipeline-statistics query (index 0) for the scene pass: given once per frame, since
     /// the slot holds one query; `None` when unmeasured or unsupported.
     pub fn statistics(&mut self) -> Option<&'a wgpu::QuerySet> {
@@ -196,6 +235,31 @@ mod tests {
         }
         let spans: Vec<(&str, u32)> = log.spans().iter().map(|s| (s.name, s.passes)).collect();
         assert_eq!(spans, [("shadow", 3), ("ssao", 2), ("scene", 1)]);
+    }
+
+    #[test]
+    fn a_skipped_span_is_reported_once_and_never_beside_a_pass_of_its_name() {
+        let mut recorder = SpanRecorder::new(None, None);
+        recorder.skip("shadow", "nothing moved");
+        recorder.skip("shadow", "nothing moved");
+        recorder.skip("tonemap", "same exposure");
+        assert!(recorder.pass("tonemap").is_none(), "no timestamps here");
+        assert!(recorder.pass("scene").is_none());
+        let log = recorder.into_log().expect("a measured frame's log");
+        let skipped = log.skipped();
+        assert_eq!(
+            skipped,
+            [SkippedSpan {
+                name: "shadow",
+                reason: "nothing moved"
+            }],
+            "tonemap ran after all"
+        );
+        let names: Vec<&str> = log.results(None, "Test").iter().map(|s| s.name).collect();
+        assert_eq!(names, ["tonemap", "scene"], "a skipped span has no span");
+        let mut off = SpanRecorder::off();
+        off.skip("shadow", "nothing moved");
+        assert!(off.into_log().is_none());
     }
 
     #[test]
