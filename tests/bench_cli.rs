@@ -181,9 +181,10 @@ fn the_table_names_the_adapter_and_csv_goes_to_a_file() {
 }
 
 /// `bench --quick --json` times the shadow and AO passes on their own: per shadows.ron case,
-/// the settings it was drawn with, the depth passes (six per point light, one per directional
-/// or spot light) and their GPU time, and the SSAO passes' GPU time; null where a pass did not
-/// run or cannot be timed, never 0.
+/// the settings it was drawn with, the depth passes and their GPU time, and the SSAO passes'
+/// GPU time; null where a pass did not run or cannot be timed, never 0. The cases' camera and
+/// lights stand still, so their shadow maps are drawn once, in a warm-up frame, and the
+/// measured frames skip them (issue 25): no shadow passes, no shadow time.
 #[test]
 fn quick_json_times_the_shadow_and_ao_passes() {
     let output = shadelab(&[
@@ -201,9 +202,6 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         assert_eq!(found.len(), SHADOW_CASE_MODELS.len(), "{scene}: {report:#}");
         found
     };
-    // A point, a directional and a spot light, all casting.
-    let passes = 6 + 1 + 1;
-
     for r in of("shadows.ron off") {
         assert_eq!(r["shadow_technique"], "off", "{r}");
         assert_eq!(r["ao_technique"], "off", "{r}");
@@ -219,19 +217,20 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         assert_eq!(r["shadow_resolution"], 1024, "{r}");
         assert_eq!(r["shadow_kernel"], "hard", "{r}");
         assert_eq!(r["ao_technique"], "off", "{r}");
-        assert_eq!(r["passes"]["shadow"], passes, "{r}");
-        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
-        if timestamps {
-            assert!(r["gpu_ms"]["shadow"].as_f64() > Some(0.0), "{r}");
-        }
+        // The camera and the lights stand still: the maps drawn in the case's first frame
+        // hold, so the measured frames draw no depth pass (issue 25) and report no shadow
+        // time, never 0.
+        assert!(r["passes"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
         assert!(r["gpu_ms"]["ssao"].is_null(), "{r}");
     }
     for r in of("shadows.ron map 2048 5x5 ssao") {
         assert_eq!(r["shadow_resolution"], 2048, "{r}");
         assert_eq!(r["shadow_kernel"], "5x5", "{r}");
         assert_eq!(r["ao_technique"], "ssao", "{r}");
-        assert_eq!(r["passes"]["shadow"], passes, "{r}");
-        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
+        // A new resolution: drawn once, in the case's first frame, then held.
+        assert!(r["passes"]["shadow"].is_null(), "{r}");
+        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
         // The unlit baseline never runs AO; the lit models do (three passes: the pre-pass,
         // SSAO and the blur), timed where the device has timestamps.
         let lit = r["model"] != "unlit-baseline";

@@ -118,7 +118,7 @@ mod tests {
         for kind in kinds {
             let (lo, hi) = kind.local_bounds();
             for v in kind.generate().vertices {
-                let p = Vec3::from(v.position);
+                let p = v.position;
                 assert!(
                     p.cmpge(lo - 1e-5).all() && p.cmple(hi + 1e-5).all(),
                     "{kind:?}: {p} outside {lo}..{hi}"
