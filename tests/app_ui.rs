@@ -559,38 +559,3 @@ fn split_view_divider_drag_moves_the_split_in_the_picture() {
     );
     assert_eq!(left, 0, "pixels left of both dividers changed");
 }
-
-/// Shadow maps on and nothing moving: after the frame that drew them, the viewport's frames
-/// skip the depth passes, and the plot and the status bar say so rather than showing a pass
-/// of no cost (issue 25).
-#[test]
-fn a_still_scene_s_shadow_maps_read_skipped_in_the_plot_and_status_bar() {
-    let mut harness = measuring_harness();
-    if !has_timestamps(&harness) {
-        eprintln!("skipped: this adapter has no timestamp queries");
-        return;
-    }
-    harness.state_mut().state.scene.settings.shadows.technique =
-        shadelab::scene::ShadowTechnique::Map;
-    let skipped = |h: &Harness<'_, ShadelabApp>| h.state().history().span_skipped("shadow");
-    for _ in 0..30 {
-        harness.step();
-        harness.render().expect("render");
-        if skipped(&harness).is_some() {
-            break;
-        }
-    }
-    assert_eq!(skipped(&harness), Some("nothing moved"));
-    let history = harness.state().history();
-    assert!(
-        history.samples().any(|s| s.gpu.get("shadow").is_some()),
-        "the first frame drew the maps, timed"
-    );
-    let latest = history.latest_measured().expect("a measured frame");
-    assert_eq!(latest.gpu.get("shadow"), None, "no time for a skipped pass");
-    harness.state_mut().state.show_plot = true;
-    harness.step();
-    harness.render().expect("render");
-    harness.get_by_label("skipped (nothing moved)");
-    harness.get_by_label_contains("(shadow skipped)");
-}

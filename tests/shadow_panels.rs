@@ -1,5 +1,6 @@
 //! The Shadows and Ambient occlusion sections, the per-light and per-object switches, the new
-//! term views and the Shadow map window, driven through the real window with egui_kittest.
+//! term views and the Shadow map window, driven through the real window with egui_kittest; and
+//! a still scene's shadow maps reading "skipped" in the frame-time plot and the status bar.
 
 mod common;
 
@@ -193,4 +194,66 @@ fn the_help_explains_shadows_and_ambient_occlusion() {
     harness.run_steps(2);
     harness.get_by_label_contains("peter-panning");
     harness.get_by_label_contains("hidden behind the first surface");
+}
+
+/// The app with a fresh scene on a device with the adapter's timestamp queries (the default
+/// kittest device asks for none), so the viewport's frames are timed.
+fn measuring_explorer() -> Harness<'static, ShadelabApp> {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
+        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
+            label: Some("shadow_panels::measuring_device"),
+            required_features: adapter.features() & shadelab::render::optional_features(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        });
+    }
+    let options = shadelab::app::AppOptions {
+        reset: true,
+        ..shadelab::app::AppOptions::default()
+    };
+    let builder = Harness::builder()
+        .with_step_dt(common::explorer::STEP)
+        .wgpu_setup(setup);
+    let mut harness = common::explorer::explorer_on(builder, options);
+    harness.run_steps(2);
+    harness
+}
+
+/// Shadow maps on and nothing moving: after the frame that drew them, the viewport's frames
+/// skip the depth passes, and the plot and the status bar say so rather than showing a pass
+/// of no cost (issue 25).
+#[test]
+fn a_still_scene_s_shadow_maps_read_skipped_in_the_plot_and_status_bar() {
+    let mut harness = measuring_explorer();
+    let timestamps = harness
+        .state()
+        .device()
+        .is_some_and(|d| d.features().contains(wgpu::Features::TIMESTAMP_QUERY));
+    if !timestamps {
+        eprintln!("skipped: this adapter has no timestamp queries");
+        return;
+    }
+    harness.state_mut().state.scene.settings.shadows.technique = ShadowTechnique::Map;
+    let skipped = |h: &Harness<'_, ShadelabApp>| h.state().history().span_skipped("shadow");
+    for _ in 0..30 {
+        harness.step();
+        harness.render().expect("render");
+        if skipped(&harness).is_some() {
+            break;
+        }
+    }
+    assert_eq!(skipped(&harness), Some("nothing moved"));
+    let history = harness.state().history();
+    assert!(
+        history.samples().any(|s| s.gpu.get("shadow").is_some()),
+        "the first frame drew the maps, timed"
+    );
+    let latest = history.latest_measured().expect("a measured frame");
+    assert_eq!(latest.gpu.get("shadow"), None, "no time for a skipped pass");
+    harness.state_mut().state.show_plot = true;
+    harness.step();
+    harness.render().expect("render");
+    harness.get_by_label("skipped (nothing moved)");
+    harness.get_by_label_contains("(shadow skipped)");
 }
