@@ -7,8 +7,9 @@
 // and its evaluation's entry points (evaluation/*.wgsl: `vs_main`, `fs_main`), as its row in
 // src/shading/model.rs names them. A module with output.wgsl ends with the draw part,
 // generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
-// `draw_energy_normalised` and, for lit models, `each_light`; read from the frame uniforms in
-// the generic pipeline, written in as constants in a specialised one. Nothing here calls the
+// `draw_energy_normalised`, `draw_shadows`, `draw_ambient_occlusion` and, for lit models,
+// `each_light`; read from the frame uniforms (or left to the features' own uniforms) in the
+// generic pipeline, written in as constants in a specialised one. Nothing here calls the
 // draw part, so a depth or AO pass composes common.wgsl without one.
 // The layouts here mirror src/render/uniforms.rs; a test reflects them with naga.
 

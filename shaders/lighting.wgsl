@@ -97,20 +97,27 @@ fn no_terms() -> Terms {
 // count where N·L > 0, so a face turned away from a light gets none of its highlight. Both are
 // scaled by the light's shadow visibility V (shadow.wgsl); the ambient is light from
 // everywhere, so no shadow touches it. `diffuse_factor` and `specular_lobe` are the model's
-// diffuse form and lobe.
+// diffuse form and lobe. Where the draw part says shadows are off (`draw_shadows()`, a
+// constant in a specialised pipeline) V = 1 and no shadow code is compiled: on llvmpipe the
+// lookup's branches cost per fragment even when its uniforms say off.
 fn add_light(terms: Terms, i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) -> Terms {
     let inc = incidence(i, kind, p);
     let l = inc.l;
     let n_dot_l = dot(n, l);
     var sum = terms;
-    sum.ambient += inc.factor * object.ambient.rgb * frame.lights[i].ambient.rgb;
-    let visibility = shadow_visibility(i, kind, p, n, l);
+    // Products of uniforms are bracketed: the compiler may not reassociate floats, so this
+    // leaves one vector multiply per fragment instead of two.
+    sum.ambient += inc.factor * (object.ambient.rgb * frame.lights[i].ambient.rgb);
+    var visibility = 1.0;
+    if draw_shadows() {
+        visibility = shadow_visibility(i, kind, p, n, l);
+    }
     if n_dot_l > 0.0 {
         let lit = inc.factor * visibility;
-        sum.diffuse += lit * diffuse_factor(n_dot_l) * object.diffuse.rgb * frame.lights[i].diffuse.rgb;
+        sum.diffuse += (lit * diffuse_factor(n_dot_l)) * (object.diffuse.rgb * frame.lights[i].diffuse.rgb);
         sum.specular += lit * specular_lobe(n, l, v) * frame.lights[i].specular.rgb;
     }
-    if light_casts(i) {
+    if draw_shadows() && light_casts(i) {
         sum.visibility_sum += visibility;
         sum.visibility_count += 1.0;
     }

@@ -10,7 +10,10 @@ use glam::Vec3;
 use shadelab::render::{
     DrawMode, FramePlan, RenderTarget, Renderer, Specialisation, SpecialisedStats,
 };
-use shadelab::scene::{Light, LightKind, MAX_LIGHTS, OutputMode, Scene, TermView};
+use shadelab::scene::{
+    AoTechnique, Light, LightKind, MAX_LIGHTS, OutputMode, Scene, ShadowTechnique, TermView,
+    load_scene_file,
+};
 use shadelab::shading::ShadingModel;
 
 const WAIT: Duration = Duration::from_secs(120);
@@ -220,5 +223,93 @@ fn a_live_shader_edit_rebuilds_the_specialised_pipelines_from_the_new_source() {
             (i32::from(a) - want).abs() <= 2,
             "the specialised pipeline draws the edited lobe: {b} → {a}, want {want}"
         );
+    }
+}
+
+/// `scene` with shadow maps and SSAO each on or off.
+fn with_effects(scene: &Scene, shadows: bool, ao: bool) -> Scene {
+    let mut scene = scene.clone();
+    scene.settings.shadows.technique = if shadows {
+        ShadowTechnique::Map
+    } else {
+        ShadowTechnique::Off
+    };
+    scene.settings.ambient_occlusion.technique = if ao {
+        AoTechnique::Ssao
+    } else {
+        AoTechnique::Off
+    };
+    scene
+}
+
+/// Pixels whose channels differ by more than `tolerance`, and the largest difference.
+fn differing(a: &image::RgbaImage, b: &image::RgbaImage, tolerance: u8) -> (usize, u8) {
+    let mut count = 0;
+    let mut largest = 0;
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap_or(0);
+        largest = largest.max(d);
+        count += usize::from(d > tolerance);
+    }
+    (count, largest)
+}
+
+/// Whether shadow maps and SSAO may be on is written into a specialised pipeline, so that with
+/// them off it reads neither (docs/performance.md, issue 25). Switching either on or off must
+/// draw with a pipeline built for the new setting: each picture equals the generic pipeline's,
+/// which reads the effects' own uniforms, and the effects visibly change the picture.
+#[test]
+fn switching_shadows_and_ao_draws_what_the_generic_pipelines_draw() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
+    let scene = load_scene_file(&path).expect("assets/scenes/shadows.ron");
+    let mut specialised = common::renderer();
+    assert_eq!(specialised.specialisation(), Specialisation::Constants);
+    let mut generic = common::renderer();
+    generic.set_specialisation(Specialisation::Generic);
+    let (w, h) = (160, 100);
+    // Off to each on and back: a pipeline built for one setting must not draw another.
+    let settings = [
+        (false, false),
+        (true, false),
+        (true, true),
+        (false, true),
+        (false, false),
+    ];
+    for model in [
+        ShadingModel::Phong,
+        ShadingModel::Gouraud,
+        ShadingModel::Flat,
+    ] {
+        let mut pictures = Vec::new();
+        for (shadows, ao) in settings {
+            let scene = with_effects(&scene, shadows, ao);
+            let got = common::render(&mut specialised, &scene, model, w, h);
+            let want = common::render(&mut generic, &scene, model, w, h);
+            let (count, largest) = differing(&got, &want, 2);
+            if count > 0 {
+                common::save(
+                    &got,
+                    &format!("effects-{model:?}-{shadows}-{ao}-specialised.png"),
+                );
+                common::save(
+                    &want,
+                    &format!("effects-{model:?}-{shadows}-{ao}-generic.png"),
+                );
+            }
+            assert_eq!(
+                count, 0,
+                "{model:?}, shadows {shadows}, AO {ao}: {count} pixels differ from the generic \
+                 pipeline's, by up to {largest}/255"
+            );
+            pictures.push(want);
+        }
+        let min_changed = (w * h / 100) as usize;
+        for (i, what) in [(1, "shadow maps"), (3, "SSAO")] {
+            let (changed, _) = differing(&pictures[0], &pictures[i], 2);
+            assert!(
+                changed > min_changed,
+                "{model:?}: {what} change only {changed} pixels: the comparison shows nothing"
+            );
+        }
     }
 }

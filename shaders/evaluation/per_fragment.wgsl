@@ -12,7 +12,12 @@ fn vs_main(in: VertexInput) -> Varyings {
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     // Interpolated normals are shorter than 1 between vertices: renormalise per fragment.
     let n = normalize(in.world_normal);
+    let terms = light_terms(in.world_position, n);
+    if !draw_ambient_occlusion() {
+        // AO off (a constant where specialised): A = 1 darkens nothing and the AO view is
+        // white, as view_term gives it, so the texture is not read at all.
+        return encode_lit(view_term(terms, n));
+    }
     let a = ambient_occlusion(in.clip);
-    let terms = occlude_terms(light_terms(in.world_position, n), a);
-    return encode_lit(with_ao_view(view_term(terms, n), a));
+    return encode_lit(with_ao_view(view_term(occlude_terms(terms, a), n), a));
 }

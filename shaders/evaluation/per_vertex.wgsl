@@ -17,6 +17,11 @@ fn vs_main(in: VertexInput) -> Varyings {
 
 @fragment
 fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
+    if !draw_ambient_occlusion() {
+        // AO off (a constant where specialised): A = 1 leaves the colour as it is, and its
+        // AO view is already white; the fragment stage only passes the colour on.
+        return encode_lit(in.colour);
+    }
     let a = ambient_occlusion(in.clip);
     return encode_lit(with_ao_view(occlude_colour(in.colour, in.ao_share, a), a));
 }

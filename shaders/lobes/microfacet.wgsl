@@ -24,8 +24,11 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let alpha = ggx_alpha();
     let a2 = alpha * alpha;
     let t = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
-    let d = a2 / (PI * t * t);
     let k = alpha * 0.5;
-    let g = n_dot_l / (n_dot_l * (1.0 - k) + k) * (n_dot_v / (n_dot_v * (1.0 - k) + k));
-    return d * g / (4.0 * n_dot_v) * schlick_fresnel(object.specular.rgb, l, v);
+    // D·G / (4·N·V) with D = α² / (π t²) and G's two factors, over one division instead of
+    // four (N·V cancels): divisions are the lobe's dearest operations per fragment on llvmpipe.
+    let g_l = n_dot_l * (1.0 - k) + k;
+    let g_v = n_dot_v * (1.0 - k) + k;
+    let dg = a2 * n_dot_l / (4.0 * PI * t * t * g_l * g_v);
+    return dg * schlick_fresnel(object.specular.rgb, l, v);
 }

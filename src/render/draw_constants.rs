@@ -8,6 +8,11 @@
 //! light's own kind of code and drops what the term view does not show. On llvmpipe, where a
 //! fragment shader runs on the CPU, that halves the per-fragment cost (docs/performance.md).
 //!
+//! Whether shadow maps and ambient occlusion may be on is written in too: with either off, a
+//! specialised pipeline compiles no shadow lookup or AO texture load at all, where the generic
+//! one still reads their (neutral) bindings per fragment. On llvmpipe the AO load alone cost
+//! as much per fragment as a Lambert light (docs/performance.md, issue 25).
+//!
 //! Two ways to write them in, compared by `shadelab bench --specialise`: generated WGSL
 //! constants ([`Specialisation::Constants`], one module per combination) and pipeline-overridable
 //! constants ([`Specialisation::Overrides`], one module per pass, values given at pipeline
@@ -17,7 +22,9 @@ use std::fmt::Write as _;
 
 use super::core::PassKind;
 use super::shaders::prelude::{light_constant, output_constant, term_constant};
-use crate::scene::{Light, LightKind, MAX_LIGHTS, OutputMode, Scene, TermView};
+use crate::scene::{
+    AoTechnique, Light, LightKind, MAX_LIGHTS, OutputMode, Scene, ShadowTechnique, TermView,
+};
 
 /// How the renderer builds the pipelines it draws with.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -61,6 +68,13 @@ pub struct DrawConstants {
     pub term: TermView,
     pub output: OutputMode,
     pub energy_normalised: bool,
+    /// Shadow maps may be on (the scene asks for them). `false` only where the shadow feature
+    /// is certainly off, so the lit models skip `shadow_visibility` (V = 1); `true` leaves the
+    /// check to the shadow uniforms, which also cover a feature that failed for the frame.
+    pub shadows: bool,
+    /// Ambient occlusion may be on; `false` only where its texture is certainly the 1×1 white
+    /// (A = 1), so the lit models skip the AO load and darkening.
+    pub ambient_occlusion: bool,
 }
 
 impl DrawConstants {
@@ -75,6 +89,8 @@ impl DrawConstants {
             term: scene.settings.term,
             output: scene.settings.output,
             energy_normalised: scene.settings.energy_normalised,
+            shadows: scene.settings.shadows.technique != ShadowTechnique::Off,
+            ambient_occlusion: scene.settings.ambient_occlusion.technique != AoTechnique::Off,
         }
     }
 
@@ -88,6 +104,8 @@ impl DrawConstants {
                 term: TermView::default(),
                 output: self.output,
                 energy_normalised: false,
+                shadows: false,
+                ambient_occlusion: false,
             },
         }
     }
@@ -96,17 +114,21 @@ impl DrawConstants {
         self.lights.iter().flatten().count()
     }
 
-    /// For labels and logs: "2 lights (point, spot), full, display, energy off".
+    /// For labels and logs: "2 lights (point, spot), full, display, energy off, shadows on,
+    /// AO off".
     pub fn describe(&self) -> String {
         let kinds: Vec<&str> = self.lights.iter().flatten().map(|k| k.label()).collect();
+        let on = |b: bool| if b { "on" } else { "off" };
         format!(
-            "{} light{} ({}), {}, {}, energy {}",
+            "{} light{} ({}), {}, {}, energy {}, shadows {}, AO {}",
             kinds.len(),
             if kinds.len() == 1 { "" } else { "s" },
             kinds.join(", "),
             self.term.label(),
             self.output.constant_name().to_lowercase(),
-            if self.energy_normalised { "on" } else { "off" }
+            on(self.energy_normalised),
+            on(self.shadows),
+            on(self.ambient_occlusion),
         )
     }
 }
@@ -128,6 +150,8 @@ pub const DRAW_PART_NAME: &str = "draw part (generated per pipeline)";
 const OVERRIDE_TERM: &str = "DRAW_TERM";
 const OVERRIDE_OUTPUT: &str = "DRAW_OUTPUT";
 const OVERRIDE_ENERGY: &str = "DRAW_ENERGY_NORMALISED";
+const OVERRIDE_SHADOWS: &str = "DRAW_SHADOWS";
+const OVERRIDE_AO: &str = "DRAW_AMBIENT_OCCLUSION";
 const OVERRIDE_LIGHT_COUNT: &str = "DRAW_LIGHT_COUNT";
 const OVERRIDE_LIGHT_KIND: &str = "DRAW_LIGHT_KIND_";
 
@@ -136,13 +160,17 @@ const OVERRIDE_LIGHT_KIND: &str = "DRAW_LIGHT_KIND_";
 pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
     let lit = matches!(kind, PassKind::Lit(_));
     let mut text = String::new();
-    let (term, output, energy) = match part {
+    // Shadows and AO: the generic part leaves the check to their own uniforms (`true`: they
+    // may be on), so one pipeline still draws any scene.
+    let (term, output, energy, shadows, ao) = match part {
         DrawPart::Generic => {
             text.push_str("// Generic: read from the frame uniforms at run time.\n");
             (
                 "frame.term".to_owned(),
                 "frame.output_mode".to_owned(),
                 "frame.energy_normalised != 0u".to_owned(),
+                "true".to_owned(),
+                "true".to_owned(),
             )
         }
         DrawPart::Constants(c) => {
@@ -151,6 +179,8 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
                 term_constant(c.term),
                 output_constant(c.output),
                 c.energy_normalised.to_string(),
+                c.shadows.to_string(),
+                c.ambient_occlusion.to_string(),
             )
         }
         DrawPart::Overrides => {
@@ -158,10 +188,14 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
             let _ = writeln!(text, "override {OVERRIDE_TERM}: u32 = 0u;");
             let _ = writeln!(text, "override {OVERRIDE_OUTPUT}: u32 = 0u;");
             let _ = writeln!(text, "override {OVERRIDE_ENERGY}: bool = false;");
+            let _ = writeln!(text, "override {OVERRIDE_SHADOWS}: bool = true;");
+            let _ = writeln!(text, "override {OVERRIDE_AO}: bool = true;");
             (
                 OVERRIDE_TERM.to_owned(),
                 OVERRIDE_OUTPUT.to_owned(),
                 OVERRIDE_ENERGY.to_owned(),
+                OVERRIDE_SHADOWS.to_owned(),
+                OVERRIDE_AO.to_owned(),
             )
         }
     };
@@ -170,6 +204,11 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
     let _ = writeln!(
         text,
         "fn draw_energy_normalised() -> bool {{ return {energy}; }}"
+    );
+    let _ = writeln!(text, "fn draw_shadows() -> bool {{ return {shadows}; }}");
+    let _ = writeln!(
+        text,
+        "fn draw_ambient_occlusion() -> bool {{ return {ao}; }}"
     );
     if lit {
         write_each_light(&mut text, part);
@@ -231,6 +270,14 @@ pub fn override_values(kind: PassKind, constants: &DrawConstants) -> Vec<(String
             OVERRIDE_ENERGY.to_owned(),
             f64::from(u8::from(constants.energy_normalised)),
         ),
+        (
+            OVERRIDE_SHADOWS.to_owned(),
+            f64::from(u8::from(constants.shadows)),
+        ),
+        (
+            OVERRIDE_AO.to_owned(),
+            f64::from(u8::from(constants.ambient_occlusion)),
+        ),
     ];
     if matches!(kind, PassKind::Lit(_)) {
         values.push((
@@ -259,6 +306,8 @@ mod tests {
             term: TermView::Diffuse,
             output: OutputMode::Linear,
             energy_normalised: true,
+            shadows: false,
+            ambient_occlusion: true,
         }
     }
 
@@ -281,6 +330,40 @@ mod tests {
         assert!(text.contains("return OUTPUT_LINEAR;"), "{text}");
         assert!(text.contains("return true;"), "{text}");
         assert!(!text.contains("frame."), "{text}");
+    }
+
+    #[test]
+    fn shadows_and_ao_are_constants_only_where_specialised() {
+        let kind = PassKind::Lit(ShadingModel::Phong);
+        // two_lights(): shadows off, AO on.
+        let text = draw_part(kind, DrawPart::Constants(&two_lights()));
+        assert!(
+            text.contains("fn draw_shadows() -> bool { return false; }"),
+            "{text}"
+        );
+        assert!(
+            text.contains("fn draw_ambient_occlusion() -> bool { return true; }"),
+            "{text}"
+        );
+        // The generic pipeline draws any scene: the effects' own uniforms decide.
+        let generic = draw_part(kind, DrawPart::Generic);
+        assert!(generic.contains("fn draw_shadows() -> bool { return true; }"));
+        assert!(generic.contains("fn draw_ambient_occlusion() -> bool { return true; }"));
+    }
+
+    #[test]
+    fn the_scene_says_whether_shadows_and_ao_may_be_on() {
+        let mut scene = Scene::default();
+        let off = DrawConstants::of(&scene);
+        assert!(!off.shadows && !off.ambient_occlusion);
+        scene.settings.shadows.technique = ShadowTechnique::Map;
+        assert!(DrawConstants::of(&scene).shadows);
+        scene.settings.ambient_occlusion.technique = AoTechnique::Ssao;
+        let on = DrawConstants::of(&scene);
+        assert!(on.shadows && on.ambient_occlusion);
+        assert_ne!(on, off, "a different pipeline");
+        // The unlit pass reads neither: one pipeline for every setting.
+        assert_eq!(on.for_pass(PassKind::Unlit), off.for_pass(PassKind::Unlit));
     }
 
     #[test]
