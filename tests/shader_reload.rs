@@ -107,9 +107,10 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     std::fs::write(&phong, &good).expect("write the fixed file");
     let per_fragment = dir.join("evaluation/per_fragment.wgsl");
     let entry = std::fs::read_to_string(&per_fragment).expect("read the entry points");
+    // Every return of fs_main (with AO off and on).
     let magenta = entry.replace(
-        "return encode_lit(with_ao_view(view_term(terms, n), a));",
-        "return vec4<f32>(1.0, 0.0, 1.0, 1.0);",
+        "return encode_lit(",
+        "return vec4<f32>(1.0, 0.0, 1.0, 1.0) + 0.0 * encode_lit(",
     );
     assert_ne!(
         magenta, entry,
