@@ -106,7 +106,8 @@ fn the_window_ranks_only_separate_intervals_and_says_which_overlap() {
     );
     for (name, e) in &estimates {
         assert!(e.low <= e.ratio && e.ratio <= e.high, "{name}: {e:?}");
-        let cell = format!("{:.2}× ({:.2} to {:.2})", e.ratio, e.low, e.high);
+        // The bench's table writes the same words: "2.13× [2.05, 2.21]".
+        let cell = format!("{:.2}× [{:.2}, {:.2}]", e.ratio, e.low, e.high);
         assert!(
             harness.query_all_by_label(&cell).count() >= 1,
             "{name}: no cell {cell}"

@@ -144,6 +144,35 @@ baseline. Then the case's shadow and AO settings (shadow_technique, shadow_resol
 shadow_kernel, ao_technique). What the adapter cannot measure, or a pass that did not run, is
 reported as not supported, null or an empty field, never as zero.
 
+--repeat N measures each case N times over, in N blocks: in each block every model draws a
+settling frame and then --frames frames in a row, the models' order rotated by one from block
+to block, so that a machine that slows down or speeds up meanwhile hits every model alike.
+Per block, a model's scene-pass GPU time (the median of its frames) and its process CPU time
+per frame are divided by the unlit baseline's in the same block; each ratio is reported as
+the median of the blocks' ratios (ratio_to_unlit, process_cpu_ratio_to_unlit) with a 95 %
+interval (…_low, …_high: a bootstrap over the blocks with a fixed seed, so the same
+measurements always give the same interval; 5 blocks or more, null below), and the table
+writes it \"2.13× [2.05, 2.21]\", followed for each case by the models cheapest first, ranked
+only where their intervals do not overlap (the window's Measure says it in the same words).
+Without --repeat the models take turns frame by frame in one block.
+
+process_cpu_ms is the process's user + system CPU time per frame (getrusage, every thread),
+measured around each frame and summed over the block. On a software adapter (llvmpipe,
+lavapipe, WARP) it is the headline figure: the rasteriser runs on this process's threads, so
+its CPU time is the frame's work in cycles actually run, and another program taking a core
+stops that clock instead of stretching the figure, as it stretches wall-clock and timestamp
+times. On a real GPU the CPU time is only the driver's and the renderer's share: there the
+GPU time (timestamps) is the headline. frame_ms_median is the whole frame on the wall clock
+(prepare + encode, then submit until the GPU is done).
+
+--case effects measures the window's effects on their own example: assets/scenes/shadows.ron
+at 1400x880 with its own settings, and with each effect off in turn: none, shadow maps only,
+SSAO only, both, and shadow maps with each other PCF kernel; each with the camera still and
+orbiting (0.5 degrees a frame about the point it looks at, a new view every frame), and both
+effects with the spot light moving (its map must be drawn again each frame). Each case times
+the unlit baseline and the scene's model; the rows hold the scene pass, the shadow and SSAO
+spans, the process CPU time per frame and the frame's total.
+
 --case radiosity times radiosity shots instead of frames: the Cornell box with every
 object's patch_subdivision x0.5, x1, x2 and x4 (229 to 14,656 patches), hemicube against ray
 cast, the wall time per shot (form factors and the update) and the hemicube's GPU time per
@@ -165,6 +194,11 @@ pub struct BenchArgs {
     /// Unmeasured warm-up frames per model and case (default: 3, quick: 2).
     #[arg(long, value_name = "N")]
     pub warmup: Option<u32>,
+    /// Measure every case N times over, in blocks of --frames frames per model with the
+    /// models' order rotated per block, and report each ratio to the unlit baseline as the
+    /// median over the blocks with a 95 % interval (5 blocks or more); 1..=100, default 1.
+    #[arg(long, value_name = "N")]
+    pub repeat: Option<u32>,
     /// Measure at this size only, WIDTHxHEIGHT, instead of the sweep's resolutions.
     #[arg(long, value_name = "WxH")]
     pub size: Option<String>,
@@ -176,7 +210,9 @@ pub struct BenchArgs {
     /// a 1920×1080 frame's height, point lights in front of it), or shadows
     /// (assets/scenes/shadows.ron at 1280×720 with no shadows, shadow maps at 256…4096 texels,
     /// each PCF kernel at 2048, SSAO, and maps with SSAO; the unlit baseline, Phong and
-    /// Gouraud; the shadow and AO passes timed on their own), or radiosity (the time per
+    /// Gouraud; the shadow and AO passes timed on their own), or effects (shadows.ron at
+    /// 1400×880 with its own settings and each effect off in turn, the camera still and
+    /// orbiting, and with a light moving), or radiosity (the time per
     /// shot of assets/scenes/cornell-box.ron with every object's patch_subdivision ×0.5, ×1,
     /// ×2 and ×4, hemicube against ray cast, and the hemicube's GPU time per shot; --frames and
     /// --warmup count shots, default 10 and 2; with --quick ×0.5 and ×1, 3 shots).

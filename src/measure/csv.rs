@@ -52,20 +52,22 @@ mod tests {
             lines[0],
             "case,scene,vertices,triangles,width,height,lights,model,pipelines,frames,\
              gpu_ms.scene,gpu_ms_p95.scene,passes.scene,wall_ms_median,wall_ms_p95,\
-             cpu_ms_median,cpu_ms_p95,vertex_invocations,clipper_invocations,\
-             clipper_primitives_out,fragment_invocations,ratio_to_unlit,shadow_technique,\
+             cpu_ms_median,cpu_ms_p95,frame_ms_median,vertex_invocations,clipper_invocations,\
+             clipper_primitives_out,fragment_invocations,ratio_to_unlit,blocks,\
+             ratio_to_unlit_low,ratio_to_unlit_high,process_cpu_ms,process_cpu_ratio_to_unlit,\
+             process_cpu_ratio_to_unlit_low,process_cpu_ratio_to_unlit_high,shadow_technique,\
              shadow_resolution,shadow_kernel,ao_technique,adapter"
         );
         assert_eq!(
             lines[1],
             "0,sphere 8×8,81,112,64,32,1,unlit-baseline,constants,3,0.5,0.6,1,1.5,2,0.01,0.02,\
-             ,,,,,off,,,off,\"Test, \"\"quoted\"\" (Vulkan)\""
+             1.51,,,,,,0,,,,,,,off,,,off,\"Test, \"\"quoted\"\" (Vulkan)\""
         );
         // Unmeasured values are empty fields, not zeros.
         assert_eq!(
             lines[2],
-            "0,sphere 8×8,81,112,64,32,1,phong,constants,0,,,1,1.5,2,0.01,0.02,79,,,,,off,,,off,\
-             \"Test, \"\"quoted\"\" (Vulkan)\""
+            "0,sphere 8×8,81,112,64,32,1,phong,constants,0,,,1,1.5,2,0.01,0.02,1.51,79,,,,,0,\
+             ,,,,,,off,,,off,\"Test, \"\"quoted\"\" (Vulkan)\""
         );
     }
 

@@ -2,6 +2,7 @@
 
 use std::time::Instant;
 
+use super::cpu_time::process_cpu_time;
 use crate::render::{DrawMode, FramePlan, MeasurementId, RenderError, RenderTarget, Renderer};
 use crate::scene::Scene;
 
@@ -20,6 +21,10 @@ pub struct FrameTimes {
     pub cpu_ms: f64,
     /// From submit until the GPU finished that submission, ms.
     pub wall_ms: f64,
+    /// The process's user + system CPU time over the whole frame, every thread (a software
+    /// adapter's rasteriser included), ms; `None` where the platform cannot tell (see
+    /// [`super::cpu_time`]).
+    pub process_cpu_ms: Option<f64>,
     /// The pass's measurement, to match with its read-back; `None` when every measurement
     /// slot was in flight (the frame was drawn, not measured on the GPU).
     pub id: Option<MeasurementId>,
@@ -33,6 +38,7 @@ pub fn timed_frame(
     mode: DrawMode,
     target: &RenderTarget,
 ) -> Result<FrameTimes, MeasureError> {
+    let cpu_before = process_cpu_time();
     let start = Instant::now();
     renderer.prepare(scene, &FramePlan::of(target, &[mode]))?;
     let mut encoder = renderer
@@ -48,9 +54,15 @@ pub fn timed_frame(
         submission_index: Some(index),
         timeout: None,
     })?;
+    let wall = submitted.elapsed();
+    let process_cpu = match (cpu_before, process_cpu_time()) {
+        (Some(before), Some(after)) => Some(after.saturating_sub(before).as_secs_f64() * 1000.0),
+        _ => None,
+    };
     Ok(FrameTimes {
         cpu_ms: cpu.as_secs_f64() * 1000.0,
-        wall_ms: submitted.elapsed().as_secs_f64() * 1000.0,
+        wall_ms: wall.as_secs_f64() * 1000.0,
+        process_cpu_ms: process_cpu,
         id,
     })
 }

@@ -6,13 +6,19 @@
 //! - [`Samples`]: what one mode measured in one case; [`stats`]: medians and percentiles.
 //! - [`TimingReport`] and [`TimingRow`]: the result, with its CSV and JSON; a row holds
 //!   whatever GPU spans its frames recorded, by name ([`SpanSummary`]).
-//! - [`ranking`]: models ranked only where their intervals separate, from round-robin blocks.
+//! - [`ranking`]: models ranked only where their intervals separate, from round-robin blocks;
+//!   [`Blocks`]: the frames kept by block, and the robust figures ([`Robust`]) rows carry.
+//! - [`cpu_time`]: the process's user + system CPU time, the figure a software adapter's
+//!   frames are least fooled by.
 //! - [`RadiosityReport`]: what a radiosity shot costs, per patch count and method.
 //!
 //! It knows the renderer and the scene, never the window or the command line: both of those
 //! schedule the frames their own way and hand the samples here.
 
+mod blocks;
+mod case;
 mod columns;
+pub mod cpu_time;
 mod csv;
 mod frame;
 mod order;
@@ -22,6 +28,7 @@ mod report;
 mod samples;
 pub mod stats;
 
+pub use blocks::{Blocks, Robust};
 pub use frame::{FrameTimes, MeasureError, timed_frame};
 pub use order::merge_in_order;
 pub use radiosity_report::{RadiosityReport, RadiosityRow, ShotSamples};

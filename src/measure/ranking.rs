@@ -34,6 +34,23 @@ pub struct Estimate {
     pub blocks: usize,
 }
 
+impl Estimate {
+    /// "2.13× [2.05, 2.21]": the median ratio and its 95 % interval, as the bench's table and
+    /// the window's Measure both write it.
+    pub fn label(&self) -> String {
+        ratio_label(self.ratio, Some((self.low, self.high)))
+    }
+}
+
+/// A ratio to the floor with its interval where there is one: "2.13× [2.05, 2.21]", or
+/// "2.13×" alone.
+pub fn ratio_label(ratio: f64, interval: Option<(f64, f64)>) -> String {
+    match interval {
+        Some((low, high)) => format!("{ratio:.2}× [{low:.2}, {high:.2}]"),
+        None => format!("{ratio:.2}×"),
+    }
+}
+
 /// The ratio of each block's `model` median to the same block's `floor` median; blocks where
 /// either has no time (or the floor measured 0) are left out.
 pub fn block_ratios(model: &[Option<f64>], floor: &[Option<f64>]) -> Vec<f64> {
@@ -209,6 +226,48 @@ mod tests {
     fn identical_blocks_give_an_interval_of_width_zero() {
         let e = estimate(&[2.0; 6]).expect("six blocks");
         assert_eq!((e.ratio, e.low, e.high), (2.0, 2.0, 2.0));
+    }
+
+    #[test]
+    fn a_constant_sample_has_an_interval_of_width_zero_at_its_value() {
+        // Not only at a round value: any constant, however many blocks.
+        for (value, blocks) in [(1.0, 5), (2.718_281_828, 9), (0.37, 40)] {
+            let e = estimate(&vec![value; blocks]).expect("enough blocks");
+            assert_eq!(
+                (e.ratio, e.low, e.high, e.blocks),
+                (value, value, value, blocks)
+            );
+        }
+    }
+
+    #[test]
+    fn two_well_separated_groups_are_ranked_and_overlapping_ones_are_not() {
+        // Blocks of a model near 1.2 and of one near 2.0, each within ±0.05: every resampled
+        // median of the first lies in 1.15..=1.25, of the second in 1.95..=2.05.
+        let spread = [-0.05, 0.0, 0.05, -0.02, 0.02, 0.01, -0.01, 0.03];
+        let cheap: Vec<f64> = spread.iter().map(|d| 1.2 + d).collect();
+        let dear: Vec<f64> = spread.iter().map(|d| 2.0 + d).collect();
+        let (a, b) = (
+            estimate(&cheap).expect("8 blocks"),
+            estimate(&dear).expect("8 blocks"),
+        );
+        assert!(a.low >= 1.15 && a.high <= 1.25, "{a:?}");
+        assert!(b.low >= 1.95 && b.high <= 2.05, "{b:?}");
+        assert_eq!(compare(&a, &b), Some(Ordering::Less));
+        let ranking = rank(&[("Dear", Some(b)), ("Cheap", Some(a))]);
+        assert_eq!(ranking.order, "Cheapest first: Cheap < Dear");
+        assert!(ranking.unranked.is_empty());
+        // The same spread around 1.2 and 1.21: the intervals overlap, no rank.
+        let close: Vec<f64> = spread.iter().map(|d| 1.21 + d).collect();
+        let c = estimate(&close).expect("8 blocks");
+        assert_eq!(compare(&a, &c), None);
+    }
+
+    #[test]
+    fn an_estimate_reads_as_its_ratio_and_interval() {
+        assert_eq!(at(2.134, 2.051, 2.2149).label(), "2.13× [2.05, 2.21]");
+        assert_eq!(ratio_label(1.0, None), "1.00×");
+        assert_eq!(ratio_label(1.0, Some((1.0, 1.0))), "1.00× [1.00, 1.00]");
     }
 
     #[test]

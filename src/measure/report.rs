@@ -5,10 +5,11 @@
 use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 
-use super::Samples;
+pub use super::case::{CaseInfo, CaseLighting, mesh_size};
 use super::stats::{median, median_count, percentile};
+use super::{Blocks, Robust, Samples};
 use crate::render::{DrawMode, Msaa, PipelineCounts, Renderer, SCENE_SPAN, Specialisation};
-use crate::scene::{AoTechnique, MeshKind, PcfKernel, RenderSettings, Scene, ShadowTechnique};
+use crate::scene::{AoTechnique, PcfKernel, ShadowTechnique};
 
 /// One run: the device, the settings, and a row per mode (the unlit baseline and every model)
 /// per case.
@@ -26,7 +27,12 @@ pub struct TimingReport {
     /// Whether the invocation counts are measured (pipeline statistics), and if not, why.
     pub pipeline_statistics: Support,
     pub warmup_frames: u32,
+    /// Measured frames per mode and case (in each block, where `repeat` is given).
     pub measured_frames: u32,
+    /// `shadelab bench --repeat`: the measured frames were taken this many times, in blocks
+    /// (see [`super::Blocks`]); the window's Measure cuts its frames into blocks of its own.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub repeat: Option<u32>,
     /// The renderer's CPU time per frame (prepare + encode) for the default scene, median ms
     /// (the bench measures it; the window does not).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -41,46 +47,6 @@ pub struct Support {
     pub supported: bool,
     /// What measures it, or "not supported by <adapter>".
     pub note: String,
-}
-
-/// What was measured: one scene at one size.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CaseInfo {
-    /// Cases are numbered from 0 in the order they were measured.
-    pub index: usize,
-    /// The mesh (e.g. "sphere 128×128") or the scene's name.
-    pub scene: String,
-    /// Vertices and triangles of the scene's objects (indexed meshes).
-    pub vertices: u64,
-    pub triangles: u64,
-    pub width: u32,
-    pub height: u32,
-    pub lights: usize,
-    /// Which pipelines drew: generic, or specialised for the scene's constants (and how).
-    pub pipelines: Specialisation,
-    /// How the scene's shadows and ambient occlusion were drawn.
-    pub lighting: CaseLighting,
-}
-
-/// A case's shadow and AO settings, as its rows report them.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct CaseLighting {
-    pub shadows: ShadowTechnique,
-    /// The maps' side in texels.
-    pub shadow_resolution: u32,
-    pub shadow_kernel: PcfKernel,
-    pub ao: AoTechnique,
-}
-
-impl CaseLighting {
-    pub fn of(settings: &RenderSettings) -> Self {
-        Self {
-            shadows: settings.shadows.technique,
-            shadow_resolution: settings.shadows.resolution,
-            shadow_kernel: settings.shadows.kernel,
-            ao: settings.ambient_occlusion.technique,
-        }
-    }
 }
 
 /// One mode in one case. `None` where the device cannot measure it, never zero.
@@ -113,12 +79,19 @@ pub struct TimingRow {
     pub wall_ms_p95: f64,
     pub cpu_ms_median: f64,
     pub cpu_ms_p95: f64,
+    /// The whole frame on the CPU clock (prepare + encode, then submit to completion), median.
+    pub frame_ms_median: f64,
     pub vertex_invocations: Option<u64>,
     pub clipper_invocations: Option<u64>,
     pub clipper_primitives_out: Option<u64>,
     pub fragment_invocations: Option<u64>,
-    /// The scene span's GPU median over the unlit baseline's in the same case.
+    /// The scene span's GPU time over the unlit baseline's in the same case: measured in
+    /// blocks, the median of the blocks' ratios (see [`super::Blocks`]), else the ratio of
+    /// the medians.
     pub ratio_to_unlit: Option<f64>,
+    /// Its interval, the block count and the process's CPU time per frame.
+    #[serde(flatten)]
+    pub robust: Robust,
     /// The case's shadows: "off" or "map".
     pub shadow_technique: ShadowTechnique,
     /// The maps' side in texels and the PCF kernel ("hard", "3x3", "5x5", "poisson"); `None`
@@ -184,50 +157,18 @@ fn specialisation_name<S: Serializer>(
     serializer.serialize_str(s.name())
 }
 
-impl CaseInfo {
-    /// `scene` at `width`×`height`, its geometry counted from its meshes, drawn with
-    /// `pipelines`.
-    pub fn of(
-        index: usize,
-        name: &str,
-        scene: &Scene,
-        (width, height): (u32, u32),
-        pipelines: Specialisation,
-    ) -> Self {
-        let (vertices, triangles) = scene
-            .objects
-            .iter()
-            .map(|o| mesh_size(&o.mesh))
-            .fold((0, 0), |(v, t), (ov, ot)| (v + ov, t + ot));
-        Self {
-            index,
-            scene: name.to_owned(),
-            vertices,
-            triangles,
-            width,
-            height,
-            lights: scene.lights.len(),
-            pipelines,
-            lighting: CaseLighting::of(&scene.settings),
-        }
-    }
-}
-
-/// A mesh's vertices and triangles as the renderer draws it (indexed).
-pub fn mesh_size(mesh: &MeshKind) -> (u64, u64) {
-    let generated = mesh.generate();
-    (
-        generated.vertices.len() as u64,
-        generated.triangle_count() as u64,
-    )
-}
-
 impl TimingRow {
     /// The row of `mode` in `case`, from its samples. The ratio to the baseline is filled in
     /// by [`TimingReport::new`], once the case's baseline row exists.
     pub fn new(case: &CaseInfo, mode: DrawMode, samples: &Samples) -> Self {
         let count = |f: fn(&PipelineCounts) -> u64| median_count(samples.counts.iter().map(f));
         let maps = case.lighting.shadows == ShadowTechnique::Map;
+        let frame_ms: Vec<f64> = samples
+            .cpu_ms
+            .iter()
+            .zip(&samples.wall_ms)
+            .map(|(cpu, wall)| cpu + wall)
+            .collect();
         Self {
             case: case.index,
             scene: case.scene.clone(),
@@ -255,16 +196,25 @@ impl TimingRow {
             wall_ms_p95: percentile(&samples.wall_ms, 95.0).unwrap_or(0.0),
             cpu_ms_median: median(&samples.cpu_ms).unwrap_or(0.0),
             cpu_ms_p95: percentile(&samples.cpu_ms, 95.0).unwrap_or(0.0),
+            frame_ms_median: median(&frame_ms).unwrap_or(0.0),
             vertex_invocations: count(|c| c.vertex_invocations),
             clipper_invocations: count(|c| c.clipper_invocations),
             clipper_primitives_out: count(|c| c.clipper_primitives_out),
             fragment_invocations: count(|c| c.fragment_invocations),
             ratio_to_unlit: None,
+            robust: Robust::default(),
             shadow_technique: case.lighting.shadows,
             shadow_resolution: maps.then_some(case.lighting.shadow_resolution),
             shadow_kernel: maps.then_some(case.lighting.shadow_kernel),
             ao_technique: case.lighting.ao,
         }
+    }
+
+    /// This row with its ratio and robust figures from `blocks` (it is mode `mode` there,
+    /// the floor mode `floor`).
+    pub fn with_blocks(mut self, blocks: &Blocks, mode: usize, floor: usize) -> Self {
+        (self.ratio_to_unlit, self.robust) = blocks.robust(mode, floor);
+        self
     }
 
     /// The span called `name`, if the row's frames recorded it.
@@ -324,6 +274,7 @@ impl TimingReport {
             ),
             warmup_frames,
             measured_frames,
+            repeat: None,
             default_scene_cpu_ms: None,
             objects_created_while_measuring: 0,
             rows,
@@ -346,7 +297,7 @@ impl TimingReport {
 }
 
 /// Each row's scene-pass GPU median over its case's unlit baseline's; `None` where either is
-/// missing or the baseline measured zero.
+/// missing or the baseline measured zero. A row measured in blocks keeps its block ratio.
 fn set_ratios_to_unlit(rows: &mut [TimingRow]) {
     let baselines: Vec<(usize, f64)> = rows
         .iter()
@@ -354,7 +305,7 @@ fn set_ratios_to_unlit(rows: &mut [TimingRow]) {
         .filter_map(|r| r.scene_ms_median().map(|ms| (r.case, ms)))
         .filter(|&(_, ms)| ms > 0.0)
         .collect();
-    for row in rows {
+    for row in rows.iter_mut().filter(|r| r.robust.blocks == 0) {
         let baseline = baselines
             .iter()
             .find(|(case, _)| *case == row.case)
@@ -431,6 +382,7 @@ pub(crate) mod tests {
             },
             warmup_frames: 1,
             measured_frames: 3,
+            repeat: None,
             default_scene_cpu_ms: Some(0.1),
             objects_created_while_measuring: 0,
             rows: vec![

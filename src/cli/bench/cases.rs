@@ -4,6 +4,7 @@ use std::path::Path;
 
 use glam::Vec3;
 
+use super::effects::{Motion, effects_cases};
 use super::{QUICK_DETAIL, QUICK_LIGHTS, SWEEP_DETAIL, SWEEP_LIGHTS, UsageError};
 use crate::measure::timed_modes;
 use crate::render::{DrawMode, Specialisation};
@@ -23,12 +24,16 @@ pub struct Case {
     pub pipelines: Specialisation,
     /// What the case times, the unlit baseline first.
     pub modes: Vec<DrawMode>,
+    /// What changes from frame to frame (the effects case's camera or light).
+    pub motion: Motion,
 }
 
 /// The named cases `--case` takes.
-pub const NAMED_CASES: [&str; 3] = [SPHERE_FILL, SHADOWS, RADIOSITY];
+pub const NAMED_CASES: [&str; 4] = [SPHERE_FILL, SHADOWS, EFFECTS, RADIOSITY];
 const SPHERE_FILL: &str = "sphere-fill";
-const SHADOWS: &str = "shadows";
+pub const SHADOWS: &str = "shadows";
+/// Each of the window's effects off in turn, still and moving: see `super::effects`.
+pub const EFFECTS: &str = "effects";
 /// Times radiosity shots rather than frames: see `super::radiosity`.
 pub const RADIOSITY: &str = "radiosity";
 /// assets/scenes/shadows.ron, built in so the bench runs anywhere.
@@ -46,15 +51,18 @@ pub fn named_cases(
     detail: Option<u32>,
     sizes: &[(u32, u32)],
 ) -> Result<Vec<Case>, UsageError> {
-    if name == SHADOWS {
+    if name == SHADOWS || name == EFFECTS {
         if lights.is_some() || detail.is_some() {
-            return Err(UsageError(
-                "--lights and --detail are for --case sphere-fill; the shadows case uses \
+            return Err(UsageError(format!(
+                "--lights and --detail are for --case sphere-fill; the {name} case uses \
                  assets/scenes/shadows.ron's own lights and meshes"
-                    .into(),
-            ));
+            )));
         }
-        return Ok(shadow_cases(false, sizes));
+        return Ok(if name == SHADOWS {
+            shadow_cases(false, sizes)
+        } else {
+            effects_cases(sizes)
+        });
     }
     if name != SPHERE_FILL {
         return Err(UsageError(format!(
@@ -83,6 +91,7 @@ pub fn named_cases(
             height,
             pipelines: Specialisation::default(),
             modes: timed_modes(),
+            motion: Motion::Still,
         })
         .collect())
 }
@@ -161,6 +170,7 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
                     height,
                     pipelines: Specialisation::default(),
                     modes: timed_modes(),
+                    motion: Motion::Still,
                 });
             }
         }
@@ -174,9 +184,7 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
 /// maps at 1024 (hard), and maps at 2048 (5×5) with SSAO. Each case times the unlit baseline,
 /// Phong (lit per fragment) and Gouraud (its shadows looked up per vertex).
 pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
-    #[allow(clippy::expect_used)]
-    let base = parse_scene(SHADOWS_SCENE, Path::new("assets/scenes/shadows.ron"))
-        .expect("assets/scenes/shadows.ron is built in and tested");
+    let base = shadows_scene();
     let variant = |shadows: Option<(u32, PcfKernel)>, ssao: bool| {
         let mut scene = base.clone();
         let s = &mut scene.settings;
@@ -228,10 +236,18 @@ pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
                 height,
                 pipelines: Specialisation::default(),
                 modes: modes.clone(),
+                motion: Motion::Still,
             });
         }
     }
     cases
+}
+
+/// assets/scenes/shadows.ron as it ships.
+pub fn shadows_scene() -> Scene {
+    #[allow(clippy::expect_used)]
+    parse_scene(SHADOWS_SCENE, Path::new("assets/scenes/shadows.ron"))
+        .expect("assets/scenes/shadows.ron is built in and tested")
 }
 
 /// A white-plastic sphere filling most of the frame's height, lit by `lights` point lights
@@ -300,6 +316,7 @@ pub fn scene_file_cases(path: &Path, sizes: &[(u32, u32)]) -> Result<Vec<Case>, 
             height,
             pipelines: Specialisation::default(),
             modes: timed_modes(),
+            motion: Motion::Still,
         })
         .collect())
 }

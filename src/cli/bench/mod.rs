@@ -7,6 +7,7 @@
 //! its own rows ([`radiosity`]).
 
 mod cases;
+mod effects;
 mod progress;
 mod radiosity;
 mod sweep;
@@ -36,6 +37,9 @@ const QUICK_WARMUP: u32 = 2;
 
 const MAX_FRAMES: u32 = 10_000;
 const MAX_WARMUP: u32 = 1_000;
+/// `--repeat`'s most blocks: each adds a settling frame per mode, and 100 already give the
+/// interval's ends to a few per mille.
+const MAX_REPEAT: u32 = 100;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Format {
@@ -76,9 +80,19 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     if warmup > MAX_WARMUP {
         return Err(UsageError(format!("bad --warmup {warmup}: expected 0..={MAX_WARMUP}")).into());
     }
+    let repeat = args.repeat.unwrap_or(1);
+    if !(1..=MAX_REPEAT).contains(&repeat) {
+        return Err(UsageError(format!(
+            "bad --repeat {repeat}: expected 1..={MAX_REPEAT} (blocks of --frames frames per \
+             model; {} or more give each ratio a 95 % interval)",
+            crate::measure::ranking::MIN_BLOCKS
+        ))
+        .into());
+    }
     let sizes: Vec<(u32, u32)> = match &args.size {
         Some(text) => vec![parse_size(text)?],
-        None if args.case.as_deref() == Some("shadows") => vec![cases::SHADOW_SWEEP_SIZE],
+        None if args.case.as_deref() == Some(cases::SHADOWS) => vec![cases::SHADOW_SWEEP_SIZE],
+        None if args.case.as_deref() == Some(cases::EFFECTS) => vec![effects::EFFECTS_SIZE],
         None if args.case.is_some() => vec![cases::SPHERE_FILL_SIZE],
         None if args.quick => QUICK_SIZES.to_vec(),
         None => SWEEP_SIZES.to_vec(),
@@ -106,7 +120,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         eprintln!("shadelab: warning: {warning}");
     }
     let budget = args.gpu.budget_for(&gpu.device);
-    let report = sweep::measure(&gpu, &cases, warmup, frames, budget)?;
+    let report = sweep::measure(&gpu, &cases, warmup, frames, repeat, budget)?;
     emit(
         format,
         out.as_deref(),
@@ -119,9 +133,13 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
 /// `--case radiosity`: the shots of a solution at each patch count, by each method. `--frames`
 /// and `--warmup` count shots here.
 fn run_radiosity(args: &BenchArgs, format: Format, out: Option<PathBuf>) -> anyhow::Result<()> {
-    if args.size.is_some() || args.lights.is_some() || args.detail.is_some() {
+    if args.size.is_some()
+        || args.lights.is_some()
+        || args.detail.is_some()
+        || args.repeat.is_some()
+    {
         return Err(UsageError(
-            "--size, --lights and --detail are for the frame cases: --case radiosity times shots \
+            "--size, --lights, --detail and --repeat are for the frame cases: --case radiosity times shots \
              on assets/scenes/cornell-box.ron at its own patch counts"
                 .into(),
         )

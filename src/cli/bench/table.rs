@@ -3,8 +3,9 @@
 
 use std::fmt::Write as _;
 
+use crate::measure::ranking::{Estimate, rank, ratio_label};
 use crate::measure::{TimingReport, TimingRow, format_ms as ms};
-use crate::render::SCENE_SPAN;
+use crate::render::{DrawMode, SCENE_SPAN};
 
 pub fn to_table(report: &TimingReport) -> String {
     let mut out = String::new();
@@ -13,11 +14,20 @@ pub fn to_table(report: &TimingReport) -> String {
         "shadelab bench on {} (backend {}), {} build",
         report.adapter, report.backend, report.build
     );
-    let _ = writeln!(
-        out,
-        "{} warm-up + {} measured frames per model and case; times in ms, median (p95)",
-        report.warmup_frames, report.measured_frames
-    );
+    let _ = match report.repeat {
+        Some(blocks) if blocks > 1 => writeln!(
+            out,
+            "{} warm-up + {blocks} blocks of {} measured frames per model and case, the models' \
+             order rotated per block; times in ms, median (p95); ×unlit: the median of the \
+             blocks' ratios [95 % interval]",
+            report.warmup_frames, report.measured_frames
+        ),
+        _ => writeln!(
+            out,
+            "{} warm-up + {} measured frames per model and case; times in ms, median (p95)",
+            report.warmup_frames, report.measured_frames
+        ),
+    };
     let _ = writeln!(
         out,
         "GPU time: {}. Invocations: {}.",
@@ -41,22 +51,25 @@ pub fn to_table(report: &TimingReport) -> String {
         "model",
         "GPU ms",
         "×unlit",
+        "proc CPU ms",
+        "CPU ×unlit",
+        "frame ms",
         "wall ms",
-        "CPU ms",
+        "prep ms",
         "VS inv",
         "clip out",
         "FS inv",
         "other GPU passes",
     ];
     let na = || "n/a".to_string();
-    let mut rows: Vec<Vec<String>> = Vec::with_capacity(report.rows.len());
+    let mut rows: Vec<Row> = Vec::with_capacity(report.rows.len());
     let mut case = None;
-    for r in &report.rows {
+    for (i, r) in report.rows.iter().enumerate() {
         if case.is_some() && case != Some(r.case) {
-            rows.push(Vec::new());
+            rows.push(Row::Gap);
         }
         case = Some(r.case);
-        rows.push(vec![
+        rows.push(Row::Cells(vec![
             r.scene.clone(),
             r.vertices.to_string(),
             r.triangles.to_string(),
@@ -67,23 +80,44 @@ pub fn to_table(report: &TimingReport) -> String {
                 (Some(m), Some(p)) => format!("{} ({})", ms(m), ms(p)),
                 _ => na(),
             },
-            r.ratio_to_unlit.map_or_else(na, |x| format!("{x:.2}")),
+            r.ratio_to_unlit.map_or_else(na, |x| {
+                let interval = r.robust.gpu_estimate(Some(x)).map(|e| (e.low, e.high));
+                ratio_label(x, interval)
+            }),
+            r.robust.process_cpu_ms.map_or_else(na, ms),
+            r.robust.process_cpu_ratio_to_unlit.map_or_else(na, |x| {
+                ratio_label(x, r.robust.cpu_estimate().map(|e| (e.low, e.high)))
+            }),
+            ms(r.frame_ms_median),
             format!("{} ({})", ms(r.wall_ms_median), ms(r.wall_ms_p95)),
             ms(r.cpu_ms_median),
             r.vertex_invocations.map_or_else(na, |v| v.to_string()),
             r.clipper_primitives_out.map_or_else(na, |v| v.to_string()),
             r.fragment_invocations.map_or_else(na, |v| v.to_string()),
             extra_passes(r),
-        ]);
+        ]));
+        // After a case's last row, its ranking.
+        if report
+            .rows
+            .get(i + 1)
+            .is_none_or(|next| next.case != r.case)
+        {
+            let of_case: Vec<&TimingRow> =
+                report.rows.iter().filter(|o| o.case == r.case).collect();
+            rows.extend(ranking_lines(&of_case).into_iter().map(Row::Note));
+        }
     }
     // Text columns left-aligned, numbers right-aligned.
     let left = [
         true, false, false, false, false, true, false, false, false, false, false, false, false,
-        true,
+        false, false, false, true,
     ];
     let width = |c: usize| {
         rows.iter()
-            .filter_map(|r| r.get(c))
+            .filter_map(|r| match r {
+                Row::Cells(cells) => cells.get(c),
+                _ => None,
+            })
             .chain(std::iter::once(&header[c].to_string()))
             .map(|s| s.chars().count())
             .max()
@@ -111,12 +145,39 @@ pub fn to_table(report: &TimingReport) -> String {
     out.push_str(&line(&header));
     out.push('\n');
     for row in &rows {
-        if !row.is_empty() {
-            out.push_str(&line(row));
+        match row {
+            Row::Cells(cells) => out.push_str(&line(cells)),
+            Row::Note(text) => out.push_str(text),
+            Row::Gap => {}
         }
         out.push('\n');
     }
     out
+}
+
+/// A line of the table: a row's cells, a case's ranking, or the gap between cases.
+enum Row {
+    Cells(Vec<String>),
+    Note(String),
+    Gap,
+}
+
+/// A case's rows as the window's Measure ranks them, by their scene-pass intervals: "  Cheapest
+/// first: …" and a line for each run not ranked; nothing where no row has an interval.
+fn ranking_lines(rows: &[&TimingRow]) -> Vec<String> {
+    let named: Vec<(&str, Option<Estimate>)> = rows
+        .iter()
+        .filter(|r| r.mode != DrawMode::UnlitBaseline)
+        .map(|r| (r.mode.name(), r.robust.gpu_estimate(r.ratio_to_unlit)))
+        .collect();
+    if named.iter().all(|(_, e)| e.is_none()) {
+        return Vec::new();
+    }
+    let ranking = rank(&named);
+    std::iter::once(ranking.order)
+        .chain(ranking.unranked)
+        .map(|line| format!("  {line}"))
+        .collect()
 }
 
 /// "shadow 1.250 ms (8 passes) · ssao 0.750 ms (3 passes)": every span a row's frames drew
@@ -156,6 +217,7 @@ mod tests {
             },
             warmup_frames: 1,
             measured_frames: 1,
+            repeat: None,
             default_scene_cpu_ms: Some(0.1),
             objects_created_while_measuring: 0,
             rows: vec![

@@ -5,7 +5,7 @@
 use egui_plot::{AxisHints, Bar, BarChart, GridMark, Plot, uniform_grid_spacer};
 
 use crate::measure::TimingReport;
-use crate::measure::ranking::{Estimate, MIN_BLOCKS, rank};
+use crate::measure::ranking::{Estimate, MIN_BLOCKS, rank, ratio_label};
 use crate::render::{DrawMode, SCENE_SPAN};
 
 pub fn ui(ui: &mut egui::Ui, report: &TimingReport, estimates: &[(DrawMode, Option<Estimate>)]) {
@@ -125,13 +125,13 @@ fn ranking(ui: &mut egui::Ui, estimates: &[(DrawMode, Option<Estimate>)]) {
 }
 
 /// The "× unlit" cell: "the floor" for the baseline; a model's median block ratio and its
-/// 95 % interval, "1.84× (1.71 to 1.97)"; with too few blocks the ratio of the medians and
-/// says there is no interval.
+/// 95 % interval, "1.84× [1.71, 1.97]" (as the bench's table writes it); with too few blocks
+/// the median ratio, saying there is no interval.
 pub fn cost_over_floor(mode: DrawMode, estimate: Option<Estimate>, ratio: Option<f64>) -> String {
     match (mode, estimate, ratio) {
         (DrawMode::UnlitBaseline, ..) => "1× (the floor)".to_owned(),
-        (_, Some(e), _) => format!("{:.2}× ({:.2} to {:.2})", e.ratio, e.low, e.high),
-        (_, None, Some(r)) => format!("{r:.2}×, no interval (too few blocks)"),
+        (_, Some(e), _) => e.label(),
+        (_, None, Some(r)) => format!("{}, no interval (too few blocks)", ratio_label(r, None)),
         (_, None, None) => "not timed".to_owned(),
     }
 }
@@ -271,7 +271,7 @@ mod tests {
         };
         assert_eq!(
             cost_over_floor(phong, Some(e), Some(1.9)),
-            "1.84× (1.71 to 1.97)"
+            "1.84× [1.71, 1.97]"
         );
         assert_eq!(
             cost_over_floor(phong, None, Some(1.0)),

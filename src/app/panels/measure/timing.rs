@@ -9,9 +9,8 @@
 use std::time::{Duration, Instant};
 
 use crate::app::viewport::WindowGpu;
-use crate::measure::ranking::{Estimate, block_ratios, estimate};
-use crate::measure::stats::median;
-use crate::measure::{CaseInfo, Samples, TimingReport, TimingRow, timed_modes};
+use crate::measure::ranking::Estimate;
+use crate::measure::{Blocks, CaseInfo, Samples, TimingReport, TimingRow, timed_modes};
 use crate::render::{DrawMode, MEASUREMENT_RING, MeasurementId, Msaa, RenderTarget};
 use crate::scene::Scene;
 
@@ -67,8 +66,8 @@ pub struct ModelTiming {
     /// Measured frames per mode.
     frames: u32,
     samples: Vec<Samples>,
-    /// The scene pass's GPU ms of each mode's frames in each block: `[mode][block]`.
-    block_ms: Vec<Vec<Vec<f64>>>,
+    /// Each mode's measured frames in each block: the estimates' samples.
+    by_block: Blocks,
     /// Our passes whose results have not come back yet (at most the ring's size), with the
     /// mode and block they measure (`None`: a warm-up frame).
     pending: Vec<(MeasurementId, Option<Visit>)>,
@@ -109,7 +108,7 @@ impl ModelTiming {
                 .iter()
                 .map(|_| Samples::with_capacity(frames as usize))
                 .collect(),
-            block_ms: vec![vec![Vec::new(); blocks.len()]; modes.len()],
+            by_block: Blocks::new(modes.len(), blocks.len()),
             modes,
             blocks,
             block: 0,
@@ -181,6 +180,7 @@ impl ModelTiming {
             })?;
         if measured {
             self.samples[index].frame(&times);
+            self.by_block.frame(index, self.block, &times);
             let now = gpu.objects_created().unwrap_or(objects_before);
             self.created_while_measuring += now.saturating_sub(objects_before);
         }
@@ -201,9 +201,7 @@ impl ModelTiming {
             };
             if let Some(Visit { mode, block }) = visit {
                 self.samples[mode].take(m);
-                if let Some(ms) = m.scene_time().and_then(|t| t.ms()) {
-                    self.block_ms[mode][block].push(ms);
-                }
+                self.by_block.take(mode, block, m);
             }
         }
         // A read-back that was slow to map comes with a later frame.
@@ -239,36 +237,34 @@ impl ModelTiming {
             .modes
             .iter()
             .zip(&self.samples)
-            .map(|(&mode, s)| TimingRow::new(&self.case, mode, s))
+            .enumerate()
+            .map(|(i, (&mode, s))| {
+                TimingRow::new(&self.case, mode, s).with_blocks(&self.by_block, i, 0)
+            })
             .collect();
         let mut report = gpu.timing_report(self.msaa, WARMUP_FRAMES, self.frames, rows)?;
         report.objects_created_while_measuring = self.created_while_measuring;
         Some(Finished {
             report,
-            estimates: estimates(&self.modes, &self.block_ms),
+            estimates: estimates(&self.modes, &self.by_block),
         })
     }
 }
 
 /// Each lit mode's estimate from its blocks' medians over the floor's (the unlit baseline,
 /// `modes[0]`) in the same blocks.
-fn estimates(modes: &[DrawMode], block_ms: &[Vec<Vec<f64>>]) -> Vec<(DrawMode, Option<Estimate>)> {
-    let medians = |blocks: &[Vec<f64>]| -> Vec<Option<f64>> {
-        blocks.iter().map(|frames| median(frames)).collect()
-    };
-    let floor = block_ms.first().map(|b| medians(b)).unwrap_or_default();
+fn estimates(modes: &[DrawMode], blocks: &Blocks) -> Vec<(DrawMode, Option<Estimate>)> {
     modes
         .iter()
-        .zip(block_ms)
-        .filter(|(mode, _)| **mode != DrawMode::UnlitBaseline)
-        .map(|(&mode, blocks)| (mode, estimate(&block_ratios(&medians(blocks), &floor))))
+        .enumerate()
+        .filter(|(_, mode)| **mode != DrawMode::UnlitBaseline)
+        .map(|(i, &mode)| (mode, blocks.gpu_estimate(i, 0)))
         .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shading::ShadingModel;
 
     #[test]
     fn frames_are_cut_into_blocks_of_at_least_three() {
@@ -282,32 +278,5 @@ mod tests {
         assert_eq!(sizes.len(), MAX_BLOCKS as usize);
         assert_eq!(sizes.iter().sum::<u32>(), 150);
         assert!(sizes.iter().all(|&n| n == 7 || n == 8), "{sizes:?}");
-    }
-
-    #[test]
-    fn each_model_is_divided_by_the_floor_of_the_same_block() {
-        let modes = [
-            DrawMode::UnlitBaseline,
-            ShadingModel::Phong.into(),
-            ShadingModel::Flat.into(),
-        ];
-        // Five blocks; the machine was twice as slow in the third. Phong takes 1.5 times the
-        // floor in every block; Flat's blocks went untimed but for two.
-        let floor = [2.0, 2.0, 4.0, 2.0, 2.0]
-            .map(|ms| vec![ms, ms + 0.1, ms - 0.1])
-            .to_vec();
-        let phong = [3.0, 3.0, 6.0, 3.0, 3.0].map(|ms| vec![ms]).to_vec();
-        let flat = vec![vec![2.2], vec![], vec![], vec![], vec![2.2]];
-        let got = estimates(&modes, &[floor, phong, flat]);
-        assert_eq!(got.len(), 2, "the floor has no estimate of its own");
-        assert_eq!(got[0].0, DrawMode::from(ShadingModel::Phong));
-        let phong = got[0].1.expect("five blocks");
-        assert!((phong.ratio - 1.5).abs() < 1e-12, "{phong:?}");
-        assert!((phong.low - 1.5).abs() < 1e-12 && (phong.high - 1.5).abs() < 1e-12);
-        assert_eq!(
-            got[1],
-            (ShadingModel::Flat.into(), None),
-            "two blocks: too few"
-        );
     }
 }

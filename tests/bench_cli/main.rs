@@ -1,6 +1,9 @@
 //! `shadelab bench` end to end, as a person runs it. No assertion here is about speed.
 
+#[path = "../common/mod.rs"]
 mod common;
+/// `--repeat`'s intervals and CPU time, and `--case effects` (issue 25).
+mod robust;
 
 use std::process::{Command, Output};
 
@@ -280,7 +283,13 @@ fn bad_arguments_are_named_with_exit_code_2() {
         env!("CARGO_MANIFEST_DIR"),
         "/assets/scenes/gouraud-vs-phong.ron"
     );
-    let cases: [(&[&str], &str); 10] = [
+    let cases: [(&[&str], &str); 13] = [
+        (&["bench", "--repeat", "0"], "--repeat 0"),
+        (&["bench", "--repeat", "101"], "--repeat 101"),
+        (
+            &["bench", "--case", "effects", "--lights", "2"],
+            "the effects case uses assets/scenes/shadows.ron",
+        ),
         (&["bench", "--frames", "0"], "--frames 0"),
         // Issue 22: --lights beside --scene was silently ignored.
         (
