@@ -50,8 +50,9 @@ mod tests {
     /// that the clock exists on unix and does not run backwards.
     #[test]
     fn the_process_clock_moves_forward_with_work() {
-        let Some(before) = process_cpu_time() else {
-            assert!(!cfg!(unix), "getrusage failed on unix");
+        let before = process_cpu_time();
+        assert_eq!(before.is_some(), cfg!(unix), "getrusage on unix, nothing elsewhere");
+        let Some(before) = before else {
             return;
         };
         let mut x = 0u64;

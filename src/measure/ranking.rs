@@ -231,7 +231,7 @@ mod tests {
     #[test]
     fn a_constant_sample_has_an_interval_of_width_zero_at_its_value() {
         // Not only at a round value: any constant, however many blocks.
-        for (value, blocks) in [(1.0, 5), (2.718_281_828, 9), (0.37, 40)] {
+        for (value, blocks) in [(1.0, 5), (1.618_034, 9), (0.37, 40)] {
             let e = estimate(&vec![value; blocks]).expect("enough blocks");
             assert_eq!(
                 (e.ratio, e.low, e.high, e.blocks),
