@@ -51,7 +51,11 @@ mod tests {
     #[test]
     fn the_process_clock_moves_forward_with_work() {
         let before = process_cpu_time();
-        assert_eq!(before.is_some(), cfg!(unix), "getrusage on unix, nothing elsewhere");
+        assert_eq!(
+            before.is_some(),
+            cfg!(unix),
+            "getrusage on unix, nothing elsewhere"
+        );
         let Some(before) = before else {
             return;
         };
