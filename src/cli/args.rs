@@ -157,8 +157,8 @@ only where their intervals do not overlap (the window's Measure says it in the s
 Without --repeat the models take turns frame by frame in one block.
 
 process_cpu_ms is the process's user + system CPU time per frame (getrusage, every thread),
-measured around each frame and summed over the block. On a software adapter (llvmpipe,
-lavapipe, WARP) it is the headline figure: the rasteriser runs on this process's threads, so
+measured around each frame and summed over the block. On a software adapter (Mesa's
+llvmpipe) it is the headline figure: the rasteriser runs on this process's threads, so
 its CPU time is the frame's work in cycles actually run, and another program taking a core
 stops that clock instead of stretching the figure, as it stretches wall-clock and timestamp
 times. On a real GPU the CPU time is only the driver's and the renderer's share: there the

@@ -2,6 +2,8 @@
 //! never how fast anything was.
 
 use super::common::fresh_output_dir as out_dir;
+use shadelab::scene::PcfKernel;
+
 use super::{check_rows, json, models, rows, shadelab, succeeded, text};
 
 /// A number of a row's JSON, by name.
@@ -142,15 +144,16 @@ fn the_effects_case_has_a_row_per_effect_still_and_moving() {
     succeeded(&output);
     let report = json(&output);
     let rows = rows(&report);
-    let effects = [
-        "none",
-        "maps hard",
-        "ssao",
-        "maps hard + ssao",
-        "maps 3x3",
-        "maps 5x5",
-        "maps poisson",
-    ];
+    // shadows.ron's own kernel is the hard one: maps with it, SSAO and both, then every other
+    // kernel, each still and orbiting.
+    let kernels = PcfKernel::ALL.map(PcfKernel::name);
+    let mut effects = vec!["none", "maps hard", "ssao", "maps hard + ssao"];
+    let others: Vec<String> = kernels
+        .iter()
+        .filter(|&&k| k != "hard")
+        .map(|k| format!("maps {k}"))
+        .collect();
+    effects.extend(others.iter().map(String::as_str));
     let mut expected: Vec<String> = Vec::new();
     for effect in effects {
         for motion in ["still", "orbit"] {

@@ -177,7 +177,12 @@ mod tests {
         ] {
             assert!(names.contains(&name), "{name} missing: {names:?}");
         }
-        assert_eq!(cases.len(), 7 * 2 + 1, "{names:?}");
+        // None, SSAO, both, and maps with every kernel; still and orbiting; one light moving.
+        assert_eq!(cases.len(), (3 + PcfKernel::ALL.len()) * 2 + 1, "{names:?}");
+        for kernel in PcfKernel::ALL {
+            let name = format!("effects: maps {}, orbit", kernel.name());
+            assert!(names.contains(&name.as_str()), "{name} missing: {names:?}");
+        }
         let both = cases
             .iter()
             .find(|c| c.name == "effects: maps hard + ssao, still")
