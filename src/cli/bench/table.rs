@@ -278,6 +278,40 @@ mod tests {
     }
 
     #[test]
+    fn intervals_read_as_the_window_writes_them_and_each_case_is_ranked() {
+        use crate::measure::Robust;
+        let mut report = report();
+        let with = |mode, ratio, (low, high): (f64, f64)| {
+            let mut row = TimingRow::new(&case(), mode, &samples(&[1.0]));
+            row.ratio_to_unlit = Some(ratio);
+            row.robust = Robust {
+                blocks: 5,
+                ratio_to_unlit_low: Some(low),
+                ratio_to_unlit_high: Some(high),
+                process_cpu_ms: Some(12.5),
+                ..Robust::default()
+            };
+            row
+        };
+        report.rows = vec![
+            with(DrawMode::UnlitBaseline, 1.0, (1.0, 1.0)),
+            with(ShadingModel::Phong.into(), 2.134, (2.051, 2.2149)),
+            with(ShadingModel::Flat.into(), 1.2, (1.1, 1.3)),
+        ];
+        let table = to_table(&report);
+        let phong = table
+            .lines()
+            .find(|l| l.contains("phong"))
+            .unwrap_or_default();
+        assert!(phong.contains("2.13× [2.05, 2.21]"), "{table}");
+        assert!(phong.contains("12.50"), "the process CPU time: {table}");
+        assert!(
+            table.contains("\n  Cheapest first: flat < phong\n"),
+            "{table}"
+        );
+    }
+
+    #[test]
     fn cases_are_separated_by_a_blank_line() {
         let table = to_table(&report());
         let body: Vec<&str> = table.lines().skip(5).collect();
