@@ -9,9 +9,6 @@ use crate::render::{PassMeasurement, PipelineCounts, SCENE_SPAN};
 pub struct Samples {
     pub wall_ms: Vec<f64>,
     pub cpu_ms: Vec<f64>,
-    /// The process's CPU time per frame (see [`FrameTimes::process_cpu_ms`]); empty where the
-    /// platform cannot tell.
-    pub process_cpu_ms: Vec<f64>,
     pub counts: Vec<PipelineCounts>,
     /// The GPU spans the frames recorded, by name, in the order each was first seen.
     pub spans: Vec<SpanSamples>,
@@ -44,7 +41,6 @@ impl Samples {
         Self {
             wall_ms: Vec::with_capacity(frames),
             cpu_ms: Vec::with_capacity(frames),
-            process_cpu_ms: Vec::with_capacity(frames),
             counts: Vec::with_capacity(frames),
             spans: Vec::with_capacity(8),
         }
@@ -54,9 +50,6 @@ impl Samples {
     pub fn frame(&mut self, times: &FrameTimes) {
         self.cpu_ms.push(times.cpu_ms);
         self.wall_ms.push(times.wall_ms);
-        if let Some(ms) = times.process_cpu_ms {
-            self.process_cpu_ms.push(ms);
-        }
     }
 
     /// A measured frame's read-back: each span's GPU time (where timed) and passes, and the
