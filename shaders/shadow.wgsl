@@ -33,7 +33,9 @@ struct Shadows {
 
 @group(2) @binding(0) var<uniform> shadows: Shadows;
 @group(2) @binding(1) var shadow_maps: texture_depth_2d_array;
-@group(2) @binding(2) var shadow_sampler: sampler_comparison;
+// Linear: a tap is the bilinear weighting of its 2×2 texels' comparisons. Nearest: one texel's.
+@group(2) @binding(2) var shadow_filtered: sampler_comparison;
+@group(2) @binding(3) var shadow_nearest: sampler_comparison;
 
 // The cube face (+X −X +Y −Y +Z −Z) whose view sees direction d: its longest axis.
 // `cube_face` in src/scene/light_view.rs.
@@ -53,25 +55,67 @@ fn light_casts(i: u32) -> bool {
     return shadows.enabled != 0u && shadows.lights[i].casts != 0u;
 }
 
-// One comparison, `offset` texels from `uv`. The Level form needs no derivatives, so it works
-// in non-uniform control flow and in the vertex stage (per-vertex models).
-fn shadow_tap(uv: vec2<f32>, layer: u32, offset: vec2<f32>, reference: f32) -> f32 {
-    return textureSampleCompareLevel(shadow_maps, shadow_sampler, uv + offset * shadows.texel_size, layer, reference);
+// One bilinear comparison tap at `texel` (map coordinates in texels: texel k spans [k, k+1)).
+// The Level forms need no derivatives, so they work in non-uniform control flow and in the
+// vertex stage (per-vertex models).
+fn shadow_tap(texel: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    return textureSampleCompareLevel(shadow_maps, shadow_filtered, texel * shadows.texel_size, layer, reference);
 }
 
-// The mean of a (2r+1)² box of taps.
-fn shadow_box(uv: vec2<f32>, layer: u32, reference: f32, r: i32) -> f32 {
-    var sum = 0.0;
-    for (var y = -r; y <= r; y += 1) {
-        for (var x = -r; x <= r; x += 1) {
-            sum += shadow_tap(uv, layer, vec2<f32>(f32(x), f32(y)), reference);
-        }
-    }
-    let side = f32(2 * r + 1);
-    return sum / (side * side);
+// The hard kernel: the one texel under uv, compared.
+fn shadow_hard(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    return textureSampleCompareLevel(shadow_maps, shadow_nearest, uv, layer, reference);
 }
 
-// 16 points of a Poisson disc of radius 1; scaled to POISSON_RADIUS texels.
+// Castaño's PCF ("Shadow Mapping Summary", 2013; The Witness): the comparisons weighted by a
+// 3- or 5-texel-wide kernel, per axis (1 2 1)/4 or (1 3 4 3 1)/12 over unit steps, as 2×2 or
+// 3×3 bilinear taps whose places and weights make the four texels of each tap weigh what the
+// kernel gives them. `base` is the centre of the texel left of (above) uv's nearest texel
+// corner, `s` uv's offset from it in texels, in [0, 1). The CPU reference integrates the kernel
+// over each texel instead (src/shading/shadow_filter.rs).
+fn shadow_castano3(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    let t = uv / shadows.texel_size;
+    let corner = floor(t + 0.5);
+    let s = t + 0.5 - corner;
+    let base = corner - 0.5;
+    let w0 = 3.0 - 2.0 * s;
+    let w1 = 1.0 + 2.0 * s;
+    let o0 = (2.0 - s) / w0 - 1.0;
+    let o1 = s / w1 + 1.0;
+    var sum = w0.x * w0.y * shadow_tap(base + vec2<f32>(o0.x, o0.y), layer, reference);
+    sum += w1.x * w0.y * shadow_tap(base + vec2<f32>(o1.x, o0.y), layer, reference);
+    sum += w0.x * w1.y * shadow_tap(base + vec2<f32>(o0.x, o1.y), layer, reference);
+    sum += w1.x * w1.y * shadow_tap(base + vec2<f32>(o1.x, o1.y), layer, reference);
+    return sum / 16.0;
+}
+
+// One row of the 5×5 filter's 3×3 taps: at x offsets `o` with weights `w`, at y offset `y`.
+fn shadow_castano5_row(base: vec2<f32>, o: vec3<f32>, w: vec3<f32>, y: f32, layer: u32, reference: f32) -> f32 {
+    return w.x * shadow_tap(base + vec2<f32>(o.x, y), layer, reference)
+        + w.y * shadow_tap(base + vec2<f32>(o.y, y), layer, reference)
+        + w.z * shadow_tap(base + vec2<f32>(o.z, y), layer, reference);
+}
+
+fn shadow_castano5(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    let t = uv / shadows.texel_size;
+    let corner = floor(t + 0.5);
+    let s = t + 0.5 - corner;
+    let base = corner - 0.5;
+    let w0 = 4.0 - 3.0 * s;
+    let w2 = 1.0 + 3.0 * s;
+    let o0 = (3.0 - 2.0 * s) / w0 - 2.0;
+    let o1 = (3.0 + s) / 7.0;
+    let o2 = s / w2 + 2.0;
+    let ox = vec3<f32>(o0.x, o1.x, o2.x);
+    let wx = vec3<f32>(w0.x, 7.0, w2.x);
+    var sum = w0.y * shadow_castano5_row(base, ox, wx, o0.y, layer, reference);
+    sum += 7.0 * shadow_castano5_row(base, ox, wx, o1.y, layer, reference);
+    sum += w2.y * shadow_castano5_row(base, ox, wx, o2.y, layer, reference);
+    return sum / 144.0;
+}
+
+// 16 points of a Poisson disc of radius 1; scaled to POISSON_RADIUS texels. `POISSON_DISC` in
+// src/shading/shadow_filter.rs.
 const POISSON_DISC = array<vec2<f32>, 16>(
     vec2<f32>(-0.94201624, -0.39906216), vec2<f32>(0.94558609, -0.76890725),
     vec2<f32>(-0.09418410, -0.92938870), vec2<f32>(0.34495938, 0.29387760),
@@ -84,17 +128,20 @@ const POISSON_DISC = array<vec2<f32>, 16>(
 );
 const POISSON_RADIUS: f32 = 2.5;
 
+// The mean of 16 bilinear taps on the disc.
 fn shadow_poisson(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
+    let t = uv / shadows.texel_size;
     var sum = 0.0;
     for (var k = 0u; k < 16u; k += 1u) {
-        sum += shadow_tap(uv, layer, POISSON_DISC[k] * POISSON_RADIUS, reference);
+        sum += shadow_tap(t + POISSON_DISC[k] * POISSON_RADIUS, layer, reference);
     }
     return sum / 16.0;
 }
 
 // Light i's visibility V ∈ [0, 1] at p (normal n, unit L towards the light l): 1 where shadows
 // are off, the light does not cast or the object does not receive; 0 where N·L ≤ 0 (attached
-// shadow); else the PCF mean of the biased comparisons. A point outside the light's map is lit.
+// shadow); else the kernel's weighting of the biased comparisons. A point outside the light's
+// map is lit.
 fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>) -> f32 {
     if !light_casts(i) || object.receives_shadows == 0u {
         return 1.0;
@@ -126,13 +173,13 @@ fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
     switch shadows.kernel {
         case PCF_HARD: {
-            return shadow_tap(uv, layer, vec2<f32>(0.0), reference);
+            return shadow_hard(uv, layer, reference);
         }
         case PCF_BOX3: {
-            return shadow_box(uv, layer, reference, 1);
+            return shadow_castano3(uv, layer, reference);
         }
         case PCF_BOX5: {
-            return shadow_box(uv, layer, reference, 2);
+            return shadow_castano5(uv, layer, reference);
         }
         default: {
             return shadow_poisson(uv, layer, reference);

@@ -37,19 +37,26 @@ impl ShadowTechnique {
     }
 }
 
-/// Percentage-closer filtering: how many depth comparisons are averaged per lookup.
-/// In files: `kernel: "hard"`, `"3x3"`, `"5x5"` or `"poisson"`.
+/// Percentage-closer filtering: which weighting of the map's depth comparisons around a
+/// lookup gives its visibility. In files: `kernel: "hard"`, `"3x3"`, `"5x5"` or `"poisson"`.
+/// All but hard are sampled through a linear comparison sampler, each tap the bilinear
+/// weighting of 2×2 texels' comparisons, so their edges ramp smoothly (continuous, piecewise
+/// linear in the lookup's place); `shading::shadow_filter` is their CPU reference.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(into = "String", try_from = "String")]
 pub enum PcfKernel {
-    /// One comparison: a hard, aliased edge; what the ray-traced reference shows.
+    /// One comparison, of the texel under the lookup: a hard, aliased edge; what the ray-traced
+    /// reference shows.
     Hard,
-    /// 3×3 texels around the lookup.
+    /// A 3-texel-wide tent, (1 2 1)/4 per axis over unit steps, in 4 bilinear taps (Castaño
+    /// 2013): the edge ramps over about 3 texels.
     #[default]
     Box3,
-    /// 5×5 texels around the lookup.
+    /// A 5-texel-wide kernel, (1 3 4 3 1)/12 per axis over unit steps, in 9 bilinear taps
+    /// (Castaño 2013, The Witness's filter): the edge ramps over about 5 texels.
     Box5,
-    /// 16 taps on a Poisson disc of radius 2.5 texels: a softer edge than 5×5 for fewer taps.
+    /// 16 bilinear taps on a Poisson disc of radius 2.5 texels: a round footprint, its edge
+    /// as soft as 5×5's.
     Poisson,
 }
 
@@ -71,12 +78,12 @@ impl PcfKernel {
         }
     }
 
-    /// Depth comparisons per lookup.
+    /// Comparison-sampler taps per lookup (each but hard's a bilinear 2×2 comparison).
     pub fn taps(self) -> u32 {
         match self {
             PcfKernel::Hard => 1,
-            PcfKernel::Box3 => 9,
-            PcfKernel::Box5 => 25,
+            PcfKernel::Box3 => 4,
+            PcfKernel::Box5 => 9,
             PcfKernel::Poisson => 16,
         }
     }

@@ -15,6 +15,7 @@ pub mod model;
 mod output;
 pub mod parameter;
 pub mod reference;
+pub mod shadow_filter;
 mod term;
 pub mod term_product;
 pub mod trace;

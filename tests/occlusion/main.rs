@@ -1,14 +1,15 @@
 //! Shadows and ambient occlusion, as one test binary (each file linked alone cost CI about 40 s
 //! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
-//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), and the
-//! shadow-map preview pass.
+//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), the
+//! shadow-map preview pass, and the PCF kernels against their CPU reference.
 
 #[path = "../common/mod.rs"]
 mod common;
 
 mod gpu_shadows;
 mod gpu_ssao;
+mod pcf_filter;
 mod shadow_agreement;
 mod shadow_preview;
 mod ssao_agreement;

@@ -80,7 +80,7 @@ pub(crate) struct Shadows {
     uniform_buffer: wgpu::Buffer,
     layer_buffer: wgpu::Buffer,
     layer_bind_group: wgpu::BindGroup,
-    sampler: wgpu::Sampler,
+    sampler: storage::ComparisonSamplers,
     /// 1×1, one layer: what group 2 binds while shadows are off.
     dummy: MapStorage,
     maps: Option<MapStorage>,

@@ -9,8 +9,8 @@ use crate::render::error::RenderError;
 
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// The shadow maps' scene-pass group (2): the shadow uniforms, the map array and a comparison
-/// sampler. Read in the vertex stage too (per-vertex models shade their vertices there).
+/// The shadow maps' scene-pass group (2): the shadow uniforms, the map array and the two
+/// comparison samplers ([`ComparisonSamplers`]: 2 filtered, 3 nearest). Read in the vertex stage too (per-vertex models shade their vertices there).
 pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
     let stages = wgpu::ShaderStages::VERTEX_FRAGMENT;
     creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -28,24 +28,48 @@ pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLay
                 count: None,
             },
             sampler_entry(2, stages, wgpu::SamplerBindingType::Comparison),
+            sampler_entry(3, stages, wgpu::SamplerBindingType::Comparison),
         ],
     })
 }
 
-/// Nearest, comparing `reference ≤ stored`: lit ⇔ depth − bias ≤ stored. PCF is done by hand
-/// in shadow.wgsl, one comparison per tap, so the kernel is exactly what the setting says.
-pub(crate) fn comparison_sampler(creator: &mut Creator<'_>) -> wgpu::Sampler {
-    creator.sampler(&wgpu::SamplerDescriptor {
-        label: Some("Shadows::comparison_sampler"),
-        address_mode_u: wgpu::AddressMode::ClampToEdge,
-        address_mode_v: wgpu::AddressMode::ClampToEdge,
-        address_mode_w: wgpu::AddressMode::ClampToEdge,
-        mag_filter: wgpu::FilterMode::Nearest,
-        min_filter: wgpu::FilterMode::Nearest,
-        mipmap_filter: wgpu::MipmapFilterMode::Nearest,
-        compare: Some(wgpu::CompareFunction::LessEqual),
-        ..Default::default()
-    })
+/// The two comparison samplers of group 2, both comparing `reference ≤ stored` (lit ⇔ depth −
+/// bias ≤ stored). `filtered` (binding 2) filters linearly: one tap is the bilinear weighting
+/// of four texels' comparisons, a 2×2 PCF for the price of one lookup, so shadow.wgsl's 3×3 and
+/// 5×5 kernels take 4 and 9 taps (Castaño 2013) and Poisson's 16 taps are each bilinear.
+/// `nearest` (binding 3) compares one texel: the hard kernel stays a hard, aliased edge, what
+/// the ray-traced reference shows, exactly and on every adapter (not by snapping coordinates
+/// to texel centres and trusting the filter's weights there).
+pub(crate) struct ComparisonSamplers {
+    pub filtered: wgpu::Sampler,
+    pub nearest: wgpu::Sampler,
+}
+
+/// Both of group 2's samplers, made once with the feature.
+pub(crate) fn comparison_sampler(creator: &mut Creator<'_>) -> ComparisonSamplers {
+    let mut make = |label, filter| {
+        creator.sampler(&wgpu::SamplerDescriptor {
+            label: Some(label),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: filter,
+            min_filter: filter,
+            mipmap_filter: wgpu::MipmapFilterMode::Nearest,
+            compare: Some(wgpu::CompareFunction::LessEqual),
+            ..Default::default()
+        })
+    };
+    ComparisonSamplers {
+        filtered: make(
+            "Shadows::comparison_sampler::filtered",
+            wgpu::FilterMode::Linear,
+        ),
+        nearest: make(
+            "Shadows::comparison_sampler::nearest",
+            wgpu::FilterMode::Nearest,
+        ),
+    }
 }
 
 /// One map array and what draws into and reads it.
@@ -66,7 +90,7 @@ impl MapStorage {
         creator: &mut Creator<'_>,
         layout: &wgpu::BindGroupLayout,
         uniforms: &wgpu::Buffer,
-        sampler: &wgpu::Sampler,
+        samplers: &ComparisonSamplers,
         resolution: u32,
         layers: u32,
     ) -> Result<Self, RenderError> {
@@ -130,7 +154,11 @@ impl MapStorage {
                 },
                 wgpu::BindGroupEntry {
                     binding: 2,
-                    resource: wgpu::BindingResource::Sampler(sampler),
+                    resource: wgpu::BindingResource::Sampler(&samplers.filtered),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::Sampler(&samplers.nearest),
                 },
             ],
         });
