@@ -128,13 +128,27 @@ const POISSON_DISC = array<vec2<f32>, 16>(
 );
 const POISSON_RADIUS: f32 = 2.5;
 
-// The mean of 16 bilinear taps on the disc.
+// The mean of 16 bilinear taps on the disc, written out (on llvmpipe a little faster than the
+// loop: docs/performance.md, "Comparison-sampled PCF").
 fn shadow_poisson(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
     let t = uv / shadows.texel_size;
     var sum = 0.0;
-    for (var k = 0u; k < 16u; k += 1u) {
-        sum += shadow_tap(t + POISSON_DISC[k] * POISSON_RADIUS, layer, reference);
-    }
+    sum += shadow_tap(t + POISSON_DISC[0] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[1] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[2] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[3] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[4] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[5] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[6] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[7] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[8] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[9] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[10] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[11] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[12] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[13] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[14] * POISSON_RADIUS, layer, reference);
+    sum += shadow_tap(t + POISSON_DISC[15] * POISSON_RADIUS, layer, reference);
     return sum / 16.0;
 }
 

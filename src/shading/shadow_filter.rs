@@ -22,6 +22,8 @@ use std::collections::BTreeMap;
 use crate::scene::PcfKernel;
 
 /// 16 points of a Poisson disc of radius 1 (`POISSON_DISC` in shaders/shadow.wgsl).
+// The WGSL's digits, so that the two lists read alike; each rounds to the same f32.
+#[allow(clippy::excessive_precision)]
 pub const POISSON_DISC: [[f32; 2]; 16] = [
     [-0.942_016_24, -0.399_062_16],
     [0.945_586_09, -0.768_907_25],

@@ -36,9 +36,10 @@ its lid): seen through the gap only the inside of its far wall, just above the f
 the light, so with back faces culled its shadow has a bright ring, and with none a bias larger \
 than that short distance lets thin streaks of light into it; keep the bias small there.";
 
-pub const KERNEL_TIP: &str = "Percentage-closer filtering: how many map comparisons are \
-averaged per lookup. Hard is one (aliased stair steps, what the ray-traced reference shows); \
-3×3 and 5×5 soften the edge over more texels; Poisson takes 16 taps on a disc.";
+pub const KERNEL_TIP: &str = "Percentage-closer filtering: how the map comparisons around a \
+lookup are weighted. Hard is one (aliased stair steps, what the ray-traced reference shows); \
+3×3 and 5×5 ramp the edge smoothly over 3 and 5 texels, in 4 and 9 filtered taps (each weighs \
+2×2 texels' comparisons); Poisson takes 16 filtered taps on a disc.";
 
 pub const RESOLUTION_TIP: &str = "Side of each shadow map in texels. Larger maps give sharper \
 edges and less acne for more memory and depth-pass time (a point light renders six).";
@@ -133,7 +134,7 @@ fn settings(ui: &mut Ui, shadows: &mut ShadowSettings, max_texture_side: u32) {
         for kernel in PcfKernel::ALL {
             let taps = kernel.taps();
             let tip = format!(
-                "{taps} comparison{} per lookup. {KERNEL_TIP}",
+                "{taps} tap{} per lookup. {KERNEL_TIP}",
                 if taps == 1 { "" } else { "s" }
             );
             ui.selectable_value(&mut shadows.kernel, kernel, kernel_label(kernel))
