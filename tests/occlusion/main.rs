@@ -3,12 +3,15 @@
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), and the
 //! shadow-map preview pass; and the maps drawn only when they change (`shadow_cache`).
+//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), the
+//! shadow-map preview pass, and the PCF kernels against their CPU reference.
 
 #[path = "../common/mod.rs"]
 mod common;
 
 mod gpu_shadows;
 mod gpu_ssao;
+mod pcf_filter;
 mod shadow_agreement;
 mod shadow_cache;
 mod shadow_preview;
