@@ -1,5 +1,10 @@
-// Shared by the ambient-occlusion passes (pre-pass, SSAO, blur): their uniforms and the
-// view-space geometry. `AoUniforms` in src/render/ambient_occlusion/uniforms.rs.
+// Shared by the ambient-occlusion passes (pre-pass, downsample, SSAO, blur, upsample): their
+// uniforms and the view-space geometry. The pre-pass draws normal and depth at the target's
+// size; SSAO and the blur work at their own resolution, `step` target pixels to one of their
+// pixels along each axis (1: full resolution; 2: half, where the downsample has copied every
+// second texel into a half-size guide), and reconstruct positions at their pixels' source
+// texels, so both resolutions run the same code. `AoUniforms` in
+// src/render/ambient_occlusion/uniforms.rs.
 
 struct AoParams {
     view: mat4x4<f32>,
@@ -7,20 +12,28 @@ struct AoParams {
     radius: f32,
     samples: u32,
     blur: u32,
+    // Target pixels per SSAO pixel along each axis: 1 (full resolution) or 2 (half).
+    step: u32,
+    // The target's size in pixels.
+    target_size: vec2<f32>,
     _pad0: u32,
+    _pad1: u32,
+    // The view-space ray through a target pixel: xy = pixel · ray.xy + ray.zw at depth 1.
+    ray: vec4<f32>,
     // xyz: a sample offset in the unit hemisphere around +z (the normal).
     kernel: array<vec4<f32>, 64>,
 }
 
-// The view-space point at `pixel` (window coordinates) whose linear depth is `depth`, for
-// the symmetric perspective the camera makes: x_ndc = P[0][0]·x / depth.
-fn view_position(params: AoParams, size: vec2<f32>, pixel: vec2<f32>, depth: f32) -> vec3<f32> {
-    let ndc = vec2<f32>(pixel.x / size.x * 2.0 - 1.0, 1.0 - pixel.y / size.y * 2.0);
-    return vec3<f32>(
-        ndc.x * depth / params.projection[0][0],
-        ndc.y * depth / params.projection[1][1],
-        -depth,
-    );
+// The view-space point at `pixel` (target window coordinates) whose linear depth is `depth`,
+// for the symmetric perspective the camera makes: x_ndc = P[0][0]·x / depth.
+fn view_position(pixel: vec2<f32>, depth: f32) -> vec3<f32> {
+    return vec3<f32>((pixel * ao_params.ray.xy + ao_params.ray.zw) * depth, -depth);
+}
+
+// The centre of an SSAO pixel's source texel (the first of its step × step block), in target
+// pixels: where the depth it holds was drawn.
+fn source_centre(pixel: vec2<i32>) -> vec2<f32> {
+    return vec2<f32>(pixel * i32(ao_params.step)) + vec2<f32>(0.5);
 }
 
 // One triangle that covers the screen (vertices 0, 1, 2 → (−1,−1), (3,−1), (−1,3)).

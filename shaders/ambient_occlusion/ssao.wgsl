@@ -4,10 +4,15 @@
 // pixel's tangent plane (so a flat floor never occludes itself) and is at most `radius` nearer
 // the camera than the pixel's point (so a far object in front does not darken it: the range
 // check is on depth, as a distance check would drop occluders seen above the sample). A = 1 − occluded share.
-// Composed after shared.wgsl.
+// At half resolution each pixel estimates A at its source texel, and its samples read the
+// half-size depth (the pixel they fall in, at its source texel). Composed after shared.wgsl.
 
 @group(0) @binding(0) var<uniform> ao_params: AoParams;
+// Normal and depth at this pass's resolution.
 @group(0) @binding(1) var normal_depth: texture_2d<f32>;
+// The samples' depth at this pass's resolution: in w of the normal/depth texture at full
+// resolution, in r of the half-size depth at half.
+@group(0) @binding(2) var sample_depth: texture_2d<f32>;
 
 // Depth margin and tangent-plane margin, as fractions of the radius: against the depth
 // buffer's pixel-centre sampling on slanted surfaces.
@@ -31,9 +36,12 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     if centre.w <= 0.0 {
         return vec4<f32>(1.0);
     }
-    let size = vec2<f32>(textureDimensions(normal_depth));
+    let size = ao_params.target_size;
+    let step = i32(ao_params.step);
+    let last = vec2<i32>(textureDimensions(sample_depth)) - vec2<i32>(1);
     let n = normalize(centre.xyz);
-    let p = view_position(ao_params, size, frag.xy, centre.w);
+    let p = view_position(source_centre(pixel), centre.w);
+    // The tile is over this pass's own pixels, so the blur (at the same resolution) evens it.
     let angle = tile_angle(pixel);
     var spin = vec3<f32>(cos(angle), sin(angle), 0.0);
     if abs(dot(spin, n)) > 0.99 {
@@ -44,27 +52,30 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let radius = ao_params.radius;
     let bias = AO_BIAS * radius;
     let count = min(ao_params.samples, 64u);
+    // Projection to target pixels for the symmetric perspective: x_pixel = (½ + ½·P00·x/−z)·W.
+    let to_pixel = 0.5 * vec2<f32>(ao_params.projection[0][0], -ao_params.projection[1][1]) * size;
+    let half_size = 0.5 * size;
+    let at_half = step > 1;
     var occluded = 0.0;
     for (var i = 0u; i < count; i += 1u) {
         let k = ao_params.kernel[i].xyz;
         let s = p + (t * k.x + b * k.y + n * k.z) * radius;
-        let clip = ao_params.projection * vec4<f32>(s, 1.0);
-        if clip.w <= 0.0 {
+        if s.z >= 0.0 {
             continue;
         }
-        let ndc = clip.xy / clip.w;
-        let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+        let target_pixel = half_size + to_pixel * s.xy / -s.z;
         // Off screen: nothing is known there, so it counts as open.
-        if any(uv < vec2<f32>(0.0)) || any(uv >= vec2<f32>(1.0)) {
+        if any(target_pixel < vec2<f32>(0.0)) || any(target_pixel >= size) {
             continue;
         }
-        let q_pixel = vec2<i32>(uv * size);
-        let seen = textureLoad(normal_depth, q_pixel, 0);
-        if seen.w <= 0.0 || seen.w >= -s.z - bias {
+        let q_pixel = min(vec2<i32>(target_pixel) / vec2<i32>(step), last);
+        let seen = textureLoad(sample_depth, q_pixel, 0);
+        let seen_depth = select(seen.w, seen.x, at_half);
+        if seen_depth <= 0.0 || seen_depth >= -s.z - bias {
             continue;
         }
-        let q = view_position(ao_params, size, vec2<f32>(q_pixel) + vec2<f32>(0.5), seen.w);
-        if dot(q - p, n) > bias && centre.w - seen.w <= radius {
+        let q = view_position(source_centre(q_pixel), seen_depth);
+        if dot(q - p, n) > bias && centre.w - seen_depth <= radius {
             occluded += 1.0;
         }
     }

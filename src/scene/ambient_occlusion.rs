@@ -34,6 +34,45 @@ impl AoTechnique {
     }
 }
 
+/// At which resolution SSAO estimates and blurs A. In files: `resolution: half` or `full`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AoResolution {
+    /// Half width and half height (rounded up): the estimate and the blur cost about a quarter,
+    /// and a depth-aware upsample brings A back to every pixel without carrying it across an
+    /// object's outline. The default, so files written before the setting existed draw it.
+    #[default]
+    Half,
+    /// Every pixel: the estimate and the blur at the target's size, for comparison.
+    Full,
+}
+
+impl AoResolution {
+    pub const ALL: [AoResolution; 2] = [AoResolution::Half, AoResolution::Full];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            AoResolution::Half => "half",
+            AoResolution::Full => "full",
+        }
+    }
+
+    /// Target pixels per SSAO pixel along each axis.
+    pub fn step(self) -> u32 {
+        match self {
+            AoResolution::Half => 2,
+            AoResolution::Full => 1,
+        }
+    }
+
+    /// The size SSAO estimates at for a target of `size` (half rounds up, so every target
+    /// pixel has an SSAO pixel at or before it).
+    pub fn working_size(self, size: [u32; 2]) -> [u32; 2] {
+        let step = self.step();
+        size.map(|s| s.div_ceil(step))
+    }
+}
+
 /// What the AO factor darkens. In files: `applies_to: ambient` or `all`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -51,7 +90,7 @@ pub enum AoTarget {
 ///
 /// ```text
 /// ambient_occlusion: (technique: ssao, radius: 0.5, intensity: 1.0, samples: 16, blur: 2,
-///                     applies_to: ambient),
+///                     applies_to: ambient, resolution: half),
 /// ```
 ///
 /// The AO factor at a point is the cosine-weighted share of its hemisphere (around N) from
@@ -67,9 +106,12 @@ pub struct AoSettings {
     pub intensity: f32,
     /// SSAO's hemisphere samples per pixel, 4..=64.
     pub samples: u32,
-    /// SSAO's blur radius in pixels, 0..=8 (depth-aware, so edges stay sharp).
+    /// SSAO's blur radius in SSAO's pixels (at half resolution, two target pixels each),
+    /// 0..=8 (depth-aware, so edges stay sharp).
     pub blur: u32,
     pub applies_to: AoTarget,
+    /// SSAO's working resolution: half (the default) or full.
+    pub resolution: AoResolution,
 }
 
 impl Default for AoSettings {
@@ -81,6 +123,7 @@ impl Default for AoSettings {
             samples: 16,
             blur: 2,
             applies_to: AoTarget::Ambient,
+            resolution: AoResolution::Half,
         }
     }
 }
@@ -160,5 +203,24 @@ mod tests {
             assert_eq!(settings.check().map_err(|(f, _)| f), Err(field.into()));
         }
         assert_eq!(AoSettings::default().check(), Ok(()));
+    }
+
+    #[test]
+    fn half_resolution_rounds_up_and_full_keeps_the_size() {
+        assert_eq!(AoResolution::Half.working_size([1400, 880]), [700, 440]);
+        assert_eq!(AoResolution::Half.working_size([1401, 1]), [701, 1]);
+        assert_eq!(AoResolution::Full.working_size([1401, 881]), [1401, 881]);
+    }
+
+    #[test]
+    fn a_file_without_a_resolution_draws_at_half_and_either_value_reads_back() {
+        let old: AoSettings = ron::from_str("(technique: ssao, blur: 3)").expect("old fields");
+        assert_eq!(old.resolution, AoResolution::Half);
+        for resolution in AoResolution::ALL {
+            let text = format!("(resolution: {})", resolution.name());
+            let read: AoSettings = ron::from_str(&text).expect("resolution");
+            assert_eq!(read.resolution, resolution);
+        }
+        assert!(ron::from_str::<AoSettings>("(resolution: quarter)").is_err());
     }
 }

@@ -22,7 +22,7 @@ mod shadows;
 mod strict;
 mod world;
 
-pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoSettings, AoTarget, AoTechnique};
+pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoResolution, AoSettings, AoTarget, AoTechnique};
 
 pub use budget::{BYTES_PER_VERTEX, MAX_SCENE_TRIANGLES, MAX_SCENE_VERTICES};
 pub use camera::Camera;

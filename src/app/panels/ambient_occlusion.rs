@@ -5,7 +5,7 @@ use egui::Ui;
 
 use crate::app::state::AppState;
 use crate::app::window::{AppContext, AppRequest, Section};
-use crate::scene::{AO_BLUR, AO_SAMPLES, AoTarget, AoTechnique};
+use crate::scene::{AO_BLUR, AO_SAMPLES, AoResolution, AoTarget, AoTechnique};
 
 pub const TECHNIQUE_TIP: &str = "Screen-space ambient occlusion: around each pixel's surface \
 point, samples in the hemisphere above it are tested against the depth of what the camera \
@@ -22,8 +22,16 @@ pub const INTENSITY_TIP: &str = "How strongly occlusion darkens: drawn = 1 − i
 pub const SAMPLES_TIP: &str = "Hemisphere samples per pixel. Few samples leave noise (which \
 the blur hides); more cost time in the AO pass.";
 
-pub const BLUR_TIP: &str = "Radius in pixels of the depth-aware blur that smooths SSAO's \
-noise without blurring across edges. 0: no blur, the raw samples.";
+pub const BLUR_TIP: &str = "Radius in SSAO's pixels of the depth-aware blur that smooths \
+SSAO's noise without blurring across edges (at half resolution a pixel is 2×2 of the view's). \
+0: no blur, the raw samples.";
+
+pub const RESOLUTION_TIP: &str = "Where SSAO estimates and blurs the occlusion. Half: at every \
+second pixel along each axis, about a quarter of full's cost (SSAO's time is its samples per \
+pixel, so a quarter of the pixels take about a quarter), then a depth-aware upsample fills \
+every pixel from its four nearest, counting only those on the pixel's own surface so that \
+outlines stay sharp; fine creases narrower than two pixels get coarser. Full: every pixel, \
+the reference to compare with, at about four times the cost.";
 
 pub const TARGET_TIP: &str = "Ambient only: AO estimates how much of the light from everywhere \
 reaches a point, which is what the ambient term stands for. All terms darkens diffuse and \
@@ -98,6 +106,16 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
         )
         .on_hover_text(BLUR_TIP)
         .on_disabled_hover_text(BLUR_TIP);
+        ui.horizontal(|ui| {
+            ui.label("resolution")
+                .on_hover_text(RESOLUTION_TIP)
+                .on_disabled_hover_text(RESOLUTION_TIP);
+            for resolution in AoResolution::ALL {
+                ui.radio_value(&mut ao.resolution, resolution, resolution.name())
+                    .on_hover_text(RESOLUTION_TIP)
+                    .on_disabled_hover_text(RESOLUTION_TIP);
+            }
+        });
         ui.horizontal(|ui| {
             ui.label("applies to")
                 .on_hover_text(TARGET_TIP)

@@ -1,18 +1,23 @@
 //! Screen-space ambient occlusion. Before the scene pass, when the scene's AO technique is
 //! SSAO: a pre-pass draws the lit objects' view-space normals and linear depth
-//! ([`passes::NORMAL_DEPTH_FORMAT`]), the SSAO pass estimates A (1 = open) from them, and a
-//! depth-aware blur smooths it. The lit pipelines read the blurred A per pixel in their AO
-//! group (shaders/ambient_occlusion.wgsl); with AO off they read a 1×1 white texture made at
-//! start-up, so nothing they draw changes.
+//! ([`passes::NORMAL_DEPTH_FORMAT`]) at the target's size, the SSAO pass estimates A (1 =
+//! open) from them, and a depth-aware blur smooths it. At full resolution
+//! ([`AoResolution::Full`]) SSAO and a square blur run at every pixel; at half (the default)
+//! SSAO and a separable blur run at every second pixel along each axis, and a depth-aware
+//! upsample brings A back to every pixel without carrying it across outlines (SSAO's cost is
+//! its samples per pixel, so a quarter of the pixels costs about a quarter). The lit pipelines
+//! read the full-size A per pixel in their AO group (shaders/ambient_occlusion.wgsl); with AO
+//! off they read a 1×1 white texture made at start-up, so nothing they draw changes.
 //!
-//! A [`Feature`]: its three passes run in [`Stage::Pre`], for a lit view, once per prepared
-//! frame; its group ([`SceneGroup::AmbientOcclusion`]) is read by the lit models.
+//! A [`Feature`]: its passes (three at full resolution, five at half, all timed as `ssao`) run
+//! in [`Stage::Pre`], for a lit view, once per prepared frame; its group
+//! ([`SceneGroup::AmbientOcclusion`]) is read by the lit models.
 //!
 //! What is made when: the group's layout, its uniform and the white texture at start-up; the
-//! pipelines when AO is first switched on; the textures and bind groups of a size in the
-//! prepare of the first frame that draws a lit view of that size with AO on (a few sizes are
-//! kept). A steady frame, or a change of radius, intensity, samples or blur, creates nothing:
-//! those are uniforms.
+//! pipelines of both resolutions when AO is first switched on; the textures and bind groups of
+//! a size and resolution in the prepare of the first frame that draws a lit view of that size
+//! with AO on at that resolution (a few are kept). A steady frame, or a change of radius,
+//! intensity, samples or blur, creates nothing: those are uniforms.
 
 mod passes;
 mod targets;
@@ -27,12 +32,13 @@ use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View};
 use crate::render::shaders::{Module, ShaderSource};
 use crate::render::timing::SpanRecorder;
-use crate::scene::{AoSettings, AoTechnique};
+use crate::scene::{AoResolution, AoSettings, AoTechnique};
 use passes::{AoPipelines, AoSources, MODULES};
-use targets::{SizedAo, apply_group};
+use targets::{SizedAo, SizedAoInputs, apply_group};
 pub use uniforms::{AoApplyUniforms, AoUniforms};
 
-/// Target sizes whose AO textures are kept (the window's view, a split view's, a thumbnail).
+/// Target sizes (with their resolution) whose AO textures are kept (the window's view, a split
+/// view's, a thumbnail).
 const KEPT_SIZES: usize = 4;
 
 /// What AO needs once it has been switched on.
@@ -59,6 +65,8 @@ pub(crate) struct AmbientOcclusion {
     kept: Vec<SizedAo>,
     /// The size the prepared frame draws at: what [`AmbientOcclusion::texture_view`] shows.
     last: Option<[u32; 2]>,
+    /// The resolution the prepared frame draws SSAO at.
+    resolution: AoResolution,
 }
 
 impl AmbientOcclusion {
@@ -119,6 +127,7 @@ impl AmbientOcclusion {
             active: false,
             kept: Vec::with_capacity(KEPT_SIZES),
             last: None,
+            resolution: AoResolution::default(),
         }
     }
 
@@ -149,30 +158,37 @@ impl AmbientOcclusion {
         })
     }
 
-    /// Makes the textures of `size` unless they are kept (dropping the oldest size beyond
-    /// [`KEPT_SIZES`]).
+    /// Makes the textures of `size` at the prepared resolution unless they are kept (dropping
+    /// the oldest beyond [`KEPT_SIZES`]).
     fn ensure_size(&mut self, creator: &mut Creator<'_>, size: [u32; 2]) {
         let Some(enabled) = &self.enabled else {
             return;
         };
-        if self.kept.iter().any(|s| [s.width, s.height] == size) {
+        if self.sized(size).is_some() {
             return;
         }
         if self.kept.len() == KEPT_SIZES {
             self.kept.remove(0);
         }
+        let inputs = SizedAoInputs {
+            pipelines: &enabled.pipelines,
+            params: &enabled.params,
+            apply_layout: &self.apply_layout,
+            apply_buffer: &self.apply_buffer,
+        };
         self.kept.push(SizedAo::new(
             creator,
             (size[0], size[1]),
-            &enabled.pipelines,
-            &enabled.params,
-            &self.apply_layout,
-            &self.apply_buffer,
+            self.resolution,
+            &inputs,
         ));
     }
 
+    /// The textures of `size` at the prepared frame's resolution.
     fn sized(&self, size: [u32; 2]) -> Option<&SizedAo> {
-        self.kept.iter().find(|s| [s.width, s.height] == size)
+        self.kept
+            .iter()
+            .find(|s| [s.width, s.height] == size && s.resolution == self.resolution)
     }
 
     /// Whether the prepared frame draws SSAO (before a lit scene pass).
@@ -180,15 +196,16 @@ impl AmbientOcclusion {
         self.active && self.enabled.is_some()
     }
 
-    /// The blurred A (R16Float, 1 = open) at the prepared frame's size; `None` while AO is off
+    /// The blurred (and at half resolution upsampled) A (R16Float, 1 = open) at the prepared
+    /// frame's size; `None` while AO is off
     /// or before a lit frame with AO on was prepared. A shared handle (creates no GPU object),
     /// redrawn by each later SSAO frame of that size.
     pub fn texture_view(&self) -> Option<wgpu::TextureView> {
         self.sized(self.last?).map(|s| s.blurred.clone())
     }
 
-    /// Records the pre-pass, SSAO and blur into `sized`'s textures, each pass timed as the
-    /// span `ssao`.
+    /// Records the pre-pass, SSAO, the blur and (at half resolution) the upsample into
+    /// `sized`'s textures, each pass timed as the span `ssao`.
     fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -219,31 +236,19 @@ impl AmbientOcclusion {
             pass.set_bind_group(2, &enabled.params_group, &[]);
             view.geometry.draw_indexed(&mut pass, Objects::Lit);
         }
-        let fullscreen = [
-            (
-                "AmbientOcclusion::ssao",
-                &enabled.pipelines.ssao,
-                &sized.ssao_group,
-                &sized.raw,
-            ),
-            (
-                "AmbientOcclusion::blur",
-                &enabled.pipelines.blur,
-                &sized.blur_group,
-                &sized.blurred,
-            ),
-        ];
-        for (label, pipeline, group, target) in fullscreen {
+        for fullscreen in sized.fullscreen(&enabled.pipelines).into_iter().flatten() {
+            let attachments = fullscreen.targets.map(|t| t.map(colour_attachment));
+            let count = attachments.iter().flatten().count();
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some(label),
-                color_attachments: &[Some(colour_attachment(target))],
+                label: Some(fullscreen.label),
+                color_attachments: &attachments[..count],
                 depth_stencil_attachment: None,
                 timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, group, &[]);
+            pass.set_pipeline(fullscreen.pipeline);
+            pass.set_bind_group(0, fullscreen.group, &[]);
             pass.draw(0..3, 0..1);
         }
     }
@@ -280,6 +285,7 @@ impl Feature for AmbientOcclusion {
     fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
         let settings = &frame.scene.settings.ambient_occlusion;
         self.active = settings.technique == AoTechnique::Ssao;
+        self.resolution = settings.resolution;
         frame.queue.write_buffer(
             &self.apply_buffer,
             0,
@@ -296,7 +302,7 @@ impl Feature for AmbientOcclusion {
             self.kernel = uniforms::kernel(settings.samples);
             self.kernel_samples = settings.samples;
         }
-        let uniforms = AoUniforms::new(frame.scene, frame.plan.aspect(), &self.kernel);
+        let uniforms = AoUniforms::new(frame.scene, frame.plan.size, &self.kernel);
         frame
             .queue
             .write_buffer(&params, 0, bytemuck::bytes_of(&uniforms));

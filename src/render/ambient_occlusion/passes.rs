@@ -1,6 +1,8 @@
-//! The AO passes' pipelines: the normal/depth pre-pass, SSAO and the blur, built once when AO
-//! is first switched on (none depends on the target's size or MSAA), and again from a new
-//! source when live editing changes one of their files.
+//! The AO passes' pipelines: the normal/depth pre-pass, SSAO, the blur (square at full
+//! resolution, separable in two passes at half) and the half-resolution path's upsample, built
+//! once when AO is first switched on (none depends on the target's size, MSAA or the
+//! resolution, which is a uniform), and again from a new source when live editing changes one
+//! of their files.
 
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneLayouts, texture_entry, uniform_entry};
@@ -17,12 +19,21 @@ pub const NORMAL_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32
 /// A, 1 = open: 16-bit float so a smooth gradient survives the blur.
 pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
+/// The half-size guide's depth alone, for SSAO's samples at half resolution.
+pub const HALF_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
+
 /// The AO passes' modules, in the order their pipelines are built.
-pub const MODULES: [Module; 3] = [Module::AoPrepass, Module::AoSsao, Module::AoBlur];
+pub const MODULES: [Module; 5] = [
+    Module::AoPrepass,
+    Module::AoDownsample,
+    Module::AoSsao,
+    Module::AoBlur,
+    Module::AoUpsample,
+];
 
 /// The sources the AO pipelines are (or will be) built from: embedded, or the last good ones
 /// live editing gave.
-pub struct AoSources([ShaderSource; 3]);
+pub struct AoSources([ShaderSource; 5]);
 
 impl Default for AoSources {
     fn default() -> Self {
@@ -46,14 +57,26 @@ impl AoSources {
 /// The AO passes' layouts and pipelines.
 pub struct AoPipelines {
     pub params_layout: wgpu::BindGroupLayout,
-    pub ssao_layout: wgpu::BindGroupLayout,
-    pub blur_layout: wgpu::BindGroupLayout,
+    /// The downsample's: uniforms and the full-size normal/depth.
+    pub single_layout: wgpu::BindGroupLayout,
+    /// SSAO's, the blur's: uniforms and two textures (normal/depth and depth; normal/depth
+    /// and A).
+    pub pair_layout: wgpu::BindGroupLayout,
+    /// The upsample's: uniforms, the full-size normal/depth, the half-size guide and A.
+    pub upsample_layout: wgpu::BindGroupLayout,
     prepass_layout: wgpu::PipelineLayout,
-    ssao_pipeline_layout: wgpu::PipelineLayout,
-    blur_pipeline_layout: wgpu::PipelineLayout,
+    single_pipeline_layout: wgpu::PipelineLayout,
+    pair_pipeline_layout: wgpu::PipelineLayout,
+    upsample_pipeline_layout: wgpu::PipelineLayout,
     pub prepass: wgpu::RenderPipeline,
+    pub downsample: wgpu::RenderPipeline,
     pub ssao: wgpu::RenderPipeline,
+    /// The full-resolution path's square blur.
     pub blur: wgpu::RenderPipeline,
+    /// The half-resolution path's separable blur: along rows, then along columns.
+    pub blur_across: wgpu::RenderPipeline,
+    pub blur_down: wgpu::RenderPipeline,
+    pub upsample: wgpu::RenderPipeline,
 }
 
 impl AoPipelines {
@@ -64,21 +87,17 @@ impl AoPipelines {
             label: Some("AmbientOcclusion::params_layout"),
             entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, false)],
         });
-        let ssao_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("AmbientOcclusion::ssao_layout"),
-            entries: &[
-                uniform_entry(0, fragment, false),
-                texture_entry(1, fragment, false),
-            ],
-        });
-        let blur_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("AmbientOcclusion::blur_layout"),
-            entries: &[
-                uniform_entry(0, fragment, false),
-                texture_entry(1, fragment, false),
-                texture_entry(2, fragment, false),
-            ],
-        });
+        let mut textures_layout = |label, textures: u32| {
+            let mut entries = vec![uniform_entry(0, fragment, false)];
+            entries.extend((1..=textures).map(|binding| texture_entry(binding, fragment, false)));
+            creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(label),
+                entries: &entries,
+            })
+        };
+        let single_layout = textures_layout("AmbientOcclusion::single_layout", 1);
+        let pair_layout = textures_layout("AmbientOcclusion::pair_layout", 2);
+        let upsample_layout = textures_layout("AmbientOcclusion::upsample_layout", 3);
         let prepass_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("AmbientOcclusion::prepass_pipeline_layout"),
             bind_group_layouts: &[
@@ -95,62 +114,120 @@ impl AoPipelines {
                 immediate_size: 0,
             })
         };
-        let ssao_pipeline_layout = fullscreen(
+        let single_pipeline_layout = fullscreen(
             creator,
-            &ssao_layout,
-            "AmbientOcclusion::ssao_pipeline_layout",
+            &single_layout,
+            "AmbientOcclusion::single_pipeline_layout",
         );
-        let blur_pipeline_layout = fullscreen(
+        let pair_pipeline_layout = fullscreen(
             creator,
-            &blur_layout,
-            "AmbientOcclusion::blur_pipeline_layout",
+            &pair_layout,
+            "AmbientOcclusion::pair_pipeline_layout",
         );
-        let [prepass, ssao, blur] = MODULES.map(|module| {
-            let layout = match module {
-                Module::AoPrepass => &prepass_layout,
-                Module::AoSsao => &ssao_pipeline_layout,
-                _ => &blur_pipeline_layout,
-            };
-            build(creator, layout, sources.of(module))
+        let upsample_pipeline_layout = fullscreen(
+            creator,
+            &upsample_layout,
+            "AmbientOcclusion::upsample_pipeline_layout",
+        );
+        let [blur, blur_across, blur_down] = BLUR_ENTRIES.map(|entry| {
+            build(
+                creator,
+                &pair_pipeline_layout,
+                sources.of(Module::AoBlur),
+                entry,
+            )
         });
         Self {
-            params_layout,
-            ssao_layout,
-            blur_layout,
-            prepass_layout,
-            ssao_pipeline_layout,
-            blur_pipeline_layout,
-            prepass,
-            ssao,
+            prepass: build(
+                creator,
+                &prepass_layout,
+                sources.of(Module::AoPrepass),
+                "fs_main",
+            ),
+            downsample: build(
+                creator,
+                &single_pipeline_layout,
+                sources.of(Module::AoDownsample),
+                "fs_main",
+            ),
+            ssao: build(
+                creator,
+                &pair_pipeline_layout,
+                sources.of(Module::AoSsao),
+                "fs_main",
+            ),
+            upsample: build(
+                creator,
+                &upsample_pipeline_layout,
+                sources.of(Module::AoUpsample),
+                "fs_main",
+            ),
             blur,
+            blur_across,
+            blur_down,
+            params_layout,
+            single_layout,
+            pair_layout,
+            upsample_layout,
+            prepass_layout,
+            single_pipeline_layout,
+            pair_pipeline_layout,
+            upsample_pipeline_layout,
         }
     }
 
-    /// Live editing: `source`'s pipeline again.
+    /// Live editing: `source`'s pipelines again.
     pub fn rebuild(&mut self, creator: &mut Creator<'_>, source: &ShaderSource) {
+        let entry = "fs_main";
         match source.module {
-            Module::AoPrepass => self.prepass = build(creator, &self.prepass_layout, source),
-            Module::AoSsao => self.ssao = build(creator, &self.ssao_pipeline_layout, source),
-            Module::AoBlur => self.blur = build(creator, &self.blur_pipeline_layout, source),
+            Module::AoPrepass => self.prepass = build(creator, &self.prepass_layout, source, entry),
+            Module::AoDownsample => {
+                self.downsample = build(creator, &self.single_pipeline_layout, source, entry)
+            }
+            Module::AoSsao => self.ssao = build(creator, &self.pair_pipeline_layout, source, entry),
+            Module::AoBlur => {
+                [self.blur, self.blur_across, self.blur_down] = BLUR_ENTRIES
+                    .map(|entry| build(creator, &self.pair_pipeline_layout, source, entry));
+            }
+            Module::AoUpsample => {
+                self.upsample = build(creator, &self.upsample_pipeline_layout, source, entry)
+            }
             _ => {}
         }
     }
 }
 
-/// One pipeline: the pre-pass draws meshes with depth; the fullscreen passes draw one
-/// triangle without vertex buffers or depth.
+/// The blur's fragment entry points: square, across, down.
+const BLUR_ENTRIES: [&str; 3] = ["fs_main", "fs_across", "fs_down"];
+
+/// One pipeline, with the fragment entry point `fragment`: the pre-pass draws meshes with
+/// depth; the fullscreen passes draw one triangle without vertex buffers or depth.
 fn build(
     creator: &mut Creator<'_>,
     layout: &wgpu::PipelineLayout,
     source: &ShaderSource,
+    fragment: &str,
 ) -> wgpu::RenderPipeline {
     let meshes = source.module == Module::AoPrepass;
-    let format = if meshes {
-        NORMAL_DEPTH_FORMAT
-    } else {
-        AO_FORMAT
+    let formats: &[wgpu::TextureFormat] = match source.module {
+        Module::AoPrepass => &[NORMAL_DEPTH_FORMAT],
+        Module::AoDownsample => &[NORMAL_DEPTH_FORMAT, HALF_DEPTH_FORMAT],
+        _ => &[AO_FORMAT],
     };
-    let label = format!("AmbientOcclusion::{}", source.module.name());
+    let targets: Vec<Option<wgpu::ColorTargetState>> = formats
+        .iter()
+        .map(|&format| {
+            Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        })
+        .collect();
+    let label = match fragment {
+        "fs_main" => format!("AmbientOcclusion::{}", source.module.name()),
+        entry => format!("AmbientOcclusion::{}::{entry}", source.module.name()),
+    };
     let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(&label),
         source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
@@ -171,13 +248,9 @@ fn build(
         },
         fragment: Some(wgpu::FragmentState {
             module: &module,
-            entry_point: Some("fs_main"),
+            entry_point: Some(fragment),
             compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
+            targets: &targets,
         }),
         primitive: wgpu::PrimitiveState {
             cull_mode: meshes.then_some(wgpu::Face::Back),

@@ -22,24 +22,46 @@ pub struct AoUniforms {
     pub radius: f32,
     /// Kernel entries used, 4..=64.
     pub samples: u32,
-    /// Blur radius in pixels, 0..=8.
+    /// Blur radius in SSAO's pixels, 0..=8.
     pub blur: u32,
+    /// Target pixels per SSAO pixel along each axis: 1 (full resolution) or 2 (half).
+    pub step: u32,
+    /// The target's size in pixels.
+    pub target_size: [f32; 2],
     pub _pad0: u32,
+    pub _pad1: u32,
+    /// The view-space ray through target pixel `p` at depth 1: `p · ray.xy + ray.zw` (so the
+    /// shaders reconstruct a position with two multiply-adds, not four divisions).
+    pub ray: Vec4,
     /// xyz: a sample offset in the unit hemisphere around +z (the normal); w: 0.
     pub kernel: [Vec4; KERNEL_SIZE],
 }
 
 impl AoUniforms {
-    /// `kernel`: [`kernel`] for the scene's sample count.
-    pub fn new(scene: &Scene, aspect: f32, kernel: &[Vec4; KERNEL_SIZE]) -> Self {
+    /// For a target of `size`; `kernel`: [`kernel`] for the scene's sample count.
+    pub fn new(scene: &Scene, size: [u32; 2], kernel: &[Vec4; KERNEL_SIZE]) -> Self {
         let ao = &scene.settings.ambient_occlusion;
+        let [width, height] = size.map(|s| s.max(1) as f32);
+        let projection = scene.camera.projection(width / height);
+        // x_view / depth = x_ndc / P00 with x_ndc = 2·px / W − 1; y likewise, flipped.
+        let (px, py) = (projection.x_axis.x, projection.y_axis.y);
+        let ray = Vec4::new(
+            2.0 / (width * px),
+            -2.0 / (height * py),
+            -1.0 / px,
+            1.0 / py,
+        );
         Self {
             view: scene.camera.view(),
-            projection: scene.camera.projection(aspect),
+            projection,
             radius: ao.radius,
             samples: ao.samples.min(KERNEL_SIZE as u32),
             blur: ao.blur,
+            step: ao.resolution.step(),
+            target_size: [width, height],
             _pad0: 0,
+            _pad1: 0,
+            ray,
             kernel: *kernel,
         }
     }
@@ -95,7 +117,8 @@ pub fn kernel(samples: u32) -> [Vec4; KERNEL_SIZE] {
     })
 }
 
-const _: () = assert!(std::mem::size_of::<AoUniforms>() == 64 + 64 + 16 + 16 * KERNEL_SIZE);
+const _: () =
+    assert!(std::mem::size_of::<AoUniforms>() == 64 + 64 + 16 + 16 + 16 + 16 * KERNEL_SIZE);
 const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 16);
 
 #[cfg(test)]
@@ -115,7 +138,7 @@ mod tests {
             (
                 ssao,
                 "AoParams",
-                layout!(AoUniforms; view, projection, radius, samples, blur, kernel),
+                layout!(AoUniforms; view, projection, radius, samples, blur, step, target_size, ray, kernel),
             ),
             (
                 lit,

@@ -4,7 +4,7 @@ use super::budget::{GpuMemoryBudget, Need, OverBudget};
 use crate::render::core::target::Msaa;
 use crate::render::core::vertex::GpuVertex;
 use crate::scene::{
-    AoTechnique, FormFactorMethod, Light, LightKind, MeshKind, RadiosityView, Scene,
+    AoResolution, AoTechnique, FormFactorMethod, Light, LightKind, MeshKind, RadiosityView, Scene,
     ShadowTechnique,
 };
 
@@ -46,6 +46,8 @@ enum Of {
     Ssao {
         size: [u32; 2],
         per_pixel: u64,
+        /// At half resolution: SSAO's own size and bytes per pixel there.
+        half: Option<([u32; 2], u64)>,
     },
     Hemicube {
         resolution: u64,
@@ -141,11 +143,22 @@ impl Part {
                     "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
                 )
             }
-            Of::Ssao { size, per_pixel } => (
-                format!(
-                    "SSAO's textures at {}×{} ({per_pixel} bytes per pixel)",
-                    size[0], size[1]
-                ),
+            Of::Ssao {
+                size,
+                per_pixel,
+                half,
+            } => (
+                match half {
+                    None => format!(
+                        "SSAO's textures at {}×{} ({per_pixel} bytes per pixel)",
+                        size[0], size[1]
+                    ),
+                    Some((working, half_per_pixel)) => format!(
+                        "SSAO's textures at {}×{} ({per_pixel} bytes per pixel) and at half \
+                         resolution, {}×{} ({half_per_pixel} bytes per pixel)",
+                        size[0], size[1], working[0], working[1]
+                    ),
+                },
                 "lower the size or switch ambient occlusion off",
             ),
             Of::Hemicube { resolution: r } => (
@@ -218,16 +231,31 @@ fn plural(n: u64) -> &'static str {
     if n == 1 { "" } else { "s" }
 }
 
-/// SSAO's textures at the view's size: normal and depth (RGBA32F), its own depth (32-bit), the
-/// raw and the blurred AO (R16F).
+/// SSAO's textures (as `ambient_occlusion::targets` makes them): at the view's size normal and
+/// depth (RGBA32F), its own depth (32-bit) and the A the lit pass reads (R16F); then at full
+/// resolution the raw A (R16F) at the view's size too; at half, at half the size (rounded up),
+/// the guide's normal and depth (RGBA32F) and depth (R32F), the raw A and the separable blur's
+/// two results (R16F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
-    if scene.settings.ambient_occlusion.technique != AoTechnique::Ssao {
+    let ao = &scene.settings.ambient_occlusion;
+    if ao.technique != AoTechnique::Ssao {
         return None;
     }
-    let per_pixel = 16 + 4 + 2 + 2;
+    let (per_pixel, half) = match ao.resolution {
+        AoResolution::Full => (16 + 4 + 2 + 2, None),
+        AoResolution::Half => (
+            16 + 4 + 2,
+            Some((ao.resolution.working_size(size), 16 + 4 + 3 * 2)),
+        ),
+    };
+    let half_bytes = half.map_or(0, |(working, per_pixel)| pixels(working) * per_pixel);
     Some(Part {
-        bytes: pixels(size) * per_pixel,
-        of: Of::Ssao { size, per_pixel },
+        bytes: pixels(size) * per_pixel + half_bytes,
+        of: Of::Ssao {
+            size,
+            per_pixel,
+            half,
+        },
     })
 }
 

@@ -29,6 +29,8 @@ const AO_SHARED: &str = "ambient_occlusion/shared.wgsl";
 const AO_PREPASS: &str = "ambient_occlusion/prepass.wgsl";
 const AO_SSAO: &str = "ambient_occlusion/ssao.wgsl";
 const AO_BLUR: &str = "ambient_occlusion/blur.wgsl";
+const AO_DOWNSAMPLE: &str = "ambient_occlusion/downsample.wgsl";
+const AO_UPSAMPLE: &str = "ambient_occlusion/upsample.wgsl";
 // Radiosity (render/radiosity_view/, render/hemicube/).
 const RADIOSITY: &str = "radiosity.wgsl";
 const HEMICUBE: &str = "hemicube.wgsl";
@@ -51,8 +53,12 @@ pub enum Module {
     AoPrepass,
     /// SSAO: the occlusion estimate.
     AoSsao,
-    /// SSAO: the depth-aware blur.
+    /// SSAO: the depth-aware blur (square, or separable in two passes).
     AoBlur,
+    /// SSAO at half resolution: the half-size normal/depth guide.
+    AoDownsample,
+    /// SSAO at half resolution: the depth-aware upsample to the target's size.
+    AoUpsample,
     /// The radiosity views: the patch mesh, indirect light added, black objects.
     Radiosity,
     /// Radiosity form factors: patch ids seen from a shooter.
@@ -76,6 +82,8 @@ impl Module {
             Module::AoPrepass,
             Module::AoSsao,
             Module::AoBlur,
+            Module::AoDownsample,
+            Module::AoUpsample,
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
@@ -93,6 +101,8 @@ impl Module {
             Module::AoPrepass => "ao-prepass",
             Module::AoSsao => "ao-ssao",
             Module::AoBlur => "ao-blur",
+            Module::AoDownsample => "ao-downsample",
+            Module::AoUpsample => "ao-upsample",
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
@@ -114,6 +124,8 @@ impl Module {
             Module::AoPrepass => vec![COMMON, AO_SHARED, AO_PREPASS],
             Module::AoSsao => vec![AO_SHARED, AO_SSAO],
             Module::AoBlur => vec![AO_SHARED, AO_BLUR],
+            Module::AoDownsample => vec![AO_SHARED, AO_DOWNSAMPLE],
+            Module::AoUpsample => vec![AO_SHARED, AO_UPSAMPLE],
             Module::Radiosity => vec![COMMON, OUTPUT, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
@@ -136,6 +148,7 @@ impl Module {
         match self {
             Module::Wireframe => &["vs_main", "fs_main", "vs_edges", "fs_edges"],
             Module::ShadowPreview => &["cs_main"],
+            Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
             _ => &["vs_main", "fs_main"],
         }
