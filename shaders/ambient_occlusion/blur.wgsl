@@ -60,7 +60,10 @@ fn fs_across(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return blurred(frag, vec2<i32>(reach(), 0));
 }
 
+// The last blur at half resolution: A with the pixel's depth beside it (an RG32F target), so
+// the upsample reads both in one load per SSAO pixel.
 @fragment
 fn fs_down(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
-    return blurred(frag, vec2<i32>(0, reach()));
+    let depth = textureLoad(normal_depth, vec2<i32>(frag.xy), 0).w;
+    return vec4<f32>(blurred(frag, vec2<i32>(0, reach())).r, depth, 0.0, 0.0);
 }

@@ -37,7 +37,8 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
         return vec4<f32>(1.0);
     }
     let size = ao_params.target_size;
-    let step = i32(ao_params.step);
+    // A float product, not an integer division: llvmpipe does vector integer division lane by lane.
+    let per_step = 1.0 / f32(ao_params.step);
     let last = vec2<i32>(textureDimensions(sample_depth)) - vec2<i32>(1);
     let n = normalize(centre.xyz);
     let p = view_position(source_centre(pixel), centre.w);
@@ -55,7 +56,7 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     // Projection to target pixels for the symmetric perspective: x_pixel = (½ + ½·P00·x/−z)·W.
     let to_pixel = 0.5 * vec2<f32>(ao_params.projection[0][0], -ao_params.projection[1][1]) * size;
     let half_size = 0.5 * size;
-    let at_half = step > 1;
+    let at_half = ao_params.step > 1u;
     var occluded = 0.0;
     for (var i = 0u; i < count; i += 1u) {
         let k = ao_params.kernel[i].xyz;
@@ -68,7 +69,7 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
         if any(target_pixel < vec2<f32>(0.0)) || any(target_pixel >= size) {
             continue;
         }
-        let q_pixel = min(vec2<i32>(target_pixel) / vec2<i32>(step), last);
+        let q_pixel = min(vec2<i32>(target_pixel * per_step), last);
         let seen = textureLoad(sample_depth, q_pixel, 0);
         let seen_depth = select(seen.w, seen.x, at_half);
         if seen_depth <= 0.0 || seen_depth >= -s.z - bias {

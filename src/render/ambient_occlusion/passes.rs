@@ -21,6 +21,8 @@ pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
 /// The half-size guide's depth alone, for SSAO's samples at half resolution.
 pub const HALF_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
+/// The half-resolution blur's result: A and its pixel's depth, for the upsample.
+pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 
 /// The AO passes' modules, in the order their pipelines are built.
 pub const MODULES: [Module; 5] = [
@@ -59,15 +61,13 @@ pub struct AoPipelines {
     pub params_layout: wgpu::BindGroupLayout,
     /// The downsample's: uniforms and the full-size normal/depth.
     pub single_layout: wgpu::BindGroupLayout,
-    /// SSAO's, the blur's: uniforms and two textures (normal/depth and depth; normal/depth
-    /// and A).
+    /// SSAO's, the blur's, the upsample's: uniforms and two textures (normal/depth and depth;
+    /// normal/depth and A).
     pub pair_layout: wgpu::BindGroupLayout,
-    /// The upsample's: uniforms, the full-size normal/depth, the half-size guide and A.
-    pub upsample_layout: wgpu::BindGroupLayout,
+
     prepass_layout: wgpu::PipelineLayout,
     single_pipeline_layout: wgpu::PipelineLayout,
     pair_pipeline_layout: wgpu::PipelineLayout,
-    upsample_pipeline_layout: wgpu::PipelineLayout,
     pub prepass: wgpu::RenderPipeline,
     pub downsample: wgpu::RenderPipeline,
     pub ssao: wgpu::RenderPipeline,
@@ -97,7 +97,6 @@ impl AoPipelines {
         };
         let single_layout = textures_layout("AmbientOcclusion::single_layout", 1);
         let pair_layout = textures_layout("AmbientOcclusion::pair_layout", 2);
-        let upsample_layout = textures_layout("AmbientOcclusion::upsample_layout", 3);
         let prepass_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("AmbientOcclusion::prepass_pipeline_layout"),
             bind_group_layouts: &[
@@ -123,11 +122,6 @@ impl AoPipelines {
             creator,
             &pair_layout,
             "AmbientOcclusion::pair_pipeline_layout",
-        );
-        let upsample_pipeline_layout = fullscreen(
-            creator,
-            &upsample_layout,
-            "AmbientOcclusion::upsample_pipeline_layout",
         );
         let [blur, blur_across, blur_down] = BLUR_ENTRIES.map(|entry| {
             build(
@@ -158,7 +152,7 @@ impl AoPipelines {
             ),
             upsample: build(
                 creator,
-                &upsample_pipeline_layout,
+                &pair_pipeline_layout,
                 sources.of(Module::AoUpsample),
                 "fs_main",
             ),
@@ -168,11 +162,9 @@ impl AoPipelines {
             params_layout,
             single_layout,
             pair_layout,
-            upsample_layout,
             prepass_layout,
             single_pipeline_layout,
             pair_pipeline_layout,
-            upsample_pipeline_layout,
         }
     }
 
@@ -190,7 +182,7 @@ impl AoPipelines {
                     .map(|entry| build(creator, &self.pair_pipeline_layout, source, entry));
             }
             Module::AoUpsample => {
-                self.upsample = build(creator, &self.upsample_pipeline_layout, source, entry)
+                self.upsample = build(creator, &self.pair_pipeline_layout, source, entry)
             }
             _ => {}
         }
@@ -209,9 +201,10 @@ fn build(
     fragment: &str,
 ) -> wgpu::RenderPipeline {
     let meshes = source.module == Module::AoPrepass;
-    let formats: &[wgpu::TextureFormat] = match source.module {
-        Module::AoPrepass => &[NORMAL_DEPTH_FORMAT],
-        Module::AoDownsample => &[NORMAL_DEPTH_FORMAT, HALF_DEPTH_FORMAT],
+    let formats: &[wgpu::TextureFormat] = match (source.module, fragment) {
+        (Module::AoPrepass, _) => &[NORMAL_DEPTH_FORMAT],
+        (Module::AoDownsample, _) => &[NORMAL_DEPTH_FORMAT, HALF_DEPTH_FORMAT],
+        (Module::AoBlur, "fs_down") => &[AO_DEPTH_FORMAT],
         _ => &[AO_FORMAT],
     };
     let targets: Vec<Option<wgpu::ColorTargetState>> = formats

@@ -2,7 +2,9 @@
 //! draws at that size and resolution, then reused (a split view draws two targets of one size,
 //! which share them).
 
-use super::passes::{AO_FORMAT, AoPipelines, HALF_DEPTH_FORMAT, NORMAL_DEPTH_FORMAT};
+use super::passes::{
+    AO_DEPTH_FORMAT, AO_FORMAT, AoPipelines, HALF_DEPTH_FORMAT, NORMAL_DEPTH_FORMAT,
+};
 use crate::render::core::Creator;
 use crate::render::core::target::DEPTH_FORMAT;
 use crate::scene::AoResolution;
@@ -34,7 +36,8 @@ struct HalfPath {
     /// After the blur along rows.
     across: wgpu::TextureView,
     down_group: wgpu::BindGroup,
-    /// After the blur along columns: the smoothed half-resolution A the upsample reads.
+    /// After the blur along columns: the smoothed half-resolution A and its depth (RG32F), what
+    /// the upsample reads.
     smooth: wgpu::TextureView,
     upsample_group: wgpu::BindGroup,
 }
@@ -105,7 +108,7 @@ impl SizedAo {
                     HALF_DEPTH_FORMAT,
                 ),
                 texture("AmbientOcclusion::half_across", working, AO_FORMAT),
-                texture("AmbientOcclusion::half_smooth", working, AO_FORMAT),
+                texture("AmbientOcclusion::half_smooth", working, AO_DEPTH_FORMAT),
             ]
         });
         let layouts = inputs.pipelines;
@@ -165,8 +168,8 @@ impl SizedAo {
                     ),
                     upsample_group: group(
                         "AmbientOcclusion::upsample_group",
-                        &layouts.upsample_layout,
-                        &[&normal_depth, &guide, &smooth],
+                        pair,
+                        &[&normal_depth, &smooth],
                     ),
                     guide,
                     guide_depth,

@@ -234,8 +234,8 @@ fn plural(n: u64) -> &'static str {
 /// SSAO's textures (as `ambient_occlusion::targets` makes them): at the view's size normal and
 /// depth (RGBA32F), its own depth (32-bit) and the A the lit pass reads (R16F); then at full
 /// resolution the raw A (R16F) at the view's size too; at half, at half the size (rounded up),
-/// the guide's normal and depth (RGBA32F) and depth (R32F), the raw A and the separable blur's
-/// two results (R16F).
+/// the guide's normal and depth (RGBA32F) and depth (R32F), the raw A and the blur across (R16F)
+/// and the blur down with its depth (RG32F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     let ao = &scene.settings.ambient_occlusion;
     if ao.technique != AoTechnique::Ssao {
@@ -245,7 +245,7 @@ fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
         AoResolution::Full => (16 + 4 + 2 + 2, None),
         AoResolution::Half => (
             16 + 4 + 2,
-            Some((ao.resolution.working_size(size), 16 + 4 + 3 * 2)),
+            Some((ao.resolution.working_size(size), 16 + 4 + 2 + 2 + 8)),
         ),
     };
     let half_bytes = half.map_or(0, |(working, per_pixel)| pixels(working) * per_pixel);
