@@ -60,10 +60,11 @@ fn fs_across(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return blurred(frag, vec2<i32>(reach(), 0));
 }
 
-// The last blur at half resolution: A with the pixel's depth beside it (an RG32F target), so
-// the upsample reads both in one load per SSAO pixel.
+// The last blur at half resolution: A with the pixel's depth and normal beside it (RGBA32F:
+// A, depth, the normal octahedral), so the upsample reads all three in one load per pixel.
 @fragment
 fn fs_down(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
-    let depth = textureLoad(normal_depth, vec2<i32>(frag.xy), 0).w;
-    return vec4<f32>(blurred(frag, vec2<i32>(0, reach())).r, depth, 0.0, 0.0);
+    let centre = textureLoad(normal_depth, vec2<i32>(frag.xy), 0);
+    let a = blurred(frag, vec2<i32>(0, reach())).r;
+    return vec4<f32>(a, centre.w, octahedral(normalize(centre.xyz)));
 }

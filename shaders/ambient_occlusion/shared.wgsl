@@ -36,6 +36,23 @@ fn source_centre(pixel: vec2<i32>) -> vec2<f32> {
     return vec2<f32>(pixel * i32(ao_params.step)) + vec2<f32>(0.5);
 }
 
+// A unit normal as two numbers (octahedral), and back: the half-resolution blur stores it beside
+// A and depth, so the upsample reads all it tests in one load per SSAO pixel.
+fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
+    return select(vec2<f32>(-1.0), vec2<f32>(1.0), v >= vec2<f32>(0.0));
+}
+
+fn octahedral(n: vec3<f32>) -> vec2<f32> {
+    let p = n.xy / (abs(n.x) + abs(n.y) + abs(n.z));
+    return select(p, (vec2<f32>(1.0) - abs(p.yx)) * sign_not_zero(p), n.z < 0.0);
+}
+
+fn from_octahedral(e: vec2<f32>) -> vec3<f32> {
+    let z = 1.0 - abs(e.x) - abs(e.y);
+    let xy = select(e, (vec2<f32>(1.0) - abs(e.yx)) * sign_not_zero(e), z < 0.0);
+    return normalize(vec3<f32>(xy, z));
+}
+
 // One triangle that covers the screen (vertices 0, 1, 2 → (−1,−1), (3,−1), (−1,3)).
 fn fullscreen_position(index: u32) -> vec4<f32> {
     let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));

@@ -11,8 +11,8 @@ use crate::common;
 use glam::{Vec3, Vec4Swizzles};
 use shadelab::render::{Msaa, RenderTarget, Renderer, Specialisation};
 use shadelab::scene::{
-    AoSettings, AoTarget, AoTechnique, Camera, Light, Material, MeshKind, Object, Scene, TermView,
-    Transform,
+    AoResolution, AoSettings, AoTarget, AoTechnique, Camera, Light, Material, MeshKind, Object,
+    Scene, TermView, Transform,
 };
 use shadelab::shading::ShadingModel;
 
@@ -437,8 +437,12 @@ fn the_ao_passes_get_their_own_gpu_time() {
     let gpu = common::gpu();
     let mut renderer = common::renderer();
     let target = RenderTarget::new(&gpu.device, WIDTH, HEIGHT, Msaa::Off).expect("target");
+    let full = AoSettings {
+        resolution: AoResolution::Full,
+        ..ssao()
+    };
     let mut times = Vec::new();
-    for ao in [AoSettings::default(), ssao()] {
+    for ao in [AoSettings::default(), ssao(), full] {
         let scene = floor_scene(true, TermView::Full, ao);
         let id = renderer
             .render_measured(&scene, ShadingModel::Phong, &target)
@@ -452,17 +456,27 @@ fn the_ao_passes_get_their_own_gpu_time() {
         times.push(result.span("ssao").cloned());
     }
     assert_eq!(times[0], None, "AO off: no AO time");
-    let Some(ssao) = &times[1] else {
-        panic!("SSAO ran but its measurement has no AO time");
-    };
-    assert_eq!(ssao.passes, 3, "the pre-pass, SSAO and the blur");
-    match &ssao.time {
-        shadelab::render::GpuTime::Measured(t) => {
-            assert!(t.end >= t.begin, "AO timestamps run backwards: {t:?}")
+    // One span, its passes' summed duration, at either resolution.
+    for (ssao, passes, what) in [
+        (
+            &times[1],
+            6,
+            "half: the pre-pass, the downsample, SSAO, two blurs, the upsample",
+        ),
+        (&times[2], 3, "full: the pre-pass, SSAO and the blur"),
+    ] {
+        let Some(ssao) = ssao else {
+            panic!("SSAO ran but its measurement has no AO time ({what})");
+        };
+        assert_eq!(ssao.passes, passes, "{what}");
+        match &ssao.time {
+            shadelab::render::GpuTime::Measured(t) => {
+                assert!(t.end >= t.begin, "AO timestamps run backwards: {t:?}")
+            }
+            shadelab::render::GpuTime::Unsupported { adapter } => {
+                eprintln!("{adapter} has no timestamp queries: the AO time is reported unsupported")
+            }
+            other => panic!("the AO passes fit in a frame's timed passes: {other:?}"),
         }
-        shadelab::render::GpuTime::Unsupported { adapter } => {
-            eprintln!("{adapter} has no timestamp queries: the AO time is reported unsupported")
-        }
-        other => panic!("the AO passes fit in a frame's timed passes: {other:?}"),
     }
 }

@@ -1,8 +1,8 @@
 //! Shadows and ambient occlusion, as one test binary (each file linked alone cost CI about 40 s
 //! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
-//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), and the
-//! shadow-map preview pass.
+//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), SSAO at
+//! half resolution against full, and the shadow-map preview pass.
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -12,5 +12,6 @@ mod gpu_ssao;
 mod shadow_agreement;
 mod shadow_preview;
 mod ssao_agreement;
+mod ssao_half_resolution;
 mod teapot_shadow;
 mod traced_reference;

@@ -1,6 +1,7 @@
 //! SSAO against the ray-traced AO reference. On assets/scenes/shadows.ron with its own AO
-//! settings (the defaults a user gets), the GPU's "ao" term view (A, unencoded) stays within
-//! a mean absolute difference of 8/255 of the CPU reference's traced A over the covered pixels.
+//! settings (the defaults a user gets: half resolution), and again at full resolution, the
+//! GPU's "ao" term view (A, unencoded) stays within a mean absolute difference of 8/255 of the
+//! CPU reference's traced A over the covered pixels (one trace serves both).
 //! And what SSAO cannot do, documented: it cannot see geometry off screen, so a wall just
 //! outside the view darkens the floor beside it in the traced reference but not in SSAO.
 //!
@@ -17,8 +18,8 @@ use crate::common;
 use glam::Vec3;
 use shadelab::render::Renderer;
 use shadelab::scene::{
-    AoTechnique, Camera, Light, Material, MeshKind, Object, Scene, ShadowTechnique, TermView,
-    Transform, parse_scene,
+    AoResolution, AoTechnique, Camera, Light, Material, MeshKind, Object, Scene, ShadowTechnique,
+    TermView, Transform, parse_scene,
 };
 use shadelab::shading::ShadingModel;
 use shadelab::shading::reference::ReferenceRenderer;
@@ -33,7 +34,7 @@ const BOUND: f32 = 8.0 / 255.0;
 /// What counts as a large difference in the report (not asserted).
 const LARGE: f32 = 32.0 / 255.0;
 
-fn shadows_scene() -> Scene {
+pub(crate) fn shadows_scene() -> Scene {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/shadows.ron");
     let text = std::fs::read_to_string(path).expect("assets/scenes/shadows.ron");
     let mut scene = parse_scene(&text, std::path::Path::new(path)).expect("shadows.ron parses");
@@ -112,18 +113,45 @@ fn to_u8(v: f32) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
+/// The traced reference of [`shadows_scene`] at the test size, traced once for both
+/// resolutions' tests (the AO resolution is no input of the trace).
+fn shadows_traced() -> &'static [Option<Traced>] {
+    static TRACED: std::sync::OnceLock<Vec<Option<Traced>>> = std::sync::OnceLock::new();
+    TRACED.get_or_init(|| {
+        let started = std::time::Instant::now();
+        let traced = traced_ao(&shadows_scene(), WIDTH, HEIGHT, REFERENCE_RAYS);
+        eprintln!(
+            "traced {REFERENCE_RAYS} AO rays per pixel in {:.1} s",
+            started.elapsed().as_secs_f32()
+        );
+        traced
+    })
+}
+
 #[test]
 fn ssao_stays_within_8_of_255_of_traced_ao_on_the_shadows_scene() {
     let scene = shadows_scene();
+    assert_eq!(
+        scene.settings.ambient_occlusion.resolution,
+        AoResolution::Half,
+        "shadows.ron names no resolution, so it draws at the default, half"
+    );
+    agrees_with_traced(&scene, "half");
+}
+
+#[test]
+fn full_resolution_ssao_stays_within_8_of_255_of_traced_ao_on_the_shadows_scene() {
+    let mut scene = shadows_scene();
+    scene.settings.ambient_occlusion.resolution = AoResolution::Full;
+    agrees_with_traced(&scene, "full");
+}
+
+/// Asserts `scene`'s SSAO (at the resolution `name`d) is within [`BOUND`] of the traced A.
+fn agrees_with_traced(scene: &Scene, name: &str) {
     let mut renderer = common::renderer();
     let model = scene.settings.model;
-    let gpu = common::render(&mut renderer, &scene, model, WIDTH, HEIGHT);
-    let started = std::time::Instant::now();
-    let traced = traced_ao(&scene, WIDTH, HEIGHT, REFERENCE_RAYS);
-    eprintln!(
-        "traced {REFERENCE_RAYS} AO rays per pixel in {:.1} s",
-        started.elapsed().as_secs_f32()
-    );
+    let gpu = common::render(&mut renderer, scene, model, WIDTH, HEIGHT);
+    let traced = shadows_traced();
 
     let mut traced_image = image::RgbaImage::new(WIDTH, HEIGHT);
     // Grey where they agree; red where SSAO is more open than traced, blue where darker, at 4×
@@ -187,7 +215,8 @@ fn ssao_stays_within_8_of_255_of_traced_ao_on_the_shadows_scene() {
         })
         .collect();
     let report = format!(
-        "SSAO against traced AO ({REFERENCE_RAYS} rays) over {compared} covered pixels: mean \
+        "SSAO at {name} resolution against traced AO ({REFERENCE_RAYS} rays) over {compared} \
+         covered pixels: mean \
          |difference| {:.2}/255 (at most 8/255), SSAO − traced {:+.2}/255 on average, {:.2} % \
          off by more than 32/255; per object: {}",
         mean * 255.0,
@@ -197,9 +226,12 @@ fn ssao_stays_within_8_of_255_of_traced_ao_on_the_shadows_scene() {
     );
     eprintln!("{report}");
     if mean > BOUND {
-        common::save(&gpu, "ssao-agreement-gpu.png");
+        common::save(&gpu, &format!("ssao-agreement-{name}-gpu.png"));
         common::save(&traced_image, "ssao-agreement-traced.png");
-        let path = common::save(&difference, "ssao-agreement-difference.png");
+        let path = common::save(
+            &difference,
+            &format!("ssao-agreement-{name}-difference.png"),
+        );
         panic!(
             "{report}; images in {}",
             path.parent().expect("an output folder").display()

@@ -21,8 +21,9 @@ pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
 /// The half-size guide's depth alone, for SSAO's samples at half resolution.
 pub const HALF_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
-/// The half-resolution blur's result: A and its pixel's depth, for the upsample.
-pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
+/// The half-resolution blur's result: A, its pixel's depth and normal (octahedral), for the
+/// upsample.
+pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 
 /// The AO passes' modules, in the order their pipelines are built.
 pub const MODULES: [Module; 5] = [

@@ -36,8 +36,8 @@ struct HalfPath {
     /// After the blur along rows.
     across: wgpu::TextureView,
     down_group: wgpu::BindGroup,
-    /// After the blur along columns: the smoothed half-resolution A and its depth (RG32F), what
-    /// the upsample reads.
+    /// After the blur along columns: the smoothed half-resolution A, its depth and normal
+    /// (RGBA32F), what the upsample reads.
     smooth: wgpu::TextureView,
     upsample_group: wgpu::BindGroup,
 }

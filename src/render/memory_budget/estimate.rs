@@ -235,7 +235,7 @@ fn plural(n: u64) -> &'static str {
 /// depth (RGBA32F), its own depth (32-bit) and the A the lit pass reads (R16F); then at full
 /// resolution the raw A (R16F) at the view's size too; at half, at half the size (rounded up),
 /// the guide's normal and depth (RGBA32F) and depth (R32F), the raw A and the blur across (R16F)
-/// and the blur down with its depth (RG32F).
+/// and the blur down with its depth and normal (RGBA32F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     let ao = &scene.settings.ambient_occlusion;
     if ao.technique != AoTechnique::Ssao {
@@ -245,7 +245,7 @@ fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
         AoResolution::Full => (16 + 4 + 2 + 2, None),
         AoResolution::Half => (
             16 + 4 + 2,
-            Some((ao.resolution.working_size(size), 16 + 4 + 2 + 2 + 8)),
+            Some((ao.resolution.working_size(size), 16 + 4 + 2 + 2 + 16)),
         ),
     };
     let half_bytes = half.map_or(0, |(working, per_pixel)| pixels(working) * per_pixel);
@@ -396,6 +396,33 @@ mod tests {
         // three 4-byte indices and three 36-byte per-face vertices.
         assert_eq!(estimate.needs().len(), 2, "{estimate:?}");
         assert_eq!(estimate.total(), 800 * 600 * 8 + 24 * 36 + 12 * 3 * 40);
+    }
+
+    #[test]
+    fn half_resolution_ssao_counts_its_half_size_textures() {
+        let view = ViewPlan {
+            size: [1401, 881],
+            msaa: Msaa::Off,
+            targets: 1,
+        };
+        let mut scene = Scene::default();
+        scene.settings.ambient_occlusion.technique = AoTechnique::Ssao;
+        let ssao_bytes = |scene: &Scene| {
+            let with = GpuMemoryEstimate::of(scene, view).total();
+            let mut off = scene.clone();
+            off.settings.ambient_occlusion.technique = AoTechnique::Off;
+            with - GpuMemoryEstimate::of(&off, view).total()
+        };
+        scene.settings.ambient_occlusion.resolution = AoResolution::Full;
+        // Normal/depth RGBA32F, depth 32-bit, raw and blurred A R16F.
+        assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 2 + 2));
+        scene.settings.ambient_occlusion.resolution = AoResolution::Half;
+        // Full size: normal/depth, depth, the upsampled A; 701×441 (rounded up): the guide
+        // RGBA32F and R32F, raw and across R16F, smooth A, depth and normal RGBA32F.
+        assert_eq!(
+            ssao_bytes(&scene),
+            1401 * 881 * (16 + 4 + 2) + 701 * 441 * (16 + 4 + 2 + 2 + 16)
+        );
     }
 
     #[test]
