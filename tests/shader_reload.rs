@@ -253,8 +253,8 @@ fn a_features_shader_is_live_too() {
     assert_eq!(report.reloaded, vec!["ao-blur"]);
     assert_eq!(
         renderer.resources_created().pipelines,
-        pipelines + 1,
-        "the blur's one pipeline, built again"
+        pipelines + 3,
+        "the blur's three pipelines (square, across, down), built again"
     );
     let after = draw(&mut renderer);
     // The objects' pixels (the background is not occluded) are darker, none brighter.

@@ -8,7 +8,9 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use shadelab::app::ShadelabApp;
-use shadelab::scene::{AoTarget, AoTechnique, PcfKernel, ShadowCull, ShadowTechnique, TermView};
+use shadelab::scene::{
+    AoResolution, AoTarget, AoTechnique, PcfKernel, ShadowCull, ShadowTechnique, TermView,
+};
 
 /// The explorer, tall enough that its sections fit, on the Lighting tab with the Shadows and
 /// Ambient occlusion sections opened.
@@ -100,7 +102,23 @@ fn the_ambient_occlusion_section_edits_the_scenes_ao_settings() {
         .get_by_role_and_label(Role::Slider, "intensity")
         .set_value_accesskit(0.5);
     harness.run_steps(2);
+    assert_eq!(
+        harness
+            .state()
+            .state
+            .scene
+            .settings
+            .ambient_occlusion
+            .resolution,
+        AoResolution::Half,
+        "SSAO starts at half resolution"
+    );
+    harness
+        .get_by_role_and_label(Role::RadioButton, "full")
+        .click();
+    harness.run_steps(2);
     let ao = &harness.state().state.scene.settings.ambient_occlusion;
+    assert_eq!(ao.resolution, AoResolution::Full);
     assert_eq!(ao.technique, AoTechnique::Ssao);
     assert_eq!(ao.applies_to, AoTarget::All);
     assert_eq!(ao.samples, 32);
@@ -151,6 +169,8 @@ fn the_tooltips_explain_acne_peter_panning_culling_and_what_ssao_misses() {
         ("front", Role::RadioButton, "light leaks"),
         ("SSAO", Role::RadioButton, "off screen"),
         ("SSAO", Role::RadioButton, "halo"),
+        ("half", Role::RadioButton, "a third of full's cost"),
+        ("full", Role::RadioButton, "three times the"),
     ] {
         harness.get_by_role_and_label(role, control).hover();
         harness.run_steps(90);
