@@ -22,7 +22,7 @@ pub struct FullscreenPass<'a> {
 /// `blurred`; at half the downsample, the separable blur and the upsample.
 enum Filter {
     Full { blur_group: wgpu::BindGroup },
-    Half(HalfPath),
+    Half(Box<HalfPath>),
 }
 
 /// What only the half-resolution path has: the half-size guide, the separable blur's two
@@ -150,7 +150,7 @@ impl SizedAo {
                     pair,
                     &[&guide, &guide_depth],
                 ),
-                Filter::Half(HalfPath {
+                Filter::Half(Box::new(HalfPath {
                     downsample_group: group(
                         "AmbientOcclusion::downsample_group",
                         &layouts.single_layout,
@@ -175,7 +175,7 @@ impl SizedAo {
                     guide_depth,
                     across,
                     smooth,
-                }),
+                })),
             ),
         };
         let apply_group = apply_group(creator, inputs.apply_layout, &blurred, inputs.apply_buffer);
