@@ -5,6 +5,8 @@
 //! shadow-map preview pass; and the maps drawn only when they change (`shadow_cache`).
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), the
 //! shadow-map preview pass, and the PCF kernels against their CPU reference.
+//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), SSAO at
+//! half resolution against full, and the shadow-map preview pass.
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -16,6 +18,7 @@ mod shadow_agreement;
 mod shadow_cache;
 mod shadow_preview;
 mod ssao_agreement;
+mod ssao_half_resolution;
 mod teapot_shadow;
 mod traced_reference;
 mod warm_up;
