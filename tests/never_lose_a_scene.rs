@@ -105,7 +105,13 @@ fn messages(harness: &Harness<'_, ShadelabApp>) -> Vec<String> {
 /// An autosave cut in half, as a full disk or a power cut leaves it.
 fn write_truncated_autosave(dir: &Path, scene: &Scene) -> Vec<u8> {
     let text = scene_to_ron(scene).expect("encode");
-    let cut = text.as_bytes()[..text.len() / 2].to_vec();
+    // Halfway, moved back to the end of a token: a cut that ends in white space would end
+    // the file on a line of its own, after the token the parser stops at.
+    let mut end = text.len() / 2;
+    while end > 1 && text.as_bytes()[end - 1].is_ascii_whitespace() {
+        end -= 1;
+    }
+    let cut = text.as_bytes()[..end].to_vec();
     std::fs::write(dir.join("autosave.ron"), &cut).expect("write");
     cut
 }

@@ -234,10 +234,11 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         // A new resolution: drawn once, in the case's first frame, then held.
         assert!(r["passes"]["shadow"].is_null(), "{r}");
         assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
-        // The unlit baseline never runs AO; the lit models do (three passes: the pre-pass,
-        // SSAO and the blur), timed where the device has timestamps.
+        // The unlit baseline never runs AO; the lit models do, at half resolution (the
+        // default) in six passes: the pre-pass, the downsample, SSAO, the blur across and
+        // down, and the upsample; timed where the device has timestamps.
         let lit = r["model"] != "unlit-baseline";
-        assert_eq!(r["passes"]["ssao"].as_u64(), lit.then_some(3), "{r}");
+        assert_eq!(r["passes"]["ssao"].as_u64(), lit.then_some(6), "{r}");
         assert_eq!(r["gpu_ms"]["ssao"].is_number(), timestamps && lit, "{r}");
         if timestamps && lit {
             assert!(r["gpu_ms"]["ssao"].as_f64() > Some(0.0), "{r}");
