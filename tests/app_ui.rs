@@ -362,16 +362,7 @@ fn the_inspector_agrees_with_the_reference_and_the_gpu_pixel() {
 /// Like [`harness`], on a device with the measuring features the window asks for (timestamp
 /// and pipeline-statistics queries where the adapter has them; llvmpipe does).
 fn measuring_harness() -> Harness<'static, ShadelabApp> {
-    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
-    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
-        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
-            label: Some("app_ui::measuring_device"),
-            required_features: adapter.features() & shadelab::render::optional_features(),
-            required_limits: adapter.limits(),
-            ..Default::default()
-        });
-    }
-    harness_on(setup)
+    harness_on(common::explorer::measuring_setup())
 }
 
 /// Whether the harness's device has timestamp queries (it depends on the adapter).

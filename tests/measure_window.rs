@@ -6,36 +6,12 @@ mod common;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use shadelab::app::{AppOptions, ShadelabApp};
+use shadelab::app::ShadelabApp;
 use shadelab::shading::ShadingModel;
-
-/// The app on a device with the measuring features the window asks for (timestamps where
-/// the adapter has them; llvmpipe does).
-fn measuring_harness() -> Harness<'static, ShadelabApp> {
-    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
-    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
-        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
-            label: Some("measure_window::measuring_device"),
-            required_features: adapter.features() & shadelab::render::optional_features(),
-            required_limits: adapter.limits(),
-            ..Default::default()
-        });
-    }
-    let options = AppOptions {
-        reset: true,
-        ..AppOptions::default()
-    };
-    let builder = Harness::builder()
-        .with_step_dt(common::explorer::STEP)
-        .wgpu_setup(setup);
-    let mut harness = common::explorer::explorer_on(builder, options);
-    harness.run_steps(2);
-    harness
-}
 
 /// Opens the window and times `frames` frames per model to the end.
 fn time_models(frames: u32) -> Harness<'static, ShadelabApp> {
-    let mut harness = measuring_harness();
+    let mut harness = common::explorer::measuring_explorer();
     harness.render().expect("render the viewport once");
     harness.get_by_label("measure").click();
     harness.run_steps(2);

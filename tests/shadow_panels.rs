@@ -216,36 +216,12 @@ fn the_help_explains_shadows_and_ambient_occlusion() {
     harness.get_by_label_contains("hidden behind the first surface");
 }
 
-/// The app with a fresh scene on a device with the adapter's timestamp queries (the default
-/// kittest device asks for none), so the viewport's frames are timed.
-fn measuring_explorer() -> Harness<'static, ShadelabApp> {
-    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
-    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
-        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
-            label: Some("shadow_panels::measuring_device"),
-            required_features: adapter.features() & shadelab::render::optional_features(),
-            required_limits: adapter.limits(),
-            ..Default::default()
-        });
-    }
-    let options = shadelab::app::AppOptions {
-        reset: true,
-        ..shadelab::app::AppOptions::default()
-    };
-    let builder = Harness::builder()
-        .with_step_dt(common::explorer::STEP)
-        .wgpu_setup(setup);
-    let mut harness = common::explorer::explorer_on(builder, options);
-    harness.run_steps(2);
-    harness
-}
-
 /// Shadow maps on and nothing moving: after the frame that drew them, the viewport's frames
 /// skip the depth passes, and the plot and the status bar say so rather than showing a pass
 /// of no cost (issue 25).
 #[test]
 fn a_still_scene_s_shadow_maps_read_skipped_in_the_plot_and_status_bar() {
-    let mut harness = measuring_explorer();
+    let mut harness = common::explorer::measuring_explorer();
     let timestamps = harness
         .state()
         .device()

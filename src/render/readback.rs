@@ -1,4 +1,5 @@
-//! Copying a texture back to the CPU, for screenshots, the command line and tests.
+//! Copying a texture back to the CPU, for screenshots, the command line and tests: colour
+//! images and texels, and the shadow maps' depth layers.
 
 use crate::render::error::RenderError;
 
@@ -26,6 +27,24 @@ pub fn read_texel(
     Ok(image.get_pixel(0, 0).0)
 }
 
+/// One layer of a `Depth32Float` texture array (a shadow map), `side`×`side`, row by row.
+pub fn read_depth_layer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    layer: u32,
+    side: u32,
+) -> Result<Vec<f32>, RenderError> {
+    let region = Region {
+        origin: [0, 0, layer],
+        aspect: wgpu::TextureAspect::DepthOnly,
+        width: side,
+        height: side,
+    };
+    let bytes = read_bytes(device, queue, texture, &region)?;
+    Ok(bytemuck::pod_collect_to_vec::<u8, f32>(&bytes))
+}
+
 fn read_region(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -34,6 +53,38 @@ fn read_region(
     width: u32,
     height: u32,
 ) -> Result<image::RgbaImage, RenderError> {
+    let region = Region {
+        origin: [origin[0], origin[1], 0],
+        aspect: wgpu::TextureAspect::All,
+        width,
+        height,
+    };
+    let pixels = read_bytes(device, queue, texture, &region)?;
+    image::RgbaImage::from_raw(width, height, pixels)
+        .ok_or_else(|| RenderError::Readback("image size mismatch".into()))
+}
+
+/// A rectangle of one layer of a texture of 4-byte texels.
+struct Region {
+    origin: [u32; 3],
+    aspect: wgpu::TextureAspect,
+    width: u32,
+    height: u32,
+}
+
+/// The region's texels, rows copied with the padded stride wgpu requires and unpadded here.
+fn read_bytes(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    region: &Region,
+) -> Result<Vec<u8>, RenderError> {
+    let &Region {
+        origin,
+        aspect,
+        width,
+        height,
+    } = region;
     let unpadded = width * 4;
     let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let padded = unpadded.div_ceil(align) * align;
@@ -51,8 +102,9 @@ fn read_region(
             origin: wgpu::Origin3d {
                 x: origin[0],
                 y: origin[1],
-                z: 0,
+                z: origin[2],
             },
+            aspect,
             ..texture.as_image_copy()
         },
         wgpu::TexelCopyBufferInfo {
@@ -93,6 +145,5 @@ fn read_region(
     }
     drop(data);
     buffer.unmap();
-    image::RgbaImage::from_raw(width, height, pixels)
-        .ok_or_else(|| RenderError::Readback("image size mismatch".into()))
+    Ok(pixels)
 }

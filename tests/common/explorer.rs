@@ -98,3 +98,33 @@ pub fn show_section(harness: &mut Harness<'_, ShadelabApp>, title: &str) {
     }
     panic!("no tab of the side panel shows a section titled {title:?}");
 }
+
+/// egui_kittest's wgpu setup, its device asking for the measuring features the window uses
+/// (timestamp and pipeline-statistics queries where the adapter has them; llvmpipe does; the
+/// default kittest device asks for none).
+pub fn measuring_setup() -> egui_wgpu::WgpuSetup {
+    let mut setup = egui_kittest::wgpu::default_wgpu_setup();
+    if let egui_wgpu::WgpuSetup::CreateNew(create) = &mut setup {
+        create.device_descriptor = std::sync::Arc::new(|adapter| wgpu::DeviceDescriptor {
+            label: Some("tests::measuring_device"),
+            required_features: adapter.features() & shadelab::render::optional_features(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        });
+    }
+    setup
+}
+
+/// [`explorer`] on a [`measuring_setup`] device, so the viewport's frames are timed.
+pub fn measuring_explorer() -> Harness<'static, ShadelabApp> {
+    let options = AppOptions {
+        reset: true,
+        ..AppOptions::default()
+    };
+    let builder = Harness::builder()
+        .with_step_dt(STEP)
+        .wgpu_setup(measuring_setup());
+    let mut harness = explorer_on(builder, options);
+    harness.run_steps(2);
+    harness
+}

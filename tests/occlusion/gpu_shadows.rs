@@ -9,12 +9,13 @@
 //! create no GPU object; a map beyond the device's limit is an error; shadow passes are timed.
 
 use crate::common;
+use crate::fixtures::{grey_material, pixel_ray};
 
-use glam::{Vec3, Vec4Swizzles};
+use glam::Vec3;
 use shadelab::render::{DrawMode, RenderError, Renderer};
 use shadelab::scene::{
-    Camera, Light, LightKind, Material, MeshKind, Object, PcfKernel, Scene, ShadowCull,
-    ShadowTechnique, TermView, Transform,
+    Camera, Light, LightKind, MeshKind, Object, PcfKernel, Scene, ShadowCull, ShadowTechnique,
+    TermView, Transform,
 };
 use shadelab::shading::ShadingModel;
 
@@ -51,17 +52,6 @@ fn point() -> Light {
     }
 }
 
-fn grey() -> Material {
-    Material {
-        name: "grey".into(),
-        ambient: Vec3::splat(0.1),
-        diffuse: Vec3::splat(0.6),
-        specular: Vec3::splat(0.3),
-        shininess: 20.0,
-        emission: glam::Vec3::ZERO,
-    }
-}
-
 /// The plane (8×8 at y = 0, `subdivisions` per side) and the cube above it, lit by `light`,
 /// shadow maps on with a hard kernel, the shadow term view shown.
 fn scene(light: Light, subdivisions: u32) -> Scene {
@@ -82,7 +72,7 @@ fn scene(light: Light, subdivisions: u32) -> Scene {
                     scale: Vec3::new(PLANE_HALF, 1.0, PLANE_HALF),
                     ..Transform::default()
                 },
-                material: grey(),
+                material: grey_material(),
                 ..Object::default()
             },
             Object {
@@ -93,7 +83,7 @@ fn scene(light: Light, subdivisions: u32) -> Scene {
                     scale: Vec3::splat(CUBE_SIDE),
                     ..Transform::default()
                 },
-                material: grey(),
+                material: grey_material(),
                 ..Object::default()
             },
         ],
@@ -146,21 +136,10 @@ enum Expect {
 /// surface point lies relative to the cube's shadow from `light`; pixels near the shadow's
 /// edge are left out.
 fn expected(scene: &Scene, light: &Light) -> Vec<(u32, u32, Expect)> {
-    let inverse = scene
-        .camera
-        .view_projection(WIDTH as f32 / HEIGHT as f32)
-        .inverse();
     let mut pixels = Vec::new();
     for y in 0..HEIGHT {
         for x in 0..WIDTH {
-            let ndc_x = (x as f32 + 0.5) / WIDTH as f32 * 2.0 - 1.0;
-            let ndc_y = 1.0 - (y as f32 + 0.5) / HEIGHT as f32 * 2.0;
-            let unproject = |z: f32| {
-                let p = inverse * glam::Vec4::new(ndc_x, ndc_y, z, 1.0);
-                p.xyz() / p.w
-            };
-            let (near, far) = (unproject(0.0), unproject(0.5));
-            let dir = far - near;
+            let (near, dir) = pixel_ray(scene, x, y, WIDTH, HEIGHT);
             if dir.y >= 0.0 {
                 continue;
             }

@@ -11,6 +11,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod fixtures;
 mod gpu_shadows;
 mod gpu_ssao;
 mod pcf_filter;

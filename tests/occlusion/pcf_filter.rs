@@ -9,11 +9,12 @@
 //! a kernel and far smaller than the gap to the plane, so no comparison is a coin toss.
 
 use crate::common;
+use crate::fixtures::{grey_material, pixel_ray};
 
 use glam::{Vec3, Vec4Swizzles};
-use shadelab::render::Renderer;
+use shadelab::render::{Renderer, read_depth_layer};
 use shadelab::scene::{
-    Camera, Light, LightKind, LightView, Material, MeshKind, Object, PcfKernel, Projection, Scene,
+    Camera, Light, LightKind, LightView, MeshKind, Object, PcfKernel, Projection, Scene,
     ShadowCull, ShadowTechnique, TermView, Transform, cube_face,
 };
 use shadelab::shading::ShadingModel;
@@ -25,17 +26,6 @@ const RESOLUTION: u32 = 256;
 const CONSTANT_BIAS: f32 = 0.01;
 /// The GPU's 8-bit output and its filter's subtexel precision.
 const TOLERANCE: f32 = 2.0 / 255.0;
-
-fn grey() -> Material {
-    Material {
-        name: "grey".into(),
-        ambient: Vec3::splat(0.1),
-        diffuse: Vec3::splat(0.6),
-        specular: Vec3::splat(0.3),
-        shininess: 20.0,
-        emission: Vec3::ZERO,
-    }
-}
 
 fn lights() -> [Light; 3] {
     [
@@ -81,7 +71,7 @@ fn scene(light: Light, kernel: PcfKernel) -> Scene {
                     scale: Vec3::new(4.0, 1.0, 4.0),
                     ..Transform::default()
                 },
-                material: grey(),
+                material: grey_material(),
                 ..Object::default()
             },
             Object {
@@ -92,7 +82,7 @@ fn scene(light: Light, kernel: PcfKernel) -> Scene {
                     rotation: Vec3::new(0.0, 20.0, 0.0),
                     scale: Vec3::new(1.5, 1.0, 2.0),
                 },
-                material: grey(),
+                material: grey_material(),
                 ..Object::default()
             },
         ],
@@ -115,21 +105,10 @@ fn scene(light: Light, kernel: PcfKernel) -> Scene {
 
 /// Per pixel, the floor point its centre sees, if it sees the floor.
 fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
-    let inverse = scene
-        .camera
-        .view_projection(WIDTH as f32 / HEIGHT as f32)
-        .inverse();
     let mut points = Vec::new();
     for y in 0..HEIGHT {
         for x in 0..WIDTH {
-            let ndc_x = (x as f32 + 0.5) / WIDTH as f32 * 2.0 - 1.0;
-            let ndc_y = 1.0 - (y as f32 + 0.5) / HEIGHT as f32 * 2.0;
-            let unproject = |z: f32| {
-                let p = inverse * glam::Vec4::new(ndc_x, ndc_y, z, 1.0);
-                p.xyz() / p.w
-            };
-            let (near, far) = (unproject(0.0), unproject(0.5));
-            let dir = far - near;
+            let (near, dir) = pixel_ray(scene, x, y, WIDTH, HEIGHT);
             if dir.y >= 0.0 {
                 continue;
             }
@@ -141,61 +120,6 @@ fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
         }
     }
     points
-}
-
-/// Layer `layer` of the map array, row by row.
-fn read_layer(renderer: &Renderer, texture: &wgpu::Texture, layer: u32) -> Vec<f32> {
-    let (device, queue) = (renderer.device(), renderer.queue());
-    let bytes_per_row = RESOLUTION * 4;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("pcf_filter::map_readback"),
-        size: u64::from(bytes_per_row * RESOLUTION),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("pcf_filter::map_readback"),
-    });
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d {
-                x: 0,
-                y: 0,
-                z: layer,
-            },
-            aspect: wgpu::TextureAspect::DepthOnly,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(bytes_per_row),
-                rows_per_image: Some(RESOLUTION),
-            },
-        },
-        wgpu::Extent3d {
-            width: RESOLUTION,
-            height: RESOLUTION,
-            depth_or_array_layers: 1,
-        },
-    );
-    queue.submit([encoder.finish()]);
-    let slice = buffer.slice(..);
-    let (sender, receiver) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |result| {
-        let _ = sender.send(result);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .expect("poll");
-    receiver.recv().expect("mapped").expect("map the readback");
-    let data = slice.get_mapped_range().expect("the mapped readback");
-    let depths = bytemuck::cast_slice::<u8, f32>(&data).to_vec();
-    drop(data);
-    buffer.unmap();
-    depths
 }
 
 /// Where p looks its visibility up, as shadow.wgsl does: the texel coordinates in `view`'s
@@ -237,7 +161,16 @@ fn compare(renderer: &mut Renderer, light: &Light, kernel: PcfKernel) -> Outcome
     let first = layers.first_layer;
     let texture = map.texture.clone();
     let maps: Vec<Vec<f32>> = (0..views.len() as u32)
-        .map(|k| read_layer(renderer, &texture, first + k))
+        .map(|k| {
+            read_depth_layer(
+                renderer.device(),
+                renderer.queue(),
+                &texture,
+                first + k,
+                RESOLUTION,
+            )
+            .expect("read the map's layer")
+        })
         .collect();
     let mut outcome = Outcome {
         compared: 0,

@@ -7,12 +7,12 @@
 //! direction falls in, where a narrow spot cone points), not from the renderer's culling.
 
 use crate::common;
+use crate::fixtures::object;
 
 use glam::Vec3;
 use shadelab::render::{DrawMode, Renderer, ShadowDepthPass};
 use shadelab::scene::{
-    Camera, Light, LightKind, MeshKind, Object, PcfKernel, Scene, ShadowCull, ShadowTechnique,
-    TermView, Transform,
+    Camera, Light, LightKind, MeshKind, PcfKernel, Scene, ShadowCull, ShadowTechnique, TermView,
 };
 use shadelab::shading::ShadingModel;
 
@@ -38,19 +38,6 @@ const START: Vec3 = Vec3::new(2.0, 1.5, 0.0);
 const BESIDE: Vec3 = Vec3::new(0.0, 1.5, 2.0);
 /// Under the spot light (in its cone) and in the point light's +X face.
 const UNDER_SPOT: Vec3 = Vec3::new(3.0, 1.5, 1.0);
-
-fn object(name: &str, mesh: MeshKind, translation: Vec3, scale: Vec3) -> Object {
-    Object {
-        name: name.into(),
-        mesh,
-        transform: Transform {
-            translation,
-            scale,
-            ..Transform::default()
-        },
-        ..Object::default()
-    }
-}
 
 /// An 8×8 floor, a pillar in one corner that makes the scene's box 3 high, and a small cube
 /// that moves inside that box (so no light's view is refitted when it moves). A point light

@@ -14,6 +14,7 @@
 //! than σ (noise then averages out); the mean over the pixels is itself precise to ~1e-4.
 
 use crate::common;
+use crate::fixtures::grey_level;
 
 use glam::Vec3;
 use shadelab::render::Renderer;
@@ -104,11 +105,6 @@ fn traced_ao(scene: &Scene, width: u32, height: u32, rays: u32) -> Vec<Option<Tr
     rows.into_iter().flat_map(|(_, row)| row).collect()
 }
 
-/// A's grey level (0..1) in the GPU's ao view.
-fn grey(image: &image::RgbaImage, x: u32, y: u32) -> f32 {
-    f32::from(image.get_pixel(x, y)[0]) / 255.0
-}
-
 fn to_u8(v: f32) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
@@ -168,7 +164,7 @@ fn agrees_with_traced(scene: &Scene, name: &str) {
             else {
                 continue;
             };
-            let ssao = grey(&gpu, x, y);
+            let ssao = grey_level(&gpu, x, y);
             let d = ssao - reference;
             compared += 1;
             sum += f64::from(d.abs());
@@ -352,7 +348,7 @@ fn ssao_cannot_see_a_wall_just_outside_the_view() {
             "{p} is at pixel {pixel}, not at least 2 pixels inside the view"
         );
         traced_sum += tracer.ao_factor(p, Vec3::Y);
-        ssao_sum += grey(&gpu, pixel.x as u32, pixel.y as u32);
+        ssao_sum += grey_level(&gpu, pixel.x as u32, pixel.y as u32);
     }
     let traced = traced_sum / points.len() as f32;
     let ssao = ssao_sum / points.len() as f32;

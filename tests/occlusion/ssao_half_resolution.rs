@@ -9,6 +9,7 @@
 //! ssao_agreement.rs.)
 
 use crate::common;
+use crate::fixtures::grey_level;
 use crate::ssao_agreement::shadows_scene;
 
 use shadelab::render::{Msaa, RenderTarget};
@@ -43,10 +44,6 @@ fn with_resolution(scene: &Scene, resolution: AoResolution) -> Scene {
     let mut scene = scene.clone();
     scene.settings.ambient_occlusion.resolution = resolution;
     scene
-}
-
-fn grey(image: &image::RgbaImage, x: u32, y: u32) -> f32 {
-    f32::from(image.get_pixel(x, y)[0]) / 255.0
 }
 
 #[test]
@@ -97,7 +94,7 @@ fn half_resolution_ssao_is_close_to_full_and_does_not_bleed_across_outlines() {
             let Some((object, clear, distance)) = at(x, y) else {
                 continue;
             };
-            let (h, f) = (grey(&half, x, y), grey(&full, x, y));
+            let (h, f) = (grey_level(&half, x, y), grey_level(&full, x, y));
             covered += 1;
             sum += f64::from((h - f).abs());
             if !clear {
@@ -123,7 +120,7 @@ fn half_resolution_ssao_is_close_to_full_and_does_not_bleed_across_outlines() {
                 if (other_distance - distance).abs() < DEPTH_EDGE {
                     continue;
                 }
-                let other = grey(&full, qx, qy);
+                let other = grey_level(&full, qx, qy);
                 if (other - f).abs() < CONTRAST {
                     continue;
                 }

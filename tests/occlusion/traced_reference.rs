@@ -3,10 +3,11 @@
 //! triangles, the switches that take a shadow away, and where each model evaluates them.
 //! No GPU is needed.
 
+use crate::fixtures;
+
 use glam::Vec3;
 use shadelab::scene::{
-    AoTarget, Camera, Light, LightKind, Material, MeshKind, Object, RenderSettings, Scene,
-    TermView, Transform,
+    AoTarget, Camera, Light, LightKind, Material, MeshKind, Object, RenderSettings, Scene, TermView,
 };
 use shadelab::shading::evaluation::evaluate;
 use shadelab::shading::reference::ReferenceRenderer;
@@ -18,22 +19,16 @@ use shadelab::shading::{Occlusion, ShadingModel, SurfaceVertex, Triangle};
 const AO_SAMPLES: u32 = 4096;
 const AO_TOLERANCE: f32 = 4.0 * 0.5 / 64.0;
 
+/// [`fixtures::object`] in a matte grey: the AO figures below assume no specular.
 fn object(name: &str, mesh: MeshKind, translation: Vec3, scale: Vec3) -> Object {
     Object {
-        name: name.into(),
-        mesh,
-        transform: Transform {
-            translation,
-            scale,
-            ..Transform::default()
-        },
         material: Material {
             ambient: Vec3::splat(0.4),
             diffuse: Vec3::splat(0.6),
             specular: Vec3::ZERO,
             ..Material::default()
         },
-        ..Object::default()
+        ..fixtures::object(name, mesh, translation, scale)
     }
 }
 
