@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::explorer::show_section;
+use common::explorer::{open_split_view, show_section};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -495,13 +495,7 @@ fn time_models_measures_every_model_and_the_baseline() {
 #[test]
 fn split_view_divider_drag_moves_the_split_in_the_picture() {
     let mut harness = harness();
-    show_section(&mut harness, "Split view");
-    harness.get_by_label("Split view").click();
-    harness.run_steps(2);
-    harness
-        .get_by_role_and_label(Role::RadioButton, "split")
-        .click();
-    harness.run_steps(2);
+    open_split_view(&mut harness);
     harness.get_by_role_and_label(Role::ComboBox, "B:").click();
     harness.run_steps(2);
     // "Flat" may also be the shading section's radio button; the open dropdown's entry is the last.

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::explorer::{explorer, show_section, show_tab};
+use common::explorer::{explorer, open_split_view, show_section, show_tab};
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use shadelab::scene::{Light, LightKind, MAX_LIGHTS};
@@ -107,13 +107,7 @@ fn the_split_view_starts_b_at_another_model_than_a() {
         state.split_view.second_model = ShadingModel::Gouraud;
     }
     harness.run_steps(2);
-    show_section(&mut harness, "Split view");
-    harness.get_by_label("Split view").click();
-    harness.run_steps(2);
-    harness
-        .get_by_role_and_label(Role::RadioButton, "split")
-        .click();
-    harness.run_steps(2);
+    open_split_view(&mut harness);
     assert_eq!(
         harness.state().state.split_view.second_model,
         ShadingModel::Phong
@@ -132,13 +126,8 @@ fn the_split_view_says_when_the_divider_misses_the_selection_and_centres_it() {
     harness.run_steps(2);
     let name = harness.state().state.scene.objects[0].name.clone();
     harness.state_mut().state.selected_object = 0;
-    show_section(&mut harness, "Split view");
-    harness.get_by_label("Split view").click();
-    harness.run_steps(2);
-    harness
-        .get_by_role_and_label(Role::RadioButton, "split")
-        .click();
-    harness.run_steps(3);
+    open_split_view(&mut harness);
+    harness.run_steps(1);
     let note = format!(
         "The divider does not cross {name}: each half shows other objects, not one object under \
          both models."

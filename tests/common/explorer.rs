@@ -99,6 +99,19 @@ pub fn show_section(harness: &mut Harness<'_, ShadelabApp>, title: &str) {
     panic!("no tab of the side panel shows a section titled {title:?}");
 }
 
+/// Opens the Split view section (it starts shut) and chooses "split": A and B side by side.
+pub fn open_split_view(harness: &mut Harness<'_, ShadelabApp>) {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::Queryable;
+    show_section(harness, "Split view");
+    harness.get_by_label("Split view").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::RadioButton, "split")
+        .click();
+    harness.run_steps(2);
+}
+
 /// egui_kittest's wgpu setup, its device asking for the measuring features the window uses
 /// (timestamp and pipeline-statistics queries where the adapter has them; llvmpipe does; the
 /// default kittest device asks for none).
