@@ -220,20 +220,20 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         assert_eq!(r["shadow_resolution"], 1024, "{r}");
         assert_eq!(r["shadow_kernel"], "hard", "{r}");
         assert_eq!(r["ao_technique"], "off", "{r}");
-        // The camera and the lights stand still: the maps drawn in the case's first frame
-        // hold, so the measured frames draw no depth pass (issue 25) and report no shadow
-        // time, never 0.
-        assert!(r["passes"]["shadow"].is_null(), "{r}");
-        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
+        // Nothing moves, but the shadow case draws every layer again each frame so that its
+        // rows time the maps (a still window keeps them, issue 25): the point light's six
+        // faces, the directional light's and the spot's, every model (the unlit baseline's
+        // frames too: the maps are the frame's, not the model's).
+        assert_eq!(r["passes"]["shadow"].as_u64(), Some(8), "{r}");
+        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
         assert!(r["gpu_ms"]["ssao"].is_null(), "{r}");
     }
     for r in of("shadows.ron map 2048 5x5 ssao") {
         assert_eq!(r["shadow_resolution"], 2048, "{r}");
         assert_eq!(r["shadow_kernel"], "5x5", "{r}");
         assert_eq!(r["ao_technique"], "ssao", "{r}");
-        // A new resolution: drawn once, in the case's first frame, then held.
-        assert!(r["passes"]["shadow"].is_null(), "{r}");
-        assert!(r["gpu_ms"]["shadow"].is_null(), "{r}");
+        assert_eq!(r["passes"]["shadow"].as_u64(), Some(8), "{r}");
+        assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
         // The unlit baseline never runs AO; the lit models do, at half resolution (the
         // default) in six passes: the pre-pass, the downsample, SSAO, the blur across and
         // down, and the upsample; timed where the device has timestamps.

@@ -32,6 +32,10 @@ pub enum Motion {
     Orbit,
     /// Light `n` circles its position (its direction kept).
     Light(usize),
+    /// Nothing moves, but every shadow-map layer is drawn again each frame, as if every light
+    /// had moved: the shadow sweep times what the maps cost to draw, which a still scene's
+    /// cached maps would otherwise hide.
+    RedrawMaps,
 }
 
 impl Motion {
@@ -41,6 +45,7 @@ impl Motion {
             Motion::Still => "still",
             Motion::Orbit => "orbit",
             Motion::Light(_) => "light moving",
+            Motion::RedrawMaps => "maps redrawn",
         }
     }
 
@@ -53,7 +58,8 @@ impl Motion {
             ((frame % steps) as f32 * degrees_per_frame).to_radians()
         };
         match self {
-            Motion::Still => {}
+            // The renderer, not the scene, is told to redraw: see `Frames::draw`.
+            Motion::Still | Motion::RedrawMaps => {}
             Motion::Orbit => {
                 let camera = &base.camera;
                 let forward = camera.forward();
