@@ -3,7 +3,7 @@
 // reads instead of (2·blur+1)²) of the pixels on the same surface as the centre (close to its
 // tangent plane, similar normal), so the tiled rotation pattern evens out while edges between
 // objects stay sharp. blur = 0 copies. Pixels are SSAO's (`step` target pixels each), and so is
-// the normal/depth texture (the half-size guide at half resolution).
+// the pre-pass's normal/depth texture.
 // Composed after shared.wgsl.
 
 @group(0) @binding(0) var<uniform> ao_params: AoParams;
@@ -61,7 +61,8 @@ fn fs_across(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
 }
 
 // The last blur at half resolution: A with the pixel's depth and normal beside it (RGBA32F:
-// A, depth, the normal octahedral), so the upsample reads all three in one load per pixel.
+// A, depth, the normal octahedral), so the lit models' depth-aware upsample reads all three in
+// one load per SSAO pixel.
 @fragment
 fn fs_down(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let centre = textureLoad(normal_depth, vec2<i32>(frag.xy), 0);

@@ -1,6 +1,9 @@
-// The AO pre-pass: each lit object's view-space normal (xyz) and linear view depth (w) at
-// every pixel, with its own depth buffer. Composed after the prelude, common.wgsl (objects,
-// transforms) and shared.wgsl; the unlit draw part follows. Cleared to 0: w = 0 is "no surface".
+// The AO pre-pass: each lit object's view-space normal (xyz) and linear view depth (w), and the
+// depth alone (for SSAO's samples: a quarter of the bytes, so the samples around a pixel stay
+// in the cache), at SSAO's own resolution: drawn straight at half size at half resolution (its
+// viewport is half the target's, so pixel i's centre is target position step·(i + ½)), with
+// its own depth buffer. Composed after the prelude, common.wgsl (objects, transforms) and
+// shared.wgsl. Cleared to 0: w = 0 is "no surface".
 
 @group(2) @binding(0) var<uniform> ao_params: AoParams;
 
@@ -8,6 +11,11 @@ struct PrepassVaryings {
     @builtin(position) clip: vec4<f32>,
     @location(0) view_position: vec3<f32>,
     @location(1) view_normal: vec3<f32>,
+}
+
+struct PrepassTargets {
+    @location(0) normal_depth: vec4<f32>,
+    @location(1) depth: f32,
 }
 
 @vertex
@@ -19,6 +27,7 @@ fn vs_main(in: VertexInput) -> PrepassVaryings {
 }
 
 @fragment
-fn fs_main(in: PrepassVaryings) -> @location(0) vec4<f32> {
-    return vec4<f32>(normalize(in.view_normal), -in.view_position.z);
+fn fs_main(in: PrepassVaryings) -> PrepassTargets {
+    let depth = -in.view_position.z;
+    return PrepassTargets(vec4<f32>(normalize(in.view_normal), depth), depth);
 }

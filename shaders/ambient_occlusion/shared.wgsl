@@ -1,10 +1,8 @@
-// Shared by the ambient-occlusion passes (pre-pass, downsample, SSAO, blur, upsample): their
-// uniforms and the view-space geometry. The pre-pass draws normal and depth at the target's
-// size; SSAO and the blur work at their own resolution, `step` target pixels to one of their
-// pixels along each axis (1: full resolution; 2: half, where the downsample has copied every
-// second texel into a half-size guide), and reconstruct positions at their pixels' source
-// texels, so both resolutions run the same code. `AoUniforms` in
-// src/render/ambient_occlusion/uniforms.rs.
+// Shared by the ambient-occlusion passes (pre-pass, SSAO, blur): their uniforms and the
+// view-space geometry. All three work at SSAO's own resolution, `step` target pixels to one of
+// their pixels along each axis (1: full resolution; 2: half, where the pre-pass is drawn at
+// half size), and reconstruct positions at their pixels' centres in target pixels, so both
+// resolutions run the same code. `AoUniforms` in src/render/ambient_occlusion/uniforms.rs.
 
 struct AoParams {
     view: mat4x4<f32>,
@@ -30,14 +28,14 @@ fn view_position(pixel: vec2<f32>, depth: f32) -> vec3<f32> {
     return vec3<f32>((pixel * ao_params.ray.xy + ao_params.ray.zw) * depth, -depth);
 }
 
-// The centre of an SSAO pixel's source texel (the first of its step × step block), in target
-// pixels: where the depth it holds was drawn.
+// The centre of an SSAO pixel in target pixels: where the pre-pass drew the depth it holds.
 fn source_centre(pixel: vec2<i32>) -> vec2<f32> {
-    return vec2<f32>(pixel * i32(ao_params.step)) + vec2<f32>(0.5);
+    return (vec2<f32>(pixel) + vec2<f32>(0.5)) * f32(ao_params.step);
 }
 
-// A unit normal as two numbers (octahedral), and back: the half-resolution blur stores it beside
-// A and depth, so the upsample reads all it tests in one load per SSAO pixel.
+// A unit normal as two numbers (octahedral): the half-resolution blur stores it beside A and
+// depth, so the lit models' AO read (shaders/ambient_occlusion.wgsl, which decodes it) gets
+// all it tests in one load per SSAO pixel.
 fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
     return select(vec2<f32>(-1.0), vec2<f32>(1.0), v >= vec2<f32>(0.0));
 }
@@ -47,11 +45,6 @@ fn octahedral(n: vec3<f32>) -> vec2<f32> {
     return select(p, (vec2<f32>(1.0) - abs(p.yx)) * sign_not_zero(p), n.z < 0.0);
 }
 
-fn from_octahedral(e: vec2<f32>) -> vec3<f32> {
-    let z = 1.0 - abs(e.x) - abs(e.y);
-    let xy = select(e, (vec2<f32>(1.0) - abs(e.yx)) * sign_not_zero(e), z < 0.0);
-    return normalize(vec3<f32>(xy, z));
-}
 
 // One triangle that covers the screen (vertices 0, 1, 2 → (−1,−1), (3,−1), (−1,3)).
 fn fullscreen_position(index: u32) -> vec4<f32> {

@@ -4,14 +4,13 @@
 // pixel's tangent plane (so a flat floor never occludes itself) and is at most `radius` nearer
 // the camera than the pixel's point (so a far object in front does not darken it: the range
 // check is on depth, as a distance check would drop occluders seen above the sample). A = 1 − occluded share.
-// At half resolution each pixel estimates A at its source texel, and its samples read the
-// half-size depth (the pixel they fall in, at its source texel). Composed after shared.wgsl.
+// At half resolution each pixel estimates A at its centre, and its samples read the half-size
+// depth (the pixel they fall in, at its centre). Composed after shared.wgsl.
 
 @group(0) @binding(0) var<uniform> ao_params: AoParams;
 // Normal and depth at this pass's resolution.
 @group(0) @binding(1) var normal_depth: texture_2d<f32>;
-// The samples' depth at this pass's resolution: in w of the normal/depth texture at full
-// resolution, in r of the half-size depth at half.
+// The samples' depth alone at this pass's resolution (R32F, the pre-pass's second target).
 @group(0) @binding(2) var sample_depth: texture_2d<f32>;
 
 // Depth margin and tangent-plane margin, as fractions of the radius: against the depth
@@ -56,7 +55,6 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     // Projection to target pixels for the symmetric perspective: x_pixel = (½ + ½·P00·x/−z)·W.
     let to_pixel = 0.5 * vec2<f32>(ao_params.projection[0][0], -ao_params.projection[1][1]) * size;
     let half_size = 0.5 * size;
-    let at_half = ao_params.step > 1u;
     var occluded = 0.0;
     for (var i = 0u; i < count; i += 1u) {
         let k = ao_params.kernel[i].xyz;
@@ -70,8 +68,7 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
             continue;
         }
         let q_pixel = min(vec2<i32>(target_pixel * per_step), last);
-        let seen = textureLoad(sample_depth, q_pixel, 0);
-        let seen_depth = select(seen.w, seen.x, at_half);
+        let seen_depth = textureLoad(sample_depth, q_pixel, 0).x;
         if seen_depth <= 0.0 || seen_depth >= -s.z - bias {
             continue;
         }

@@ -460,8 +460,8 @@ fn the_ao_passes_get_their_own_gpu_time() {
     for (ssao, passes, what) in [
         (
             &times[1],
-            6,
-            "half: the pre-pass, the downsample, SSAO, two blurs, the upsample",
+            4,
+            "half: the pre-pass, SSAO, two blurs (the lit pass upsamples)",
         ),
         (&times[2], 3, "full: the pre-pass, SSAO and the blur"),
     ] {

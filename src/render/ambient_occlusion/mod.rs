@@ -1,15 +1,15 @@
 //! Screen-space ambient occlusion. Before the scene pass, when the scene's AO technique is
 //! SSAO: a pre-pass draws the lit objects' view-space normals and linear depth
-//! ([`passes::NORMAL_DEPTH_FORMAT`]) at the target's size, the SSAO pass estimates A (1 =
-//! open) from them, and a depth-aware blur smooths it. At full resolution
-//! ([`AoResolution::Full`]) SSAO and a square blur run at every pixel; at half (the default)
-//! SSAO and a separable blur run at every second pixel along each axis, and a depth-aware
-//! upsample brings A back to every pixel without carrying it across outlines (SSAO's cost is
-//! its samples per pixel, so a quarter of the pixels costs about a quarter). The lit pipelines
-//! read the full-size A per pixel in their AO group (shaders/ambient_occlusion.wgsl); with AO
-//! off they read a 1×1 white texture made at start-up, so nothing they draw changes.
+//! ([`passes::NORMAL_DEPTH_FORMAT`]), the SSAO pass estimates A (1 = open) from them, and a
+//! depth-aware blur smooths it, all at SSAO's resolution. At full resolution
+//! ([`AoResolution::Full`]) they run at every pixel, with a square blur, and the lit pipelines
+//! read A per pixel; at half (the default) at every second pixel along each axis (the pre-pass
+//! drawn at half size), with a separable blur, and the lit pipelines upsample A as they read it,
+//! depth-aware, so it is not carried across outlines (shaders/ambient_occlusion.wgsl): no AO
+//! pass runs at the target's size. With AO off they read a 1×1 white texture made at start-up,
+//! so nothing they draw changes.
 //!
-//! A [`Feature`]: its passes (three at full resolution, five at half, all timed as `ssao`) run
+//! A [`Feature`]: its passes (three at full resolution, four at half, all timed as `ssao`) run
 //! in [`Stage::Pre`], for a lit view, once per prepared frame; its group
 //! ([`SceneGroup::AmbientOcclusion`]) is read by the lit models.
 //!
@@ -196,16 +196,16 @@ impl AmbientOcclusion {
         self.active && self.enabled.is_some()
     }
 
-    /// The blurred (and at half resolution upsampled) A (R16Float, 1 = open) at the prepared
-    /// frame's size; `None` while AO is off
+    /// The blurred A (1 = open) the lit models read for the prepared frame's size, at SSAO's
+    /// resolution: R16Float at full, RGBA32Float (A, depth, normal) at half; `None` while AO is off
     /// or before a lit frame with AO on was prepared. A shared handle (creates no GPU object),
     /// redrawn by each later SSAO frame of that size.
     pub fn texture_view(&self) -> Option<wgpu::TextureView> {
         self.sized(self.last?).map(|s| s.blurred.clone())
     }
 
-    /// Records the pre-pass, SSAO, the blur and (at half resolution) the upsample into
-    /// `sized`'s textures, each pass timed as the span `ssao`.
+    /// Records the pre-pass, SSAO and the blur into `sized`'s textures, each pass timed as the
+    /// span `ssao`.
     fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -219,7 +219,10 @@ impl AmbientOcclusion {
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("AmbientOcclusion::prepass"),
-                color_attachments: &[Some(colour_attachment(&sized.normal_depth))],
+                color_attachments: &[
+                    Some(colour_attachment(&sized.normal_depth)),
+                    Some(colour_attachment(&sized.sample_depth)),
+                ],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &sized.depth,
                     depth_ops: Some(wgpu::Operations {
@@ -232,16 +235,25 @@ impl AmbientOcclusion {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
+            // Half the target's size exactly (not the texture's, rounded up), so SSAO pixel i's
+            // centre is target position step·(i + ½) along each axis.
+            let step = sized.resolution.step() as f32;
+            pass.set_viewport(
+                0.0,
+                0.0,
+                sized.width as f32 / step,
+                sized.height as f32 / step,
+                0.0,
+                1.0,
+            );
             pass.set_pipeline(&enabled.pipelines.prepass);
             pass.set_bind_group(2, &enabled.params_group, &[]);
             view.geometry.draw_indexed(&mut pass, Objects::Lit);
         }
-        for fullscreen in sized.fullscreen(&enabled.pipelines).into_iter().flatten() {
-            let attachments = fullscreen.targets.map(|t| t.map(colour_attachment));
-            let count = attachments.iter().flatten().count();
+        for fullscreen in sized.fullscreen(&enabled.pipelines) {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some(fullscreen.label),
-                color_attachments: &attachments[..count],
+                color_attachments: &[Some(colour_attachment(fullscreen.target))],
                 depth_stencil_attachment: None,
                 timestamp_writes: spans.pass("ssao"),
                 occlusion_query_set: None,
@@ -289,7 +301,7 @@ impl Feature for AmbientOcclusion {
         frame.queue.write_buffer(
             &self.apply_buffer,
             0,
-            bytemuck::bytes_of(&AoApplyUniforms::from(settings)),
+            bytemuck::bytes_of(&AoApplyUniforms::new(frame.scene, frame.plan.size)),
         );
         if !self.active {
             return Ok(());

@@ -1,6 +1,6 @@
-//! The AO passes' pipelines: the normal/depth pre-pass, SSAO, the blur (square at full
-//! resolution, separable in two passes at half) and the half-resolution path's upsample, built
-//! once when AO is first switched on (none depends on the target's size, MSAA or the
+//! The AO passes' pipelines: the normal/depth pre-pass, SSAO and the blur (square at full
+//! resolution, separable in two passes at half; the lit models upsample its result as they read
+//! it), built once when AO is first switched on (none depends on the target's size, MSAA or the
 //! resolution, which is a uniform), and again from a new source when live editing changes one
 //! of their files.
 
@@ -10,8 +10,8 @@ use crate::render::core::target::DEPTH_FORMAT;
 use crate::render::core::vertex::GpuVertex;
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 
-/// The pre-pass target: view-space normal (xyz) and linear view depth (w). One colour target
-/// beside its own depth buffer, rather than an MRT on the scene pass, because the scene pass
+/// The pre-pass's first target: view-space normal (xyz) and linear view depth (w), at SSAO's
+/// resolution. Colour targets beside its own depth buffer, rather than an MRT on the scene pass, because the scene pass
 /// runs after AO and reads it, and its MSAA target would make the normals multisampled. 32-bit
 /// floats: half floats lose about 1/2000 of the depth, which at the far end of a floor is
 /// already as much as the depth margin, and the samples would start occluding the floor.
@@ -19,24 +19,18 @@ pub const NORMAL_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32
 /// A, 1 = open: 16-bit float so a smooth gradient survives the blur.
 pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
-/// The half-size guide's depth alone, for SSAO's samples at half resolution.
-pub const HALF_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
+/// The pre-pass's second target: the depth alone, for SSAO's samples.
+pub const SAMPLE_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
 /// The half-resolution blur's result: A, its pixel's depth and normal (octahedral), for the
-/// upsample.
+/// lit models' depth-aware upsample (shaders/ambient_occlusion.wgsl).
 pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 
 /// The AO passes' modules, in the order their pipelines are built.
-pub const MODULES: [Module; 5] = [
-    Module::AoPrepass,
-    Module::AoDownsample,
-    Module::AoSsao,
-    Module::AoBlur,
-    Module::AoUpsample,
-];
+pub const MODULES: [Module; 3] = [Module::AoPrepass, Module::AoSsao, Module::AoBlur];
 
 /// The sources the AO pipelines are (or will be) built from: embedded, or the last good ones
 /// live editing gave.
-pub struct AoSources([ShaderSource; 5]);
+pub struct AoSources([ShaderSource; 3]);
 
 impl Default for AoSources {
     fn default() -> Self {
@@ -60,24 +54,19 @@ impl AoSources {
 /// The AO passes' layouts and pipelines.
 pub struct AoPipelines {
     pub params_layout: wgpu::BindGroupLayout,
-    /// The downsample's: uniforms and the full-size normal/depth.
-    pub single_layout: wgpu::BindGroupLayout,
-    /// SSAO's, the blur's, the upsample's: uniforms and two textures (normal/depth and depth;
-    /// normal/depth and A).
+    /// SSAO's and the blur's: uniforms and two textures (normal/depth and depth; normal/depth
+    /// and A).
     pub pair_layout: wgpu::BindGroupLayout,
 
     prepass_layout: wgpu::PipelineLayout,
-    single_pipeline_layout: wgpu::PipelineLayout,
     pair_pipeline_layout: wgpu::PipelineLayout,
     pub prepass: wgpu::RenderPipeline,
-    pub downsample: wgpu::RenderPipeline,
     pub ssao: wgpu::RenderPipeline,
     /// The full-resolution path's square blur.
     pub blur: wgpu::RenderPipeline,
     /// The half-resolution path's separable blur: along rows, then along columns.
     pub blur_across: wgpu::RenderPipeline,
     pub blur_down: wgpu::RenderPipeline,
-    pub upsample: wgpu::RenderPipeline,
 }
 
 impl AoPipelines {
@@ -88,16 +77,14 @@ impl AoPipelines {
             label: Some("AmbientOcclusion::params_layout"),
             entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, false)],
         });
-        let mut textures_layout = |label, textures: u32| {
-            let mut entries = vec![uniform_entry(0, fragment, false)];
-            entries.extend((1..=textures).map(|binding| texture_entry(binding, fragment, false)));
-            creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(label),
-                entries: &entries,
-            })
-        };
-        let single_layout = textures_layout("AmbientOcclusion::single_layout", 1);
-        let pair_layout = textures_layout("AmbientOcclusion::pair_layout", 2);
+        let pair_layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("AmbientOcclusion::pair_layout"),
+            entries: &[
+                uniform_entry(0, fragment, false),
+                texture_entry(1, fragment, false),
+                texture_entry(2, fragment, false),
+            ],
+        });
         let prepass_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("AmbientOcclusion::prepass_pipeline_layout"),
             bind_group_layouts: &[
@@ -107,23 +94,11 @@ impl AoPipelines {
             ],
             immediate_size: 0,
         });
-        let fullscreen = |creator: &mut Creator<'_>, layout: &wgpu::BindGroupLayout, label| {
-            creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(label),
-                bind_group_layouts: &[Some(layout)],
-                immediate_size: 0,
-            })
-        };
-        let single_pipeline_layout = fullscreen(
-            creator,
-            &single_layout,
-            "AmbientOcclusion::single_pipeline_layout",
-        );
-        let pair_pipeline_layout = fullscreen(
-            creator,
-            &pair_layout,
-            "AmbientOcclusion::pair_pipeline_layout",
-        );
+        let pair_pipeline_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("AmbientOcclusion::pair_pipeline_layout"),
+            bind_group_layouts: &[Some(&pair_layout)],
+            immediate_size: 0,
+        });
         let [blur, blur_across, blur_down] = BLUR_ENTRIES.map(|entry| {
             build(
                 creator,
@@ -139,32 +114,18 @@ impl AoPipelines {
                 sources.of(Module::AoPrepass),
                 "fs_main",
             ),
-            downsample: build(
-                creator,
-                &single_pipeline_layout,
-                sources.of(Module::AoDownsample),
-                "fs_main",
-            ),
             ssao: build(
                 creator,
                 &pair_pipeline_layout,
                 sources.of(Module::AoSsao),
                 "fs_main",
             ),
-            upsample: build(
-                creator,
-                &pair_pipeline_layout,
-                sources.of(Module::AoUpsample),
-                "fs_main",
-            ),
             blur,
             blur_across,
             blur_down,
             params_layout,
-            single_layout,
             pair_layout,
             prepass_layout,
-            single_pipeline_layout,
             pair_pipeline_layout,
         }
     }
@@ -174,16 +135,10 @@ impl AoPipelines {
         let entry = "fs_main";
         match source.module {
             Module::AoPrepass => self.prepass = build(creator, &self.prepass_layout, source, entry),
-            Module::AoDownsample => {
-                self.downsample = build(creator, &self.single_pipeline_layout, source, entry)
-            }
             Module::AoSsao => self.ssao = build(creator, &self.pair_pipeline_layout, source, entry),
             Module::AoBlur => {
                 [self.blur, self.blur_across, self.blur_down] = BLUR_ENTRIES
                     .map(|entry| build(creator, &self.pair_pipeline_layout, source, entry));
-            }
-            Module::AoUpsample => {
-                self.upsample = build(creator, &self.pair_pipeline_layout, source, entry)
             }
             _ => {}
         }
@@ -203,8 +158,7 @@ fn build(
 ) -> wgpu::RenderPipeline {
     let meshes = source.module == Module::AoPrepass;
     let formats: &[wgpu::TextureFormat] = match (source.module, fragment) {
-        (Module::AoPrepass, _) => &[NORMAL_DEPTH_FORMAT],
-        (Module::AoDownsample, _) => &[NORMAL_DEPTH_FORMAT, HALF_DEPTH_FORMAT],
+        (Module::AoPrepass, _) => &[NORMAL_DEPTH_FORMAT, SAMPLE_DEPTH_FORMAT],
         (Module::AoBlur, "fs_down") => &[AO_DEPTH_FORMAT],
         _ => &[AO_FORMAT],
     };

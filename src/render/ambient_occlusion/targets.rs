@@ -1,59 +1,50 @@
-//! The AO textures and bind groups of one target size and resolution: made the first time AO
-//! draws at that size and resolution, then reused (a split view draws two targets of one size,
-//! which share them).
+//! The AO textures and bind groups of one target size and resolution, all at SSAO's own
+//! resolution (half the target's size by default): made the first time AO draws at that size
+//! and resolution, then reused (a split view draws two targets of one size, which share them).
 
 use super::passes::{
-    AO_DEPTH_FORMAT, AO_FORMAT, AoPipelines, HALF_DEPTH_FORMAT, NORMAL_DEPTH_FORMAT,
+    AO_DEPTH_FORMAT, AO_FORMAT, AoPipelines, NORMAL_DEPTH_FORMAT, SAMPLE_DEPTH_FORMAT,
 };
 use crate::render::core::Creator;
 use crate::render::core::target::DEPTH_FORMAT;
 use crate::scene::AoResolution;
 
-/// One fullscreen AO pass: its label, pipeline, group and targets (one, or the downsample's
-/// two).
+/// One fullscreen AO pass: its label, pipeline, group and target.
 pub struct FullscreenPass<'a> {
     pub label: &'static str,
     pub pipeline: &'a wgpu::RenderPipeline,
     pub group: &'a wgpu::BindGroup,
-    pub targets: [Option<&'a wgpu::TextureView>; 2],
+    pub target: &'a wgpu::TextureView,
 }
 
-/// What follows the pre-pass besides SSAO: at full resolution the square blur, of `raw` into
-/// `blurred`; at half the downsample, the separable blur and the upsample.
-enum Filter {
-    Full { blur_group: wgpu::BindGroup },
-    Half(Box<HalfPath>),
-}
-
-/// What only the half-resolution path has: the half-size guide, the separable blur's two
-/// half-size results and the groups of its passes.
-struct HalfPath {
-    downsample_group: wgpu::BindGroup,
-    /// Normal and depth of each SSAO pixel's source texel (RGBA32F), and the depth alone.
-    guide: wgpu::TextureView,
-    guide_depth: wgpu::TextureView,
-    across_group: wgpu::BindGroup,
-    /// After the blur along rows.
-    across: wgpu::TextureView,
-    down_group: wgpu::BindGroup,
-    /// After the blur along columns: the smoothed half-resolution A, its depth and normal
-    /// (RGBA32F), what the upsample reads.
-    smooth: wgpu::TextureView,
-    upsample_group: wgpu::BindGroup,
+/// The blur's groups: at full resolution the square blur of `raw` into the A the lit models
+/// read; at half the separable blur, across into `across`, then down into the A, depth and
+/// normal the lit models upsample.
+enum Blur {
+    Full {
+        group: wgpu::BindGroup,
+    },
+    Half {
+        across_group: wgpu::BindGroup,
+        across: wgpu::TextureView,
+        down_group: wgpu::BindGroup,
+    },
 }
 
 pub struct SizedAo {
     pub width: u32,
     pub height: u32,
     pub resolution: AoResolution,
-    /// The pre-pass's target, always at the target's size (the upsample's guide at half).
+    /// The pre-pass's targets and depth buffer, at SSAO's resolution.
     pub normal_depth: wgpu::TextureView,
+    pub sample_depth: wgpu::TextureView,
     pub depth: wgpu::TextureView,
-    /// SSAO's result before the blur, at SSAO's resolution.
+    /// SSAO's result before the blur.
     raw: wgpu::TextureView,
     ssao_group: wgpu::BindGroup,
-    filter: Filter,
-    /// The A the lit models read, at the target's size.
+    blur: Blur,
+    /// What the lit models read, at SSAO's resolution: A (R16F) at full; A, depth and normal
+    /// (RGBA32F) at half.
     pub blurred: wgpu::TextureView,
     /// Group 3 of the lit pipelines, with `blurred`.
     pub apply_group: wgpu::BindGroup,
@@ -74,15 +65,14 @@ impl SizedAo {
         resolution: AoResolution,
         inputs: &SizedAoInputs<'_>,
     ) -> Self {
-        let full = [width, height];
-        let working = resolution.working_size(full);
-        let mut texture = |label: &str, [width, height]: [u32; 2], format| {
+        let working = resolution.working_size([width, height]);
+        let mut texture = |label: &str, format| {
             creator
                 .texture(&wgpu::TextureDescriptor {
                     label: Some(label),
                     size: wgpu::Extent3d {
-                        width,
-                        height,
+                        width: working[0],
+                        height: working[1],
                         depth_or_array_layers: 1,
                     },
                     mip_level_count: 1,
@@ -95,88 +85,55 @@ impl SizedAo {
                 })
                 .create_view(&Default::default())
         };
-        let normal_depth = texture("AmbientOcclusion::normal_depth", full, NORMAL_DEPTH_FORMAT);
-        let depth = texture("AmbientOcclusion::prepass_depth", full, DEPTH_FORMAT);
-        let raw = texture("AmbientOcclusion::raw", working, AO_FORMAT);
-        let blurred = texture("AmbientOcclusion::blurred", full, AO_FORMAT);
-        let half_textures = (resolution == AoResolution::Half).then(|| {
-            [
-                texture("AmbientOcclusion::half_guide", working, NORMAL_DEPTH_FORMAT),
-                texture(
-                    "AmbientOcclusion::half_guide_depth",
-                    working,
-                    HALF_DEPTH_FORMAT,
-                ),
-                texture("AmbientOcclusion::half_across", working, AO_FORMAT),
-                texture("AmbientOcclusion::half_smooth", working, AO_DEPTH_FORMAT),
-            ]
-        });
-        let layouts = inputs.pipelines;
-        // A group of the uniforms then `textures`, bindings 1, 2, …
-        let mut group =
-            |label, layout, textures: &[&wgpu::TextureView]| {
-                let mut entries = vec![wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: inputs.params.as_entire_binding(),
-                }];
-                entries.extend(textures.iter().zip(1..).map(|(view, binding)| {
+        let normal_depth = texture("AmbientOcclusion::normal_depth", NORMAL_DEPTH_FORMAT);
+        let sample_depth = texture("AmbientOcclusion::sample_depth", SAMPLE_DEPTH_FORMAT);
+        let depth = texture("AmbientOcclusion::prepass_depth", DEPTH_FORMAT);
+        let raw = texture("AmbientOcclusion::raw", AO_FORMAT);
+        let half = resolution == AoResolution::Half;
+        let across = half.then(|| texture("AmbientOcclusion::half_across", AO_FORMAT));
+        let blurred = if half {
+            texture("AmbientOcclusion::half_smooth", AO_DEPTH_FORMAT)
+        } else {
+            texture("AmbientOcclusion::blurred", AO_FORMAT)
+        };
+        // A group of the uniforms then `textures`, bindings 1, 2.
+        let mut group = |label, textures: [&wgpu::TextureView; 2]| {
+            let [first, second] = textures;
+            creator.bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &inputs.pipelines.pair_layout,
+                entries: &[
                     wgpu::BindGroupEntry {
-                        binding,
-                        resource: wgpu::BindingResource::TextureView(view),
-                    }
-                }));
-                creator.bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some(label),
-                    layout,
-                    entries: &entries,
-                })
-            };
-        let pair = &layouts.pair_layout;
-        let (ssao_group, filter) = match half_textures {
-            None => (
-                // The samples read the depth in the normal/depth texture's w.
-                group(
-                    "AmbientOcclusion::ssao_group",
-                    pair,
-                    &[&normal_depth, &normal_depth],
+                        binding: 0,
+                        resource: inputs.params.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(first),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::TextureView(second),
+                    },
+                ],
+            })
+        };
+        let ssao_group = group(
+            "AmbientOcclusion::ssao_group",
+            [&normal_depth, &sample_depth],
+        );
+        let blur = match across {
+            None => Blur::Full {
+                group: group("AmbientOcclusion::blur_group", [&normal_depth, &raw]),
+            },
+            Some(across) => Blur::Half {
+                across_group: group("AmbientOcclusion::blur_across_group", [&normal_depth, &raw]),
+                down_group: group(
+                    "AmbientOcclusion::blur_down_group",
+                    [&normal_depth, &across],
                 ),
-                Filter::Full {
-                    blur_group: group("AmbientOcclusion::blur_group", pair, &[&normal_depth, &raw]),
-                },
-            ),
-            Some([guide, guide_depth, across, smooth]) => (
-                group(
-                    "AmbientOcclusion::ssao_group",
-                    pair,
-                    &[&guide, &guide_depth],
-                ),
-                Filter::Half(Box::new(HalfPath {
-                    downsample_group: group(
-                        "AmbientOcclusion::downsample_group",
-                        &layouts.single_layout,
-                        &[&normal_depth],
-                    ),
-                    across_group: group(
-                        "AmbientOcclusion::blur_across_group",
-                        pair,
-                        &[&guide, &raw],
-                    ),
-                    down_group: group(
-                        "AmbientOcclusion::blur_down_group",
-                        pair,
-                        &[&guide, &across],
-                    ),
-                    upsample_group: group(
-                        "AmbientOcclusion::upsample_group",
-                        pair,
-                        &[&normal_depth, &smooth],
-                    ),
-                    guide,
-                    guide_depth,
-                    across,
-                    smooth,
-                })),
-            ),
+                across,
+            },
         };
         let apply_group = apply_group(creator, inputs.apply_layout, &blurred, inputs.apply_buffer);
         Self {
@@ -184,25 +141,24 @@ impl SizedAo {
             height,
             resolution,
             normal_depth,
+            sample_depth,
             depth,
             raw,
             ssao_group,
-            filter,
+            blur,
             blurred,
             apply_group,
         }
     }
 
-    /// The fullscreen passes after the pre-pass, in order: SSAO and the square blur at full
-    /// resolution; the downsample, SSAO, the blur across and down, and the upsample at half.
-    pub fn fullscreen<'a>(&'a self, pipelines: &'a AoPipelines) -> [Option<FullscreenPass<'a>>; 5] {
-        let pass = |label, pipeline, group, target| {
-            Some(FullscreenPass {
-                label,
-                pipeline,
-                group,
-                targets: [Some(target), None],
-            })
+    /// The fullscreen passes after the pre-pass, in order: SSAO, then the square blur at full
+    /// resolution, the blur across and down at half.
+    pub fn fullscreen<'a>(&'a self, pipelines: &'a AoPipelines) -> Vec<FullscreenPass<'a>> {
+        let pass = |label, pipeline, group, target| FullscreenPass {
+            label,
+            pipeline,
+            group,
+            target,
         };
         let ssao = pass(
             "AmbientOcclusion::ssao",
@@ -210,43 +166,32 @@ impl SizedAo {
             &self.ssao_group,
             &self.raw,
         );
-        match &self.filter {
-            Filter::Full { blur_group } => [
+        match &self.blur {
+            Blur::Full { group } => vec![
                 ssao,
                 pass(
                     "AmbientOcclusion::blur",
                     &pipelines.blur,
-                    blur_group,
+                    group,
                     &self.blurred,
                 ),
-                None,
-                None,
-                None,
             ],
-            Filter::Half(half) => [
-                Some(FullscreenPass {
-                    label: "AmbientOcclusion::downsample",
-                    pipeline: &pipelines.downsample,
-                    group: &half.downsample_group,
-                    targets: [Some(&half.guide), Some(&half.guide_depth)],
-                }),
+            Blur::Half {
+                across_group,
+                across,
+                down_group,
+            } => vec![
                 ssao,
                 pass(
                     "AmbientOcclusion::blur_across",
                     &pipelines.blur_across,
-                    &half.across_group,
-                    &half.across,
+                    across_group,
+                    across,
                 ),
                 pass(
                     "AmbientOcclusion::blur_down",
                     &pipelines.blur_down,
-                    &half.down_group,
-                    &half.smooth,
-                ),
-                pass(
-                    "AmbientOcclusion::upsample",
-                    &pipelines.upsample,
-                    &half.upsample_group,
+                    down_group,
                     &self.blurred,
                 ),
             ],

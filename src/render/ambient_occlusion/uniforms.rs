@@ -43,14 +43,6 @@ impl AoUniforms {
         let ao = &scene.settings.ambient_occlusion;
         let [width, height] = size.map(|s| s.max(1) as f32);
         let projection = scene.camera.projection(width / height);
-        // x_view / depth = x_ndc / P00 with x_ndc = 2·px / W − 1; y likewise, flipped.
-        let (px, py) = (projection.x_axis.x, projection.y_axis.y);
-        let ray = Vec4::new(
-            2.0 / (width * px),
-            -2.0 / (height * py),
-            -1.0 / px,
-            1.0 / py,
-        );
         Self {
             view: scene.camera.view(),
             projection,
@@ -61,31 +53,67 @@ impl AoUniforms {
             target_size: [width, height],
             _pad0: 0,
             _pad1: 0,
-            ray,
+            ray: ray(scene, size),
             kernel: *kernel,
         }
     }
 }
 
-/// What the lit models read to apply A (group 3, binding 1): `AoApply` in
-/// shaders/ambient_occlusion.wgsl.
+/// The view-space ray through target pixel `p` at depth 1 for a target of `size`:
+/// `p · ray.xy + ray.zw`. x_view / depth = x_ndc / P00 with x_ndc = 2·px / W − 1; y likewise,
+/// flipped.
+fn ray(scene: &Scene, size: [u32; 2]) -> Vec4 {
+    let [width, height] = size.map(|s| s.max(1) as f32);
+    let projection = scene.camera.projection(width / height);
+    let (px, py) = (projection.x_axis.x, projection.y_axis.y);
+    Vec4::new(
+        2.0 / (width * px),
+        -2.0 / (height * py),
+        -1.0 / px,
+        1.0 / py,
+    )
+}
+
+/// What the lit models read to apply A (group 3, binding 1), and at half resolution to upsample
+/// it: `AoApply` in shaders/ambient_occlusion.wgsl.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct AoApplyUniforms {
     pub intensity: f32,
     /// 1: `applies_to: all`.
     pub applies_to_all: u32,
-    pub _pad0: u32,
-    pub _pad1: u32,
+    /// Target pixels per AO texel along each axis: 1 or 2 (half resolution, upsampled).
+    pub step: u32,
+    /// 0.1 · radius: how far from a fragment's tangent plane an AO texel still counts as on
+    /// its surface.
+    pub plane_margin: f32,
+    /// As [`AoUniforms::ray`].
+    pub ray: Vec4,
 }
 
-impl From<&AoSettings> for AoApplyUniforms {
-    fn from(ao: &AoSettings) -> Self {
+impl Default for AoApplyUniforms {
+    /// A read per pixel that darkens nothing (intensity 0).
+    fn default() -> Self {
+        Self {
+            intensity: 0.0,
+            applies_to_all: 0,
+            step: 1,
+            plane_margin: 0.0,
+            ray: Vec4::ZERO,
+        }
+    }
+}
+
+impl AoApplyUniforms {
+    /// For `scene`'s AO settings and camera at a target of `size`.
+    pub fn new(scene: &Scene, size: [u32; 2]) -> Self {
+        let ao: &AoSettings = &scene.settings.ambient_occlusion;
         Self {
             intensity: ao.intensity,
             applies_to_all: u32::from(ao.applies_to == AoTarget::All),
-            _pad0: 0,
-            _pad1: 0,
+            step: ao.resolution.step(),
+            plane_margin: 0.1 * ao.radius,
+            ray: ray(scene, size),
         }
     }
 }
@@ -119,7 +147,7 @@ pub fn kernel(samples: u32) -> [Vec4; KERNEL_SIZE] {
 
 const _: () =
     assert!(std::mem::size_of::<AoUniforms>() == 64 + 64 + 16 + 16 + 16 + 16 * KERNEL_SIZE);
-const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 16);
+const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 32);
 
 #[cfg(test)]
 mod tests {
@@ -143,7 +171,7 @@ mod tests {
             (
                 lit,
                 "AoApply",
-                layout!(AoApplyUniforms; intensity, applies_to_all),
+                layout!(AoApplyUniforms; intensity, applies_to_all, step, plane_margin, ray),
             ),
         ];
         for (source, name, layout) in cases {

@@ -44,10 +44,9 @@ enum Of {
         resolution: u64,
     },
     Ssao {
+        /// SSAO's own size (half the view's, rounded up, at half resolution).
         size: [u32; 2],
         per_pixel: u64,
-        /// At half resolution: SSAO's own size and bytes per pixel there.
-        half: Option<([u32; 2], u64)>,
     },
     Hemicube {
         resolution: u64,
@@ -143,22 +142,11 @@ impl Part {
                     "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
                 )
             }
-            Of::Ssao {
-                size,
-                per_pixel,
-                half,
-            } => (
-                match half {
-                    None => format!(
-                        "SSAO's textures at {}×{} ({per_pixel} bytes per pixel)",
-                        size[0], size[1]
-                    ),
-                    Some((working, half_per_pixel)) => format!(
-                        "SSAO's textures at {}×{} ({per_pixel} bytes per pixel) and at half \
-                         resolution, {}×{} ({half_per_pixel} bytes per pixel)",
-                        size[0], size[1], working[0], working[1]
-                    ),
-                },
+            Of::Ssao { size, per_pixel } => (
+                format!(
+                    "SSAO's textures at {}×{} ({per_pixel} bytes per pixel)",
+                    size[0], size[1]
+                ),
                 "lower the size or switch ambient occlusion off",
             ),
             Of::Hemicube { resolution: r } => (
@@ -231,30 +219,25 @@ fn plural(n: u64) -> &'static str {
     if n == 1 { "" } else { "s" }
 }
 
-/// SSAO's textures (as `ambient_occlusion::targets` makes them): at the view's size normal and
-/// depth (RGBA32F), its own depth (32-bit) and the A the lit pass reads (R16F); then at full
-/// resolution the raw A (R16F) at the view's size too; at half, at half the size (rounded up),
-/// the guide's normal and depth (RGBA32F) and depth (R32F), the raw A and the blur across (R16F)
-/// and the blur down with its depth and normal (RGBA32F).
+/// SSAO's textures (as `ambient_occlusion::targets` makes them), all at SSAO's own size (half
+/// the view's, rounded up, at half resolution): the pre-pass's normal and depth (RGBA32F), depth
+/// (R32F) and depth buffer (32-bit), the raw A (R16F); then at full resolution the blurred A
+/// (R16F); at half the blur across (R16F) and the blur down with its depth and normal (RGBA32F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     let ao = &scene.settings.ambient_occlusion;
     if ao.technique != AoTechnique::Ssao {
         return None;
     }
-    let (per_pixel, half) = match ao.resolution {
-        AoResolution::Full => (16 + 4 + 2 + 2, None),
-        AoResolution::Half => (
-            16 + 4 + 2,
-            Some((ao.resolution.working_size(size), 16 + 4 + 2 + 2 + 16)),
-        ),
+    let per_pixel = match ao.resolution {
+        AoResolution::Full => 16 + 4 + 4 + 2 + 2,
+        AoResolution::Half => 16 + 4 + 4 + 2 + 2 + 16,
     };
-    let half_bytes = half.map_or(0, |(working, per_pixel)| pixels(working) * per_pixel);
+    let working = ao.resolution.working_size(size);
     Some(Part {
-        bytes: pixels(size) * per_pixel + half_bytes,
+        bytes: pixels(working) * per_pixel,
         of: Of::Ssao {
-            size,
+            size: working,
             per_pixel,
-            half,
         },
     })
 }
@@ -414,15 +397,12 @@ mod tests {
             with - GpuMemoryEstimate::of(&off, view).total()
         };
         scene.settings.ambient_occlusion.resolution = AoResolution::Full;
-        // Normal/depth RGBA32F, depth 32-bit, raw and blurred A R16F.
-        assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 2 + 2));
+        // Normal/depth RGBA32F, depth R32F, the depth buffer 32-bit, raw and blurred A R16F.
+        assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 4 + 2 + 2));
         scene.settings.ambient_occlusion.resolution = AoResolution::Half;
-        // Full size: normal/depth, depth, the upsampled A; 701×441 (rounded up): the guide
-        // RGBA32F and R32F, raw and across R16F, smooth A, depth and normal RGBA32F.
-        assert_eq!(
-            ssao_bytes(&scene),
-            1401 * 881 * (16 + 4 + 2) + 701 * 441 * (16 + 4 + 2 + 2 + 16)
-        );
+        // Nothing at the view's size; at 701×441 (rounded up) the same pre-pass textures, raw
+        // and across R16F, smooth A, depth and normal RGBA32F.
+        assert_eq!(ssao_bytes(&scene), 701 * 441 * (16 + 4 + 4 + 2 + 2 + 16));
     }
 
     #[test]

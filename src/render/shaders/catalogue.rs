@@ -29,8 +29,6 @@ const AO_SHARED: &str = "ambient_occlusion/shared.wgsl";
 const AO_PREPASS: &str = "ambient_occlusion/prepass.wgsl";
 const AO_SSAO: &str = "ambient_occlusion/ssao.wgsl";
 const AO_BLUR: &str = "ambient_occlusion/blur.wgsl";
-const AO_DOWNSAMPLE: &str = "ambient_occlusion/downsample.wgsl";
-const AO_UPSAMPLE: &str = "ambient_occlusion/upsample.wgsl";
 // Radiosity (render/radiosity_view/, render/hemicube/).
 const RADIOSITY: &str = "radiosity.wgsl";
 const HEMICUBE: &str = "hemicube.wgsl";
@@ -55,10 +53,6 @@ pub enum Module {
     AoSsao,
     /// SSAO: the depth-aware blur (square, or separable in two passes).
     AoBlur,
-    /// SSAO at half resolution: the half-size normal/depth guide.
-    AoDownsample,
-    /// SSAO at half resolution: the depth-aware upsample to the target's size.
-    AoUpsample,
     /// The radiosity views: the patch mesh, indirect light added, black objects.
     Radiosity,
     /// Radiosity form factors: patch ids seen from a shooter.
@@ -82,8 +76,6 @@ impl Module {
             Module::AoPrepass,
             Module::AoSsao,
             Module::AoBlur,
-            Module::AoDownsample,
-            Module::AoUpsample,
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
@@ -101,8 +93,6 @@ impl Module {
             Module::AoPrepass => "ao-prepass",
             Module::AoSsao => "ao-ssao",
             Module::AoBlur => "ao-blur",
-            Module::AoDownsample => "ao-downsample",
-            Module::AoUpsample => "ao-upsample",
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
@@ -124,8 +114,6 @@ impl Module {
             Module::AoPrepass => vec![COMMON, AO_SHARED, AO_PREPASS],
             Module::AoSsao => vec![AO_SHARED, AO_SSAO],
             Module::AoBlur => vec![AO_SHARED, AO_BLUR],
-            Module::AoDownsample => vec![AO_SHARED, AO_DOWNSAMPLE],
-            Module::AoUpsample => vec![AO_SHARED, AO_UPSAMPLE],
             Module::Radiosity => vec![COMMON, OUTPUT, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
