@@ -3,70 +3,64 @@
 // it is read per pixel for every model: per-vertex and per-face models pass the share of their
 // colour that AO darkens to the fragment stage (`Varyings.ao_share`). With AO off the texture
 // is 1×1 white: A = 1, the darkening is exactly 1 and no pixel changes.
-// At half resolution the texture is SSAO's own half-size result (A, depth, normal per texel)
-// and this read is its depth-aware upsample, done here rather than in a full-size pass of its
-// own (on a software adapter a full-size pass costs about what the lit pass does per pixel):
-// the fragment has its own depth (1 / w) and, from its derivatives, its surface's normal.
+// At half resolution the texture is SSAO's own half-size result (A and linear depth per
+// texel) and this read is its depth-aware upsample, done here rather than in a full-size pass
+// of its own (on a software adapter a full-size pass costs about what the lit pass does per
+// pixel): the fragment knows its own surface's plane from its position's w (1 / clip w, and
+// clip w is the linear view depth) and that w's screen derivatives (1 / depth is linear on the
+// screen across a triangle), so each texel's depth is compared with the plane's there.
 // `AoApplyUniforms` in src/render/ambient_occlusion/uniforms.rs.
 
 struct AoApply {
     intensity: f32,
     // 1: AO darkens all three terms (`applies_to: all`); 0: the ambient term only.
     applies_to_all: u32,
-    // Target pixels per AO texel along each axis: 1 (A per pixel) or 2 (half resolution: A,
-    // depth, octahedral normal per texel, upsampled here).
+    // Target pixels per AO texel along each axis: 1 (A per pixel) or 2 (half resolution: A
+    // and depth per texel, upsampled here).
     step: u32,
-    // How far from a fragment's tangent plane an AO texel's point still counts as on its
-    // surface: 0.1 · radius, the blur's margin.
+    // How far (along the view ray) from the fragment's plane an AO texel's point still counts
+    // as on its surface: 0.1 · radius, the blur's margin.
     plane_margin: f32,
-    // The view-space ray through target pixel p at depth 1: p · ray.xy + ray.zw (as AoParams).
-    ray: vec4<f32>,
 }
 
 @group(3) @binding(0) var ao_texture: texture_2d<f32>;
 @group(3) @binding(1) var<uniform> ao_apply: AoApply;
+// Nearest, clamped to the edge: only gathers 2×2 texels.
+@group(3) @binding(2) var ao_sampler: sampler;
 
 // A at this fragment's pixel (clamped, so the 1×1 white texture serves every pixel).
 fn ambient_occlusion(frag_coord: vec4<f32>) -> f32 {
     let size = textureDimensions(ao_texture);
-    // The view-space point and its surface's normal (towards the camera), from the position
-    // builtin alone so every evaluation calls this the same way: w is 1 / clip w, and clip w
-    // is the linear view depth for the camera's perspective. Derivatives before any branch,
-    // in uniform control flow.
-    let depth = 1.0 / frag_coord.w;
-    let p = vec3<f32>((frag_coord.xy * ao_apply.ray.xy + ao_apply.ray.zw) * depth, -depth);
-    let facet = cross(dpdx(p), dpdy(p));
+    // Derivatives before any branch, in uniform control flow.
+    let w_slope = vec2<f32>(dpdx(frag_coord.w), dpdy(frag_coord.w));
     if ao_apply.step <= 1u || size.x <= 1u {
         let pixel = min(vec2<u32>(max(frag_coord.xy, vec2<f32>(0.0))), size - vec2<u32>(1u));
         return textureLoad(ao_texture, pixel, 0).r;
     }
-    let n = normalize(select(facet, -facet, dot(facet, p) > 0.0));
-    return upsampled_ao(frag_coord.xy, p, n, depth, vec2<i32>(size) - vec2<i32>(1));
+    return upsampled_ao(frag_coord, w_slope, vec2<f32>(size));
 }
 
-// The normal an AO texel holds (octahedral), as `octahedral` in ambient_occlusion/shared.wgsl
-// wrote it.
-fn ao_sign_not_zero(v: vec2<f32>) -> vec2<f32> {
-    return select(vec2<f32>(-1.0), vec2<f32>(1.0), v >= vec2<f32>(0.0));
+// The A and on-surface weight of the 2×2 AO texels whose shared corner is `corner` (in texel
+// units), `offset` (target pixels) from the fragment to the corner: a texel counts when its
+// depth is within the margin of the fragment's plane at its centre. xyzw in textureGather's
+// order: (0, 1), (1, 1), (1, 0), (0, 0).
+struct Quad {
+    a: vec4<f32>,
+    on: vec4<f32>,
 }
 
-fn ao_from_octahedral(e: vec2<f32>) -> vec3<f32> {
-    let z = 1.0 - abs(e.x) - abs(e.y);
-    let xy = select(e, (vec2<f32>(1.0) - abs(e.yx)) * ao_sign_not_zero(e), z < 0.0);
-    return normalize(vec3<f32>(xy, z));
-}
-
-// Whether AO texel `tap` lies on the surface through `p` with normal `n` (drawn at linear
-// depth `depth`): within the blur's margin of its tangent plane, with a similar normal, and
-// within 5 % of its depth (at an outline seen edge-on the tangent plane runs along the view
-// ray, so the surface behind passes the plane test). x: 1 if so, y: its A.
-fn ao_tap(tap: vec2<i32>, p: vec3<f32>, n: vec3<f32>, depth: f32) -> vec2<f32> {
-    let seen = textureLoad(ao_texture, tap, 0);
-    let centre = (vec2<f32>(tap) + vec2<f32>(0.5)) * f32(ao_apply.step);
-    let q = vec3<f32>((centre * ao_apply.ray.xy + ao_apply.ray.zw) * seen.y, -seen.y);
-    let on = seen.y > 0.0 && abs(dot(q - p, n)) <= ao_apply.plane_margin
-        && abs(seen.y - depth) <= 0.05 * depth && dot(ao_from_octahedral(seen.zw), n) >= 0.8;
-    return vec2<f32>(select(0.0, 1.0, on), seen.x);
+fn ao_quad(corner: vec2<f32>, offset: vec2<f32>, frag_w: f32, w_slope: vec2<f32>, size: vec2<f32>) -> Quad {
+    let uv = corner / size;
+    let a = textureGather(0, ao_texture, ao_sampler, uv);
+    let depth = textureGather(1, ao_texture, ao_sampler, uv);
+    // Texel centres sit half a texel either side of the corner.
+    let h = 0.5 * f32(ao_apply.step);
+    let dx = offset.x + vec4<f32>(-h, h, h, -h);
+    let dy = offset.y + vec4<f32>(h, h, -h, -h);
+    let plane = 1.0 / max(vec4<f32>(frag_w) + w_slope.x * dx + w_slope.y * dy, vec4<f32>(1e-30));
+    let seen = select(vec4<f32>(0.0), vec4<f32>(1.0), depth > vec4<f32>(0.0));
+    let near = select(vec4<f32>(0.0), vec4<f32>(1.0), abs(depth - plane) <= vec4<f32>(ao_apply.plane_margin));
+    return Quad(a, seen * near);
 }
 
 // The joint bilateral upsample (Filament's and three.js's SAO do the same): of the 2×2 AO
@@ -74,34 +68,33 @@ fn ao_tap(tap: vec2<i32>, p: vec3<f32>, n: vec3<f32>, depth: f32) -> vec2<f32> {
 // count, so A is not carried across an outline. Where none is (a sliver of floor between a
 // teapot's spout and body, narrower than an AO texel), the mean of those on it in the 4×4 ring
 // around them, else A = 1 rather than another surface's A.
-fn upsampled_ao(pixel: vec2<f32>, p: vec3<f32>, n: vec3<f32>, depth: f32, last: vec2<i32>) -> f32 {
+fn upsampled_ao(frag_coord: vec4<f32>, w_slope: vec2<f32>, size: vec2<f32>) -> f32 {
+    let step = f32(ao_apply.step);
     // Texel centres sit at step·(i + ½): t is the pixel in texel units from the first centre.
-    let t = pixel / f32(ao_apply.step) - vec2<f32>(0.5);
-    let corner = floor(t);
-    let along = t - corner;
-    let base = vec2<i32>(corner);
-    var sum = 0.0;
-    var weight = 0.0;
-    for (var j = 0; j < 2; j += 1) {
-        for (var i = 0; i < 2; i += 1) {
-            let bilinear = select(1.0 - along.x, along.x, i == 1)
-                * select(1.0 - along.y, along.y, j == 1);
-            let tap = ao_tap(clamp(base + vec2<i32>(i, j), vec2<i32>(0), last), p, n, depth);
-            sum += bilinear * tap.x * tap.y;
-            weight += bilinear * tap.x;
-        }
-    }
+    let t = frag_coord.xy / step - vec2<f32>(0.5);
+    let corner = floor(t) + vec2<f32>(1.0);
+    let along = t + vec2<f32>(1.0) - corner;
+    // From the fragment to the corner the four share, in target pixels.
+    let offset = (corner - t - vec2<f32>(0.5)) * step;
+    let near = ao_quad(corner, offset, frag_coord.w, w_slope, size);
+    let bilinear = vec4<f32>(1.0 - along.x, along.x, along.x, 1.0 - along.x)
+        * vec4<f32>(along.y, along.y, 1.0 - along.y, 1.0 - along.y);
+    let weight = dot(bilinear, near.on);
     if weight > 0.0 {
-        return sum / weight;
+        return dot(bilinear * near.on, near.a) / weight;
     }
-    for (var j = -1; j <= 2; j += 1) {
-        for (var i = -1; i <= 2; i += 1) {
-            let tap = ao_tap(clamp(base + vec2<i32>(i, j), vec2<i32>(0), last), p, n, depth);
-            sum += tap.x * tap.y;
-            weight += tap.x;
-        }
+    var sum = 0.0;
+    var count = 0.0;
+    // The four 2×2 quads around the near one. A loop with a trip count the compiler cannot
+    // see, so it is not unrolled: where every lane found its A above, it ends after one pass.
+    let quads = 2u * ao_apply.step;
+    for (var k = 0u; k < quads; k += 1u) {
+        let side = vec2<f32>(select(-1.0, 1.0, (k & 1u) != 0u), select(-1.0, 1.0, (k & 2u) != 0u));
+        let far = ao_quad(corner + side, offset + side * step, frag_coord.w, w_slope, size);
+        sum += dot(far.on, far.a);
+        count += dot(far.on, vec4<f32>(1.0));
     }
-    return select(1.0, sum / weight, weight > 0.0);
+    return select(1.0, sum / count, count > 0.0);
 }
 
 // What is drawn for A: 1 − intensity·(1 − A). `AoSettings::darkening` in Rust.

@@ -60,12 +60,11 @@ fn fs_across(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return blurred(frag, vec2<i32>(reach(), 0));
 }
 
-// The last blur at half resolution: A with the pixel's depth and normal beside it (RGBA32F:
-// A, depth, the normal octahedral), so the lit models' depth-aware upsample reads all three in
-// one load per SSAO pixel.
+// The last blur at half resolution: A with the pixel's depth beside it (RG32F), so the lit
+// models' depth-aware upsample gathers both for 2×2 pixels in two reads.
 @fragment
 fn fs_down(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
-    let centre = textureLoad(normal_depth, vec2<i32>(frag.xy), 0);
+    let depth = textureLoad(normal_depth, vec2<i32>(frag.xy), 0).w;
     let a = blurred(frag, vec2<i32>(0, reach())).r;
-    return vec4<f32>(a, centre.w, octahedral(normalize(centre.xyz)));
+    return vec4<f32>(a, depth, 0.0, 0.0);
 }

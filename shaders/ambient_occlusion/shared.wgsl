@@ -33,19 +33,6 @@ fn source_centre(pixel: vec2<i32>) -> vec2<f32> {
     return (vec2<f32>(pixel) + vec2<f32>(0.5)) * f32(ao_params.step);
 }
 
-// A unit normal as two numbers (octahedral): the half-resolution blur stores it beside A and
-// depth, so the lit models' AO read (shaders/ambient_occlusion.wgsl, which decodes it) gets
-// all it tests in one load per SSAO pixel.
-fn sign_not_zero(v: vec2<f32>) -> vec2<f32> {
-    return select(vec2<f32>(-1.0), vec2<f32>(1.0), v >= vec2<f32>(0.0));
-}
-
-fn octahedral(n: vec3<f32>) -> vec2<f32> {
-    let p = n.xy / (abs(n.x) + abs(n.y) + abs(n.z));
-    return select(p, (vec2<f32>(1.0) - abs(p.yx)) * sign_not_zero(p), n.z < 0.0);
-}
-
-
 // One triangle that covers the screen (vertices 0, 1, 2 → (−1,−1), (3,−1), (−1,3)).
 fn fullscreen_position(index: u32) -> vec4<f32> {
     let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));

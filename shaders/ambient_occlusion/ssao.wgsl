@@ -1,5 +1,6 @@
 // SSAO: `samples` points of the fixed kernel in the hemisphere around each pixel's normal,
-// rotated about it per pixel by a 4×4 tiled pattern (the blur evens it out). A sample is
+// rotated about it per pixel by a 4×4 tiled pattern (the blur evens it out; with a blur, each
+// pixel of a 2×2 block takes a quarter of the points, which the blur gathers again). A sample is
 // occluded when the surface the camera sees at its pixel lies in front of it, rises above the
 // pixel's tangent plane (so a flat floor never occludes itself) and is at most `radius` nearer
 // the camera than the pixel's point (so a far object in front does not darken it: the range
@@ -55,8 +56,18 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     // Projection to target pixels for the symmetric perspective: x_pixel = (½ + ½·P00·x/−z)·W.
     let to_pixel = 0.5 * vec2<f32>(ao_params.projection[0][0], -ao_params.projection[1][1]) * size;
     let half_size = 0.5 * size;
+    // Interleaved sampling (Keller and Heidrich 2001): where a blur follows to gather them, the
+    // four pixels of each 2×2 block take every fourth kernel entry, each its own quarter, so a
+    // pixel runs a quarter of the samples and any blurred neighbourhood still holds all of
+    // them (each at several rotations). Without a blur, and at full resolution (the comparison
+    // path), every pixel takes them all.
+    let interleave = ao_params.step > 1u && ao_params.blur > 0u && count >= 8u;
+    let stride = select(1u, 4u, interleave);
+    let first = select(0u, u32((pixel.x & 1) + 2 * (pixel.y & 1)), interleave);
     var occluded = 0.0;
-    for (var i = 0u; i < count; i += 1u) {
+    var taken = 0.0;
+    for (var i = first; i < count; i += stride) {
+        taken += 1.0;
         let k = ao_params.kernel[i].xyz;
         let s = p + (t * k.x + b * k.y + n * k.z) * radius;
         if s.z >= 0.0 {
@@ -77,5 +88,5 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
             occluded += 1.0;
         }
     }
-    return vec4<f32>(1.0 - occluded / f32(count));
+    return vec4<f32>(1.0 - occluded / max(taken, 1.0));
 }

@@ -21,9 +21,9 @@ pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
 /// The pre-pass's second target: the depth alone, for SSAO's samples.
 pub const SAMPLE_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
-/// The half-resolution blur's result: A, its pixel's depth and normal (octahedral), for the
-/// lit models' depth-aware upsample (shaders/ambient_occlusion.wgsl).
-pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+/// The half-resolution blur's result: A and its pixel's depth, for the lit models' depth-aware
+/// upsample (shaders/ambient_occlusion.wgsl). 32-bit depth, as [`NORMAL_DEPTH_FORMAT`]'s.
+pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 
 /// The AO passes' modules, in the order their pipelines are built.
 pub const MODULES: [Module; 3] = [Module::AoPrepass, Module::AoSsao, Module::AoBlur];

@@ -43,8 +43,8 @@ pub struct SizedAo {
     raw: wgpu::TextureView,
     ssao_group: wgpu::BindGroup,
     blur: Blur,
-    /// What the lit models read, at SSAO's resolution: A (R16F) at full; A, depth and normal
-    /// (RGBA32F) at half.
+    /// What the lit models read, at SSAO's resolution: A (R16F) at full; A and depth (RG32F)
+    /// at half.
     pub blurred: wgpu::TextureView,
     /// Group 3 of the lit pipelines, with `blurred`.
     pub apply_group: wgpu::BindGroup,
@@ -56,6 +56,7 @@ pub struct SizedAoInputs<'a> {
     pub params: &'a wgpu::Buffer,
     pub apply_layout: &'a wgpu::BindGroupLayout,
     pub apply_buffer: &'a wgpu::Buffer,
+    pub gather_sampler: &'a wgpu::Sampler,
 }
 
 impl SizedAo {
@@ -135,7 +136,13 @@ impl SizedAo {
                 across,
             },
         };
-        let apply_group = apply_group(creator, inputs.apply_layout, &blurred, inputs.apply_buffer);
+        let apply_group = apply_group(
+            creator,
+            inputs.apply_layout,
+            &blurred,
+            inputs.apply_buffer,
+            inputs.gather_sampler,
+        );
         Self {
             width,
             height,
@@ -205,6 +212,7 @@ pub fn apply_group(
     layout: &wgpu::BindGroupLayout,
     ao: &wgpu::TextureView,
     apply: &wgpu::Buffer,
+    sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
     creator.bind_group(&wgpu::BindGroupDescriptor {
         label: Some("AmbientOcclusion::apply_group"),
@@ -217,6 +225,10 @@ pub fn apply_group(
             wgpu::BindGroupEntry {
                 binding: 1,
                 resource: apply.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: wgpu::BindingResource::Sampler(sampler),
             },
         ],
     })

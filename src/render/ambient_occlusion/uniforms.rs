@@ -84,11 +84,9 @@ pub struct AoApplyUniforms {
     pub applies_to_all: u32,
     /// Target pixels per AO texel along each axis: 1 or 2 (half resolution, upsampled).
     pub step: u32,
-    /// 0.1 · radius: how far from a fragment's tangent plane an AO texel still counts as on
-    /// its surface.
+    /// 0.1 · radius: how far (along the view ray) from a fragment's plane an AO texel still
+    /// counts as on its surface.
     pub plane_margin: f32,
-    /// As [`AoUniforms::ray`].
-    pub ray: Vec4,
 }
 
 impl Default for AoApplyUniforms {
@@ -99,21 +97,17 @@ impl Default for AoApplyUniforms {
             applies_to_all: 0,
             step: 1,
             plane_margin: 0.0,
-            ray: Vec4::ZERO,
         }
     }
 }
 
 impl AoApplyUniforms {
-    /// For `scene`'s AO settings and camera at a target of `size`.
-    pub fn new(scene: &Scene, size: [u32; 2]) -> Self {
-        let ao: &AoSettings = &scene.settings.ambient_occlusion;
+    pub fn new(ao: &AoSettings) -> Self {
         Self {
             intensity: ao.intensity,
             applies_to_all: u32::from(ao.applies_to == AoTarget::All),
             step: ao.resolution.step(),
             plane_margin: 0.1 * ao.radius,
-            ray: ray(scene, size),
         }
     }
 }
@@ -147,7 +141,7 @@ pub fn kernel(samples: u32) -> [Vec4; KERNEL_SIZE] {
 
 const _: () =
     assert!(std::mem::size_of::<AoUniforms>() == 64 + 64 + 16 + 16 + 16 + 16 * KERNEL_SIZE);
-const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 32);
+const _: () = assert!(std::mem::size_of::<AoApplyUniforms>() == 16);
 
 #[cfg(test)]
 mod tests {
@@ -171,7 +165,7 @@ mod tests {
             (
                 lit,
                 "AoApply",
-                layout!(AoApplyUniforms; intensity, applies_to_all, step, plane_margin, ray),
+                layout!(AoApplyUniforms; intensity, applies_to_all, step, plane_margin),
             ),
         ];
         for (source, name, layout) in cases {

@@ -222,7 +222,7 @@ fn plural(n: u64) -> &'static str {
 /// SSAO's textures (as `ambient_occlusion::targets` makes them), all at SSAO's own size (half
 /// the view's, rounded up, at half resolution): the pre-pass's normal and depth (RGBA32F), depth
 /// (R32F) and depth buffer (32-bit), the raw A (R16F); then at full resolution the blurred A
-/// (R16F); at half the blur across (R16F) and the blur down with its depth and normal (RGBA32F).
+/// (R16F); at half the blur across (R16F) and the blur down with its depth (RG32F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     let ao = &scene.settings.ambient_occlusion;
     if ao.technique != AoTechnique::Ssao {
@@ -230,7 +230,7 @@ fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     }
     let per_pixel = match ao.resolution {
         AoResolution::Full => 16 + 4 + 4 + 2 + 2,
-        AoResolution::Half => 16 + 4 + 4 + 2 + 2 + 16,
+        AoResolution::Half => 16 + 4 + 4 + 2 + 2 + 8,
     };
     let working = ao.resolution.working_size(size);
     Some(Part {
@@ -401,8 +401,8 @@ mod tests {
         assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 4 + 2 + 2));
         scene.settings.ambient_occlusion.resolution = AoResolution::Half;
         // Nothing at the view's size; at 701×441 (rounded up) the same pre-pass textures, raw
-        // and across R16F, smooth A, depth and normal RGBA32F.
-        assert_eq!(ssao_bytes(&scene), 701 * 441 * (16 + 4 + 4 + 2 + 2 + 16));
+        // and across R16F, smooth A and depth RG32F.
+        assert_eq!(ssao_bytes(&scene), 701 * 441 * (16 + 4 + 4 + 2 + 2 + 8));
     }
 
     #[test]
