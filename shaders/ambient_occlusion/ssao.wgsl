@@ -34,7 +34,7 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(frag.xy);
     let centre = textureLoad(normal_depth, pixel, 0);
     if centre.w <= 0.0 {
-        return vec4<f32>(1.0);
+        return vec4<f32>(1.0, 0.0, 0.0, 0.0);
     }
     let size = ao_params.target_size;
     // A float product, not an integer division: llvmpipe does vector integer division lane by lane.
@@ -88,5 +88,6 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
             occluded += 1.0;
         }
     }
-    return vec4<f32>(1.0 - occluded / max(taken, 1.0));
+    // A and the depth beside it, for the separable blur's one read per tap.
+    return vec4<f32>(1.0 - occluded / max(taken, 1.0), centre.w, 0.0, 0.0);
 }

@@ -16,13 +16,15 @@ use crate::render::shaders::{Module, ShaderSource, embedded_source};
 /// floats: half floats lose about 1/2000 of the depth, which at the far end of a floor is
 /// already as much as the depth margin, and the samples would start occluding the floor.
 pub const NORMAL_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
-/// A, 1 = open: 16-bit float so a smooth gradient survives the blur.
+/// A, 1 = open: 16-bit float so a smooth gradient survives the blur; the full-resolution
+/// blur's result, what the lit models read per pixel there.
 pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 
 /// The pre-pass's second target: the depth alone, for SSAO's samples.
 pub const SAMPLE_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
-/// The half-resolution blur's result: A and its pixel's depth, for the lit models' depth-aware
-/// upsample (shaders/ambient_occlusion.wgsl). 32-bit depth, as [`NORMAL_DEPTH_FORMAT`]'s.
+/// SSAO's result and the separable blur's: A and its pixel's depth, so a blur tap is one read
+/// and the lit models' depth-aware upsample (shaders/ambient_occlusion.wgsl) gathers both.
+/// 32-bit depth, as [`NORMAL_DEPTH_FORMAT`]'s.
 pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 
 /// The AO passes' modules, in the order their pipelines are built.
@@ -159,7 +161,7 @@ fn build(
     let meshes = source.module == Module::AoPrepass;
     let formats: &[wgpu::TextureFormat] = match (source.module, fragment) {
         (Module::AoPrepass, _) => &[NORMAL_DEPTH_FORMAT, SAMPLE_DEPTH_FORMAT],
-        (Module::AoBlur, "fs_down") => &[AO_DEPTH_FORMAT],
+        (Module::AoSsao, _) | (Module::AoBlur, "fs_across" | "fs_down") => &[AO_DEPTH_FORMAT],
         _ => &[AO_FORMAT],
     };
     let targets: Vec<Option<wgpu::ColorTargetState>> = formats

@@ -39,7 +39,7 @@ pub struct SizedAo {
     pub normal_depth: wgpu::TextureView,
     pub sample_depth: wgpu::TextureView,
     pub depth: wgpu::TextureView,
-    /// SSAO's result before the blur.
+    /// SSAO's result before the blur: A and depth (RG32F).
     raw: wgpu::TextureView,
     ssao_group: wgpu::BindGroup,
     blur: Blur,
@@ -89,9 +89,9 @@ impl SizedAo {
         let normal_depth = texture("AmbientOcclusion::normal_depth", NORMAL_DEPTH_FORMAT);
         let sample_depth = texture("AmbientOcclusion::sample_depth", SAMPLE_DEPTH_FORMAT);
         let depth = texture("AmbientOcclusion::prepass_depth", DEPTH_FORMAT);
-        let raw = texture("AmbientOcclusion::raw", AO_FORMAT);
+        let raw = texture("AmbientOcclusion::raw", AO_DEPTH_FORMAT);
         let half = resolution == AoResolution::Half;
-        let across = half.then(|| texture("AmbientOcclusion::half_across", AO_FORMAT));
+        let across = half.then(|| texture("AmbientOcclusion::half_across", AO_DEPTH_FORMAT));
         let blurred = if half {
             texture("AmbientOcclusion::half_smooth", AO_DEPTH_FORMAT)
         } else {

@@ -221,16 +221,16 @@ fn plural(n: u64) -> &'static str {
 
 /// SSAO's textures (as `ambient_occlusion::targets` makes them), all at SSAO's own size (half
 /// the view's, rounded up, at half resolution): the pre-pass's normal and depth (RGBA32F), depth
-/// (R32F) and depth buffer (32-bit), the raw A (R16F); then at full resolution the blurred A
-/// (R16F); at half the blur across (R16F) and the blur down with its depth (RG32F).
+/// (R32F) and depth buffer (32-bit), the raw A with its depth (RG32F); then at full resolution
+/// the blurred A (R16F); at half the blur across and down, each A with its depth (RG32F).
 fn ssao(scene: &Scene, size: [u32; 2]) -> Option<Part> {
     let ao = &scene.settings.ambient_occlusion;
     if ao.technique != AoTechnique::Ssao {
         return None;
     }
     let per_pixel = match ao.resolution {
-        AoResolution::Full => 16 + 4 + 4 + 2 + 2,
-        AoResolution::Half => 16 + 4 + 4 + 2 + 2 + 8,
+        AoResolution::Full => 16 + 4 + 4 + 8 + 2,
+        AoResolution::Half => 16 + 4 + 4 + 8 + 8 + 8,
     };
     let working = ao.resolution.working_size(size);
     Some(Part {
@@ -397,12 +397,13 @@ mod tests {
             with - GpuMemoryEstimate::of(&off, view).total()
         };
         scene.settings.ambient_occlusion.resolution = AoResolution::Full;
-        // Normal/depth RGBA32F, depth R32F, the depth buffer 32-bit, raw and blurred A R16F.
-        assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 4 + 2 + 2));
+        // Normal/depth RGBA32F, depth R32F, the depth buffer 32-bit, raw A and depth RG32F,
+        // blurred A R16F.
+        assert_eq!(ssao_bytes(&scene), 1401 * 881 * (16 + 4 + 4 + 8 + 2));
         scene.settings.ambient_occlusion.resolution = AoResolution::Half;
-        // Nothing at the view's size; at 701×441 (rounded up) the same pre-pass textures, raw
-        // and across R16F, smooth A and depth RG32F.
-        assert_eq!(ssao_bytes(&scene), 701 * 441 * (16 + 4 + 4 + 2 + 2 + 8));
+        // Nothing at the view's size; at 701×441 (rounded up) the same pre-pass textures; raw,
+        // across and smooth, each A and depth RG32F.
+        assert_eq!(ssao_bytes(&scene), 701 * 441 * (16 + 4 + 4 + 8 + 8 + 8));
     }
 
     #[test]
