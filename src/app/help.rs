@@ -107,8 +107,8 @@ pub const AO_HELP: &str = "SSAO darkens creases from what the camera sees: geome
 or hidden behind the first surface occludes nothing, and a near object leaves a dark halo on \
 what is far behind it. It darkens the ambient term (all terms if chosen: not physical). The \
 \"ao\" term view shows the factor alone; compare it with the traced reference in the split \
-view. By default it is estimated at half resolution and upsampled along surfaces (about a \
-third of the cost); \"full\" resolution is there to compare.";
+view. By default it is estimated at half resolution and upsampled along surfaces as the lit \
+pass reads it (well under a third of the cost); \"full\" resolution is there to compare.";
 
 pub const RADIOSITY_HELP: &str = "Light bouncing between diffuse surfaces, by progressive \
 refinement: the scene is cut into patches (\"radiosity patches N\" per object), a material's \

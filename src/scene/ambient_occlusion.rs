@@ -38,9 +38,9 @@ impl AoTechnique {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AoResolution {
-    /// Half width and half height (rounded up): the estimate and the blur cost about a quarter,
-    /// and a depth-aware upsample brings A back to every pixel without carrying it across an
-    /// object's outline. The default, so files written before the setting existed draw it.
+    /// Half width and half height (rounded up): the pre-pass, the estimate and the blur cost
+    /// about a quarter, and the lit models' depth-aware upsample brings A back to every pixel
+    /// without carrying it across an object's outline. The default, so files written before the setting existed draw it.
     #[default]
     Half,
     /// Every pixel: the estimate and the blur at the target's size, for comparison.

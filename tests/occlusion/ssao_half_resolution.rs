@@ -20,13 +20,15 @@ use shadelab::shading::reference::ReferenceRenderer;
 const WIDTH: u32 = 560;
 const HEIGHT: u32 = 352;
 /// Mean |half − full| over the covered pixels: half resolution blurs over twice the
-/// footprint and estimates at a quarter of the pixels, so fine detail differs a little
-/// (measured 0.4/255).
+/// footprint and estimates at a quarter of the pixels, each with a quarter of the samples, so
+/// fine detail differs a little (measured 0.8/255; 0.4/255 with every sample at every pixel and
+/// a full-size upsample pass).
 const MEAN_BOUND: f32 = 4.0 / 255.0;
-/// Mean |half − full| over the pixels at an outline (measured 2.7/255).
+/// Mean |half − full| over the pixels at an outline (measured 3.3/255; 2.7/255 before).
 const OUTLINE_BOUND: f32 = 6.0 / 255.0;
-/// The most |half − full| at any outline pixel (measured 34/255): A taken from the surface
-/// behind a sliver of floor between the teapot's parts came out 191/255 off.
+/// The most |half − full| at any outline pixel (measured 52/255; 34/255 with the upsample's
+/// normal test, which the lit pass's plane test replaces): A taken from the surface behind a
+/// sliver of floor between the teapot's parts came out 191/255 off.
 const OUTLINE_WORST: f32 = 64.0 / 255.0;
 /// A jump in the distance from the camera across an outline that makes it a depth edge, in
 /// scene units (a fifth of the scene's AO radius).
@@ -37,7 +39,8 @@ const CONTRAST: f32 = 0.08;
 /// A difference from the full-resolution A that is more than the coarser blur's.
 const NOTICEABLE: f32 = 24.0 / 255.0;
 /// The share of such depth-edge pixels whose half-resolution A is nearer the other side's
-/// value than their own, and off by more than [`NOTICEABLE`] (measured 2 %).
+/// value than their own, and off by more than [`NOTICEABLE`] (measured 4.7 %, 11 of 236 pixels;
+/// 2 % with a full-size upsample pass reading the pre-pass's normals).
 const BLEED_SHARE: f64 = 0.05;
 
 fn with_resolution(scene: &Scene, resolution: AoResolution) -> Scene {

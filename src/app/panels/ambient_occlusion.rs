@@ -27,12 +27,12 @@ SSAO's noise without blurring across edges (at half resolution a pixel is 2×2 o
 0: no blur, the raw samples.";
 
 pub const RESOLUTION_TIP: &str = "Where SSAO estimates and blurs the occlusion. Half: at every \
-second pixel along each axis, so its samples (most of SSAO's time) cost a quarter; with the \
-normal/depth pre-pass and the upsample still at every pixel, about a third of full's cost in \
-all. A depth-aware upsample fills every pixel from its four nearest, counting only those on \
-the pixel's own surface, so outlines stay sharp; creases narrower than two pixels come out a \
+second pixel along each axis, the normal/depth pre-pass included, each pixel taking a quarter \
+of the samples (the blur gathers them again), well under a third of full's cost in all. The \
+lit pass fills every pixel from its four nearest as it reads them, counting only those on the \
+pixel's own surface, so outlines stay sharp; creases narrower than two pixels come out a \
 little softer. Full: every pixel, the reference to compare with, at about three times the \
-cost.";
+cost or more.";
 
 pub const TARGET_TIP: &str = "Ambient only: AO estimates how much of the light from everywhere \
 reaches a point, which is what the ambient term stands for. All terms darkens diffuse and \

@@ -213,8 +213,9 @@ impl Renderer {
         self.features.radiosity.has_solution()
     }
 
-    /// A (R16Float, 1 = open; before intensity) at the prepared frame's size, as SSAO draws
-    /// it: for a panel that shows it. `None` until a lit frame has been prepared with SSAO on.
+    /// A (1 = open; before intensity) for the prepared frame's size, as SSAO draws it, at
+    /// SSAO's resolution (R16Float at full; A and depth, RG32Float, at half, where the lit
+    /// pass upsamples it): for a panel that shows it. `None` until a lit frame has been prepared with SSAO on.
     /// A shared handle (creates no GPU object), redrawn by each later SSAO frame of that size.
     pub fn ao_texture_view(&self) -> Option<wgpu::TextureView> {
         self.features.ao.texture_view()
