@@ -235,10 +235,10 @@ fn quick_json_times_the_shadow_and_ao_passes() {
         assert_eq!(r["passes"]["shadow"].as_u64(), Some(8), "{r}");
         assert_eq!(r["gpu_ms"]["shadow"].is_number(), timestamps, "{r}");
         // The unlit baseline never runs AO; the lit models do, at half resolution (the
-        // default) in six passes: the pre-pass, the downsample, SSAO, the blur across and
-        // down, and the upsample; timed where the device has timestamps.
+        // default) in four passes: the half-size pre-pass, SSAO, the blur across and down (the
+        // upsample is the lit pass's own AO read); timed where the device has timestamps.
         let lit = r["model"] != "unlit-baseline";
-        assert_eq!(r["passes"]["ssao"].as_u64(), lit.then_some(6), "{r}");
+        assert_eq!(r["passes"]["ssao"].as_u64(), lit.then_some(4), "{r}");
         assert_eq!(r["gpu_ms"]["ssao"].is_number(), timestamps && lit, "{r}");
         if timestamps && lit {
             assert!(r["gpu_ms"]["ssao"].as_f64() > Some(0.0), "{r}");

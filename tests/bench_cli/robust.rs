@@ -187,9 +187,17 @@ fn the_effects_case_has_a_row_per_effect_still_and_moving() {
         if !maps {
             assert!(r["passes"]["shadow"].is_null(), "{r}");
         }
-        assert_eq!(r["passes"]["ssao"].is_number(), ssao, "{r}");
+        // SSAO reads the camera and the objects, not the lights: only an orbiting camera
+        // runs it in every frame; still and moving-light frames keep the occlusion of the
+        // case's first frames and report no SSAO time, never 0.
+        let ssao_runs = ssao && scene.ends_with("orbit");
+        assert_eq!(r["passes"]["ssao"].is_number(), ssao_runs, "{r}");
         assert_eq!(r["gpu_ms"]["scene"].is_number(), timestamps, "{r}");
-        assert_eq!(r["gpu_ms"]["ssao"].is_number(), ssao && timestamps, "{r}");
+        assert_eq!(
+            r["gpu_ms"]["ssao"].is_number(),
+            ssao_runs && timestamps,
+            "{r}"
+        );
         assert!(number(r, "frame_ms_median") > Some(0.0), "{r}");
         assert_eq!(number(r, "process_cpu_ms").is_some(), cfg!(unix), "{r}");
     }

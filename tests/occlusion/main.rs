@@ -1,12 +1,10 @@
 //! Shadows and ambient occlusion, as one test binary (each file linked alone cost CI about 40 s
 //! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
-//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), and the
-//! shadow-map preview pass; and the maps drawn only when they change (`shadow_cache`).
-//! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), the
-//! shadow-map preview pass, and the PCF kernels against their CPU reference.
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), SSAO at
-//! half resolution against full, and the shadow-map preview pass.
+//! half resolution against full, the PCF kernels against their CPU reference, the shadow-map
+//! preview pass, and the maps and SSAO drawn only when what they read changes (`shadow_cache`,
+//! `ssao_cache`).
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -19,6 +17,7 @@ mod shadow_agreement;
 mod shadow_cache;
 mod shadow_preview;
 mod ssao_agreement;
+mod ssao_cache;
 mod ssao_half_resolution;
 mod teapot_shadow;
 mod traced_reference;

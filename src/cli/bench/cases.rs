@@ -183,8 +183,8 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
 /// kernel; every PCF kernel at 2048; SSAO alone; maps and SSAO together. `quick`: nothing,
 /// maps at 1024 (hard), and maps at 2048 (5×5) with SSAO. Each case times the unlit baseline,
 /// Phong (lit per fragment) and Gouraud (its shadows looked up per vertex). Nothing moves, but
-/// the cases with maps draw every layer again each frame ([`Motion::RedrawMaps`]), so each
-/// row times what its maps cost to draw; the effects case shows what the cache saves.
+/// every frame draws the maps and runs SSAO again ([`Motion::Redraw`]), so each row times what
+/// its effects cost to draw; the effects case's still rows show what keeping them saves.
 pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
     let base = shadows_scene();
     let variant = |shadows: Option<(u32, PcfKernel)>, ssao: bool| {
@@ -230,11 +230,6 @@ pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
     ];
     let mut cases = Vec::new();
     for (name, scene) in variants {
-        let motion = if scene.settings.shadows.technique == ShadowTechnique::Map {
-            Motion::RedrawMaps
-        } else {
-            Motion::Still
-        };
         for &(width, height) in sizes {
             cases.push(Case {
                 name: name.clone(),
@@ -243,7 +238,7 @@ pub fn shadow_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
                 height,
                 pipelines: Specialisation::default(),
                 modes: modes.clone(),
-                motion,
+                motion: Motion::Redraw,
             });
         }
     }

@@ -32,10 +32,10 @@ pub enum Motion {
     Orbit,
     /// Light `n` circles its position (its direction kept).
     Light(usize),
-    /// Nothing moves, but every shadow-map layer is drawn again each frame, as if every light
-    /// had moved: the shadow sweep times what the maps cost to draw, which a still scene's
-    /// cached maps would otherwise hide.
-    RedrawMaps,
+    /// Nothing moves, but every shadow-map layer is drawn and SSAO run again each frame, as
+    /// if everything had moved: the shadow sweep times what the effects cost to draw, which a
+    /// still scene's kept maps and occlusion would otherwise hide.
+    Redraw,
 }
 
 impl Motion {
@@ -45,7 +45,7 @@ impl Motion {
             Motion::Still => "still",
             Motion::Orbit => "orbit",
             Motion::Light(_) => "light moving",
-            Motion::RedrawMaps => "maps redrawn",
+            Motion::Redraw => "effects redrawn",
         }
     }
 
@@ -59,7 +59,7 @@ impl Motion {
         };
         match self {
             // The renderer, not the scene, is told to redraw: see `Frames::draw`.
-            Motion::Still | Motion::RedrawMaps => {}
+            Motion::Still | Motion::Redraw => {}
             Motion::Orbit => {
                 let camera = &base.camera;
                 let forward = camera.forward();

@@ -263,8 +263,9 @@ impl<'a> Frames<'a> {
             .motion
             .apply(&self.case.scene, &mut self.scene, self.drawn);
         self.drawn = self.drawn.wrapping_add(1);
-        if self.case.motion == Motion::RedrawMaps {
+        if self.case.motion == Motion::Redraw {
             renderer.redraw_shadow_maps();
+            renderer.redraw_ambient_occlusion();
         }
         timed_frame(renderer, &self.scene, mode, target)
     }

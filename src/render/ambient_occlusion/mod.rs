@@ -19,6 +19,7 @@
 //! with AO on at that resolution (a few are kept). A steady frame, or a change of radius,
 //! intensity, samples or blur, creates nothing: those are uniforms.
 
+mod cache;
 mod passes;
 mod targets;
 mod uniforms;
@@ -72,6 +73,9 @@ pub(crate) struct AmbientOcclusion {
     last: Option<[u32; 2]>,
     /// The resolution the prepared frame draws SSAO at.
     resolution: AoResolution,
+    /// The prepared frame's key (`cache.rs`): its passes are skipped where the size's
+    /// textures were last drawn with it.
+    frame_key: u64,
 }
 
 impl AmbientOcclusion {
@@ -150,6 +154,7 @@ impl AmbientOcclusion {
             kept: Vec::with_capacity(KEPT_SIZES),
             last: None,
             resolution: AoResolution::default(),
+            frame_key: 0,
         }
     }
 
@@ -212,6 +217,14 @@ impl AmbientOcclusion {
         self.kept
             .iter()
             .find(|s| [s.width, s.height] == size && s.resolution == self.resolution)
+    }
+
+    /// Has the next frame of every size run SSAO, though nothing it reads changed: to measure
+    /// what it costs.
+    pub fn redraw(&self) {
+        for sized in &self.kept {
+            sized.drawn.forget();
+        }
     }
 
     /// Whether the prepared frame draws SSAO (before a lit scene pass).
@@ -338,6 +351,7 @@ impl Feature for AmbientOcclusion {
             self.kernel_samples = settings.samples;
         }
         let uniforms = AoUniforms::new(frame.scene, frame.plan.size, &self.kernel);
+        self.frame_key = cache::frame_key(&uniforms, self.resolution, frame.scene);
         frame
             .queue
             .write_buffer(&params, 0, bytemuck::bytes_of(&uniforms));
@@ -373,7 +387,14 @@ impl Feature for AmbientOcclusion {
             );
             return false;
         };
+        // Nothing SSAO reads changed since these textures were drawn: they hold this frame's
+        // occlusion already.
+        if sized.drawn.holds(self.frame_key) {
+            spans.skip("ssao", "nothing moved");
+            return true;
+        }
         self.encode(encoder, view, spans, sized);
+        sized.drawn.mark_drawn(self.frame_key);
         true
     }
 
@@ -387,6 +408,8 @@ impl Feature for AmbientOcclusion {
         if let Some(enabled) = &mut self.enabled {
             enabled.pipelines.rebuild(creator, source);
         }
+        // A new shader computes another A: draw it again.
+        self.redraw();
         Ok(())
     }
 }

@@ -2,6 +2,7 @@
 //! resolution (half the target's size by default): made the first time AO draws at that size
 //! and resolution, then reused (a split view draws two targets of one size, which share them).
 
+use super::cache::DrawnKey;
 use super::passes::{
     AO_DEPTH_FORMAT, AO_FORMAT, AoPipelines, NORMAL_DEPTH_FORMAT, SAMPLE_DEPTH_FORMAT,
 };
@@ -48,6 +49,8 @@ pub struct SizedAo {
     pub blurred: wgpu::TextureView,
     /// Group 3 of the lit pipelines, with `blurred`.
     pub apply_group: wgpu::BindGroup,
+    /// The key `blurred` was last drawn with (see `cache.rs`).
+    pub drawn: DrawnKey,
 }
 
 /// What a [`SizedAo`] is made from besides its size.
@@ -155,6 +158,7 @@ impl SizedAo {
             blur,
             blurred,
             apply_group,
+            drawn: DrawnKey::default(),
         }
     }
 

@@ -246,6 +246,13 @@ impl Renderer {
         self.features.shadows.redraw_all();
     }
 
+    /// Has the next prepared frame run SSAO, though nothing it reads (camera, objects, AO
+    /// settings, size) changed: to measure what it costs. A still view otherwise keeps the
+    /// occlusion it last computed.
+    pub fn redraw_ambient_occlusion(&self) {
+        self.features.ao.redraw();
+    }
+
     /// Depth pipelines the shadow maps have built so far (one per cull mode used).
     pub fn shadow_pipeline_count(&self) -> usize {
         self.features.shadows.depth_pipeline_count()
