@@ -12,12 +12,36 @@ struct Terms {
     visibility_count: f32,
 }
 
-// max(cos, 0)^exponent; zero where the surface faces away, even for exponent 0.
+// max(cos, 0)^exponent; zero where the surface faces away, even for exponent 0. A whole
+// exponent below 256 (every example's shininess, and Blinn's n·4) is raised by squaring:
+// llvmpipe's `pow` (exp2 of log2, two polynomials) cost a third of Phong's lighting per
+// fragment (docs/performance.md, issue 25). The exponent is a uniform, so this test is one
+// branch per draw, not per fragment.
 fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
     if cos_angle <= 0.0 {
         return 0.0;
     }
+    let k = u32(exponent);
+    if f32(k) == exponent && k < 256u {
+        return whole_power(cos_angle, k);
+    }
     return pow(cos_angle, exponent);
+}
+
+// x^k for a whole k < 256: at most 7 squarings and 8 products, a few ulp from `pow`. Each
+// `if` tests the uniform k, so it skips its products for the whole draw; written out because
+// a loop costs llvmpipe its per-lane exit masks even when its count is uniform.
+fn whole_power(x: f32, k: u32) -> f32 {
+    var b = x;
+    var r = select(1.0, x, (k & 1u) != 0u);
+    if k >= 2u { b *= b; if (k & 2u) != 0u { r *= b; } }
+    if k >= 4u { b *= b; if (k & 4u) != 0u { r *= b; } }
+    if k >= 8u { b *= b; if (k & 8u) != 0u { r *= b; } }
+    if k >= 16u { b *= b; if (k & 16u) != 0u { r *= b; } }
+    if k >= 32u { b *= b; if (k & 32u) != 0u { r *= b; } }
+    if k >= 64u { b *= b; if (k & 64u) != 0u { r *= b; } }
+    if k >= 128u { b *= b; if (k & 128u) != 0u { r *= b; } }
+    return r;
 }
 
 // The spot cone term: clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)^falloff; a
@@ -82,7 +106,13 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
 
 // Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.
 fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
-    let v_dot_h = max(dot(v, normalize_or_zero(l + v)), 0.0);
+    return schlick_fresnel_h(f0, v, normalize_or_zero(l + v));
+}
+
+// The same with the unit half vector H given, for a lobe that has it already: H is then
+// normalised once per fragment, not twice.
+fn schlick_fresnel_h(f0: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> vec3<f32> {
+    let v_dot_h = max(dot(v, h), 0.0);
     let m = 1.0 - v_dot_h;
     let m2 = m * m;
     return f0 + (vec3<f32>(1.0) - f0) * (m2 * m2 * m);

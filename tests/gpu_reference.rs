@@ -389,3 +389,29 @@ cases! {
     seven_bands: has(Parameter::ToonBands), Display, Four, three_kinds,
         |s: &mut RenderSettings| s.toon_bands = 7;
 }
+
+/// The GPU raises a whole exponent below 256 by squaring and any other by `pow`
+/// (lighting.wgsl, `specular_power`): every model with a highlight matches the reference on
+/// both sides of that line. Blinn's exponent is shininess × k, so k = 1 keeps it as given:
+/// 5 and 63 (every bit up to 32) and 255 (every bit) are squared; 12.3, 256 and 300 take `pow`.
+#[test]
+fn whole_and_fractional_exponents_match_the_reference() {
+    let failures: Vec<String> = ShadingModel::ALL
+        .into_iter()
+        .filter(|m| m.has_specular())
+        .flat_map(|model| {
+            [5.0, 12.3, 63.0, 255.0, 256.0, 300.0].map(|shininess| (model, shininess))
+        })
+        .filter_map(|(model, shininess)| {
+            let mut scene = plane_scene(model, Display, One, two_point_lights());
+            scene.objects[0].material.shininess = shininess;
+            check(
+                model,
+                &scene,
+                &format!("{}_shininess_{shininess}", model.name()),
+            )
+            .err()
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -30,5 +30,5 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let g_l = n_dot_l * (1.0 - k) + k;
     let g_v = n_dot_v * (1.0 - k) + k;
     let dg = a2 * n_dot_l / (4.0 * PI * t * t * g_l * g_v);
-    return dg * schlick_fresnel(object.specular.rgb, l, v);
+    return dg * schlick_fresnel_h(object.specular.rgb, v, h);
 }
