@@ -29,8 +29,8 @@ fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
 }
 
 // x^k for a whole k < 256: at most 7 squarings and 8 products, a few ulp from `pow`. Each
-// `if` tests the uniform k, so it skips its products for the whole draw; written out because
-// a loop costs llvmpipe its per-lane exit masks even when its count is uniform.
+// `if` tests the uniform k, so it skips its products for the whole draw. Written out: as a
+// loop it measured dearer on llvmpipe than `pow` itself.
 fn whole_power(x: f32, k: u32) -> f32 {
     var b = x;
     var r = select(1.0, x, (k & 1u) != 0u);
