@@ -9,10 +9,15 @@
 //! neither `app` nor `cli`.
 
 pub mod app;
+// The command line is the desktop's; a browser starts the window from `web` instead.
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod files;
 pub mod measure;
+pub mod platform;
 pub mod radiosity;
 pub mod render;
 pub mod scene;
 pub mod shading;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -3,7 +3,9 @@
 //! closes. The app and the bare-window floor (`examples/window_floor.rs`) report through this
 //! same type, so `examples/window_floor.sh` compares like with like.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::platform::time::Instant;
 
 /// The environment variable that turns the report on.
 pub const ENV: &str = "SHADELAB_FRAME_REPORT";

@@ -3,8 +3,8 @@
 //! pane shows. Each frame [`LiveShaders::tick`] reloads what changed in the viewport's
 //! renderer; a module that fails keeps drawing with its last good pipelines.
 
+use crate::platform::time::Instant;
 use std::collections::{BTreeMap, HashMap};
-use std::time::Instant;
 
 use super::shader_watch::ShaderWatch;
 use super::viewport::WindowGpu;

@@ -45,7 +45,9 @@ pub use explorer::screenshot_failed;
 pub use options::{AppOptions, ShaderDirError, WindowOptions, shader_set};
 pub use panels::measure::Measure;
 
-/// Opens the window; returns when it is closed.
+/// Opens the window; returns when it is closed. (In a browser, `crate::web` starts the app
+/// in the page instead.)
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run(options: WindowOptions) -> anyhow::Result<()> {
     // Without an adapter, one sentence saying how to get one, before any window opens.
     viewport::probe()?;

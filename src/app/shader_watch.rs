@@ -5,7 +5,9 @@
 
 use std::path::Path;
 use std::sync::mpsc::{self, Receiver};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::platform::time::Instant;
 
 use notify::{EventKind, RecursiveMode, Watcher};
 
@@ -27,6 +29,9 @@ impl ShaderWatch {
     /// when given, is asked to repaint whenever an event arrives, so an idle window still
     /// notices the change.
     pub fn start(dir: &Path, repaint: Option<egui::Context>) -> Result<Self, String> {
+        if let Some(why) = crate::platform::host::no_shader_watcher() {
+            return Err(why.to_owned());
+        }
         let (sender, events) = mpsc::channel();
         // Events name paths under the watched one as given; canonical in case it was relative.
         let roots = [

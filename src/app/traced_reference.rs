@@ -160,6 +160,10 @@ impl TracedReference {
     }
 
     fn start(&mut self, key: TraceKey, now: f64) {
+        if crate::platform::host::no_worker_threads().is_some() {
+            // No thread to trace on (a browser); the view's overlay says so.
+            return;
+        }
         let control = Arc::new(TraceControl::default());
         let job = self.job;
         let (job_key, job_control) = (key.clone(), control.clone());

@@ -1,6 +1,6 @@
 //! One timed frame, the same for the bench and the window.
 
-use std::time::Instant;
+use crate::platform::time::Instant;
 
 use super::cpu_time::process_cpu_time;
 use crate::render::{DrawMode, FramePlan, MeasurementId, RenderError, RenderTarget, Renderer};

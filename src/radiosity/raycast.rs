@@ -92,7 +92,7 @@ impl RaycastFormFactors {
                     .fold(0.0, f32::max)
             })
             .collect();
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let threads = crate::platform::tasks::worker_threads();
         Self {
             grid: ((samples.max(1) as f32).sqrt().round() as u32).max(1),
             mesh,
@@ -242,7 +242,7 @@ impl FormFactors for RaycastFormFactors {
         let area_i = pi.area;
         // Contiguous chunks, a few per thread, so that pairs in partial shadow (traced
         // cell by cell) spread over the threads.
-        let chunk = n.div_ceil(self.threads * 4).max(64);
+        let chunk = n.div_ceil(self.threads.max(1) * 4).max(64);
         let this = &*self;
         let shot = &shot;
         let work = |start: usize, slice: &mut [f32]| {

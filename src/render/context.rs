@@ -100,6 +100,18 @@ impl GpuContext {
     }
 }
 
+/// The graphics API behind `info`, as a user names it ("WebGPU", "WebGL2", "Vulkan").
+pub fn backend_label(info: &wgpu::AdapterInfo) -> &'static str {
+    match info.backend {
+        wgpu::Backend::BrowserWebGpu => "WebGPU",
+        wgpu::Backend::Gl => crate::platform::host::GL_BACKEND,
+        wgpu::Backend::Vulkan => "Vulkan",
+        wgpu::Backend::Metal => "Metal",
+        wgpu::Backend::Dx12 => "Direct3D 12",
+        wgpu::Backend::Noop => "no GPU",
+    }
+}
+
 pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
     format!("{} ({:?})", info.name, info.backend)
 }

@@ -64,7 +64,7 @@ pub fn catch<T>(
 ) -> Result<T, String> {
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let value = create();
-    match pollster::block_on(scope.pop()) {
+    match crate::platform::gpu::scope_error(scope) {
         None => Ok(value),
         Some(error) => Err(format!("creating {what} failed: {error}")),
     }

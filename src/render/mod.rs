@@ -42,7 +42,7 @@ mod uniforms;
 mod wireframe;
 
 pub use composite::CompositeMode;
-pub use context::{GpuContext, describe_adapter, optional_features};
+pub use context::{GpuContext, backend_label, describe_adapter, optional_features};
 pub use core::PassKind;
 pub use core::resources::ResourceCounts;
 pub use core::target::{

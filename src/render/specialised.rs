@@ -8,7 +8,9 @@
 use std::collections::{HashMap, HashSet};
 use std::sync::Mutex;
 use std::sync::mpsc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::platform::time::Instant;
 
 use super::core::bind_groups::SceneLayouts;
 use super::core::pipeline_style::{PipelineStyle, descriptor};
@@ -357,7 +359,7 @@ impl Builder {
             &constants,
         );
         let pipeline = self.device.create_render_pipeline(&desc);
-        let pipeline = match pollster::block_on(scope.pop()) {
+        let pipeline = match crate::platform::gpu::scope_error(scope) {
             None => Ok(pipeline),
             Some(error) => Err(format!("{}: {error}", request.label)),
         };

@@ -217,33 +217,50 @@ impl<'a> ReferenceRenderer<'a> {
         progress: &dyn Fn(f32),
         cancelled: &AtomicBool,
     ) -> Option<RgbaImage> {
+        let threads = crate::platform::tasks::worker_threads();
+        self.render_image_on(model, options, progress, cancelled, threads)
+    }
+
+    /// [`ReferenceRenderer::render_image_until`] on `threads` workers; 0: on this thread (a
+    /// browser has no threads), every row traced before `progress` hears of any.
+    fn render_image_on(
+        &self,
+        model: ShadingModel,
+        options: TraceOptions,
+        progress: &dyn Fn(f32),
+        cancelled: &AtomicBool,
+        threads: usize,
+    ) -> Option<RgbaImage> {
         let tracer = self.tracer(options);
         let background = to_rgba8(self.scene.settings.background);
         let next_row = AtomicU32::new(0);
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let (sender, receiver) = mpsc::channel::<(u32, Vec<Rgba<u8>>)>();
         let mut image = RgbaImage::new(self.width, self.height);
+        let trace_rows = |sender: mpsc::Sender<(u32, Vec<Rgba<u8>>)>| {
+            loop {
+                let y = next_row.fetch_add(1, Ordering::Relaxed);
+                if y >= self.height || cancelled.load(Ordering::Relaxed) {
+                    break;
+                }
+                let row = (0..self.width)
+                    .map(|x| {
+                        self.pixel_with(model, x, y, Some(&tracer))
+                            .map_or(background, |p| to_rgba8(p.colour))
+                    })
+                    .collect();
+                if sender.send((y, row)).is_err() {
+                    break;
+                }
+            }
+        };
         std::thread::scope(|scope| {
+            if threads == 0 {
+                trace_rows(sender.clone());
+            }
             for _ in 0..threads {
                 let sender = sender.clone();
-                let (tracer, next_row) = (&tracer, &next_row);
-                scope.spawn(move || {
-                    loop {
-                        let y = next_row.fetch_add(1, Ordering::Relaxed);
-                        if y >= self.height || cancelled.load(Ordering::Relaxed) {
-                            break;
-                        }
-                        let row = (0..self.width)
-                            .map(|x| {
-                                self.pixel_with(model, x, y, Some(tracer))
-                                    .map_or(background, |p| to_rgba8(p.colour))
-                            })
-                            .collect();
-                        if sender.send((y, row)).is_err() {
-                            break;
-                        }
-                    }
-                });
+                let trace_rows = &trace_rows;
+                scope.spawn(move || trace_rows(sender));
             }
             drop(sender);
             for (done, (y, row)) in receiver.iter().enumerate() {
@@ -294,4 +311,31 @@ fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
     let ab = b - a;
     let t = ((p - a).dot(ab) / ab.length_squared().max(1e-12)).clamp(0.0, 1.0);
     (a + ab * t - p).length()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The browser's path (no worker threads) traces the image the threads do, pixel for
+    /// pixel, and reports it all done.
+    #[test]
+    fn tracing_on_the_callers_thread_gives_the_threads_image() {
+        let scene = Scene::default();
+        let reference = ReferenceRenderer::new(&scene, 40, 30);
+        let never = AtomicBool::new(false);
+        let options = TraceOptions::default();
+        let last = std::sync::Mutex::new(0.0_f32);
+        let record = |f: f32| *last.lock().expect("progress") = f;
+        let model = ShadingModel::Phong;
+        let inline = reference.render_image_on(model, options, &record, &never, 0);
+        assert_eq!(*last.lock().expect("progress"), 1.0);
+        let threaded = reference.render_image_on(model, options, &|_| {}, &never, 3);
+        let (inline, threaded) = (inline.expect("inline"), threaded.expect("threaded"));
+        assert_eq!(inline.as_raw(), threaded.as_raw());
+        // Not an empty picture: the cube covers about 8 % of it.
+        let background = *inline.get_pixel(0, 0);
+        let cube = inline.pixels().filter(|&&p| p != background).count();
+        assert!(cube > 40 * 30 / 20, "{cube} pixels of the cube");
+    }
 }

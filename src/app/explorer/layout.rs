@@ -14,6 +14,13 @@ const STATUS_HISTORY: usize = 8;
 impl ShadelabApp {
     pub(super) fn status_bar(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
+            if crate::platform::host::SHOWS_BACKEND
+                && let Some(gpu) = &self.gpu
+            {
+                ui.label(gpu.backend())
+                    .on_hover_text("The graphics API drawing the view.");
+                ui.separator();
+            }
             let s = &self.state.scene;
             ui.label(format!(
                 "{} · {} · camera {}",

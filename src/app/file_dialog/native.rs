@@ -63,6 +63,9 @@ fn take_failure() -> Option<String> {
 /// Why no desktop dialog can open here, known before trying: on Linux rfd needs an xdg
 /// desktop portal (on the D-Bus session bus) or the `zenity` program.
 pub fn known_unavailable() -> Option<String> {
+    if let Some(reason) = crate::platform::dialog::unavailable() {
+        return Some(reason);
+    }
     if !cfg!(all(unix, not(target_os = "macos"))) {
         return None;
     }
@@ -81,17 +84,20 @@ pub fn ask(purpose: FilePurpose, folder: PathBuf) -> NativeAnswer {
         return NativeAnswer::Failed(reason);
     }
     let _ = take_failure();
-    let dialog = rfd::FileDialog::new()
-        .set_title(purpose.title())
-        .set_directory(folder);
-    let picked = match purpose {
-        FilePurpose::OpenScene => dialog.add_filter("shadelab scene", &["ron"]).pick_file(),
-        FilePurpose::OpenObj => dialog.add_filter("Wavefront OBJ", &["obj"]).pick_file(),
-        _ => dialog
-            .add_filter(purpose.extension(), &[purpose.extension()])
-            .set_file_name(purpose.suggested_name())
-            .save_file(),
+    let (filter, save_as) = match purpose {
+        FilePurpose::OpenScene => (("shadelab scene", "ron"), None),
+        FilePurpose::OpenObj => (("Wavefront OBJ", "obj"), None),
+        _ => (
+            (purpose.extension(), purpose.extension()),
+            Some(purpose.suggested_name()),
+        ),
     };
+    let picked = crate::platform::dialog::pick(crate::platform::dialog::DialogRequest {
+        title: purpose.title(),
+        filter,
+        save_as,
+        folder,
+    });
     match (picked, take_failure()) {
         (Some(path), _) => NativeAnswer::Chosen(with_extension(path, purpose)),
         (None, Some(error)) => NativeAnswer::Failed(error),

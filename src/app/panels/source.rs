@@ -60,6 +60,8 @@ fn contents(
             );
     } else if let Some(problem) = shaders.watch_problem() {
         ui.colored_label(ui.visuals().warn_fg_color, problem);
+    } else if let Some(why) = crate::platform::host::no_shader_watcher() {
+        ui.label(why);
     } else {
         ui.label("Built into this binary (run with --shader-dir DIR to edit them live).");
     }

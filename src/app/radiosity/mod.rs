@@ -362,7 +362,10 @@ impl RadiosityJob {
             }
             Err(e) => {
                 self.latest.phase = Phase::Failed;
-                self.latest.error = Some(format!("The solver's thread could not start: {e}."));
+                self.latest.error = Some(crate::platform::host::no_worker_threads().map_or_else(
+                    || format!("The solver's thread could not start: {e}."),
+                    str::to_owned,
+                ));
             }
         }
     }

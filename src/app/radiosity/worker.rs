@@ -4,7 +4,9 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::platform::time::Instant;
 
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame, Solver};
 use crate::scene::{Scene, StopCriterion};

@@ -32,6 +32,8 @@ pub struct WindowGpu {
     hemicube: std::sync::Mutex<ShaderSource>,
     /// The GPU memory a frame may take (the viewport's renderer checks the same).
     budget: GpuMemoryBudget,
+    /// The graphics API drawing ("WebGPU", "WebGL2", "Vulkan").
+    backend: &'static str,
 }
 
 impl WindowGpu {
@@ -61,10 +63,11 @@ impl WindowGpu {
             shadow_map_images: Default::default(),
             hemicube: std::sync::Mutex::new(embedded_source(Module::Hemicube)),
             budget,
+            backend: crate::render::backend_label(&render_state.adapter.get_info()),
             timing_note: if timestamps {
                 format!("not measured yet on {adapter}")
             } else {
-                format!("not supported by {adapter}")
+                crate::platform::host::no_gpu_timing(&adapter)
             },
         }
     }
@@ -100,6 +103,11 @@ impl WindowGpu {
     /// The largest texture side the device allows: the viewport's and "Save image"'s limit.
     pub fn max_texture_side(&self) -> u32 {
         self.render_state.device.limits().max_texture_dimension_2d
+    }
+
+    /// The graphics API drawing, as [`crate::render::backend_label`] names it.
+    pub fn backend(&self) -> &'static str {
+        self.backend
     }
 
     pub fn timing_note(&self) -> &str {

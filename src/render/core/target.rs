@@ -127,7 +127,7 @@ impl RenderTarget {
             })
         };
         let srgb_views = srgb.then(|| (srgb_view(&color), msaa_texture.as_ref().map(srgb_view)));
-        if let Some(error) = pollster::block_on(scope.pop()) {
+        if let Some(error) = crate::platform::gpu::scope_error(scope) {
             return Err(RenderError::OutOfMemory {
                 what: format!("making a {width}×{height} render target"),
                 message: error.to_string(),

@@ -96,7 +96,7 @@ impl Renderer {
             scene_layout(creator, &layouts, groups)
         });
         let pipelines = Pipelines::new(&mut creator, &layout);
-        let startup_error = pollster::block_on(scope.pop())
+        let startup_error = crate::platform::gpu::scope_error(scope)
             .map(|e| format!("creating the render pipelines failed: {e}"));
         if let Some(message) = &startup_error {
             log::error!("{message}");

@@ -32,7 +32,7 @@ impl Renderer {
         self.check_memory(scene, view)?;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let prepared = self.prepare_within_budget(scene, plan);
-        if let Some(error) = pollster::block_on(scope.pop()) {
+        if let Some(error) = crate::platform::gpu::scope_error(scope) {
             return Err(RenderError::OutOfMemory {
                 what: "preparing the frame".into(),
                 message: error.to_string(),

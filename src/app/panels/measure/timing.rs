@@ -6,7 +6,9 @@
 //! of the run's own that is dropped when it ends. Every frame waits for the GPU, so its
 //! read-back is collected at once.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::platform::time::Instant;
 
 use crate::app::viewport::WindowGpu;
 use crate::measure::ranking::Estimate;

@@ -1,0 +1,26 @@
+//! What the program runs in, natively: a desktop window, with every feature.
+
+/// The host, for the UI ("desktop").
+pub const NAME: &str = "desktop";
+
+/// What wgpu's GL backend is here.
+pub const GL_BACKEND: &str = "OpenGL";
+
+/// The frame-time plot's note where the adapter has no timestamp queries.
+pub fn no_gpu_timing(adapter: &str) -> String {
+    format!("not supported by {adapter}")
+}
+
+/// Whether the status bar names the graphics API: in a browser it varies with the browser
+/// (WebGPU or WebGL2); a desktop's is in the Measure window's adapter line.
+pub const SHOWS_BACKEND: bool = false;
+
+/// Why the shader watcher (live WGSL from a folder) is unavailable here: never, natively.
+pub fn no_shader_watcher() -> Option<&'static str> {
+    None
+}
+
+/// Why the CPU solvers cannot run beside the frame here: never, natively (they have threads).
+pub fn no_worker_threads() -> Option<&'static str> {
+    None
+}

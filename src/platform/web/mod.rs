@@ -1,0 +1,6 @@
+//! A browser's implementations of the platform interfaces (see `platform`).
+
+pub mod dialog;
+pub mod gpu;
+pub mod host;
+pub mod tasks;

@@ -1,0 +1,263 @@
+// The browser test of the web build (web/test.sh runs it): for each backend, one launch of
+// headless Chromium. The page must load without console errors, start on that backend, draw
+// the thesis scene (the cube's centre pixel lit, the view's corners the background), switch
+// to Blinn-Phong on key 2 (the highlight changes), and match `shadelab render` of the same
+// scene at the view's size by pixel statistics (ANGLE/SwiftShader round differently from the
+// native llvmpipe, so not exactly).
+//
+// usage: node browser.mjs URL OUT_DIR NATIVE_BINARY
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+import { PNG } from 'pngjs';
+
+const [url, outDir, nativeBinary] = process.argv.slice(2);
+if (!url || !outDir || !nativeBinary) {
+  console.error('usage: node browser.mjs URL OUT_DIR NATIVE_BINARY');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+
+// Without the background-networking flags Chromium keeps dialling Google on a closed network.
+const COMMON = [
+  '--headless=new', '--no-sandbox', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--disable-quic', '--disable-default-apps',
+  '--window-size=1280,800', '--enable-unsafe-swiftshader',
+];
+// WebGPU needs Vulkan over SwiftShader, and then WebGL2 is unavailable: one launch each.
+const BACKENDS = {
+  WebGL2: [],
+  WebGPU: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan',
+           '--use-vulkan=swiftshader'],
+};
+const START_TIMEOUT_MS = 120_000;
+const FRAME_TIMEOUT_MS = 60_000;
+
+// Tolerances against the native render, with why.
+const TOLERANCE = {
+  // Channel levels a pixel may differ from the background and still count as background
+  // (8-bit rounding of the clear colour through the browser's compositor).
+  background: 3,
+  // The cube's silhouettes must overlap this much (intersection over union): rasterisation
+  // rules agree, but the web view's edge pixels may be a pixel off.
+  coverage: 0.95,
+  // Mean absolute difference over the pixels both call cube, in 8-bit levels per channel:
+  // SwiftShader and llvmpipe round the same equations differently.
+  meanLevels: 6,
+};
+
+function fail(message) {
+  throw new Error(message);
+}
+
+const decode = (buffer) => PNG.sync.read(buffer);
+const at = (img, x, y) => {
+  const i = (img.width * y + x) * 4;
+  return [img.data[i], img.data[i + 1], img.data[i + 2]];
+};
+const near = (a, b, tol) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
+
+// The view: the bounding box of the pixels of the background's colour (the panels are other
+// greys, the cube other colours).
+function findView(img, background) {
+  let [x0, y0, x1, y1, n] = [img.width, img.height, -1, -1, 0];
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      if (near(at(img, x, y), background, TOLERANCE.background)) {
+        n++;
+        x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
+      }
+    }
+  }
+  if (n < 10_000) return null;
+  return { x: x0, y: y0, w: x1 - x0 + 1, h: y1 - y0 + 1 };
+}
+
+function crop(img, r) {
+  const out = new PNG({ width: r.w, height: r.h });
+  PNG.bitblt(img, out, r.x, r.y, r.w, r.h, 0, 0);
+  return out;
+}
+
+// Where a view differs from the background: the cube (and any overlay).
+function mask(img, background) {
+  const m = new Uint8Array(img.width * img.height);
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      m[y * img.width + x] = near(at(img, x, y), background, 12) ? 0 : 1;
+    }
+  }
+  return m;
+}
+
+function compare(web, native, background) {
+  const a = mask(web, background);
+  const b = mask(native, background);
+  let both = 0, either = 0, sum = 0;
+  for (let i = 0; i < a.length; i++) {
+    if (a[i] || b[i]) either++;
+    if (a[i] && b[i]) {
+      both++;
+      for (let c = 0; c < 3; c++) sum += Math.abs(web.data[i * 4 + c] - native.data[i * 4 + c]);
+    }
+  }
+  return { coverage: either ? both / either : 0, meanLevels: both ? sum / (3 * both) : Infinity };
+}
+
+// The centre of the largest blob of `m` (the cube; the light's marker is smaller), in pixels.
+function largestBlobCentre(m, width, height) {
+  const seen = new Uint8Array(m.length);
+  let best = { n: 0, x: 0, y: 0 };
+  for (let start = 0; start < m.length; start++) {
+    if (!m[start] || seen[start]) continue;
+    const stack = [start];
+    seen[start] = 1;
+    let [n, sx, sy] = [0, 0, 0];
+    while (stack.length) {
+      const i = stack.pop();
+      const [x, y] = [i % width, Math.floor(i / width)];
+      n++; sx += x; sy += y;
+      for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+        const [nx, ny] = [x + dx, y + dy];
+        const j = ny * width + nx;
+        if (nx >= 0 && ny >= 0 && nx < width && ny < height && m[j] && !seen[j]) {
+          seen[j] = 1;
+          stack.push(j);
+        }
+      }
+    }
+    if (n > best.n) best = { n, x: Math.round(sx / n), y: Math.round(sy / n) };
+  }
+  return best;
+}
+
+function diffCount(a, b, r) {
+  let n = 0;
+  for (let y = r.y; y < r.y + r.h; y++) {
+    for (let x = r.x; x < r.x + r.w; x++) {
+      if (!near(at(a, x, y), at(b, x, y), 8)) n++;
+    }
+  }
+  return n;
+}
+
+async function poll(what, timeoutMs, f) {
+  const until = Date.now() + timeoutMs;
+  let last;
+  while (Date.now() < until) {
+    last = await f();
+    if (last.ok) return last;
+    await new Promise((r) => setTimeout(r, 500));
+  }
+  fail(`${what} (after ${timeoutMs / 1000} s): ${last?.why ?? 'nothing'}`);
+}
+
+// The native render's background, and the thesis scene at `size`, as the reference.
+function nativeRender(size, model) {
+  const file = path.join(outDir, `native-${model}-${size}.png`);
+  execFileSync(nativeBinary, ['render', '--model', model, '--size', size, '--out', file],
+               { stdio: 'inherit' });
+  return decode(fs.readFileSync(file));
+}
+
+async function testBackend(name, flags) {
+  const began = Date.now();
+  const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
+  const browser = await puppeteer.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: [...COMMON, ...flags, `--user-data-dir=${userDir}`],
+    defaultViewport: { width: 1280, height: 800, deviceScaleFactor: 1 },
+    headless: true,
+  });
+  const errors = [];
+  let started = null;
+  try {
+    const page = await browser.newPage();
+    page.on('console', (m) => {
+      const text = m.text();
+      if (m.type() === 'error') errors.push(text);
+      const s = text.match(/shadelab: started on (\S+)/);
+      if (s) started = s[1];
+    });
+    page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+    page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+    await page.goto(url, { waitUntil: 'load' });
+    await poll('the app did not start', START_TIMEOUT_MS, async () =>
+      ({ ok: started !== null || errors.length > 0, why: 'no "shadelab: started" line' }));
+    if (errors.length) fail(`console errors while starting:\n  ${errors.join('\n  ')}`);
+    if (started !== name) fail(`started on ${started}, expected ${name}`);
+
+    const background = at(nativeRender('64x48', 'phong'), 0, 0);
+    const shot = async () => decode(await page.screenshot({ type: 'png' }));
+    const natives = new Map();
+    const phong = await poll('the cube was not drawn', FRAME_TIMEOUT_MS, async () => {
+      const img = await shot();
+      const view = findView(img, background);
+      if (!view) return { ok: false, why: `no view of the background colour ${background}` };
+      // Where the cube's centre is, from the native render at the view's size.
+      const size = `${view.w}x${view.h}`;
+      if (!natives.has(size)) natives.set(size, nativeRender(size, 'phong'));
+      const native = natives.get(size);
+      const cube = largestBlobCentre(mask(native, background), native.width, native.height);
+      const centre = at(img, view.x + cube.x, view.y + cube.y);
+      const lit = centre.some((v, i) => v > background[i] + 30);
+      return { ok: lit, img, view, native, centre, why: `cube centre pixel ${centre} not lit` };
+    });
+    fs.writeFileSync(path.join(outDir, `${name}-phong.png`), PNG.sync.write(phong.img));
+    const { view } = phong;
+    // The view's corners but the top left (the first-steps hint sits there): the background.
+    for (const [x, y] of [[view.w - 4, 4], [4, view.h - 4], [view.w - 4, view.h - 4]]) {
+      const p = at(phong.img, view.x + x, view.y + y);
+      if (!near(p, background, TOLERANCE.background)) {
+        fail(`view corner (${x}, ${y}) is ${p}, not the background ${background}`);
+      }
+    }
+
+    // The same scene natively at the view's size.
+    const size = `${view.w}x${view.h}`;
+    const stats = compare(crop(phong.img, view), phong.native, background);
+    const within = stats.coverage >= TOLERANCE.coverage && stats.meanLevels <= TOLERANCE.meanLevels;
+
+    // Key 2: Blinn-Phong. The canvas takes the keys once focused.
+    await page.focus('#shadelab_canvas');
+    await page.keyboard.press('2');
+    const blinn = await poll('key 2 changed nothing in the view', 10_000, async () => {
+      const img = await shot();
+      const changed = diffCount(phong.img, img, view);
+      return { ok: changed > 200, img, changed, why: `${changed} pixels changed` };
+    });
+    fs.writeFileSync(path.join(outDir, `${name}-blinn-phong.png`), PNG.sync.write(blinn.img));
+    const blinnStats = compare(crop(blinn.img, view), nativeRender(size, 'blinn-phong'),
+                               background);
+    if (errors.length) fail(`console errors:\n  ${errors.join('\n  ')}`);
+    const line = (s) => `coverage ${s.coverage.toFixed(3)}, mean |web - native| ` +
+      `${s.meanLevels.toFixed(2)} levels`;
+    console.log(`${name}: view ${size} at (${view.x}, ${view.y}), centre ${phong.centre}; ` +
+      `Phong vs native: ${line(stats)}; Blinn-Phong: ${blinn.changed} pixels changed, vs ` +
+      `native: ${line(blinnStats)}; ${((Date.now() - began) / 1000).toFixed(1)} s`);
+    const blinnWithin = blinnStats.coverage >= TOLERANCE.coverage &&
+      blinnStats.meanLevels <= TOLERANCE.meanLevels;
+    if (!within || !blinnWithin) {
+      fail(`${name}: the web frame differs from shadelab render beyond the tolerance ` +
+        `(coverage >= ${TOLERANCE.coverage}, mean <= ${TOLERANCE.meanLevels} levels)`);
+    }
+  } finally {
+    await browser.close();
+    fs.rmSync(userDir, { recursive: true, force: true });
+  }
+}
+
+const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);
+let failed = 0;
+for (const name of only) {
+  try {
+    await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
+    console.log(`ok: ${name}`);
+  } catch (e) {
+    failed++;
+    console.error(`FAILED: ${name}: ${e.message}`);
+  }
+}
+process.exit(failed ? 1 : 0);
