@@ -62,9 +62,11 @@ fn shadow_tap(texel: vec2<f32>, layer: u32, reference: f32) -> f32 {
     return textureSampleCompareLevel(shadow_maps, shadow_filtered, texel * shadows.texel_size, layer, reference);
 }
 
-// The hard kernel: the one texel under uv, compared.
+// The hard kernel: the one texel under uv, compared: a bilinear tap at its centre weighs only
+// that texel. Through the linear sampler, not `shadow_nearest`: GLSL (WebGL2) cannot sample one
+// texture through two samplers in a shader.
 fn shadow_hard(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
-    return textureSampleCompareLevel(shadow_maps, shadow_nearest, uv, layer, reference);
+    return shadow_tap(floor(uv / shadows.texel_size) + 0.5, layer, reference);
 }
 
 // Castaño's PCF ("Shadow Mapping Summary", 2013; The Witness): the comparisons weighted by a

@@ -106,19 +106,20 @@ function compare(web, native, background) {
   return { coverage: either ? both / either : 0, meanLevels: both ? sum / (3 * both) : Infinity };
 }
 
-// The centre of the largest blob of `m` (the cube; the light's marker is smaller), in pixels.
-function largestBlobCentre(m, width, height) {
+// The blobs of `m`, largest first (the cube, then the light's marker): size, centre, box.
+function blobs(m, width, height) {
   const seen = new Uint8Array(m.length);
-  let best = { n: 0, x: 0, y: 0 };
+  const found = [];
   for (let start = 0; start < m.length; start++) {
     if (!m[start] || seen[start]) continue;
     const stack = [start];
     seen[start] = 1;
-    let [n, sx, sy] = [0, 0, 0];
+    let [n, sx, sy, x0, y0, x1, y1] = [0, 0, 0, width, height, 0, 0];
     while (stack.length) {
       const i = stack.pop();
       const [x, y] = [i % width, Math.floor(i / width)];
       n++; sx += x; sy += y;
+      x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
       for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
         const [nx, ny] = [x + dx, y + dy];
         const j = ny * width + nx;
@@ -128,16 +129,18 @@ function largestBlobCentre(m, width, height) {
         }
       }
     }
-    if (n > best.n) best = { n, x: Math.round(sx / n), y: Math.round(sy / n) };
+    found.push({ n, x: Math.round(sx / n), y: Math.round(sy / n),
+                 box: { x: x0, y: y0, w: x1 - x0 + 1, h: y1 - y0 + 1 } });
   }
-  return best;
+  return found.sort((a, b) => b.n - a.n);
 }
 
+// The pixels of `r` that differ between a and b at all.
 function diffCount(a, b, r) {
   let n = 0;
   for (let y = r.y; y < r.y + r.h; y++) {
     for (let x = r.x; x < r.x + r.w; x++) {
-      if (!near(at(a, x, y), at(b, x, y), 8)) n++;
+      if (!near(at(a, x, y), at(b, x, y), 0)) n++;
     }
   }
   return n;
@@ -151,6 +154,7 @@ async function poll(what, timeoutMs, f) {
     if (last.ok) return last;
     await new Promise((r) => setTimeout(r, 500));
   }
+  if (last?.img) fs.writeFileSync(path.join(outDir, 'failed.png'), PNG.sync.write(last.img));
   fail(`${what} (after ${timeoutMs / 1000} s): ${last?.why ?? 'nothing'}`);
 }
 
@@ -178,6 +182,7 @@ async function testBackend(name, flags) {
     page.on('console', (m) => {
       const text = m.text();
       if (m.type() === 'error') errors.push(text);
+      if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} console ${m.type()}] ${text}`);
       const s = text.match(/shadelab: started on (\S+)/);
       if (s) started = s[1];
     });
@@ -192,21 +197,37 @@ async function testBackend(name, flags) {
     const background = at(nativeRender('64x48', 'phong'), 0, 0);
     const shot = async () => decode(await page.screenshot({ type: 'png' }));
     const natives = new Map();
-    const phong = await poll('the cube was not drawn', FRAME_TIMEOUT_MS, async () => {
+    const drawn = await poll('the cube was not drawn', FRAME_TIMEOUT_MS, async () => {
       const img = await shot();
       const view = findView(img, background);
-      if (!view) return { ok: false, why: `no view of the background colour ${background}` };
+      if (!view) {
+        return { ok: false, img, why: `no view of the background colour ${background}` };
+      }
       // Where the cube's centre is, from the native render at the view's size.
       const size = `${view.w}x${view.h}`;
       if (!natives.has(size)) natives.set(size, nativeRender(size, 'phong'));
       const native = natives.get(size);
-      const cube = largestBlobCentre(mask(native, background), native.width, native.height);
+      const [cube, lamp] = blobs(mask(native, background), native.width, native.height);
+      const centre = at(img, view.x + cube.x, view.y + cube.y);
+      const drawn = !near(centre, background, 12);
+      return { ok: drawn, img, view, native, cube, lamp, why: `cube centre ${centre} not drawn` };
+    });
+    // The cube starts selected: its outline and gizmo cover it. A click on the lamp selects
+    // that instead (and gives the canvas the keys).
+    await page.bringToFront();
+    await page.mouse.click(drawn.view.x + drawn.lamp.x, drawn.view.y + drawn.lamp.y);
+    const { view, native, cube } = drawn;
+    const nativeCentre = at(native, cube.x, cube.y);
+    const phong = await poll('the cube was not lit, or stayed selected', FRAME_TIMEOUT_MS,
+                             async () => {
+      const img = await shot();
       const centre = at(img, view.x + cube.x, view.y + cube.y);
       const lit = centre.some((v, i) => v > background[i] + 30);
-      return { ok: lit, img, view, native, centre, why: `cube centre pixel ${centre} not lit` };
+      const asNative = near(centre, nativeCentre, 24);
+      return { ok: lit && asNative, img, centre,
+               why: `cube centre ${centre}, natively ${nativeCentre}` };
     });
     fs.writeFileSync(path.join(outDir, `${name}-phong.png`), PNG.sync.write(phong.img));
-    const { view } = phong;
     // The view's corners but the top left (the first-steps hint sits there): the background.
     for (const [x, y] of [[view.w - 4, 4], [4, view.h - 4], [view.w - 4, view.h - 4]]) {
       const p = at(phong.img, view.x + x, view.y + y);
@@ -216,25 +237,33 @@ async function testBackend(name, flags) {
     }
 
     // The same scene natively at the view's size.
+    // Compared around the cube (its box and a margin): the lamp's gizmo and the first-steps
+    // hint are elsewhere.
     const size = `${view.w}x${view.h}`;
-    const stats = compare(crop(phong.img, view), phong.native, background);
+    const m = 8;
+    const around = { x: cube.box.x - m, y: cube.box.y - m, w: cube.box.w + 2 * m,
+                     h: cube.box.h + 2 * m };
+    const inView = (r) => ({ ...r, x: r.x + view.x, y: r.y + view.y });
+    const stats = compare(crop(phong.img, inView(around)), crop(native, around), background);
     const within = stats.coverage >= TOLERANCE.coverage && stats.meanLevels <= TOLERANCE.meanLevels;
 
-    // Key 2: Blinn-Phong. The canvas takes the keys once focused.
-    await page.focus('#shadelab_canvas');
+    // Key 2: Blinn-Phong (eframe takes keys while the canvas has focus: the click gave it).
     await page.keyboard.press('2');
     const blinn = await poll('key 2 changed nothing in the view', 10_000, async () => {
       const img = await shot();
-      const changed = diffCount(phong.img, img, view);
-      return { ok: changed > 200, img, changed, why: `${changed} pixels changed` };
+      // With the thesis's k = 4 Blinn's highlight is Phong's size: natively some 7000 pixels
+      // of a 920×670 view change, by at most 4 levels. A still frame repeats exactly.
+      const changed = diffCount(phong.img, img, inView(around));
+      return { ok: changed > 1000, img, changed, why: `${changed} pixels changed` };
     });
     fs.writeFileSync(path.join(outDir, `${name}-blinn-phong.png`), PNG.sync.write(blinn.img));
-    const blinnStats = compare(crop(blinn.img, view), nativeRender(size, 'blinn-phong'),
-                               background);
+    const blinnStats = compare(crop(blinn.img, inView(around)),
+                               crop(nativeRender(size, 'blinn-phong'), around), background);
     if (errors.length) fail(`console errors:\n  ${errors.join('\n  ')}`);
     const line = (s) => `coverage ${s.coverage.toFixed(3)}, mean |web - native| ` +
       `${s.meanLevels.toFixed(2)} levels`;
-    console.log(`${name}: view ${size} at (${view.x}, ${view.y}), centre ${phong.centre}; ` +
+    console.log(`${name}: view ${size} at (${view.x}, ${view.y}), cube centre ${phong.centre} ` +
+      `(natively ${nativeCentre}); ` +
       `Phong vs native: ${line(stats)}; Blinn-Phong: ${blinn.changed} pixels changed, vs ` +
       `native: ${line(blinnStats)}; ${((Date.now() - began) / 1000).toFixed(1)} s`);
     const blinnWithin = blinnStats.coverage >= TOLERANCE.coverage &&

@@ -47,7 +47,7 @@ pub struct Autosave {
 pub fn default_dir() -> Option<PathBuf> {
     std::env::var_os("SHADELAB_DATA_DIR")
         .map(PathBuf::from)
-        .or_else(|| eframe::storage_dir("shadelab"))
+        .or_else(crate::platform::host::data_dir)
 }
 
 /// How the last session ended.

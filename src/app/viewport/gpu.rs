@@ -45,6 +45,9 @@ impl WindowGpu {
             || GpuMemoryBudget::for_adapter(&render_state.adapter.get_info()),
             GpuMemoryBudget::chosen,
         );
+        // Before the resources: an error making them (a pipeline a browser's WebGL2 rejects) is
+        // then reported, not wgpu's default panic.
+        let errors = GpuErrorLog::install(&render_state.device);
         let mut resources = ViewportResources::new(render_state);
         resources.renderer.set_memory_budget(budget);
         render_state
@@ -58,7 +61,7 @@ impl WindowGpu {
             .features()
             .contains(wgpu::Features::TIMESTAMP_QUERY);
         Self {
-            errors: GpuErrorLog::install(&render_state.device),
+            errors,
             render_state: render_state.clone(),
             shadow_map_images: Default::default(),
             hemicube: std::sync::Mutex::new(embedded_source(Module::Hemicube)),

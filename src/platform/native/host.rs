@@ -15,6 +15,11 @@ pub fn no_gpu_timing(adapter: &str) -> String {
 /// (WebGPU or WebGL2); a desktop's is in the Measure window's adapter line.
 pub const SHOWS_BACKEND: bool = false;
 
+/// The platform's data directory for the autosave and eframe's state.
+pub fn data_dir() -> Option<std::path::PathBuf> {
+    eframe::storage_dir("shadelab")
+}
+
 /// Why the shader watcher (live WGSL from a folder) is unavailable here: never, natively.
 pub fn no_shader_watcher() -> Option<&'static str> {
     None

@@ -17,6 +17,11 @@ pub fn no_gpu_timing(adapter: &str) -> String {
 /// Whether the status bar names the graphics API: yes, it varies with the browser.
 pub const SHOWS_BACKEND: bool = true;
 
+/// No data directory: a page has no files (its storage is not wired into the autosave yet).
+pub fn data_dir() -> Option<std::path::PathBuf> {
+    None
+}
+
 /// Why the shader watcher is unavailable here.
 pub fn no_shader_watcher() -> Option<&'static str> {
     Some(
