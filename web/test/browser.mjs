@@ -196,18 +196,25 @@ async function testBackend(name, flags) {
 
     const background = at(nativeRender('64x48', 'phong'), 0, 0);
     const shot = async () => decode(await page.screenshot({ type: 'png' }));
+    // The view, and where the cube and the lamp are in it, from the native render at the
+    // view's size. The view shrinks when the plot's first GPU times arrive: found each time.
     const natives = new Map();
+    const geometry = (img) => {
+      const view = findView(img, background);
+      if (!view) return null;
+      const size = `${view.w}x${view.h}`;
+      if (!natives.has(size)) {
+        const native = nativeRender(size, 'phong');
+        const [cube, lamp] = blobs(mask(native, background), native.width, native.height);
+        natives.set(size, { native, cube, lamp });
+      }
+      return { view, ...natives.get(size) };
+    };
     const drawn = await poll('the cube was not drawn', FRAME_TIMEOUT_MS, async () => {
       const img = await shot();
-      const view = findView(img, background);
-      if (!view) {
-        return { ok: false, img, why: `no view of the background colour ${background}` };
-      }
-      // Where the cube's centre is, from the native render at the view's size.
-      const size = `${view.w}x${view.h}`;
-      if (!natives.has(size)) natives.set(size, nativeRender(size, 'phong'));
-      const native = natives.get(size);
-      const [cube, lamp] = blobs(mask(native, background), native.width, native.height);
+      const g = geometry(img);
+      if (!g) return { ok: false, img, why: `no view of the background colour ${background}` };
+      const { view, native, cube, lamp } = g;
       const centre = at(img, view.x + cube.x, view.y + cube.y);
       const drawn = !near(centre, background, 12);
       return { ok: drawn, img, view, native, cube, lamp, why: `cube centre ${centre} not drawn` };
@@ -216,17 +223,23 @@ async function testBackend(name, flags) {
     // that instead (and gives the canvas the keys).
     await page.bringToFront();
     await page.mouse.click(drawn.view.x + drawn.lamp.x, drawn.view.y + drawn.lamp.y);
-    const { view, native, cube } = drawn;
-    const nativeCentre = at(native, cube.x, cube.y);
+    let phong_last = null;
     const phong = await poll('the cube was not lit, or stayed selected', FRAME_TIMEOUT_MS,
                              async () => {
       const img = await shot();
-      const centre = at(img, view.x + cube.x, view.y + cube.y);
+      const g = geometry(img);
+      if (!g) return { ok: false, img, why: 'the view is gone' };
+      const nativeCentre = at(g.native, g.cube.x, g.cube.y);
+      const centre = at(img, g.view.x + g.cube.x, g.view.y + g.cube.y);
       const lit = centre.some((v, i) => v > background[i] + 30);
       const asNative = near(centre, nativeCentre, 24);
-      return { ok: lit && asNative, img, centre,
+      // Still: the same view twice in a row (the plot's panel has settled).
+      const still = phong_last && JSON.stringify(phong_last) === JSON.stringify(g.view);
+      phong_last = g.view;
+      return { ok: lit && asNative && still, img, centre, nativeCentre, ...g,
                why: `cube centre ${centre}, natively ${nativeCentre}` };
     });
+    const { view, native, cube, nativeCentre } = phong;
     fs.writeFileSync(path.join(outDir, `${name}-phong.png`), PNG.sync.write(phong.img));
     // The view's corners but the top left (the first-steps hint sits there): the background.
     for (const [x, y] of [[view.w - 4, 4], [4, view.h - 4], [view.w - 4, view.h - 4]]) {
