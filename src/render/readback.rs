@@ -131,9 +131,8 @@ fn read_bytes(
     device
         .poll(wgpu::PollType::wait_indefinitely())
         .map_err(|e| RenderError::Readback(e.to_string()))?;
-    receiver
-        .recv()
-        .map_err(|e| RenderError::Readback(e.to_string()))?
+    crate::platform::gpu::answer(&receiver)
+        .map_err(RenderError::Readback)?
         .map_err(|e| RenderError::Readback(e.to_string()))?;
 
     let data = slice

@@ -1,5 +1,10 @@
 //! Threads, natively: as many workers as the machine has cores.
 
+/// Waits a little between polls of the GPU.
+pub fn pause(duration: std::time::Duration) {
+    std::thread::sleep(duration);
+}
+
 /// Worker threads the CPU work (the traced reference, ray-cast form factors) may start; 0:
 /// none, run on the caller's thread.
 pub fn worker_threads() -> usize {

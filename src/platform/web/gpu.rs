@@ -6,6 +6,16 @@
 use std::future::Future;
 use std::task::{Context, Poll, Waker};
 
+/// What a GPU callback sent on `receiver`, if it has: WebGL2's mapping is done by the poll,
+/// WebGPU's comes later, and the page's thread cannot wait for it (blocking panics here).
+pub fn answer<T>(receiver: &std::sync::mpsc::Receiver<T>) -> Result<T, String> {
+    receiver.try_recv().map_err(|_| {
+        "the browser's WebGPU answers a read-back later, and this one does not wait for it yet \
+         (WebGL2 answers at once)"
+            .to_owned()
+    })
+}
+
 /// The validation error that `scope` caught, if its answer is ready now; a later one goes to
 /// the log (the browser's console).
 pub fn scope_error(scope: wgpu::ErrorScopeGuard) -> Option<wgpu::Error> {

@@ -107,7 +107,7 @@ impl Renderer {
             if !self.measurements.mapping_in_flight() {
                 break;
             }
-            std::thread::sleep(std::time::Duration::from_millis(1));
+            crate::platform::tasks::pause(std::time::Duration::from_millis(1));
         }
         Ok(self.measurements.drain())
     }
