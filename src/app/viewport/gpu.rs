@@ -32,6 +32,8 @@ pub struct WindowGpu {
     hemicube: std::sync::Mutex<ShaderSource>,
     /// The GPU memory a frame may take (the viewport's renderer checks the same).
     budget: GpuMemoryBudget,
+    /// The graphics API drawing ("WebGPU", "WebGL2", "Vulkan").
+    backend: &'static str,
 }
 
 impl WindowGpu {
@@ -43,6 +45,9 @@ impl WindowGpu {
             || GpuMemoryBudget::for_adapter(&render_state.adapter.get_info()),
             GpuMemoryBudget::chosen,
         );
+        // Before the resources: an error making them (a pipeline a browser's WebGL2 rejects) is
+        // then reported, not wgpu's default panic.
+        let errors = GpuErrorLog::install(&render_state.device);
         let mut resources = ViewportResources::new(render_state);
         resources.renderer.set_memory_budget(budget);
         render_state
@@ -56,15 +61,16 @@ impl WindowGpu {
             .features()
             .contains(wgpu::Features::TIMESTAMP_QUERY);
         Self {
-            errors: GpuErrorLog::install(&render_state.device),
+            errors,
             render_state: render_state.clone(),
             shadow_map_images: Default::default(),
             hemicube: std::sync::Mutex::new(embedded_source(Module::Hemicube)),
             budget,
+            backend: crate::render::backend_label(&render_state.adapter.get_info()),
             timing_note: if timestamps {
                 format!("not measured yet on {adapter}")
             } else {
-                format!("not supported by {adapter}")
+                crate::platform::host::no_gpu_timing(&adapter)
             },
         }
     }
@@ -100,6 +106,11 @@ impl WindowGpu {
     /// The largest texture side the device allows: the viewport's and "Save image"'s limit.
     pub fn max_texture_side(&self) -> u32 {
         self.render_state.device.limits().max_texture_dimension_2d
+    }
+
+    /// The graphics API drawing, as [`crate::render::backend_label`] names it.
+    pub fn backend(&self) -> &'static str {
+        self.backend
     }
 
     pub fn timing_note(&self) -> &str {
