@@ -69,20 +69,25 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
     let first = render(&mut renderer);
     let created = renderer.resources_created();
 
-    // A syntax error on line 5 of Phong's lobe: every model with that lobe fails, at that line.
+    // A syntax error on the first line of Phong's lobe's body: every model with that lobe
+    // fails, at that line.
     let phong = dir.join(PHONG_LOBE);
     let good = std::fs::read_to_string(&phong).expect("read the lobe");
     let bad_line = "    let broken: f32 = ;";
     let mut lines: Vec<&str> = good.lines().collect();
-    lines.insert(4, bad_line);
+    let body = 1 + lines
+        .iter()
+        .position(|l| l.starts_with("fn specular_lobe"))
+        .expect("the lobe's function");
+    lines.insert(body, bad_line);
     std::fs::write(&phong, lines.join("\n")).expect("write the broken file");
-    let column = bad_line.find(';').expect("a semicolon") + 1;
+    let (line, column) = (body + 1, bad_line.find(';').expect("a semicolon") + 1);
 
     let report = renderer.reload_shader_files(&set, &files(&[PHONG_LOBE]));
     assert!(report.reloaded.is_empty(), "{report:?}");
     let failed: Vec<&str> = report.errors.iter().map(|(pass, _)| *pass).collect();
     assert_eq!(failed, PHONG_LOBE_USERS, "{report:?}");
-    let at = format!("{PHONG_LOBE}:5:{column}: ");
+    let at = format!("{PHONG_LOBE}:{line}:{column}: ");
     for (_, message) in &report.errors {
         assert!(message.contains(&at), "'{message}' does not say {at}");
         assert!(
@@ -239,13 +244,19 @@ fn a_features_shader_is_live_too() {
 
     let blur = dir.join("ambient_occlusion/blur.wgsl");
     let text = std::fs::read_to_string(&blur).expect("read the blur");
-    let edited = text.replace(
+    // Both blurs' results: the square one (full resolution) and the separable one's (half, the
+    // default), which keeps its depth for the lit pass's depth-aware read.
+    let square = text.replace(
         "return vec4<f32>(select(own, sum / weight, weight > 0.0));",
         "return vec4<f32>(0.0);",
     );
-    assert_ne!(
-        edited, text,
-        "blur.wgsl's last line changed: update this test"
+    let edited = square.replace(
+        "return vec4<f32>(select(own, sum / weight, weight > 0.0), centre.w, 0.0, 0.0);",
+        "return vec4<f32>(0.0, centre.w, 0.0, 0.0);",
+    );
+    assert!(
+        square != text && edited != square,
+        "blur.wgsl's result lines changed: update this test"
     );
     std::fs::write(&blur, edited).expect("write the blur");
     let pipelines = renderer.resources_created().pipelines;
