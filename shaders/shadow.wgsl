@@ -36,6 +36,9 @@ struct Shadows {
 // Linear: a tap is the bilinear weighting of its 2×2 texels' comparisons. Nearest: one texel's.
 @group(2) @binding(2) var shadow_filtered: sampler_comparison;
 @group(2) @binding(3) var shadow_nearest: sampler_comparison;
+// Per SHADOW_TILE² tile of each layer, the least (r) and greatest (g) stored depth within
+// SHADOW_REACH texels of the tile (shadow_bounds.wgsl): the soft kernels' early-out.
+@group(2) @binding(4) var shadow_bounds: texture_2d_array<f32>;
 
 // The cube face (+X −X +Y −Y +Z −Z) whose view sees direction d: its longest axis.
 // `cube_face` in src/scene/light_view.rs.
@@ -185,18 +188,30 @@ fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>
     let reference = depth - (shadows.constant_bias + shadows.slope_bias * tan_theta);
     // Texture rows go down, NDC y goes up.
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
-    switch shadows.kernel {
-        case PCF_HARD: {
-            return shadow_hard(uv, layer, reference);
-        }
-        case PCF_BOX3: {
-            return shadow_castano3(uv, layer, reference);
-        }
-        case PCF_BOX5: {
-            return shadow_castano5(uv, layer, reference);
-        }
-        default: {
-            return shadow_poisson(uv, layer, reference);
+    if shadows.kernel == PCF_HARD {
+        return shadow_hard(uv, layer, reference);
+    }
+    // Every soft kernel weighs only texels within SHADOW_REACH of floor(uv / texel), all inside
+    // its tile's bounds: at or below the least depth every comparison passes (V = 1 exactly),
+    // above the greatest every one fails (V = 0); only the rest (penumbrae) run the kernel.
+    // On llvmpipe the taps then run only for the 8-fragment groups that hold such a fragment:
+    // code under a condition false for all of a group's lanes is skipped (docs/performance.md,
+    // "PCF early-out").
+    let tile = min(vec2<u32>(uv / shadows.texel_size) / SHADOW_TILE, textureDimensions(shadow_bounds) - vec2<u32>(1u));
+    let bounds = textureLoad(shadow_bounds, tile, layer, 0).xy;
+    var visibility = select(0.0, 1.0, reference <= bounds.x);
+    if reference > bounds.x && reference <= bounds.y {
+        switch shadows.kernel {
+            case PCF_BOX3: {
+                visibility = shadow_castano3(uv, layer, reference);
+            }
+            case PCF_BOX5: {
+                visibility = shadow_castano5(uv, layer, reference);
+            }
+            default: {
+                visibility = shadow_poisson(uv, layer, reference);
+            }
         }
     }
+    return visibility;
 }

@@ -46,6 +46,15 @@ pub const POISSON_DISC: [[f32; 2]; 16] = [
 /// The Poisson disc's radius in texels.
 pub const POISSON_RADIUS: f32 = 2.5;
 
+/// How far from its lookup's texel (`floor(at)`) any soft kernel reads, per axis, in texels:
+/// 5×5 reaches floor(at ∓ 2.5), Poisson's taps at most 2.49 texels out, each over a unit
+/// square. The PCF early-out's bounds cover this reach, so they hold every texel a kernel weighs.
+pub const KERNEL_REACH: u32 = 3;
+
+/// The side, in texels, of the tiles over which the PCF early-out keeps depth bounds (each
+/// tile's bounds span it grown by [`KERNEL_REACH`] on every side; render/shadow/bounds.rs).
+pub const BOUNDS_TILE: u32 = 4;
+
 /// 3×3's f: its value on each unit step, the middle one centred on the lookup.
 pub const TENT_3: [f32; 3] = [1.0 / 4.0, 2.0 / 4.0, 1.0 / 4.0];
 /// 5×5's f.

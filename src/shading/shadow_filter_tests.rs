@@ -192,3 +192,26 @@ fn texels_beyond_the_map_are_its_edge() {
         assert!((right - 1.0).abs() < 1e-5, "{kernel:?}: {right}");
     }
 }
+
+#[test]
+fn every_kernel_weighs_only_texels_within_its_reach() {
+    // The PCF early-out trusts bounds over ±KERNEL_REACH texels about floor(at): a kernel that
+    // weighed a texel beyond them could be decided wrongly. Lookups at many subtexel places,
+    // the texel's edges and their float neighbours included.
+    let reach = KERNEL_REACH as i32;
+    let mut places: Vec<f32> = (0..64).map(|k| 10.0 + k as f32 / 64.0).collect();
+    places.extend([10.0, f32::from_bits(11.0f32.to_bits() - 1), 10.5, 10.999]);
+    for kernel in KERNELS {
+        for &x in &places {
+            for &y in &places {
+                let home = [x.floor() as i32, y.floor() as i32];
+                for [i, j] in texel_weights(kernel, [x, y]).into_keys() {
+                    assert!(
+                        (i - home[0]).abs() <= reach && (j - home[1]).abs() <= reach,
+                        "{kernel:?} at ({x}, {y}) weighs texel ({i}, {j}), beyond ±{reach} of {home:?}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -377,7 +377,11 @@ fn steady_frames_and_bias_or_kernel_changes_create_nothing() {
         .render(&scene, ShadingModel::Phong, &target)
         .expect("render");
     let resized = renderer.resources_created();
-    assert_eq!(resized.textures, created.textures + 1, "one new map array");
+    assert_eq!(
+        resized.textures,
+        created.textures + 2,
+        "one new map array and its early-out bounds"
+    );
     renderer
         .render(&scene, ShadingModel::Phong, &target)
         .expect("render");

@@ -6,7 +6,8 @@
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), the
 //! shadow-map preview pass, and the PCF kernels against their CPU reference.
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), SSAO at
-//! half resolution against full, and the shadow-map preview pass.
+//! half resolution against full, and the shadow-map preview pass; the PCF early-out against the
+//! CPU reference where it decides and where it does not (`pcf_early_out`).
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -14,6 +15,7 @@ mod common;
 mod fixtures;
 mod gpu_shadows;
 mod gpu_ssao;
+mod pcf_early_out;
 mod pcf_filter;
 mod shadow_agreement;
 mod shadow_cache;

@@ -20,14 +20,14 @@ use shadelab::scene::{
 use shadelab::shading::ShadingModel;
 use shadelab::shading::shadow_filter;
 
-const WIDTH: u32 = 320;
-const HEIGHT: u32 = 240;
-const RESOLUTION: u32 = 256;
-const CONSTANT_BIAS: f32 = 0.01;
+pub(crate) const WIDTH: u32 = 320;
+pub(crate) const HEIGHT: u32 = 240;
+pub(crate) const RESOLUTION: u32 = 256;
+pub(crate) const CONSTANT_BIAS: f32 = 0.01;
 /// The GPU's 8-bit output and its filter's subtexel precision.
-const TOLERANCE: f32 = 2.0 / 255.0;
+pub(crate) const TOLERANCE: f32 = 2.0 / 255.0;
 
-fn lights() -> [Light; 3] {
+pub(crate) fn lights() -> [Light; 3] {
     [
         Light {
             kind: LightKind::Directional,
@@ -53,7 +53,7 @@ fn lights() -> [Light; 3] {
 /// The floor (8×8 at y = 0), the plane at y = 2.5 turned 20° about y (its edge crosses the
 /// map's texels at every slant), lit by `light`; the camera at y = 2 looking down sees only
 /// the floor.
-fn scene(light: Light, kernel: PcfKernel) -> Scene {
+pub(crate) fn scene(light: Light, kernel: PcfKernel) -> Scene {
     let mut camera = Camera {
         position: Vec3::new(0.0, 2.0, 3.5),
         fov_y: 45.0,
@@ -104,7 +104,7 @@ fn scene(light: Light, kernel: PcfKernel) -> Scene {
 }
 
 /// Per pixel, the floor point its centre sees, if it sees the floor.
-fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
+pub(crate) fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
     let mut points = Vec::new();
     for y in 0..HEIGHT {
         for x in 0..WIDTH {
@@ -124,7 +124,7 @@ fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
 
 /// Where p looks its visibility up, as shadow.wgsl does: the texel coordinates in `view`'s
 /// map and the biased reference depth; `None` outside the map (lit there).
-fn lookup(view: &LightView, p: Vec3) -> Option<([f32; 2], f32)> {
+pub(crate) fn lookup(view: &LightView, p: Vec3) -> Option<([f32; 2], f32)> {
     let clip = view.view_projection * p.extend(1.0);
     if clip.w <= 0.0 {
         return None;

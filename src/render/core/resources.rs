@@ -112,6 +112,14 @@ impl<'a> Creator<'a> {
         self.device.create_render_pipeline(desc)
     }
 
+    pub fn compute_pipeline(
+        &mut self,
+        desc: &wgpu::ComputePipelineDescriptor<'_>,
+    ) -> wgpu::ComputePipeline {
+        self.counts.pipelines += 1;
+        self.device.create_compute_pipeline(desc)
+    }
+
     pub fn sampler(&mut self, desc: &wgpu::SamplerDescriptor<'_>) -> wgpu::Sampler {
         self.counts.samplers += 1;
         self.device.create_sampler(desc)

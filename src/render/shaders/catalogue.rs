@@ -23,6 +23,7 @@ const WIREFRAME: &str = "wireframe.wgsl";
 const SHADOW: &str = "shadow.wgsl";
 const SHADOW_DEPTH: &str = "shadow_depth.wgsl";
 const SHADOW_PREVIEW: &str = "shadow_preview.wgsl";
+const SHADOW_BOUNDS: &str = "shadow_bounds.wgsl";
 // SSAO (render/ambient_occlusion/): the lit passes' group 3 and the AO passes.
 const AO_APPLY: &str = "ambient_occlusion.wgsl";
 const AO_SHARED: &str = "ambient_occlusion/shared.wgsl";
@@ -49,6 +50,8 @@ pub enum Module {
     ShadowDepth,
     /// One shadow-map layer as a grey image, for the window's Shadow map view.
     ShadowPreview,
+    /// Shadow maps: each tile's depth bounds, for the PCF early-out.
+    ShadowBounds,
     /// SSAO: view-space normals and linear depth.
     AoPrepass,
     /// SSAO: the occlusion estimate.
@@ -79,6 +82,7 @@ impl Module {
             Module::Wireframe,
             Module::ShadowDepth,
             Module::ShadowPreview,
+            Module::ShadowBounds,
             Module::AoPrepass,
             Module::AoSsao,
             Module::AoBlur,
@@ -98,6 +102,7 @@ impl Module {
             Module::Wireframe => "wireframe",
             Module::ShadowDepth => "shadow-depth",
             Module::ShadowPreview => "shadow-preview",
+            Module::ShadowBounds => "shadow-bounds",
             Module::AoPrepass => "ao-prepass",
             Module::AoSsao => "ao-ssao",
             Module::AoBlur => "ao-blur",
@@ -121,6 +126,7 @@ impl Module {
             Module::Wireframe => vec![COMMON, WIREFRAME],
             Module::ShadowDepth => vec![COMMON, SHADOW_DEPTH],
             Module::ShadowPreview => vec![SHADOW_PREVIEW],
+            Module::ShadowBounds => vec![SHADOW_BOUNDS],
             Module::AoPrepass => vec![COMMON, AO_SHARED, AO_PREPASS],
             Module::AoSsao => vec![AO_SHARED, AO_SSAO],
             Module::AoBlur => vec![AO_SHARED, AO_BLUR],
@@ -147,7 +153,7 @@ impl Module {
     pub fn entry_points(self) -> &'static [&'static str] {
         match self {
             Module::Wireframe => &["vs_main", "fs_main", "vs_edges", "fs_edges"],
-            Module::ShadowPreview => &["cs_main"],
+            Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
             _ => &["vs_main", "fs_main"],

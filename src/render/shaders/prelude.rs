@@ -9,6 +9,7 @@ use crate::scene::{
     TermView,
 };
 use crate::shading::lobes::TOON_SPOT_THRESHOLD;
+use crate::shading::shadow_filter::{BOUNDS_TILE, KERNEL_REACH};
 
 /// How errors and the source pane name the generated prelude.
 pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
@@ -75,6 +76,14 @@ pub fn prelude() -> String {
             "scene::PcfKernel",
         );
     }
+    line(
+        format!("const SHADOW_REACH: u32 = {KERNEL_REACH}u;"),
+        "shading::shadow_filter::KERNEL_REACH",
+    );
+    line(
+        format!("const SHADOW_TILE: u32 = {BOUNDS_TILE}u;"),
+        "shading::shadow_filter::BOUNDS_TILE",
+    );
     for projection in Projection::ALL {
         line(
             format!(

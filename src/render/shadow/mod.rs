@@ -5,6 +5,7 @@
 //! casters that meet its frustum: a still scene draws no depth pass.
 //!
 //! - [`storage`]: the map array, its views and the group 2 bind group;
+//! - [`bounds`]: each layer's tile depth bounds, the PCF early-out's, computed when it is drawn;
 //! - [`depth_pass`]: the depth pipelines, one per cull mode, built when first needed;
 //! - [`cache`]: each layer's key, and which layers hold what the frame needs;
 //! - [`culling`]: the casters that meet a layer's frustum;
@@ -18,6 +19,7 @@
 //! the layer count changes (in prepare), a depth pipeline the first time its cull mode is used;
 //! bias and kernel are uniforms.
 
+mod bounds;
 mod cache;
 mod culling;
 mod depth_pass;
@@ -35,6 +37,7 @@ use super::shaders::{Module, ShaderSource};
 use super::timing::SpanRecorder;
 use crate::render::error::RenderError;
 use crate::scene::{Bounds, Light, LightView, Scene, ShadowCull, ShadowTechnique, light_views};
+use bounds::BoundsPipeline;
 use cache::LayerCache;
 use depth_pass::DepthPipelines;
 use storage::MapStorage;
@@ -107,6 +110,7 @@ pub(crate) struct Shadows {
     dummy: MapStorage,
     maps: Option<MapStorage>,
     depth: DepthPipelines,
+    bounds: BoundsPipeline,
     uniforms: Box<ShadowUniforms>,
     /// Reused every frame.
     layer_bytes: Vec<u8>,
@@ -147,9 +151,10 @@ impl Shadows {
         });
         let sampler = storage::comparison_sampler(creator);
         let layout = storage::bind_group_layout(creator);
+        let bounds = BoundsPipeline::new(creator);
         // A 1×1 map always fits the device.
         #[allow(clippy::expect_used)]
-        let dummy = MapStorage::new(creator, &layout, &uniform_buffer, &sampler, 1, 1)
+        let dummy = MapStorage::new(creator, &layout, &uniform_buffer, &sampler, &bounds, 1, 1)
             .expect("a 1×1 map fits every device");
         Self {
             layout,
@@ -160,6 +165,7 @@ impl Shadows {
             dummy,
             maps: None,
             depth,
+            bounds,
             uniforms: Box::new(ShadowUniforms::off()),
             layer_bytes: Vec::with_capacity(LAYER_SLOT_SIZE as usize * MAX_SHADOW_LAYERS),
             lights: Vec::new(),
@@ -237,6 +243,7 @@ impl Shadows {
         }
         self.ensure_maps(creator, settings.resolution, next_layer.max(1))?;
         self.depth.ensure(creator, settings.cull);
+        self.bounds.ensure(creator);
         self.cull = settings.cull;
 
         // Every layer's uniforms are written (a few kilobytes), each at its layer's slot; only
@@ -298,6 +305,7 @@ impl Shadows {
             &self.layout,
             &self.uniform_buffer,
             &self.sampler,
+            &self.bounds,
             resolution,
             layers,
         )?;
@@ -387,6 +395,14 @@ impl Shadows {
             drop(render_pass);
             self.cache.mark_drawn(pass.layer, pass.key);
         }
+        // The early-out's bounds of every layer drawn above, read by this frame's scene pass.
+        // Untimed: a compute pass has no render-pass timestamps, and the shadow span counts
+        // depth passes; its cost shows in the frame's wall and CPU time.
+        if let Some(maps) = self.maps.as_ref().filter(|_| self.active) {
+            let layers = self.depth_passes().iter().map(|p| p.layer);
+            self.bounds
+                .encode(encoder, &maps.bounds_group, maps.resolution, layers);
+        }
     }
 
     /// The maps as this frame reads them (each layer drawn by this frame or an earlier one with
@@ -423,7 +439,7 @@ impl Feature for Shadows {
     }
 
     fn modules(&self) -> &'static [Module] {
-        &[Module::ShadowDepth]
+        &[Module::ShadowDepth, Module::ShadowBounds]
     }
 
     fn scene_layout(&self) -> Option<(SceneGroup, &wgpu::BindGroupLayout)> {
@@ -456,10 +472,14 @@ impl Feature for Shadows {
     fn rebuild(
         &mut self,
         creator: &mut Creator<'_>,
-        _module: Module,
+        module: Module,
         source: &ShaderSource,
     ) -> Result<(), String> {
-        self.depth.rebuild(creator, source);
+        if module == Module::ShadowBounds {
+            self.bounds.rebuild(creator, source);
+        } else {
+            self.depth.rebuild(creator, source);
+        }
         // Drawn by the old shader: drawn again with the new one.
         self.cache.forget();
         Ok(())

@@ -1,8 +1,10 @@
 //! Where the maps live: one Depth32Float 2D-array texture (a layer per directional or spot
 //! light, six per point light), a view of each layer to draw into, a view of the whole array
-//! to sample, and the lit pipelines' group 2 bind group that holds it. Made when shadows are
+//! to sample, the PCF early-out's bounds ([`super::bounds`]), and the lit pipelines' group 2
+//! bind group that holds them. Made when shadows are
 //! switched on or the resolution or layer count changes, never per frame.
 
+use super::bounds::{self, BoundsPipeline};
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{sampler_entry, uniform_entry};
 use crate::render::error::RenderError;
@@ -10,7 +12,9 @@ use crate::render::error::RenderError;
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// The shadow maps' scene-pass group (2): the shadow uniforms, the map array and the two
-/// comparison samplers ([`ComparisonSamplers`]: 2 filtered, 3 nearest). Read in the vertex stage too (per-vertex models shade their vertices there).
+/// comparison samplers ([`ComparisonSamplers`]: 2 filtered, 3 nearest) and the maps' depth
+/// bounds (4, loaded). Read in the vertex stage too (per-vertex models shade their vertices
+/// there).
 pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
     let stages = wgpu::ShaderStages::VERTEX_FRAGMENT;
     creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -29,6 +33,16 @@ pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLay
             },
             sampler_entry(2, stages, wgpu::SamplerBindingType::Comparison),
             sampler_entry(3, stages, wgpu::SamplerBindingType::Comparison),
+            wgpu::BindGroupLayoutEntry {
+                binding: 4,
+                visibility: stages,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2Array,
+                    multisampled: false,
+                },
+                count: None,
+            },
         ],
     })
 }
@@ -80,6 +94,12 @@ pub(crate) struct MapStorage {
     /// One per layer, as a depth pass draws into it.
     pub layer_views: Vec<wgpu::TextureView>,
     pub bind_group: wgpu::BindGroup,
+    /// Each layer's tiles' depth bounds, for the PCF early-out; held here, read through the
+    /// groups' views.
+    #[allow(dead_code)]
+    pub bounds: wgpu::Texture,
+    /// The compute pass's group that fills `bounds` from the maps.
+    pub bounds_group: wgpu::BindGroup,
     pub resolution: u32,
     pub layers: u32,
 }
@@ -91,6 +111,7 @@ impl MapStorage {
         layout: &wgpu::BindGroupLayout,
         uniforms: &wgpu::Buffer,
         samplers: &ComparisonSamplers,
+        bounds_pipeline: &BoundsPipeline,
         resolution: u32,
         layers: u32,
     ) -> Result<Self, RenderError> {
@@ -140,6 +161,8 @@ impl MapStorage {
                 })
             })
             .collect();
+        let (bounds, bounds_view) = bounds::texture(creator, resolution, layers);
+        let bounds_group = bounds::bind_group(creator, bounds_pipeline, &array_view, &bounds_view);
         let bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Shadows::bind_group"),
             layout,
@@ -160,6 +183,10 @@ impl MapStorage {
                     binding: 3,
                     resource: wgpu::BindingResource::Sampler(&samplers.nearest),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: wgpu::BindingResource::TextureView(&bounds_view),
+                },
             ],
         });
         Ok(Self {
@@ -167,6 +194,8 @@ impl MapStorage {
             array_view,
             layer_views,
             bind_group,
+            bounds,
+            bounds_group,
             resolution,
             layers,
         })
