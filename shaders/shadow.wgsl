@@ -1,7 +1,7 @@
 // Shadow maps as the lit pass reads them (src/render/shadow/): group 2. After common.wgsl,
 // before lighting.wgsl, whose `add_light` scales each light's diffuse and specular (never its
 // ambient) by `shadow_visibility`. The bias rule is ShadowSettings' in src/scene/shadows.rs:
-// lit ⇔ depth − (constant_bias + slope_bias · min(tan θ, 10)) ≤ stored depth.
+// lit ⇔ depth − (constant_bias + slope_bias · pcf_slope_scale(kernel) · min(tan θ, 10)) ≤ stored.
 
 // One active light's part of the maps. 32 bytes, `ShadowLightUniform` in Rust.
 struct ShadowLight {
@@ -155,6 +155,27 @@ fn shadow_poisson(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
     return sum / 16.0;
 }
 
+// How much more slope bias a kernel needs than hard: 1 + 2h for a kernel of half-width h texels,
+// whose weighted texels' centres lie up to h + ½ away against hard's ½, so a lit plane passes
+// all of them (`slope_scale` in src/shading/shadow_filter.rs, which derives it). 3×3: h = 1.5;
+// 5×5: 2.5; Poisson: POISSON_RADIUS × 0.99706507 (its farthest tap per axis) + ½.
+fn pcf_slope_scale(kernel: u32) -> f32 {
+    switch kernel {
+        case PCF_HARD: {
+            return 1.0;
+        }
+        case PCF_BOX3: {
+            return 4.0;
+        }
+        case PCF_BOX5: {
+            return 6.0;
+        }
+        default: {
+            return 2.0 + 2.0 * POISSON_RADIUS * 0.99706507;
+        }
+    }
+}
+
 // Light i's visibility V ∈ [0, 1] at p (normal n, unit L towards the light l): 1 where shadows
 // are off, the light does not cast or the object does not receive; 0 where N·L ≤ 0 (attached
 // shadow); else the kernel's weighting of the biased comparisons. A point outside the light's
@@ -185,7 +206,8 @@ fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>
         depth = distance(p, eye_far.xyz) / eye_far.w;
     }
     let tan_theta = min(sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta, 10.0);
-    let reference = depth - (shadows.constant_bias + shadows.slope_bias * tan_theta);
+    let slope_bias = shadows.slope_bias * pcf_slope_scale(shadows.kernel);
+    let reference = depth - (shadows.constant_bias + slope_bias * tan_theta);
     // Texture rows go down, NDC y goes up.
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
     if shadows.kernel == PCF_HARD {

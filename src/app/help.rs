@@ -99,7 +99,9 @@ pub const SHADOWS_HELP: &str = "Shadow maps: each light that casts shadows rende
 depth from where it stands, and a point is in shadow where something nearer the light is stored. \
 The bias sliders decide how much nearer: too little bias gives shadow acne (a lit surface \
 shadows itself in stripes), too much gives peter-panning (shadows come loose from their \
-casters). Culling front faces in the depth pass removes acne on lit sides but leaks light where \
+casters). The soft kernels (3×3, 5×5, Poisson) compare texels farther from the point than \
+hard's one, so they scale the slope bias by how far they reach (×4, ×6, about ×7) and a lit slope \
+stays lit under every kernel. Culling front faces in the depth pass removes acne on lit sides but leaks light where \
 objects touch. \"show shadow map\" (Shadows section) shows the selected light's map; its frustum is drawn \
 in the view. The \"shadow\" term view shows the shadow factor alone.";
 

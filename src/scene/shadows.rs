@@ -167,7 +167,9 @@ impl ShadowCull {
 /// ```
 ///
 /// The comparison is `lit = depth_from_light − bias ≤ stored depth`, with `bias =
-/// constant_bias + slope_bias · tan θ` (θ the angle between N and L, tan θ clamped to 10), in
+/// constant_bias + slope_bias · k · tan θ` (θ the angle between N and L, tan θ clamped to 10; k
+/// the kernel's reach, 1 for hard, 4 to 7 for the soft kernels, `shading::shadow_filter::
+/// slope_scale`, whose far taps would otherwise fail on a lit slope), in
 /// the map's linear depth: the distance from the light over its far distance for spot and point
 /// lights, the depth across the fitted box for a directional one (`scene::LightView`), so one
 /// bias means the same everywhere in a map. Too little bias

@@ -55,6 +55,47 @@ pub const KERNEL_REACH: u32 = 3;
 /// tile's bounds span it grown by [`KERNEL_REACH`] on every side; render/shadow/bounds.rs).
 pub const BOUNDS_TILE: u32 = 4;
 
+/// How much more slope bias a kernel needs than hard, so that a lit plane passes every
+/// comparison the kernel weighs (`pcf_slope_scale` in shaders/shadow.wgsl; the bias rule in
+/// [`reference_depth`]). A plane's stored depth differs from the lookup's by its slope times the
+/// distance to the texel's centre, where the map was drawn. Hard compares the texel under the
+/// lookup, whose centre is at most ½ texel away per axis, and the scene's slope bias is tuned
+/// for that; a kernel of half-width h (its F is 0 beyond h per axis) weighs every texel its
+/// support touches, whose centres lie up to h + ½ away: (h + ½)/½ = 1 + 2h times as far. So
+/// 3×3 (h = 1.5) needs ×4, 5×5 (h = 2.5) ×6 and Poisson (h = 2.5 × 0.997 + ½, its farthest tap
+/// per axis and the tap's unit square) ×6.985. Without it the soft kernels' far taps fail on
+/// sloped lit surfaces: rings of V < 1 (acne) that hard does not show.
+pub fn slope_scale(kernel: PcfKernel) -> f32 {
+    let half_width = match kernel {
+        PcfKernel::Hard => 0.0,
+        PcfKernel::Box3 => TENT_3.len() as f32 / 2.0,
+        PcfKernel::Box5 => TENT_5.len() as f32 / 2.0,
+        PcfKernel::Poisson => {
+            let farthest = POISSON_DISC
+                .iter()
+                .map(|[x, y]| x.abs().max(y.abs()))
+                .fold(0.0, f32::max);
+            POISSON_RADIUS * farthest + BOX_1.len() as f32 / 2.0
+        }
+    };
+    1.0 + 2.0 * half_width
+}
+
+/// The biased reference depth a lookup compares (lit ⇔ reference ≤ stored): `depth` (the
+/// receiver's, in the map's linear depth) less constant_bias + slope_bias · `slope_scale` ·
+/// min(tan θ, 10), θ the angle between the surface normal and the direction to the light
+/// (`cos_theta` > 0). ShadowSettings' rule (src/scene/shadows.rs) with the kernel's scale.
+pub fn reference_depth(
+    kernel: PcfKernel,
+    constant_bias: f32,
+    slope_bias: f32,
+    depth: f32,
+    cos_theta: f32,
+) -> f32 {
+    let tan_theta = ((1.0 - cos_theta * cos_theta).max(0.0).sqrt() / cos_theta).min(10.0);
+    depth - (constant_bias + slope_bias * slope_scale(kernel) * tan_theta)
+}
+
 /// 3×3's f: its value on each unit step, the middle one centred on the lookup.
 pub const TENT_3: [f32; 3] = [1.0 / 4.0, 2.0 / 4.0, 1.0 / 4.0];
 /// 5×5's f.

@@ -215,3 +215,43 @@ fn every_kernel_weighs_only_texels_within_its_reach() {
         }
     }
 }
+
+/// `slope_scale`'s derivation, checked on the weights themselves: every texel a kernel weighs
+/// has its centre within slope_scale/2 texels of the lookup per axis (hard: ½), and somewhere
+/// one comes within 0.02 of that, so the scale is no larger than it needs to be.
+#[test]
+fn the_slope_scale_covers_every_weighted_texel_centre() {
+    let steps: Vec<f32> = (0..100).map(|k| k as f32 / 100.0 + 0.005).collect();
+    for kernel in KERNELS {
+        let limit = slope_scale(kernel) / 2.0;
+        let mut farthest = 0.0f32;
+        for &sx in &steps {
+            for &sy in &steps {
+                let at = [20.0 + sx, 31.0 + sy];
+                for [i, j] in texel_weights(kernel, at).into_keys() {
+                    let dx = (i as f32 + 0.5 - at[0]).abs();
+                    let dy = (j as f32 + 0.5 - at[1]).abs();
+                    farthest = farthest.max(dx.max(dy));
+                }
+            }
+        }
+        assert!(
+            farthest <= limit + 1e-4 && farthest > limit - 0.02,
+            "{kernel:?}: texel centres reach {farthest}, the scale allows {limit}"
+        );
+    }
+    assert_eq!(slope_scale(PcfKernel::Hard), 1.0);
+}
+
+#[test]
+fn the_reference_depth_scales_only_the_slope_term() {
+    // θ = 45°: tan θ = 1.
+    let cos = std::f32::consts::FRAC_1_SQRT_2;
+    let hard = reference_depth(PcfKernel::Hard, 0.002, 0.001, 0.5, cos);
+    let box5 = reference_depth(PcfKernel::Box5, 0.002, 0.001, 0.5, cos);
+    assert!((hard - (0.5 - 0.003)).abs() < 1e-6, "{hard}");
+    assert!((box5 - (0.5 - 0.008)).abs() < 1e-6, "{box5}");
+    // Grazing: tan θ stops at 10.
+    let grazing = reference_depth(PcfKernel::Box3, 0.0, 0.001, 0.5, 1e-4);
+    assert!((grazing - (0.5 - 0.04)).abs() < 1e-6, "{grazing}");
+}

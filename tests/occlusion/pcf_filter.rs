@@ -24,6 +24,11 @@ pub(crate) const WIDTH: u32 = 320;
 pub(crate) const HEIGHT: u32 = 240;
 pub(crate) const RESOLUTION: u32 = 256;
 pub(crate) const CONSTANT_BIAS: f32 = 0.01;
+/// Runs the kernel-scaled slope term through both sides; small beside the constant bias even
+/// times Poisson's scale at the floor's steepest tan θ (about 1.2), so the floor's own
+/// comparisons stay clear and the ramps stay the occluder's (shadow_agreement checks the scale's
+/// effect, V = 1 on lit slopes; the unit tests its derivation).
+pub(crate) const SLOPE_BIAS: f32 = 0.001;
 /// The GPU's 8-bit output and its filter's subtexel precision.
 pub(crate) const TOLERANCE: f32 = 2.0 / 255.0;
 
@@ -96,7 +101,7 @@ pub(crate) fn scene(light: Light, kernel: PcfKernel) -> Scene {
     shadows.technique = ShadowTechnique::Map;
     shadows.resolution = RESOLUTION;
     shadows.constant_bias = CONSTANT_BIAS;
-    shadows.slope_bias = 0.0;
+    shadows.slope_bias = SLOPE_BIAS;
     shadows.kernel = kernel;
     // Both faces of the occluder reach the map.
     shadows.cull = ShadowCull::None;
@@ -122,9 +127,15 @@ pub(crate) fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
     points
 }
 
-/// Where p looks its visibility up, as shadow.wgsl does: the texel coordinates in `view`'s
-/// map and the biased reference depth; `None` outside the map (lit there).
-pub(crate) fn lookup(view: &LightView, p: Vec3) -> Option<([f32; 2], f32)> {
+/// Where the floor's point p looks its visibility up, as shadow.wgsl does: the texel
+/// coordinates in `view`'s map and the reference depth biased by the CPU reference's rule for
+/// `kernel`; `None` outside the map (lit there).
+pub(crate) fn lookup(
+    view: &LightView,
+    light: &Light,
+    kernel: PcfKernel,
+    p: Vec3,
+) -> Option<([f32; 2], f32)> {
     let clip = view.view_projection * p.extend(1.0);
     if clip.w <= 0.0 {
         return None;
@@ -139,8 +150,15 @@ pub(crate) fn lookup(view: &LightView, p: Vec3) -> Option<([f32; 2], f32)> {
     };
     let uv = [ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5];
     let at = [uv[0] * RESOLUTION as f32, uv[1] * RESOLUTION as f32];
-    // The floor's normal is +y and faces every light here: slope bias 0, so the bias is constant.
-    Some((at, depth - CONSTANT_BIAS))
+    // The floor's normal is +y and faces every light here.
+    let to_light = match light.kind {
+        LightKind::Directional => -light.direction,
+        _ => light.position - p,
+    };
+    let cos_theta = to_light.normalize().y;
+    let reference =
+        shadow_filter::reference_depth(kernel, CONSTANT_BIAS, SLOPE_BIAS, depth, cos_theta);
+    Some((at, reference))
 }
 
 /// What one kernel and light gave: pixels compared, beyond the tolerance, on the ramp.
@@ -185,7 +203,7 @@ fn compare(renderer: &mut Renderer, light: &Light, kernel: PcfKernel) -> Outcome
         } else {
             0
         };
-        let expected = match lookup(&views[face], p) {
+        let expected = match lookup(&views[face], light, kernel, p) {
             None => 1.0,
             Some((at, reference)) => {
                 let depths = &maps[face];

@@ -1,11 +1,14 @@
-//! Shadow maps against the ray-traced reference on assets/scenes/shadows.ron: with the hard
-//! (1-tap) kernel and the scene's bias, the GPU's lit/shadowed decision for each light (alone,
-//! in the shadow term view) agrees with the CPU reference's shadow rays on at least 99.5 % of
-//! the covered pixels, leaving out a 2-pixel band around the reference's shadow edges (where a
-//! texel's footprint or the rasteriser's coverage can tip a pixel either way). The reference
-//! shares no code with the GPU: it casts a ray from each pixel's surface point to the light
-//! through a BVH of the scene's triangles.
-
+//! Shadow maps against the ray-traced reference on assets/scenes/shadows.ron: with each kernel
+//! (hard, and the soft ones with V > ½ as lit) and the scene's bias, the GPU's lit/shadowed
+//! decision for each light (alone, in the shadow term view) agrees with the CPU reference's
+//! shadow rays on at least 99.5 % of the covered pixels, leaving out a 2-pixel band around the
+//! reference's shadow edges (where a texel's footprint or the rasteriser's coverage can tip a
+//! pixel either way). And a pixel the reference calls lit is exactly V = 1 under every kernel
+//! but for a few where a soft penumbra is wider than the band: the slope bias scaled by the
+//! kernel's reach (`shadow_filter::slope_scale`) keeps a lit surface's far taps lit; unscaled,
+//! 3–100 % of the lit pixels showed acne rings with the soft kernels. The reference shares no
+//! code with the GPU: it casts a ray from each pixel's surface point to the light through a BVH
+//! of the scene's triangles.
 use crate::common;
 
 use shadelab::scene::{PcfKernel, Scene, ShadowTechnique, TermView, parse_scene};
@@ -67,62 +70,76 @@ fn near_an_edge(decisions: &[Option<bool>], x: i32, y: i32) -> bool {
 }
 
 #[test]
-fn shadow_maps_agree_with_traced_shadows_for_each_light_kind() {
+fn shadow_maps_agree_with_traced_shadows_for_each_light_kind_and_kernel() {
     let base = shadows_scene();
     let mut renderer = common::renderer();
     let mut report = Vec::new();
     for only in 0..base.lights.len() {
-        let scene = common::lit_by_only(&base, only);
-        let kind = scene.lights[only].kind;
-        let gpu = common::render(&mut renderer, &scene, scene.settings.model, WIDTH, HEIGHT);
-        let traced = traced_decisions(&scene);
-        let (mut compared, mut agreed, mut lit, mut shadowed) = (0u32, 0u32, 0u32, 0u32);
-        let mut disagreements = image::RgbaImage::new(WIDTH, HEIGHT);
-        for y in 0..HEIGHT as i32 {
-            for x in 0..WIDTH as i32 {
-                let Some(reference_lit) = traced[(y * WIDTH as i32 + x) as usize] else {
-                    continue;
-                };
-                if near_an_edge(&traced, x, y) {
-                    continue;
-                }
-                compared += 1;
-                let gpu_lit = gpu.get_pixel(x as u32, y as u32).0[0] > 127;
-                if gpu_lit == reference_lit {
-                    agreed += 1;
-                } else {
-                    disagreements.put_pixel(x as u32, y as u32, image::Rgba([255, 0, 0, 255]));
-                }
-                if reference_lit {
-                    lit += 1;
-                } else {
-                    shadowed += 1;
-                }
-            }
-        }
-        let share = f64::from(agreed) / f64::from(compared.max(1));
-        report.push(format!(
-            "{kind:?}: {agreed}/{compared} = {:.3} % agree ({lit} lit, {shadowed} shadowed)",
-            share * 100.0
-        ));
-        // Both decisions must be common, or the test would say nothing about shadows.
-        assert!(
-            lit > compared / 10 && shadowed > compared / 100,
-            "{kind:?}: {lit} lit and {shadowed} shadowed of {compared}: the view must show both"
-        );
-        if share < 0.995 {
-            common::save(&gpu, &format!("shadow-agreement-{kind:?}-gpu.png"));
-            let path = common::save(
-                &disagreements,
-                &format!("shadow-agreement-{kind:?}-off.png"),
-            );
-            panic!(
-                "{kind:?}: only {:.3} % of {compared} pixels agree (at least 99.5 % must); \
-                 disagreeing pixels in {}",
-                share * 100.0,
-                path.display()
-            );
+        let lit_alone = common::lit_by_only(&base, only);
+        let kind = lit_alone.lights[only].kind;
+        let traced = traced_decisions(&lit_alone);
+        for kernel in PcfKernel::ALL {
+            let mut scene = lit_alone.clone();
+            scene.settings.shadows.kernel = kernel;
+            let gpu = common::render(&mut renderer, &scene, scene.settings.model, WIDTH, HEIGHT);
+            let name = format!("{kind:?}-{}", kernel.name());
+            report.push(compare(&gpu, &traced, &name));
         }
     }
     eprintln!("{}", report.join("\n"));
+}
+
+/// The GPU's shadow view against the traced decisions: panics below 99.5 % agreement (a soft
+/// kernel's V > ½ counts as lit) and where a pixel the reference calls lit, away from its
+/// edges, is not exactly V = 1 (acne: a lit surface's own far taps failing their comparisons).
+fn compare(gpu: &image::RgbaImage, traced: &[Option<bool>], name: &str) -> String {
+    let (mut compared, mut agreed, mut lit, mut shadowed, mut lit_not_one) = (0u32, 0, 0, 0, 0);
+    let mut disagreements = image::RgbaImage::new(WIDTH, HEIGHT);
+    for y in 0..HEIGHT as i32 {
+        for x in 0..WIDTH as i32 {
+            let Some(reference_lit) = traced[(y * WIDTH as i32 + x) as usize] else {
+                continue;
+            };
+            if near_an_edge(traced, x, y) {
+                continue;
+            }
+            compared += 1;
+            let value = gpu.get_pixel(x as u32, y as u32).0[0];
+            if (value > 127) == reference_lit {
+                agreed += 1;
+            } else {
+                disagreements.put_pixel(x as u32, y as u32, image::Rgba([255, 0, 0, 255]));
+            }
+            if reference_lit {
+                lit += 1;
+                lit_not_one += u32::from(value < 255);
+            } else {
+                shadowed += 1;
+            }
+        }
+    }
+    let share = f64::from(agreed) / f64::from(compared.max(1));
+    // Both decisions must be common, or the test would say nothing about shadows.
+    assert!(
+        lit > compared / 10 && shadowed > compared / 100,
+        "{name}: {lit} lit and {shadowed} shadowed of {compared}: the view must show both"
+    );
+    // Soft penumbrae wider than the band reach a few lit pixels (at most 88 of 53,633 here);
+    // acne rings reached 10,636 to 53,565 of them.
+    let acne = lit_not_one > lit / 200;
+    if share < 0.995 || acne {
+        common::save(gpu, &format!("shadow-agreement-{name}-gpu.png"));
+        let path = common::save(&disagreements, &format!("shadow-agreement-{name}-off.png"));
+        panic!(
+            "{name}: {:.3} % of {compared} pixels agree (at least 99.5 % must), {lit_not_one} \
+             of {lit} lit pixels have V < 1 (at most 0.5 % may); disagreeing pixels in {}",
+            share * 100.0,
+            path.display()
+        );
+    }
+    format!(
+        "{name}: {agreed}/{compared} = {:.3} % agree ({lit} lit, {shadowed} shadowed); \
+         lit but V < 1: {lit_not_one}",
+        share * 100.0
+    )
 }
