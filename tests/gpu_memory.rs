@@ -18,7 +18,8 @@ fn stderr(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
-/// Six point lights casting 4096² shadow maps: 36 layers of 64 MiB, 2.25 GiB.
+/// Six point lights casting 4096² shadow maps: 36 layers of 64 MiB, each with 32 MiB of PCF
+/// bounds (2048² 2×2 tiles × 8 bytes): 36 × 96 MiB = 3.375 GiB.
 fn six_casting_point_lights() -> Scene {
     let mut scene = Scene {
         lights: (0..6)
@@ -48,10 +49,11 @@ fn assert_refused_for_shadows(output: &Output) {
     assert_eq!(output.status.code(), Some(2), "{err}");
     assert!(!err.contains("panicked"), "{err}");
     assert!(
-        err.contains("6 casting point lights × 6 faces × 4096²"),
+        err.contains("6 casting point lights × 6 faces × (4096² texels × 4 bytes"),
         "{err}"
     );
-    assert!(err.contains("2.25 GiB"), "{err}");
+    assert!(err.contains("2048² tiles × 8 bytes"), "{err}");
+    assert!(err.contains("3.38 GiB"), "{err}");
     assert!(err.contains("settings.shadows.resolution"), "{err}");
     assert!(err.contains("--gpu-memory"), "{err}");
 }
@@ -142,7 +144,7 @@ fn the_window_undoes_an_edit_over_the_budget_and_never_autosaves_it() {
     let mut harness = explorer_with(AppOptions {
         reset: true,
         data_dir: Some(data_dir.clone()),
-        // 64 MiB: the view's targets fit, one point light's 4096² cube map (384 MiB) does not.
+        // 64 MiB: the view's targets fit, one point light's 4096² cube map (6 × 96 MiB with its bounds) does not.
         gpu_memory: Some(64 << 20),
         ..AppOptions::default()
     });

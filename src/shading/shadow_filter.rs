@@ -53,7 +53,10 @@ pub const KERNEL_REACH: u32 = 3;
 
 /// The side, in texels, of the tiles over which the PCF early-out keeps depth bounds (each
 /// tile's bounds span it grown by [`KERNEL_REACH`] on every side; render/shadow/bounds.rs).
-pub const BOUNDS_TILE: u32 = 4;
+/// 2 rather than 4: on assets/scenes/shadows.ron a 4-texel tile's 10-texel span leaves 21 % of
+/// 3×3's lookups undecided, a 2-texel one's 8-texel span 3 %, for bounds of half the map's
+/// bytes instead of an eighth (docs/performance.md, "PCF early-out (issue 25)").
+pub const BOUNDS_TILE: u32 = 2;
 
 /// How much more slope bias a kernel needs than hard, so that a lit plane passes every
 /// comparison the kernel weighs (`pcf_slope_scale` in shaders/shadow.wgsl; the bias rule in

@@ -84,7 +84,7 @@ fn classify(
         } else {
             0
         };
-        let Some((at, reference)) = lookup(&views[face], &light, kernel, p) else {
+        let Some((at, reference)) = lookup(&views[face], light, kernel, p) else {
             continue;
         };
         let depths = &maps[face];

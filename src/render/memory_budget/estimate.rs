@@ -7,6 +7,10 @@ use crate::scene::{
     AoResolution, AoTechnique, FormFactorMethod, Light, LightKind, MeshKind, RadiosityView, Scene,
     ShadowTechnique,
 };
+use crate::shading::shadow_filter::BOUNDS_TILE;
+
+/// Bytes of one PCF bounds tile (render/shadow/bounds.rs: Rg32Float, least and greatest depth).
+const BOUNDS_TEXEL_BYTES: u64 = 8;
 
 /// The views a frame is drawn into.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,9 +139,11 @@ impl Part {
                 if lights.is_empty() {
                     lights.push("1 unused layer".into());
                 }
+                let tiles = r.div_ceil(u64::from(BOUNDS_TILE));
                 (
                     format!(
-                        "the shadow maps: {} × {r}² texels × 4 bytes",
+                        "the shadow maps: {} × ({r}² texels × 4 bytes + their PCF bounds, \
+                         {tiles}² tiles × {BOUNDS_TEXEL_BYTES} bytes)",
                         lights.join(" + ")
                     ),
                     "lower settings.shadows.resolution, or set casts_shadows: false on some lights",
@@ -201,7 +207,8 @@ fn targets(view: ViewPlan) -> Part {
 }
 
 /// One 32-bit depth layer per directional or spot light, six per point light, of the
-/// resolution² (as `shadow::storage` makes them).
+/// resolution², each with its PCF early-out bounds, one 8-byte texel per BOUNDS_TILE² tile (as
+/// `shadow::storage` and `shadow::bounds` make them, for every kernel).
 fn shadow_maps(scene: &Scene) -> Option<Part> {
     let settings = &scene.settings.shadows;
     if settings.technique == ShadowTechnique::Off {
@@ -217,8 +224,9 @@ fn shadow_maps(scene: &Scene) -> Option<Part> {
     }
     let layers = (6 * points + others).max(1);
     let r = u64::from(settings.resolution);
+    let tiles = r.div_ceil(u64::from(BOUNDS_TILE));
     Some(Part {
-        bytes: layers * r * r * 4,
+        bytes: layers * (r * r * 4 + tiles * tiles * BOUNDS_TEXEL_BYTES),
         of: Of::ShadowMaps {
             points,
             others,
@@ -336,34 +344,37 @@ mod tests {
     };
 
     #[test]
-    fn six_casting_point_lights_at_4096_need_36_layers_of_64_mib() {
+    fn six_casting_point_lights_at_4096_need_36_layers_of_64_mib_and_their_bounds() {
         let estimate = GpuMemoryEstimate::of(&six_point_lights(4096), VIEW);
         let needs = estimate.needs();
         let maps = needs
             .iter()
             .find(|n| n.what.starts_with("the shadow maps"))
             .expect("shadow maps counted");
-        assert_eq!(maps.bytes, 36 * 64 * MIB);
+        // Per layer 4096² × 4 bytes (64 MiB) and 2048² 2×2 tiles × 8 bytes (32 MiB) of bounds.
+        assert_eq!(BOUNDS_TILE, 2, "the figures below are for 2×2 tiles");
+        assert_eq!(maps.bytes, 36 * 96 * MIB);
         assert!(
             maps.what.contains("6 casting point lights × 6 faces"),
             "{}",
             maps.what
         );
+        assert!(maps.what.contains("2048² tiles × 8 bytes"), "{}", maps.what);
         let software = GpuMemoryBudget {
             bytes: GpuMemoryBudget::SOFTWARE_DEFAULT,
             origin: BudgetOrigin::SoftwareDefault,
         };
         let refusal = software
             .check(&estimate.needs())
-            .expect_err("2.25 GiB > 1 GiB");
+            .expect_err("3.375 GiB > 1 GiB");
         let sentence = refusal.to_string();
-        assert!(sentence.contains("2.25 GiB"), "{sentence}");
+        assert!(sentence.contains("3.38 GiB"), "{sentence}");
         assert!(
             sentence.contains("settings.shadows.resolution"),
             "{sentence}"
         );
         assert!(sentence.contains("1.00 GiB"), "{sentence}");
-        // At 1024 the same lights take 36 × 4 MiB.
+        // At 1024 the same lights take 36 × (4 + 2) MiB.
         assert!(
             software
                 .check(&GpuMemoryEstimate::of(&six_point_lights(1024), VIEW).needs())
