@@ -192,3 +192,66 @@ fn texels_beyond_the_map_are_its_edge() {
         assert!((right - 1.0).abs() < 1e-5, "{kernel:?}: {right}");
     }
 }
+
+#[test]
+fn every_kernel_weighs_only_texels_within_its_reach() {
+    // The PCF early-out trusts bounds over ±KERNEL_REACH texels about floor(at): a kernel that
+    // weighed a texel beyond them could be decided wrongly. Lookups at many subtexel places,
+    // the texel's edges and their float neighbours included.
+    let reach = KERNEL_REACH as i32;
+    let mut places: Vec<f32> = (0..64).map(|k| 10.0 + k as f32 / 64.0).collect();
+    places.extend([10.0, f32::from_bits(11.0f32.to_bits() - 1), 10.5, 10.999]);
+    for kernel in KERNELS {
+        for &x in &places {
+            for &y in &places {
+                let home = [x.floor() as i32, y.floor() as i32];
+                for [i, j] in texel_weights(kernel, [x, y]).into_keys() {
+                    assert!(
+                        (i - home[0]).abs() <= reach && (j - home[1]).abs() <= reach,
+                        "{kernel:?} at ({x}, {y}) weighs texel ({i}, {j}), beyond ±{reach} of {home:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// `slope_scale`'s derivation, checked on the weights themselves: every texel a kernel weighs
+/// has its centre within slope_scale/2 texels of the lookup per axis (hard: ½), and somewhere
+/// one comes within 0.02 of that, so the scale is no larger than it needs to be.
+#[test]
+fn the_slope_scale_covers_every_weighted_texel_centre() {
+    let steps: Vec<f32> = (0..100).map(|k| k as f32 / 100.0 + 0.005).collect();
+    for kernel in KERNELS {
+        let limit = slope_scale(kernel) / 2.0;
+        let mut farthest = 0.0f32;
+        for &sx in &steps {
+            for &sy in &steps {
+                let at = [20.0 + sx, 31.0 + sy];
+                for [i, j] in texel_weights(kernel, at).into_keys() {
+                    let dx = (i as f32 + 0.5 - at[0]).abs();
+                    let dy = (j as f32 + 0.5 - at[1]).abs();
+                    farthest = farthest.max(dx.max(dy));
+                }
+            }
+        }
+        assert!(
+            farthest <= limit + 1e-4 && farthest > limit - 0.02,
+            "{kernel:?}: texel centres reach {farthest}, the scale allows {limit}"
+        );
+    }
+    assert_eq!(slope_scale(PcfKernel::Hard), 1.0);
+}
+
+#[test]
+fn the_reference_depth_scales_only_the_slope_term() {
+    // θ = 45°: tan θ = 1.
+    let cos = std::f32::consts::FRAC_1_SQRT_2;
+    let hard = reference_depth(PcfKernel::Hard, 0.002, 0.001, 0.5, cos);
+    let box5 = reference_depth(PcfKernel::Box5, 0.002, 0.001, 0.5, cos);
+    assert!((hard - (0.5 - 0.003)).abs() < 1e-6, "{hard}");
+    assert!((box5 - (0.5 - 0.008)).abs() < 1e-6, "{box5}");
+    // Grazing: tan θ stops at 10.
+    let grazing = reference_depth(PcfKernel::Box3, 0.0, 0.001, 0.5, 1e-4);
+    assert!((grazing - (0.5 - 0.04)).abs() < 1e-6, "{grazing}");
+}
