@@ -1,7 +1,7 @@
 // Shadow maps as the lit pass reads them (src/render/shadow/): group 2. After common.wgsl,
 // before lighting.wgsl, whose `add_light` scales each light's diffuse and specular (never its
 // ambient) by `shadow_visibility`. The bias rule is ShadowSettings' in src/scene/shadows.rs:
-// lit ⇔ depth − (constant_bias + slope_bias · min(tan θ, 10)) ≤ stored depth.
+// lit ⇔ depth − (constant_bias + slope_bias · pcf_slope_scale(kernel) · min(tan θ, 10)) ≤ stored.
 
 // One active light's part of the maps. 32 bytes, `ShadowLightUniform` in Rust.
 struct ShadowLight {
@@ -36,6 +36,9 @@ struct Shadows {
 // Linear: a tap is the bilinear weighting of its 2×2 texels' comparisons. Nearest: one texel's.
 @group(2) @binding(2) var shadow_filtered: sampler_comparison;
 @group(2) @binding(3) var shadow_nearest: sampler_comparison;
+// Per SHADOW_TILE² tile of each layer, the least (r) and greatest (g) stored depth within
+// SHADOW_REACH texels of the tile (shadow_bounds.wgsl): the soft kernels' early-out.
+@group(2) @binding(4) var shadow_bounds: texture_2d_array<f32>;
 
 // The cube face (+X −X +Y −Y +Z −Z) whose view sees direction d: its longest axis.
 // `cube_face` in src/scene/light_view.rs.
@@ -154,6 +157,27 @@ fn shadow_poisson(uv: vec2<f32>, layer: u32, reference: f32) -> f32 {
     return sum / 16.0;
 }
 
+// How much more slope bias a kernel needs than hard: 1 + 2h for a kernel of half-width h texels,
+// whose weighted texels' centres lie up to h + ½ away against hard's ½, so a lit plane passes
+// all of them (`slope_scale` in src/shading/shadow_filter.rs, which derives it). 3×3: h = 1.5;
+// 5×5: 2.5; Poisson: POISSON_RADIUS × 0.99706507 (its farthest tap per axis) + ½.
+fn pcf_slope_scale(kernel: u32) -> f32 {
+    switch kernel {
+        case PCF_HARD: {
+            return 1.0;
+        }
+        case PCF_BOX3: {
+            return 4.0;
+        }
+        case PCF_BOX5: {
+            return 6.0;
+        }
+        default: {
+            return 2.0 + 2.0 * POISSON_RADIUS * 0.99706507;
+        }
+    }
+}
+
 // Light i's visibility V ∈ [0, 1] at p (normal n, unit L towards the light l): 1 where shadows
 // are off, the light does not cast or the object does not receive; 0 where N·L ≤ 0 (attached
 // shadow); else the kernel's weighting of the biased comparisons. A point outside the light's
@@ -184,21 +208,34 @@ fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>
         depth = distance(p, eye_far.xyz) / eye_far.w;
     }
     let tan_theta = min(sqrt(max(1.0 - cos_theta * cos_theta, 0.0)) / cos_theta, 10.0);
-    let reference = depth - (shadows.constant_bias + shadows.slope_bias * tan_theta);
+    let slope_bias = shadows.slope_bias * pcf_slope_scale(shadows.kernel);
+    let reference = depth - (shadows.constant_bias + slope_bias * tan_theta);
     // Texture rows go down, NDC y goes up.
     let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
-    switch shadows.kernel {
-        case PCF_HARD: {
-            return shadow_hard(uv, layer, reference);
-        }
-        case PCF_BOX3: {
-            return shadow_castano3(uv, layer, reference);
-        }
-        case PCF_BOX5: {
-            return shadow_castano5(uv, layer, reference);
-        }
-        default: {
-            return shadow_poisson(uv, layer, reference);
+    if shadows.kernel == PCF_HARD {
+        return shadow_hard(uv, layer, reference);
+    }
+    // Every soft kernel weighs only texels within SHADOW_REACH of floor(uv / texel), all inside
+    // its tile's bounds: at or below the least depth every comparison passes (V = 1 exactly),
+    // above the greatest every one fails (V = 0); only the rest (penumbrae) run the kernel.
+    // On llvmpipe the taps then run only for the 8-fragment groups that hold such a fragment:
+    // code under a condition false for all of a group's lanes is skipped (docs/performance.md,
+    // "PCF early-out").
+    let tile = min(vec2<u32>(uv / shadows.texel_size) / SHADOW_TILE, textureDimensions(shadow_bounds) - vec2<u32>(1u));
+    let bounds = textureLoad(shadow_bounds, tile, layer, 0).xy;
+    var visibility = select(0.0, 1.0, reference <= bounds.x);
+    if reference > bounds.x && reference <= bounds.y {
+        switch shadows.kernel {
+            case PCF_BOX3: {
+                visibility = shadow_castano3(uv, layer, reference);
+            }
+            case PCF_BOX5: {
+                visibility = shadow_castano5(uv, layer, reference);
+            }
+            default: {
+                visibility = shadow_poisson(uv, layer, reference);
+            }
         }
     }
+    return visibility;
 }

@@ -2,8 +2,9 @@
 //! of its two cores): GPU shadow maps and SSAO against geometry and analytic values, the CPU
 //! reference's traced shadows and AO against analytic results, maps and SSAO against the traced
 //! reference on assets/scenes/shadows.ron (and no light in the teapot's shadow there), SSAO at
-//! half resolution against full, the PCF kernels against their CPU reference, the shadow-map
-//! preview pass, and the maps and SSAO drawn only when what they read changes (`shadow_cache`,
+//! half resolution against full, the PCF kernels against their CPU reference and the PCF
+//! early-out where it decides and where it does not (`pcf_early_out`), the shadow-map preview
+//! pass, and the maps and SSAO drawn only when what they read changes (`shadow_cache`,
 //! `ssao_cache`).
 
 #[path = "../common/mod.rs"]
@@ -12,6 +13,7 @@ mod common;
 mod fixtures;
 mod gpu_shadows;
 mod gpu_ssao;
+mod pcf_early_out;
 mod pcf_filter;
 mod shadow_agreement;
 mod shadow_cache;
