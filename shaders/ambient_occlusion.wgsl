@@ -25,8 +25,6 @@ struct AoApply {
 
 @group(3) @binding(0) var ao_texture: texture_2d<f32>;
 @group(3) @binding(1) var<uniform> ao_apply: AoApply;
-// Nearest, clamped to the edge: only gathers 2×2 texels.
-@group(3) @binding(2) var ao_sampler: sampler;
 
 // A at this fragment's pixel (clamped, so the 1×1 white texture serves every pixel).
 fn ambient_occlusion(frag_coord: vec4<f32>) -> f32 {
@@ -43,16 +41,23 @@ fn ambient_occlusion(frag_coord: vec4<f32>) -> f32 {
 // The A and on-surface weight of the 2×2 AO texels whose shared corner is `corner` (in texel
 // units), `offset` (target pixels) from the fragment to the corner: a texel counts when its
 // depth is within the margin of the fragment's plane at its centre. xyzw in textureGather's
-// order: (0, 1), (1, 1), (1, 0), (0, 0).
+// order: (0, 1), (1, 1), (1, 0), (0, 0), but read by four loads: WebGL2's shading language
+// (GLSL ES 3.0) has no gather, and one load gives a texel's A and depth together.
 struct Quad {
     a: vec4<f32>,
     on: vec4<f32>,
 }
 
 fn ao_quad(corner: vec2<f32>, offset: vec2<f32>, frag_w: f32, w_slope: vec2<f32>, size: vec2<f32>) -> Quad {
-    let uv = corner / size;
-    let a = textureGather(0, ao_texture, ao_sampler, uv);
-    let depth = textureGather(1, ao_texture, ao_sampler, uv);
+    let c = vec2<i32>(corner);
+    let last = vec2<i32>(size) - vec2<i32>(1);
+    // Clamped to the edge, as a gather's sampler would.
+    let t00 = textureLoad(ao_texture, clamp(c - vec2<i32>(1), vec2<i32>(0), last), 0).xy;
+    let t10 = textureLoad(ao_texture, clamp(c + vec2<i32>(0, -1), vec2<i32>(0), last), 0).xy;
+    let t01 = textureLoad(ao_texture, clamp(c + vec2<i32>(-1, 0), vec2<i32>(0), last), 0).xy;
+    let t11 = textureLoad(ao_texture, clamp(c, vec2<i32>(0), last), 0).xy;
+    let a = vec4<f32>(t01.x, t11.x, t10.x, t00.x);
+    let depth = vec4<f32>(t01.y, t11.y, t10.y, t00.y);
     // Texel centres sit half a texel either side of the corner.
     let h = 0.5 * f32(ao_apply.step);
     let dx = offset.x + vec4<f32>(-h, h, h, -h);

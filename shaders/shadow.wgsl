@@ -26,9 +26,11 @@ struct Shadows {
     enabled: u32,
     // One texel in texture coordinates.
     texel_size: f32,
+    // 1: shadow_bounds holds each layer's depth bounds; 0: the adapter cannot write them
+    // (WebGL2), so every lookup runs its kernel.
+    early_out: u32,
     _pad0: u32,
     _pad1: u32,
-    _pad2: u32,
 }
 
 @group(2) @binding(0) var<uniform> shadows: Shadows;
@@ -222,7 +224,11 @@ fn shadow_visibility(i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, l: vec3<f32>
     // code under a condition false for all of a group's lanes is skipped (docs/performance.md,
     // "PCF early-out").
     let tile = min(vec2<u32>(uv / shadows.texel_size) / SHADOW_TILE, textureDimensions(shadow_bounds) - vec2<u32>(1u));
-    let bounds = textureLoad(shadow_bounds, tile, layer, 0).xy;
+    var bounds = textureLoad(shadow_bounds, tile, layer, 0).xy;
+    if shadows.early_out == 0u {
+        // No bounds on this adapter: decide nothing, run every kernel.
+        bounds = vec2<f32>(-1.0, 2.0);
+    }
     var visibility = select(0.0, 1.0, reference <= bounds.x);
     if reference > bounds.x && reference <= bounds.y {
         switch shadows.kernel {

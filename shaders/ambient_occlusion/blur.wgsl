@@ -90,7 +90,7 @@ fn fs_across(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
 }
 
 // The last blur at half resolution: its A with the pixel's depth (RG32F), so the lit models'
-// depth-aware upsample gathers both for 2×2 pixels in two reads.
+// depth-aware upsample reads both with one load per texel.
 @fragment
 fn fs_down(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return blurred_line(frag, vec2<i32>(0, 1));

@@ -27,9 +27,7 @@ mod uniforms;
 use glam::Vec4;
 
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::{
-    SceneGroup, SceneLayouts, sampler_entry, texture_entry, uniform_entry,
-};
+use crate::render::core::bind_groups::{SceneGroup, SceneLayouts, texture_entry, uniform_entry};
 use crate::render::core::stage::Stage;
 use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View};
@@ -52,12 +50,9 @@ struct Enabled {
 }
 
 pub(crate) struct AmbientOcclusion {
-    /// The lit pipelines' AO group: A (binding 0), [`AoApplyUniforms`] (binding 1) and the
-    /// gather sampler (binding 2).
+    /// The lit pipelines' AO group: A (binding 0) and [`AoApplyUniforms`] (binding 1).
     apply_layout: wgpu::BindGroupLayout,
     apply_buffer: wgpu::Buffer,
-    /// The lit models' gathers of the half-resolution A and depth (binding 2).
-    gather_sampler: wgpu::Sampler,
     /// A = 1 everywhere: what the lit pipelines read while AO is off.
     off_group: wgpu::BindGroup,
     /// The kernel for `kernel_samples` samples, remade when the count changes.
@@ -85,17 +80,7 @@ impl AmbientOcclusion {
             entries: &[
                 texture_entry(0, wgpu::ShaderStages::FRAGMENT, false),
                 uniform_entry(1, wgpu::ShaderStages::VERTEX_FRAGMENT, false),
-                sampler_entry(
-                    2,
-                    wgpu::ShaderStages::FRAGMENT,
-                    wgpu::SamplerBindingType::NonFiltering,
-                ),
             ],
-        });
-        // Gathers only (their filter is unused); clamped, so texels past the edge repeat it.
-        let gather_sampler = creator.sampler(&wgpu::SamplerDescriptor {
-            label: Some("AmbientOcclusion::gather_sampler"),
-            ..Default::default()
         });
         let apply_buffer = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("AmbientOcclusion::apply_uniforms"),
@@ -129,13 +114,7 @@ impl AmbientOcclusion {
             one_texel,
         );
         let white_view = white.create_view(&Default::default());
-        let off_group = apply_group(
-            creator,
-            &apply_layout,
-            &white_view,
-            &apply_buffer,
-            &gather_sampler,
-        );
+        let off_group = apply_group(creator, &apply_layout, &white_view, &apply_buffer);
         queue.write_buffer(
             &apply_buffer,
             0,
@@ -144,7 +123,6 @@ impl AmbientOcclusion {
         Self {
             apply_layout,
             apply_buffer,
-            gather_sampler,
             off_group,
             kernel: uniforms::kernel(AoSettings::default().samples),
             kernel_samples: AoSettings::default().samples,
@@ -202,7 +180,6 @@ impl AmbientOcclusion {
             params: &enabled.params,
             apply_layout: &self.apply_layout,
             apply_buffer: &self.apply_buffer,
-            gather_sampler: &self.gather_sampler,
         };
         self.kept.push(SizedAo::new(
             creator,

@@ -23,7 +23,7 @@ pub const AO_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R16Float;
 /// The pre-pass's second target: the depth alone, for SSAO's samples.
 pub const SAMPLE_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
 /// SSAO's result and the separable blur's: A and its pixel's depth, so a blur tap is one read
-/// and the lit models' depth-aware upsample (shaders/ambient_occlusion.wgsl) gathers both.
+/// and the lit models' depth-aware upsample (shaders/ambient_occlusion.wgsl) loads both.
 /// 32-bit depth, as [`NORMAL_DEPTH_FORMAT`]'s.
 pub const AO_DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 

@@ -59,7 +59,6 @@ pub struct SizedAoInputs<'a> {
     pub params: &'a wgpu::Buffer,
     pub apply_layout: &'a wgpu::BindGroupLayout,
     pub apply_buffer: &'a wgpu::Buffer,
-    pub gather_sampler: &'a wgpu::Sampler,
 }
 
 impl SizedAo {
@@ -139,13 +138,7 @@ impl SizedAo {
                 across,
             },
         };
-        let apply_group = apply_group(
-            creator,
-            inputs.apply_layout,
-            &blurred,
-            inputs.apply_buffer,
-            inputs.gather_sampler,
-        );
+        let apply_group = apply_group(creator, inputs.apply_layout, &blurred, inputs.apply_buffer);
         Self {
             width,
             height,
@@ -216,7 +209,6 @@ pub fn apply_group(
     layout: &wgpu::BindGroupLayout,
     ao: &wgpu::TextureView,
     apply: &wgpu::Buffer,
-    sampler: &wgpu::Sampler,
 ) -> wgpu::BindGroup {
     creator.bind_group(&wgpu::BindGroupDescriptor {
         label: Some("AmbientOcclusion::apply_group"),
@@ -229,10 +221,6 @@ pub fn apply_group(
             wgpu::BindGroupEntry {
                 binding: 1,
                 resource: apply.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 2,
-                resource: wgpu::BindingResource::Sampler(sampler),
             },
         ],
     })

@@ -9,7 +9,9 @@
 //! A layer's bounds are computed in the frame that draws its depth pass, one dispatch each,
 //! in one compute pass after the depth passes; a still frame runs none. The texture and bind
 //! group are made with the maps ([`super::storage::MapStorage`]), the pipeline the first time
-//! a map is drawn, so nothing is created in a steady frame.
+//! a map is drawn, so nothing is created in a steady frame. An adapter that cannot write a
+//! storage texture from a compute shader (WebGL2) gets the texture unwritten and no pipeline;
+//! the lit pass is then told (`ShadowUniforms::early_out`) to run every kernel.
 
 use super::uniforms::MAX_SHADOW_LAYERS;
 use crate::render::core::Creator;
@@ -33,18 +35,43 @@ pub fn tiles(resolution: u32) -> u32 {
     resolution.div_ceil(BOUNDS_TILE)
 }
 
-pub(crate) struct BoundsPipeline {
+/// What computing the bounds needs, on an adapter that can.
+struct Compute {
     /// The compute pass's group 0: the map array, the bounds (storage) and the layer index.
-    pub layout: wgpu::BindGroupLayout,
+    layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     /// Slot k (at k × 256 bytes) holds layer index k: written once, read at a dynamic offset.
-    pub layer_indices: wgpu::Buffer,
+    layer_indices: wgpu::Buffer,
+}
+
+pub(crate) struct BoundsPipeline {
+    /// None where the adapter has no storage textures for compute shaders (WebGL2).
+    compute: Option<Compute>,
     source: ShaderSource,
     pipeline: Option<wgpu::ComputePipeline>,
 }
 
 impl BoundsPipeline {
     pub fn new(creator: &mut Creator<'_>) -> Self {
+        let limits = creator.device.limits();
+        let compute = (limits.max_storage_textures_per_shader_stage > 0
+            && limits.max_compute_workgroups_per_dimension > 0)
+            .then(|| Compute::new(creator));
+        Self {
+            compute,
+            source: embedded_source(Module::ShadowBounds),
+            pipeline: None,
+        }
+    }
+
+    /// Whether this adapter computes the bounds (else the lit pass runs every kernel).
+    pub fn computes(&self) -> bool {
+        self.compute.is_some()
+    }
+}
+
+impl Compute {
+    fn new(creator: &mut Creator<'_>) -> Self {
         let stage = wgpu::ShaderStages::COMPUTE;
         let layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("Shadows::bounds_layout"),
@@ -91,13 +118,16 @@ impl BoundsPipeline {
             layout,
             pipeline_layout,
             layer_indices,
-            source: embedded_source(Module::ShadowBounds),
-            pipeline: None,
         }
     }
+}
 
-    /// Builds the pipeline unless it exists.
+impl BoundsPipeline {
+    /// Builds the pipeline unless it exists (or the adapter cannot run it).
     pub fn ensure(&mut self, creator: &mut Creator<'_>) {
+        let Some(compute) = &self.compute else {
+            return;
+        };
         if self.pipeline.is_some() {
             return;
         }
@@ -107,7 +137,7 @@ impl BoundsPipeline {
         });
         self.pipeline = Some(creator.compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some("Shadows::bounds_pipeline"),
-            layout: Some(&self.pipeline_layout),
+            layout: Some(&compute.pipeline_layout),
             module: &module,
             entry_point: Some("cs_main"),
             compilation_options: Default::default(),
@@ -158,9 +188,15 @@ impl BoundsPipeline {
 /// (bound for writing by the compute pass and for loads by the lit pass).
 pub fn texture(
     creator: &mut Creator<'_>,
+    pipeline: &BoundsPipeline,
     resolution: u32,
     layers: u32,
 ) -> (wgpu::Texture, wgpu::TextureView) {
+    let written = if pipeline.computes() {
+        wgpu::TextureUsages::STORAGE_BINDING
+    } else {
+        wgpu::TextureUsages::empty()
+    };
     let side = tiles(resolution);
     let texture = creator.texture(&wgpu::TextureDescriptor {
         label: Some("Shadows::bounds"),
@@ -173,9 +209,7 @@ pub fn texture(
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format: BOUNDS_FORMAT,
-        usage: wgpu::TextureUsages::STORAGE_BINDING
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::COPY_SRC,
+        usage: written | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
     let view = texture.create_view(&wgpu::TextureViewDescriptor {
@@ -187,16 +221,18 @@ pub fn texture(
     (texture, view)
 }
 
-/// The compute pass's group for one map array and its bounds.
+/// The compute pass's group for one map array and its bounds (None where nothing computes
+/// them).
 pub fn bind_group(
     creator: &mut Creator<'_>,
     pipeline: &BoundsPipeline,
     maps: &wgpu::TextureView,
     bounds: &wgpu::TextureView,
-) -> wgpu::BindGroup {
-    creator.bind_group(&wgpu::BindGroupDescriptor {
+) -> Option<wgpu::BindGroup> {
+    let compute = pipeline.compute.as_ref()?;
+    Some(creator.bind_group(&wgpu::BindGroupDescriptor {
         label: Some("Shadows::bounds_bind_group"),
-        layout: &pipeline.layout,
+        layout: &compute.layout,
         entries: &[
             wgpu::BindGroupEntry {
                 binding: 0,
@@ -209,11 +245,11 @@ pub fn bind_group(
             wgpu::BindGroupEntry {
                 binding: 2,
                 resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &pipeline.layer_indices,
+                    buffer: &compute.layer_indices,
                     offset: 0,
                     size: wgpu::BufferSize::new(16),
                 }),
             },
         ],
-    })
+    }))
 }

@@ -278,6 +278,7 @@ impl Shadows {
         self.uniforms.kernel = settings.kernel.id();
         self.uniforms.enabled = 1;
         self.uniforms.texel_size = 1.0 / settings.resolution as f32;
+        self.uniforms.early_out = u32::from(self.bounds.computes());
         self.active = true;
         Ok(())
     }
@@ -398,10 +399,11 @@ impl Shadows {
         // The early-out's bounds of every layer drawn above, read by this frame's scene pass.
         // Untimed: a compute pass has no render-pass timestamps, and the shadow span counts
         // depth passes; its cost shows in the frame's wall and CPU time.
-        if let Some(maps) = self.maps.as_ref().filter(|_| self.active) {
+        if let Some(maps) = self.maps.as_ref().filter(|_| self.active)
+            && let Some(group) = &maps.bounds_group
+        {
             let layers = self.depth_passes().iter().map(|p| p.layer);
-            self.bounds
-                .encode(encoder, &maps.bounds_group, maps.resolution, layers);
+            self.bounds.encode(encoder, group, maps.resolution, layers);
         }
     }
 

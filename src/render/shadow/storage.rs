@@ -98,8 +98,9 @@ pub(crate) struct MapStorage {
     /// groups' views.
     #[allow(dead_code)]
     pub bounds: wgpu::Texture,
-    /// The compute pass's group that fills `bounds` from the maps.
-    pub bounds_group: wgpu::BindGroup,
+    /// The compute pass's group that fills `bounds` from the maps (None where the adapter
+    /// cannot: see [`BoundsPipeline::computes`]).
+    pub bounds_group: Option<wgpu::BindGroup>,
     pub resolution: u32,
     pub layers: u32,
 }
@@ -161,7 +162,7 @@ impl MapStorage {
                 })
             })
             .collect();
-        let (bounds, bounds_view) = bounds::texture(creator, resolution, layers);
+        let (bounds, bounds_view) = bounds::texture(creator, bounds_pipeline, resolution, layers);
         let bounds_group = bounds::bind_group(creator, bounds_pipeline, &array_view, &bounds_view);
         let bind_group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("Shadows::bind_group"),

@@ -39,7 +39,10 @@ pub struct ShadowUniforms {
     pub enabled: u32,
     /// 1 / resolution: one texel in texture coordinates.
     pub texel_size: f32,
-    pub _pad: [u32; 3],
+    /// 1: the bounds texture holds each layer's depth bounds (the PCF early-out runs); 0: the
+    /// adapter cannot write it (WebGL2 has no storage textures), so every lookup runs its kernel.
+    pub early_out: u32,
+    pub _pad: [u32; 2],
 }
 
 impl ShadowUniforms {
@@ -95,7 +98,7 @@ mod tests {
         assert_same_layout(
             &lit,
             "Shadows",
-            rust_layout!(ShadowUniforms; lights, layers, constant_bias, slope_bias, kernel, enabled, texel_size),
+            rust_layout!(ShadowUniforms; lights, layers, constant_bias, slope_bias, kernel, enabled, texel_size, early_out),
         );
         let depth = embedded_source(Module::ShadowDepth).source;
         assert_same_layout(
