@@ -12,11 +12,21 @@ struct Terms {
     visibility_count: f32,
 }
 
+// max(cos, 0)^exponent by `pow`; zero where the surface faces away, even for exponent 0.
+// Blinn's lobes take this one: their exponent n·k is a product worked out per fragment, and
+// with the squaring below they measured slower, not faster (docs/performance.md, issue 25).
+fn specular_pow(cos_angle: f32, exponent: f32) -> f32 {
+    if cos_angle <= 0.0 {
+        return 0.0;
+    }
+    return pow(cos_angle, exponent);
+}
+
 // max(cos, 0)^exponent; zero where the surface faces away, even for exponent 0. A whole
-// exponent below 256 (every example's shininess, and Blinn's n·4) is raised by squaring:
-// llvmpipe's `pow` (exp2 of log2, two polynomials) cost a third of Phong's lighting per
-// fragment (docs/performance.md, issue 25). The exponent is a uniform, so this test is one
-// branch per draw, not per fragment.
+// exponent below 256 (every example's shininess) is raised by squaring: llvmpipe's `pow`
+// (exp2 of log2, two polynomials) cost a third of Phong's lighting per fragment
+// (docs/performance.md, issue 25). The exponent is a uniform, so this test is one branch per
+// draw, not per fragment.
 fn specular_power(cos_angle: f32, exponent: f32) -> f32 {
     if cos_angle <= 0.0 {
         return 0.0;
@@ -101,7 +111,7 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
     if draw_energy_normalised() {
         scale = (exponent + 8.0) / (8.0 * PI);
     }
-    return specular_power(dot(n, h), exponent) * scale;
+    return specular_pow(dot(n, h), exponent) * scale;
 }
 
 // Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.

@@ -391,9 +391,9 @@ cases! {
 }
 
 /// The GPU raises a whole exponent below 256 by squaring and any other by `pow`
-/// (lighting.wgsl, `specular_power`): every model with a highlight matches the reference on
-/// both sides of that line. Blinn's exponent is shininess × k, so k = 1 keeps it as given:
-/// 5 and 63 (every bit up to 32) and 255 (every bit) are squared; 12.3, 256 and 300 take `pow`.
+/// (lighting.wgsl, `specular_power`; Blinn's lobes always by `pow`): every model with a
+/// highlight matches the reference on both sides of that line. 5 and 63 (every bit up to 32)
+/// and 255 (every bit) are squared; 12.3, 256 and 300 take `pow`.
 #[test]
 fn whole_and_fractional_exponents_match_the_reference() {
     let failures: Vec<String> = ShadingModel::ALL
