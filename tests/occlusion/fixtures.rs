@@ -50,3 +50,12 @@ pub fn pixel_ray(scene: &Scene, x: u32, y: u32, width: u32, height: u32) -> (Vec
 pub fn grey_level(image: &image::RgbaImage, x: u32, y: u32) -> f32 {
     f32::from(image.get_pixel(x, y)[0]) / 255.0
 }
+
+/// The largest difference of any channel of any pixel, in 8-bit steps.
+pub fn largest_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
+    a.pixels()
+        .zip(b.pixels())
+        .flat_map(|(p, q)| p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)))
+        .max()
+        .unwrap_or(0)
+}

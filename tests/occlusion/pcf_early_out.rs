@@ -10,9 +10,8 @@
 //! the early-out is exercised on both sides of every edge.
 
 use crate::common;
-use crate::pcf_filter::{RESOLUTION, TOLERANCE, floor_points, lights, lookup, scene};
+use crate::pcf_filter::{RESOLUTION, TOLERANCE, floor_points, light_maps, lights, lookup, scene};
 
-use shadelab::render::read_depth_layer;
 use shadelab::scene::{LightKind, PcfKernel, cube_face};
 use shadelab::shading::ShadingModel;
 use shadelab::shading::shadow_filter::{self, BOUNDS_TILE, KERNEL_REACH};
@@ -60,23 +59,7 @@ fn classify(
         crate::pcf_filter::WIDTH,
         crate::pcf_filter::HEIGHT,
     );
-    let map = renderer.shadow_map().expect("shadows are on");
-    let layers = map.layers_of(0).expect("the light casts");
-    let views = layers.views.clone();
-    let first = layers.first_layer;
-    let texture = map.texture.clone();
-    let maps: Vec<Vec<f32>> = (0..views.len() as u32)
-        .map(|k| {
-            read_depth_layer(
-                renderer.device(),
-                renderer.queue(),
-                &texture,
-                first + k,
-                RESOLUTION,
-            )
-            .expect("read the map's layer")
-        })
-        .collect();
+    let (views, maps) = light_maps(renderer);
     let mut classes = Classes::default();
     for (x, y, p) in floor_points(&scene) {
         let face = if light.kind == LightKind::Point {

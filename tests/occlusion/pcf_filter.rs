@@ -109,6 +109,25 @@ pub(crate) fn scene(light: Light, kernel: PcfKernel) -> Scene {
 }
 
 /// Per pixel, the floor point its centre sees, if it sees the floor.
+/// The first light's views and its map layers as the GPU drew them, read back.
+pub(crate) fn light_maps(renderer: &Renderer) -> (Vec<shadelab::scene::LightView>, Vec<Vec<f32>>) {
+    let map = renderer.shadow_map().expect("shadows are on");
+    let layers = map.layers_of(0).expect("the light casts");
+    let maps = (0..layers.views.len() as u32)
+        .map(|k| {
+            read_depth_layer(
+                renderer.device(),
+                renderer.queue(),
+                map.texture,
+                layers.first_layer + k,
+                RESOLUTION,
+            )
+            .expect("read the map's layer")
+        })
+        .collect();
+    (layers.views.clone(), maps)
+}
+
 pub(crate) fn floor_points(scene: &Scene) -> Vec<(u32, u32, Vec3)> {
     let mut points = Vec::new();
     for y in 0..HEIGHT {
@@ -173,23 +192,7 @@ struct Outcome {
 fn compare(renderer: &mut Renderer, light: &Light, kernel: PcfKernel) -> Outcome {
     let scene = scene(light.clone(), kernel);
     let image = common::render(renderer, &scene, ShadingModel::Phong, WIDTH, HEIGHT);
-    let map = renderer.shadow_map().expect("shadows are on");
-    let layers = map.layers_of(0).expect("the light casts");
-    let views = layers.views.clone();
-    let first = layers.first_layer;
-    let texture = map.texture.clone();
-    let maps: Vec<Vec<f32>> = (0..views.len() as u32)
-        .map(|k| {
-            read_depth_layer(
-                renderer.device(),
-                renderer.queue(),
-                &texture,
-                first + k,
-                RESOLUTION,
-            )
-            .expect("read the map's layer")
-        })
-        .collect();
+    let (views, maps) = light_maps(renderer);
     let mut outcome = Outcome {
         compared: 0,
         off: Vec::new(),

@@ -7,7 +7,7 @@
 //! direction falls in, where a narrow spot cone points), not from the renderer's culling.
 
 use crate::common;
-use crate::fixtures::object;
+use crate::fixtures::{largest_difference, object};
 
 use glam::Vec3;
 use shadelab::render::{DrawMode, Renderer, ShadowDepthPass};
@@ -370,15 +370,6 @@ fn a_point_light_draws_a_caster_only_into_the_faces_that_see_it() {
 
 fn shadow_view(renderer: &mut Renderer, scene: &Scene) -> image::RgbaImage {
     common::render(renderer, scene, ShadingModel::Phong, WIDTH, HEIGHT)
-}
-
-/// The largest difference of any channel of any pixel, in 8-bit steps.
-fn largest_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    a.pixels()
-        .zip(b.pixels())
-        .flat_map(|(p, q)| p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)))
-        .max()
-        .unwrap_or(0)
 }
 
 /// After a caster and a light moved, with some layers kept from earlier frames and the rest

@@ -8,6 +8,7 @@ use shadelab::render::{DrawMode, Renderer};
 use shadelab::scene::{AoTechnique, Scene, ShadingModel, TermView};
 
 use crate::common;
+use crate::fixtures::largest_difference;
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 100;
@@ -86,15 +87,6 @@ fn a_still_view_keeps_its_occlusion_until_the_camera_an_object_or_a_setting_chan
         ran,
         "asked to run again (the bench)"
     );
-}
-
-/// The largest difference of any channel of any pixel, in 8-bit steps.
-fn largest_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    a.pixels()
-        .zip(b.pixels())
-        .flat_map(|(p, q)| p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)))
-        .max()
-        .unwrap_or(0)
 }
 
 /// The AO view after the camera moved back and forth and a material changed is the one a fresh
