@@ -8,6 +8,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
+use super::core::bind_groups::{depth_array_entry, uniform_entry, write_storage_entry};
 use super::shaders::{Module, ShaderReload, ShaderSet, embedded_source};
 
 /// The preview's format: plain RGBA8, which egui shows and a compute shader may write.
@@ -82,36 +83,9 @@ impl ShadowPreview {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("ShadowPreview::layout"),
             entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Depth,
-                        view_dimension: wgpu::TextureViewDimension::D2Array,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::StorageTexture {
-                        access: wgpu::StorageTextureAccess::WriteOnly,
-                        format: PREVIEW_FORMAT,
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 2,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
+                depth_array_entry(0, wgpu::ShaderStages::COMPUTE),
+                write_storage_entry(1, PREVIEW_FORMAT, wgpu::TextureViewDimension::D2),
+                uniform_entry(2, wgpu::ShaderStages::COMPUTE, false),
             ],
         });
         let pipeline = build_pipeline(

@@ -59,3 +59,20 @@ pub fn largest_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
         .max()
         .unwrap_or(0)
 }
+
+/// assets/scenes/shadows.ron as it ships: the occlusion tests' common scene.
+pub fn shadows_ron() -> Scene {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
+    shadelab::scene::load_scene_file(&path).expect("assets/scenes/shadows.ron loads")
+}
+
+/// The shadow term view with shadow maps of `resolution` texels and the hard kernel, light
+/// markers hidden: what the shadow-map tests look at.
+pub fn show_shadow_maps(scene: &mut Scene, resolution: u32) {
+    scene.settings.show_light_markers = false;
+    scene.settings.term = shadelab::scene::TermView::Shadow;
+    let shadows = &mut scene.settings.shadows;
+    shadows.technique = shadelab::scene::ShadowTechnique::Map;
+    shadows.resolution = resolution;
+    shadows.kernel = shadelab::scene::PcfKernel::Hard;
+}

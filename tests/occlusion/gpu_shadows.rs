@@ -91,12 +91,7 @@ fn scene(light: Light, subdivisions: u32) -> Scene {
         camera,
         ..Scene::default()
     };
-    scene.settings.show_light_markers = false;
-    scene.settings.term = TermView::Shadow;
-    let shadows = &mut scene.settings.shadows;
-    shadows.technique = ShadowTechnique::Map;
-    shadows.resolution = 1024;
-    shadows.kernel = PcfKernel::Hard;
+    crate::fixtures::show_shadow_maps(&mut scene, 1024);
     scene
 }
 
@@ -507,8 +502,7 @@ fn the_shadow_view_is_the_mean_over_the_casting_lights() {
 /// with the ray-traced reference is checked where the reference lives.)
 #[test]
 fn the_example_scene_shows_thirds_in_its_shadow_view() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
-    let mut scene = shadelab::scene::load_scene_file(&path).expect("shadows.ron loads");
+    let mut scene = crate::fixtures::shadows_ron();
     assert_eq!(scene.settings.shadows.kernel, PcfKernel::Hard);
     scene.settings.show_light_markers = false;
     scene.settings.term = TermView::Shadow;

@@ -11,7 +11,7 @@
 //! of the scene's triangles.
 use crate::common;
 
-use shadelab::scene::{PcfKernel, Scene, ShadowTechnique, TermView, parse_scene};
+use shadelab::scene::{PcfKernel, Scene, ShadowTechnique, TermView};
 use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::trace::TraceOptions;
 
@@ -21,9 +21,7 @@ const HEIGHT: u32 = 240;
 const BAND: i32 = 2;
 
 fn shadows_scene() -> Scene {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/shadows.ron");
-    let text = std::fs::read_to_string(path).expect("assets/scenes/shadows.ron");
-    let mut scene = parse_scene(&text, std::path::Path::new(path)).expect("shadows.ron parses");
+    let mut scene = crate::fixtures::shadows_ron();
     scene.settings.shadows.technique = ShadowTechnique::Map;
     scene.settings.shadows.kernel = PcfKernel::Hard;
     scene.settings.ambient_occlusion.technique = shadelab::scene::AoTechnique::Off;

@@ -11,9 +11,7 @@ use crate::fixtures::{largest_difference, object};
 
 use glam::Vec3;
 use shadelab::render::{DrawMode, Renderer, ShadowDepthPass};
-use shadelab::scene::{
-    Camera, Light, LightKind, MeshKind, PcfKernel, Scene, ShadowCull, ShadowTechnique, TermView,
-};
+use shadelab::scene::{Camera, Light, LightKind, MeshKind, PcfKernel, Scene, ShadowCull, TermView};
 use shadelab::shading::ShadingModel;
 
 const WIDTH: u32 = 192;
@@ -96,12 +94,7 @@ fn scene() -> Scene {
         camera,
         ..Scene::default()
     };
-    scene.settings.show_light_markers = false;
-    scene.settings.term = TermView::Shadow;
-    let shadows = &mut scene.settings.shadows;
-    shadows.technique = ShadowTechnique::Map;
-    shadows.resolution = 512;
-    shadows.kernel = PcfKernel::Hard;
+    crate::fixtures::show_shadow_maps(&mut scene, 512);
     scene
 }
 
@@ -415,8 +408,7 @@ fn a_cached_frame_is_the_picture_a_fresh_renderer_draws() {
 /// The same on assets/scenes/shadows.ron with its own settings, after moving its first light.
 #[test]
 fn shadows_ron_after_a_light_moves_is_the_picture_a_fresh_renderer_draws() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
-    let mut scene = shadelab::scene::load_scene_file(&path).expect("shadows.ron loads");
+    let mut scene = crate::fixtures::shadows_ron();
     scene.settings.term = TermView::Shadow;
     let mut cached = common::renderer();
     shadow_view(&mut cached, &scene);

@@ -20,7 +20,7 @@ use glam::Vec3;
 use shadelab::render::Renderer;
 use shadelab::scene::{
     AoResolution, AoTechnique, Camera, Light, Material, MeshKind, Object, Scene, ShadowTechnique,
-    TermView, Transform, parse_scene,
+    TermView, Transform,
 };
 use shadelab::shading::ShadingModel;
 use shadelab::shading::reference::ReferenceRenderer;
@@ -36,9 +36,7 @@ const BOUND: f32 = 8.0 / 255.0;
 const LARGE: f32 = 32.0 / 255.0;
 
 pub(crate) fn shadows_scene() -> Scene {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/shadows.ron");
-    let text = std::fs::read_to_string(path).expect("assets/scenes/shadows.ron");
-    let mut scene = parse_scene(&text, std::path::Path::new(path)).expect("shadows.ron parses");
+    let mut scene = crate::fixtures::shadows_ron();
     assert_eq!(
         scene.settings.ambient_occlusion.technique,
         AoTechnique::Ssao,

@@ -16,8 +16,7 @@ const HEIGHT: u32 = 100;
 /// assets/scenes/shadows.ron with its own settings (SSAO at half resolution), shadows off so
 /// that only SSAO's passes are in question.
 fn scene() -> Scene {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
-    let mut scene = shadelab::scene::load_scene_file(&path).expect("shadows.ron loads");
+    let mut scene = crate::fixtures::shadows_ron();
     assert_eq!(
         scene.settings.ambient_occlusion.technique,
         AoTechnique::Ssao,

@@ -9,7 +9,7 @@ use glam::Vec3;
 
 use crate::common;
 
-use shadelab::scene::{AoTechnique, Scene, ShadowTechnique, parse_scene};
+use shadelab::scene::{AoTechnique, Scene, ShadowTechnique};
 use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::trace::TraceOptions;
 
@@ -23,9 +23,7 @@ const BAND: i32 = 2;
 const TOLERANCE: f32 = 4.0 / 255.0;
 
 fn shipped_scene() -> Scene {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/shadows.ron");
-    let text = std::fs::read_to_string(path).expect("assets/scenes/shadows.ron");
-    let mut scene = parse_scene(&text, std::path::Path::new(path)).expect("shadows.ron parses");
+    let mut scene = crate::fixtures::shadows_ron();
     assert_eq!(
         scene.settings.shadows.technique,
         ShadowTechnique::Map,

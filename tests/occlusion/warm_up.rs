@@ -7,11 +7,10 @@
 use crate::common;
 
 use shadelab::render::{Msaa, RenderTarget, Renderer, Specialisation};
-use shadelab::scene::{AoTechnique, Scene, ShadowTechnique, load_scene_file};
+use shadelab::scene::{AoTechnique, Scene, ShadowTechnique};
 
 fn shadows_example() -> Scene {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/shadows.ron");
-    load_scene_file(&path).expect("assets/scenes/shadows.ron loads")
+    crate::fixtures::shadows_ron()
 }
 
 /// (pipelines, shader modules) the first frame of `scene` builds, drawn with the generic

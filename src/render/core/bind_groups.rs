@@ -70,6 +70,42 @@ pub fn uniform_entry(
     }
 }
 
+/// A 2D array of depth textures at `binding`: the shadow maps, read by the lit pass, the PCF
+/// bounds' compute pass and the shadow-map preview.
+pub fn depth_array_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Depth,
+            view_dimension: wgpu::TextureViewDimension::D2Array,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+/// A storage texture of `format` at `binding` that a compute pass writes.
+pub fn write_storage_entry(
+    binding: u32,
+    format: wgpu::TextureFormat,
+    view_dimension: wgpu::TextureViewDimension,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::StorageTexture {
+            access: wgpu::StorageTextureAccess::WriteOnly,
+            format,
+            view_dimension,
+        },
+        count: None,
+    }
+}
+
 /// A 2D float texture at `binding`; `filterable: false` for one read with `textureLoad` (32-bit
 /// floats then need no filtering feature).
 pub fn texture_entry(

@@ -15,7 +15,7 @@
 
 use super::uniforms::MAX_SHADOW_LAYERS;
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::uniform_entry;
+use crate::render::core::bind_groups::{depth_array_entry, uniform_entry, write_storage_entry};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::shading::shadow_filter::{BOUNDS_TILE, KERNEL_REACH};
 
@@ -76,26 +76,8 @@ impl Compute {
         let layout = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("Shadows::bounds_layout"),
             entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: stage,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Depth,
-                        view_dimension: wgpu::TextureViewDimension::D2Array,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: stage,
-                    ty: wgpu::BindingType::StorageTexture {
-                        access: wgpu::StorageTextureAccess::WriteOnly,
-                        format: BOUNDS_FORMAT,
-                        view_dimension: wgpu::TextureViewDimension::D2Array,
-                    },
-                    count: None,
-                },
+                depth_array_entry(0, stage),
+                write_storage_entry(1, BOUNDS_FORMAT, wgpu::TextureViewDimension::D2Array),
                 uniform_entry(2, stage, true),
             ],
         });

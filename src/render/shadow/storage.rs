@@ -6,7 +6,7 @@
 
 use super::bounds::{self, BoundsPipeline};
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::{sampler_entry, uniform_entry};
+use crate::render::core::bind_groups::{depth_array_entry, sampler_entry, uniform_entry};
 use crate::render::error::RenderError;
 
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -21,16 +21,7 @@ pub(crate) fn bind_group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLay
         label: Some("Shadows::bind_group_layout"),
         entries: &[
             uniform_entry(0, stages, false),
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: stages,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Depth,
-                    view_dimension: wgpu::TextureViewDimension::D2Array,
-                    multisampled: false,
-                },
-                count: None,
-            },
+            depth_array_entry(1, stages),
             sampler_entry(2, stages, wgpu::SamplerBindingType::Comparison),
             sampler_entry(3, stages, wgpu::SamplerBindingType::Comparison),
             wgpu::BindGroupLayoutEntry {
