@@ -8,6 +8,7 @@
 //! - [`gpu`]: a GPU error scope's answer without blocking (a browser's comes later).
 //! - [`dialog`]: the desktop's file dialog (a browser has none).
 //! - [`host`]: what the program runs in, and the features it lacks there, in a sentence each.
+//! - `download` (web only, for now): bytes offered as a browser download.
 
 pub mod time;
 
@@ -19,4 +20,4 @@ pub use native::{dialog, gpu, host, tasks};
 #[cfg(target_arch = "wasm32")]
 mod web;
 #[cfg(target_arch = "wasm32")]
-pub use web::{dialog, gpu, host, tasks};
+pub use web::{dialog, download, gpu, host, tasks};

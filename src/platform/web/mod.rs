@@ -1,6 +1,7 @@
 //! A browser's implementations of the platform interfaces (see `platform`).
 
 pub mod dialog;
+pub mod download;
 pub mod gpu;
 pub mod host;
 pub mod tasks;
