@@ -8,6 +8,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
+# Not clippy's driver (.ci/run lints the native build with it): it is rustup's compiler, which
+# cannot build against Debian's wasm32 std, nor should it lint wasm-bindgen-cli's install.
+unset RUSTC_WORKSPACE_WRAPPER CLIPPY_ARGS
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 

@@ -3,7 +3,8 @@
 # render), serves web/dist on a free 127.0.0.1 port, and runs web/test/browser.mjs in headless
 # Chromium, once with WebGL2 and once with WebGPU. Screenshots go to web/test-output (or
 # $SHADELAB_WEB_OUT). SHADELAB_WEB_SKIP_BUILD=1 uses the existing builds;
-# SHADELAB_WEB_BACKENDS=WebGL2 runs one backend.
+# SHADELAB_NATIVE_BIN=PATH takes that native binary instead of building one (tests/web_page.rs
+# passes cargo's); SHADELAB_WEB_BACKENDS=WebGL2 runs one backend.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -11,9 +12,12 @@ cd "$root"
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 
+native="${SHADELAB_NATIVE_BIN:-$root/target/release/shadelab}"
 if [ -z "${SHADELAB_WEB_SKIP_BUILD:-}" ]; then
     bash "$here/build.sh"
-    cargo build --release --bin shadelab
+    if [ -z "${SHADELAB_NATIVE_BIN:-}" ]; then
+        cargo build --release --bin shadelab
+    fi
 fi
 if [ ! -x /usr/bin/chromium ]; then
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
@@ -34,4 +38,4 @@ done
 
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/xdg}"
 node "$here/test/browser.mjs" "http://127.0.0.1:$port/" \
-    "${SHADELAB_WEB_OUT:-$here/test-output}" "$root/target/release/shadelab"
+    "${SHADELAB_WEB_OUT:-$here/test-output}" "$native"
