@@ -20,6 +20,8 @@ const MOST_INTERVALS: usize = 4;
 /// Points between labelled grid lines: egui_plot hides a label closer than the axis's label
 /// spacing to the next, which left a short plot's axis with only "0".
 const LABEL_SPACING: f32 = 26.0;
+/// The readouts table's widest, in points: the plot keeps the rest.
+const READOUTS_MAX_WIDTH: f32 = 420.0;
 /// The x-axis and its label under the data, in points.
 const X_AXIS_HEIGHT: f32 = 36.0;
 
@@ -36,7 +38,12 @@ pub fn ui(ui: &mut Ui, history: &FrameHistory, gpu_note: &str, now: f64) {
         .map(|p| p[1])
         .fold(0.0, f64::max);
     ui.horizontal(|ui| {
-        ui.vertical(|ui| readouts(ui, history, &series, gpu_note));
+        ui.vertical(|ui| {
+            // The note where GPU time is missing is a sentence (a browser's is long): wrapped
+            // here, not widening the table until the plot has no room.
+            ui.set_max_width(READOUTS_MAX_WIDTH);
+            readouts(ui, history, &series, gpu_note)
+        });
         let height = ui.available_height().max(60.0);
         let axis = y_axis(highest, intervals_for(height - X_AXIS_HEIGHT));
         let labels = AxisHints::new_y()
