@@ -1,5 +1,7 @@
 //! The split view's "traced reference" side: the CPU ray tracer's image of the current view
-//! (shadows and AO traced), made on a worker thread so the window never waits for it.
+//! (shadows and AO traced), made beside the frame so the window never waits for it: on a
+//! worker thread, or a few pixels per frame where there are no threads (a browser;
+//! [`crate::platform::runner`]).
 //!
 //! At most one trace runs. A new view (any scene edit, camera move or resize) cancels it and,
 //! once the view has held still for [`SETTLE_S`], starts the next: dragging the camera does
@@ -9,14 +11,14 @@
 //! scene, or an edit, shows B cleared to the background with the progress, never a picture of
 //! what the scene no longer is.
 
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-use std::thread::JoinHandle;
+use std::sync::{Arc, Mutex};
 
 use image::RgbaImage;
 
+use crate::platform::runner::{Budget, Job, Next, Runner, Task};
 use crate::scene::{AoTechnique, Scene, ShadowTechnique};
-use crate::shading::reference::ReferenceRenderer;
+use crate::shading::reference::{PartialTrace, Prepared, ReferenceRenderer};
 use crate::shading::trace::TraceOptions;
 
 /// Seconds the view must stay unchanged before a trace starts.
@@ -52,8 +54,46 @@ impl TraceControl {
     }
 }
 
-/// The function that traces: the key's image, or `None` when cancelled.
-pub type TraceJob = fn(&TraceKey, &TraceControl) -> Option<RgbaImage>;
+/// A trace in progress, done a unit at a time ([`crate::platform::runner`]): a whole trace
+/// with the machine's threads per unit on a thread ([`Budget::sliced`] false), pixels in
+/// slices.
+pub trait Trace: Send + 'static {
+    /// Works while `budget` has units left: the image once it is complete, `None` before
+    /// (and when cancelled).
+    fn advance(&mut self, control: &TraceControl, budget: &mut Budget) -> Option<RgbaImage>;
+}
+
+/// Makes the trace of a key.
+pub type TraceJob = fn(TraceKey) -> Box<dyn Trace>;
+
+/// A trace as the runner runs it: it hands its image over through `result`.
+struct TraceTask {
+    trace: Box<dyn Trace>,
+    control: Arc<TraceControl>,
+    result: Arc<Mutex<Option<RgbaImage>>>,
+}
+
+impl Job for TraceTask {
+    type Message = ();
+
+    fn receive(&mut self, (): ()) {}
+
+    fn work(&mut self, budget: &mut Budget) -> Next {
+        if self.control.cancelled() {
+            return Next::Done;
+        }
+        match self.trace.advance(&self.control, budget) {
+            Some(image) => {
+                if let Ok(mut result) = self.result.lock() {
+                    *result = Some(image);
+                }
+                Next::Done
+            }
+            None if self.control.cancelled() => Next::Done,
+            None => Next::More,
+        }
+    }
+}
 
 /// A finished trace, shared with the viewport.
 #[derive(Clone)]
@@ -81,11 +121,14 @@ struct Running {
     key: TraceKey,
     control: Arc<TraceControl>,
     started_at: f64,
-    handle: JoinHandle<Option<RgbaImage>>,
+    task: Task<TraceTask>,
+    result: Arc<Mutex<Option<RgbaImage>>>,
 }
 
 pub struct TracedReference {
     job: TraceJob,
+    /// Where traces run: the platform's, or the one a test picks.
+    runner: Runner,
     running: Option<Running>,
     /// The view asked for, and since when it has been asked for unchanged.
     wanted: Option<(TraceKey, f64)>,
@@ -97,10 +140,28 @@ impl TracedReference {
     pub fn new(job: TraceJob) -> Self {
         Self {
             job,
+            runner: Runner::for_platform(),
             running: None,
             wanted: None,
             finished: None,
             generation: 0,
+        }
+    }
+
+    /// Traces with `runner` (tests run the browser's slices natively).
+    pub fn with_runner(mut self, runner: Runner) -> Self {
+        self.runner = runner;
+        self
+    }
+
+    /// How soon the window should look again while the traced side waits: at once while a
+    /// sliced trace has work (each frame traces a slice), else in 100 ms (a thread works by
+    /// itself, and the wait to settle is longer).
+    pub fn look_again_in(&self) -> std::time::Duration {
+        if self.running.as_ref().is_some_and(|r| r.task.wants_poll()) {
+            std::time::Duration::ZERO
+        } else {
+            std::time::Duration::from_millis(100)
         }
     }
 
@@ -160,42 +221,41 @@ impl TracedReference {
     }
 
     fn start(&mut self, key: TraceKey, now: f64) {
-        if crate::platform::host::no_worker_threads().is_some() {
-            // No thread to trace on (a browser); the view's overlay says so.
-            return;
-        }
         let control = Arc::new(TraceControl::default());
-        let job = self.job;
-        let (job_key, job_control) = (key.clone(), control.clone());
-        let spawned = std::thread::Builder::new()
-            .name("shadelab-trace".into())
-            .spawn(move || job(&job_key, &job_control));
-        match spawned {
-            Ok(handle) => {
+        let result = Arc::new(Mutex::new(None));
+        let job = TraceTask {
+            trace: (self.job)(key.clone()),
+            control: control.clone(),
+            result: result.clone(),
+        };
+        match Task::start(self.runner, "shadelab-trace", job) {
+            Ok(task) => {
                 self.running = Some(Running {
                     key,
                     control,
                     started_at: now,
-                    handle,
+                    task,
+                    result,
                 })
             }
             Err(e) => log::error!("cannot start the reference tracer: {e}"),
         }
     }
 
-    /// Takes a finished trace's image, if one has finished.
+    /// Works a sliced trace's slice, and takes a finished trace's image.
     fn collect(&mut self, now: f64) {
-        if !self
-            .running
-            .as_ref()
-            .is_some_and(|r| r.handle.is_finished())
-        {
+        let Some(running) = &mut self.running else {
+            return;
+        };
+        running.task.poll();
+        if !running.task.finished() {
             return;
         }
         let Some(running) = self.running.take() else {
             return;
         };
-        if let Ok(Some(image)) = running.handle.join() {
+        let image = running.result.lock().ok().and_then(|mut r| r.take());
+        if let Some(image) = image {
             self.generation += 1;
             self.finished = Some((
                 running.key,
@@ -213,22 +273,58 @@ impl TracedReference {
 /// quarter of `render --ao traced`'s default, so a view traces in seconds, not minutes.
 pub const WINDOW_AO_SAMPLES: u32 = 64;
 
-/// The CPU reference's image of `key`'s view with the scene's model, shadows and AO traced
-/// where the scene has them on: what B shows. `None` once cancelled.
-pub fn trace_view(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
-    let [width, height] = key.size;
-    let settings = &key.scene.settings;
-    let options = TraceOptions {
-        shadows: settings.shadows.technique != ShadowTechnique::Off,
-        ambient_occlusion: settings.ambient_occlusion.technique != AoTechnique::Off,
-        ao_samples: WINDOW_AO_SAMPLES,
-    };
-    ReferenceRenderer::new(&key.scene, width, height).render_image_until(
-        settings.model,
-        options,
-        &|f| control.set_progress(f),
-        &control.cancelled,
-    )
+/// The CPU reference's trace of `key`'s view with the scene's model, shadows and AO traced
+/// where the scene has them on: what B shows.
+pub fn trace_view(key: TraceKey) -> Box<dyn Trace> {
+    Box::new(ViewTrace {
+        key,
+        prepared: None,
+        partial: None,
+    })
+}
+
+/// [`trace_view`]'s trace: on a thread the whole image on the machine's cores at once; in
+/// slices the scene's BVH is one unit and each pixel one, kept between slices.
+struct ViewTrace {
+    key: TraceKey,
+    prepared: Option<Prepared>,
+    partial: Option<PartialTrace>,
+}
+
+impl Trace for ViewTrace {
+    fn advance(&mut self, control: &TraceControl, budget: &mut Budget) -> Option<RgbaImage> {
+        let [width, height] = self.key.size;
+        let settings = &self.key.scene.settings;
+        let options = TraceOptions {
+            shadows: settings.shadows.technique != ShadowTechnique::Off,
+            ambient_occlusion: settings.ambient_occlusion.technique != AoTechnique::Off,
+            ao_samples: WINDOW_AO_SAMPLES,
+        };
+        if !budget.sliced() {
+            budget.spend(1);
+            return ReferenceRenderer::new(&self.key.scene, width, height).render_image_until(
+                settings.model,
+                options,
+                &|f| control.set_progress(f),
+                &control.cancelled,
+            );
+        }
+        let renderer = match self.prepared.take() {
+            Some(prepared) => ReferenceRenderer::with_prepared(&self.key.scene, prepared),
+            None => {
+                budget.spend(1);
+                ReferenceRenderer::new(&self.key.scene, width, height)
+            }
+        };
+        let partial = self.partial.get_or_insert_with(|| renderer.partial_trace());
+        let complete = renderer.trace_part(settings.model, options, partial, budget);
+        control.set_progress(partial.progress());
+        if complete {
+            return self.partial.take().map(PartialTrace::into_image);
+        }
+        self.prepared = Some(renderer.into_prepared());
+        None
+    }
 }
 
 /// Whether `b` is `a` edited rather than another scene: the same objects with the same meshes
@@ -245,7 +341,7 @@ fn same_objects(a: &Scene, b: &Scene) -> bool {
 
 impl Drop for TracedReference {
     fn drop(&mut self) {
-        // The worker checks the flag per row; it is not joined, so closing never waits.
+        // A thread checks the flag per row; it is not joined, so closing never waits.
         self.stop();
     }
 }
@@ -253,23 +349,37 @@ impl Drop for TracedReference {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::platform::runner::Limit;
 
-    /// A "trace" that takes 20 ms, checking for cancellation, then fills the image with the
-    /// scene's light count.
-    fn fake(key: &TraceKey, control: &TraceControl) -> Option<RgbaImage> {
-        for _ in 0..20 {
-            if control.cancelled() {
-                return None;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        let v = key.scene.lights.len() as u8;
-        Some(RgbaImage::from_pixel(
-            key.size[0],
-            key.size[1],
-            image::Rgba([v, v, v, 255]),
-        ))
+    /// A "trace" of 20 units of 1 ms, checking for cancellation, then filling the image with
+    /// the scene's light count.
+    struct Fake {
+        key: TraceKey,
+        left: u32,
     }
+
+    impl Trace for Fake {
+        fn advance(&mut self, control: &TraceControl, budget: &mut Budget) -> Option<RgbaImage> {
+            while self.left > 0 && budget.left() {
+                if control.cancelled() {
+                    return None;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(1));
+                self.left -= 1;
+                budget.spend(1);
+            }
+            let v = self.key.scene.lights.len() as u8;
+            let [w, h] = self.key.size;
+            (self.left == 0).then(|| RgbaImage::from_pixel(w, h, image::Rgba([v, v, v, 255])))
+        }
+    }
+
+    fn fake(key: TraceKey) -> Box<dyn Trace> {
+        Box::new(Fake { key, left: 20 })
+    }
+
+    /// Each test runs on a thread and in the browser's slices (3 units each).
+    const RUNNERS: [Runner; 2] = [Runner::Thread, Runner::Sliced(Limit::Units(3))];
 
     fn wait_until(traced: &mut TracedReference, key: &TraceKey, now: f64) -> TracedImage {
         for _ in 0..5000 {
@@ -285,7 +395,13 @@ mod tests {
 
     #[test]
     fn waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image() {
-        let mut traced = TracedReference::new(fake);
+        for runner in RUNNERS {
+            waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image_on(runner);
+        }
+    }
+
+    fn waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image_on(runner: Runner) {
+        let mut traced = TracedReference::new(fake).with_runner(runner);
         let key = TraceKey {
             scene: Scene::default(),
             size: [4, 3],
@@ -314,7 +430,13 @@ mod tests {
 
     #[test]
     fn another_scene_never_shows_the_image_traced_for_the_old_one() {
-        let mut traced = TracedReference::new(fake);
+        for runner in RUNNERS {
+            another_scene_never_shows_the_image_traced_for_the_old_one_on(runner);
+        }
+    }
+
+    fn another_scene_never_shows_the_image_traced_for_the_old_one_on(runner: Runner) {
+        let mut traced = TracedReference::new(fake).with_runner(runner);
         let old = TraceKey {
             scene: Scene::default(),
             size: [4, 3],
@@ -356,7 +478,13 @@ mod tests {
 
     #[test]
     fn an_edit_shows_the_image_before_it_until_its_own_is_traced() {
-        let mut traced = TracedReference::new(fake);
+        for runner in RUNNERS {
+            an_edit_shows_the_image_before_it_until_its_own_is_traced_on(runner);
+        }
+    }
+
+    fn an_edit_shows_the_image_before_it_until_its_own_is_traced_on(runner: Runner) {
+        let mut traced = TracedReference::new(fake).with_runner(runner);
         let key = TraceKey {
             scene: Scene::default(),
             size: [4, 3],
@@ -383,5 +511,45 @@ mod tests {
             2,
             "traced with both lights"
         );
+    }
+
+    /// The browser's slices trace the image the threads do, pixel for pixel, with shadows and
+    /// AO on, and no slice does more than its budget.
+    #[test]
+    fn a_sliced_trace_is_the_threaded_trace() {
+        let mut scene = Scene::default();
+        scene.settings.shadows.technique = ShadowTechnique::Map;
+        scene.settings.ambient_occlusion.technique = AoTechnique::Ssao;
+        let key = TraceKey {
+            scene,
+            size: [24, 18],
+        };
+        let trace = |runner: Runner| {
+            let result = Arc::new(Mutex::new(None));
+            let job = TraceTask {
+                trace: trace_view(key.clone()),
+                control: Arc::new(TraceControl::default()),
+                result: result.clone(),
+            };
+            let mut task = Task::start(runner, "test-trace", job).expect("started");
+            for _ in 0..100_000 {
+                task.poll();
+                if task.finished() {
+                    break;
+                }
+                std::thread::sleep(std::time::Duration::from_micros(100));
+            }
+            let image = result.lock().expect("result").take().expect("traced");
+            (image, task.stats())
+        };
+        let (threaded, _) = trace(Runner::Thread);
+        let (sliced, stats) = trace(Runner::Sliced(Limit::Units(40)));
+        assert_eq!(sliced.as_raw(), threaded.as_raw());
+        assert!(stats.max_units <= 40, "{stats:?}");
+        // The BVH, then 24 × 18 pixels.
+        assert_eq!(stats.total_units, 1 + 24 * 18);
+        let background = *sliced.get_pixel(0, 0);
+        let cube = sliced.pixels().filter(|&&p| p != background).count();
+        assert!(cube > 20, "{cube} pixels of the cube");
     }
 }

@@ -5,11 +5,14 @@
 //!
 //! - [`time`]: clocks that work in a browser (std's panic there).
 //! - [`tasks`]: how many worker threads the CPU work may use (none in a browser).
+//! - [`runner`]: long CPU work (the radiosity solver, the traced reference) on a thread, or in
+//!   slices of a frame where there are no threads: one seam, the same for both targets.
 //! - [`gpu`]: a GPU error scope's answer without blocking (a browser's comes later).
 //! - [`dialog`]: the desktop's file dialog (a browser has none).
 //! - [`host`]: what the program runs in, and the features it lacks there, in a sentence each.
 //! - `download` (web only, for now): bytes offered as a browser download.
 
+pub mod runner;
 pub mod time;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -15,11 +15,11 @@ mod solution_file;
 mod solver;
 
 pub use error::RadiosityError;
-pub use form_factors::FormFactors;
+pub use form_factors::{FormFactors, RowPart};
 pub use patches::{NO_CORNER, Patch, PatchMesh};
 pub use raycast::RaycastFormFactors;
 pub use solution_file::{SolutionStatus, solution_csv};
-pub use solver::{Convergence, Shot, Solution, Solver};
+pub use solver::{Convergence, Shot, Solution, Solver, StepPart};
 
 /// The most patches one solution may have. Each shot is O(n) and a full solution O(n²); at
 /// this size a ray-cast shot takes about a second on two cores.

@@ -31,7 +31,8 @@ use std::sync::Arc;
 
 use glam::{DVec3, Vec3};
 
-use super::{FormFactors, NO_CORNER, Patch, PatchMesh, RadiosityError};
+use super::{FormFactors, NO_CORNER, Patch, PatchMesh, RadiosityError, RowPart};
+use crate::platform::runner::Budget;
 use crate::scene::FormFactorMethod;
 use crate::shading::trace::{Bvh, BvhTriangle, Occluders};
 
@@ -52,6 +53,8 @@ pub struct RaycastFormFactors {
     /// How far rays start off a surface.
     offset: f32,
     threads: usize,
+    /// A row done in parts: its shooter and the next receiver.
+    partial: Option<(usize, usize)>,
 }
 
 /// A point standing for a cell of a patch, with the cell's area.
@@ -100,6 +103,7 @@ impl RaycastFormFactors {
             radii,
             offset,
             threads,
+            partial: None,
         }
     }
 
@@ -224,22 +228,9 @@ struct Shooter {
 
 impl FormFactors for RaycastFormFactors {
     fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
-        let n = self.mesh.patches.len();
-        if shooter >= n || out.len() != n {
-            return Err(RadiosityError::FormFactors(format!(
-                "asked for patch {shooter}'s row of {} form factors, but the mesh has {n} patches",
-                out.len()
-            )));
-        }
-        let pi = &self.mesh.patches[shooter];
-        let mut samples = Vec::with_capacity(self.samples() as usize);
-        cells_of(pi, &self.mesh.vertices, self.grid, &mut samples);
-        let shot = Shooter {
-            index: shooter,
-            polygon: corners(pi, &self.mesh.vertices),
-            samples,
-        };
-        let area_i = pi.area;
+        let n = self.check(shooter, out)?;
+        let shot = self.shooter(shooter);
+        let area_i = self.mesh.patches[shooter].area;
         // Contiguous chunks, a few per thread, so that pairs in partial shadow (traced
         // cell by cell) spread over the threads.
         let chunk = n.div_ceil(self.threads.max(1) * 4).max(64);
@@ -279,8 +270,66 @@ impl FormFactors for RaycastFormFactors {
         Ok(())
     }
 
+    /// One unit per receiving patch, in order; the same values as [`FormFactors::row`] (each
+    /// receiver's factor is computed alone, whichever thread or slice computes it).
+    fn row_part(
+        &mut self,
+        shooter: usize,
+        out: &mut [f32],
+        budget: &mut Budget,
+    ) -> Result<RowPart, RadiosityError> {
+        let n = self.check(shooter, out)?;
+        let mut j = match self.partial {
+            Some((s, next)) if s == shooter => next,
+            _ => 0,
+        };
+        let shot = self.shooter(shooter);
+        let area_i = self.mesh.patches[shooter].area;
+        let mut cells = Vec::new();
+        while j < n {
+            if !budget.left() {
+                self.partial = Some((shooter, j));
+                return Ok(RowPart::Partial);
+            }
+            if j != shooter {
+                let f_ji = self.receiver_to_shooter(&shot, j, &mut cells);
+                out[j] = f_ji * self.mesh.patches[j].area / area_i;
+            }
+            budget.spend(1);
+            j += 1;
+        }
+        self.partial = None;
+        Ok(RowPart::Complete)
+    }
+
     fn method(&self) -> FormFactorMethod {
         FormFactorMethod::Raycast
+    }
+}
+
+impl RaycastFormFactors {
+    /// The patch count, or why `shooter` and `out` do not fit the mesh.
+    fn check(&self, shooter: usize, out: &[f32]) -> Result<usize, RadiosityError> {
+        let n = self.mesh.patches.len();
+        if shooter >= n || out.len() != n {
+            return Err(RadiosityError::FormFactors(format!(
+                "asked for patch {shooter}'s row of {} form factors, but the mesh has {n} patches",
+                out.len()
+            )));
+        }
+        Ok(n)
+    }
+
+    /// What a shot from `shooter` needs (its cells: a few dozen points).
+    fn shooter(&self, shooter: usize) -> Shooter {
+        let pi = &self.mesh.patches[shooter];
+        let mut samples = Vec::with_capacity(self.samples() as usize);
+        cells_of(pi, &self.mesh.vertices, self.grid, &mut samples);
+        Shooter {
+            index: shooter,
+            polygon: corners(pi, &self.mesh.vertices),
+            samples,
+        }
     }
 }
 

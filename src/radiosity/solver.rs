@@ -9,7 +9,21 @@ use std::sync::Arc;
 
 use glam::Vec3;
 
-use super::{FormFactors, Patch, PatchMesh, RadiosityError};
+use super::{FormFactors, Patch, PatchMesh, RadiosityError, RowPart};
+use crate::platform::runner::Budget;
+
+/// How far [`Solver::step_part`] got.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepPart {
+    /// The step is done.
+    Shot(Shot),
+    /// The budget ran out within the shooter's row.
+    Partial,
+    /// The row waits for the GPU.
+    Waiting,
+    /// Nothing is left to shoot.
+    Exhausted,
+}
 
 /// What one step did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +103,8 @@ pub struct Solver {
     shot_power: f32,
     steps: u32,
     convergence: Convergence,
+    /// The shooter whose row `factors` is being filled in parts ([`Solver::step_part`]).
+    row_for: Option<usize>,
 }
 
 /// The mean of the channels: how power is measured.
@@ -156,6 +172,7 @@ impl Solver {
             shot_power: 0.0,
             steps: 0,
             convergence: Convergence::new(),
+            row_for: None,
             mesh,
         })
     }
@@ -166,22 +183,59 @@ impl Solver {
 
     /// Shoots the patch with the most unshot power. `None` once nothing is left to shoot.
     pub fn step(&mut self, source: &mut dyn FormFactors) -> Result<Option<Shot>, RadiosityError> {
-        let patches = &self.mesh.patches;
-        let Some((shooter, power)) = self
-            .unshot
-            .iter()
-            .zip(patches)
-            .map(|(u, p)| mean(*u) * p.area)
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-        else {
+        let Some(shooter) = self.next_shooter() else {
             return Ok(None);
         };
-        if power.is_nan() || power <= 0.0 {
-            return Ok(None);
-        }
         self.factors.fill(0.0);
         source.row(shooter, &mut self.factors)?;
+        Ok(Some(self.shoot(shooter)))
+    }
+
+    /// [`Solver::step`] in parts within `budget` (work in slices of a frame): the shooter's
+    /// row is filled over as many calls as it takes ([`FormFactors::row_part`]), then shot
+    /// exactly as `step` shoots it.
+    pub fn step_part(
+        &mut self,
+        source: &mut dyn FormFactors,
+        budget: &mut Budget,
+    ) -> Result<StepPart, RadiosityError> {
+        let shooter = match self.row_for {
+            Some(shooter) => shooter,
+            None => {
+                let Some(shooter) = self.next_shooter() else {
+                    return Ok(StepPart::Exhausted);
+                };
+                self.factors.fill(0.0);
+                self.row_for = Some(shooter);
+                shooter
+            }
+        };
+        Ok(match source.row_part(shooter, &mut self.factors, budget)? {
+            RowPart::Complete => {
+                self.row_for = None;
+                StepPart::Shot(self.shoot(shooter))
+            }
+            RowPart::Partial => StepPart::Partial,
+            RowPart::Waiting => StepPart::Waiting,
+        })
+    }
+
+    /// The patch with the most unshot power, if it has any.
+    fn next_shooter(&self) -> Option<usize> {
+        let (shooter, power) = self
+            .unshot
+            .iter()
+            .zip(&self.mesh.patches)
+            .map(|(u, p)| mean(*u) * p.area)
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))?;
+        (!power.is_nan() && power > 0.0).then_some(shooter)
+    }
+
+    /// Shoots `shooter`'s unshot radiosity with the row of form factors in `self.factors`.
+    fn shoot(&mut self, shooter: usize) -> Shot {
+        let patches = &self.mesh.patches;
+        let power = mean(self.unshot[shooter]) * patches[shooter].area;
         let shot = self.unshot[shooter];
         let shot_emission = self.unshot_emission[shooter];
         let area = patches[shooter].area;
@@ -203,11 +257,11 @@ impl Solver {
         self.steps += 1;
         let unshot_fraction = self.unshot_fraction();
         self.convergence.record(self.steps, unshot_fraction);
-        Ok(Some(Shot {
+        Shot {
             shooter,
             form_factor_sum,
             unshot_fraction,
-        }))
+        }
     }
 
     pub fn steps(&self) -> u32 {

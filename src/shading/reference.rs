@@ -10,6 +10,7 @@ use image::{Rgba, RgbaImage};
 
 use super::trace::{Bvh, BvhTriangle, TraceOptions, Tracer};
 use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
+use crate::platform::runner::Budget;
 use crate::scene::{Material, Ray, Scene};
 
 /// One object's triangles in world space, indexed as the mesh is: a vertex is held once, not
@@ -60,7 +61,103 @@ pub struct ReferenceRenderer<'a> {
     height: u32,
 }
 
+/// What [`ReferenceRenderer::new`] makes of a scene (world meshes, BVH, camera), without the
+/// scene it borrows: kept between the slices of a trace, which rebuild the renderer around it
+/// for each slice ([`ReferenceRenderer::into_prepared`], [`ReferenceRenderer::with_prepared`]).
+pub struct Prepared {
+    meshes: Vec<WorldMesh>,
+    bvh: Bvh,
+    view_projection: Mat4,
+    inverse_view_projection: Mat4,
+    width: u32,
+    height: u32,
+}
+
+/// An image traced a pixel at a time, in row order, over as many slices as it takes
+/// ([`ReferenceRenderer::trace_part`]).
+pub struct PartialTrace {
+    image: RgbaImage,
+    /// The next pixel, counted along the rows.
+    next: u64,
+}
+
+impl PartialTrace {
+    /// The share traced, 0..=1.
+    pub fn progress(&self) -> f32 {
+        let total = u64::from(self.image.width()) * u64::from(self.image.height());
+        if total == 0 {
+            1.0
+        } else {
+            self.next as f32 / total as f32
+        }
+    }
+
+    /// The image, once [`ReferenceRenderer::trace_part`] has said it is complete.
+    pub fn into_image(self) -> RgbaImage {
+        self.image
+    }
+}
+
 impl<'a> ReferenceRenderer<'a> {
+    /// Gives up the scene's borrow, keeping what was made of it.
+    pub fn into_prepared(self) -> Prepared {
+        Prepared {
+            meshes: self.meshes,
+            bvh: self.bvh,
+            view_projection: self.view_projection,
+            inverse_view_projection: self.inverse_view_projection,
+            width: self.width,
+            height: self.height,
+        }
+    }
+
+    /// The renderer again, from what [`ReferenceRenderer::into_prepared`] kept of `scene`
+    /// (which must be the scene it was made of).
+    pub fn with_prepared(scene: &'a Scene, prepared: Prepared) -> Self {
+        Self {
+            scene,
+            meshes: prepared.meshes,
+            bvh: prepared.bvh,
+            view_projection: prepared.view_projection,
+            inverse_view_projection: prepared.inverse_view_projection,
+            width: prepared.width,
+            height: prepared.height,
+        }
+    }
+
+    /// An empty image of this renderer's size, to trace with [`ReferenceRenderer::trace_part`].
+    pub fn partial_trace(&self) -> PartialTrace {
+        PartialTrace {
+            image: RgbaImage::new(self.width, self.height),
+            next: 0,
+        }
+    }
+
+    /// Traces `trace`'s next pixels while `budget` has units left (a unit a pixel), as
+    /// [`ReferenceRenderer::render_image`] traces them; whether the image is complete.
+    pub fn trace_part(
+        &self,
+        model: ShadingModel,
+        options: TraceOptions,
+        trace: &mut PartialTrace,
+        budget: &mut Budget,
+    ) -> bool {
+        let tracer = self.tracer(options);
+        let background = to_rgba8(self.scene.settings.background);
+        let width = u64::from(self.width);
+        let total = width * u64::from(self.height);
+        while trace.next < total && budget.left() {
+            let (x, y) = ((trace.next % width) as u32, (trace.next / width) as u32);
+            let pixel = self
+                .pixel_with(model, x, y, Some(&tracer))
+                .map_or(background, |p| to_rgba8(p.colour));
+            trace.image.put_pixel(x, y, pixel);
+            trace.next += 1;
+            budget.spend(1);
+        }
+        trace.next >= total
+    }
+
     pub fn new(scene: &'a Scene, width: u32, height: u32) -> Self {
         let meshes = scene
             .objects
@@ -333,6 +430,25 @@ mod tests {
         let threaded = reference.render_image_on(model, options, &|_| {}, &never, 3);
         let (inline, threaded) = (inline.expect("inline"), threaded.expect("threaded"));
         assert_eq!(inline.as_raw(), threaded.as_raw());
+        // In slices of 7 pixels: the same image, no slice over its budget.
+        let mut trace = reference.partial_trace();
+        let mut slices = 0;
+        loop {
+            let mut budget = Budget::new(crate::platform::runner::Limit::Units(7));
+            let complete = reference.trace_part(model, options, &mut trace, &mut budget);
+            assert!(
+                budget.spent() <= 7,
+                "{} pixels in one slice",
+                budget.spent()
+            );
+            slices += 1;
+            if complete {
+                break;
+            }
+        }
+        assert_eq!(slices, (40 * 30_u32).div_ceil(7));
+        assert_eq!(trace.progress(), 1.0);
+        assert_eq!(trace.into_image().as_raw(), threaded.as_raw());
         // Not an empty picture: the cube covers about 8 % of it.
         let background = *inline.get_pixel(0, 0);
         let cube = inline.pixels().filter(|&&p| p != background).count();

@@ -29,10 +29,7 @@ impl ShadelabApp {
         }
         let progress = match self.view.traced.status() {
             TraceStatus::Tracing(f) => format!("tracing… {:.0} %", f * 100.0),
-            // A browser has no thread to trace on: say so instead of waiting forever.
-            _ => crate::platform::host::no_worker_threads()
-                .unwrap_or("tracing starts when the view holds still")
-                .to_owned(),
+            _ => "tracing starts when the view holds still".to_owned(),
         };
         let painter = ui.painter_at(b);
         if !stale {

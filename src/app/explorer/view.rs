@@ -116,9 +116,10 @@ impl ShadelabApp {
                 };
                 let image = self.view.traced.request(key, now);
                 if self.view.traced.status() != TraceStatus::Done {
-                    // Look again soon: the trace settles, runs and finishes off the UI thread.
+                    // Look again soon: the trace settles, then runs (off the UI thread, or a
+                    // slice per frame where there are no threads) and finishes.
                     ui.ctx()
-                        .request_repaint_after(std::time::Duration::from_millis(100));
+                        .request_repaint_after(self.view.traced.look_again_in());
                 }
                 image
             } else {

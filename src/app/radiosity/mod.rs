@@ -1,8 +1,9 @@
-//! The window's radiosity solution, solved on a worker thread so the window never waits for a
-//! shot (modelled on `traced_reference`).
+//! The window's radiosity solution, solved beside the frame so the window never waits for a
+//! shot: on a worker thread, or in slices of the frames where there are no threads (a
+//! browser; [`crate::platform::runner`]).
 //!
 //! [`RadiosityJob`] is the window's side: Start, Pause, Step and Reset become [`Command`]s for
-//! the worker (`worker.rs`), which owns the [`crate::radiosity::Solver`] and the form-factor
+//! the job (`worker.rs`), which owns the [`crate::radiosity::Solver`] and the form-factor
 //! source (the hemicube on the window's own device, or the CPU ray caster) and publishes a
 //! [`RadiosityFrame`] with its progress at most every [`PUBLISH_INTERVAL`].
 //!
@@ -16,11 +17,11 @@ mod sources;
 mod worker;
 
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::Sender;
 use std::sync::{Arc, Mutex};
 
 use glam::Vec3;
 
+use crate::platform::runner::{Runner, Task};
 use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame};
 use crate::scene::{FormFactorMethod, MeshKind, RadiosityView, Scene, StopCriterion, Transform};
 
@@ -62,9 +63,9 @@ pub struct FormFactorRequest {
     pub gpu: Option<GpuHandles>,
 }
 
-/// Makes a solution's form-factor source, on the worker, at its first shot.
+/// Makes a solution's form-factor source, in the job, at its first shot.
 pub type MakeFormFactors =
-    fn(&FormFactorRequest, Arc<PatchMesh>) -> Result<Box<dyn FormFactors>, RadiosityError>;
+    fn(&FormFactorRequest, Arc<PatchMesh>) -> Result<Box<dyn FormFactors + Send>, RadiosityError>;
 
 /// The part of an object a solution depends on.
 #[derive(Clone, Debug, PartialEq)]
@@ -129,22 +130,24 @@ pub enum JobStatus {
     Working(Phase),
 }
 
-/// The window's handle on a running worker.
+/// The window's handle on a running job.
 struct Worker {
-    commands: Sender<Command>,
+    task: Task<worker::SolveJob>,
     published: Arc<Mutex<Published>>,
     cancelled: Arc<AtomicBool>,
 }
 
 impl Drop for Worker {
     fn drop(&mut self) {
-        // Not joined: the worker sees the flag after its current shot, so nothing waits.
+        // Not joined: a thread sees the flag after its current shot, so nothing waits.
         self.cancelled.store(true, Ordering::Relaxed);
     }
 }
 
 pub struct RadiosityJob {
     make: MakeFormFactors,
+    /// Where the solution runs: the platform's, or the one a test picks.
+    runner: Runner,
     gpu: Option<GpuHandles>,
     repaint: Option<egui::Context>,
     worker: Option<Worker>,
@@ -180,6 +183,7 @@ impl RadiosityJob {
     ) -> Self {
         Self {
             make,
+            runner: Runner::for_platform(),
             gpu,
             repaint,
             worker: None,
@@ -193,6 +197,20 @@ impl RadiosityJob {
             started: 0,
             idle_seen: None,
         }
+    }
+
+    /// Runs the solutions with `runner` (tests run the browser's slices natively).
+    pub fn with_runner(mut self, runner: Runner) -> Self {
+        self.runner = runner;
+        self
+    }
+
+    /// A sliced solution's spending so far, in work units (zeros on a thread or without one).
+    pub fn slice_stats(&self) -> crate::platform::runner::SliceStats {
+        self.worker
+            .as_ref()
+            .map(|w| w.task.stats())
+            .unwrap_or_default()
     }
 
     /// What the worker last published (a default one while idle or restarting).
@@ -225,9 +243,13 @@ impl RadiosityJob {
         }
     }
 
-    /// Whether the window should keep redrawing: the worker wakes it when it publishes, so
-    /// this is only the wait for a restart to settle, in seconds.
+    /// Whether the window should keep redrawing, in seconds: at once while a sliced job has
+    /// work (each frame does a slice); a thread wakes the window itself when it publishes, so
+    /// otherwise this is only the wait for a restart to settle.
     pub fn wake_in(&self, now: f64) -> Option<f64> {
+        if self.worker.as_ref().is_some_and(|w| w.task.wants_poll()) {
+            return Some(0.0);
+        }
         self.changed_at
             .map(|t| (t + SETTLE_S - now).max(0.0) + 0.01)
     }
@@ -235,6 +257,10 @@ impl RadiosityJob {
     /// Once a frame: takes what the worker published, and restarts the solution when `scene`
     /// has changed what it depends on.
     pub fn update(&mut self, scene: &Scene, now: f64) {
+        if let Some(worker) = &mut self.worker {
+            // A sliced job's slice of this frame (a thread's works by itself).
+            worker.task.poll();
+        }
         if let Some(worker) = &self.worker
             && let Ok(published) = worker.published.lock()
             && published.generation != self.latest.generation
@@ -313,16 +339,14 @@ impl RadiosityJob {
         }
     }
 
-    fn send(&self, command: Command) {
-        if let Some(worker) = &self.worker {
-            // A worker that has stopped (after an error) no longer listens; nothing to do.
-            let _ = worker.commands.send(command);
+    fn send(&mut self, command: Command) {
+        if let Some(worker) = &mut self.worker {
+            worker.task.send(command);
         }
     }
 
     fn spawn(&mut self, scene: &Scene, queued_steps: u32) {
         let key = SolveKey::of(scene);
-        let (commands, receiver) = std::sync::mpsc::channel();
         let published = Arc::new(Mutex::new(Published::default()));
         let cancelled = Arc::new(AtomicBool::new(false));
         let stop = scene.settings.radiosity.stop;
@@ -338,14 +362,12 @@ impl RadiosityJob {
             queued_steps,
         };
         let links = worker::Links {
-            commands: receiver,
             published: published.clone(),
             cancelled: cancelled.clone(),
             repaint: self.repaint.clone(),
         };
-        let spawned = std::thread::Builder::new()
-            .name("shadelab-radiosity".into())
-            .spawn(move || worker::run(start, links));
+        let job = worker::SolveJob::new(start, links);
+        let spawned = Task::start(self.runner, "shadelab-radiosity", job);
         self.armed = true;
         self.key = Some(key);
         self.changed_at = None;
@@ -353,19 +375,16 @@ impl RadiosityJob {
         self.latest = Published::default();
         self.started += 1;
         match spawned {
-            Ok(_) => {
+            Ok(task) => {
                 self.worker = Some(Worker {
-                    commands,
+                    task,
                     published,
                     cancelled,
                 })
             }
             Err(e) => {
                 self.latest.phase = Phase::Failed;
-                self.latest.error = Some(crate::platform::host::no_worker_threads().map_or_else(
-                    || format!("The solver's thread could not start: {e}."),
-                    str::to_owned,
-                ));
+                self.latest.error = Some(e);
             }
         }
     }

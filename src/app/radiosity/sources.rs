@@ -9,7 +9,7 @@ use crate::radiosity::{FormFactors, PatchMesh, RadiosityError};
 pub fn form_factors(
     request: &FormFactorRequest,
     mesh: Arc<PatchMesh>,
-) -> Result<Box<dyn FormFactors>, RadiosityError> {
+) -> Result<Box<dyn FormFactors + Send>, RadiosityError> {
     match request.source {
         Source::Raycast { samples } => Ok(Box::new(crate::radiosity::RaycastFormFactors::new(
             mesh, samples,
@@ -29,7 +29,7 @@ pub fn form_factors(
                 resolution,
                 &gpu.hemicube,
             )
-            .map(|h| Box::new(h) as Box<dyn FormFactors>)
+            .map(|h| Box::new(h) as Box<dyn FormFactors + Send>)
             .map_err(|e| RadiosityError::FormFactors(e.to_string()))
         }
     }

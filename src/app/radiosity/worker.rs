@@ -1,14 +1,16 @@
-//! The solving thread: it owns the [`Solver`] and the form-factor source, takes commands from
-//! the window and publishes what it has done at a bounded rate.
+//! The solution's job: it owns the [`Solver`] and the form-factor source, takes commands from
+//! the window and publishes what it has done at a bounded rate. One state machine, run by
+//! [`crate::platform::runner`] on a thread of its own or in slices of the window's frames
+//! (a browser): the same shots, the same checks for commands between them.
 
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{Receiver, TryRecvError};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use crate::platform::runner::{Budget, Job, Next};
 use crate::platform::time::Instant;
 
-use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame, Solver};
+use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame, Solver, StepPart};
 use crate::scene::{Scene, StopCriterion};
 
 use super::{FormFactorRequest, MakeFormFactors};
@@ -84,9 +86,8 @@ pub struct Start {
     pub queued_steps: u32,
 }
 
-/// The worker's ends of the channels.
+/// What the job shares with the window.
 pub struct Links {
-    pub commands: Receiver<Command>,
     pub published: Arc<Mutex<Published>>,
     pub cancelled: Arc<AtomicBool>,
     /// Asked for a repaint after each publication, so an idle window wakes for it.
@@ -224,77 +225,168 @@ impl Solving {
     }
 }
 
-/// The worker thread's body: prepares the solution, publishes it at step 0, then shoots while
-/// asked to, until the window cancels it or drops its end of the channel.
-pub fn run(start: Start, links: Links) {
-    let names: Vec<String> = start.scene.objects.iter().map(|o| o.name.clone()).collect();
-    let prepared = PatchMesh::from_scene(&start.scene)
-        .map(Arc::new)
-        .and_then(|mesh| Solver::new(mesh, &names));
-    let solver = match prepared {
-        Ok(solver) => solver,
-        Err(e) => return links.fail(&e),
-    };
-    let mut solving = Solving {
-        solver,
-        running: start.running,
-        stop: start.stop,
-        queued_steps: start.queued_steps,
-        exhausted: false,
-        run_began: Some((Instant::now(), 0)),
-        last_rate: 0.0,
-    };
-    solving.publish(&links);
-    // Made at the first shot: a solution that is only looked at needs no BVH or hemicube.
-    let mut source: Option<Box<dyn FormFactors>> = None;
-    let mut published_at = Instant::now();
-    loop {
-        if links.cancelled() {
-            return;
+/// Where the job stands.
+enum Stage {
+    /// Cutting the scene into patches.
+    Patches,
+    /// Setting up the solver on them.
+    Solver(Arc<PatchMesh>),
+    Solving(Box<Solving>),
+    /// Failed (the error is published): nothing more to do.
+    Ended,
+}
+
+/// A solution, prepared and solved a unit at a time (`Job::work`): cutting the patches,
+/// setting up the solver, making the form-factor source and each shot's row are units, and a
+/// ray-cast row is as many units as receiving patches when sliced.
+pub struct SolveJob {
+    start: Start,
+    links: Links,
+    stage: Stage,
+    /// Made at the first shot: a solution that is only looked at needs no BVH or hemicube.
+    source: Option<Box<dyn FormFactors + Send>>,
+    /// Commands that came before the solver was ready.
+    early: Vec<Command>,
+    /// A command came: publish at once, so the panel shows it even while a shot prepares.
+    announce: bool,
+    published_at: Instant,
+}
+
+impl SolveJob {
+    pub fn new(start: Start, links: Links) -> Self {
+        Self {
+            start,
+            links,
+            stage: Stage::Patches,
+            source: None,
+            early: Vec::new(),
+            announce: false,
+            published_at: Instant::now(),
         }
-        if !solving.busy() {
-            // Idle: wait for a command instead of spinning.
-            match links.commands.recv() {
-                Ok(command) => solving.apply(command),
-                Err(_) => return,
-            }
-            // At once, so the panel shows "running" even while the first shot prepares.
-            solving.publish(&links);
-            published_at = Instant::now();
-            continue;
-        }
-        loop {
-            match links.commands.try_recv() {
-                Ok(command) => solving.apply(command),
-                Err(TryRecvError::Empty) => break,
-                Err(TryRecvError::Disconnected) => return,
-            }
-        }
-        if !solving.busy() {
-            solving.publish(&links);
-            continue;
-        }
-        if source.is_none() {
-            let mesh = solving.solver.mesh().clone();
-            match (start.make)(&start.request, mesh) {
-                Ok(made) => source = Some(made),
-                Err(e) => return links.fail(&e),
-            }
-        }
-        let Some(source) = source.as_deref_mut() else {
-            return;
+    }
+
+    fn fail(&mut self, error: &RadiosityError) -> Next {
+        self.links.fail(error);
+        self.stage = Stage::Ended;
+        Next::Done
+    }
+
+    /// Shoots while there is budget and something to shoot.
+    fn solve(&mut self, budget: &mut Budget) -> Next {
+        let Stage::Solving(solving) = &mut self.stage else {
+            return Next::Done;
         };
-        match solving.solver.step(source) {
-            Ok(Some(_)) => {}
-            Ok(None) => solving.exhausted = true,
-            Err(e) => return links.fail(&e),
+        loop {
+            if std::mem::take(&mut self.announce) {
+                solving.publish(&self.links);
+                self.published_at = Instant::now();
+            }
+            if !solving.busy() {
+                return Next::Idle;
+            }
+            if !budget.left() {
+                return Next::More;
+            }
+            let Some(source) = self.source.as_deref_mut() else {
+                let mesh = solving.solver.mesh().clone();
+                let made = (self.start.make)(&self.start.request, mesh);
+                budget.spend(1);
+                match made {
+                    Ok(made) => self.source = Some(made),
+                    Err(e) => return self.fail(&e),
+                }
+                continue;
+            };
+            let part = if budget.sliced() {
+                solving.solver.step_part(source, budget)
+            } else {
+                budget.spend(1);
+                solving.solver.step(source).map(|shot| match shot {
+                    Some(shot) => StepPart::Shot(shot),
+                    None => StepPart::Exhausted,
+                })
+            };
+            match part {
+                Ok(StepPart::Shot(_)) => {}
+                Ok(StepPart::Exhausted) => solving.exhausted = true,
+                Ok(StepPart::Partial) => continue,
+                Ok(StepPart::Waiting) => return Next::Later,
+                Err(e) => return self.fail(&e),
+            }
+            solving.queued_steps = solving.queued_steps.saturating_sub(1);
+            // Every shot is kept, but the window sees a copy at most every PUBLISH_INTERVAL,
+            // and always the last one before the job goes idle.
+            if !solving.busy() || self.published_at.elapsed() >= PUBLISH_INTERVAL {
+                solving.publish(&self.links);
+                self.published_at = Instant::now();
+            }
         }
-        solving.queued_steps = solving.queued_steps.saturating_sub(1);
-        // Every shot is kept, but the window sees a copy at most every PUBLISH_INTERVAL, and
-        // always the last one before the worker goes idle.
-        if !solving.busy() || published_at.elapsed() >= PUBLISH_INTERVAL {
-            solving.publish(&links);
-            published_at = Instant::now();
+    }
+}
+
+impl Job for SolveJob {
+    type Message = Command;
+
+    fn receive(&mut self, command: Command) {
+        match &mut self.stage {
+            Stage::Solving(solving) => solving.apply(command),
+            Stage::Patches | Stage::Solver(_) => self.early.push(command),
+            Stage::Ended => return,
+        }
+        self.announce = true;
+    }
+
+    /// Prepares the solution, publishes it at step 0, then shoots while asked to, until the
+    /// window drops it (or cancels it, on a thread).
+    fn work(&mut self, budget: &mut Budget) -> Next {
+        loop {
+            if self.links.cancelled() {
+                return Next::Done;
+            }
+            if !budget.left() && !matches!(self.stage, Stage::Solving(_) | Stage::Ended) {
+                return Next::More;
+            }
+            match &self.stage {
+                Stage::Patches => {
+                    let mesh = PatchMesh::from_scene(&self.start.scene);
+                    budget.spend(1);
+                    match mesh {
+                        Ok(mesh) => self.stage = Stage::Solver(Arc::new(mesh)),
+                        Err(e) => return self.fail(&e),
+                    }
+                }
+                Stage::Solver(mesh) => {
+                    let names: Vec<String> = self
+                        .start
+                        .scene
+                        .objects
+                        .iter()
+                        .map(|o| o.name.clone())
+                        .collect();
+                    let solver = Solver::new(mesh.clone(), &names);
+                    budget.spend(1);
+                    let solver = match solver {
+                        Ok(solver) => solver,
+                        Err(e) => return self.fail(&e),
+                    };
+                    let mut solving = Box::new(Solving {
+                        solver,
+                        running: self.start.running,
+                        stop: self.start.stop,
+                        queued_steps: self.start.queued_steps,
+                        exhausted: false,
+                        run_began: Some((Instant::now(), 0)),
+                        last_rate: 0.0,
+                    });
+                    for command in self.early.drain(..) {
+                        solving.apply(command);
+                    }
+                    self.stage = Stage::Solving(solving);
+                    self.announce = true;
+                }
+                Stage::Solving(_) => return self.solve(budget),
+                Stage::Ended => return Next::Done,
+            }
         }
     }
 }

@@ -24,8 +24,3 @@ pub fn data_dir() -> Option<std::path::PathBuf> {
 pub fn no_shader_watcher() -> Option<&'static str> {
     None
 }
-
-/// Why the CPU solvers cannot run beside the frame here: never, natively (they have threads).
-pub fn no_worker_threads() -> Option<&'static str> {
-    None
-}

@@ -29,11 +29,3 @@ pub fn no_shader_watcher() -> Option<&'static str> {
          pane instead, or run the desktop app with --shader-dir DIR.",
     )
 }
-
-/// Why the CPU solvers cannot run beside the frame here.
-pub fn no_worker_threads() -> Option<&'static str> {
-    Some(
-        "This needs a worker thread, which the browser build does not have yet: run the \
-         desktop app for it.",
-    )
-}
