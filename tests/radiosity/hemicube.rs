@@ -306,3 +306,46 @@ fn hemicube_refuses_bad_resolutions() {
         }
     }
 }
+
+/// The browser's way: a shot in parts, a hemicube a unit, its read-back polled for (never
+/// waited on), gives the row the blocking shot gives, exactly (the same
+/// hemicubes summed in the same order), and makes no GPU objects either.
+#[test]
+fn hemicube_rows_in_parts_are_the_blocking_rows() {
+    use shadelab::platform::runner::{Budget, Limit};
+    use shadelab::radiosity::RowPart;
+    let scene = closed_box(2, &grey(0.5, 1.0));
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    let mut source = hemicube(&mesh, 64);
+    // 2 × 2 hemicubes a shot: four units.
+    source.set_shooter_samples(2);
+    let before = source.resource_counts();
+    for shooter in [0, 5, n - 1] {
+        let blocking = row(&mut source, shooter, n);
+        let mut parts = vec![0.0; n];
+        let (mut calls, mut units) = (0, 0);
+        loop {
+            calls += 1;
+            assert!(calls < 10_000, "the read-back never came");
+            let mut budget = Budget::new(Limit::Units(1));
+            let part = source
+                .row_part(shooter, &mut parts, &mut budget)
+                .expect("form factors");
+            assert!(
+                budget.spent() <= 1,
+                "{} hemicubes in a call",
+                budget.spent()
+            );
+            units += budget.spent();
+            if part == RowPart::Complete {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        assert_eq!(units, 4, "a unit per hemicube");
+        assert!(calls >= 4, "{calls} calls");
+        assert_eq!(parts, blocking, "row {shooter}");
+    }
+    assert_eq!(source.resource_counts(), before);
+}

@@ -14,6 +14,7 @@
 mod delta_factors;
 mod pass;
 mod samples;
+mod sliced;
 mod views;
 
 pub use samples::SHOOTER_SAMPLES;
@@ -29,7 +30,8 @@ use pass::HemicubePass;
 
 use super::core::{Creator, ResourceCounts};
 use super::shaders::{Module, ShaderSource, embedded_source};
-use crate::radiosity::{FormFactors, PatchMesh, RadiosityError};
+use crate::platform::runner::Budget;
+use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RowPart};
 use crate::render::error::RenderError;
 use crate::scene::{FormFactorMethod, HEMICUBE_RESOLUTIONS};
 
@@ -49,6 +51,8 @@ pub struct HemicubeFormFactors {
     shooter_samples: u32,
     /// Where they stand this shot; reused.
     points: Vec<Vec3>,
+    /// A shot done in parts (`sliced.rs`).
+    partial: Option<sliced::PartialShot>,
 }
 
 impl HemicubeFormFactors {
@@ -95,6 +99,7 @@ impl HemicubeFormFactors {
             last_gpu_time: None,
             shooter_samples: 1,
             points: Vec::with_capacity(16),
+            partial: None,
         })
     }
 
@@ -243,7 +248,25 @@ impl FormFactors for HemicubeFormFactors {
                 self.mesh.patches.len()
             )));
         }
+        self.partial = None;
         self.shoot(shooter, out)
+            .map_err(|e| RadiosityError::FormFactors(e.to_string()))
+    }
+
+    /// A unit per hemicube, never waiting for the GPU (`sliced.rs`).
+    fn row_part(
+        &mut self,
+        shooter: usize,
+        out: &mut [f32],
+        budget: &mut Budget,
+    ) -> Result<RowPart, RadiosityError> {
+        if shooter >= self.mesh.patches.len() {
+            return Err(RadiosityError::FormFactors(format!(
+                "patch {shooter} is not in the mesh ({} patches)",
+                self.mesh.patches.len()
+            )));
+        }
+        self.shoot_part(shooter, out, budget)
             .map_err(|e| RadiosityError::FormFactors(e.to_string()))
     }
 
