@@ -256,6 +256,13 @@ impl TracedReference {
         };
         let image = running.result.lock().ok().and_then(|mut r| r.take());
         if let Some(image) = image {
+            // Hidden natively unless RUST_LOG asks; the browser test reads it.
+            log::info!(
+                "shadelab: traced reference {}x{} in {:.1} s",
+                image.width(),
+                image.height(),
+                now - running.started_at
+            );
             self.generation += 1;
             self.finished = Some((
                 running.key,

@@ -166,6 +166,97 @@ function nativeRender(size, model) {
   return decode(fs.readFileSync(file));
 }
 
+// Step "work without threads" (issue 26, item 3): a page has no threads, so the radiosity
+// solver and the traced reference run in slices of its frames. File › Examples › cornell-box.ron
+// starts the box's solution (its view shows radiosity); over a few seconds the console's
+// progress lines ("shadelab: radiosity Running, step N, …", logged by the app at most once a
+// second) must rise and the view's pixels change, with no console error. Then the split view
+// with B the traced reference: its "shadelab: traced reference W×H in S s" line must come and
+// B show the green wall. Where egui lays out the widgets at 1280×800 (the app's kittest layout
+// at that size, egui_kittest's accessibility rects): File (8–32, 2–22), Examples (15–149,
+// 121–141), cornell-box.ron (165–297, 213–233); with the box open the Compare tab (266–335,
+// 27–47), its "Split view" header (8–89, 59–79), "split" (114–156, 82–102), B's combo box
+// (148–248, 105–125) and in it "traced reference (CPU)" (156–304, 132–152).
+const SOLVE_WATCH_MS = 6_000;
+const TRACE_TIMEOUT_MS = 240_000;
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function radiosityInSlices(page, name) {
+  const errors = [];
+  const progress = [];
+  let traced = null;
+  page.on('console', (m) => {
+    const text = m.text();
+    if (m.type() === 'error') errors.push(text);
+    const p = text.match(/shadelab: radiosity (\w+), step (\d+), ([\d.]+) steps\/s, unshot ([\d.]+)/);
+    if (p) progress.push({ at: Date.now(), phase: p[1], steps: +p[2], rate: +p[3], unshot: +p[4] });
+    const t = text.match(/shadelab: traced reference (\d+)x(\d+) in ([\d.]+) s/);
+    if (t) traced = { w: +t[1], h: +t[2], seconds: +t[3] };
+  });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  const shot = async () => decode(await page.screenshot({ type: 'png' }));
+  const view = { x: 400, y: 60, w: 820, h: 440 };
+
+  await page.mouse.click(20, 12);
+  await sleep(400);
+  await page.mouse.move(60, 131);
+  await sleep(400);
+  await page.mouse.move(80, 131);
+  await sleep(600);
+  await page.mouse.click(230, 223);
+  const first = await poll('the Cornell box\'s solution did not start', FRAME_TIMEOUT_MS,
+    async () => {
+      const running = progress.find((p) => p.phase === 'Running' && p.steps > 0);
+      return { ok: !!running || errors.length > 0, running, why: `progress lines: ${progress.length}` };
+    });
+  if (errors.length) fail(`console errors opening the Cornell box:\n  ${errors.join('\n  ')}`);
+  const before = await shot();
+  fs.writeFileSync(path.join(outDir, `${name}-cornell-start.png`), PNG.sync.write(before));
+  await sleep(SOLVE_WATCH_MS);
+  const after = await shot();
+  fs.writeFileSync(path.join(outDir, `${name}-cornell-solving.png`), PNG.sync.write(after));
+  const seen = progress.filter((p) => p.at >= first.running.at);
+  const last = seen[seen.length - 1];
+  const rises = seen.every((p, i) => i === 0 || p.steps >= seen[i - 1].steps);
+  if (seen.length < 3 || !(last.steps > first.running.steps) || !rises) {
+    fail(`the solution's progress did not rise: ${JSON.stringify(seen)}`);
+  }
+  if (!(last.unshot < first.running.unshot)) fail(`unshot did not fall: ${JSON.stringify(seen)}`);
+  const changed = diffCount(before, after, view);
+  if (changed < 2000) fail(`the view changed in ${changed} pixels only while solving`);
+  const span = (last.at - first.running.at) / 1000;
+  const rate = (last.steps - first.running.steps) / span;
+  console.log(`${name}: Cornell box solving in slices: step ${first.running.steps} → ` +
+    `${last.steps} in ${span.toFixed(1)} s (${rate.toFixed(1)} steps/s by the page's clock; ` +
+    `the app says ${last.rate} steps/s), unshot ${first.running.unshot} → ${last.unshot}, ` +
+    `${changed} view pixels changed`);
+
+  // The split view, B the traced reference.
+  for (const [x, y] of [[300, 37], [48, 69], [135, 92], [198, 115], [230, 142]]) {
+    await page.mouse.click(x, y);
+    await sleep(700);
+  }
+  const placeholder = await shot();
+  fs.writeFileSync(path.join(outDir, `${name}-traced-waiting.png`), PNG.sync.write(placeholder));
+  await poll('the traced reference did not appear', TRACE_TIMEOUT_MS, async () =>
+    ({ ok: traced !== null || errors.length > 0, why: 'no "shadelab: traced reference" line' }));
+  if (errors.length) fail(`console errors while tracing:\n  ${errors.join('\n  ')}`);
+  await sleep(1000);
+  const img = await shot();
+  fs.writeFileSync(path.join(outDir, `${name}-traced.png`), PNG.sync.write(img));
+  // B (the view's right quarter) shows the lit green wall: green well above red and blue.
+  let green = 0;
+  for (let y = view.y; y < view.y + view.h; y++) {
+    for (let x = view.x + Math.round(view.w * 0.75); x < view.x + view.w; x++) {
+      const [r, g, b] = at(img, x, y);
+      if (g > 40 && g > r + 20 && g > b + 20) green++;
+    }
+  }
+  if (green < 1000) fail(`B shows ${green} green pixels: no traced green wall`);
+  console.log(`${name}: traced reference ${traced.w}×${traced.h} in ${traced.seconds} s ` +
+    `(in slices), ${green} green pixels in B`);
+}
+
 async function testBackend(name, flags) {
   const began = Date.now();
   const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
@@ -285,6 +376,7 @@ async function testBackend(name, flags) {
       fail(`${name}: the web frame differs from shadelab render beyond the tolerance ` +
         `(coverage >= ${TOLERANCE.coverage}, mean <= ${TOLERANCE.meanLevels} levels)`);
     }
+    await radiosityInSlices(page, name);
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });

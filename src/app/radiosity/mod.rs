@@ -148,6 +148,8 @@ pub struct RadiosityJob {
     make: MakeFormFactors,
     /// Where the solution runs: the platform's, or the one a test picks.
     runner: Runner,
+    /// When the progress was last logged, and at which phase.
+    logged: Option<(f64, Phase)>,
     gpu: Option<GpuHandles>,
     repaint: Option<egui::Context>,
     worker: Option<Worker>,
@@ -184,6 +186,7 @@ impl RadiosityJob {
         Self {
             make,
             runner: Runner::for_platform(),
+            logged: None,
             gpu,
             repaint,
             worker: None,
@@ -261,11 +264,16 @@ impl RadiosityJob {
             // A sliced job's slice of this frame (a thread's works by itself).
             worker.task.poll();
         }
+        let mut fresh = false;
         if let Some(worker) = &self.worker
             && let Ok(published) = worker.published.lock()
             && published.generation != self.latest.generation
         {
             self.latest.clone_from(&published);
+            fresh = true;
+        }
+        if fresh {
+            self.log_progress(now);
         }
         if !self.armed {
             let seen = (scene.settings.radiosity.view, SolveKey::of(scene));
@@ -336,6 +344,27 @@ impl RadiosityJob {
                 self.changed_at = None;
                 self.latest = Published::default();
             }
+        }
+    }
+
+    /// The progress as an info line (hidden natively unless RUST_LOG asks; a browser's console
+    /// shows it, and the browser test reads it): at most once a second while running, and
+    /// when the phase changes.
+    fn log_progress(&mut self, now: f64) {
+        let (phase, p) = (self.latest.phase, self.latest.progress);
+        let due = match self.logged {
+            Some((at, logged)) => logged != phase || (phase == Phase::Running && now - at >= 1.0),
+            None => true,
+        };
+        if due {
+            self.logged = Some((now, phase));
+            log::info!(
+                "shadelab: radiosity {phase:?}, step {}, {:.1} steps/s, unshot {:.4}, {} patches",
+                p.steps,
+                p.steps_per_second,
+                p.unshot_fraction,
+                p.patches
+            );
         }
     }
 
