@@ -18,7 +18,7 @@ use image::RgbaImage;
 
 use crate::platform::runner::{Budget, Job, Next, Runner, Task};
 use crate::scene::{AoTechnique, Scene, ShadowTechnique};
-use crate::shading::reference::{PartialTrace, Prepared, ReferenceRenderer};
+use crate::shading::reference::{PartialTrace, Prepared, Preparing, ReferenceRenderer};
 use crate::shading::trace::TraceOptions;
 
 /// Seconds the view must stay unchanged before a trace starts.
@@ -285,17 +285,23 @@ pub const WINDOW_AO_SAMPLES: u32 = 64;
 pub fn trace_view(key: TraceKey) -> Box<dyn Trace> {
     Box::new(ViewTrace {
         key,
-        prepared: None,
-        partial: None,
+        stage: Stage::Start,
     })
 }
 
 /// [`trace_view`]'s trace: on a thread the whole image on the machine's cores at once; in
-/// slices the scene's BVH is one unit and each pixel one, kept between slices.
+/// slices the world meshes are a unit, the BVH is built in parts, then each pixel is a unit.
 struct ViewTrace {
     key: TraceKey,
-    prepared: Option<Prepared>,
-    partial: Option<PartialTrace>,
+    stage: Stage,
+}
+
+enum Stage {
+    Start,
+    Preparing(Box<Preparing>),
+    Tracing(Box<Prepared>, PartialTrace),
+    /// Between two of the others, or done.
+    Taken,
 }
 
 impl Trace for ViewTrace {
@@ -316,21 +322,41 @@ impl Trace for ViewTrace {
                 &control.cancelled,
             );
         }
-        let renderer = match self.prepared.take() {
-            Some(prepared) => ReferenceRenderer::with_prepared(&self.key.scene, prepared),
-            None => {
-                budget.spend(1);
-                ReferenceRenderer::new(&self.key.scene, width, height)
+        loop {
+            match std::mem::replace(&mut self.stage, Stage::Taken) {
+                Stage::Start => {
+                    if !budget.left() {
+                        self.stage = Stage::Start;
+                        return None;
+                    }
+                    let preparing = Preparing::new(&self.key.scene, width, height);
+                    budget.spend(1);
+                    self.stage = Stage::Preparing(Box::new(preparing));
+                }
+                Stage::Preparing(mut preparing) => {
+                    if !preparing.advance(budget) {
+                        self.stage = Stage::Preparing(preparing);
+                        return None;
+                    }
+                    let renderer =
+                        ReferenceRenderer::with_prepared(&self.key.scene, preparing.finish());
+                    let partial = renderer.partial_trace();
+                    self.stage = Stage::Tracing(Box::new(renderer.into_prepared()), partial);
+                }
+                Stage::Tracing(prepared, mut partial) => {
+                    let renderer = ReferenceRenderer::with_prepared(&self.key.scene, *prepared);
+                    let complete =
+                        renderer.trace_part(settings.model, options, &mut partial, budget);
+                    control.set_progress(partial.progress());
+                    if complete {
+                        return Some(partial.into_image());
+                    }
+                    self.stage = Stage::Tracing(Box::new(renderer.into_prepared()), partial);
+                    return None;
+                }
+                Stage::Taken => return None,
             }
-        };
-        let partial = self.partial.get_or_insert_with(|| renderer.partial_trace());
-        let complete = renderer.trace_part(settings.model, options, partial, budget);
-        control.set_progress(partial.progress());
-        if complete {
-            return self.partial.take().map(PartialTrace::into_image);
         }
-        self.prepared = Some(renderer.into_prepared());
-        None
     }
 }
 
@@ -553,8 +579,8 @@ mod tests {
         let (sliced, stats) = trace(Runner::Sliced(Limit::Units(40)));
         assert_eq!(sliced.as_raw(), threaded.as_raw());
         assert!(stats.max_units <= 40, "{stats:?}");
-        // The BVH, then 24 × 18 pixels.
-        assert_eq!(stats.total_units, 1 + 24 * 18);
+        // The world meshes, the BVH of the cube's 12 triangles (a unit), then 24 × 18 pixels.
+        assert_eq!(stats.total_units, 2 + 24 * 18);
         let background = *sliced.get_pixel(0, 0);
         let cube = sliced.pixels().filter(|&&p| p != background).count();
         assert!(cube > 20, "{cube} pixels of the cube");

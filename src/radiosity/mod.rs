@@ -16,7 +16,7 @@ mod solver;
 
 pub use error::RadiosityError;
 pub use form_factors::{FormFactors, RowPart};
-pub use patches::{NO_CORNER, Patch, PatchMesh};
+pub use patches::{NO_CORNER, Patch, PatchBuild, PatchMesh};
 pub use raycast::RaycastFormFactors;
 pub use solution_file::{SolutionStatus, solution_csv};
 pub use solver::{Convergence, Shot, Solution, Solver, StepPart};

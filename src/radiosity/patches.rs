@@ -57,12 +57,18 @@ pub struct PatchMesh {
 
 static REVISION: AtomicU64 = AtomicU64::new(1);
 
-impl PatchMesh {
-    /// Cuts every object of `scene` into patches. Refuses a scene that would have more than
-    /// [`MAX_PATCHES`] (counted before anything is built), and an object whose mesh cannot be
-    /// made (an OBJ file gone missing). Checking that the scene can be solved (an emitter,
-    /// reflectances below 1) is [`super::Solver::new`]'s job.
-    pub fn from_scene(scene: &Scene) -> Result<Self, RadiosityError> {
+/// A [`PatchMesh`] cut an object at a time, for work in slices of a frame: the mesh
+/// [`PatchMesh::from_scene`] cuts, in the same order.
+pub struct PatchBuild {
+    meshes: Vec<Mesh>,
+    out: PatchMesh,
+    /// The next object to cut.
+    next: usize,
+}
+
+impl PatchBuild {
+    /// Generates every object's mesh and checks the scene's patch count; nothing cut yet.
+    pub fn new(scene: &Scene) -> Result<Self, RadiosityError> {
         let mut meshes = Vec::with_capacity(scene.objects.len());
         let mut count = 0usize;
         for (index, object) in scene.objects.iter().enumerate() {
@@ -82,14 +88,41 @@ impl PatchMesh {
         if count > MAX_PATCHES {
             return Err(RadiosityError::TooManyPatches { count });
         }
-        let mut out = PatchMesh {
-            revision: REVISION.fetch_add(1, Ordering::Relaxed),
-            ..PatchMesh::default()
-        };
-        for (index, (object, mesh)) in scene.objects.iter().zip(&meshes).enumerate() {
-            out.add_object(index, object, mesh);
+        Ok(Self {
+            meshes,
+            out: PatchMesh {
+                revision: REVISION.fetch_add(1, Ordering::Relaxed),
+                ..PatchMesh::default()
+            },
+            next: 0,
+        })
+    }
+
+    /// Cuts the next object of `scene` (the scene `new` was given); whether all are cut.
+    pub fn advance(&mut self, scene: &Scene) -> bool {
+        if let (Some(object), Some(mesh)) =
+            (scene.objects.get(self.next), self.meshes.get(self.next))
+        {
+            self.out.add_object(self.next, object, mesh);
+            self.next += 1;
         }
-        Ok(out)
+        self.next >= self.meshes.len()
+    }
+
+    pub fn finish(self) -> PatchMesh {
+        self.out
+    }
+}
+
+impl PatchMesh {
+    /// Cuts every object of `scene` into patches. Refuses a scene that would have more than
+    /// [`MAX_PATCHES`] (counted before anything is built), and an object whose mesh cannot be
+    /// made (an OBJ file gone missing). Checking that the scene can be solved (an emitter,
+    /// reflectances below 1) is [`super::Solver::new`]'s job.
+    pub fn from_scene(scene: &Scene) -> Result<Self, RadiosityError> {
+        let mut build = PatchBuild::new(scene)?;
+        while !build.advance(scene) {}
+        Ok(build.finish())
     }
 
     /// Per-vertex values from per-patch ones: at each vertex the area-weighted mean of the

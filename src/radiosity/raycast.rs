@@ -34,7 +34,7 @@ use glam::{DVec3, Vec3};
 use super::{FormFactors, NO_CORNER, Patch, PatchMesh, RadiosityError, RowPart};
 use crate::platform::runner::Budget;
 use crate::scene::FormFactorMethod;
-use crate::shading::trace::{Bvh, BvhTriangle, Occluders};
+use crate::shading::trace::{Bvh, BvhBuild, BvhTriangle, Occluders};
 
 /// Gauss points per side on a receiver that sees all of the shooter: about this × its radius
 /// over the distance between the centres. 12 keeps a closed box's row sums within 0.1%.
@@ -48,6 +48,9 @@ pub struct RaycastFormFactors {
     /// Points per side of the grid on the shooter (k, with k² ≈ the samples asked for).
     grid: u32,
     bvh: Bvh,
+    /// The BVH while it is built in parts ([`RaycastFormFactors::deferred`]); `bvh` is empty
+    /// until it is done.
+    build: Option<BvhBuild>,
     /// Each patch's radius: the farthest corner from its centre.
     radii: Vec<f32>,
     /// How far rays start off a surface.
@@ -67,6 +70,15 @@ struct Sample {
 impl RaycastFormFactors {
     /// `samples` (1..=256) is rounded to the nearest square k², at least 1: a k×k grid.
     pub fn new(mesh: Arc<PatchMesh>, samples: u32) -> Self {
+        let mut source = Self::deferred(mesh, samples);
+        source.finish_build();
+        source
+    }
+
+    /// [`RaycastFormFactors::new`] with the BVH left to build: the first [`FormFactors::row`]
+    /// builds it at once, [`FormFactors::row_part`] in parts (a page's frames). The same
+    /// tree either way.
+    pub fn deferred(mesh: Arc<PatchMesh>, samples: u32) -> Self {
         let triangles = (0..mesh.triangles.len())
             .map(|t| {
                 let patch = mesh.triangle_patch[t];
@@ -78,10 +90,10 @@ impl RaycastFormFactors {
                 }
             })
             .collect();
-        let bvh = Bvh::new(triangles);
+        let build = BvhBuild::new(triangles);
         // As the tracer's shadow rays: 1e-4 of the scene's size, far above f32 rounding at its
         // coordinates and far below any patch.
-        let offset = bvh
+        let offset = build
             .bounds()
             .map_or(1e-4, |(min, max)| 1e-4 * (max - min).length())
             .max(1e-6);
@@ -99,7 +111,8 @@ impl RaycastFormFactors {
         Self {
             grid: ((samples.max(1) as f32).sqrt().round() as u32).max(1),
             mesh,
-            bvh,
+            bvh: Bvh::default(),
+            build: Some(build),
             radii,
             offset,
             threads,
@@ -229,6 +242,7 @@ struct Shooter {
 impl FormFactors for RaycastFormFactors {
     fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
         let n = self.check(shooter, out)?;
+        self.finish_build();
         let shot = self.shooter(shooter);
         let area_i = self.mesh.patches[shooter].area;
         // Contiguous chunks, a few per thread, so that pairs in partial shadow (traced
@@ -270,7 +284,7 @@ impl FormFactors for RaycastFormFactors {
         Ok(())
     }
 
-    /// One unit per receiving patch, in order; the same values as [`FormFactors::row`] (each
+    /// The BVH's build first, then one unit per receiving patch, in order; the same values as [`FormFactors::row`] (each
     /// receiver's factor is computed alone, whichever thread or slice computes it).
     fn row_part(
         &mut self,
@@ -279,6 +293,12 @@ impl FormFactors for RaycastFormFactors {
         budget: &mut Budget,
     ) -> Result<RowPart, RadiosityError> {
         let n = self.check(shooter, out)?;
+        if let Some(build) = &mut self.build {
+            if !build.advance(budget) {
+                return Ok(RowPart::Partial);
+            }
+            self.finish_build();
+        }
         let mut j = match self.partial {
             Some((s, next)) if s == shooter => next,
             _ => 0,
@@ -308,6 +328,12 @@ impl FormFactors for RaycastFormFactors {
 }
 
 impl RaycastFormFactors {
+    fn finish_build(&mut self) {
+        if let Some(build) = self.build.take() {
+            self.bvh = build.finish();
+        }
+    }
+
     /// The patch count, or why `shooter` and `out` do not fit the mesh.
     fn check(&self, shooter: usize, out: &[f32]) -> Result<usize, RadiosityError> {
         let n = self.mesh.patches.len();

@@ -8,7 +8,7 @@ use std::sync::mpsc;
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
 use image::{Rgba, RgbaImage};
 
-use super::trace::{Bvh, BvhTriangle, TraceOptions, Tracer};
+use super::trace::{Bvh, BvhBuild, BvhTriangle, TraceOptions, Tracer};
 use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
 use crate::platform::runner::Budget;
 use crate::scene::{Material, Ray, Scene};
@@ -71,6 +71,88 @@ pub struct Prepared {
     inverse_view_projection: Mat4,
     width: u32,
     height: u32,
+}
+
+/// A [`Prepared`] on its way, for work in slices of a frame: the world meshes made, the BVH
+/// built in parts ([`Preparing::advance`]); the same BVH as [`ReferenceRenderer::new`]'s.
+pub struct Preparing {
+    prepared: Prepared,
+    build: BvhBuild,
+}
+
+impl Preparing {
+    pub fn new(scene: &Scene, width: u32, height: u32) -> Self {
+        let meshes = scene
+            .objects
+            .iter()
+            .map(|object| {
+                let model = object.transform.matrix();
+                let normal_matrix = object.transform.normal_matrix();
+                let world = |v: crate::scene::MeshVertex| SurfaceVertex {
+                    position: model.transform_point3(v.position),
+                    normal: (normal_matrix * v.normal).normalize_or_zero(),
+                };
+                // A mirror turns the triangles clockwise; reversed, they face the camera rays
+                // the renderer's (reversed) triangles face.
+                let mut mesh = object.mesh.generate();
+                if object.transform.mirrors() {
+                    for triangle in mesh.indices.chunks_exact_mut(3) {
+                        triangle.swap(1, 2);
+                    }
+                }
+                WorldMesh {
+                    vertices: mesh.vertices.iter().copied().map(world).collect(),
+                    indices: mesh.indices,
+                    material: object.material.clone(),
+                    receives_shadows: object.receives_shadows,
+                }
+            })
+            .collect::<Vec<_>>();
+        let build = BvhBuild::new(
+            meshes
+                .iter()
+                .zip(&scene.objects)
+                .enumerate()
+                .flat_map(|(object, (mesh, scene_object))| {
+                    (0..mesh.triangle_count())
+                        .map(|index| (index, mesh.triangle(index)))
+                        .map(move |(index, t)| BvhTriangle {
+                            corners: t.map(|v| v.position),
+                            object: object as u32,
+                            index: index as u32,
+                            casts_shadows: scene_object.casts_shadows,
+                        })
+                })
+                .collect(),
+        );
+        let view_projection = scene
+            .camera
+            .view_projection(width as f32 / height.max(1) as f32);
+        Self {
+            prepared: Prepared {
+                meshes,
+                bvh: Bvh::default(),
+                view_projection,
+                inverse_view_projection: view_projection.inverse(),
+                width,
+                height,
+            },
+            build,
+        }
+    }
+
+    /// Builds the BVH while `budget` has units left; whether it is complete.
+    pub fn advance(&mut self, budget: &mut Budget) -> bool {
+        self.build.advance(budget)
+    }
+
+    /// The prepared scene, its BVH built to the end first.
+    pub fn finish(self) -> Prepared {
+        Prepared {
+            bvh: self.build.finish(),
+            ..self.prepared
+        }
+    }
 }
 
 /// An image traced a pixel at a time, in row order, over as many slices as it takes
@@ -159,61 +241,7 @@ impl<'a> ReferenceRenderer<'a> {
     }
 
     pub fn new(scene: &'a Scene, width: u32, height: u32) -> Self {
-        let meshes = scene
-            .objects
-            .iter()
-            .map(|object| {
-                let model = object.transform.matrix();
-                let normal_matrix = object.transform.normal_matrix();
-                let world = |v: crate::scene::MeshVertex| SurfaceVertex {
-                    position: model.transform_point3(v.position),
-                    normal: (normal_matrix * v.normal).normalize_or_zero(),
-                };
-                // A mirror turns the triangles clockwise; reversed, they face the camera rays
-                // the renderer's (reversed) triangles face.
-                let mut mesh = object.mesh.generate();
-                if object.transform.mirrors() {
-                    for triangle in mesh.indices.chunks_exact_mut(3) {
-                        triangle.swap(1, 2);
-                    }
-                }
-                WorldMesh {
-                    vertices: mesh.vertices.iter().copied().map(world).collect(),
-                    indices: mesh.indices,
-                    material: object.material.clone(),
-                    receives_shadows: object.receives_shadows,
-                }
-            })
-            .collect::<Vec<_>>();
-        let bvh = Bvh::new(
-            meshes
-                .iter()
-                .zip(&scene.objects)
-                .enumerate()
-                .flat_map(|(object, (mesh, scene_object))| {
-                    (0..mesh.triangle_count())
-                        .map(|index| (index, mesh.triangle(index)))
-                        .map(move |(index, t)| BvhTriangle {
-                            corners: t.map(|v| v.position),
-                            object: object as u32,
-                            index: index as u32,
-                            casts_shadows: scene_object.casts_shadows,
-                        })
-                })
-                .collect(),
-        );
-        let view_projection = scene
-            .camera
-            .view_projection(width as f32 / height.max(1) as f32);
-        Self {
-            scene,
-            meshes,
-            bvh,
-            view_projection,
-            inverse_view_projection: view_projection.inverse(),
-            width,
-            height,
-        }
+        Self::with_prepared(scene, Preparing::new(scene, width, height).finish())
     }
 
     /// The reference for pixel (x, y), with y down as in images; `None` where the ray misses.

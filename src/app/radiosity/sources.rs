@@ -11,9 +11,10 @@ pub fn form_factors(
     mesh: Arc<PatchMesh>,
 ) -> Result<Box<dyn FormFactors + Send>, RadiosityError> {
     match request.source {
-        Source::Raycast { samples } => Ok(Box::new(crate::radiosity::RaycastFormFactors::new(
-            mesh, samples,
-        ))),
+        // Its BVH built by the first row: in parts where the solution runs in slices.
+        Source::Raycast { samples } => Ok(Box::new(
+            crate::radiosity::RaycastFormFactors::deferred(mesh, samples),
+        )),
         Source::Hemicube { resolution } => {
             let Some(gpu) = &request.gpu else {
                 return Err(RadiosityError::FormFactors(

@@ -289,9 +289,13 @@ fn a_sliced_solution_is_the_threaded_solution() {
         "a slice spent {} units",
         stats.max_units
     );
-    // Patches, solver and source, then a unit per receiver of each of the 12 rows.
+    // The scene's check, a unit per object cut, solver and source, a unit per receiver of
+    // each of the 12 rows, and the BVH of the box's few hundred triangles (sorted some six
+    // times over: a unit or two).
     let n = sliced.mesh.patches.len() as u64;
-    assert_eq!(stats.total_units, 3 + 12 * n);
+    let objects = scene.objects.len() as u64;
+    let bvh = stats.total_units - (3 + objects + 12 * n);
+    assert!((1..=2).contains(&bvh), "{stats:?}, {n} patches");
     assert!(stats.slices >= stats.total_units / 7, "{stats:?}");
 }
 

@@ -10,7 +10,9 @@ use std::time::Duration;
 use crate::platform::runner::{Budget, Job, Next};
 use crate::platform::time::Instant;
 
-use crate::radiosity::{FormFactors, PatchMesh, RadiosityError, RadiosityFrame, Solver, StepPart};
+use crate::radiosity::{
+    FormFactors, PatchBuild, PatchMesh, RadiosityError, RadiosityFrame, Solver, StepPart,
+};
 use crate::scene::{Scene, StopCriterion};
 
 use super::{FormFactorRequest, MakeFormFactors};
@@ -227,8 +229,10 @@ impl Solving {
 
 /// Where the job stands.
 enum Stage {
-    /// Cutting the scene into patches.
+    /// Checking the scene's meshes and patch count.
     Patches,
+    /// Cutting the scene into patches, an object a unit.
+    Cutting(Box<PatchBuild>),
     /// Setting up the solver on them.
     Solver(Arc<PatchMesh>),
     Solving(Box<Solving>),
@@ -236,9 +240,10 @@ enum Stage {
     Ended,
 }
 
-/// A solution, prepared and solved a unit at a time (`Job::work`): cutting the patches,
-/// setting up the solver, making the form-factor source and each shot's row are units, and a
-/// ray-cast row is as many units as receiving patches when sliced.
+/// A solution, prepared and solved a unit at a time (`Job::work`): checking the scene, cutting
+/// each object into patches, setting up the solver, making the form-factor source and each
+/// shot's row are units; sliced, a ray-cast row is as many units as receiving patches (and
+/// the first builds the BVH in parts), a hemicube shot one per hemicube.
 pub struct SolveJob {
     start: Start,
     links: Links,
@@ -330,7 +335,7 @@ impl Job for SolveJob {
     fn receive(&mut self, command: Command) {
         match &mut self.stage {
             Stage::Solving(solving) => solving.apply(command),
-            Stage::Patches | Stage::Solver(_) => self.early.push(command),
+            Stage::Patches | Stage::Cutting(_) | Stage::Solver(_) => self.early.push(command),
             Stage::Ended => return,
         }
         self.announce = true;
@@ -346,13 +351,23 @@ impl Job for SolveJob {
             if !budget.left() && !matches!(self.stage, Stage::Solving(_) | Stage::Ended) {
                 return Next::More;
             }
-            match &self.stage {
+            match &mut self.stage {
                 Stage::Patches => {
-                    let mesh = PatchMesh::from_scene(&self.start.scene);
+                    let build = PatchBuild::new(&self.start.scene);
                     budget.spend(1);
-                    match mesh {
-                        Ok(mesh) => self.stage = Stage::Solver(Arc::new(mesh)),
+                    match build {
+                        Ok(build) => self.stage = Stage::Cutting(Box::new(build)),
                         Err(e) => return self.fail(&e),
+                    }
+                }
+                Stage::Cutting(build) => {
+                    let done = build.advance(&self.start.scene);
+                    budget.spend(1);
+                    if done
+                        && let Stage::Cutting(build) =
+                            std::mem::replace(&mut self.stage, Stage::Ended)
+                    {
+                        self.stage = Stage::Solver(Arc::new(build.finish()));
                     }
                 }
                 Stage::Solver(mesh) => {

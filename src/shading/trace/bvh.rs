@@ -7,6 +7,7 @@
 
 use glam::Vec3;
 
+use crate::platform::runner::Budget;
 use crate::scene::Ray;
 
 /// Triangles per leaf at most.
@@ -71,14 +72,86 @@ pub struct Bvh {
     triangles: Vec<BvhTriangle>,
 }
 
-impl Bvh {
-    pub fn new(mut triangles: Vec<BvhTriangle>) -> Self {
+/// Triangles a split sorts per work unit of [`BvhBuild::advance`].
+const TRIANGLES_PER_UNIT: usize = 2048;
+
+/// A [`Bvh`] built a node at a time, for work in slices of a frame: the tree `Bvh::new`
+/// builds, split in the same order.
+pub struct BvhBuild {
+    nodes: Vec<Node>,
+    triangles: Vec<BvhTriangle>,
+    /// Nodes still to split, the next on top.
+    pending: Vec<usize>,
+}
+
+impl BvhBuild {
+    /// The root, bounding every triangle (one pass over them); nothing split yet.
+    pub fn new(triangles: Vec<BvhTriangle>) -> Self {
         let mut nodes = Vec::with_capacity(2 * triangles.len() / LEAF_SIZE + 1);
+        let mut pending = Vec::new();
         if !triangles.is_empty() {
             nodes.push(leaf(&triangles, 0, triangles.len()));
-            split(&mut nodes, &mut triangles, 0);
+            pending.push(0);
         }
-        Self { nodes, triangles }
+        Self {
+            nodes,
+            triangles,
+            pending,
+        }
+    }
+
+    /// The box around everything, as [`Bvh::bounds`] will give it.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        self.nodes.first().map(|n| (n.min, n.max))
+    }
+
+    /// Splits nodes while `budget` has units left (a unit per [`TRIANGLES_PER_UNIT`]
+    /// triangles sorted; one split is not cut, so the root's may spend several at once);
+    /// whether the tree is complete.
+    pub fn advance(&mut self, budget: &mut Budget) -> bool {
+        let mut sorted = 0;
+        while budget.left() {
+            let Some(index) = self.pending.pop() else {
+                break;
+            };
+            sorted += split_one(
+                &mut self.nodes,
+                &mut self.triangles,
+                &mut self.pending,
+                index,
+            );
+            // Spent a unit at a time, so the clock is read once a unit, not once a node.
+            if sorted >= TRIANGLES_PER_UNIT {
+                budget.spend((sorted / TRIANGLES_PER_UNIT) as u64);
+                sorted %= TRIANGLES_PER_UNIT;
+            }
+        }
+        if sorted > 0 {
+            budget.spend(1);
+        }
+        self.pending.is_empty()
+    }
+
+    /// The tree, split to the end first.
+    pub fn finish(mut self) -> Bvh {
+        while let Some(index) = self.pending.pop() {
+            split_one(
+                &mut self.nodes,
+                &mut self.triangles,
+                &mut self.pending,
+                index,
+            );
+        }
+        Bvh {
+            nodes: self.nodes,
+            triangles: self.triangles,
+        }
+    }
+}
+
+impl Bvh {
+    pub fn new(triangles: Vec<BvhTriangle>) -> Self {
+        BvhBuild::new(triangles).finish()
     }
 
     pub fn triangle_count(&self) -> usize {
@@ -201,43 +274,46 @@ fn leaf(triangles: &[BvhTriangle], start: usize, end: usize) -> Node {
     }
 }
 
-/// Splits node `index` (a leaf) at the median centroid on its longest centroid axis, until
-/// leaves hold at most [`LEAF_SIZE`] triangles. An explicit stack: deep meshes must not
-/// overflow the thread's stack.
-fn split(nodes: &mut Vec<Node>, triangles: &mut [BvhTriangle], index: usize) {
-    let mut pending = vec![index];
-    while let Some(index) = pending.pop() {
-        let node = nodes[index];
-        let (start, count) = (node.first as usize, node.count as usize);
-        if count <= LEAF_SIZE {
-            continue;
-        }
-        let slice = &mut triangles[start..start + count];
-        let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
-        for t in slice.iter() {
-            lo = lo.min(t.centroid());
-            hi = hi.max(t.centroid());
-        }
-        let extent = hi - lo;
-        let axis = if extent.x >= extent.y && extent.x >= extent.z {
-            0
-        } else if extent.y >= extent.z {
-            1
-        } else {
-            2
-        };
-        let mid = count / 2;
-        slice.select_nth_unstable_by(mid, |a, b| {
-            a.centroid()[axis].total_cmp(&b.centroid()[axis])
-        });
-        let first = nodes.len();
-        nodes.push(leaf(triangles, start, start + mid));
-        nodes.push(leaf(triangles, start + mid, start + count));
-        nodes[index].first = first as u32;
-        nodes[index].count = 0;
-        pending.push(first);
-        pending.push(first + 1);
+/// Splits node `index` (a leaf) at the median centroid on its longest centroid axis, pushing
+/// its children onto `pending` (an explicit stack: deep meshes must not overflow the thread's
+/// stack), until leaves hold at most [`LEAF_SIZE`] triangles. Returns the triangles sorted.
+fn split_one(
+    nodes: &mut Vec<Node>,
+    triangles: &mut [BvhTriangle],
+    pending: &mut Vec<usize>,
+    index: usize,
+) -> usize {
+    let node = nodes[index];
+    let (start, count) = (node.first as usize, node.count as usize);
+    if count <= LEAF_SIZE {
+        return 0;
     }
+    let slice = &mut triangles[start..start + count];
+    let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
+    for t in slice.iter() {
+        lo = lo.min(t.centroid());
+        hi = hi.max(t.centroid());
+    }
+    let extent = hi - lo;
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    let mid = count / 2;
+    slice.select_nth_unstable_by(mid, |a, b| {
+        a.centroid()[axis].total_cmp(&b.centroid()[axis])
+    });
+    let first = nodes.len();
+    nodes.push(leaf(triangles, start, start + mid));
+    nodes.push(leaf(triangles, start + mid, start + count));
+    nodes[index].first = first as u32;
+    nodes[index].count = 0;
+    pending.push(first);
+    pending.push(first + 1);
+    count
 }
 
 /// Where the ray enters the node's box (0 if it starts inside), if it meets the box at some
@@ -371,5 +447,35 @@ mod tests {
         // Nothing is hit beyond max_t, or behind the origin.
         assert!(!bvh.occluded(origin, direction, 0.5, Occluders::All));
         assert!(!bvh.occluded(origin, -direction, 10.0, Occluders::All));
+    }
+
+    /// Built in slices of a unit, the tree is the one built at once, node for node, and no
+    /// slice but those splitting nodes of over a unit's triangles spends more than one.
+    #[test]
+    fn a_tree_built_in_slices_is_the_tree_built_at_once() {
+        use crate::platform::runner::Limit;
+        let triangles = teapot();
+        let whole = Bvh::new(triangles.clone());
+        let mut build = BvhBuild::new(triangles.clone());
+        assert_eq!(build.bounds(), whole.bounds());
+        let mut slices = 0;
+        loop {
+            let mut budget = Budget::new(Limit::Units(1));
+            let complete = build.advance(&mut budget);
+            // The root's split sorts every triangle; below it every split is under a unit's.
+            let most = triangles.len().div_ceil(TRIANGLES_PER_UNIT) as u64;
+            assert!(budget.spent() <= most, "{} units", budget.spent());
+            slices += 1;
+            if complete {
+                break;
+            }
+        }
+        assert!(slices > 3, "{slices} slices");
+        let sliced = build.finish();
+        assert_eq!(format!("{:?}", sliced.nodes), format!("{:?}", whole.nodes));
+        assert_eq!(
+            format!("{:?}", sliced.triangles),
+            format!("{:?}", whole.triangles)
+        );
     }
 }

@@ -18,7 +18,7 @@ use std::f32::consts::TAU;
 
 use glam::Vec3;
 
-pub use bvh::{Bvh, BvhTriangle, Hit, Occluders};
+pub use bvh::{Bvh, BvhBuild, BvhTriangle, Hit, Occluders};
 
 use super::lighting::Occlusion;
 use crate::scene::{Light, LightKind};
