@@ -3,7 +3,7 @@
 //! one slice, and summed in a later one once the map has come back. The sums are the ones
 //! [`HemicubeFormFactors::shoot`] makes, hemicube by hemicube in the same order.
 
-use std::sync::{Arc, Mutex};
+use std::sync::mpsc::{self, Receiver};
 use std::time::Duration;
 
 use super::{HemicubeFormFactors, views};
@@ -11,8 +11,8 @@ use crate::platform::runner::Budget;
 use crate::radiosity::RowPart;
 use crate::render::error::RenderError;
 
-/// The answer of a read-back's `map_async`, once it has come.
-type MapAnswer = Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>;
+/// Where a read-back's `map_async` answers (a channel, as the blocking shot's: no lock).
+type MapAnswer = Receiver<Result<(), wgpu::BufferAsyncError>>;
 
 /// A shot under way.
 pub(super) struct PartialShot {
@@ -58,7 +58,12 @@ impl HemicubeFormFactors {
                 self.device
                     .poll(wgpu::PollType::Poll)
                     .map_err(|e| readback_error(&e))?;
-                let answer = mapping.lock().ok().and_then(|mut a| a.take());
+                // Empty until the map has come; a dropped sender (no answer ever) is an error.
+                let answer = match mapping.try_recv() {
+                    Ok(answer) => Some(answer),
+                    Err(mpsc::TryRecvError::Empty) => None,
+                    Err(e @ mpsc::TryRecvError::Disconnected) => return Err(readback_error(&e)),
+                };
                 let Some(answer) = answer else {
                     self.partial = Some(shot);
                     return Ok(RowPart::Waiting);
@@ -96,15 +101,12 @@ impl HemicubeFormFactors {
                 });
             self.pass.encode(&self.queue, &mut encoder, &faces);
             self.queue.submit([encoder.finish()]);
-            let answer: MapAnswer = Arc::default();
-            let answered = answer.clone();
+            let (sender, answer) = mpsc::channel();
             self.pass
                 .readback
                 .slice(..)
                 .map_async(wgpu::MapMode::Read, move |result| {
-                    if let Ok(mut a) = answered.lock() {
-                        *a = Some(result);
-                    }
+                    let _ = sender.send(result);
                 });
             shot.mapping = Some(answer);
         }
