@@ -349,3 +349,53 @@ fn hemicube_rows_in_parts_are_the_blocking_rows() {
     }
     assert_eq!(source.resource_counts(), before);
 }
+
+/// The window's job with the hemicube on the GPU, run in the browser's slices (a unit each: a
+/// hemicube per slice at most, its read-back polled in later ones) and on a thread: the same
+/// solution after the same steps, exactly.
+#[test]
+fn a_hemicube_solution_in_slices_is_the_threaded_one() {
+    use shadelab::app::radiosity::{
+        GpuHandles, JobStatus, Phase, RadiosityJob, UserCommand, form_factors,
+    };
+    use shadelab::platform::runner::{Limit, Runner};
+    use shadelab::scene::{FormFactorMethod, StopCriterion};
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    let mut scene = load_scene_file(&path).expect("the Cornell box loads");
+    for object in &mut scene.objects {
+        object.patch_subdivision = 3;
+    }
+    scene.settings.radiosity.method = FormFactorMethod::Hemicube;
+    scene.settings.radiosity.hemicube_resolution = 64;
+    scene.settings.radiosity.stop = StopCriterion::Steps(6);
+    let solve = |runner: Runner| {
+        let gpu = gpu();
+        let handles = GpuHandles {
+            device: gpu.device.clone(),
+            queue: gpu.queue.clone(),
+            hemicube: shadelab::render::shaders::embedded_source(
+                shadelab::render::shaders::Module::Hemicube,
+            ),
+        };
+        let mut job = RadiosityJob::new(form_factors, Some(handles), None).with_runner(runner);
+        job.command(UserCommand::Start, &scene);
+        for _ in 0..20_000 {
+            job.update(&scene, 0.0);
+            if matches!(job.status(), JobStatus::Working(Phase::Met | Phase::Failed)) {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        assert_eq!(job.latest().error, None);
+        let frame = job.frame().expect("solved").clone();
+        (frame, job.slice_stats())
+    };
+    let (threaded, _) = solve(Runner::Thread);
+    let (sliced, stats) = solve(Runner::Sliced(Limit::Units(1)));
+    assert_eq!(threaded.solution.steps, 6);
+    assert_eq!(sliced.solution.steps, 6);
+    assert_eq!(sliced.solution.radiosity, threaded.solution.radiosity);
+    assert!(stats.max_units <= 1, "{stats:?}");
+    assert!(stats.slices > 6, "{stats:?}");
+}
