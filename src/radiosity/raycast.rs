@@ -31,9 +31,10 @@ use std::sync::Arc;
 
 use glam::{DVec3, Vec3};
 
-use super::{FormFactors, NO_CORNER, Patch, PatchMesh, RadiosityError};
+use super::{FormFactors, NO_CORNER, Patch, PatchMesh, RadiosityError, RowPart};
+use crate::platform::runner::Budget;
 use crate::scene::FormFactorMethod;
-use crate::shading::trace::{Bvh, BvhTriangle, Occluders};
+use crate::shading::trace::{Bvh, BvhBuild, BvhTriangle, Occluders};
 
 /// Gauss points per side on a receiver that sees all of the shooter: about this × its radius
 /// over the distance between the centres. 12 keeps a closed box's row sums within 0.1%.
@@ -47,11 +48,16 @@ pub struct RaycastFormFactors {
     /// Points per side of the grid on the shooter (k, with k² ≈ the samples asked for).
     grid: u32,
     bvh: Bvh,
+    /// The BVH while it is built in parts ([`RaycastFormFactors::deferred`]); `bvh` is empty
+    /// until it is done.
+    build: Option<BvhBuild>,
     /// Each patch's radius: the farthest corner from its centre.
     radii: Vec<f32>,
     /// How far rays start off a surface.
     offset: f32,
     threads: usize,
+    /// A row done in parts: its shooter and the next receiver.
+    partial: Option<(usize, usize)>,
 }
 
 /// A point standing for a cell of a patch, with the cell's area.
@@ -64,6 +70,15 @@ struct Sample {
 impl RaycastFormFactors {
     /// `samples` (1..=256) is rounded to the nearest square k², at least 1: a k×k grid.
     pub fn new(mesh: Arc<PatchMesh>, samples: u32) -> Self {
+        let mut source = Self::deferred(mesh, samples);
+        source.finish_build();
+        source
+    }
+
+    /// [`RaycastFormFactors::new`] with the BVH left to build: the first [`FormFactors::row`]
+    /// builds it at once, [`FormFactors::row_part`] in parts (a page's frames). The same
+    /// tree either way.
+    pub fn deferred(mesh: Arc<PatchMesh>, samples: u32) -> Self {
         let triangles = (0..mesh.triangles.len())
             .map(|t| {
                 let patch = mesh.triangle_patch[t];
@@ -75,10 +90,10 @@ impl RaycastFormFactors {
                 }
             })
             .collect();
-        let bvh = Bvh::new(triangles);
+        let build = BvhBuild::new(triangles);
         // As the tracer's shadow rays: 1e-4 of the scene's size, far above f32 rounding at its
         // coordinates and far below any patch.
-        let offset = bvh
+        let offset = build
             .bounds()
             .map_or(1e-4, |(min, max)| 1e-4 * (max - min).length())
             .max(1e-6);
@@ -96,10 +111,12 @@ impl RaycastFormFactors {
         Self {
             grid: ((samples.max(1) as f32).sqrt().round() as u32).max(1),
             mesh,
-            bvh,
+            bvh: Bvh::default(),
+            build: Some(build),
             radii,
             offset,
             threads,
+            partial: None,
         }
     }
 
@@ -224,22 +241,10 @@ struct Shooter {
 
 impl FormFactors for RaycastFormFactors {
     fn row(&mut self, shooter: usize, out: &mut [f32]) -> Result<(), RadiosityError> {
-        let n = self.mesh.patches.len();
-        if shooter >= n || out.len() != n {
-            return Err(RadiosityError::FormFactors(format!(
-                "asked for patch {shooter}'s row of {} form factors, but the mesh has {n} patches",
-                out.len()
-            )));
-        }
-        let pi = &self.mesh.patches[shooter];
-        let mut samples = Vec::with_capacity(self.samples() as usize);
-        cells_of(pi, &self.mesh.vertices, self.grid, &mut samples);
-        let shot = Shooter {
-            index: shooter,
-            polygon: corners(pi, &self.mesh.vertices),
-            samples,
-        };
-        let area_i = pi.area;
+        let n = self.check(shooter, out)?;
+        self.finish_build();
+        let shot = self.shooter(shooter);
+        let area_i = self.mesh.patches[shooter].area;
         // Contiguous chunks, a few per thread, so that pairs in partial shadow (traced
         // cell by cell) spread over the threads.
         let chunk = n.div_ceil(self.threads.max(1) * 4).max(64);
@@ -279,8 +284,78 @@ impl FormFactors for RaycastFormFactors {
         Ok(())
     }
 
+    /// The BVH's build first, then one unit per receiving patch, in order; the same values as [`FormFactors::row`] (each
+    /// receiver's factor is computed alone, whichever thread or slice computes it).
+    fn row_part(
+        &mut self,
+        shooter: usize,
+        out: &mut [f32],
+        budget: &mut Budget,
+    ) -> Result<RowPart, RadiosityError> {
+        let n = self.check(shooter, out)?;
+        if let Some(build) = &mut self.build {
+            if !build.advance(budget) {
+                return Ok(RowPart::Partial);
+            }
+            self.finish_build();
+        }
+        let mut j = match self.partial {
+            Some((s, next)) if s == shooter => next,
+            _ => 0,
+        };
+        let shot = self.shooter(shooter);
+        let area_i = self.mesh.patches[shooter].area;
+        let mut cells = Vec::new();
+        while j < n {
+            if !budget.left() {
+                self.partial = Some((shooter, j));
+                return Ok(RowPart::Partial);
+            }
+            if j != shooter {
+                let f_ji = self.receiver_to_shooter(&shot, j, &mut cells);
+                out[j] = f_ji * self.mesh.patches[j].area / area_i;
+            }
+            budget.spend(1);
+            j += 1;
+        }
+        self.partial = None;
+        Ok(RowPart::Complete)
+    }
+
     fn method(&self) -> FormFactorMethod {
         FormFactorMethod::Raycast
+    }
+}
+
+impl RaycastFormFactors {
+    fn finish_build(&mut self) {
+        if let Some(build) = self.build.take() {
+            self.bvh = build.finish();
+        }
+    }
+
+    /// The patch count, or why `shooter` and `out` do not fit the mesh.
+    fn check(&self, shooter: usize, out: &[f32]) -> Result<usize, RadiosityError> {
+        let n = self.mesh.patches.len();
+        if shooter >= n || out.len() != n {
+            return Err(RadiosityError::FormFactors(format!(
+                "asked for patch {shooter}'s row of {} form factors, but the mesh has {n} patches",
+                out.len()
+            )));
+        }
+        Ok(n)
+    }
+
+    /// What a shot from `shooter` needs (its cells: a few dozen points).
+    fn shooter(&self, shooter: usize) -> Shooter {
+        let pi = &self.mesh.patches[shooter];
+        let mut samples = Vec::with_capacity(self.samples() as usize);
+        cells_of(pi, &self.mesh.vertices, self.grid, &mut samples);
+        Shooter {
+            index: shooter,
+            polygon: corners(pi, &self.mesh.vertices),
+            samples,
+        }
     }
 }
 

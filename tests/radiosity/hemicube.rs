@@ -306,3 +306,96 @@ fn hemicube_refuses_bad_resolutions() {
         }
     }
 }
+
+/// The browser's way: a shot in parts, a hemicube a unit, its read-back polled for (never
+/// waited on), gives the row the blocking shot gives, exactly (the same
+/// hemicubes summed in the same order), and makes no GPU objects either.
+#[test]
+fn hemicube_rows_in_parts_are_the_blocking_rows() {
+    use shadelab::platform::runner::{Budget, Limit};
+    use shadelab::radiosity::RowPart;
+    let scene = closed_box(2, &grey(0.5, 1.0));
+    let mesh = Arc::new(PatchMesh::from_scene(&scene).expect("patches"));
+    let n = mesh.patches.len();
+    let mut source = hemicube(&mesh, 64);
+    // 2 × 2 hemicubes a shot: four units.
+    source.set_shooter_samples(2);
+    let before = source.resource_counts();
+    for shooter in [0, 5, n - 1] {
+        let blocking = row(&mut source, shooter, n);
+        let mut parts = vec![0.0; n];
+        let (mut calls, mut units) = (0, 0);
+        loop {
+            calls += 1;
+            assert!(calls < 10_000, "the read-back never came");
+            let mut budget = Budget::new(Limit::Units(1));
+            let part = source
+                .row_part(shooter, &mut parts, &mut budget)
+                .expect("form factors");
+            assert!(
+                budget.spent() <= 1,
+                "{} hemicubes in a call",
+                budget.spent()
+            );
+            units += budget.spent();
+            if part == RowPart::Complete {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        assert_eq!(units, 4, "a unit per hemicube");
+        assert!(calls >= 4, "{calls} calls");
+        assert_eq!(parts, blocking, "row {shooter}");
+    }
+    assert_eq!(source.resource_counts(), before);
+}
+
+/// The window's job with the hemicube on the GPU, run in the browser's slices (a unit each: a
+/// hemicube per slice at most, its read-back polled in later ones) and on a thread: the same
+/// solution after the same steps, exactly.
+#[test]
+fn a_hemicube_solution_in_slices_is_the_threaded_one() {
+    use shadelab::app::radiosity::{
+        GpuHandles, JobStatus, Phase, RadiosityJob, UserCommand, form_factors,
+    };
+    use shadelab::platform::runner::{Limit, Runner};
+    use shadelab::scene::{FormFactorMethod, StopCriterion};
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/cornell-box.ron");
+    let mut scene = load_scene_file(&path).expect("the Cornell box loads");
+    for object in &mut scene.objects {
+        object.patch_subdivision = 3;
+    }
+    scene.settings.radiosity.method = FormFactorMethod::Hemicube;
+    scene.settings.radiosity.hemicube_resolution = 64;
+    scene.settings.radiosity.stop = StopCriterion::Steps(6);
+    let solve = |runner: Runner| {
+        let gpu = gpu();
+        let handles = GpuHandles {
+            device: gpu.device.clone(),
+            queue: gpu.queue.clone(),
+            hemicube: shadelab::render::shaders::embedded_source(
+                shadelab::render::shaders::Module::Hemicube,
+            ),
+        };
+        let mut job = RadiosityJob::new(form_factors, Some(handles), None).with_runner(runner);
+        job.command(UserCommand::Start, &scene);
+        for _ in 0..20_000 {
+            job.update(&scene, 0.0);
+            if matches!(job.status(), JobStatus::Working(Phase::Met | Phase::Failed)) {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        assert_eq!(job.latest().error, None);
+        let frame = job.frame().expect("solved").clone();
+        (frame, job.slice_stats())
+    };
+    let (threaded, _) = solve(Runner::Thread);
+    let (sliced, stats) = solve(Runner::Sliced(Limit::Units(1)));
+    assert_eq!(threaded.solution.steps, 6);
+    assert_eq!(sliced.solution.steps, 6);
+    assert_eq!(sliced.solution.radiosity, threaded.solution.radiosity);
+    assert!(stats.max_units <= 1, "{stats:?}");
+    assert!(stats.slices > 6, "{stats:?}");
+}
