@@ -16,6 +16,24 @@ use super::time::Instant;
 /// and the GPU work (a browser's rAF), while the job still gets over a third of the frame.
 pub const FRAME_BUDGET: Duration = Duration::from_millis(6);
 
+/// Where frames are slow (a software adapter in a page takes 150 ms–2 s a frame), a fixed
+/// budget would leave the job a few per cent of the time (a traced reference took minutes): a
+/// timed slice takes this share of the time since the previous poll when that is more than its
+/// budget, so the job keeps about a quarter of the page's time, …
+const FRAME_SHARE: f64 = 0.25;
+/// … but never makes a frame more than this much longer.
+const SLICE_CAP: Duration = Duration::from_millis(100);
+
+/// A timed slice's length: its budget, or [`FRAME_SHARE`] of the time between polls where
+/// that is longer (up to [`SLICE_CAP`]).
+fn slice_time(budget: Duration, since_last_poll: Option<Duration>) -> Duration {
+    since_last_poll
+        .map_or(budget, |interval| {
+            interval.mul_f64(FRAME_SHARE).min(SLICE_CAP)
+        })
+        .max(budget)
+}
+
 /// How a limit on one slice of work is counted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Limit {
@@ -135,6 +153,8 @@ enum Place<J: Job> {
         limit: Limit,
         next: Next,
         stats: SliceStats,
+        /// When the previous slice began (a timed slice's length follows the frame rate).
+        last_poll: Option<Instant>,
     },
 }
 
@@ -153,6 +173,7 @@ impl<J: Job> Task<J> {
                 limit,
                 next: Next::More,
                 stats: SliceStats::default(),
+                last_poll: None,
             },
             Runner::Thread => {
                 let (messages, inbox) = std::sync::mpsc::channel();
@@ -195,14 +216,22 @@ impl<J: Job> Task<J> {
             limit,
             next,
             stats,
+            last_poll,
         } = &mut self.place
         else {
             return false;
         };
         if matches!(*next, Next::Idle | Next::Done) {
+            *last_poll = None;
             return false;
         }
-        let mut budget = Budget::new(*limit);
+        let now = Instant::now();
+        let since_last_poll = last_poll.replace(now).map(|then| now - then);
+        let limit = match *limit {
+            Limit::Time(budget) => Limit::Time(slice_time(budget, since_last_poll)),
+            other => other,
+        };
+        let mut budget = Budget::new(limit);
         *next = job.work(&mut budget);
         stats.slices += 1;
         stats.max_units = stats.max_units.max(budget.spent());
@@ -257,5 +286,23 @@ fn on_thread<J: Job>(mut job: J, inbox: Receiver<J::Message>) {
             },
             Next::Done => return,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MS: fn(u64) -> Duration = Duration::from_millis;
+
+    #[test]
+    fn a_timed_slice_follows_slow_frames_between_its_budget_and_the_cap() {
+        // The first poll, and 60 Hz frames: the budget (a quarter of 16.7 ms is less).
+        assert_eq!(slice_time(MS(6), None), MS(6));
+        assert_eq!(slice_time(MS(6), Some(MS(17))), MS(6));
+        // A 200 ms frame: a quarter of it.
+        assert_eq!(slice_time(MS(6), Some(MS(200))), MS(50));
+        // A 2 s frame (or a pause between polls): no more than the cap.
+        assert_eq!(slice_time(MS(6), Some(MS(2000))), SLICE_CAP);
     }
 }
