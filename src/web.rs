@@ -2,9 +2,11 @@
 //! (the desktop's is `app::run`, through `eframe::run_native`). The page (`web/index.html`)
 //! loads the wasm and runs `main`, which calls [`start`].
 //!
-//! The app starts as a desktop window does with no command-line options: the thesis's scene,
-//! no autosave (a browser's storage is not wired in yet), the embedded shaders. WebGPU where
-//! the browser has it, else WebGL2: eframe picks (the backend is shown in the status bar).
+//! The app starts as a desktop window does with no command-line options: the last session's
+//! scene (autosaved in the browser's localStorage; a reload that follows an edit is a session
+//! that did not close, so its scene is offered, as after a desktop crash), the embedded
+//! shaders. WebGPU where the browser has it, else WebGL2: eframe picks (the backend is shown
+//! in the status bar).
 
 use wasm_bindgen::JsCast as _;
 
@@ -35,7 +37,11 @@ pub fn start() {
                     });
                     // The browser test waits for this line.
                     log::info!("shadelab: started on {backend}");
-                    Ok(Box::new(ShadelabApp::new(cc, AppOptions::default())))
+                    let options = AppOptions {
+                        data_dir: crate::app::autosave::default_dir(),
+                        ..AppOptions::default()
+                    };
+                    Ok(Box::new(ShadelabApp::new(cc, options)))
                 }),
             )
             .await;

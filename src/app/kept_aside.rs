@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
 use super::timestamp;
+use crate::platform::storage::{FileSystem, Storage};
 
 /// Files kept of each kind; the oldest go first.
 pub const LIMIT: usize = 5;
@@ -14,11 +15,21 @@ pub const LIMIT: usize = 5;
 /// Renames `file` to `PREFIX-<now>.ron` in its directory and drops the oldest of that kind
 /// beyond [`LIMIT`]. Returns where the file is now.
 pub fn move_aside(file: &Path, prefix: &str, now: SystemTime) -> std::io::Result<PathBuf> {
+    move_aside_in(&FileSystem, file, prefix, now)
+}
+
+/// [`move_aside`] in a given storage (the autosave's: a browser keeps it in localStorage).
+pub fn move_aside_in(
+    storage: &dyn Storage,
+    file: &Path,
+    prefix: &str,
+    now: SystemTime,
+) -> std::io::Result<PathBuf> {
     let dir = file.parent().unwrap_or(Path::new("."));
-    let kept = free_name(dir, prefix, now)
+    let kept = free_name(storage, dir, prefix, now)
         .ok_or_else(|| std::io::Error::other(format!("no free name for {prefix}-<time>.ron")))?;
-    std::fs::rename(file, &kept)?;
-    prune(dir, prefix, LIMIT, Some(&kept));
+    storage.rename(file, &kept)?;
+    prune(storage, dir, prefix, LIMIT, Some(&kept));
     Ok(kept)
 }
 
@@ -26,13 +37,13 @@ pub fn move_aside(file: &Path, prefix: &str, now: SystemTime) -> std::io::Result
 /// the kind, so the newest is always last (two files kept in one millisecond, or a name freed
 /// by pruning, must not put the newest first). With the clock set back more than a second,
 /// any free name.
-fn free_name(dir: &Path, prefix: &str, now: SystemTime) -> Option<PathBuf> {
-    let newest = list(dir, prefix).pop();
+fn free_name(storage: &dyn Storage, dir: &Path, prefix: &str, now: SystemTime) -> Option<PathBuf> {
+    let newest = list_in(storage, dir, prefix).pop();
     let mut first_free = None;
     for ms in 0..1000 {
         let stamp = timestamp::for_file_name(now + Duration::from_millis(ms));
         let candidate = dir.join(format!("{prefix}-{stamp}.ron"));
-        if candidate.exists() {
+        if storage.exists(&candidate) {
             continue;
         }
         if newest.as_ref().is_none_or(|n| candidate > *n) {
@@ -45,12 +56,15 @@ fn free_name(dir: &Path, prefix: &str, now: SystemTime) -> Option<PathBuf> {
 
 /// The kept files of one kind in `dir`, oldest first (the time in the name sorts).
 pub fn list(dir: &Path, prefix: &str) -> Vec<PathBuf> {
+    list_in(&FileSystem, dir, prefix)
+}
+
+/// [`list`] in a given storage.
+pub fn list_in(storage: &dyn Storage, dir: &Path, prefix: &str) -> Vec<PathBuf> {
     let start = format!("{prefix}-");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+    let mut files: Vec<PathBuf> = storage
+        .list(dir)
         .into_iter()
-        .flatten()
-        .flatten()
-        .map(|entry| entry.path())
         .filter(|path| {
             path.file_name()
                 .and_then(|n| n.to_str())
@@ -63,21 +77,26 @@ pub fn list(dir: &Path, prefix: &str) -> Vec<PathBuf> {
 
 /// Keeps the newest `keep` files of one kind, and `spare` (the file just kept) whatever its
 /// name says.
-fn prune(dir: &Path, prefix: &str, keep: usize, spare: Option<&Path>) {
-    let files: Vec<PathBuf> = list(dir, prefix)
+fn prune(storage: &dyn Storage, dir: &Path, prefix: &str, keep: usize, spare: Option<&Path>) {
+    let files: Vec<PathBuf> = list_in(storage, dir, prefix)
         .into_iter()
         .filter(|f| Some(f.as_path()) != spare)
         .collect();
     let keep = keep.saturating_sub(usize::from(spare.is_some()));
     let excess = files.len().saturating_sub(keep);
     for old in &files[..excess] {
-        let _ = std::fs::remove_file(old);
+        let _ = storage.remove(old);
     }
 }
 
 /// Removes every kept file of one kind (declined autosaves, at a clean exit).
 pub fn remove_all(dir: &Path, prefix: &str) {
-    prune(dir, prefix, 0, None);
+    remove_all_in(&FileSystem, dir, prefix);
+}
+
+/// [`remove_all`] in a given storage.
+pub fn remove_all_in(storage: &dyn Storage, dir: &Path, prefix: &str) {
+    prune(storage, dir, prefix, 0, None);
 }
 
 #[cfg(test)]

@@ -7,10 +7,10 @@
 //! that does not parse is moved aside before eframe writes again, and the user is told.
 
 use std::path::Path;
-use std::time::SystemTime;
 
 use super::kept_aside;
 use super::state::{AppState, STORAGE_KEY};
+use crate::platform::time::now;
 
 /// eframe's state file inside the data directory (`NativeOptions::persistence_path`).
 pub const FILE: &str = "app.ron";
@@ -24,7 +24,10 @@ pub fn check_file(dir: &Path) -> Option<String> {
         return Some(note);
     }
     let path = dir.join(FILE);
-    let text = match crate::files::read_regular(&path, crate::files::MAX_READ_BYTES) {
+    // The autosave's storage: the data directory natively; in a browser, where eframe keeps
+    // its state in localStorage under its own keys, there is never an `app.ron` to check.
+    let storage = crate::platform::host::storage();
+    let text = match storage.read(&path, crate::files::MAX_READ_BYTES) {
         Ok(bytes) => bytes,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return None,
         // Not a regular file, too large or unreadable: eframe must not read it either.
@@ -70,7 +73,8 @@ pub fn set_aside_before_eframe(dir: &Path) {
 
 /// Moves the state file at `path` aside and says why, with `error`.
 fn unreadable(path: &Path, error: &str) -> String {
-    let kept = match kept_aside::move_aside(path, UNREADABLE, SystemTime::now()) {
+    let storage = crate::platform::host::storage();
+    let kept = match kept_aside::move_aside_in(&*storage, path, UNREADABLE, now()) {
         Ok(kept) => format!("the file is kept as {}", kept.display()),
         Err(e) => format!("it could not be moved aside ({e})"),
     };

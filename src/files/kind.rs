@@ -118,7 +118,7 @@ pub(super) fn check_readable(meta: &std::fs::Metadata, cap: u64) -> std::io::Res
     Ok(())
 }
 
-pub(super) fn too_large(bytes: u64, cap: u64) -> std::io::Error {
+pub(crate) fn too_large(bytes: u64, cap: u64) -> std::io::Error {
     std::io::Error::new(
         std::io::ErrorKind::FileTooLarge,
         format!(

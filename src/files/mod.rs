@@ -15,6 +15,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 pub use kind::resolve_destination;
+pub(crate) use kind::too_large;
 pub use read::{MAX_READ_BYTES, read_regular};
 
 #[derive(Debug, thiserror::Error)]

@@ -8,16 +8,24 @@
 //! - [`gpu`]: a GPU error scope's answer without blocking (a browser's comes later).
 //! - [`dialog`]: the desktop's file dialog (a browser has none).
 //! - [`host`]: what the program runs in, and the features it lacks there, in a sentence each.
-//! - `download` (web only, for now): bytes offered as a browser download.
+//! - [`storage`]: where the autosave lives (a data directory, or a browser's localStorage),
+//!   with both backends; `host::storage` picks this platform's.
+//! - [`user_file`]: the user's own files: natively a path written atomically, in a browser a
+//!   download (and files picked in the page, for OBJ meshes).
+//! - [`picked`]: files picked in a page, kept by name (the web's `user_file` reads OBJ meshes
+//!   from them).
+//! - `download` (web only): bytes offered as a browser download.
 
+pub mod picked;
+pub mod storage;
 pub mod time;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{dialog, gpu, host, tasks};
+pub use native::{dialog, gpu, host, tasks, user_file};
 
 #[cfg(target_arch = "wasm32")]
 mod web;
 #[cfg(target_arch = "wasm32")]
-pub use web::{dialog, download, gpu, host, tasks};
+pub use web::{dialog, download, gpu, host, tasks, user_file};

@@ -41,10 +41,24 @@ pub fn read_scene_file(path: &Path) -> Result<(Scene, Vec<u8>), SceneFileError> 
     // A FIFO, a device or a directory is refused at once, and a file over the cap unread.
     let bytes =
         crate::files::read_regular(path, crate::files::MAX_READ_BYTES).map_err(read_error)?;
-    let text = std::str::from_utf8(&bytes)
-        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
-    let scene = parse_scene(text, path)?;
+    let scene = scene_from_bytes(&bytes, path)?;
     Ok((scene, bytes))
+}
+
+/// Checks a scene file's bytes as [`read_scene_file`] checks a file's (the size cap, UTF-8,
+/// strict parsing): a file picked in a browser hands over bytes, not a path. `path` names it.
+pub fn scene_from_bytes(bytes: &[u8], path: &Path) -> Result<Scene, SceneFileError> {
+    let read_error = |source| SceneFileError::Read {
+        path: path.to_owned(),
+        source,
+    };
+    let cap = crate::files::MAX_READ_BYTES;
+    if bytes.len() as u64 > cap {
+        return Err(read_error(crate::files::too_large(bytes.len() as u64, cap)));
+    }
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
+    parse_scene(text, path)
 }
 
 /// Parses and checks scene text. `path` names the file in messages, and its folder is where

@@ -16,14 +16,21 @@
 //!
 //! A write killed half way leaves a temporary `.autosave.ron.<pid>.tmp`; start-up removes
 //! those, so crashes cannot pile them up.
+//!
+//! "The directory" is a [`Storage`]: the data directory's files on a desktop, the browser's
+//! localStorage in a page (`platform::host::storage`), with the same names and rules.
 
+#[cfg(test)]
+mod in_storage_tests;
 pub mod rotation;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
 use super::kept_aside;
-use crate::scene::{Scene, load_scene_file, scene_to_ron};
+use crate::platform::storage::Storage;
+use crate::platform::time::now as wall_clock;
+use crate::scene::{Scene, SceneFileError, parse_scene, scene_to_ron};
 
 /// How long a change waits before it is autosaved.
 pub const DELAY: Duration = Duration::from_secs(3);
@@ -36,6 +43,7 @@ pub const DECLINED: &str = "autosave.declined";
 const UNANSWERED: &str = "unanswered";
 
 pub struct Autosave {
+    storage: Box<dyn Storage>,
     dir: PathBuf,
     /// The scene as last written, to tell whether there is anything new.
     saved: Option<Scene>,
@@ -139,21 +147,23 @@ impl Autosave {
     /// Starts a session in `dir`: returns the autosave and what the last session left.
     /// Unreadable versions are moved aside here, before anything can overwrite them.
     pub fn start(dir: PathBuf) -> (Self, LastSession) {
-        let _ = std::fs::create_dir_all(&dir);
+        Self::start_in(crate::platform::host::storage(), dir)
+    }
+
+    /// [`Autosave::start`] in a given storage (the browser's, or one in memory for tests).
+    pub fn start_in(storage: Box<dyn Storage>, dir: PathBuf) -> (Self, LastSession) {
+        storage.create_dir_all(&dir);
         // The lock holds a process id or a word: a few bytes, and never a FIFO to wait on.
-        let ending = match crate::files::read_regular(&lock_path(&dir), 4096) {
+        let ending = match storage.read(&lock_path(&dir), 4096) {
             Ok(text) if text.trim_ascii() == UNANSWERED.as_bytes() => Ending::Unanswered,
             Ok(_) => Ending::Crashed,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ending::Clean,
             // A lock that exists but cannot be read: assume the worst, and offer.
             Err(_) => Ending::Crashed,
         };
-        let (found, unreadable) = read_newest(&dir, SystemTime::now());
-        remove_stale_temporaries(&dir);
-        let _ = crate::files::write_atomically(
-            &lock_path(&dir),
-            std::process::id().to_string().as_bytes(),
-        );
+        let (found, unreadable) = read_newest(&*storage, &dir, wall_clock());
+        remove_stale_temporaries(&*storage, &dir);
+        let _ = storage.write(&lock_path(&dir), storage.owner().as_bytes());
         let last = LastSession {
             ending,
             found,
@@ -163,6 +173,7 @@ impl Autosave {
         let saved = last.reopens().cloned();
         (
             Self {
+                storage,
                 dir,
                 saved,
                 dirty_since: None,
@@ -212,7 +223,8 @@ impl Autosave {
         let result = scene_to_ron(scene)
             .map_err(|e| e.to_string())
             .and_then(|text| {
-                rotation::write(&self.dir, text.as_bytes()).map_err(|e| e.to_string())
+                rotation::write_in(&*self.storage, &self.dir, text.as_bytes())
+                    .map_err(|e| e.to_string())
             });
         match result {
             Ok(()) => {
@@ -226,7 +238,7 @@ impl Autosave {
     /// The user declined to restore the autosave at `path`: it is moved out of the rotation
     /// (which would overwrite it within three saves) and kept until the next clean exit.
     pub fn decline(&self, path: &Path) -> Result<PathBuf, String> {
-        kept_aside::move_aside(path, DECLINED, SystemTime::now())
+        kept_aside::move_aside_in(&*self.storage, path, DECLINED, wall_clock())
             .map_err(|e| format!("cannot keep {} aside: {e}", path.display()))
     }
 
@@ -236,26 +248,32 @@ impl Autosave {
         if self.saved.as_ref() != Some(scene) {
             let _ = self.save(scene);
         }
-        kept_aside::remove_all(&self.dir, DECLINED);
-        let _ = std::fs::remove_file(lock_path(&self.dir));
+        kept_aside::remove_all_in(&*self.storage, &self.dir, DECLINED);
+        let _ = self.storage.remove(&lock_path(&self.dir));
     }
 
     /// An exit with the restore question still open: nothing is written over the offered
     /// autosave, and the lock says so, so that the next start asks again.
     pub fn leave_unanswered(&mut self) {
-        let _ = crate::files::write_atomically(&lock_path(&self.dir), UNANSWERED.as_bytes());
+        let _ = self
+            .storage
+            .write(&lock_path(&self.dir), UNANSWERED.as_bytes());
     }
 }
 
 /// The newest version that reads; the newer ones that do not are moved aside.
-fn read_newest(dir: &Path, now: SystemTime) -> (Option<Autosaved>, Vec<Unreadable>) {
+fn read_newest(
+    storage: &dyn Storage,
+    dir: &Path,
+    now: SystemTime,
+) -> (Option<Autosaved>, Vec<Unreadable>) {
     let mut unreadable = Vec::new();
     for (age, path) in rotation::paths(dir).enumerate() {
-        if !path.exists() {
+        if !storage.exists(&path) {
             continue;
         }
-        let written = std::fs::metadata(&path).and_then(|m| m.modified()).ok();
-        match load_scene_file(&path) {
+        let written = storage.modified(&path);
+        match load(storage, &path) {
             Ok(scene) => {
                 let found = Autosaved {
                     scene,
@@ -266,8 +284,8 @@ fn read_newest(dir: &Path, now: SystemTime) -> (Option<Autosaved>, Vec<Unreadabl
                 return (Some(found), unreadable);
             }
             Err(error) => {
-                let kept_as =
-                    kept_aside::move_aside(&path, UNREADABLE, now).map_err(|e| e.to_string());
+                let kept_as = kept_aside::move_aside_in(storage, &path, UNREADABLE, now)
+                    .map_err(|e| e.to_string());
                 unreadable.push(Unreadable {
                     error: error.to_string(),
                     kept_as,
@@ -280,17 +298,28 @@ fn read_newest(dir: &Path, now: SystemTime) -> (Option<Autosaved>, Vec<Unreadabl
 
 /// A write killed half way leaves its temporary file (`.autosave.ron.<pid>.tmp`); the process
 /// that wrote it is gone, so nothing else would ever remove it.
-fn remove_stale_temporaries(dir: &Path) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let name = entry.file_name();
-        let name = name.to_string_lossy();
+fn remove_stale_temporaries(storage: &dyn Storage, dir: &Path) {
+    for path in storage.list(dir) {
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
         if name.starts_with(".autosave.ron.") && name.ends_with(".tmp") {
-            let _ = std::fs::remove_file(entry.path());
+            let _ = storage.remove(&path);
         }
     }
+}
+
+/// Reads and checks an autosaved scene as `scene::read_scene_file` reads a file: within the
+/// size cap, UTF-8, strictly parsed; every error names the file.
+fn load(storage: &dyn Storage, path: &Path) -> Result<Scene, SceneFileError> {
+    let read_error = |source| SceneFileError::Read {
+        path: path.to_owned(),
+        source,
+    };
+    let bytes = storage
+        .read(path, crate::files::MAX_READ_BYTES)
+        .map_err(read_error)?;
+    let text = std::str::from_utf8(&bytes)
+        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
+    parse_scene(text, path)
 }
 
 fn lock_path(dir: &Path) -> PathBuf {
@@ -300,6 +329,7 @@ fn lock_path(dir: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::load_scene_file;
 
     fn temp_dir(name: &str) -> PathBuf {
         let dir =

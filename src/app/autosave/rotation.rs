@@ -4,7 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::files::{FileError, write_atomically_then};
+use crate::files::FileError;
+use crate::platform::storage::{FileSystem, Storage};
 
 /// Versions kept, the newest included.
 pub const VERSIONS: usize = 3;
@@ -25,10 +26,15 @@ pub fn paths(dir: &Path) -> impl Iterator<Item = PathBuf> + '_ {
 /// Writes `bytes` as the newest version. The new bytes are on disk before anything moves; a
 /// failure before that leaves every version as it was.
 pub fn write(dir: &Path, bytes: &[u8]) -> Result<(), FileError> {
-    write_atomically_then(&path(dir, 0), bytes, || {
+    write_in(&FileSystem, dir, bytes)
+}
+
+/// [`write`] in a given storage.
+pub fn write_in(storage: &dyn Storage, dir: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    storage.write_then(&path(dir, 0), bytes, &mut || {
         for age in (1..VERSIONS).rev() {
             let from = path(dir, age - 1);
-            match std::fs::rename(&from, path(dir, age)) {
+            match storage.rename(&from, &path(dir, age)) {
                 Ok(()) => {}
                 // Fewer versions than VERSIONS so far.
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}

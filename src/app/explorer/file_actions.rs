@@ -99,6 +99,24 @@ impl ShadelabApp {
         }
     }
 
+    /// Opens a scene file's bytes, picked in a browser, as [`ShadelabApp::open`] opens a file.
+    pub(super) fn open_bytes(&mut self, path: &Path, bytes: &[u8]) {
+        let before = Edits::of(&self.state.scene);
+        let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
+        let fits = |scene: &Scene| memory_guard::fits(gpu, scene, size, msaa);
+        match documents::open_bytes(&mut self.state, path, bytes, fits) {
+            Ok(()) => {
+                self.undoer.add_undo(&before);
+                self.mark_saved();
+                self.messages.info(format!(
+                    "Opened {}. Ctrl+Z brings back the scene you had.",
+                    path.display()
+                ));
+            }
+            Err(message) => self.messages.error(message),
+        }
+    }
+
     pub(super) fn open_dialog(&mut self) {
         self.ask_file(FilePurpose::OpenScene);
     }
@@ -134,10 +152,10 @@ impl ShadelabApp {
             let line = match backup {
                 Some(backup) => format!(
                     "saved {} (the previous version is {})",
-                    path.display(),
+                    crate::platform::user_file::describe(path),
                     backup.file_name().unwrap_or_default().to_string_lossy()
                 ),
-                None => format!("saved {}", path.display()),
+                None => format!("saved {}", crate::platform::user_file::describe(path)),
             };
             self.messages.info(line);
         }
@@ -192,12 +210,14 @@ impl ShadelabApp {
         let result = gpu
             .render_image(&self.state.scene, self.state.msaa(), w, h)
             .and_then(|image| {
-                crate::files::save_png_atomically(&image, path).map_err(|e| format!("{e:#}"))
+                // Natively the file at `path`; in a browser, a download of that name.
+                crate::platform::user_file::save_png(&image, path).map_err(|e| format!("{e:#}"))
             });
         match result {
-            Ok(()) => self
-                .messages
-                .info(format!("saved {w}×{h} image to {}", path.display())),
+            Ok(()) => self.messages.info(format!(
+                "saved {w}×{h} image to {}",
+                crate::platform::user_file::describe(path)
+            )),
             Err(message) => self.messages.error(message),
         }
     }

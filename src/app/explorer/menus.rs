@@ -101,15 +101,22 @@ impl ShadelabApp {
                 ui.close();
                 self.open_dialog();
             }
-            if ui.button("Save  (Ctrl+S)").clicked() {
+            // In a browser a save is a download: the entries say so.
+            let note = crate::platform::user_file::save_note();
+            if with_note(ui.button("Save  (Ctrl+S)"), note).clicked() {
                 ui.close();
                 self.save(false);
             }
-            if ui.button("Save As…").clicked() {
+            if with_note(ui.button("Save As…"), note).clicked() {
                 ui.close();
                 self.save(true);
             }
             ui.menu_button("Recent", |ui| {
+                if let Some(why) = crate::platform::user_file::no_reopening() {
+                    // Nothing listed can open here: the menu says why instead.
+                    ui.label(why);
+                    return;
+                }
                 if self.state.recent_files.is_empty() {
                     ui.label("No recent files.");
                 }
@@ -178,6 +185,14 @@ impl ShadelabApp {
             }
             Err(message) => self.messages.error(message),
         }
+    }
+}
+
+/// `response` with `note` as its hover text, where there is one.
+fn with_note(response: egui::Response, note: Option<&str>) -> egui::Response {
+    match note {
+        Some(note) => response.on_hover_text(note),
+        None => response,
     }
 }
 

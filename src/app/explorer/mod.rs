@@ -245,6 +245,7 @@ impl eframe::App for ShadelabApp {
         }
         self.tick_shaders(&ctx);
         self.shortcuts(&ctx);
+        self.take_picked_file(&ctx);
         // Before the panels and the view, so both show the latest solution.
         self.radiosity.update(&self.state.scene, now);
 

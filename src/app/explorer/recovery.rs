@@ -2,8 +2,6 @@
 //! offer, with when it was written and how it differs from the scene that opened, so the user
 //! can choose knowing what each answer keeps.
 
-use std::time::SystemTime;
-
 use super::startup::Recovery;
 use super::{Edits, ShadelabApp};
 use crate::app::autosave::Ending;
@@ -97,7 +95,7 @@ fn written(recovery: &Recovery) -> String {
         Some(t) => format!(
             "Autosaved {} ({}).",
             timestamp::local(t),
-            timestamp::ago(t, SystemTime::now())
+            timestamp::ago(t, crate::platform::time::now())
         ),
         None => "Autosaved at a time the file system does not say.".into(),
     }

@@ -15,6 +15,8 @@ static LAST_FAILURE: Mutex<Option<String>> = Mutex::new(None);
 #[derive(Debug, PartialEq, Eq)]
 pub enum NativeAnswer {
     Chosen(PathBuf),
+    /// A browser's picker: the file's bytes come later, polled from the frames.
+    Later(crate::platform::dialog::PendingFile),
     Cancelled,
     /// No dialog could open; why, in rfd's words or ours.
     Failed(String),
@@ -98,9 +100,11 @@ pub fn ask(purpose: FilePurpose, folder: PathBuf) -> NativeAnswer {
         save_as,
         folder,
     });
+    use crate::platform::dialog::Picked;
     match (picked, take_failure()) {
-        (Some(path), _) => NativeAnswer::Chosen(with_extension(path, purpose)),
-        (None, Some(error)) => NativeAnswer::Failed(error),
-        (None, None) => NativeAnswer::Cancelled,
+        (Picked::Path(path), _) => NativeAnswer::Chosen(with_extension(path, purpose)),
+        (Picked::Later(pending), _) => NativeAnswer::Later(pending),
+        (Picked::Nothing, Some(error)) => NativeAnswer::Failed(error),
+        (Picked::Nothing, None) => NativeAnswer::Cancelled,
     }
 }

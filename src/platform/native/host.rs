@@ -20,6 +20,11 @@ pub fn data_dir() -> Option<std::path::PathBuf> {
     eframe::storage_dir("shadelab")
 }
 
+/// Where the autosave's directory is kept: the file system, as ever.
+pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
+    Box::new(crate::platform::storage::FileSystem)
+}
+
 /// Why the shader watcher (live WGSL from a folder) is unavailable here: never, natively.
 pub fn no_shader_watcher() -> Option<&'static str> {
     None

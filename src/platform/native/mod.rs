@@ -4,3 +4,4 @@ pub mod dialog;
 pub mod gpu;
 pub mod host;
 pub mod tasks;
+pub mod user_file;

@@ -17,9 +17,19 @@ pub fn no_gpu_timing(adapter: &str) -> String {
 /// Whether the status bar names the graphics API: yes, it varies with the browser.
 pub const SHOWS_BACKEND: bool = true;
 
-/// No data directory: a page has no files (its storage is not wired into the autosave yet).
+/// The autosave's "directory": a key prefix in the page's localStorage (see
+/// [`storage`]); its entries read as `localStorage:shadelab/autosave.ron` in messages.
 pub fn data_dir() -> Option<std::path::PathBuf> {
-    None
+    Some(std::path::PathBuf::from("localStorage:shadelab"))
+}
+
+/// Where the autosave's directory is kept: the browser's localStorage (about 5 MB per site),
+/// through the same file-like interface as a desktop's data directory.
+pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
+    Box::new(crate::platform::storage::Flat::new(
+        super::storage::LocalStorage,
+        "page",
+    ))
 }
 
 /// Why the shader watcher is unavailable here.

@@ -4,4 +4,6 @@ pub mod dialog;
 pub mod download;
 pub mod gpu;
 pub mod host;
+pub mod storage;
 pub mod tasks;
+pub mod user_file;

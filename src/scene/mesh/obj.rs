@@ -3,7 +3,7 @@
 //! coordinates, points and lines are ignored.
 
 use std::collections::HashMap;
-use std::io::{Cursor, Read};
+use std::io::Cursor;
 use std::path::Path;
 
 use glam::Vec3;
@@ -46,7 +46,8 @@ pub fn check_obj_file(path: &Path, limits: &ObjLimits) -> Result<u64, MeshError>
     if path.as_os_str().is_empty() {
         return Err(MeshError::Missing { path: path_buf() });
     }
-    let meta = std::fs::metadata(path).map_err(|error| {
+    // The user's files: the file system natively, the files picked in the page in a browser.
+    let meta = crate::platform::user_file::metadata(path).map_err(|error| {
         if error.kind() == std::io::ErrorKind::NotFound {
             MeshError::Missing { path: path_buf() }
         } else {
@@ -90,13 +91,9 @@ pub fn load_obj_limited(path: &Path, smooth: bool, limits: &ObjLimits) -> Result
         path: path.to_path_buf(),
         error,
     };
-    let mut data = Vec::new();
-    std::fs::File::open(path)
-        .map_err(unreadable)?
-        // The file may have grown since it was checked: never read more than the limit allows.
-        .take(limits.bytes + 1)
-        .read_to_end(&mut data)
-        .map_err(unreadable)?;
+    // The file may have grown since it was checked: never read more than the limit allows.
+    let data =
+        crate::platform::user_file::read_up_to(path, limits.bytes + 1).map_err(unreadable)?;
     if data.len() as u64 > limits.bytes {
         return Err(MeshError::TooLarge {
             path: path.to_path_buf(),

@@ -164,8 +164,12 @@ impl Measure {
         } else {
             report.to_csv()
         };
-        match crate::files::write_atomically(path, text.as_bytes()) {
-            Ok(()) => messages.info(format!("saved {}", path.display())),
+        let mime = if json { "application/json" } else { "text/csv" };
+        match crate::platform::user_file::save(path, text.as_bytes(), mime) {
+            Ok(()) => messages.info(format!(
+                "saved {}",
+                crate::platform::user_file::describe(path)
+            )),
             Err(e) => messages.error(format!(
                 "Could not save the measurements to {}: {e:#}",
                 path.display()

@@ -1,0 +1,114 @@
+//! The user's own files in a browser: a page cannot write files, so a save is offered as a
+//! download under the file's name (`download::offer`); and it can read only files the user
+//! picks, which arrive as bytes and are kept in memory by name ([`PickedFiles`]), so that an
+//! OBJ mesh added from one is found again by the name its scene gives.
+
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+
+use crate::files::FileError;
+use crate::platform::picked::PickedFiles;
+
+thread_local! {
+    /// The files picked in this page (the page has one thread).
+    static PICKED: RefCell<PickedFiles> = RefCell::new(PickedFiles::default());
+}
+
+fn name_of(path: &Path) -> String {
+    path.file_name().map_or_else(
+        || "shadelab-file".into(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
+fn download(path: &Path, bytes: &[u8], mime: &str) -> Result<(), FileError> {
+    super::download::offer(&name_of(path), mime, bytes).map_err(|why| FileError::Io {
+        action: "download",
+        path: path.to_owned(),
+        error: std::io::Error::other(why),
+    })
+}
+
+/// Offers a scene file as a download (there is no previous version to keep).
+pub fn save_keeping_backup(
+    path: &Path,
+    bytes: &[u8],
+    mime: &str,
+) -> Result<Option<PathBuf>, FileError> {
+    download(path, bytes, mime).map(|()| None)
+}
+
+/// Offers a file (measurements) as a download.
+pub fn save(path: &Path, bytes: &[u8], mime: &str) -> Result<(), FileError> {
+    download(path, bytes, mime)
+}
+
+/// Offers an image as a PNG download.
+pub fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), FileError> {
+    let mut bytes = Vec::new();
+    image
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
+        .map_err(FileError::Png)?;
+    download(path, &bytes, "image/png")
+}
+
+/// Where a saved file went, for the status line.
+pub fn describe(path: &Path) -> String {
+    format!("{} in the browser's downloads", name_of(path))
+}
+
+/// Why the File menu's Recent cannot reopen a file here.
+pub fn no_reopening() -> Option<&'static str> {
+    Some("A browser page cannot reopen a file by its name: use Open… to pick it again.")
+}
+
+/// What Save does in a browser.
+pub fn save_note() -> Option<&'static str> {
+    Some("In a browser, saving downloads the file (to the browser's downloads folder).")
+}
+
+/// A picked file's size (every picked file is a regular file).
+pub struct FileInfo {
+    len: u64,
+}
+
+impl FileInfo {
+    pub fn len(&self) -> u64 {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    pub fn is_file(&self) -> bool {
+        true
+    }
+}
+
+/// The size of the picked file that `path` names; an error that says to pick it otherwise.
+pub fn metadata(path: &Path) -> std::io::Result<FileInfo> {
+    PICKED.with(|files| {
+        let bytes = files.borrow().find(path)?;
+        Ok(FileInfo {
+            len: bytes.len() as u64,
+        })
+    })
+}
+
+/// At most `max` bytes of the picked file that `path` names.
+pub fn read_up_to(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
+    PICKED.with(|files| {
+        let bytes = files.borrow().find(path)?;
+        let end = bytes.len().min(usize::try_from(max).unwrap_or(usize::MAX));
+        Ok(bytes[..end].to_vec())
+    })
+}
+
+/// Keeps a picked file for [`metadata`] and [`read_up_to`], by its name.
+pub fn keep_picked(name: &str, bytes: Vec<u8>) {
+    PICKED.with(|files| files.borrow_mut().keep(name, bytes));
+}
