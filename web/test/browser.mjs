@@ -291,12 +291,259 @@ async function testBackend(name, flags) {
   }
 }
 
+// ---- Files in a browser (issue 26 item 2): one more launch per backend, so the steps above
+// keep their fresh page. Open a scene through the browser's file chooser (it must render as
+// `shadelab render` renders it), Save (a download that parses back to the edited scene), a
+// reload after the edit (the autosave in localStorage is offered, as after a desktop crash;
+// Restore brings it back), and a corrupt localStorage entry (kept aside, with the sentence,
+// no crash).
+
+// The scene opened through the chooser: one that looks nothing like the thesis scene.
+const PICKED_SCENE = 'three-lights.ron';
+// The autosave's keys (src/platform/web/host.rs: the "directory" is a key prefix).
+const AUTOSAVE_KEY = 'localStorage:shadelab/autosave.ron';
+const UNREADABLE_PREFIX = 'localStorage:shadelab/autosave.unreadable-';
+// The share of the view's pixels within 24 levels of the native render for "renders as
+// natively": the selected object's outline and gizmo and the first-steps hint cover the rest.
+const MATCHING_SHARE = 0.85;
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// The share of the pixels of `view` in `img` within `tol` levels of `native` (the view's size).
+function matchingShare(img, view, native, tol = 24) {
+  let n = 0;
+  for (let y = 0; y < view.h; y++) {
+    for (let x = 0; x < view.w; x++) {
+      if (near(at(img, view.x + x, view.y + y), at(native, x, y), tol)) n++;
+    }
+  }
+  return n / (view.w * view.h);
+}
+
+function nativeRenderOf(scene, size, extra = []) {
+  const file = path.join(outDir, `native-${path.basename(scene, '.ron')}-${size}` +
+                         `${extra.join('')}.png`);
+  execFileSync(nativeBinary, ['render', '--scene', scene, '--size', size, '--out', file,
+                              ...extra], { stdio: 'inherit' });
+  return decode(fs.readFileSync(file));
+}
+
+// A page of the app, its console watched: `started`, the lines it logged and its errors.
+async function openApp(browser, name) {
+  const page = await browser.newPage();
+  const app = { page, started: null, lines: [], errors: [] };
+  page.on('console', (m) => {
+    const text = m.text();
+    app.lines.push(text);
+    if (m.type() === 'error') app.errors.push(text);
+    if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} files ${m.type()}] ${text}`);
+    const s = text.match(/shadelab: started on (\S+)/);
+    if (s) app.started = s[1];
+  });
+  page.on('pageerror', (e) => app.errors.push(`page error: ${e.message}`));
+  // The browser's own messages (a refused file chooser says why there).
+  const cdp = await page.createCDPSession();
+  await cdp.send('Log.enable');
+  cdp.on('Log.entryAdded', ({ entry }) => {
+    if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} browser] ${entry.text}`);
+  });
+  await page.goto(url, { waitUntil: 'load' });
+  await waitForStart(app);
+  return app;
+}
+
+async function waitForStart(app) {
+  await poll('the app did not start', START_TIMEOUT_MS, async () =>
+    ({ ok: app.started !== null || app.errors.length > 0, why: 'no "shadelab: started" line' }));
+  if (app.errors.length) fail(`console errors while starting:\n  ${app.errors.join('\n  ')}`);
+}
+
+async function reload(app) {
+  app.started = null;
+  app.lines = [];
+  await app.page.reload({ waitUntil: 'load' });
+  await waitForStart(app);
+}
+
+const shotOf = async (page) => decode(await page.screenshot({ type: 'png' }));
+
+async function ctrl(page, key) {
+  await page.keyboard.down('Control');
+  await page.keyboard.press(key);
+  await page.keyboard.up('Control');
+}
+
+// Step: Ctrl+O opens the browser's file chooser; the picked scene renders as natively.
+async function openSceneThroughTheChooser(app, name, view, background) {
+  const { page } = app;
+  // A click on the view's empty top right gives the canvas the keys.
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
+  const picked = path.join(outDir, `picked-${PICKED_SCENE}`);
+  fs.copyFileSync(path.join('assets', 'scenes', PICKED_SCENE), picked);
+  // The interception is switched on by a command of its own: let it arrive before the key.
+  const chooserShown = page.waitForFileChooser({ timeout: 15_000 });
+  await sleep(300);
+  await ctrl(page, 'o');
+  const chooser = await chooserShown;
+  await chooser.accept([picked]);
+  const size = `${view.w}x${view.h}`;
+  const native = nativeRenderOf(picked, size);
+  const thesis = nativeRender(size, 'phong');
+  const opened = await poll('the picked scene was not drawn as natively', FRAME_TIMEOUT_MS,
+                            async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, native);
+    return { ok: share >= MATCHING_SHARE, img, share, why: `${share.toFixed(3)} of the view ` +
+             `as natively (at least ${MATCHING_SHARE})` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-opened.png`), PNG.sync.write(opened.img));
+  const asThesis = matchingShare(opened.img, view, thesis);
+  if (asThesis >= MATCHING_SHARE) fail(`the view still looks like the thesis scene (${asThesis})`);
+  if (app.errors.length) fail(`console errors after opening:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: opened ${PICKED_SCENE} through the file chooser: ` +
+    `${opened.share.toFixed(3)} of the view as \`shadelab render\` draws it ` +
+    `(${asThesis.toFixed(3)} as the thesis scene)`);
+  return { picked, native };
+}
+
+// Step: an edit (key 3: Gouraud), then Ctrl+S: the scene comes as a download of the picked
+// file's name, which natively renders exactly as the picked file does with the edit.
+async function saveDownloadsTheScene(app, name, browser, picked) {
+  const { page } = app;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.keyboard.press('3');
+  await sleep(500);
+  await ctrl(page, 's');
+  const file = path.join(downloads, path.basename(picked));
+  await poll('Save did not download the scene', 15_000, async () =>
+    ({ ok: fs.existsSync(file) && fs.statSync(file).size > 0, why: `no ${file}` }));
+  await sleep(300);
+  const text = fs.readFileSync(file, 'utf8');
+  fs.copyFileSync(file, path.join(outDir, `${name}-downloaded.ron`));
+  // Parsed back natively (strictly: a bad file fails the command) and drawn: the same pixels
+  // as the picked file with the edit.
+  const saved = nativeRenderOf(file, '160x120');
+  const expected = nativeRenderOf(picked, '160x120', ['--model', 'gouraud']);
+  const differ = diffCount(saved, expected, { x: 0, y: 0, w: 160, h: 120 });
+  if (differ !== 0) fail(`the downloaded scene renders ${differ} pixels differently`);
+  if (!/model: "gouraud"/.test(text)) fail('the downloaded scene does not hold the edit');
+  fs.rmSync(downloads, { recursive: true, force: true });
+  console.log(`${name}: Save downloaded ${path.basename(file)} (${text.length} bytes), which ` +
+    'renders natively as the edited scene');
+}
+
+// Step: once the edit is autosaved, a reload offers it (the page never closed cleanly), and
+// Restore (reached with Shift+Tab from the dialog's end, then Enter) brings it back.
+async function reloadRecoversTheEdit(app, name, view, native) {
+  const { page } = app;
+  await poll('the edit was not autosaved', 15_000, async () => {
+    const saved = await page.evaluate((k) => localStorage.getItem(k), AUTOSAVE_KEY);
+    return { ok: saved !== null && saved.includes('model: "gouraud"'), why: `${AUTOSAVE_KEY}` };
+  });
+  await reload(app);
+  const offer = await poll('no recovery was offered', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes("offering the last session's autosave"));
+    return { ok: !!line, line, why: 'no "offering" line' };
+  });
+  if (!/autosave \(\d+ objects, Gouraud\)/.test(offer.line)) fail(`offered: ${offer.line}`);
+  const dialog = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-recovery-offer.png`), PNG.sync.write(dialog));
+  // Restore: the dialog's buttons are the frame's last (Shift+Tab from no focus: Discard, then
+  // Restore); the view must then show the picked scene with the edit, as natively.
+  await page.mouse.click(view.x + view.w - 30, view.y + view.h - 30);
+  await page.keyboard.down('Shift');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  await page.keyboard.up('Shift');
+  await page.keyboard.press('Enter');
+  const restored = await poll('Restore did not bring the edited scene back', FRAME_TIMEOUT_MS,
+                              async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, native);
+    return { ok: share >= MATCHING_SHARE, img, share,
+             why: `${share.toFixed(3)} of the view as natively` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-restored.png`), PNG.sync.write(restored.img));
+  console.log(`${name}: reload after the edit: ${offer.line.replace(/.*shadelab: /, '')}; ` +
+    `restored: ${restored.share.toFixed(3)} of the view as natively`);
+}
+
+// Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
+// with the bytes it had, and the sentence says so (a warning, not an error).
+async function corruptEntryIsKeptAside(app, name) {
+  const { page } = app;
+  const garbage = '(version: 3, objects: [ garbage';
+  await page.evaluate((k, v) => {
+    for (const key of Object.keys(localStorage)) {
+      if (key.startsWith('localStorage:shadelab/autosave')) localStorage.removeItem(key);
+    }
+    localStorage.setItem(k, v);
+  }, AUTOSAVE_KEY, garbage);
+  await reload(app);
+  const note = await poll('no sentence about the unreadable autosave', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes('autosave could not be read'));
+    return { ok: !!line, line, why: 'no "could not be read" line' };
+  });
+  const kept = await page.evaluate((prefix) => Object.keys(localStorage)
+    .filter((k) => k.startsWith(prefix) && k.endsWith('.ron'))
+    .map((k) => [k, localStorage.getItem(k)]), UNREADABLE_PREFIX);
+  if (kept.length !== 1 || kept[0][1] !== garbage) fail(`kept aside: ${JSON.stringify(kept)}`);
+  if (!note.line.includes(`It is kept as ${kept[0][0]}.`)) fail(`the sentence: ${note.line}`);
+  if (!note.line.includes(`${AUTOSAVE_KEY}:1:`)) fail(`no place in: ${note.line}`);
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  await sleep(1000);
+  fs.writeFileSync(path.join(outDir, `${name}-files-corrupt-entry.png`),
+                   PNG.sync.write(await shotOf(page)));
+  console.log(`${name}: corrupt entry kept aside as ${kept[0][0]}: ` +
+    note.line.replace(/.*shadelab: /, ''));
+}
+
+async function testFiles(name, flags) {
+  const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
+  const browser = await puppeteer.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: [...COMMON, ...flags, `--user-data-dir=${userDir}`],
+    defaultViewport: { width: 1280, height: 800, deviceScaleFactor: 1 },
+    headless: true,
+  });
+  try {
+    const app = await openApp(browser, name);
+    const background = at(nativeRender('64x48', 'phong'), 0, 0);
+    // The view, found on the thesis scene it starts with (still: the same twice running).
+    let last = null;
+    const { view } = await poll('no view', FRAME_TIMEOUT_MS, async () => {
+      const img = await shotOf(app.page);
+      const view = findView(img, background);
+      const still = view && last && JSON.stringify(view) === JSON.stringify(last);
+      last = view;
+      return { ok: !!still, img, view, why: `view ${JSON.stringify(view)}` };
+    });
+    const { picked, native } = await openSceneThroughTheChooser(app, name, view, background);
+    await saveDownloadsTheScene(app, name, browser, picked);
+    const edited = nativeRenderOf(picked, `${view.w}x${view.h}`, ['--model', 'gouraud']);
+    await reloadRecoversTheEdit(app, name, view, edited);
+    await corruptEntryIsKeptAside(app, name);
+  } finally {
+    await browser.close();
+    fs.rmSync(userDir, { recursive: true, force: true });
+  }
+}
+
 const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);
 let failed = 0;
 for (const name of only) {
   try {
-    await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
-    console.log(`ok: ${name}`);
+    // SHADELAB_WEB_FILES_ONLY=1: only the files' steps (quicker while working on them).
+    if (!process.env.SHADELAB_WEB_FILES_ONLY) {
+      await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
+      console.log(`ok: ${name}`);
+    }
+    if (!process.env.SHADELAB_WEB_SKIP_FILES) {
+      await testFiles(name, BACKENDS[name]);
+      console.log(`ok: ${name} files`);
+    }
   } catch (e) {
     failed++;
     console.error(`FAILED: ${name}: ${e.message}`);

@@ -157,11 +157,21 @@ impl ShadelabApp {
         notes.extend(last.unreadable.iter().map(|u| u.describe()));
         let ending = last.ending;
         let (mut state, offer) = initial_state(options.scene, options.reset, saved, last);
+        if let Some(found) = &offer {
+            // For the log (a browser's console, where the web test reads it).
+            log::info!(
+                "shadelab: offering the last session's autosave ({} objects, {})",
+                found.scene.objects.len(),
+                found.scene.settings.model.label()
+            );
+        }
         if let Some((path, version)) = &options.scene_file {
             documents::make_current(&mut state, path, *version);
         }
         let mut messages = Messages::default();
         for note in &notes {
+            // Also to the log (a browser's console, where the web test reads it).
+            log::warn!("shadelab: {note}");
             messages.warn(note.clone());
         }
         let document = Document::at_start(&state);

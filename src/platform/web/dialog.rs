@@ -115,6 +115,7 @@ fn show_input(extension: &str, answer: &Rc<RefCell<Answer>>) -> Result<(), Strin
         .and_then(|()| input.add_event_listener_with_callback("cancel", cancel.unchecked_ref()))
         .map_err(|e| format!("{e:?}"))?;
     input.click();
+    log::info!("shadelab: the browser's file picker is asked for a .{extension} file");
     Ok(())
 }
 
