@@ -408,13 +408,20 @@ async function openSceneThroughTheChooser(app, name, view, background) {
 
 // Step: an edit (key 3: Gouraud), then Ctrl+S: the scene comes as a download of the picked
 // file's name, which natively renders exactly as the picked file does with the edit.
-async function saveDownloadsTheScene(app, name, browser, picked) {
+async function saveDownloadsTheScene(app, name, browser, picked, view, gouraud) {
   const { page } = app;
   const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
   const cdp = await browser.target().createCDPSession();
   await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  // The chooser took the focus: a click gives the canvas the keys again. Then key 3, until the
+  // view shows Gouraud as natively.
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
   await page.keyboard.press('3');
-  await sleep(500);
+  await poll('key 3 did not switch to Gouraud', FRAME_TIMEOUT_MS, async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, gouraud);
+    return { ok: share >= MATCHING_SHARE, img, why: `${share.toFixed(3)} as natively` };
+  });
   await ctrl(page, 's');
   const file = path.join(downloads, path.basename(picked));
   await poll('Save did not download the scene', 15_000, async () =>
@@ -434,6 +441,22 @@ async function saveDownloadsTheScene(app, name, browser, picked) {
     'renders natively as the edited scene');
 }
 
+// The buttons of the dialog in the middle of the view, left to right: blobs of egui's light
+// theme's button fill (230 grey, exactly neutral: the scene's greys are tinted), of a button's
+// size, away from the view's top (where the first-steps hint has its own).
+function dialogButtons(img, view) {
+  const m = new Uint8Array(img.width * img.height);
+  for (let y = view.y; y < view.y + view.h; y++) {
+    for (let x = view.x; x < view.x + view.w; x++) {
+      m[y * img.width + x] = near(at(img, x, y), [230, 230, 230], 1) ? 1 : 0;
+    }
+  }
+  return blobs(m, img.width, img.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 30 && b.box.w <= 160 &&
+                   b.y > view.y + view.h * 0.25 && b.y < view.y + view.h * 0.75)
+    .sort((a, b) => a.x - b.x);
+}
+
 // Step: once the edit is autosaved, a reload offers it (the page never closed cleanly), and
 // Restore (reached with Shift+Tab from the dialog's end, then Enter) brings it back.
 async function reloadRecoversTheEdit(app, name, view, native) {
@@ -450,14 +473,10 @@ async function reloadRecoversTheEdit(app, name, view, native) {
   if (!/autosave \(\d+ objects, Gouraud\)/.test(offer.line)) fail(`offered: ${offer.line}`);
   const dialog = await shotOf(page);
   fs.writeFileSync(path.join(outDir, `${name}-files-recovery-offer.png`), PNG.sync.write(dialog));
-  // Restore: the dialog's buttons are the frame's last (Shift+Tab from no focus: Discard, then
-  // Restore); the view must then show the picked scene with the edit, as natively.
-  await page.mouse.click(view.x + view.w - 30, view.y + view.h - 30);
-  await page.keyboard.down('Shift');
-  await page.keyboard.press('Tab');
-  await page.keyboard.press('Tab');
-  await page.keyboard.up('Shift');
-  await page.keyboard.press('Enter');
+  // Restore: the dialog's first button; the view must then show the picked scene with the
+  // edit, as natively.
+  const button = dialogButtons(dialog, view)[0] ?? fail('no buttons in the recovery dialog');
+  await page.mouse.click(button.x, button.y);
   const restored = await poll('Restore did not bring the edited scene back', FRAME_TIMEOUT_MS,
                               async () => {
     const img = await shotOf(page);
@@ -520,9 +539,9 @@ async function testFiles(name, flags) {
       last = view;
       return { ok: !!still, img, view, why: `view ${JSON.stringify(view)}` };
     });
-    const { picked, native } = await openSceneThroughTheChooser(app, name, view, background);
-    await saveDownloadsTheScene(app, name, browser, picked);
+    const { picked } = await openSceneThroughTheChooser(app, name, view, background);
     const edited = nativeRenderOf(picked, `${view.w}x${view.h}`, ['--model', 'gouraud']);
+    await saveDownloadsTheScene(app, name, browser, picked, view, edited);
     await reloadRecoversTheEdit(app, name, view, edited);
     await corruptEntryIsKeptAside(app, name);
   } finally {
