@@ -489,6 +489,111 @@ async function reloadRecoversTheEdit(app, name, view, native) {
     `restored: ${restored.share.toFixed(3)} of the view as natively`);
 }
 
+// An octahedron, as a picked OBJ file: nothing like the scenes' shapes.
+const OCTAHEDRON = ['v 1 0 0', 'v -1 0 0', 'v 0 1 0', 'v 0 -1 0', 'v 0 0 1', 'v 0 0 -1',
+  'f 1 3 5', 'f 3 2 5', 'f 2 4 5', 'f 4 1 5', 'f 3 1 6', 'f 2 3 6', 'f 4 2 6', 'f 1 4 6']
+  .join('\n') + '\n';
+
+// The side panel's first button (the objects' "add object": the rows above it are labels).
+function firstPanelButton(img, view) {
+  const m = new Uint8Array(img.width * img.height);
+  for (let y = view.y; y < view.y + view.h; y++) {
+    for (let x = 0; x < view.x; x++) {
+      m[y * img.width + x] = near(at(img, x, y), [230, 230, 230], 1) ? 1 : 0;
+    }
+  }
+  return blobs(m, img.width, img.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 40 && b.box.w <= 160)
+    .sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x)[0];
+}
+
+// Step: add object › OBJ file… opens the chooser; the picked OBJ's object renders as the
+// saved scene does natively (with the OBJ beside it), and after a reload the autosave that
+// names it still opens (the page kept the picked file in its storage).
+async function addObjThroughTheChooser(app, name, browser, view) {
+  const { page } = app;
+  const obj = path.join(outDir, 'picked-octahedron.obj');
+  fs.writeFileSync(obj, OCTAHEDRON);
+  const add = firstPanelButton(await shotOf(page), view) ?? fail('no "add object" button');
+  await page.mouse.click(add.x, add.y);
+  await sleep(700);
+  // "OBJ file…" is the menu's eighth entry, 23 pixels apart, below the button (egui's
+  // default spacing at scale 1).
+  const chooserShown = page.waitForFileChooser({ timeout: 15_000 });
+  await sleep(300);
+  await page.mouse.click(add.box.x + 30, add.y + 188);
+  const chooser = await chooserShown;
+  await chooser.accept([obj]);
+  await sleep(1500);
+  const added = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-obj-added.png`), PNG.sync.write(added));
+  // Saved (a download) and drawn natively with the OBJ beside the scene file.
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
+  await ctrl(page, 's');
+  const saved = await poll('Save did not download the scene with the OBJ', 15_000, async () => {
+    const f = fs.readdirSync(downloads).find((n) => n.endsWith('.ron'));
+    return { ok: !!f, f, why: 'no .ron downloaded' };
+  });
+  await sleep(300);
+  const scene = path.join(downloads, saved.f);
+  const text = fs.readFileSync(scene, 'utf8');
+  if (!text.includes('path: "picked-octahedron.obj"')) fail('the saved scene names no OBJ');
+  fs.copyFileSync(obj, path.join(downloads, 'picked-octahedron.obj'));
+  const native = nativeRenderOf(scene, `${view.w}x${view.h}`);
+  fs.rmSync(downloads, { recursive: true, force: true });
+  const share = matchingShare(added, view, native);
+  if (share < MATCHING_SHARE) {
+    fail(`the view with the OBJ is ${share.toFixed(3)} as natively (${MATCHING_SHARE})`);
+  }
+  // The octahedron itself: where the native renders with and without it differ, the web view
+  // must be the one with it (the selection's outline and gizmo cover a little of it).
+  const without = nativeRender(`${view.w}x${view.h}`, 'phong');
+  const objShare = (img) => {
+    let [n, same] = [0, 0];
+    for (let y = 0; y < view.h; y++) {
+      for (let x = 0; x < view.w; x++) {
+        if (near(at(native, x, y), at(without, x, y), 24)) continue;
+        n++;
+        if (near(at(img, view.x + x, view.y + y), at(native, x, y), 24)) same++;
+      }
+    }
+    return { n, share: n ? same / n : 0 };
+  };
+  const octahedron = objShare(added);
+  if (octahedron.n < 300 || octahedron.share < 0.6) {
+    fail(`the octahedron: ${JSON.stringify(octahedron)} (at least 300 pixels, 0.6 as natively)`);
+  }
+  // Autosaved, then a reload: the autosave names the OBJ and must still open.
+  await poll('the OBJ was not autosaved', 15_000, async () => {
+    const a = await page.evaluate((k) => localStorage.getItem(k), AUTOSAVE_KEY);
+    return { ok: !!a && a.includes('picked-octahedron.obj'), why: 'not in the autosave' };
+  });
+  await reload(app);
+  const offer = await poll('no recovery was offered', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes("offering the last session's autosave"));
+    return { ok: !!line, line, why: 'no "offering" line' };
+  });
+  const dialog = await shotOf(page);
+  const button = dialogButtons(dialog, view)[0] ?? fail('no buttons in the recovery dialog');
+  await page.mouse.click(button.x, button.y);
+  const restored = await poll('the scene with the OBJ did not come back', FRAME_TIMEOUT_MS,
+                              async () => {
+    const img = await shotOf(page);
+    const share = objShare(img).share;
+    return { ok: share >= 0.6, img, share, why: `${share.toFixed(3)} of the octahedron` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-obj-restored.png`),
+                   PNG.sync.write(restored.img));
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: added picked-octahedron.obj through the chooser: ${share.toFixed(3)} ` +
+    `of the view and ${octahedron.share.toFixed(3)} of the octahedron's ${octahedron.n} ` +
+    `pixels as natively; after a reload (${offer.line.replace(/.*shadelab: /, '')}) ` +
+    `restored with it: ${restored.share.toFixed(3)} of the octahedron`);
+}
+
 // Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
 // with the bytes it had, and the sentence says so (a warning, not an error).
 async function corruptEntryIsKeptAside(app, name) {
@@ -539,6 +644,7 @@ async function testFiles(name, flags) {
       last = view;
       return { ok: !!still, img, view, why: `view ${JSON.stringify(view)}` };
     });
+    await addObjThroughTheChooser(app, name, browser, view);
     const { picked } = await openSceneThroughTheChooser(app, name, view, background);
     const edited = nativeRenderOf(picked, `${view.w}x${view.h}`, ['--model', 'gouraud']);
     await saveDownloadsTheScene(app, name, browser, picked, view, edited);

@@ -74,8 +74,11 @@ impl ShadelabApp {
             FilePurpose::OpenScene => self.open_bytes(Path::new(&file.name), &file.bytes),
             FilePurpose::OpenObj => {
                 let path = PathBuf::from(&file.name);
-                crate::platform::user_file::keep_picked(&file.name, file.bytes);
-                crate::app::panels::outliner::add_obj(&mut self.state, &mut self.messages, path)
+                let note = crate::platform::user_file::keep_picked(&file.name, file.bytes);
+                crate::app::panels::outliner::add_obj(&mut self.state, &mut self.messages, path);
+                if let Some(note) = note {
+                    self.messages.warn(note);
+                }
             }
             // A save never waits for a picker.
             _ => {}

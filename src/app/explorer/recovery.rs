@@ -77,7 +77,7 @@ pub fn compare(autosave: &Scene, opened: &Scene) -> Comparison {
 fn reason(recovery: &Recovery) -> Vec<&'static str> {
     let mut lines = Vec::new();
     match recovery.ending {
-        Ending::Crashed => lines.push("shadelab did not close cleanly last time."),
+        Ending::Crashed => lines.push(crate::platform::host::UNCLEAN_ENDING),
         Ending::Unanswered => {
             lines.push("shadelab was closed last time before this question was answered.");
         }
@@ -151,8 +151,9 @@ impl ShadelabApp {
             }
             Choice::Discard => match self.session.decline(&recovery) {
                 Ok(kept) => self.messages.info(format!(
-                    "not restored: the autosave is kept as {} until shadelab next closes cleanly",
-                    kept.display()
+                    "not restored: the autosave is kept as {} {}",
+                    kept.display(),
+                    crate::platform::host::DECLINED_KEPT
                 )),
                 Err(e) => self.messages.warn(e),
             },
@@ -218,8 +219,9 @@ fn offer_ui(ui: &mut egui::Ui, recovery: &Recovery, opened: &Scene, choice: &mut
     ui.colored_label(
         weak,
         format!(
-            "Discard keeps the autosave ({}) until shadelab next closes cleanly.",
-            recovery.autosaved.path.display()
+            "Discard keeps the autosave ({}) {}.",
+            recovery.autosaved.path.display(),
+            crate::platform::host::DECLINED_KEPT
         ),
     );
     ui.colored_label(weak, "Until you choose, changes are not autosaved.");

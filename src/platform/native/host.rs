@@ -20,6 +20,12 @@ pub fn data_dir() -> Option<std::path::PathBuf> {
     eframe::storage_dir("shadelab")
 }
 
+/// Why the last session's autosave is offered rather than opened, after a crash.
+pub const UNCLEAN_ENDING: &str = "shadelab did not close cleanly last time.";
+
+/// How long a declined autosave is kept.
+pub const DECLINED_KEPT: &str = "until shadelab next closes cleanly";
+
 /// Where the autosave's directory is kept: the file system, as ever.
 pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
     Box::new(crate::platform::storage::FileSystem)

@@ -56,5 +56,7 @@ pub fn read_up_to(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
 }
 
 /// Keeps a file picked in a page for [`metadata`] and [`read_up_to`]: natively files are
-/// read from their path, and nothing is picked without one.
-pub fn keep_picked(_name: &str, _bytes: Vec<u8>) {}
+/// read from their path, and nothing is picked without one (so nothing to say about it).
+pub fn keep_picked(_name: &str, _bytes: Vec<u8>) -> Option<String> {
+    None
+}

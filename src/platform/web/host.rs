@@ -23,6 +23,16 @@ pub fn data_dir() -> Option<std::path::PathBuf> {
     Some(std::path::PathBuf::from("localStorage:shadelab"))
 }
 
+/// Why the last session's autosave is offered rather than opened: a page is never closed
+/// cleanly (a reload or a closed tab gives it no exit to record), so its scene is offered as
+/// after a desktop crash.
+pub const UNCLEAN_ENDING: &str =
+    "The page was reloaded or closed with this scene in it (a browser page has no clean exit).";
+
+/// How long a declined autosave is kept: a page never exits cleanly, so the limit on kept
+/// files (`kept_aside::LIMIT`) drops the oldest instead.
+pub const DECLINED_KEPT: &str = "in the browser's storage, with the last few declined ones";
+
 /// Where the autosave's directory is kept: the browser's localStorage (about 5 MB per site),
 /// through the same file-like interface as a desktop's data directory.
 pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
