@@ -624,6 +624,52 @@ async function corruptEntryIsKeptAside(app, name) {
     note.line.replace(/.*shadelab: /, ''));
 }
 
+// Step: File › Save image… › Save PNG… downloads shadelab.png, which matches `shadelab render`
+// of the thesis scene at its size by the main test's statistics. The menu's entries are found
+// where egui's default layout puts them at scale 1 (File at the top bar's left). Off unless
+// SHADELAB_WEB_SAVE_IMAGE=1: the download is in place (platform::user_file::save_png), but the
+// read-back before it still blocks (src/render/readback.rs polls with wait_indefinitely, which
+// WebGL2 answers "the requested Wait timed out" and WebGPU cannot wait for); issue 26's async
+// read-backs make it work, and then this step runs on both backends.
+async function saveImageDownloadsThePng(app, name, browser, background) {
+  const { page } = app;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.mouse.click(19, 12); // File
+  await sleep(1500);
+  await page.mouse.click(55, 186); // Save image…
+  await sleep(1500);
+  const shot = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-save-image.png`), PNG.sync.write(shot));
+  // "Save PNG…": the Save image window's button (egui's 230 grey) nearest its bottom left.
+  const m = new Uint8Array(shot.width * shot.height);
+  for (let y = 150; y < 300; y++) {
+    for (let x = 0; x < 360; x++) m[y * shot.width + x] = near(at(shot, x, y), [230, 230, 230], 1);
+  }
+  const button = blobs(m, shot.width, shot.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 40 && b.box.x < 40)
+    .sort((a, b) => b.y - a.y)[0] ?? fail('no "Save PNG…" button');
+  await page.mouse.click(button.x, button.y);
+  const file = path.join(downloads, 'shadelab.png');
+  await poll('Save image did not download shadelab.png', 30_000, async () =>
+    ({ ok: fs.existsSync(file) && fs.statSync(file).size > 0, img: await shotOf(page),
+       why: `no ${file}` }));
+  await sleep(500);
+  const png = decode(fs.readFileSync(file));
+  fs.copyFileSync(file, path.join(outDir, `${name}-downloaded.png`));
+  fs.rmSync(downloads, { recursive: true, force: true });
+  const native = nativeRender(`${png.width}x${png.height}`, 'phong');
+  const stats = compare(png, native, background);
+  if (stats.coverage < TOLERANCE.coverage || stats.meanLevels > TOLERANCE.meanLevels) {
+    fail(`the downloaded image differs from shadelab render: ${JSON.stringify(stats)}`);
+  }
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: Save image downloaded shadelab.png (${png.width}×${png.height}): ` +
+    `coverage ${stats.coverage.toFixed(3)}, mean |web - native| ${stats.meanLevels.toFixed(2)} ` +
+    'levels');
+}
+
 async function testFiles(name, flags) {
   const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
   const browser = await puppeteer.launch({
@@ -650,6 +696,9 @@ async function testFiles(name, flags) {
     await saveDownloadsTheScene(app, name, browser, picked, view, edited);
     await reloadRecoversTheEdit(app, name, view, edited);
     await corruptEntryIsKeptAside(app, name);
+    if (process.env.SHADELAB_WEB_SAVE_IMAGE) {
+      await saveImageDownloadsThePng(app, name, browser, background);
+    }
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
