@@ -595,7 +595,7 @@ async function addObjThroughTheChooser(app, name, browser, view) {
 }
 
 // Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
-// with the bytes it had, and the sentence says so (a warning, not an error).
+// with the bytes it had, and the sentence says so (in the status bar and the console, not as an error).
 async function corruptEntryIsKeptAside(app, name) {
   const { page } = app;
   const garbage = '(version: 3, objects: [ garbage';

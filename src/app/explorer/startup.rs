@@ -170,8 +170,8 @@ impl ShadelabApp {
         }
         let mut messages = Messages::default();
         for note in &notes {
-            // Also to the log (a browser's console, where the web test reads it).
-            log::warn!("shadelab: {note}");
+            // Also to the log (info: a browser's console shows it, the desktop's stderr not).
+            log::info!("shadelab: {note}");
             messages.warn(note.clone());
         }
         let document = Document::at_start(&state);
