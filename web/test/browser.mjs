@@ -383,12 +383,433 @@ async function testBackend(name, flags) {
   }
 }
 
+// ---- Files in a browser (issue 26 item 2): one more launch per backend, so the steps above
+// keep their fresh page. Open a scene through the browser's file chooser (it must render as
+// `shadelab render` renders it), Save (a download that parses back to the edited scene), a
+// reload after the edit (the autosave in localStorage is offered, as after a desktop crash;
+// Restore brings it back), and a corrupt localStorage entry (kept aside, with the sentence,
+// no crash).
+
+// The scene opened through the chooser: one that looks nothing like the thesis scene.
+const PICKED_SCENE = 'three-lights.ron';
+// The autosave's keys (src/platform/web/host.rs: the "directory" is a key prefix).
+const AUTOSAVE_KEY = 'localStorage:shadelab/autosave.ron';
+const UNREADABLE_PREFIX = 'localStorage:shadelab/autosave.unreadable-';
+// The share of the view's pixels within 24 levels of the native render for "renders as
+// natively": the selected object's outline and gizmo and the first-steps hint cover the rest.
+const MATCHING_SHARE = 0.85;
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// The share of the pixels of `view` in `img` within `tol` levels of `native` (the view's size).
+function matchingShare(img, view, native, tol = 24) {
+  let n = 0;
+  for (let y = 0; y < view.h; y++) {
+    for (let x = 0; x < view.w; x++) {
+      if (near(at(img, view.x + x, view.y + y), at(native, x, y), tol)) n++;
+    }
+  }
+  return n / (view.w * view.h);
+}
+
+function nativeRenderOf(scene, size, extra = []) {
+  const file = path.join(outDir, `native-${path.basename(scene, '.ron')}-${size}` +
+                         `${extra.join('')}.png`);
+  execFileSync(nativeBinary, ['render', '--scene', scene, '--size', size, '--out', file,
+                              ...extra], { stdio: 'inherit' });
+  return decode(fs.readFileSync(file));
+}
+
+// A page of the app, its console watched: `started`, the lines it logged and its errors.
+async function openApp(browser, name) {
+  const page = await browser.newPage();
+  const app = { page, started: null, lines: [], errors: [] };
+  page.on('console', (m) => {
+    const text = m.text();
+    app.lines.push(text);
+    if (m.type() === 'error') app.errors.push(text);
+    if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} files ${m.type()}] ${text}`);
+    const s = text.match(/shadelab: started on (\S+)/);
+    if (s) app.started = s[1];
+  });
+  page.on('pageerror', (e) => app.errors.push(`page error: ${e.message}`));
+  // The browser's own messages (a refused file chooser says why there).
+  const cdp = await page.createCDPSession();
+  await cdp.send('Log.enable');
+  cdp.on('Log.entryAdded', ({ entry }) => {
+    if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} browser] ${entry.text}`);
+  });
+  await page.goto(url, { waitUntil: 'load' });
+  await waitForStart(app);
+  return app;
+}
+
+async function waitForStart(app) {
+  await poll('the app did not start', START_TIMEOUT_MS, async () =>
+    ({ ok: app.started !== null || app.errors.length > 0, why: 'no "shadelab: started" line' }));
+  if (app.errors.length) fail(`console errors while starting:\n  ${app.errors.join('\n  ')}`);
+}
+
+async function reload(app) {
+  app.started = null;
+  app.lines = [];
+  await app.page.reload({ waitUntil: 'load' });
+  await waitForStart(app);
+}
+
+const shotOf = async (page) => decode(await page.screenshot({ type: 'png' }));
+
+async function ctrl(page, key) {
+  await page.keyboard.down('Control');
+  await page.keyboard.press(key);
+  await page.keyboard.up('Control');
+}
+
+// Step: Ctrl+O opens the browser's file chooser; the picked scene renders as natively.
+async function openSceneThroughTheChooser(app, name, view, background) {
+  const { page } = app;
+  // A click on the view's empty top right gives the canvas the keys.
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
+  const picked = path.join(outDir, `picked-${PICKED_SCENE}`);
+  fs.copyFileSync(path.join('assets', 'scenes', PICKED_SCENE), picked);
+  // The interception is switched on by a command of its own: let it arrive before the key.
+  const chooserShown = page.waitForFileChooser({ timeout: 15_000 });
+  await sleep(300);
+  await ctrl(page, 'o');
+  const chooser = await chooserShown;
+  await chooser.accept([picked]);
+  const size = `${view.w}x${view.h}`;
+  const native = nativeRenderOf(picked, size);
+  const thesis = nativeRender(size, 'phong');
+  const opened = await poll('the picked scene was not drawn as natively', FRAME_TIMEOUT_MS,
+                            async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, native);
+    return { ok: share >= MATCHING_SHARE, img, share, why: `${share.toFixed(3)} of the view ` +
+             `as natively (at least ${MATCHING_SHARE})` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-opened.png`), PNG.sync.write(opened.img));
+  const asThesis = matchingShare(opened.img, view, thesis);
+  if (asThesis >= MATCHING_SHARE) fail(`the view still looks like the thesis scene (${asThesis})`);
+  if (app.errors.length) fail(`console errors after opening:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: opened ${PICKED_SCENE} through the file chooser: ` +
+    `${opened.share.toFixed(3)} of the view as \`shadelab render\` draws it ` +
+    `(${asThesis.toFixed(3)} as the thesis scene)`);
+  return { picked, native };
+}
+
+// Step: an edit (key 3: Gouraud), then Ctrl+S: the scene comes as a download of the picked
+// file's name, which natively renders exactly as the picked file does with the edit.
+async function saveDownloadsTheScene(app, name, browser, picked, view, gouraud) {
+  const { page } = app;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  // The chooser took the focus: a click gives the canvas the keys again. Then key 3, until the
+  // view shows Gouraud as natively.
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
+  await page.keyboard.press('3');
+  await poll('key 3 did not switch to Gouraud', FRAME_TIMEOUT_MS, async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, gouraud);
+    return { ok: share >= MATCHING_SHARE, img, why: `${share.toFixed(3)} as natively` };
+  });
+  await ctrl(page, 's');
+  const file = path.join(downloads, path.basename(picked));
+  await poll('Save did not download the scene', 15_000, async () =>
+    ({ ok: fs.existsSync(file) && fs.statSync(file).size > 0, why: `no ${file}` }));
+  await sleep(300);
+  const text = fs.readFileSync(file, 'utf8');
+  fs.copyFileSync(file, path.join(outDir, `${name}-downloaded.ron`));
+  // Parsed back natively (strictly: a bad file fails the command) and drawn: the same pixels
+  // as the picked file with the edit.
+  const saved = nativeRenderOf(file, '160x120');
+  const expected = nativeRenderOf(picked, '160x120', ['--model', 'gouraud']);
+  const differ = diffCount(saved, expected, { x: 0, y: 0, w: 160, h: 120 });
+  if (differ !== 0) fail(`the downloaded scene renders ${differ} pixels differently`);
+  if (!/model: "gouraud"/.test(text)) fail('the downloaded scene does not hold the edit');
+  fs.rmSync(downloads, { recursive: true, force: true });
+  console.log(`${name}: Save downloaded ${path.basename(file)} (${text.length} bytes), which ` +
+    'renders natively as the edited scene');
+}
+
+// The buttons of the dialog in the middle of the view, left to right: blobs of egui's light
+// theme's button fill (230 grey, exactly neutral: the scene's greys are tinted), of a button's
+// size, away from the view's top (where the first-steps hint has its own).
+function dialogButtons(img, view) {
+  const m = new Uint8Array(img.width * img.height);
+  for (let y = view.y; y < view.y + view.h; y++) {
+    for (let x = view.x; x < view.x + view.w; x++) {
+      m[y * img.width + x] = near(at(img, x, y), [230, 230, 230], 1) ? 1 : 0;
+    }
+  }
+  return blobs(m, img.width, img.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 30 && b.box.w <= 160 &&
+                   b.y > view.y + view.h * 0.25 && b.y < view.y + view.h * 0.75)
+    .sort((a, b) => a.x - b.x);
+}
+
+// Step: once the edit is autosaved, a reload offers it (the page never closed cleanly), and
+// Restore (reached with Shift+Tab from the dialog's end, then Enter) brings it back.
+async function reloadRecoversTheEdit(app, name, view, native) {
+  const { page } = app;
+  await poll('the edit was not autosaved', 15_000, async () => {
+    const saved = await page.evaluate((k) => localStorage.getItem(k), AUTOSAVE_KEY);
+    return { ok: saved !== null && saved.includes('model: "gouraud"'), why: `${AUTOSAVE_KEY}` };
+  });
+  await reload(app);
+  const offer = await poll('no recovery was offered', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes("offering the last session's autosave"));
+    return { ok: !!line, line, why: 'no "offering" line' };
+  });
+  if (!/autosave \(\d+ objects, Gouraud\)/.test(offer.line)) fail(`offered: ${offer.line}`);
+  const dialog = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-recovery-offer.png`), PNG.sync.write(dialog));
+  // Restore: the dialog's first button; the view must then show the picked scene with the
+  // edit, as natively.
+  const button = dialogButtons(dialog, view)[0] ?? fail('no buttons in the recovery dialog');
+  await page.mouse.click(button.x, button.y);
+  const restored = await poll('Restore did not bring the edited scene back', FRAME_TIMEOUT_MS,
+                              async () => {
+    const img = await shotOf(page);
+    const share = matchingShare(img, view, native);
+    return { ok: share >= MATCHING_SHARE, img, share,
+             why: `${share.toFixed(3)} of the view as natively` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-restored.png`), PNG.sync.write(restored.img));
+  console.log(`${name}: reload after the edit: ${offer.line.replace(/.*shadelab: /, '')}; ` +
+    `restored: ${restored.share.toFixed(3)} of the view as natively`);
+}
+
+// An octahedron, as a picked OBJ file: nothing like the scenes' shapes.
+const OCTAHEDRON = ['v 1 0 0', 'v -1 0 0', 'v 0 1 0', 'v 0 -1 0', 'v 0 0 1', 'v 0 0 -1',
+  'f 1 3 5', 'f 3 2 5', 'f 2 4 5', 'f 4 1 5', 'f 3 1 6', 'f 2 3 6', 'f 4 2 6', 'f 1 4 6']
+  .join('\n') + '\n';
+
+// The side panel's first button (the objects' "add object": the rows above it are labels).
+function firstPanelButton(img, view) {
+  const m = new Uint8Array(img.width * img.height);
+  for (let y = view.y; y < view.y + view.h; y++) {
+    for (let x = 0; x < view.x; x++) {
+      m[y * img.width + x] = near(at(img, x, y), [230, 230, 230], 1) ? 1 : 0;
+    }
+  }
+  return blobs(m, img.width, img.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 40 && b.box.w <= 160)
+    .sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x)[0];
+}
+
+// Step: add object › OBJ file… opens the chooser; the picked OBJ's object renders as the
+// saved scene does natively (with the OBJ beside it), and after a reload the autosave that
+// names it still opens (the page kept the picked file in its storage).
+async function addObjThroughTheChooser(app, name, browser, view) {
+  const { page } = app;
+  const obj = path.join(outDir, 'picked-octahedron.obj');
+  fs.writeFileSync(obj, OCTAHEDRON);
+  const add = firstPanelButton(await shotOf(page), view) ?? fail('no "add object" button');
+  await page.mouse.click(add.x, add.y);
+  await sleep(700);
+  // "OBJ file…" is the menu's eighth entry, 23 pixels apart, below the button (egui's
+  // default spacing at scale 1).
+  const chooserShown = page.waitForFileChooser({ timeout: 15_000 });
+  await sleep(300);
+  await page.mouse.click(add.box.x + 30, add.y + 188);
+  const chooser = await chooserShown;
+  await chooser.accept([obj]);
+  await sleep(1500);
+  const added = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-obj-added.png`), PNG.sync.write(added));
+  // Saved (a download) and drawn natively with the OBJ beside the scene file.
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.mouse.click(view.x + view.w - 30, view.y + 30);
+  await ctrl(page, 's');
+  const saved = await poll('Save did not download the scene with the OBJ', 15_000, async () => {
+    const f = fs.readdirSync(downloads).find((n) => n.endsWith('.ron'));
+    return { ok: !!f, f, why: 'no .ron downloaded' };
+  });
+  await sleep(300);
+  const scene = path.join(downloads, saved.f);
+  const text = fs.readFileSync(scene, 'utf8');
+  if (!text.includes('path: "picked-octahedron.obj"')) fail('the saved scene names no OBJ');
+  fs.copyFileSync(obj, path.join(downloads, 'picked-octahedron.obj'));
+  const native = nativeRenderOf(scene, `${view.w}x${view.h}`);
+  fs.rmSync(downloads, { recursive: true, force: true });
+  const share = matchingShare(added, view, native);
+  if (share < MATCHING_SHARE) {
+    fail(`the view with the OBJ is ${share.toFixed(3)} as natively (${MATCHING_SHARE})`);
+  }
+  // The octahedron itself: where the native renders with and without it differ, the web view
+  // must be the one with it (the selection's outline and gizmo cover a little of it).
+  const without = nativeRender(`${view.w}x${view.h}`, 'phong');
+  const objShare = (img) => {
+    let [n, same] = [0, 0];
+    for (let y = 0; y < view.h; y++) {
+      for (let x = 0; x < view.w; x++) {
+        if (near(at(native, x, y), at(without, x, y), 24)) continue;
+        n++;
+        if (near(at(img, view.x + x, view.y + y), at(native, x, y), 24)) same++;
+      }
+    }
+    return { n, share: n ? same / n : 0 };
+  };
+  const octahedron = objShare(added);
+  if (octahedron.n < 300 || octahedron.share < 0.6) {
+    fail(`the octahedron: ${JSON.stringify(octahedron)} (at least 300 pixels, 0.6 as natively)`);
+  }
+  // Autosaved, then a reload: the autosave names the OBJ and must still open.
+  await poll('the OBJ was not autosaved', 15_000, async () => {
+    const a = await page.evaluate((k) => localStorage.getItem(k), AUTOSAVE_KEY);
+    return { ok: !!a && a.includes('picked-octahedron.obj'), why: 'not in the autosave' };
+  });
+  await reload(app);
+  const offer = await poll('no recovery was offered', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes("offering the last session's autosave"));
+    return { ok: !!line, line, why: 'no "offering" line' };
+  });
+  const dialog = await shotOf(page);
+  const button = dialogButtons(dialog, view)[0] ?? fail('no buttons in the recovery dialog');
+  await page.mouse.click(button.x, button.y);
+  const restored = await poll('the scene with the OBJ did not come back', FRAME_TIMEOUT_MS,
+                              async () => {
+    const img = await shotOf(page);
+    const share = objShare(img).share;
+    return { ok: share >= 0.6, img, share, why: `${share.toFixed(3)} of the octahedron` };
+  });
+  fs.writeFileSync(path.join(outDir, `${name}-files-obj-restored.png`),
+                   PNG.sync.write(restored.img));
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: added picked-octahedron.obj through the chooser: ${share.toFixed(3)} ` +
+    `of the view and ${octahedron.share.toFixed(3)} of the octahedron's ${octahedron.n} ` +
+    `pixels as natively; after a reload (${offer.line.replace(/.*shadelab: /, '')}) ` +
+    `restored with it: ${restored.share.toFixed(3)} of the octahedron`);
+}
+
+// Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
+// with the bytes it had, and the sentence says so (in the status bar and the console, not as an error).
+async function corruptEntryIsKeptAside(app, name) {
+  const { page } = app;
+  const garbage = '(version: 3, objects: [ garbage';
+  await page.evaluate((k, v) => {
+    for (const key of Object.keys(localStorage)) {
+      if (key.startsWith('localStorage:shadelab/autosave')) localStorage.removeItem(key);
+    }
+    localStorage.setItem(k, v);
+  }, AUTOSAVE_KEY, garbage);
+  await reload(app);
+  const note = await poll('no sentence about the unreadable autosave', 20_000, async () => {
+    const line = app.lines.find((l) => l.includes('autosave could not be read'));
+    return { ok: !!line, line, why: 'no "could not be read" line' };
+  });
+  const kept = await page.evaluate((prefix) => Object.keys(localStorage)
+    .filter((k) => k.startsWith(prefix) && k.endsWith('.ron'))
+    .map((k) => [k, localStorage.getItem(k)]), UNREADABLE_PREFIX);
+  if (kept.length !== 1 || kept[0][1] !== garbage) fail(`kept aside: ${JSON.stringify(kept)}`);
+  if (!note.line.includes(`It is kept as ${kept[0][0]}.`)) fail(`the sentence: ${note.line}`);
+  if (!note.line.includes(`${AUTOSAVE_KEY}:1:`)) fail(`no place in: ${note.line}`);
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  await sleep(1000);
+  fs.writeFileSync(path.join(outDir, `${name}-files-corrupt-entry.png`),
+                   PNG.sync.write(await shotOf(page)));
+  console.log(`${name}: corrupt entry kept aside as ${kept[0][0]}: ` +
+    note.line.replace(/.*shadelab: /, ''));
+}
+
+// Step: File › Save image… › Save PNG… downloads shadelab.png, which matches `shadelab render`
+// of the thesis scene at its size by the main test's statistics. The menu's entries are found
+// where egui's default layout puts them at scale 1 (File at the top bar's left). Off unless
+// SHADELAB_WEB_SAVE_IMAGE=1: the download is in place (platform::user_file::save_png), but the
+// read-back before it still blocks (src/render/readback.rs polls with wait_indefinitely, which
+// WebGL2 answers "the requested Wait timed out" and WebGPU cannot wait for); issue 26's async
+// read-backs make it work, and then this step runs on both backends.
+async function saveImageDownloadsThePng(app, name, browser, background) {
+  const { page } = app;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.mouse.click(19, 12); // File
+  await sleep(1500);
+  await page.mouse.click(55, 186); // Save image…
+  await sleep(1500);
+  const shot = await shotOf(page);
+  fs.writeFileSync(path.join(outDir, `${name}-files-save-image.png`), PNG.sync.write(shot));
+  // "Save PNG…": the Save image window's button (egui's 230 grey) nearest its bottom left.
+  const m = new Uint8Array(shot.width * shot.height);
+  for (let y = 150; y < 300; y++) {
+    for (let x = 0; x < 360; x++) m[y * shot.width + x] = near(at(shot, x, y), [230, 230, 230], 1);
+  }
+  const button = blobs(m, shot.width, shot.height)
+    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 40 && b.box.x < 40)
+    .sort((a, b) => b.y - a.y)[0] ?? fail('no "Save PNG…" button');
+  await page.mouse.click(button.x, button.y);
+  const file = path.join(downloads, 'shadelab.png');
+  await poll('Save image did not download shadelab.png', 30_000, async () =>
+    ({ ok: fs.existsSync(file) && fs.statSync(file).size > 0, img: await shotOf(page),
+       why: `no ${file}` }));
+  await sleep(500);
+  const png = decode(fs.readFileSync(file));
+  fs.copyFileSync(file, path.join(outDir, `${name}-downloaded.png`));
+  fs.rmSync(downloads, { recursive: true, force: true });
+  const native = nativeRender(`${png.width}x${png.height}`, 'phong');
+  const stats = compare(png, native, background);
+  if (stats.coverage < TOLERANCE.coverage || stats.meanLevels > TOLERANCE.meanLevels) {
+    fail(`the downloaded image differs from shadelab render: ${JSON.stringify(stats)}`);
+  }
+  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
+  console.log(`${name}: Save image downloaded shadelab.png (${png.width}×${png.height}): ` +
+    `coverage ${stats.coverage.toFixed(3)}, mean |web - native| ${stats.meanLevels.toFixed(2)} ` +
+    'levels');
+}
+
+async function testFiles(name, flags) {
+  const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
+  const browser = await puppeteer.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: [...COMMON, ...flags, `--user-data-dir=${userDir}`],
+    defaultViewport: { width: 1280, height: 800, deviceScaleFactor: 1 },
+    headless: true,
+  });
+  try {
+    const app = await openApp(browser, name);
+    const background = at(nativeRender('64x48', 'phong'), 0, 0);
+    // The view, found on the thesis scene it starts with (still: the same twice running).
+    let last = null;
+    const { view } = await poll('no view', FRAME_TIMEOUT_MS, async () => {
+      const img = await shotOf(app.page);
+      const view = findView(img, background);
+      const still = view && last && JSON.stringify(view) === JSON.stringify(last);
+      last = view;
+      return { ok: !!still, img, view, why: `view ${JSON.stringify(view)}` };
+    });
+    await addObjThroughTheChooser(app, name, browser, view);
+    const { picked } = await openSceneThroughTheChooser(app, name, view, background);
+    const edited = nativeRenderOf(picked, `${view.w}x${view.h}`, ['--model', 'gouraud']);
+    await saveDownloadsTheScene(app, name, browser, picked, view, edited);
+    await reloadRecoversTheEdit(app, name, view, edited);
+    await corruptEntryIsKeptAside(app, name);
+    if (process.env.SHADELAB_WEB_SAVE_IMAGE) {
+      await saveImageDownloadsThePng(app, name, browser, background);
+    }
+  } finally {
+    await browser.close();
+    fs.rmSync(userDir, { recursive: true, force: true });
+  }
+}
+
 const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);
 let failed = 0;
 for (const name of only) {
   try {
-    await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
-    console.log(`ok: ${name}`);
+    // SHADELAB_WEB_FILES_ONLY=1: only the files' steps (quicker while working on them).
+    if (!process.env.SHADELAB_WEB_FILES_ONLY) {
+      await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
+      console.log(`ok: ${name}`);
+    }
+    if (!process.env.SHADELAB_WEB_SKIP_FILES) {
+      await testFiles(name, BACKENDS[name]);
+      console.log(`ok: ${name} files`);
+    }
   } catch (e) {
     failed++;
     console.error(`FAILED: ${name}: ${e.message}`);

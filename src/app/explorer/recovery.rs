@@ -2,8 +2,6 @@
 //! offer, with when it was written and how it differs from the scene that opened, so the user
 //! can choose knowing what each answer keeps.
 
-use std::time::SystemTime;
-
 use super::startup::Recovery;
 use super::{Edits, ShadelabApp};
 use crate::app::autosave::Ending;
@@ -79,7 +77,7 @@ pub fn compare(autosave: &Scene, opened: &Scene) -> Comparison {
 fn reason(recovery: &Recovery) -> Vec<&'static str> {
     let mut lines = Vec::new();
     match recovery.ending {
-        Ending::Crashed => lines.push("shadelab did not close cleanly last time."),
+        Ending::Crashed => lines.push(crate::platform::host::UNCLEAN_ENDING),
         Ending::Unanswered => {
             lines.push("shadelab was closed last time before this question was answered.");
         }
@@ -97,7 +95,7 @@ fn written(recovery: &Recovery) -> String {
         Some(t) => format!(
             "Autosaved {} ({}).",
             timestamp::local(t),
-            timestamp::ago(t, SystemTime::now())
+            timestamp::ago(t, crate::platform::time::now())
         ),
         None => "Autosaved at a time the file system does not say.".into(),
     }
@@ -153,8 +151,9 @@ impl ShadelabApp {
             }
             Choice::Discard => match self.session.decline(&recovery) {
                 Ok(kept) => self.messages.info(format!(
-                    "not restored: the autosave is kept as {} until shadelab next closes cleanly",
-                    kept.display()
+                    "not restored: the autosave is kept as {} {}",
+                    kept.display(),
+                    crate::platform::host::DECLINED_KEPT
                 )),
                 Err(e) => self.messages.warn(e),
             },
@@ -220,8 +219,9 @@ fn offer_ui(ui: &mut egui::Ui, recovery: &Recovery, opened: &Scene, choice: &mut
     ui.colored_label(
         weak,
         format!(
-            "Discard keeps the autosave ({}) until shadelab next closes cleanly.",
-            recovery.autosaved.path.display()
+            "Discard keeps the autosave ({}) {}.",
+            recovery.autosaved.path.display(),
+            crate::platform::host::DECLINED_KEPT
         ),
     );
     ui.colored_label(weak, "Until you choose, changes are not autosaved.");

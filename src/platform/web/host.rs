@@ -17,9 +17,29 @@ pub fn no_gpu_timing(adapter: &str) -> String {
 /// Whether the status bar names the graphics API: yes, it varies with the browser.
 pub const SHOWS_BACKEND: bool = true;
 
-/// No data directory: a page has no files (its storage is not wired into the autosave yet).
+/// The autosave's "directory": a key prefix in the page's localStorage (see
+/// [`storage`]); its entries read as `localStorage:shadelab/autosave.ron` in messages.
 pub fn data_dir() -> Option<std::path::PathBuf> {
-    None
+    Some(std::path::PathBuf::from("localStorage:shadelab"))
+}
+
+/// Why the last session's autosave is offered rather than opened: a page is never closed
+/// cleanly (a reload or a closed tab gives it no exit to record), so its scene is offered as
+/// after a desktop crash.
+pub const UNCLEAN_ENDING: &str =
+    "The page was reloaded or closed with this scene in it (a browser page has no clean exit).";
+
+/// How long a declined autosave is kept: a page never exits cleanly, so the limit on kept
+/// files (`kept_aside::LIMIT`) drops the oldest instead.
+pub const DECLINED_KEPT: &str = "in the browser's storage, with the last few declined ones";
+
+/// Where the autosave's directory is kept: the browser's localStorage (about 5 MB per site),
+/// through the same file-like interface as a desktop's data directory.
+pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
+    Box::new(crate::platform::storage::Flat::new(
+        super::storage::LocalStorage,
+        "page",
+    ))
 }
 
 /// Why the shader watcher is unavailable here.
