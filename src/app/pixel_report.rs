@@ -18,6 +18,8 @@ pub struct PixelReport {
     /// The scene as it was inspected: its lights and material fill the equations in.
     pub scene: Scene,
     pub gpu: Option<[u8; 4]>,
+    /// The GPU's value is on its way back (a browser's comes a frame or more later).
+    pub gpu_waiting: bool,
     /// The scene changed since: the numbers are of the earlier frame.
     pub stale: bool,
 }

@@ -32,6 +32,8 @@ pub struct FrameTimes {
 
 /// Draws one measured frame of `scene` with `mode` into `target` and waits for the GPU, so
 /// the next frame starts on an idle GPU and this one's read-back can be collected at once.
+/// (A browser cannot wait: there `wall_ms` is the submission's CPU side only, and the
+/// read-back comes a frame or more later.)
 pub fn timed_frame(
     renderer: &mut Renderer,
     scene: &Scene,
@@ -50,10 +52,7 @@ pub fn timed_frame(
     let cpu = start.elapsed();
     let submitted = Instant::now();
     let index = renderer.submit(encoder);
-    renderer.device().poll(wgpu::PollType::Wait {
-        submission_index: Some(index),
-        timeout: None,
-    })?;
+    crate::platform::gpu::wait_for_submission(renderer.device(), index)?;
     let wall = submitted.elapsed();
     let process_cpu = match (cpu_before, process_cpu_time()) {
         (Some(before), Some(after)) => Some(after.saturating_sub(before).as_secs_f64() * 1000.0),

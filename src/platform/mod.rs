@@ -5,7 +5,8 @@
 //!
 //! - [`time`]: clocks that work in a browser (std's panic there).
 //! - [`tasks`]: how many worker threads the CPU work may use (none in a browser).
-//! - [`gpu`]: a GPU error scope's answer without blocking (a browser's comes later).
+//! - [`gpu`]: a GPU error scope's or a read-back's answer without blocking (a browser's comes
+//!   later, so the window's read-backs are polled: `render::PendingImage`).
 //! - [`dialog`]: the desktop's file dialog (a browser has none).
 //! - [`host`]: what the program runs in, and the features it lacks there, in a sentence each.
 //! - `download` (web only, for now): bytes offered as a browser download.

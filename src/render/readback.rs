@@ -1,5 +1,6 @@
 //! Copying a texture back to the CPU, for screenshots, the command line and tests: colour
-//! images and texels, and the shadow maps' depth layers.
+//! images and texels, and the shadow maps' depth layers. These wait for the GPU; the window's
+//! read-backs, which a browser cannot wait for, are polled ([`super::pending_read`]).
 
 use crate::render::error::RenderError;
 
@@ -65,20 +66,72 @@ fn read_region(
 }
 
 /// A rectangle of one layer of a texture of 4-byte texels.
-struct Region {
-    origin: [u32; 3],
-    aspect: wgpu::TextureAspect,
-    width: u32,
-    height: u32,
+pub(super) struct Region {
+    pub origin: [u32; 3],
+    pub aspect: wgpu::TextureAspect,
+    pub width: u32,
+    pub height: u32,
 }
 
 /// The region's texels, rows copied with the padded stride wgpu requires and unpadded here.
+/// Waits for the GPU.
 fn read_bytes(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     texture: &wgpu::Texture,
     region: &Region,
 ) -> Result<Vec<u8>, RenderError> {
+    let copied = copy_region(device, queue, texture, region);
+    let slice = copied.buffer.slice(..);
+    let (sender, receiver) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |result| {
+        let _ = sender.send(result);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    crate::platform::gpu::answer(&receiver)
+        .map_err(RenderError::Readback)?
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    copied.unpad()
+}
+
+/// A region copied into a buffer of its own that the CPU can map, the copy submitted: where
+/// the blocking read and the polled one ([`super::pending_read`]) both start. The buffer is
+/// made per request (a click, a save), never per frame, and dropped with the read.
+pub(super) struct Copied {
+    pub buffer: wgpu::Buffer,
+    /// A row's bytes, and its stride in the buffer (wgpu's copy alignment).
+    unpadded: u32,
+    padded: u32,
+}
+
+impl Copied {
+    /// The texels, rows unpadded, once the buffer is mapped; unmaps it.
+    pub fn unpad(&self) -> Result<Vec<u8>, RenderError> {
+        let data = self
+            .buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let rows = data.len() / self.padded as usize;
+        let mut pixels = Vec::with_capacity(self.unpadded as usize * rows);
+        for row in data.chunks_exact(self.padded as usize) {
+            pixels.extend_from_slice(&row[..self.unpadded as usize]);
+        }
+        drop(data);
+        self.buffer.unmap();
+        Ok(pixels)
+    }
+}
+
+/// Records and submits the copy of `region` into a new mappable buffer.
+pub(super) fn copy_region(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    region: &Region,
+) -> Copied {
     let &Region {
         origin,
         aspect,
@@ -122,27 +175,9 @@ fn read_bytes(
         },
     );
     queue.submit([encoder.finish()]);
-
-    let slice = buffer.slice(..);
-    let (sender, receiver) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |result| {
-        let _ = sender.send(result);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    crate::platform::gpu::answer(&receiver)
-        .map_err(RenderError::Readback)?
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-
-    let data = slice
-        .get_mapped_range()
-        .map_err(|e| RenderError::Readback(e.to_string()))?;
-    let mut pixels = Vec::with_capacity((unpadded * height) as usize);
-    for row in data.chunks_exact(padded as usize) {
-        pixels.extend_from_slice(&row[..unpadded as usize]);
+    Copied {
+        buffer,
+        unpadded,
+        padded,
     }
-    drop(data);
-    buffer.unmap();
-    Ok(pixels)
 }

@@ -14,6 +14,7 @@ use crate::render::core::target::RenderTarget;
 use crate::render::draw_mode::DrawMode;
 use crate::render::error::RenderError;
 use crate::render::frame::FramePlan;
+use crate::render::pending_read::PendingImage;
 use crate::render::readback::read_texture_rgba;
 use crate::render::renderer::Renderer;
 use crate::render::timing::MeasurementId;
@@ -299,6 +300,21 @@ impl ViewTargets {
         Ok(difference_stats(&a, &b))
     }
 
+    /// [`ViewTargets::difference`] polled instead of waited for (the window's readout): both
+    /// images' read-backs started now.
+    pub fn start_difference(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<PendingDifference, RenderError> {
+        let targets = self.targets.as_ref().ok_or_else(no_targets)?;
+        Ok(PendingDifference {
+            a: targets.a.start_read_rgba(device, queue),
+            b: targets.b.start_read_rgba(device, queue),
+            a_arrived: None,
+        })
+    }
+
     /// Pairs of A and B made so far: changes only when the size or MSAA does.
     pub fn targets_created(&self) -> u64 {
         self.targets_created
@@ -308,6 +324,28 @@ impl ViewTargets {
     /// bind groups and the read-back output, only when the size or MSAA changes.
     pub fn resources_created(&self) -> ResourceCounts {
         self.created
+    }
+}
+
+/// The difference of A and B on its way back from the GPU.
+pub struct PendingDifference {
+    a: PendingImage,
+    b: PendingImage,
+    a_arrived: Option<image::RgbaImage>,
+}
+
+impl PendingDifference {
+    /// The statistics once both images have arrived (`None`: poll again next frame).
+    pub fn poll(&mut self, device: &wgpu::Device) -> Option<Result<DifferenceStats, RenderError>> {
+        if self.a_arrived.is_none() {
+            match self.a.poll(device)? {
+                Ok(a) => self.a_arrived = Some(a),
+                Err(e) => return Some(Err(e)),
+            }
+        }
+        let b = self.b.poll(device)?;
+        let a = self.a_arrived.as_ref()?;
+        Some(b.map(|b| difference_stats(a, &b)))
     }
 }
 

@@ -189,12 +189,23 @@ impl ShadelabApp {
             ));
             return;
         }
-        let result = gpu
-            .render_image(&self.state.scene, self.state.msaa(), w, h)
-            .and_then(|image| {
-                crate::files::save_png_atomically(&image, path).map_err(|e| format!("{e:#}"))
-            });
-        match result {
+        // The pixels come back when the GPU answers: at once natively, a frame or more later
+        // in a browser (`gpu_reads`), and then go to `write_image`.
+        match gpu.render_image(&self.state.scene, self.state.msaa(), w, h) {
+            Ok(read) => self.queue_image_save(read, path.to_path_buf()),
+            Err(message) => self.messages.error(message),
+        }
+    }
+
+    /// Writes Save image's rendered `image` to `path` as PNG, once its pixels have arrived.
+    pub(super) fn write_image(&mut self, path: &Path, image: &image::RgbaImage) {
+        let (w, h) = image.dimensions();
+        // The browser test checks the pixels arrived from the page's console.
+        log::info!(
+            "shadelab: image read back, {w}×{h}, centre pixel {:?}",
+            image.get_pixel(w / 2, h / 2).0
+        );
+        match crate::files::save_png_atomically(image, path).map_err(|e| format!("{e:#}")) {
             Ok(()) => self
                 .messages
                 .info(format!("saved {w}×{h} image to {}", path.display())),

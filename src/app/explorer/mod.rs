@@ -17,7 +17,8 @@
 //!   `overlays`: the gizmo, the split divider and the inspector's arrows;
 //!   `shadow_views`: the selected light's shadow-map frustum.
 //! - `layout`: the side panel (walking the sections' list) and the status bar.
-//! - `gpu_reports`: GPU problems, into the message log once each; `memory_guard`: no scene
+//! - `gpu_reads`: read-backs on their way from the GPU, polled each frame;
+//!   `gpu_reports`: GPU problems, into the message log once each; `memory_guard`: no scene
 //!   over the GPU memory budget stays (an edit is undone, a file refused).
 //! - `timeline`: frame times and model switches for the plot; `screenshot`:
 //!   `--screenshot-after`.
@@ -27,6 +28,7 @@ mod dialogs;
 mod file_actions;
 mod file_requests;
 mod first_steps;
+mod gpu_reads;
 mod gpu_reports;
 mod layout;
 mod memory_guard;
@@ -74,6 +76,8 @@ pub struct ShadelabApp {
     /// The window's GPU; `None` without a wgpu renderer, and the app runs without its view.
     gpu: Option<WindowGpu>,
     gpu_reports: gpu_reports::GpuReports,
+    /// Read-backs on their way from the GPU (the inspector's value, Save image, the difference).
+    reads: gpu_reads::GpuReads,
     session: startup::Session,
     timeline: timeline::Timeline,
     view: view::View,
@@ -282,6 +286,7 @@ impl eframe::App for ShadelabApp {
         self.error_dialog(&ctx);
         self.guard_close(&ctx);
         self.update_title(&ctx);
+        self.poll_gpu_reads(&ctx);
         self.refresh_difference(now);
         if let Some([x, y]) = self.view.pending_inspect.take() {
             self.inspect_pixel(x, y);

@@ -188,6 +188,7 @@ impl ShadelabApp {
             messages,
             gpu,
             gpu_reports: GpuReports::default(),
+            reads: Default::default(),
             session: Session {
                 autosave,
                 recovery: offer.map(|autosaved| Recovery { autosaved, ending }),

@@ -273,13 +273,15 @@ impl ShadelabApp {
             ));
             return;
         };
-        let gpu = self.gpu.as_ref().and_then(|g| g.read_texel(x, y));
         self.windows.inspector.report = Some(PixelReport {
             inspection,
             scene: scene.clone(),
-            gpu,
+            gpu: None,
+            gpu_waiting: false,
             stale: false,
         });
+        // The GPU's value comes back when the GPU answers (`gpu_reads`).
+        self.read_inspected_texel(x, y);
     }
 
     /// The difference view's numbers, read back twice a second while it is shown.
@@ -292,9 +294,10 @@ impl ShadelabApp {
         if now - view.difference_read_at < 0.5 {
             return;
         }
-        view.difference_read_at = now;
-        if let Some(gpu) = &self.gpu {
-            view.difference = gpu.difference();
+        if self.reads.difference_pending() {
+            return;
         }
+        view.difference_read_at = now;
+        self.read_difference();
     }
 }

@@ -169,7 +169,12 @@ pub fn pixel_ui(ui: &mut Ui, report: &PixelReport) {
             let mut row = |name: &str, value: String| value_row(ui, name, value);
             row("pixel (CPU)", rgb(cpu));
             let Some(p) = report.gpu else {
-                row("pixel (GPU)", "not read".into());
+                let why = if report.gpu_waiting {
+                    "waiting for the GPU…"
+                } else {
+                    "not read"
+                };
+                row("pixel (GPU)", why.into());
                 return;
             };
             let gpu = Vec3::new(f32::from(p[0]), f32::from(p[1]), f32::from(p[2]));

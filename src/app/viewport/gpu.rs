@@ -9,9 +9,11 @@ use crate::app::frame_history::SpanTimes;
 use crate::measure::{FrameTimes, TimingReport, TimingRow, timed_frame};
 use crate::render::gpu_errors::{GpuErrorLog, LoggedError};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::split::PendingDifference;
 use crate::render::{
     DrawMode, GpuMemoryBudget, GpuMemoryEstimate, MeasurementId, MeasurementSupport, Msaa,
-    PassMeasurement, RenderTarget, ShaderReload, ShaderSet, Specialisation, ViewPlan,
+    PassMeasurement, PendingImage, PendingTexel, RenderTarget, ShaderReload, ShaderSet,
+    Specialisation, ViewPlan,
 };
 use crate::scene::Scene;
 
@@ -159,14 +161,15 @@ impl WindowGpu {
     }
 
     /// Renders `scene` offscreen at `width`×`height` with the viewport's renderer, for "Save
-    /// image". The target is made for this one image and dropped afterwards.
+    /// image", and starts reading it back (poll it with [`WindowGpu::poll_image`]). The
+    /// target is made for this one image and dropped once the copy is submitted.
     pub fn render_image(
         &self,
         scene: &Scene,
         msaa: Msaa,
         width: u32,
         height: u32,
-    ) -> Result<image::RgbaImage, String> {
+    ) -> Result<PendingImage, String> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         let view = ViewPlan {
             size: [width, height],
@@ -180,34 +183,50 @@ impl WindowGpu {
             res.renderer
                 .render(scene, scene.settings.model, &target)
                 .map_err(|e| e.to_string())?;
-            target.read_rgba(device, queue).map_err(|e| e.to_string())
+            Ok(target.start_read_rgba(device, queue))
         })
         .unwrap_or_else(|| Err(NOT_SET_UP.into()))
     }
 
-    /// The value the viewport's last image holds at pixel (x, y), for the inspector.
-    pub fn read_texel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+    /// The image once its read-back has arrived; `None` while it is on its way.
+    pub fn poll_image(&self, read: &mut PendingImage) -> Option<Result<image::RgbaImage, String>> {
+        read.poll(&self.render_state.device)
+            .map(|r| r.map_err(|e| e.to_string()))
+    }
+
+    /// Starts reading back the value the viewport's last image holds at pixel (x, y), for the
+    /// inspector; `None` outside the image or before there is one.
+    pub fn start_texel_read(&self, x: u32, y: u32) -> Option<PendingTexel> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
         self.with_ref(|res| {
             let target = res.view.a()?;
             if x >= target.width || y >= target.height {
                 return None;
             }
-            crate::render::read_texel(device, queue, &target.color, x, y).ok()
+            Some(PendingTexel::start(device, queue, &target.color, x, y))
         })
         .flatten()
     }
 
-    /// Mean and largest per-pixel difference between the viewport's two images (0..255), for
-    /// the difference view's readout. Reads both back, so call it now and then, not every
-    /// frame.
-    pub fn difference(&self) -> Option<(f32, u8)> {
+    /// The texel once its read-back has arrived; `None` while it is on its way.
+    pub fn poll_texel(&self, read: &mut PendingTexel) -> Option<Result<[u8; 4], String>> {
+        read.poll(&self.render_state.device)
+            .map(|r| r.map_err(|e| e.to_string()))
+    }
+
+    /// Starts reading back the viewport's two images for the difference view's readout (mean
+    /// and largest per-pixel difference, 0..255): now and then, not every frame.
+    pub fn start_difference(&self) -> Option<PendingDifference> {
         let (device, queue) = (&self.render_state.device, &self.render_state.queue);
-        self.with_ref(|res| {
-            let stats = res.view.difference(device, queue).ok()?;
-            Some((stats.mean, stats.max))
-        })
-        .flatten()
+        self.with_ref(|res| res.view.start_difference(device, queue).ok())
+            .flatten()
+    }
+
+    /// The difference's mean and max once both images have arrived (`Some(None)`: it failed);
+    /// `None` while on their way.
+    pub fn poll_difference(&self, read: &mut PendingDifference) -> Option<Option<(f32, u8)>> {
+        let stats = read.poll(&self.render_state.device)?;
+        Some(stats.ok().map(|s| (s.mean, s.max)))
     }
 
     /// The renderer's shadow maps: a `D2Array` view of its depth array and the first layer of
@@ -301,20 +320,20 @@ impl WindowGpu {
         self.with(|res| {
             let times =
                 timed_frame(&mut res.renderer, scene, mode, target).map_err(|e| e.to_string())?;
-            let arrived: Vec<PassMeasurement> = res
-                .renderer
-                .wait_measurements()
-                .map_err(|e| e.to_string())?
-                .collect();
-            let (claimed, viewport): (Vec<_>, Vec<_>) = arrived
-                .into_iter()
-                .partition(|m| Some(m.id) == times.id || ours(m.id));
-            for m in &viewport {
-                res.record(m);
-            }
+            let claimed = claim_measurements(res, |id| Some(id) == times.id || ours(id))?;
             Ok((times, claimed))
         })
         .unwrap_or_else(|| Err(NOT_SET_UP.into()))
+    }
+
+    /// The measurements `ours` claims that have arrived since the last call (a browser's come
+    /// a frame or more after their frame); the viewport's own go back to it.
+    pub fn arrived_measurements(
+        &self,
+        ours: impl Fn(MeasurementId) -> bool,
+    ) -> Result<Vec<PassMeasurement>, String> {
+        self.with(|res| claim_measurements(res, ours))
+            .unwrap_or_else(|| Err(NOT_SET_UP.into()))
     }
 
     /// The report of a timing run on this device.
@@ -329,4 +348,22 @@ impl WindowGpu {
             TimingReport::new(&res.renderer, msaa, warmup_frames, measured_frames, rows)
         })
     }
+}
+
+/// Every measurement that has arrived (natively waited for, as a timing frame needs; in a
+/// browser those still on their way come later), split into `ours` and the viewport's, which
+/// it records.
+fn claim_measurements(
+    res: &mut ViewportResources,
+    ours: impl Fn(MeasurementId) -> bool,
+) -> Result<Vec<PassMeasurement>, String> {
+    let (claimed, viewport): (Vec<_>, Vec<_>) = res
+        .renderer
+        .settle_measurements()
+        .map_err(|e| e.to_string())?
+        .partition(|m| ours(m.id));
+    for m in &viewport {
+        res.record(m);
+    }
+    Ok(claimed)
 }

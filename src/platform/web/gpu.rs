@@ -1,7 +1,8 @@
-//! A GPU error scope's answer in a browser. WebGPU answers through a promise, which is never
-//! ready within the call (blocking on it would panic: the page's one thread cannot wait), so
-//! an answer not ready at once is logged when it comes instead of returned. WebGL2's (wgpu's
-//! own validation) is ready at once and returned as natively.
+//! GPU answers in a browser. WebGPU answers through a promise, which is never ready within the
+//! call (blocking on it would panic: the page's one thread cannot wait): an error scope's
+//! answer not ready at once is logged when it comes instead of returned (WebGL2's, wgpu's own
+//! validation, is ready at once and returned as natively), and a read-back's mapping is polled
+//! from later frames (`settle` does not wait).
 
 use std::future::Future;
 use std::task::{Context, Poll, Waker};
@@ -34,4 +35,24 @@ pub fn scope_error(scope: wgpu::ErrorScopeGuard) -> Option<wgpu::Error> {
             None
         }
     }
+}
+
+/// Gives a GPU answer just asked for (a read-back's mapping) its chance without waiting: the
+/// page's one thread cannot wait, so WebGPU's comes between frames by itself and WebGL2's with
+/// a later poll; the caller polls from later frames. `arrived` is not needed here.
+pub fn settle(device: &wgpu::Device, _arrived: &dyn Fn() -> bool) -> Result<(), wgpu::PollError> {
+    // A failed non-blocking poll only means nothing new has arrived.
+    let _ = device.poll(wgpu::PollType::Poll);
+    Ok(())
+}
+
+/// Does not wait for submission `index` (the page's thread cannot; WebGL2's wait has a zero
+/// timeout in Chromium and would report a timeout): the work goes on between frames.
+pub fn wait_for_submission(
+    device: &wgpu::Device,
+    _index: wgpu::SubmissionIndex,
+) -> Result<(), wgpu::PollError> {
+    // A failed non-blocking poll only means nothing new has finished.
+    let _ = device.poll(wgpu::PollType::Poll);
+    Ok(())
 }

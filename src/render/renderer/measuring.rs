@@ -112,6 +112,19 @@ impl Renderer {
         Ok(self.measurements.drain())
     }
 
+    /// The measurements that have arrived after the platform let those in flight arrive:
+    /// natively it waits for them, as [`Renderer::wait_measurements`] does; a browser cannot
+    /// wait, and those still on their way come with a later call. For the window's timing run.
+    pub fn settle_measurements(
+        &mut self,
+    ) -> Result<std::collections::vec_deque::Drain<'_, PassMeasurement>, RenderError> {
+        let measurements = &self.measurements;
+        crate::platform::gpu::settle(&self.device, &|| measurements.all_answered())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.measurements.collect();
+        Ok(self.measurements.drain())
+    }
+
     /// Prepares, draws (measured) and submits one frame; the result comes out of
     /// [`Renderer::poll_measurements`] or [`Renderer::wait_measurements`].
     pub fn render_measured(

@@ -266,6 +266,14 @@ impl GpuMeasurements {
         }
     }
 
+    /// Whether every read-back asked for has been answered (mapped or failed): the next
+    /// `collect` takes them all.
+    pub fn all_answered(&self) -> bool {
+        self.slots.iter().all(|slot| {
+            slot.state != SlotState::Mapping || slot.mapped.load(Ordering::Acquire) != MAP_PENDING
+        })
+    }
+
     /// Whether a read-back has been asked for and not yet arrived.
     pub fn mapping_in_flight(&self) -> bool {
         self.slots

@@ -25,6 +25,13 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport, estimates: &[(DrawMode, Opti
             );
         }
     }
+    if !report.gpu_time.supported {
+        ui.label(
+            "What this device lets the run measure: the CPU's time per frame (preparing and \
+             recording each model's frame, the \"CPU median ms\" column). The GPU columns, the \
+             ranking and the bar chart need timestamp queries.",
+        );
+    }
     if let Some(passes) = passes_besides_the_scene(report) {
         ui.label(passes);
     }

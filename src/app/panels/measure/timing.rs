@@ -4,7 +4,8 @@
 //! [`crate::measure::ranking`]). A mode's first visit starts with warm-up frames, each later
 //! one with a settling frame after the switch. A few frames go per UI frame, into a target
 //! of the run's own that is dropped when it ends. Every frame waits for the GPU, so its
-//! read-back is collected at once.
+//! read-back is collected at once — natively; a browser cannot wait, so there the results
+//! come with later UI frames, and the run waits for them while the ring is full and at its end.
 
 use std::time::Duration;
 
@@ -29,6 +30,9 @@ const MAX_BLOCKS: u32 = 20;
 /// Warm-up frames a mode may add while its specialised pipeline is built, so the measured
 /// frames do not time the generic one (bounded, in case a build never comes back).
 const MAX_EXTRA_WARMUP: u32 = 600;
+/// UI frames a run waits after its last frame for results still on their way (a browser's
+/// come a frame or more later), bounded in case one never comes.
+const MAX_FINISH_WAITS: u32 = 120;
 
 /// `frames` measured frames per mode cut into blocks: as many as give each at least
 /// [`MIN_BLOCK_FRAMES`] (one block for fewer frames, at most [`MAX_BLOCKS`]), the frames
@@ -76,6 +80,8 @@ pub struct ModelTiming {
     target: RenderTarget,
     /// GPU objects the renderer created during measured frames.
     created_while_measuring: u64,
+    /// UI frames the run has waited, after its last frame, for results on their way.
+    finish_waits: u32,
 }
 
 /// A mode's index and a block's.
@@ -123,6 +129,7 @@ impl ModelTiming {
             pending: Vec::with_capacity(MEASUREMENT_RING),
             target,
             created_while_measuring: 0,
+            finish_waits: 0,
         })
     }
 
@@ -161,13 +168,42 @@ impl ModelTiming {
     /// Renders frames until `budget` is spent (at least one). `Ok(true)`: every mode is done.
     pub fn advance(&mut self, gpu: &WindowGpu, budget: Duration) -> Result<bool, String> {
         let deadline = Instant::now() + budget;
-        while !self.done() {
+        if !self.pending.is_empty() {
+            // Earlier frames' results that came since: a browser's arrive between its frames
+            // (natively every frame waits for its own, and none is pending).
+            let pending = &self.pending;
+            let arrived =
+                gpu.arrived_measurements(|id| pending.iter().any(|(p, _)| *p == id))?;
+            for m in &arrived {
+                self.take_late(m);
+            }
+        }
+        // With every slot of the ring in flight a frame would go unmeasured: wait for them.
+        while !self.done() && self.pending.len() < MEASUREMENT_RING {
             self.frame_once(gpu)?;
             if Instant::now() >= deadline {
                 break;
             }
         }
+        if self.done() && !self.pending.is_empty() && self.finish_waits < MAX_FINISH_WAITS {
+            // The last frames' results are on their way.
+            self.finish_waits += 1;
+            return Ok(false);
+        }
         Ok(self.done())
+    }
+
+    /// A result of an earlier frame of ours, into its mode's samples.
+    fn take_late(&mut self, m: &crate::render::PassMeasurement) {
+        let visit = self
+            .pending
+            .iter()
+            .position(|(p, _)| *p == m.id)
+            .and_then(|at| self.pending.swap_remove(at).1);
+        if let Some(Visit { mode, block }) = visit {
+            self.samples[mode].take(m);
+            self.by_block.take(mode, block, m);
+        }
     }
 
     /// One frame of the current mode.
@@ -192,16 +228,12 @@ impl ModelTiming {
         });
         let mut late = times.id;
         for m in &arrived {
-            let visit = if Some(m.id) == times.id {
-                late = None;
-                this_frame
-            } else {
-                self.pending
-                    .iter()
-                    .position(|(p, _)| *p == m.id)
-                    .and_then(|at| self.pending.swap_remove(at).1)
-            };
-            if let Some(Visit { mode, block }) = visit {
+            if Some(m.id) != times.id {
+                self.take_late(m);
+                continue;
+            }
+            late = None;
+            if let Some(Visit { mode, block }) = this_frame {
                 self.samples[mode].take(m);
                 self.by_block.take(mode, block, m);
             }
