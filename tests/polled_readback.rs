@@ -52,7 +52,10 @@ fn a_polled_image_has_the_blocking_reads_pixels() {
     let polled = polled.expect("polled read");
     eprintln!("the unsettled read arrived after {waited} empty polls");
     assert_eq!(polled.dimensions(), (W, H));
-    assert!(polled == blocking, "the polled image differs from the blocking read's");
+    assert!(
+        polled == blocking,
+        "the polled image differs from the blocking read's"
+    );
     // Taken once: a second poll says so instead of reading an unmapped buffer.
     assert!(matches!(read.poll(&gpu.device), Some(Err(_))));
 
@@ -62,7 +65,10 @@ fn a_polled_image_has_the_blocking_reads_pixels() {
         .poll(&gpu.device)
         .expect("natively the read arrives within the call")
         .expect("settled read");
-    assert!(settled == blocking, "the settled image differs from the blocking read's");
+    assert!(
+        settled == blocking,
+        "the settled image differs from the blocking read's"
+    );
 }
 
 #[test]
@@ -73,17 +79,27 @@ fn a_polled_texel_is_the_blocking_texel_and_the_cpu_references() {
     // The cube's middle: the brightest pixel of the view's middle row, lit.
     let y = H / 2;
     let x = (0..W)
-        .max_by_key(|&x| image.get_pixel(x, y).0[..3].iter().map(|&c| u32::from(c)).sum::<u32>())
+        .max_by_key(|&x| {
+            image.get_pixel(x, y).0[..3]
+                .iter()
+                .map(|&c| u32::from(c))
+                .sum::<u32>()
+        })
         .expect("a row");
     let mut read = PendingTexel::start_unsettled(&gpu.device, &gpu.queue, &target.color, x, y);
     let (polled, _) = until_answered(|| read.poll(&gpu.device));
     let polled = polled.expect("polled texel");
     let blocking = read_texel(&gpu.device, &gpu.queue, &target.color, x, y).expect("texel");
     assert_eq!(polled, blocking, "pixel ({x}, {y})");
-    assert_eq!(polled, image.get_pixel(x, y).0, "pixel ({x}, {y}) of the image");
+    assert_eq!(
+        polled,
+        image.get_pixel(x, y).0,
+        "pixel ({x}, {y}) of the image"
+    );
     // The inspector's CPU reference at that pixel (its test allows the same 2 levels).
-    let inspection = shadelab::shading::inspect::inspect(&scene, ShadingModel::Phong, W, H, x, y, 0)
-        .expect("the cube at the brightest pixel");
+    let inspection =
+        shadelab::shading::inspect::inspect(&scene, ShadingModel::Phong, W, H, x, y, 0)
+            .expect("the cube at the brightest pixel");
     let cpu = inspection.expected * 255.0;
     for c in 0..3 {
         let d = (f32::from(polled[c]) - cpu[c].round()).abs();

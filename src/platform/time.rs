@@ -4,3 +4,26 @@
 //! browser build never touches.)
 
 pub use web_time::Instant;
+
+/// The clock's step: the smallest time between two readings that differ. Natively tens of
+/// nanoseconds; a browser coarsens `performance.now()` (0.1 ms in Chromium without
+/// cross-origin isolation, 1 ms in Firefox), so a short CPU time reads as 0 or one step there.
+/// Measured once (at most a few of the clock's steps).
+pub fn resolution() -> std::time::Duration {
+    static STEP: std::sync::OnceLock<std::time::Duration> = std::sync::OnceLock::new();
+    *STEP.get_or_init(|| {
+        // The smallest of a few steps: a reading taken just before a tick gives a short one.
+        (0..3)
+            .map(|_| {
+                let start = Instant::now();
+                loop {
+                    let step = start.elapsed();
+                    if !step.is_zero() {
+                        break step;
+                    }
+                }
+            })
+            .min()
+            .unwrap_or_default()
+    })
+}

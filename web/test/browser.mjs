@@ -176,11 +176,14 @@ async function testBackend(name, flags) {
     headless: true,
   });
   const errors = [];
+  // Every console line, for the steps that wait for one the app logs.
+  const consoleLines = [];
   let started = null;
   try {
     const page = await browser.newPage();
     page.on('console', (m) => {
       const text = m.text();
+      consoleLines.push(text);
       if (m.type() === 'error') errors.push(text);
       if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} console ${m.type()}] ${text}`);
       const s = text.match(/shadelab: started on (\S+)/);
@@ -285,10 +288,181 @@ async function testBackend(name, flags) {
       fail(`${name}: the web frame differs from shadelab render beyond the tolerance ` +
         `(coverage >= ${TOLERANCE.coverage}, mean <= ${TOLERANCE.meanLevels} levels)`);
     }
+
+    // The read-backs, polled from later frames (a page cannot wait for the GPU).
+    const step = { name, browser, page, shot, geometry, errors, consoleLines, background };
+    await stepInspectorGpuValue(step);
+    await stepSaveImagePixels(step);
+    await stepMeasureRuns(step);
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
   }
+}
+
+// ---- The GPU read-backs in a page (issue 26: everything awaiting the GPU is async) ----
+
+// Where the top bar's buttons and the windows' controls are at 1280×800 (egui lays them out
+// the same on both backends; from the screenshots in web/test-output).
+const AT = {
+  inspect: [641, 12],
+  measure: [795, 12],
+  file: [19, 12],
+  fileSaveImage: [55, 186],
+  savePng: [60, 217],
+  // The in-app file dialog's Save (the path field holds ./shadelab.png), where the page has
+  // no download for Save image yet.
+  dialogSave: [397, 463],
+  measureFrames: [757, 144],
+  timeModels: [830, 144],
+};
+// 8-bit levels a read-back pixel may differ from the screenshot's: the compositor copies the
+// view's texels, so they agree but for the canvas's rounding.
+const READBACK_LEVELS = 2;
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// The first console line from `from` on that matches `re`, waited for.
+async function consoleLine(step, re, from, what, timeoutMs) {
+  const found = await poll(what, timeoutMs, async () => {
+    const line = step.consoleLines.slice(from).find((l) => re.test(l));
+    // The page as it was, for the failure's picture (failed.png).
+    const img = line ? null : await step.shot();
+    return { ok: !!line, line, img, why: `no console line matching ${re}` };
+  });
+  return found.line.match(re);
+}
+
+function noErrors(step, what) {
+  if (step.errors.length) fail(`${what}: console errors:\n  ${step.errors.join('\n  ')}`);
+}
+
+// Clicking a pixel with "inspect" on: its GPU value arrives (logged when it does) and is the
+// pixel the page shows there.
+async function stepInspectorGpuValue(step) {
+  const { page, name } = step;
+  await page.mouse.click(...AT.inspect);
+  await sleep(1000);
+  const before = await step.shot();
+  const g = step.geometry(before);
+  if (!g) fail('inspector: the view is gone');
+  // Left of the cube's centre: the inspector window opens on the view's right.
+  const [vx, vy] = [g.cube.x - Math.round(g.cube.box.w / 6), g.cube.y];
+  const from = step.consoleLines.length;
+  await page.mouse.click(g.view.x + vx, g.view.y + vy);
+  const m = await consoleLine(step,
+    /shadelab: inspected pixel \((\d+), (\d+)\): GPU \((\d+), (\d+), (\d+)\)/, from,
+    'inspector: the GPU value did not arrive', 20_000);
+  const [x, y, ...gpu] = m.slice(1).map(Number);
+  const shown = at(before, g.view.x + x, g.view.y + y);
+  await sleep(500);
+  const after = await step.shot();
+  fs.writeFileSync(path.join(outDir, `${name}-inspector.png`), PNG.sync.write(after));
+  if (Math.abs(x - vx) > 1 || Math.abs(y - vy) > 1) {
+    fail(`inspector: read pixel (${x}, ${y}), clicked (${vx}, ${vy})`);
+  }
+  if (!near(gpu, shown, READBACK_LEVELS)) {
+    fail(`inspector: GPU value ${gpu} at (${x}, ${y}), the page shows ${shown}`);
+  }
+  noErrors(step, 'inspector');
+  console.log(`${name}: inspector: pixel (${x}, ${y}) GPU ${gpu}, page ${shown}`);
+  // Closes it again (the top bar's button toggles the window).
+  await page.mouse.click(...AT.inspect);
+  await sleep(500);
+}
+
+// Save image at the viewport's size: the pixels arrive later and are the page's view. With a
+// browser download for Save image, the PNG downloaded is compared whole; else the samples the
+// app logs when the pixels arrive.
+async function stepSaveImagePixels(step) {
+  const { page, name } = step;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const session = await step.browser.target().createCDPSession();
+  await session.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  try {
+    const view = await step.shot();
+    const g = step.geometry(view);
+    if (!g) fail('save image: the view is gone');
+    const from = step.consoleLines.length;
+    await page.mouse.click(...AT.file);
+    await sleep(800);
+    await page.mouse.click(...AT.fileSaveImage);
+    await sleep(1000);
+    await page.mouse.click(...AT.savePng);
+    await sleep(1500);
+    const re = /shadelab: image read back, (\d+)x(\d+), samples (.*)$/;
+    if (!step.consoleLines.slice(from).some((l) => re.test(l))) {
+      await page.mouse.click(...AT.dialogSave);
+    }
+    const m = await consoleLine(step, re, from, 'save image: the pixels did not arrive', 30_000);
+    const [w, h] = [Number(m[1]), Number(m[2])];
+    if (w !== g.view.w || h !== g.view.h) fail(`save image: ${w}x${h}, the view is ${g.view.w}x${g.view.h}`);
+    const samples = m[3].split(' ').map((s) => s.split(',').map(Number));
+    // The grid of gpu_reads::samples: 16 × 12 cells' middles.
+    const [cols, rows] = [16, 12];
+    let agree = 0, cube = 0;
+    for (let j = 0; j < rows; j++) {
+      for (let i = 0; i < cols; i++) {
+        const [x, y] = [Math.floor((2 * i + 1) * w / (2 * cols)), Math.floor((2 * j + 1) * h / (2 * rows))];
+        const saved = samples[j * cols + i];
+        const shown = at(view, g.view.x + x, g.view.y + y);
+        if (near(saved, shown, READBACK_LEVELS)) {
+          agree++;
+          if (!near(saved, step.background, 12)) cube++;
+        }
+      }
+    }
+    // The view's overlays (the first-steps hint, the gizmo, the outline) cover some samples.
+    const share = agree / (cols * rows);
+    if (share < 0.85 || cube < 4) {
+      fail(`save image: ${agree} of ${cols * rows} samples agree with the page (${cube} on the cube)`);
+    }
+    let download = 'no download (Save image writes a file: not in a page yet)';
+    await sleep(1000);
+    const png = fs.readdirSync(downloads).find((f) => f.endsWith('.png'));
+    if (png) {
+      const saved = decode(fs.readFileSync(path.join(downloads, png)));
+      const stats = compare(saved, crop(view, g.view), step.background);
+      if (saved.width !== w || stats.coverage < TOLERANCE.coverage || stats.meanLevels > READBACK_LEVELS) {
+        fail(`save image: the downloaded ${png} differs from the view: coverage ` +
+             `${stats.coverage.toFixed(3)}, mean ${stats.meanLevels.toFixed(2)} levels`);
+      }
+      download = `downloaded ${png}, mean ${stats.meanLevels.toFixed(2)} levels from the view`;
+    }
+    noErrors(step, 'save image');
+    console.log(`${name}: save image: ${w}x${h}, ${agree} of ${cols * rows} samples as the page ` +
+                `(${cube} on the cube); ${download}`);
+    // Whatever the save left open (an error dialog where the page cannot write files).
+    await page.keyboard.press('Escape');
+    await sleep(300);
+    fs.writeFileSync(path.join(outDir, `${name}-save-image.png`), PNG.sync.write(await step.shot()));
+  } finally {
+    await session.detach().catch(() => {});
+    fs.rmSync(downloads, { recursive: true, force: true });
+  }
+}
+
+// Measure's "Time models" (3 frames per model) runs to a result, with GPU times where the
+// adapter has timestamp queries and its sentence where not, and no console error.
+async function stepMeasureRuns(step) {
+  const { page, name } = step;
+  await page.mouse.click(...AT.measure);
+  await sleep(1500);
+  await page.mouse.click(...AT.measureFrames);
+  await sleep(300);
+  for (let k = 0; k < 4; k++) await page.keyboard.press('Backspace');
+  await page.keyboard.type('3');
+  await page.keyboard.press('Enter');
+  await sleep(300);
+  const from = step.consoleLines.length;
+  await page.mouse.click(...AT.timeModels);
+  const m = await consoleLine(step, /shadelab: timing finished: (\d+) modes, GPU time (.*)$/, from,
+                              'measure: the timing did not finish', 240_000);
+  await sleep(1000);
+  fs.writeFileSync(path.join(outDir, `${name}-measure.png`), PNG.sync.write(await step.shot()));
+  noErrors(step, 'measure');
+  if (Number(m[1]) < 2) fail(`measure: ${m[1]} modes timed`);
+  console.log(`${name}: measure: ${m[1]} modes, GPU time ${m[2]}`);
 }
 
 const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);

@@ -200,10 +200,10 @@ impl ShadelabApp {
     /// Writes Save image's rendered `image` to `path` as PNG, once its pixels have arrived.
     pub(super) fn write_image(&mut self, path: &Path, image: &image::RgbaImage) {
         let (w, h) = image.dimensions();
-        // The browser test checks the pixels arrived from the page's console.
+        // The browser test compares these with the page's view.
         log::info!(
-            "shadelab: image read back, {w}×{h}, centre pixel {:?}",
-            image.get_pixel(w / 2, h / 2).0
+            "shadelab: image read back, {w}x{h}, samples {}",
+            super::gpu_reads::samples(image)
         );
         match crate::files::save_png_atomically(image, path).map_err(|e| format!("{e:#}")) {
             Ok(()) => self

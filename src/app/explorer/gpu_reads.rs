@@ -120,13 +120,15 @@ impl ShadelabApp {
             return;
         };
         let mut arrived = Vec::new();
-        self.reads.saves.retain_mut(|save| match gpu.poll_image(&mut save.read) {
-            Some(image) => {
-                arrived.push((std::mem::take(&mut save.path), image));
-                false
-            }
-            None => true,
-        });
+        self.reads
+            .saves
+            .retain_mut(|save| match gpu.poll_image(&mut save.read) {
+                Some(image) => {
+                    arrived.push((std::mem::take(&mut save.path), image));
+                    false
+                }
+                None => true,
+            });
         for (path, image) in arrived {
             match image {
                 Ok(image) => self.write_image(&path, &image),
@@ -145,3 +147,21 @@ impl ShadelabApp {
         }
     }
 }
+
+/// Samples across the grid of [`SAMPLES`] cells: each cell's middle pixel as "r,g,b", row by
+/// row, for the browser test to compare an image that arrived with the page's view.
+pub(super) fn samples(image: &image::RgbaImage) -> String {
+    let (w, h) = image.dimensions();
+    let [cols, rows] = SAMPLES;
+    let mut out = Vec::with_capacity((cols * rows) as usize);
+    for j in 0..rows {
+        for i in 0..cols {
+            let p = image.get_pixel((2 * i + 1) * w / (2 * cols), (2 * j + 1) * h / (2 * rows));
+            out.push(format!("{},{},{}", p[0], p[1], p[2]));
+        }
+    }
+    out.join(" ")
+}
+
+/// The grid of [`samples`]: columns, rows.
+pub const SAMPLES: [u32; 2] = [16, 12];

@@ -134,6 +134,14 @@ impl Measure {
                 // Dropping the run drops its target.
                 if let Some(run) = self.running.take() {
                     let finished = run.finish(gpu);
+                    // The browser test waits for this line.
+                    if let Some(f) = &finished {
+                        log::info!(
+                            "shadelab: timing finished: {} modes, GPU time {}",
+                            f.report.rows.len(),
+                            f.report.gpu_time.note
+                        );
+                    }
                     self.estimates = finished
                         .as_ref()
                         .map_or_else(Vec::new, |f| f.estimates.clone());

@@ -32,6 +32,14 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport, estimates: &[(DrawMode, Opti
              ranking and the bar chart need timestamp queries.",
         );
     }
+    let clock_step_ms = crate::platform::time::resolution().as_secs_f64() * 1000.0;
+    if clock_step_ms >= COARSE_CLOCK_MS {
+        ui.label(format!(
+            "The CPU times come from a clock that ticks in {clock_step_ms:.3} ms steps here (a \
+             browser coarsens its timer), so each is known to a step: one below a step reads \
+             \"< {clock_step_ms:.3}\"."
+        ));
+    }
     if let Some(passes) = passes_besides_the_scene(report) {
         ui.label(passes);
     }
@@ -60,7 +68,7 @@ pub fn ui(ui: &mut egui::Ui, report: &TimingReport, estimates: &[(DrawMode, Opti
                     .find(|(m, _)| *m == row.mode)
                     .and_then(|(_, e)| *e);
                 ui.label(cost_over_floor(row.mode, estimate, row.ratio_to_unlit));
-                ui.label(format!("{:.3}", row.cpu_ms_median));
+                ui.label(cpu_ms(row.cpu_ms_median, clock_step_ms));
                 ui.label(count(row.vertex_invocations));
                 ui.label(count(row.fragment_invocations));
                 ui.end_row();
@@ -92,6 +100,19 @@ fn passes_besides_the_scene(report: &TimingReport) -> Option<String> {
             parts.join(" · ")
         )
     })
+}
+
+/// A clock step (ms) from which the window says CPU times are coarse: a browser's.
+const COARSE_CLOCK_MS: f64 = 0.01;
+
+/// A CPU time in ms, "< step" where it is below the clock's step (a browser's coarse clock
+/// reads it as 0).
+fn cpu_ms(ms: f64, clock_step_ms: f64) -> String {
+    if ms < clock_step_ms {
+        format!("< {clock_step_ms:.3}")
+    } else {
+        format!("{ms:.3}")
+    }
 }
 
 /// p95 over median: 1 for perfectly steady times.

@@ -172,8 +172,7 @@ impl ModelTiming {
             // Earlier frames' results that came since: a browser's arrive between its frames
             // (natively every frame waits for its own, and none is pending).
             let pending = &self.pending;
-            let arrived =
-                gpu.arrived_measurements(|id| pending.iter().any(|(p, _)| *p == id))?;
+            let arrived = gpu.arrived_measurements(|id| pending.iter().any(|(p, _)| *p == id))?;
             for m in &arrived {
                 self.take_late(m);
             }
