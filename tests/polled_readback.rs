@@ -60,7 +60,7 @@ fn a_polled_image_has_the_blocking_reads_pixels() {
     assert!(matches!(read.poll(&gpu.device), Some(Err(_))));
 
     // The window's way natively: the platform waited, so it is there at the first poll.
-    let mut read = target.start_read_rgba(&gpu.device, &gpu.queue);
+    let mut read = PendingImage::of_target(&gpu.device, &gpu.queue, &target);
     let settled = read
         .poll(&gpu.device)
         .expect("natively the read arrives within the call")

@@ -123,6 +123,15 @@ impl PendingImage {
         Self::begin(device, queue, texture, [width, height], true)
     }
 
+    /// [`PendingImage::start`] of a whole target's colour.
+    pub fn of_target(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &super::RenderTarget,
+    ) -> Self {
+        Self::start(device, queue, &target.color, target.width, target.height)
+    }
+
     /// As [`PendingImage::start`], never waiting, as in a browser: for tests of the polled
     /// path on a native device.
     pub fn start_unsettled(

@@ -309,8 +309,8 @@ impl ViewTargets {
     ) -> Result<PendingDifference, RenderError> {
         let targets = self.targets.as_ref().ok_or_else(no_targets)?;
         Ok(PendingDifference {
-            a: targets.a.start_read_rgba(device, queue),
-            b: targets.b.start_read_rgba(device, queue),
+            a: PendingImage::of_target(device, queue, &targets.a),
+            b: PendingImage::of_target(device, queue, &targets.b),
             a_arrived: None,
         })
     }

@@ -183,7 +183,7 @@ impl WindowGpu {
             res.renderer
                 .render(scene, scene.settings.model, &target)
                 .map_err(|e| e.to_string())?;
-            Ok(target.start_read_rgba(device, queue))
+            Ok(PendingImage::of_target(device, queue, &target))
         })
         .unwrap_or_else(|| Err(NOT_SET_UP.into()))
     }

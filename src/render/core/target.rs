@@ -254,16 +254,6 @@ impl RenderTarget {
         drop(self.begin_pass(encoder, "RenderTarget::clear", clear, None));
     }
 
-    /// Starts copying the colour texture to the CPU; the image comes from polling the read
-    /// (the window's way: a browser cannot wait for the GPU).
-    pub fn start_read_rgba(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> crate::render::PendingImage {
-        crate::render::PendingImage::start(device, queue, &self.color, self.width, self.height)
-    }
-
     /// Copies the colour texture to the CPU (waits for the GPU).
     pub fn read_rgba(
         &self,
