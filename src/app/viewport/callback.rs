@@ -65,11 +65,8 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         // egui submitted last frame's encoder after its `prepare`: its measured pass can be read
         // back now. Results arrive a frame or two late; none is waited for.
         res.renderer.mark_submitted();
-        // The newest result; dropping the drain discards the older ones.
-        let latest = res.renderer.poll_measurements().next_back();
-        if let Some(measurement) = latest {
-            res.record(&measurement);
-        }
+        // The newest of the viewport's results; the older ones are dropped.
+        res.take_arrived();
         if let Err(e) = res.view.ensure(device, self.size, self.msaa) {
             res.last_error = Some(e.to_string());
             return Vec::new();
@@ -79,7 +76,9 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         let b = self.side_b();
         match res.view.prepare(&mut res.renderer, &self.scene, a, &b) {
             Ok(()) => {
-                res.view.record(&mut res.renderer, encoder, a, b);
+                if let Some(id) = res.view.record(&mut res.renderer, encoder, a, b) {
+                    res.measuring(id);
+                }
                 let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);
                 res.view.set_mode(queue, mode);
                 res.last_error = None;

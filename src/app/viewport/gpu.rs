@@ -357,7 +357,7 @@ fn claim_measurements(
     res: &mut ViewportResources,
     ours: impl Fn(MeasurementId) -> bool,
 ) -> Result<Vec<PassMeasurement>, String> {
-    let (claimed, viewport): (Vec<_>, Vec<_>) = res
+    let (mut claimed, viewport): (Vec<_>, Vec<_>) = res
         .renderer
         .settle_measurements()
         .map_err(|e| e.to_string())?
@@ -365,5 +365,10 @@ fn claim_measurements(
     for m in &viewport {
         res.record(m);
     }
+    // Those the viewport's frame found first (a browser's arrive between frames).
+    let kept = std::mem::take(&mut res.others);
+    let (found, others): (Vec<_>, Vec<_>) = kept.into_iter().partition(|m| ours(m.id));
+    res.others = others.into();
+    claimed.extend(found);
     Ok(claimed)
 }

@@ -3,7 +3,7 @@
 use crate::app::frame_history::SpanTimes;
 use crate::radiosity::RadiosityFrame;
 use crate::render::split::ViewTargets;
-use crate::render::{PassMeasurement, PipelineCounts, Renderer};
+use crate::render::{MEASUREMENT_RING, MeasurementId, PassMeasurement, PipelineCounts, Renderer};
 
 /// GPU state of the viewport, living in egui_wgpu's callback resources.
 pub struct ViewportResources {
@@ -18,7 +18,16 @@ pub struct ViewportResources {
     pub measured: ViewportMeasurement,
     /// (mesh revision, steps) of the radiosity solution the renderer holds, if any.
     pub(super) radiosity_uploaded: Option<(u64, u32)>,
+    /// The viewport's own measured frames whose results have not arrived, oldest first.
+    pub(super) own: std::collections::VecDeque<MeasurementId>,
+    /// Results the viewport's frame found that are not its own: a timing run's, which a
+    /// browser delivers between frames (natively the run waits for and takes its own at once),
+    /// kept for the run to claim. Oldest first, bounded.
+    pub(super) others: std::collections::VecDeque<PassMeasurement>,
 }
+
+/// The most ids and results [`ViewportResources`] keeps of each kind: the ring's slots twice.
+const KEPT: usize = 2 * MEASUREMENT_RING;
 
 /// What the viewport's latest measured frame cost, where the device measures it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -69,6 +78,38 @@ impl ViewportResources {
             last_size: [0, 0],
             measured: ViewportMeasurement::default(),
             radiosity_uploaded: None,
+            own: Default::default(),
+            others: Default::default(),
+        }
+    }
+
+    /// Notes that the viewport measures its frame as `id`.
+    pub(super) fn measuring(&mut self, id: MeasurementId) {
+        if self.own.len() >= KEPT {
+            self.own.pop_front();
+        }
+        self.own.push_back(id);
+    }
+
+    /// Takes the results that have arrived, without waiting: the newest of the viewport's own
+    /// becomes its latest; the others are kept for a timing run to claim.
+    pub(super) fn take_arrived(&mut self) {
+        let arrived: Vec<PassMeasurement> = self.renderer.poll_measurements().collect();
+        let mut latest = None;
+        for m in arrived {
+            if let Some(at) = self.own.iter().position(|&id| id == m.id) {
+                // Older ids than this one will not come any more (the ring answers in order).
+                self.own.drain(..=at);
+                latest = Some(m);
+            } else {
+                if self.others.len() >= KEPT {
+                    self.others.pop_front();
+                }
+                self.others.push_back(m);
+            }
+        }
+        if let Some(m) = latest {
+            self.record(&m);
         }
     }
 

@@ -136,8 +136,11 @@ impl Measure {
                     let finished = run.finish(gpu);
                     // The browser test waits for this line.
                     if let Some(f) = &finished {
+                        let timed = f.report.rows.iter();
+                        let timed = timed.filter(|r| r.scene_ms_median().is_some()).count();
                         log::info!(
-                            "shadelab: timing finished: {} modes, GPU time {}",
+                            "shadelab: timing finished: {} modes, {timed} with GPU times; GPU \
+                             time {}",
                             f.report.rows.len(),
                             f.report.gpu_time.note
                         );

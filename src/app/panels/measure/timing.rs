@@ -33,6 +33,9 @@ const MAX_EXTRA_WARMUP: u32 = 600;
 /// UI frames a run waits after its last frame for results still on their way (a browser's
 /// come a frame or more later), bounded in case one never comes.
 const MAX_FINISH_WAITS: u32 = 120;
+/// Frames in a row a run redraws while every measurement slot is in flight, before it takes
+/// one unmeasured (bounded, in case a read-back never comes).
+const MAX_SLOT_WAITS: u32 = 120;
 
 /// `frames` measured frames per mode cut into blocks: as many as give each at least
 /// [`MIN_BLOCK_FRAMES`] (one block for fewer frames, at most [`MAX_BLOCKS`]), the frames
@@ -82,6 +85,8 @@ pub struct ModelTiming {
     created_while_measuring: u64,
     /// UI frames the run has waited, after its last frame, for results on their way.
     finish_waits: u32,
+    /// Frames in a row redrawn because every measurement slot was in flight.
+    slot_waits: u32,
 }
 
 /// A mode's index and a block's.
@@ -130,6 +135,7 @@ impl ModelTiming {
             target,
             created_while_measuring: 0,
             finish_waits: 0,
+            slot_waits: 0,
         })
     }
 
@@ -179,8 +185,7 @@ impl ModelTiming {
         }
         // With every slot of the ring in flight a frame would go unmeasured: wait for them.
         while !self.done() && self.pending.len() < MEASUREMENT_RING {
-            self.frame_once(gpu)?;
-            if Instant::now() >= deadline {
+            if !self.frame_once(gpu)? || Instant::now() >= deadline {
                 break;
             }
         }
@@ -206,7 +211,10 @@ impl ModelTiming {
     }
 
     /// One frame of the current mode.
-    fn frame_once(&mut self, gpu: &WindowGpu) -> Result<(), String> {
+    /// `Ok(false)`: every slot of the measurement ring was in flight, so the frame went
+    /// unmeasured and is not counted (a browser's answers come between frames: the next UI
+    /// frame draws it again; natively each frame waits for its own, so this does not happen).
+    fn frame_once(&mut self, gpu: &WindowGpu) -> Result<bool, String> {
         let index = self.mode_index;
         let measured = self.frame >= self.unmeasured_frames();
         let objects_before = gpu.objects_created().unwrap_or(0);
@@ -215,6 +223,16 @@ impl ModelTiming {
             gpu.timed_frame(&self.scene, self.modes[index], &self.target, |id| {
                 pending.iter().any(|(p, _)| *p == id)
             })?;
+        for m in &arrived {
+            if Some(m.id) != times.id {
+                self.take_late(m);
+            }
+        }
+        if times.id.is_none() && self.slot_waits < MAX_SLOT_WAITS {
+            self.slot_waits += 1;
+            return Ok(false);
+        }
+        self.slot_waits = 0;
         if measured {
             self.samples[index].frame(&times);
             self.by_block.frame(index, self.block, &times);
@@ -226,11 +244,7 @@ impl ModelTiming {
             block: self.block,
         });
         let mut late = times.id;
-        for m in &arrived {
-            if Some(m.id) != times.id {
-                self.take_late(m);
-                continue;
-            }
+        for m in arrived.iter().filter(|m| Some(m.id) == times.id) {
             late = None;
             if let Some(Visit { mode, block }) = this_frame {
                 self.samples[mode].take(m);
@@ -261,7 +275,7 @@ impl ModelTiming {
                 self.block += 1;
             }
         }
-        Ok(())
+        Ok(true)
     }
 
     /// The report and the models' estimates; the target is dropped with the run.
