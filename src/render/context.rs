@@ -113,7 +113,13 @@ pub fn backend_label(info: &wgpu::AdapterInfo) -> &'static str {
 }
 
 pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
-    format!("{} ({:?})", info.name, info.backend)
+    // A browser's WebGPU may keep the adapter's name from the page.
+    let name = if info.name.is_empty() {
+        "an unnamed adapter"
+    } else {
+        &info.name
+    };
+    format!("{name} ({:?})", info.backend)
 }
 
 fn backend_names(backends: wgpu::Backends) -> String {

@@ -31,7 +31,28 @@ const BACKENDS = {
   WebGL2: [],
   WebGPU: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan',
            '--use-vulkan=swiftshader'],
+  // WebGPU as Chromium has it without flags: no timestamp-query (hidden from the page, see
+  // hideTimestamps), so the plot and Measure say what they measure instead.
+  'WebGPU-no-timestamps': ['--enable-unsafe-webgpu', '--enable-features=Vulkan',
+                           '--use-angle=vulkan', '--use-vulkan=swiftshader'],
 };
+// The backend a launch starts on: its name up to a variant's "-".
+const backendOf = (name) => name.split('-')[0];
+
+// Hides WebGPU's timestamp-query from the page before it loads, as a browser without the
+// feature would (the flags above are needed for WebGPU at all here, and they allow it).
+async function hideTimestamps(page) {
+  await page.evaluateOnNewDocument(() => {
+    const features = Object.getOwnPropertyDescriptor(GPUAdapter.prototype, 'features');
+    Object.defineProperty(GPUAdapter.prototype, 'features', {
+      get() {
+        const set = new Set(features.get.call(this));
+        set.delete('timestamp-query');
+        return set;
+      },
+    });
+  });
+}
 const START_TIMEOUT_MS = 120_000;
 const FRAME_TIMEOUT_MS = 60_000;
 
@@ -181,6 +202,7 @@ async function testBackend(name, flags) {
   let started = null;
   try {
     const page = await browser.newPage();
+    if (name.endsWith('-no-timestamps')) await hideTimestamps(page);
     page.on('console', (m) => {
       const text = m.text();
       consoleLines.push(text);
@@ -195,7 +217,7 @@ async function testBackend(name, flags) {
     await poll('the app did not start', START_TIMEOUT_MS, async () =>
       ({ ok: started !== null || errors.length > 0, why: 'no "shadelab: started" line' }));
     if (errors.length) fail(`console errors while starting:\n  ${errors.join('\n  ')}`);
-    if (started !== name) fail(`started on ${started}, expected ${name}`);
+    if (started !== backendOf(name)) fail(`started on ${started}, expected ${backendOf(name)}`);
 
     const background = at(nativeRender('64x48', 'phong'), 0, 0);
     const shot = async () => decode(await page.screenshot({ type: 'png' }));
@@ -312,7 +334,8 @@ const AT = {
   savePng: [60, 217],
   // The in-app file dialog's Save (the path field holds ./shadelab.png), where the page has
   // no download for Save image yet.
-  dialogSave: [397, 463],
+  dialogSave: [397, 466],
+  dialogCancel: [455, 466],
   measureFrames: [757, 144],
   timeModels: [830, 144],
 };
@@ -425,7 +448,7 @@ async function stepSaveImagePixels(step) {
         // files part; with it this step checks the pixels and the download.
         console.log(`${name}: save image: SKIPPED: this build's page has no file to save ` +
                     'an image to (the in-app dialog refuses a page\'s folders)');
-        await page.keyboard.press('Escape');
+        await page.mouse.click(...AT.dialogCancel);
         await sleep(1000);
         return;
       }
@@ -508,6 +531,7 @@ async function stepMeasureRuns(step) {
   // With timestamp queries every mode has its GPU time (the results come between frames);
   // without, none, and the window says what it measured instead (its screenshot).
   const timestamps = note.startsWith('timestamp queries');
+  if (name.endsWith('-no-timestamps') && timestamps) fail('measure: timestamp-query was not hidden');
   if (timed !== (timestamps ? modes : 0)) {
     fail(`measure: ${timed} of ${modes} modes with GPU times, GPU time ${note}`);
   }
