@@ -7,7 +7,8 @@
 //! - [`tasks`]: how many worker threads the CPU work may use (none in a browser).
 //! - [`runner`]: long CPU work (the radiosity solver, the traced reference) on a thread, or in
 //!   slices of a frame where there are no threads: one seam, the same for both targets.
-//! - [`gpu`]: a GPU error scope's answer without blocking (a browser's comes later).
+//! - [`gpu`]: a GPU error scope's or a read-back's answer without blocking (a browser's comes
+//!   later, so the window's read-backs are polled: `render::PendingImage`).
 //! - [`dialog`]: the desktop's file dialog (a browser has none).
 //! - [`host`]: what the program runs in, and the features it lacks there, in a sentence each.
 //! - [`storage`]: where the autosave lives (a data directory, or a browser's localStorage),

@@ -31,7 +31,28 @@ const BACKENDS = {
   WebGL2: [],
   WebGPU: ['--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-angle=vulkan',
            '--use-vulkan=swiftshader'],
+  // WebGPU as Chromium has it without flags: no timestamp-query (hidden from the page, see
+  // hideTimestamps), so the plot and Measure say what they measure instead.
+  'WebGPU-no-timestamps': ['--enable-unsafe-webgpu', '--enable-features=Vulkan',
+                           '--use-angle=vulkan', '--use-vulkan=swiftshader'],
 };
+// The backend a launch starts on: its name up to a variant's "-".
+const backendOf = (name) => name.split('-')[0];
+
+// Hides WebGPU's timestamp-query from the page before it loads, as a browser without the
+// feature would (the flags above are needed for WebGPU at all here, and they allow it).
+async function hideTimestamps(page) {
+  await page.evaluateOnNewDocument(() => {
+    const features = Object.getOwnPropertyDescriptor(GPUAdapter.prototype, 'features');
+    Object.defineProperty(GPUAdapter.prototype, 'features', {
+      get() {
+        const set = new Set(features.get.call(this));
+        set.delete('timestamp-query');
+        return set;
+      },
+    });
+  });
+}
 const START_TIMEOUT_MS = 120_000;
 const FRAME_TIMEOUT_MS = 60_000;
 
@@ -267,11 +288,15 @@ async function testBackend(name, flags) {
     headless: true,
   });
   const errors = [];
+  // Every console line, for the steps that wait for one the app logs.
+  const consoleLines = [];
   let started = null;
   try {
     const page = await browser.newPage();
+    if (name.endsWith('-no-timestamps')) await hideTimestamps(page);
     page.on('console', (m) => {
       const text = m.text();
+      consoleLines.push(text);
       if (m.type() === 'error') errors.push(text);
       if (process.env.SHADELAB_WEB_CONSOLE) console.log(`  [${name} console ${m.type()}] ${text}`);
       const s = text.match(/shadelab: started on (\S+)/);
@@ -283,7 +308,7 @@ async function testBackend(name, flags) {
     await poll('the app did not start', START_TIMEOUT_MS, async () =>
       ({ ok: started !== null || errors.length > 0, why: 'no "shadelab: started" line' }));
     if (errors.length) fail(`console errors while starting:\n  ${errors.join('\n  ')}`);
-    if (started !== name) fail(`started on ${started}, expected ${name}`);
+    if (started !== backendOf(name)) fail(`started on ${started}, expected ${backendOf(name)}`);
 
     const background = at(nativeRender('64x48', 'phong'), 0, 0);
     const shot = async () => decode(await page.screenshot({ type: 'png' }));
@@ -376,7 +401,14 @@ async function testBackend(name, flags) {
       fail(`${name}: the web frame differs from shadelab render beyond the tolerance ` +
         `(coverage >= ${TOLERANCE.coverage}, mean <= ${TOLERANCE.meanLevels} levels)`);
     }
-    await radiosityInSlices(page, name);
+    // The read-backs, polled from later frames (a page cannot wait for the GPU).
+    const step = { name, browser, page, shot, geometry, errors, consoleLines, background };
+    await stepInspectorGpuValue(step);
+    await stepSaveImagePixels(step);
+    await stepMeasureRuns(step);
+
+    // The solvers and the files do not depend on timestamp queries: not again without them.
+    if (!name.endsWith('-no-timestamps')) await radiosityInSlices(page, name);
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
@@ -399,7 +431,6 @@ const UNREADABLE_PREFIX = 'localStorage:shadelab/autosave.unreadable-';
 // natively": the selected object's outline and gizmo and the first-steps hint cover the rest.
 const MATCHING_SHARE = 0.85;
 
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // The share of the pixels of `view` in `img` within `tol` levels of `native` (the view's size).
 function matchingShare(img, view, native, tol = 24) {
@@ -716,52 +747,6 @@ async function corruptEntryIsKeptAside(app, name) {
     note.line.replace(/.*shadelab: /, ''));
 }
 
-// Step: File › Save image… › Save PNG… downloads shadelab.png, which matches `shadelab render`
-// of the thesis scene at its size by the main test's statistics. The menu's entries are found
-// where egui's default layout puts them at scale 1 (File at the top bar's left). Off unless
-// SHADELAB_WEB_SAVE_IMAGE=1: the download is in place (platform::user_file::save_png), but the
-// read-back before it still blocks (src/render/readback.rs polls with wait_indefinitely, which
-// WebGL2 answers "the requested Wait timed out" and WebGPU cannot wait for); issue 26's async
-// read-backs make it work, and then this step runs on both backends.
-async function saveImageDownloadsThePng(app, name, browser, background) {
-  const { page } = app;
-  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
-  const cdp = await browser.target().createCDPSession();
-  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
-  await page.mouse.click(19, 12); // File
-  await sleep(1500);
-  await page.mouse.click(55, 186); // Save image…
-  await sleep(1500);
-  const shot = await shotOf(page);
-  fs.writeFileSync(path.join(outDir, `${name}-files-save-image.png`), PNG.sync.write(shot));
-  // "Save PNG…": the Save image window's button (egui's 230 grey) nearest its bottom left.
-  const m = new Uint8Array(shot.width * shot.height);
-  for (let y = 150; y < 300; y++) {
-    for (let x = 0; x < 360; x++) m[y * shot.width + x] = near(at(shot, x, y), [230, 230, 230], 1);
-  }
-  const button = blobs(m, shot.width, shot.height)
-    .filter((b) => b.box.h >= 14 && b.box.h <= 32 && b.box.w >= 40 && b.box.x < 40)
-    .sort((a, b) => b.y - a.y)[0] ?? fail('no "Save PNG…" button');
-  await page.mouse.click(button.x, button.y);
-  const file = path.join(downloads, 'shadelab.png');
-  await poll('Save image did not download shadelab.png', 30_000, async () =>
-    ({ ok: fs.existsSync(file) && fs.statSync(file).size > 0, img: await shotOf(page),
-       why: `no ${file}` }));
-  await sleep(500);
-  const png = decode(fs.readFileSync(file));
-  fs.copyFileSync(file, path.join(outDir, `${name}-downloaded.png`));
-  fs.rmSync(downloads, { recursive: true, force: true });
-  const native = nativeRender(`${png.width}x${png.height}`, 'phong');
-  const stats = compare(png, native, background);
-  if (stats.coverage < TOLERANCE.coverage || stats.meanLevels > TOLERANCE.meanLevels) {
-    fail(`the downloaded image differs from shadelab render: ${JSON.stringify(stats)}`);
-  }
-  if (app.errors.length) fail(`console errors:\n  ${app.errors.join('\n  ')}`);
-  console.log(`${name}: Save image downloaded shadelab.png (${png.width}×${png.height}): ` +
-    `coverage ${stats.coverage.toFixed(3)}, mean |web - native| ${stats.meanLevels.toFixed(2)} ` +
-    'levels');
-}
-
 async function testFiles(name, flags) {
   const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
   const browser = await puppeteer.launch({
@@ -788,13 +773,204 @@ async function testFiles(name, flags) {
     await saveDownloadsTheScene(app, name, browser, picked, view, edited);
     await reloadRecoversTheEdit(app, name, view, edited);
     await corruptEntryIsKeptAside(app, name);
-    if (process.env.SHADELAB_WEB_SAVE_IMAGE) {
-      await saveImageDownloadsThePng(app, name, browser, background);
-    }
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
   }
+}
+
+// ---- The GPU read-backs in a page (issue 26: everything awaiting the GPU is async) ----
+
+// Where the top bar's buttons and the windows' controls are at 1280×800 (egui lays them out
+// the same on both backends; from the screenshots in web/test-output).
+const AT = {
+  inspect: [641, 12],
+  measure: [795, 12],
+  file: [19, 12],
+  fileSaveImage: [55, 186],
+  savePng: [60, 217],
+  measureFrames: [757, 144],
+  timeModels: [830, 144],
+};
+// Where those clicks change the page: the window or menu they open.
+const REGION = {
+  inspector: { x: 830, y: 40, w: 430, h: 200 },
+  fileMenu: { x: 10, y: 30, w: 140, h: 160 },
+  saveImage: { x: 20, y: 45, w: 330, h: 180 },
+  measure: { x: 625, y: 65, w: 610, h: 90 },
+  measureFrames: { x: 740, y: 134, w: 36, h: 20 },
+  // shadelab's own file dialog, in the view's middle.
+};
+
+// 8-bit levels a read-back pixel may differ from the screenshot's: the compositor copies the
+// view's texels, so they agree but for the canvas's rounding.
+const READBACK_LEVELS = 2;
+
+// The first console line from `from` on that matches `re`, waited for.
+async function consoleLine(step, re, from, what, timeoutMs) {
+  const found = await poll(what, timeoutMs, async () => {
+    const line = step.consoleLines.slice(from).find((l) => re.test(l));
+    // The page as it was, for the failure's picture (failed.png).
+    const img = line ? null : await step.shot();
+    return { ok: !!line, line, img, why: `no console line matching ${re}` };
+  });
+  return found.line.match(re);
+}
+
+// Clicks at `xy` and waits until the page changes inside `region` (a menu or window opened):
+// a software-rendered page draws a frame in up to a second, so a fixed wait is not enough.
+async function clickUntilChanged(step, xy, region, what) {
+  const before = await step.shot();
+  await step.page.mouse.click(...xy);
+  await poll(what, 20_000, async () => {
+    const img = await step.shot();
+    const changed = diffCount(before, img, region);
+    return { ok: changed > 20, img, why: `${changed} pixels changed` };
+  });
+  // The frame after: egui may still be laying the new window out.
+  await sleep(500);
+}
+
+function noErrors(step, what) {
+  if (step.errors.length) fail(`${what}: console errors:\n  ${step.errors.join('\n  ')}`);
+}
+
+// Clicking a pixel with "inspect" on: its GPU value arrives (logged when it does) and is the
+// pixel the page shows there.
+async function stepInspectorGpuValue(step) {
+  const { page, name } = step;
+  await clickUntilChanged(step, AT.inspect, REGION.inspector, 'inspector: the window did not open');
+  const before = await step.shot();
+  const g = step.geometry(before);
+  if (!g) fail('inspector: the view is gone');
+  // Left of the cube's centre: the inspector window opens on the view's right.
+  const [vx, vy] = [g.cube.x - Math.round(g.cube.box.w / 6), g.cube.y];
+  const from = step.consoleLines.length;
+  await page.mouse.click(g.view.x + vx, g.view.y + vy);
+  const m = await consoleLine(step,
+    /shadelab: inspected pixel \((\d+), (\d+)\): GPU \((\d+), (\d+), (\d+)\)/, from,
+    'inspector: the GPU value did not arrive', 20_000);
+  const [x, y, ...gpu] = m.slice(1).map(Number);
+  const shown = at(before, g.view.x + x, g.view.y + y);
+  await sleep(500);
+  const after = await step.shot();
+  fs.writeFileSync(path.join(outDir, `${name}-inspector.png`), PNG.sync.write(after));
+  if (Math.abs(x - vx) > 1 || Math.abs(y - vy) > 1) {
+    fail(`inspector: read pixel (${x}, ${y}), clicked (${vx}, ${vy})`);
+  }
+  if (!near(gpu, shown, READBACK_LEVELS)) {
+    fail(`inspector: GPU value ${gpu} at (${x}, ${y}), the page shows ${shown}`);
+  }
+  noErrors(step, 'inspector');
+  console.log(`${name}: inspector: pixel (${x}, ${y}) GPU ${gpu}, page ${shown}`);
+  // Closes it again (the top bar's button toggles the window).
+  await clickUntilChanged(step, AT.inspect, REGION.inspector, 'inspector: the window did not close');
+}
+
+// Save image at the viewport's size: the pixels arrive later and are the page's view. With a
+// browser download for Save image, the PNG downloaded is compared whole; else the samples the
+// app logs when the pixels arrive.
+async function stepSaveImagePixels(step) {
+  const { page, name } = step;
+  const downloads = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-downloads-'));
+  const session = await step.browser.target().createCDPSession();
+  await session.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  try {
+    const from = step.consoleLines.length;
+    await clickUntilChanged(step, AT.file, REGION.fileMenu, 'save image: the File menu did not open');
+    await clickUntilChanged(step, AT.fileSaveImage, REGION.saveImage,
+                            'save image: the Save image window did not open');
+    // The view as the window offers to save it ("viewport size"), the window over its corner.
+    const view = await step.shot();
+    const g = step.geometry(view);
+    if (!g) fail('save image: the view is gone');
+    await page.mouse.click(...AT.savePng);
+    await sleep(4000);
+    const re = /shadelab: image read back, (\d+)x(\d+), samples (.*)$/;
+    const m = await consoleLine(step, re, from, 'save image: the pixels did not arrive', 30_000);
+    const [w, h] = [Number(m[1]), Number(m[2])];
+    if (w !== g.view.w || h !== g.view.h) fail(`save image: ${w}x${h}, the view is ${g.view.w}x${g.view.h}`);
+    const samples = m[3].split(' ').map((s) => s.split(',').map(Number));
+    // The grid of gpu_reads::samples: 16 × 12 cells' middles.
+    const [cols, rows] = [16, 12];
+    let agree = 0, cube = 0;
+    for (let j = 0; j < rows; j++) {
+      for (let i = 0; i < cols; i++) {
+        const [x, y] = [Math.floor((2 * i + 1) * w / (2 * cols)), Math.floor((2 * j + 1) * h / (2 * rows))];
+        const saved = samples[j * cols + i];
+        const shown = at(view, g.view.x + x, g.view.y + y);
+        if (near(saved, shown, READBACK_LEVELS)) {
+          agree++;
+          if (!near(saved, step.background, 12)) cube++;
+        }
+      }
+    }
+    // The view's overlays (the first-steps hint, the gizmo, the outline) cover some samples.
+    const share = agree / (cols * rows);
+    if (share < 0.85 || cube < 4) {
+      fail(`save image: ${agree} of ${cols * rows} samples agree with the page (${cube} on the cube)`);
+    }
+    await sleep(1000);
+    const png = fs.readdirSync(downloads).find((f) => f.endsWith('.png'));
+    if (!png) fail('save image: the pixels arrived but no PNG was downloaded');
+    let download;
+    {
+      const saved = decode(fs.readFileSync(path.join(downloads, png)));
+      fs.copyFileSync(path.join(downloads, png), path.join(outDir, `${name}-saved-image.png`));
+      if (saved.width !== w || saved.height !== h) fail(`save image: ${png} is ${saved.width}x${saved.height}`);
+      // Every pixel: those the overlays leave (the same share as the samples) are the view's.
+      let same = 0;
+      for (let y = 0; y < h; y++) {
+        for (let x = 0; x < w; x++) {
+          if (near(at(saved, x, y), at(view, g.view.x + x, g.view.y + y), READBACK_LEVELS)) same++;
+        }
+      }
+      const pixels = same / (w * h);
+      if (pixels < 0.85) fail(`save image: ${png} has ${(100 * pixels).toFixed(1)} % of the view's pixels`);
+      download = `downloaded ${png}: ${(100 * pixels).toFixed(1)} % of its pixels as the page's view`;
+    }
+    noErrors(step, 'save image');
+    console.log(`${name}: save image: ${w}x${h}, ${agree} of ${cols * rows} samples as the page ` +
+                `(${cube} on the cube); ${download}`);
+    // Whatever the save left open (an error dialog where the page cannot write files).
+    await page.keyboard.press('Escape');
+    await sleep(300);
+    fs.writeFileSync(path.join(outDir, `${name}-save-image.png`), PNG.sync.write(await step.shot()));
+  } finally {
+    await session.detach().catch(() => {});
+    fs.rmSync(downloads, { recursive: true, force: true });
+  }
+}
+
+// Measure's "Time models" (3 frames per model) runs to a result, with GPU times where the
+// adapter has timestamp queries and its sentence where not, and no console error.
+async function stepMeasureRuns(step) {
+  const { page, name } = step;
+  await clickUntilChanged(step, AT.measure, REGION.measure, 'measure: the window did not open');
+  await clickUntilChanged(step, AT.measureFrames, REGION.measureFrames,
+                          'measure: the frames field did not take the click');
+  for (let k = 0; k < 4; k++) await page.keyboard.press('Backspace');
+  await page.keyboard.type('3');
+  await page.keyboard.press('Enter');
+  await sleep(1500);
+  const from = step.consoleLines.length;
+  await page.mouse.click(...AT.timeModels);
+  const m = await consoleLine(step,
+    /shadelab: timing finished: (\d+) modes, (\d+) with GPU times; GPU time (.*)$/, from,
+    'measure: the timing did not finish', 240_000);
+  await sleep(1000);
+  fs.writeFileSync(path.join(outDir, `${name}-measure.png`), PNG.sync.write(await step.shot()));
+  noErrors(step, 'measure');
+  const [modes, timed, note] = [Number(m[1]), Number(m[2]), m[3]];
+  if (modes < 2) fail(`measure: ${modes} modes timed`);
+  // With timestamp queries every mode has its GPU time (the results come between frames);
+  // without, none, and the window says what it measured instead (its screenshot).
+  const timestamps = note.startsWith('timestamp queries');
+  if (name.endsWith('-no-timestamps') && timestamps) fail('measure: timestamp-query was not hidden');
+  if (timed !== (timestamps ? modes : 0)) {
+    fail(`measure: ${timed} of ${modes} modes with GPU times, GPU time ${note}`);
+  }
+  console.log(`${name}: measure: ${modes} modes, ${timed} with GPU times; GPU time ${note}`);
 }
 
 const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);
@@ -806,7 +982,7 @@ for (const name of only) {
       await testBackend(name, BACKENDS[name] ?? fail(`unknown backend ${name}`));
       console.log(`ok: ${name}`);
     }
-    if (!process.env.SHADELAB_WEB_SKIP_FILES) {
+    if (!process.env.SHADELAB_WEB_SKIP_FILES && !name.endsWith('-no-timestamps')) {
       await testFiles(name, BACKENDS[name]);
       console.log(`ok: ${name} files`);
     }

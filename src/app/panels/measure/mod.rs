@@ -134,6 +134,17 @@ impl Measure {
                 // Dropping the run drops its target.
                 if let Some(run) = self.running.take() {
                     let finished = run.finish(gpu);
+                    // The browser test waits for this line.
+                    if let Some(f) = &finished {
+                        let timed = f.report.rows.iter();
+                        let timed = timed.filter(|r| r.scene_ms_median().is_some()).count();
+                        log::info!(
+                            "shadelab: timing finished: {} modes, {timed} with GPU times; GPU \
+                             time {}",
+                            f.report.rows.len(),
+                            f.report.gpu_time.note
+                        );
+                    }
                     self.estimates = finished
                         .as_ref()
                         .map_or_else(Vec::new, |f| f.estimates.clone());

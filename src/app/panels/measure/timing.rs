@@ -4,7 +4,8 @@
 //! [`crate::measure::ranking`]). A mode's first visit starts with warm-up frames, each later
 //! one with a settling frame after the switch. A few frames go per UI frame, into a target
 //! of the run's own that is dropped when it ends. Every frame waits for the GPU, so its
-//! read-back is collected at once.
+//! read-back is collected at once — natively; a browser cannot wait, so there the results
+//! come with later UI frames, and the run waits for them while the ring is full and at its end.
 
 use std::time::Duration;
 
@@ -29,6 +30,12 @@ const MAX_BLOCKS: u32 = 20;
 /// Warm-up frames a mode may add while its specialised pipeline is built, so the measured
 /// frames do not time the generic one (bounded, in case a build never comes back).
 const MAX_EXTRA_WARMUP: u32 = 600;
+/// UI frames a run waits after its last frame for results still on their way (a browser's
+/// come a frame or more later), bounded in case one never comes.
+const MAX_FINISH_WAITS: u32 = 120;
+/// Frames in a row a run redraws while every measurement slot is in flight, before it takes
+/// one unmeasured (bounded, in case a read-back never comes).
+const MAX_SLOT_WAITS: u32 = 120;
 
 /// `frames` measured frames per mode cut into blocks: as many as give each at least
 /// [`MIN_BLOCK_FRAMES`] (one block for fewer frames, at most [`MAX_BLOCKS`]), the frames
@@ -76,6 +83,10 @@ pub struct ModelTiming {
     target: RenderTarget,
     /// GPU objects the renderer created during measured frames.
     created_while_measuring: u64,
+    /// UI frames the run has waited, after its last frame, for results on their way.
+    finish_waits: u32,
+    /// Frames in a row redrawn because every measurement slot was in flight.
+    slot_waits: u32,
 }
 
 /// A mode's index and a block's.
@@ -123,6 +134,8 @@ impl ModelTiming {
             pending: Vec::with_capacity(MEASUREMENT_RING),
             target,
             created_while_measuring: 0,
+            finish_waits: 0,
+            slot_waits: 0,
         })
     }
 
@@ -161,17 +174,47 @@ impl ModelTiming {
     /// Renders frames until `budget` is spent (at least one). `Ok(true)`: every mode is done.
     pub fn advance(&mut self, gpu: &WindowGpu, budget: Duration) -> Result<bool, String> {
         let deadline = Instant::now() + budget;
-        while !self.done() {
-            self.frame_once(gpu)?;
-            if Instant::now() >= deadline {
+        if !self.pending.is_empty() {
+            // Earlier frames' results that came since: a browser's arrive between its frames
+            // (natively every frame waits for its own, and none is pending).
+            let pending = &self.pending;
+            let arrived = gpu.arrived_measurements(|id| pending.iter().any(|(p, _)| *p == id))?;
+            for m in &arrived {
+                self.take_late(m);
+            }
+        }
+        // With every slot of the ring in flight a frame would go unmeasured: wait for them.
+        while !self.done() && self.pending.len() < MEASUREMENT_RING {
+            if !self.frame_once(gpu)? || Instant::now() >= deadline {
                 break;
             }
+        }
+        if self.done() && !self.pending.is_empty() && self.finish_waits < MAX_FINISH_WAITS {
+            // The last frames' results are on their way.
+            self.finish_waits += 1;
+            return Ok(false);
         }
         Ok(self.done())
     }
 
+    /// A result of an earlier frame of ours, into its mode's samples.
+    fn take_late(&mut self, m: &crate::render::PassMeasurement) {
+        let visit = self
+            .pending
+            .iter()
+            .position(|(p, _)| *p == m.id)
+            .and_then(|at| self.pending.swap_remove(at).1);
+        if let Some(Visit { mode, block }) = visit {
+            self.samples[mode].take(m);
+            self.by_block.take(mode, block, m);
+        }
+    }
+
     /// One frame of the current mode.
-    fn frame_once(&mut self, gpu: &WindowGpu) -> Result<(), String> {
+    /// `Ok(false)`: every slot of the measurement ring was in flight, so the frame went
+    /// unmeasured and is not counted (a browser's answers come between frames: the next UI
+    /// frame draws it again; natively each frame waits for its own, so this does not happen).
+    fn frame_once(&mut self, gpu: &WindowGpu) -> Result<bool, String> {
         let index = self.mode_index;
         let measured = self.frame >= self.unmeasured_frames();
         let objects_before = gpu.objects_created().unwrap_or(0);
@@ -180,6 +223,16 @@ impl ModelTiming {
             gpu.timed_frame(&self.scene, self.modes[index], &self.target, |id| {
                 pending.iter().any(|(p, _)| *p == id)
             })?;
+        for m in &arrived {
+            if Some(m.id) != times.id {
+                self.take_late(m);
+            }
+        }
+        if times.id.is_none() && self.slot_waits < MAX_SLOT_WAITS {
+            self.slot_waits += 1;
+            return Ok(false);
+        }
+        self.slot_waits = 0;
         if measured {
             self.samples[index].frame(&times);
             self.by_block.frame(index, self.block, &times);
@@ -191,17 +244,9 @@ impl ModelTiming {
             block: self.block,
         });
         let mut late = times.id;
-        for m in &arrived {
-            let visit = if Some(m.id) == times.id {
-                late = None;
-                this_frame
-            } else {
-                self.pending
-                    .iter()
-                    .position(|(p, _)| *p == m.id)
-                    .and_then(|at| self.pending.swap_remove(at).1)
-            };
-            if let Some(Visit { mode, block }) = visit {
+        for m in arrived.iter().filter(|m| Some(m.id) == times.id) {
+            late = None;
+            if let Some(Visit { mode, block }) = this_frame {
                 self.samples[mode].take(m);
                 self.by_block.take(mode, block, m);
             }
@@ -230,7 +275,7 @@ impl ModelTiming {
                 self.block += 1;
             }
         }
-        Ok(())
+        Ok(true)
     }
 
     /// The report and the models' estimates; the target is dropped with the run.
