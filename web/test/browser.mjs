@@ -971,6 +971,8 @@ async function stepMeasureRuns(step) {
     fail(`measure: ${timed} of ${modes} modes with GPU times, GPU time ${note}`);
   }
   console.log(`${name}: measure: ${modes} modes, ${timed} with GPU times; GPU time ${note}`);
+  // Closed again (the top bar's toggle): the steps after it need the view uncovered.
+  await clickUntilChanged(step, AT.measure, REGION.measure, 'measure: the window did not close');
 }
 
 const only = process.env.SHADELAB_WEB_BACKENDS?.split(',') ?? Object.keys(BACKENDS);
