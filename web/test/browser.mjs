@@ -401,6 +401,9 @@ async function testBackend(name, flags) {
       fail(`${name}: the web frame differs from shadelab render beyond the tolerance ` +
         `(coverage >= ${TOLERANCE.coverage}, mean <= ${TOLERANCE.meanLevels} levels)`);
     }
+    // The page's title names the scene as the window's does, an edit (the model) marked.
+    const title = await page.title();
+    if (title !== 'untitled * — shadelab') fail(`the page's title is "${title}"`);
     // The read-backs, polled from later frames (a page cannot wait for the GPU).
     const step = { name, browser, page, shot, geometry, errors, consoleLines, background };
     await stepInspectorGpuValue(step);

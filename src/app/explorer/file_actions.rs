@@ -70,7 +70,7 @@ impl ShadelabApp {
     pub(super) fn update_title(&mut self, ctx: &egui::Context) {
         let title = self.window_title();
         if title != self.document.title {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            crate::platform::host::set_title(ctx, &title);
             self.document.title = title;
         }
     }

@@ -35,3 +35,8 @@ pub fn storage() -> Box<dyn crate::platform::storage::Storage> {
 pub fn no_shader_watcher() -> Option<&'static str> {
     None
 }
+
+/// Names the scene in the window's title bar.
+pub fn set_title(ctx: &egui::Context, title: &str) {
+    ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.to_owned()));
+}

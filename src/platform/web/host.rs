@@ -49,3 +49,10 @@ pub fn no_shader_watcher() -> Option<&'static str> {
          pane instead, or run the desktop app with --shader-dir DIR.",
     )
 }
+
+/// Names the scene in the page's title (its tab): eframe's web runner has no title command.
+pub fn set_title(_ctx: &egui::Context, title: &str) {
+    if let Some(document) = web_sys::window().and_then(|w| w.document()) {
+        document.set_title(title);
+    }
+}
