@@ -144,6 +144,11 @@ pub fn write_keeping_backup(path: &Path, bytes: &[u8]) -> Result<Option<PathBuf>
 
 /// Encodes `image` as PNG and writes it to `path` atomically.
 pub fn save_png_atomically(image: &image::RgbaImage, path: &Path) -> Result<(), FileError> {
+    write_atomically(path, &png_bytes(image)?)
+}
+
+/// `image` encoded as a PNG file's bytes.
+pub fn png_bytes(image: &image::RgbaImage) -> Result<Vec<u8>, FileError> {
     let mut bytes = Vec::new();
     image
         .write_to(
@@ -151,7 +156,7 @@ pub fn save_png_atomically(image: &image::RgbaImage, path: &Path) -> Result<(), 
             image::ImageFormat::Png,
         )
         .map_err(FileError::Png)?;
-    write_atomically(path, &bytes)
+    Ok(bytes)
 }
 
 #[cfg(test)]

@@ -82,29 +82,27 @@ impl ShadelabApp {
 
     /// Opens a scene file; on failure the current scene stays and a dialog says why.
     pub fn open(&mut self, path: &Path) {
-        let before = Edits::of(&self.state.scene);
-        // Refused like a bad file when the viewport could not draw it within the GPU budget.
-        let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
-        let fits = |scene: &Scene| memory_guard::fits(gpu, scene, size, msaa);
-        match documents::open(&mut self.state, path, fits) {
-            Ok(()) => {
-                self.undoer.add_undo(&before);
-                self.mark_saved();
-                self.messages.info(format!(
-                    "Opened {}. Ctrl+Z brings back the scene you had.",
-                    path.display()
-                ));
-            }
-            Err(message) => self.messages.error(message),
-        }
+        self.open_with(path, |state, fits| documents::open(state, path, fits));
     }
 
     /// Opens a scene file's bytes, picked in a browser, as [`ShadelabApp::open`] opens a file.
     pub(super) fn open_bytes(&mut self, path: &Path, bytes: &[u8]) {
+        self.open_with(path, |state, fits| {
+            documents::open_bytes(state, path, bytes, fits)
+        });
+    }
+
+    /// Adopts the scene that `read` makes of `path` (a file's or picked bytes'), refused like a
+    /// bad file when the viewport could not draw it within the GPU budget.
+    fn open_with(
+        &mut self,
+        path: &Path,
+        read: impl FnOnce(&mut AppState, &dyn Fn(&Scene) -> Result<(), String>) -> Result<(), String>,
+    ) {
         let before = Edits::of(&self.state.scene);
         let (gpu, size, msaa) = (self.gpu.as_ref(), self.view.pixels, self.state.msaa());
         let fits = |scene: &Scene| memory_guard::fits(gpu, scene, size, msaa);
-        match documents::open_bytes(&mut self.state, path, bytes, fits) {
+        match read(&mut self.state, &fits) {
             Ok(()) => {
                 self.undoer.add_undo(&before);
                 self.mark_saved();

@@ -57,14 +57,7 @@ pub fn save(path: &Path, bytes: &[u8], mime: &str) -> Result<(), FileError> {
 
 /// Offers an image as a PNG download.
 pub fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), FileError> {
-    let mut bytes = Vec::new();
-    image
-        .write_to(
-            &mut std::io::Cursor::new(&mut bytes),
-            image::ImageFormat::Png,
-        )
-        .map_err(FileError::Png)?;
-    download(path, &bytes, "image/png")
+    download(path, &crate::files::png_bytes(image)?, "image/png")
 }
 
 /// Where a saved file went, for the status line.
