@@ -3,6 +3,7 @@
 //! radiosity solve writes its solution so far). A second signal, or one after the
 //! [`Interrupt`] is dropped, ends the process at once, as it would have without the catch.
 
+use signal_hook::consts::{SIGINT, SIGTERM};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -58,19 +59,15 @@ impl Interrupt {
             interrupt: Arc::default(),
             terminate: Arc::default(),
         };
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            use signal_hook::consts::{SIGINT, SIGTERM};
-            for (signal, flag) in [(SIGINT, &this.interrupt), (SIGTERM, &this.terminate)] {
-                // First the exit for a second signal (it acts only once the flag is set),
-                // then the flag: a handler's actions run in the order registered.
-                // Where the first cannot be registered, neither is the second.
-                let code = 128 + signal;
-                if signal_hook::flag::register_conditional_shutdown(signal, code, Arc::clone(flag))
-                    .is_ok()
-                {
-                    let _ = signal_hook::flag::register(signal, Arc::clone(flag));
-                }
+        for (signal, flag) in [(SIGINT, &this.interrupt), (SIGTERM, &this.terminate)] {
+            // First the exit for a second signal (it acts only once the flag is set),
+            // then the flag: a handler's actions run in the order registered.
+            // Where the first cannot be registered, neither is the second.
+            let code = 128 + signal;
+            if signal_hook::flag::register_conditional_shutdown(signal, code, Arc::clone(flag))
+                .is_ok()
+            {
+                let _ = signal_hook::flag::register(signal, Arc::clone(flag));
             }
         }
         this

@@ -19,6 +19,7 @@
 //!   from them).
 //! - `download` (web only): bytes offered as a browser download.
 
+mod dialog_request;
 pub mod picked;
 pub mod runner;
 pub mod storage;

@@ -52,13 +52,7 @@ pub struct PixelReference {
 /// (neither drawn nor casting shadows).
 pub struct ReferenceRenderer<'a> {
     scene: &'a Scene,
-    meshes: Vec<WorldMesh>,
-    /// Every mesh's triangles, for camera, shadow and AO rays alike.
-    bvh: Bvh,
-    view_projection: Mat4,
-    inverse_view_projection: Mat4,
-    width: u32,
-    height: u32,
+    prepared: Prepared,
 }
 
 /// What [`ReferenceRenderer::new`] makes of a scene (world meshes, BVH, camera), without the
@@ -66,6 +60,7 @@ pub struct ReferenceRenderer<'a> {
 /// for each slice ([`ReferenceRenderer::into_prepared`], [`ReferenceRenderer::with_prepared`]).
 pub struct Prepared {
     meshes: Vec<WorldMesh>,
+    /// Every mesh's triangles, for camera, shadow and AO rays alike.
     bvh: Bvh,
     view_projection: Mat4,
     inverse_view_projection: Mat4,
@@ -183,34 +178,19 @@ impl PartialTrace {
 impl<'a> ReferenceRenderer<'a> {
     /// Gives up the scene's borrow, keeping what was made of it.
     pub fn into_prepared(self) -> Prepared {
-        Prepared {
-            meshes: self.meshes,
-            bvh: self.bvh,
-            view_projection: self.view_projection,
-            inverse_view_projection: self.inverse_view_projection,
-            width: self.width,
-            height: self.height,
-        }
+        self.prepared
     }
 
     /// The renderer again, from what [`ReferenceRenderer::into_prepared`] kept of `scene`
     /// (which must be the scene it was made of).
     pub fn with_prepared(scene: &'a Scene, prepared: Prepared) -> Self {
-        Self {
-            scene,
-            meshes: prepared.meshes,
-            bvh: prepared.bvh,
-            view_projection: prepared.view_projection,
-            inverse_view_projection: prepared.inverse_view_projection,
-            width: prepared.width,
-            height: prepared.height,
-        }
+        Self { scene, prepared }
     }
 
     /// An empty image of this renderer's size, to trace with [`ReferenceRenderer::trace_part`].
     pub fn partial_trace(&self) -> PartialTrace {
         PartialTrace {
-            image: RgbaImage::new(self.width, self.height),
+            image: RgbaImage::new(self.prepared.width, self.prepared.height),
             next: 0,
         }
     }
@@ -226,8 +206,8 @@ impl<'a> ReferenceRenderer<'a> {
     ) -> bool {
         let tracer = self.tracer(options);
         let background = to_rgba8(self.scene.settings.background);
-        let width = u64::from(self.width);
-        let total = width * u64::from(self.height);
+        let width = u64::from(self.prepared.width);
+        let total = width * u64::from(self.prepared.height);
         while trace.next < total && budget.left() {
             let (x, y) = ((trace.next % width) as u32, (trace.next / width) as u32);
             let pixel = self
@@ -260,15 +240,15 @@ impl<'a> ReferenceRenderer<'a> {
         occlusion: Option<&dyn Occlusion>,
     ) -> Option<PixelReference> {
         let ray = Ray::through_pixel(
-            self.inverse_view_projection,
+            self.prepared.inverse_view_projection,
             x as f32 + 0.5,
             y as f32 + 0.5,
-            self.width,
-            self.height,
+            self.prepared.width,
+            self.prepared.height,
         );
-        let hit = self.bvh.closest_hit(&ray)?;
+        let hit = self.prepared.bvh.closest_hit(&ray)?;
         let (t, object, bary) = (hit.t, hit.object, hit.bary);
-        let mesh = &self.meshes[object];
+        let mesh = &self.prepared.meshes[object];
         let triangle = mesh.triangle(hit.index);
         let ctx = self.context_for(object, occlusion);
         let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
@@ -303,7 +283,11 @@ impl<'a> ReferenceRenderer<'a> {
     {
         ShadingContext {
             occlusion,
-            receives_shadows: self.meshes.get(object).is_none_or(|m| m.receives_shadows),
+            receives_shadows: self
+                .prepared
+                .meshes
+                .get(object)
+                .is_none_or(|m| m.receives_shadows),
             ..self.context()
         }
     }
@@ -311,7 +295,7 @@ impl<'a> ReferenceRenderer<'a> {
     /// A tracer of shadows and AO through this scene's triangles, with the scene's AO radius.
     pub fn tracer(&self, options: TraceOptions) -> Tracer<'_> {
         Tracer::new(
-            &self.bvh,
+            &self.prepared.bvh,
             options,
             self.scene.settings.ambient_occlusion.radius,
         )
@@ -329,7 +313,7 @@ impl<'a> ReferenceRenderer<'a> {
     ) -> RgbaImage {
         let never = AtomicBool::new(false);
         let image = self.render_image_until(model, options, progress, &never);
-        image.unwrap_or_else(|| RgbaImage::new(self.width, self.height))
+        image.unwrap_or_else(|| RgbaImage::new(self.prepared.width, self.prepared.height))
     }
 
     /// [`ReferenceRenderer::render_image`] that stops (`None`) once `cancelled` is set: each
@@ -360,14 +344,14 @@ impl<'a> ReferenceRenderer<'a> {
         let background = to_rgba8(self.scene.settings.background);
         let next_row = AtomicU32::new(0);
         let (sender, receiver) = mpsc::channel::<(u32, Vec<Rgba<u8>>)>();
-        let mut image = RgbaImage::new(self.width, self.height);
+        let mut image = RgbaImage::new(self.prepared.width, self.prepared.height);
         let trace_rows = |sender: mpsc::Sender<(u32, Vec<Rgba<u8>>)>| {
             loop {
                 let y = next_row.fetch_add(1, Ordering::Relaxed);
-                if y >= self.height || cancelled.load(Ordering::Relaxed) {
+                if y >= self.prepared.height || cancelled.load(Ordering::Relaxed) {
                     break;
                 }
-                let row = (0..self.width)
+                let row = (0..self.prepared.width)
                     .map(|x| {
                         self.pixel_with(model, x, y, Some(&tracer))
                             .map_or(background, |p| to_rgba8(p.colour))
@@ -392,7 +376,7 @@ impl<'a> ReferenceRenderer<'a> {
                 for (x, pixel) in row.into_iter().enumerate() {
                     image.put_pixel(x as u32, y, pixel);
                 }
-                progress((done + 1) as f32 / self.height.max(1) as f32);
+                progress((done + 1) as f32 / self.prepared.height.max(1) as f32);
             }
         });
         (!cancelled.load(Ordering::Relaxed)).then_some(image)
@@ -400,14 +384,14 @@ impl<'a> ReferenceRenderer<'a> {
 
     /// Where a world point lands in pixel coordinates (y down).
     pub fn to_pixel(&self, world: Vec3) -> Option<Vec2> {
-        let clip = self.view_projection * world.extend(1.0);
+        let clip = self.prepared.view_projection * world.extend(1.0);
         if clip.w <= 0.0 {
             return None;
         }
         let ndc = clip.xy() / clip.w;
         Some(Vec2::new(
-            (ndc.x + 1.0) * 0.5 * self.width as f32,
-            (1.0 - ndc.y) * 0.5 * self.height as f32,
+            (ndc.x + 1.0) * 0.5 * self.prepared.width as f32,
+            (1.0 - ndc.y) * 0.5 * self.prepared.height as f32,
         ))
     }
 

@@ -336,3 +336,27 @@ fn entry_points_live_only_in_the_evaluation_parts() {
         }
     }
 }
+
+/// Platform differences live behind `src/platform`'s interfaces (a native and a web
+/// implementation each): besides them only the entry points ask which target they are built
+/// for (the crate's module list, the binary's `main`, the desktop's `app::run`, the page's
+/// `web`).
+#[test]
+fn only_the_platform_and_the_entry_points_ask_which_target_they_are_built_for() {
+    let allowed = ["src/lib.rs", "src/main.rs", "src/web.rs", "src/app/mod.rs"];
+    let mut asking: Vec<String> = files("src", ".rs")
+        .into_iter()
+        .filter(|path| read(path).contains("target_arch"))
+        .map(|path| {
+            let relative = path.strip_prefix(ROOT).expect("under the repository");
+            relative.to_string_lossy().replace('\\', "/")
+        })
+        .filter(|file| !file.starts_with("src/platform/") && !allowed.contains(&file.as_str()))
+        .collect();
+    asking.sort();
+    assert!(
+        asking.is_empty(),
+        "these files ask which target they are built for; put the difference behind an \
+         interface in src/platform (native/ and web/) instead: {asking:?}"
+    );
+}

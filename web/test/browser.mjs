@@ -278,8 +278,8 @@ async function radiosityInSlices(page, name) {
     `(in slices), ${green} green pixels in B`);
 }
 
-async function testBackend(name, flags) {
-  const began = Date.now();
+// One headless Chromium with a backend's flags and a fresh profile (removed by the caller).
+async function launch(flags) {
   const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
@@ -287,6 +287,12 @@ async function testBackend(name, flags) {
     defaultViewport: { width: 1280, height: 800, deviceScaleFactor: 1 },
     headless: true,
   });
+  return { browser, userDir };
+}
+
+async function testBackend(name, flags) {
+  const began = Date.now();
+  const { browser, userDir } = await launch(flags);
   const errors = [];
   // Every console line, for the steps that wait for one the app logs.
   const consoleLines = [];
@@ -751,13 +757,7 @@ async function corruptEntryIsKeptAside(app, name) {
 }
 
 async function testFiles(name, flags) {
-  const userDir = fs.mkdtempSync(path.join(os.tmpdir(), 'shadelab-chromium-'));
-  const browser = await puppeteer.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: [...COMMON, ...flags, `--user-data-dir=${userDir}`],
-    defaultViewport: { width: 1280, height: 800, deviceScaleFactor: 1 },
-    headless: true,
-  });
+  const { browser, userDir } = await launch(flags);
   try {
     const app = await openApp(browser, name);
     const background = at(nativeRender('64x48', 'phong'), 0, 0);

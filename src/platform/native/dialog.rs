@@ -3,15 +3,7 @@
 
 use std::path::PathBuf;
 
-/// What a file dialog is asked for.
-pub struct DialogRequest<'a> {
-    pub title: &'a str,
-    /// The filter's name and its one extension.
-    pub filter: (&'a str, &'a str),
-    /// `Some(name)`: a save dialog suggesting `name`; `None`: an open dialog.
-    pub save_as: Option<&'a str>,
-    pub folder: PathBuf,
-}
+pub use crate::platform::dialog_request::DialogRequest;
 
 /// Why no desktop dialog can open on this platform at all: never, natively (the desktop's
 /// own reasons are checked by the caller).

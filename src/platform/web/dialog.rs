@@ -11,13 +11,7 @@ use wasm_bindgen::JsCast as _;
 
 use crate::platform::picked::PickedFile;
 
-/// What a file dialog is asked for (as natively).
-pub struct DialogRequest<'a> {
-    pub title: &'a str,
-    pub filter: (&'a str, &'a str),
-    pub save_as: Option<&'a str>,
-    pub folder: PathBuf,
-}
+pub use crate::platform::dialog_request::DialogRequest;
 
 /// Why no dialog can open here: none (the browser's picker always can).
 pub fn unavailable() -> Option<String> {
