@@ -3,11 +3,13 @@
 //! draws, so a new light set never stalls a frame. In a frame's prepare the renderer takes what
 //! the builder finished ([`SpecialisedPipelines::install`]) and asks for what the frame will
 //! draw and is missing ([`SpecialisedPipelines::request`]); recording only looks pipelines up.
-//! The builder thread ends when the renderer is dropped.
+//! Dropping the renderer stops the builder and waits for the build in hand: a thread still
+//! inside the driver when the process exits can crash it (llvmpipe did, at a test's exit).
 
 use std::collections::{HashMap, HashSet};
-use std::sync::Mutex;
-use std::sync::mpsc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, mpsc};
+use std::thread::JoinHandle;
 use std::time::Duration;
 
 use crate::platform::time::Instant;
@@ -76,7 +78,12 @@ pub(crate) struct SpecialisedPipelines {
     asked: HashSet<Key>,
     /// Keys whose build failed: never asked again (the generic pipeline draws them).
     failed: HashSet<Key>,
-    requests: mpsc::Sender<Request>,
+    /// `None` only while dropping, so the builder sees the channel close.
+    requests: Option<mpsc::Sender<Request>>,
+    /// Set when dropping: the builder takes no further request from its queue.
+    stop: Arc<AtomicBool>,
+    /// The builder thread, joined when dropping; `None` where no thread could start.
+    builder: Option<JoinHandle<()>>,
     /// In a mutex only so the renderer is `Sync` (egui keeps it in shared resources); reached
     /// through `&mut self` alone, so it is never locked.
     built: Mutex<mpsc::Receiver<Built>>,
@@ -98,24 +105,32 @@ impl SpecialisedPipelines {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
         let warmup = Warmup::new(creator, layouts, neutral);
+        let stop = Arc::new(AtomicBool::new(false));
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),
             layout: layout.clone(),
             warmup,
+            stop: stop.clone(),
         };
         let spawned = std::thread::Builder::new()
             .name("shadelab-pipeline-builder".into())
             .spawn(move || builder.run(&incoming, &done));
-        if let Err(e) = spawned {
-            // Without the thread nothing is ever built: the generic pipelines draw everything.
-            log::warn!("no pipeline builder thread ({e}); drawing with generic pipelines");
-        }
+        let builder = match spawned {
+            Ok(handle) => Some(handle),
+            Err(e) => {
+                // Without the thread nothing is ever built: the generic pipelines draw everything.
+                log::warn!("no pipeline builder thread ({e}); drawing with generic pipelines");
+                None
+            }
+        };
         Self {
             ready: HashMap::new(),
             asked: HashSet::new(),
             failed: HashSet::new(),
-            requests,
+            requests: Some(requests),
+            stop,
+            builder,
             built: Mutex::new(built),
             generation: 0,
             frame: 0,
@@ -174,7 +189,8 @@ impl SpecialisedPipelines {
                 key.constants.describe()
             ),
         };
-        if self.requests.send(request).is_err() {
+        let sent = self.requests.as_ref().map(|r| r.send(request).is_ok());
+        if sent != Some(true) {
             self.asked.remove(&key);
         }
     }
@@ -284,12 +300,25 @@ impl SpecialisedPipelines {
     }
 }
 
+impl Drop for SpecialisedPipelines {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        self.requests = None;
+        if let Some(builder) = self.builder.take()
+            && builder.join().is_err()
+        {
+            log::warn!("the pipeline builder thread panicked");
+        }
+    }
+}
+
 /// What the builder thread owns.
 struct Builder {
     device: wgpu::Device,
     queue: wgpu::Queue,
     layout: wgpu::PipelineLayout,
     warmup: Warmup,
+    stop: Arc<AtomicBool>,
 }
 
 impl Builder {
@@ -299,6 +328,9 @@ impl Builder {
     fn run(&self, incoming: &mpsc::Receiver<Request>, done: &mpsc::Sender<Built>) {
         let mut modules: HashMap<String, wgpu::ShaderModule> = HashMap::new();
         while let Ok(request) = incoming.recv() {
+            if self.stop.load(Ordering::Relaxed) {
+                return;
+            }
             let start = Instant::now();
             let (pipeline, shader_modules) = self.build(&request, &mut modules);
             if let Ok(pipeline) = &pipeline {

@@ -326,5 +326,8 @@ impl eframe::App for ShadelabApp {
 
     fn on_exit(&mut self) {
         self.session.finish(&self.state.scene);
+        if let Some(gpu) = &self.gpu {
+            gpu.release();
+        }
     }
 }

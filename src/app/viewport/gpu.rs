@@ -81,6 +81,16 @@ impl WindowGpu {
         &self.render_state.device
     }
 
+    /// Drops the viewport's resources at exit, so the renderer's pipeline builder is done
+    /// before the process ends (a thread still in the driver then can crash it).
+    pub fn release(&self) {
+        self.render_state
+            .renderer
+            .write()
+            .callback_resources
+            .remove::<ViewportResources>();
+    }
+
     /// Whether the viewport can draw `scene` at `size` with `msaa` within the GPU memory
     /// budget: both of the split view's targets, the shadow maps, SSAO and the meshes. Nothing
     /// is made; the sentence says what costs most and which setting lowers it.
