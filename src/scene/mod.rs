@@ -20,6 +20,7 @@ mod save;
 mod settings;
 mod shadows;
 mod strict;
+mod tone;
 mod world;
 
 pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoResolution, AoSettings, AoTarget, AoTechnique};
@@ -49,4 +50,5 @@ pub use settings::{
 pub use shadows::{
     MAX_SHADOW_CASTERS, PcfKernel, SHADOW_RESOLUTIONS, ShadowCull, ShadowSettings, ShadowTechnique,
 };
+pub use tone::{EXPOSURE_RANGE, ToneOperator, ToneSettings, WHITE_POINT_RANGE};
 pub use world::{SCENE_FILE_VERSION, Scene};

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 use std::ops::RangeInclusive;
 
 use super::limits::LIGHT_MARKER_SIZES;
-use super::{AoSettings, RadiositySettings, ShadowSettings};
+use super::{AoSettings, RadiositySettings, ShadowSettings, ToneSettings};
 
 /// Which shading model draws the scene: a row of the model table in `shading::model`, which
 /// gives each model its name (as written in files), its equations and its shaders. Scene data
@@ -213,6 +213,8 @@ pub struct RenderSettings {
     /// Global illumination by progressive radiosity: its method, stop criterion and what the
     /// viewport shows. `radiosity: (view: radiosity, method: raycast)`.
     pub radiosity: RadiositySettings,
+    /// Exposure and tone mapping of the linear radiance. `tone: (operator: clip)`.
+    pub tone: ToneSettings,
 }
 
 impl Default for RenderSettings {
@@ -232,6 +234,7 @@ impl Default for RenderSettings {
             shadows: ShadowSettings::default(),
             ambient_occlusion: AoSettings::default(),
             radiosity: RadiositySettings::default(),
+            tone: ToneSettings::default(),
         }
     }
 }
@@ -283,7 +286,8 @@ impl RenderSettings {
         };
         within("shadows", self.shadows.check())?;
         within("ambient_occlusion", self.ambient_occlusion.check())?;
-        within("radiosity", self.radiosity.check())
+        within("radiosity", self.radiosity.check())?;
+        within("tone", self.tone.check())
     }
 
     pub fn roughness(&self) -> Option<f32> {

@@ -18,6 +18,7 @@ pub mod reference;
 pub mod shadow_filter;
 mod term;
 pub mod term_product;
+pub mod tone;
 pub mod trace;
 
 pub use evaluation::{Evaluated, Evaluation, Site};

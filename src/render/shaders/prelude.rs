@@ -6,7 +6,7 @@ use std::fmt::Write;
 
 use crate::scene::{
     LightKind, MAX_LIGHTS, MAX_SHADOW_LAYERS, OutputMode, PcfKernel, Projection, ROUGHNESS_RANGE,
-    TermView,
+    TermView, ToneOperator,
 };
 use crate::shading::lobes::TOON_SPOT_THRESHOLD;
 use crate::shading::shadow_filter::{BOUNDS_TILE, KERNEL_REACH};
@@ -42,6 +42,16 @@ pub fn prelude() -> String {
         line(
             format!("const {}: u32 = {}u;", term_constant(term), term.id()),
             "scene::TermView",
+        );
+    }
+    for operator in ToneOperator::ALL {
+        line(
+            format!(
+                "const TONE_{}: u32 = {}u;",
+                operator.constant_name(),
+                operator.id()
+            ),
+            "scene::ToneOperator",
         );
     }
     for kind in LightKind::ALL {
@@ -123,6 +133,7 @@ mod tests {
         assert!(p.contains("const TERM_NORMALS: u32 = 4u;"), "{p}");
         assert!(p.contains("const LIGHT_SPOT: u32 = 2u;"), "{p}");
         assert!(p.contains("const OUTPUT_LINEAR: u32 = 1u;"), "{p}");
+        assert!(p.contains("const TONE_CLIP: u32 = 0u;"), "{p}");
         assert!(p.contains("const ROUGHNESS_MIN: f32 = 0.02;"), "{p}");
         assert!(p.contains("const TOON_SPOT_THRESHOLD: f32 = 0.5;"), "{p}");
         assert!(p.contains("const SHADOW_PERSPECTIVE: u32 = 1u;"), "{p}");
