@@ -12,10 +12,30 @@ pub enum ToneOperator {
     /// Values above 1 clip: the fixed-function look, and today's images.
     #[default]
     Clip,
+    /// Reinhard et al. 2002's extended operator, per channel, with `white_point` mapping to 1.
+    Reinhard,
+    /// Narkowicz's 2015 one-curve fit of ACES (RRT + sRGB ODT), per channel.
+    AcesNarkowicz,
+    /// Stephen Hill's fit of ACES's RRT + ODT with its input and output matrices (BakingLab).
+    AcesHill,
+    /// AgX (Blender's default view since 4.0), the analytic approximation three.js uses.
+    Agx,
+    /// AgX with the punchy look (Filament's ASC CDL: power 1.35, saturation 1.4).
+    AgxPunchy,
+    /// Khronos PBR Neutral (KhronosGroup/ToneMapping): base colours stay as authored.
+    PbrNeutral,
 }
 
 impl ToneOperator {
-    pub const ALL: [ToneOperator; 1] = [ToneOperator::Clip];
+    pub const ALL: [ToneOperator; 7] = [
+        ToneOperator::Clip,
+        ToneOperator::Reinhard,
+        ToneOperator::AcesNarkowicz,
+        ToneOperator::AcesHill,
+        ToneOperator::Agx,
+        ToneOperator::AgxPunchy,
+        ToneOperator::PbrNeutral,
+    ];
 
     /// The id the shaders know the operator by.
     pub fn id(self) -> u32 {
@@ -26,6 +46,12 @@ impl ToneOperator {
     pub fn constant_name(self) -> &'static str {
         match self {
             ToneOperator::Clip => "CLIP",
+            ToneOperator::Reinhard => "REINHARD",
+            ToneOperator::AcesNarkowicz => "ACES_NARKOWICZ",
+            ToneOperator::AcesHill => "ACES_HILL",
+            ToneOperator::Agx => "AGX",
+            ToneOperator::AgxPunchy => "AGX_PUNCHY",
+            ToneOperator::PbrNeutral => "PBR_NEUTRAL",
         }
     }
 
@@ -33,6 +59,51 @@ impl ToneOperator {
     pub fn label(self) -> &'static str {
         match self {
             ToneOperator::Clip => "clip",
+            ToneOperator::Reinhard => "Reinhard (extended)",
+            ToneOperator::AcesNarkowicz => "ACES (Narkowicz fit)",
+            ToneOperator::AcesHill => "ACES (Hill fit)",
+            ToneOperator::Agx => "AgX",
+            ToneOperator::AgxPunchy => "AgX punchy",
+            ToneOperator::PbrNeutral => "Khronos PBR Neutral",
+        }
+    }
+
+    /// Whether the operator reads [`ToneSettings::white_point`].
+    pub fn uses_white_point(self) -> bool {
+        self == ToneOperator::Reinhard
+    }
+
+    /// The operator's equation and its reference, for the help and the hover text.
+    pub fn formula(self) -> &'static str {
+        match self {
+            ToneOperator::Clip => "min(max(x, 0), 1) per channel: what the display does anyway.",
+            ToneOperator::Reinhard => {
+                "x (1 + x / W²) / (1 + x) per channel, W the white point (maps to 1), clamped. \
+                 Reinhard, Stark, Shirley, Ferwerda 2002, eq. 4 (the paper maps luminance)."
+            }
+            ToneOperator::AcesNarkowicz => {
+                "x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14) per channel, clamped. \
+                 Narkowicz 2015, \"ACES Filmic Tone Mapping Curve\" (pre-exposed: 1 maps to 0.8)."
+            }
+            ToneOperator::AcesHill => {
+                "M_out · f(M_in · x), f(v) = (v (v + 0.0245786) − 0.000090537) / \
+                 (v (0.983729 v + 0.432951) + 0.238081), clamped; M_in: sRGB → AP1 with RRT \
+                 saturation, M_out: ODT saturation → sRGB. Stephen Hill's fit, BakingLab ACES.hlsl."
+            }
+            ToneOperator::Agx => {
+                "sRGB → Rec.2020, AgX inset, log2 between −12.47 and +4.03 EV (0.18 · 2^−10 .. \
+                 0.18 · 2^6.5) to 0..1, 6th-order sigmoid fit, outset, ^2.2, Rec.2020 → sRGB, \
+                 clamped. three.js's AgXToneMapping (Filament's matrices, bwrensch's fit)."
+            }
+            ToneOperator::AgxPunchy => {
+                "AgX, with the punchy look after the sigmoid: y = max(s, 0)^1.35, then \
+                 luma(s) + 1.4 (y − luma(s)). Filament's agxLook (PUNCHY)."
+            }
+            ToneOperator::PbrNeutral => {
+                "x − offset (offset = m − 6.25 m² for the smallest channel m < 0.08, else 0.04); \
+                 above a peak p of 0.76 the peak compresses to 1 − 0.24² / (p − 0.52) and the \
+                 colour desaturates towards it. KhronosGroup/ToneMapping, pbrNeutral.glsl."
+            }
         }
     }
 }
