@@ -4,6 +4,7 @@ use super::input::bindings;
 use super::open_windows::WindowId;
 use super::side_tab::SideTab;
 use super::window::{AppContext, AppRequest, AppWindow};
+use crate::scene::ToneOperator;
 
 /// The help window (F1, or "help" in the top bar).
 #[derive(Default)]
@@ -93,6 +94,11 @@ fn contents(ui: &mut egui::Ui, width: f32) {
     ui.label(AO_HELP);
     ui.strong("Radiosity");
     ui.label(RADIOSITY_HELP);
+    ui.strong("Tone mapping");
+    ui.label(TONE_HELP);
+    for operator in ToneOperator::ALL {
+        ui.label(format!("{}: {}", operator.label(), operator.formula()));
+    }
 }
 
 pub const SHADOWS_HELP: &str = "Shadow maps: each light that casts shadows renders the scene's \
@@ -118,3 +124,8 @@ emission makes a lamp, and each step shoots the patch with the most unshot light
 off the window's thread; the Radiosity section's plot shows the unshot light falling. An edit \
 to the geometry, materials or form-factor settings restarts the solution; moving the camera \
 does not. Open assets/scenes/cornell-box.ron to see colour bleeding.";
+
+pub const TONE_HELP: &str = "The Tone section (Lighting tab): exposure scales the linear \
+radiance by 2^EV (each stop doubles it), then an operator maps it into 0..1, still linear, and \
+the output step (display or linear + sRGB) encodes it once. Its plot shows the operator's curve \
+for greys over input in stops around mid grey 0.18, with the exposure marked. The operators:";

@@ -12,7 +12,7 @@ pub enum SideTab {
     Scene,
     /// The selected object's material and shape.
     Selection,
-    /// The selected light, shadows and ambient occlusion.
+    /// The selected light, shadows, ambient occlusion, and exposure with tone mapping.
     Lighting,
     /// Two views side by side, and the radiosity solution to compare with.
     Compare,
@@ -41,7 +41,9 @@ impl SideTab {
         match self {
             SideTab::Scene => "The scene's objects and lights, and the shading model.",
             SideTab::Selection => "The selected object's material and shape.",
-            SideTab::Lighting => "The selected light, shadows and ambient occlusion.",
+            SideTab::Lighting => {
+                "The selected light, shadows, ambient occlusion, exposure and tone mapping."
+            }
             SideTab::Compare => "Split or difference view, and the radiosity solution.",
         }
     }

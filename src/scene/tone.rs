@@ -86,22 +86,22 @@ impl ToneOperator {
                  Narkowicz 2015, \"ACES Filmic Tone Mapping Curve\" (pre-exposed: 1 maps to 0.8)."
             }
             ToneOperator::AcesHill => {
-                "M_out · f(M_in · x), f(v) = (v (v + 0.0245786) − 0.000090537) / \
-                 (v (0.983729 v + 0.432951) + 0.238081), clamped; M_in: sRGB → AP1 with RRT \
-                 saturation, M_out: ODT saturation → sRGB. Stephen Hill's fit, BakingLab ACES.hlsl."
+                "M_out · f(M_in · x), f(v) = (v (v + 0.0245786) - 0.000090537) / \
+                 (v (0.983729 v + 0.432951) + 0.238081), clamped; M_in: sRGB to AP1 with RRT \
+                 saturation, M_out: ODT saturation to sRGB. Stephen Hill's fit, BakingLab ACES.hlsl."
             }
             ToneOperator::Agx => {
-                "sRGB → Rec.2020, AgX inset, log2 between −12.47 and +4.03 EV (0.18 · 2^−10 .. \
-                 0.18 · 2^6.5) to 0..1, 6th-order sigmoid fit, outset, ^2.2, Rec.2020 → sRGB, \
+                "sRGB to Rec.2020, AgX inset, log2 between -12.47 and +4.03 EV (0.18 · 2^-10 .. \
+                 0.18 · 2^6.5) to 0..1, 6th-order sigmoid fit, outset, ^2.2, Rec.2020 to sRGB, \
                  clamped. three.js's AgXToneMapping (Filament's matrices, bwrensch's fit)."
             }
             ToneOperator::AgxPunchy => {
                 "AgX, with the punchy look after the sigmoid: y = max(s, 0)^1.35, then \
-                 luma(s) + 1.4 (y − luma(s)). Filament's agxLook (PUNCHY)."
+                 luma(s) + 1.4 (y - luma(s)). Filament's agxLook (PUNCHY)."
             }
             ToneOperator::PbrNeutral => {
-                "x − offset (offset = m − 6.25 m² for the smallest channel m < 0.08, else 0.04); \
-                 above a peak p of 0.76 the peak compresses to 1 − 0.24² / (p − 0.52) and the \
+                "x - offset (offset = m - 6.25 m² for the smallest channel m < 0.08, else 0.04); \
+                 above a peak p of 0.76 the peak compresses to 1 - 0.24² / (p - 0.52) and the \
                  colour desaturates towards it. KhronosGroup/ToneMapping, pbrNeutral.glsl."
             }
         }

@@ -21,6 +21,7 @@ pub mod shadow_map;
 pub mod shadows;
 pub mod source;
 pub mod split_view;
+pub mod tone;
 
 use crate::app::side_tab::SideTab;
 use crate::app::window::Section;
@@ -44,6 +45,7 @@ pub fn side_panel() -> Vec<TabbedSection> {
             SideTab::Lighting,
             Box::new(ambient_occlusion::AmbientOcclusionSection),
         ),
+        (SideTab::Lighting, Box::new(tone::ToneSection)),
         (SideTab::Compare, Box::new(split_view::SplitViewSection)),
         (SideTab::Compare, Box::new(radiosity::RadiositySection)),
     ]

@@ -12,6 +12,9 @@
 //!   multiplies the result by 1.8 for its scenes; three.js divides its input by 0.6; here it is
 //!   the published function alone, and exposure is the user's.
 
+// The constants keep the reference's digits, so they can be checked against it by eye.
+#![allow(clippy::excessive_precision)]
+
 use glam::{Mat3, Vec3};
 
 /// Narkowicz's curve: x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14), clamped to 0..=1.

@@ -23,6 +23,9 @@
 //! at the bottom, where `pow` of a negative is undefined in GLSL and NaN in Filament). A grey
 //! of 0 then comes out as 2.1e-7, not 0: under a 16-bit level.
 
+// The constants keep the reference's digits, so they can be checked against it by eye.
+#![allow(clippy::excessive_precision)]
+
 use glam::{Mat3, Vec3};
 
 /// Which AgX look.
