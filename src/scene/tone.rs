@@ -5,7 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 /// A tone-mapping operator. Its index in [`ToneOperator::ALL`] is its id on the GPU
-/// (`TONE_*` in the WGSL prelude).
+/// (`TONE_*` in the WGSL prelude). In files the kebab-case name, which RON writes as a raw
+/// identifier where it has a hyphen: `operator: agx`, `operator: r#aces-hill`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ToneOperator {
@@ -161,5 +162,51 @@ impl ToneSettings {
             ));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scene_file_names_each_operator_in_kebab_case() {
+        let names = [
+            "clip",
+            "reinhard",
+            "aces-narkowicz",
+            "aces-hill",
+            "agx",
+            "agx-punchy",
+            "pbr-neutral",
+        ];
+        for (operator, name) in ToneOperator::ALL.into_iter().zip(names) {
+            // RON writes a name with a hyphen as a raw identifier.
+            let name = if name.contains('-') {
+                format!("r#{name}")
+            } else {
+                name.to_owned()
+            };
+            let text = format!("(operator: {name}, exposure_ev: 1.5)");
+            let read: ToneSettings = ron::from_str(&text).expect("a known operator");
+            assert_eq!(read.operator, operator, "{name}");
+            assert_eq!(read.white_point, 4.0, "the white point defaults");
+            assert_eq!(ron::to_string(&operator).expect("serialises"), name);
+        }
+        assert!(ron::from_str::<ToneSettings>("(operator: filmic)").is_err());
+    }
+
+    #[test]
+    fn ids_are_the_places_in_all() {
+        for (i, operator) in ToneOperator::ALL.into_iter().enumerate() {
+            assert_eq!(operator.id() as usize, i);
+        }
+        assert_eq!(
+            ToneOperator::ALL
+                .iter()
+                .filter(|o| o.uses_white_point())
+                .count(),
+            1
+        );
     }
 }
