@@ -5,10 +5,10 @@
 use serde::{Deserialize, Serialize};
 
 /// A tone-mapping operator. Its index in [`ToneOperator::ALL`] is its id on the GPU
-/// (`TONE_*` in the WGSL prelude). In files the kebab-case name, which RON writes as a raw
-/// identifier where it has a hyphen: `operator: agx`, `operator: r#aces-hill`.
+/// (`TONE_*` in the WGSL prelude). In files the snake_case name (RON names cannot have
+/// hyphens, as `RadiosityView`'s): `operator: agx`, `operator: aces_hill`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum ToneOperator {
     /// Values above 1 clip: the fixed-function look, and today's images.
     #[default]
@@ -170,23 +170,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_scene_file_names_each_operator_in_kebab_case() {
+    fn a_scene_file_names_each_operator_in_snake_case() {
         let names = [
             "clip",
             "reinhard",
-            "aces-narkowicz",
-            "aces-hill",
+            "aces_narkowicz",
+            "aces_hill",
             "agx",
-            "agx-punchy",
-            "pbr-neutral",
+            "agx_punchy",
+            "pbr_neutral",
         ];
         for (operator, name) in ToneOperator::ALL.into_iter().zip(names) {
-            // RON writes a name with a hyphen as a raw identifier.
-            let name = if name.contains('-') {
-                format!("r#{name}")
-            } else {
-                name.to_owned()
-            };
             let text = format!("(operator: {name}, exposure_ev: 1.5)");
             let read: ToneSettings = ron::from_str(&text).expect("a known operator");
             assert_eq!(read.operator, operator, "{name}");
