@@ -72,6 +72,8 @@ pub fn parse_scene(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
         message: super::strict::explain(text, &e),
     })?;
     let relative = resolve_obj_paths(&mut scene, path);
+    let folder = path.parent().unwrap_or(Path::new(""));
+    scene.settings.environment.resolve_path(folder);
     super::file_check::check(&scene).map_err(|(field, mut message)| {
         if let Some((_, written)) = relative
             .iter()

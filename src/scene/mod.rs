@@ -3,6 +3,7 @@
 mod ambient_occlusion;
 mod budget;
 mod camera;
+pub mod environment;
 mod file;
 mod file_check;
 mod light;
@@ -27,6 +28,7 @@ pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoResolution, AoSettings, AoTar
 
 pub use budget::{BYTES_PER_VERTEX, MAX_SCENE_TRIANGLES, MAX_SCENE_VERTICES};
 pub use camera::Camera;
+pub use environment::{EnvironmentImage, EnvironmentSettings, EnvironmentSource};
 pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file, scene_from_bytes};
 pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
 pub use light_view::{

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 use std::ops::RangeInclusive;
 
 use super::limits::LIGHT_MARKER_SIZES;
-use super::{AoSettings, RadiositySettings, ShadowSettings, ToneSettings};
+use super::{AoSettings, EnvironmentSettings, RadiositySettings, ShadowSettings, ToneSettings};
 
 /// Which shading model draws the scene: a row of the model table in `shading::model`, which
 /// gives each model its name (as written in files), its equations and its shaders. Scene data
@@ -215,6 +215,9 @@ pub struct RenderSettings {
     pub radiosity: RadiositySettings,
     /// Exposure and tone mapping of the linear radiance. `tone: (operator: clip)`.
     pub tone: ToneSettings,
+    /// The environment that lights the scene and can be its background (none by default).
+    /// `environment: (source: shipped(studio), intensity: 1.0, rotation_deg: 0.0)`.
+    pub environment: EnvironmentSettings,
 }
 
 impl Default for RenderSettings {
@@ -235,6 +238,7 @@ impl Default for RenderSettings {
             ambient_occlusion: AoSettings::default(),
             radiosity: RadiositySettings::default(),
             tone: ToneSettings::default(),
+            environment: EnvironmentSettings::default(),
         }
     }
 }
@@ -287,7 +291,8 @@ impl RenderSettings {
         within("shadows", self.shadows.check())?;
         within("ambient_occlusion", self.ambient_occlusion.check())?;
         within("radiosity", self.radiosity.check())?;
-        within("tone", self.tone.check())
+        within("tone", self.tone.check())?;
+        within("environment", self.environment.check())
     }
 
     pub fn roughness(&self) -> Option<f32> {

@@ -7,6 +7,7 @@
 
 pub mod diffuse;
 pub mod evaluation;
+pub mod ibl;
 pub mod inspect;
 mod lighting;
 pub mod lobe_plot;

@@ -1,0 +1,192 @@
+//! Which environment lights the scene and how: `settings.environment` in a scene file.
+
+use std::ops::RangeInclusive;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::ShippedEnvironment;
+
+/// The environment's radiance is multiplied by this.
+pub const INTENSITY_RANGE: RangeInclusive<f32> = 0.0..=1000.0;
+/// The turn about +Y, in degrees (counter-clockwise seen from above).
+pub const ROTATION_RANGE: RangeInclusive<f32> = -360.0..=360.0;
+/// The background's blur, as a GGX roughness: 0 sharp, 1 the widest lobe.
+pub const BACKGROUND_BLUR_RANGE: RangeInclusive<f32> = 0.0..=1.0;
+
+/// Where the environment's radiance comes from.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EnvironmentSource {
+    /// No environment: only the scene's lights (today's images).
+    #[default]
+    None,
+    /// The built-in procedural sky ([`super::ProceduralSky`]): needs no file.
+    Sky,
+    /// One of the shipped HDRIs: `shipped(studio)`.
+    Shipped(ShippedEnvironment),
+    /// An equirectangular `.hdr` or `.exr` file; a relative path is relative to the scene
+    /// file's folder. `file("hdri/hall.exr")`.
+    File(PathBuf),
+}
+
+/// What is drawn where no object covers the view.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EnvironmentBackground {
+    /// `settings.background`, as without an environment.
+    #[default]
+    Colour,
+    /// The environment itself, blurred by `background_blur`.
+    Environment,
+}
+
+/// `environment: (source: shipped(studio), intensity: 1.0, rotation_deg: 90.0,
+/// background: environment, background_blur: 0.2)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnvironmentSettings {
+    pub source: EnvironmentSource,
+    /// Scales the environment's radiance (lighting and background alike).
+    pub intensity: f32,
+    /// Turns the environment about +Y by this many degrees, counter-clockwise seen from above.
+    pub rotation_deg: f32,
+    pub background: EnvironmentBackground,
+    /// The background's blur, as the GGX roughness of the prefiltered level shown.
+    pub background_blur: f32,
+}
+
+impl Default for EnvironmentSettings {
+    fn default() -> Self {
+        Self {
+            source: EnvironmentSource::None,
+            intensity: 1.0,
+            rotation_deg: 0.0,
+            background: EnvironmentBackground::Colour,
+            background_blur: 0.0,
+        }
+    }
+}
+
+impl EnvironmentSettings {
+    /// Why these settings cannot be used, as (field under `environment`, why).
+    pub fn check(&self) -> Result<(), (String, String)> {
+        let range = |field: &str, value: f32, range: &RangeInclusive<f32>, what: &str| {
+            if range.contains(&value) {
+                Ok(())
+            } else {
+                Err((
+                    field.to_owned(),
+                    format!(
+                        "is {value}, expected {what} in {}..={}",
+                        range.start(),
+                        range.end()
+                    ),
+                ))
+            }
+        };
+        range("intensity", self.intensity, &INTENSITY_RANGE, "a factor")?;
+        range(
+            "rotation_deg",
+            self.rotation_deg,
+            &ROTATION_RANGE,
+            "degrees",
+        )?;
+        range(
+            "background_blur",
+            self.background_blur,
+            &BACKGROUND_BLUR_RANGE,
+            "a roughness",
+        )?;
+        if let EnvironmentSource::File(path) = &self.source
+            && path.as_os_str().is_empty()
+        {
+            return Err((
+                "source".into(),
+                "is file(\"\"), expected the path of an equirectangular .hdr or .exr file \
+                 (or sky, none, or shipped(studio), shipped(sunset), …)"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Makes a relative `file(…)` path relative to `folder` (the scene file's) instead of the
+    /// working directory; returns what the file said where it changed.
+    pub fn resolve_path(&mut self, folder: &Path) -> Option<PathBuf> {
+        match &mut self.source {
+            EnvironmentSource::File(path)
+                if path.is_relative() && !folder.as_os_str().is_empty() =>
+            {
+                let written = std::mem::take(path);
+                *path = folder.join(&written);
+                Some(written)
+            }
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_field_defaults_and_parses() {
+        let old: EnvironmentSettings = ron::from_str("()").expect("empty");
+        assert_eq!(old, EnvironmentSettings::default());
+        assert_eq!(old.source, EnvironmentSource::None);
+        let new: EnvironmentSettings = ron::from_str(
+            "(source: shipped(studio), intensity: 2.0, rotation_deg: 90.0, \
+             background: environment, background_blur: 0.25)",
+        )
+        .expect("new");
+        assert_eq!(
+            new.source,
+            EnvironmentSource::Shipped(ShippedEnvironment::Studio)
+        );
+        assert_eq!(new.intensity, 2.0);
+        assert_eq!(new.background, EnvironmentBackground::Environment);
+        assert!(new.check().is_ok());
+        let file: EnvironmentSettings =
+            ron::from_str("(source: file(\"hdri/hall.exr\"))").expect("file");
+        assert_eq!(file.source, EnvironmentSource::File("hdri/hall.exr".into()));
+        let sky: EnvironmentSettings = ron::from_str("(source: sky)").expect("sky");
+        assert_eq!(sky.source, EnvironmentSource::Sky);
+        let back: EnvironmentSettings =
+            ron::from_str(&ron::to_string(&new).expect("writes")).expect("reads back");
+        assert_eq!(back, new);
+    }
+
+    #[test]
+    fn out_of_range_values_are_refused_by_field() {
+        for (text, field) in [
+            ("(intensity: -1.0)", "intensity"),
+            ("(intensity: NaN)", "intensity"),
+            ("(rotation_deg: 400.0)", "rotation_deg"),
+            ("(rotation_deg: inf)", "rotation_deg"),
+            ("(background_blur: 1.5)", "background_blur"),
+            ("(source: file(\"\"))", "source"),
+        ] {
+            let s: EnvironmentSettings = ron::from_str(text).expect(text);
+            let (got, message) = s.check().expect_err(text);
+            assert_eq!(got, field, "{text}: {message}");
+        }
+    }
+
+    #[test]
+    fn a_relative_file_is_found_beside_the_scene() {
+        let mut s = EnvironmentSettings {
+            source: EnvironmentSource::File("hdri/a.exr".into()),
+            ..Default::default()
+        };
+        assert_eq!(
+            s.resolve_path(Path::new("scenes")),
+            Some("hdri/a.exr".into())
+        );
+        assert_eq!(
+            s.source,
+            EnvironmentSource::File(Path::new("scenes").join("hdri/a.exr"))
+        );
+    }
+}
