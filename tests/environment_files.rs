@@ -25,12 +25,16 @@ const OPENEXR_VALUES: [(&str, f64, usize); 5] = [
 ];
 
 fn assets(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/environments").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/environments")
+        .join(name)
 }
 
 #[test]
 fn every_shipped_environment_loads_to_the_values_openexr_reads() {
-    for (shipped, (name, mean, negatives)) in ShippedEnvironment::ALL.into_iter().zip(OPENEXR_VALUES) {
+    for (shipped, (name, mean, negatives)) in
+        ShippedEnvironment::ALL.into_iter().zip(OPENEXR_VALUES)
+    {
         assert_eq!(shipped.name(), name);
         let loaded = shipped.load().unwrap_or_else(|e| panic!("{name}: {e}"));
         let image = &loaded.image;
@@ -42,14 +46,21 @@ fn every_shipped_environment_loads_to_the_values_openexr_reads() {
             .map(|t| f64::from(t.x) + f64::from(t.y) + f64::from(t.z))
             .sum();
         let got = sum / (3.0 * image.texels.len() as f64);
-        assert!((got - mean).abs() < 2e-6 * mean, "{name}: mean {got}, OpenEXR {mean}");
+        assert!(
+            (got - mean).abs() < 2e-6 * mean,
+            "{name}: mean {got}, OpenEXR {mean}"
+        );
         // The file on disk is the one built in.
         let from_disk = load_environment(&assets(&format!("{name}.exr"))).expect("from disk");
         assert_eq!(from_disk, loaded, "{name}");
     }
     // Studio's brightest value, as the README records it (3730, exactly a half float).
     let studio = ShippedEnvironment::Studio.load().expect("studio").image;
-    let max = studio.texels.iter().map(|t| t.max_element()).fold(0.0, f32::max);
+    let max = studio
+        .texels
+        .iter()
+        .map(|t| t.max_element())
+        .fold(0.0, f32::max);
     assert_eq!(max, 3730.0);
 }
 
@@ -87,13 +98,20 @@ fn pattern(x: usize, y: usize) -> Vec3 {
 
 #[test]
 fn small_hdr_and_exr_files_load_to_their_texels() {
-    for (kind, bytes) in [("hdr", hdr_bytes(16, 8, pattern)), ("exr", exr_bytes(16, 8, pattern))] {
+    for (kind, bytes) in [
+        ("hdr", hdr_bytes(16, 8, pattern)),
+        ("exr", exr_bytes(16, 8, pattern)),
+    ] {
         let path = PathBuf::from(format!("small.{kind}"));
         let loaded = environment_from_bytes(&bytes, &path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!((loaded.image.width, loaded.image.height), (16, 8));
         for y in 0..8 {
             for x in 0..16 {
-                assert_eq!(loaded.image.texel(x, y), pattern(x as usize, y as usize), "{kind} {x} {y}");
+                assert_eq!(
+                    loaded.image.texel(x, y),
+                    pattern(x as usize, y as usize),
+                    "{kind} {x} {y}"
+                );
             }
         }
     }
@@ -106,7 +124,10 @@ fn refused(bytes: &[u8], name: &str, says: &str) -> String {
         .unwrap_or_else(|| panic!("{name} was accepted"));
     let message = error.to_string();
     assert!(message.contains(name), "does not name the file: {message}");
-    assert!(message.contains(says), "{name}: expected `{says}` in: {message}");
+    assert!(
+        message.contains(says),
+        "{name}: expected `{says}` in: {message}"
+    );
     message
 }
 
@@ -125,24 +146,48 @@ fn patch_attribute(bytes: &mut [u8], name: &str, kind: &str, value: &[u8]) {
 #[test]
 fn bad_files_are_refused_with_a_sentence_naming_them() {
     // Not 2:1.
-    refused(&exr_bytes(8, 8, pattern), "square.exr", "width must be twice its height");
-    refused(&hdr_bytes(8, 8, pattern), "square.hdr", "width must be twice its height");
+    refused(
+        &exr_bytes(8, 8, pattern),
+        "square.exr",
+        "width must be twice its height",
+    );
+    refused(
+        &hdr_bytes(8, 8, pattern),
+        "square.hdr",
+        "width must be twice its height",
+    );
     // NaN and infinite texels.
-    let nan = exr_bytes(16, 8, |x, y| if (x, y) == (3, 2) { Vec3::NAN } else { Vec3::ONE });
+    let nan = exr_bytes(16, 8, |x, y| {
+        if (x, y) == (3, 2) {
+            Vec3::NAN
+        } else {
+            Vec3::ONE
+        }
+    });
     refused(&nan, "nan.exr", "texel (3, 2)");
-    let inf = exr_bytes(16, 8, |x, _| if x == 5 { Vec3::INFINITY } else { Vec3::ONE });
+    let inf = exr_bytes(
+        16,
+        8,
+        |x, _| if x == 5 { Vec3::INFINITY } else { Vec3::ONE },
+    );
     refused(&inf, "inf.exr", "finite");
     // DWA: the header is refused before any decoding, with how to convert.
     let mut dwab = exr_bytes(16, 8, pattern);
     patch_attribute(&mut dwab, "compression", "compression", &[9]);
     let message = refused(&dwab, "dwab.exr", "DWAB-compressed");
-    assert!(message.contains("ZIP") && message.contains("OpenEXR"), "{message}");
+    assert!(
+        message.contains("ZIP") && message.contains("OpenEXR"),
+        "{message}"
+    );
     let mut dwaa = exr_bytes(16, 8, pattern);
     patch_attribute(&mut dwaa, "compression", "compression", &[8]);
     refused(&dwaa, "dwaa.exr", "DWAA-compressed");
     // Too large, from the header alone: the data window says 8192×4096.
     let mut huge = exr_bytes(16, 8, pattern);
-    let window: Vec<u8> = [0i32, 0, 8191, 4095].iter().flat_map(|v| v.to_le_bytes()).collect();
+    let window: Vec<u8> = [0i32, 0, 8191, 4095]
+        .iter()
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
     patch_attribute(&mut huge, "dataWindow", "box2i", &window);
     refused(&huge, "huge.exr", "over the limit");
     let huge_hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4096 +X 8192\n".to_vec();
@@ -155,12 +200,19 @@ fn bad_files_are_refused_with_a_sentence_naming_them() {
         refused(&studio[..cut], "cut.exr", "cut.exr");
     }
     // Not an environment file at all.
-    refused(b"\x89PNG\r\n\x1a\n....", "picture.png", "neither a Radiance .hdr");
+    refused(
+        b"\x89PNG\r\n\x1a\n....",
+        "picture.png",
+        "neither a Radiance .hdr",
+    );
     refused(b"", "empty.exr", "neither");
     // A missing file.
     let missing = load_environment(Path::new("/nonexistent/sky.exr")).expect_err("missing");
     assert!(matches!(missing, EnvironmentError::Read { .. }));
-    assert!(missing.to_string().contains("/nonexistent/sky.exr"), "{missing}");
+    assert!(
+        missing.to_string().contains("/nonexistent/sky.exr"),
+        "{missing}"
+    );
 }
 
 proptest! {
@@ -221,9 +273,13 @@ fn sh9_error_per_shipped_environment() {
     println!("|---|---|---|---|---|---|---|");
     for shipped in ShippedEnvironment::ALL {
         let clamped = shipped.load().expect("loads").image;
-        for (which, image) in [("negatives set to 0", clamped), ("as stored", raw_texels(shipped.name()))] {
+        for (which, image) in [
+            ("negatives set to 0", clamped),
+            ("as stored", raw_texels(shipped.name())),
+        ] {
             let sh = Sh9::project(&image, 0.0);
-            let (mut worst, mut at, mut exact_at, mut sum, mut channel) = (0f32, Vec3::ZERO, 0f32, 0f32, 0f32);
+            let (mut worst, mut at, mut exact_at, mut sum, mut channel) =
+                (0f32, Vec3::ZERO, 0f32, 0f32, 0f32);
             for n in test_normals() {
                 let (approx, exact) = (sh.irradiance(n), irradiance_brute_force(&image, 0.0, n));
                 let error = (luminance(approx) - luminance(exact)).abs() / luminance(exact);

@@ -189,4 +189,29 @@ mod tests {
             EnvironmentSource::File(Path::new("scenes").join("hdri/a.exr"))
         );
     }
+
+    #[test]
+    fn a_scene_file_names_the_environments_bad_field() {
+        let parse = |text: &str| crate::scene::parse_scene(text, Path::new("env.ron"));
+        let scene = parse("(settings: (environment: (source: shipped(park), rotation_deg: 45.0)))")
+            .expect("loads");
+        assert_eq!(
+            scene.settings.environment.source,
+            EnvironmentSource::Shipped(ShippedEnvironment::Park)
+        );
+        let bad = parse("(settings: (environment: (intensity: -2.0)))").expect_err("refused");
+        assert!(
+            bad.to_string().contains("settings.environment.intensity"),
+            "{bad}"
+        );
+        let typo = parse("(settings: (environment: (source: shipped(studoi))))").expect_err("typo");
+        assert!(typo.to_string().contains("studio"), "{typo}");
+        let relative =
+            parse("(settings: (environment: (source: file(\"hdri/a.hdr\"))))").expect("loads");
+        assert_eq!(
+            relative.settings.environment.source,
+            EnvironmentSource::File("hdri/a.hdr".into()),
+            "a scene file without a folder keeps the path as written"
+        );
+    }
 }
