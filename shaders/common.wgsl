@@ -1,12 +1,12 @@
 // Shared by every module that draws the scene's objects, after the generated prelude (the
 // constants Rust and WGSL share, src/render/shaders/prelude.rs): the frame and object uniforms,
 // the vertex input, the transforms. What else a module is made of is its line in
-// src/render/shaders/catalogue.rs: a lit model goes on with output.wgsl (`encode_output`),
-// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, ambient_occlusion.wgsl (group 3), then
+// src/render/shaders/catalogue.rs: a lit model goes on with shadow.wgsl (group 2: the shadow maps), lighting.wgsl, ambient_occlusion.wgsl (group 3), then
 // its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form (diffuse/*.wgsl: `diffuse_factor`)
 // and its evaluation's entry points (evaluation/*.wgsl: `vs_main`, `fs_main`), as its row in
-// src/shading/model.rs names them. A module with output.wgsl ends with the draw part,
-// generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
+// src/shading/model.rs names them. It writes linear radiance; the tone pass (tone/pass.wgsl)
+// encodes it with output.wgsl. A lit or unlit module ends with the draw part, generated per
+// pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
 // `draw_energy_normalised`, `draw_shadows`, `draw_ambient_occlusion` and, for lit models,
 // `each_light`; read from the frame uniforms (or left to the features' own uniforms) in the
 // generic pipeline, written in as constants in a specialised one. Nothing here calls the

@@ -210,12 +210,8 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
     }
 }
 
-// A lit model's value for the target: as `encode_output`, except that the normals view is
-// written as is (a normal is a direction, not light, so it is never sRGB-encoded).
+// A lit model's value for the scene target: linear radiance, unclamped (the tone pass maps
+// and encodes it; the normals, shadow and AO views it writes as is). Alpha 1: covered.
 fn encode_lit(colour: vec3<f32>) -> vec4<f32> {
-    // Normals, and the shadow and AO factors, are not light: never sRGB-encoded.
-    if draw_term() == TERM_NORMALS || draw_term() == TERM_SHADOW || draw_term() == TERM_AO {
-        return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
-    }
-    return encode_output(colour);
+    return vec4<f32>(colour, 1.0);
 }

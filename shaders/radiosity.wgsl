@@ -17,14 +17,13 @@ fn vs_main(in: PatchVertex) -> PatchVaryings {
     return PatchVaryings(to_clip(in.position), in.value);
 }
 
-// B × exposure, encoded like the models' results (interpolated linear, encoded per pixel).
+// B × exposure, linear like the models' results (the tone pass encodes it per pixel).
 @fragment
 fn fs_main(in: PatchVaryings) -> @location(0) vec4<f32> {
-    return encode_output(in.value * frame.radiosity_exposure);
+    return vec4<f32>(in.value * frame.radiosity_exposure, 1.0);
 }
 
-// Added on top of a lit pass by blending. Linear: in linear output the target is viewed as sRGB,
-// so the blend decodes what the lit pass wrote, adds this and encodes the sum again.
+// Added on top of a lit pass by blending, in the linear scene target (alpha kept).
 @fragment
 fn fs_add(in: PatchVaryings) -> @location(0) vec4<f32> {
     return vec4<f32>(max(in.value * frame.radiosity_exposure, vec3<f32>(0.0)), 1.0);

@@ -7,5 +7,6 @@ fn vs_main(in: VertexInput) -> @builtin(position) vec4<f32> {
 
 @fragment
 fn fs_main() -> @location(0) vec4<f32> {
-    return encode_output(object.ambient.rgb);
+    // Linear radiance for the tone pass, which encodes it.
+    return vec4<f32>(object.ambient.rgb, 1.0);
 }

@@ -336,7 +336,7 @@ fn render(
     plan: &Plan,
     frame: Option<&RadiosityFrame>,
 ) -> anyhow::Result<image::RgbaImage> {
-    let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    let mut renderer = Renderer::for_adapter(&gpu.adapter, &gpu.device, &gpu.queue);
     renderer.set_memory_budget(budget);
     // One frame: a specialised pipeline would cost more to build than it saves.
     renderer.set_specialisation(Specialisation::Generic);

@@ -140,7 +140,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     if let Some(warning) = gpu.driver_warning() {
         eprintln!("shadelab: warning: {warning}");
     }
-    let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    let mut renderer = Renderer::for_adapter(&gpu.adapter, &gpu.device, &gpu.queue);
     // One frame: building a specialised pipeline would cost more than it saves. The generic
     // pipeline draws the same equations (tests/gpu_reference.rs checks both).
     renderer.set_specialisation(Specialisation::Generic);

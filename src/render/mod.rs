@@ -6,7 +6,8 @@
 //! - [`shaders`]: every WGSL file, the catalogue of modules made of them, live editing's source.
 //! - `frame/`: the prepared frame's geometry and the [`Feature`](frame::Feature) trait.
 //! - The features, one folder or file each: `shadow/`, `ambient_occlusion/`,
-//!   `radiosity_view/`, `wireframe.rs`; each declares its passes and their stage.
+//!   `radiosity_view/`, `wireframe.rs`, `tone/` (the scene target and the tone-mapping post
+//!   pass); each declares its passes and their stage.
 //! - `renderer/`: prepares a frame and records it, walking the features stage by stage.
 //! - Beside them: the hemicube (radiosity's form factors), the compositor and split view, the
 //!   shadow-map preview, GPU timing, read-back.
@@ -39,6 +40,7 @@ pub mod shadow_preview;
 mod specialised;
 pub mod split;
 mod timing;
+mod tone;
 mod uniforms;
 mod wireframe;
 
@@ -46,6 +48,7 @@ pub use composite::CompositeMode;
 pub use context::{GpuContext, backend_label, describe_adapter, optional_features};
 pub use core::PassKind;
 pub use core::resources::ResourceCounts;
+pub use core::scene_target::SceneFormat;
 pub use core::target::{
     COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa, PassOps, RenderTarget,
 };
@@ -69,5 +72,6 @@ pub use timing::{
     GpuSpan, GpuTime, MAX_TIMED_PASSES, MEASUREMENT_RING, MeasurementId, MeasurementSupport,
     PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN, SkippedSpan,
 };
+pub use tone::{TONE_SPAN, ToneUniforms};
 pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
 pub use wireframe::WireframeKind;

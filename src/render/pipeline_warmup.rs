@@ -9,7 +9,8 @@ use glam::Mat4;
 
 use super::core::Creator;
 use super::core::bind_groups::SceneLayouts;
-use super::core::target::{Msaa, RenderTarget};
+use super::core::scene_target::{SceneFormat, SceneTarget};
+use super::core::target::{Msaa, PassOps, RenderTarget};
 use super::core::vertex::GpuVertex;
 use super::frame::geometry::{frame_group, object_group};
 use super::uniforms::{FrameUniforms, ObjectUniforms};
@@ -17,9 +18,10 @@ use super::uniforms::{FrameUniforms, ObjectUniforms};
 const SIDE: u32 = 8;
 
 pub(crate) struct Warmup {
-    /// One per MSAA setting; an 8×8 target is never refused, but if one were, its pipelines
-    /// would compile at their first frame instead.
-    targets: Vec<RenderTarget>,
+    /// One per MSAA setting: a view target (for its depth) and a scene target of the format
+    /// the pipelines draw into. An 8×8 target is never refused, but if one were, its
+    /// pipelines would compile at their first frame instead.
+    targets: Vec<(RenderTarget, SceneTarget)>,
     frame: wgpu::BindGroup,
     object: wgpu::BindGroup,
     /// The features' groups that change nothing, by group number (shared, not made here).
@@ -32,12 +34,21 @@ impl Warmup {
         creator: &mut Creator<'_>,
         layouts: &SceneLayouts,
         neutral: Vec<(u32, wgpu::BindGroup)>,
+        format: SceneFormat,
     ) -> Self {
-        let targets: Vec<RenderTarget> = Msaa::ALL
+        let device = creator.device;
+        let targets: Vec<(RenderTarget, SceneTarget)> = Msaa::ALL
             .into_iter()
-            .filter_map(|msaa| RenderTarget::new(creator.device, SIDE, SIDE, msaa).ok())
+            .filter_map(|msaa| {
+                let view = RenderTarget::new(device, SIDE, SIDE, msaa).ok()?;
+                let scene = SceneTarget::new(device, [SIDE, SIDE], msaa, format).ok()?;
+                Some((view, scene))
+            })
             .collect();
-        creator.counts.textures += targets.iter().map(RenderTarget::texture_count).sum::<u64>();
+        creator.counts.textures += targets
+            .iter()
+            .map(|(v, s)| v.texture_count() + s.texture_count())
+            .sum::<u64>();
         // Positions pass straight through to clip space: one triangle covers the target.
         let mut frame = FrameUniforms::zeroed();
         frame.view_proj = Mat4::IDENTITY;
@@ -91,7 +102,7 @@ impl Warmup {
         pipeline: &wgpu::RenderPipeline,
         msaa: Msaa,
     ) {
-        let Some(target) = self.targets.iter().find(|t| t.msaa == msaa) else {
+        let Some((target, scene)) = self.targets.iter().find(|(t, _)| t.msaa == msaa) else {
             return;
         };
         // The encoder and its command buffer are transient, like every frame's.
@@ -99,8 +110,14 @@ impl Warmup {
             label: Some("Warmup::draw"),
         });
         {
-            let mut pass =
-                target.begin_pass(&mut encoder, "Warmup::pass", wgpu::Color::BLACK, None);
+            let ops = PassOps {
+                colour: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                depth: wgpu::LoadOp::Clear(1.0),
+                keep_depth: false,
+                srgb: false,
+            };
+            let depth = &target.depth_view;
+            let mut pass = scene.begin_pass(&mut encoder, "Warmup::pass", ops, depth, None);
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.frame, &[]);
             pass.set_bind_group(1, &self.object, &[0]);

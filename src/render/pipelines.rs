@@ -9,13 +9,16 @@
 use std::collections::HashMap;
 
 use super::core::bind_groups::{SceneGroup, SceneLayouts};
-use super::core::pipeline_style::{PipelineStyle, descriptor};
+use super::core::pipeline_style::{PipelineStyle, descriptor, scene_targets};
+use super::core::scene_target::SceneFormat;
 use super::core::target::Msaa;
 use super::core::{Creator, PassKind};
 use super::shaders::{Module, ShaderSource, embedded_source};
 
 pub struct Pipelines {
     layout: wgpu::PipelineLayout,
+    /// What they draw into.
+    format: SceneFormat,
     pipelines: HashMap<(PassKind, Msaa), wgpu::RenderPipeline>,
     /// Each pass's module source, as last built: what specialised pipelines are made from.
     sources: HashMap<PassKind, ShaderSource>,
@@ -52,18 +55,23 @@ pub(crate) fn scene_layout(
 
 impl Pipelines {
     /// Every pass's pipelines from the embedded sources, with `layout` (see [`scene_layout`]).
-    pub(crate) fn new(creator: &mut Creator<'_>, layout: &wgpu::PipelineLayout) -> Self {
+    pub(crate) fn new(
+        creator: &mut Creator<'_>,
+        layout: &wgpu::PipelineLayout,
+        format: SceneFormat,
+    ) -> Self {
         let mut pipelines = HashMap::new();
         let mut sources = HashMap::new();
         for kind in PassKind::all() {
             let source = embedded_source(Module::Scene(kind));
-            for (msaa, pipeline) in build_module(creator, layout, kind, &source) {
+            for (msaa, pipeline) in build_module(creator, (layout, format), kind, &source) {
                 pipelines.insert((kind, msaa), pipeline);
             }
             sources.insert(kind, source);
         }
         Self {
             layout: layout.clone(),
+            format,
             pipelines,
             sources,
         }
@@ -97,7 +105,7 @@ impl Pipelines {
         kind: PassKind,
         source: &ShaderSource,
     ) {
-        for (msaa, pipeline) in build_module(creator, &self.layout, kind, source) {
+        for (msaa, pipeline) in build_module(creator, (&self.layout, self.format), kind, source) {
             self.pipelines.insert((kind, msaa), pipeline);
         }
         self.sources.insert(kind, source.clone());
@@ -107,10 +115,11 @@ impl Pipelines {
 /// A pass's generic pipelines, one per MSAA setting, from its source.
 fn build_module(
     creator: &mut Creator<'_>,
-    layout: &wgpu::PipelineLayout,
+    (layout, format): (&wgpu::PipelineLayout, SceneFormat),
     kind: PassKind,
     source: &ShaderSource,
 ) -> Vec<(Msaa, wgpu::RenderPipeline)> {
+    let targets = scene_targets(format);
     let name = kind.name();
     let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(name),
@@ -121,7 +130,7 @@ fn build_module(
         .into_iter()
         .map(|msaa| {
             let label = format!("Pipelines::{name}::{}::{msaa:?}", style.fragment_entry);
-            let desc = descriptor(layout, &module, &label, style, msaa, &[]);
+            let desc = descriptor(layout, &module, &label, style, msaa, &[], &targets);
             (msaa, creator.render_pipeline(&desc))
         })
         .collect()

@@ -15,7 +15,8 @@ use std::time::Duration;
 use crate::platform::time::Instant;
 
 use super::core::bind_groups::SceneLayouts;
-use super::core::pipeline_style::{PipelineStyle, descriptor};
+use super::core::pipeline_style::{PipelineStyle, descriptor, scene_targets};
+use super::core::scene_target::SceneFormat;
 use super::core::target::Msaa;
 use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, DrawPart, Specialisation, override_values};
@@ -101,15 +102,17 @@ impl SpecialisedPipelines {
         queue: &wgpu::Queue,
         (layouts, layout): (&SceneLayouts, &wgpu::PipelineLayout),
         neutral: Vec<(u32, wgpu::BindGroup)>,
+        format: SceneFormat,
     ) -> Self {
         let (requests, incoming) = mpsc::channel::<Request>();
         let (done, built) = mpsc::channel::<Built>();
-        let warmup = Warmup::new(creator, layouts, neutral);
+        let warmup = Warmup::new(creator, layouts, neutral, format);
         let stop = Arc::new(AtomicBool::new(false));
         let builder = Builder {
             device: creator.device.clone(),
             queue: queue.clone(),
             layout: layout.clone(),
+            format,
             warmup,
             stop: stop.clone(),
         };
@@ -317,6 +320,7 @@ struct Builder {
     device: wgpu::Device,
     queue: wgpu::Queue,
     layout: wgpu::PipelineLayout,
+    format: SceneFormat,
     warmup: Warmup,
     stop: Arc<AtomicBool>,
 }
@@ -382,6 +386,7 @@ impl Builder {
             _ => Vec::new(),
         };
         let constants: Vec<(&str, f64)> = values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let targets = scene_targets(self.format);
         let desc = descriptor(
             &self.layout,
             &module,
@@ -389,6 +394,7 @@ impl Builder {
             &PipelineStyle::SURFACE,
             request.key.msaa,
             &constants,
+            &targets,
         );
         let pipeline = self.device.create_render_pipeline(&desc);
         let pipeline = match crate::platform::gpu::scope_error(scope) {

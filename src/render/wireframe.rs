@@ -3,7 +3,8 @@
 //! it, else a barycentric-edge shader on the per-face mesh. Pipelines built at start-up.
 
 use super::core::Creator;
-use super::core::pipeline_style::{PipelineStyle, descriptor};
+use super::core::pipeline_style::{PipelineStyle, descriptor, scene_targets};
+use super::core::scene_target::SceneFormat;
 use super::core::stage::Stage;
 use super::core::target::Msaa;
 use super::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh, draw_per_face};
@@ -22,6 +23,8 @@ pub enum WireframeKind {
 pub(crate) struct Wireframe {
     pub kind: WireframeKind,
     layout: wgpu::PipelineLayout,
+    /// The scene target's format, which it draws into.
+    format: SceneFormat,
     /// One per MSAA setting, in [`Msaa::ALL`]'s order.
     pipelines: Vec<(Msaa, wgpu::RenderPipeline)>,
     /// Whether the prepared frame draws it.
@@ -30,7 +33,11 @@ pub(crate) struct Wireframe {
 
 impl Wireframe {
     /// `layout`: the scene pipelines' layout (it reads groups 0 and 1).
-    pub fn new(creator: &mut Creator<'_>, layout: &wgpu::PipelineLayout) -> Self {
+    pub fn new(
+        creator: &mut Creator<'_>,
+        layout: &wgpu::PipelineLayout,
+        format: SceneFormat,
+    ) -> Self {
         let kind = if creator
             .device
             .features()
@@ -40,10 +47,12 @@ impl Wireframe {
         } else {
             WireframeKind::Edges
         };
-        let pipelines = build(creator, layout, kind, &embedded_source(Module::Wireframe));
+        let source = embedded_source(Module::Wireframe);
+        let pipelines = build(creator, (layout, format), kind, &source);
         Self {
             kind,
             layout: layout.clone(),
+            format,
             pipelines,
             on: false,
         }
@@ -64,10 +73,11 @@ impl Wireframe {
 
 fn build(
     creator: &mut Creator<'_>,
-    layout: &wgpu::PipelineLayout,
+    (layout, format): (&wgpu::PipelineLayout, SceneFormat),
     kind: WireframeKind,
     source: &ShaderSource,
 ) -> Vec<(Msaa, wgpu::RenderPipeline)> {
+    let targets = scene_targets(format);
     let (vertex_entry, fragment_entry, polygon_mode) = match kind {
         WireframeKind::Lines => ("vs_main", "fs_main", wgpu::PolygonMode::Line),
         WireframeKind::Edges => ("vs_edges", "fs_edges", wgpu::PolygonMode::Fill),
@@ -93,7 +103,7 @@ fn build(
         .into_iter()
         .map(|msaa| {
             let label = format!("Wireframe::{fragment_entry}::{msaa:?}");
-            let desc = descriptor(layout, &module, &label, &style, msaa, &[]);
+            let desc = descriptor(layout, &module, &label, &style, msaa, &[], &targets);
             (msaa, creator.render_pipeline(&desc))
         })
         .collect()
@@ -147,7 +157,7 @@ impl Feature for Wireframe {
         _module: Module,
         source: &ShaderSource,
     ) -> Result<(), String> {
-        self.pipelines = build(creator, &self.layout, self.kind, source);
+        self.pipelines = build(creator, (&self.layout, self.format), self.kind, source);
         Ok(())
     }
 }

@@ -62,7 +62,11 @@ impl ViewportResources {
     }
 
     pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
-        let mut renderer = Renderer::new(&render_state.device, &render_state.queue);
+        let mut renderer = Renderer::for_adapter(
+            &render_state.adapter,
+            &render_state.device,
+            &render_state.queue,
+        );
         // Shadow maps' and SSAO's pipelines drawn once now, so that opening a scene with
         // them on does not compile them in its first frame.
         if let Err(e) = renderer.warm_up_effects() {

@@ -28,7 +28,7 @@ pub fn measure(
     repeat: u32,
     budget: GpuMemoryBudget,
 ) -> anyhow::Result<TimingReport> {
-    let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    let mut renderer = Renderer::for_adapter(&gpu.adapter, &gpu.device, &gpu.queue);
     renderer.set_memory_budget(budget);
     // Every case is checked before the first is measured: a sweep never ends half way on a
     // case the GPU cannot hold.

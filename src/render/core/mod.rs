@@ -7,6 +7,7 @@
 //! - [`pipeline_style`]: how a scene pipeline is described ([`PipelineStyle`], [`descriptor`]);
 //! - [`resources`]: the counting GPU-object [`Creator`];
 //! - [`target`]: offscreen colour + depth targets and their formats;
+//! - [`scene_target`]: the scene pass's linear (float) colour, which the tone pass reads;
 //! - [`vertex`]: the mesh vertex as the GPU reads it;
 //! - [`stage`]: where in a frame a feature's passes run, and what they are handed.
 
@@ -14,6 +15,7 @@ pub mod bind_groups;
 pub mod pass_kind;
 pub mod pipeline_style;
 pub mod resources;
+pub mod scene_target;
 pub mod stage;
 pub mod target;
 pub mod vertex;

@@ -1,9 +1,10 @@
 //! How a scene pipeline is described. Every pipeline that draws the scene's meshes into a
-//! [`RenderTarget`](super::target::RenderTarget) — the models, the unlit pass, the wireframe,
+//! scene target ([`SceneTarget`](super::scene_target::SceneTarget)) — the models, the unlit pass, the wireframe,
 //! the specialised pipelines — is [`descriptor`] in some [`PipelineStyle`], so they differ only
 //! where the style says.
 
-use super::target::{COLOR_FORMAT, DEPTH_FORMAT, Msaa};
+use super::scene_target::SceneFormat;
+use super::target::{DEPTH_FORMAT, Msaa};
 use super::vertex::GpuVertex;
 
 /// How a module's pipelines differ: entry points, fill mode and depth state. Everything else
@@ -34,14 +35,18 @@ impl PipelineStyle {
 }
 
 const VERTEX_BUFFERS: &[Option<wgpu::VertexBufferLayout<'static>>] = &[Some(GpuVertex::LAYOUT)];
-const TARGETS: &[Option<wgpu::ColorTargetState>] = &[Some(wgpu::ColorTargetState {
-    format: COLOR_FORMAT,
-    blend: None,
-    write_mask: wgpu::ColorWrites::ALL,
-})];
+/// The scene target of `format` (every scene pipeline draws linear radiance into it).
+pub fn scene_targets(format: SceneFormat) -> [Option<wgpu::ColorTargetState>; 1] {
+    [Some(wgpu::ColorTargetState {
+        format: format.texture_format(),
+        blend: None,
+        write_mask: wgpu::ColorWrites::ALL,
+    })]
+}
 
 /// Every scene pipeline's description: `module`'s entry points in `style`, for `msaa`, with the
-/// values of its pipeline-overridable `constants` (none but in specialised ones).
+/// values of its pipeline-overridable `constants` (none but in specialised ones), into
+/// `targets` ([`scene_targets`]).
 pub fn descriptor<'a>(
     layout: &'a wgpu::PipelineLayout,
     module: &'a wgpu::ShaderModule,
@@ -49,6 +54,7 @@ pub fn descriptor<'a>(
     style: &PipelineStyle,
     msaa: Msaa,
     constants: &'a [(&'a str, f64)],
+    targets: &'a [Option<wgpu::ColorTargetState>],
 ) -> wgpu::RenderPipelineDescriptor<'a> {
     let options = wgpu::PipelineCompilationOptions {
         constants,
@@ -67,7 +73,7 @@ pub fn descriptor<'a>(
             module,
             entry_point: Some(style.fragment_entry),
             compilation_options: options,
-            targets: TARGETS,
+            targets,
         }),
         primitive: wgpu::PrimitiveState {
             cull_mode: Some(wgpu::Face::Back),

@@ -8,13 +8,14 @@
 
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
+use crate::render::core::scene_target::{SceneFormat, SceneTarget};
 use crate::render::core::stage::Stage;
 use crate::render::core::target::{Msaa, RenderTarget};
 use crate::render::draw_mode::DrawMode;
 use crate::render::error::RenderError;
 use crate::render::shaders::{Module, ShaderSource};
 use crate::render::timing::SpanRecorder;
-use crate::scene::{OutputMode, Scene};
+use crate::scene::Scene;
 
 use super::geometry::SceneGeometry;
 
@@ -69,15 +70,19 @@ pub(crate) struct Prepare<'a> {
     pub layouts: &'a SceneLayouts,
     /// The scene pipelines' layout: groups 0 and 1 and every feature's group.
     pub scene_layout: &'a wgpu::PipelineLayout,
+    /// What the scene pass draws into: a feature's pipelines drawing in it use this format.
+    pub scene_format: SceneFormat,
 }
 
 /// One view of the prepared frame, as a feature's passes see it.
 pub(crate) struct View<'a> {
+    /// The view's 8-bit target: its depth is the scene pass's, its colour the tone pass's
+    /// output.
     pub target: &'a RenderTarget,
+    /// The scene pass's linear colour, which the post passes before tone mapping add to.
+    pub scene: &'a SceneTarget,
     pub mode: DrawMode,
     pub geometry: &'a SceneGeometry,
-    /// The prepared scene's output mode.
-    pub output: OutputMode,
 }
 
 impl View<'_> {

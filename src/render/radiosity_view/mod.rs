@@ -17,6 +17,7 @@ pub(crate) use pipelines::ViewPipelines;
 
 use crate::radiosity::{PatchMesh, RadiosityFrame, Solution};
 use crate::render::core::Creator;
+use crate::render::core::scene_target::SceneFormat;
 use crate::render::core::stage::Stage;
 use crate::render::core::target::PassOps;
 use crate::render::draw_mode::DrawMode;
@@ -24,7 +25,6 @@ use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Objects, Prepare, View, draw_mesh};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
-use crate::scene::OutputMode;
 
 struct PatchBuffers {
     revision: u64,
@@ -49,8 +49,8 @@ pub(crate) struct RadiosityDraw {
     pipelines: Option<(ViewPipelines, Layouts)>,
 }
 
-/// The frame group's layout and the scene pipelines' layout.
-type Layouts = (wgpu::BindGroupLayout, wgpu::PipelineLayout);
+/// The frame group's layout, the scene pipelines' layout and the scene target's format.
+type Layouts = (wgpu::BindGroupLayout, wgpu::PipelineLayout, SceneFormat);
 
 impl Default for RadiosityDraw {
     fn default() -> Self {
@@ -181,8 +181,13 @@ impl Feature for RadiosityDraw {
     fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
         if self.pipelines.is_none() && frame.plan.modes.iter().any(|&m| draws_radiosity(m)) {
             let layouts = (&frame.layouts.frame, frame.scene_layout);
-            let built = ViewPipelines::new(&mut frame.creator, layouts, &self.source);
-            let layouts = (frame.layouts.frame.clone(), frame.scene_layout.clone());
+            let format = frame.scene_format;
+            let built = ViewPipelines::new(&mut frame.creator, layouts, &self.source, format);
+            let layouts = (
+                frame.layouts.frame.clone(),
+                frame.scene_layout.clone(),
+                format,
+            );
             self.pipelines = Some((built, layouts));
         }
         Ok(())
@@ -213,9 +218,8 @@ impl Feature for RadiosityDraw {
         matches!(mode, DrawMode::LitPlusIndirect(_)) && self.shown
     }
 
-    /// Direct + indirect: the solution's emission + indirect light added over the lit pass,
-    /// depth-tested against it. Linear output is sRGB-encoded: added through the sRGB view,
-    /// the sum is linear.
+    /// Direct + indirect: the solution's emission + indirect light added over the lit pass in
+    /// the scene target (linear light, before the tone pass), depth-tested against it.
     fn record_post(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -229,18 +233,19 @@ impl Feature for RadiosityDraw {
             return;
         }
         let target = view.target;
-        let srgb = view.output == OutputMode::Linear && target.srgb_views.is_some();
         let ops = PassOps {
             colour: wgpu::LoadOp::Load,
             depth: wgpu::LoadOp::Load,
             keep_depth: false,
-            srgb,
+            srgb: false,
         };
         let timed = spans.pass("indirect");
-        let mut pass = target.begin_pass_with(encoder, "RadiosityDraw::indirect_pass", ops, timed);
+        let label = "RadiosityDraw::indirect_pass";
+        let depth = &target.depth_view;
+        let mut pass = view.scene.begin_pass(encoder, label, ops, depth, timed);
         view.geometry.bind_frame(&mut pass);
         let v = u64::from(b.vertex_count) * VALUE_SIZE;
-        pass.set_pipeline(pipelines.add(target.msaa, srgb));
+        pass.set_pipeline(pipelines.add(target.msaa));
         pass.set_vertex_buffer(0, b.positions.slice(..v));
         pass.set_vertex_buffer(1, b.values.slice(v..2 * v));
         pass.set_index_buffer(b.indices.slice(..), wgpu::IndexFormat::Uint32);
@@ -254,8 +259,8 @@ impl Feature for RadiosityDraw {
         source: &ShaderSource,
     ) -> Result<(), String> {
         self.source = source.clone();
-        if let Some((pipelines, (frame, scene))) = &mut self.pipelines {
-            *pipelines = ViewPipelines::new(creator, (frame, scene), source);
+        if let Some((pipelines, (frame, scene, format))) = &mut self.pipelines {
+            *pipelines = ViewPipelines::new(creator, (frame, scene), source, *format);
         }
         Ok(())
     }

@@ -1,17 +1,18 @@
 //! The radiosity views' pipelines: the solution (Gouraud or flat, one pipeline: the vertex
-//! buffers differ), the indirect light added over a lit pass (plain and sRGB targets), and the
-//! black objects drawn before a solution exists.
+//! buffers differ), the indirect light added over a lit pass (into the linear scene target, so
+//! the sum is linear in either output), and the black objects drawn before a solution exists.
 
 use super::VALUE_SIZE;
 use crate::render::core::Creator;
-use crate::render::core::target::{COLOR_FORMAT, COLOR_SRGB_FORMAT, DEPTH_FORMAT, Msaa};
+use crate::render::core::scene_target::SceneFormat;
+use crate::render::core::target::{DEPTH_FORMAT, Msaa};
 use crate::render::core::vertex::GpuVertex;
 use crate::render::shaders::ShaderSource;
 
 pub(crate) struct ViewPipelines {
     /// Per MSAA setting, in [`Msaa::ALL`]'s order.
     solution: Vec<wgpu::RenderPipeline>,
-    /// Per (MSAA setting, sRGB view).
+    /// Per MSAA setting.
     add: Vec<wgpu::RenderPipeline>,
     black: Vec<wgpu::RenderPipeline>,
 }
@@ -30,7 +31,7 @@ const PATCH_BUFFERS: &[Option<wgpu::VertexBufferLayout<'static>>] = &[
 ];
 const OBJECT_BUFFERS: &[Option<wgpu::VertexBufferLayout<'static>>] = &[Some(GpuVertex::LAYOUT)];
 
-/// Plain addition: the target's clamp (unorm) or its sRGB encode ends it.
+/// Plain addition in linear light: the tone pass clips or maps the sum.
 const ADD: wgpu::BlendState = wgpu::BlendState {
     color: wgpu::BlendComponent {
         src_factor: wgpu::BlendFactor::One,
@@ -62,7 +63,9 @@ impl ViewPipelines {
         creator: &mut Creator<'_>,
         (frame_layout, renderer_layout): (&wgpu::BindGroupLayout, &wgpu::PipelineLayout),
         source: &ShaderSource,
+        format: SceneFormat,
     ) -> Self {
+        let format = format.texture_format();
         let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("RadiosityDraw::shader"),
             source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
@@ -88,29 +91,16 @@ impl ViewPipelines {
             build(creator, layout, &module, &label, style, msaa)
         };
         let solution = Msaa::ALL
-            .map(|m| {
-                build(
-                    &patch_layout,
-                    &patch("fs_main", COLOR_FORMAT, None, false),
-                    m,
-                )
-            })
+            .map(|m| build(&patch_layout, &patch("fs_main", format, None, false), m))
             .to_vec();
-        let mut add = Vec::new();
-        for msaa in Msaa::ALL {
-            for format in [COLOR_FORMAT, COLOR_SRGB_FORMAT] {
-                add.push(build(
-                    &patch_layout,
-                    &patch("fs_add", format, Some(ADD), true),
-                    msaa,
-                ));
-            }
-        }
+        let add = Msaa::ALL
+            .map(|m| build(&patch_layout, &patch("fs_add", format, Some(ADD), true), m))
+            .to_vec();
         let black_style = Style {
             vertex: "vs_object",
             fragment: "fs_black",
             buffers: OBJECT_BUFFERS,
-            format: COLOR_FORMAT,
+            format,
             blend: None,
             overlay: false,
         };
@@ -128,8 +118,8 @@ impl ViewPipelines {
         &self.solution[msaa_index(msaa)]
     }
 
-    pub fn add(&self, msaa: Msaa, srgb: bool) -> &wgpu::RenderPipeline {
-        &self.add[2 * msaa_index(msaa) + usize::from(srgb)]
+    pub fn add(&self, msaa: Msaa) -> &wgpu::RenderPipeline {
+        &self.add[msaa_index(msaa)]
     }
 
     /// Reads the object meshes' vertex buffers and group 1 like the lit passes.

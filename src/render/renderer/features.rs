@@ -4,19 +4,23 @@
 use crate::render::ambient_occlusion::AmbientOcclusion;
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
+use crate::render::core::scene_target::SceneFormat;
 use crate::render::frame::Feature;
 use crate::render::radiosity_view::RadiosityDraw;
 use crate::render::shadow::Shadows;
+use crate::render::tone::ToneMapping;
 use crate::render::wireframe::Wireframe;
 
 /// How many features there are: the length of [`Features::all`].
-pub(super) const COUNT: usize = 4;
+pub(super) const COUNT: usize = 5;
 
 pub(super) struct Features {
     pub shadows: Shadows,
     pub ao: AmbientOcclusion,
     pub radiosity: RadiosityDraw,
     pub wireframe: Wireframe,
+    /// Last: its post pass reads what every other feature drew into the scene target.
+    pub tone: ToneMapping,
 }
 
 impl Features {
@@ -27,6 +31,7 @@ impl Features {
         creator: &mut Creator<'_>,
         queue: &wgpu::Queue,
         layouts: &SceneLayouts,
+        format: SceneFormat,
         scene_layout: impl FnOnce(
             &mut Creator<'_>,
             &[(SceneGroup, &wgpu::BindGroupLayout)],
@@ -37,18 +42,25 @@ impl Features {
         let readers: [&dyn Feature; 2] = [&shadows, &ao];
         let groups: Vec<_> = readers.iter().filter_map(|f| f.scene_layout()).collect();
         let layout = scene_layout(creator, &groups);
-        let wireframe = Wireframe::new(creator, &layout);
+        let wireframe = Wireframe::new(creator, &layout, format);
         let features = Self {
             shadows,
             ao,
             radiosity: RadiosityDraw::default(),
             wireframe,
+            tone: ToneMapping::new(creator, format),
         };
         (features, layout)
     }
 
     pub fn all(&self) -> [&dyn Feature; COUNT] {
-        [&self.shadows, &self.ao, &self.radiosity, &self.wireframe]
+        [
+            &self.shadows,
+            &self.ao,
+            &self.radiosity,
+            &self.wireframe,
+            &self.tone,
+        ]
     }
 
     pub fn all_mut(&mut self) -> [&mut dyn Feature; COUNT] {
@@ -57,6 +69,7 @@ impl Features {
             &mut self.ao,
             &mut self.radiosity,
             &mut self.wireframe,
+            &mut self.tone,
         ]
     }
 

@@ -25,6 +25,7 @@ mod warm_up;
 use glam::Vec3;
 
 use super::core::bind_groups::SceneLayouts;
+use super::core::scene_target::SceneFormat;
 use super::core::target::Msaa;
 use super::core::{Creator, PassKind, ResourceCounts};
 use super::draw_constants::{DrawConstants, Specialisation};
@@ -80,11 +81,34 @@ pub struct Renderer {
     features: Features,
     /// The most GPU memory a prepared frame may take.
     budget: GpuMemoryBudget,
+    /// What the scene pass draws into (the tone pass reads it).
+    format: SceneFormat,
 }
 
 impl Renderer {
-    /// Builds every pipeline and buffer the renderer will use.
+    /// Builds every pipeline and buffer the renderer will use, drawing the scene into the
+    /// target [`SceneFormat::for_device`] picks (float, except on GL).
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
+        Self::with_scene_format(device, queue, SceneFormat::for_device(device))
+    }
+
+    /// As [`Renderer::new`], with the scene target the adapter can draw into
+    /// ([`SceneFormat::for_adapter`]): what the window and the command line use.
+    pub fn for_adapter(
+        adapter: &wgpu::Adapter,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Self {
+        Self::with_scene_format(device, queue, SceneFormat::for_adapter(adapter))
+    }
+
+    /// As [`Renderer::new`], drawing the scene into `format` (a test of the 8-bit fallback
+    /// asks for [`SceneFormat::Srgb8`] on any device).
+    pub fn with_scene_format(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: SceneFormat,
+    ) -> Self {
         let mut created = ResourceCounts::default();
         let mut creator = Creator::new(device, &mut created);
         // Caught, so a broken built-in shader is reported with what was being built instead of
@@ -92,10 +116,11 @@ impl Renderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let layouts = SceneLayouts::new(&mut creator);
         // The features the lit pass reads hand their groups' layouts up; nothing reaches back.
-        let (features, layout) = Features::new(&mut creator, queue, &layouts, |creator, groups| {
-            scene_layout(creator, &layouts, groups)
-        });
-        let pipelines = Pipelines::new(&mut creator, &layout);
+        let (features, layout) =
+            Features::new(&mut creator, queue, &layouts, format, |creator, groups| {
+                scene_layout(creator, &layouts, groups)
+            });
+        let pipelines = Pipelines::new(&mut creator, &layout, format);
         let startup_error = crate::platform::gpu::scope_error(scope)
             .map(|e| format!("creating the render pipelines failed: {e}"));
         if let Some(message) = &startup_error {
@@ -105,7 +130,7 @@ impl Renderer {
         let measurements = GpuMeasurements::new(&mut creator, queue);
         let neutral = features.neutral_groups();
         let specialised =
-            SpecialisedPipelines::new(&mut creator, queue, (&layouts, &layout), neutral);
+            SpecialisedPipelines::new(&mut creator, queue, (&layouts, &layout), neutral, format);
         Self {
             device: device.clone(),
             queue: queue.clone(),
@@ -123,6 +148,7 @@ impl Renderer {
             measurements,
             features,
             budget: GpuMemoryBudget::for_adapter(&device.adapter_info()),
+            format,
         }
     }
 
@@ -261,6 +287,11 @@ impl Renderer {
     /// What went wrong building the pipelines at start-up, if anything.
     pub fn startup_error(&self) -> Option<&str> {
         self.startup_error.as_deref()
+    }
+
+    /// What the scene pass draws into.
+    pub fn scene_format(&self) -> SceneFormat {
+        self.format
     }
 
     /// How this adapter draws the wireframe overlay.

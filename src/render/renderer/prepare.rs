@@ -92,6 +92,7 @@ impl Renderer {
                 plan: *plan,
                 layouts: &self.layouts,
                 scene_layout: self.pipelines.layout(),
+                scene_format: self.format,
             };
             if let Err(error) = feature.prepare(&mut frame) {
                 log::warn!("{} is off for this frame: {error}", feature.name());

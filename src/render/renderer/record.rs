@@ -1,6 +1,7 @@
 //! Recording one view of the prepared frame, stage by stage: each feature's pre-passes (once
-//! per prepared frame), the scene pass — the objects, with the features' groups bound, then
-//! the features' scene-stage draws — and each feature's post-passes into the view's target.
+//! per prepared frame), the scene pass into the scene target (linear radiance) — the objects,
+//! with the features' groups bound, then the features' scene-stage draws — and each feature's
+//! post-passes, the tone pass last, which writes the view's target.
 
 use super::Renderer;
 use super::features::COUNT;
@@ -36,11 +37,17 @@ impl Renderer {
                 self.frame.size[1]
             );
         }
+        let Some(scene) = self.features.tone.scene_target(size, target.msaa) else {
+            // No scene target of this size (never prepared, or refused): nothing can be drawn.
+            log::warn!("no scene target for this view: it is cleared to the background");
+            target.clear(encoder, self.background);
+            return [false; COUNT];
+        };
         let view = View {
             target,
+            scene,
             mode,
             geometry: &self.geometry,
-            output: self.constants.output,
         };
         let features = self.features.all();
         let mut recorded = [false; COUNT];
@@ -68,13 +75,9 @@ impl Renderer {
     ) {
         let features = self.features.all();
         let mode = view.mode;
-        let bg = self.background;
-        let clear = wgpu::Color {
-            r: f64::from(bg.x),
-            g: f64::from(bg.y),
-            b: f64::from(bg.z),
-            a: 1.0,
-        };
+        // Alpha 0 marks the background: the tone pass writes the background colour there
+        // (a display value, never tone mapped) and mixes it in at MSAA edges.
+        let clear = wgpu::Color::TRANSPARENT;
         let ops = PassOps {
             colour: wgpu::LoadOp::Clear(clear),
             depth: wgpu::LoadOp::Clear(1.0),
@@ -86,7 +89,11 @@ impl Renderer {
         let timestamps = spans.pass(SCENE_SPAN);
         let statistics = spans.statistics();
         let target = view.target;
-        let mut pass = target.begin_pass_with(encoder, "Renderer::scene_pass", ops, timestamps);
+        let depth = &target.depth_view;
+        let label = "Renderer::scene_pass";
+        let mut pass = view
+            .scene
+            .begin_pass(encoder, label, ops, depth, timestamps);
         if let Some(set) = statistics {
             pass.begin_pipeline_statistics_query(set, 0);
         }

@@ -13,7 +13,8 @@ use crate::shading::ShadingModel;
 // Shared by the passes that draw the scene's objects.
 /// Bindings (frame and object uniforms), vertex input, transforms.
 pub const COMMON: &str = "common.wgsl";
-/// `encode_output`: the value written to the 8-bit target (calls `draw_output()`).
+/// `encode_output`: the value written to the 8-bit target (calls `draw_output()`), by the
+/// tone pass.
 const OUTPUT: &str = "output.wgsl";
 /// The light loop and the term views of the lit models.
 const LIGHTING: &str = "lighting.wgsl";
@@ -33,6 +34,9 @@ const AO_BLUR: &str = "ambient_occlusion/blur.wgsl";
 // Radiosity (render/radiosity_view/, render/hemicube/).
 const RADIOSITY: &str = "radiosity.wgsl";
 const HEMICUBE: &str = "hemicube.wgsl";
+// Tone mapping (render/tone/): the operators and the post pass.
+const TONE_OPERATORS: &str = "tone/operators.wgsl";
+const TONE_PASS: &str = "tone/pass.wgsl";
 // The window's compositor (render/composite.rs).
 const COMPOSITE: &str = "composite.wgsl";
 
@@ -62,6 +66,8 @@ pub enum Module {
     Hemicube,
     /// Offscreen images into the window: one, a split, or their difference.
     Composite,
+    /// The frame's last pass: the scene target's radiance exposed, tone mapped and encoded.
+    Tone,
 }
 
 impl Module {
@@ -83,6 +89,7 @@ impl Module {
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
+            Module::Tone,
         ]);
         all
     }
@@ -101,6 +108,7 @@ impl Module {
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
+            Module::Tone => "tone",
         }
     }
 
@@ -108,11 +116,11 @@ impl Module {
     pub fn parts(self) -> Vec<&'static str> {
         match self {
             Module::Scene(PassKind::Lit(model)) => {
-                let mut parts = vec![COMMON, OUTPUT, SHADOW, LIGHTING, AO_APPLY];
+                let mut parts = vec![COMMON, SHADOW, LIGHTING, AO_APPLY];
                 parts.extend(model.spec().wgsl_files());
                 parts
             }
-            Module::Scene(PassKind::Unlit) => vec![COMMON, OUTPUT, UNLIT],
+            Module::Scene(PassKind::Unlit) => vec![COMMON, UNLIT],
             Module::Wireframe => vec![COMMON, WIREFRAME],
             Module::ShadowDepth => vec![COMMON, SHADOW_DEPTH],
             Module::ShadowPreview => vec![SHADOW_PREVIEW],
@@ -120,15 +128,17 @@ impl Module {
             Module::AoPrepass => vec![COMMON, AO_SHARED, AO_PREPASS],
             Module::AoSsao => vec![AO_SHARED, AO_SSAO],
             Module::AoBlur => vec![AO_SHARED, AO_BLUR],
-            Module::Radiosity => vec![COMMON, OUTPUT, RADIOSITY],
+            Module::Radiosity => vec![COMMON, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
+            // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
+            Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
         }
     }
 
-    /// The pass whose draw part ends the module, for the modules whose parts call it
-    /// (`encode_output` calls `draw_output()`): the scene passes their own (generic or
-    /// specialised per pipeline), the radiosity views the unlit pass's generic one.
+    /// The pass whose draw part ends the module, for the modules whose parts call it: the
+    /// scene passes their own (generic or specialised per pipeline), the radiosity views the
+    /// unlit pass's generic one.
     pub fn draw_part(self) -> Option<PassKind> {
         match self {
             Module::Scene(kind) => Some(kind),
@@ -144,6 +154,7 @@ impl Module {
             Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
+            Module::Tone => &["vs_main", "fs_main", "fs_direct"],
             _ => &["vs_main", "fs_main"],
         }
     }
@@ -190,7 +201,6 @@ mod tests {
             Module::Scene(PassKind::Lit(ShadingModel::Gouraud)).parts(),
             vec![
                 COMMON,
-                "output.wgsl",
                 "shadow.wgsl",
                 "lighting.wgsl",
                 "ambient_occlusion.wgsl",
@@ -214,6 +224,9 @@ mod tests {
             .map(|m| Module::Scene(PassKind::Lit(m)))
         );
         assert_eq!(using("composite.wgsl"), vec![Module::Composite]);
+        // The output encoding is the tone pass's alone.
+        assert_eq!(using("output.wgsl"), vec![Module::Tone]);
+        assert_eq!(using("tone/operators.wgsl"), vec![Module::Tone]);
         // Every module that draws the scene's objects is made with common.wgsl.
         let common = using(COMMON);
         for module in [

@@ -1,0 +1,61 @@
+// The tone-mapping pass (src/render/tone/): the last of a frame. Reads the scene target's
+// linear radiance, applies the exposure and the operator (operators.wgsl) and the output
+// encoding (output.wgsl), and writes the view's 8-bit target. A full-screen triangle.
+
+struct ToneUniforms {
+    // A TONE_* id.
+    tone_operator: u32,
+    // 2^EV, computed on the CPU as the reference computes it.
+    exposure: f32,
+    white_point: f32,
+    // An OUTPUT_* id: what encode_output does.
+    output: u32,
+    // The background, a display value: written as is, as the scene pass's clear was before.
+    background: vec3<f32>,
+    _pad: u32,
+}
+
+@group(0) @binding(0) var<uniform> tone: ToneUniforms;
+@group(0) @binding(1) var scene_colour: texture_2d<f32>;
+
+// output.wgsl's encoding reads this; here it is the uniform, not a pipeline constant.
+fn draw_output() -> u32 {
+    return tone.output;
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let corner = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4<f32>(corner * 2.0 - vec2<f32>(1.0), 0.0, 1.0);
+}
+
+// The scene pass clears to alpha 0 and every surface writes alpha 1, so alpha is the share
+// of the pixel's samples something covers (0 or 1 without MSAA; resolved, in between at an
+// edge). The surfaces' mean radiance is rgb / alpha; it is mapped, then mixed with the
+// background by that share.
+fn over_background(at: vec4<f32>, light: bool) -> vec4<f32> {
+    let s = textureLoad(scene_colour, vec2<i32>(at.xy), 0);
+    if s.a <= 0.0 {
+        return vec4<f32>(tone.background, 1.0);
+    }
+    let surface = s.rgb / s.a;
+    var shown = clamp(surface, vec3<f32>(0.0), vec3<f32>(1.0));
+    if light {
+        let mapped = tone_map(tone.tone_operator, surface * tone.exposure, tone.white_point);
+        shown = encode_output(mapped).rgb;
+    }
+    return vec4<f32>(mix(tone.background, shown, min(s.a, 1.0)), 1.0);
+}
+
+// Light: exposure, the operator, the output encoding.
+@fragment
+fn fs_main(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
+    return over_background(at, true);
+}
+
+// What is not light (the normals, shadow and AO term views): as is, clamped, never exposed
+// or encoded.
+@fragment
+fn fs_direct(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
+    return over_background(at, false);
+}

@@ -1,0 +1,223 @@
+//! Tone mapping, the frame's last pass ([`Stage::Post`], span `tone`): the scene pass draws
+//! linear radiance, unclamped, into a [`SceneTarget`] (Rgba16Float where the device can, see
+//! [`SceneFormat`]); this pass reads it and writes the view's 8-bit target: exposure (×2^EV),
+//! the operator (`shaders/tone/operators.wgsl`), then the output encoding (`encode_output`,
+//! display as is or linear to sRGB). The CPU twin is `encode_output(shading::tone::tone_map(…))`.
+//!
+//! The normals, shadow and AO term views are not light: their pixels are written as is
+//! (clamped), with no exposure or encoding, as they were before.
+//!
+//! The scene targets are made in prepare, one per (size, MSAA), and at most [`KEPT`] are kept.
+
+mod pipelines;
+
+pub use pipelines::ToneUniforms;
+use pipelines::{TonePipelines, group_layout};
+
+use crate::render::core::Creator;
+use crate::render::core::scene_target::{SceneFormat, SceneTarget};
+use crate::render::core::stage::Stage;
+use crate::render::core::target::Msaa;
+use crate::render::draw_mode::DrawMode;
+use crate::render::error::RenderError;
+use crate::render::frame::{Feature, FeaturePass, Prepare, View};
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::timing::SpanRecorder;
+use crate::scene::OutputMode;
+
+/// The span the pass is timed under.
+pub const TONE_SPAN: &str = "tone";
+/// Scene targets kept (the view's size and the one before: a window being resized makes a new
+/// one per size, and a float target with MSAA takes 40 bytes a pixel).
+pub const KEPT: usize = 2;
+
+const PASSES: &[FeaturePass] = &[FeaturePass {
+    name: TONE_SPAN,
+    stage: Stage::Post,
+}];
+
+struct Kept {
+    target: SceneTarget,
+    group: wgpu::BindGroup,
+    /// The prepared frame that last asked for it.
+    last_used: u64,
+}
+
+pub(crate) struct ToneMapping {
+    pub format: SceneFormat,
+    group_layout: wgpu::BindGroupLayout,
+    pipeline_layout: wgpu::PipelineLayout,
+    pipelines: TonePipelines,
+    uniforms: wgpu::Buffer,
+    targets: Vec<Kept>,
+    frame: u64,
+    /// The prepared scene's term view is not light (normals, shadow, AO).
+    not_light: bool,
+}
+
+impl ToneMapping {
+    pub fn new(creator: &mut Creator<'_>, format: SceneFormat) -> Self {
+        let group_layout = group_layout(creator);
+        let pipeline_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("ToneMapping::layout"),
+            bind_group_layouts: &[Some(&group_layout)],
+            immediate_size: 0,
+        });
+        let pipelines =
+            TonePipelines::new(creator, &pipeline_layout, &embedded_source(Module::Tone));
+        let uniforms = creator.buffer(&wgpu::BufferDescriptor {
+            label: Some("ToneMapping::uniforms"),
+            size: std::mem::size_of::<ToneUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Self {
+            format,
+            group_layout,
+            pipeline_layout,
+            pipelines,
+            uniforms,
+            targets: Vec::new(),
+            frame: 0,
+            not_light: false,
+        }
+    }
+
+    /// The scene target for views of `size` and `msaa`, if a prepared frame made one.
+    pub fn scene_target(&self, size: [u32; 2], msaa: Msaa) -> Option<&SceneTarget> {
+        self.find(size, msaa).map(|k| &k.target)
+    }
+
+    fn find(&self, size: [u32; 2], msaa: Msaa) -> Option<&Kept> {
+        self.targets
+            .iter()
+            .find(|k| k.target.size == size && k.target.msaa == msaa)
+    }
+
+    /// Makes the scene target of the plan's size (dropping the least recently used beyond
+    /// [`KEPT`]).
+    fn ensure_target(
+        &mut self,
+        creator: &mut Creator<'_>,
+        size: [u32; 2],
+        msaa: Msaa,
+    ) -> Result<(), RenderError> {
+        let frame = self.frame;
+        if let Some(kept) = self
+            .targets
+            .iter_mut()
+            .find(|k| k.target.size == size && k.target.msaa == msaa)
+        {
+            kept.last_used = frame;
+            return Ok(());
+        }
+        let target = SceneTarget::new(creator.device, size, msaa, self.format)?;
+        creator.counts.textures += target.texture_count();
+        let group = creator.bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ToneMapping::group"),
+            layout: &self.group_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: self.uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&target.resolved_view),
+                },
+            ],
+        });
+        if self.targets.len() >= KEPT
+            && let Some(oldest) = (0..self.targets.len()).min_by_key(|&i| self.targets[i].last_used)
+        {
+            self.targets.swap_remove(oldest);
+        }
+        self.targets.push(Kept {
+            target,
+            group,
+            last_used: frame,
+        });
+        Ok(())
+    }
+
+    /// Whether `mode`'s pixels are light (exposed, mapped, encoded) rather than a normal or a
+    /// factor written as is.
+    fn is_light(&self, mode: DrawMode) -> bool {
+        !(self.not_light && mode.lit_model().is_some())
+    }
+}
+
+impl Feature for ToneMapping {
+    fn name(&self) -> &'static str {
+        "tone mapping"
+    }
+
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &[Module::Tone]
+    }
+
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        self.frame += 1;
+        let scene = frame.scene;
+        let uniforms = ToneUniforms::of(scene);
+        frame
+            .queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        self.not_light = scene.settings.term.encoding(OutputMode::Linear) != OutputMode::Linear;
+        let size = frame.plan.size;
+        if size.contains(&0) {
+            return Ok(());
+        }
+        self.ensure_target(&mut frame.creator, size, frame.plan.msaa)
+    }
+
+    fn record_post(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) {
+        let Some(kept) = self.find(view.size(), view.target.msaa) else {
+            return;
+        };
+        let pipeline = if self.is_light(view.mode) {
+            &self.pipelines.light
+        } else {
+            &self.pipelines.direct
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("ToneMapping::pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view.target.color_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    // Every pixel is written.
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: spans.pass(TONE_SPAN),
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, &kept.group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.pipelines = TonePipelines::new(creator, &self.pipeline_layout, source);
+        Ok(())
+    }
+}

@@ -1,0 +1,126 @@
+//! The tone pass's uniforms, bind-group layout and its two pipelines (light, and what is not
+//! light), from `shaders/tone/pass.wgsl`.
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::{texture_entry, uniform_entry};
+use crate::render::core::target::COLOR_FORMAT;
+use crate::render::shaders::ShaderSource;
+use crate::scene::Scene;
+
+/// `ToneUniforms` in shaders/tone/pass.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct ToneUniforms {
+    /// The operator's id ([`crate::scene::ToneOperator::id`]).
+    pub tone_operator: u32,
+    /// 2^EV, as `shading::tone::tone_map` scales.
+    pub exposure: f32,
+    pub white_point: f32,
+    /// The output mode's id (`OUTPUT_*`).
+    pub output: u32,
+    /// A display value, written as is where no surface is.
+    pub background: [f32; 3],
+    pub _pad: u32,
+}
+
+impl ToneUniforms {
+    pub fn of(scene: &Scene) -> Self {
+        let tone = &scene.settings.tone;
+        Self {
+            tone_operator: tone.operator.id(),
+            exposure: tone.exposure_ev.exp2(),
+            white_point: tone.white_point,
+            output: scene.settings.output.id(),
+            background: scene.settings.background.to_array(),
+            _pad: 0,
+        }
+    }
+}
+
+/// The group's layout: the uniforms and the scene target (read with `textureLoad`).
+pub fn group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
+    creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("ToneMapping::group_layout"),
+        entries: &[
+            uniform_entry(0, wgpu::ShaderStages::FRAGMENT, false),
+            texture_entry(1, wgpu::ShaderStages::FRAGMENT, false),
+        ],
+    })
+}
+
+pub struct TonePipelines {
+    /// Exposure, operator, encoding.
+    pub light: wgpu::RenderPipeline,
+    /// Clamped and written as is.
+    pub direct: wgpu::RenderPipeline,
+}
+
+impl TonePipelines {
+    pub fn new(
+        creator: &mut Creator<'_>,
+        layout: &wgpu::PipelineLayout,
+        source: &ShaderSource,
+    ) -> Self {
+        let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("ToneMapping::shader"),
+            source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
+        });
+        let mut build = |entry: &str| {
+            let label = format!("ToneMapping::{entry}");
+            creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(&label),
+                layout: Some(layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        Self {
+            light: build("fs_main"),
+            direct: build("fs_direct"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::layout_check::{assert_same_layout, rust_layout as layout};
+    use crate::render::shaders::{Module, embedded_source};
+
+    #[test]
+    fn the_uniforms_match_the_shader() {
+        let source = embedded_source(Module::Tone).source;
+        let rust = layout!(ToneUniforms; tone_operator, exposure, white_point, output, background);
+        assert_same_layout(&source, "ToneUniforms", rust);
+    }
+
+    #[test]
+    fn one_stop_doubles_the_scale() {
+        let mut scene = Scene::default();
+        scene.settings.tone.exposure_ev = 1.0;
+        assert_eq!(ToneUniforms::of(&scene).exposure, 2.0);
+        scene.settings.tone.exposure_ev = -2.0;
+        assert_eq!(ToneUniforms::of(&scene).exposure, 0.25);
+    }
+}
