@@ -22,7 +22,8 @@ struct Light {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // x, y, z: constant, linear, quadratic attenuation (point, spot); w: 0.
+    // x, y, z: constant, linear, quadratic attenuation (point, spot); w: the intensity, which
+    // scales the incidence factor of every kind.
     attenuation: vec4<f32>,
     kind: u32,
     // Spot: cosines of the inner and outer cone half-angles, and the fall-off exponent.

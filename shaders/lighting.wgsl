@@ -84,7 +84,7 @@ struct Incidence {
 // `incidence` in src/shading/lighting.rs.
 fn incidence(i: u32, kind: u32, p: vec3<f32>) -> Incidence {
     if kind == LIGHT_DIRECTIONAL {
-        return Incidence(-frame.lights[i].direction.xyz, 1.0);
+        return Incidence(-frame.lights[i].direction.xyz, frame.lights[i].attenuation.w);
     }
     let to_light = frame.lights[i].position.xyz - p;
     // One inverse square root gives both the distance and the unit vector.
@@ -93,7 +93,8 @@ fn incidence(i: u32, kind: u32, p: vec3<f32>) -> Incidence {
     let d = d2 * inv_d;
     let l = to_light * inv_d;
     let a = frame.lights[i].attenuation.xyz;
-    var factor = 1.0 / (a.x + a.y * d + a.z * d2);
+    // attenuation.w: the light's intensity.
+    var factor = frame.lights[i].attenuation.w / (a.x + a.y * d + a.z * d2);
     if kind == LIGHT_SPOT {
         let cone = dot(-l, frame.lights[i].direction.xyz);
         factor *= spot_cone(cone, frame.lights[i].cos_inner, frame.lights[i].cos_outer, frame.lights[i].falloff);

@@ -17,7 +17,8 @@ pub struct LightUniform {
     pub ambient: Vec4,
     pub diffuse: Vec4,
     pub specular: Vec4,
-    /// x, y, z: constant, linear, quadratic attenuation; w: 0.
+    /// x, y, z: constant, linear, quadratic attenuation; w: the light's intensity (the shader
+    /// scales the incidence factor by it).
     pub attenuation: Vec4,
     /// `LIGHT_*` in the WGSL prelude: [`LightKind::id`](crate::scene::LightKind::id).
     pub kind: u32,
@@ -36,7 +37,7 @@ impl From<&Light> for LightUniform {
             ambient: light.ambient.extend(0.0),
             diffuse: light.diffuse.extend(0.0),
             specular: light.specular.extend(0.0),
-            attenuation: Vec3::from_array(light.attenuation.to_array()).extend(0.0),
+            attenuation: Vec3::from_array(light.attenuation.to_array()).extend(light.intensity),
             kind: light.kind.id(),
             cos_inner,
             cos_outer,
@@ -213,7 +214,8 @@ mod tests {
         // Normalised: (0, −2, 0) → (0, −1, 0); cos 60° = 0.5, cos 90° = 0.
         assert_eq!(spot.direction, Vec4::new(0.0, -1.0, 0.0, 0.0));
         assert!((spot.cos_inner - 0.5).abs() < 1e-6 && spot.cos_outer.abs() < 1e-6);
-        assert_eq!(spot.attenuation, Vec4::new(0.5, 0.25, 0.125, 0.0));
+        // w: the intensity (1 by default).
+        assert_eq!(spot.attenuation, Vec4::new(0.5, 0.25, 0.125, 1.0));
         assert_eq!(spot.falloff, 3.0);
     }
 

@@ -170,6 +170,18 @@ fn check_light(light: &Light) -> Result<(), (String, String)> {
             ),
         ));
     }
+    let range = &crate::scene::INTENSITY_RANGE;
+    if !(light.intensity.is_finite() && range.contains(&light.intensity)) {
+        return Err((
+            "intensity".into(),
+            format!(
+                "is {}, expected a multiplier in {}..={} (1 is the colours as they are)",
+                light.intensity,
+                range.start(),
+                range.end()
+            ),
+        ));
+    }
     let a = &light.attenuation;
     for (field, k) in [
         ("constant", a.constant),

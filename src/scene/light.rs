@@ -138,6 +138,11 @@ pub struct Light {
     pub ambient: Vec3,
     pub diffuse: Vec3,
     pub specular: Vec3,
+    /// Scales all three colours (≥ 0; above 1 is a light brighter than white, kept in the
+    /// scene's linear radiance for exposure and the tone curve). 1 when a file leaves it out,
+    /// and a file is written without it while it is 1.
+    #[serde(skip_serializing_if = "is_one")]
+    pub intensity: f32,
     /// Point and spot lights.
     pub attenuation: Attenuation,
     /// Spot: half-angle in degrees (0..=90) of the cone at full intensity.
@@ -163,6 +168,7 @@ impl Default for Light {
             ambient: Vec3::splat(1.0),
             diffuse: Vec3::splat(1.0),
             specular: Vec3::splat(1.0),
+            intensity: 1.0,
             attenuation: Attenuation::default(),
             inner_cone: 20.0,
             outer_cone: 30.0,
@@ -170,6 +176,13 @@ impl Default for Light {
             casts_shadows: true,
         }
     }
+}
+
+/// Light intensities a file or the panel may hold.
+pub const INTENSITY_RANGE: std::ops::RangeInclusive<f32> = 0.0..=10_000.0;
+
+fn is_one(x: &f32) -> bool {
+    *x == 1.0
 }
 
 impl Light {

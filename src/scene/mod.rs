@@ -28,7 +28,7 @@ pub use ambient_occlusion::{AO_BLUR, AO_SAMPLES, AoResolution, AoSettings, AoTar
 pub use budget::{BYTES_PER_VERTEX, MAX_SCENE_TRIANGLES, MAX_SCENE_VERTICES};
 pub use camera::Camera;
 pub use file::{SceneFileError, load_scene_file, parse_scene, read_scene_file, scene_from_bytes};
-pub use light::{Attenuation, Light, LightKind, MAX_LIGHTS};
+pub use light::{Attenuation, INTENSITY_RANGE, Light, LightKind, MAX_LIGHTS};
 pub use light_view::{
     Bounds, CUBE_FACES, LIGHT_NEAR, LightView, MAX_SHADOW_LAYERS, MAX_SPOT_FOV, Projection,
     cube_face, layer_count, light_views,

@@ -205,19 +205,20 @@ pub fn specular_power(cos: f32, exponent: f32) -> f32 {
 /// Where light `light` comes from at `point` and how much of it arrives: the unit vector L
 /// towards the light and the factor that scales all three of its terms.
 ///
-/// - point: `L = normalize(position − p)`, factor `1 / (kc + kl·d + kq·d²)`, d = |position − p|;
-/// - directional: `L = −normalize(direction)`, factor 1;
+/// - point: `L = normalize(position − p)`, factor `I / (kc + kl·d + kq·d²)`, d = |position − p|,
+///   I the light's intensity;
+/// - directional: `L = −normalize(direction)`, factor I;
 /// - spot: as point, times `clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)^falloff`
 ///   with `cos θ = dot(−L, normalize(direction))`.
 ///
 /// `incidence` in `shaders/common.wgsl` is the same function.
 pub fn incidence(light: &Light, point: Vec3) -> (Vec3, f32) {
     if light.kind == LightKind::Directional {
-        return (-light.unit_direction(), 1.0);
+        return (-light.unit_direction(), light.intensity);
     }
     let to_light = light.position - point;
     let l = to_light.normalize_or_zero();
-    let mut factor = light.attenuation.factor(to_light.length());
+    let mut factor = light.intensity * light.attenuation.factor(to_light.length());
     if light.kind == LightKind::Spot {
         factor *= light.spot_factor((-l).dot(light.unit_direction()));
     }
@@ -233,7 +234,8 @@ pub struct LightContribution {
     /// Unit vector towards the light.
     pub l: Vec3,
     pub n_dot_l: f32,
-    /// The [`incidence`] factor f (attenuation and spot cone) that scales all three terms.
+    /// The [`incidence`] factor f (intensity, attenuation and spot cone) that scales all three
+    /// terms.
     pub factor: f32,
     /// Its visibility V ([`ShadingContext::visibility`]): it scales diffuse and specular only.
     pub visibility: f32,

@@ -28,7 +28,7 @@ pub use lighting::{
     sum_terms,
 };
 pub use model::{ModelSpec, UnknownModel, valid_names};
-pub use output::{encode_output, linear_to_srgb};
+pub use output::{encode_output, linear_to_srgb, shown_value};
 pub use parameter::Parameter;
 pub use term::TermView;
 // The model's identity is scene data (the choice a scene file makes); its meaning is the table.

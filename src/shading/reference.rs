@@ -8,8 +8,9 @@ use std::sync::mpsc;
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
 use image::{Rgba, RgbaImage};
 
+use super::output::shown_value;
 use super::trace::{Bvh, BvhBuild, BvhTriangle, TraceOptions, Tracer};
-use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle, encode_output};
+use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle};
 use crate::platform::runner::Budget;
 use crate::scene::{Material, Ray, Scene};
 
@@ -253,7 +254,7 @@ impl<'a> ReferenceRenderer<'a> {
         let ctx = self.context_for(object, occlusion);
         let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
         Some(PixelReference {
-            colour: encode_output(colour, ctx.term.encoding(self.scene.settings.output)),
+            colour: shown_value(colour, ctx.term, &self.scene.settings),
             object,
             triangle,
             bary,

@@ -324,7 +324,9 @@ fn entry_points_live_only_in_the_evaluation_parts() {
         let allowed = path
             .parent()
             .is_some_and(|p| p.ends_with("evaluation") || p.ends_with("ambient_occlusion"))
-            || name.is_some_and(|n| own_passes.contains(&n.as_str()));
+            || name.is_some_and(|n| own_passes.contains(&n.as_str()))
+            // The tone-mapping post pass (its operators, beside it, have none).
+            || path.ends_with("tone/pass.wgsl");
         if !allowed {
             for stage in ["@vertex", "@fragment"] {
                 assert!(

@@ -149,7 +149,7 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
     });
     ui.label(format!(
         "{} evaluates {}. Each light adds ambient + diffuse + specular, each the product of \
-         its factors: f (attenuation, spot cone), V (shadow visibility, 0..1) and, with \
+         its factors: f (intensity, attenuation, spot cone), V (shadow visibility, 0..1) and, with \
          ambient occlusion on, AO. L is the unit vector to the light, R = reflect(−L, N), \
          H = normalize(L + V).",
         i.model.label(),

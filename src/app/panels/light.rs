@@ -65,13 +65,14 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
             }
         }
     });
+    intensity(ui, light);
     light_colour(
         ui,
         "ambient La",
         &mut light.ambient,
         output,
         "La: light that reaches every surface, whatever its direction. ambient = factor × Ka × La \
-         (factor: attenuation × spot cone, 1 for a directional light).",
+         (factor: intensity × attenuation × spot cone; intensity alone for a directional light).",
     );
     light_colour(
         ui,
@@ -123,6 +124,29 @@ fn contents(ui: &mut Ui, state: &mut AppState) {
     });
 }
 
+const INTENSITY_TIP: &str = "I: scales the light's ambient, diffuse and specular colours \
+alike (it is a factor of f). Above 1 is normal: the scene keeps linear radiance above 1, and the \
+Tone section's exposure and operator decide how it is shown (clip, today's look, clips it).";
+
+/// The light's intensity I: a multiplier of all three colours, kept above 1.
+fn intensity(ui: &mut Ui, light: &mut Light) {
+    ui.horizontal(|ui| {
+        let field = ui
+            .add(
+                egui::DragValue::new(&mut light.intensity)
+                    .range(crate::scene::INTENSITY_RANGE)
+                    // A file's value outside the range is shown and kept; the check refuses it.
+                    .clamp_existing_to_range(false)
+                    .speed(0.01)
+                    .max_decimals(3)
+                    .prefix("× "),
+            )
+            .on_hover_text(INTENSITY_TIP);
+        crate::app::widgets::name_for_screen_readers(ui, &field, "light intensity");
+        ui.label("intensity I").on_hover_text(INTENSITY_TIP);
+    });
+}
+
 const CASTS_TIP: &str = "With shadows on (the Shadows section), objects between this light and a \
 surface block its diffuse and specular light there; its ambient light still arrives. Off: this \
 light renders no shadow map and reaches everything that faces it.";
@@ -131,15 +155,15 @@ fn kind_tip(kind: LightKind) -> &'static str {
     match kind {
         LightKind::Point => {
             "Point light: shines every way from its position. L = normalize(position − p); \
-             factor = attenuation."
+             factor = intensity × attenuation."
         }
         LightKind::Directional => {
             "Directional light: infinitely far away, like the sun. L = −direction everywhere; \
-             factor = 1 (no attenuation)."
+             factor = intensity (no attenuation)."
         }
         LightKind::Spot => {
             "Spot light: a point light limited to a cone around its direction. factor = \
-             attenuation × spot cone."
+             intensity × attenuation × spot cone."
         }
     }
 }

@@ -52,7 +52,7 @@ pub fn light_ui(ui: &mut Ui, report: &PixelReport, share: &LightShare) {
                         share.n_dot_l, share.r_dot_v, share.n_dot_h
                     ),
                 );
-                row("f", format!("{f:.4} (attenuation × spot cone)"));
+                row("f", format!("{f:.4} (intensity × attenuation × spot cone)"));
                 row("V", visibility_text(report, share));
                 if let Some(ao) = ao_text(share) {
                     row("AO", ao);
