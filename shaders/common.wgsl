@@ -49,6 +49,12 @@ struct Frame {
     term: u32,
     // settings.radiosity.exposure: the radiosity views (radiosity.wgsl) multiply B by it.
     radiosity_exposure: f32,
+    // The most a per-vertex model's vertex colour may be (per_vertex.wgsl): white at the
+    // exposure, 2^-EV, for light; 1 for the normals, shadow and AO views.
+    vertex_white: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct Object {

@@ -16,7 +16,11 @@ struct ToneUniforms {
 }
 
 @group(0) @binding(0) var<uniform> tone: ToneUniforms;
+// The scene target: one sample a pixel (no MSAA, or resolved) …
 @group(0) @binding(1) var scene_colour: texture_2d<f32>;
+// … or its MSAA samples, each mapped and encoded, then averaged: the average the 8-bit
+// target's resolve took of the encoded samples before (the `_samples` entry points).
+@group(0) @binding(2) var scene_samples: texture_multisampled_2d<f32>;
 
 // output.wgsl's encoding reads this; here it is the uniform, not a pipeline constant.
 fn draw_output() -> u32 {
@@ -30,32 +34,54 @@ fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
 }
 
 // The scene pass clears to alpha 0 and every surface writes alpha 1, so alpha is the share
-// of the pixel's samples something covers (0 or 1 without MSAA; resolved, in between at an
-// edge). The surfaces' mean radiance is rgb / alpha; it is mapped, then mixed with the
-// background by that share.
-fn over_background(at: vec4<f32>, light: bool) -> vec4<f32> {
-    let s = textureLoad(scene_colour, vec2<i32>(at.xy), 0);
+// of the sample something covers (0 or 1 per sample; resolved, in between at an edge). The
+// surfaces' mean radiance is rgb / alpha; it is mapped, then mixed with the background by
+// that share.
+fn shown(s: vec4<f32>, light: bool) -> vec3<f32> {
     if s.a <= 0.0 {
-        return vec4<f32>(tone.background, 1.0);
+        return tone.background;
     }
     let surface = s.rgb / s.a;
-    var shown = clamp(surface, vec3<f32>(0.0), vec3<f32>(1.0));
+    var c = clamp(surface, vec3<f32>(0.0), vec3<f32>(1.0));
     if light {
         let mapped = tone_map(tone.tone_operator, surface * tone.exposure, tone.white_point);
-        shown = encode_output(mapped).rgb;
+        c = encode_output(mapped).rgb;
     }
-    return vec4<f32>(mix(tone.background, shown, min(s.a, 1.0)), 1.0);
+    return mix(tone.background, c, min(s.a, 1.0));
+}
+
+fn one_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
+    return vec4<f32>(shown(textureLoad(scene_colour, vec2<i32>(at.xy), 0), light), 1.0);
+}
+
+fn each_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
+    let n = textureNumSamples(scene_samples);
+    var sum = vec3<f32>(0.0);
+    for (var i = 0u; i < n; i += 1u) {
+        sum += shown(textureLoad(scene_samples, vec2<i32>(at.xy), i32(i)), light);
+    }
+    return vec4<f32>(sum / f32(n), 1.0);
 }
 
 // Light: exposure, the operator, the output encoding.
 @fragment
 fn fs_main(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
-    return over_background(at, true);
+    return one_sample(at, true);
 }
 
 // What is not light (the normals, shadow and AO term views): as is, clamped, never exposed
 // or encoded.
 @fragment
 fn fs_direct(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
-    return over_background(at, false);
+    return one_sample(at, false);
+}
+
+@fragment
+fn fs_main_samples(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
+    return each_sample(at, true);
+}
+
+@fragment
+fn fs_direct_samples(@builtin(position) at: vec4<f32>) -> @location(0) vec4<f32> {
+    return each_sample(at, false);
 }

@@ -41,7 +41,7 @@ impl Warmup {
             .into_iter()
             .filter_map(|msaa| {
                 let view = RenderTarget::new(device, SIDE, SIDE, msaa).ok()?;
-                let scene = SceneTarget::new(device, [SIDE, SIDE], msaa, format).ok()?;
+                let scene = SceneTarget::new(device, [SIDE, SIDE], msaa, format, false).ok()?;
                 Some((view, scene))
             })
             .collect();

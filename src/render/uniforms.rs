@@ -4,7 +4,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::scene::{Light, MAX_LIGHTS, Material, Scene, Transform};
+use crate::scene::{Light, MAX_LIGHTS, Material, OutputMode, Scene, Transform};
 
 /// One enabled light; `Light` in common.wgsl. 112 bytes: six vec4s and four scalars.
 #[repr(C)]
@@ -67,6 +67,12 @@ pub struct FrameUniforms {
     pub term: u32,
     /// `settings.radiosity.exposure`: what the radiosity views multiply B by.
     pub radiosity_exposure: f32,
+    /// The most a per-vertex model's vertex colour may be: the radiance that shows as white at
+    /// the tone exposure (2^-EV) for light, 1 for the normals, shadow and AO views.
+    pub vertex_white: f32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+    pub _pad2: u32,
 }
 
 impl FrameUniforms {
@@ -90,6 +96,15 @@ impl FrameUniforms {
             toon_bands: scene.settings.toon_bands(),
             term: scene.settings.term.id(),
             radiosity_exposure: scene.settings.radiosity.exposure,
+            vertex_white: if scene.settings.term.encoding(OutputMode::Linear) == OutputMode::Linear
+            {
+                (-scene.settings.tone.exposure_ev).exp2()
+            } else {
+                1.0
+            },
+            _pad0: 0,
+            _pad1: 0,
+            _pad2: 0,
         }
     }
 }
@@ -142,7 +157,8 @@ const _: () = assert!(std::mem::size_of::<LightUniform>() == 112);
 const _: () = assert!(std::mem::offset_of!(LightUniform, attenuation) == 80);
 const _: () = assert!(std::mem::offset_of!(LightUniform, kind) == 96);
 const _: () = assert!(std::mem::offset_of!(LightUniform, falloff) == 108);
-const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16);
+const _: () =
+    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16 + 16);
 const _: () =
     assert!(std::mem::offset_of!(FrameUniforms, roughness) == 64 + 16 + 112 * MAX_LIGHTS + 16);
 const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
@@ -169,7 +185,7 @@ mod tests {
                 "Frame",
                 layout!(FrameUniforms; view_proj, camera_position, lights, light_count,
                     output_mode, blinn_factor, energy_normalised, roughness, toon_bands, term,
-                    radiosity_exposure),
+                    radiosity_exposure, vertex_white),
             ),
             (
                 "Object",

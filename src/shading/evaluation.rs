@@ -115,7 +115,7 @@ pub fn evaluate(
             .term
             .pick_occluded(&terms, normal, shadow, ambient_occlusion);
         if clamp {
-            output = output.clamp(Vec3::ZERO, Vec3::ONE);
+            output = output.clamp(Vec3::ZERO, Vec3::splat(ctx.vertex_white));
         }
         Site {
             point,

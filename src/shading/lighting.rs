@@ -4,7 +4,7 @@ use glam::Vec3;
 
 use super::diffuse::DiffuseSpec;
 use super::lobes::{LobeInput, LobeSpec};
-use crate::scene::{AoTarget, Light, LightKind, Material, RenderSettings, TermView};
+use crate::scene::{AoTarget, Light, LightKind, Material, OutputMode, RenderSettings, TermView};
 
 /// Where shadows and ambient occlusion come from: the traced reference
 /// ([`super::trace::Tracer`]), or anything else that can answer for a surface point (a shadow
@@ -60,6 +60,10 @@ pub struct ShadingContext<'a> {
     pub ao_intensity: f32,
     /// What AO darkens: the ambient term, or all three.
     pub ao_applies_to: AoTarget,
+    /// The most a per-vertex model's vertex colour may be: fixed-function OpenGL's clamp to
+    /// 1, on the display's scale — the radiance that shows as white at the tone exposure,
+    /// 2^-EV — for light; 1 for the normals, shadow and AO views.
+    pub vertex_white: f32,
 }
 
 impl Default for ShadingContext<'_> {
@@ -84,6 +88,11 @@ impl<'a> ShadingContext<'a> {
             receives_shadows: true,
             ao_intensity: settings.ambient_occlusion.intensity,
             ao_applies_to: settings.ambient_occlusion.applies_to,
+            vertex_white: if settings.term.encoding(OutputMode::Linear) == OutputMode::Linear {
+                1.0 / settings.tone.exposure_ev.exp2()
+            } else {
+                1.0
+            },
         }
     }
 

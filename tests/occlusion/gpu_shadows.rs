@@ -428,9 +428,9 @@ fn shadow_passes_are_timed_with_the_scene_pass() {
     let measured = common::measuring::measure(&mut renderer, &scene, mode, &target);
     let shadow = measured.span("shadow").expect("a shadow span");
     assert_eq!(shadow.passes, 7, "six faces and one spot map");
-    // Recorded before the scene pass, which reads the maps.
+    // Recorded before the scene pass, which reads the maps; the tone pass ends the frame.
     let names: Vec<&str> = measured.spans.iter().map(|s| s.name).collect();
-    assert_eq!(names, ["shadow", "scene"]);
+    assert_eq!(names, ["shadow", "scene", "tone"]);
     let timestamps = renderer.measurement_support().timestamps;
     match (Some(shadow.time.ms()), timestamps) {
         (Some(Some(ms)), true) => assert!(ms.is_finite() && ms >= 0.0, "{ms} ms"),

@@ -323,12 +323,17 @@ fn the_indirect_pass_is_timed_as_a_span_of_its_own() {
             .collect::<Vec<_>>()
     };
     let lit = spans_of(&mut renderer, DrawMode::Lit(ShadingModel::Lambert));
-    assert_eq!(lit, vec![("scene", 1)], "a lit view has no indirect pass");
+    // The tone pass ends every frame, after the indirect light it maps too.
+    assert_eq!(
+        lit,
+        vec![("scene", 1), ("tone", 1)],
+        "a lit view has no indirect pass"
+    );
     let both = spans_of(
         &mut renderer,
         DrawMode::LitPlusIndirect(ShadingModel::Lambert),
     );
-    assert_eq!(both, vec![("scene", 1), ("indirect", 1)]);
+    assert_eq!(both, vec![("scene", 1), ("indirect", 1), ("tone", 1)]);
 }
 
 #[test]

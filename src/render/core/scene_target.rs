@@ -60,12 +60,20 @@ impl SceneFormat {
     }
 }
 
-/// The scene pass's colour: with MSAA a multisampled texture resolved into `resolved`, which
-/// the tone pass reads; without, `resolved` alone.
+/// The scene pass's colour. Without MSAA one texture. With MSAA a multisampled one, which the
+/// tone pass reads sample by sample (`per_sample`: each sample mapped and encoded, then
+/// averaged, as the 8-bit target's resolve averaged the encoded samples before), or, where a
+/// multisampled texture cannot be bound (GL), resolved into a second one that it reads.
 pub struct SceneTarget {
-    pub resolved: wgpu::Texture,
-    pub resolved_view: wgpu::TextureView,
-    pub msaa_view: Option<wgpu::TextureView>,
+    /// What the scene pass draws into.
+    pub colour_view: wgpu::TextureView,
+    /// Where that resolves, with MSAA read through a resolve.
+    pub resolve_view: Option<wgpu::TextureView>,
+    /// What the tone pass reads: the multisampled view, the resolved one, or the only one.
+    pub read_view: wgpu::TextureView,
+    /// Whether `read_view` is multisampled.
+    pub read_samples: bool,
+    textures: u64,
     pub size: [u32; 2],
     pub msaa: Msaa,
 }
@@ -76,6 +84,7 @@ impl SceneTarget {
         size: [u32; 2],
         msaa: Msaa,
         format: SceneFormat,
+        per_sample: bool,
     ) -> Result<Self, RenderError> {
         let extent = wgpu::Extent3d {
             width: size[0],
@@ -95,20 +104,13 @@ impl SceneTarget {
             })
         };
         let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let resolved = texture(
-            "SceneTarget::resolved",
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
+        let drawn_and_read =
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
         let samples = msaa.sample_count();
-        let msaa_view = (samples > 1).then(|| {
-            texture(
-                "SceneTarget::msaa",
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            )
-            .create_view(&Default::default())
-        });
+        let view = |t: wgpu::Texture| t.create_view(&Default::default());
+        let colour = view(texture("SceneTarget::colour", samples, drawn_and_read));
+        let resolve_view = (samples > 1 && !per_sample)
+            .then(|| view(texture("SceneTarget::resolved", 1, drawn_and_read)));
         if let Some(error) = crate::platform::gpu::scope_error(scope) {
             return Err(RenderError::OutOfMemory {
                 what: format!("making a {}×{} scene target", size[0], size[1]),
@@ -116,22 +118,24 @@ impl SceneTarget {
             });
         }
         Ok(Self {
-            resolved_view: resolved.create_view(&Default::default()),
-            resolved,
-            msaa_view,
+            read_view: resolve_view.clone().unwrap_or_else(|| colour.clone()),
+            read_samples: samples > 1 && resolve_view.is_none(),
+            textures: 1 + u64::from(resolve_view.is_some()),
+            colour_view: colour,
+            resolve_view,
             size,
             msaa,
         })
     }
 
-    /// Its textures: the resolved one and, with MSAA, the multisampled one.
+    /// Its textures: the one drawn into and, where it resolves, the resolved one.
     pub fn texture_count(&self) -> u64 {
-        1 + u64::from(self.msaa_view.is_some())
+        self.textures
     }
 
-    /// A pass drawing into this colour (resolved, with MSAA) and `depth` (the view target's,
-    /// of the same size and samples), loaded and stored as `ops` says (`ops.srgb` is moot:
-    /// this target is linear).
+    /// A pass drawing into this colour (resolved, where it resolves) and `depth` (the view
+    /// target's, of the same size and samples), loaded and stored as `ops` says (`ops.srgb`
+    /// is moot: this target is linear).
     pub fn begin_pass<'e>(
         &'e self,
         encoder: &'e mut wgpu::CommandEncoder,
@@ -140,16 +144,12 @@ impl SceneTarget {
         depth: &'e wgpu::TextureView,
         timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'e>>,
     ) -> wgpu::RenderPass<'e> {
-        let (view, resolve_target) = match &self.msaa_view {
-            Some(msaa) => (msaa, Some(&self.resolved_view)),
-            None => (&self.resolved_view, None),
-        };
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(label),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
+                view: &self.colour_view,
                 depth_slice: None,
-                resolve_target,
+                resolve_target: self.resolve_view.as_ref(),
                 ops: wgpu::Operations {
                     load: ops.colour,
                     store: wgpu::StoreOp::Store,

@@ -42,6 +42,11 @@ enum Of {
         view: ViewPlan,
         per_pixel: u64,
     },
+    /// The scene pass's float colour (render/tone/), one for every view of the size.
+    SceneTarget {
+        view: ViewPlan,
+        per_pixel: u64,
+    },
     ShadowMaps {
         points: u64,
         others: u64,
@@ -67,6 +72,7 @@ impl GpuMemoryEstimate {
     pub fn of(scene: &Scene, view: ViewPlan) -> Self {
         let mut parts = Vec::with_capacity(5);
         parts.push(targets(view));
+        parts.push(scene_target(view));
         parts.extend(shadow_maps(scene));
         parts.extend(ssao(scene, view.size));
         parts.extend(hemicube(scene));
@@ -117,6 +123,19 @@ impl Part {
                     },
                 )
             }
+            Of::SceneTarget { view, per_pixel } => (
+                format!(
+                    "the scene target of {}×{} (half-float RGBA{}, {per_pixel} bytes per pixel)",
+                    view.size[0],
+                    view.size[1],
+                    if view.msaa == Msaa::Off {
+                        ""
+                    } else {
+                        " with 4× MSAA"
+                    },
+                ),
+                "lower the size or leave MSAA off",
+            ),
             Of::ShadowMaps {
                 points,
                 others,
@@ -191,6 +210,17 @@ fn targets(view: ViewPlan) -> Part {
     Part {
         bytes: u64::from(view.targets) * pixels(view.size) * per_pixel,
         of: Of::Targets { view, per_pixel },
+    }
+}
+
+/// The scene target: 8 bytes (Rgba16Float; the 8-bit fallback takes less) resolved, and with
+/// MSAA 8 per sample multisampled. The views of one size share it.
+fn scene_target(view: ViewPlan) -> Part {
+    let samples = u64::from(view.msaa.sample_count());
+    let per_pixel = 8 + if samples > 1 { 8 * samples } else { 0 };
+    Part {
+        bytes: pixels(view.size) * per_pixel,
+        of: Of::SceneTarget { view, per_pixel },
     }
 }
 
@@ -375,6 +405,8 @@ mod tests {
         let estimate = GpuMemoryEstimate::of(&Scene::default(), view);
         // Resolved colour 4 + depth 4×4 + multisampled colour 4×4 bytes per pixel.
         assert_eq!(estimate.needs()[0].bytes, 11585 * 11585 * 36);
+        // The scene target: resolved half-float 8 + multisampled 8×4 bytes per pixel.
+        assert_eq!(estimate.needs()[1].bytes, 11585 * 11585 * 40);
         let refusal = GpuMemoryBudget::chosen(GIB)
             .check(&estimate.needs())
             .expect_err("4.5 GiB");
@@ -386,10 +418,14 @@ mod tests {
     fn effects_that_are_off_take_nothing() {
         let scene = Scene::default();
         let estimate = GpuMemoryEstimate::of(&scene, VIEW);
-        // The target and the pearl cube's mesh: 24 vertices of 36 bytes, 12 triangles of
-        // three 4-byte indices and three 36-byte per-face vertices.
-        assert_eq!(estimate.needs().len(), 2, "{estimate:?}");
-        assert_eq!(estimate.total(), 800 * 600 * 8 + 24 * 36 + 12 * 3 * 40);
+        // The target, the scene target (8 bytes a pixel) and the pearl cube's mesh: 24
+        // vertices of 36 bytes, 12 triangles of three 4-byte indices and three 36-byte
+        // per-face vertices.
+        assert_eq!(estimate.needs().len(), 3, "{estimate:?}");
+        assert_eq!(
+            estimate.total(),
+            800 * 600 * (8 + 8) + 24 * 36 + 12 * 3 * 40
+        );
     }
 
     #[test]

@@ -154,7 +154,13 @@ impl Module {
             Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
-            Module::Tone => &["vs_main", "fs_main", "fs_direct"],
+            Module::Tone => &[
+                "vs_main",
+                "fs_main",
+                "fs_direct",
+                "fs_main_samples",
+                "fs_direct_samples",
+            ],
             _ => &["vs_main", "fs_main"],
         }
     }

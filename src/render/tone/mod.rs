@@ -7,12 +7,17 @@
 //! The normals, shadow and AO term views are not light: their pixels are written as is
 //! (clamped), with no exposure or encoding, as they were before.
 //!
+//! With MSAA the pass maps and encodes each sample and averages them, which is what the 8-bit
+//! target's resolve did with the encoded samples before (so edges keep today's look, and a
+//! bright edge does not alias); on GL, where a multisampled texture cannot be bound, the
+//! scene target is resolved first and its mean mapped.
+//!
 //! The scene targets are made in prepare, one per (size, MSAA), and at most [`KEPT`] are kept.
 
 mod pipelines;
 
 pub use pipelines::ToneUniforms;
-use pipelines::{TonePipelines, group_layout};
+use pipelines::{TonePipelines, layouts};
 
 use crate::render::core::Creator;
 use crate::render::core::scene_target::{SceneFormat, SceneTarget};
@@ -43,11 +48,31 @@ struct Kept {
     last_used: u64,
 }
 
-pub(crate) struct ToneMapping {
-    pub format: SceneFormat,
+/// One way of reading the scene target: its layouts and pipelines.
+struct Reading {
     group_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     pipelines: TonePipelines,
+}
+
+impl Reading {
+    fn new(creator: &mut Creator<'_>, source: &ShaderSource, samples: bool) -> Self {
+        let (group_layout, pipeline_layout) = layouts(creator, samples);
+        let pipelines = TonePipelines::new(creator, &pipeline_layout, source, samples);
+        Self {
+            group_layout,
+            pipeline_layout,
+            pipelines,
+        }
+    }
+}
+
+pub(crate) struct ToneMapping {
+    pub format: SceneFormat,
+    /// One sample a pixel: without MSAA, or resolved.
+    single: Reading,
+    /// Every MSAA sample, where a multisampled texture can be bound (not on GL).
+    samples: Option<Reading>,
     uniforms: wgpu::Buffer,
     targets: Vec<Kept>,
     frame: u64,
@@ -57,14 +82,11 @@ pub(crate) struct ToneMapping {
 
 impl ToneMapping {
     pub fn new(creator: &mut Creator<'_>, format: SceneFormat) -> Self {
-        let group_layout = group_layout(creator);
-        let pipeline_layout = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("ToneMapping::layout"),
-            bind_group_layouts: &[Some(&group_layout)],
-            immediate_size: 0,
-        });
-        let pipelines =
-            TonePipelines::new(creator, &pipeline_layout, &embedded_source(Module::Tone));
+        let source = embedded_source(Module::Tone);
+        let single = Reading::new(creator, &source, false);
+        // WebGL2 (GLES 3.0) has no multisampled texture binding.
+        let binds_samples = creator.device.adapter_info().backend != wgpu::Backend::Gl;
+        let samples = binds_samples.then(|| Reading::new(creator, &source, true));
         let uniforms = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("ToneMapping::uniforms"),
             size: std::mem::size_of::<ToneUniforms>() as u64,
@@ -73,9 +95,8 @@ impl ToneMapping {
         });
         Self {
             format,
-            group_layout,
-            pipeline_layout,
-            pipelines,
+            single,
+            samples,
             uniforms,
             targets: Vec::new(),
             frame: 0,
@@ -111,19 +132,24 @@ impl ToneMapping {
             kept.last_used = frame;
             return Ok(());
         }
-        let target = SceneTarget::new(creator.device, size, msaa, self.format)?;
+        let per_sample = self.samples.is_some();
+        let target = SceneTarget::new(creator.device, size, msaa, self.format, per_sample)?;
         creator.counts.textures += target.texture_count();
+        let (layout, binding) = match &self.samples {
+            Some(samples) if target.read_samples => (&samples.group_layout, 2),
+            _ => (&self.single.group_layout, 1),
+        };
         let group = creator.bind_group(&wgpu::BindGroupDescriptor {
             label: Some("ToneMapping::group"),
-            layout: &self.group_layout,
+            layout,
             entries: &[
                 wgpu::BindGroupEntry {
                     binding: 0,
                     resource: self.uniforms.as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&target.resolved_view),
+                    binding,
+                    resource: wgpu::BindingResource::TextureView(&target.read_view),
                 },
             ],
         });
@@ -184,10 +210,14 @@ impl Feature for ToneMapping {
         let Some(kept) = self.find(view.size(), view.target.msaa) else {
             return;
         };
+        let reading = match &self.samples {
+            Some(samples) if kept.target.read_samples => samples,
+            _ => &self.single,
+        };
         let pipeline = if self.is_light(view.mode) {
-            &self.pipelines.light
+            &reading.pipelines.light
         } else {
-            &self.pipelines.direct
+            &reading.pipelines.direct
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("ToneMapping::pass"),
@@ -217,7 +247,11 @@ impl Feature for ToneMapping {
         _module: Module,
         source: &ShaderSource,
     ) -> Result<(), String> {
-        self.pipelines = TonePipelines::new(creator, &self.pipeline_layout, source);
+        let single = &mut self.single;
+        single.pipelines = TonePipelines::new(creator, &single.pipeline_layout, source, false);
+        if let Some(samples) = &mut self.samples {
+            samples.pipelines = TonePipelines::new(creator, &samples.pipeline_layout, source, true);
+        }
         Ok(())
     }
 }

@@ -1,5 +1,5 @@
-//! The tone pass's uniforms, bind-group layout and its two pipelines (light, and what is not
-//! light), from `shaders/tone/pass.wgsl`.
+//! The tone pass's uniforms, bind-group layouts and pipelines (light, and what is not light;
+//! each reading one sample a pixel or every MSAA sample), from `shaders/tone/pass.wgsl`.
 
 use bytemuck::{Pod, Zeroable};
 
@@ -39,17 +39,51 @@ impl ToneUniforms {
     }
 }
 
-/// The group's layout: the uniforms and the scene target (read with `textureLoad`).
-pub fn group_layout(creator: &mut Creator<'_>) -> wgpu::BindGroupLayout {
+/// The group's layout: the uniforms and the scene target (read with `textureLoad`), at
+/// binding 1 (one sample a pixel) or, `samples`, at binding 2 (multisampled).
+pub fn group_layout(creator: &mut Creator<'_>, samples: bool) -> wgpu::BindGroupLayout {
+    let texture = if samples {
+        wgpu::BindGroupLayoutEntry {
+            binding: 2,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: true,
+            },
+            count: None,
+        }
+    } else {
+        texture_entry(1, wgpu::ShaderStages::FRAGMENT, false)
+    };
     creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("ToneMapping::group_layout"),
+        label: Some(if samples {
+            "ToneMapping::samples_group_layout"
+        } else {
+            "ToneMapping::group_layout"
+        }),
         entries: &[
             uniform_entry(0, wgpu::ShaderStages::FRAGMENT, false),
-            texture_entry(1, wgpu::ShaderStages::FRAGMENT, false),
+            texture,
         ],
     })
 }
 
+/// A group layout and the pipeline layout of it alone.
+pub fn layouts(
+    creator: &mut Creator<'_>,
+    samples: bool,
+) -> (wgpu::BindGroupLayout, wgpu::PipelineLayout) {
+    let group = group_layout(creator, samples);
+    let pipeline = creator.pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ToneMapping::layout"),
+        bind_group_layouts: &[Some(&group)],
+        immediate_size: 0,
+    });
+    (group, pipeline)
+}
+
+/// One reading of the scene target: light and not light.
 pub struct TonePipelines {
     /// Exposure, operator, encoding.
     pub light: wgpu::RenderPipeline,
@@ -58,16 +92,22 @@ pub struct TonePipelines {
 }
 
 impl TonePipelines {
+    /// `samples`: the entry points that read every MSAA sample (`layout` of [`layouts`] with
+    /// `samples` too).
     pub fn new(
         creator: &mut Creator<'_>,
         layout: &wgpu::PipelineLayout,
         source: &ShaderSource,
+        samples: bool,
     ) -> Self {
         let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("ToneMapping::shader"),
             source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
         });
+        let suffix = if samples { "_samples" } else { "" };
         let mut build = |entry: &str| {
+            let entry = format!("{entry}{suffix}");
+            let entry = entry.as_str();
             let label = format!("ToneMapping::{entry}");
             creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&label),
