@@ -349,3 +349,36 @@ fn the_adapter_here_draws_into_a_float_target() {
         assert_eq!(common::renderer().scene_format(), SceneFormat::Float);
     }
 }
+
+/// The scene target is made in prepare the first time a size (and MSAA) needs it: one
+/// texture (two with MSAA on GL, which resolves) and its bind group; later frames of that size
+/// make nothing, and going back to a kept size makes nothing either.
+#[test]
+fn the_scene_target_is_made_once_per_size() {
+    let gpu = common::gpu();
+    let mut renderer = common::renderer();
+    renderer.set_specialisation(Specialisation::Generic);
+    let scene = scene(OutputMode::Display);
+    let small = RenderTarget::new(&gpu.device, 64, 48, Msaa::Off).expect("target");
+    let large = RenderTarget::new(&gpu.device, 96, 64, Msaa::X4).expect("target");
+    let model = ShadingModel::Phong;
+    renderer.render(&scene, model, &small).expect("render");
+    let first = renderer.resources_created();
+    renderer.render(&scene, model, &small).expect("render");
+    assert_eq!(renderer.resources_created(), first, "a steady frame");
+    renderer.render(&scene, model, &large).expect("render");
+    let grown = renderer.resources_created();
+    assert!(
+        grown.textures >= first.textures + 1,
+        "{first:?} → {grown:?}"
+    );
+    assert_eq!(
+        grown.bind_groups,
+        first.bind_groups + 1,
+        "its tone-pass group"
+    );
+    for target in [&small, &large, &small, &large] {
+        renderer.render(&scene, model, target).expect("render");
+    }
+    assert_eq!(renderer.resources_created(), grown, "both sizes are kept");
+}

@@ -125,7 +125,7 @@ impl Part {
             }
             Of::SceneTarget { view, per_pixel } => (
                 format!(
-                    "the scene target of {}×{} (half-float RGBA{}, {per_pixel} bytes per pixel)",
+                    "the scene target of {}×{}{} (half-float RGBA, {per_pixel} bytes per pixel)",
                     view.size[0],
                     view.size[1],
                     if view.msaa == Msaa::Off {

@@ -169,10 +169,12 @@ impl Renderer {
         &self.queue
     }
 
-    /// Pipelines built at start-up: the generic scene pipelines and the wireframe's
-    /// (specialised ones are in [`Renderer::specialised_stats`]).
+    /// Pipelines built at start-up: the generic scene pipelines, the wireframe's and the tone
+    /// pass's (specialised ones are in [`Renderer::specialised_stats`]).
     pub fn pipeline_count(&self) -> usize {
-        self.pipelines.count() + self.features.wireframe.pipeline_count()
+        self.pipelines.count()
+            + self.features.wireframe.pipeline_count()
+            + self.features.tone.pipeline_count()
     }
 
     /// Whether draws use pipelines specialised for the scene's constants, and how they are

@@ -104,6 +104,11 @@ impl ToneMapping {
         }
     }
 
+    /// Its pipelines: light and not light, for one sample a pixel and (but on GL) per sample.
+    pub fn pipeline_count(&self) -> usize {
+        2 + if self.samples.is_some() { 2 } else { 0 }
+    }
+
     /// The scene target for views of `size` and `msaa`, if a prepared frame made one.
     pub fn scene_target(&self, size: [u32; 2], msaa: Msaa) -> Option<&SceneTarget> {
         self.find(size, msaa).map(|k| &k.target)
