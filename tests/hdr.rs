@@ -369,7 +369,7 @@ fn the_scene_target_is_made_once_per_size() {
     renderer.render(&scene, model, &large).expect("render");
     let grown = renderer.resources_created();
     assert!(
-        grown.textures >= first.textures + 1,
+        grown.textures > first.textures,
         "{first:?} → {grown:?}"
     );
     assert_eq!(

@@ -54,11 +54,23 @@ fn one_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
     return vec4<f32>(shown(textureLoad(scene_colour, vec2<i32>(at.xy), 0), light), 1.0);
 }
 
+// Inside a surface every sample holds the same value: it is mapped once (on llvmpipe the
+// encoding's pow per sample made the pass cost more than the scene's).
 fn each_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
-    let n = textureNumSamples(scene_samples);
+    let p = vec2<i32>(at.xy);
+    let n = min(textureNumSamples(scene_samples), 4u);
+    var samples: array<vec4<f32>, 4>;
+    var same = true;
+    for (var i = 0u; i < n; i += 1u) {
+        samples[i] = textureLoad(scene_samples, p, i32(i));
+        same = same && all(samples[i] == samples[0]);
+    }
+    if same {
+        return vec4<f32>(shown(samples[0], light), 1.0);
+    }
     var sum = vec3<f32>(0.0);
     for (var i = 0u; i < n; i += 1u) {
-        sum += shown(textureLoad(scene_samples, vec2<i32>(at.xy), i32(i)), light);
+        sum += shown(samples[i], light);
     }
     return vec4<f32>(sum / f32(n), 1.0);
 }
