@@ -1,12 +1,12 @@
 // Shared by every module that draws the scene's objects, after the generated prelude (the
 // constants Rust and WGSL share, src/render/shaders/prelude.rs): the frame and object uniforms,
 // the vertex input, the transforms. What else a module is made of is its line in
-// src/render/shaders/catalogue.rs: a lit model goes on with output.wgsl (`encode_output`),
-// shadow.wgsl (group 2: the shadow maps), lighting.wgsl, ambient_occlusion.wgsl (group 3), then
+// src/render/shaders/catalogue.rs: a lit model goes on with shadow.wgsl (group 2: the shadow maps), lighting.wgsl, ambient_occlusion.wgsl (group 3), then
 // its lobe (lobes/*.wgsl: `specular_lobe`), its diffuse form (diffuse/*.wgsl: `diffuse_factor`)
 // and its evaluation's entry points (evaluation/*.wgsl: `vs_main`, `fs_main`), as its row in
-// src/shading/model.rs names them. A module with output.wgsl ends with the draw part,
-// generated per pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
+// src/shading/model.rs names them. It writes linear radiance; the tone pass (tone/pass.wgsl)
+// encodes it with output.wgsl. A lit or unlit module ends with the draw part, generated per
+// pipeline (src/render/draw_constants.rs): `draw_term`, `draw_output`,
 // `draw_energy_normalised`, `draw_shadows`, `draw_ambient_occlusion` and, for lit models,
 // `each_light`; read from the frame uniforms (or left to the features' own uniforms) in the
 // generic pipeline, written in as constants in a specialised one. Nothing here calls the
@@ -22,7 +22,8 @@ struct Light {
     ambient: vec4<f32>,
     diffuse: vec4<f32>,
     specular: vec4<f32>,
-    // x, y, z: constant, linear, quadratic attenuation (point, spot); w: 0.
+    // x, y, z: constant, linear, quadratic attenuation (point, spot); w: the intensity, which
+    // scales the incidence factor of every kind.
     attenuation: vec4<f32>,
     kind: u32,
     // Spot: cosines of the inner and outer cone half-angles, and the fall-off exponent.
@@ -48,6 +49,12 @@ struct Frame {
     term: u32,
     // settings.radiosity.exposure: the radiosity views (radiosity.wgsl) multiply B by it.
     radiosity_exposure: f32,
+    // The most a per-vertex model's vertex colour may be (per_vertex.wgsl): white at the
+    // exposure, 2^-EV, for light; 1 for the normals, shadow and AO views.
+    vertex_white: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct Object {

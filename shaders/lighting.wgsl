@@ -84,7 +84,7 @@ struct Incidence {
 // `incidence` in src/shading/lighting.rs.
 fn incidence(i: u32, kind: u32, p: vec3<f32>) -> Incidence {
     if kind == LIGHT_DIRECTIONAL {
-        return Incidence(-frame.lights[i].direction.xyz, 1.0);
+        return Incidence(-frame.lights[i].direction.xyz, frame.lights[i].attenuation.w);
     }
     let to_light = frame.lights[i].position.xyz - p;
     // One inverse square root gives both the distance and the unit vector.
@@ -93,7 +93,8 @@ fn incidence(i: u32, kind: u32, p: vec3<f32>) -> Incidence {
     let d = d2 * inv_d;
     let l = to_light * inv_d;
     let a = frame.lights[i].attenuation.xyz;
-    var factor = 1.0 / (a.x + a.y * d + a.z * d2);
+    // attenuation.w: the light's intensity.
+    var factor = frame.lights[i].attenuation.w / (a.x + a.y * d + a.z * d2);
     if kind == LIGHT_SPOT {
         let cone = dot(-l, frame.lights[i].direction.xyz);
         factor *= spot_cone(cone, frame.lights[i].cos_inner, frame.lights[i].cos_outer, frame.lights[i].falloff);
@@ -210,12 +211,8 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
     }
 }
 
-// A lit model's value for the target: as `encode_output`, except that the normals view is
-// written as is (a normal is a direction, not light, so it is never sRGB-encoded).
+// A lit model's value for the scene target: linear radiance, unclamped (the tone pass maps
+// and encodes it; the normals, shadow and AO views it writes as is). Alpha 1: covered.
 fn encode_lit(colour: vec3<f32>) -> vec4<f32> {
-    // Normals, and the shadow and AO factors, are not light: never sRGB-encoded.
-    if draw_term() == TERM_NORMALS || draw_term() == TERM_SHADOW || draw_term() == TERM_AO {
-        return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
-    }
-    return encode_output(colour);
+    return vec4<f32>(colour, 1.0);
 }
