@@ -368,10 +368,7 @@ fn the_scene_target_is_made_once_per_size() {
     assert_eq!(renderer.resources_created(), first, "a steady frame");
     renderer.render(&scene, model, &large).expect("render");
     let grown = renderer.resources_created();
-    assert!(
-        grown.textures > first.textures,
-        "{first:?} → {grown:?}"
-    );
+    assert!(grown.textures > first.textures, "{first:?} → {grown:?}");
     assert_eq!(
         grown.bind_groups,
         first.bind_groups + 1,
