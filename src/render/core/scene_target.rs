@@ -108,9 +108,17 @@ impl SceneTarget {
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
         let samples = msaa.sample_count();
         let view = |t: wgpu::Texture| t.create_view(&Default::default());
-        let colour = view(texture("SceneTarget::colour", samples, drawn_and_read));
-        let resolve_view = (samples > 1 && !per_sample)
-            .then(|| view(texture("SceneTarget::resolved", 1, drawn_and_read)));
+        let resolves = samples > 1 && !per_sample;
+        // A multisampled texture that is resolved is never read: only an attachment, which
+        // is all WebGL2 can make of one (glow has no multisampled texture storage).
+        let drawn = if resolves {
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+        } else {
+            drawn_and_read
+        };
+        let colour = view(texture("SceneTarget::colour", samples, drawn));
+        let resolve_view =
+            resolves.then(|| view(texture("SceneTarget::resolved", 1, drawn_and_read)));
         if let Some(error) = crate::platform::gpu::scope_error(scope) {
             return Err(RenderError::OutOfMemory {
                 what: format!("making a {}×{} scene target", size[0], size[1]),
