@@ -23,7 +23,12 @@ fn dropping_a_renderer_with_builds_queued_waits_for_its_builder_thread() {
     let gpu = common::gpu();
     assert_eq!(builder_threads(), 0, "no renderer yet");
     let mut renderer = common::renderer();
-    assert_eq!(builder_threads(), 1, "one builder per renderer");
+    // A new thread names itself once it runs, so its name may come a moment after the spawn.
+    let named = (0..1000).any(|_| {
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        builder_threads() == 1
+    });
+    assert!(named, "one builder per renderer, named within 10 s");
     let target = RenderTarget::new(&gpu.device, 64, 64, Default::default()).expect("target");
     let scene = Scene::default();
     // Each model asks for its specialised pipelines; none is waited for.
