@@ -1,6 +1,6 @@
 //! Which tone-mapping operator turns the scene's linear radiance into a displayable value.
-//! The identity is scene data (a scene file names it); the curves are `shading::tone`'s
-//! (and the tone pass's WGSL twin of them).
+//! The identity is scene data (a scene file names it); the curves are `shading::tone`'s and
+//! `shaders/tone/operators.wgsl`'s.
 
 use serde::{Deserialize, Serialize};
 

@@ -32,23 +32,12 @@ impl Section for ToneSection {
     }
 }
 
-/// The view draws light as before (clipped, at 0 EV) until the tone pass lands; the settings
-/// are kept in the scene and the curve shows what they will do.
-pub const NOT_DRAWN_YET: &str = "The view does not apply these yet: it draws clip at 0 EV. \
-The curve shows what each operator does; the scene file keeps the settings.";
-
 /// Mid grey: the plot's 0 stops, the input the exposure is read against.
 pub const MID_GREY: f64 = 0.18;
 /// The plot's input range, in stops either side of mid grey.
 pub const PLOT_STOPS: f64 = 8.0;
 
 fn contents(ui: &mut Ui, tone: &mut ToneSettings) {
-    // Said where the settings are: the curves are here before the pass that draws with them.
-    ui.label(
-        egui::RichText::new(NOT_DRAWN_YET)
-            .small()
-            .color(ui.visuals().warn_fg_color),
-    );
     egui::ComboBox::from_label("operator")
         .selected_text(tone.operator.label())
         .show_ui(ui, |ui| {

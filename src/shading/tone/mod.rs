@@ -1,4 +1,4 @@
-//! Tone mapping in plain Rust: the CPU reference of the tone pass's WGSL, the same
+//! Tone mapping in plain Rust: the CPU reference of `shaders/tone/operators.wgsl`, the same
 //! curve for each [`ToneOperator`], applied after exposure to linear radiance. Every operator
 //! takes and gives linear Rec.709 (sRGB primaries) values; the output is in 0..=1 and still
 //! linear, so the output encoding (display or sRGB) comes after, once.
