@@ -16,8 +16,11 @@ struct ToneUniforms {
 }
 
 @group(0) @binding(0) var<uniform> tone: ToneUniforms;
-// The scene target: one sample a pixel (no MSAA, or resolved) …
+// The scene target: one sample a pixel (no MSAA, or resolved), read through a nearest
+// sampler at the texel's centre (llvmpipe's sampling path took about half the time of its
+// `textureLoad` on Rgba16Float at 1280×720, measured) …
 @group(0) @binding(1) var scene_colour: texture_2d<f32>;
+@group(0) @binding(3) var nearest: sampler;
 // … or its MSAA samples, each mapped and encoded, then averaged: the average the 8-bit
 // target's resolve took of the encoded samples before (the `_samples` entry points).
 @group(0) @binding(2) var scene_samples: texture_multisampled_2d<f32>;
@@ -30,7 +33,9 @@ fn draw_output() -> u32 {
 @vertex
 fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
     let corner = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
-    return vec4<f32>(corner * 2.0 - vec2<f32>(1.0), 0.0, 1.0);
+    // At the far plane: without MSAA the pass tests `Greater` against the scene's depth, so
+    // only pixels a surface covers run the shader (the background is the pass's clear).
+    return vec4<f32>(corner * 2.0 - vec2<f32>(1.0), 1.0, 1.0);
 }
 
 // The scene pass clears to alpha 0 and every surface writes alpha 1, so alpha is the share
@@ -51,28 +56,26 @@ fn shown(s: vec4<f32>, light: bool) -> vec3<f32> {
 }
 
 fn one_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
-    return vec4<f32>(shown(textureLoad(scene_colour, vec2<i32>(at.xy), 0), light), 1.0);
+    // `at.xy` is the pixel's centre, so the nearest texel is this pixel's.
+    let uv = at.xy / vec2<f32>(textureDimensions(scene_colour));
+    return vec4<f32>(shown(textureSampleLevel(scene_colour, nearest, uv, 0.0), light), 1.0);
 }
 
 // Inside a surface every sample holds the same value: it is mapped once (on llvmpipe the
 // encoding's pow per sample made the pass cost more than the scene's).
 fn each_sample(at: vec4<f32>, light: bool) -> vec4<f32> {
+    // MSAA is 4× or off (target::Msaa), so four loads, unrolled: a local array indexed in a
+    // loop lives in memory on llvmpipe.
     let p = vec2<i32>(at.xy);
-    let n = min(textureNumSamples(scene_samples), 4u);
-    var samples: array<vec4<f32>, 4>;
-    var same = true;
-    for (var i = 0u; i < n; i += 1u) {
-        samples[i] = textureLoad(scene_samples, p, i32(i));
-        same = same && all(samples[i] == samples[0]);
+    let s0 = textureLoad(scene_samples, p, 0);
+    let s1 = textureLoad(scene_samples, p, 1);
+    let s2 = textureLoad(scene_samples, p, 2);
+    let s3 = textureLoad(scene_samples, p, 3);
+    if all(s1 == s0) && all(s2 == s0) && all(s3 == s0) {
+        return vec4<f32>(shown(s0, light), 1.0);
     }
-    if same {
-        return vec4<f32>(shown(samples[0], light), 1.0);
-    }
-    var sum = vec3<f32>(0.0);
-    for (var i = 0u; i < n; i += 1u) {
-        sum += shown(samples[i], light);
-    }
-    return vec4<f32>(sum / f32(n), 1.0);
+    let sum = shown(s0, light) + shown(s1, light) + shown(s2, light) + shown(s3, light);
+    return vec4<f32>(sum * 0.25, 1.0);
 }
 
 // Light: exposure, the operator, the output encoding.

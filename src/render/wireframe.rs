@@ -82,12 +82,14 @@ fn build(
         WireframeKind::Lines => ("vs_main", "fs_main", wgpu::PolygonMode::Line),
         WireframeKind::Edges => ("vs_edges", "fs_edges", wgpu::PolygonMode::Fill),
     };
-    // On top of the shaded surface it outlines: same depth passes, nothing written.
+    // On top of the shaded surface it outlines: same depth passes. Its (biased) depth is
+    // written because a line's pixels reach past the filled surface's at a silhouette, and the
+    // tone pass maps only the pixels that hold a depth (the rest are background).
     let style = PipelineStyle {
         vertex_entry,
         fragment_entry,
         polygon_mode,
-        depth_write: false,
+        depth_write: true,
         depth_compare: wgpu::CompareFunction::LessEqual,
         depth_bias: wgpu::DepthBiasState {
             constant: -2,

@@ -236,7 +236,8 @@ impl Feature for RadiosityDraw {
         let ops = PassOps {
             colour: wgpu::LoadOp::Load,
             depth: wgpu::LoadOp::Load,
-            keep_depth: false,
+            // The tone pass after it maps only the pixels that hold a depth.
+            keep_depth: true,
             srgb: false,
         };
         let timed = spans.pass("indirect");

@@ -52,18 +52,49 @@ struct Kept {
 struct Reading {
     group_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
+    /// One sample a pixel: only where the scene's depth says a surface is (without MSAA, the
+    /// depth is single-sample too). Every MSAA sample: every pixel.
     pipelines: TonePipelines,
+    /// One sample a pixel without the depth test: GL's resolved MSAA target, whose depth is
+    /// multisampled and so cannot be attached to this single-sample pass.
+    every_pixel: Option<TonePipelines>,
 }
 
 impl Reading {
-    fn new(creator: &mut Creator<'_>, source: &ShaderSource, samples: bool) -> Self {
+    fn new(creator: &mut Creator<'_>, source: &ShaderSource, samples: bool, gl: bool) -> Self {
         let (group_layout, pipeline_layout) = layouts(creator, samples);
-        let pipelines = TonePipelines::new(creator, &pipeline_layout, source, samples);
+        let (pipelines, every_pixel) =
+            Self::pipelines(creator, &pipeline_layout, source, samples, gl);
         Self {
             group_layout,
             pipeline_layout,
             pipelines,
+            every_pixel,
         }
+    }
+
+    fn pipelines(
+        creator: &mut Creator<'_>,
+        layout: &wgpu::PipelineLayout,
+        source: &ShaderSource,
+        samples: bool,
+        gl: bool,
+    ) -> (TonePipelines, Option<TonePipelines>) {
+        let covered_only = !samples;
+        let pipelines = TonePipelines::new(creator, layout, source, samples, covered_only);
+        let every_pixel = (covered_only && gl)
+            .then(|| TonePipelines::new(creator, layout, source, samples, false));
+        (pipelines, every_pixel)
+    }
+
+    fn rebuild(&mut self, creator: &mut Creator<'_>, source: &ShaderSource, samples: bool) {
+        let gl = self.every_pixel.is_some();
+        (self.pipelines, self.every_pixel) =
+            Self::pipelines(creator, &self.pipeline_layout, source, samples, gl);
+    }
+
+    fn pipeline_count(&self) -> usize {
+        2 + if self.every_pixel.is_some() { 2 } else { 0 }
     }
 }
 
@@ -74,39 +105,50 @@ pub(crate) struct ToneMapping {
     /// Every MSAA sample, where a multisampled texture can be bound (not on GL).
     samples: Option<Reading>,
     uniforms: wgpu::Buffer,
+    /// Reads one sample a pixel at its centre.
+    nearest: wgpu::Sampler,
     targets: Vec<Kept>,
     frame: u64,
     /// The prepared scene's term view is not light (normals, shadow, AO).
     not_light: bool,
+    /// The prepared scene's background, a display value.
+    background: [f32; 3],
 }
 
 impl ToneMapping {
     pub fn new(creator: &mut Creator<'_>, format: SceneFormat) -> Self {
         let source = embedded_source(Module::Tone);
-        let single = Reading::new(creator, &source, false);
         // WebGL2 (GLES 3.0) has no multisampled texture binding.
-        let binds_samples = creator.device.adapter_info().backend != wgpu::Backend::Gl;
-        let samples = binds_samples.then(|| Reading::new(creator, &source, true));
+        let gl = creator.device.adapter_info().backend == wgpu::Backend::Gl;
+        let single = Reading::new(creator, &source, false, gl);
+        let samples = (!gl).then(|| Reading::new(creator, &source, true, gl));
         let uniforms = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("ToneMapping::uniforms"),
             size: std::mem::size_of::<ToneUniforms>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let nearest = creator.sampler(&wgpu::SamplerDescriptor {
+            label: Some("ToneMapping::nearest"),
+            ..Default::default()
+        });
         Self {
             format,
             single,
             samples,
             uniforms,
+            nearest,
             targets: Vec::new(),
             frame: 0,
             not_light: false,
+            background: [0.0; 3],
         }
     }
 
-    /// Its pipelines: light and not light, for one sample a pixel and (but on GL) per sample.
+    /// Its pipelines: light and not light, for one sample a pixel and (but on GL) per sample;
+    /// on GL also one sample a pixel without the depth test (a resolved MSAA target).
     pub fn pipeline_count(&self) -> usize {
-        2 + if self.samples.is_some() { 2 } else { 0 }
+        self.single.pipeline_count() + self.samples.as_ref().map_or(0, Reading::pipeline_count)
     }
 
     /// The scene target for views of `size` and `msaa`, if a prepared frame made one.
@@ -140,24 +182,35 @@ impl ToneMapping {
         let per_sample = self.samples.is_some();
         let target = SceneTarget::new(creator.device, size, msaa, self.format, per_sample)?;
         creator.counts.textures += target.texture_count();
-        let (layout, binding) = match &self.samples {
-            Some(samples) if target.read_samples => (&samples.group_layout, 2),
-            _ => (&self.single.group_layout, 1),
+        let uniforms = wgpu::BindGroupEntry {
+            binding: 0,
+            resource: self.uniforms.as_entire_binding(),
         };
-        let group = creator.bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ToneMapping::group"),
-            layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: self.uniforms.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding,
-                    resource: wgpu::BindingResource::TextureView(&target.read_view),
-                },
-            ],
-        });
+        let scene = |binding| wgpu::BindGroupEntry {
+            binding,
+            resource: wgpu::BindingResource::TextureView(&target.read_view),
+        };
+        let group = match &self.samples {
+            Some(samples) if target.read_samples => {
+                creator.bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("ToneMapping::samples_group"),
+                    layout: &samples.group_layout,
+                    entries: &[uniforms, scene(2)],
+                })
+            }
+            _ => creator.bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("ToneMapping::group"),
+                layout: &self.single.group_layout,
+                entries: &[
+                    uniforms,
+                    scene(1),
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: wgpu::BindingResource::Sampler(&self.nearest),
+                    },
+                ],
+            }),
+        };
         if self.targets.len() >= KEPT
             && let Some(oldest) = (0..self.targets.len()).min_by_key(|&i| self.targets[i].last_used)
         {
@@ -191,6 +244,11 @@ impl Feature for ToneMapping {
         &[Module::Tone]
     }
 
+    /// Without MSAA the pass runs only where the scene's depth says a surface is.
+    fn reads_scene_depth(&self, _mode: DrawMode) -> bool {
+        true
+    }
+
     fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
         self.frame += 1;
         let scene = frame.scene;
@@ -199,6 +257,7 @@ impl Feature for ToneMapping {
             .queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
         self.not_light = scene.settings.term.encoding(OutputMode::Linear) != OutputMode::Linear;
+        self.background = uniforms.background;
         let size = frame.plan.size;
         if size.contains(&0) {
             return Ok(());
@@ -215,15 +274,21 @@ impl Feature for ToneMapping {
         let Some(kept) = self.find(view.size(), view.target.msaa) else {
             return;
         };
-        let reading = match &self.samples {
-            Some(samples) if kept.target.read_samples => samples,
-            _ => &self.single,
+        // Without MSAA the scene's depth is single-sample like this pass: attached, so only the
+        // covered pixels run the shader.
+        let covered_only = view.target.msaa == Msaa::Off;
+        let pipelines = match (&self.samples, &self.single.every_pixel) {
+            (Some(samples), _) if kept.target.read_samples => &samples.pipelines,
+            (_, Some(every_pixel)) if !covered_only => every_pixel,
+            _ => &self.single.pipelines,
         };
         let pipeline = if self.is_light(view.mode) {
-            &reading.pipelines.light
+            &pipelines.light
         } else {
-            &reading.pipelines.direct
+            &pipelines.direct
         };
+        // The background is a display value, written as is (as the scene pass's clear was).
+        let [r, g, b] = self.background.map(f64::from);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("ToneMapping::pass"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -231,12 +296,20 @@ impl Feature for ToneMapping {
                 depth_slice: None,
                 resolve_target: None,
                 ops: wgpu::Operations {
-                    // Every pixel is written.
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
                     store: wgpu::StoreOp::Store,
                 },
             })],
-            depth_stencil_attachment: None,
+            depth_stencil_attachment: covered_only.then_some(
+                wgpu::RenderPassDepthStencilAttachment {
+                    view: &view.target.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                },
+            ),
             timestamp_writes: spans.pass(TONE_SPAN),
             occlusion_query_set: None,
             multiview_mask: None,
@@ -252,10 +325,9 @@ impl Feature for ToneMapping {
         _module: Module,
         source: &ShaderSource,
     ) -> Result<(), String> {
-        let single = &mut self.single;
-        single.pipelines = TonePipelines::new(creator, &single.pipeline_layout, source, false);
+        self.single.rebuild(creator, source, false);
         if let Some(samples) = &mut self.samples {
-            samples.pipelines = TonePipelines::new(creator, &samples.pipeline_layout, source, true);
+            samples.rebuild(creator, source, true);
         }
         Ok(())
     }

@@ -4,8 +4,8 @@
 use bytemuck::{Pod, Zeroable};
 
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::{texture_entry, uniform_entry};
-use crate::render::core::target::COLOR_FORMAT;
+use crate::render::core::bind_groups::{sampler_entry, texture_entry, uniform_entry};
+use crate::render::core::target::{COLOR_FORMAT, DEPTH_FORMAT};
 use crate::render::shaders::ShaderSource;
 use crate::scene::Scene;
 
@@ -39,10 +39,22 @@ impl ToneUniforms {
     }
 }
 
-/// The group's layout: the uniforms and the scene target (read with `textureLoad`), at
-/// binding 1 (one sample a pixel) or, `samples`, at binding 2 (multisampled).
+/// The group's layout: the uniforms and the scene target, at binding 1 (one sample a pixel,
+/// with a nearest sampler at 3) or, `samples`, at binding 2 (multisampled, `textureLoad`).
 pub fn group_layout(creator: &mut Creator<'_>, samples: bool) -> wgpu::BindGroupLayout {
-    let texture = if samples {
+    let uniforms = uniform_entry(0, wgpu::ShaderStages::FRAGMENT, false);
+    let nearest = sampler_entry(
+        3,
+        wgpu::ShaderStages::FRAGMENT,
+        wgpu::SamplerBindingType::NonFiltering,
+    );
+    let single = [
+        uniforms,
+        texture_entry(1, wgpu::ShaderStages::FRAGMENT, false),
+        nearest,
+    ];
+    let multisampled = [
+        uniforms,
         wgpu::BindGroupLayoutEntry {
             binding: 2,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -52,20 +64,19 @@ pub fn group_layout(creator: &mut Creator<'_>, samples: bool) -> wgpu::BindGroup
                 multisampled: true,
             },
             count: None,
-        }
-    } else {
-        texture_entry(1, wgpu::ShaderStages::FRAGMENT, false)
-    };
+        },
+    ];
     creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some(if samples {
             "ToneMapping::samples_group_layout"
         } else {
             "ToneMapping::group_layout"
         }),
-        entries: &[
-            uniform_entry(0, wgpu::ShaderStages::FRAGMENT, false),
-            texture,
-        ],
+        entries: if samples {
+            &multisampled[..]
+        } else {
+            &single[..]
+        },
     })
 }
 
@@ -93,13 +104,25 @@ pub struct TonePipelines {
 
 impl TonePipelines {
     /// `samples`: the entry points that read every MSAA sample (`layout` of [`layouts`] with
-    /// `samples` too).
+    /// `samples` too). `covered_only`: with the scene's (single-sample) depth attached, run only
+    /// where a surface wrote one: on llvmpipe a full-screen read of the scene target costs more
+    /// than a small object's scene pass, and the background needs no mapping.
     pub fn new(
         creator: &mut Creator<'_>,
         layout: &wgpu::PipelineLayout,
         source: &ShaderSource,
         samples: bool,
+        covered_only: bool,
     ) -> Self {
+        let depth_stencil = covered_only.then(|| wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(false),
+            // The triangle is at the far plane (depth 1), where the background's depth was
+            // cleared to: only a nearer depth passes.
+            depth_compare: Some(wgpu::CompareFunction::Greater),
+            stencil: Default::default(),
+            bias: Default::default(),
+        });
         let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("ToneMapping::shader"),
             source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
@@ -108,7 +131,10 @@ impl TonePipelines {
         let mut build = |entry: &str| {
             let entry = format!("{entry}{suffix}");
             let entry = entry.as_str();
-            let label = format!("ToneMapping::{entry}");
+            let label = format!(
+                "ToneMapping::{entry}{}",
+                if covered_only { "_covered" } else { "" }
+            );
             creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(&label),
                 layout: Some(layout),
@@ -129,7 +155,7 @@ impl TonePipelines {
                     })],
                 }),
                 primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
+                depth_stencil: depth_stencil.clone(),
                 multisample: wgpu::MultisampleState::default(),
                 multiview_mask: None,
                 cache: None,
