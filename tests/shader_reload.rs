@@ -65,8 +65,9 @@ fn a_syntax_error_is_reported_at_its_line_and_the_last_good_pipeline_keeps_drawi
         report.reloaded.is_empty(),
         "an unchanged copy rebuilds nothing: {report:?}"
     );
-    let pipelines = renderer.pipeline_count();
+    // After a frame: the tone pass makes its pipeline for the scene's operator in the first.
     let first = render(&mut renderer);
+    let pipelines = renderer.pipeline_count();
     let created = renderer.resources_created();
 
     // A syntax error on the first line of Phong's lobe's body: every model with that lobe

@@ -25,7 +25,15 @@ struct ToneUniforms {
 // target's resolve took of the encoded samples before (the `_samples` entry points).
 @group(0) @binding(2) var scene_samples: texture_multisampled_2d<f32>;
 
-// output.wgsl's encoding reads this; here it is the uniform, not a pipeline constant.
+// Each light pipeline is built for one operator and output (src/render/tone/pipelines.rs puts
+// the constants in these two bodies), so a software adapter runs one curve, not a branch per
+// operator: SwiftShader, under a browser, took 110 ms a frame over every operator's code.
+// The uniforms' copies are what the not-light pipeline and the tests read.
+fn operator_id() -> u32 {
+    return tone.tone_operator;
+}
+
+// output.wgsl's encoding reads this.
 fn draw_output() -> u32 {
     return tone.output;
 }
@@ -49,7 +57,7 @@ fn shown(s: vec4<f32>, light: bool) -> vec3<f32> {
     let surface = s.rgb / s.a;
     var c = clamp(surface, vec3<f32>(0.0), vec3<f32>(1.0));
     if light {
-        let mapped = tone_map(tone.tone_operator, surface * tone.exposure, tone.white_point);
+        let mapped = tone_map(operator_id(), surface * tone.exposure, tone.white_point);
         c = encode_output(mapped).rgb;
     }
     return mix(tone.background, c, min(s.a, 1.0));

@@ -17,7 +17,7 @@
 mod pipelines;
 
 pub use pipelines::ToneUniforms;
-use pipelines::{TonePipelines, layouts};
+use pipelines::{ToneKey, TonePipelines, layouts};
 
 use crate::render::core::Creator;
 use crate::render::core::scene_target::{SceneFormat, SceneTarget};
@@ -61,40 +61,26 @@ struct Reading {
 }
 
 impl Reading {
-    fn new(creator: &mut Creator<'_>, source: &ShaderSource, samples: bool, gl: bool) -> Self {
+    fn new(creator: &mut Creator<'_>, samples: bool, gl: bool) -> Self {
         let (group_layout, pipeline_layout) = layouts(creator, samples);
-        let (pipelines, every_pixel) =
-            Self::pipelines(creator, &pipeline_layout, source, samples, gl);
+        let covered_only = !samples;
         Self {
             group_layout,
             pipeline_layout,
-            pipelines,
-            every_pixel,
+            pipelines: TonePipelines::new(samples, covered_only),
+            every_pixel: (covered_only && gl).then(|| TonePipelines::new(samples, false)),
         }
     }
 
-    fn pipelines(
-        creator: &mut Creator<'_>,
-        layout: &wgpu::PipelineLayout,
-        source: &ShaderSource,
-        samples: bool,
-        gl: bool,
-    ) -> (TonePipelines, Option<TonePipelines>) {
-        let covered_only = !samples;
-        let pipelines = TonePipelines::new(creator, layout, source, samples, covered_only);
-        let every_pixel = (covered_only && gl)
-            .then(|| TonePipelines::new(creator, layout, source, samples, false));
-        (pipelines, every_pixel)
-    }
-
-    fn rebuild(&mut self, creator: &mut Creator<'_>, source: &ShaderSource, samples: bool) {
-        let gl = self.every_pixel.is_some();
-        (self.pipelines, self.every_pixel) =
-            Self::pipelines(creator, &self.pipeline_layout, source, samples, gl);
+    fn clear(&mut self) {
+        self.pipelines.clear();
+        if let Some(every_pixel) = &mut self.every_pixel {
+            every_pixel.clear();
+        }
     }
 
     fn pipeline_count(&self) -> usize {
-        2 + if self.every_pixel.is_some() { 2 } else { 0 }
+        self.pipelines.len() + self.every_pixel.as_ref().map_or(0, TonePipelines::len)
     }
 }
 
@@ -104,6 +90,8 @@ pub(crate) struct ToneMapping {
     single: Reading,
     /// Every MSAA sample, where a multisampled texture can be bound (not on GL).
     samples: Option<Reading>,
+    /// What the pipelines are made from, as each is first needed.
+    source: ShaderSource,
     uniforms: wgpu::Buffer,
     /// Reads one sample a pixel at its centre.
     nearest: wgpu::Sampler,
@@ -113,6 +101,8 @@ pub(crate) struct ToneMapping {
     not_light: bool,
     /// The prepared scene's background, a display value.
     background: [f32; 3],
+    /// The prepared scene's light pipeline.
+    light: ToneKey,
 }
 
 impl ToneMapping {
@@ -120,8 +110,8 @@ impl ToneMapping {
         let source = embedded_source(Module::Tone);
         // WebGL2 (GLES 3.0) has no multisampled texture binding.
         let gl = creator.device.adapter_info().backend == wgpu::Backend::Gl;
-        let single = Reading::new(creator, &source, false, gl);
-        let samples = (!gl).then(|| Reading::new(creator, &source, true, gl));
+        let single = Reading::new(creator, false, gl);
+        let samples = (!gl).then(|| Reading::new(creator, true, gl));
         let uniforms = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("ToneMapping::uniforms"),
             size: std::mem::size_of::<ToneUniforms>() as u64,
@@ -136,17 +126,19 @@ impl ToneMapping {
             format,
             single,
             samples,
+            source,
             uniforms,
             nearest,
             targets: Vec::new(),
             frame: 0,
             not_light: false,
             background: [0.0; 3],
+            light: ToneKey::Direct,
         }
     }
 
-    /// Its pipelines: light and not light, for one sample a pixel and (but on GL) per sample;
-    /// on GL also one sample a pixel without the depth test (a resolved MSAA target).
+    /// Its pipelines made so far: light (one per operator and output a frame has used) and
+    /// not light, for the readings frames have used.
     pub fn pipeline_count(&self) -> usize {
         self.single.pipeline_count() + self.samples.as_ref().map_or(0, Reading::pipeline_count)
     }
@@ -224,6 +216,20 @@ impl ToneMapping {
         Ok(())
     }
 
+    /// The pipelines and layout that read a target of `msaa`: every sample where a
+    /// multisampled texture binds, else one sample a pixel (covered pixels only without MSAA,
+    /// every pixel of GL's resolved target with it).
+    fn reading(&mut self, msaa: Msaa) -> (&mut TonePipelines, &wgpu::PipelineLayout) {
+        let single = &mut self.single;
+        match (&mut self.samples, &mut single.every_pixel) {
+            (Some(samples), _) if msaa != Msaa::Off => {
+                (&mut samples.pipelines, &samples.pipeline_layout)
+            }
+            (_, Some(every_pixel)) if msaa != Msaa::Off => (every_pixel, &single.pipeline_layout),
+            _ => (&mut single.pipelines, &single.pipeline_layout),
+        }
+    }
+
     /// Whether `mode`'s pixels are light (exposed, mapped, encoded) rather than a normal or a
     /// factor written as is.
     fn is_light(&self, mode: DrawMode) -> bool {
@@ -258,6 +264,14 @@ impl Feature for ToneMapping {
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
         self.not_light = scene.settings.term.encoding(OutputMode::Linear) != OutputMode::Linear;
         self.background = uniforms.background;
+        self.light = ToneKey::light(scene);
+        let (light, not_light) = (self.light, self.not_light);
+        let source = self.source.clone();
+        let (pipelines, layout) = self.reading(frame.plan.msaa);
+        pipelines.ensure(&mut frame.creator, layout, &source, light);
+        if not_light {
+            pipelines.ensure(&mut frame.creator, layout, &source, ToneKey::Direct);
+        }
         let size = frame.plan.size;
         if size.contains(&0) {
             return Ok(());
@@ -282,10 +296,14 @@ impl Feature for ToneMapping {
             (_, Some(every_pixel)) if !covered_only => every_pixel,
             _ => &self.single.pipelines,
         };
-        let pipeline = if self.is_light(view.mode) {
-            &pipelines.light
+        let key = if self.is_light(view.mode) {
+            self.light
         } else {
-            &pipelines.direct
+            ToneKey::Direct
+        };
+        // Prepare made it for this frame's plan.
+        let Some(pipeline) = pipelines.get(key) else {
+            return;
         };
         // The background is a display value, written as is (as the scene pass's clear was).
         let [r, g, b] = self.background.map(f64::from);
@@ -325,10 +343,16 @@ impl Feature for ToneMapping {
         _module: Module,
         source: &ShaderSource,
     ) -> Result<(), String> {
-        self.single.rebuild(creator, source, false);
+        // Made again from the new source as frames need them; the one in use at once, so a
+        // reload that breaks it shows now.
+        self.source = source.clone();
+        self.single.clear();
         if let Some(samples) = &mut self.samples {
-            samples.rebuild(creator, source, true);
+            samples.clear();
         }
+        let single = &mut self.single;
+        let layout = &single.pipeline_layout;
+        single.pipelines.ensure(creator, layout, source, self.light);
         Ok(())
     }
 }

@@ -94,27 +94,108 @@ pub fn layouts(
     (group, pipeline)
 }
 
-/// One reading of the scene target: light and not light.
+/// A tone pipeline: light for one operator and output (their ids), or not light.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ToneKey {
+    /// Exposure, the operator, the encoding.
+    Light { operator: u32, output: u32 },
+    /// Clamped and written as is (the normals, shadow and AO views).
+    Direct,
+}
+
+impl ToneKey {
+    pub fn light(scene: &Scene) -> Self {
+        ToneKey::Light {
+            operator: scene.settings.tone.operator.id(),
+            output: scene.settings.output.id(),
+        }
+    }
+}
+
+/// `source` with the operator and output of `key` as constants in the bodies of
+/// `operator_id()` and `draw_output()`.
+fn specialised(source: &str, key: ToneKey) -> String {
+    let ToneKey::Light { operator, output } = key else {
+        return source.to_owned();
+    };
+    let with = source
+        .replace("return tone.tone_operator;", &format!("return {operator}u;"))
+        .replace("return tone.output;", &format!("return {output}u;"));
+    debug_assert!(with != source, "pass.wgsl lost its operator_id() body");
+    with
+}
+
+/// One reading of the scene target's pipelines, each made when a frame first needs it: at
+/// most one per operator and output, and the not-light one.
 pub struct TonePipelines {
-    /// Exposure, operator, encoding.
-    pub light: wgpu::RenderPipeline,
-    /// Clamped and written as is.
-    pub direct: wgpu::RenderPipeline,
+    samples: bool,
+    covered_only: bool,
+    built: Vec<(ToneKey, wgpu::RenderPipeline)>,
 }
 
 impl TonePipelines {
-    /// `samples`: the entry points that read every MSAA sample (`layout` of [`layouts`] with
-    /// `samples` too). `covered_only`: with the scene's (single-sample) depth attached, run only
-    /// where a surface wrote one: on llvmpipe a full-screen read of the scene target costs more
-    /// than a small object's scene pass, and the background needs no mapping.
-    pub fn new(
+    /// `samples`: the entry points that read every MSAA sample (for a layout of [`layouts`]
+    /// with `samples` too). `covered_only`: with the scene's (single-sample) depth attached,
+    /// run only where a surface wrote one: on llvmpipe a full-screen read of the scene target
+    /// costs more than a small object's scene pass, and the background needs no mapping.
+    pub fn new(samples: bool, covered_only: bool) -> Self {
+        Self {
+            samples,
+            covered_only,
+            built: Vec::new(),
+        }
+    }
+
+    pub fn get(&self, key: ToneKey) -> Option<&wgpu::RenderPipeline> {
+        self.built.iter().find(|(k, _)| *k == key).map(|(_, p)| p)
+    }
+
+    pub fn len(&self) -> usize {
+        self.built.len()
+    }
+
+    /// Drops every pipeline (the shader changed); frames make them again as they need them.
+    pub fn clear(&mut self) {
+        self.built.clear();
+    }
+
+    /// Makes `key`'s pipeline unless it is made.
+    pub fn ensure(
+        &mut self,
         creator: &mut Creator<'_>,
         layout: &wgpu::PipelineLayout,
         source: &ShaderSource,
-        samples: bool,
-        covered_only: bool,
-    ) -> Self {
-        let depth_stencil = covered_only.then(|| wgpu::DepthStencilState {
+        key: ToneKey,
+    ) {
+        if self.get(key).is_some() {
+            return;
+        }
+        let pipeline = self.build(creator, layout, source, key);
+        self.built.push((key, pipeline));
+    }
+
+    fn build(
+        &self,
+        creator: &mut Creator<'_>,
+        layout: &wgpu::PipelineLayout,
+        source: &ShaderSource,
+        key: ToneKey,
+    ) -> wgpu::RenderPipeline {
+        let (entry, name) = match key {
+            ToneKey::Light { operator, output } => {
+                ("fs_main", format!("light::{operator}::{output}"))
+            }
+            ToneKey::Direct => ("fs_direct", "direct".to_owned()),
+        };
+        let suffix = if self.samples { "_samples" } else { "" };
+        let covered = if self.covered_only { "::covered" } else { "" };
+        let label = format!("ToneMapping::{name}{suffix}{covered}");
+        let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&label),
+            source: wgpu::ShaderSource::Wgsl(specialised(&source.source, key).into()),
+        });
+        let entry = format!("{entry}{suffix}");
+        let depth_stencil = self.covered_only.then(|| wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(false),
             // The triangle is at the far plane (depth 1), where the background's depth was
@@ -123,48 +204,31 @@ impl TonePipelines {
             stencil: Default::default(),
             bias: Default::default(),
         });
-        let module = creator.shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("ToneMapping::shader"),
-            source: wgpu::ShaderSource::Wgsl(source.source.as_str().into()),
-        });
-        let suffix = if samples { "_samples" } else { "" };
-        let mut build = |entry: &str| {
-            let entry = format!("{entry}{suffix}");
-            let entry = entry.as_str();
-            let label = format!(
-                "ToneMapping::{entry}{}",
-                if covered_only { "_covered" } else { "" }
-            );
-            creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(&label),
-                layout: Some(layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: depth_stencil.clone(),
-                multisample: wgpu::MultisampleState::default(),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        Self {
-            light: build("fs_main"),
-            direct: build("fs_direct"),
-        }
+        creator.render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(&label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some(&entry),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil,
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        })
     }
 }
 
@@ -179,6 +243,19 @@ mod tests {
         let source = embedded_source(Module::Tone).source;
         let rust = layout!(ToneUniforms; tone_operator, exposure, white_point, output, background);
         assert_same_layout(&source, "ToneUniforms", rust);
+    }
+
+    #[test]
+    fn a_light_pipeline_has_its_operator_and_output_as_constants() {
+        let source = embedded_source(Module::Tone).source;
+        let key = ToneKey::Light {
+            operator: 4,
+            output: 1,
+        };
+        let text = specialised(&source, key);
+        assert!(text.contains("fn operator_id() -> u32 {\n    return 4u;"));
+        assert!(text.contains("fn draw_output() -> u32 {\n    return 1u;"));
+        assert_eq!(specialised(&source, ToneKey::Direct), source);
     }
 
     #[test]
