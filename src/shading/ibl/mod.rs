@@ -5,14 +5,30 @@
 //!   each texel's solid angle;
 //! - [`sh9`]: irradiance as 9 spherical-harmonic coefficients (Ramamoorthi & Hanrahan 2001);
 //! - [`irradiance`]: the exact irradiance at a normal, summed over every texel;
-//! - [`dfg`]: the split-sum DFG table for GGX (Karis 2013).
+//! - [`dfg`]: the split-sum DFG table for GGX (Karis 2013);
+//! - [`monte_carlo`]: the reference itself, the light an environment reflects through any
+//!   model's own BRDF, by Monte Carlo with MIS ([`distribution`]: the environment's texels as
+//!   a density; [`lobe_sampling`]: the BRDF's densities; [`environment_sites`]: where each
+//!   model evaluates it).
 
 pub mod dfg;
+pub mod distribution;
+pub mod environment_sites;
 pub mod equirect;
 pub mod irradiance;
+pub mod lobe_sampling;
+pub mod monte_carlo;
+pub mod monte_carlo_error;
 pub mod sh9;
 
 pub use dfg::{DFG_SIZE, DfgTable, dfg_importance_sampled};
 pub use equirect::{rotate_y, sample, texel_solid_angle};
 pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};
 pub use sh9::{Sh9, sh9_basis};
+pub use distribution::EnvironmentDistribution;
+pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
+pub use monte_carlo::{
+    AlwaysVisible, EnvironmentEstimate, EnvironmentReference, Heuristic, MonteCarloOptions,
+    Sampling, Visibility,
+};
+pub use monte_carlo_error::{MAX_SAMPLES, MonteCarloError};
