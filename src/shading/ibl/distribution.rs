@@ -114,22 +114,28 @@ impl<'a> EnvironmentDistribution<'a> {
     /// The radiance arriving from world direction `d` (unit): its texel's value (piecewise
     /// constant) times the intensity.
     pub fn radiance(&self, d: Vec3) -> Vec3 {
-        let (x, y) = self.texel_of(d);
-        self.image.texel(x, y) * self.intensity
+        self.radiance_and_pdf(d).0
     }
 
     /// The density (per steradian) with which [`Self::sample`] draws world direction `d`.
     pub fn pdf(&self, d: Vec3) -> f64 {
-        if !self.can_sample() {
-            return 0.0;
-        }
+        self.radiance_and_pdf(d).1
+    }
+
+    /// Both at once, from one look-up of the texel.
+    pub fn radiance_and_pdf(&self, d: Vec3) -> (Vec3, f64) {
         let (x, y) = self.texel_of(d);
+        let radiance = self.image.texel(x, y) * self.intensity;
+        if !self.can_sample() {
+            return (radiance, 0.0);
+        }
         let w = self.image.width as usize;
         let (row, column) = (y as usize, x as usize);
         let p_row = self.rows[row + 1] - self.rows[row];
         let cdf = &self.columns[row * (w + 1)..];
         let p_column = cdf[column + 1] - cdf[column];
-        p_row * p_column / texel_solid_angle(self.image.width, self.image.height, y)
+        let omega = texel_solid_angle(self.image.width, self.image.height, y);
+        (radiance, p_row * p_column / omega)
     }
 
     /// A world direction drawn from the distribution by four uniform numbers in [0, 1): two
@@ -186,7 +192,9 @@ mod tests {
     #[test]
     fn the_density_integrates_to_one_and_follows_brightness() {
         // Texel sums of pdf·Ω are 1; a texel twice as bright is twice as likely.
-        let img = image(32, |x, y| Vec3::splat(if (x, y) == (5, 3) { 40.0 } else { 1.0 }));
+        let img = image(32, |x, y| {
+            Vec3::splat(if (x, y) == (5, 3) { 40.0 } else { 1.0 })
+        });
         let dist = EnvironmentDistribution::new(&img, 30.0, 1.0).expect("valid");
         let mut total = 0.0;
         for y in 0..16 {
@@ -223,7 +231,10 @@ mod tests {
                 let got = f64::from(counts[(y * 16 + x) as usize]) / f64::from(n);
                 // 5σ of a binomial share.
                 let sigma = (want * (1.0 - want) / f64::from(n)).sqrt();
-                assert!((got - want).abs() <= 5.0 * sigma + 1e-9, "({x}, {y}): {got} {want}");
+                assert!(
+                    (got - want).abs() <= 5.0 * sigma + 1e-9,
+                    "({x}, {y}): {got} {want}"
+                );
             }
         }
         assert_eq!(

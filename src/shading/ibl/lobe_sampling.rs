@@ -170,3 +170,86 @@ fn half_vector_pdf(n: Vec3, v: Vec3, l: Vec3, p_h: impl Fn(f32) -> f32) -> f32 {
     }
     p_h(n_dot_h) / (4.0 * v_dot_h)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shading::trace::SplitMix;
+
+    /// `∫ f dω` over the sphere by the midpoint rule in (cos θ, φ) about +Y (area-preserving).
+    fn quadrature(f: impl Fn(Vec3) -> f64) -> f64 {
+        let (rows, columns) = (1500, 3000);
+        let mut sum = 0.0;
+        for i in 0..rows {
+            let cos = -1.0 + 2.0 * (i as f64 + 0.5) / rows as f64;
+            let sin = (1.0 - cos * cos).sqrt();
+            for j in 0..columns {
+                let phi = std::f64::consts::TAU * (j as f64 + 0.5) / columns as f64;
+                let d = Vec3::new(
+                    (sin * phi.cos()) as f32,
+                    cos as f32,
+                    (sin * phi.sin()) as f32,
+                );
+                sum += f(d);
+            }
+        }
+        sum * 4.0 * std::f64::consts::PI / (rows * columns) as f64
+    }
+
+    fn samplers() -> Vec<(&'static str, LobeSampler)> {
+        let axis = Vec3::new(0.3, 0.9, -0.2).normalize();
+        vec![
+            (
+                "Phong n = 8",
+                LobeSampler::CosinePower {
+                    axis,
+                    exponent: 8.0,
+                },
+            ),
+            ("toon cone", LobeSampler::Cone { axis, cos_max: 0.8 }),
+            (
+                "Blinn e = 32",
+                LobeSampler::BlinnHalfVector { exponent: 32.0 },
+            ),
+            ("GGX α = 0.3", LobeSampler::GgxHalfVector { alpha: 0.3 }),
+            ("uniform", LobeSampler::Uniform),
+        ]
+    }
+
+    #[test]
+    fn each_density_integrates_to_one_and_is_what_its_samples_follow() {
+        // Seen head on (V = N): no half vector faces away from V, so no draw is lost.
+        let n = Vec3::Y;
+        let v = Vec3::Y;
+        let g = |l: Vec3| f64::from((1.5 + l.x + 0.5 * l.y).powi(2));
+        let mut all: Vec<(&str, LobeSampler)> = samplers();
+        all.push(("cosine", LobeSampler::None));
+        for (name, sampler) in all {
+            let pdf = |l: Vec3| match sampler {
+                LobeSampler::None => cosine_pdf(n, l),
+                s => s.pdf(n, v, l),
+            };
+            let total = quadrature(|l| f64::from(pdf(l)));
+            assert!((total - 1.0).abs() < 2e-3, "{name}: ∫ pdf = {total}");
+            // The samples' mean of g is ∫ g·p (g/p would have no finite variance at p's tails).
+            let want = quadrature(|l| g(l) * f64::from(pdf(l)));
+            let mut rng = SplitMix(11);
+            let count = 200_000;
+            let mut sum = 0.0;
+            for _ in 0..count {
+                let (u1, u2) = (rng.next(), rng.next());
+                let l = match sampler {
+                    LobeSampler::None => Some(cosine_sample(n, u1, u2)),
+                    s => s.sample(n, v, u1, u2),
+                };
+                let l = l.expect("head on, every draw is usable");
+                sum += g(l);
+            }
+            let got = sum / f64::from(count);
+            assert!(
+                (got - want).abs() < 0.01 * want,
+                "{name}: {got} against {want}"
+            );
+        }
+    }
+}

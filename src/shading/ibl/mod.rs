@@ -22,13 +22,13 @@ pub mod monte_carlo_error;
 pub mod sh9;
 
 pub use dfg::{DFG_SIZE, DfgTable, dfg_importance_sampled};
-pub use equirect::{rotate_y, sample, texel_solid_angle};
-pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};
-pub use sh9::{Sh9, sh9_basis};
 pub use distribution::EnvironmentDistribution;
 pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
+pub use equirect::{rotate_y, sample, texel_solid_angle};
+pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};
 pub use monte_carlo::{
     AlwaysVisible, EnvironmentEstimate, EnvironmentReference, Heuristic, MonteCarloOptions,
     Sampling, Visibility,
 };
 pub use monte_carlo_error::{MAX_SAMPLES, MonteCarloError};
+pub use sh9::{Sh9, sh9_basis};

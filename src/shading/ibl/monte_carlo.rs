@@ -200,13 +200,20 @@ fn environment_term(
     check(site, ctx.camera_position, options)?;
     let v = (ctx.camera_position - p).normalize();
     let sampler = LobeSampler::for_lobe(spec.lobe, n, v, material, ctx);
-    let counts = allocate(spec, material, environment, options.sampling, options.samples);
-    let integrand = |l: Vec3| -> Option<(Vec3, Vec3)> {
+    let counts = allocate(
+        spec,
+        material,
+        environment,
+        options.sampling,
+        options.samples,
+    );
+    // The BRDF times the radiance, and the environment's density, at `l`; `None` where it is 0.
+    let integrand = |l: Vec3| -> Option<(Vec3, Vec3, f64)> {
         let n_dot_l = n.dot(l);
         if n_dot_l <= 0.0 {
             return None;
         }
-        let radiance = environment.radiance(l);
+        let (radiance, environment_pdf) = environment.radiance_and_pdf(l);
         let diffuse = (spec.diffuse.eval)(n_dot_l, ctx) / PI * material.diffuse * radiance;
         let input = LobeInput {
             n,
@@ -221,7 +228,7 @@ fn environment_term(
         }
         visibility
             .visible(p + n * options.ray_offset, l)
-            .then_some((diffuse, specular))
+            .then_some((diffuse, specular, environment_pdf))
     };
     let beta = match options.sampling {
         Sampling::Mis(Heuristic::Power) => 2,
@@ -239,7 +246,7 @@ fn environment_term(
                 LOBE => sampler.sample(n, v, f1, f2),
                 _ => environment.sample([u1, u2, uniform(&mut rng), uniform(&mut rng)]),
             };
-            let Some((diffuse, specular)) = l.and_then(integrand) else {
+            let Some((diffuse, specular, environment_pdf)) = l.and_then(integrand) else {
                 sums[strategy].add([DVec3::ZERO; 3]);
                 continue;
             };
@@ -247,7 +254,7 @@ fn environment_term(
             let q = [
                 f64::from(counts[COSINE]) * f64::from(cosine_pdf(n, l)),
                 f64::from(counts[LOBE]) * f64::from(sampler.pdf(n, v, l)),
-                f64::from(counts[ENVIRONMENT]) * environment.pdf(l),
+                f64::from(counts[ENVIRONMENT]) * environment_pdf,
             ];
             let denominator: f64 = q.iter().map(|q| q.powi(beta)).sum();
             if q[strategy] <= 0.0 || denominator <= 0.0 {

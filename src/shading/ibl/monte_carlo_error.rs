@@ -25,9 +25,7 @@ pub enum MonteCarloError {
     },
     #[error("the {what} {value} is not finite: the site must be a real point of the surface")]
     NotFinite { what: &'static str, value: Vec3 },
-    #[error(
-        "the normal {normal} is {length} long, not 1: pass a unit normal (normalise it first)"
-    )]
+    #[error("the normal {normal} is {length} long, not 1: pass a unit normal (normalise it first)")]
     NotUnitNormal { normal: Vec3, length: f32 },
     #[error("the eye is at the shaded point {point}: there is no direction to view it from")]
     EyeAtPoint { point: Vec3 },

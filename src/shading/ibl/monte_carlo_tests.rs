@@ -118,7 +118,12 @@ fn a_white_lambertian_in_a_furnace_reflects_one() {
         for n in [Vec3::Y, Vec3::new(0.3, -0.5, 0.8)] {
             let e = lambert(&environment, n, n_samples, sampling);
             let error = f64::from((e.total() - Vec3::ONE).abs().max_element());
-            assert!(error < bound, "{sampling:?} at {n}: {} (bound {bound})", e.total());
+            eprintln!("furnace, {sampling:?} at {n}: off by {error:.2e} (bound {bound:.2e})");
+            assert!(
+                error < bound,
+                "{sampling:?} at {n}: {} (bound {bound})",
+                e.total()
+            );
         }
     }
 }
@@ -137,12 +142,7 @@ fn lambert_under_shipped_environments_is_the_brute_force_irradiance_over_pi() {
         let environment = EnvironmentDistribution::new(&image, rotation, 1.0).expect("valid");
         for n in test_normals() {
             let want = irradiance_brute_force(&image, rotation, n) / std::f32::consts::PI;
-            let got = lambert(
-                &environment,
-                n,
-                samples,
-                Sampling::Mis(Heuristic::Power),
-            );
+            let got = lambert(&environment, n, samples, Sampling::Mis(Heuristic::Power));
             for (g, w) in got.total().to_array().into_iter().zip(want.to_array()) {
                 let error = f64::from((g - w).abs() / w);
                 if error > worst.0 {
@@ -154,8 +154,17 @@ fn lambert_under_shipped_environments_is_the_brute_force_irradiance_over_pi() {
             }
         }
     }
-    eprintln!("Lambert vs brute force: worst {:.3} %: {}", worst.0 * 100.0, worst.1);
-    assert!(worst.0 < 0.01, "worst {:.3} %: {}", worst.0 * 100.0, worst.1);
+    eprintln!(
+        "Lambert vs brute force: worst {:.3} %: {}",
+        worst.0 * 100.0,
+        worst.1
+    );
+    assert!(
+        worst.0 < 0.01,
+        "worst {:.3} %: {}",
+        worst.0 * 100.0,
+        worst.1
+    );
 }
 
 #[test]
@@ -193,8 +202,17 @@ fn cook_torrance_under_a_uniform_environment_is_f0_a_plus_b() {
             }
         }
     }
-    eprintln!("Cook–Torrance vs DFG: worst {:.3} %: {}", worst.0 * 100.0, worst.1);
-    assert!(worst.0 < 5e-3, "worst {:.3} %: {}", worst.0 * 100.0, worst.1);
+    eprintln!(
+        "Cook–Torrance vs DFG: worst {:.3} %: {}",
+        worst.0 * 100.0,
+        worst.1
+    );
+    assert!(
+        worst.0 < 5e-3,
+        "worst {:.3} %: {}",
+        worst.0 * 100.0,
+        worst.1
+    );
 }
 
 #[test]
@@ -209,6 +227,7 @@ fn phong_blinn_and_toon_under_a_uniform_environment_are_their_lobes_integrals() 
     let environment = EnvironmentDistribution::new(&furnace, 0.0, 1.0).expect("valid");
     let samples = 1 << 16;
     let n = Vec3::new(0.2, 1.0, -0.3).normalize();
+    let mut worst = (0.0f64, String::new());
     for energy_normalised in [true, false] {
         for shininess in [8.0f32, 64.0, 512.0] {
             let ctx = ShadingContext {
@@ -236,10 +255,7 @@ fn phong_blinn_and_toon_under_a_uniform_environment_are_their_lobes_integrals() 
                             1.0
                         },
                 ),
-                (
-                    ShadingModel::Toon,
-                    2.0 * PI * (1.0 - 0.5f64.powf(1.0 / s)),
-                ),
+                (ShadingModel::Toon, 2.0 * PI * (1.0 - 0.5f64.powf(1.0 / s))),
             ];
             for (model, want) in cases {
                 let got = estimate(
@@ -253,6 +269,9 @@ fn phong_blinn_and_toon_under_a_uniform_environment_are_their_lobes_integrals() 
                     &AlwaysVisible,
                 );
                 let g = f64::from(got.specular.x);
+                if (g - want).abs() / want > worst.0 {
+                    worst = ((g - want).abs() / want, format!("{model:?}, n {shininess}"));
+                }
                 // 5σ of the estimate, and 0.5 % for the lobes' f32 evaluation near the edge.
                 let bound = 5.0 * f64::from(got.specular_sigma.x) + 5e-3 * want;
                 assert!(
@@ -264,6 +283,11 @@ fn phong_blinn_and_toon_under_a_uniform_environment_are_their_lobes_integrals() 
             }
         }
     }
+    eprintln!(
+        "lobes' integrals: worst {:.3} %: {}",
+        worst.0 * 100.0,
+        worst.1
+    );
     for bands in [2, 3, 4, 7] {
         let ctx = ShadingContext {
             toon_bands: bands,
@@ -279,8 +303,13 @@ fn phong_blinn_and_toon_under_a_uniform_environment_are_their_lobes_integrals() 
             options(samples, Sampling::Mis(Heuristic::Power)),
             &AlwaysVisible,
         );
+        eprintln!("toon, {bands} bands: {}", got.diffuse.x);
         let bound = 5.0 * got.diffuse_sigma.x + 1e-3;
-        assert!((got.diffuse.x - 1.0).abs() < bound, "{bands} bands: {}", got.diffuse.x);
+        assert!(
+            (got.diffuse.x - 1.0).abs() < bound,
+            "{bands} bands: {}",
+            got.diffuse.x
+        );
     }
 }
 
@@ -346,7 +375,10 @@ fn mis_and_each_strategy_alone_agree_and_mis_has_the_least_variance_under_a_sun(
             "{name}: {mean} against MIS {mis_mean} (σ {sigma})"
         );
     }
-    assert!(mis_var < brdf_var && mis_var < env_var, "{mis_var} {brdf_var} {env_var}");
+    assert!(
+        mis_var < brdf_var && mis_var < env_var,
+        "{mis_var} {brdf_var} {env_var}"
+    );
     assert!(balance_var < brdf_var && balance_var < env_var);
 }
 
@@ -363,6 +395,7 @@ fn a_hook_that_blocks_the_lower_half_gives_the_half_space_result() {
     };
     let samples = 1 << 16;
     let bound = 5.0 * 0.8 / f64::from(samples).sqrt();
+    let mut worst = 0.0f64;
     for n in test_normals() {
         let e = estimate(
             &environment,
@@ -378,12 +411,14 @@ fn a_hook_that_blocks_the_lower_half_gives_the_half_space_result() {
             &point_and_normal_origin,
         );
         let want = (1.0 + f64::from(n.y)) / 2.0;
+        worst = worst.max((f64::from(e.total().x) - want).abs());
         assert!(
             (f64::from(e.total().x) - want).abs() < bound,
             "{n}: {} against {want}",
             e.total().x
         );
     }
+    eprintln!("half space: worst {worst:.2e} (bound {bound:.2e})");
 }
 
 #[test]
@@ -497,13 +532,19 @@ fn silly_inputs_are_refused_with_a_reason() {
         )
         .map(|_| ())
     };
-    assert_eq!(try_with(0, Vec3::Y, Vec3::Y), Err(MonteCarloError::NoSamples));
+    assert_eq!(
+        try_with(0, Vec3::Y, Vec3::Y),
+        Err(MonteCarloError::NoSamples)
+    );
     let over = try_with(MAX_SAMPLES + 1, Vec3::Y, Vec3::Y).expect_err("over");
     assert!(over.to_string().contains("over the budget"), "{over}");
     let long = try_with(4, Vec3::new(0.0, 2.0, 0.0), Vec3::Y).expect_err("not unit");
     assert!(long.to_string().contains("normalise it first"), "{long}");
     let eye = try_with(4, Vec3::Y, Vec3::ZERO).expect_err("eye");
-    assert!(eye.to_string().contains("the eye is at the shaded point"), "{eye}");
+    assert!(
+        eye.to_string().contains("the eye is at the shaded point"),
+        "{eye}"
+    );
     let nan = try_with(4, Vec3::new(f32::NAN, 1.0, 0.0), Vec3::Y).expect_err("nan");
     assert!(nan.to_string().contains("not finite"), "{nan}");
     assert_eq!(try_with(4, Vec3::Y, Vec3::Y), Ok(()));
