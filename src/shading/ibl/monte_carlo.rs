@@ -90,8 +90,9 @@ pub struct MonteCarloOptions {
     pub ray_offset: f32,
 }
 
-/// Samples per site by default: the noise is then about 1 % of the value on the shipped
-/// environments (docs/environments.md).
+/// Samples per site by default: a white Lambertian's error at the 26 test normals is then
+/// 0.2–0.5 % on average and at most 0.5–1.5 % on the five shipped environments
+/// (docs/environments.md).
 pub const DEFAULT_SAMPLES: u32 = 4096;
 
 impl Default for MonteCarloOptions {

@@ -480,6 +480,12 @@ fn per_vertex_and_per_face_models_evaluate_at_their_sites() {
         .sum();
     let got = phong.diffuse_and_specular().0.x;
     assert!((got - half_space(n)).abs() < bound, "{got}");
+    eprintln!(
+        "sites: Gouraud off by {:.1e}, flat {:.1e}, per fragment {:.1e} (bound {bound:.1e})",
+        (diffuse.x - want).abs(),
+        (flat.diffuse_and_specular().0.x - 1.0).abs(),
+        (got - half_space(n)).abs()
+    );
 }
 
 #[test]
