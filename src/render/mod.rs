@@ -18,6 +18,7 @@ pub mod core;
 pub mod draw_constants;
 mod draw_mode;
 pub mod driver;
+pub mod environment;
 mod error;
 mod frame;
 pub mod gpu_errors;

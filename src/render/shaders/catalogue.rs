@@ -35,6 +35,11 @@ const RADIOSITY: &str = "radiosity.wgsl";
 const HEMICUBE: &str = "hemicube.wgsl";
 // The window's compositor (render/composite.rs).
 const COMPOSITE: &str = "composite.wgsl";
+// An environment's GPU preparation (render/environment/).
+const ENV_SHARED: &str = "environment/shared.wgsl";
+const ENV_IRRADIANCE: &str = "environment/irradiance.wgsl";
+const ENV_SPECULAR: &str = "environment/specular.wgsl";
+const ENV_DFG: &str = "environment/dfg.wgsl";
 
 /// Every shader module, by what it is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -62,6 +67,8 @@ pub enum Module {
     Hemicube,
     /// Offscreen images into the window: one, a split, or their difference.
     Composite,
+    /// An environment's maps: irradiance, the prefiltered specular chain, the DFG table.
+    Environment,
 }
 
 impl Module {
@@ -83,6 +90,7 @@ impl Module {
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
+            Module::Environment,
         ]);
         all
     }
@@ -101,6 +109,7 @@ impl Module {
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
+            Module::Environment => "environment",
         }
     }
 
@@ -123,6 +132,7 @@ impl Module {
             Module::Radiosity => vec![COMMON, OUTPUT, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
+            Module::Environment => vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_DFG],
         }
     }
 
@@ -144,6 +154,15 @@ impl Module {
             Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
+            Module::Environment => &[
+                "vs_main",
+                "fs_moments",
+                "fs_irradiance",
+                "fs_to_cube",
+                "fs_downsample",
+                "fs_prefilter",
+                "fs_dfg",
+            ],
             _ => &["vs_main", "fs_main"],
         }
     }

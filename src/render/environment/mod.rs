@@ -1,0 +1,332 @@
+//! An environment prepared on the GPU for image-based lighting (issue 24): from an
+//! [`EnvironmentImage`] (equirect, linear RGB),
+//!
+//! - the **irradiance cube**, convolved over the image's texels (cosine- and solid-angle-
+//!   weighted; each block of texels stands in by its first moment, exact wherever the block is
+//!   wholly above or below a normal's horizon), holding E (π under a uniform radiance of 1);
+//! - the **prefiltered specular cube** for GGX, one α per mip (α = mip / (mips − 1)), importance
+//!   sampled with PDF-based source-mip selection from a **source cube** with a full mip chain;
+//! - the **split-sum DFG table** (Karis 2013): (A, B) over (N·V, α), made once per
+//!   [`EnvironmentMaps`], as it depends on no image.
+//!
+//! Render passes with fragment shaders only (WebGL2 has no compute): each pass draws a strip of
+//! six faces, copied into the cube's layers. Intensity and rotation are not baked in: apply them
+//! where the maps are read (scale, and turn the lookup direction by −rotation about +Y).
+//!
+//! - [`settings`]: what the maps are made at, their sizes and memory ([`MapSizes::needs`]);
+//! - `uniforms`: each draw's parameters, written once per size;
+//! - `pipelines`: the pipelines, layouts and sampler, made once;
+//! - `textures`: the textures and bind groups of one size, made when it is first prepared;
+//! - `record`: the passes, timed under [`ENVIRONMENT_SPAN`];
+//! - [`readback`]: a face and mip read back as f32.
+
+mod error;
+mod pipelines;
+pub mod readback;
+mod record;
+pub mod settings;
+mod textures;
+mod uniforms;
+
+use std::hash::{Hash, Hasher};
+
+pub use error::EnvironmentMapError;
+pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
+pub use settings::{DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, MapSizes};
+
+use pipelines::Pipelines;
+use textures::SizedMaps;
+use uniforms::{EnvPassUniforms, SLOT, UNIFORM_SIZE};
+
+use crate::render::core::{Creator, ResourceCounts};
+use crate::render::memory_budget::GpuMemoryBudget;
+use crate::render::timing::SpanRecorder;
+use crate::scene::EnvironmentImage;
+
+/// The span the preparation's passes are timed under.
+pub const ENVIRONMENT_SPAN: &str = "environment";
+
+/// What identifies a prepared environment: its size, its texels' hash and the settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Key {
+    width: u32,
+    height: u32,
+    texels: u64,
+    settings: EnvironmentMapSettings,
+}
+
+impl Key {
+    fn of(image: &EnvironmentImage, settings: &EnvironmentMapSettings) -> Self {
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        bytemuck::cast_slice::<glam::Vec3, u8>(&image.texels).hash(&mut hasher);
+        Self {
+            width: image.width,
+            height: image.height,
+            texels: hasher.finish(),
+            settings: *settings,
+        }
+    }
+}
+
+/// The DFG table's texture and what draws it, made in [`EnvironmentMaps::new`].
+struct DfgTexture {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    group: wgpu::BindGroup,
+    _uniforms: wgpu::Buffer,
+}
+
+/// The maps the scene pass reads, while an environment is prepared.
+pub struct EnvironmentMapViews<'a> {
+    /// Cube, one mip: E(n), irradiance (not divided by π).
+    pub irradiance: &'a wgpu::TextureView,
+    /// Cube, [`MapSizes::specular_mips`] mips: mip m prefiltered at α = [`MapSizes::mip_alpha`].
+    pub prefiltered: &'a wgpu::TextureView,
+    /// 2D, [`DFG_TABLE_SIZE`]²: (A, B) at N·V along x, α down y, at texel centres.
+    pub dfg: &'a wgpu::TextureView,
+    /// Trilinear, clamped.
+    pub sampler: &'a wgpu::Sampler,
+    pub sizes: MapSizes,
+}
+
+/// The textures themselves (to read back): the cubes have 6 layers.
+pub struct EnvironmentMapTextures<'a> {
+    pub irradiance: &'a wgpu::Texture,
+    pub source: &'a wgpu::Texture,
+    pub prefiltered: &'a wgpu::Texture,
+    pub dfg: &'a wgpu::Texture,
+}
+
+/// An environment's maps on the GPU. Its pipelines are made once, its textures once per image
+/// size and settings; [`EnvironmentMaps::prepare`] makes nothing for an environment already
+/// prepared, and the passes are recorded only after an environment or its settings change.
+pub struct EnvironmentMaps {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    pipelines: Pipelines,
+    dfg: DfgTexture,
+    dfg_pending: bool,
+    sized: Option<SizedMaps>,
+    key: Option<Key>,
+    maps_pending: bool,
+    counts: ResourceCounts,
+}
+
+impl EnvironmentMaps {
+    /// The pipelines and the DFG table's texture (drawn with the first preparation).
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, EnvironmentMapError> {
+        let mut counts = ResourceCounts::default();
+        let (pipelines, dfg) =
+            crate::render::gpu_errors::catch(device, "the environment's pipelines", || {
+                let mut creator = Creator::new(device, &mut counts);
+                let pipelines = Pipelines::new(&mut creator);
+                let dfg = dfg_texture(&mut creator, queue, &pipelines);
+                (pipelines, dfg)
+            })
+            .map_err(EnvironmentMapError::Create)?;
+        Ok(Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            pipelines,
+            dfg,
+            dfg_pending: true,
+            sized: None,
+            key: None,
+            maps_pending: false,
+            counts,
+        })
+    }
+
+    /// Makes ready to record `image`'s maps at `settings`: checks the sizes against the device
+    /// and `budget`, makes the textures of a new size, uploads the image. Nothing (no object,
+    /// no upload) for the environment and settings already prepared. `Ok(true)` when passes
+    /// wait to be recorded ([`EnvironmentMaps::prepare_now`] records them).
+    pub fn prepare(
+        &mut self,
+        image: &EnvironmentImage,
+        settings: &EnvironmentMapSettings,
+        budget: &GpuMemoryBudget,
+    ) -> Result<bool, EnvironmentMapError> {
+        let key = Key::of(image, settings);
+        if self.key == Some(key) {
+            return Ok(self.pending());
+        }
+        let max = self.device.limits().max_texture_dimension_2d;
+        if image.width > max {
+            return Err(EnvironmentMapError::TooWide {
+                width: image.width,
+                height: image.height,
+                max,
+                half: max / 2,
+            });
+        }
+        let sizes = MapSizes::of(image.width, image.height, settings).fitted(max);
+        budget.check(&sizes.needs())?;
+        if self.sized.as_ref().map(|s| s.sizes) != Some(sizes) {
+            // The old size's textures go first: the two are never held together.
+            self.sized = None;
+            let (queue, pipelines) = (&self.queue, &self.pipelines);
+            let mut creator = Creator::new(&self.device, &mut self.counts);
+            let sized = crate::render::gpu_errors::catch(
+                creator.device,
+                "the environment's textures",
+                || SizedMaps::new(&mut creator, queue, pipelines, sizes),
+            )
+            .map_err(EnvironmentMapError::Create)?;
+            self.sized = Some(sized);
+        }
+        if let Some(sized) = &self.sized {
+            sized.upload(&self.queue, image);
+        }
+        self.key = Some(key);
+        self.maps_pending = true;
+        Ok(true)
+    }
+
+    /// Whether passes wait to be recorded.
+    pub fn pending(&self) -> bool {
+        self.maps_pending || self.dfg_pending
+    }
+
+    /// Records what waits (the DFG table the first time, the maps after a change), each pass
+    /// timed under [`ENVIRONMENT_SPAN`]; nothing when nothing changed. Whether it recorded.
+    pub(crate) fn record(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        spans: &mut SpanRecorder<'_>,
+    ) -> bool {
+        let recorded = self.pending();
+        if self.dfg_pending {
+            record::record_dfg(
+                encoder,
+                spans,
+                &self.pipelines,
+                &self.dfg.view,
+                &self.dfg.group,
+                DFG_TABLE_SIZE,
+            );
+            self.dfg_pending = false;
+        }
+        if let (true, Some(sized)) = (self.maps_pending, &self.sized) {
+            record::record_maps(encoder, spans, &self.pipelines, sized);
+            self.maps_pending = false;
+        }
+        if !recorded {
+            spans.skip(ENVIRONMENT_SPAN, "environment unchanged");
+        }
+        recorded
+    }
+
+    /// [`EnvironmentMaps::prepare`], then records and submits what waits, in an encoder of its
+    /// own (outside a frame: tests, the bench, a first preparation). Whether it submitted.
+    pub fn prepare_now(
+        &mut self,
+        image: &EnvironmentImage,
+        settings: &EnvironmentMapSettings,
+        budget: &GpuMemoryBudget,
+    ) -> Result<bool, EnvironmentMapError> {
+        if !self.prepare(image, settings, budget)? {
+            return Ok(false);
+        }
+        let device = self.device.clone();
+        crate::render::gpu_errors::catch(&device, "the environment's maps", || {
+            let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("EnvironmentMaps::encoder"),
+            });
+            self.record(&mut encoder, &mut SpanRecorder::off());
+            self.queue.submit([encoder.finish()]);
+        })
+        .map_err(EnvironmentMapError::Create)?;
+        Ok(true)
+    }
+
+    /// The maps, once an environment is prepared (and recorded).
+    pub fn views(&self) -> Option<EnvironmentMapViews<'_>> {
+        let sized = self.sized.as_ref()?;
+        Some(EnvironmentMapViews {
+            irradiance: &sized.irradiance_view,
+            prefiltered: &sized.prefiltered_view,
+            dfg: &self.dfg.view,
+            sampler: &self.pipelines.sampler,
+            sizes: sized.sizes,
+        })
+    }
+
+    /// The textures, to read back.
+    pub fn textures(&self) -> Option<EnvironmentMapTextures<'_>> {
+        let sized = self.sized.as_ref()?;
+        Some(EnvironmentMapTextures {
+            irradiance: &sized.irradiance,
+            source: &sized.source,
+            prefiltered: &sized.prefiltered,
+            dfg: &self.dfg.texture,
+        })
+    }
+
+    /// The sizes of the environment prepared.
+    pub fn sizes(&self) -> Option<MapSizes> {
+        self.sized.as_ref().map(|s| s.sizes)
+    }
+
+    /// Every GPU object made so far (all through the counting creator).
+    pub fn resource_counts(&self) -> ResourceCounts {
+        self.counts
+    }
+}
+
+fn dfg_texture(
+    creator: &mut Creator<'_>,
+    queue: &wgpu::Queue,
+    pipelines: &Pipelines,
+) -> DfgTexture {
+    let texture = creator.texture(&wgpu::TextureDescriptor {
+        label: Some("EnvironmentMaps::dfg"),
+        size: wgpu::Extent3d {
+            width: DFG_TABLE_SIZE,
+            height: DFG_TABLE_SIZE,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: DFG_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor {
+        label: Some("EnvironmentMaps::dfg_view"),
+        ..Default::default()
+    });
+    let uniforms = creator.buffer(&wgpu::BufferDescriptor {
+        label: Some("EnvironmentMaps::dfg_uniforms"),
+        size: SLOT,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let table = EnvPassUniforms {
+        face_size: DFG_TABLE_SIZE,
+        samples: DFG_TABLE_SAMPLES,
+        ..Default::default()
+    };
+    queue.write_buffer(&uniforms, 0, bytemuck::bytes_of(&table));
+    let group = creator.bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("EnvironmentMaps::dfg_group"),
+        layout: &pipelines.uniform_layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer: &uniforms,
+                offset: 0,
+                size: wgpu::BufferSize::new(UNIFORM_SIZE),
+            }),
+        }],
+    });
+    DfgTexture {
+        texture,
+        view,
+        group,
+        _uniforms: uniforms,
+    }
+}

@@ -1,0 +1,189 @@
+//! What an environment's maps are made at, and the sizes and memory that follow from an
+//! image of a given size.
+
+use crate::render::memory_budget::Need;
+
+/// The DFG table's side: the CPU table's (`shading::ibl::DFG_SIZE`), texel for texel.
+pub const DFG_TABLE_SIZE: u32 = crate::shading::ibl::DFG_SIZE as u32;
+/// The DFG table's base sample count per texel (more towards grazing, as the CPU table).
+pub const DFG_TABLE_SAMPLES: u32 = crate::shading::ibl::dfg::DFG_SAMPLES;
+
+/// The preparation's own settings (not the scene's: intensity and rotation are applied where
+/// the maps are read, so changing them prepares nothing).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EnvironmentMapSettings {
+    /// The irradiance cube's face side.
+    pub irradiance_size: u32,
+    /// Blocks across the equirect for the irradiance convolution (each block's first moment
+    /// stands for its texels; `irradiance.wgsl`): more is closer to the sum over every texel
+    /// and slower. Clamped to the image's width.
+    pub moment_columns: u32,
+    /// The source and prefiltered cubes' mip-0 side; `None`: a quarter of the image's width
+    /// (its texels' angular size), rounded up to a power of two, within 16..=512.
+    pub specular_size: Option<u32>,
+    /// Mips of the prefiltered cube, at GGX α = mip / (mips − 1): mip 0 the mirror, the last
+    /// α = 1. Within 2..=the source's mip count.
+    pub specular_mips: u32,
+    /// GGX samples per prefiltered texel (512: at α = 0.4 on the lobby, the mean error against
+    /// a quadrature is 1.9 %, 3.0 % at 256, 0.7 % at 2048; docs/environments.md).
+    pub specular_samples: u32,
+}
+
+impl Default for EnvironmentMapSettings {
+    fn default() -> Self {
+        Self {
+            irradiance_size: 32,
+            moment_columns: 128,
+            specular_size: None,
+            specular_mips: 6,
+            specular_samples: 512,
+        }
+    }
+}
+
+/// The sizes of everything made for one image size and settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MapSizes {
+    /// The equirect's size.
+    pub width: u32,
+    pub height: u32,
+    /// Equirect texels per irradiance block along each axis, and the blocks across and down.
+    pub block: u32,
+    pub blocks: [u32; 2],
+    pub irradiance: u32,
+    /// The source cube's mip-0 side (the prefiltered cube's too) and its full mip count.
+    pub specular: u32,
+    pub source_mips: u32,
+    pub specular_mips: u32,
+    pub specular_samples: u32,
+}
+
+/// Bytes per texel of the formats used.
+const RGBA32F: u64 = 16;
+const RGBA16F: u64 = 8;
+const RG16F: u64 = 4;
+
+impl MapSizes {
+    pub fn of(width: u32, height: u32, settings: &EnvironmentMapSettings) -> Self {
+        let block = width
+            .div_ceil(settings.moment_columns.clamp(1, width.max(1)))
+            .max(1);
+        let specular = settings
+            .specular_size
+            .unwrap_or_else(|| (width / 4).max(1).next_power_of_two())
+            .clamp(16, 512)
+            .next_power_of_two();
+        let source_mips = specular.ilog2() + 1;
+        Self {
+            width,
+            height,
+            block,
+            blocks: [width.div_ceil(block), height.div_ceil(block)],
+            irradiance: settings.irradiance_size.clamp(1, 256),
+            specular,
+            source_mips,
+            specular_mips: settings.specular_mips.clamp(2, source_mips),
+            specular_samples: settings.specular_samples.clamp(1, 4096),
+        }
+    }
+
+    /// These sizes within a device whose textures are at most `max` texels wide: the strips
+    /// (six faces, three texels per block) must fit.
+    pub fn fitted(mut self, max: u32) -> Self {
+        while 6 * self.specular > max && self.specular > 1 {
+            self.specular /= 2;
+        }
+        self.source_mips = self.specular.ilog2() + 1;
+        self.specular_mips = self.specular_mips.clamp(2, self.source_mips.max(2));
+        while 6 * self.irradiance > max && self.irradiance > 1 {
+            self.irradiance /= 2;
+        }
+        while 3 * self.blocks[0] > max {
+            self.block *= 2;
+            self.blocks = [
+                self.width.div_ceil(self.block),
+                self.height.div_ceil(self.block),
+            ];
+        }
+        self
+    }
+
+    /// The GGX α of prefiltered mip `mip`.
+    pub fn mip_alpha(&self, mip: u32) -> f32 {
+        mip as f32 / (self.specular_mips - 1) as f32
+    }
+
+    /// The prefiltered mip whose α is `alpha` (fractional: blend the two around it).
+    pub fn alpha_mip(&self, alpha: f32) -> f32 {
+        alpha.clamp(0.0, 1.0) * (self.specular_mips - 1) as f32
+    }
+
+    /// What the maps take on the GPU, part by part, each with the setting that lowers it.
+    pub fn needs(&self) -> Vec<Need> {
+        let cube = |side: u32, mips: u32| -> u64 {
+            (0..mips)
+                .map(|m| u64::from((side >> m).max(1)).pow(2))
+                .sum::<u64>()
+                * 6
+        };
+        let (w, h) = (u64::from(self.width), u64::from(self.height));
+        let s = self.specular;
+        vec![
+            Need {
+                what: format!("the environment's {}×{} image (Rgba32Float)", w, h),
+                bytes: w * h * RGBA32F,
+                remedy: "scale the environment image down",
+            },
+            Need {
+                what: format!(
+                    "its irradiance moments ({}×{} blocks) and {}² irradiance cube with its strip",
+                    self.blocks[0], self.blocks[1], self.irradiance
+                ),
+                bytes: 3 * u64::from(self.blocks[0] * self.blocks[1]) * RGBA32F
+                    + 2 * cube(self.irradiance, 1) * RGBA16F,
+                remedy: "lower the irradiance size or its moment columns",
+            },
+            Need {
+                what: format!(
+                    "its {s}² source cube ({} mips), {}-mip prefiltered cube and their strip",
+                    self.source_mips, self.specular_mips
+                ),
+                bytes: (2 * cube(s, self.source_mips) + cube(s, self.specular_mips)) * RGBA16F,
+                remedy: "lower the specular size",
+            },
+            Need {
+                what: format!("the {DFG_TABLE_SIZE}² DFG table"),
+                bytes: u64::from(DFG_TABLE_SIZE).pow(2) * RG16F,
+                remedy: "nothing: it is fixed",
+            },
+        ]
+    }
+
+    /// All of [`MapSizes::needs`].
+    pub fn bytes(&self) -> u64 {
+        self.needs().iter().map(|n| n.bytes).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_shipped_size_gets_a_texel_matched_cube_and_whole_blocks() {
+        let sizes = MapSizes::of(512, 256, &EnvironmentMapSettings::default());
+        assert_eq!((sizes.block, sizes.blocks), (4, [128, 64]));
+        assert_eq!(
+            (sizes.specular, sizes.source_mips, sizes.specular_mips),
+            (128, 8, 6)
+        );
+        assert_eq!(sizes.mip_alpha(5), 1.0);
+        assert_eq!(sizes.alpha_mip(0.4), 2.0);
+        // 2 MiB image, 128 KiB moments, 96 KiB irradiance, 2.6 MiB of cubes, 4 KiB table.
+        assert!(
+            sizes.bytes() > 4 << 20 && sizes.bytes() < 6 << 20,
+            "{}",
+            sizes.bytes()
+        );
+    }
+}
