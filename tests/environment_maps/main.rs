@@ -13,3 +13,4 @@ mod dfg;
 mod furnace_and_counts;
 mod irradiance;
 mod prefiltered;
+mod probe;

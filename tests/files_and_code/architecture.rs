@@ -320,11 +320,13 @@ fn entry_points_live_only_in_the_evaluation_parts() {
     for path in files("shaders", ".wgsl") {
         let text = read(&path);
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
-        // The ambient-occlusion passes (pre-pass, SSAO, blur) are passes of their own too.
-        let allowed = path
-            .parent()
-            .is_some_and(|p| p.ends_with("evaluation") || p.ends_with("ambient_occlusion"))
-            || name.is_some_and(|n| own_passes.contains(&n.as_str()));
+        // The ambient-occlusion passes (pre-pass, SSAO, blur) and an environment's preparation
+        // are passes of their own too.
+        let allowed = path.parent().is_some_and(|p| {
+            p.ends_with("evaluation")
+                || p.ends_with("ambient_occlusion")
+                || p.ends_with("environment")
+        }) || name.is_some_and(|n| own_passes.contains(&n.as_str()));
         if !allowed {
             for stage in ["@vertex", "@fragment"] {
                 assert!(

@@ -129,7 +129,7 @@ pub(super) fn record_maps(
         &maps.equirect_group,
         [s, s],
         0..6,
-        |f| slots.to_cube(f),
+        |f| slots.source_face(f),
     );
     copy_faces(encoder, &maps.strip, &maps.source, s, 0);
     for mip in 1..sizes.source_mips {

@@ -24,8 +24,8 @@ pub struct EnvironmentMapSettings {
     /// Mips of the prefiltered cube, at GGX α = mip / (mips − 1): mip 0 the mirror, the last
     /// α = 1. Within 2..=the source's mip count.
     pub specular_mips: u32,
-    /// GGX samples per prefiltered texel (512: at α = 0.4 on the lobby, the mean error against
-    /// a quadrature is 1.9 %, 3.0 % at 256, 0.7 % at 2048; docs/environments.md).
+    /// GGX samples per prefiltered texel (at α = 0.4 on the lobby the mean error against a
+    /// quadrature is 3.8 % with 128, 1.5 % with 512, 0.7 % with 2048; docs/environments.md).
     pub specular_samples: u32,
 }
 
@@ -130,7 +130,7 @@ impl MapSizes {
         let s = self.specular;
         vec![
             Need {
-                what: format!("the environment's {}×{} image (Rgba32Float)", w, h),
+                what: format!("the environment's {w}×{h} image (Rgba32Float)"),
                 bytes: w * h * RGBA32F,
                 remedy: "scale the environment image down",
             },

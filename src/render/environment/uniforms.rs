@@ -49,7 +49,7 @@ impl Slots {
         1 + face
     }
 
-    pub fn to_cube(&self, face: u32) -> u32 {
+    pub fn source_face(&self, face: u32) -> u32 {
         7 + face
     }
 
@@ -93,7 +93,7 @@ impl Slots {
                 },
             );
             put(
-                self.to_cube(face),
+                self.source_face(face),
                 EnvPassUniforms {
                     face,
                     face_size: s.specular,
