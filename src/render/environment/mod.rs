@@ -140,7 +140,9 @@ impl EnvironmentMaps {
     /// Makes ready to record `image`'s maps at `settings`: checks the sizes against the device
     /// and `budget`, makes the textures of a new size, uploads the image. Nothing (no object,
     /// no upload) for the environment and settings already prepared. `Ok(true)` when passes
-    /// wait to be recorded ([`EnvironmentMaps::prepare_now`] records them).
+    /// wait to be recorded ([`EnvironmentMaps::prepare_now`] records them). It hashes the
+    /// texels to tell an environment already prepared (about a millisecond for 512×256 in
+    /// release, 2 MB): call it when the scene's environment may have changed, not per frame.
     pub fn prepare(
         &mut self,
         image: &EnvironmentImage,
@@ -163,8 +165,10 @@ impl EnvironmentMaps {
         let sizes = MapSizes::of(image.width, image.height, settings).fitted(max);
         budget.check(&sizes.needs())?;
         if self.sized.as_ref().map(|s| s.sizes) != Some(sizes) {
-            // The old size's textures go first: the two are never held together.
+            // The old size's textures go first: the two are never held together. Without
+            // them nothing is prepared, whatever happens next.
             self.sized = None;
+            self.key = None;
             let (queue, pipelines) = (&self.queue, &self.pipelines);
             let mut creator = Creator::new(&self.device, &mut self.counts);
             let sized = crate::render::gpu_errors::catch(
