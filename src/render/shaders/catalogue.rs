@@ -39,6 +39,11 @@ const TONE_OPERATORS: &str = "tone/operators.wgsl";
 const TONE_PASS: &str = "tone/pass.wgsl";
 // The window's compositor (render/composite.rs).
 const COMPOSITE: &str = "composite.wgsl";
+// An environment's GPU preparation (render/environment/).
+const ENV_SHARED: &str = "environment/shared.wgsl";
+const ENV_IRRADIANCE: &str = "environment/irradiance.wgsl";
+const ENV_SPECULAR: &str = "environment/specular.wgsl";
+const ENV_DFG: &str = "environment/dfg.wgsl";
 
 /// Every shader module, by what it is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -66,8 +71,13 @@ pub enum Module {
     Hemicube,
     /// Offscreen images into the window: one, a split, or their difference.
     Composite,
+<<<<<<< HEAD
     /// The frame's last pass: the scene target's radiance exposed, tone mapped and encoded.
     Tone,
+=======
+    /// An environment's maps: irradiance, the prefiltered specular chain, the DFG table.
+    Environment,
+>>>>>>> ibl-gpu
 }
 
 impl Module {
@@ -89,7 +99,11 @@ impl Module {
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
+<<<<<<< HEAD
             Module::Tone,
+=======
+            Module::Environment,
+>>>>>>> ibl-gpu
         ]);
         all
     }
@@ -108,7 +122,11 @@ impl Module {
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
+<<<<<<< HEAD
             Module::Tone => "tone",
+=======
+            Module::Environment => "environment",
+>>>>>>> ibl-gpu
         }
     }
 
@@ -131,8 +149,12 @@ impl Module {
             Module::Radiosity => vec![COMMON, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
+<<<<<<< HEAD
             // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
             Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
+=======
+            Module::Environment => vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_DFG],
+>>>>>>> ibl-gpu
         }
     }
 
@@ -154,12 +176,23 @@ impl Module {
             Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
+<<<<<<< HEAD
             Module::Tone => &[
                 "vs_main",
                 "fs_main",
                 "fs_direct",
                 "fs_main_samples",
                 "fs_direct_samples",
+=======
+            Module::Environment => &[
+                "vs_main",
+                "fs_moments",
+                "fs_irradiance",
+                "fs_to_cube",
+                "fs_downsample",
+                "fs_prefilter",
+                "fs_dfg",
+>>>>>>> ibl-gpu
             ],
             _ => &["vs_main", "fs_main"],
         }
