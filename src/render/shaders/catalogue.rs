@@ -71,13 +71,10 @@ pub enum Module {
     Hemicube,
     /// Offscreen images into the window: one, a split, or their difference.
     Composite,
-<<<<<<< HEAD
     /// The frame's last pass: the scene target's radiance exposed, tone mapped and encoded.
     Tone,
-=======
     /// An environment's maps: irradiance, the prefiltered specular chain, the DFG table.
     Environment,
->>>>>>> ibl-gpu
 }
 
 impl Module {
@@ -99,11 +96,8 @@ impl Module {
             Module::Radiosity,
             Module::Hemicube,
             Module::Composite,
-<<<<<<< HEAD
             Module::Tone,
-=======
             Module::Environment,
->>>>>>> ibl-gpu
         ]);
         all
     }
@@ -122,11 +116,8 @@ impl Module {
             Module::Radiosity => "radiosity",
             Module::Hemicube => "hemicube",
             Module::Composite => "composite",
-<<<<<<< HEAD
             Module::Tone => "tone",
-=======
             Module::Environment => "environment",
->>>>>>> ibl-gpu
         }
     }
 
@@ -149,12 +140,9 @@ impl Module {
             Module::Radiosity => vec![COMMON, RADIOSITY],
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
-<<<<<<< HEAD
             // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
             Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
-=======
             Module::Environment => vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_DFG],
->>>>>>> ibl-gpu
         }
     }
 
@@ -176,14 +164,13 @@ impl Module {
             Module::ShadowPreview | Module::ShadowBounds => &["cs_main"],
             Module::AoBlur => &["vs_main", "fs_main", "fs_across", "fs_down"],
             Module::Radiosity => &["vs_main", "fs_main", "fs_add", "vs_object", "fs_black"],
-<<<<<<< HEAD
             Module::Tone => &[
                 "vs_main",
                 "fs_main",
                 "fs_direct",
                 "fs_main_samples",
                 "fs_direct_samples",
-=======
+            ],
             Module::Environment => &[
                 "vs_main",
                 "fs_moments",
@@ -192,7 +179,6 @@ impl Module {
                 "fs_downsample",
                 "fs_prefilter",
                 "fs_dfg",
->>>>>>> ibl-gpu
             ],
             _ => &["vs_main", "fs_main"],
         }

@@ -119,7 +119,10 @@ fn specialised(source: &str, key: ToneKey) -> String {
         return source.to_owned();
     };
     let with = source
-        .replace("return tone.tone_operator;", &format!("return {operator}u;"))
+        .replace(
+            "return tone.tone_operator;",
+            &format!("return {operator}u;"),
+        )
         .replace("return tone.output;", &format!("return {output}u;"));
     debug_assert!(with != source, "pass.wgsl lost its operator_id() body");
     with
