@@ -245,8 +245,13 @@ fn steady_state_frames_create_no_gpu_objects() {
 
     frame(&mut renderer, &scene, 0);
     // The scene target of each MSAA setting is made when a frame first needs it (frame 7 is
-    // the first with MSAA): what follows is steady.
+    // the first with MSAA), and so is the tone pass's pipeline for each output the loop
+    // switches between: what follows is steady.
     frame(&mut renderer, &scene, 7);
+    let mut linear = scene.clone();
+    linear.settings.output = OutputMode::Linear;
+    frame(&mut renderer, &linear, 0);
+    frame(&mut renderer, &linear, 7);
     let after_first = renderer.resources_created();
     let mesh_buffers = renderer.mesh_buffers_created();
     assert!(mesh_buffers > 0 && mesh_buffers <= after_first.buffers);
@@ -302,14 +307,14 @@ fn steady_state_frames_create_no_gpu_objects() {
 fn model_switches_build_no_pipelines() {
     let mut renderer = common::renderer();
     renderer.set_specialisation(Specialisation::Generic);
-    // Each shading model, the unlit pass and the wireframe overlay, with and without MSAA, and
-    // the tone pass's (light and not light; each also per MSAA sample, but on GL): all built
-    // in `new`.
-    let gl = common::gpu().adapter.get_info().backend == wgpu::Backend::Gl;
-    let expected = (ShadingModel::ALL.len() + 2) * 2 + if gl { 2 } else { 4 };
-    assert_eq!(renderer.pipeline_count(), expected);
+    // Each shading model, the unlit pass and the wireframe overlay, with and without MSAA: all
+    // built in `new`. The tone pass makes its pipeline for the scene's operator and output in
+    // the first frame (this scene's: clip, display, one sample a pixel), and none after.
+    let in_new = (ShadingModel::ALL.len() + 2) * 2;
+    assert_eq!(renderer.pipeline_count(), in_new);
     let created = renderer.resources_created();
-    assert_eq!(created.pipelines, expected as u64);
+    assert_eq!(created.pipelines, in_new as u64);
+    let expected = in_new + 1;
     let scene = Scene::default();
     let target = target(48, 48);
     for i in 0..40 {
