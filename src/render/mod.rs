@@ -61,7 +61,7 @@ pub use frame::FramePlan;
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
 pub use memory_budget::{GpuMemoryBudget, GpuMemoryEstimate, OverBudget, ViewPlan};
 pub use pending_read::{PendingImage, PendingTexel};
-pub use readback::{read_depth_layer, read_texel, read_texture_rgba};
+pub use readback::{read_depth_layer, read_layer_bytes, read_texel, read_texture_rgba};
 pub use renderer::{MAX_OBJECTS, Renderer};
 pub use shaders::{ShaderReload, ShaderSet};
 pub use shadow::{

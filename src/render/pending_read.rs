@@ -156,6 +156,8 @@ impl PendingImage {
             aspect: wgpu::TextureAspect::All,
             width,
             height,
+            mip_level: 0,
+            texel_bytes: 4,
         };
         Self {
             bytes: PendingBytes::start(device, queue, texture, &region, settle),
@@ -214,6 +216,8 @@ impl PendingTexel {
             aspect: wgpu::TextureAspect::All,
             width: 1,
             height: 1,
+            mip_level: 0,
+            texel_bytes: 4,
         };
         Self {
             bytes: PendingBytes::start(device, queue, texture, &region, settle),

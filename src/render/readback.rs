@@ -41,9 +41,32 @@ pub fn read_depth_layer(
         aspect: wgpu::TextureAspect::DepthOnly,
         width: side,
         height: side,
+        mip_level: 0,
+        texel_bytes: 4,
     };
     let bytes = read_bytes(device, queue, texture, &region)?;
     Ok(bytemuck::pod_collect_to_vec::<u8, f32>(&bytes))
+}
+
+/// Mip `mip` of layer `layer` of a texture of `texel_bytes`-byte texels (an environment's
+/// half-float maps), row by row, as stored.
+pub fn read_layer_bytes(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    layer: u32,
+    mip: u32,
+    texel_bytes: u32,
+) -> Result<Vec<u8>, RenderError> {
+    let region = Region {
+        origin: [0, 0, layer],
+        aspect: wgpu::TextureAspect::All,
+        width: (texture.width() >> mip).max(1),
+        height: (texture.height() >> mip).max(1),
+        mip_level: mip,
+        texel_bytes,
+    };
+    read_bytes(device, queue, texture, &region)
 }
 
 fn read_region(
@@ -59,18 +82,23 @@ fn read_region(
         aspect: wgpu::TextureAspect::All,
         width,
         height,
+        mip_level: 0,
+        texel_bytes: 4,
     };
     let pixels = read_bytes(device, queue, texture, &region)?;
     image::RgbaImage::from_raw(width, height, pixels)
         .ok_or_else(|| RenderError::Readback("image size mismatch".into()))
 }
 
-/// A rectangle of one layer of a texture of 4-byte texels.
+/// A rectangle of one layer and mip of a texture.
 pub(super) struct Region {
     pub origin: [u32; 3],
     pub aspect: wgpu::TextureAspect,
     pub width: u32,
     pub height: u32,
+    pub mip_level: u32,
+    /// 4 for the colour and depth targets.
+    pub texel_bytes: u32,
 }
 
 /// The region's texels, rows copied with the padded stride wgpu requires and unpadded here.
@@ -137,8 +165,10 @@ pub(super) fn copy_region(
         aspect,
         width,
         height,
+        mip_level,
+        texel_bytes,
     } = region;
-    let unpadded = width * 4;
+    let unpadded = width * texel_bytes;
     let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let padded = unpadded.div_ceil(align) * align;
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
@@ -158,6 +188,7 @@ pub(super) fn copy_region(
                 z: origin[2],
             },
             aspect,
+            mip_level,
             ..texture.as_image_copy()
         },
         wgpu::TexelCopyBufferInfo {
