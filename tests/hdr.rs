@@ -16,7 +16,7 @@ mod common;
 
 use glam::Vec3;
 use shadelab::render::{Msaa, RenderTarget, Renderer, SceneFormat, Specialisation};
-use shadelab::scene::{MeshKind, OutputMode, Scene, TermView};
+use shadelab::scene::{MeshKind, OutputMode, Scene, TermView, ToneOperator};
 use shadelab::shading::ShadingModel;
 use shadelab::shading::reference::ReferenceRenderer;
 
@@ -219,6 +219,29 @@ fn one_stop_up_is_the_reference_at_twice_the_radiance() {
             // And the exposure did something: the image at 0 EV is darker somewhere.
             let plain = draw(&mut renderer, &scene(output), model);
             assert!(worst_difference(&plain, &gpu).0 > 10, "{what}: no change");
+        }
+    }
+}
+
+/// Each operator through the tone pass (its own pipeline, made for it) is the CPU's curve:
+/// at +1 EV and intensity 3, where the operators differ most, in both outputs.
+#[test]
+fn every_operator_draws_its_own_curve() {
+    let mut renderer = common::renderer();
+    renderer.set_specialisation(Specialisation::Generic);
+    for output in OutputMode::ALL {
+        let clip = draw(&mut renderer, &scene(output), ShadingModel::Phong);
+        for operator in ToneOperator::ALL {
+            let mut mapped = scene(output);
+            for light in &mut mapped.lights {
+                light.intensity = 3.0;
+            }
+            mapped.settings.tone.operator = operator;
+            mapped.settings.tone.exposure_ev = 1.0;
+            let gpu = draw(&mut renderer, &mapped, ShadingModel::Phong);
+            let what = format!("operator_{operator:?}_{output:?}");
+            against_reference(&gpu, &mapped, ShadingModel::Phong, TOLERANCE, &what);
+            assert!(worst_difference(&clip, &gpu).0 > 10, "{what}: no change");
         }
     }
 }
