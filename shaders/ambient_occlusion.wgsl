@@ -112,9 +112,13 @@ fn occlude_terms(terms: Terms, a: f32) -> Terms {
     let d = ao_darkening(a);
     var out = terms;
     out.ambient *= d;
+    // The environment's diffuse is light from everywhere, as the ambient is: AO always
+    // darkens it. Its specular only with `applies_to: all` (specular occlusion).
+    out.env_diffuse *= d;
     if ao_apply.applies_to_all != 0u {
         out.diffuse *= d;
         out.specular *= d;
+        out.env_specular *= d;
     }
     return out;
 }
@@ -128,12 +132,12 @@ fn ao_share(terms: Terms, colour: vec3<f32>) -> vec3<f32> {
             if all {
                 return colour;
             }
-            return min(terms.ambient, colour);
+            return min(terms.ambient + terms.env_diffuse, colour);
         }
-        case TERM_AMBIENT: {
+        case TERM_AMBIENT, TERM_ENV_DIFFUSE: {
             return colour;
         }
-        case TERM_DIFFUSE, TERM_SPECULAR: {
+        case TERM_DIFFUSE, TERM_SPECULAR, TERM_ENV_SPECULAR: {
             return select(vec3<f32>(0.0), colour, all);
         }
         default: {

@@ -55,6 +55,22 @@ struct Frame {
     _pad0: u32,
     _pad1: u32,
     _pad2: u32,
+    environment: EnvironmentLight,
+}
+
+// How the lit models read the environment's maps (environment_light.wgsl). 48 bytes,
+// `EnvironmentUniform` in Rust.
+struct EnvironmentLight {
+    // x, y: cos and sin of the rotation about +Y; z: the intensity; w: the prefiltered
+    // chain's last mip (α = 1 there).
+    turn: vec4<f32>,
+    // x: the lobe cube's last mip; y: log2 of mip 0's exponent; z, w: unused.
+    lobe: vec4<f32>,
+    // 1: an environment lights the scene (its maps are bound); 0: the bindings are black.
+    on: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct Object {

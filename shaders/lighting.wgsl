@@ -7,6 +7,9 @@ struct Terms {
     ambient: vec3<f32>,
     diffuse: vec3<f32>,
     specular: vec3<f32>,
+    // The environment's diffuse and specular (environment_light.wgsl): zero without one.
+    env_diffuse: vec3<f32>,
+    env_specular: vec3<f32>,
     // Σ V and how many lights it sums, over the lights that cast: the shadow term view.
     visibility_sum: f32,
     visibility_count: f32,
@@ -115,6 +118,17 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
     return specular_pow(dot(n, h), exponent) * scale;
 }
 
+// Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/4}(R) · 8π/(e+4), or
+// · (e+8)/(e+4) when energy-normalised.
+fn blinn_environment(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let exponent = max(object.shininess * frame.blinn_factor, 0.0);
+    var scale = 8.0 * PI / (exponent + 4.0);
+    if draw_energy_normalised() {
+        scale = (exponent + 8.0) / (exponent + 4.0);
+    }
+    return env_lobe_at(reflect(-v, n), 0.25 * exponent) * scale;
+}
+
 // Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.
 fn schlick_fresnel(f0: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return schlick_fresnel_h(f0, v, normalize_or_zero(l + v));
@@ -130,7 +144,7 @@ fn schlick_fresnel_h(f0: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> vec3<f32> {
 }
 
 fn no_terms() -> Terms {
-    return Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), 0.0, 0.0);
+    return Terms(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), 0.0, 0.0);
 }
 
 // Light `i`'s ambient, diffuse and specular added to `terms`, each scaled by its attenuation
@@ -165,17 +179,27 @@ fn add_light(terms: Terms, i: u32, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec
     return sum;
 }
 
-// The terms summed over the frame's lights. `each_light` is generated per pipeline (the draw
-// part, src/render/draw_constants.rs): a loop over `frame.light_count` in the generic one, one
-// `add_light` per light with its kind written in when specialised.
+// The terms summed over the frame's lights, and the environment's. `each_light` is generated
+// per pipeline (the draw part, src/render/draw_constants.rs): a loop over `frame.light_count`
+// in the generic one, one `add_light` per light with its kind written in when specialised.
 // `light_contributions` in src/shading/lighting.rs.
 fn light_terms(p: vec3<f32>, n: vec3<f32>) -> Terms {
     let v = normalize(frame.camera_position.xyz - p);
-    return each_light(p, n, v);
+    var terms = each_light(p, n, v);
+    if draw_environment() {
+        let env = environment_terms(p, n, v);
+        terms.env_diffuse = env.diffuse;
+        terms.env_specular = env.specular;
+    }
+    return terms;
 }
 
 fn total(terms: Terms) -> vec3<f32> {
-    return terms.ambient + terms.diffuse + terms.specular;
+    let punctual = terms.ambient + terms.diffuse + terms.specular;
+    if draw_environment() {
+        return punctual + terms.env_diffuse + terms.env_specular;
+    }
+    return punctual;
 }
 
 // What a lit model outputs for the term view: the sum, one term, or the normal n it lit with
@@ -190,6 +214,12 @@ fn view_term(terms: Terms, n: vec3<f32>) -> vec3<f32> {
         }
         case TERM_SPECULAR: {
             return terms.specular;
+        }
+        case TERM_ENV_DIFFUSE: {
+            return terms.env_diffuse;
+        }
+        case TERM_ENV_SPECULAR: {
+            return terms.env_specular;
         }
         case TERM_NORMALS: {
             return n * 0.5 + vec3<f32>(0.5);

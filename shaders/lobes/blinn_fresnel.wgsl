@@ -5,3 +5,9 @@
 fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return blinn_power(n, l, v) * schlick_fresnel(object.specular.rgb, l, v);
 }
+
+// From the environment: Blinn's lobe as in blinn.wgsl, coloured by Schlick's F at the mirror
+// direction (H = N there, so V·H = N·V) instead of Ks.
+fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    return blinn_environment(n, v) * schlick_fresnel_h(object.specular.rgb, v, n);
+}

@@ -32,3 +32,17 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let dg = a2 * n_dot_l / (4.0 * PI * t * t * g_l * g_v);
     return dg * schlick_fresnel_h(object.specular.rgb, v, h);
 }
+
+// From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at
+// R = reflect(−V, N) and α, times F0·A + B from the DFG table at (N·V, α). Zero where the eye
+// is below the surface. `microfacet_environment` in src/shading/ibl/split_sum.rs.
+fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let n_dot_v = dot(n, v);
+    if n_dot_v <= 0.0 {
+        return vec3<f32>(0.0);
+    }
+    let alpha = ggx_alpha();
+    let ab = env_dfg_at(n_dot_v, alpha);
+    let prefiltered = env_prefiltered_at(reflect(-v, n), alpha);
+    return prefiltered * (object.specular.rgb * ab.x + vec3<f32>(ab.y));
+}

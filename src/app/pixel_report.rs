@@ -128,6 +128,7 @@ pub fn shares(report: &PixelReport) -> Vec<LightShare> {
                             ambient: p.ambient.result,
                             diffuse: p.diffuse.result,
                             specular: p.specular.result,
+                            ..LightingTerms::default()
                         }
                         .scaled(*w)
                     })

@@ -23,7 +23,8 @@ use std::fmt::Write as _;
 use super::core::PassKind;
 use super::shaders::prelude::{light_constant, output_constant, term_constant};
 use crate::scene::{
-    AoTechnique, Light, LightKind, MAX_LIGHTS, OutputMode, Scene, ShadowTechnique, TermView,
+    AoTechnique, EnvironmentSource, Light, LightKind, MAX_LIGHTS, OutputMode, Scene,
+    ShadowTechnique, TermView,
 };
 
 /// How the renderer builds the pipelines it draws with.
@@ -75,6 +76,9 @@ pub struct DrawConstants {
     /// Ambient occlusion may be on; `false` only where its texture is certainly the 1×1 white
     /// (A = 1), so the lit models skip the AO load and darkening.
     pub ambient_occlusion: bool,
+    /// An environment may light the scene; `false` only where none is chosen, so the lit
+    /// models read no environment map. `true` with maps that failed to load reads black ones.
+    pub environment: bool,
 }
 
 impl DrawConstants {
@@ -91,6 +95,7 @@ impl DrawConstants {
             energy_normalised: scene.settings.energy_normalised,
             shadows: scene.settings.shadows.technique != ShadowTechnique::Off,
             ambient_occlusion: scene.settings.ambient_occlusion.technique != AoTechnique::Off,
+            environment: scene.settings.environment.source != EnvironmentSource::None,
         }
     }
 
@@ -106,6 +111,7 @@ impl DrawConstants {
                 energy_normalised: false,
                 shadows: false,
                 ambient_occlusion: false,
+                environment: false,
             },
         }
     }
@@ -120,7 +126,7 @@ impl DrawConstants {
         let kinds: Vec<&str> = self.lights.iter().flatten().map(|k| k.label()).collect();
         let on = |b: bool| if b { "on" } else { "off" };
         format!(
-            "{} light{} ({}), {}, {}, energy {}, shadows {}, AO {}",
+            "{} light{} ({}), {}, {}, energy {}, shadows {}, AO {}, environment {}",
             kinds.len(),
             if kinds.len() == 1 { "" } else { "s" },
             kinds.join(", "),
@@ -129,6 +135,7 @@ impl DrawConstants {
             on(self.energy_normalised),
             on(self.shadows),
             on(self.ambient_occlusion),
+            on(self.environment),
         )
     }
 }
@@ -152,6 +159,7 @@ const OVERRIDE_OUTPUT: &str = "DRAW_OUTPUT";
 const OVERRIDE_ENERGY: &str = "DRAW_ENERGY_NORMALISED";
 const OVERRIDE_SHADOWS: &str = "DRAW_SHADOWS";
 const OVERRIDE_AO: &str = "DRAW_AMBIENT_OCCLUSION";
+const OVERRIDE_ENVIRONMENT: &str = "DRAW_ENVIRONMENT";
 const OVERRIDE_LIGHT_COUNT: &str = "DRAW_LIGHT_COUNT";
 const OVERRIDE_LIGHT_KIND: &str = "DRAW_LIGHT_KIND_";
 
@@ -162,7 +170,7 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
     let mut text = String::new();
     // Shadows and AO: the generic part leaves the check to their own uniforms (`true`: they
     // may be on), so one pipeline still draws any scene.
-    let (term, output, energy, shadows, ao) = match part {
+    let (term, output, energy, shadows, ao, environment) = match part {
         DrawPart::Generic => {
             text.push_str("// Generic: read from the frame uniforms at run time.\n");
             (
@@ -171,6 +179,7 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
                 "frame.energy_normalised != 0u".to_owned(),
                 "true".to_owned(),
                 "true".to_owned(),
+                "frame.environment.on != 0u".to_owned(),
             )
         }
         DrawPart::Constants(c) => {
@@ -181,6 +190,7 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
                 c.energy_normalised.to_string(),
                 c.shadows.to_string(),
                 c.ambient_occlusion.to_string(),
+                c.environment.to_string(),
             )
         }
         DrawPart::Overrides => {
@@ -190,12 +200,14 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
             let _ = writeln!(text, "override {OVERRIDE_ENERGY}: bool = false;");
             let _ = writeln!(text, "override {OVERRIDE_SHADOWS}: bool = true;");
             let _ = writeln!(text, "override {OVERRIDE_AO}: bool = true;");
+            let _ = writeln!(text, "override {OVERRIDE_ENVIRONMENT}: bool = false;");
             (
                 OVERRIDE_TERM.to_owned(),
                 OVERRIDE_OUTPUT.to_owned(),
                 OVERRIDE_ENERGY.to_owned(),
                 OVERRIDE_SHADOWS.to_owned(),
                 OVERRIDE_AO.to_owned(),
+                OVERRIDE_ENVIRONMENT.to_owned(),
             )
         }
     };
@@ -209,6 +221,10 @@ pub fn draw_part(kind: PassKind, part: DrawPart<'_>) -> String {
     let _ = writeln!(
         text,
         "fn draw_ambient_occlusion() -> bool {{ return {ao}; }}"
+    );
+    let _ = writeln!(
+        text,
+        "fn draw_environment() -> bool {{ return {environment}; }}"
     );
     if lit {
         write_each_light(&mut text, part);
@@ -278,6 +294,10 @@ pub fn override_values(kind: PassKind, constants: &DrawConstants) -> Vec<(String
             OVERRIDE_AO.to_owned(),
             f64::from(u8::from(constants.ambient_occlusion)),
         ),
+        (
+            OVERRIDE_ENVIRONMENT.to_owned(),
+            f64::from(u8::from(constants.environment)),
+        ),
     ];
     if matches!(kind, PassKind::Lit(_)) {
         values.push((
@@ -308,6 +328,7 @@ mod tests {
             energy_normalised: true,
             shadows: false,
             ambient_occlusion: true,
+            environment: false,
         }
     }
 

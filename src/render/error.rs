@@ -31,6 +31,9 @@ pub enum RenderError {
          {max} (this GPU's largest, as its id texture is 3 × {max} texels tall)"
     )]
     HemicubeResolution { resolution: u32, max: u32 },
+    /// The scene's environment cannot be read or prepared: the scene draws without it.
+    #[error("{0}; the scene is drawn without it")]
+    Environment(String),
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
     /// The device refused to create GPU objects (its validation error, caught in an error

@@ -20,6 +20,7 @@ pub mod draw_constants;
 mod draw_mode;
 pub mod driver;
 pub mod environment;
+mod environment_light;
 mod error;
 mod frame;
 pub mod gpu_errors;
@@ -56,6 +57,7 @@ pub use core::target::{
 pub use core::vertex::GpuVertex;
 pub use draw_constants::{DrawConstants, Specialisation};
 pub use draw_mode::DrawMode;
+pub use environment_light::{SKY_HEIGHT, SkyUniforms};
 pub use error::RenderError;
 pub use frame::FramePlan;
 pub use hemicube::{HemicubeFormFactors, SHOOTER_SAMPLES as HEMICUBE_SHOOTER_SAMPLES};
@@ -74,5 +76,5 @@ pub use timing::{
     PassMeasurement, PassTimestamps, PipelineCounts, PipelineStats, SCENE_SPAN, SkippedSpan,
 };
 pub use tone::{TONE_SPAN, ToneUniforms};
-pub use uniforms::{FrameUniforms, LightUniform, ObjectUniforms};
+pub use uniforms::{EnvironmentUniform, FrameUniforms, LightUniform, ObjectUniforms};
 pub use wireframe::WireframeKind;

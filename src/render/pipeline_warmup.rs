@@ -78,7 +78,13 @@ impl Warmup {
             contents: bytemuck::cast_slice(&triangle),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let frame = frame_group(creator, layouts, &frame_buffer, "Warmup::frame_bind_group");
+        let frame = frame_group(
+            creator,
+            layouts,
+            &frame_buffer,
+            layouts.neutral_environment.binding(),
+            "Warmup::frame_bind_group",
+        );
         let object = object_group(
             creator,
             layouts,

@@ -73,6 +73,23 @@ pub struct FrameUniforms {
     pub _pad0: u32,
     pub _pad1: u32,
     pub _pad2: u32,
+    /// Off here; the environment feature writes its own over it once it knows whether its
+    /// maps are bound ([`FrameUniforms::ENVIRONMENT_OFFSET`]).
+    pub environment: EnvironmentUniform,
+}
+
+/// How the lit models read the environment's maps; `EnvironmentLight` in common.wgsl.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct EnvironmentUniform {
+    /// x, y: cos and sin of the rotation about +Y; z: the intensity; w: the prefiltered
+    /// chain's last mip.
+    pub turn: Vec4,
+    /// x: the lobe cube's last mip; y: log2 of its mip 0's exponent; z, w: 0.
+    pub lobe: Vec4,
+    /// 1: an environment lights the scene.
+    pub on: u32,
+    pub _pad: [u32; 3],
 }
 
 impl FrameUniforms {
@@ -105,8 +122,12 @@ impl FrameUniforms {
             _pad0: 0,
             _pad1: 0,
             _pad2: 0,
+            environment: EnvironmentUniform::default(),
         }
     }
+
+    /// Where [`FrameUniforms::environment`] starts in the buffer.
+    pub const ENVIRONMENT_OFFSET: u64 = std::mem::offset_of!(FrameUniforms, environment) as u64;
 }
 
 /// Per-object values: transform and material. Group 1, binding 0, at a dynamic offset.
@@ -158,7 +179,8 @@ const _: () = assert!(std::mem::offset_of!(LightUniform, attenuation) == 80);
 const _: () = assert!(std::mem::offset_of!(LightUniform, kind) == 96);
 const _: () = assert!(std::mem::offset_of!(LightUniform, falloff) == 108);
 const _: () =
-    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16 + 16);
+    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16 + 16 + 48);
+const _: () = assert!(std::mem::size_of::<EnvironmentUniform>() == 48);
 const _: () =
     assert!(std::mem::offset_of!(FrameUniforms, roughness) == 64 + 16 + 112 * MAX_LIGHTS + 16);
 const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);

@@ -36,11 +36,16 @@ pub enum TermView {
     /// The ambient-occlusion factor alone, as grey (1 open, 0 enclosed), before `intensity`.
     /// White where AO is off. Written as is.
     Ao,
+    /// Only the environment's diffuse: Kd · E(N) / π (black without an environment).
+    EnvDiffuse,
+    /// Only the environment's specular: the model's own lobe over the environment (the split
+    /// sum for Cook–Torrance; black without an environment).
+    EnvSpecular,
 }
 
 impl TermView {
     /// In this order; a view's index is its id on the GPU (`TERM_*` in the WGSL prelude).
-    pub const ALL: [TermView; 7] = [
+    pub const ALL: [TermView; 9] = [
         TermView::Full,
         TermView::Ambient,
         TermView::Diffuse,
@@ -48,6 +53,8 @@ impl TermView {
         TermView::Normals,
         TermView::Shadow,
         TermView::Ao,
+        TermView::EnvDiffuse,
+        TermView::EnvSpecular,
     ];
 
     pub fn label(self) -> &'static str {
@@ -59,6 +66,8 @@ impl TermView {
             TermView::Normals => "normals",
             TermView::Shadow => "shadow",
             TermView::Ao => "ao",
+            TermView::EnvDiffuse => "env-diffuse",
+            TermView::EnvSpecular => "env-specular",
         }
     }
 
@@ -84,6 +93,12 @@ impl TermView {
             }
             TermView::Ao => {
                 "The ambient-occlusion factor alone: white in the open, darker where nearby geometry hides the sky."
+            }
+            TermView::EnvDiffuse => {
+                "Only the environment's diffuse, Kd·E(N)/π: the irradiance from every direction above the surface (black without an environment)."
+            }
+            TermView::EnvSpecular => {
+                "Only the environment's specular: the model's own lobe over the environment (Cook–Torrance: the split sum), black without an environment."
             }
         }
     }

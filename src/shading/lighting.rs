@@ -126,8 +126,10 @@ impl<'a> ShadingContext<'a> {
     pub fn apply_ambient_occlusion(&self, terms: LightingTerms, a: f32) -> LightingTerms {
         let d = 1.0 - self.ao_intensity * (1.0 - a);
         match self.ao_applies_to {
+            // The environment's diffuse is light from everywhere, as the ambient is.
             AoTarget::Ambient => LightingTerms {
                 ambient: d * terms.ambient,
+                env_diffuse: d * terms.env_diffuse,
                 ..terms
             },
             AoTarget::All => terms.scaled(d),
@@ -170,11 +172,14 @@ pub struct LightingTerms {
     pub ambient: Vec3,
     pub diffuse: Vec3,
     pub specular: Vec3,
+    /// The environment's diffuse and specular (zero without one).
+    pub env_diffuse: Vec3,
+    pub env_specular: Vec3,
 }
 
 impl LightingTerms {
     pub fn total(&self) -> Vec3 {
-        self.ambient + self.diffuse + self.specular
+        self.ambient + self.diffuse + self.specular + self.env_diffuse + self.env_specular
     }
 
     /// Each term times `weight` (a vertex's share of a pixel).
@@ -183,6 +188,8 @@ impl LightingTerms {
             ambient: weight * self.ambient,
             diffuse: weight * self.diffuse,
             specular: weight * self.specular,
+            env_diffuse: weight * self.env_diffuse,
+            env_specular: weight * self.env_specular,
         }
     }
 }
@@ -195,6 +202,8 @@ impl std::ops::Add for LightingTerms {
             ambient: self.ambient + other.ambient,
             diffuse: self.diffuse + other.diffuse,
             specular: self.specular + other.specular,
+            env_diffuse: self.env_diffuse + other.env_diffuse,
+            env_specular: self.env_specular + other.env_specular,
         }
     }
 }
@@ -301,6 +310,7 @@ pub fn light_contributions(
                     ambient: factor * material.ambient * light.ambient,
                     diffuse: lit * diffuse_factor * material.diffuse * light.diffuse,
                     specular: lit * lobe * light.specular,
+                    ..LightingTerms::default()
                 },
             }
         })

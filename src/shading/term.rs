@@ -23,6 +23,8 @@ impl TermView {
             TermView::Normals => n * 0.5 + Vec3::splat(0.5),
             TermView::Shadow => Vec3::splat(shadow),
             TermView::Ao => Vec3::splat(ao),
+            TermView::EnvDiffuse => terms.env_diffuse,
+            TermView::EnvSpecular => terms.env_specular,
         }
     }
 }
@@ -47,6 +49,7 @@ mod tests {
             ambient: Vec3::new(0.1, 0.2, 0.3),
             diffuse: Vec3::new(0.2, 0.1, 0.0),
             specular: Vec3::splat(0.25),
+            ..LightingTerms::default()
         };
         let n = Vec3::Z;
         let sum = TermView::Ambient.pick(&terms, n)

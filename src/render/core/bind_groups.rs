@@ -28,27 +28,130 @@ impl SceneGroup {
 
 /// The layouts every scene pipeline is made with: the renderer's own groups 0 and 1, and the
 /// features' groups from 2 on, each handed in by the feature that owns it.
+///
+/// Group 0 holds the frame uniforms and, at bindings 1–5, the environment's maps
+/// (`shaders/environment_light.wgsl`): WebGPU guarantees four groups and 1–3 are taken, and
+/// the environment is frame-wide light as the lights are. Without an environment they are
+/// [`SceneLayouts::neutral_environment`]'s black 1×1 maps.
 pub struct SceneLayouts {
     pub frame: wgpu::BindGroupLayout,
     pub object: wgpu::BindGroupLayout,
+    pub neutral_environment: NeutralEnvironment,
 }
 
 impl SceneLayouts {
     pub(crate) fn new(creator: &mut super::Creator<'_>) -> Self {
-        let mut uniform = |label, dynamic| {
-            creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        let both = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let frame = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("SceneLayouts::frame"),
+            entries: &[
+                uniform_entry(0, both, false),
+                cube_entry(1, both),
+                cube_entry(2, both),
+                texture_entry(3, both, true),
+                cube_entry(4, both),
+                sampler_entry(5, both, wgpu::SamplerBindingType::Filtering),
+            ],
+        });
+        let object = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("SceneLayouts::object"),
+            entries: &[uniform_entry(0, both, true)],
+        });
+        Self {
+            frame,
+            object,
+            neutral_environment: NeutralEnvironment::new(creator),
+        }
+    }
+}
+
+/// The environment's maps as group 0 binds them (bindings 1–5).
+#[derive(Clone, Copy)]
+pub struct EnvironmentBinding<'a> {
+    /// Cube: E(n).
+    pub irradiance: &'a wgpu::TextureView,
+    /// Cube with mips: the GGX-prefiltered radiance, α = mip / last mip.
+    pub prefiltered: &'a wgpu::TextureView,
+    /// 2D: the split sum's (A, B).
+    pub dfg: &'a wgpu::TextureView,
+    /// Cube with mips: the cosine-power lobe averages.
+    pub lobe: &'a wgpu::TextureView,
+    /// Trilinear, clamped.
+    pub sampler: &'a wgpu::Sampler,
+}
+
+/// Black 1×1 maps (wgpu zero-fills a texture never written) for group 0 without an
+/// environment: for the warm-up's draws and every frame before one is prepared.
+pub struct NeutralEnvironment {
+    cube: wgpu::TextureView,
+    flat: wgpu::TextureView,
+    sampler: wgpu::Sampler,
+}
+
+impl NeutralEnvironment {
+    fn new(creator: &mut super::Creator<'_>) -> Self {
+        let texture = |creator: &mut super::Creator<'_>, label, layers| {
+            creator.texture(&wgpu::TextureDescriptor {
                 label: Some(label),
-                entries: &[uniform_entry(
-                    0,
-                    wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    dynamic,
-                )],
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: layers,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba16Float,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
             })
         };
+        let cube = texture(creator, "NeutralEnvironment::cube", 6).create_view(
+            &wgpu::TextureViewDescriptor {
+                label: Some("NeutralEnvironment::cube_view"),
+                dimension: Some(wgpu::TextureViewDimension::Cube),
+                ..Default::default()
+            },
+        );
+        let flat = texture(creator, "NeutralEnvironment::flat", 1).create_view(
+            &wgpu::TextureViewDescriptor {
+                label: Some("NeutralEnvironment::flat_view"),
+                ..Default::default()
+            },
+        );
+        let sampler = creator.sampler(&wgpu::SamplerDescriptor {
+            label: Some("NeutralEnvironment::sampler"),
+            ..Default::default()
+        });
         Self {
-            frame: uniform("SceneLayouts::frame", false),
-            object: uniform("SceneLayouts::object", true),
+            cube,
+            flat,
+            sampler,
         }
+    }
+
+    pub fn binding(&self) -> EnvironmentBinding<'_> {
+        EnvironmentBinding {
+            irradiance: &self.cube,
+            prefiltered: &self.cube,
+            dfg: &self.flat,
+            lobe: &self.cube,
+            sampler: &self.sampler,
+        }
+    }
+}
+
+/// A cube texture of filterable floats at `binding`.
+pub fn cube_entry(binding: u32, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::Cube,
+            multisampled: false,
+        },
+        count: None,
     }
 }
 

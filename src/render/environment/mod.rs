@@ -29,6 +29,7 @@ mod textures;
 mod uniforms;
 
 use std::hash::{Hash, Hasher};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub use error::EnvironmentMapError;
 pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
@@ -84,6 +85,9 @@ pub struct EnvironmentMapViews<'a> {
     pub prefiltered: &'a wgpu::TextureView,
     /// 2D, [`DFG_TABLE_SIZE`]²: (A, B) at N·V along x, α down y, at texel centres.
     pub dfg: &'a wgpu::TextureView,
+    /// Cube, [`MapSizes::source_mips`] mips: the image itself resampled (mip 0), then
+    /// box-filtered: the background at no blur.
+    pub source: &'a wgpu::TextureView,
     /// Trilinear, clamped.
     pub sampler: &'a wgpu::Sampler,
     pub sizes: MapSizes,
@@ -105,10 +109,11 @@ pub struct EnvironmentMaps {
     queue: wgpu::Queue,
     pipelines: Pipelines,
     dfg: DfgTexture,
-    dfg_pending: bool,
+    /// Atomic, so that a frame's pre-pass records through `&self` (features record so).
+    dfg_pending: AtomicBool,
     sized: Option<SizedMaps>,
     key: Option<Key>,
-    maps_pending: bool,
+    maps_pending: AtomicBool,
     counts: ResourceCounts,
 }
 
@@ -129,10 +134,10 @@ impl EnvironmentMaps {
             queue: queue.clone(),
             pipelines,
             dfg,
-            dfg_pending: true,
+            dfg_pending: AtomicBool::new(true),
             sized: None,
             key: None,
-            maps_pending: false,
+            maps_pending: AtomicBool::new(false),
             counts,
         })
     }
@@ -183,24 +188,24 @@ impl EnvironmentMaps {
             sized.upload(&self.queue, image);
         }
         self.key = Some(key);
-        self.maps_pending = true;
+        self.maps_pending.store(true, Ordering::Relaxed);
         Ok(true)
     }
 
     /// Whether passes wait to be recorded.
     pub fn pending(&self) -> bool {
-        self.maps_pending || self.dfg_pending
+        self.maps_pending.load(Ordering::Relaxed) || self.dfg_pending.load(Ordering::Relaxed)
     }
 
     /// Records what waits (the DFG table the first time, the maps after a change), each pass
     /// timed under [`ENVIRONMENT_SPAN`]; nothing when nothing changed. Whether it recorded.
     pub(crate) fn record(
-        &mut self,
+        &self,
         encoder: &mut wgpu::CommandEncoder,
         spans: &mut SpanRecorder<'_>,
     ) -> bool {
         let recorded = self.pending();
-        if self.dfg_pending {
+        if self.dfg_pending.load(Ordering::Relaxed) {
             record::record_dfg(
                 encoder,
                 spans,
@@ -209,11 +214,11 @@ impl EnvironmentMaps {
                 &self.dfg.group,
                 DFG_TABLE_SIZE,
             );
-            self.dfg_pending = false;
+            self.dfg_pending.store(false, Ordering::Relaxed);
         }
-        if let (true, Some(sized)) = (self.maps_pending, &self.sized) {
+        if let (true, Some(sized)) = (self.maps_pending.load(Ordering::Relaxed), &self.sized) {
             record::record_maps(encoder, spans, &self.pipelines, sized);
-            self.maps_pending = false;
+            self.maps_pending.store(false, Ordering::Relaxed);
         }
         if !recorded {
             spans.skip(ENVIRONMENT_SPAN, "environment unchanged");
@@ -251,6 +256,7 @@ impl EnvironmentMaps {
             irradiance: &sized.irradiance_view,
             prefiltered: &sized.prefiltered_view,
             dfg: &self.dfg.view,
+            source: &sized.source_view,
             sampler: &self.pipelines.sampler,
             sizes: sized.sizes,
         })

@@ -72,6 +72,8 @@ pub(crate) struct Prepare<'a> {
     pub scene_layout: &'a wgpu::PipelineLayout,
     /// What the scene pass draws into: a feature's pipelines drawing in it use this format.
     pub scene_format: SceneFormat,
+    /// The most GPU memory a feature's own textures may take (the environment's maps).
+    pub budget: &'a crate::render::memory_budget::GpuMemoryBudget,
 }
 
 /// One view of the prepared frame, as a feature's passes see it.

@@ -4,11 +4,11 @@
 //! passes, SSAO's pre-pass, the wireframe — draws them from here.
 
 use crate::render::core::Creator;
-use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
+use crate::render::core::bind_groups::{EnvironmentBinding, SceneGroup, SceneLayouts};
 use crate::render::error::RenderError;
 use crate::render::markers::{BOXES_PER_MARKER, marker_boxes};
 use crate::render::mesh_cache::{GpuMesh, MeshCache};
-use crate::render::uniforms::{FrameUniforms, ObjectUniforms};
+use crate::render::uniforms::{EnvironmentUniform, FrameUniforms, ObjectUniforms};
 use crate::scene::{Light, MAX_LIGHTS, MeshKind, Scene};
 
 /// Objects one frame can draw (light markers come on top of these).
@@ -91,6 +91,7 @@ impl SceneGeometry {
             creator,
             layouts,
             &frame_buffer,
+            layouts.neutral_environment.binding(),
             "SceneGeometry::frame_group",
         );
         let object_group = object_group(
@@ -189,6 +190,33 @@ impl SceneGeometry {
         });
     }
 
+    /// Writes the environment's part of the frame uniforms, after [`SceneGeometry::prepare`]
+    /// wrote the rest with the environment off.
+    pub fn write_environment(&self, queue: &wgpu::Queue, environment: &EnvironmentUniform) {
+        queue.write_buffer(
+            &self.frame_buffer,
+            FrameUniforms::ENVIRONMENT_OFFSET,
+            bytemuck::bytes_of(environment),
+        );
+    }
+
+    /// Makes the frame group again over `environment`'s maps: when they change (an
+    /// environment first prepared, or one of another size), never in a steady frame.
+    pub fn bind_environment(
+        &mut self,
+        creator: &mut Creator<'_>,
+        layouts: &SceneLayouts,
+        environment: EnvironmentBinding<'_>,
+    ) {
+        self.frame_group = frame_group(
+            creator,
+            layouts,
+            &self.frame_buffer,
+            environment,
+            "SceneGeometry::frame_group",
+        );
+    }
+
     /// Sets the frame uniforms' group ([`SceneGroup::Frame`]).
     pub fn bind_frame(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(SceneGroup::Frame.index(), &self.frame_group, &[]);
@@ -225,20 +253,36 @@ impl SceneGeometry {
     }
 }
 
-/// The frame group ([`SceneGroup::Frame`]) over `buffer`, a [`FrameUniforms`].
+/// The frame group ([`SceneGroup::Frame`]) over `buffer`, a [`FrameUniforms`], and
+/// `environment`'s maps.
 pub(crate) fn frame_group(
     creator: &mut Creator<'_>,
     layouts: &SceneLayouts,
     buffer: &wgpu::Buffer,
+    environment: EnvironmentBinding<'_>,
     label: &str,
 ) -> wgpu::BindGroup {
+    let view = |binding, view| wgpu::BindGroupEntry {
+        binding,
+        resource: wgpu::BindingResource::TextureView(view),
+    };
     creator.bind_group(&wgpu::BindGroupDescriptor {
         label: Some(label),
         layout: &layouts.frame,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buffer.as_entire_binding(),
-        }],
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            },
+            view(1, environment.irradiance),
+            view(2, environment.prefiltered),
+            view(3, environment.dfg),
+            view(4, environment.lobe),
+            wgpu::BindGroupEntry {
+                binding: 5,
+                resource: wgpu::BindingResource::Sampler(environment.sampler),
+            },
+        ],
     })
 }
 

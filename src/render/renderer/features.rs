@@ -5,6 +5,7 @@ use crate::render::ambient_occlusion::AmbientOcclusion;
 use crate::render::core::Creator;
 use crate::render::core::bind_groups::{SceneGroup, SceneLayouts};
 use crate::render::core::scene_target::SceneFormat;
+use crate::render::environment_light::EnvironmentLight;
 use crate::render::frame::Feature;
 use crate::render::radiosity_view::RadiosityDraw;
 use crate::render::shadow::Shadows;
@@ -12,9 +13,12 @@ use crate::render::tone::ToneMapping;
 use crate::render::wireframe::Wireframe;
 
 /// How many features there are: the length of [`Features::all`].
-pub(super) const COUNT: usize = 5;
+pub(super) const COUNT: usize = 6;
 
 pub(super) struct Features {
+    /// First: its pre-pass makes the maps the lit pass reads, and its background is drawn
+    /// before anything else is drawn over the scene.
+    pub environment: EnvironmentLight,
     pub shadows: Shadows,
     pub ao: AmbientOcclusion,
     pub radiosity: RadiosityDraw,
@@ -44,6 +48,7 @@ impl Features {
         let layout = scene_layout(creator, &groups);
         let wireframe = Wireframe::new(creator, &layout, format);
         let features = Self {
+            environment: EnvironmentLight::new(creator, format),
             shadows,
             ao,
             radiosity: RadiosityDraw::default(),
@@ -55,6 +60,7 @@ impl Features {
 
     pub fn all(&self) -> [&dyn Feature; COUNT] {
         [
+            &self.environment,
             &self.shadows,
             &self.ao,
             &self.radiosity,
@@ -65,6 +71,7 @@ impl Features {
 
     pub fn all_mut(&mut self) -> [&mut dyn Feature; COUNT] {
         [
+            &mut self.environment,
             &mut self.shadows,
             &mut self.ao,
             &mut self.radiosity,

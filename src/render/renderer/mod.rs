@@ -83,6 +83,8 @@ pub struct Renderer {
     budget: GpuMemoryBudget,
     /// What the scene pass draws into (the tone pass reads it).
     format: SceneFormat,
+    /// The environment maps' generation the frame group was last made with.
+    environment_generation: u64,
 }
 
 impl Renderer {
@@ -149,6 +151,7 @@ impl Renderer {
             features,
             budget: GpuMemoryBudget::for_adapter(&device.adapter_info()),
             format,
+            environment_generation: 0,
         }
     }
 
@@ -175,6 +178,7 @@ impl Renderer {
         self.pipelines.count()
             + self.features.wireframe.pipeline_count()
             + self.features.tone.pipeline_count()
+            + self.features.environment.pipeline_count()
     }
 
     /// Whether draws use pipelines specialised for the scene's constants, and how they are
@@ -217,7 +221,7 @@ impl Renderer {
     /// Every GPU object this renderer has created since start-up. Steady-state frames add
     /// nothing; only a mesh the cache has not seen adds its buffers.
     pub fn resources_created(&self) -> ResourceCounts {
-        self.created
+        self.created + self.features.environment.map_resource_counts()
     }
 
     /// The solution the radiosity draw modes show. Its mesh's buffers are made only when
@@ -279,6 +283,12 @@ impl Renderer {
     /// occlusion it last computed.
     pub fn redraw_ambient_occlusion(&self) {
         self.features.ao.redraw();
+    }
+
+    /// The environment's maps on the GPU, once a frame with an environment is prepared (to
+    /// read them back: the tests' and the inspector's same-approximation figures).
+    pub fn environment_maps(&self) -> Option<&crate::render::environment::EnvironmentMaps> {
+        self.features.environment.maps()
     }
 
     /// Depth pipelines the shadow maps have built so far (one per cull mode used).

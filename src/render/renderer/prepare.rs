@@ -93,13 +93,31 @@ impl Renderer {
                 layouts: &self.layouts,
                 scene_layout: self.pipelines.layout(),
                 scene_format: self.format,
+                budget: &self.budget,
             };
             if let Err(error) = feature.prepare(&mut frame) {
                 log::warn!("{} is off for this frame: {error}", feature.name());
                 first_error.get_or_insert(error);
             }
         }
+        self.bind_environment();
         first_error.map_or(Ok(()), Err)
+    }
+
+    /// The environment's maps into the frame group when they changed, and its uniforms.
+    fn bind_environment(&mut self) {
+        let environment = &self.features.environment;
+        if environment.generation() != self.environment_generation {
+            let mut creator = Creator::new(&self.device, &mut self.created);
+            let binding = environment
+                .binding()
+                .unwrap_or_else(|| self.layouts.neutral_environment.binding());
+            self.geometry
+                .bind_environment(&mut creator, &self.layouts, binding);
+            self.environment_generation = environment.generation();
+        }
+        self.geometry
+            .write_environment(&self.queue, environment.uniform());
     }
 }
 

@@ -18,6 +18,8 @@ pub const COMMON: &str = "common.wgsl";
 const OUTPUT: &str = "output.wgsl";
 /// The light loop and the term views of the lit models.
 const LIGHTING: &str = "lighting.wgsl";
+/// The environment's maps in the lit models (group 0's bindings 1–5) and their lookups.
+const ENV_LIGHT: &str = "environment_light.wgsl";
 const UNLIT: &str = "unlit.wgsl";
 const WIREFRAME: &str = "wireframe.wgsl";
 // Shadow maps (render/shadow/): the lit passes' group 2 and the depth pass.
@@ -44,6 +46,8 @@ const ENV_SHARED: &str = "environment/shared.wgsl";
 const ENV_IRRADIANCE: &str = "environment/irradiance.wgsl";
 const ENV_SPECULAR: &str = "environment/specular.wgsl";
 const ENV_DFG: &str = "environment/dfg.wgsl";
+// The environment as the background (render/environment_light/).
+const SKY: &str = "sky.wgsl";
 
 /// Every shader module, by what it is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -75,6 +79,8 @@ pub enum Module {
     Tone,
     /// An environment's maps: irradiance, the prefiltered specular chain, the DFG table.
     Environment,
+    /// The environment behind the scene.
+    Sky,
 }
 
 impl Module {
@@ -98,6 +104,7 @@ impl Module {
             Module::Composite,
             Module::Tone,
             Module::Environment,
+            Module::Sky,
         ]);
         all
     }
@@ -118,6 +125,7 @@ impl Module {
             Module::Composite => "composite",
             Module::Tone => "tone",
             Module::Environment => "environment",
+            Module::Sky => "sky",
         }
     }
 
@@ -125,7 +133,7 @@ impl Module {
     pub fn parts(self) -> Vec<&'static str> {
         match self {
             Module::Scene(PassKind::Lit(model)) => {
-                let mut parts = vec![COMMON, SHADOW, LIGHTING, AO_APPLY];
+                let mut parts = vec![COMMON, SHADOW, ENV_LIGHT, LIGHTING, AO_APPLY];
                 parts.extend(model.spec().wgsl_files());
                 parts
             }
@@ -143,6 +151,7 @@ impl Module {
             // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
             Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
             Module::Environment => vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_DFG],
+            Module::Sky => vec![SKY],
         }
     }
 
@@ -227,6 +236,7 @@ mod tests {
             vec![
                 COMMON,
                 "shadow.wgsl",
+                "environment_light.wgsl",
                 "lighting.wgsl",
                 "ambient_occlusion.wgsl",
                 "lobes/phong.wgsl",

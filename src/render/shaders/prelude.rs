@@ -114,7 +114,7 @@ pub fn output_constant(mode: OutputMode) -> String {
 
 /// The prelude's name for a term view's id: `TERM_SPECULAR`.
 pub fn term_constant(term: TermView) -> String {
-    format!("TERM_{}", term.label().to_uppercase())
+    format!("TERM_{}", term.label().to_uppercase().replace('-', "_"))
 }
 
 /// The prelude's name for a light kind's id: `LIGHT_SPOT`.

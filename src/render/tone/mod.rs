@@ -28,7 +28,8 @@ use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Prepare, View};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
-use crate::scene::OutputMode;
+use crate::scene::environment::EnvironmentBackground;
+use crate::scene::{EnvironmentSource, OutputMode};
 
 /// The span the pass is timed under.
 pub const TONE_SPAN: &str = "tone";
@@ -56,19 +57,21 @@ struct Reading {
     /// depth is single-sample too). Every MSAA sample: every pixel.
     pipelines: TonePipelines,
     /// One sample a pixel without the depth test: GL's resolved MSAA target, whose depth is
-    /// multisampled and so cannot be attached to this single-sample pass.
+    /// multisampled and so cannot be attached to this single-sample pass, and any target
+    /// with the environment as its background (light where no surface is).
     every_pixel: Option<TonePipelines>,
 }
 
 impl Reading {
-    fn new(creator: &mut Creator<'_>, samples: bool, gl: bool) -> Self {
+    fn new(creator: &mut Creator<'_>, samples: bool) -> Self {
         let (group_layout, pipeline_layout) = layouts(creator, samples);
         let covered_only = !samples;
         Self {
             group_layout,
             pipeline_layout,
             pipelines: TonePipelines::new(samples, covered_only),
-            every_pixel: (covered_only && gl).then(|| TonePipelines::new(samples, false)),
+            // Also where the environment is the background: its pixels hold no depth either.
+            every_pixel: covered_only.then(|| TonePipelines::new(samples, false)),
         }
     }
 
@@ -103,6 +106,8 @@ pub(crate) struct ToneMapping {
     background: [f32; 3],
     /// The prepared scene's light pipeline.
     light: ToneKey,
+    /// The prepared scene shows the environment behind it: every pixel is light.
+    sky: bool,
 }
 
 impl ToneMapping {
@@ -110,8 +115,8 @@ impl ToneMapping {
         let source = embedded_source(Module::Tone);
         // WebGL2 (GLES 3.0) has no multisampled texture binding.
         let gl = creator.device.adapter_info().backend == wgpu::Backend::Gl;
-        let single = Reading::new(creator, false, gl);
-        let samples = (!gl).then(|| Reading::new(creator, true, gl));
+        let single = Reading::new(creator, false);
+        let samples = (!gl).then(|| Reading::new(creator, true));
         let uniforms = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("ToneMapping::uniforms"),
             size: std::mem::size_of::<ToneUniforms>() as u64,
@@ -134,6 +139,7 @@ impl ToneMapping {
             not_light: false,
             background: [0.0; 3],
             light: ToneKey::Direct,
+            sky: false,
         }
     }
 
@@ -221,11 +227,14 @@ impl ToneMapping {
     /// every pixel of GL's resolved target with it).
     fn reading(&mut self, msaa: Msaa) -> (&mut TonePipelines, &wgpu::PipelineLayout) {
         let single = &mut self.single;
+        let sky = self.sky;
         match (&mut self.samples, &mut single.every_pixel) {
             (Some(samples), _) if msaa != Msaa::Off => {
                 (&mut samples.pipelines, &samples.pipeline_layout)
             }
-            (_, Some(every_pixel)) if msaa != Msaa::Off => (every_pixel, &single.pipeline_layout),
+            (_, Some(every_pixel)) if msaa != Msaa::Off || sky => {
+                (every_pixel, &single.pipeline_layout)
+            }
             _ => (&mut single.pipelines, &single.pipeline_layout),
         }
     }
@@ -265,6 +274,9 @@ impl Feature for ToneMapping {
         self.not_light = scene.settings.term.encoding(OutputMode::Linear) != OutputMode::Linear;
         self.background = uniforms.background;
         self.light = ToneKey::light(scene);
+        let environment = &scene.settings.environment;
+        self.sky = environment.source != EnvironmentSource::None
+            && environment.background == EnvironmentBackground::Environment;
         let (light, not_light) = (self.light, self.not_light);
         let source = self.source.clone();
         let (pipelines, layout) = self.reading(frame.plan.msaa);
@@ -290,7 +302,8 @@ impl Feature for ToneMapping {
         };
         // Without MSAA the scene's depth is single-sample like this pass: attached, so only the
         // covered pixels run the shader.
-        let covered_only = view.target.msaa == Msaa::Off;
+        // With the environment behind the scene every pixel is light.
+        let covered_only = view.target.msaa == Msaa::Off && !self.sky;
         let pipelines = match (&self.samples, &self.single.every_pixel) {
             (Some(samples), _) if kept.target.read_samples => &samples.pipelines,
             (_, Some(every_pixel)) if !covered_only => every_pixel,

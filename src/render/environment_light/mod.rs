@@ -1,0 +1,311 @@
+//! Light from the world (issue 24): the scene's environment lights every lit model and can be
+//! its background. One feature:
+//!
+//! - `source`: the image the scene's [`EnvironmentSource`] names, read once per source;
+//! - [`EnvironmentMaps`] (render/environment/): its irradiance cube, prefiltered chains and
+//!   DFG table, made on the GPU in a pre-pass (span `environment`) only when the environment
+//!   or its settings change;
+//! - the lit models read the maps through group 0 (bindings 1–5, `environment_light.wgsl`): the
+//!   renderer binds [`EnvironmentLight::binding`] into its frame group when
+//!   [`EnvironmentLight::generation`] moves, and writes [`EnvironmentLight::uniform`] each frame;
+//! - `sky`: the background, drawn in the scene pass where no object is.
+
+mod sky;
+mod source;
+
+use std::sync::Arc;
+
+use crate::render::core::Creator;
+use crate::render::core::bind_groups::EnvironmentBinding;
+use crate::render::core::scene_target::SceneFormat;
+use crate::render::core::stage::Stage;
+use crate::render::environment::{ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps};
+
+// TEMP until the lobe cube lands (render::environment::{LOBE_MIPS, lobe_exponent}).
+const LOBE_MIPS: u32 = 7;
+fn lobe_exponent(mip: u32) -> f32 {
+    2048.0 / 4f32.powi(mip as i32)
+}
+use crate::render::error::RenderError;
+use crate::render::frame::{Feature, FeaturePass, Prepare, View};
+use crate::render::memory_budget::GpuMemoryBudget;
+use crate::render::shaders::{Module, ShaderSource, embedded_source};
+use crate::render::timing::SpanRecorder;
+use crate::render::uniforms::EnvironmentUniform;
+use crate::scene::environment::EnvironmentBackground;
+use crate::scene::{EnvironmentImage, EnvironmentSettings, EnvironmentSource, Scene};
+
+pub use sky::SkyUniforms;
+pub use source::SKY_HEIGHT;
+
+const PASSES: &[FeaturePass] = &[
+    FeaturePass {
+        name: ENVIRONMENT_SPAN,
+        stage: Stage::Pre,
+    },
+    FeaturePass {
+        name: "sky",
+        stage: Stage::Scene,
+    },
+];
+
+/// What the maps were last prepared from: the image and the map settings.
+#[derive(Clone, PartialEq)]
+struct Prepared {
+    source: EnvironmentSource,
+    settings: EnvironmentMapSettings,
+}
+
+pub(crate) struct EnvironmentLight {
+    /// Made when a scene first names an environment (its pipelines are the preparation's).
+    maps: Option<EnvironmentMaps>,
+    sources: source::SourceCache,
+    prepared: Option<Prepared>,
+    /// Moves whenever the maps' views change (made, or remade at another size, or gone).
+    generation: u64,
+    /// Whether the prepared frame is lit by the maps.
+    on: bool,
+    uniform: EnvironmentUniform,
+    sky: sky::Sky,
+    sky_source: ShaderSource,
+    /// Whether the prepared frame shows the environment behind the scene.
+    sky_on: bool,
+    /// The map settings every environment is prepared at.
+    map_settings: EnvironmentMapSettings,
+}
+
+impl EnvironmentLight {
+    pub fn new(creator: &mut Creator<'_>, format: SceneFormat) -> Self {
+        Self {
+            maps: None,
+            sources: source::SourceCache::default(),
+            prepared: None,
+            generation: 0,
+            on: false,
+            uniform: EnvironmentUniform::default(),
+            sky: sky::Sky::new(creator, format),
+            sky_source: embedded_source(Module::Sky),
+            sky_on: false,
+            map_settings: EnvironmentMapSettings::default(),
+        }
+    }
+
+    /// Moves when [`EnvironmentLight::binding`] changes: the frame group is made again then.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The maps for group 0, or `None` where the neutral ones are bound.
+    pub fn binding(&self) -> Option<EnvironmentBinding<'_>> {
+        let views = self.maps.as_ref()?.views()?;
+        self.prepared.as_ref()?;
+        Some(EnvironmentBinding {
+            irradiance: views.irradiance,
+            prefiltered: views.prefiltered,
+            dfg: views.dfg,
+            lobe: views.prefiltered,
+            sampler: views.sampler,
+        })
+    }
+
+    /// The prepared frame's environment uniforms (off where no maps are bound).
+    pub fn uniform(&self) -> &EnvironmentUniform {
+        &self.uniform
+    }
+
+    /// The maps (for tests and the inspector's read-back), once an environment is prepared.
+    pub fn maps(&self) -> Option<&EnvironmentMaps> {
+        self.prepared.as_ref()?;
+        self.maps.as_ref()
+    }
+
+    /// GPU objects made by the maps (counted apart by [`EnvironmentMaps`]).
+    pub fn map_resource_counts(&self) -> crate::render::core::ResourceCounts {
+        self.maps
+            .as_ref()
+            .map(EnvironmentMaps::resource_counts)
+            .unwrap_or_default()
+    }
+
+    /// Pipelines made so far: the sky's (the maps' own are counted with their objects).
+    pub fn pipeline_count(&self) -> usize {
+        self.sky.pipeline_count()
+    }
+
+    fn turn_off(&mut self, creator: &mut Creator<'_>) {
+        if self.prepared.take().is_some() {
+            self.generation += 1;
+            self.sky.bind(creator, None);
+        }
+        self.on = false;
+    }
+
+    /// Prepares `image`'s maps if they are not what was last prepared.
+    fn ensure_maps(
+        &mut self,
+        creator: &mut Creator<'_>,
+        queue: &wgpu::Queue,
+        source: &EnvironmentSource,
+        image: &Arc<EnvironmentImage>,
+        budget: &GpuMemoryBudget,
+    ) -> Result<(), RenderError> {
+        let wanted = Prepared {
+            source: source.clone(),
+            settings: self.map_settings,
+        };
+        if self.prepared.as_ref() == Some(&wanted) {
+            return Ok(());
+        }
+        if self.maps.is_none() {
+            let maps = EnvironmentMaps::new(creator.device, queue)
+                .map_err(|e| RenderError::Environment(e.to_string()))?;
+            self.maps = Some(maps);
+        }
+        let Some(maps) = self.maps.as_mut() else {
+            return Ok(());
+        };
+        maps.prepare(image, &self.map_settings, budget)
+            .map_err(|e| RenderError::Environment(e.to_string()))?;
+        self.prepared = Some(wanted);
+        self.generation += 1;
+        let views = maps.views();
+        self.sky.bind(creator, views.as_ref());
+        Ok(())
+    }
+
+    fn write_uniform(&mut self, settings: &EnvironmentSettings) {
+        let Some(sizes) = self.maps.as_ref().and_then(EnvironmentMaps::sizes) else {
+            self.uniform = EnvironmentUniform::default();
+            return;
+        };
+        let (sin, cos) = settings.rotation_deg.to_radians().sin_cos();
+        self.uniform = EnvironmentUniform {
+            turn: glam::Vec4::new(
+                cos,
+                sin,
+                settings.intensity,
+                (sizes.specular_mips - 1) as f32,
+            ),
+            lobe: glam::Vec4::new((LOBE_MIPS - 1) as f32, lobe_exponent(0).log2(), 0.0, 0.0),
+            on: u32::from(self.on),
+            _pad: [0; 3],
+        };
+    }
+
+    fn write_sky(&mut self, frame: &mut Prepare<'_>) {
+        let scene: &Scene = frame.scene;
+        let settings = &scene.settings.environment;
+        self.sky_on = self.on && settings.background == EnvironmentBackground::Environment;
+        if !self.sky_on {
+            return;
+        }
+        self.sky
+            .ensure(&mut frame.creator, frame.plan.msaa, &self.sky_source);
+        let sizes = self.maps.as_ref().and_then(EnvironmentMaps::sizes);
+        let mip = sizes.map_or(0.0, |s| s.alpha_mip(settings.background_blur));
+        let view_proj = scene.camera.view_projection(frame.plan.aspect());
+        self.sky.write(
+            frame.queue,
+            &SkyUniforms {
+                inverse_view_proj: view_proj.inverse(),
+                camera_position: scene.camera.position.extend(1.0),
+                turn: glam::Vec4::new(
+                    self.uniform.turn.x,
+                    self.uniform.turn.y,
+                    settings.intensity,
+                    mip,
+                ),
+                sharp: glam::Vec4::new(
+                    f32::from(u8::from(settings.background_blur <= 0.0)),
+                    0.0,
+                    0.0,
+                    0.0,
+                ),
+            },
+        );
+    }
+}
+
+impl Feature for EnvironmentLight {
+    fn name(&self) -> &'static str {
+        "the environment"
+    }
+
+    fn passes(&self) -> &'static [FeaturePass] {
+        PASSES
+    }
+
+    fn modules(&self) -> &'static [Module] {
+        &[Module::Sky]
+    }
+
+    fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        let settings = &frame.scene.settings.environment;
+        let resolved = self.sources.resolve(&settings.source);
+        let result = match resolved {
+            None => {
+                self.turn_off(&mut frame.creator);
+                Ok(())
+            }
+            Some(Err(message)) => {
+                self.turn_off(&mut frame.creator);
+                Err(RenderError::Environment(message))
+            }
+            Some(Ok(image)) => {
+                let source = settings.source.clone();
+                match self.ensure_maps(
+                    &mut frame.creator,
+                    frame.queue,
+                    &source,
+                    &image,
+                    frame.budget,
+                ) {
+                    Ok(()) => {
+                        self.on = true;
+                        Ok(())
+                    }
+                    Err(error) => {
+                        self.turn_off(&mut frame.creator);
+                        Err(error)
+                    }
+                }
+            }
+        };
+        let settings = frame.scene.settings.environment.clone();
+        self.write_uniform(&settings);
+        self.write_sky(frame);
+        result
+    }
+
+    fn record_pre(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        _view: &View<'_>,
+        spans: &mut SpanRecorder<'_>,
+    ) -> bool {
+        match (&self.maps, self.on) {
+            (Some(maps), true) => {
+                maps.record(encoder, spans);
+            }
+            _ => spans.skip(ENVIRONMENT_SPAN, "no environment"),
+        }
+        true
+    }
+
+    fn draw_in_scene(&self, pass: &mut wgpu::RenderPass<'_>, view: &View<'_>) {
+        if self.sky_on {
+            self.sky.draw(pass, view.target.msaa);
+        }
+    }
+
+    fn rebuild(
+        &mut self,
+        creator: &mut Creator<'_>,
+        _module: Module,
+        source: &ShaderSource,
+    ) -> Result<(), String> {
+        self.sky_source = source.clone();
+        self.sky.rebuild(creator, source);
+        Ok(())
+    }
+}

@@ -1,0 +1,80 @@
+//! The image an [`EnvironmentSource`] names, resolved once per source: the procedural sky is
+//! drawn, a shipped HDRI decoded from the binary, a file read. A source that failed is kept
+//! with its error, so a missing file is not read again every frame.
+
+use std::sync::Arc;
+
+use crate::scene::environment::{ProceduralSky, load_environment};
+use crate::scene::{EnvironmentImage, EnvironmentSource};
+
+/// The procedural sky's image height (its width is twice that): 512×256, the shipped HDRIs'
+/// size.
+pub const SKY_HEIGHT: u32 = 256;
+
+/// The last source resolved and what it gave.
+#[derive(Default)]
+pub(super) struct SourceCache {
+    last: Option<(EnvironmentSource, Result<Arc<EnvironmentImage>, String>)>,
+}
+
+impl SourceCache {
+    /// `source`'s image (None for [`EnvironmentSource::None`]), read only when it differs
+    /// from the last one asked for.
+    pub fn resolve(
+        &mut self,
+        source: &EnvironmentSource,
+    ) -> Option<Result<Arc<EnvironmentImage>, String>> {
+        if *source == EnvironmentSource::None {
+            return None;
+        }
+        if let Some((last, result)) = &self.last
+            && last == source
+        {
+            return Some(result.clone());
+        }
+        let result = read(source).map(Arc::new);
+        self.last = Some((source.clone(), result.clone()));
+        Some(result)
+    }
+}
+
+fn read(source: &EnvironmentSource) -> Result<EnvironmentImage, String> {
+    match source {
+        EnvironmentSource::None => Err("no environment".to_owned()),
+        EnvironmentSource::Sky => Ok(ProceduralSky::default().image(SKY_HEIGHT)),
+        EnvironmentSource::Shipped(shipped) => shipped
+            .load()
+            .map(|loaded| loaded.image)
+            .map_err(|e| e.to_string()),
+        EnvironmentSource::File(path) => load_environment(path)
+            .map(|loaded| loaded.image)
+            .map_err(|e| e.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_file_is_an_error_naming_it_and_is_read_once() {
+        let mut cache = SourceCache::default();
+        let source = EnvironmentSource::File("/nonexistent/hall.exr".into());
+        let first = cache.resolve(&source).expect("a source");
+        let message = first.expect_err("no such file");
+        assert!(message.contains("/nonexistent/hall.exr"), "{message}");
+        // Kept: the same error again without reading (the path still does not exist).
+        assert_eq!(cache.resolve(&source).expect("a source"), Err(message));
+        assert!(cache.resolve(&EnvironmentSource::None).is_none());
+    }
+
+    #[test]
+    fn the_sky_is_made_at_the_shipped_size() {
+        let mut cache = SourceCache::default();
+        let image = cache
+            .resolve(&EnvironmentSource::Sky)
+            .expect("a source")
+            .expect("the sky needs no file");
+        assert_eq!((image.width, image.height), (2 * SKY_HEIGHT, SKY_HEIGHT));
+    }
+}
