@@ -207,7 +207,11 @@ mod tests {
                 "Frame",
                 layout!(FrameUniforms; view_proj, camera_position, lights, light_count,
                     output_mode, blinn_factor, energy_normalised, roughness, toon_bands, term,
-                    radiosity_exposure, vertex_white),
+                    radiosity_exposure, vertex_white, environment),
+            ),
+            (
+                "EnvironmentLight",
+                layout!(EnvironmentUniform; turn, lobe, on),
             ),
             (
                 "Object",

@@ -316,6 +316,8 @@ fn entry_points_live_only_in_the_evaluation_parts() {
         "composite.wgsl",
         "shadow_depth.wgsl",
         "hemicube.wgsl",
+        // The environment behind the scene (render/environment_light/).
+        "sky.wgsl",
     ];
     for path in files("shaders", ".wgsl") {
         let text = read(&path);

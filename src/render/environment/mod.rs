@@ -29,7 +29,6 @@ mod textures;
 mod uniforms;
 
 use std::hash::{Hash, Hasher};
-use std::sync::atomic::{AtomicBool, Ordering};
 
 pub use error::EnvironmentMapError;
 pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
@@ -77,6 +76,25 @@ struct DfgTexture {
     _uniforms: wgpu::Buffer,
 }
 
+/// The passes a preparation left to record.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PendingPasses {
+    /// The DFG table (once per [`EnvironmentMaps`]).
+    pub dfg: bool,
+    /// The image's maps (after an environment or its settings changed).
+    pub maps: bool,
+}
+
+impl PendingPasses {
+    /// Both sets' passes.
+    pub fn or(self, other: Self) -> Self {
+        Self {
+            dfg: self.dfg || other.dfg,
+            maps: self.maps || other.maps,
+        }
+    }
+}
+
 /// The maps the scene pass reads, while an environment is prepared.
 pub struct EnvironmentMapViews<'a> {
     /// Cube, one mip: E(n), irradiance (not divided by π).
@@ -109,11 +127,10 @@ pub struct EnvironmentMaps {
     queue: wgpu::Queue,
     pipelines: Pipelines,
     dfg: DfgTexture,
-    /// Atomic, so that a frame's pre-pass records through `&self` (features record so).
-    dfg_pending: AtomicBool,
+    dfg_pending: bool,
     sized: Option<SizedMaps>,
     key: Option<Key>,
-    maps_pending: AtomicBool,
+    maps_pending: bool,
     counts: ResourceCounts,
 }
 
@@ -134,10 +151,10 @@ impl EnvironmentMaps {
             queue: queue.clone(),
             pipelines,
             dfg,
-            dfg_pending: AtomicBool::new(true),
+            dfg_pending: true,
             sized: None,
             key: None,
-            maps_pending: AtomicBool::new(false),
+            maps_pending: false,
             counts,
         })
     }
@@ -188,24 +205,45 @@ impl EnvironmentMaps {
             sized.upload(&self.queue, image);
         }
         self.key = Some(key);
-        self.maps_pending.store(true, Ordering::Relaxed);
+        self.maps_pending = true;
         Ok(true)
     }
 
     /// Whether passes wait to be recorded.
     pub fn pending(&self) -> bool {
-        self.maps_pending.load(Ordering::Relaxed) || self.dfg_pending.load(Ordering::Relaxed)
+        self.maps_pending || self.dfg_pending
     }
 
     /// Records what waits (the DFG table the first time, the maps after a change), each pass
     /// timed under [`ENVIRONMENT_SPAN`]; nothing when nothing changed. Whether it recorded.
     pub(crate) fn record(
-        &self,
+        &mut self,
         encoder: &mut wgpu::CommandEncoder,
         spans: &mut SpanRecorder<'_>,
     ) -> bool {
-        let recorded = self.pending();
-        if self.dfg_pending.load(Ordering::Relaxed) {
+        let pending = self.take_pending();
+        self.record_pending(encoder, spans, pending)
+    }
+
+    /// What waits to be recorded, handed over: a frame's prepare takes it, and its pre-pass
+    /// records it through `&self` ([`EnvironmentMaps::record_pending`]).
+    pub(crate) fn take_pending(&mut self) -> PendingPasses {
+        let pending = PendingPasses {
+            dfg: self.dfg_pending,
+            maps: self.maps_pending && self.sized.is_some(),
+        };
+        (self.dfg_pending, self.maps_pending) = (false, false);
+        pending
+    }
+
+    /// Records `pending`'s passes; whether there were any.
+    pub(crate) fn record_pending(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        spans: &mut SpanRecorder<'_>,
+        pending: PendingPasses,
+    ) -> bool {
+        if pending.dfg {
             record::record_dfg(
                 encoder,
                 spans,
@@ -214,12 +252,11 @@ impl EnvironmentMaps {
                 &self.dfg.group,
                 DFG_TABLE_SIZE,
             );
-            self.dfg_pending.store(false, Ordering::Relaxed);
         }
-        if let (true, Some(sized)) = (self.maps_pending.load(Ordering::Relaxed), &self.sized) {
+        if let (true, Some(sized)) = (pending.maps, &self.sized) {
             record::record_maps(encoder, spans, &self.pipelines, sized);
-            self.maps_pending.store(false, Ordering::Relaxed);
         }
+        let recorded = pending.dfg || pending.maps;
         if !recorded {
             spans.skip(ENVIRONMENT_SPAN, "environment unchanged");
         }

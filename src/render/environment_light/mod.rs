@@ -19,7 +19,9 @@ use crate::render::core::Creator;
 use crate::render::core::bind_groups::EnvironmentBinding;
 use crate::render::core::scene_target::SceneFormat;
 use crate::render::core::stage::Stage;
-use crate::render::environment::{ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps};
+use crate::render::environment::{
+    ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps, PendingPasses,
+};
 
 // TEMP until the lobe cube lands (render::environment::{LOBE_MIPS, lobe_exponent}).
 const LOBE_MIPS: u32 = 7;
@@ -72,6 +74,8 @@ pub(crate) struct EnvironmentLight {
     sky_on: bool,
     /// The map settings every environment is prepared at.
     map_settings: EnvironmentMapSettings,
+    /// What the prepared frame's pre-pass records: taken from the maps in prepare.
+    pending: PendingPasses,
 }
 
 impl EnvironmentLight {
@@ -87,6 +91,7 @@ impl EnvironmentLight {
             sky_source: embedded_source(Module::Sky),
             sky_on: false,
             map_settings: EnvironmentMapSettings::default(),
+            pending: PendingPasses::default(),
         }
     }
 
@@ -271,6 +276,13 @@ impl Feature for EnvironmentLight {
                 }
             }
         };
+        // A frame prepared but never recorded hands its passes on to the next.
+        if frame.last_pre_recorded {
+            self.pending = PendingPasses::default();
+        }
+        if let Some(maps) = self.maps.as_mut() {
+            self.pending = self.pending.or(maps.take_pending());
+        }
         let settings = frame.scene.settings.environment.clone();
         self.write_uniform(&settings);
         self.write_sky(frame);
@@ -285,7 +297,7 @@ impl Feature for EnvironmentLight {
     ) -> bool {
         match (&self.maps, self.on) {
             (Some(maps), true) => {
-                maps.record(encoder, spans);
+                maps.record_pending(encoder, spans, self.pending);
             }
             _ => spans.skip(ENVIRONMENT_SPAN, "no environment"),
         }

@@ -181,3 +181,17 @@ impl Sky {
         pass.draw(0..3, 0..1);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::layout_check::{assert_same_layout, rust_layout as layout};
+    use crate::render::shaders::{Module, embedded_source};
+
+    #[test]
+    fn the_sky_uniforms_have_the_wgsl_layout() {
+        let source = embedded_source(Module::Sky).source;
+        let rust = layout!(SkyUniforms; inverse_view_proj, camera_position, turn, sharp);
+        assert_same_layout(&source, "Sky", rust);
+    }
+}

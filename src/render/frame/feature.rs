@@ -74,6 +74,9 @@ pub(crate) struct Prepare<'a> {
     pub scene_format: SceneFormat,
     /// The most GPU memory a feature's own textures may take (the environment's maps).
     pub budget: &'a crate::render::memory_budget::GpuMemoryBudget,
+    /// Whether the previously prepared frame recorded this feature's pre-passes (so what it
+    /// left to record then is done).
+    pub last_pre_recorded: bool,
 }
 
 /// One view of the prepared frame, as a feature's passes see it.

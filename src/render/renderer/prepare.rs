@@ -57,6 +57,7 @@ impl Renderer {
             .prepare(&mut creator, &self.queue, scene, plan.aspect())?;
         self.background = scene.settings.background;
         self.constants = DrawConstants::of(scene);
+        let last_recorded = self.frame.pre_recorded;
         self.frame = FrameState {
             size: plan.size,
             ..FrameState::default()
@@ -84,7 +85,7 @@ impl Renderer {
             }
         }
         let mut first_error = None;
-        for feature in self.features.all_mut() {
+        for (i, feature) in self.features.all_mut().into_iter().enumerate() {
             let mut frame = Prepare {
                 creator: Creator::new(&self.device, &mut self.created),
                 queue: &self.queue,
@@ -94,6 +95,7 @@ impl Renderer {
                 scene_layout: self.pipelines.layout(),
                 scene_format: self.format,
                 budget: &self.budget,
+                last_pre_recorded: last_recorded[i],
             };
             if let Err(error) = feature.prepare(&mut frame) {
                 log::warn!("{} is off for this frame: {error}", feature.name());
