@@ -58,7 +58,7 @@ struct Frame {
     environment: EnvironmentLight,
 }
 
-// How the lit models read the environment's maps (environment_light.wgsl). 48 bytes,
+// How the lit models read the environment's maps (environment_light.wgsl). 192 bytes,
 // `EnvironmentUniform` in Rust.
 struct EnvironmentLight {
     // x, y: cos and sin of the rotation about +Y; z: the intensity; w: the prefiltered
@@ -68,9 +68,12 @@ struct EnvironmentLight {
     lobe: vec4<f32>,
     // 1: an environment lights the scene (its maps are bound); 0: the bindings are black.
     on: u32,
+    // 1: the diffuse's irradiance from `sh` (SH9); 0: the irradiance cube.
+    sh9: u32,
     _pad0: u32,
     _pad1: u32,
-    _pad2: u32,
+    // The unturned environment's SH9 coefficients, each times its band's Â_l; xyz per channel.
+    sh: array<vec4<f32>, 9>,
 }
 
 struct Object {

@@ -26,10 +26,27 @@ fn env_direction(d: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
 }
 
-// E(n): the irradiance at normal n (π under a uniform radiance of 1), times the intensity.
+// E(n): the irradiance at normal n (π under a uniform radiance of 1), times the intensity:
+// from the irradiance cube, or from the nine SH coefficients where the setting says so.
 fn env_irradiance_at(n: vec3<f32>) -> vec3<f32> {
-    let e = textureSampleLevel(env_irradiance, env_sampler, env_direction(n), 0.0).rgb;
+    let d = env_direction(n);
+    if frame.environment.sh9 != 0u {
+        return env_sh9_irradiance(d) * frame.environment.turn.z;
+    }
+    let e = textureSampleLevel(env_irradiance, env_sampler, d, 0.0).rgb;
     return e * frame.environment.turn.z;
+}
+
+// Σ Â_l L_lm Y_lm(d) over the real SH basis up to band 2, in `sh9_basis`'s order
+// (src/shading/ibl/sh9.rs: the same constants).
+fn env_sh9_irradiance(d: vec3<f32>) -> vec3<f32> {
+    let sh = frame.environment.sh;
+    var e = sh[0].xyz * 0.282095;
+    e += sh[1].xyz * (0.488603 * d.y) + sh[2].xyz * (0.488603 * d.z) + sh[3].xyz * (0.488603 * d.x);
+    e += sh[4].xyz * (1.092548 * d.x * d.y) + sh[5].xyz * (1.092548 * d.y * d.z);
+    e += sh[6].xyz * (0.315392 * (3.0 * d.z * d.z - 1.0)) + sh[7].xyz * (1.092548 * d.x * d.z);
+    e += sh[8].xyz * (0.546274 * (d.x * d.x - d.y * d.y));
+    return max(e, vec3<f32>(0.0));
 }
 
 // The GGX-prefiltered radiance around r at roughness α (mip α·(mips − 1), blended).

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 use shadelab::render::{Msaa, RenderTarget, Renderer};
 use shadelab::scene::environment::EnvironmentBackground;
-use shadelab::scene::environment::ShippedEnvironment;
+use shadelab::scene::environment::{IrradianceMethod, ShippedEnvironment};
 use shadelab::scene::{EnvironmentSource, MeshKind, OutputMode, Scene};
 use shadelab::shading::ShadingModel;
 use shadelab::shading::ibl::{
@@ -120,6 +120,15 @@ fn a_white_lambertian_in_a_uniform_environment_reflects_exactly_its_radiance() {
                 failures.push(format!("{} at {intensity}: {worst:.2}/255", model.name()));
             }
         }
+    }
+    // SH9's irradiance is exact for a constant environment (band 0 alone): E = π too.
+    let mut scene = furnace_scene(&path, 0.5);
+    scene.settings.environment.irradiance = IrradianceMethod::Sh9;
+    let image = common::render(&mut renderer, &scene, ShadingModel::Lambert, SIZE, SIZE);
+    let worst = worst_on_sphere(&image, &scene, ShadingModel::Lambert, 0.5);
+    eprintln!("lambert, SH9 irradiance, at intensity 0.5: worst {worst:.2}/255");
+    if worst > 1.0 {
+        failures.push(format!("lambert with SH9 at 0.5: {worst:.2}/255"));
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -89,7 +89,12 @@ pub struct EnvironmentUniform {
     pub lobe: Vec4,
     /// 1: an environment lights the scene.
     pub on: u32,
-    pub _pad: [u32; 3],
+    /// 1: the diffuse's irradiance from [`EnvironmentUniform::sh`], 0: the irradiance cube.
+    pub sh9: u32,
+    pub _pad: [u32; 2],
+    /// The SH9 coefficients of the unturned environment, each already times its band's
+    /// factor Â_l (so E(n) = Σ sh_k·Y_k(n)); xyz per channel.
+    pub sh: [Vec4; 9],
 }
 
 impl FrameUniforms {
@@ -178,9 +183,10 @@ const _: () = assert!(std::mem::size_of::<LightUniform>() == 112);
 const _: () = assert!(std::mem::offset_of!(LightUniform, attenuation) == 80);
 const _: () = assert!(std::mem::offset_of!(LightUniform, kind) == 96);
 const _: () = assert!(std::mem::offset_of!(LightUniform, falloff) == 108);
-const _: () =
-    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16 + 16 + 48);
-const _: () = assert!(std::mem::size_of::<EnvironmentUniform>() == 48);
+const _: () = assert!(
+    std::mem::size_of::<FrameUniforms>() == 64 + 16 + 112 * MAX_LIGHTS + 16 + 16 + 16 + 192
+);
+const _: () = assert!(std::mem::size_of::<EnvironmentUniform>() == 48 + 144);
 const _: () =
     assert!(std::mem::offset_of!(FrameUniforms, roughness) == 64 + 16 + 112 * MAX_LIGHTS + 16);
 const _: () = assert!(std::mem::size_of::<ObjectUniforms>() == 192);
@@ -211,7 +217,7 @@ mod tests {
             ),
             (
                 "EnvironmentLight",
-                layout!(EnvironmentUniform; turn, lobe, on),
+                layout!(EnvironmentUniform; turn, lobe, on, sh9, sh),
             ),
             (
                 "Object",

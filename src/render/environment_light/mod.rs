@@ -34,8 +34,10 @@ use crate::render::memory_budget::GpuMemoryBudget;
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
 use crate::render::uniforms::EnvironmentUniform;
-use crate::scene::environment::EnvironmentBackground;
+use crate::scene::environment::{EnvironmentBackground, IrradianceMethod};
 use crate::scene::{EnvironmentImage, EnvironmentSettings, EnvironmentSource, Scene};
+use crate::shading::ibl::Sh9;
+use crate::shading::ibl::sh9::BAND_FACTORS;
 
 pub use sky::SkyUniforms;
 pub use source::SKY_HEIGHT;
@@ -76,6 +78,8 @@ pub(crate) struct EnvironmentLight {
     map_settings: EnvironmentMapSettings,
     /// What the prepared frame's pre-pass records: taken from the maps in prepare.
     pending: PendingPasses,
+    /// The prepared image's SH9 coefficients times their bands' factors (for `irradiance: sh9`).
+    sh: [glam::Vec4; 9],
 }
 
 impl EnvironmentLight {
@@ -92,6 +96,7 @@ impl EnvironmentLight {
             sky_on: false,
             map_settings: EnvironmentMapSettings::default(),
             pending: PendingPasses::default(),
+            sh: [glam::Vec4::ZERO; 9],
         }
     }
 
@@ -171,6 +176,11 @@ impl EnvironmentLight {
         };
         maps.prepare(image, &self.map_settings, budget)
             .map_err(|e| RenderError::Environment(e.to_string()))?;
+        // Unturned, as the maps: the shader turns the normal instead.
+        let sh9 = Sh9::project(image, 0.0);
+        for (k, (out, c)) in self.sh.iter_mut().zip(sh9.coefficients).enumerate() {
+            *out = (c * BAND_FACTORS[k]).extend(0.0);
+        }
         self.prepared = Some(wanted);
         self.generation += 1;
         let views = maps.views();
@@ -193,7 +203,9 @@ impl EnvironmentLight {
             ),
             lobe: glam::Vec4::new((LOBE_MIPS - 1) as f32, lobe_exponent(0).log2(), 0.0, 0.0),
             on: u32::from(self.on),
-            _pad: [0; 3],
+            sh9: u32::from(settings.irradiance == IrradianceMethod::Sh9),
+            _pad: [0; 2],
+            sh: self.sh,
         };
     }
 

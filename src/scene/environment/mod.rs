@@ -16,7 +16,7 @@ use glam::Vec3;
 pub use equirect::{equirect_direction, equirect_uv, texel_direction};
 pub use settings::{
     BACKGROUND_BLUR_RANGE, EnvironmentBackground, EnvironmentSettings, EnvironmentSource,
-    INTENSITY_RANGE, ROTATION_RANGE,
+    INTENSITY_RANGE, IrradianceMethod, ROTATION_RANGE,
 };
 pub use shipped::ShippedEnvironment;
 pub use sky::ProceduralSky;

@@ -41,6 +41,29 @@ pub enum EnvironmentBackground {
     Environment,
 }
 
+/// How the environment's diffuse (the irradiance E at a normal) is computed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IrradianceMethod {
+    /// The irradiance cube, convolved over every texel: exact up to its resolution.
+    #[default]
+    Convolved,
+    /// Nine spherical-harmonic coefficients (Ramamoorthi & Hanrahan 2001): smooth and cheap,
+    /// but it rings under a sun or studio lights (up to 229 % off on the shipped studio).
+    Sh9,
+}
+
+impl IrradianceMethod {
+    pub const ALL: [IrradianceMethod; 2] = [IrradianceMethod::Convolved, IrradianceMethod::Sh9];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            IrradianceMethod::Convolved => "convolved cube",
+            IrradianceMethod::Sh9 => "SH9 (9 coefficients)",
+        }
+    }
+}
+
 /// `environment: (source: shipped(studio), intensity: 1.0, rotation_deg: 90.0,
 /// background: environment, background_blur: 0.2)`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -54,6 +77,8 @@ pub struct EnvironmentSettings {
     pub background: EnvironmentBackground,
     /// The background's blur, as the GGX roughness of the prefiltered level shown.
     pub background_blur: f32,
+    /// How the diffuse's irradiance is computed: `convolved` (default) or `sh9`.
+    pub irradiance: IrradianceMethod,
 }
 
 impl Default for EnvironmentSettings {
@@ -64,6 +89,7 @@ impl Default for EnvironmentSettings {
             rotation_deg: 0.0,
             background: EnvironmentBackground::Colour,
             background_blur: 0.0,
+            irradiance: IrradianceMethod::Convolved,
         }
     }
 }
