@@ -9,8 +9,11 @@
 //! - [`monte_carlo`]: the reference itself, the light an environment reflects through any
 //!   model's own BRDF, by Monte Carlo with MIS ([`distribution`]: the environment's texels as
 //!   a density; [`lobe_sampling`]: the BRDF's densities; [`environment_sites`]: where each
-//!   model evaluates it).
+//!   model evaluates it);
+//! - [`split_sum`]: what the lit models compute from the GPU's maps (read back into
+//!   [`cube_image`]'s cubes and table), the same approximation evaluated on the CPU.
 
+pub mod cube_image;
 pub mod dfg;
 pub mod distribution;
 pub mod environment_sites;
@@ -20,7 +23,9 @@ pub mod lobe_sampling;
 pub mod monte_carlo;
 pub mod monte_carlo_error;
 pub mod sh9;
+pub mod split_sum;
 
+pub use cube_image::{CubeImage, CubeImageError, Dfg, cube_face_direction, cube_face_uv};
 pub use dfg::{DFG_SIZE, DfgTable, dfg_importance_sampled};
 pub use distribution::EnvironmentDistribution;
 pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
@@ -32,3 +37,4 @@ pub use monte_carlo::{
 };
 pub use monte_carlo_error::{MAX_SAMPLES, MonteCarloError};
 pub use sh9::{Sh9, sh9_basis};
+pub use split_sum::{EnvironmentLobe, Lookup, SplitSumMaps, SplitSumTerms};

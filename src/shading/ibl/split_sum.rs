@@ -1,0 +1,211 @@
+//! The environment's light in a lit model, on the CPU, computed from the very maps the GPU
+//! reads (read back into [`CubeImage`]s and a [`Dfg`]): the same approximation as
+//! `shaders/environment_light.wgsl` and each lobe's `environment_specular`
+//! (`shaders/lobes/*.wgsl`), written again here so that a test can hold the GPU's image to it
+//! pixel by pixel. That checks the implementation (directions, mips, filtering, factors), not
+//! the approximation: [`super::monte_carlo`] is the reference for that.
+//!
+//! - diffuse, every model: Kd · E(n') / π, E from the irradiance cube;
+//! - Cook–Torrance: the prefiltered radiance at (R', α) · (F0·A + B), (A, B) from the DFG table
+//!   at (N·V, α); zero for N·V ≤ 0;
+//! - Phong, Blinn-Phong (with Fresnel) and the toon spot: the lobe cube's normalised cos^n
+//!   average M_n(R') times each lobe's factor.
+//!
+//! n' and R' are turned by −rotation about +Y, and every lookup is scaled by the intensity, as
+//! the shader does (the maps hold the unturned, unscaled environment).
+
+use std::f32::consts::PI;
+
+use glam::{Vec2, Vec3};
+
+use super::cube_image::{CubeImage, Dfg};
+use super::equirect::rotate_y;
+use crate::scene::{EnvironmentSettings, Material};
+use crate::shading::ShadingContext;
+use crate::shading::lighting::reflect;
+use crate::shading::lobes::{self, LobeSpec, TOON_SPOT_THRESHOLD, ggx_alpha};
+
+/// The maps a lit model reads, as the GPU holds them.
+#[derive(Clone, Debug)]
+pub struct SplitSumMaps {
+    /// E(n), one mip.
+    pub irradiance: CubeImage,
+    /// GGX-prefiltered radiance, mip m at α = m / (mips − 1).
+    pub prefiltered: CubeImage,
+    /// The cos^n averages M_n, mip m at n = `lobe_top_exponent` / 4^m.
+    pub lobe: CubeImage,
+    /// (A, B) over (N·V, α).
+    pub dfg: Dfg,
+    /// The lobe cube's mip-0 exponent (2048).
+    pub lobe_top_exponent: f32,
+}
+
+/// How a scene's environment settings turn and scale every lookup.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lookup {
+    pub intensity: f32,
+    pub rotation_deg: f32,
+}
+
+impl From<&EnvironmentSettings> for Lookup {
+    fn from(settings: &EnvironmentSettings) -> Self {
+        Self {
+            intensity: settings.intensity,
+            rotation_deg: settings.rotation_deg,
+        }
+    }
+}
+
+impl Lookup {
+    /// A world direction in the maps' frame: turned by −rotation about +Y.
+    pub fn direction(&self, d: Vec3) -> Vec3 {
+        rotate_y(d, -self.rotation_deg)
+    }
+}
+
+/// Which environment term a lobe has (`environment_specular` of its WGSL file).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnvironmentLobe {
+    None,
+    Phong,
+    Blinn,
+    BlinnFresnel,
+    Microfacet,
+    ToonSpot,
+}
+
+impl EnvironmentLobe {
+    /// The term of `lobe`, one of `shading::lobes`' statics; `None` for another.
+    pub fn of(lobe: &LobeSpec) -> Option<Self> {
+        let table: [(&LobeSpec, Self); 6] = [
+            (&lobes::NONE, Self::None),
+            (&lobes::PHONG, Self::Phong),
+            (&lobes::BLINN, Self::Blinn),
+            (&lobes::BLINN_FRESNEL, Self::BlinnFresnel),
+            (&lobes::MICROFACET, Self::Microfacet),
+            (&lobes::TOON_SPOT, Self::ToonSpot),
+        ];
+        table
+            .into_iter()
+            .find(|(spec, _)| std::ptr::eq(*spec, lobe))
+            .map(|(_, term)| term)
+    }
+}
+
+/// The environment's two terms at one site: what the env-diffuse and env-specular views show.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SplitSumTerms {
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+}
+
+impl SplitSumMaps {
+    /// E(n) times the intensity (`env_irradiance_at`).
+    pub fn irradiance_at(&self, look: &Lookup, n: Vec3) -> Vec3 {
+        self.irradiance.sample(look.direction(n), 0.0) * look.intensity
+    }
+
+    /// The prefiltered radiance around `r` at α, at mip α·(mips − 1) (`env_prefiltered_at`).
+    pub fn prefiltered_at(&self, look: &Lookup, r: Vec3, alpha: f32) -> Vec3 {
+        let mip = alpha.clamp(0.0, 1.0) * (self.prefiltered.mip_count() - 1) as f32;
+        self.prefiltered.sample(look.direction(r), mip) * look.intensity
+    }
+
+    /// (A, B) at (N·V, α), both clamped to [0, 1] (`env_dfg_at`).
+    pub fn dfg_at(&self, n_dot_v: f32, alpha: f32) -> Vec2 {
+        self.dfg
+            .sample(Vec2::new(n_dot_v.clamp(0.0, 1.0), alpha.clamp(0.0, 1.0)))
+    }
+
+    /// M_n(r) times the intensity, at mip (log2 n_top − log2 n) / 2 within the lobe cube's
+    /// mips (`env_lobe_at`; the shader clamps to its uniform's last mip, the sampler to the
+    /// view's: the same where the cube has `LOBE_MIPS` mips).
+    pub fn lobe_at(&self, look: &Lookup, r: Vec3, exponent: f32) -> Vec3 {
+        let last = (self.lobe.mip_count() - 1) as f32;
+        let mip =
+            ((self.lobe_top_exponent.log2() - exponent.max(1e-3).log2()) * 0.5).clamp(0.0, last);
+        self.lobe.sample(look.direction(r), mip) * look.intensity
+    }
+
+    /// The environment's terms for `lobe` at point `p` with unit normal `n`
+    /// (`environment_terms`): V from `p` to the eye, the material's colours, the settings in
+    /// `ctx` (roughness, Blinn's factor, energy normalisation).
+    pub fn terms(
+        &self,
+        look: &Lookup,
+        lobe: EnvironmentLobe,
+        p: Vec3,
+        n: Vec3,
+        material: &Material,
+        ctx: &ShadingContext,
+    ) -> SplitSumTerms {
+        let v = (ctx.camera_position - p).normalize();
+        SplitSumTerms {
+            diffuse: self.irradiance_at(look, n) * (material.diffuse / PI),
+            specular: self.specular(look, lobe, n, v, material, ctx),
+        }
+    }
+
+    /// `environment_specular(n, v)` of the lobe's WGSL file.
+    pub fn specular(
+        &self,
+        look: &Lookup,
+        lobe: EnvironmentLobe,
+        n: Vec3,
+        v: Vec3,
+        material: &Material,
+        ctx: &ShadingContext,
+    ) -> Vec3 {
+        let r = reflect(-v, n);
+        let ks = material.specular;
+        match lobe {
+            EnvironmentLobe::None => Vec3::ZERO,
+            EnvironmentLobe::Microfacet => {
+                let n_dot_v = n.dot(v);
+                if n_dot_v <= 0.0 {
+                    return Vec3::ZERO;
+                }
+                let alpha = ggx_alpha(ctx.roughness, material.shininess);
+                let ab = self.dfg_at(n_dot_v, alpha);
+                self.prefiltered_at(look, r, alpha) * (ks * ab.x + Vec3::splat(ab.y))
+            }
+            EnvironmentLobe::Phong => {
+                let exponent = material.shininess.max(0.0);
+                let scale = if ctx.energy_normalised {
+                    (exponent + 2.0) / (exponent + 1.0)
+                } else {
+                    2.0 * PI / (exponent + 1.0)
+                };
+                self.lobe_at(look, r, exponent) * (scale * ks)
+            }
+            EnvironmentLobe::Blinn => self.blinn(look, r, material, ctx) * ks,
+            EnvironmentLobe::BlinnFresnel => {
+                // Schlick's F at the mirror direction, where H = N: V·H = N·V.
+                let m = 1.0 - v.dot(n).max(0.0);
+                let fresnel = ks + (Vec3::ONE - ks) * m.powi(5);
+                self.blinn(look, r, material, ctx) * fresnel
+            }
+            EnvironmentLobe::ToonSpot => {
+                let exponent = material.shininess.max(1e-3);
+                let cone = 2.0 * PI * (1.0 - TOON_SPOT_THRESHOLD.powf(1.0 / exponent));
+                self.lobe_at(look, r, exponent) * (cone * ks)
+            }
+        }
+    }
+
+    /// Blinn's lobe seen around R as a Phong lobe of exponent e/4, e = n·k: M_{e/4}(R) ·
+    /// 8π/(e+4), or · (e+8)/(e+4) energy-normalised (`blinn_environment`).
+    fn blinn(&self, look: &Lookup, r: Vec3, material: &Material, ctx: &ShadingContext) -> Vec3 {
+        let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
+        let scale = if ctx.energy_normalised {
+            (exponent + 8.0) / (exponent + 4.0)
+        } else {
+            8.0 * PI / (exponent + 4.0)
+        };
+        self.lobe_at(look, r, 0.25 * exponent) * scale
+    }
+}
+
+#[cfg(test)]
+#[path = "split_sum_tests.rs"]
+mod tests;
