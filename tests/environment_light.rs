@@ -1,0 +1,260 @@
+//! The environment in the lit pass against the same approximation on the CPU (issue 24, "GPU
+//! vs reference, two ways", part a): a row of smooth spheres under the shipped lobby, turned by
+//! 30° and at intensity 0.8, no punctual light, linear output through the clip operator at
+//! 0 EV. After the first frame the maps the GPU made are read back
+//! (`Renderer::environment_maps`), and every covered pixel away from a triangle edge is
+//! evaluated by `shading::ibl::split_sum` from those maps at the pixel's interpolated point and
+//! normal (`ReferenceRenderer`), in the env-diffuse, env-specular and full term views. Bound:
+//! 2/255 per channel on every such pixel; the worst and mean are printed.
+//!
+//! This checks the implementation — directions, the turn, mips, filtering, the DFG lookup and
+//! each lobe's factors — not the approximation (the Monte Carlo reference measures that).
+
+mod common;
+
+use glam::{Vec2, Vec3};
+use shadelab::render::Renderer;
+use shadelab::render::environment::readback::read_half_texels;
+use shadelab::scene::environment::ShippedEnvironment;
+use shadelab::scene::{
+    Camera, EnvironmentSource, Material, MeshKind, Object, OutputMode, RenderSettings, Scene,
+    TermView, Transform,
+};
+use shadelab::shading::evaluation::interpolate;
+use shadelab::shading::ibl::{CubeImage, Dfg, EnvironmentLobe, Lookup, SplitSumMaps};
+use shadelab::shading::reference::ReferenceRenderer;
+use shadelab::shading::{Evaluation, LightingTerms, ShadingModel, shown_value};
+
+const WIDTH: u32 = 512;
+const HEIGHT: u32 = 176;
+/// As tests/gpu_reference.rs: the GPU against the CPU, per channel, in 1/255.
+const TOLERANCE: i32 = 2;
+/// Pixels whose centre is this close to an edge of the triangle the ray hit are skipped: the
+/// rasteriser may take the neighbour there. A smooth sphere's point and normal are continuous
+/// across its edges, so the neighbour's value is nearly the same and a quarter pixel suffices
+/// (a whole pixel, as the flat-plane tests skip, would leave little of a sphere whose
+/// triangles are 3 pixels across).
+const EDGE_MARGIN_PX: f32 = 0.25;
+const VIEWS: [TermView; 3] = [TermView::EnvDiffuse, TermView::EnvSpecular, TermView::Full];
+
+/// Three spheres side by side: a grey dielectric (F0 0.04), gold (F0 from its colour, little
+/// diffuse) and a blue plastic with a strong white specular.
+fn spheres() -> Vec<Object> {
+    let materials = [
+        (Vec3::splat(0.5), Vec3::splat(0.04)),
+        (Vec3::new(0.05, 0.04, 0.02), Vec3::new(1.0, 0.71, 0.29)),
+        (Vec3::new(0.1, 0.25, 0.6), Vec3::splat(0.5)),
+    ];
+    materials
+        .into_iter()
+        .enumerate()
+        .map(|(i, (diffuse, specular))| Object {
+            name: format!("sphere {i}"),
+            mesh: MeshKind::Sphere {
+                segments: 64,
+                rings: 32,
+            },
+            transform: Transform {
+                translation: Vec3::new(1.15 * (i as f32 - 1.0), 0.0, 0.0),
+                ..Transform::default()
+            },
+            material: Material {
+                name: format!("sphere {i}"),
+                ambient: Vec3::ZERO,
+                diffuse,
+                specular,
+                shininess: 64.0,
+                emission: Vec3::ZERO,
+            },
+            ..Object::default()
+        })
+        .collect()
+}
+
+fn scene() -> Scene {
+    let mut camera = Camera {
+        position: Vec3::new(0.0, 0.45, 2.5),
+        ..Camera::default()
+    };
+    camera.look_at(Vec3::ZERO);
+    let mut scene = Scene {
+        objects: spheres(),
+        camera,
+        settings: RenderSettings {
+            output: OutputMode::Linear,
+            show_light_markers: false,
+            background: Vec3::ZERO,
+            ..RenderSettings::default()
+        },
+        ..Scene::default()
+    };
+    for light in &mut scene.lights {
+        light.enabled = false;
+    }
+    let environment = &mut scene.settings.environment;
+    environment.source = EnvironmentSource::Shipped(ShippedEnvironment::Lobby);
+    environment.rotation_deg = 30.0;
+    environment.intensity = 0.8;
+    scene
+}
+
+/// Every mip of every face of `texture`, a cube of Rgba16Float.
+fn read_cube(texture: &wgpu::Texture) -> CubeImage {
+    let g = common::gpu();
+    let mips = (0..texture.mip_level_count())
+        .map(|mip| {
+            std::array::from_fn(|layer| {
+                read_half_texels(&g.device, &g.queue, texture, layer as u32, mip, 4)
+                    .expect("read a cube face back")
+                    .chunks_exact(4)
+                    .map(|c| Vec3::new(c[0], c[1], c[2]))
+                    .collect()
+            })
+        })
+        .collect();
+    CubeImage::new(texture.width(), mips).expect("a whole cube")
+}
+
+/// The maps the renderer's lit pass reads, read back after a frame that prepared them.
+fn read_maps(renderer: &Renderer) -> SplitSumMaps {
+    let g = common::gpu();
+    let maps = renderer
+        .environment_maps()
+        .expect("the first frame prepared the environment");
+    let textures = maps.textures().expect("the maps' textures");
+    let dfg = read_half_texels(&g.device, &g.queue, textures.dfg, 0, 0, 2)
+        .expect("read the DFG table back")
+        .chunks_exact(2)
+        .map(|c| Vec2::new(c[0], c[1]))
+        .collect();
+    let prefiltered = read_cube(textures.prefiltered);
+    SplitSumMaps {
+        irradiance: read_cube(textures.irradiance),
+        // Until the lobe cube lands, the lit pass binds the prefiltered chain in its slot
+        // (TEMP in src/render/environment_light/mod.rs): read what is bound.
+        lobe: prefiltered.clone(),
+        prefiltered,
+        dfg: Dfg::new(textures.dfg.width() as usize, dfg).expect("a whole table"),
+        lobe_top_exponent: 2048.0,
+    }
+}
+
+/// How one image compared.
+#[derive(Default)]
+struct Comparison {
+    compared: u32,
+    worst: i32,
+    worst_at: (u32, u32),
+    sum: f64,
+    /// Pixels whose expected value is above 1 in a channel (clipped: they compare trivially).
+    clipped: u32,
+    brightest: f32,
+}
+
+/// `gpu` against the split sum evaluated from `maps` at each covered pixel.
+fn compare(
+    scene: &Scene,
+    model: ShadingModel,
+    maps: &SplitSumMaps,
+    gpu: &image::RgbaImage,
+) -> Comparison {
+    let spec = model.spec();
+    assert_eq!(spec.evaluation, Evaluation::PerFragment, "{}", model.name());
+    let lobe = EnvironmentLobe::of(spec.lobe).expect("every lobe has an environment term");
+    let reference = ReferenceRenderer::new(scene, WIDTH, HEIGHT);
+    let ctx = reference.context();
+    let look = Lookup::from(&scene.settings.environment);
+    let term = scene.settings.term;
+    let mut c = Comparison::default();
+    for y in 0..HEIGHT {
+        for x in 0..WIDTH {
+            let Some(px) = reference.pixel(model, x, y) else {
+                continue;
+            };
+            if px.edge_distance_px < EDGE_MARGIN_PX {
+                continue;
+            }
+            let (point, n) = interpolate(&px.triangle, px.bary);
+            let material = &scene.objects[px.object].material;
+            let env = maps.terms(&look, lobe, point, n, material, &ctx);
+            let terms = LightingTerms {
+                env_diffuse: env.diffuse,
+                env_specular: env.specular,
+                ..LightingTerms::default()
+            };
+            let radiance = term.pick(&terms, n);
+            c.brightest = c.brightest.max(radiance.max_element());
+            c.clipped += u32::from(radiance.max_element() > 1.0);
+            let want = (shown_value(radiance, term, &scene.settings) * 255.0).round();
+            let got = gpu.get_pixel(x, y);
+            let d = (0..3)
+                .map(|k| (i32::from(got[k]) - want[k] as i32).abs())
+                .max()
+                .unwrap_or(0);
+            if d > c.worst {
+                (c.worst, c.worst_at) = (d, (x, y));
+            }
+            c.sum += f64::from(d);
+            c.compared += 1;
+        }
+    }
+    c
+}
+
+/// Draws each case's three views, compares them, and fails naming every case over the bound.
+fn check(cases: &[(String, ShadingModel, Scene)]) {
+    let mut renderer = common::renderer();
+    let mut maps = None;
+    let mut failures = Vec::new();
+    for (name, model, base) in cases {
+        for view in VIEWS {
+            let mut scene = base.clone();
+            scene.settings.term = view;
+            let gpu = common::render(&mut renderer, &scene, *model, WIDTH, HEIGHT);
+            let maps = maps.get_or_insert_with(|| read_maps(&renderer));
+            let c = compare(&scene, *model, maps, &gpu);
+            let what = format!("{name}, {}", view.label());
+            eprintln!(
+                "{what}: worst {}/255 at {:?}, mean {:.3}/255 over {} pixels \
+                 (brightest {:.3}, {} clipped)",
+                c.worst,
+                c.worst_at,
+                c.sum / f64::from(c.compared.max(1)),
+                c.compared,
+                c.brightest,
+                c.clipped
+            );
+            assert!(
+                c.compared > 6000,
+                "{what}: only {} pixels compared",
+                c.compared
+            );
+            if c.worst > TOLERANCE {
+                let file = format!("environment_light_{name}_{}.png", view.label());
+                common::save(&gpu, &file.replace([' ', '.', ','], "_"));
+                failures.push(format!("{what}: {}/255 at {:?}", c.worst, c.worst_at));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "over {TOLERANCE}/255:\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn cook_torrance_and_lambert_are_the_split_sum_of_the_gpus_own_maps() {
+    let mut cases = Vec::new();
+    for roughness in [0.1, 0.3, 0.6, 1.0] {
+        let mut scene = scene();
+        scene.settings.roughness = Some(roughness);
+        cases.push((
+            format!("cook-torrance at {roughness}"),
+            ShadingModel::CookTorrance,
+            scene,
+        ));
+    }
+    cases.push(("lambert".to_owned(), ShadingModel::Lambert, scene()));
+    check(&cases);
+}
