@@ -13,12 +13,12 @@
 mod common;
 
 use glam::{Vec2, Vec3};
-use shadelab::render::Renderer;
 use shadelab::render::environment::readback::read_half_texels;
+use shadelab::render::{Renderer, Specialisation};
 use shadelab::scene::environment::ShippedEnvironment;
 use shadelab::scene::{
-    Camera, EnvironmentSource, Material, MeshKind, Object, OutputMode, RenderSettings, Scene,
-    TermView, Transform,
+    BlinnFactor, Camera, EnvironmentSource, Material, MeshKind, Object, OutputMode, RenderSettings,
+    Scene, TermView, Transform,
 };
 use shadelab::shading::evaluation::interpolate;
 use shadelab::shading::ibl::{CubeImage, Dfg, EnvironmentLobe, Lookup, SplitSumMaps};
@@ -201,41 +201,55 @@ fn compare(
     c
 }
 
-/// Draws each case's three views, compares them, and fails naming every case over the bound.
+/// Draws each case's three views with each kind of pipeline (generic, specialised by
+/// constants, by overrides), compares them, prints each and the whole run's worst and mean, and
+/// fails naming every image over the bound.
 fn check(cases: &[(String, ShadingModel, Scene)]) {
     let mut renderer = common::renderer();
     let mut maps = None;
     let mut failures = Vec::new();
+    let (mut worst, mut sum, mut compared) = (0, 0.0, 0u64);
     for (name, model, base) in cases {
         for view in VIEWS {
             let mut scene = base.clone();
             scene.settings.term = view;
-            let gpu = common::render(&mut renderer, &scene, *model, WIDTH, HEIGHT);
-            let maps = maps.get_or_insert_with(|| read_maps(&renderer));
-            let c = compare(&scene, *model, maps, &gpu);
-            let what = format!("{name}, {}", view.label());
-            eprintln!(
-                "{what}: worst {}/255 at {:?}, mean {:.3}/255 over {} pixels \
-                 (brightest {:.3}, {} clipped)",
-                c.worst,
-                c.worst_at,
-                c.sum / f64::from(c.compared.max(1)),
-                c.compared,
-                c.brightest,
-                c.clipped
-            );
-            assert!(
-                c.compared > 6000,
-                "{what}: only {} pixels compared",
-                c.compared
-            );
-            if c.worst > TOLERANCE {
-                let file = format!("environment_light_{name}_{}.png", view.label());
-                common::save(&gpu, &file.replace([' ', '.', ','], "_"));
-                failures.push(format!("{what}: {}/255 at {:?}", c.worst, c.worst_at));
+            for pipelines in Specialisation::ALL {
+                renderer.set_specialisation(pipelines);
+                let gpu = common::render(&mut renderer, &scene, *model, WIDTH, HEIGHT);
+                let maps = maps.get_or_insert_with(|| read_maps(&renderer));
+                let c = compare(&scene, *model, maps, &gpu);
+                let what = format!("{name}, {}, {}", view.label(), pipelines.name());
+                eprintln!(
+                    "{what}: worst {}/255 at {:?}, mean {:.3}/255 over {} pixels \
+                     (brightest {:.3}, {} clipped)",
+                    c.worst,
+                    c.worst_at,
+                    c.sum / f64::from(c.compared.max(1)),
+                    c.compared,
+                    c.brightest,
+                    c.clipped
+                );
+                assert!(
+                    c.compared > 6000,
+                    "{what}: only {} pixels compared",
+                    c.compared
+                );
+                worst = worst.max(c.worst);
+                sum += c.sum;
+                compared += u64::from(c.compared);
+                if c.worst > TOLERANCE {
+                    let file = format!("environment_light_{what}");
+                    common::save(&gpu, &format!("{}.png", file.replace([' ', '.', ','], "_")));
+                    failures.push(format!("{what}: {}/255 at {:?}", c.worst, c.worst_at));
+                }
             }
         }
     }
+    eprintln!(
+        "all {} images: worst {worst}/255, mean {:.3}/255 over {compared} pixels",
+        cases.len() * VIEWS.len() * Specialisation::ALL.len(),
+        sum / compared.max(1) as f64
+    );
     assert!(
         failures.is_empty(),
         "over {TOLERANCE}/255:\n{}",
@@ -256,5 +270,48 @@ fn cook_torrance_and_lambert_are_the_split_sum_of_the_gpus_own_maps() {
         ));
     }
     cases.push(("lambert".to_owned(), ShadingModel::Lambert, scene()));
+    check(&cases);
+}
+
+#[test]
+fn phong_blinn_and_their_kin_are_their_lobes_over_the_gpus_own_maps() {
+    let mut cases = Vec::new();
+    let with = |shininess: f32, normalised: bool| {
+        let mut scene = scene();
+        scene.settings.energy_normalised = normalised;
+        for object in &mut scene.objects {
+            object.material.shininess = shininess;
+        }
+        scene
+    };
+    for exponent in [8.0, 64.0, 512.0] {
+        for model in [ShadingModel::Phong, ShadingModel::BlinnPhong] {
+            cases.push((
+                format!("{} at {exponent}", model.name()),
+                model,
+                with(exponent, true),
+            ));
+        }
+    }
+    // With k = 4 Blinn's e/4 is Phong's n and the two terms are one: k = 2 tells them apart.
+    let mut two = with(64.0, true);
+    two.settings.blinn_factor = BlinnFactor::Two;
+    cases.push((
+        "blinn-phong at 64, k = 2".to_owned(),
+        ShadingModel::BlinnPhong,
+        two,
+    ));
+    // Not normalised: the lobe's integral 2π/(n+1) (Blinn's 8π/(e+4)) and the toon spot's cone.
+    for model in [
+        ShadingModel::Phong,
+        ShadingModel::BlinnPhongFresnel,
+        ShadingModel::Toon,
+    ] {
+        cases.push((
+            format!("{} at 64, not normalised", model.name()),
+            model,
+            with(64.0, false),
+        ));
+    }
     check(&cases);
 }
