@@ -3,9 +3,11 @@
 //! 30° and at intensity 0.8, no punctual light, linear output through the clip operator at
 //! 0 EV. After the first frame the maps the GPU made are read back
 //! (`Renderer::environment_maps`), and every covered pixel away from a triangle edge is
-//! evaluated by `shading::ibl::split_sum` from those maps at the pixel's interpolated point and
-//! normal (`ReferenceRenderer`), in the env-diffuse, env-specular and full term views. Bound:
-//! 2/255 per channel on every such pixel; the worst and mean are printed.
+//! evaluated by `shading::ibl::split_sum` from those maps where the model evaluates (the
+//! pixel's interpolated point and normal from `ReferenceRenderer`; each vertex, clamped and
+//! blended, for Gouraud; the centroid for Flat), in the env-diffuse, env-specular and full term
+//! views, each drawn with every kind of pipeline. Bound: 2/255 per channel on every such pixel;
+//! the worst and mean are printed.
 //!
 //! This checks the implementation — directions, the turn, mips, filtering, the DFG lookup and
 //! each lobe's factors — not the approximation (the Monte Carlo reference measures that).
@@ -20,7 +22,7 @@ use shadelab::scene::{
     BlinnFactor, Camera, EnvironmentSource, Material, MeshKind, Object, OutputMode, RenderSettings,
     Scene, TermView, Transform,
 };
-use shadelab::shading::evaluation::interpolate;
+use shadelab::shading::evaluation::{face, interpolate};
 use shadelab::shading::ibl::{CubeImage, Dfg, EnvironmentLobe, Lookup, SplitSumMaps};
 use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::{Evaluation, LightingTerms, ShadingModel, shown_value};
@@ -159,7 +161,6 @@ fn compare(
     gpu: &image::RgbaImage,
 ) -> Comparison {
     let spec = model.spec();
-    assert_eq!(spec.evaluation, Evaluation::PerFragment, "{}", model.name());
     let lobe = EnvironmentLobe::of(spec.lobe).expect("every lobe has an environment term");
     let reference = ReferenceRenderer::new(scene, WIDTH, HEIGHT);
     let ctx = reference.context();
@@ -174,15 +175,43 @@ fn compare(
             if px.edge_distance_px < EDGE_MARGIN_PX {
                 continue;
             }
-            let (point, n) = interpolate(&px.triangle, px.bary);
-            let material = &scene.objects[px.object].material;
-            let env = maps.terms(&look, lobe, point, n, material, &ctx);
-            let terms = LightingTerms {
-                env_diffuse: env.diffuse,
-                env_specular: env.specular,
-                ..LightingTerms::default()
+            // Where the model evaluates: the interpolated point and normal, each vertex
+            // (its colour clamped as fixed function did, then blended), or the face's centroid.
+            let sites: Vec<(Vec3, Vec3, f32)> = match spec.evaluation {
+                Evaluation::PerFragment => {
+                    let (point, n) = interpolate(&px.triangle, px.bary);
+                    vec![(point, n, 1.0)]
+                }
+                Evaluation::PerVertex => px
+                    .triangle
+                    .iter()
+                    .zip(px.bary.to_array())
+                    .map(|(v, w)| (v.position, v.normal.normalize(), w))
+                    .collect(),
+                Evaluation::PerFace => {
+                    let (point, n) = face(&px.triangle);
+                    vec![(point, n, 1.0)]
+                }
             };
-            let radiance = term.pick(&terms, n);
+            let material = &scene.objects[px.object].material;
+            let radiance: Vec3 = sites
+                .iter()
+                .map(|&(point, n, weight)| {
+                    let env = maps.terms(&look, lobe, point, n, material, &ctx);
+                    let terms = LightingTerms {
+                        env_diffuse: env.diffuse,
+                        env_specular: env.specular,
+                        ..LightingTerms::default()
+                    };
+                    let value = term.pick(&terms, n);
+                    let value = if spec.evaluation == Evaluation::PerVertex {
+                        value.clamp(Vec3::ZERO, Vec3::splat(ctx.vertex_white))
+                    } else {
+                        value
+                    };
+                    weight * value
+                })
+                .sum();
             c.brightest = c.brightest.max(radiance.max_element());
             c.clipped += u32::from(radiance.max_element() > 1.0);
             let want = (shown_value(radiance, term, &scene.settings) * 255.0).round();
@@ -313,5 +342,23 @@ fn phong_blinn_and_their_kin_are_their_lobes_over_the_gpus_own_maps() {
             with(64.0, false),
         ));
     }
+    check(&cases);
+}
+
+#[test]
+fn per_vertex_and_per_face_models_take_the_environment_at_their_sites() {
+    let mut scene = scene();
+    scene.settings.energy_normalised = true;
+    for object in &mut scene.objects {
+        object.material.shininess = 8.0;
+    }
+    let cases: Vec<_> = [
+        ShadingModel::Gouraud,
+        ShadingModel::GouraudBlinn,
+        ShadingModel::Flat,
+    ]
+    .into_iter()
+    .map(|model| (format!("{} at 8", model.name()), model, scene.clone()))
+    .collect();
     check(&cases);
 }
