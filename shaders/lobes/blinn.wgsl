@@ -8,7 +8,7 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 // From the environment: Blinn's lobe (N·H)^e seen around R = reflect(−V, N) as a Phong lobe
 // of exponent e/4 (about the mirror direction the half-vector angle is half the reflected
 // one: the classic e ≈ 4n), ∫ = M_{e/4}(R) · 8π/(e+4); normalised, × (e+8)/(8π):
-// M · (e+8)/(e+4). `blinn_environment` in src/shading/ibl/split_sum.rs.
+// M · (e+8)/(e+4). `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return blinn_environment(n, v) * object.specular.rgb;
 }

@@ -35,7 +35,7 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 
 // From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at
 // R = reflect(−V, N) and α, times F0·A + B from the DFG table at (N·V, α). Zero where the eye
-// is below the surface. `microfacet_environment` in src/shading/ibl/split_sum.rs.
+// is below the surface. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let n_dot_v = dot(n, v);
     if n_dot_v <= 0.0 {

@@ -14,7 +14,7 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 // From the environment: Phong's own lobe around the mirror direction R = reflect(−V, N), its
 // exponent n: Ks · ∫ L max(0, R·ω)^n dω = Ks · M_n(R) · 2π/(n+1), where M_n is the lobe cube's
 // normalised average (environment_light.wgsl); normalised, × (n+2)/(2π): Ks · M_n · (n+2)/(n+1).
-// Unclipped by the horizon. `phong_environment` in src/shading/ibl/split_sum.rs.
+// Unclipped by the horizon. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess, 0.0);
     var scale = 2.0 * PI / (exponent + 1.0);

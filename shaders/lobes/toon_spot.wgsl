@@ -9,7 +9,7 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 // From the environment: Ks times the radiance summed over the spot's cone about
 // R = reflect(−V, N), where max(V·R_ω, 0)^n ≥ ½: half-angle acos(½^(1/n)), solid angle
 // 2π(1 − ½^(1/n)), its radiance taken as the lobe cube's average M_n(R) (not normalised, as
-// the spot is not). `toon_environment` in src/shading/ibl/split_sum.rs.
+// the spot is not). `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess, 1e-3);
     let cone = 2.0 * PI * (1.0 - pow(TOON_SPOT_THRESHOLD, 1.0 / exponent));
