@@ -48,6 +48,9 @@ fn on_llvmpipe() -> bool {
 /// (file stem, extra `render` arguments) of each image in tests/hdr_before/.
 fn before_cases() -> Vec<(String, Vec<String>)> {
     let mut cases = Vec::new();
+    // The scenes that existed before the HDR target, each with its before-image. The
+    // environment examples (environment-spheres, environment-lobby) are left out: they came
+    // later, and an environment draws what no before-image could show.
     for scene in [
         "cornell-box",
         "gallery",

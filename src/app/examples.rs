@@ -38,6 +38,16 @@ pub const EXAMPLES: &[(&str, &str, &str)] = &[
         "All 24 teapots.c materials on spheres.",
         include_str!("../../assets/scenes/gallery.ron"),
     ),
+    (
+        "environment-spheres.ron",
+        "Spheres of roughness 0.1 to 1.0 (Cook–Torrance) lit by the studio HDRI.",
+        include_str!("../../assets/scenes/environment-spheres.ron"),
+    ),
+    (
+        "environment-lobby.ron",
+        "The pearl cube, a gold teapot and a chrome sphere in the lobby HDRI, no lamp.",
+        include_str!("../../assets/scenes/environment-lobby.ron"),
+    ),
 ];
 
 /// The example called `name`, parsed; an error names it.

@@ -12,7 +12,8 @@ pub enum SideTab {
     Scene,
     /// The selected object's material and shape.
     Selection,
-    /// The selected light, shadows, ambient occlusion, and exposure with tone mapping.
+    /// The selected light, shadows, ambient occlusion, exposure with tone mapping, and the
+    /// environment.
     Lighting,
     /// Two views side by side, and the radiosity solution to compare with.
     Compare,
@@ -42,7 +43,8 @@ impl SideTab {
             SideTab::Scene => "The scene's objects and lights, and the shading model.",
             SideTab::Selection => "The selected object's material and shape.",
             SideTab::Lighting => {
-                "The selected light, shadows, ambient occlusion, exposure and tone mapping."
+                "The selected light, shadows, ambient occlusion, exposure and tone mapping, and \
+                 the environment."
             }
             SideTab::Compare => "Split or difference view, and the radiosity solution.",
         }

@@ -121,6 +121,9 @@ fn resolve_obj_paths(scene: &mut Scene, file: &Path) -> Vec<(usize, PathBuf)> {
 /// Version 2 had no radiosity: version 3's material `emission`, object `patch_subdivision`
 /// and `settings.radiosity` default to no emission, one patch per triangle or quad, and the
 /// direct view.
+///
+/// Version 3 had no environment: version 4's `settings.environment` defaults to none (with
+/// intensity 1, no turn and the solid background), which draws what version 3 drew.
 fn migrate(scene: &mut Scene) {
     if scene.version < SCENE_FILE_VERSION {
         scene.version = SCENE_FILE_VERSION;
@@ -217,21 +220,21 @@ mod tests {
         let text = "(version: 1, camera: (fov_y: 0.0))";
         let err = parse_scene(text, Path::new("s.ron")).expect_err("must fail");
         assert!(err.to_string().contains("camera.fov_y"), "{err}");
-        let text = "(version: 7)";
+        let text = "(version: 5)";
         let err = parse_scene(text, Path::new("s.ron")).expect_err("must fail");
         assert!(err.to_string().contains("version"), "{err}");
     }
 
     /// A version-1 file (written before shadows existed) opens with shadows and AO off, every
-    /// light and object casting and receiving, everything it said kept, as version 3; saved
-    /// again it is a version-3 file that reads back the same.
+    /// light and object casting and receiving, everything it said kept, as version 4; saved
+    /// again it is a version-4 file that reads back the same.
     #[test]
-    fn version_1_files_migrate_to_version_3() {
+    fn version_1_files_migrate_to_version_4() {
         let v1 = "(version: 1, objects: [(name: \"pot\", mesh: teapot(level: 4))], \
                   lights: [(kind: spot, position: (0.0, 3.0, 0.0), direction: (0.0, -1.0, 0.0))], \
                   settings: (model: \"blinn-phong\", term: diffuse))";
         let scene = parse_scene(v1, Path::new("v1.ron")).expect("a version-1 file opens");
-        assert_eq!(scene.version, 3);
+        assert_eq!(scene.version, 4);
         assert_eq!(
             scene.settings.shadows.technique,
             crate::scene::ShadowTechnique::Off
@@ -247,18 +250,18 @@ mod tests {
         assert_eq!(scene.settings.model.name(), "blinn-phong");
         assert_eq!(scene.settings.term, crate::scene::TermView::Diffuse);
         let saved = crate::scene::scene_to_ron(&scene).expect("serialises");
-        assert!(saved.contains("version: 3"), "{saved}");
-        assert_eq!(parse_scene(&saved, Path::new("v3.ron")).expect("v3"), scene);
+        assert!(saved.contains("version: 4"), "{saved}");
+        assert_eq!(parse_scene(&saved, Path::new("v4.ron")).expect("v4"), scene);
     }
 
     /// A version-2 file (before radiosity) opens with no emission, one patch per mesh face and
-    /// the direct view, its shadows kept, as version 3.
+    /// the direct view, its shadows kept, as version 4.
     #[test]
-    fn version_2_files_migrate_to_version_3() {
+    fn version_2_files_migrate_to_version_4() {
         let v2 = "(version: 2, objects: [(name: \"box\", material: (diffuse: (0.5, 0.5, 0.5)))], \
                   settings: (shadows: (technique: map)))";
         let scene = parse_scene(v2, Path::new("v2.ron")).expect("a version-2 file opens");
-        assert_eq!(scene.version, 3);
+        assert_eq!(scene.version, 4);
         assert_eq!(scene.objects[0].material.emission, glam::Vec3::ZERO);
         assert_eq!(scene.objects[0].patch_subdivision, 1);
         assert_eq!(
@@ -269,6 +272,45 @@ mod tests {
             scene.settings.shadows.technique,
             crate::scene::ShadowTechnique::Map
         );
+    }
+
+    /// A version-3 file (before environments) opens with no environment, everything it said
+    /// kept, as version 4; saved, it says version 4 and reads back the same. A version-4 file's
+    /// environment is kept.
+    #[test]
+    fn version_3_files_migrate_to_version_4() {
+        use crate::scene::environment::{
+            EnvironmentBackground, EnvironmentSource, ShippedEnvironment,
+        };
+        let v3 = "(version: 3, objects: [(name: \"lamp\", material: (emission: (2.0, 2.0, 2.0)))], \
+                  settings: (tone: (operator: agx)))";
+        let scene = parse_scene(v3, Path::new("v3.ron")).expect("a version-3 file opens");
+        assert_eq!(scene.version, 4);
+        assert_eq!(
+            scene.settings.environment,
+            crate::scene::EnvironmentSettings::default()
+        );
+        assert_eq!(scene.settings.environment.source, EnvironmentSource::None);
+        assert_eq!(scene.objects[0].material.emission, glam::Vec3::splat(2.0));
+        assert_eq!(
+            scene.settings.tone.operator,
+            crate::scene::ToneOperator::Agx
+        );
+        let saved = crate::scene::scene_to_ron(&scene).expect("serialises");
+        assert!(saved.contains("version: 4"), "{saved}");
+        assert!(!saved.contains("version: 3"), "{saved}");
+        assert_eq!(parse_scene(&saved, Path::new("v4.ron")).expect("v4"), scene);
+
+        let v4 = "(version: 4, settings: (environment: (source: shipped(lobby), \
+                  intensity: 2.0, rotation_deg: -30.0, background: environment)))";
+        let scene = parse_scene(v4, Path::new("v4.ron")).expect("a version-4 file opens");
+        let env = &scene.settings.environment;
+        assert_eq!(
+            env.source,
+            EnvironmentSource::Shipped(ShippedEnvironment::Lobby)
+        );
+        assert_eq!((env.intensity, env.rotation_deg), (2.0, -30.0));
+        assert_eq!(env.background, EnvironmentBackground::Environment);
     }
 
     #[test]

@@ -5,10 +5,10 @@ use super::{Camera, Light, MaterialLibrary, Object, RenderSettings, Transform};
 use crate::scene::MeshKind;
 
 /// The scene file format version this build writes. It reads this one and the older ones: 1
-/// had no shadows and no ambient occlusion, 2 no radiosity. An older file loads with what it
-/// lacks at its defaults (shadows, AO off; no emission, the direct view) and is written back as
-/// this version.
-pub const SCENE_FILE_VERSION: u32 = 3;
+/// had no shadows and no ambient occlusion, 2 no radiosity, 3 no environment. An older file
+/// loads with what it lacks at its defaults (shadows, AO off; no emission, the direct view; no
+/// environment) and is written back as this version.
+pub const SCENE_FILE_VERSION: u32 = 4;
 
 /// Everything that is drawn, and how.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -102,7 +102,7 @@ fn malformed_and_out_of_range_files_are_refused_with_the_place() {
             "(version: 1, camera: (near: 5.0, far: 1.0))",
             &["camera.near/far"],
         ),
-        ("(version: 4)", &["version", "is 4"]),
+        ("(version: 5)", &["version", "is 5"]),
         (
             "(version: 1, lights: [(), (), (), (), (), (), (), (), ()])",
             &["lights", "at most 8"],

@@ -10,6 +10,7 @@ use crate::app::file_dialog::in_app::InAppDialog;
 use crate::app::file_dialog::native::{self, NativeAnswer};
 use crate::app::file_dialog::{DialogKind, FilePurpose, start_folder};
 use crate::app::open_windows::WindowId;
+use crate::app::panels::environment;
 
 #[derive(Default)]
 pub(super) struct FileRequests {
@@ -80,6 +81,15 @@ impl ShadelabApp {
                     self.messages.warn(note);
                 }
             }
+            FilePurpose::OpenEnvironment => {
+                let path = PathBuf::from(&file.name);
+                if environment::use_bytes(&mut self.state, &mut self.messages, &path, &file.bytes)
+                    && let Some(note) =
+                        crate::platform::user_file::keep_picked(&file.name, file.bytes)
+                {
+                    self.messages.warn(note);
+                }
+            }
             // A save never waits for a picker.
             _ => {}
         }
@@ -91,6 +101,9 @@ impl ShadelabApp {
             FilePurpose::OpenScene => self.open(&path),
             FilePurpose::OpenObj => {
                 crate::app::panels::outliner::add_obj(&mut self.state, &mut self.messages, path)
+            }
+            FilePurpose::OpenEnvironment => {
+                environment::use_file(&mut self.state, &mut self.messages, path)
             }
             FilePurpose::SaveScene => self.save_to(&path),
             FilePurpose::SaveImage { size: [w, h] } => self.save_image_to(&path, w, h),

@@ -35,8 +35,8 @@ impl InAppDialog {
     pub fn new(purpose: FilePurpose, folder: PathBuf, reason: Option<String>) -> Self {
         let typed = listing::initial_text(&folder, purpose.suggested_name());
         let mut dialog = Self {
-            listing: listing::list("", purpose.extension()),
-            shown: listing::list("", purpose.extension()),
+            listing: listing::list("", purpose.extensions()),
+            shown: listing::list("", purpose.extensions()),
             purpose,
             typed: String::new(),
             reason,
@@ -53,11 +53,11 @@ impl InAppDialog {
     }
 
     fn set_typed(&mut self, typed: String) {
-        let extension = self.purpose.extension();
-        self.listing = listing::list(&typed, extension);
+        let extensions = self.purpose.extensions();
+        self.listing = listing::list(&typed, extensions);
         self.shown = if self.listing.entries.is_empty() && !self.listing.prefix.is_empty() {
             let folder = &typed[..typed.len() - self.listing.prefix.len()];
-            listing::list(folder, extension)
+            listing::list(folder, extensions)
         } else {
             self.listing.clone()
         };
@@ -134,7 +134,7 @@ impl InAppDialog {
                 } else if self.shown.entries.is_empty() {
                     ui.weak(format!(
                         "no folders or .{} files here",
-                        self.purpose.extension()
+                        self.purpose.extensions().join(" or .")
                     ));
                 }
                 for entry in &self.shown.entries {

@@ -35,9 +35,9 @@ pub fn split(typed: &str) -> (PathBuf, String) {
 }
 
 /// The entries of the folder `typed` is in whose names start with its last part: folders
-/// first, then files ending in `.extension`, each sorted by name. Hidden ones only when the
-/// prefix starts with a dot.
-pub fn list(typed: &str, extension: &str) -> Listing {
+/// first, then files ending in one of `.extensions`, each sorted by name. Hidden ones only when
+/// the prefix starts with a dot.
+pub fn list(typed: &str, extensions: &[&str]) -> Listing {
     let (folder, prefix) = split(typed);
     let mut listing = Listing {
         folder: folder.clone(),
@@ -53,13 +53,13 @@ pub fn list(typed: &str, extension: &str) -> Listing {
             return listing;
         }
     };
-    let suffix = format!(".{extension}");
+    let suffixes: Vec<String> = extensions.iter().map(|e| format!(".{e}")).collect();
     let mut entries: Vec<Entry> = read
         .filter_map(Result::ok)
         .filter_map(|e| {
             let name = e.file_name().to_string_lossy().into_owned();
             let is_dir = e.path().is_dir();
-            let wanted = is_dir || name.ends_with(&suffix);
+            let wanted = is_dir || suffixes.iter().any(|s| name.ends_with(s.as_str()));
             let shown = prefix.starts_with('.') || !name.starts_with('.');
             (wanted && shown && name.starts_with(&prefix)).then_some(Entry { name, is_dir })
         })
@@ -130,22 +130,22 @@ mod tests {
         let dir = folder_with(&["three-lights.ron", "thesis.ron", "notes.txt", ".hidden.ron"]);
         let base = dir.display().to_string();
         let typed = format!("{base}/th");
-        let listing = list(&typed, "ron");
+        let listing = list(&typed, &["ron"]);
         let names: Vec<&str> = listing.entries.iter().map(|e| e.name.as_str()).collect();
         assert_eq!(names, ["thesis.ron", "three-lights.ron"]);
         assert_eq!(complete(&typed, &listing), None, "th is all they share");
         let typed = format!("{base}/the");
         assert_eq!(
-            complete(&typed, &list(&typed, "ron")),
+            complete(&typed, &list(&typed, &["ron"])),
             Some(format!("{base}/thesis.ron"))
         );
         let typed = format!("{base}/sc");
         assert_eq!(
-            complete(&typed, &list(&typed, "ron")),
+            complete(&typed, &list(&typed, &["ron"])),
             Some(format!("{base}/scenes/"))
         );
         // Folders first; other kinds of file and hidden files are not listed.
-        let all = list(&format!("{base}/"), "ron");
+        let all = list(&format!("{base}/"), &["ron"]);
         let names: Vec<&str> = all.entries.iter().map(|e| e.name.as_str()).collect();
         assert_eq!(names, ["scenes", "thesis.ron", "three-lights.ron"]);
         let _ = std::fs::remove_dir_all(&dir);
@@ -153,7 +153,7 @@ mod tests {
 
     #[test]
     fn a_folder_that_cannot_be_read_says_which() {
-        let listing = list("/no/such/folder/x", "ron");
+        let listing = list("/no/such/folder/x", &["ron"]);
         let problem = listing.problem.expect("a problem");
         assert!(
             problem.starts_with("cannot list /no/such/folder:"),

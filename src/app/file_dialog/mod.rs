@@ -16,6 +16,8 @@ pub enum FilePurpose {
     OpenScene,
     /// A Wavefront OBJ mesh, added to the scene as a new object.
     OpenObj,
+    /// An equirectangular `.hdr` or `.exr` image, the scene's environment once it loads.
+    OpenEnvironment,
     SaveScene,
     /// The "Save image" window's size, rendered once the file is chosen.
     SaveImage {
@@ -32,6 +34,7 @@ impl FilePurpose {
         match self {
             FilePurpose::OpenScene => "Open scene",
             FilePurpose::OpenObj => "Add an OBJ mesh",
+            FilePurpose::OpenEnvironment => "Open an environment",
             FilePurpose::SaveScene => "Save scene as",
             FilePurpose::SaveImage { .. } => "Save image",
             FilePurpose::SaveMeasurements { .. } => "Save measurements",
@@ -43,23 +46,31 @@ impl FilePurpose {
         match self {
             FilePurpose::OpenScene => "Open",
             FilePurpose::OpenObj => "Add",
+            FilePurpose::OpenEnvironment => "Use",
             _ => "Save",
         }
     }
 
+    /// The one extension a saved file gets, and the first of [`Self::extensions`].
     pub fn extension(self) -> &'static str {
+        self.extensions()[0]
+    }
+
+    /// The extensions the dialogs list and filter by.
+    pub fn extensions(self) -> &'static [&'static str] {
         match self {
-            FilePurpose::OpenScene | FilePurpose::SaveScene => "ron",
-            FilePurpose::OpenObj => "obj",
-            FilePurpose::SaveImage { .. } => "png",
-            FilePurpose::SaveMeasurements { json: true } => "json",
-            FilePurpose::SaveMeasurements { json: false } => "csv",
+            FilePurpose::OpenScene | FilePurpose::SaveScene => &["ron"],
+            FilePurpose::OpenObj => &["obj"],
+            FilePurpose::OpenEnvironment => &["hdr", "exr"],
+            FilePurpose::SaveImage { .. } => &["png"],
+            FilePurpose::SaveMeasurements { json: true } => &["json"],
+            FilePurpose::SaveMeasurements { json: false } => &["csv"],
         }
     }
 
     pub fn suggested_name(self) -> &'static str {
         match self {
-            FilePurpose::OpenScene | FilePurpose::OpenObj => "",
+            FilePurpose::OpenScene | FilePurpose::OpenObj | FilePurpose::OpenEnvironment => "",
             FilePurpose::SaveScene => "scene.ron",
             FilePurpose::SaveImage { .. } => "shadelab.png",
             FilePurpose::SaveMeasurements { json: true } => "shadelab-models.json",
@@ -68,7 +79,10 @@ impl FilePurpose {
     }
 
     pub fn saves(self) -> bool {
-        !matches!(self, FilePurpose::OpenScene | FilePurpose::OpenObj)
+        !matches!(
+            self,
+            FilePurpose::OpenScene | FilePurpose::OpenObj | FilePurpose::OpenEnvironment
+        )
     }
 
     /// Whether the recent files (scenes) are of use.

@@ -87,10 +87,11 @@ pub fn ask(purpose: FilePurpose, folder: PathBuf) -> NativeAnswer {
     }
     let _ = take_failure();
     let (filter, save_as) = match purpose {
-        FilePurpose::OpenScene => (("shadelab scene", "ron"), None),
-        FilePurpose::OpenObj => (("Wavefront OBJ", "obj"), None),
+        FilePurpose::OpenScene => (("shadelab scene", purpose.extensions()), None),
+        FilePurpose::OpenObj => (("Wavefront OBJ", purpose.extensions()), None),
+        FilePurpose::OpenEnvironment => (("Equirectangular HDR image", purpose.extensions()), None),
         _ => (
-            (purpose.extension(), purpose.extension()),
+            (purpose.extension(), purpose.extensions()),
             Some(purpose.suggested_name()),
         ),
     };

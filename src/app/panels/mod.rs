@@ -6,6 +6,7 @@
 
 pub mod ambient_occlusion;
 pub mod changed_on_disk;
+pub mod environment;
 pub mod file_dialog;
 pub mod inspector;
 pub mod light;
@@ -46,6 +47,7 @@ pub fn side_panel() -> Vec<TabbedSection> {
             Box::new(ambient_occlusion::AmbientOcclusionSection),
         ),
         (SideTab::Lighting, Box::new(tone::ToneSection)),
+        (SideTab::Lighting, Box::new(environment::EnvironmentSection)),
         (SideTab::Compare, Box::new(split_view::SplitViewSection)),
         (SideTab::Compare, Box::new(radiosity::RadiositySection)),
     ]

@@ -37,7 +37,7 @@ pub fn pick(request: DialogRequest<'_>) -> Picked {
     let dialog = rfd::FileDialog::new()
         .set_title(request.title)
         .set_directory(request.folder)
-        .add_filter(request.filter.0, &[request.filter.1]);
+        .add_filter(request.filter.0, request.filter.1);
     let path = match request.save_as {
         Some(name) => dialog.set_file_name(name).save_file(),
         None => dialog.pick_file(),

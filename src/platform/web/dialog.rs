@@ -58,7 +58,7 @@ impl Eq for PendingFile {}
 pub fn pick(request: DialogRequest<'_>) -> Picked {
     match request.save_as {
         Some(name) => Picked::Path(PathBuf::from(name)),
-        None => Picked::Later(start_picker(request.filter.1)),
+        None => Picked::Later(start_picker(&request.filter.1.join(",."))),
     }
 }
 
