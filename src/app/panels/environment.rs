@@ -79,7 +79,7 @@ fn active_line(source: &EnvironmentSource) -> String {
             "Active: the procedural sky (a gradient and a sun disc, no file).".to_owned()
         }
         EnvironmentSource::Shipped(s) => format!(
-            "Active: {} (Poly Haven, CC0, 512×256, built in as assets/environments/{}.exr).",
+            "Active: {}, {}.exr from Poly Haven (CC0), 512×256, built in.",
             shipped_label(*s),
             s.name()
         ),
@@ -95,18 +95,20 @@ fn contents(ui: &mut Ui, env: &mut EnvironmentSettings) -> bool {
     let on = env.source != EnvironmentSource::None;
     ui.add_enabled_ui(on, |ui| {
         ui.horizontal(|ui| {
-            let label = ui.label("intensity");
             // About 1 % of the value per point dragged, so 0.01 and 500 are both in reach.
             let speed = (f64::from(env.intensity) * 0.01).max(0.001);
-            ui.add(
-                egui::DragValue::new(&mut env.intensity)
-                    .range(INTENSITY_RANGE)
-                    .speed(speed)
-                    .max_decimals(3),
-            )
-            .labelled_by(label.id)
-            .on_hover_text(INTENSITY_TIP)
-            .on_disabled_hover_text(OFF_TIP);
+            let field = ui
+                .add(
+                    egui::DragValue::new(&mut env.intensity)
+                        .range(INTENSITY_RANGE)
+                        .speed(speed)
+                        .max_decimals(3)
+                        .prefix("× "),
+                )
+                .on_hover_text(INTENSITY_TIP)
+                .on_disabled_hover_text(OFF_TIP);
+            crate::app::widgets::name_for_screen_readers(ui, &field, "intensity");
+            ui.label("intensity").on_hover_text(INTENSITY_TIP);
         });
         ui.add(
             egui::Slider::new(&mut env.rotation_deg, ROTATION_RANGE)
