@@ -12,7 +12,7 @@ use shadelab::app::side_tab::SideTab;
 
 /// Every section of the thesis scene's panel (a point lamp, an object selected), and the tab
 /// a user would look in for it.
-const SECTIONS: [(&str, &str); 10] = [
+const SECTIONS: [(&str, &str); 11] = [
     ("Scene", "Scene & model"),
     ("Shading model", "Scene & model"),
     ("Material", "Selection"),
@@ -21,6 +21,7 @@ const SECTIONS: [(&str, &str); 10] = [
     ("Shadows", "Lighting"),
     ("Ambient occlusion", "Lighting"),
     ("Tone: clip, +0.0 EV", "Lighting"),
+    ("Environment: None", "Lighting"),
     ("Split view", "Compare"),
     ("Radiosity", "Compare"),
 ];
