@@ -99,6 +99,8 @@ fn contents(ui: &mut egui::Ui, width: f32) {
     for operator in ToneOperator::ALL {
         ui.label(format!("{}: {}", operator.label(), operator.formula()));
     }
+    ui.strong("Environment");
+    ui.label(ENVIRONMENT_HELP);
 }
 
 pub const SHADOWS_HELP: &str = "Shadow maps: each light that casts shadows renders the scene's \
@@ -129,3 +131,10 @@ pub const TONE_HELP: &str = "The Tone section (Lighting tab): exposure scales th
 radiance by 2^EV (each stop doubles it), then an operator maps it into 0..1, still linear, and \
 the output step (display or linear + sRGB) encodes it once. Its plot shows the operator's curve \
 for greys over input in stops around mid grey 0.18, with the exposure marked. The operators:";
+
+pub const ENVIRONMENT_HELP: &str = "The Environment section (Lighting tab): light from all around \
+the scene, from the procedural sky, a shipped HDRI or an equirectangular .hdr/.exr file (File…; \
+a file that will not load is refused and the environment stays). Intensity scales its radiance, \
+rotation turns it about the vertical axis, and the background shows the solid colour or the \
+environment, blurred as a GGX lobe of the chosen roughness. File › Examples: \
+environment-spheres.ron and environment-lobby.ron.";
