@@ -212,8 +212,14 @@ fn the_environment_examples_open_with_their_environment() {
         ("environment-spheres.ron", ShippedEnvironment::Studio),
         ("environment-lobby.ron", ShippedEnvironment::Lobby),
     ] {
-        harness.state_mut().open_example(name);
+        // Through File › Examples, as a user opens one.
+        harness.get_by_label("File").click();
+        harness.run_steps(2);
+        harness.get_by_label("Examples").click();
+        harness.run_steps(2);
+        harness.get_by_label(name).click();
         harness.run_steps(3);
+        assert_eq!(harness.state().window_title(), "untitled — shadelab");
         let e = env(&harness);
         assert_eq!(e.source, EnvironmentSource::Shipped(shipped), "{name}");
         assert_eq!(e.background, EnvironmentBackground::Environment, "{name}");
