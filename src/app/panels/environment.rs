@@ -15,8 +15,7 @@ use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::environment::{
     BACKGROUND_BLUR_RANGE, EnvironmentBackground, EnvironmentError, EnvironmentSettings,
     EnvironmentSource, INTENSITY_RANGE, IrradianceMethod, LoadedEnvironment, ROTATION_RANGE,
-    ShippedEnvironment,
-    environment_from_bytes, load_environment,
+    ShippedEnvironment, environment_from_bytes, load_environment,
 };
 
 pub struct EnvironmentSection;

@@ -55,6 +55,12 @@ pub fn read_up_to(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     Ok(data)
 }
 
+/// The whole file at `path` if it is a regular file of at most `cap` bytes
+/// ([`crate::files::read_regular`]: a FIFO or device is refused, never waited on).
+pub fn read_regular(path: &Path, cap: u64) -> std::io::Result<Vec<u8>> {
+    crate::files::read_regular(path, cap)
+}
+
 /// Keeps a file picked in a page for [`metadata`] and [`read_up_to`]: natively files are
 /// read from their path, and nothing is picked without one (so nothing to say about it).
 pub fn keep_picked(_name: &str, _bytes: Vec<u8>) -> Option<String> {

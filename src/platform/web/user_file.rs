@@ -128,6 +128,20 @@ pub fn read_up_to(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     Ok(bytes[..end].to_vec())
 }
 
+/// The picked file that `path` names, whole, if it is at most `cap` bytes (as natively
+/// `files::read_regular`; a picked file is always a regular one).
+pub fn read_regular(path: &Path, cap: u64) -> std::io::Result<Vec<u8>> {
+    let bytes = read_up_to(path, cap.saturating_add(1))?;
+    if bytes.len() as u64 > cap {
+        return Err(std::io::Error::other(format!(
+            "it is {} MiB, over the limit of {} MiB",
+            bytes.len() >> 20,
+            cap >> 20
+        )));
+    }
+    Ok(bytes)
+}
+
 /// Keeps a picked file for [`metadata`] and [`read_up_to`], by its name, and in the browser's
 /// storage where it fits; a sentence when it will be gone after a reload.
 pub fn keep_picked(name: &str, bytes: Vec<u8>) -> Option<String> {

@@ -136,15 +136,10 @@ impl EnvironmentError {
 /// Reads an environment file (`.hdr` or `.exr`, told apart by their first bytes).
 pub fn load_environment(path: &Path) -> Result<LoadedEnvironment, EnvironmentError> {
     // In a browser a path names a file picked in the page (kept by name), as for OBJ meshes.
-    #[cfg(target_arch = "wasm32")]
-    let read = crate::platform::user_file::read_up_to(path, MAX_ENVIRONMENT_FILE_BYTES);
-    #[cfg(not(target_arch = "wasm32"))]
-    let read = crate::files::read_regular(path, MAX_ENVIRONMENT_FILE_BYTES);
-    let bytes = read.map_err(|source| {
-        EnvironmentError::Read {
-            path: path.to_owned(),
-            source,
-        }
+    let read = crate::platform::user_file::read_regular(path, MAX_ENVIRONMENT_FILE_BYTES);
+    let bytes = read.map_err(|source| EnvironmentError::Read {
+        path: path.to_owned(),
+        source,
     })?;
     environment_from_bytes(&bytes, path)
 }
