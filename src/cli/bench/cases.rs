@@ -5,6 +5,7 @@ use std::path::Path;
 use glam::Vec3;
 
 use super::effects::{Motion, effects_cases};
+use super::environment::environment_cases;
 use super::{QUICK_DETAIL, QUICK_LIGHTS, SWEEP_DETAIL, SWEEP_LIGHTS, UsageError};
 use crate::measure::timed_modes;
 use crate::render::{DrawMode, Specialisation};
@@ -29,11 +30,13 @@ pub struct Case {
 }
 
 /// The named cases `--case` takes.
-pub const NAMED_CASES: [&str; 4] = [SPHERE_FILL, SHADOWS, EFFECTS, RADIOSITY];
+pub const NAMED_CASES: [&str; 5] = [SPHERE_FILL, SHADOWS, EFFECTS, ENVIRONMENT, RADIOSITY];
 const SPHERE_FILL: &str = "sphere-fill";
 pub const SHADOWS: &str = "shadows";
 /// Each of the window's effects off in turn, still and moving: see `super::effects`.
 pub const EFFECTS: &str = "effects";
+/// Every model lit by the environment, and the maps' preparation: see `super::environment`.
+pub const ENVIRONMENT: &str = "environment";
 /// Times radiosity shots rather than frames: see `super::radiosity`.
 pub const RADIOSITY: &str = "radiosity";
 /// assets/scenes/shadows.ron, built in so the bench runs anywhere.
@@ -64,7 +67,7 @@ pub fn named_cases(
             effects_cases(sizes)
         });
     }
-    if name != SPHERE_FILL {
+    if name != SPHERE_FILL && name != ENVIRONMENT {
         return Err(UsageError(format!(
             "unknown --case '{name}': the cases are {}",
             NAMED_CASES.join(", ")
@@ -81,6 +84,9 @@ pub fn named_cases(
         return Err(UsageError(format!(
             "bad --detail {detail}: expected 4..=1024"
         )));
+    }
+    if name == ENVIRONMENT {
+        return Ok(environment_cases(lights, detail, sizes));
     }
     Ok(sizes
         .iter()

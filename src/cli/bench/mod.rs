@@ -8,6 +8,7 @@
 
 mod cases;
 mod effects;
+mod environment;
 mod progress;
 mod radiosity;
 mod sweep;
@@ -93,6 +94,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         Some(text) => vec![parse_size(text)?],
         None if args.case.as_deref() == Some(cases::SHADOWS) => vec![cases::SHADOW_SWEEP_SIZE],
         None if args.case.as_deref() == Some(cases::EFFECTS) => vec![effects::EFFECTS_SIZE],
+        None if args.case.as_deref() == Some(cases::ENVIRONMENT) => {
+            vec![environment::ENVIRONMENT_SIZE]
+        }
         None if args.case.is_some() => vec![cases::SPHERE_FILL_SIZE],
         None if args.quick => QUICK_SIZES.to_vec(),
         None => SWEEP_SIZES.to_vec(),
@@ -121,6 +125,17 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     }
     let budget = args.gpu.budget_for(&gpu.device);
     let report = sweep::measure(&gpu, &cases, warmup, frames, repeat, budget)?;
+    if args.case.as_deref() == Some(cases::ENVIRONMENT) {
+        // Then the maps' preparation per image size, in a second table and the JSON.
+        let preparation = environment::preparations(&gpu, args.quick, budget)?;
+        return emit(
+            format,
+            out.as_deref(),
+            || environment::with_environment_json(&report.to_json(), &cases, &preparation),
+            || report.to_csv(),
+            || table::to_table(&report) + &environment::preparation_table(&preparation),
+        );
+    }
     emit(
         format,
         out.as_deref(),
