@@ -173,6 +173,20 @@ effects with the spot light moving (its map must be drawn again each frame). Eac
 the unlit baseline and the scene's model; the rows hold the scene pass, the shadow and SSAO
 spans, the process CPU time per frame and the frame's total.
 
+--case environment measures the environment's light (issue 24): sphere-fill's sphere at
+1280x720 (or --size; --lights and --detail as for sphere-fill) with every model and the unlit
+baseline, under no environment and the point light (the baseline case), the shipped lobby with
+no point light, the lobby and the light, and the lobby as the background too (the sky is drawn
+in the scene pass, so it adds to the scene span). The warm-up prepares the maps: every measured
+frame is steady, its environment span skipped. Rows as the other cases', with the
+environment's source and background in the JSON (environment, background). A second table
+(JSON: environment_preparation; not in the CSV) times the preparation itself: the GPU time of
+the environment span in a frame after the environment changed, for procedural skies of
+256x128, 512x256, 1024x512 and 2048x1024 (two skies of each size take turns, so each frame
+prepares afresh; the first is a warm-up), 10 preparations each, median and p95, beside the
+maps' GPU memory and sizes (--quick: the two smaller sizes, 2 each). Where the adapter has no
+timestamp queries it says so.
+
 --case radiosity times radiosity shots instead of frames: the Cornell box with every
 object's patch_subdivision x0.5, x1, x2 and x4 (229 to 14,656 patches), hemicube against ray
 cast, the wall time per shot (form factors and the update) and the hemicube's GPU time per
@@ -212,7 +226,10 @@ pub struct BenchArgs {
     /// each PCF kernel at 2048, SSAO, and maps with SSAO; the unlit baseline, Phong and
     /// Gouraud; the shadow and AO passes timed on their own), or effects (shadows.ron at
     /// 1400×880 with its own settings and each effect off in turn, the camera still and
-    /// orbiting, and with a light moving), or radiosity (the time per
+    /// orbiting, and with a light moving), or environment (sphere-fill's sphere at 1280×720
+    /// under no environment, the shipped lobby, the lobby and a light, and the lobby as the
+    /// background, every model; then the maps' preparation time per image size, 256×128 to
+    /// 2048×1024), or radiosity (the time per
     /// shot of assets/scenes/cornell-box.ron with every object's patch_subdivision ×0.5, ×1,
     /// ×2 and ×4, hemicube against ray cast, and the hemicube's GPU time per shot; --frames and
     /// --warmup count shots, default 10 and 2; with --quick ×0.5 and ×1, 3 shots).

@@ -2,6 +2,8 @@
 
 #[path = "../common/mod.rs"]
 mod common;
+/// `--case environment` (issue 24).
+mod environment;
 /// `--repeat`'s intervals and CPU time, and `--case effects` (issue 25).
 mod robust;
 

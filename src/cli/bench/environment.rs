@@ -157,11 +157,13 @@ fn write_hdr(path: &Path, image: &EnvironmentImage) -> anyhow::Result<()> {
         .iter()
         .map(|t| image::Rgb([t.x, t.y, t.z]))
         .collect();
-    let file = std::fs::File::create(path)
-        .with_context(|| format!("cannot write the bench's sky {}", path.display()))?;
-    image::codecs::hdr::HdrEncoder::new(std::io::BufWriter::new(file))
+    // Encoded in memory, then written: a full disk is an error here, not an empty file.
+    let mut bytes = Vec::new();
+    image::codecs::hdr::HdrEncoder::new(&mut bytes)
         .encode(&pixels, image.width as usize, image.height as usize)
-        .with_context(|| format!("cannot encode the bench's sky {}", path.display()))
+        .with_context(|| format!("cannot encode the bench's sky {}", path.display()))?;
+    std::fs::write(path, bytes)
+        .with_context(|| format!("cannot write the bench's sky {}", path.display()))
 }
 
 /// The preparation rows `--case environment` adds (fewer sizes and preparations with --quick).
