@@ -16,14 +16,15 @@ struct EnvPass {
     source_height: u32,
     // Moments: equirect texels per block along each axis.
     block: u32,
-    // Prefilter: GGX samples per texel; DFG: the base count.
+    // Prefilter: GGX samples per texel; lobe: cos^n samples; DFG: the base count.
     samples: u32,
-    // Prefilter: the source cube's mip-0 side and its mip count.
+    // Prefilter, lobe: the source cube's mip-0 side and its mip count.
     source_size: u32,
     source_mips: u32,
     // Prefilter: this mip's GGX α.
     alpha: f32,
-    _pad0: u32,
+    // Lobe: this mip's cosine-power exponent n.
+    exponent: f32,
     _pad1: u32,
     _pad2: u32,
 }

@@ -6,6 +6,9 @@
 //!   wholly above or below a normal's horizon), holding E (π under a uniform radiance of 1);
 //! - the **prefiltered specular cube** for GGX, one α per mip (α = mip / (mips − 1)), importance
 //!   sampled with PDF-based source-mip selection from a **source cube** with a full mip chain;
+//! - the **lobe cube** for Phong and Blinn-Phong: mip m the environment's normalised cos^n
+//!   average around each direction at n = [`lobe_exponent`]`(m)` (2048 / 4^m), importance
+//!   sampled from the source cube the same way;
 //! - the **split-sum DFG table** (Karis 2013): (A, B) over (N·V, α), made once per
 //!   [`EnvironmentMaps`], as it depends on no image.
 //!
@@ -32,7 +35,10 @@ use std::hash::{Hash, Hasher};
 
 pub use error::EnvironmentMapError;
 pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
-pub use settings::{DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, MapSizes};
+pub use settings::{
+    DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, LOBE_MIPS, LOBE_SIZE, MapSizes,
+    exponent_lobe_mip, lobe_exponent, lobe_samples,
+};
 
 use pipelines::Pipelines;
 use textures::SizedMaps;
@@ -82,6 +88,9 @@ pub struct EnvironmentMapViews<'a> {
     pub irradiance: &'a wgpu::TextureView,
     /// Cube, [`MapSizes::specular_mips`] mips: mip m prefiltered at α = [`MapSizes::mip_alpha`].
     pub prefiltered: &'a wgpu::TextureView,
+    /// Cube, [`LOBE_MIPS`] mips from [`LOBE_SIZE`]²: mip m the normalised cos^n average
+    /// around R at n = [`lobe_exponent`]`(m)` (1 under a uniform radiance of 1).
+    pub lobe: &'a wgpu::TextureView,
     /// 2D, [`DFG_TABLE_SIZE`]²: (A, B) at N·V along x, α down y, at texel centres.
     pub dfg: &'a wgpu::TextureView,
     /// Trilinear, clamped.
@@ -94,6 +103,7 @@ pub struct EnvironmentMapTextures<'a> {
     pub irradiance: &'a wgpu::Texture,
     pub source: &'a wgpu::Texture,
     pub prefiltered: &'a wgpu::Texture,
+    pub lobe: &'a wgpu::Texture,
     pub dfg: &'a wgpu::Texture,
 }
 
@@ -250,6 +260,7 @@ impl EnvironmentMaps {
         Some(EnvironmentMapViews {
             irradiance: &sized.irradiance_view,
             prefiltered: &sized.prefiltered_view,
+            lobe: &sized.lobe_view,
             dfg: &self.dfg.view,
             sampler: &self.pipelines.sampler,
             sizes: sized.sizes,
@@ -263,6 +274,7 @@ impl EnvironmentMaps {
             irradiance: &sized.irradiance,
             source: &sized.source,
             prefiltered: &sized.prefiltered,
+            lobe: &sized.lobe,
             dfg: &self.dfg.texture,
         })
     }

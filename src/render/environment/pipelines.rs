@@ -19,7 +19,7 @@ pub(super) struct Pipelines {
     pub equirect_layout: wgpu::BindGroupLayout,
     /// 0 and 2 (the moments): irradiance.
     pub moments_layout: wgpu::BindGroupLayout,
-    /// 0, 3 (a cube) and 4 (the sampler): downsample and prefilter.
+    /// 0, 3 (a cube) and 4 (the sampler): downsample, prefilter and lobe.
     pub cube_layout: wgpu::BindGroupLayout,
     /// 0 alone: the DFG table.
     pub uniform_layout: wgpu::BindGroupLayout,
@@ -28,8 +28,9 @@ pub(super) struct Pipelines {
     pub to_cube: wgpu::RenderPipeline,
     pub downsample: wgpu::RenderPipeline,
     pub prefilter: wgpu::RenderPipeline,
+    pub lobe: wgpu::RenderPipeline,
     pub dfg: wgpu::RenderPipeline,
-    /// Trilinear, clamped: what the downsample and prefilter read with (and what the scene
+    /// Trilinear, clamped: what the downsample, prefilter and lobe read with (and what the scene
     /// pass should read the cubes with).
     pub sampler: wgpu::Sampler,
 }
@@ -160,6 +161,12 @@ impl Pipelines {
             &cube_layout,
             CUBE_FORMAT,
         );
+        let lobe = pipeline(
+            "EnvironmentMaps::lobe",
+            "fs_lobe",
+            &cube_layout,
+            CUBE_FORMAT,
+        );
         let dfg = pipeline(
             "EnvironmentMaps::dfg",
             "fs_dfg",
@@ -183,6 +190,7 @@ impl Pipelines {
             to_cube,
             downsample,
             prefilter,
+            lobe,
             dfg,
             sampler,
         }

@@ -85,8 +85,8 @@ fn copy_faces(
     }
 }
 
-/// The irradiance cube, the source cube's chain and the prefiltered chain, from the uploaded
-/// equirect: 3 + (source mips − 1) + (specular mips − 1) passes.
+/// The irradiance cube, the source cube's chain, the prefiltered chain and the lobe chain, from
+/// the uploaded equirect: 3 + (source mips − 1) + (specular mips − 1) + lobe mips passes.
 pub(super) fn record_maps(
     encoder: &mut wgpu::CommandEncoder,
     spans: &mut SpanRecorder<'_>,
@@ -170,6 +170,21 @@ pub(super) fn record_maps(
             |f| slots.prefilter(mip, f),
         );
         copy_faces(encoder, &maps.strip, &maps.prefiltered, s >> mip, mip);
+    }
+    for mip in 0..sizes.lobe_mips {
+        let side = sizes.lobe >> mip;
+        strip_pass(
+            encoder,
+            spans,
+            "EnvironmentMaps::lobe_pass",
+            &maps.strip_views[mip as usize],
+            &pipelines.lobe,
+            &maps.prefilter_group,
+            [side; 2],
+            0..6,
+            |f| slots.lobe(mip, f),
+        );
+        copy_faces(encoder, &maps.strip, &maps.lobe, side, mip);
     }
 }
 

@@ -8,6 +8,32 @@ pub const DFG_TABLE_SIZE: u32 = crate::shading::ibl::DFG_SIZE as u32;
 /// The DFG table's base sample count per texel (more towards grazing, as the CPU table).
 pub const DFG_TABLE_SAMPLES: u32 = crate::shading::ibl::dfg::DFG_SAMPLES;
 
+/// The lobe cube's face side at mip 0 (Phong and Blinn-Phong's environment, whatever the image's
+/// size: its sharpest lobe, n = 2048, is about two 128² texels across, σ ≈ 1.3°).
+pub const LOBE_SIZE: u32 = 128;
+/// The lobe cube's mips, 128² down to 2²: mip m holds the environment convolved with
+/// cos^n at n = [`lobe_exponent`]`(m)`.
+pub const LOBE_MIPS: u32 = 7;
+
+/// The cosine-power exponent of lobe mip `mip`: 2048 / 4^mip (2048, 512, 128, 32, 8, 2, 0.5).
+/// A quarter of the exponent halves the lobe's width (σ ≈ 1/√n), as a mip halves the texels.
+pub fn lobe_exponent(mip: u32) -> f32 {
+    2048.0 / 4f32.powi(mip as i32)
+}
+
+/// The lobe mip whose exponent is `exponent` (fractional: blend the two around it), clamped to
+/// the chain: log4(2048 / n).
+pub fn exponent_lobe_mip(exponent: f32) -> f32 {
+    ((2048.0 / exponent.max(1e-6)).log2() / 2.0).clamp(0.0, (LOBE_MIPS - 1) as f32)
+}
+
+/// Cos^n samples per texel of lobe mip `mip`: fewer where there are many texels (mip 0 has
+/// 98 304), so that each mip costs about the same; the sharp lobes are narrow, and each sample
+/// reads the source mip its pdf asks for (docs/environments.md has the errors this leaves).
+pub fn lobe_samples(mip: u32) -> u32 {
+    (32u32 << mip.min(4)).min(512)
+}
+
 /// The preparation's own settings (not the scene's: intensity and rotation are applied where
 /// the maps are read, so changing them prepares nothing).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -56,6 +82,9 @@ pub struct MapSizes {
     pub source_mips: u32,
     pub specular_mips: u32,
     pub specular_samples: u32,
+    /// The lobe cube's mip-0 side ([`LOBE_SIZE`]) and its mips ([`LOBE_MIPS`]).
+    pub lobe: u32,
+    pub lobe_mips: u32,
 }
 
 /// Bytes per texel of the formats used.
@@ -84,11 +113,25 @@ impl MapSizes {
             source_mips,
             specular_mips: settings.specular_mips.clamp(2, source_mips),
             specular_samples: settings.specular_samples.clamp(1, 4096),
+            lobe: LOBE_SIZE,
+            lobe_mips: LOBE_MIPS,
         }
     }
 
+    /// The strip's mip-0 side: the source, prefiltered and lobe faces are drawn into it, a mip
+    /// at a time (a viewport per face), so it is as large as the largest of them.
+    pub fn strip_side(&self) -> u32 {
+        self.specular.max(self.lobe)
+    }
+
+    /// The strip's mips: enough for the source chain and the lobe chain.
+    pub fn strip_mips(&self) -> u32 {
+        (self.strip_side().ilog2() + 1).max(self.lobe_mips)
+    }
+
     /// These sizes within a device whose textures are at most `max` texels wide: the strips
-    /// (six faces, three texels per block) must fit.
+    /// (six faces, three texels per block) must fit. The lobe cube's strip (6 × 128) fits every
+    /// device (WebGL2 allows 2048), so it keeps its size.
     pub fn fitted(mut self, max: u32) -> Self {
         while 6 * self.specular > max && self.specular > 1 {
             self.specular /= 2;
@@ -128,6 +171,7 @@ impl MapSizes {
         };
         let (w, h) = (u64::from(self.width), u64::from(self.height));
         let s = self.specular;
+        let strip = self.strip_side();
         vec![
             Need {
                 what: format!("the environment's {w}×{h} image (Rgba32Float)"),
@@ -145,11 +189,23 @@ impl MapSizes {
             },
             Need {
                 what: format!(
-                    "its {s}² source cube ({} mips), {}-mip prefiltered cube and their strip",
+                    "its {s}² source cube ({} mips), {}-mip prefiltered cube and their \
+                     {strip}²-face strip",
                     self.source_mips, self.specular_mips
                 ),
-                bytes: (2 * cube(s, self.source_mips) + cube(s, self.specular_mips)) * RGBA16F,
+                bytes: (cube(s, self.source_mips)
+                    + cube(s, self.specular_mips)
+                    + cube(strip, self.strip_mips()))
+                    * RGBA16F,
                 remedy: "lower the specular size",
+            },
+            Need {
+                what: format!(
+                    "its {}² Phong/Blinn-Phong lobe cube ({} mips)",
+                    self.lobe, self.lobe_mips
+                ),
+                bytes: cube(self.lobe, self.lobe_mips) * RGBA16F,
+                remedy: "nothing: it is fixed",
             },
             Need {
                 what: format!("the {DFG_TABLE_SIZE}² DFG table"),
@@ -179,11 +235,34 @@ mod tests {
         );
         assert_eq!(sizes.mip_alpha(5), 1.0);
         assert_eq!(sizes.alpha_mip(0.4), 2.0);
-        // 2 MiB image, 128 KiB moments, 96 KiB irradiance, 2.6 MiB of cubes, 4 KiB table.
+        // 2 MiB image, 128 KiB moments, 96 KiB irradiance, 2.6 MiB of specular cubes and
+        // strip, 1 MiB of lobe cube, 4 KiB table.
         assert!(
-            sizes.bytes() > 4 << 20 && sizes.bytes() < 6 << 20,
+            sizes.bytes() > 5 << 20 && sizes.bytes() < 7 << 20,
             "{}",
             sizes.bytes()
         );
+        // The strip of a 128² source cube holds the lobe chain as it is.
+        assert_eq!((sizes.strip_side(), sizes.strip_mips()), (128, 8));
+        let small = MapSizes::of(128, 64, &EnvironmentMapSettings::default());
+        assert_eq!(
+            (small.specular, small.strip_side(), small.strip_mips()),
+            (32, 128, 8)
+        );
+    }
+
+    #[test]
+    fn the_lobe_exponents_quarter_per_mip() {
+        let exponents: Vec<f32> = (0..LOBE_MIPS).map(lobe_exponent).collect();
+        assert_eq!(exponents, [2048.0, 512.0, 128.0, 32.0, 8.0, 2.0, 0.5]);
+        for (mip, n) in exponents.iter().enumerate() {
+            assert!((exponent_lobe_mip(*n) - mip as f32).abs() < 1e-5, "{n}");
+        }
+        assert_eq!(exponent_lobe_mip(64.0), 2.5);
+        assert_eq!(
+            (exponent_lobe_mip(1e5), exponent_lobe_mip(0.01)),
+            (0.0, 6.0)
+        );
+        assert_eq!(LOBE_SIZE >> (LOBE_MIPS - 1), 2);
     }
 }

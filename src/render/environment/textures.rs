@@ -3,7 +3,7 @@
 //!
 //! Every pass draws into a strip of six faces side by side (a viewport per face), and the
 //! faces are copied into the cube's layers: one pass per mip instead of six, so that a whole
-//! preparation (16 passes at the default sizes) fits one frame's timed passes.
+//! preparation (23 passes at the default sizes) fits one frame's timed passes.
 
 use super::pipelines::{CUBE_FORMAT, EQUIRECT_FORMAT, MOMENTS_FORMAT, Pipelines};
 use super::settings::MapSizes;
@@ -19,17 +19,20 @@ pub(super) struct SizedMaps {
     pub irradiance_strip_view: wgpu::TextureView,
     pub irradiance: wgpu::Texture,
     pub irradiance_view: wgpu::TextureView,
-    /// 6·side × side with the source's mips: the source and prefiltered cubes' faces are
-    /// drawn here, a mip at a time, and copied out.
+    /// 6·side × side, side = [`MapSizes::strip_side`], with [`MapSizes::strip_mips`]: the
+    /// source, prefiltered and lobe cubes' faces are drawn here, a mip at a time, and copied out.
     pub strip: wgpu::Texture,
     pub strip_views: Vec<wgpu::TextureView>,
     pub source: wgpu::Texture,
     pub prefiltered: wgpu::Texture,
     pub prefiltered_view: wgpu::TextureView,
+    pub lobe: wgpu::Texture,
+    pub lobe_view: wgpu::TextureView,
     pub equirect_group: wgpu::BindGroup,
     pub moments_group: wgpu::BindGroup,
     /// `downsample_groups[m]` reads source mip m alone, to draw mip m + 1.
     pub downsample_groups: Vec<wgpu::BindGroup>,
+    /// The source cube's whole chain: the prefilter and lobe passes read it.
     pub prefilter_group: wgpu::BindGroup,
     /// Every draw's uniforms, written once here (`Slots::contents`).
     _uniforms: wgpu::Buffer,
@@ -122,10 +125,10 @@ impl SizedMaps {
         let irradiance = texture("EnvironmentMaps::irradiance", i, i, 6, 1, CUBE_FORMAT, cube);
         let strip = texture(
             "EnvironmentMaps::strip",
-            6 * s,
-            s,
+            6 * sizes.strip_side(),
+            sizes.strip_side(),
             1,
-            sizes.source_mips,
+            sizes.strip_mips(),
             CUBE_FORMAT,
             drawn,
         );
@@ -147,6 +150,15 @@ impl SizedMaps {
             CUBE_FORMAT,
             cube,
         );
+        let lobe = texture(
+            "EnvironmentMaps::lobe",
+            sizes.lobe,
+            sizes.lobe,
+            6,
+            sizes.lobe_mips,
+            CUBE_FORMAT,
+            cube,
+        );
         let uniforms = creator.buffer(&wgpu::BufferDescriptor {
             label: Some("EnvironmentMaps::uniforms"),
             size: u64::from(slots.count()) * SLOT,
@@ -165,7 +177,7 @@ impl SizedMaps {
         let moments_view = plain(&moments, "EnvironmentMaps::moments_view");
         let irradiance_strip_view = plain(&irradiance_strip, "EnvironmentMaps::irradiance_strip");
         let irradiance_view = cube_view(&irradiance, "EnvironmentMaps::irradiance_view", None);
-        let strip_views = (0..sizes.source_mips)
+        let strip_views = (0..sizes.strip_mips())
             .map(|m| {
                 strip.create_view(&wgpu::TextureViewDescriptor {
                     label: Some("EnvironmentMaps::strip_mip"),
@@ -177,6 +189,7 @@ impl SizedMaps {
             .collect();
         let source_view = cube_view(&source, "EnvironmentMaps::source_view", None);
         let prefiltered_view = cube_view(&prefiltered, "EnvironmentMaps::prefiltered_view", None);
+        let lobe_view = cube_view(&lobe, "EnvironmentMaps::lobe_view", None);
 
         let sampler_entry = wgpu::BindGroupEntry {
             binding: 4,
@@ -224,6 +237,8 @@ impl SizedMaps {
             source,
             prefiltered,
             prefiltered_view,
+            lobe,
+            lobe_view,
             equirect_group,
             moments_group,
             downsample_groups,

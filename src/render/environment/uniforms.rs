@@ -21,7 +21,7 @@ pub(super) struct EnvPassUniforms {
     pub source_size: u32,
     pub source_mips: u32,
     pub alpha: f32,
-    pub _pad0: u32,
+    pub exponent: f32,
     pub _pad1: u32,
     pub _pad2: u32,
 }
@@ -30,7 +30,7 @@ pub(super) const UNIFORM_SIZE: u64 = std::mem::size_of::<EnvPassUniforms>() as u
 const _: () = assert!(UNIFORM_SIZE == 48 && UNIFORM_SIZE <= SLOT);
 
 /// Which slot each draw reads: the moments, the irradiance faces, the source cube's mip 0,
-/// its downsampled mips, the prefiltered mips.
+/// its downsampled mips, the prefiltered mips, the lobe mips.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Slots {
     sizes: MapSizes,
@@ -62,8 +62,12 @@ impl Slots {
         13 + (self.sizes.source_mips - 1) * 6 + mip * 6 + face
     }
 
+    pub fn lobe(&self, mip: u32, face: u32) -> u32 {
+        self.prefilter(self.sizes.specular_mips, 0) + mip * 6 + face
+    }
+
     pub fn count(&self) -> u32 {
-        self.prefilter(self.sizes.specular_mips, 0)
+        self.lobe(self.sizes.lobe_mips, 0)
     }
 
     /// The buffer's bytes: every slot's uniforms at its 256-byte offset.
@@ -120,6 +124,20 @@ impl Slots {
                         source_size: s.specular,
                         source_mips: s.source_mips,
                         alpha: s.mip_alpha(mip),
+                        ..Default::default()
+                    },
+                );
+            }
+            for mip in 0..s.lobe_mips {
+                put(
+                    self.lobe(mip, face),
+                    EnvPassUniforms {
+                        face,
+                        face_size: s.lobe >> mip,
+                        samples: super::settings::lobe_samples(mip),
+                        source_size: s.specular,
+                        source_mips: s.source_mips,
+                        exponent: super::settings::lobe_exponent(mip),
                         ..Default::default()
                     },
                 );

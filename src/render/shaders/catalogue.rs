@@ -43,6 +43,7 @@ const COMPOSITE: &str = "composite.wgsl";
 const ENV_SHARED: &str = "environment/shared.wgsl";
 const ENV_IRRADIANCE: &str = "environment/irradiance.wgsl";
 const ENV_SPECULAR: &str = "environment/specular.wgsl";
+const ENV_LOBE: &str = "environment/lobe.wgsl";
 const ENV_DFG: &str = "environment/dfg.wgsl";
 
 /// Every shader module, by what it is for.
@@ -142,7 +143,9 @@ impl Module {
             Module::Composite => vec![COMPOSITE],
             // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
             Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
-            Module::Environment => vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_DFG],
+            Module::Environment => {
+                vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_LOBE, ENV_DFG]
+            }
         }
     }
 
@@ -178,6 +181,7 @@ impl Module {
                 "fs_to_cube",
                 "fs_downsample",
                 "fs_prefilter",
+                "fs_lobe",
                 "fs_dfg",
             ],
             _ => &["vs_main", "fs_main"],

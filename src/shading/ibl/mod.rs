@@ -5,6 +5,8 @@
 //!   each texel's solid angle;
 //! - [`sh9`]: irradiance as 9 spherical-harmonic coefficients (Ramamoorthi & Hanrahan 2001);
 //! - [`irradiance`]: the exact irradiance at a normal, summed over every texel;
+//! - [`lobe_average`]: the normalised cosine-power average around a direction, summed over
+//!   every texel (Phong and Blinn-Phong's environment);
 //! - [`dfg`]: the split-sum DFG table for GGX (Karis 2013);
 //! - [`monte_carlo`]: the reference itself, the light an environment reflects through any
 //!   model's own BRDF, by Monte Carlo with MIS ([`distribution`]: the environment's texels as
@@ -16,6 +18,7 @@ pub mod distribution;
 pub mod environment_sites;
 pub mod equirect;
 pub mod irradiance;
+pub mod lobe_average;
 pub mod lobe_sampling;
 pub mod monte_carlo;
 pub mod monte_carlo_error;
@@ -26,6 +29,7 @@ pub use distribution::EnvironmentDistribution;
 pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
 pub use equirect::{rotate_y, sample, texel_solid_angle};
 pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};
+pub use lobe_average::lobe_average_brute_force;
 pub use monte_carlo::{
     AlwaysVisible, EnvironmentEstimate, EnvironmentReference, Heuristic, MonteCarloOptions,
     Sampling, Visibility,
