@@ -14,7 +14,7 @@ struct EnvPass {
     // The equirect's size (moments, to_cube), or the moments' blocks (irradiance).
     source_width: u32,
     source_height: u32,
-    // Moments: equirect texels per block along each axis.
+    // Moments: equirect texels per block along each axis; lobe sum: the source mip summed.
     block: u32,
     // Prefilter: GGX samples per texel; lobe: cos^n samples; DFG: the base count.
     samples: u32,

@@ -29,6 +29,7 @@ pub(super) struct Pipelines {
     pub downsample: wgpu::RenderPipeline,
     pub prefilter: wgpu::RenderPipeline,
     pub lobe: wgpu::RenderPipeline,
+    pub lobe_sum: wgpu::RenderPipeline,
     pub dfg: wgpu::RenderPipeline,
     /// Trilinear, clamped: what the downsample, prefilter and lobe read with (and what the scene
     /// pass should read the cubes with).
@@ -167,6 +168,12 @@ impl Pipelines {
             &cube_layout,
             CUBE_FORMAT,
         );
+        let lobe_sum = pipeline(
+            "EnvironmentMaps::lobe_sum",
+            "fs_lobe_sum",
+            &cube_layout,
+            CUBE_FORMAT,
+        );
         let dfg = pipeline(
             "EnvironmentMaps::dfg",
             "fs_dfg",
@@ -191,6 +198,7 @@ impl Pipelines {
             downsample,
             prefilter,
             lobe,
+            lobe_sum,
             dfg,
             sampler,
         }

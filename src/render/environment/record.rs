@@ -178,7 +178,11 @@ pub(super) fn record_maps(
             spans,
             "EnvironmentMaps::lobe_pass",
             &maps.strip_views[mip as usize],
-            &pipelines.lobe,
+            if mip < super::settings::LOBE_FIRST_SUMMED {
+                &pipelines.lobe
+            } else {
+                &pipelines.lobe_sum
+            },
             &maps.prefilter_group,
             [side; 2],
             0..6,

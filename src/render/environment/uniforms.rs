@@ -135,6 +135,7 @@ impl Slots {
                         face,
                         face_size: s.lobe >> mip,
                         samples: super::settings::lobe_samples(mip),
+                        block: s.lobe_sum_mip(),
                         source_size: s.specular,
                         source_mips: s.source_mips,
                         exponent: super::settings::lobe_exponent(mip),

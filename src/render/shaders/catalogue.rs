@@ -182,6 +182,7 @@ impl Module {
                 "fs_downsample",
                 "fs_prefilter",
                 "fs_lobe",
+                "fs_lobe_sum",
                 "fs_dfg",
             ],
             _ => &["vs_main", "fs_main"],
