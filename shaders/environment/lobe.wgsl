@@ -9,9 +9,11 @@
 // is the weight normalised, so the estimate is the plain mean of the samples. Each sample reads
 // the source mip its pdf asks for, as fs_prefilter does (specular.wgsl: source_cube, the
 // sampler and MIP_BIAS are its).
-// - fs_lobe_sum (the wide lobes, n ≤ 32) sums over every texel of one source mip (job.block,
-//   32² faces), each weighted by cos^n and its solid angle, and divides by the weights' sum:
-//   no footprint reaches beyond its texel, so a small bright light stays where it is.
+// - fs_lobe_sum (the wide lobes, n ≤ 32) sums over the irradiance's blocks of equirect texels
+//   (irradiance.wgsl's moments, ~2.8° across): each block's Σ L·Ω per channel weighted by
+//   cos^n at the block's radiance centroid (its first moment's direction), so that a small
+//   bright light inside a block is weighed where it is, not at the block's centre; times the
+//   lobe's normalisation (n + 1)/(2π).
 
 @fragment
 fn fs_lobe(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
@@ -49,30 +51,22 @@ fn fs_lobe(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
 fn fs_lobe_sum(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let r = face_direction(job.face, face_uv(position));
     let n = job.exponent;
-    let side = max(job.source_size >> job.block, 1u);
-    let lod = f32(job.block);
-    let step = 2.0 / f32(side);
     var sum = vec3<f32>(0.0);
-    var weight = 0.0;
-    for (var face = 0u; face < 6u; face++) {
-        for (var y = 0u; y < side; y++) {
-            for (var x = 0u; x < side; x++) {
-                let uv = (vec2<f32>(f32(x), f32(y)) + 0.5) / f32(side);
-                let d = face_direction(face, uv);
-                let c = dot(r, d);
-                if c <= 0.0 {
-                    continue;
-                }
-                // A texel's solid angle, step²/(1 + a² + b²)^(3/2) at its centre (a, b): off
-                // by O(step²), ~10⁻⁴ at 32², and alike for neighbours, so the ratio keeps it.
-                let ab = uv * 2.0 - 1.0;
-                let q = 1.0 + dot(ab, ab);
-                let w = pow(c, n) * step * step / (q * sqrt(q));
-                // At the texel's centre the bilinear weights are (1, 0): the texel itself.
-                sum += textureSampleLevel(source_cube, linear_sampler, d, lod).rgb * w;
-                weight += w;
+    for (var j = 0u; j < job.source_height; j++) {
+        for (var i = 0u; i < job.source_width; i++) {
+            let red = textureLoad(moments, vec2<u32>(3u * i, j), 0);
+            let green = textureLoad(moments, vec2<u32>(3u * i + 1u, j), 0);
+            let blue = textureLoad(moments, vec2<u32>(3u * i + 2u, j), 0);
+            // The block's radiance centroid (all channels together; black blocks add 0).
+            let m = red.xyz + green.xyz + blue.xyz;
+            let length_m = length(m);
+            let c = dot(r, m) / max(length_m, 1e-30);
+            if c <= 0.0 {
+                continue;
             }
+            sum += vec3<f32>(red.w, green.w, blue.w) * pow(c, n);
         }
     }
-    return vec4<f32>(sum / max(weight, 1e-30), 1.0);
+    // ∫ max(0, R·ω)^n dω = 2π/(n + 1).
+    return vec4<f32>(sum * (n + 1.0) / (2.0 * PI), 1.0);
 }

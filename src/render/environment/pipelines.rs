@@ -17,7 +17,7 @@ pub const DFG_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
 pub(super) struct Pipelines {
     /// Bindings 0 (uniforms) and 1 (the equirect): moments and to_cube.
     pub equirect_layout: wgpu::BindGroupLayout,
-    /// 0 and 2 (the moments): irradiance.
+    /// 0 and 2 (the moments): irradiance and the wide lobes.
     pub moments_layout: wgpu::BindGroupLayout,
     /// 0, 3 (a cube) and 4 (the sampler): downsample, prefilter and lobe.
     pub cube_layout: wgpu::BindGroupLayout,
@@ -171,7 +171,7 @@ impl Pipelines {
         let lobe_sum = pipeline(
             "EnvironmentMaps::lobe_sum",
             "fs_lobe_sum",
-            &cube_layout,
+            &moments_layout,
             CUBE_FORMAT,
         );
         let dfg = pipeline(

@@ -3,6 +3,7 @@
 
 use super::ENVIRONMENT_SPAN;
 use super::pipelines::Pipelines;
+use super::settings::LOBE_FIRST_SUMMED;
 use super::textures::SizedMaps;
 use super::uniforms::SLOT;
 use crate::render::timing::SpanRecorder;
@@ -173,17 +174,18 @@ pub(super) fn record_maps(
     }
     for mip in 0..sizes.lobe_mips {
         let side = sizes.lobe >> mip;
+        let (pipeline, group) = if mip < LOBE_FIRST_SUMMED {
+            (&pipelines.lobe, &maps.prefilter_group)
+        } else {
+            (&pipelines.lobe_sum, &maps.moments_group)
+        };
         strip_pass(
             encoder,
             spans,
             "EnvironmentMaps::lobe_pass",
             &maps.strip_views[mip as usize],
-            if mip < super::settings::LOBE_FIRST_SUMMED {
-                &pipelines.lobe
-            } else {
-                &pipelines.lobe_sum
-            },
-            &maps.prefilter_group,
+            pipeline,
+            group,
             [side; 2],
             0..6,
             |f| slots.lobe(mip, f),

@@ -27,14 +27,12 @@ pub fn exponent_lobe_mip(exponent: f32) -> f32 {
     ((2048.0 / exponent.max(1e-6)).log2() / 2.0).clamp(0.0, (LOBE_MIPS - 1) as f32)
 }
 
-/// The first lobe mip made by summing over every texel of a source mip rather than by
-/// importance sampling: at n ≤ 32 a lobe spans much of the sphere, where importance samples
-/// read coarse source mips whose footprints (a box in cube-face space) let a small bright
-/// light leak across the lobe (tens of per cent on the studio at n = 2; docs/environments.md).
+/// The first lobe mip made by summing over the irradiance's blocks of texels (their moments)
+/// rather than by importance sampling: at n ≤ 32 a lobe spans much of the sphere, where
+/// importance samples read coarse source mips whose footprints (a box in cube-face space) let
+/// a small bright light leak across the lobe (tens of per cent on the studio at n = 2 even at
+/// 1024 samples; docs/environments.md).
 pub const LOBE_FIRST_SUMMED: u32 = 3;
-/// The face side of the source mip the wide lobes sum over (its 6·32² texels, each weighted
-/// by its solid angle).
-pub const LOBE_SUM_SIDE: u32 = 32;
 
 /// Cos^n samples per texel of the importance-sampled lobe mips (below [`LOBE_FIRST_SUMMED`]):
 /// fewer where there are many texels (mip 0 has 98 304), the narrow lobes reading the source
@@ -131,12 +129,6 @@ impl MapSizes {
     /// at a time (a viewport per face), so it is as large as the largest of them.
     pub fn strip_side(&self) -> u32 {
         self.specular.max(self.lobe)
-    }
-
-    /// The source mip the wide lobe mips sum over: the one of [`LOBE_SUM_SIDE`]² faces (mip 0
-    /// where the source is smaller).
-    pub fn lobe_sum_mip(&self) -> u32 {
-        (self.specular / LOBE_SUM_SIDE.min(self.specular)).ilog2()
     }
 
     /// The strip's mips: enough for the source chain and the lobe chain.

@@ -129,19 +129,28 @@ impl Slots {
                 );
             }
             for mip in 0..s.lobe_mips {
-                put(
-                    self.lobe(mip, face),
+                let lobe = EnvPassUniforms {
+                    face,
+                    face_size: s.lobe >> mip,
+                    exponent: super::settings::lobe_exponent(mip),
+                    ..Default::default()
+                };
+                let lobe = if mip < super::settings::LOBE_FIRST_SUMMED {
                     EnvPassUniforms {
-                        face,
-                        face_size: s.lobe >> mip,
                         samples: super::settings::lobe_samples(mip),
-                        block: s.lobe_sum_mip(),
                         source_size: s.specular,
                         source_mips: s.source_mips,
-                        exponent: super::settings::lobe_exponent(mip),
-                        ..Default::default()
-                    },
-                );
+                        ..lobe
+                    }
+                } else {
+                    // Over the irradiance's blocks, as the irradiance faces read them.
+                    EnvPassUniforms {
+                        source_width: s.blocks[0],
+                        source_height: s.blocks[1],
+                        ..lobe
+                    }
+                };
+                put(self.lobe(mip, face), lobe);
             }
         }
         bytes
