@@ -3,12 +3,15 @@
 //
 //     M_n(R) = ∫ L(ω) max(0, R·ω)^n dω / ∫ max(0, R·ω)^n dω,   n = job.exponent,
 //
-// (1 under a uniform radiance of 1; no horizon of a surface, no intensity, no rotation).
+// (1 under a uniform radiance of 1; no horizon of a surface, no intensity, no rotation),
 //
-// - fs_lobe (the narrow lobes, n ≥ 128) importance samples the lobe itself on a Hammersley set: its pdf, (n+1)/(2π)·cos^n θ,
-// is the weight normalised, so the estimate is the plain mean of the samples. Each sample reads
-// the source mip its pdf asks for, as fs_prefilter does (specular.wgsl: source_cube, the
-// sampler and MIP_BIAS are its).
+// - fs_lobe (the narrow lobes, n ≥ 128) is a quadrature on a square grid of job.samples²
+//   points in the plane tangent to the sphere at R (gnomonic: the point (u, v) is the
+//   direction R + u·T + v·B, of solid angle du·dv·cos³θ), out to ±4σ (σ ≈ 1/√n; the lobe is
+//   e⁻⁸ there), each read from the source mip whose texels are as wide as the grid's step (a
+//   bilinear tent per point, which together cover the lobe once), weighted by cos^n·cos³ and
+//   divided by the weights' sum. Hammersley importance samples with pdf-based mips leave 10 %
+//   at n = 128 on the lobby (their tail samples read wide boxes): docs/environments.md.
 // - fs_lobe_sum (the wide lobes, n ≤ 32) sums over the irradiance's blocks of equirect texels
 //   (irradiance.wgsl's moments, ~2.8° across): each block's Σ L·Ω per channel weighted by
 //   cos^n at the block's radiance centroid (its first moment's direction), so that a small
@@ -23,28 +26,25 @@ fn fs_lobe(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let b = cross(r, t);
     let n = job.exponent;
     let count = job.samples;
-    let source = f32(job.source_size);
-    let texel_solid_angle = 4.0 * PI / (6.0 * source * source);
-    let top_mip = f32(job.source_mips - 1u);
+    let reach = 4.0 / sqrt(n);
+    let step = 2.0 * reach / f32(count);
+    // A mip-0 texel is 2/size wide in the face's tangent units (at the face's centre).
+    let lod = clamp(log2(step * f32(job.source_size) / 2.0), 0.0, f32(job.source_mips - 1u));
     var sum = vec3<f32>(0.0);
-    for (var s = 0u; s < count; s++) {
-        // The inverse CDF of cos θ, whose density is (n+1)·cos^n θ: cos θ = u^(1/(n+1)).
-        let u1 = (f32(s) + 0.5) / f32(count);
-        let cos_t = pow(u1, 1.0 / (n + 1.0));
-        let sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
-        let phi = 2.0 * PI * radical_inverse(s);
-        let l = t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + r * cos_t;
-        // cos^n θ = u^(n/(n+1)), without raising a rounded cos θ to the 2048th power.
-        let pdf = (n + 1.0) / (2.0 * PI) * pow(u1, n / (n + 1.0));
-        let sample_solid_angle = 1.0 / (f32(count) * max(pdf, 1e-12));
-        let lod = clamp(
-            0.5 * log2(sample_solid_angle / texel_solid_angle) + MIP_BIAS,
-            0.0,
-            top_mip,
-        );
-        sum += textureSampleLevel(source_cube, linear_sampler, l, lod).rgb;
+    var weight = 0.0;
+    for (var i = 0u; i < count; i++) {
+        let u = (f32(i) + 0.5) * step - reach;
+        for (var j = 0u; j < count; j++) {
+            let v = (f32(j) + 0.5) * step - reach;
+            let q = 1.0 + u * u + v * v;
+            // cos θ = q^(−½): cos^n θ · cos³θ, as a power of q to keep its digits at n = 2048.
+            let w = pow(q, -0.5 * (n + 3.0));
+            let d = (r + u * t + v * b) * inverseSqrt(q);
+            sum += textureSampleLevel(source_cube, linear_sampler, d, lod).rgb * w;
+            weight += w;
+        }
     }
-    return vec4<f32>(sum / f32(count), 1.0);
+    return vec4<f32>(sum / weight, 1.0);
 }
 
 @fragment

@@ -34,11 +34,11 @@ pub fn exponent_lobe_mip(exponent: f32) -> f32 {
 /// 1024 samples; docs/environments.md).
 pub const LOBE_FIRST_SUMMED: u32 = 3;
 
-/// Cos^n samples per texel of the importance-sampled lobe mips (below [`LOBE_FIRST_SUMMED`]):
-/// fewer where there are many texels (mip 0 has 98 304), the narrow lobes reading the source
-/// mip each sample's pdf asks for (docs/environments.md has the errors this leaves).
+/// The grid's points per axis for the narrow lobe mips (below [`LOBE_FIRST_SUMMED`]): out to
+/// ±4σ, a step of about half a σ, and about a source texel at mips 0 and 1 (their lobes are
+/// 1.3° and 2.5° across): 64, 256 and 576 reads a texel.
 pub fn lobe_samples(mip: u32) -> u32 {
-    [64, 256, 512].get(mip as usize).copied().unwrap_or(0)
+    [8, 16, 24].get(mip as usize).copied().unwrap_or(0)
 }
 
 /// The preparation's own settings (not the scene's: intensity and rotation are applied where
