@@ -3,70 +3,140 @@
 //
 //     M_n(R) = ∫ L(ω) max(0, R·ω)^n dω / ∫ max(0, R·ω)^n dω,   n = job.exponent,
 //
-// (1 under a uniform radiance of 1; no horizon of a surface, no intensity, no rotation),
+// (1 under a uniform radiance of 1; no horizon of a surface, no intensity, no rotation), summed
+// over the equirect itself, never over the cube (whose filtered mips blur a studio light's edge
+// by tens of per cent at n = 512, docs/environments.md), within the lobe's reach (cos^n ≥ 10⁻⁴):
 //
-// - fs_lobe (the narrow lobes, n ≥ 128) is a quadrature on a square grid of job.samples²
-//   points in the plane tangent to the sphere at R (gnomonic: the point (u, v) is the
-//   direction R + u·T + v·B, of solid angle du·dv·cos³θ), out to ±4σ (σ ≈ 1/√n; the lobe is
-//   e⁻⁸ there), each read from the source mip whose texels are as wide as the grid's step (a
-//   bilinear tent per point, which together cover the lobe once), weighted by cos^n·cos³ and
-//   divided by the weights' sum. Hammersley importance samples with pdf-based mips leave 10 %
-//   at n = 128 on the lobby (their tail samples read wide boxes): docs/environments.md.
-// - fs_lobe_sum (the wide lobes, n ≤ 32) sums over the irradiance's blocks of equirect texels
-//   (irradiance.wgsl's moments, ~2.8° across): each block's Σ L·Ω per channel weighted by
-//   cos^n at the block's radiance centroid (its first moment's direction), so that a small
-//   bright light inside a block is weighed where it is, not at the block's centre; times the
-//   lobe's normalisation (n + 1)/(2π).
+// - fs_lobe_texels (n ≥ 512: the lobe is a few texels across): every equirect texel within
+//   reach, weighted by cos^n at its centre and its exact solid angle, as the CPU reference does;
+// - fs_lobe_blocks (n ≤ 128): every block of the irradiance's moments within reach (4×4 texels
+//   at 512×256, 2.8°): each channel's Σ L·Ω (the moments' .w) weighted by cos^n at the block's
+//   radiance centroid (its first moment's direction), so that a small bright light inside a
+//   block is weighed where it is; divided by the same sum of a uniform radiance (each block's
+//   solid angle at its own centroid, closed forms), so the furnace gives 1 to rounding.
 
-@fragment
-fn fs_lobe(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
-    let r = face_direction(job.face, face_uv(position));
-    let up = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 0.0, 1.0), abs(r.z) < 0.999);
-    let t = normalize(cross(up, r));
-    let b = cross(r, t);
-    let n = job.exponent;
-    let count = job.samples;
-    let reach = 4.0 / sqrt(n);
-    let step = 2.0 * reach / f32(count);
-    // A mip-0 texel is 2/size wide in the face's tangent units (at the face's centre).
-    let lod = clamp(log2(step * f32(job.source_size) / 2.0), 0.0, f32(job.source_mips - 1u));
-    var sum = vec3<f32>(0.0);
-    var weight = 0.0;
-    for (var i = 0u; i < count; i++) {
-        let u = (f32(i) + 0.5) * step - reach;
-        for (var j = 0u; j < count; j++) {
-            let v = (f32(j) + 0.5) * step - reach;
-            let q = 1.0 + u * u + v * v;
-            // cos θ = q^(−½): cos^n θ · cos³θ, as a power of q to keep its digits at n = 2048.
-            let w = pow(q, -0.5 * (n + 3.0));
-            let d = (r + u * t + v * b) * inverseSqrt(q);
-            sum += textureSampleLevel(source_cube, linear_sampler, d, lod).rgb * w;
-            weight += w;
+// The rows [row0, row1) of a width × height equirect grid (texels or blocks of `block` texels
+// of an image_height-row image) that come within `reach` of r, and in each the `count`
+// columns from `first` on (modulo width): every column where the reach covers a pole.
+struct Window {
+    row0: u32,
+    row1: u32,
+    first: i32,
+    count: u32,
+}
+
+fn lobe_window(r: vec3<f32>, reach: f32, width: u32, height: u32) -> Window {
+    let theta = atan2_accurate(sqrt(r.x * r.x + r.z * r.z), r.y);
+    let lo = theta - reach;
+    let hi = theta + reach;
+    var w: Window;
+    w.row0 = u32(clamp(floor(lo / PI * f32(height)), 0.0, f32(height)));
+    w.row1 = u32(clamp(ceil(hi / PI * f32(height)), 0.0, f32(height)));
+    w.first = 0;
+    w.count = width;
+    if lo > 0.0 && hi < PI {
+        // A cap of radius `reach` at colatitude θ spans asin(sin reach / sin θ) of longitude.
+        let dphi = asin(clamp(sin(reach) / sin(theta), 0.0, 1.0));
+        let half = i32(ceil(dphi / (2.0 * PI) * f32(width))) + 1;
+        if 2 * half + 1 < i32(width) {
+            let u = atan2_accurate(r.x, -r.z) / (2.0 * PI) + 0.5;
+            w.first = i32(floor(u * f32(width))) - half;
+            w.count = u32(2 * half + 1);
         }
     }
-    return vec4<f32>(sum / weight, 1.0);
+    return w;
+}
+
+// The angle within which cos^n ≥ 10⁻⁴ (its weight beyond is below 10⁻⁴ of the lobe's).
+fn lobe_reach(n: f32) -> f32 {
+    return acos(clamp(exp(log(1e-4) / n), 0.0, 1.0));
+}
+
+fn wrap(x: i32, width: u32) -> u32 {
+    let w = i32(width);
+    return u32(((x % w) + w) % w);
 }
 
 @fragment
-fn fs_lobe_sum(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+fn fs_lobe_texels(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let r = face_direction(job.face, face_uv(position));
     let n = job.exponent;
+    let w = job.source_width;
+    let h = job.source_height;
+    let window = lobe_window(r, lobe_reach(n), w, h);
+    let half_row = sin(0.5 * PI / f32(h));
     var sum = vec3<f32>(0.0);
-    for (var j = 0u; j < job.source_height; j++) {
-        for (var i = 0u; i < job.source_width; i++) {
-            let red = textureLoad(moments, vec2<u32>(3u * i, j), 0);
-            let green = textureLoad(moments, vec2<u32>(3u * i + 1u, j), 0);
-            let blue = textureLoad(moments, vec2<u32>(3u * i + 2u, j), 0);
-            // The block's radiance centroid (all channels together; black blocks add 0).
-            let m = red.xyz + green.xyz + blue.xyz;
-            let length_m = length(m);
-            let c = dot(r, m) / max(length_m, 1e-30);
+    var weight = 0.0;
+    for (var y = window.row0; y < window.row1; y++) {
+        // Ω of a texel in row y (as fs_moments): (2π/w)·2·sin(π/2h)·sin θ_centre.
+        let omega = 2.0 * PI / f32(w) * 2.0 * half_row * sin(PI * (f32(y) + 0.5) / f32(h));
+        var row = vec3<f32>(0.0);
+        var row_weight = 0.0;
+        for (var k = 0u; k < window.count; k++) {
+            let x = wrap(window.first + i32(k), w);
+            let uv = (vec2<f32>(f32(x), f32(y)) + 0.5) / vec2<f32>(f32(w), f32(h));
+            let c = dot(r, equirect_direction(uv));
             if c <= 0.0 {
                 continue;
             }
-            sum += vec3<f32>(red.w, green.w, blue.w) * pow(c, n);
+            let lobe = pow(c, n);
+            row += textureLoad(equirect, vec2<u32>(x, y), 0).rgb * lobe;
+            row_weight += lobe;
+        }
+        sum += row * omega;
+        weight += row_weight * omega;
+    }
+    return vec4<f32>(sum / max(weight, 1e-30), 1.0);
+}
+
+// The solid angle (.w) and the direction of the centroid (.xyz) of equirect texels
+// [x0, x1) × [y0, y1) of a w × h image: ∫ ω dΩ in closed form.
+fn block_geometry(x0: u32, x1: u32, y0: u32, y1: u32, w: u32, h: u32) -> vec4<f32> {
+    let t0 = PI * f32(y0) / f32(h);
+    let t1 = PI * f32(y1) / f32(h);
+    let a = PI * f32(x1 - x0) / f32(w);
+    let phi = PI * f32(x0 + x1) / f32(w) - PI;
+    // ∫ sin²θ dθ and ∫ sinθ cosθ dθ over [t0, t1]; ∫ (sin φ, cos φ) dφ = 2 sin a (sin, cos)(φ_c).
+    let s = 0.5 * (t1 - t0) - 0.25 * (sin(2.0 * t1) - sin(2.0 * t0));
+    let c = 0.5 * (sin(t1) * sin(t1) - sin(t0) * sin(t0));
+    let g = vec3<f32>(2.0 * sin(a) * s * sin(phi), 2.0 * a * c, -2.0 * sin(a) * s * cos(phi));
+    // cos θ0 − cos θ1 = 2 sin((θ0 + θ1)/2) sin((θ1 − θ0)/2), kept in digits at the poles.
+    let omega = 2.0 * a * 2.0 * sin(0.5 * (t0 + t1)) * sin(0.5 * (t1 - t0));
+    return vec4<f32>(normalize(g), omega);
+}
+
+@fragment
+fn fs_lobe_blocks(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let r = face_direction(job.face, face_uv(position));
+    let n = job.exponent;
+    let w = job.source_width;
+    let h = job.source_height;
+    let b = job.block;
+    let columns = (w + b - 1u) / b;
+    let rows = (h + b - 1u) / b;
+    // Half a block's diagonal more: a block is in if any of it may be.
+    let margin = 0.75 * PI * f32(b) / f32(h);
+    let window = lobe_window(r, lobe_reach(n) + margin, columns, rows);
+    var sum = vec3<f32>(0.0);
+    var weight = 0.0;
+    for (var j = window.row0; j < window.row1; j++) {
+        for (var k = 0u; k < window.count; k++) {
+            let i = wrap(window.first + i32(k), columns);
+            let geometry = block_geometry(i * b, min(i * b + b, w), j * b, min(j * b + b, h), w, h);
+            let g = dot(r, geometry.xyz);
+            if g > 0.0 {
+                weight += geometry.w * pow(g, n);
+            }
+            let red = textureLoad(moments, vec2<u32>(3u * i, j), 0);
+            let green = textureLoad(moments, vec2<u32>(3u * i + 1u, j), 0);
+            let blue = textureLoad(moments, vec2<u32>(3u * i + 2u, j), 0);
+            // The block's radiance centroid (all channels together; a black block adds 0).
+            let m = red.xyz + green.xyz + blue.xyz;
+            let c = dot(r, m) / max(length(m), 1e-30);
+            if c > 0.0 {
+                sum += vec3<f32>(red.w, green.w, blue.w) * pow(c, n);
+            }
         }
     }
-    // ∫ max(0, R·ω)^n dω = 2π/(n + 1).
-    return vec4<f32>(sum * (n + 1.0) / (2.0 * PI), 1.0);
+    return vec4<f32>(sum / max(weight, 1e-30), 1.0);
 }

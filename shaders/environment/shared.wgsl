@@ -11,14 +11,14 @@ struct EnvPass {
     face: u32,
     // The face's side in texels, at the mip drawn.
     face_size: u32,
-    // The equirect's size (moments, to_cube), or the moments' blocks (irradiance).
+    // The equirect's size (moments, to_cube, lobe), or the moments' blocks (irradiance).
     source_width: u32,
     source_height: u32,
-    // Moments: equirect texels per block along each axis; lobe sum: the source mip summed.
+    // Moments, lobe blocks: equirect texels per block along each axis.
     block: u32,
-    // Prefilter: GGX samples per texel; lobe: cos^n samples; DFG: the base count.
+    // Prefilter: GGX samples per texel; DFG: the base count.
     samples: u32,
-    // Prefilter, lobe: the source cube's mip-0 side and its mip count.
+    // Prefilter: the source cube's mip-0 side and its mip count.
     source_size: u32,
     source_mips: u32,
     // Prefilter: this mip's GGX α.

@@ -7,8 +7,9 @@
 //! - the **prefiltered specular cube** for GGX, one α per mip (α = mip / (mips − 1)), importance
 //!   sampled with PDF-based source-mip selection from a **source cube** with a full mip chain;
 //! - the **lobe cube** for Phong and Blinn-Phong: mip m the environment's normalised cos^n
-//!   average around each direction at n = [`lobe_exponent`]`(m)` (2048 / 4^m), importance
-//!   sampled from the source cube the same way;
+//!   average around each direction at n = [`lobe_exponent`]`(m)` (2048 / 4^m), summed over the
+//!   equirect's texels within the lobe's reach (n ≥ 512) or over the irradiance's blocks of
+//!   texels, each weighed at its radiance centroid (n ≤ 128);
 //! - the **split-sum DFG table** (Karis 2013): (A, B) over (N·V, α), made once per
 //!   [`EnvironmentMaps`], as it depends on no image.
 //!
@@ -36,8 +37,8 @@ use std::hash::{Hash, Hasher};
 pub use error::EnvironmentMapError;
 pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
 pub use settings::{
-    DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, LOBE_MIPS, LOBE_SIZE, MapSizes,
-    exponent_lobe_mip, lobe_exponent, lobe_samples,
+    DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, LOBE_FIRST_BLOCKS, LOBE_MIPS,
+    LOBE_SIZE, MapSizes, exponent_lobe_mip, lobe_exponent,
 };
 
 use pipelines::Pipelines;

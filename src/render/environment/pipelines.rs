@@ -15,11 +15,11 @@ pub const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DFG_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
 
 pub(super) struct Pipelines {
-    /// Bindings 0 (uniforms) and 1 (the equirect): moments and to_cube.
+    /// Bindings 0 (uniforms) and 1 (the equirect): moments, to_cube and the narrow lobes.
     pub equirect_layout: wgpu::BindGroupLayout,
     /// 0 and 2 (the moments): irradiance and the wide lobes.
     pub moments_layout: wgpu::BindGroupLayout,
-    /// 0, 3 (a cube) and 4 (the sampler): downsample, prefilter and lobe.
+    /// 0, 3 (a cube) and 4 (the sampler): downsample and prefilter.
     pub cube_layout: wgpu::BindGroupLayout,
     /// 0 alone: the DFG table.
     pub uniform_layout: wgpu::BindGroupLayout,
@@ -28,10 +28,10 @@ pub(super) struct Pipelines {
     pub to_cube: wgpu::RenderPipeline,
     pub downsample: wgpu::RenderPipeline,
     pub prefilter: wgpu::RenderPipeline,
-    pub lobe: wgpu::RenderPipeline,
-    pub lobe_sum: wgpu::RenderPipeline,
+    pub lobe_texels: wgpu::RenderPipeline,
+    pub lobe_blocks: wgpu::RenderPipeline,
     pub dfg: wgpu::RenderPipeline,
-    /// Trilinear, clamped: what the downsample, prefilter and lobe read with (and what the scene
+    /// Trilinear, clamped: what the downsample and prefilter read with (and what the scene
     /// pass should read the cubes with).
     pub sampler: wgpu::Sampler,
 }
@@ -162,15 +162,15 @@ impl Pipelines {
             &cube_layout,
             CUBE_FORMAT,
         );
-        let lobe = pipeline(
-            "EnvironmentMaps::lobe",
-            "fs_lobe",
-            &cube_layout,
+        let lobe_texels = pipeline(
+            "EnvironmentMaps::lobe_texels",
+            "fs_lobe_texels",
+            &equirect_layout,
             CUBE_FORMAT,
         );
-        let lobe_sum = pipeline(
-            "EnvironmentMaps::lobe_sum",
-            "fs_lobe_sum",
+        let lobe_blocks = pipeline(
+            "EnvironmentMaps::lobe_blocks",
+            "fs_lobe_blocks",
             &moments_layout,
             CUBE_FORMAT,
         );
@@ -197,8 +197,8 @@ impl Pipelines {
             to_cube,
             downsample,
             prefilter,
-            lobe,
-            lobe_sum,
+            lobe_texels,
+            lobe_blocks,
             dfg,
             sampler,
         }

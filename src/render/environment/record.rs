@@ -3,7 +3,7 @@
 
 use super::ENVIRONMENT_SPAN;
 use super::pipelines::Pipelines;
-use super::settings::LOBE_FIRST_SUMMED;
+use super::settings::LOBE_FIRST_BLOCKS;
 use super::textures::SizedMaps;
 use super::uniforms::SLOT;
 use crate::render::timing::SpanRecorder;
@@ -174,10 +174,10 @@ pub(super) fn record_maps(
     }
     for mip in 0..sizes.lobe_mips {
         let side = sizes.lobe >> mip;
-        let (pipeline, group) = if mip < LOBE_FIRST_SUMMED {
-            (&pipelines.lobe, &maps.prefilter_group)
+        let (pipeline, group) = if mip < LOBE_FIRST_BLOCKS {
+            (&pipelines.lobe_texels, &maps.equirect_group)
         } else {
-            (&pipelines.lobe_sum, &maps.moments_group)
+            (&pipelines.lobe_blocks, &maps.moments_group)
         };
         strip_pass(
             encoder,

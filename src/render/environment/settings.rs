@@ -27,19 +27,10 @@ pub fn exponent_lobe_mip(exponent: f32) -> f32 {
     ((2048.0 / exponent.max(1e-6)).log2() / 2.0).clamp(0.0, (LOBE_MIPS - 1) as f32)
 }
 
-/// The first lobe mip made by summing over the irradiance's blocks of texels (their moments)
-/// rather than by importance sampling: at n ≤ 32 a lobe spans much of the sphere, where
-/// importance samples read coarse source mips whose footprints (a box in cube-face space) let
-/// a small bright light leak across the lobe (tens of per cent on the studio at n = 2 even at
-/// 1024 samples; docs/environments.md).
-pub const LOBE_FIRST_SUMMED: u32 = 3;
-
-/// The grid's points per axis for the narrow lobe mips (below [`LOBE_FIRST_SUMMED`]): out to
-/// ±4σ, a step of about half a σ, and about a source texel at mips 0 and 1 (their lobes are
-/// 1.3° and 2.5° across): 64, 256 and 576 reads a texel.
-pub fn lobe_samples(mip: u32) -> u32 {
-    [8, 16, 24].get(mip as usize).copied().unwrap_or(0)
-}
+/// The first lobe mip summed over the irradiance's blocks of texels (their moments, at each
+/// block's radiance centroid) rather than over the texels themselves: from n = 128 (σ ≈ 5°) a
+/// lobe is wide against a block (2.8°), and has too many texels to visit (docs/environments.md).
+pub const LOBE_FIRST_BLOCKS: u32 = 2;
 
 /// The preparation's own settings (not the scene's: intensity and rotation are applied where
 /// the maps are read, so changing them prepares nothing).

@@ -32,7 +32,6 @@ pub(super) struct SizedMaps {
     pub moments_group: wgpu::BindGroup,
     /// `downsample_groups[m]` reads source mip m alone, to draw mip m + 1.
     pub downsample_groups: Vec<wgpu::BindGroup>,
-    /// The source cube's whole chain: the prefilter and lobe passes read it.
     pub prefilter_group: wgpu::BindGroup,
     /// Every draw's uniforms, written once here (`Slots::contents`).
     _uniforms: wgpu::Buffer,

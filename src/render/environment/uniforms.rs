@@ -129,28 +129,24 @@ impl Slots {
                 );
             }
             for mip in 0..s.lobe_mips {
-                let lobe = EnvPassUniforms {
-                    face,
-                    face_size: s.lobe >> mip,
-                    exponent: super::settings::lobe_exponent(mip),
-                    ..Default::default()
-                };
-                let lobe = if mip < super::settings::LOBE_FIRST_SUMMED {
-                    EnvPassUniforms {
-                        samples: super::settings::lobe_samples(mip),
-                        source_size: s.specular,
-                        source_mips: s.source_mips,
-                        ..lobe
-                    }
+                // Over the equirect's texels (n ≥ 512) or its blocks (the moments).
+                let block = if mip < super::settings::LOBE_FIRST_BLOCKS {
+                    0
                 } else {
-                    // Over the irradiance's blocks, as the irradiance faces read them.
-                    EnvPassUniforms {
-                        source_width: s.blocks[0],
-                        source_height: s.blocks[1],
-                        ..lobe
-                    }
+                    s.block
                 };
-                put(self.lobe(mip, face), lobe);
+                put(
+                    self.lobe(mip, face),
+                    EnvPassUniforms {
+                        face,
+                        face_size: s.lobe >> mip,
+                        source_width: s.width,
+                        source_height: s.height,
+                        block,
+                        exponent: super::settings::lobe_exponent(mip),
+                        ..Default::default()
+                    },
+                );
             }
         }
         bytes
