@@ -61,7 +61,7 @@ fn a_second_preparation_makes_nothing_and_records_nothing() {
     let sky = ProceduralSky::default().image(64);
     assert!(maps.prepare_now(&sky, &settings, &budget).expect("first"));
     let made = maps.resource_counts();
-    assert!(made.textures >= 8 && made.pipelines == 8, "{made:?}");
+    assert!(made.textures >= 8 && made.pipelines == 9, "{made:?}");
     assert!(!maps.prepare_now(&sky, &settings, &budget).expect("second"));
     assert_eq!(
         maps.resource_counts(),

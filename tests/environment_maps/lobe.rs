@@ -1,5 +1,5 @@
 //! The lobe cube (Phong and Blinn-Phong's environment): under a uniform environment every mip
-//! is 1; on shipped environments, at mips n = 512 … 2, the texel nearest each of the 26 test
+//! is 1; on shipped environments, at mips n = 512 … 2 (and n = 2048, printed), the texel nearest each of the 26 test
 //! directions holds the normalised cos^n average around its centre that
 //! `lobe_average_brute_force` sums over every equirect texel.
 
@@ -84,7 +84,9 @@ fn on_shipped_environments_each_lobe_mip_is_the_brute_force_average() {
         let maps = prepared(&image, &EnvironmentMapSettings::default());
         let lobe = maps.textures().expect("prepared").lobe;
         let mean = mean_radiance(&image);
-        for mip in 1..=5 {
+        // Mip 0 (n = 2048, a grid over the source cube) is measured, not bounded: the lobe is
+        // two source texels across.
+        for mip in 0..=5 {
             let n = lobe_exponent(mip);
             let cube = read_cube(lobe, mip);
             let (mut worst, mut sum) = ((0.0f32, String::new()), 0.0f32);
@@ -116,7 +118,7 @@ fn on_shipped_environments_each_lobe_mip_is_the_brute_force_average() {
                 worst.1
             );
             eprintln!("{line}");
-            if worst.0 > 1.0 {
+            if mip > 0 && worst.0 > 1.0 {
                 failures.push(line);
             }
         }

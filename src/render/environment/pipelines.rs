@@ -19,7 +19,7 @@ pub(super) struct Pipelines {
     pub equirect_layout: wgpu::BindGroupLayout,
     /// 0 and 2 (the moments): irradiance and the wide lobes.
     pub moments_layout: wgpu::BindGroupLayout,
-    /// 0, 3 (a cube) and 4 (the sampler): downsample and prefilter.
+    /// 0, 3 (a cube) and 4 (the sampler): downsample, prefilter and the sharpest lobe.
     pub cube_layout: wgpu::BindGroupLayout,
     /// 0 alone: the DFG table.
     pub uniform_layout: wgpu::BindGroupLayout,
@@ -28,6 +28,7 @@ pub(super) struct Pipelines {
     pub to_cube: wgpu::RenderPipeline,
     pub downsample: wgpu::RenderPipeline,
     pub prefilter: wgpu::RenderPipeline,
+    pub lobe_grid: wgpu::RenderPipeline,
     pub lobe_texels: wgpu::RenderPipeline,
     pub lobe_blocks: wgpu::RenderPipeline,
     pub dfg: wgpu::RenderPipeline,
@@ -162,6 +163,12 @@ impl Pipelines {
             &cube_layout,
             CUBE_FORMAT,
         );
+        let lobe_grid = pipeline(
+            "EnvironmentMaps::lobe_grid",
+            "fs_lobe_grid",
+            &cube_layout,
+            CUBE_FORMAT,
+        );
         let lobe_texels = pipeline(
             "EnvironmentMaps::lobe_texels",
             "fs_lobe_texels",
@@ -197,6 +204,7 @@ impl Pipelines {
             to_cube,
             downsample,
             prefilter,
+            lobe_grid,
             lobe_texels,
             lobe_blocks,
             dfg,

@@ -174,7 +174,9 @@ pub(super) fn record_maps(
     }
     for mip in 0..sizes.lobe_mips {
         let side = sizes.lobe >> mip;
-        let (pipeline, group) = if mip < LOBE_FIRST_BLOCKS {
+        let (pipeline, group) = if mip == 0 {
+            (&pipelines.lobe_grid, &maps.prefilter_group)
+        } else if mip < LOBE_FIRST_BLOCKS {
             (&pipelines.lobe_texels, &maps.equirect_group)
         } else {
             (&pipelines.lobe_blocks, &maps.moments_group)

@@ -27,6 +27,10 @@ pub fn exponent_lobe_mip(exponent: f32) -> f32 {
     ((2048.0 / exponent.max(1e-6)).log2() / 2.0).clamp(0.0, (LOBE_MIPS - 1) as f32)
 }
 
+/// Points per axis of lobe mip 0's grid over the source cube (n = 2048, out to ±4σ: a step of
+/// 1.4 source texels at 128²): 64 reads a texel.
+pub const LOBE_GRID: u32 = 8;
+
 /// The first lobe mip summed over the irradiance's blocks of texels (their moments, at each
 /// block's radiance centroid) rather than over the texels themselves: from n = 128 (σ ≈ 5°) a
 /// lobe is wide against a block (2.8°), and has too many texels to visit (docs/environments.md).

@@ -32,6 +32,7 @@ pub(super) struct SizedMaps {
     pub moments_group: wgpu::BindGroup,
     /// `downsample_groups[m]` reads source mip m alone, to draw mip m + 1.
     pub downsample_groups: Vec<wgpu::BindGroup>,
+    /// The source cube's whole chain: the prefilter and the sharpest lobe read it.
     pub prefilter_group: wgpu::BindGroup,
     /// Every draw's uniforms, written once here (`Slots::contents`).
     _uniforms: wgpu::Buffer,

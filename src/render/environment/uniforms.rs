@@ -4,7 +4,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::settings::MapSizes;
+use super::settings::{LOBE_GRID, MapSizes};
 
 /// Dynamic uniform offsets must be multiples of 256 bytes on every adapter.
 pub(super) const SLOT: u64 = 256;
@@ -129,7 +129,7 @@ impl Slots {
                 );
             }
             for mip in 0..s.lobe_mips {
-                // Over the equirect's texels (n ≥ 512) or its blocks (the moments).
+                // Over the source cube (mip 0), the equirect's texels or its blocks (the moments).
                 let block = if mip < super::settings::LOBE_FIRST_BLOCKS {
                     0
                 } else {
@@ -143,6 +143,10 @@ impl Slots {
                         source_width: s.width,
                         source_height: s.height,
                         block,
+                        // Mip 0's grid over the source cube.
+                        samples: LOBE_GRID,
+                        source_size: s.specular,
+                        source_mips: s.source_mips,
                         exponent: super::settings::lobe_exponent(mip),
                         ..Default::default()
                     },

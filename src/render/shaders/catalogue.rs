@@ -181,6 +181,7 @@ impl Module {
                 "fs_to_cube",
                 "fs_downsample",
                 "fs_prefilter",
+                "fs_lobe_grid",
                 "fs_lobe_texels",
                 "fs_lobe_blocks",
                 "fs_dfg",
