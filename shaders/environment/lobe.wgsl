@@ -50,11 +50,9 @@ fn fs_lobe_grid(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32
     return vec4<f32>(sum / weight, 1.0);
 }
 
-@fragment
-
-// The rows [row0, row1) of a width × height equirect grid (texels or blocks of `block` texels
-// of an image_height-row image) that come within `reach` of r, and in each the `count`
-// columns from `first` on (modulo width): every column where the reach covers a pole.
+// The rows [row0, row1) of a width × height equirect grid (of texels, or of blocks) that come
+// within `reach` of r, and in each the `count` columns from `first` on (modulo width): every
+// column where the reach covers a pole.
 struct Window {
     row0: u32,
     row1: u32,
