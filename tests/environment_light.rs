@@ -129,15 +129,12 @@ fn read_maps(renderer: &Renderer) -> SplitSumMaps {
         .chunks_exact(2)
         .map(|c| Vec2::new(c[0], c[1]))
         .collect();
-    let prefiltered = read_cube(textures.prefiltered);
     SplitSumMaps {
         irradiance: read_cube(textures.irradiance),
-        // Until the lobe cube lands, the lit pass binds the prefiltered chain in its slot
-        // (TEMP in src/render/environment_light/mod.rs): read what is bound.
-        lobe: prefiltered.clone(),
-        prefiltered,
+        lobe: read_cube(textures.lobe),
+        prefiltered: read_cube(textures.prefiltered),
         dfg: Dfg::new(textures.dfg.width() as usize, dfg).expect("a whole table"),
-        lobe_top_exponent: 2048.0,
+        lobe_top_exponent: shadelab::render::environment::lobe_exponent(0),
     }
 }
 

@@ -11,10 +11,10 @@ struct EnvPass {
     face: u32,
     // The face's side in texels, at the mip drawn.
     face_size: u32,
-    // The equirect's size (moments, to_cube), or the moments' blocks (irradiance).
+    // The equirect's size (moments, to_cube, lobe), or the moments' blocks (irradiance).
     source_width: u32,
     source_height: u32,
-    // Moments: equirect texels per block along each axis.
+    // Moments, lobe blocks: equirect texels per block along each axis.
     block: u32,
     // Prefilter: GGX samples per texel; DFG: the base count.
     samples: u32,
@@ -23,7 +23,8 @@ struct EnvPass {
     source_mips: u32,
     // Prefilter: this mip's GGX α.
     alpha: f32,
-    _pad0: u32,
+    // Lobe: this mip's cosine-power exponent n.
+    exponent: f32,
     _pad1: u32,
     _pad2: u32,
 }

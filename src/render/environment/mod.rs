@@ -6,6 +6,10 @@
 //!   wholly above or below a normal's horizon), holding E (π under a uniform radiance of 1);
 //! - the **prefiltered specular cube** for GGX, one α per mip (α = mip / (mips − 1)), importance
 //!   sampled with PDF-based source-mip selection from a **source cube** with a full mip chain;
+//! - the **lobe cube** for Phong and Blinn-Phong: mip m the environment's normalised cos^n
+//!   average around each direction at n = [`lobe_exponent`]`(m)` (2048 / 4^m), summed over the
+//!   equirect's texels within the lobe's reach (n ≥ 512) or over the irradiance's blocks of
+//!   texels, each weighed at its radiance centroid (n ≤ 128);
 //! - the **split-sum DFG table** (Karis 2013): (A, B) over (N·V, α), made once per
 //!   [`EnvironmentMaps`], as it depends on no image.
 //!
@@ -32,7 +36,10 @@ use std::hash::{Hash, Hasher};
 
 pub use error::EnvironmentMapError;
 pub use pipelines::{CUBE_FORMAT, DFG_FORMAT};
-pub use settings::{DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, MapSizes};
+pub use settings::{
+    DFG_TABLE_SAMPLES, DFG_TABLE_SIZE, EnvironmentMapSettings, LOBE_FIRST_BLOCKS, LOBE_MIPS,
+    LOBE_SIZE, MapSizes, exponent_lobe_mip, lobe_exponent,
+};
 
 use pipelines::Pipelines;
 use textures::SizedMaps;
@@ -101,6 +108,9 @@ pub struct EnvironmentMapViews<'a> {
     pub irradiance: &'a wgpu::TextureView,
     /// Cube, [`MapSizes::specular_mips`] mips: mip m prefiltered at α = [`MapSizes::mip_alpha`].
     pub prefiltered: &'a wgpu::TextureView,
+    /// Cube, [`LOBE_MIPS`] mips from [`LOBE_SIZE`]²: mip m the normalised cos^n average
+    /// around R at n = [`lobe_exponent`]`(m)` (1 under a uniform radiance of 1).
+    pub lobe: &'a wgpu::TextureView,
     /// 2D, [`DFG_TABLE_SIZE`]²: (A, B) at N·V along x, α down y, at texel centres.
     pub dfg: &'a wgpu::TextureView,
     /// Cube, [`MapSizes::source_mips`] mips: the image itself resampled (mip 0), then
@@ -116,6 +126,7 @@ pub struct EnvironmentMapTextures<'a> {
     pub irradiance: &'a wgpu::Texture,
     pub source: &'a wgpu::Texture,
     pub prefiltered: &'a wgpu::Texture,
+    pub lobe: &'a wgpu::Texture,
     pub dfg: &'a wgpu::Texture,
 }
 
@@ -292,6 +303,7 @@ impl EnvironmentMaps {
         Some(EnvironmentMapViews {
             irradiance: &sized.irradiance_view,
             prefiltered: &sized.prefiltered_view,
+            lobe: &sized.lobe_view,
             dfg: &self.dfg.view,
             source: &sized.source_view,
             sampler: &self.pipelines.sampler,
@@ -306,6 +318,7 @@ impl EnvironmentMaps {
             irradiance: &sized.irradiance,
             source: &sized.source,
             prefiltered: &sized.prefiltered,
+            lobe: &sized.lobe,
             dfg: &self.dfg.texture,
         })
     }

@@ -15,11 +15,11 @@ pub const CUBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DFG_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
 
 pub(super) struct Pipelines {
-    /// Bindings 0 (uniforms) and 1 (the equirect): moments and to_cube.
+    /// Bindings 0 (uniforms) and 1 (the equirect): moments, to_cube and the narrow lobes.
     pub equirect_layout: wgpu::BindGroupLayout,
-    /// 0 and 2 (the moments): irradiance.
+    /// 0 and 2 (the moments): irradiance and the wide lobes.
     pub moments_layout: wgpu::BindGroupLayout,
-    /// 0, 3 (a cube) and 4 (the sampler): downsample and prefilter.
+    /// 0, 3 (a cube) and 4 (the sampler): downsample, prefilter and the sharpest lobe.
     pub cube_layout: wgpu::BindGroupLayout,
     /// 0 alone: the DFG table.
     pub uniform_layout: wgpu::BindGroupLayout,
@@ -28,6 +28,9 @@ pub(super) struct Pipelines {
     pub to_cube: wgpu::RenderPipeline,
     pub downsample: wgpu::RenderPipeline,
     pub prefilter: wgpu::RenderPipeline,
+    pub lobe_grid: wgpu::RenderPipeline,
+    pub lobe_texels: wgpu::RenderPipeline,
+    pub lobe_blocks: wgpu::RenderPipeline,
     pub dfg: wgpu::RenderPipeline,
     /// Trilinear, clamped: what the downsample and prefilter read with (and what the scene
     /// pass should read the cubes with).
@@ -160,6 +163,24 @@ impl Pipelines {
             &cube_layout,
             CUBE_FORMAT,
         );
+        let lobe_grid = pipeline(
+            "EnvironmentMaps::lobe_grid",
+            "fs_lobe_grid",
+            &cube_layout,
+            CUBE_FORMAT,
+        );
+        let lobe_texels = pipeline(
+            "EnvironmentMaps::lobe_texels",
+            "fs_lobe_texels",
+            &equirect_layout,
+            CUBE_FORMAT,
+        );
+        let lobe_blocks = pipeline(
+            "EnvironmentMaps::lobe_blocks",
+            "fs_lobe_blocks",
+            &moments_layout,
+            CUBE_FORMAT,
+        );
         let dfg = pipeline(
             "EnvironmentMaps::dfg",
             "fs_dfg",
@@ -183,6 +204,9 @@ impl Pipelines {
             to_cube,
             downsample,
             prefilter,
+            lobe_grid,
+            lobe_texels,
+            lobe_blocks,
             dfg,
             sampler,
         }

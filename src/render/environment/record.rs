@@ -3,6 +3,7 @@
 
 use super::ENVIRONMENT_SPAN;
 use super::pipelines::Pipelines;
+use super::settings::LOBE_FIRST_BLOCKS;
 use super::textures::SizedMaps;
 use super::uniforms::SLOT;
 use crate::render::timing::SpanRecorder;
@@ -85,8 +86,8 @@ fn copy_faces(
     }
 }
 
-/// The irradiance cube, the source cube's chain and the prefiltered chain, from the uploaded
-/// equirect: 3 + (source mips − 1) + (specular mips − 1) passes.
+/// The irradiance cube, the source cube's chain, the prefiltered chain and the lobe chain, from
+/// the uploaded equirect: 3 + (source mips − 1) + (specular mips − 1) + lobe mips passes.
 pub(super) fn record_maps(
     encoder: &mut wgpu::CommandEncoder,
     spans: &mut SpanRecorder<'_>,
@@ -170,6 +171,28 @@ pub(super) fn record_maps(
             |f| slots.prefilter(mip, f),
         );
         copy_faces(encoder, &maps.strip, &maps.prefiltered, s >> mip, mip);
+    }
+    for mip in 0..sizes.lobe_mips {
+        let side = sizes.lobe >> mip;
+        let (pipeline, group) = if mip == 0 {
+            (&pipelines.lobe_grid, &maps.prefilter_group)
+        } else if mip < LOBE_FIRST_BLOCKS {
+            (&pipelines.lobe_texels, &maps.equirect_group)
+        } else {
+            (&pipelines.lobe_blocks, &maps.moments_group)
+        };
+        strip_pass(
+            encoder,
+            spans,
+            "EnvironmentMaps::lobe_pass",
+            &maps.strip_views[mip as usize],
+            pipeline,
+            group,
+            [side; 2],
+            0..6,
+            |f| slots.lobe(mip, f),
+        );
+        copy_faces(encoder, &maps.strip, &maps.lobe, side, mip);
     }
 }
 

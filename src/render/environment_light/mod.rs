@@ -20,14 +20,10 @@ use crate::render::core::bind_groups::EnvironmentBinding;
 use crate::render::core::scene_target::SceneFormat;
 use crate::render::core::stage::Stage;
 use crate::render::environment::{
-    ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps, PendingPasses,
+    ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps, LOBE_MIPS, PendingPasses,
+    lobe_exponent,
 };
 
-// TEMP until the lobe cube lands (render::environment::{LOBE_MIPS, lobe_exponent}).
-const LOBE_MIPS: u32 = 7;
-fn lobe_exponent(mip: u32) -> f32 {
-    2048.0 / 4f32.powi(mip as i32)
-}
 use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Prepare, View};
 use crate::render::memory_budget::GpuMemoryBudget;
@@ -113,7 +109,7 @@ impl EnvironmentLight {
             irradiance: views.irradiance,
             prefiltered: views.prefiltered,
             dfg: views.dfg,
-            lobe: views.prefiltered,
+            lobe: views.lobe,
             sampler: views.sampler,
         })
     }
