@@ -234,3 +234,55 @@ fn steady_frames_with_an_environment_make_nothing_and_a_switch_makes_its_maps_on
         "frames after the switch made GPU objects"
     );
 }
+
+/// A scene whose environment file is gone (moved, or named by a scene from elsewhere): prepare
+/// says which file and that the scene is drawn without it, the error leaves the frame drawable
+/// (the window records it anyway), and the frame then draws the scene lit by its lights alone.
+#[test]
+fn a_missing_environment_file_is_an_error_that_leaves_the_scene_drawable() {
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(&gpu.device, &gpu.queue);
+    let target = RenderTarget::new(&gpu.device, 64, 64, Msaa::Off).expect("a target");
+    let without = common::render(
+        &mut renderer,
+        &Scene::default(),
+        ShadingModel::Phong,
+        64,
+        64,
+    );
+    let mut scene = Scene::default();
+    scene.settings.environment.source =
+        EnvironmentSource::File(Path::new("/nonexistent/gone-hall.exr").to_owned());
+    let error = renderer
+        .render(&scene, ShadingModel::Phong, &target)
+        .expect_err("the file is missing");
+    let message = error.to_string();
+    assert!(message.contains("gone-hall.exr"), "{message}");
+    assert!(message.contains("drawn without it"), "{message}");
+    assert!(error.leaves_frame_drawable(), "{message}");
+    // Recorded anyway, as the window does: the image is the scene without an environment.
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: None });
+    renderer.encode_mode(&mut encoder, ShadingModel::Phong, &target);
+    gpu.queue.submit([encoder.finish()]);
+    let drawn = target
+        .read_rgba(&gpu.device, &gpu.queue)
+        .expect("read the frame back");
+    // Within one level: this frame may draw with the generic pipeline (the one specialised for
+    // "an environment may be on" is still being built), the other with its specialised one.
+    let worst = drawn
+        .pixels()
+        .zip(without.pixels())
+        .flat_map(|(p, q)| (0..3).map(move |c| (i32::from(p[c]) - i32::from(q[c])).abs()))
+        .max()
+        .unwrap_or(0);
+    assert!(
+        worst <= 1,
+        "the frame is {worst}/255 off the scene without an environment"
+    );
+    assert!(
+        drawn.pixels().any(|p| p[0] > 20),
+        "the frame is dark: nothing was drawn"
+    );
+}

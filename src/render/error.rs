@@ -51,3 +51,12 @@ pub enum RenderError {
     )]
     OutOfMemory { what: String, message: String },
 }
+
+impl RenderError {
+    /// Whether a frame whose prepare returned this is still drawable: the feature that failed
+    /// is off for it and everything else is prepared (the scene is drawn without the
+    /// environment it names). Other errors leave nothing to draw.
+    pub fn leaves_frame_drawable(&self) -> bool {
+        matches!(self, RenderError::Environment(_))
+    }
+}

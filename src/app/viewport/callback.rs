@@ -74,18 +74,22 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         res.upload_radiosity(self.radiosity.as_ref());
         let a = DrawMode::for_view(self.scene.settings.radiosity.view, self.model);
         let b = self.side_b();
-        match res.view.prepare(&mut res.renderer, &self.scene, a, &b) {
-            Ok(()) => {
-                if let Some(id) = res.view.record(&mut res.renderer, encoder, a, b) {
-                    res.measuring(id);
-                }
-                let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);
-                res.view.set_mode(queue, mode);
-                res.last_error = None;
-                res.last_size = self.size;
+        let prepared = res.view.prepare(&mut res.renderer, &self.scene, a, &b);
+        // An environment that cannot be read leaves the scene drawable without it: it is drawn,
+        // and the error is still reported.
+        let drawable = prepared
+            .as_ref()
+            .err()
+            .is_none_or(|e| e.leaves_frame_drawable());
+        if drawable {
+            if let Some(id) = res.view.record(&mut res.renderer, encoder, a, b) {
+                res.measuring(id);
             }
-            Err(e) => res.last_error = Some(e.to_string()),
+            let mode = self.split.map_or(CompositeMode::Single, |(_, mode)| mode);
+            res.view.set_mode(queue, mode);
+            res.last_size = self.size;
         }
+        res.last_error = prepared.err().map(|e| e.to_string());
         Vec::new()
     }
 
