@@ -57,8 +57,13 @@ fn shown(s: vec4<f32>, light: bool) -> vec3<f32> {
     let surface = s.rgb / s.a;
     var c = clamp(surface, vec3<f32>(0.0), vec3<f32>(1.0));
     if light {
-        let mapped = tone_map(operator_id(), surface * tone.exposure, tone.white_point);
-        c = encode_output(mapped).rgb;
+        // A constant in a light pipeline: only one of the two is compiled.
+        if operator_id() == TONE_FALSE_COLOUR {
+            c = false_colour(surface * tone.exposure);
+        } else {
+            let mapped = tone_map(operator_id(), surface * tone.exposure, tone.white_point);
+            c = encode_output(mapped).rgb;
+        }
     }
     return mix(tone.background, c, min(s.a, 1.0));
 }

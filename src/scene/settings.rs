@@ -41,11 +41,14 @@ pub enum TermView {
     /// Only the environment's specular: the model's own lobe over the environment (the split
     /// sum for Cook–Torrance; black without an environment).
     EnvSpecular,
+    /// The full sum's luminance after exposure as false colour, in bands of stops below the
+    /// display's white (red where it clips): `shading::tone::false_colour`.
+    Luminance,
 }
 
 impl TermView {
     /// In this order; a view's index is its id on the GPU (`TERM_*` in the WGSL prelude).
-    pub const ALL: [TermView; 9] = [
+    pub const ALL: [TermView; 10] = [
         TermView::Full,
         TermView::Ambient,
         TermView::Diffuse,
@@ -55,6 +58,7 @@ impl TermView {
         TermView::Ao,
         TermView::EnvDiffuse,
         TermView::EnvSpecular,
+        TermView::Luminance,
     ];
 
     pub fn label(self) -> &'static str {
@@ -68,6 +72,7 @@ impl TermView {
             TermView::Ao => "ao",
             TermView::EnvDiffuse => "env-diffuse",
             TermView::EnvSpecular => "env-specular",
+            TermView::Luminance => "luminance",
         }
     }
 
@@ -99,6 +104,9 @@ impl TermView {
             }
             TermView::EnvSpecular => {
                 "Only the environment's specular: the model's own lobe over the environment (Cook–Torrance: the split sum), black without an environment."
+            }
+            TermView::Luminance => {
+                "The full sum's luminance after exposure, in false colour by stops below white: black < −8, blue −8…−5, cyan −5…−3, grey −3…−2 (middle grey), green −2…−1, yellow −1…0, red at white and above (what the clip operator clips)."
             }
         }
     }

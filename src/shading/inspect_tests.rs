@@ -53,7 +53,7 @@ fn scene(model: ShadingModel) -> Scene {
 }
 
 /// The colour rebuilt from what the inspector shows: each light's terms added up at each
-/// site, the term view picked, clamped at vertices, blended by the sites' weights, encoded.
+/// site, the term view picked, clamped at vertices, blended by the sites' weights, shown.
 fn rebuilt(i: &Inspection, term: TermView, scene: &Scene) -> Vec3 {
     let mut colour = Vec3::ZERO;
     for site in &i.evaluated.sites {
@@ -69,7 +69,9 @@ fn rebuilt(i: &Inspection, term: TermView, scene: &Scene) -> Vec3 {
         }
         colour += site.weight * out;
     }
-    encode_output(colour, term.encoding(scene.settings.output))
+    // As the tone pass shows it (at the clip operator and 0 EV only the encoding, but the
+    // false-colour view's bands too).
+    crate::shading::output::shown_value(colour, term, &scene.settings)
 }
 
 #[test]

@@ -19,6 +19,11 @@ pub fn encode_output(colour: Vec3, mode: OutputMode) -> Vec3 {
 /// tone pass writes it: light is exposed and tone mapped (`settings.tone`), then encoded; the
 /// normals, shadow and AO views are not light and are written as is (clamped).
 pub fn shown_value(colour: Vec3, term: TermView, settings: &RenderSettings) -> Vec3 {
+    if term == TermView::Luminance {
+        // Bands of the exposed luminance, written as is: no operator, no encoding.
+        let exposed = colour * super::tone::exposure_scale(settings.tone.exposure_ev);
+        return super::tone::false_colour::false_colour(exposed);
+    }
     let encoding = term.encoding(settings.output);
     if term.encoding(OutputMode::Linear) == OutputMode::Linear {
         encode_output(super::tone::tone_map(&settings.tone, colour), encoding)

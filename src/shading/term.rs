@@ -16,7 +16,8 @@ impl TermView {
     /// factor `shadow` (mean visibility of the casting lights) and the AO factor `ao`.
     pub fn pick_occluded(self, terms: &LightingTerms, n: Vec3, shadow: f32, ao: f32) -> Vec3 {
         match self {
-            TermView::Full => terms.total(),
+            // The false-colour view bands the full sum (after exposure, in the tone pass).
+            TermView::Full | TermView::Luminance => terms.total(),
             TermView::Ambient => terms.ambient,
             TermView::Diffuse => terms.diffuse,
             TermView::Specular => terms.specular,

@@ -39,6 +39,7 @@ const HEMICUBE: &str = "hemicube.wgsl";
 // Tone mapping (render/tone/): the operators and the post pass.
 const TONE_OPERATORS: &str = "tone/operators.wgsl";
 const TONE_PASS: &str = "tone/pass.wgsl";
+const TONE_FALSE_COLOUR: &str = "tone/false_colour.wgsl";
 // The window's compositor (render/composite.rs).
 const COMPOSITE: &str = "composite.wgsl";
 // An environment's GPU preparation (render/environment/).
@@ -150,7 +151,7 @@ impl Module {
             Module::Hemicube => vec![HEMICUBE],
             Module::Composite => vec![COMPOSITE],
             // pass.wgsl defines `draw_output()` from its uniform: no generated draw part.
-            Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_PASS],
+            Module::Tone => vec![OUTPUT, TONE_OPERATORS, TONE_FALSE_COLOUR, TONE_PASS],
             Module::Environment => {
                 vec![ENV_SHARED, ENV_IRRADIANCE, ENV_SPECULAR, ENV_LOBE, ENV_DFG]
             }

@@ -10,6 +10,7 @@ use crate::scene::{
 };
 use crate::shading::lobes::TOON_SPOT_THRESHOLD;
 use crate::shading::shadow_filter::{BOUNDS_TILE, KERNEL_REACH};
+use crate::shading::tone::false_colour::FALSE_COLOUR_OPERATOR;
 
 /// How errors and the source pane name the generated prelude.
 pub const PRELUDE_NAME: &str = "prelude (generated from Rust constants)";
@@ -54,6 +55,10 @@ pub fn prelude() -> String {
             "scene::ToneOperator",
         );
     }
+    line(
+        format!("const TONE_FALSE_COLOUR: u32 = {FALSE_COLOUR_OPERATOR}u;"),
+        "shading::tone::false_colour::FALSE_COLOUR_OPERATOR",
+    );
     for kind in LightKind::ALL {
         line(
             format!("const {}: u32 = {}u;", light_constant(kind), kind.id()),

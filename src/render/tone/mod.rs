@@ -33,6 +33,7 @@ use crate::scene::{EnvironmentSource, OutputMode};
 
 /// The span the pass is timed under.
 pub const TONE_SPAN: &str = "tone";
+
 /// Scene targets kept (the view's size and the one before: a window being resized makes a new
 /// one per size, and a float target with MSAA takes 40 bytes a pixel).
 pub const KEPT: usize = 2;

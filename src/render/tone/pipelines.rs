@@ -7,7 +7,7 @@ use crate::render::core::Creator;
 use crate::render::core::bind_groups::{sampler_entry, texture_entry, uniform_entry};
 use crate::render::core::target::{COLOR_FORMAT, DEPTH_FORMAT};
 use crate::render::shaders::ShaderSource;
-use crate::scene::Scene;
+use crate::scene::{Scene, TermView};
 
 /// `ToneUniforms` in shaders/tone/pass.wgsl.
 #[repr(C)]
@@ -29,7 +29,7 @@ impl ToneUniforms {
     pub fn of(scene: &Scene) -> Self {
         let tone = &scene.settings.tone;
         Self {
-            tone_operator: tone.operator.id(),
+            tone_operator: operator_of(scene),
             exposure: tone.exposure_ev.exp2(),
             white_point: tone.white_point,
             output: scene.settings.output.id(),
@@ -103,10 +103,19 @@ pub enum ToneKey {
     Direct,
 }
 
+/// The id the pass maps light with: the scene's operator, or the false-colour view's bands.
+fn operator_of(scene: &Scene) -> u32 {
+    if scene.settings.term == TermView::Luminance {
+        crate::shading::tone::false_colour::FALSE_COLOUR_OPERATOR
+    } else {
+        scene.settings.tone.operator.id()
+    }
+}
+
 impl ToneKey {
     pub fn light(scene: &Scene) -> Self {
         ToneKey::Light {
-            operator: scene.settings.tone.operator.id(),
+            operator: operator_of(scene),
             output: scene.settings.output.id(),
         }
     }

@@ -8,6 +8,7 @@
 
 pub mod aces;
 pub mod agx;
+pub mod false_colour;
 pub mod neutral;
 pub mod reinhard;
 
