@@ -303,11 +303,10 @@ impl Feature for EnvironmentLight {
         _view: &View<'_>,
         spans: &mut SpanRecorder<'_>,
     ) -> bool {
-        match (&self.maps, self.on) {
-            (Some(maps), true) => {
-                maps.record_pending(encoder, spans, self.pending);
-            }
-            _ => spans.skip(ENVIRONMENT_SPAN, "no environment"),
+        // Without an environment there is no such pass to speak of (not even as skipped): the
+        // frame-time plot and status bar then name only what the scene has.
+        if let (Some(maps), true) = (&self.maps, self.on) {
+            maps.record_pending(encoder, spans, self.pending);
         }
         true
     }
