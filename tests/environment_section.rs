@@ -8,7 +8,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::explorer::{explorer_with, show_section};
+use common::explorer::{explorer_with, show_section, type_path};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -59,15 +59,7 @@ fn out_dir(name: &str) -> PathBuf {
 fn open_file(harness: &mut Harness<'_, ShadelabApp>, path: &Path) {
     choose(harness, "File…");
     harness.get_by_label("Open an environment");
-    let field = harness.get_by_role_and_label(Role::TextInput, "path");
-    field.focus();
-    harness.run_steps(1);
-    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    harness.run_steps(1);
-    harness
-        .get_by_role_and_label(Role::TextInput, "path")
-        .type_text(&path.display().to_string());
-    harness.run_steps(2);
+    type_path(harness, &path.display().to_string());
     harness.get_by_label("Use").click();
     harness.run_steps(3);
 }

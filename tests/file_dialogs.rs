@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::explorer::explorer_with;
+use common::explorer::{explorer_with, type_path};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -18,19 +18,6 @@ fn app() -> Harness<'static, ShadelabApp> {
         file_dialogs: DialogKind::InApp,
         ..AppOptions::default()
     })
-}
-
-/// Replaces the path field's text with `text`, as a user does: select all, type.
-fn type_path(harness: &mut Harness<'_, ShadelabApp>, text: &str) {
-    let field = harness.get_by_role_and_label(Role::TextInput, "path");
-    field.focus();
-    harness.run_steps(1);
-    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    harness.run_steps(1);
-    harness
-        .get_by_role_and_label(Role::TextInput, "path")
-        .type_text(text);
-    harness.run_steps(2);
 }
 
 fn menu(harness: &mut Harness<'_, ShadelabApp>, entry: &str) {

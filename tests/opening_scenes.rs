@@ -5,8 +5,7 @@ mod common;
 
 use std::path::Path;
 
-use common::explorer::explorer_with;
-use egui::accesskit::Role;
+use common::explorer::{explorer_with, type_path};
 use egui_kittest::kittest::Queryable;
 use shadelab::app::AppOptions;
 use shadelab::app::file_dialog::DialogKind;
@@ -88,15 +87,7 @@ fn the_status_bar_says_which_file_ctrl_o_opened() {
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
     harness.run_steps(2);
     let file = example("shadows.ron");
-    let field = harness.get_by_role_and_label(Role::TextInput, "path");
-    field.focus();
-    harness.run_steps(1);
-    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    harness.run_steps(1);
-    harness
-        .get_by_role_and_label(Role::TextInput, "path")
-        .type_text(&file.display().to_string());
-    harness.run_steps(2);
+    type_path(&mut harness, &file.display().to_string());
     harness.get_by_label("Open").click();
     harness.run_steps(2);
     assert_eq!(harness.state().window_title(), "shadows.ron — shadelab");

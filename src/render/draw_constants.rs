@@ -23,8 +23,7 @@ use std::fmt::Write as _;
 use super::core::PassKind;
 use super::shaders::prelude::{light_constant, output_constant, term_constant};
 use crate::scene::{
-    AoTechnique, EnvironmentSource, Light, LightKind, MAX_LIGHTS, OutputMode, Scene,
-    ShadowTechnique, TermView,
+    AoTechnique, Light, LightKind, MAX_LIGHTS, OutputMode, Scene, ShadowTechnique, TermView,
 };
 
 /// How the renderer builds the pipelines it draws with.
@@ -95,7 +94,7 @@ impl DrawConstants {
             energy_normalised: scene.settings.energy_normalised,
             shadows: scene.settings.shadows.technique != ShadowTechnique::Off,
             ambient_occlusion: scene.settings.ambient_occlusion.technique != AoTechnique::Off,
-            environment: scene.settings.environment.source != EnvironmentSource::None,
+            environment: scene.settings.environment.is_on(),
         }
     }
 

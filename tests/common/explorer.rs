@@ -1,6 +1,8 @@
 //! The explorer driven by egui_kittest, for the tests of what a new user meets: the real app
 //! with a real wgpu renderer, a fresh scene, and clicks at points of the window.
 
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, HarnessBuilder};
 use shadelab::app::{AppOptions, ShadelabApp};
 
@@ -140,4 +142,18 @@ pub fn measuring_explorer() -> Harness<'static, ShadelabApp> {
     let mut harness = explorer_on(builder, options);
     harness.run_steps(2);
     harness
+}
+
+/// Replaces the in-app file dialog's path field's text with `text`, as a user does: select
+/// all, type.
+pub fn type_path(harness: &mut Harness<'_, ShadelabApp>, text: &str) {
+    let field = harness.get_by_role_and_label(Role::TextInput, "path");
+    field.focus();
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness.run_steps(1);
+    harness
+        .get_by_role_and_label(Role::TextInput, "path")
+        .type_text(text);
+    harness.run_steps(2);
 }

@@ -95,7 +95,7 @@ fn active_line(source: &EnvironmentSource) -> String {
 fn contents(ui: &mut Ui, env: &mut EnvironmentSettings) -> bool {
     let wants_file = source_combo(ui, &mut env.source);
     ui.label(egui::RichText::new(active_line(&env.source)).small().weak());
-    let on = env.source != EnvironmentSource::None;
+    let on = env.is_on();
     ui.add_enabled_ui(on, |ui| {
         ui.horizontal(|ui| {
             // About 1 % of the value per point dragged, so 0.01 and 500 are both in reach.

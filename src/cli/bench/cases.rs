@@ -29,6 +29,22 @@ pub struct Case {
     pub motion: Motion,
 }
 
+impl Case {
+    /// A still case that times the unlit baseline and every model ([`timed_modes`]) on
+    /// `scene` at `size`, with the default pipelines.
+    pub fn timed(name: String, scene: Scene, (width, height): (u32, u32)) -> Self {
+        Self {
+            name,
+            scene,
+            width,
+            height,
+            pipelines: Specialisation::default(),
+            modes: timed_modes(),
+            motion: Motion::Still,
+        }
+    }
+}
+
 /// The named cases `--case` takes.
 pub const NAMED_CASES: [&str; 5] = [SPHERE_FILL, SHADOWS, EFFECTS, ENVIRONMENT, RADIOSITY];
 const SPHERE_FILL: &str = "sphere-fill";
@@ -90,14 +106,12 @@ pub fn named_cases(
     }
     Ok(sizes
         .iter()
-        .map(|&(width, height)| Case {
-            name: SPHERE_FILL.to_owned(),
-            scene: sphere_fill_scene(lights, detail),
-            width,
-            height,
-            pipelines: Specialisation::default(),
-            modes: timed_modes(),
-            motion: Motion::Still,
+        .map(|&size| {
+            Case::timed(
+                SPHERE_FILL.to_owned(),
+                sphere_fill_scene(lights, detail),
+                size,
+            )
         })
         .collect())
 }
@@ -169,15 +183,8 @@ pub fn sweep_cases(quick: bool, sizes: &[(u32, u32)]) -> Vec<Case> {
         };
         for &(width, height) in sizes {
             for &count in lights {
-                cases.push(Case {
-                    name: mesh.describe(),
-                    scene: sweep_scene(mesh.clone(), count),
-                    width,
-                    height,
-                    pipelines: Specialisation::default(),
-                    modes: timed_modes(),
-                    motion: Motion::Still,
-                });
+                let scene = sweep_scene(mesh.clone(), count);
+                cases.push(Case::timed(mesh.describe(), scene, (width, height)));
             }
         }
     }
@@ -317,15 +324,7 @@ pub fn scene_file_cases(path: &Path, sizes: &[(u32, u32)]) -> Result<Vec<Case>, 
         .unwrap_or_else(|| "scene".into());
     Ok(sizes
         .iter()
-        .map(|&(width, height)| Case {
-            name: name.clone(),
-            scene: scene.clone(),
-            width,
-            height,
-            pipelines: Specialisation::default(),
-            modes: timed_modes(),
-            motion: Motion::Still,
-        })
+        .map(|&size| Case::timed(name.clone(), scene.clone(), size))
         .collect())
 }
 

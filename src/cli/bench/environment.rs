@@ -18,13 +18,10 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 
 use super::cases::{Case, sphere_fill_scene};
-use super::effects::Motion;
 use crate::measure::stats::{median, percentile};
-use crate::measure::{format_ms as ms, timed_frame, timed_modes};
+use crate::measure::{format_ms as ms, timed_frame};
 use crate::render::environment::{ENVIRONMENT_SPAN, EnvironmentMapSettings, MapSizes};
-use crate::render::{
-    DrawMode, GpuContext, GpuMemoryBudget, GpuTime, Msaa, RenderTarget, Renderer, Specialisation,
-};
+use crate::render::{DrawMode, GpuContext, GpuMemoryBudget, GpuTime, Msaa, RenderTarget, Renderer};
 use crate::scene::environment::{EnvironmentBackground, ProceduralSky, ShippedEnvironment};
 use crate::scene::{EnvironmentImage, EnvironmentSource, Scene};
 use crate::shading::ShadingModel;
@@ -86,16 +83,8 @@ pub fn environment_cases(lights: usize, detail: u32, sizes: &[(u32, u32)]) -> Ve
         if background {
             scene.settings.environment.background = EnvironmentBackground::Environment;
         }
-        for &(width, height) in sizes {
-            cases.push(Case {
-                name: name.clone(),
-                scene: scene.clone(),
-                width,
-                height,
-                pipelines: Specialisation::default(),
-                modes: timed_modes(),
-                motion: Motion::Still,
-            });
+        for &size in sizes {
+            cases.push(Case::timed(name.clone(), scene.clone(), size));
         }
     }
     cases
@@ -369,6 +358,7 @@ pub fn with_environment_json(json: &str, cases: &[Case], preparation: &[Preparat
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::measure::timed_modes;
 
     #[test]
     fn the_cases_are_the_baseline_the_lobby_alone_with_the_light_and_as_background() {

@@ -30,7 +30,7 @@ use crate::render::memory_budget::GpuMemoryBudget;
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
 use crate::render::uniforms::EnvironmentUniform;
-use crate::scene::environment::{EnvironmentBackground, IrradianceMethod};
+use crate::scene::environment::IrradianceMethod;
 use crate::scene::{EnvironmentImage, EnvironmentSettings, EnvironmentSource, Scene};
 use crate::shading::ibl::Sh9;
 use crate::shading::ibl::sh9::BAND_FACTORS;
@@ -63,8 +63,6 @@ pub(crate) struct EnvironmentLight {
     prepared: Option<Prepared>,
     /// Moves whenever the maps' views change (made, or remade at another size, or gone).
     generation: u64,
-    /// Whether the prepared frame is lit by the maps.
-    on: bool,
     uniform: EnvironmentUniform,
     sky: sky::Sky,
     sky_source: ShaderSource,
@@ -85,7 +83,6 @@ impl EnvironmentLight {
             sources: source::SourceCache::default(),
             prepared: None,
             generation: 0,
-            on: false,
             uniform: EnvironmentUniform::default(),
             sky: sky::Sky::new(creator, format),
             sky_source: embedded_source(Module::Sky),
@@ -94,6 +91,11 @@ impl EnvironmentLight {
             pending: PendingPasses::default(),
             sh: [glam::Vec4::ZERO; 9],
         }
+    }
+
+    /// Whether the prepared frame is lit by the maps: an environment's maps are prepared.
+    fn lit(&self) -> bool {
+        self.prepared.is_some()
     }
 
     /// Moves when [`EnvironmentLight::binding`] changes: the frame group is made again then.
@@ -143,7 +145,6 @@ impl EnvironmentLight {
             self.generation += 1;
             self.sky.bind(creator, None);
         }
-        self.on = false;
     }
 
     /// Prepares `image`'s maps if they are not what was last prepared.
@@ -198,7 +199,7 @@ impl EnvironmentLight {
                 (sizes.specular_mips - 1) as f32,
             ),
             lobe: glam::Vec4::new((LOBE_MIPS - 1) as f32, lobe_exponent(0).log2(), 0.0, 0.0),
-            on: u32::from(self.on),
+            on: u32::from(self.lit()),
             sh9: u32::from(settings.irradiance == IrradianceMethod::Sh9),
             _pad: [0; 2],
             sh: self.sh,
@@ -208,7 +209,7 @@ impl EnvironmentLight {
     fn write_sky(&mut self, frame: &mut Prepare<'_>) {
         let scene: &Scene = frame.scene;
         let settings = &scene.settings.environment;
-        self.sky_on = self.on && settings.background == EnvironmentBackground::Environment;
+        self.sky_on = self.lit() && settings.shows_background();
         if !self.sky_on {
             return;
         }
@@ -273,10 +274,7 @@ impl Feature for EnvironmentLight {
                     &image,
                     frame.budget,
                 ) {
-                    Ok(()) => {
-                        self.on = true;
-                        Ok(())
-                    }
+                    Ok(()) => Ok(()),
                     Err(error) => {
                         self.turn_off(&mut frame.creator);
                         Err(error)
@@ -305,7 +303,7 @@ impl Feature for EnvironmentLight {
     ) -> bool {
         // Without an environment there is no such pass to speak of (not even as skipped): the
         // frame-time plot and status bar then name only what the scene has.
-        if let (Some(maps), true) = (&self.maps, self.on) {
+        if let (Some(maps), true) = (&self.maps, self.lit()) {
             maps.record_pending(encoder, spans, self.pending);
         }
         true

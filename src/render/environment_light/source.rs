@@ -24,31 +24,21 @@ impl SourceCache {
         &mut self,
         source: &EnvironmentSource,
     ) -> Option<Result<Arc<EnvironmentImage>, String>> {
-        if *source == EnvironmentSource::None {
-            return None;
-        }
         if let Some((last, result)) = &self.last
             && last == source
         {
             return Some(result.clone());
         }
-        let result = read(source).map(Arc::new);
+        let read = match source {
+            // Never kept: nothing to read.
+            EnvironmentSource::None => return None,
+            EnvironmentSource::Sky => Ok(ProceduralSky::default().image(SKY_HEIGHT)),
+            EnvironmentSource::Shipped(shipped) => shipped.load().map(|loaded| loaded.image),
+            EnvironmentSource::File(path) => load_environment(path).map(|loaded| loaded.image),
+        };
+        let result = read.map(Arc::new).map_err(|e| e.to_string());
         self.last = Some((source.clone(), result.clone()));
         Some(result)
-    }
-}
-
-fn read(source: &EnvironmentSource) -> Result<EnvironmentImage, String> {
-    match source {
-        EnvironmentSource::None => Err("no environment".to_owned()),
-        EnvironmentSource::Sky => Ok(ProceduralSky::default().image(SKY_HEIGHT)),
-        EnvironmentSource::Shipped(shipped) => shipped
-            .load()
-            .map(|loaded| loaded.image)
-            .map_err(|e| e.to_string()),
-        EnvironmentSource::File(path) => load_environment(path)
-            .map(|loaded| loaded.image)
-            .map_err(|e| e.to_string()),
     }
 }
 

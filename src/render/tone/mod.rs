@@ -28,8 +28,7 @@ use crate::render::error::RenderError;
 use crate::render::frame::{Feature, FeaturePass, Prepare, View};
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
-use crate::scene::environment::EnvironmentBackground;
-use crate::scene::{EnvironmentSource, OutputMode};
+use crate::scene::OutputMode;
 
 /// The span the pass is timed under.
 pub const TONE_SPAN: &str = "tone";
@@ -275,9 +274,7 @@ impl Feature for ToneMapping {
         self.not_light = scene.settings.term.encoding(OutputMode::Linear) != OutputMode::Linear;
         self.background = uniforms.background;
         self.light = ToneKey::light(scene);
-        let environment = &scene.settings.environment;
-        self.sky = environment.source != EnvironmentSource::None
-            && environment.background == EnvironmentBackground::Environment;
+        self.sky = scene.settings.environment.shows_background();
         let (light, not_light) = (self.light, self.not_light);
         let source = self.source.clone();
         let (pipelines, layout) = self.reading(frame.plan.msaa);

@@ -95,6 +95,16 @@ impl Default for EnvironmentSettings {
 }
 
 impl EnvironmentSettings {
+    /// Whether an environment is chosen (it lights the scene once its image is read).
+    pub fn is_on(&self) -> bool {
+        self.source != EnvironmentSource::None
+    }
+
+    /// Whether the chosen environment is drawn behind the scene instead of the colour.
+    pub fn shows_background(&self) -> bool {
+        self.is_on() && self.background == EnvironmentBackground::Environment
+    }
+
     /// Why these settings cannot be used, as (field under `environment`, why).
     pub fn check(&self) -> Result<(), (String, String)> {
         let range = |field: &str, value: f32, range: &RangeInclusive<f32>, what: &str| {

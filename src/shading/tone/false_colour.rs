@@ -26,17 +26,6 @@ pub const BANDS: [(f32, Vec3); 7] = [
     (0.0, Vec3::new(0.95, 0.1, 0.1)),
 ];
 
-/// What each band means, for the help and the legend.
-pub const BAND_NAMES: [&str; 7] = [
-    "black: below −8 stops (crushed)",
-    "blue: −8 to −5 stops",
-    "cyan: −5 to −3 stops",
-    "grey: −3 to −2 stops (middle grey, 0.18, is −2.47)",
-    "green: −2 to −1 stops",
-    "yellow: −1 to 0 stops (just below white)",
-    "red: white and above: it clips",
-];
-
 /// The band colour of exposed radiance `exposed` (radiance × 2^EV).
 pub fn false_colour(exposed: Vec3) -> Vec3 {
     let y = luminance(exposed);
