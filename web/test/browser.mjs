@@ -433,6 +433,8 @@ async function testBackend(name, flags) {
 
 // The scene opened through the chooser: one that looks nothing like the thesis scene.
 const PICKED_SCENE = 'three-lights.ron';
+// The scene with an environment opened last (its maps are prepared in the page).
+const ENVIRONMENT_SCENE = 'environment-spheres.ron';
 // The autosave's keys (src/platform/web/host.rs: the "directory" is a key prefix).
 const AUTOSAVE_KEY = 'localStorage:shadelab/autosave.ron';
 const UNREADABLE_PREFIX = 'localStorage:shadelab/autosave.unreadable-';
@@ -506,12 +508,13 @@ async function ctrl(page, key) {
 }
 
 // Step: Ctrl+O opens the browser's file chooser; the picked scene renders as natively.
-async function openSceneThroughTheChooser(app, name, view, background) {
+async function openSceneThroughTheChooser(app, name, view, scene = PICKED_SCENE,
+                                          shotName = 'files-opened') {
   const { page } = app;
   // A click on the view's empty top right gives the canvas the keys.
   await page.mouse.click(view.x + view.w - 30, view.y + 30);
-  const picked = path.join(outDir, `picked-${PICKED_SCENE}`);
-  fs.copyFileSync(path.join('assets', 'scenes', PICKED_SCENE), picked);
+  const picked = path.join(outDir, `picked-${scene}`);
+  fs.copyFileSync(path.join('assets', 'scenes', scene), picked);
   // The interception is switched on by a command of its own: let it arrive before the key.
   const chooserShown = page.waitForFileChooser({ timeout: 15_000 });
   await sleep(300);
@@ -528,11 +531,11 @@ async function openSceneThroughTheChooser(app, name, view, background) {
     return { ok: share >= MATCHING_SHARE, img, share, why: `${share.toFixed(3)} of the view ` +
              `as natively (at least ${MATCHING_SHARE})` };
   });
-  fs.writeFileSync(path.join(outDir, `${name}-files-opened.png`), PNG.sync.write(opened.img));
+  fs.writeFileSync(path.join(outDir, `${name}-${shotName}.png`), PNG.sync.write(opened.img));
   const asThesis = matchingShare(opened.img, view, thesis);
   if (asThesis >= MATCHING_SHARE) fail(`the view still looks like the thesis scene (${asThesis})`);
   if (app.errors.length) fail(`console errors after opening:\n  ${app.errors.join('\n  ')}`);
-  console.log(`${name}: opened ${PICKED_SCENE} through the file chooser: ` +
+  console.log(`${name}: opened ${scene} through the file chooser: ` +
     `${opened.share.toFixed(3)} of the view as \`shadelab render\` draws it ` +
     `(${asThesis.toFixed(3)} as the thesis scene)`);
   return { picked, native };
@@ -726,6 +729,18 @@ async function addObjThroughTheChooser(app, name, browser, view) {
     `restored with it: ${restored.share.toFixed(3)} of the octahedron`);
 }
 
+// Step: a scene with an environment (issue 24): the shipped studio HDRI lights the spheres and
+// is the background. Its maps are made on the page's GPU, so the view matches the native
+// render only if every preparation pass works on this backend. The corrupt entry's dialog is
+// closed first (OK), so that it covers none of the view.
+async function environmentAsNatively(app, name, view) {
+  const dialog = await shotOf(app.page);
+  const ok = dialogButtons(dialog, view)[0] ?? fail('no OK in the corrupt entry\'s dialog');
+  await app.page.mouse.click(ok.x, ok.y);
+  await sleep(500);
+  await openSceneThroughTheChooser(app, name, view, ENVIRONMENT_SCENE, 'files-environment');
+}
+
 // Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
 // with the bytes it had, and the sentence says so (in the status bar and the console, not as an error).
 async function corruptEntryIsKeptAside(app, name) {
@@ -771,11 +786,12 @@ async function testFiles(name, flags) {
       return { ok: !!still, img, view, why: `view ${JSON.stringify(view)}` };
     });
     await addObjThroughTheChooser(app, name, browser, view);
-    const { picked } = await openSceneThroughTheChooser(app, name, view, background);
+    const { picked } = await openSceneThroughTheChooser(app, name, view);
     const edited = nativeRenderOf(picked, `${view.w}x${view.h}`, ['--model', 'gouraud']);
     await saveDownloadsTheScene(app, name, browser, picked, view, edited);
     await reloadRecoversTheEdit(app, name, view, edited);
     await corruptEntryIsKeptAside(app, name);
+    await environmentAsNatively(app, name, view);
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
