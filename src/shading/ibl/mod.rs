@@ -20,6 +20,7 @@ pub mod dfg;
 pub mod distribution;
 pub mod environment_sites;
 pub mod equirect;
+pub mod inspect_environment;
 pub mod irradiance;
 pub mod lobe_average;
 pub mod lobe_sampling;

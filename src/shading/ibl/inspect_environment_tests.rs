@@ -1,0 +1,293 @@
+//! The inspector's environment numbers against values they do not compute: the furnace's
+//! closed forms (E = π, every filter's average 1), the DFG integral by a midpoint quadrature
+//! written here, and docs/environments.md's measured SH9 error on the studio.
+
+use std::f64::consts::PI;
+
+use glam::Vec3;
+
+use super::*;
+use crate::scene::environment::ShippedEnvironment;
+use crate::scene::{RenderSettings, ShadingModel};
+use crate::shading::SurfaceVertex;
+
+fn uniform(height: u32) -> EnvironmentImage {
+    let width = 2 * height;
+    EnvironmentImage::new(width, height, vec![Vec3::ONE; (width * height) as usize])
+        .expect("valid")
+}
+
+/// The renderer's chains for a 512-wide image (`MapSizes::of` with the default settings: 6
+/// prefiltered mips; the lobe cube's 2048 / 4^m over 7 mips), written out.
+const CHAINS: ChainShape = ChainShape {
+    prefiltered_mips: 6,
+    lobe_top_exponent: 2048.0,
+    lobe_mips: 7,
+};
+
+fn prepared(image: EnvironmentImage, rotation_deg: f32) -> PreparedEnvironment {
+    PreparedEnvironment {
+        sh9: Sh9::project(&image, rotation_deg),
+        image: Arc::new(image),
+        rotation_deg,
+    }
+}
+
+/// A flat triangle around the origin with normal `n`, seen from `eye`.
+fn triangle(n: Vec3) -> Triangle {
+    let n = n.normalize();
+    let t = n.any_orthonormal_vector();
+    let b = n.cross(t);
+    [t, b, -t - b].map(|p| SurfaceVertex {
+        position: 0.1 * p,
+        normal: n,
+    })
+}
+
+struct Case {
+    model: ShadingModel,
+    material: Material,
+    roughness: Option<f32>,
+    n: Vec3,
+    eye: Vec3,
+    settings: EnvironmentSettings,
+}
+
+fn inspect(environment: &PreparedEnvironment, case: &Case) -> EnvironmentInspection {
+    let render = RenderSettings {
+        model: case.model,
+        ..RenderSettings::default()
+    };
+    let ctx = ShadingContext {
+        roughness: case.roughness,
+        ..ShadingContext::new(&[], case.eye, &render)
+    };
+    let triangle = triangle(case.n);
+    let input = InspectInput {
+        spec: case.model.spec(),
+        triangle: &triangle,
+        bary: Vec3::splat(1.0 / 3.0),
+        material: &case.material,
+        ctx: &ctx,
+        settings: &case.settings,
+        chains: CHAINS,
+    };
+    inspect_environment(environment, &input).expect("valid inputs")
+}
+
+fn material(diffuse: f32, specular: f32, shininess: f32) -> Material {
+    Material {
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::splat(diffuse),
+        specular: Vec3::splat(specular),
+        shininess,
+        ..Material::default()
+    }
+}
+
+fn on(source: EnvironmentSource) -> EnvironmentSettings {
+    EnvironmentSettings {
+        source,
+        ..EnvironmentSettings::default()
+    }
+}
+
+/// The largest of the channels' relative errors against `want`.
+fn relative(got: Vec3, want: f64) -> f64 {
+    got.to_array()
+        .into_iter()
+        .map(|c| (f64::from(c) - want).abs() / want)
+        .fold(0.0, f64::max)
+}
+
+/// (A, B) at (N·V, α) for the app's GGX (D, Smith–Schlick G with k = α/2, Schlick's F) by a
+/// midpoint rule over l's hemisphere in (cos θ, φ): ∫ D·G/(4·N·V) · (1 − Fc, Fc) dω.
+fn dfg_quadrature(n_dot_v: f64, alpha: f64) -> (f64, f64) {
+    let v = glam::DVec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
+    let (a2, k) = (alpha * alpha, alpha / 2.0);
+    let g1 = |x: f64| x / (x * (1.0 - k) + k);
+    let (steps_mu, steps_phi) = (2000, 720);
+    let (mut a, mut b) = (0.0, 0.0);
+    for i in 0..steps_mu {
+        let mu = (i as f64 + 0.5) / steps_mu as f64;
+        let s = (1.0 - mu * mu).sqrt();
+        for j in 0..steps_phi {
+            let phi = 2.0 * PI * (j as f64 + 0.5) / steps_phi as f64;
+            let l = glam::DVec3::new(s * phi.cos(), s * phi.sin(), mu);
+            let h = (l + v).normalize();
+            let q = h.z * h.z * (a2 - 1.0) + 1.0;
+            let d = a2 / (PI * q * q);
+            let f = d * g1(mu) * g1(n_dot_v) / (4.0 * n_dot_v);
+            let fc = (1.0 - v.dot(h)).powi(5);
+            let dw = 2.0 * PI / (steps_mu * steps_phi) as f64;
+            a += f * (1.0 - fc) * dw;
+            b += f * fc * dw;
+        }
+    }
+    (a, b)
+}
+
+#[test]
+fn in_a_furnace_every_number_has_its_closed_form() {
+    let furnace = prepared(uniform(64), 30.0);
+    let file = EnvironmentSource::File("furnace.hdr".into());
+    let f0 = 0.3;
+    for alpha in [0.1f32, 0.45, 1.0] {
+        for n in [Vec3::Y, Vec3::new(0.3, -0.5, 0.81), Vec3::NEG_Z] {
+            let n = n.normalize();
+            // The eye at 60° from the normal: N·V = ½.
+            let eye = 3.0 * (0.5 * n + 0.866_025_4 * n.any_orthonormal_vector());
+            let case = Case {
+                model: ShadingModel::CookTorrance,
+                material: material(0.5, f0, 1.0),
+                roughness: Some(alpha),
+                n,
+                eye,
+                settings: on(file.clone()),
+            };
+            let got = inspect(&furnace, &case);
+            let site = &got.sites[0];
+            assert!((site.n_dot_v - 0.5).abs() < 1e-4, "{}", site.n_dot_v);
+            // E = π from SH9 and from every texel.
+            assert!(relative(site.sh9_irradiance, PI) < 1e-3, "{site:?}");
+            assert!(relative(site.exact_irradiance, PI) < 1e-3, "{site:?}");
+            assert!(relative(site.diffuse, 0.5) < 1e-3, "Kd·E/π {}", site.diffuse);
+            let SpecularParts::Microfacet {
+                prefiltered,
+                a,
+                b,
+                scale,
+                mip,
+                ..
+            } = site.specular_parts
+            else {
+                panic!("Cook–Torrance has the split sum: {:?}", site.specular_parts);
+            };
+            assert!((mip - alpha * 5.0).abs() < 1e-5, "mip {mip}");
+            assert!(relative(prefiltered, 1.0) < 1e-4, "{prefiltered}");
+            let (qa, qb) = dfg_quadrature(0.5, f64::from(alpha));
+            assert!(
+                (f64::from(a) - qa).abs() < 5e-3 * qa && (f64::from(b) - qb).abs() < 5e-3 * qa,
+                "α {alpha}: A, B = {a}, {b}; the quadrature {qa}, {qb}"
+            );
+            assert!(relative(site.specular, f64::from(f0) * qa + qb) < 5e-3);
+            assert_eq!(site.specular, scale * prefiltered);
+            // The Monte Carlo total within 3σ of the split sum (here the exact value).
+            let (md, ms, sigma) = got.monte_carlo();
+            let (d, s) = got.split_sum();
+            let gap = (md + ms - d - s).abs();
+            assert!(
+                gap.cmple(3.0 * sigma + Vec3::splat(2e-3)).all(),
+                "α {alpha}, n {n}: MC {} ± {sigma}, split sum {}",
+                md + ms,
+                d + s
+            );
+        }
+    }
+    // Every prefiltered mip, and the lobe average at every lobe level, average to 1.
+    for m in 1..6 {
+        let got = ggx_prefiltered(&furnace.image, 30.0, Vec3::X, m as f32 / 5.0);
+        assert!(relative(got, 1.0) < 1e-6, "mip {m}: {got}");
+    }
+    for shininess in [4000.0, 512.0, 100.0, 10.0, 1.0, 0.1] {
+        let case = Case {
+            model: ShadingModel::Phong,
+            material: material(0.5, 0.4, shininess),
+            roughness: None,
+            n: Vec3::Y,
+            eye: Vec3::new(1.0, 2.0, 0.5),
+            settings: on(file.clone()),
+        };
+        let site = inspect(&furnace, &case).sites[0];
+        let SpecularParts::Lobe {
+            average,
+            level,
+            factor,
+            ..
+        } = site.specular_parts
+        else {
+            panic!("Phong has a lobe: {:?}", site.specular_parts);
+        };
+        let want_level = ((2048f32.log2() - shininess.log2()) / 2.0).clamp(0.0, 6.0);
+        assert!((level - want_level).abs() < 1e-5, "n {shininess}: {level}");
+        assert!(relative(average, 1.0) < 1e-6, "n {shininess}: {average}");
+        let want = 0.4 * 2.0 * std::f32::consts::PI / (shininess + 1.0);
+        assert!((factor * 0.4 - want).abs() < 1e-6 * want.max(1.0));
+    }
+}
+
+#[test]
+fn on_the_studio_sh9_overshoots_the_exact_irradiance_away_from_the_lights() {
+    // docs/environments.md: at (−1, −1, −1)/√3 the exact E's luminance is 0.698 and SH9's is
+    // 229 % off it.
+    let studio = ShippedEnvironment::Studio.load().expect("studio").image;
+    let studio = prepared(studio, 0.0);
+    let n = Vec3::splat(-1.0).normalize();
+    let case = Case {
+        model: ShadingModel::Lambert,
+        material: material(0.8, 0.0, 1.0),
+        roughness: None,
+        n,
+        eye: 3.0 * n,
+        settings: EnvironmentSettings {
+            irradiance: IrradianceMethod::Sh9,
+            ..on(EnvironmentSource::Shipped(ShippedEnvironment::Studio))
+        },
+    };
+    let got = inspect(&studio, &case);
+    let site = &got.sites[0];
+    let luminance = Vec3::new(0.2126, 0.7152, 0.0722);
+    let (exact, sh9) = (
+        site.exact_irradiance.dot(luminance),
+        site.sh9_irradiance.dot(luminance),
+    );
+    assert!((exact - 0.698).abs() < 0.01, "exact E {exact}");
+    let error = (sh9 - exact) / exact;
+    assert!((error - 2.294).abs() < 0.05, "SH9 {sh9} is {error} off {exact}");
+    // The scene asks for SH9: the diffuse is SH9's.
+    assert_eq!(site.irradiance, site.sh9_irradiance);
+    assert_eq!(got.lobe, EnvironmentLobe::None);
+    assert_eq!(site.specular, Vec3::ZERO);
+}
+
+#[test]
+fn per_vertex_models_are_inspected_at_the_three_vertices() {
+    let furnace = prepared(uniform(64), 0.0);
+    let case = Case {
+        model: ShadingModel::Gouraud,
+        material: material(1.0, 0.0, 8.0),
+        roughness: None,
+        n: Vec3::Y,
+        eye: Vec3::new(0.0, 3.0, 1.0),
+        settings: on(EnvironmentSource::Sky),
+    };
+    let got = inspect(&furnace, &case);
+    assert_eq!(got.sites.len(), 3);
+    let weights: f32 = got.sites.iter().map(|s| s.weight).sum();
+    assert!((weights - 1.0).abs() < 1e-6);
+    let (d, _) = got.split_sum();
+    assert!(relative(d, 1.0) < 1e-3, "{d}");
+}
+
+#[test]
+fn the_cache_reads_once_and_an_unreadable_file_is_a_sentence() {
+    let mut cache = EnvironmentCache::default();
+    assert!(cache.prepare(&EnvironmentSettings::default()).is_none());
+    let missing = on(EnvironmentSource::File("/nonexistent/hall.exr".into()));
+    let message = cache
+        .prepare(&missing)
+        .expect("an environment")
+        .expect_err("no such file");
+    assert!(message.contains("/nonexistent/hall.exr"), "{message}");
+    let sky = on(EnvironmentSource::Sky);
+    let first = cache.prepare(&sky).expect("on").expect("the sky needs no file");
+    let again = cache.prepare(&sky).expect("on").expect("the sky");
+    assert!(Arc::ptr_eq(&first, &again), "the sky was made twice");
+    let turned = EnvironmentSettings {
+        rotation_deg: 45.0,
+        ..sky
+    };
+    let other = cache.prepare(&turned).expect("on").expect("the sky");
+    assert!(!Arc::ptr_eq(&first, &other));
+    assert_eq!(other.sh9, Sh9::project(&other.image, 45.0));
+}
