@@ -361,3 +361,108 @@ fn in_a_shadow_every_lights_products_include_v_and_multiply_to_their_results() {
         "{equation}"
     );
 }
+
+/// Where world point `p` is drawn in `view` (the scene's camera).
+fn drawn_at(
+    harness: &egui_kittest::Harness<'_, shadelab::app::ShadelabApp>,
+    view: egui::Rect,
+    p: Vec3,
+) -> egui::Pos2 {
+    let scene = &harness.state().state.scene;
+    let ndc = scene
+        .camera
+        .view_projection(view.width() / view.height())
+        .project_point3(p);
+    view.min
+        + egui::vec2(
+            (ndc.x + 1.0) * 0.5 * view.width(),
+            (1.0 - ndc.y) * 0.5 * view.height(),
+        )
+}
+
+#[test]
+fn an_environment_examples_pixel_shows_the_environments_numbers() {
+    // Issue 24 §6: File › Examples › environment-spheres (studio), a click on the satin
+    // sphere: SH9 beside the exact irradiance, the split sum's parts and the Monte Carlo value.
+    let mut harness = explorer();
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Examples").click();
+    harness.run_steps(2);
+    harness.get_by_label("environment-spheres.ron").click();
+    harness.run_steps(3);
+    harness.get_by_label("inspect").click();
+    harness.run_steps(3);
+    harness.render().expect("render the viewport once");
+    let view = harness.state().viewport_rect();
+    let satin = harness.state().state.scene.objects[2].transform.translation;
+    let at = drawn_at(&harness, view, satin + Vec3::new(0.2, 0.3, 0.0));
+    click_at(&mut harness, at);
+    harness.run_steps(3);
+    let report = harness
+        .state()
+        .pixel_report()
+        .expect("the click inspected a pixel");
+    assert_eq!(
+        report.inspection.object, 2,
+        "the click missed the satin sphere"
+    );
+    let numbers = match &report.environment {
+        Some(Ok(numbers)) => numbers.clone(),
+        other => panic!("no environment numbers: {other:?}"),
+    };
+    let site = numbers.sites[0];
+    let kd = report.scene.objects[2].material.diffuse;
+    let rgb = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
+    for (name, value) in [
+        ("E(N), SH9", rgb(site.sh9_irradiance)),
+        ("E(N), exact", rgb(site.exact_irradiance)),
+        ("env diffuse Kd·E/π", rgb(site.diffuse)),
+        ("env specular (split sum)", rgb(site.specular)),
+    ] {
+        harness.get_by_label(name);
+        harness.get_by_label(&value);
+    }
+    for name in [
+        "SH9 vs exact",
+        "prefiltered mip",
+        "prefiltered(R, α)",
+        "DFG A, B at (N·V, α)",
+        "F0·A + B",
+        "Monte Carlo specular",
+        "split sum − Monte Carlo",
+    ] {
+        harness.get_by_label(name);
+    }
+    // The section scrolled into sight; SHADELAB_SHOT_DIR=DIR saves the window showing it.
+    harness
+        .get_by_label("environment light at this pixel")
+        .scroll_to_me();
+    harness.run_steps(3);
+    if let Some(dir) = std::env::var_os("SHADELAB_SHOT_DIR") {
+        let image = harness.render().expect("render");
+        image
+            .save(Path::new(&dir).join("inspector-environment.png"))
+            .expect("save the screenshot");
+    }
+    // Studio's lights ring in SH9: the two irradiances differ, and both are on show.
+    assert!(
+        (site.sh9_irradiance - site.exact_irradiance)
+            .abs()
+            .max_element()
+            > 1e-3,
+        "{site:?}"
+    );
+    // The Monte Carlo diffuse of a Lambertian-like term agrees with Kd·E/π (exact E) within
+    // its noise and the estimate's 1 %: the numbers come from one environment.
+    let mc = site.monte_carlo;
+    let exact_diffuse = site.exact_irradiance * kd / std::f32::consts::PI;
+    assert!(
+        ((mc.diffuse - exact_diffuse).abs() - (4.0 * mc.diffuse_sigma + 0.01 * exact_diffuse))
+            .max_element()
+            <= 0.0,
+        "MC diffuse {} ± {}, Kd·E/π {exact_diffuse}",
+        mc.diffuse,
+        mc.diffuse_sigma
+    );
+}

@@ -5,7 +5,11 @@
 
 use glam::Vec3;
 
+use crate::render::environment::{EnvironmentMapSettings, LOBE_MIPS, MapSizes, lobe_exponent};
 use crate::scene::Scene;
+use crate::shading::ibl::inspect_environment::{
+    ChainShape, EnvironmentCache, EnvironmentInspection, InspectInput, inspect_environment,
+};
 use crate::shading::inspect::Inspection;
 use crate::shading::lobes::LobeInput;
 use crate::shading::reflect;
@@ -18,6 +22,9 @@ pub struct PixelReport {
     /// The scene as it was inspected: its lights and material fill the equations in.
     pub scene: Scene,
     pub gpu: Option<[u8; 4]>,
+    /// The environment's numbers at the pixel, where the scene has one; the sentence to show
+    /// where they cannot be computed (its file cannot be read).
+    pub environment: Option<Result<EnvironmentInspection, String>>,
     /// The GPU's value is on its way back (a browser's comes a frame or more later).
     pub gpu_waiting: bool,
     /// The scene changed since: the numbers are of the earlier frame.
@@ -29,6 +36,42 @@ impl PixelReport {
     pub fn mark_stale(&mut self, scene: &Scene) {
         self.stale = self.scene != *scene;
     }
+}
+
+/// The environment's numbers at `inspection`'s pixel of `scene` (None without an
+/// environment), the environment read and projected through `cache`.
+pub fn environment_numbers(
+    scene: &Scene,
+    inspection: &Inspection,
+    cache: &mut EnvironmentCache,
+) -> Option<Result<EnvironmentInspection, String>> {
+    let settings = &scene.settings.environment;
+    let prepared = match cache.prepare(settings)? {
+        Ok(prepared) => prepared,
+        Err(message) => return Some(Err(message)),
+    };
+    let material = &scene.objects.get(inspection.object)?.material;
+    let ctx = ShadingContext::new(&scene.lights, scene.camera.position, &scene.settings);
+    // The chains the renderer makes for this image (its default map settings).
+    let sizes = MapSizes::of(
+        prepared.image.width,
+        prepared.image.height,
+        &EnvironmentMapSettings::default(),
+    );
+    let input = InspectInput {
+        spec: inspection.model.spec(),
+        triangle: &inspection.triangle,
+        bary: inspection.bary,
+        material,
+        ctx: &ctx,
+        settings,
+        chains: ChainShape {
+            prefiltered_mips: sizes.specular_mips,
+            lobe_top_exponent: lobe_exponent(0),
+            lobe_mips: LOBE_MIPS,
+        },
+    };
+    Some(inspect_environment(&prepared, &input))
 }
 
 /// One light's share of the inspected pixel.

@@ -24,6 +24,10 @@ pub struct Inspection {
     pub model: ShadingModel,
     pub pixel: [u32; 2],
     pub object: usize,
+    /// The hit triangle and the point's barycentric weights in it: where the model's
+    /// evaluation sites are (the environment's numbers are taken there).
+    pub triangle: super::Triangle,
+    pub bary: Vec3,
     /// Where the vectors below are taken: the hit point (per-fragment and per-vertex models;
     /// for per-vertex ones the numbers there only explain, the colour comes from the vertices),
     /// or the face centroid for per-face models.
@@ -111,6 +115,8 @@ pub fn inspect(
         model,
         pixel: [x, y],
         object: hit.object,
+        triangle: hit.triangle,
+        bary: hit.bary,
         point,
         n,
         l,

@@ -274,9 +274,16 @@ impl ShadelabApp {
             ));
             return;
         };
-        self.windows.inspector.report = Some(PixelReport {
+        let inspector = &mut self.windows.inspector;
+        let environment = crate::app::pixel_report::environment_numbers(
+            scene,
+            &inspection,
+            &mut inspector.environment_cache,
+        );
+        inspector.report = Some(PixelReport {
             inspection,
             scene: scene.clone(),
+            environment,
             gpu: None,
             gpu_waiting: false,
             stale: false,

@@ -4,11 +4,13 @@ use egui::Ui;
 use egui_plot::{Legend, Line, Plot};
 use glam::Vec3;
 
+use super::inspector_environment;
 use super::light_breakdown::{self, rgb, value_grid, value_row, vec3};
 use crate::app::open_windows::WindowId;
 use crate::app::pixel_report::{self, PixelReport};
 use crate::app::window::{AppContext, AppRequest, AppWindow};
 use crate::scene::RenderSettings;
+use crate::shading::ibl::inspect_environment::EnvironmentCache;
 use crate::shading::lobe_plot;
 use crate::shading::lobes::{BLINN, LobeSpec, PHONG};
 use crate::shading::{LightingTerms, ShadingContext};
@@ -30,6 +32,8 @@ const PLACING_PASSES: u8 = 3;
 pub struct InspectorWindow {
     /// The report of the last clicked pixel.
     pub report: Option<PixelReport>,
+    /// The environment its numbers were computed from, kept for the next click.
+    pub environment_cache: EnvironmentCache,
     /// The pixel the window was last moved aside for, and the passes it is still placed in
     /// (it is moved once per click, then left where the user drags it).
     placed_for: Option<([u32; 2], u8)>,
@@ -179,6 +183,7 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
         row("total (CPU)", rgb(i.terms.total()));
     });
     light_breakdown::pixel_ui(ui, report);
+    inspector_environment::environment_ui(ui, report);
     ui.separator();
     egui::CollapsingHeader::new("the whole equation, site by site")
         .default_open(false)

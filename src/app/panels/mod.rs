@@ -9,6 +9,7 @@ pub mod changed_on_disk;
 pub mod environment;
 pub mod file_dialog;
 pub mod inspector;
+pub mod inspector_environment;
 pub mod light;
 pub mod light_breakdown;
 pub mod material;

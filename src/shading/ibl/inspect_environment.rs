@@ -22,8 +22,8 @@ use super::distribution::EnvironmentDistribution;
 use super::equirect::{rotate_y, sample, texel_solid_angle};
 use super::irradiance::irradiance_brute_force;
 use super::lobe_average::lobe_average_brute_force;
-use super::monte_carlo::{AlwaysVisible, EnvironmentEstimate, EnvironmentReference};
 use super::monte_carlo::MonteCarloOptions;
+use super::monte_carlo::{AlwaysVisible, EnvironmentEstimate, EnvironmentReference};
 use super::sh9::Sh9;
 use super::split_sum::EnvironmentLobe;
 use crate::scene::environment::{
@@ -62,7 +62,11 @@ pub struct PreparedEnvironment {
 /// The last environment prepared, by source and rotation (the intensity only scales).
 #[derive(Debug, Default)]
 pub struct EnvironmentCache {
-    last: Option<(EnvironmentSource, f32, Result<Arc<PreparedEnvironment>, String>)>,
+    last: Option<(
+        EnvironmentSource,
+        f32,
+        Result<Arc<PreparedEnvironment>, String>,
+    )>,
 }
 
 impl EnvironmentCache {

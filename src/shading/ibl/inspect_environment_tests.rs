@@ -13,8 +13,7 @@ use crate::shading::SurfaceVertex;
 
 fn uniform(height: u32) -> EnvironmentImage {
     let width = 2 * height;
-    EnvironmentImage::new(width, height, vec![Vec3::ONE; (width * height) as usize])
-        .expect("valid")
+    EnvironmentImage::new(width, height, vec![Vec3::ONE; (width * height) as usize]).expect("valid")
 }
 
 /// The renderer's chains for a 512-wide image (`MapSizes::of` with the default settings: 6
@@ -151,7 +150,11 @@ fn in_a_furnace_every_number_has_its_closed_form() {
             // E = π from SH9 and from every texel.
             assert!(relative(site.sh9_irradiance, PI) < 1e-3, "{site:?}");
             assert!(relative(site.exact_irradiance, PI) < 1e-3, "{site:?}");
-            assert!(relative(site.diffuse, 0.5) < 1e-3, "Kd·E/π {}", site.diffuse);
+            assert!(
+                relative(site.diffuse, 0.5) < 1e-3,
+                "Kd·E/π {}",
+                site.diffuse
+            );
             let SpecularParts::Microfacet {
                 prefiltered,
                 a,
@@ -243,7 +246,10 @@ fn on_the_studio_sh9_overshoots_the_exact_irradiance_away_from_the_lights() {
     );
     assert!((exact - 0.698).abs() < 0.01, "exact E {exact}");
     let error = (sh9 - exact) / exact;
-    assert!((error - 2.294).abs() < 0.05, "SH9 {sh9} is {error} off {exact}");
+    assert!(
+        (error - 2.294).abs() < 0.05,
+        "SH9 {sh9} is {error} off {exact}"
+    );
     // The scene asks for SH9: the diffuse is SH9's.
     assert_eq!(site.irradiance, site.sh9_irradiance);
     assert_eq!(got.lobe, EnvironmentLobe::None);
@@ -280,7 +286,10 @@ fn the_cache_reads_once_and_an_unreadable_file_is_a_sentence() {
         .expect_err("no such file");
     assert!(message.contains("/nonexistent/hall.exr"), "{message}");
     let sky = on(EnvironmentSource::Sky);
-    let first = cache.prepare(&sky).expect("on").expect("the sky needs no file");
+    let first = cache
+        .prepare(&sky)
+        .expect("on")
+        .expect("the sky needs no file");
     let again = cache.prepare(&sky).expect("on").expect("the sky");
     assert!(Arc::ptr_eq(&first, &again), "the sky was made twice");
     let turned = EnvironmentSettings {
@@ -290,4 +299,108 @@ fn the_cache_reads_once_and_an_unreadable_file_is_a_sentence() {
     let other = cache.prepare(&turned).expect("on").expect("the sky");
     assert!(!Arc::ptr_eq(&first, &other));
     assert_eq!(other.sh9, Sh9::project(&other.image, 45.0));
+}
+
+#[test]
+fn the_prefiltered_lobe_averages_a_linear_environment_and_turns_with_it() {
+    // L(ω) = 1 + a·ω: the lobe about R (symmetric about it) averages 1 + c·a·R, c = E[R·l]
+    // under the lobe, which a 1D quadrature over l's angle θ from R gives: N·L = cos θ,
+    // N·H = cos(θ/2), weight (N·L)·D(h)·sin θ. (GGX's long tail puts c well below 1: 0.98 at
+    // α = 0.05, not the cos 6° its core would.)
+    let a = Vec3::new(0.5, -0.3, 0.2);
+    let (width, height) = (512, 256);
+    let texels = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x, y)))
+        .map(|(x, y)| Vec3::splat(1.0 + a.dot(texel_direction(x, y, width, height))))
+        .collect();
+    let linear = EnvironmentImage::new(width, height, texels).expect("valid");
+    for alpha in [0.05f32, 0.4, 1.0] {
+        let a2 = f64::from(alpha).powi(2);
+        let steps = 200_000;
+        let (mut first, mut zeroth) = (0.0, 0.0);
+        for i in 0..steps {
+            let theta = (i as f64 + 0.5) / steps as f64 * PI / 2.0;
+            let half = (theta / 2.0).cos();
+            let q = half * half * (a2 - 1.0) + 1.0;
+            let w = theta.cos() * a2 / (PI * q * q) * theta.sin();
+            first += theta.cos() * w;
+            zeroth += w;
+        }
+        let c = (first / zeroth) as f32;
+        for r in crate::shading::ibl::test_normals() {
+            let got = ggx_prefiltered(&linear, 0.0, r, alpha).x;
+            let want = 1.0 + c * a.dot(r);
+            assert!(
+                (got - want).abs() < 2e-3,
+                "α {alpha} at {r}: {got} against {want} (c {c})"
+            );
+        }
+    }
+    let lobby = ShippedEnvironment::Lobby.load().expect("lobby").image;
+    // Turning the environment by 90° turns the filtered value with it.
+    let r = Vec3::new(0.4, 0.3, -0.866).normalize();
+    let turned = ggx_prefiltered(&lobby, 90.0, rotate_y(r, 90.0), 0.4);
+    let unturned = ggx_prefiltered(&lobby, 0.0, r, 0.4);
+    assert!(
+        ((turned - unturned).abs() / unturned).max_element() < 1e-4,
+        "{turned} {unturned}"
+    );
+}
+
+/// What one click costs on the studio (512×256): the environment's preparation (decode and
+/// SH9, cached between clicks) and one inspection per model (brute-force E, the filters at R,
+/// Monte Carlo with 4096 samples a site). Prints, asserts nothing about time: run with
+/// `cargo test --release --lib inspect_environment -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement: prints the cost of one inspection"]
+fn cost_of_one_inspection() {
+    use std::time::Instant;
+    let settings = on(EnvironmentSource::Shipped(ShippedEnvironment::Studio));
+    let start = Instant::now();
+    let mut cache = EnvironmentCache::default();
+    let studio = cache.prepare(&settings).expect("on").expect("studio");
+    let prepare = start.elapsed();
+    let start = Instant::now();
+    let _ = Sh9::project(&studio.image, 0.0);
+    let sh9 = start.elapsed();
+    let start = Instant::now();
+    let _ = EnvironmentDistribution::new(&studio.image, 0.0, 1.0).expect("valid");
+    let distribution = start.elapsed();
+    eprintln!(
+        "studio {}×{}: prepare (decode + SH9) {:.1} ms, of which SH9 {:.1} ms; distribution {:.1} ms",
+        studio.image.width,
+        studio.image.height,
+        prepare.as_secs_f64() * 1e3,
+        sh9.as_secs_f64() * 1e3,
+        distribution.as_secs_f64() * 1e3
+    );
+    for (model, roughness) in [
+        (ShadingModel::CookTorrance, Some(0.3)),
+        (ShadingModel::CookTorrance, Some(0.9)),
+        (ShadingModel::Phong, None),
+        (ShadingModel::BlinnPhong, None),
+        (ShadingModel::Gouraud, None),
+        (ShadingModel::Lambert, None),
+    ] {
+        let case = Case {
+            model,
+            material: material(0.5, 0.3, 32.0),
+            roughness,
+            n: Vec3::new(0.2, 0.6, 0.7),
+            eye: Vec3::new(0.0, 1.0, 4.0),
+            settings: settings.clone(),
+        };
+        let mut times = Vec::new();
+        for _ in 0..5 {
+            let start = Instant::now();
+            let got = inspect(&studio, &case);
+            times.push(start.elapsed().as_secs_f64() * 1e3);
+            assert!(!got.sites.is_empty());
+        }
+        times.sort_by(f64::total_cmp);
+        eprintln!(
+            "{:?} (α {roughness:?}): one inspection median {:.1} ms (min {:.1}, max {:.1})",
+            model, times[2], times[0], times[4]
+        );
+    }
 }
