@@ -68,7 +68,9 @@ fn furnace_scene(path: &Path, intensity: f32) -> Scene {
 
 /// The worst |pixel − want| over the sphere's pixels away from triangle edges, in 1/255.
 fn worst_on_sphere(image: &image::RgbaImage, scene: &Scene, model: ShadingModel, want: f32) -> f32 {
-    let reference = ReferenceRenderer::new(scene, SIZE, SIZE);
+    let mut reference = ReferenceRenderer::new(scene, SIZE, SIZE);
+    // Only its geometry is used: one environment sample per site keeps it quick.
+    reference.set_untraced_samples(1);
     let (mut worst, mut compared) = (0.0f32, 0);
     for y in 0..SIZE {
         for x in 0..SIZE {

@@ -159,7 +159,9 @@ fn compare(
 ) -> Comparison {
     let spec = model.spec();
     let lobe = EnvironmentLobe::of(spec.lobe).expect("every lobe has an environment term");
-    let reference = ReferenceRenderer::new(scene, WIDTH, HEIGHT);
+    let mut reference = ReferenceRenderer::new(scene, WIDTH, HEIGHT);
+    // Only its geometry is used: one environment sample per site keeps it quick.
+    reference.set_untraced_samples(1);
     let ctx = reference.context();
     let look = Lookup::from(&scene.settings.environment);
     let term = scene.settings.term;

@@ -54,6 +54,20 @@ impl TraceControl {
     }
 }
 
+/// What the panel says of a finished trace besides its image: the environment's part.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum TraceNote {
+    /// No environment lights the scene.
+    #[default]
+    NoEnvironment,
+    /// The environment's file cannot be read: B is lit without it (the Environment section
+    /// says why).
+    EnvironmentUnreadable,
+    /// The environment integrated by Monte Carlo with `samples` per site; `sigma`: the RMS
+    /// noise of a covered pixel at the exposure, in units of white.
+    Environment { samples: u32, sigma: f32 },
+}
+
 /// A trace in progress, done a unit at a time ([`crate::platform::runner`]): a whole trace
 /// with the machine's threads per unit on a thread ([`Budget::sliced`] false), pixels in
 /// slices.
@@ -61,6 +75,11 @@ pub trait Trace: Send + 'static {
     /// Works while `budget` has units left: the image once it is complete, `None` before
     /// (and when cancelled).
     fn advance(&mut self, control: &TraceControl, budget: &mut Budget) -> Option<RgbaImage>;
+
+    /// What the panel says of the image, once complete.
+    fn note(&self) -> TraceNote {
+        TraceNote::NoEnvironment
+    }
 }
 
 /// Makes the trace of a key.
@@ -70,7 +89,7 @@ pub type TraceJob = fn(TraceKey) -> Box<dyn Trace>;
 struct TraceTask {
     trace: Box<dyn Trace>,
     control: Arc<TraceControl>,
-    result: Arc<Mutex<Option<RgbaImage>>>,
+    result: Arc<Mutex<Option<(RgbaImage, TraceNote)>>>,
 }
 
 impl Job for TraceTask {
@@ -85,7 +104,7 @@ impl Job for TraceTask {
         match self.trace.advance(&self.control, budget) {
             Some(image) => {
                 if let Ok(mut result) = self.result.lock() {
-                    *result = Some(image);
+                    *result = Some((image, self.trace.note()));
                 }
                 Next::Done
             }
@@ -102,6 +121,7 @@ pub struct TracedImage {
     /// Increases with every finished trace.
     pub generation: u64,
     pub seconds: f64,
+    pub note: TraceNote,
 }
 
 /// Where the traced side stands, for the panel.
@@ -122,7 +142,7 @@ struct Running {
     control: Arc<TraceControl>,
     started_at: f64,
     task: Task<TraceTask>,
-    result: Arc<Mutex<Option<RgbaImage>>>,
+    result: Arc<Mutex<Option<(RgbaImage, TraceNote)>>>,
 }
 
 pub struct TracedReference {
@@ -220,6 +240,13 @@ impl TracedReference {
         self.finished.as_ref().map(|(_, image)| image.seconds)
     }
 
+    /// What the last finished trace says of the environment, while it is of the view asked
+    /// for.
+    pub fn note(&self) -> Option<TraceNote> {
+        let (key, image) = self.finished.as_ref()?;
+        (self.wanted.as_ref().is_some_and(|(k, _)| k == key)).then_some(image.note)
+    }
+
     fn start(&mut self, key: TraceKey, now: f64) {
         let control = Arc::new(TraceControl::default());
         let result = Arc::new(Mutex::new(None));
@@ -255,7 +282,7 @@ impl TracedReference {
             return;
         };
         let image = running.result.lock().ok().and_then(|mut r| r.take());
-        if let Some(image) = image {
+        if let Some((image, note)) = image {
             // Hidden natively unless RUST_LOG asks; the browser test reads it.
             log::info!(
                 "shadelab: traced reference {}x{} in {:.1} s",
@@ -270,6 +297,7 @@ impl TracedReference {
                     image: Arc::new(image),
                     generation: self.generation,
                     seconds: now - running.started_at,
+                    note,
                 },
             ));
         }
@@ -280,12 +308,18 @@ impl TracedReference {
 /// quarter of `render --ao traced`'s default, so a view traces in seconds, not minutes.
 pub const WINDOW_AO_SAMPLES: u32 = 64;
 
+/// Environment samples per site in the window's traced view (each a ray against the scene):
+/// a 640×400 view of the default scene traces in about WINDOW_SECONDS on 2 cores
+/// (docs/environments.md), its noise shown beside it.
+pub const WINDOW_ENVIRONMENT_SAMPLES: u32 = 256;
+
 /// The CPU reference's trace of `key`'s view with the scene's model, shadows and AO traced
 /// where the scene has them on: what B shows.
 pub fn trace_view(key: TraceKey) -> Box<dyn Trace> {
     Box::new(ViewTrace {
         key,
         stage: Stage::Start,
+        note: TraceNote::NoEnvironment,
     })
 }
 
@@ -294,6 +328,7 @@ pub fn trace_view(key: TraceKey) -> Box<dyn Trace> {
 struct ViewTrace {
     key: TraceKey,
     stage: Stage,
+    note: TraceNote,
 }
 
 enum Stage {
@@ -312,15 +347,19 @@ impl Trace for ViewTrace {
             shadows: settings.shadows.technique != ShadowTechnique::Off,
             ambient_occlusion: settings.ambient_occlusion.technique != AoTechnique::Off,
             ao_samples: WINDOW_AO_SAMPLES,
+            environment_samples: WINDOW_ENVIRONMENT_SAMPLES,
         };
         if !budget.sliced() {
             budget.spend(1);
-            return ReferenceRenderer::new(&self.key.scene, width, height).render_image_until(
+            let renderer = ReferenceRenderer::new(&self.key.scene, width, height);
+            let (image, noise) = renderer.render_traced_until(
                 settings.model,
                 options,
                 &|f| control.set_progress(f),
                 &control.cancelled,
-            );
+            )?;
+            self.note = note_of(&renderer, options, noise);
+            return Some(image);
         }
         loop {
             match std::mem::replace(&mut self.stage, Stage::Taken) {
@@ -349,6 +388,7 @@ impl Trace for ViewTrace {
                         renderer.trace_part(settings.model, options, &mut partial, budget);
                     control.set_progress(partial.progress());
                     if complete {
+                        self.note = note_of(&renderer, options, partial.environment_noise());
                         return Some(partial.into_image());
                     }
                     self.stage = Stage::Tracing(Box::new(renderer.into_prepared()), partial);
@@ -357,6 +397,24 @@ impl Trace for ViewTrace {
                 Stage::Taken => return None,
             }
         }
+    }
+
+    fn note(&self) -> TraceNote {
+        self.note
+    }
+}
+
+/// What a finished trace says of its environment.
+fn note_of(renderer: &ReferenceRenderer, options: TraceOptions, noise: Option<f32>) -> TraceNote {
+    if renderer.environment_error().is_some() {
+        TraceNote::EnvironmentUnreadable
+    } else if renderer.has_environment() {
+        TraceNote::Environment {
+            samples: options.environment_samples,
+            sigma: noise.unwrap_or(0.0),
+        }
+    } else {
+        TraceNote::NoEnvironment
     }
 }
 
@@ -380,209 +438,5 @@ impl Drop for TracedReference {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::platform::runner::Limit;
-
-    /// A "trace" of 20 units of 1 ms, checking for cancellation, then filling the image with
-    /// the scene's light count.
-    struct Fake {
-        key: TraceKey,
-        left: u32,
-    }
-
-    impl Trace for Fake {
-        fn advance(&mut self, control: &TraceControl, budget: &mut Budget) -> Option<RgbaImage> {
-            while self.left > 0 && budget.left() {
-                if control.cancelled() {
-                    return None;
-                }
-                std::thread::sleep(std::time::Duration::from_millis(1));
-                self.left -= 1;
-                budget.spend(1);
-            }
-            let v = self.key.scene.lights.len() as u8;
-            let [w, h] = self.key.size;
-            (self.left == 0).then(|| RgbaImage::from_pixel(w, h, image::Rgba([v, v, v, 255])))
-        }
-    }
-
-    fn fake(key: TraceKey) -> Box<dyn Trace> {
-        Box::new(Fake { key, left: 20 })
-    }
-
-    /// Each test runs on a thread and in the browser's slices (3 units each).
-    const RUNNERS: [Runner; 2] = [Runner::Thread, Runner::Sliced(Limit::Units(3))];
-
-    fn wait_until(traced: &mut TracedReference, key: &TraceKey, now: f64) -> TracedImage {
-        for _ in 0..5000 {
-            if let Some(image) = traced.request(key.clone(), now)
-                && traced.status() == TraceStatus::Done
-            {
-                return image;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        panic!("the trace did not finish: {:?}", traced.status());
-    }
-
-    #[test]
-    fn waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image() {
-        for runner in RUNNERS {
-            waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image_on(runner);
-        }
-    }
-
-    fn waits_for_the_view_to_settle_then_traces_once_and_keeps_the_image_on(runner: Runner) {
-        let mut traced = TracedReference::new(fake).with_runner(runner);
-        let key = TraceKey {
-            scene: Scene::default(),
-            size: [4, 3],
-        };
-        assert!(traced.request(key.clone(), 0.0).is_none());
-        assert_eq!(traced.status(), TraceStatus::Waiting, "not settled yet");
-        assert!(traced.running.is_none());
-        let image = wait_until(&mut traced, &key, SETTLE_S);
-        assert_eq!(image.generation, 1);
-        assert_eq!(image.image.dimensions(), (4, 3));
-        assert_eq!(image.image.get_pixel(0, 0).0[0], 1, "one light");
-        // Asked again for the same view: the same image, nothing started.
-        let again = traced.request(key.clone(), 5.0).expect("kept");
-        assert_eq!(again.generation, 1);
-        assert!(traced.running.is_none());
-        // A camera move keeps showing the old image until its own is done.
-        let mut moved = key.clone();
-        moved.scene.camera.position.x += 1.0;
-        let shown = traced
-            .request(moved.clone(), 6.0)
-            .expect("the last view's image");
-        assert_eq!(shown.generation, 1);
-        let image = wait_until(&mut traced, &moved, 7.0);
-        assert_eq!(image.generation, 2);
-    }
-
-    #[test]
-    fn another_scene_never_shows_the_image_traced_for_the_old_one() {
-        for runner in RUNNERS {
-            another_scene_never_shows_the_image_traced_for_the_old_one_on(runner);
-        }
-    }
-
-    fn another_scene_never_shows_the_image_traced_for_the_old_one_on(runner: Runner) {
-        let mut traced = TracedReference::new(fake).with_runner(runner);
-        let old = TraceKey {
-            scene: Scene::default(),
-            size: [4, 3],
-        };
-        traced.request(old.clone(), 0.0);
-        wait_until(&mut traced, &old, SETTLE_S);
-        // Another scene (a sphere beside the cube, two lights): nothing to show while it
-        // waits, settles and traces.
-        let mut other = old.clone();
-        let mut sphere = other.scene.objects[0].clone();
-        sphere.mesh = crate::scene::MeshKind::Sphere {
-            segments: 8,
-            rings: 6,
-        };
-        other.scene.objects.push(sphere);
-        other.scene.lights.push(Default::default());
-        let mut now = 10.0;
-        let image = loop {
-            let shown = traced.request(other.clone(), now);
-            if traced.status() == TraceStatus::Done {
-                break shown.expect("its own image");
-            }
-            assert!(
-                shown.is_none(),
-                "B showed the old scene's image at {:?}",
-                traced.status()
-            );
-            now += 0.01;
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        };
-        assert_eq!(
-            image.image.get_pixel(0, 0).0[0],
-            2,
-            "traced of the new scene"
-        );
-        // Back to the first scene: its image was replaced, so again nothing until traced.
-        assert!(traced.request(old.clone(), now).is_none());
-    }
-
-    #[test]
-    fn an_edit_shows_the_image_before_it_until_its_own_is_traced() {
-        for runner in RUNNERS {
-            an_edit_shows_the_image_before_it_until_its_own_is_traced_on(runner);
-        }
-    }
-
-    fn an_edit_shows_the_image_before_it_until_its_own_is_traced_on(runner: Runner) {
-        let mut traced = TracedReference::new(fake).with_runner(runner);
-        let key = TraceKey {
-            scene: Scene::default(),
-            size: [4, 3],
-        };
-        traced.request(key.clone(), 0.0);
-        wait_until(&mut traced, &key, SETTLE_S);
-        // A second light and a new material: the same objects, so the old image stays up.
-        let mut edited = key.clone();
-        edited.scene.lights.push(Default::default());
-        edited.scene.objects[0].material.shininess *= 2.0;
-        let shown = traced
-            .request(edited.clone(), 10.0)
-            .expect("the image before the edit");
-        assert_eq!(shown.generation, 1);
-        assert_ne!(
-            traced.status(),
-            TraceStatus::Done,
-            "the edit is not traced yet"
-        );
-        let image = wait_until(&mut traced, &edited, 10.0 + SETTLE_S);
-        assert_eq!(image.generation, 2);
-        assert_eq!(
-            image.image.get_pixel(0, 0).0[0],
-            2,
-            "traced with both lights"
-        );
-    }
-
-    /// The browser's slices trace the image the threads do, pixel for pixel, with shadows and
-    /// AO on, and no slice does more than its budget.
-    #[test]
-    fn a_sliced_trace_is_the_threaded_trace() {
-        let mut scene = Scene::default();
-        scene.settings.shadows.technique = ShadowTechnique::Map;
-        scene.settings.ambient_occlusion.technique = AoTechnique::Ssao;
-        let key = TraceKey {
-            scene,
-            size: [24, 18],
-        };
-        let trace = |runner: Runner| {
-            let result = Arc::new(Mutex::new(None));
-            let job = TraceTask {
-                trace: trace_view(key.clone()),
-                control: Arc::new(TraceControl::default()),
-                result: result.clone(),
-            };
-            let mut task = Task::start(runner, "test-trace", job).expect("started");
-            for _ in 0..100_000 {
-                task.poll();
-                if task.finished() {
-                    break;
-                }
-                std::thread::sleep(std::time::Duration::from_micros(100));
-            }
-            let image = result.lock().expect("result").take().expect("traced");
-            (image, task.stats())
-        };
-        let (threaded, _) = trace(Runner::Thread);
-        let (sliced, stats) = trace(Runner::Sliced(Limit::Units(40)));
-        assert_eq!(sliced.as_raw(), threaded.as_raw());
-        assert!(stats.max_units <= 40, "{stats:?}");
-        // The world meshes, the BVH of the cube's 12 triangles (a unit), then 24 × 18 pixels.
-        assert_eq!(stats.total_units, 2 + 24 * 18);
-        let background = *sliced.get_pixel(0, 0);
-        let cube = sliced.pixels().filter(|&&p| p != background).count();
-        assert!(cube > 20, "{cube} pixels of the cube");
-    }
-}
+#[path = "traced_reference_tests.rs"]
+mod tests;

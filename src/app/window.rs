@@ -17,7 +17,7 @@ use super::messages::Messages;
 use super::open_windows::WindowId;
 use super::radiosity::{RadiosityJob, UserCommand};
 use super::state::AppState;
-use super::traced_reference::TraceStatus;
+use super::traced_reference::{TraceNote, TraceStatus};
 use super::viewport::WindowGpu;
 use crate::scene::MaterialLibrary;
 
@@ -113,6 +113,8 @@ pub struct ViewFacts {
     pub difference: Option<(f32, u8)>,
     /// Where the split view's traced side stands.
     pub traced: TraceStatus,
+    /// What its finished image says of the environment, while it is of the view.
+    pub traced_note: Option<TraceNote>,
     /// The selected object's extent across the view, as fractions of its width (from its
     /// bounding box), while the split view shows a divider: whether the divider crosses it.
     pub selection_span: Option<(f32, f32)>,

@@ -6,7 +6,7 @@ use glam::Vec3;
 
 use super::lighting::{LightContribution, light_contributions, sum_terms};
 use super::model::ModelSpec;
-use super::{LightingTerms, ShadingContext, Triangle};
+use super::{LightingTerms, ShadingContext, SurfaceVertex, Triangle};
 use crate::scene::Material;
 
 /// Where a model evaluates its lighting; this also decides which vertex data it is drawn from.
@@ -74,8 +74,12 @@ pub struct Site {
     pub ambient_occlusion: f32,
     /// The shadow term view's value here: the mean visibility of the lights that cast shadows.
     pub shadow: f32,
-    /// The lights' terms added up, the ambient (or all, `applies_to: all`) darkened by AO.
+    /// The lights' terms added up, the ambient (or all, `applies_to: all`) darkened by AO,
+    /// and the environment's (darkened by AO too unless its visibility was traced).
     pub terms: LightingTerms,
+    /// One σ of the environment's `env_diffuse + env_specular` here (0 without one, or for
+    /// an exact source): the Monte Carlo reference's noise.
+    pub environment_sigma: Vec3,
     /// What the model outputs here for the term view: clamped to 0..1 at a vertex, as
     /// fixed-function OpenGL did, unclamped elsewhere (the output encoding clamps).
     pub output: Vec3,
@@ -109,7 +113,26 @@ pub fn evaluate(
     let site = |point: Vec3, normal: Vec3, weight: f32, clamp: bool| {
         let lights = light_contributions(point, normal, material, ctx, spec.lobe, spec.diffuse);
         let ambient_occlusion = ctx.ambient_occlusion(point, normal);
-        let terms = ctx.apply_ambient_occlusion(sum_terms(&lights), ambient_occlusion);
+        let (terms, traced, environment_sigma) =
+            environment_terms(spec, point, normal, material, ctx, &lights);
+        let terms = match (terms, traced) {
+            // A traced environment's visibility is what AO approximates: only the punctual
+            // terms (the ambient) are darkened.
+            (terms, true) => {
+                let punctual = LightingTerms {
+                    env_diffuse: Vec3::ZERO,
+                    env_specular: Vec3::ZERO,
+                    ..terms
+                };
+                LightingTerms {
+                    env_diffuse: terms.env_diffuse,
+                    env_specular: terms.env_specular,
+                    ..ctx.apply_ambient_occlusion(punctual, ambient_occlusion)
+                }
+            }
+            // As the GPU: AO darkens env_diffuse (and env_specular with `applies_to: all`).
+            (terms, false) => ctx.apply_ambient_occlusion(terms, ambient_occlusion),
+        };
         let shadow = shadow_factor(&lights, ctx);
         let mut output = ctx
             .term
@@ -125,6 +148,7 @@ pub fn evaluate(
             ambient_occlusion,
             shadow,
             terms,
+            environment_sigma,
             output,
         }
     };
@@ -145,6 +169,29 @@ pub fn evaluate(
     };
     let colour = sites.iter().map(|s| s.weight * s.output).sum();
     Evaluated { sites, colour }
+}
+
+/// The lights' terms with the environment's ([`ShadingContext::environment`]) at this site,
+/// whether the environment's visibility was traced, and its estimate's σ.
+fn environment_terms(
+    spec: &ModelSpec,
+    position: Vec3,
+    normal: Vec3,
+    material: &Material,
+    ctx: &ShadingContext,
+    lights: &[LightContribution],
+) -> (LightingTerms, bool, Vec3) {
+    let terms = sum_terms(lights);
+    let Some(environment) = ctx.environment else {
+        return (terms, false, Vec3::ZERO);
+    };
+    let light = environment.light(spec, SurfaceVertex { position, normal }, material, ctx);
+    let terms = LightingTerms {
+        env_diffuse: light.diffuse,
+        env_specular: light.specular,
+        ..terms
+    };
+    (terms, light.traced, light.sigma)
 }
 
 /// The shadow term view: the mean visibility of the lights that cast shadows, 1 if none does.

@@ -21,6 +21,27 @@ pub trait Occlusion: Sync {
     fn light_visibility(&self, active: usize, light: &Light, point: Vec3, normal: Vec3) -> f32;
     /// The AO factor A ∈ [0, 1] at `point` (1: nothing nearby hides the sky).
     fn ambient_occlusion(&self, point: Vec3, normal: Vec3) -> f32;
+    /// How the environment's light is traced, where the source traces it (the reference's
+    /// [`super::trace::Tracer`]); `None`: the environment is seen from everywhere.
+    fn environment_visibility(&self) -> Option<TracedVisibility<'_>> {
+        None
+    }
+}
+
+/// The environment's visibility as an [`Occlusion`] source traces it.
+#[derive(Clone, Copy)]
+pub struct TracedVisibility<'a> {
+    pub visibility: &'a dyn super::ibl::Visibility,
+    /// How far rays start off the surface along the normal.
+    pub ray_offset: f32,
+    /// Monte Carlo samples per evaluation site.
+    pub samples: u32,
+}
+
+impl std::fmt::Debug for dyn EnvironmentTerm + '_ {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("EnvironmentTerm")
+    }
 }
 
 impl std::fmt::Debug for dyn Occlusion + '_ {
@@ -32,6 +53,33 @@ impl std::fmt::Debug for dyn Occlusion + '_ {
             self.ambient_occlusion_on()
         )
     }
+}
+
+/// The environment's light at a surface point through a model's own BRDF: the CPU reference's
+/// Monte Carlo estimate (`ibl::EnvironmentReference`), or anything else that can answer.
+pub trait EnvironmentTerm: Sync {
+    /// The environment's diffuse and specular at `site` (unit normal) for `spec`'s diffuse
+    /// form and lobe, the eye at `ctx.camera_position`. A site it cannot estimate (a zero
+    /// normal where interpolated normals cancel) gives 0 there, never a panic.
+    fn light(
+        &self,
+        spec: &super::model::ModelSpec,
+        site: SurfaceVertex,
+        material: &Material,
+        ctx: &ShadingContext,
+    ) -> EnvironmentLight;
+}
+
+/// What an [`EnvironmentTerm`] found at one site.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnvironmentLight {
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    /// One σ of `diffuse + specular` per channel (0 for an exact source).
+    pub sigma: Vec3,
+    /// Whether the environment's visibility was traced (rays against the scene): then the
+    /// trace is what AO approximates, and AO does not darken these terms again.
+    pub traced: bool,
 }
 
 /// What every model needs besides the surface: the lights, the eye, and the settings that
@@ -56,6 +104,8 @@ pub struct ShadingContext<'a> {
     /// Whether the surface being shaded receives shadows (`Object::receives_shadows`); false:
     /// V = 1 for every light (AO still applies).
     pub receives_shadows: bool,
+    /// The environment's light; `None`: no environment (its terms stay 0).
+    pub environment: Option<&'a dyn EnvironmentTerm>,
     /// AO's `intensity`: what is drawn is `1 − intensity · (1 − A)`.
     pub ao_intensity: f32,
     /// What AO darkens: the ambient term, or all three.
@@ -86,6 +136,7 @@ impl<'a> ShadingContext<'a> {
             term: settings.term,
             occlusion: None,
             receives_shadows: true,
+            environment: None,
             ao_intensity: settings.ambient_occlusion.intensity,
             ao_applies_to: settings.ambient_occlusion.applies_to,
             vertex_white: if settings.term.encoding(OutputMode::Linear) == OutputMode::Linear {

@@ -16,6 +16,7 @@ pub mod model;
 mod output;
 pub mod parameter;
 pub mod reference;
+pub mod reference_environment;
 pub mod shadow_filter;
 mod term;
 pub mod term_product;
@@ -24,9 +25,9 @@ pub mod trace;
 
 pub use evaluation::{Evaluated, Evaluation, Site};
 pub use lighting::{
-    LightContribution, LightingTerms, Occlusion, ShadingContext, SurfaceVertex, Triangle,
-    incidence, light_contributions, light_terms, reflect, schlick_fresnel, specular_power,
-    sum_terms,
+    EnvironmentLight, EnvironmentTerm, LightContribution, LightingTerms, Occlusion, ShadingContext,
+    SurfaceVertex, TracedVisibility, Triangle, incidence, light_contributions, light_terms,
+    reflect, schlick_fresnel, specular_power, sum_terms,
 };
 pub use model::{ModelSpec, UnknownModel, valid_names};
 pub use output::{encode_output, linear_to_srgb, shown_value};

@@ -1,6 +1,12 @@
 //! A CPU ray caster that evaluates the reference equations for any pixel: what the GPU image
 //! must show, and what the pixel inspector explains. With a [`Tracer`] it also traces hard
 //! shadows and ambient occlusion ([`super::trace`]), and renders whole images with them.
+//!
+//! The scene's environment (`settings.environment`) lights every model by Monte Carlo
+//! ([`super::ibl::monte_carlo`]) at the model's own sites: seen from everywhere by
+//! [`ReferenceRenderer::pixel`] (as the GPU's image-based lighting, AO darkening it as the GPU
+//! does), its rays traced against the scene on the traced paths (`pixel_with` a [`Tracer`],
+//! the images). A ray that misses shows the environment where it is the background.
 
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc;
@@ -8,9 +14,13 @@ use std::sync::mpsc;
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
 use image::{Rgba, RgbaImage};
 
+use super::ibl::monte_carlo::DEFAULT_SAMPLES;
 use super::output::shown_value;
+use super::reference_environment::{NoiseSum, ReferenceError, SceneEnvironment};
 use super::trace::{Bvh, BvhBuild, BvhTriangle, TraceOptions, Tracer};
-use super::{Occlusion, ShadingContext, ShadingModel, SurfaceVertex, Triangle};
+use super::{
+    EnvironmentTerm, Occlusion, ShadingContext, ShadingModel, SurfaceVertex, TermView, Triangle,
+};
 use crate::platform::runner::Budget;
 use crate::scene::{Material, Ray, Scene};
 
@@ -47,6 +57,9 @@ pub struct PixelReference {
     /// Distance in pixels from the pixel centre to the nearest edge of the hit triangle. Near
     /// an edge the rasteriser may pick the neighbouring triangle, so exact tests skip such pixels.
     pub edge_distance_px: f32,
+    /// One σ of the environment's light in the pixel's colour, linear and before exposure
+    /// (per channel; 0 without an environment): the Monte Carlo estimate's noise.
+    pub environment_sigma: Vec3,
 }
 
 /// Ray-casts a scene through the same camera the renderer uses. Light markers are not included
@@ -67,6 +80,10 @@ pub struct Prepared {
     inverse_view_projection: Mat4,
     width: u32,
     height: u32,
+    /// The scene's environment (`Ok(None)`: none chosen), or why it cannot be read.
+    environment: Result<Option<SceneEnvironment>, ReferenceError>,
+    /// Environment samples per site where the environment is not traced ([`ReferenceRenderer::pixel`]).
+    untraced_samples: u32,
 }
 
 /// A [`Prepared`] on its way, for work in slices of a frame: the world meshes made, the BVH
@@ -132,6 +149,8 @@ impl Preparing {
                 inverse_view_projection: view_projection.inverse(),
                 width,
                 height,
+                environment: SceneEnvironment::resolve(&scene.settings.environment),
+                untraced_samples: DEFAULT_SAMPLES,
             },
             build,
         }
@@ -157,6 +176,7 @@ pub struct PartialTrace {
     image: RgbaImage,
     /// The next pixel, counted along the rows.
     next: u64,
+    noise: NoiseSum,
 }
 
 impl PartialTrace {
@@ -173,6 +193,12 @@ impl PartialTrace {
     /// The image, once [`ReferenceRenderer::trace_part`] has said it is complete.
     pub fn into_image(self) -> RgbaImage {
         self.image
+    }
+
+    /// The environment's noise over the pixels traced so far ([`NoiseSum::rms`]; 0 without
+    /// an environment).
+    pub fn environment_noise(&self) -> Option<f32> {
+        self.noise.rms()
     }
 }
 
@@ -193,6 +219,7 @@ impl<'a> ReferenceRenderer<'a> {
         PartialTrace {
             image: RgbaImage::new(self.prepared.width, self.prepared.height),
             next: 0,
+            noise: NoiseSum::default(),
         }
     }
 
@@ -206,33 +233,121 @@ impl<'a> ReferenceRenderer<'a> {
         budget: &mut Budget,
     ) -> bool {
         let tracer = self.tracer(options);
-        let background = to_rgba8(self.scene.settings.background);
         let width = u64::from(self.prepared.width);
         let total = width * u64::from(self.prepared.height);
+        // A unit per pixel, and one per environment sample besides: a pixel lit by the
+        // environment costs thousands of rays, and a browser frame must stay short.
+        let cost = 1 + self
+            .environment()
+            .map_or(0, |_| u64::from(options.environment_samples));
         while trace.next < total && budget.left() {
             let (x, y) = ((trace.next % width) as u32, (trace.next / width) as u32);
-            let pixel = self
-                .pixel_with(model, x, y, Some(&tracer))
-                .map_or(background, |p| to_rgba8(p.colour));
+            let pixel = self.traced_pixel(model, x, y, &tracer, &mut trace.noise);
             trace.image.put_pixel(x, y, pixel);
             trace.next += 1;
-            budget.spend(1);
+            budget.spend(cost);
         }
         trace.next >= total
     }
 
+    /// The reference of `scene` seen `width`×`height` pixels. An environment that cannot be
+    /// read leaves the scene unlit by it: [`ReferenceRenderer::environment_error`] says why
+    /// (or use [`ReferenceRenderer::try_new`]).
     pub fn new(scene: &'a Scene, width: u32, height: u32) -> Self {
         Self::with_prepared(scene, Preparing::new(scene, width, height).finish())
     }
 
+    /// [`ReferenceRenderer::new`], or the error when the scene's environment cannot be read.
+    pub fn try_new(scene: &'a Scene, width: u32, height: u32) -> Result<Self, ReferenceError> {
+        let reference = Self::new(scene, width, height);
+        match reference.environment_error() {
+            Some(e) => Err(e.clone()),
+            None => Ok(reference),
+        }
+    }
+
+    /// Why the scene's environment does not light the reference, when it cannot be read.
+    pub fn environment_error(&self) -> Option<&ReferenceError> {
+        self.prepared.environment.as_ref().err()
+    }
+
+    /// Whether an environment lights the reference.
+    pub fn has_environment(&self) -> bool {
+        self.environment().is_some()
+    }
+
+    /// The environment the reference lights with, when there is one.
+    fn environment(&self) -> Option<&SceneEnvironment> {
+        self.prepared
+            .environment
+            .as_ref()
+            .ok()
+            .and_then(Option::as_ref)
+    }
+
+    /// Sets the environment samples per site where the environment is not traced
+    /// ([`ReferenceRenderer::pixel`]; default [`DEFAULT_SAMPLES`]; the traced paths take
+    /// [`TraceOptions::environment_samples`]).
+    pub fn set_untraced_samples(&mut self, samples: u32) {
+        self.prepared.untraced_samples = samples;
+    }
+
+    /// What pixel (x, y) shows where its ray misses every object: the environment where it
+    /// is the background (exposed, tone mapped and encoded as a lit pixel), else the colour.
+    pub fn background(&self, x: u32, y: u32) -> Rgba<u8> {
+        let settings = &self.scene.settings;
+        let direction = self.ray(x, y).direction.normalize_or_zero();
+        match self.environment().and_then(|e| e.background(direction)) {
+            Some(radiance) => {
+                // The normals, shadow and AO views show no light: the background as in Full.
+                let term = match settings.term {
+                    TermView::Normals | TermView::Shadow | TermView::Ao => TermView::Full,
+                    term => term,
+                };
+                to_rgba8(shown_value(radiance, term, settings))
+            }
+            None => to_rgba8(settings.background),
+        }
+    }
+
+    /// Pixel (x, y) traced in 8 bits, its environment σ added to `noise` where it is covered.
+    fn traced_pixel(
+        &self,
+        model: ShadingModel,
+        x: u32,
+        y: u32,
+        tracer: &Tracer,
+        noise: &mut NoiseSum,
+    ) -> Rgba<u8> {
+        match self.pixel_with(model, x, y, Some(tracer)) {
+            Some(p) => {
+                let scale = super::tone::exposure_scale(self.scene.settings.tone.exposure_ev);
+                noise.add(p.environment_sigma, scale);
+                to_rgba8(p.colour)
+            }
+            None => self.background(x, y),
+        }
+    }
+
+    fn ray(&self, x: u32, y: u32) -> Ray {
+        Ray::through_pixel(
+            self.prepared.inverse_view_projection,
+            x as f32 + 0.5,
+            y as f32 + 0.5,
+            self.prepared.width,
+            self.prepared.height,
+        )
+    }
+
     /// The reference for pixel (x, y), with y down as in images; `None` where the ray misses.
-    /// Nothing is occluded: no shadows, no AO.
+    /// Nothing is occluded: no shadows, no AO, the environment seen from everywhere.
     pub fn pixel(&self, model: ShadingModel, x: u32, y: u32) -> Option<PixelReference> {
         self.pixel_with(model, x, y, None)
     }
 
-    /// [`ReferenceRenderer::pixel`] with shadows and AO from `occlusion` (e.g. [`Self::tracer`]),
-    /// evaluated where the model evaluates its equation.
+    /// [`ReferenceRenderer::pixel`] with shadows and AO from `occlusion` (e.g. [`Self::tracer`],
+    /// which traces the environment's rays too), evaluated where the model evaluates its
+    /// equation.
     pub fn pixel_with(
         &self,
         model: ShadingModel,
@@ -240,21 +355,29 @@ impl<'a> ReferenceRenderer<'a> {
         y: u32,
         occlusion: Option<&dyn Occlusion>,
     ) -> Option<PixelReference> {
-        let ray = Ray::through_pixel(
-            self.prepared.inverse_view_projection,
-            x as f32 + 0.5,
-            y as f32 + 0.5,
-            self.prepared.width,
-            self.prepared.height,
-        );
+        let ray = self.ray(x, y);
         let hit = self.prepared.bvh.closest_hit(&ray)?;
         let (t, object, bary) = (hit.t, hit.object, hit.bary);
         let mesh = &self.prepared.meshes[object];
         let triangle = mesh.triangle(hit.index);
-        let ctx = self.context_for(object, occlusion);
-        let colour = model.shade(&triangle, bary, &mesh.material, &ctx);
+        let estimator = self
+            .environment()
+            .map(|e| e.estimator(occlusion, self.prepared.untraced_samples));
+        let ctx = ShadingContext {
+            environment: estimator.as_ref().map(|e| e as &dyn EnvironmentTerm),
+            ..self.context_for(object, occlusion)
+        };
+        let evaluated =
+            super::evaluation::evaluate(model.spec(), &triangle, bary, &mesh.material, &ctx);
+        // Independent sites: the blend's variance is Σ w²σ².
+        let variance: Vec3 = evaluated
+            .sites
+            .iter()
+            .map(|s| (s.weight * s.environment_sigma).powf(2.0))
+            .sum();
         Some(PixelReference {
-            colour: shown_value(colour, ctx.term, &self.scene.settings),
+            environment_sigma: variance.powf(0.5),
+            colour: shown_value(evaluated.colour, ctx.term, &self.scene.settings),
             object,
             triangle,
             bary,
@@ -327,6 +450,19 @@ impl<'a> ReferenceRenderer<'a> {
         progress: &dyn Fn(f32),
         cancelled: &AtomicBool,
     ) -> Option<RgbaImage> {
+        self.render_traced_until(model, options, progress, cancelled)
+            .map(|(image, _)| image)
+    }
+
+    /// [`ReferenceRenderer::render_image_until`] with the environment's noise over the image
+    /// ([`NoiseSum::rms`]; `None` without an environment or where nothing is covered).
+    pub fn render_traced_until(
+        &self,
+        model: ShadingModel,
+        options: TraceOptions,
+        progress: &dyn Fn(f32),
+        cancelled: &AtomicBool,
+    ) -> Option<(RgbaImage, Option<f32>)> {
         let threads = crate::platform::tasks::worker_threads();
         self.render_image_on(model, options, progress, cancelled, threads)
     }
@@ -340,25 +476,24 @@ impl<'a> ReferenceRenderer<'a> {
         progress: &dyn Fn(f32),
         cancelled: &AtomicBool,
         threads: usize,
-    ) -> Option<RgbaImage> {
+    ) -> Option<(RgbaImage, Option<f32>)> {
         let tracer = self.tracer(options);
-        let background = to_rgba8(self.scene.settings.background);
         let next_row = AtomicU32::new(0);
-        let (sender, receiver) = mpsc::channel::<(u32, Vec<Rgba<u8>>)>();
+        type Row = (u32, Vec<Rgba<u8>>, NoiseSum);
+        let (sender, receiver) = mpsc::channel::<Row>();
         let mut image = RgbaImage::new(self.prepared.width, self.prepared.height);
-        let trace_rows = |sender: mpsc::Sender<(u32, Vec<Rgba<u8>>)>| {
+        let mut noise = NoiseSum::default();
+        let trace_rows = |sender: mpsc::Sender<Row>| {
             loop {
                 let y = next_row.fetch_add(1, Ordering::Relaxed);
                 if y >= self.prepared.height || cancelled.load(Ordering::Relaxed) {
                     break;
                 }
+                let mut row_noise = NoiseSum::default();
                 let row = (0..self.prepared.width)
-                    .map(|x| {
-                        self.pixel_with(model, x, y, Some(&tracer))
-                            .map_or(background, |p| to_rgba8(p.colour))
-                    })
+                    .map(|x| self.traced_pixel(model, x, y, &tracer, &mut row_noise))
                     .collect();
-                if sender.send((y, row)).is_err() {
+                if sender.send((y, row, row_noise)).is_err() {
                     break;
                 }
             }
@@ -373,14 +508,16 @@ impl<'a> ReferenceRenderer<'a> {
                 scope.spawn(move || trace_rows(sender));
             }
             drop(sender);
-            for (done, (y, row)) in receiver.iter().enumerate() {
+            for (done, (y, row, row_noise)) in receiver.iter().enumerate() {
                 for (x, pixel) in row.into_iter().enumerate() {
                     image.put_pixel(x as u32, y, pixel);
                 }
+                noise.merge(row_noise);
                 progress((done + 1) as f32 / self.prepared.height.max(1) as f32);
             }
         });
-        (!cancelled.load(Ordering::Relaxed)).then_some(image)
+        let noise = self.environment().and(noise.rms());
+        (!cancelled.load(Ordering::Relaxed)).then_some((image, noise))
     }
 
     /// Where a world point lands in pixel coordinates (y down).
@@ -424,47 +561,5 @@ fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The browser's path (no worker threads) traces the image the threads do, pixel for
-    /// pixel, and reports it all done.
-    #[test]
-    fn tracing_on_the_callers_thread_gives_the_threads_image() {
-        let scene = Scene::default();
-        let reference = ReferenceRenderer::new(&scene, 40, 30);
-        let never = AtomicBool::new(false);
-        let options = TraceOptions::default();
-        let last = std::sync::Mutex::new(0.0_f32);
-        let record = |f: f32| *last.lock().expect("progress") = f;
-        let model = ShadingModel::Phong;
-        let inline = reference.render_image_on(model, options, &record, &never, 0);
-        assert_eq!(*last.lock().expect("progress"), 1.0);
-        let threaded = reference.render_image_on(model, options, &|_| {}, &never, 3);
-        let (inline, threaded) = (inline.expect("inline"), threaded.expect("threaded"));
-        assert_eq!(inline.as_raw(), threaded.as_raw());
-        // In slices of 7 pixels: the same image, no slice over its budget.
-        let mut trace = reference.partial_trace();
-        let mut slices = 0;
-        loop {
-            let mut budget = Budget::new(crate::platform::runner::Limit::Units(7));
-            let complete = reference.trace_part(model, options, &mut trace, &mut budget);
-            assert!(
-                budget.spent() <= 7,
-                "{} pixels in one slice",
-                budget.spent()
-            );
-            slices += 1;
-            if complete {
-                break;
-            }
-        }
-        assert_eq!(slices, (40 * 30_u32).div_ceil(7));
-        assert_eq!(trace.progress(), 1.0);
-        assert_eq!(trace.into_image().as_raw(), threaded.as_raw());
-        // Not an empty picture: the cube covers about 8 % of it.
-        let background = *inline.get_pixel(0, 0);
-        let cube = inline.pixels().filter(|&&p| p != background).count();
-        assert!(cube > 40 * 30 / 20, "{cube} pixels of the cube");
-    }
-}
+#[path = "reference_tests.rs"]
+mod tests;

@@ -65,6 +65,7 @@ fn traced_ao(scene: &Scene, width: u32, height: u32, rays: u32) -> Vec<Option<Tr
         shadows: false,
         ambient_occlusion: true,
         ao_samples: rays,
+        ..TraceOptions::default()
     });
     let model = scene.settings.model;
     let next_row = std::sync::atomic::AtomicU32::new(0);
@@ -337,6 +338,7 @@ fn ssao_cannot_see_a_wall_just_outside_the_view() {
         shadows: false,
         ambient_occlusion: true,
         ao_samples: 4096,
+        ..TraceOptions::default()
     });
     let (mut traced_sum, mut ssao_sum) = (0.0, 0.0);
     for &p in &points {

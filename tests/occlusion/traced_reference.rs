@@ -61,6 +61,7 @@ fn options(ao_samples: u32) -> TraceOptions {
         shadows: true,
         ambient_occlusion: true,
         ao_samples,
+        ..TraceOptions::default()
     }
 }
 

@@ -70,6 +70,7 @@ impl ShadelabApp {
             max_texture_side: self.view.max_texture_side(),
             difference: self.view.difference,
             traced: self.view.traced.status(),
+            traced_note: self.view.traced.note(),
             selection_span: self.view.selection_span,
         }
     }

@@ -37,8 +37,25 @@ impl Section for EnvironmentSection {
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
-        contents(ui, &mut cx.state.scene.settings.environment)
-            .then_some(AppRequest::AskFile(FilePurpose::OpenEnvironment))
+        let wants_file = contents(ui, &mut cx.state.scene.settings.environment);
+        if cx.state.scene.settings.environment.is_on() {
+            compare_button(ui, &mut cx.state.split_view);
+        }
+        wants_file.then_some(AppRequest::AskFile(FilePurpose::OpenEnvironment))
+    }
+}
+
+/// Switches the view to the split-sum vs Monte Carlo reference difference: the difference
+/// view with B the traced reference, which integrates the environment by Monte Carlo.
+fn compare_button(ui: &mut Ui, split: &mut crate::app::split_view::SplitView) {
+    use crate::app::split_view::{SecondSide, ViewMode};
+    if ui
+        .button("compare with the Monte Carlo reference")
+        .on_hover_text("Show |split sum − Monte Carlo| per pixel as a heat map: the difference view with B the traced CPU reference, which integrates the environment through each model's own BRDF, its rays traced against the scene. The Split view section shows the noise and the mean and worst difference.")
+        .clicked()
+    {
+        split.mode = ViewMode::Difference;
+        split.second_side = SecondSide::TracedReference;
     }
 }
 

@@ -6,7 +6,7 @@ use egui::Ui;
 
 use crate::app::split_view::{SecondSide, ViewMode, view_label};
 use crate::app::state::AppState;
-use crate::app::traced_reference::TraceStatus;
+use crate::app::traced_reference::{TraceNote, TraceStatus};
 use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::RadiosityView;
 use crate::shading::ShadingModel;
@@ -26,6 +26,7 @@ impl Section for SplitViewSection {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut AppContext<'_>) -> Option<AppRequest> {
         contents(ui, cx.state, cx.view.difference, cx.view.traced);
+        environment_note(ui, cx.state, cx.view.traced_note);
         divider_note(ui, cx.state, cx.view.selection_span);
         None
     }
@@ -142,6 +143,42 @@ fn contents(ui: &mut Ui, state: &mut AppState, stats: Option<(f32, u8)>, traced:
             .on_hover_text("Per pixel the largest channel difference, averaged over the view, and the largest.");
         }
         ViewMode::Single => {}
+    }
+}
+
+const MONTE_CARLO_HELP: &str = "With an environment on, B lights the scene by Monte Carlo: for each pixel, rays over the sphere through the model's own BRDF, each traced against the scene (what the split sum's prefiltered maps approximate, and what they leave out: nothing blocks them, so light leaks under objects). σ: the noise of the estimate per pixel at the exposure, of 255.";
+
+/// With an environment on and B the traced reference, names the comparison (the split sum
+/// against Monte Carlo) and says how noisy B's estimate is, or that its file cannot be read.
+fn environment_note(ui: &mut Ui, state: &AppState, note: Option<TraceNote>) {
+    let c = &state.split_view;
+    if c.mode == ViewMode::Single
+        || c.second_side != SecondSide::TracedReference
+        || !state.scene.settings.environment.is_on()
+    {
+        return;
+    }
+    let name = match c.mode {
+        ViewMode::Difference => "difference: split-sum vs Monte Carlo reference",
+        _ => "split: split-sum vs Monte Carlo reference",
+    };
+    ui.label(egui::RichText::new(name).strong())
+        .on_hover_text(MONTE_CARLO_HELP);
+    match note {
+        Some(TraceNote::Environment { samples, sigma }) => {
+            ui.label(format!(
+                "B: {samples} environment samples per site, noise σ ≈ {:.2} / 255",
+                sigma * 255.0
+            ))
+            .on_hover_text(MONTE_CARLO_HELP);
+        }
+        Some(TraceNote::EnvironmentUnreadable) => {
+            ui.label(
+                "B is lit without the environment: its image cannot be read (the Environment \
+                 section says why).",
+            );
+        }
+        Some(TraceNote::NoEnvironment) | None => {}
     }
 }
 

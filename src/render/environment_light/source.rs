@@ -1,15 +1,12 @@
-//! The image an [`EnvironmentSource`] names, resolved once per source: the procedural sky is
-//! drawn, a shipped HDRI decoded from the binary, a file read. A source that failed is kept
-//! with its error, so a missing file is not read again every frame.
+//! The image an [`EnvironmentSource`] names, resolved once per source ([`resolve_source`]:
+//! the procedural sky drawn, a shipped HDRI decoded, a file read). A source that failed is
+//! kept with its error, so a missing file is not read again every frame.
 
 use std::sync::Arc;
 
-use crate::scene::environment::{ProceduralSky, load_environment};
+pub use crate::scene::environment::SKY_HEIGHT;
+use crate::scene::environment::resolve_source;
 use crate::scene::{EnvironmentImage, EnvironmentSource};
-
-/// The procedural sky's image height (its width is twice that): 512×256, the shipped HDRIs'
-/// size.
-pub const SKY_HEIGHT: u32 = 256;
 
 /// The last source resolved and what it gave.
 #[derive(Default)]
@@ -29,13 +26,8 @@ impl SourceCache {
         {
             return Some(result.clone());
         }
-        let read = match source {
-            // Never kept: nothing to read.
-            EnvironmentSource::None => return None,
-            EnvironmentSource::Sky => Ok(ProceduralSky::default().image(SKY_HEIGHT)),
-            EnvironmentSource::Shipped(shipped) => shipped.load().map(|loaded| loaded.image),
-            EnvironmentSource::File(path) => load_environment(path).map(|loaded| loaded.image),
-        };
+        // None is never kept: nothing to read.
+        let read = resolve_source(source)?;
         let result = read.map(Arc::new).map_err(|e| e.to_string());
         self.last = Some((source.clone(), result.clone()));
         Some(result)

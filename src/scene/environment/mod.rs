@@ -5,6 +5,7 @@
 mod equirect;
 mod exr_file;
 mod hdr_file;
+mod resolve;
 mod settings;
 mod shipped;
 mod sky;
@@ -14,6 +15,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 
 pub use equirect::{equirect_direction, equirect_uv, texel_direction};
+pub use resolve::{SKY_HEIGHT, resolve_source};
 pub use settings::{
     BACKGROUND_BLUR_RANGE, EnvironmentBackground, EnvironmentSettings, EnvironmentSource,
     INTENSITY_RANGE, IrradianceMethod, ROTATION_RANGE,

@@ -15,6 +15,8 @@
 //! proportional to the density, so the estimator has no fireflies where bilinear blur would
 //! spread a light onto dim-weighted neighbours.
 
+use std::sync::Arc;
+
 use glam::Vec3;
 
 use super::equirect::{rotate_y, texel_solid_angle};
@@ -29,7 +31,7 @@ pub const BRIGHTNESS: Vec3 = Vec3::splat(1.0 / 3.0);
 /// distribution to sample it by. Built once per environment (one pass over the texels).
 #[derive(Clone, Debug)]
 pub struct EnvironmentDistribution<'a> {
-    image: &'a EnvironmentImage,
+    image: Image<'a>,
     rotation_deg: f32,
     intensity: f32,
     /// The marginal CDF over rows, `height + 1` entries from 0 to 1.
@@ -40,6 +42,36 @@ pub struct EnvironmentDistribution<'a> {
     total: f64,
 }
 
+/// The image a distribution reads: borrowed, or shared (so that one can be kept without the
+/// image's owner, as the CPU reference keeps its environment between frames).
+#[derive(Clone, Debug)]
+enum Image<'a> {
+    Borrowed(&'a EnvironmentImage),
+    Shared(Arc<EnvironmentImage>),
+}
+
+impl std::ops::Deref for Image<'_> {
+    type Target = EnvironmentImage;
+
+    fn deref(&self) -> &EnvironmentImage {
+        match self {
+            Image::Borrowed(image) => image,
+            Image::Shared(image) => image,
+        }
+    }
+}
+
+impl EnvironmentDistribution<'static> {
+    /// [`EnvironmentDistribution::new`] of a shared image, which it keeps.
+    pub fn shared(
+        image: Arc<EnvironmentImage>,
+        rotation_deg: f32,
+        intensity: f32,
+    ) -> Result<Self, MonteCarloError> {
+        Self::build(Image::Shared(image), rotation_deg, intensity)
+    }
+}
+
 impl<'a> EnvironmentDistribution<'a> {
     /// The distribution of `image`'s texels, the image turned by `rotation_deg` about +Y (as
     /// [`super::equirect::sample`] turns it) and scaled by `intensity` (finite, ≥ 0).
@@ -48,6 +80,15 @@ impl<'a> EnvironmentDistribution<'a> {
         rotation_deg: f32,
         intensity: f32,
     ) -> Result<Self, MonteCarloError> {
+        Self::build(Image::Borrowed(image), rotation_deg, intensity)
+    }
+
+    /// The image, its rotation and its intensity: what the background shows.
+    pub fn image(&self) -> (&EnvironmentImage, f32, f32) {
+        (&self.image, self.rotation_deg, self.intensity)
+    }
+
+    fn build(image: Image<'a>, rotation_deg: f32, intensity: f32) -> Result<Self, MonteCarloError> {
         if !rotation_deg.is_finite() {
             return Err(MonteCarloError::BadSetting {
                 what: "rotation",

@@ -15,7 +15,9 @@ use super::monte_carlo_error::MonteCarloError;
 use crate::scene::Material;
 use crate::shading::evaluation::{face, interpolate};
 use crate::shading::model::ModelSpec;
-use crate::shading::{Evaluation, ShadingContext, SurfaceVertex, Triangle};
+use crate::shading::{
+    EnvironmentLight, EnvironmentTerm, Evaluation, ShadingContext, SurfaceVertex, Triangle,
+};
 
 /// One place the environment term was estimated for a pixel.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,5 +85,25 @@ impl EnvironmentReference<'_> {
             })
             .collect::<Result<_, MonteCarloError>>()?;
         Ok(EnvironmentAtPixel { sites })
+    }
+}
+
+impl EnvironmentTerm for EnvironmentReference<'_> {
+    /// [`EnvironmentReference::term`]; a site it cannot estimate (a zero normal where
+    /// interpolated normals cancel, the eye at the point) is dark: 0, as an unlit site.
+    fn light(
+        &self,
+        spec: &ModelSpec,
+        site: SurfaceVertex,
+        material: &Material,
+        ctx: &ShadingContext,
+    ) -> EnvironmentLight {
+        let estimate = self.term(spec, site, material, ctx).unwrap_or_default();
+        EnvironmentLight {
+            diffuse: estimate.diffuse,
+            specular: estimate.specular,
+            sigma: estimate.total_sigma,
+            traced: super::Visibility::traces(self.visibility),
+        }
     }
 }

@@ -38,6 +38,12 @@ pub trait Visibility: Sync {
     /// `origin`: the surface point moved [`MonteCarloOptions::ray_offset`] along its normal;
     /// `direction`: unit, towards the environment.
     fn visible(&self, origin: Vec3, direction: Vec3) -> bool;
+
+    /// Whether anything is traced: `false` only for [`AlwaysVisible`], whose light AO still
+    /// darkens as the GPU's does (a traced visibility is what AO approximates).
+    fn traces(&self) -> bool {
+        true
+    }
 }
 
 /// Nothing is in the way: image-based lighting without visibility.
@@ -47,6 +53,10 @@ pub struct AlwaysVisible;
 impl Visibility for AlwaysVisible {
     fn visible(&self, _origin: Vec3, _direction: Vec3) -> bool {
         true
+    }
+
+    fn traces(&self) -> bool {
+        false
     }
 }
 

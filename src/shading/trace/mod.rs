@@ -20,11 +20,16 @@ use glam::Vec3;
 
 pub use bvh::{Bvh, BvhBuild, BvhTriangle, Hit, Occluders};
 
-use super::lighting::Occlusion;
+use super::ibl::Visibility;
+use super::lighting::{Occlusion, TracedVisibility};
 use crate::scene::{Light, LightKind};
 
 /// Hemisphere rays per AO evaluation when nothing else is asked for.
 pub const DEFAULT_AO_SAMPLES: u32 = 256;
+
+/// Environment samples per site when nothing else is asked for: the estimator's own default
+/// (σ about 0.5 % of a white Lambertian's light on the shipped environments).
+pub const DEFAULT_ENVIRONMENT_SAMPLES: u32 = super::ibl::monte_carlo::DEFAULT_SAMPLES;
 
 /// What a traced render traces.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,6 +40,9 @@ pub struct TraceOptions {
     pub ambient_occlusion: bool,
     /// AO rays per evaluation, rounded to a square (a k×k jittered grid), at least 1.
     pub ao_samples: u32,
+    /// The environment's Monte Carlo samples per evaluation site (1 ..= `ibl::MAX_SAMPLES`),
+    /// each a ray against the scene; unused without an environment.
+    pub environment_samples: u32,
 }
 
 impl Default for TraceOptions {
@@ -43,6 +51,7 @@ impl Default for TraceOptions {
             shadows: true,
             ambient_occlusion: true,
             ao_samples: DEFAULT_AO_SAMPLES,
+            environment_samples: DEFAULT_ENVIRONMENT_SAMPLES,
         }
     }
 }
@@ -151,6 +160,23 @@ impl Occlusion for Tracer<'_> {
 
     fn ambient_occlusion(&self, point: Vec3, normal: Vec3) -> f32 {
         self.ao_factor(point, normal)
+    }
+
+    fn environment_visibility(&self) -> Option<TracedVisibility<'_>> {
+        Some(TracedVisibility {
+            visibility: self,
+            ray_offset: self.offset,
+            samples: self.options.environment_samples,
+        })
+    }
+}
+
+/// The environment is seen along a ray that no object stops (every object counts, as for AO).
+impl Visibility for Tracer<'_> {
+    fn visible(&self, origin: Vec3, direction: Vec3) -> bool {
+        !self
+            .bvh
+            .occluded(origin, direction, f32::INFINITY, Occluders::All)
     }
 }
 
