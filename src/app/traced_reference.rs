@@ -63,7 +63,7 @@ pub enum TraceNote {
     /// The environment's file cannot be read: B is lit without it (the Environment section
     /// says why).
     EnvironmentUnreadable,
-    /// The environment integrated by Monte Carlo with `samples` per site; `sigma`: the RMS
+    /// The environment integrated by Monte Carlo with `samples` per site; `sigma`: the median
     /// noise of a covered pixel at the exposure, in units of white.
     Environment { samples: u32, sigma: f32 },
 }
@@ -309,9 +309,10 @@ impl TracedReference {
 pub const WINDOW_AO_SAMPLES: u32 = 64;
 
 /// Environment samples per site in the window's traced view (each a ray against the scene):
-/// a 640×400 view of the default scene traces in about WINDOW_SECONDS on 2 cores
-/// (docs/environments.md), its noise shown beside it.
-pub const WINDOW_ENVIRONMENT_SAMPLES: u32 = 256;
+/// a 640×400 view of `environment-lobby` (AO and shadows traced too) took 28 s on 2 cores
+/// busy with other builds, `environment-spheres` 7 s (docs/environments.md); the noise is
+/// shown beside it.
+pub const WINDOW_ENVIRONMENT_SAMPLES: u32 = 128;
 
 /// The CPU reference's trace of `key`'s view with the scene's model, shadows and AO traced
 /// where the scene has them on: what B shows.

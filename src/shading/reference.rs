@@ -195,10 +195,10 @@ impl PartialTrace {
         self.image
     }
 
-    /// The environment's noise over the pixels traced so far ([`NoiseSum::rms`]; 0 without
-    /// an environment).
+    /// The environment's noise over the pixels traced so far ([`NoiseSum::median`]; 0 without
+    /// an environment, `None` before a covered pixel).
     pub fn environment_noise(&self) -> Option<f32> {
-        self.noise.rms()
+        self.noise.median()
     }
 }
 
@@ -455,7 +455,7 @@ impl<'a> ReferenceRenderer<'a> {
     }
 
     /// [`ReferenceRenderer::render_image_until`] with the environment's noise over the image
-    /// ([`NoiseSum::rms`]; `None` without an environment or where nothing is covered).
+    /// ([`NoiseSum::median`]; `None` without an environment or where nothing is covered).
     pub fn render_traced_until(
         &self,
         model: ShadingModel,
@@ -516,7 +516,7 @@ impl<'a> ReferenceRenderer<'a> {
                 progress((done + 1) as f32 / self.prepared.height.max(1) as f32);
             }
         });
-        let noise = self.environment().and(noise.rms());
+        let noise = self.environment().and(noise.median());
         (!cancelled.load(Ordering::Relaxed)).then_some((image, noise))
     }
 

@@ -92,30 +92,29 @@ impl SceneEnvironment {
     }
 }
 
-/// The environment's noise over a traced image: the root mean square, over the covered
-/// pixels, of each pixel's σ (its largest channel's) at the exposure, in units of white (1:
-/// the whole 0..255 range), before the tone curve.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// The environment's noise over a traced image: each covered pixel's σ (its largest
+/// channel's) at the exposure, in units of white (1: the whole 0..255 range), before the tone
+/// curve; summed up by the median, since a few pixels that see the sun have a σ far above
+/// the rest (and show white whatever it is).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct NoiseSum {
-    squares: f64,
-    covered: u64,
+    sigmas: Vec<f32>,
 }
 
 impl NoiseSum {
     /// Adds a covered pixel's σ, times the exposure's `scale`.
     pub fn add(&mut self, sigma: Vec3, scale: f32) {
-        let s = f64::from(sigma.max_element() * scale);
-        self.squares += s * s;
-        self.covered += 1;
+        self.sigmas.push(sigma.max_element() * scale);
     }
 
     pub fn merge(&mut self, other: NoiseSum) {
-        self.squares += other.squares;
-        self.covered += other.covered;
+        self.sigmas.extend(other.sigmas);
     }
 
-    /// The RMS σ; `None` where no pixel was covered.
-    pub fn rms(&self) -> Option<f32> {
-        (self.covered > 0).then(|| (self.squares / self.covered as f64).sqrt() as f32)
+    /// The median σ; `None` where no pixel was covered.
+    pub fn median(&self) -> Option<f32> {
+        let mut sorted = self.sigmas.clone();
+        sorted.sort_by(f32::total_cmp);
+        sorted.get(sorted.len() / 2).copied()
     }
 }
