@@ -217,3 +217,41 @@ fn the_environment_is_the_background_where_a_ray_misses() {
     // Radiance ½, written as is: 128 (127.5 rounded).
     assert_eq!(reference.background(0, 0).0, [128, 128, 128, 255]);
 }
+
+/// Not a check: the window's traced view (its `TraceOptions`) of the two environment
+/// examples at 640×400, timed, with its noise. `SAMPLES=n` overrides the window's count.
+/// `cargo test --release --test environment_reference window_trace_times -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn window_trace_times() {
+    use shadelab::app::traced_reference::{WINDOW_AO_SAMPLES, WINDOW_ENVIRONMENT_SAMPLES};
+    use shadelab::scene::{AoTechnique, ShadowTechnique};
+    let samples = std::env::var("SAMPLES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(WINDOW_ENVIRONMENT_SAMPLES);
+    for name in ["environment-spheres", "environment-lobby"] {
+        let path =
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("assets/scenes/{name}.ron"));
+        let scene = shadelab::scene::load_scene_file(&path).expect("the example loads");
+        let settings = &scene.settings;
+        let options = TraceOptions {
+            shadows: settings.shadows.technique != ShadowTechnique::Off,
+            ambient_occlusion: settings.ambient_occlusion.technique != AoTechnique::Off,
+            ao_samples: WINDOW_AO_SAMPLES,
+            environment_samples: samples,
+        };
+        let start = std::time::Instant::now();
+        let reference = ReferenceRenderer::new(&scene, 640, 400);
+        let never = std::sync::atomic::AtomicBool::new(false);
+        let (_, noise) = reference
+            .render_traced_until(settings.model, options, &|_| {}, &never)
+            .expect("not cancelled");
+        eprintln!(
+            "{name} ({}), {samples} samples: {:.1} s, median σ {:.1}/255",
+            settings.model.name(),
+            start.elapsed().as_secs_f64(),
+            noise.unwrap_or(0.0) * 255.0
+        );
+    }
+}

@@ -259,3 +259,29 @@ fn a_version_3_file_opens_without_an_environment_and_saves_as_version_4() {
     assert_eq!(back.settings, scene.settings);
     assert_eq!(back.version, 4);
 }
+
+/// With an environment on, the section's button switches the view to the split-sum vs Monte
+/// Carlo reference difference (B the traced reference), and the Split view section names it.
+#[test]
+fn the_monte_carlo_button_opens_the_split_sum_vs_reference_difference() {
+    use shadelab::app::split_view::{SecondSide, ViewMode};
+    let mut harness = opened();
+    assert!(
+        harness
+            .query_by_label("compare with the Monte Carlo reference")
+            .is_none(),
+        "no button without an environment"
+    );
+    choose(&mut harness, "Procedural sky");
+    harness
+        .get_by_label("compare with the Monte Carlo reference")
+        .click();
+    harness.run_steps(2);
+    let split = &harness.state().state.split_view;
+    assert_eq!(split.mode, ViewMode::Difference);
+    assert_eq!(split.second_side, SecondSide::TracedReference);
+    show_section(&mut harness, "Split view");
+    harness.get_by_label("Split view").click();
+    harness.run_steps(2);
+    harness.get_by_label("difference: split-sum vs Monte Carlo reference");
+}
