@@ -15,7 +15,7 @@ use super::term_product::{
     Occluded, Product, TermProducts, number, rgb, shadow_note, term_products,
 };
 use super::trace::TraceOptions;
-use super::{Evaluation, LightingTerms, Occlusion, ShadingContext, ShadingModel};
+use super::{EnvironmentTerm, Evaluation, LightingTerms, Occlusion, ShadingContext, ShadingModel};
 use crate::scene::{AoTarget, AoTechnique, Material, Scene, ShadowTechnique};
 
 /// The lighting equation at one pixel.
@@ -80,7 +80,12 @@ pub fn inspect(
     let occlusion: Option<&dyn Occlusion> =
         (options.shadows || options.ambient_occlusion).then_some(&tracer);
     let hit: PixelReference = reference.pixel_with(model, x, y, occlusion)?;
-    let ctx = reference.context_for(hit.object, occlusion);
+    // The environment as the pixel's colour has it, so the terms below include its light.
+    let estimator = reference.environment_estimator(occlusion);
+    let ctx = ShadingContext {
+        environment: estimator.as_ref().map(|e| e as &dyn EnvironmentTerm),
+        ..reference.context_for(hit.object, occlusion)
+    };
     let material = &scene.objects.get(hit.object)?.material;
     let spec = model.spec();
     let evaluated = evaluate(spec, &hit.triangle, hit.bary, material, &ctx);

@@ -14,6 +14,7 @@ use std::sync::mpsc;
 use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
 use image::{Rgba, RgbaImage};
 
+use super::ibl::EnvironmentReference;
 use super::ibl::monte_carlo::DEFAULT_SAMPLES;
 use super::output::shown_value;
 use super::reference_environment::{NoiseSum, ReferenceError, SceneEnvironment};
@@ -360,9 +361,7 @@ impl<'a> ReferenceRenderer<'a> {
         let (t, object, bary) = (hit.t, hit.object, hit.bary);
         let mesh = &self.prepared.meshes[object];
         let triangle = mesh.triangle(hit.index);
-        let estimator = self
-            .environment()
-            .map(|e| e.estimator(occlusion, self.prepared.untraced_samples));
+        let estimator = self.environment_estimator(occlusion);
         let ctx = ShadingContext {
             environment: estimator.as_ref().map(|e| e as &dyn EnvironmentTerm),
             ..self.context_for(object, occlusion)
@@ -384,6 +383,17 @@ impl<'a> ReferenceRenderer<'a> {
             point: ray.at(t),
             edge_distance_px: self.edge_distance_px(&triangle, x, y),
         })
+    }
+
+    /// The environment's estimator for a pixel shaded with `occlusion` (its rays traced where
+    /// `occlusion` is a tracer, else seen from everywhere), `None` without an environment: put
+    /// in [`ShadingContext::environment`], it gives the terms [`Self::pixel_with`] shows.
+    pub fn environment_estimator<'o>(
+        &'o self,
+        occlusion: Option<&'o dyn Occlusion>,
+    ) -> Option<EnvironmentReference<'o>> {
+        self.environment()
+            .map(|e| e.estimator(occlusion, self.prepared.untraced_samples))
     }
 
     /// The context every object is shaded with when nothing is occluded.

@@ -180,6 +180,12 @@ fn contents(ui: &mut Ui, report: Option<&PixelReport>) {
         row("ambient, all lights", sum(|t| t.ambient));
         row("diffuse, all lights", sum(|t| t.diffuse));
         row("specular, all lights", sum(|t| t.specular));
+        // The environment's light, by Monte Carlo as the reference has it (its parts are
+        // explained below, beside the split sum the GPU draws).
+        if report.scene.settings.environment.is_on() {
+            row("environment diffuse (MC)", rgb(i.terms.env_diffuse));
+            row("environment specular (MC)", rgb(i.terms.env_specular));
+        }
         row("total (CPU)", rgb(i.terms.total()));
     });
     light_breakdown::pixel_ui(ui, report);
