@@ -10,7 +10,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use glam::Vec3;
 use shadelab::render::{Msaa, RenderTarget, Renderer};
@@ -25,18 +25,6 @@ use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::{ShadingContext, SurfaceVertex};
 
 const SIZE: u32 = 128;
-
-/// A Radiance file of `width`×`height` texels of radiance 1 (RGBE stores 1.0 exactly).
-fn uniform_hdr(dir: &Path) -> PathBuf {
-    let path = dir.join("furnace.hdr");
-    let (width, height) = (64usize, 32usize);
-    let texels = vec![image::Rgb([1.0f32, 1.0, 1.0]); width * height];
-    let file = std::fs::File::create(&path).expect("create the furnace file");
-    image::codecs::hdr::HdrEncoder::new(std::io::BufWriter::new(file))
-        .encode(&texels, width, height)
-        .expect("write the furnace file");
-    path
-}
 
 /// A white sphere (Kd = 1, no ambient, specular or emission), no lights, under `path`'s
 /// environment at `intensity`.
@@ -92,7 +80,7 @@ fn worst_on_sphere(image: &image::RgbaImage, scene: &Scene, model: ShadingModel,
 #[test]
 fn a_white_lambertian_in_a_uniform_environment_reflects_exactly_its_radiance() {
     let dir = common::fresh_output_dir("environment_furnace");
-    let path = uniform_hdr(&dir);
+    let path = common::environment::uniform_hdr(&dir);
     let mut renderer = common::renderer();
     let mut failures = Vec::new();
     for (intensity, models) in [

@@ -19,8 +19,7 @@ use shadelab::render::environment::readback::read_half_texels;
 use shadelab::render::{Renderer, Specialisation};
 use shadelab::scene::environment::ShippedEnvironment;
 use shadelab::scene::{
-    BlinnFactor, Camera, EnvironmentSource, Material, MeshKind, Object, OutputMode, RenderSettings,
-    Scene, TermView, Transform,
+    BlinnFactor, Camera, EnvironmentSource, OutputMode, RenderSettings, Scene, TermView,
 };
 use shadelab::shading::evaluation::{face, interpolate};
 use shadelab::shading::ibl::{CubeImage, Dfg, EnvironmentLobe, Lookup, SplitSumMaps};
@@ -39,40 +38,6 @@ const TOLERANCE: i32 = 2;
 const EDGE_MARGIN_PX: f32 = 0.25;
 const VIEWS: [TermView; 3] = [TermView::EnvDiffuse, TermView::EnvSpecular, TermView::Full];
 
-/// Three spheres side by side: a grey dielectric (F0 0.04), gold (F0 from its colour, little
-/// diffuse) and a blue plastic with a strong white specular.
-fn spheres() -> Vec<Object> {
-    let materials = [
-        (Vec3::splat(0.5), Vec3::splat(0.04)),
-        (Vec3::new(0.05, 0.04, 0.02), Vec3::new(1.0, 0.71, 0.29)),
-        (Vec3::new(0.1, 0.25, 0.6), Vec3::splat(0.5)),
-    ];
-    materials
-        .into_iter()
-        .enumerate()
-        .map(|(i, (diffuse, specular))| Object {
-            name: format!("sphere {i}"),
-            mesh: MeshKind::Sphere {
-                segments: 64,
-                rings: 32,
-            },
-            transform: Transform {
-                translation: Vec3::new(1.15 * (i as f32 - 1.0), 0.0, 0.0),
-                ..Transform::default()
-            },
-            material: Material {
-                name: format!("sphere {i}"),
-                ambient: Vec3::ZERO,
-                diffuse,
-                specular,
-                shininess: 64.0,
-                emission: Vec3::ZERO,
-            },
-            ..Object::default()
-        })
-        .collect()
-}
-
 fn scene() -> Scene {
     let mut camera = Camera {
         position: Vec3::new(0.0, 0.45, 2.5),
@@ -80,7 +45,7 @@ fn scene() -> Scene {
     };
     camera.look_at(Vec3::ZERO);
     let mut scene = Scene {
-        objects: spheres(),
+        objects: common::environment::spheres(),
         camera,
         settings: RenderSettings {
             output: OutputMode::Linear,

@@ -2,6 +2,7 @@
 //! behind for a person to look at when a comparison fails.
 #![allow(dead_code)]
 
+pub mod environment;
 pub mod explorer;
 pub mod measuring;
 
