@@ -3,7 +3,7 @@
 //! gold, a blue plastic) under each shipped environment and a uniform furnace, per model —
 //! Cook–Torrance at roughness 0.1, 0.3, 0.6, 1.0; Phong and Blinn-Phong at exponents 8, 64,
 //! 512 (energy-normalised, k = 4); Lambert — against the CPU Monte Carlo integral of the same
-//! model's own BRDF (`EnvironmentReference::at_pixel`, no visibility) at every fourth pixel
+//! model's own BRDF (`EnvironmentReference::at_pixel`, no visibility) at every sixth pixel
 //! each way that a sphere covers away from a triangle's edge.
 //!
 //! The domain is what the user sees: `display` output, the clip operator at 0 EV, so a pixel is
@@ -67,7 +67,7 @@ const LEAST_COMPARED: usize = 200;
 /// The furnace's and lobby's cases whose mean is over `SMOOTH_MEAN_BOUND` (measured on llvmpipe,
 /// 2026-12-25; docs/environments.md says why), each held to a ceiling ~20 % over what was
 /// measured so that a change shows.
-const OVER_THE_BOUND: [(&str, &str, f64); 7] = [
+const OVER_THE_BOUND: [(&str, &str, f64); 10] = [
     // Blinn's lobe as a Phong lobe about R: its energy falls as N·V, the GPU's does not.
     ("furnace", "blinn-phong n 8", 24.0),
     ("furnace", "blinn-phong n 64", 24.0),
@@ -78,8 +78,10 @@ const OVER_THE_BOUND: [(&str, &str, f64); 7] = [
     ("lobby", "cook-torrance α 0.3", 7.0),
     ("lobby", "cook-torrance α 0.6", 6.5),
     ("lobby", "cook-torrance α 1", 5.5),
+    ("lobby", "blinn-phong n 8", 30.0),
+    ("lobby", "blinn-phong n 64", 29.0),
+    ("lobby", "blinn-phong n 512", 26.5),
 ];
-const LOBBY_BLINN_CEILING: f64 = 30.0;
 
 /// An environment as the GPU is given it and as the reference integrates it.
 struct Environment {
@@ -363,9 +365,6 @@ fn estimates(
 /// The most a smooth environment's case may differ on average: the bound, or the
 /// ceiling of a case known to be over it.
 fn ceiling(environment: &str, case: &str) -> f64 {
-    if environment == "lobby" && case.starts_with("blinn-phong") {
-        return LOBBY_BLINN_CEILING;
-    }
     OVER_THE_BOUND
         .iter()
         .find(|(e, c, _)| *e == environment && *c == case)
