@@ -118,13 +118,14 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
     return specular_pow(dot(n, h), exponent) * scale;
 }
 
-// Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/4}(R) · 8π/(e+4), or
-// · (e+8)/(e+4) when energy-normalised.
+// Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/4}(R) · 8π·N·V/(e+2), or
+// · N·V·(e+8)/(e+2) when energy-normalised.
 fn blinn_environment(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess * frame.blinn_factor, 0.0);
-    var scale = 8.0 * PI / (exponent + 4.0);
+    let n_dot_v = max(dot(n, v), 0.0);
+    var scale = 8.0 * PI * n_dot_v / (exponent + 2.0);
     if draw_energy_normalised() {
-        scale = (exponent + 8.0) / (exponent + 4.0);
+        scale = n_dot_v * (exponent + 8.0) / (exponent + 2.0);
     }
     return env_lobe_at(reflect(-v, n), 0.25 * exponent) * scale;
 }

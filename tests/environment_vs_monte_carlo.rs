@@ -22,7 +22,7 @@
 //! Asserted: the noise is under `NOISE_BOUND` and enough pixels are compared in every case;
 //! the furnace's and the lobby's mean difference is at most 3/255 for every case but those in
 //! `OVER_THE_BOUND`, which docs/environments.md explains (the split sum itself, and Blinn's
-//! lobe taken as a Phong lobe about R) and which are held to the ceiling measured. The other
+//! lobe taken as a round Phong lobe about R) and which are held to the ceiling measured. The other
 //! environments' differences are printed (and written in docs/environments.md), not bounded.
 
 mod common;
@@ -67,20 +67,17 @@ const LEAST_COMPARED: usize = 200;
 /// The furnace's and lobby's cases whose mean is over `SMOOTH_MEAN_BOUND` (measured on llvmpipe,
 /// 2026-12-25; docs/environments.md says why), each held to a ceiling ~20 % over what was
 /// measured so that a change shows.
-const OVER_THE_BOUND: [(&str, &str, f64); 10] = [
-    // Blinn's lobe as a Phong lobe about R: its energy falls as N·V, the GPU's does not.
-    ("furnace", "blinn-phong n 8", 24.0),
-    ("furnace", "blinn-phong n 64", 24.0),
-    ("furnace", "blinn-phong n 512", 24.0),
+const OVER_THE_BOUND: [(&str, &str, f64); 6] = [
     // The split sum itself under the lobby's small bright lights (measured 15.4, 5.4, 5.1,
-    // 4.3); and Blinn's lobe as above (25.0, 24.4, 21.9).
+    // 4.3).
     ("lobby", "cook-torrance α 0.1", 19.0),
     ("lobby", "cook-torrance α 0.3", 7.0),
     ("lobby", "cook-torrance α 0.6", 6.5),
     ("lobby", "cook-torrance α 1", 5.5),
-    ("lobby", "blinn-phong n 8", 30.0),
-    ("lobby", "blinn-phong n 64", 29.0),
-    ("lobby", "blinn-phong n 512", 26.5),
+    // Blinn's lobe about R as a round Phong lobe of e/4, where at grazing it is stretched and
+    // cut by the horizon (measured 5.8, 5.0).
+    ("lobby", "blinn-phong n 8", 7.0),
+    ("lobby", "blinn-phong n 64", 6.0),
 ];
 
 /// An environment as the GPU is given it and as the reference integrates it.

@@ -145,7 +145,7 @@ pub enum SpecularParts {
         level: f32,
         /// M_n(R), the normalised lobe average around R (intensity in).
         average: Vec3,
-        /// The lobe's normalisation (2π/(n+1), (n+2)/(n+1), 8π/(e+4), the spot's cone …).
+        /// The lobe's normalisation (2π/(n+1), (n+2)/(n+1), 8π·N·V/(e+2), the spot's cone …).
         factor: f32,
         /// Schlick's F at N·V (Blinn-Phong + Fresnel), which replaces Ks.
         fresnel: Option<Vec3>,
@@ -343,11 +343,7 @@ impl Look<'_> {
         };
         let blinn = |fresnel: Option<Vec3>| {
             let e = (material.shininess * ctx.blinn_factor).max(0.0);
-            let factor = if ctx.energy_normalised {
-                (e + 8.0) / (e + 4.0)
-            } else {
-                8.0 * PI / (e + 4.0)
-            };
+            let factor = super::split_sum::blinn_energy(e, n.dot(v), ctx.energy_normalised);
             lobe_of(e, 0.25 * e, factor, fresnel)
         };
         match lobe {

@@ -178,12 +178,12 @@ impl SplitSumMaps {
                 };
                 self.lobe_at(look, r, exponent) * (scale * ks)
             }
-            EnvironmentLobe::Blinn => self.blinn(look, r, material, ctx) * ks,
+            EnvironmentLobe::Blinn => self.blinn(look, r, n.dot(v), material, ctx) * ks,
             EnvironmentLobe::BlinnFresnel => {
                 // Schlick's F at the mirror direction, where H = N: V·H = N·V.
                 let m = 1.0 - v.dot(n).max(0.0);
                 let fresnel = ks + (Vec3::ONE - ks) * m.powi(5);
-                self.blinn(look, r, material, ctx) * fresnel
+                self.blinn(look, r, n.dot(v), material, ctx) * fresnel
             }
             EnvironmentLobe::ToonSpot => {
                 let exponent = material.shininess.max(1e-3);
@@ -193,16 +193,31 @@ impl SplitSumMaps {
         }
     }
 
-    /// Blinn's lobe seen around R as a Phong lobe of exponent e/4, e = n·k: M_{e/4}(R) ·
-    /// 8π/(e+4), or · (e+8)/(e+4) energy-normalised (`blinn_environment`).
-    fn blinn(&self, look: &Lookup, r: Vec3, material: &Material, ctx: &ShadingContext) -> Vec3 {
+    /// Blinn's lobe seen around R as a Phong lobe of exponent e/4, e = n·k, with Blinn's own
+    /// energy (which falls with N·V: shaders/lobes/blinn.wgsl derives it): M_{e/4}(R) ·
+    /// 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised (`blinn_environment`).
+    fn blinn(
+        &self,
+        look: &Lookup,
+        r: Vec3,
+        n_dot_v: f32,
+        material: &Material,
+        ctx: &ShadingContext,
+    ) -> Vec3 {
         let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
-        let scale = if ctx.energy_normalised {
-            (exponent + 8.0) / (exponent + 4.0)
-        } else {
-            8.0 * PI / (exponent + 4.0)
-        };
+        let scale = blinn_energy(exponent, n_dot_v, ctx.energy_normalised);
         self.lobe_at(look, r, 0.25 * exponent) * scale
+    }
+}
+
+/// Blinn's lobe's energy over light directions, `∫(N·H)^e dω_L ≈ 8π·N·V/(e+2)`, times its
+/// normalisation (e+8)/(8π) when `normalised`: the factor on its environment term.
+pub fn blinn_energy(exponent: f32, n_dot_v: f32, normalised: bool) -> f32 {
+    let n_dot_v = n_dot_v.max(0.0);
+    if normalised {
+        n_dot_v * (exponent + 8.0) / (exponent + 2.0)
+    } else {
+        8.0 * PI * n_dot_v / (exponent + 2.0)
     }
 }
 

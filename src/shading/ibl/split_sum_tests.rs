@@ -82,24 +82,29 @@ fn under_a_uniform_environment_each_term_is_its_lobes_closed_form() {
         2.0 * ks * (n + 2.0) / (n + 1.0),
         "Phong, normalised",
     );
-    // Blinn with k = 4 (the default): e = 256, 8π/(e+4), normalised (e+8)/(e+4).
+    // Blinn with k = 4 (the default): e = 256, Blinn's energy 8π·N·V/(e+2), normalised
+    // N·V·(e+8)/(e+2).
     let e = n * plain.blinn_factor;
     assert_eq!(e, 256.0);
+    let n_dot_v = (eye - Vec3::Z).normalize().z;
     let blinn = terms_at(&maps, EnvironmentLobe::Blinn, eye, plain);
-    close(blinn.specular, 2.0 * ks * 8.0 * PI / (e + 4.0), "Blinn");
+    close(
+        blinn.specular,
+        2.0 * ks * 8.0 * PI * n_dot_v / (e + 2.0),
+        "Blinn",
+    );
     let blinn = terms_at(&maps, EnvironmentLobe::Blinn, eye, normalised);
     close(
         blinn.specular,
-        2.0 * ks * (e + 8.0) / (e + 4.0),
+        2.0 * ks * n_dot_v * (e + 8.0) / (e + 2.0),
         "Blinn, normalised",
     );
     // With Fresnel: Schlick at N·V instead of Ks.
-    let n_dot_v = (eye - Vec3::Z).normalize().z;
     let f = ks + (Vec3::ONE - ks) * (1.0 - n_dot_v).powi(5);
     let fresnel = terms_at(&maps, EnvironmentLobe::BlinnFresnel, eye, normalised);
     close(
         fresnel.specular,
-        2.0 * f * (e + 8.0) / (e + 4.0),
+        2.0 * f * n_dot_v * (e + 8.0) / (e + 2.0),
         "Blinn + Fresnel",
     );
     // The toon spot: its cone's solid angle 2π(1 − ½^(1/n)).
@@ -179,4 +184,60 @@ fn every_models_lobe_has_an_environment_term() {
         EnvironmentLobe::of(ShadingModel::CookTorrance.spec().lobe),
         Some(EnvironmentLobe::Microfacet)
     );
+}
+
+/// Blinn's lobe integrated over the light directions above the surface, `∫(N·H)^e dω_L`, by a
+/// midpoint quadrature in polar coordinates about R (the lobe's peak), against
+/// [`blinn_energy`]'s `8π·N·V/(e+2)`: the formula is exact at V = N and, for a narrow lobe,
+/// close elsewhere until the horizon cuts it (grazing, low exponents).
+#[test]
+fn blinns_environment_energy_is_its_lobes_integral_over_light_directions() {
+    let integral = |e: f32, n_dot_v: f32| -> f64 {
+        let n = Vec3::Z;
+        let v = Vec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
+        let r = 2.0 * n_dot_v * n - v;
+        let t = r.cross(Vec3::Y).normalize();
+        let b = r.cross(t);
+        let theta_max = (14.0 / e.sqrt()).min(PI);
+        let (rings, spokes) = (600, 600);
+        let (d_theta, d_phi) = (theta_max / rings as f32, 2.0 * PI / spokes as f32);
+        let mut sum = 0.0f64;
+        for i in 0..rings {
+            let theta = (i as f32 + 0.5) * d_theta;
+            for j in 0..spokes {
+                let phi = (j as f32 + 0.5) * d_phi;
+                let l = theta.cos() * r + theta.sin() * (phi.cos() * t + phi.sin() * b);
+                if l.z <= 0.0 {
+                    continue;
+                }
+                let h = (l + v).normalize();
+                let value = f64::from(h.z.max(0.0)).powf(f64::from(e));
+                sum += value * f64::from(theta.sin() * d_theta * d_phi);
+            }
+        }
+        sum
+    };
+    for (e, n_dot_v, tolerance) in [
+        (32.0, 1.0, 0.01),
+        (32.0, 0.7, 0.03),
+        (256.0, 1.0, 0.01),
+        (256.0, 0.7, 0.02),
+        (256.0, 0.4, 0.03),
+        (2048.0, 1.0, 0.01),
+        (2048.0, 0.4, 0.02),
+        (2048.0, 0.2, 0.03),
+    ] {
+        let exact = integral(e, n_dot_v);
+        let formula = f64::from(blinn_energy(e, n_dot_v, false));
+        let before = 8.0 * std::f64::consts::PI / (f64::from(e) + 4.0);
+        eprintln!(
+            "e {e}, N·V {n_dot_v}: ∫ {exact:.5}, 8π·N·V/(e+2) {formula:.5} \
+             ({:+.2} %), the N·V-free 8π/(e+4) {before:.5}",
+            100.0 * (formula / exact - 1.0)
+        );
+        assert!(
+            (formula / exact - 1.0).abs() <= tolerance,
+            "e {e}, N·V {n_dot_v}: {formula} against the integral {exact}"
+        );
+    }
 }
