@@ -15,3 +15,4 @@ mod irradiance;
 mod lobe;
 mod prefiltered;
 mod probe;
+mod slicing;

@@ -32,6 +32,10 @@ impl ShadelabApp {
                 }
             ));
             crate::app::frame_costs::status(ui, &self.timeline.history);
+            if let Some(p) = self.gpu.as_ref().and_then(|g| g.environment_progress()) {
+                ui.separator();
+                ui.label(format!("preparing environment … {} %", p.percent()));
+            }
             if let Some(latest) = self.messages.latest() {
                 ui.separator();
                 let earlier: Vec<&Message> = self

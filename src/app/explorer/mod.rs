@@ -307,7 +307,8 @@ impl eframe::App for ShadelabApp {
             self.messages.warn(problem);
         }
         // Idle windows use no CPU: repaint continuously only while something moves or is measured.
-        if self.state.show_plot || self.state.orbit_light || moving {
+        let preparing = self.gpu.as_ref().and_then(|g| g.environment_progress());
+        if self.state.show_plot || self.state.orbit_light || moving || preparing.is_some() {
             ctx.request_repaint();
         } else if let Some(wait) = self.session.autosave_due_in(now) {
             // One frame when the autosave is due, not a stream of them.

@@ -160,6 +160,12 @@ impl WindowGpu {
         .flatten()
     }
 
+    /// How far the viewport's environment is prepared, while it is (a slice a frame).
+    pub fn environment_progress(&self) -> Option<crate::render::environment::PreparationProgress> {
+        self.with_ref(|res| res.renderer.environment_progress())
+            .flatten()
+    }
+
     /// What went wrong in the viewport's last frame, if anything.
     pub fn render_error(&self) -> Option<String> {
         self.with_ref(|res| res.last_error.clone()).flatten()

@@ -75,6 +75,9 @@ impl ViewportResources {
         // Every model's pipeline built in the background from the start, so that the first
         // switch to one does not stall the view.
         renderer.prefetch_every_model(true);
+        // An environment is prepared a slice a frame, so picking one never freezes the window.
+        renderer
+            .set_environment_slice_budget(Some(crate::render::environment::WINDOW_SLICE_SAMPLES));
         Self {
             last_error: renderer.startup_error().map(str::to_owned),
             renderer,

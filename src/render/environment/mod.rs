@@ -21,7 +21,8 @@
 //! - `uniforms`: each draw's parameters, written once per size;
 //! - `pipelines`: the pipelines, layouts and sampler, made once;
 //! - `textures`: the textures and bind groups of one size, made when it is first prepared;
-//! - `record`: the passes, timed under [`ENVIRONMENT_SPAN`];
+//! - [`slices`]: the passes as steps over rows, cut into frames of a budget of samples;
+//! - `record`: a slice's pass and copy, timed under [`ENVIRONMENT_SPAN`];
 //! - [`readback`]: a face and mip read back as f32.
 
 mod error;
@@ -29,6 +30,7 @@ mod pipelines;
 pub mod readback;
 mod record;
 pub mod settings;
+pub mod slices;
 mod textures;
 mod uniforms;
 
@@ -42,6 +44,7 @@ pub use settings::{
 };
 
 use pipelines::Pipelines;
+use slices::{Cursor, Slice, SlicePlan};
 use textures::SizedMaps;
 use uniforms::{EnvPassUniforms, SLOT, UNIFORM_SIZE};
 
@@ -52,6 +55,10 @@ use crate::scene::EnvironmentImage;
 
 /// The span the preparation's passes are timed under.
 pub const ENVIRONMENT_SPAN: &str = "environment";
+
+/// The samples a frame of the window records of a preparation ([`slices`]): at 512×256 on
+/// llvmpipe about 50–100 ms of GPU time a frame (docs/performance.md).
+pub const WINDOW_SLICE_SAMPLES: u64 = 8_000_000;
 
 /// What identifies a prepared environment: its size, its texels' hash and the settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,23 +90,29 @@ struct DfgTexture {
     _uniforms: wgpu::Buffer,
 }
 
-/// The passes a preparation left to record.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PendingPasses {
-    /// The DFG table (once per [`EnvironmentMaps`]).
-    pub dfg: bool,
-    /// The image's maps (after an environment or its settings changed).
-    pub maps: bool,
+/// How far a preparation in slices has come.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PreparationProgress {
+    /// Samples recorded so far (with the last prepared frame's), of `total`.
+    pub done: u64,
+    pub total: u64,
+    /// Frames still to record after that one, at the budget it is prepared at.
+    pub frames_left: usize,
 }
 
-impl PendingPasses {
-    /// Both sets' passes.
-    pub fn or(self, other: Self) -> Self {
-        Self {
-            dfg: self.dfg || other.dfg,
-            maps: self.maps || other.maps,
-        }
+impl PreparationProgress {
+    /// Whole per cent done, 0..=99 while preparing.
+    pub fn percent(&self) -> u32 {
+        ((self.done as f64 / self.total.max(1) as f64) * 100.0).floor() as u32
     }
+}
+
+/// A preparation under way: its slices, how far they are recorded, and where the frame
+/// prepared last (not yet known to be recorded) would leave it.
+struct Preparation {
+    plan: SlicePlan,
+    at: Cursor,
+    taken: Option<Cursor>,
 }
 
 /// The maps the scene pass reads, while an environment is prepared.
@@ -138,10 +151,12 @@ pub struct EnvironmentMaps {
     queue: wgpu::Queue,
     pipelines: Pipelines,
     dfg: DfgTexture,
-    dfg_pending: bool,
+    /// The DFG table is drawn (it is the first step of the first preparation).
+    dfg_done: bool,
     sized: Option<SizedMaps>,
     key: Option<Key>,
-    maps_pending: bool,
+    /// What is left to record of the key's maps: none once they are whole.
+    preparation: Option<Preparation>,
     counts: ResourceCounts,
 }
 
@@ -162,10 +177,10 @@ impl EnvironmentMaps {
             queue: queue.clone(),
             pipelines,
             dfg,
-            dfg_pending: true,
+            dfg_done: false,
             sized: None,
             key: None,
-            maps_pending: false,
+            preparation: None,
             counts,
         })
     }
@@ -173,7 +188,9 @@ impl EnvironmentMaps {
     /// Makes ready to record `image`'s maps at `settings`: checks the sizes against the device
     /// and `budget`, makes the textures of a new size, uploads the image. Nothing (no object,
     /// no upload) for the environment and settings already prepared. `Ok(true)` when passes
-    /// wait to be recorded ([`EnvironmentMaps::prepare_now`] records them). It hashes the
+    /// wait to be recorded ([`EnvironmentMaps::prepare_now`] records them all; a frame records
+    /// them in slices, [`EnvironmentMaps::take_frame`]), from the first: a preparation under way
+    /// for another environment starts again. It hashes the
     /// texels to tell an environment already prepared (about a millisecond for 512×256 in
     /// release, 2 MB): call it when the scene's environment may have changed, not per frame.
     pub fn prepare(
@@ -186,6 +203,8 @@ impl EnvironmentMaps {
         if self.key == Some(key) {
             return Ok(self.pending());
         }
+        // Whatever was under way was another environment's.
+        self.preparation = None;
         let max = self.device.limits().max_texture_dimension_2d;
         if image.width > max {
             return Err(EnvironmentMapError::TooWide {
@@ -216,66 +235,109 @@ impl EnvironmentMaps {
             sized.upload(&self.queue, image);
         }
         self.key = Some(key);
-        self.maps_pending = true;
+        if let Some(sized) = &self.sized {
+            self.preparation = Some(Preparation {
+                plan: SlicePlan::new(&sized.sizes, !self.dfg_done),
+                at: Cursor::default(),
+                taken: None,
+            });
+        }
         Ok(true)
     }
 
     /// Whether passes wait to be recorded.
     pub fn pending(&self) -> bool {
-        self.maps_pending || self.dfg_pending
+        self.preparation.is_some()
     }
 
-    /// Records what waits (the DFG table the first time, the maps after a change), each pass
-    /// timed under [`ENVIRONMENT_SPAN`]; nothing when nothing changed. Whether it recorded.
-    pub(crate) fn record(
-        &mut self,
-        encoder: &mut wgpu::CommandEncoder,
-        spans: &mut SpanRecorder<'_>,
-    ) -> bool {
-        let pending = self.take_pending();
-        self.record_pending(encoder, spans, pending)
-    }
-
-    /// What waits to be recorded, handed over: a frame's prepare takes it, and its pre-pass
-    /// records it through `&self` ([`EnvironmentMaps::record_pending`]).
-    pub(crate) fn take_pending(&mut self) -> PendingPasses {
-        let pending = PendingPasses {
-            dfg: self.dfg_pending,
-            maps: self.maps_pending && self.sized.is_some(),
+    /// The next frame's slices at `budget` samples (`None`: all that is left), handed out:
+    /// [`EnvironmentMaps::commit_taken`] once that frame's pre-pass was recorded, or
+    /// [`EnvironmentMaps::return_taken`] where it never was. Empty with nothing to prepare.
+    pub(crate) fn take_frame(&mut self, budget: Option<u64>) -> Vec<Slice> {
+        let Some(p) = self.preparation.as_mut() else {
+            return Vec::new();
         };
-        (self.dfg_pending, self.maps_pending) = (false, false);
-        pending
+        let (slices, end) = p.plan.frame(p.at, budget);
+        p.taken = Some(end);
+        slices
     }
 
-    /// Records `pending`'s passes; whether there were any.
-    pub(crate) fn record_pending(
+    /// The frame that took slices recorded them: the preparation moves on (and is over when
+    /// they were its last).
+    pub(crate) fn commit_taken(&mut self) {
+        let Some(p) = self.preparation.as_mut() else {
+            return;
+        };
+        if let Some(end) = p.taken.take() {
+            p.at = end;
+        }
+        self.dfg_done |= p.plan.dfg_done(p.at);
+        if p.plan.is_done(p.at) {
+            self.preparation = None;
+        }
+    }
+
+    /// The frame that took slices never recorded them: the next one takes them again.
+    pub(crate) fn return_taken(&mut self) {
+        if let Some(p) = self.preparation.as_mut() {
+            p.taken = None;
+        }
+    }
+
+    /// Whether the maps are whole once the slices taken are recorded: what the scene pass of
+    /// the frame that took them may read.
+    pub(crate) fn whole_after_taken(&self) -> bool {
+        self.sized.is_some()
+            && self
+                .preparation
+                .as_ref()
+                .is_none_or(|p| p.taken.is_some_and(|end| p.plan.is_done(end)))
+    }
+
+    /// How far the preparation under way is, counting the slices the last prepared frame
+    /// took, at `budget` samples a frame; `None` when the maps are whole or nothing is
+    /// prepared.
+    pub fn progress(&self, budget: Option<u64>) -> Option<PreparationProgress> {
+        let p = self.preparation.as_ref()?;
+        let at = p.taken.unwrap_or(p.at);
+        Some(PreparationProgress {
+            done: p.plan.done(at),
+            total: p.plan.total(),
+            frames_left: p.plan.frames_left(at, budget),
+        })
+    }
+
+    /// The most samples one row of the preparation under way takes: a frame records at least
+    /// one row, so a budget below this is this.
+    pub fn largest_row(&self) -> Option<u64> {
+        Some(self.preparation.as_ref()?.plan.largest_row())
+    }
+
+    /// Records `slices` (taken by [`EnvironmentMaps::take_frame`]), each pass timed under
+    /// [`ENVIRONMENT_SPAN`]; whether there were any.
+    pub(crate) fn record_slices(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         spans: &mut SpanRecorder<'_>,
-        pending: PendingPasses,
+        slices: &[Slice],
     ) -> bool {
-        if pending.dfg {
-            record::record_dfg(
-                encoder,
-                spans,
-                &self.pipelines,
-                &self.dfg.view,
-                &self.dfg.group,
-                DFG_TABLE_SIZE,
-            );
+        let targets = record::Targets {
+            pipelines: &self.pipelines,
+            dfg: (&self.dfg.view, &self.dfg.group),
+            maps: self.sized.as_ref(),
+        };
+        for slice in slices {
+            record::record_slice(encoder, spans, &targets, slice);
         }
-        if let (true, Some(sized)) = (pending.maps, &self.sized) {
-            record::record_maps(encoder, spans, &self.pipelines, sized);
-        }
-        let recorded = pending.dfg || pending.maps;
-        if !recorded {
+        if slices.is_empty() {
             spans.skip(ENVIRONMENT_SPAN, "environment unchanged");
         }
-        recorded
+        !slices.is_empty()
     }
 
-    /// [`EnvironmentMaps::prepare`], then records and submits what waits, in an encoder of its
-    /// own (outside a frame: tests, the bench, a first preparation). Whether it submitted.
+    /// [`EnvironmentMaps::prepare`], then records and submits what waits, all of it, in an
+    /// encoder of its own (outside a frame: tests, the bench, a first preparation). Whether
+    /// it submitted.
     pub fn prepare_now(
         &mut self,
         image: &EnvironmentImage,
@@ -285,16 +347,38 @@ impl EnvironmentMaps {
         if !self.prepare(image, settings, budget)? {
             return Ok(false);
         }
+        Ok(self.record_frame_now(None)?.is_some())
+    }
+
+    /// Records and submits the next frame's slices at `budget` samples (`None`: all that is
+    /// left) in an encoder of its own, as a frame of the window would: the samples recorded,
+    /// `None` when nothing waits. For tests of the slicing and the bench.
+    pub fn record_frame_now(
+        &mut self,
+        budget: Option<u64>,
+    ) -> Result<Option<u64>, EnvironmentMapError> {
+        if !self.pending() {
+            return Ok(None);
+        }
         let device = self.device.clone();
+        let slices = self.take_frame(budget);
         crate::render::gpu_errors::catch(&device, "the environment's maps", || {
             let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("EnvironmentMaps::encoder"),
             });
-            self.record(&mut encoder, &mut SpanRecorder::off());
+            self.record_slices(&mut encoder, &mut SpanRecorder::off(), &slices);
             self.queue.submit([encoder.finish()]);
         })
         .map_err(EnvironmentMapError::Create)?;
-        Ok(true)
+        self.commit_taken();
+        Ok(Some(slices.iter().map(|s| s.cost).sum()))
+    }
+
+    /// The frames the preparation under way still takes at `budget` samples a frame.
+    pub fn frames_left(&self, budget: Option<u64>) -> usize {
+        self.preparation
+            .as_ref()
+            .map_or(0, |p| p.plan.frames_left(p.at, budget))
     }
 
     /// The maps, once an environment is prepared (and recorded).

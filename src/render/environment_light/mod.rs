@@ -19,8 +19,9 @@ use crate::render::core::Creator;
 use crate::render::core::bind_groups::EnvironmentBinding;
 use crate::render::core::scene_target::SceneFormat;
 use crate::render::core::stage::Stage;
+use crate::render::environment::slices::Slice;
 use crate::render::environment::{
-    ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps, LOBE_MIPS, PendingPasses,
+    ENVIRONMENT_SPAN, EnvironmentMapSettings, EnvironmentMaps, LOBE_MIPS, PreparationProgress,
     lobe_exponent,
 };
 
@@ -71,7 +72,11 @@ pub(crate) struct EnvironmentLight {
     /// The map settings every environment is prepared at.
     map_settings: EnvironmentMapSettings,
     /// What the prepared frame's pre-pass records: taken from the maps in prepare.
-    pending: PendingPasses,
+    slices: Vec<Slice>,
+    /// Samples a frame records of a preparation; `None`: all of it in the first frame.
+    slice_budget: Option<u64>,
+    /// Whether the maps are bound for the lit pass and the background: only once whole.
+    bound: bool,
     /// The prepared image's SH9 coefficients times their bands' factors (for `irradiance: sh9`).
     sh: [glam::Vec4; 9],
 }
@@ -88,14 +93,33 @@ impl EnvironmentLight {
             sky_source: embedded_source(Module::Sky),
             sky_on: false,
             map_settings: EnvironmentMapSettings::default(),
-            pending: PendingPasses::default(),
+            slices: Vec::new(),
+            slice_budget: None,
+            bound: false,
             sh: [glam::Vec4::ZERO; 9],
         }
     }
 
-    /// Whether the prepared frame is lit by the maps: an environment's maps are prepared.
+    /// Whether the prepared frame is lit by the maps: an environment's maps are whole (by the
+    /// time its scene pass runs). While they are prepared the frame is lit as with no
+    /// environment (the neutral black maps bound, no background): never by half-written maps.
     fn lit(&self) -> bool {
-        self.prepared.is_some()
+        self.bound
+    }
+
+    /// Samples each frame records of a preparation (`None`, the default: all of it in the
+    /// first frame, as the command line and the tests want).
+    pub fn set_slice_budget(&mut self, budget: Option<u64>) {
+        self.slice_budget = budget;
+    }
+
+    /// How far the scene's environment is prepared; `None` when it is whole or there is none.
+    pub fn progress(&self) -> Option<PreparationProgress> {
+        self.prepared.as_ref()?;
+        if self.bound {
+            return None;
+        }
+        self.maps.as_ref()?.progress(self.slice_budget)
     }
 
     /// Moves when [`EnvironmentLight::binding`] changes: the frame group is made again then.
@@ -105,8 +129,10 @@ impl EnvironmentLight {
 
     /// The maps for group 0, or `None` where the neutral ones are bound.
     pub fn binding(&self) -> Option<EnvironmentBinding<'_>> {
+        if !self.bound {
+            return None;
+        }
         let views = self.maps.as_ref()?.views()?;
-        self.prepared.as_ref()?;
         Some(EnvironmentBinding {
             irradiance: views.irradiance,
             prefiltered: views.prefiltered,
@@ -121,9 +147,12 @@ impl EnvironmentLight {
         &self.uniform
     }
 
-    /// The maps (for tests and the inspector's read-back), once an environment is prepared.
+    /// The maps (for tests and the inspector's read-back), once an environment is prepared
+    /// whole.
     pub fn maps(&self) -> Option<&EnvironmentMaps> {
-        self.prepared.as_ref()?;
+        if !self.bound {
+            return None;
+        }
         self.maps.as_ref()
     }
 
@@ -141,13 +170,25 @@ impl EnvironmentLight {
     }
 
     fn turn_off(&mut self, creator: &mut Creator<'_>) {
-        if self.prepared.take().is_some() {
-            self.generation += 1;
-            self.sky.bind(creator, None);
-        }
+        self.prepared = None;
+        self.slices.clear();
+        self.bind(creator, false, false);
     }
 
-    /// Prepares `image`'s maps if they are not what was last prepared.
+    /// Binds the maps (`whole`) or the neutral ones; `restarted`: the maps' textures are
+    /// being rewritten (or remade), so bound ones are bound again.
+    fn bind(&mut self, creator: &mut Creator<'_>, whole: bool, restarted: bool) {
+        if whole == self.bound && !(restarted && self.bound) {
+            return;
+        }
+        self.bound = whole;
+        self.generation += 1;
+        let views = self.maps.as_ref().filter(|_| whole).and_then(|m| m.views());
+        self.sky.bind(creator, views.as_ref());
+    }
+
+    /// Prepares `image`'s maps if they are not what was last prepared; whether a preparation
+    /// (re)started.
     fn ensure_maps(
         &mut self,
         creator: &mut Creator<'_>,
@@ -155,13 +196,13 @@ impl EnvironmentLight {
         source: &EnvironmentSource,
         image: &Arc<EnvironmentImage>,
         budget: &GpuMemoryBudget,
-    ) -> Result<(), RenderError> {
+    ) -> Result<bool, RenderError> {
         let wanted = Prepared {
             source: source.clone(),
             settings: self.map_settings,
         };
         if self.prepared.as_ref() == Some(&wanted) {
-            return Ok(());
+            return Ok(false);
         }
         if self.maps.is_none() {
             let maps = EnvironmentMaps::new(creator.device, queue)
@@ -169,9 +210,11 @@ impl EnvironmentLight {
             self.maps = Some(maps);
         }
         let Some(maps) = self.maps.as_mut() else {
-            return Ok(());
+            return Ok(false);
         };
-        maps.prepare(image, &self.map_settings, budget)
+        // Bound maps are about to be rewritten (or dropped for another size): unbound first.
+        let restarted = maps
+            .prepare(image, &self.map_settings, budget)
             .map_err(|e| RenderError::Environment(e.to_string()))?;
         // Unturned, as the maps: the shader turns the normal instead.
         let sh9 = Sh9::project(image, 0.0);
@@ -179,10 +222,7 @@ impl EnvironmentLight {
             *out = (c * BAND_FACTORS[k]).extend(0.0);
         }
         self.prepared = Some(wanted);
-        self.generation += 1;
-        let views = maps.views();
-        self.sky.bind(creator, views.as_ref());
-        Ok(())
+        Ok(restarted)
     }
 
     fn write_uniform(&mut self, settings: &EnvironmentSettings) {
@@ -254,6 +294,15 @@ impl Feature for EnvironmentLight {
     }
 
     fn prepare(&mut self, frame: &mut Prepare<'_>) -> Result<(), RenderError> {
+        // What the last prepared frame took: recorded, or handed on to this one.
+        if let Some(maps) = self.maps.as_mut() {
+            if frame.last_pre_recorded {
+                maps.commit_taken();
+            } else {
+                maps.return_taken();
+            }
+        }
+        self.slices.clear();
         let settings = &frame.scene.settings.environment;
         let resolved = self.sources.resolve(&settings.source);
         let result = match resolved {
@@ -274,7 +323,15 @@ impl Feature for EnvironmentLight {
                     &image,
                     frame.budget,
                 ) {
-                    Ok(()) => Ok(()),
+                    Ok(restarted) => {
+                        let budget = self.slice_budget;
+                        if let Some(maps) = self.maps.as_mut() {
+                            self.slices = maps.take_frame(budget);
+                            let whole = maps.whole_after_taken();
+                            self.bind(&mut frame.creator, whole, restarted);
+                        }
+                        Ok(())
+                    }
                     Err(error) => {
                         self.turn_off(&mut frame.creator);
                         Err(error)
@@ -282,13 +339,6 @@ impl Feature for EnvironmentLight {
                 }
             }
         };
-        // A frame prepared but never recorded hands its passes on to the next.
-        if frame.last_pre_recorded {
-            self.pending = PendingPasses::default();
-        }
-        if let Some(maps) = self.maps.as_mut() {
-            self.pending = self.pending.or(maps.take_pending());
-        }
         let settings = frame.scene.settings.environment.clone();
         self.write_uniform(&settings);
         self.write_sky(frame);
@@ -303,8 +353,8 @@ impl Feature for EnvironmentLight {
     ) -> bool {
         // Without an environment there is no such pass to speak of (not even as skipped): the
         // frame-time plot and status bar then name only what the scene has.
-        if let (Some(maps), true) = (&self.maps, self.lit()) {
-            maps.record_pending(encoder, spans, self.pending);
+        if let (Some(maps), Some(_)) = (&self.maps, &self.prepared) {
+            maps.record_slices(encoder, spans, &self.slices);
         }
         true
     }

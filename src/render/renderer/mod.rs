@@ -291,6 +291,21 @@ impl Renderer {
         self.features.environment.maps()
     }
 
+    /// Has each frame record at most `budget` samples of an environment's preparation
+    /// ([`crate::render::environment::slices`]; the window: [`crate::render::environment::WINDOW_SLICE_SAMPLES`]),
+    /// lighting as with no environment until the maps are whole. `None`, the default: the
+    /// whole preparation in the first frame (the command line, the bench's still frames, the
+    /// tests that render one frame).
+    pub fn set_environment_slice_budget(&mut self, budget: Option<u64>) {
+        self.features.environment.set_slice_budget(budget);
+    }
+
+    /// How far the scene's environment is prepared, while it is (`None` once whole, or with
+    /// none): the window repaints and shows it until then.
+    pub fn environment_progress(&self) -> Option<crate::render::environment::PreparationProgress> {
+        self.features.environment.progress()
+    }
+
     /// Depth pipelines the shadow maps have built so far (one per cull mode used).
     pub fn shadow_pipeline_count(&self) -> usize {
         self.features.shadows.depth_pipeline_count()
