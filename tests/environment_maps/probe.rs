@@ -54,3 +54,83 @@ fn preparation_times() {
         }
     }
 }
+
+/// What each frame of a preparation in slices costs at 512×256 (the window's budget), and the
+/// CPU work before the first: `cargo test --release --test environment_maps slice_times --
+/// --ignored --nocapture`.
+#[test]
+#[ignore = "prints slice times; run with --ignored --nocapture"]
+fn slice_times() {
+    use shadelab::render::environment::WINDOW_SLICE_SAMPLES;
+    use shadelab::scene::environment::ShippedEnvironment;
+    let g = gpu();
+    let budget = GpuMemoryBudget::for_adapter(&g.adapter.get_info());
+    let settings = EnvironmentMapSettings::default();
+    let wait = || {
+        g.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .expect("wait for the GPU")
+    };
+    let clock = std::time::Instant::now;
+    let t = clock();
+    let lobby = ShippedEnvironment::Lobby.load().expect("lobby").image;
+    eprintln!(
+        "CPU: lobby decoded in {:.1} ms",
+        t.elapsed().as_secs_f64() * 1e3
+    );
+    let t = clock();
+    let sky = ProceduralSky::default().image(256);
+    eprintln!(
+        "CPU: sky 512×256 drawn in {:.1} ms",
+        t.elapsed().as_secs_f64() * 1e3
+    );
+    let t = clock();
+    let _ = shadelab::shading::ibl::Sh9::project(&lobby, 0.0);
+    eprintln!(
+        "CPU: SH9 projection in {:.1} ms",
+        t.elapsed().as_secs_f64() * 1e3
+    );
+    let mut maps = EnvironmentMaps::new(&g.device, &g.queue).expect("pipelines");
+    for (name, image) in [
+        ("sky (new size, DFG)", &sky),
+        ("lobby", &lobby),
+        ("sky", &sky),
+    ] {
+        let t = clock();
+        maps.prepare(image, &settings, &budget).expect("prepare");
+        wait();
+        eprintln!(
+            "{name}: prepare (hash, textures, upload) {:.1} ms; largest row {:.2} M",
+            t.elapsed().as_secs_f64() * 1e3,
+            maps.largest_row().unwrap_or(0) as f64 / 1e6
+        );
+        let mut times = Vec::new();
+        let whole = clock();
+        loop {
+            let t = clock();
+            let Some(cost) = maps
+                .record_frame_now(Some(WINDOW_SLICE_SAMPLES))
+                .expect("slice")
+            else {
+                break;
+            };
+            wait();
+            times.push((cost, t.elapsed().as_secs_f64() * 1e3));
+        }
+        let worst = times.iter().map(|t| t.1).fold(0.0, f64::max);
+        eprintln!(
+            "{name}: {} frames, {:.0} ms in all, worst {worst:.0} ms; per frame (Msamples, ms): {}",
+            times.len(),
+            whole.elapsed().as_secs_f64() * 1e3,
+            times
+                .iter()
+                .map(|(c, ms)| format!("{:.1}:{ms:.0}", *c as f64 / 1e6))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
+    let t = clock();
+    maps.prepare_now(&lobby, &settings, &budget).expect("whole");
+    wait();
+    eprintln!("lobby at once: {:.0} ms", t.elapsed().as_secs_f64() * 1e3);
+}

@@ -8,10 +8,11 @@
 //! background. Their measured frames are steady: the warm-up prepares the maps, so the
 //! `environment` span is skipped in every measured frame.
 //!
-//! The preparation rows time the `environment` span itself, in a frame of its own, for
+//! The preparation rows time the `environment` span itself, in frames of their own, for
 //! procedural skies of each size: two skies of a size (the sun on opposite sides) take turns,
-//! so every timed frame prepares afresh; the first preparation (new textures, the DFG table)
-//! is a warm-up.
+//! so every timed preparation starts afresh; the first preparation (new textures, the DFG
+//! table) is a warm-up. Each is prepared as the window prepares, a slice of
+//! [`WINDOW_SLICE_SAMPLES`] a frame, and its time is the span summed over its frames.
 
 use std::path::{Path, PathBuf};
 
@@ -20,7 +21,9 @@ use anyhow::Context as _;
 use super::cases::{Case, sphere_fill_scene};
 use crate::measure::stats::{median, percentile};
 use crate::measure::{format_ms as ms, timed_frame};
-use crate::render::environment::{ENVIRONMENT_SPAN, EnvironmentMapSettings, MapSizes};
+use crate::render::environment::{
+    ENVIRONMENT_SPAN, EnvironmentMapSettings, MapSizes, WINDOW_SLICE_SAMPLES,
+};
 use crate::render::{DrawMode, GpuContext, GpuMemoryBudget, GpuTime, Msaa, RenderTarget, Renderer};
 use crate::scene::environment::{EnvironmentBackground, ProceduralSky, ShippedEnvironment};
 use crate::scene::{EnvironmentImage, EnvironmentSource, Scene};
@@ -121,9 +124,15 @@ pub struct PreparationRow {
     pub gpu_ms: Vec<f64>,
     pub gpu_ms_median: Option<f64>,
     pub gpu_ms_p95: Option<f64>,
-    /// Render passes per preparation.
+    /// Render passes per preparation (over all its frames).
     pub passes: Option<u32>,
-    /// The preparation frame's wall time, submit to completion (includes the scene pass).
+    /// Frames per preparation, a slice of [`WINDOW_SLICE_SAMPLES`] each, as the window
+    /// prepares; `gpu_ms` is their spans summed.
+    pub frames: Option<u32>,
+    /// The slowest frame's `environment` span: what one frame of the window spends on it.
+    pub slice_gpu_ms_max: Option<f64>,
+    /// The preparation frames' wall time, submit to completion, summed (includes their scene
+    /// passes).
     pub wall_ms_median: Option<f64>,
     /// Why a time is missing, for people; None where every preparation was timed.
     pub note: Option<String>,
@@ -182,6 +191,7 @@ pub fn measure_preparations(
         .with_context(|| format!("cannot make the bench's folder {}", dir.0.display()))?;
     let mut renderer = Renderer::for_adapter(&gpu.adapter, &gpu.device, &gpu.queue);
     renderer.set_memory_budget(budget);
+    renderer.set_environment_slice_budget(Some(WINDOW_SLICE_SAMPLES));
     let (w, h) = PREPARATION_FRAME;
     let target = RenderTarget::new(&gpu.device, w, h, Msaa::Off)?;
     let mode = DrawMode::Lit(ShadingModel::Phong);
@@ -207,53 +217,79 @@ pub fn measure_preparations(
         let mut scene = sphere_fill_scene(1, 16);
         let mut times = Vec::new();
         let mut walls = Vec::new();
+        let mut worst_slice: Option<f64> = None;
         let mut passes = None;
+        let mut frames = None;
         let mut note = None;
-        // Frame 0 is the warm-up: the size's textures (and the first time the DFG table).
-        for frame in 0..=count {
-            let path = &paths[frame as usize % 2];
+        // Preparation 0 is the warm-up: the size's textures (and the first time the DFG table).
+        for preparation in 0..=count {
+            let path = &paths[preparation as usize % 2];
             scene.settings.environment.source = EnvironmentSource::File(path.clone());
-            let times_of_frame = timed_frame(&mut renderer, &scene, mode, &target)?;
-            let measured: Vec<_> = renderer.wait_measurements()?.collect();
-            if frame == 0 {
-                continue;
-            }
-            walls.push(times_of_frame.wall_ms);
-            let span = measured
-                .iter()
-                .rev()
-                .find_map(|m| m.span(ENVIRONMENT_SPAN).cloned());
-            match span {
-                Some(span) => {
-                    passes = Some(span.passes);
-                    match span.time {
-                        GpuTime::Measured(t) => times.push(t.ms()),
-                        GpuTime::Unsupported { adapter } => {
-                            note = Some(format!("timestamps not supported by {adapter}"));
-                        }
-                        GpuTime::OverCapacity { untimed_passes } => {
-                            note = Some(format!(
-                                "not timed: {untimed_passes} passes past the frame's timed passes"
-                            ));
+            // A slice a frame, as the window prepares: the frames until the maps are whole.
+            let (mut ms, mut wall, mut passes_of, mut frames_of) = (0.0, 0.0, 0, 0);
+            let mut timed = true;
+            loop {
+                let times_of_frame = timed_frame(&mut renderer, &scene, mode, &target)?;
+                let measured: Vec<_> = renderer.wait_measurements()?.collect();
+                frames_of += 1;
+                wall += times_of_frame.wall_ms;
+                let span = measured
+                    .iter()
+                    .rev()
+                    .find_map(|m| m.span(ENVIRONMENT_SPAN).cloned());
+                match span {
+                    Some(span) => {
+                        passes_of += span.passes;
+                        match span.time {
+                            GpuTime::Measured(t) => {
+                                ms += t.ms();
+                                if preparation > 0 {
+                                    worst_slice = Some(worst_slice.unwrap_or(0.0).max(t.ms()));
+                                }
+                            }
+                            GpuTime::Unsupported { adapter } => {
+                                timed = false;
+                                note = Some(format!("timestamps not supported by {adapter}"));
+                            }
+                            GpuTime::OverCapacity { untimed_passes } => {
+                                timed = false;
+                                note = Some(format!(
+                                    "not timed: {untimed_passes} passes past the frame's timed \
+                                     passes"
+                                ));
+                            }
                         }
                     }
+                    None if measured.is_empty() => {
+                        timed = false;
+                        note = Some(format!(
+                            "not supported: {} gives no measurements",
+                            renderer.measurement_support().adapter
+                        ));
+                    }
+                    None => {
+                        let why = measured
+                            .iter()
+                            .find_map(|m| m.skipped(ENVIRONMENT_SPAN))
+                            .unwrap_or("no environment pass ran");
+                        anyhow::bail!(
+                            "environment preparation {width}×{height}: frame {frames_of} of a \
+                             preparation recorded no slice of it ({why})"
+                        );
+                    }
                 }
-                None if measured.is_empty() => {
-                    note = Some(format!(
-                        "not supported: {} gives no measurements",
-                        renderer.measurement_support().adapter
-                    ));
+                if renderer.environment_progress().is_none() {
+                    break;
                 }
-                None => {
-                    let why = measured
-                        .iter()
-                        .find_map(|m| m.skipped(ENVIRONMENT_SPAN))
-                        .unwrap_or("no environment pass ran");
-                    anyhow::bail!(
-                        "environment preparation {width}×{height}: the frame after a change of \
-                         environment recorded no preparation ({why})"
-                    );
-                }
+            }
+            if preparation == 0 {
+                continue;
+            }
+            walls.push(wall);
+            passes = Some(passes_of);
+            frames = Some(frames_of);
+            if timed {
+                times.push(ms);
             }
         }
         rows.push(PreparationRow {
@@ -268,6 +304,8 @@ pub fn measure_preparations(
             gpu_ms_p95: percentile(&times, 95.0),
             gpu_ms: times,
             passes,
+            frames,
+            slice_gpu_ms_max: worst_slice,
             wall_ms_median: median(&walls),
             note,
         });
@@ -278,8 +316,9 @@ pub fn measure_preparations(
 /// The preparation rows as a small table of their own, after the frame cases'.
 pub fn preparation_table(rows: &[PreparationRow]) -> String {
     let mut out = String::from(
-        "\nEnvironment preparation (the `environment` span, a fresh preparation each time; \
-         procedural skies; GPU ms median (p95)):\n",
+        "\nEnvironment preparation (the `environment` span summed over a preparation's frames, \
+         a slice a frame as the window prepares; a fresh preparation each time; procedural \
+         skies; GPU ms median (p95); the slowest frame's span):\n",
     );
     let header = [
         "image",
@@ -288,10 +327,12 @@ pub fn preparation_table(rows: &[PreparationRow]) -> String {
         "irradiance",
         "preps",
         "passes",
+        "frames",
         "GPU ms",
+        "slice ms max",
         "wall ms",
     ];
-    let mut lines: Vec<[String; 8]> = vec![header.map(str::to_owned)];
+    let mut lines: Vec<[String; 10]> = vec![header.map(str::to_owned)];
     for r in rows {
         lines.push([
             format!("{}×{}", r.width, r.height),
@@ -300,14 +341,16 @@ pub fn preparation_table(rows: &[PreparationRow]) -> String {
             format!("{}²", r.irradiance_side),
             r.preparations.to_string(),
             r.passes.map_or_else(|| "n/a".into(), |p| p.to_string()),
+            r.frames.map_or_else(|| "n/a".into(), |f| f.to_string()),
             match (r.gpu_ms_median, r.gpu_ms_p95) {
                 (Some(m), Some(p)) => format!("{} ({})", ms(m), ms(p)),
                 _ => format!("n/a ({})", r.note.as_deref().unwrap_or("not measured")),
             },
+            r.slice_gpu_ms_max.map_or_else(|| "n/a".into(), ms),
             r.wall_ms_median.map_or_else(|| "n/a".into(), ms),
         ]);
     }
-    let widths: Vec<usize> = (0..8)
+    let widths: Vec<usize> = (0..10)
         .map(|c| {
             lines
                 .iter()
@@ -322,7 +365,7 @@ pub fn preparation_table(rows: &[PreparationRow]) -> String {
             .zip(&widths)
             .enumerate()
             .map(|(c, (cell, &w))| {
-                if c == 0 || c == 2 || c == 6 {
+                if c == 0 || c == 2 || c == 7 {
                     format!("{cell:<w$}")
                 } else {
                     format!("{cell:>w$}")
@@ -413,6 +456,8 @@ mod tests {
             gpu_ms_median: None,
             gpu_ms_p95: None,
             passes: None,
+            frames: None,
+            slice_gpu_ms_max: None,
             wall_ms_median: Some(1.5),
             note: Some("timestamps not supported by Test".into()),
         };

@@ -56,9 +56,9 @@ use crate::scene::EnvironmentImage;
 /// The span the preparation's passes are timed under.
 pub const ENVIRONMENT_SPAN: &str = "environment";
 
-/// The samples a frame of the window records of a preparation ([`slices`]): at 512×256 on
-/// llvmpipe about 50–100 ms of GPU time a frame (docs/performance.md).
-pub const WINDOW_SLICE_SAMPLES: u64 = 8_000_000;
+/// The (weighted) samples a frame of the window records of a preparation ([`slices`]): at
+/// 512×256 on llvmpipe about 50–100 ms of GPU time a frame (docs/performance.md).
+pub const WINDOW_SLICE_SAMPLES: u64 = 3_200_000;
 
 /// What identifies a prepared environment: its size, its texels' hash and the settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,7 +1,7 @@
 //! A preparation cut into slices (issue 24: long work never freezes the window): every pass is
 //! a [`Step`] over the rows of the strip (or table) it draws, and a frame records the rows of
 //! the steps in order up to a budget of **samples** (the fragments' inner-loop iterations:
-//! texels summed, GGX samples taken), never a time. A slice draws its rows under a scissor and
+//! texels summed, GGX samples taken, each weighted by what it costs), never a time. A slice draws its rows under a scissor and
 //! copies just those rows into the cube: the same fragments as the whole pass, so the maps are
 //! the same texel for texel, and nothing is made per slice.
 //!
@@ -175,8 +175,26 @@ impl SlicePlan {
     }
 }
 
-/// The cost of each row of `step` at `sizes`: fragments × the samples each takes.
+/// What one sample of `step` costs against a texel summed by the irradiance (measured on
+/// llvmpipe, docs/performance.md): a GGX sample is a trilinear cube read, a block of the wide
+/// lobes a `pow` and a normalisation.
+fn weight(step: Step) -> u64 {
+    match step {
+        Step::Prefilter(_) => 2,
+        Step::Lobe(mip) if mip >= LOBE_FIRST_BLOCKS => 3,
+        _ => 1,
+    }
+}
+
+/// The cost of each row of `step` at `sizes`: fragments × the samples each takes × the
+/// sample's [`weight`].
 fn row_costs(sizes: &MapSizes, step: Step) -> Vec<u64> {
+    let w = weight(step);
+    samples(sizes, step).into_iter().map(|c| c * w).collect()
+}
+
+/// Each row of `step`'s fragments × the samples each takes.
+fn samples(sizes: &MapSizes, step: Step) -> Vec<u64> {
     let s = sizes.specular;
     let uniform = |rows: u32, per_row: u64| vec![per_row; rows as usize];
     match step {
@@ -327,8 +345,8 @@ mod tests {
             row_costs(&sizes, Step::Irradiance),
             vec![irradiance_row; 32]
         );
-        // GGX at mip 1: 6 × 64 texels × 512 samples.
-        assert_eq!(row_costs(&sizes, Step::Prefilter(1))[0], 6 * 64 * 512);
+        // GGX at mip 1: 6 × 64 texels × 512 samples, each weighing two.
+        assert_eq!(row_costs(&sizes, Step::Prefilter(1))[0], 2 * 6 * 64 * 512);
         let budget = 4 * irradiance_row;
         assert!(plan.largest_row() <= budget, "{}", plan.largest_row());
         let mut at = Cursor::default();
