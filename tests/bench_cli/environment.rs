@@ -88,7 +88,10 @@ fn the_environment_case_times_every_model_in_steady_frames_and_each_preparation(
             // whole's.
             assert!(p["frames"].as_u64() > Some(1), "{p}");
             let worst = p["slice_gpu_ms_max"].as_f64().unwrap_or(0.0);
-            assert!(worst > 0.0 && worst < p["gpu_ms_median"].as_f64().unwrap_or(0.0), "{p}");
+            assert!(
+                worst > 0.0 && worst < p["gpu_ms_median"].as_f64().unwrap_or(0.0),
+                "{p}"
+            );
             assert!(p["note"].is_null(), "{p}");
         } else {
             assert!(p["gpu_ms_median"].is_null(), "never a zero: {p}");

@@ -196,9 +196,13 @@ impl WindowGpu {
         self.with(|res| {
             let target =
                 RenderTarget::new(device, width, height, msaa).map_err(|e| e.to_string())?;
-            res.renderer
-                .render(scene, scene.settings.model, &target)
-                .map_err(|e| e.to_string())?;
+            // The image is the whole environment's: a preparation under way is finished in it.
+            res.renderer.set_environment_slice_budget(None);
+            let rendered = res.renderer.render(scene, scene.settings.model, &target);
+            res.renderer.set_environment_slice_budget(Some(
+                crate::render::environment::WINDOW_SLICE_SAMPLES,
+            ));
+            rendered.map_err(|e| e.to_string())?;
             Ok(PendingImage::of_target(device, queue, &target))
         })
         .unwrap_or_else(|| Err(NOT_SET_UP.into()))
