@@ -11,7 +11,9 @@ use shadelab::app::AppOptions;
 /// The status bar's "n %", while it shows one.
 fn percent(harness: &egui_kittest::Harness<'_, shadelab::app::ShadelabApp>) -> Option<u32> {
     let node = harness.query_by_label_contains("preparing environment")?;
-    let label = node.accesskit_node().label()?;
+    let node = node.accesskit_node();
+    // egui's labels carry their text as the node's value.
+    let label = node.value().or_else(|| node.label())?;
     let digits: String = label.chars().filter(char::is_ascii_digit).collect();
     digits.parse().ok()
 }
