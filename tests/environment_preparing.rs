@@ -35,7 +35,7 @@ fn picking_an_environment_keeps_frames_coming_with_its_progress_until_whole() {
     harness.run_steps(2);
     harness.get_by_label("Procedural sky").click();
     // A frame's paint callback (the renderer's frame) runs when the harness renders.
-    let mut step = |harness: &mut egui_kittest::Harness<'_, shadelab::app::ShadelabApp>| {
+    let step = |harness: &mut egui_kittest::Harness<'_, shadelab::app::ShadelabApp>| {
         harness.run_steps(1);
         harness.render().expect("render");
     };
