@@ -160,6 +160,12 @@ impl WindowGpu {
         .flatten()
     }
 
+    /// How far the viewport's environment is prepared, while it is (a slice a frame).
+    pub fn environment_progress(&self) -> Option<crate::render::environment::PreparationProgress> {
+        self.with_ref(|res| res.renderer.environment_progress())
+            .flatten()
+    }
+
     /// What went wrong in the viewport's last frame, if anything.
     pub fn render_error(&self) -> Option<String> {
         self.with_ref(|res| res.last_error.clone()).flatten()
@@ -190,9 +196,13 @@ impl WindowGpu {
         self.with(|res| {
             let target =
                 RenderTarget::new(device, width, height, msaa).map_err(|e| e.to_string())?;
-            res.renderer
-                .render(scene, scene.settings.model, &target)
-                .map_err(|e| e.to_string())?;
+            // The image is the whole environment's: a preparation under way is finished in it.
+            res.renderer.set_environment_slice_budget(None);
+            let rendered = res.renderer.render(scene, scene.settings.model, &target);
+            res.renderer.set_environment_slice_budget(Some(
+                crate::render::environment::WINDOW_SLICE_SAMPLES,
+            ));
+            rendered.map_err(|e| e.to_string())?;
             Ok(PendingImage::of_target(device, queue, &target))
         })
         .unwrap_or_else(|| Err(NOT_SET_UP.into()))
