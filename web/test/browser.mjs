@@ -732,13 +732,24 @@ async function addObjThroughTheChooser(app, name, browser, view) {
 // Step: a scene with an environment (issue 24): the shipped studio HDRI lights the spheres and
 // is the background. Its maps are made on the page's GPU, so the view matches the native
 // render only if every preparation pass works on this backend. The corrupt entry's dialog is
-// closed first (OK), so that it covers none of the view.
-async function environmentAsNatively(app, name, view) {
+// closed first (OK), so that it covers none of the view, and the frame times' panel too (the
+// top bar's toggle): with GPU times it gains the environment's row, which would shrink the
+// view under the comparison. The view is found again without it, on the thesis scene.
+async function environmentAsNatively(app, name, view, background) {
   const dialog = await shotOf(app.page);
   const ok = dialogButtons(dialog, view)[0] ?? fail('no OK in the corrupt entry\'s dialog');
   await app.page.mouse.click(ok.x, ok.y);
   await sleep(500);
-  await openSceneThroughTheChooser(app, name, view, ENVIRONMENT_SCENE, 'files-environment');
+  await app.page.mouse.click(...AT.frameTimes);
+  let last = null;
+  const { tall } = await poll('the frame times did not close', FRAME_TIMEOUT_MS, async () => {
+    const img = await shotOf(app.page);
+    const tall = findView(img, background);
+    const still = tall && last && JSON.stringify(tall) === JSON.stringify(last);
+    last = tall;
+    return { ok: !!still && tall.h > view.h, img, tall, why: `view ${JSON.stringify(tall)}` };
+  });
+  await openSceneThroughTheChooser(app, name, tall, ENVIRONMENT_SCENE, 'files-environment');
 }
 
 // Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
@@ -791,7 +802,7 @@ async function testFiles(name, flags) {
     await saveDownloadsTheScene(app, name, browser, picked, view, edited);
     await reloadRecoversTheEdit(app, name, view, edited);
     await corruptEntryIsKeptAside(app, name);
-    await environmentAsNatively(app, name, view);
+    await environmentAsNatively(app, name, view, background);
   } finally {
     await browser.close();
     fs.rmSync(userDir, { recursive: true, force: true });
@@ -805,6 +816,7 @@ async function testFiles(name, flags) {
 const AT = {
   inspect: [641, 12],
   measure: [795, 12],
+  frameTimes: [730, 12],
   file: [19, 12],
   fileSaveImage: [55, 186],
   savePng: [60, 217],
