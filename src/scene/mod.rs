@@ -44,7 +44,7 @@ pub use radiosity::{
     FormFactorMethod, HEMICUBE_RESOLUTIONS, PATCH_SUBDIVISION, RAYCAST_SAMPLES, RadiositySettings,
     RadiosityView, StopCriterion,
 };
-pub use ray::Ray;
+pub use ray::{EDGE_SLACK, Ray};
 pub use save::{SaveSceneError, save_scene_file, scene_to_ron};
 pub use settings::{
     BlinnFactor, OutputMode, ROUGHNESS_RANGE, RenderSettings, ShadingModel, TOON_BANDS, TermView,

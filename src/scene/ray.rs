@@ -3,6 +3,11 @@
 
 use glam::{Mat4, Vec2, Vec3};
 
+/// How far outside a triangle, in barycentric weight, a hit still counts: a ray through the
+/// edge two triangles share computes the weights of both with rounding, and without slack it
+/// can miss both (a ray level with a sphere's equator fell through it).
+pub const EDGE_SLACK: f32 = 1e-6;
+
 /// A ray from `origin` along the unit vector `direction`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
@@ -52,11 +57,12 @@ impl Ray {
         let u = s.dot(p) / det;
         let q = s.cross(e1);
         let v = self.direction.dot(q) / det;
-        if u < 0.0 || v < 0.0 || u + v > 1.0 {
+        if u < -EDGE_SLACK || v < -EDGE_SLACK || u + v > 1.0 + EDGE_SLACK {
             return None;
         }
         let t = e2.dot(q) / det;
-        (t > 0.0).then_some((t, Vec3::new(1.0 - u - v, u, v)))
+        let (u, v) = (u.max(0.0), v.max(0.0));
+        (t > 0.0).then_some((t, Vec3::new((1.0 - u - v).max(0.0), u, v)))
     }
 
     /// Distance to the sphere (centre, radius), if the ray meets it in front of its origin.

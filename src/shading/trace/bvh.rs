@@ -8,7 +8,7 @@
 use glam::Vec3;
 
 use crate::platform::runner::Budget;
-use crate::scene::Ray;
+use crate::scene::{EDGE_SLACK, Ray};
 
 /// Triangles per leaf at most.
 const LEAF_SIZE: usize = 4;
@@ -321,10 +321,17 @@ fn split_one(
 fn slab_entry(node: &Node, origin: Vec3, inverse: Vec3, limit: f32) -> Option<f32> {
     let t1 = (node.min - origin) * inverse;
     let t2 = (node.max - origin) * inverse;
-    // f32::min/max drop a NaN (0·∞ where the origin lies in a slab's plane), keeping the
-    // other bound, so such a ray is not lost.
-    let near = t1.x.min(t2.x).max(t1.y.min(t2.y)).max(t1.z.min(t2.z));
-    let far = t1.x.max(t2.x).min(t1.y.max(t2.y)).min(t1.z.max(t2.z));
+    // A ray parallel to an axis whose origin lies in one of that slab's planes gives 0·∞ =
+    // NaN there: it runs inside the slab's closed interval for every t, so that axis bounds
+    // nothing. (Keeping the other bound instead, ±∞, would lose it: the centre row of an odd
+    // height, level with the camera, fell through a sphere's equator.)
+    let (mut near, mut far) = (f32::NEG_INFINITY, f32::INFINITY);
+    for (a, b) in t1.to_array().into_iter().zip(t2.to_array()) {
+        if !(a.is_nan() || b.is_nan()) {
+            near = near.max(a.min(b));
+            far = far.min(a.max(b));
+        }
+    }
     let near = near.max(0.0);
     (far >= near && near <= limit).then_some(near)
 }
@@ -340,12 +347,12 @@ fn hit_either_face(origin: Vec3, direction: Vec3, [a, b, c]: &[Vec3; 3]) -> Opti
     let inv = 1.0 / det;
     let s = origin - *a;
     let u = s.dot(p) * inv;
-    if !(0.0..=1.0).contains(&u) {
+    if !(-EDGE_SLACK..=1.0 + EDGE_SLACK).contains(&u) {
         return None;
     }
     let q = s.cross(e1);
     let v = direction.dot(q) * inv;
-    if v < 0.0 || u + v > 1.0 {
+    if v < -EDGE_SLACK || u + v > 1.0 + EDGE_SLACK {
         return None;
     }
     let t = e2.dot(q) * inv;
@@ -391,6 +398,43 @@ mod tests {
             }
         }
         best
+    }
+
+    /// A ray level with a box's face, parallel to it (the centre row of an odd-height view
+    /// whose camera is level with a sphere's equator): inside the slab, so it is not lost.
+    #[test]
+    fn a_ray_in_a_boxs_face_plane_still_enters_it() {
+        let sphere: Vec<BvhTriangle> = MeshKind::Sphere {
+            segments: 64,
+            rings: 32,
+        }
+        .generate()
+        .triangles()
+        .enumerate()
+        .map(|(index, t)| BvhTriangle {
+            corners: t.map(|v| v.position),
+            object: 0,
+            index: index as u32,
+            casts_shadows: true,
+        })
+        .collect();
+        let bvh = Bvh::new(sphere);
+        let mut missed = Vec::new();
+        for i in 0..=40 {
+            let x = -0.4 + 0.02 * i as f32;
+            // Exactly level with the equator (y = 0 at the origin and along the ray).
+            let ray = Ray {
+                origin: Vec3::new(0.0, 0.0, 3.0),
+                direction: (Vec3::new(x, 0.0, 0.0) - Vec3::new(0.0, 0.0, 3.0)).normalize(),
+            };
+            if bvh.closest_hit(&ray).is_none() {
+                missed.push(x);
+            }
+        }
+        assert!(
+            missed.is_empty(),
+            "level rays at x = {missed:?} missed the sphere"
+        );
     }
 
     #[test]
