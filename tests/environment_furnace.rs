@@ -16,7 +16,7 @@ use glam::Vec3;
 use shadelab::render::{Msaa, RenderTarget, Renderer};
 use shadelab::scene::environment::EnvironmentBackground;
 use shadelab::scene::environment::{IrradianceMethod, ShippedEnvironment};
-use shadelab::scene::{EnvironmentSource, MeshKind, OutputMode, Scene};
+use shadelab::scene::{EnvironmentSource, MeshKind, Scene};
 use shadelab::shading::ShadingModel;
 use shadelab::shading::ibl::{
     AlwaysVisible, EnvironmentDistribution, EnvironmentReference, MonteCarloOptions,
@@ -37,21 +37,9 @@ fn furnace_scene(path: &Path, intensity: f32) -> Scene {
         rings: 12,
     };
     sphere.transform = Default::default();
-    sphere.material.ambient = Vec3::ZERO;
-    sphere.material.diffuse = Vec3::ONE;
-    sphere.material.specular = Vec3::ZERO;
-    sphere.material.emission = Vec3::ZERO;
-    for light in &mut scene.lights {
-        light.enabled = false;
-    }
-    scene.settings.show_light_markers = false;
-    scene.settings.background = Vec3::ZERO;
-    scene.settings.output = OutputMode::Display;
-    scene.settings.environment.source = EnvironmentSource::File(path.to_owned());
-    scene.settings.environment.intensity = intensity;
     scene.camera.position = Vec3::new(0.0, 0.0, 1.8);
     scene.camera.look_at(Vec3::ZERO);
-    scene
+    common::environment::lit_by_environment(scene, path, intensity)
 }
 
 /// The worst |pixel − want| over the sphere's pixels away from triangle edges, in 1/255.

@@ -14,43 +14,11 @@ mod common;
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use shadelab::scene::{EnvironmentSource, MeshKind, Object, OutputMode, Scene, Transform};
+use shadelab::scene::{MeshKind, Object, Scene, Transform};
 use shadelab::shading::ShadingModel;
 use shadelab::shading::ibl::Visibility;
 use shadelab::shading::reference::ReferenceRenderer;
 use shadelab::shading::trace::TraceOptions;
-
-/// A Radiance file of 64×32 texels of radiance 1 (RGBE stores 1.0 exactly).
-fn uniform_hdr(dir: &Path) -> PathBuf {
-    let path = dir.join("uniform.hdr");
-    let (width, height) = (64usize, 32usize);
-    let texels = vec![image::Rgb([1.0f32, 1.0, 1.0]); width * height];
-    let file = std::fs::File::create(&path).expect("create the uniform file");
-    image::codecs::hdr::HdrEncoder::new(std::io::BufWriter::new(file))
-        .encode(&texels, width, height)
-        .expect("write the uniform file");
-    path
-}
-
-/// White and matte (Kd = 1, nothing else), lit only by `path`'s environment at `intensity`,
-/// written as is (`display`, clip at 0 EV): a pixel is 255 × radiance.
-fn lit_by_environment(mut scene: Scene, path: &Path, intensity: f32) -> Scene {
-    for object in &mut scene.objects {
-        object.material.ambient = Vec3::ZERO;
-        object.material.diffuse = Vec3::ONE;
-        object.material.specular = Vec3::ZERO;
-        object.material.emission = Vec3::ZERO;
-    }
-    for light in &mut scene.lights {
-        light.enabled = false;
-    }
-    scene.settings.show_light_markers = false;
-    scene.settings.background = Vec3::ZERO;
-    scene.settings.output = OutputMode::Display;
-    scene.settings.environment.source = EnvironmentSource::File(path.to_owned());
-    scene.settings.environment.intensity = intensity;
-    scene
-}
 
 fn sphere_scene(path: &Path, intensity: f32) -> Scene {
     let mut scene = Scene::default();
@@ -62,13 +30,13 @@ fn sphere_scene(path: &Path, intensity: f32) -> Scene {
     scene.objects[0].transform = Transform::default();
     scene.camera.position = Vec3::new(0.0, 0.0, 1.8);
     scene.camera.look_at(Vec3::ZERO);
-    lit_by_environment(scene, path, intensity)
+    common::environment::lit_by_environment(scene, path, intensity)
 }
 
 #[test]
 fn the_furnace_through_the_reference_pixel_is_white_and_half_at_half() {
     let dir = common::fresh_output_dir("environment_reference_furnace");
-    let path = uniform_hdr(&dir);
+    let path = common::environment::uniform_hdr(&dir);
     const SIZE: u32 = 48;
     for intensity in [1.0f32, 0.5] {
         let scene = sphere_scene(&path, intensity);
@@ -135,13 +103,13 @@ fn cap_scene(path: &Path) -> Scene {
     ];
     scene.camera.position = Vec3::new(3.0, 1.0, 0.0);
     scene.camera.look_at(Vec3::ZERO);
-    lit_by_environment(scene, path, 1.0)
+    common::environment::lit_by_environment(scene, path, 1.0)
 }
 
 #[test]
 fn a_sphere_above_a_plane_hides_its_cap_from_the_traced_reference_only() {
     let dir = common::fresh_output_dir("environment_reference_cap");
-    let path = uniform_hdr(&dir);
+    let path = common::environment::uniform_hdr(&dir);
     let scene = cap_scene(&path);
     const SIZE: u32 = 96;
     let reference = ReferenceRenderer::try_new(&scene, SIZE, SIZE).expect("the file reads");
@@ -207,7 +175,7 @@ fn a_missing_environment_file_is_an_error_naming_it() {
 #[test]
 fn the_environment_is_the_background_where_a_ray_misses() {
     let dir = common::fresh_output_dir("environment_reference_background");
-    let path = uniform_hdr(&dir);
+    let path = common::environment::uniform_hdr(&dir);
     let mut scene = sphere_scene(&path, 0.5);
     let reference = ReferenceRenderer::new(&scene, 16, 16);
     assert_eq!(reference.background(0, 0).0, [0, 0, 0, 255], "the colour");

@@ -4,7 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use shadelab::scene::{Material, MeshKind, Object, Transform};
+use shadelab::scene::{
+    EnvironmentSource, Material, MeshKind, Object, OutputMode, Scene, Transform,
+};
 
 /// Three smooth spheres side by side: a grey dielectric (F0 0.04), gold (F0 from its colour,
 /// little diffuse) and a blue plastic with a strong white specular.
@@ -51,4 +53,24 @@ pub fn uniform_hdr(dir: &Path) -> PathBuf {
         .encode(&texels, width, height)
         .expect("write the furnace file");
     path
+}
+
+/// White and matte (Kd = 1, nothing else), lit only by `path`'s environment at `intensity`,
+/// written as is (`display`, clip at 0 EV): a pixel is 255 × radiance.
+pub fn lit_by_environment(mut scene: Scene, path: &Path, intensity: f32) -> Scene {
+    for object in &mut scene.objects {
+        object.material.ambient = Vec3::ZERO;
+        object.material.diffuse = Vec3::ONE;
+        object.material.specular = Vec3::ZERO;
+        object.material.emission = Vec3::ZERO;
+    }
+    for light in &mut scene.lights {
+        light.enabled = false;
+    }
+    scene.settings.show_light_markers = false;
+    scene.settings.background = Vec3::ZERO;
+    scene.settings.output = OutputMode::Display;
+    scene.settings.environment.source = EnvironmentSource::File(path.to_owned());
+    scene.settings.environment.intensity = intensity;
+    scene
 }

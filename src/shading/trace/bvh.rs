@@ -373,8 +373,12 @@ mod tests {
     }
 
     fn teapot() -> Vec<BvhTriangle> {
-        MeshKind::Teapot { level: 6 }
-            .generate()
+        triangles_of(MeshKind::Teapot { level: 6 })
+    }
+
+    /// `mesh`'s triangles as one shadow-casting object's.
+    fn triangles_of(mesh: MeshKind) -> Vec<BvhTriangle> {
+        mesh.generate()
             .triangles()
             .enumerate()
             .map(|(index, t)| BvhTriangle {
@@ -404,21 +408,10 @@ mod tests {
     /// whose camera is level with a sphere's equator): inside the slab, so it is not lost.
     #[test]
     fn a_ray_in_a_boxs_face_plane_still_enters_it() {
-        let sphere: Vec<BvhTriangle> = MeshKind::Sphere {
+        let bvh = Bvh::new(triangles_of(MeshKind::Sphere {
             segments: 64,
             rings: 32,
-        }
-        .generate()
-        .triangles()
-        .enumerate()
-        .map(|(index, t)| BvhTriangle {
-            corners: t.map(|v| v.position),
-            object: 0,
-            index: index as u32,
-            casts_shadows: true,
-        })
-        .collect();
-        let bvh = Bvh::new(sphere);
+        }));
         let mut missed = Vec::new();
         for i in 0..=40 {
             let x = -0.4 + 0.02 * i as f32;
