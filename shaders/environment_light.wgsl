@@ -49,9 +49,10 @@ fn env_sh9_irradiance(d: vec3<f32>) -> vec3<f32> {
     return max(e, vec3<f32>(0.0));
 }
 
-// The GGX-prefiltered radiance around r at roughness α (mip α·(mips − 1), blended).
+// The GGX-prefiltered radiance around r at roughness α: mip m holds α = (m / (mips − 1))², so
+// the mip is √α·(mips − 1), blended (shading::ibl::prefiltered_mips says why).
 fn env_prefiltered_at(r: vec3<f32>, alpha: f32) -> vec3<f32> {
-    let mip = clamp(alpha, 0.0, 1.0) * frame.environment.turn.w;
+    let mip = sqrt(clamp(alpha, 0.0, 1.0)) * frame.environment.turn.w;
     let l = textureSampleLevel(env_prefiltered, env_sampler, env_direction(r), mip).rgb;
     return l * frame.environment.turn.z;
 }

@@ -68,10 +68,10 @@ const LEAST_COMPARED: usize = 200;
 /// 2026-12-25; docs/environments.md says why), each held to a ceiling ~20 % over what was
 /// measured so that a change shows.
 const OVER_THE_BOUND: [(&str, &str, f64); 6] = [
-    // The split sum itself under the lobby's small bright lights (measured 15.4, 5.4, 5.1,
-    // 4.3).
-    ("lobby", "cook-torrance α 0.1", 19.0),
-    ("lobby", "cook-torrance α 0.3", 7.0),
+    // The split sum itself under the lobby's small bright lights (measured 6.3, 5.2, 5.1,
+    // 4.3; α 0.1 was 15.4 with mips spaced linearly in α).
+    ("lobby", "cook-torrance α 0.1", 7.6),
+    ("lobby", "cook-torrance α 0.3", 6.3),
     ("lobby", "cook-torrance α 0.6", 6.5),
     ("lobby", "cook-torrance α 1", 5.5),
     // Blinn's lobe about R as a round Phong lobe of e/4, where at grazing it is stretched and

@@ -278,8 +278,8 @@ const COLOUR_TIP: &str = "The scene's solid background colour, as without an env
 
 const SHOW_TIP: &str = "The environment itself, scaled by its intensity and turned with it.";
 
-const BLUR_TIP: &str = "Blurs the background as a GGX lobe of this roughness would: 0 sharp, 1 \
-the widest.";
+const BLUR_TIP: &str = "Blurs the background as a GGX lobe would, of perceptual roughness \
+this value (α = blur²): 0 sharp, 1 the widest.";
 
 const BLUR_OFF_TIP: &str = "Blur applies only when the background shows the environment.";
 

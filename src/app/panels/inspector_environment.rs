@@ -137,7 +137,7 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, S
         } => {
             let mut rows = vec![
                 row("α", format!("{alpha:.4}")),
-                row("prefiltered mip", format!("{mip:.3} (α · (mips − 1))")),
+                row("prefiltered mip", format!("{mip:.3} (√α · (mips − 1))")),
                 row("prefiltered(R, α)", rgb(prefiltered)),
                 row("DFG A, B at (N·V, α)", format!("{a:.4}, {b:.4}")),
                 row("F0·A + B", rgb(scale)),

@@ -70,7 +70,7 @@ impl SceneLayouts {
 pub struct EnvironmentBinding<'a> {
     /// Cube: E(n).
     pub irradiance: &'a wgpu::TextureView,
-    /// Cube with mips: the GGX-prefiltered radiance, α = mip / last mip.
+    /// Cube with mips: the GGX-prefiltered radiance, α = (mip / last mip)².
     pub prefiltered: &'a wgpu::TextureView,
     /// 2D: the split sum's (A, B).
     pub dfg: &'a wgpu::TextureView,

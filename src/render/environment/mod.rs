@@ -4,7 +4,7 @@
 //! - the **irradiance cube**, convolved over the image's texels (cosine- and solid-angle-
 //!   weighted; each block of texels stands in by its first moment, exact wherever the block is
 //!   wholly above or below a normal's horizon), holding E (π under a uniform radiance of 1);
-//! - the **prefiltered specular cube** for GGX, one α per mip (α = mip / (mips − 1)), importance
+//! - the **prefiltered specular cube** for GGX, one α per mip (α = (mip / (mips − 1))²), importance
 //!   sampled with PDF-based source-mip selection from a **source cube** with a full mip chain;
 //! - the **lobe cube** for Phong and Blinn-Phong: mip m the environment's normalised cos^n
 //!   average around each direction at n = [`lobe_exponent`]`(m)` (2048 / 4^m), summed over the

@@ -2,6 +2,7 @@
 //! image of a given size.
 
 use crate::render::memory_budget::Need;
+use crate::shading::ibl::{prefiltered_alpha_mip, prefiltered_mip_alpha};
 
 /// The DFG table's side: the CPU table's (`shading::ibl::DFG_SIZE`), texel for texel.
 pub const DFG_TABLE_SIZE: u32 = crate::shading::ibl::DFG_SIZE as u32;
@@ -49,8 +50,8 @@ pub struct EnvironmentMapSettings {
     /// The source and prefiltered cubes' mip-0 side; `None`: a quarter of the image's width
     /// (its texels' angular size), rounded up to a power of two, within 16..=512.
     pub specular_size: Option<u32>,
-    /// Mips of the prefiltered cube, at GGX α = mip / (mips − 1): mip 0 the mirror, the last
-    /// α = 1. Within 2..=the source's mip count.
+    /// Mips of the prefiltered cube, at GGX α = (mip / (mips − 1))²: mip 0 the mirror, the
+    /// last α = 1. Within 2..=the source's mip count.
     pub specular_mips: u32,
     /// GGX samples per prefiltered texel (at α = 0.4 on the lobby the mean error against a
     /// quadrature is 3.8 % with 128, 1.5 % with 512, 0.7 % with 2048; docs/environments.md).
@@ -153,14 +154,14 @@ impl MapSizes {
         self
     }
 
-    /// The GGX α of prefiltered mip `mip`.
+    /// The GGX α of prefiltered mip `mip`: (mip / (mips − 1))² (`shading::ibl::prefiltered_mips`).
     pub fn mip_alpha(&self, mip: u32) -> f32 {
-        mip as f32 / (self.specular_mips - 1) as f32
+        prefiltered_mip_alpha(mip, self.specular_mips - 1)
     }
 
     /// The prefiltered mip whose α is `alpha` (fractional: blend the two around it).
     pub fn alpha_mip(&self, alpha: f32) -> f32 {
-        alpha.clamp(0.0, 1.0) * (self.specular_mips - 1) as f32
+        prefiltered_alpha_mip(alpha, self.specular_mips - 1)
     }
 
     /// What the maps take on the GPU, part by part, each with the setting that lowers it.
@@ -236,7 +237,8 @@ mod tests {
             (128, 8, 6)
         );
         assert_eq!(sizes.mip_alpha(5), 1.0);
-        assert_eq!(sizes.alpha_mip(0.4), 2.0);
+        assert!((sizes.mip_alpha(2) - 0.16).abs() < 1e-6);
+        assert!((sizes.alpha_mip(0.36) - 3.0).abs() < 1e-5);
         // 2 MiB image, 128 KiB moments, 96 KiB irradiance, 2.6 MiB of specular cubes and
         // strip, 1 MiB of lobe cube, 4 KiB table.
         assert!(

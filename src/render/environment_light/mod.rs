@@ -256,7 +256,9 @@ impl EnvironmentLight {
         self.sky
             .ensure(&mut frame.creator, frame.plan.msaa, &self.sky_source);
         let sizes = self.maps.as_ref().and_then(EnvironmentMaps::sizes);
-        let mip = sizes.map_or(0.0, |s| s.alpha_mip(settings.background_blur));
+        // The blur is a perceptual roughness: α = blur².
+        let blur = settings.background_blur.clamp(0.0, 1.0);
+        let mip = sizes.map_or(0.0, |s| s.alpha_mip(blur * blur));
         let view_proj = scene.camera.view_projection(frame.plan.aspect());
         self.sky.write(
             frame.queue,

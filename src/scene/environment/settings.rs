@@ -75,7 +75,8 @@ pub struct EnvironmentSettings {
     /// Turns the environment about +Y by this many degrees, counter-clockwise seen from above.
     pub rotation_deg: f32,
     pub background: EnvironmentBackground,
-    /// The background's blur, as the GGX roughness of the prefiltered level shown.
+    /// The background's blur, 0–1: the prefiltered level shown, as a perceptual roughness
+    /// (GGX α = blur², so equal steps look like equal steps of blur; 0 sharp, 1 α = 1).
     pub background_blur: f32,
     /// How the diffuse's irradiance is computed: `convolved` (default) or `sh9`.
     pub irradiance: IrradianceMethod,

@@ -24,6 +24,7 @@ use super::irradiance::irradiance_brute_force;
 use super::lobe_average::lobe_average_brute_force;
 use super::monte_carlo::MonteCarloOptions;
 use super::monte_carlo::{AlwaysVisible, EnvironmentEstimate, EnvironmentReference};
+use super::prefiltered_mips::{prefiltered_alpha_mip, prefiltered_mip_alpha};
 use super::sh9::Sh9;
 use super::split_sum::EnvironmentLobe;
 use crate::scene::environment::{
@@ -43,7 +44,7 @@ const SKY_HEIGHT: u32 = 256;
 /// `MapSizes` for the image, filled in by the caller: the shading core does not know them).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChainShape {
-    /// Mips of the prefiltered GGX chain: mip m at α = m / (mips − 1).
+    /// Mips of the prefiltered GGX chain: mip m at α = (m / (mips − 1))².
     pub prefiltered_mips: u32,
     /// The lobe cube's mip-0 exponent (2048) and its mips: mip m at exponent top / 4^m.
     pub lobe_top_exponent: f32,
@@ -124,7 +125,7 @@ pub enum SpecularParts {
     /// Cook–Torrance's split sum, `prefiltered(R, α) · (F0·A + B)`; all zero where N·V ≤ 0.
     Microfacet {
         alpha: f32,
-        /// The prefiltered chain's mip at α, `α · (mips − 1)` (fractional: two mips blended).
+        /// The prefiltered chain's mip at α, `√α · (mips − 1)` (fractional: two mips blended).
         mip: f32,
         /// The chain's radiance around R there (intensity in).
         prefiltered: Vec3,
@@ -393,16 +394,17 @@ impl Look<'_> {
     }
 
     /// The prefiltered chain at α around `r`: (its mip, the radiance there), mip m being the
-    /// GGX lobe of α = m/(mips − 1) (mip 0 the source itself), blended between the two mips
-    /// around α · (mips − 1) as the GPU's trilinear lookup.
+    /// GGX lobe of α = (m/(mips − 1))² (mip 0 the source itself), blended between the two
+    /// mips around √α · (mips − 1) as the GPU's trilinear lookup.
     fn prefiltered(&self, r: Vec3, alpha: f32) -> (f32, Vec3) {
         let last = self.chains.prefiltered_mips.max(2) - 1;
-        let mip = alpha.clamp(0.0, 1.0) * last as f32;
+        let mip = prefiltered_alpha_mip(alpha, last);
         let at = |m: u32| -> Vec3 {
             if m == 0 {
                 sample(self.image, r, self.rotation_deg)
             } else {
-                ggx_prefiltered(self.image, self.rotation_deg, r, m as f32 / last as f32)
+                let alpha = prefiltered_mip_alpha(m, last);
+                ggx_prefiltered(self.image, self.rotation_deg, r, alpha)
             }
         };
         (mip, blend_mips(mip, last, at) * self.intensity)

@@ -166,7 +166,8 @@ fn in_a_furnace_every_number_has_its_closed_form() {
             else {
                 panic!("Cook–Torrance has the split sum: {:?}", site.specular_parts);
             };
-            assert!((mip - alpha * 5.0).abs() < 1e-5, "mip {mip}");
+            // Mip √α·5: the chain holds α = (m/5)².
+            assert!((mip - alpha.sqrt() * 5.0).abs() < 1e-5, "mip {mip}");
             assert!(relative(prefiltered, 1.0) < 1e-4, "{prefiltered}");
             let (qa, qb) = dfg_quadrature(0.5, f64::from(alpha));
             assert!(
@@ -189,7 +190,8 @@ fn in_a_furnace_every_number_has_its_closed_form() {
     }
     // Every prefiltered mip, and the lobe average at every lobe level, average to 1.
     for m in 1..6 {
-        let got = ggx_prefiltered(&furnace.image, 30.0, Vec3::X, m as f32 / 5.0);
+        let alpha = crate::shading::ibl::prefiltered_mip_alpha(m, 5);
+        let got = ggx_prefiltered(&furnace.image, 30.0, Vec3::X, alpha);
         assert!(relative(got, 1.0) < 1e-6, "mip {m}: {got}");
     }
     for shininess in [4000.0, 512.0, 100.0, 10.0, 1.0, 0.1] {

@@ -12,6 +12,7 @@
 //!   model's own BRDF, by Monte Carlo with MIS ([`distribution`]: the environment's texels as
 //!   a density; [`lobe_sampling`]: the BRDF's densities; [`environment_sites`]: where each
 //!   model evaluates it);
+//! - [`prefiltered_mips`]: the α each mip of the prefiltered GGX chain holds;
 //! - [`split_sum`]: what the lit models compute from the GPU's maps (read back into
 //!   [`cube_image`]'s cubes and table), the same approximation evaluated on the CPU.
 
@@ -26,6 +27,7 @@ pub mod lobe_average;
 pub mod lobe_sampling;
 pub mod monte_carlo;
 pub mod monte_carlo_error;
+pub mod prefiltered_mips;
 pub mod sh9;
 pub mod split_sum;
 
@@ -41,5 +43,6 @@ pub use monte_carlo::{
     Sampling, Visibility,
 };
 pub use monte_carlo_error::{MAX_SAMPLES, MonteCarloError};
+pub use prefiltered_mips::{prefiltered_alpha_mip, prefiltered_mip_alpha};
 pub use sh9::{Sh9, sh9_basis};
 pub use split_sum::{EnvironmentLobe, Lookup, SplitSumMaps, SplitSumTerms};

@@ -30,7 +30,7 @@ use crate::shading::lobes::{self, LobeSpec, TOON_SPOT_THRESHOLD, ggx_alpha};
 pub struct SplitSumMaps {
     /// E(n), one mip.
     pub irradiance: CubeImage,
-    /// GGX-prefiltered radiance, mip m at α = m / (mips − 1).
+    /// GGX-prefiltered radiance, mip m at α = (m / (mips − 1))² ([`super::prefiltered_mips`]).
     pub prefiltered: CubeImage,
     /// The cos^n averages M_n, mip m at n = `lobe_top_exponent` / 4^m.
     pub lobe: CubeImage,
@@ -105,9 +105,9 @@ impl SplitSumMaps {
         self.irradiance.sample(look.direction(n), 0.0) * look.intensity
     }
 
-    /// The prefiltered radiance around `r` at α, at mip α·(mips − 1) (`env_prefiltered_at`).
+    /// The prefiltered radiance around `r` at α, at mip √α·(mips − 1) (`env_prefiltered_at`).
     pub fn prefiltered_at(&self, look: &Lookup, r: Vec3, alpha: f32) -> Vec3 {
-        let mip = alpha.clamp(0.0, 1.0) * (self.prefiltered.mip_count() - 1) as f32;
+        let mip = super::prefiltered_alpha_mip(alpha, self.prefiltered.mip_count() - 1);
         self.prefiltered.sample(look.direction(r), mip) * look.intensity
     }
 

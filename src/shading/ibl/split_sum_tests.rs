@@ -149,9 +149,11 @@ fn lookups_turn_by_minus_the_rotation_and_pick_the_mip_the_shader_does() {
     assert_eq!(maps.irradiance_at(&turn(0.0), Vec3::X).x, 0.0);
     // By −90° world +X reads −Z (face 5).
     assert_eq!(maps.irradiance_at(&turn(-90.0), Vec3::X).x, 5.0);
-    // Prefiltered mip α·5: α = 0.6 is mip 3; α above 1 is the last.
+    // Prefiltered mip √α·5: α = 0.36 is mip 3, α = 0.6 mip 3.873; α above 1 is the last.
     let d = Vec3::new(0.1, 0.2, 1.0);
-    assert!((maps.prefiltered_at(&turn(0.0), d, 0.6).y - 3.0).abs() < 1e-5);
+    assert!((maps.prefiltered_at(&turn(0.0), d, 0.36).y - 3.0).abs() < 1e-5);
+    let between = maps.prefiltered_at(&turn(0.0), d, 0.6).y;
+    assert!((between - 5.0 * 0.6f32.sqrt()).abs() < 1e-4, "{between}");
     assert_eq!(maps.prefiltered_at(&turn(0.0), d, 3.0).y, 5.0);
     // Lobe mip (11 − log2 n)/2: n = 2048 → 0, 128 → 2, 8 → 4, 1 → 5.5, 0.01 → clamped to 6.
     for (n, mip) in [
