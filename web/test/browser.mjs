@@ -752,11 +752,38 @@ async function environmentAsNatively(app, name, view, background) {
   await openSceneThroughTheChooser(app, name, tall, ENVIRONMENT_SCENE, 'files-environment');
 }
 
+// Resolves once the page's autosave entries have not changed for `quietMs` (fails after
+// `timeoutMs`), with how many changes it saw and the seconds it waited.
+async function autosavesSettled(page, quietMs, timeoutMs) {
+  const started = Date.now();
+  let changes = 0;
+  const entries = () => page.evaluate(() => JSON.stringify(Object.keys(localStorage).sort()
+    .filter((k) => k.startsWith('localStorage:shadelab/autosave'))
+    .map((k) => [k, localStorage.getItem(k)])));
+  let last = await entries();
+  let since = Date.now();
+  await poll('the autosaves kept changing', timeoutMs, async () => {
+    const now = await entries();
+    if (now !== last) {
+      last = now;
+      since = Date.now();
+      changes += 1;
+    }
+    return { ok: Date.now() - since >= quietMs, why: 'an autosave was written within the wait' };
+  });
+  return { changes, seconds: (Date.now() - started) / 1000 };
+}
+
 // Step: a corrupt autosave entry: the page starts, the entry is kept aside under its own key
 // with the bytes it had, and the sentence says so (in the status bar and the console, not as an error).
 async function corruptEntryIsKeptAside(app, name) {
   const { page } = app;
   const garbage = '(version: 3, objects: [ garbage';
+  // The step before restored a scene, which the page autosaves DELAY (3 s) later, at its next
+  // frame. A save that lands after the garbage is written and before the reload rotates the
+  // garbage out of the newest slot (and no sentence comes). Wait for the stored autosaves to
+  // stay unchanged for longer than that delay before writing it.
+  const settled = await autosavesSettled(page, 4_000, 30_000);
   await page.evaluate((k, v) => {
     for (const key of Object.keys(localStorage)) {
       if (key.startsWith('localStorage:shadelab/autosave')) localStorage.removeItem(key);
@@ -778,7 +805,8 @@ async function corruptEntryIsKeptAside(app, name) {
   await sleep(1000);
   fs.writeFileSync(path.join(outDir, `${name}-files-corrupt-entry.png`),
                    PNG.sync.write(await shotOf(page)));
-  console.log(`${name}: corrupt entry kept aside as ${kept[0][0]}: ` +
+  console.log(`${name}: corrupt entry kept aside as ${kept[0][0]} (written after the ` +
+    `autosaves settled: ${settled.changes} change(s) in ${settled.seconds.toFixed(1)} s): ` +
     note.line.replace(/.*shadelab: /, ''));
 }
 
