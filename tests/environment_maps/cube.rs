@@ -129,3 +129,16 @@ pub fn prepared(image: &EnvironmentImage, settings: &EnvironmentMapSettings) -> 
 pub fn relative(got: Vec3, want: Vec3) -> f32 {
     ((got - want).abs() / want.abs().max(Vec3::splat(1e-12))).max_element()
 }
+
+/// The solid-angle-weighted mean radiance of `image`: the mean over directions of every
+/// lobe mip, and the scale an error is read against where the value itself is dark.
+pub fn mean_radiance(image: &EnvironmentImage) -> Vec3 {
+    let mut sum = glam::DVec3::ZERO;
+    for y in 0..image.height {
+        let omega = shadelab::shading::ibl::texel_solid_angle(image.width, image.height, y);
+        for x in 0..image.width {
+            sum += image.texel(x, y).as_dvec3() * omega;
+        }
+    }
+    (sum / (4.0 * std::f64::consts::PI)).as_vec3()
+}

@@ -7,9 +7,9 @@ use glam::Vec3;
 use shadelab::render::environment::{EnvironmentMapSettings, LOBE_MIPS, lobe_exponent};
 use shadelab::scene::EnvironmentImage;
 use shadelab::scene::environment::ShippedEnvironment;
-use shadelab::shading::ibl::{lobe_average_brute_force, test_normals, texel_solid_angle};
+use shadelab::shading::ibl::{lobe_average_brute_force, test_normals};
 
-use crate::cube::{Cube, prepared, read_cube, texel_direction};
+use crate::cube::{Cube, mean_radiance, prepared, read_cube, texel_direction};
 
 fn uniform(width: u32) -> EnvironmentImage {
     let texels = vec![Vec3::ONE; (width * width / 2) as usize];
@@ -38,19 +38,6 @@ fn under_a_uniform_environment_every_lobe_mip_is_one() {
         worst = worst.max(off);
     }
     eprintln!("lobe furnace: every mip within {:.3} % of 1", worst * 100.0);
-}
-
-/// The solid-angle-weighted mean radiance of `image`: the mean over directions of every
-/// lobe mip, the scale below which an error is measured against it instead of the value.
-fn mean_radiance(image: &EnvironmentImage) -> Vec3 {
-    let mut sum = glam::DVec3::ZERO;
-    for y in 0..image.height {
-        let omega = texel_solid_angle(image.width, image.height, y);
-        for x in 0..image.width {
-            sum += image.texel(x, y).as_dvec3() * omega;
-        }
-    }
-    (sum / (4.0 * std::f64::consts::PI)).as_vec3()
 }
 
 /// The texel of `cube` nearest `d`: its face (the major axis), its (x, y), its centre's

@@ -11,7 +11,7 @@ use shadelab::scene::environment::ShippedEnvironment;
 use shadelab::scene::environment::{ProceduralSky, texel_direction as equirect_direction};
 use shadelab::shading::ibl::{sample, test_normals, texel_solid_angle};
 
-use crate::cube::{prepared, read_cube, relative, texel_direction};
+use crate::cube::{mean_radiance, prepared, read_cube, relative, texel_direction};
 
 #[test]
 fn at_roughness_zero_the_prefiltered_map_is_the_source_sample() {
@@ -97,18 +97,6 @@ fn prefiltered_quadrature(image: &EnvironmentImage, n: Vec3, alpha: f64) -> Vec3
         }
     }
     (sum / weight).as_vec3()
-}
-
-/// The image's mean radiance over the sphere, per channel (each texel by its solid angle).
-fn mean_radiance(image: &EnvironmentImage) -> Vec3 {
-    let mut sum = DVec3::ZERO;
-    for y in 0..image.height {
-        let omega = texel_solid_angle(image.width, image.height, y);
-        for x in 0..image.width {
-            sum += image.texel(x, y).as_dvec3() * omega;
-        }
-    }
-    (sum / (4.0 * PI)).as_vec3()
 }
 
 #[test]
