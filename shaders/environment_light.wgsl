@@ -57,6 +57,14 @@ fn env_prefiltered_at(r: vec3<f32>, alpha: f32) -> vec3<f32> {
     return l * frame.environment.turn.z;
 }
 
+// Where the split sum reads that chain: the GGX lobe's dominant direction, from N towards R by
+// s·(√s + α), s = 1 − α (Lagarde & de Rousiers 2014): the true lobe leans to N the rougher it
+// is (shading::ibl::dominant_direction says why, and is the CPU's copy).
+fn specular_dominant_direction(n: vec3<f32>, r: vec3<f32>, alpha: f32) -> vec3<f32> {
+    let smoothness = clamp(1.0 - alpha, 0.0, 1.0);
+    return normalize(mix(n, r, smoothness * (sqrt(smoothness) + alpha)));
+}
+
 // The split sum's (A, B) at (N·V, α): ∫ f·cos = F0·A + B. The table's entries sit at texel
 // centres, so linear filtering between them is the table's own interpolation.
 fn env_dfg_at(n_dot_v: f32, alpha: f32) -> vec2<f32> {

@@ -67,13 +67,13 @@ const LEAST_COMPARED: usize = 200;
 /// The furnace's and lobby's cases whose mean is over `SMOOTH_MEAN_BOUND` (measured on llvmpipe,
 /// 2026-12-25; docs/environments.md says why), each held to a ceiling ~20 % over what was
 /// measured so that a change shows.
-const OVER_THE_BOUND: [(&str, &str, f64); 6] = [
-    // The split sum itself under the lobby's small bright lights (measured 6.3, 5.2, 5.1,
-    // 4.3; α 0.1 was 15.4 with mips spaced linearly in α).
-    ("lobby", "cook-torrance α 0.1", 7.6),
-    ("lobby", "cook-torrance α 0.3", 6.3),
-    ("lobby", "cook-torrance α 0.6", 6.5),
-    ("lobby", "cook-torrance α 1", 5.5),
+const OVER_THE_BOUND: [(&str, &str, f64); 5] = [
+    // The split sum itself under the lobby's small bright lights, read at the GGX lobe's
+    // dominant direction (measured 6.5, 4.8, 3.1; α 1 is 1.5, within the bound; read at R they
+    // were 6.3, 5.2, 5.1, 4.3).
+    ("lobby", "cook-torrance α 0.1", 7.8),
+    ("lobby", "cook-torrance α 0.3", 5.8),
+    ("lobby", "cook-torrance α 0.6", 3.8),
     // Blinn's lobe about R as a round Phong lobe of e/4, where at grazing it is stretched and
     // cut by the horizon (measured 5.8, 5.0).
     ("lobby", "blinn-phong n 8", 7.0),

@@ -33,9 +33,9 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     return dg * schlick_fresnel_h(object.specular.rgb, v, h);
 }
 
-// From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at
-// R = reflect(−V, N) and α, times F0·A + B from the DFG table at (N·V, α). Zero where the eye
-// is below the surface. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
+// From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at α in the
+// lobe's dominant direction (between R = reflect(−V, N) and N), times F0·A + B from the DFG
+// table at (N·V, α). Zero where the eye is below the surface. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let n_dot_v = dot(n, v);
     if n_dot_v <= 0.0 {
@@ -43,6 +43,7 @@ fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     }
     let alpha = ggx_alpha();
     let ab = env_dfg_at(n_dot_v, alpha);
-    let prefiltered = env_prefiltered_at(reflect(-v, n), alpha);
+    let r = reflect(-v, n);
+    let prefiltered = env_prefiltered_at(specular_dominant_direction(n, r, alpha), alpha);
     return prefiltered * (object.specular.rgb * ab.x + vec3<f32>(ab.y));
 }

@@ -128,6 +128,8 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, S
         SpecularParts::None => vec![row("env specular", "none (Lambert has no lobe)".to_owned())],
         SpecularParts::Microfacet {
             alpha,
+            direction,
+            from_r_deg,
             mip,
             prefiltered,
             a,
@@ -138,7 +140,11 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, S
             let mut rows = vec![
                 row("α", format!("{alpha:.4}")),
                 row("prefiltered mip", format!("{mip:.3} (√α · (mips − 1))")),
-                row("prefiltered(R, α)", rgb(prefiltered)),
+                row(
+                    "dominant direction D",
+                    format!("{} ({from_r_deg:.1}° from R towards N)", vec3(direction)),
+                ),
+                row("prefiltered(D, α)", rgb(prefiltered)),
                 row("DFG A, B at (N·V, α)", format!("{a:.4}, {b:.4}")),
                 row("F0·A + B", rgb(scale)),
             ];

@@ -19,6 +19,7 @@ use glam::{DVec3, Vec3};
 
 use super::dfg::{DFG_SAMPLES, dfg_importance_sampled, samples_at};
 use super::distribution::EnvironmentDistribution;
+use super::dominant_direction::specular_dominant_direction;
 use super::equirect::{rotate_y, sample, texel_solid_angle};
 use super::irradiance::irradiance_brute_force;
 use super::lobe_average::lobe_average_brute_force;
@@ -122,12 +123,17 @@ fn resolve(source: &EnvironmentSource) -> Result<Arc<EnvironmentImage>, String> 
 pub enum SpecularParts {
     /// Lambert: no environment specular.
     None,
-    /// Cook–Torrance's split sum, `prefiltered(R, α) · (F0·A + B)`; all zero where N·V ≤ 0.
+    /// Cook–Torrance's split sum, `prefiltered(D, α) · (F0·A + B)`, D the GGX lobe's dominant
+    /// direction; all zero where N·V ≤ 0.
     Microfacet {
         alpha: f32,
+        /// Where the chain is read: from N towards R by s·(√s + α), s = 1 − α
+        /// ([`super::dominant_direction`]), and the angle from R to it in degrees.
+        direction: Vec3,
+        from_r_deg: f32,
         /// The prefiltered chain's mip at α, `√α · (mips − 1)` (fractional: two mips blended).
         mip: f32,
-        /// The chain's radiance around R there (intensity in).
+        /// The chain's radiance around D there (intensity in).
         prefiltered: Vec3,
         /// The DFG integral's scale and bias at (N·V, α).
         a: f32,
@@ -352,7 +358,8 @@ impl Look<'_> {
             EnvironmentLobe::Microfacet => {
                 let alpha = ggx_alpha(ctx.roughness, material.shininess);
                 let n_dot_v = n.dot(v);
-                let (mip, prefiltered) = self.prefiltered(r, alpha);
+                let direction = specular_dominant_direction(n, r, alpha);
+                let (mip, prefiltered) = self.prefiltered(direction, alpha);
                 // The DFG integral itself at this (N·V, α), with the table's sample counts.
                 let [a, b] = if n_dot_v > 0.0 {
                     let x = n_dot_v.min(1.0);
@@ -362,6 +369,8 @@ impl Look<'_> {
                 };
                 SpecularParts::Microfacet {
                     alpha,
+                    direction,
+                    from_r_deg: direction.angle_between(r).to_degrees(),
                     mip,
                     prefiltered,
                     a,

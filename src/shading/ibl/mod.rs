@@ -13,12 +13,14 @@
 //!   a density; [`lobe_sampling`]: the BRDF's densities; [`environment_sites`]: where each
 //!   model evaluates it);
 //! - [`prefiltered_mips`]: the α each mip of the prefiltered GGX chain holds;
+//! - [`dominant_direction`]: where Cook–Torrance reads that chain (between R and N);
 //! - [`split_sum`]: what the lit models compute from the GPU's maps (read back into
 //!   [`cube_image`]'s cubes and table), the same approximation evaluated on the CPU.
 
 pub mod cube_image;
 pub mod dfg;
 pub mod distribution;
+pub mod dominant_direction;
 pub mod environment_sites;
 pub mod equirect;
 pub mod inspect_environment;
@@ -34,6 +36,7 @@ pub mod split_sum;
 pub use cube_image::{CubeImage, CubeImageError, Dfg, cube_face_direction, cube_face_uv};
 pub use dfg::{DFG_SIZE, DfgTable, dfg_importance_sampled};
 pub use distribution::EnvironmentDistribution;
+pub use dominant_direction::{dominant_direction_weight, specular_dominant_direction};
 pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
 pub use equirect::{rotate_y, sample, texel_solid_angle};
 pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};

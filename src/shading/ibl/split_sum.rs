@@ -6,12 +6,13 @@
 //! the approximation: [`super::monte_carlo`] is the reference for that.
 //!
 //! - diffuse, every model: Kd · E(n') / π, E from the irradiance cube;
-//! - Cook–Torrance: the prefiltered radiance at (R', α) · (F0·A + B), (A, B) from the DFG table
-//!   at (N·V, α); zero for N·V ≤ 0;
+//! - Cook–Torrance: the prefiltered radiance at (D', α) · (F0·A + B), D the lobe's dominant
+//!   direction between R and N ([`super::dominant_direction`]), (A, B) from the DFG table at
+//!   (N·V, α); zero for N·V ≤ 0;
 //! - Phong, Blinn-Phong (with Fresnel) and the toon spot: the lobe cube's normalised cos^n
 //!   average M_n(R') times each lobe's factor.
 //!
-//! n' and R' are turned by −rotation about +Y, and every lookup is scaled by the intensity, as
+//! n', D' and R' are turned by −rotation about +Y, and every lookup is scaled by the intensity, as
 //! the shader does (the maps hold the unturned, unscaled environment).
 
 use std::f32::consts::PI;
@@ -19,6 +20,7 @@ use std::f32::consts::PI;
 use glam::{Vec2, Vec3};
 
 use super::cube_image::{CubeImage, Dfg};
+use super::dominant_direction::specular_dominant_direction;
 use super::equirect::rotate_y;
 use crate::scene::{EnvironmentSettings, Material};
 use crate::shading::ShadingContext;
@@ -167,7 +169,8 @@ impl SplitSumMaps {
                 }
                 let alpha = ggx_alpha(ctx.roughness, material.shininess);
                 let ab = self.dfg_at(n_dot_v, alpha);
-                self.prefiltered_at(look, r, alpha) * (ks * ab.x + Vec3::splat(ab.y))
+                let d = specular_dominant_direction(n, r, alpha);
+                self.prefiltered_at(look, d, alpha) * (ks * ab.x + Vec3::splat(ab.y))
             }
             EnvironmentLobe::Phong => {
                 let exponent = material.shininess.max(0.0);
