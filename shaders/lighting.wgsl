@@ -118,8 +118,11 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
     return specular_pow(dot(n, h), exponent) * scale;
 }
 
-// Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/4}(R) · 8π·N·V/(e+2), or
-// · N·V·(e+8)/(e+2) when energy-normalised.
+// Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2),
+// or · N·V·(e+8)/(e+2) when energy-normalised. The exponent is the round Phong lobe of the
+// same solid angle: about R, Blinn's lobe over light directions is a Phong lobe of e/4 in the
+// plane of incidence and of e/(4·(N·V)²) across it (tilting H by δ across the plane turns L by
+// 2δ·N·V), so its solid angle is 8π·N·V/(e+2), Phong's 2π/(n+1) at n ≈ e/(4·N·V).
 fn blinn_environment(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess * frame.blinn_factor, 0.0);
     let n_dot_v = max(dot(n, v), 0.0);
@@ -127,7 +130,7 @@ fn blinn_environment(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     if draw_energy_normalised() {
         scale = n_dot_v * (exponent + 8.0) / (exponent + 2.0);
     }
-    return env_lobe_at(reflect(-v, n), 0.25 * exponent) * scale;
+    return env_lobe_at(reflect(-v, n), 0.25 * exponent / max(n_dot_v, 1e-3)) * scale;
 }
 
 // Schlick's Fresnel per channel, F0 + (1 − F0)(1 − V·H)^5.

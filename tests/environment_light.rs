@@ -286,7 +286,8 @@ fn phong_blinn_and_their_kin_are_their_lobes_over_the_gpus_own_maps() {
             ));
         }
     }
-    // With k = 4 Blinn's e/4 is Phong's n and the two terms are one: k = 2 tells them apart.
+    // With k = 4 Blinn's e/(4·N·V) is Phong's n where N·V = 1, and the lookups differ only
+    // by N·V: k = 2 tells the exponent's own factor apart.
     let mut two = with(64.0, true);
     two.settings.blinn_factor = BlinnFactor::Two;
     cases.push((

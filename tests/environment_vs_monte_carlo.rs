@@ -74,10 +74,10 @@ const OVER_THE_BOUND: [(&str, &str, f64); 5] = [
     ("lobby", "cook-torrance α 0.1", 7.8),
     ("lobby", "cook-torrance α 0.3", 5.8),
     ("lobby", "cook-torrance α 0.6", 3.8),
-    // Blinn's lobe about R as a round Phong lobe of e/4, where at grazing it is stretched and
-    // cut by the horizon (measured 5.8, 5.0).
-    ("lobby", "blinn-phong n 8", 7.0),
-    ("lobby", "blinn-phong n 64", 6.0),
+    // Blinn's lobe about R as the round Phong lobe of its solid angle, e/(4·N·V), where it is
+    // an ellipse and, at grazing, cut by the horizon (measured 3.9, 3.6; 5.8, 5.0 at e/4).
+    ("lobby", "blinn-phong n 8", 4.7),
+    ("lobby", "blinn-phong n 64", 4.3),
 ];
 
 /// An environment as the GPU is given it and as the reference integrates it.

@@ -164,7 +164,7 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, S
             let (name, formula) = match lobe {
                 EnvironmentLobe::Blinn | EnvironmentLobe::BlinnFresnel => (
                     "exponent e = n·k",
-                    "Blinn's lobe about R as Phong's of e/4; factor 8π·N·V/(e+2) (N·V·(e+8)/(e+2) normalised): Blinn's energy falls towards grazing",
+                    "Blinn's lobe about R as Phong's of e/(4·N·V), the same solid angle; factor 8π·N·V/(e+2) (N·V·(e+8)/(e+2) normalised): Blinn's energy falls towards grazing",
                 ),
                 EnvironmentLobe::ToonSpot => {
                     ("exponent n", "the toon spot's cone: factor 2π(1 − ½^(1/n))")

@@ -145,7 +145,7 @@ pub enum SpecularParts {
     /// Phong, Blinn-Phong (+ Fresnel) and the toon spot: `M_n(R) · factor · Ks` (or · F).
     Lobe {
         /// The lobe's exponent as the model's (n, or n·k for Blinn), and the Phong exponent
-        /// looked up around R (n; Blinn's e/4).
+        /// looked up around R (n; Blinn's e/(4·N·V)).
         exponent: f32,
         looked_up: f32,
         /// The lobe cube's level for `looked_up`: (log2 top − log2 n) / 2, clamped.
@@ -351,7 +351,8 @@ impl Look<'_> {
         let blinn = |fresnel: Option<Vec3>| {
             let e = (material.shininess * ctx.blinn_factor).max(0.0);
             let factor = super::split_sum::blinn_energy(e, n.dot(v), ctx.energy_normalised);
-            lobe_of(e, 0.25 * e, factor, fresnel)
+            let looked_up = super::split_sum::blinn_lookup_exponent(e, n.dot(v));
+            lobe_of(e, looked_up, factor, fresnel)
         };
         match lobe {
             EnvironmentLobe::None => SpecularParts::None,

@@ -196,9 +196,10 @@ impl SplitSumMaps {
         }
     }
 
-    /// Blinn's lobe seen around R as a Phong lobe of exponent e/4, e = n·k, with Blinn's own
-    /// energy (which falls with N·V: shaders/lobes/blinn.wgsl derives it): M_{e/4}(R) ·
-    /// 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised (`blinn_environment`).
+    /// Blinn's lobe seen around R as a Phong lobe of exponent e/(4·N·V) ([`blinn_lookup_exponent`]),
+    /// e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
+    /// it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised
+    /// (`blinn_environment`).
     fn blinn(
         &self,
         look: &Lookup,
@@ -209,8 +210,17 @@ impl SplitSumMaps {
     ) -> Vec3 {
         let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
         let scale = blinn_energy(exponent, n_dot_v, ctx.energy_normalised);
-        self.lobe_at(look, r, 0.25 * exponent) * scale
+        self.lobe_at(look, r, blinn_lookup_exponent(exponent, n_dot_v)) * scale
     }
+}
+
+/// The Phong exponent Blinn's lobe of exponent e is looked up with around R: e/(4·N·V), the
+/// round lobe of its solid angle. Over light directions Blinn's lobe is a Phong lobe of e/4 in
+/// the plane of incidence (there L turns twice as far as H) and of e/(4·(N·V)²) across it
+/// (tilting H by δ across the plane turns L by 2δ·N·V); the solid angle 8π·N·V/(e+2) is
+/// Phong's 2π/(n+1) at n ≈ e/(4·N·V). At N·V = 1 it is the classic e/4.
+pub fn blinn_lookup_exponent(exponent: f32, n_dot_v: f32) -> f32 {
+    0.25 * exponent / n_dot_v.max(1e-3)
 }
 
 /// Blinn's lobe's energy over light directions, `∫(N·H)^e dω_L ≈ 8π·N·V/(e+2)`, times its

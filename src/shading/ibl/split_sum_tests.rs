@@ -243,3 +243,64 @@ fn blinns_environment_energy_is_its_lobes_integral_over_light_directions() {
         );
     }
 }
+
+/// Blinn's lobe over light directions, measured by a midpoint quadrature in polar coordinates
+/// about R: its angular variance in the plane of incidence and across it, each read as the
+/// Phong exponent of that width (cos^n ≈ exp(−n·θ²/2): variance 1/n per axis). The in-plane
+/// one is the classic e/4, the one across e/(4·(N·V)²), and [`blinn_lookup_exponent`] is
+/// their geometric mean, the round lobe of the same solid angle.
+#[test]
+fn blinns_lookup_exponent_is_the_round_lobe_of_its_widths() {
+    let widths = |e: f32, n_dot_v: f32| -> (f64, f64) {
+        let n = Vec3::Z;
+        let v = Vec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
+        let r = 2.0 * n_dot_v * n - v;
+        // t in the plane of incidence (that of N, V and R), b across it.
+        let t = r.cross(Vec3::Y).normalize();
+        let b = r.cross(t);
+        let theta_max = (14.0 / e.sqrt()).min(PI);
+        let (rings, spokes) = (600, 600);
+        let (d_theta, d_phi) = (theta_max / rings as f32, 2.0 * PI / spokes as f32);
+        let (mut sum, mut along, mut across) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..rings {
+            let theta = (i as f32 + 0.5) * d_theta;
+            for j in 0..spokes {
+                let phi = (j as f32 + 0.5) * d_phi;
+                let l = theta.cos() * r + theta.sin() * (phi.cos() * t + phi.sin() * b);
+                if l.z <= 0.0 {
+                    continue;
+                }
+                let h = (l + v).normalize();
+                let w = f64::from(h.z.max(0.0)).powf(f64::from(e))
+                    * f64::from(theta.sin() * d_theta * d_phi);
+                sum += w;
+                along += w * f64::from(theta * phi.cos()).powi(2);
+                across += w * f64::from(theta * phi.sin()).powi(2);
+            }
+        }
+        (sum / along, sum / across)
+    };
+    for (e, n_dot_v) in [(256.0, 1.0), (256.0, 0.7), (2048.0, 0.7), (2048.0, 0.4)] {
+        let (along, across) = widths(e, n_dot_v);
+        let round = (along * across).sqrt();
+        let lookup = f64::from(blinn_lookup_exponent(e, n_dot_v));
+        let expected_across = f64::from(e) / (4.0 * f64::from(n_dot_v).powi(2));
+        eprintln!(
+            "e {e}, N·V {n_dot_v}: in plane n {along:.1} (e/4 {}), across {across:.1} \
+             (e/(4·N·V²) {expected_across:.1}), round {round:.1}, looked up {lookup:.1}",
+            e / 4.0
+        );
+        assert!(
+            (along / f64::from(e / 4.0) - 1.0).abs() < 0.04,
+            "e {e}, N·V {n_dot_v}: in plane {along}"
+        );
+        assert!(
+            (across / expected_across - 1.0).abs() < 0.04,
+            "e {e}, N·V {n_dot_v}: across {across}"
+        );
+        assert!(
+            (lookup / round - 1.0).abs() < 0.04,
+            "e {e}, N·V {n_dot_v}: looked up at {lookup}, the round lobe {round}"
+        );
+    }
+}
