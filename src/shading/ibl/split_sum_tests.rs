@@ -188,35 +188,49 @@ fn every_models_lobe_has_an_environment_term() {
     );
 }
 
-/// Blinn's lobe integrated over the light directions above the surface, `∫(N·H)^e dω_L`, by a
-/// midpoint quadrature in polar coordinates about R (the lobe's peak), against
+/// A midpoint quadrature of Blinn's lobe `(N·H)^e` over the light directions above the
+/// surface, in polar coordinates about R (the lobe's peak), N = +Z and V in the XZ plane at
+/// `n_dot_v`: calls `visit(w, along, across)` with each cell's weight (lobe × solid angle) and
+/// its angular offsets from R in the plane of incidence and across it.
+fn blinn_lobe_quadrature(e: f32, n_dot_v: f32, mut visit: impl FnMut(f64, f64, f64)) {
+    let n = Vec3::Z;
+    let v = Vec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
+    let r = 2.0 * n_dot_v * n - v;
+    // t in the plane of incidence (that of N, V and R), b across it.
+    let t = r.cross(Vec3::Y).normalize();
+    let b = r.cross(t);
+    let theta_max = (14.0 / e.sqrt()).min(PI);
+    let (rings, spokes) = (600, 600);
+    let (d_theta, d_phi) = (theta_max / rings as f32, 2.0 * PI / spokes as f32);
+    for i in 0..rings {
+        let theta = (i as f32 + 0.5) * d_theta;
+        for j in 0..spokes {
+            let phi = (j as f32 + 0.5) * d_phi;
+            let l = theta.cos() * r + theta.sin() * (phi.cos() * t + phi.sin() * b);
+            if l.z <= 0.0 {
+                continue;
+            }
+            let h = (l + v).normalize();
+            let w = f64::from(h.z.max(0.0)).powf(f64::from(e))
+                * f64::from(theta.sin() * d_theta * d_phi);
+            visit(
+                w,
+                f64::from(theta * phi.cos()),
+                f64::from(theta * phi.sin()),
+            );
+        }
+    }
+}
+
+/// Blinn's lobe integrated over the light directions above the surface, `∫(N·H)^e dω_L`, by
+/// [`blinn_lobe_quadrature`], against
 /// [`blinn_energy`]'s `8π·N·V/(e+2)`: the formula is exact at V = N and, for a narrow lobe,
 /// close elsewhere until the horizon cuts it (grazing, low exponents).
 #[test]
 fn blinns_environment_energy_is_its_lobes_integral_over_light_directions() {
     let integral = |e: f32, n_dot_v: f32| -> f64 {
-        let n = Vec3::Z;
-        let v = Vec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
-        let r = 2.0 * n_dot_v * n - v;
-        let t = r.cross(Vec3::Y).normalize();
-        let b = r.cross(t);
-        let theta_max = (14.0 / e.sqrt()).min(PI);
-        let (rings, spokes) = (600, 600);
-        let (d_theta, d_phi) = (theta_max / rings as f32, 2.0 * PI / spokes as f32);
         let mut sum = 0.0f64;
-        for i in 0..rings {
-            let theta = (i as f32 + 0.5) * d_theta;
-            for j in 0..spokes {
-                let phi = (j as f32 + 0.5) * d_phi;
-                let l = theta.cos() * r + theta.sin() * (phi.cos() * t + phi.sin() * b);
-                if l.z <= 0.0 {
-                    continue;
-                }
-                let h = (l + v).normalize();
-                let value = f64::from(h.z.max(0.0)).powf(f64::from(e));
-                sum += value * f64::from(theta.sin() * d_theta * d_phi);
-            }
-        }
+        blinn_lobe_quadrature(e, n_dot_v, |w, _, _| sum += w);
         sum
     };
     for (e, n_dot_v, tolerance) in [
@@ -244,40 +258,19 @@ fn blinns_environment_energy_is_its_lobes_integral_over_light_directions() {
     }
 }
 
-/// Blinn's lobe over light directions, measured by a midpoint quadrature in polar coordinates
-/// about R: its angular variance in the plane of incidence and across it, each read as the
-/// Phong exponent of that width (cos^n ≈ exp(−n·θ²/2): variance 1/n per axis). The in-plane
-/// one is the classic e/4, the one across e/(4·(N·V)²), and [`blinn_lookup_exponent`] is
+/// Blinn's lobe over light directions, measured by [`blinn_lobe_quadrature`]: its angular
+/// variance in the plane of incidence and across it, each read as the Phong exponent of that
+/// width (cos^n ≈ exp(−n·θ²/2): variance 1/n per axis). The in-plane one is the classic e/4, the one across e/(4·(N·V)²), and [`blinn_lookup_exponent`] is
 /// their geometric mean, the round lobe of the same solid angle.
 #[test]
 fn blinns_lookup_exponent_is_the_round_lobe_of_its_widths() {
     let widths = |e: f32, n_dot_v: f32| -> (f64, f64) {
-        let n = Vec3::Z;
-        let v = Vec3::new((1.0 - n_dot_v * n_dot_v).sqrt(), 0.0, n_dot_v);
-        let r = 2.0 * n_dot_v * n - v;
-        // t in the plane of incidence (that of N, V and R), b across it.
-        let t = r.cross(Vec3::Y).normalize();
-        let b = r.cross(t);
-        let theta_max = (14.0 / e.sqrt()).min(PI);
-        let (rings, spokes) = (600, 600);
-        let (d_theta, d_phi) = (theta_max / rings as f32, 2.0 * PI / spokes as f32);
         let (mut sum, mut along, mut across) = (0.0f64, 0.0f64, 0.0f64);
-        for i in 0..rings {
-            let theta = (i as f32 + 0.5) * d_theta;
-            for j in 0..spokes {
-                let phi = (j as f32 + 0.5) * d_phi;
-                let l = theta.cos() * r + theta.sin() * (phi.cos() * t + phi.sin() * b);
-                if l.z <= 0.0 {
-                    continue;
-                }
-                let h = (l + v).normalize();
-                let w = f64::from(h.z.max(0.0)).powf(f64::from(e))
-                    * f64::from(theta.sin() * d_theta * d_phi);
-                sum += w;
-                along += w * f64::from(theta * phi.cos()).powi(2);
-                across += w * f64::from(theta * phi.sin()).powi(2);
-            }
-        }
+        blinn_lobe_quadrature(e, n_dot_v, |w, x, y| {
+            sum += w;
+            along += w * x * x;
+            across += w * y * y;
+        });
         (sum / along, sum / across)
     };
     for (e, n_dot_v) in [(256.0, 1.0), (256.0, 0.7), (2048.0, 0.7), (2048.0, 0.4)] {
