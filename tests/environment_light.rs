@@ -295,7 +295,7 @@ fn phong_blinn_and_their_kin_are_their_lobes_over_the_gpus_own_maps() {
         ShadingModel::BlinnPhong,
         two,
     ));
-    // Not normalised: the lobe's integral 2π/(n+1) (Blinn's 8π/(e+4)) and the toon spot's cone.
+    // Not normalised: the lobe's integral 2π/(n+1) (Blinn's 8π·N·V/(e+2)) and the toon spot's cone.
     for model in [
         ShadingModel::Phong,
         ShadingModel::BlinnPhongFresnel,

@@ -426,7 +426,8 @@ fn an_environment_examples_pixel_shows_the_environments_numbers() {
     for name in [
         "SH9 vs exact",
         "prefiltered mip",
-        "prefiltered(R, α)",
+        "dominant direction D",
+        "prefiltered(D, α)",
         "DFG A, B at (N·V, α)",
         "F0·A + B",
         "Monte Carlo specular",

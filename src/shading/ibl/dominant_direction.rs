@@ -5,8 +5,8 @@
 //! lobe D·G·F·(N·L) leans towards N, the more the rougher it is: the horizon cuts it and
 //! N·L and G weigh the directions near N up (the "off-specular peak"). At α = 1 it is nearly a
 //! cosine lobe about N. Lagarde and de Rousiers fitted where it points ("Moving Frostbite to
-//! PBR", 2014, listing 21): `lerp(N, R, s·(√s + α))`, s = 1 − α. docs/environments.md gives
-//! its measured effect against the Monte Carlo integral (the lobby at α 1: 4.3 → 1.4/255).
+//! PBR", 2014, p. 69, `getSpecularDominantDir`): `lerp(N, R, s·(√s + α))`, s = 1 − α.
+//! docs/environments.md gives its measured effect against the Monte Carlo integral (the lobby at α 1: 4.3 → 1.5/255).
 //!
 //! The shader's copy is `specular_dominant_direction` in shaders/environment_light.wgsl.
 
@@ -37,9 +37,15 @@ mod tests {
 
     #[test]
     fn the_weight_is_the_published_fit() {
-        // Lagarde & de Rousiers' lerp factor s·(√s + α), s = 1 − α, at α 0.3 and 0.6.
-        assert!((dominant_direction_weight(0.3) - 0.7 * (0.7f32.sqrt() + 0.3)).abs() < 1e-6);
-        assert!((dominant_direction_weight(0.6) - 0.4 * (0.4f32.sqrt() + 0.6)).abs() < 1e-6);
+        // Lagarde & de Rousiers' lerp factor s·(√s + α), s = 1 − α, worked by hand:
+        // 0.7 · (0.836660 + 0.3) at α 0.3, 0.4 · (0.632456 + 0.6) at α 0.6, 0.9 · (0.948683 + 0.1).
+        for (alpha, weight) in [(0.3, 0.795662), (0.6, 0.492982), (0.1, 0.943815)] {
+            let got = dominant_direction_weight(alpha);
+            assert!(
+                (got - weight).abs() < 1e-5,
+                "α {alpha}: {got}, published {weight}"
+            );
+        }
         // It falls from R to N as α rises.
         let weights: Vec<f32> = (0..=10)
             .map(|i| dominant_direction_weight(i as f32 / 10.0))

@@ -260,8 +260,9 @@ fn blinns_environment_energy_is_its_lobes_integral_over_light_directions() {
 
 /// Blinn's lobe over light directions, measured by [`blinn_lobe_quadrature`]: its angular
 /// variance in the plane of incidence and across it, each read as the Phong exponent of that
-/// width (cos^n ≈ exp(−n·θ²/2): variance 1/n per axis). The in-plane one is the classic e/4, the one across e/(4·(N·V)²), and [`blinn_lookup_exponent`] is
-/// their geometric mean, the round lobe of the same solid angle.
+/// width (cos^n ≈ exp(−n·θ²/2): variance 1/n per axis). The in-plane one is the classic e/4,
+/// the one across e/(4·(N·V)²), and [`blinn_lookup_exponent`] is their geometric mean, the
+/// round lobe of the same solid angle.
 #[test]
 fn blinns_lookup_exponent_is_the_round_lobe_of_its_widths() {
     let widths = |e: f32, n_dot_v: f32| -> (f64, f64) {
@@ -280,7 +281,7 @@ fn blinns_lookup_exponent_is_the_round_lobe_of_its_widths() {
         let expected_across = f64::from(e) / (4.0 * f64::from(n_dot_v).powi(2));
         eprintln!(
             "e {e}, N·V {n_dot_v}: in plane n {along:.1} (e/4 {}), across {across:.1} \
-             (e/(4·N·V²) {expected_across:.1}), round {round:.1}, looked up {lookup:.1}",
+             (e/(4·(N·V)²) {expected_across:.1}), round {round:.1}, looked up {lookup:.1}",
             e / 4.0
         );
         assert!(
