@@ -252,10 +252,13 @@ async function radiosityInSlices(page, name) {
     `the app says ${last.rate} steps/s), unshot ${first.running.unshot} → ${last.unshot}, ` +
     `${changed} view pixels changed`);
 
-  // The split view, B the traced reference.
+  // The split view, B the traced reference. The solver still runs in slices, so a frame can
+  // take 400 ms or more (WebGPU on SwiftShader): each click waits 1.5 s, several frames, for
+  // the next widget to be laid out. At 700 ms the click meant for B's opened combo landed
+  // before its list was drawn, on the "B radiosity view" combo below it (CI, WebGPU).
   for (const [x, y] of [[300, 37], [48, 69], [135, 92], [198, 115], [230, 142]]) {
     await page.mouse.click(x, y);
-    await sleep(700);
+    await sleep(1500);
   }
   const placeholder = await shot();
   fs.writeFileSync(path.join(outDir, `${name}-traced-waiting.png`), PNG.sync.write(placeholder));
