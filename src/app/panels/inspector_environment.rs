@@ -109,7 +109,7 @@ fn site_rows(numbers: &EnvironmentInspection, site: &SiteNumbers) -> Vec<(String
         row("the scene uses", used.to_owned()),
         row("env diffuse Kd·E/π", rgb(site.diffuse)),
     ];
-    rows.extend(specular_rows(numbers.lobe, &site.specular_parts));
+    rows.extend(specular_rows(numbers.lobe, &site.specular_parts, site.r));
     rows.push(row("env specular (split sum)", rgb(site.specular)));
     let mc = &site.monte_carlo;
     rows.push(row(
@@ -123,13 +123,13 @@ fn site_rows(numbers: &EnvironmentInspection, site: &SiteNumbers) -> Vec<(String
     rows
 }
 
-fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, String)> {
+/// The specular term's parts; `r` is the site's R, which the dominant direction is measured from.
+fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts, r: Vec3) -> Vec<(String, String)> {
     match *parts {
         SpecularParts::None => vec![row("env specular", "none (Lambert has no lobe)".to_owned())],
         SpecularParts::Microfacet {
             alpha,
             direction,
-            from_r_deg,
             mip,
             prefiltered,
             a,
@@ -142,7 +142,11 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts) -> Vec<(String, S
                 row("prefiltered mip", format!("{mip:.3} (√α · (mips − 1))")),
                 row(
                     "dominant direction D",
-                    format!("{} ({from_r_deg:.1}° from R towards N)", vec3(direction)),
+                    format!(
+                        "{} ({:.1}° from R towards N)",
+                        vec3(direction),
+                        direction.angle_between(r).to_degrees()
+                    ),
                 ),
                 row("prefiltered(D, α)", rgb(prefiltered)),
                 row("DFG A, B at (N·V, α)", format!("{a:.4}, {b:.4}")),

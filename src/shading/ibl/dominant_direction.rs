@@ -6,7 +6,8 @@
 //! N·L and G weigh the directions near N up (the "off-specular peak"). At α = 1 it is nearly a
 //! cosine lobe about N. Lagarde and de Rousiers fitted where it points ("Moving Frostbite to
 //! PBR", 2014, p. 69, `getSpecularDominantDir`): `lerp(N, R, s·(√s + α))`, s = 1 − α.
-//! docs/environments.md gives its measured effect against the Monte Carlo integral (the lobby at α 1: 4.3 → 1.5/255).
+//! docs/environments.md gives its measured effect against the Monte Carlo integral (the lobby
+//! at α 1: 4.3 → 1.5/255).
 //!
 //! The shader's copy is `specular_dominant_direction` in shaders/environment_light.wgsl.
 
@@ -38,7 +39,8 @@ mod tests {
     #[test]
     fn the_weight_is_the_published_fit() {
         // Lagarde & de Rousiers' lerp factor s·(√s + α), s = 1 − α, worked by hand:
-        // 0.7 · (0.836660 + 0.3) at α 0.3, 0.4 · (0.632456 + 0.6) at α 0.6, 0.9 · (0.948683 + 0.1).
+        // 0.7 · (0.836660 + 0.3) at α 0.3, 0.4 · (0.632456 + 0.6) at α 0.6,
+        // 0.9 · (0.948683 + 0.1) at α 0.1.
         for (alpha, weight) in [(0.3, 0.795662), (0.6, 0.492982), (0.1, 0.943815)] {
             let got = dominant_direction_weight(alpha);
             assert!(

@@ -128,9 +128,8 @@ pub enum SpecularParts {
     Microfacet {
         alpha: f32,
         /// Where the chain is read: from N towards R by s·(√s + α), s = 1 − α
-        /// ([`super::dominant_direction`]), and the angle from R to it in degrees.
+        /// ([`super::dominant_direction`]).
         direction: Vec3,
-        from_r_deg: f32,
         /// The prefiltered chain's mip at α, `√α · (mips − 1)` (fractional: two mips blended).
         mip: f32,
         /// The chain's radiance around D there (intensity in).
@@ -371,7 +370,6 @@ impl Look<'_> {
                 SpecularParts::Microfacet {
                     alpha,
                     direction,
-                    from_r_deg: direction.angle_between(r).to_degrees(),
                     mip,
                     prefiltered,
                     a,

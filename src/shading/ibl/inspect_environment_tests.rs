@@ -350,8 +350,8 @@ fn the_prefiltered_lobe_averages_a_linear_environment_and_turns_with_it() {
 }
 
 /// What one click costs on the studio (512×256): the environment's preparation (decode and
-/// SH9, cached between clicks) and one inspection per model (brute-force E, the filters where the model reads them,
-/// Monte Carlo with 4096 samples a site). Prints, asserts nothing about time: run with
+/// SH9, cached between clicks) and one inspection per model (brute-force E, the filters where
+/// the model reads them, Monte Carlo with 4096 samples a site). Prints, asserts nothing about time: run with
 /// `cargo test --release --lib inspect_environment -- --ignored --nocapture`.
 #[test]
 #[ignore = "a measurement: prints the cost of one inspection"]

@@ -36,7 +36,7 @@ pub mod split_sum;
 pub use cube_image::{CubeImage, CubeImageError, Dfg, cube_face_direction, cube_face_uv};
 pub use dfg::{DFG_SIZE, DfgTable, dfg_importance_sampled};
 pub use distribution::EnvironmentDistribution;
-pub use dominant_direction::{dominant_direction_weight, specular_dominant_direction};
+pub use dominant_direction::specular_dominant_direction;
 pub use environment_sites::{EnvironmentAtPixel, EnvironmentSite};
 pub use equirect::{rotate_y, sample, texel_solid_angle};
 pub use irradiance::{TEST_NORMALS, irradiance_brute_force, test_normals};

@@ -196,8 +196,8 @@ impl SplitSumMaps {
         }
     }
 
-    /// Blinn's lobe seen around R as a Phong lobe of exponent e/(4·N·V) ([`blinn_lookup_exponent`]),
-    /// e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
+    /// Blinn's lobe seen around R as a Phong lobe of exponent e/(4·N·V)
+    /// ([`blinn_lookup_exponent`]), e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
     /// it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised
     /// (`blinn_environment`).
     fn blinn(
