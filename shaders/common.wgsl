@@ -64,14 +64,16 @@ struct EnvironmentLight {
     // x, y: cos and sin of the rotation about +Y; z: the intensity; w: the prefiltered
     // chain's last mip (α = 1 there).
     turn: vec4<f32>,
-    // x: the lobe cube's last mip; y: log2 of mip 0's exponent; z, w: unused.
+    // x: the lobe cube's last mip; y: log2 of mip 0's exponent; z: the source cube's last
+    // mip; w: log2 of a source mip-0 texel's solid angle, 4π / (6·side²).
     lobe: vec4<f32>,
     // 1: an environment lights the scene (its maps are bound); 0: the bindings are black.
     on: u32,
     // 1: the diffuse's irradiance from `sh` (SH9); 0: the irradiance cube.
     sh9: u32,
+    // 1: the specular is the model's lobe sampled (environment_sampled.wgsl); 0: prefiltered.
+    sampled: u32,
     _pad0: u32,
-    _pad1: u32,
     // The unturned environment's SH9 coefficients, each times its band's Â_l; xyz per channel.
     sh: array<vec4<f32>, 9>,
 }

@@ -119,12 +119,23 @@ fn blinn_power(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> f32 {
 }
 
 // Blinn's environment lobe as a scalar (lobes/blinn.wgsl): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2),
-// or · N·V·(e+8)/(e+2) when energy-normalised. The exponent is the round Phong lobe of the
+// or · N·V·(e+8)/(e+2) when energy-normalised; where the setting says so, the lobe sampled
+// (environment_sampled.wgsl) instead. The exponent is the round Phong lobe of the
 // same solid angle: about R, Blinn's lobe over light directions is a Phong lobe of e/4 in the
 // plane of incidence and of e/(4·(N·V)²) across it (tilting H by δ across the plane turns L by
 // 2δ·N·V), so its solid angle is 8π·N·V/(e+2), Phong's 2π/(n+1) at n ≈ e/(4·N·V).
 fn blinn_environment(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess * frame.blinn_factor, 0.0);
+    if env_sampled() {
+        if dot(n, v) <= 0.0 {
+            return vec3<f32>(0.0);
+        }
+        var norm = 1.0;
+        if draw_energy_normalised() {
+            norm = (exponent + 8.0) / (8.0 * PI);
+        }
+        return env_sampled_specular(SAMPLED_BLINN, n, v, exponent, norm);
+    }
     let n_dot_v = max(dot(n, v), 0.0);
     var scale = 8.0 * PI * n_dot_v / (exponent + 2.0);
     if draw_energy_normalised() {

@@ -17,7 +17,7 @@ mod common;
 use glam::{Vec2, Vec3};
 use shadelab::render::environment::readback::read_half_texels;
 use shadelab::render::{Renderer, Specialisation};
-use shadelab::scene::environment::ShippedEnvironment;
+use shadelab::scene::environment::{ShippedEnvironment, SpecularMethod};
 use shadelab::scene::{
     BlinnFactor, Camera, EnvironmentSource, OutputMode, RenderSettings, Scene, TermView,
 };
@@ -100,6 +100,7 @@ fn read_maps(renderer: &Renderer) -> SplitSumMaps {
         prefiltered: read_cube(textures.prefiltered),
         dfg: Dfg::new(textures.dfg.width() as usize, dfg).expect("a whole table"),
         lobe_top_exponent: shadelab::render::environment::lobe_exponent(0),
+        source: read_cube(textures.source),
     }
 }
 
@@ -325,5 +326,51 @@ fn per_vertex_and_per_face_models_take_the_environment_at_their_sites() {
     .into_iter()
     .map(|model| (format!("{} at 8", model.name()), model, scene.clone()))
     .collect();
+    check(&cases);
+}
+
+#[test]
+fn the_sampled_lobes_are_the_cpus_sampling_of_the_gpus_own_source_cube() {
+    // The specular's other method (`SpecularMethod::Sampled`): each model's lobe drawn at 64
+    // points and read from the source cube at each sample's footprint mip, on both sides.
+    let sampled = |mut scene: Scene, shininess: f32, normalised: bool| {
+        scene.settings.environment.specular = SpecularMethod::Sampled;
+        scene.settings.energy_normalised = normalised;
+        for object in &mut scene.objects {
+            object.material.shininess = shininess;
+        }
+        scene
+    };
+    let mut cases = Vec::new();
+    for roughness in [0.1, 0.6, 1.0] {
+        let mut scene = sampled(scene(), 64.0, true);
+        scene.settings.roughness = Some(roughness);
+        cases.push((
+            format!("cook-torrance at {roughness}, sampled"),
+            ShadingModel::CookTorrance,
+            scene,
+        ));
+    }
+    for exponent in [8.0, 512.0] {
+        for model in [ShadingModel::Phong, ShadingModel::BlinnPhong] {
+            cases.push((
+                format!("{} at {exponent}, sampled", model.name()),
+                model,
+                sampled(scene(), exponent, true),
+            ));
+        }
+    }
+    for model in [ShadingModel::Phong, ShadingModel::BlinnPhongFresnel] {
+        cases.push((
+            format!("{} at 64, not normalised, sampled", model.name()),
+            model,
+            sampled(scene(), 64.0, false),
+        ));
+    }
+    cases.push((
+        "gouraud at 8, sampled".to_owned(),
+        ShadingModel::Gouraud,
+        sampled(scene(), 8.0, true),
+    ));
     check(&cases);
 }

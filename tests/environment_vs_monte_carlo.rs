@@ -4,7 +4,9 @@
 //! Cook–Torrance at roughness 0.1, 0.3, 0.6, 1.0; Phong and Blinn-Phong at exponents 8, 64,
 //! 512 (energy-normalised, k = 4); Lambert — against the CPU Monte Carlo integral of the same
 //! model's own BRDF (`EnvironmentReference::at_pixel`, no visibility) at every sixth pixel
-//! each way that a sphere covers away from a triangle's edge.
+//! each way that a sphere covers away from a triangle's edge. Each case but Lambert is drawn
+//! with both specular methods (`SpecularMethod`: prefiltered, and the lobe sampled) and
+//! compared with the same Monte Carlo values.
 //!
 //! The domain is what the user sees: `display` output, the clip operator at 0 EV, so a pixel is
 //! 255 × radiance clipped at 1, and the Monte Carlo value goes through `shown_value` as the
@@ -20,17 +22,20 @@
 //! samples and overestimates 3–10× for its stratified lattice.
 //!
 //! Asserted: the noise is under `NOISE_BOUND` and enough pixels are compared in every case;
-//! the furnace's and the lobby's mean difference is at most 3/255 for every case but those in
-//! `OVER_THE_BOUND`, which docs/environments.md explains (the split sum itself, and Blinn's
-//! lobe taken as a round Phong lobe about R) and which are held to the ceiling measured. The other
-//! environments' differences are printed (and written in docs/environments.md), not bounded.
+//! the furnace's and the lobby's mean difference is at most 3/255 for every case with the
+//! sampled lobe, and with the prefiltered maps for every case but those in `OVER_THE_BOUND`,
+//! which docs/environments.md explains (the prefiltered lobe is round where the true one is
+//! not) and which are held to the ceiling measured. The other environments' differences are
+//! printed (and written in docs/environments.md), not bounded.
 
 mod common;
 
 use std::path::Path;
 
 use glam::Vec3;
-use shadelab::scene::environment::{EnvironmentImage, ShippedEnvironment, load_environment};
+use shadelab::scene::environment::{
+    EnvironmentImage, ShippedEnvironment, SpecularMethod, load_environment,
+};
 use shadelab::scene::{
     Camera, EnvironmentSource, OutputMode, RenderSettings, Scene, TermView, ToneOperator,
 };
@@ -359,6 +364,14 @@ fn estimates(
     all.into_iter().map(|(_, e)| e).collect()
 }
 
+/// A method's name in the test's lines and tables.
+fn method_name(method: SpecularMethod) -> &'static str {
+    match method {
+        SpecularMethod::Prefiltered => "prefiltered",
+        SpecularMethod::Sampled => "sampled",
+    }
+}
+
 /// The most a smooth environment's case may differ on average: the issue's bound, or the
 /// ceiling of a case known to be over it.
 fn ceiling(environment: &str, case: &str) -> f64 {
@@ -431,12 +444,12 @@ fn compare(sites: &[Site], estimates: &[Estimate], gpu: &image::RgbaImage) -> Ro
 }
 
 #[test]
-fn the_split_sum_against_the_monte_carlo_integral_per_environment_and_model() {
+fn both_specular_methods_against_the_monte_carlo_integral_per_environment_and_model() {
     let started = std::time::Instant::now();
     let dir = common::fresh_output_dir("environment_vs_monte_carlo");
     let mut renderer = common::renderer();
     let cases = cases();
-    let mut table: Vec<(&'static str, String, Row)> = Vec::new();
+    let mut table: Vec<(&'static str, String, SpecularMethod, Row)> = Vec::new();
     let mut failures = Vec::new();
     let (mut gpu_time, mut mc_time) = (0.0, 0.0);
     for environment in environments(&dir) {
@@ -451,9 +464,6 @@ fn the_split_sum_against_the_monte_carlo_integral_per_environment_and_model() {
             );
             let scene = scene(&environment, *case);
             let t = std::time::Instant::now();
-            let gpu = common::render(&mut renderer, &scene, case.model, WIDTH, HEIGHT);
-            gpu_time += t.elapsed().as_secs_f64();
-            let t = std::time::Instant::now();
             let sites = sites(&scene, case.model);
             let estimates = estimates(
                 &sites,
@@ -463,71 +473,99 @@ fn the_split_sum_against_the_monte_carlo_integral_per_environment_and_model() {
                 environment.samples,
             );
             mc_time += t.elapsed().as_secs_f64();
-            let row = compare(&sites, &estimates, &gpu);
-            eprintln!(
-                "{what:<28} mean {:6.3} worst {:6.2} at {:?} (N·V {:.2}); N·V < ½ {:6.3}, \
-                 above {:6.3}; noise {:.3} (own σ {:.3}); {} of {} clipped",
-                row.mean(),
-                row.worst,
-                row.worst_at,
-                row.worst_n_dot_v,
-                Row::band(row.rim),
-                Row::band(row.centre),
-                row.noise(),
-                row.own_sigma(),
-                row.clipped,
-                row.compared,
-            );
-            if row.compared < LEAST_COMPARED {
-                failures.push(format!("{what}: only {} pixels compared", row.compared));
-            }
-            if row.noise() > NOISE_BOUND {
-                failures.push(format!(
-                    "{what}: the Monte Carlo noise is {:.3}/255, over {NOISE_BOUND}",
-                    row.noise()
-                ));
-            }
-            if environment.smooth {
-                let bound = ceiling(environment.name, &case.name());
-                if row.mean() > bound {
-                    common::save(&gpu, &format!("{}.png", what.replace([' ', '.'], "_")));
-                    failures.push(format!("{what}: mean {:.3}/255 over {bound}", row.mean()));
-                } else if bound > SMOOTH_MEAN_BOUND && row.mean() <= SMOOTH_MEAN_BOUND {
-                    eprintln!(
-                        "{what}: now within the issue's {SMOOTH_MEAN_BOUND}/255: take it off \
-                         OVER_THE_BOUND"
-                    );
+            // Lambert has no specular to sample: its one image is the prefiltered method's.
+            let methods: &[SpecularMethod] = if case.model == ShadingModel::Lambert {
+                &[SpecularMethod::Prefiltered]
+            } else {
+                &SpecularMethod::ALL
+            };
+            for &method in methods {
+                let mut scene = scene.clone();
+                scene.settings.environment.specular = method;
+                let t = std::time::Instant::now();
+                let gpu = common::render(&mut renderer, &scene, case.model, WIDTH, HEIGHT);
+                gpu_time += t.elapsed().as_secs_f64();
+                let row = compare(&sites, &estimates, &gpu);
+                let what = format!("{what}, {}", method_name(method));
+                eprintln!(
+                    "{what:<42} mean {:6.3} worst {:6.2} at {:?} (N·V {:.2}); N·V < ½ {:6.3}, \
+                     above {:6.3}; noise {:.3} (own σ {:.3}); {} of {} clipped",
+                    row.mean(),
+                    row.worst,
+                    row.worst_at,
+                    row.worst_n_dot_v,
+                    Row::band(row.rim),
+                    Row::band(row.centre),
+                    row.noise(),
+                    row.own_sigma(),
+                    row.clipped,
+                    row.compared,
+                );
+                if row.compared < LEAST_COMPARED {
+                    failures.push(format!("{what}: only {} pixels compared", row.compared));
                 }
+                if row.noise() > NOISE_BOUND {
+                    failures.push(format!(
+                        "{what}: the Monte Carlo noise is {:.3}/255, over {NOISE_BOUND}",
+                        row.noise()
+                    ));
+                }
+                if environment.smooth {
+                    // The sampled lobes are held to the issue's bound everywhere.
+                    let bound = match method {
+                        SpecularMethod::Prefiltered => ceiling(environment.name, &case.name()),
+                        SpecularMethod::Sampled => SMOOTH_MEAN_BOUND,
+                    };
+                    if row.mean() > bound {
+                        common::save(&gpu, &format!("{}.png", what.replace([' ', '.', ','], "_")));
+                        failures.push(format!("{what}: mean {:.3}/255 over {bound}", row.mean()));
+                    } else if bound > SMOOTH_MEAN_BOUND && row.mean() <= SMOOTH_MEAN_BOUND {
+                        eprintln!(
+                            "{what}: now within the issue's {SMOOTH_MEAN_BOUND}/255: take it \
+                             off OVER_THE_BOUND"
+                        );
+                    }
+                }
+                table.push((environment.name, case.name(), method, row));
             }
-            table.push((environment.name, case.name(), row));
         }
     }
-    // As docs/environments.md has it: a row per case, a column per environment.
-    let mut names: Vec<&str> = table.iter().map(|(e, _, _)| *e).collect();
+    // As docs/environments.md has it: a row per case, a column per environment, a table per
+    // method.
+    let mut names: Vec<&str> = table.iter().map(|(e, ..)| *e).collect();
     names.dedup();
-    eprintln!("| case | {} |", names.join(" | "));
-    eprintln!("|---|{}", "---|".repeat(names.len()));
-    for case in &cases {
-        let cells: Vec<String> = names
-            .iter()
-            .map(|e| {
-                table
-                    .iter()
-                    .find(|(te, tc, _)| te == e && *tc == case.name())
-                    .map_or(String::new(), |(_, _, r)| {
-                        format!("{:.2} / {:.1}", r.mean(), r.worst)
-                    })
-            })
-            .collect();
-        eprintln!("| {} | {} |", case.name(), cells.join(" | "));
+    for method in SpecularMethod::ALL {
+        eprintln!("{}:", method_name(method));
+        eprintln!("| case | {} |", names.join(" | "));
+        eprintln!("|---|{}", "---|".repeat(names.len()));
+        for case in &cases {
+            let cells: Vec<String> = names
+                .iter()
+                .map(|e| {
+                    table
+                        .iter()
+                        .find(|(te, tc, tm, _)| te == e && *tc == case.name() && *tm == method)
+                        .map_or(String::new(), |(.., r)| {
+                            format!("{:.2} / {:.1}", r.mean(), r.worst)
+                        })
+                })
+                .collect();
+            eprintln!("| {} | {} |", case.name(), cells.join(" | "));
+        }
     }
     let noisiest = table
         .iter()
-        .max_by(|a, b| a.2.noise().total_cmp(&b.2.noise()))
-        .map(|(e, c, r)| format!("{e} {c} {:.3}", r.noise()))
+        .max_by(|a, b| a.3.noise().total_cmp(&b.3.noise()))
+        .map(|(e, c, _, r)| format!("{e} {c} {:.3}", r.noise()))
         .unwrap_or_default();
-    let squares: f64 = table.iter().map(|(_, _, r)| r.noise_squares).sum();
-    let compared: usize = table.iter().map(|(_, _, r)| r.compared).sum();
+    // Each pixel's noise once: the prefiltered rows hold every case's sites.
+    let prefiltered = || {
+        table
+            .iter()
+            .filter(|(_, _, m, _)| *m == SpecularMethod::Prefiltered)
+    };
+    let squares: f64 = prefiltered().map(|(.., r)| r.noise_squares).sum();
+    let compared: usize = prefiltered().map(|(.., r)| r.compared).sum();
     eprintln!(
         "noise: {:.3}/255 over all {compared} pixels, the noisiest case {noisiest}; \
          {gpu_time:.0} s drawing, {mc_time:.0} s Monte Carlo, {:.0} s in all",

@@ -34,8 +34,8 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 }
 
 // From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at α in the
-// lobe's dominant direction (between R = reflect(−V, N) and N), times F0·A + B from the DFG
-// table at (N·V, α). Zero where the eye is below the surface. `SplitSumMaps::specular` in
+// lobe's dominant direction (between R = reflect(−V, N) and N), or the sampled lobe's mean
+// radiance where the setting says so, times F0·A + B from the DFG table at (N·V, α). Zero where the eye is below the surface. `SplitSumMaps::specular` in
 // src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let n_dot_v = dot(n, v);
@@ -44,7 +44,11 @@ fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     }
     let alpha = ggx_alpha();
     let ab = env_dfg_at(n_dot_v, alpha);
-    let r = reflect(-v, n);
-    let prefiltered = env_prefiltered_at(specular_dominant_direction(n, r, alpha), alpha);
-    return prefiltered * (object.specular.rgb * ab.x + vec3<f32>(ab.y));
+    var mean: vec3<f32>;
+    if env_sampled() {
+        mean = env_sampled_specular(SAMPLED_GGX, n, v, alpha, 1.0);
+    } else {
+        mean = env_prefiltered_at(specular_dominant_direction(n, reflect(-v, n), alpha), alpha);
+    }
+    return mean * (object.specular.rgb * ab.x + vec3<f32>(ab.y));
 }

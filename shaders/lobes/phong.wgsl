@@ -17,6 +17,13 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 // Unclipped by the horizon. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let exponent = max(object.shininess, 0.0);
+    if env_sampled() {
+        var norm = 1.0;
+        if draw_energy_normalised() {
+            norm = (exponent + 2.0) / (2.0 * PI);
+        }
+        return env_sampled_specular(SAMPLED_PHONG, n, v, exponent, norm) * object.specular.rgb;
+    }
     var scale = 2.0 * PI / (exponent + 1.0);
     if draw_energy_normalised() {
         scale = (exponent + 2.0) / (exponent + 1.0);

@@ -69,6 +69,7 @@ pub fn environment_numbers(
             prefiltered_mips: sizes.specular_mips,
             lobe_top_exponent: lobe_exponent(0),
             lobe_mips: LOBE_MIPS,
+            source_side: sizes.specular,
         },
     };
     Some(inspect_environment(&prepared, &input))

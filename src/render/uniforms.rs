@@ -85,13 +85,16 @@ pub struct EnvironmentUniform {
     /// x, y: cos and sin of the rotation about +Y; z: the intensity; w: the prefiltered
     /// chain's last mip.
     pub turn: Vec4,
-    /// x: the lobe cube's last mip; y: log2 of its mip 0's exponent; z, w: 0.
+    /// x: the lobe cube's last mip; y: log2 of its mip 0's exponent; z: the source cube's
+    /// last mip; w: log2 of a source mip-0 texel's mean solid angle, 4π / (6·side²).
     pub lobe: Vec4,
     /// 1: an environment lights the scene.
     pub on: u32,
     /// 1: the diffuse's irradiance from [`EnvironmentUniform::sh`], 0: the irradiance cube.
     pub sh9: u32,
-    pub _pad: [u32; 2],
+    /// 1: the specular is the model's lobe sampled ([`crate::scene::environment::SpecularMethod::Sampled`]).
+    pub sampled: u32,
+    pub _pad: u32,
     /// The SH9 coefficients of the unturned environment, each already times its band's
     /// factor Â_l (so E(n) = Σ sh_k·Y_k(n)); xyz per channel.
     pub sh: [Vec4; 9],
@@ -217,7 +220,7 @@ mod tests {
             ),
             (
                 "EnvironmentLight",
-                layout!(EnvironmentUniform; turn, lobe, on, sh9, sh),
+                layout!(EnvironmentUniform; turn, lobe, on, sh9, sampled, sh),
             ),
             (
                 "Object",

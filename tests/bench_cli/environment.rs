@@ -3,8 +3,8 @@
 
 use super::{json, models, rows, shadelab, succeeded, text};
 
-/// The four cases in order, as (scene, point lights, environment, background).
-const CASES: [(&str, u64, &str, &str); 4] = [
+/// The five cases in order, as (scene, point lights, environment, background).
+const CASES: [(&str, u64, &str, &str); 5] = [
     ("environment: none, 1 light", 1, "none", "colour"),
     ("environment: lobby, no light", 0, "lobby", "colour"),
     ("environment: lobby + 1 light", 1, "lobby", "colour"),
@@ -13,6 +13,12 @@ const CASES: [(&str, u64, &str, &str); 4] = [
         1,
         "lobby",
         "environment",
+    ),
+    (
+        "environment: lobby, no light, sampled specular",
+        0,
+        "lobby",
+        "colour",
     ),
 ];
 

@@ -16,3 +16,4 @@ mod lobe;
 mod prefiltered;
 mod probe;
 mod slicing;
+mod source;

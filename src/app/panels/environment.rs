@@ -15,7 +15,7 @@ use crate::app::window::{AppContext, AppRequest, Section};
 use crate::scene::environment::{
     BACKGROUND_BLUR_RANGE, EnvironmentBackground, EnvironmentError, EnvironmentSettings,
     EnvironmentSource, INTENSITY_RANGE, IrradianceMethod, LoadedEnvironment, ROTATION_RANGE,
-    ShippedEnvironment, environment_from_bytes, load_environment,
+    ShippedEnvironment, SpecularMethod, environment_from_bytes, load_environment,
 };
 
 pub struct EnvironmentSection;
@@ -79,6 +79,15 @@ pub const FILE_ENTRY: &str = "File…";
 const IRRADIANCE_TIP: &str = "How the environment's diffuse light E(N) is computed: the cube \
     convolved over every texel (exact), or 9 spherical-harmonic coefficients (smooth, but they \
     ring under a sun or studio lights: compare the two in the env-diffuse term view).";
+
+const SPECULAR_TIP: &str = "How a model's environment specular is found. Prefiltered: one \
+    lookup of a map blurred ahead by the lobe as it is at N = V (the split sum for \
+    Cook–Torrance): cheap, but round where the true lobe is narrower across the plane of \
+    incidence and cut by the horizon. Sampled lobe: 64 directions drawn from the model's own \
+    lobe at each pixel (filtered importance sampling): the lobe's true shape, closer to the \
+    traced reference under broad light (lobby, sunset, park), but 64 samples alias under a few \
+    small intense lights (studio, the sky's sun), and it costs far more. Compare both in the \
+    split view against the traced reference.";
 
 /// A shipped environment's name in the combo: "Studio".
 pub fn shipped_label(shipped: ShippedEnvironment) -> &'static str {
@@ -167,6 +176,16 @@ fn contents(ui: &mut Ui, env: &mut EnvironmentSettings) -> bool {
                     .on_hover_text(IRRADIANCE_TIP);
             }
         });
+        egui::ComboBox::from_label("specular from")
+            .selected_text(env.specular.label())
+            .show_ui(ui, |ui| {
+                for method in SpecularMethod::ALL {
+                    ui.selectable_value(&mut env.specular, method, method.label())
+                        .on_hover_text(SPECULAR_TIP);
+                }
+            })
+            .response
+            .on_hover_text(SPECULAR_TIP);
     });
     wants_file
 }

@@ -11,6 +11,7 @@ use crate::app::pixel_report::PixelReport;
 use crate::scene::environment::IrradianceMethod;
 use crate::shading::ibl::EnvironmentLobe;
 use crate::shading::ibl::inspect_environment::{EnvironmentInspection, SiteNumbers, SpecularParts};
+use crate::shading::ibl::sampled_lobe::SampledLobe;
 
 /// A group of rows under an optional heading (a vertex of a per-vertex model).
 pub struct Block {
@@ -48,13 +49,36 @@ pub fn environment_ui(ui: &mut Ui, report: &PixelReport) {
 
 /// What the numbers are and where they come from.
 pub fn intro(numbers: &EnvironmentInspection) -> String {
+    let how = if sampled(numbers) {
+        "as the GPU approximates it (the irradiance cube or SH9, and the lobe sampled over the \
+         source cube)"
+    } else {
+        "as the GPU's maps approximate it (split sum)"
+    };
     format!(
         "Computed on the CPU from the environment image (intensity {}), at the model's \
-         evaluation site(s), as the GPU's maps approximate it (split sum), beside the Monte \
-         Carlo integral of the same BRDF ({} samples a site, no visibility). R = reflect(−V, N); \
-         E is the irradiance (π under a radiance of 1).",
+         evaluation site(s), {how}, beside the Monte Carlo integral of the same BRDF ({} \
+         samples a site, no visibility). R = reflect(−V, N); E is the irradiance (π under a \
+         radiance of 1).",
         numbers.intensity, numbers.samples
     )
+}
+
+/// The specular's method in the rows: "sampled lobe" where the lobe was sampled, else "split
+/// sum" (the toon spot reads its lobe cube whichever the setting).
+fn method_name(numbers: &EnvironmentInspection) -> &'static str {
+    if sampled(numbers) {
+        "sampled lobe"
+    } else {
+        "split sum"
+    }
+}
+
+fn sampled(numbers: &EnvironmentInspection) -> bool {
+    numbers
+        .sites
+        .iter()
+        .any(|site| matches!(site.specular_parts, SpecularParts::Sampled { .. }))
 }
 
 /// Every row: per site, then the pixel's sums.
@@ -72,16 +96,17 @@ pub fn blocks(numbers: &EnvironmentInspection) -> Vec<Block> {
     let (d, s) = numbers.split_sum();
     let (md, ms, sigma) = numbers.monte_carlo();
     let blend = if several { " (vertices blended)" } else { "" };
+    let method = method_name(numbers);
     blocks.push(Block {
         heading: Some(format!("at the pixel{blend}")),
         rows: vec![
-            row("split sum, env diffuse + specular", rgb(d + s)),
+            row(&format!("{method}, env diffuse + specular"), rgb(d + s)),
             row(
                 "Monte Carlo, diffuse + specular",
                 plus_minus(md + ms, sigma),
             ),
             row(
-                "split sum − Monte Carlo",
+                &format!("{method} − Monte Carlo"),
                 format!(
                     "{} ({} σ)",
                     signed(numbers.difference()),
@@ -110,7 +135,10 @@ fn site_rows(numbers: &EnvironmentInspection, site: &SiteNumbers) -> Vec<(String
         row("env diffuse Kd·E/π", rgb(site.diffuse)),
     ];
     rows.extend(specular_rows(numbers.lobe, &site.specular_parts, site.r));
-    rows.push(row("env specular (split sum)", rgb(site.specular)));
+    rows.push(row(
+        &format!("env specular ({})", method_name(numbers)),
+        rgb(site.specular),
+    ));
     let mc = &site.monte_carlo;
     rows.push(row(
         "Monte Carlo diffuse",
@@ -186,6 +214,49 @@ fn specular_rows(lobe: EnvironmentLobe, parts: &SpecularParts, r: Vec3) -> Vec<(
             ];
             if let Some(f) = fresnel {
                 rows.push(row("Schlick F(N·V)", rgb(f)));
+            }
+            rows
+        }
+        SpecularParts::Sampled {
+            lobe: sampled,
+            samples,
+            above,
+            estimate,
+            scale,
+            a,
+            b,
+        } => {
+            let (parameter, estimate_name) = match sampled {
+                SampledLobe::Ggx { alpha } => (
+                    format!("α {alpha:.4}: H ∝ D(H)·(N·H)"),
+                    "lobe mean radiance Σ L·w / Σ w",
+                ),
+                SampledLobe::Blinn { exponent, .. } => (
+                    format!("e = n·k = {exponent:.2}: H ∝ (N·H)^e"),
+                    "lobe integral Σ L·w / K",
+                ),
+                SampledLobe::Phong { exponent, .. } => (
+                    format!("n = {exponent:.2}: L ∝ (R·L)^n"),
+                    "lobe integral Σ L·w / K",
+                ),
+            };
+            let mut rows = vec![
+                row(
+                    "sampled lobe",
+                    format!(
+                        "{samples} directions, {above} above the surface; {parameter}; \
+                         each read at the source mip of its share of the lobe"
+                    ),
+                ),
+                row(estimate_name, rgb(estimate)),
+            ];
+            match (sampled, lobe) {
+                (SampledLobe::Ggx { .. }, _) => {
+                    rows.push(row("DFG A, B at (N·V, α)", format!("{a:.4}, {b:.4}")));
+                    rows.push(row("F0·A + B", rgb(scale)));
+                }
+                (_, EnvironmentLobe::BlinnFresnel) => rows.push(row("Schlick F(N·V)", rgb(scale))),
+                _ => rows.push(row("Ks", rgb(scale))),
             }
             rows
         }

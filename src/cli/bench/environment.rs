@@ -4,8 +4,8 @@
 //! The frame cases are sphere-fill's sphere (the case the other per-model comparisons use: one
 //! object, most of the frame lit, so the scene pass is the lit fragments' cost and the
 //! background's share is small and known) under no environment and one light (the baseline),
-//! the shipped lobby and no light, the lobby and the light, and that with the lobby as the
-//! background. Their measured frames are steady: the warm-up prepares the maps, so the
+//! the shipped lobby and no light, the lobby and the light, that with the lobby as the
+//! background, and the lobby alone with the specular sampled (`SpecularMethod::Sampled`). Their measured frames are steady: the warm-up prepares the maps, so the
 //! `environment` span is skipped in every measured frame.
 //!
 //! The preparation rows time the `environment` span itself, in frames of their own, for
@@ -25,7 +25,9 @@ use crate::render::environment::{
     ENVIRONMENT_SPAN, EnvironmentMapSettings, MapSizes, WINDOW_SLICE_SAMPLES,
 };
 use crate::render::{DrawMode, GpuContext, GpuMemoryBudget, GpuTime, Msaa, RenderTarget, Renderer};
-use crate::scene::environment::{EnvironmentBackground, ProceduralSky, ShippedEnvironment};
+use crate::scene::environment::{
+    EnvironmentBackground, ProceduralSky, ShippedEnvironment, SpecularMethod,
+};
 use crate::scene::{EnvironmentImage, EnvironmentSource, Scene};
 use crate::shading::ShadingModel;
 
@@ -42,7 +44,7 @@ const LOBBY: ShippedEnvironment = ShippedEnvironment::Lobby;
 /// The preparation frames' own size: their scene pass is not what they time.
 const PREPARATION_FRAME: (u32, u32) = (64, 36);
 
-/// The four frame cases at each size, each timing the unlit baseline and every model.
+/// The five frame cases at each size, each timing the unlit baseline and every model.
 pub fn environment_cases(lights: usize, detail: u32, sizes: &[(u32, u32)]) -> Vec<Case> {
     let plural = if lights == 1 { "" } else { "s" };
     let variants = [
@@ -51,18 +53,21 @@ pub fn environment_cases(lights: usize, detail: u32, sizes: &[(u32, u32)]) -> Ve
             false,
             true,
             false,
+            SpecularMethod::Prefiltered,
         ),
         (
             format!("environment: {}, no light", LOBBY.name()),
             true,
             false,
             false,
+            SpecularMethod::Prefiltered,
         ),
         (
             format!("environment: {} + {lights} light{plural}", LOBBY.name()),
             true,
             true,
             false,
+            SpecularMethod::Prefiltered,
         ),
         (
             format!(
@@ -72,10 +77,19 @@ pub fn environment_cases(lights: usize, detail: u32, sizes: &[(u32, u32)]) -> Ve
             true,
             true,
             true,
+            SpecularMethod::Prefiltered,
+        ),
+        // The specular's other method: the lobe sampled at 64 directions a pixel.
+        (
+            format!("environment: {}, no light, sampled specular", LOBBY.name()),
+            true,
+            false,
+            false,
+            SpecularMethod::Sampled,
         ),
     ];
     let mut cases = Vec::new();
-    for (name, lobby, lit, background) in variants {
+    for (name, lobby, lit, background, specular) in variants {
         let mut scene = sphere_fill_scene(lights, detail);
         if !lit {
             scene.lights.clear();
@@ -86,6 +100,7 @@ pub fn environment_cases(lights: usize, detail: u32, sizes: &[(u32, u32)]) -> Ve
         if background {
             scene.settings.environment.background = EnvironmentBackground::Environment;
         }
+        scene.settings.environment.specular = specular;
         for &size in sizes {
             cases.push(Case::timed(name.clone(), scene.clone(), size));
         }
@@ -404,7 +419,7 @@ mod tests {
     use crate::measure::timed_modes;
 
     #[test]
-    fn the_cases_are_the_baseline_the_lobby_alone_with_the_light_and_as_background() {
+    fn the_cases_are_the_baseline_the_lobby_alone_with_the_light_as_background_and_sampled() {
         let cases = environment_cases(1, 64, &[ENVIRONMENT_SIZE]);
         let found: Vec<(String, usize, String, &str)> = cases
             .iter()
@@ -428,8 +443,19 @@ mod tests {
                     "lobby",
                     "environment"
                 ),
+                expect(
+                    "environment: lobby, no light, sampled specular",
+                    0,
+                    "lobby",
+                    "colour"
+                ),
             ]
         );
+        let sampled: Vec<bool> = cases
+            .iter()
+            .map(|c| c.scene.settings.environment.specular == SpecularMethod::Sampled)
+            .collect();
+        assert_eq!(sampled, [false, false, false, false, true]);
         assert!(cases.iter().all(|c| c.modes == timed_modes()));
     }
 

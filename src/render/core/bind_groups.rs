@@ -29,7 +29,7 @@ impl SceneGroup {
 /// The layouts every scene pipeline is made with: the renderer's own groups 0 and 1, and the
 /// features' groups from 2 on, each handed in by the feature that owns it.
 ///
-/// Group 0 holds the frame uniforms and, at bindings 1–5, the environment's maps
+/// Group 0 holds the frame uniforms and, at bindings 1–6, the environment's maps
 /// (`shaders/environment_light.wgsl`): WebGPU guarantees four groups and 1–3 are taken, and
 /// the environment is frame-wide light as the lights are. Without an environment they are
 /// [`SceneLayouts::neutral_environment`]'s black 1×1 maps.
@@ -51,6 +51,7 @@ impl SceneLayouts {
                 texture_entry(3, both, true),
                 cube_entry(4, both),
                 sampler_entry(5, both, wgpu::SamplerBindingType::Filtering),
+                cube_entry(6, both),
             ],
         });
         let object = creator.bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -65,7 +66,7 @@ impl SceneLayouts {
     }
 }
 
-/// The environment's maps as group 0 binds them (bindings 1–5).
+/// The environment's maps as group 0 binds them (bindings 1–6).
 #[derive(Clone, Copy)]
 pub struct EnvironmentBinding<'a> {
     /// Cube: E(n).
@@ -76,6 +77,8 @@ pub struct EnvironmentBinding<'a> {
     pub dfg: &'a wgpu::TextureView,
     /// Cube with mips: the cosine-power lobe averages.
     pub lobe: &'a wgpu::TextureView,
+    /// Cube with mips: the image resampled, then box-filtered (the sampled lobes read it).
+    pub source: &'a wgpu::TextureView,
     /// Trilinear, clamped.
     pub sampler: &'a wgpu::Sampler,
 }
@@ -136,6 +139,7 @@ impl NeutralEnvironment {
             prefiltered: &self.cube,
             dfg: &self.flat,
             lobe: &self.cube,
+            source: &self.cube,
             sampler: &self.sampler,
         }
     }

@@ -31,9 +31,10 @@ use crate::render::memory_budget::GpuMemoryBudget;
 use crate::render::shaders::{Module, ShaderSource, embedded_source};
 use crate::render::timing::SpanRecorder;
 use crate::render::uniforms::EnvironmentUniform;
-use crate::scene::environment::IrradianceMethod;
+use crate::scene::environment::{IrradianceMethod, SpecularMethod};
 use crate::scene::{EnvironmentImage, EnvironmentSettings, EnvironmentSource, Scene};
 use crate::shading::ibl::Sh9;
+use crate::shading::ibl::sampled_lobe::source_texel_solid_angle;
 use crate::shading::ibl::sh9::BAND_FACTORS;
 
 pub use sky::SkyUniforms;
@@ -138,6 +139,7 @@ impl EnvironmentLight {
             prefiltered: views.prefiltered,
             dfg: views.dfg,
             lobe: views.lobe,
+            source: views.source,
             sampler: views.sampler,
         })
     }
@@ -238,10 +240,16 @@ impl EnvironmentLight {
                 settings.intensity,
                 (sizes.specular_mips - 1) as f32,
             ),
-            lobe: glam::Vec4::new((LOBE_MIPS - 1) as f32, lobe_exponent(0).log2(), 0.0, 0.0),
+            lobe: glam::Vec4::new(
+                (LOBE_MIPS - 1) as f32,
+                lobe_exponent(0).log2(),
+                (sizes.source_mips - 1) as f32,
+                source_texel_solid_angle(sizes.specular).log2(),
+            ),
             on: u32::from(self.lit()),
             sh9: u32::from(settings.irradiance == IrradianceMethod::Sh9),
-            _pad: [0; 2],
+            sampled: u32::from(settings.specular == SpecularMethod::Sampled),
+            _pad: 0,
             sh: self.sh,
         };
     }

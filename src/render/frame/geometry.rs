@@ -282,6 +282,7 @@ pub(crate) fn frame_group(
                 binding: 5,
                 resource: wgpu::BindingResource::Sampler(environment.sampler),
             },
+            view(6, environment.source),
         ],
     })
 }

@@ -20,6 +20,8 @@ const OUTPUT: &str = "output.wgsl";
 const LIGHTING: &str = "lighting.wgsl";
 /// The environment's maps in the lit models (group 0's bindings 1–5) and their lookups.
 const ENV_LIGHT: &str = "environment_light.wgsl";
+/// The environment specular's sampled method (group 0's binding 6).
+const ENV_SAMPLED: &str = "environment_sampled.wgsl";
 const UNLIT: &str = "unlit.wgsl";
 const WIREFRAME: &str = "wireframe.wgsl";
 // Shadow maps (render/shadow/): the lit passes' group 2 and the depth pass.
@@ -135,7 +137,7 @@ impl Module {
     pub fn parts(self) -> Vec<&'static str> {
         match self {
             Module::Scene(PassKind::Lit(model)) => {
-                let mut parts = vec![COMMON, SHADOW, ENV_LIGHT, LIGHTING, AO_APPLY];
+                let mut parts = vec![COMMON, SHADOW, ENV_LIGHT, ENV_SAMPLED, LIGHTING, AO_APPLY];
                 parts.extend(model.spec().wgsl_files());
                 parts
             }
@@ -244,6 +246,7 @@ mod tests {
                 COMMON,
                 "shadow.wgsl",
                 "environment_light.wgsl",
+                "environment_sampled.wgsl",
                 "lighting.wgsl",
                 "ambient_occlusion.wgsl",
                 "lobes/phong.wgsl",

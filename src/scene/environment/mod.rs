@@ -18,7 +18,7 @@ pub use equirect::{equirect_direction, equirect_uv, texel_direction};
 pub use resolve::{SKY_HEIGHT, resolve_source};
 pub use settings::{
     BACKGROUND_BLUR_RANGE, EnvironmentBackground, EnvironmentSettings, EnvironmentSource,
-    INTENSITY_RANGE, IrradianceMethod, ROTATION_RANGE,
+    INTENSITY_RANGE, IrradianceMethod, ROTATION_RANGE, SpecularMethod,
 };
 pub use shipped::ShippedEnvironment;
 pub use sky::ProceduralSky;

@@ -64,6 +64,32 @@ impl IrradianceMethod {
     }
 }
 
+/// How a model's environment specular is found: the lobe's mean radiance, times its energy.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpecularMethod {
+    /// One lookup of a map prefiltered ahead (the split sum for Cook–Torrance, the lobe cube
+    /// for Phong and Blinn): cheap, but its lobe is the round one of N = V = R, where the true
+    /// lobe at N·V < 1 is narrower across the plane of incidence and cut by the horizon.
+    #[default]
+    Prefiltered,
+    /// Filtered importance sampling (Colbert & Křivánek 2007): `SAMPLED_SPECULAR_SAMPLES`
+    /// directions drawn from the model's own lobe at this N and V, each read from the source
+    /// cube's mip that its share of the lobe covers. The lobe's true shape, at ~64 lookups.
+    Sampled,
+}
+
+impl SpecularMethod {
+    pub const ALL: [SpecularMethod; 2] = [SpecularMethod::Prefiltered, SpecularMethod::Sampled];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            SpecularMethod::Prefiltered => "prefiltered (1 lookup)",
+            SpecularMethod::Sampled => "sampled lobe (64 lookups)",
+        }
+    }
+}
+
 /// `environment: (source: shipped(studio), intensity: 1.0, rotation_deg: 90.0,
 /// background: environment, background_blur: 0.2)`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -80,6 +106,8 @@ pub struct EnvironmentSettings {
     pub background_blur: f32,
     /// How the diffuse's irradiance is computed: `convolved` (default) or `sh9`.
     pub irradiance: IrradianceMethod,
+    /// How the specular is found: `prefiltered` (default) or `sampled`.
+    pub specular: SpecularMethod,
 }
 
 impl Default for EnvironmentSettings {
@@ -91,6 +119,7 @@ impl Default for EnvironmentSettings {
             background: EnvironmentBackground::Colour,
             background_blur: 0.0,
             irradiance: IrradianceMethod::Convolved,
+            specular: SpecularMethod::Prefiltered,
         }
     }
 }

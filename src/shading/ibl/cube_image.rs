@@ -136,6 +136,43 @@ pub struct CubeImage {
 }
 
 impl CubeImage {
+    /// The renderer's source cube for `image` on the CPU: mip 0 the equirect sampled
+    /// bilinearly at each texel's direction (`fs_to_cube`), each further mip the mean of the
+    /// four texels under it (`fs_downsample`), down to 1².
+    pub fn source_of(image: &crate::scene::EnvironmentImage, side: u32) -> Self {
+        let side = side.max(1);
+        let mut mips = vec![Mip {
+            side,
+            faces: std::array::from_fn(|face| {
+                (0..side * side)
+                    .map(|i| {
+                        let uv = Vec2::new(
+                            ((i % side) as f32 + 0.5) / side as f32,
+                            ((i / side) as f32 + 0.5) / side as f32,
+                        );
+                        let d = cube_face_direction(face, uv).normalize();
+                        super::equirect::sample(image, d, 0.0)
+                    })
+                    .collect()
+            }),
+        }];
+        while let Some(last) = mips.last().filter(|m| m.side > 1) {
+            let s = last.side / 2;
+            let faces = std::array::from_fn(|face| {
+                let parent = &last.faces[face];
+                let at = |x: u32, y: u32| parent[(y * last.side + x) as usize];
+                (0..s * s)
+                    .map(|i| {
+                        let (x, y) = (2 * (i % s), 2 * (i / s));
+                        (at(x, y) + at(x + 1, y) + at(x, y + 1) + at(x + 1, y + 1)) * 0.25
+                    })
+                    .collect()
+            });
+            mips.push(Mip { side: s, faces });
+        }
+        Self { mips }
+    }
+
     /// A cube of mip-0 side `side` from `mips[m][face]` (face order +X −X +Y −Y +Z −Z), each
     /// face `max(side >> m, 1)`² texels row by row (v down).
     pub fn new(side: u32, mips: Vec<[Vec<Vec3>; 6]>) -> Result<Self, CubeImageError> {

@@ -17,6 +17,7 @@ use std::sync::Arc;
 
 use glam::{DVec3, Vec3};
 
+use super::cube_image::CubeImage;
 use super::dfg::{DFG_SAMPLES, dfg_importance_sampled, samples_at};
 use super::distribution::EnvironmentDistribution;
 use super::dominant_direction::specular_dominant_direction;
@@ -26,10 +27,11 @@ use super::lobe_average::lobe_average_brute_force;
 use super::monte_carlo::MonteCarloOptions;
 use super::monte_carlo::{AlwaysVisible, EnvironmentEstimate, EnvironmentReference};
 use super::prefiltered_mips::{prefiltered_alpha_mip, prefiltered_mip_alpha};
+use super::sampled_lobe::SampledLobe;
 use super::sh9::Sh9;
 use super::split_sum::EnvironmentLobe;
 use crate::scene::environment::{
-    IrradianceMethod, ProceduralSky, load_environment, texel_direction,
+    IrradianceMethod, ProceduralSky, SpecularMethod, load_environment, texel_direction,
 };
 use crate::scene::{EnvironmentImage, EnvironmentSettings, EnvironmentSource, Material};
 use crate::shading::lighting::reflect;
@@ -50,6 +52,8 @@ pub struct ChainShape {
     /// The lobe cube's mip-0 exponent (2048) and its mips: mip m at exponent top / 4^m.
     pub lobe_top_exponent: f32,
     pub lobe_mips: u32,
+    /// The source cube's mip-0 side (its mips go down to 1²): what the sampled lobes read.
+    pub source_side: u32,
 }
 
 /// An environment resolved and projected once: what every inspection of it shares.
@@ -155,6 +159,22 @@ pub enum SpecularParts {
         factor: f32,
         /// Schlick's F at N·V (Blinn-Phong + Fresnel), which replaces Ks.
         fresnel: Option<Vec3>,
+    },
+    /// The lobe sampled ([`SpecularMethod::Sampled`], [`super::sampled_lobe`]): `estimate ·
+    /// scale`, over the source cube rebuilt on the CPU as the renderer builds it.
+    Sampled {
+        /// The lobe and its parameter (α, e or n) as sampled.
+        lobe: SampledLobe,
+        samples: u32,
+        /// How many of them were above the surface (the rest add nothing).
+        above: u32,
+        /// GGX: the lobe's mean radiance; Blinn and Phong: the lobe's integral (intensity in).
+        estimate: Vec3,
+        /// GGX: F0·A + B from the DFG integral (`a`, `b`); Blinn: Ks or Schlick's F(N·V);
+        /// Phong: Ks.
+        scale: Vec3,
+        a: f32,
+        b: f32,
     },
 }
 
@@ -270,6 +290,8 @@ pub fn inspect_environment(
         rotation_deg: environment.rotation_deg,
         intensity: settings.intensity,
         chains: input.chains,
+        source: (settings.specular == SpecularMethod::Sampled)
+            .then(|| CubeImage::source_of(image, input.chains.source_side)),
     };
     let sites = at_pixel
         .sites
@@ -321,6 +343,8 @@ struct Look<'a> {
     rotation_deg: f32,
     intensity: f32,
     chains: ChainShape,
+    /// The renderer's source cube, made where the specular is sampled.
+    source: Option<CubeImage>,
 }
 
 impl Look<'_> {
@@ -353,6 +377,9 @@ impl Look<'_> {
             let looked_up = super::split_sum::blinn_lookup_exponent(e, n.dot(v));
             lobe_of(e, looked_up, factor, fresnel)
         };
+        if let Some(parts) = self.sampled_parts(lobe, n, v, material, ctx) {
+            return parts;
+        }
         match lobe {
             EnvironmentLobe::None => SpecularParts::None,
             EnvironmentLobe::Microfacet => {
@@ -455,6 +482,9 @@ impl SpecularParts {
                 fresnel,
                 ..
             } => average * factor * fresnel.unwrap_or(ks),
+            SpecularParts::Sampled {
+                estimate, scale, ..
+            } => estimate * scale,
         }
     }
 }
@@ -501,6 +531,9 @@ pub fn ggx_prefiltered(image: &EnvironmentImage, rotation_deg: f32, r: Vec3, alp
     }
     (sum / weight.max(f64::MIN_POSITIVE)).as_vec3()
 }
+
+#[path = "inspect_sampled.rs"]
+mod sampled;
 
 #[cfg(test)]
 #[path = "inspect_environment_tests.rs"]

@@ -7,9 +7,10 @@ use std::f64::consts::PI;
 use glam::Vec3;
 
 use super::*;
-use crate::scene::environment::ShippedEnvironment;
+use crate::scene::environment::{ShippedEnvironment, SpecularMethod};
 use crate::scene::{RenderSettings, ShadingModel};
 use crate::shading::SurfaceVertex;
+use crate::shading::ibl::sampled_lobe::SAMPLED_SPECULAR_SAMPLES;
 
 fn uniform(height: u32) -> EnvironmentImage {
     let width = 2 * height;
@@ -22,6 +23,7 @@ const CHAINS: ChainShape = ChainShape {
     prefiltered_mips: 6,
     lobe_top_exponent: 2048.0,
     lobe_mips: 7,
+    source_side: 128,
 };
 
 fn prepared(image: EnvironmentImage, rotation_deg: f32) -> PreparedEnvironment {
@@ -405,4 +407,72 @@ fn cost_of_one_inspection() {
             model, times[2], times[0], times[4]
         );
     }
+}
+
+#[test]
+fn sampled_lobes_in_a_furnace_are_the_radiance_times_their_energy() {
+    let furnace = prepared(uniform(64), 30.0);
+    let settings = EnvironmentSettings {
+        specular: SpecularMethod::Sampled,
+        ..on(EnvironmentSource::File("furnace.hdr".into()))
+    };
+    let eye = Vec3::new(0.0, 0.0, 3.0);
+    // GGX: the lobe's mean radiance is the radiance, 1, whatever the samples; the scale is the
+    // DFG integral's F0·A + B, written out by quadrature.
+    for alpha in [0.1f32, 0.6] {
+        let case = Case {
+            model: ShadingModel::CookTorrance,
+            material: material(0.5, 0.3, 64.0),
+            roughness: Some(alpha),
+            n: Vec3::new(0.6, 0.0, 0.8),
+            eye,
+            settings: settings.clone(),
+        };
+        let numbers = inspect(&furnace, &case);
+        let site = &numbers.sites[0];
+        let SpecularParts::Sampled {
+            estimate,
+            scale,
+            samples,
+            above,
+            ..
+        } = site.specular_parts
+        else {
+            panic!("α {alpha}: not sampled: {:?}", site.specular_parts);
+        };
+        assert_eq!(samples, SAMPLED_SPECULAR_SAMPLES);
+        assert!(above > samples / 2 && above <= samples, "{above} above");
+        assert!(relative(estimate, 1.0) < 1e-4, "α {alpha}: mean {estimate}");
+        let (a, b) = dfg_quadrature(f64::from(site.n_dot_v), f64::from(alpha));
+        assert!(relative(scale, 0.3 * a + b) < 0.01, "α {alpha}: {scale}");
+        assert!(relative(site.specular, 0.3 * a + b) < 0.01);
+    }
+    // Phong seen along N: every sample is above the surface, so the integral is the lobe's
+    // energy 2π/(n+1) (not normalised, the default), times Ks, 0.3.
+    let case = Case {
+        model: ShadingModel::Phong,
+        material: material(0.5, 0.3, 32.0),
+        roughness: None,
+        n: Vec3::Z,
+        eye,
+        settings: settings.clone(),
+    };
+    let numbers = inspect(&furnace, &case);
+    let site = &numbers.sites[0];
+    let want = 0.3 * 2.0 * std::f32::consts::PI / 33.0;
+    assert!(
+        relative(site.specular, f64::from(want)) < 1e-4,
+        "{:?}",
+        site.specular_parts
+    );
+    // The toon spot has no sampled lobe: it keeps its lobe cube.
+    let case = Case {
+        model: ShadingModel::Toon,
+        ..case
+    };
+    let numbers = inspect(&furnace, &case);
+    assert!(matches!(
+        numbers.sites[0].specular_parts,
+        SpecularParts::Lobe { .. }
+    ));
 }

@@ -14,6 +14,8 @@
 //!   model evaluates it);
 //! - [`prefiltered_mips`]: the α each mip of the prefiltered GGX chain holds;
 //! - [`dominant_direction`]: where Cook–Torrance reads that chain (between R and N);
+//! - [`sampled_lobe`]: the specular's other method, the model's own lobe sampled (filtered
+//!   importance sampling over the source cube's mips);
 //! - [`split_sum`]: what the lit models compute from the GPU's maps (read back into
 //!   [`cube_image`]'s cubes and table), the same approximation evaluated on the CPU.
 
@@ -30,6 +32,7 @@ pub mod lobe_sampling;
 pub mod monte_carlo;
 pub mod monte_carlo_error;
 pub mod prefiltered_mips;
+pub mod sampled_lobe;
 pub mod sh9;
 pub mod split_sum;
 

@@ -10,7 +10,10 @@
 //!   direction between R and N ([`super::dominant_direction`]), (A, B) from the DFG table at
 //!   (N·V, α); zero for N·V ≤ 0;
 //! - Phong, Blinn-Phong (with Fresnel) and the toon spot: the lobe cube's normalised cos^n
-//!   average M_n(R') times each lobe's factor.
+//!   average M_n(R') times each lobe's factor;
+//! - with [`SpecularMethod::Sampled`], Cook–Torrance's prefiltered radiance and Phong's and
+//!   Blinn's lobe cube give way to the lobe sampled over the source cube
+//!   ([`super::sampled_lobe`]; the toon spot keeps its lobe cube).
 //!
 //! n', D' and R' are turned by −rotation about +Y, and every lookup is scaled by the intensity, as
 //! the shader does (the maps hold the unturned, unscaled environment).
@@ -22,6 +25,8 @@ use glam::{Vec2, Vec3};
 use super::cube_image::{CubeImage, Dfg};
 use super::dominant_direction::specular_dominant_direction;
 use super::equirect::rotate_y;
+use super::sampled_lobe::{SampledLobe, SampledSource, sampled_specular, source_texel_solid_angle};
+use crate::scene::environment::SpecularMethod;
 use crate::scene::{EnvironmentSettings, Material};
 use crate::shading::ShadingContext;
 use crate::shading::lighting::reflect;
@@ -40,6 +45,8 @@ pub struct SplitSumMaps {
     pub dfg: Dfg,
     /// The lobe cube's mip-0 exponent (2048).
     pub lobe_top_exponent: f32,
+    /// The image resampled (mip 0), then box-filtered: what the sampled lobes read.
+    pub source: CubeImage,
 }
 
 /// How a scene's environment settings turn and scale every lookup.
@@ -47,6 +54,8 @@ pub struct SplitSumMaps {
 pub struct Lookup {
     pub intensity: f32,
     pub rotation_deg: f32,
+    /// Whether the specular is prefiltered or the lobe sampled.
+    pub specular: SpecularMethod,
 }
 
 impl From<&EnvironmentSettings> for Lookup {
@@ -54,6 +63,7 @@ impl From<&EnvironmentSettings> for Lookup {
         Self {
             intensity: settings.intensity,
             rotation_deg: settings.rotation_deg,
+            specular: settings.specular,
         }
     }
 }
@@ -169,11 +179,24 @@ impl SplitSumMaps {
                 }
                 let alpha = ggx_alpha(ctx.roughness, material.shininess);
                 let ab = self.dfg_at(n_dot_v, alpha);
-                let d = specular_dominant_direction(n, r, alpha);
-                self.prefiltered_at(look, d, alpha) * (ks * ab.x + Vec3::splat(ab.y))
+                let mean = if look.specular == SpecularMethod::Sampled {
+                    self.sampled(look, SampledLobe::Ggx { alpha }, n, v)
+                } else {
+                    let d = specular_dominant_direction(n, r, alpha);
+                    self.prefiltered_at(look, d, alpha)
+                };
+                mean * (ks * ab.x + Vec3::splat(ab.y))
             }
             EnvironmentLobe::Phong => {
                 let exponent = material.shininess.max(0.0);
+                if look.specular == SpecularMethod::Sampled {
+                    let normalisation = ctx.phong_normalisation(exponent);
+                    let lobe = SampledLobe::Phong {
+                        exponent,
+                        normalisation,
+                    };
+                    return self.sampled(look, lobe, n, v) * ks;
+                }
                 let scale = if ctx.energy_normalised {
                     (exponent + 2.0) / (exponent + 1.0)
                 } else {
@@ -181,12 +204,12 @@ impl SplitSumMaps {
                 };
                 self.lobe_at(look, r, exponent) * (scale * ks)
             }
-            EnvironmentLobe::Blinn => self.blinn(look, r, n.dot(v), material, ctx) * ks,
+            EnvironmentLobe::Blinn => self.blinn(look, n, v, material, ctx) * ks,
             EnvironmentLobe::BlinnFresnel => {
                 // Schlick's F at the mirror direction, where H = N: V·H = N·V.
                 let m = 1.0 - v.dot(n).max(0.0);
                 let fresnel = ks + (Vec3::ONE - ks) * m.powi(5);
-                self.blinn(look, r, n.dot(v), material, ctx) * fresnel
+                self.blinn(look, n, v, material, ctx) * fresnel
             }
             EnvironmentLobe::ToonSpot => {
                 let exponent = material.shininess.max(1e-3);
@@ -200,17 +223,44 @@ impl SplitSumMaps {
     /// ([`blinn_lookup_exponent`]), e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
     /// it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised
     /// (`blinn_environment`).
+    /// Sampled ([`SpecularMethod::Sampled`]): the lobe's integral by
+    /// [`super::sampled_lobe`], zero for N·V ≤ 0.
     fn blinn(
         &self,
         look: &Lookup,
-        r: Vec3,
-        n_dot_v: f32,
+        n: Vec3,
+        v: Vec3,
         material: &Material,
         ctx: &ShadingContext,
     ) -> Vec3 {
         let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
+        let n_dot_v = n.dot(v);
+        if look.specular == SpecularMethod::Sampled {
+            if n_dot_v <= 0.0 {
+                return Vec3::ZERO;
+            }
+            let normalisation = ctx.blinn_normalisation(exponent);
+            let lobe = SampledLobe::Blinn {
+                exponent,
+                normalisation,
+            };
+            return self.sampled(look, lobe, n, v);
+        }
+        let r = reflect(-v, n);
         let scale = blinn_energy(exponent, n_dot_v, ctx.energy_normalised);
         self.lobe_at(look, r, blinn_lookup_exponent(exponent, n_dot_v)) * scale
+    }
+
+    /// The sampled lobe's estimate ([`sampled_specular`]) over the source cube, turned and
+    /// scaled as every lookup (`env_sampled_specular`).
+    fn sampled(&self, look: &Lookup, lobe: SampledLobe, n: Vec3, v: Vec3) -> Vec3 {
+        let read = |l: Vec3, mip: f32| self.source.sample(look.direction(l), mip) * look.intensity;
+        let source = SampledSource {
+            read: &read,
+            texel_solid_angle: source_texel_solid_angle(self.source.side()),
+            last_mip: (self.source.mip_count() - 1) as f32,
+        };
+        sampled_specular(lobe, n, v, &source)
     }
 }
 

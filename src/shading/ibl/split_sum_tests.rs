@@ -14,6 +14,7 @@ fn uniform() -> SplitSumMaps {
         lobe: CubeImage::from_fn(16, 7, |_, _, _, _| Vec3::ONE),
         dfg: Dfg::new(4, vec![Vec2::new(0.5, 0.25); 16]).expect("a table"),
         lobe_top_exponent: 2048.0,
+        source: CubeImage::from_fn(16, 5, |_, _, _, _| Vec3::ONE),
     }
 }
 
@@ -29,6 +30,7 @@ fn material() -> Material {
 const LOOK: Lookup = Lookup {
     intensity: 2.0,
     rotation_deg: 30.0,
+    specular: SpecularMethod::Prefiltered,
 };
 
 /// The terms at the point (0, 0, 1) with normal +Z, the eye at `eye`.
@@ -141,6 +143,7 @@ fn lookups_turn_by_minus_the_rotation_and_pick_the_mip_the_shader_does() {
     let turn = |deg: f32| Lookup {
         intensity: 1.0,
         rotation_deg: deg,
+        specular: SpecularMethod::Prefiltered,
     };
     // Turned by 90° the image's +Z shows at world +X (rotate_y: +X goes to −Z), and its −X at
     // world +Z: the lookup at +X reads face 4, at +Z face 1.
