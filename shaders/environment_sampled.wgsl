@@ -8,7 +8,7 @@
 
 @group(0) @binding(6) var env_source: texture_cube<f32>;
 
-const SAMPLED_SPECULAR_SAMPLES: u32 = 64u;
+// SAMPLED_SPECULAR_SAMPLES (64) is the prelude's, from Rust.
 const SAMPLED_GGX: u32 = 0u;
 const SAMPLED_BLINN: u32 = 1u;
 const SAMPLED_PHONG: u32 = 2u;
@@ -47,8 +47,6 @@ fn env_sampled_specular(lobe: u32, n: vec3<f32>, v: vec3<f32>, p: f32, norm: f32
     let k = SAMPLED_SPECULAR_SAMPLES;
     let n_dot_v = max(dot(n, v), 1e-4);
     let r = normalize(n * (2.0 * dot(n, v)) - v);
-    let a2 = p * p;
-    let g_k = p * 0.5;
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
     for (var i = 0u; i < k; i++) {
@@ -63,6 +61,7 @@ fn env_sampled_specular(lobe: u32, n: vec3<f32>, v: vec3<f32>, p: f32, norm: f32
             pdf = (p + 1.0) / (2.0 * PI) * pow(cos_r, p);
             weight = norm * 2.0 * PI / (p + 1.0);
         } else {
+            let a2 = p * p;
             var cos_h: f32;
             if lobe == SAMPLED_GGX {
                 cos_h = sqrt((1.0 - u.x) / (1.0 + (a2 - 1.0) * u.x));
@@ -79,7 +78,10 @@ fn env_sampled_specular(lobe: u32, n: vec3<f32>, v: vec3<f32>, p: f32, norm: f32
                 let n_dot_l = max(dot(n, l), 0.0);
                 let t = cos_h * cos_h * (a2 - 1.0) + 1.0;
                 pdf = a2 / (PI * t * t) * cos_h / (4.0 * v_dot_h);
-                let g = n_dot_l / (n_dot_l * (1.0 - g_k) + g_k) * (n_dot_v / (n_dot_v * (1.0 - g_k) + g_k));
+                // Smith's G with Schlick's GGX factors, k = α/2 (`specular_lobe`).
+                let g_k = p * 0.5;
+                let g_l = n_dot_l / (n_dot_l * (1.0 - g_k) + g_k);
+                let g = g_l * (n_dot_v / (n_dot_v * (1.0 - g_k) + g_k));
                 weight = g * v_dot_h / (n_dot_v * cos_h);
             } else {
                 pdf = (p + 1.0) / (2.0 * PI) * pow(cos_h, p) / (4.0 * v_dot_h);
@@ -91,7 +93,8 @@ fn env_sampled_specular(lobe: u32, n: vec3<f32>, v: vec3<f32>, p: f32, norm: f32
         }
         // `footprint_mip`: where a texel is as large as this sample's share, 1/(K·pdf).
         let share = 1.0 / (f32(k) * max(pdf, 1e-30));
-        let mip = clamp(0.5 * (log2(share) - frame.environment.lobe.w), 0.0, frame.environment.lobe.z);
+        let log2_texel = frame.environment.lobe.w;
+        let mip = clamp(0.5 * (log2(share) - log2_texel), 0.0, frame.environment.lobe.z);
         sum += textureSampleLevel(env_source, env_sampler, env_direction(l), mip).rgb * weight;
         weights += weight;
     }

@@ -35,8 +35,8 @@ fn specular_lobe(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
 
 // From the environment: the split sum (Karis 2013), the GGX-prefiltered radiance at α in the
 // lobe's dominant direction (between R = reflect(−V, N) and N), or the sampled lobe's mean
-// radiance where the setting says so, times F0·A + B from the DFG table at (N·V, α). Zero where the eye is below the surface. `SplitSumMaps::specular` in
-// src/shading/ibl/split_sum.rs.
+// radiance where the setting says so, times F0·A + B from the DFG table at (N·V, α). Zero
+// where the eye is below the surface. `SplitSumMaps::specular` in src/shading/ibl/split_sum.rs.
 fn environment_specular(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
     let n_dot_v = dot(n, v);
     if n_dot_v <= 0.0 {

@@ -92,7 +92,8 @@ pub struct EnvironmentUniform {
     pub on: u32,
     /// 1: the diffuse's irradiance from [`EnvironmentUniform::sh`], 0: the irradiance cube.
     pub sh9: u32,
-    /// 1: the specular is the model's lobe sampled ([`crate::scene::environment::SpecularMethod::Sampled`]).
+    /// 1: the specular is the model's lobe sampled
+    /// ([`crate::scene::environment::SpecularMethod::Sampled`]).
     pub sampled: u32,
     pub _pad: u32,
     /// The SH9 coefficients of the unturned environment, each already times its band's

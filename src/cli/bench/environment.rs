@@ -5,8 +5,9 @@
 //! object, most of the frame lit, so the scene pass is the lit fragments' cost and the
 //! background's share is small and known) under no environment and one light (the baseline),
 //! the shipped lobby and no light, the lobby and the light, that with the lobby as the
-//! background, and the lobby alone with the specular sampled (`SpecularMethod::Sampled`). Their measured frames are steady: the warm-up prepares the maps, so the
-//! `environment` span is skipped in every measured frame.
+//! background, and the lobby alone with the specular sampled (`SpecularMethod::Sampled`). Their
+//! measured frames are steady: the warm-up prepares the maps, so the `environment` span is
+//! skipped in every measured frame.
 //!
 //! The preparation rows time the `environment` span itself, in frames of their own, for
 //! procedural skies of each size: two skies of a size (the sun on opposite sides) take turns,

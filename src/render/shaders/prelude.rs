@@ -8,6 +8,7 @@ use crate::scene::{
     LightKind, MAX_LIGHTS, MAX_SHADOW_LAYERS, OutputMode, PcfKernel, Projection, ROUGHNESS_RANGE,
     TermView, ToneOperator,
 };
+use crate::shading::ibl::sampled_lobe::SAMPLED_SPECULAR_SAMPLES;
 use crate::shading::lobes::TOON_SPOT_THRESHOLD;
 use crate::shading::shadow_filter::{BOUNDS_TILE, KERNEL_REACH};
 use crate::shading::tone::false_colour::FALSE_COLOUR_OPERATOR;
@@ -78,6 +79,10 @@ pub fn prelude() -> String {
         "shading::lobes::TOON_SPOT_THRESHOLD",
     );
     line(
+        format!("const SAMPLED_SPECULAR_SAMPLES: u32 = {SAMPLED_SPECULAR_SAMPLES}u;"),
+        "shading::ibl::sampled_lobe::SAMPLED_SPECULAR_SAMPLES",
+    );
+    line(
         format!("const MAX_SHADOW_LAYERS: u32 = {MAX_SHADOW_LAYERS}u;"),
         "scene::MAX_SHADOW_LAYERS",
     );
@@ -141,6 +146,10 @@ mod tests {
         assert!(p.contains("const TONE_CLIP: u32 = 0u;"), "{p}");
         assert!(p.contains("const ROUGHNESS_MIN: f32 = 0.02;"), "{p}");
         assert!(p.contains("const TOON_SPOT_THRESHOLD: f32 = 0.5;"), "{p}");
+        assert!(
+            p.contains("const SAMPLED_SPECULAR_SAMPLES: u32 = 64u;"),
+            "{p}"
+        );
         assert!(p.contains("const SHADOW_PERSPECTIVE: u32 = 1u;"), "{p}");
         assert!(p.contains("const MAX_SHADOW_LAYERS: u32 = 48u;"), "{p}");
     }

@@ -22,6 +22,7 @@ use super::dfg::{DFG_SAMPLES, dfg_importance_sampled, samples_at};
 use super::distribution::EnvironmentDistribution;
 use super::dominant_direction::specular_dominant_direction;
 use super::equirect::{rotate_y, sample, texel_solid_angle};
+use super::inspect_sampled::{TurnedSource, sampled_parts};
 use super::irradiance::irradiance_brute_force;
 use super::lobe_average::lobe_average_brute_force;
 use super::monte_carlo::MonteCarloOptions;
@@ -377,8 +378,15 @@ impl Look<'_> {
             let looked_up = super::split_sum::blinn_lookup_exponent(e, n.dot(v));
             lobe_of(e, looked_up, factor, fresnel)
         };
-        if let Some(parts) = self.sampled_parts(lobe, n, v, material, ctx) {
-            return parts;
+        if let Some(cube) = &self.source {
+            let source = TurnedSource {
+                cube,
+                rotation_deg: self.rotation_deg,
+                intensity: self.intensity,
+            };
+            if let Some(parts) = sampled_parts(&source, lobe, n, v, material, ctx) {
+                return parts;
+            }
         }
         match lobe {
             EnvironmentLobe::None => SpecularParts::None,
@@ -531,9 +539,6 @@ pub fn ggx_prefiltered(image: &EnvironmentImage, rotation_deg: f32, r: Vec3, alp
     }
     (sum / weight.max(f64::MIN_POSITIVE)).as_vec3()
 }
-
-#[path = "inspect_sampled.rs"]
-mod sampled;
 
 #[cfg(test)]
 #[path = "inspect_environment_tests.rs"]

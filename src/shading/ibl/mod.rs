@@ -26,6 +26,7 @@ pub mod dominant_direction;
 pub mod environment_sites;
 pub mod equirect;
 pub mod inspect_environment;
+pub mod inspect_sampled;
 pub mod irradiance;
 pub mod lobe_average;
 pub mod lobe_sampling;

@@ -17,8 +17,9 @@ use std::f32::consts::PI;
 
 use glam::{Vec2, Vec3};
 
-/// Directions per pixel. 64 brings every Cook–Torrance and Blinn case of the lobby under
-/// 3/255 of the Monte Carlo integral (32 left α 0.1–0.3 at 3.2–3.5; docs/environments.md).
+/// Directions per pixel (the shaders' prelude has it). 64 brings every Cook–Torrance and Blinn
+/// case of the lobby under 3/255 of the Monte Carlo integral (32 left α 0.1–0.3 at 3.2–3.5;
+/// docs/environments.md).
 pub const SAMPLED_SPECULAR_SAMPLES: u32 = 64;
 
 /// A lobe to sample, with its parameter.
@@ -58,7 +59,8 @@ pub fn sample_point(i: u32, k: u32) -> Vec2 {
 /// Two unit vectors that make a right-handed frame with unit `n` (Duff et al. 2017, "Building
 /// an Orthonormal Basis, Revisited": continuous but at n.z = −1's sign flip, and branch-free).
 pub fn tangent_frame(n: Vec3) -> (Vec3, Vec3) {
-    let sign = 1f32.copysign(n.z);
+    // As the WGSL's `select`: −0 counts as +.
+    let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
     (

@@ -223,6 +223,7 @@ impl SplitSumMaps {
     /// ([`blinn_lookup_exponent`]), e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
     /// it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised
     /// (`blinn_environment`).
+    ///
     /// Sampled ([`SpecularMethod::Sampled`]): the lobe's integral by
     /// [`super::sampled_lobe`], zero for N·V ≤ 0.
     fn blinn(
