@@ -238,6 +238,12 @@ pub fn ggx_alpha(roughness: Option<f32>, shininess: f32) -> f32 {
     alpha.clamp(*ROUGHNESS_RANGE.start(), *ROUGHNESS_RANGE.end())
 }
 
+/// Smith's G1 in Schlick's GGX form, `x / (x·(1 − k) + k)`; the app's k is α/2. Shared by the
+/// lobe, the DFG table and the sampled lobes' weights.
+pub fn smith_g1(x: f32, k: f32) -> f32 {
+    x / (x * (1.0 - k) + k)
+}
+
 /// The microfacet lobe's parts at one point, for the value and for the inspector.
 struct Microfacet {
     alpha: f32,
@@ -268,7 +274,7 @@ fn microfacet(i: &LobeInput) -> Microfacet {
     let t = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
     let d = a2 / (PI * t * t);
     let k = alpha * 0.5;
-    let g = n_dot_l / (n_dot_l * (1.0 - k) + k) * (n_dot_v / (n_dot_v * (1.0 - k) + k));
+    let g = smith_g1(n_dot_l, k) * smith_g1(n_dot_v, k);
     Microfacet {
         alpha,
         n_dot_h,

@@ -14,6 +14,8 @@ use std::f32::consts::PI;
 
 use glam::Vec3;
 
+use crate::shading::lobes::smith_g1;
+
 /// The table's size along each axis.
 pub const DFG_SIZE: usize = 32;
 /// Samples per entry at N·V ≥ ¼; more towards grazing ([`samples_at`]). The estimates are
@@ -67,17 +69,13 @@ impl DfgTable {
     }
 }
 
-/// The `i`-th of `n` points of the Hammersley set in [0, 1)², its first coordinate centred.
-fn hammersley(i: u32, n: u32) -> (f32, f32) {
+/// The `i`-th of `n` points of the Hammersley set in [0, 1)², its first coordinate centred:
+/// ((i + ½)/n, the radical inverse of i in base 2). The sampled lobes use it too.
+pub fn hammersley(i: u32, n: u32) -> (f32, f32) {
     (
         (i as f32 + 0.5) / n as f32,
         i.reverse_bits() as f32 / 4_294_967_296.0,
     )
-}
-
-/// Smith–Schlick's G1 with the app's k = α/2 (`shading::lobes::MICROFACET`).
-fn g1(x: f32, k: f32) -> f32 {
-    x / (x * (1.0 - k) + k)
 }
 
 /// (A, B) at one (N·V, α), from `samples` GGX-importance samples. N = +Z, V in the XZ plane.
@@ -100,7 +98,7 @@ pub fn dfg_importance_sampled(n_dot_v: f32, alpha: f32, samples: u32) -> [f32; 2
         if n_dot_l <= 0.0 || v_dot_h <= 0.0 {
             continue;
         }
-        let g = g1(n_dot_l, k) * g1(n_dot_v, k);
+        let g = smith_g1(n_dot_l, k) * smith_g1(n_dot_v, k);
         let weight = f64::from(g * v_dot_h / (cos_h * n_dot_v));
         let fc = f64::from((1.0 - v_dot_h).powi(5));
         scale += (1.0 - fc) * weight;

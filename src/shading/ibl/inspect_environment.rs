@@ -30,7 +30,7 @@ use super::monte_carlo::{AlwaysVisible, EnvironmentEstimate, EnvironmentReferenc
 use super::prefiltered_mips::{prefiltered_alpha_mip, prefiltered_mip_alpha};
 use super::sampled_lobe::SampledLobe;
 use super::sh9::Sh9;
-use super::split_sum::EnvironmentLobe;
+use super::split_sum::{EnvironmentLobe, mirror_fresnel};
 use crate::scene::environment::{
     IrradianceMethod, ProceduralSky, SpecularMethod, load_environment, texel_direction,
 };
@@ -423,11 +423,7 @@ impl Look<'_> {
                 lobe_of(e, e, factor, None)
             }
             EnvironmentLobe::Blinn => blinn(None),
-            EnvironmentLobe::BlinnFresnel => {
-                // Schlick's F at the mirror direction, where H = N: V·H = N·V.
-                let m = 1.0 - v.dot(n).max(0.0);
-                blinn(Some(ks + (Vec3::ONE - ks) * m.powi(5)))
-            }
+            EnvironmentLobe::BlinnFresnel => blinn(Some(mirror_fresnel(ks, n.dot(v)))),
             EnvironmentLobe::ToonSpot => {
                 let e = material.shininess.max(1e-3);
                 let cone = 2.0 * PI * (1.0 - TOON_SPOT_THRESHOLD.powf(1.0 / e));

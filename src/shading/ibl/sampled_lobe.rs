@@ -17,6 +17,9 @@ use std::f32::consts::PI;
 
 use glam::{Vec2, Vec3};
 
+use super::dfg::hammersley;
+use crate::shading::lobes::smith_g1;
+
 /// Directions per pixel (the shaders' prelude has it). 64 brings every Cook–Torrance and Blinn
 /// case of the lobby under 3/255 of the Monte Carlo integral (32 left α 0.1–0.3 at 3.2–3.5;
 /// docs/environments.md).
@@ -48,18 +51,15 @@ pub fn source_texel_solid_angle(side: u32) -> f32 {
     4.0 * PI / (6.0 * (side as f32) * (side as f32))
 }
 
-/// Point `i` of `k`: ((i + ½)/k, the radical inverse of i in base 2), a Hammersley set.
+/// Point `i` of `k`: the DFG table's Hammersley set ([`hammersley`]), as a vector.
 pub fn sample_point(i: u32, k: u32) -> Vec2 {
-    Vec2::new(
-        (i as f32 + 0.5) / k as f32,
-        i.reverse_bits() as f32 * 2.328_306_4e-10,
-    )
+    hammersley(i, k).into()
 }
 
 /// Two unit vectors that make a right-handed frame with unit `n` (Duff et al. 2017, "Building
 /// an Orthonormal Basis, Revisited": continuous but at n.z = −1's sign flip, and branch-free).
 pub fn tangent_frame(n: Vec3) -> (Vec3, Vec3) {
-    // As the WGSL's `select`: −0 counts as +.
+    // glam's `any_orthonormal_pair`, but for −0's sign: as the WGSL's `select`, −0 counts as +.
     let sign = if n.z >= 0.0 { 1.0 } else { -1.0 };
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
@@ -104,7 +104,7 @@ pub fn lobe_sample(lobe: SampledLobe, n: Vec3, v: Vec3, u: Vec2) -> Option<LobeS
             let d = a2 / (PI * t * t);
             // G as `MICROFACET`'s: Schlick-GGX factors, k = α/2.
             let k = alpha * 0.5;
-            let g = n_dot_l / (n_dot_l * (1.0 - k) + k) * (n_dot_v / (n_dot_v * (1.0 - k) + k));
+            let g = smith_g1(n_dot_l, k) * smith_g1(n_dot_v, k);
             Some(LobeSample {
                 l,
                 pdf: d * cos_h / (4.0 * v_dot_h),
@@ -147,11 +147,24 @@ pub fn footprint_mip(pdf: f32, samples: u32, texel_solid_angle: f32, last_mip: f
     (0.5 * (share.log2() - texel_solid_angle.log2())).clamp(0.0, last_mip)
 }
 
-/// The lobe's estimate over the sample set: for GGX its mean radiance (Σ L·w / Σ w), for Blinn
-/// and Phong the integral itself (Σ L·w / K).
-pub fn sampled_specular(lobe: SampledLobe, n: Vec3, v: Vec3, source: &SampledSource) -> Vec3 {
+/// The lobe's estimate over the sample set, and how many of the samples were above the surface
+/// (the rest add nothing).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampledEstimate {
+    /// GGX: its mean radiance (Σ L·w / Σ w); Blinn and Phong: the integral itself (Σ L·w / K).
+    pub radiance: Vec3,
+    pub above: u32,
+}
+
+/// The lobe's [`SampledEstimate`] over the [`SAMPLED_SPECULAR_SAMPLES`] points.
+pub fn sampled_specular(
+    lobe: SampledLobe,
+    n: Vec3,
+    v: Vec3,
+    source: &SampledSource,
+) -> SampledEstimate {
     let k = SAMPLED_SPECULAR_SAMPLES;
-    let (mut sum, mut weights) = (Vec3::ZERO, 0.0f32);
+    let (mut sum, mut weights, mut above) = (Vec3::ZERO, 0.0f32, 0);
     for i in 0..k {
         let Some(s) = lobe_sample(lobe, n, v, sample_point(i, k)) else {
             continue;
@@ -159,12 +172,14 @@ pub fn sampled_specular(lobe: SampledLobe, n: Vec3, v: Vec3, source: &SampledSou
         let mip = footprint_mip(s.pdf, k, source.texel_solid_angle, source.last_mip);
         sum += (source.read)(s.l, mip) * s.weight;
         weights += s.weight;
+        above += 1;
     }
-    match lobe {
+    let radiance = match lobe {
         SampledLobe::Ggx { .. } if weights > 0.0 => sum / weights,
         SampledLobe::Ggx { .. } => Vec3::ZERO,
         _ => sum / k as f32,
-    }
+    };
+    SampledEstimate { radiance, above }
 }
 
 #[cfg(test)]

@@ -77,7 +77,7 @@ fn under_a_uniform_environment_ggx_gives_its_mean_and_phong_and_blinn_their_ener
         (Vec3::Z, unit(0.8, 0.0, 0.6), 0.5),
         (unit(0.2, 0.3, 0.9), unit(-0.9, 0.1, 0.1), 1.0),
     ] {
-        let got = sampled_specular(SampledLobe::Ggx { alpha }, n, v, &source);
+        let got = sampled_specular(SampledLobe::Ggx { alpha }, n, v, &source).radiance;
         assert!((got - Vec3::ONE).abs().max_element() < 1e-5, "{got}");
     }
     // Phong at V = N: every sample is above the surface, so the estimate is the lobe's
@@ -88,7 +88,7 @@ fn under_a_uniform_environment_ggx_gives_its_mean_and_phong_and_blinn_their_ener
             exponent,
             normalisation,
         };
-        let got = sampled_specular(lobe, Vec3::Z, Vec3::Z, &source).x;
+        let got = sampled_specular(lobe, Vec3::Z, Vec3::Z, &source).radiance.x;
         let want = (exponent + 2.0) / (exponent + 1.0);
         assert!(
             (got - want).abs() < 1e-5,
@@ -102,7 +102,7 @@ fn under_a_uniform_environment_ggx_gives_its_mean_and_phong_and_blinn_their_ener
             exponent,
             normalisation: 1.0,
         };
-        let got = sampled_specular(lobe, Vec3::Z, Vec3::Z, &source).x;
+        let got = sampled_specular(lobe, Vec3::Z, Vec3::Z, &source).radiance.x;
         let want = 8.0 * PI * (1.0 - 0.5f32.sqrt().powf(exponent + 2.0)) / (exponent + 2.0);
         assert!(
             (got / want - 1.0).abs() < 5e-3,

@@ -168,6 +168,11 @@ impl SplitSumMaps {
         material: &Material,
         ctx: &ShadingContext,
     ) -> Vec3 {
+        if look.specular == SpecularMethod::Sampled
+            && let Some(sampled) = sampled_lobe(lobe, material, ctx)
+        {
+            return self.sampled_term(look, lobe, sampled, n, v, material);
+        }
         let r = reflect(-v, n);
         let ks = material.specular;
         match lobe {
@@ -179,24 +184,11 @@ impl SplitSumMaps {
                 }
                 let alpha = ggx_alpha(ctx.roughness, material.shininess);
                 let ab = self.dfg_at(n_dot_v, alpha);
-                let mean = if look.specular == SpecularMethod::Sampled {
-                    self.sampled(look, SampledLobe::Ggx { alpha }, n, v)
-                } else {
-                    let d = specular_dominant_direction(n, r, alpha);
-                    self.prefiltered_at(look, d, alpha)
-                };
-                mean * (ks * ab.x + Vec3::splat(ab.y))
+                let d = specular_dominant_direction(n, r, alpha);
+                self.prefiltered_at(look, d, alpha) * (ks * ab.x + Vec3::splat(ab.y))
             }
             EnvironmentLobe::Phong => {
                 let exponent = material.shininess.max(0.0);
-                if look.specular == SpecularMethod::Sampled {
-                    let normalisation = ctx.phong_normalisation(exponent);
-                    let lobe = SampledLobe::Phong {
-                        exponent,
-                        normalisation,
-                    };
-                    return self.sampled(look, lobe, n, v) * ks;
-                }
                 let scale = if ctx.energy_normalised {
                     (exponent + 2.0) / (exponent + 1.0)
                 } else {
@@ -204,12 +196,9 @@ impl SplitSumMaps {
                 };
                 self.lobe_at(look, r, exponent) * (scale * ks)
             }
-            EnvironmentLobe::Blinn => self.blinn(look, n, v, material, ctx) * ks,
+            EnvironmentLobe::Blinn => self.blinn(look, r, n.dot(v), material, ctx) * ks,
             EnvironmentLobe::BlinnFresnel => {
-                // Schlick's F at the mirror direction, where H = N: V·H = N·V.
-                let m = 1.0 - v.dot(n).max(0.0);
-                let fresnel = ks + (Vec3::ONE - ks) * m.powi(5);
-                self.blinn(look, n, v, material, ctx) * fresnel
+                self.blinn(look, r, n.dot(v), material, ctx) * mirror_fresnel(ks, n.dot(v))
             }
             EnvironmentLobe::ToonSpot => {
                 let exponent = material.shininess.max(1e-3);
@@ -220,49 +209,104 @@ impl SplitSumMaps {
     }
 
     /// Blinn's lobe seen around R as a Phong lobe of exponent e/(4·N·V)
-    /// ([`blinn_lookup_exponent`]), e = n·k, with Blinn's own energy (which falls with N·V: shaders/lobes/blinn.wgsl derives
-    /// it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or · N·V·(e+8)/(e+2) energy-normalised
-    /// (`blinn_environment`).
-    ///
-    /// Sampled ([`SpecularMethod::Sampled`]): the lobe's integral by
-    /// [`super::sampled_lobe`], zero for N·V ≤ 0.
+    /// ([`blinn_lookup_exponent`]), e = n·k, with Blinn's own energy (which falls with N·V:
+    /// shaders/lobes/blinn.wgsl derives it): M_{e/(4·N·V)}(R) · 8π·N·V/(e+2), or
+    /// · N·V·(e+8)/(e+2) energy-normalised (`blinn_environment`).
     fn blinn(
         &self,
         look: &Lookup,
-        n: Vec3,
-        v: Vec3,
+        r: Vec3,
+        n_dot_v: f32,
         material: &Material,
         ctx: &ShadingContext,
     ) -> Vec3 {
         let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
-        let n_dot_v = n.dot(v);
-        if look.specular == SpecularMethod::Sampled {
-            if n_dot_v <= 0.0 {
-                return Vec3::ZERO;
-            }
-            let normalisation = ctx.blinn_normalisation(exponent);
-            let lobe = SampledLobe::Blinn {
-                exponent,
-                normalisation,
-            };
-            return self.sampled(look, lobe, n, v);
-        }
-        let r = reflect(-v, n);
         let scale = blinn_energy(exponent, n_dot_v, ctx.energy_normalised);
         self.lobe_at(look, r, blinn_lookup_exponent(exponent, n_dot_v)) * scale
     }
 
-    /// The sampled lobe's estimate ([`sampled_specular`]) over the source cube, turned and
-    /// scaled as every lookup (`env_sampled_specular`).
-    fn sampled(&self, look: &Lookup, lobe: SampledLobe, n: Vec3, v: Vec3) -> Vec3 {
+    /// The specular of the sampled method ([`SpecularMethod::Sampled`]): the estimate over the
+    /// source cube ([`sampled_specular`], turned and scaled as every lookup) times
+    /// [`sampled_scale`] with the DFG table's (A, B).
+    fn sampled_term(
+        &self,
+        look: &Lookup,
+        lobe: EnvironmentLobe,
+        sampled: SampledLobe,
+        n: Vec3,
+        v: Vec3,
+        material: &Material,
+    ) -> Vec3 {
+        let n_dot_v = n.dot(v);
+        if sampled_is_zero(lobe, n_dot_v) {
+            return Vec3::ZERO;
+        }
+        let ab = match sampled {
+            SampledLobe::Ggx { alpha } => self.dfg_at(n_dot_v, alpha),
+            _ => Vec2::ZERO,
+        };
         let read = |l: Vec3, mip: f32| self.source.sample(look.direction(l), mip) * look.intensity;
         let source = SampledSource {
             read: &read,
             texel_solid_angle: source_texel_solid_angle(self.source.side()),
             last_mip: (self.source.mip_count() - 1) as f32,
         };
-        sampled_specular(lobe, n, v, &source)
+        sampled_specular(sampled, n, v, &source).radiance
+            * sampled_scale(lobe, material.specular, n_dot_v, ab)
     }
+}
+
+/// The lobe the sampled method draws for `lobe` (`env_sampled_specular`'s callers); `None`
+/// where it keeps its map (the toon spot) or has no specular (Lambert).
+pub fn sampled_lobe(
+    lobe: EnvironmentLobe,
+    material: &Material,
+    ctx: &ShadingContext,
+) -> Option<SampledLobe> {
+    let blinn = || {
+        let exponent = (material.shininess * ctx.blinn_factor).max(0.0);
+        SampledLobe::Blinn {
+            exponent,
+            normalisation: ctx.blinn_normalisation(exponent),
+        }
+    };
+    match lobe {
+        EnvironmentLobe::Microfacet => Some(SampledLobe::Ggx {
+            alpha: ggx_alpha(ctx.roughness, material.shininess),
+        }),
+        EnvironmentLobe::Phong => {
+            let exponent = material.shininess.max(0.0);
+            Some(SampledLobe::Phong {
+                exponent,
+                normalisation: ctx.phong_normalisation(exponent),
+            })
+        }
+        EnvironmentLobe::Blinn | EnvironmentLobe::BlinnFresnel => Some(blinn()),
+        EnvironmentLobe::None | EnvironmentLobe::ToonSpot => None,
+    }
+}
+
+/// Whether the sampled term is zero for the eye below the surface: for every lobe drawn about N
+/// (GGX, Blinn); Phong's is about R and is drawn there too.
+pub fn sampled_is_zero(lobe: EnvironmentLobe, n_dot_v: f32) -> bool {
+    n_dot_v <= 0.0 && lobe != EnvironmentLobe::Phong
+}
+
+/// What the sampled estimate is multiplied by: GGX's F0·A + B (Ks = F0) from `ab`, Schlick's
+/// F(N·V) for Blinn-Phong + Fresnel, Ks for the others.
+pub fn sampled_scale(lobe: EnvironmentLobe, ks: Vec3, n_dot_v: f32, ab: Vec2) -> Vec3 {
+    match lobe {
+        EnvironmentLobe::Microfacet => ks * ab.x + Vec3::splat(ab.y),
+        EnvironmentLobe::BlinnFresnel => mirror_fresnel(ks, n_dot_v),
+        _ => ks,
+    }
+}
+
+/// Schlick's F at the mirror direction, where H = N and so V·H = N·V: the Fresnel of
+/// Blinn-Phong + Fresnel's environment term, prefiltered or sampled.
+pub fn mirror_fresnel(ks: Vec3, n_dot_v: f32) -> Vec3 {
+    let m = 1.0 - n_dot_v.max(0.0);
+    ks + (Vec3::ONE - ks) * m.powi(5)
 }
 
 /// The Phong exponent Blinn's lobe of exponent e is looked up with around R: e/(4·N·V), the
